@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(afsmc_verify VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the simulations and searches are numeric hot loops.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(AFSMC_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(AFSMC_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
+
+add_library(afsmc_warnings INTERFACE)
+target_compile_options(afsmc_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${AFSMC_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(rapidcheck REQUIRED)
+find_package(Catch2 2 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+# The source tree root is the include root: #include "model/model.hpp".
+add_library(afsmc_headers INTERFACE)
+target_include_directories(afsmc_headers INTERFACE ${CMAKE_SOURCE_DIR})
+target_link_libraries(afsmc_headers INTERFACE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json afsmc_warnings)
+# Where the shipped configs live, for tests that compare them with the built-in default.
+target_compile_definitions(afsmc_headers INTERFACE AFSMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_subdirectory(common)
+add_subdirectory(model)
+add_subdirectory(control)
+add_subdirectory(simulation)
+add_subdirectory(proofs)
+add_subdirectory(properties)
+add_subdirectory(reports)
+add_subdirectory(cli)
+
+enable_testing()
+add_subdirectory(tests)
+if(AFSMC_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

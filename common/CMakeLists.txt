@@ -1,0 +1,2 @@
+add_library(afsmc_common STATIC evidence.cpp evidence_json.cpp)
+target_link_libraries(afsmc_common PUBLIC afsmc_headers)

@@ -1,0 +1,35 @@
+#include "common/evidence_json.hpp"
+
+#include <cmath>
+
+namespace afsmc {
+
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+void to_json(nlohmann::json& j, const Evidence& e) {
+  nlohmann::json cx = nlohmann::json::object();
+  for (const auto& [k, v] : e.counterexample) {
+    nlohmann::json arr = nlohmann::json::array();
+    for (double x : v) arr.push_back(number_or_null(x));
+    cx[k] = arr;
+  }
+  nlohmann::json figs = nlohmann::json::object();
+  for (const auto& [k, v] : e.figures) figs[k] = number_or_null(v);
+  j = nlohmann::json{{"id", e.id},
+                     {"equation", e.equation},
+                     {"claim", e.claim},
+                     {"verdict", to_string(e.verdict)},
+                     {"region", e.region},
+                     {"samples", e.samples},
+                     {"solver_runs", e.solver_runs},
+                     {"worst_label", e.worst_label},
+                     {"worst", number_or_null(e.worst)},
+                     {"tolerance", number_or_null(e.tolerance)},
+                     {"counterexample", cx},
+                     {"seed", e.seed ? nlohmann::json(*e.seed) : nlohmann::json(nullptr)},
+                     {"solver_status", e.solver_status},
+                     {"figures", figs},
+                     {"notes", e.notes}};
+}
+
+}  // namespace afsmc

@@ -1,0 +1,118 @@
+#pragma once
+// Scalar types the model and controller are instantiated on, and the few helpers that templated code
+// needs to stay generic over them: double, Eigen::AutoDiffScalar (gradients) and a Boost interval
+// (enclosures). Templated code calls sin/cos/... unqualified after `using std::sin;` so that ADL picks
+// the right overload; branches go through value_of(), smax()/smin() and sign_of().
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+#include <boost/numeric/interval.hpp>
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+namespace afsmc {
+
+// Outward-rounded arithmetic; transcendental functions through the C library with rounding-mode
+// switching (rounded_transc_std): tight but not rigorous for sin/cos/exp. Good enough for enclosures
+// that are compared against sampled values; not a certified-bounds tool.
+using Interval = boost::numeric::interval<
+    double, boost::numeric::interval_lib::policies<
+                boost::numeric::interval_lib::save_state<boost::numeric::interval_lib::rounded_transc_std<double>>,
+                boost::numeric::interval_lib::checking_base<double>>>;
+
+// AutoDiff with a fixed-size derivative vector. Eigen's dynamic-size AutoDiffScalar asserts when a
+// constant (empty derivatives) meets a variable inside a nested expression, which model code does
+// everywhere; a fixed size makes every constant's derivative a proper zero vector. Problems with fewer
+// variables use the leading entries.
+inline constexpr int kMaxDerivatives = 32;
+template <int N> using AutoDiffN = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+using AutoDiff = AutoDiffN<kMaxDerivatives>;
+
+// An AutoDiff variable: value x, derivative 1 in slot `index`.
+inline AutoDiff make_variable(double x, int index) {
+  AutoDiff v(x);
+  v.derivatives().setZero();
+  v.derivatives()[index] = 1.0;
+  return v;
+}
+
+template <class T> struct is_interval : std::false_type {};
+template <> struct is_interval<Interval> : std::true_type {};
+template <class T> inline constexpr bool is_interval_v = is_interval<T>::value;
+
+template <class T> struct is_autodiff : std::false_type {};
+template <class D> struct is_autodiff<Eigen::AutoDiffScalar<D>> : std::true_type {};
+template <class T> inline constexpr bool is_autodiff_v = is_autodiff<T>::value;
+
+template <class T> using Vec3 = Eigen::Matrix<T, 3, 1>;
+template <class T> using Mat3 = Eigen::Matrix<T, 3, 3>;
+
+// The double a scalar stands for: itself, the AutoDiff value, the interval midpoint.
+inline double value_of(double x) { return x; }
+template <class D> double value_of(const Eigen::AutoDiffScalar<D>& x) { return value_of(x.value()); }
+inline double value_of(const Interval& x) { return boost::numeric::median(x); }
+template <class T> Vec3<double> value_of(const Vec3<T>& v) { return v.unaryExpr([](const T& x) { return value_of(x); }); }
+template <class T> Mat3<double> value_of(const Mat3<T>& m) { return m.unaryExpr([](const T& x) { return value_of(x); }); }
+
+// Convert a double (or a matrix of them) to the scalar T: constants of the model enter this way.
+template <class T> T from_double(double x) { return T(x); }
+
+template <class T> T smax(const T& a, const T& b) {
+  if constexpr (is_interval_v<T>) {
+    return boost::numeric::max(a, b);
+  } else {
+    return value_of(a) >= value_of(b) ? a : b;
+  }
+}
+template <class T> T smin(const T& a, const T& b) {
+  if constexpr (is_interval_v<T>) {
+    return boost::numeric::min(a, b);
+  } else {
+    return value_of(a) <= value_of(b) ? a : b;
+  }
+}
+template <class T> T sclamp(const T& x, double lo, double hi) { return smin(smax(x, T(lo)), T(hi)); }
+
+// sign(x) with sign(0) = 0. Its derivative is zero almost everywhere, so AutoDiff gets a constant;
+// an interval that straddles 0 gets [-1, 1].
+template <class T> T sign_of(const T& x) {
+  if constexpr (is_interval_v<T>) {
+    if (boost::numeric::zero_in(x)) return T(-1.0, 1.0);
+    return T(x.lower() > 0 ? 1.0 : -1.0);
+  } else {
+    const double v = value_of(x);
+    return T(v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0));
+  }
+}
+
+template <class T> T sabs(const T& x) {
+  using std::abs;
+  if constexpr (is_interval_v<T>) {
+    return boost::numeric::abs(x);
+  } else if constexpr (is_autodiff_v<T>) {
+    return value_of(x) >= 0 ? x : T(-x);
+  } else {
+    return abs(x);
+  }
+}
+
+inline bool is_finite(double x) { return std::isfinite(x); }
+
+}  // namespace afsmc
+
+namespace Eigen {
+// Lets Eigen matrices hold intervals; only arithmetic, no decompositions (those need comparisons).
+template <> struct NumTraits<afsmc::Interval> : GenericNumTraits<afsmc::Interval> {
+  using Real = afsmc::Interval;
+  using NonInteger = afsmc::Interval;
+  using Nested = afsmc::Interval;
+  using Literal = double;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2, AddCost = 4, MulCost = 8 };
+  static inline Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
+  static inline Real dummy_precision() { return Real(1e-12); }
+  static inline Real highest() { return Real(std::numeric_limits<double>::max()); }
+  static inline Real lowest() { return Real(std::numeric_limits<double>::lowest()); }
+  static inline int digits10() { return std::numeric_limits<double>::digits10; }
+};
+}  // namespace Eigen

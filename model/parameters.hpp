@@ -1,0 +1,32 @@
+#pragma once
+// Physical parameters of the cylindrical arm (Table 1 and the text under eq. 2), on any scalar so that
+// parameter deviations can be search variables.
+#include "common/scalar.hpp"
+
+namespace afsmc::model {
+
+template <class T> struct Parameters {
+  T m1{36.367405};  // Table 1, joint 1 (θ1). Note m1 = m2 + m3: the mass the column carries.
+  T m2{12.632222};  // Table 1, joint 2 (q2)
+  T m3{23.735183};  // Table 1, joint 3 (q3)
+  T g{9.8};         // text under eq. (2)
+  T Iz{1.0};        // the paper's I3 = 1 "kg/m²" (unit is kg·m²): rotational inertia about the column
+  T c3{0.0};        // arm centre-of-mass offset along q3 (consistent model only)
+  Vec3<T> viscous = Vec3<T>::Constant(T(0.0));  // friction F(q̇) = viscous∘q̇ + coulomb∘tanh(q̇/ε)
+  Vec3<T> coulomb = Vec3<T>::Constant(T(0.0));
+  double coulomb_smoothing = 1e-3;  // ε [rad/s or m/s]: tanh keeps F smooth for the searches
+
+  template <class U> Parameters<U> cast() const {
+    Parameters<U> p;
+    p.m1 = U(m1); p.m2 = U(m2); p.m3 = U(m3); p.g = U(g); p.Iz = U(Iz); p.c3 = U(c3);
+    for (int i = 0; i < 3; ++i) { p.viscous[i] = U(viscous[i]); p.coulomb[i] = U(coulomb[i]); }
+    p.coulomb_smoothing = coulomb_smoothing;
+    return p;
+  }
+};
+
+// Throws InputError naming the parameter (prefixed by `path`, e.g. "plant.m2") when it is not finite,
+// or not positive where it must be.
+void validate(const Parameters<double>& p, const std::string& path = "parameters");
+
+}  // namespace afsmc::model

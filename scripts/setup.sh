@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Idempotent set-up for a Debian 12 machine (as root): installs the missing packages, then configures
+# and builds into ./build. Does nothing to the system when every package is already present.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev coinor-libipopt-dev librapidcheck-dev catch2 libsundials-dev libboost-dev
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libbenchmark-dev gnuplot-nox
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "setup: need root to install packages (${missing[*]})" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+werror=OFF
+[ "${CI:-}" = "true" ] && werror=ON
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DAFSMC_WERROR="$werror" >/dev/null
+cmake --build build -j"$(nproc)"
