@@ -40,17 +40,23 @@ target_compile_definitions(afsmc_headers INTERFACE AFSMC_SOURCE_DIR="${CMAKE_SOU
 add_subdirectory(common)
 add_subdirectory(model)
 add_subdirectory(control)
+add_subdirectory(study)
 add_subdirectory(simulation)
 add_subdirectory(proofs)
 add_subdirectory(properties)
 add_subdirectory(reports)
+# Everything the CLI and the tests link against.
+add_library(afsmc_lib_all INTERFACE)
+target_link_libraries(afsmc_lib_all INTERFACE afsmc_model afsmc_control afsmc_study afsmc_sim afsmc_proofs
+                      afsmc_properties afsmc_reports)
+
 add_subdirectory(cli)
 
 enable_testing()
 add_subdirectory(tests)
 if(AFSMC_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
-  if(benchmark_FOUND)
+  if(benchmark_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
     add_subdirectory(bench)
   endif()
 endif()

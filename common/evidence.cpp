@@ -19,6 +19,14 @@ Verdict combine(Verdict a, Verdict b) {
   return Verdict::Pass;
 }
 
+Evidence make_evidence(std::string id, std::string equation, std::string claim) {
+  Evidence e;
+  e.id = std::move(id);
+  e.equation = std::move(equation);
+  e.claim = std::move(claim);
+  return e;
+}
+
 Verdict judge(double worst, double tolerance, std::size_t samples, bool larger_is_worse) {
   if (samples == 0 || !std::isfinite(worst) || !std::isfinite(tolerance)) return Verdict::Inconclusive;
   const bool bad = larger_is_worse ? worst > tolerance : worst < tolerance;

@@ -32,6 +32,9 @@ struct Evidence {
   std::vector<std::string> notes;         // short findings, in order
 };
 
+// A fresh, fail-closed (INCONCLUSIVE) piece of evidence for one check.
+Evidence make_evidence(std::string id, std::string equation, std::string claim);
+
 // The verdict of a worst value against a tolerance, failing closed on NaN or on nothing evaluated.
 // `larger_is_worse`: FAIL when worst > tolerance (residuals); otherwise FAIL when worst < tolerance.
 Verdict judge(double worst, double tolerance, std::size_t samples, bool larger_is_worse = true);

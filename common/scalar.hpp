@@ -13,13 +13,59 @@
 
 namespace afsmc {
 
-// Outward-rounded arithmetic; transcendental functions through the C library with rounding-mode
-// switching (rounded_transc_std): tight but not rigorous for sin/cos/exp. Good enough for enclosures
-// that are compared against sampled values; not a certified-bounds tool.
+// Outward rounding without touching the FPU rounding mode: every bound is computed in round-to-nearest
+// and then stepped outward. GCC reorders and merges arithmetic across rounding-mode switches even with
+// -frounding-math (seen here: at -O3 the lower bound of m2 + m3 came out rounded up), so Boost's
+// default rounding policies are not safe. One ulp covers the ≤ ½ ulp error of +, −, ×, ÷, √; the
+// transcendental functions are stepped out by two ulps (glibc's sin/cos/exp/tanh are within one).
+struct OutwardRounding {
+  using unprotected_rounding = OutwardRounding;  // no mode to save or restore
+  static double down(double x, int ulps = 1) {
+    for (int i = 0; i < ulps; ++i) x = std::nextafter(x, -std::numeric_limits<double>::infinity());
+    return x;
+  }
+  static double up(double x, int ulps = 1) {
+    for (int i = 0; i < ulps; ++i) x = std::nextafter(x, std::numeric_limits<double>::infinity());
+    return x;
+  }
+  // Exact operations (conversions from double, 0 and ±inf) are not widened.
+  template <class U> double conv_down(const U& v) { return static_cast<double>(v); }
+  template <class U> double conv_up(const U& v) { return static_cast<double>(v); }
+  double add_down(double x, double y) { return down(x + y); }
+  double add_up(double x, double y) { return up(x + y); }
+  double sub_down(double x, double y) { return down(x - y); }
+  double sub_up(double x, double y) { return up(x - y); }
+  double mul_down(double x, double y) { return down(x * y); }
+  double mul_up(double x, double y) { return up(x * y); }
+  double div_down(double x, double y) { return down(x / y); }
+  double div_up(double x, double y) { return up(x / y); }
+  double median(double x, double y) { return (x + y) / 2; }
+  double sqrt_down(double x) { return x <= 0 ? 0.0 : down(std::sqrt(x)); }
+  double sqrt_up(double x) { return up(std::sqrt(x)); }
+  double int_down(double x) { return std::floor(x); }
+  double int_up(double x) { return std::ceil(x); }
+#define AFSMC_OUTWARD_TRANSC(f)                                  \
+  double f##_down(double x) { return down(std::f(x), 2); }       \
+  double f##_up(double x) { return up(std::f(x), 2); }
+  AFSMC_OUTWARD_TRANSC(exp)
+  AFSMC_OUTWARD_TRANSC(log)
+  AFSMC_OUTWARD_TRANSC(sin)
+  AFSMC_OUTWARD_TRANSC(cos)
+  AFSMC_OUTWARD_TRANSC(tan)
+  AFSMC_OUTWARD_TRANSC(asin)
+  AFSMC_OUTWARD_TRANSC(acos)
+  AFSMC_OUTWARD_TRANSC(atan)
+  AFSMC_OUTWARD_TRANSC(sinh)
+  AFSMC_OUTWARD_TRANSC(cosh)
+  AFSMC_OUTWARD_TRANSC(tanh)
+  AFSMC_OUTWARD_TRANSC(asinh)
+  AFSMC_OUTWARD_TRANSC(acosh)
+  AFSMC_OUTWARD_TRANSC(atanh)
+#undef AFSMC_OUTWARD_TRANSC
+};
+
 using Interval = boost::numeric::interval<
-    double, boost::numeric::interval_lib::policies<
-                boost::numeric::interval_lib::save_state<boost::numeric::interval_lib::rounded_transc_std<double>>,
-                boost::numeric::interval_lib::checking_base<double>>>;
+    double, boost::numeric::interval_lib::policies<OutwardRounding, boost::numeric::interval_lib::checking_base<double>>>;
 
 // AutoDiff with a fixed-size derivative vector. Eigen's dynamic-size AutoDiffScalar asserts when a
 // constant (empty derivatives) meets a variable inside a nested expression, which model code does

@@ -1,0 +1,16 @@
+# CMake generated Testfile for 
+# Source directory: /work/main
+# Build directory: /work/main/build-proofs
+# 
+# This file includes the relevant testing commands required for 
+# testing this directory and lists subdirectories to be tested as well.
+subdirs("common")
+subdirs("model")
+subdirs("control")
+subdirs("study")
+subdirs("simulation")
+subdirs("proofs")
+subdirs("properties")
+subdirs("reports")
+subdirs("cli")
+subdirs("tests")

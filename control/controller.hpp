@@ -1,0 +1,23 @@
+#pragma once
+// What every controller computes, on any scalar. The law functions themselves are in
+// sliding_mode_law.hpp (AFSMC, SMC) and computed_torque.hpp (CTC); compute_control() dispatches.
+#include "common/scalar.hpp"
+
+namespace afsmc::control {
+
+// The desired trajectory at one instant.
+template <class T> struct Reference {
+  Vec3<T> q = Vec3<T>::Constant(T(0.0));
+  Vec3<T> qd = Vec3<T>::Constant(T(0.0));
+  Vec3<T> qdd = Vec3<T>::Constant(T(0.0));
+};
+
+template <class T> struct ControlOutput {
+  Vec3<T> tau;     // joint torques/forces
+  Vec3<T> e;       // e = q_d − q
+  Vec3<T> ed;      // ė = q̇_d − q̇
+  Vec3<T> s;       // s = ė + λe (CTC: the same with λ = kp/kd, for comparison only)
+  Vec3<T> lambda;  // the λ in force (fuzzy for AFSMC, constant for SMC)
+};
+
+}  // namespace afsmc::control

@@ -1,0 +1,39 @@
+#pragma once
+// External disturbances f_ext(t, q, q̇) of eq. (1), each with the stated bound |f_ext,i| ≤ amplitude_i
+// (disturbance_bound), for every t, q, q̇. All kinds are deterministic in t (same seed, same f).
+//
+//   none        0
+//   constant    amplitude
+//   sinusoidal  amplitude∘sin(2π frequency t)
+//   noise       band-limited noise: per joint i, f_i = Σ_k c_ik sin(2π ν_ik t + φ_ik), k = 1..components,
+//               drawn with Rng(derive_seed(seed, i)): weights u_k ~ U[0,1), frequencies ν_ik ~ U[0,
+//               bandwidth), phases φ_ik ~ U[0, 2π); c_ik = amplitude_i u_k / Σ_k u_k, so Σ_k c_ik =
+//               amplitude_i bounds |f_i|. No frequency above `bandwidth`.
+//   step        amplitude for t ≥ step_time, 0 before.
+// None depends on q or q̇ today; the signature admits state-dependent kinds later.
+#include <vector>
+
+#include "control/signal_config.hpp"
+#include "control/trajectory.hpp"
+
+namespace afsmc::control {
+
+// The disturbance with its random components drawn once.
+class Disturbance {
+ public:
+  explicit Disturbance(const DisturbanceConfig& c);
+  Vec3<double> at(double t, const Vec3<double>& q, const Vec3<double>& qd) const;
+  Vec3<double> bound() const;
+  const std::vector<Sinusoid>& components(int joint) const { return noise_[joint]; }
+
+ private:
+  DisturbanceConfig c_;
+  std::vector<Sinusoid> noise_[3];  // empty unless kind == Noise
+};
+
+Vec3<double> disturbance(const DisturbanceConfig& c, double t, const Vec3<double>& q, const Vec3<double>& qd);
+// Componentwise sup over t, q, q̇ of |f_ext,i| (attained for constant, step and sinusoidal; an upper bound
+// for noise).
+Vec3<double> disturbance_bound(const DisturbanceConfig& c);
+
+}  // namespace afsmc::control

@@ -1,0 +1,41 @@
+#pragma once
+// The sliding mode law of eq. (3), on any scalar, in two variants (derivation: control/DERIVATION.md).
+//
+//   e = q_d − q,  ė = q̇_d − q̇,  s = ė + λ∘e     (λ diagonal, stored as its diagonal)
+//   Law::Printed  (eq. 3 VERBATIM):  τ = M(q)[q̈_d − λ∘ė] + C(q,q̇)q̇ + F + G + K∘sw(s)
+//   Law::Derived  (from V = ½ sᵀMs): τ = M(q)[q̈_d + λ∘ė] + C(q,q̇)q̇ + F + G + K∘sw(s)
+//
+// M, C q̇ (= the model's h(q, q̇)), F(q̇) and G(q) are the controller's NOMINAL model, never the plant.
+// Neither variant contains a λ̇ term: the print has none, and eq. (8) keeps sᵀMλ̇e as a residual that
+// K must dominate (eq. 10). τ_derived − τ_printed = 2 M(q) λ∘ė.
+#include "control/controller.hpp"
+#include "control/controller_config.hpp"
+#include "control/scalar_ops.hpp"
+#include "control/switching.hpp"
+#include "model/model.hpp"
+
+namespace afsmc::control {
+
+// s = ė + λ∘e.
+template <class T> Vec3<T> sliding_surface(const Vec3<T>& e, const Vec3<T>& ed, const Vec3<T>& lambda) {
+  return ed + lambda.cwiseProduct(e);
+}
+
+// The law for a given λ (fuzzy for the AFSMC, constant for the conventional SMC).
+template <class T>
+ControlOutput<T> sliding_mode_law(Law law, const SwitchingConfig& sw, const model::Model<T>& nominal,
+                                  const Vec3<T>& q, const Vec3<T>& qd, const Reference<T>& ref,
+                                  const Vec3<T>& lambda) {
+  ControlOutput<T> out;
+  out.e = ref.q - q;
+  out.ed = ref.qd - qd;
+  out.lambda = lambda;
+  out.s = sliding_surface(out.e, out.ed, lambda);
+  const Vec3<T> lambda_ed = lambda.cwiseProduct(out.ed);
+  // eq. (3) prints "q̈_d − λė"; the Lyapunov derivation needs "+λė" (DERIVATION.md, step 4).
+  const Vec3<T> v = law == Law::Printed ? Vec3<T>(ref.qdd - lambda_ed) : Vec3<T>(ref.qdd + lambda_ed);
+  out.tau = mat_vec(nominal.M(q), v) + nominal.h(q, qd) + nominal.F(qd) + nominal.G(q) + switching_term(sw, out.s);
+  return out;
+}
+
+}  // namespace afsmc::control

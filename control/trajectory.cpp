@@ -1,0 +1,104 @@
+#include "control/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/rng.hpp"
+
+namespace afsmc::control {
+
+namespace {
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+}
+
+Trajectory::Trajectory(const TrajectoryConfig& c) : c_(c) {
+  if (c.kind != TrajectoryKind::Uncertain) return;
+  for (int i = 0; i < 3; ++i) {
+    Rng rng(derive_seed(c.seed, static_cast<std::uint64_t>(i)));
+    std::vector<Sinusoid>& p = perturbation_[i];
+    double total = 0.0;
+    for (int k = 0; k < c.components; ++k) {
+      Sinusoid s;
+      s.amplitude = rng.uniform();
+      s.omega = kTwoPi * rng.uniform(0.0, c.perturbation_bandwidth);
+      s.phase = rng.uniform(0.0, kTwoPi);
+      total += s.amplitude;
+      p.push_back(s);
+    }
+    for (Sinusoid& s : p) s.amplitude = total > 0 ? c.perturbation_amplitude[i] * s.amplitude / total : 0.0;
+  }
+}
+
+Reference<double> Trajectory::at(double t) const {
+  Reference<double> r;
+  switch (c_.kind) {
+    case TrajectoryKind::Constant:
+      r.q = c_.target;
+      break;
+    case TrajectoryKind::Quintic: {
+      const double T = c_.duration, tau = std::clamp(t / T, 0.0, 1.0);
+      const bool moving = t > 0 && t < T;
+      const double sigma = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+      const double dsigma = moving ? 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau) / T : 0.0;
+      const double ddsigma = moving ? 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau) / (T * T) : 0.0;
+      const Vec3<double> delta = c_.target - c_.start;
+      r.q = c_.start + sigma * delta;
+      r.qd = dsigma * delta;
+      r.qdd = ddsigma * delta;
+      break;
+    }
+    case TrajectoryKind::Sinusoidal:
+    case TrajectoryKind::Uncertain:
+      for (int i = 0; i < 3; ++i) {
+        const double w = kTwoPi * c_.frequency[i], a = c_.amplitude[i];
+        r.q[i] = c_.target[i] + a * std::sin(w * t);
+        r.qd[i] = a * w * std::cos(w * t);
+        r.qdd[i] = -a * w * w * std::sin(w * t);
+        for (const Sinusoid& s : perturbation_[i]) {
+          const double arg = s.omega * t + s.phase;
+          r.q[i] += s.amplitude * std::sin(arg);
+          r.qd[i] += s.amplitude * s.omega * std::cos(arg);
+          r.qdd[i] -= s.amplitude * s.omega * s.omega * std::sin(arg);
+        }
+      }
+      break;
+  }
+  return r;
+}
+
+double Trajectory::qd_bound(int i) const {
+  switch (c_.kind) {
+    case TrajectoryKind::Constant: return 0.0;
+    case TrajectoryKind::Quintic: return 15.0 / 8.0 * std::abs(c_.target[i] - c_.start[i]) / c_.duration;
+    case TrajectoryKind::Sinusoidal:
+    case TrajectoryKind::Uncertain: {
+      double b = c_.amplitude[i] * kTwoPi * c_.frequency[i];
+      for (const Sinusoid& s : perturbation_[i]) b += s.amplitude * s.omega;
+      return b;
+    }
+  }
+  return 0.0;
+}
+
+double Trajectory::qdd_bound(int i) const {
+  switch (c_.kind) {
+    case TrajectoryKind::Constant: return 0.0;
+    case TrajectoryKind::Quintic:
+      return 10.0 / std::sqrt(3.0) * std::abs(c_.target[i] - c_.start[i]) / (c_.duration * c_.duration);
+    case TrajectoryKind::Sinusoidal:
+    case TrajectoryKind::Uncertain: {
+      const double w = kTwoPi * c_.frequency[i];
+      double b = c_.amplitude[i] * w * w;
+      for (const Sinusoid& s : perturbation_[i]) b += s.amplitude * s.omega * s.omega;
+      return b;
+    }
+  }
+  return 0.0;
+}
+
+Reference<double> desired(const TrajectoryConfig& c, double t) { return Trajectory(c).at(t); }
+double qd_bound(const TrajectoryConfig& c, int joint) { return Trajectory(c).qd_bound(joint); }
+double qdd_bound(const TrajectoryConfig& c, int joint) { return Trajectory(c).qdd_bound(joint); }
+
+}  // namespace afsmc::control

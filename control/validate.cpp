@@ -1,0 +1,99 @@
+#include "control/validate.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/errors.hpp"
+
+namespace afsmc::control {
+
+namespace {
+
+std::string show(double x) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+std::string at(const std::string& path, int i) { return path + "[" + std::to_string(i) + "]"; }
+
+void finite(double x, const std::string& field) {
+  if (!std::isfinite(x)) throw InputError(field, "must be a finite number (got " + show(x) + ")");
+}
+void positive(double x, const std::string& field) {
+  finite(x, field);
+  if (!(x > 0)) throw InputError(field, "must be > 0 (got " + show(x) + ")");
+}
+void non_negative(double x, const std::string& field) {
+  finite(x, field);
+  if (!(x >= 0)) throw InputError(field, "must be >= 0 (got " + show(x) + ")");
+}
+void positive(const Vec3<double>& v, const std::string& field) {
+  for (int i = 0; i < 3; ++i) positive(v[i], at(field, i));
+}
+void non_negative(const Vec3<double>& v, const std::string& field) {
+  for (int i = 0; i < 3; ++i) non_negative(v[i], at(field, i));
+}
+void finite(const Vec3<double>& v, const std::string& field) {
+  for (int i = 0; i < 3; ++i) finite(v[i], at(field, i));
+}
+
+}  // namespace
+
+void validate(const FuzzyConfig& c, const std::string& path) {
+  // An empty universe (≤ 0) would divide by zero in the normalisation of eq. (4).
+  positive(c.e_universe, path + ".e_universe");
+  positive(c.ed_universe, path + ".ed_universe");
+  // λ must be positive definite (Section 3): every singleton > 0, so λ(e, ė) > 0 everywhere.
+  for (int k = 0; k < 5; ++k) positive(c.output[k], at(path + ".output", k));
+  for (int a = 0; a < 5; ++a) {
+    for (int b = 0; b < 5; ++b) {
+      const int r = c.rules[a][b];
+      if (r < 0 || r > 4) {
+        throw InputError(at(at(path + ".rules", a), b),
+                         "must name an output set 0..4 (S MS M ML L), got " + std::to_string(r));
+      }
+    }
+  }
+  positive(c.gaussian_width, path + ".gaussian_width");
+}
+
+void validate(const SwitchingConfig& c, const std::string& path) {
+  non_negative(c.K, path + ".K");
+  // φ divides s in sat(s/φ) and tanh(s/φ); sign(s) does not use it.
+  if (c.kind != Switching::Sign) positive(c.phi, path + ".phi");
+}
+
+void validate(const ControllerConfig& c, const std::string& path) {
+  validate(c.switching, path + ".switching");
+  validate(c.fuzzy, path + ".fuzzy");
+  positive(c.lambda, path + ".lambda");
+  positive(c.kp, path + ".kp");
+  positive(c.kd, path + ".kd");
+  model::validate(c.nominal, path + ".nominal");
+}
+
+void validate(const TrajectoryConfig& c, const std::string& path) {
+  finite(c.target, path + ".target");
+  finite(c.start, path + ".start");
+  positive(c.duration, path + ".duration");
+  non_negative(c.amplitude, path + ".amplitude");
+  non_negative(c.frequency, path + ".frequency");
+  non_negative(c.perturbation_amplitude, path + ".perturbation_amplitude");
+  positive(c.perturbation_bandwidth, path + ".perturbation_bandwidth");
+  if (c.components < 0 || c.components > 1000) {
+    throw InputError(path + ".components", "must be in 0..1000 (got " + std::to_string(c.components) + ")");
+  }
+}
+
+void validate(const DisturbanceConfig& c, const std::string& path) {
+  non_negative(c.amplitude, path + ".amplitude");
+  non_negative(c.frequency, path + ".frequency");
+  positive(c.bandwidth, path + ".bandwidth");
+  non_negative(c.step_time, path + ".step_time");
+  if (c.components < 1 || c.components > 1000) {
+    throw InputError(path + ".components", "must be in 1..1000 (got " + std::to_string(c.components) + ")");
+  }
+}
+
+}  // namespace afsmc::control

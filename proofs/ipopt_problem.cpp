@@ -1,0 +1,329 @@
+#include "proofs/ipopt_problem.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace afsmc::proofs {
+
+const char* to_string(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::Succeeded: return "succeeded";
+    case SolveStatus::AcceptableLevel: return "solved to acceptable level";
+    case SolveStatus::Infeasible: return "infeasible problem detected";
+    case SolveStatus::SearchDirectionTooSmall: return "search direction too small";
+    case SolveStatus::Diverging: return "diverging iterates";
+    case SolveStatus::UserStop: return "user requested stop";
+    case SolveStatus::FeasiblePointFound: return "feasible point found";
+    case SolveStatus::MaxIterations: return "maximum iterations exceeded";
+    case SolveStatus::RestorationFailed: return "restoration failed";
+    case SolveStatus::ErrorInStepComputation: return "error in step computation";
+    case SolveStatus::CpuTimeExceeded: return "maximum CPU time exceeded";
+    case SolveStatus::NotEnoughDegreesOfFreedom: return "not enough degrees of freedom";
+    case SolveStatus::InvalidProblemDefinition: return "invalid problem definition";
+    case SolveStatus::InvalidOption: return "invalid option";
+    case SolveStatus::InvalidNumber: return "invalid number detected";
+    case SolveStatus::UnrecoverableException: return "unrecoverable exception";
+    case SolveStatus::NonIpoptException: return "non-Ipopt exception thrown";
+    case SolveStatus::InsufficientMemory: return "insufficient memory";
+    case SolveStatus::InternalError: return "internal error";
+    case SolveStatus::NotRun: return "not run";
+  }
+  return "unknown";
+}
+
+bool converged(SolveStatus s) { return s == SolveStatus::Succeeded || s == SolveStatus::AcceptableLevel; }
+
+namespace {
+
+SolveStatus from_ipopt(Ipopt::ApplicationReturnStatus s) {
+  using namespace Ipopt;
+  switch (s) {
+    case Solve_Succeeded: return SolveStatus::Succeeded;
+    case Solved_To_Acceptable_Level: return SolveStatus::AcceptableLevel;
+    case Infeasible_Problem_Detected: return SolveStatus::Infeasible;
+    case Search_Direction_Becomes_Too_Small: return SolveStatus::SearchDirectionTooSmall;
+    case Diverging_Iterates: return SolveStatus::Diverging;
+    case User_Requested_Stop: return SolveStatus::UserStop;
+    case Feasible_Point_Found: return SolveStatus::FeasiblePointFound;
+    case Maximum_Iterations_Exceeded: return SolveStatus::MaxIterations;
+    case Restoration_Failed: return SolveStatus::RestorationFailed;
+    case Error_In_Step_Computation: return SolveStatus::ErrorInStepComputation;
+    case Maximum_CpuTime_Exceeded: return SolveStatus::CpuTimeExceeded;
+    case Not_Enough_Degrees_Of_Freedom: return SolveStatus::NotEnoughDegreesOfFreedom;
+    case Invalid_Problem_Definition: return SolveStatus::InvalidProblemDefinition;
+    case Invalid_Option: return SolveStatus::InvalidOption;
+    case Invalid_Number_Detected: return SolveStatus::InvalidNumber;
+    case Unrecoverable_Exception: return SolveStatus::UnrecoverableException;
+    case NonIpopt_Exception_Thrown: return SolveStatus::NonIpoptException;
+    case Insufficient_Memory: return SolveStatus::InsufficientMemory;
+    case Internal_Error: return SolveStatus::InternalError;
+  }
+  return SolveStatus::InternalError;
+}
+
+// Everything f, ∇f, g and ∂g/∂x at one point, from one AutoDiff evaluation.
+struct Evaluation {
+  bool ok = false;
+  double f = 0.0;
+  std::vector<double> grad;
+  std::vector<double> g;
+  std::vector<double> jac;  // dense, row-major m × n
+};
+
+Evaluation evaluate_at(const SmoothProblem& p, const double* x) {
+  const int n = p.size(), m = p.constraints();
+  std::vector<AutoDiff> xa(n);
+  for (int i = 0; i < n; ++i) xa[i] = make_variable(x[i], i);
+  AutoDiff f(0.0);
+  f.derivatives().setZero();
+  std::vector<AutoDiff> g(m, AutoDiff(0.0));
+  for (auto& gi : g) gi.derivatives().setZero();
+  Evaluation e;
+  if (!p.evaluate(xa, f, g)) return e;
+  e.f = f.value();
+  e.grad.resize(n);
+  for (int i = 0; i < n; ++i) e.grad[i] = f.derivatives()[i];
+  e.g.resize(m);
+  e.jac.resize(static_cast<std::size_t>(m) * n);
+  bool finite = std::isfinite(e.f);
+  for (int i = 0; i < n; ++i) finite = finite && std::isfinite(e.grad[i]);
+  for (int j = 0; j < m; ++j) {
+    e.g[j] = g[j].value();
+    finite = finite && std::isfinite(e.g[j]);
+    for (int i = 0; i < n; ++i) {
+      e.jac[static_cast<std::size_t>(j) * n + i] = g[j].derivatives()[i];
+      finite = finite && std::isfinite(g[j].derivatives()[i]);
+    }
+  }
+  e.ok = finite;
+  return e;
+}
+
+// Collects what Ipopt's derivative checker prints (category J_NLP), so that a test can read its verdict.
+class CaptureJournal : public Ipopt::Journal {
+ public:
+  CaptureJournal() : Ipopt::Journal("afsmc-capture", Ipopt::J_NONE) { SetPrintLevel(Ipopt::J_NLP, Ipopt::J_SUMMARY); }
+  const std::string& text() const { return text_; }
+
+ protected:
+  void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* str) override { text_ += str; }
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* fmt, va_list ap) override {
+    char buf[1024];
+    va_list copy;
+    va_copy(copy, ap);
+    const int len = std::vsnprintf(buf, sizeof buf, fmt, copy);
+    va_end(copy);
+    if (len >= 0) text_.append(buf, std::min<std::size_t>(static_cast<std::size_t>(len), sizeof buf - 1));
+  }
+  void FlushBufferImpl() override {}
+
+ private:
+  std::string text_;
+};
+
+class Tnlp : public Ipopt::TNLP {
+ public:
+  Tnlp(const SmoothProblem& p, const std::vector<double>& x0) : p_(p), x0_(x0) {}
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = p_.size();
+    m = p_.constraints();
+    nnz_jac = n * m;
+    nnz_h = 0;  // limited-memory quasi-Newton: no exact Hessian
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index m, Ipopt::Number* gl,
+                       Ipopt::Number* gu) override {
+    for (int i = 0; i < n; ++i) { xl[i] = p_.x_lower[i]; xu[i] = p_.x_upper[i]; }
+    for (int j = 0; j < m; ++j) { gl[j] = p_.g_lower[j]; gu[j] = p_.g_upper[j]; }
+    return true;
+  }
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*,
+                          Ipopt::Index, bool, Ipopt::Number*) override {
+    if (init_x) std::copy(x0_.begin(), x0_.begin() + n, x);
+    return true;
+  }
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& f) override {
+    if (!update(x, new_x)) return false;
+    f = sign() * cache_.f;
+    return true;
+  }
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number* grad) override {
+    if (!update(x, new_x)) return false;
+    for (int i = 0; i < n; ++i) grad[i] = sign() * cache_.grad[i];
+    return true;
+  }
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override {
+    if (!update(x, new_x)) return false;
+    std::copy(cache_.g.begin(), cache_.g.begin() + m, g);
+    return true;
+  }
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Index,
+                  Ipopt::Index* row, Ipopt::Index* col, Ipopt::Number* values) override {
+    if (values == nullptr) {  // structure: dense
+      for (int j = 0; j < m; ++j)
+        for (int i = 0; i < n; ++i) { row[j * n + i] = j; col[j * n + i] = i; }
+      return true;
+    }
+    if (!update(x, new_x)) return false;
+    std::copy(cache_.jac.begin(), cache_.jac.end(), values);
+    return true;
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    iterations_ = iter;
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
+                         const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
+                         Ipopt::Number, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    x_final_.assign(x, x + n);
+  }
+
+  const std::vector<double>& x_final() const { return x_final_; }
+  std::size_t evaluations() const { return evaluations_; }
+  int iterations() const { return iterations_; }
+
+ private:
+  double sign() const { return p_.sense == Sense::Maximize ? -1.0 : 1.0; }
+  // One AutoDiff evaluation per distinct point; Ipopt asks for f, ∇f, g, J separately.
+  bool update(const Ipopt::Number* x, bool new_x) {
+    const int n = p_.size();
+    if (have_ && std::equal(x, x + n, cache_x_.begin())) return cache_.ok;
+    cache_x_.assign(x, x + n);
+    cache_ = evaluate_at(p_, x);
+    have_ = true;
+    ++evaluations_;
+    return cache_.ok;
+  }
+
+  const SmoothProblem& p_;
+  std::vector<double> x0_;
+  std::vector<double> cache_x_;
+  Evaluation cache_;
+  bool have_ = false;
+  std::size_t evaluations_ = 0;
+  int iterations_ = 0;
+  std::vector<double> x_final_;
+};
+
+int count_derivative_errors(const std::string& report) {
+  int errors = 0;
+  const char* key = "Derivative checker detected ";
+  const auto pos = report.find(key);
+  if (pos != std::string::npos) errors = std::atoi(report.c_str() + pos + std::strlen(key));
+  else if (report.find("No errors detected by derivative checker") == std::string::npos) errors = -1;  // no verdict
+  return errors;
+}
+
+void check_problem(const SmoothProblem& p) {
+  if (p.size() < 1 || p.size() > kMaxDerivatives) throw std::invalid_argument("SmoothProblem: 1 ≤ n ≤ 32 variables");
+  assert(p.size() <= kMaxDerivatives);
+  if (p.x_upper.size() != p.x_lower.size() || p.g_upper.size() != p.g_lower.size() || !p.evaluate)
+    throw std::invalid_argument("SmoothProblem: inconsistent bounds or no function");
+}
+
+}  // namespace
+
+double evaluate_value(const SmoothProblem& p, const std::vector<double>& x, std::vector<double>* g) {
+  check_problem(p);
+  const Evaluation e = evaluate_at(p, x.data());
+  if (g) *g = e.g;
+  return e.ok ? e.f : std::numeric_limits<double>::quiet_NaN();
+}
+
+double constraint_violation(const SmoothProblem& p, const std::vector<double>& x) {
+  check_problem(p);
+  const Evaluation e = evaluate_at(p, x.data());
+  if (!e.ok) return std::numeric_limits<double>::infinity();
+  double v = 0.0;
+  for (int i = 0; i < p.size(); ++i) v = std::max({v, p.x_lower[i] - x[i], x[i] - p.x_upper[i]});
+  for (int j = 0; j < p.constraints(); ++j) v = std::max({v, p.g_lower[j] - e.g[j], e.g[j] - p.g_upper[j]});
+  return v;
+}
+
+SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const SolverOptions& o) {
+  check_problem(p);
+  SolveResult r;
+  r.x = x0;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(o.print_level > 0);
+  Ipopt::SmartPtr<CaptureJournal> capture = new CaptureJournal();
+  app->Jnlst()->AddJournal(Ipopt::GetRawPtr(capture));
+  auto opt = app->Options();
+  opt->SetStringValue("sb", "yes");
+  opt->SetIntegerValue("print_level", o.print_level);
+  opt->SetIntegerValue("max_iter", o.max_iterations);
+  opt->SetNumericValue("tol", o.tolerance);
+  opt->SetNumericValue("constr_viol_tol", o.constraint_tolerance);
+  opt->SetStringValue("hessian_approximation", "limited-memory");
+  if (o.derivative_test) {
+    opt->SetStringValue("derivative_test", "first-order");
+    opt->SetNumericValue("derivative_test_tol", o.derivative_test_tolerance);
+    opt->SetNumericValue("derivative_test_perturbation", o.derivative_test_perturbation);
+  }
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    r.status = SolveStatus::InvalidOption;
+    return r;
+  }
+  Ipopt::SmartPtr<Tnlp> nlp = new Tnlp(p, x0);
+  r.status = from_ipopt(app->OptimizeTNLP(Ipopt::GetRawPtr(nlp)));
+  r.evaluations = nlp->evaluations();
+  r.iterations = nlp->iterations();
+  if (!nlp->x_final().empty()) r.x = nlp->x_final();
+  r.objective = evaluate_value(p, r.x);
+  r.violation = constraint_violation(p, r.x);
+  if (o.derivative_test) {
+    r.derivative_report = capture->text();
+    r.derivative_errors = count_derivative_errors(r.derivative_report);
+  }
+  return r;
+}
+
+std::vector<double> uniform_start(const SmoothProblem& p, Rng& rng) {
+  std::vector<double> x(p.size());
+  for (int i = 0; i < p.size(); ++i) x[i] = rng.uniform(p.x_lower[i], p.x_upper[i]);
+  return x;
+}
+
+bool MultiStartResult::all_converged() const {
+  if (runs.empty()) return false;
+  return std::all_of(runs.begin(), runs.end(), [](const SolveResult& r) { return converged(r.status); });
+}
+
+std::vector<std::string> MultiStartResult::statuses() const {
+  std::vector<std::string> s;
+  for (const auto& r : runs) s.emplace_back(to_string(r.status));
+  return s;
+}
+
+MultiStartResult multi_start(const SmoothProblem& p, int starts, std::uint64_t seed, const SolverOptions& o,
+                             const StartGenerator& generator) {
+  MultiStartResult m;
+  const double tol = 10.0 * o.constraint_tolerance;
+  for (int k = 0; k < starts; ++k) {
+    Rng rng(derive_seed(seed, static_cast<std::uint64_t>(k)));
+    const std::vector<double> x0 = generator ? generator(rng) : uniform_start(p, rng);
+    SolveResult r = solve(p, x0, o);
+    m.evaluations += r.evaluations;
+    if (r.feasible(tol) && std::isfinite(r.objective)) {
+      const bool better = m.best < 0 || (p.sense == Sense::Maximize ? r.objective > m.runs[m.best].objective
+                                                                    : r.objective < m.runs[m.best].objective);
+      if (better) m.best = k;
+    }
+    m.runs.push_back(std::move(r));
+  }
+  return m;
+}
+
+}  // namespace afsmc::proofs

@@ -1,0 +1,288 @@
+#include "simulation/closed_loop.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "common/errors.hpp"
+#include "simulation/cvode_integrator.hpp"
+#include "simulation/rk4.hpp"
+
+namespace afsmc::sim {
+
+const char* to_string(RunStatus s) {
+  switch (s) {
+    case RunStatus::Ok: return "ok";
+    case RunStatus::MassMatrixSingular: return "mass_matrix_singular";
+    case RunStatus::MassMatrixIndefinite: return "mass_matrix_indefinite";
+    case RunStatus::MassMatrixNonFinite: return "mass_matrix_nonfinite";
+    case RunStatus::Diverged: return "diverged";
+    case RunStatus::IntegratorError: return "integrator_error";
+    case RunStatus::NonFinite: return "nonfinite";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr int kStateSize = 6;  // y = [q, q̇]
+
+std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, a, b, c);
+  return buf;
+}
+
+RunStatus status_of(model::MassStatus m) {
+  switch (m) {
+    case model::MassStatus::Ok: return RunStatus::Ok;
+    case model::MassStatus::NonFinite: return RunStatus::MassMatrixNonFinite;
+    case model::MassStatus::Singular: return RunStatus::MassMatrixSingular;
+    case model::MassStatus::Indefinite: return RunStatus::MassMatrixIndefinite;
+  }
+  return RunStatus::MassMatrixNonFinite;
+}
+
+void validate(const ClosedLoop& loop) {
+  const IntegratorConfig& c = loop.integrator;
+  auto positive = [](double v, const char* field) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw InputError(field, "must be a positive finite number, got " + fmt("%g", v));
+  };
+  positive(c.sample_time, "integrator.sample_time");
+  positive(c.rtol, "integrator.rtol");
+  positive(c.atol, "integrator.atol");
+  positive(c.divergence_bound, "integrator.divergence_bound");
+  positive(loop.duration, "scenario.duration");
+  if (!(c.max_step >= 0.0) || !std::isfinite(c.max_step)) throw InputError("integrator.max_step", "must be ≥ 0 (0 = no limit)");
+  if (c.max_steps <= 0) throw InputError("integrator.max_steps", "must be positive");
+  if (!loop.q0.allFinite()) throw InputError("scenario.q0", "must be finite");
+  if (!loop.qd0.allFinite()) throw InputError("scenario.qd0", "must be finite");
+  if (loop.method == Method::Rk4) positive(loop.rk4_step, "rk4_step");
+  if (c.mode == Mode::Continuous && loop.controller_discontinuous) {
+    throw InputError("integrator.mode",
+                     "continuous mode needs a smooth controller, but controller.switching is sign (a discontinuous "
+                     "right-hand side CVODE cannot integrate reliably); use mode = sampled-data or switching sat/tanh");
+  }
+  if (!loop.controller) throw std::invalid_argument("simulate_closed_loop: no controller");
+  if (!loop.reference) throw std::invalid_argument("simulate_closed_loop: no reference");
+}
+
+// The plant's equations of motion y' = [q̇, M⁻¹(τ − f_ext − h − F − G)] (eq. 1) with either the held
+// torque or the controller in the loop, plus the root g = λ_min((M + Mᵀ)/2) that stops the run where
+// the plant's kinetic energy stops being positive. The right-hand side is evaluated wherever M is
+// invertible, even past that boundary, so CVODE can step across it and locate the crossing; states
+// past it only ever appear inside a rejected or final step, never in the output.
+class PlantOde {
+ public:
+  explicit PlantOde(const ClosedLoop& loop) : loop_(loop) {}
+
+  Vec3<double> held_tau = Vec3<double>::Zero();
+
+  struct Refusal {
+    RunStatus status = RunStatus::Ok;
+    double t = 0.0;
+    std::string what;
+  };
+  const Refusal& last_refusal() const { return refusal_; }
+  void clear_refusal() { refusal_ = Refusal{}; }
+
+  int rhs(double t, const double* y, double* ydot) {
+    const Vec3<double> q(y[0], y[1], y[2]), qd(y[3], y[4], y[5]);
+    Vec3<double> tau = held_tau;
+    if (loop_.integrator.mode == Mode::Continuous) tau = loop_.controller(t, q, qd, loop_.reference(t)).tau;
+    const Vec3<double> f = loop_.disturbance ? loop_.disturbance(t, q, qd) : Vec3<double>::Zero();
+    if (!tau.allFinite() || !f.allFinite()) return refuse(RunStatus::NonFinite, t, "torque or disturbance not finite");
+    const Mat3<double> M = loop_.plant.M(q);
+    if (!M.allFinite()) return refuse(RunStatus::MassMatrixNonFinite, t, "plant M(q) not finite");
+    Mat3<double> M_inv;
+    double det = 0.0;
+    bool invertible = false;
+    const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
+    M.computeInverseAndDetWithCheck(M_inv, det, invertible, 1e-12 * scale * scale * scale);  // as check_mass_matrix
+    if (!invertible) return refuse(RunStatus::MassMatrixSingular, t, "plant M(q) singular");
+    const Vec3<double> qdd = M_inv * (tau - f - loop_.plant.h(q, qd) - loop_.plant.F(qd) - loop_.plant.G(q));
+    if (!qdd.allFinite()) return refuse(RunStatus::NonFinite, t, "plant acceleration not finite");
+    for (int i = 0; i < 3; ++i) {
+      ydot[i] = qd[i];
+      ydot[3 + i] = qdd[i];
+    }
+    return 0;
+  }
+
+  int roots(double /*t*/, const double* y, double* g) const {
+    const model::MassCheck m = model::check_mass_matrix(loop_.plant.M(Vec3<double>(y[0], y[1], y[2])));
+    g[0] = std::isfinite(m.min_eig_sym) ? m.min_eig_sym : -1.0;  // a non-finite M counts as crossed
+    return 0;
+  }
+
+ private:
+  // Recoverable (> 0): the integrator may be probing a trial state; it retries with a smaller step and
+  // fails only if the refusal persists, and then the refusal explains the failure.
+  int refuse(RunStatus s, double t, const char* what) {
+    refusal_ = Refusal{s, t, what};
+    return 1;
+  }
+
+  const ClosedLoop& loop_;
+  Refusal refusal_;
+};
+
+OdeSystem make_system(PlantOde& ode) {
+  OdeSystem sys;
+  sys.size = kStateSize;
+  sys.rhs = [&ode](double t, const double* y, double* ydot) { return ode.rhs(t, y, ydot); };
+  sys.num_roots = 1;
+  sys.roots = [&ode](double t, const double* y, double* g) { return ode.roots(t, y, g); };
+  return sys;
+}
+
+// Ends the run: status, message, time.
+void fail(SimulationResult& r, RunStatus s, double t, const std::string& what) {
+  r.status = s;
+  r.end_time = t;
+  r.message = std::string(to_string(s)) + " at t = " + fmt("%.9g", t) + " s: " + what;
+}
+
+template <class Integrator> class Runner {
+ public:
+  Runner(const ClosedLoop& loop, PlantOde& ode, Integrator& integrator)
+      : loop_(loop), ode_(ode), integ_(integrator) {}
+
+  SimulationResult run() {
+    SimulationResult r;
+    const double ts = loop_.integrator.sample_time;
+    const bool sampled = loop_.integrator.mode == Mode::SampledData;
+    r.torque_held = sampled;
+    const long n = std::max(1L, static_cast<long>(std::ceil(loop_.duration / ts - 1e-9)));
+    r.series.reserve(static_cast<std::size_t>(n + 1));
+
+    double y[kStateSize];
+    for (int i = 0; i < 3; ++i) {
+      y[i] = loop_.q0[i];
+      y[3 + i] = loop_.qd0[i];
+    }
+    if (!sampled) integ_.reset(0.0, y);
+    for (long k = 0;; ++k) {
+      const double t = k == n ? loop_.duration : static_cast<double>(k) * ts;
+      Sample smp;
+      if (!take_sample(r, t, y, smp)) break;
+      r.series.push_back(smp);
+      r.end_time = t;
+      if (k == n) break;
+      const double t_next = k + 1 == n ? loop_.duration : static_cast<double>(k + 1) * ts;
+      if (sampled) {
+        ode_.held_tau = smp.tau;  // zero-order hold
+        integ_.reset(t, y);       // τ jumps at t: restart without the old step history
+      }
+      ode_.clear_refusal();
+      const AdvanceResult a = integ_.advance(t_next);
+      if (a.status == AdvanceStatus::Root) {
+        on_root(r, a);
+        break;
+      }
+      if (a.status == AdvanceStatus::Failed) {
+        on_failure(r, a);
+        break;
+      }
+      for (int i = 0; i < kStateSize; ++i) y[i] = integ_.state()[i];
+    }
+    r.stats = integ_.stats();
+    if (r.ok()) r.message = "ok";
+    return r;
+  }
+
+ private:
+  // Checks the state at a sample and evaluates the controller; false (and a status) when the run ends.
+  bool take_sample(SimulationResult& r, double t, const double* y, Sample& smp) {
+    smp.t = t;
+    smp.q = Vec3<double>(y[0], y[1], y[2]);
+    smp.qd = Vec3<double>(y[3], y[4], y[5]);
+    if (!smp.q.allFinite() || !smp.qd.allFinite()) {
+      fail(r, RunStatus::NonFinite, t, "plant state not finite");
+      return false;
+    }
+    const double bound = loop_.integrator.divergence_bound;
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(smp.q[i]) > bound || std::abs(smp.qd[i]) > bound) {
+        fail(r, RunStatus::Diverged, t,
+             fmt("joint %.0f: |q| = %.6g, |q̇| = %.6g", i + 1.0, std::abs(smp.q[i]), std::abs(smp.qd[i])) +
+                 fmt(" beyond the divergence bound %g", bound));
+        return false;
+      }
+    }
+    const Mat3<double> M = loop_.plant.M(smp.q);
+    const model::MassCheck mass = model::check_mass_matrix(M);
+    if (mass.status != model::MassStatus::Ok) {
+      fail(r, status_of(mass.status), t,
+           std::string("plant ") + model::to_string(mass.status) +
+               fmt(" (least eigenvalue of (M+Mᵀ)/2 = %.6g, det M = %.6g)", mass.min_eig_sym, mass.det));
+      return false;
+    }
+    const control::Reference<double> ref = loop_.reference(t);
+    const control::ControlOutput<double> out = loop_.controller(t, smp.q, smp.qd, ref);
+    smp.q_des = ref.q;
+    smp.qd_des = ref.qd;
+    smp.e = out.e;
+    smp.s = out.s;
+    smp.lambda = out.lambda;
+    smp.tau = out.tau;
+    smp.f_ext = loop_.disturbance ? loop_.disturbance(t, smp.q, smp.qd) : Vec3<double>::Zero();
+    if (!ref.q.allFinite() || !ref.qd.allFinite() || !ref.qdd.allFinite()) {
+      fail(r, RunStatus::NonFinite, t, "reference not finite");
+      return false;
+    }
+    if (!out.tau.allFinite() || !out.s.allFinite() || !out.lambda.allFinite()) {
+      fail(r, RunStatus::NonFinite, t, "controller output not finite");
+      return false;
+    }
+    if (!smp.f_ext.allFinite()) {
+      fail(r, RunStatus::NonFinite, t, "disturbance not finite");
+      return false;
+    }
+    smp.V = 0.5 * smp.s.dot(M * smp.s);  // eq. (5)
+    return true;
+  }
+
+  void on_root(SimulationResult& r, const AdvanceResult& a) {
+    const double* y = integ_.state();
+    const model::MassCheck m = model::check_mass_matrix(loop_.plant.M(Vec3<double>(y[0], y[1], y[2])));
+    // At the located root λ_min is 0 to within the root tolerance; it may read as a tiny positive.
+    const RunStatus s = m.status == model::MassStatus::Ok ? RunStatus::MassMatrixIndefinite : status_of(m.status);
+    r.flag_name = a.flag_name;
+    fail(r, s, a.t,
+         "least eigenvalue of the plant's (M+Mᵀ)/2 crossed 0 (" + a.flag_name + fmt("; it is %.3g there", m.min_eig_sym) +
+             fmt(", q = (%.6g, %.6g, ", y[0], y[1]) + fmt("%.6g))", y[2]));
+  }
+
+  void on_failure(SimulationResult& r, const AdvanceResult& a) {
+    r.flag_name = a.flag_name;
+    const PlantOde::Refusal& why = ode_.last_refusal();
+    const std::string flag = a.flag_name + " (" + std::to_string(a.flag) + ")";
+    if (a.rhs_failed && why.status != RunStatus::Ok) {
+      // The integrator gave up because the right-hand side kept refusing: that refusal is the cause.
+      fail(r, why.status, a.t, why.what + fmt(" at t = %.9g s; integrator: ", why.t) + flag);
+    } else {
+      const std::string refusal = why.status != RunStatus::Ok ? "; last right-hand-side refusal: " + why.what : "";
+      fail(r, RunStatus::IntegratorError, a.t, flag + (a.message.empty() ? "" : ": " + a.message) + refusal);
+    }
+  }
+
+  const ClosedLoop& loop_;
+  PlantOde& ode_;
+  Integrator& integ_;
+};
+
+}  // namespace
+
+SimulationResult simulate_closed_loop(const ClosedLoop& loop) {
+  validate(loop);
+  PlantOde ode(loop);
+  if (loop.method == Method::Rk4) {
+    Rk4Integrator integ(make_system(ode), loop.rk4_step);
+    return Runner<Rk4Integrator>(loop, ode, integ).run();
+  }
+  CvodeIntegrator integ(make_system(ode), loop.integrator);
+  return Runner<CvodeIntegrator>(loop, ode, integ).run();
+}
+
+}  // namespace afsmc::sim

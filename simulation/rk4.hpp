@@ -1,0 +1,116 @@
+#pragma once
+// Classical fixed-step fourth-order Runge–Kutta on the same OdeSystem as CvodeIntegrator, with the
+// same reset/advance interface: the reference the tests and benchmarks compare CVODE against.
+// Roots are only detected (sign change between step ends) and reported at the end of that step,
+// not localised: their time resolution is the step.
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "simulation/ode.hpp"
+
+namespace afsmc::sim {
+
+class Rk4Integrator {
+ public:
+  // `step`: the largest step; each advance() splits its interval into equal steps no larger.
+  Rk4Integrator(OdeSystem system, double step)
+      : sys_(std::move(system)), h_(step), y_(n()), k1_(n()), k2_(n()), k3_(n()), k4_(n()), tmp_(n()),
+        g_prev_(static_cast<std::size_t>(sys_.num_roots)), g_(static_cast<std::size_t>(sys_.num_roots)) {
+    if (sys_.size <= 0 || !sys_.rhs) throw std::invalid_argument("Rk4Integrator: empty ODE");
+    if (!(step > 0.0) || !std::isfinite(step)) throw std::invalid_argument("Rk4Integrator: step must be positive");
+    if (sys_.num_roots > 0 && !sys_.roots) throw std::invalid_argument("Rk4Integrator: root count without roots");
+  }
+
+  void reset(double t0, const double* y0) {
+    t_ = t0;
+    for (std::size_t i = 0; i < n(); ++i) y_[i] = y0[i];
+    if (sys_.num_roots > 0) sys_.roots(t_, y_.data(), g_prev_.data());
+    if (started_) ++stats_.resets;  // the first reset is a start, not a restart
+    started_ = true;
+  }
+
+  AdvanceResult advance(double t_out) {
+    AdvanceResult r;
+    r.t = t_;
+    if (!(t_out > t_)) return r;
+    const long steps = std::max(1L, static_cast<long>(std::ceil((t_out - t_) / h_ - 1e-9)));
+    const double t_start = t_;
+    const double h = (t_out - t_start) / static_cast<double>(steps);
+    for (long k = 0; k < steps; ++k) {
+      const int flag = step(t_, h);
+      if (flag != 0) {
+        r.status = AdvanceStatus::Failed;
+        r.flag = flag;
+        r.flag_name = "RK4_RHS_FAIL";
+        r.rhs_failed = true;
+        r.message = "right-hand side returned " + std::to_string(flag) + " at t = " + std::to_string(t_);
+        r.t = t_;
+        return r;
+      }
+      t_ = k + 1 == steps ? t_out : t_start + static_cast<double>(k + 1) * h;
+      if (sys_.num_roots > 0 && found_root(r)) {
+        r.t = t_;
+        return r;
+      }
+    }
+    r.t = t_;
+    return r;
+  }
+
+  const double* state() const { return y_.data(); }
+  double time() const { return t_; }
+  int size() const { return sys_.size; }
+  IntegratorStats stats() const { return stats_; }
+
+ private:
+  std::size_t n() const { return static_cast<std::size_t>(sys_.size); }
+
+  // One RK4 step from (t, y_) of length h; y_ unchanged on failure.
+  int step(double t, double h) {
+    const std::size_t m = n();
+    int f = sys_.rhs(t, y_.data(), k1_.data());
+    for (std::size_t i = 0; f == 0 && i < m; ++i) tmp_[i] = y_[i] + 0.5 * h * k1_[i];
+    if (f == 0) f = sys_.rhs(t + 0.5 * h, tmp_.data(), k2_.data());
+    for (std::size_t i = 0; f == 0 && i < m; ++i) tmp_[i] = y_[i] + 0.5 * h * k2_[i];
+    if (f == 0) f = sys_.rhs(t + 0.5 * h, tmp_.data(), k3_.data());
+    for (std::size_t i = 0; f == 0 && i < m; ++i) tmp_[i] = y_[i] + h * k3_[i];
+    if (f == 0) f = sys_.rhs(t + h, tmp_.data(), k4_.data());
+    stats_.rhs_evals += 4;
+    if (f != 0) return f;
+    for (std::size_t i = 0; i < m; ++i) y_[i] += h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
+    ++stats_.steps;
+    return 0;
+  }
+
+  bool found_root(AdvanceResult& r) {
+    sys_.roots(t_, y_.data(), g_.data());
+    ++stats_.root_evals;
+    bool any = false;
+    r.roots_found.assign(g_.size(), 0);
+    for (std::size_t j = 0; j < g_.size(); ++j) {
+      const bool crossed = (g_prev_[j] > 0.0 && g_[j] <= 0.0) || (g_prev_[j] < 0.0 && g_[j] >= 0.0);
+      if (crossed) {
+        r.roots_found[j] = g_[j] > g_prev_[j] ? 1 : -1;
+        any = true;
+      }
+      g_prev_[j] = g_[j];
+    }
+    if (any) {
+      r.status = AdvanceStatus::Root;
+      r.flag_name = "RK4_ROOT";
+    } else {
+      r.roots_found.clear();
+    }
+    return any;
+  }
+
+  OdeSystem sys_;
+  double h_;
+  double t_ = 0.0;
+  bool started_ = false;
+  std::vector<double> y_, k1_, k2_, k3_, k4_, tmp_, g_prev_, g_;
+  IntegratorStats stats_;
+};
+
+}  // namespace afsmc::sim

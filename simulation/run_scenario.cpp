@@ -1,0 +1,54 @@
+#include "simulation/run_scenario.hpp"
+
+#include <memory>
+
+#include "control/compute_control.hpp"
+#include "control/disturbance.hpp"
+#include "control/trajectory.hpp"
+#include "control/validate.hpp"
+#include "model/parameters.hpp"
+
+namespace afsmc::sim {
+
+ClosedLoop make_closed_loop(const model::Model<double>& plant, const control::ControllerConfig& controller,
+                            const Scenario& scenario, const IntegratorConfig& integrator) {
+  model::validate(plant.parameters(), "plant");
+  control::validate(controller, "controller");
+  control::validate(scenario.trajectory, "scenario.trajectory");
+  control::validate(scenario.disturbance, "scenario.disturbance");
+
+  // Random components are drawn once, here, and shared by the callbacks (read-only).
+  auto trajectory = std::make_shared<const control::Trajectory>(scenario.trajectory);
+  auto nominal = std::make_shared<const model::Model<double>>(control::nominal_model(controller));
+  ClosedLoop loop(plant);
+  loop.controller = [cfg = controller, nominal](double, const Vec3<double>& q, const Vec3<double>& qd,
+                                                const control::Reference<double>& ref) {
+    return control::compute_control(cfg, *nominal, q, qd, ref);
+  };
+  loop.reference = [trajectory](double t) { return trajectory->at(t); };
+  if (scenario.disturbance.kind != control::DisturbanceKind::None) {
+    auto dist = std::make_shared<const control::Disturbance>(scenario.disturbance);
+    loop.disturbance = [dist](double t, const Vec3<double>& q, const Vec3<double>& qd) { return dist->at(t, q, qd); };
+  }
+  loop.q0 = scenario.q0;
+  loop.qd0 = scenario.qd0;
+  loop.duration = scenario.duration;
+  loop.integrator = integrator;
+  loop.controller_discontinuous =
+      controller.kind != control::ControllerKind::Ctc && controller.switching.kind == control::Switching::Sign;
+  return loop;
+}
+
+SimulationResult run_scenario(const model::Model<double>& plant, const control::ControllerConfig& controller,
+                              const Scenario& scenario, const IntegratorConfig& integrator) {
+  return simulate_closed_loop(make_closed_loop(plant, controller, scenario, integrator));
+}
+
+Vec3<double> boundary_layer(const control::ControllerConfig& controller) {
+  if (controller.kind != control::ControllerKind::Ctc && controller.switching.kind == control::Switching::Sign) {
+    return Vec3<double>::Zero();
+  }
+  return controller.switching.phi;
+}
+
+}  // namespace afsmc::sim

@@ -1,0 +1,12 @@
+#pragma once
+// Range and consistency checks of a whole study. Throws InputError naming the full key path
+// ("region.q_lo[1]", "scenarios[2].name") and the reason. The controller, trajectory and disturbance
+// are checked by control/validate.hpp and the parameters by model::validate; this adds the rest
+// (integrator, scenarios and their names, Monte Carlo and its scenario reference, region, proof, properties).
+#include "study/study.hpp"
+
+namespace afsmc::study {
+
+void validate(const Study& s);
+
+}  // namespace afsmc::study

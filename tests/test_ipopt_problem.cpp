@@ -1,0 +1,117 @@
+// The Ipopt layer on problems with known optima, and Ipopt's derivative checker on it.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "proofs/ipopt_problem.hpp"
+
+using namespace afsmc;
+using namespace afsmc::proofs;
+
+namespace {
+
+// min (x−1)² + (y−2)²  s.t.  x + y ≤ 2, box [−5, 5]²: optimum (0.5, 1.5), f = 0.5.
+SmoothProblem constrained_quadratic() {
+  SmoothProblem p;
+  p.x_lower = {-5.0, -5.0};
+  p.x_upper = {5.0, 5.0};
+  p.g_lower = {-1e19};
+  p.g_upper = {2.0};
+  p.evaluate = [](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>& g) {
+    f = AutoDiff((x[0] - 1.0) * (x[0] - 1.0) + (x[1] - 2.0) * (x[1] - 2.0));
+    g[0] = AutoDiff(x[0] + x[1]);
+    return true;
+  };
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("a constrained quadratic reaches its known optimum") {
+  const SmoothProblem p = constrained_quadratic();
+  const SolveResult r = solve(p, {4.0, -3.0}, SolverOptions{});
+  CHECK(r.status == SolveStatus::Succeeded);
+  CHECK(converged(r.status));
+  REQUIRE(r.x.size() == 2);
+  CHECK(r.x[0] == Approx(0.5).margin(1e-6));
+  CHECK(r.x[1] == Approx(1.5).margin(1e-6));
+  CHECK(r.objective == Approx(0.5).margin(1e-8));
+  CHECK(r.violation <= 1e-8);
+  CHECK(r.evaluations > 0);
+  CHECK(r.iterations > 0);
+}
+
+TEST_CASE("maximisation is minimisation of the negated objective") {
+  SmoothProblem p;
+  p.x_lower = {-2.0};
+  p.x_upper = {3.0};
+  p.sense = Sense::Maximize;
+  p.evaluate = [](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>&) {
+    using std::sin;
+    f = AutoDiff(sin(x[0]));  // max on [−2, 3] at π/2
+    return true;
+  };
+  const SolveResult r = solve(p, {0.3}, SolverOptions{});
+  CHECK(converged(r.status));
+  CHECK(r.x[0] == Approx(M_PI / 2).margin(1e-5));
+  CHECK(r.objective == Approx(1.0).margin(1e-9));
+}
+
+TEST_CASE("multi-start reports every start and picks the best local optimum") {
+  // f = sin(3x) + 0.1x on [−3, 3]: several local maxima; the global one is the rightmost.
+  SmoothProblem p;
+  p.x_lower = {-3.0};
+  p.x_upper = {3.0};
+  p.sense = Sense::Maximize;
+  p.evaluate = [](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>&) {
+    using std::sin;
+    f = AutoDiff(sin(3.0 * x[0]) + 0.1 * x[0]);
+    return true;
+  };
+  const MultiStartResult m = multi_start(p, 12, 5, SolverOptions{});
+  REQUIRE(m.runs.size() == 12);
+  REQUIRE(m.best >= 0);
+  CHECK(m.all_converged());
+  CHECK(m.statuses().size() == 12);
+  double best_seen = -1e9;
+  for (const auto& r : m.runs) best_seen = std::max(best_seen, r.objective);
+  CHECK(m.runs[m.best].objective == best_seen);
+  // The global maximiser: 3x = π/2 + 2π·k near x = 2.618, value ≈ 1 + 0.26.
+  CHECK(m.runs[m.best].x[0] == Approx((M_PI / 2 + 2 * M_PI) / 3).margin(0.01));
+  // Deterministic: the same seed gives the same runs.
+  const MultiStartResult again = multi_start(p, 12, 5, SolverOptions{});
+  for (std::size_t k = 0; k < m.runs.size(); ++k) CHECK(again.runs[k].x == m.runs[k].x);
+}
+
+TEST_CASE("a problem that cannot be evaluated at its start does not converge") {
+  SmoothProblem p;
+  p.x_lower = {-1.0};
+  p.x_upper = {1.0};
+  p.evaluate = [](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>&) {
+    f = x[0];
+    return false;
+  };
+  const SolveResult r = solve(p, {0.0}, SolverOptions{});
+  CHECK_FALSE(converged(r.status));
+  CHECK(std::isnan(r.objective));
+}
+
+TEST_CASE("Ipopt's derivative checker accepts AutoDiff derivatives and catches wrong ones") {
+  SolverOptions o;
+  o.derivative_test = true;
+  o.max_iterations = 0;
+  const SolveResult good = solve(constrained_quadratic(), {0.3, -0.7}, o);
+  CHECK(good.derivative_errors == 0);
+  CHECK(good.derivative_report.find("No errors detected") != std::string::npos);
+
+  // Derivatives dropped on purpose: the value is right, the gradient is zero.
+  SmoothProblem bad = constrained_quadratic();
+  bad.evaluate = [](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>& g) {
+    f = AutoDiff((x[0].value() - 1.0) * (x[0].value() - 1.0));
+    f.derivatives().setZero();
+    g[0] = AutoDiff(x[0] + x[1]);
+    return true;
+  };
+  const SolveResult caught = solve(bad, {0.3, -0.7}, o);
+  CHECK(caught.derivative_errors >= 1);
+}

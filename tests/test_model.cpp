@@ -1,0 +1,230 @@
+// The model: values of both variants, scalar types, and the structural checks (each shown to pass on
+// the consistent model and to fail where it must).
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include <iomanip>
+
+#include "common/errors.hpp"
+#include "model/structural_checks.hpp"
+
+using namespace afsmc;
+using namespace afsmc::model;
+
+namespace {
+const Parameters<double> kPaper{};
+const Model<double> kLagrangian(Variant::Lagrangian, kPaper);
+const Model<double> kPrinted(Variant::Printed, kPaper);
+const SampleSpec kSpec{512, 3};
+
+const Evidence& find(const std::vector<Evidence>& ev, const std::string& id) {
+  for (const auto& e : ev)
+    if (e.id == id) return e;
+  throw std::runtime_error("no evidence " + id);
+}
+}  // namespace
+
+TEST_CASE("printed eq. (2) coefficients at a hand-computed state", "[model]") {
+  // θ1 = π/6: sin = 1/2, cos = √3/2; q3 = 2.
+  const double s = 0.5, c = std::sqrt(3.0) / 2.0, q3 = 2.0;
+  const double m1 = kPaper.m1, m2 = kPaper.m2, m3 = kPaper.m3;
+  const Vec3<double> q(M_PI / 6.0, 0.7, q3);
+  const Mat3<double> A = kPrinted.M(q);
+  CHECK(A(0, 0) == Approx((4 * m1 * s - 4 * m2 * c) * q3 + 1.0));
+  CHECK(A(0, 2) == Approx((m1 + m2) * s * c * q3));
+  CHECK(A(1, 1) == Approx(m3));
+  CHECK(A(2, 0) == Approx(m1 * s * c));
+  CHECK(A(2, 2) == Approx(2 * (m1 * s + m2 * c)));
+  CHECK(A(0, 1) == 0.0);
+  CHECK(A(1, 0) == 0.0);
+  CHECK(A(1, 2) == 0.0);
+  CHECK(A(2, 1) == 0.0);
+  // Velocity terms with θ̇1 = 1, q̇2 = 2, q̇3 = 3: B[θ̇1², q̇2², q̇3²] = B[1, 4, 9], C[θ̇1q̇2, θ̇1q̇3, q̇2q̇3] = C[2, 3, 6].
+  const Vec3<double> qd(1.0, 2.0, 3.0);
+  const Vec3<double> h = kPrinted.h(q, qd);
+  CHECK(h[0] == Approx((m1 * s - 4 * m2 * c) * q3 * 1.0 + (-m1 * c + m2 * s) * 9.0 - (m1 + m2) * s * c * q3 * 3.0));
+  CHECK(h[1] == Approx(0.0).margin(1e-12));
+  CHECK(h[2] == Approx(2 * q3 * (m1 * s - m2 * c) * 1.0 - (m1 + m2) * s * c * 3.0));
+  CHECK(kPrinted.G(q)[1] == Approx(9.8 * (m2 + m3)));
+}
+
+TEST_CASE("lagrangian model matches the consistent-model note", "[model]") {
+  Parameters<double> p = kPaper;
+  p.c3 = 0.1;
+  const Model<double> m(Variant::Lagrangian, p);
+  const Vec3<double> q(0.3, 0.5, 1.2), qd(0.7, -0.2, 0.4);
+  const double r = 1.3;
+  CHECK(m.M(q)(0, 0) == Approx(1.0 + p.m3 * r * r));
+  CHECK(m.M(q)(1, 1) == Approx(p.m2 + p.m3));
+  CHECK(m.M(q)(2, 2) == Approx(p.m3));
+  const Vec3<double> h = m.h(q, qd);
+  CHECK(h[0] == Approx(2 * p.m3 * r * qd[2] * qd[0]));
+  CHECK(h[1] == Approx(0.0).margin(1e-15));
+  CHECK(h[2] == Approx(-p.m3 * r * qd[0] * qd[0]));
+  CHECK(m.Mdot(q, qd)(0, 0) == Approx(2 * p.m3 * r * qd[2]));
+  CHECK(m.Mdot(q, qd).cwiseAbs().sum() == Approx(std::abs(2 * p.m3 * r * qd[2])));
+}
+
+TEST_CASE("AutoDiff gradient of M11 agrees with central differences", "[model][autodiff]") {
+  for (const auto* m : {&kPrinted, &kLagrangian}) {
+    const Vec3<double> q(0.4, 0.3, 1.1);
+    const auto ad = m->cast<AutoDiff>();
+    Vec3<AutoDiff> qa;
+    for (int i = 0; i < 3; ++i) qa[i] = make_variable(q[i], i);
+    const AutoDiff m11 = ad.M(qa)(0, 0);
+    for (int k = 0; k < 3; ++k) {
+      const double h = 1e-6;
+      Vec3<double> qp = q, qm = q;
+      qp[k] += h;
+      qm[k] -= h;
+      const double fd = (m->M(qp)(0, 0) - m->M(qm)(0, 0)) / (2 * h);
+      CHECK(m11.derivatives()[k] == Approx(fd).margin(1e-6));
+    }
+  }
+}
+
+TEST_CASE("interval enclosure of M over a box contains sampled values", "[model][interval]") {
+  const Vec3<double> lo(0.2, 0.1, 0.5), hi(0.6, 0.9, 1.5);
+  for (const auto* m : {&kPrinted, &kLagrangian}) {
+    const auto mi = m->cast<Interval>();
+    Vec3<Interval> box;
+    for (int i = 0; i < 3; ++i) box[i] = Interval(lo[i], hi[i]);
+    const Mat3<Interval> enclosure = mi.M(box);
+    Rng rng(5);
+    for (int n = 0; n < 200; ++n) {
+      Vec3<double> q;
+      for (int i = 0; i < 3; ++i) q[i] = rng.uniform(lo[i], hi[i]);
+      const Mat3<double> M = m->M(q);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          INFO(std::setprecision(17) << i << j << " " << M(i, j) << " in [" << enclosure(i, j).lower() << ", " << enclosure(i, j).upper() << "]");
+          REQUIRE(M(i, j) >= enclosure(i, j).lower());
+          REQUIRE(M(i, j) <= enclosure(i, j).upper());
+        }
+    }
+    // The enclosure is not vacuous: it is finite.
+    CHECK(std::isfinite(enclosure(0, 0).upper()));
+  }
+}
+
+TEST_CASE("Mdot from dual numbers equals a time finite difference of M", "[model]") {
+  for (const auto* m : {&kPrinted, &kLagrangian}) {
+    const Vec3<double> q(0.4, 0.3, 1.1), qd(0.9, -0.5, 0.6);
+    const double h = 1e-6;
+    const Mat3<double> fd = (m->M(q + h * qd) - m->M(q - h * qd)) / (2 * h);
+    CHECK((m->Mdot(q, qd) - fd).cwiseAbs().maxCoeff() < 1e-6);
+  }
+}
+
+TEST_CASE("forward dynamics refuses an indefinite or singular mass matrix", "[model]") {
+  // Printed A11 = (4 m1 sinθ1 − 4 m2 cosθ1) q3 + 1 < 0 at θ1 = 0, q3 = 1.
+  const Vec3<double> q(0.0, 0.0, 1.0), zero = Vec3<double>::Zero();
+  const auto a = kPrinted.forward_dynamics(q, zero, zero);
+  CHECK_FALSE(a.ok());
+  CHECK(a.mass.status == MassStatus::Indefinite);
+  CHECK_FALSE(a.qdd.allFinite());
+  // A matrix with a zero row is singular.
+  Mat3<double> S = Mat3<double>::Identity();
+  S(2, 2) = 0.0;
+  CHECK(check_mass_matrix(S).status == MassStatus::Singular);
+  Mat3<double> N = Mat3<double>::Identity();
+  N(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  CHECK(check_mass_matrix(N).status == MassStatus::NonFinite);
+  CHECK(kLagrangian.forward_dynamics(q, zero, zero).ok());
+}
+
+TEST_CASE("parameters are validated with the field named", "[model][config]") {
+  Parameters<double> p;
+  p.m2 = -1.0;
+  try {
+    validate(p, "plant");
+    FAIL("negative mass accepted");
+  } catch (const InputError& e) {
+    CHECK(e.field() == "plant.m2");
+  }
+  p = Parameters<double>{};
+  p.Iz = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_AS(validate(p, "plant"), InputError);
+  CHECK_NOTHROW(validate(Parameters<double>{}, "plant"));
+}
+
+TEST_CASE("the lagrangian variant passes every structural check", "[model][checks]") {
+  const auto ev = run_structural_checks(kLagrangian, StateBox{}, kSpec);
+  REQUIRE(ev.size() == 6);
+  for (const auto& e : ev) {
+    INFO(e.id << " worst " << e.worst);
+    CHECK(e.verdict == Verdict::Pass);
+    CHECK(e.samples == 64 + kSpec.samples);
+  }
+}
+
+TEST_CASE("the printed variant fails symmetry, definiteness, Christoffel and energy checks", "[model][checks]") {
+  const auto ev = run_structural_checks(kPrinted, StateBox{}, kSpec);
+  CHECK(find(ev, "model.symmetry").verdict == Verdict::Fail);
+  CHECK(find(ev, "model.positive_definite").verdict == Verdict::Fail);
+  CHECK(find(ev, "model.positive_definite").worst < 0.0);
+  CHECK(find(ev, "model.christoffel").verdict == Verdict::Fail);
+  CHECK(find(ev, "model.energy_balance").verdict == Verdict::Fail);
+  // C is not defined by eq. (2): the skew check cannot run and says so, never PASS.
+  CHECK(find(ev, "model.skew_symmetry").verdict == Verdict::Inconclusive);
+  // Forward dynamics is refused where M is indefinite: the round trip cannot cover the box.
+  CHECK(find(ev, "model.round_trip").verdict == Verdict::Inconclusive);
+  CHECK(find(ev, "model.round_trip").figures.at("points_not_evaluated") > 0);
+}
+
+namespace {
+// Broken models for the checks that the printed variant cannot exercise.
+template <class T> struct BrokenModel : Model<T> {
+  enum Fault { WrongC, WrongInverse };
+  Fault fault;
+  BrokenModel(const Model<T>& m, Fault f) : Model<T>(m), fault(f) {}
+  template <class U> BrokenModel<U> cast() const {
+    return BrokenModel<U>(Model<T>::template cast<U>(), static_cast<typename BrokenModel<U>::Fault>(fault));
+  }
+  std::optional<Mat3<T>> C(const Vec3<T>& q, const Vec3<T>& qd) const {
+    auto c = Model<T>::C(q, qd);
+    if (c && fault == WrongC) (*c)(2, 0) = T((*c)(2, 0) * 2.0);  // breaks skew-symmetry and C q̇ = h
+    return c;
+  }
+  Acceleration<T> forward_dynamics(const Vec3<T>& q, const Vec3<T>& qd, const Vec3<T>& tau,
+                                   const Vec3<T>& f = Vec3<T>::Zero()) const {
+    auto a = Model<T>::forward_dynamics(q, qd, tau, f);
+    if (fault == WrongInverse) a.qdd[1] = T(a.qdd[1] * 1.01);  // a 1 % error in the solve
+    return a;
+  }
+};
+}  // namespace
+
+TEST_CASE("skew-symmetry and Christoffel checks fail on a model with a wrong C", "[model][checks]") {
+  const BrokenModel<double> broken(kLagrangian, BrokenModel<double>::WrongC);
+  const auto set = sample_box(StateBox{}, kSpec);
+  CHECK(check_skew_symmetry(broken, set).verdict == Verdict::Fail);
+  CHECK(check_christoffel(broken, set).verdict == Verdict::Fail);
+}
+
+TEST_CASE("round-trip and energy checks fail on a model with a wrong solve", "[model][checks]") {
+  const BrokenModel<double> broken(kLagrangian, BrokenModel<double>::WrongInverse);
+  const auto set = sample_box(StateBox{}, kSpec);
+  CHECK(check_round_trip(broken, set).verdict == Verdict::Fail);
+  CHECK(check_energy_balance(broken, set).verdict == Verdict::Fail);
+}
+
+TEST_CASE("sampling is deterministic for a seed and differs across seeds", "[model][checks]") {
+  const auto a = sample_box(StateBox{}, SampleSpec{16, 9});
+  const auto b = sample_box(StateBox{}, SampleSpec{16, 9});
+  const auto c = sample_box(StateBox{}, SampleSpec{16, 10});
+  REQUIRE(a.points.size() == 80);
+  CHECK(a.points.back().q == b.points.back().q);
+  CHECK(a.points.back().q != c.points.back().q);
+}
+
+TEST_CASE("structural identities hold at random states (rapidcheck)", "[model][property]") {
+  rc::prop("lagrangian: symmetric PD M, skew Mdot-2C, Christoffel h", [] {
+    const auto th = *rc::gen::inRange(-3141, 3141);
+    const auto q3 = *rc::gen::inRange(0, 3500);
+    const auto v = *rc::gen::container<std::vector<int>>(3, rc::gen::inRange(-3000, 3000));
+    const Vec3<double> q(th * 1e-3, 0.5, q3 * 1e-3), qd(v[0] * 1e-3, v[1] * 1e-3, v[2] * 1e-3);
+    const auto ev = pointwise_checks(kLagrangian, q, qd);
+    for (const auto& e : ev) RC_ASSERT(e.verdict == Verdict::Pass);
+  });
+}
