@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-proofs/tests/test_ipopt_problem_tests-d203b74.cmake")
-  include("/work/main/build-proofs/tests/test_ipopt_problem_tests-d203b74.cmake")
-else()
-  add_test(test_ipopt_problem_NOT_BUILT-d203b74 test_ipopt_problem_NOT_BUILT-d203b74)
-endif()

@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-study/tests/test_model_tests-d203b74.cmake")
-  include("/work/main/build-study/tests/test_model_tests-d203b74.cmake")
-else()
-  add_test(test_model_NOT_BUILT-d203b74 test_model_NOT_BUILT-d203b74)
-endif()

@@ -1,9 +1,0 @@
-# CMake generated Testfile for 
-# Source directory: /work/main/tests
-# Build directory: /work/main/build/tests
-# 
-# This file includes the relevant testing commands required for 
-# testing this directory and lists subdirectories to be tested as well.
-include("/work/main/build/tests/test_fuzzy_slope_include-d203b74.cmake")
-include("/work/main/build/tests/test_fuzzy_tuner_include-d203b74.cmake")
-include("/work/main/build/tests/test_model_include-d203b74.cmake")

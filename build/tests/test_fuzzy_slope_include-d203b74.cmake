@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build/tests/test_fuzzy_slope_tests-d203b74.cmake")
-  include("/work/main/build/tests/test_fuzzy_slope_tests-d203b74.cmake")
-else()
-  add_test(test_fuzzy_slope_NOT_BUILT-d203b74 test_fuzzy_slope_NOT_BUILT-d203b74)
-endif()
