@@ -161,4 +161,12 @@ template <> struct NumTraits<afsmc::Interval> : GenericNumTraits<afsmc::Interval
   static inline Real lowest() { return Real(std::numeric_limits<double>::lowest()); }
   static inline int digits10() { return std::numeric_limits<double>::digits10; }
 };
+namespace internal {
+// Boost's interval has an unconstrained converting constructor, so Eigen would take any matrix for a
+// scalar and `matrix * vector` becomes ambiguous. No Eigen expression converts to an interval.
+// Eigen's promotion of a "scalar" operand is cut off for interval expressions and Eigen operands.
+template <class T>
+  requires std::is_base_of_v<Eigen::EigenBase<T>, T>
+struct promote_scalar_arg<afsmc::Interval, T, false> {};
+}  // namespace internal
 }  // namespace Eigen

@@ -107,6 +107,34 @@ TEST_CASE("interval enclosure of M over a box contains sampled values", "[model]
   }
 }
 
+TEST_CASE("interval enclosures of h and Mdot contain sampled values", "[model][interval]") {
+  const Vec3<double> lo(0.2, 0.1, 0.5), hi(0.6, 0.9, 1.5), vlo(-1.0, -0.5, 0.2), vhi(1.0, 0.5, 0.8);
+  for (const auto* m : {&kPrinted, &kLagrangian}) {
+    const auto mi = m->cast<Interval>();
+    Vec3<Interval> q, qd;
+    for (int i = 0; i < 3; ++i) {
+      q[i] = Interval(lo[i], hi[i]);
+      qd[i] = Interval(vlo[i], vhi[i]);
+    }
+    const Vec3<Interval> h = mi.h(q, qd);
+    const Mat3<Interval> Md = mi.Mdot(q, qd);
+    Rng rng(8);
+    for (int n = 0; n < 200; ++n) {
+      Vec3<double> x, v;
+      for (int i = 0; i < 3; ++i) {
+        x[i] = rng.uniform(lo[i], hi[i]);
+        v[i] = rng.uniform(vlo[i], vhi[i]);
+      }
+      const Vec3<double> hx = m->h(x, v);
+      const Mat3<double> Mdx = m->Mdot(x, v);
+      for (int i = 0; i < 3; ++i) {
+        REQUIRE(boost::numeric::in(hx[i], h[i]));
+        for (int j = 0; j < 3; ++j) REQUIRE(boost::numeric::in(Mdx(i, j), Md(i, j)));
+      }
+    }
+  }
+}
+
 TEST_CASE("Mdot from dual numbers equals a time finite difference of M", "[model]") {
   for (const auto* m : {&kPrinted, &kLagrangian}) {
     const Vec3<double> q(0.4, 0.3, 1.1), qd(0.9, -0.5, 0.6);
