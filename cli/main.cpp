@@ -11,6 +11,11 @@ int main(int argc, char** argv) {
   cli::Action action;
   cli::add_model_command(app, action);
   cli::add_config_command(app, action);
+  cli::add_simulate_command(app, action);
+  cli::add_prove_command(app, action);
+  cli::add_report_command(app, action);
+  cli::add_gate_command(app, action);
+  cli::add_baseline_command(app, action);
 
   try {
     app.parse(argc, argv);

@@ -119,7 +119,9 @@ template <class T> Vec3<T> fuzzy_lambda_rate(const FuzzyConfig& c, const Vec3<T>
 
 // Sound upper bounds of |∂λ_joint/∂e| and |∂λ_joint/∂ė| over ALL inputs (Lipschitz constants of λ in
 // each argument), for the proof of eq. (9): |λ̇_i| ≤ slope_e·|ė_i| + slope_ed·|ë_i|. Derivation in
-// fuzzy_slope.cpp. Triangular: exact (attained). Gaussian: rigorous, computed with interval arithmetic.
+// fuzzy_slope.cpp. Triangular: exact (attained), closed form. Gaussian: rigorous via interval
+// arithmetic over a 4096-piece partition (about 10 ms per call: compute once, not per sample); sampled
+// slopes come within a factor ~1.5 (e) and ~2 (ė) of it with the defaults.
 double fuzzy_slope_bound_e(const FuzzyConfig& c, int joint);
 double fuzzy_slope_bound_ed(const FuzzyConfig& c, int joint);
 

@@ -110,7 +110,7 @@ Evaluation evaluate_at(const SmoothProblem& p, const double* x) {
 // Collects what Ipopt's derivative checker prints (category J_NLP), so that a test can read its verdict.
 class CaptureJournal : public Ipopt::Journal {
  public:
-  CaptureJournal() : Ipopt::Journal("afsmc-capture", Ipopt::J_NONE) { SetPrintLevel(Ipopt::J_NLP, Ipopt::J_SUMMARY); }
+  CaptureJournal() : Ipopt::Journal("afsmc-capture", Ipopt::J_NONE) { SetPrintLevel(Ipopt::J_NLP, Ipopt::J_WARNING); }
   const std::string& text() const { return text_; }
 
  protected:
@@ -198,7 +198,7 @@ class Tnlp : public Ipopt::TNLP {
  private:
   double sign() const { return p_.sense == Sense::Maximize ? -1.0 : 1.0; }
   // One AutoDiff evaluation per distinct point; Ipopt asks for f, ∇f, g, J separately.
-  bool update(const Ipopt::Number* x, bool new_x) {
+  bool update(const Ipopt::Number* x, bool /*new_x: the point itself is compared*/) {
     const int n = p_.size();
     if (have_ && std::equal(x, x + n, cache_x_.begin())) return cache_.ok;
     cache_x_.assign(x, x + n);
@@ -267,6 +267,18 @@ SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const S
   opt->SetNumericValue("tol", o.tolerance);
   opt->SetNumericValue("constr_viol_tol", o.constraint_tolerance);
   opt->SetStringValue("hessian_approximation", "limited-memory");
+  opt->SetNumericValue("acceptable_tol", o.acceptable_tolerance);
+  opt->SetIntegerValue("acceptable_iter", o.acceptable_iterations);
+  if (o.normalise_objective) {
+    const Evaluation e0 = evaluate_at(p, x0.data());
+    double scale = 1.0;
+    if (e0.ok) {
+      scale = std::max(scale, std::abs(e0.f));
+      for (double gi : e0.grad) scale = std::max(scale, std::abs(gi));
+    }
+    opt->SetNumericValue("obj_scaling_factor", 1.0 / scale);
+    opt->SetStringValue("nlp_scaling_method", "none");
+  }
   if (o.derivative_test) {
     opt->SetStringValue("derivative_test", "first-order");
     opt->SetNumericValue("derivative_test_tol", o.derivative_test_tolerance);

@@ -71,6 +71,11 @@ struct SolverOptions {
   bool derivative_test = false;             // Ipopt derivative_test = first-order at the starting point
   double derivative_test_tolerance = 1e-4;  // Ipopt derivative_test_tol
   double derivative_test_perturbation = 1e-8;
+  // Scale f by 1/max(1, |f(x0)|, ‖∇f(x0)‖∞) so that `tolerance` acts relative to the objective's size
+  // (Ipopt's tol is absolute on the scaled problem).
+  bool normalise_objective = true;
+  double acceptable_tolerance = 1e-6;  // Ipopt acceptable_tol: "solved to acceptable level" after
+  int acceptable_iterations = 5;       // acceptable_iter consecutive iterations within it
 };
 
 struct SolveResult {

@@ -24,6 +24,12 @@ struct ProofConfig {
   int samples = 4096;          // random points for the sampled checks and the sampling baseline
   int max_iterations = 300;    // Ipopt max_iter
   double tolerance = 1e-8;     // Ipopt tol
+  // Added for issue 5 (not in the TOML schema yet; defaults apply):
+  double orthant_margin = 1e-6;     // δ of the sign-orthant constraints σ_i s_i ≥ δ that keep sign(s) constant
+  double identity_tolerance = 1e-9;  // relative residual allowed in the identities of eqs. (6)-(8)
+  // true: λ̇ = ∂λ/∂e·ė + ∂λ/∂ė·ë with the ë the control produces (honest). false: ë = 0 in λ̇, the shortcut
+  // that ignores that λ̇ depends on the control; O7/O8 then FAIL (used by tests to show they can).
+  bool lambda_rate_with_control = true;
 };
 
 }  // namespace afsmc::proofs

@@ -1,5 +1,6 @@
 #include "simulation/closed_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -74,7 +75,7 @@ void validate(const ClosedLoop& loop) {
 // past it only ever appear inside a rejected or final step, never in the output.
 class PlantOde {
  public:
-  explicit PlantOde(const ClosedLoop& loop) : loop_(loop) {}
+  explicit PlantOde(const ClosedLoop& loop) : loop_(loop), plant_ad_(loop.plant.cast<AutoDiffN<kStateSize>>()) {}
 
   Vec3<double> held_tau = Vec3<double>::Zero();
 
@@ -109,10 +110,49 @@ class PlantOde {
     return 0;
   }
 
+  // ∂f/∂y for the held torque, by forward-mode AutoDiff through the plant model. The disturbance is
+  // treated as independent of the state here (an approximate Jacobian only slows Newton, never the
+  // accuracy, which CVODE's error test controls).
+  int jacobian(double t, const double* y, double* jac) const {
+    using AD = AutoDiffN<kStateSize>;
+    Vec3<AD> q, qd;
+    for (int i = 0; i < 3; ++i) {
+      q[i] = AD(y[i], kStateSize, i);
+      qd[i] = AD(y[3 + i], kStateSize, 3 + i);
+    }
+    const Vec3<double> f = loop_.disturbance ? loop_.disturbance(t, Vec3<double>(y[0], y[1], y[2]),
+                                                                 Vec3<double>(y[3], y[4], y[5]))
+                                             : Vec3<double>::Zero();
+    const Vec3<AD> r = (held_tau - f).cast<AD>() - plant_ad_.h(q, qd) - plant_ad_.F(qd) - plant_ad_.G(q);
+    const Vec3<AD> qdd = plant_ad_.M(q).inverse() * r;
+    for (int j = 0; j < kStateSize; ++j) {
+      for (int i = 0; i < 3; ++i) {
+        jac[i + kStateSize * j] = j == 3 + i ? 1.0 : 0.0;  // d q/dt = q̇
+        jac[3 + i + kStateSize * j] = qdd[i].derivatives()[j];
+      }
+    }
+    return qdd.unaryExpr([](const AD& x) { return x.value(); }).allFinite() ? 0 : 1;
+  }
+
+  // g = the least pivot of the LDLᵀ factorisation of (M + Mᵀ)/2: positive exactly while that matrix
+  // is positive definite (Sylvester), so it crosses 0 where λ_min((M + Mᵀ)/2) does, at a fraction of
+  // an eigen-solve's cost. The status at the root is then judged by model::check_mass_matrix.
   int roots(double /*t*/, const double* y, double* g) const {
-    const model::MassCheck m = model::check_mass_matrix(loop_.plant.M(Vec3<double>(y[0], y[1], y[2])));
-    g[0] = std::isfinite(m.min_eig_sym) ? m.min_eig_sym : -1.0;  // a non-finite M counts as crossed
+    g[0] = definiteness_margin(loop_.plant.M(Vec3<double>(y[0], y[1], y[2])));
     return 0;
+  }
+
+  static double definiteness_margin(const Mat3<double>& M) {
+    if (!M.allFinite()) return -1.0;  // a non-finite M counts as crossed
+    const Mat3<double> S = 0.5 * (M + M.transpose());
+    const double d1 = S(0, 0);
+    if (!(d1 > 0.0)) return d1;
+    const double l10 = S(1, 0) / d1, l20 = S(2, 0) / d1;
+    const double d2 = S(1, 1) - l10 * S(1, 0);
+    if (!(d2 > 0.0)) return d2;
+    const double l21 = (S(2, 1) - l20 * S(1, 0)) / d2;
+    const double d3 = S(2, 2) - l20 * S(2, 0) - l21 * l21 * d2;
+    return std::min({d1, d2, d3});
   }
 
  private:
@@ -124,15 +164,18 @@ class PlantOde {
   }
 
   const ClosedLoop& loop_;
+  model::Model<AutoDiffN<kStateSize>> plant_ad_;
   Refusal refusal_;
 };
 
-OdeSystem make_system(PlantOde& ode) {
+OdeSystem make_system(PlantOde& ode, bool sampled) {
   OdeSystem sys;
   sys.size = kStateSize;
   sys.rhs = [&ode](double t, const double* y, double* ydot) { return ode.rhs(t, y, ydot); };
   sys.num_roots = 1;
   sys.roots = [&ode](double t, const double* y, double* g) { return ode.roots(t, y, g); };
+  // The analytic Jacobian assumes the torque is held; with the controller in the loop CVODE differences.
+  if (sampled) sys.jacobian = [&ode](double t, const double* y, double* J) { return ode.jacobian(t, y, J); };
   return sys;
 }
 
@@ -141,6 +184,13 @@ void fail(SimulationResult& r, RunStatus s, double t, const std::string& what) {
   r.status = s;
   r.end_time = t;
   r.message = std::string(to_string(s)) + " at t = " + fmt("%.9g", t) + " s: " + what;
+}
+
+// The first step after a restart: the last one, allowed to grow ×2 per sample so that it can follow
+// the dynamics up as well as down (error-test failures shrink it). Saves CVODE's estimate, which costs
+// several right-hand-side evaluations at every one of the thousands of restarts.
+double next_initial_step(double last, double ts) {
+  return std::min(2.0 * last, ts);
 }
 
 template <class Integrator> class Runner {
@@ -162,6 +212,7 @@ template <class Integrator> class Runner {
       y[3 + i] = loop_.qd0[i];
     }
     if (!sampled) integ_.reset(0.0, y);
+    double h0 = 0.0;  // first interval: let the integrator estimate its first step
     for (long k = 0;; ++k) {
       const double t = k == n ? loop_.duration : static_cast<double>(k) * ts;
       Sample smp;
@@ -172,10 +223,11 @@ template <class Integrator> class Runner {
       const double t_next = k + 1 == n ? loop_.duration : static_cast<double>(k + 1) * ts;
       if (sampled) {
         ode_.held_tau = smp.tau;  // zero-order hold
-        integ_.reset(t, y);       // τ jumps at t: restart without the old step history
+        integ_.reset(t, y, h0);   // τ jumps at t: restart without the old step history
       }
       ode_.clear_refusal();
-      const AdvanceResult a = integ_.advance(t_next);
+      // Sampled-data: τ changes at t_next, so no step may cross it. Continuous: interpolate.
+      const AdvanceResult a = integ_.advance(t_next, sampled ? t_next : loop_.duration);
       if (a.status == AdvanceStatus::Root) {
         on_root(r, a);
         break;
@@ -185,6 +237,7 @@ template <class Integrator> class Runner {
         break;
       }
       for (int i = 0; i < kStateSize; ++i) y[i] = integ_.state()[i];
+      h0 = next_initial_step(integ_.last_initial_step(), ts);
     }
     r.stats = integ_.stats();
     if (r.ok()) r.message = "ok";
@@ -278,10 +331,10 @@ SimulationResult simulate_closed_loop(const ClosedLoop& loop) {
   validate(loop);
   PlantOde ode(loop);
   if (loop.method == Method::Rk4) {
-    Rk4Integrator integ(make_system(ode), loop.rk4_step);
+    Rk4Integrator integ(make_system(ode, loop.integrator.mode == Mode::SampledData), loop.rk4_step);
     return Runner<Rk4Integrator>(loop, ode, integ).run();
   }
-  CvodeIntegrator integ(make_system(ode), loop.integrator);
+  CvodeIntegrator integ(make_system(ode, loop.integrator.mode == Mode::SampledData), loop.integrator);
   return Runner<CvodeIntegrator>(loop, ode, integ).run();
 }
 

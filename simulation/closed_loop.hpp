@@ -55,13 +55,14 @@ struct ClosedLoop {
 
 // One row of the output, at each sample t_k (sampled-data) or output time (continuous).
 struct Sample {
+  using V3 = Vec3<double>;
   double t = 0.0;
-  Vec3<double> q, qd;          // plant state
-  Vec3<double> q_des, qd_des;  // reference
-  Vec3<double> e, s, lambda;   // controller output at the sample
-  Vec3<double> tau;            // torque applied from t on (held until the next sample in sampled-data mode)
-  Vec3<double> f_ext;          // disturbance at (t, q, q̇)
-  double V = 0.0;              // ½ sᵀ M_plant(q) s (eq. 5, with the plant's M)
+  V3 q = V3::Zero(), qd = V3::Zero();          // plant state
+  V3 q_des = V3::Zero(), qd_des = V3::Zero();  // reference
+  V3 e = V3::Zero(), s = V3::Zero(), lambda = V3::Zero();  // controller output at the sample
+  V3 tau = V3::Zero();    // torque applied from t on (held until the next sample in sampled-data mode)
+  V3 f_ext = V3::Zero();  // disturbance at (t, q, q̇)
+  double V = 0.0;         // ½ sᵀ M_plant(q) s (eq. 5, with the plant's M)
 };
 
 struct SimulationResult {

@@ -6,6 +6,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <exception>
 
 namespace afsmc::sim {
@@ -50,6 +51,16 @@ struct CvodeIntegrator::Impl {
     auto* self = static_cast<Impl*>(user);
     try {
       return self->system.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    } catch (...) {
+      self->pending = std::current_exception();
+      return -1;
+    }
+  }
+  static int jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector, N_Vector,
+                      N_Vector) {
+    auto* self = static_cast<Impl*>(user);
+    try {
+      return self->system.jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(J));  // column-major
     } catch (...) {
       self->pending = std::current_exception();
       return -1;
@@ -111,6 +122,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem system, const IntegratorConfig& confi
   m.check(CVodeSetUserData(m.mem, impl_.get()), "CVodeSetUserData");
   m.check(CVodeSStolerances(m.mem, config.rtol, config.atol), "CVodeSStolerances");
   m.check(CVodeSetLinearSolver(m.mem, m.LS, m.A), "CVodeSetLinearSolver");
+  if (m.system.jacobian) m.check(CVodeSetJacFn(m.mem, &Impl::jacobian), "CVodeSetJacFn");
   m.check(CVodeSetMaxNumSteps(m.mem, config.max_steps), "CVodeSetMaxNumSteps");
   if (config.max_step > 0.0) m.check(CVodeSetMaxStep(m.mem, config.max_step), "CVodeSetMaxStep");
   if (m.system.num_roots > 0) {
@@ -123,18 +135,19 @@ CvodeIntegrator::~CvodeIntegrator() = default;
 CvodeIntegrator::CvodeIntegrator(CvodeIntegrator&&) noexcept = default;
 CvodeIntegrator& CvodeIntegrator::operator=(CvodeIntegrator&&) noexcept = default;
 
-void CvodeIntegrator::reset(double t0, const double* y0) {
+void CvodeIntegrator::reset(double t0, const double* y0, double initial_step) {
   Impl& m = *impl_;
   m.add_counters(m.done);  // ReInit restarts CVODE's counters
   double* y = N_VGetArrayPointer(m.y);
   for (int i = 0; i < m.system.size; ++i) y[i] = y0[i];
   m.check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
+  m.check(CVodeSetInitStep(m.mem, initial_step > 0.0 ? initial_step : 0.0), "CVodeSetInitStep");
   m.t = t0;
   if (m.initialised) ++m.done.resets;
   m.initialised = true;
 }
 
-AdvanceResult CvodeIntegrator::advance(double t_out) {
+AdvanceResult CvodeIntegrator::advance(double t_out, double t_stop) {
   Impl& m = *impl_;
   if (!m.initialised) throw std::logic_error("CvodeIntegrator::advance before reset");
   AdvanceResult r;
@@ -142,7 +155,7 @@ AdvanceResult CvodeIntegrator::advance(double t_out) {
     r.t = m.t;
     return r;
   }
-  m.check(CVodeSetStopTime(m.mem, t_out), "CVodeSetStopTime");
+  m.check(CVodeSetStopTime(m.mem, std::max(t_stop, t_out)), "CVodeSetStopTime");
   m.last_message.clear();
   double tret = m.t;
   const int flag = CVode(m.mem, t_out, m.y, &tret, CV_NORMAL);
@@ -160,7 +173,7 @@ AdvanceResult CvodeIntegrator::advance(double t_out) {
     m.t = tret;
   } else if (flag >= 0) {
     r.status = AdvanceStatus::Reached;
-    m.t = t_out;  // CV_TSTOP_RETURN: exactly at the stop time
+    m.t = t_out;  // at the stop time, or interpolated there
   } else {
     r.status = AdvanceStatus::Failed;
     r.message = m.last_message;
@@ -177,6 +190,12 @@ AdvanceResult CvodeIntegrator::advance(double t_out) {
 const double* CvodeIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
 double CvodeIntegrator::time() const { return impl_->t; }
 int CvodeIntegrator::size() const { return impl_->system.size; }
+
+double CvodeIntegrator::last_initial_step() const {
+  double h = 0.0;
+  if (impl_->initialised) CVodeGetActualInitStep(impl_->mem, &h);
+  return h;
+}
 
 IntegratorStats CvodeIntegrator::stats() const {
   IntegratorStats s = impl_->done;

@@ -36,16 +36,22 @@ class CvodeIntegrator {
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
   // Starts afresh at (t0, y0), forgetting the step history: required where the right-hand side
-  // jumps (a new held torque), since BDF's history assumes a smooth solution.
-  void reset(double t0, const double* y0);
-  // Integrates to exactly t_out (a stop time, no interpolation past it) or to the first root.
+  // jumps (a new held torque), since BDF's history assumes a smooth solution. `initial_step` > 0
+  // skips CVODE's own estimate of the first step (a few right-hand-side evaluations); 0 = estimate.
+  void reset(double t0, const double* y0, double initial_step = 0.0);
+  // Integrates to t_out or to the first root. No step goes past t_stop ≥ t_out (default t_out: needed
+  // where the right-hand side changes at t_out). With t_stop > t_out CVODE may step past t_out and
+  // interpolate y(t_out), which saves steps on a smooth problem with a dense output grid.
   // An exception thrown by the right-hand side or the roots is rethrown here.
-  AdvanceResult advance(double t_out);
+  AdvanceResult advance(double t_out, double t_stop);
+  AdvanceResult advance(double t_out) { return advance(t_out, t_out); }
 
   const double* state() const;
   double time() const;
   int size() const;
   IntegratorStats stats() const;
+  // The first step CVODE took after the last reset (CVodeGetActualInitStep).
+  double last_initial_step() const;
 
  private:
   struct Impl;

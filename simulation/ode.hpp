@@ -13,11 +13,16 @@ using RhsFunction = std::function<int(double t, const double* y, double* ydot)>;
 // g_j(t, y), j < num_roots; the integrator stops where one of them changes sign.
 using RootFunction = std::function<int(double t, const double* y, double* g)>;
 
+// J = ∂f/∂y, dense column-major: jac[i + j·size] = ∂f_i/∂y_j. Optional; CVODE falls back to difference
+// quotients. An approximate J only slows Newton's convergence; the error test still controls accuracy.
+using JacobianFunction = std::function<int(double t, const double* y, double* jac)>;
+
 struct OdeSystem {
   int size = 0;
   RhsFunction rhs;
   int num_roots = 0;
   RootFunction roots;  // required when num_roots > 0
+  JacobianFunction jacobian;  // optional (CVODE only)
 };
 
 // Eigen views of the raw arrays, for right-hand sides written with vectors.

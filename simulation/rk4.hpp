@@ -22,7 +22,7 @@ class Rk4Integrator {
     if (sys_.num_roots > 0 && !sys_.roots) throw std::invalid_argument("Rk4Integrator: root count without roots");
   }
 
-  void reset(double t0, const double* y0) {
+  void reset(double t0, const double* y0, double /*initial_step*/ = 0.0) {
     t_ = t0;
     for (std::size_t i = 0; i < n(); ++i) y_[i] = y0[i];
     if (sys_.num_roots > 0) sys_.roots(t_, y_.data(), g_prev_.data());
@@ -30,6 +30,7 @@ class Rk4Integrator {
     started_ = true;
   }
 
+  AdvanceResult advance(double t_out, double /*t_stop*/) { return advance(t_out); }  // always lands on t_out
   AdvanceResult advance(double t_out) {
     AdvanceResult r;
     r.t = t_;
@@ -62,6 +63,7 @@ class Rk4Integrator {
   double time() const { return t_; }
   int size() const { return sys_.size; }
   IntegratorStats stats() const { return stats_; }
+  double last_initial_step() const { return h_; }
 
  private:
   std::size_t n() const { return static_cast<std::size_t>(sys_.size); }

@@ -29,6 +29,7 @@ sim::Scenario uncertain_scenario() {
                   "the Section 4 target) with band-limited noise disturbance";
   s.trajectory.kind = control::TrajectoryKind::Uncertain;
   s.disturbance.kind = control::DisturbanceKind::Noise;
+  s.disturbance.seed = 2;  // not the trajectory's seed: both draw with derive_seed(seed, joint)
   return s;
 }
 

@@ -136,6 +136,9 @@ template <class V, Is<proofs::ProofConfig> S> void visit(V& v, S& c) {
   v.field("samples", c.samples);
   v.field("max_iterations", c.max_iterations);
   v.field("tolerance", c.tolerance);
+  v.field("orthant_margin", c.orthant_margin);
+  v.field("identity_tolerance", c.identity_tolerance);
+  v.field("lambda_rate_with_control", c.lambda_rate_with_control);
 }
 
 template <class V, Is<PropertyConfig> S> void visit(V& v, S& c) {

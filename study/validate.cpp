@@ -110,6 +110,8 @@ void validate(const proofs::ProofConfig& c, const std::string& path) {
   at_least(c.samples, 1, path + ".samples");
   at_least(c.max_iterations, 1, path + ".max_iterations");
   positive(c.tolerance, path + ".tolerance");
+  positive(c.orthant_margin, path + ".orthant_margin");
+  positive(c.identity_tolerance, path + ".identity_tolerance");
 }
 
 }  // namespace

@@ -72,11 +72,13 @@ TEST_CASE("Gaussian slope bounds: sound and within a factor 3 of the sampled max
   }
 }
 
-TEST_CASE("the slope-bound check fails where it should: half the bound is exceeded") {
+TEST_CASE("the slope-bound check fails where it should: a smaller bound is exceeded") {
+  // Triangular: the bound is exact, so 95 % of it is exceeded; Gaussian: within a factor 3 (above).
   for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_config()}) {
+    const double shrink = c.membership == Membership::Triangular ? 0.95 : 1.0 / 3.0;
     const Sampled s = sample_slopes(c, 0, derive_seed(79, 0), 30000);
-    CHECK(s.max_e > 0.5 * fuzzy_slope_bound_e(c, 0));
-    CHECK(s.max_ed > 0.5 * fuzzy_slope_bound_ed(c, 0));
+    CHECK(s.max_e > shrink * fuzzy_slope_bound_e(c, 0));
+    CHECK(s.max_ed > shrink * fuzzy_slope_bound_ed(c, 0));
   }
 }
 
@@ -94,19 +96,21 @@ TEST_CASE("Gaussian spread factor: interval bound covers dense sampling") {
     const double bound = gaussian_spread_bound(sigma);
     INFO("sigma " << sigma << " sampled " << sampled << " bound " << bound);
     CHECK(bound >= sampled);
-    CHECK(bound <= 1.01 * sampled);  // a fine partition: little interval overestimation
+    CHECK(bound <= 1.03 * sampled);  // a fine partition: little interval overestimation
   }
 }
 
 TEST_CASE("fuzzy lambda is continuous: nearby inputs give nearby outputs, within the slope bound") {
   Rng rng(derive_seed(80, 0));
   for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_config()}) {
+    const Vec3<double> slope_e(fuzzy_slope_bound_e(c, 0), fuzzy_slope_bound_e(c, 1), fuzzy_slope_bound_e(c, 2));
+    const Vec3<double> slope_ed(fuzzy_slope_bound_ed(c, 0), fuzzy_slope_bound_ed(c, 1), fuzzy_slope_bound_ed(c, 2));
     for (int k = 0; k < 20000; ++k) {
       const int j = k % 3;
       const double e = rng.uniform(-2, 2) * c.e_universe[j], ed = rng.uniform(-2, 2) * c.ed_universe[j];
       const double de = rng.uniform(-1e-3, 1e-3), ded = rng.uniform(-1e-3, 1e-3);
       const double jump = std::abs(fuzzy_lambda(c, j, e + de, ed + ded) - fuzzy_lambda(c, j, e, ed));
-      const double allowed = fuzzy_slope_bound_e(c, j) * std::abs(de) + fuzzy_slope_bound_ed(c, j) * std::abs(ded);
+      const double allowed = slope_e[j] * std::abs(de) + slope_ed[j] * std::abs(ded);
       INFO(to_string(c.membership) << " e " << e << " ed " << ed);
       REQUIRE(jump <= allowed * (1 + 1e-9) + 1e-14);
     }

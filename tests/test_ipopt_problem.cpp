@@ -36,7 +36,7 @@ TEST_CASE("a constrained quadratic reaches its known optimum") {
   CHECK(r.x[0] == Approx(0.5).margin(1e-6));
   CHECK(r.x[1] == Approx(1.5).margin(1e-6));
   CHECK(r.objective == Approx(0.5).margin(1e-8));
-  CHECK(r.violation <= 1e-8);
+  CHECK(r.violation <= 1e-7);  // Ipopt relaxes bounds by bound_relax_factor (1e-8 relative)
   CHECK(r.evaluations > 0);
   CHECK(r.iterations > 0);
 }
@@ -76,8 +76,8 @@ TEST_CASE("multi-start reports every start and picks the best local optimum") {
   double best_seen = -1e9;
   for (const auto& r : m.runs) best_seen = std::max(best_seen, r.objective);
   CHECK(m.runs[m.best].objective == best_seen);
-  // The global maximiser: 3x = π/2 + 2π·k near x = 2.618, value ≈ 1 + 0.26.
-  CHECK(m.runs[m.best].x[0] == Approx((M_PI / 2 + 2 * M_PI) / 3).margin(0.01));
+  // The global maximiser: 3 cos(3x) + 0.1 = 0 with 3x just past 5π/2.
+  CHECK(m.runs[m.best].x[0] == Approx((2.5 * M_PI + std::asin(1.0 / 30.0)) / 3).margin(1e-5));
   // Deterministic: the same seed gives the same runs.
   const MultiStartResult again = multi_start(p, 12, 5, SolverOptions{});
   for (std::size_t k = 0; k < m.runs.size(); ++k) CHECK(again.runs[k].x == m.runs[k].x);
@@ -113,5 +113,6 @@ TEST_CASE("Ipopt's derivative checker accepts AutoDiff derivatives and catches w
     return true;
   };
   const SolveResult caught = solve(bad, {0.3, -0.7}, o);
+  INFO(caught.derivative_report);
   CHECK(caught.derivative_errors >= 1);
 }

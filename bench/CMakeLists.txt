@@ -1,0 +1,3 @@
+# Google Benchmark targets (performance is measured here, never in timed unit tests).
+add_executable(bench_simulation bench_simulation.cpp)
+target_link_libraries(bench_simulation PRIVATE afsmc_sim benchmark::benchmark)

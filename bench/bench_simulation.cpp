@@ -1,0 +1,122 @@
+// Simulation throughput: simulated seconds per wall second of the constant scenario (Section 4, 5 s,
+// 1 kHz sampled-data, default AFSMC on the lagrangian plant), and CVODE against fixed-step RK4 at equal
+// accuracy. Each benchmark reports its accuracy as a counter: max over the 5001 samples of |Δq|, |Δq̇|
+// against a converged reference of the same mode (RK4 at h = 2 µs; its own error is ~1e-11, the
+// floor of max_err), plus the right-hand-side evaluations and steps of one run.
+//   build-X/bin/bench_simulation --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/controller_config.hpp"
+#include "simulation/run_scenario.hpp"
+
+using namespace afsmc;
+using namespace afsmc::sim;
+
+namespace {
+
+const model::Model<double> kPlant(model::Variant::Lagrangian, model::Parameters<double>{});
+
+ClosedLoop constant_loop(double rtol, double atol, Mode mode = Mode::SampledData) {
+  IntegratorConfig ic;  // defaults: sampled-data, Ts = 1 ms, rtol 1e-8, atol 1e-10
+  ic.rtol = rtol;
+  ic.atol = atol;
+  ic.mode = mode;
+  return make_closed_loop(kPlant, control::ControllerConfig{}, Scenario{}, ic);
+}
+
+// Converged references, one per mode (they are different closed loops: held vs continuous torque).
+const SimulationResult& reference(Mode mode) {
+  static const auto make = [](Mode m) {
+    ClosedLoop loop = constant_loop(1e-8, 1e-10, m);
+    loop.method = Method::Rk4;
+    loop.rk4_step = 2e-6;
+    return simulate_closed_loop(loop);
+  };
+  static const SimulationResult sampled = make(Mode::SampledData);
+  static const SimulationResult continuous = make(Mode::Continuous);
+  return mode == Mode::SampledData ? sampled : continuous;
+}
+
+double max_error(const SimulationResult& r) {
+  const SimulationResult& ref = reference(r.torque_held ? Mode::SampledData : Mode::Continuous);
+  if (!r.ok() || r.series.size() != ref.series.size()) return -1.0;
+  double worst = 0.0;
+  for (std::size_t k = 0; k < r.series.size(); ++k) {
+    worst = std::max({worst, (r.series[k].q - ref.series[k].q).cwiseAbs().maxCoeff(),
+                      (r.series[k].qd - ref.series[k].qd).cwiseAbs().maxCoeff()});
+  }
+  return worst;
+}
+
+void report(benchmark::State& state, const ClosedLoop& loop, const SimulationResult& last) {
+  // A rate counter divides by the CPU time: simulated seconds per second of one core.
+  state.counters["sim_s_per_cpu_s"] = benchmark::Counter(loop.duration * static_cast<double>(state.iterations()),
+                                                         benchmark::Counter::kIsRate);
+  state.counters["max_err"] = max_error(last);
+  state.counters["rhs_evals"] = static_cast<double>(last.stats.rhs_evals);
+  state.counters["steps"] = static_cast<double>(last.stats.steps);
+}
+
+// CVODE at rtol = 10^-arg (atol = rtol/100); arg 8 is the default configuration.
+void BM_ConstantScenarioCvode(benchmark::State& state) {
+  const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  const ClosedLoop loop = constant_loop(rtol, rtol * 1e-2);
+  SimulationResult last;
+  for (auto _ : state) {
+    last = simulate_closed_loop(loop);
+    benchmark::DoNotOptimize(last.series.data());
+  }
+  if (!last.ok()) state.SkipWithError(last.message.c_str());
+  report(state, loop, last);
+}
+BENCHMARK(BM_ConstantScenarioCvode)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// Fixed-step RK4 with `arg` steps per 1 ms sample (h = Ts / arg); the same sampled-data loop.
+void BM_ConstantScenarioRk4(benchmark::State& state) {
+  ClosedLoop loop = constant_loop(1e-8, 1e-10);
+  loop.method = Method::Rk4;
+  loop.rk4_step = loop.integrator.sample_time / static_cast<double>(state.range(0));
+  SimulationResult last;
+  for (auto _ : state) {
+    last = simulate_closed_loop(loop);
+    benchmark::DoNotOptimize(last.series.data());
+  }
+  if (!last.ok()) state.SkipWithError(last.message.c_str());
+  report(state, loop, last);
+}
+BENCHMARK(BM_ConstantScenarioRk4)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
+
+// Continuous mode (controller inside the right-hand side): CVODE integrates 5 s without restarts.
+void BM_ConstantScenarioCvodeContinuous(benchmark::State& state) {
+  const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  const ClosedLoop loop = constant_loop(rtol, rtol * 1e-2, Mode::Continuous);
+  SimulationResult last;
+  for (auto _ : state) {
+    last = simulate_closed_loop(loop);
+    benchmark::DoNotOptimize(last.series.data());
+  }
+  if (!last.ok()) state.SkipWithError(last.message.c_str());
+  report(state, loop, last);
+}
+BENCHMARK(BM_ConstantScenarioCvodeContinuous)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void BM_ConstantScenarioRk4Continuous(benchmark::State& state) {
+  ClosedLoop loop = constant_loop(1e-8, 1e-10, Mode::Continuous);
+  loop.method = Method::Rk4;
+  loop.rk4_step = loop.integrator.sample_time / static_cast<double>(state.range(0));
+  SimulationResult last;
+  for (auto _ : state) {
+    last = simulate_closed_loop(loop);
+    benchmark::DoNotOptimize(last.series.data());
+  }
+  if (!last.ok()) state.SkipWithError(last.message.c_str());
+  report(state, loop, last);
+}
+BENCHMARK(BM_ConstantScenarioRk4Continuous)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

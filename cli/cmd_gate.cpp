@@ -1,0 +1,75 @@
+// afsmc gate: the CI gate. Runs every check on a study, judges the evidence (and the metrics against a
+// baseline), writes JUnit XML and a Markdown summary. Exit 0 pass, 1 fail, 2 bad input.
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/command.hpp"
+#include "common/errors.hpp"
+#include "reports/baseline.hpp"
+#include "reports/collect.hpp"
+#include "reports/gate.hpp"
+#include "study/load.hpp"
+
+namespace afsmc::cli {
+namespace {
+
+struct GateCliOptions {
+  std::string config, baseline, junit, summary;
+  bool allow_inconclusive = false;
+  bool quick = false;
+};
+
+void write_file(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << content;
+  out.close();
+  if (!out) throw IoError("cannot write '" + path + "'");
+}
+
+int run_gate(const GateCliOptions& o) {
+  // Bad input first, before minutes of computing: the configuration and the baseline.
+  const study::Study s = study::load_study_or_default(o.config);
+  std::optional<reports::Baseline> baseline;
+  if (!o.baseline.empty()) baseline = reports::load_baseline(o.baseline);
+
+  reports::CollectOptions collect;
+  collect.quick = o.quick;
+  collect.config_source = o.config.empty() ? "built-in default" : o.config;
+  collect.progress = &std::cerr;
+  const reports::Collected c = reports::collect(s, collect);
+
+  reports::GateOptions go;
+  go.allow_inconclusive = o.allow_inconclusive;
+  go.baseline = baseline ? &*baseline : nullptr;
+  const reports::GateOutcome g = reports::judge_gate(c.results, go);
+  if (!o.junit.empty()) write_file(o.junit, reports::junit_xml(g, c.results));
+  if (!o.summary.empty()) write_file(o.summary, reports::gate_summary_markdown(g, c.results));
+
+  for (const auto& k : g.cases)
+    if (k.verdict != Verdict::Pass)
+      std::cout << to_string(k.verdict) << "  " << k.suite << " / " << k.name << ": " << k.figure << "\n";
+  std::cout << "afsmc gate: " << (g.pass() ? "PASS" : "FAIL") << " (" << g.cases.size() << " cases: " << g.passed
+            << " pass, " << g.failed << " fail, " << g.inconclusive << " inconclusive"
+            << (g.inconclusive && o.allow_inconclusive ? " allowed" : "") << "; " << c.timings.total() << " s)\n";
+  return g.exit_code();
+}
+
+}  // namespace
+
+void add_gate_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<GateCliOptions>();
+  auto* sub = app.add_subcommand(
+      "gate", "CI gate: exit 0 when every check passes (and no metric regressed against --baseline), 1 otherwise");
+  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+  sub->add_option("--baseline", opts->baseline, "baseline JSON from `afsmc baseline`: fail on a metric regression");
+  sub->add_option("--junit", opts->junit, "write JUnit XML here (one test case per check group)");
+  sub->add_option("--summary", opts->summary, "write a Markdown summary here (for a pull-request comment)");
+  sub->add_flag("--allow-inconclusive", opts->allow_inconclusive, "INCONCLUSIVE checks do not fail the gate");
+  sub->add_flag("--quick", opts->quick, "fewer Ipopt starts, samples, property cases and Monte Carlo runs");
+  sub->callback([opts, &action] { action = [opts] { return run_gate(*opts); }; });
+}
+
+}  // namespace afsmc::cli

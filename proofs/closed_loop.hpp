@@ -1,0 +1,86 @@
+#pragma once
+// The closed loop at one point of the region, on any scalar (double for re-evaluation and sampling,
+// AutoDiff for Ipopt): the controller's torque from its NOMINAL model, the PLANT's acceleration, and
+// V = ½ sᵀ M s with its derivative along the motion computed two ways:
+//   - Vdot: by dual numbers, V(q + εq̇, e + εė, ė + εë) — no use of eqs. (6)-(8) or of a formula for ṡ;
+//   - the paper's algebra (paper_terms.hpp), which the obligations compare against it.
+// λ̇ depends on ë, hence on the control itself: it is computed with the ë the control produces.
+#include "common/dual.hpp"
+#include "control/compute_control.hpp"
+#include "control/switching.hpp"
+#include "proofs/region_point.hpp"
+
+namespace afsmc::proofs {
+
+// What is being proved: the plant, the controller (with its own nominal model), the region, the settings.
+struct ProofSystem {
+  model::Model<double> plant;
+  control::ControllerConfig controller;
+  Region region;
+  ProofConfig config;
+};
+
+template <class T> struct ClosedLoop {
+  bool ok = false;  // the plant accepted M(q) for forward dynamics (finite, regular, positive definite)
+  RegionPoint<T> x;
+  control::ControlOutput<T> u;  // τ, e, ė, s, λ from the controller
+  Mat3<T> M, Mdot;              // the plant's M(q) and Ṁ(q, q̇)
+  Vec3<T> sw;                   // sw(s_i) of the switching term, without K
+  Vec3<T> qdd, edd;             // plant q̈; ë = q̈_d − q̈
+  Vec3<T> lambda_rate;          // λ̇ (fuzzy_lambda_rate with this ë; 0 for constant λ)
+  Vec3<T> sdot;                 // ë + λ̇∘e + λ∘ė: the formula of eq. (7)
+  Vec3<T> sdot_true;            // d/dt s along the motion (dual numbers)
+  T V{0.0}, Vdot{0.0};          // V = ½ sᵀ M s and d/dt V along the motion (dual numbers)
+};
+
+template <class T> ClosedLoop<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) {
+  using D = Dual<T>;
+  ClosedLoop<T> c;
+  c.x = x;
+  const control::ControllerConfig& cfg = sys.controller;
+  const model::Model<T> plant = deviated_plant(sys.plant, x.dev);
+  const model::Model<T> nominal = control::nominal_model(cfg).template cast<T>();
+  control::Reference<T> ref;
+  ref.q = x.q + x.e;
+  ref.qd = x.qd + x.ed;
+  ref.qdd = x.qdd_des;
+  c.u = control::compute_control(cfg, nominal, x.q, x.qd, ref);
+  for (int i = 0; i < 3; ++i) c.sw[i] = control::switching_function(cfg.switching.kind, c.u.s[i], cfg.switching.phi[i]);
+
+  const model::Acceleration<T> a = plant.forward_dynamics(x.q, x.qd, c.u.tau, x.fext);  // eq. (1)
+  c.ok = a.ok();
+  if (!c.ok) return c;
+  c.qdd = a.qdd;
+  c.edd = x.qdd_des - c.qdd;
+  c.M = plant.M(x.q);
+  c.Mdot = plant.Mdot(x.q, x.qd);
+  // V along the motion: q moves with q̇, e with ė, ė with ë.
+  const Vec3<D> qD = make_dual(x.q, x.qd), eD = make_dual(x.e, x.ed), edD = make_dual(x.ed, c.edd);
+  const Vec3<D> lD = control::controller_lambda(cfg, eD, edD);
+  Vec3<D> sD;
+  for (int i = 0; i < 3; ++i) sD[i] = edD[i] + lD[i] * eD[i];
+  const Mat3<D> MD = plant.template cast<D>().M(qD);
+  D V(0.0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) V += D(0.5) * sD[i] * MD(i, j) * sD[j];  // eq. (5)
+  c.V = V.v;
+  c.Vdot = V.d;
+  c.sdot_true = dual_part(sD);
+
+  // λ̇ for the paper's algebra. In double (re-evaluation, sampled identities) from the controller's
+  // fuzzy_lambda_rate, a separate code path; on other scalars (the optimiser's) from the dual part above,
+  // which is the same derivative and saves a third evaluation of the fuzzy system.
+  if (cfg.kind != control::ControllerKind::Afsmc) {
+    c.lambda_rate = Vec3<T>::Constant(T(0.0));
+  } else if (!sys.config.lambda_rate_with_control) {
+    c.lambda_rate = control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, Vec3<T>(Vec3<T>::Constant(T(0.0))));
+  } else if constexpr (std::is_same_v<T, double>) {
+    c.lambda_rate = control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, c.edd);
+  } else {
+    c.lambda_rate = dual_part(lD);
+  }
+  c.sdot = c.edd + c.lambda_rate.cwiseProduct(x.e) + c.u.lambda.cwiseProduct(x.ed);  // eq. (7)
+  return c;
+}
+
+}  // namespace afsmc::proofs

@@ -1,0 +1,59 @@
+// O5: eq. (5), V = ½ sᵀ M s, is a Lyapunov candidate over the region: M(q) symmetric and positive
+// definite, with m_min ≤ λ_min(M) and sup ‖M‖ finite, so that ½ m_min ‖s‖² ≤ V ≤ ½ sup‖M‖ ‖s‖².
+#include <cmath>
+
+#include "proofs/objectives.hpp"
+#include "proofs/obligations.hpp"
+
+namespace afsmc::proofs {
+
+O5Result prove_o5(const ProofSystem& sys, const SearchSettings& search) {
+  O5Result r;
+  const std::string region = describe_region(sys.region) + "; plant " + model::to_string(sys.plant.variant());
+
+  const SearchOutcome norm =
+      worst_case_search(sys, spectral_norm_objective(sys, "sup ||M||", false, PlantMass{}), search);
+  const SearchOutcome asym =
+      worst_case_search(sys, spectral_norm_objective(sys, "sup ||M - M^T||", false, PlantMassAsymmetry{}), search);
+  const SearchOutcome eig = worst_case_search(sys, mass_min_eigenvalue_objective(sys), search);
+  r.mu = norm.best();  // the larger of Ipopt's and the sampling's (NaN when neither found a point)
+  r.mu_reliable = search_reliable(norm) && std::isfinite(r.mu);
+
+  Evidence sym;
+  sym.id = "O5.symmetric";
+  sym.equation = "eq. (5)";
+  sym.claim = "M(q) = M(q)^T over the region (needed for dV/dt = s^T M sdot + 1/2 s^T Mdot s)";
+  sym.region = region;
+  sym.seed = search.seed;
+  // Judged relative to sup ||M||: rounding in a symmetric M gives exactly 0 here.
+  fill_from_search(sym, asym, 1e-12 * (std::isfinite(r.mu) ? r.mu : 1.0),
+                   "sup ||M - M^T||_2 (spectral norm: max u^T (M - M^T) v over unit u, v; re-evaluated by SVD)");
+  record_search(sym, norm, "sup ||M||_2", "mu.");
+  sym.figures["sup_norm_M"] = r.mu;
+  sym.figures["relative_asymmetry"] = sym.worst / r.mu;
+  r.evidence.push_back(sym);
+
+  Evidence pd;
+  pd.id = "O5.positive_definite";
+  pd.equation = "eq. (5)";
+  pd.claim = "M(q) positive definite over the region: m_min = min lambda_min((M + M^T)/2) > 0, sup ||M|| finite";
+  pd.region = region;
+  pd.seed = search.seed;
+  fill_from_search(pd, eig, 0.0,
+                   "min lambda_min((M + M^T)/2) (min u^T M u over unit u; re-evaluated by eigen-decomposition)");
+  record_search(pd, norm, "sup ||M||_2", "mu.");
+  pd.figures["m_min"] = pd.worst;
+  pd.figures["sup_norm_M"] = r.mu;
+  // A zero least eigenvalue is not positive definite: the judge fails only below 0, so check 0 itself.
+  if (pd.verdict != Verdict::Fail && std::isfinite(pd.worst) && pd.worst <= 0.0) pd.verdict = Verdict::Fail;
+  if (!std::isfinite(r.mu)) pd.verdict = combine(pd.verdict, Verdict::Inconclusive);
+  else if (!r.mu_reliable) pd.verdict = combine(pd.verdict, Verdict::Inconclusive);
+  if (pd.verdict != Verdict::Fail && std::isfinite(r.mu)) {
+    pd.notes.push_back("V bounds over the region: 1/2 m_min ||s||^2 <= V <= 1/2 sup||M|| ||s||^2 with m_min = " +
+                       std::to_string(pd.worst) + ", sup||M|| = " + std::to_string(r.mu));
+  }
+  r.evidence.push_back(pd);
+  return r;
+}
+
+}  // namespace afsmc::proofs

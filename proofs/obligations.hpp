@@ -1,0 +1,50 @@
+#pragma once
+// The proof obligations O5-O10 of the paper's stability argument (eqs. 5-10), each returning evidence.
+// prove.hpp runs them in order and shares the constants between them.
+#include <vector>
+
+#include "common/evidence.hpp"
+#include "proofs/paper_terms.hpp"
+#include "proofs/search.hpp"
+
+namespace afsmc::proofs {
+
+// O5: V = ½ sᵀMs is a Lyapunov candidate over the region: M symmetric ("O5.symmetric") and positive
+// definite with finite bounds m_min ≤ λ_min, sup ‖M‖ ("O5.positive_definite"). Also returns sup ‖M‖ (μ).
+struct O5Result {
+  std::vector<Evidence> evidence;
+  double mu = 0.0;        // sup ‖M‖₂ over the region (the worse of Ipopt and sampling)
+  bool mu_reliable = false;
+};
+O5Result prove_o5(const ProofSystem& sys, const SearchSettings& search);
+
+// O6, O7: eqs. (6), (7) against the true V̇ and ṡ along the closed loop (sampled identities).
+std::vector<Evidence> prove_o6_o7(const ProofSystem& sys);
+
+// O8: identity (8) for the law under test with the exact nominal model and no disturbance
+// ("O8.nominal"), then with the region's disturbance and model mismatch ("O8.perturbed").
+std::vector<Evidence> prove_o8(const ProofSystem& sys);
+
+// O9: the constants of eq. (9) and whether V̇ ≤ RHS(9) holds ("O9.bound").
+struct O9Result {
+  std::vector<Evidence> evidence;
+  Constants constants;
+  bool reliable = false;  // every search converged
+};
+O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double mu, bool mu_reliable);
+
+// O10: the gain condition (10): soundness, adequacy, decrease, and the gain scale it needs.
+std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& search, const Constants& k,
+                                bool constants_reliable);
+
+// Fills verdict, worst, counterexample, solver runs, statuses and the Ipopt-versus-sampling figures of
+// `e` from a search. A violation (worst beyond `tolerance` in the bad direction: above for maximised
+// objectives, below for minimised ones) is a FAIL; otherwise INCONCLUSIVE unless every Ipopt start
+// converged and every sampled point could be evaluated; otherwise PASS.
+void fill_from_search(Evidence& e, const SearchOutcome& o, double tolerance, const std::string& worst_label);
+// Adds the figures (names prefixed), statuses and notes of an auxiliary search, without a verdict.
+void record_search(Evidence& e, const SearchOutcome& o, const std::string& label, const std::string& prefix);
+// Every start converged, every sampled point was evaluated, something was found.
+bool search_reliable(const SearchOutcome& o);
+
+}  // namespace afsmc::proofs

@@ -1,0 +1,78 @@
+#pragma once
+// The terms of the paper's stability argument, eqs. (6)-(10), evaluated at a closed-loop point, on any
+// scalar. Each is written as printed where the print is a formula, and in its correct form beside it.
+#include "proofs/closed_loop.hpp"
+
+namespace afsmc::proofs {
+
+// The constants of eq. (9): β1 ≥ ‖Ṁ‖, β2 ≥ ‖λ̇‖ and μ ≥ ‖M‖ over the region (spectral norms).
+struct Constants {
+  double beta1 = 0.0;
+  double beta2 = 0.0;
+  double mu = 0.0;
+};
+
+template <class T> T dot3(const Vec3<T>& a, const Vec3<T>& b) { return T(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]); }
+template <class T> T quad3(const Vec3<T>& a, const Mat3<T>& m, const Vec3<T>& b) {
+  return dot3(a, control::mat_vec(m, b));
+}
+// ‖v‖ kept differentiable at v = 0 for the optimiser (the offset 1e-24 is far below any reported digit);
+// the double re-evaluation uses the plain norm.
+template <class T> T norm3(const Vec3<T>& v) {
+  using std::sqrt;
+  if constexpr (std::is_same_v<T, double>) return std::sqrt(dot3(v, v));
+  else return T(sqrt(T(dot3(v, v) + 1e-24)));
+}
+
+// Σ K_i s_i sw(s_i): the paper's Σ K_i |s_i| (eq. 8) for sign; for sat/tanh the same term with sw in place
+// of sign, which is what the law actually supplies.
+template <class T> T switching_power(const ProofSystem& sys, const ClosedLoop<T>& c) {
+  T p(0.0);
+  for (int i = 0; i < 3; ++i) p += T(sys.controller.switching.K[i] * c.u.s[i] * c.sw[i]);
+  return p;
+}
+
+// eq. (6) as printed: V̇ = sᵀṀs + ½ sᵀṀs.
+template <class T> T vdot_eq6_printed(const ClosedLoop<T>& c) { return T(1.5 * quad3(c.u.s, c.Mdot, c.u.s)); }
+// eq. (6) corrected (symmetric M): V̇ = sᵀMṡ + ½ sᵀṀs, with ṡ from eq. (7).
+template <class T> T vdot_eq6_correct(const ClosedLoop<T>& c) {
+  return T(quad3(c.u.s, c.M, c.sdot) + 0.5 * quad3(c.u.s, c.Mdot, c.u.s));
+}
+// eq. (7) as printed, "Ṁs = M(ë + λ̇e + λė)": the residual Ṁs − M(ë + λ̇e + λė).
+template <class T> Vec3<T> eq7_printed_residual(const ClosedLoop<T>& c) {
+  return control::mat_vec(c.Mdot, c.u.s) - control::mat_vec(c.M, c.sdot);
+}
+// eq. (7) corrected, "Mṡ = M(ë + λ̇e + λė)": the residual M(ṡ_true − (ë + λ̇e + λė)).
+template <class T> Vec3<T> eq7_correct_residual(const ClosedLoop<T>& c) {
+  return control::mat_vec(c.M, Vec3<T>(c.sdot_true - c.sdot));
+}
+// sᵀ λ̇ M e as printed in eq. (8) (λ̇ diagonal).
+template <class T> T lambda_rate_term(const ClosedLoop<T>& c) {
+  return dot3(Vec3<T>(c.u.s.cwiseProduct(c.lambda_rate)), control::mat_vec(c.M, c.u.e));
+}
+// eq. (8): V̇ = −Σ K_i s_i sw(s_i) + sᵀλ̇Me + ½ sᵀṀs.
+template <class T> T vdot_eq8(const ProofSystem& sys, const ClosedLoop<T>& c) {
+  return T(-switching_power(sys, c) + lambda_rate_term(c) + 0.5 * quad3(c.u.s, c.Mdot, c.u.s));
+}
+// What τ lacks relative to the law that makes eq. (8) exact ON THE PLANT:
+// w = M_p(q̈_d + λė) + h_p + F_p + G_p + K sw(s) − τ. Zero for the derived law with the exact model; with
+// model mismatch it is the mismatch term; for the printed law it contains 2 M λ ė. With it,
+// V̇ = eq. (8) + sᵀw + sᵀf_ext (symmetric M).
+template <class T> Vec3<T> law_residual(const ProofSystem& sys, const ClosedLoop<T>& c) {
+  const model::Model<T> plant = deviated_plant(sys.plant, c.x.dev);
+  Vec3<T> ideal = control::mat_vec(c.M, Vec3<T>(c.x.qdd_des + c.u.lambda.cwiseProduct(c.x.ed))) +
+                  plant.h(c.x.q, c.x.qd) + plant.F(c.x.qd) + plant.G(c.x.q);
+  for (int i = 0; i < 3; ++i) ideal[i] += T(sys.controller.switching.K[i] * c.sw[i]);
+  return ideal - c.u.tau;
+}
+// eq. (10): the right-hand side β2 μ ‖s‖‖e‖ + ½ β1 ‖s‖²; the left-hand side is switching_power.
+template <class T> T rhs_eq10(const Constants& k, const ClosedLoop<T>& c) {
+  const T ns = norm3(c.u.s);
+  return T(k.beta2 * k.mu * ns * norm3(c.u.e) + 0.5 * k.beta1 * ns * ns);
+}
+// eq. (9): V̇ ≤ −Σ K_i s_i sw(s_i) + β2 μ ‖s‖‖e‖ + ½ β1 ‖s‖².
+template <class T> T rhs_eq9(const ProofSystem& sys, const Constants& k, const ClosedLoop<T>& c) {
+  return T(-switching_power(sys, c) + rhs_eq10(k, c));
+}
+
+}  // namespace afsmc::proofs

@@ -1,0 +1,262 @@
+#include "proofs/search.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace afsmc::proofs {
+
+namespace {
+
+bool uses_bands(const ProofSystem& sys) { return sys.controller.switching.kind != control::Switching::Sign; }
+
+const char* band_name(Band b) {
+  switch (b) {
+    case Band::Any: return "";
+    case Band::Inner: return "in";
+    case Band::Outer: return "out";
+  }
+  return "";
+}
+
+// The feasible set of one problem: the cell's bounds on s, then the objective's own.
+void problem_constraint_bounds(const ProofSystem& sys, const Objective& o, const Cell* cell, std::vector<double>& lo,
+                               std::vector<double>& hi) {
+  lo.clear();
+  hi.clear();
+  if (o.per_cell) {
+    std::array<double, 3> l{}, h{};
+    cell_bounds(sys, *cell, l, h);
+    for (int i = 0; i < 3; ++i) {
+      lo.push_back(l[i]);
+      hi.push_back(h[i]);
+    }
+  }
+  lo.insert(lo.end(), o.g_lo.begin(), o.g_lo.end());
+  hi.insert(hi.end(), o.g_hi.begin(), o.g_hi.end());
+}
+
+// Own constraints hold in double (relative slack for the optimiser's bound relaxation).
+bool own_constraints_hold(const Objective& o, const std::vector<double>& g, std::size_t offset) {
+  for (int j = 0; j < o.own_constraints(); ++j) {
+    const double v = g[offset + j];
+    const double slack = 1e-7 * std::max(1.0, std::abs(v));
+    if (!std::isfinite(v) || v < o.g_lo[j] - slack || v > o.g_hi[j] + slack) return false;
+  }
+  return true;
+}
+
+bool better(bool maximize, double a, double b) { return maximize ? a > b : a < b; }
+
+}  // namespace
+
+std::vector<Cell> search_cells(const ProofSystem& sys) {
+  std::vector<Cell> cells;
+  const bool bands = uses_bands(sys);
+  for (int orth = 0; orth < 8; ++orth) {
+    Cell base;
+    for (int i = 0; i < 3; ++i) base.sign[i] = (orth >> i) & 1 ? -1 : 1;
+    if (!bands) {
+      cells.push_back(base);
+      continue;
+    }
+    for (int pat = 0; pat < 8; ++pat) {
+      if (pat == 0 && sys.region.outside_boundary_layer) continue;  // every |s_i| inside: not checked
+      Cell c = base;
+      for (int i = 0; i < 3; ++i) c.band[i] = (pat >> i) & 1 ? Band::Outer : Band::Inner;
+      cells.push_back(c);
+    }
+  }
+  return cells;
+}
+
+std::string to_string(const Cell& c) {
+  std::string s = "s signs ";
+  for (int i = 0; i < 3; ++i) s += c.sign[i] > 0 ? '+' : '-';
+  if (c.band[0] != Band::Any) {
+    s += " bands";
+    for (int i = 0; i < 3; ++i) s += std::string(" ") + band_name(c.band[i]);
+  }
+  return s;
+}
+
+void cell_bounds(const ProofSystem& sys, const Cell& c, std::array<double, 3>& lo, std::array<double, 3>& hi) {
+  const double delta = sys.config.orthant_margin;
+  const double inf = 1e19;  // Ipopt's infinity
+  for (int i = 0; i < 3; ++i) {
+    const double phi = sys.controller.switching.phi[i];
+    double a = delta, b = inf;  // bounds of σ_i s_i
+    if (c.band[i] == Band::Inner) b = std::max(phi, delta);
+    if (c.band[i] == Band::Outer) a = std::max(phi, delta);
+    if (c.sign[i] > 0) {
+      lo[i] = a;
+      hi[i] = b;
+    } else {
+      lo[i] = -b;
+      hi[i] = -a;
+    }
+  }
+}
+
+bool in_search_domain(const ProofSystem& sys, const Vec3<double>& s, double slack) {
+  const double delta = sys.config.orthant_margin;
+  bool outside = false;
+  for (int i = 0; i < 3; ++i) {
+    if (!(std::abs(s[i]) >= delta - slack)) return false;
+    if (std::abs(s[i]) >= sys.controller.switching.phi[i] - slack) outside = true;
+  }
+  if (uses_bands(sys) && sys.region.outside_boundary_layer) return outside;
+  return true;
+}
+
+std::string describe_domain(const ProofSystem& sys) {
+  std::ostringstream o;
+  o << "every |s_i| >= " << sys.config.orthant_margin;
+  if (uses_bands(sys) && sys.region.outside_boundary_layer) {
+    o << ", outside the boundary layer (|s_i| >= phi_i for some i, phi = [" << sys.controller.switching.phi[0] << ", "
+      << sys.controller.switching.phi[1] << ", " << sys.controller.switching.phi[2] << "])";
+  }
+  return o.str();
+}
+
+std::vector<double> draw_in_cell(const ProofSystem& sys, const Cell& c, Rng& rng) {
+  std::vector<double> lo, hi;
+  region_bounds(sys.region, lo, hi);
+  std::vector<double> x(kRegionVariables);
+  for (int k = 0; k < kRegionVariables; ++k) x[k] = rng.uniform(lo[k], hi[k]);
+  std::array<double, 3> slo{}, shi{};
+  cell_bounds(sys, c, slo, shi);
+  const auto& r = sys.region;
+  for (int i = 0; i < 3; ++i) {
+    // s_i(e_i, ė_i) with the other joints' values irrelevant (λ_i depends on e_i, ė_i only).
+    auto s_of = [&](double e, double ed) {
+      RegionPoint<double> p = unpack_point(x);
+      p.e[i] = e;
+      p.ed[i] = ed;
+      return sliding_variable(sys, p)[i];
+    };
+    for (int attempt = 0; attempt < 64; ++attempt) {
+      const double e = rng.uniform(-r.e_max[i], r.e_max[i]);
+      const double reach = r.ed_max[i] + 20.0 * r.e_max[i];
+      const double target = rng.uniform(std::max(slo[i], -reach), std::min(shi[i], reach));
+      double a = -r.ed_max[i], b = r.ed_max[i];
+      double fa = s_of(e, a) - target, fb = s_of(e, b) - target;
+      if (!(fa <= 0 && fb >= 0) && !(fa >= 0 && fb <= 0)) continue;
+      for (int it = 0; it < 80; ++it) {
+        const double m = 0.5 * (a + b);
+        const double fm = s_of(e, m) - target;
+        if ((fm <= 0) == (fa <= 0)) {
+          a = m;
+          fa = fm;
+        } else {
+          b = m;
+        }
+      }
+      const double ed = 0.5 * (a + b);
+      const double s = s_of(e, ed);
+      if (s >= slo[i] && s <= shi[i]) {
+        x[6 + i] = e;
+        x[9 + i] = ed;
+        break;
+      }
+    }
+  }
+  return x;
+}
+
+bool SearchOutcome::best_from_ipopt() const {
+  if (!ipopt_found()) return false;
+  if (!sampling_found()) return true;
+  return !better(maximize, sampling_best, ipopt_best);
+}
+double SearchOutcome::best() const {
+  if (!found()) return std::numeric_limits<double>::quiet_NaN();
+  return best_from_ipopt() ? ipopt_best : sampling_best;
+}
+const std::vector<double>& SearchOutcome::best_point() const {
+  return best_from_ipopt() ? ipopt_point : sampling_point;
+}
+std::vector<std::string> SearchOutcome::status_lines() const {
+  std::vector<std::string> lines;
+  for (const auto& [name, count] : status_counts) lines.push_back(name + ": " + std::to_string(count));
+  return lines;
+}
+
+SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, const SearchSettings& st) {
+  SearchOutcome out;
+  out.maximize = obj.sense == Sense::Maximize;
+  const std::vector<Cell> cells = obj.per_cell ? search_cells(sys) : std::vector<Cell>{Cell{}};
+  out.cells = cells.size();
+  const std::size_t offset = obj.per_cell ? 3 : 0;
+
+  SmoothProblem p;
+  region_bounds(sys.region, p.x_lower, p.x_upper);
+  p.x_lower.insert(p.x_lower.end(), obj.extra_lo.begin(), obj.extra_lo.end());
+  p.x_upper.insert(p.x_upper.end(), obj.extra_hi.begin(), obj.extra_hi.end());
+  p.sense = obj.sense;
+  p.evaluate = obj.ad;
+
+  // Starts per cell: each orthant gets `starts`, spread over its band patterns (at least one each).
+  const std::size_t per_orthant = obj.per_cell ? cells.size() / 8 : 1;
+  const int orthant_starts = std::max<int>(st.starts, static_cast<int>(per_orthant));
+
+  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+    const Cell& cell = cells[ci];
+    problem_constraint_bounds(sys, obj, obj.per_cell ? &cell : nullptr, p.g_lower, p.g_upper);
+    const std::size_t pattern = obj.per_cell ? ci % per_orthant : 0;
+    int starts_here = orthant_starts / static_cast<int>(per_orthant);
+    if (static_cast<int>(pattern) < orthant_starts % static_cast<int>(per_orthant)) ++starts_here;
+    if (st.progress) st.progress(obj.name + ": " + (obj.per_cell ? to_string(cell) : std::string("region")));
+    for (int k = 0; k < starts_here; ++k) {
+      Rng rng(derive_seed(st.seed, ci * 1000 + static_cast<std::size_t>(k)));
+      std::vector<double> x0 = obj.per_cell ? draw_in_cell(sys, cell, rng) : draw_in_cell(sys, Cell{}, rng);
+      x0.resize(p.size());
+      if (obj.extra_start) obj.extra_start(rng, x0);
+      const SolveResult r = solve(p, x0, st.solver);
+      ++out.solver_runs;
+      ++out.status_counts[to_string(r.status)];
+      out.ipopt_evaluations += r.evaluations;
+      // Re-evaluate the optimum in plain double, on the region variables, with the exact function.
+      std::vector<double> xr(r.x.begin(), r.x.begin() + kRegionVariables);
+      double f = std::numeric_limits<double>::quiet_NaN();
+      std::vector<double> g(offset + obj.own_constraints(), 0.0);
+      const bool ok = obj.exact(xr, f, g) && std::isfinite(f);
+      bool feasible = ok && own_constraints_hold(obj, g, offset);
+      if (feasible && obj.per_cell) feasible = in_search_domain(sys, Vec3<double>(g[0], g[1], g[2]), 1e-7);
+      if (!feasible) {
+        ++out.rejected_optima;
+        continue;
+      }
+      if (converged(r.status)) ++out.converged_runs;
+      if (!out.ipopt_found() || better(out.maximize, f, out.ipopt_best)) {
+        out.ipopt_best = f;
+        out.ipopt_point = xr;
+        out.ipopt_cell = obj.per_cell ? to_string(cell) : "region";
+      }
+    }
+  }
+
+  // The baseline: uniform points of the region box, as many as Ipopt evaluated.
+  out.sampling_evaluations = std::max(out.ipopt_evaluations, st.min_samples);
+  Rng rng(derive_seed(st.seed, 0xBA5E11E));
+  std::vector<double> lo, hi;
+  region_bounds(sys.region, lo, hi);
+  std::vector<double> x(kRegionVariables), g(offset + obj.own_constraints());
+  for (std::size_t n = 0; n < out.sampling_evaluations; ++n) {
+    for (int k = 0; k < kRegionVariables; ++k) x[k] = rng.uniform(lo[k], hi[k]);
+    double f = std::numeric_limits<double>::quiet_NaN();
+    if (!obj.exact(x, f, g) || !std::isfinite(f)) {
+      ++out.sampling_not_evaluable;
+      continue;
+    }
+    if (obj.per_cell && !in_search_domain(sys, Vec3<double>(g[0], g[1], g[2]))) continue;
+    if (!own_constraints_hold(obj, g, offset)) continue;
+    ++out.sampling_in_domain;
+    if (!out.sampling_found() || better(out.maximize, f, out.sampling_best)) {
+      out.sampling_best = f;
+      out.sampling_point = x;
+    }
+  }
+  return out;
+}
+
+}  // namespace afsmc::proofs

@@ -1,0 +1,132 @@
+#include "properties/fuzzy_properties.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/fuzzy_tuner.hpp"
+#include "properties/generators.hpp"
+
+namespace afsmc::properties {
+
+namespace {
+
+double output_scale(const control::FuzzyConfig& f) {
+  double m = 1.0;
+  for (double o : f.output) m = std::max(m, std::abs(o));
+  return m;
+}
+
+// A value anywhere in ±10 universes (index 0), or exactly at one of the five set centres (1..5),
+// where the triangular sets have their kinks.
+rc::Gen<double> at_or_off_centre(double universe) {
+  return rc::gen::map(rc::gen::tuple(int_in_range(0, 5, 0), symmetric(10.0 * universe)),
+                      [universe](const std::tuple<int, double>& t) {
+                        const int k = std::get<0>(t);
+                        return k == 0 ? std::get<1>(t) : control::kFuzzyCentres[static_cast<std::size_t>(k - 1)] * universe;
+                      });
+}
+
+}  // namespace
+
+rc::Gen<FuzzyCase> fuzzy_case(const control::FuzzyConfig& f) {
+  return rc::gen::exec([f] {
+    FuzzyCase x;
+    x.joint = *int_in_range(0, 2, 0);
+    const double ue = f.e_universe[x.joint], ud = f.ed_universe[x.joint];
+    x.e = *symmetric(10.0 * ue);
+    x.ed = *symmetric(10.0 * ud);
+    x.de = *symmetric(20.0 * ue);
+    x.ded = *symmetric(20.0 * ud);
+    x.edd = *symmetric(100.0 * ud);
+    return x;
+  });
+}
+
+rc::Gen<FuzzyCase> fuzzy_step_case(const control::FuzzyConfig& f) {
+  return rc::gen::exec([f] {
+    FuzzyCase x;
+    x.joint = *int_in_range(0, 2, 0);
+    const double ue = f.e_universe[x.joint], ud = f.ed_universe[x.joint];
+    x.e = *at_or_off_centre(ue);
+    x.ed = *at_or_off_centre(ud);
+    x.de = *symmetric(1e-6 * ue);
+    x.ded = *symmetric(1e-6 * ud);
+    return x;
+  });
+}
+
+Observation eval_fuzzy_weight_sum(const control::FuzzyConfig& f, const FuzzyCase& x) {
+  return above(control::fuzzy_weight_sum(f, x.joint, x.e, x.ed), 0.0, "sum of rule weights of eq. (4)");
+}
+
+Observation eval_fuzzy_lambda_range(const control::FuzzyConfig& f, const FuzzyCase& x) {
+  const double lambda = control::fuzzy_lambda(f, x.joint, x.e, x.ed);
+  const double S = f.output[control::S], L = f.output[control::L];
+  // Distance outside [S, L] (≤ 0 inside).
+  const double outside = std::max(S - lambda, lambda - L);
+  return at_most(outside, 1e-12 * output_scale(f),
+                 "distance of lambda = " + std::to_string(lambda) + " outside [S, L] = [" + std::to_string(S) + ", " +
+                     std::to_string(L) + "]");
+}
+
+Observation eval_fuzzy_continuity(const control::FuzzyConfig& f, const FuzzyCase& x) {
+  const double a = control::fuzzy_lambda(f, x.joint, x.e, x.ed);
+  const double b = control::fuzzy_lambda(f, x.joint, x.e + x.de, x.ed + x.ded);
+  double spread = 0.0;
+  for (double o : f.output) spread = std::max(spread, std::abs(o - f.output[0]));
+  return at_most(std::abs(b - a), 1e-3 * spread + 1e-12 * output_scale(f),
+                 "|lambda(e + de, ed + ded) - lambda(e, ed)| for steps of 1e-6 universes");
+}
+
+Observation eval_fuzzy_lipschitz(const control::FuzzyConfig& f, const FuzzyCase& x) {
+  const double a = control::fuzzy_lambda(f, x.joint, x.e, x.ed);
+  const double b = control::fuzzy_lambda(f, x.joint, x.e + x.de, x.ed + x.ded);
+  const double le = control::fuzzy_slope_bound_e(f, x.joint), led = control::fuzzy_slope_bound_ed(f, x.joint);
+  const double bound = le * std::abs(x.de) + led * std::abs(x.ded);
+  return at_most(std::abs(b - a), bound * (1.0 + 1e-9) + 1e-12 * output_scale(f),
+                 "|delta lambda| against slope_e |de| + slope_ed |ded|");
+}
+
+Observation eval_fuzzy_rate_bound(const control::FuzzyConfig& f, const FuzzyCase& x) {
+  Vec3<double> e = Vec3<double>::Zero(), ed = e, edd = e;
+  e[x.joint] = x.e;
+  ed[x.joint] = x.ed;
+  edd[x.joint] = x.edd;
+  const double rate = control::fuzzy_lambda_rate(f, e, ed, edd)[x.joint];
+  const double le = control::fuzzy_slope_bound_e(f, x.joint), led = control::fuzzy_slope_bound_ed(f, x.joint);
+  const double bound = le * std::abs(x.ed) + led * std::abs(x.edd);
+  return at_most(std::abs(rate), bound * (1.0 + 1e-9) + 1e-12 * output_scale(f),
+                 "|lambda_dot| against slope_e |ed| + slope_ed |edd| (the beta2 bound of O9)");
+}
+
+std::vector<Property> fuzzy_properties(const SuiteConfig& c) {
+  const control::FuzzyConfig f = c.controller.fuzzy;
+  auto bind = [f](Observation (*g)(const control::FuzzyConfig&, const FuzzyCase&)) {
+    return [f, g](const FuzzyCase& x) { return g(f, x); };
+  };
+  std::vector<Property> out;
+  out.push_back(make_property(Property{"P.fuzzy.weight_sum", "eq. (4): denominator",
+                                       "the rule weights of eq. (4) sum to a positive number, also far outside the universes",
+                                       "sum of rule weights", false},
+                              fuzzy_case(f), bind(eval_fuzzy_weight_sum)));
+  out.push_back(make_property(Property{"P.fuzzy.lambda_range", "eq. (4), Figure 2: output range",
+                                       "lambda stays within [S, L] of the configured singletons",
+                                       "distance of lambda outside [S, L]"},
+                              fuzzy_case(f), bind(eval_fuzzy_lambda_range)));
+  out.push_back(make_property(Property{"P.fuzzy.continuity", "eq. (4): continuity",
+                                       "lambda changes by at most 1e-3 of its range under steps of 1e-6 universes, "
+                                       "also at the set centres",
+                                       "|delta lambda| for a tiny step"},
+                              fuzzy_step_case(f), bind(eval_fuzzy_continuity)));
+  out.push_back(make_property(Property{"P.fuzzy.lipschitz", "eq. (4), eq. (9): Lipschitz bound of lambda",
+                                       "|lambda(x2) - lambda(x1)| <= slope_e |de| + slope_ed |ded| (fuzzy_slope_bound_*)",
+                                       "|delta lambda|"},
+                              fuzzy_case(f), bind(eval_fuzzy_lipschitz)));
+  out.push_back(make_property(Property{"P.fuzzy.rate_bound", "eq. (9): beta2 >= |lambda_dot|",
+                                       "|lambda_dot| <= slope_e |ed| + slope_ed |edd|, the bound O9 uses for beta2",
+                                       "|lambda_dot|"},
+                              fuzzy_case(f), bind(eval_fuzzy_rate_bound)));
+  return out;
+}
+
+}  // namespace afsmc::properties

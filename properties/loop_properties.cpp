@@ -1,0 +1,280 @@
+#include "properties/loop_properties.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "control/compute_control.hpp"
+#include "control/fuzzy_tuner.hpp"
+#include "control/trajectory.hpp"
+#include "properties/generators.hpp"
+#include "simulation/metrics.hpp"
+#include "simulation/run_scenario.hpp"
+
+namespace afsmc::properties {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+model::Model<double> plant_of(const SuiteConfig& c, const Deviation& dev) {
+  return model::Model<double>(c.plant.variant(), deviated(c.plant.parameters(), dev));
+}
+
+// The extreme diagonal entries of the plant's M over the q box enlarged by the error bounds, on a 5^3 grid
+// (M of the lagrangian model depends on q3 only, convexly, so the grid's ends are exact there).
+struct DiagonalRange {
+  Vec3<double> max = Vec3<double>::Constant(-kInf), min = Vec3<double>::Constant(kInf);
+  double off_diagonal = 0.0;  // max |M_ij|, i ≠ j, on the grid
+};
+DiagonalRange diagonal_range(const model::Model<double>& plant, const proofs::Region& r) {
+  DiagonalRange d;
+  const Vec3<double> lo = r.q_lo - r.e_max, hi = r.q_hi + r.e_max;
+  constexpr int n = 5;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int k = 0; k < n; ++k) {
+        const Vec3<double> t(a / (n - 1.0), b / (n - 1.0), k / (n - 1.0));
+        const Vec3<double> q = lo + t.cwiseProduct(hi - lo);
+        const Mat3<double> M = plant.M(q);
+        for (int i = 0; i < 3; ++i) {
+          d.max[i] = std::max(d.max[i], M(i, i));
+          d.min[i] = std::min(d.min[i], M(i, i));
+          for (int j = 0; j < 3; ++j)
+            if (i != j) d.off_diagonal = std::max(d.off_diagonal, std::abs(M(i, j)));
+        }
+      }
+  return d;
+}
+
+bool has_surface(const control::ControllerConfig& k) { return k.kind != control::ControllerKind::Ctc; }
+
+Vec3<double> layer_of(const control::ControllerConfig& k) { return sim::boundary_layer(k); }
+
+std::string status_text(const sim::SimulationResult& r) {
+  return std::string("run ended ") + sim::to_string(r.status) + " at t = " + std::to_string(r.end_time) + " s: " +
+         r.message;
+}
+
+// The s-based properties need a run that finished; a run that ended early broke the promise.
+sim::SimulationResult simulate(const SuiteConfig& c, const control::ControllerConfig& k, const LoopCase& x) {
+  return sim::simulate_closed_loop(loop_of(c, k, x, c.horizon));
+}
+
+}  // namespace
+
+rc::Gen<LoopCase> loop_case(const SuiteConfig& c, double fext_scale) {
+  return rc::gen::map(rc::gen::tuple(tracking_error(c.region), desired_trajectory(c.region),
+                                     disturbance_signal(c.fext_max, c.horizon, fext_scale),
+                                     parameter_deviation(c.region.parameter_deviation)),
+                      [](const std::tuple<TrackingError, control::TrajectoryConfig, control::DisturbanceConfig, Deviation>& t) {
+                        return LoopCase{std::get<0>(t), std::get<1>(t), std::get<2>(t), std::get<3>(t)};
+                      });
+}
+
+sim::ClosedLoop loop_of(const SuiteConfig& c, const control::ControllerConfig& controller, const LoopCase& x,
+                        double horizon) {
+  sim::Scenario sc;
+  sc.name = "property";
+  sc.duration = horizon;
+  sc.trajectory = x.trajectory;
+  sc.disturbance = x.disturbance;
+  const control::Reference<double> ref0 = control::desired(x.trajectory, 0.0);
+  sc.q0 = ref0.q - x.e0.e;
+  sc.qd0 = ref0.qd - x.e0.ed;
+  return sim::make_closed_loop(plant_of(c, x.dev), controller, sc, c.integrator);
+}
+
+ReachingBound reaching_bound(const SuiteConfig& c, const LoopCase& x) {
+  const control::ControllerConfig& k = c.controller;
+  ReachingBound b;
+  if (k.kind == control::ControllerKind::Afsmc) {
+    b.lambda_min = *std::min_element(k.fuzzy.output.begin(), k.fuzzy.output.end());
+    b.lambda_max = *std::max_element(k.fuzzy.output.begin(), k.fuzzy.output.end());
+  } else {
+    const Vec3<double> l = control::controller_lambda(k, x.e0.e, x.e0.ed);
+    b.lambda_min = l.minCoeff();
+    b.lambda_max = l.maxCoeff();
+  }
+  const Vec3<double> lambda0 = control::controller_lambda(k, x.e0.e, x.e0.ed);
+  b.s0 = x.e0.ed + lambda0.cwiseProduct(x.e0.e);
+  const DiagonalRange m = diagonal_range(plant_of(c, x.dev), c.region);
+  const Vec3<double> phi = layer_of(k);
+  // Outside the layer |sw| is 1 for sign and sat, at least tanh(1) for tanh.
+  const double gain = k.switching.kind == control::Switching::Tanh ? std::tanh(1.0) : 1.0;
+  for (int i = 0; i < 3; ++i) {
+    const double s0 = std::abs(b.s0[i]), d = c.fext_max[i], K = k.switching.K[i];
+    b.e_bar[i] = std::max(std::abs(x.e0.e[i]), s0 / b.lambda_min);
+    const double ed_bar = s0 + b.lambda_max * b.e_bar[i];
+    const double edd_bar = (K + d) / m.min[i] + b.lambda_max * ed_bar;
+    const double rate = k.kind == control::ControllerKind::Afsmc
+                            ? control::fuzzy_slope_bound_e(k.fuzzy, i) * ed_bar +
+                                  control::fuzzy_slope_bound_ed(k.fuzzy, i) * edd_bar
+                            : 0.0;
+    b.eta[i] = m.min[i] > 0 ? (gain * K - d) / m.max[i] - rate * b.e_bar[i] : std::numeric_limits<double>::quiet_NaN();
+    if (s0 <= phi[i]) b.t_reach[i] = 0.0;
+    else b.t_reach[i] = b.eta[i] > 0 ? (s0 - phi[i]) / b.eta[i] : kInf;
+  }
+  return b;
+}
+
+Observation eval_loop_bounded(const SuiteConfig& c, const LoopCase& x) {
+  const sim::SimulationResult r = simulate(c, c.controller, x);
+  if (!r.ok()) return violated("trajectory bound (" + status_text(r) + ")");
+  if (!has_surface(c.controller)) return at_most(0.0, 0.0, "run completed within the divergence bound");
+  const ReachingBound b = reaching_bound(c, x);
+  const Vec3<double> phi = layer_of(c.controller);
+  const double ts = c.integrator.sample_time;
+  double excess = -kInf;
+  std::string where = "no joint with eta > 0: only completion within the divergence bound checked";
+  for (int i = 0; i < 3; ++i) {
+    if (!(b.eta[i] > 0)) continue;
+    const double ed_bar = std::abs(b.s0[i]) + b.lambda_max * b.e_bar[i];
+    const double bound = 1.02 * std::max(std::abs(x.e0.e[i]), std::max(std::abs(b.s0[i]), phi[i]) / b.lambda_min) +
+                         ts * ed_bar;
+    for (const auto& smp : r.series) {
+      const double ex = std::abs(smp.e[i]) - bound;
+      if (ex > excess) {
+        excess = ex;
+        where = "max over t of |e_" + std::to_string(i + 1) + "(t)| - bound (bound " + std::to_string(bound) +
+                ", at t = " + std::to_string(smp.t) + ")";
+      }
+    }
+  }
+  if (excess == -kInf) return at_most(0.0, 0.0, where);
+  return at_most(excess, 0.0, where);
+}
+
+Observation eval_loop_lyapunov(const SuiteConfig& c, const LoopCase& x) {
+  const sim::SimulationResult r = simulate(c, c.controller, x);
+  if (!r.ok()) return violated("V decrease (" + status_text(r) + ")");
+  const Vec3<double> phi = layer_of(c.controller);
+  double worst = -kInf;
+  double at = 0.0;
+  for (std::size_t k = 0; k + 1 < r.series.size(); ++k) {
+    const auto& a = r.series[k];
+    if (!((a.s.cwiseAbs() - phi).array() > 0.0).any()) continue;  // the rule of sim::compute_metrics
+    const double rel = (r.series[k + 1].V - a.V) / std::max(std::abs(a.V), 1e-300);
+    if (rel > worst) {
+      worst = rel;
+      at = a.t;
+    }
+  }
+  if (worst == -kInf) return not_applicable("s never outside the boundary layer");
+  return at_most(worst, 1e-12, "max relative increase of V over a sample interval outside the layer (at t = " +
+                                   std::to_string(at) + ")");
+}
+
+Observation eval_loop_reaching(const SuiteConfig& c, const LoopCase& x) {
+  const ReachingBound b = reaching_bound(c, x);
+  const double horizon = c.horizon, ts = c.integrator.sample_time;
+  bool any = false;
+  for (int i = 0; i < 3; ++i) any = any || (b.t_reach[i] > 0 && b.t_reach[i] + 2 * ts < horizon);
+  if (!any) return not_applicable("no joint outside the layer with eta > 0 and a predicted reaching time within the horizon");
+  const sim::SimulationResult r = simulate(c, c.controller, x);
+  if (!r.ok()) return violated("reaching time - bound (" + status_text(r) + ")");
+  const sim::Metrics m = sim::compute_metrics(r, layer_of(c.controller));
+  double worst = -kInf;
+  std::string what;
+  for (int i = 0; i < 3; ++i) {
+    if (!(b.t_reach[i] > 0 && b.t_reach[i] + 2 * ts < horizon)) continue;
+    const auto& j = m.joint[static_cast<std::size_t>(i)];
+    if (!j.reached) {
+      return violated("joint " + std::to_string(i + 1) + " never reached the boundary layer within " +
+                      std::to_string(horizon) + " s; the bound |s(0)|/eta predicts " + std::to_string(b.t_reach[i]) + " s");
+    }
+    const double measured = j.reaching_time;
+    if (measured - b.t_reach[i] > worst) {
+      worst = measured - b.t_reach[i];
+      what = "reaching time of joint " + std::to_string(i + 1) + " (" + std::to_string(measured) +
+             " s) minus the bound |s(0)|/eta (" + std::to_string(b.t_reach[i]) + " s)";
+    }
+  }
+  return at_most(worst, 2 * ts, what);
+}
+
+Observation eval_loop_ultimate(const SuiteConfig& c, const LoopCase& x) {
+  const ReachingBound b = reaching_bound(c, x);
+  const double horizon = c.horizon, ts = c.integrator.sample_time;
+  bool any = false;
+  for (int i = 0; i < 3; ++i) any = any || b.t_reach[i] < horizon;
+  if (!any) return not_applicable("no joint with a predicted reaching time within the horizon");
+  const sim::SimulationResult r = simulate(c, c.controller, x);
+  if (!r.ok()) return violated("ultimate error (" + status_text(r) + ")");
+  const Vec3<double> phi = layer_of(c.controller);
+  double worst = -kInf;
+  std::string what;
+  for (int i = 0; i < 3; ++i) {
+    if (!(b.t_reach[i] < horizon)) continue;
+    const double ed_bar = std::abs(b.s0[i]) + b.lambda_max * b.e_bar[i];
+    for (const auto& smp : r.series) {
+      if (smp.t < b.t_reach[i]) continue;
+      const double bound =
+          phi[i] / b.lambda_min + b.e_bar[i] * std::exp(-b.lambda_min * (smp.t - b.t_reach[i]));
+      const double ex = std::abs(smp.e[i]) - (1.02 * bound + ts * ed_bar);
+      if (ex > worst) {
+        worst = ex;
+        what = "|e_" + std::to_string(i + 1) + "(t)| minus phi/lambda_min + E e^{-lambda_min (t - t_r)} at t = " +
+               std::to_string(smp.t) + " (ultimate bound phi/lambda_min = " + std::to_string(phi[i] / b.lambda_min) + ")";
+      }
+    }
+  }
+  if (worst == -kInf) return not_applicable("no samples after the predicted reaching times");
+  return at_most(worst, 0.0, what);
+}
+
+Observation eval_loop_versus(const SuiteConfig& c, const LoopCase& x, control::ControllerKind baseline) {
+  control::ControllerConfig afsmc = c.controller, other = c.controller;
+  afsmc.kind = control::ControllerKind::Afsmc;
+  other.kind = baseline;
+  const sim::SimulationResult ra = simulate(c, afsmc, x), rb = simulate(c, other, x);
+  const std::string name = control::to_string(baseline);
+  if (!ra.ok() && !rb.ok()) return not_evaluable("both runs failed: afsmc " + status_text(ra) + "; " + name + " " + status_text(rb));
+  if (!ra.ok()) return violated("IAE(afsmc) - 1.01 IAE(" + name + ") (afsmc " + status_text(ra) + ")");
+  if (!rb.ok()) return holds("the afsmc run completed, the " + name + " run did not (" + status_text(rb) + ")");
+  auto iae = [](const sim::SimulationResult& r, const Vec3<double>& phi) {
+    const sim::Metrics m = sim::compute_metrics(r, phi);
+    return m.joint[0].iae + m.joint[1].iae + m.joint[2].iae;
+  };
+  const double a = iae(ra, layer_of(afsmc)), o = iae(rb, layer_of(other));
+  return at_most(a - 1.01 * o, 1e-9,
+                 "IAE(afsmc) = " + std::to_string(a) + " vs IAE(" + name + ") = " + std::to_string(o) + ": IAE(afsmc) - 1.01 IAE(" +
+                     name + ")");
+}
+
+std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
+  const auto gen = loop_case(c, fext_scale);
+  std::vector<Property> out;
+  out.push_back(make_property(Property{"P.loop.bounded", "Lyapunov stability (Section 3)",
+                                       "the run completes without divergence or a refused M, and |e_i(t)| stays within "
+                                       "max(|e_i(0)|, max(|s_i(0)|, phi_i)/lambda_min) where eta_i > 0",
+                                       "excess of |e_i(t)| over its bound"},
+                              gen, [c](const LoopCase& x) { return eval_loop_bounded(c, x); }));
+  if (has_surface(c.controller)) {
+    out.push_back(make_property(Property{"P.loop.lyapunov_decrease", "eq. (5), eq. (10): V decreasing",
+                                         "V = 1/2 s^T M s does not increase over any sample interval that starts "
+                                         "outside the boundary layer",
+                                         "max relative increase of V", true, 100},
+                                gen, [c](const LoopCase& x) { return eval_loop_lyapunov(c, x); }));
+    out.push_back(make_property(Property{"P.loop.reaching_time", "t_r <= |s(0)|/eta",
+                                         "each joint with eta_i > 0 reaches the boundary layer by (|s_i(0)| - phi_i)/eta_i",
+                                         "measured - predicted reaching time [s]", true, 100},
+                                gen, [c](const LoopCase& x) { return eval_loop_reaching(c, x); }));
+    out.push_back(make_property(Property{"P.loop.ultimate_error", "|e_i| <= phi_i/lambda_min",
+                                         "after the predicted reaching time, |e_i(t)| <= phi_i/lambda_min + "
+                                         "E_i exp(-lambda_min (t - t_r))",
+                                         "excess of |e_i(t)| over the ultimate bound", true, 100},
+                                gen, [c](const LoopCase& x) { return eval_loop_ultimate(c, x); }));
+  }
+  out.push_back(make_property(Property{"P.loop.afsmc_vs_smc", "Section 5: better than conventional SMC",
+                                       "on equal terms, the AFSMC's total IAE is at most the constant-lambda SMC's (+1 %)",
+                                       "IAE(afsmc) - 1.01 IAE(smc)"},
+                              gen, [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Smc); }));
+  out.push_back(make_property(Property{"P.loop.afsmc_vs_ctc", "Section 5: better than computed torque",
+                                       "on equal terms, the AFSMC's total IAE is at most the computed-torque PD's (+1 %)",
+                                       "IAE(afsmc) - 1.01 IAE(ctc)"},
+                              gen, [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Ctc); }));
+  return out;
+}
+
+}  // namespace afsmc::properties

@@ -1,0 +1,41 @@
+#pragma once
+// The property-based suite (issue 6): every property of every layer for one configuration, and running
+// them into Evidence. Layers and ids:
+//   P.model.*     structural identities of the plant model          (model_properties.hpp)
+//   P.fuzzy.*     the λ tuner of eq. (4)                             (fuzzy_properties.hpp)
+//   P.law.*       eqs. (8)-(10) at random points of the region       (law_properties.hpp)
+//   P.loop.*      closed-loop simulations on short horizons          (loop_properties.hpp)
+//   P.numerics.*  CVODE against fixed-step RK4                       (numerics_properties.hpp)
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/evidence.hpp"
+#include "properties/property.hpp"
+#include "properties/suite_config.hpp"
+
+namespace afsmc::study {
+struct Study;
+}
+
+namespace afsmc::properties {
+
+// Every property for the configuration, in layer order.
+std::vector<Property> make_suite(const SuiteConfig& c);
+
+// The ids of the suite, for --only and error messages.
+std::vector<std::string> property_ids(const std::vector<Property>& suite);
+
+// Runs the selected properties (all when `only` is empty; InputError on field "--only" for an id that is
+// not in the suite) with `cases` cases each (InputError on "--cases" unless ≥ 1). Deterministic.
+struct SuiteRun {
+  std::vector<Property> properties;  // those that ran, in order
+  std::vector<PropertyRun> runs;     // one per property
+  std::vector<Evidence> evidence;    // one per property
+};
+SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const std::vector<std::string>& only = {});
+
+// The suite of a study as Evidence (ids "P.<layer>.<name>"), for reports.
+std::vector<Evidence> run_property_suite(const study::Study& s, int cases, std::uint64_t seed);
+
+}  // namespace afsmc::properties

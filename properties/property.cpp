@@ -1,0 +1,220 @@
+#include "properties/property.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "common/rng.hpp"
+
+namespace afsmc::properties {
+
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::Holds: return "holds";
+    case Outcome::Violated: return "violated";
+    case Outcome::NotApplicable: return "not applicable";
+    case Outcome::NotEvaluable: return "not evaluable";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+Observation compare(bool holds, double value, double limit, std::string detail, const char* op) {
+  Observation o;
+  o.value = value;
+  o.limit = limit;
+  if (!std::isfinite(value) || std::isnan(limit)) {
+    o.outcome = Outcome::NotEvaluable;
+    o.detail = detail + ": not a finite number (" + num(value) + ")";
+    return o;
+  }
+  o.outcome = holds ? Outcome::Holds : Outcome::Violated;
+  o.detail = detail + " = " + num(value) + (holds ? " " : " NOT ") + op + " " + num(limit);
+  return o;
+}
+
+}  // namespace
+
+Observation at_most(double value, double limit, std::string detail) {
+  return compare(value <= limit, value, limit, std::move(detail), "<=");
+}
+Observation below(double value, double limit, std::string detail) {
+  return compare(value < limit, value, limit, std::move(detail), "<");
+}
+Observation above(double value, double limit, std::string detail) {
+  return compare(value > limit, value, limit, std::move(detail), ">");
+}
+Observation violated(std::string why) {
+  Observation o;
+  o.outcome = Outcome::Violated;
+  o.detail = std::move(why);
+  return o;
+}
+Observation holds(std::string why) {
+  Observation o;
+  o.outcome = Outcome::Holds;
+  o.detail = std::move(why);
+  return o;
+}
+Observation not_applicable(std::string why) {
+  Observation o;
+  o.outcome = Outcome::NotApplicable;
+  o.detail = std::move(why);
+  return o;
+}
+Observation not_evaluable(std::string why) {
+  Observation o;
+  o.outcome = Outcome::NotEvaluable;
+  o.detail = std::move(why);
+  return o;
+}
+
+void ObservationSink::offer(const Observation& o) {
+  switch (o.outcome) {
+    case Outcome::NotApplicable: ++not_applicable; return;
+    case Outcome::NotEvaluable:
+      if (not_evaluable++ == 0) first_not_evaluable = o;
+      return;
+    case Outcome::Violated:
+      ++violated;
+      last_violation = o;
+      break;
+    case Outcome::Holds: break;
+  }
+  const bool first = evaluated++ == 0;
+  // Higher rank = worse. A violation without a number (e.g. a run that ended early) is the worst there is;
+  // a pass without a number the least informative.
+  auto rank = [this](const Observation& x) {
+    if (std::isnan(x.value)) return x.outcome == Outcome::Violated ? HUGE_VAL : -HUGE_VAL;
+    return larger_is_worse ? x.value : -x.value;
+  };
+  if (first || rank(o) > rank(worst)) worst = o;
+}
+
+std::string Property::layer() const {
+  const auto a = id.find('.');
+  const auto b = id.find('.', a + 1);
+  return a == std::string::npos ? id : id.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
+}
+
+void report(Observation o, const Counterexample& state, ObservationSink* sink) {
+  using rc::detail::CaseResult;
+  o.state = state;
+  if (sink) sink->offer(o);
+  switch (o.outcome) {
+    case Outcome::Holds: return;
+    case Outcome::Violated: throw CaseResult(CaseResult::Type::Failure, o.detail);
+    case Outcome::NotApplicable: throw CaseResult(CaseResult::Type::Discard, o.detail);
+    case Outcome::NotEvaluable:
+      if (sink) throw CaseResult(CaseResult::Type::Discard, "not evaluable: " + o.detail);
+      throw CaseResult(CaseResult::Type::Failure, "not evaluable (fail closed): " + o.detail);
+  }
+}
+
+std::uint64_t seed_for(std::uint64_t seed, const std::string& id) {
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a of the id: stable across runs and platforms
+  for (unsigned char c : id) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return derive_seed(seed, h);
+}
+
+namespace {
+
+// rapidcheck prints progress through a listener; the suite reports through PropertyRun instead.
+struct SilentListener : rc::detail::TestListener {
+  void onTestCaseFinished(const rc::detail::CaseDescription&) override {}
+  void onShrinkTried(const rc::detail::CaseDescription&, bool) override {}
+  void onTestFinished(const rc::detail::TestMetadata&, const rc::detail::TestResult&) override {}
+};
+
+std::string show_example(const rc::detail::Example& ex) {
+  std::string out;
+  for (const auto& [type, value] : ex) out += (out.empty() ? "" : "\n") + value;
+  return out;
+}
+
+}  // namespace
+
+PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
+  using namespace rc::detail;
+  PropertyRun run;
+  run.id = p.id;
+  run.cases = cases;
+  run.seed = seed_for(seed, p.id);
+  ObservationSink sink;
+  sink.larger_is_worse = p.larger_is_worse;
+
+  TestParams params;
+  params.seed = run.seed;
+  params.maxSuccess = cases;
+  params.maxDiscardRatio = p.max_discard_ratio;
+  TestMetadata meta;
+  meta.id = p.id;
+  meta.description = p.claim;
+  SilentListener listener;
+  const TestResult result = checkProperty(toProperty(p.make_testable(&sink)), meta, params, listener, {});
+
+  if (result.is<SuccessResult>()) {
+    run.passed = result.get<SuccessResult>().numSuccess;
+    if (sink.not_evaluable > 0) {
+      run.verdict = Verdict::Inconclusive;
+      run.message = std::to_string(sink.not_evaluable) + " case(s) could not be evaluated, e.g. " +
+                    sink.first_not_evaluable.detail;
+    } else {
+      run.verdict = Verdict::Pass;
+    }
+    run.worst = sink.worst;
+  } else if (result.is<FailureResult>()) {
+    const auto& f = result.get<FailureResult>();
+    run.verdict = Verdict::Fail;
+    run.passed = f.numSuccess;
+    run.message = f.description;
+    run.counterexample = show_example(f.counterExample);
+    run.worst = sink.last_violation;
+  } else if (result.is<GaveUpResult>()) {
+    const auto& g = result.get<GaveUpResult>();
+    run.verdict = Verdict::Inconclusive;
+    run.passed = g.numSuccess;
+    run.message = "gave up after " + std::to_string(g.numSuccess) + " passing case(s): " +
+                  std::to_string(sink.not_applicable) + " not applicable, " + std::to_string(sink.not_evaluable) +
+                  " not evaluable" + (sink.not_evaluable ? " (e.g. " + sink.first_not_evaluable.detail + ")" : "");
+    run.worst = sink.worst;
+  } else {
+    run.verdict = Verdict::Inconclusive;
+    run.message = "rapidcheck error: " + result.get<Error>().description;
+  }
+  run.not_applicable = sink.not_applicable;
+  run.not_evaluable = sink.not_evaluable;
+  return run;
+}
+
+Evidence to_evidence(const Property& p, const PropertyRun& run, const std::string& region) {
+  Evidence e = make_evidence(p.id, p.equation, p.claim);
+  e.verdict = run.verdict;
+  e.region = region;
+  e.samples = static_cast<std::size_t>(run.passed) + run.not_evaluable + (run.verdict == Verdict::Fail ? 1 : 0);
+  e.seed = run.seed;
+  e.worst_label = p.worst_label;
+  e.worst = run.worst.value;
+  e.tolerance = run.worst.limit;
+  e.counterexample = run.worst.state;  // the shrunk counterexample, or where a passing property came closest
+  e.figures["cases_requested"] = run.cases;
+  e.figures["cases_passed"] = run.passed;
+  e.figures["cases_not_applicable"] = static_cast<double>(run.not_applicable);
+  e.figures["cases_not_evaluable"] = static_cast<double>(run.not_evaluable);
+  if (!run.worst.detail.empty()) e.notes.push_back((run.verdict == Verdict::Fail ? "counterexample: " : "worst case: ") +
+                                                   run.worst.detail);
+  if (!run.message.empty()) e.notes.push_back(run.message);
+  if (!run.counterexample.empty()) e.notes.push_back("shrunk counterexample: " + run.counterexample);
+  return e;
+}
+
+}  // namespace afsmc::properties

@@ -1,0 +1,114 @@
+#pragma once
+// One property = a generator of cases + a pure evaluation of a case into an Observation. The same
+// Property runs three ways:
+//   - in Catch2:  rc::prop(p.id, p.testable())           (case count and seed from RC_PARAMS);
+//   - from code:  run_property(p, cases, seed)           (afsmc check: explicit count and seed, silent);
+//   - pinned:     the evaluation function itself on one case (regression tests of found counterexamples).
+// Fail closed: a case that cannot be evaluated (NaN, refused mass matrix, failed run) is never a pass:
+// in Catch2 it fails the property; run_property reports INCONCLUSIVE unless a case FAILs.
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <rapidcheck.h>
+
+#include "common/evidence.hpp"
+#include "properties/cases.hpp"
+
+namespace afsmc::properties {
+
+enum class Outcome {
+  Holds,          // evaluated, the claim holds here
+  Violated,       // evaluated, the claim is false here: a counterexample
+  NotApplicable,  // the claim says nothing here (its precondition is false): discarded, not counted
+  NotEvaluable,   // the claim could not be evaluated here (NaN, refused M, failed run): fail closed
+};
+const char* to_string(Outcome o);
+
+struct Observation {
+  Outcome outcome = Outcome::NotEvaluable;
+  double value = std::numeric_limits<double>::quiet_NaN();  // the measured quantity (Property::worst_label)
+  double limit = std::numeric_limits<double>::quiet_NaN();  // the bound it is held to in this case
+  std::string detail;                                      // one line: what was measured, why it fails
+  Counterexample state;                                    // the case's named parts (filled by the runner)
+};
+
+// value ≤ limit holds (residuals, bounds); NaN in either is NotEvaluable.
+Observation at_most(double value, double limit, std::string detail);
+// value < limit holds strictly (e.g. V̇ < 0).
+Observation below(double value, double limit, std::string detail);
+// value > limit holds strictly (e.g. a positive weight sum).
+Observation above(double value, double limit, std::string detail);
+// A verdict that is not a comparison of numbers (e.g. a run that ended early breaks a promise).
+Observation violated(std::string why);
+Observation holds(std::string why);
+Observation not_applicable(std::string why);
+Observation not_evaluable(std::string why);
+
+// Receives every observation of one run_property (including those made while shrinking).
+struct ObservationSink {
+  bool larger_is_worse = true;
+  std::size_t evaluated = 0, not_applicable = 0, not_evaluable = 0, violated = 0;
+  Observation worst;            // the worst evaluated observation (by value, in the property's direction)
+  Observation last_violation;   // the last violated one: rapidcheck accepts every failing shrink, so this is
+                                // the shrunk counterexample
+  Observation first_not_evaluable;
+  void offer(const Observation& o);
+};
+
+struct Property {
+  std::string id;           // "P.<layer>.<name>", e.g. "P.model.symmetry"
+  std::string equation;     // what it checks, e.g. "eq. (8)"
+  std::string claim;        // one sentence
+  std::string worst_label;  // what Observation::value measures
+  bool larger_is_worse = true;
+  int max_discard_ratio = 10;  // rapidcheck's limit on NotApplicable cases per passing case
+  // A nullary rapidcheck testable. With a sink, NotEvaluable cases are discarded and counted there;
+  // without one they fail the case (fail closed for Catch2).
+  std::function<std::function<void()>(ObservationSink*)> make_testable;
+
+  std::function<void()> testable() const { return make_testable(nullptr); }
+  std::string layer() const;  // "model" for "P.model.symmetry"
+};
+
+// Turns an observation into rapidcheck's verdict for the case (throws rapidcheck's case result on
+// anything but Holds) after recording it in `sink`.
+void report(Observation o, const Counterexample& state, ObservationSink* sink);
+
+template <class Input, class Eval>
+Property make_property(Property meta, rc::Gen<Input> gen, Eval eval) {
+  meta.make_testable = [gen, eval](ObservationSink* sink) -> std::function<void()> {
+    return [gen, eval, sink] {
+      const Input in = *gen;
+      report(eval(in), describe(in), sink);
+    };
+  };
+  return meta;
+}
+
+struct PropertyRun {
+  std::string id;
+  Verdict verdict = Verdict::Inconclusive;
+  std::uint64_t seed = 0;      // the rapidcheck seed of this property (seed_for(base, id))
+  int cases = 0;               // cases asked for
+  int passed = 0;              // cases that held
+  std::size_t not_applicable = 0, not_evaluable = 0;
+  std::string message;         // rapidcheck's description of the failure, or why it is inconclusive
+  std::string counterexample;  // the shrunk counterexample as rapidcheck shows it
+  Observation worst;           // the shrunk violation when failed, else the worst evaluated case
+};
+
+// The seed of property `id` in a campaign with base seed `seed`: independent of which other properties
+// run, so `--only` replays a property exactly.
+std::uint64_t seed_for(std::uint64_t seed, const std::string& id);
+
+// Runs `cases` cases from the seed seed_for(seed, p.id), shrinking a failure. Silent; deterministic.
+PropertyRun run_property(const Property& p, int cases, std::uint64_t seed);
+
+// The run as Evidence (id, equation, claim, verdict, samples, seed, worst, counterexample, notes).
+Evidence to_evidence(const Property& p, const PropertyRun& run, const std::string& region);
+
+}  // namespace afsmc::properties

@@ -1,0 +1,41 @@
+#pragma once
+// What the property suite runs against: the plant, the controller under test (with its own nominal
+// model), the region every generator is bounded by, and the simulation settings of the closed-loop and
+// numerics layers. Independent of study/ except for the one conversion suite_config(Study).
+#include "control/controller_config.hpp"
+#include "model/model.hpp"
+#include "model/structural_checks.hpp"
+#include "proofs/region.hpp"
+#include "simulation/simulation_config.hpp"
+
+namespace afsmc::study {
+struct Study;
+}
+
+namespace afsmc::properties {
+
+struct SuiteConfig {
+  model::Model<double> plant{model::Variant::Lagrangian, model::Parameters<double>{}};
+  control::ControllerConfig controller;
+  proofs::Region region;
+  // q̈ and τ bounds of the model properties (round trip, energy balance); q and q̇ come from `region`.
+  model::StateBox box;
+  // The disturbance bound of the law and closed-loop properties: componentwise the larger of
+  // region.fext_max and every scenario's stated disturbance bound (the region's default 0 would make
+  // "the effect of a disturbance within its bound" vacuous).
+  Vec3<double> fext_max = Vec3<double>::Zero();
+  sim::IntegratorConfig integrator;
+  double horizon = 1.0;           // closed-loop horizon [s]: short, so the suite stays fast
+  double numerics_horizon = 0.5;  // longest random horizon of the CVODE-vs-RK4 comparison [s]
+  double rk4_step = 1e-4;         // fixed step of the RK4 reference [s]
+  double rk4_tolerance = 1e-6;    // agreement asked of CVODE against RK4: max |Δq|, |Δq̇| relative to max(1, |x|)
+};
+
+// The suite configuration of a study: plant, controller, region and integrator as configured; fext_max as
+// documented above; the horizons at their defaults.
+SuiteConfig suite_config(const study::Study& s);
+
+// One line describing what the generators cover.
+std::string describe(const SuiteConfig& c);
+
+}  // namespace afsmc::properties

@@ -1,0 +1,306 @@
+#include "reports/collect.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+
+#include "control/controller_config.hpp"
+#include "control/compute_control.hpp"
+#include "model/structural_checks.hpp"
+#include "reports/claims.hpp"
+#include "reports/provenance.hpp"
+#include "reports/text_format.hpp"
+#include "simulation/monte_carlo.hpp"
+#include "simulation/run_scenario.hpp"
+#include "study/load.hpp"
+
+namespace afsmc::reports {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Times one step of collect() and announces it on the progress stream.
+class StepTimer {
+ public:
+  StepTimer(Timings& t, std::ostream* progress) : t_(t), progress_(progress) {}
+  template <class F> auto operator()(const std::string& name, F&& f) {
+    if (progress_) *progress_ << "afsmc: " << name << " ..." << std::endl;
+    const auto start = Clock::now();
+    if constexpr (std::is_void_v<decltype(f())>) {
+      f();
+      record(name, start);
+    } else {
+      auto r = f();
+      record(name, start);
+      return r;
+    }
+  }
+
+ private:
+  void record(const std::string& name, Clock::time_point start) {
+    t_.steps.emplace_back(name, std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  Timings& t_;
+  std::ostream* progress_;
+};
+
+model::StateBox box_of(const proofs::Region& r) {
+  model::StateBox b;
+  b.q_lo = r.q_lo;
+  b.q_hi = r.q_hi;
+  b.qd_max = r.qd_max;
+  return b;
+}
+
+std::vector<Evidence> model_checks(const model::Model<double>& m, const study::Study& s, const std::string& role) {
+  auto ev = model::run_structural_checks(m, box_of(s.region),
+                                         model::SampleSpec{static_cast<std::size_t>(s.proof.samples), s.proof.seed});
+  for (auto& e : ev) e.notes.insert(e.notes.begin(), role + ": " + model::to_string(m.variant()) + " variant");
+  return ev;
+}
+
+const char* kind_name(control::ControllerKind k) { return control::to_string(k); }
+
+// The Section 4 figures a scenario reproduces, by its desired trajectory.
+std::string paper_figures_of(const sim::Scenario& sc) {
+  switch (sc.trajectory.kind) {
+    case control::TrajectoryKind::Constant: return "3-4";
+    case control::TrajectoryKind::Uncertain: return "5-6";
+    default: return "";
+  }
+}
+std::string equation_of(const sim::Scenario& sc) {
+  const std::string f = paper_figures_of(sc);
+  return f.empty() ? "Section 4" : "Section 4, Figures " + f;
+}
+
+ScenarioRun run_one(const model::Model<double>& plant, const control::ControllerConfig& c, const sim::Scenario& sc,
+                    const sim::IntegratorConfig& integrator, bool under_test) {
+  ScenarioRun r;
+  r.scenario = sc.name;
+  r.controller = kind_name(c.kind);
+  r.under_test = under_test;
+  r.paper_figures = paper_figures_of(sc);
+  sim::SimulationResult sr = sim::run_scenario(plant, c, sc, integrator);
+  r.status = sim::to_string(sr.status);
+  r.message = sr.message;
+  r.ok = sr.ok();
+  r.end_time = sr.end_time;
+  r.metrics = sim::compute_metrics(sr, sim::boundary_layer(c));
+  r.series = std::move(sr.series);
+  return r;
+}
+
+// The first scenario with a constant target (Figures 3-4), or nullptr.
+const sim::Scenario* constant_target_scenario(const study::Study& s) {
+  for (const auto& sc : s.scenarios)
+    if (sc.trajectory.kind == control::TrajectoryKind::Constant) return &sc;
+  return nullptr;
+}
+
+// eq. (3): the printed law against the derived one, both on the consistent plant, constant target.
+std::vector<Evidence> errata_experiments(const study::Study& s) {
+  std::vector<Evidence> out;
+  const sim::Scenario* sc = constant_target_scenario(s);
+  const model::Model<double> plant(model::Variant::Lagrangian, s.plant.params);
+  for (control::Law law : {control::Law::Printed, control::Law::Derived}) {
+    const std::string name = control::to_string(law);
+    Evidence e = make_evidence("errata.eq3." + name + "_law", "eq. (3)",
+                               "the " + name + " law (AFSMC, " + control::to_string(s.controller.switching.kind) +
+                                   " switching) brings the consistent plant to the constant target of Section 4");
+    e.worst_label = "largest settling time over the joints [s] (2 % band; n/a: some joint never settled)";
+    if (!sc) {
+      e.notes.push_back("the study has no scenario with a constant target: nothing was run");
+      out.push_back(std::move(e));
+      continue;
+    }
+    control::ControllerConfig c = with_kind(s.controller, control::ControllerKind::Afsmc);
+    c.law = law;
+    c.nominal_variant = model::Variant::Lagrangian;
+    c.nominal = s.plant.params;
+    e.region = "scenario \"" + sc->name + "\" (" + fmt_num(sc->duration) + " s) on the lagrangian plant";
+    const ScenarioRun r = run_one(plant, c, *sc, s.integrator, false);
+    e.samples = r.series.size();
+    e.solver_status.push_back(r.status + ": " + r.message);
+    bool settled = r.ok && r.metrics.complete;
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const auto& j = r.metrics.joint[static_cast<std::size_t>(i)];
+      settled = settled && j.settled;
+      worst = std::max(worst, j.settled ? j.settling_time : std::numeric_limits<double>::quiet_NaN());
+      e.figures["iae_joint" + std::to_string(i + 1)] = j.iae;
+      e.figures["final_abs_error_joint" + std::to_string(i + 1)] =
+          r.series.empty() ? std::numeric_limits<double>::quiet_NaN() : std::abs(r.series.back().e[i]);
+    }
+    e.worst = settled ? worst : std::numeric_limits<double>::quiet_NaN();
+    e.tolerance = sc->duration;
+    if (!r.ok && r.status == sim::to_string(sim::RunStatus::IntegratorError)) e.verdict = Verdict::Inconclusive;
+    else e.verdict = settled ? Verdict::Pass : Verdict::Fail;
+    e.notes.push_back("run: " + r.status + " (" + r.message + "), end time " + fmt_num(r.end_time) + " s");
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+MonteCarloReport monte_carlo(const study::Study& s, const model::Model<double>& plant) {
+  MonteCarloReport mc;
+  mc.config = s.monte_carlo;
+  mc.scenario = s.monte_carlo.scenario;
+  const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");
+  const sim::MonteCarloResult r = sim::run_monte_carlo(plant, s.controller, sc, s.integrator, s.monte_carlo);
+  mc.ran = true;
+  mc.summary = r.summary;
+  for (const auto& run : r.runs)
+    if (run.status != sim::RunStatus::Ok)
+      mc.failures.push_back("run " + std::to_string(run.index) + " (seed " + std::to_string(run.draw.seed) +
+                            "): " + sim::to_string(run.status) + ": " + run.message);
+  return mc;
+}
+
+Evidence monte_carlo_evidence(const MonteCarloReport& mc) {
+  Evidence e = make_evidence("monte_carlo.completed", "Section 5: robustness",
+                             "every Monte Carlo run (random initial state, plant parameters, disturbance) reaches "
+                             "its end without divergence or a refused model");
+  e.region = "scenario \"" + mc.scenario + "\", " + std::to_string(mc.config.runs) + " runs, q0 spread " +
+             fmt_vec({mc.config.q0_spread[0], mc.config.q0_spread[1], mc.config.q0_spread[2]}) +
+             ", plant parameters x(1 +/- " + fmt_num(mc.config.parameter_deviation) + ")" +
+             (mc.config.random_disturbance ? ", noise disturbance" : "");
+  e.seed = mc.config.seed;
+  e.samples = static_cast<std::size_t>(mc.summary.runs);
+  e.worst_label = "runs that did not end ok";
+  e.worst = mc.summary.failures;
+  e.tolerance = 0.0;
+  e.figures["runs_complete"] = mc.summary.complete;
+  e.figures["runs_lyapunov_monotone"] = mc.summary.lyapunov_monotone;
+  for (const auto& [status, n] : mc.summary.by_status) e.figures["status_" + status] = n;
+  e.verdict = judge(e.worst, e.tolerance, e.samples);
+  for (const auto& f : mc.failures) e.notes.push_back(f);
+  return e;
+}
+
+Reproducibility reproducibility(const study::Study& loaded, const study::Study& run, const CollectOptions& o,
+                                const std::vector<std::string>& changes) {
+  Reproducibility r;
+  r.study_name = loaded.name;
+  r.config_source = o.config_source;
+  r.config_hash = fnv1a64_hex(study::to_toml(loaded));
+  r.effective_hash = fnv1a64_hex(study::to_toml(run));
+  r.quick = o.quick;
+  r.effective_changes = changes;
+  r.seeds["proof.seed"] = run.proof.seed;
+  r.seeds["properties.seed"] = run.properties.seed;
+  r.seeds["monte_carlo.seed"] = run.monte_carlo.seed;
+  for (const auto& sc : run.scenarios) {
+    r.seeds["scenarios." + sc.name + ".trajectory.seed"] = sc.trajectory.seed;
+    r.seeds["scenarios." + sc.name + ".disturbance.seed"] = sc.disturbance.seed;
+  }
+  r.versions = library_versions();
+  r.afsmc_version = afsmc_version();
+  r.git_commit = o.record_git_commit ? git_commit() : "not recorded (see the header of this report)";
+  return r;
+}
+
+}  // namespace
+
+control::ControllerConfig with_kind(const control::ControllerConfig& base, control::ControllerKind kind) {
+  control::ControllerConfig c = base;
+  c.kind = kind;
+  return c;
+}
+
+Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation) {
+  Evidence e = make_evidence("scenario." + run.scenario + "." + run.controller, equation,
+                             "the closed loop of scenario \"" + run.scenario + "\" under " + run.controller +
+                                 " runs to its end (no divergence, no refused mass matrix, no NaN)");
+  e.region = "scenario \"" + run.scenario + "\"";
+  e.samples = run.series.size();
+  e.worst_label = "simulated time reached [s]";
+  e.worst = run.end_time;
+  e.solver_status.push_back(run.status);
+  e.notes.push_back(run.message);
+  if (run.ok && run.metrics.complete) e.verdict = Verdict::Pass;
+  else if (run.status == sim::to_string(sim::RunStatus::IntegratorError)) e.verdict = Verdict::Inconclusive;
+  else e.verdict = Verdict::Fail;
+  if (!run.series.empty()) {
+    const auto& last = run.series.back();
+    e.counterexample["t"] = {last.t};
+    e.counterexample["q"] = {last.q[0], last.q[1], last.q[2]};
+    e.counterexample["qd"] = {last.qd[0], last.qd[1], last.qd[2]};
+  }
+  return e;
+}
+
+study::Study quick_study(const study::Study& s, std::vector<std::string>* changes) {
+  study::Study q = s;
+  auto cap = [&](auto& field, auto limit, const char* key) {
+    if (field > limit) {
+      if (changes) changes->push_back(std::string(key) + ": " + std::to_string(field) + " -> " + std::to_string(limit));
+      field = limit;
+    }
+  };
+  cap(q.proof.starts, 2, "proof.starts");
+  cap(q.proof.samples, 1024, "proof.samples");
+  cap(q.properties.cases, 25, "properties.cases");
+  cap(q.monte_carlo.runs, 16, "monte_carlo.runs");
+  return q;
+}
+
+Collected collect(const study::Study& loaded, const CollectOptions& o) {
+  Collected out;
+  Results& r = out.results;
+  StepTimer step(out.timings, o.progress);
+  std::vector<std::string> changes;
+  const study::Study s = o.quick ? quick_study(loaded, &changes) : loaded;
+
+  r.study = s;
+  r.study_name = s.name;
+  r.study_description = s.description;
+  r.controller = control::to_string(s.controller.kind);
+  r.law = control::to_string(s.controller.law);
+  r.switching = control::to_string(s.controller.switching.kind);
+  r.plant_variant = model::to_string(s.plant.variant);
+  r.nominal_variant = model::to_string(s.controller.nominal_variant);
+  r.repro = reproducibility(loaded, s, o, changes);
+
+  const model::Model<double> plant(s.plant.variant, s.plant.params);
+  const model::Model<double> nominal = control::nominal_model(s.controller);
+
+  step("model structural checks", [&] {
+    r.groups.push_back({"model.plant", "Plant model (" + r.plant_variant + ")", true, model_checks(plant, s, "plant")});
+    r.groups.push_back(
+        {"model.nominal", "Nominal model (" + r.nominal_variant + ")", true, model_checks(nominal, s, "nominal")});
+    r.groups.push_back({"model.reference.printed", "Reference: eq. (2) as printed", false,
+                        model_checks(model::Model<double>(model::Variant::Printed, s.plant.params), s, "reference")});
+    r.groups.push_back(
+        {"model.reference.lagrangian", "Reference: the consistent (lagrangian) model", false,
+         model_checks(model::Model<double>(model::Variant::Lagrangian, s.plant.params), s, "reference")});
+  });
+
+  step("closed-loop scenarios", [&] {
+    EvidenceGroup g{"scenarios", "Closed-loop scenarios of the controller under test", true, {}};
+    for (const auto& sc : s.scenarios) {
+      for (auto kind : {control::ControllerKind::Afsmc, control::ControllerKind::Smc, control::ControllerKind::Ctc}) {
+        const bool under_test = kind == s.controller.kind;
+        r.runs.push_back(run_one(plant, with_kind(s.controller, kind), sc, s.integrator, under_test));
+        if (under_test) g.items.push_back(scenario_evidence(r.runs.back(), equation_of(sc)));
+      }
+    }
+    r.groups.push_back(std::move(g));
+  });
+
+  step("Monte Carlo", [&] {
+    r.monte_carlo = monte_carlo(s, plant);
+    r.groups.push_back({"monte_carlo", "Monte Carlo robustness", true, {monte_carlo_evidence(r.monte_carlo)}});
+  });
+
+  step("errata experiments", [&] {
+    r.groups.push_back({"errata", "Experiments behind the errata", false, errata_experiments(s)});
+  });
+
+  step("paper claims", [&] {
+    r.groups.push_back({"claims", "The paper's claims", false, judge_claims(r, claim_settings(s))});
+  });
+  return out;
+}
+
+}  // namespace afsmc::reports

@@ -1,0 +1,54 @@
+#pragma once
+// Runs every component on a study and gathers what the report shows (results.hpp). The components judge;
+// collect() only calls them, in a fixed order, and files their evidence into groups:
+//
+//   key                        gating  what
+//   model.plant                yes     structural checks of the plant model over the region's (q, q̇) box
+//   model.nominal              yes     the same for the controller's nominal model
+//   model.reference.printed    no      eq. (2) verbatim with the plant's parameters (deciding evidence for
+//   model.reference.lagrangian no        the errata; gating already covers the models actually used)
+//   fuzzy                      yes*    fuzzy tuner checks (* only when the controller under test is AFSMC)
+//   obligations                yes     proof obligations O5-O10 (proofs/)
+//   properties                 yes     the property suite (properties/)
+//   scenarios                  yes     each scenario under the controller under test ran to its end
+//   monte_carlo                yes     every Monte Carlo run ran to its end
+//   errata                     no      experiments that decide errata (the printed law on the consistent plant)
+//   claims                     no      the paper's Section 3-4 claims, judged on the numbers above
+//
+// Timings are returned beside the results, never inside them.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "reports/results.hpp"
+#include "study/study.hpp"
+
+namespace afsmc::reports {
+
+struct CollectOptions {
+  bool quick = false;                          // quick_study(): fewer samples, starts, cases and runs
+  std::string config_source = "built-in default";  // shown in the report (the --config path as given)
+  bool record_git_commit = true;               // false: "not recorded" (committed copies of the report)
+  std::ostream* progress = nullptr;            // one line per step as it starts (the CLI passes stderr)
+};
+
+struct Collected {
+  Results results;
+  Timings timings;
+};
+
+// Throws InputError naming the field for a configuration the components refuse.
+Collected collect(const study::Study& study, const CollectOptions& options);
+
+// The study that --quick runs: proof.starts ≤ 2, proof.samples ≤ 1024, properties.cases ≤ 25,
+// monte_carlo.runs ≤ 16. `changes` receives one "key: old -> new" line per value changed.
+study::Study quick_study(const study::Study& s, std::vector<std::string>* changes);
+
+// The controller configuration of `kind` with every other setting of `base` (the comparison baselines).
+control::ControllerConfig with_kind(const control::ControllerConfig& base, control::ControllerKind kind);
+
+// Evidence that a scenario run reached its end: PASS when the run ended ok; INCONCLUSIVE when the
+// integrator gave up (nothing is known about the loop); FAIL otherwise (diverged, M refused, NaN).
+Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation);
+
+}  // namespace afsmc::reports

@@ -1,0 +1,22 @@
+#pragma once
+// How the committed report (reports/default/) is produced, in one place: `afsmc report --committed --out
+// reports/default` and the staleness test (tests/test_report_committed.cpp) both use this, so that the
+// test regenerates exactly the committed bytes.
+#include <string>
+
+#include "reports/collect.hpp"
+#include "reports/markdown.hpp"
+
+namespace afsmc::reports {
+
+struct CommittedReportSpec {
+  CollectOptions collect;
+  RenderOptions render;
+  std::string directory;  // relative to the source tree
+};
+
+// The built-in default configuration; the git commit is not recorded (the copy lives in the commit it
+// would name). See committed_report.cpp for the quick-mode choice.
+CommittedReportSpec committed_report_spec();
+
+}  // namespace afsmc::reports

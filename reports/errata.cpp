@@ -1,0 +1,175 @@
+#include "reports/errata.hpp"
+
+#include <cmath>
+
+#include "control/controller_config.hpp"
+#include "reports/evidence_text.hpp"
+#include "reports/text_format.hpp"
+
+namespace afsmc::reports {
+namespace {
+
+const char* const kPrintedRef = "model.reference.printed";
+const char* const kLagrangianRef = "model.reference.lagrangian";
+
+std::vector<Erratum> make_errata() {
+  std::vector<Erratum> e;
+  e.push_back({"eq. (1), friction term",
+               "F(q)q, and the text calls F(q) \"the vector of the frictions\"; eq. (3) then uses F(q) without q",
+               "friction depends on the joint velocities: F(q_dot) (viscous + Coulomb), as implemented", {}, {}, {}});
+  e.push_back({"eq. (1), text", "\"C(q) in R^{n x n} is the vector of coriolis and centripetal forces\"",
+               "C(q, q_dot) is a matrix; C(q, q_dot) q_dot is the vector", {}, {}, {}});
+  e.push_back({"eq. (2), A13 and A31", "A13 = (m1 + m2) sin(theta1) cos(theta1) q3 but A31 = m1 sin(theta1) cos(theta1)",
+               "an inertia matrix is symmetric (eq. (1) says so): M = diag(Iz + m3 (q3 + c3)^2, m2 + m3, m3)",
+               {{kPrintedRef, "model.symmetry"}}, {{kLagrangianRef, "model.symmetry"}}, {}});
+  e.push_back({"eq. (2), A11 and A33", "A11 = (4 m1 sin(theta1) - 4 m2 cos(theta1)) q3 + I3, A33 = 2 (m1 sin(theta1) + m2 cos(theta1))",
+               "an inertia matrix is positive definite; the printed one is indefinite over much of the workspace "
+               "(A11 < 0 for small theta1)",
+               {{kPrintedRef, "model.positive_definite"}}, {{kLagrangianRef, "model.positive_definite"}}, {}});
+  e.push_back({"eq. (2), B and C (velocity terms)",
+               "coefficients depending on theta1, although the column's axis is parallel to gravity",
+               "the velocity terms follow from M through the Christoffel symbols, and the model conserves energy: "
+               "C q_dot = [2 m3 (q3 + c3) q3_dot theta1_dot, 0, -m3 (q3 + c3) theta1_dot^2]",
+               {{kPrintedRef, "model.christoffel"}, {kPrintedRef, "model.energy_balance"}},
+               {{kLagrangianRef, "model.christoffel"}, {kLagrangianRef, "model.energy_balance"}}, {}});
+  e.push_back({"eq. (2), B13", "\"B13 = -m1 cos(theta1) + m2 sin(theta)\": sin(theta) without an index",
+               "read as sin(theta1) (model/printed_model.hpp); no computation can decide a missing index", {}, {}, {}});
+  e.push_back({"eq. (2), list of zeros", "\"C11 = C13 = B21 = C22 = ...\": B21 is listed among the zeros of C",
+               "read as C21 = 0 (B21 = 0 is already listed with B's zeros)", {}, {}, {}});
+  e.push_back({"text under eq. (2)", "\"I3 = 1 (kg/m^2) is the moment of inertia of joint 3\"",
+               "a moment of inertia is in kg m^2, and it is the inertia about the column (joint 1), lumped as Iz", {},
+               {}, {}});
+  Erratum table1{"Table 1", "m1 = 36.367405 kg listed as the mass of joint 1",
+                 "m1 = m2 + m3 exactly: the mass the column carries, not a separate link; the consistent model does "
+                 "not use m1",
+                 {}, {}, {}};
+  table1.fact = [](const Results& r, ErratumStatus& status) {
+    const auto& p = r.study.plant.params;
+    const double d = p.m1 - (p.m2 + p.m3);
+    status = std::abs(d) <= 1e-9 * std::abs(p.m1) ? ErratumStatus::Confirmed : ErratumStatus::NotConfirmed;
+    return "m1 - (m2 + m3) = " + fmt_num(d, 6) + " kg with the configured masses (m1 = " + fmt_num(p.m1, 9) +
+           ", m2 = " + fmt_num(p.m2, 9) + ", m3 = " + fmt_num(p.m3, 9) + ")";
+  };
+  e.push_back(std::move(table1));
+  e.push_back({"eq. (3), the term in lambda", "tau = M(q)[q_dd_des - lambda e_dot] + C q_dot + F + G + K sign(s)",
+               "from s_dot = e_dd + lambda_dot e + lambda e_dot the equivalent control needs +lambda e_dot (and "
+               "+lambda_dot e): tau = M[q_dd_des + lambda e_dot + lambda_dot e] + C q_dot + F + G + K sign(s) "
+               "(control/, law = derived)",
+               {{"errata", "errata.eq3.printed_law"}}, {{"errata", "errata.eq3.derived_law"}}, {}});
+  Erratum fig2{"Figure 2, header", "the rule table's header reads \"e_dot(t) \\ e_dot(t)\"",
+               "one of the two is e: rows are read as e, columns as e_dot (the rules say \"IF e is [A] AND e_dot is "
+               "[B]\")",
+               {}, {}, {}};
+  fig2.fact = [](const Results&, ErratumStatus& status) {
+    int differ = 0;
+    for (int a = 0; a < 5; ++a)
+      for (int b = 0; b < 5; ++b) differ += control::kFigure2Rules[a][b] != control::kFigure2Rules[b][a];
+    status = ErratumStatus::Editorial;
+    return std::to_string(differ) + " of the 25 entries change when the table is transposed, so the reading matters";
+  };
+  e.push_back(std::move(fig2));
+  e.push_back({"eq. (6)", "dV/dt = s^T M_dot s + 1/2 s^T M_dot s",
+               "dV/dt = s^T M s_dot + 1/2 s^T M_dot s (product rule on V = 1/2 s^T M s with M symmetric)",
+               {{"obligations", "O6.printed"}}, {{"obligations", "O6.correct"}}, {}});
+  e.push_back({"eq. (7)", "M_dot s = M(e_dd + lambda_dot e + lambda e_dot)",
+               "M s_dot = M(e_dd + lambda_dot e + lambda e_dot): the derivative is on s, not on M",
+               {{"obligations", "O7.printed"}}, {{"obligations", "O7.correct"}}, {}});
+  e.push_back({"eq. (8), the lambda_dot term", "s^T lambda_dot M e", "s^T M lambda_dot e (M multiplies s_dot); the "
+               "two agree only when M and lambda_dot commute (both diagonal, as in the consistent model)",
+               {{"obligations", "O8.printed_order"}}, {{"obligations", "O8.correct_order"}}, {}});
+  e.push_back({"eq. (9)", "\"dV/dt = -sum K_i |s_i| + beta2 |s| |M| |e| + 1/2 beta1 |s|^2\" written with \"=\"",
+               "an upper bound: dV/dt <= the right-hand side (it follows from norm inequalities)",
+               {{"obligations", "O9.equality"}}, {{"obligations", "O9.bound"}}, {}});
+  e.push_back({"eq. (10) and the sentence after it", "\"This ensures dV/dt < 0 for all s != 0\"",
+               "with a fixed K the quadratic term 1/2 beta1 |s|^2 outgrows sum K_i |s_i|: (10) can hold only on a "
+               "bounded set of s, and with sat/tanh switching only outside the boundary layer",
+               {{"obligations", "O10.adequacy"}}, {}, {}});
+  e.push_back({"Section 4, text", "\"the ASMC controller ensures fast and accurate tracking\"",
+               "the controller is the AFSMC of Section 3", {}, {}, {}});
+  e.push_back({"Section 4, text", "\"Figures 2 and 3 depict the joint responses and tracking errors\"",
+               "Figures 3 and 4 (Figure 2 is the rule table)", {}, {}, {}});
+  return e;
+}
+
+bool matches(const std::string& pattern, const std::string& id) {
+  if (!pattern.empty() && pattern.back() == '*') return id.rfind(pattern.substr(0, pattern.size() - 1), 0) == 0;
+  return id == pattern;
+}
+
+std::string describe(const Evidence& e) { return md_code(e.id) + " " + to_string(e.verdict) + " (" + key_figure(e) + ")"; }
+
+}  // namespace
+
+const char* to_string(ErratumStatus s) {
+  switch (s) {
+    case ErratumStatus::Confirmed: return "confirmed";
+    case ErratumStatus::NotConfirmed: return "not confirmed";
+    case ErratumStatus::Undecided: return "undecided";
+    case ErratumStatus::Editorial: return "editorial";
+  }
+  return "undecided";
+}
+
+const std::vector<Erratum>& errata_list() {
+  static const std::vector<Erratum> list = make_errata();
+  return list;
+}
+
+std::vector<const Evidence*> find_evidence(const Results& r, const EvidenceRef& ref) {
+  std::vector<const Evidence*> out;
+  if (const EvidenceGroup* g = r.group(ref.group))
+    for (const auto& e : g->items)
+      if (matches(ref.id, e.id)) out.push_back(&e);
+  return out;
+}
+
+ErratumFinding judge_erratum(const Erratum& er, const Results& r) {
+  ErratumFinding f;
+  f.erratum = er;
+  if (er.fact) {
+    f.finding = er.fact(r, f.status);
+    return f;
+  }
+  if (er.printed_checks.empty() && er.derived_checks.empty()) {
+    f.status = ErratumStatus::Editorial;
+    f.finding = "text only: no computation decides it";
+    return f;
+  }
+  bool missing = false, printed_holds = false, printed_undecided = false, derived_ok = true;
+  std::vector<std::string> parts;
+  auto visit = [&](const std::vector<EvidenceRef>& refs, bool printed_side) {
+    for (const auto& ref : refs) {
+      const auto ev = find_evidence(r, ref);
+      if (ev.empty()) {
+        missing = true;
+        parts.push_back(md_code(ref.id) + " not run");
+        continue;
+      }
+      for (const Evidence* e : ev) {
+        const std::string who = ref.group == kPrintedRef ? "printed model: " : ref.group == kLagrangianRef ? "consistent model: " : "";
+        parts.push_back(who + describe(*e));
+        if (printed_side) {
+          if (e->verdict == Verdict::Pass) printed_holds = true;
+          if (e->verdict == Verdict::Inconclusive) printed_undecided = true;
+        } else if (e->verdict != Verdict::Pass) {
+          derived_ok = false;
+        }
+      }
+    }
+  };
+  visit(er.printed_checks, true);
+  visit(er.derived_checks, false);
+  if (missing || printed_undecided) f.status = ErratumStatus::Undecided;
+  else if (printed_holds) f.status = ErratumStatus::NotConfirmed;
+  else f.status = derived_ok ? ErratumStatus::Confirmed : ErratumStatus::Undecided;
+  for (std::size_t i = 0; i < parts.size(); ++i) f.finding += (i ? "; " : "") + parts[i];
+  return f;
+}
+
+std::vector<ErratumFinding> judge_errata(const Results& r) {
+  std::vector<ErratumFinding> out;
+  for (const auto& e : errata_list()) out.push_back(judge_erratum(e, r));
+  return out;
+}
+
+}  // namespace afsmc::reports

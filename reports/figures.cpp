@@ -1,0 +1,159 @@
+#include "reports/figures.hpp"
+
+#include <cstdio>
+#include <functional>
+
+namespace afsmc::reports {
+namespace {
+
+const char* const kJoint[3] = {"joint 1 (theta1) [rad]", "joint 2 (q2) [m]", "joint 3 (q3) [m]"};
+const char* const kJointShort[3] = {"theta1", "q2", "q3"};
+const char* const kTorqueUnit[3] = {"[N m]", "[N]", "[N]"};
+
+using Getter = std::function<double(const sim::Sample&, int)>;
+
+PlotSeries series_of(const ScenarioRun& run, const std::string& label, int joint, const Getter& get, bool dashed = false,
+                     int color = -1) {
+  PlotSeries s;
+  s.label = label;
+  s.dashed = dashed;
+  s.color = color;
+  s.x.reserve(run.series.size());
+  s.y.reserve(run.series.size());
+  for (const auto& x : run.series) {
+    s.x.push_back(x.t);
+    s.y.push_back(get(x, joint));
+  }
+  return s;
+}
+
+// Three panels, one per joint, of one quantity (and optionally its reference, dashed).
+PlotFigure per_joint(const ScenarioRun& run, const std::string& title, const std::string& what, const Getter& get,
+                     const std::string& unit_override = "", const Getter& reference = nullptr,
+                     const std::string& reference_label = "") {
+  PlotFigure f;
+  f.title = title;
+  f.xlabel = "time [s]";
+  for (int i = 0; i < 3; ++i) {
+    PlotPanel p;
+    p.title = kJoint[i];
+    p.ylabel = unit_override.empty() ? what : what + " " + unit_override;
+    p.series.push_back(series_of(run, what + " " + kJointShort[i], i, get));
+    if (reference) p.series.push_back(series_of(run, reference_label, i, reference, true, 1));
+    f.panels.push_back(std::move(p));
+  }
+  return f;
+}
+
+std::string base_name(const ScenarioRun& run) { return "figures/" + run.scenario + "-" + run.controller + "-"; }
+
+}  // namespace
+
+std::vector<NamedFigure> run_figures(const ScenarioRun& run) {
+  std::vector<NamedFigure> out;
+  const std::string who = run.controller + ", scenario " + run.scenario;
+  const std::string fig = run.paper_figures.empty() ? "" : " (cf. paper Figure " + run.paper_figures.substr(0, 1) + ")";
+  out.push_back({base_name(run) + "positions.svg", "Joint positions against their targets" + fig + ".",
+                 per_joint(run, "Joint positions, " + who, "q", [](const sim::Sample& s, int i) { return s.q[i]; }, "",
+                           [](const sim::Sample& s, int i) { return s.q_des[i]; }, "target q_d")});
+  const std::string efig = run.paper_figures.empty() ? "" : " (cf. paper Figure " + run.paper_figures.substr(2) + ")";
+  out.push_back({base_name(run) + "errors.svg", "Tracking errors e = q_d - q" + efig + ".",
+                 per_joint(run, "Tracking errors, " + who, "e", [](const sim::Sample& s, int i) { return s.e[i]; })});
+  {
+    PlotFigure f;
+    f.title = "Torques, " + who;
+    f.xlabel = "time [s]";
+    for (int i = 0; i < 3; ++i) {
+      PlotPanel p;
+      p.title = kJoint[i];
+      p.ylabel = std::string("tau ") + kTorqueUnit[i];
+      p.series.push_back(series_of(run, std::string("tau ") + kJointShort[i], i,
+                                   [](const sim::Sample& s, int j) { return s.tau[j]; }));
+      p.series.push_back(series_of(run, "f_ext", i, [](const sim::Sample& s, int j) { return s.f_ext[j]; }, true, 2));
+      f.panels.push_back(std::move(p));
+    }
+    out.push_back({base_name(run) + "torques.svg", "Control torques and the external disturbance (dashed).", f});
+  }
+  out.push_back({base_name(run) + "sliding.svg", "Sliding variables s = de/dt + lambda e.",
+                 per_joint(run, "Sliding variables, " + who, "s", [](const sim::Sample& s, int i) { return s.s[i]; })});
+  {
+    PlotFigure f;
+    f.title = "Lyapunov function V = 1/2 s^T M s, " + who;
+    f.xlabel = "time [s]";
+    PlotPanel p;
+    p.title = "V (log scale)";
+    p.ylabel = "V";
+    p.log_y = true;
+    p.series.push_back(series_of(run, "V", 0, [](const sim::Sample& s, int) { return s.V; }));
+    f.panels.push_back(std::move(p));
+    f.panel_height = 220;
+    out.push_back({base_name(run) + "lyapunov.svg", "The Lyapunov function of eq. (5) along the run (plant M).", f});
+  }
+  {
+    PlotFigure f;
+    f.title = "Sliding-surface slopes lambda, " + who;
+    f.xlabel = "time [s]";
+    PlotPanel p;
+    p.title = "lambda per joint";
+    p.ylabel = "lambda [1/s]";
+    for (int i = 0; i < 3; ++i)
+      p.series.push_back(series_of(run, std::string("lambda ") + kJointShort[i], i,
+                                   [](const sim::Sample& s, int j) { return s.lambda[j]; }));
+    f.panels.push_back(std::move(p));
+    f.panel_height = 200;
+    out.push_back({base_name(run) + "lambda.svg", "The lambda in force (fuzzy tuner, eq. (4), for the AFSMC).", f});
+  }
+  return out;
+}
+
+NamedFigure comparison_figure(const Results& r, const std::string& scenario) {
+  PlotFigure f;
+  f.title = "Tracking errors by controller, scenario ";
+  f.title += scenario;
+  f.xlabel = "time [s]";
+  for (int i = 0; i < 3; ++i) {
+    PlotPanel p;
+    p.title = kJoint[i];
+    p.ylabel = "error e";
+    int color = 0;
+    for (const auto& run : r.runs) {
+      if (run.scenario != scenario) continue;
+      p.series.push_back(series_of(run, run.controller, i, [](const sim::Sample& s, int j) { return s.e[j]; },
+                                   run.controller != "afsmc", color++));
+    }
+    f.panels.push_back(std::move(p));
+  }
+  std::string file = "figures/";  // appended step by step: GCC 12 warns falsely (-Wrestrict) on "lit" + str
+  file += scenario;
+  file += "-comparison-errors.svg";
+  return {file,
+          "Tracking errors of the AFSMC against conventional SMC and computed torque (dashed).", f};
+}
+
+std::string run_csv_file(const ScenarioRun& run) { return "data/" + run.scenario + "-" + run.controller + ".csv"; }
+
+std::string run_csv(const ScenarioRun& run, std::size_t every) {
+  std::string out = "t";
+  for (const char* name : {"q", "qd", "q_des", "qd_des", "e", "s", "lambda", "tau", "f_ext"})
+    for (int i = 1; i <= 3; ++i) out += std::string(",") + name + std::to_string(i);
+  out += ",V\n";
+  char buf[32];
+  auto put = [&](double v) {
+    std::snprintf(buf, sizeof buf, ",%.9g", v);
+    out += buf;
+  };
+  const std::size_t n = run.series.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (every > 1 && k % every != 0 && k + 1 != n) continue;
+    const auto& s = run.series[k];
+    std::snprintf(buf, sizeof buf, "%.9g", s.t);
+    out += buf;
+    for (const Vec3<double>* v : {&s.q, &s.qd, &s.q_des, &s.qd_des, &s.e, &s.s, &s.lambda, &s.tau, &s.f_ext})
+      for (int i = 0; i < 3; ++i) put((*v)[i]);
+    put(s.V);
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace afsmc::reports

@@ -1,0 +1,28 @@
+#pragma once
+// The report's figures and CSV data, built from the scenario runs' series (Figures 3-6 of the paper and
+// the controller comparison).
+#include <string>
+#include <vector>
+
+#include "reports/results.hpp"
+#include "reports/svg_plot.hpp"
+
+namespace afsmc::reports {
+
+struct NamedFigure {
+  std::string file;     // relative path, e.g. "figures/constant-positions.svg"
+  std::string caption;  // one sentence
+  PlotFigure figure;
+};
+
+// For one run: joint positions against targets, errors, torques, sliding variables, V (log scale), λ.
+std::vector<NamedFigure> run_figures(const ScenarioRun& run);
+// Tracking errors of every controller that ran the scenario, per joint, overlaid.
+NamedFigure comparison_figure(const Results& r, const std::string& scenario);
+
+// CSV of a run: t, q, q̇, q_d, q̇_d, e, s, λ, τ, f_ext, V (one row every `every` samples, and the last).
+std::string run_csv(const ScenarioRun& run, std::size_t every);
+// File name of a run's CSV: "data/<scenario>-<controller>.csv".
+std::string run_csv_file(const ScenarioRun& run);
+
+}  // namespace afsmc::reports

@@ -1,0 +1,181 @@
+#include "reports/gate.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "reports/evidence_text.hpp"
+#include "reports/markdown.hpp"
+#include "reports/text_format.hpp"
+
+namespace afsmc::reports {
+namespace {
+
+std::string suite_of(const std::string& group_key) {
+  if (group_key.rfind("model.", 0) == 0) return "model";
+  return group_key;
+}
+
+// The worst evidence of a case: the first FAIL, else the first INCONCLUSIVE, else the first.
+const Evidence* worst_of(const std::vector<const Evidence*>& ev) {
+  for (const Evidence* e : ev)
+    if (e->verdict == Verdict::Fail) return e;
+  for (const Evidence* e : ev)
+    if (e->verdict == Verdict::Inconclusive) return e;
+  return ev.empty() ? nullptr : ev.front();
+}
+
+void count(GateOutcome& g, Verdict v) {
+  if (v == Verdict::Pass) ++g.passed;
+  else if (v == Verdict::Fail) ++g.failed;
+  else ++g.inconclusive;
+}
+
+std::string verdict_word(Verdict v, bool allow_inconclusive) {
+  if (v == Verdict::Inconclusive && allow_inconclusive) return "INCONCLUSIVE (allowed)";
+  return to_string(v);
+}
+
+}  // namespace
+
+std::string case_name(const std::string& group_key, const std::string& evidence_id) {
+  if (group_key == "obligations") return evidence_id.substr(0, evidence_id.find('.'));
+  if (group_key == "properties") {
+    const auto last = evidence_id.rfind('.');
+    return last == std::string::npos ? evidence_id : evidence_id.substr(0, last);
+  }
+  if (group_key == "model.plant") return "plant " + evidence_id;
+  if (group_key == "model.nominal") return "nominal " + evidence_id;
+  return evidence_id;
+}
+
+std::vector<GateCase> gate_cases(const Results& r) {
+  std::vector<GateCase> out;
+  for (const auto& g : r.groups) {
+    if (!g.gating) continue;
+    // Cases in order of first appearance, each with its evidence.
+    std::vector<std::pair<std::string, std::vector<const Evidence*>>> cases;
+    for (const auto& e : g.items) {
+      const std::string name = case_name(g.key, e.id);
+      auto it = std::find_if(cases.begin(), cases.end(), [&](const auto& c) { return c.first == name; });
+      if (it == cases.end()) cases.push_back({name, {&e}});
+      else it->second.push_back(&e);
+    }
+    if (cases.empty()) {
+      // A gating group without evidence is a check that did not run.
+      GateCase c{suite_of(g.key), g.key, Verdict::Inconclusive, "no evidence: the check did not run",
+                 "group " + g.key + " returned no evidence\n", section_anchor(g.key, "")};
+      out.push_back(std::move(c));
+      continue;
+    }
+    for (const auto& [name, ev] : cases) {
+      GateCase c;
+      c.suite = suite_of(g.key);
+      c.name = name;
+      Verdict v = Verdict::Pass;
+      for (const Evidence* e : ev) {
+        v = combine(v, e->verdict);
+        c.details += evidence_details(*e) + "\n";
+      }
+      c.verdict = v;
+      const Evidence* w = worst_of(ev);
+      c.figure = (ev.size() > 1 ? w->id + ": " : "") + key_figure(*w);
+      c.anchor = section_anchor(g.key, name);
+      out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+GateOutcome judge_gate(const Results& r, const GateOptions& o) {
+  GateOutcome g;
+  g.allow_inconclusive = o.allow_inconclusive;
+  g.cases = gate_cases(r);
+  if (o.baseline) {
+    g.has_baseline = true;
+    for (const auto& m : compare_to_baseline(*o.baseline, r)) {
+      GateCase c;
+      c.suite = "baseline";
+      c.name = m.name;
+      c.verdict = m.verdict;
+      c.figure = fmt_num(m.current, 6) + " against baseline " + fmt_num(m.baseline, 6) + " (limit " +
+                 fmt_num(m.limit, 6) + "): " + m.note;
+      c.details = "metric: " + m.name + "\ncurrent: " + fmt_exact(m.current) + "\nbaseline: " + fmt_exact(m.baseline) +
+                  "\nlimit: " + fmt_exact(m.limit) + "\n" + m.note + "\n";
+      g.cases.push_back(std::move(c));
+    }
+  }
+  for (const auto& c : g.cases) count(g, c.verdict);
+  return g;
+}
+
+std::string junit_xml(const GateOutcome& g, const Results& r) {
+  std::vector<std::string> suites;
+  for (const auto& c : g.cases)
+    if (std::find(suites.begin(), suites.end(), c.suite) == suites.end()) suites.push_back(c.suite);
+  int failures = 0, errors = 0, skipped = 0;
+  for (const auto& c : g.cases) {
+    if (c.verdict == Verdict::Fail) ++failures;
+    else if (c.verdict == Verdict::Inconclusive) (g.allow_inconclusive ? skipped : errors) += 1;
+  }
+  std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x += "<testsuites name=\"afsmc gate: " + xml_escape(r.study_name) + "\" tests=\"" + std::to_string(g.cases.size()) +
+       "\" failures=\"" + std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\" skipped=\"" +
+       std::to_string(skipped) + "\">\n";
+  for (const auto& s : suites) {
+    int n = 0, f = 0, e = 0, k = 0;
+    for (const auto& c : g.cases) {
+      if (c.suite != s) continue;
+      ++n;
+      if (c.verdict == Verdict::Fail) ++f;
+      else if (c.verdict == Verdict::Inconclusive) (g.allow_inconclusive ? k : e) += 1;
+    }
+    x += "  <testsuite name=\"" + xml_escape(s) + "\" tests=\"" + std::to_string(n) + "\" failures=\"" +
+         std::to_string(f) + "\" errors=\"" + std::to_string(e) + "\" skipped=\"" + std::to_string(k) + "\">\n";
+    for (const auto& c : g.cases) {
+      if (c.suite != s) continue;
+      x += "    <testcase classname=\"afsmc." + xml_escape(s) + "\" name=\"" + xml_escape(c.name) + "\">\n";
+      const std::string msg = xml_escape(c.figure);
+      if (c.verdict == Verdict::Fail) {
+        x += "      <failure type=\"FAIL\" message=\"" + msg + "\">" + xml_escape(c.details) + "</failure>\n";
+      } else if (c.verdict == Verdict::Inconclusive) {
+        if (g.allow_inconclusive)
+          x += "      <skipped message=\"INCONCLUSIVE (allowed): " + msg + "\"/>\n";
+        else
+          x += "      <error type=\"INCONCLUSIVE\" message=\"" + msg + "\">" + xml_escape(c.details) + "</error>\n";
+      }
+      x += "      <system-out>" + xml_escape(c.details) + "</system-out>\n";
+      x += "    </testcase>\n";
+    }
+    x += "  </testsuite>\n";
+  }
+  x += "</testsuites>\n";
+  return x;
+}
+
+std::string gate_summary_markdown(const GateOutcome& g, const Results& r) {
+  std::string m;
+  m += "## afsmc gate: " + std::string(g.pass() ? "PASS" : "FAIL") + "\n\n";
+  m += "Study " + md_code(r.study_name) + " (configuration hash " + md_code(r.repro.config_hash) + "): controller " +
+       md_code(r.controller) + ", law " + md_code(r.law) + ", switching " + md_code(r.switching) + ", plant " +
+       md_code(r.plant_variant) + ", nominal model " + md_code(r.nominal_variant) +
+       (r.repro.quick ? ". Quick mode." : ".") + "\n\n";
+  m += std::to_string(g.cases.size()) + " cases: " + std::to_string(g.passed) + " PASS, " + std::to_string(g.failed) +
+       " FAIL, " + std::to_string(g.inconclusive) + " INCONCLUSIVE" +
+       (g.inconclusive ? (g.allow_inconclusive ? " (allowed)" : " (not allowed)") : "") +
+       (g.has_baseline ? "; compared with a baseline" : "; no baseline") + ".\n\n";
+  auto row = [&](const GateCase& c) {
+    return "| " + md_escape(c.suite) + " | " + md_code(c.name) + " | **" + verdict_word(c.verdict, g.allow_inconclusive) +
+           "** | " + md_escape(c.figure) + " |\n";
+  };
+  const std::string head = "| suite | case | verdict | key figure |\n| --- | --- | --- | --- |\n";
+  std::string bad;
+  for (const auto& c : g.cases)
+    if (c.verdict != Verdict::Pass) bad += row(c);
+  if (!bad.empty()) m += "### Not passing\n\n" + head + bad + "\n";
+  m += "<details><summary>All " + std::to_string(g.cases.size()) + " cases</summary>\n\n" + head;
+  for (const auto& c : g.cases) m += row(c);
+  m += "\n</details>\n";
+  return m;
+}
+
+}  // namespace afsmc::reports

@@ -1,0 +1,64 @@
+#pragma once
+// The CI gate: judges the evidence of a collected result (and, optionally, its metrics against a
+// baseline) and renders the verdict as JUnit XML and as a Markdown summary for a pull-request comment.
+// It computes nothing: every verdict comes from the evidence the components returned.
+//
+// Test cases (one per line of the verdict summary), from the gating groups only (collect.hpp):
+//   suite "model"        one case per structural check of the plant and of the nominal model
+//   suite "fuzzy"        one case per fuzzy tuner check
+//   suite "obligations"  one case per obligation (O5 ... O10; its evidence "O9.beta1", "O9.bound", ... combined)
+//   suite "properties"   one case per property group (its properties combined)
+//   suite "scenarios"    one case per scenario of the controller under test
+//   suite "monte_carlo"  one case
+//   suite "baseline"     one case per baseline metric (only with a baseline)
+#include <string>
+#include <vector>
+
+#include "reports/baseline.hpp"
+#include "reports/results.hpp"
+
+namespace afsmc::reports {
+
+struct GateCase {
+  std::string suite;
+  std::string name;
+  Verdict verdict = Verdict::Inconclusive;
+  std::string figure;   // the key figure of its worst evidence (or the metric comparison)
+  std::string details;  // every evidence in full (JUnit body)
+  std::string anchor;   // the section of stability.md that shows it ("" for baseline cases)
+};
+
+// The cases of the gating groups, in report order (no baseline cases).
+std::vector<GateCase> gate_cases(const Results& r);
+
+// The case a piece of evidence belongs to within its group: obligations by the id's first component
+// ("O9.beta1" -> "O9"); properties by the id without its last component ("property.model.symmetry" ->
+// "property.model"); every other group one case per evidence (the id, prefixed by the group's role).
+std::string case_name(const std::string& group_key, const std::string& evidence_id);
+
+struct GateOptions {
+  bool allow_inconclusive = false;
+  const Baseline* baseline = nullptr;
+};
+
+struct GateOutcome {
+  std::vector<GateCase> cases;  // evidence cases, then baseline cases
+  bool allow_inconclusive = false;
+  bool has_baseline = false;
+  int passed = 0, failed = 0, inconclusive = 0;
+  // PASS: no FAIL and (no INCONCLUSIVE or allowed).
+  bool pass() const { return failed == 0 && (allow_inconclusive || inconclusive == 0); }
+  int exit_code() const { return pass() ? 0 : 1; }
+};
+
+GateOutcome judge_gate(const Results& r, const GateOptions& o);
+
+// JUnit XML: <testsuites> with one <testsuite> per suite and one <testcase> per case; FAIL is a
+// <failure>, INCONCLUSIVE an <error> (a <skipped> when --allow-inconclusive), the details in the body.
+std::string junit_xml(const GateOutcome& g, const Results& r);
+
+// A Markdown summary for a pull-request comment: verdict, study, the cases that did not pass, the
+// baseline regressions, and every case in a collapsed block.
+std::string gate_summary_markdown(const GateOutcome& g, const Results& r);
+
+}  // namespace afsmc::reports

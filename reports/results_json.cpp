@@ -1,0 +1,96 @@
+#include "reports/results_json.hpp"
+
+#include "common/evidence_json.hpp"
+
+namespace afsmc::reports {
+
+nlohmann::json metrics_json(const sim::Metrics& m) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (const auto& j : m.joint) {
+    nlohmann::json o = nlohmann::json::object();
+    for (const auto& f : sim::joint_metric_fields()) o[f.name] = number_or_null(j.*f.value);
+    o["settled"] = j.settled;
+    o["reached"] = j.reached;
+    joints.push_back(o);
+  }
+  return {{"complete", m.complete},
+          {"status", m.status},
+          {"duration", number_or_null(m.duration)},
+          {"joints", joints},
+          {"lyapunov_increases", m.lyapunov_increases},
+          {"lyapunov_intervals_outside", m.lyapunov_intervals_outside}};
+}
+
+nlohmann::json results_json(const Results& r) {
+  nlohmann::json groups = nlohmann::json::array();
+  for (const auto& g : r.groups) {
+    groups.push_back({{"key", g.key},
+                      {"title", g.title},
+                      {"gating", g.gating},
+                      {"verdict", to_string(overall(g.items))},
+                      {"evidence", g.items}});
+  }
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& run : r.runs) {
+    runs.push_back({{"scenario", run.scenario},
+                    {"controller", run.controller},
+                    {"under_test", run.under_test},
+                    {"paper_figures", run.paper_figures},
+                    {"status", run.status},
+                    {"message", run.message},
+                    {"end_time", number_or_null(run.end_time)},
+                    {"samples", run.series.size()},
+                    {"metrics", metrics_json(run.metrics)}});
+  }
+  nlohmann::json mc = nlohmann::json::object();
+  mc["ran"] = r.monte_carlo.ran;
+  if (r.monte_carlo.ran) {
+    const auto& s = r.monte_carlo.summary;
+    nlohmann::json stats = nlohmann::json::array();
+    for (const auto& m : s.metrics) {
+      nlohmann::json mean = nlohmann::json::array(), mn = nlohmann::json::array(), mx = nlohmann::json::array();
+      for (int i = 0; i < 3; ++i) {
+        mean.push_back(number_or_null(m.mean[static_cast<std::size_t>(i)]));
+        mn.push_back(number_or_null(m.min[static_cast<std::size_t>(i)]));
+        mx.push_back(number_or_null(m.max[static_cast<std::size_t>(i)]));
+      }
+      stats.push_back({{"name", m.name}, {"mean", mean}, {"min", mn}, {"max", mx}, {"undefined", m.undefined}});
+    }
+    mc["scenario"] = r.monte_carlo.scenario;
+    mc["seed"] = r.monte_carlo.config.seed;
+    mc["runs"] = s.runs;
+    mc["complete"] = s.complete;
+    mc["failures"] = s.failures;
+    mc["by_status"] = s.by_status;
+    mc["lyapunov_monotone"] = s.lyapunov_monotone;
+    mc["metrics"] = stats;
+    mc["failed_runs"] = r.monte_carlo.failures;
+  }
+  const auto& p = r.repro;
+  nlohmann::json repro{{"study", p.study_name},
+                       {"config_source", p.config_source},
+                       {"config_hash_fnv1a64", p.config_hash},
+                       {"effective_hash_fnv1a64", p.effective_hash},
+                       {"quick", p.quick},
+                       {"effective_changes", p.effective_changes},
+                       {"seeds", p.seeds},
+                       {"versions", p.versions},
+                       {"afsmc_version", p.afsmc_version},
+                       {"git_commit", p.git_commit}};
+  return {{"format", "afsmc-results"},
+          {"format_version", 1},
+          {"study", r.study_name},
+          {"description", r.study_description},
+          {"controller", r.controller},
+          {"law", r.law},
+          {"switching", r.switching},
+          {"plant_variant", r.plant_variant},
+          {"nominal_variant", r.nominal_variant},
+          {"verdict", to_string(overall_gating(r))},
+          {"groups", groups},
+          {"runs", runs},
+          {"monte_carlo", mc},
+          {"reproducibility", repro}};
+}
+
+}  // namespace afsmc::reports

@@ -1,0 +1,168 @@
+#include "simulation/monte_carlo.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "common/errors.hpp"
+#include "common/rng.hpp"
+#include "simulation/run_scenario.hpp"
+
+namespace afsmc::sim {
+
+namespace {
+
+void validate(const MonteCarloConfig& c) {
+  if (c.runs < 1) throw InputError("monte_carlo.runs", "must be at least 1");
+  if (c.threads < 0) throw InputError("monte_carlo.threads", "must be ≥ 0 (0 = hardware concurrency)");
+  if (!(c.parameter_deviation >= 0.0 && c.parameter_deviation < 1.0)) {
+    throw InputError("monte_carlo.parameter_deviation", "must be in [0, 1) so that every parameter stays positive");
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (!(c.q0_spread[i] >= 0.0) || !std::isfinite(c.q0_spread[i])) {
+      throw InputError("monte_carlo.q0_spread", "must be finite and ≥ 0");
+    }
+  }
+}
+
+int thread_count(const MonteCarloConfig& c) {
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::min(c.threads > 0 ? c.threads : hw, c.runs);
+}
+
+// Progress on stderr, only for a human watching a terminal; never part of any result.
+class Progress {
+ public:
+  explicit Progress(int total) : total_(total), show_(isatty(fileno(stderr)) != 0) {}
+  void tick() {
+    const int done = ++done_;
+    if (!show_) return;
+    if (done != total_ && done % std::max(1, total_ / 100) != 0) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::fprintf(stderr, "\rmonte carlo: %d/%d runs", done, total_);
+    if (done == total_) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  int total_;
+  bool show_;
+  std::atomic<int> done_{0};
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+MonteCarloDraw draw_run(const model::Parameters<double>& plant, const Scenario& scenario, const MonteCarloConfig& config,
+                        int index) {
+  MonteCarloDraw d;
+  d.seed = derive_seed(config.seed, static_cast<std::uint64_t>(index));
+  Rng rng(d.seed);
+  for (int i = 0; i < 3; ++i) d.q0[i] = scenario.q0[i] + rng.uniform(-config.q0_spread[i], config.q0_spread[i]);
+  const double dev = config.parameter_deviation;
+  d.plant = plant;
+  d.plant.m1 *= rng.uniform(1.0 - dev, 1.0 + dev);
+  d.plant.m2 *= rng.uniform(1.0 - dev, 1.0 + dev);
+  d.plant.m3 *= rng.uniform(1.0 - dev, 1.0 + dev);
+  d.plant.Iz *= rng.uniform(1.0 - dev, 1.0 + dev);
+  d.disturbance = scenario.disturbance;
+  const std::uint64_t noise_seed = rng.next();  // drawn even when unused: the order above stays fixed
+  if (config.random_disturbance) {
+    d.disturbance.kind = control::DisturbanceKind::Noise;
+    d.disturbance.seed = noise_seed;
+  }
+  return d;
+}
+
+MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const control::ControllerConfig& controller,
+                                 const Scenario& scenario, const IntegratorConfig& integrator,
+                                 const MonteCarloConfig& config) {
+  validate(config);
+  make_closed_loop(plant, controller, scenario, integrator);  // bad input fails here, before any thread
+  const Vec3<double> phi = boundary_layer(controller);
+
+  MonteCarloResult result;
+  result.runs.resize(static_cast<std::size_t>(config.runs));
+  std::vector<std::exception_ptr> errors(result.runs.size());
+  std::atomic<int> next{0};
+  Progress progress(config.runs);
+
+  auto worker = [&]() {
+    for (int i = next++; i < config.runs; i = next++) {
+      MonteCarloRun& run = result.runs[static_cast<std::size_t>(i)];
+      try {
+        run.index = i;
+        run.draw = draw_run(plant.parameters(), scenario, config, i);
+        Scenario s = scenario;
+        s.q0 = run.draw.q0;
+        s.disturbance = run.draw.disturbance;
+        const SimulationResult sim = run_scenario(model::Model<double>(plant.variant(), run.draw.plant), controller, s, integrator);
+        run.status = sim.status;
+        run.message = sim.message;
+        run.metrics = compute_metrics(sim, phi);
+      } catch (...) {
+        errors[static_cast<std::size_t>(i)] = std::current_exception();
+      }
+      progress.tick();
+    }
+  };
+  const int n_threads = thread_count(config);
+  std::vector<std::thread> pool;
+  for (int k = 1; k < n_threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);  // the lowest failing index: deterministic
+  }
+  result.summary = summarise(result.runs);
+  return result;
+}
+
+MonteCarloSummary summarise(const std::vector<MonteCarloRun>& runs) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  MonteCarloSummary s;
+  s.runs = static_cast<int>(runs.size());
+  for (const MonteCarloRun& r : runs) {
+    ++s.by_status[to_string(r.status)];
+    if (r.metrics.complete) {
+      ++s.complete;
+      if (r.metrics.lyapunov_monotone()) ++s.lyapunov_monotone;
+    } else {
+      ++s.failures;
+    }
+  }
+  for (const JointMetricField& f : joint_metric_fields()) {
+    MetricStatistics st;
+    st.name = f.name;
+    for (std::size_t j = 0; j < 3; ++j) {
+      double sum = 0.0, lo = kNaN, hi = kNaN;
+      int n = 0;
+      for (const MonteCarloRun& r : runs) {  // index order: the same sums for any thread count
+        if (!r.metrics.complete) continue;
+        const double v = r.metrics.joint[j].*f.value;
+        if (std::isnan(v)) {
+          ++st.undefined[j];
+          continue;
+        }
+        sum += v;
+        lo = n == 0 ? v : std::min(lo, v);
+        hi = n == 0 ? v : std::max(hi, v);
+        ++n;
+      }
+      st.mean[j] = n > 0 ? sum / n : kNaN;
+      st.min[j] = lo;
+      st.max[j] = hi;
+    }
+    s.metrics.push_back(st);
+  }
+  return s;
+}
+
+}  // namespace afsmc::sim
