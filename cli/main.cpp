@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   cli::add_config_command(app, action);
   cli::add_simulate_command(app, action);
   cli::add_prove_command(app, action);
+  cli::add_check_command(app, action);
   cli::add_report_command(app, action);
   cli::add_gate_command(app, action);
   cli::add_baseline_command(app, action);

@@ -33,30 +33,11 @@ Evidence o10_evidence(const ProofSystem& sys, const SearchSettings& search, std:
   return e;
 }
 
-// (LHS − RHS)/(LHS + RHS) of (10): dimensionless, > 0 exactly where (10) holds.
-template <class T> T eq10_margin(const ProofSystem& s, const Constants& k, const ClosedLoop<T>& c) {
-  const T lhs = switching_power(s, c), rhs = rhs_eq10(k, c);
-  return T((lhs - rhs) / (lhs + rhs + 1e-300));
-}
-
 ProofSystem with_gain_scale(const ProofSystem& sys, double c) {
   ProofSystem s = sys;
   s.controller.switching.K *= c;
   return s;
 }
-
-// diag(λ̇(K) − λ̇(K = 0)): the part of λ̇ that the switching term causes, per unit scale of K (λ̇ is affine
-// in the scale: ë is affine in τ and λ does not depend on K).
-struct LambdaRateFromGain {
-  const ProofSystem* zero_gain;
-  template <class T> bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
-    const ClosedLoop<T> c1 = closed_loop(sys, p), c0 = closed_loop(*zero_gain, p);
-    if (!c1.ok || !c0.ok) return false;
-    a = Mat3<T>::Constant(T(0.0));
-    for (int i = 0; i < 3; ++i) a(i, i) = T(c1.lambda_rate[i] - c0.lambda_rate[i]);
-    return true;
-  }
-};
 
 double max_abs(const Vec3<double>& v) { return v.cwiseAbs().maxCoeff(); }
 
@@ -75,12 +56,7 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
   // Soundness: max V̇ subject to (10) holding (margin ≥ 1e-6).
   {
     Evidence e = o10_evidence(sys, search, "O10.soundness", "wherever (10) holds in the region, dV/dt < 0", k);
-    Objective o = closed_loop_objective(sys, "max dV/dt where (10) holds", Sense::Maximize, {1e-6}, {1e19},
-                                        [k](const ProofSystem& s, const auto& c, auto& f, auto& g) {
-                                          f = c.Vdot;
-                                          g[3] = eq10_margin(s, k, c);
-                                          return true;
-                                        });
+    const Objective o = soundness_objective(sys, k);
     const SearchOutcome r = worst_case_search(sys, o, search);
     fill_from_search(e, r, 0.0, "max dV/dt subject to (10)");
     if (!r.found()) e.notes.push_back("(10) holds at no point found in the region: soundness is untested here");
@@ -92,68 +68,15 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
   Evidence adequacy = o10_evidence(sys, search, "O10.adequacy", "the configured K satisfies (10) everywhere in the region", k);
   SearchOutcome gap;
   {
-    Objective o = closed_loop_objective(sys, "max RHS(10) - LHS(10)", Sense::Maximize, {}, {},
-                                        [k](const ProofSystem& s, const auto& c, auto& f, auto&) {
-                                          using T = std::decay_t<decltype(f)>;
-                                          f = T(rhs_eq10(k, c) - switching_power(s, c));
-                                          return true;
-                                        });
+    const Objective o = eq10_gap_objective(sys, k);
     gap = worst_case_search(sys, o, search);
     fill_from_search(adequacy, gap, 0.0, "max RHS(10) - LHS(10)");
     unreliable(adequacy);
 
     // Coverage: the least ρ = max_i(|e_i|/e_max_i, |ė_i|/ed_max_i) at which (10) fails; (10) then holds
     // wherever ρ < ρ* (as far as the search sees), with the constants of the whole region (conservative).
-    Objective c;
-    c.name = "min error-box scale where (10) fails";
-    c.sense = Sense::Minimize;
-    c.per_cell = true;
-    c.extra_lo = {0.0};
-    c.extra_hi = {1.0};
-    std::vector<int> idx;  // which of e, ė enter ρ (a zero bound means that coordinate is fixed at 0)
+    const Objective c = coverage_objective(sys, k);
     const auto& R = sys.region;
-    for (int i = 0; i < 3; ++i) {
-      if (R.e_max[i] > 0) idx.push_back(6 + i);
-      if (R.ed_max[i] > 0) idx.push_back(9 + i);
-    }
-    c.g_lo = {1e-6};
-    c.g_hi = {1e19};
-    for (std::size_t j = 0; j < 2 * idx.size(); ++j) {
-      c.g_lo.push_back(0.0);
-      c.g_hi.push_back(1e19);
-    }
-    auto scale_of = [R](int var) { return var < 9 ? R.e_max[var - 6] : R.ed_max[var - 9]; };
-    const ProofSystem* sp = &sys;
-    c.ad = [sp, k, idx, scale_of](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>& g) {
-      const ClosedLoop<AutoDiff> cl = closed_loop(*sp, unpack_point(x));
-      if (!cl.ok) return false;
-      for (int i = 0; i < 3; ++i) g[i] = cl.u.s[i];
-      g[3] = AutoDiff(-eq10_margin(*sp, k, cl));
-      const AutoDiff t = x[kRegionVariables];
-      std::size_t n = 4;
-      for (int var : idx) {
-        g[n++] = AutoDiff(t - x[var] / scale_of(var));
-        g[n++] = AutoDiff(t + x[var] / scale_of(var));
-      }
-      f = t;
-      return true;
-    };
-    c.exact = [sp, k, idx, scale_of](const std::vector<double>& x, double& f, std::vector<double>& g) {
-      const ClosedLoop<double> cl = closed_loop(*sp, unpack_point(x));
-      if (!cl.ok) return false;
-      for (int i = 0; i < 3; ++i) g[i] = cl.u.s[i];
-      g[3] = -eq10_margin(*sp, k, cl);
-      double t = 0.0;
-      for (int var : idx) t = std::max(t, std::abs(x[var]) / scale_of(var));
-      std::size_t n = 4;
-      for (int var : idx) {
-        g[n++] = t - x[var] / scale_of(var);
-        g[n++] = t + x[var] / scale_of(var);
-      }
-      f = t;
-      return true;
-    };
-    c.extra_start = [](Rng& rng, std::vector<double>& x) { x[kRegionVariables] = rng.uniform(0.5, 1.0); };
     const SearchOutcome cov = worst_case_search(sys, c, search);
     record_search(adequacy, cov, "min error-box scale rho where (10) fails", "coverage.");
     const double rho = cov.found() ? cov.best() : 1.0;
@@ -184,11 +107,7 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
   // Decrease: max V̇ over the region (the paper's conclusion "dV/dt < 0 for all s != 0").
   {
     Evidence e = o10_evidence(sys, search, "O10.decrease", "dV/dt < 0 everywhere in the region (s != 0)", k);
-    Objective o = closed_loop_objective(sys, "max dV/dt", Sense::Maximize, {}, {},
-                                        [](const ProofSystem&, const auto& c, auto& f, auto&) {
-                                          f = c.Vdot;
-                                          return true;
-                                        });
+    const Objective o = vdot_objective(sys);
     fill_from_search(e, worst_case_search(sys, o, search), 0.0, "max dV/dt (along the closed loop, dual numbers)");
     out.push_back(e);
   }
@@ -206,12 +125,7 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
     e.figures["beta2_growth_per_unit_scale"] = b;
     bool reliable = search_reliable(growth_rate) && constants_reliable;
     // Is there x0 where b μ‖s‖‖e‖ > LHS(10)? Then c L(x0) < β2(c) μ‖s‖‖e‖ for every large c.
-    Objective og = closed_loop_objective(sys, "max b mu ||s|| ||e|| - LHS(10)", Sense::Maximize, {}, {},
-                                         [k, b](const ProofSystem& s, const auto& c, auto& f, auto&) {
-                                           using T = std::decay_t<decltype(f)>;
-                                           f = T(b * k.mu * norm3(c.u.s) * norm3(c.u.e) - switching_power(s, c));
-                                           return true;
-                                         });
+    const Objective og = growth_objective(sys, k, b);
     const SearchOutcome growth = std::isfinite(b) ? worst_case_search(sys, og, search) : SearchOutcome{};
     record_search(e, growth, "max b mu ||s|| ||e|| - LHS(10)", "asymptote.");
     reliable = reliable && search_reliable(growth);
@@ -257,16 +171,7 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
           worst_case_search(zero, spectral_norm_objective(zero, "beta2 at K = 0", true, LambdaRate{}), search);
       record_search(e, b20, "beta2 at K = 0", "beta2_zero_gain.");
       const double beta2_0 = b20.best();
-      Objective orat = closed_loop_objective(
-          sys, "max (beta2(0) P + Q)/(LHS - b P)", Sense::Maximize, {1e-9}, {1e19},
-          [k, b, beta2_0](const ProofSystem& s, const auto& c, auto& f, auto& g) {
-            using T = std::decay_t<decltype(f)>;
-            const T P = T(k.mu * norm3(c.u.s) * norm3(c.u.e)), Q = T(0.5 * k.beta1 * norm3(c.u.s) * norm3(c.u.s));
-            const T den = T(switching_power(s, c) - b * P);
-            g[3] = T(den / (switching_power(s, c) + 1e-300));
-            f = T((beta2_0 * P + Q) / den);
-            return true;
-          });
+      const Objective orat = sufficient_scale_objective(sys, k, b, beta2_0);
       const SearchOutcome rat = worst_case_search(sys, orat, search);
       record_search(e, rat, "sufficient scale sup (beta2(0) P + Q)/(LHS - b P)", "ratio.");
       const double c_suff = 1.05 * rat.best();
@@ -278,12 +183,7 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
             worst_case_search(sc, spectral_norm_objective(sc, "beta2 at c K", true, LambdaRate{}), search);
         record_search(e, b2c, "beta2 at the sufficient scale", "verify_beta2.");
         const Constants kc{k.beta1, b2c.best(), k.mu};
-        Objective ov = closed_loop_objective(sc, "max RHS(10) - LHS(10) at c K", Sense::Maximize, {}, {},
-                                             [kc](const ProofSystem& s, const auto& c, auto& f, auto&) {
-                                               using T = std::decay_t<decltype(f)>;
-                                               f = T(rhs_eq10(kc, c) - switching_power(s, c));
-                                               return true;
-                                             });
+        const Objective ov = eq10_gap_objective(sc, kc);
         const SearchOutcome vr = worst_case_search(sc, ov, search);
         record_search(e, vr, "max RHS(10) - LHS(10) at the sufficient scale", "verify.");
         verified = vr.found() && vr.best() <= 0;

@@ -43,12 +43,7 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
   e.notes.push_back("mu = sup||M|| from O5 (depends on the q3 stroke and the masses)");
 
   Constants k = r.constants;
-  Objective bound = closed_loop_objective(sys, "max dV/dt - RHS(9)", Sense::Maximize, {}, {},
-                                          [k](const ProofSystem& s, const auto& c, auto& f, auto&) {
-                                            using T = std::decay_t<decltype(f)>;
-                                            f = T(c.Vdot - rhs_eq9(s, k, c));
-                                            return true;
-                                          });
+  const Objective bound = vdot_minus_rhs9_objective(sys, k);
   const SearchOutcome o = worst_case_search(sys, bound, search);
   // Rounding allowance relative to the size of the terms at the worst point.
   double tol = 0.0;

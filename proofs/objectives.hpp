@@ -180,4 +180,143 @@ template <class Value> Objective closed_loop_objective(const ProofSystem& sys, s
   return o;
 }
 
+// (LHS − RHS)/(LHS + RHS) of (10): dimensionless, > 0 exactly where (10) holds.
+template <class T> T eq10_margin(const ProofSystem& s, const Constants& k, const ClosedLoop<T>& c) {
+  const T lhs = switching_power(s, c), rhs = rhs_eq10(k, c);
+  return T((lhs - rhs) / (lhs + rhs + 1e-300));
+}
+
+// diag(λ̇(K) − λ̇(K = 0)): the part of λ̇ that the switching term causes, per unit scale of K (λ̇ is affine
+// in the scale: ë is affine in τ and λ does not depend on K).
+struct LambdaRateFromGain {
+  const ProofSystem* zero_gain;
+  template <class T> bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
+    const ClosedLoop<T> c1 = closed_loop(sys, p), c0 = closed_loop(*zero_gain, p);
+    if (!c1.ok || !c0.ok) return false;
+    a = Mat3<T>::Constant(T(0.0));
+    for (int i = 0; i < 3; ++i) a(i, i) = T(c1.lambda_rate[i] - c0.lambda_rate[i]);
+    return true;
+  }
+};
+
+// max V̇ (the decrease the paper concludes).
+inline Objective vdot_objective(const ProofSystem& sys) {
+  return closed_loop_objective(sys, "max dV/dt", Sense::Maximize, {}, {},
+                               [](const ProofSystem&, const auto& c, auto& f, auto&) {
+                                 f = c.Vdot;
+                                 return true;
+                               });
+}
+
+// max V̇ − RHS(9): the bound (9) is unsound where positive.
+inline Objective vdot_minus_rhs9_objective(const ProofSystem& sys, const Constants& k) {
+  return closed_loop_objective(sys, "max dV/dt - RHS(9)", Sense::Maximize, {}, {},
+                               [k](const ProofSystem& s, const auto& c, auto& f, auto&) {
+                                 using T = std::decay_t<decltype(f)>;
+                                 f = T(c.Vdot - rhs_eq9(s, k, c));
+                                 return true;
+                               });
+}
+
+// max RHS(10) − LHS(10): K is inadequate where positive.
+inline Objective eq10_gap_objective(const ProofSystem& sys, const Constants& k) {
+  return closed_loop_objective(sys, "max RHS(10) - LHS(10)", Sense::Maximize, {}, {},
+                               [k](const ProofSystem& s, const auto& c, auto& f, auto&) {
+                                 using T = std::decay_t<decltype(f)>;
+                                 f = T(rhs_eq10(k, c) - switching_power(s, c));
+                                 return true;
+                               });
+}
+
+// max V̇ subject to (10) holding (margin ≥ 1e-6): the argument is unsound where V̇ ≥ 0.
+inline Objective soundness_objective(const ProofSystem& sys, const Constants& k) {
+  return closed_loop_objective(sys, "max dV/dt where (10) holds", Sense::Maximize, {1e-6}, {1e19},
+                               [k](const ProofSystem& s, const auto& c, auto& f, auto& g) {
+                                 f = c.Vdot;
+                                 g[3] = eq10_margin(s, k, c);
+                                 return true;
+                               });
+}
+
+// max b μ‖s‖‖e‖ − LHS(10): where positive, β2(cK) ≈ c b makes (10) fail for every large c.
+inline Objective growth_objective(const ProofSystem& sys, const Constants& k, double b) {
+  return closed_loop_objective(sys, "max b mu ||s|| ||e|| - LHS(10)", Sense::Maximize, {}, {},
+                               [k, b](const ProofSystem& s, const auto& c, auto& f, auto&) {
+                                 using T = std::decay_t<decltype(f)>;
+                                 f = T(b * k.mu * norm3(c.u.s) * norm3(c.u.e) - switching_power(s, c));
+                                 return true;
+                               });
+}
+
+// max (β2(0) P + Q)/(LHS − b P), P = μ‖s‖‖e‖, Q = ½β1‖s‖², where LHS > b P: a sufficient scale of K.
+inline Objective sufficient_scale_objective(const ProofSystem& sys, const Constants& k, double b, double beta2_0) {
+  return closed_loop_objective(
+      sys, "max (beta2(0) P + Q)/(LHS - b P)", Sense::Maximize, {1e-9}, {1e19},
+      [k, b, beta2_0](const ProofSystem& s, const auto& c, auto& f, auto& g) {
+        using T = std::decay_t<decltype(f)>;
+        const T P = T(k.mu * norm3(c.u.s) * norm3(c.u.e)), Q = T(0.5 * k.beta1 * norm3(c.u.s) * norm3(c.u.s));
+        const T den = T(switching_power(s, c) - b * P);
+        g[3] = T(den / (switching_power(s, c) + 1e-300));
+        f = T((beta2_0 * P + Q) / den);
+        return true;
+      });
+}
+
+// min ρ = max_i(|e_i|/e_max_i, |ė_i|/ed_max_i) where (10) fails, with ρ an extra variable t and the
+// constraints t ≥ ±e_i/e_max_i, t ≥ ±ė_i/ed_max_i (smooth); the least such ρ bounds the error box where
+// the configured K suffices.
+inline Objective coverage_objective(const ProofSystem& sys, const Constants& k) {
+  Objective c;
+  c.name = "min error-box scale where (10) fails";
+  c.sense = Sense::Minimize;
+  c.per_cell = true;
+  c.extra_lo = {0.0};
+  c.extra_hi = {1.0};
+  std::vector<int> idx;  // which of e, ė enter ρ (a zero bound fixes that coordinate at 0)
+  const Region R = sys.region;
+  for (int i = 0; i < 3; ++i) {
+    if (R.e_max[i] > 0) idx.push_back(6 + i);
+    if (R.ed_max[i] > 0) idx.push_back(9 + i);
+  }
+  c.g_lo = {1e-6};
+  c.g_hi = {1e19};
+  for (std::size_t j = 0; j < 2 * idx.size(); ++j) {
+    c.g_lo.push_back(0.0);
+    c.g_hi.push_back(1e19);
+  }
+  auto scale_of = [R](int var) { return var < 9 ? R.e_max[var - 6] : R.ed_max[var - 9]; };
+  const ProofSystem* sp = &sys;
+  c.ad = [sp, k, idx, scale_of](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>& g) {
+    const ClosedLoop<AutoDiff> cl = closed_loop(*sp, unpack_point(x));
+    if (!cl.ok) return false;
+    for (int i = 0; i < 3; ++i) g[i] = cl.u.s[i];
+    g[3] = AutoDiff(-eq10_margin(*sp, k, cl));
+    const AutoDiff t = x[kRegionVariables];
+    std::size_t n = 4;
+    for (int var : idx) {
+      g[n++] = AutoDiff(t - x[var] / scale_of(var));
+      g[n++] = AutoDiff(t + x[var] / scale_of(var));
+    }
+    f = t;
+    return true;
+  };
+  c.exact = [sp, k, idx, scale_of](const std::vector<double>& x, double& f, std::vector<double>& g) {
+    const ClosedLoop<double> cl = closed_loop(*sp, unpack_point(x));
+    if (!cl.ok) return false;
+    for (int i = 0; i < 3; ++i) g[i] = cl.u.s[i];
+    g[3] = -eq10_margin(*sp, k, cl);
+    double t = 0.0;
+    for (int var : idx) t = std::max(t, std::abs(x[var]) / scale_of(var));
+    std::size_t n = 4;
+    for (int var : idx) {
+      g[n++] = t - x[var] / scale_of(var);
+      g[n++] = t + x[var] / scale_of(var);
+    }
+    f = t;
+    return true;
+  };
+  c.extra_start = [](Rng& rng, std::vector<double>& x) { x[kRegionVariables] = rng.uniform(0.5, 1.0); };
+  return c;
+}
+
 }  // namespace afsmc::proofs

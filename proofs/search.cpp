@@ -181,6 +181,24 @@ std::vector<std::string> SearchOutcome::status_lines() const {
   return lines;
 }
 
+SmoothProblem make_problem(const ProofSystem& sys, const Objective& obj, const Cell& cell) {
+  SmoothProblem p;
+  region_bounds(sys.region, p.x_lower, p.x_upper);
+  p.x_lower.insert(p.x_lower.end(), obj.extra_lo.begin(), obj.extra_lo.end());
+  p.x_upper.insert(p.x_upper.end(), obj.extra_hi.begin(), obj.extra_hi.end());
+  p.sense = obj.sense;
+  p.evaluate = obj.ad;
+  problem_constraint_bounds(sys, obj, obj.per_cell ? &cell : nullptr, p.g_lower, p.g_upper);
+  return p;
+}
+
+std::vector<double> draw_start(const ProofSystem& sys, const Objective& obj, const Cell& cell, Rng& rng) {
+  std::vector<double> x0 = draw_in_cell(sys, obj.per_cell ? cell : Cell{}, rng);
+  x0.resize(kRegionVariables + obj.extras(), 0.0);
+  if (obj.extra_start) obj.extra_start(rng, x0);
+  return x0;
+}
+
 SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, const SearchSettings& st) {
   SearchOutcome out;
   out.maximize = obj.sense == Sense::Maximize;
@@ -188,12 +206,7 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
   out.cells = cells.size();
   const std::size_t offset = obj.per_cell ? 3 : 0;
 
-  SmoothProblem p;
-  region_bounds(sys.region, p.x_lower, p.x_upper);
-  p.x_lower.insert(p.x_lower.end(), obj.extra_lo.begin(), obj.extra_lo.end());
-  p.x_upper.insert(p.x_upper.end(), obj.extra_hi.begin(), obj.extra_hi.end());
-  p.sense = obj.sense;
-  p.evaluate = obj.ad;
+  SmoothProblem p = make_problem(sys, obj, cells[0]);
 
   // Starts per cell: each orthant gets `starts`, spread over its band patterns (at least one each).
   const std::size_t per_orthant = obj.per_cell ? cells.size() / 8 : 1;
@@ -208,9 +221,7 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
     if (st.progress) st.progress(obj.name + ": " + (obj.per_cell ? to_string(cell) : std::string("region")));
     for (int k = 0; k < starts_here; ++k) {
       Rng rng(derive_seed(st.seed, ci * 1000 + static_cast<std::size_t>(k)));
-      std::vector<double> x0 = obj.per_cell ? draw_in_cell(sys, cell, rng) : draw_in_cell(sys, Cell{}, rng);
-      x0.resize(p.size());
-      if (obj.extra_start) obj.extra_start(rng, x0);
+      const std::vector<double> x0 = draw_start(sys, obj, cell, rng);
       const SolveResult r = solve(p, x0, st.solver);
       ++out.solver_runs;
       ++out.status_counts[to_string(r.status)];

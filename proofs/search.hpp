@@ -96,6 +96,11 @@ struct SearchOutcome {
 
 SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, const SearchSettings& s);
 
+// The Ipopt problem of one objective in one cell (cell ignored when the objective is not per cell).
+SmoothProblem make_problem(const ProofSystem& sys, const Objective& obj, const Cell& cell);
+// A start of that problem: draw_in_cell plus the objective's extra variables.
+std::vector<double> draw_start(const ProofSystem& sys, const Objective& obj, const Cell& cell, Rng& rng);
+
 // A start in a cell: region variables drawn uniformly, then (e_i, ė_i) redrawn per joint so that s_i lies
 // in the cell's band (bisection on ė_i); left as drawn when no such pair is found.
 std::vector<double> draw_in_cell(const ProofSystem& sys, const Cell& c, Rng& rng);

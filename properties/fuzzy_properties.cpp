@@ -105,26 +105,26 @@ std::vector<Property> fuzzy_properties(const SuiteConfig& c) {
     return [f, g](const FuzzyCase& x) { return g(f, x); };
   };
   std::vector<Property> out;
-  out.push_back(make_property(Property{"P.fuzzy.weight_sum", "eq. (4): denominator",
+  out.push_back(make_property(meta("P.fuzzy.weight_sum", "eq. (4): denominator",
                                        "the rule weights of eq. (4) sum to a positive number, also far outside the universes",
-                                       "sum of rule weights", false},
+                                       "sum of rule weights", false),
                               fuzzy_case(f), bind(eval_fuzzy_weight_sum)));
-  out.push_back(make_property(Property{"P.fuzzy.lambda_range", "eq. (4), Figure 2: output range",
+  out.push_back(make_property(meta("P.fuzzy.lambda_range", "eq. (4), Figure 2: output range",
                                        "lambda stays within [S, L] of the configured singletons",
-                                       "distance of lambda outside [S, L]"},
+                                       "distance of lambda outside [S, L]"),
                               fuzzy_case(f), bind(eval_fuzzy_lambda_range)));
-  out.push_back(make_property(Property{"P.fuzzy.continuity", "eq. (4): continuity",
+  out.push_back(make_property(meta("P.fuzzy.continuity", "eq. (4): continuity",
                                        "lambda changes by at most 1e-3 of its range under steps of 1e-6 universes, "
                                        "also at the set centres",
-                                       "|delta lambda| for a tiny step"},
+                                       "|delta lambda| for a tiny step"),
                               fuzzy_step_case(f), bind(eval_fuzzy_continuity)));
-  out.push_back(make_property(Property{"P.fuzzy.lipschitz", "eq. (4), eq. (9): Lipschitz bound of lambda",
+  out.push_back(make_property(meta("P.fuzzy.lipschitz", "eq. (4), eq. (9): Lipschitz bound of lambda",
                                        "|lambda(x2) - lambda(x1)| <= slope_e |de| + slope_ed |ded| (fuzzy_slope_bound_*)",
-                                       "|delta lambda|"},
+                                       "|delta lambda|"),
                               fuzzy_case(f), bind(eval_fuzzy_lipschitz)));
-  out.push_back(make_property(Property{"P.fuzzy.rate_bound", "eq. (9): beta2 >= |lambda_dot|",
+  out.push_back(make_property(meta("P.fuzzy.rate_bound", "eq. (9): beta2 >= |lambda_dot|",
                                        "|lambda_dot| <= slope_e |ed| + slope_ed |edd|, the bound O9 uses for beta2",
-                                       "|lambda_dot|"},
+                                       "|lambda_dot|"),
                               fuzzy_case(f), bind(eval_fuzzy_rate_bound)));
   return out;
 }

@@ -245,34 +245,34 @@ Observation eval_loop_versus(const SuiteConfig& c, const LoopCase& x, control::C
 std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
   const auto gen = loop_case(c, fext_scale);
   std::vector<Property> out;
-  out.push_back(make_property(Property{"P.loop.bounded", "Lyapunov stability (Section 3)",
+  out.push_back(make_property(meta("P.loop.bounded", "Lyapunov stability (Section 3)",
                                        "the run completes without divergence or a refused M, and |e_i(t)| stays within "
                                        "max(|e_i(0)|, max(|s_i(0)|, phi_i)/lambda_min) where eta_i > 0",
-                                       "excess of |e_i(t)| over its bound"},
+                                       "excess of |e_i(t)| over its bound"),
                               gen, [c](const LoopCase& x) { return eval_loop_bounded(c, x); }));
   if (has_surface(c.controller)) {
-    out.push_back(make_property(Property{"P.loop.lyapunov_decrease", "eq. (5), eq. (10): V decreasing",
+    out.push_back(make_property(meta("P.loop.lyapunov_decrease", "eq. (5), eq. (10): V decreasing",
                                          "V = 1/2 s^T M s does not increase over any sample interval that starts "
                                          "outside the boundary layer",
-                                         "max relative increase of V", true, 100},
+                                         "max relative increase of V", true, 100),
                                 gen, [c](const LoopCase& x) { return eval_loop_lyapunov(c, x); }));
-    out.push_back(make_property(Property{"P.loop.reaching_time", "t_r <= |s(0)|/eta",
+    out.push_back(make_property(meta("P.loop.reaching_time", "t_r <= |s(0)|/eta",
                                          "each joint with eta_i > 0 reaches the boundary layer by (|s_i(0)| - phi_i)/eta_i",
-                                         "measured - predicted reaching time [s]", true, 100},
+                                         "measured - predicted reaching time [s]", true, 100),
                                 gen, [c](const LoopCase& x) { return eval_loop_reaching(c, x); }));
-    out.push_back(make_property(Property{"P.loop.ultimate_error", "|e_i| <= phi_i/lambda_min",
+    out.push_back(make_property(meta("P.loop.ultimate_error", "|e_i| <= phi_i/lambda_min",
                                          "after the predicted reaching time, |e_i(t)| <= phi_i/lambda_min + "
                                          "E_i exp(-lambda_min (t - t_r))",
-                                         "excess of |e_i(t)| over the ultimate bound", true, 100},
+                                         "excess of |e_i(t)| over the ultimate bound", true, 100),
                                 gen, [c](const LoopCase& x) { return eval_loop_ultimate(c, x); }));
   }
-  out.push_back(make_property(Property{"P.loop.afsmc_vs_smc", "Section 5: better than conventional SMC",
+  out.push_back(make_property(meta("P.loop.afsmc_vs_smc", "Section 5: better than conventional SMC",
                                        "on equal terms, the AFSMC's total IAE is at most the constant-lambda SMC's (+1 %)",
-                                       "IAE(afsmc) - 1.01 IAE(smc)"},
+                                       "IAE(afsmc) - 1.01 IAE(smc)"),
                               gen, [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Smc); }));
-  out.push_back(make_property(Property{"P.loop.afsmc_vs_ctc", "Section 5: better than computed torque",
+  out.push_back(make_property(meta("P.loop.afsmc_vs_ctc", "Section 5: better than computed torque",
                                        "on equal terms, the AFSMC's total IAE is at most the computed-torque PD's (+1 %)",
-                                       "IAE(afsmc) - 1.01 IAE(ctc)"},
+                                       "IAE(afsmc) - 1.01 IAE(ctc)"),
                               gen, [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Ctc); }));
   return out;
 }

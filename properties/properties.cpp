@@ -26,7 +26,8 @@ std::vector<std::string> property_ids(const std::vector<Property>& suite) {
   return ids;
 }
 
-SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const std::vector<std::string>& only) {
+SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const std::vector<std::string>& only,
+                   const SuiteProgress& progress) {
   if (cases < 1) throw InputError("--cases", "must be >= 1, got " + std::to_string(cases));
   const std::vector<Property> suite = make_suite(c);
   for (const auto& id : only) {
@@ -39,8 +40,11 @@ SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const st
   const std::string region = describe(c);
   SuiteRun out;
   for (const auto& p : suite) {
-    if (!only.empty() && std::find(only.begin(), only.end(), p.id) == only.end()) continue;
-    out.properties.push_back(p);
+    if (only.empty() || std::find(only.begin(), only.end(), p.id) != only.end()) out.properties.push_back(p);
+  }
+  for (std::size_t k = 0; k < out.properties.size(); ++k) {
+    const Property& p = out.properties[k];
+    if (progress) progress(k, out.properties.size(), p.id);
     out.runs.push_back(run_property(p, cases, seed));
     out.evidence.push_back(to_evidence(p, out.runs.back(), region));
   }

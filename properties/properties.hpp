@@ -7,6 +7,7 @@
 //   P.loop.*      closed-loop simulations on short horizons          (loop_properties.hpp)
 //   P.numerics.*  CVODE against fixed-step RK4                       (numerics_properties.hpp)
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,10 @@ struct SuiteRun {
   std::vector<PropertyRun> runs;     // one per property
   std::vector<Evidence> evidence;    // one per property
 };
-SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const std::vector<std::string>& only = {});
+// `progress` (optional) is told which property starts, e.g. for a terminal status line.
+using SuiteProgress = std::function<void(std::size_t index, std::size_t count, const std::string& id)>;
+SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const std::vector<std::string>& only = {},
+                   const SuiteProgress& progress = {});
 
 // The suite of a study as Evidence (ids "P.<layer>.<name>"), for reports.
 std::vector<Evidence> run_property_suite(const study::Study& s, int cases, std::uint64_t seed);

@@ -97,6 +97,18 @@ void ObservationSink::offer(const Observation& o) {
   if (first || rank(o) > rank(worst)) worst = o;
 }
 
+Property meta(std::string id, std::string equation, std::string claim, std::string worst_label, bool larger_is_worse,
+              int max_discard_ratio) {
+  Property p;
+  p.id = std::move(id);
+  p.equation = std::move(equation);
+  p.claim = std::move(claim);
+  p.worst_label = std::move(worst_label);
+  p.larger_is_worse = larger_is_worse;
+  p.max_discard_ratio = max_discard_ratio;
+  return p;
+}
+
 std::string Property::layer() const {
   const auto a = id.find('.');
   const auto b = id.find('.', a + 1);

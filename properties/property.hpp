@@ -74,6 +74,10 @@ struct Property {
   std::string layer() const;  // "model" for "P.model.symmetry"
 };
 
+// A property's description; make_property() adds the testable.
+Property meta(std::string id, std::string equation, std::string claim, std::string worst_label,
+              bool larger_is_worse = true, int max_discard_ratio = 10);
+
 // Turns an observation into rapidcheck's verdict for the case (throws rapidcheck's case result on
 // anything but Holds) after recording it in `sink`.
 void report(Observation o, const Counterexample& state, ObservationSink* sink);

@@ -7,6 +7,8 @@
 #include "control/controller_config.hpp"
 #include "control/compute_control.hpp"
 #include "model/structural_checks.hpp"
+#include "properties/properties.hpp"
+#include "proofs/prove.hpp"
 #include "reports/claims.hpp"
 #include "reports/provenance.hpp"
 #include "reports/text_format.hpp"
@@ -274,6 +276,26 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     r.groups.push_back(
         {"model.reference.lagrangian", "Reference: the consistent (lagrangian) model", false,
          model_checks(model::Model<double>(model::Variant::Lagrangian, s.plant.params), s, "reference")});
+  });
+
+  step("proof obligations", [&] {
+    if (s.controller.kind == control::ControllerKind::Ctc) {
+      // The stability argument of eqs. (5)-(10) is about a sliding surface: nothing to prove for CTC.
+      Evidence e = make_evidence("obligations.not_applicable", "eqs. (5)-(10)",
+                                 "the obligations O5-O10 apply to a sliding mode controller");
+      e.notes.push_back("the controller under test is computed-torque PD: it has no sliding surface");
+      r.groups.push_back({"obligations", "Proof obligations O5-O10", false, {e}});
+      return;
+    }
+    proofs::Progress progress;
+    if (o.progress) progress = [&](const std::string& m) { *o.progress << "afsmc:   " << m << std::endl; };
+    r.groups.push_back({"obligations", "Proof obligations O5-O10", true,
+                        proofs::prove_all(plant, s.controller, s.region, s.proof, progress)});
+  });
+
+  step("property suite", [&] {
+    r.groups.push_back({"properties", "Property suite", true,
+                        properties::run_property_suite(s, s.properties.cases, s.properties.seed)});
   });
 
   step("closed-loop scenarios", [&] {

@@ -7,9 +7,9 @@
 //   model.nominal              yes     the same for the controller's nominal model
 //   model.reference.printed    no      eq. (2) verbatim with the plant's parameters (deciding evidence for
 //   model.reference.lagrangian no        the errata; gating already covers the models actually used)
-//   fuzzy                      yes*    fuzzy tuner checks (* only when the controller under test is AFSMC)
-//   obligations                yes     proof obligations O5-O10 (proofs/)
-//   properties                 yes     the property suite (properties/)
+//   obligations                yes     proof obligations O5-O10 (proofs/; not gated, and not run, for CTC)
+//   properties                 yes     the property suite (properties/), ids P.<layer>.<name>; the fuzzy
+//                                      tuner checks are its layer P.fuzzy
 //   scenarios                  yes     each scenario under the controller under test ran to its end
 //   monte_carlo                yes     every Monte Carlo run ran to its end
 //   errata                     no      experiments that decide errata (the printed law on the consistent plant)

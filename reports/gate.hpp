@@ -5,9 +5,8 @@
 //
 // Test cases (one per line of the verdict summary), from the gating groups only (collect.hpp):
 //   suite "model"        one case per structural check of the plant and of the nominal model
-//   suite "fuzzy"        one case per fuzzy tuner check
 //   suite "obligations"  one case per obligation (O5 ... O10; its evidence "O9.beta1", "O9.bound", ... combined)
-//   suite "properties"   one case per property group (its properties combined)
+//   suite "properties"   one case per property group = layer (P.model, P.fuzzy, P.law, P.loop, P.numerics)
 //   suite "scenarios"    one case per scenario of the controller under test
 //   suite "monte_carlo"  one case
 //   suite "baseline"     one case per baseline metric (only with a baseline)

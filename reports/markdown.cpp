@@ -223,12 +223,35 @@ std::string model_section(const Results& r) {
   return s;
 }
 
+// The command that replays one property of the suite with its seed and case count.
+std::string replay_command(const Results& r, const Evidence& e) {
+  const std::string config =
+      r.repro.config_source.rfind("built-in default", 0) == 0 ? "" : " --config " + r.repro.config_source;
+  return "afsmc check" + config + " --only " + e.id + " --cases " + std::to_string(r.study.properties.cases) +
+         " --seed " + std::to_string(r.study.properties.seed);
+}
+
+// The property evidence of one layer ("P.fuzzy"), in suite order.
+std::vector<Evidence> property_layer(const Results& r, const std::string& layer) {
+  std::vector<Evidence> out;
+  if (const EvidenceGroup* g = r.group("properties"))
+    for (const auto& e : g->items)
+      if (case_name("properties", e.id) == layer) out.push_back(e);
+  return out;
+}
+
 std::string fuzzy_section(const Results& r) {
   std::string s = heading(2, "Fuzzy tuner checks");
-  const EvidenceGroup* g = r.group("fuzzy");
-  if (!g) return s + "The fuzzy tuner checks did not run.\n\n";
-  if (!g->gating) s += "The controller under test is not the AFSMC: these checks are reported, not gated.\n\n";
-  return s + evidence_block(g->items);
+  const auto items = property_layer(r, "P.fuzzy");
+  if (items.empty()) return s + "The fuzzy tuner checks (property layer P.fuzzy) did not run.\n\n";
+  s += "The lambda tuner of eq. (4) and Figure 2 (" + md_escape(r.study.controller.fuzzy.membership ==
+                                                               control::Membership::Triangular
+                                                           ? "triangular"
+                                                           : "gaussian") +
+       " memberships, singletons S..L = " +
+       fmt_vec({r.study.controller.fuzzy.output.begin(), r.study.controller.fuzzy.output.end()}) +
+       "): the property layer P.fuzzy of the " + link("Property suite", "property-suite") + ", gated there.\n\n";
+  return s + evidence_block(items);
 }
 
 std::string obligations_section(const Results& r) {
@@ -378,9 +401,37 @@ std::string properties_section(const Results& r) {
   std::string s = heading(2, "Property suite");
   const EvidenceGroup* g = r.group("properties");
   if (!g) return s + "The property suite did not run.\n\n";
-  s += "Properties: " + std::to_string(r.study.properties.cases) + " cases each, base seed " +
-       std::to_string(r.study.properties.seed) + ".\n\n";
-  return s + evidence_block(g->items);
+  s += "rapidcheck properties over random states, trajectories, disturbances and parameter deviations within the "
+       "region: " + std::to_string(r.study.properties.cases) + " cases each, base seed " +
+       std::to_string(r.study.properties.seed) + " (each property's own seed is derived from it and its id). A "
+       "failure shows its shrunk counterexample and the command that replays it.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> layers;
+  for (const auto& e : g->items) {
+    const std::string layer = case_name("properties", e.id);
+    if (std::find(layers.begin(), layers.end(), layer) == layers.end()) layers.push_back(layer);
+  }
+  for (const auto& layer : layers) {
+    const auto items = property_layer(r, layer);
+    std::size_t failed = 0, cases = 0;
+    for (const auto& e : items) {
+      failed += e.verdict != Verdict::Pass;
+      cases += e.samples;
+    }
+    rows.push_back({link(layer, section_anchor("properties", layer)), std::to_string(items.size()),
+                    std::to_string(cases), std::to_string(failed), verdict_md(overall(items))});
+  }
+  s += table({"group", "properties", "cases evaluated", "not passing", "verdict"}, rows);
+  for (const auto& layer : layers) {
+    const auto items = property_layer(r, layer);
+    s += heading(3, "Property group " + layer);
+    s += evidence_block(items);
+    for (const auto& e : items) {
+      if (e.verdict == Verdict::Pass) continue;
+      s += "Replay " + md_code(e.id) + ": " + md_code(replay_command(r, e)) + "\n\n";
+    }
+  }
+  return s;
 }
 
 std::string reproducibility(const Results& r) {
@@ -407,9 +458,8 @@ std::string reproducibility(const Results& r) {
 
 std::string section_anchor(const std::string& group_key, const std::string& case_name) {
   if (group_key.rfind("model.", 0) == 0) return "model-structural-checks";
-  if (group_key == "fuzzy") return "fuzzy-tuner-checks";
   if (group_key == "obligations") return case_name.empty() ? "proof-obligations" : md_anchor("Obligation " + case_name);
-  if (group_key == "properties") return "property-suite";
+  if (group_key == "properties") return case_name.empty() ? "property-suite" : md_anchor("Property group " + case_name);
   if (group_key == "scenarios") {
     // case "scenario.<name>.<controller>"
     const auto a = case_name.find('.'), b = case_name.rfind('.');

@@ -69,10 +69,10 @@ void validate(const ClosedLoop& loop) {
 }
 
 // The plant's equations of motion y' = [q̇, M⁻¹(τ − f_ext − h − F − G)] (eq. 1) with either the held
-// torque or the controller in the loop, plus the root g = λ_min((M + Mᵀ)/2) that stops the run where
-// the plant's kinetic energy stops being positive. The right-hand side is evaluated wherever M is
-// invertible, even past that boundary, so CVODE can step across it and locate the crossing; states
-// past it only ever appear inside a rejected or final step, never in the output.
+// torque or the controller in the loop, plus a root that stops the run where (M + Mᵀ)/2 stops being
+// positive definite (the plant's kinetic energy stops being positive). The right-hand side is
+// evaluated wherever M is invertible, even past that boundary, so CVODE can step across it and locate
+// the crossing; the run ends at the located root, so no state past it reaches the output.
 class PlantOde {
  public:
   explicit PlantOde(const ClosedLoop& loop) : loop_(loop), plant_ad_(loop.plant.cast<AutoDiffN<kStateSize>>()) {}
@@ -134,25 +134,11 @@ class PlantOde {
     return qdd.unaryExpr([](const AD& x) { return x.value(); }).allFinite() ? 0 : 1;
   }
 
-  // g = the least pivot of the LDLᵀ factorisation of (M + Mᵀ)/2: positive exactly while that matrix
-  // is positive definite (Sylvester), so it crosses 0 where λ_min((M + Mᵀ)/2) does, at a fraction of
-  // an eigen-solve's cost. The status at the root is then judged by model::check_mass_matrix.
+  // g = definiteness_margin(M): crosses 0 where λ_min((M + Mᵀ)/2) does, at a fraction of an
+  // eigen-solve's cost. The status at the root is then judged by model::check_mass_matrix.
   int roots(double /*t*/, const double* y, double* g) const {
     g[0] = definiteness_margin(loop_.plant.M(Vec3<double>(y[0], y[1], y[2])));
     return 0;
-  }
-
-  static double definiteness_margin(const Mat3<double>& M) {
-    if (!M.allFinite()) return -1.0;  // a non-finite M counts as crossed
-    const Mat3<double> S = 0.5 * (M + M.transpose());
-    const double d1 = S(0, 0);
-    if (!(d1 > 0.0)) return d1;
-    const double l10 = S(1, 0) / d1, l20 = S(2, 0) / d1;
-    const double d2 = S(1, 1) - l10 * S(1, 0);
-    if (!(d2 > 0.0)) return d2;
-    const double l21 = (S(2, 1) - l20 * S(1, 0)) / d2;
-    const double d3 = S(2, 2) - l20 * S(2, 0) - l21 * l21 * d2;
-    return std::min({d1, d2, d3});
   }
 
  private:
@@ -250,6 +236,8 @@ template <class Integrator> class Runner {
     smp.t = t;
     smp.q = Vec3<double>(y[0], y[1], y[2]);
     smp.qd = Vec3<double>(y[3], y[4], y[5]);
+    r.end_q = smp.q;
+    r.end_qd = smp.qd;
     if (!smp.q.allFinite() || !smp.qd.allFinite()) {
       fail(r, RunStatus::NonFinite, t, "plant state not finite");
       return false;
@@ -296,7 +284,14 @@ template <class Integrator> class Runner {
     return true;
   }
 
+  void keep_end_state(SimulationResult& r) const {
+    const double* y = integ_.state();
+    r.end_q = Vec3<double>(y[0], y[1], y[2]);
+    r.end_qd = Vec3<double>(y[3], y[4], y[5]);
+  }
+
   void on_root(SimulationResult& r, const AdvanceResult& a) {
+    keep_end_state(r);
     const double* y = integ_.state();
     const model::MassCheck m = model::check_mass_matrix(loop_.plant.M(Vec3<double>(y[0], y[1], y[2])));
     // At the located root λ_min is 0 to within the root tolerance; it may read as a tiny positive.
@@ -308,6 +303,7 @@ template <class Integrator> class Runner {
   }
 
   void on_failure(SimulationResult& r, const AdvanceResult& a) {
+    keep_end_state(r);  // where the integrator got to
     r.flag_name = a.flag_name;
     const PlantOde::Refusal& why = ode_.last_refusal();
     const std::string flag = a.flag_name + " (" + std::to_string(a.flag) + ")";
@@ -326,6 +322,19 @@ template <class Integrator> class Runner {
 };
 
 }  // namespace
+
+double definiteness_margin(const Mat3<double>& M) {
+  if (!M.allFinite()) return -1.0;  // a non-finite M counts as crossed
+  const Mat3<double> S = 0.5 * (M + M.transpose());
+  const double d1 = S(0, 0);
+  if (!(d1 > 0.0)) return d1;
+  const double l10 = S(1, 0) / d1, l20 = S(2, 0) / d1;
+  const double d2 = S(1, 1) - l10 * S(1, 0);
+  if (!(d2 > 0.0)) return d2;
+  const double l21 = (S(2, 1) - l20 * S(1, 0)) / d2;
+  const double d3 = S(2, 2) - l20 * S(2, 0) - l21 * l21 * d2;
+  return std::min({d1, d2, d3});
+}
 
 SimulationResult simulate_closed_loop(const ClosedLoop& loop) {
   validate(loop);

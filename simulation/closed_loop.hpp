@@ -69,6 +69,7 @@ struct SimulationResult {
   RunStatus status = RunStatus::Ok;
   std::string message;    // "ok", or what went wrong, at which time, with the integrator flag name
   double end_time = 0.0;  // the last sample's time, or the time of the failure
+  Vec3<double> end_q = Vec3<double>::Zero(), end_qd = Vec3<double>::Zero();  // the plant state at end_time
   std::string flag_name;  // the integrator flag behind an IntegratorError or a refused right-hand side
   bool torque_held = true;  // sampled-data: τ is constant over each interval [t_k, t_k+1)
   std::vector<Sample> series;
@@ -80,5 +81,9 @@ struct SimulationResult {
 // tolerances, divergence bound; continuous mode with a discontinuous controller). Everything that
 // happens while running is reported in the result, not thrown.
 SimulationResult simulate_closed_loop(const ClosedLoop& loop);
+
+// The least pivot of the LDLᵀ factorisation of (M + Mᵀ)/2 (−1 for a non-finite M): positive exactly
+// when that matrix is positive definite (Sylvester's criterion). The root the simulator watches.
+double definiteness_margin(const Mat3<double>& M);
 
 }  // namespace afsmc::sim

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "common/rng.hpp"
 #include "control/compute_control.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/metrics.hpp"
@@ -180,6 +181,8 @@ TEST_CASE("the paper-printed configuration ends with an indefinite plant M, not 
   CHECK(r.end_time < 5.0);
   CHECK(r.flag_name == "CV_ROOT_RETURN");
   CHECK_FALSE(r.series.empty());
+  CHECK(r.end_time > r.series.back().t);  // located inside the last sample interval
+  CHECK(std::abs(model::check_mass_matrix(printed.M(r.end_q)).min_eig_sym) < 1e-6);  // on the boundary
   CHECK(r.series.back().t <= r.end_time);
   CHECK(all_finite(r));
   // Every kept sample is a state where the printed M is still positive definite.
@@ -188,6 +191,25 @@ TEST_CASE("the paper-printed configuration ends with an indefinite plant M, not 
   CHECK_FALSE(m.complete);
   // The same controller on the lagrangian plant runs to the end: the status tells the two apart.
   CHECK(run_scenario(lagrangian(), cc, constant_scenario(0.5), IntegratorConfig{}).status == RunStatus::Ok);
+}
+
+TEST_CASE("the definiteness margin has the sign of λ_min((M + Mᵀ)/2) on the printed M", "[sim][printed]") {
+  const model::Model<double> printed(model::Variant::Printed, model::Parameters<double>{});
+  Rng rng(3);
+  int positive = 0, negative = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec3<double> q(rng.uniform(-3.2, 3.2), rng.uniform(0.0, 2.0), rng.uniform(-0.2, 3.5));
+    const Mat3<double> M = printed.M(q);
+    const double lmin = model::check_mass_matrix(M).min_eig_sym;
+    if (std::abs(lmin) < 1e-9) continue;  // too close to call for either
+    const double g = definiteness_margin(M);
+    CHECK((g > 0.0) == (lmin > 0.0));
+    (lmin > 0.0 ? positive : negative)++;
+  }
+  CHECK(positive > 1000);  // both signs occur in the box: the comparison is not vacuous
+  CHECK(negative > 1000);
+  CHECK(definiteness_margin(Mat3<double>::Identity()) == 1.0);
+  CHECK(definiteness_margin(Mat3<double>::Constant(std::nan(""))) < 0.0);
 }
 
 TEST_CASE("an indefinite M at the start is refused at the first sample", "[sim][printed]") {

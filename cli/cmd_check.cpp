@@ -1,0 +1,143 @@
+// afsmc check: the property-based suite (properties/) against a study configuration: a summary table
+// (property, cases, verdict), and for every property that does not hold its shrunk counterexample and
+// the exact command that replays it. Exit 0 if all PASS, 1 if any FAIL or INCONCLUSIVE, 2 on bad input.
+// Output is deterministic for configuration + seed (no timings in it).
+#include <unistd.h>
+
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command.hpp"
+#include "common/errors.hpp"
+#include "common/evidence_json.hpp"
+#include "properties/properties.hpp"
+#include "study/load.hpp"
+
+namespace afsmc::cli {
+namespace {
+
+struct CheckOptions {
+  std::string config;
+  std::optional<int> cases;
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> only;
+  bool json = false;
+};
+
+// A word the shell passes through unchanged, quoted when it has to be.
+std::string shell_word(const std::string& w) {
+  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=:+,") ==
+                        std::string::npos) {
+    return w;
+  }
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string replay_command(const CheckOptions& o, int cases, std::uint64_t seed, const std::string& id) {
+  std::string cmd = "afsmc check";
+  if (!o.config.empty()) cmd += " --config " + shell_word(o.config);
+  cmd += " --seed " + std::to_string(seed) + " --cases " + std::to_string(cases) + " --only " + id;
+  return cmd;
+}
+
+std::string cases_column(const properties::PropertyRun& r) {
+  std::string c = std::to_string(r.passed) + "/" + std::to_string(r.cases);
+  if (r.not_applicable) c += " (" + std::to_string(r.not_applicable) + " n/a)";
+  return c;
+}
+
+void print_text(const study::Study& s, const CheckOptions& o, int cases, std::uint64_t seed,
+                const properties::SuiteRun& run) {
+  std::cout << "afsmc check: study \"" << s.name << "\" from "
+            << (o.config.empty() ? std::string("the built-in default") : o.config) << "; " << cases
+            << " cases per property, seed " << seed << "\n";
+  std::cout << "  plant " << model::to_string(s.plant.variant) << ", controller " << control::to_string(s.controller.kind)
+            << ", law " << control::to_string(s.controller.law) << ", switching "
+            << control::to_string(s.controller.switching.kind) << ", nominal "
+            << model::to_string(s.controller.nominal_variant) << "\n\n";
+  std::cout << std::left << std::setw(30) << "property" << std::setw(24) << "cases (passed/asked)" << "verdict\n";
+  int n_pass = 0, n_fail = 0, n_inc = 0;
+  for (const auto& r : run.runs) {
+    std::cout << std::left << std::setw(30) << r.id << std::setw(24) << cases_column(r) << to_string(r.verdict) << "\n";
+    (r.verdict == Verdict::Pass ? n_pass : r.verdict == Verdict::Fail ? n_fail : n_inc)++;
+  }
+  std::cout << "\n" << run.runs.size() << " properties: " << n_pass << " PASS, " << n_fail << " FAIL, " << n_inc
+            << " INCONCLUSIVE\n";
+  for (std::size_t k = 0; k < run.runs.size(); ++k) {
+    const auto& r = run.runs[k];
+    if (r.verdict == Verdict::Pass) continue;
+    const auto& p = run.properties[k];
+    std::cout << "\n" << to_string(r.verdict) << " " << r.id << " [" << p.equation << "]: " << p.claim << "\n";
+    if (!r.worst.detail.empty()) std::cout << "  " << (r.verdict == Verdict::Fail ? "found: " : "worst: ") << r.worst.detail << "\n";
+    if (!r.message.empty() && r.message != r.worst.detail) std::cout << "  " << r.message << "\n";
+    if (!r.counterexample.empty()) {
+      std::cout << "  shrunk counterexample (rapidcheck seed " << r.seed << "):\n";
+      std::istringstream lines(r.counterexample);
+      for (std::string line; std::getline(lines, line);) std::cout << "    " << line << "\n";
+    }
+    std::cout << "  replay: " << replay_command(o, cases, seed, r.id) << "\n";
+  }
+  std::cout << "\nverdict: " << to_string(overall(run.evidence)) << "\n";
+}
+
+void print_json(const study::Study& s, const CheckOptions& o, int cases, std::uint64_t seed,
+                const properties::SuiteRun& run) {
+  nlohmann::json j;
+  j["verdict"] = to_string(overall(run.evidence));
+  j["study"] = s.name;
+  j["cases"] = cases;
+  j["seed"] = seed;
+  j["properties"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < run.runs.size(); ++k) {
+    nlohmann::json p = run.evidence[k];
+    p["cases_passed"] = run.runs[k].passed;
+    p["shrunk_counterexample"] = run.runs[k].counterexample;
+    p["replay"] = replay_command(o, cases, seed, run.runs[k].id);
+    j["properties"].push_back(p);
+  }
+  std::cout << j.dump(2) << "\n";
+}
+
+int run_check(const CheckOptions& o) {
+  const study::Study s = study::load_study_or_default(o.config);  // InputError -> exit 2
+  const int cases = o.cases.value_or(s.properties.cases);
+  const std::uint64_t seed = o.seed.value_or(s.properties.seed);
+  const properties::SuiteConfig cfg = properties::suite_config(s);
+  properties::SuiteProgress progress;
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  if (tty) {
+    progress = [](std::size_t k, std::size_t n, const std::string& id) {
+      std::cerr << "\r\033[K[" << (k + 1) << "/" << n << "] " << id << std::flush;
+    };
+  }
+  const properties::SuiteRun run = properties::run_suite(cfg, cases, seed, o.only, progress);
+  if (tty) std::cerr << "\r\033[K" << std::flush;
+  if (o.json) print_json(s, o, cases, seed, run);
+  else print_text(s, o, cases, seed, run);
+  return overall(run.evidence) == Verdict::Pass ? kExitOk : kExitRejected;
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<CheckOptions>();
+  auto* sub = app.add_subcommand("check", "Run the property-based suite (rapidcheck) against a configuration");
+  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+  sub->add_option("--cases", opts->cases, "cases per property (default: [properties] cases of the study)");
+  sub->add_option("--seed", opts->seed, "base seed (default: [properties] seed of the study)");
+  sub->add_option("--only", opts->only, "run only this property (repeatable), e.g. P.law.identity8");
+  sub->add_flag("--json", opts->json, "print the results as JSON");
+  sub->callback([opts, &action] { action = [opts] { return run_check(*opts); }; });
+}
+
+}  // namespace afsmc::cli

@@ -1,0 +1,214 @@
+// The proof obligations O5-O10 FAIL where they must (printed model, printed law, a λ̇ that ignores the
+// control, K too small, a disturbance beyond what K covers) and PASS where they should (consistent model,
+// derived law, adequate K on a small region). Small starts and samples keep this quick.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "common/errors.hpp"
+#include "common/evidence_json.hpp"
+#include "proofs/obligations.hpp"
+#include "proofs/prove.hpp"
+
+using namespace afsmc;
+using namespace afsmc::proofs;
+
+namespace {
+
+model::Model<double> lagrangian() { return model::Model<double>(model::Variant::Lagrangian, model::Parameters<double>{}); }
+model::Model<double> printed() { return model::Model<double>(model::Variant::Printed, model::Parameters<double>{}); }
+
+// A small region around a mid-stroke pose, errors that the configured K dominates, smooth memberships and
+// sign switching (smooth in each orthant of s).
+ProofSystem small_system() {
+  control::ControllerConfig c;
+  c.fuzzy.membership = control::Membership::Gaussian;
+  c.switching.kind = control::Switching::Sign;
+  Region r;
+  r.q_lo = {-0.5, 0.5, 1.0};
+  r.q_hi = {0.5, 1.0, 1.5};
+  r.qd_max = {0.2, 0.2, 0.2};
+  r.e_max = {0.01, 0.01, 0.01};
+  r.ed_max = {0.02, 0.02, 0.02};
+  r.qdd_des_max = {0.5, 0.5, 0.5};
+  ProofConfig p;
+  p.starts = 1;
+  p.samples = 256;
+  return ProofSystem{lagrangian(), c, r, p};
+}
+
+SearchSettings settings(const ProofSystem& sys) {
+  SearchSettings s;
+  s.starts = sys.config.starts;
+  s.seed = sys.config.seed;
+  s.solver.max_iterations = sys.config.max_iterations;
+  s.solver.tolerance = sys.config.tolerance;
+  return s;
+}
+
+const Evidence& find(const std::vector<Evidence>& ev, const std::string& id) {
+  for (const auto& e : ev)
+    if (e.id == id) return e;
+  FAIL("no evidence " << id);
+  return ev.front();
+}
+
+std::vector<Evidence> prove(const ProofSystem& s) { return prove_all(s.plant, s.controller, s.region, s.config); }
+
+}  // namespace
+
+TEST_CASE("O5 passes on the consistent model and fails on the printed one") {
+  ProofSystem sys = small_system();
+  sys.region.q_lo = {-3.14159, 0.0, 0.0};
+  sys.region.q_hi = {3.14159, 2.0, 3.5};
+  sys.config.starts = 4;
+  const O5Result good = prove_o5(sys, settings(sys));
+  CHECK(find(good.evidence, "O5.symmetric").verdict == Verdict::Pass);
+  CHECK(find(good.evidence, "O5.positive_definite").verdict == Verdict::Pass);
+  CHECK(find(good.evidence, "O5.positive_definite").worst == Approx(1.0).epsilon(1e-6));  // Iz at q3 = 0
+  CHECK(good.mu == Approx(1.0 + 23.735183 * 3.5 * 3.5).epsilon(1e-6));                  // Iz + m3 q3² at q3 = 3.5
+
+  sys.plant = printed();
+  const O5Result bad = prove_o5(sys, settings(sys));
+  const Evidence& sym = find(bad.evidence, "O5.symmetric");
+  CHECK(sym.verdict == Verdict::Fail);  // A13 = (m1+m2) s c q3 but A31 = m1 s c
+  CHECK(sym.worst > 1.0);
+  CHECK(sym.counterexample.count("q") == 1);
+  const Evidence& pd = find(bad.evidence, "O5.positive_definite");
+  CHECK(pd.verdict == Verdict::Fail);  // A11 = (4 m1 sinθ1 − 4 m2 cosθ1) q3 + I3 < 0 for θ1 < 0
+  CHECK(pd.worst < 0.0);
+}
+
+TEST_CASE("O6, O7, O8 hold for the derived law on the consistent model; the printed forms are reported wrong") {
+  const ProofSystem sys = small_system();
+  const auto o67 = prove_o6_o7(sys);
+  CHECK(find(o67, "O6").verdict == Verdict::Pass);
+  CHECK(find(o67, "O7").verdict == Verdict::Pass);
+  CHECK(find(o67, "O6").figures.at("max_relative_residual_printed_form") > 0.1);
+  CHECK(find(o67, "O7").figures.at("max_relative_residual_printed_form") > 0.1);
+  const auto o8 = prove_o8(sys);
+  CHECK(find(o8, "O8.nominal").verdict == Verdict::Pass);
+  CHECK(find(o8, "O8.nominal").worst < 1e-12);
+  CHECK(find(o8, "O8.perturbed").verdict == Verdict::Pass);
+}
+
+TEST_CASE("O8 fails for the printed law: tau lacks 2 M lambda ed") {
+  ProofSystem sys = small_system();
+  sys.controller.law = control::Law::Printed;
+  const auto o8 = prove_o8(sys);
+  const Evidence& e = find(o8, "O8.nominal");
+  CHECK(e.verdict == Verdict::Fail);
+  CHECK(e.worst > 1e-3);
+  CHECK(e.counterexample.count("ed") == 1);
+  // The accounting with the law residual w = 2 M λ ė still closes: O8.perturbed passes.
+  CHECK(find(o8, "O8.perturbed").verdict == Verdict::Pass);
+  CHECK(find(o8, "O8.perturbed").figures.at("max_abs_s_dot_mismatch_w") > 0.0);
+}
+
+TEST_CASE("O7 and O8 fail when lambdadot ignores that edd depends on the control") {
+  ProofSystem sys = small_system();
+  sys.config.lambda_rate_with_control = false;
+  CHECK(find(prove_o6_o7(sys), "O7").verdict == Verdict::Fail);
+  CHECK(find(prove_o8(sys), "O8.nominal").verdict == Verdict::Fail);
+}
+
+TEST_CASE("O6 fails on the printed model: its M is not symmetric, so dV/dt != s^T M sdot + 1/2 s^T Mdot s") {
+  ProofSystem sys = small_system();
+  sys.plant = printed();
+  sys.controller.nominal_variant = model::Variant::Printed;
+  sys.region.q_lo = {1.2, 0.5, 1.0};  // where the printed M is positive definite, so the loop is defined
+  sys.region.q_hi = {1.6, 1.0, 1.5};
+  const auto o67 = prove_o6_o7(sys);
+  CHECK(find(o67, "O6").verdict == Verdict::Fail);
+  CHECK(find(o67, "O7").verdict == Verdict::Pass);  // ṡ does not involve M
+}
+
+TEST_CASE("the small region passes every obligation with the configured K", "[proof]") {
+  const ProofSystem sys = small_system();
+  const std::vector<Evidence> ev = prove(sys);
+  REQUIRE(ev.size() == 11);
+  for (const auto& e : ev) {
+    INFO(e.id << ": " << to_string(e.verdict) << " worst " << e.worst);
+    for (const auto& n : e.notes) INFO(n);
+    CHECK(e.verdict == Verdict::Pass);
+  }
+  CHECK(find(ev, "O10.adequacy").worst < 0.0);
+  CHECK(find(ev, "O10.decrease").worst < 0.0);
+  CHECK(find(ev, "O10.adequacy").figures.at("covered_error_scale") == 1.0);
+  CHECK(find(ev, "O9.bound").figures.at("beta1") > 0.0);
+  CHECK(find(ev, "O10.gain_scale").figures.at("sufficient_gain_scale") <= 1.05);
+}
+
+TEST_CASE("O10 adequacy fails when K is too small for the region", "[proof]") {
+  ProofSystem sys = small_system();
+  sys.controller.switching.K *= 0.02;
+  const std::vector<Evidence> ev = prove(sys);
+  const Evidence& a = find(ev, "O10.adequacy");
+  CHECK(a.verdict == Verdict::Fail);
+  CHECK(a.worst > 0.0);
+  CHECK(a.figures.at("covered_error_scale") < 1.0);
+  CHECK(a.counterexample.count("e") == 1);
+}
+
+TEST_CASE("a disturbance beyond what K covers: dV/dt > 0 where (10) holds", "[proof]") {
+  ProofSystem sys = small_system();
+  sys.region.fext_max = {100.0, 100.0, 100.0};
+  const std::vector<Evidence> ev = prove(sys);
+  CHECK(find(ev, "O10.soundness").verdict == Verdict::Fail);
+  CHECK(find(ev, "O10.soundness").worst > 0.0);
+  CHECK(find(ev, "O10.decrease").verdict == Verdict::Fail);
+  CHECK(find(ev, "O8.perturbed").figures.at("max_abs_s_dot_f_ext") > 0.0);
+}
+
+TEST_CASE("fail closed: a violation is a FAIL; no violation but non-converged starts is INCONCLUSIVE") {
+  SearchOutcome o;
+  o.maximize = true;
+  o.solver_runs = 4;
+  o.converged_runs = 3;
+  o.ipopt_best = -1.0;
+  o.ipopt_point.assign(kRegionVariables, 0.0);
+  Evidence e;
+  fill_from_search(e, o, 0.0, "test");
+  CHECK(e.verdict == Verdict::Inconclusive);
+  o.converged_runs = 4;
+  Evidence p;
+  fill_from_search(p, o, 0.0, "test");
+  CHECK(p.verdict == Verdict::Pass);
+  o.converged_runs = 0;
+  o.sampling_best = 2.0;
+  o.sampling_point.assign(kRegionVariables, 0.1);
+  Evidence f;
+  fill_from_search(f, o, 0.0, "test");
+  CHECK(f.verdict == Verdict::Fail);
+  CHECK(f.worst == 2.0);
+  CHECK(f.counterexample.at("q")[0] == 0.1);
+  SearchOutcome none;
+  Evidence n;
+  fill_from_search(n, none, 0.0, "test");
+  CHECK(n.verdict == Verdict::Inconclusive);
+}
+
+TEST_CASE("same input and seed give the same evidence, byte for byte") {
+  const ProofSystem sys = small_system();
+  const nlohmann::json a = prove_o6_o7(sys), b = prove_o6_o7(sys);
+  CHECK(a.dump() == b.dump());
+  const nlohmann::json c = prove_o5(sys, settings(sys)).evidence, d = prove_o5(sys, settings(sys)).evidence;
+  CHECK(c.dump() == d.dump());
+}
+
+TEST_CASE("bad input is an InputError naming the field") {
+  ProofSystem sys = small_system();
+  sys.config.starts = 0;
+  CHECK_THROWS_AS(prove(sys), InputError);
+  try {
+    prove(sys);
+  } catch (const InputError& e) {
+    CHECK(e.field() == "proof.starts");
+  }
+  sys = small_system();
+  sys.controller.kind = control::ControllerKind::Ctc;
+  CHECK_THROWS_AS(prove(sys), InputError);
+  sys = small_system();
+  sys.region.q_lo[1] = 3.0;
+  CHECK_THROWS_AS(prove(sys), InputError);
+}
