@@ -1,5 +1,7 @@
 // afsmc baseline: writes the metrics (with tolerances) that a later `afsmc gate --baseline` compares with.
 #include <fstream>
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
 #include <string>
@@ -24,6 +26,7 @@ int run_baseline(const BaselineOptions& o) {
   collect.quick = o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;
   collect.progress = &std::cerr;
+  collect.detailed_progress = isatty(2) != 0;  // every Ipopt search, on a terminal only
   const reports::Collected c = reports::collect(s, collect);
   const reports::Baseline b = reports::make_baseline(c.results);
   std::ofstream out(o.out, std::ios::binary | std::ios::trunc);

@@ -1,6 +1,8 @@
 // afsmc gate: the CI gate. Runs every check on a study, judges the evidence (and the metrics against a
 // baseline), writes JUnit XML and a Markdown summary. Exit 0 pass, 1 fail, 2 bad input.
 #include <fstream>
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -39,6 +41,7 @@ int run_gate(const GateCliOptions& o) {
   collect.quick = o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;
   collect.progress = &std::cerr;
+  collect.detailed_progress = isatty(2) != 0;  // every Ipopt search, on a terminal only
   const reports::Collected c = reports::collect(s, collect);
 
   reports::GateOptions go;

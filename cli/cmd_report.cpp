@@ -1,5 +1,7 @@
 // afsmc report: runs every component on a study and writes the stability report (stability.md, figures,
 // CSV data, results.json, timings.md) to a directory.
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
 #include <string>
@@ -37,6 +39,7 @@ int run_report(const ReportOptions& o) {
   }
   const study::Study s = study::load_study_or_default(o.config);
   collect.progress = &std::cerr;
+  collect.detailed_progress = isatty(2) != 0;  // every Ipopt search, on a terminal only
   const reports::Collected c = reports::collect(s, collect);
   reports::write_report(o.out, c.results, c.timings, render);
   std::cout << "report written to " << o.out << "/stability.md: overall verdict "

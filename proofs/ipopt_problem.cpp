@@ -262,6 +262,7 @@ SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const S
   app->Jnlst()->AddJournal(Ipopt::GetRawPtr(capture));
   auto opt = app->Options();
   opt->SetStringValue("sb", "yes");
+  opt->SetIntegerValue("mumps_mem_percent", 5);  // MUMPS would reserve 10x its estimate per factorisation
   opt->SetIntegerValue("print_level", o.print_level);
   opt->SetIntegerValue("max_iter", o.max_iterations);
   opt->SetNumericValue("tol", o.tolerance);

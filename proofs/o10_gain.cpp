@@ -53,17 +53,6 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
     }
   };
 
-  // Soundness: max V̇ subject to (10) holding (margin ≥ 1e-6).
-  {
-    Evidence e = o10_evidence(sys, search, "O10.soundness", "wherever (10) holds in the region, dV/dt < 0", k);
-    const Objective o = soundness_objective(sys, k);
-    const SearchOutcome r = worst_case_search(sys, o, search);
-    fill_from_search(e, r, 0.0, "max dV/dt subject to (10)");
-    if (!r.found()) e.notes.push_back("(10) holds at no point found in the region: soundness is untested here");
-    unreliable(e);
-    out.push_back(e);
-  }
-
   // Adequacy: max RHS(10) − LHS(10), and the largest error box free of violations.
   Evidence adequacy = o10_evidence(sys, search, "O10.adequacy", "the configured K satisfies (10) everywhere in the region", k);
   SearchOutcome gap;
@@ -73,6 +62,10 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
     fill_from_search(adequacy, gap, 0.0, "max RHS(10) - LHS(10)");
     unreliable(adequacy);
 
+    if (adequacy.verdict == Verdict::Pass) {
+      adequacy.figures["covered_error_scale"] = 1.0;
+      adequacy.notes.push_back("no violation of (10) found: the configured K suffices over the whole region (error-box scale 1)");
+    } else {
     // Coverage: the least ρ = max_i(|e_i|/e_max_i, |ė_i|/ed_max_i) at which (10) fails; (10) then holds
     // wherever ρ < ρ* (as far as the search sees), with the constants of the whole region (conservative).
     const Objective c = coverage_objective(sys, k);
@@ -101,21 +94,44 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
       n << "no violation of (10) found: the configured K suffices over the whole region (error-box scale 1)";
     }
     adequacy.notes.push_back(n.str());
+    }
   }
-  out.push_back(adequacy);
 
   // Decrease: max V̇ over the region (the paper's conclusion "dV/dt < 0 for all s != 0").
+  Evidence decrease = o10_evidence(sys, search, "O10.decrease", "dV/dt < 0 everywhere in the region (s != 0)", k);
   {
-    Evidence e = o10_evidence(sys, search, "O10.decrease", "dV/dt < 0 everywhere in the region (s != 0)", k);
     const Objective o = vdot_objective(sys);
-    fill_from_search(e, worst_case_search(sys, o, search), 0.0, "max dV/dt (along the closed loop, dual numbers)");
-    out.push_back(e);
+    fill_from_search(decrease, worst_case_search(sys, o, search), 0.0, "max dV/dt (along the closed loop, dual numbers)");
+  }
+
+  // Soundness: max V̇ subject to (10) holding (margin ≥ 1e-6). Implied when V̇ < 0 over the whole region.
+  Evidence soundness = o10_evidence(sys, search, "O10.soundness", "wherever (10) holds in the region, dV/dt < 0", k);
+  if (decrease.verdict == Verdict::Pass) {
+    soundness.verdict = Verdict::Pass;
+    soundness.worst_label = "max dV/dt over the whole region (O10.decrease), which bounds it where (10) holds";
+    soundness.worst = decrease.worst;
+    soundness.counterexample = decrease.counterexample;
+    soundness.solver_status = decrease.solver_status;
+    soundness.notes.push_back("implied by O10.decrease: dV/dt < 0 everywhere in the region, so also where (10) holds");
+  } else {
+    const Objective o = soundness_objective(sys, k);
+    const SearchOutcome r = worst_case_search(sys, o, search);
+    fill_from_search(soundness, r, 0.0, "max dV/dt subject to (10)");
+    if (!r.found()) soundness.notes.push_back("(10) holds at no point found in the region: soundness is untested here");
+    unreliable(soundness);
   }
 
   // Gain scale.
   {
     Evidence e = o10_evidence(sys, search, "O10.gain_scale",
                               "some uniform scale c of K satisfies (10) over the region (beta2 recomputed for c K)", k);
+    if (adequacy.verdict == Verdict::Pass) {
+      e.verdict = Verdict::Pass;
+      e.worst_label = "max RHS(10) - LHS(10) at scale 1 (O10.adequacy)";
+      e.worst = adequacy.worst;
+      e.figures["sufficient_gain_scale"] = 1.0;
+      e.notes.push_back("the configured K (scale 1) satisfies (10) over the region (O10.adequacy)");
+    } else {
     const ProofSystem zero = with_gain_scale(sys, 0.0);
     const SearchOutcome growth_rate = worst_case_search(
         sys, spectral_norm_objective(sys, "b = sup ||lambdadot(K) - lambdadot(0)||", true, LambdaRateFromGain{&zero}),
@@ -182,7 +198,7 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
         const SearchOutcome b2c =
             worst_case_search(sc, spectral_norm_objective(sc, "beta2 at c K", true, LambdaRate{}), search);
         record_search(e, b2c, "beta2 at the sufficient scale", "verify_beta2.");
-        const Constants kc{k.beta1, b2c.best(), k.mu};
+        const Constants kc{k.beta1, b2c.best(), k.mu, k.e_smoothing};
         const Objective ov = eq10_gap_objective(sc, kc);
         const SearchOutcome vr = worst_case_search(sc, ov, search);
         record_search(e, vr, "max RHS(10) - LHS(10) at the sufficient scale", "verify.");
@@ -199,6 +215,10 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
       e.notes.push_back(n.str());
       e.verdict = verified ? (reliable ? Verdict::Pass : Verdict::Inconclusive) : Verdict::Inconclusive;
     }
+    }
+    out.push_back(soundness);
+    out.push_back(adequacy);
+    out.push_back(decrease);
     out.push_back(e);
   }
   return out;

@@ -14,7 +14,7 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
       worst_case_search(sys, spectral_norm_objective(sys, "beta1 = sup ||Mdot||", false, PlantMassRate{}), search);
   const SearchOutcome b2 =
       worst_case_search(sys, spectral_norm_objective(sys, "beta2 = sup ||lambdadot||", true, LambdaRate{}), search);
-  r.constants = Constants{b1.best(), b2.best(), mu};
+  r.constants = Constants{b1.best(), b2.best(), mu, 1e-3 * std::max(1e-9, sys.region.e_max.maxCoeff())};
   r.reliable = search_reliable(b1) && search_reliable(b2) && mu_reliable && std::isfinite(r.constants.beta1) &&
                std::isfinite(r.constants.beta2) && std::isfinite(mu);
 

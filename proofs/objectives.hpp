@@ -243,7 +243,7 @@ inline Objective growth_objective(const ProofSystem& sys, const Constants& k, do
   return closed_loop_objective(sys, "max b mu ||s|| ||e|| - LHS(10)", Sense::Maximize, {}, {},
                                [k, b](const ProofSystem& s, const auto& c, auto& f, auto&) {
                                  using T = std::decay_t<decltype(f)>;
-                                 f = T(b * k.mu * norm3(c.u.s) * norm3(c.u.e) - switching_power(s, c));
+                                 f = T(b * k.mu * norm3(c.u.s) * norm3(c.u.e, k.e_smoothing) - switching_power(s, c));
                                  return true;
                                });
 }
@@ -254,7 +254,7 @@ inline Objective sufficient_scale_objective(const ProofSystem& sys, const Consta
       sys, "max (beta2(0) P + Q)/(LHS - b P)", Sense::Maximize, {1e-9}, {1e19},
       [k, b, beta2_0](const ProofSystem& s, const auto& c, auto& f, auto& g) {
         using T = std::decay_t<decltype(f)>;
-        const T P = T(k.mu * norm3(c.u.s) * norm3(c.u.e)), Q = T(0.5 * k.beta1 * norm3(c.u.s) * norm3(c.u.s));
+        const T P = T(k.mu * norm3(c.u.s) * norm3(c.u.e, k.e_smoothing)), Q = T(0.5 * k.beta1 * norm3(c.u.s) * norm3(c.u.s));
         const T den = T(switching_power(s, c) - b * P);
         g[3] = T(den / (switching_power(s, c) + 1e-300));
         f = T((beta2_0 * P + Q) / den);

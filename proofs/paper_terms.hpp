@@ -10,18 +10,21 @@ struct Constants {
   double beta1 = 0.0;
   double beta2 = 0.0;
   double mu = 0.0;
+  // For the optimiser only: ‖e‖ is replaced by sqrt(‖e‖² + ε²) so that the sups at e = 0 are smooth
+  // points; every reported value is re-evaluated with the plain norm.
+  double e_smoothing = 1e-12;
 };
 
 template <class T> T dot3(const Vec3<T>& a, const Vec3<T>& b) { return T(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]); }
 template <class T> T quad3(const Vec3<T>& a, const Mat3<T>& m, const Vec3<T>& b) {
   return dot3(a, control::mat_vec(m, b));
 }
-// ‖v‖ kept differentiable at v = 0 for the optimiser (the offset 1e-24 is far below any reported digit);
-// the double re-evaluation uses the plain norm.
-template <class T> T norm3(const Vec3<T>& v) {
+// ‖v‖, for the optimiser kept differentiable at v = 0 by sqrt(‖v‖² + ε²); the double re-evaluation uses
+// the plain norm.
+template <class T> T norm3(const Vec3<T>& v, double eps = 1e-12) {
   using std::sqrt;
   if constexpr (std::is_same_v<T, double>) return std::sqrt(dot3(v, v));
-  else return T(sqrt(T(dot3(v, v) + 1e-24)));
+  else return T(sqrt(T(dot3(v, v) + eps * eps)));
 }
 
 // Σ K_i s_i sw(s_i): the paper's Σ K_i |s_i| (eq. 8) for sign; for sat/tanh the same term with sw in place
@@ -68,7 +71,7 @@ template <class T> Vec3<T> law_residual(const ProofSystem& sys, const ClosedLoop
 // eq. (10): the right-hand side β2 μ ‖s‖‖e‖ + ½ β1 ‖s‖²; the left-hand side is switching_power.
 template <class T> T rhs_eq10(const Constants& k, const ClosedLoop<T>& c) {
   const T ns = norm3(c.u.s);
-  return T(k.beta2 * k.mu * ns * norm3(c.u.e) + 0.5 * k.beta1 * ns * ns);
+  return T(k.beta2 * k.mu * ns * norm3(c.u.e, k.e_smoothing) + 0.5 * k.beta1 * ns * ns);
 }
 // eq. (9): V̇ ≤ −Σ K_i s_i sw(s_i) + β2 μ ‖s‖‖e‖ + ½ β1 ‖s‖².
 template <class T> T rhs_eq9(const ProofSystem& sys, const Constants& k, const ClosedLoop<T>& c) {

@@ -16,6 +16,8 @@ namespace afsmc::properties {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Each evaluation simulates (tens of ms): shrinking stops after this many (deterministic, a count).
+constexpr int kSimulationShrinkBudget = 150;
 
 model::Model<double> plant_of(const SuiteConfig& c, const Deviation& dev) {
   return model::Model<double>(c.plant.variant(), deviated(c.plant.parameters(), dev));
@@ -274,6 +276,7 @@ std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
                                        "on equal terms, the AFSMC's total IAE is at most the computed-torque PD's (+1 %)",
                                        "IAE(afsmc) - 1.01 IAE(ctc)"),
                               gen, [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Ctc); }));
+  for (auto& p : out) p.shrink_budget = kSimulationShrinkBudget;
   return out;
 }
 

@@ -42,10 +42,11 @@ Observation eval_numerics_cvode_vs_rk4(const SuiteConfig& c, const NumericsCase&
 }
 
 std::vector<Property> numerics_properties(const SuiteConfig& c) {
-  return {make_property(meta("P.numerics.cvode_vs_rk4", "integrator agreement",
-                                 "CVODE agrees with the fixed-step RK4 reference on random short closed loops",
-                                 "max relative |x_cvode - x_rk4|"),
-                        numerics_case(c), [c](const NumericsCase& x) { return eval_numerics_cvode_vs_rk4(c, x); })};
+  Property p = meta("P.numerics.cvode_vs_rk4", "integrator agreement",
+                    "CVODE agrees with the fixed-step RK4 reference on random short closed loops to the accumulated "
+                    "tolerance rk4_tolerance",
+                    "max relative |x_cvode - x_rk4|", true, 10, 100);
+  return {make_property(p, numerics_case(c), [c](const NumericsCase& x) { return eval_numerics_cvode_vs_rk4(c, x); })};
 }
 
 }  // namespace afsmc::properties

@@ -98,7 +98,7 @@ void ObservationSink::offer(const Observation& o) {
 }
 
 Property meta(std::string id, std::string equation, std::string claim, std::string worst_label, bool larger_is_worse,
-              int max_discard_ratio) {
+              int max_discard_ratio, int shrink_budget) {
   Property p;
   p.id = std::move(id);
   p.equation = std::move(equation);
@@ -106,6 +106,7 @@ Property meta(std::string id, std::string equation, std::string claim, std::stri
   p.worst_label = std::move(worst_label);
   p.larger_is_worse = larger_is_worse;
   p.max_discard_ratio = max_discard_ratio;
+  p.shrink_budget = shrink_budget;
   return p;
 }
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,10 @@ struct Property {
   std::string worst_label;  // what Observation::value measures
   bool larger_is_worse = true;
   int max_discard_ratio = 10;  // rapidcheck's limit on NotApplicable cases per passing case
+  // Evaluations allowed while shrinking a failure; beyond, further shrink candidates are rejected unevaluated
+  // and the smallest failure found so far is reported. Bounds the time expensive properties (simulations)
+  // spend shrinking; counts, not clocks, so it stays deterministic.
+  int shrink_budget = 2000;
   // A nullary rapidcheck testable. With a sink, NotEvaluable cases are discarded and counted there;
   // without one they fail the case (fail closed for Catch2).
   std::function<std::function<void()>(ObservationSink*)> make_testable;
@@ -76,18 +81,36 @@ struct Property {
 
 // A property's description; make_property() adds the testable.
 Property meta(std::string id, std::string equation, std::string claim, std::string worst_label,
-              bool larger_is_worse = true, int max_discard_ratio = 10);
+              bool larger_is_worse = true, int max_discard_ratio = 10, int shrink_budget = 2000);
 
 // Turns an observation into rapidcheck's verdict for the case (throws rapidcheck's case result on
 // anything but Holds) after recording it in `sink`.
 void report(Observation o, const Counterexample& state, ObservationSink* sink);
 
+// The shrink budget of one testable (shared by its copies).
+struct ShrinkBudget {
+  int budget = 0;
+  bool shrinking = false;  // a case has failed: every later call is a shrink candidate
+  int used = 0;
+  bool exhausted() const { return shrinking && used >= budget; }
+};
+
 template <class Input, class Eval>
 Property make_property(Property meta, rc::Gen<Input> gen, Eval eval) {
-  meta.make_testable = [gen, eval](ObservationSink* sink) -> std::function<void()> {
-    return [gen, eval, sink] {
+  const int budget = meta.shrink_budget;
+  meta.make_testable = [gen, eval, budget](ObservationSink* sink) -> std::function<void()> {
+    auto state = std::make_shared<ShrinkBudget>();
+    state->budget = budget;
+    return [gen, eval, sink, state] {
       const Input in = *gen;
-      report(eval(in), describe(in), sink);
+      if (state->exhausted()) return;  // reject the candidate: the last failure stands
+      if (state->shrinking) ++state->used;
+      try {
+        report(eval(in), describe(in), sink);
+      } catch (const rc::detail::CaseResult& r) {
+        if (r.type == rc::detail::CaseResult::Type::Failure) state->shrinking = true;
+        throw;
+      }
     };
   };
   return meta;

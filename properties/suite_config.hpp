@@ -28,7 +28,12 @@ struct SuiteConfig {
   double horizon = 1.0;           // closed-loop horizon [s]: short, so the suite stays fast
   double numerics_horizon = 0.5;  // longest random horizon of the CVODE-vs-RK4 comparison [s]
   double rk4_step = 1e-4;         // fixed step of the RK4 reference [s]
-  double rk4_tolerance = 1e-6;    // agreement asked of CVODE against RK4: max |Δq|, |Δq̇| relative to max(1, |x|)
+  // Agreement asked of CVODE against RK4: max |Δq|, |Δq̇| relative to max(1, |x|). suite_config() sets it to
+  // 1e3·rtol: CVODE controls the local error to rtol, and the sampled-data loop restarts it at every sample
+  // (≤ 500 restarts in the numerics horizon), so its global error grows with the number of restarts
+  // (measured on the default loop: 4e-7 after 0.1 s, 1.7e-6 after 0.6 s, 2.4e-5 after 1 s at rtol 1e-8,
+  // scaling with rtol; RK4 at h = 1e-4 is converged to 1e-13 there).
+  double rk4_tolerance = 1e-5;
 };
 
 // The suite configuration of a study: plant, controller, region and integrator as configured; fext_max as

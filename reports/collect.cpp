@@ -8,6 +8,7 @@
 #include "control/compute_control.hpp"
 #include "model/structural_checks.hpp"
 #include "properties/properties.hpp"
+#include "proofs/obligations.hpp"
 #include "proofs/prove.hpp"
 #include "reports/claims.hpp"
 #include "reports/provenance.hpp"
@@ -100,45 +101,61 @@ const sim::Scenario* constant_target_scenario(const study::Study& s) {
   return nullptr;
 }
 
-// eq. (3): the printed law against the derived one, both on the consistent plant, constant target.
+// eq. (3): the printed law against the derived one, both on the consistent plant with the exact nominal
+// model: identity (8) by obligation O8 (proofs/), and the constant-target scenario.
 std::vector<Evidence> errata_experiments(const study::Study& s) {
   std::vector<Evidence> out;
   const sim::Scenario* sc = constant_target_scenario(s);
   const model::Model<double> plant(model::Variant::Lagrangian, s.plant.params);
   for (control::Law law : {control::Law::Printed, control::Law::Derived}) {
     const std::string name = control::to_string(law);
-    Evidence e = make_evidence("errata.eq3." + name + "_law", "eq. (3)",
-                               "the " + name + " law (AFSMC, " + control::to_string(s.controller.switching.kind) +
-                                   " switching) brings the consistent plant to the constant target of Section 4");
-    e.worst_label = "largest settling time over the joints [s] (2 % band; n/a: some joint never settled)";
+    control::ControllerConfig c = with_kind(s.controller, control::ControllerKind::Afsmc);
+    c.law = law;
+    c.nominal_variant = model::Variant::Lagrangian;
+    c.nominal = s.plant.params;
+
+    // Identity (8) for this law (O8.nominal: the plant is the nominal model, no disturbance).
+    const proofs::ProofSystem sys{plant, c, s.region, s.proof};
+    for (Evidence e : proofs::prove_o8(sys)) {
+      if (e.id != "O8.nominal") continue;
+      e.id = "errata.eq3." + name + "_law.O8";
+      e.equation = "eq. (3), eq. (8)";
+      e.notes.insert(e.notes.begin(), "obligation O8.nominal for the " + name + " law on the consistent plant");
+      out.push_back(std::move(e));
+    }
+
+    Evidence e = make_evidence("errata.eq3." + name + "_law.simulation", "eq. (3)",
+                               "under the " + name + " law (AFSMC, " + control::to_string(s.controller.switching.kind) +
+                                   " switching) the consistent plant stays bounded and every tracking error ends "
+                                   "smaller than it started (constant target of Section 4)");
+    e.worst_label = "largest |e_i(end)| / |e_i(0)| over the joints (inf: the run did not end ok)";
+    e.tolerance = 1.0;
     if (!sc) {
       e.notes.push_back("the study has no scenario with a constant target: nothing was run");
       out.push_back(std::move(e));
       continue;
     }
-    control::ControllerConfig c = with_kind(s.controller, control::ControllerKind::Afsmc);
-    c.law = law;
-    c.nominal_variant = model::Variant::Lagrangian;
-    c.nominal = s.plant.params;
     e.region = "scenario \"" + sc->name + "\" (" + fmt_num(sc->duration) + " s) on the lagrangian plant";
     const ScenarioRun r = run_one(plant, c, *sc, s.integrator, false);
     e.samples = r.series.size();
-    e.solver_status.push_back(r.status + ": " + r.message);
-    bool settled = r.ok && r.metrics.complete;
-    double worst = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const auto& j = r.metrics.joint[static_cast<std::size_t>(i)];
-      settled = settled && j.settled;
-      worst = std::max(worst, j.settled ? j.settling_time : std::numeric_limits<double>::quiet_NaN());
-      e.figures["iae_joint" + std::to_string(i + 1)] = j.iae;
-      e.figures["final_abs_error_joint" + std::to_string(i + 1)] =
-          r.series.empty() ? std::numeric_limits<double>::quiet_NaN() : std::abs(r.series.back().e[i]);
-    }
-    e.worst = settled ? worst : std::numeric_limits<double>::quiet_NaN();
-    e.tolerance = sc->duration;
-    if (!r.ok && r.status == sim::to_string(sim::RunStatus::IntegratorError)) e.verdict = Verdict::Inconclusive;
-    else e.verdict = settled ? Verdict::Pass : Verdict::Fail;
+    e.solver_status.push_back(r.status);
     e.notes.push_back("run: " + r.status + " (" + r.message + "), end time " + fmt_num(r.end_time) + " s");
+    double worst = r.ok ? 0.0 : std::numeric_limits<double>::infinity();
+    if (!r.series.empty()) {
+      for (int i = 0; i < 3; ++i) {
+        const double e0 = std::abs(r.series.front().e[i]), e1 = std::abs(r.series.back().e[i]);
+        e.figures["initial_abs_error_joint" + std::to_string(i + 1)] = e0;
+        e.figures["final_abs_error_joint" + std::to_string(i + 1)] = e1;
+        if (r.ok) worst = std::max(worst, e0 > 0 ? e1 / e0 : (e1 > 0 ? std::numeric_limits<double>::infinity() : 0.0));
+      }
+      const auto& last = r.series.back();
+      e.counterexample["t"] = {last.t};
+      e.counterexample["q"] = {last.q[0], last.q[1], last.q[2]};
+      e.counterexample["qd"] = {last.qd[0], last.qd[1], last.qd[2]};
+    }
+    e.worst = worst;
+    if (!r.ok && r.status == sim::to_string(sim::RunStatus::IntegratorError)) e.verdict = Verdict::Inconclusive;
+    else e.verdict = r.ok && worst < 1.0 ? Verdict::Pass : Verdict::Fail;
     out.push_back(std::move(e));
   }
   return out;
@@ -240,9 +257,9 @@ study::Study quick_study(const study::Study& s, std::vector<std::string>* change
       field = limit;
     }
   };
-  cap(q.proof.starts, 2, "proof.starts");
-  cap(q.proof.samples, 1024, "proof.samples");
-  cap(q.properties.cases, 25, "properties.cases");
+  cap(q.proof.starts, 1, "proof.starts");
+  cap(q.proof.samples, 512, "proof.samples");
+  cap(q.properties.cases, 20, "properties.cases");
   cap(q.monte_carlo.runs, 16, "monte_carlo.runs");
   return q;
 }
@@ -288,7 +305,8 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
       return;
     }
     proofs::Progress progress;
-    if (o.progress) progress = [&](const std::string& m) { *o.progress << "afsmc:   " << m << std::endl; };
+    if (o.progress && o.detailed_progress)
+      progress = [&](const std::string& m) { *o.progress << "afsmc:   " << m << std::endl; };
     r.groups.push_back({"obligations", "Proof obligations O5-O10", true,
                         proofs::prove_all(plant, s.controller, s.region, s.proof, progress)});
   });

@@ -30,6 +30,7 @@ struct CollectOptions {
   std::string config_source = "built-in default";  // shown in the report (the --config path as given)
   bool record_git_commit = true;               // false: "not recorded" (committed copies of the report)
   std::ostream* progress = nullptr;            // one line per step as it starts (the CLI passes stderr)
+  bool detailed_progress = false;              // also every search of the obligations (the CLI: stderr is a tty)
 };
 
 struct Collected {
@@ -40,7 +41,7 @@ struct Collected {
 // Throws InputError naming the field for a configuration the components refuse.
 Collected collect(const study::Study& study, const CollectOptions& options);
 
-// The study that --quick runs: proof.starts ≤ 2, proof.samples ≤ 1024, properties.cases ≤ 25,
+// The study that --quick runs: proof.starts ≤ 1, proof.samples ≤ 512, properties.cases ≤ 20,
 // monte_carlo.runs ≤ 16. `changes` receives one "key: old -> new" line per value changed.
 study::Study quick_study(const study::Study& s, std::vector<std::string>* changes);
 

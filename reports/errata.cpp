@@ -55,7 +55,8 @@ std::vector<Erratum> make_errata() {
                "from s_dot = e_dd + lambda_dot e + lambda e_dot the equivalent control needs +lambda e_dot (and "
                "+lambda_dot e): tau = M[q_dd_des + lambda e_dot + lambda_dot e] + C q_dot + F + G + K sign(s) "
                "(control/, law = derived)",
-               {{"errata", "errata.eq3.printed_law"}}, {{"errata", "errata.eq3.derived_law"}}, {}});
+               {{"errata", "errata.eq3.printed_law.O8"}, {"errata", "errata.eq3.printed_law.simulation"}},
+               {{"errata", "errata.eq3.derived_law.O8"}, {"errata", "errata.eq3.derived_law.simulation"}}, {}});
   Erratum fig2{"Figure 2, header", "the rule table's header reads \"e_dot(t) \\ e_dot(t)\"",
                "one of the two is e: rows are read as e, columns as e_dot (the rules say \"IF e is [A] AND e_dot is "
                "[B]\")",
@@ -70,20 +71,26 @@ std::vector<Erratum> make_errata() {
   e.push_back(std::move(fig2));
   e.push_back({"eq. (6)", "dV/dt = s^T M_dot s + 1/2 s^T M_dot s",
                "dV/dt = s^T M s_dot + 1/2 s^T M_dot s (product rule on V = 1/2 s^T M s with M symmetric)",
-               {{"obligations", "O6.printed"}}, {{"obligations", "O6.correct"}}, {}});
+               {{"obligations", "O6", RefTest::FigurePositive, "points_printed_form_wrong"}},
+               {{"obligations", "O6"}}, {}});
   e.push_back({"eq. (7)", "M_dot s = M(e_dd + lambda_dot e + lambda e_dot)",
                "M s_dot = M(e_dd + lambda_dot e + lambda e_dot): the derivative is on s, not on M",
-               {{"obligations", "O7.printed"}}, {{"obligations", "O7.correct"}}, {}});
-  e.push_back({"eq. (8), the lambda_dot term", "s^T lambda_dot M e", "s^T M lambda_dot e (M multiplies s_dot); the "
-               "two agree only when M and lambda_dot commute (both diagonal, as in the consistent model)",
-               {{"obligations", "O8.printed_order"}}, {{"obligations", "O8.correct_order"}}, {}});
+               {{"obligations", "O7", RefTest::FigurePositive, "points_printed_form_wrong"}},
+               {{"obligations", "O7"}}, {}});
+  e.push_back({"eq. (8), the lambda_dot term", "s^T lambda_dot M e",
+               "s^T M lambda_dot e (M multiplies s_dot). The two orders agree when M and lambda_dot commute, as "
+               "in the consistent model (both diagonal), so no check on it can tell them apart; O8 checks the "
+               "correct order",
+               {}, {}, {}});
   e.push_back({"eq. (9)", "\"dV/dt = -sum K_i |s_i| + beta2 |s| |M| |e| + 1/2 beta1 |s|^2\" written with \"=\"",
-               "an upper bound: dV/dt <= the right-hand side (it follows from norm inequalities)",
-               {{"obligations", "O9.equality"}}, {{"obligations", "O9.bound"}}, {}});
+               "an upper bound: dV/dt <= the right-hand side (norm inequalities); the equality fails wherever "
+               "max(dV/dt - RHS(9)) < 0",
+               {{"obligations", "O9.bound", RefTest::WorstNegative, ""}}, {{"obligations", "O9.bound"}}, {}});
   e.push_back({"eq. (10) and the sentence after it", "\"This ensures dV/dt < 0 for all s != 0\"",
-               "with a fixed K the quadratic term 1/2 beta1 |s|^2 outgrows sum K_i |s_i|: (10) can hold only on a "
-               "bounded set of s, and with sat/tanh switching only outside the boundary layer",
-               {{"obligations", "O10.adequacy"}}, {}, {}});
+               "with a fixed K the terms growing with |s| and with K itself (beta2 through lambda_dot) outgrow "
+               "sum K_i |s_i|: (10) can hold only on a bounded set, and with sat/tanh only outside the boundary "
+               "layer (see the K analysis)",
+               {{"obligations", "O10.gain_scale"}}, {}, {}});
   e.push_back({"Section 4, text", "\"the ASMC controller ensures fast and accurate tracking\"",
                "the controller is the AFSMC of Section 3", {}, {}, {}});
   e.push_back({"Section 4, text", "\"Figures 2 and 3 depict the joint responses and tracking errors\"",
@@ -147,10 +154,24 @@ ErratumFinding judge_erratum(const Erratum& er, const Results& r) {
       }
       for (const Evidence* e : ev) {
         const std::string who = ref.group == kPrintedRef ? "printed model: " : ref.group == kLagrangianRef ? "consistent model: " : "";
-        parts.push_back(who + describe(*e));
+        // What this evidence says of the printed form: FAIL (wrong), PASS (holds) or INCONCLUSIVE.
+        Verdict printed = e->verdict;
+        if (ref.test == RefTest::FigurePositive) {
+          const auto it = e->figures.find(ref.figure);
+          const double x = it == e->figures.end() ? std::nan("") : it->second;
+          printed = std::isnan(x) || e->samples == 0 ? Verdict::Inconclusive : x > 0 ? Verdict::Fail : Verdict::Pass;
+          parts.push_back(md_code(e->id) + ": " + ref.figure + " = " + fmt_num(x));
+        } else if (ref.test == RefTest::WorstNegative) {
+          printed = !std::isfinite(e->worst) ? Verdict::Inconclusive
+                    : e->worst < -std::abs(e->tolerance) ? Verdict::Fail
+                                                         : Verdict::Pass;
+          parts.push_back(md_code(e->id) + ": " + e->worst_label + " = " + fmt_num(e->worst) + " (< 0: the sides differ)");
+        } else {
+          parts.push_back(who + describe(*e));
+        }
         if (printed_side) {
-          if (e->verdict == Verdict::Pass) printed_holds = true;
-          if (e->verdict == Verdict::Inconclusive) printed_undecided = true;
+          if (printed == Verdict::Pass) printed_holds = true;
+          if (printed == Verdict::Inconclusive) printed_undecided = true;
         } else if (e->verdict != Verdict::Pass) {
           derived_ok = false;
         }

@@ -14,10 +14,19 @@ namespace afsmc::reports {
 enum class ErratumStatus { Confirmed, NotConfirmed, Undecided, Editorial };
 const char* to_string(ErratumStatus s);
 
+// How a piece of evidence speaks about the printed form.
+enum class RefTest {
+  Verdict,         // its verdict: FAIL = the printed form fails (printed side); PASS needed (derived side)
+  FigurePositive,  // figures[figure] > 0 means the printed form is wrong (e.g. "points_printed_form_wrong")
+  WorstNegative,   // worst < -tolerance means an equality is wrong: the two sides differ strictly
+};
+
 // A reference to evidence: the group key and the evidence id ("model.reference.printed", "model.symmetry").
 struct EvidenceRef {
   std::string group;
-  std::string id;  // exact id, or a prefix ending in '.' / '*' matching several
+  std::string id;  // exact id, or a prefix followed by '*' matching several
+  RefTest test = RefTest::Verdict;
+  std::string figure;  // for FigurePositive
 };
 
 struct Erratum {

@@ -149,20 +149,42 @@ std::string verdict_summary(const Results& r) {
   return s;
 }
 
+// "Plant model: 6 PASS; Reference ...: 4 FAIL (`a`, `b`), 2 INCONCLUSIVE (`c`)" for the evidence of one row.
+std::string checks_by_group(const std::vector<std::pair<const EvidenceGroup*, const Evidence*>>& ev) {
+  std::string out;
+  std::vector<const EvidenceGroup*> groups;
+  for (const auto& [g, e] : ev)
+    if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+  for (const EvidenceGroup* g : groups) {
+    std::string part = md_escape(g->title) + (g->gating ? "" : " (not gated)") + ":";
+    for (Verdict v : {Verdict::Fail, Verdict::Inconclusive, Verdict::Pass}) {
+      std::string ids;
+      std::size_t n = 0;
+      for (const auto& [gg, e] : ev) {
+        if (gg != g || e->verdict != v) continue;
+        ++n;
+        ids += (ids.empty() ? "" : ", ") + md_code(e->id);
+      }
+      if (n) part += " " + std::to_string(n) + " " + to_string(v) + " (" + ids + ");";
+    }
+    part.pop_back();
+    out += (out.empty() ? "" : "<br>") + part;
+  }
+  return out;
+}
+
 std::string traceability(const Results& r) {
   std::string s = heading(2, "Traceability");
   s += "Each equation, Figure 2 and each claim of Sections 4-5, the checks whose evidence is tagged with it, and "
-       "their verdicts. Checks in groups that are not gated (the printed reference model, the errata experiments, "
-       "the claims) are listed with their group; the verdict column combines the gating ones only.\n\n";
+       "their verdicts, by group. The verdict column combines the gating checks only; groups marked \"not gated\" "
+       "(the reference models behind the errata, the errata experiments, the paper's claims) are shown for what "
+       "they decide.\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& row : trace(r)) {
     Verdict v = Verdict::Pass;
     bool any_gating = false;
-    std::string checks;
     const Evidence* worst = nullptr;
     for (const auto& [g, e] : row.evidence) {
-      checks += (checks.empty() ? "" : ", ") + md_code(e->id) + " (" +
-                (g->gating ? "" : md_escape(g->title) + ": ") + to_string(e->verdict) + ")";
       if (!g->gating) continue;
       v = any_gating ? combine(v, e->verdict) : e->verdict;
       any_gating = true;
@@ -170,11 +192,12 @@ std::string traceability(const Results& r) {
           (e->verdict == Verdict::Fail && worst->verdict != Verdict::Fail))
         worst = e;
     }
-    rows.push_back({md_escape(row.item.item), md_escape(row.item.paper), checks.empty() ? "no check" : checks,
+    rows.push_back({md_escape(row.item.item), md_escape(row.item.paper),
+                    row.evidence.empty() ? "no check" : checks_by_group(row.evidence),
                     any_gating ? verdict_md(v) : (row.evidence.empty() ? "not covered" : "reported only"),
                     worst ? md_escape(worst->id + ": " + key_figure(*worst)) : ""});
   }
-  s += table({"item", "the paper", "checks (verdict)", "verdict", "deciding evidence"}, rows);
+  s += table({"item", "the paper", "checks by group", "verdict", "deciding evidence"}, rows);
   return s;
 }
 
@@ -276,22 +299,60 @@ std::string obligations_section(const Results& r) {
   return s;
 }
 
+double figure_or_nan(const Evidence* e, const std::string& name) {
+  if (!e) return std::nan("");
+  const auto it = e->figures.find(name);
+  return it == e->figures.end() ? std::nan("") : it->second;
+}
+
 std::string k_analysis(const Results& r) {
   std::string s = heading(2, "K analysis");
-  const auto& K = r.study.controller.switching.K;
-  s += "Configured switching gains K = " + vec3(K) + " (" + md_escape(r.switching) + " switching, phi = " +
-       vec3(r.study.controller.switching.phi) + ").\n\n";
-  std::vector<Evidence> o10;
-  if (const EvidenceGroup* g = r.group("obligations"))
-    for (const auto& e : g->items)
-      if (case_name("obligations", e.id) == "O10") o10.push_back(e);
-  if (o10.empty()) return s + "Obligation O10 did not run: no K analysis.\n\n";
-  s += "From obligation O10 (gain condition (10)):\n\n";
+  const auto& sw = r.study.controller.switching;
+  const auto& R = r.study.region;
+  s += "Gain condition (10) against the configured switching gains K = " + vec3(sw.K) + " (" + md_escape(r.switching) +
+       " switching, phi = " + vec3(sw.phi) + ") over the region |e| <= " + vec3(R.e_max) + ", |e_dot| <= " +
+       vec3(R.ed_max) + ", |q_dot| <= " + vec3(R.qd_max) + ", |f_ext| <= " + vec3(R.fext_max) +
+       ", parameter deviation " + fmt_num(R.parameter_deviation) + ".\n\n";
+  const Evidence* adequacy = r.find("O10.adequacy");
+  const Evidence* scale = r.find("O10.gain_scale");
+  const Evidence* soundness = r.find("O10.soundness");
+  const Evidence* decrease = r.find("O10.decrease");
+  if (!adequacy && !scale) return s + "Obligation O10 did not run: no K analysis.\n\n";
+  const Evidence* any = adequacy ? adequacy : scale;
+  const double c = figure_or_nan(scale, "sufficient_gain_scale");
+  const double rho = figure_or_nan(adequacy, "covered_error_scale");
+  const bool certificate = scale && scale->verdict == Verdict::Fail && !std::isnan(figure_or_nan(scale, "certificate_min_over_c"));
   std::vector<std::vector<std::string>> rows;
-  for (const auto& e : o10)
-    for (const auto& [k, v] : e.figures) rows.push_back({md_code(e.id), md_escape(k), fmt_num(v, 6)});
-  s += table({"evidence", "figure", "value"}, rows);
-  return s;
+  rows.push_back({"configured K", vec3(sw.K), "the study"});
+  rows.push_back({"constants of (9): beta1 = sup |M_dot|, beta2 = sup |lambda_dot|, mu = sup |M|",
+                  fmt_num(figure_or_nan(any, "beta1")) + ", " + fmt_num(figure_or_nan(any, "beta2")) + ", " +
+                      fmt_num(figure_or_nan(any, "mu")),
+                  "O9 (searched over the region)"});
+  if (adequacy)
+    rows.push_back({"largest violation of (10) with the configured K: max RHS(10) - LHS(10)", fmt_num(adequacy->worst),
+                    "O10.adequacy " + std::string(to_string(adequacy->verdict))});
+  std::string required;
+  if (certificate) required = "none: no uniform scale of K satisfies (10) over the region (certificate)";
+  else if (std::isfinite(c)) required = fmt_num(c) + " x K = " + vec3(c * sw.K);
+  else required = "not determined";
+  if (scale) rows.push_back({"required K (least uniform scale found)", required, "O10.gain_scale " + std::string(to_string(scale->verdict))});
+  if (!std::isnan(rho))
+    rows.push_back({"region the configured K covers: error-box scale rho", fmt_num(rho) + ": |e| < " + vec3(rho * R.e_max) +
+                        ", |e_dot| < " + vec3(rho * R.ed_max),
+                    "O10.adequacy"});
+  const double reach = figure_or_nan(adequacy, "covered_box_max_s_over_phi");
+  if (!std::isnan(reach))
+    rows.push_back({"largest |s_i| / phi_i inside that box", fmt_num(reach),
+                    reach < 1.0 ? "below 1: the covered box lies inside the boundary layer" : "reaches outside the boundary layer"});
+  if (decrease) rows.push_back({"max dV/dt over the region", fmt_num(decrease->worst), "O10.decrease " + std::string(to_string(decrease->verdict))});
+  if (soundness) rows.push_back({"max dV/dt where (10) holds", fmt_num(soundness->worst), "O10.soundness " + std::string(to_string(soundness->verdict))});
+  std::vector<std::vector<std::string>> esc;
+  for (auto& row : rows) esc.push_back({md_escape(row[0]), md_escape(row[1]), md_escape(row[2])});
+  s += table({"quantity", "value", "from"}, esc);
+  for (const Evidence* e : {adequacy, scale})
+    if (e)
+      for (const auto& n : e->notes) s += "- " + md_code(e->id) + ": " + md_escape(n) + "\n";
+  return s + "\n";
 }
 
 std::string metrics_table(const ScenarioRun& run) {

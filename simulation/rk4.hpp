@@ -3,8 +3,10 @@
 // same reset/advance interface: the reference the tests and benchmarks compare CVODE against.
 // Roots are only detected (sign change between step ends) and reported at the end of that step,
 // not localised: their time resolution is the step.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "simulation/ode.hpp"

@@ -11,9 +11,11 @@ foreach(src IN LISTS AFSMC_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} $<TARGET_OBJECTS:afsmc_catch_main>)
   target_link_libraries(${name} PRIVATE afsmc_lib_all Catch2::Catch2 rapidcheck rapidcheck_catch)
-  catch_discover_tests(${name} TEST_SPEC "~[long]" TEST_PREFIX "${name}: "
+  # --warn NoTests: a test name that matches nothing (e.g. one cut at a ';') fails instead of passing.
+  catch_discover_tests(${name} TEST_SPEC "~[long]" TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
                        PROPERTIES ENVIRONMENT "AFSMC_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
   if(AFSMC_LONG_TESTS)
-    catch_discover_tests(${name} TEST_SPEC "[long]" TEST_PREFIX "long ${name}: " PROPERTIES LABELS long)
+    catch_discover_tests(${name} TEST_SPEC "[long]" TEST_PREFIX "long ${name}: " EXTRA_ARGS --warn NoTests
+                         PROPERTIES LABELS long)
   endif()
 endforeach()

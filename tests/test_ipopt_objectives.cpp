@@ -29,6 +29,7 @@ void check_derivatives(const ProofSystem& sys, const Objective& o, int points = 
   opt.derivative_test = true;
   opt.max_iterations = 0;
   opt.derivative_test_tolerance = 1e-4;
+  opt.derivative_test_perturbation = 1e-6;  // objectives reach 1e4: a 1e-8 step drowns in rounding
   const std::vector<Cell> cells = o.per_cell ? search_cells(sys) : std::vector<Cell>{Cell{}};
   for (int k = 0; k < points; ++k) {
     const Cell& cell = cells[(static_cast<std::size_t>(k) * 13) % cells.size()];

@@ -247,6 +247,30 @@ TEST_CASE("the divergence bound ends a run that blows up", "[sim][diverged]") {
   CHECK(simulate_closed_loop(loop).status == RunStatus::Ok);
 }
 
+TEST_CASE("a right-hand side that keeps refusing becomes the run's status, with CVODE's flag", "[sim][closed_loop]") {
+  const model::Model<double> plant = lagrangian();
+  ClosedLoop loop(plant);
+  loop.controller = feedforward(plant, [](double, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>::Zero(); });
+  loop.reference = [](double) { return hold(Vec3<double>::Zero()); };
+  // A disturbance that turns NaN inside the interval (0.050, 0.051): only the right-hand side sees it.
+  loop.disturbance = [](double t, const Vec3<double>&, const Vec3<double>&) {
+    return t > 0.0505 ? Vec3<double>::Constant(std::nan("")) : Vec3<double>::Zero();
+  };
+  loop.duration = 0.1;
+  const SimulationResult r = simulate_closed_loop(loop);
+  INFO(r.message);
+  CHECK(r.status == RunStatus::NonFinite);
+  CHECK(r.message.find("torque or disturbance not finite") != std::string::npos);
+  CHECK((r.flag_name == "CV_REPTD_RHSFUNC_ERR" || r.flag_name == "CV_RHSFUNC_FAIL" || r.flag_name == "CV_CONV_FAILURE"));
+  CHECK(r.series.size() == 51);  // samples 0 .. 0.050 kept
+  CHECK(r.end_time >= 0.050);
+  CHECK(r.end_time <= 0.0505 + 1e-9);
+  CHECK(all_finite(r));
+  // Without the NaN the same loop runs to the end.
+  loop.disturbance = nullptr;
+  CHECK(simulate_closed_loop(loop).ok());
+}
+
 TEST_CASE("continuous mode refuses sign switching with an InputError naming integrator.mode", "[sim][input]") {
   control::ControllerConfig cc;
   cc.switching.kind = control::Switching::Sign;

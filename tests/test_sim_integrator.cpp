@@ -70,7 +70,7 @@ TEST_CASE("CVODE matches the analytic oscillator to 1e-7 over 10 s at rtol 1e-10
   CHECK(oscillator_error(wrong, 2.0, 10.0) > 1e-3);
 }
 
-TEST_CASE("CVODE matches the analytic logistic solution; Eigen-map right-hand sides work", "[sim][cvode]") {
+TEST_CASE("CVODE matches the analytic logistic solution, written on Eigen maps", "[sim][cvode]") {
   CvodeIntegrator cv(logistic(3.0), tight());
   const double y0 = 0.01;
   cv.reset(0.0, &y0);
@@ -98,7 +98,7 @@ TEST_CASE("RK4 reference: fourth-order convergence and 1e-10 agreement at h = 1.
   CHECK(e1 < 1e-10);
 }
 
-TEST_CASE("CVODE and RK4 locate a root; CVODE to the root tolerance, RK4 to its step", "[sim][roots]") {
+TEST_CASE("CVODE locates a root to the root tolerance, RK4 to its step", "[sim][roots]") {
   OdeSystem s;  // y' = 1 from 0: g = y − 0.3 vanishes at t = 0.3
   s.size = 1;
   s.rhs = [](double, const double*, double* yd) { yd[0] = 1.0; return 0; };

@@ -52,7 +52,7 @@ TEST_CASE("integral errors, settling, overshoot of an exponential step response"
   CHECK(j.reaching_time == Approx(std::log(10.0) / 2.0).margin(1e-3));  // 3e^{−2t} = 0.3
 }
 
-TEST_CASE("overshoot of an underdamped response is found; it is 0 for the monotone one", "[sim][metrics]") {
+TEST_CASE("overshoot of an underdamped response is found, and is 0 for the monotone one", "[sim][metrics]") {
   const Metrics m = compute_metrics(synthetic(), Vec3<double>(0.3, 0.3, 0.3));
   // max of −e = e^{−t} cos 5t past the target: at 5t = π − atan(1/5).
   const double t_star = (kPi - std::atan(0.2)) / 5.0;

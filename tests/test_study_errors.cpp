@@ -158,7 +158,7 @@ const std::vector<Case> kCases = {
 
 }  // namespace
 
-TEST_CASE("each bad configuration is refused with its key path and reason; its good twin is accepted", "[study]") {
+TEST_CASE("each bad configuration is refused with its key path and reason, its good twin accepted", "[study]") {
   for (const Case& c : kCases) {
     INFO(c.what << "\n  good:\n" << c.good << "\n  bad:\n" << c.bad);
     CHECK_NOTHROW(study::parse_study(c.good, "good.toml"));
@@ -172,7 +172,7 @@ TEST_CASE("each bad configuration is refused with its key path and reason; its g
   }
 }
 
-TEST_CASE("a value set in the file is located in the message; a key path names it", "[study]") {
+TEST_CASE("a value set in the file is located in the message and named by its key path", "[study]") {
   try {
     study::parse_study("name = \"x\"\n\n[plant]\nm1 = 1.0\nm2 = -3.0\n", "cfg/plant.toml");
     FAIL("negative mass accepted");

@@ -1,0 +1,224 @@
+// The report's rendering on hand-made results: text formatting and escapes, SVG figures, traceability,
+// errata and claims judgements (each shown to fail where it must), and stability.md's sections.
+#include <catch2/catch.hpp>
+
+#include "reports/claims.hpp"
+#include "reports/errata.hpp"
+#include "reports/figures.hpp"
+#include "reports/markdown.hpp"
+#include "reports/svg_plot.hpp"
+#include "reports/text_format.hpp"
+#include "reports/traceability.hpp"
+#include "test_report_fixtures.hpp"
+
+using namespace afsmc;
+using namespace afsmc::reports;
+
+namespace {
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+}  // namespace
+
+TEST_CASE("numbers are formatted deterministically, NaN as n/a", "[report]") {
+  CHECK(fmt_num(0.123456789) == "0.1235");
+  CHECK(fmt_num(-0.0) == "0");
+  CHECK(fmt_num(1e-20) == "1e-20");
+  CHECK(fmt_num(std::nan("")) == "n/a");
+  CHECK(fmt_num(std::numeric_limits<double>::infinity()) == "inf");
+  CHECK(fmt_exact(0.1) == "0.10000000000000001");
+  CHECK(fmt_vec({1.0, 2.5}) == "[1, 2.5]");
+}
+
+TEST_CASE("Markdown escapes keep table cells and emphasis intact", "[report]") {
+  CHECK(md_escape("a|b") == "a\\|b");
+  CHECK(md_escape("x_1 * y") == "x\\_1 \\* y");
+  CHECK(md_escape("<script>") == "\\<script\\>");
+  CHECK(md_escape("# not a heading") == "\\# not a heading");
+  CHECK(md_escape("a # b") == "a # b");
+  CHECK(md_escape("line\nbreak") == "line break");
+  CHECK(md_code("O5.symmetric") == "`O5.symmetric`");
+  CHECK(md_code("a`b") == "``a`b``");
+  CHECK(md_code("a|b") == "`a\\|b`");
+  CHECK(md_anchor("Obligation O10") == "obligation-o10");
+  CHECK(md_anchor("The paper's claims") == "the-papers-claims");
+  CHECK(md_anchor("Property group P.model") == "property-group-pmodel");
+}
+
+TEST_CASE("XML escapes every special character and drops what XML forbids", "[report][gate]") {
+  CHECK(xml_escape("a<b & \"c\" 'd'>") == "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
+  CHECK(xml_escape(std::string("x\x01y")) == "xy");
+  CHECK(xml_escape("θ̇") == "θ̇");                    // valid UTF-8 is kept
+  CHECK(xml_escape(std::string("\xff")) == "?");     // invalid UTF-8 is replaced
+}
+
+TEST_CASE("FNV-1a 64 matches the reference values", "[report]") {
+  CHECK(fnv1a64_hex("") == "cbf29ce484222325");
+  CHECK(fnv1a64_hex("a") == "af63dc4c8601ec8c");
+  CHECK(fnv1a64_hex("a") != fnv1a64_hex("b"));
+}
+
+TEST_CASE("SVG plots: nice ticks, envelope-keeping thinning, breaks at non-finite points", "[report]") {
+  const auto t = nice_ticks(0.0, 5.0, 5);
+  REQUIRE(t.size() == 6);
+  CHECK(t.front() == 0.0);
+  CHECK(t.back() == Approx(5.0));
+  std::vector<double> y(10000, 0.0);
+  y[1234] = 7.0;
+  y[8765] = -3.0;
+  const auto keep = thin_indices(y, 100);
+  CHECK(keep.size() <= 110);
+  CHECK(std::find(keep.begin(), keep.end(), 1234u) != keep.end());  // the spike survives
+  CHECK(std::find(keep.begin(), keep.end(), 8765u) != keep.end());
+
+  PlotFigure f;
+  f.title = "a <title> & more";
+  f.panels.push_back({"p", "y", {{"s", {0, 1, 2, 3}, {0, 1, std::nan(""), 3}, false, -1}}, false});
+  const std::string svg = render_svg(f);
+  CHECK(contains(svg, "a &lt;title&gt; &amp; more"));
+  CHECK(contains(svg, " M"));  // the NaN starts a new sub-path
+  CHECK(render_svg(f) == svg);
+}
+
+TEST_CASE("traceability reads equation tags, ranges included", "[report]") {
+  CHECK(equations_mentioned("eq. (1)-(2): velocity terms from M") == std::vector<int>{1, 2});
+  CHECK(equations_mentioned("eqs. (5)-(10)") == std::vector<int>{5, 6, 7, 8, 9, 10});
+  CHECK(equations_mentioned("eq. (1), eq. (5): M(q) positive definite") == std::vector<int>{1, 5});
+  CHECK(equations_mentioned("M(q) symmetric") == std::vector<int>{});
+  CHECK(covers("eq. (9)", "eq. (9)"));
+  CHECK_FALSE(covers("eq. (9)", "eq. (1)"));
+  CHECK_FALSE(covers("Section 4, Figures 3-4", "eq. (3)"));
+  CHECK(covers("Section 4, Figures 3-4", "Section 4, Figures 3-4"));
+  CHECK(covers("Figure 2 rules", "Figure 2"));
+  const auto r = test::results();
+  const auto rows = trace(r);
+  const auto eq1 = std::find_if(rows.begin(), rows.end(), [](const TraceRow& x) { return x.item.item == "eq. (1)"; });
+  REQUIRE(eq1 != rows.end());
+  CHECK(eq1->evidence.size() >= 3);  // model checks of the plant and the references, P.model.*
+  const auto eq3 = std::find_if(rows.begin(), rows.end(), [](const TraceRow& x) { return x.item.item == "eq. (3)"; });
+  CHECK(eq3->evidence.empty());  // nothing in the fixture covers eq. (3): shown as "no check"
+}
+
+TEST_CASE("an erratum is confirmed only when the printed check fails and the derived one passes", "[report]") {
+  auto r = test::results();
+  const Erratum e{"eq. (2)", "asymmetric", "symmetric", {{"model.reference.printed", "model.symmetry"}},
+                  {{"model.reference.lagrangian", "model.symmetry"}}, {}};
+  CHECK(judge_erratum(e, r).status == ErratumStatus::Confirmed);
+  r.group("model.reference.printed")->items[0].verdict = Verdict::Pass;  // the print would hold
+  CHECK(judge_erratum(e, r).status == ErratumStatus::NotConfirmed);
+  r.group("model.reference.printed")->items[0].verdict = Verdict::Inconclusive;
+  CHECK(judge_erratum(e, r).status == ErratumStatus::Undecided);
+  const Erratum missing{"x", "p", "d", {{"obligations", "O99"}}, {}, {}};
+  CHECK(judge_erratum(missing, r).status == ErratumStatus::Undecided);
+  const Erratum editorial{"Section 4", "ASMC", "AFSMC", {}, {}, {}};
+  CHECK(judge_erratum(editorial, r).status == ErratumStatus::Editorial);
+}
+
+TEST_CASE("the Table 1 erratum is decided by the configured masses", "[report]") {
+  auto r = test::results();
+  const auto& list = errata_list();
+  const auto t1 = std::find_if(list.begin(), list.end(), [](const Erratum& e) { return e.place == "Table 1"; });
+  REQUIRE(t1 != list.end());
+  CHECK(judge_erratum(*t1, r).status == ErratumStatus::Confirmed);
+  r.study.plant.params.m1 = 40.0;
+  CHECK(judge_erratum(*t1, r).status == ErratumStatus::NotConfirmed);
+}
+
+TEST_CASE("claims: settling, overshoot and comparison judged on the numbers, failing where they must", "[report]") {
+  ClaimSettings c;
+  auto find = [](const std::vector<Evidence>& ev, const std::string& id) {
+    for (const auto& e : ev)
+      if (e.id == id) return e;
+    FAIL("no " << id);
+    return Evidence{};
+  };
+  auto r = test::results();
+  auto ev = judge_claims(r, c);
+  CHECK(find(ev, "claim.settling").verdict == Verdict::Pass);       // 0.3 s < 0.5 s
+  CHECK(find(ev, "claim.no_overshoot").verdict == Verdict::Pass);
+  CHECK(find(ev, "claim.better_than_smc").verdict == Verdict::Pass);  // IAE 0.1 < 0.2
+  CHECK(find(ev, "claim.better_than_ctc").verdict == Verdict::Pass);
+  CHECK(find(ev, "claim.robust_uncertain").verdict == Verdict::Inconclusive);  // no such scenario
+  CHECK(find(ev, "claim.robust_monte_carlo").verdict == Verdict::Inconclusive);
+
+  for (auto& j : r.runs[0].metrics.joint) {
+    j.settling_time = 0.8;
+    j.overshoot_pct = 3.0;
+    j.iae = 0.25;
+  }
+  ev = judge_claims(r, c);
+  CHECK(find(ev, "claim.settling").verdict == Verdict::Fail);
+  CHECK(find(ev, "claim.no_overshoot").verdict == Verdict::Fail);
+  CHECK(find(ev, "claim.better_than_smc").verdict == Verdict::Fail);  // 0.25 > 0.2
+  CHECK(find(ev, "claim.better_than_ctc").verdict == Verdict::Pass);  // 0.25 < 0.3
+
+  r.runs[0].metrics.joint[1].settled = false;  // never settles: a failure, not a missing number
+  r.runs[0].metrics.joint[1].settling_time = std::nan("");
+  CHECK(find(judge_claims(r, c), "claim.settling").verdict == Verdict::Fail);
+  r.runs[0].ok = false;
+  r.runs[0].status = "integrator_error";
+  CHECK(find(judge_claims(r, c), "claim.settling").verdict == Verdict::Inconclusive);
+}
+
+TEST_CASE("claim thresholds follow the boundary layer of the study", "[report]") {
+  auto s = study::default_study();
+  const ClaimSettings c = claim_settings(s);
+  CHECK(c.error_bound[0] == Approx(0.05 / 4.0));  // phi / smallest singleton
+  s.controller.switching.kind = control::Switching::Sign;
+  CHECK(claim_settings(s).error_bound[0] == Approx(1e-3));
+}
+
+TEST_CASE("stability.md: summary rows per obligation and property group, escapes, overall verdict", "[report]") {
+  auto r = test::results(Verdict::Fail);
+  r.group("obligations")->items[0].claim = "a | pipe and *stars* <b>";
+  const std::string md = render_stability_md(r, RenderOptions{});
+  CHECK(contains(md, "**Overall verdict: FAIL**"));
+  for (const char* o : {"`O5`", "`O6`", "`O7`", "`O8`", "`O9`", "`O10`", "`P.model`", "`P.fuzzy`", "`P.law`"})
+    CHECK(contains(md, o));
+  CHECK(contains(md, "a \\| pipe and \\*stars\\* \\<b\\>"));
+  CHECK_FALSE(contains(md, "<b>"));
+  CHECK(contains(md, "(#obligation-o10)"));
+  CHECK(contains(md, "### Obligation O10"));
+  CHECK(contains(md, "](figures/constant-afsmc-positions.svg)"));
+  CHECK(contains(md, "[timings.md](timings.md)"));
+  for (const char* section : {"## Verdict summary", "## Traceability", "## The paper's claims", "## Errata",
+                              "## Model structural checks", "## Fuzzy tuner checks", "## Proof obligations",
+                              "## K analysis", "## Closed-loop scenarios", "## Controller comparison",
+                              "## Monte Carlo robustness", "## Property suite", "## Reproducibility", "## Timings"})
+    CHECK(contains(md, section));
+  // Every in-page link points to a heading that exists.
+  std::size_t pos = 0;
+  while ((pos = md.find("](#", pos)) != std::string::npos) {
+    const auto end = md.find(')', pos);
+    const std::string anchor = md.substr(pos + 3, end - pos - 3);
+    bool found = false;
+    std::size_t h = 0;
+    while ((h = md.find("\n#", h)) != std::string::npos) {
+      const auto line_end = md.find('\n', h + 1);
+      std::string line = md.substr(h + 1, line_end - h - 1);
+      line = line.substr(line.find(' ') + 1);
+      if (md_anchor(line) == anchor) found = true;
+      h = line_end;
+    }
+    CHECK(found);
+    if (!found) WARN("dangling link #" << anchor);
+    pos = end;
+  }
+  r.group("obligations")->items.back().verdict = Verdict::Pass;
+  CHECK(contains(render_stability_md(r, RenderOptions{}), "**Overall verdict: PASS**"));
+}
+
+TEST_CASE("the report files: figures of the run under test, CSV of every run, results.json", "[report]") {
+  const auto r = test::results();
+  const auto files = render_report(r, RenderOptions{});
+  auto has = [&](const std::string& p) {
+    return std::any_of(files.begin(), files.end(), [&](const ReportFile& f) { return f.path == p; });
+  };
+  CHECK(has("stability.md"));
+  CHECK(has("results.json"));
+  CHECK(has("figures/constant-afsmc-errors.svg"));
+  CHECK_FALSE(has("figures/constant-smc-errors.svg"));  // baselines only in the comparison figure
+  CHECK(has("figures/constant-comparison-errors.svg"));
+  CHECK(has("data/constant-ctc.csv"));
+  const std::string csv = run_csv(r.runs[0], 10);
+  CHECK(csv.rfind("t,q1,q2,q3,qd1", 0) == 0);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 1 + 5 + 1);  // header, samples 0,10,..,40, and the last
+}
