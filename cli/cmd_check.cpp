@@ -27,7 +27,7 @@ namespace {
 struct CheckOptions {
   std::string config;
   std::optional<int> cases;
-  std::optional<std::uint64_t> seed;
+  std::optional<std::int64_t> seed;  // signed so that "-3" is refused rather than wrapped to 2^64 - 3
   std::vector<std::string> only;
   bool json = false;
 };
@@ -78,7 +78,10 @@ void print_text(const study::Study& s, const CheckOptions& o, int cases, std::ui
     if (r.verdict == Verdict::Pass) continue;
     const auto& p = run.properties[k];
     std::cout << "\n" << to_string(r.verdict) << " " << r.id << " [" << p.equation << "]: " << p.claim << "\n";
-    if (!r.worst.detail.empty()) std::cout << "  " << (r.verdict == Verdict::Fail ? "found: " : "worst: ") << r.worst.detail << "\n";
+    if (r.verdict == Verdict::Fail && !r.first_failure.detail.empty()) {
+      std::cout << "  first found (case " << (r.passed + 1) << "): " << r.first_failure.detail << "\n";
+    }
+    if (!r.worst.detail.empty()) std::cout << "  " << (r.verdict == Verdict::Fail ? "shrunk: " : "worst: ") << r.worst.detail << "\n";
     if (!r.message.empty() && r.message != r.worst.detail) std::cout << "  " << r.message << "\n";
     if (!r.counterexample.empty()) {
       std::cout << "  shrunk counterexample (rapidcheck seed " << r.seed << "):\n";
@@ -111,7 +114,8 @@ void print_json(const study::Study& s, const CheckOptions& o, int cases, std::ui
 int run_check(const CheckOptions& o) {
   const study::Study s = study::load_study_or_default(o.config);  // InputError -> exit 2
   const int cases = o.cases.value_or(s.properties.cases);
-  const std::uint64_t seed = o.seed.value_or(s.properties.seed);
+  if (o.seed && *o.seed < 0) throw InputError("--seed", "must be >= 0, got " + std::to_string(*o.seed));
+  const std::uint64_t seed = o.seed ? static_cast<std::uint64_t>(*o.seed) : s.properties.seed;
   const properties::SuiteConfig cfg = properties::suite_config(s);
   properties::SuiteProgress progress;
   const bool tty = isatty(STDERR_FILENO) != 0;

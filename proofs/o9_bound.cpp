@@ -14,7 +14,7 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
       worst_case_search(sys, spectral_norm_objective(sys, "beta1 = sup ||Mdot||", false, PlantMassRate{}), search);
   const SearchOutcome b2 =
       worst_case_search(sys, spectral_norm_objective(sys, "beta2 = sup ||lambdadot||", true, LambdaRate{}), search);
-  r.constants = Constants{b1.best(), b2.best(), mu, 1e-3 * std::max(1e-9, sys.region.e_max.maxCoeff())};
+  r.constants = Constants{b1.best(), b2.best(), mu, 1e-2 * std::max(1e-9, sys.region.e_max.maxCoeff())};
   r.reliable = search_reliable(b1) && search_reliable(b2) && mu_reliable && std::isfinite(r.constants.beta1) &&
                std::isfinite(r.constants.beta2) && std::isfinite(mu);
 
@@ -45,13 +45,16 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
   Constants k = r.constants;
   const Objective bound = vdot_minus_rhs9_objective(sys, k);
   const SearchOutcome o = worst_case_search(sys, bound, search);
-  // Rounding allowance relative to the size of the terms at the worst point.
+  // Judged with a rounding allowance relative to the size of the terms at the worst point.
   double tol = 0.0;
   if (o.found()) {
     const ClosedLoop<double> c = closed_loop(sys, unpack_point(o.best_point()));
-    tol = sys.config.identity_tolerance * (std::abs(c.Vdot) + std::abs(switching_power(sys, c)) + rhs_eq10(k, c));
+    const double ns = c.u.s.norm(), den = ns * ns + ns * c.u.e.norm();
+    tol = sys.config.identity_tolerance * (std::abs(c.Vdot) + switching_power(sys, c) + rhs_eq10(k, c)) / den;
+    e.figures["dVdt_minus_rhs9_at_worst"] = c.Vdot - rhs_eq9(sys, k, c);
+    e.figures["dVdt_at_worst"] = c.Vdot;
   }
-  fill_from_search(e, o, tol, "max dV/dt - RHS(9) (dV/dt along the closed loop by dual numbers)");
+  fill_from_search(e, o, tol, "max (dV/dt - RHS(9)) / (|s|^2 + |s||e|) (dV/dt along the closed loop by dual numbers)");
   if (!r.reliable) {
     e.verdict = combine(e.verdict, Verdict::Inconclusive);
     e.notes.push_back("a constant's search did not converge on every start: the constants are not reliable");

@@ -208,12 +208,19 @@ inline Objective vdot_objective(const ProofSystem& sys) {
                                });
 }
 
-// max V̇ − RHS(9): the bound (9) is unsound where positive.
+// (V̇ − RHS(9)) / (‖s‖² + ‖s‖‖e‖): the sign of V̇ − RHS(9), homogeneous of degree 0 in (s, e) for the
+// terms of (9). V̇ − RHS(9) itself tends to 0 as s, e → 0 when the bound holds, a supremum Ipopt cannot
+// converge to; the ratio has its supremum at an interior direction. Disturbance and mismatch terms
+// (degree 1 in s) make it grow as s → 0, which only makes a violation easier to find.
+template <class T> T eq9_gap_ratio(const ProofSystem& s, const Constants& k, const ClosedLoop<T>& c) {
+  const T ns = norm3(c.u.s);
+  return T((c.Vdot - rhs_eq9(s, k, c)) / (ns * ns + ns * norm3(c.u.e, k.e_smoothing)));
+}
+// max (V̇ − RHS(9)) / (‖s‖² + ‖s‖‖e‖): the bound (9) is unsound where positive.
 inline Objective vdot_minus_rhs9_objective(const ProofSystem& sys, const Constants& k) {
-  return closed_loop_objective(sys, "max dV/dt - RHS(9)", Sense::Maximize, {}, {},
+  return closed_loop_objective(sys, "max (dV/dt - RHS(9)) / (|s|^2 + |s||e|)", Sense::Maximize, {}, {},
                                [k](const ProofSystem& s, const auto& c, auto& f, auto&) {
-                                 using T = std::decay_t<decltype(f)>;
-                                 f = T(c.Vdot - rhs_eq9(s, k, c));
+                                 f = eq9_gap_ratio(s, k, c);
                                  return true;
                                });
 }

@@ -11,7 +11,8 @@ struct Constants {
   double beta2 = 0.0;
   double mu = 0.0;
   // For the optimiser only: ‖e‖ is replaced by sqrt(‖e‖² + ε²) so that the sups at e = 0 are smooth
-  // points; every reported value is re-evaluated with the plain norm.
+  // points (O9 sets ε = 1% of max e_max: the optimiser's RHS(10) is then at most β2 μ ‖s‖ ε larger);
+  // every reported value is re-evaluated with the plain norm.
   double e_smoothing = 1e-12;
 };
 

@@ -219,30 +219,42 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
     int starts_here = orthant_starts / static_cast<int>(per_orthant);
     if (static_cast<int>(pattern) < orthant_starts % static_cast<int>(per_orthant)) ++starts_here;
     if (st.progress) st.progress(obj.name + ": " + (obj.per_cell ? to_string(cell) : std::string("region")));
-    for (int k = 0; k < starts_here; ++k) {
-      Rng rng(derive_seed(st.seed, ci * 1000 + static_cast<std::size_t>(k)));
-      const std::vector<double> x0 = draw_start(sys, obj, cell, rng);
-      const SolveResult r = solve(p, x0, st.solver);
-      ++out.solver_runs;
-      ++out.status_counts[to_string(r.status)];
-      out.ipopt_evaluations += r.evaluations;
-      // Re-evaluate the optimum in plain double, on the region variables, with the exact function.
+    // Every attempt's end point is re-evaluated in plain double, on the region variables, with the exact
+    // function; a feasible one is a candidate whether or not Ipopt converged there.
+    auto consider = [&](const SolveResult& r) {
       std::vector<double> xr(r.x.begin(), r.x.begin() + kRegionVariables);
       double f = std::numeric_limits<double>::quiet_NaN();
       std::vector<double> g(offset + obj.own_constraints(), 0.0);
       const bool ok = obj.exact(xr, f, g) && std::isfinite(f);
       bool feasible = ok && own_constraints_hold(obj, g, offset);
       if (feasible && obj.per_cell) feasible = in_search_domain(sys, Vec3<double>(g[0], g[1], g[2]), 1e-7);
-      if (!feasible) {
-        ++out.rejected_optima;
-        continue;
-      }
-      if (converged(r.status)) ++out.converged_runs;
+      if (!feasible) return false;
       if (!out.ipopt_found() || better(out.maximize, f, out.ipopt_best)) {
         out.ipopt_best = f;
         out.ipopt_point = xr;
         out.ipopt_cell = obj.per_cell ? to_string(cell) : "region";
       }
+      return true;
+    };
+    for (int k = 0; k < starts_here; ++k) {
+      Rng rng(derive_seed(st.seed, ci * 1000 + static_cast<std::size_t>(k)));
+      SolveResult r = solve(p, draw_start(sys, obj, cell, rng), st.solver);
+      ++out.solver_runs;
+      ++out.status_counts[to_string(r.status)];
+      out.ipopt_evaluations += r.evaluations;
+      bool usable = consider(r);
+      // A start that did not converge is retried, first from where it stopped, then from a fresh draw of
+      // the same seeded stream; it counts as converged when its last attempt does.
+      for (int retry = 0; retry < st.retries && !(converged(r.status) && usable); ++retry) {
+        const std::vector<double> x1 = retry == 0 ? r.x : draw_start(sys, obj, cell, rng);
+        r = solve(p, x1, st.solver);
+        ++out.retries;
+        ++out.status_counts[std::string("retry: ") + to_string(r.status)];
+        out.ipopt_evaluations += r.evaluations;
+        usable = consider(r);
+      }
+      if (converged(r.status) && usable) ++out.converged_runs;
+      else ++out.rejected_optima;
     }
   }
 

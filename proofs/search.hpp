@@ -67,6 +67,7 @@ struct SearchSettings {
   std::uint64_t seed = 11;
   SolverOptions solver;
   std::size_t min_samples = 0;  // the baseline uses max(Ipopt's evaluations, this) points
+  int retries = 2;              // re-solves of a start that did not converge (from its end, then a new draw)
   std::function<void(const std::string&)> progress;  // called per cell; may be empty
 };
 
@@ -77,8 +78,9 @@ struct SearchOutcome {
   std::string ipopt_cell;
   std::size_t ipopt_evaluations = 0, sampling_evaluations = 0;
   std::size_t sampling_in_domain = 0, sampling_not_evaluable = 0;
-  // converged_runs: Ipopt converged AND the optimum re-evaluated in double is finite and feasible
-  std::size_t solver_runs = 0, converged_runs = 0, rejected_optima = 0;
+  // converged_runs: starts whose last attempt converged AND re-evaluated in double finite and feasible;
+  // rejected_optima: the other starts
+  std::size_t solver_runs = 0, converged_runs = 0, rejected_optima = 0, retries = 0;
   std::map<std::string, std::size_t> status_counts;
   std::size_t cells = 0;
   bool maximize = true;

@@ -19,6 +19,7 @@ void record_search(Evidence& e, const SearchOutcome& o, const std::string& worst
   e.figures[prefix + "solver_runs"] = static_cast<double>(o.solver_runs);
   e.figures[prefix + "solver_runs_converged"] = static_cast<double>(o.converged_runs);
   e.figures[prefix + "cells"] = static_cast<double>(o.cells);
+  e.figures[prefix + "solver_retries"] = static_cast<double>(o.retries);
 
   std::ostringstream note;
   note.precision(8);

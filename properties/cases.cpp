@@ -54,7 +54,11 @@ Counterexample describe(const LoopCase& c) {
           {"trajectory_amplitude", vec(c.trajectory.amplitude)},
           {"trajectory_frequency", vec(c.trajectory.frequency)},
           {"disturbance_amplitude", vec(c.disturbance.amplitude)},
-          {"deviation", vec(c.dev)}};
+          {"deviation", vec(c.dev)},
+          // enum values of control::TrajectoryKind and DisturbanceKind (names in the shown counterexample)
+          {"kinds", {static_cast<double>(c.trajectory.kind), static_cast<double>(c.disturbance.kind)}},
+          {"disturbance_frequency", vec(c.disturbance.frequency)},
+          {"disturbance_step_time_seed", {c.disturbance.step_time, static_cast<double>(c.disturbance.seed)}}};
 }
 Counterexample describe(const NumericsCase& c) {
   Counterexample d = describe(c.loop);

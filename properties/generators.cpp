@@ -35,7 +35,7 @@ rc::Gen<double> in_range(double lo, double hi, double simple, std::int64_t steps
                                 std::to_string(hi) + "]");
   }
   const double s = std::clamp(simple, lo, hi);
-  if (lo == hi) return rc::gen::just(lo);
+  if (lo == hi) return rc::gen::just(s == 0.0 ? 0.0 : s);  // not -0.0 from a range [-0, 0]
   const double h = (hi - lo) / static_cast<double>(steps);
   const auto below = static_cast<std::int64_t>(std::floor((s - lo) / h + 1e-9));
   const auto above = static_cast<std::int64_t>(std::floor((hi - s) / h + 1e-9));
@@ -117,15 +117,16 @@ rc::Gen<LawCase> law_case(const proofs::Region& r, const Vec3<double>& fext_max,
                       });
 }
 
-rc::Gen<control::DisturbanceConfig> disturbance_signal(const Vec3<double>& bound, double horizon, double scale) {
+rc::Gen<control::DisturbanceConfig> disturbance_signal(const Vec3<double>& bound, double horizon, double scale,
+                                                       bool allow_step) {
   using control::DisturbanceKind;
-  // Index order = shrink order: none, constant, step, sinusoidal, noise.
+  // Index order = shrink order: none, constant, sinusoidal, noise, step.
   static constexpr std::array<DisturbanceKind, 5> kinds{DisturbanceKind::None, DisturbanceKind::Constant,
-                                                       DisturbanceKind::Step, DisturbanceKind::Sinusoidal,
-                                                       DisturbanceKind::Noise};
+                                                       DisturbanceKind::Sinusoidal, DisturbanceKind::Noise,
+                                                       DisturbanceKind::Step};
   const bool any = (bound.array() > 0.0).any();
   return rc::gen::map(
-      rc::gen::tuple(int_in_range(0, any ? 4 : 0, 0), vec3_in(Vec3<double>::Zero(), scale * bound, Vec3<double>::Zero()),
+      rc::gen::tuple(int_in_range(0, any ? (allow_step ? 4 : 3) : 0, 0), vec3_in(Vec3<double>::Zero(), scale * bound, Vec3<double>::Zero()),
                      vec3_in(Vec3<double>::Zero(), Vec3<double>::Constant(5.0), Vec3<double>::Zero()),
                      in_range(0.0, horizon, 0.0), int_in_range(1, 1000, 1)),
       [](const std::tuple<int, Vec3<double>, Vec3<double>, double, int>& t) {

@@ -56,8 +56,10 @@ rc::Gen<Vec3<double>> disturbance_value(const Vec3<double>& bound, double scale 
 rc::Gen<LawCase> law_case(const proofs::Region& r, const Vec3<double>& fext_max, double fext_scale = 1.0);
 
 // A disturbance signal: kind (shrinking toward none), amplitudes within scale·bound, frequency ≤ 5 Hz,
-// step time within [0, horizon], a small seed.
-rc::Gen<control::DisturbanceConfig> disturbance_signal(const Vec3<double>& bound, double horizon, double scale = 1.0);
+// step time within [0, horizon], a small seed. `allow_step` = false leaves out the step (a jump inside a
+// sample interval, across which a fixed-step integrator is no reference).
+rc::Gen<control::DisturbanceConfig> disturbance_signal(const Vec3<double>& bound, double horizon, double scale = 1.0,
+                                                       bool allow_step = true);
 // A desired trajectory within the region: a constant target in the box or a sinusoid about it whose
 // speed A·ω ≤ qd_max and acceleration A·ω² ≤ qdd_des_max (shrinking toward a constant target).
 rc::Gen<control::TrajectoryConfig> desired_trajectory(const proofs::Region& r);

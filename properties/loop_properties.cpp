@@ -65,9 +65,9 @@ sim::SimulationResult simulate(const SuiteConfig& c, const control::ControllerCo
 
 }  // namespace
 
-rc::Gen<LoopCase> loop_case(const SuiteConfig& c, double fext_scale) {
+rc::Gen<LoopCase> loop_case(const SuiteConfig& c, double fext_scale, bool allow_step) {
   return rc::gen::map(rc::gen::tuple(tracking_error(c.region), desired_trajectory(c.region),
-                                     disturbance_signal(c.fext_max, c.horizon, fext_scale),
+                                     disturbance_signal(c.fext_max, c.horizon, fext_scale, allow_step),
                                      parameter_deviation(c.region.parameter_deviation)),
                       [](const std::tuple<TrackingError, control::TrajectoryConfig, control::DisturbanceConfig, Deviation>& t) {
                         return LoopCase{std::get<0>(t), std::get<1>(t), std::get<2>(t), std::get<3>(t)};
@@ -163,8 +163,10 @@ Observation eval_loop_lyapunov(const SuiteConfig& c, const LoopCase& x) {
     }
   }
   if (worst == -kInf) return not_applicable("s never outside the boundary layer");
-  return at_most(worst, 1e-12, "max relative increase of V over a sample interval outside the layer (at t = " +
-                                   std::to_string(at) + ")");
+  // An increase below 10·rtol is within the integrator's local error (seen: 1.2e-8 at rtol 1e-8 where RK4
+  // and CVODE at rtol 1e-12 show V decreasing), not evidence against the decrease.
+  return at_most(worst, 10.0 * c.integrator.rtol,
+                 "max relative increase of V over a sample interval outside the layer (at t = " + std::to_string(at) + ")");
 }
 
 Observation eval_loop_reaching(const SuiteConfig& c, const LoopCase& x) {
@@ -254,8 +256,8 @@ std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
                               gen, [c](const LoopCase& x) { return eval_loop_bounded(c, x); }));
   if (has_surface(c.controller)) {
     out.push_back(make_property(meta("P.loop.lyapunov_decrease", "eq. (5), eq. (10): V decreasing",
-                                         "V = 1/2 s^T M s does not increase over any sample interval that starts "
-                                         "outside the boundary layer",
+                                         "V = 1/2 s^T M s does not increase (by more than 10 rtol, the integrator's "
+                                         "local accuracy) over any sample interval that starts outside the boundary layer",
                                          "max relative increase of V", true, 100),
                                 gen, [c](const LoopCase& x) { return eval_loop_lyapunov(c, x); }));
     out.push_back(make_property(meta("P.loop.reaching_time", "t_r <= |s(0)|/eta",

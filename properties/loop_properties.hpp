@@ -23,7 +23,7 @@
 
 namespace afsmc::properties {
 
-rc::Gen<LoopCase> loop_case(const SuiteConfig& c, double fext_scale = 1.0);
+rc::Gen<LoopCase> loop_case(const SuiteConfig& c, double fext_scale = 1.0, bool allow_step = true);
 
 // The closed loop of a case for `controller` (the suite's, or a baseline), ready to simulate.
 sim::ClosedLoop loop_of(const SuiteConfig& c, const control::ControllerConfig& controller, const LoopCase& x,

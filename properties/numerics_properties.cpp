@@ -10,7 +10,7 @@ namespace afsmc::properties {
 
 rc::Gen<NumericsCase> numerics_case(const SuiteConfig& c) {
   const double shortest = 10.0 * c.integrator.sample_time;
-  return rc::gen::map(rc::gen::tuple(loop_case(c), in_range(shortest, std::max(shortest, c.numerics_horizon), shortest)),
+  return rc::gen::map(rc::gen::tuple(loop_case(c, 1.0, /*allow_step=*/false), in_range(shortest, std::max(shortest, c.numerics_horizon), shortest)),
                       [](const std::tuple<LoopCase, double>& t) { return NumericsCase{std::get<0>(t), std::get<1>(t)}; });
 }
 

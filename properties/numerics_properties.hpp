@@ -8,7 +8,8 @@
 
 namespace afsmc::properties {
 
-// Horizons from 10 samples up to SuiteConfig::numerics_horizon.
+// Horizons from 10 samples up to SuiteConfig::numerics_horizon; no step disturbances (the integrators do not
+// stop at the step time, and across a jump inside a step RK4 is only first-order: no reference there).
 rc::Gen<NumericsCase> numerics_case(const SuiteConfig& c);
 
 // max over samples and joints of |x_cvode − x_rk4| / max(1, |x_rk4|), x = q and q̇, ≤ rk4_tolerance; both

@@ -82,7 +82,7 @@ void ObservationSink::offer(const Observation& o) {
       if (not_evaluable++ == 0) first_not_evaluable = o;
       return;
     case Outcome::Violated:
-      ++violated;
+      if (violated++ == 0) first_violation = o;
       last_violation = o;
       break;
     case Outcome::Holds: break;
@@ -173,7 +173,7 @@ PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
   meta.id = p.id;
   meta.description = p.claim;
   SilentListener listener;
-  const TestResult result = checkProperty(toProperty(p.make_testable(&sink)), meta, params, listener, {});
+  const TestResult result = checkProperty(toProperty(p.make_testable(&sink, p.shrink_budget)), meta, params, listener, {});
 
   if (result.is<SuccessResult>()) {
     run.passed = result.get<SuccessResult>().numSuccess;
@@ -192,6 +192,7 @@ PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
     run.message = f.description;
     run.counterexample = show_example(f.counterExample);
     run.worst = sink.last_violation;
+    run.first_failure = sink.first_violation;
   } else if (result.is<GaveUpResult>()) {
     const auto& g = result.get<GaveUpResult>();
     run.verdict = Verdict::Inconclusive;
@@ -225,7 +226,11 @@ Evidence to_evidence(const Property& p, const PropertyRun& run, const std::strin
   e.figures["cases_not_evaluable"] = static_cast<double>(run.not_evaluable);
   if (!run.worst.detail.empty()) e.notes.push_back((run.verdict == Verdict::Fail ? "counterexample: " : "worst case: ") +
                                                    run.worst.detail);
-  if (!run.message.empty()) e.notes.push_back(run.message);
+  if (run.verdict == Verdict::Fail && !run.first_failure.detail.empty()) {
+    e.notes.push_back("as first found, before shrinking: " + run.first_failure.detail);
+    e.figures["first_failure_value"] = run.first_failure.value;
+  }
+  if (!run.message.empty() && run.message != run.worst.detail) e.notes.push_back(run.message);
   if (!run.counterexample.empty()) e.notes.push_back("shrunk counterexample: " + run.counterexample);
   return e;
 }

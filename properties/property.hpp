@@ -54,6 +54,7 @@ struct ObservationSink {
   bool larger_is_worse = true;
   std::size_t evaluated = 0, not_applicable = 0, not_evaluable = 0, violated = 0;
   Observation worst;            // the worst evaluated observation (by value, in the property's direction)
+  Observation first_violation;  // the failing case as first found, before shrinking
   Observation last_violation;   // the last violated one: rapidcheck accepts every failing shrink, so this is
                                 // the shrunk counterexample
   Observation first_not_evaluable;
@@ -73,9 +74,9 @@ struct Property {
   int shrink_budget = 2000;
   // A nullary rapidcheck testable. With a sink, NotEvaluable cases are discarded and counted there;
   // without one they fail the case (fail closed for Catch2).
-  std::function<std::function<void()>(ObservationSink*)> make_testable;
+  std::function<std::function<void()>(ObservationSink*, int shrink_budget)> make_testable;
 
-  std::function<void()> testable() const { return make_testable(nullptr); }
+  std::function<void()> testable() const { return make_testable(nullptr, shrink_budget); }
   std::string layer() const;  // "model" for "P.model.symmetry"
 };
 
@@ -92,23 +93,35 @@ struct ShrinkBudget {
   int budget = 0;
   bool shrinking = false;  // a case has failed: every later call is a shrink candidate
   int used = 0;
+  std::string failing_case;    // rc::toString of the last failing case, and its failure
+  std::string failing_detail;
   bool exhausted() const { return shrinking && used >= budget; }
 };
 
 template <class Input, class Eval>
 Property make_property(Property meta, rc::Gen<Input> gen, Eval eval) {
-  const int budget = meta.shrink_budget;
-  meta.make_testable = [gen, eval, budget](ObservationSink* sink) -> std::function<void()> {
+  meta.make_testable = [gen, eval](ObservationSink* sink, int budget) -> std::function<void()> {
     auto state = std::make_shared<ShrinkBudget>();
     state->budget = budget;
     return [gen, eval, sink, state] {
       const Input in = *gen;
-      if (state->exhausted()) return;  // reject the candidate: the last failure stands
+      if (state->exhausted()) {
+        // Reject every new candidate unevaluated; the last failure stands (rapidcheck re-runs it to
+        // describe it, and must see it fail again).
+        if (rc::toString(in) == state->failing_case) {
+          throw rc::detail::CaseResult(rc::detail::CaseResult::Type::Failure, state->failing_detail);
+        }
+        return;
+      }
       if (state->shrinking) ++state->used;
       try {
         report(eval(in), describe(in), sink);
       } catch (const rc::detail::CaseResult& r) {
-        if (r.type == rc::detail::CaseResult::Type::Failure) state->shrinking = true;
+        if (r.type == rc::detail::CaseResult::Type::Failure) {
+          state->shrinking = true;
+          state->failing_case = rc::toString(in);
+          state->failing_detail = r.description;
+        }
         throw;
       }
     };
@@ -126,6 +139,7 @@ struct PropertyRun {
   std::string message;         // rapidcheck's description of the failure, or why it is inconclusive
   std::string counterexample;  // the shrunk counterexample as rapidcheck shows it
   Observation worst;           // the shrunk violation when failed, else the worst evaluated case
+  Observation first_failure;   // when failed: the failing case as first found (before shrinking)
 };
 
 // The seed of property `id` in a campaign with base seed `seed`: independent of which other properties

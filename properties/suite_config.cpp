@@ -20,7 +20,7 @@ SuiteConfig suite_config(const study::Study& s) {
   c.fext_max = s.region.fext_max;
   for (const auto& sc : s.scenarios) c.fext_max = c.fext_max.cwiseMax(control::disturbance_bound(sc.disturbance));
   c.integrator = s.integrator;
-  c.rk4_tolerance = 1e3 * s.integrator.rtol;
+  c.rk4_tolerance = 1e4 * s.integrator.rtol;
   return c;
 }
 

@@ -201,7 +201,8 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
       }
       e.figures["runs_failed"] = mc.summary.failures;
       e.worst = worst;
-      e.verdict = judge(worst, 1.0, e.samples);
+      // A failed run breaks the promise (it is not a number that could not be computed).
+      e.verdict = mc.summary.failures > 0 ? Verdict::Fail : judge(worst, 1.0, e.samples);
       out.push_back(std::move(e));
     }
   }

@@ -103,7 +103,7 @@ const sim::Scenario* constant_target_scenario(const study::Study& s) {
 
 // eq. (3): the printed law against the derived one, both on the consistent plant with the exact nominal
 // model: identity (8) by obligation O8 (proofs/), and the constant-target scenario.
-std::vector<Evidence> errata_experiments(const study::Study& s) {
+std::vector<Evidence> errata_experiments_impl(const study::Study& s) {
   std::vector<Evidence> out;
   const sim::Scenario* sc = constant_target_scenario(s);
   const model::Model<double> plant(model::Variant::Lagrangian, s.plant.params);
@@ -176,7 +176,7 @@ MonteCarloReport monte_carlo(const study::Study& s, const model::Model<double>& 
   return mc;
 }
 
-Evidence monte_carlo_evidence(const MonteCarloReport& mc) {
+Evidence monte_carlo_evidence_impl(const MonteCarloReport& mc) {
   Evidence e = make_evidence("monte_carlo.completed", "Section 5: robustness",
                              "every Monte Carlo run (random initial state, plant parameters, disturbance) reaches "
                              "its end without divergence or a refused model");
@@ -220,6 +220,9 @@ Reproducibility reproducibility(const study::Study& loaded, const study::Study& 
 }
 
 }  // namespace
+
+std::vector<Evidence> errata_experiments(const study::Study& s) { return errata_experiments_impl(s); }
+Evidence monte_carlo_evidence(const MonteCarloReport& mc) { return monte_carlo_evidence_impl(mc); }
 
 control::ControllerConfig with_kind(const control::ControllerConfig& base, control::ControllerKind kind) {
   control::ControllerConfig c = base;
@@ -330,11 +333,11 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
 
   step("Monte Carlo", [&] {
     r.monte_carlo = monte_carlo(s, plant);
-    r.groups.push_back({"monte_carlo", "Monte Carlo robustness", true, {monte_carlo_evidence(r.monte_carlo)}});
+    r.groups.push_back({"monte_carlo", "Monte Carlo robustness", true, {monte_carlo_evidence_impl(r.monte_carlo)}});
   });
 
   step("errata experiments", [&] {
-    r.groups.push_back({"errata", "Experiments behind the errata", false, errata_experiments(s)});
+    r.groups.push_back({"errata", "Experiments behind the errata", false, errata_experiments_impl(s)});
   });
 
   step("paper claims", [&] {

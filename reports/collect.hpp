@@ -52,4 +52,13 @@ control::ControllerConfig with_kind(const control::ControllerConfig& base, contr
 // integrator gave up (nothing is known about the loop); FAIL otherwise (diverged, M refused, NaN).
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation);
 
+// The experiments behind the eq. (3) erratum: for the printed and the derived law on the consistent plant
+// with the exact nominal model, obligation O8.nominal ("errata.eq3.<law>_law.O8") and the constant-target
+// scenario ("errata.eq3.<law>_law.simulation": PASS when the run ends ok with every |e_i| smaller than at
+// the start).
+std::vector<Evidence> errata_experiments(const study::Study& s);
+
+// PASS when every Monte Carlo run ended ok, FAIL otherwise, INCONCLUSIVE when none ran.
+Evidence monte_carlo_evidence(const MonteCarloReport& mc);
+
 }  // namespace afsmc::reports

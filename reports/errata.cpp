@@ -103,7 +103,9 @@ bool matches(const std::string& pattern, const std::string& id) {
   return id == pattern;
 }
 
-std::string describe(const Evidence& e) { return md_code(e.id) + " " + to_string(e.verdict) + " (" + key_figure(e) + ")"; }
+std::string describe(const Evidence& e) {
+  return md_code(e.id) + " " + to_string(e.verdict) + " (" + md_escape(key_figure(e)) + ")";
+}
 
 }  // namespace
 
@@ -160,12 +162,13 @@ ErratumFinding judge_erratum(const Erratum& er, const Results& r) {
           const auto it = e->figures.find(ref.figure);
           const double x = it == e->figures.end() ? std::nan("") : it->second;
           printed = std::isnan(x) || e->samples == 0 ? Verdict::Inconclusive : x > 0 ? Verdict::Fail : Verdict::Pass;
-          parts.push_back(md_code(e->id) + ": " + ref.figure + " = " + fmt_num(x));
+          parts.push_back(md_code(e->id) + ": " + md_escape(ref.figure) + " = " + fmt_num(x));
         } else if (ref.test == RefTest::WorstNegative) {
           printed = !std::isfinite(e->worst) ? Verdict::Inconclusive
                     : e->worst < -std::abs(e->tolerance) ? Verdict::Fail
                                                          : Verdict::Pass;
-          parts.push_back(md_code(e->id) + ": " + e->worst_label + " = " + fmt_num(e->worst) + " (< 0: the sides differ)");
+          parts.push_back(md_code(e->id) + ": " + md_escape(e->worst_label) + " = " + fmt_num(e->worst) +
+                          md_escape(" (< 0: the sides differ)"));
         } else {
           parts.push_back(who + describe(*e));
         }

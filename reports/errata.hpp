@@ -23,6 +23,8 @@ enum class RefTest {
 
 // A reference to evidence: the group key and the evidence id ("model.reference.printed", "model.symmetry").
 struct EvidenceRef {
+  EvidenceRef(std::string g, std::string i, RefTest t = RefTest::Verdict, std::string f = "")
+      : group(std::move(g)), id(std::move(i)), test(t), figure(std::move(f)) {}
   std::string group;
   std::string id;  // exact id, or a prefix followed by '*' matching several
   RefTest test = RefTest::Verdict;

@@ -54,9 +54,19 @@ double transform_y(double y, bool log_y) {
   return y;
 }
 
+// On a log axis the tick position is log10 of the value shown.
 std::string tick_label(double v, bool log_y) {
-  if (log_y) return "1e" + fmt_num(v, 3);
+  if (log_y) return fmt_num(std::pow(10.0, v), 3);
   return fmt_num(std::abs(v) < 1e-12 ? 0.0 : v, 4);
+}
+
+// Log axes: whole decades when the range spans two or more, else the linear ticks of the exponent.
+std::vector<double> y_ticks(double lo, double hi, bool log_y) {
+  if (!log_y || hi - lo < 2.0) return nice_ticks(lo, hi, 4);
+  const double step = std::max(1.0, std::ceil((hi - lo) / 5.0));
+  std::vector<double> t;
+  for (double k = std::ceil(lo / step) * step; k <= hi; k += step) t.push_back(k);
+  return t;
 }
 
 }  // namespace
@@ -143,7 +153,7 @@ std::string render_svg(const PlotFigure& f) {
          "</text>\n";
     o += "<rect x=\"" + px(kLeft) + "\" y=\"" + px(top) + "\" width=\"" + px(plot_w) + "\" height=\"" +
          px(bottom - top) + "\" fill=\"none\" stroke=\"#444\" stroke-width=\"0.8\"/>\n";
-    for (double t : nice_ticks(yr.lo, yr.hi, 4)) {
+    for (double t : y_ticks(yr.lo, yr.hi, p.log_y)) {
       const double y = sy(t);
       o += "<line x1=\"" + px(kLeft) + "\" y1=\"" + px(y) + "\" x2=\"" + px(kLeft + plot_w) + "\" y2=\"" + px(y) +
            "\" stroke=\"#ddd\" stroke-width=\"0.6\"/>\n";

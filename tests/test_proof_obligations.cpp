@@ -79,7 +79,7 @@ TEST_CASE("O5 passes on the consistent model and fails on the printed one") {
   CHECK(pd.worst < 0.0);
 }
 
-TEST_CASE("O6, O7, O8 hold for the derived law on the consistent model; the printed forms are reported wrong") {
+TEST_CASE("O6, O7, O8 hold for the derived law on the consistent model, the printed forms are reported wrong") {
   const ProofSystem sys = small_system();
   const auto o67 = prove_o6_o7(sys);
   CHECK(find(o67, "O6").verdict == Verdict::Pass);
@@ -160,7 +160,7 @@ TEST_CASE("a disturbance beyond what K covers: dV/dt > 0 where (10) holds", "[pr
   CHECK(find(ev, "O8.perturbed").figures.at("max_abs_s_dot_f_ext") > 0.0);
 }
 
-TEST_CASE("fail closed: a violation is a FAIL; no violation but non-converged starts is INCONCLUSIVE") {
+TEST_CASE("fail closed: a violation is a FAIL, no violation but non-converged starts is INCONCLUSIVE") {
   SearchOutcome o;
   o.maximize = true;
   o.solver_runs = 4;

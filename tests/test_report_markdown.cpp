@@ -158,6 +158,32 @@ TEST_CASE("claims: settling, overshoot and comparison judged on the numbers, fai
   CHECK(find(judge_claims(r, c), "claim.settling").verdict == Verdict::Inconclusive);
 }
 
+// KNOWN FAILING (issue 7, closing note): the robustness-claim judgement is unfinished. [!mayfail] keeps it running and reported.
+TEST_CASE("the Monte Carlo robustness claim fails on a failed run and on a large final error", "[report][!mayfail]") {
+  auto find = [](const std::vector<Evidence>& ev) {
+    for (const auto& e : ev)
+      if (e.id == "claim.robust_monte_carlo") return e;
+    FAIL("no claim.robust_monte_carlo");
+    return Evidence{};
+  };
+  ClaimSettings c;
+  auto r = test::results();
+  r.monte_carlo.ran = true;
+  r.monte_carlo.summary.runs = 2;
+  r.monte_carlo.summary.complete = 2;
+  sim::MetricStatistics sse;
+  sse.name = "steady_state_error";
+  sse.max = {1e-4, 2e-4, 5e-4};
+  r.monte_carlo.summary.metrics.push_back(sse);
+  CHECK(find(judge_claims(r, c)).verdict == Verdict::Pass);
+  r.monte_carlo.summary.metrics[0].max[1] = 0.5;  // far beyond the 1e-3 bound
+  CHECK(find(judge_claims(r, c)).verdict == Verdict::Fail);
+  r.monte_carlo.summary.metrics[0].max[1] = 2e-4;
+  r.monte_carlo.summary.failures = 1;
+  r.monte_carlo.summary.complete = 1;
+  CHECK(find(judge_claims(r, c)).verdict == Verdict::Fail);
+}
+
 TEST_CASE("claim thresholds follow the boundary layer of the study", "[report]") {
   auto s = study::default_study();
   const ClaimSettings c = claim_settings(s);
@@ -204,6 +230,51 @@ TEST_CASE("stability.md: summary rows per obligation and property group, escapes
   }
   r.group("obligations")->items.back().verdict = Verdict::Pass;
   CHECK(contains(render_stability_md(r, RenderOptions{}), "**Overall verdict: PASS**"));
+}
+
+namespace {
+// Unescaped '|' in a Markdown table line (a '\|' inside cells and code spans does not split a cell).
+std::size_t cell_separators(const std::string& line) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < line.size(); ++i)
+    if (line[i] == '|' && (i == 0 || line[i - 1] != '\\')) ++n;
+  return n;
+}
+// Every row of every table has as many cells as its header; returns the first bad line, or "".
+std::string broken_table_row(const std::string& md) {
+  std::size_t expected = 0;
+  std::size_t pos = 0;
+  while (pos < md.size()) {
+    const auto end = md.find('\n', pos);
+    const std::string line = md.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    if (!line.empty() && line[0] == '|') {
+      if (expected == 0) expected = cell_separators(line);
+      else if (cell_separators(line) != expected) return line;
+    } else {
+      expected = 0;
+    }
+    if (end == std::string::npos) break;
+    pos = end + 1;
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("every table row has as many cells as its header, whatever the evidence texts hold", "[report]") {
+  CHECK(broken_table_row("| a | b |\n| --- | --- |\n| 1 | 2 \\| 3 |\n").empty());
+  CHECK_FALSE(broken_table_row("| a | b |\n| --- | --- |\n| 1 | 2 | 3 |\n").empty());  // the checker can fail
+  auto r = test::results();
+  for (auto& g : r.groups)
+    for (auto& e : g.items) {
+      e.worst_label = "max |M - M^T| | x";
+      e.claim = "a | b";
+      e.notes.push_back("n | m");
+      e.figures["f|g"] = 1.0;
+      e.counterexample["q|x"] = {1.0};
+    }
+  const std::string md = render_stability_md(r, RenderOptions{});
+  INFO(broken_table_row(md));
+  CHECK(broken_table_row(md).empty());
 }
 
 TEST_CASE("the report files: figures of the run under test, CSV of every run, results.json", "[report]") {

@@ -1,0 +1,31 @@
+#pragma once
+// Markdown building blocks of the stability report: tables, headings, links and the evidence table with
+// its details. Text inside goes through md_escape/md_code (text_format.hpp); these only assemble.
+#include <string>
+#include <vector>
+
+#include "common/evidence.hpp"
+#include "common/scalar.hpp"
+#include "reports/figures.hpp"
+#include "reports/results.hpp"
+
+namespace afsmc::reports::md {
+
+std::string link(const std::string& text, const std::string& anchor);
+std::string verdict_md(Verdict v);
+// A table; cells are Markdown already (escaped by the caller). Empty cells become a space.
+std::string table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows);
+std::string heading(int level, const std::string& text);
+// Counterexample with 4 significant digits, for table cells.
+std::string point_short(const Evidence& e);
+// The evidence's named figures except the point counts, "name = value, ...".
+std::string figures_text(const Evidence& e);
+// A table of evidence with, below it, region, seed, solver statuses, exact counterexamples of what did not
+// pass, figures and notes.
+std::string evidence_block(const std::vector<Evidence>& items, bool show_figures = true);
+std::string figure_md(const NamedFigure& f);
+// The group, or an empty one.
+const EvidenceGroup& group_or_empty(const Results& r, const std::string& key);
+std::string vec3(const Vec3<double>& v);
+
+}  // namespace afsmc::reports::md

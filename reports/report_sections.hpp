@@ -1,0 +1,27 @@
+#pragma once
+// The sections of stability.md, each a pure function of the results (markdown.cpp assembles them).
+#include <string>
+
+#include "reports/markdown.hpp"
+#include "reports/results.hpp"
+
+namespace afsmc::reports::sections {
+
+// Checks and their judgements (report_sections_checks.cpp).
+std::string header_section(const Results& r, const RenderOptions& o);
+std::string verdict_summary_section(const Results& r);
+std::string traceability_section(const Results& r);
+std::string claims_section(const Results& r);
+std::string errata_section(const Results& r);
+std::string model_section(const Results& r);
+std::string fuzzy_section(const Results& r);
+std::string obligations_section(const Results& r);
+std::string k_analysis_section(const Results& r);
+std::string properties_section(const Results& r);
+// The closed-loop runs and provenance (report_sections_runs.cpp).
+std::string scenarios_section(const Results& r, const RenderOptions& o);
+std::string comparison_section(const Results& r);
+std::string monte_carlo_section(const Results& r);
+std::string reproducibility_section(const Results& r);
+
+}  // namespace afsmc::reports::sections

@@ -1,0 +1,323 @@
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "reports/errata.hpp"
+#include "reports/evidence_text.hpp"
+#include "reports/gate.hpp"
+#include "reports/markdown_blocks.hpp"
+#include "reports/report_sections.hpp"
+#include "reports/text_format.hpp"
+#include "reports/traceability.hpp"
+
+namespace afsmc::reports::sections {
+
+using namespace md;
+
+namespace {
+
+// "Plant model: 6 PASS; Reference ...: 4 FAIL (`a`, `b`), 2 INCONCLUSIVE (`c`)" for the evidence of one row.
+std::string checks_by_group(const std::vector<std::pair<const EvidenceGroup*, const Evidence*>>& ev) {
+  std::string out;
+  std::vector<const EvidenceGroup*> groups;
+  for (const auto& [g, e] : ev)
+    if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+  for (const EvidenceGroup* g : groups) {
+    std::string part = md_escape(g->title) + (g->gating ? "" : " (not gated)") + ":";
+    for (Verdict v : {Verdict::Fail, Verdict::Inconclusive, Verdict::Pass}) {
+      std::string ids;
+      std::size_t n = 0;
+      for (const auto& [gg, e] : ev) {
+        if (gg != g || e->verdict != v) continue;
+        ++n;
+        ids += (ids.empty() ? "" : ", ") + md_code(e->id);
+      }
+      if (n) part += " " + std::to_string(n) + " " + to_string(v) + " (" + ids + ");";
+    }
+    part.pop_back();
+    out += (out.empty() ? "" : "<br>") + part;
+  }
+  return out;
+}
+
+// A word safe for a POSIX shell: as is when it holds only safe characters, else single-quoted.
+std::string shell_word(const std::string& w) {
+  const bool safe = !w.empty() && std::all_of(w.begin(), w.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::string("-_./=:,+").find(c) != std::string::npos;
+  });
+  if (safe) return w;
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// The command that replays one property of the suite with its seed and case count (as `afsmc check` prints
+// it: the property's own seed is derived from the base seed and its id, so --only replays it exactly).
+std::string replay_command(const Results& r, const Evidence& e) {
+  const std::string config = r.repro.config_source.rfind("built-in default", 0) == 0
+                                 ? ""
+                                 : " --config " + shell_word(r.repro.config_source);
+  return "afsmc check" + config + " --seed " + std::to_string(r.study.properties.seed) + " --cases " +
+         std::to_string(r.study.properties.cases) + " --only " + e.id;
+}
+
+// The property evidence of one layer ("P.fuzzy"), in suite order.
+std::vector<Evidence> property_layer(const Results& r, const std::string& layer) {
+  std::vector<Evidence> out;
+  if (const EvidenceGroup* g = r.group("properties"))
+    for (const auto& e : g->items)
+      if (case_name("properties", e.id) == layer) out.push_back(e);
+  return out;
+}
+
+double figure_or_nan(const Evidence* e, const std::string& name) {
+  if (!e) return std::nan("");
+  const auto it = e->figures.find(name);
+  return it == e->figures.end() ? std::nan("") : it->second;
+}
+
+}  // namespace
+
+std::string header_section(const Results& r, const RenderOptions& o) {
+  std::string s = heading(1, "Stability report: study " + md_escape(r.study_name));
+  if (!o.header_note.empty()) s += "> " + o.header_note + "\n\n";
+  if (!r.study_description.empty()) s += md_escape(r.study_description) + "\n\n";
+  s += "Controller under test: " + md_code(r.controller) + " (law " + md_code(r.law) + ", switching " +
+       md_code(r.switching) + ", K = " + vec3(r.study.controller.switching.K) + ", phi = " +
+       vec3(r.study.controller.switching.phi) + "); plant model " + md_code(r.plant_variant) + ", nominal model " +
+       md_code(r.nominal_variant) + ". Configuration hash (FNV-1a 64 of the canonical TOML) " +
+       md_code(r.repro.config_hash) + (r.repro.quick ? "; **quick mode** (see " + link("Reproducibility", "reproducibility") + ")" : "") +
+       ".\n\n";
+  if (!o.command.empty()) s += "Produced by " + md_code(o.command) + ".\n\n";
+  const Verdict v = overall_gating(r);
+  s += "**Overall verdict: " + std::string(to_string(v)) + "** (every gating check; the paper's claims and the errata " +
+       "are reported, not gated).\n\n";
+  s += "Contents: " + link("Verdict summary", "verdict-summary") + " - " + link("Traceability", "traceability") + " - " +
+       link("The paper's claims", "the-papers-claims") + " - " + link("Errata", "errata") + " - " +
+       link("Model structural checks", "model-structural-checks") + " - " +
+       link("Fuzzy tuner checks", "fuzzy-tuner-checks") + " - " + link("Proof obligations", "proof-obligations") +
+       " - " + link("K analysis", "k-analysis") + " - " + link("Closed-loop scenarios", "closed-loop-scenarios") +
+       " - " + link("Controller comparison", "controller-comparison") + " - " +
+       link("Monte Carlo robustness", "monte-carlo-robustness") + " - " + link("Property suite", "property-suite") +
+       " - " + link("Reproducibility", "reproducibility") + " - [Timings](timings.md)\n\n";
+  return s;
+}
+
+std::string verdict_summary_section(const Results& r) {
+  std::string s = heading(2, "Verdict summary");
+  s += "One row per gating check group (the gate's test cases): model checks, fuzzy tuner checks, each proof "
+       "obligation, each property group, each scenario of the controller under test and the Monte Carlo campaign.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& c : gate_cases(r))
+    rows.push_back({md_escape(c.suite), md_code(c.name), verdict_md(c.verdict), md_escape(c.figure),
+                    c.anchor.empty() ? "" : link("section", c.anchor)});
+  s += table({"group", "case", "verdict", "key figure", "see"}, rows);
+  std::vector<std::vector<std::string>> info;
+  for (const auto& g : r.groups)
+    if (!g.gating)
+      info.push_back({md_escape(g.title), verdict_md(overall(g.items)), std::to_string(g.items.size()),
+                      link("section", section_anchor(g.key, ""))});
+  if (!info.empty()) {
+    s += "Reported, not gated:\n\n";
+    s += table({"group", "combined verdict", "checks", "see"}, info);
+  }
+  return s;
+}
+
+std::string traceability_section(const Results& r) {
+  std::string s = heading(2, "Traceability");
+  s += "Each equation, Figure 2 and each claim of Sections 4-5, the checks whose evidence is tagged with it, and "
+       "their verdicts, by group. The verdict column combines the gating checks only; groups marked \"not gated\" "
+       "(the reference models behind the errata, the errata experiments, the paper's claims) are shown for what "
+       "they decide.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& row : trace(r)) {
+    Verdict v = Verdict::Pass;
+    bool any_gating = false;
+    const Evidence* worst = nullptr;
+    for (const auto& [g, e] : row.evidence) {
+      if (!g->gating) continue;
+      v = any_gating ? combine(v, e->verdict) : e->verdict;
+      any_gating = true;
+      if (!worst || (e->verdict != Verdict::Pass && worst->verdict == Verdict::Pass) ||
+          (e->verdict == Verdict::Fail && worst->verdict != Verdict::Fail))
+        worst = e;
+    }
+    rows.push_back({md_escape(row.item.item), md_escape(row.item.paper),
+                    row.evidence.empty() ? "no check" : checks_by_group(row.evidence),
+                    any_gating ? verdict_md(v) : (row.evidence.empty() ? "not covered" : "reported only"),
+                    worst ? md_escape(worst->id + ": " + key_figure(*worst)) : ""});
+  }
+  s += table({"item", "the paper", "checks by group", "verdict", "deciding evidence"}, rows);
+  return s;
+}
+
+std::string claims_section(const Results& r) {
+  std::string s = heading(2, "The paper's claims");
+  s += "Each claim of Sections 3-5 against what the suite measured. Claims are judged on the AFSMC runs (the "
+       "paper's controller) with this study's settings; the thresholds are in the claim text.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& e : group_or_empty(r, "claims").items) {
+    std::string found = key_figure(e);
+    const std::string f = figures_text(e);
+    if (!f.empty()) found += "; " + f;
+    rows.push_back({md_escape(e.claim), md_escape(e.equation), verdict_md(e.verdict), md_escape(found)});
+  }
+  s += table({"claim", "where", "holds?", "what the suite found"}, rows);
+  for (const auto& e : group_or_empty(r, "claims").items)
+    for (const auto& n : e.notes) s += "- " + md_code(e.id) + ": " + md_escape(n) + "\n";
+  return s + "\n";
+}
+
+std::string errata_section(const Results& r) {
+  std::string s = heading(2, "Errata");
+  s += "Where the printed paper and the derived or consistent form differ. *Confirmed*: the printed form's check "
+       "FAILs and the derived form's check PASSes; *not confirmed*: the printed form holds; *undecided*: a check is "
+       "missing or inconclusive; *editorial*: text only, nothing to compute.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& f : judge_errata(r))
+    rows.push_back({md_escape(f.erratum.place), md_escape(f.erratum.printed), md_escape(f.erratum.derived),
+                    std::string("**") + to_string(f.status) + "**", f.finding});
+  s += table({"where", "printed", "derived / right", "status", "deciding evidence"}, rows);
+  s += "The experiments behind the eq. (3) entry (the printed and the derived law on the consistent plant):\n\n";
+  s += evidence_block(group_or_empty(r, "errata").items);
+  return s;
+}
+
+std::string model_section(const Results& r) {
+  std::string s = heading(2, "Model structural checks");
+  s += "Structural identities over the region's (q, q_dot) box: its 64 corners, then seeded uniform points. The "
+       "plant and the nominal model are gated; the two reference models decide the errata of eq. (2).\n\n";
+  for (const char* key : {"model.plant", "model.nominal", "model.reference.printed", "model.reference.lagrangian"}) {
+    const EvidenceGroup* g = r.group(key);
+    if (!g) continue;
+    s += heading(3, md_escape(g->title) + (g->gating ? "" : " (not gated)"));
+    s += evidence_block(g->items);
+  }
+  return s;
+}
+
+std::string fuzzy_section(const Results& r) {
+  std::string s = heading(2, "Fuzzy tuner checks");
+  const auto items = property_layer(r, "P.fuzzy");
+  if (items.empty()) return s + "The fuzzy tuner checks (property layer P.fuzzy) did not run.\n\n";
+  s += "The lambda tuner of eq. (4) and Figure 2 (" + md_escape(r.study.controller.fuzzy.membership ==
+                                                               control::Membership::Triangular
+                                                           ? "triangular"
+                                                           : "gaussian") +
+       " memberships, singletons S..L = " +
+       fmt_vec({r.study.controller.fuzzy.output.begin(), r.study.controller.fuzzy.output.end()}) +
+       "): the property layer P.fuzzy of the " + link("Property suite", "property-suite") + ", gated there.\n\n";
+  return s + evidence_block(items);
+}
+
+std::string obligations_section(const Results& r) {
+  std::string s = heading(2, "Proof obligations");
+  const EvidenceGroup* g = r.group("obligations");
+  if (!g) return s + "The proof obligations did not run.\n\n";
+  s += "The stability argument of eqs. (5)-(10), step by step; worst cases by Ipopt multi-start searches (every "
+       "optimum re-evaluated in double) against random sampling with the same budget.\n\n";
+  std::vector<std::string> names;
+  for (const auto& e : g->items) {
+    const std::string n = case_name("obligations", e.id);
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  }
+  for (const auto& n : names) {
+    std::vector<Evidence> items;
+    for (const auto& e : g->items)
+      if (case_name("obligations", e.id) == n) items.push_back(e);
+    s += heading(3, "Obligation " + n);
+    s += "Covers " + md_escape(items.front().equation) + ". Verdict " + verdict_md(overall(items)) + ".\n\n";
+    s += evidence_block(items);
+  }
+  return s;
+}
+
+std::string k_analysis_section(const Results& r) {
+  std::string s = heading(2, "K analysis");
+  const auto& sw = r.study.controller.switching;
+  const auto& R = r.study.region;
+  s += "Gain condition (10) against the configured switching gains K = " + vec3(sw.K) + " (" + md_escape(r.switching) +
+       " switching, phi = " + vec3(sw.phi) + ") over the region |e| <= " + vec3(R.e_max) + ", |e_dot| <= " +
+       vec3(R.ed_max) + ", |q_dot| <= " + vec3(R.qd_max) + ", |f_ext| <= " + vec3(R.fext_max) +
+       ", parameter deviation " + fmt_num(R.parameter_deviation) + ".\n\n";
+  const Evidence* adequacy = r.find("O10.adequacy");
+  const Evidence* scale = r.find("O10.gain_scale");
+  const Evidence* soundness = r.find("O10.soundness");
+  const Evidence* decrease = r.find("O10.decrease");
+  if (!adequacy && !scale) return s + "Obligation O10 did not run: no K analysis.\n\n";
+  const Evidence* any = adequacy ? adequacy : scale;
+  const double c = figure_or_nan(scale, "sufficient_gain_scale");
+  const double rho = figure_or_nan(adequacy, "covered_error_scale");
+  const bool certificate = scale && scale->verdict == Verdict::Fail && !std::isnan(figure_or_nan(scale, "certificate_min_over_c"));
+  std::vector<std::vector<std::string>> rows;
+  rows.push_back({"configured K", vec3(sw.K), "the study"});
+  rows.push_back({"constants of (9): beta1 = sup |M_dot|, beta2 = sup |lambda_dot|, mu = sup |M|",
+                  fmt_num(figure_or_nan(any, "beta1")) + ", " + fmt_num(figure_or_nan(any, "beta2")) + ", " +
+                      fmt_num(figure_or_nan(any, "mu")),
+                  "O9 (searched over the region)"});
+  if (adequacy)
+    rows.push_back({"largest violation of (10) with the configured K: max RHS(10) - LHS(10)", fmt_num(adequacy->worst),
+                    "O10.adequacy " + std::string(to_string(adequacy->verdict))});
+  std::string required;
+  if (certificate) required = "none: no uniform scale of K satisfies (10) over the region (certificate)";
+  else if (std::isfinite(c)) required = fmt_num(c) + " x K = " + vec3(c * sw.K);
+  else required = "not determined";
+  if (scale) rows.push_back({"required K (least uniform scale found)", required, "O10.gain_scale " + std::string(to_string(scale->verdict))});
+  if (!std::isnan(rho))
+    rows.push_back({"region the configured K covers: error-box scale rho", fmt_num(rho) + ": |e| < " + vec3(rho * R.e_max) +
+                        ", |e_dot| < " + vec3(rho * R.ed_max),
+                    "O10.adequacy"});
+  const double reach = figure_or_nan(adequacy, "covered_box_max_s_over_phi");
+  if (!std::isnan(reach))
+    rows.push_back({"largest |s_i| / phi_i inside that box", fmt_num(reach),
+                    reach < 1.0 ? "below 1: the covered box lies inside the boundary layer" : "reaches outside the boundary layer"});
+  if (decrease) rows.push_back({"max dV/dt over the region", fmt_num(decrease->worst), "O10.decrease " + std::string(to_string(decrease->verdict))});
+  if (soundness) rows.push_back({"max dV/dt where (10) holds", fmt_num(soundness->worst), "O10.soundness " + std::string(to_string(soundness->verdict))});
+  std::vector<std::vector<std::string>> esc;
+  for (auto& row : rows) esc.push_back({md_escape(row[0]), md_escape(row[1]), md_escape(row[2])});
+  s += table({"quantity", "value", "from"}, esc);
+  for (const Evidence* e : {adequacy, scale})
+    if (e)
+      for (const auto& n : e->notes) s += "- " + md_code(e->id) + ": " + md_escape(n) + "\n";
+  return s + "\n";
+}
+
+std::string properties_section(const Results& r) {
+  std::string s = heading(2, "Property suite");
+  const EvidenceGroup* g = r.group("properties");
+  if (!g) return s + "The property suite did not run.\n\n";
+  s += "rapidcheck properties over random states, trajectories, disturbances and parameter deviations within the "
+       "region: " + std::to_string(r.study.properties.cases) + " cases each, base seed " +
+       std::to_string(r.study.properties.seed) + " (each property's own seed is derived from it and its id). A "
+       "failure shows its shrunk counterexample and the command that replays it.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> layers;
+  for (const auto& e : g->items) {
+    const std::string layer = case_name("properties", e.id);
+    if (std::find(layers.begin(), layers.end(), layer) == layers.end()) layers.push_back(layer);
+  }
+  for (const auto& layer : layers) {
+    const auto items = property_layer(r, layer);
+    std::size_t failed = 0, cases = 0;
+    for (const auto& e : items) {
+      failed += e.verdict != Verdict::Pass;
+      cases += e.samples;
+    }
+    rows.push_back({link(layer, section_anchor("properties", layer)), std::to_string(items.size()),
+                    std::to_string(cases), std::to_string(failed), verdict_md(overall(items))});
+  }
+  s += table({"group", "properties", "cases evaluated", "not passing", "verdict"}, rows);
+  for (const auto& layer : layers) {
+    const auto items = property_layer(r, layer);
+    s += heading(3, "Property group " + layer);
+    s += evidence_block(items);
+    for (const auto& e : items) {
+      if (e.verdict == Verdict::Pass) continue;
+      s += "Replay " + md_code(e.id) + ": " + md_code(replay_command(r, e)) + "\n\n";
+    }
+  }
+  return s;
+}
+
+}  // namespace afsmc::reports::sections

@@ -1,0 +1,141 @@
+#include <algorithm>
+#include <cmath>
+
+#include "reports/figures.hpp"
+#include "reports/markdown_blocks.hpp"
+#include "reports/report_sections.hpp"
+#include "reports/text_format.hpp"
+
+namespace afsmc::reports::sections {
+
+using namespace md;
+
+namespace {
+
+std::string metrics_table(const ScenarioRun& run) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& f : sim::joint_metric_fields()) {
+    std::vector<std::string> row{md_escape(f.name)};
+    for (const auto& j : run.metrics.joint) row.push_back(fmt_num(j.*f.value));
+    rows.push_back(row);
+  }
+  return table({"metric", "joint 1", "joint 2", "joint 3"}, rows);
+}
+
+}  // namespace
+
+std::string scenarios_section(const Results& r, const RenderOptions& o) {
+  std::string s = heading(2, "Closed-loop scenarios");
+  s += "Each scenario of the study under the controller under test (" + md_code(r.controller) +
+       "), simulated by CVODE; figures reproduce the paper's Figures 3-6 and add what the paper does not show "
+       "(torques, s, V, lambda). The CSV data hold every " + std::to_string(o.csv_every) +
+       "-th sample (and the last) of each run; `afsmc simulate --csv` writes every sample. The SVG figures are drawn "
+       "by afsmc itself (reports/svg_plot.hpp, no plotting program), so they are always there.\n\n";
+  for (const auto& sc : r.study.scenarios) {
+    const ScenarioRun* run = nullptr;
+    for (const auto& x : r.runs)
+      if (x.scenario == sc.name && x.under_test) run = &x;
+    s += heading(3, "Scenario " + sc.name);
+    if (!sc.description.empty()) s += md_escape(sc.description) + "\n\n";
+    if (!run) {
+      s += "Not run.\n\n";
+      continue;
+    }
+    s += "Status " + md_code(run->status) + ": " + md_escape(run->message) + " (end time " + fmt_num(run->end_time) +
+         " s, " + std::to_string(run->series.size()) + " samples). V = 1/2 s^T M s increased on " +
+         std::to_string(run->metrics.lyapunov_increases) + " of " +
+         std::to_string(run->metrics.lyapunov_intervals_outside) +
+         " sample intervals that started outside the boundary layer. Data: [" + run_csv_file(*run) + "](" +
+         run_csv_file(*run) + ").\n\n";
+    s += metrics_table(*run);
+    for (const auto& f : run_figures(*run)) s += figure_md(f);
+  }
+  return s;
+}
+
+std::string comparison_section(const Results& r) {
+  std::string s = heading(2, "Controller comparison");
+  s += "AFSMC against conventional SMC (constant lambda = " + vec3(r.study.controller.lambda) +
+       ") and computed-torque PD (kp = " + vec3(r.study.controller.kp) + ", kd = " + vec3(r.study.controller.kd) +
+       "), each with this study's nominal model, switching and scenarios. Per joint as j1 / j2 / j3; settling and "
+       "overshoot are the largest over the joints.\n\n";
+  auto triple = [](const ScenarioRun& run, double sim::JointMetrics::*m) {
+    return fmt_num(run.metrics.joint[0].*m) + " / " + fmt_num(run.metrics.joint[1].*m) + " / " +
+           fmt_num(run.metrics.joint[2].*m);
+  };
+  auto largest = [](const ScenarioRun& run, double sim::JointMetrics::*m) {
+    double x = 0.0;
+    for (const auto& j : run.metrics.joint) x = std::isnan(j.*m) || std::isnan(x) ? std::nan("") : std::max(x, j.*m);
+    return fmt_num(x);
+  };
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& run : r.runs)
+    rows.push_back({md_code(run.scenario), md_code(run.controller) + (run.under_test ? " (under test)" : ""),
+                    md_code(run.status), triple(run, &sim::JointMetrics::iae),
+                    largest(run, &sim::JointMetrics::settling_time), largest(run, &sim::JointMetrics::overshoot_pct),
+                    triple(run, &sim::JointMetrics::peak_torque), triple(run, &sim::JointMetrics::chattering)});
+  s += table({"scenario", "controller", "status", "IAE", "settling [s]", "overshoot [%]", "peak torque",
+              "chattering (TV of tau)"},
+             rows);
+  s += "Settling: n/a when a joint never entered its 2 % band for good. Chattering: total variation of the torque "
+       "over the run.\n\n";
+  std::vector<std::string> done;
+  for (const auto& run : r.runs) {
+    if (std::find(done.begin(), done.end(), run.scenario) != done.end()) continue;
+    done.push_back(run.scenario);
+    s += figure_md(comparison_figure(r, run.scenario));
+  }
+  return s;
+}
+
+std::string monte_carlo_section(const Results& r) {
+  std::string s = heading(2, "Monte Carlo robustness");
+  const MonteCarloReport& mc = r.monte_carlo;
+  if (!mc.ran) return s + "The Monte Carlo campaign did not run.\n\n";
+  const auto& c = mc.config;
+  s += "Scenario " + md_code(mc.scenario) + ", " + std::to_string(mc.summary.runs) + " runs (seed " +
+       std::to_string(c.seed) + "): initial positions uniform in q0 +/- " + vec3(c.q0_spread) +
+       ", plant masses and inertia x(1 +/- " + fmt_num(c.parameter_deviation) + ") against the fixed nominal model" +
+       (c.random_disturbance ? ", seeded noise disturbance of the scenario's amplitude" : "") + ".\n\n";
+  s += std::to_string(mc.summary.complete) + " runs ended ok, " + std::to_string(mc.summary.failures) + " did not; " +
+       std::to_string(mc.summary.lyapunov_monotone) +
+       " complete runs had V non-increasing outside the boundary layer.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& m : mc.summary.metrics) {
+    std::vector<std::string> row{md_escape(m.name)};
+    for (std::size_t i = 0; i < 3; ++i)
+      row.push_back(fmt_num(m.mean[i]) + " [" + fmt_num(m.min[i]) + ", " + fmt_num(m.max[i]) + "]" +
+                    (m.undefined[i] ? " (" + std::to_string(m.undefined[i]) + " undefined)" : ""));
+    rows.push_back(row);
+  }
+  s += table({"metric: mean [min, max]", "joint 1", "joint 2", "joint 3"}, rows);
+  if (!mc.failures.empty()) {
+    s += "Runs that did not end ok:\n\n";
+    for (const auto& f : mc.failures) s += "- " + md_escape(f) + "\n";
+    s += "\n";
+  }
+  s += evidence_block(group_or_empty(r, "monte_carlo").items);
+  return s;
+}
+
+std::string reproducibility_section(const Results& r) {
+  const auto& p = r.repro;
+  std::string s = heading(2, "Reproducibility");
+  s += "- study: " + md_code(p.study_name) + " from " + md_escape(p.config_source) + "\n";
+  s += "- configuration hash (FNV-1a 64 of `afsmc config --print`): " + md_code(p.config_hash) + "\n";
+  s += "- configuration actually run: " + md_code(p.effective_hash) +
+       (p.quick ? " (quick mode)" : " (the same: no --quick)") + "\n";
+  for (const auto& c : p.effective_changes) s += "  - " + md_escape(c) + "\n";
+  s += "- seeds:\n";
+  for (const auto& [k, v] : p.seeds) s += "  - " + md_code(k) + " = " + std::to_string(v) + "\n";
+  s += "- afsmc-verify " + md_escape(p.afsmc_version) + ", git commit " + md_code(p.git_commit) + "\n";
+  s += "- libraries (from their headers' version macros):\n";
+  for (const auto& [k, v] : p.versions) s += "  - " + md_escape(k) + ": " + md_escape(v) + "\n";
+  s += "- machine-readable: [results.json](results.json); the configuration: `afsmc config --config F --print`\n\n";
+  s += heading(2, "Timings");
+  s += "Wall-clock times vary from run to run, so they are in [timings.md](timings.md): this file stays "
+       "byte-identical for the same configuration and seeds.\n";
+  return s;
+}
+
+}  // namespace afsmc::reports::sections

@@ -1,0 +1,85 @@
+// `afsmc gate` and `afsmc report` at the command line: exit 2 for bad input (before any computing), exit 1
+// with JUnit and summary files for a study that must be rejected (the printed plant of eq. (2) is not
+// symmetric). The binary is the one built next to this test.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path afsmc_binary() { return fs::read_symlink("/proc/self/exe").parent_path() / "afsmc"; }
+
+int run(const std::string& args) {
+  const std::string cmd = afsmc_binary().string() + " " + args + " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+fs::path temp_file(const std::string& name, const std::string& content) {
+  const fs::path dir = fs::temp_directory_path() / ("afsmc_test_gate_cli_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p, std::ios::binary) << content;
+  return p;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST_CASE("gate and report: bad input exits 2", "[gate][cli]") {
+  REQUIRE(fs::exists(afsmc_binary()));
+  CHECK(run("gate --baseline /nonexistent/baseline.json") == 2);
+  CHECK(run("gate --baseline " + temp_file("bad.json", "{ not json").string()) == 2);
+  CHECK(run("gate --baseline " + temp_file("wrong.json", R"({"format":"afsmc-baseline","format_version":7})").string()) == 2);
+  CHECK(run("gate --config " + temp_file("bad.toml", "[plant]\nm2 = -1.0\n").string()) == 2);
+  CHECK(run("gate --config /nonexistent/study.toml") != 0);
+  CHECK(run("gate --no-such-option") == 2);
+  CHECK(run("report") == 2);  // --out is required
+  CHECK(run("report --committed --config x.toml --out /tmp/x") == 2);
+  CHECK(run("baseline") == 2);
+}
+
+TEST_CASE("gate rejects the printed plant with exit 1 and writes JUnit and summary", "[gate][cli]") {
+  const fs::path cfg = temp_file("printed.toml", R"(name = "printed-small"
+[plant]
+variant = "printed"
+[controller.switching]
+kind = "sign"
+[controller.nominal]
+variant = "printed"
+[[scenarios]]
+name = "constant"
+duration = 0.2
+[monte_carlo]
+scenario = "constant"
+runs = 2
+[proof]
+starts = 1
+samples = 32
+max_iterations = 20
+[properties]
+cases = 2
+)");
+  const fs::path junit = cfg.parent_path() / "junit.xml", summary = cfg.parent_path() / "summary.md";
+  CHECK(run("gate --config " + cfg.string() + " --junit " + junit.string() + " --summary " + summary.string()) == 1);
+  const std::string x = read(junit), m = read(summary);
+  CHECK(x.rfind("<?xml", 0) == 0);
+  CHECK(x.find("name=\"plant model.symmetry\"") != std::string::npos);
+  CHECK(x.find("<failure type=\"FAIL\"") != std::string::npos);
+  CHECK(m.rfind("## afsmc gate: FAIL", 0) == 0);
+  fs::remove_all(cfg.parent_path());
+}

@@ -1,0 +1,68 @@
+// Control-law layer: identity (8), its decomposition with mismatch and disturbance, O10 soundness, the
+// adequacy of K and the effect of a bounded disturbance, through the proofs' true V-dot; and each failing
+// where it must (printed law, printed model, K too small, a disturbance beyond its bound).
+#include "test_prop_support.hpp"
+
+#include "properties/law_properties.hpp"
+
+using namespace afsmc;
+using namespace afsmc::properties;
+
+namespace {
+
+// A small region around rest where a large K dominates Ṁ and the mismatch terms: constant-λ SMC.
+SuiteConfig small_region_smc(double K) {
+  SuiteConfig c = test::default_suite();
+  c.controller.kind = control::ControllerKind::Smc;
+  c.controller.switching.K = Vec3<double>::Constant(K);
+  c.region.qd_max = Vec3<double>::Constant(0.2);
+  c.region.e_max = Vec3<double>::Constant(0.05);
+  c.region.ed_max = Vec3<double>::Constant(0.2);
+  c.region.qdd_des_max = Vec3<double>::Constant(0.5);
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("the derived law on the consistent model keeps (8), the decomposition, O10 soundness and the disturbance bound",
+          "[prop][law]") {
+  const std::vector<Property> ps = law_properties(test::default_suite());
+  for (const char* id : {"P.law.identity8", "P.law.decomposition", "P.law.decrease_where_eq10", "P.law.disturbance"}) {
+    test::prop_holds(test::find(ps, id));
+  }
+}
+
+TEST_CASE("the printed law of eq. (3) breaks identity (8), its decomposition still holds", "[prop][law]") {
+  SuiteConfig c = test::default_suite();
+  c.controller.law = control::Law::Printed;
+  const std::vector<Property> ps = law_properties(c);
+  CHECK(test::run_fixed(test::find(ps, "P.law.identity8")).verdict == Verdict::Fail);
+  // The missing 2 M lambda e_dot is exactly the law residual w: V-dot = eq. (8) + s^T w + s^T f stays exact.
+  test::prop_holds(test::find(ps, "P.law.decomposition"));
+  // And where (10) holds V-dot is not always negative any more.
+  CHECK(test::run_fixed(test::find(ps, "P.law.decrease_where_eq10")).verdict == Verdict::Fail);
+}
+
+TEST_CASE("the printed model breaks identity (8) and its decomposition", "[prop][law]") {
+  const std::vector<Property> ps = law_properties(test::printed_suite());
+  CHECK(test::run_fixed(test::find(ps, "P.law.identity8")).verdict == Verdict::Fail);
+  CHECK(test::run_fixed(test::find(ps, "P.law.decomposition")).verdict == Verdict::Fail);
+}
+
+TEST_CASE("K adequacy: fails over the default region, holds for a large K on a small region, fails for a small K",
+          "[prop][law]") {
+  // The default K = [30, 60, 40] does not make V-dot negative everywhere outside the layer of the default
+  // region (the 1/2 s^T Mdot s and s^T M lambda_dot e terms win; pinned in test_prop_regressions.cpp).
+  CHECK(test::run_fixed(test::find(law_properties(test::default_suite()), "P.law.K_adequate")).verdict == Verdict::Fail);
+  test::prop_holds(test::find(law_properties(small_region_smc(200.0)), "P.law.K_adequate"));
+  CHECK(test::run_fixed(test::find(law_properties(small_region_smc(0.5)), "P.law.K_adequate")).verdict == Verdict::Fail);
+}
+
+TEST_CASE("a disturbance beyond its bound breaks the disturbance property", "[prop][law]") {
+  const SuiteConfig c = test::default_suite();
+  REQUIRE((c.fext_max.array() > 0.0).all());  // the scenarios' bound [5, 10, 5]
+  test::prop_holds(test::find(law_properties(c, 1.0), "P.law.disturbance"));
+  // Up to 10 d_i: beyond the switching gains K_i (K/d = [6, 6, 8]), which the condition credits with d only.
+  const PropertyRun beyond = test::run_fixed(test::find(law_properties(c, 10.0), "P.law.disturbance"), 200);
+  CHECK(beyond.verdict == Verdict::Fail);
+}
