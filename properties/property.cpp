@@ -76,10 +76,13 @@ Observation not_evaluable(std::string why) {
 }
 
 void ObservationSink::offer(const Observation& o) {
+  // Discards are counted for the campaign proper, not while shrinking a failure.
   switch (o.outcome) {
-    case Outcome::NotApplicable: ++not_applicable; return;
+    case Outcome::NotApplicable:
+      if (violated == 0) ++not_applicable;
+      return;
     case Outcome::NotEvaluable:
-      if (not_evaluable++ == 0) first_not_evaluable = o;
+      if (violated == 0 && not_evaluable++ == 0) first_not_evaluable = o;
       return;
     case Outcome::Violated:
       if (violated++ == 0) first_violation = o;

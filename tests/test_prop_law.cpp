@@ -3,6 +3,7 @@
 // where it must (printed law, printed model, K too small, a disturbance beyond its bound).
 #include "test_prop_support.hpp"
 
+#include "properties/generators.hpp"
 #include "properties/law_properties.hpp"
 
 using namespace afsmc;
@@ -65,4 +66,17 @@ TEST_CASE("a disturbance beyond its bound breaks the disturbance property", "[pr
   // Up to 10 d_i: beyond the switching gains K_i (K/d = [6, 6, 8]), which the condition credits with d only.
   const PropertyRun beyond = test::run_fixed(test::find(law_properties(c, 10.0), "P.law.disturbance"), 200);
   CHECK(beyond.verdict == Verdict::Fail);
+}
+
+TEST_CASE("identity (8) holds for every valid derived-law sliding controller (the suite's own claim)", "[prop][law]") {
+  rc::prop("random valid AFSMC/SMC configurations with the derived law, exact nominal model", [] {
+    SuiteConfig c = test::default_suite();
+    c.controller = *controller_config();
+    c.controller.law = control::Law::Derived;
+    if (c.controller.kind == control::ControllerKind::Ctc) c.controller.kind = control::ControllerKind::Afsmc;
+    const LawCase x = *law_case(c.region, Vec3<double>::Zero());
+    const Observation o = eval_law_identity8(c, x);
+    RC_LOG() << o.detail << "\n";
+    RC_ASSERT(o.outcome == Outcome::Holds);
+  });
 }
