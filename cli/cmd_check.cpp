@@ -67,12 +67,19 @@ void print_text(const study::Study& s, const CheckOptions& o, int cases, std::ui
             << model::to_string(s.controller.nominal_variant) << "\n\n";
   std::cout << std::left << std::setw(30) << "property" << std::setw(24) << "cases (passed/asked)" << "verdict\n";
   int n_pass = 0, n_fail = 0, n_inc = 0;
-  for (const auto& r : run.runs) {
-    std::cout << std::left << std::setw(30) << r.id << std::setw(24) << cases_column(r) << to_string(r.verdict) << "\n";
+  bool any_claim = false;
+  for (std::size_t k = 0; k < run.runs.size(); ++k) {
+    const auto& r = run.runs[k];
+    const bool claim = !run.properties[k].gating;
+    any_claim = any_claim || claim;
+    std::cout << std::left << std::setw(30) << r.id << std::setw(24) << cases_column(r) << to_string(r.verdict)
+              << (claim ? " (claim *)" : "") << "\n";
     (r.verdict == Verdict::Pass ? n_pass : r.verdict == Verdict::Fail ? n_fail : n_inc)++;
   }
   std::cout << "\n" << run.runs.size() << " properties: " << n_pass << " PASS, " << n_fail << " FAIL, " << n_inc
             << " INCONCLUSIVE\n";
+  if (any_claim)
+    std::cout << "(claim *): a performance claim of the paper (Section 5), reported but not part of the verdict\n";
   for (std::size_t k = 0; k < run.runs.size(); ++k) {
     const auto& r = run.runs[k];
     if (r.verdict == Verdict::Pass) continue;
@@ -90,13 +97,13 @@ void print_text(const study::Study& s, const CheckOptions& o, int cases, std::ui
     }
     std::cout << "  replay: " << replay_command(o, cases, seed, r.id) << "\n";
   }
-  std::cout << "\nverdict: " << to_string(overall(run.evidence)) << "\n";
+  std::cout << "\nverdict: " << to_string(properties::suite_verdict(run)) << "\n";
 }
 
 void print_json(const study::Study& s, const CheckOptions& o, int cases, std::uint64_t seed,
                 const properties::SuiteRun& run) {
   nlohmann::json j;
-  j["verdict"] = to_string(overall(run.evidence));
+  j["verdict"] = to_string(properties::suite_verdict(run));
   j["study"] = s.name;
   j["cases"] = cases;
   j["seed"] = seed;
@@ -128,7 +135,7 @@ int run_check(const CheckOptions& o) {
   if (tty) std::cerr << "\r\033[K" << std::flush;
   if (o.json) print_json(s, o, cases, seed, run);
   else print_text(s, o, cases, seed, run);
-  return overall(run.evidence) == Verdict::Pass ? kExitOk : kExitRejected;
+  return properties::suite_verdict(run) == Verdict::Pass ? kExitOk : kExitRejected;
 }
 
 }  // namespace

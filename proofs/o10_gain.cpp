@@ -133,9 +133,7 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
       e.notes.push_back("the configured K (scale 1) satisfies (10) over the region (O10.adequacy)");
     } else {
     const ProofSystem zero = with_gain_scale(sys, 0.0);
-    const SearchOutcome growth_rate = worst_case_search(
-        sys, spectral_norm_objective(sys, "b = sup ||lambdadot(K) - lambdadot(0)||", true, LambdaRateFromGain{&zero}),
-        search);
+    const SearchOutcome growth_rate = diagonal_norm_search(sys, "b = sup ||lambdadot(K) - lambdadot(0)||", LambdaRateFromGain{&zero}, search);
     record_search(e, growth_rate, "b = sup ||lambdadot(K) - lambdadot(0)|| (beta2 grows like c b)", "growth.");
     const double b = growth_rate.best();
     e.figures["beta2_growth_per_unit_scale"] = b;
@@ -184,7 +182,7 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
     if (!certificate) {
       // A sufficient scale: β2(c) ≤ β2(0) + c b, so c > sup (β2(0) P + Q)/(L − b P) suffices where L > b P.
       const SearchOutcome b20 =
-          worst_case_search(zero, spectral_norm_objective(zero, "beta2 at K = 0", true, LambdaRate{}), search);
+          diagonal_norm_search(zero, "beta2 at K = 0", LambdaRate{}, search);
       record_search(e, b20, "beta2 at K = 0", "beta2_zero_gain.");
       const double beta2_0 = b20.best();
       const Objective orat = sufficient_scale_objective(sys, k, b, beta2_0);
@@ -196,7 +194,7 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
       if (std::isfinite(c_suff) && c_suff > 0) {
         const ProofSystem sc = with_gain_scale(sys, c_suff);
         const SearchOutcome b2c =
-            worst_case_search(sc, spectral_norm_objective(sc, "beta2 at c K", true, LambdaRate{}), search);
+            diagonal_norm_search(sc, "beta2 at c K", LambdaRate{}, search);
         record_search(e, b2c, "beta2 at the sufficient scale", "verify_beta2.");
         const Constants kc{k.beta1, b2c.best(), k.mu, k.e_smoothing};
         const Objective ov = eq10_gap_objective(sc, kc);

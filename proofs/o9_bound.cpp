@@ -13,7 +13,7 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
   const SearchOutcome b1 =
       worst_case_search(sys, spectral_norm_objective(sys, "beta1 = sup ||Mdot||", false, PlantMassRate{}), search);
   const SearchOutcome b2 =
-      worst_case_search(sys, spectral_norm_objective(sys, "beta2 = sup ||lambdadot||", true, LambdaRate{}), search);
+      diagonal_norm_search(sys, "beta2 = sup ||lambdadot||", LambdaRate{}, search);
   r.constants = Constants{b1.best(), b2.best(), mu, 1e-2 * std::max(1e-9, sys.region.e_max.maxCoeff())};
   r.reliable = search_reliable(b1) && search_reliable(b2) && mu_reliable && std::isfinite(r.constants.beta1) &&
                std::isfinite(r.constants.beta2) && std::isfinite(mu);
@@ -29,7 +29,7 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
   e.figures["beta2"] = r.constants.beta2;
   e.figures["mu"] = mu;
   record_search(e, b1, "beta1 = sup ||Mdot||_2 (max u^T Mdot v over unit u, v; re-evaluated by SVD)", "beta1.");
-  record_search(e, b2, "beta2 = sup ||lambdadot||_2 = max_i |lambdadot_i| (max u^T diag(lambdadot) v)", "beta2.");
+  record_search(e, b2, "beta2 = sup ||lambdadot||_2 = max_i |lambdadot_i| (max of +-lambdadot_i, six smooth searches)", "beta2.");
   if (sys.controller.kind == control::ControllerKind::Afsmc) {
     for (int i = 0; i < 3; ++i) {
       e.figures["fuzzy_slope_bound_e_" + std::to_string(i + 1)] = control::fuzzy_slope_bound_e(sys.controller.fuzzy, i);

@@ -199,6 +199,36 @@ struct LambdaRateFromGain {
   }
 };
 
+// sup over the region of ‖D(x)‖₂ = max_i |D_ii(x)| for a diagonal matrix function D (called like the
+// matrix_of of spectral_norm_objective, per cell of s): six smooth searches, max σ·D_ii for each i and
+// σ = ±1, merged. Used for λ̇, diagonal by construction: the bilinear form uᵀDv of a diagonal D has
+// saddles where u, v mix entries, and Ipopt did not converge there (23 of 56 starts hit max_iter 300).
+template <class DiagonalOf> SearchOutcome diagonal_norm_search(const ProofSystem& sys, const std::string& name,
+                                                               DiagonalOf diagonal_of, const SearchSettings& search) {
+  std::vector<SearchOutcome> parts;
+  const ProofSystem* sp = &sys;
+  for (int i = 0; i < 3; ++i) {
+    for (double sigma : {1.0, -1.0}) {
+      Objective o;
+      o.name = name + " [" + (sigma > 0 ? "+" : "-") + "entry " + std::to_string(i + 1) + "]";
+      o.sense = Sense::Maximize;
+      o.per_cell = true;
+      set_functions(o, [sp, diagonal_of, i, sigma](const auto& x, auto& f, auto& g) {
+        using T = std::decay_t<decltype(f)>;
+        const RegionPoint<T> p = unpack_point(x);
+        Mat3<T> a;
+        if (!diagonal_of(*sp, p, a)) return false;
+        f = T(sigma * a(i, i));
+        const Vec3<T> s = sliding_variable(*sp, p);
+        for (int k = 0; k < 3; ++k) g[k] = s[k];
+        return true;
+      });
+      parts.push_back(worst_case_search(sys, o, search));
+    }
+  }
+  return merge_outcomes(parts);
+}
+
 // max V̇ (the decrease the paper concludes).
 inline Objective vdot_objective(const ProofSystem& sys) {
   return closed_loop_objective(sys, "max dV/dt", Sense::Maximize, {}, {},

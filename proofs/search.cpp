@@ -181,6 +181,33 @@ std::vector<std::string> SearchOutcome::status_lines() const {
   return lines;
 }
 
+SearchOutcome merge_outcomes(const std::vector<SearchOutcome>& parts) {
+  SearchOutcome out;
+  if (!parts.empty()) out.maximize = parts.front().maximize;
+  for (const SearchOutcome& p : parts) {
+    if (p.ipopt_found() && (!out.ipopt_found() || better(out.maximize, p.ipopt_best, out.ipopt_best))) {
+      out.ipopt_best = p.ipopt_best;
+      out.ipopt_point = p.ipopt_point;
+      out.ipopt_cell = p.ipopt_cell;
+    }
+    if (p.sampling_found() && (!out.sampling_found() || better(out.maximize, p.sampling_best, out.sampling_best))) {
+      out.sampling_best = p.sampling_best;
+      out.sampling_point = p.sampling_point;
+    }
+    out.ipopt_evaluations += p.ipopt_evaluations;
+    out.sampling_evaluations += p.sampling_evaluations;
+    out.sampling_in_domain += p.sampling_in_domain;
+    out.sampling_not_evaluable += p.sampling_not_evaluable;
+    out.solver_runs += p.solver_runs;
+    out.converged_runs += p.converged_runs;
+    out.rejected_optima += p.rejected_optima;
+    out.retries += p.retries;
+    out.cells += p.cells;
+    for (const auto& [name, count] : p.status_counts) out.status_counts[name] += count;
+  }
+  return out;
+}
+
 SmoothProblem make_problem(const ProofSystem& sys, const Objective& obj, const Cell& cell) {
   SmoothProblem p;
   region_bounds(sys.region, p.x_lower, p.x_upper);

@@ -98,6 +98,10 @@ struct SearchOutcome {
 
 SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, const SearchSettings& s);
 
+// The searches of several objectives of one sense as one: the best of each side (Ipopt, sampling) with its
+// point and cell, the counts summed. For a sup of a max of functions, e.g. max_i |d_i| as max over (i, ±).
+SearchOutcome merge_outcomes(const std::vector<SearchOutcome>& parts);
+
 // The Ipopt problem of one objective in one cell (cell ignored when the objective is not per cell).
 SmoothProblem make_problem(const ProofSystem& sys, const Objective& obj, const Cell& cell);
 // A start of that problem: draw_in_cell plus the objective's extra variables.

@@ -278,7 +278,10 @@ std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
                                        "on equal terms, the AFSMC's total IAE is at most the computed-torque PD's (+1 %)",
                                        "IAE(afsmc) - 1.01 IAE(ctc)"),
                               gen, [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Ctc); }));
-  for (auto& p : out) p.shrink_budget = kSimulationShrinkBudget;
+  for (auto& p : out) {
+    p.shrink_budget = kSimulationShrinkBudget;
+    if (p.id == "P.loop.afsmc_vs_smc" || p.id == "P.loop.afsmc_vs_ctc") p.gating = false;  // the paper's claims
+  }
   return out;
 }
 

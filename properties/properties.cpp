@@ -51,8 +51,19 @@ SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const st
   return out;
 }
 
-std::vector<Evidence> run_property_suite(const study::Study& s, int cases, std::uint64_t seed) {
-  return run_suite(suite_config(s), cases, seed).evidence;
+Verdict suite_verdict(const SuiteRun& run) {
+  std::vector<Evidence> gating;
+  for (std::size_t k = 0; k < run.properties.size(); ++k)
+    if (run.properties[k].gating) gating.push_back(run.evidence[k]);
+  return overall(gating);
+}
+
+SuiteEvidence run_property_suite(const study::Study& s, int cases, std::uint64_t seed) {
+  const SuiteRun run = run_suite(suite_config(s), cases, seed);
+  SuiteEvidence out;
+  for (std::size_t k = 0; k < run.properties.size(); ++k)
+    (run.properties[k].gating ? out.gating : out.claims).push_back(run.evidence[k]);
+  return out;
 }
 
 }  // namespace afsmc::properties

@@ -39,7 +39,14 @@ using SuiteProgress = std::function<void(std::size_t index, std::size_t count, c
 SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const std::vector<std::string>& only = {},
                    const SuiteProgress& progress = {});
 
-// The suite of a study as Evidence (ids "P.<layer>.<name>"), for reports.
-std::vector<Evidence> run_property_suite(const study::Study& s, int cases, std::uint64_t seed);
+// The verdict of the gating properties (Property::gating): the suite's verdict, `afsmc check`'s exit code.
+Verdict suite_verdict(const SuiteRun& run);
+
+// The suite of a study as Evidence (ids "P.<layer>.<name>"), for reports: the gating properties and the
+// paper's comparison claims apart.
+struct SuiteEvidence {
+  std::vector<Evidence> gating, claims;
+};
+SuiteEvidence run_property_suite(const study::Study& s, int cases, std::uint64_t seed);
 
 }  // namespace afsmc::properties

@@ -67,6 +67,9 @@ struct Property {
   std::string claim;        // one sentence
   std::string worst_label;  // what Observation::value measures
   bool larger_is_worse = true;
+  // false: a claim of the paper about performance (Section 5: better than SMC, CTC), not a promise of the
+  // stability argument. It runs and reports its verdict but stays out of the suite's verdict and the gate.
+  bool gating = true;
   int max_discard_ratio = 10;  // rapidcheck's limit on NotApplicable cases per passing case
   // Evaluations allowed while shrinking a failure; beyond, further shrink candidates are rejected unevaluated
   // and the smallest failure found so far is reported. Bounds the time expensive properties (simulations)

@@ -1,6 +1,8 @@
 #include "reports/collect.hpp"
 
 #include <chrono>
+#include <future>
+#include <mutex>
 #include <cmath>
 #include <ostream>
 
@@ -25,9 +27,12 @@ using Clock = std::chrono::steady_clock;
 // Times one step of collect() and announces it on the progress stream.
 class StepTimer {
  public:
-  StepTimer(Timings& t, std::ostream* progress) : t_(t), progress_(progress) {}
+  StepTimer(Timings& t, std::ostream* progress, std::mutex& m) : t_(t), progress_(progress), m_(m) {}
   template <class F> auto operator()(const std::string& name, F&& f) {
-    if (progress_) *progress_ << "afsmc: " << name << " ..." << std::endl;
+    if (progress_) {
+      const std::lock_guard<std::mutex> lock(m_);
+      *progress_ << "afsmc: " << name << " ..." << std::endl;
+    }
     const auto start = Clock::now();
     if constexpr (std::is_void_v<decltype(f())>) {
       f();
@@ -45,6 +50,7 @@ class StepTimer {
   }
   Timings& t_;
   std::ostream* progress_;
+  std::mutex& m_;  // one line at a time on the progress stream, whichever thread writes
 };
 
 model::StateBox box_of(const proofs::Region& r) {
@@ -270,7 +276,7 @@ study::Study quick_study(const study::Study& s, std::vector<std::string>* change
 Collected collect(const study::Study& loaded, const CollectOptions& o) {
   Collected out;
   Results& r = out.results;
-  StepTimer step(out.timings, o.progress);
+  const auto start = Clock::now();
   std::vector<std::string> changes;
   const study::Study s = o.quick ? quick_study(loaded, &changes) : loaded;
 
@@ -287,39 +293,48 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const model::Model<double> nominal = control::nominal_model(s.controller);
 
-  step("model structural checks", [&] {
-    r.groups.push_back({"model.plant", "Plant model (" + r.plant_variant + ")", true, model_checks(plant, s, "plant")});
-    r.groups.push_back(
-        {"model.nominal", "Nominal model (" + r.nominal_variant + ")", true, model_checks(nominal, s, "nominal")});
-    r.groups.push_back({"model.reference.printed", "Reference: eq. (2) as printed", false,
-                        model_checks(model::Model<double>(model::Variant::Printed, s.plant.params), s, "reference")});
-    r.groups.push_back(
+  // The obligations (Ipopt: the longest step) run in a thread of their own beside the other steps, which
+  // use neither Ipopt nor anything the obligations touch. Every step fills its own variables; the groups
+  // are assembled in a fixed order afterwards, so the results do not depend on the scheduling.
+  Timings proof_timing;
+  std::mutex progress_mutex;
+  auto obligations = std::async(o.parallel ? std::launch::async : std::launch::deferred, [&] {
+    StepTimer step(proof_timing, o.progress, progress_mutex);
+    return step("proof obligations", [&] {
+      if (o.obligations_override) return *o.obligations_override;
+      if (s.controller.kind == control::ControllerKind::Ctc) {
+        // The stability argument of eqs. (5)-(10) is about a sliding surface: nothing to prove for CTC.
+        Evidence e = make_evidence("obligations.not_applicable", "eqs. (5)-(10)",
+                                   "the obligations O5-O10 apply to a sliding mode controller");
+        e.notes.push_back("the controller under test is computed-torque PD: it has no sliding surface");
+        return EvidenceGroup{"obligations", "Proof obligations O5-O10", false, {e}};
+      }
+      proofs::Progress progress;
+      if (o.progress && o.detailed_progress)
+        progress = [&](const std::string& m) {
+          const std::lock_guard<std::mutex> lock(progress_mutex);
+          *o.progress << "afsmc:   " << m << std::endl;
+        };
+      return EvidenceGroup{"obligations", "Proof obligations O5-O10", true,
+                           proofs::prove_all(plant, s.controller, s.region, s.proof, progress)};
+    });
+  });
+
+  StepTimer step(out.timings, o.progress, progress_mutex);
+  std::vector<EvidenceGroup> models = step("model structural checks", [&] {
+    return std::vector<EvidenceGroup>{
+        {"model.plant", "Plant model (" + r.plant_variant + ")", true, model_checks(plant, s, "plant")},
+        {"model.nominal", "Nominal model (" + r.nominal_variant + ")", true, model_checks(nominal, s, "nominal")},
+        {"model.reference.printed", "Reference: eq. (2) as printed", false,
+         model_checks(model::Model<double>(model::Variant::Printed, s.plant.params), s, "reference")},
         {"model.reference.lagrangian", "Reference: the consistent (lagrangian) model", false,
-         model_checks(model::Model<double>(model::Variant::Lagrangian, s.plant.params), s, "reference")});
+         model_checks(model::Model<double>(model::Variant::Lagrangian, s.plant.params), s, "reference")}};
   });
 
-  step("proof obligations", [&] {
-    if (s.controller.kind == control::ControllerKind::Ctc) {
-      // The stability argument of eqs. (5)-(10) is about a sliding surface: nothing to prove for CTC.
-      Evidence e = make_evidence("obligations.not_applicable", "eqs. (5)-(10)",
-                                 "the obligations O5-O10 apply to a sliding mode controller");
-      e.notes.push_back("the controller under test is computed-torque PD: it has no sliding surface");
-      r.groups.push_back({"obligations", "Proof obligations O5-O10", false, {e}});
-      return;
-    }
-    proofs::Progress progress;
-    if (o.progress && o.detailed_progress)
-      progress = [&](const std::string& m) { *o.progress << "afsmc:   " << m << std::endl; };
-    r.groups.push_back({"obligations", "Proof obligations O5-O10", true,
-                        proofs::prove_all(plant, s.controller, s.region, s.proof, progress)});
-  });
+  const properties::SuiteEvidence suite =
+      step("property suite", [&] { return properties::run_property_suite(s, s.properties.cases, s.properties.seed); });
 
-  step("property suite", [&] {
-    r.groups.push_back({"properties", "Property suite", true,
-                        properties::run_property_suite(s, s.properties.cases, s.properties.seed)});
-  });
-
-  step("closed-loop scenarios", [&] {
+  EvidenceGroup scenarios = step("closed-loop scenarios", [&] {
     EvidenceGroup g{"scenarios", "Closed-loop scenarios of the controller under test", true, {}};
     for (const auto& sc : s.scenarios) {
       for (auto kind : {control::ControllerKind::Afsmc, control::ControllerKind::Smc, control::ControllerKind::Ctc}) {
@@ -328,21 +343,26 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
         if (under_test) g.items.push_back(scenario_evidence(r.runs.back(), equation_of(sc)));
       }
     }
-    r.groups.push_back(std::move(g));
+    return g;
   });
 
-  step("Monte Carlo", [&] {
-    r.monte_carlo = monte_carlo(s, plant);
-    r.groups.push_back({"monte_carlo", "Monte Carlo robustness", true, {monte_carlo_evidence_impl(r.monte_carlo)}});
+  step("Monte Carlo", [&] { r.monte_carlo = monte_carlo(s, plant); });
+  EvidenceGroup errata = step("errata experiments", [&] {
+    return EvidenceGroup{"errata", "Experiments behind the errata", false, errata_experiments_impl(s)};
   });
 
-  step("errata experiments", [&] {
-    r.groups.push_back({"errata", "Experiments behind the errata", false, errata_experiments_impl(s)});
-  });
-
+  for (auto& g : models) r.groups.push_back(std::move(g));
+  r.groups.push_back(obligations.get());
+  for (const auto& t : proof_timing.steps) out.timings.steps.push_back(t);
+  r.groups.push_back({"properties", "Property suite", true, suite.gating});
+  r.groups.push_back({"properties.claims", "Property suite: the paper's comparison claims (Section 5)", false, suite.claims});
+  r.groups.push_back(std::move(scenarios));
+  r.groups.push_back({"monte_carlo", "Monte Carlo robustness", true, {monte_carlo_evidence_impl(r.monte_carlo)}});
+  r.groups.push_back(std::move(errata));
   step("paper claims", [&] {
     r.groups.push_back({"claims", "The paper's claims", false, judge_claims(r, claim_settings(s))});
   });
+  out.timings.wall = std::chrono::duration<double>(Clock::now() - start).count();
   return out;
 }
 

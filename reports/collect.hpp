@@ -31,6 +31,12 @@ struct CollectOptions {
   bool record_git_commit = true;               // false: "not recorded" (committed copies of the report)
   std::ostream* progress = nullptr;            // one line per step as it starts (the CLI passes stderr)
   bool detailed_progress = false;              // also every search of the obligations (the CLI: stderr is a tty)
+  // Evidence of the obligations computed earlier (e.g. read from a results.json), used INSTEAD of running
+  // them. Nothing in the report marks it: only the staleness test of the committed report uses it, to
+  // compare everything else within the default test budget (the full comparison is its [long] twin).
+  const EvidenceGroup* obligations_override = nullptr;
+  bool parallel = true;                        // the obligations in a second thread beside the other steps
+                                               // (same results either way; tests/test_report_determinism.cpp)
 };
 
 struct Collected {

@@ -26,6 +26,7 @@ std::string section_anchor(const std::string& group_key, const std::string& case
     if (a == std::string::npos || b == a) return "closed-loop-scenarios";
     return md_anchor("Scenario " + case_name.substr(a + 1, b - a - 1));
   }
+  if (group_key == "properties.claims") return "comparison-properties-not-gated";
   if (group_key == "monte_carlo") return "monte-carlo-robustness";
   if (group_key == "claims") return "the-papers-claims";
   if (group_key == "errata") return "errata";
@@ -61,10 +62,11 @@ std::vector<ReportFile> render_report(const Results& r, const RenderOptions& o) 
 
 std::string render_timings_md(const Timings& t, const Results& r) {
   std::string s = heading(1, "Timings: study " + md_escape(r.study_name));
-  s += "Wall-clock seconds per step of `afsmc report` (not deterministic; [the report](stability.md) is).\n\n";
+  s += "Wall-clock seconds per step of `afsmc report` (not deterministic; [the report](stability.md) is). The proof "
+       "obligations run in a second thread beside the other steps, so the steps add up to more than the total.\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& [name, sec] : t.steps) rows.push_back({md_escape(name), fmt_num(sec, 3)});
-  rows.push_back({"**total**", fmt_num(t.total(), 3)});
+  rows.push_back({"**total (wall clock)**", fmt_num(t.total(), 3)});
   return s + table({"step", "seconds"}, rows);
 }
 

@@ -317,6 +317,16 @@ std::string properties_section(const Results& r) {
       s += "Replay " + md_code(e.id) + ": " + md_code(replay_command(r, e)) + "\n\n";
     }
   }
+  if (const EvidenceGroup* c = r.group("properties.claims"); c && !c->items.empty()) {
+    s += heading(3, "Comparison properties (not gated)");
+    s += "The paper's performance claims of Section 5 as properties on equal terms: reported with their verdict, "
+         "not part of the gate (a controller may be stable without beating computed torque).\n\n";
+    s += evidence_block(c->items);
+    for (const auto& e : c->items) {
+      if (e.verdict == Verdict::Pass) continue;
+      s += "Replay " + md_code(e.id) + ": " + md_code(replay_command(r, e)) + "\n\n";
+    }
+  }
   return s;
 }
 

@@ -39,6 +39,7 @@ Verdict overall_gating(const Results& r) {
 }
 
 double Timings::total() const {
+  if (wall > 0.0) return wall;
   double t = 0.0;
   for (const auto& [name, s] : steps) t += s;
   return t;

@@ -93,8 +93,9 @@ Verdict overall_gating(const Results& r);
 
 // Wall-clock seconds per step of collect(), in the order they ran. Never part of Results.
 struct Timings {
-  std::vector<std::pair<std::string, double>> steps;
-  double total() const;
+  std::vector<std::pair<std::string, double>> steps;  // each step's own wall time (steps may overlap)
+  double wall = 0.0;                                  // the whole collect(), start to end
+  double total() const;                               // = wall when set, else the sum of the steps
 };
 
 }  // namespace afsmc::reports

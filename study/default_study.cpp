@@ -33,6 +33,21 @@ sim::Scenario uncertain_scenario() {
   return s;
 }
 
+// The region the default K provably covers (proofs/README.md): the Section 4 target ± 0.5 in q, errors
+// |e| ≤ 0.02, |ė| ≤ 0.2, slow motion, no disturbance (the paper's nominal argument). Measured: e_max 0.05
+// makes O10.adequacy FAIL, so does ė_max 0.5 with q̇_max 1 (configs/workspace.toml: the whole workspace).
+proofs::Region section4_neighbourhood() {
+  proofs::Region r;
+  const Vec3<double> target(1.0471975511965976, 1.5707963267948966, 3.141592653589793);
+  r.q_lo = target - Vec3<double>::Constant(0.5);
+  r.q_hi = target + Vec3<double>::Constant(0.5);
+  r.qd_max = Vec3<double>::Constant(0.5);
+  r.e_max = Vec3<double>::Constant(0.02);
+  r.ed_max = Vec3<double>::Constant(0.2);
+  r.qdd_des_max = Vec3<double>::Constant(0.5);
+  return r;
+}
+
 }  // namespace
 
 Study default_study() {
@@ -41,6 +56,13 @@ Study default_study() {
   s.description = "Default study: Table 1 plant on the consistent (lagrangian) model, AFSMC with the derived law, "
                   "sat switching and the Figure 2 rule table; the two scenarios of Section 4.";
   s.scenarios = {constant_scenario(), uncertain_scenario()};
+  // Smooth memberships: the paper gives no shapes, and the kinks of triangular sets leave the Ipopt searches
+  // of O9/O10 INCONCLUSIVE (configs/workspace.toml keeps them).
+  s.controller.fuzzy.membership = control::Membership::Gaussian;
+  s.controller.switching.K = {30.0, 300.0, 200.0};  // configs/default.toml says why
+  s.region = section4_neighbourhood();
+  s.proof.starts = 2;
+  s.proof.tolerance = 1e-6;
   return s;
 }
 

@@ -24,12 +24,12 @@ ProofSystem smooth_system() {
 }
 
 // The checker's verdict at `points` starts of the objective, in different cells.
-void check_derivatives(const ProofSystem& sys, const Objective& o, int points = 3) {
+void check_derivatives(const ProofSystem& sys, const Objective& o, int points = 3, double perturbation = 1e-6) {
   SolverOptions opt;
   opt.derivative_test = true;
   opt.max_iterations = 0;
   opt.derivative_test_tolerance = 1e-4;
-  opt.derivative_test_perturbation = 1e-6;  // objectives reach 1e4: a 1e-8 step drowns in rounding
+  opt.derivative_test_perturbation = perturbation;  // 1e-6: objectives reach 1e4, a 1e-8 step drowns in rounding
   const std::vector<Cell> cells = o.per_cell ? search_cells(sys) : std::vector<Cell>{Cell{}};
   for (int k = 0; k < points; ++k) {
     const Cell& cell = cells[(static_cast<std::size_t>(k) * 13) % cells.size()];
@@ -56,13 +56,15 @@ TEST_CASE("derivative checker: norm and eigenvalue objectives of O5 and O9") {
   check_derivatives(sys, spectral_norm_objective(sys, "b", true, LambdaRateFromGain{&zero}));
 }
 
-// KNOWN FAILING (issue 5, closing note): one gradient entry differs from the finite difference by 1.3e-4
-// (relative) in the O9 objective, likely a kink of the triangular sets. [!mayfail] keeps it reported.
-TEST_CASE("derivative checker: closed-loop objectives of O9 and O10", "[ipopt][!mayfail]") {
+TEST_CASE("derivative checker: closed-loop objectives of O9 and O10", "[ipopt]") {
   const ProofSystem sys = smooth_system();
   const Constants k{300.0, 50.0, 120.0};
   check_derivatives(sys, vdot_objective(sys));
-  check_derivatives(sys, vdot_minus_rhs9_objective(sys, k));
+  // The O9 objective divides by ||s||^2 + ||s|| ||e||_eps with eps = 1e-2 e_max = 5e-3: its curvature in e
+  // is ~1/eps, so the checker's forward difference errs by ~h/eps relative. Measured: 1.33e-4 at h = 1e-6
+  // in grad_f[7], against the tolerance 1e-4; at h = 1e-7 no entry exceeds it (a gradient error would not
+  // shrink with h).
+  check_derivatives(sys, vdot_minus_rhs9_objective(sys, k), 3, 1e-7);
   check_derivatives(sys, eq10_gap_objective(sys, k));
   check_derivatives(sys, soundness_objective(sys, k));
   check_derivatives(sys, growth_objective(sys, k, 2.0));

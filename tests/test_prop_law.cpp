@@ -50,11 +50,11 @@ TEST_CASE("the printed model breaks identity (8) and its decomposition", "[prop]
   CHECK(test::run_fixed(test::find(ps, "P.law.decomposition")).verdict == Verdict::Fail);
 }
 
-TEST_CASE("K adequacy: fails over the default region, holds for a large K on a small region, fails for a small K",
+TEST_CASE("K adequacy: fails over the workspace, holds for a large K on a small region, fails for a small K",
           "[prop][law]") {
-  // The default K = [30, 60, 40] does not make V-dot negative everywhere outside the layer of the default
+  // K = [30, 60, 40] does not make V-dot negative everywhere outside the layer of the workspace
   // region (the 1/2 s^T Mdot s and s^T M lambda_dot e terms win; pinned in test_prop_regressions.cpp).
-  CHECK(test::run_fixed(test::find(law_properties(test::default_suite()), "P.law.K_adequate")).verdict == Verdict::Fail);
+  CHECK(test::run_fixed(test::find(law_properties(test::workspace_suite()), "P.law.K_adequate")).verdict == Verdict::Fail);
   test::prop_holds(test::find(law_properties(small_region_smc(200.0)), "P.law.K_adequate"));
   CHECK(test::run_fixed(test::find(law_properties(small_region_smc(0.5)), "P.law.K_adequate")).verdict == Verdict::Fail);
 }
@@ -63,8 +63,8 @@ TEST_CASE("a disturbance beyond its bound breaks the disturbance property", "[pr
   const SuiteConfig c = test::default_suite();
   REQUIRE((c.fext_max.array() > 0.0).all());  // the scenarios' bound [5, 10, 5]
   test::prop_holds(test::find(law_properties(c, 1.0), "P.law.disturbance"));
-  // Up to 10 d_i: beyond the switching gains K_i (K/d = [6, 6, 8]), which the condition credits with d only.
-  const PropertyRun beyond = test::run_fixed(test::find(law_properties(c, 10.0), "P.law.disturbance"), 200);
+  // Up to 40 d_i: beyond the switching gains K_i (K/d = [6, 30, 40]), which the condition credits with d only.
+  const PropertyRun beyond = test::run_fixed(test::find(law_properties(c, 40.0), "P.law.disturbance"), 200);
   CHECK(beyond.verdict == Verdict::Fail);
 }
 

@@ -23,16 +23,24 @@ TEST_CASE("the default AFSMC: bounded, reaches within |s(0)|/eta, keeps the ulti
   }
 }
 
-TEST_CASE("the default AFSMC: V increases outside the layer under a bounded disturbance, CTC tracks better",
+TEST_CASE("over the workspace with K = [30, 60, 40]: V increases outside the layer under a bounded disturbance",
           "[prop][loop]") {
-  // Findings on the default configuration (counterexamples pinned in test_prop_regressions.cpp).
-  const std::vector<Property> ps = loop_properties(test::default_suite());
+  // The first session's default (counterexamples pinned in test_prop_regressions.cpp).
+  const std::vector<Property> ps = loop_properties(test::workspace_suite());
   CHECK(test::run_fixed(test::find(ps, "P.loop.lyapunov_decrease")).verdict == Verdict::Fail);
-  CHECK(test::run_fixed(test::find(ps, "P.loop.afsmc_vs_ctc")).verdict == Verdict::Fail);
+}
+
+TEST_CASE("the default AFSMC: V decreases outside the layer, CTC tracks better (a claim, not gated)", "[prop][loop]") {
+  const std::vector<Property> ps = loop_properties(test::default_suite());
+  CHECK(test::run_fixed(test::find(ps, "P.loop.lyapunov_decrease"), 30).verdict == Verdict::Pass);
+  const Property& versus = test::find(ps, "P.loop.afsmc_vs_ctc");
+  CHECK_FALSE(versus.gating);
+  CHECK(test::run_fixed(versus).verdict == Verdict::Fail);
+  CHECK(test::find(ps, "P.loop.lyapunov_decrease").gating);
 }
 
 TEST_CASE("the printed configuration fails the closed-loop properties: its plant M is indefinite", "[prop][loop]") {
-  const std::vector<Property> ps = loop_properties(fast(test::printed_suite()));
+  const std::vector<Property> ps = loop_properties(fast(test::printed_workspace_suite()));
   for (const char* id : {"P.loop.bounded", "P.loop.reaching_time", "P.loop.ultimate_error"}) {
     const PropertyRun run = test::run_fixed(test::find(ps, id), 20);
     INFO(id << ": " << run.worst.detail);
@@ -57,7 +65,7 @@ TEST_CASE("K too small: V no longer decreases outside the layer", "[prop][loop]"
 }
 
 TEST_CASE("a disturbance beyond the bound the analysis assumes breaks the reaching-time bound", "[prop][loop]") {
-  SuiteConfig c = fast(test::default_suite());
+  SuiteConfig c = fast(test::workspace_suite());
   c.controller.kind = control::ControllerKind::Smc;
   // eta assumes |f_i| <= d_i = [5, 10, 5]; the generated disturbances reach 5 d_i.
   CHECK(test::run_fixed(test::find(loop_properties(c, 5.0), "P.loop.reaching_time"), 50).verdict == Verdict::Fail);

@@ -19,7 +19,7 @@ TEST_CASE("the lagrangian model keeps them with plant parameters within x(1 +- 0
 }
 
 TEST_CASE("the printed model of eq. (2) fails every structural identity it can be evaluated on", "[prop][model]") {
-  const std::vector<Property> ps = model_properties(test::printed_suite());
+  const std::vector<Property> ps = model_properties(test::printed_workspace_suite());
   for (const char* id : {"P.model.symmetry", "P.model.positive_definite", "P.model.skew_symmetry", "P.model.christoffel",
                          "P.model.energy_balance"}) {
     const PropertyRun run = test::run_fixed(test::find(ps, id));
@@ -35,7 +35,7 @@ TEST_CASE("the printed model of eq. (2) fails every structural identity it can b
 }
 
 TEST_CASE("under Catch2 a case that cannot be evaluated fails the property (fail closed)", "[prop][model]") {
-  const std::vector<Property> ps = model_properties(test::printed_suite());
+  const std::vector<Property> ps = model_properties(test::printed_workspace_suite());
   const Property& p = test::find(ps, "P.model.round_trip");
   rc::detail::TestParams params;
   params.seed = 42;

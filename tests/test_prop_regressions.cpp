@@ -40,18 +40,18 @@ LoopCase sinusoid_case(Vec3<double> e, Vec3<double> ed, Vec3<double> target, Vec
 
 }  // namespace
 
-TEST_CASE("regression P.law.K_adequate (default, seed 42): V-dot > 0 outside the layer with K = [30, 60, 40]",
+TEST_CASE("regression P.law.K_adequate (workspace, K = [30, 60, 40], seed 42): V-dot > 0 outside the layer",
           "[prop][regression]") {
   const LawCase x = law_point({0, 0, 0.61751747131347656}, {0, 0, 1.3895950317382812}, {-0.29923439025878906, 0, 0},
                               {-0.010774612426757812, 0, -0.48170661926269531},
                               {1.097747802734375, -0.6529693603515625, -0.912261962890625});
-  const Observation o = eval_law_k_adequate(test::default_suite(), x);
+  const Observation o = eval_law_k_adequate(test::workspace_suite(), x);
   CHECK(o.outcome == Outcome::Violated);
   CHECK(o.value > 0.0);
   CHECK(o.value == Approx(2.89182e-05).epsilon(1e-3));
 }
 
-TEST_CASE("regression P.loop.lyapunov_decrease (default, seed 42): V rises outside the layer under a sinusoidal disturbance",
+TEST_CASE("regression P.loop.lyapunov_decrease (workspace, K = [30, 60, 40], seed 42): V rises outside the layer under a sinusoidal disturbance",
           "[prop][regression]") {
   LoopCase x = sinusoid_case({0.18737983703613281, 0.17270946502685547, 0.12376594543457031},
                              {0.69060325622558594, -0.092943191528320312, -0.0080108642578125},
@@ -61,11 +61,11 @@ TEST_CASE("regression P.loop.lyapunov_decrease (default, seed 42): V rises outsi
   x.disturbance.kind = control::DisturbanceKind::Sinusoidal;
   x.disturbance.amplitude = {1.7647933959960938, 2.8789043426513672, 3.3497524261474609};
   x.disturbance.frequency = {1.4140224456787109, 1.5869331359863281, 0.063524246215820312};
-  const Observation o = eval_loop_lyapunov(test::default_suite(), x);
+  const Observation o = eval_loop_lyapunov(test::workspace_suite(), x);
   CHECK(o.outcome == Outcome::Violated);
   CHECK(o.value > 1e-6);
   // Not the integrator: at rtol 1e-12 the same increase (RK4 at 1e-4 agrees: 1.286e-6 at t = 0.756 s).
-  study::Study tight = study::default_study();
+  study::Study tight = test::on_workspace(study::default_study());
   tight.integrator.rtol = 1e-12;
   tight.integrator.atol = 1e-14;
   const Observation t = eval_loop_lyapunov(suite_config(tight), x);
@@ -84,22 +84,22 @@ TEST_CASE("regression P.loop.lyapunov_decrease: a 1.2e-8 rise that is CVODE's er
   x.disturbance.kind = control::DisturbanceKind::Step;
   x.disturbance.amplitude = {1.7647933959960938, 2.8789043426513672, 3.3497524261474609};
   x.disturbance.step_time = 0.150109;
-  const Observation o = eval_loop_lyapunov(test::default_suite(), x);
+  const Observation o = eval_loop_lyapunov(test::workspace_suite(), x);
   CHECK(o.outcome == Outcome::Holds);
   CHECK(o.value > 1e-12);  // the old tolerance would have failed it
   CHECK(o.value < 1e-7);
 }
 
-TEST_CASE("regression P.loop.afsmc_vs_ctc (default, seed 42): computed torque tracks a small step better",
+TEST_CASE("regression P.loop.afsmc_vs_ctc (workspace, K = [30, 60, 40], seed 42): computed torque tracks a small step better",
           "[prop][regression]") {
   LoopCase x;
   x.e0.e = {0, 0, 0.037045478820800781};
   x.e0.ed = {-0.08058929443359375, -0.020351409912109375, 0.03191375732421875};
   x.trajectory.target = {0.20204786912918091, 0.099660873413085938, 0.20200061798095703};
-  const Observation o = eval_loop_versus(test::default_suite(), x, control::ControllerKind::Ctc);
+  const Observation o = eval_loop_versus(test::workspace_suite(), x, control::ControllerKind::Ctc);
   CHECK(o.outcome == Outcome::Violated);
   // And the AFSMC is not worse than the conventional SMC there.
-  CHECK(eval_loop_versus(test::default_suite(), x, control::ControllerKind::Smc).outcome == Outcome::Holds);
+  CHECK(eval_loop_versus(test::workspace_suite(), x, control::ControllerKind::Smc).outcome == Outcome::Holds);
 }
 
 TEST_CASE("regression P.loop.afsmc_vs_smc (found by a random seed at 0.5 s): the AFSMC's IAE exceeds the SMC's by > 1 %",
@@ -109,7 +109,7 @@ TEST_CASE("regression P.loop.afsmc_vs_smc (found by a random seed at 0.5 s): the
   x.e0.e = {-0.13743782043457031, -0.018832206726074219, 0.054827690124511719};
   x.e0.ed = {0.38135147094726562, -0.18489646911621094, -0.47264671325683594};
   x.trajectory.target = {-0.94857456848144528, 0.37869071960449219, 0.084551334381103516};
-  SuiteConfig c = test::default_suite();
+  SuiteConfig c = test::workspace_suite();
   c.horizon = 0.5;
   CHECK(eval_loop_versus(c, x, control::ControllerKind::Smc).outcome == Outcome::Violated);
   c.horizon = 1.0;  // and over the suite's horizon: IAE 0.032022 against 0.031701
@@ -147,7 +147,7 @@ TEST_CASE("regression P.model.symmetry and positive_definite (printed, seed 42)"
 }
 
 TEST_CASE("regression P.law.identity8 and decrease_where_eq10 (printed, seed 42)", "[prop][regression]") {
-  const SuiteConfig c = test::printed_suite();
+  const SuiteConfig c = test::printed_workspace_suite();  // found over the workspace with K = [30, 60, 40]
   const LawCase id = law_point({0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 1.9073486328125e-06}, {0, 0, 0});
   CHECK(eval_law_identity8(c, id).outcome == Outcome::Violated);
   const LawCase dec = law_point({0.036443997154235838, 0, 0.015317440032958984}, {0, 0, 0},

@@ -12,7 +12,7 @@ namespace {
 
 Property with_eval(std::function<Observation(const ModelCase&)> eval, int shrink_budget = 2000) {
   Property p = meta("P.test.custom", "eq. (t)", "a test claim", "value", true, 10, shrink_budget);
-  return make_property(p, model_case(test::default_suite()), std::move(eval));
+  return make_property(p, model_case(test::workspace_suite()), std::move(eval));
 }
 
 }  // namespace

@@ -16,6 +16,22 @@ namespace afsmc::properties::test {
 inline SuiteConfig default_suite() { return suite_config(study::default_study()); }
 inline SuiteConfig printed_suite() { return suite_config(study::load_study(AFSMC_SOURCE_DIR "/configs/paper-printed.toml")); }
 
+// A study over the whole workspace of configs/workspace.toml (triangular sets), with the first session's
+// K = [30, 60, 40]: the default of the first session, where the pinned counterexamples of
+// test_prop_regressions.cpp were found. The default region now is the neighbourhood its K provably covers.
+inline study::Study on_workspace(study::Study s) {
+  const study::Study w = study::load_study(AFSMC_SOURCE_DIR "/configs/workspace.toml");
+  s.region = w.region;
+  s.controller.fuzzy.membership = w.controller.fuzzy.membership;
+  s.controller.switching.K = {30.0, 60.0, 40.0};
+  return s;
+}
+inline SuiteConfig workspace_suite() { return suite_config(on_workspace(study::default_study())); }
+// The print verbatim over the workspace: its M is indefinite there (near the Section 4 target it is not).
+inline SuiteConfig printed_workspace_suite() {
+  return suite_config(on_workspace(study::load_study(AFSMC_SOURCE_DIR "/configs/paper-printed.toml")));
+}
+
 inline const Property& find(const std::vector<Property>& ps, const std::string& id) {
   for (const auto& p : ps)
     if (p.id == id) return p;

@@ -40,14 +40,15 @@ std::string read(const std::filesystem::path& p) {
 
 }  // namespace
 
-// KNOWN FAILING (issue 7, closing note): byte-identity holds; the last check (a changed study renders
-// differently) does not yet. [!mayfail] keeps it reported; remove the tag when fixed.
-TEST_CASE("two runs of the same study give byte-identical report files", "[report][determinism][!mayfail]") {
+TEST_CASE("two runs of the same study give byte-identical report files", "[report][determinism]") {
   const study::Study s = small_study();
   CollectOptions o;
   o.record_git_commit = false;
   const Collected a = collect(s, o);
-  const Collected b = collect(s, o);
+  // The second run without the proof thread: the scheduling does not change a byte either.
+  CollectOptions sequential = o;
+  sequential.parallel = false;
+  const Collected b = collect(s, sequential);
   const auto fa = render_report(a.results, RenderOptions{});
   const auto fb = render_report(b.results, RenderOptions{});
   REQUIRE(fa.size() == fb.size());

@@ -158,8 +158,7 @@ TEST_CASE("claims: settling, overshoot and comparison judged on the numbers, fai
   CHECK(find(judge_claims(r, c), "claim.settling").verdict == Verdict::Inconclusive);
 }
 
-// KNOWN FAILING (issue 7, closing note): the robustness-claim judgement is unfinished. [!mayfail] keeps it running and reported.
-TEST_CASE("the Monte Carlo robustness claim fails on a failed run and on a large final error", "[report][!mayfail]") {
+TEST_CASE("the Monte Carlo robustness claim fails on a failed run and on a large final error", "[report]") {
   auto find = [](const std::vector<Evidence>& ev) {
     for (const auto& e : ev)
       if (e.id == "claim.robust_monte_carlo") return e;

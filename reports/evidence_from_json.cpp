@@ -1,0 +1,72 @@
+#include "reports/evidence_from_json.hpp"
+
+#include <limits>
+
+#include "common/errors.hpp"
+
+namespace afsmc::reports {
+namespace {
+
+double number(const nlohmann::json& v, const std::string& field) {
+  if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
+  if (!v.is_number()) throw InputError(field, "expected a number or null");
+  return v.get<double>();
+}
+
+const nlohmann::json& at(const nlohmann::json& j, const char* key, const std::string& field) {
+  if (!j.is_object() || !j.contains(key)) throw InputError(field + "." + key, "missing");
+  return j.at(key);
+}
+
+std::string text(const nlohmann::json& j, const char* key, const std::string& field) {
+  const auto& v = at(j, key, field);
+  if (!v.is_string()) throw InputError(field + "." + key, "expected a string");
+  return v.get<std::string>();
+}
+
+Verdict verdict_of(const std::string& s, const std::string& field) {
+  if (s == "PASS") return Verdict::Pass;
+  if (s == "FAIL") return Verdict::Fail;
+  if (s == "INCONCLUSIVE") return Verdict::Inconclusive;
+  throw InputError(field, "unknown verdict '" + s + "'");
+}
+
+}  // namespace
+
+Evidence evidence_from_json(const nlohmann::json& j, const std::string& field) {
+  Evidence e;
+  e.id = text(j, "id", field);
+  e.equation = text(j, "equation", field);
+  e.claim = text(j, "claim", field);
+  e.verdict = verdict_of(text(j, "verdict", field), field + ".verdict");
+  e.region = text(j, "region", field);
+  e.samples = at(j, "samples", field).get<std::size_t>();
+  e.solver_runs = at(j, "solver_runs", field).get<std::size_t>();
+  e.worst_label = text(j, "worst_label", field);
+  e.worst = number(at(j, "worst", field), field + ".worst");
+  e.tolerance = number(at(j, "tolerance", field), field + ".tolerance");
+  for (const auto& [k, v] : at(j, "counterexample", field).items()) {
+    std::vector<double> xs;
+    for (const auto& x : v) xs.push_back(number(x, field + ".counterexample." + k));
+    e.counterexample[k] = xs;
+  }
+  const auto& seed = at(j, "seed", field);
+  if (!seed.is_null()) e.seed = seed.get<std::uint64_t>();
+  for (const auto& s : at(j, "solver_status", field)) e.solver_status.push_back(s.get<std::string>());
+  for (const auto& [k, v] : at(j, "figures", field).items()) e.figures[k] = number(v, field + ".figures." + k);
+  for (const auto& n : at(j, "notes", field)) e.notes.push_back(n.get<std::string>());
+  return e;
+}
+
+std::optional<EvidenceGroup> group_from_results_json(const nlohmann::json& results, const std::string& key) {
+  for (const auto& g : at(results, "groups", "results")) {
+    if (text(g, "key", "results.groups[]") != key) continue;
+    EvidenceGroup out{key, text(g, "title", "results.groups." + key), at(g, "gating", "results.groups." + key).get<bool>(), {}};
+    for (const auto& e : at(g, "evidence", "results.groups." + key))
+      out.items.push_back(evidence_from_json(e, "results.groups." + key + ".evidence"));
+    return out;
+  }
+  return std::nullopt;
+}
+
+}  // namespace afsmc::reports

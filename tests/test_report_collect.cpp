@@ -1,0 +1,73 @@
+// What collect() adds on top of the components: scenario and Monte Carlo evidence from run statuses, the
+// --quick study, and the experiments deciding the eq. (3) erratum (each shown to fail where it must).
+#include <catch2/catch.hpp>
+
+#include "reports/collect.hpp"
+#include "study/load.hpp"
+#include "test_report_fixtures.hpp"
+
+using namespace afsmc;
+using namespace afsmc::reports;
+
+TEST_CASE("scenario evidence: ok PASS, diverged or refused FAIL, integrator error INCONCLUSIVE", "[report]") {
+  auto run = test::run("constant", "afsmc", true, "3-4", 0.3, 0.0, 0.1);
+  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Pass);
+  run.ok = false;
+  run.status = "diverged";
+  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Fail);
+  run.status = "mass_matrix_indefinite";
+  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Fail);
+  run.status = "integrator_error";
+  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Inconclusive);
+  run = test::run("constant", "afsmc", true, "3-4", 0.3, 0.0, 0.1);
+  run.metrics.complete = false;  // ok status but partial metrics: not a pass
+  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Fail);
+}
+
+TEST_CASE("Monte Carlo evidence fails on one failed run and is inconclusive when none ran", "[report]") {
+  MonteCarloReport mc;
+  mc.ran = true;
+  mc.summary.runs = 4;
+  mc.summary.complete = 4;
+  CHECK(monte_carlo_evidence(mc).verdict == Verdict::Pass);
+  mc.summary.complete = 3;
+  mc.summary.failures = 1;
+  CHECK(monte_carlo_evidence(mc).verdict == Verdict::Fail);
+  MonteCarloReport none;
+  CHECK(monte_carlo_evidence(none).verdict == Verdict::Inconclusive);
+}
+
+TEST_CASE("quick mode caps the costly settings and lists what it changed", "[report]") {
+  std::vector<std::string> changes;
+  const study::Study q = quick_study(study::default_study(), &changes);
+  CHECK(q.proof.starts == 1);
+  CHECK(q.proof.samples == 512);
+  CHECK(q.properties.cases == 20);
+  CHECK(q.monte_carlo.runs == 16);
+  CHECK(changes.size() == 4);
+  study::Study small = study::default_study();
+  small.proof.starts = 1;
+  changes.clear();
+  quick_study(small, &changes);
+  CHECK(changes.size() == 3);  // nothing raised, unchanged values not listed
+}
+
+TEST_CASE("eq. (3): the printed law fails identity (8) and diverges, the derived law does neither", "[report]") {
+  study::Study s = study::default_study();
+  s.proof.samples = 128;
+  const auto ev = errata_experiments(s);
+  auto verdict = [&](const std::string& id) {
+    for (const auto& e : ev)
+      if (e.id == id) return e.verdict;
+    FAIL("no " << id);
+    return Verdict::Inconclusive;
+  };
+  CHECK(verdict("errata.eq3.printed_law.O8") == Verdict::Fail);
+  CHECK(verdict("errata.eq3.derived_law.O8") == Verdict::Pass);
+  CHECK(verdict("errata.eq3.printed_law.simulation") == Verdict::Fail);
+  CHECK(verdict("errata.eq3.derived_law.simulation") == Verdict::Pass);
+
+  s.scenarios.erase(s.scenarios.begin());  // no constant-target scenario left: not judged, not passed
+  for (const auto& e : errata_experiments(s))
+    if (e.id.find("simulation") != std::string::npos) CHECK(e.verdict == Verdict::Inconclusive);
+}
