@@ -20,7 +20,7 @@ struct ModelOptions {
   bool json = false;
   bool box = false;
   std::size_t samples = 4096;
-  std::uint64_t seed = 1;
+  std::int64_t seed = 1;  // signed: CLI11 would wrap "-3" into a huge unsigned seed
 };
 
 nlohmann::json to_json_vec(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
@@ -54,10 +54,11 @@ void print_checks(std::ostream& os, const std::vector<Evidence>& checks) {
 
 int run_model(const ModelOptions& o) {
   const auto variant = model::parse_variant(o.variant, "--variant");
+  if (o.seed < 0) throw InputError("--seed", "must be >= 0, got " + std::to_string(o.seed));
   const model::Model<double> m(variant, model::Parameters<double>{});
   if (o.box) {
     const model::StateBox box;
-    const auto checks = model::run_structural_checks(m, box, model::SampleSpec{o.samples, o.seed});
+    const auto checks = model::run_structural_checks(m, box, model::SampleSpec{o.samples, static_cast<std::uint64_t>(o.seed)});
     if (o.json) {
       std::cout << nlohmann::json{{"variant", o.variant}, {"region", box.describe()}, {"checks", checks}}.dump(2)
                 << "\n";

@@ -25,7 +25,7 @@ struct ProveOptions {
   std::string config;
   bool json = false;
   std::optional<int> starts;
-  std::optional<std::uint64_t> seed;
+  std::optional<std::int64_t> seed;  // signed: CLI11 would wrap "-3" into a huge unsigned seed
 };
 
 void print_text(const study::Study& s, const std::vector<Evidence>& ev, Verdict v) {
@@ -43,7 +43,10 @@ void print_text(const study::Study& s, const std::vector<Evidence>& ev, Verdict 
 int run_prove(const ProveOptions& o) {
   study::Study s = study::load_study_or_default(o.config);
   if (o.starts) s.proof.starts = *o.starts;
-  if (o.seed) s.proof.seed = *o.seed;
+  if (o.seed) {
+    if (*o.seed < 0) throw InputError("--seed", "must be >= 0, got " + std::to_string(*o.seed));
+    s.proof.seed = static_cast<std::uint64_t>(*o.seed);
+  }
   const bool tty = isatty(STDERR_FILENO) != 0;
   proofs::Progress progress;
   if (tty) progress = [](const std::string& what) { std::cerr << "\r\033[K" << what << std::flush; };

@@ -55,7 +55,12 @@ void validate(const FuzzyConfig& c, const std::string& path) {
       }
     }
   }
-  positive(c.gaussian_width, path + ".gaussian_width");
+  // Midway between two centres (½ apart) the rule weight is exp(-0.0625/σ²): below 0.02 it falls under 1e-68
+  // and at 0.009 it underflows to 0, leaving eq. (4) 0/0 (the regression of P.fuzzy.weight_sum).
+  if (!(c.gaussian_width >= 0.02)) {
+    throw InputError(path + ".gaussian_width", "must be >= 0.02 (narrower Gaussian sets make the rule weights of eq. (4) "
+                                               "underflow between centres), got " + std::to_string(c.gaussian_width));
+  }
 }
 
 void validate(const SwitchingConfig& c, const std::string& path) {

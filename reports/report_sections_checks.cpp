@@ -2,6 +2,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "control/trajectory.hpp"
 #include "reports/errata.hpp"
 #include "reports/evidence_text.hpp"
 #include "reports/gate.hpp"
@@ -240,7 +241,15 @@ std::string k_analysis_section(const Results& r) {
   s += "Gain condition (10) against the configured switching gains K = " + vec3(sw.K) + " (" + md_escape(r.switching) +
        " switching, phi = " + vec3(sw.phi) + ") over the region |e| <= " + vec3(R.e_max) + ", |e_dot| <= " +
        vec3(R.ed_max) + ", |q_dot| <= " + vec3(R.qd_max) + ", |f_ext| <= " + vec3(R.fext_max) +
-       ", parameter deviation " + fmt_num(R.parameter_deviation) + ".\n\n";
+       ", parameter deviation " + fmt_num(R.parameter_deviation) + ", q in [" + vec3(R.q_lo) + ", " + vec3(R.q_hi) + "].\n\n";
+  // A proof covers its region only: say which scenarios start outside it.
+  for (const auto& sc : r.study.scenarios) {
+    const Vec3<double> e0 = control::desired(sc.trajectory, 0.0).q - sc.q0;
+    if ((e0.cwiseAbs().array() > R.e_max.array()).any()) {
+      s += "Scenario " + md_code(sc.name) + " starts with |e(0)| = " + vec3(e0.cwiseAbs()) +
+           ", outside the region: its runs show behaviour there, they are not covered by the proof.\n\n";
+    }
+  }
   const Evidence* adequacy = r.find("O10.adequacy");
   const Evidence* scale = r.find("O10.gain_scale");
   const Evidence* soundness = r.find("O10.soundness");

@@ -40,6 +40,14 @@ std::string read(const fs::path& p) {
 
 }  // namespace
 
+TEST_CASE("a negative seed is bad input for every command that takes one (CLI11 would wrap it)", "[cli]") {
+  REQUIRE(fs::exists(afsmc_binary()));
+  CHECK(run("prove --seed -3") == 2);
+  CHECK(run("model --variant lagrangian --box --seed -1") == 2);
+  CHECK(run("check --seed -1 --cases 1") == 2);
+  CHECK(run("config --config " + temp_file("narrow.toml", "[controller.fuzzy]\ngaussian_width = 0.01\n").string()) == 2);
+}
+
 TEST_CASE("gate and report: bad input exits 2", "[gate][cli]") {
   REQUIRE(fs::exists(afsmc_binary()));
   CHECK(run("gate --baseline /nonexistent/baseline.json") == 2);

@@ -61,10 +61,10 @@ TEST_CASE("the continuity check fails on a lambda with a jump at a set centre", 
   CHECK(test::run_fixed(p, 200).verdict == Verdict::Fail);
 }
 
-TEST_CASE("a valid but very narrow Gaussian width makes the weights of eq. (4) vanish: weight_sum fails",
+TEST_CASE("a very narrow Gaussian width makes the weights of eq. (4) vanish: weight_sum fails",
           "[prop][fuzzy]") {
-  // gaussian_width > 0 passes control::validate, but at sigma = 0.001 exp(-(1/4)^2 / (2 sigma^2)) underflows
-  // to 0 between the centres: the denominator of eq. (4) is 0 and lambda is 0/0.
+  // At sigma = 0.001 exp(-(1/4)^2 / (2 sigma^2)) underflows to 0 between the centres: the denominator of
+  // eq. (4) is 0 and lambda is 0/0. control::validate now refuses widths below 0.02 (found by this property).
   SuiteConfig c = test::default_suite();
   c.controller.fuzzy.membership = control::Membership::Gaussian;
   c.controller.fuzzy.gaussian_width = 0.001;

@@ -2,6 +2,7 @@
 // evaluation at the exact shrunk case (as `afsmc check` printed it, 17 digits), so they stay found.
 #include "test_prop_support.hpp"
 
+#include "control/validate.hpp"
 #include "properties/fuzzy_properties.hpp"
 #include "properties/law_properties.hpp"
 #include "properties/loop_properties.hpp"
@@ -168,7 +169,7 @@ TEST_CASE("regression P.loop.bounded (printed, seed 42): the run stops at t = 0,
   CHECK(o.detail.find("mass_matrix_indefinite") != std::string::npos);
 }
 
-TEST_CASE("regression P.fuzzy.weight_sum: gaussian_width 0.001 passes validation but the weights vanish",
+TEST_CASE("regression P.fuzzy.weight_sum: at gaussian_width 0.001 the weights vanish, validation refuses it",
           "[prop][regression]") {
   control::FuzzyConfig f;
   f.membership = control::Membership::Gaussian;
@@ -178,4 +179,9 @@ TEST_CASE("regression P.fuzzy.weight_sum: gaussian_width 0.001 passes validation
   const Observation o = eval_fuzzy_weight_sum(f, x);
   CHECK(o.outcome == Outcome::Violated);
   CHECK(o.value == 0.0);
+  // Fixed by validation: such a width is now refused with the key named.
+  CHECK_THROWS_WITH(control::validate(f, "controller.fuzzy"), Catch::Contains("controller.fuzzy.gaussian_width"));
+  f.gaussian_width = 0.02;
+  CHECK_NOTHROW(control::validate(f, "controller.fuzzy"));
+  CHECK(eval_fuzzy_weight_sum(f, x).outcome == Outcome::Holds);
 }
