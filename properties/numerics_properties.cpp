@@ -16,6 +16,7 @@ rc::Gen<NumericsCase> numerics_case(const SuiteConfig& c) {
 
 Observation eval_numerics_cvode_vs_rk4(const SuiteConfig& c, const NumericsCase& x) {
   sim::ClosedLoop cv = loop_of(c, c.controller, x.loop, x.horizon);
+  cv.method = sim::Method::Cvode;  // whatever the study's method: this property checks CVODE
   sim::ClosedLoop rk = cv;
   rk.method = sim::Method::Rk4;
   rk.rk4_step = c.rk4_step;

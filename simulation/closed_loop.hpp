@@ -33,8 +33,6 @@ using ControllerFn = std::function<control::ControlOutput<double>(
 using ReferenceFn = std::function<control::Reference<double>(double t)>;
 using DisturbanceFn = std::function<Vec3<double>(double t, const Vec3<double>& q, const Vec3<double>& qd)>;
 
-enum class Method { Cvode, Rk4 };  // RK4: the fixed-step reference, for tests and benchmarks
-
 struct ClosedLoop {
   explicit ClosedLoop(model::Model<double> plant_model) : plant(std::move(plant_model)) {}
 

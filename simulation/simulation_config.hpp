@@ -10,8 +10,14 @@
 namespace afsmc::sim {
 
 enum class Mode { SampledData, Continuous };
+// CVODE (BDF, error control: the default) or classical RK4 at a fixed step Ts / rk4_substeps (no error
+// control; sampled-data at one step per sample it is 13x faster than CVODE and agrees to 4e-11 on the
+// constant scenario, because the held-torque dynamics are smooth over a sample: simulation/README.md).
+enum class Method { Cvode, Rk4 };
 
 struct IntegratorConfig {
+  Method method = Method::Cvode;
+  int rk4_substeps = 1;          // RK4 steps per sample interval (method = rk4)
   Mode mode = Mode::SampledData;
   double sample_time = 1e-3;     // Ts of the digital controller [s] (sampled-data; also the output grid)
   double rtol = 1e-8;

@@ -46,6 +46,9 @@ constexpr EnumNames<control::DisturbanceKind, 5> enum_names(control::Disturbance
 constexpr EnumNames<sim::Mode, 2> enum_names(sim::Mode) {
   return {{{sim::Mode::SampledData, "sampled-data"}, {sim::Mode::Continuous, "continuous"}}};
 }
+constexpr EnumNames<sim::Method, 2> enum_names(sim::Method) {
+  return {{{sim::Method::Cvode, "cvode"}, {sim::Method::Rk4, "rk4"}}};
+}
 
 // Output sets of the fuzzy rule table (Figure 2), indexed by control::Output5.
 inline constexpr std::array<const char*, 5> kOutputSetNames{"S", "MS", "M", "ML", "L"};

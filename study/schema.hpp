@@ -67,6 +67,8 @@ template <class V, Is<control::ControllerConfig> S> void visit(V& v, S& c) {
 
 template <class V, Is<sim::IntegratorConfig> S> void visit(V& v, S& c) {
   v.field("mode", c.mode);
+  v.field("method", c.method);
+  v.field("rk4_substeps", c.rk4_substeps);
   v.field("sample_time", c.sample_time);
   v.field("rtol", c.rtol);
   v.field("atol", c.atol);

@@ -55,6 +55,7 @@ bool is_simple_name(const std::string& s) {
 }
 
 void validate(const sim::IntegratorConfig& c, const std::string& path) {
+  at_least(c.rk4_substeps, 1, path + ".rk4_substeps");
   positive(c.sample_time, path + ".sample_time");
   positive(c.rtol, path + ".rtol");
   positive(c.atol, path + ".atol");

@@ -328,3 +328,28 @@ TEST_CASE("the series carries V = ½ sᵀ M_plant s and the reference at every s
   }
   CHECK(r.series.front().q_des.isApprox(Scenario{}.trajectory.target));
 }
+
+TEST_CASE("integrator.method = rk4: the study's scenario runs on RK4 at Ts / rk4_substeps and agrees with CVODE",
+          "[sim]") {
+  control::ControllerConfig k;
+  Scenario sc;
+  sc.duration = 1.0;
+  IntegratorConfig cv;
+  IntegratorConfig rk = cv;
+  rk.method = Method::Rk4;
+  rk.rk4_substeps = 4;
+  const ClosedLoop lr = make_closed_loop(lagrangian(), k, sc, rk);
+  CHECK(lr.method == Method::Rk4);
+  CHECK(lr.rk4_step == Approx(rk.sample_time / 4));
+  CHECK(make_closed_loop(lagrangian(), k, sc, cv).method == Method::Cvode);
+  const SimulationResult a = run_scenario(lagrangian(), k, sc, cv), b = run_scenario(lagrangian(), k, sc, rk);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  REQUIRE(a.series.size() == b.series.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.series.size(); ++i)
+    worst = std::max(worst, (a.series[i].q - b.series[i].q).cwiseAbs().maxCoeff());
+  INFO("max |q_cvode - q_rk4| = " << worst);
+  CHECK(worst < 1e-4);  // CVODE's own error at rtol 1e-8 is 1.65e-5 on 5 s (simulation/README.md)
+  CHECK(worst > 0.0);   // two integrators, not one run twice
+}

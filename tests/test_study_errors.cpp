@@ -37,6 +37,9 @@ const std::vector<Case> kCases = {
      "monte_carlo.scenario = \"a\"\n[[scenarios]]\nname = \"a\"\nduration = 2.0\nspeed = 1.0", "scenarios[0].speed", "unknown key"},
     {"unknown key in a scenario's trajectory", "monte_carlo.scenario = \"a\"\n[[scenarios]]\nname = \"a\"\n[scenarios.trajectory]\nseed = 3",
      "monte_carlo.scenario = \"a\"\n[[scenarios]]\nname = \"a\"\n[scenarios.trajectory]\nsead = 3", "scenarios[0].trajectory.sead", "unknown key"},
+    {"rk4 substeps below 1", "[integrator]\nmethod = \"rk4\"\nrk4_substeps = 2", "[integrator]\nmethod = \"rk4\"\nrk4_substeps = 0",
+     "integrator.rk4_substeps", ">= 1"},
+    {"unknown integration method", "[integrator]\nmethod = \"cvode\"", "[integrator]\nmethod = \"euler\"", "integrator.method", "cvode"},
     // wrong types
     {"string for a number", "[plant]\nm1 = 36", "[plant]\nm1 = \"heavy\"", "plant.m1", "expected a number, got a string"},
     {"float for an integer", "[monte_carlo]\nruns = 6", "[monte_carlo]\nruns = 6.5", "monte_carlo.runs",
