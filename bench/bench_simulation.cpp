@@ -31,8 +31,8 @@ ClosedLoop constant_loop(double rtol, double atol, Mode mode = Mode::SampledData
 const SimulationResult& reference(Mode mode) {
   static const auto make = [](Mode m) {
     ClosedLoop loop = constant_loop(1e-8, 1e-10, m);
-    loop.method = Method::Rk4;
-    loop.rk4_step = 2e-6;
+    loop.integrator.method = Method::Rk4;
+    loop.integrator.rk4_substeps = 500;  // h = 2 µs
     return simulate_closed_loop(loop);
   };
   static const SimulationResult sampled = make(Mode::SampledData);
@@ -77,8 +77,8 @@ BENCHMARK(BM_ConstantScenarioCvode)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kM
 // Fixed-step RK4 with `arg` steps per 1 ms sample (h = Ts / arg); the same sampled-data loop.
 void BM_ConstantScenarioRk4(benchmark::State& state) {
   ClosedLoop loop = constant_loop(1e-8, 1e-10);
-  loop.method = Method::Rk4;
-  loop.rk4_step = loop.integrator.sample_time / static_cast<double>(state.range(0));
+  loop.integrator.method = Method::Rk4;
+  loop.integrator.rk4_substeps = static_cast<int>(state.range(0));
   SimulationResult last;
   for (auto _ : state) {
     last = simulate_closed_loop(loop);
@@ -105,8 +105,8 @@ BENCHMARK(BM_ConstantScenarioCvodeContinuous)->Arg(6)->Arg(8)->Arg(10)->Unit(ben
 
 void BM_ConstantScenarioRk4Continuous(benchmark::State& state) {
   ClosedLoop loop = constant_loop(1e-8, 1e-10, Mode::Continuous);
-  loop.method = Method::Rk4;
-  loop.rk4_step = loop.integrator.sample_time / static_cast<double>(state.range(0));
+  loop.integrator.method = Method::Rk4;
+  loop.integrator.rk4_substeps = static_cast<int>(state.range(0));
   SimulationResult last;
   for (auto _ : state) {
     last = simulate_closed_loop(loop);

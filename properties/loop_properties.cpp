@@ -270,18 +270,19 @@ std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
                                          "excess of |e_i(t)| over the ultimate bound", true, 100),
                                 gen, [c](const LoopCase& x) { return eval_loop_ultimate(c, x); }));
   }
-  out.push_back(make_property(meta("P.loop.afsmc_vs_smc", "Section 5: better than conventional SMC",
-                                       "on equal terms, the AFSMC's total IAE is at most the constant-lambda SMC's (+1 %)",
-                                       "IAE(afsmc) - 1.01 IAE(smc)"),
-                              gen, [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Smc); }));
-  out.push_back(make_property(meta("P.loop.afsmc_vs_ctc", "Section 5: better than computed torque",
-                                       "on equal terms, the AFSMC's total IAE is at most the computed-torque PD's (+1 %)",
-                                       "IAE(afsmc) - 1.01 IAE(ctc)"),
-                              gen, [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Ctc); }));
-  for (auto& p : out) {
-    p.shrink_budget = kSimulationShrinkBudget;
-    if (p.id == "P.loop.afsmc_vs_smc" || p.id == "P.loop.afsmc_vs_ctc") p.gating = false;  // the paper's claims
-  }
+  // The paper's performance claims (Section 5): reported, not gated (Property::gating).
+  Property versus_smc = meta("P.loop.afsmc_vs_smc", "Section 5: better than conventional SMC",
+                             "on equal terms, the AFSMC's total IAE is at most the constant-lambda SMC's (+1 %)",
+                             "IAE(afsmc) - 1.01 IAE(smc)");
+  Property versus_ctc = meta("P.loop.afsmc_vs_ctc", "Section 5: better than computed torque",
+                             "on equal terms, the AFSMC's total IAE is at most the computed-torque PD's (+1 %)",
+                             "IAE(afsmc) - 1.01 IAE(ctc)");
+  versus_smc.gating = versus_ctc.gating = false;
+  out.push_back(make_property(versus_smc, gen,
+                              [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Smc); }));
+  out.push_back(make_property(versus_ctc, gen,
+                              [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Ctc); }));
+  for (auto& p : out) p.shrink_budget = kSimulationShrinkBudget;
   return out;
 }
 

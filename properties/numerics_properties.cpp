@@ -16,10 +16,10 @@ rc::Gen<NumericsCase> numerics_case(const SuiteConfig& c) {
 
 Observation eval_numerics_cvode_vs_rk4(const SuiteConfig& c, const NumericsCase& x) {
   sim::ClosedLoop cv = loop_of(c, c.controller, x.loop, x.horizon);
-  cv.method = sim::Method::Cvode;  // whatever the study's method: this property checks CVODE
+  cv.integrator.method = sim::Method::Cvode;  // whatever the study's method: this property checks CVODE
   sim::ClosedLoop rk = cv;
-  rk.method = sim::Method::Rk4;
-  rk.rk4_step = c.rk4_step;
+  rk.integrator.method = sim::Method::Rk4;
+  rk.integrator.rk4_substeps = c.rk4_substeps;
   const sim::SimulationResult a = sim::simulate_closed_loop(cv), b = sim::simulate_closed_loop(rk);
   if (a.status != b.status || a.series.size() != b.series.size()) {
     return violated(std::string("CVODE run ended ") + sim::to_string(a.status) + " after " + std::to_string(a.series.size()) +

@@ -1,5 +1,5 @@
 #pragma once
-// Numerics layer: CVODE (as configured) against the fixed-step RK4 reference (SuiteConfig::rk4_step) on
+// Numerics layer: CVODE (as configured) against the fixed-step RK4 reference (SuiteConfig::rk4_substeps) on
 // random short closed loops: the same plant, controller, reference, disturbance and sample grid.
 #include <vector>
 

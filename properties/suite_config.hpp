@@ -27,7 +27,7 @@ struct SuiteConfig {
   sim::IntegratorConfig integrator;
   double horizon = 1.0;           // closed-loop horizon [s]: short, so the suite stays fast
   double numerics_horizon = 0.5;  // longest random horizon of the CVODE-vs-RK4 comparison [s]
-  double rk4_step = 1e-4;         // fixed step of the RK4 reference [s]
+  int rk4_substeps = 10;          // RK4 reference steps per sample interval (h = 1e-4 s at Ts = 1 ms)
   // Agreement asked of CVODE against RK4: max |Δq|, |Δq̇| relative to max(1, |x|). suite_config() sets it to
   // 1e4·rtol, the agreement the simulation states for itself (tests/test_sim_closed_loop.cpp: < 1e-4 at rtol
   // 1e-8, < 1e-6 at rtol 1e-10, on 1 s). CVODE controls the local error only and the sampled-data loop

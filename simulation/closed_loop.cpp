@@ -58,7 +58,7 @@ void validate(const ClosedLoop& loop) {
   if (c.max_steps <= 0) throw InputError("integrator.max_steps", "must be positive");
   if (!loop.q0.allFinite()) throw InputError("scenario.q0", "must be finite");
   if (!loop.qd0.allFinite()) throw InputError("scenario.qd0", "must be finite");
-  if (loop.method == Method::Rk4) positive(loop.rk4_step, "rk4_step");
+  if (c.rk4_substeps < 1) throw InputError("integrator.rk4_substeps", "must be >= 1");
   if (c.mode == Mode::Continuous && loop.controller_discontinuous) {
     throw InputError("integrator.mode",
                      "continuous mode needs a smooth controller, but controller.switching is sign (a discontinuous "
@@ -339,8 +339,9 @@ double definiteness_margin(const Mat3<double>& M) {
 SimulationResult simulate_closed_loop(const ClosedLoop& loop) {
   validate(loop);
   PlantOde ode(loop);
-  if (loop.method == Method::Rk4) {
-    Rk4Integrator integ(make_system(ode, loop.integrator.mode == Mode::SampledData), loop.rk4_step);
+  if (loop.integrator.method == Method::Rk4) {
+    Rk4Integrator integ(make_system(ode, loop.integrator.mode == Mode::SampledData),
+                        loop.integrator.sample_time / loop.integrator.rk4_substeps);
     return Runner<Rk4Integrator>(loop, ode, integ).run();
   }
   CvodeIntegrator integ(make_system(ode, loop.integrator.mode == Mode::SampledData), loop.integrator);

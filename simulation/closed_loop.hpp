@@ -47,8 +47,6 @@ struct ClosedLoop {
   // Continuous mode refuses a discontinuous controller (sign switching): CVODE's error control
   // assumes a smooth right-hand side. Set by run_scenario() from the controller configuration.
   bool controller_discontinuous = false;
-  Method method = Method::Cvode;
-  double rk4_step = 1e-4;  // [s], Method::Rk4 only
 };
 
 // One row of the output, at each sample t_k (sampled-data) or output time (continuous).

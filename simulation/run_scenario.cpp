@@ -34,8 +34,6 @@ ClosedLoop make_closed_loop(const model::Model<double>& plant, const control::Co
   loop.qd0 = scenario.qd0;
   loop.duration = scenario.duration;
   loop.integrator = integrator;
-  loop.method = integrator.method;
-  if (integrator.method == Method::Rk4) loop.rk4_step = integrator.sample_time / integrator.rk4_substeps;
   loop.controller_discontinuous =
       controller.kind != control::ControllerKind::Ctc && controller.switching.kind == control::Switching::Sign;
   return loop;

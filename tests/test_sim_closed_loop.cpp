@@ -66,11 +66,11 @@ Scenario constant_scenario(double duration) {
 TEST_CASE("closed loop: CVODE agrees with RK4 at h = 1e-5, with an error proportional to rtol", "[sim][closed_loop]") {
   const control::ControllerConfig cc;  // default AFSMC, derived law, sat switching
   ClosedLoop loop = make_closed_loop(lagrangian(), cc, constant_scenario(1.0), IntegratorConfig{});
-  loop.method = Method::Rk4;
-  loop.rk4_step = 1e-5;  // converged: RK4 at 1e-4 and 2.5e-6 agree with it to 2e-13
+  loop.integrator.method = Method::Rk4;
+  loop.integrator.rk4_substeps = 100;  // h = 1e-5, converged: RK4 at 1e-4 and 2.5e-6 agree with it to 2e-13
   const SimulationResult rk = simulate_closed_loop(loop);
   REQUIRE(rk.ok());
-  loop.method = Method::Cvode;
+  loop.integrator.method = Method::Cvode;
   const SimulationResult cv_default = simulate_closed_loop(loop);  // rtol 1e-8, atol 1e-10
   loop.integrator.rtol = 1e-10;
   loop.integrator.atol = 1e-12;
@@ -338,10 +338,6 @@ TEST_CASE("integrator.method = rk4: the study's scenario runs on RK4 at Ts / rk4
   IntegratorConfig rk = cv;
   rk.method = Method::Rk4;
   rk.rk4_substeps = 4;
-  const ClosedLoop lr = make_closed_loop(lagrangian(), k, sc, rk);
-  CHECK(lr.method == Method::Rk4);
-  CHECK(lr.rk4_step == Approx(rk.sample_time / 4));
-  CHECK(make_closed_loop(lagrangian(), k, sc, cv).method == Method::Cvode);
   const SimulationResult a = run_scenario(lagrangian(), k, sc, cv), b = run_scenario(lagrangian(), k, sc, rk);
   REQUIRE(a.ok());
   REQUIRE(b.ok());
