@@ -13,6 +13,36 @@ const char* to_string(Verdict v) {
   return "INCONCLUSIVE";
 }
 
+const char* to_string(Strength s) {
+  switch (s) {
+    case Strength::Certified: return "certified";
+    case Strength::Searched: return "searched";
+    case Strength::Sampled: return "sampled";
+    case Strength::Simulated: return "simulated";
+    case Strength::Identity: return "identity";
+    case Strength::Fact: return "fact";
+  }
+  return "sampled";
+}
+
+Strength weakest(Strength a, Strength b) {
+  // Certified > Searched > Sampled; Identity, Simulated and Fact are of another kind: a mix is as weak as
+  // sampling unless both agree.
+  if (a == b) return a;
+  auto rank = [](Strength s) {
+    switch (s) {
+      case Strength::Certified: return 0;
+      case Strength::Fact: return 0;
+      case Strength::Searched: return 1;
+      case Strength::Identity: return 2;
+      case Strength::Sampled: return 3;
+      case Strength::Simulated: return 4;
+    }
+    return 4;
+  };
+  return rank(a) >= rank(b) ? a : b;
+}
+
 Verdict combine(Verdict a, Verdict b) {
   if (a == Verdict::Fail || b == Verdict::Fail) return Verdict::Fail;
   if (a == Verdict::Inconclusive || b == Verdict::Inconclusive) return Verdict::Inconclusive;

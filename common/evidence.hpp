@@ -10,7 +10,20 @@ namespace afsmc {
 
 enum class Verdict { Pass, Fail, Inconclusive };
 
+// How a verdict was obtained, strongest first. A report may write "proof", "proven" or "covers" only
+// for Certified evidence.
+//   Certified  a sound bound over the whole stated region (interval enclosures, every box closed)
+//   Searched   local optimisation (Ipopt multi-start) plus sampling found no violation
+//   Sampled    random or grid points only
+//   Simulated  one or more closed-loop runs (a statement about those trajectories only)
+//   Identity   an algebraic identity checked pointwise to a tolerance
+//   Fact       plain arithmetic on the configuration (e.g. a sum of Table 1 masses)
+enum class Strength { Certified, Searched, Sampled, Simulated, Identity, Fact };
+
 const char* to_string(Verdict v);
+const char* to_string(Strength s);
+// The weakest of several strengths (a conclusion is as strong as its weakest support).
+Strength weakest(Strength a, Strength b);
 // Worst of several verdicts: FAIL beats INCONCLUSIVE beats PASS.
 Verdict combine(Verdict a, Verdict b);
 
@@ -19,6 +32,7 @@ struct Evidence {
   std::string equation;     // the equation or figure it checks, e.g. "eq. (10)"
   std::string claim;        // one sentence: what must hold
   Verdict verdict = Verdict::Inconclusive;  // fail closed: a check that never set it did not run
+  Strength strength = Strength::Sampled;    // how the verdict was obtained (see Strength)
   std::string region;       // the region or input it covers
   std::size_t samples = 0;  // points evaluated
   std::size_t solver_runs = 0;

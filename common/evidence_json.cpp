@@ -19,6 +19,7 @@ void to_json(nlohmann::json& j, const Evidence& e) {
                      {"equation", e.equation},
                      {"claim", e.claim},
                      {"verdict", to_string(e.verdict)},
+                     {"strength", to_string(e.strength)},
                      {"region", e.region},
                      {"samples", e.samples},
                      {"solver_runs", e.solver_runs},

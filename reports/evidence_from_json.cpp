@@ -31,6 +31,13 @@ Verdict verdict_of(const std::string& s, const std::string& field) {
   throw InputError(field, "unknown verdict '" + s + "'");
 }
 
+Strength strength_of(const std::string& s, const std::string& field) {
+  for (Strength x : {Strength::Certified, Strength::Searched, Strength::Sampled, Strength::Simulated,
+                     Strength::Identity, Strength::Fact})
+    if (s == to_string(x)) return x;
+  throw InputError(field, "unknown strength '" + s + "'");
+}
+
 }  // namespace
 
 Evidence evidence_from_json(const nlohmann::json& j, const std::string& field) {
@@ -39,6 +46,7 @@ Evidence evidence_from_json(const nlohmann::json& j, const std::string& field) {
   e.equation = text(j, "equation", field);
   e.claim = text(j, "claim", field);
   e.verdict = verdict_of(text(j, "verdict", field), field + ".verdict");
+  e.strength = strength_of(text(j, "strength", field), field + ".strength");
   e.region = text(j, "region", field);
   e.samples = at(j, "samples", field).get<std::size_t>();
   e.solver_runs = at(j, "solver_runs", field).get<std::size_t>();
