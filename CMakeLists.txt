@@ -12,6 +12,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# ccache, when installed, makes rebuilds across work trees cheap; nothing depends on it.
+find_program(AFSMC_CCACHE ccache)
+if(AFSMC_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${AFSMC_CCACHE})
+endif()
+
 option(AFSMC_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(AFSMC_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
 
