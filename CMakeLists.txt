@@ -40,8 +40,10 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(afsmc_headers INTERFACE)
 target_include_directories(afsmc_headers INTERFACE ${CMAKE_SOURCE_DIR})
 target_link_libraries(afsmc_headers INTERFACE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json afsmc_warnings)
-# Where the shipped configs live, for tests that compare them with the built-in default.
-target_compile_definitions(afsmc_headers INTERFACE AFSMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Where the shipped configs live, for the tests and the provenance of a report; kept off every other
+# translation unit so that their compiler command lines do not depend on where the tree is checked out.
+add_library(afsmc_source_dir INTERFACE)
+target_compile_definitions(afsmc_source_dir INTERFACE AFSMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_subdirectory(common)
 add_subdirectory(model)

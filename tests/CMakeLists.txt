@@ -3,14 +3,14 @@ option(AFSMC_LONG_TESTS "Also register the long campaigns (Catch2 tag [long], ct
 
 # One Catch2 main for every test executable, compiled once.
 add_library(afsmc_catch_main OBJECT catch_main.cpp)
-target_link_libraries(afsmc_catch_main PUBLIC Catch2::Catch2 afsmc_headers)
+target_link_libraries(afsmc_catch_main PUBLIC Catch2::Catch2 afsmc_headers afsmc_source_dir)
 
 # Each tests/test_*.cpp is one executable; its TEST_CASEs are registered with ctest one by one.
 file(GLOB AFSMC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src IN LISTS AFSMC_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} $<TARGET_OBJECTS:afsmc_catch_main>)
-  target_link_libraries(${name} PRIVATE afsmc_lib_all Catch2::Catch2 rapidcheck rapidcheck_catch)
+  target_link_libraries(${name} PRIVATE afsmc_lib_all afsmc_source_dir Catch2::Catch2 rapidcheck rapidcheck_catch)
   # --warn NoTests: a test name that matches nothing (e.g. one cut at a ';') fails instead of passing.
   catch_discover_tests(${name} TEST_SPEC "~[long]" TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
                        PROPERTIES ENVIRONMENT "AFSMC_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
