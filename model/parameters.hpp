@@ -23,6 +23,7 @@ template <class T> struct Parameters {
     p.coulomb_smoothing = coulomb_smoothing;
     return p;
   }
+  bool operator==(const Parameters&) const = default;
 };
 
 // Throws InputError naming the parameter (prefixed by `path`, e.g. "plant.m2") when it is not finite,

@@ -16,6 +16,7 @@ namespace {
 Evidence o10_evidence(const ProofSystem& sys, const SearchSettings& search, std::string id, std::string claim,
                       const Constants& k) {
   Evidence e;
+  e.strength = Strength::Searched;
   e.id = std::move(id);
   e.equation = "eq. (10)";
   e.claim = std::move(claim);

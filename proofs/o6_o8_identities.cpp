@@ -42,6 +42,7 @@ void for_each_sample(const ProofSystem& sys, std::uint64_t stream, Fn fn, Skip s
 Evidence identity_evidence(const ProofSystem& sys, std::string id, std::string equation, std::string claim,
                            std::uint64_t stream) {
   Evidence e;
+  e.strength = Strength::Identity;
   e.id = std::move(id);
   e.equation = std::move(equation);
   e.claim = std::move(claim);
@@ -203,6 +204,17 @@ std::vector<Evidence> prove_o8(const ProofSystem& sys) {
     n << "terms absent from eq. (8): |s^T f_ext| up to " << max_sf << ", |s^T w| up to " << max_sw
       << "; together up to " << max_ratio << " x the switching power sum K_i s_i sw(s_i)";
     e.notes.push_back(n.str());
+    // With no disturbance and an exact model the extra terms are zero by construction: say so, since the
+    // check then repeats O8.nominal and tests nothing of what its claim is about.
+    const bool exact_model = sys.region.parameter_deviation == 0.0 &&
+                             sys.controller.nominal_variant == sys.plant.variant() &&
+                             sys.controller.nominal == sys.plant.parameters();
+    const bool vacuous = sys.region.fext_max.isZero() && exact_model;
+    e.figures["vacuous"] = vacuous ? 1.0 : 0.0;
+    if (vacuous)
+      e.notes.insert(e.notes.begin(), "vacuous on this region: no disturbance (f_ext = 0) and the exact model, so "
+                                      "s^T w = s^T f_ext = 0 and this repeats O8.nominal; it tests the perturbed "
+                                      "identity only where region.fext_max or a model mismatch is configured");
     out.push_back(e);
   }
   return out;

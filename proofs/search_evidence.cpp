@@ -51,6 +51,7 @@ bool search_reliable(const SearchOutcome& o) { return o.found() && o.all_converg
 void fill_from_search(Evidence& e, const SearchOutcome& o, double tolerance, const std::string& worst_label) {
   e.worst_label = worst_label;
   e.tolerance = tolerance;
+  e.strength = Strength::Searched;
   record_search(e, o, worst_label, "");
 
   if (!o.found()) {

@@ -1,7 +1,7 @@
 # Markdown stability report and the gate (issue 7).
 add_library(afsmc_reports STATIC
   committed_report.cpp text_format.cpp svg_plot.cpp evidence_text.cpp results.cpp results_json.cpp evidence_from_json.cpp provenance.cpp
-  claims.cpp errata.cpp traceability.cpp figures.cpp collect.cpp markdown_blocks.cpp report_sections_checks.cpp
+  claims.cpp errata.cpp errata_experiments.cpp scope.cpp traceability.cpp figures.cpp collect.cpp markdown_blocks.cpp report_sections_checks.cpp
   report_sections_runs.cpp markdown.cpp baseline.cpp gate.cpp)
 target_link_libraries(afsmc_reports PUBLIC afsmc_common afsmc_model afsmc_control afsmc_study afsmc_sim
                       afsmc_proofs afsmc_properties PkgConfig::IPOPT)

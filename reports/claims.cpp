@@ -36,6 +36,13 @@ Evidence missing(Evidence e, const std::string& what) {
   return e;
 }
 
+// The claims are judged on simulated runs (claim.stable also on the obligations).
+Evidence simulated_evidence(std::string id, std::string equation, std::string claim) {
+  Evidence e = make_evidence(std::move(id), std::move(equation), std::move(claim));
+  e.strength = Strength::Simulated;
+  return e;
+}
+
 std::string joint(int i) { return "joint" + std::to_string(i + 1); }
 
 }  // namespace
@@ -60,13 +67,42 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
   const std::string constant_name = scenario_for(r, "3-4"), uncertain_name = scenario_for(r, "5-6");
   const std::string bound_text = fmt_vec({c.error_bound[0], c.error_bound[1], c.error_bound[2]});
 
-  // Section 3: "This ensures V̇ < 0 for all s ≠ 0, confirming system stability via Lyapunov theory."
+  // Section 3: "This ensures V̇ < 0 for all s ≠ 0, confirming system stability via Lyapunov theory." Judged
+  // on the paper's scope (the fixed experiment errata.eq10.global), then what the study's region supports.
   {
-    Evidence e = make_evidence("claim.stable", "Section 3, eqs. (5)-(10)",
-                               "\"This ensures dV/dt < 0 for all s != 0, confirming system stability via Lyapunov "
-                               "theory\": the obligations O5-O10 hold and V never increases outside the boundary "
-                               "layer in the AFSMC runs");
+    Evidence e = simulated_evidence("claim.stable", "Section 3, eq. (10)",
+                                    "\"This ensures dV/dt < 0 for all s != 0, confirming system stability via "
+                                    "Lyapunov theory\": (10) holds and dV/dt < 0 for every s != 0, on the model "
+                                    "workspace (the paper's scope)");
+    e.strength = Strength::Sampled;
+    const Evidence* global = nullptr;
+    if (const EvidenceGroup* g = r.group("errata"))
+      for (const auto& x : g->items)
+        if (x.id == "errata.eq10.global") global = &x;
+    if (!global) {
+      out.push_back(missing(std::move(e), "the experiment errata.eq10.global did not run"));
+    } else {
+      e.region = global->region;
+      e.samples = global->samples;
+      e.seed = global->seed;
+      e.worst_label = global->worst_label;
+      e.worst = global->worst;
+      e.tolerance = global->tolerance;
+      e.counterexample = global->counterexample;
+      e.figures = global->figures;
+      e.verdict = global->verdict;
+      e.notes.push_back("decided by errata.eq10.global, independent of the study's region");
+      for (const auto& n : global->notes) e.notes.push_back(n);
+      out.push_back(std::move(e));
+    }
+  }
+  {
+    Evidence e = simulated_evidence("claim.stable_in_region", "Section 3 on the study's region",
+                                    "what the study's region supports: the obligations O5-O10 hold over the region "
+                                    "and V never increases outside the boundary layer in the AFSMC runs");
+    e.strength = Strength::Searched;
     e.worst_label = "V increases outside the boundary layer, over the AFSMC runs";
+    e.region = "the study's region";
     const EvidenceGroup* ob = r.group("obligations");
     Verdict v = ob ? overall(ob->items) : Verdict::Inconclusive;
     if (!ob) e.notes.push_back("the proof obligations were not run");
@@ -92,7 +128,7 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
   const ScenarioRun* constant = constant_name.empty() ? nullptr : first_run(r, "afsmc", constant_name);
   // Section 4: "errors approaching zero in under 0.5 seconds".
   {
-    Evidence e = make_evidence("claim.settling", "Section 4, Figures 3-4",
+    Evidence e = simulated_evidence("claim.settling", "Section 4, Figures 3-4",
                                "\"errors approaching zero in under " + fmt_num(c.settling_limit) +
                                    " seconds\": every joint settles into its 2 % band within " +
                                    fmt_num(c.settling_limit) + " s (constant target, AFSMC)");
@@ -120,7 +156,7 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
   }
   // Section 4: "There is no overshoot".
   {
-    Evidence e = make_evidence("claim.no_overshoot", "Section 4, Figures 3-4",
+    Evidence e = simulated_evidence("claim.no_overshoot", "Section 4, Figures 3-4",
                                "\"There is no overshoot\": no joint travels past its target by more than " +
                                    fmt_num(c.overshoot_limit_pct) + " % of its step (constant target, AFSMC)");
     e.worst_label = "largest overshoot over the joints [% of the step]";
@@ -146,7 +182,7 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
   // Tracking error bounds: constant (errors approach zero) and uncertain ("maintains low error").
   auto error_claim = [&](const std::string& id, const std::string& equation, const std::string& claim,
                          const std::string& scenario) {
-    Evidence e = make_evidence(id, equation, claim);
+    Evidence e = simulated_evidence(id, equation, claim);
     e.worst_label = "largest ratio (mean |e_i| over the last 10 % of the run) / bound_i";
     e.tolerance = 1.0;
     const ScenarioRun* run = scenario.empty() ? nullptr : first_run(r, "afsmc", scenario);
@@ -177,7 +213,7 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
                             uncertain_name));
   // Robustness over random initial states, parameters and disturbances (Monte Carlo, controller under test).
   {
-    Evidence e = make_evidence("claim.robust_monte_carlo", "Section 5",
+    Evidence e = simulated_evidence("claim.robust_monte_carlo", "Section 5",
                                "\"improves adaptability to uncertainties and enhances robustness against external "
                                "disturbances\": every Monte Carlo run ends ok with its final error within the "
                                "boundary-layer bound");
@@ -208,7 +244,7 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
   }
   // Section 5 / abstract: "better ... compared to conventional control methods".
   for (const std::string baseline : {"smc", "ctc"}) {
-    Evidence e = make_evidence("claim.better_than_" + baseline, "Section 5",
+    Evidence e = simulated_evidence("claim.better_than_" + baseline, "Section 5",
                                "\"better trajectory accuracy, reduced tracking errors\" than " +
                                    std::string(baseline == "smc" ? "conventional SMC (constant lambda)"
                                                                  : "computed-torque PD") +

@@ -1,6 +1,8 @@
 #include "reports/collect.hpp"
 
+#include <boost/math/special_functions/beta.hpp>
 #include <chrono>
+#include <limits>
 #include <future>
 #include <mutex>
 #include <cmath>
@@ -13,6 +15,7 @@
 #include "proofs/obligations.hpp"
 #include "proofs/prove.hpp"
 #include "reports/claims.hpp"
+#include "reports/errata_experiments.hpp"
 #include "reports/provenance.hpp"
 #include "reports/text_format.hpp"
 #include "simulation/monte_carlo.hpp"
@@ -61,8 +64,9 @@ model::StateBox box_of(const proofs::Region& r) {
   return b;
 }
 
-std::vector<Evidence> model_checks(const model::Model<double>& m, const study::Study& s, const std::string& role) {
-  auto ev = model::run_structural_checks(m, box_of(s.region),
+std::vector<Evidence> model_checks(const model::Model<double>& m, const study::Study& s, const std::string& role,
+                                   const model::StateBox& box) {
+  auto ev = model::run_structural_checks(m, box,
                                          model::SampleSpec{static_cast<std::size_t>(s.proof.samples), s.proof.seed});
   for (auto& e : ev) e.notes.insert(e.notes.begin(), role + ": " + model::to_string(m.variant()) + " variant");
   return ev;
@@ -100,71 +104,11 @@ ScenarioRun run_one(const model::Model<double>& plant, const control::Controller
   return r;
 }
 
-// The first scenario with a constant target (Figures 3-4), or nullptr.
-const sim::Scenario* constant_target_scenario(const study::Study& s) {
-  for (const auto& sc : s.scenarios)
-    if (sc.trajectory.kind == control::TrajectoryKind::Constant) return &sc;
-  return nullptr;
-}
-
-// eq. (3): the printed law against the derived one, both on the consistent plant with the exact nominal
-// model: identity (8) by obligation O8 (proofs/), and the constant-target scenario.
-std::vector<Evidence> errata_experiments_impl(const study::Study& s) {
-  std::vector<Evidence> out;
-  const sim::Scenario* sc = constant_target_scenario(s);
-  const model::Model<double> plant(model::Variant::Lagrangian, s.plant.params);
-  for (control::Law law : {control::Law::Printed, control::Law::Derived}) {
-    const std::string name = control::to_string(law);
-    control::ControllerConfig c = with_kind(s.controller, control::ControllerKind::Afsmc);
-    c.law = law;
-    c.nominal_variant = model::Variant::Lagrangian;
-    c.nominal = s.plant.params;
-
-    // Identity (8) for this law (O8.nominal: the plant is the nominal model, no disturbance).
-    const proofs::ProofSystem sys{plant, c, s.region, s.proof};
-    for (Evidence e : proofs::prove_o8(sys)) {
-      if (e.id != "O8.nominal") continue;
-      e.id = "errata.eq3." + name + "_law.O8";
-      e.equation = "eq. (3), eq. (8)";
-      e.notes.insert(e.notes.begin(), "obligation O8.nominal for the " + name + " law on the consistent plant");
-      out.push_back(std::move(e));
-    }
-
-    Evidence e = make_evidence("errata.eq3." + name + "_law.simulation", "eq. (3)",
-                               "under the " + name + " law (AFSMC, " + control::to_string(s.controller.switching.kind) +
-                                   " switching) the consistent plant stays bounded and every tracking error ends "
-                                   "smaller than it started (constant target of Section 4)");
-    e.worst_label = "largest |e_i(end)| / |e_i(0)| over the joints (inf: the run did not end ok)";
-    e.tolerance = 1.0;
-    if (!sc) {
-      e.notes.push_back("the study has no scenario with a constant target: nothing was run");
-      out.push_back(std::move(e));
-      continue;
-    }
-    e.region = "scenario \"" + sc->name + "\" (" + fmt_num(sc->duration) + " s) on the lagrangian plant";
-    const ScenarioRun r = run_one(plant, c, *sc, s.integrator, false);
-    e.samples = r.series.size();
-    e.solver_status.push_back(r.status);
-    e.notes.push_back("run: " + r.status + " (" + r.message + "), end time " + fmt_num(r.end_time) + " s");
-    double worst = r.ok ? 0.0 : std::numeric_limits<double>::infinity();
-    if (!r.series.empty()) {
-      for (int i = 0; i < 3; ++i) {
-        const double e0 = std::abs(r.series.front().e[i]), e1 = std::abs(r.series.back().e[i]);
-        e.figures["initial_abs_error_joint" + std::to_string(i + 1)] = e0;
-        e.figures["final_abs_error_joint" + std::to_string(i + 1)] = e1;
-        if (r.ok) worst = std::max(worst, e0 > 0 ? e1 / e0 : (e1 > 0 ? std::numeric_limits<double>::infinity() : 0.0));
-      }
-      const auto& last = r.series.back();
-      e.counterexample["t"] = {last.t};
-      e.counterexample["q"] = {last.q[0], last.q[1], last.q[2]};
-      e.counterexample["qd"] = {last.qd[0], last.qd[1], last.qd[2]};
-    }
-    e.worst = worst;
-    if (!r.ok && r.status == sim::to_string(sim::RunStatus::IntegratorError)) e.verdict = Verdict::Inconclusive;
-    else e.verdict = r.ok && worst < 1.0 ? Verdict::Pass : Verdict::Fail;
-    out.push_back(std::move(e));
-  }
-  return out;
+// The upper end of the two-sided 95 % Clopper-Pearson interval for a rate of k in n.
+double clopper_pearson_upper(int k, int n) {
+  if (n <= 0) return std::numeric_limits<double>::quiet_NaN();
+  if (k >= n) return 1.0;
+  return boost::math::ibeta_inv(static_cast<double>(k + 1), static_cast<double>(n - k), 0.975);
 }
 
 MonteCarloReport monte_carlo(const study::Study& s, const model::Model<double>& plant) {
@@ -191,11 +135,18 @@ Evidence monte_carlo_evidence_impl(const MonteCarloReport& mc) {
              ", plant parameters x(1 +/- " + fmt_num(mc.config.parameter_deviation) + ")" +
              (mc.config.random_disturbance ? ", noise disturbance" : "");
   e.seed = mc.config.seed;
+  e.strength = Strength::Simulated;
   e.samples = static_cast<std::size_t>(mc.summary.runs);
   e.worst_label = "runs that did not end ok";
   e.worst = mc.summary.failures;
   e.tolerance = 0.0;
   e.figures["runs_complete"] = mc.summary.complete;
+  const double upper = clopper_pearson_upper(mc.summary.failures, mc.summary.runs);
+  e.figures["failure_rate_upper_95"] = upper;
+  if (mc.summary.runs > 0)
+    e.notes.push_back(std::to_string(mc.summary.failures) + " of " + std::to_string(mc.summary.runs) +
+                      " runs failed: the failure rate over this campaign's distribution is below " + fmt_num(100 * upper, 3) +
+                      " % (Clopper-Pearson 95 % upper bound); it says nothing about states outside that distribution");
   e.figures["runs_lyapunov_monotone"] = mc.summary.lyapunov_monotone;
   for (const auto& [status, n] : mc.summary.by_status) e.figures["status_" + status] = n;
   e.verdict = judge(e.worst, e.tolerance, e.samples);
@@ -227,7 +178,6 @@ Reproducibility reproducibility(const study::Study& loaded, const study::Study& 
 
 }  // namespace
 
-std::vector<Evidence> errata_experiments(const study::Study& s) { return errata_experiments_impl(s); }
 Evidence monte_carlo_evidence(const MonteCarloReport& mc) { return monte_carlo_evidence_impl(mc); }
 
 control::ControllerConfig with_kind(const control::ControllerConfig& base, control::ControllerKind kind) {
@@ -241,6 +191,7 @@ Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation) 
                              "the closed loop of scenario \"" + run.scenario + "\" under " + run.controller +
                                  " runs to its end (no divergence, no refused mass matrix, no NaN)");
   e.region = "scenario \"" + run.scenario + "\"";
+  e.strength = Strength::Simulated;
   e.samples = run.series.size();
   e.worst_label = "simulated time reached [s]";
   e.worst = run.end_time;
@@ -269,7 +220,7 @@ study::Study quick_study(const study::Study& s, std::vector<std::string>* change
   cap(q.proof.starts, 1, "proof.starts");
   cap(q.proof.samples, 512, "proof.samples");
   cap(q.properties.cases, 20, "properties.cases");
-  cap(q.monte_carlo.runs, 16, "monte_carlo.runs");
+  cap(q.monte_carlo.runs, 64, "monte_carlo.runs");  // 0 failures in 64: rate < 5.6 % (95 %), still informative
   return q;
 }
 
@@ -323,12 +274,16 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   StepTimer step(out.timings, o.progress, progress_mutex);
   std::vector<EvidenceGroup> models = step("model structural checks", [&] {
     return std::vector<EvidenceGroup>{
-        {"model.plant", "Plant model (" + r.plant_variant + ")", true, model_checks(plant, s, "plant")},
-        {"model.nominal", "Nominal model (" + r.nominal_variant + ")", true, model_checks(nominal, s, "nominal")},
-        {"model.reference.printed", "Reference: eq. (2) as printed", false,
-         model_checks(model::Model<double>(model::Variant::Printed, s.plant.params), s, "reference")},
-        {"model.reference.lagrangian", "Reference: the consistent (lagrangian) model", false,
-         model_checks(model::Model<double>(model::Variant::Lagrangian, s.plant.params), s, "reference")}};
+        {"model.plant", "Plant model (" + r.plant_variant + ")", true, model_checks(plant, s, "plant", box_of(s.region))},
+        {"model.nominal", "Nominal model (" + r.nominal_variant + ")", true,
+         model_checks(nominal, s, "nominal", box_of(s.region))},
+        // The errata of eq. (2) are about the equation, so its references are checked over the workspace
+        // it is meant for, whatever region the study's proofs ask about.
+        {"model.reference.printed", "Reference: eq. (2) as printed, over the model workspace", false,
+         model_checks(model::Model<double>(model::Variant::Printed, s.plant.params), s, "reference", model::StateBox{})},
+        {"model.reference.lagrangian", "Reference: the consistent (lagrangian) model, over the model workspace", false,
+         model_checks(model::Model<double>(model::Variant::Lagrangian, s.plant.params), s, "reference",
+                      model::StateBox{})}};
   });
 
   const properties::SuiteEvidence suite =
@@ -348,11 +303,15 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
 
   step("Monte Carlo", [&] { r.monte_carlo = monte_carlo(s, plant); });
   EvidenceGroup errata = step("errata experiments", [&] {
-    return EvidenceGroup{"errata", "Experiments behind the errata", false, errata_experiments_impl(s)};
+    return EvidenceGroup{"errata", "Experiments behind the errata", false, errata_experiments(s)};
   });
 
   for (auto& g : models) r.groups.push_back(std::move(g));
   r.groups.push_back(obligations.get());
+  step("errata experiments on the searched constants", [&] {
+    const EvidenceGroup* ob = r.group("obligations");
+    for (auto& e : errata_experiments_with_constants(s, ob ? &ob->items : nullptr)) errata.items.push_back(std::move(e));
+  });
   for (const auto& t : proof_timing.steps) out.timings.steps.push_back(t);
   r.groups.push_back({"properties", "Property suite", true, suite.gating});
   r.groups.push_back({"properties.claims", "Property suite: the paper's comparison claims (Section 5)", false, suite.claims});

@@ -5,14 +5,15 @@
 //   key                        gating  what
 //   model.plant                yes     structural checks of the plant model over the region's (q, q̇) box
 //   model.nominal              yes     the same for the controller's nominal model
-//   model.reference.printed    no      eq. (2) verbatim with the plant's parameters (deciding evidence for
-//   model.reference.lagrangian no        the errata; gating already covers the models actually used)
+//   model.reference.printed    no      eq. (2) verbatim with the plant's parameters, over the model workspace
+//   model.reference.lagrangian no        box (deciding evidence for the errata of eq. (2))
 //   obligations                yes     proof obligations O5-O10 (proofs/; not gated, and not run, for CTC)
 //   properties                 yes     the property suite (properties/), ids P.<layer>.<name>; the fuzzy
 //                                      tuner checks are its layer P.fuzzy
 //   scenarios                  yes     each scenario under the controller under test ran to its end
 //   monte_carlo                yes     every Monte Carlo run ran to its end
-//   errata                     no      experiments that decide errata (the printed law on the consistent plant)
+//   errata                     no      fixed experiments that decide errata on the paper's own scope
+//                                      (errata_experiments.hpp)
 //   claims                     no      the paper's Section 3-4 claims, judged on the numbers above
 //
 // Timings are returned beside the results, never inside them.
@@ -48,7 +49,7 @@ struct Collected {
 Collected collect(const study::Study& study, const CollectOptions& options);
 
 // The study that --quick runs: proof.starts ≤ 1, proof.samples ≤ 512, properties.cases ≤ 20,
-// monte_carlo.runs ≤ 16. `changes` receives one "key: old -> new" line per value changed.
+// monte_carlo.runs ≤ 64 (enough for an informative failure-rate bound). `changes` receives one "key: old -> new" line per value changed.
 study::Study quick_study(const study::Study& s, std::vector<std::string>* changes);
 
 // The controller configuration of `kind` with every other setting of `base` (the comparison baselines).
@@ -57,12 +58,6 @@ control::ControllerConfig with_kind(const control::ControllerConfig& base, contr
 // Evidence that a scenario run reached its end: PASS when the run ended ok; INCONCLUSIVE when the
 // integrator gave up (nothing is known about the loop); FAIL otherwise (diverged, M refused, NaN).
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation);
-
-// The experiments behind the eq. (3) erratum: for the printed and the derived law on the consistent plant
-// with the exact nominal model, obligation O8.nominal ("errata.eq3.<law>_law.O8") and the constant-target
-// scenario ("errata.eq3.<law>_law.simulation": PASS when the run ends ok with every |e_i| smaller than at
-// the start).
-std::vector<Evidence> errata_experiments(const study::Study& s);
 
 // PASS when every Monte Carlo run ended ok, FAIL otherwise, INCONCLUSIVE when none ran.
 Evidence monte_carlo_evidence(const MonteCarloReport& mc);

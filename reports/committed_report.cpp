@@ -9,6 +9,7 @@ CommittedReportSpec committed_report_spec() {
   s.collect.config_source = "built-in default (= configs/default.toml)";
   s.collect.record_git_commit = false;
   s.render.command = "afsmc report --committed --out reports/default";
+  s.render.link_timings = false;  // timings.md is written beside it but not committed (not deterministic)
   s.render.header_note =
       "This is the committed copy of the report for the built-in default configuration, made with `--quick` "
       "(fewer Ipopt starts, sampled points, property cases and Monte Carlo runs than `afsmc report` uses by "

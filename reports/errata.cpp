@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "control/controller_config.hpp"
+#include "model/model.hpp"
 #include "reports/evidence_text.hpp"
 #include "reports/text_format.hpp"
 
@@ -23,9 +24,27 @@ std::vector<Erratum> make_errata() {
                "an inertia matrix is symmetric (eq. (1) says so): M = diag(Iz + m3 (q3 + c3)^2, m2 + m3, m3)",
                {{kPrintedRef, "model.symmetry"}}, {{kLagrangianRef, "model.symmetry"}}, {}});
   e.push_back({"eq. (2), A11 and A33", "A11 = (4 m1 sin(theta1) - 4 m2 cos(theta1)) q3 + I3, A33 = 2 (m1 sin(theta1) + m2 cos(theta1))",
-               "an inertia matrix is positive definite; the printed one is indefinite over much of the workspace "
-               "(A11 < 0 for small theta1)",
-               {{kPrintedRef, "model.positive_definite"}}, {{kLagrangianRef, "model.positive_definite"}}, {}});
+               "an inertia matrix is positive definite over the whole workspace; the printed one is indefinite over "
+               "much of it (A11 < 0 for small theta1) and stops the paper's own Section 4 run on its way to the target",
+               {{kPrintedRef, "model.positive_definite"}, {"errata", "errata.eq2.printed_simulation"}},
+               {{kLagrangianRef, "model.positive_definite"}}, {}});
+  Erratum a22{"eq. (2), A22 against D2",
+              "A22 = m3 (the carriage's inertia) but D2 = g (m2 + m3) (its weight)",
+              "the carriage q2 moves the masses m2 + m3, so both its inertia and its weight are those of m2 + m3: "
+              "M22 = m2 + m3 (the consistent model)",
+              {}, {}, {}};
+  a22.fact = [](const Results& r, ErratumStatus& status) {
+    const model::Model<double> printed(model::Variant::Printed, r.study.plant.params);
+    const Vec3<double> q(0.0, 1.0, 1.0);
+    const double a = printed.M(q)(1, 1), g = r.study.plant.params.g;
+    const double b = g > 0 ? printed.G(q)[1] / g : std::nan("");
+    status = !std::isfinite(b) ? ErratumStatus::Undecided
+             : std::abs(a - b) > 1e-9 * std::max(1.0, std::abs(b)) ? ErratumStatus::Confirmed
+                                                                 : ErratumStatus::NotConfirmed;
+    return "the printed model's M22 = " + fmt_num(a, 9) + " kg, its G2 / g = " + fmt_num(b, 9) +
+           " kg: the carriage's inertia and its weight use different masses (fact: arithmetic on eq. (2))";
+  };
+  e.push_back(std::move(a22));
   e.push_back({"eq. (2), B and C (velocity terms)",
                "coefficients depending on theta1, although the column's axis is parallel to gravity",
                "the velocity terms follow from M through the Christoffel symbols, and the model conserves energy: "
@@ -52,9 +71,10 @@ std::vector<Erratum> make_errata() {
   };
   e.push_back(std::move(table1));
   e.push_back({"eq. (3), the term in lambda", "tau = M(q)[q_dd_des - lambda e_dot] + C q_dot + F + G + K sign(s)",
-               "from s_dot = e_dd + lambda_dot e + lambda e_dot the equivalent control needs +lambda e_dot (and "
-               "+lambda_dot e): tau = M[q_dd_des + lambda e_dot + lambda_dot e] + C q_dot + F + G + K sign(s) "
-               "(control/, law = derived)",
+               "from s_dot = e_dd + lambda_dot e + lambda e_dot the equivalent control needs +lambda e_dot: the "
+               "derived law (control/, law = derived) is tau = M[q_dd_des + lambda e_dot] + C q_dot + F + G + "
+               "K sw(s), with no lambda_dot term (s^T M lambda_dot e stays in eq. (8) for K to dominate); "
+               "tau_derived - tau_printed = 2 M lambda e_dot",
                {{"errata", "errata.eq3.printed_law.O8"}, {"errata", "errata.eq3.printed_law.simulation"}},
                {{"errata", "errata.eq3.derived_law.O8"}, {"errata", "errata.eq3.derived_law.simulation"}}, {}});
   Erratum fig2{"Figure 2, header", "the rule table's header reads \"e_dot(t) \\ e_dot(t)\"",
@@ -86,11 +106,18 @@ std::vector<Erratum> make_errata() {
                "an upper bound: dV/dt <= the right-hand side (norm inequalities); the equality fails wherever "
                "max(dV/dt - RHS(9)) < 0",
                {{"obligations", "O9.bound", RefTest::WorstNegative, ""}}, {{"obligations", "O9.bound"}}, {}});
+  e.push_back({"eqs. (9) and (10), the disturbance",
+               "eq. (9) bounds dV/dt without any f_ext term, and (10) asks nothing of K against f_ext, although eq. "
+               "(1) has f_ext and Section 4 runs with disturbances",
+               "dV/dt <= -sum K_i s_i sw(s_i) + sum f_max,i |s_i| + beta2 mu |s| |e| + 1/2 beta1 |s|^2: the bound "
+               "needs the disturbance term and (10) needs K_i > f_max,i",
+               {{"errata", "errata.eq9.disturbance"}}, {}, {}});
   e.push_back({"eq. (10) and the sentence after it", "\"This ensures dV/dt < 0 for all s != 0\"",
-               "with a fixed K the terms growing with |s| and with K itself (beta2 through lambda_dot) outgrow "
-               "sum K_i |s_i|: (10) can hold only on a bounded set, and with sat/tanh only outside the boundary "
-               "layer (see the K analysis)",
-               {{"obligations", "O10.gain_scale"}}, {}, {}});
+               "with a fixed K the right-hand side of (10) grows with |s|^2 and with K itself (beta2 through "
+               "lambda_dot) while sum K_i |s_i| grows with |s|: (10) can hold only on a bounded set, and with sat/tanh "
+               "only outside the boundary layer. Decided on the paper's scope (the model workspace, all s), not on "
+               "the study's region; what the study's region supports is O10 (see the K analysis)",
+               {{"errata", "errata.eq10.global"}}, {}, {}});
   e.push_back({"Section 4, text", "\"the ASMC controller ensures fast and accurate tracking\"",
                "the controller is the AFSMC of Section 3", {}, {}, {}});
   e.push_back({"Section 4, text", "\"Figures 2 and 3 depict the joint responses and tracking errors\"",

@@ -5,6 +5,7 @@
 
 #include "reports/evidence_text.hpp"
 #include "reports/markdown.hpp"
+#include "reports/scope.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
@@ -28,6 +29,14 @@ void count(GateOutcome& g, Verdict v) {
   if (v == Verdict::Pass) ++g.passed;
   else if (v == Verdict::Fail) ++g.failed;
   else ++g.inconclusive;
+}
+
+std::string scope_of(const std::string& group_key) {
+  if (group_key.rfind("model.", 0) == 0) return "the region's (q, q_dot) box";
+  if (group_key == "obligations" || group_key == "properties") return "the study's region";
+  if (group_key == "scenarios") return "the scenario's run";
+  if (group_key == "monte_carlo") return "the Monte Carlo runs";
+  return group_key;
 }
 
 std::string verdict_word(Verdict v, bool allow_inconclusive) {
@@ -77,6 +86,10 @@ std::vector<GateCase> gate_cases(const Results& r) {
         c.details += evidence_details(*e) + "\n";
       }
       c.verdict = v;
+      std::vector<Evidence> copies;
+      for (const Evidence* e : ev) copies.push_back(*e);
+      c.strength = strengths_text(copies);
+      c.scope = scope_of(g.key);
       const Evidence* w = worst_of(ev);
       c.figure = (ev.size() > 1 ? w->id + ": " : "") + key_figure(*w);
       c.anchor = section_anchor(g.key, name);
@@ -99,6 +112,8 @@ GateOutcome judge_gate(const Results& r, const GateOptions& o) {
       c.verdict = m.verdict;
       c.figure = fmt_num(m.current, 6) + " against baseline " + fmt_num(m.baseline, 6) + " (limit " +
                  fmt_num(m.limit, 6) + "): " + m.note;
+      c.strength = "simulated";
+      c.scope = "the baseline's metrics";
       c.details = "metric: " + m.name + "\ncurrent: " + fmt_exact(m.current) + "\nbaseline: " + fmt_exact(m.baseline) +
                   "\nlimit: " + fmt_exact(m.limit) + "\n" + m.note + "\n";
       g.cases.push_back(std::move(c));
@@ -134,7 +149,9 @@ std::string junit_xml(const GateOutcome& g, const Results& r) {
     for (const auto& c : g.cases) {
       if (c.suite != s) continue;
       x += "    <testcase classname=\"afsmc." + xml_escape(s) + "\" name=\"" + xml_escape(c.name) + "\">\n";
-      const std::string msg = xml_escape(c.figure);
+      x += "      <properties><property name=\"strength\" value=\"" + xml_escape(c.strength) +
+           "\"/><property name=\"scope\" value=\"" + xml_escape(c.scope) + "\"/></properties>\n";
+      const std::string msg = xml_escape("[" + c.strength + "; " + c.scope + "] " + c.figure);
       if (c.verdict == Verdict::Fail) {
         x += "      <failure type=\"FAIL\" message=\"" + msg + "\">" + xml_escape(c.details) + "</failure>\n";
       } else if (c.verdict == Verdict::Inconclusive) {
@@ -143,7 +160,8 @@ std::string junit_xml(const GateOutcome& g, const Results& r) {
         else
           x += "      <error type=\"INCONCLUSIVE\" message=\"" + msg + "\">" + xml_escape(c.details) + "</error>\n";
       }
-      x += "      <system-out>" + xml_escape(c.details) + "</system-out>\n";
+      x += "      <system-out>" + xml_escape("strength: " + c.strength + "\nscope: " + c.scope + "\n" + c.details) +
+           "</system-out>\n";
       x += "    </testcase>\n";
     }
     x += "  </testsuite>\n";
@@ -154,7 +172,12 @@ std::string junit_xml(const GateOutcome& g, const Results& r) {
 
 std::string gate_summary_markdown(const GateOutcome& g, const Results& r) {
   std::string m;
-  m += "## afsmc gate: " + std::string(g.pass() ? "PASS" : "FAIL") + "\n\n";
+  const bool certified = argument_strength(r) == Strength::Certified;
+  m += "## afsmc gate: " + std::string(g.pass() ? "PASS" : "FAIL") + " (" +
+       (certified ? "certified" : "searched, not certified") + ")\n\n";
+  m += "Over the region " + md_escape(region_line(r.study)) + ". The stability argument's verdict rests on " +
+       (certified ? "sound interval enclosures" : "local search and sampling: no counterexample found, not a proof") +
+       "; the paper's own statements are judged in the stability report, not here.\n\n";
   m += "Study " + md_code(r.study_name) + " (configuration hash " + md_code(r.repro.config_hash) + "): controller " +
        md_code(r.controller) + ", law " + md_code(r.law) + ", switching " + md_code(r.switching) + ", plant " +
        md_code(r.plant_variant) + ", nominal model " + md_code(r.nominal_variant) +
@@ -165,9 +188,10 @@ std::string gate_summary_markdown(const GateOutcome& g, const Results& r) {
        (g.has_baseline ? "; compared with a baseline" : "; no baseline") + ".\n\n";
   auto row = [&](const GateCase& c) {
     return "| " + md_escape(c.suite) + " | " + md_code(c.name) + " | **" + verdict_word(c.verdict, g.allow_inconclusive) +
-           "** | " + md_escape(c.figure) + " |\n";
+           "** | " + md_escape(c.strength) + " | " + md_escape(c.scope) + " | " + md_escape(c.figure) + " |\n";
   };
-  const std::string head = "| suite | case | verdict | key figure |\n| --- | --- | --- | --- |\n";
+  const std::string head =
+      "| suite | case | verdict | strength | scope | key figure |\n| --- | --- | --- | --- | --- | --- |\n";
   std::string bad;
   for (const auto& c : g.cases)
     if (c.verdict != Verdict::Pass) bad += row(c);

@@ -25,6 +25,8 @@ struct GateCase {
   std::string figure;   // the key figure of its worst evidence (or the metric comparison)
   std::string details;  // every evidence in full (JUnit body)
   std::string anchor;   // the section of stability.md that shows it ("" for baseline cases)
+  std::string strength;  // how its evidence was obtained: "searched (3)", "identity (1), sampled (2)", ...
+  std::string scope;     // what it covers: the study's region, a scenario, the model box, a baseline
 };
 
 // The cases of the gating groups, in report order (no baseline cases).
@@ -56,8 +58,8 @@ GateOutcome judge_gate(const Results& r, const GateOptions& o);
 // <failure>, INCONCLUSIVE an <error> (a <skipped> when --allow-inconclusive), the details in the body.
 std::string junit_xml(const GateOutcome& g, const Results& r);
 
-// A Markdown summary for a pull-request comment: verdict, study, the cases that did not pass, the
-// baseline regressions, and every case in a collapsed block.
+// A Markdown summary for a pull-request comment: verdict with its strength and the region it covers,
+// study, the cases that did not pass, the baseline regressions, and every case in a collapsed block.
 std::string gate_summary_markdown(const GateOutcome& g, const Results& r);
 
 }  // namespace afsmc::reports

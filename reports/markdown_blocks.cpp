@@ -48,10 +48,10 @@ std::string figures_text(const Evidence& e) {
 std::string evidence_block(const std::vector<Evidence>& items, bool show_figures) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& e : items) {
-    rows.push_back({md_code(e.id), md_escape(e.claim), verdict_md(e.verdict), std::to_string(e.samples),
-                    md_escape(key_figure(e)), md_escape(point_short(e))});
+    rows.push_back({md_code(e.id), md_escape(e.claim), verdict_md(e.verdict), to_string(e.strength),
+                    std::to_string(e.samples), md_escape(key_figure(e)), md_escape(point_short(e))});
   }
-  std::string s = table({"check", "claim", "verdict", "points", "worst (tolerance)", "at"}, rows);
+  std::string s = table({"check", "claim", "verdict", "strength", "points", "worst (tolerance)", "at"}, rows);
   std::string details;
   for (const auto& e : items) {
     std::string lines;

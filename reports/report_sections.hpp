@@ -9,6 +9,8 @@ namespace afsmc::reports::sections {
 
 // Checks and their judgements (report_sections_checks.cpp).
 std::string header_section(const Results& r, const RenderOptions& o);
+// The overall verdict with its strength and the study's region, and the scenarios against the region.
+std::string headline(const Results& r);
 std::string verdict_summary_section(const Results& r);
 std::string traceability_section(const Results& r);
 std::string claims_section(const Results& r);

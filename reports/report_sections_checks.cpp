@@ -8,6 +8,7 @@
 #include "reports/gate.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
+#include "reports/scope.hpp"
 #include "reports/text_format.hpp"
 #include "reports/traceability.hpp"
 
@@ -77,7 +78,59 @@ double figure_or_nan(const Evidence* e, const std::string& name) {
   return it == e->figures.end() ? std::nan("") : it->second;
 }
 
+// How many of the traced statements of the paper the suite refutes on their own scope.
+int refuted_statements(const Results& r, int* traced) {
+  int n = 0, t = 0;
+  for (const auto& row : trace(r)) {
+    ++t;
+    n += judge_row(row, r).statement == StatementStatus::Refuted;
+  }
+  if (traced) *traced = t;
+  return n;
+}
+
 }  // namespace
+
+std::string headline(const Results& r) {
+  const Verdict v = overall_gating(r);
+  const Strength strength = argument_strength(r);
+  const bool certified = strength == Strength::Certified;
+  std::string s = "**Overall verdict: " + std::string(to_string(v)) + "** (" +
+                  (certified ? "certified" : "searched, not certified") + ") over the region " +
+                  md_escape(region_line(r.study)) + ".\n\n";
+  s += "This is the gate's verdict on the study's own checks: " +
+       std::string(v == Verdict::Pass ? "every gating check holds on that region" : "some gating check does not hold") +
+       " — the stability argument (O5-O10) " +
+       (certified ? "by sound interval enclosures" : "by local search and sampling, which found no counterexample (not a proof)") +
+       ", the model checks and the properties by sampling, the scenarios by simulation.";
+  int traced = 0;
+  const int refuted = refuted_statements(r, &traced);
+  s += " It is not a verdict on the paper: " + std::to_string(refuted) + " of the " + std::to_string(traced) +
+       " traced statements of the paper are refuted on their own scope (" + link("Traceability", "traceability") +
+       ", " + link("Errata", "errata") + ").\n\n";
+  // A region smaller than where the paper's runs go must say so here.
+  std::vector<std::vector<std::string>> rows;
+  bool outside = false;
+  for (const auto& t : trajectories_in_region(r)) {
+    if (!t.ran) continue;
+    outside |= !t.starts_inside;
+    double worst = 0.0;
+    for (double x : t.max_e_over_bound) worst = std::max(worst, x);
+    rows.push_back({md_code(t.scenario), t.starts_inside ? "yes" : "no",
+                    std::isnan(t.entry_time) ? "never (ends outside)" : fmt_num(t.entry_time, 4),
+                    fmt_num(worst), fmt_num(t.max_abs_e), fmt_num(t.max_abs_ed), fmt_num(t.max_abs_qd), fmt_num(t.max_abs_s)});
+  }
+  if (outside)
+    s += "**The region is smaller than where the paper's runs go**: the scenarios below start outside it and are "
+         "covered by the stability argument only from the time they enter it for good; before that they are "
+         "simulated only.\n\n";
+  if (!rows.empty())
+    s += table({"scenario (controller under test)", "starts inside?", "inside for good from t [s]",
+                md_escape("max |e_i| / e_max,i"), md_escape("max |e| [rad or m]"), md_escape("max |e_dot| [rad/s or m/s]"),
+                md_escape("max |q_dot| [rad/s or m/s]"), md_escape("max |s| [rad/s or m/s]")},
+               rows);
+  return s;
+}
 
 std::string header_section(const Results& r, const RenderOptions& o) {
   std::string s = heading(1, "Stability report: study " + md_escape(r.study_name));
@@ -90,9 +143,7 @@ std::string header_section(const Results& r, const RenderOptions& o) {
        md_code(r.repro.config_hash) + (r.repro.quick ? "; **quick mode** (see " + link("Reproducibility", "reproducibility") + ")" : "") +
        ".\n\n";
   if (!o.command.empty()) s += "Produced by " + md_code(o.command) + ".\n\n";
-  const Verdict v = overall_gating(r);
-  s += "**Overall verdict: " + std::string(to_string(v)) + "** (every gating check; the paper's claims and the errata " +
-       "are reported, not gated).\n\n";
+  s += headline(r);
   s += "Contents: " + link("Verdict summary", "verdict-summary") + " - " + link("Traceability", "traceability") + " - " +
        link("The paper's claims", "the-papers-claims") + " - " + link("Errata", "errata") + " - " +
        link("Model structural checks", "model-structural-checks") + " - " +
@@ -100,63 +151,78 @@ std::string header_section(const Results& r, const RenderOptions& o) {
        " - " + link("K analysis", "k-analysis") + " - " + link("Closed-loop scenarios", "closed-loop-scenarios") +
        " - " + link("Controller comparison", "controller-comparison") + " - " +
        link("Monte Carlo robustness", "monte-carlo-robustness") + " - " + link("Property suite", "property-suite") +
-       " - " + link("Reproducibility", "reproducibility") + " - [Timings](timings.md)\n\n";
+       " - " + link("Reproducibility", "reproducibility") + (o.link_timings ? " - [Timings](timings.md)" : "") +
+       "\n\n";
   return s;
 }
 
 std::string verdict_summary_section(const Results& r) {
   std::string s = heading(2, "Verdict summary");
   s += "One row per gating check group (the gate's test cases): model checks, fuzzy tuner checks, each proof "
-       "obligation, each property group, each scenario of the controller under test and the Monte Carlo campaign.\n\n";
+       "obligation, each property group, each scenario of the controller under test and the Monte Carlo campaign. "
+       "Strength: *certified* (sound bound over the whole scope), *searched* (Ipopt multi-start plus sampling found "
+       "no violation), *sampled* (random points), *simulated* (closed-loop runs), *identity* (an identity checked "
+       "pointwise to a tolerance), *fact* (arithmetic on the configuration).\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : gate_cases(r))
-    rows.push_back({md_escape(c.suite), md_code(c.name), verdict_md(c.verdict), md_escape(c.figure),
-                    c.anchor.empty() ? "" : link("section", c.anchor)});
-  s += table({"group", "case", "verdict", "key figure", "see"}, rows);
+    rows.push_back({md_escape(c.suite), md_code(c.name), verdict_md(c.verdict), md_escape(c.strength),
+                    md_escape(c.scope), md_escape(c.figure), c.anchor.empty() ? "" : link("section", c.anchor)});
+  s += table({"group", "case", "verdict", "strength", "scope", "key figure", "see"}, rows);
   std::vector<std::vector<std::string>> info;
   for (const auto& g : r.groups)
     if (!g.gating)
-      info.push_back({md_escape(g.title), verdict_md(overall(g.items)), std::to_string(g.items.size()),
-                      link("section", section_anchor(g.key, ""))});
+      info.push_back({md_escape(g.title), verdict_md(overall(g.items)), md_escape(strengths_text(g.items)),
+                      std::to_string(g.items.size()), link("section", section_anchor(g.key, ""))});
   if (!info.empty()) {
-    s += "Reported, not gated:\n\n";
-    s += table({"group", "combined verdict", "checks", "see"}, info);
+    s += "Reported, not gated (a FAIL here is a finding about the paper or a reference, not about the study):\n\n";
+    s += table({"group", "combined verdict", "strength", "checks", "see"}, info);
   }
   return s;
 }
 
 std::string traceability_section(const Results& r) {
   std::string s = heading(2, "Traceability");
-  s += "Each equation, Figure 2 and each claim of Sections 4-5, the checks whose evidence is tagged with it, and "
-       "their verdicts, by group. The verdict column combines the gating checks only; groups marked \"not gated\" "
-       "(the reference models behind the errata, the errata experiments, the paper's claims) are shown for what "
-       "they decide.\n\n";
+  s += "Each equation, Figure 2 and each claim of Sections 4-5. Two verdicts per row, never merged: **the paper's "
+       "statement**, judged on the scope the paper states (its errata and claims, decided by fixed experiments "
+       "over the model workspace, the paper's own scenarios, all s != 0 where it says so): *refuted* when an "
+       "erratum about it is confirmed or a check of the printed statement FAILs; and **this study**, the gating "
+       "checks on the study's region (" + md_escape(region_line(r.study)) + "), with the strength of their "
+       "evidence. A study PASS on its region does not make the paper's statement hold.\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& row : trace(r)) {
-    Verdict v = Verdict::Pass;
-    bool any_gating = false;
-    const Evidence* worst = nullptr;
-    for (const auto& [g, e] : row.evidence) {
-      if (!g->gating) continue;
-      v = any_gating ? combine(v, e->verdict) : e->verdict;
-      any_gating = true;
-      if (!worst || (e->verdict != Verdict::Pass && worst->verdict == Verdict::Pass) ||
-          (e->verdict == Verdict::Fail && worst->verdict != Verdict::Fail))
-        worst = e;
-    }
-    rows.push_back({md_escape(row.item.item), md_escape(row.item.paper),
-                    row.evidence.empty() ? "no check" : checks_by_group(row.evidence),
-                    any_gating ? verdict_md(v) : (row.evidence.empty() ? "not covered" : "reported only"),
-                    worst ? md_escape(worst->id + ": " + key_figure(*worst)) : ""});
+    const RowJudgement j = judge_row(row, r);
+    std::string statement = std::string("**") + to_string(j.statement) + "**";
+    if (!j.statement_reason.empty()) statement += " (" + md_escape(j.statement_reason) + ")";
+    std::string study = "not checked";
+    if (j.study_checked) study = verdict_md(j.study) + " on the study's scope; " + md_escape(strengths_text(j.study_evidence));
+    std::string deciding;
+    if (j.deciding) deciding = md_escape(j.deciding->id + ": " + key_figure(*j.deciding));
+    else if (j.study_worst) deciding = md_escape(j.study_worst->id + ": " + key_figure(*j.study_worst));
+    rows.push_back({md_escape(row.item.item), md_escape(row.item.paper), statement, study, deciding,
+                    row.evidence.empty() ? "no check" : checks_by_group(row.evidence)});
   }
-  s += table({"item", "the paper", "checks by group", "verdict", "deciding evidence"}, rows);
+  s += table({"item", "the paper", "the paper's statement", "this study (region, strength)", "deciding evidence",
+              "checks by group"},
+             rows);
   return s;
 }
 
 std::string claims_section(const Results& r) {
   std::string s = heading(2, "The paper's claims");
+  const auto& ctl = r.study.controller;
   s += "Each claim of Sections 3-5 against what the suite measured. Claims are judged on the AFSMC runs (the "
-       "paper's controller) with this study's settings; the thresholds are in the claim text.\n\n";
+       "paper's controller); the thresholds are in the claim text. The stability claim is judged on the paper's "
+       "scope (all s != 0, the model workspace: `claim.stable`) and, separately, on the study's region (" +
+       md_escape(region_line(r.study)) + ": `claim.stable_in_region`).\n\n";
+  s += "The paper does not state K, phi, the switching function, the fuzzy singletons, universes and membership "
+       "shapes, nor the sample time. Every claim below is judged at this study's choice of them: K = " +
+       vec3(ctl.switching.K) + ", phi = " + vec3(ctl.switching.phi) + ", switching " + md_code(r.switching) +
+       ", singletons S..L = " + fmt_vec({ctl.fuzzy.output.begin(), ctl.fuzzy.output.end()}) + ", universes e " +
+       vec3(ctl.fuzzy.e_universe) + ", e_dot " + vec3(ctl.fuzzy.ed_universe) + ", " +
+       (ctl.fuzzy.membership == control::Membership::Triangular ? std::string("triangular")
+                                                                 : "Gaussian (width " + fmt_num(ctl.fuzzy.gaussian_width) + ")") +
+       " memberships, Ts = " + fmt_num(r.study.integrator.sample_time) + " s. A claim that fails here may hold at "
+       "another choice; one that holds here may fail at another.\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& e : group_or_empty(r, "claims").items) {
     std::string found = key_figure(e);
@@ -172,15 +238,18 @@ std::string claims_section(const Results& r) {
 
 std::string errata_section(const Results& r) {
   std::string s = heading(2, "Errata");
-  s += "Where the printed paper and the derived or consistent form differ. *Confirmed*: the printed form's check "
-       "FAILs and the derived form's check PASSes; *not confirmed*: the printed form holds; *undecided*: a check is "
-       "missing or inconclusive; *editorial*: text only, nothing to compute.\n\n";
+  s += "Where the printed paper and the derived or consistent form differ, each decided by its own fixed "
+       "experiment on the scope of the paper's statement (the model workspace for eq. (2), the paper's own "
+       "configuration and scenario, all s != 0 for eq. (10), the scenarios' disturbance bound for eq. (9)), "
+       "whatever region the study's proofs ask about. *Confirmed*: the printed form's check FAILs and the derived "
+       "form's check PASSes; *not confirmed*: the printed form holds; *undecided*: a check is missing or "
+       "inconclusive; *editorial*: text only, nothing to compute; a *fact* is arithmetic on the configuration.\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& f : judge_errata(r))
     rows.push_back({md_escape(f.erratum.place), md_escape(f.erratum.printed), md_escape(f.erratum.derived),
                     std::string("**") + to_string(f.status) + "**", f.finding});
   s += table({"where", "printed", "derived / right", "status", "deciding evidence"}, rows);
-  s += "The experiments behind the eq. (3) entry (the printed and the derived law on the consistent plant):\n\n";
+  s += "The experiments behind the errata (fixed by the suite, not by the study's region):\n\n";
   s += evidence_block(group_or_empty(r, "errata").items);
   return s;
 }
@@ -289,7 +358,27 @@ std::string k_analysis_section(const Results& r) {
   for (const Evidence* e : {adequacy, scale})
     if (e)
       for (const auto& n : e->notes) s += "- " + md_code(e->id) + ": " + md_escape(n) + "\n";
-  return s + "\n";
+  s += "\n";
+  if (const Evidence* ks = r.find("errata.k_scaling")) {
+    s += "beta2 = sup |lambda_dot| grows with K (lambda_dot depends on e_dd, which K sw(s) drives), so a larger K "
+         "raises the right-hand side of (10) too: their ratio tends to a constant, and whether (10) holds for large K "
+         "depends on the region's |e|, not on K. Sampled over the study's region (" + std::to_string(ks->samples) +
+         " evaluations, the same points for every scale: lower bounds of the sups), with (10) at the region's corner "
+         "|e_i| = e_max,i, s_i = e_dot_max,i + lambda_max e_max,i (|s| = " + fmt_num(figure_or_nan(ks, "corner_norm_s")) +
+         ", |e| = " + fmt_num(figure_or_nan(ks, "corner_norm_e")) + "):\n\n";
+    std::vector<std::vector<std::string>> krows;
+    for (const char* tag : {"x1", "x10", "x100"}) {
+      const double b2 = figure_or_nan(ks, std::string("beta2_K") + tag);
+      const double lhs = figure_or_nan(ks, std::string("lhs10_corner_K") + tag);
+      const double rhs = figure_or_nan(ks, std::string("rhs10_corner_K") + tag);
+      krows.push_back({std::string(tag).substr(1) + " K", fmt_num(b2), fmt_num(lhs), fmt_num(rhs),
+                       std::isfinite(lhs) && std::isfinite(rhs) ? (lhs > rhs ? "holds" : "fails") : "n/a"});
+    }
+    s += table({"gain", "beta2 [1/s^2]", md_escape("LHS(10) = sum K_i s_i sw(s_i) [W]"),
+                md_escape("RHS(10) = beta2 mu |s||e| + 1/2 beta1 |s|^2 [W]"), "(10) at the corner"},
+               krows);
+  }
+  return s;
 }
 
 std::string properties_section(const Results& r) {

@@ -97,7 +97,13 @@ std::string monte_carlo_section(const Results& r) {
        std::to_string(c.seed) + "): initial positions uniform in q0 +/- " + vec3(c.q0_spread) +
        ", plant masses and inertia x(1 +/- " + fmt_num(c.parameter_deviation) + ") against the fixed nominal model" +
        (c.random_disturbance ? ", seeded noise disturbance of the scenario's amplitude" : "") + ".\n\n";
-  s += std::to_string(mc.summary.complete) + " runs ended ok, " + std::to_string(mc.summary.failures) + " did not; " +
+  double upper = std::nan("");
+  for (const auto& e : group_or_empty(r, "monte_carlo").items)
+    if (auto it = e.figures.find("failure_rate_upper_95"); it != e.figures.end()) upper = it->second;
+  s += std::to_string(mc.summary.complete) + " runs ended ok, " + std::to_string(mc.summary.failures) + " did not: " +
+       "failure rate below " + fmt_num(100 * upper, 3) + " % with 95 % confidence (Clopper-Pearson upper bound over " +
+       std::to_string(mc.summary.runs) + " runs; " + (upper > 0.05 ? "too few runs to bound it below 5 %" : "informative at the 5 % level") +
+       "). " +
        std::to_string(mc.summary.lyapunov_monotone) +
        " complete runs had V non-increasing outside the boundary layer.\n\n";
   std::vector<std::vector<std::string>> rows;
@@ -133,8 +139,8 @@ std::string reproducibility_section(const Results& r) {
   for (const auto& [k, v] : p.versions) s += "  - " + md_escape(k) + ": " + md_escape(v) + "\n";
   s += "- machine-readable: [results.json](results.json); the configuration: `afsmc config --config F --print`\n\n";
   s += heading(2, "Timings");
-  s += "Wall-clock times vary from run to run, so they are in [timings.md](timings.md): this file stays "
-       "byte-identical for the same configuration and seeds.\n";
+  s += "Wall-clock times vary from run to run, so `afsmc report` writes them to timings.md beside this file (not "
+       "kept with the committed copy): this file stays byte-identical for the same configuration and seeds.\n";
   return s;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "reports/errata.hpp"
+
 namespace afsmc::reports {
 
 const std::vector<TraceItem>& trace_items() {
@@ -70,12 +72,70 @@ std::vector<TraceRow> trace(const Results& r) {
   std::vector<TraceRow> rows;
   for (const auto& item : trace_items()) {
     TraceRow row{item, {}};
-    for (const auto& g : r.groups)
+    for (const auto& g : r.groups) {
+      // eq. (2) as printed is checked by the printed reference model, whatever its evidence's tags say;
+      // and that model speaks of eq. (2) only.
+      const bool printed_reference = g.key == "model.reference.printed";
       for (const auto& e : g.items)
-        if (covers(e.equation, item.item)) row.evidence.push_back({&g, &e});
+        if (printed_reference ? item.item == "eq. (2)" : covers(e.equation, item.item)) row.evidence.push_back({&g, &e});
+    }
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+const char* to_string(StatementStatus s) {
+  switch (s) {
+    case StatementStatus::Refuted: return "refuted";
+    case StatementStatus::Undecided: return "undecided";
+    case StatementStatus::Supported: return "supported";
+    case StatementStatus::NotRefuted: return "not refuted";
+  }
+  return "undecided";
+}
+
+RowJudgement judge_row(const TraceRow& row, const Results& r) {
+  RowJudgement j;
+  bool any_printed = false, printed_fail = false, printed_undecided = false;
+  for (const auto& [g, e] : row.evidence) {
+    if (g->gating) {
+      j.study = j.study_checked ? combine(j.study, e->verdict) : e->verdict;
+      j.study_checked = true;
+      j.study_evidence.push_back(*e);
+      if (!j.study_worst || (e->verdict != Verdict::Pass && j.study_worst->verdict == Verdict::Pass) ||
+          (e->verdict == Verdict::Fail && j.study_worst->verdict != Verdict::Fail))
+        j.study_worst = e;
+      continue;
+    }
+    if (g->key == "model.reference.lagrangian") continue;  // the derived side, not the printed statement
+    any_printed = true;
+    if (e->verdict == Verdict::Fail && !printed_fail) {
+      printed_fail = true;
+      j.deciding = e;
+    }
+    if (e->verdict == Verdict::Inconclusive) printed_undecided = true;
+  }
+  std::string confirmed, undecided;
+  for (const auto& f : judge_errata(r)) {
+    if (!covers(f.erratum.place, row.item.item)) continue;
+    if (f.status == ErratumStatus::Confirmed) confirmed += (confirmed.empty() ? "" : "; ") + f.erratum.place;
+    if (f.status == ErratumStatus::Undecided) undecided += (undecided.empty() ? "" : "; ") + f.erratum.place;
+  }
+  if (!confirmed.empty() || printed_fail) {
+    j.statement = StatementStatus::Refuted;
+    if (!confirmed.empty()) j.statement_reason = "erratum confirmed: " + confirmed;
+    if (printed_fail) j.statement_reason += std::string(j.statement_reason.empty() ? "" : "; ") + "FAIL: " + j.deciding->id;
+  } else if (!undecided.empty() || printed_undecided) {
+    j.statement = StatementStatus::Undecided;
+    j.statement_reason = undecided.empty() ? "evidence about the printed statement is inconclusive" : "erratum undecided: " + undecided;
+  } else if (any_printed) {
+    j.statement = StatementStatus::Supported;
+    j.statement_reason = "its own check passes";
+  } else {
+    j.statement = StatementStatus::NotRefuted;
+    j.statement_reason = j.study_checked ? "nothing refutes it; the study's checks hold on their scope only" : "no check";
+  }
+  return j;
 }
 
 }  // namespace afsmc::reports

@@ -29,4 +29,22 @@ struct TraceRow {
 };
 std::vector<TraceRow> trace(const Results& r);
 
+// What decides a row. The paper's statement is judged on its own scope: it is refuted (FAIL) when an
+// erratum about it is confirmed or when evidence about the printed statement (the non-gating groups:
+// eq. (2) as printed, the errata experiments, the paper's claims and comparison properties) FAILs; the
+// study's checks (the gating groups) only say what holds on the study's region, with their strength.
+enum class StatementStatus { Refuted, Undecided, Supported, NotRefuted };
+const char* to_string(StatementStatus s);
+
+struct RowJudgement {
+  StatementStatus statement = StatementStatus::NotRefuted;
+  std::string statement_reason;   // the confirmed erratum or the deciding evidence, in words
+  const Evidence* deciding = nullptr;  // the evidence that decides the paper's statement, if any
+  bool study_checked = false;     // some gating evidence covers the item
+  Verdict study = Verdict::Inconclusive;  // combined over the gating evidence
+  std::vector<Evidence> study_evidence;   // copies, for the strengths
+  const Evidence* study_worst = nullptr;
+};
+RowJudgement judge_row(const TraceRow& row, const Results& r);
+
 }  // namespace afsmc::reports

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "reports/collect.hpp"
+#include "reports/errata_experiments.hpp"
 #include "study/load.hpp"
 #include "test_report_fixtures.hpp"
 

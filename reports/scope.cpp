@@ -1,0 +1,111 @@
+#include "reports/scope.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "reports/text_format.hpp"
+
+namespace afsmc::reports {
+namespace {
+
+std::vector<double> vec(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
+
+bool all_equal(const Vec3<double>& v) { return v[0] == v[1] && v[1] == v[2]; }
+std::string bound(const Vec3<double>& v) { return all_equal(v) ? fmt_num(v[0]) : fmt_vec(vec(v)); }
+
+}  // namespace
+
+std::string region_line(const study::Study& s) {
+  const auto& R = s.region;
+  const Vec3<double> centre = 0.5 * (R.q_lo + R.q_hi), half = 0.5 * (R.q_hi - R.q_lo);
+  std::string target;
+  for (const auto& sc : s.scenarios)
+    if (sc.trajectory.kind == control::TrajectoryKind::Constant &&
+        (sc.trajectory.target - centre).cwiseAbs().maxCoeff() < 1e-9)
+      target = " (the Section 4 target)";
+  std::string t = "q = " + fmt_vec(vec(centre)) + " +- " + bound(half) + target + ", |q_dot| <= " + bound(R.qd_max) +
+                  ", |e| <= " + bound(R.e_max) + ", |e_dot| <= " + bound(R.ed_max) + ", |q_dd_des| <= " +
+                  bound(R.qdd_des_max) + ", ";
+  t += R.fext_max.isZero() ? "no disturbance" : "|f_ext| <= " + bound(R.fext_max);
+  const bool exact = R.parameter_deviation == 0.0 && s.controller.nominal_variant == s.plant.variant &&
+                     s.controller.nominal == s.plant.params;
+  t += exact ? ", exact model" : ", plant parameters x(1 +- " + fmt_num(R.parameter_deviation) + ") against the nominal model";
+  if (R.outside_boundary_layer && s.controller.switching.kind != control::Switching::Sign)
+    t += "; dV/dt < 0 asked outside the boundary layer |s_i| < phi_i";
+  return t;
+}
+
+std::string strengths_text(const std::vector<Evidence>& ev) {
+  std::map<int, std::pair<Strength, int>> counts;
+  for (const auto& e : ev) {
+    auto& c = counts[static_cast<int>(e.strength)];
+    c.first = e.strength;
+    ++c.second;
+  }
+  if (counts.size() == 1) return to_string(counts.begin()->second.first);
+  std::string t;
+  for (const auto& [k, c] : counts) t += (t.empty() ? "" : ", ") + std::string(to_string(c.first)) + " (" + std::to_string(c.second) + ")";
+  return t.empty() ? "none" : t;
+}
+
+Strength argument_strength(const Results& r) {
+  const EvidenceGroup* g = r.group("obligations");
+  bool certified = g && !g->items.empty();
+  if (g)
+    for (const auto& e : g->items)
+      if (e.strength != Strength::Certified && e.strength != Strength::Identity) certified = false;
+  return certified ? Strength::Certified : Strength::Searched;
+}
+
+std::vector<TrajectoryInRegion> trajectories_in_region(const Results& r) {
+  std::vector<TrajectoryInRegion> out;
+  const auto& R = r.study.region;
+  for (const auto& run : r.runs) {
+    if (!run.under_test) continue;
+    TrajectoryInRegion t;
+    t.scenario = run.scenario;
+    t.ran = !run.series.empty();
+    t.max_e_over_bound.assign(3, 0.0);
+    double last_outside = -1.0;
+    bool any_outside = false, first = true;
+    for (const auto& x : run.series) {
+      const Vec3<double> ed = x.qd_des - x.qd;
+      bool inside = true;
+      for (int i = 0; i < 3; ++i) {
+        inside &= x.q[i] >= R.q_lo[i] && x.q[i] <= R.q_hi[i] && std::abs(x.e[i]) <= R.e_max[i] &&
+                  std::abs(ed[i]) <= R.ed_max[i] && std::abs(x.qd[i]) <= R.qd_max[i];
+        t.max_e_over_bound[static_cast<std::size_t>(i)] =
+            std::max(t.max_e_over_bound[static_cast<std::size_t>(i)], R.e_max[i] > 0 ? std::abs(x.e[i]) / R.e_max[i]
+                                                                                      : std::numeric_limits<double>::infinity());
+      }
+      t.max_abs_e = std::max(t.max_abs_e, x.e.cwiseAbs().maxCoeff());
+      t.max_abs_ed = std::max(t.max_abs_ed, ed.cwiseAbs().maxCoeff());
+      t.max_abs_qd = std::max(t.max_abs_qd, x.qd.cwiseAbs().maxCoeff());
+      t.max_abs_s = std::max(t.max_abs_s, x.s.cwiseAbs().maxCoeff());
+      if (first) t.starts_inside = inside;
+      first = false;
+      if (!inside) {
+        any_outside = true;
+        last_outside = x.t;
+      }
+    }
+    // The first sample after the last one outside; NaN when the run ends outside (or never ran).
+    t.entry_time = std::numeric_limits<double>::quiet_NaN();
+    if (t.ran) {
+      if (!any_outside) {
+        t.entry_time = run.series.front().t;
+      } else {
+        for (const auto& x : run.series)
+          if (x.t > last_outside) {
+            t.entry_time = x.t;
+            break;
+          }
+      }
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+}  // namespace afsmc::reports

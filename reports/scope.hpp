@@ -1,0 +1,35 @@
+#pragma once
+// What a verdict rests on, in words: the study's region in one line, the strengths behind the gating
+// checks, and where each scenario's trajectory lies relative to the region. Pure functions of Results.
+#include <string>
+#include <vector>
+
+#include "reports/results.hpp"
+
+namespace afsmc::reports {
+
+// "q = [1.047, 1.571, 3.142] +- [0.5, 0.5, 0.5] (the Section 4 target), |q_dot| <= 0.5, |e| <= 0.02, ...,
+// no disturbance, exact model".
+std::string region_line(const study::Study& s);
+
+// The strengths of a list of evidence, strongest first, each with its count: "searched (6), identity (4)".
+std::string strengths_text(const std::vector<Evidence>& ev);
+
+// The weakest strength over the gating groups' evidence that carries the stability argument (the
+// obligations); Searched when there are none.
+Strength argument_strength(const Results& r);
+
+// A scenario run of the controller under test against the region's bounds.
+struct TrajectoryInRegion {
+  std::string scenario;
+  bool ran = false;
+  bool starts_inside = false;
+  double entry_time = 0.0;  // from this sample on the run stays inside; NaN when it never does
+  double max_abs_e = 0.0, max_abs_ed = 0.0, max_abs_qd = 0.0, max_abs_s = 0.0;  // over joints and the run
+  std::vector<double> max_e_over_bound;  // per joint: max |e_i| / e_max_i along the run
+};
+// Inside means: q within [q_lo, q_hi], |e_i| <= e_max_i, |e_dot_i| <= ed_max_i, |q_dot_i| <= qd_max_i
+// (q_dd_des is not in the series: its bound is the trajectory class's, stated in the region line).
+std::vector<TrajectoryInRegion> trajectories_in_region(const Results& r);
+
+}  // namespace afsmc::reports
