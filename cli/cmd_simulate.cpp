@@ -91,7 +91,7 @@ void print_metrics(std::ostream& os, const sim::Metrics& m) {
 int run_single(const SimulateOptions& o, const study::Study& s, const sim::Scenario& sc,
                const control::ControllerConfig& cc) {
   const model::Model<double> plant(s.plant.variant, s.plant.params);
-  const sim::SimulationResult r = sim::run_scenario(plant, cc, sc, s.integrator);
+  const sim::SimulationResult r = sim::run_scenario(plant, cc, sc, s.integrator, s.plant.torque_limit);
   const sim::Metrics m = sim::compute_metrics(r, sim::boundary_layer(cc));
   if (!o.csv.empty()) write_csv_file(o.csv, [&](std::ostream& os) { sim::write_series_csv(os, r.series); });
   const nlohmann::json header = header_json(s, sc, cc);
@@ -113,7 +113,7 @@ int run_campaign(const SimulateOptions& o, const study::Study& s, const sim::Sce
   sim::MonteCarloConfig mc = s.monte_carlo;
   mc.runs = o.monte_carlo;
   mc.scenario = sc.name;
-  const sim::MonteCarloResult r = sim::run_monte_carlo(plant, cc, sc, s.integrator, mc);
+  const sim::MonteCarloResult r = sim::run_monte_carlo(plant, cc, sc, s.integrator, mc, s.plant.torque_limit);
   if (!o.csv.empty()) write_csv_file(o.csv, [&](std::ostream& os) { sim::write_runs_csv(os, r.runs); });
   const nlohmann::json header = header_json(s, sc, cc);
   if (o.json) {

@@ -242,13 +242,15 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
       out.push_back(std::move(e));
     }
   }
-  // Section 5 / abstract: "better ... compared to conventional control methods".
-  for (const std::string baseline : {"smc", "ctc"}) {
-    Evidence e = simulated_evidence("claim.better_than_" + baseline, "Section 5",
-                               "\"better trajectory accuracy, reduced tracking errors\" than " +
-                                   std::string(baseline == "smc" ? "conventional SMC (constant lambda)"
-                                                                 : "computed-torque PD") +
-                                   ": the AFSMC's IAE is lower on every joint of every scenario");
+  // Section 5 / abstract: "better ... compared to conventional control methods": with the configured actuators,
+  // and with every baseline limited to the AFSMC's own peak torque (equal actuator authority).
+  auto comparison = [&](const std::string& baseline, const std::vector<ScenarioRun>& others, bool equal_torque) {
+    const std::string name = baseline == "smc" ? "conventional SMC (constant lambda)" : "computed-torque PD";
+    Evidence e = simulated_evidence(
+        "claim.better_than_" + baseline + (equal_torque ? "_equal_torque" : ""), "Section 5",
+        "\"better trajectory accuracy, reduced tracking errors\" than " + name +
+            (equal_torque ? " with its actuators limited to the AFSMC's own peak torque (equal actuator limits)" : "") +
+            ": the AFSMC's IAE is lower on every joint of every scenario");
     e.worst_label = "largest IAE(afsmc) / IAE(" + baseline + ") over scenarios and joints";
     e.tolerance = 1.0;
     double worst = kNaN;
@@ -256,7 +258,9 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
     Verdict v = Verdict::Pass;
     for (const auto& run : r.runs) {
       if (run.controller != "afsmc") continue;
-      const ScenarioRun* other = first_run(r, baseline, run.scenario);
+      const ScenarioRun* other = nullptr;
+      for (const auto& o : others)
+        if (o.controller == baseline && o.scenario == run.scenario) other = &o;
       if (!other) continue;
       if (!run.ok || !other->ok) {
         e.notes.push_back("scenario \"" + run.scenario + "\": afsmc " + run.status + ", " + baseline + " " +
@@ -269,6 +273,7 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
         const double b = other->metrics.joint[static_cast<std::size_t>(i)].iae;
         const double ratio = b > 0 ? a / b : (a > 0 ? std::numeric_limits<double>::infinity() : 1.0);
         e.figures["iae_ratio_" + run.scenario + "_" + joint(i)] = ratio;
+        if (equal_torque) e.figures["torque_limit_" + run.scenario + "_" + joint(i)] = other->torque_limit[i];
         worst = std::isnan(worst) ? ratio : std::max(worst, ratio);
         ++compared;
       }
@@ -279,8 +284,11 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
     e.verdict = combine(v, compared == 0 || !std::isfinite(worst) ? (compared ? Verdict::Fail : Verdict::Inconclusive)
                            : worst < 1.0                         ? Verdict::Pass
                                                                  : Verdict::Fail);
-    out.push_back(std::move(e));
-  }
+    if (compared == 0) e.notes.push_back("not judged: no run of " + baseline + " to compare with");
+    return e;
+  };
+  for (const std::string baseline : {"smc", "ctc"}) out.push_back(comparison(baseline, r.runs, false));
+  for (const std::string baseline : {"smc", "ctc"}) out.push_back(comparison(baseline, r.equal_torque_runs, true));
   return out;
 }
 

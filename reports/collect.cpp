@@ -88,18 +88,19 @@ std::string equation_of(const sim::Scenario& sc) {
 }
 
 ScenarioRun run_one(const model::Model<double>& plant, const control::ControllerConfig& c, const sim::Scenario& sc,
-                    const sim::IntegratorConfig& integrator, bool under_test) {
+                    const sim::IntegratorConfig& integrator, bool under_test, const Vec3<double>& torque_limit) {
   ScenarioRun r;
   r.scenario = sc.name;
   r.controller = kind_name(c.kind);
   r.under_test = under_test;
   r.paper_figures = paper_figures_of(sc);
-  sim::SimulationResult sr = sim::run_scenario(plant, c, sc, integrator);
+  sim::SimulationResult sr = sim::run_scenario(plant, c, sc, integrator, torque_limit);
   r.status = sim::to_string(sr.status);
   r.message = sr.message;
   r.ok = sr.ok();
   r.end_time = sr.end_time;
   r.metrics = sim::compute_metrics(sr, sim::boundary_layer(c));
+  r.torque_limit = torque_limit;
   r.series = std::move(sr.series);
   return r;
 }
@@ -116,7 +117,7 @@ MonteCarloReport monte_carlo(const study::Study& s, const model::Model<double>& 
   mc.config = s.monte_carlo;
   mc.scenario = s.monte_carlo.scenario;
   const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");
-  const sim::MonteCarloResult r = sim::run_monte_carlo(plant, s.controller, sc, s.integrator, s.monte_carlo);
+  const sim::MonteCarloResult r = sim::run_monte_carlo(plant, s.controller, sc, s.integrator, s.monte_carlo, s.plant.torque_limit);
   mc.ran = true;
   mc.summary = r.summary;
   for (const auto& run : r.runs)
@@ -184,6 +185,16 @@ control::ControllerConfig with_kind(const control::ControllerConfig& base, contr
   control::ControllerConfig c = base;
   c.kind = kind;
   return c;
+}
+
+std::vector<EvidenceGroup> reference_model_groups(const study::Study& s) {
+  // The errata of eq. (2) are about the equation, so its references are checked over the workspace it is
+  // meant for, whatever region the study's proofs ask about.
+  return {{"model.reference.printed", "Reference: eq. (2) as printed, over the model workspace", false,
+           model_checks(model::Model<double>(model::Variant::Printed, s.plant.params), s, "reference", model::StateBox{})},
+          {"model.reference.lagrangian", "Reference: the consistent (lagrangian) model, over the model workspace", false,
+           model_checks(model::Model<double>(model::Variant::Lagrangian, s.plant.params), s, "reference",
+                        model::StateBox{})}};
 }
 
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation) {
@@ -273,17 +284,12 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
 
   StepTimer step(out.timings, o.progress, progress_mutex);
   std::vector<EvidenceGroup> models = step("model structural checks", [&] {
-    return std::vector<EvidenceGroup>{
+    std::vector<EvidenceGroup> g{
         {"model.plant", "Plant model (" + r.plant_variant + ")", true, model_checks(plant, s, "plant", box_of(s.region))},
         {"model.nominal", "Nominal model (" + r.nominal_variant + ")", true,
-         model_checks(nominal, s, "nominal", box_of(s.region))},
-        // The errata of eq. (2) are about the equation, so its references are checked over the workspace
-        // it is meant for, whatever region the study's proofs ask about.
-        {"model.reference.printed", "Reference: eq. (2) as printed, over the model workspace", false,
-         model_checks(model::Model<double>(model::Variant::Printed, s.plant.params), s, "reference", model::StateBox{})},
-        {"model.reference.lagrangian", "Reference: the consistent (lagrangian) model, over the model workspace", false,
-         model_checks(model::Model<double>(model::Variant::Lagrangian, s.plant.params), s, "reference",
-                      model::StateBox{})}};
+         model_checks(nominal, s, "nominal", box_of(s.region))}};
+    for (auto& ref : reference_model_groups(s)) g.push_back(std::move(ref));
+    return g;
   });
 
   const properties::SuiteEvidence suite =
@@ -292,11 +298,19 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   EvidenceGroup scenarios = step("closed-loop scenarios", [&] {
     EvidenceGroup g{"scenarios", "Closed-loop scenarios of the controller under test", true, {}};
     for (const auto& sc : s.scenarios) {
+      Vec3<double> afsmc_peak = Vec3<double>::Constant(std::numeric_limits<double>::quiet_NaN());
       for (auto kind : {control::ControllerKind::Afsmc, control::ControllerKind::Smc, control::ControllerKind::Ctc}) {
         const bool under_test = kind == s.controller.kind;
-        r.runs.push_back(run_one(plant, with_kind(s.controller, kind), sc, s.integrator, under_test));
+        r.runs.push_back(run_one(plant, with_kind(s.controller, kind), sc, s.integrator, under_test, s.plant.torque_limit));
         if (under_test) g.items.push_back(scenario_evidence(r.runs.back(), equation_of(sc)));
+        if (kind == control::ControllerKind::Afsmc && r.runs.back().ok)
+          for (int i = 0; i < 3; ++i) afsmc_peak[i] = r.runs.back().metrics.joint[static_cast<std::size_t>(i)].peak_torque;
       }
+      // The baselines at the AFSMC's actuator authority (skipped when the AFSMC run failed or never pushed).
+      if (!afsmc_peak.allFinite() || !(afsmc_peak.minCoeff() > 0)) continue;
+      const Vec3<double> limit = afsmc_peak.cwiseMin(s.plant.torque_limit);
+      for (auto kind : {control::ControllerKind::Smc, control::ControllerKind::Ctc})
+        r.equal_torque_runs.push_back(run_one(plant, with_kind(s.controller, kind), sc, s.integrator, false, limit));
     }
     return g;
   });

@@ -59,6 +59,10 @@ control::ControllerConfig with_kind(const control::ControllerConfig& base, contr
 // integrator gave up (nothing is known about the loop); FAIL otherwise (diverged, M refused, NaN).
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation);
 
+// The reference models behind the errata of eq. (2) (printed and lagrangian, with the plant's parameters),
+// checked over the model workspace box (model::StateBox{}), not over the study's region.
+std::vector<EvidenceGroup> reference_model_groups(const study::Study& s);
+
 // PASS when every Monte Carlo run ended ok, FAIL otherwise, INCONCLUSIVE when none ran.
 Evidence monte_carlo_evidence(const MonteCarloReport& mc);
 

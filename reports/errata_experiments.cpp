@@ -211,7 +211,7 @@ Evidence eq10_global(const study::Study& s) {
   e.figures["points_outside_boundary_layer"] = static_cast<double>(outside);
   // (10) along s = rho (1, 1, 1)/sqrt(3), e = 0: LHS = sum K_i |s_i| sw <= rho sum K_i / sqrt(3), RHS >= 1/2 beta1 rho^2.
   const double sumK = s.controller.switching.K.sum();
-  const double rho_star = beta1_low > 0 ? 2.0 * sumK / (std::sqrt(3.0) * beta1_low) : kInf;
+  const double rho_star = eq10_crossing_radius(sumK, beta1_low);
   e.figures["rho_star"] = rho_star;
   e.notes.push_back("(10) along the ray s = rho (1,1,1)/sqrt(3): LHS <= rho sum K_i / sqrt(3) = " + fmt_num(sumK / std::sqrt(3.0)) +
                     " rho grows linearly, RHS >= 1/2 beta1 rho^2 with beta1 >= " + fmt_num(beta1_low) +
@@ -376,6 +376,10 @@ Evidence eq9_disturbance(const study::Study& s, const std::vector<Evidence>* obl
 }
 
 }  // namespace
+
+double eq10_crossing_radius(double sum_K, double beta1) {
+  return beta1 > 0 ? 2.0 * sum_K / (std::sqrt(3.0) * beta1) : kInf;
+}
 
 proofs::Region paper_scope_region() {
   proofs::Region r;  // proofs::Region's defaults: the workspace with |q_dot| <= 2, |e| <= 0.5, |e_dot| <= 1

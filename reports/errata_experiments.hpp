@@ -25,6 +25,10 @@ namespace afsmc::reports {
 // no study can shrink it), no disturbance, the exact model, outside the boundary layer.
 proofs::Region paper_scope_region();
 
+// Along s = rho (1, 1, 1)/sqrt(3) with e = 0, LHS(10) <= rho sum K_i / sqrt(3) and RHS(10) >= 1/2 beta1 rho^2:
+// (10) fails for every rho beyond this radius (infinite when beta1 = 0, a constant M).
+double eq10_crossing_radius(double sum_K, double beta1);
+
 // The experiments that need nothing from the study's own obligations.
 std::vector<Evidence> errata_experiments(const study::Study& s);
 

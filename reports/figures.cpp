@@ -1,12 +1,17 @@
 #include "reports/figures.hpp"
 
+#include <array>
 #include <cstdio>
 #include <functional>
 
 namespace afsmc::reports {
 namespace {
 
-const char* const kJoint[3] = {"joint 1 (theta1) [rad]", "joint 2 (q2) [m]", "joint 3 (q3) [m]"};
+const char* const kJoint[3] = {"joint 1 (theta1, revolute)", "joint 2 (q2, prismatic)", "joint 3 (q3, prismatic)"};
+// Units per joint of the quantities plotted: joint 1 revolute, joints 2-3 prismatic.
+using Units = std::array<const char*, 3>;
+const Units kPositionUnit{"[rad]", "[m]", "[m]"};
+const Units kRateUnit{"[rad/s]", "[m/s]", "[m/s]"};
 const char* const kJointShort[3] = {"theta1", "q2", "q3"};
 const char* const kTorqueUnit[3] = {"[N m]", "[N]", "[N]"};
 
@@ -29,15 +34,14 @@ PlotSeries series_of(const ScenarioRun& run, const std::string& label, int joint
 
 // Three panels, one per joint, of one quantity (and optionally its reference, dashed).
 PlotFigure per_joint(const ScenarioRun& run, const std::string& title, const std::string& what, const Getter& get,
-                     const std::string& unit_override = "", const Getter& reference = nullptr,
-                     const std::string& reference_label = "") {
+                     const Units& units, const Getter& reference = nullptr, const std::string& reference_label = "") {
   PlotFigure f;
   f.title = title;
   f.xlabel = "time [s]";
   for (int i = 0; i < 3; ++i) {
     PlotPanel p;
     p.title = kJoint[i];
-    p.ylabel = unit_override.empty() ? what : what + " " + unit_override;
+    p.ylabel = what + " " + units[static_cast<std::size_t>(i)];
     p.series.push_back(series_of(run, what + " " + kJointShort[i], i, get));
     if (reference) p.series.push_back(series_of(run, reference_label, i, reference, true, 1));
     f.panels.push_back(std::move(p));
@@ -54,11 +58,12 @@ std::vector<NamedFigure> run_figures(const ScenarioRun& run) {
   const std::string who = run.controller + ", scenario " + run.scenario;
   const std::string fig = run.paper_figures.empty() ? "" : " (cf. paper Figure " + run.paper_figures.substr(0, 1) + ")";
   out.push_back({base_name(run) + "positions.svg", "Joint positions against their targets" + fig + ".",
-                 per_joint(run, "Joint positions, " + who, "q", [](const sim::Sample& s, int i) { return s.q[i]; }, "",
+                 per_joint(run, "Joint positions, " + who, "q", [](const sim::Sample& s, int i) { return s.q[i]; }, kPositionUnit,
                            [](const sim::Sample& s, int i) { return s.q_des[i]; }, "target q_d")});
   const std::string efig = run.paper_figures.empty() ? "" : " (cf. paper Figure " + run.paper_figures.substr(2) + ")";
   out.push_back({base_name(run) + "errors.svg", "Tracking errors e = q_d - q" + efig + ".",
-                 per_joint(run, "Tracking errors, " + who, "e", [](const sim::Sample& s, int i) { return s.e[i]; })});
+                 per_joint(run, "Tracking errors, " + who, "e", [](const sim::Sample& s, int i) { return s.e[i]; },
+                           kPositionUnit)});
   {
     PlotFigure f;
     f.title = "Torques, " + who;
@@ -75,14 +80,15 @@ std::vector<NamedFigure> run_figures(const ScenarioRun& run) {
     out.push_back({base_name(run) + "torques.svg", "Control torques and the external disturbance (dashed).", f});
   }
   out.push_back({base_name(run) + "sliding.svg", "Sliding variables s = de/dt + lambda e.",
-                 per_joint(run, "Sliding variables, " + who, "s", [](const sim::Sample& s, int i) { return s.s[i]; })});
+                 per_joint(run, "Sliding variables, " + who, "s", [](const sim::Sample& s, int i) { return s.s[i]; },
+                           kRateUnit)});
   {
     PlotFigure f;
     f.title = "Lyapunov function V = 1/2 s^T M s, " + who;
     f.xlabel = "time [s]";
     PlotPanel p;
     p.title = "V (log scale)";
-    p.ylabel = "V";
+    p.ylabel = "V [J]";
     p.log_y = true;
     p.series.push_back(series_of(run, "V", 0, [](const sim::Sample& s, int) { return s.V; }));
     f.panels.push_back(std::move(p));
@@ -114,7 +120,7 @@ NamedFigure comparison_figure(const Results& r, const std::string& scenario) {
   for (int i = 0; i < 3; ++i) {
     PlotPanel p;
     p.title = kJoint[i];
-    p.ylabel = "error e";
+    p.ylabel = std::string("error e ") + kPositionUnit[static_cast<std::size_t>(i)];
     int color = 0;
     for (const auto& run : r.runs) {
       if (run.scenario != scenario) continue;

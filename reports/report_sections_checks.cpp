@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "control/trajectory.hpp"
+#include "model/structural_checks.hpp"
 #include "reports/errata.hpp"
 #include "reports/evidence_text.hpp"
 #include "reports/gate.hpp"
@@ -256,8 +257,10 @@ std::string errata_section(const Results& r) {
 
 std::string model_section(const Results& r) {
   std::string s = heading(2, "Model structural checks");
-  s += "Structural identities over the region's (q, q_dot) box: its 64 corners, then seeded uniform points. The "
-       "plant and the nominal model are gated; the two reference models decide the errata of eq. (2).\n\n";
+  s += "Structural identities over a (q, q_dot) box: its 64 corners, then seeded uniform points. The plant and "
+       "the nominal model are gated, over the region's box; the two reference models decide the errata of eq. (2), "
+       "over the model workspace box (" + md_escape(model::StateBox{}.describe()) + "), since an erratum about an "
+       "equation is decided where the equation is meant to hold.\n\n";
   for (const char* key : {"model.plant", "model.nominal", "model.reference.printed", "model.reference.lagrangian"}) {
     const EvidenceGroup* g = r.group(key);
     if (!g) continue;

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "reports/figures.hpp"
 #include "reports/markdown_blocks.hpp"
@@ -12,10 +13,22 @@ using namespace md;
 
 namespace {
 
+// The unit of a per-joint metric, joint 1 (revolute) / joints 2-3 (prismatic).
+std::string unit_of(const std::string& metric) {
+  static const std::map<std::string, std::string> units{
+      {"iae", "[rad s / m s]"},          {"ise", "[rad^2 s / m^2 s]"},    {"itae", "[rad s^2 / m s^2]"},
+      {"step_size", "[rad / m]"},        {"settling_time", "[s]"},       {"overshoot_pct", "[% of the step]"},
+      {"steady_state_error", "[rad / m]"}, {"max_error_after_settling", "[rad / m]"}, {"reaching_time", "[s]"},
+      {"peak_torque", "[N m / N]"},      {"rms_torque", "[N m / N]"},     {"control_energy", "[N^2 m^2 s / N^2 s]"},
+      {"chattering", "[N m / N]"}};
+  const auto it = units.find(metric);
+  return it == units.end() ? "" : " " + it->second;
+}
+
 std::string metrics_table(const ScenarioRun& run) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& f : sim::joint_metric_fields()) {
-    std::vector<std::string> row{md_escape(f.name)};
+    std::vector<std::string> row{md_escape(f.name + unit_of(f.name))};
     for (const auto& j : run.metrics.joint) row.push_back(fmt_num(j.*f.value));
     rows.push_back(row);
   }
@@ -74,11 +87,24 @@ std::string comparison_section(const Results& r) {
                     md_code(run.status), triple(run, &sim::JointMetrics::iae),
                     largest(run, &sim::JointMetrics::settling_time), largest(run, &sim::JointMetrics::overshoot_pct),
                     triple(run, &sim::JointMetrics::peak_torque), triple(run, &sim::JointMetrics::chattering)});
-  s += table({"scenario", "controller", "status", "IAE", "settling [s]", "overshoot [%]", "peak torque",
-              "chattering (TV of tau)"},
+  s += table({"scenario", "controller", "status", "IAE [rad s, m s, m s]", "settling [s]", "overshoot [%]",
+              "peak torque [N m, N, N]", "chattering (TV of tau) [N m, N, N]"},
              rows);
   s += "Settling: n/a when a joint never entered its 2 % band for good. Chattering: total variation of the torque "
-       "over the run.\n\n";
+       "over the run. IAE in rad s (joint 1) and m s (joints 2-3); torque in N m (joint 1) and N (joints 2-3).\n\n";
+  if (!r.equal_torque_runs.empty()) {
+    s += "At equal actuator limits: the baselines again, their torque saturated joint by joint at the AFSMC's own "
+         "peak torque in the same scenario (a computed-torque controller that wins with many times the torque is "
+         "not better at the same actuators):\n\n";
+    std::vector<std::vector<std::string>> lrows;
+    for (const auto& run : r.equal_torque_runs)
+      lrows.push_back({md_code(run.scenario), md_code(run.controller), vec3(run.torque_limit), md_code(run.status),
+                       triple(run, &sim::JointMetrics::iae), largest(run, &sim::JointMetrics::settling_time),
+                       largest(run, &sim::JointMetrics::overshoot_pct), triple(run, &sim::JointMetrics::peak_torque)});
+    s += table({"scenario", "controller", "torque limit [N m, N, N]", "status", "IAE [rad s, m s, m s]", "settling [s]",
+                "overshoot [%]", "peak torque [N m, N, N]"},
+               lrows);
+  }
   std::vector<std::string> done;
   for (const auto& run : r.runs) {
     if (std::find(done.begin(), done.end(), run.scenario) != done.end()) continue;
@@ -108,7 +134,7 @@ std::string monte_carlo_section(const Results& r) {
        " complete runs had V non-increasing outside the boundary layer.\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& m : mc.summary.metrics) {
-    std::vector<std::string> row{md_escape(m.name)};
+    std::vector<std::string> row{md_escape(m.name + unit_of(m.name))};
     for (std::size_t i = 0; i < 3; ++i)
       row.push_back(fmt_num(m.mean[i]) + " [" + fmt_num(m.min[i]) + ", " + fmt_num(m.max[i]) + "]" +
                     (m.undefined[i] ? " (" + std::to_string(m.undefined[i]) + " undefined)" : ""));

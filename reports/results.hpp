@@ -6,6 +6,7 @@
 // configuration and seeds give the same Results (and the same report bytes).
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -41,6 +42,7 @@ struct ScenarioRun {
   double end_time = 0.0;
   sim::Metrics metrics;
   std::vector<sim::Sample> series;  // the full output grid (figures, CSV); not in results.json
+  Vec3<double> torque_limit = Vec3<double>::Constant(std::numeric_limits<double>::infinity());  // actuators
 };
 
 // The Monte Carlo campaign around one scenario (simulation/monte_carlo.hpp), as summarised there.
@@ -77,6 +79,9 @@ struct Results {
   std::string nominal_variant;
   std::vector<EvidenceGroup> groups;  // in report order (see collect.hpp for the keys)
   std::vector<ScenarioRun> runs;      // every scenario x {afsmc, smc, ctc}
+  // The baselines (smc, ctc) again, their actuators limited to the AFSMC's own peak torque in that scenario
+  // (joint by joint, and never above plant.torque_limit): the comparison at equal actuator limits.
+  std::vector<ScenarioRun> equal_torque_runs;
   MonteCarloReport monte_carlo;
   Reproducibility repro;
 

@@ -30,18 +30,25 @@ nlohmann::json results_json(const Results& r) {
                       {"verdict", to_string(overall(g.items))},
                       {"evidence", g.items}});
   }
-  nlohmann::json runs = nlohmann::json::array();
-  for (const auto& run : r.runs) {
-    runs.push_back({{"scenario", run.scenario},
-                    {"controller", run.controller},
-                    {"under_test", run.under_test},
-                    {"paper_figures", run.paper_figures},
-                    {"status", run.status},
-                    {"message", run.message},
-                    {"end_time", number_or_null(run.end_time)},
-                    {"samples", run.series.size()},
-                    {"metrics", metrics_json(run.metrics)}});
-  }
+  auto runs_json = [&](const std::vector<ScenarioRun>& list) {
+    nlohmann::json runs = nlohmann::json::array();
+    for (const auto& run : list) {
+      nlohmann::json limit = nlohmann::json::array();
+      for (int i = 0; i < 3; ++i) limit.push_back(number_or_null(run.torque_limit[i]));  // null: no limit
+      runs.push_back({{"scenario", run.scenario},
+                      {"controller", run.controller},
+                      {"under_test", run.under_test},
+                      {"paper_figures", run.paper_figures},
+                      {"status", run.status},
+                      {"message", run.message},
+                      {"end_time", number_or_null(run.end_time)},
+                      {"samples", run.series.size()},
+                      {"torque_limit", limit},
+                      {"metrics", metrics_json(run.metrics)}});
+    }
+    return runs;
+  };
+  const nlohmann::json runs = runs_json(r.runs);
   nlohmann::json mc = nlohmann::json::object();
   mc["ran"] = r.monte_carlo.ran;
   if (r.monte_carlo.ran) {
@@ -89,6 +96,7 @@ nlohmann::json results_json(const Results& r) {
           {"verdict", to_string(overall_gating(r))},
           {"groups", groups},
           {"runs", runs},
+          {"equal_torque_runs", runs_json(r.equal_torque_runs)},
           {"monte_carlo", mc},
           {"reproducibility", repro}};
 }

@@ -83,9 +83,9 @@ MonteCarloDraw draw_run(const model::Parameters<double>& plant, const Scenario& 
 
 MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const control::ControllerConfig& controller,
                                  const Scenario& scenario, const IntegratorConfig& integrator,
-                                 const MonteCarloConfig& config) {
+                                 const MonteCarloConfig& config, const Vec3<double>& torque_limit) {
   validate(config);
-  make_closed_loop(plant, controller, scenario, integrator);  // bad input fails here, before any thread
+  make_closed_loop(plant, controller, scenario, integrator, torque_limit);  // bad input fails here, before any thread
   const Vec3<double> phi = boundary_layer(controller);
 
   MonteCarloResult result;
@@ -103,7 +103,8 @@ MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const contro
         Scenario s = scenario;
         s.q0 = run.draw.q0;
         s.disturbance = run.draw.disturbance;
-        const SimulationResult sim = run_scenario(model::Model<double>(plant.variant(), run.draw.plant), controller, s, integrator);
+        const SimulationResult sim = run_scenario(model::Model<double>(plant.variant(), run.draw.plant), controller, s, integrator,
+                                                 torque_limit);
         run.status = sim.status;
         run.message = sim.message;
         run.metrics = compute_metrics(sim, phi);

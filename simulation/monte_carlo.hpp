@@ -13,6 +13,7 @@
 #include "control/signal_config.hpp"
 #include "model/model.hpp"
 #include "simulation/metrics.hpp"
+#include "simulation/run_scenario.hpp"
 #include "simulation/simulation_config.hpp"
 
 namespace afsmc::sim {
@@ -61,7 +62,7 @@ struct MonteCarloResult {
 // stderr only when it is a terminal.
 MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const control::ControllerConfig& controller,
                                  const Scenario& scenario, const IntegratorConfig& integrator,
-                                 const MonteCarloConfig& config);
+                                 const MonteCarloConfig& config, const Vec3<double>& torque_limit = no_torque_limit());
 
 MonteCarloSummary summarise(const std::vector<MonteCarloRun>& runs);
 

@@ -1,6 +1,10 @@
 #include "simulation/run_scenario.hpp"
 
+#include <cmath>
 #include <memory>
+#include <string>
+
+#include "common/errors.hpp"
 
 #include "control/compute_control.hpp"
 #include "control/disturbance.hpp"
@@ -11,7 +15,11 @@
 namespace afsmc::sim {
 
 ClosedLoop make_closed_loop(const model::Model<double>& plant, const control::ControllerConfig& controller,
-                            const Scenario& scenario, const IntegratorConfig& integrator) {
+                            const Scenario& scenario, const IntegratorConfig& integrator,
+                            const Vec3<double>& torque_limit) {
+  for (int i = 0; i < 3; ++i)
+    if (!(torque_limit[i] > 0))  // NaN too
+      throw InputError("plant.torque_limit[" + std::to_string(i) + "]", "must be > 0 (inf: no limit)");
   model::validate(plant.parameters(), "plant");
   control::validate(controller, "controller");
   control::validate(scenario.trajectory, "scenario.trajectory");
@@ -21,9 +29,13 @@ ClosedLoop make_closed_loop(const model::Model<double>& plant, const control::Co
   auto trajectory = std::make_shared<const control::Trajectory>(scenario.trajectory);
   auto nominal = std::make_shared<const model::Model<double>>(control::nominal_model(controller));
   ClosedLoop loop(plant);
-  loop.controller = [cfg = controller, nominal](double, const Vec3<double>& q, const Vec3<double>& qd,
-                                                const control::Reference<double>& ref) {
-    return control::compute_control(cfg, *nominal, q, qd, ref);
+  const bool limited = std::isfinite(torque_limit.maxCoeff()) || std::isfinite(torque_limit.minCoeff());
+  loop.controller = [cfg = controller, nominal, limited, torque_limit](double, const Vec3<double>& q,
+                                                                       const Vec3<double>& qd,
+                                                                       const control::Reference<double>& ref) {
+    control::ControlOutput<double> out = control::compute_control(cfg, *nominal, q, qd, ref);
+    if (limited) out.tau = out.tau.cwiseMax(-torque_limit).cwiseMin(torque_limit);  // actuator saturation
+    return out;
   };
   loop.reference = [trajectory](double t) { return trajectory->at(t); };
   if (scenario.disturbance.kind != control::DisturbanceKind::None) {
@@ -40,8 +52,9 @@ ClosedLoop make_closed_loop(const model::Model<double>& plant, const control::Co
 }
 
 SimulationResult run_scenario(const model::Model<double>& plant, const control::ControllerConfig& controller,
-                              const Scenario& scenario, const IntegratorConfig& integrator) {
-  return simulate_closed_loop(make_closed_loop(plant, controller, scenario, integrator));
+                              const Scenario& scenario, const IntegratorConfig& integrator,
+                              const Vec3<double>& torque_limit) {
+  return simulate_closed_loop(make_closed_loop(plant, controller, scenario, integrator, torque_limit));
 }
 
 Vec3<double> boundary_layer(const control::ControllerConfig& controller) {

@@ -34,6 +34,7 @@ template <class V, Is<model::Parameters<double>> S> void visit(V& v, S& p) {
 template <class V, Is<PlantConfig> S> void visit(V& v, S& p) {
   v.field("variant", p.variant);
   visit(v, p.params);
+  v.field("torque_limit", p.torque_limit);
 }
 
 template <class V, Is<control::SwitchingConfig> S> void visit(V& v, S& c) {

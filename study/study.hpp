@@ -4,6 +4,7 @@
 // writing and checking live in study/load.hpp. The built-in default is default_study() and equals
 // configs/default.toml (tests/test_study_default.cpp).
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ namespace afsmc::study {
 struct PlantConfig {
   model::Variant variant = model::Variant::Lagrangian;  // the consistent model; "printed" = eq. (2) verbatim
   model::Parameters<double> params;                     // Table 1 and the text under eq. (2)
+  // Actuator limits |tau_i| <= torque_limit_i [N·m, N, N], applied to every controller's torque in the
+  // simulations (not in the proofs, which assume no saturation); +inf = none (the paper states none).
+  Vec3<double> torque_limit = Vec3<double>::Constant(std::numeric_limits<double>::infinity());
 };
 
 // The rapidcheck property suite (issue 6): how many cases per property and the base seed.

@@ -120,6 +120,9 @@ void validate(const proofs::ProofConfig& c, const std::string& path) {
 void validate(const Study& s) {
   require(!s.name.empty(), "name", "must not be empty (it names the study in reports)");
   model::validate(s.plant.params, "plant");
+  for (int i = 0; i < 3; ++i)
+    require(s.plant.torque_limit[i] > 0, "plant.torque_limit[" + std::to_string(i) + "]",
+            "must be > 0 (inf: no limit) (got " + format_double(s.plant.torque_limit[i]) + ")");
   control::validate(s.controller, "controller");  // includes controller.nominal
   validate(s.integrator, "integrator");
   require(!s.scenarios.empty(), "scenarios", "at least one [[scenarios]] entry is required");

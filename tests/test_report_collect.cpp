@@ -2,6 +2,8 @@
 // --quick study, and the experiments deciding the eq. (3) erratum (each shown to fail where it must).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "reports/collect.hpp"
 #include "reports/errata_experiments.hpp"
 #include "study/load.hpp"
@@ -38,19 +40,40 @@ TEST_CASE("Monte Carlo evidence fails on one failed run and is inconclusive when
   CHECK(monte_carlo_evidence(none).verdict == Verdict::Inconclusive);
 }
 
+TEST_CASE("Monte Carlo: the failure rate carries its Clopper-Pearson 95 % upper bound", "[report]") {
+  MonteCarloReport mc;
+  mc.ran = true;
+  mc.summary.runs = 64;
+  mc.summary.complete = 64;
+  // 0 of n: 1 - 0.025^(1/n); 64 runs bound the rate below 5.6 %.
+  CHECK(monte_carlo_evidence(mc).figures.at("failure_rate_upper_95") == Approx(1 - std::pow(0.025, 1.0 / 64)).epsilon(1e-9));
+  mc.summary.complete = 62;
+  mc.summary.failures = 2;
+  const double two = monte_carlo_evidence(mc).figures.at("failure_rate_upper_95");
+  // The exact interval's defining property: P(X <= 2 | n = 64, p = upper) = 0.025.
+  double cdf = 0.0;
+  for (int k = 0; k <= 2; ++k)
+    cdf += std::exp(std::lgamma(65.0) - std::lgamma(k + 1.0) - std::lgamma(65.0 - k) + k * std::log(two) +
+                    (64 - k) * std::log1p(-two));
+  CHECK(cdf == Approx(0.025).epsilon(1e-6));
+  mc.summary.complete = 0;
+  mc.summary.failures = 64;
+  CHECK(monte_carlo_evidence(mc).figures.at("failure_rate_upper_95") == 1.0);
+}
+
 TEST_CASE("quick mode caps the costly settings and lists what it changed", "[report]") {
   std::vector<std::string> changes;
   const study::Study q = quick_study(study::default_study(), &changes);
   CHECK(q.proof.starts == 1);
   CHECK(q.proof.samples == 512);
   CHECK(q.properties.cases == 20);
-  CHECK(q.monte_carlo.runs == 16);
-  CHECK(changes.size() == 4);
+  CHECK(q.monte_carlo.runs == 64);  // the default already: enough runs for an informative failure-rate bound
+  CHECK(changes.size() == 3);
   study::Study small = study::default_study();
   small.proof.starts = 1;
   changes.clear();
   quick_study(small, &changes);
-  CHECK(changes.size() == 3);  // nothing raised, unchanged values not listed
+  CHECK(changes.size() == 2);  // nothing raised, unchanged values not listed
 }
 
 TEST_CASE("eq. (3): the printed law fails identity (8) and diverges, the derived law does neither", "[report]") {

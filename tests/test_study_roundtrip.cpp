@@ -21,14 +21,16 @@ namespace {
 // Changes every field the schema lists to a different valid value.
 struct Perturb {
   int fields = 0;
-  void field(std::string_view, double& x) { x = x * 1.1 + 0.01, ++fields; }
+  // A value that does not move under scaling (inf: "no limit") is replaced by a finite one.
+  static void perturb(double& x) { x = std::isfinite(x) ? x * 1.1 + 0.01 : 123.0; }
+  void field(std::string_view, double& x) { perturb(x), ++fields; }
   void field(std::string_view, int& x) { x += 1, ++fields; }
   void field(std::string_view, long& x) { x += 1, ++fields; }
   void field(std::string_view, unsigned long& x) { x += 1, ++fields; }
   void field(std::string_view, bool& x) { x = !x, ++fields; }
   void field(std::string_view, std::string& x) { x += "x", ++fields; }  // scenario names stay consistent
   void field(std::string_view, Vec3<double>& v) {
-    for (int i = 0; i < 3; ++i) v[i] = v[i] * 1.1 + 0.01;
+    for (int i = 0; i < 3; ++i) perturb(v[i]);
     ++fields;
   }
   void field(std::string_view, std::array<double, 5>& a) {

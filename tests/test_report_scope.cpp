@@ -1,0 +1,189 @@
+// Verdicts that say what they mean: the paper's statements judged on their own scope (errata experiments
+// that do not depend on the study's region), strength and scope next to every verdict, the region in the
+// headline, and the scenarios against the region. Each test fails on the behaviour it replaced.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "reports/collect.hpp"
+#include "reports/committed_report.hpp"
+#include "reports/errata.hpp"
+#include "reports/errata_experiments.hpp"
+#include "reports/gate.hpp"
+#include "reports/markdown.hpp"
+#include "reports/report_sections.hpp"
+#include "reports/scope.hpp"
+#include "reports/traceability.hpp"
+#include "study/load.hpp"
+#include "test_report_fixtures.hpp"
+
+using namespace afsmc;
+using namespace afsmc::reports;
+
+namespace {
+
+bool contains(const std::string& s, const std::string& x) { return s.find(x) != std::string::npos; }
+
+const TraceRow& row_of(const std::vector<TraceRow>& rows, const std::string& item) {
+  for (const auto& r : rows)
+    if (r.item.item == item) return r;
+  FAIL("no traceability row " << item);
+  return rows.front();
+}
+
+const ErratumFinding& erratum(const std::vector<ErratumFinding>& fs, const std::string& place) {
+  for (const auto& f : fs)
+    if (f.erratum.place == place) return f;
+  FAIL("no erratum " << place);
+  return fs.front();
+}
+
+}  // namespace
+
+TEST_CASE("a row whose printed statement fails never reads as holding, whatever the study's checks say", "[report]") {
+  auto r = test::results();
+  // The study's scenario check passes (the run reached its end) while the paper's claim fails.
+  r.groups.push_back({"claims", "The paper's claims", false,
+                      {test::ev("claim.settling", "Section 4, Figures 3-4", Verdict::Fail, 2.17, 0.5)}});
+  auto rows = trace(r);
+  RowJudgement j = judge_row(row_of(rows, "Section 4, Figures 3-4"), r);
+  CHECK(j.study == Verdict::Pass);
+  CHECK(j.statement == StatementStatus::Refuted);
+  REQUIRE(j.deciding != nullptr);
+  CHECK(j.deciding->id == "claim.settling");
+  r.group("claims")->items[0].verdict = Verdict::Pass;
+  rows = trace(r);
+  CHECK(judge_row(row_of(rows, "Section 4, Figures 3-4"), r).statement == StatementStatus::Supported);
+  // The rendered row states the refutation, not the study's PASS, as the paper's statement.
+  r.group("claims")->items[0].verdict = Verdict::Fail;
+  const std::string md = sections::traceability_section(r);
+  const auto line_at = md.find("| Section 4, Figures 3-4 |");
+  REQUIRE(line_at != std::string::npos);
+  const std::string line = md.substr(line_at, md.find('\n', line_at) - line_at);
+  CHECK(contains(line, "**refuted**"));
+}
+
+TEST_CASE("eqs. (6), (7): a printed form wrong at every point refutes the row although the identity passes", "[report]") {
+  auto r = test::results();
+  for (auto& e : r.group("obligations")->items)
+    if (e.id == "O6") e.figures["points_printed_form_wrong"] = 10;
+  const auto rows = trace(r);
+  const RowJudgement j = judge_row(row_of(rows, "eq. (6)"), r);
+  CHECK(j.study == Verdict::Pass);
+  CHECK(j.statement == StatementStatus::Refuted);
+  for (auto& e : r.group("obligations")->items)
+    if (e.id == "O6") e.figures["points_printed_form_wrong"] = 0;
+  CHECK(judge_row(row_of(trace(r), "eq. (6)"), r).statement != StatementStatus::Refuted);
+}
+
+TEST_CASE("default study: eq. (2) A11/A33, A22/D2 and eq. (10) errata are confirmed on the paper's scope", "[report]") {
+  study::Study s = study::default_study();
+  s.proof.samples = 256;
+  Results r;
+  r.study = s;
+  for (auto& g : reference_model_groups(s)) r.groups.push_back(std::move(g));
+  r.groups.push_back({"errata", "Experiments behind the errata", false, errata_experiments(s)});
+  const auto fs = judge_errata(r);
+  // On the study's region (target +- 0.5) the printed M is positive definite; over the workspace it is not.
+  CHECK(erratum(fs, "eq. (2), A11 and A33").status == ErratumStatus::Confirmed);
+  CHECK(erratum(fs, "eq. (2), A22 against D2").status == ErratumStatus::Confirmed);
+  CHECK(erratum(fs, "eq. (10) and the sentence after it").status == ErratumStatus::Confirmed);
+  const Evidence* sim = r.find("errata.eq2.printed_simulation");
+  REQUIRE(sim != nullptr);
+  CHECK(sim->verdict == Verdict::Fail);
+  CHECK(sim->worst < 1.0);  // the printed run stops within its first second (t = 0.38 s)
+  const Evidence* global = r.find("errata.eq10.global");
+  REQUIRE(global != nullptr);
+  CHECK(global->worst > 0.0);  // dV/dt > 0 found outside the boundary layer
+  CHECK(std::isfinite(global->figures.at("rho_star")));
+  // The study's region alone would not have decided them: the same checks on the region's box pass.
+  const Evidence* pd = nullptr;
+  for (const auto& e : r.group("model.reference.printed")->items)
+    if (e.id == "model.positive_definite") pd = &e;
+  REQUIRE(pd != nullptr);
+  CHECK(pd->worst < 0.0);
+}
+
+TEST_CASE("eq. (10) on the paper's scope: the crossing radius is finite exactly when beta1 > 0", "[report]") {
+  // The ray argument: LHS <= rho sum K / sqrt(3), RHS >= 1/2 beta1 rho^2.
+  CHECK(std::isinf(eq10_crossing_radius(530.0, 0.0)));
+  CHECK(eq10_crossing_radius(530.0, 324.8) == Approx(2.0 * 530.0 / (std::sqrt(3.0) * 324.8)));
+}
+
+TEST_CASE("eq. (9) without f_ext: FAIL with the scenarios' disturbance, not judged without one", "[report]") {
+  study::Study s = study::default_study();
+  Evidence o9 = make_evidence("O9.bound", "eq. (9)", "");
+  o9.figures["beta1"] = 86.4;
+  const std::vector<Evidence> ob{o9};
+  auto ev = errata_experiments_with_constants(s, &ob);
+  REQUIRE(ev.size() == 1);
+  CHECK(ev[0].verdict == Verdict::Fail);
+  CHECK(ev[0].worst > 0.0);
+  CHECK(errata_experiments_with_constants(s, nullptr)[0].verdict == Verdict::Inconclusive);
+  for (auto& sc : s.scenarios) sc.disturbance.kind = control::DisturbanceKind::None;
+  CHECK(errata_experiments_with_constants(s, &ob)[0].verdict == Verdict::Inconclusive);
+}
+
+TEST_CASE("the headline states strength and region; certified only when every obligation is", "[report]") {
+  auto r = test::results();
+  for (auto& e : r.group("obligations")->items) e.strength = Strength::Searched;
+  std::string h = sections::headline(r);
+  CHECK(contains(h, "**Overall verdict: PASS** (searched, not certified) over the region q = "));
+  CHECK(contains(h, "no disturbance, exact model"));
+  CHECK_FALSE(contains(h, "proven"));
+  for (auto& e : r.group("obligations")->items) e.strength = Strength::Certified;
+  h = sections::headline(r);
+  CHECK(contains(h, "**Overall verdict: PASS** (certified)"));
+  r.group("obligations")->items[0].strength = Strength::Sampled;
+  CHECK(contains(sections::headline(r), "(searched, not certified)"));
+}
+
+TEST_CASE("the gate's summary and JUnit carry strength and scope", "[report][gate]") {
+  auto r = test::results();
+  for (auto& e : r.group("obligations")->items) e.strength = Strength::Searched;
+  const GateOutcome g = judge_gate(r, GateOptions{});
+  const std::string md = gate_summary_markdown(g, r);
+  CHECK(contains(md, "## afsmc gate: PASS (searched, not certified)"));
+  CHECK(contains(md, "| suite | case | verdict | strength | scope | key figure |"));
+  CHECK(contains(md, "Over the region q = "));
+  const std::string x = junit_xml(g, r);
+  CHECK(contains(x, "<property name=\"strength\" value=\"searched\"/>"));
+  CHECK(contains(x, "<property name=\"scope\" value=\"the study&apos;s region\"/>"));
+}
+
+TEST_CASE("trajectories against the region: entry time 0 inside from the start, none when it ends outside", "[report]") {
+  auto r = test::results();
+  // The fixture's run goes from e = 1 to e = exp(-5): outside the default region (|e| <= 0.02) throughout.
+  auto t = trajectories_in_region(r);
+  REQUIRE(t.size() == 1);
+  CHECK_FALSE(t[0].starts_inside);
+  CHECK(std::isnan(t[0].entry_time));
+  CHECK(t[0].max_e_over_bound[0] == Approx(1.0 / 0.02));
+  // A run that sits at the target with zero error is inside from its first sample.
+  auto& run = r.runs[0];
+  for (auto& x : run.series) {
+    x.q = 0.5 * (r.study.region.q_lo + r.study.region.q_hi);
+    x.e.setZero();
+    x.qd.setZero();
+    x.qd_des.setZero();
+  }
+  t = trajectories_in_region(r);
+  CHECK(t[0].starts_inside);
+  CHECK(t[0].entry_time == 0.0);
+}
+
+TEST_CASE("the committed report links no file that is not committed; no 'provably' in shipped configurations", "[report]") {
+  const auto spec = committed_report_spec();
+  const std::string md = render_stability_md(test::results(), spec.render);
+  CHECK_FALSE(contains(md, "](timings.md)"));
+  CHECK(contains(render_stability_md(test::results(), RenderOptions{}), "[Timings](timings.md)"));
+  for (const char* f : {"default.toml", "workspace.toml", "disturbed.toml", "paper-printed.toml", "smc.toml", "ctc.toml"}) {
+    std::ifstream in(std::string(AFSMC_SOURCE_DIR) + "/configs/" + f);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    INFO(f);
+    CHECK_FALSE(contains(ss.str(), "provabl"));
+  }
+}
