@@ -203,7 +203,7 @@ TEST_CASE("stability.md: summary rows per obligation and property group, escapes
   CHECK(contains(md, "(#obligation-o10)"));
   CHECK(contains(md, "### Obligation O10"));
   CHECK(contains(md, "](figures/constant-afsmc-positions.svg)"));
-  CHECK(contains(md, "[timings.md](timings.md)"));
+  CHECK(contains(md, "[Timings](timings.md)"));
   for (const char* section : {"## Verdict summary", "## Traceability", "## The paper's claims", "## Errata",
                               "## Model structural checks", "## Fuzzy tuner checks", "## Proof obligations",
                               "## K analysis", "## Closed-loop scenarios", "## Controller comparison",

@@ -126,7 +126,7 @@ TEST_CASE("eq. (9) without f_ext: FAIL with the scenarios' disturbance, not judg
   CHECK(errata_experiments_with_constants(s, &ob)[0].verdict == Verdict::Inconclusive);
 }
 
-TEST_CASE("the headline states strength and region; certified only when every obligation is", "[report]") {
+TEST_CASE("the headline states strength and region, certified only when every obligation is", "[report]") {
   auto r = test::results();
   for (auto& e : r.group("obligations")->items) e.strength = Strength::Searched;
   std::string h = sections::headline(r);
@@ -174,7 +174,7 @@ TEST_CASE("trajectories against the region: entry time 0 inside from the start, 
   CHECK(t[0].entry_time == 0.0);
 }
 
-TEST_CASE("the committed report links no file that is not committed; no 'provably' in shipped configurations", "[report]") {
+TEST_CASE("the committed report links no file that is not committed, and no shipped configuration says provably", "[report]") {
   const auto spec = committed_report_spec();
   const std::string md = render_stability_md(test::results(), spec.render);
   CHECK_FALSE(contains(md, "](timings.md)"));
