@@ -98,12 +98,25 @@ TEST_CASE("default study: eq. (2) A11/A33, A22/D2 and eq. (10) errata are confir
   REQUIRE(global != nullptr);
   CHECK(global->worst > 0.0);  // dV/dt > 0 found outside the boundary layer
   CHECK(std::isfinite(global->figures.at("rho_star")));
+  // beta2 grows with K under the fuzzy tuner; with a constant lambda it is 0 at every scale.
+  const Evidence* ks = r.find("errata.k_scaling");
+  REQUIRE(ks != nullptr);
+  CHECK(ks->verdict == Verdict::Fail);
+  CHECK(ks->worst > 50.0);  // beta2(100 K) / beta2(K)
   // The study's region alone would not have decided them: the same checks on the region's box pass.
   const Evidence* pd = nullptr;
   for (const auto& e : r.group("model.reference.printed")->items)
     if (e.id == "model.positive_definite") pd = &e;
   REQUIRE(pd != nullptr);
   CHECK(pd->worst < 0.0);
+}
+
+TEST_CASE("beta2 does not grow with K when lambda is constant", "[report]") {
+  study::Study s = study::default_study();
+  s.proof.samples = 256;
+  s.controller.kind = control::ControllerKind::Smc;
+  for (const auto& e : errata_experiments(s))
+    if (e.id == "errata.k_scaling") CHECK(e.verdict == Verdict::Pass);
 }
 
 TEST_CASE("eq. (10) on the paper's scope: the crossing radius is finite exactly when beta1 > 0", "[report]") {

@@ -28,6 +28,11 @@ name = "b"
 )";
 
 const std::vector<Case> kCases = {
+    // actuator limits: > 0, inf allowed (no limit), NaN refused
+    {"torque limit zero", "[plant]\ntorque_limit = [30.0, inf, 200.0]", "[plant]\ntorque_limit = [0.0, inf, 200.0]",
+     "plant.torque_limit[0]", "must be > 0"},
+    {"torque limit NaN", "[plant]\ntorque_limit = [inf, inf, inf]", "[plant]\ntorque_limit = [inf, nan, inf]",
+     "plant.torque_limit[1]", "must be > 0"},
     // unknown keys, at every level
     {"unknown top-level key", "name = \"x\"", "nmae = \"x\"", "nmae", "unknown key"},
     {"unknown table", "[plant]\nm1 = 1.0", "[plants]\nm1 = 1.0", "plants", "unknown key"},
