@@ -197,20 +197,64 @@ std::vector<EvidenceGroup> reference_model_groups(const study::Study& s) {
                         model::StateBox{})}};
 }
 
+TrackingRequirement tracking_requirement(const study::Study& s, const sim::Scenario& sc) {
+  TrackingRequirement t;
+  t.error_bound = claim_settings(s).error_bound;
+  t.final_error_factor = s.gate.final_error_factor;
+  t.require_settling = s.gate.require_settling && sc.trajectory.kind == control::TrajectoryKind::Constant;
+  return t;
+}
+
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation) {
+  TrackingRequirement none;
+  none.final_error_factor = std::numeric_limits<double>::infinity();
+  return scenario_evidence(run, equation, none);
+}
+
+Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const TrackingRequirement& req) {
+  const bool tracking = std::isfinite(req.final_error_factor);
+  const std::string bound = fmt_vec({req.final_error_factor * req.error_bound[0], req.final_error_factor * req.error_bound[1],
+                                     req.final_error_factor * req.error_bound[2]});
   Evidence e = make_evidence("scenario." + run.scenario + "." + run.controller, equation,
                              "the closed loop of scenario \"" + run.scenario + "\" under " + run.controller +
-                                 " runs to its end (no divergence, no refused mass matrix, no NaN)");
+                                 " runs to its end (no divergence, no refused mass matrix, no NaN)" +
+                                 (tracking ? " and tracks: final |e_i| <= " + bound +
+                                                 (req.require_settling ? ", every joint settled within the run" : "")
+                                           : ""));
   e.region = "scenario \"" + run.scenario + "\"";
   e.strength = Strength::Simulated;
   e.samples = run.series.size();
-  e.worst_label = "simulated time reached [s]";
-  e.worst = run.end_time;
   e.solver_status.push_back(run.status);
   e.notes.push_back(run.message);
-  if (run.ok && run.metrics.complete) e.verdict = Verdict::Pass;
-  else if (run.status == sim::to_string(sim::RunStatus::IntegratorError)) e.verdict = Verdict::Inconclusive;
-  else e.verdict = Verdict::Fail;
+  e.figures["end_time"] = run.end_time;
+  const bool ended_ok = run.ok && run.metrics.complete;
+  if (!tracking) {
+    e.worst_label = "simulated time reached [s]";
+    e.worst = run.end_time;
+  } else {
+    // Worst final error relative to its bound; a joint that never settled (when required) counts as inf.
+    e.worst_label = "largest (mean |e_i| over the last 10 % of the run) / (final_error_factor x bound_i)" +
+                    std::string(req.require_settling ? "; inf when a joint never settled" : "");
+    e.tolerance = 1.0;
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const auto& j = run.metrics.joint[static_cast<std::size_t>(i)];
+      const double ratio = j.steady_state_error / (req.final_error_factor * req.error_bound[i]);
+      e.figures["final_error_joint" + std::to_string(i + 1)] = j.steady_state_error;
+      e.figures["settling_time_joint" + std::to_string(i + 1)] = j.settled ? j.settling_time : std::nan("");
+      worst = std::isnan(ratio) ? ratio : std::max(worst, ratio);
+      if (req.require_settling && !j.settled) {
+        worst = std::numeric_limits<double>::infinity();
+        e.notes.push_back("joint " + std::to_string(i + 1) + " never settled into its 2 % band (final |e| = " +
+                          fmt_num(j.steady_state_error) + ")");
+      }
+    }
+    e.worst = ended_ok ? worst : std::nan("");
+  }
+  if (run.status == sim::to_string(sim::RunStatus::IntegratorError)) e.verdict = Verdict::Inconclusive;
+  else if (!ended_ok) e.verdict = Verdict::Fail;
+  else if (!tracking) e.verdict = Verdict::Pass;
+  else e.verdict = std::isnan(e.worst) ? Verdict::Inconclusive : e.worst <= 1.0 ? Verdict::Pass : Verdict::Fail;
   if (!run.series.empty()) {
     const auto& last = run.series.back();
     e.counterexample["t"] = {last.t};
@@ -302,7 +346,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
       for (auto kind : {control::ControllerKind::Afsmc, control::ControllerKind::Smc, control::ControllerKind::Ctc}) {
         const bool under_test = kind == s.controller.kind;
         r.runs.push_back(run_one(plant, with_kind(s.controller, kind), sc, s.integrator, under_test, s.plant.torque_limit));
-        if (under_test) g.items.push_back(scenario_evidence(r.runs.back(), equation_of(sc)));
+        if (under_test) g.items.push_back(scenario_evidence(r.runs.back(), equation_of(sc), tracking_requirement(s, sc)));
         if (kind == control::ControllerKind::Afsmc && r.runs.back().ok)
           for (int i = 0; i < 3; ++i) afsmc_peak[i] = r.runs.back().metrics.joint[static_cast<std::size_t>(i)].peak_torque;
       }

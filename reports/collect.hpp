@@ -55,8 +55,19 @@ study::Study quick_study(const study::Study& s, std::vector<std::string>* change
 // The controller configuration of `kind` with every other setting of `base` (the comparison baselines).
 control::ControllerConfig with_kind(const control::ControllerConfig& base, control::ControllerKind kind);
 
-// Evidence that a scenario run reached its end: PASS when the run ended ok; INCONCLUSIVE when the
-// integrator gave up (nothing is known about the loop); FAIL otherwise (diverged, M refused, NaN).
+// What a scenario run must do to pass the gate (study [gate], bounds from the claims' boundary layer).
+struct TrackingRequirement {
+  Vec3<double> error_bound = Vec3<double>::Constant(1e-3);  // per joint [rad or m]
+  double final_error_factor = 1.0;
+  bool require_settling = false;  // every joint settles within the run (constant targets)
+};
+TrackingRequirement tracking_requirement(const study::Study& s, const sim::Scenario& sc);
+
+// Evidence that a scenario run reached its end and tracked: INCONCLUSIVE when the integrator gave up
+// (nothing is known about the loop); FAIL when it diverged, M was refused, a NaN appeared, the final error
+// exceeds final_error_factor x error_bound on some joint, or (require_settling) some joint never settled.
+// The two-argument form asks only that the run end ok.
+Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const TrackingRequirement& req);
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation);
 
 // The reference models behind the errata of eq. (2) (printed and lagrangian, with the plant's parameters),

@@ -149,6 +149,11 @@ template <class V, Is<PropertyConfig> S> void visit(V& v, S& c) {
   v.field("seed", c.seed);
 }
 
+template <class V, Is<GateConfig> S> void visit(V& v, S& c) {
+  v.field("final_error_factor", c.final_error_factor);
+  v.field("require_settling", c.require_settling);
+}
+
 template <class V, Is<Study> S> void visit(V& v, S& s) {
   v.field("name", s.name);
   v.field("description", s.description);
@@ -160,6 +165,7 @@ template <class V, Is<Study> S> void visit(V& v, S& s) {
   v.table("region", [&](V& t) { visit(t, s.region); });
   v.table("proof", [&](V& t) { visit(t, s.proof); });
   v.table("properties", [&](V& t) { visit(t, s.properties); });
+  v.table("gate", [&](V& t) { visit(t, s.gate); });
 }
 
 }  // namespace afsmc::study::schema

@@ -32,6 +32,15 @@ struct PropertyConfig {
   std::uint64_t seed = 42;
 };
 
+// What the gate asks of each scenario run of the controller under test, beyond running to its end.
+struct GateConfig {
+  // The final tracking error (mean |e_i| over the last 10 % of the run) must be at most this times the
+  // boundary-layer bound phi_i / lambda_min (at least 1e-3), the bound the claims table uses.
+  double final_error_factor = 1.0;
+  // Constant-target scenarios: every joint must settle into its 2 % band before the scenario ends.
+  bool require_settling = true;
+};
+
 struct Study {
   std::string name = "default";
   std::string description;  // free text, shown in reports
@@ -43,6 +52,7 @@ struct Study {
   proofs::Region region;
   proofs::ProofConfig proof;
   PropertyConfig properties;
+  GateConfig gate;
 };
 
 // Equal when every configured value is equal, compared through the canonical serialisation to_toml(),

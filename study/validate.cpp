@@ -139,6 +139,8 @@ void validate(const Study& s) {
   validate(s.region, "region");
   validate(s.proof, "proof");
   at_least(s.properties.cases, 1, "properties.cases");
+  finite(s.gate.final_error_factor, "gate.final_error_factor");
+  positive(s.gate.final_error_factor, "gate.final_error_factor");
 }
 
 }  // namespace afsmc::study

@@ -95,3 +95,30 @@ TEST_CASE("eq. (3): the printed law fails identity (8) and diverges, the derived
   for (const auto& e : errata_experiments(s))
     if (e.id.find("simulation") != std::string::npos) CHECK(e.verdict == Verdict::Inconclusive);
 }
+
+TEST_CASE("scenario evidence judges tracking: a final error beyond the bound or a joint that never settles fails", "[report]") {
+  auto run = test::run("constant", "afsmc", true, "3-4", 0.3, 0.0, 0.1);  // final |e| = 1e-4, settled
+  TrackingRequirement req;
+  req.error_bound = Vec3<double>::Constant(1e-3);
+  req.final_error_factor = 1.0;
+  req.require_settling = true;
+  CHECK(scenario_evidence(run, "Section 4", req).verdict == Verdict::Pass);
+  run.metrics.joint[1].steady_state_error = 0.71;  // K too small: joint 2 stalls 0.71 m short
+  const Evidence far = scenario_evidence(run, "Section 4", req);
+  CHECK(far.verdict == Verdict::Fail);
+  CHECK(far.worst == Approx(710.0));
+  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Pass);  // "ran to its end" alone passes it
+  run.metrics.joint[1].steady_state_error = 1e-4;
+  run.metrics.joint[2].settled = false;
+  CHECK(scenario_evidence(run, "Section 4", req).verdict == Verdict::Fail);
+  req.require_settling = false;  // a moving target: settling is not asked
+  CHECK(scenario_evidence(run, "Section 4", req).verdict == Verdict::Pass);
+}
+
+TEST_CASE("the default study's tracking requirement: boundary-layer bound, settling for constant targets only", "[report]") {
+  const study::Study s = study::default_study();
+  const auto c = tracking_requirement(s, s.scenarios[0]);
+  CHECK(c.require_settling);
+  CHECK(c.error_bound[0] == Approx(0.05 / 4.0));
+  CHECK_FALSE(tracking_requirement(s, s.scenarios[1]).require_settling);  // the uncertain trajectory moves
+}
