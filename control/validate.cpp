@@ -1,20 +1,15 @@
 #include "control/validate.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "common/errors.hpp"
+#include "common/text.hpp"
 
 namespace afsmc::control {
 
 namespace {
 
-std::string show(double x) {
-  std::ostringstream s;
-  s.precision(17);
-  s << x;
-  return s.str();
-}
+std::string show(double x) { return format_number(x); }
 std::string at(const std::string& path, int i) { return path + "[" + std::to_string(i) + "]"; }
 
 void finite(double x, const std::string& field) {
@@ -57,9 +52,10 @@ void validate(const FuzzyConfig& c, const std::string& path) {
   }
   // Midway between two centres (½ apart) the rule weight is exp(-0.0625/σ²): below 0.02 it falls under 1e-68
   // and at 0.009 it underflows to 0, leaving eq. (4) 0/0 (the regression of P.fuzzy.weight_sum).
+  finite(c.gaussian_width, path + ".gaussian_width");
   if (!(c.gaussian_width >= 0.02)) {
     throw InputError(path + ".gaussian_width", "must be >= 0.02 (narrower Gaussian sets make the rule weights of eq. (4) "
-                                               "underflow between centres), got " + std::to_string(c.gaussian_width));
+                                               "underflow between centres), got " + show(c.gaussian_width));
   }
 }
 
@@ -75,6 +71,12 @@ void validate(const ControllerConfig& c, const std::string& path) {
   positive(c.lambda, path + ".lambda");
   positive(c.kp, path + ".kp");
   positive(c.kd, path + ".kd");
+  // CTC reports λ = kp/kd (computed_torque.hpp): a tiny kd makes it overflow and every run end as "nonfinite".
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(c.kp[i] / c.kd[i]))
+      throw InputError(at(path + ".kd", i), "too small: kp/kd (the λ of the computed-torque baseline) overflows (kp = " +
+                                                show(c.kp[i]) + ", kd = " + show(c.kd[i]) + ")");
+  }
   model::validate(c.nominal, path + ".nominal");
 }
 

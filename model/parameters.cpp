@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/errors.hpp"
+#include "common/text.hpp"
 
 namespace afsmc::model {
 
@@ -13,7 +14,7 @@ void require(bool ok, const std::string& field, const std::string& reason) {
 }
 void positive(double x, const std::string& field) {
   require(std::isfinite(x), field, "must be a finite number");
-  require(x > 0, field, "must be > 0 (got " + std::to_string(x) + ")");
+  require(x > 0, field, "must be > 0 (got " + format_number(x) + ")");
 }
 }  // namespace
 

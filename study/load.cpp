@@ -1,15 +1,13 @@
 #include "study/load.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 #include <toml++/toml.h>
 
 #include "common/errors.hpp"
+#include "common/file_io.hpp"
+#include "common/limits.hpp"
+#include "common/text.hpp"
 #include "study/schema.hpp"
+#include "study/toml_limits.hpp"
 #include "study/toml_reader.hpp"
 #include "study/toml_writer.hpp"
 #include "study/validate.hpp"
@@ -24,13 +22,14 @@ toml::table parse_toml(std::string_view text, const std::string& source_name) {
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
     throw InputError(source_name + ":" + std::to_string(b.line) + ":" + std::to_string(b.column),
-                     "TOML syntax error: " + std::string(e.description()));
+                     "TOML syntax error: " + printable_message(e.description(), 300));
   }
 }
 
 }  // namespace
 
 Study parse_study(std::string_view toml_text, const std::string& source_name) {
+  detail::check_toml_limits(toml_text, source_name);
   const toml::table root = parse_toml(toml_text, source_name);
   Study s = default_study();
   detail::SourceMap where;
@@ -50,14 +49,7 @@ Study parse_study(std::string_view toml_text, const std::string& source_name) {
 }
 
 Study load_study(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError("cannot read configuration file '" + path + "': is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot read configuration file '" + path + "': " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw IoError("error while reading configuration file '" + path + "'");
-  return parse_study(text.str(), path);
+  return parse_study(read_text_file(path, "configuration file", limits::kMaxInputFileBytes), path);
 }
 
 Study load_study_or_default(const std::string& path) { return path.empty() ? default_study() : load_study(path); }
@@ -78,7 +70,7 @@ const sim::Scenario& find_scenario(const Study& s, const std::string& name, cons
     if (sc.name == name) return sc;
     names += (names.empty() ? "" : ", ") + sc.name;
   }
-  throw InputError(field, "unknown scenario \"" + name + "\" (defined in study \"" + s.name + "\": " + names + ")");
+  throw InputError(field, "unknown scenario " + quote_input(name) + " (defined in study " + quote_input(s.name) + ": " + names + ")");
 }
 
 }  // namespace afsmc::study

@@ -12,6 +12,12 @@ std::string position_of(const toml::node& node) {
   return file + ":" + std::to_string(r.begin.line) + ":" + std::to_string(r.begin.column);
 }
 
+std::string display_key(std::string_view key) {
+  const bool bare = !key.empty() && key.size() <= 64 && key.find_first_not_of(
+      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") == std::string_view::npos;
+  return bare ? std::string(key) : quote_input(key);
+}
+
 const char* type_name(const toml::node& node) {
   switch (node.type()) {
     case toml::node_type::table: return "a table";
@@ -46,7 +52,7 @@ void TomlReader::finish() const {
     for (const std::string& k : known_) allowed += (allowed.empty() ? "" : ", ") + k;
     const std::string where = path_.empty() ? "at the top level" : "in [" + path_ + "]";
     // The key's own position: the value may be a sub-table defined elsewhere.
-    throw InputError(path_of(key.str()), "unknown key " + where + " (allowed: " + allowed + ") (at " +
+    throw InputError(path_of(display_key(key.str())), "unknown key " + where + " (allowed: " + allowed + ") (at " +
                                              (key.source().path ? *key.source().path : std::string("<input>")) + ":" +
                                              std::to_string(key.source().begin.line) + ":" +
                                              std::to_string(key.source().begin.column) + ")");
@@ -146,7 +152,7 @@ void TomlReader::field(std::string_view key, control::RuleTable& rules) {
       const auto it = std::find_if(kOutputSetNames.begin(), kOutputSetNames.end(),
                                    [&](const char* s) { return name == s; });
       if (it == kOutputSetNames.end())
-        fail(cell, (*row)[c], "unknown output set \"" + name + "\" (allowed: S, MS, M, ML or L)");
+        fail(cell, (*row)[c], "unknown output set " + quote_input(name) + " (allowed: S, MS, M, ML or L)");
       out[r][c] = static_cast<int>(it - kOutputSetNames.begin());
     }
   }

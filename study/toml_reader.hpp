@@ -16,6 +16,7 @@
 
 #include "common/errors.hpp"
 #include "common/scalar.hpp"
+#include "common/text.hpp"
 #include "control/controller_config.hpp"
 #include "study/enum_names.hpp"
 
@@ -25,6 +26,9 @@ namespace afsmc::study::detail {
 using SourceMap = std::map<std::string, std::string>;
 
 std::string position_of(const toml::node& node);  // "file:line:column"
+// A key from the file as it appears in a key path: as written when it is a short bare key, else quoted
+// and cut (quote_input), so that a message cannot carry control characters or grow with the input.
+std::string display_key(std::string_view key);
 const char* type_name(const toml::node& node);     // "a string", "an integer", ...
 
 class TomlReader {
@@ -50,7 +54,7 @@ class TomlReader {
         x = value;
         return;
       }
-    fail(path_of(key), *n, "unknown value \"" + name + "\" (allowed: " + allowed_names<E>() + ")");
+    fail(path_of(key), *n, "unknown value " + quote_input(name) + " (allowed: " + allowed_names<E>() + ")");
   }
   template <class X> void required(std::string_view key, X& x) {
     if (!table_.contains(key)) fail(path_of(key), table_, "missing; this key is required");

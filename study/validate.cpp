@@ -5,15 +5,16 @@
 #include <map>
 
 #include "common/errors.hpp"
+#include "common/limits.hpp"
 #include "control/validate.hpp"
 #include "model/parameters.hpp"
-#include "study/toml_writer.hpp"
+#include "common/text.hpp"
 
 namespace afsmc::study {
 
 namespace {
 
-using detail::format_double;
+std::string format_double(double x) { return format_number(x); }
 
 std::string at(const std::string& path, int i) { return path + "[" + std::to_string(i) + "]"; }
 
@@ -66,7 +67,7 @@ void validate(const sim::IntegratorConfig& c, const std::string& path) {
 
 void validate(const sim::Scenario& c, const std::string& path) {
   require(is_simple_name(c.name), path + ".name",
-          "must be a non-empty name of letters, digits, '-' or '_' (got \"" + c.name + "\")");
+          "must be a non-empty name of letters, digits, '-' or '_' (got " + quote_input(c.name) + ")");
   positive(c.duration, path + ".duration");
   finite(c.q0, path + ".q0");
   finite(c.qd0, path + ".qd0");
@@ -84,8 +85,10 @@ void validate(const sim::MonteCarloConfig& c, const std::vector<sim::Scenario>& 
   bool found = false;
   for (const auto& s : scenarios) found = found || s.name == c.scenario;
   require(found, path + ".scenario",
-          "unknown scenario \"" + c.scenario + "\" (defined: " + scenario_names(scenarios) + ")");
+          "unknown scenario " + quote_input(c.scenario) + " (defined: " + scenario_names(scenarios) + ")");
   at_least(c.runs, 1, path + ".runs");
+  require(c.runs <= limits::kMaxMonteCarloRuns, path + ".runs",
+          "must be <= " + std::to_string(limits::kMaxMonteCarloRuns) + " (got " + std::to_string(c.runs) + ")");
   non_negative(c.q0_spread, path + ".q0_spread");
   fraction(c.parameter_deviation, path + ".parameter_deviation");
   at_least(c.threads, 0, path + ".threads");
@@ -109,10 +112,25 @@ void validate(const proofs::Region& c, const std::string& path) {
 void validate(const proofs::ProofConfig& c, const std::string& path) {
   at_least(c.starts, 1, path + ".starts");
   at_least(c.samples, 1, path + ".samples");
+  require(c.samples <= limits::kMaxBoxSamples, path + ".samples",
+          "must be <= " + std::to_string(limits::kMaxBoxSamples) + " (got " + std::to_string(c.samples) + ")");
   at_least(c.max_iterations, 1, path + ".max_iterations");
   positive(c.tolerance, path + ".tolerance");
   positive(c.orthant_margin, path + ".orthant_margin");
   positive(c.identity_tolerance, path + ".identity_tolerance");
+}
+
+// The series of a run is kept, one sample per sample_time: the count is bounded before any run reserves
+// it (and before a cast to an integer could overflow). The key named is the one that is out of the
+// ordinary: the duration when it alone would exceed the limit at the paper's 1 ms, else the sample time.
+void samples_per_run(double duration, double sample_time, const std::string& duration_field) {
+  const double n = duration / sample_time;
+  if (n <= static_cast<double>(limits::kMaxSamplesPerRun)) return;
+  const bool duration_is_the_cause = duration > static_cast<double>(limits::kMaxSamplesPerRun) * 1e-3;
+  throw InputError(duration_is_the_cause ? duration_field : std::string("integrator.sample_time"),
+                   duration_field + " / integrator.sample_time = " + format_double(duration) + " s / " +
+                       format_double(sample_time) + " s = " + format_double(n) + " samples per run, more than the limit " +
+                       std::to_string(limits::kMaxSamplesPerRun));
 }
 
 }  // namespace
@@ -129,9 +147,11 @@ void validate(const Study& s) {
     validate(s.scenarios[i], path);
     const auto [it, fresh] = first.emplace(s.scenarios[i].name, i);
     require(fresh, path + ".name",
-            "duplicate scenario name \"" + s.scenarios[i].name + "\" (also scenarios[" + std::to_string(it->second) +
+            "duplicate scenario name " + quote_input(s.scenarios[i].name) + " (also scenarios[" + std::to_string(it->second) +
                 "])");
   }
+  for (int i = 0; i < static_cast<int>(s.scenarios.size()); ++i)
+    samples_per_run(s.scenarios[i].duration, s.integrator.sample_time, at("scenarios", i) + ".duration");
   validate(s.monte_carlo, s.scenarios, "monte_carlo");
   validate(s.region, "region");
   validate(s.proof, "proof");
