@@ -25,6 +25,31 @@ const char* to_string(MassStatus s) {
   return "unknown";
 }
 
+double singularity_ratio(const Mat3<double>& M) {
+  Mat3<double> unit = M;  // columns scaled to unit length first: no overflow of the product of norms
+  for (int j = 0; j < 3; ++j) {
+    const double n = M.col(j).stableNorm();
+    if (!(n > 0.0) || !std::isfinite(n)) return 0.0;  // a zero or non-finite column
+    unit.col(j) /= n;
+  }
+  const double r = std::abs(unit.determinant());
+  return std::isfinite(r) ? r : 0.0;
+}
+
+namespace {
+// Decided on D^-1/2 S D^-1/2 (D = diag S), which has the inertia of S (Sylvester) and a unit diagonal:
+// the closed-form eigenvalues of S itself lose the small ones once the largest entry is 1e16 times
+// larger (M11 ∝ q3² of the consistent model), and a diagonal M would read as indefinite.
+bool positive_definite(const Mat3<double>& S) {
+  const Vec3<double> d = S.diagonal();
+  if (!(d.array() > 0.0).all()) return false;
+  const Vec3<double> r = d.cwiseSqrt().cwiseInverse();
+  Eigen::SelfAdjointEigenSolver<Mat3<double>> es;
+  es.computeDirect(r.asDiagonal() * S * r.asDiagonal(), Eigen::EigenvaluesOnly);
+  return es.eigenvalues()[0] > 0.0;
+}
+}  // namespace
+
 MassCheck check_mass_matrix(const Mat3<double>& M) {
   MassCheck c;
   if (!M.allFinite()) {
@@ -38,10 +63,9 @@ MassCheck check_mass_matrix(const Mat3<double>& M) {
   es.computeDirect(sym, Eigen::EigenvaluesOnly);
   c.min_eig_sym = es.eigenvalues()[0];
   c.det = M.determinant();
-  const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
-  if (std::abs(c.det) <= 1e-12 * scale * scale * scale) {
+  if (singularity_ratio(M) <= kSingularRatio) {
     c.status = MassStatus::Singular;
-  } else if (!(c.min_eig_sym > 0.0)) {
+  } else if (!positive_definite(sym)) {
     // qdᵀ M qd ≤ 0 for some qd: kinetic energy is not positive; forward dynamics is not physical.
     c.status = MassStatus::Indefinite;
   }

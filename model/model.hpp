@@ -29,6 +29,13 @@ struct MassCheck {
 };
 MassCheck check_mass_matrix(const Mat3<double>& M);
 
+// |det M| / Π_j ‖column j‖, in [0, 1] by Hadamard's inequality: 1 for a diagonal M, 0 for a singular one,
+// and unchanged when a joint's units (a column) are rescaled. M counts as singular at or below
+// kSingularRatio. A threshold on det M against the largest entry cubed would instead call the diagonal
+// M of the consistent model singular once q3 is large (M11 ∝ q3², condition number ≈ 1e6 at q3 ≈ 1100 m).
+double singularity_ratio(const Mat3<double>& M);
+inline constexpr double kSingularRatio = 1e-12;
+
 template <class T> struct Acceleration {
   Vec3<T> qdd;
   MassCheck mass;

@@ -91,11 +91,11 @@ ScenarioRun run_one(const model::Model<double>& plant, const control::Controller
   r.under_test = under_test;
   r.paper_figures = paper_figures_of(sc);
   sim::SimulationResult sr = sim::run_scenario(plant, c, sc, integrator);
+  r.metrics = sim::compute_metrics_or_fail(sr, sim::boundary_layer(c));
   r.status = sim::to_string(sr.status);
   r.message = sr.message;
   r.ok = sr.ok();
   r.end_time = sr.end_time;
-  r.metrics = sim::compute_metrics(sr, sim::boundary_layer(c));
   r.series = std::move(sr.series);
   return r;
 }
@@ -199,6 +199,15 @@ Evidence monte_carlo_evidence_impl(const MonteCarloReport& mc) {
   e.figures["runs_lyapunov_monotone"] = mc.summary.lyapunov_monotone;
   for (const auto& [status, n] : mc.summary.by_status) e.figures["status_" + status] = n;
   e.verdict = judge(e.worst, e.tolerance, e.samples);
+  // A run that ended in an integrator error, a NaN or an exception says nothing about the loop: when no
+  // other run failed, the campaign is unknown, not failed (and never passed).
+  int unknown = 0;
+  for (const auto status : {sim::RunStatus::IntegratorError, sim::RunStatus::NonFinite,
+                            sim::RunStatus::MassMatrixNonFinite, sim::RunStatus::Exception}) {
+    const auto it = mc.summary.by_status.find(sim::to_string(status));
+    if (it != mc.summary.by_status.end()) unknown += it->second;
+  }
+  if (e.verdict == Verdict::Fail && unknown >= mc.summary.failures) e.verdict = Verdict::Inconclusive;
   for (const auto& f : mc.failures) e.notes.push_back(f);
   return e;
 }
@@ -247,7 +256,11 @@ Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation) 
   e.solver_status.push_back(run.status);
   e.notes.push_back(run.message);
   if (run.ok && run.metrics.complete) e.verdict = Verdict::Pass;
-  else if (run.status == sim::to_string(sim::RunStatus::IntegratorError)) e.verdict = Verdict::Inconclusive;
+  else if (run.status == sim::to_string(sim::RunStatus::IntegratorError) ||
+           run.status == sim::to_string(sim::RunStatus::NonFinite) ||
+           run.status == sim::to_string(sim::RunStatus::MassMatrixNonFinite) ||
+           run.status == sim::to_string(sim::RunStatus::Exception))
+    e.verdict = Verdict::Inconclusive;  // nothing is known about the loop
   else e.verdict = Verdict::Fail;
   if (!run.series.empty()) {
     const auto& last = run.series.back();

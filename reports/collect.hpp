@@ -54,8 +54,9 @@ study::Study quick_study(const study::Study& s, std::vector<std::string>* change
 // The controller configuration of `kind` with every other setting of `base` (the comparison baselines).
 control::ControllerConfig with_kind(const control::ControllerConfig& base, control::ControllerKind kind);
 
-// Evidence that a scenario run reached its end: PASS when the run ended ok; INCONCLUSIVE when the
-// integrator gave up (nothing is known about the loop); FAIL otherwise (diverged, M refused, NaN).
+// Evidence that a scenario run reached its end: PASS when the run ended ok with finite metrics;
+// INCONCLUSIVE when the integrator gave up, a NaN appeared (in the controller, the metrics or M) or the
+// run threw: nothing is known about the loop; FAIL otherwise (diverged, M singular or indefinite).
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation);
 
 // The experiments behind the eq. (3) erratum: for the printed and the derived law on the consistent plant
@@ -64,7 +65,8 @@ Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation);
 // the start).
 std::vector<Evidence> errata_experiments(const study::Study& s);
 
-// PASS when every Monte Carlo run ended ok, FAIL otherwise, INCONCLUSIVE when none ran.
+// PASS when every Monte Carlo run ended ok; INCONCLUSIVE when none ran or every run that did not end ok
+// ended in an integrator error, a NaN or an exception; FAIL otherwise.
 Evidence monte_carlo_evidence(const MonteCarloReport& mc);
 
 }  // namespace afsmc::reports

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "common/errors.hpp"
+#include "common/limits.hpp"
+#include "common/text.hpp"
 #include "simulation/cvode_integrator.hpp"
 #include "simulation/rk4.hpp"
 
@@ -20,6 +22,7 @@ const char* to_string(RunStatus s) {
     case RunStatus::Diverged: return "diverged";
     case RunStatus::IntegratorError: return "integrator_error";
     case RunStatus::NonFinite: return "nonfinite";
+    case RunStatus::Exception: return "exception";
   }
   return "unknown";
 }
@@ -54,6 +57,12 @@ void validate(const ClosedLoop& loop) {
   positive(c.atol, "integrator.atol");
   positive(c.divergence_bound, "integrator.divergence_bound");
   positive(loop.duration, "scenario.duration");
+  // Bounded before the count is cast to an integer and reserved (study::validate names the keys earlier).
+  if (!(loop.duration / c.sample_time <= static_cast<double>(limits::kMaxSamplesPerRun)))
+    throw InputError("integrator.sample_time", "scenario.duration / integrator.sample_time = " +
+                                                   format_number(loop.duration / c.sample_time) +
+                                                   " samples per run, more than the limit " +
+                                                   std::to_string(limits::kMaxSamplesPerRun));
   if (!(c.max_step >= 0.0) || !std::isfinite(c.max_step)) throw InputError("integrator.max_step", "must be ≥ 0 (0 = no limit)");
   if (c.max_steps <= 0) throw InputError("integrator.max_steps", "must be positive");
   if (!loop.q0.allFinite()) throw InputError("scenario.q0", "must be finite");
@@ -95,13 +104,10 @@ class PlantOde {
     if (!tau.allFinite() || !f.allFinite()) return refuse(RunStatus::NonFinite, t, "torque or disturbance not finite");
     const Mat3<double> M = loop_.plant.M(q);
     if (!M.allFinite()) return refuse(RunStatus::MassMatrixNonFinite, t, "plant M(q) not finite");
-    Mat3<double> M_inv;
-    double det = 0.0;
-    bool invertible = false;
-    const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
-    M.computeInverseAndDetWithCheck(M_inv, det, invertible, 1e-12 * scale * scale * scale);  // as check_mass_matrix
-    if (!invertible) return refuse(RunStatus::MassMatrixSingular, t, "plant M(q) singular");
-    const Vec3<double> qdd = M_inv * (tau - f - loop_.plant.h(q, qd) - loop_.plant.F(qd) - loop_.plant.G(q));
+    // The test of model::check_mass_matrix, without its eigenvalues.
+    if (model::singularity_ratio(M) <= model::kSingularRatio)
+      return refuse(RunStatus::MassMatrixSingular, t, "plant M(q) singular");
+    const Vec3<double> qdd = M.inverse() * (tau - f - loop_.plant.h(q, qd) - loop_.plant.F(qd) - loop_.plant.G(q));
     if (!qdd.allFinite()) return refuse(RunStatus::NonFinite, t, "plant acceleration not finite");
     for (int i = 0; i < 3; ++i) {
       ydot[i] = qd[i];

@@ -24,7 +24,8 @@ enum class RunStatus {
   MassMatrixNonFinite,
   Diverged,              // |q_i| or |q̇_i| beyond IntegratorConfig::divergence_bound at a sample
   IntegratorError,       // the integrator gave up (flag name in the message)
-  NonFinite,             // the controller or the disturbance produced NaN/inf
+  NonFinite,             // the controller or the disturbance produced NaN/inf, or the metrics overflowed
+  Exception,             // the run threw (a bug or resource exhaustion): nothing is known about the loop
 };
 const char* to_string(RunStatus s);
 

@@ -37,6 +37,11 @@ struct CvodeIntegrator::Impl {
   bool initialised = false;
   IntegratorStats done;  // counters of the runs before the last reset
   std::string last_message;
+  // The first warning of the current advance. CVODE warns "t + h = t" and carries on when its step has
+  // shrunk below rounding: when ‖f‖ overflows in the weighted norm (a right-hand side near 1e300) the
+  // initial-step estimate underflows to h = 0, every test passes on that empty step, and CVode returns
+  // success at the stop time with the state unchanged. A warning therefore fails the advance.
+  std::string warning;
   std::exception_ptr pending;  // an exception thrown inside a callback, rethrown after CVode returns
 
   ~Impl() {
@@ -77,8 +82,14 @@ struct CvodeIntegrator::Impl {
     }
   }
   // Keeps CVODE's messages for the result instead of printing them on stderr.
-  static void on_error(int /*code*/, const char* module, const char* function, char* msg, void* user) {
-    static_cast<Impl*>(user)->last_message = std::string(module) + "/" + function + ": " + msg;
+  static void on_error(int code, const char* module, const char* function, char* msg, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    const std::string text = std::string(module) + "/" + function + ": " + msg;
+    if (code == CV_WARNING) {
+      if (self->warning.empty()) self->warning = text;
+    } else {
+      self->last_message = text;
+    }
   }
 
   void check(int flag, const char* call) const {
@@ -158,6 +169,7 @@ AdvanceResult CvodeIntegrator::advance(double t_out, double t_stop) {
   }
   m.check(CVodeSetStopTime(m.mem, std::max(t_stop, t_out)), "CVodeSetStopTime");
   m.last_message.clear();
+  m.warning.clear();
   double tret = m.t;
   const int flag = CVode(m.mem, t_out, m.y, &tret, CV_NORMAL);
   if (m.pending) {
@@ -167,7 +179,14 @@ AdvanceResult CvodeIntegrator::advance(double t_out, double t_stop) {
   }
   r.flag = flag;
   r.flag_name = cvode_flag_name(flag);
-  if (flag == CV_ROOT_RETURN) {
+  if (flag >= 0 && !m.warning.empty()) {
+    r.status = AdvanceStatus::Failed;
+    r.flag = CV_WARNING;
+    r.flag_name = "CV_WARNING";  // CVodeGetReturnFlagName knows no name for it
+    r.message = m.warning + " (a warning is a failure here: the step size fell below rounding)";
+    CVodeGetCurrentTime(m.mem, &tret);
+    m.t = tret;
+  } else if (flag == CV_ROOT_RETURN) {
     r.status = AdvanceStatus::Root;
     r.roots_found.assign(static_cast<std::size_t>(m.system.num_roots), 0);
     CVodeGetRootInfo(m.mem, r.roots_found.data());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace afsmc::sim {
 
@@ -87,7 +88,37 @@ JointMetrics joint_metrics(const std::vector<Sample>& x, int i, double phi, bool
   return m;
 }
 
+// NaN is a metric's "does not exist" only where its flag says so; inf never is.
+bool may_be_undefined(const JointMetrics& m, double JointMetrics::*field) {
+  if (field == &JointMetrics::settling_time || field == &JointMetrics::max_error_after_settling) return !m.settled;
+  if (field == &JointMetrics::reaching_time) return !m.reached;
+  if (field == &JointMetrics::overshoot_pct) return !(m.step_size > 0.0);
+  return field == &JointMetrics::steady_state_error;
+}
+
+std::string first_nonfinite(const std::array<JointMetrics, 3>& joints) {
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    for (const JointMetricField& f : joint_metric_fields()) {
+      const double v = joints[j].*f.value;
+      if (std::isinf(v) || (std::isnan(v) && !may_be_undefined(joints[j], f.value)))
+        return std::string(f.name) + "[" + std::to_string(j) + "] = " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+    }
+  }
+  return {};
+}
+
 }  // namespace
+
+Metrics compute_metrics_or_fail(SimulationResult& run, const Vec3<double>& phi) {
+  Metrics m = compute_metrics(run, phi);
+  if (run.ok() && !m.nonfinite.empty()) {
+    run.status = RunStatus::NonFinite;
+    run.message = std::string(to_string(run.status)) + ": the run ended, but its metrics are not finite (" +
+                  m.nonfinite + ")";
+    m.status = to_string(run.status);
+  }
+  return m;
+}
 
 Metrics compute_metrics(const SimulationResult& run, const Vec3<double>& phi) {
   Metrics out;
@@ -110,6 +141,8 @@ Metrics compute_metrics(const SimulationResult& run, const Vec3<double>& phi) {
     ++out.lyapunov_intervals_outside;
     if (x[k + 1].V > x[k].V + kLyapunovRelTol * std::abs(x[k].V)) ++out.lyapunov_increases;
   }
+  out.nonfinite = first_nonfinite(out.joint);
+  if (!out.nonfinite.empty()) out.complete = false;
   return out;
 }
 

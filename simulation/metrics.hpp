@@ -31,8 +31,10 @@ struct JointMetrics {
 };
 
 struct Metrics {
-  bool complete = false;  // false when the run did not end ok: the numbers cover a partial run only
+  bool complete = false;  // false when the run did not end ok (the numbers cover a partial run only) or a
+                          // metric is not finite
   std::string status;     // the run's status
+  std::string nonfinite;  // the first metric that is not finite ("control_energy[1] = inf"), or empty
   double duration = 0.0;  // time covered by the series
   std::array<JointMetrics, 3> joint;
   // V = ½ sᵀMs between consecutive samples where the first is outside the boundary layer (some
@@ -43,7 +45,13 @@ struct Metrics {
 };
 
 // `phi`: the boundary layer φ_i (0 for sign switching: only the sign change counts as reaching).
+// A metric that overflows (∫τ² of a huge but finite torque) or is NaN where it should be defined makes
+// the metrics incomplete and is named in `nonfinite`: such numbers are never reported as a result.
 Metrics compute_metrics(const SimulationResult& run, const Vec3<double>& phi);
+
+// compute_metrics(), and a run that ended ok but whose metrics are not finite is not ok either: its
+// status becomes NonFinite with the metric in its message. For every caller that reports a run.
+Metrics compute_metrics_or_fail(SimulationResult& run, const Vec3<double>& phi);
 
 // The per-joint metrics by name, for tables, JSON and Monte Carlo statistics (one list, one order).
 struct JointMetricField {

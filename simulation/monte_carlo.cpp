@@ -6,12 +6,14 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <limits>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "common/errors.hpp"
+#include "common/limits.hpp"
+#include "common/text.hpp"
 #include "common/rng.hpp"
 #include "simulation/run_scenario.hpp"
 
@@ -21,6 +23,9 @@ namespace {
 
 void validate(const MonteCarloConfig& c) {
   if (c.runs < 1) throw InputError("monte_carlo.runs", "must be at least 1");
+  if (c.runs > limits::kMaxMonteCarloRuns)
+    throw InputError("monte_carlo.runs", "must be <= " + std::to_string(limits::kMaxMonteCarloRuns) + " (got " +
+                                             std::to_string(c.runs) + ")");
   if (c.threads < 0) throw InputError("monte_carlo.threads", "must be ≥ 0 (0 = hardware concurrency)");
   if (!(c.parameter_deviation >= 0.0 && c.parameter_deviation < 1.0)) {
     throw InputError("monte_carlo.parameter_deviation", "must be in [0, 1) so that every parameter stays positive");
@@ -58,6 +63,13 @@ class Progress {
   std::mutex mutex_;
 };
 
+void record_exception(MonteCarloRun& run, const std::string& what) {
+  run.status = RunStatus::Exception;
+  run.message = std::string("exception: ") + what;
+  run.metrics = Metrics{};
+  run.metrics.status = to_string(run.status);
+}
+
 }  // namespace
 
 MonteCarloDraw draw_run(const model::Parameters<double>& plant, const Scenario& scenario, const MonteCarloConfig& config,
@@ -83,14 +95,15 @@ MonteCarloDraw draw_run(const model::Parameters<double>& plant, const Scenario& 
 
 MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const control::ControllerConfig& controller,
                                  const Scenario& scenario, const IntegratorConfig& integrator,
-                                 const MonteCarloConfig& config) {
+                                 const MonteCarloConfig& config, const ScenarioRunner& runner) {
   validate(config);
   make_closed_loop(plant, controller, scenario, integrator);  // bad input fails here, before any thread
   const Vec3<double> phi = boundary_layer(controller);
 
+  const ScenarioRunner run_one = runner ? runner : ScenarioRunner(&run_scenario);
+
   MonteCarloResult result;
   result.runs.resize(static_cast<std::size_t>(config.runs));
-  std::vector<std::exception_ptr> errors(result.runs.size());
   std::atomic<int> next{0};
   Progress progress(config.runs);
 
@@ -103,24 +116,30 @@ MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const contro
         Scenario s = scenario;
         s.q0 = run.draw.q0;
         s.disturbance = run.draw.disturbance;
-        const SimulationResult sim = run_scenario(model::Model<double>(plant.variant(), run.draw.plant), controller, s, integrator);
+        SimulationResult sim = run_one(model::Model<double>(plant.variant(), run.draw.plant), controller, s, integrator);
+        run.metrics = compute_metrics_or_fail(sim, phi);
         run.status = sim.status;
         run.message = sim.message;
-        run.metrics = compute_metrics(sim, phi);
+      } catch (const std::exception& e) {
+        // Escaping the thread would end the process; the run is reported as unknown instead.
+        record_exception(run, e.what());
       } catch (...) {
-        errors[static_cast<std::size_t>(i)] = std::current_exception();
+        record_exception(run, "an exception that is not a std::exception");
       }
       progress.tick();
     }
   };
   const int n_threads = thread_count(config);
   std::vector<std::thread> pool;
-  for (int k = 1; k < n_threads; ++k) pool.emplace_back(worker);
+  for (int k = 1; k < n_threads; ++k) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;  // fewer threads than asked: the same results, later (runs are stored by index)
+    }
+  }
   worker();
   for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);  // the lowest failing index: deterministic
-  }
   result.summary = summarise(result.runs);
   return result;
 }

@@ -5,6 +5,7 @@
 // thread count.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -57,11 +58,17 @@ struct MonteCarloResult {
   MonteCarloSummary summary;
 };
 
+// One run of the campaign; run_scenario() unless a test substitutes another (fault injection).
+using ScenarioRunner = std::function<SimulationResult(const model::Model<double>& plant,
+                                                      const control::ControllerConfig& controller,
+                                                      const Scenario& scenario, const IntegratorConfig& integrator)>;
+
 // Throws InputError naming the field ("monte_carlo.runs", ...) for a bad configuration; progress goes to
-// stderr only when it is a terminal.
+// stderr only when it is a terminal. A run that throws (in whichever thread) is recorded as
+// RunStatus::Exception with the exception's message; the other runs complete.
 MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const control::ControllerConfig& controller,
                                  const Scenario& scenario, const IntegratorConfig& integrator,
-                                 const MonteCarloConfig& config);
+                                 const MonteCarloConfig& config, const ScenarioRunner& runner = {});
 
 MonteCarloSummary summarise(const std::vector<MonteCarloRun>& runs);
 
