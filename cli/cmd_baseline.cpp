@@ -1,5 +1,4 @@
 // afsmc baseline: writes the metrics (with tolerances) that a later `afsmc gate --baseline` compares with.
-#include <fstream>
 #include <unistd.h>
 
 #include <iostream>
@@ -8,6 +7,7 @@
 
 #include "cli/command.hpp"
 #include "common/errors.hpp"
+#include "common/file_io.hpp"
 #include "reports/baseline.hpp"
 #include "reports/collect.hpp"
 #include "study/load.hpp"
@@ -29,10 +29,7 @@ int run_baseline(const BaselineOptions& o) {
   collect.detailed_progress = isatty(2) != 0;  // every Ipopt search, on a terminal only
   const reports::Collected c = reports::collect(s, collect);
   const reports::Baseline b = reports::make_baseline(c.results);
-  std::ofstream out(o.out, std::ios::binary | std::ios::trunc);
-  out << reports::baseline_to_json(b);
-  out.close();
-  if (!out) throw IoError("cannot write '" + o.out + "'");
+  write_files_atomically({{o.out, reports::baseline_to_json(b)}});  // never a truncated baseline
   const Verdict v = reports::overall_gating(c.results);
   std::cout << "baseline of " << b.metrics.size() << " metrics written to " << o.out << " (the checks: "
             << to_string(v) << ")\n";

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
 #include "properties/properties.hpp"
@@ -26,8 +28,8 @@ namespace {
 
 struct CheckOptions {
   std::string config;
-  std::optional<int> cases;
-  std::optional<std::int64_t> seed;  // signed so that "-3" is refused rather than wrapped to 2^64 - 3
+  std::optional<std::string> cases;  // strings, parsed strictly (parse_vector.hpp): CLI11 clamps and takes ""
+  std::optional<std::string> seed;   // for the default
   std::vector<std::string> only;
   bool json = false;
 };
@@ -120,9 +122,9 @@ void print_json(const study::Study& s, const CheckOptions& o, int cases, std::ui
 
 int run_check(const CheckOptions& o) {
   const study::Study s = study::load_study_or_default(o.config);  // InputError -> exit 2
-  const int cases = o.cases.value_or(s.properties.cases);
-  if (o.seed && *o.seed < 0) throw InputError("--seed", "must be >= 0, got " + std::to_string(*o.seed));
-  const std::uint64_t seed = o.seed ? static_cast<std::uint64_t>(*o.seed) : s.properties.seed;
+  const int cases = static_cast<int>(
+      parse_optional_integer(o.cases, "--cases", 1, std::numeric_limits<int>::max()).value_or(s.properties.cases));
+  const std::uint64_t seed = o.seed ? parse_seed(*o.seed, "--seed") : s.properties.seed;
   const properties::SuiteConfig cfg = properties::suite_config(s);
   properties::SuiteProgress progress;
   const bool tty = isatty(STDERR_FILENO) != 0;

@@ -1,15 +1,18 @@
 // afsmc gate: the CI gate. Runs every check on a study, judges the evidence (and the metrics against a
 // baseline), writes JUnit XML and a Markdown summary. Exit 0 pass, 1 fail, 2 bad input.
-#include <fstream>
 #include <unistd.h>
 
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cli/command.hpp"
 #include "common/errors.hpp"
+#include "common/file_io.hpp"
+#include "common/limits.hpp"
 #include "reports/baseline.hpp"
 #include "reports/collect.hpp"
 #include "reports/gate.hpp"
@@ -24,18 +27,18 @@ struct GateCliOptions {
   bool quick = false;
 };
 
-void write_file(const std::string& path, const std::string& content) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << content;
-  out.close();
-  if (!out) throw IoError("cannot write '" + path + "'");
-}
 
 int run_gate(const GateCliOptions& o) {
   // Bad input first, before minutes of computing: the configuration and the baseline.
   const study::Study s = study::load_study_or_default(o.config);
   std::optional<reports::Baseline> baseline;
-  if (!o.baseline.empty()) baseline = reports::load_baseline(o.baseline);
+  if (!o.baseline.empty()) {
+    // Unreadable is an i/o error (exit 4); readable but malformed is bad input (exit 2, parse_baseline).
+    const std::string text = read_text_file(o.baseline, "baseline file", limits::kMaxInputFileBytes);
+    if (text.size() > limits::kMaxInputFileBytes)
+      throw InputError("--baseline", "larger than " + std::to_string(limits::kMaxInputFileBytes) + " bytes");
+    baseline = reports::parse_baseline(text, o.baseline);
+  }
 
   reports::CollectOptions collect;
   collect.quick = o.quick;
@@ -48,8 +51,11 @@ int run_gate(const GateCliOptions& o) {
   go.allow_inconclusive = o.allow_inconclusive;
   go.baseline = baseline ? &*baseline : nullptr;
   const reports::GateOutcome g = reports::judge_gate(c.results, go);
-  if (!o.junit.empty()) write_file(o.junit, reports::junit_xml(g, c.results));
-  if (!o.summary.empty()) write_file(o.summary, reports::gate_summary_markdown(g, c.results));
+  // Both outputs or neither: a CI job must not read a JUnit file whose summary failed to be written.
+  std::vector<std::pair<std::string, std::string>> outputs;
+  if (!o.junit.empty()) outputs.emplace_back(o.junit, reports::junit_xml(g, c.results));
+  if (!o.summary.empty()) outputs.emplace_back(o.summary, reports::gate_summary_markdown(g, c.results));
+  write_files_atomically(outputs);
 
   for (const auto& k : g.cases)
     if (k.verdict != Verdict::Pass)

@@ -2,11 +2,14 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
+#include "common/limits.hpp"
+#include "common/text.hpp"
 #include "common/evidence_json.hpp"
 #include "model/structural_checks.hpp"
 
@@ -19,8 +22,8 @@ struct ModelOptions {
   std::string qd = "0,0,0";
   bool json = false;
   bool box = false;
-  std::size_t samples = 4096;
-  std::int64_t seed = 1;  // signed: CLI11 would wrap "-3" into a huge unsigned seed
+  std::optional<std::string> samples;  // strings, parsed strictly (parse_vector.hpp): CLI11 clamps and
+  std::optional<std::string> seed;     // takes "" for the default
 };
 
 nlohmann::json to_json_vec(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
@@ -54,16 +57,18 @@ void print_checks(std::ostream& os, const std::vector<Evidence>& checks) {
 
 int run_model(const ModelOptions& o) {
   const auto variant = model::parse_variant(o.variant, "--variant");
-  if (o.seed < 0) throw InputError("--seed", "must be >= 0, got " + std::to_string(o.seed));
+  const std::uint64_t seed = o.seed ? parse_seed(*o.seed, "--seed") : 1;
+  const auto samples = static_cast<std::size_t>(
+      parse_optional_integer(o.samples, "--samples", 1, limits::kMaxBoxSamples).value_or(4096));
   const model::Model<double> m(variant, model::Parameters<double>{});
   if (o.box) {
     const model::StateBox box;
-    const auto checks = model::run_structural_checks(m, box, model::SampleSpec{o.samples, static_cast<std::uint64_t>(o.seed)});
+    const auto checks = model::run_structural_checks(m, box, model::SampleSpec{samples, seed});
     if (o.json) {
       std::cout << nlohmann::json{{"variant", o.variant}, {"region", box.describe()}, {"checks", checks}}.dump(2)
                 << "\n";
     } else {
-      std::cout << "model variant: " << o.variant << "\nbox: " << box.describe() << "\nseed: " << o.seed << "\n";
+      std::cout << "model variant: " << o.variant << "\nbox: " << box.describe() << "\nseed: " << seed << "\n";
       print_checks(std::cout, checks);
     }
     return overall(checks) == Verdict::Pass ? kExitOk : kExitRejected;
@@ -92,6 +97,13 @@ int run_model(const ModelOptions& o) {
     std::cout << "mass matrix: " << model::to_string(model::check_mass_matrix(m.M(q)).status) << "\n";
     print_checks(std::cout, checks);
   }
+  // Not finite or singular: forward dynamics is undefined there (indefinite M is a finding of the checks).
+  const model::MassStatus mass = model::check_mass_matrix(m.M(q)).status;
+  if (mass == model::MassStatus::NonFinite || mass == model::MassStatus::Singular) {
+    std::cerr << "afsmc: model error: " << model::to_string(mass) << " at q = " << format_number(q[0]) << ","
+              << format_number(q[1]) << "," << format_number(q[2]) << "\n";
+    return kExitModelError;
+  }
   return overall(checks) == Verdict::Pass ? kExitOk : kExitRejected;
 }
 
@@ -106,8 +118,8 @@ void add_model_command(CLI::App& app, Action& action) {
   sub->add_option("--qd", opts->qd, "joint velocities");
   sub->add_flag("--json", opts->json, "one JSON object on stdout");
   sub->add_flag("--box", opts->box, "run the structural checks over the default state box instead of one state");
-  sub->add_option("--samples", opts->samples, "random points of the box (after its 64 corners)")->check(CLI::PositiveNumber);
-  sub->add_option("--seed", opts->seed, "seed of the box sampling");
+  sub->add_option("--samples", opts->samples, "random points of the box (after its 64 corners; default 4096)");
+  sub->add_option("--seed", opts->seed, "seed of the box sampling (default 1)");
   sub->callback([opts, &action] { action = [opts] { return run_model(*opts); }; });
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
 #include "proofs/prove.hpp"
@@ -24,8 +26,8 @@ namespace {
 struct ProveOptions {
   std::string config;
   bool json = false;
-  std::optional<int> starts;
-  std::optional<std::int64_t> seed;  // signed: CLI11 would wrap "-3" into a huge unsigned seed
+  std::optional<std::string> starts;  // strings, parsed strictly (parse_vector.hpp): CLI11 clamps and takes ""
+  std::optional<std::string> seed;    // for the default
 };
 
 void print_text(const study::Study& s, const std::vector<Evidence>& ev, Verdict v) {
@@ -42,11 +44,8 @@ void print_text(const study::Study& s, const std::vector<Evidence>& ev, Verdict 
 
 int run_prove(const ProveOptions& o) {
   study::Study s = study::load_study_or_default(o.config);
-  if (o.starts) s.proof.starts = *o.starts;
-  if (o.seed) {
-    if (*o.seed < 0) throw InputError("--seed", "must be >= 0, got " + std::to_string(*o.seed));
-    s.proof.seed = static_cast<std::uint64_t>(*o.seed);
-  }
+  if (o.starts) s.proof.starts = static_cast<int>(parse_integer(*o.starts, "--starts", 1, std::numeric_limits<int>::max()));
+  if (o.seed) s.proof.seed = parse_seed(*o.seed, "--seed");
   const bool tty = isatty(STDERR_FILENO) != 0;
   proofs::Progress progress;
   if (tty) progress = [](const std::string& what) { std::cerr << "\r\033[K" << what << std::flush; };

@@ -7,11 +7,14 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
+#include "common/limits.hpp"
 #include "simulation/metrics.hpp"
 #include "simulation/monte_carlo.hpp"
 #include "simulation/result_io.hpp"
@@ -27,7 +30,7 @@ struct SimulateOptions {
   std::string controller;  // empty: the study's
   std::string csv;
   bool json = false;
-  int monte_carlo = 0;  // 0: a single run
+  std::optional<std::string> monte_carlo;  // absent: a single run; parsed strictly (parse_vector.hpp)
 };
 
 control::ControllerKind parse_kind(const std::string& name) {
@@ -91,8 +94,8 @@ void print_metrics(std::ostream& os, const sim::Metrics& m) {
 int run_single(const SimulateOptions& o, const study::Study& s, const sim::Scenario& sc,
                const control::ControllerConfig& cc) {
   const model::Model<double> plant(s.plant.variant, s.plant.params);
-  const sim::SimulationResult r = sim::run_scenario(plant, cc, sc, s.integrator);
-  const sim::Metrics m = sim::compute_metrics(r, sim::boundary_layer(cc));
+  sim::SimulationResult r = sim::run_scenario(plant, cc, sc, s.integrator);
+  const sim::Metrics m = sim::compute_metrics_or_fail(r, sim::boundary_layer(cc));
   if (!o.csv.empty()) write_csv_file(o.csv, [&](std::ostream& os) { sim::write_series_csv(os, r.series); });
   const nlohmann::json header = header_json(s, sc, cc);
   if (o.json) {
@@ -111,7 +114,8 @@ int run_campaign(const SimulateOptions& o, const study::Study& s, const sim::Sce
                  const control::ControllerConfig& cc) {
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   sim::MonteCarloConfig mc = s.monte_carlo;
-  mc.runs = o.monte_carlo;
+  mc.runs = static_cast<int>(
+      parse_integer(*o.monte_carlo, "--monte-carlo", 1, limits::kMaxMonteCarloRuns));
   mc.scenario = sc.name;
   const sim::MonteCarloResult r = sim::run_monte_carlo(plant, cc, sc, s.integrator, mc);
   if (!o.csv.empty()) write_csv_file(o.csv, [&](std::ostream& os) { sim::write_runs_csv(os, r.runs); });
@@ -150,7 +154,7 @@ int run_simulate(const SimulateOptions& o) {
   const sim::Scenario& sc = study::find_scenario(s, o.scenario, "--scenario");
   control::ControllerConfig cc = s.controller;
   if (!o.controller.empty()) cc.kind = parse_kind(o.controller);
-  return o.monte_carlo > 0 ? run_campaign(o, s, sc, cc) : run_single(o, s, sc, cc);
+  return o.monte_carlo ? run_campaign(o, s, sc, cc) : run_single(o, s, sc, cc);
 }
 
 }  // namespace
@@ -166,8 +170,7 @@ void add_simulate_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"afsmc", "smc", "ctc"}));
   sub->add_option("--csv", opts->csv, "write the time series (with --monte-carlo: one row per run) to this CSV file");
   sub->add_flag("--json", opts->json, "print status and per-joint metrics as JSON");
-  sub->add_option("--monte-carlo", opts->monte_carlo, "run N seeded perturbed runs (the study's [monte_carlo])")
-      ->check(CLI::PositiveNumber);
+  sub->add_option("--monte-carlo", opts->monte_carlo, "run N seeded perturbed runs (the study's [monte_carlo])");
   sub->callback([opts, &action] { action = [opts] { return run_simulate(*opts); }; });
 }
 

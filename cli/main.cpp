@@ -1,8 +1,10 @@
 // afsmc: the command-line entry point. Parses, dispatches, and maps every error to its exit code.
 #include <iostream>
+#include <new>
 
 #include "cli/command.hpp"
 #include "common/errors.hpp"
+#include "common/text.hpp"
 
 int main(int argc, char** argv) {
   using namespace afsmc;
@@ -18,25 +20,37 @@ int main(int argc, char** argv) {
   cli::add_gate_command(app, action);
   cli::add_baseline_command(app, action);
 
+  // Every message may embed input (a value, a key, a path): printed escaped and cut (common/text.hpp).
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);  // prints help or the message naming the bad argument
-    return rc == 0 ? kExitOk : kExitBadInput;
+    std::cerr << "afsmc: bad input: " << printable_message(e.what()) << "\nRun with --help for more information.\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "afsmc: internal error: " << printable_message(e.what()) << "\n";
+    return kExitInternal;
   }
   try {
     return action ? action() : kExitInternal;
   } catch (const InputError& e) {
-    std::cerr << "afsmc: bad input: " << e.what() << "\n";
+    std::cerr << "afsmc: bad input: " << printable_message(e.what()) << "\n";
     return kExitBadInput;
   } catch (const ModelError& e) {
-    std::cerr << "afsmc: model error: " << e.what() << "\n";
+    std::cerr << "afsmc: model error: " << printable_message(e.what()) << "\n";
     return kExitModelError;
   } catch (const IoError& e) {
-    std::cerr << "afsmc: i/o error: " << e.what() << "\n";
+    std::cerr << "afsmc: i/o error: " << printable_message(e.what()) << "\n";
     return kExitIoError;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "afsmc: internal error: out of memory\n";
+    return kExitInternal;
   } catch (const std::exception& e) {
-    std::cerr << "afsmc: internal error: " << e.what() << "\n";
+    std::cerr << "afsmc: internal error: " << printable_message(e.what()) << "\n";
+    return kExitInternal;
+  } catch (...) {
+    std::cerr << "afsmc: internal error: an exception that is not a std::exception\n";
     return kExitInternal;
   }
 }

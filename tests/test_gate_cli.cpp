@@ -50,7 +50,7 @@ TEST_CASE("a negative seed is bad input for every command that takes one (CLI11 
 
 TEST_CASE("gate and report: bad input exits 2", "[gate][cli]") {
   REQUIRE(fs::exists(afsmc_binary()));
-  CHECK(run("gate --baseline /nonexistent/baseline.json") == 2);
+  CHECK(run("gate --baseline /nonexistent/baseline.json") == 4);  // unreadable: an i/o error
   CHECK(run("gate --baseline " + temp_file("bad.json", "{ not json").string()) == 2);
   CHECK(run("gate --baseline " + temp_file("wrong.json", R"({"format":"afsmc-baseline","format_version":7})").string()) == 2);
   CHECK(run("gate --config " + temp_file("bad.toml", "[plant]\nm2 = -1.0\n").string()) == 2);

@@ -1,0 +1,199 @@
+// The exit-code contract at the command line on hostile input (README: 0 ok, 1 FAIL/INCONCLUSIVE,
+// 2 bad input, 3 model cannot be evaluated, 4 i/o error, 70 internal): no signal, no clamped or defaulted
+// value, no "ok" for a run that is not, and messages that stay printable. The binary is the one built
+// next to this test.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <initializer_list>
+#include <string>
+#include <sys/wait.h>
+
+#include "cli/parse_vector.hpp"
+#include "common/errors.hpp"
+
+using namespace afsmc;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path afsmc_binary() { return fs::read_symlink("/proc/self/exe").parent_path() / "afsmc"; }
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() / ("afsmc_test_reliability_cli_" + std::to_string(getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path temp_file(const std::string& name, const std::string& content) {
+  const fs::path p = temp_dir() / name;
+  std::ofstream(p, std::ios::binary) << content;
+  return p;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Outcome {
+  int code = -1;  // the exit code; -1 when killed by a signal (a crash)
+  std::string err;
+};
+
+// Runs `afsmc args` with a time limit, capturing stderr.
+Outcome run(const std::string& args, int seconds = 60) {
+  const fs::path err = temp_dir() / "stderr.txt";
+  const std::string cmd = "timeout " + std::to_string(seconds) + " " + afsmc_binary().string() + " " + args +
+                          " >/dev/null 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  Outcome o;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.err = read(err);
+  return o;
+}
+
+bool has_control_bytes(const std::string& s) {
+  for (const char c : s)
+    if ((static_cast<unsigned char>(c) < 0x20 && c != '\n') || c == 0x7f) return true;
+  return false;
+}
+
+std::string repeat(const std::string& s, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+// Concatenation by append: GCC 12 warns (-Wrestrict, a false positive) on "literal" + huge temporary.
+std::string cat(std::initializer_list<std::string> parts) {
+  std::string out;
+  for (const auto& p : parts) out += p;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a deeply nested TOML file is exit 2, not a segfault", "[reliability][cli]") {
+  REQUIRE(fs::exists(afsmc_binary()));
+  const Outcome o = run("config --config " + temp_file("deep.toml", cat({"[", repeat("a.", 40000), "a]\n"})).string());
+  CHECK(o.code == 2);
+  CHECK_THAT(o.err, Catch::Contains("deep.toml:1:"));
+  CHECK(run("config --config " + temp_file("deeparr.toml", cat({"x = ", repeat("[", 40000), "\n"})).string()).code == 2);
+}
+
+TEST_CASE("accepted configurations do not end in bad_alloc: derived sizes are bad input at load", "[reliability][cli]") {
+  CHECK(run("config --config " + temp_file("ts.toml", "[integrator]\nsample_time = 1e-8\n").string()).code == 2);
+  CHECK(run("simulate --scenario constant --config " + temp_file("ts19.toml", "[integrator]\nsample_time = 1e-19\n").string()).code == 2);
+  CHECK(run("simulate --scenario a --config " +
+            temp_file("long.toml", "[[scenarios]]\nname = \"a\"\nduration = 1e6\n[monte_carlo]\nscenario = \"a\"\n").string())
+            .code == 2);
+  const Outcome mc = run("simulate --scenario constant --monte-carlo 100000000");
+  CHECK(mc.code == 2);
+  CHECK_THAT(mc.err, Catch::Contains("--monte-carlo"));
+  const Outcome box = run("model --box --samples 1000000000000");
+  CHECK(box.code == 2);
+  CHECK_THAT(box.err, Catch::Contains("--samples"));
+}
+
+TEST_CASE("a run that is not ok never exits 0", "[reliability][cli]") {
+  // Metrics overflow (K = 1e308: ∫τ² = inf) used to print status ok and exit 0.
+  const Outcome k = run("simulate --scenario constant --config " +
+                        temp_file("k.toml", "[controller.switching]\nK = [1e308, 1e308, 1e308]\n").string());
+  CHECK(k.code == 1);
+  // CVODE's empty step under a 1e300 disturbance used to be "ok" with q frozen at q(0).
+  const Outcome d = run("simulate --scenario c --config " +
+                        temp_file("d.toml", "[[scenarios]]\nname = \"c\"\nduration = 0.5\n[scenarios.disturbance]\n"
+                                            "kind = \"constant\"\namplitude = [1e300, 1e300, 1e300]\n"
+                                            "[monte_carlo]\nscenario = \"c\"\n").string());
+  CHECK(d.code == 1);
+}
+
+TEST_CASE("command-line integers are refused out of range or empty, never clamped or defaulted", "[reliability][cli]") {
+  for (const char* args : {"check --seed 18446744073709551616 --cases 1", "check --seed 9223372036854775808 --cases 1",
+                           "check --seed '' --cases 1", "check --cases ''", "check --cases 0", "prove --starts ''",
+                           "prove --seed ''", "prove --seed 99999999999999999999", "model --box --seed ''",
+                           "model --box --samples ''", "simulate --scenario constant --monte-carlo ''",
+                           "simulate --scenario constant --monte-carlo 0"}) {
+    INFO(args);
+    CHECK(run(args, 20).code == 2);
+  }
+  CHECK(run("model --box --samples 1 --seed 9223372036854775807").code == 0);
+}
+
+TEST_CASE("an unreadable baseline is an i/o error (4), a malformed one bad input (2)", "[reliability][cli]") {
+  CHECK(run("gate --baseline /nonexistent/baseline.json").code == 4);
+  CHECK(run("gate --baseline " + temp_dir().string()).code == 4);  // a directory
+  CHECK(run("gate --baseline " + temp_file("bad.json", "{ not json").string()).code == 2);
+}
+
+TEST_CASE("a mass matrix that is not finite at the state is exit 3", "[reliability][cli]") {
+  const Outcome o = run("model --q 0,0,1e154");
+  CHECK(o.code == 3);
+  CHECK_THAT(o.err, Catch::Contains("not finite"));
+  CHECK(run("model --q 1e-320,0,0").code == 0);  // a subnormal is a finite number
+}
+
+TEST_CASE("messages echo input quoted, escaped and cut", "[reliability][cli]") {
+  const Outcome ctl = run("simulate --scenario $'a\\x01\\x1b[2Jb'");
+  CHECK(ctl.code == 2);
+  CHECK_FALSE(has_control_bytes(ctl.err));
+  CHECK_THAT(ctl.err, Catch::Contains("\\x01"));
+  const Outcome cli = run("simulate --scenario constant --controller $'z\\x1b[31m'");
+  CHECK(cli.code == 2);
+  CHECK_FALSE(has_control_bytes(cli.err));
+  const Outcome lng = run("simulate --scenario " + std::string(100000, 'x'));
+  CHECK(lng.code == 2);
+  CHECK(lng.err.size() < 1000);
+  const fs::path nul = temp_file("nul.toml", std::string("[plant]\nvariant = \"a\0b\"\n", 24));
+  const Outcome n = run("config --config " + nul.string());
+  CHECK(n.code == 2);
+  CHECK_FALSE(has_control_bytes(n.err));
+}
+
+TEST_CASE("gate writes JUnit and summary all or none", "[reliability][cli][gate]") {
+  // The smallest study that runs every gate step: the gate fails it (exit 1), then cannot write the summary.
+  const fs::path cfg = temp_file("small.toml", R"(name = "small"
+[[scenarios]]
+name = "constant"
+duration = 0.1
+[monte_carlo]
+scenario = "constant"
+runs = 1
+[proof]
+starts = 1
+samples = 16
+max_iterations = 5
+[properties]
+cases = 1
+)");
+  const fs::path junit = temp_dir() / "gate.xml";
+  fs::remove(junit);
+  const Outcome o = run("gate --quick --config " + cfg.string() + " --junit " + junit.string() +
+                            " --summary " + (temp_dir() / "no-such-dir" / "summary.md").string(),
+                        600);
+  CHECK(o.code == 4);
+  CHECK_FALSE(fs::exists(junit));
+}
+
+TEST_CASE("command-line numbers: subnormals are finite, integers are not clamped, empty is not a default", "[reliability][cli]") {
+  CHECK(cli::parse_vec3("1e-320,0,0", "--q")[0] > 0.0);
+  CHECK_THROWS_AS(cli::parse_vec3("1e400,0,0", "--q"), InputError);
+  CHECK_THROWS_AS(cli::parse_vec3("1,2", "--q"), InputError);
+  CHECK(cli::parse_seed("9223372036854775807", "--seed") == 9223372036854775807ULL);
+  for (const char* bad : {"9223372036854775808", "18446744073709551616", "", "-1", " 1", "1 ", "0x10", "1e3", "+1"}) {
+    INFO("'" << bad << "'");
+    CHECK_THROWS_AS(cli::parse_seed(bad, "--seed"), InputError);
+  }
+  CHECK(cli::parse_integer("20", "--cases", 1, 100) == 20);
+  CHECK_THROWS_AS(cli::parse_integer("0", "--cases", 1, 100), InputError);
+  CHECK_THROWS_AS(cli::parse_integer("101", "--cases", 1, 100), InputError);
+}
