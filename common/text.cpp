@@ -48,6 +48,18 @@ std::string quote_input(std::string_view text, std::size_t max_bytes) {
   return out;
 }
 
+std::string name_list(const std::vector<std::string>& names, std::size_t max_names) {
+  std::string out;
+  for (std::size_t k = 0; k < names.size() && k < max_names; ++k) {
+    const std::string& n = names[k];
+    const bool plain = !n.empty() && n.size() <= 64 &&
+                       n.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") == std::string::npos;
+    out += (k ? ", " : "") + (plain ? n : quote_input(n));
+  }
+  if (names.size() > max_names) out += ", ... (" + std::to_string(names.size()) + " in all)";
+  return out;
+}
+
 std::string printable_message(std::string_view text, std::size_t max_bytes) {
   std::string out;
   std::size_t n = std::min(text.size(), max_bytes);

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace afsmc {
 
@@ -15,6 +16,10 @@ std::string format_number(double x);
 // bytes with the full length appended. A message built from it cannot truncate (NUL), reach the
 // terminal as control codes, or grow with the input.
 std::string quote_input(std::string_view text, std::size_t max_bytes = 64);
+
+// "a, b, c" of the first `max_names` names, each as quote_input() would cut it when it is not a plain
+// short name, then "... (N in all)": a list of what is defined that stays short however many there are.
+std::string name_list(const std::vector<std::string>& names, std::size_t max_names = 10);
 
 // A whole message made safe to print on one line: control characters and NUL escaped, cut at
 // `max_bytes`. The last guard in main() for messages that embed text from libraries.

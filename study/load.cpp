@@ -65,12 +65,13 @@ std::string to_toml(const Study& s) {
 bool operator==(const Study& a, const Study& b) { return to_toml(a) == to_toml(b); }
 
 const sim::Scenario& find_scenario(const Study& s, const std::string& name, const std::string& field) {
-  std::string names;
+  std::vector<std::string> names;
   for (const auto& sc : s.scenarios) {
     if (sc.name == name) return sc;
-    names += (names.empty() ? "" : ", ") + sc.name;
+    names.push_back(sc.name);
   }
-  throw InputError(field, "unknown scenario " + quote_input(name) + " (defined in study " + quote_input(s.name) + ": " + names + ")");
+  throw InputError(field, "unknown scenario " + quote_input(name) + " (defined in study " + quote_input(s.name) + ": " +
+                              name_list(names) + ")");
 }
 
 }  // namespace afsmc::study

@@ -1,7 +1,5 @@
 #include "study/toml_limits.hpp"
 
-#include <vector>
-
 #include "common/errors.hpp"
 #include "common/limits.hpp"
 
@@ -9,6 +7,10 @@ namespace afsmc::study::detail {
 
 namespace {
 
+// Context-free on purpose: a malformed file (an array left open by a deleted line) must not put the
+// scan out of step with the parser. Outside strings and comments, a dotted key or header is a run of
+// dots not interrupted by = , [ ] { } or a line end (a number or date has at most one), and nesting is
+// the count of open [ and { (a header [a] or [[a]] opens and closes at once).
 class Scanner {
  public:
   Scanner(std::string_view text, const std::string& source) : s_(text), source_(source) {}
@@ -16,73 +18,42 @@ class Scanner {
   void run() {
     while (i_ < s_.size()) {
       const char c = s_[i_];
-      if (c == '\n') {
-        newline();
-        continue;
-      }
       if (c == '#') {
         while (i_ < s_.size() && s_[i_] != '\n') advance();
         continue;
       }
       if (c == '"' || c == '\'') {
-        string(c);
+        string(c);  // a quoted key part: dots around it still count
         continue;
       }
-      if (key_context()) key_char(c);
-      else value_char(c);
+      switch (c) {
+        case '.':
+          if (++dots_ >= limits::kMaxTomlKeyParts)
+            fail("a dotted key or table header with more than " + std::to_string(limits::kMaxTomlKeyParts) +
+                 " parts (the schema has 3 levels)");
+          break;
+        case '[':
+        case '{':
+          dots_ = 0;
+          if (++depth_ > limits::kMaxTomlNesting)
+            fail("arrays, inline tables or headers nested deeper than " + std::to_string(limits::kMaxTomlNesting) +
+                 " levels");
+          break;
+        case ']':
+        case '}':
+          dots_ = 0;
+          if (depth_ > 0) --depth_;
+          break;
+        case '=':
+        case ',':
+        case '\n': dots_ = 0; break;
+        default: break;
+      }
       advance();
     }
   }
 
  private:
-  enum class Where { LineStart, Key, Header, Value };
-
-  bool key_context() const { return where_ == Where::LineStart || where_ == Where::Key || where_ == Where::Header; }
-
-  void key_char(char c) {
-    if (c == ' ' || c == '\t' || c == '\r') return;
-    if (where_ == Where::LineStart) {
-      parts_ = 1;
-      if (c == '[') {
-        where_ = Where::Header;
-        if (i_ + 1 < s_.size() && s_[i_ + 1] == '[') advance();
-        return;
-      }
-      where_ = Where::Key;
-    }
-    if (c == '.') {
-      if (++parts_ > limits::kMaxTomlKeyParts)
-        fail("a dotted key or table header with more than " + std::to_string(limits::kMaxTomlKeyParts) +
-             " parts (the schema has 3 levels)");
-    } else if (c == '=' && where_ == Where::Key) {
-      where_ = Where::Value;
-    } else if (c == ']' && where_ == Where::Header) {
-      where_ = Where::Value;  // the rest of the header line: only a comment may follow
-    }
-  }
-
-  void value_char(char c) {
-    if (c == '[' || c == '{') {
-      stack_.push_back(c);
-      if (static_cast<int>(stack_.size()) > limits::kMaxTomlNesting)
-        fail("arrays or inline tables nested deeper than " + std::to_string(limits::kMaxTomlNesting) + " levels");
-      if (c == '{') {
-        where_ = Where::Key;
-        parts_ = 1;
-      }
-    } else if (c == ']' || c == '}') {
-      if (!stack_.empty()) stack_.pop_back();
-    } else if (c == ',' && !stack_.empty() && stack_.back() == '{') {
-      where_ = Where::Key;
-      parts_ = 1;
-    }
-  }
-
-  void newline() {
-    advance();
-    if (stack_.empty()) where_ = Where::LineStart;
-  }
-
   // Skips a basic or literal string, single- or multi-line, from its opening quote.
   void string(char q) {
     const bool multi = i_ + 2 < s_.size() && s_[i_ + 1] == q && s_[i_ + 2] == q;
@@ -122,9 +93,8 @@ class Scanner {
   const std::string& source_;
   std::size_t i_ = 0;
   long line_ = 1, column_ = 1;
-  Where where_ = Where::LineStart;
-  int parts_ = 1;
-  std::vector<char> stack_;
+  int dots_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

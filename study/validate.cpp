@@ -68,6 +68,9 @@ void validate(const sim::IntegratorConfig& c, const std::string& path) {
 void validate(const sim::Scenario& c, const std::string& path) {
   require(is_simple_name(c.name), path + ".name",
           "must be a non-empty name of letters, digits, '-' or '_' (got " + quote_input(c.name) + ")");
+  // It becomes part of file names (figures, data): far below the 255 bytes of a file name.
+  require(c.name.size() <= 64, path + ".name",
+          "must be at most 64 characters (got " + std::to_string(c.name.size()) + ": " + quote_input(c.name) + ")");
   positive(c.duration, path + ".duration");
   finite(c.q0, path + ".q0");
   finite(c.qd0, path + ".qd0");
@@ -76,9 +79,9 @@ void validate(const sim::Scenario& c, const std::string& path) {
 }
 
 std::string scenario_names(const std::vector<sim::Scenario>& v) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s.name;
-  return out;
+  std::vector<std::string> names;
+  for (const auto& sc : v) names.push_back(sc.name);
+  return name_list(names);
 }
 
 void validate(const sim::MonteCarloConfig& c, const std::vector<sim::Scenario>& scenarios, const std::string& path) {

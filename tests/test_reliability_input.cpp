@@ -132,6 +132,11 @@ TEST_CASE("TOML nested beyond the limits is bad input naming the position, not a
   CHECK_THAT(refusal(cat({"x = ", repeat("{a = ", 40000), "1", repeat("}", 40000), "\n"})).what(),
              Catch::Contains("nested deeper"));
   CHECK_THAT(refusal(cat({"x = {", repeat("a.", 40), "a = 1}\n"})).what(), Catch::Contains("more than 16 parts"));
+  // Found by the fuzz campaign: an array left open by a deleted "]" must not hide a deep key after it.
+  CHECK_THAT(refusal(cat({"[controller.fuzzy]\nrules = [\n  [\"S\"],\n[controller.nominal]\ng = 9.8\n", repeat("a.", 40000),
+                          "a = 1\n"})).what(),
+             Catch::Contains("more than 16 parts"));
+  CHECK_THAT(refusal(cat({"x = [1,\n", repeat("a . ", 40), "a = 1\n"})).what(), Catch::Contains("more than 16 parts"));
   // Just inside the limits the scanner lets the parser and the schema answer (unknown key, still exit 2).
   CHECK_THAT(refusal(cat({"[", repeat("a.", 15), "a]\n"})).what(), Catch::Contains("unknown key"));
   CHECK_THAT(refusal(cat({"x = ", repeat("[", 16), repeat("]", 16), "\n"})).what(), Catch::Contains("unknown key"));
@@ -239,4 +244,20 @@ TEST_CASE("output files are written all or none, an unreadable file is an i/o er
   CHECK_THROWS_AS(read_text_file(d.string(), "baseline file", 100), IoError);
   CHECK(read_text_file("/dev/zero", "endless file", 1000).size() == 1001);  // bounded, then refused by the caller
   fs::remove_all(d);
+}
+
+TEST_CASE("scenario names are bounded and lists of names in messages stay short (found by the fuzz campaign)", "[reliability][study]") {
+  // A 100 000-character name was a valid name, and every message listing the defined names echoed it whole.
+  const std::string huge(100000, 'x');
+  const InputError e = refusal(cat({"[[scenarios]]\nname = \"", huge, "\"\n[monte_carlo]\nscenario = \"constant\"\n"}));
+  CHECK(e.field() == "scenarios[0].name");
+  CHECK(std::string(e.what()).size() < 300);
+  std::string many;
+  for (int i = 0; i < 30; ++i) many += "[[scenarios]]\nname = \"s" + std::to_string(i) + "\"\n";
+  const InputError list = refusal(many + "[monte_carlo]\nscenario = \"nope\"\n");
+  CHECK(list.field() == "monte_carlo.scenario");
+  CHECK_THAT(list.what(), Catch::Contains("s0, s1") && Catch::Contains("(30 in all)"));
+  CHECK_THAT(refusal("[[scenarios]]\nname = \"a\"\n[monte_carlo]\nscenario = \"b\"\n").what(), Catch::Contains("(defined: a)"));
+  CHECK_NOTHROW(study::parse_study(cat({"[[scenarios]]\nname = \"", std::string(64, 'n'), "\"\n[monte_carlo]\nscenario = \"",
+                                        std::string(64, 'n'), "\"\n"}), "ok.toml"));
 }
