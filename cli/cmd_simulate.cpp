@@ -18,6 +18,7 @@
 #include "simulation/metrics.hpp"
 #include "simulation/monte_carlo.hpp"
 #include "simulation/result_io.hpp"
+#include "simulation/run_exit_code.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
 
@@ -46,16 +47,6 @@ void write_csv_file(const std::string& path, const std::function<void(std::ostre
   write(out);
   out.flush();
   if (!out) throw IoError("cannot write " + path);
-}
-
-int exit_code(sim::RunStatus s) {
-  switch (s) {
-    case sim::RunStatus::Ok: return kExitOk;
-    case sim::RunStatus::MassMatrixSingular:
-    case sim::RunStatus::MassMatrixIndefinite:
-    case sim::RunStatus::MassMatrixNonFinite: return kExitModelError;
-    default: return kExitRejected;
-  }
 }
 
 nlohmann::json header_json(const study::Study& s, const sim::Scenario& sc, const control::ControllerConfig& cc) {
@@ -107,7 +98,7 @@ int run_single(const SimulateOptions& o, const study::Study& s, const sim::Scena
     std::cout << "status: " << (r.ok() ? "ok" : r.message.c_str()) << "\n";
     print_metrics(std::cout, m);
   }
-  return exit_code(r.status);
+  return sim::exit_code(r.status);
 }
 
 int run_campaign(const SimulateOptions& o, const study::Study& s, const sim::Scenario& sc,

@@ -25,6 +25,7 @@
 
 #include "common/errors.hpp"
 #include "simulation/metrics.hpp"
+#include "simulation/run_exit_code.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
 
@@ -164,16 +165,6 @@ bool finite_series(const sim::SimulationResult& r) {
   return true;
 }
 
-int exit_code_of(sim::RunStatus s) {
-  switch (s) {
-    case sim::RunStatus::Ok: return kExitOk;
-    case sim::RunStatus::MassMatrixSingular:
-    case sim::RunStatus::MassMatrixIndefinite:
-    case sim::RunStatus::MassMatrixNonFinite: return kExitModelError;
-    default: return kExitRejected;
-  }
-}
-
 // What `afsmc config` + `afsmc simulate` would exit with on `text`; RC_FAIL on a broken contract.
 int outcome(const std::string& text) {
   study::Study s;
@@ -206,7 +197,7 @@ int outcome(const std::string& text) {
     RC_ASSERT(m.complete);
     RC_ASSERT(finite_series(r));
   }
-  return exit_code_of(r.status);
+  return sim::exit_code(r.status);
 }
 
 struct Campaign {

@@ -11,11 +11,14 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "test_helpers.hpp"
+
 namespace fs = std::filesystem;
+using namespace afsmc;
 
 namespace {
 
-fs::path afsmc_binary() { return fs::read_symlink("/proc/self/exe").parent_path() / "afsmc"; }
+using test::afsmc_binary;
 
 int run(const std::string& args) {
   const std::string cmd = afsmc_binary().string() + " " + args + " >/dev/null 2>&1";
@@ -23,20 +26,9 @@ int run(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-fs::path temp_file(const std::string& name, const std::string& content) {
-  const fs::path dir = fs::temp_directory_path() / ("afsmc_test_gate_cli_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p, std::ios::binary) << content;
-  return p;
-}
+fs::path temp_file(const std::string& name, const std::string& content) { return test::temp_file("test_gate_cli", name, content); }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read(const fs::path& p) { return test::read_file(p); }
 
 }  // namespace
 

@@ -16,6 +16,7 @@
 
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
+#include "test_helpers.hpp"
 
 using namespace afsmc;
 
@@ -23,25 +24,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path afsmc_binary() { return fs::read_symlink("/proc/self/exe").parent_path() / "afsmc"; }
+using test::afsmc_binary;
+using test::cat;
+using test::has_control_bytes;
+using test::repeat;
 
-fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / ("afsmc_test_reliability_cli_" + std::to_string(getpid()));
-  fs::create_directories(d);
-  return d;
-}
-
+fs::path temp_dir() { return test::temp_dir("test_reliability_cli"); }
 fs::path temp_file(const std::string& name, const std::string& content) {
-  const fs::path p = temp_dir() / name;
-  std::ofstream(p, std::ios::binary) << content;
-  return p;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return test::temp_file("test_reliability_cli", name, content);
 }
 
 struct Outcome {
@@ -57,27 +47,8 @@ Outcome run(const std::string& args, int seconds = 60) {
   const int status = std::system(cmd.c_str());
   Outcome o;
   o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  o.err = read(err);
+  o.err = test::read_file(err);
   return o;
-}
-
-bool has_control_bytes(const std::string& s) {
-  for (const char c : s)
-    if ((static_cast<unsigned char>(c) < 0x20 && c != '\n') || c == 0x7f) return true;
-  return false;
-}
-
-std::string repeat(const std::string& s, int n) {
-  std::string out;
-  for (int i = 0; i < n; ++i) out += s;
-  return out;
-}
-
-// Concatenation by append: GCC 12 warns (-Wrestrict, a false positive) on "literal" + huge temporary.
-std::string cat(std::initializer_list<std::string> parts) {
-  std::string out;
-  for (const auto& p : parts) out += p;
-  return out;
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "common/text.hpp"
 #include "study/load.hpp"
 #include "study/schema.hpp"
+#include "test_helpers.hpp"
 
 using namespace afsmc;
 namespace fs = std::filesystem;
@@ -37,24 +38,9 @@ InputError refusal(const std::string& toml) {
   return InputError("", "");
 }
 
-std::string repeat(const std::string& s, int n) {
-  std::string out;
-  for (int i = 0; i < n; ++i) out += s;
-  return out;
-}
-
-// Concatenation by append: GCC 12 warns (-Wrestrict, a false positive) on "literal" + huge temporary.
-std::string cat(std::initializer_list<std::string> parts) {
-  std::string out;
-  for (const auto& p : parts) out += p;
-  return out;
-}
-
-bool has_control_bytes(const std::string& s) {
-  for (const char c : s)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return true;
-  return false;
-}
+using test::cat;
+using test::has_control_bytes;
+using test::repeat;
 
 // Every floating-point key of the schema, as (table header, key, element count): 1, 3 or 5 numbers.
 struct DoubleKey {
@@ -114,11 +100,7 @@ std::string with_value(const DoubleKey& k, const std::string& value) {
   return doc + k.key + " = " + v + "\n";
 }
 
-fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / ("afsmc_test_reliability_" + std::to_string(getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir() { return test::temp_dir("test_reliability_input"); }
 
 }  // namespace
 

@@ -1,0 +1,58 @@
+#pragma once
+// Small helpers shared by test executables: building long texts, a temporary directory per test process,
+// and the afsmc binary built next to the test.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+
+namespace afsmc::test {
+
+inline std::string repeat(const std::string& s, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+// Concatenation by append: GCC 12 warns (-Wrestrict, a false positive) on "literal" + huge temporary.
+inline std::string cat(std::initializer_list<std::string> parts) {
+  std::string out;
+  for (const auto& p : parts) out += p;
+  return out;
+}
+
+// Control bytes other than the line feed (what must not reach a terminal from a message).
+inline bool has_control_bytes(const std::string& s) {
+  for (const char c : s)
+    if ((static_cast<unsigned char>(c) < 0x20 && c != '\n') || c == 0x7f) return true;
+  return false;
+}
+
+// <tmp>/afsmc_<tag>_<pid>, created.
+inline std::filesystem::path temp_dir(const std::string& tag) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("afsmc_" + tag + "_" + std::to_string(getpid()));
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+inline std::filesystem::path temp_file(const std::string& tag, const std::string& name, const std::string& content) {
+  const std::filesystem::path p = temp_dir(tag) / name;
+  std::ofstream(p, std::ios::binary) << content;
+  return p;
+}
+
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+inline std::filesystem::path afsmc_binary() {
+  return std::filesystem::read_symlink("/proc/self/exe").parent_path() / "afsmc";
+}
+
+}  // namespace afsmc::test
