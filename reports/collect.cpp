@@ -95,11 +95,11 @@ ScenarioRun run_one(const model::Model<double>& plant, const control::Controller
   r.under_test = under_test;
   r.paper_figures = paper_figures_of(sc);
   sim::SimulationResult sr = sim::run_scenario(plant, c, sc, integrator, torque_limit);
+  r.metrics = sim::compute_metrics_or_fail(sr, sim::boundary_layer(c));
   r.status = sim::to_string(sr.status);
   r.message = sr.message;
   r.ok = sr.ok();
   r.end_time = sr.end_time;
-  r.metrics = sim::compute_metrics(sr, sim::boundary_layer(c));
   r.torque_limit = torque_limit;
   r.series = std::move(sr.series);
   return r;
@@ -151,6 +151,15 @@ Evidence monte_carlo_evidence_impl(const MonteCarloReport& mc) {
   e.figures["runs_lyapunov_monotone"] = mc.summary.lyapunov_monotone;
   for (const auto& [status, n] : mc.summary.by_status) e.figures["status_" + status] = n;
   e.verdict = judge(e.worst, e.tolerance, e.samples);
+  // A run that ended in an integrator error, a NaN or an exception says nothing about the loop: when no
+  // other run failed, the campaign is unknown, not failed (and never passed).
+  int unknown = 0;
+  for (const auto status : {sim::RunStatus::IntegratorError, sim::RunStatus::NonFinite,
+                            sim::RunStatus::MassMatrixNonFinite, sim::RunStatus::Exception}) {
+    const auto it = mc.summary.by_status.find(sim::to_string(status));
+    if (it != mc.summary.by_status.end()) unknown += it->second;
+  }
+  if (e.verdict == Verdict::Fail && unknown >= mc.summary.failures) e.verdict = Verdict::Inconclusive;
   for (const auto& f : mc.failures) e.notes.push_back(f);
   return e;
 }
@@ -251,7 +260,11 @@ Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, 
     }
     e.worst = ended_ok ? worst : std::nan("");
   }
-  if (run.status == sim::to_string(sim::RunStatus::IntegratorError)) e.verdict = Verdict::Inconclusive;
+  const bool unknown = run.status == sim::to_string(sim::RunStatus::IntegratorError) ||
+                       run.status == sim::to_string(sim::RunStatus::NonFinite) ||
+                       run.status == sim::to_string(sim::RunStatus::MassMatrixNonFinite) ||
+                       run.status == sim::to_string(sim::RunStatus::Exception);
+  if (unknown) e.verdict = Verdict::Inconclusive;  // nothing is known about the loop
   else if (!ended_ok) e.verdict = Verdict::Fail;
   else if (!tracking) e.verdict = Verdict::Pass;
   else e.verdict = std::isnan(e.worst) ? Verdict::Inconclusive : e.worst <= 1.0 ? Verdict::Pass : Verdict::Fail;

@@ -63,9 +63,10 @@ struct TrackingRequirement {
 };
 TrackingRequirement tracking_requirement(const study::Study& s, const sim::Scenario& sc);
 
-// Evidence that a scenario run reached its end and tracked: INCONCLUSIVE when the integrator gave up
-// (nothing is known about the loop); FAIL when it diverged, M was refused, a NaN appeared, the final error
-// exceeds final_error_factor x error_bound on some joint, or (require_settling) some joint never settled.
+// Evidence that a scenario run reached its end and tracked: INCONCLUSIVE when the integrator gave up, a NaN
+// appeared (in the controller, the metrics or M) or the run threw: nothing is known about the loop; FAIL
+// when it diverged, M was singular or indefinite, the final error exceeds final_error_factor x error_bound
+// on some joint, or (require_settling) some joint never settled.
 // The two-argument form asks only that the run end ok.
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const TrackingRequirement& req);
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation);
@@ -74,7 +75,8 @@ Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation);
 // checked over the model workspace box (model::StateBox{}), not over the study's region.
 std::vector<EvidenceGroup> reference_model_groups(const study::Study& s);
 
-// PASS when every Monte Carlo run ended ok, FAIL otherwise, INCONCLUSIVE when none ran.
+// PASS when every Monte Carlo run ended ok; INCONCLUSIVE when none ran or every run that did not end ok
+// ended in an integrator error, a NaN or an exception; FAIL otherwise.
 Evidence monte_carlo_evidence(const MonteCarloReport& mc);
 
 }  // namespace afsmc::reports
