@@ -60,19 +60,36 @@ template <class T> Vec3<T> real_part(const Vec3<Dual<T>>& m) { return m.unaryExp
 
 template <class T> struct is_interval<Dual<T>> : std::false_type {};
 
+// Dual numbers over an enclosure type are enclosures too: the branch helpers take the branch the whole set
+// agrees on, else the hull of both. Where the two branches meet, the value is continuous but the
+// derivative part jumps, hence jump_hull for it. The tie rules follow the double code (smax picks a on
+// a == b, smin picks a on a == b, abs picks +x at 0) so that the enclosure contains what it computes.
+template <class T> struct is_enclosure<Dual<T>> : is_enclosure<T> {};
+template <class T> Interval value_range(const Dual<T>& x) { return value_range(x.v); }
+template <class T> Dual<T> jump_hull(const Dual<T>& a, const Dual<T>& b) { return {jump_hull(a.v, b.v), jump_hull(a.d, b.d)}; }
+template <class T> Dual<T> enclosure_max(const Dual<T>& a, const Dual<T>& b) {
+  const Interval ra = value_range(a), rb = value_range(b);
+  if (ra.lower() >= rb.upper()) return a;
+  if (rb.lower() > ra.upper()) return b;
+  return {smax(a.v, b.v), jump_hull(a.d, b.d)};
+}
+template <class T> Dual<T> enclosure_min(const Dual<T>& a, const Dual<T>& b) {
+  const Interval ra = value_range(a), rb = value_range(b);
+  if (ra.upper() <= rb.lower()) return a;
+  if (rb.upper() < ra.lower()) return b;
+  return {smin(a.v, b.v), jump_hull(a.d, b.d)};
+}
+template <class T> Dual<T> enclosure_abs(const Dual<T>& a) {
+  const Interval r = value_range(a);
+  if (r.lower() >= 0) return a;
+  if (r.upper() < 0) return -a;
+  return {sabs(a.v), jump_hull(a.d, T(-a.d))};
+}
+// sign has derivative 0 wherever it is differentiable; the double code returns 0 for it everywhere.
+template <class T> Dual<T> enclosure_sign(const Dual<T>& a) { return {sign_of(a.v), T(0.0)}; }
+
 }  // namespace afsmc
 
 namespace Eigen {
-template <class T> struct NumTraits<afsmc::Dual<T>> : GenericNumTraits<afsmc::Dual<T>> {
-  using Real = afsmc::Dual<T>;
-  using NonInteger = afsmc::Dual<T>;
-  using Nested = afsmc::Dual<T>;
-  using Literal = double;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2, AddCost = 4, MulCost = 8 };
-  static inline Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
-  static inline Real dummy_precision() { return Real(1e-12); }
-  static inline Real highest() { return Real(std::numeric_limits<double>::max()); }
-  static inline Real lowest() { return Real(std::numeric_limits<double>::lowest()); }
-  static inline int digits10() { return std::numeric_limits<double>::digits10; }
-};
+template <class T> struct NumTraits<afsmc::Dual<T>> : afsmc::detail::DoubleBasedNumTraits<afsmc::Dual<T>> {};
 }  // namespace Eigen

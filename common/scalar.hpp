@@ -18,15 +18,20 @@ namespace afsmc {
 // -frounding-math (seen here: at -O3 the lower bound of m2 + m3 came out rounded up), so Boost's
 // default rounding policies are not safe. One ulp covers the ≤ ½ ulp error of +, −, ×, ÷, √; the
 // transcendental functions are stepped out by two ulps (glibc's sin/cos/exp/tanh are within one).
+//
+// The step is x ∓ δ with δ = |x|·2⁻⁵² + 2⁻¹⁰⁷⁴, in round-to-nearest: for finite x, δ ≥ ulp(x) (|x|·2⁻⁵² is
+// exact, or rounds to a multiple of 2⁻¹⁰⁷⁴ not below ulp(x)), x ∓ ulp(x) is a double, so by monotonicity
+// of rounding the result lies at least one ulp outward (at most about two). It replaces std::nextafter, a
+// library call that took half the time of an interval enclosure. ±inf and NaN go through nextafter
+// (down(+inf) is the largest double, as there).
 struct OutwardRounding {
   using unprotected_rounding = OutwardRounding;  // no mode to save or restore
-  static double down(double x, int ulps = 1) {
-    for (int i = 0; i < ulps; ++i) x = std::nextafter(x, -std::numeric_limits<double>::infinity());
-    return x;
+  static double step(double x) { return std::fabs(x) * 0x1p-52 + 0x1p-1074; }
+  static double down(double x) {
+    return std::isfinite(x) ? x - step(x) : std::nextafter(x, -std::numeric_limits<double>::infinity());
   }
-  static double up(double x, int ulps = 1) {
-    for (int i = 0; i < ulps; ++i) x = std::nextafter(x, std::numeric_limits<double>::infinity());
-    return x;
+  static double up(double x) {
+    return std::isfinite(x) ? x + step(x) : std::nextafter(x, std::numeric_limits<double>::infinity());
   }
   // Exact operations (conversions from double, 0 and ±inf) are not widened.
   template <class U> double conv_down(const U& v) { return static_cast<double>(v); }
@@ -45,8 +50,8 @@ struct OutwardRounding {
   double int_down(double x) { return std::floor(x); }
   double int_up(double x) { return std::ceil(x); }
 #define AFSMC_OUTWARD_TRANSC(f)                                  \
-  double f##_down(double x) { return down(std::f(x), 2); }       \
-  double f##_up(double x) { return up(std::f(x), 2); }
+  double f##_down(double x) { return down(down(std::f(x))); }    \
+  double f##_up(double x) { return up(up(std::f(x))); }
   AFSMC_OUTWARD_TRANSC(exp)
   AFSMC_OUTWARD_TRANSC(log)
   AFSMC_OUTWARD_TRANSC(sin)
@@ -87,6 +92,12 @@ template <class T> struct is_interval : std::false_type {};
 template <> struct is_interval<Interval> : std::true_type {};
 template <class T> inline constexpr bool is_interval_v = is_interval<T>::value;
 
+// Types whose values are sets: the interval, and derivative enclosures built over it (Dual<Interval>,
+// certify/grad_interval.hpp). A branch helper on them must cover every branch the set allows instead of
+// picking one by the midpoint; such types provide, found by ADL, enclosure_max/min/abs/sign.
+template <class T> struct is_enclosure : is_interval<T> {};
+template <class T> inline constexpr bool is_enclosure_v = is_enclosure<T>::value;
+
 template <class T> struct is_autodiff : std::false_type {};
 template <class D> struct is_autodiff<Eigen::AutoDiffScalar<D>> : std::true_type {};
 template <class T> inline constexpr bool is_autodiff_v = is_autodiff<T>::value;
@@ -107,6 +118,8 @@ template <class T> T from_double(double x) { return T(x); }
 template <class T> T smax(const T& a, const T& b) {
   if constexpr (is_interval_v<T>) {
     return boost::numeric::max(a, b);
+  } else if constexpr (is_enclosure_v<T>) {
+    return enclosure_max(a, b);
   } else {
     return value_of(a) >= value_of(b) ? a : b;
   }
@@ -114,6 +127,8 @@ template <class T> T smax(const T& a, const T& b) {
 template <class T> T smin(const T& a, const T& b) {
   if constexpr (is_interval_v<T>) {
     return boost::numeric::min(a, b);
+  } else if constexpr (is_enclosure_v<T>) {
+    return enclosure_min(a, b);
   } else {
     return value_of(a) <= value_of(b) ? a : b;
   }
@@ -126,6 +141,8 @@ template <class T> T sign_of(const T& x) {
   if constexpr (is_interval_v<T>) {
     if (boost::numeric::zero_in(x)) return T(-1.0, 1.0);
     return T(x.lower() > 0 ? 1.0 : -1.0);
+  } else if constexpr (is_enclosure_v<T>) {
+    return enclosure_sign(x);
   } else {
     const double v = value_of(x);
     return T(v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0));
@@ -136,6 +153,8 @@ template <class T> T sabs(const T& x) {
   using std::abs;
   if constexpr (is_interval_v<T>) {
     return boost::numeric::abs(x);
+  } else if constexpr (is_enclosure_v<T>) {
+    return enclosure_abs(x);
   } else if constexpr (is_autodiff_v<T>) {
     return value_of(x) >= 0 ? x : T(-x);
   } else {
@@ -145,22 +164,37 @@ template <class T> T sabs(const T& x) {
 
 inline bool is_finite(double x) { return std::isfinite(x); }
 
+// The set of values an enclosure type stands for (the interval itself for Interval).
+inline Interval value_range(const Interval& x) { return x; }
+// The hull of two branches of a function that jumps between them (for Interval, the plain hull; types that
+// carry derivatives also lose them, since a jump has none).
+inline Interval jump_hull(const Interval& a, const Interval& b) { return boost::numeric::hull(a, b); }
+
 }  // namespace afsmc
 
-namespace Eigen {
-// Lets Eigen matrices hold intervals; only arithmetic, no decompositions (those need comparisons).
-template <> struct NumTraits<afsmc::Interval> : GenericNumTraits<afsmc::Interval> {
-  using Real = afsmc::Interval;
-  using NonInteger = afsmc::Interval;
-  using Nested = afsmc::Interval;
+namespace afsmc::detail {
+// Eigen's traits for a scalar type built on double (Interval, Dual<T>, certify's GradInterval); Cost
+// scales the operation costs Eigen uses to decide on unrolling.
+template <class T, int Cost = 1> struct DoubleBasedNumTraits : Eigen::GenericNumTraits<T> {
+  using Real = T;
+  using NonInteger = T;
+  using Nested = T;
   using Literal = double;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2, AddCost = 4, MulCost = 8 };
+  enum {
+    IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2, AddCost = 4 * Cost,
+    MulCost = 8 * Cost
+  };
   static inline Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
   static inline Real dummy_precision() { return Real(1e-12); }
   static inline Real highest() { return Real(std::numeric_limits<double>::max()); }
   static inline Real lowest() { return Real(std::numeric_limits<double>::lowest()); }
   static inline int digits10() { return std::numeric_limits<double>::digits10; }
 };
+}  // namespace afsmc::detail
+
+namespace Eigen {
+// Lets Eigen matrices hold intervals; only arithmetic, no decompositions (those need comparisons).
+template <> struct NumTraits<afsmc::Interval> : afsmc::detail::DoubleBasedNumTraits<afsmc::Interval> {};
 namespace internal {
 // Boost's interval has an unconstrained converting constructor, so Eigen would take any matrix for a
 // scalar and `matrix * vector` becomes ambiguous. No Eigen expression converts to an interval.
@@ -170,3 +204,10 @@ template <class T>
 struct promote_scalar_arg<afsmc::Interval, T, false> {};
 }  // namespace internal
 }  // namespace Eigen
+
+namespace afsmc {
+// ‖v‖₂ of an interval vector: squares (not x·x, which loses that both factors are the same) then √.
+inline Interval enclosure_norm(const Vec3<Interval>& v) {
+  return boost::numeric::sqrt(boost::numeric::square(v[0]) + boost::numeric::square(v[1]) + boost::numeric::square(v[2]));
+}
+}  // namespace afsmc

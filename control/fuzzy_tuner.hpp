@@ -111,9 +111,20 @@ template <class T> Vec3<T> fuzzy_lambda(const FuzzyConfig& c, const Vec3<T>& e, 
 // λ̇_i = ∂λ_i/∂e_i · ė_i + ∂λ_i/∂ė_i · ë_i, from the one fuzzy_lambda via Dual<T> (no second
 // implementation of the derivative). For the triangular shape λ has kinks on the grid lines; there
 // the one-sided derivative chosen by the branches is returned.
+// On enclosure types the two partials are taken with unit seeds and combined afterwards: the same
+// derivative, but a single pass along (ė, ë) would carry the wide ë through every dependency of the
+// fuzzy system's interval arithmetic (measured: 30x wider enclosures of λ̇ on a box of the default region).
 template <class T> Vec3<T> fuzzy_lambda_rate(const FuzzyConfig& c, const Vec3<T>& e, const Vec3<T>& ed, const Vec3<T>& edd) {
   Vec3<T> r;
-  for (int i = 0; i < 3; ++i) r[i] = fuzzy_lambda(c, i, Dual<T>(e[i], ed[i]), Dual<T>(ed[i], edd[i])).d;
+  for (int i = 0; i < 3; ++i) {
+    if constexpr (is_enclosure_v<T>) {
+      const T de = fuzzy_lambda(c, i, Dual<T>(e[i], T(1.0)), Dual<T>(ed[i], T(0.0))).d;
+      const T ded = fuzzy_lambda(c, i, Dual<T>(e[i], T(0.0)), Dual<T>(ed[i], T(1.0))).d;
+      r[i] = T(de * ed[i] + ded * edd[i]);
+    } else {
+      r[i] = fuzzy_lambda(c, i, Dual<T>(e[i], ed[i]), Dual<T>(ed[i], edd[i])).d;
+    }
+  }
   return r;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Small scalar helpers the control code needs on every scalar it runs on, including Dual<T>
-// (common/scalar.hpp's sabs has no Dual overload). Branches decide on value_of(); intervals get
-// their enclosing operation.
+// (common/scalar.hpp's sabs has no Dual overload). Branches decide on value_of(); intervals and the
+// other enclosure types get their enclosing operation.
 #include "common/dual.hpp"
 #include "common/scalar.hpp"
 
@@ -11,6 +11,8 @@ namespace afsmc::control {
 template <class T> T abs_any(const T& x) {
   if constexpr (is_interval_v<T>) {
     return boost::numeric::abs(x);
+  } else if constexpr (is_enclosure_v<T>) {
+    return enclosure_abs(x);
   } else {
     return value_of(x) >= 0 ? x : T(-x);
   }

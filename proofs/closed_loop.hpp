@@ -56,7 +56,16 @@ template <class T> ClosedLoop<T> closed_loop(const ProofSystem& sys, const Regio
   c.Mdot = plant.Mdot(x.q, x.qd);
   // V along the motion: q moves with q̇, e with ė, ė with ë.
   const Vec3<D> qD = make_dual(x.q, x.qd), eD = make_dual(x.e, x.ed), edD = make_dual(x.ed, c.edd);
-  const Vec3<D> lD = control::controller_lambda(cfg, eD, edD);
+  Vec3<D> lD;
+  if constexpr (is_enclosure_v<T>) {
+    // The same dual number λ + ε λ̇ from λ and fuzzy_lambda_rate, which keeps ë out of the fuzzy
+    // system's interval arithmetic (see there).
+    const bool fuzzy = cfg.kind == control::ControllerKind::Afsmc;
+    const Vec3<T> rate = fuzzy ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, c.edd) : Vec3<T>(Vec3<T>::Constant(T(0.0)));
+    for (int i = 0; i < 3; ++i) lD[i] = D(c.u.lambda[i], rate[i]);
+  } else {
+    lD = control::controller_lambda(cfg, eD, edD);
+  }
   Vec3<D> sD;
   for (int i = 0; i < 3; ++i) sD[i] = edD[i] + lD[i] * eD[i];
   const Mat3<D> MD = plant.template cast<D>().M(qD);
@@ -76,6 +85,8 @@ template <class T> ClosedLoop<T> closed_loop(const ProofSystem& sys, const Regio
     c.lambda_rate = control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, Vec3<T>(Vec3<T>::Constant(T(0.0))));
   } else if constexpr (std::is_same_v<T, double>) {
     c.lambda_rate = control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, c.edd);
+  } else if constexpr (is_enclosure_v<T>) {
+    c.lambda_rate = dual_part(lD);  // fuzzy_lambda_rate, above
   } else {
     c.lambda_rate = dual_part(lD);
   }

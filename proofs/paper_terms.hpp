@@ -20,11 +20,12 @@ template <class T> T dot3(const Vec3<T>& a, const Vec3<T>& b) { return T(a[0] * 
 template <class T> T quad3(const Vec3<T>& a, const Mat3<T>& m, const Vec3<T>& b) {
   return dot3(a, control::mat_vec(m, b));
 }
-// ‖v‖, for the optimiser kept differentiable at v = 0 by sqrt(‖v‖² + ε²); the double re-evaluation uses
-// the plain norm.
+// ‖v‖, for the optimiser kept differentiable at v = 0 by sqrt(‖v‖² + ε²); the double re-evaluation and
+// the enclosures (which must contain the plain norm) use the plain norm.
 template <class T> T norm3(const Vec3<T>& v, double eps = 1e-12) {
   using std::sqrt;
   if constexpr (std::is_same_v<T, double>) return std::sqrt(dot3(v, v));
+  else if constexpr (is_enclosure_v<T>) return enclosure_norm(v);
   else return T(sqrt(T(dot3(v, v) + eps * eps)));
 }
 

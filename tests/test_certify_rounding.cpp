@@ -1,0 +1,107 @@
+// The soundness assumptions of the enclosures (proofs/README.md, "Certified enclosures"): every interval
+// operation contains the exact real result of its double operands. The exact result is known without
+// higher precision through error-free transformations (TwoSum; fma for products and quotients), and the
+// transcendental functions are checked against long double. Each check fails if the outward step is
+// removed (round-to-nearest bounds): the cases are chosen so that the exact result is not a double.
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include <cmath>
+
+#include "common/scalar.hpp"
+
+using namespace afsmc;
+
+namespace {
+
+// Where the exact value a ∘ b lies relative to its rounded r: −1 below, 0 equal, +1 above.
+int side_of_sum(double a, double b, double r) {
+  const double bb = r - a;
+  const double err = (a - (r - bb)) + (b - bb);  // TwoSum: a + b = r + err exactly
+  return err > 0 ? 1 : (err < 0 ? -1 : 0);
+}
+int side_of_product(double a, double b, double r) {
+  const double err = std::fma(a, b, -r);  // a·b − r exactly
+  return err > 0 ? 1 : (err < 0 ? -1 : 0);
+}
+int side_of_quotient(double a, double b, double r) {
+  const double res = std::fma(-r, b, a);  // a − r·b exactly; a/b − r has the sign of res·b
+  const double s = b > 0 ? res : -res;
+  return s > 0 ? 1 : (s < 0 ? -1 : 0);
+}
+
+// The interval contains the exact value that lies on `side` of the rounded result r.
+bool contains_exact(const Interval& x, double r, int side) {
+  if (side == 0) return x.lower() <= r && r <= x.upper();
+  return side > 0 ? (x.lower() <= r && x.upper() > r) : (x.upper() >= r && x.lower() < r);
+}
+
+}  // namespace
+
+TEST_CASE("outward rounding: 0.1 + 0.2 encloses the exact sum, which round-to-nearest misses", "[certify][rounding]") {
+  const double a = 0.1, b = 0.2, r = a + b;
+  REQUIRE(side_of_sum(a, b, r) != 0);  // the exact sum is not a double: a nearest-rounded [r, r] misses it
+  const Interval s = Interval(a) + Interval(b);
+  CHECK(contains_exact(s, r, side_of_sum(a, b, r)));
+  CHECK(s.lower() < r);
+  CHECK(s.upper() > r);
+  // Width: one to about two ulps each side, not more (the step is |x|·2⁻⁵² + 2⁻¹⁰⁷⁴).
+  CHECK(s.upper() - s.lower() <= 5 * (std::nextafter(r, 1.0) - r));
+}
+
+TEST_CASE("outward rounding: products, quotients and square roots enclose the exact result", "[certify][rounding]") {
+  const double a = 0.1, b = 3.0;
+  const double p = a * b;
+  REQUIRE(side_of_product(a, b, p) != 0);
+  CHECK(contains_exact(Interval(a) * Interval(b), p, side_of_product(a, b, p)));
+  const double q = 1.0 / 3.0;
+  REQUIRE(side_of_quotient(1.0, 3.0, q) != 0);
+  CHECK(contains_exact(Interval(1.0) / Interval(3.0), q, side_of_quotient(1.0, 3.0, q)));
+  const Interval r = boost::numeric::sqrt(Interval(2.0));
+  CHECK(r.lower() * r.lower() < 2.0);  // both bounds rounded: lower² < 2 < upper²
+  CHECK(r.upper() * r.upper() > 2.0);
+}
+
+TEST_CASE("outward rounding: exp, sin, cos, tanh enclose the long double values", "[certify][rounding]") {
+  for (double x : {0.1, -0.7, 1.3, 2.5, -3.0, 0.0625}) {
+    INFO("x = " << x);
+    const Interval xi(x);
+    const long double lx = x;
+    auto inside = [](const Interval& i, long double v) {
+      return static_cast<long double>(i.lower()) <= v && v <= static_cast<long double>(i.upper());
+    };
+    CHECK(inside(boost::numeric::exp(xi), std::exp(lx)));
+    CHECK(inside(boost::numeric::sin(xi), std::sin(lx)));
+    CHECK(inside(boost::numeric::cos(xi), std::cos(lx)));
+    CHECK(inside(boost::numeric::tanh(xi), std::tanh(lx)));
+  }
+}
+
+TEST_CASE("outward rounding: random +, x, / of doubles enclose the exact result (rapidcheck)", "[certify][rounding]") {
+  rc::prop("interval arithmetic contains the exact real result", [] {
+    const double a = std::ldexp(*rc::gen::inRange(-(1 << 30), 1 << 30) + 0.5, *rc::gen::inRange(-60, 30));
+    const double b = std::ldexp(*rc::gen::inRange(1, 1 << 30) + 0.25, *rc::gen::inRange(-60, 30)) *
+                     (*rc::gen::arbitrary<bool>() ? 1.0 : -1.0);
+    const double s = a + b, p = a * b, q = a / b;
+    RC_ASSERT(contains_exact(Interval(a) + Interval(b), s, side_of_sum(a, b, s)));
+    RC_ASSERT(contains_exact(Interval(a) * Interval(b), p, side_of_product(a, b, p)));
+    RC_ASSERT(contains_exact(Interval(a) / Interval(b), q, side_of_quotient(a, b, q)));
+    // Interval operands: the bounds are outward too.
+    const Interval x(std::min(a, b), std::max(a, b));
+    const Interval sq = boost::numeric::square(x);
+    RC_ASSERT(sq.lower() <= std::min(a * a, b * b) || (a < 0) != (b < 0));
+    RC_ASSERT(sq.upper() >= std::max(a * a, b * b));
+  });
+}
+
+TEST_CASE("outward rounding: infinities and zero step as nextafter does", "[certify][rounding]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK(OutwardRounding::down(inf) == std::numeric_limits<double>::max());
+  CHECK(OutwardRounding::up(inf) == inf);
+  CHECK(OutwardRounding::down(0.0) < 0.0);
+  CHECK(OutwardRounding::up(0.0) > 0.0);
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  CHECK(OutwardRounding::down(tiny) < tiny);
+  CHECK(OutwardRounding::up(-tiny) > -tiny);
+  CHECK(std::isnan(OutwardRounding::up(std::numeric_limits<double>::quiet_NaN())));
+}
