@@ -51,12 +51,13 @@ add_subdirectory(control)
 add_subdirectory(study)
 add_subdirectory(simulation)
 add_subdirectory(proofs)
+add_subdirectory(certify)
 add_subdirectory(properties)
 add_subdirectory(reports)
 # Everything the CLI and the tests link against.
 add_library(afsmc_lib_all INTERFACE)
 target_link_libraries(afsmc_lib_all INTERFACE afsmc_model afsmc_control afsmc_study afsmc_sim afsmc_proofs
-                      afsmc_properties afsmc_reports)
+                      afsmc_certify afsmc_properties afsmc_reports)
 
 add_subdirectory(cli)
 

@@ -1,0 +1,335 @@
+#include "certify/branch_bound.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <queue>
+#include <thread>
+
+namespace afsmc::certify {
+
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::Certified: return "certified";
+    case Outcome::Counterexample: return "counterexample";
+    case Outcome::ViolationBox: return "violation box";
+    case Outcome::Inconclusive: return "inconclusive";
+  }
+  return "inconclusive";
+}
+
+double relative_width(double attained, double upper) {
+  if (!std::isfinite(attained) || !std::isfinite(upper) || attained == 0.0) return std::numeric_limits<double>::infinity();
+  return (upper - attained) / std::abs(attained);
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Sides narrower than this fraction of the root's are not split further (the midpoint would not separate).
+constexpr double kMinRelativeWidth = 1e-13;
+
+struct Node {
+  Box box;
+  double priority = kInf;  // an upper bound of f on the box (the parent's), +inf for the root
+  double volume = 1.0;     // fraction of the root's volume (zero-width sides excluded)
+  std::uint64_t id = 0;
+};
+struct Later {
+  bool operator()(const Node& a, const Node& b) const {
+    if (a.priority != b.priority) return a.priority < b.priority;
+    return a.id > b.id;
+  }
+};
+
+struct JobOut {
+  BoxEnclosure enc;
+  Box box;  // the box enclosed last (the node's, or a face of it after monotonicity)
+  std::vector<double> centre;
+  PointValue centre_value;
+  std::size_t evaluations = 0;
+};
+
+BoxEnclosure safe_enclose(const Problem& p, const Box& b) {
+  try {
+    return p.enclose(b);
+  } catch (...) {  // fail closed: an enclosure that throws closes nothing
+    return BoxEnclosure{};
+  }
+}
+PointValue safe_point(const Problem& p, const std::vector<double>& x) {
+  try {
+    PointValue v = p.point(x);
+    if (!std::isfinite(v.value)) v.ok = false;
+    return v;
+  } catch (...) {
+    return PointValue{};
+  }
+}
+
+JobOut run_job(const Problem& p, const Budget& b, const Node& n) {
+  JobOut o;
+  o.box = n.box;
+  o.enc = safe_enclose(p, o.box);
+  o.evaluations = 1;
+  // Monotonicity: where ∂f/∂x_j has one sign on a box inside D, sup f over the box is on the face at the
+  // increasing end, so the box shrinks to that face (it stays inside D, being a subset).
+  for (std::size_t pass = 0; b.monotonicity && pass < o.box.size(); ++pass) {
+    if (!o.enc.ok || o.enc.domain != Domain::Inside || o.enc.gradient.size() != o.box.size()) break;
+    bool reduced = false;
+    for (std::size_t j = 0; j < o.box.size(); ++j) {
+      if (o.box.width(j) <= 0) continue;
+      if (o.enc.gradient[j].lower() > 0) {
+        o.box.lo[j] = o.box.hi[j];
+        reduced = true;
+      } else if (o.enc.gradient[j].upper() < 0) {
+        o.box.hi[j] = o.box.lo[j];
+        reduced = true;
+      }
+    }
+    if (!reduced) break;
+    o.enc = safe_enclose(p, o.box);
+    ++o.evaluations;
+  }
+  o.centre = o.box.centre();
+  o.centre_value = safe_point(p, o.centre);
+  return o;
+}
+
+std::vector<JobOut> run_round(const Problem& p, const Budget& b, const std::vector<Node>& nodes) {
+  std::vector<JobOut> out(nodes.size());
+  const int threads = std::max(1, std::min<int>(b.threads, static_cast<int>(nodes.size())));
+  if (threads == 1) {
+    for (std::size_t i = 0; i < nodes.size(); ++i) out[i] = run_job(p, b, nodes[i]);
+    return out;
+  }
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < nodes.size(); i = next++) out[i] = run_job(p, b, nodes[i]);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  return out;
+}
+
+class Engine {
+ public:
+  Engine(const Problem& p, const Budget& b, std::optional<double> below, double tolerance)
+      : p_(p), b_(b), below_(below), tol_(tolerance), start_(std::chrono::steady_clock::now()) {
+    root_width_.resize(p.box.size());
+    for (std::size_t j = 0; j < p.box.size(); ++j) root_width_[j] = p.box.width(j);
+  }
+
+  Result run() {
+    queue_.push(Node{p_.box, kInf, 1.0, next_id_++});
+    while (!stop_) {
+      if (queue_.empty()) {
+        finish_empty();
+        break;
+      }
+      if (sup_mode() && bracket_closed()) {
+        r_.outcome = Outcome::Certified;
+        break;
+      }
+      if (r_.boxes >= b_.max_boxes) {
+        r_.budget_exhausted = true;
+        break;
+      }
+      if (b_.max_seconds > 0 && elapsed() >= b_.max_seconds) {
+        r_.time_capped = true;
+        break;
+      }
+      std::vector<Node> nodes;
+      while (!queue_.empty() && nodes.size() < std::max<std::size_t>(1, b_.round)) {
+        nodes.push_back(queue_.top());
+        queue_.pop();
+      }
+      const std::vector<JobOut> outs = run_round(p_, b_, nodes);
+      for (std::size_t i = 0; i < nodes.size() && !stop_; ++i) process(nodes[i], outs[i]);
+      // Nodes of the round left unprocessed after a stop stay open.
+      for (std::size_t i = 0; i < nodes.size(); ++i)
+        if (!processed_[nodes[i].id]) open_upper_ = std::max(open_upper_, nodes[i].priority);
+    }
+    finalise();
+    return r_;
+  }
+
+ private:
+  bool sup_mode() const { return !below_.has_value(); }
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  // Upper bound over what is still open plus what was closed.
+  double current_upper() const {
+    double u = std::max(closed_upper_, open_upper_);
+    if (!queue_.empty()) u = std::max(u, queue_.top().priority);
+    if (r_.unevaluable_boxes > 0) u = kInf;
+    if (sup_mode()) u = std::max(u, r_.attained);
+    return u;
+  }
+  bool bracket_closed() const {
+    if (!std::isfinite(r_.attained)) return false;
+    const double u = current_upper();
+    return std::isfinite(u) && u - r_.attained <= tol_ * std::abs(r_.attained);
+  }
+  void finish_empty() {
+    if (r_.unevaluable_boxes > 0) return;  // stays INCONCLUSIVE
+    if (sup_mode()) {
+      if (std::isfinite(r_.attained)) r_.outcome = Outcome::Certified;  // every box pruned against attained
+    } else {
+      r_.outcome = Outcome::Certified;
+    }
+  }
+
+  void split(const Box& box, const BoxEnclosure& enc, const Node& n, double upper) {
+    int j = -1;
+    auto splittable = [&](int k) {
+      if (k < 0 || k >= static_cast<int>(box.size())) return false;
+      const double w = box.width(k);
+      if (!(w > kMinRelativeWidth * root_width_[k])) return false;
+      const double m = box.centre()[k];
+      return m > box.lo[k] && m < box.hi[k];
+    };
+    if (splittable(enc.split_first)) j = enc.split_first;
+    if (j < 0 && enc.smear.size() == box.size()) {
+      double best = 0.0;
+      for (std::size_t k = 0; k < box.size(); ++k) {
+        const double s = enc.smear[k];
+        if (std::isfinite(s) && s > best && splittable(static_cast<int>(k))) {
+          best = s;
+          j = static_cast<int>(k);
+        }
+      }
+    }
+    if (j < 0) {  // no usable smear: the widest side relative to the root's
+      double best = 0.0;
+      for (std::size_t k = 0; k < box.size(); ++k) {
+        if (!splittable(static_cast<int>(k))) continue;
+        const double s = box.width(k) / root_width_[k];
+        if (s > best) {
+          best = s;
+          j = static_cast<int>(k);
+        }
+      }
+    }
+    if (j < 0) {  // cannot be split further: an open leaf for good
+      if (enc.ok) open_upper_ = std::max(open_upper_, upper);
+      else ++r_.unevaluable_boxes;
+      ++stuck_leaves_;
+      return;
+    }
+    auto [l, r] = bisect(box, static_cast<std::size_t>(j));
+    queue_.push(Node{std::move(l), upper, 0.5 * n.volume, next_id_++});
+    queue_.push(Node{std::move(r), upper, 0.5 * n.volume, next_id_++});
+  }
+
+  // A box around a counterexample whose enclosure is ≥ c everywhere: largest first.
+  void seek_violation_box(const std::vector<double>& x) {
+    const double c = *below_;
+    for (int k = 1; k <= 40 && r_.boxes < b_.max_boxes + 64; ++k) {
+      Box b = p_.box;
+      for (std::size_t j = 0; j < b.size(); ++j) {
+        const double h = 0.5 * std::ldexp(root_width_[j], -k);
+        b.lo[j] = std::max(p_.box.lo[j], x[j] - h);
+        b.hi[j] = std::min(p_.box.hi[j], x[j] + h);
+      }
+      const BoxEnclosure e = safe_enclose(p_, b);
+      ++r_.boxes;
+      if (e.ok && e.domain == Domain::Inside && e.value.lower() >= c) {
+        r_.violation_box = b;
+        r_.outcome = Outcome::ViolationBox;
+        return;
+      }
+    }
+  }
+
+  void process(const Node& n, const JobOut& o) {
+    processed_[n.id] = true;
+    r_.boxes += o.evaluations;
+    const PointValue& pv = o.centre_value;
+    if (pv.ok && pv.in_domain && pv.value > r_.attained) {
+      r_.attained = pv.value;
+      r_.best_point = o.centre;
+    }
+    if (below_ && pv.ok && pv.in_domain && pv.value >= *below_) {
+      r_.outcome = Outcome::Counterexample;
+      r_.counterexample = o.centre;
+      seek_violation_box(o.centre);
+      stop_ = true;
+      return;
+    }
+    BoxEnclosure e = o.enc;
+    // A NaN or infinite bound closes nothing (and must not enter the work list's order).
+    if (e.ok && !(std::isfinite(e.value.lower()) && std::isfinite(e.value.upper()))) e.ok = false;
+    if (!e.ok) {
+      split(o.box, e, n, kInf);
+      return;
+    }
+    if (e.domain == Domain::Outside) {
+      closed_volume_ += n.volume;
+      return;
+    }
+    const double up = e.value.upper();
+    if (below_) {
+      if (up < *below_) {
+        closed_volume_ += n.volume;
+        closed_upper_ = std::max(closed_upper_, up);
+        return;
+      }
+      if (e.domain == Domain::Inside && e.value.lower() >= *below_) {
+        r_.outcome = Outcome::ViolationBox;
+        r_.violation_box = o.box;
+        r_.counterexample = o.centre;
+        stop_ = true;
+        return;
+      }
+    } else if (std::isfinite(r_.attained) && up <= r_.attained + tol_ * std::abs(r_.attained)) {
+      closed_volume_ += n.volume;
+      closed_upper_ = std::max(closed_upper_, up);
+      return;
+    }
+    split(o.box, e, n, std::min(up, n.priority));
+  }
+
+  void finalise() {
+    r_.upper = current_upper();
+    r_.open_boxes = queue_.size() + stuck_leaves_;
+    r_.proven_fraction = std::min(1.0, closed_volume_);
+    if (r_.outcome == Outcome::Certified && !sup_mode()) r_.proven_fraction = 1.0;
+    r_.seconds = elapsed();
+  }
+
+  const Problem& p_;
+  Budget b_;
+  std::optional<double> below_;
+  double tol_ = 0.0;
+  std::chrono::steady_clock::time_point start_;
+  std::vector<double> root_width_;
+  std::priority_queue<Node, std::vector<Node>, Later> queue_;
+  struct Flags {
+    std::vector<char> v;
+    std::vector<char>::reference operator[](std::uint64_t i) {
+      if (i >= v.size()) v.resize(2 * i + 16, 0);
+      return v[i];
+    }
+  } processed_;
+  std::uint64_t next_id_ = 0;
+  double closed_volume_ = 0.0;
+  double closed_upper_ = -kInf;
+  double open_upper_ = -kInf;
+  std::size_t stuck_leaves_ = 0;
+  bool stop_ = false;
+  Result r_;
+};
+
+}  // namespace
+
+Result prove_below(const Problem& p, double c, const Budget& b) { return Engine(p, b, c, 0.0).run(); }
+Result bracket_sup(const Problem& p, double tolerance, const Budget& b) {
+  return Engine(p, b, std::nullopt, tolerance).run();
+}
+
+}  // namespace afsmc::certify

@@ -1,0 +1,404 @@
+#include "certify/certify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "certify/problems.hpp"
+#include "certify/region_enclosure.hpp"
+#include "common/errors.hpp"
+
+namespace afsmc::certify {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The larger of two attained values (either is a lower bound of the supremum).
+double lower_end(double searched, double attained) {
+  if (std::isfinite(searched) && std::isfinite(attained)) return std::max(searched, attained);
+  return std::isfinite(attained) ? attained : searched;
+}
+
+Budget budget_of(const CertifyConfig& c) {
+  Budget b;
+  b.max_boxes = static_cast<std::size_t>(c.max_boxes);
+  b.max_seconds = c.max_seconds;
+  b.threads = c.threads > 0 ? c.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return b;
+}
+
+std::string domain_text(const proofs::ProofSystem& sys) {
+  const SlidingDomain d = sliding_domain(sys);
+  std::ostringstream o;
+  o.precision(6);
+  const bool layer = sys.controller.switching.kind != control::Switching::Sign && sys.region.outside_boundary_layer;
+  o << (layer ? "outside the boundary layer: some |s_i| >= phi_i, phi = [" : "some |s_i| >= delta = [") << d.t[0]
+    << ", " << d.t[1] << ", " << d.t[2] << "]";
+  return o.str();
+}
+
+Evidence make(const proofs::ProofSystem& sys, std::string id, std::string equation, std::string claim, bool on_domain) {
+  Evidence e = make_evidence(std::move(id), std::move(equation), std::move(claim));
+  e.strength = Strength::Searched;
+  e.region = proofs::describe_region(sys.region) + "; plant " + model::to_string(sys.plant.variant());
+  if (on_domain) e.region += "; " + domain_text(sys);
+  return e;
+}
+
+void record_run(Evidence& e, const Result& r, const std::string& prefix) {
+  e.samples += r.boxes;
+  e.figures[prefix + "boxes"] = static_cast<double>(r.boxes);
+  e.figures[prefix + "open_boxes"] = static_cast<double>(r.open_boxes);
+  e.figures[prefix + "unevaluable_boxes"] = static_cast<double>(r.unevaluable_boxes);
+  e.figures[prefix + "budget_exhausted"] = r.budget_exhausted ? 1.0 : 0.0;
+  e.figures[prefix + "time_capped"] = r.time_capped ? 1.0 : 0.0;
+  e.solver_status.push_back(prefix + "branch-and-bound: " + to_string(r.outcome) + ", " + std::to_string(r.boxes) +
+                            " boxes, " + std::to_string(r.open_boxes) + " open");
+  if (r.time_capped) e.notes.push_back(prefix + "stopped at the wall-clock cap (certify.max_seconds): INCONCLUSIVE");
+  if (r.budget_exhausted) e.notes.push_back(prefix + "stopped at the box budget (certify.max_boxes)");
+  if (r.unevaluable_boxes > 0)
+    e.notes.push_back(prefix + std::to_string(r.unevaluable_boxes) + " boxes could not be enclosed (the model refused them)");
+}
+
+void set_point(Evidence& e, const std::vector<double>& x, const std::string& prefix = "") {
+  if (x.empty()) return;
+  for (const auto& [name, v] : proofs::describe_point(x)) e.counterexample[prefix + name] = v;
+}
+
+// A sup bracket: [best attained (search or branch-and-bound), proven upper].
+struct Bracket {
+  double searched = kNaN, attained = kNaN, upper = kNaN;
+  double best() const { return lower_end(searched, attained); }
+};
+
+void fill_bracket(Evidence& e, const Bracket& b, double tolerance, bool closed, const std::vector<double>& point) {
+  const double best = b.best();
+  const double width = relative_width(best, b.upper);
+  e.figures["searched"] = b.searched;
+  e.figures["attained"] = b.attained;
+  e.figures["proven_upper"] = b.upper;
+  e.figures["relative_width"] = width;
+  e.worst_label = "proven upper bound of the supremum";
+  e.worst = b.upper;
+  e.tolerance = tolerance;
+  set_point(e, point);
+  std::ostringstream n;
+  n.precision(8);
+  n << "bracket [" << best << ", " << b.upper << "] (attained: search " << b.searched << ", branch-and-bound "
+    << b.attained << "), relative width " << width;
+  e.notes.push_back(n.str());
+  const bool inverted = std::isfinite(best) && std::isfinite(b.upper) && best > b.upper;
+  if (inverted) {
+    e.verdict = Verdict::Inconclusive;
+    e.notes.push_back("bracket inverted: an attained value exceeds the proven upper bound, so one of them is wrong");
+  } else if (closed && std::isfinite(b.upper) && width <= tolerance) {
+    e.verdict = Verdict::Pass;
+    e.strength = Strength::Certified;
+  } else {
+    e.verdict = Verdict::Inconclusive;
+    if (std::isfinite(b.upper))
+      e.notes.push_back("the bound is proven but the bracket is wider than the tolerance " + std::to_string(tolerance));
+  }
+}
+
+// A sup over several problems (β2 over the joints) as one bracket.
+struct SupRun {
+  Bracket bracket;
+  bool closed = true;
+  std::vector<double> point;
+};
+SupRun sup_of(Evidence& e, const std::vector<Problem>& problems, double tolerance, const Budget& b, double searched) {
+  SupRun s;
+  s.bracket.searched = searched;
+  s.bracket.upper = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const Result r = bracket_sup(problems[k], tolerance, b);
+    const std::string prefix = problems.size() > 1 ? problems[k].name + "." : "";
+    record_run(e, r, prefix);
+    if (problems.size() > 1) {
+      e.figures[prefix + "attained"] = r.attained;
+      e.figures[prefix + "proven_upper"] = r.upper;
+    }
+    s.closed = s.closed && r.outcome == Outcome::Certified;
+    s.bracket.upper = std::max(s.bracket.upper, r.upper);
+    if (std::isfinite(r.attained) && !(r.attained <= s.bracket.attained)) {
+      s.bracket.attained = r.attained;
+      s.point = r.best_point;
+    }
+  }
+  return s;
+}
+
+Evidence lambda_min_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, double searched) {
+  Evidence e = make(sys, "C.O5.lambda_min", "eq. (5)",
+                    "M(q) positive definite over the region: proven lower bound of min lambda_min((M + M^T)/2) > 0",
+                    false);
+  const Budget b = budget_of(c);
+  const Problem p = mass_lambda_min_problem(sys);
+  const Result r = bracket_sup(p, c.constant_tolerance, b);  // sup of −λ_min
+  record_run(e, r, "");
+  const double lower = -r.upper, attained = -r.attained;
+  e.figures["proven_lower"] = lower;
+  e.figures["attained"] = attained;
+  e.figures["searched"] = searched;
+  const double best = std::isfinite(searched) ? std::min(searched, attained) : attained;
+  e.figures["relative_width"] = relative_width(-best, -lower);
+  e.worst_label = "proven lower bound of min lambda_min((M + M^T)/2)";
+  e.worst = lower;
+  e.tolerance = 0.0;
+  std::ostringstream n;
+  n.precision(8);
+  n << "bracket of m_min: [" << lower << ", " << best << "] (attained: search " << searched << ", branch-and-bound "
+    << attained << ")";
+  e.notes.push_back(n.str());
+  if (std::isfinite(lower) && lower > 0) {
+    e.verdict = Verdict::Pass;
+    e.strength = Strength::Certified;
+    return e;
+  }
+  if (std::isfinite(best) && best <= 0) {
+    // Not positive definite somewhere: look for a box where that is proven.
+    const Result v = prove_below(p, 0.0, b);
+    record_run(e, v, "violation.");
+    e.verdict = Verdict::Fail;
+    e.worst_label = "lambda_min((M + M^T)/2) at the counterexample";
+    e.worst = -v.attained;
+    set_point(e, v.counterexample.empty() ? r.best_point : v.counterexample);
+    if (v.violation_box) {
+      e.strength = Strength::Certified;
+      e.counterexample["violation_box_lo"] = v.violation_box->lo;
+      e.counterexample["violation_box_hi"] = v.violation_box->hi;
+      e.notes.push_back("certified violation: lambda_min <= 0 on the whole box violation_box_lo..hi");
+    }
+    return e;
+  }
+  e.verdict = Verdict::Inconclusive;
+  return e;
+}
+
+Evidence constant_certificate(const proofs::ProofSystem& sys, std::string id, std::string equation, std::string claim,
+                              const std::vector<Problem>& problems, double tolerance, const Budget& b, double searched,
+                              bool on_domain, double& proven, double& attained) {
+  Evidence e = make(sys, std::move(id), std::move(equation), std::move(claim), on_domain);
+  const SupRun s = sup_of(e, problems, tolerance, b, searched);
+  fill_bracket(e, s.bracket, tolerance, s.closed, s.point);
+  proven = s.bracket.upper;
+  attained = s.bracket.attained;
+  return e;
+}
+
+Evidence condition_certificate(const proofs::ProofSystem& sys, std::string id, std::string equation, std::string claim,
+                               const Problem& p, const Budget& b) {
+  Evidence e = make(sys, std::move(id), std::move(equation), std::move(claim), true);
+  const Result r = prove_below(p, 0.0, b);
+  record_run(e, r, "");
+  e.figures["proven_upper"] = r.upper;
+  e.figures["attained"] = r.attained;
+  e.figures["proven_fraction"] = r.proven_fraction;
+  e.tolerance = 0.0;
+  e.worst_label = "proven upper bound of sup " + p.name;
+  e.worst = r.upper;
+  std::ostringstream n;
+  n.precision(8);
+  switch (r.outcome) {
+    case Outcome::Certified:
+      e.verdict = Verdict::Pass;
+      e.strength = Strength::Certified;
+      n << "certified: sup " << p.name << " <= " << r.upper << " < 0 over the region (every box closed; largest value "
+        << "attained " << r.attained << ")";
+      set_point(e, r.best_point);
+      break;
+    case Outcome::ViolationBox:
+    case Outcome::Counterexample:
+      e.verdict = Verdict::Fail;
+      e.worst_label = p.name + " at the counterexample (double)";
+      e.worst = r.attained;
+      set_point(e, r.counterexample);
+      if (r.violation_box) {
+        e.strength = Strength::Certified;
+        e.counterexample["violation_box_lo"] = r.violation_box->lo;
+        e.counterexample["violation_box_hi"] = r.violation_box->hi;
+        n << "certified violation: " << p.name << " >= 0 on the whole box violation_box_lo..hi";
+      } else {
+        n << "counterexample: " << p.name << " = " << r.attained << " >= 0 at a point (double)";
+      }
+      break;
+    case Outcome::Inconclusive:
+      e.verdict = Verdict::Inconclusive;
+      n << "not closed: " << 100.0 * r.proven_fraction << " % of the box volume proven; proven sup " << p.name
+        << " <= " << r.upper << ", largest value attained " << r.attained;
+      set_point(e, r.best_point);
+      break;
+  }
+  e.notes.push_back(n.str());
+  return e;
+}
+
+}  // namespace
+
+SearchedConstants searched_constants(const std::vector<Evidence>& searched) {
+  SearchedConstants s;
+  auto figure = [](const Evidence& e, const std::string& name) {
+    const auto it = e.figures.find(name);
+    return it == e.figures.end() ? kNaN : it->second;
+  };
+  for (const Evidence& e : searched) {
+    if (e.id == "O5.positive_definite") {
+      s.m_min = figure(e, "m_min");
+      s.mu = figure(e, "sup_norm_M");
+    } else if (e.id == "O9.bound") {
+      s.beta1 = figure(e, "beta1");
+      s.beta2 = figure(e, "beta2");
+      if (!std::isfinite(s.mu)) s.mu = figure(e, "mu");
+    }
+  }
+  return s;
+}
+
+const std::vector<std::string>& certificate_ids() {
+  static const std::vector<std::string> ids{"C.O5.lambda_min", "C.O5.mu",        "C.O9.beta1",    "C.O9.beta2",
+                                            "C.O9.bound",      "C.O10.adequacy", "C.O10.decrease"};
+  return ids;
+}
+
+namespace {
+
+const char* kBoundClaim = "dV/dt <= -sum K_i s_i sw(s_i) + beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 over the domain, "
+                          "with the proven constants";
+const char* kAdequacyClaim = "sum K_i s_i sw(s_i) > beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 over the domain, with the "
+                             "proven constants";
+
+// The constants of (9) as brackets: proven upper ends and attained lower ends.
+struct ProvenConstants {
+  std::vector<Evidence> evidence;  // C.O5.mu, C.O9.beta1, C.O9.beta2
+  proofs::Constants upper{kNaN, kNaN, kNaN, 0.0}, attained{kNaN, kNaN, kNaN, 0.0};
+  bool ok() const { return std::isfinite(upper.beta1) && std::isfinite(upper.beta2) && std::isfinite(upper.mu); }
+};
+
+ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyConfig& c, const SearchedConstants& searched,
+                                const Budget& b, const std::function<void(const std::string&)>& step) {
+  ProvenConstants k;
+  double a_mu = kNaN, a_b1 = kNaN, a_b2 = kNaN;
+  step("mu = sup ||M||");
+  k.evidence.push_back(constant_certificate(sys, "C.O5.mu", "eq. (5), (9)", "mu = sup ||M||_2 over the region, bracketed",
+                                            {mass_norm_problem(sys)}, c.constant_tolerance, b, searched.mu, false,
+                                            k.upper.mu, a_mu));
+  step("beta1 = sup ||Mdot||");
+  k.evidence.push_back(constant_certificate(sys, "C.O9.beta1", "eq. (9)",
+                                            "beta1 = sup ||Mdot||_2 over the region, bracketed",
+                                            {mass_rate_norm_problem(sys)}, c.constant_tolerance, b, searched.beta1, false,
+                                            k.upper.beta1, a_b1));
+  step("beta2 = sup ||lambdadot||");
+  std::vector<Problem> rates;
+  for (int i = 0; i < 3; ++i) rates.push_back(lambda_rate_problem(sys, i));
+  k.evidence.push_back(constant_certificate(sys, "C.O9.beta2", "eq. (9)",
+                                            "beta2 = sup ||lambdadot||_2 = max_i sup |lambdadot_i| over the domain, "
+                                            "bracketed",
+                                            rates, c.beta2_tolerance, b, searched.beta2, true, k.upper.beta2, a_b2));
+  const double scale = 1.0 + c.constant_slack;
+  k.upper = proofs::Constants{scale * k.upper.beta1, scale * k.upper.beta2, scale * k.upper.mu, 0.0};
+  k.attained = proofs::Constants{lower_end(searched.beta1, a_b1), lower_end(searched.beta2, a_b2),
+                                 lower_end(searched.mu, a_mu), 0.0};
+  return k;
+}
+
+Evidence with_constants(Evidence e, const proofs::Constants& k, double slack) {
+  e.figures["beta1"] = k.beta1;
+  e.figures["beta2"] = k.beta2;
+  e.figures["mu"] = k.mu;
+  e.figures["constant_slack"] = slack;
+  e.notes.push_back("constants: the proven upper bounds of C.O5.mu, C.O9.beta1, C.O9.beta2, x (1 + " +
+                    std::to_string(slack) + ")");
+  return e;
+}
+
+Evidence without_constants(const proofs::ProofSystem& sys, std::string id, std::string eq, std::string claim) {
+  Evidence e = make(sys, std::move(id), std::move(eq), std::move(claim), true);
+  e.verdict = Verdict::Inconclusive;
+  e.worst = kNaN;
+  e.notes.push_back("no proven constants (a bracket has no finite upper bound): not attempted");
+  return e;
+}
+
+Evidence bound_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const ProvenConstants& k,
+                           const Budget& b) {
+  if (!k.ok()) return without_constants(sys, "C.O9.bound", "eq. (9)", kBoundClaim);
+  return with_constants(condition_certificate(sys, "C.O9.bound", "eq. (9)", kBoundClaim, bound_problem(sys, k.upper), b),
+                        k.upper, c.constant_slack);
+}
+
+Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const ProvenConstants& k,
+                              const Budget& b) {
+  if (!k.ok()) return without_constants(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim);
+  Evidence e = with_constants(
+      condition_certificate(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim, adequacy_problem(sys, k.upper), b), k.upper,
+      c.constant_slack);
+  if (e.verdict != Verdict::Fail) return e;
+  // A violation with the upper ends of the brackets is one of (10) with the true suprema only if it persists
+  // with the lower ends (attained values), which make RHS(10) smaller.
+  const proofs::Constants& lo = k.attained;
+  e.figures["attained_constants.beta1"] = lo.beta1;
+  e.figures["attained_constants.beta2"] = lo.beta2;
+  e.figures["attained_constants.mu"] = lo.mu;
+  const bool finite = std::isfinite(lo.beta1) && std::isfinite(lo.beta2) && std::isfinite(lo.mu);
+  const Evidence at_lo = finite ? condition_certificate(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim,
+                                                        adequacy_problem(sys, lo), b)
+                                : Evidence{};
+  if (finite && at_lo.verdict == Verdict::Fail) {
+    e.notes.push_back("the violation persists with the attained constants (lower ends of the brackets), so (10) fails "
+                      "with the true suprema too: " + at_lo.notes.back());
+    e.strength = weakest(e.strength, at_lo.strength);
+  } else {
+    e.verdict = Verdict::Inconclusive;
+    e.strength = Strength::Searched;
+    e.notes.push_back("(10) fails with the proven upper constants but not (as far as shown) with the attained ones: "
+                      "the brackets are too wide to decide");
+  }
+  return e;
+}
+
+}  // namespace
+
+std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const CertifyConfig& config,
+                                          const SearchedConstants& searched, const Progress& progress,
+                                          const std::vector<std::string>& only) {
+  validate(config);
+  const auto& ids = certificate_ids();
+  for (const std::string& id : only)
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) throw InputError("certificate id", "unknown \"" + id + "\"");
+  auto wanted = [&](const std::string& id) { return only.empty() || std::find(only.begin(), only.end(), id) != only.end(); };
+  auto step = [&](const std::string& what) {
+    if (progress) progress("certify: " + what);
+  };
+  const Budget b = budget_of(config);
+  std::vector<Evidence> out;
+  if (wanted("C.O5.lambda_min")) {
+    step("lambda_min(M)");
+    out.push_back(lambda_min_certificate(sys, config, searched.m_min));
+  }
+  const bool need_constants = wanted("C.O5.mu") || wanted("C.O9.beta1") || wanted("C.O9.beta2") ||
+                              wanted("C.O9.bound") || wanted("C.O10.adequacy");
+  if (need_constants) {
+    const ProvenConstants k = prove_constants(sys, config, searched, b, step);
+    for (const Evidence& e : k.evidence)
+      if (wanted(e.id)) out.push_back(e);
+    if (wanted("C.O9.bound")) {
+      step("O9.bound");
+      out.push_back(bound_certificate(sys, config, k, b));
+    }
+    if (wanted("C.O10.adequacy")) {
+      step("O10.adequacy");
+      out.push_back(adequacy_certificate(sys, config, k, b));
+    }
+  }
+  if (wanted("C.O10.decrease")) {
+    step("O10.decrease");
+    out.push_back(condition_certificate(sys, "C.O10.decrease", "eq. (10)", "dV/dt < 0 over the domain",
+                                        decrease_problem(sys), b));
+  }
+  return out;
+}
+
+}  // namespace afsmc::certify

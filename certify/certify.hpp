@@ -1,0 +1,50 @@
+#pragma once
+// Certified enclosures of the stability argument (eqs. 5, 9, 10) over the proof region: one entry point for
+// `afsmc prove`, the report and the gate. Evidence ids (in this order):
+//   C.O5.lambda_min  λ_min((M + Mᵀ)/2) > 0 over the region       figures: proven_lower, attained, searched
+//   C.O5.mu          μ = sup ‖M‖₂ bracketed                       figures: searched, attained, proven_upper,
+//   C.O9.beta1       β1 = sup ‖Ṁ‖₂ bracketed                        relative_width (and per joint for β2)
+//   C.O9.beta2       β2 = sup ‖λ̇‖₂ = max_i sup |λ̇_i| over D bracketed
+//   C.O9.bound       V̇ ≤ −Σ K_i s_i sw(s_i) + β2 μ ‖s‖‖e‖ + ½ β1 ‖s‖² over D, with the proven constants
+//   C.O10.adequacy   Σ K_i s_i sw(s_i) > β2 μ ‖s‖‖e‖ + ½ β1 ‖s‖² over D, with the proven constants
+//   C.O10.decrease   V̇ < 0 over D
+// D is the sliding domain of certify/region_enclosure.hpp (outside the boundary layer for sat/tanh).
+// Strength::Certified only for a PASS with every box closed (constants: the bracket within its tolerance)
+// and for a FAIL on a certified violation box; a FAIL at a point (double) is Searched, and so is an
+// INCONCLUSIVE run (budget, time cap, a box that could not be enclosed), which still reports the proven
+// upper bound and the proven volume fraction.
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "certify/certify_config.hpp"
+#include "common/evidence.hpp"
+#include "proofs/closed_loop.hpp"
+
+namespace afsmc::certify {
+
+// The constants the searches attained (NaN where not available): the lower ends of the brackets.
+struct SearchedConstants {
+  double m_min = std::numeric_limits<double>::quiet_NaN();
+  double mu = std::numeric_limits<double>::quiet_NaN();
+  double beta1 = std::numeric_limits<double>::quiet_NaN();
+  double beta2 = std::numeric_limits<double>::quiet_NaN();
+};
+// From the searched evidence of proofs::prove_all (O5.positive_definite: m_min, sup_norm_M; O9.bound:
+// beta1, beta2, mu).
+SearchedConstants searched_constants(const std::vector<Evidence>& searched);
+
+using Progress = std::function<void(const std::string&)>;
+
+// All seven in the order above; `only` (ids) restricts the evidence returned, and the runs to those and the
+// constants they need (C.O9.bound and C.O10.adequacy need C.O5.mu, C.O9.beta1, C.O9.beta2). Throws
+// InputError (certify_config.hpp: validate) for a budget out of range or an unknown id in `only`.
+std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const CertifyConfig& config,
+                                          const SearchedConstants& searched, const Progress& progress = {},
+                                          const std::vector<std::string>& only = {});
+
+// The ids certify_obligations returns, in order.
+const std::vector<std::string>& certificate_ids();
+
+}  // namespace afsmc::certify

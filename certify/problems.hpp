@@ -1,0 +1,26 @@
+#pragma once
+// The branch-and-bound problems of the certificates: each a function of the region variables over the
+// region's box, written once on the generic model, controller and closed loop (proofs/), enclosed by
+// certify/region_enclosure.hpp. Maximised; a minimum is certified as the sup of its negative.
+#include "certify/branch_bound.hpp"
+#include "proofs/paper_terms.hpp"
+
+namespace afsmc::certify {
+
+// −λ_min((M + Mᵀ)/2) of the plant over the whole box (so λ_min > 0 ⇔ sup < 0).
+Problem mass_lambda_min_problem(const proofs::ProofSystem& sys);
+// ‖M‖₂ of the plant over the whole box.
+Problem mass_norm_problem(const proofs::ProofSystem& sys);
+// ‖Ṁ‖₂ of the plant over the whole box.
+Problem mass_rate_norm_problem(const proofs::ProofSystem& sys);
+// |λ̇_joint| along the closed loop: enclosed over the whole box (an upper bound over box ∩ D), attained at
+// points of D (D: sliding_domain), as the searches do.
+Problem lambda_rate_problem(const proofs::ProofSystem& sys, int joint);
+// RHS(10) − LHS(10) with the constants k, over the box ∩ D: K satisfies (10) where < 0.
+Problem adequacy_problem(const proofs::ProofSystem& sys, const proofs::Constants& k);
+// V̇ along the closed loop (dual numbers), over the box ∩ D.
+Problem decrease_problem(const proofs::ProofSystem& sys);
+// V̇ − RHS(9) with the constants k, over the box ∩ D: (9) holds where ≤ 0.
+Problem bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k);
+
+}  // namespace afsmc::certify

@@ -1,0 +1,73 @@
+#include "certify/region_enclosure.hpp"
+
+#include <cmath>
+
+#include "certify/norms.hpp"
+
+namespace afsmc::certify {
+
+Box region_box(const proofs::Region& r) {
+  Box b;
+  proofs::region_bounds(r, b.lo, b.hi);
+  return b;
+}
+
+SlidingDomain sliding_domain(const proofs::ProofSystem& sys) {
+  SlidingDomain d;
+  const auto& sw = sys.controller.switching;
+  const bool layer = sw.kind != control::Switching::Sign && sys.region.outside_boundary_layer;
+  for (int i = 0; i < 3; ++i) d.t[i] = layer ? sw.phi[i] : sys.config.orthant_margin;
+  for (int i = 0; i < 3; ++i) d.weight[i] = sw.kind == control::Switching::Sign ? sw.K[i] : sw.K[i] / sw.phi[i];
+  return d;
+}
+
+bool in_domain(const SlidingDomain& d, const Vec3<double>& s) {
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(s[i]) >= d.t[i]) return true;
+  return false;
+}
+
+Domain classify(const SlidingDomain& d, const std::array<Interval, 3>& s) {
+  bool outside = true;
+  for (int i = 0; i < 3; ++i) {
+    if (s[i].lower() >= d.t[i] || s[i].upper() <= -d.t[i]) return Domain::Inside;
+    if (!(s[i].lower() > -d.t[i] && s[i].upper() < d.t[i])) outside = false;
+  }
+  return outside ? Domain::Outside : Domain::Partial;
+}
+
+int sliding_split(const SlidingDomain& d, const Box& box, const std::array<Interval, 3>& s,
+                  const std::array<std::array<Interval, kVars>, 3>& ds) {
+  int joint = -1;
+  double widest = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    auto straddles = [&](double edge) { return s[i].lower() < edge && s[i].upper() > edge; };
+    // 0 is an edge for every switching kind: s_i sw(s_i) ≥ 0 is lost by the interval product wherever s_i
+    // changes sign inside the box (−K_i w²/φ_i instead of 0).
+    const bool edge = straddles(d.t[i]) || straddles(-d.t[i]) || straddles(0.0);
+    const double w = d.weight[i] * (s[i].upper() - s[i].lower());
+    if (edge && w > widest) {
+      widest = w;
+      joint = i;
+    }
+  }
+  if (joint < 0) return -1;
+  int best = -1;
+  double score = 0.0;
+  for (int j = 0; j < kVars; ++j) {
+    const double v = magnitude(ds[joint][j]) * box.width(j);
+    if (std::isfinite(v) && v > score) {
+      score = v;
+      best = j;
+    }
+  }
+  return best;
+}
+
+std::vector<double> smear_of(const Box& box, const std::array<Interval, kVars>& g) {
+  std::vector<double> s(kVars);
+  for (int j = 0; j < kVars; ++j) s[j] = box.width(j) > 0 ? magnitude(g[j]) * box.width(j) : 0.0;
+  return s;
+}
+
+}  // namespace afsmc::certify

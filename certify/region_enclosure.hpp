@@ -1,0 +1,73 @@
+#pragma once
+// Enclosures of functions of the proof region's variables (proofs/region_point.hpp), evaluated by the
+// one templated implementation (model, controller, closed loop) on two scalars:
+//   GradInterval over the box  → the value at the centre, the range over the box, the gradient's range;
+//   double                      → point values (attained values and counterexamples).
+// The enclosure returned is the natural extension intersected with the centred form
+// f(c) + Σ_j ∂_j f(X)(X_j − c_j), at every intermediate step; both contain the range, so their
+// intersection does.
+#include <array>
+#include <vector>
+
+#include "certify/box.hpp"
+#include "certify/branch_bound.hpp"
+#include "certify/grad_interval.hpp"
+#include "proofs/closed_loop.hpp"
+
+namespace afsmc::certify {
+
+inline constexpr int kVars = proofs::kRegionVariables;
+using Grad = GradInterval<kVars>;
+
+template <std::size_t K> struct Enclosures {
+  bool ok = false;
+  std::array<Interval, K> value;
+  std::array<std::array<Interval, kVars>, K> gradient;
+};
+
+// The root box of the region (proofs::region_bounds).
+Box region_box(const proofs::Region& r);
+
+// f(x, out) -> bool for x a std::vector<T> of the region variables; out: K values. One pass on Grad: every
+// value is already the natural extension tightened by the centred form at each step (grad_interval.hpp).
+template <std::size_t K, class F> Enclosures<K> enclose_outputs(const Box& box, const F& f) {
+  Enclosures<K> r;
+  const std::vector<double> c = box.centre();
+  Deviations<kVars> dev;
+  for (int j = 0; j < kVars; ++j) {
+    dev.dx[j] = box.side(j) - Interval(c[j]);
+    if (box.width(j) > 0) dev.active[dev.count++] = j;
+  }
+  std::vector<Grad> xg(kVars);
+  for (int j = 0; j < kVars; ++j) xg[j] = Grad::variable(box.side(j), c[j], j, &dev);
+  std::array<Grad, K> og;
+  if (!f(xg, og)) return r;
+  for (std::size_t k = 0; k < K; ++k) {
+    if (!bounded(og[k].v)) return r;
+    r.value[k] = og[k].v;
+    r.gradient[k] = og[k].g;
+    for (int j = 0; j < kVars; ++j)
+      if (box.width(j) <= 0) r.gradient[k][j] = Interval(0.0);
+  }
+  r.ok = true;
+  return r;
+}
+
+// The set D of the conditions: some |s_i| ≥ t_i, t_i = φ_i outside the boundary layer (sat, tanh with
+// region.outside_boundary_layer), otherwise t_i = proof.orthant_margin (s ≠ 0 up to δ).
+struct SlidingDomain {
+  std::array<double, 3> t{};
+  std::array<double, 3> weight{1.0, 1.0, 1.0};  // how much a width of s_i costs: K_i/φ_i (sat, tanh), K_i (sign)
+};
+SlidingDomain sliding_domain(const proofs::ProofSystem& sys);
+bool in_domain(const SlidingDomain& d, const Vec3<double>& s);
+Domain classify(const SlidingDomain& d, const std::array<Interval, 3>& s);
+// The variable to split first when some s_i straddles 0 or a band edge ±t_i (else −1): for the straddling
+// s_i of largest weight_i·width, the variable with the largest |∂s_i/∂x_j|·w_j.
+int sliding_split(const SlidingDomain& d, const Box& box, const std::array<Interval, 3>& s,
+                  const std::array<std::array<Interval, kVars>, 3>& ds);
+
+// Split scores |∂f/∂x_j|·w_j.
+std::vector<double> smear_of(const Box& box, const std::array<Interval, kVars>& g);
+
+}  // namespace afsmc::certify
