@@ -6,12 +6,14 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "certify/certify.hpp"
 #include "cli/command.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
@@ -26,9 +28,32 @@ struct ProveOptions {
   bool json = false;
   std::optional<int> starts;
   std::optional<std::int64_t> seed;  // signed: CLI11 would wrap "-3" into a huge unsigned seed
+  bool no_certify = false;
 };
 
-void print_text(const study::Study& s, const std::vector<Evidence>& ev, Verdict v) {
+double figure(const Evidence& e, const std::string& name) {
+  const auto it = e.figures.find(name);
+  return it == e.figures.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+}
+
+// The brackets of the constants in one table: what the searches attained, what the branch-and-bound
+// attained, what it proved.
+void print_brackets(const std::vector<Evidence>& certs) {
+  std::cout << "brackets (sup: [attained, proven upper]; lambda_min: [proven lower, attained]):\n";
+  std::cout << std::left << std::setw(18) << "id" << std::setw(15) << "searched" << std::setw(15) << "bnb attained"
+            << std::setw(15) << "proven" << std::setw(12) << "rel. width" << std::setw(9) << "boxes" << "verdict\n";
+  for (const auto& e : certs) {
+    const bool lower = e.id == "C.O5.lambda_min";
+    if (!lower && !e.figures.count("relative_width")) continue;
+    std::cout << std::left << std::setprecision(8) << std::setw(18) << e.id << std::setw(15) << figure(e, "searched")
+              << std::setw(15) << figure(e, "attained") << std::setw(15)
+              << figure(e, lower ? "proven_lower" : "proven_upper") << std::setw(12) << std::setprecision(3)
+              << figure(e, "relative_width") << std::setw(9) << e.samples << to_string(e.verdict) << " ("
+              << to_string(e.strength) << ")\n";
+  }
+}
+
+void print_text(const study::Study& s, const std::vector<Evidence>& ev, const std::vector<Evidence>& certs, Verdict v) {
   std::cout << "afsmc prove: study \"" << s.name << "\": plant " << model::to_string(s.plant.variant) << ", nominal "
             << model::to_string(s.controller.nominal_variant) << ", law " << control::to_string(s.controller.law)
             << ", switching " << control::to_string(s.controller.switching.kind) << "\n";
@@ -36,6 +61,15 @@ void print_text(const study::Study& s, const std::vector<Evidence>& ev, Verdict 
     std::cout << std::left << std::setw(13) << to_string(e.verdict) << std::setw(22) << e.id << e.equation << "  "
               << e.worst_label << " = " << std::setprecision(8) << e.worst << "\n";
     for (const auto& n : e.notes) std::cout << "    " << n << "\n";
+  }
+  if (!certs.empty()) {
+    std::cout << "certificates (interval branch-and-bound, [certify] budget):\n";
+    for (const auto& e : certs) {
+      std::cout << std::left << std::setw(13) << to_string(e.verdict) << std::setw(17) << e.id << std::setw(11)
+                << to_string(e.strength) << e.worst_label << " = " << std::setprecision(8) << e.worst << "\n";
+      for (const auto& n : e.notes) std::cout << "    " << n << "\n";
+    }
+    print_brackets(certs);
   }
   std::cout << "verdict: " << to_string(v) << "\n";
 }
@@ -52,8 +86,17 @@ int run_prove(const ProveOptions& o) {
   if (tty) progress = [](const std::string& what) { std::cerr << "\r\033[K" << what << std::flush; };
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const std::vector<Evidence> ev = proofs::prove_all(plant, s.controller, s.region, s.proof, progress);
+  std::vector<Evidence> certs;
+  if (!o.no_certify) {
+    const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
+    certs = certify::certify_obligations(sys, s.certify, certify::searched_constants(ev), progress);
+  }
   if (tty) std::cerr << "\r\033[K" << std::flush;
-  const Verdict v = overall(ev);
+  // A certificate's FAIL (a violation found) fails the run; an INCONCLUSIVE one only says that the
+  // searched verdict could not be raised to certified (the gate decides whether that is required).
+  Verdict v = overall(ev);
+  for (const auto& e : certs)
+    if (e.verdict == Verdict::Fail) v = combine(v, Verdict::Fail);
   if (o.json) {
     nlohmann::json j;
     j["verdict"] = to_string(v);
@@ -62,9 +105,11 @@ int run_prove(const ProveOptions& o) {
     j["starts"] = s.proof.starts;
     j["obligations"] = nlohmann::json::array();
     for (const auto& e : ev) j["obligations"].push_back(e);
+    j["certificates"] = nlohmann::json::array();
+    for (const auto& e : certs) j["certificates"].push_back(e);
     std::cout << j.dump(2) << "\n";
   } else {
-    print_text(s, ev, v);
+    print_text(s, ev, certs, v);
   }
   return v == Verdict::Pass ? kExitOk : kExitRejected;
 }
@@ -78,6 +123,9 @@ void add_prove_command(CLI::App& app, Action& action) {
   sub->add_flag("--json", opts->json, "print the evidence as JSON (verdict, obligations)");
   sub->add_option("--starts", opts->starts, "Ipopt multi-starts per objective and sign orthant of s (default: proof.starts)");
   sub->add_option("--seed", opts->seed, "seed of the start design and the sampling (default: proof.seed)");
+  sub->add_flag("--no-certify", opts->no_certify,
+                "skip the certified enclosures (interval branch-and-bound, budget in [certify]); a certificate's FAIL "
+                "fails the run, an INCONCLUSIVE one does not");
   sub->callback([opts, &action] { action = [opts] { return run_prove(*opts); }; });
 }
 

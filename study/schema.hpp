@@ -143,6 +143,15 @@ template <class V, Is<proofs::ProofConfig> S> void visit(V& v, S& c) {
   v.field("lambda_rate_with_control", c.lambda_rate_with_control);
 }
 
+template <class V, Is<certify::CertifyConfig> S> void visit(V& v, S& c) {
+  v.field("max_boxes", c.max_boxes);
+  v.field("max_seconds", c.max_seconds);
+  v.field("threads", c.threads);
+  v.field("constant_tolerance", c.constant_tolerance);
+  v.field("beta2_tolerance", c.beta2_tolerance);
+  v.field("constant_slack", c.constant_slack);
+}
+
 template <class V, Is<PropertyConfig> S> void visit(V& v, S& c) {
   v.field("cases", c.cases);
   v.field("seed", c.seed);
@@ -158,6 +167,7 @@ template <class V, Is<Study> S> void visit(V& v, S& s) {
   v.table("monte_carlo", [&](V& t) { visit(t, s.monte_carlo); });
   v.table("region", [&](V& t) { visit(t, s.region); });
   v.table("proof", [&](V& t) { visit(t, s.proof); });
+  v.table("certify", [&](V& t) { visit(t, s.certify); });
   v.table("properties", [&](V& t) { visit(t, s.properties); });
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "certify/certify_config.hpp"
 #include "control/controller_config.hpp"
 #include "model/model.hpp"
 #include "model/parameters.hpp"
@@ -38,6 +39,7 @@ struct Study {
   sim::MonteCarloConfig monte_carlo;     // monte_carlo.scenario names one of `scenarios`
   proofs::Region region;
   proofs::ProofConfig proof;
+  certify::CertifyConfig certify;  // budget of the certified enclosures (afsmc prove)
   PropertyConfig properties;
 };
 

@@ -135,6 +135,7 @@ void validate(const Study& s) {
   validate(s.monte_carlo, s.scenarios, "monte_carlo");
   validate(s.region, "region");
   validate(s.proof, "proof");
+  certify::validate(s.certify, "certify");
   at_least(s.properties.cases, 1, "properties.cases");
 }
 
