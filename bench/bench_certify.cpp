@@ -1,0 +1,103 @@
+// The certificates on the default study (configs/default.toml): wall time, boxes and the figure each reaches
+// (relative bracket width for a constant, proven volume fraction for a condition), against the searched
+// `afsmc prove` (proofs::prove_all, Ipopt + sampling) timed once in the same run: counter
+// ratio_to_searched = certificate time / searched time. One iteration each: a run is deterministic.
+//   build/bin/bench_certify --benchmark_counters_tabular=true [--benchmark_filter=beta2]
+// Budget: [certify] of the default study unless AFSMC_CERTIFY_BOXES is set; threads: all cores.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdlib>
+
+#include "certify/certify.hpp"
+#include "certify/problems.hpp"
+#include "proofs/prove.hpp"
+#include "study/load.hpp"
+
+using namespace afsmc;
+using namespace afsmc::certify;
+
+namespace {
+
+const study::Study& study_of() {
+  static const study::Study s = study::default_study();
+  return s;
+}
+proofs::ProofSystem system_of() {
+  const study::Study& s = study_of();
+  return proofs::ProofSystem{model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
+}
+CertifyConfig config_of() {
+  CertifyConfig c = study_of().certify;
+  if (const char* b = std::getenv("AFSMC_CERTIFY_BOXES")) c.max_boxes = std::atol(b);
+  return c;
+}
+
+struct Searched {
+  std::vector<Evidence> evidence;
+  double seconds = 0.0;
+};
+const Searched& searched() {
+  static const Searched s = [] {
+    const study::Study& st = study_of();
+    const auto t0 = std::chrono::steady_clock::now();
+    Searched r;
+    r.evidence = proofs::prove_all(model::Model<double>(st.plant.variant, st.plant.params), st.controller, st.region,
+                                   st.proof);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  }();
+  return s;
+}
+
+double figure(const Evidence& e, const std::string& name) {
+  const auto it = e.figures.find(name);
+  return it == e.figures.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+}
+
+void report(benchmark::State& state, const Evidence& e, double seconds) {
+  state.counters["seconds"] = seconds;
+  state.counters["boxes"] = static_cast<double>(e.samples);
+  state.counters["pass"] = e.verdict == Verdict::Pass ? 1 : 0;
+  state.counters["certified"] = e.strength == Strength::Certified ? 1 : 0;
+  state.counters["ratio_to_searched"] = seconds / searched().seconds;
+  for (const char* f : {"relative_width", "proven_upper", "proven_lower", "attained", "searched", "proven_fraction"})
+    if (e.figures.count(f)) state.counters[f] = figure(e, f);
+  state.SetLabel(e.id + " " + to_string(e.verdict) + " (" + to_string(e.strength) + ")");
+}
+
+// One certificate of certify_obligations (its constants, for C.O9.bound and C.O10.adequacy, are part of its
+// time: they are what it rests on).
+void BM_certificate(benchmark::State& state, const std::string& id) {
+  const proofs::ProofSystem sys = system_of();
+  const SearchedConstants k = searched_constants(searched().evidence);
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<Evidence> ev = certify_obligations(sys, config_of(), k, {}, {id});
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    state.SetIterationTime(seconds);
+    const Evidence& e = ev.back();
+    report(state, e, seconds);
+  }
+}
+
+void BM_searched_prove(benchmark::State& state) {
+  for (auto _ : state) {
+    state.SetIterationTime(searched().seconds);
+    state.counters["seconds"] = searched().seconds;
+    state.counters["obligations"] = static_cast<double>(searched().evidence.size());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_searched_prove)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, lambda_min, std::string("C.O5.lambda_min"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, mu, std::string("C.O5.mu"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, beta1, std::string("C.O9.beta1"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, beta2, std::string("C.O9.beta2"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, o9_bound, std::string("C.O9.bound"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, o10_adequacy, std::string("C.O10.adequacy"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, o10_decrease, std::string("C.O10.decrease"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+
+BENCHMARK_MAIN();
