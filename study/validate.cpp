@@ -161,6 +161,7 @@ void validate(const Study& s) {
   validate(s.monte_carlo, s.scenarios, "monte_carlo");
   validate(s.region, "region");
   validate(s.proof, "proof");
+  certify::validate(s.certify, "certify");
   at_least(s.properties.cases, 1, "properties.cases");
   finite(s.gate.final_error_factor, "gate.final_error_factor");
   positive(s.gate.final_error_factor, "gate.final_error_factor");
