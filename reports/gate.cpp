@@ -72,7 +72,7 @@ std::vector<GateCase> gate_cases(const Results& r) {
     if (cases.empty()) {
       // A gating group without evidence is a check that did not run.
       GateCase c{suite_of(g.key), g.key, Verdict::Inconclusive, "no evidence: the check did not run",
-                 "group " + g.key + " returned no evidence\n", section_anchor(g.key, "")};
+                 "group " + g.key + " returned no evidence\n", section_anchor(g.key, ""), "none", scope_of(g.key)};
       out.push_back(std::move(c));
       continue;
     }

@@ -35,7 +35,8 @@ std::string checks_by_group(const std::vector<std::pair<const EvidenceGroup*, co
         ++n;
         ids += (ids.empty() ? "" : ", ") + md_code(e->id);
       }
-      if (n) part += " " + std::to_string(n) + " " + to_string(v) + " (" + ids + ");";
+      // appended piecewise: a chain of + here trips GCC 12's -Wrestrict false positive
+      if (n) part.append(" ").append(std::to_string(n)).append(" ").append(to_string(v)).append(" (").append(ids).append(");");
     }
     part.pop_back();
     out += (out.empty() ? "" : "<br>") + part;
