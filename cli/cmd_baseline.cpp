@@ -22,6 +22,7 @@ struct BaselineOptions {
 
 int run_baseline(const BaselineOptions& o) {
   const study::Study s = study::load_study_or_default(o.config);
+  check_writable(o.out);  // before minutes of computing
   reports::CollectOptions collect;
   collect.quick = o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;

@@ -40,6 +40,10 @@ int run_gate(const GateCliOptions& o) {
     baseline = reports::parse_baseline(text, o.baseline);
   }
 
+  // And the output paths: an unwritable one is exit 4 now, not after minutes of computing.
+  for (const std::string* out : {&o.junit, &o.summary})
+    if (!out->empty()) check_writable(*out);
+
   reports::CollectOptions collect;
   collect.quick = o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;

@@ -76,4 +76,15 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
   }
 }
 
+void check_writable(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw IoError("cannot write '" + path + "': is a directory");
+  const std::string probe = temp_name(path, 999);
+  std::ofstream out(probe, std::ios::binary | std::ios::trunc);
+  const int e = errno;
+  if (!out) throw IoError("cannot write '" + path + "': " + std::strerror(e));
+  out.close();
+  std::remove(probe.c_str());
+}
+
 }  // namespace afsmc

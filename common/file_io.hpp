@@ -18,4 +18,8 @@ std::string read_text_file(const std::string& path, const std::string& what, std
 // no target has been touched (unless a rename itself fails, which is reported), and IoError names the file.
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
+// IoError naming `path` when a file cannot be created next to it (missing or unwritable directory, a
+// directory in its place): lets a command that computes for minutes refuse its output paths first.
+void check_writable(const std::string& path);
+
 }  // namespace afsmc

@@ -130,29 +130,20 @@ TEST_CASE("messages echo input quoted, escaped and cut", "[reliability][cli]") {
   CHECK_FALSE(has_control_bytes(n.err));
 }
 
-TEST_CASE("gate writes JUnit and summary all or none", "[reliability][cli][gate]") {
-  // The smallest study that runs every gate step: the gate fails it (exit 1), then cannot write the summary.
-  const fs::path cfg = temp_file("small.toml", R"(name = "small"
-[[scenarios]]
-name = "constant"
-duration = 0.1
-[monte_carlo]
-scenario = "constant"
-runs = 1
-[proof]
-starts = 1
-samples = 16
-max_iterations = 5
-[properties]
-cases = 1
-)");
+TEST_CASE("gate and baseline refuse an unwritable output before computing, writing nothing", "[reliability][cli][gate]") {
+  // --junit used to be written and --summary to fail after the whole computation. The outputs are now
+  // checked first (exit 4 at once) and written through temporary files, both or neither
+  // (write_files_atomically, tests/test_reliability_input.cpp).
   const fs::path junit = temp_dir() / "gate.xml";
   fs::remove(junit);
-  const Outcome o = run("gate --quick --config " + cfg.string() + " --junit " + junit.string() +
-                            " --summary " + (temp_dir() / "no-such-dir" / "summary.md").string(),
-                        600);
+  const fs::path missing = temp_dir() / "no-such-dir" / "summary.md";
+  const Outcome o = run("gate --quick --junit " + junit.string() + " --summary " + missing.string(), 60);
   CHECK(o.code == 4);
+  CHECK_THAT(o.err, Catch::Contains("no-such-dir"));
   CHECK_FALSE(fs::exists(junit));
+  CHECK(run("gate --quick --junit " + temp_dir().string(), 60).code == 4);  // a directory
+  CHECK(run("baseline --quick --out " + missing.string(), 60).code == 4);
+  for (const auto& entry : fs::directory_iterator(temp_dir())) CHECK(entry.path().filename().string().find(".tmp-") == std::string::npos);
 }
 
 TEST_CASE("command-line numbers: subnormals are finite, integers are not clamped, empty is not a default", "[reliability][cli]") {
