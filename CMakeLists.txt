@@ -21,6 +21,14 @@ endif()
 option(AFSMC_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(AFSMC_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
 
+# Sanitizers for every target of this project, e.g. -DAFSMC_SANITIZE=address,undefined (in a build
+# directory of its own: .ci/run uses build-sanitize). Any report aborts the process, so a test fails.
+set(AFSMC_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
+if(AFSMC_SANITIZE)
+  add_compile_options(-fsanitize=${AFSMC_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=${AFSMC_SANITIZE} -fno-sanitize-recover=all)
+endif()
+
 add_library(afsmc_warnings INTERFACE)
 target_compile_options(afsmc_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${AFSMC_WERROR}>:-Werror>)
 
