@@ -29,13 +29,14 @@ struct Box {
   }
 };
 
-// The two halves of a box along variable j (they share the cut, so their union is the box).
-inline std::pair<Box, Box> bisect(const Box& b, std::size_t j) {
+// The two parts of a box cut along variable j at `at` (they share the cut, so their union is the box).
+inline std::pair<Box, Box> cut(const Box& b, std::size_t j, double at) {
   Box l = b, r = b;
-  const double m = b.centre()[j];
-  l.hi[j] = m;
-  r.lo[j] = m;
+  l.hi[j] = at;
+  r.lo[j] = at;
   return {l, r};
 }
+// The two halves.
+inline std::pair<Box, Box> bisect(const Box& b, std::size_t j) { return cut(b, j, b.centre()[j]); }
 
 }  // namespace afsmc::certify

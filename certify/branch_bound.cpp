@@ -117,8 +117,8 @@ std::vector<JobOut> run_round(const Problem& p, const Budget& b, const std::vect
 
 class Engine {
  public:
-  Engine(const Problem& p, const Budget& b, std::optional<double> below, double tolerance)
-      : p_(p), b_(b), below_(below), tol_(tolerance), start_(std::chrono::steady_clock::now()) {
+  Engine(const Problem& p, const Budget& b, std::optional<double> below, double tolerance, double floor)
+      : p_(p), b_(b), below_(below), tol_(tolerance), floor_(floor), start_(std::chrono::steady_clock::now()) {
     root_width_.resize(p.box.size());
     for (std::size_t j = 0; j < p.box.size(); ++j) root_width_[j] = p.box.width(j);
   }
@@ -170,15 +170,18 @@ class Engine {
     if (sup_mode()) u = std::max(u, r_.attained);
     return u;
   }
+  // The best value known to be attained: this run's, or the floor given.
+  double reference() const { return std::max(r_.attained, floor_); }
   bool bracket_closed() const {
-    if (!std::isfinite(r_.attained)) return false;
+    const double a = reference();
+    if (!std::isfinite(a)) return false;
     const double u = current_upper();
-    return std::isfinite(u) && u - r_.attained <= tol_ * std::abs(r_.attained);
+    return std::isfinite(u) && u - a <= tol_ * std::abs(a);
   }
   void finish_empty() {
     if (r_.unevaluable_boxes > 0) return;  // stays INCONCLUSIVE
     if (sup_mode()) {
-      if (std::isfinite(r_.attained)) r_.outcome = Outcome::Certified;  // every box pruned against attained
+      if (std::isfinite(reference())) r_.outcome = Outcome::Certified;  // every box pruned against it
     } else {
       r_.outcome = Outcome::Certified;
     }
@@ -221,7 +224,13 @@ class Engine {
       ++stuck_leaves_;
       return;
     }
-    auto [l, r] = bisect(box, static_cast<std::size_t>(j));
+    // The problem's cut point when it lies well inside the side (a cut at a sliver's edge gains nothing).
+    double at = box.centre()[j];
+    if (j == enc.split_first && std::isfinite(enc.split_at)) {
+      const double w = box.width(j), lo = box.lo[j] + 0.05 * w, hi = box.hi[j] - 0.05 * w;
+      if (enc.split_at > lo && enc.split_at < hi) at = enc.split_at;
+    }
+    auto [l, r] = cut(box, static_cast<std::size_t>(j), at);
     queue_.push(Node{std::move(l), upper, 0.5 * n.volume, next_id_++});
     queue_.push(Node{std::move(r), upper, 0.5 * n.volume, next_id_++});
   }
@@ -286,7 +295,7 @@ class Engine {
         stop_ = true;
         return;
       }
-    } else if (std::isfinite(r_.attained) && up <= r_.attained + tol_ * std::abs(r_.attained)) {
+    } else if (std::isfinite(reference()) && up <= reference() + tol_ * std::abs(reference())) {
       closed_volume_ += n.volume;
       closed_upper_ = std::max(closed_upper_, up);
       return;
@@ -306,6 +315,7 @@ class Engine {
   Budget b_;
   std::optional<double> below_;
   double tol_ = 0.0;
+  double floor_ = -kInf;
   std::chrono::steady_clock::time_point start_;
   std::vector<double> root_width_;
   std::priority_queue<Node, std::vector<Node>, Later> queue_;
@@ -327,9 +337,9 @@ class Engine {
 
 }  // namespace
 
-Result prove_below(const Problem& p, double c, const Budget& b) { return Engine(p, b, c, 0.0).run(); }
-Result bracket_sup(const Problem& p, double tolerance, const Budget& b) {
-  return Engine(p, b, std::nullopt, tolerance).run();
+Result prove_below(const Problem& p, double c, const Budget& b) { return Engine(p, b, c, 0.0, -kInf).run(); }
+Result bracket_sup(const Problem& p, double tolerance, const Budget& b, double floor) {
+  return Engine(p, b, std::nullopt, tolerance, floor).run();
 }
 
 }  // namespace afsmc::certify

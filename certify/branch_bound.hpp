@@ -36,6 +36,7 @@ struct BoxEnclosure {
   std::vector<Interval> gradient;
   std::vector<double> smear;  // split score per variable (e.g. |∂f/∂x_j| w_j); empty: widest side
   int split_first = -1;       // a variable to split before the smear decides (sign of s, bands)
+  double split_at = std::numeric_limits<double>::quiet_NaN();  // where to cut split_first (NaN: midpoint)
 };
 
 struct PointValue {
@@ -86,7 +87,11 @@ struct Result {
 // Proves sup over box ∩ D of f < c.
 Result prove_below(const Problem& p, double c, const Budget& b);
 // Brackets sup over box ∩ D of f to a relative width `tolerance` ((upper − attained) ≤ tolerance·|attained|).
-Result bracket_sup(const Problem& p, double tolerance, const Budget& b);
+// `floor`: a value known to be attained elsewhere (e.g. by a search, or by another part of a max); boxes
+// whose bound is within the tolerance of it are not refined. It never enters `upper`, which stays the
+// maximum of the leaves' proven bounds; Result::attained is this run's own.
+Result bracket_sup(const Problem& p, double tolerance, const Budget& b,
+                   double floor = -std::numeric_limits<double>::infinity());
 
 // (upper − attained)/|attained| (infinite when nothing was attained or attained is 0).
 double relative_width(double attained, double upper);

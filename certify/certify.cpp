@@ -114,7 +114,10 @@ SupRun sup_of(Evidence& e, const std::vector<Problem>& problems, double toleranc
   s.bracket.searched = searched;
   s.bracket.upper = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < problems.size(); ++k) {
-    const Result r = bracket_sup(problems[k], tolerance, b);
+    // Each part prunes against the best value attained so far (search or earlier parts): the max over the
+    // parts needs no part refined below it.
+    const double floor = lower_end(searched, s.bracket.attained);
+    const Result r = bracket_sup(problems[k], tolerance, b, std::isfinite(floor) ? floor : -std::numeric_limits<double>::infinity());
     const std::string prefix = problems.size() > 1 ? problems[k].name + "." : "";
     record_run(e, r, prefix);
     if (problems.size() > 1) {

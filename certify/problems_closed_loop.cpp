@@ -51,7 +51,11 @@ template <class ValueOf> Problem closed_loop_problem(const proofs::ProofSystem& 
     }
     if (signed_gradient && out.domain == Domain::Inside) out.gradient.assign(g.begin(), g.end());
     out.smear = smear_of(box, g);
-    if (over_domain) out.split_first = sliding_split(dom, box, s, ds);
+    if (over_domain) {
+      const SlidingSplit split = sliding_split(dom, box, s, {e.centre[1], e.centre[2], e.centre[3]}, ds);
+      out.split_first = split.variable;
+      out.split_at = split.at;
+    }
     return out;
   };
   p.point = [sp, dom, absolute, value_of](const std::vector<double>& x) {

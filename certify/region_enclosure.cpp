@@ -36,32 +36,44 @@ Domain classify(const SlidingDomain& d, const std::array<Interval, 3>& s) {
   return outside ? Domain::Outside : Domain::Partial;
 }
 
-int sliding_split(const SlidingDomain& d, const Box& box, const std::array<Interval, 3>& s,
-                  const std::array<std::array<Interval, kVars>, 3>& ds) {
+SlidingSplit sliding_split(const SlidingDomain& d, const Box& box, const std::array<Interval, 3>& s,
+                           const std::array<Interval, 3>& s_centre, const std::array<std::array<Interval, kVars>, 3>& ds) {
+  SlidingSplit out;
   int joint = -1;
-  double widest = 0.0;
+  double widest = 0.0, edge_of_joint = 0.0;
   for (int i = 0; i < 3; ++i) {
     auto straddles = [&](double edge) { return s[i].lower() < edge && s[i].upper() > edge; };
-    // 0 is an edge for every switching kind: s_i sw(s_i) ≥ 0 is lost by the interval product wherever s_i
-    // changes sign inside the box (−K_i w²/φ_i instead of 0).
-    const bool edge = straddles(d.t[i]) || straddles(-d.t[i]) || straddles(0.0);
+    // 0 is an edge for every switching kind: the sign of s_i decides which branch of the law's terms holds.
+    const double mid = boost::numeric::median(s_centre[i]);
+    bool edge = false;
+    double nearest = 0.0;
+    for (double e : {0.0, d.t[i], -d.t[i]}) {
+      if (!straddles(e)) continue;
+      if (!edge || std::abs(e - mid) < std::abs(nearest - mid)) nearest = e;
+      edge = true;
+    }
     const double w = d.weight[i] * (s[i].upper() - s[i].lower());
     if (edge && w > widest) {
       widest = w;
       joint = i;
+      edge_of_joint = nearest;
     }
   }
-  if (joint < 0) return -1;
-  int best = -1;
+  if (joint < 0) return out;
   double score = 0.0;
   for (int j = 0; j < kVars; ++j) {
     const double v = magnitude(ds[joint][j]) * box.width(j);
     if (std::isfinite(v) && v > score) {
       score = v;
-      best = j;
+      out.variable = j;
     }
   }
-  return best;
+  if (out.variable < 0) return out;
+  const double slope = boost::numeric::median(ds[joint][out.variable]);
+  const double mid = boost::numeric::median(s_centre[joint]);
+  if (std::isfinite(slope) && slope != 0.0 && std::isfinite(mid))
+    out.at = box.centre()[out.variable] + (edge_of_joint - mid) / slope;
+  return out;
 }
 
 std::vector<double> smear_of(const Box& box, const std::array<Interval, kVars>& g) {

@@ -7,6 +7,7 @@
 // f(c) + Σ_j ∂_j f(X)(X_j − c_j), at every intermediate step; both contain the range, so their
 // intersection does.
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "certify/box.hpp"
@@ -21,6 +22,7 @@ using Grad = GradInterval<kVars>;
 
 template <std::size_t K> struct Enclosures {
   bool ok = false;
+  std::array<Interval, K> centre;  // at the box centre
   std::array<Interval, K> value;
   std::array<std::array<Interval, kVars>, K> gradient;
 };
@@ -44,6 +46,7 @@ template <std::size_t K, class F> Enclosures<K> enclose_outputs(const Box& box, 
   if (!f(xg, og)) return r;
   for (std::size_t k = 0; k < K; ++k) {
     if (!bounded(og[k].v)) return r;
+    r.centre[k] = og[k].c;
     r.value[k] = og[k].v;
     r.gradient[k] = og[k].g;
     for (int j = 0; j < kVars; ++j)
@@ -62,10 +65,16 @@ struct SlidingDomain {
 SlidingDomain sliding_domain(const proofs::ProofSystem& sys);
 bool in_domain(const SlidingDomain& d, const Vec3<double>& s);
 Domain classify(const SlidingDomain& d, const std::array<Interval, 3>& s);
-// The variable to split first when some s_i straddles 0 or a band edge ±t_i (else −1): for the straddling
-// s_i of largest weight_i·width, the variable with the largest |∂s_i/∂x_j|·w_j.
-int sliding_split(const SlidingDomain& d, const Box& box, const std::array<Interval, 3>& s,
-                  const std::array<std::array<Interval, kVars>, 3>& ds);
+// The variable to split first when some s_i straddles 0 or a band edge ±t_i (variable −1: none): for the
+// straddling s_i of largest weight_i·width, the variable with the largest |∂s_i/∂x_j|·w_j, cut where the
+// linearisation of s_i at the centre crosses the straddled edge nearest to s_i(c) (so that each part keeps
+// one side of it, as far as the linearisation goes).
+struct SlidingSplit {
+  int variable = -1;
+  double at = std::numeric_limits<double>::quiet_NaN();
+};
+SlidingSplit sliding_split(const SlidingDomain& d, const Box& box, const std::array<Interval, 3>& s,
+                           const std::array<Interval, 3>& s_centre, const std::array<std::array<Interval, kVars>, 3>& ds);
 
 // Split scores |∂f/∂x_j|·w_j.
 std::vector<double> smear_of(const Box& box, const std::array<Interval, kVars>& g);

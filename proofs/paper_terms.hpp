@@ -30,10 +30,14 @@ template <class T> T norm3(const Vec3<T>& v, double eps = 1e-12) {
 }
 
 // Σ K_i s_i sw(s_i): the paper's Σ K_i |s_i| (eq. 8) for sign; for sat/tanh the same term with sw in place
-// of sign, which is what the law actually supplies.
+// of sign, which is what the law actually supplies. Written K_i |s_i| |sw(s_i)| (sw is odd and
+// non-decreasing for every kind, so s sw(s) = |s| |sw(s)|): the same doubles (|a||b| = |ab| exactly) and
+// derivatives, but an enclosure keeps the sign that the interval product s·sw loses where s_i changes sign
+// within a box.
 template <class T> T switching_power(const ProofSystem& sys, const ClosedLoop<T>& c) {
   T p(0.0);
-  for (int i = 0; i < 3; ++i) p += T(sys.controller.switching.K[i] * c.u.s[i] * c.sw[i]);
+  for (int i = 0; i < 3; ++i)
+    p += T(sys.controller.switching.K[i] * control::abs_any(c.u.s[i]) * control::abs_any(c.sw[i]));
   return p;
 }
 

@@ -85,6 +85,23 @@ TEST_CASE("toy problem: certified below its supremum's bound, counterexample and
   CHECK(relative_width(sup.attained, sup.upper) <= 1e-3);
 }
 
+TEST_CASE("a floor attained elsewhere saves boxes and never lowers the proven bound", "[certify][bnb]") {
+  // x0² + x1 has its supremum 1.5 at corners, which box centres only approach: without monotonicity the
+  // run must refine towards them to attain it, while a floor of 1.5 closes the (exact) root enclosure.
+  Budget plain = budget(100000);
+  plain.monotonicity = false;
+  const Result own = bracket_sup(toy(), 1e-4, plain);
+  const Result floored = bracket_sup(toy(), 1e-4, plain, 1.5);
+  CHECK(floored.boxes < own.boxes);
+  CHECK(floored.upper >= 1.5);
+  CHECK(own.upper >= 1.5);
+  const Problem d = dependent_toy();  // sup 0.25
+  // A floor above the supremum (a wrong search) stops refinement early but the bound stays proven.
+  const Result bogus = bracket_sup(d, 1e-4, budget(100000), 0.3);
+  CHECK(bogus.upper >= 0.25);
+  CHECK(bogus.attained <= 0.25);
+}
+
 TEST_CASE("budget, time cap and unevaluable boxes end INCONCLUSIVE, never certified", "[certify][bnb]") {
   const Problem p = toy();
   const Problem d = dependent_toy();
