@@ -66,18 +66,30 @@ void report(benchmark::State& state, const Evidence& e, double seconds) {
   state.SetLabel(e.id + " " + to_string(e.verdict) + " (" + to_string(e.strength) + ")");
 }
 
-// One certificate of certify_obligations (its constants, for C.O9.bound and C.O10.adequacy, are part of its
-// time: they are what it rests on).
-void BM_certificate(benchmark::State& state, const std::string& id) {
-  const proofs::ProofSystem sys = system_of();
+double run_seconds(const std::vector<std::string>& ids, std::vector<Evidence>* out = nullptr) {
   const SearchedConstants k = searched_constants(searched().evidence);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Evidence> ev = certify_obligations(system_of(), config_of(), k, {}, ids);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (out) *out = std::move(ev);
+  return seconds;
+}
+// The three constants together: what C.O9.bound and C.O10.adequacy rest on and compute first.
+double constants_seconds() {
+  static const double s = run_seconds({"C.O5.mu", "C.O9.beta1", "C.O9.beta2"});
+  return s;
+}
+
+// One certificate of certify_obligations. For C.O9.bound and C.O10.adequacy the time includes their
+// constants; condition_seconds is without them.
+void BM_certificate(benchmark::State& state, const std::string& id) {
+  const bool needs_constants = id == "C.O9.bound" || id == "C.O10.adequacy";
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<Evidence> ev = certify_obligations(sys, config_of(), k, {}, {id});
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<Evidence> ev;
+    const double seconds = run_seconds({id}, &ev);
     state.SetIterationTime(seconds);
-    const Evidence& e = ev.back();
-    report(state, e, seconds);
+    report(state, ev.back(), seconds);
+    if (needs_constants) state.counters["condition_seconds"] = seconds - constants_seconds();
   }
 }
 

@@ -280,26 +280,34 @@ struct ProvenConstants {
   bool ok() const { return std::isfinite(upper.beta1) && std::isfinite(upper.beta2) && std::isfinite(upper.mu); }
 };
 
+// Only those `wanted` says (all three when a condition needs them).
 ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyConfig& c, const SearchedConstants& searched,
-                                const Budget& b, const std::function<void(const std::string&)>& step) {
+                                const Budget& b, const std::function<bool(const std::string&)>& wanted,
+                                const std::function<void(const std::string&)>& step) {
   ProvenConstants k;
   double a_mu = kNaN, a_b1 = kNaN, a_b2 = kNaN;
-  step("mu = sup ||M||");
-  k.evidence.push_back(constant_certificate(sys, "C.O5.mu", "eq. (5), (9)", "mu = sup ||M||_2 over the region, bracketed",
-                                            {mass_norm_problem(sys)}, c.constant_tolerance, b, searched.mu, false,
-                                            k.upper.mu, a_mu));
-  step("beta1 = sup ||Mdot||");
-  k.evidence.push_back(constant_certificate(sys, "C.O9.beta1", "eq. (9)",
-                                            "beta1 = sup ||Mdot||_2 over the region, bracketed",
-                                            {mass_rate_norm_problem(sys)}, c.constant_tolerance, b, searched.beta1, false,
-                                            k.upper.beta1, a_b1));
-  step("beta2 = sup ||lambdadot||");
-  std::vector<Problem> rates;
-  for (int i = 0; i < 3; ++i) rates.push_back(lambda_rate_problem(sys, i));
-  k.evidence.push_back(constant_certificate(sys, "C.O9.beta2", "eq. (9)",
-                                            "beta2 = sup ||lambdadot||_2 = max_i sup |lambdadot_i| over the domain, "
-                                            "bracketed",
-                                            rates, c.beta2_tolerance, b, searched.beta2, true, k.upper.beta2, a_b2));
+  if (wanted("C.O5.mu")) {
+    step("mu = sup ||M||");
+    k.evidence.push_back(constant_certificate(sys, "C.O5.mu", "eq. (5), (9)",
+                                              "mu = sup ||M||_2 over the region, bracketed", {mass_norm_problem(sys)},
+                                              c.constant_tolerance, b, searched.mu, false, k.upper.mu, a_mu));
+  }
+  if (wanted("C.O9.beta1")) {
+    step("beta1 = sup ||Mdot||");
+    k.evidence.push_back(constant_certificate(sys, "C.O9.beta1", "eq. (9)",
+                                              "beta1 = sup ||Mdot||_2 over the region, bracketed",
+                                              {mass_rate_norm_problem(sys)}, c.constant_tolerance, b, searched.beta1,
+                                              false, k.upper.beta1, a_b1));
+  }
+  if (wanted("C.O9.beta2")) {
+    step("beta2 = sup ||lambdadot||");
+    std::vector<Problem> rates;
+    for (int i = 0; i < 3; ++i) rates.push_back(lambda_rate_problem(sys, i));
+    k.evidence.push_back(constant_certificate(sys, "C.O9.beta2", "eq. (9)",
+                                              "beta2 = sup ||lambdadot||_2 = max_i sup |lambdadot_i| over the domain, "
+                                              "bracketed",
+                                              rates, c.beta2_tolerance, b, searched.beta2, true, k.upper.beta2, a_b2));
+  }
   const double scale = 1.0 + c.constant_slack;
   k.upper = proofs::Constants{scale * k.upper.beta1, scale * k.upper.beta2, scale * k.upper.mu, 0.0};
   k.attained = proofs::Constants{lower_end(searched.beta1, a_b1), lower_end(searched.beta2, a_b2),
@@ -381,10 +389,10 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
     step("lambda_min(M)");
     out.push_back(lambda_min_certificate(sys, config, searched.m_min));
   }
-  const bool need_constants = wanted("C.O5.mu") || wanted("C.O9.beta1") || wanted("C.O9.beta2") ||
-                              wanted("C.O9.bound") || wanted("C.O10.adequacy");
-  if (need_constants) {
-    const ProvenConstants k = prove_constants(sys, config, searched, b, step);
+  const bool conditions = wanted("C.O9.bound") || wanted("C.O10.adequacy");
+  auto constant_wanted = [&](const std::string& id) { return conditions || wanted(id); };
+  if (conditions || wanted("C.O5.mu") || wanted("C.O9.beta1") || wanted("C.O9.beta2")) {
+    const ProvenConstants k = prove_constants(sys, config, searched, b, constant_wanted, step);
     for (const Evidence& e : k.evidence)
       if (wanted(e.id)) out.push_back(e);
     if (wanted("C.O9.bound")) {
