@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <queue>
 #include <thread>
 
 namespace afsmc::certify {
@@ -36,8 +35,13 @@ struct Node {
   double volume = 1.0;     // fraction of the root's volume (zero-width sides excluded)
   std::uint64_t id = 0;
 };
+// The order of the work list. A sup is bracketed best-first (largest bound first: the bracket's upper end
+// is then the first box's bound). Below a threshold every box must close anyway, so the largest boxes go
+// first: at a given budget that closes the most volume instead of refining the worst corner alone.
 struct Later {
+  bool by_volume = false;
   bool operator()(const Node& a, const Node& b) const {
+    if (by_volume && a.volume != b.volume) return a.volume < b.volume;
     if (a.priority != b.priority) return a.priority < b.priority;
     return a.id > b.id;
   }
@@ -118,7 +122,8 @@ std::vector<JobOut> run_round(const Problem& p, const Budget& b, const std::vect
 class Engine {
  public:
   Engine(const Problem& p, const Budget& b, std::optional<double> below, double tolerance, double floor)
-      : p_(p), b_(b), below_(below), tol_(tolerance), floor_(floor), start_(std::chrono::steady_clock::now()) {
+      : p_(p), b_(b), below_(below), tol_(tolerance), floor_(floor), start_(std::chrono::steady_clock::now()),
+        queue_(Later{below.has_value()}) {
     root_width_.resize(p.box.size());
     for (std::size_t j = 0; j < p.box.size(); ++j) root_width_[j] = p.box.width(j);
   }
@@ -165,7 +170,7 @@ class Engine {
   // Upper bound over what is still open plus what was closed.
   double current_upper() const {
     double u = std::max(closed_upper_, open_upper_);
-    if (!queue_.empty()) u = std::max(u, queue_.top().priority);
+    u = std::max(u, queue_.max_priority());
     if (r_.unevaluable_boxes > 0) u = kInf;
     if (sup_mode()) u = std::max(u, r_.attained);
     return u;
@@ -318,7 +323,34 @@ class Engine {
   double floor_ = -kInf;
   std::chrono::steady_clock::time_point start_;
   std::vector<double> root_width_;
-  std::priority_queue<Node, std::vector<Node>, Later> queue_;
+  // A binary heap that can also report the largest bound among its nodes (in either order).
+  class WorkList {
+   public:
+    explicit WorkList(Later order) : order_(order) {}
+    bool empty() const { return heap_.empty(); }
+    std::size_t size() const { return heap_.size(); }
+    const Node& top() const { return heap_.front(); }
+    void push(Node n) {
+      heap_.push_back(std::move(n));
+      std::push_heap(heap_.begin(), heap_.end(), order_);
+    }
+    void pop() {
+      std::pop_heap(heap_.begin(), heap_.end(), order_);
+      heap_.pop_back();
+    }
+    double max_priority() const {
+      if (heap_.empty()) return -kInf;
+      if (!order_.by_volume) return heap_.front().priority;
+      double m = -kInf;
+      for (const Node& n : heap_) m = std::max(m, n.priority);
+      return m;
+    }
+
+   private:
+    Later order_;
+    std::vector<Node> heap_;
+  };
+  WorkList queue_;
   struct Flags {
     std::vector<char> v;
     std::vector<char>::reference operator[](std::uint64_t i) {

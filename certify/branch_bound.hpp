@@ -10,7 +10,9 @@
 //   sup:      the bracket [best value attained at a point of D, proven upper bound], best-first on the upper
 //             bound, until its relative width is within the tolerance or the budget ends.
 //
-// Determinism: boxes are taken from the work list in rounds of a fixed size, in (upper bound, id) order,
+// Order: a sup best-first (largest bound first); below a threshold the largest boxes first (all must close,
+// and at a given budget this closes the most volume).
+// Determinism: boxes are taken from the work list in rounds of a fixed size, in that order (ties by id),
 // enclosed in parallel into their own slots, then processed in that order; so the result does not depend
 // on the thread count. The budget counts enclosures. A wall-clock cap, when set, can only end a run early
 // as INCONCLUSIVE (flagged `time_capped`), never change a verdict reached within it.
