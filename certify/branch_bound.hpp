@@ -10,7 +10,9 @@
 //   sup:      the bracket [best value attained at a point of D, proven upper bound], best-first on the upper
 //             bound, until its relative width is within the tolerance or the budget ends.
 //
-// Determinism: boxes are taken from the work list in rounds of a fixed size, in (upper bound, id) order,
+// Order: a sup best-first (largest bound first); below a threshold the largest boxes first (all must close,
+// and at a given budget this closes the most volume).
+// Determinism: boxes are taken from the work list in rounds of a fixed size, in that order (ties by id),
 // enclosed in parallel into their own slots, then processed in that order; so the result does not depend
 // on the thread count. The budget counts enclosures. A wall-clock cap, when set, can only end a run early
 // as INCONCLUSIVE (flagged `time_capped`), never change a verdict reached within it.
@@ -36,6 +38,7 @@ struct BoxEnclosure {
   std::vector<Interval> gradient;
   std::vector<double> smear;  // split score per variable (e.g. |∂f/∂x_j| w_j); empty: widest side
   int split_first = -1;       // a variable to split before the smear decides (sign of s, bands)
+  double split_at = std::numeric_limits<double>::quiet_NaN();  // where to cut split_first (NaN: midpoint)
 };
 
 struct PointValue {
@@ -86,7 +89,11 @@ struct Result {
 // Proves sup over box ∩ D of f < c.
 Result prove_below(const Problem& p, double c, const Budget& b);
 // Brackets sup over box ∩ D of f to a relative width `tolerance` ((upper − attained) ≤ tolerance·|attained|).
-Result bracket_sup(const Problem& p, double tolerance, const Budget& b);
+// `floor`: a value known to be attained elsewhere (e.g. by a search, or by another part of a max); boxes
+// whose bound is within the tolerance of it are not refined. It never enters `upper`, which stays the
+// maximum of the leaves' proven bounds; Result::attained is this run's own.
+Result bracket_sup(const Problem& p, double tolerance, const Budget& b,
+                   double floor = -std::numeric_limits<double>::infinity());
 
 // (upper − attained)/|attained| (infinite when nothing was attained or attained is 0).
 double relative_width(double attained, double upper);
