@@ -17,6 +17,7 @@
 #include "reports/collect.hpp"
 #include "reports/gate.hpp"
 #include "study/load.hpp"
+#include "study/validate.hpp"
 
 namespace afsmc::cli {
 namespace {
@@ -25,12 +26,30 @@ struct GateCliOptions {
   std::string config, baseline, junit, summary;
   bool allow_inconclusive = false;
   bool quick = false;
+  std::optional<std::string> require_certified;  // "ID,ID,..." or "none": replaces [gate] require_certified
 };
+
+// "C.O5.mu,C.O9.beta2" -> the ids; "none" -> no id. Each must be a certificate id (study validation).
+std::vector<std::string> parse_id_list(const std::string& text, const std::string& option) {
+  if (text == "none") return {};
+  std::vector<std::string> ids;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', at);
+    ids.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (ids.back().empty()) throw InputError(option, "empty certificate id (expected ID,ID,... or none)");
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  study::validate_required_certificates(ids, option);
+  return ids;
+}
 
 
 int run_gate(const GateCliOptions& o) {
   // Bad input first, before minutes of computing: the configuration and the baseline.
-  const study::Study s = study::load_study_or_default(o.config);
+  study::Study s = study::load_study_or_default(o.config);
+  if (o.require_certified) s.gate.require_certified = parse_id_list(*o.require_certified, "--require-certified");
   std::optional<reports::Baseline> baseline;
   if (!o.baseline.empty()) {
     // Unreadable is an i/o error (exit 4); readable but malformed is bad input (exit 2, parse_baseline).
@@ -46,6 +65,7 @@ int run_gate(const GateCliOptions& o) {
 
   reports::CollectOptions collect;
   collect.quick = o.quick;
+  collect.certificates = !o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;
   collect.progress = &std::cerr;
   collect.detailed_progress = isatty(2) != 0;  // every Ipopt search, on a terminal only
@@ -81,7 +101,12 @@ void add_gate_command(CLI::App& app, Action& action) {
   sub->add_option("--junit", opts->junit, "write JUnit XML here (one test case per check group)");
   sub->add_option("--summary", opts->summary, "write a Markdown summary here (for a pull-request comment)");
   sub->add_flag("--allow-inconclusive", opts->allow_inconclusive, "INCONCLUSIVE checks do not fail the gate");
-  sub->add_flag("--quick", opts->quick, "fewer Ipopt starts, samples, property cases and Monte Carlo runs");
+  sub->add_flag("--quick", opts->quick,
+                "fewer Ipopt starts, samples, property cases and Monte Carlo runs, and no certificates (their "
+                "requirement is not judged; the summary says so)");
+  sub->add_option("--require-certified", opts->require_certified,
+                  "certificates that must be PASS with strength certified, as ID,ID,... (e.g. C.O5.mu,C.O9.beta2) or "
+                  "none; replaces [gate] require_certified");
   sub->callback([opts, &action] { action = [opts] { return run_gate(*opts); }; });
 }
 

@@ -33,6 +33,7 @@ int run_report(const ReportOptions& o) {
     render = spec.render;
   } else {
     collect.quick = o.quick;
+    collect.certificates = !o.quick;
     collect.config_source = o.config.empty() ? "built-in default" : o.config;
     render.command = "afsmc report" + (o.config.empty() ? std::string() : " --config " + o.config) +
                      (o.quick ? " --quick" : "");

@@ -5,9 +5,11 @@
 #include <limits>
 #include <future>
 #include <mutex>
+#include <optional>
 #include <cmath>
 #include <ostream>
 
+#include "certify/certify.hpp"
 #include "control/controller_config.hpp"
 #include "control/compute_control.hpp"
 #include "model/structural_checks.hpp"
@@ -16,6 +18,7 @@
 #include "proofs/prove.hpp"
 #include "reports/claims.hpp"
 #include "reports/errata_experiments.hpp"
+#include "reports/guarded_group.hpp"
 #include "reports/provenance.hpp"
 #include "reports/text_format.hpp"
 #include "simulation/monte_carlo.hpp"
@@ -334,9 +337,35 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
           const std::lock_guard<std::mutex> lock(progress_mutex);
           *o.progress << "afsmc:   " << m << std::endl;
         };
-      return EvidenceGroup{"obligations", "Proof obligations O5-O10", true,
-                           proofs::prove_all(plant, s.controller, s.region, s.proof, progress)};
+      return guarded_group("obligations", "Proof obligations O5-O10", true, [&] {
+        return EvidenceGroup{"obligations", "Proof obligations O5-O10", true,
+                             proofs::prove_all(plant, s.controller, s.region, s.proof, progress)};
+      });
     });
+  });
+  // The certificates need the searched constants: they follow the obligations in the same thread.
+  auto certificates = std::async(o.parallel ? std::launch::async : std::launch::deferred, [&] {
+    EvidenceGroup ob = obligations.get();
+    std::optional<EvidenceGroup> certs;
+    if (o.certificates_override) {
+      certs = *o.certificates_override;
+    } else if (o.certificates && ob.gating) {
+      StepTimer step(proof_timing, o.progress, progress_mutex);
+      certs = step("certified enclosures", [&] {
+        certify::Progress progress;
+        if (o.progress && o.detailed_progress)
+          progress = [&](const std::string& m) {
+            const std::lock_guard<std::mutex> lock(progress_mutex);
+            *o.progress << "afsmc:   " << m << std::endl;
+          };
+        const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
+        return guarded_group("certificates", "Certified enclosures", false, [&] {
+          return EvidenceGroup{"certificates", "Certified enclosures", false,
+                               certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress)};
+        });
+      });
+    }
+    return std::make_pair(std::move(ob), std::move(certs));
   });
 
   StepTimer step(out.timings, o.progress, progress_mutex);
@@ -378,7 +407,9 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   });
 
   for (auto& g : models) r.groups.push_back(std::move(g));
-  r.groups.push_back(obligations.get());
+  auto [obligation_group, certificate_group] = certificates.get();
+  r.groups.push_back(std::move(obligation_group));
+  if (certificate_group) r.groups.push_back(std::move(*certificate_group));
   step("errata experiments on the searched constants", [&] {
     const EvidenceGroup* ob = r.group("obligations");
     for (auto& e : errata_experiments_with_constants(s, ob ? &ob->items : nullptr)) errata.items.push_back(std::move(e));

@@ -8,6 +8,9 @@
 //   model.reference.printed    no      eq. (2) verbatim with the plant's parameters, over the model workspace
 //   model.reference.lagrangian no        box (deciding evidence for the errata of eq. (2))
 //   obligations                yes     proof obligations O5-O10 (proofs/; not gated, and not run, for CTC)
+//   certificates               no      certified enclosures C.* (certify/), after the obligations whose searched
+//                                      constants they bracket; not run without options.certificates or for CTC. The gate
+//                                      judges them itself (gate.hpp: required ids, and every FAIL)
 //   properties                 yes     the property suite (properties/), ids P.<layer>.<name>; the fuzzy
 //                                      tuner checks are its layer P.fuzzy
 //   scenarios                  yes     each scenario under the controller under test ran to its end
@@ -36,6 +39,11 @@ struct CollectOptions {
   // them. Nothing in the report marks it: only the staleness test of the committed report uses it, to
   // compare everything else within the default test budget (the full comparison is its [long] twin).
   const EvidenceGroup* obligations_override = nullptr;
+  // Run the certificates (certify/, the [certify] budget). The CLI's --quick turns them off; the committed
+  // report keeps them beside its quick settings (it must carry them).
+  bool certificates = true;
+  // The same for the certificates (their evidence from a results.json), used instead of running them.
+  const EvidenceGroup* certificates_override = nullptr;
   bool parallel = true;                        // the obligations in a second thread beside the other steps
                                                // (same results either way; tests/test_report_determinism.cpp)
 };

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "reports/certificates_text.hpp"
 #include "reports/evidence_text.hpp"
 #include "reports/markdown.hpp"
 #include "reports/scope.hpp"
@@ -96,6 +97,7 @@ std::vector<GateCase> gate_cases(const Results& r) {
       out.push_back(std::move(c));
     }
   }
+  for (auto& c : certificate_cases(r)) out.push_back(std::move(c));
   return out;
 }
 
@@ -177,7 +179,8 @@ std::string gate_summary_markdown(const GateOutcome& g, const Results& r) {
        (certified ? "certified" : "searched, not certified") + ")\n\n";
   m += "Over the region " + md_escape(region_line(r.study)) + ". The stability argument's verdict rests on " +
        (certified ? "sound interval enclosures" : "local search and sampling: no counterexample found, not a proof") +
-       "; the paper's own statements are judged in the stability report, not here.\n\n";
+       "; the paper's own statements are judged in the stability report, not here. " + certificates_sentence(r) +
+       "\n\n";
   m += "Study " + md_code(r.study_name) + " (configuration hash " + md_code(r.repro.config_hash) + "): controller " +
        md_code(r.controller) + ", law " + md_code(r.law) + ", switching " + md_code(r.switching) + ", plant " +
        md_code(r.plant_variant) + ", nominal model " + md_code(r.nominal_variant) +

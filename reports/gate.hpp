@@ -9,6 +9,8 @@
 //   suite "properties"   one case per property group = layer (P.model, P.fuzzy, P.law, P.loop, P.numerics)
 //   suite "scenarios"    one case per scenario of the controller under test
 //   suite "monte_carlo"  one case
+//   suite "certificates" one case per required certificate ([gate] require_certified: PASS only when
+//                        certified) and per other certificate that PASSed or FAILed (certificates_text.hpp)
 //   suite "baseline"     one case per baseline metric (only with a baseline)
 #include <string>
 #include <vector>

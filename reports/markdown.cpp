@@ -30,13 +30,15 @@ std::string section_anchor(const std::string& group_key, const std::string& case
   if (group_key == "monte_carlo") return "monte-carlo-robustness";
   if (group_key == "claims") return "the-papers-claims";
   if (group_key == "errata") return "errata";
+  if (group_key == "certificates") return "certified-enclosures";
   return "verdict-summary";
 }
 
 std::string render_stability_md(const Results& r, const RenderOptions& o) {
   using namespace sections;
   return header_section(r, o) + verdict_summary_section(r) + traceability_section(r) + claims_section(r) +
-         errata_section(r) + model_section(r) + fuzzy_section(r) + obligations_section(r) + k_analysis_section(r) +
+         errata_section(r) + model_section(r) + fuzzy_section(r) + obligations_section(r) + certificates_section(r) +
+         k_analysis_section(r) +
          scenarios_section(r, o) + comparison_section(r) + monte_carlo_section(r) + properties_section(r) +
          reproducibility_section(r);
 }

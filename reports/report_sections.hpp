@@ -18,6 +18,8 @@ std::string errata_section(const Results& r);
 std::string model_section(const Results& r);
 std::string fuzzy_section(const Results& r);
 std::string obligations_section(const Results& r);
+// The certificates (report_section_certificates.cpp).
+std::string certificates_section(const Results& r);
 std::string k_analysis_section(const Results& r);
 std::string properties_section(const Results& r);
 // The closed-loop runs and provenance (report_sections_runs.cpp).

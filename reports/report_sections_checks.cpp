@@ -9,6 +9,7 @@
 #include "reports/gate.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
+#include "reports/certificates_text.hpp"
 #include "reports/scope.hpp"
 #include "reports/text_format.hpp"
 #include "reports/traceability.hpp"
@@ -104,7 +105,7 @@ std::string headline(const Results& r) {
        std::string(v == Verdict::Pass ? "every gating check holds on that region" : "some gating check does not hold") +
        " — the stability argument (O5-O10) " +
        (certified ? "by sound interval enclosures" : "by local search and sampling, which found no counterexample (not a proof)") +
-       ", the model checks and the properties by sampling, the scenarios by simulation.";
+       ", the model checks and the properties by sampling, the scenarios by simulation. " + certificates_sentence(r);
   int traced = 0;
   const int refuted = refuted_statements(r, &traced);
   s += " It is not a verdict on the paper: " + std::to_string(refuted) + " of the " + std::to_string(traced) +

@@ -33,7 +33,8 @@ sim::Scenario uncertain_scenario() {
   return s;
 }
 
-// The region the default K provably covers (proofs/README.md): the Section 4 target ± 0.5 in q, errors
+// The region where the searches find no counterexample for the default K (proofs/README.md; certified only
+// where the report says so): the Section 4 target ± 0.5 in q, errors
 // |e| ≤ 0.02, |ė| ≤ 0.2, slow motion, no disturbance (the paper's nominal argument). Measured: e_max 0.05
 // makes O10.adequacy FAIL, so does ė_max 0.5 with q̇_max 1 (configs/workspace.toml: the whole workspace).
 proofs::Region section4_neighbourhood() {
@@ -63,6 +64,8 @@ Study default_study() {
   s.region = section4_neighbourhood();
   s.proof.starts = 2;
   s.proof.tolerance = 1e-6;
+  // The certificates the default K achieves on this region (configs/default.toml says which do not).
+  s.gate.require_certified = {"C.O5.lambda_min", "C.O5.mu", "C.O9.beta1", "C.O9.beta2"};
   return s;
 }
 

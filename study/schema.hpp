@@ -161,6 +161,7 @@ template <class V, Is<PropertyConfig> S> void visit(V& v, S& c) {
 template <class V, Is<GateConfig> S> void visit(V& v, S& c) {
   v.field("final_error_factor", c.final_error_factor);
   v.field("require_settling", c.require_settling);
+  v.field("require_certified", c.require_certified);
 }
 
 template <class V, Is<Study> S> void visit(V& v, S& s) {

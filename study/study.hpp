@@ -40,6 +40,9 @@ struct GateConfig {
   double final_error_factor = 1.0;
   // Constant-target scenarios: every joint must settle into its 2 % band before the scenario ends.
   bool require_settling = true;
+  // Certificates (certify/certify.hpp ids) the full gate requires to be PASS with strength certified;
+  // `gate --quick` does not run certificates and says so. Empty: none required.
+  std::vector<std::string> require_certified;
 };
 
 struct Study {

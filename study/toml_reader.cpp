@@ -112,6 +112,21 @@ void TomlReader::field(std::string_view key, std::string& x) {
   if (const toml::node* n = lookup(key)) x = string_value(*n, path_of(key));
 }
 
+void TomlReader::field(std::string_view key, std::vector<std::string>& x) {
+  const toml::node* n = lookup(key);
+  if (!n) return;
+  const std::string path = path_of(key);
+  const toml::array* a = n->as_array();
+  if (!a) fail(path, *n, std::string("expected an array of strings, got ") + type_name(*n));
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::string element = path + "[" + std::to_string(i) + "]";
+    where_[element] = position_of((*a)[i]);
+    out.push_back(string_value((*a)[i], element));
+  }
+  x = std::move(out);
+}
+
 template <std::size_t N> void TomlReader::number_array(std::string_view key, double* out) {
   const toml::node* n = lookup(key);
   if (!n) return;

@@ -42,6 +42,7 @@ class TomlReader {
   void field(std::string_view key, unsigned long& x);
   void field(std::string_view key, bool& x);
   void field(std::string_view key, std::string& x);
+  void field(std::string_view key, std::vector<std::string>& x);  // an array of strings (may be empty)
   void field(std::string_view key, Vec3<double>& x);
   void field(std::string_view key, std::array<double, 5>& x);
   void field(std::string_view key, control::RuleTable& rules);

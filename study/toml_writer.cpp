@@ -38,6 +38,12 @@ std::string quote(std::string_view s) {
   return out + "\"";
 }
 
+void TomlWriter::field(std::string_view key, const std::vector<std::string>& x) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < x.size(); ++i) s.append(i ? ", " : "").append(quote(x[i]));
+  put(key, s + "]");
+}
+
 void TomlWriter::field(std::string_view key, const Vec3<double>& x) {
   std::string s = "[";  // appended piecewise: "[" + std::string trips GCC 12's -Wrestrict false positive
   for (int i = 0; i < 3; ++i) s.append(i ? ", " : "").append(format_double(x[i]));

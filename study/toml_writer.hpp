@@ -45,6 +45,7 @@ class TomlWriter {
   void field(std::string_view key, unsigned long x) { put(key, std::to_string(x)); }
   void field(std::string_view key, bool x) { put(key, x ? "true" : "false"); }
   void field(std::string_view key, const std::string& x) { put(key, quote(x)); }
+  void field(std::string_view key, const std::vector<std::string>& x);
   void field(std::string_view key, const Vec3<double>& x);
   void field(std::string_view key, const std::array<double, 5>& x);
   void field(std::string_view key, const control::RuleTable& rules);

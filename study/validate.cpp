@@ -1,9 +1,11 @@
 #include "study/validate.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <map>
 
+#include "certify/certify.hpp"
 #include "common/errors.hpp"
 #include "common/limits.hpp"
 #include "control/validate.hpp"
@@ -138,6 +140,19 @@ void samples_per_run(double duration, double sample_time, const std::string& dur
 
 }  // namespace
 
+void validate_required_certificates(const std::vector<std::string>& ids, const std::string& path) {
+  const auto& known = certify::certificate_ids();
+  std::string allowed;
+  for (const auto& k : known) allowed.append(allowed.empty() ? "" : ", ").append(k);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const std::string field = path + "[" + std::to_string(i) + "]";
+    require(std::find(known.begin(), known.end(), ids[i]) != known.end(), field,
+            "unknown certificate id " + quote_input(ids[i]) + " (allowed: " + allowed + ")");
+    require(std::find(ids.begin(), ids.begin() + static_cast<long>(i), ids[i]) == ids.begin() + static_cast<long>(i),
+            field, "duplicate certificate id " + quote_input(ids[i]));
+  }
+}
+
 void validate(const Study& s) {
   require(!s.name.empty(), "name", "must not be empty (it names the study in reports)");
   model::validate(s.plant.params, "plant");
@@ -165,6 +180,7 @@ void validate(const Study& s) {
   at_least(s.properties.cases, 1, "properties.cases");
   finite(s.gate.final_error_factor, "gate.final_error_factor");
   positive(s.gate.final_error_factor, "gate.final_error_factor");
+  validate_required_certificates(s.gate.require_certified, "gate.require_certified");
 }
 
 }  // namespace afsmc::study

@@ -9,4 +9,7 @@ namespace afsmc::study {
 
 void validate(const Study& s);
 
+// Each id a certificate id of certify::certificate_ids(), none twice; the error names path[i].
+void validate_required_certificates(const std::vector<std::string>& ids, const std::string& path);
+
 }  // namespace afsmc::study

@@ -62,7 +62,7 @@ std::size_t compare_with_committed(const CommittedReportSpec& spec, const Result
 
 }  // namespace
 
-TEST_CASE("the committed report equals a fresh one, obligations from its results.json (regenerate: afsmc "
+TEST_CASE("the committed report equals a fresh one, obligations and certificates from its results.json (regenerate: afsmc "
           "report --committed --out reports/default)",
           "[report][committed]") {
   const CommittedReportSpec spec = committed_report_spec();
@@ -71,12 +71,16 @@ TEST_CASE("the committed report equals a fresh one, obligations from its results
   const auto obligations = group_from_results_json(nlohmann::json::parse(read(committed / "results.json")), "obligations");
   REQUIRE(obligations);
   REQUIRE_FALSE(obligations->items.empty());
+  const auto certificates = group_from_results_json(nlohmann::json::parse(read(committed / "results.json")), "certificates");
+  REQUIRE(certificates);
+  REQUIRE_FALSE(certificates->items.empty());
   CollectOptions o = spec.collect;
   o.obligations_override = &*obligations;
+  o.certificates_override = &*certificates;
   CHECK(compare_with_committed(spec, collect(study::default_study(), o).results) == 0);
 }
 
-TEST_CASE("the committed report equals a fresh one, obligations included", "[report][committed][long]") {
+TEST_CASE("the committed report equals a fresh one, obligations and certificates included", "[report][committed][long]") {
   const CommittedReportSpec spec = committed_report_spec();
   CHECK(compare_with_committed(spec, collect(study::default_study(), spec.collect).results) == 0);
 }

@@ -28,6 +28,7 @@ study::Study small_study() {
   s.properties.cases = 3;
   s.monte_carlo.runs = 3;
   s.monte_carlo.threads = 2;
+  s.certify.max_boxes = 300;  // the certificates run (and must be deterministic), on a small budget
   return s;
 }
 
@@ -68,6 +69,8 @@ TEST_CASE("two runs of the same study give byte-identical report files", "[repor
   CHECK(read(dir / "a" / "results.json") == read(dir / "b" / "results.json"));
   CHECK(fs::exists(dir / "a" / "timings.md"));
   CHECK(read(dir / "a" / "timings.md").find("proof obligations") != std::string::npos);
+  REQUIRE(a.results.group("certificates"));
+  CHECK(a.results.group("certificates")->items.size() == 7);
   CHECK(read(dir / "a" / "stability.md").find("(timings.md)") != std::string::npos);
   fs::remove_all(dir);
 

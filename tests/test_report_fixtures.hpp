@@ -92,6 +92,19 @@ inline reports::Results results(Verdict obligations = Verdict::Pass) {
                        ev("O8.nominal", "eq. (8)", Verdict::Pass), ev("O8.perturbed", "eq. (8)", Verdict::Pass),
                        ev("O9.bound", "eq. (9)", Verdict::Pass), ev("O10.soundness", "eq. (10)", Verdict::Pass),
                        ev("O10.adequacy", "eq. (10)", obligations)}});
+  // The certificates as the default study gets them: the four it requires certified, three not closed.
+  reports::EvidenceGroup certs{"certificates", "Certified enclosures", false, {}};
+  for (const char* id : {"C.O5.lambda_min", "C.O5.mu", "C.O9.beta1", "C.O9.beta2"}) {
+    certs.items.push_back(ev(id, "eq. (5)", Verdict::Pass));
+    certs.items.back().strength = Strength::Certified;
+    certs.items.back().figures["relative_width"] = 0.001;
+  }
+  for (const char* id : {"C.O9.bound", "C.O10.adequacy", "C.O10.decrease"}) {
+    certs.items.push_back(ev(id, "eq. (10)", Verdict::Inconclusive));
+    certs.items.back().strength = Strength::Searched;
+    certs.items.back().figures["proven_fraction"] = 0.5;
+  }
+  r.groups.push_back(std::move(certs));
   r.groups.push_back({"properties", "Property suite", true,
                       {ev("P.model.symmetry", "eq. (1)", Verdict::Pass), ev("P.model.energy", "eq. (1)", Verdict::Pass),
                        ev("P.fuzzy.weights", "eq. (4)", Verdict::Pass), ev("P.law.identity8", "eq. (8)", Verdict::Pass)}});

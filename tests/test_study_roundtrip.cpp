@@ -9,6 +9,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "certify/certify.hpp"
 #include "study/load.hpp"
 #include "study/schema.hpp"
 #include "study/toml_writer.hpp"
@@ -29,6 +30,15 @@ struct Perturb {
   void field(std::string_view, unsigned long& x) { x += 1, ++fields; }
   void field(std::string_view, bool& x) { x = !x, ++fields; }
   void field(std::string_view, std::string& x) { x += "x", ++fields; }  // scenario names stay consistent
+  // Lists of certificate ids: one id more (a valid one), or one less when all are there.
+  void field(std::string_view, std::vector<std::string>& x) {
+    for (const auto& id : certify::certificate_ids())
+      if (std::find(x.begin(), x.end(), id) == x.end()) {
+        x.push_back(id), ++fields;
+        return;
+      }
+    x.pop_back(), ++fields;
+  }
   void field(std::string_view, Vec3<double>& v) {
     for (int i = 0; i < 3; ++i) perturb(v[i]);
     ++fields;

@@ -1,0 +1,105 @@
+#include "reports/certificates_text.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "reports/evidence_text.hpp"
+#include "reports/gate.hpp"
+#include "reports/text_format.hpp"
+
+namespace afsmc::reports {
+namespace {
+
+double figure(const Evidence& e, const std::string& name) {
+  const auto it = e.figures.find(name);
+  return it == e.figures.end() ? std::nan("") : it->second;
+}
+
+bool is_certified_pass(const Evidence& e) { return e.verdict == Verdict::Pass && e.strength == Strength::Certified; }
+
+std::string id_list(const std::vector<const Evidence*>& ev) {
+  std::string s;
+  for (const Evidence* e : ev) s.append(s.empty() ? "" : ", ").append(e->id);
+  return s;
+}
+
+const char* kScope = "the study's region (conditions: its sliding domain D)";
+
+}  // namespace
+
+CertificateStatus certificate_status(const Results& r) {
+  CertificateStatus st;
+  const EvidenceGroup* g = r.group("certificates");
+  if (!g) {
+    const EvidenceGroup* ob = r.group("obligations");
+    if (r.repro.quick) st.not_run_reason = "not run (--quick: the full gate and the committed report run them)";
+    else if (ob && !ob->gating) st.not_run_reason = "not applicable (no sliding surface: the obligations do not apply)";
+    else st.not_run_reason = "not run";
+    return st;
+  }
+  st.ran = true;
+  for (const auto& e : g->items) (is_certified_pass(e) ? st.certified : st.other).push_back(&e);
+  return st;
+}
+
+std::string certificate_outcome(const Evidence& e) {
+  std::string s = std::string(to_string(e.verdict)) + " (" + to_string(e.strength) + ")";
+  const double fraction = figure(e, "proven_fraction");
+  if (e.verdict == Verdict::Inconclusive && std::isfinite(fraction))
+    s += ": " + fmt_num(100.0 * fraction, 3) + " % of the volume closed by enclosures";
+  else if (e.verdict == Verdict::Inconclusive && std::isfinite(figure(e, "relative_width")))
+    s += ": bracket width " + fmt_num(100.0 * figure(e, "relative_width"), 3) + " % (tolerance " +
+         fmt_num(100.0 * e.tolerance, 3) + " %)";
+  else if (e.verdict == Verdict::Fail)
+    s += e.counterexample.count("violation_box_lo") ? ": a certified violation box" : ": a counterexample point";
+  return s;
+}
+
+std::string certificates_sentence(const Results& r) {
+  const CertificateStatus st = certificate_status(r);
+  if (!st.ran) return "Certificates (interval branch-and-bound): " + st.not_run_reason + ".";
+  std::string s = "Certificates (sound interval enclosures over the whole region): ";
+  s += st.certified.empty() ? "none holds" : "certified " + id_list(st.certified);
+  if (!st.other.empty()) {
+    s += "; not certified: ";
+    for (std::size_t i = 0; i < st.other.size(); ++i)
+      s.append(i ? ", " : "").append(st.other[i]->id + " " + certificate_outcome(*st.other[i]));
+  }
+  return s + ".";
+}
+
+std::vector<GateCase> certificate_cases(const Results& r) {
+  std::vector<GateCase> out;
+  const EvidenceGroup* g = r.group("certificates");
+  if (!g && r.repro.quick) return out;  // --quick skips them: the summary says so
+  const std::vector<std::string>& required = r.study.gate.require_certified;
+  auto is_required = [&](const std::string& id) {
+    return std::find(required.begin(), required.end(), id) != required.end();
+  };
+  for (const std::string& id : required) {
+    const bool present = g && std::any_of(g->items.begin(), g->items.end(), [&](const Evidence& e) { return e.id == id; });
+    if (present) continue;
+    GateCase c{"certificates", id, Verdict::Fail, "required by [gate] require_certified but not run",
+               "certificate " + id + " is required (gate.require_certified) and produced no evidence\n",
+               "certified-enclosures", "none", kScope};
+    out.push_back(std::move(c));
+  }
+  if (!g) return out;
+  for (const auto& e : g->items) {
+    const bool req = is_required(e.id);
+    if (!req && e.verdict == Verdict::Inconclusive) continue;
+    GateCase c;
+    c.suite = "certificates";
+    c.name = e.id;
+    c.verdict = req ? (is_certified_pass(e) ? Verdict::Pass : Verdict::Fail) : e.verdict;
+    c.figure = (req ? "required certified; " : "") + certificate_outcome(e) + "; " + key_figure(e);
+    c.details = evidence_details(e) + "\n";
+    c.anchor = "certified-enclosures";
+    c.strength = to_string(e.strength);
+    c.scope = kScope;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace afsmc::reports

@@ -1,0 +1,33 @@
+#pragma once
+// What the certificates (group "certificates", certify/certify.hpp) establish, in words and tables, and
+// how the gate judges them. Pure functions of Results.
+#include <string>
+#include <vector>
+
+#include "reports/gate.hpp"
+#include "reports/results.hpp"
+
+namespace afsmc::reports {
+
+// Whether the certificates ran, and why not when they did not ("--quick", "not applicable: ...").
+struct CertificateStatus {
+  bool ran = false;
+  std::string not_run_reason;
+  std::vector<const Evidence*> certified;  // PASS with strength certified
+  std::vector<const Evidence*> other;      // every other certificate, in order
+};
+CertificateStatus certificate_status(const Results& r);
+
+// One sentence for the headline and the gate summary: which certificates hold, which do not and why.
+std::string certificates_sentence(const Results& r);
+
+// "INCONCLUSIVE (searched): 71 % of the volume proven" and the like: a certificate's result in a few words.
+std::string certificate_outcome(const Evidence& e);
+
+// The gate's cases of the certificates (suite "certificates"): one per required id (PASS only when PASS and
+// certified; anything else FAIL, INCONCLUSIVE included: a requirement is not waived by
+// --allow-inconclusive) and one per other certificate that FAILed or PASSed. A certificate that is
+// neither required nor decided makes no case. None when --quick skipped them (the summary says so).
+std::vector<GateCase> certificate_cases(const Results& r);
+
+}  // namespace afsmc::reports
