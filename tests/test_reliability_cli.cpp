@@ -159,3 +159,18 @@ TEST_CASE("command-line numbers: subnormals are finite, integers are not clamped
   CHECK_THROWS_AS(cli::parse_integer("0", "--cases", 1, 100), InputError);
   CHECK_THROWS_AS(cli::parse_integer("101", "--cases", 1, 100), InputError);
 }
+
+TEST_CASE("gate --require-certified refuses unknown or duplicate or empty ids before computing", "[reliability][cli][gate]") {
+  for (const char* ids : {"C.O5.nu", "C.O5.mu,C.O5.mu", "C.O5.mu,", "''", ",C.O5.mu"}) {
+    INFO(ids);
+    const Outcome o = run(std::string("gate --quick --require-certified ") + ids, 20);
+    CHECK(o.code == 2);
+    CHECK_THAT(o.err, Catch::Contains("--require-certified"));
+  }
+  const fs::path bad = temp_file("bad_require.toml", "[gate]\nrequire_certified = [\"C.O9.beta3\"]\n");
+  const Outcome o = run("config --config " + bad.string(), 20);
+  CHECK(o.code == 2);
+  CHECK_THAT(o.err, Catch::Contains("gate.require_certified[0]"));
+  const fs::path wrong_type = temp_file("type_require.toml", "[gate]\nrequire_certified = \"C.O5.mu\"\n");
+  CHECK(run("config --config " + wrong_type.string(), 20).code == 2);
+}
