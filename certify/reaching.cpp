@@ -1,0 +1,315 @@
+// The trajectory certificates R.reaching, R.invariant, R.settling (certify/reaching.hpp).
+#include "certify/reaching.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "certify/problems_reaching.hpp"
+#include "certify/region_enclosure.hpp"
+#include "certify/sliding_rate.hpp"
+
+namespace afsmc::certify {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Budget budget_of(const CertifyConfig& c) {
+  Budget b;
+  b.max_boxes = static_cast<std::size_t>(c.max_boxes);
+  b.max_seconds = c.max_seconds;
+  b.threads = c.threads > 0 ? c.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return b;
+}
+
+std::string joint_key(const std::string& name, int i) { return name + ".joint" + std::to_string(i + 1); }
+
+std::string vec_text(const Vec3<double>& v) {
+  std::ostringstream o;
+  o.precision(6);
+  o << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
+  return o.str();
+}
+
+Evidence make(const proofs::ProofSystem& sys, std::string id, std::string equation, std::string claim) {
+  Evidence e = make_evidence(std::move(id), std::move(equation), std::move(claim));
+  e.strength = Strength::Searched;
+  e.region = proofs::describe_region(sys.region) + "; plant " + model::to_string(sys.plant.variant());
+  e.notes.push_back(structured_rate_applies(sys)
+                        ? "s-dot by the structured closed loop (plant = nominal, derived law: "
+                          "sdot = -M^-1 (K sw(s) - f_ext) + lambdadot e; certify/sliding_rate.hpp)"
+                        : "s-dot by the generic closed loop (dual numbers through the plant's forward dynamics)");
+  return e;
+}
+
+void record(Evidence& e, const Result& r, const std::string& prefix) {
+  e.samples += r.boxes;
+  e.figures[prefix + ".boxes"] = static_cast<double>(r.boxes);
+  e.figures[prefix + ".open_boxes"] = static_cast<double>(r.open_boxes);
+  e.figures[prefix + ".seconds"] = r.seconds;
+  e.solver_status.push_back(prefix + ": branch-and-bound " + to_string(r.outcome) + ", " + std::to_string(r.boxes) +
+                            " boxes, " + std::to_string(r.open_boxes) + " open");
+  if (r.time_capped) e.notes.push_back(prefix + ": stopped at the wall-clock cap (certify.max_seconds)");
+  if (r.budget_exhausted) e.notes.push_back(prefix + ": stopped at the box budget (certify.max_boxes)");
+}
+
+void set_point(Evidence& e, const std::vector<double>& x) {
+  if (x.empty()) return;
+  for (const auto& [name, v] : proofs::describe_point(x)) e.counterexample[name] = v;
+}
+
+// η_i over box ∩ {|s_i| ≥ φ_i}, per joint: [proven = −sup bound, attained = −best point value].
+struct Rates {
+  Vec3<double> proven = Vec3<double>::Constant(kNaN), attained = Vec3<double>::Constant(kNaN);
+  bool certified = true;  // every η_i proven > 0
+  int failing = -1;       // a joint with a point where s_i ṡ_i ≥ 0 outside the layer
+  std::vector<double> failing_point;
+};
+
+Rates sliding_rates(Evidence& e, const proofs::ProofSystem& sys, const CertifyConfig& c, const Box& box,
+                    const std::string& prefix) {
+  Rates out;
+  const Budget b = budget_of(c);
+  for (int i = 0; i < 3; ++i) {
+    const Problem p = sliding_rate_problem(sys, i, box, sys.controller.switching.phi[i], false);
+    const Result r = bracket_sup(p, c.constant_tolerance, b);
+    record(e, r, joint_key(prefix, i));
+    out.proven[i] = -r.upper;  // sup sign(s)ṡ ≤ upper over every leaf, open or closed
+    out.attained[i] = -r.attained;
+    e.figures[joint_key(prefix + "_proven", i)] = out.proven[i];
+    e.figures[joint_key(prefix + "_attained", i)] = out.attained[i];
+    e.figures[joint_key(prefix + "_relative_width", i)] = relative_width(-out.attained[i], -out.proven[i]);
+    if (!(std::isfinite(r.upper) && r.upper < 0)) out.certified = false;
+    if (std::isfinite(r.attained) && r.attained >= 0 && out.failing < 0) {
+      out.failing = i;
+      out.failing_point = r.best_point;
+    }
+  }
+  return out;
+}
+
+void judge_rates(Evidence& e, const Rates& r, const char* where) {
+  std::ostringstream n;
+  n.precision(6);
+  n << "eta " << where << ": proven lower " << vec_text(r.proven) << ", attained " << vec_text(r.attained)
+    << " (eta_i in [proven, attained])";
+  e.notes.push_back(n.str());
+  e.worst_label = "least proven lower bound of eta_i";
+  e.worst = r.proven.minCoeff();
+  e.tolerance = 0.0;
+  if (r.certified && r.proven.allFinite()) {
+    e.verdict = Verdict::Pass;
+    e.strength = Strength::Certified;
+  } else if (r.failing >= 0) {
+    e.verdict = Verdict::Fail;
+    e.worst_label = "s_i sdot_i / |s_i| at the counterexample, joint " + std::to_string(r.failing + 1);
+    e.worst = -r.attained[r.failing];
+    set_point(e, r.failing_point);
+    e.notes.push_back("counterexample (double): the sliding condition fails outside the layer for joint " +
+                      std::to_string(r.failing + 1));
+  } else {
+    e.verdict = Verdict::Inconclusive;
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& trajectory_certificate_ids() {
+  static const std::vector<std::string> ids{"R.reaching", "R.invariant", "R.settling"};
+  return ids;
+}
+
+Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set) {
+  std::ostringstream claim;
+  claim.precision(6);
+  claim << "B = {|e_i| <= eps_i, |s_i| <= sigma_i}, eps = " << vec_text(set.epsilon) << ", sigma = " << vec_text(set.sigma)
+        << " (scale " << set.scale << "), is forward invariant: s_i sdot_i < 0 on |s_i| = sigma_i, e_i edot_i < 0 on "
+        << "|e_i| = eps_i";
+  Evidence e = make(sys, "R.invariant", "eqs. (3), (7); s = edot + lambda e", claim.str());
+  const Box box = set_box(sys.controller, sys.region, set);
+  const Vec3<double> ed = error_rate_bound(sys.controller, set);
+  e.figures["scale"] = set.scale;
+  for (int i = 0; i < 3; ++i) {
+    e.figures[joint_key("epsilon", i)] = set.epsilon[i];
+    e.figures[joint_key("sigma", i)] = set.sigma[i];
+    e.figures[joint_key("edot_max", i)] = ed[i];
+    // The reference class B assumes: q = q_d − e and q̇ = q̇_d − ė stay in the region's box.
+    e.figures[joint_key("qd_des_max", i)] = sys.region.qd_max[i] - ed[i];
+    e.figures[joint_key("q_des_lo", i)] = sys.region.q_lo[i] + set.epsilon[i];
+    e.figures[joint_key("q_des_hi", i)] = sys.region.q_hi[i] - set.epsilon[i];
+  }
+  e.notes.push_back("covering box: e_i in +-eps_i, edot_i in +-(sigma_i + lambda_hi eps_i) = +-" + vec_text(ed) +
+                    ", q, qdot, qdd_des of the region; s-faces enclosed over {|s_i| >= sigma_i} (a superset of the "
+                    "face), counterexamples moved onto |s_i| = sigma_i along edot_i; e-faces with e_i fixed at +-eps_i");
+  e.notes.push_back("valid for references with q_des in [q_lo + eps, q_hi - eps], |qd_des_i| <= qd_max_i - edot_max_i "
+                    "(figures qd_des_max.jointN), |qdd_des| <= the region's bound");
+  const Budget b = budget_of(c);
+  bool all = true;
+  double seconds = 0.0;
+  std::size_t boxes = 0;
+  for (int i = 0; i < 3 && e.verdict != Verdict::Fail; ++i) {
+    std::vector<std::pair<std::string, Problem>> faces;
+    faces.emplace_back("face_s" + std::to_string(i + 1), sliding_rate_problem(sys, i, box, set.sigma[i], true));
+    faces.emplace_back("face_e" + std::to_string(i + 1) + "+", error_face_problem(sys, i, box, set.epsilon[i], set.sigma[i]));
+    faces.emplace_back("face_e" + std::to_string(i + 1) + "-", error_face_problem(sys, i, box, -set.epsilon[i], set.sigma[i]));
+    for (const auto& [name, p] : faces) {
+      const Result r = prove_below(p, 0.0, b);
+      record(e, r, name);
+      seconds += r.seconds;
+      boxes += r.boxes;
+      e.figures[name + ".proven_upper"] = r.upper;
+      e.figures[name + ".attained"] = r.attained;
+      if (r.outcome == Outcome::Certified) continue;
+      all = false;
+      if (r.outcome == Outcome::Counterexample || r.outcome == Outcome::ViolationBox) {
+        const bool s_face = name.rfind("face_s", 0) == 0;
+        const std::vector<double> x = s_face ? face_point(sys, i, box, set.sigma[i], r.counterexample) : r.counterexample;
+        e.verdict = Verdict::Fail;
+        // A violation box of an e-face lies on the face (e_i fixed); one of an s-face covers {|s_i| ≥ σ_i},
+        // not only the face, so only its double face point is reported.
+        e.strength = !s_face && r.violation_box ? Strength::Certified : Strength::Searched;
+        e.worst_label = name + ": " + p.name + " at the counterexample (double, on the face)";
+        e.worst = p.point(x).value;
+        set_point(e, x);
+        e.counterexample["face"] = {static_cast<double>(i + 1), s_face ? 1.0 : 0.0};
+        e.notes.push_back("counterexample on " + name + ": the field points outward (" + p.name + " >= 0)");
+        break;
+      }
+    }
+  }
+  e.figures["boxes"] = static_cast<double>(boxes);
+  e.figures["seconds"] = seconds;
+  e.tolerance = 0.0;
+  if (e.verdict == Verdict::Fail) return e;
+  e.worst_label = "largest proven upper bound over the faces (< 0: inward)";
+  double worst = -kInf;
+  for (const auto& [k, v] : e.figures)
+    if (k.size() > 13 && k.compare(k.size() - 13, 13, ".proven_upper") == 0) worst = std::max(worst, v);
+  e.worst = worst;
+  if (all) {
+    e.verdict = Verdict::Pass;
+    e.strength = Strength::Certified;
+  } else {
+    e.verdict = Verdict::Inconclusive;
+  }
+  return e;
+}
+
+TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const CertifyConfig& c, const Progress& progress,
+                                       const TrajectoryOptions& options) {
+  validate(c);
+  auto step = [&](const std::string& what) {
+    if (progress) progress("certify: " + what);
+  };
+  TrajectorySets out;
+  const Vec3<double> phi = sys.controller.switching.phi;
+  const LambdaRange lr = lambda_range(sys.controller);
+  out.settling.phi = phi;
+  out.settling.lambda_lo = lr.lo;
+  out.settling.eta = Vec3<double>::Constant(kNaN);
+  out.settling_bound = kNaN;
+
+  // R.reaching over the proof region.
+  step("R.reaching");
+  Evidence reach = make(sys, "R.reaching", "eqs. (3), (7)",
+                        "per joint, s_i sdot_i <= -eta_i |s_i| where |s_i| >= phi_i over the region, eta_i > 0 proven");
+  const Rates region_rates = sliding_rates(reach, sys, c, region_box(sys.region), "eta");
+  judge_rates(reach, region_rates, "over the region outside the layer");
+  out.evidence.push_back(reach);
+
+  // R.invariant: bisection on the scale of B between 1 (B ⊇ the layer) and the q̇ bound's limit.
+  step("R.invariant (scale search)");
+  const bool switching = sys.controller.kind != control::ControllerKind::Ctc && sys.controller.switching.kind != control::Switching::Sign;
+  const double k_hi = largest_scale(sys.controller, sys.region);
+  std::vector<std::string> tried;
+  auto attempt = [&](double k) {
+    const Evidence e = invariance_certificate(sys, c, scaled_set(sys.controller, k));
+    std::ostringstream n;
+    n.precision(6);
+    n << "scale " << k << ": " << to_string(e.verdict) << " (" << e.figures.at("boxes") << " boxes, "
+      << e.figures.at("seconds") << " s)";
+    tried.push_back(n.str());
+    step(n.str());
+    return e;
+  };
+  Evidence inv;
+  if (!switching || !(k_hi >= 1.0)) {
+    inv = make(sys, "R.invariant", "eqs. (3), (7)", "a forward-invariant box B containing the boundary layer");
+    inv.worst = kNaN;
+    inv.notes.push_back(!switching ? "needs a sliding mode controller with a boundary layer (sat or tanh)"
+                                   : "the region's |qdot| bound leaves no room for B at scale 1 (largest scale " +
+                                         std::to_string(k_hi) + ")");
+  } else {
+    inv = attempt(k_hi);
+    if (!(inv.verdict == Verdict::Pass && inv.strength == Strength::Certified)) {
+      Evidence lo = attempt(1.0);
+      if (lo.verdict == Verdict::Pass && lo.strength == Strength::Certified) {
+        double a = 1.0, z = k_hi;
+        for (int s = 0; s < options.bisection_steps; ++s) {
+          const double m = 0.5 * (a + z);
+          Evidence em = attempt(m);
+          if (em.verdict == Verdict::Pass && em.strength == Strength::Certified) {
+            a = m;
+            lo = std::move(em);
+          } else {
+            z = m;
+          }
+        }
+        lo.notes.push_back("scale search: largest certified scale " + std::to_string(a) + "; not certified at " +
+                           std::to_string(z));
+      }
+      inv = std::move(lo);
+    }
+    inv.figures["largest_scale"] = k_hi;
+    for (const std::string& t : tried) inv.notes.push_back("scale search: " + t);
+  }
+  out.set_certified = inv.verdict == Verdict::Pass && inv.strength == Strength::Certified;
+  if (out.set_certified) out.set = scaled_set(sys.controller, inv.figures.at("scale"));
+  out.evidence.push_back(inv);
+
+  // R.settling from B.
+  step("R.settling");
+  Evidence st = make(sys, "R.settling", "eqs. (3), (7); edot = s - lambda e",
+                     "every trajectory starting in B reaches the layer within max_i (sigma_i - phi_i)/eta_i and "
+                     "settles to |e_i| <= 2 phi_i/lambda_lo within the stated bound");
+  st.worst = kNaN;
+  if (!out.set_certified) {
+    st.notes.push_back("no certified set B (R.invariant): not attempted");
+  } else {
+    const Rates set_rates = sliding_rates(st, sys, c, set_box(sys.controller, sys.region, out.set), "eta_set");
+    judge_rates(st, set_rates, "over B outside the layer");
+    if (st.verdict == Verdict::Pass) {
+      out.settling.eta = set_rates.proven;
+      out.band = 2.0 * phi.cwiseQuotient(lr.lo);
+      const Vec3<double> tr = reaching_time_bound(out.settling, out.set.sigma);
+      out.settling_bound = settling_time_bound(out.settling, out.set.epsilon, out.set.sigma, out.band);
+      st.figures["reaching_time_bound"] = tr.maxCoeff();
+      st.figures["settling_time_bound"] = out.settling_bound;
+      st.figures["paper_settling_claim"] = 0.5;
+      for (int i = 0; i < 3; ++i) {
+        st.figures[joint_key("reaching_time_bound", i)] = tr[i];
+        st.figures[joint_key("band", i)] = out.band[i];
+        st.figures[joint_key("lambda_lo", i)] = lr.lo[i];
+      }
+      st.worst_label = "settling-time bound over B [s]";
+      st.worst = out.settling_bound;
+      std::ostringstream n;
+      n.precision(4);
+      n << "from anywhere in B: boundary layer within " << tr.maxCoeff() << " s, |e_i| <= " << vec_text(out.band)
+        << " within " << out.settling_bound << " s (continuous time; the paper: settling under 0.5 s, from the "
+        << "Section 4 initial state far outside B)";
+      st.notes.push_back(n.str());
+      if (!std::isfinite(out.settling_bound)) {
+        st.verdict = Verdict::Inconclusive;
+        st.strength = Strength::Searched;
+      }
+    }
+  }
+  out.evidence.push_back(st);
+  return out;
+}
+
+}  // namespace afsmc::certify

@@ -1,0 +1,44 @@
+#pragma once
+// Certificates about trajectories (issue 12), on the branch-and-bound engine of certify/branch_bound.hpp.
+// Evidence ids, in this order:
+//   R.reaching   per joint, s_i ṡ_i ≤ −η_i|s_i| where |s_i| ≥ φ_i over the proof region: η_i bracketed,
+//                [proven lower, attained] (figures eta_proven.jointN, eta_attained.jointN)
+//   R.invariant  B = {|e_i| ≤ ε_i, |s_i| ≤ σ_i} (certify/trajectory_set.hpp) forward invariant: on each face
+//                the field points inward (s_i ṡ_i < 0 on |s_i| = σ_i, e_i ė_i < 0 on |e_i| = ε_i), for the
+//                largest scale found by bisection; q, q̇, q̈_d range over the region's box
+//   R.settling   for initial states in B: the layer is reached by max_i (σ_i − φ_i)/η_i^B (η^B: the
+//                sliding condition over B), then |e| decays (certify/settling.hpp) to the band 2·φ/λ_lo
+// Strength::Certified only when every box of every run closed; budget or time cap: INCONCLUSIVE (searched).
+// A FAIL at a double point (a face point of B where the field points outward) is Searched.
+#include <string>
+#include <vector>
+
+#include "certify/certify.hpp"
+#include "certify/settling.hpp"
+#include "certify/trajectory_set.hpp"
+
+namespace afsmc::certify {
+
+struct TrajectorySets {
+  std::vector<Evidence> evidence;  // R.reaching, R.invariant, R.settling
+  bool set_certified = false;      // R.invariant PASS, certified
+  TrajectorySet set;               // the largest certified set (scale 0 when none)
+  SettlingInputs settling;         // η over B, φ, λ_lo (η NaN when not certified)
+  Vec3<double> band = Vec3<double>::Zero();  // the settling band of R.settling
+  double settling_bound = 0.0;     // sup over B of the settling-time bound [s] (+inf/NaN when none)
+};
+
+struct TrajectoryOptions {
+  int bisection_steps = 4;  // scale bisections between 1 and largest_scale (each: 9 face runs)
+};
+
+// Throws InputError (validate) for a budget out of range.
+TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const CertifyConfig& config,
+                                       const Progress& progress = {}, const TrajectoryOptions& options = {});
+
+// R.invariant for one given set: the 9 face runs (s-face per joint, e-faces ± per joint).
+Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config, const TrajectorySet& set);
+
+const std::vector<std::string>& trajectory_certificate_ids();
+
+}  // namespace afsmc::certify

@@ -1,0 +1,64 @@
+#pragma once
+// s and ṡ along the closed loop at one point of the region, on any scalar, for the trajectory
+// certificates (certify/reaching.hpp). Two forms, the same function of the point:
+//   structured (plant ≡ the controller's nominal model, derived law, no parameter deviation):
+//     ë = −λ∘ė − M⁻¹(K∘sw(s) − f_ext)   (eq. (1) with the derived law (3); DERIVATION.md steps 3-4)
+//     ṡ = ë + λ̇∘e + λ∘ė = −M⁻¹(K∘sw(s) − f_ext) + λ̇∘e   (eq. 7), λ̇ from fuzzy_lambda_rate with this ë;
+//   generic (any other case): proofs::closed_loop's sdot_true (dual numbers through the forward dynamics).
+// Why the structured form: the generic one forms M⁻¹(M q̈_d + …) and λ∘ė − λ∘ė, whose cancellations an
+// interval enclosure loses (proofs/README, "Certified enclosures"); here they are cancelled algebraically
+// before enclosing. tests/test_certify_reaching.cpp checks that both forms agree in double.
+#include "control/compute_control.hpp"
+#include "control/switching.hpp"
+#include "proofs/closed_loop.hpp"
+
+namespace afsmc::certify {
+
+template <class T> struct SlidingRate {
+  bool ok = false;  // M(q) could be inverted (structured) / the plant accepted M (generic)
+  Vec3<T> s, sdot, lambda;
+};
+
+// Whether the structured form is the closed loop: same model, derived law, a sliding mode controller.
+inline bool structured_rate_applies(const proofs::ProofSystem& sys) {
+  const control::ControllerConfig& c = sys.controller;
+  return c.kind != control::ControllerKind::Ctc && c.law == control::Law::Derived &&
+         sys.plant.variant() == c.nominal_variant && sys.plant.parameters() == c.nominal &&
+         sys.region.parameter_deviation == 0.0 && sys.config.lambda_rate_with_control;
+}
+
+template <class T> SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& x) {
+  SlidingRate<T> r;
+  if (!structured_rate_applies(sys)) {
+    const proofs::ClosedLoop<T> c = proofs::closed_loop(sys, x);
+    r.ok = c.ok;
+    r.s = c.u.s;
+    r.sdot = c.sdot_true;
+    r.lambda = c.u.lambda;
+    return r;
+  }
+  const control::ControllerConfig& cfg = sys.controller;
+  r.lambda = control::controller_lambda(cfg, x.e, x.ed);
+  r.s = control::sliding_surface(x.e, x.ed, r.lambda);
+  const model::Model<T> plant = sys.plant.template cast<T>();
+  const Mat3<T> M = plant.M(x.q);
+  const Vec3<T> push = control::switching_term(cfg.switching, r.s) - x.fext;  // K∘sw(s) − f_ext
+  // M⁻¹(K∘sw(s) − f_ext). The Lagrangian M is diagonal by construction (model/lagrangian_model.hpp), and
+  // dividing by M_ii keeps each joint's own inertia only: the cofactor inverse would carry M11(q3) into
+  // joints 2 and 3 through det M (measured: η2, η3 proven 4.3 of 8.2 attained on the default region).
+  Vec3<T> accel;
+  if (sys.plant.variant() == model::Variant::Lagrangian) {
+    for (int i = 0; i < 3; ++i) accel[i] = T(push[i] / M(i, i));
+  } else {
+    accel = M.inverse() * push;
+  }
+  Vec3<T> edd;
+  for (int i = 0; i < 3; ++i) edd[i] = T(-(r.lambda[i] * x.ed[i]) - accel[i]);
+  const Vec3<T> rate = cfg.kind == control::ControllerKind::Afsmc ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, edd)
+                                                                  : Vec3<T>(Vec3<T>::Constant(T(0.0)));
+  for (int i = 0; i < 3; ++i) r.sdot[i] = T(rate[i] * x.e[i] - accel[i]);  // eq. (7) after the cancellation
+  r.ok = true;
+  return r;
+}
+
+}  // namespace afsmc::certify
