@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <thread>
 
+#include "certify/budget.hpp"
 #include "certify/problems_reaching.hpp"
 #include "certify/region_enclosure.hpp"
 #include "certify/sliding_rate.hpp"
@@ -16,14 +16,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-Budget budget_of(const CertifyConfig& c) {
-  Budget b;
-  b.max_boxes = static_cast<std::size_t>(c.max_boxes);
-  b.max_seconds = c.max_seconds;
-  b.threads = c.threads > 0 ? c.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  return b;
-}
 
 std::string joint_key(const std::string& name, int i) { return name + ".joint" + std::to_string(i + 1); }
 
@@ -75,8 +67,11 @@ Rates sliding_rates(Evidence& e, const proofs::ProofSystem& sys, const CertifyCo
   const Budget b = budget_of(c);
   for (int i = 0; i < 3; ++i) {
     const Problem p = sliding_rate_problem(sys, i, box, sys.controller.switching.phi[i], false);
-    const Result r = bracket_sup(p, c.constant_tolerance, b);
+    // The bracket's tolerance is β2's (certify.beta2_tolerance): ṡ carries λ̇ through the closed loop too.
+    const Result r = bracket_sup(p, c.beta2_tolerance, b);
     record(e, r, joint_key(prefix, i));
+    e.figures["boxes"] += static_cast<double>(r.boxes);
+    e.figures["seconds"] += r.seconds;
     out.proven[i] = -r.upper;  // sup sign(s)ṡ ≤ upper over every leaf, open or closed
     out.attained[i] = -r.attained;
     e.figures[joint_key(prefix + "_proven", i)] = out.proven[i];
@@ -94,15 +89,19 @@ Rates sliding_rates(Evidence& e, const proofs::ProofSystem& sys, const CertifyCo
 void judge_rates(Evidence& e, const Rates& r, const char* where) {
   std::ostringstream n;
   n.precision(6);
-  n << "eta " << where << ": proven lower " << vec_text(r.proven) << ", attained " << vec_text(r.attained)
+  n << e.figures["boxes"] << " boxes, " << e.figures["seconds"] << " s wall; eta " << where << ": proven lower " << vec_text(r.proven) << ", attained " << vec_text(r.attained)
     << " (eta_i in [proven, attained])";
   e.notes.push_back(n.str());
   e.worst_label = "least proven lower bound of eta_i";
   e.worst = r.proven.minCoeff();
   e.tolerance = 0.0;
   if (r.certified && r.proven.allFinite()) {
+    // Every leaf, closed or left open at the budget, has its enclosure ≤ −proven_i < 0: the lower bound of
+    // η_i is closed on every box even where the bracket stayed wider than certify.constant_tolerance.
     e.verdict = Verdict::Pass;
     e.strength = Strength::Certified;
+    e.notes.push_back("every box's enclosure is below -eta_proven_i: the lower bounds are proven over the whole box; "
+                      "a budget stop only leaves the bracket wider than certify.beta2_tolerance (figures eta*_relative_width.jointN)");
   } else if (r.failing >= 0) {
     e.verdict = Verdict::Fail;
     e.worst_label = "s_i sdot_i / |s_i| at the counterexample, joint " + std::to_string(r.failing + 1);

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "certify/certify.hpp"
+#include "certify/reaching.hpp"
 #include "cli/command.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
@@ -88,6 +89,8 @@ int run_prove(const ProveOptions& o) {
   if (!o.no_certify) {
     const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
     certs = certify::certify_obligations(sys, s.certify, certify::searched_constants(ev), progress);
+    // R.reaching, R.invariant, R.settling: statements about trajectories (certify/reaching.hpp).
+    for (Evidence& e : certify::certify_trajectory_sets(sys, s.certify, progress).evidence) certs.push_back(std::move(e));
   }
   if (tty) std::cerr << "\r\033[K" << std::flush;
   // A certificate's FAIL (a violation found) fails the run; an INCONCLUSIVE one only says that the

@@ -1,0 +1,20 @@
+#pragma once
+// The branch-and-bound budget of a [certify] configuration. (certify.cpp keeps a private copy of the same
+// function; it can use this one once the closed-loop work on that file has landed.)
+#include <algorithm>
+#include <thread>
+
+#include "certify/branch_bound.hpp"
+#include "certify/certify_config.hpp"
+
+namespace afsmc::certify {
+
+inline Budget budget_of(const CertifyConfig& c) {
+  Budget b;
+  b.max_boxes = static_cast<std::size_t>(c.max_boxes);
+  b.max_seconds = c.max_seconds;
+  b.threads = c.threads > 0 ? c.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));  // 0: all cores
+  return b;
+}
+
+}  // namespace afsmc::certify
