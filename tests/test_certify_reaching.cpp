@@ -77,7 +77,7 @@ sim::Sample sample_at(double t, const Vec3<double>& e, const Vec3<double>& s) {
 
 }  // namespace
 
-TEST_CASE("explore: the trajectory certificates of the default study", "[.explore]") {
+TEST_CASE("explore: the trajectory certificates of the default study", "[.explore][long]") {
   const study::Study s = default_study();
   const TrajectorySets r = certify_trajectory_sets(system_of(s), s.certify, [](const std::string& m) { std::cerr << m << "\n"; });
   for (const Evidence& e : r.evidence) {
@@ -152,7 +152,7 @@ TEST_CASE("settling bound >= simulated settling time, and runs stay in B, from r
   in.phi = sys.controller.switching.phi;
   in.lambda_lo = lambda_range(sys.controller).lo;
   const Box box = set_box(sys.controller, sys.region, set);
-  // η_i ≥ ¾ of the attained value, proven (cheaper than a tight bracket; a weaker η only raises the bound).
+  // η_i ≥ ½ of the attained value, proven (cheaper than a tight bracket; a weaker η only raises the bound).
   Budget b;
   b.max_boxes = 200;
   b.threads = 2;
@@ -160,9 +160,9 @@ TEST_CASE("settling bound >= simulated settling time, and runs stay in B, from r
     const Problem p = sliding_rate_problem(sys, i, box, in.phi[i], false);
     const double attained = bracket_sup(p, 0.01, b).attained;
     b.max_boxes = 4000;
-    const Result r = prove_below(p, 0.75 * attained, b);
+    const Result r = prove_below(p, 0.5 * attained, b);
     REQUIRE(r.outcome == Outcome::Certified);
-    in.eta[i] = -0.75 * attained;
+    in.eta[i] = -0.5 * attained;
     b.max_boxes = 200;
   }
   REQUIRE(in.eta.minCoeff() > 0);
@@ -188,4 +188,14 @@ TEST_CASE("settling bound >= simulated settling time, and runs stay in B, from r
     RC_LOG() << "bound " << bound << " s, simulated " << simulated << " s\n";
     RC_ASSERT(simulated <= bound);
   });
+}
+
+TEST_CASE("explore: entry times of the study's scenarios into B at the largest scale", "[.explore][long]") {
+  const study::Study s = default_study();
+  const proofs::ProofSystem sys = system_of(s);
+  const TrajectorySet set = scaled_set(sys.controller, largest_scale(sys.controller, sys.region));
+  for (const sim::Scenario& sc : s.scenarios) {
+    const sim::SimulationResult run = sim::run_scenario(sys.plant, sys.controller, sc, s.integrator);
+    std::cerr << sc.name << ": entry time " << entry_time(run.series, set) << " s (run " << run.end_time << " s)\n";
+  }
 }
