@@ -211,6 +211,19 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   out.settling.eta = Vec3<double>::Constant(kNaN);
   out.settling_bound = kNaN;
 
+  // The certificates are about a sliding mode controller with a boundary layer (sat, tanh): for CTC there is
+  // no sliding condition, for sign switching no layer to reach. Fail closed: INCONCLUSIVE, not run.
+  const bool switching = sys.controller.kind != control::ControllerKind::Ctc && sys.controller.switching.kind != control::Switching::Sign;
+  if (!switching) {
+    for (const std::string& id : trajectory_certificate_ids()) {
+      Evidence e = make(sys, id, "eqs. (3), (7)", "needs a sliding mode controller with a boundary layer");
+      e.worst = kNaN;
+      e.notes.push_back("not applicable: needs kind afsmc or smc with sat or tanh switching; not attempted");
+      out.evidence.push_back(e);
+    }
+    return out;
+  }
+
   // R.reaching over the proof region.
   step("R.reaching");
   Evidence reach = make(sys, "R.reaching", "eqs. (3), (7)",
@@ -221,7 +234,6 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
 
   // R.invariant: bisection on the scale of B between 1 (B ⊇ the layer) and the q̇ bound's limit.
   step("R.invariant (scale search)");
-  const bool switching = sys.controller.kind != control::ControllerKind::Ctc && sys.controller.switching.kind != control::Switching::Sign;
   const double k_hi = largest_scale(sys.controller, sys.region);
   std::vector<std::string> tried;
   auto attempt = [&](double k) {
@@ -235,12 +247,11 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
     return e;
   };
   Evidence inv;
-  if (!switching || !(k_hi >= 1.0)) {
+  if (!(k_hi >= 1.0)) {
     inv = make(sys, "R.invariant", "eqs. (3), (7)", "a forward-invariant box B containing the boundary layer");
     inv.worst = kNaN;
-    inv.notes.push_back(!switching ? "needs a sliding mode controller with a boundary layer (sat or tanh)"
-                                   : "the region's |qdot| bound leaves no room for B at scale 1 (largest scale " +
-                                         std::to_string(k_hi) + ")");
+    inv.notes.push_back("the region's |qdot| bound leaves no room for B at scale 1 (largest scale " + std::to_string(k_hi) +
+                        ")");
   } else {
     inv = attempt(k_hi);
     if (!(inv.verdict == Verdict::Pass && inv.strength == Strength::Certified)) {

@@ -199,3 +199,12 @@ TEST_CASE("explore: entry times of the study's scenarios into B at the largest s
     std::cerr << sc.name << ": entry time " << entry_time(run.series, set) << " s (run " << run.end_time << " s)\n";
   }
 }
+
+TEST_CASE("the trajectory certificates are INCONCLUSIVE, not run, without a boundary layer", "[certify][reaching]") {
+  study::Study s = default_study();
+  s.controller.switching.kind = control::Switching::Sign;
+  const TrajectorySets r = certify_trajectory_sets(system_of(s), small_budget());
+  REQUIRE(r.evidence.size() == 3);
+  for (const Evidence& e : r.evidence) CHECK(e.verdict == Verdict::Inconclusive);
+  CHECK_FALSE(r.set_certified);
+}
