@@ -1,5 +1,6 @@
 #pragma once
 // When a simulated trajectory meets the certified set (issue 12, "trajectories meet certificates").
+#include <functional>
 #include <vector>
 
 #include "certify/trajectory_set.hpp"
@@ -14,5 +15,8 @@ namespace afsmc::certify {
 // From the returned time on the trajectory is inside B, where convergence to the boundary layer is proven
 // (continuous time); before it, simulated only.
 double entry_time(const std::vector<sim::Sample>& series, const TrajectorySet& set);
+
+// The same with every condition a sample must meet (e.g. also the region's q, q̇ and f_ext bounds).
+double entry_time(const std::vector<sim::Sample>& series, const std::function<bool(const sim::Sample&)>& inside);
 
 }  // namespace afsmc::certify

@@ -41,7 +41,6 @@ void record(Evidence& e, const Result& r, const std::string& prefix) {
   e.samples += r.boxes;
   e.figures[prefix + ".boxes"] = static_cast<double>(r.boxes);
   e.figures[prefix + ".open_boxes"] = static_cast<double>(r.open_boxes);
-  e.figures[prefix + ".seconds"] = r.seconds;
   e.solver_status.push_back(prefix + ": branch-and-bound " + to_string(r.outcome) + ", " + std::to_string(r.boxes) +
                             " boxes, " + std::to_string(r.open_boxes) + " open");
   if (r.time_capped) e.notes.push_back(prefix + ": stopped at the wall-clock cap (certify.max_seconds)");
@@ -71,7 +70,6 @@ Rates sliding_rates(Evidence& e, const proofs::ProofSystem& sys, const CertifyCo
     const Result r = bracket_sup(p, c.beta2_tolerance, b);
     record(e, r, joint_key(prefix, i));
     e.figures["boxes"] += static_cast<double>(r.boxes);
-    e.figures["seconds"] += r.seconds;
     out.proven[i] = -r.upper;  // sup sign(s)ṡ ≤ upper over every leaf, open or closed
     out.attained[i] = -r.attained;
     e.figures[joint_key(prefix + "_proven", i)] = out.proven[i];
@@ -89,7 +87,7 @@ Rates sliding_rates(Evidence& e, const proofs::ProofSystem& sys, const CertifyCo
 void judge_rates(Evidence& e, const Rates& r, const char* where) {
   std::ostringstream n;
   n.precision(6);
-  n << e.figures["boxes"] << " boxes, " << e.figures["seconds"] << " s wall; eta " << where << ": proven lower " << vec_text(r.proven) << ", attained " << vec_text(r.attained)
+  n << e.figures["boxes"] << " boxes; eta " << where << ": proven lower " << vec_text(r.proven) << ", attained " << vec_text(r.attained)
     << " (eta_i in [proven, attained])";
   e.notes.push_back(n.str());
   e.worst_label = "least proven lower bound of eta_i";
@@ -147,7 +145,6 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
                     "(figures qd_des_max.jointN), |qdd_des| <= the region's bound");
   const Budget b = budget_of(c);
   bool all = true;
-  double seconds = 0.0;
   std::size_t boxes = 0;
   for (int i = 0; i < 3 && e.verdict != Verdict::Fail; ++i) {
     std::vector<std::pair<std::string, Problem>> faces;
@@ -157,7 +154,6 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
     for (const auto& [name, p] : faces) {
       const Result r = prove_below(p, 0.0, b);
       record(e, r, name);
-      seconds += r.seconds;
       boxes += r.boxes;
       e.figures[name + ".proven_upper"] = r.upper;
       e.figures[name + ".attained"] = r.attained;
@@ -180,7 +176,6 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
     }
   }
   e.figures["boxes"] = static_cast<double>(boxes);
-  e.figures["seconds"] = seconds;
   e.tolerance = 0.0;
   if (e.verdict == Verdict::Fail) return e;
   e.worst_label = "largest proven upper bound over the faces (< 0: inward)";
@@ -240,8 +235,7 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
     const Evidence e = invariance_certificate(sys, c, scaled_set(sys.controller, k));
     std::ostringstream n;
     n.precision(6);
-    n << "scale " << k << ": " << to_string(e.verdict) << " (" << e.figures.at("boxes") << " boxes, "
-      << e.figures.at("seconds") << " s)";
+    n << "scale " << k << ": " << to_string(e.verdict) << " (" << e.figures.at("boxes") << " boxes)";
     tried.push_back(n.str());
     step(n.str());
     return e;

@@ -10,6 +10,7 @@
 #include <ostream>
 
 #include "certify/certify.hpp"
+#include "certify/reaching.hpp"
 #include "control/controller_config.hpp"
 #include "control/compute_control.hpp"
 #include "model/structural_checks.hpp"
@@ -18,6 +19,7 @@
 #include "proofs/prove.hpp"
 #include "reports/claims.hpp"
 #include "reports/errata_experiments.hpp"
+#include "reports/entry_times.hpp"
 #include "reports/guarded_group.hpp"
 #include "reports/provenance.hpp"
 #include "reports/text_format.hpp"
@@ -360,8 +362,12 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
           };
         const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
         return guarded_group("certificates", "Certified enclosures", false, [&] {
-          return EvidenceGroup{"certificates", "Certified enclosures", false,
-                               certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress)};
+          EvidenceGroup g{"certificates", "Certified enclosures", false,
+                          certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress)};
+          // R.reaching, R.invariant, R.settling: statements about trajectories (certify/reaching.hpp).
+          for (Evidence& e : certify::certify_trajectory_sets(sys, s.certify, progress).evidence)
+            g.items.push_back(std::move(e));
+          return g;
         });
       });
     }
@@ -419,6 +425,8 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   r.groups.push_back({"properties.claims", "Property suite: the paper's comparison claims (Section 5)", false, suite.claims});
   r.groups.push_back(std::move(scenarios));
   r.groups.push_back({"monte_carlo", "Monte Carlo robustness", true, {monte_carlo_evidence_impl(r.monte_carlo)}});
+  if (const EvidenceGroup* certs = r.group("certificates"))
+    r.groups.push_back({"entry_times", "Trajectories meet the certified set", false, entry_time_evidence(r, *certs)});
   r.groups.push_back(std::move(errata));
   step("paper claims", [&] {
     r.groups.push_back({"claims", "The paper's claims", false, judge_claims(r, claim_settings(s))});

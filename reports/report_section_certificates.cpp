@@ -25,6 +25,61 @@ bool required(const Results& r, const std::string& id) {
   return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
+const Evidence* find(const EvidenceGroup& g, const std::string& id) {
+  for (const auto& e : g.items)
+    if (e.id == id) return &e;
+  return nullptr;
+}
+
+std::string joint_figures(const Evidence& e, const std::string& name, int digits = 4) {
+  std::vector<double> v;
+  for (int i = 1; i <= 3; ++i) v.push_back(figure(e, name + ".joint" + std::to_string(i)));
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out.append(i ? ", " : "").append(fmt_num(v[i], digits));
+  return out + "]";
+}
+
+// R.reaching, R.invariant, R.settling (certify/reaching.hpp) and the scenarios' entry times.
+std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
+  const Evidence* reach = find(g, "R.reaching");
+  const Evidence* inv = find(g, "R.invariant");
+  const Evidence* settle = find(g, "R.settling");
+  if (!reach && !inv && !settle) return "";
+  std::string s = heading(3, "Trajectories meet the certificates");
+  s += "The sliding condition s_i ṡ_i ≤ −η_i |s_i| outside the boundary layer (R.reaching), a box "
+       "B = {|e_i| ≤ ε_i, |s_i| ≤ σ_i} whose faces the closed-loop field crosses inward only (R.invariant, the "
+       "largest scale found by bisection), and a settling-time bound for states in B (R.settling); all for the "
+       "continuous-time loop (the 1 ms torque hold of the simulations is not covered) and for references in the "
+       "class the certificate states (method: certify/REACHING.md).\n\n";
+  std::vector<std::vector<std::string>> rows;
+  if (reach)
+    rows.push_back({md_code(reach->id), md_escape(certificate_outcome(*reach)),
+                    "η proven ≥ " + joint_figures(*reach, "eta_proven") + ", attained " +
+                        joint_figures(*reach, "eta_attained")});
+  if (inv)
+    rows.push_back({md_code(inv->id), md_escape(certificate_outcome(*inv)),
+                    "scale " + fmt_num(figure(*inv, "scale"), 5) + ": ε = " + joint_figures(*inv, "epsilon") +
+                        ", σ = " + joint_figures(*inv, "sigma") + ", |ė| ≤ " + joint_figures(*inv, "edot_max") +
+                        ", references with |q̇_d| ≤ " + joint_figures(*inv, "qd_des_max")});
+  if (settle)
+    rows.push_back({md_code(settle->id), md_escape(certificate_outcome(*settle)),
+                    "layer reached within " + fmt_num(figure(*settle, "reaching_time_bound"), 4) +
+                        " s, settled (band " + joint_figures(*settle, "band") + ") within " +
+                        fmt_num(figure(*settle, "settling_time_bound"), 4) + " s of entering B; the paper claims " +
+                        fmt_num(figure(*settle, "paper_settling_claim"), 3) + " s from its Section 4 start"});
+  s += table({"certificate", "result", "figures"}, rows);
+  if (const EvidenceGroup* entry = r.group("entry_times")) {
+    std::vector<std::vector<std::string>> er;
+    for (const auto& e : entry->items)
+      er.push_back({md_code(e.id), verdict_md(e.verdict), std::isnan(e.worst) ? "never" : fmt_num(e.worst, 4),
+                    md_escape(e.notes.empty() ? "" : e.notes.front())});
+    s += "When each scenario's run (controller under test) is inside B and the box its certificate covers, for "
+         "good:\n\n" +
+         table({"run", "verdict (simulated)", "from t [s]", "what holds"}, er);
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string certificates_section(const Results& r) {
@@ -72,6 +127,7 @@ std::string certificates_section(const Results& r) {
          table({"certificate", "claim", "result", "volume proven", "proven sup", "largest value attained", "boxes",
                 "gate"},
                conditions);
+  s += trajectory_part(r, g);
   return s + evidence_block(g.items);
 }
 

@@ -65,7 +65,8 @@ Study default_study() {
   s.proof.starts = 2;
   s.proof.tolerance = 1e-6;
   // The certificates the default K achieves on this region (configs/default.toml says which do not).
-  s.gate.require_certified = {"C.O5.lambda_min", "C.O5.mu", "C.O9.beta1", "C.O9.beta2"};
+  s.gate.require_certified = {"C.O5.lambda_min", "C.O5.mu", "C.O9.beta1", "C.O9.beta2",
+                              "R.reaching",      "R.invariant", "R.settling"};
   return s;
 }
 

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "certify/certify.hpp"
+#include "certify/reaching.hpp"
 #include "common/errors.hpp"
 #include "common/limits.hpp"
 #include "control/validate.hpp"
@@ -141,7 +142,8 @@ void samples_per_run(double duration, double sample_time, const std::string& dur
 }  // namespace
 
 void validate_required_certificates(const std::vector<std::string>& ids, const std::string& path) {
-  const auto& known = certify::certificate_ids();
+  std::vector<std::string> known = certify::certificate_ids();
+  for (const auto& id : certify::trajectory_certificate_ids()) known.push_back(id);
   std::string allowed;
   for (const auto& k : known) allowed.append(allowed.empty() ? "" : ", ").append(k);
   for (std::size_t i = 0; i < ids.size(); ++i) {

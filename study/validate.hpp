@@ -9,7 +9,8 @@ namespace afsmc::study {
 
 void validate(const Study& s);
 
-// Each id a certificate id of certify::certificate_ids(), none twice; the error names path[i].
+// Each id a certificate id (certify::certificate_ids(), certify::trajectory_certificate_ids()), none twice;
+// the error names path[i].
 void validate_required_certificates(const std::vector<std::string>& ids, const std::string& path);
 
 }  // namespace afsmc::study

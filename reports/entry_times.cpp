@@ -1,0 +1,85 @@
+#include "reports/entry_times.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "certify/entry_time.hpp"
+#include "control/trajectory.hpp"
+#include "reports/text_format.hpp"
+
+namespace afsmc::reports {
+namespace {
+
+const Evidence* find(const EvidenceGroup& g, const std::string& id) {
+  for (const auto& e : g.items)
+    if (e.id == id) return &e;
+  return nullptr;
+}
+
+double figure(const Evidence& e, const std::string& name) {
+  const auto it = e.figures.find(name);
+  return it == e.figures.end() ? std::nan("") : it->second;
+}
+
+}  // namespace
+
+std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup& certificates) {
+  std::vector<Evidence> out;
+  const Evidence* inv = find(certificates, "R.invariant");
+  const bool certified = inv && inv->verdict == Verdict::Pass && inv->strength == Strength::Certified;
+  certify::TrajectorySet set;
+  if (certified) {
+    set.scale = figure(*inv, "scale");
+    for (int i = 0; i < 3; ++i) {
+      const std::string j = ".joint" + std::to_string(i + 1);
+      set.epsilon[i] = figure(*inv, "epsilon" + j);
+      set.sigma[i] = figure(*inv, "sigma" + j);
+    }
+  }
+  const proofs::Region& reg = r.study.region;
+  for (const auto& sc : r.study.scenarios) {
+    const ScenarioRun* run = r.run(sc.name, r.controller);
+    Evidence e = make_evidence("entry." + sc.name, "R.invariant, R.reaching",
+                               "the run stays, from some time on, in the certified set B and the box its certificate covers");
+    e.strength = Strength::Simulated;
+    e.region = "scenario " + sc.name + " (" + r.controller + ")";
+    e.worst_label = "entry time [s]";
+    e.tolerance = std::nan("");
+    if (!certified || !run || !run->ok || !set.sigma.allFinite() || !set.epsilon.allFinite()) {
+      e.verdict = Verdict::Inconclusive;
+      e.worst = std::nan("");
+      e.notes.push_back(!certified ? "R.invariant is not certified: there is no set to meet"
+                                   : "the run did not end ok: nothing is known about it");
+      out.push_back(std::move(e));
+      continue;
+    }
+    // Inside: (e, s) in B, q, q̇, f_ext within the region, q̈_d (from the scenario's trajectory) within it.
+    auto inside = [&](const sim::Sample& x) {
+      if (!set.contains(x.e, x.s)) return false;
+      const control::Reference<double> ref = control::desired(sc.trajectory, x.t);
+      for (int i = 0; i < 3; ++i)
+        if (!(x.q[i] >= reg.q_lo[i] && x.q[i] <= reg.q_hi[i] && std::abs(x.qd[i]) <= reg.qd_max[i] &&
+              std::abs(x.f_ext[i]) <= reg.fext_max[i] && std::abs(ref.qdd[i]) <= reg.qdd_des_max[i]))
+          return false;
+      return true;
+    };
+    const double t = certify::entry_time(run->series, inside);
+    e.samples = run->series.size();
+    e.worst = t;
+    e.figures["entry_time"] = t;
+    e.figures["scale"] = set.scale;
+    if (std::isnan(t)) {
+      e.verdict = Verdict::Inconclusive;
+      e.notes.push_back("the run does not end inside B and the covered box: convergence is simulated only, never certified");
+    } else {
+      e.verdict = Verdict::Pass;
+      e.notes.push_back("from t = " + fmt_num(t, 4) + " s on, convergence to the boundary layer is certified for the "
+                        "continuous-time loop (R.invariant, R.reaching; the 1 ms torque hold is not covered); before "
+                        "that, simulated only");
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+}  // namespace afsmc::reports
