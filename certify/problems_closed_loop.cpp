@@ -91,8 +91,7 @@ Problem decrease_problem(const proofs::ProofSystem& sys) {
 
 Problem bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k) {
   return closed_loop_problem(sys, "dV/dt - RHS(9)", false, true, [k](const proofs::ProofSystem& s, const auto& c) {
-    using T = std::decay_t<decltype(c.V)>;
-    return T(c.Vdot - proofs::rhs_eq9(s, k, c));
+    return proofs::vdot_minus_rhs_eq9(s, k, c);
   });
 }
 

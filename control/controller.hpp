@@ -18,6 +18,12 @@ template <class T> struct ControlOutput {
   Vec3<T> ed;      // ė = q̇_d − q̇
   Vec3<T> s;       // s = ė + λe (CTC: the same with λ = kp/kd, for comparison only)
   Vec3<T> lambda;  // the λ in force (fuzzy for AFSMC, constant for SMC)
+  // The structure of the sliding mode laws (eq. 3), τ = M̂(q)(q̈_d + a) + ĥ + F̂ + Ĝ + τ_sw with the
+  // acceleration offset a = σ λ∘ė: what the proofs' enclosures cancel exactly (proofs/structured_loop.hpp).
+  // σ = +1 (derived), −1 (printed); 0: the law is not of this form (CTC), a and τ_sw unset.
+  double offset_sign = 0.0;
+  Vec3<T> accel_offset = Vec3<T>::Constant(T(0.0));  // a = v − q̈_d
+  Vec3<T> tau_switching = Vec3<T>::Constant(T(0.0));  // τ_sw = K∘sw(s)
 };
 
 }  // namespace afsmc::control

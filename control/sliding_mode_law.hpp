@@ -32,9 +32,13 @@ ControlOutput<T> sliding_mode_law(Law law, const SwitchingConfig& sw, const mode
   out.lambda = lambda;
   out.s = sliding_surface(out.e, out.ed, lambda);
   const Vec3<T> lambda_ed = lambda.cwiseProduct(out.ed);
-  // eq. (3) prints "q̈_d − λė"; the Lyapunov derivation needs "+λė" (DERIVATION.md, step 4).
-  const Vec3<T> v = law == Law::Printed ? Vec3<T>(ref.qdd - lambda_ed) : Vec3<T>(ref.qdd + lambda_ed);
-  out.tau = mat_vec(nominal.M(q), v) + nominal.h(q, qd) + nominal.F(qd) + nominal.G(q) + switching_term(sw, out.s);
+  // eq. (3) prints "q̈_d − λė"; the Lyapunov derivation needs "+λė" (DERIVATION.md, step 4). The offset is
+  // ±λ∘ė exactly (a negation), so q̈_d + a is the same number as q̈_d ∓ λ∘ė.
+  out.offset_sign = law == Law::Printed ? -1.0 : 1.0;
+  out.accel_offset = law == Law::Printed ? Vec3<T>(-lambda_ed) : lambda_ed;
+  const Vec3<T> v = ref.qdd + out.accel_offset;
+  out.tau_switching = switching_term(sw, out.s);
+  out.tau = mat_vec(nominal.M(q), v) + nominal.h(q, qd) + nominal.F(qd) + nominal.G(q) + out.tau_switching;  // eq. (3)
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include "control/compute_control.hpp"
 #include "control/switching.hpp"
 #include "proofs/region_point.hpp"
+#include "proofs/structured_loop.hpp"
 
 namespace afsmc::proofs {
 
@@ -31,7 +32,30 @@ template <class T> struct ClosedLoop {
   Vec3<T> sdot;                 // ë + λ̇∘e + λ∘ė: the formula of eq. (7)
   Vec3<T> sdot_true;            // d/dt s along the motion (dual numbers)
   T V{0.0}, Vdot{0.0};          // V = ½ sᵀ M s and d/dt V along the motion (dual numbers)
+  // Enclosures only (structured_loop.hpp): q̈ from the law's structure (plant ≡ nominal), and V̇ as
+  // drift − Σ K_i s_i sw(s_i) where M is also proven symmetric. Always false in double and AutoDiff.
+  bool structured_qdd = false, structured_vdot = false;
+  T Vdot_drift{0.0};            // structured_vdot: V̇ + Σ K_i s_i sw(s_i)
 };
+
+// Enclosures take q̈ from the law's structure when the data allow it (structured_loop.hpp).
+template <class T> bool use_structured_qdd(const ProofSystem& sys, const RegionPoint<T>& x, const control::ControlOutput<T>& u) {
+  if constexpr (is_enclosure_v<T>) {
+    return u.offset_sign != 0.0 && plant_is_nominal(sys.plant, control::nominal_model(sys.controller), x.dev);
+  } else {
+    return false;
+  }
+}
+
+// The controller's output at x, on its nominal model: q_d = q + e, q̇_d = q̇ + ė.
+template <class T> control::ControlOutput<T> law_at(const ProofSystem& sys, const RegionPoint<T>& x) {
+  const model::Model<T> nominal = control::nominal_model(sys.controller).template cast<T>();
+  control::Reference<T> ref;
+  ref.q = x.q + x.e;
+  ref.qd = x.qd + x.ed;
+  ref.qdd = x.qdd_des;
+  return control::compute_control(sys.controller, nominal, x.q, x.qd, ref);
+}
 
 template <class T> ClosedLoop<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) {
   using D = Dual<T>;
@@ -39,21 +63,25 @@ template <class T> ClosedLoop<T> closed_loop(const ProofSystem& sys, const Regio
   c.x = x;
   const control::ControllerConfig& cfg = sys.controller;
   const model::Model<T> plant = deviated_plant(sys.plant, x.dev);
-  const model::Model<T> nominal = control::nominal_model(cfg).template cast<T>();
-  control::Reference<T> ref;
-  ref.q = x.q + x.e;
-  ref.qd = x.qd + x.ed;
-  ref.qdd = x.qdd_des;
-  c.u = control::compute_control(cfg, nominal, x.q, x.qd, ref);
+  c.u = law_at(sys, x);
   for (int i = 0; i < 3; ++i) c.sw[i] = control::switching_function(cfg.switching.kind, c.u.s[i], cfg.switching.phi[i]);
 
-  const model::Acceleration<T> a = plant.forward_dynamics(x.q, x.qd, c.u.tau, x.fext);  // eq. (1)
-  c.ok = a.ok();
-  if (!c.ok) return c;
-  c.qdd = a.qdd;
-  c.edd = x.qdd_des - c.qdd;
-  c.M = plant.M(x.q);
-  c.Mdot = plant.Mdot(x.q, x.qd);
+  c.structured_qdd = use_structured_qdd(sys, x, c.u);
+  if (c.structured_qdd) {
+    c.M = plant.M(x.q);
+    c.ok = model::check_mass_matrix(value_of(c.M)).status == model::MassStatus::Ok;  // as forward_dynamics
+    if (!c.ok) return c;
+    c.edd = structured_edd(c.u, c.M, x.fext);  // eqs. (1), (3)
+    c.qdd = x.qdd_des - c.edd;
+  } else {
+    const model::Acceleration<T> a = plant.forward_dynamics(x.q, x.qd, c.u.tau, x.fext);  // eq. (1)
+    c.ok = a.ok();
+    if (!c.ok) return c;
+    c.qdd = a.qdd;
+    c.edd = x.qdd_des - c.qdd;
+    c.M = plant.M(x.q);
+  }
+  c.Mdot = plant.Mdot(x.q, x.qd);  // the dual part of M(q + εq̇), the same source as V below
   // V along the motion: q moves with q̇, e with ė, ė with ë.
   const Vec3<D> qD = make_dual(x.q, x.qd), eD = make_dual(x.e, x.ed), edD = make_dual(x.ed, c.edd);
   Vec3<D> lD;
@@ -63,18 +91,31 @@ template <class T> ClosedLoop<T> closed_loop(const ProofSystem& sys, const Regio
     const bool fuzzy = cfg.kind == control::ControllerKind::Afsmc;
     const Vec3<T> rate = fuzzy ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, c.edd) : Vec3<T>(Vec3<T>::Constant(T(0.0)));
     for (int i = 0; i < 3; ++i) lD[i] = D(c.u.lambda[i], rate[i]);
+    c.structured_vdot = c.structured_qdd && proven_symmetric(c.M);
+    if (c.structured_vdot) {
+      // V̇ = drift − Σ K_i s_i sw(s_i) (structured_loop.hpp): no M⁻¹, no λ∘ė − λ∘ė left to cancel.
+      c.Vdot_drift = structured_drift(c.u, c.M, c.Mdot, rate, x.fext);
+      c.Vdot = T(c.Vdot_drift - switching_power_of(cfg.switching, c.u.s, c.sw));
+      T V(0.0);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) V += T(0.5 * (c.u.s[i] * c.M(i, j) * c.u.s[j]));  // eq. (5)
+      c.V = V;
+      c.sdot_true = c.edd + rate.cwiseProduct(x.e) + c.u.lambda.cwiseProduct(x.ed);  // the dual part of s below
+    }
   } else {
     lD = control::controller_lambda(cfg, eD, edD);
   }
-  Vec3<D> sD;
-  for (int i = 0; i < 3; ++i) sD[i] = edD[i] + lD[i] * eD[i];
-  const Mat3<D> MD = plant.template cast<D>().M(qD);
-  D V(0.0);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) V += D(0.5) * sD[i] * MD(i, j) * sD[j];  // eq. (5)
-  c.V = V.v;
-  c.Vdot = V.d;
-  c.sdot_true = dual_part(sD);
+  if (!c.structured_vdot) {
+    Vec3<D> sD;
+    for (int i = 0; i < 3; ++i) sD[i] = edD[i] + lD[i] * eD[i];
+    const Mat3<D> MD = plant.template cast<D>().M(qD);
+    D V(0.0);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) V += D(0.5) * sD[i] * MD(i, j) * sD[j];  // eq. (5)
+    c.V = V.v;
+    c.Vdot = V.d;
+    c.sdot_true = dual_part(sD);
+  }
 
   // λ̇ for the paper's algebra. In double (re-evaluation, sampled identities) from the controller's
   // fuzzy_lambda_rate, a separate code path; on other scalars (the optimiser's) from the dual part above,

@@ -30,15 +30,9 @@ template <class T> T norm3(const Vec3<T>& v, double eps = 1e-12) {
 }
 
 // Σ K_i s_i sw(s_i): the paper's Σ K_i |s_i| (eq. 8) for sign; for sat/tanh the same term with sw in place
-// of sign, which is what the law actually supplies. Written K_i |s_i| |sw(s_i)| (sw is odd and
-// non-decreasing for every kind, so s sw(s) = |s| |sw(s)|): the same doubles (|a||b| = |ab| exactly) and
-// derivatives, but an enclosure keeps the sign that the interval product s·sw loses where s_i changes sign
-// within a box.
+// of sign, which is what the law actually supplies (written K_i |s_i| |sw(s_i)|: structured_loop.hpp).
 template <class T> T switching_power(const ProofSystem& sys, const ClosedLoop<T>& c) {
-  T p(0.0);
-  for (int i = 0; i < 3; ++i)
-    p += T(sys.controller.switching.K[i] * control::abs_any(c.u.s[i]) * control::abs_any(c.sw[i]));
-  return p;
+  return switching_power_of(sys.controller.switching, c.u.s, c.sw);
 }
 
 // eq. (6) as printed: V̇ = sᵀṀs + ½ sᵀṀs.
@@ -82,6 +76,13 @@ template <class T> T rhs_eq10(const Constants& k, const ClosedLoop<T>& c) {
 // eq. (9): V̇ ≤ −Σ K_i s_i sw(s_i) + β2 μ ‖s‖‖e‖ + ½ β1 ‖s‖².
 template <class T> T rhs_eq9(const ProofSystem& sys, const Constants& k, const ClosedLoop<T>& c) {
   return T(-switching_power(sys, c) + rhs_eq10(k, c));
+}
+// V̇ − RHS(9). Where the enclosure has V̇ = drift − Σ K_i s_i sw(s_i) (closed_loop.hpp, structured_vdot), the
+// switching terms cancel exactly: V̇ − RHS(9) = drift − RHS(10). Otherwise (double, AutoDiff) the direct
+// difference.
+template <class T> T vdot_minus_rhs_eq9(const ProofSystem& sys, const Constants& k, const ClosedLoop<T>& c) {
+  if (c.structured_vdot) return T(c.Vdot_drift - rhs_eq10(k, c));
+  return T(c.Vdot - rhs_eq9(sys, k, c));
 }
 
 }  // namespace afsmc::proofs

@@ -126,6 +126,32 @@ TEST_CASE("closed-loop enclosures contain every point value on random sub-boxes 
   });
 }
 
+TEST_CASE("closed-loop enclosures are sound on the structured path's variants (rapidcheck)", "[certify][soundness]") {
+  // The enclosures take q̈ and V̇ from the law's structure when the plant is the nominal model
+  // (proofs/structured_loop.hpp): the printed law (σ = −1), a disturbance f, tanh switching; and the direct
+  // path where it is refused (plant deviations).
+  std::vector<proofs::ProofSystem> systems;
+  for (int k = 0; k < 4; ++k) {
+    study::Study s = study::default_study();
+    if (k == 0) s.controller.law = control::Law::Printed;
+    if (k == 1) s.region.fext_max = Vec3<double>(5.0, 10.0, 5.0);
+    if (k == 2) s.controller.switching.kind = control::Switching::Tanh;
+    if (k == 3) s.region.parameter_deviation = 0.1;
+    systems.push_back(system_of(s));
+  }
+  std::vector<std::vector<Problem>> ps;
+  for (const auto& sys : systems) ps.push_back(closed_loop_problems(sys));
+  rc::prop("point values lie in the enclosures for each variant", [&] {
+    const std::size_t v = *rc::gen::inRange<std::size_t>(0, ps.size());
+    const Box box = sub_box(ps[v].front().box);
+    const auto pts = points_in(box, 4);
+    for (std::size_t k = 0; k < ps[v].size(); ++k) {
+      const Finding f = check(ps[v][k], box, pts, k >= 3);
+      if (!f.violation.empty()) RC_FAIL(f.violation);
+    }
+  });
+}
+
 TEST_CASE("the soundness check catches an enclosure narrowed by 1 %", "[certify][soundness]") {
   // ||M|| has its supremum at the upper q3 corner: a box with that corner and an upper bound 1 % low.
   const proofs::ProofSystem sys = default_system();

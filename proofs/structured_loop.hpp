@@ -1,0 +1,91 @@
+#pragma once
+// The closed loop by the structure of the law (eq. 3), for enclosures. Exact algebra: when the plant is
+// the controller's nominal model and τ = M(q̈_d + a) + h + F + G + τ_sw (the sliding mode laws, a = σ λ∘ė),
+// eq. (1) gives M q̈ = τ − f − h − F − G = M(q̈_d + a) + τ_sw − f, so
+//   q̈ = q̈_d + a + M⁻¹(τ_sw − f),   ë = q̈_d − q̈ = −a − M⁻¹(τ_sw − f),
+// and with ṡ = ë + λ̇∘e + λ∘ė (eq. 7, corrected) Mṡ = M(λ̇∘e + (1 − σ) λ∘ė) − τ_sw + f. For symmetric M,
+// V̇ = sᵀMṡ + ½ sᵀṀs (eq. 6, corrected):
+//   V̇ = drift − Σ K_i s_i sw(s_i),   drift = sᵀM(λ̇∘e + (1 − σ) λ∘ė) + sᵀf + ½ sᵀṀs.
+// Interval arithmetic cannot cancel M⁻¹M or λ∘ė − λ∘ė (it keeps both widths); these forms have nothing left
+// to cancel. The conditions are decided on the data (plant_is_nominal, proven_symmetric), never assumed;
+// double and AutoDiff keep the direct forward dynamics, and tests compare the two in double.
+#include "control/controller.hpp"
+#include "control/controller_config.hpp"
+#include "control/scalar_ops.hpp"
+#include "model/model.hpp"
+#include "proofs/region_point.hpp"
+
+namespace afsmc::proofs {
+
+// The set a scalar stands for is exactly {0} (double: the value is 0).
+template <class T> bool exactly_zero(const T& x) {
+  if constexpr (is_enclosure_v<T>) {
+    const Interval r = value_range(x);
+    return r.lower() == 0.0 && r.upper() == 0.0;
+  } else {
+    return value_of(x) == 0.0;
+  }
+}
+
+// The plant at this point is the controller's nominal model: the same variant, the same parameter doubles,
+// and every plant deviation exactly 0 (over the whole box for an enclosure).
+template <class T>
+bool plant_is_nominal(const model::Model<double>& plant, const model::Model<double>& nominal,
+                      const std::array<T, kDeviations>& dev) {
+  if (plant.variant() != nominal.variant() || !(plant.parameters() == nominal.parameters())) return false;
+  for (const T& d : dev)
+    if (!exactly_zero(d)) return false;
+  return true;
+}
+
+// M is proven symmetric on the whole box: each pair M_ij, M_ji is one and the same point (e.g. the constant
+// 0 of a diagonal M). A difference M_ij − M_ji would not do: outward rounding widens 0 − 0 to ±2⁻¹⁰⁷⁴.
+template <class T> bool proven_symmetric(const Mat3<T>& M) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) {
+      if constexpr (is_enclosure_v<T>) {
+        const Interval a = value_range(M(i, j)), b = value_range(M(j, i));
+        if (!(a.lower() == a.upper() && b.lower() == b.upper() && a.lower() == b.lower())) return false;
+      } else {
+        if (!(value_of(M(i, j)) == value_of(M(j, i)))) return false;
+      }
+    }
+  return true;
+}
+
+// ë = −a − M⁻¹(τ_sw − f)  (eq. 1 with eq. 3, plant ≡ nominal; u.offset_sign ≠ 0). Eigen's 3×3 inverse is
+// the cofactor formula, as in Model::forward_dynamics.
+template <class T> Vec3<T> structured_edd(const control::ControlOutput<T>& u, const Mat3<T>& M, const Vec3<T>& fext) {
+  const Mat3<T> Minv = M.inverse();
+  const Vec3<T> r = control::mat_vec(Minv, Vec3<T>(u.tau_switching - fext));
+  Vec3<T> edd;
+  for (int i = 0; i < 3; ++i) edd[i] = T(-(u.accel_offset[i] + r[i]));
+  return edd;
+}
+
+// Σ K_i s_i sw(s_i), written K_i |s_i| |sw(s_i)|: sw is odd and non-decreasing for every kind, so
+// s sw(s) = |s| |sw(s)| (the same doubles), and an enclosure keeps the sign that the interval product s·sw
+// loses where s_i changes sign within a box. The one source of eq. (8)'s switching term (paper_terms.hpp).
+template <class T> T switching_power_of(const control::SwitchingConfig& cfg, const Vec3<T>& s, const Vec3<T>& sw) {
+  T p(0.0);
+  for (int i = 0; i < 3; ++i) p += T(cfg.K[i] * control::abs_any(s[i]) * control::abs_any(sw[i]));
+  return p;
+}
+
+// The drift of V̇ above (symmetric M): sᵀM(λ̇∘e + (1 − σ) λ∘ė) + sᵀf + ½ sᵀṀs; λ̇ the true rate (with ë).
+template <class T>
+T structured_drift(const control::ControlOutput<T>& u, const Mat3<T>& M, const Mat3<T>& Mdot, const Vec3<T>& lambda_rate,
+                   const Vec3<T>& fext) {
+  Vec3<T> w;
+  for (int i = 0; i < 3; ++i) {
+    w[i] = T(lambda_rate[i] * u.e[i]);
+    // λ∘ė − a = (1 − σ) λ∘ė: nothing for the derived law (σ = 1), 2 λ∘ė for the printed one.
+    if (u.offset_sign != 1.0) w[i] += T((1.0 - u.offset_sign) * (u.lambda[i] * u.ed[i]));
+  }
+  const Vec3<T> Mw = control::mat_vec(M, w), Mdots = control::mat_vec(Mdot, u.s);
+  T d(0.0);
+  for (int i = 0; i < 3; ++i) d += T(u.s[i] * Mw[i] + u.s[i] * fext[i] + 0.5 * (u.s[i] * Mdots[i]));
+  return d;
+}
+
+}  // namespace afsmc::proofs
