@@ -3,7 +3,9 @@
 // `afsmc prove` (proofs::prove_all, Ipopt + sampling) timed once in the same run: counter
 // ratio_to_searched = certificate time / searched time. One iteration each: a run is deterministic.
 //   build/bin/bench_certify --benchmark_counters_tabular=true [--benchmark_filter=beta2]
-// Budget: [certify] of the default study unless AFSMC_CERTIFY_BOXES is set; threads: all cores.
+// Budget: [certify] of the default study unless AFSMC_CERTIFY_BOXES is set (AFSMC_CERTIFY_SLACK: the
+// constant_slack); threads: all cores. BM_conditions: the three conditions in one certify_obligations call
+// (the constants once), what issue 19 times.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -30,6 +32,7 @@ proofs::ProofSystem system_of() {
 CertifyConfig config_of() {
   CertifyConfig c = study_of().certify;
   if (const char* b = std::getenv("AFSMC_CERTIFY_BOXES")) c.max_boxes = std::atol(b);
+  if (const char* k = std::getenv("AFSMC_CERTIFY_SLACK")) c.constant_slack = std::atof(k);
   return c;
 }
 
@@ -93,6 +96,26 @@ void BM_certificate(benchmark::State& state, const std::string& id) {
   }
 }
 
+void BM_conditions(benchmark::State& state) {
+  for (auto _ : state) {
+    std::vector<Evidence> ev;
+    const double seconds = run_seconds({"C.O9.bound", "C.O10.adequacy", "C.O10.decrease"}, &ev);
+    state.SetIterationTime(seconds);
+    state.counters["seconds"] = seconds;
+    state.counters["ratio_to_searched"] = seconds / searched().seconds;
+    double certified = 0, boxes = 0;
+    std::string label;
+    for (const Evidence& e : ev) {
+      certified += e.strength == Strength::Certified && e.verdict == Verdict::Pass ? 1 : 0;
+      boxes += static_cast<double>(e.samples);
+      label += e.id + " " + to_string(e.verdict) + " (" + to_string(e.strength) + ") ";
+    }
+    state.counters["certified"] = certified;
+    state.counters["boxes"] = boxes;
+    state.SetLabel(label);
+  }
+}
+
 void BM_searched_prove(benchmark::State& state) {
   for (auto _ : state) {
     state.SetIterationTime(searched().seconds);
@@ -111,5 +134,7 @@ BENCHMARK_CAPTURE(BM_certificate, beta2, std::string("C.O9.beta2"))->UseManualTi
 BENCHMARK_CAPTURE(BM_certificate, o9_bound, std::string("C.O9.bound"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(BM_certificate, o10_adequacy, std::string("C.O10.adequacy"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(BM_certificate, o10_decrease, std::string("C.O10.decrease"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+
+BENCHMARK(BM_conditions)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 
 BENCHMARK_MAIN();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -340,12 +341,56 @@ Evidence bound_certificate(const proofs::ProofSystem& sys, const CertifyConfig& 
                         k.upper, c.constant_slack);
 }
 
+// (10) by its relaxation in s (certify/problems_reduced.cpp): certified when the 3-variable problem closes.
+// Its values are at points of the hull of s, not necessarily reached by the region, so only a certificate
+// counts; anything else leaves the decision to the 22-variable problem (`relaxation` is then unset).
+std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const CertifyConfig& c, const ProvenConstants& k,
+                                         const Budget& b, std::vector<std::string>& notes) {
+  const SurfaceHull hull = surface_hull(sys, b);
+  if (!hull.ok) {
+    notes.push_back("relaxation in s: no finite hull of s, not attempted");
+    return std::nullopt;
+  }
+  const Result r = prove_below(adequacy_reduced_problem(sys, k.upper, hull), 0.0, b);
+  std::ostringstream n;
+  n.precision(8);
+  n << "relaxation in s (" << hull.boxes << " boxes for the hull of s, " << r.boxes << " for (10) at max ||e||): "
+    << to_string(r.outcome) << ", proven sup <= " << r.upper;
+  notes.push_back(n.str());
+  if (r.outcome != Outcome::Certified) return std::nullopt;
+  Evidence e = make(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim, true);
+  record_run(e, r, "");
+  e.samples += hull.boxes;
+  e.figures["proven_upper"] = r.upper;
+  e.figures["proven_fraction"] = 1.0;
+  e.figures["relaxation"] = 1.0;
+  e.figures["relaxation.attained"] = r.attained;  // at a point of the hull, maybe not of the region
+  for (int i = 0; i < 3; ++i) {
+    e.figures["s_hull_lo_" + std::to_string(i + 1)] = hull.s[i].lower();
+    e.figures["s_hull_hi_" + std::to_string(i + 1)] = hull.s[i].upper();
+  }
+  e.tolerance = 0.0;
+  e.worst_label = "proven upper bound of sup RHS(10) - LHS(10) (relaxation in s, ||e|| at its maximum)";
+  e.worst = r.upper;
+  e.verdict = Verdict::Pass;
+  e.strength = Strength::Certified;
+  e.notes = notes;
+  e.notes.push_back("certified by the relaxation: RHS(10) - LHS(10) depends on the region only through s and ||e||, "
+                    "is non-decreasing in ||e||, and is < 0 for every s in the proven hull of s with some |s_i| >= t_i "
+                    "at the largest ||e|| of the region");
+  return with_constants(e, k.upper, c.constant_slack);
+}
+
 Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const ProvenConstants& k,
                               const Budget& b) {
   if (!k.ok()) return without_constants(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim);
+  std::vector<std::string> relaxation_notes;
+  if (std::optional<Evidence> r = reduced_adequacy(sys, c, k, b, relaxation_notes)) return *r;
   Evidence e = with_constants(
       condition_certificate(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim, adequacy_problem(sys, k.upper), b), k.upper,
       c.constant_slack);
+  e.notes.insert(e.notes.begin(), relaxation_notes.begin(), relaxation_notes.end());
+  e.figures["relaxation"] = 0.0;
   if (e.verdict != Verdict::Fail) return e;
   // A violation with the upper ends of the brackets is one of (10) with the true suprema only if it persists
   // with the lower ends (attained values), which make RHS(10) smaller.

@@ -23,4 +23,19 @@ Problem decrease_problem(const proofs::ProofSystem& sys);
 // V̇ − RHS(9) with the constants k, over the box ∩ D: (9) holds where ≤ 0.
 Problem bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k);
 
+// Eq. (10) reduced to s (certify/problems_reduced.cpp): the hull S of s over the region, proven per joint
+// by branch-and-bound on ±s_i (the law alone), to the relative width kSurfaceTolerance (any width is sound).
+inline constexpr double kSurfaceTolerance = 1e-3;
+struct SurfaceHull {
+  bool ok = false;
+  std::array<Interval, 3> s;
+  std::size_t boxes = 0;
+};
+SurfaceHull surface_hull(const proofs::ProofSystem& sys, const Budget& b);
+// e*_i = the largest |e_i| of the region box: ‖e‖ ≤ ‖e*‖ at every region point.
+Vec3<double> largest_error(const proofs::Region& r);
+// RHS(10) − LHS(10) at (s, e*) over s ∈ hull ∩ D (3 variables). Below 0 on it ⇒ (10) over the region ∩ D
+// (a relaxation: it can fail where the 22-variable problem holds, never the other way round).
+Problem adequacy_reduced_problem(const proofs::ProofSystem& sys, const proofs::Constants& k, const SurfaceHull& hull);
+
 }  // namespace afsmc::certify
