@@ -1,6 +1,8 @@
 // Problems along the closed loop (proofs/closed_loop.hpp: the controller on its nominal model, the
 // plant's forward dynamics, V̇ by dual numbers), over the box ∩ D where D is the sliding domain: the
 // value and the three s_i are enclosed together, s decides the domain and the first splits.
+#include <algorithm>
+#include <limits>
 #include <memory>
 
 #include "certify/norms.hpp"
@@ -14,20 +16,42 @@ namespace {
 // over_domain: boxes are judged against D (closed when they miss it, split along s first). Otherwise the
 // enclosure bounds f over the whole box, a valid upper bound over box ∩ D that needs no splitting of the
 // other joints' s (λ̇_i depends on joint i only); attained values still count only at points of D.
+//
+// switching_floor (V̇ only): on D some |s_i| ≥ t_i, and |s| |sw(s)| is non-decreasing in |s|, so
+// Σ K_i s_i sw(s_i) ≥ L_D = min_i K_i t_i |sw(t_i)| there. Where V̇ = drift − Σ K_i s_i sw(s_i)
+// (structured_vdot), V̇ ≤ sup drift − max(inf Σ K s sw, L_D) over box ∩ D: a box of the boundary layer's
+// neighbourhood, where the drift is small, closes without separating the layer joint by joint.
+double switching_floor_of(const proofs::ProofSystem& sys, const SlidingDomain& dom) {
+  const auto& sw = sys.controller.switching;
+  double floor = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    const Interval t(dom.t[i]);
+    const Interval k = Interval(sw.K[i]) * t * boost::numeric::abs(control::switching_function(sw.kind, t, sw.phi[i]));
+    floor = std::min(floor, k.lower());  // outward-rounded
+  }
+  return std::max(0.0, floor);
+}
+
 template <class ValueOf> Problem closed_loop_problem(const proofs::ProofSystem& sys, std::string name, bool absolute,
-                                                     bool over_domain, ValueOf value_of) {
+                                                     bool over_domain, ValueOf value_of, bool switching_floor = false) {
   auto sp = std::make_shared<const proofs::ProofSystem>(sys);
   const SlidingDomain dom = sliding_domain(sys);
+  const double floor = switching_floor ? switching_floor_of(sys, dom) : 0.0;
   Problem p;
   p.name = std::move(name);
   p.box = region_box(sys.region);
-  p.enclose = [sp, dom, absolute, over_domain, value_of](const Box& box) {
+  p.enclose = [sp, dom, absolute, over_domain, value_of, switching_floor, floor](const Box& box) {
     BoxEnclosure out;
-    const Enclosures<4> e = enclose_outputs<4>(box, [&](const auto& x, auto& o) {
+    bool structured = false;
+    const Enclosures<6> e = enclose_outputs<6>(box, [&](const auto& x, auto& o) {
+      using T = std::decay_t<decltype(o[0])>;
       const auto c = proofs::closed_loop(*sp, proofs::unpack_point(x));
       if (!c.ok) return false;
       o[0] = value_of(*sp, c);
       for (int i = 0; i < 3; ++i) o[1 + i] = c.u.s[i];
+      structured = c.structured_vdot;
+      o[4] = structured ? c.Vdot_drift : T(0.0);
+      o[5] = structured ? proofs::switching_power(*sp, c) : T(0.0);
       return true;
     });
     if (!e.ok) return out;
@@ -48,6 +72,12 @@ template <class ValueOf> Problem closed_loop_problem(const proofs::ProofSystem& 
       }
     } else {
       out.value = f;
+    }
+    if (switching_floor && structured && over_domain) {
+      const double upper = e.value[4].upper() - std::max(e.value[5].lower(), floor);  // over box ∩ D (above)
+      const double up = std::isfinite(upper) ? std::min(out.value.upper(), upper + std::abs(upper) * 0x1p-52 + 0x1p-1074)
+                                             : out.value.upper();
+      if (up >= out.value.lower()) out.value = Interval(out.value.lower(), up);
     }
     if (signed_gradient && out.domain == Domain::Inside) out.gradient.assign(g.begin(), g.end());
     out.smear = smear_of(box, g);
@@ -86,7 +116,8 @@ Problem adequacy_problem(const proofs::ProofSystem& sys, const proofs::Constants
 }
 
 Problem decrease_problem(const proofs::ProofSystem& sys) {
-  return closed_loop_problem(sys, "dV/dt", false, true, [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; });
+  return closed_loop_problem(
+      sys, "dV/dt", false, true, [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; }, true);
 }
 
 Problem bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k) {

@@ -79,7 +79,10 @@ Finding check(const Problem& p, const Box& b, const std::vector<std::vector<doub
     // own rounding error; the enclosure contains the exact value. Allow 1e-9 relative for that; rounding
     // itself is tested in test_certify_rounding.
     const double slack = 1e-9 * std::max(1.0, std::abs(pv.value));
-    if (!(v.lower() - slack <= pv.value && pv.value <= v.upper() + slack))
+    // A condition's enclosure bounds f over box ∩ D (dV/dt uses the switching floor of D): points of the box
+    // outside D are checked against the lower end only.
+    const bool bounded_above = !on_domain || pv.in_domain;
+    if (!(v.lower() - slack <= pv.value && (!bounded_above || pv.value <= v.upper() + slack)))
       o << p.name << " = " << pv.value << " outside [" << v.lower() << ", " << v.upper() << "]";
     if (on_domain && e.domain == Domain::Inside && !pv.in_domain) o << p.name << ": box judged inside D, point is not";
     if (on_domain && e.domain == Domain::Outside && pv.in_domain) o << p.name << ": box judged outside D, point is in it";
