@@ -11,6 +11,7 @@
 #include "control/compute_control.hpp"
 #include "control/switching.hpp"
 #include "proofs/closed_loop.hpp"
+#include "proofs/structured_loop.hpp"
 
 namespace afsmc::certify {
 
@@ -43,11 +44,15 @@ template <class T> SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, c
   const model::Model<T> plant = sys.plant.template cast<T>();
   const Mat3<T> M = plant.M(x.q);
   const Vec3<T> push = control::switching_term(cfg.switching, r.s) - x.fext;  // K∘sw(s) − f_ext
-  // M⁻¹(K∘sw(s) − f_ext). The Lagrangian M is diagonal by construction (model/lagrangian_model.hpp), and
-  // dividing by M_ii keeps each joint's own inertia only: the cofactor inverse would carry M11(q3) into
-  // joints 2 and 3 through det M (measured: η2, η3 proven 4.3 of 8.2 attained on the default region).
+  // M⁻¹(K∘sw(s) − f_ext). Where M is proven diagonal on the box (every off-diagonal entry exactly 0, as the
+  // Lagrangian model's are), dividing by M_ii keeps each joint's own inertia only: the cofactor inverse would
+  // carry M11(q3) into joints 2 and 3 through det M (measured: η2, η3 proven 4.3 of 8.2 attained).
+  bool diagonal = true;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (i != j && !proofs::exactly_zero(M(i, j))) diagonal = false;
   Vec3<T> accel;
-  if (sys.plant.variant() == model::Variant::Lagrangian) {
+  if (diagonal) {
     for (int i = 0; i < 3; ++i) accel[i] = T(push[i] / M(i, i));
   } else {
     accel = M.inverse() * push;

@@ -63,9 +63,10 @@ std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
                         ", references with |q̇_d| ≤ " + joint_figures(*inv, "qd_des_max")});
   if (settle)
     rows.push_back({md_code(settle->id), md_escape(certificate_outcome(*settle)),
-                    "layer reached within " + fmt_num(figure(*settle, "reaching_time_bound"), 4) +
-                        " s, settled (band " + joint_figures(*settle, "band") + ") within " +
-                        fmt_num(figure(*settle, "settling_time_bound"), 4) + " s of entering B; the paper claims " +
+                    "from a start in B: s reaches the boundary layer within " +
+                        fmt_num(figure(*settle, "reaching_time_bound"), 4) + " s; |e_i| ≤ " +
+                        joint_figures(*settle, "band") + " within " + fmt_num(figure(*settle, "settling_time_bound"), 4) +
+                        " s; the paper claims " +
                         fmt_num(figure(*settle, "paper_settling_claim"), 3) + " s from its Section 4 start"});
   s += table({"certificate", "result", "figures"}, rows);
   if (const EvidenceGroup* entry = r.group("entry_times")) {

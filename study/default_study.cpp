@@ -65,8 +65,9 @@ Study default_study() {
   s.proof.starts = 2;
   s.proof.tolerance = 1e-6;
   // The certificates the default K achieves on this region (configs/default.toml says which do not).
-  s.gate.require_certified = {"C.O5.lambda_min", "C.O5.mu", "C.O9.beta1", "C.O9.beta2",
-                              "R.reaching",      "R.invariant", "R.settling"};
+  s.gate.require_certified = {"C.O5.lambda_min", "C.O5.mu",    "C.O9.beta1", "C.O9.beta2",
+                              "C.O10.adequacy",  "R.reaching", "R.invariant", "R.settling"};
+  s.certify.constant_slack = 0.01;  // (9) has no margin at e = 0 with the exact suprema (configs/default.toml)
   return s;
 }
 
