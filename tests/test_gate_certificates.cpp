@@ -49,7 +49,7 @@ TEST_CASE("required certificates: certified passes, anything else fails, allowed
     CHECK(find_case(g, "C.O9.beta2")->verdict == Verdict::Fail);
   }
   SECTION("an INCONCLUSIVE required certificate fails even with --allow-inconclusive") {
-    r.study.gate.require_certified.push_back("C.O10.decrease");
+    r.study.gate.require_certified.push_back("C.O10.decrease");  // not closed in the fixture
     const GateOutcome g = judge_gate(r, allow);
     CHECK_FALSE(g.pass());
     REQUIRE(find_case(g, "C.O10.decrease"));
@@ -64,14 +64,14 @@ TEST_CASE("required certificates: certified passes, anything else fails, allowed
     CHECK_THAT(find_case(g, "C.O5.lambda_min")->figure, Catch::Contains("not run"));
   }
   SECTION("a certified violation fails the gate whether required or not") {
-    Evidence* e = cert(r, "C.O10.adequacy");
+    Evidence* e = cert(r, "C.O9.bound");
     e->verdict = Verdict::Fail;
     e->strength = Strength::Certified;
     e->counterexample["violation_box_lo"] = {0.0};
     const GateOutcome g = judge_gate(r, {});
     CHECK_FALSE(g.pass());
-    CHECK(find_case(g, "C.O10.adequacy")->verdict == Verdict::Fail);
-    CHECK_THAT(find_case(g, "C.O10.adequacy")->figure, Catch::Contains("certified violation box"));
+    CHECK(find_case(g, "C.O9.bound")->verdict == Verdict::Fail);
+    CHECK_THAT(find_case(g, "C.O9.bound")->figure, Catch::Contains("certified violation box"));
   }
   SECTION("nothing required: every certificate may stay open") {
     r.study.gate.require_certified.clear();
@@ -97,7 +97,7 @@ TEST_CASE("quick mode runs no certificates: no case, and the summary says so", "
 TEST_CASE("the certificates sentence names what is certified and what is not", "[gate]") {
   const Results r = test::results();
   const std::string s = certificates_sentence(r);
-  CHECK_THAT(s, Catch::Contains("certified C.O5.lambda_min, C.O5.mu, C.O9.beta1, C.O9.beta2"));
+  CHECK_THAT(s, Catch::Contains("certified C.O5.lambda_min, C.O5.mu, C.O9.beta1, C.O9.beta2, C.O10.adequacy, R.reaching"));
   CHECK_THAT(s, Catch::Contains("not certified: C.O9.bound INCONCLUSIVE (searched): 50 % of the volume closed by enclosures"));
 }
 

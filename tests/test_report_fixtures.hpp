@@ -92,14 +92,19 @@ inline reports::Results results(Verdict obligations = Verdict::Pass) {
                        ev("O8.nominal", "eq. (8)", Verdict::Pass), ev("O8.perturbed", "eq. (8)", Verdict::Pass),
                        ev("O9.bound", "eq. (9)", Verdict::Pass), ev("O10.soundness", "eq. (10)", Verdict::Pass),
                        ev("O10.adequacy", "eq. (10)", obligations)}});
-  // The certificates as the default study gets them: the four it requires certified, three not closed.
+  // The certificates as the default study gets them: those it requires certified, two not closed.
   reports::EvidenceGroup certs{"certificates", "Certified enclosures", false, {}};
   for (const char* id : {"C.O5.lambda_min", "C.O5.mu", "C.O9.beta1", "C.O9.beta2"}) {
     certs.items.push_back(ev(id, "eq. (5)", Verdict::Pass));
     certs.items.back().strength = Strength::Certified;
     certs.items.back().figures["relative_width"] = 0.001;
   }
-  for (const char* id : {"C.O9.bound", "C.O10.adequacy", "C.O10.decrease"}) {
+  for (const char* id : {"C.O10.adequacy", "R.reaching", "R.invariant", "R.settling"}) {
+    certs.items.push_back(ev(id, "eq. (10)", Verdict::Pass));
+    certs.items.back().strength = Strength::Certified;
+    certs.items.back().figures["proven_fraction"] = 1.0;
+  }
+  for (const char* id : {"C.O9.bound", "C.O10.decrease"}) {
     certs.items.push_back(ev(id, "eq. (10)", Verdict::Inconclusive));
     certs.items.back().strength = Strength::Searched;
     certs.items.back().figures["proven_fraction"] = 0.5;
