@@ -1,6 +1,7 @@
 #include "reports/figures.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 
@@ -134,6 +135,63 @@ NamedFigure comparison_figure(const Results& r, const std::string& scenario) {
   file += "-comparison-errors.svg";
   return {file,
           "Tracking errors of the AFSMC against conventional SMC and computed torque (dashed).", f};
+}
+
+std::vector<NamedFigure> certified_set_figures(const Results& r) {
+  std::vector<NamedFigure> out;
+  const EvidenceGroup* certs = r.group("certificates");
+  const Evidence* inv = nullptr;
+  if (certs)
+    for (const auto& e : certs->items)
+      if (e.id == "R.invariant") inv = &e;
+  if (!inv || inv->verdict != Verdict::Pass || inv->strength != Strength::Certified) return out;
+  auto fig = [&](const std::string& name) {
+    const auto it = inv->figures.find(name);
+    return it == inv->figures.end() ? std::nan("") : it->second;
+  };
+  const EvidenceGroup* entries = r.group("entry_times");
+  for (const auto& run : r.runs) {
+    if (!run.under_test || run.series.empty()) continue;
+    double entry = std::nan("");
+    if (entries)
+      for (const auto& e : entries->items)
+        if (e.id == "entry." + run.scenario) entry = e.worst;
+    PlotFigure f;
+    f.title = "Against the certified set B, " + run.controller + ", scenario " + run.scenario;
+    f.xlabel = "time [s]";
+    for (int i = 0; i < 3; ++i) {
+      const std::string j = ".joint" + std::to_string(i + 1);
+      const double eps = fig("epsilon" + j), sigma = fig("sigma" + j);
+      PlotPanel p;
+      p.title = kJoint[i];
+      p.ylabel = "ratio to the bound (log)";
+      p.log_y = true;
+      p.series.push_back(series_of(run, "|e|/eps", i, [eps](const sim::Sample& x, int k) { return std::abs(x.e[k]) / eps; }));
+      p.series.push_back(series_of(run, "|s|/sigma", i, [sigma](const sim::Sample& x, int k) { return std::abs(x.s[k]) / sigma; }));
+      PlotSeries bound;
+      bound.label = "bound of B";
+      bound.dashed = true;
+      bound.color = 2;
+      bound.x = {run.series.front().t, run.series.back().t};
+      bound.y = {1.0, 1.0};
+      p.series.push_back(std::move(bound));
+      if (std::isfinite(entry)) {
+        PlotSeries mark;
+        mark.label = "inside for good";
+        mark.dashed = true;
+        mark.color = 3;
+        mark.x = {entry, entry};
+        mark.y = {1e-3, 1e3};
+        p.series.push_back(std::move(mark));
+      }
+      f.panels.push_back(std::move(p));
+    }
+    out.push_back({base_name(run) + "certified-set.svg",
+                   "|e_i|/eps_i and |s_i|/sigma_i against the certified forward-invariant set B (inside: both below 1); "
+                   "the vertical line marks the time from which the run stays in B and the box its certificate covers.",
+                   f});
+  }
+  return out;
 }
 
 std::string run_csv_file(const ScenarioRun& run) { return "data/" + run.scenario + "-" + run.controller + ".csv"; }

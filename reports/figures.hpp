@@ -20,6 +20,11 @@ std::vector<NamedFigure> run_figures(const ScenarioRun& run);
 // Tracking errors of every controller that ran the scenario, per joint, overlaid.
 NamedFigure comparison_figure(const Results& r, const std::string& scenario);
 
+// Each run of the controller under test against the certified set B of R.invariant (group certificates):
+// per joint |e_i|/ε_i and |s_i|/σ_i on a log axis with the set's bound 1 (dashed) and the entry time of group
+// entry_times marked. None when B is not certified.
+std::vector<NamedFigure> certified_set_figures(const Results& r);
+
 // CSV of a run: t, q, q̇, q_d, q̇_d, e, s, λ, τ, f_ext, V (one row every `every` samples, and the last).
 std::string run_csv(const ScenarioRun& run, std::size_t every);
 // File name of a run's CSV: "data/<scenario>-<controller>.csv".

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "reports/certificates_text.hpp"
+#include "reports/figures.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
 #include "reports/text_format.hpp"
@@ -54,20 +55,20 @@ std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
   std::vector<std::vector<std::string>> rows;
   if (reach)
     rows.push_back({md_code(reach->id), md_escape(certificate_outcome(*reach)),
-                    "η proven ≥ " + joint_figures(*reach, "eta_proven") + ", attained " +
-                        joint_figures(*reach, "eta_attained")});
+                    md_escape("η proven ≥ " + joint_figures(*reach, "eta_proven") + ", attained " +
+                              joint_figures(*reach, "eta_attained"))});
   if (inv)
     rows.push_back({md_code(inv->id), md_escape(certificate_outcome(*inv)),
-                    "scale " + fmt_num(figure(*inv, "scale"), 5) + ": ε = " + joint_figures(*inv, "epsilon") +
-                        ", σ = " + joint_figures(*inv, "sigma") + ", |ė| ≤ " + joint_figures(*inv, "edot_max") +
-                        ", references with |q̇_d| ≤ " + joint_figures(*inv, "qd_des_max")});
+                    md_escape("scale " + fmt_num(figure(*inv, "scale"), 5) + ": ε = " + joint_figures(*inv, "epsilon") +
+                              ", σ = " + joint_figures(*inv, "sigma") + ", |ė| ≤ " + joint_figures(*inv, "edot_max") +
+                              ", references with |q̇_d| ≤ " + joint_figures(*inv, "qd_des_max"))});
   if (settle)
     rows.push_back({md_code(settle->id), md_escape(certificate_outcome(*settle)),
-                    "from a start in B: s reaches the boundary layer within " +
-                        fmt_num(figure(*settle, "reaching_time_bound"), 4) + " s; |e_i| ≤ " +
-                        joint_figures(*settle, "band") + " within " + fmt_num(figure(*settle, "settling_time_bound"), 4) +
-                        " s; the paper claims " +
-                        fmt_num(figure(*settle, "paper_settling_claim"), 3) + " s from its Section 4 start"});
+                    md_escape("from a start in B: s reaches the boundary layer within " +
+                              fmt_num(figure(*settle, "reaching_time_bound"), 4) + " s; |e_i| ≤ " +
+                              joint_figures(*settle, "band") + " within " +
+                              fmt_num(figure(*settle, "settling_time_bound"), 4) + " s; the paper claims " +
+                              fmt_num(figure(*settle, "paper_settling_claim"), 3) + " s from its Section 4 start")});
   s += table({"certificate", "result", "figures"}, rows);
   if (const EvidenceGroup* entry = r.group("entry_times")) {
     std::vector<std::vector<std::string>> er;
@@ -78,6 +79,7 @@ std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
          "good:\n\n" +
          table({"run", "verdict (simulated)", "from t [s]", "what holds"}, er);
   }
+  for (const auto& f : certified_set_figures(r)) s += figure_md(f);
   return s;
 }
 

@@ -2,9 +2,11 @@
 // box its certificate covers; nothing to meet when B is not certified; the region's bounds count too.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "reports/entry_times.hpp"
+#include "reports/figures.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
@@ -66,4 +68,21 @@ TEST_CASE("entry time: no certified set, or a run that leaves the covered box at
   // And q outside the region's box (the default region's q_lo) is outside too.
   Results d = test::results();
   CHECK(entry(entry_time_evidence(d, certified_set(0.1, 0.1)), "constant").verdict == Verdict::Inconclusive);
+}
+
+TEST_CASE("the certified-set figure: one per run under test, bound and entry marked, none without a certified set", "[report][certify]") {
+  Results r = fixture();
+  r.groups.push_back(certified_set(0.1, 0.1));
+  r.groups.erase(std::find_if(r.groups.begin(), r.groups.end(), [](const EvidenceGroup& g) { return g.key == "certificates"; }));
+  r.groups.push_back({"entry_times", "t", false, entry_time_evidence(r, *r.group("certificates"))});
+  const auto figs = certified_set_figures(r);
+  REQUIRE(figs.size() == 1);  // the fixture's one run under test
+  CHECK(figs[0].file == "figures/constant-afsmc-certified-set.svg");
+  REQUIRE(figs[0].figure.panels.size() == 3);
+  const auto& p = figs[0].figure.panels[0];
+  REQUIRE(p.series.size() == 4);  // |e|/eps, |s|/sigma, the bound, the entry time
+  CHECK(p.series[0].y.front() == Approx(10.0));  // e(0) = 1 against eps = 0.1
+  CHECK(p.series[3].x.front() == Approx(23.0 / 49.0));
+  r.group("certificates")->items[0].strength = Strength::Searched;
+  CHECK(certified_set_figures(r).empty());
 }
