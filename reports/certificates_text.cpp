@@ -10,11 +10,6 @@
 namespace afsmc::reports {
 namespace {
 
-double figure(const Evidence& e, const std::string& name) {
-  const auto it = e.figures.find(name);
-  return it == e.figures.end() ? std::nan("") : it->second;
-}
-
 bool is_certified_pass(const Evidence& e) { return e.verdict == Verdict::Pass && e.strength == Strength::Certified; }
 
 std::string id_list(const std::vector<const Evidence*>& ev) {
@@ -44,11 +39,11 @@ CertificateStatus certificate_status(const Results& r) {
 
 std::string certificate_outcome(const Evidence& e) {
   std::string s = std::string(to_string(e.verdict)) + " (" + to_string(e.strength) + ")";
-  const double fraction = figure(e, "proven_fraction");
+  const double fraction = figure_or_nan(&e, "proven_fraction");
   if (e.verdict == Verdict::Inconclusive && std::isfinite(fraction))
     s += ": " + fmt_num(100.0 * fraction, 3) + " % of the volume closed by enclosures";
-  else if (e.verdict == Verdict::Inconclusive && std::isfinite(figure(e, "relative_width")))
-    s += ": bracket width " + fmt_num(100.0 * figure(e, "relative_width"), 3) + " % (tolerance " +
+  else if (e.verdict == Verdict::Inconclusive && std::isfinite(figure_or_nan(&e, "relative_width")))
+    s += ": bracket width " + fmt_num(100.0 * figure_or_nan(&e, "relative_width"), 3) + " % (tolerance " +
          fmt_num(100.0 * e.tolerance, 3) + " %)";
   else if (e.verdict == Verdict::Fail)
     s += e.counterexample.count("violation_box_lo") ? ": a certified violation box" : ": a counterexample point";

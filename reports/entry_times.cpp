@@ -1,4 +1,5 @@
 #include "reports/entry_times.hpp"
+#include "reports/evidence_text.hpp"
 
 #include <cmath>
 #include <string>
@@ -16,11 +17,6 @@ const Evidence* find(const EvidenceGroup& g, const std::string& id) {
   return nullptr;
 }
 
-double figure(const Evidence& e, const std::string& name) {
-  const auto it = e.figures.find(name);
-  return it == e.figures.end() ? std::nan("") : it->second;
-}
-
 }  // namespace
 
 std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup& certificates) {
@@ -29,11 +25,11 @@ std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup&
   const bool certified = inv && inv->verdict == Verdict::Pass && inv->strength == Strength::Certified;
   certify::TrajectorySet set;
   if (certified) {
-    set.scale = figure(*inv, "scale");
+    set.scale = figure_or_nan(inv, "scale");
     for (int i = 0; i < 3; ++i) {
       const std::string j = ".joint" + std::to_string(i + 1);
-      set.epsilon[i] = figure(*inv, "epsilon" + j);
-      set.sigma[i] = figure(*inv, "sigma" + j);
+      set.epsilon[i] = figure_or_nan(inv, "epsilon" + j);
+      set.sigma[i] = figure_or_nan(inv, "sigma" + j);
     }
   }
   const proofs::Region& reg = r.study.region;

@@ -9,6 +9,12 @@
 
 namespace afsmc::reports {
 
+double figure_or_nan(const Evidence* e, const std::string& name) {
+  if (!e) return std::nan("");
+  const auto it = e->figures.find(name);
+  return it == e->figures.end() ? std::nan("") : it->second;
+}
+
 std::string key_figure(const Evidence& e) {
   if (std::isnan(e.worst) && e.samples == 0) return "nothing evaluated";
   std::string s = (e.worst_label.empty() ? std::string("worst") : e.worst_label) + " = " + fmt_num(e.worst);

@@ -9,6 +9,9 @@ namespace afsmc::reports {
 // "<worst_label> = <worst> (tolerance <tolerance>)", or "nothing evaluated" when worst is NaN and no
 // samples were taken.
 std::string key_figure(const Evidence& e);
+
+// The named figure of e, NaN when e is null or has no such figure.
+double figure_or_nan(const Evidence* e, const std::string& name);
 // "q = [..], qd = [..]" with 17 significant digits (replayable); "" when there is no counterexample.
 std::string counterexample_text(const Evidence& e);
 // The solver statuses counted, in order of first appearance: "Succeeded x 40, MaxIterations x 2".

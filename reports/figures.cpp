@@ -1,4 +1,5 @@
 #include "reports/figures.hpp"
+#include "reports/evidence_text.hpp"
 
 #include <array>
 #include <cmath>
@@ -145,10 +146,7 @@ std::vector<NamedFigure> certified_set_figures(const Results& r) {
     for (const auto& e : certs->items)
       if (e.id == "R.invariant") inv = &e;
   if (!inv || inv->verdict != Verdict::Pass || inv->strength != Strength::Certified) return out;
-  auto fig = [&](const std::string& name) {
-    const auto it = inv->figures.find(name);
-    return it == inv->figures.end() ? std::nan("") : it->second;
-  };
+  auto fig = [&](const std::string& name) { return figure_or_nan(inv, name); };
   const EvidenceGroup* entries = r.group("entry_times");
   for (const auto& run : r.runs) {
     if (!run.under_test || run.series.empty()) continue;

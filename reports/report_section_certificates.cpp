@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reports/evidence_text.hpp"
 #include "reports/certificates_text.hpp"
 #include "reports/figures.hpp"
 #include "reports/markdown_blocks.hpp"
@@ -13,11 +14,6 @@ namespace afsmc::reports::sections {
 using namespace md;
 
 namespace {
-
-double figure(const Evidence& e, const std::string& name) {
-  const auto it = e.figures.find(name);
-  return it == e.figures.end() ? std::nan("") : it->second;
-}
 
 std::string num(double x) { return std::isnan(x) ? "—" : fmt_num(x, 8); }
 
@@ -34,7 +30,7 @@ const Evidence* find(const EvidenceGroup& g, const std::string& id) {
 
 std::string joint_figures(const Evidence& e, const std::string& name, int digits = 4) {
   std::vector<double> v;
-  for (int i = 1; i <= 3; ++i) v.push_back(figure(e, name + ".joint" + std::to_string(i)));
+  for (int i = 1; i <= 3; ++i) v.push_back(figure_or_nan(&e, name + ".joint" + std::to_string(i)));
   std::string out = "[";
   for (std::size_t i = 0; i < v.size(); ++i) out.append(i ? ", " : "").append(fmt_num(v[i], digits));
   return out + "]";
@@ -59,16 +55,16 @@ std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
                               joint_figures(*reach, "eta_attained"))});
   if (inv)
     rows.push_back({md_code(inv->id), md_escape(certificate_outcome(*inv)),
-                    md_escape("scale " + fmt_num(figure(*inv, "scale"), 5) + ": ε = " + joint_figures(*inv, "epsilon") +
+                    md_escape("scale " + fmt_num(figure_or_nan(inv, "scale"), 5) + ": ε = " + joint_figures(*inv, "epsilon") +
                               ", σ = " + joint_figures(*inv, "sigma") + ", |ė| ≤ " + joint_figures(*inv, "edot_max") +
                               ", references with |q̇_d| ≤ " + joint_figures(*inv, "qd_des_max"))});
   if (settle)
     rows.push_back({md_code(settle->id), md_escape(certificate_outcome(*settle)),
                     md_escape("from a start in B: s reaches the boundary layer within " +
-                              fmt_num(figure(*settle, "reaching_time_bound"), 4) + " s; |e_i| ≤ " +
+                              fmt_num(figure_or_nan(settle, "reaching_time_bound"), 4) + " s; |e_i| ≤ " +
                               joint_figures(*settle, "band") + " within " +
-                              fmt_num(figure(*settle, "settling_time_bound"), 4) + " s; the paper claims " +
-                              fmt_num(figure(*settle, "paper_settling_claim"), 3) + " s from its Section 4 start")});
+                              fmt_num(figure_or_nan(settle, "settling_time_bound"), 4) + " s; the paper claims " +
+                              fmt_num(figure_or_nan(settle, "paper_settling_claim"), 3) + " s from its Section 4 start")});
   s += table({"certificate", "result", "figures"}, rows);
   if (const EvidenceGroup* entry = r.group("entry_times")) {
     std::vector<std::vector<std::string>> er;
@@ -108,16 +104,16 @@ std::string certificates_section(const Results& r) {
     const std::string gate = required(r, e.id) ? "required" : "—";
     if (e.figures.count("relative_width")) {
       const bool lower = e.figures.count("proven_lower") > 0;
-      brackets.push_back({md_code(e.id), md_escape(lower ? "inf λ_min((M+Mᵀ)/2)" : e.claim), num(figure(e, "searched")),
-                          num(figure(e, "attained")), num(figure(e, lower ? "proven_lower" : "proven_upper")) +
+      brackets.push_back({md_code(e.id), md_escape(lower ? "inf λ_min((M+Mᵀ)/2)" : e.claim), num(figure_or_nan(&e, "searched")),
+                          num(figure_or_nan(&e, "attained")), num(figure_or_nan(&e, lower ? "proven_lower" : "proven_upper")) +
                               (lower ? " (lower)" : " (upper)"),
-                          fmt_num(100.0 * figure(e, "relative_width"), 3) + " %", std::to_string(e.samples),
+                          fmt_num(100.0 * figure_or_nan(&e, "relative_width"), 3) + " %", std::to_string(e.samples),
                           md_escape(certificate_outcome(e)), gate});
     } else {
-      const double f = figure(e, "proven_fraction");
+      const double f = figure_or_nan(&e, "proven_fraction");
       conditions.push_back({md_code(e.id), md_escape(e.claim), md_escape(certificate_outcome(e)),
-                            std::isnan(f) ? "—" : fmt_num(100.0 * f, 4) + " %", num(figure(e, "proven_upper")),
-                            num(figure(e, "attained")), std::to_string(e.samples), gate});
+                            std::isnan(f) ? "—" : fmt_num(100.0 * f, 4) + " %", num(figure_or_nan(&e, "proven_upper")),
+                            num(figure_or_nan(&e, "attained")), std::to_string(e.samples), gate});
     }
   }
   if (!brackets.empty())

@@ -75,12 +75,6 @@ std::vector<Evidence> property_layer(const Results& r, const std::string& layer)
   return out;
 }
 
-double figure_or_nan(const Evidence* e, const std::string& name) {
-  if (!e) return std::nan("");
-  const auto it = e->figures.find(name);
-  return it == e->figures.end() ? std::nan("") : it->second;
-}
-
 // How many of the traced statements of the paper the suite refutes on their own scope.
 int refuted_statements(const Results& r, int* traced) {
   int n = 0, t = 0;
