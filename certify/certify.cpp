@@ -4,8 +4,9 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
-#include <thread>
 
+#include "certify/budget.hpp"
+#include "certify/composition.hpp"
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
 #include "common/errors.hpp"
@@ -15,19 +16,13 @@ namespace afsmc::certify {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Boxes of the direct problem a composed certificate evaluates to attain values and cross-check its bound.
+constexpr std::size_t kCrossCheckBoxes = 512;
 
 // The larger of two attained values (either is a lower bound of the supremum).
 double lower_end(double searched, double attained) {
   if (std::isfinite(searched) && std::isfinite(attained)) return std::max(searched, attained);
   return std::isfinite(attained) ? attained : searched;
-}
-
-Budget budget_of(const CertifyConfig& c) {
-  Budget b;
-  b.max_boxes = static_cast<std::size_t>(c.max_boxes);
-  b.max_seconds = c.max_seconds;
-  b.threads = c.threads > 0 ? c.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  return b;
 }
 
 std::string domain_text(const proofs::ProofSystem& sys) {
@@ -277,7 +272,8 @@ const char* kAdequacyClaim = "sum K_i s_i sw(s_i) > beta2 mu ||s|| ||e|| + 1/2 b
 // The constants of (9) as brackets: proven upper ends and attained lower ends.
 struct ProvenConstants {
   std::vector<Evidence> evidence;  // C.O5.mu, C.O9.beta1, C.O9.beta2
-  proofs::Constants upper{kNaN, kNaN, kNaN, 0.0}, attained{kNaN, kNaN, kNaN, 0.0};
+  // proven: the brackets' upper ends; upper: × (1 + constant_slack), the constants the conditions use.
+  proofs::Constants proven{kNaN, kNaN, kNaN, 0.0}, upper{kNaN, kNaN, kNaN, 0.0}, attained{kNaN, kNaN, kNaN, 0.0};
   bool ok() const { return std::isfinite(upper.beta1) && std::isfinite(upper.beta2) && std::isfinite(upper.mu); }
 };
 
@@ -310,6 +306,7 @@ ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyCon
                                               rates, c.beta2_tolerance, b, searched.beta2, true, k.upper.beta2, a_b2));
   }
   const double scale = 1.0 + c.constant_slack;
+  k.proven = k.upper;
   k.upper = proofs::Constants{scale * k.upper.beta1, scale * k.upper.beta2, scale * k.upper.mu, 0.0};
   k.attained = proofs::Constants{lower_end(searched.beta1, a_b1), lower_end(searched.beta2, a_b2),
                                  lower_end(searched.mu, a_mu), 0.0};
@@ -334,11 +331,101 @@ Evidence without_constants(const proofs::ProofSystem& sys, std::string id, std::
   return e;
 }
 
+// A certificate by composition (certify/composition.hpp): the proven sup `upper` comes from other
+// certificates; a short branch-and-bound of the direct problem only attains values and cross-checks it (a
+// point of D at or above `upper` contradicts the composition: then nothing is certified).
+Evidence composed_certificate(const proofs::ProofSystem& sys, std::string id, std::string eq, std::string claim,
+                              const Problem& direct, double upper, const Budget& b, std::vector<std::string> notes) {
+  Evidence e = make(sys, std::move(id), std::move(eq), std::move(claim), true);
+  Budget check = b;
+  check.max_boxes = std::min(b.max_boxes, kCrossCheckBoxes);
+  const Result r = prove_below(direct, upper, check);
+  e.samples += r.boxes;
+  e.figures["composition"] = 1.0;
+  e.figures["proven_upper"] = upper;
+  e.figures["attained"] = r.attained;
+  e.figures["cross_check.boxes"] = static_cast<double>(r.boxes);
+  e.tolerance = 0.0;
+  e.worst_label = "proven upper bound of sup " + direct.name + " (by composition)";
+  e.worst = upper;
+  e.notes = std::move(notes);
+  std::ostringstream n;
+  n.precision(8);
+  const bool contradicted = r.outcome == Outcome::Counterexample || r.outcome == Outcome::ViolationBox;
+  e.solver_status.push_back("cross-check branch-and-bound of the direct problem: " + std::to_string(r.boxes) +
+                            " boxes, " + (contradicted ? "a point at or above the composed bound" : "no point at or above the composed bound"));
+  if (contradicted) {
+    e.verdict = Verdict::Inconclusive;
+    e.worst_label = direct.name + " at the contradicting point (double)";
+    e.worst = r.attained;
+    set_point(e, r.counterexample);
+    n << "composition contradicted: " << direct.name << " = " << r.attained << " >= the composed bound " << upper
+      << " at a point of the domain, so a premise does not hold as the code evaluates it; not certified";
+  } else {
+    e.verdict = Verdict::Pass;
+    e.strength = Strength::Certified;
+    e.figures["proven_fraction"] = 1.0;
+    set_point(e, r.best_point);
+    n << "certified by composition: sup " << direct.name << " <= " << upper << " over the region's domain (largest "
+      << "value attained by the cross-check " << r.attained << ")";
+  }
+  e.notes.push_back(n.str());
+  return e;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s.append(s.empty() ? "" : "; ").append(x);
+  return s;
+}
+
+// (9): by composition of the constants where its premises hold, else by branch-and-bound of V̇ − RHS(9).
 Evidence bound_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const ProvenConstants& k,
                            const Budget& b) {
   if (!k.ok()) return without_constants(sys, "C.O9.bound", "eq. (9)", kBoundClaim);
-  return with_constants(condition_certificate(sys, "C.O9.bound", "eq. (9)", kBoundClaim, bound_problem(sys, k.upper), b),
-                        k.upper, c.constant_slack);
+  const Problem direct = bound_problem(sys, k.upper);
+  const std::vector<std::string> unmet = bound_premises_unmet(sys, k.upper, k.proven);
+  if (unmet.empty()) {
+    const double upper = composed_bound_upper(sys, k.upper, k.proven);
+    return with_constants(
+        composed_certificate(sys, "C.O9.bound", "eq. (9)", kBoundClaim, direct, upper, b,
+                             {"composition: V-dot - RHS(9) = s^T M (lambdadot o e) + 1/2 s^T Mdot s - RHS(10) (the "
+                              "structured closed loop: plant = nominal, M symmetric, the derived law, no f_ext), bounded "
+                              "by Cauchy-Schwarz with the proven ends of C.O5.mu, C.O9.beta1, C.O9.beta2: <= 1/2 "
+                              "(beta1_proven - beta1) t_min^2 on D"}),
+        k.upper, c.constant_slack);
+  }
+  Evidence e = with_constants(condition_certificate(sys, "C.O9.bound", "eq. (9)", kBoundClaim, direct, b), k.upper,
+                              c.constant_slack);
+  e.figures["composition"] = 0.0;
+  e.notes.insert(e.notes.begin(), "composition from the constants not applicable: " + joined(unmet));
+  return e;
+}
+
+bool certified_pass(const Evidence& e) { return e.verdict == Verdict::Pass && e.strength == Strength::Certified; }
+
+// (10) decrease: from (9) and adequacy when both are certified with the same constants, else by
+// branch-and-bound of V̇.
+Evidence decrease_certificate(const proofs::ProofSystem& sys, const std::optional<Evidence>& bound,
+                              const std::optional<Evidence>& adequacy, const Budget& b) {
+  const char* claim = "dV/dt < 0 over the domain";
+  const Problem direct = decrease_problem(sys);
+  std::string why;
+  if (!bound || !adequacy) why = "C.O9.bound and C.O10.adequacy were not run (no proven constants)";
+  else if (!certified_pass(*bound)) why = "C.O9.bound is not certified";
+  else if (!certified_pass(*adequacy)) why = "C.O10.adequacy is not certified";
+  if (why.empty()) {
+    const double upper = composed_decrease_upper(bound->worst, adequacy->worst);
+    if (upper < 0)
+      return composed_certificate(sys, "C.O10.decrease", "eq. (10)", claim, direct, upper, b,
+                                  {"composition: dV/dt = (dV/dt - RHS(9)) + (RHS(10) - LHS(10)) on D, so sup dV/dt <= "
+                                   "sup of C.O9.bound + sup of C.O10.adequacy (both certified, same constants)"});
+    why = "the sum of the proven sups of C.O9.bound and C.O10.adequacy is not < 0";
+  }
+  Evidence e = condition_certificate(sys, "C.O10.decrease", "eq. (10)", claim, direct, b);
+  e.figures["composition"] = 0.0;
+  e.notes.insert(e.notes.begin(), "composition from (9) and (10) not applicable: " + why);
+  return e;
 }
 
 // (10) by its relaxation in s (certify/problems_reduced.cpp): certified when the 3-variable problem closes.
@@ -434,25 +521,26 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
     step("lambda_min(M)");
     out.push_back(lambda_min_certificate(sys, config, searched.m_min));
   }
-  const bool conditions = wanted("C.O9.bound") || wanted("C.O10.adequacy");
+  // C.O10.decrease is composed from C.O9.bound and C.O10.adequacy, which need the three constants.
+  const bool conditions = wanted("C.O9.bound") || wanted("C.O10.adequacy") || wanted("C.O10.decrease");
   auto constant_wanted = [&](const std::string& id) { return conditions || wanted(id); };
+  std::optional<Evidence> bound, adequacy;
   if (conditions || wanted("C.O5.mu") || wanted("C.O9.beta1") || wanted("C.O9.beta2")) {
     const ProvenConstants k = prove_constants(sys, config, searched, b, constant_wanted, step);
     for (const Evidence& e : k.evidence)
       if (wanted(e.id)) out.push_back(e);
-    if (wanted("C.O9.bound")) {
+    if (conditions) {
       step("O9.bound");
-      out.push_back(bound_certificate(sys, config, k, b));
-    }
-    if (wanted("C.O10.adequacy")) {
+      bound = bound_certificate(sys, config, k, b);
+      if (wanted("C.O9.bound")) out.push_back(*bound);
       step("O10.adequacy");
-      out.push_back(adequacy_certificate(sys, config, k, b));
+      adequacy = adequacy_certificate(sys, config, k, b);
+      if (wanted("C.O10.adequacy")) out.push_back(*adequacy);
     }
   }
   if (wanted("C.O10.decrease")) {
     step("O10.decrease");
-    out.push_back(condition_certificate(sys, "C.O10.decrease", "eq. (10)", "dV/dt < 0 over the domain",
-                                        decrease_problem(sys), b));
+    out.push_back(decrease_certificate(sys, bound, adequacy, b));
   }
   return out;
 }

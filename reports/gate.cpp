@@ -176,9 +176,10 @@ std::string gate_summary_markdown(const GateOutcome& g, const Results& r) {
   std::string m;
   const bool certified = argument_strength(r) == Strength::Certified;
   m += "## afsmc gate: " + std::string(g.pass() ? "PASS" : "FAIL") + " (" +
-       (certified ? "certified" : "searched, not certified") + ")\n\n";
+       (certified ? "stability argument certified" : "searched, not certified") + ")\n\n";
   m += "Over the region " + md_escape(region_line(r.study)) + ". The stability argument's verdict rests on " +
-       (certified ? "sound interval enclosures" : "local search and sampling: no counterexample found, not a proof") +
+       (certified ? "sound interval enclosures (its conditions certified, its identities checked pointwise)"
+                  : "local search and sampling: no counterexample found, not a proof") +
        "; the paper's own statements are judged in the stability report, not here. " + certificates_sentence(r) +
        "\n\n";
   m += "Study " + md_code(r.study_name) + " (configuration hash " + md_code(r.repro.config_hash) + "): controller " +

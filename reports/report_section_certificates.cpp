@@ -17,6 +17,15 @@ namespace {
 
 std::string num(double x) { return std::isnan(x) ? "—" : fmt_num(x, 8); }
 
+// How a condition was decided, from its evidence (certify/certify.cpp sets the flags).
+std::string method_of(const Evidence& e) {
+  if (figure_or_nan(&e, "composition") == 1.0)
+    return e.id == "C.O10.decrease" ? "composition of `C.O9.bound`, `C.O10.adequacy`"
+                                    : "composition of `C.O5.mu`, `C.O9.beta1`, `C.O9.beta2`";
+  if (figure_or_nan(&e, "relaxation") == 1.0) return "relaxation in s";
+  return "branch-and-bound";
+}
+
 bool required(const Results& r, const std::string& id) {
   const auto& ids = r.study.gate.require_certified;
   return std::find(ids.begin(), ids.end(), id) != ids.end();
@@ -91,7 +100,10 @@ std::string certificates_section(const Results& r) {
        "proofs/README.md). A constant is bracketed between the largest value attained at a point (the Ipopt "
        "search or a branch-and-bound point, in double) and an upper bound proven by enclosures with outward "
        "rounding; a condition is *certified* only when every box of the region (of its sliding domain D) is "
-       "closed, else it stays *searched* with the fraction of the volume proven. Budget `[certify]`: " +
+       "closed, or when it follows from certified ones by an inequality (a *composition*: (9) from the proven "
+       "constants by Cauchy–Schwarz where V̇ has the structure of the derived law, the decrease from (9) and (10); "
+       "a short branch-and-bound of the direct problem then only attains values and cross-checks the bound), else it "
+       "stays *searched* with the fraction of the volume proven. Budget `[certify]`: " +
        std::to_string(c.max_boxes) + " boxes per run" +
        (c.max_seconds > 0 ? ", at most " + fmt_num(c.max_seconds) + " s per run" : ", no wall-clock cap") +
        "; results do not depend on the thread count. The full gate requires " +
@@ -111,7 +123,7 @@ std::string certificates_section(const Results& r) {
                           md_escape(certificate_outcome(e)), gate});
     } else {
       const double f = figure_or_nan(&e, "proven_fraction");
-      conditions.push_back({md_code(e.id), md_escape(e.claim), md_escape(certificate_outcome(e)),
+      conditions.push_back({md_code(e.id), md_escape(e.claim), method_of(e), md_escape(certificate_outcome(e)),
                             std::isnan(f) ? "—" : fmt_num(100.0 * f, 4) + " %", num(figure_or_nan(&e, "proven_upper")),
                             num(figure_or_nan(&e, "attained")), std::to_string(e.samples), gate});
     }
@@ -123,7 +135,7 @@ std::string certificates_section(const Results& r) {
                brackets);
   if (!conditions.empty())
     s += "Conditions (each a sup that must be < 0 over the domain):\n\n" +
-         table({"certificate", "claim", "result", "volume proven", "proven sup", "largest value attained", "boxes",
+         table({"certificate", "claim", "method", "result", "volume proven", "proven sup", "largest value attained", "boxes",
                 "gate"},
                conditions);
   s += trajectory_part(r, g);

@@ -20,6 +20,13 @@ using namespace md;
 
 namespace {
 
+// How a group is judged, as a label after its title.
+std::string gating_label(const EvidenceGroup& g) {
+  if (g.gating) return "";
+  if (g.key == "certificates") return " (full gate: the required and the decided ones)";
+  return about_the_study(g) ? " (the study's region, not gated)" : " (not gated)";
+}
+
 // "Plant model: 6 PASS; Reference ...: 4 FAIL (`a`, `b`), 2 INCONCLUSIVE (`c`)" for the evidence of one row.
 std::string checks_by_group(const std::vector<std::pair<const EvidenceGroup*, const Evidence*>>& ev) {
   std::string out;
@@ -27,7 +34,7 @@ std::string checks_by_group(const std::vector<std::pair<const EvidenceGroup*, co
   for (const auto& [g, e] : ev)
     if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
   for (const EvidenceGroup* g : groups) {
-    std::string part = md_escape(g->title) + (g->gating ? "" : " (not gated)") + ":";
+    std::string part = md_escape(g->title) + gating_label(*g) + ":";
     for (Verdict v : {Verdict::Fail, Verdict::Inconclusive, Verdict::Pass}) {
       std::string ids;
       std::size_t n = 0;
@@ -93,12 +100,14 @@ std::string headline(const Results& r) {
   const Strength strength = argument_strength(r);
   const bool certified = strength == Strength::Certified;
   std::string s = "**Overall verdict: " + std::string(to_string(v)) + "** (" +
-                  (certified ? "certified" : "searched, not certified") + ") over the region " +
+                  (certified ? "stability argument certified" : "searched, not certified") + ") over the region " +
                   md_escape(region_line(r.study)) + ".\n\n";
   s += "This is the gate's verdict on the study's own checks: " +
        std::string(v == Verdict::Pass ? "every gating check holds on that region" : "some gating check does not hold") +
        " — the stability argument (O5-O10) " +
-       (certified ? "by sound interval enclosures" : "by local search and sampling, which found no counterexample (not a proof)") +
+       (certified ? "certified by sound interval enclosures (its conditions: positive definiteness, (9), (10) and the "
+                    "decrease of V; its identities O6-O8 checked pointwise)"
+                  : "by local search and sampling, which found no counterexample (not a proof)") +
        ", the model checks and the properties by sampling, the scenarios by simulation. " + certificates_sentence(r);
   int traced = 0;
   const int refuted = refuted_statements(r, &traced);
@@ -165,11 +174,17 @@ std::string verdict_summary_section(const Results& r) {
     rows.push_back({md_escape(c.suite), md_code(c.name), verdict_md(c.verdict), md_escape(c.strength),
                     md_escape(c.scope), md_escape(c.figure), c.anchor.empty() ? "" : link("section", c.anchor)});
   s += table({"group", "case", "verdict", "strength", "scope", "key figure", "see"}, rows);
-  std::vector<std::vector<std::string>> info;
+  std::vector<std::vector<std::string>> info, study;
   for (const auto& g : r.groups)
     if (!g.gating)
-      info.push_back({md_escape(g.title), verdict_md(overall(g.items)), md_escape(strengths_text(g.items)),
+      (about_the_study(g) ? study : info)
+          .push_back({md_escape(g.title), verdict_md(overall(g.items)), md_escape(strengths_text(g.items)),
                       std::to_string(g.items.size()), link("section", section_anchor(g.key, ""))});
+  if (!study.empty()) {
+    s += "Reported on the study's region, not gated as groups (the full gate's cases above include every required "
+         "certificate and every decided one):\n\n";
+    s += table({"group", "combined verdict", "strength", "checks", "see"}, study);
+  }
   if (!info.empty()) {
     s += "Reported, not gated (a FAIL here is a finding about the paper or a reference, not about the study):\n\n";
     s += table({"group", "combined verdict", "strength", "checks", "see"}, info);

@@ -1,9 +1,11 @@
 #include "reports/scope.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 
+#include "reports/certificates_text.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
@@ -49,7 +51,29 @@ std::string strengths_text(const std::vector<Evidence>& ev) {
   return t.empty() ? "none" : t;
 }
 
+const std::vector<std::string>& argument_certificates() {
+  static const std::vector<std::string> ids{"C.O5.lambda_min", "C.O9.bound", "C.O10.adequacy", "C.O10.decrease"};
+  return ids;
+}
+
+bool about_the_study(const EvidenceGroup& g) { return g.gating || g.key == "certificates" || g.key == "entry_times"; }
+
+bool judged_by_gate(const Results& r, const EvidenceGroup& g, const Evidence& e) {
+  if (g.gating) return true;
+  if (g.key != "certificates") return false;
+  const std::vector<GateCase> cases = certificate_cases(r);
+  return std::any_of(cases.begin(), cases.end(), [&](const GateCase& c) { return c.name == e.id; });
+}
+
 Strength argument_strength(const Results& r) {
+  if (const EvidenceGroup* c = r.group("certificates")) {
+    bool all = true;
+    for (const std::string& id : argument_certificates()) {
+      const auto it = std::find_if(c->items.begin(), c->items.end(), [&](const Evidence& e) { return e.id == id; });
+      all = all && it != c->items.end() && it->verdict == Verdict::Pass && it->strength == Strength::Certified;
+    }
+    if (all) return Strength::Certified;
+  }
   const EvidenceGroup* g = r.group("obligations");
   bool certified = g && !g->items.empty();
   if (g)

@@ -15,8 +15,18 @@ std::string region_line(const study::Study& s);
 // The strengths of a list of evidence, strongest first, each with its count: "searched (6), identity (4)".
 std::string strengths_text(const std::vector<Evidence>& ev);
 
-// The weakest strength over the gating groups' evidence that carries the stability argument (the
-// obligations); Searched when there are none.
+// The strength of the stability argument: Certified when the certificates of its conditions
+// (argument_certificates: λ_min(M) > 0, (9), (10), the decrease) are all PASS and certified — its identities
+// (O6-O8) are exact algebra checked pointwise; otherwise the weakest strength over the obligations (Searched
+// when there are none).
+const std::vector<std::string>& argument_certificates();
+
+// Groups about the study's own region rather than the paper's scope: the gating groups, the certificates
+// and the trajectories against the certified set. Evidence of the others speaks of the paper's statements.
+bool about_the_study(const EvidenceGroup& g);
+// Evidence the gate judges: a gating group's, or a certificate that makes a gate case (required, or decided:
+// certificate_cases).
+bool judged_by_gate(const Results& r, const EvidenceGroup& g, const Evidence& e);
 Strength argument_strength(const Results& r);
 
 // A scenario run of the controller under test against the region's bounds.

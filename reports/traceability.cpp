@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "reports/errata.hpp"
+#include "reports/scope.hpp"
 
 namespace afsmc::reports {
 
@@ -98,7 +99,7 @@ RowJudgement judge_row(const TraceRow& row, const Results& r) {
   RowJudgement j;
   bool any_printed = false, printed_fail = false, printed_undecided = false;
   for (const auto& [g, e] : row.evidence) {
-    if (g->gating) {
+    if (judged_by_gate(r, *g, *e)) {
       j.study = j.study_checked ? combine(j.study, e->verdict) : e->verdict;
       j.study_checked = true;
       j.study_evidence.push_back(*e);
@@ -107,6 +108,7 @@ RowJudgement judge_row(const TraceRow& row, const Results& r) {
         j.study_worst = e;
       continue;
     }
+    if (about_the_study(*g)) continue;  // the study's region (a certificate nobody gates), not the paper's scope
     if (g->key == "model.reference.lagrangian") continue;  // the derived side, not the printed statement
     any_printed = true;
     if (e->verdict == Verdict::Fail && !printed_fail) {

@@ -97,8 +97,8 @@ TEST_CASE("quick mode runs no certificates: no case, and the summary says so", "
 TEST_CASE("the certificates sentence names what is certified and what is not", "[gate]") {
   const Results r = test::results();
   const std::string s = certificates_sentence(r);
-  CHECK_THAT(s, Catch::Contains("certified C.O5.lambda_min, C.O5.mu, C.O9.beta1, C.O9.beta2, C.O10.adequacy, R.reaching"));
-  CHECK_THAT(s, Catch::Contains("not certified: C.O9.bound INCONCLUSIVE (searched): 50 % of the volume closed by enclosures"));
+  CHECK_THAT(s, Catch::Contains("certified C.O5.lambda_min, C.O5.mu, C.O9.beta1, C.O9.beta2, C.O9.bound, C.O10.adequacy, R.reaching"));
+  CHECK_THAT(s, Catch::Contains("not certified: C.O10.decrease INCONCLUSIVE (searched): 50 % of the volume closed by enclosures"));
 }
 
 TEST_CASE("require_certified ids are checked: unknown and duplicate ids are bad input naming the entry", "[gate]") {

@@ -1,5 +1,6 @@
 #pragma once
 // Hand-made results for the report and gate tests: small, fully controlled, no component run.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -92,23 +93,25 @@ inline reports::Results results(Verdict obligations = Verdict::Pass) {
                        ev("O8.nominal", "eq. (8)", Verdict::Pass), ev("O8.perturbed", "eq. (8)", Verdict::Pass),
                        ev("O9.bound", "eq. (9)", Verdict::Pass), ev("O10.soundness", "eq. (10)", Verdict::Pass),
                        ev("O10.adequacy", "eq. (10)", obligations)}});
-  // The certificates as the default study gets them: those it requires certified, two not closed.
+  // The certificates as the default study gets them, all certified but one (below).
   reports::EvidenceGroup certs{"certificates", "Certified enclosures", false, {}};
   for (const char* id : {"C.O5.lambda_min", "C.O5.mu", "C.O9.beta1", "C.O9.beta2"}) {
     certs.items.push_back(ev(id, "eq. (5)", Verdict::Pass));
     certs.items.back().strength = Strength::Certified;
     certs.items.back().figures["relative_width"] = 0.001;
   }
-  for (const char* id : {"C.O10.adequacy", "R.reaching", "R.invariant", "R.settling"}) {
+  for (const char* id : {"C.O9.bound", "C.O10.adequacy", "R.reaching", "R.invariant", "R.settling"}) {
     certs.items.push_back(ev(id, "eq. (10)", Verdict::Pass));
     certs.items.back().strength = Strength::Certified;
     certs.items.back().figures["proven_fraction"] = 1.0;
   }
-  for (const char* id : {"C.O9.bound", "C.O10.decrease"}) {
-    certs.items.push_back(ev(id, "eq. (10)", Verdict::Inconclusive));
-    certs.items.back().strength = Strength::Searched;
-    certs.items.back().figures["proven_fraction"] = 0.5;
-  }
+  // One left open, which this fixture's study does not require (the default study requires it): the tests
+  // of undecided certificates need one.
+  certs.items.push_back(ev("C.O10.decrease", "eq. (10)", Verdict::Inconclusive));
+  certs.items.back().strength = Strength::Searched;
+  certs.items.back().figures["proven_fraction"] = 0.5;
+  auto& required = r.study.gate.require_certified;
+  required.erase(std::remove(required.begin(), required.end(), "C.O10.decrease"), required.end());
   r.groups.push_back(std::move(certs));
   r.groups.push_back({"properties", "Property suite", true,
                       {ev("P.model.symmetry", "eq. (1)", Verdict::Pass), ev("P.model.energy", "eq. (1)", Verdict::Pass),

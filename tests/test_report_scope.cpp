@@ -148,9 +148,32 @@ TEST_CASE("the headline states strength and region, certified only when every ob
   CHECK_FALSE(contains(h, "proven"));
   for (auto& e : r.group("obligations")->items) e.strength = Strength::Certified;
   h = sections::headline(r);
-  CHECK(contains(h, "**Overall verdict: PASS** (certified)"));
+  CHECK(contains(h, "**Overall verdict: PASS** (stability argument certified)"));
   r.group("obligations")->items[0].strength = Strength::Sampled;
   CHECK(contains(sections::headline(r), "(searched, not certified)"));
+}
+
+TEST_CASE("the headline says certified when the certificates of the argument's conditions are, not before", "[report]") {
+  auto r = test::results();  // the fixture's C.O10.decrease is INCONCLUSIVE
+  for (auto& e : r.group("obligations")->items) e.strength = Strength::Searched;
+  CHECK(contains(sections::headline(r), "(searched, not certified)"));
+  Evidence* decrease = nullptr;
+  for (auto& e : r.group("certificates")->items)
+    if (e.id == "C.O10.decrease") decrease = &e;
+  REQUIRE(decrease);
+  decrease->verdict = Verdict::Pass;
+  decrease->strength = Strength::Certified;
+  std::string h = sections::headline(r);
+  CHECK(contains(h, "**Overall verdict: PASS** (stability argument certified)"));
+  CHECK(contains(h, "its identities O6-O8 checked pointwise"));
+  CHECK(contains(gate_summary_markdown(judge_gate(r, GateOptions{}), r), "## afsmc gate: PASS (stability argument certified)"));
+  for (const std::string& id : argument_certificates()) {
+    auto copy = r;
+    for (auto& e : copy.group("certificates")->items)
+      if (e.id == id) e.strength = Strength::Searched;  // a PASS that is only searched certifies nothing
+    INFO(id);
+    CHECK(contains(sections::headline(copy), "(searched, not certified)"));
+  }
 }
 
 TEST_CASE("the gate's summary and JUnit carry strength and scope", "[report][gate]") {
