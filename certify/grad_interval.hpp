@@ -166,6 +166,13 @@ template <int N> GradInterval<N> hull_of(const GradInterval<N>& a, const GradInt
   r.each([&](int j) { r.g[j] = boost::numeric::hull(a.g[j], b.g[j]); });
   return r;
 }
+// A value known to lie in h (e.g. a convex combination of known constants): range and centre value
+// narrowed, the derivatives unchanged.
+template <int N> GradInterval<N> enclosure_within(GradInterval<N> a, const Interval& h) {
+  a.v = enclosure_within(a.v, h);
+  a.c = enclosure_within(a.c, h);
+  return a;
+}
 // Across a jump: values only.
 template <int N> GradInterval<N> jump_hull(const GradInterval<N>& a, const GradInterval<N>& b) {
   GradInterval<N> r = hull_of(a, b);

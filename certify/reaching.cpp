@@ -8,6 +8,7 @@
 #include "certify/budget.hpp"
 #include "certify/problems_reaching.hpp"
 #include "certify/region_enclosure.hpp"
+#include "certify/sampled_data.hpp"
 #include "certify/sliding_rate.hpp"
 
 namespace afsmc::certify {
@@ -115,7 +116,7 @@ void judge_rates(Evidence& e, const Rates& r, const char* where) {
 }  // namespace
 
 const std::vector<std::string>& trajectory_certificate_ids() {
-  static const std::vector<std::string> ids{"R.reaching", "R.invariant", "R.settling"};
+  static const std::vector<std::string> ids{"R.reaching", "R.invariant", "R.settling", "R.sampled"};
   return ids;
 }
 
@@ -313,6 +314,10 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
     }
   }
   out.evidence.push_back(st);
+
+  // R.sampled: the same sliding condition under the controller's zero-order hold (certify/sampled_data.hpp).
+  step("R.sampled");
+  out.evidence.push_back(sampled_data_certificate(sys, c, out, options.sample_time, options.continuous));
   return out;
 }
 

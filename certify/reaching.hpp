@@ -8,6 +8,8 @@
 //                largest scale found by bisection; q, q̇, q̈_d range over the region's box
 //   R.settling   for initial states in B: the layer is reached by max_i (σ_i − φ_i)/η_i^B (η^B: the
 //                sliding condition over B), then |e| decays (certify/settling.hpp) to the band 2·φ/λ_lo
+//   R.sampled    the sliding condition over B with the margin the controller's zero-order hold needs
+//                (certify/sampled_data.hpp); the largest Ts for which it holds
 // Strength::Certified only when every box of every run closed; budget or time cap: INCONCLUSIVE (searched).
 // A FAIL at a double point (a face point of B where the field points outward) is Searched.
 #include <string>
@@ -20,7 +22,7 @@
 namespace afsmc::certify {
 
 struct TrajectorySets {
-  std::vector<Evidence> evidence;  // R.reaching, R.invariant, R.settling
+  std::vector<Evidence> evidence;  // R.reaching, R.invariant, R.settling, R.sampled
   bool set_certified = false;      // R.invariant PASS, certified
   TrajectorySet set;               // the largest certified set (scale 0 when none)
   SettlingInputs settling;         // η over B, φ, λ_lo (η NaN when not certified)
@@ -30,6 +32,8 @@ struct TrajectorySets {
 
 struct TrajectoryOptions {
   int bisection_steps = 4;  // scale bisections between 1 and largest_scale (each: 9 face runs)
+  double sample_time = 1e-3;  // the controller's Ts (R.sampled)
+  bool continuous = false;    // the controller has no hold (R.sampled then needs no margin)
 };
 
 // Throws InputError (validate) for a budget out of range.

@@ -18,7 +18,33 @@ namespace afsmc::certify {
 template <class T> struct SlidingRate {
   bool ok = false;  // M(q) could be inverted (structured) / the plant accepted M (generic)
   Vec3<T> s, sdot, lambda;
+  Vec3<T> edd;      // ë along the motion
 };
+
+// M proven diagonal on the box: every off-diagonal entry exactly 0 (as the Lagrangian model's are).
+template <class T> bool proven_diagonal(const Mat3<T>& M) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (i != j && !proofs::exactly_zero(M(i, j))) return false;
+  return true;
+}
+
+// M⁻¹v. Where M is proven diagonal, dividing by M_ii keeps each joint's own inertia only: the cofactor
+// inverse would carry M11(q3) into joints 2 and 3 through det M (measured: η2, η3 proven 4.3 of 8.2 attained).
+template <class T> Vec3<T> solve_mass(const Mat3<T>& M, const Vec3<T>& v) {
+  if (!proven_diagonal(M)) return M.inverse() * v;
+  Vec3<T> r;
+  for (int i = 0; i < 3; ++i) r[i] = T(v[i] / M(i, i));
+  return r;
+}
+
+// M⁻¹, diagonal-aware as solve_mass.
+template <class T> Mat3<T> inverse_mass(const Mat3<T>& M) {
+  if (!proven_diagonal(M)) return M.inverse();
+  Mat3<T> r = Mat3<T>::Constant(T(0.0));
+  for (int i = 0; i < 3; ++i) r(i, i) = T(T(1.0) / M(i, i));
+  return r;
+}
 
 // Whether the structured form is the closed loop: same model, derived law, a sliding mode controller.
 inline bool structured_rate_applies(const proofs::ProofSystem& sys) {
@@ -36,6 +62,7 @@ template <class T> SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, c
     r.s = c.u.s;
     r.sdot = c.sdot_true;
     r.lambda = c.u.lambda;
+    r.edd = c.edd;
     return r;
   }
   const control::ControllerConfig& cfg = sys.controller;
@@ -44,20 +71,8 @@ template <class T> SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, c
   const model::Model<T> plant = sys.plant.template cast<T>();
   const Mat3<T> M = plant.M(x.q);
   const Vec3<T> push = control::switching_term(cfg.switching, r.s) - x.fext;  // K∘sw(s) − f_ext
-  // M⁻¹(K∘sw(s) − f_ext). Where M is proven diagonal on the box (every off-diagonal entry exactly 0, as the
-  // Lagrangian model's are), dividing by M_ii keeps each joint's own inertia only: the cofactor inverse would
-  // carry M11(q3) into joints 2 and 3 through det M (measured: η2, η3 proven 4.3 of 8.2 attained).
-  bool diagonal = true;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (i != j && !proofs::exactly_zero(M(i, j))) diagonal = false;
-  Vec3<T> accel;
-  if (diagonal) {
-    for (int i = 0; i < 3; ++i) accel[i] = T(push[i] / M(i, i));
-  } else {
-    accel = M.inverse() * push;
-  }
-  Vec3<T> edd;
+  const Vec3<T> accel = solve_mass(M, push);  // M⁻¹(K∘sw(s) − f_ext)
+  Vec3<T>& edd = r.edd;
   for (int i = 0; i < 3; ++i) edd[i] = T(-(r.lambda[i] * x.ed[i]) - accel[i]);
   const Vec3<T> rate = cfg.kind == control::ControllerKind::Afsmc ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, edd)
                                                                   : Vec3<T>(Vec3<T>::Constant(T(0.0)));

@@ -21,6 +21,7 @@
 #include "common/evidence_json.hpp"
 #include "proofs/prove.hpp"
 #include "study/load.hpp"
+#include "study/trajectory_options.hpp"
 
 namespace afsmc::cli {
 namespace {
@@ -90,7 +91,7 @@ int run_prove(const ProveOptions& o) {
     const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
     certs = certify::certify_obligations(sys, s.certify, certify::searched_constants(ev), progress);
     // R.reaching, R.invariant, R.settling: statements about trajectories (certify/reaching.hpp).
-    for (Evidence& e : certify::certify_trajectory_sets(sys, s.certify, progress).evidence) certs.push_back(std::move(e));
+    for (Evidence& e : certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s)).evidence) certs.push_back(std::move(e));
   }
   if (tty) std::cerr << "\r\033[K" << std::flush;
   // A certificate's FAIL (a violation found) fails the run; an INCONCLUSIVE one only says that the

@@ -85,6 +85,11 @@ template <class T> Dual<T> enclosure_abs(const Dual<T>& a) {
   if (r.upper() < 0) return -a;
   return {sabs(a.v), jump_hull(a.d, T(-a.d))};
 }
+// A value known to lie in h: the value part narrowed, the derivative part unchanged.
+template <class T> Dual<T> enclosure_within(Dual<T> a, const Interval& h) {
+  a.v = enclosure_within(a.v, h);
+  return a;
+}
 // sign has derivative 0 wherever it is differentiable; the double code returns 0 for it everywhere.
 template <class T> Dual<T> enclosure_sign(const Dual<T>& a) { return {sign_of(a.v), T(0.0)}; }
 

@@ -169,6 +169,12 @@ inline Interval value_range(const Interval& x) { return x; }
 // The hull of two branches of a function that jumps between them (for Interval, the plain hull; types that
 // carry derivatives also lose them, since a jump has none).
 inline Interval jump_hull(const Interval& a, const Interval& b) { return boost::numeric::hull(a, b); }
+// The enclosure x narrowed by a set h known to contain its value (an empty intersection, which sound
+// enclosures cannot give, keeps x: fail wide, not narrow).
+inline Interval enclosure_within(const Interval& x, const Interval& h) {
+  const Interval r = boost::numeric::intersect(x, h);
+  return boost::numeric::empty(r) ? x : r;
+}
 
 }  // namespace afsmc
 

@@ -83,8 +83,8 @@ template <class T> T fuzzy_lambda(const FuzzyConfig& c, int joint, const T& e, c
       const double out = c.output[c.rules[a][b]];
       num += T(wab * out);
       den += wab;
-      if constexpr (is_interval_v<T>) {
-        if (wab.upper() > 0) {
+      if constexpr (is_enclosure_v<T>) {
+        if (value_range(wab).upper() > 0) {
           lo = std::min(lo, out);
           hi = std::max(hi, out);
         }
@@ -97,6 +97,10 @@ template <class T> T fuzzy_lambda(const FuzzyConfig& c, int joint, const T& e, c
     const T hull(lo, hi);
     if (den.lower() <= 0) return hull;
     return boost::numeric::intersect(T(num / den), hull);
+  } else if constexpr (is_enclosure_v<T>) {
+    // The same for enclosures with derivatives (GradInterval, Dual over them): the value narrowed to the
+    // hull, the derivatives as computed.
+    return enclosure_within(T(num / den), Interval(lo, hi));
   } else {
     return T(num / den);
   }

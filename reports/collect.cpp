@@ -26,6 +26,7 @@
 #include "simulation/monte_carlo.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
+#include "study/trajectory_options.hpp"
 
 namespace afsmc::reports {
 namespace {
@@ -365,7 +366,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
           EvidenceGroup g{"certificates", "Certified enclosures", false,
                           certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress)};
           // R.reaching, R.invariant, R.settling: statements about trajectories (certify/reaching.hpp).
-          for (Evidence& e : certify::certify_trajectory_sets(sys, s.certify, progress).evidence)
+          for (Evidence& e : certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s)).evidence)
             g.items.push_back(std::move(e));
           return g;
         });

@@ -45,18 +45,20 @@ std::string joint_figures(const Evidence& e, const std::string& name, int digits
   return out + "]";
 }
 
-// R.reaching, R.invariant, R.settling (certify/reaching.hpp) and the scenarios' entry times.
+// R.reaching, R.invariant, R.settling, R.sampled (certify/reaching.hpp) and the scenarios' entry times.
 std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
   const Evidence* reach = find(g, "R.reaching");
   const Evidence* inv = find(g, "R.invariant");
   const Evidence* settle = find(g, "R.settling");
+  const Evidence* sampled = find(g, "R.sampled");
   if (!reach && !inv && !settle) return "";
   std::string s = heading(3, "Trajectories meet the certificates");
   s += "The sliding condition s_i ṡ_i ≤ −η_i |s_i| outside the boundary layer (R.reaching), a box "
        "B = {|e_i| ≤ ε_i, |s_i| ≤ σ_i} whose faces the closed-loop field crosses inward only (R.invariant, the "
-       "largest scale found by bisection), and a settling-time bound for states in B (R.settling); all for the "
-       "continuous-time loop (the 1 ms torque hold of the simulations is not covered) and for references in the "
-       "class the certificate states (method: certify/REACHING.md).\n\n";
+       "largest scale found by bisection), and a settling-time bound for states in B (R.settling), all for the "
+       "continuous-time loop; R.sampled asks the sliding condition over B again with the margin the controller's "
+       "zero-order hold needs (the change of the law over one sample), which covers the sampled-data loop the "
+       "simulations run. All for references in the class the certificate states (method: certify/REACHING.md).\n\n";
   std::vector<std::vector<std::string>> rows;
   if (reach)
     rows.push_back({md_code(reach->id), md_escape(certificate_outcome(*reach)),
@@ -74,6 +76,15 @@ std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
                               joint_figures(*settle, "band") + " within " +
                               fmt_num(figure_or_nan(settle, "settling_time_bound"), 4) + " s; the paper claims " +
                               fmt_num(figure_or_nan(settle, "paper_settling_claim"), 3) + " s from its Section 4 start")});
+  if (sampled) {
+    const double ts = figure_or_nan(sampled, "sample_time");
+    std::string f = "Ts = " + fmt_num(1e3 * ts, 4) + " ms: margin η^B − Ts ρ = " + joint_figures(*sampled, "margin") +
+                    " (η^B = " + joint_figures(*sampled, "eta_set") + ")";
+    if (sampled->figures.count("ts_max_checked"))
+      f += "; largest Ts shown: " + fmt_num(1e3 * figure_or_nan(sampled, "ts_max_checked"), 4) + " ms (linear estimate " +
+           fmt_num(1e3 * figure_or_nan(sampled, "ts_max_estimate"), 4) + " ms)";
+    rows.push_back({md_code(sampled->id), md_escape(certificate_outcome(*sampled)), md_escape(f)});
+  }
   s += table({"certificate", "result", "figures"}, rows);
   if (const EvidenceGroup* entry = r.group("entry_times")) {
     std::vector<std::vector<std::string>> er;

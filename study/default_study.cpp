@@ -64,9 +64,10 @@ Study default_study() {
   s.region = section4_neighbourhood();
   s.proof.starts = 2;
   s.proof.tolerance = 1e-6;
-  // Every certificate: the default K achieves all ten on this region (configs/default.toml).
+  // Every certificate: the default K achieves all eleven on this region (configs/default.toml).
   s.gate.require_certified = {"C.O5.lambda_min", "C.O5.mu",        "C.O9.beta1", "C.O9.beta2",  "C.O9.bound",
-                              "C.O10.adequacy",  "C.O10.decrease", "R.reaching", "R.invariant", "R.settling"};
+                              "C.O10.adequacy",  "C.O10.decrease", "R.reaching", "R.invariant", "R.settling",
+                              "R.sampled"};
   s.certify.constant_slack = 0.01;  // (9) has no margin at e = 0 with the exact suprema (configs/default.toml)
   return s;
 }

@@ -204,7 +204,7 @@ TEST_CASE("the trajectory certificates are INCONCLUSIVE, not run, without a boun
   study::Study s = default_study();
   s.controller.switching.kind = control::Switching::Sign;
   const TrajectorySets r = certify_trajectory_sets(system_of(s), small_budget());
-  REQUIRE(r.evidence.size() == 3);
+  REQUIRE(r.evidence.size() == trajectory_certificate_ids().size());  // R.reaching, R.invariant, R.settling, R.sampled
   for (const Evidence& e : r.evidence) CHECK(e.verdict == Verdict::Inconclusive);
   CHECK_FALSE(r.set_certified);
 }

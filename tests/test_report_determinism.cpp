@@ -70,7 +70,7 @@ TEST_CASE("two runs of the same study give byte-identical report files", "[repor
   CHECK(fs::exists(dir / "a" / "timings.md"));
   CHECK(read(dir / "a" / "timings.md").find("proof obligations") != std::string::npos);
   REQUIRE(a.results.group("certificates"));
-  CHECK(a.results.group("certificates")->items.size() == 10);  // C.* and R.*
+  CHECK(a.results.group("certificates")->items.size() == 11);  // C.* and R.*
   CHECK(read(dir / "a" / "stability.md").find("(timings.md)") != std::string::npos);
   fs::remove_all(dir);
 

@@ -100,7 +100,7 @@ inline reports::Results results(Verdict obligations = Verdict::Pass) {
     certs.items.back().strength = Strength::Certified;
     certs.items.back().figures["relative_width"] = 0.001;
   }
-  for (const char* id : {"C.O9.bound", "C.O10.adequacy", "R.reaching", "R.invariant", "R.settling"}) {
+  for (const char* id : {"C.O9.bound", "C.O10.adequacy", "R.reaching", "R.invariant", "R.settling", "R.sampled"}) {
     certs.items.push_back(ev(id, "eq. (10)", Verdict::Pass));
     certs.items.back().strength = Strength::Certified;
     certs.items.back().figures["proven_fraction"] = 1.0;
