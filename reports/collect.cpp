@@ -20,6 +20,7 @@
 #include "reports/claims.hpp"
 #include "reports/errata_experiments.hpp"
 #include "reports/entry_times.hpp"
+#include "reports/gating_groups.hpp"
 #include "reports/guarded_group.hpp"
 #include "reports/provenance.hpp"
 #include "reports/text_format.hpp"
@@ -61,75 +62,11 @@ class StepTimer {
   std::mutex& m_;  // one line at a time on the progress stream, whichever thread writes
 };
 
-model::StateBox box_of(const proofs::Region& r) {
-  model::StateBox b;
-  b.q_lo = r.q_lo;
-  b.q_hi = r.q_hi;
-  b.qd_max = r.qd_max;
-  return b;
-}
-
-std::vector<Evidence> model_checks(const model::Model<double>& m, const study::Study& s, const std::string& role,
-                                   const model::StateBox& box) {
-  auto ev = model::run_structural_checks(m, box,
-                                         model::SampleSpec{static_cast<std::size_t>(s.proof.samples), s.proof.seed});
-  for (auto& e : ev) e.notes.insert(e.notes.begin(), role + ": " + model::to_string(m.variant()) + " variant");
-  return ev;
-}
-
-const char* kind_name(control::ControllerKind k) { return control::to_string(k); }
-
-// The Section 4 figures a scenario reproduces, by its desired trajectory.
-std::string paper_figures_of(const sim::Scenario& sc) {
-  switch (sc.trajectory.kind) {
-    case control::TrajectoryKind::Constant: return "3-4";
-    case control::TrajectoryKind::Uncertain: return "5-6";
-    default: return "";
-  }
-}
-std::string equation_of(const sim::Scenario& sc) {
-  const std::string f = paper_figures_of(sc);
-  return f.empty() ? "Section 4" : "Section 4, Figures " + f;
-}
-
-ScenarioRun run_one(const model::Model<double>& plant, const control::ControllerConfig& c, const sim::Scenario& sc,
-                    const sim::IntegratorConfig& integrator, bool under_test, const Vec3<double>& torque_limit) {
-  ScenarioRun r;
-  r.scenario = sc.name;
-  r.controller = kind_name(c.kind);
-  r.under_test = under_test;
-  r.paper_figures = paper_figures_of(sc);
-  sim::SimulationResult sr = sim::run_scenario(plant, c, sc, integrator, torque_limit);
-  r.metrics = sim::compute_metrics_or_fail(sr, sim::boundary_layer(c));
-  r.status = sim::to_string(sr.status);
-  r.message = sr.message;
-  r.ok = sr.ok();
-  r.end_time = sr.end_time;
-  r.torque_limit = torque_limit;
-  r.series = std::move(sr.series);
-  return r;
-}
-
 // The upper end of the two-sided 95 % Clopper-Pearson interval for a rate of k in n.
 double clopper_pearson_upper(int k, int n) {
   if (n <= 0) return std::numeric_limits<double>::quiet_NaN();
   if (k >= n) return 1.0;
   return boost::math::ibeta_inv(static_cast<double>(k + 1), static_cast<double>(n - k), 0.975);
-}
-
-MonteCarloReport monte_carlo(const study::Study& s, const model::Model<double>& plant) {
-  MonteCarloReport mc;
-  mc.config = s.monte_carlo;
-  mc.scenario = s.monte_carlo.scenario;
-  const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");
-  const sim::MonteCarloResult r = sim::run_monte_carlo(plant, s.controller, sc, s.integrator, s.monte_carlo, s.plant.torque_limit);
-  mc.ran = true;
-  mc.summary = r.summary;
-  for (const auto& run : r.runs)
-    if (run.status != sim::RunStatus::Ok)
-      mc.failures.push_back("run " + std::to_string(run.index) + " (seed " + std::to_string(run.draw.seed) +
-                            "): " + sim::to_string(run.status) + ": " + run.message);
-  return mc;
 }
 
 Evidence monte_carlo_evidence_impl(const MonteCarloReport& mc) {
@@ -315,7 +252,6 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   r.repro = reproducibility(loaded, s, o, changes);
 
   const model::Model<double> plant(s.plant.variant, s.plant.params);
-  const model::Model<double> nominal = control::nominal_model(s.controller);
 
   // The obligations (Ipopt: the longest step) run in a thread of their own beside the other steps, which
   // use neither Ipopt nor anything the obligations touch. Every step fills its own variables; the groups
@@ -326,23 +262,13 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     StepTimer step(proof_timing, o.progress, progress_mutex);
     return step("proof obligations", [&] {
       if (o.obligations_override) return *o.obligations_override;
-      if (s.controller.kind == control::ControllerKind::Ctc) {
-        // The stability argument of eqs. (5)-(10) is about a sliding surface: nothing to prove for CTC.
-        Evidence e = make_evidence("obligations.not_applicable", "eqs. (5)-(10)",
-                                   "the obligations O5-O10 apply to a sliding mode controller");
-        e.notes.push_back("the controller under test is computed-torque PD: it has no sliding surface");
-        return EvidenceGroup{"obligations", "Proof obligations O5-O10", false, {e}};
-      }
       proofs::Progress progress;
       if (o.progress && o.detailed_progress)
         progress = [&](const std::string& m) {
           const std::lock_guard<std::mutex> lock(progress_mutex);
           *o.progress << "afsmc:   " << m << std::endl;
         };
-      return guarded_group("obligations", "Proof obligations O5-O10", true, [&] {
-        return EvidenceGroup{"obligations", "Proof obligations O5-O10", true,
-                             proofs::prove_all(plant, s.controller, s.region, s.proof, progress)};
-      });
+      return obligations_group(s, progress);
     });
   });
   // The certificates need the searched constants: they follow the obligations in the same thread.
@@ -376,10 +302,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
 
   StepTimer step(out.timings, o.progress, progress_mutex);
   std::vector<EvidenceGroup> models = step("model structural checks", [&] {
-    std::vector<EvidenceGroup> g{
-        {"model.plant", "Plant model (" + r.plant_variant + ")", true, model_checks(plant, s, "plant", box_of(s.region))},
-        {"model.nominal", "Nominal model (" + r.nominal_variant + ")", true,
-         model_checks(nominal, s, "nominal", box_of(s.region))}};
+    std::vector<EvidenceGroup> g = model_gating_groups(s);
     for (auto& ref : reference_model_groups(s)) g.push_back(std::move(ref));
     return g;
   });
@@ -393,8 +316,8 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
       Vec3<double> afsmc_peak = Vec3<double>::Constant(std::numeric_limits<double>::quiet_NaN());
       for (auto kind : {control::ControllerKind::Afsmc, control::ControllerKind::Smc, control::ControllerKind::Ctc}) {
         const bool under_test = kind == s.controller.kind;
-        r.runs.push_back(run_one(plant, with_kind(s.controller, kind), sc, s.integrator, under_test, s.plant.torque_limit));
-        if (under_test) g.items.push_back(scenario_evidence(r.runs.back(), equation_of(sc), tracking_requirement(s, sc)));
+        r.runs.push_back(run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, under_test, s.plant.torque_limit));
+        if (under_test) g.items.push_back(scenario_evidence(r.runs.back(), scenario_equation(sc), tracking_requirement(s, sc)));
         if (kind == control::ControllerKind::Afsmc && r.runs.back().ok)
           for (int i = 0; i < 3; ++i) afsmc_peak[i] = r.runs.back().metrics.joint[static_cast<std::size_t>(i)].peak_torque;
       }
@@ -402,12 +325,12 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
       if (!afsmc_peak.allFinite() || !(afsmc_peak.minCoeff() > 0)) continue;
       const Vec3<double> limit = afsmc_peak.cwiseMin(s.plant.torque_limit);
       for (auto kind : {control::ControllerKind::Smc, control::ControllerKind::Ctc})
-        r.equal_torque_runs.push_back(run_one(plant, with_kind(s.controller, kind), sc, s.integrator, false, limit));
+        r.equal_torque_runs.push_back(run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, false, limit));
     }
     return g;
   });
 
-  step("Monte Carlo", [&] { r.monte_carlo = monte_carlo(s, plant); });
+  step("Monte Carlo", [&] { r.monte_carlo = monte_carlo_report(s, plant); });
   EvidenceGroup errata = step("errata experiments", [&] {
     return EvidenceGroup{"errata", "Experiments behind the errata", false, errata_experiments(s)};
   });

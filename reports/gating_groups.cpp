@@ -1,0 +1,115 @@
+#include "reports/gating_groups.hpp"
+
+#include "control/compute_control.hpp"
+#include "control/controller_config.hpp"
+#include "model/structural_checks.hpp"
+#include "reports/collect.hpp"
+#include "reports/guarded_group.hpp"
+#include "simulation/monte_carlo.hpp"
+#include "simulation/run_scenario.hpp"
+#include "study/load.hpp"
+
+namespace afsmc::reports {
+namespace {
+
+model::StateBox box_of(const proofs::Region& r) {
+  model::StateBox b;
+  b.q_lo = r.q_lo;
+  b.q_hi = r.q_hi;
+  b.qd_max = r.qd_max;
+  return b;
+}
+
+}  // namespace
+
+std::vector<Evidence> model_checks(const model::Model<double>& m, const study::Study& s, const std::string& role,
+                                   const model::StateBox& box) {
+  auto ev = model::run_structural_checks(m, box,
+                                         model::SampleSpec{static_cast<std::size_t>(s.proof.samples), s.proof.seed});
+  for (auto& e : ev) e.notes.insert(e.notes.begin(), role + ": " + model::to_string(m.variant()) + " variant");
+  return ev;
+}
+
+std::vector<EvidenceGroup> model_gating_groups(const study::Study& s) {
+  const model::Model<double> plant(s.plant.variant, s.plant.params);
+  const model::Model<double> nominal = control::nominal_model(s.controller);
+  return {{"model.plant", "Plant model (" + std::string(model::to_string(s.plant.variant)) + ")", true,
+           model_checks(plant, s, "plant", box_of(s.region))},
+          {"model.nominal", "Nominal model (" + std::string(model::to_string(s.controller.nominal_variant)) + ")", true,
+           model_checks(nominal, s, "nominal", box_of(s.region))}};
+}
+
+std::string paper_figures_of(const sim::Scenario& sc) {
+  switch (sc.trajectory.kind) {
+    case control::TrajectoryKind::Constant: return "3-4";
+    case control::TrajectoryKind::Uncertain: return "5-6";
+    default: return "";
+  }
+}
+
+std::string scenario_equation(const sim::Scenario& sc) {
+  const std::string f = paper_figures_of(sc);
+  return f.empty() ? "Section 4" : "Section 4, Figures " + f;
+}
+
+ScenarioRun run_scenario_once(const model::Model<double>& plant, const control::ControllerConfig& c,
+                              const sim::Scenario& sc, const sim::IntegratorConfig& integrator, bool under_test,
+                              const Vec3<double>& torque_limit) {
+  ScenarioRun r;
+  r.scenario = sc.name;
+  r.controller = control::to_string(c.kind);
+  r.under_test = under_test;
+  r.paper_figures = paper_figures_of(sc);
+  sim::SimulationResult sr = sim::run_scenario(plant, c, sc, integrator, torque_limit);
+  r.metrics = sim::compute_metrics_or_fail(sr, sim::boundary_layer(c));
+  r.status = sim::to_string(sr.status);
+  r.message = sr.message;
+  r.ok = sr.ok();
+  r.end_time = sr.end_time;
+  r.torque_limit = torque_limit;
+  r.series = std::move(sr.series);
+  return r;
+}
+
+EvidenceGroup scenarios_under_test_group(const study::Study& s) {
+  const model::Model<double> plant(s.plant.variant, s.plant.params);
+  EvidenceGroup g{"scenarios", "Closed-loop scenarios of the controller under test", true, {}};
+  for (const auto& sc : s.scenarios) {
+    const ScenarioRun run = run_scenario_once(plant, s.controller, sc, s.integrator, true, s.plant.torque_limit);
+    g.items.push_back(scenario_evidence(run, scenario_equation(sc), tracking_requirement(s, sc)));
+  }
+  return g;
+}
+
+MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<double>& plant) {
+  MonteCarloReport mc;
+  mc.config = s.monte_carlo;
+  mc.scenario = s.monte_carlo.scenario;
+  const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");
+  const sim::MonteCarloResult r =
+      sim::run_monte_carlo(plant, s.controller, sc, s.integrator, s.monte_carlo, s.plant.torque_limit);
+  mc.ran = true;
+  mc.summary = r.summary;
+  for (const auto& run : r.runs)
+    if (run.status != sim::RunStatus::Ok)
+      mc.failures.push_back("run " + std::to_string(run.index) + " (seed " + std::to_string(run.draw.seed) +
+                            "): " + sim::to_string(run.status) + ": " + run.message);
+  return mc;
+}
+
+EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress) {
+  if (s.controller.kind == control::ControllerKind::Ctc) {
+    // The stability argument of eqs. (5)-(10) is about a sliding surface: nothing to prove for CTC.
+    Evidence e = make_evidence("obligations.not_applicable", "eqs. (5)-(10)",
+                               "the obligations O5-O10 apply to a sliding mode controller");
+    e.notes.push_back("the controller under test is computed-torque PD: it has no sliding surface");
+    return EvidenceGroup{"obligations", "Proof obligations O5-O10", false, {e}};
+  }
+  const model::Model<double> plant(s.plant.variant, s.plant.params);
+  return guarded_group("obligations", "Proof obligations O5-O10", true, [&] {
+    return EvidenceGroup{"obligations", "Proof obligations O5-O10", true,
+                         proofs::prove_all(plant, s.controller, s.region, s.proof, progress)};
+  });
+}
+
+}  // namespace afsmc::reports

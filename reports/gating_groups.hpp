@@ -1,0 +1,42 @@
+#pragma once
+// The gating steps of collect(), each callable alone: collect() assembles them into a report, and the
+// staged gate of the sensitivity campaign (sensitivity/staged_gate.hpp) runs them cheapest first.
+#include <string>
+#include <vector>
+
+#include "model/model.hpp"
+#include "model/structural_checks.hpp"
+#include "proofs/prove.hpp"
+#include "reports/results.hpp"
+#include "study/study.hpp"
+
+namespace afsmc::reports {
+
+// The structural checks of the plant ("model.plant") and of the nominal model ("model.nominal") over the
+// region's (q, q̇) box; both gating.
+std::vector<EvidenceGroup> model_gating_groups(const study::Study& s);
+// The structural checks of one model over `box`, each evidence noted with its role and variant.
+std::vector<Evidence> model_checks(const model::Model<double>& m, const study::Study& s, const std::string& role,
+                                   const model::StateBox& box);
+
+// The Section 4 figures a scenario reproduces ("3-4", "5-6" or ""), and the equation its evidence names.
+std::string paper_figures_of(const sim::Scenario& sc);
+std::string scenario_equation(const sim::Scenario& sc);
+
+// One closed-loop run of `sc` under `c` on `plant`, with its metrics.
+ScenarioRun run_scenario_once(const model::Model<double>& plant, const control::ControllerConfig& c,
+                              const sim::Scenario& sc, const sim::IntegratorConfig& integrator, bool under_test,
+                              const Vec3<double>& torque_limit);
+
+// "scenarios": every scenario under the controller under test, judged with the study's [gate] tracking
+// requirement (the same evidence collect() files; the comparison baselines are not run).
+EvidenceGroup scenarios_under_test_group(const study::Study& s);
+
+// The Monte Carlo campaign of the study's [monte_carlo] on `plant`.
+MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<double>& plant);
+
+// "obligations": O5-O10 on the study's region (a step that throws is INCONCLUSIVE evidence); for CTC one
+// not-applicable evidence and the group is not gating.
+EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress = {});
+
+}  // namespace afsmc::reports
