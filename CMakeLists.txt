@@ -62,10 +62,11 @@ add_subdirectory(proofs)
 add_subdirectory(certify)
 add_subdirectory(properties)
 add_subdirectory(reports)
+add_subdirectory(sensitivity)
 # Everything the CLI and the tests link against.
 add_library(afsmc_lib_all INTERFACE)
 target_link_libraries(afsmc_lib_all INTERFACE afsmc_model afsmc_control afsmc_study afsmc_sim afsmc_proofs
-                      afsmc_certify afsmc_properties afsmc_reports)
+                      afsmc_certify afsmc_properties afsmc_reports afsmc_sensitivity)
 
 add_subdirectory(cli)
 

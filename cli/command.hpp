@@ -17,5 +17,6 @@ void add_check_command(CLI::App& app, Action& action);     // issue 6
 void add_report_command(CLI::App& app, Action& action);    // issue 7
 void add_gate_command(CLI::App& app, Action& action);      // issue 7
 void add_baseline_command(CLI::App& app, Action& action);  // issue 7
+void add_sensitivity_command(CLI::App& app, Action& action);  // issue 17
 
 }  // namespace afsmc::cli

@@ -26,6 +26,8 @@ std::string properties_section(const Results& r);
 std::string scenarios_section(const Results& r, const RenderOptions& o);
 std::string comparison_section(const Results& r);
 std::string monte_carlo_section(const Results& r);
+// How much the gate would catch: the sensitivity campaign (sensitivity_text.cpp), when it ran.
+std::string sensitivity_section(const Results& r);
 std::string reproducibility_section(const Results& r);
 
 }  // namespace afsmc::reports::sections
