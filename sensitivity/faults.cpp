@@ -86,7 +86,8 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     out.push_back(std::move(f));
   }
   {
-    Fault f = make(base, "K.joint1_halved", "the gain condition (10) on the region", Stage::Obligations);
+    Fault f = make(base, "K.joint1_halved", "tracking on joint 1 (it stalls short of the target)",
+                   Stage::Scenarios);
     f.study.controller.switching.K[0] = K[0] / 2;
     f.change = "controller.switching.K[1] = " + reports::fmt_num(K[0] / 2) + " (was " + reports::fmt_num(K[0]) + ")";
     out.push_back(std::move(f));
@@ -136,10 +137,9 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     f.change = "controller.fuzzy.rules: " + rule_cells(t, base.controller.fuzzy.rules);
     out.push_back(limit(std::move(f), tuning_limit));
   }
-  out.push_back(nominal_scaled(base, 1.3, "nominal.mass_plus30", "", std::nullopt));
-  out.back() = limit(std::move(out.back()),
-                     "overestimated inertia: the switching gain still dominates the model error on these runs, and the "
-                     "obligations are asked on the exact model (region.parameter_deviation = 0), as the paper's argument is");
+  out.push_back(nominal_scaled(base, 1.3, "nominal.mass_plus30",
+                               "eq. (9) on the region (the model error enters dV/dt; the runs still track)",
+                               Stage::Obligations));
   out.push_back(nominal_scaled(base, 0.7, "nominal.mass_minus30", "tracking on the uncertain trajectory (joint 1)",
                                Stage::Scenarios));
   {
