@@ -39,7 +39,7 @@ std::string render_stability_md(const Results& r, const RenderOptions& o) {
   return header_section(r, o) + verdict_summary_section(r) + traceability_section(r) + claims_section(r) +
          errata_section(r) + model_section(r) + fuzzy_section(r) + obligations_section(r) + certificates_section(r) +
          k_analysis_section(r) +
-         scenarios_section(r, o) + comparison_section(r) + monte_carlo_section(r) + properties_section(r) +
+         scenarios_section(r, o) + comparison_section(r) + monte_carlo_section(r) + properties_section(r) + sensitivity_section(r) +
          reproducibility_section(r);
 }
 

@@ -148,7 +148,8 @@ std::string header_section(const Results& r, const RenderOptions& o) {
        " - " + link("K analysis", "k-analysis") + " - " + link("Closed-loop scenarios", "closed-loop-scenarios") +
        " - " + link("Controller comparison", "controller-comparison") + " - " +
        link("Monte Carlo robustness", "monte-carlo-robustness") + " - " + link("Property suite", "property-suite") +
-       " - " + link("Reproducibility", "reproducibility") + (o.link_timings ? " - [Timings](timings.md)" : "") +
+       " - " + link("How much this gate would catch", "how-much-this-gate-would-catch") + " - " +
+       link("Reproducibility", "reproducibility") + (o.link_timings ? " - [Timings](timings.md)" : "") +
        "\n\n";
   return s;
 }
