@@ -83,10 +83,11 @@ double constants_seconds() {
   return s;
 }
 
-// One certificate of certify_obligations. For C.O9.bound and C.O10.adequacy the time includes their
-// constants; condition_seconds is without them.
+// One certificate of certify_obligations. For the conditions the time includes their constants (and, for
+// C.O10.decrease, C.O9.bound and C.O10.adequacy, which it is composed from); condition_seconds is without
+// the constants.
 void BM_certificate(benchmark::State& state, const std::string& id) {
-  const bool needs_constants = id == "C.O9.bound" || id == "C.O10.adequacy";
+  const bool needs_constants = id == "C.O9.bound" || id == "C.O10.adequacy" || id == "C.O10.decrease";
   for (auto _ : state) {
     std::vector<Evidence> ev;
     const double seconds = run_seconds({id}, &ev);
