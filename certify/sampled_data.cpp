@@ -342,6 +342,8 @@ Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyC
     e.notes.push_back("M, M^-1, their rate or the rates along the motion have no finite enclosure over B's box");
   } else if (!at_ts.consistent) {
     e.verdict = Verdict::Inconclusive;
+    e.worst_label = "largest proven sup |taudot_j| / the hold size assumed (<= 1 needed)";
+    e.worst = (at_ts.T.array() / in.guess.array()).maxCoeff();
     e.notes.push_back("the hold's assumed size is not self-consistent at this Ts: the proven sup |taudot| " +
                       vec_text(at_ts.T) + " exceeds the assumed " + vec_text(in.guess) + " (3 x the sampled largest, then 2 x the proven)");
   } else {

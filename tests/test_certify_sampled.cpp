@@ -105,3 +105,14 @@ TEST_CASE("R.sampled: nothing without a certified B, the margin is eta itself wi
   printed.controller.law = control::Law::Printed;
   CHECK(sampled_data_certificate(system_of(printed), config(), default_sets(s), 1e-3, false).verdict == Verdict::Inconclusive);
 }
+
+TEST_CASE("R.sampled: a hold too large for its own bound is INCONCLUSIVE and says by how much", "[certify][sampled]") {
+  const study::Study s = study::default_study();
+  const Evidence e = sampled_data_certificate(system_of(s), config(), default_sets(s), 1e-2, false);
+  CHECK(e.verdict == Verdict::Inconclusive);
+  CHECK_FALSE(e.strength == Strength::Certified);
+  CHECK(e.worst > 1.0);  // proven sup |taudot| over the hold size it assumed
+  bool said = false;
+  for (const std::string& n : e.notes) said = said || n.find("not self-consistent") != std::string::npos;
+  CHECK(said);
+}
