@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "certify/budget.hpp"
+#include "certify/evidence_names.hpp"
 #include "certify/problems_reaching.hpp"
 #include "certify/region_enclosure.hpp"
 #include "certify/sampled_data.hpp"
@@ -17,15 +18,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string joint_key(const std::string& name, int i) { return name + ".joint" + std::to_string(i + 1); }
-
-std::string vec_text(const Vec3<double>& v) {
-  std::ostringstream o;
-  o.precision(6);
-  o << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
-  return o.str();
-}
 
 Evidence make(const proofs::ProofSystem& sys, std::string id, std::string equation, std::string claim) {
   Evidence e = make_evidence(std::move(id), std::move(equation), std::move(claim));

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "certify/budget.hpp"
+#include "certify/evidence_names.hpp"
 #include "certify/region_enclosure.hpp"
 #include "certify/sliding_rate.hpp"
 #include "common/dual.hpp"
@@ -27,8 +28,6 @@ constexpr std::size_t kRateBoxes = 500;
 constexpr double kInertSmear = 1e-12;
 // Points of B's box where |τ̇| is sampled (in double) to guess the hold's size; the guess is then checked.
 constexpr int kGuessPoints = 1024;
-
-std::string joint_key(const std::string& name, int i) { return name + ".joint" + std::to_string(i + 1); }
 
 // A constant of the box known only to lie in x (no gradient): the hold's Δτ.
 Grad uncertain(const Interval& x) {
@@ -266,13 +265,6 @@ HoldBound hold_bound(const proofs::ProofSystem& sys, const Inputs& in, const Tra
     h.margin[i] = (Interval(sets.settling.eta[i]) - Interval(ts) * Interval(h.rho[i])).lower();
   }
   return h;
-}
-
-std::string vec_text(const Vec3<double>& v) {
-  std::ostringstream o;
-  o.precision(6);
-  o << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
-  return o.str();
 }
 
 }  // namespace
