@@ -5,7 +5,7 @@
 //   build/bin/bench_certify --benchmark_counters_tabular=true [--benchmark_filter=beta2]
 // Budget: [certify] of the default study unless AFSMC_CERTIFY_BOXES is set (AFSMC_CERTIFY_SLACK: the
 // constant_slack); threads: all cores. BM_conditions: the three conditions in one certify_obligations call
-// (the constants once), what issue 19 times.
+// (the constants once), as the composition needs them.
 #include <benchmark/benchmark.h>
 
 #include <chrono>

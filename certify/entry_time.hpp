@@ -1,5 +1,5 @@
 #pragma once
-// When a simulated trajectory meets the certified set (issue 12, "trajectories meet certificates").
+// When a simulated trajectory meets the certified set.
 #include <functional>
 #include <vector>
 

@@ -1,7 +1,6 @@
 // Problems on the plant's mass matrix and its rate: every entry enclosed (natural ∩ centred form), then
 // the sound norm and eigenvalue bounds of certify/norms.hpp on the interval matrix.
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <memory>
 
 #include "certify/norms.hpp"
@@ -60,8 +59,7 @@ template <class MatrixOf> Problem matrix_problem(const proofs::ProofSystem& sys,
     Mat3<double> m;
     if (!matrix_of(*sp, proofs::unpack_point(x), m) || !m.allFinite()) return v;
     if (measure == MatrixMeasure::Norm) {
-      Eigen::JacobiSVD<Mat3<double>> svd(m);
-      v.value = svd.singularValues()(0);
+      v.value = spectral_norm(m);
     } else {
       Eigen::SelfAdjointEigenSolver<Mat3<double>> es(0.5 * (m + m.transpose()), Eigen::EigenvaluesOnly);
       v.value = -es.eigenvalues()(0);

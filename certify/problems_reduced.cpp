@@ -82,7 +82,7 @@ Vec3<double> largest_error(const proofs::Region& r) {
   std::vector<double> lo, hi;
   proofs::region_bounds(r, lo, hi);
   Vec3<double> e;
-  for (int i = 0; i < 3; ++i) e[i] = std::max(std::abs(lo[6 + i]), std::abs(hi[6 + i]));
+  for (int i = 0; i < 3; ++i) e[i] = std::max(std::abs(lo[proofs::block::e[i]]), std::abs(hi[proofs::block::e[i]]));
   return e;
 }
 

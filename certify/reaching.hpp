@@ -1,5 +1,5 @@
 #pragma once
-// Certificates about trajectories (issue 12), on the branch-and-bound engine of certify/branch_bound.hpp.
+// Certificates about trajectories on the branch-and-bound engine of certify/branch_bound.hpp.
 // Evidence ids, in this order:
 //   R.reaching   per joint, s_i ṡ_i ≤ −η_i|s_i| where |s_i| ≥ φ_i over the proof region: η_i bracketed,
 //                [proven lower, attained] (figures eta_proven.jointN, eta_attained.jointN)

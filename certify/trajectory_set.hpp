@@ -80,10 +80,10 @@ inline Box set_box(const control::ControllerConfig& c, const proofs::Region& r, 
   proofs::region_bounds(r, box.lo, box.hi);
   const Vec3<double> ed = error_rate_bound(c, b);
   for (int i = 0; i < 3; ++i) {
-    box.lo[6 + i] = -b.epsilon[i];
-    box.hi[6 + i] = b.epsilon[i];
-    box.lo[9 + i] = -ed[i];
-    box.hi[9 + i] = ed[i];
+    box.lo[proofs::block::e[i]] = -b.epsilon[i];
+    box.hi[proofs::block::e[i]] = b.epsilon[i];
+    box.lo[proofs::block::ed[i]] = -ed[i];
+    box.hi[proofs::block::ed[i]] = ed[i];
   }
   return box;
 }

@@ -9,14 +9,14 @@ namespace afsmc::cli {
 
 using Action = std::function<int()>;
 
-void add_model_command(CLI::App& app, Action& action);     // issue 2
-void add_config_command(CLI::App& app, Action& action);    // issue 3
-void add_simulate_command(CLI::App& app, Action& action);  // issue 4
-void add_prove_command(CLI::App& app, Action& action);     // issue 5
-void add_check_command(CLI::App& app, Action& action);     // issue 6
-void add_report_command(CLI::App& app, Action& action);    // issue 7
-void add_gate_command(CLI::App& app, Action& action);      // issue 7
-void add_baseline_command(CLI::App& app, Action& action);  // issue 7
-void add_sensitivity_command(CLI::App& app, Action& action);  // issue 17
+void add_model_command(CLI::App& app, Action& action);
+void add_config_command(CLI::App& app, Action& action);
+void add_simulate_command(CLI::App& app, Action& action);
+void add_prove_command(CLI::App& app, Action& action);
+void add_check_command(CLI::App& app, Action& action);
+void add_report_command(CLI::App& app, Action& action);
+void add_gate_command(CLI::App& app, Action& action);
+void add_baseline_command(CLI::App& app, Action& action);
+void add_sensitivity_command(CLI::App& app, Action& action);
 
 }  // namespace afsmc::cli

@@ -149,17 +149,35 @@ template <class T> T sign_of(const T& x) {
   }
 }
 
+// |x|: interval abs for intervals, the enclosing operation for the other enclosure types, std::abs for
+// double, otherwise (AutoDiff, Dual) the branch on the value (derivative sign(x), 0 picks +).
 template <class T> T sabs(const T& x) {
-  using std::abs;
   if constexpr (is_interval_v<T>) {
     return boost::numeric::abs(x);
   } else if constexpr (is_enclosure_v<T>) {
     return enclosure_abs(x);
-  } else if constexpr (is_autodiff_v<T>) {
-    return value_of(x) >= 0 ? x : T(-x);
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    return std::abs(x);
   } else {
-    return abs(x);
+    return value_of(x) >= 0 ? x : T(-x);
   }
+}
+
+// x²: boost's square keeps an interval that straddles 0 non-negative (x*x would not).
+template <class T> T ssquare(const T& x) {
+  if constexpr (is_interval_v<T>) {
+    return boost::numeric::square(x);
+  } else {
+    return T(x * x);
+  }
+}
+
+// M·v by explicit loops: one summation order on every scalar type, so that double, AutoDiff and the
+// enclosures evaluate the same expression.
+template <class T> Vec3<T> mat_vec(const Mat3<T>& m, const Vec3<T>& v) {
+  Vec3<T> r;
+  for (int i = 0; i < 3; ++i) r[i] = T(m(i, 0) * v[0] + m(i, 1) * v[1] + m(i, 2) * v[2]);
+  return r;
 }
 
 inline bool is_finite(double x) { return std::isfinite(x); }

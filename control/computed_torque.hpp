@@ -5,7 +5,7 @@
 // output reports s = ė + λe and λ with λ = kp/kd (the PD error combination kd·s = kd ė + kp e).
 #include "control/controller.hpp"
 #include "control/controller_config.hpp"
-#include "control/scalar_ops.hpp"
+#include "control/sliding_surface.hpp"
 #include "model/model.hpp"
 
 namespace afsmc::control {
@@ -21,7 +21,7 @@ ControlOutput<T> computed_torque_law(const ControllerConfig& c, const model::Mod
     v[i] = T(ref.qdd[i] + c.kd[i] * out.ed[i] + c.kp[i] * out.e[i]);
     out.lambda[i] = T(c.kp[i] / c.kd[i]);
   }
-  out.s = out.ed + out.lambda.cwiseProduct(out.e);
+  out.s = sliding_surface(out.e, out.ed, out.lambda);
   out.tau = mat_vec(nominal.M(q), v) + nominal.h(q, qd) + nominal.F(qd) + nominal.G(q);
   return out;
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <string>
 
+#include "common/enum_names.hpp"
 #include "common/scalar.hpp"
 #include "model/model.hpp"
 
@@ -14,6 +15,15 @@ enum class ControllerKind { Afsmc, Smc, Ctc };  // the paper's AFSMC; constant-�
 enum class Law { Printed, Derived };            // eq. (3) verbatim; the law derived from V = ½ sᵀMs
 enum class Switching { Sign, Sat, Tanh };       // sign(s), sat(s/φ), tanh(s/φ)
 enum class Membership { Triangular, Gaussian };
+
+// The names the study files and every output use (common/enum_names.hpp).
+inline constexpr EnumNames<ControllerKind, 3> kControllerKindNames{
+    {{ControllerKind::Afsmc, "afsmc"}, {ControllerKind::Smc, "smc"}, {ControllerKind::Ctc, "ctc"}}};
+inline constexpr EnumNames<Law, 2> kLawNames{{{Law::Printed, "printed"}, {Law::Derived, "derived"}}};
+inline constexpr EnumNames<Switching, 3> kSwitchingNames{
+    {{Switching::Sign, "sign"}, {Switching::Sat, "sat"}, {Switching::Tanh, "tanh"}}};
+inline constexpr EnumNames<Membership, 2> kMembershipNames{
+    {{Membership::Triangular, "triangular"}, {Membership::Gaussian, "gaussian"}}};
 
 // Linguistic sets, in the order of Figure 2's rows and columns, and of the output singletons.
 enum Input5 { NL = 0, NS = 1, ZE = 2, PS = 3, PL = 4 };

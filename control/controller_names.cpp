@@ -2,23 +2,9 @@
 
 namespace afsmc::control {
 
-const char* to_string(ControllerKind k) {
-  switch (k) {
-    case ControllerKind::Afsmc: return "afsmc";
-    case ControllerKind::Smc: return "smc";
-    case ControllerKind::Ctc: return "ctc";
-  }
-  return "?";
-}
-const char* to_string(Law l) { return l == Law::Printed ? "printed" : "derived"; }
-const char* to_string(Switching s) {
-  switch (s) {
-    case Switching::Sign: return "sign";
-    case Switching::Sat: return "sat";
-    case Switching::Tanh: return "tanh";
-  }
-  return "?";
-}
-const char* to_string(Membership m) { return m == Membership::Triangular ? "triangular" : "gaussian"; }
+const char* to_string(ControllerKind k) { return name_in(kControllerKindNames, k); }
+const char* to_string(Law l) { return name_in(kLawNames, l); }
+const char* to_string(Switching s) { return name_in(kSwitchingNames, s); }
+const char* to_string(Membership m) { return name_in(kMembershipNames, m); }
 
 }  // namespace afsmc::control

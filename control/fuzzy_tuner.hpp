@@ -26,7 +26,6 @@
 
 #include "common/dual.hpp"
 #include "control/controller_config.hpp"
-#include "control/scalar_ops.hpp"
 
 namespace afsmc::control {
 
@@ -40,9 +39,9 @@ template <class T> std::array<T, 5> fuzzy_memberships(const FuzzyConfig& c, cons
   for (int a = 0; a < 5; ++a) {
     const T d = T(x - T(kFuzzyCentres[a]));
     if (c.membership == Membership::Triangular) {
-      mu[a] = smax(T(T(1.0) - abs_any(d) / kFuzzySpacing), T(0.0));
+      mu[a] = smax(T(T(1.0) - sabs(d) / kFuzzySpacing), T(0.0));
     } else {
-      mu[a] = exp(T(-square_any(d) / (2.0 * c.gaussian_width * c.gaussian_width)));
+      mu[a] = exp(T(-ssquare(d) / (2.0 * c.gaussian_width * c.gaussian_width)));
     }
   }
   return mu;

@@ -10,16 +10,11 @@
 // K must dominate (eq. 10). τ_derived − τ_printed = 2 M(q) λ∘ė.
 #include "control/controller.hpp"
 #include "control/controller_config.hpp"
-#include "control/scalar_ops.hpp"
+#include "control/sliding_surface.hpp"
 #include "control/switching.hpp"
 #include "model/model.hpp"
 
 namespace afsmc::control {
-
-// s = ė + λ∘e.
-template <class T> Vec3<T> sliding_surface(const Vec3<T>& e, const Vec3<T>& ed, const Vec3<T>& lambda) {
-  return ed + lambda.cwiseProduct(e);
-}
 
 // The law for a given λ (fuzzy for the AFSMC, constant for the conventional SMC).
 template <class T>

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "common/field_checks.hpp"
 #include "common/text.hpp"
 
 namespace afsmc::control {
@@ -10,28 +11,10 @@ namespace afsmc::control {
 namespace {
 
 std::string show(double x) { return format_number(x); }
-std::string at(const std::string& path, int i) { return path + "[" + std::to_string(i) + "]"; }
-
-void finite(double x, const std::string& field) {
-  if (!std::isfinite(x)) throw InputError(field, "must be a finite number (got " + show(x) + ")");
-}
-void positive(double x, const std::string& field) {
-  finite(x, field);
-  if (!(x > 0)) throw InputError(field, "must be > 0 (got " + show(x) + ")");
-}
-void non_negative(double x, const std::string& field) {
-  finite(x, field);
-  if (!(x >= 0)) throw InputError(field, "must be >= 0 (got " + show(x) + ")");
-}
-void positive(const Vec3<double>& v, const std::string& field) {
-  for (int i = 0; i < 3; ++i) positive(v[i], at(field, i));
-}
-void non_negative(const Vec3<double>& v, const std::string& field) {
-  for (int i = 0; i < 3; ++i) non_negative(v[i], at(field, i));
-}
-void finite(const Vec3<double>& v, const std::string& field) {
-  for (int i = 0; i < 3; ++i) finite(v[i], at(field, i));
-}
+using checks::at;
+using checks::finite;
+using checks::non_negative;
+using checks::positive;
 
 }  // namespace
 

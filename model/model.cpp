@@ -7,11 +7,11 @@
 
 namespace afsmc::model {
 
-const char* to_string(Variant v) { return v == Variant::Printed ? "printed" : "lagrangian"; }
+const char* to_string(Variant v) { return name_in(kVariantNames, v); }
 
 Variant parse_variant(const std::string& name, const std::string& field) {
-  if (name == "printed") return Variant::Printed;
-  if (name == "lagrangian") return Variant::Lagrangian;
+  for (const auto& [v, n] : kVariantNames)
+    if (name == n) return v;
   throw InputError(field, "unknown model variant '" + name + "' (expected printed or lagrangian)");
 }
 
@@ -63,7 +63,7 @@ MassCheck check_mass_matrix(const Mat3<double>& M) {
   es.computeDirect(sym, Eigen::EigenvaluesOnly);
   c.min_eig_sym = es.eigenvalues()[0];
   c.det = M.determinant();
-  if (singularity_ratio(M) <= kSingularRatio) {
+  if (is_singular(M)) {
     c.status = MassStatus::Singular;
   } else if (!positive_definite(sym)) {
     // qdᵀ M qd ≤ 0 for some qd: kinetic energy is not positive; forward dynamics is not physical.

@@ -8,12 +8,14 @@
 #include <string>
 
 #include "common/dual.hpp"
+#include "common/enum_names.hpp"
 #include "model/lagrangian_model.hpp"
 #include "model/printed_model.hpp"
 
 namespace afsmc::model {
 
 enum class Variant { Printed, Lagrangian };
+inline constexpr EnumNames<Variant, 2> kVariantNames{{{Variant::Printed, "printed"}, {Variant::Lagrangian, "lagrangian"}}};
 const char* to_string(Variant v);
 // Throws InputError(field, ...) for an unknown name.
 Variant parse_variant(const std::string& name, const std::string& field);
@@ -35,6 +37,9 @@ MassCheck check_mass_matrix(const Mat3<double>& M);
 // M of the consistent model singular once q3 is large (M11 ∝ q3², condition number ≈ 1e6 at q3 ≈ 1100 m).
 double singularity_ratio(const Mat3<double>& M);
 inline constexpr double kSingularRatio = 1e-12;
+// The singularity test of check_mass_matrix alone (no eigenvalues): what the simulator's right-hand side
+// refuses at every evaluation.
+inline bool is_singular(const Mat3<double>& M) { return singularity_ratio(M) <= kSingularRatio; }
 
 template <class T> struct Acceleration {
   Vec3<T> qdd;
@@ -98,6 +103,17 @@ template <class T> class Model {
     return M(q) * qdd + h(q, qd) + F(qd) + G(q) + f_ext;
   }
 
+  // τ − f_ext − h − F − G: what eq. (1) leaves for M q̈.
+  Vec3<T> unbalanced_force(const Vec3<T>& q, const Vec3<T>& qd, const Vec3<T>& tau, const Vec3<T>& f_ext) const {
+    return tau - f_ext - h(q, qd) - F(qd) - G(q);
+  }
+  // q̈ = M⁻¹(τ − f_ext − h − F − G) for m = M(q), unchecked: callers decide first whether m is usable
+  // (forward_dynamics by check_mass_matrix, the simulator by is_singular at every evaluation).
+  Vec3<T> acceleration(const Mat3<T>& m, const Vec3<T>& q, const Vec3<T>& qd, const Vec3<T>& tau,
+                       const Vec3<T>& f_ext) const {
+    return m.inverse() * unbalanced_force(q, qd, tau, f_ext);
+  }
+
   // q̈ = M⁻¹(τ − f_ext − h − F − G), or a refusal with the reason in `mass`.
   Acceleration<T> forward_dynamics(const Vec3<T>& q, const Vec3<T>& qd, const Vec3<T>& tau,
                                    const Vec3<T>& f_ext = Vec3<T>::Constant(T(0.0))) const {
@@ -108,7 +124,7 @@ template <class T> class Model {
       a.qdd = Vec3<T>::Constant(T(std::numeric_limits<double>::quiet_NaN()));
       return a;
     }
-    a.qdd = m.inverse() * (tau - f_ext - h(q, qd) - F(qd) - G(q));
+    a.qdd = acceleration(m, q, qd, tau, f_ext);  // eq. (1)
     return a;
   }
 

@@ -1,6 +1,9 @@
 #pragma once
 // Physical parameters of the cylindrical arm (Table 1 and the text under eq. 2), on any scalar so that
 // parameter deviations can be search variables.
+#include <array>
+#include <string>
+
 #include "common/scalar.hpp"
 
 namespace afsmc::model {
@@ -25,6 +28,24 @@ template <class T> struct Parameters {
   }
   bool operator==(const Parameters&) const = default;
 };
+
+// The parameters a model deviation scales, in this order: m1, m2, m3, Iz. Every deviated plant (the proof
+// region's δ, the property generators, the Monte Carlo draws) is made here.
+inline constexpr int kDeviatedParameters = 4;
+// p with m1, m2, m3, Iz multiplied by factor[0..3].
+template <class T, class F> Parameters<T> scale_deviated(Parameters<T> p, const std::array<F, kDeviatedParameters>& factor) {
+  p.m1 = T(p.m1 * factor[0]);
+  p.m2 = T(p.m2 * factor[1]);
+  p.m3 = T(p.m3 * factor[2]);
+  p.Iz = T(p.Iz * factor[3]);
+  return p;
+}
+// p with m1, m2, m3, Iz multiplied by (1 + δ_k).
+template <class T, class D> Parameters<T> deviate(const Parameters<T>& p, const std::array<D, kDeviatedParameters>& delta) {
+  std::array<D, kDeviatedParameters> factor;
+  for (int k = 0; k < kDeviatedParameters; ++k) factor[static_cast<std::size_t>(k)] = D(1.0 + delta[static_cast<std::size_t>(k)]);
+  return scale_deviated(p, factor);
+}
 
 // Throws InputError naming the parameter (prefixed by `path`, e.g. "plant.m2") when it is not finite,
 // or not positive where it must be.

@@ -10,15 +10,17 @@
 #include <vector>
 
 #include "common/dual.hpp"
+#include "common/matrix_norms.hpp"
 #include "common/rng.hpp"
 #include "common/worst_tracker.hpp"
 #include "model/model.hpp"
+#include "model/workspace.hpp"
 
 namespace afsmc::model {
 
 struct StateBox {
-  Vec3<double> q_lo{-3.14159, 0.0, 0.0};
-  Vec3<double> q_hi{3.14159, 2.0, 3.5};
+  Vec3<double> q_lo = workspace_q_lo();
+  Vec3<double> q_hi = workspace_q_hi();
   Vec3<double> qd_max{3.0, 3.0, 3.0};     // |q̇_i| ≤
   Vec3<double> qdd_max{10.0, 10.0, 10.0};  // |q̈_i| ≤ (round trip)
   Vec3<double> tau_max{200.0, 600.0, 200.0};  // |τ_i| ≤ (energy balance)
@@ -94,7 +96,7 @@ template <class ModelT> Evidence check_positive_definite(const ModelT& model, co
                           std::to_string(s.q[1]) + ", " + std::to_string(s.q[2]) + "]");
       }
     }
-    if (M.allFinite()) sup_norm = std::max(sup_norm, Eigen::JacobiSVD<Mat3<double>>(M).singularValues()[0]);
+    if (M.allFinite()) sup_norm = std::max(sup_norm, spectral_norm(M));
     w.offer(lmin, [&] { return std::map<std::string, std::vector<double>>{{"q", detail::vec(s.q)}}; });
   }
   w.fill(e);

@@ -7,6 +7,7 @@
 // λ̇ depends on ë, hence on the control itself: it is computed with the ë the control produces.
 #include "common/dual.hpp"
 #include "control/compute_control.hpp"
+#include "control/sliding_surface.hpp"
 #include "control/switching.hpp"
 #include "proofs/region_point.hpp"
 #include "proofs/structured_loop.hpp"
@@ -47,14 +48,19 @@ template <class T> bool use_structured_qdd(const ProofSystem& sys, const RegionP
   }
 }
 
-// The controller's output at x, on its nominal model: q_d = q + e, q̇_d = q̇ + ė.
-template <class T> control::ControlOutput<T> law_at(const ProofSystem& sys, const RegionPoint<T>& x) {
-  const model::Model<T> nominal = control::nominal_model(sys.controller).template cast<T>();
+// The reference a point of the region stands for: q_d = q + e, q̇_d = q̇ + ė, q̈_d.
+template <class T> control::Reference<T> reference_at(const RegionPoint<T>& x) {
   control::Reference<T> ref;
   ref.q = x.q + x.e;
   ref.qd = x.qd + x.ed;
   ref.qdd = x.qdd_des;
-  return control::compute_control(sys.controller, nominal, x.q, x.qd, ref);
+  return ref;
+}
+
+// The controller's output at x, on its nominal model.
+template <class T> control::ControlOutput<T> law_at(const ProofSystem& sys, const RegionPoint<T>& x) {
+  const model::Model<T> nominal = control::nominal_model(sys.controller).template cast<T>();
+  return control::compute_control(sys.controller, nominal, x.q, x.qd, reference_at(x));
 }
 
 template <class T> ClosedLoop<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) {
@@ -96,22 +102,15 @@ template <class T> ClosedLoop<T> closed_loop(const ProofSystem& sys, const Regio
       // V̇ = drift − Σ K_i s_i sw(s_i) (structured_loop.hpp): no M⁻¹, no λ∘ė − λ∘ė left to cancel.
       c.Vdot_drift = structured_drift(c.u, c.M, c.Mdot, rate, x.fext);
       c.Vdot = T(c.Vdot_drift - switching_power_of(cfg.switching, c.u.s, c.sw));
-      T V(0.0);
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) V += T(0.5 * (c.u.s[i] * c.M(i, j) * c.u.s[j]));  // eq. (5)
-      c.V = V;
-      c.sdot_true = c.edd + rate.cwiseProduct(x.e) + c.u.lambda.cwiseProduct(x.ed);  // the dual part of s below
+      c.V = control::lyapunov_value(c.u.s, c.M);  // eq. (5)
+      c.sdot_true = control::sliding_surface_rate(x.e, x.ed, c.edd, c.u.lambda, rate);  // the dual part of s below
     }
   } else {
     lD = control::controller_lambda(cfg, eD, edD);
   }
   if (!c.structured_vdot) {
-    Vec3<D> sD;
-    for (int i = 0; i < 3; ++i) sD[i] = edD[i] + lD[i] * eD[i];
-    const Mat3<D> MD = plant.template cast<D>().M(qD);
-    D V(0.0);
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) V += D(0.5) * sD[i] * MD(i, j) * sD[j];  // eq. (5)
+    const Vec3<D> sD = control::sliding_surface(eD, edD, lD);
+    const D V = control::lyapunov_value(sD, Mat3<D>(plant.template cast<D>().M(qD)));  // eq. (5)
     c.V = V.v;
     c.Vdot = V.d;
     c.sdot_true = dual_part(sD);
@@ -131,7 +130,7 @@ template <class T> ClosedLoop<T> closed_loop(const ProofSystem& sys, const Regio
   } else {
     c.lambda_rate = dual_part(lD);
   }
-  c.sdot = c.edd + c.lambda_rate.cwiseProduct(x.e) + c.u.lambda.cwiseProduct(x.ed);  // eq. (7)
+  c.sdot = control::sliding_surface_rate(x.e, x.ed, c.edd, c.u.lambda, c.lambda_rate);  // eq. (7)
   return c;
 }
 

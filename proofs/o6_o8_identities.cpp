@@ -79,9 +79,9 @@ std::vector<Evidence> prove_o6_o7(const ProofSystem& sys) {
         o6_printed.offer(std::abs(c.Vdot - p6) / (std::abs(c.Vdot) + std::abs(p6) + kTiny), state);
         o6_printed_abs = std::max(o6_printed_abs, std::abs(c.Vdot - p6));
         // eq. (7): Mṡ (true) vs M(ë + λ̇e + λė); as printed Ṁs vs the same.
-        const Vec3<double> Msd_true = control::mat_vec(c.M, c.sdot_true), Msd = control::mat_vec(c.M, c.sdot);
+        const Vec3<double> Msd_true = mat_vec(c.M, c.sdot_true), Msd = mat_vec(c.M, c.sdot);
         o7_correct.offer(eq7_correct_residual(c).norm() / (Msd_true.norm() + Msd.norm() + kTiny), state);
-        const Vec3<double> Mds = control::mat_vec(c.Mdot, c.u.s);
+        const Vec3<double> Mds = mat_vec(c.Mdot, c.u.s);
         o7_printed.offer(eq7_printed_residual(c).norm() / (Mds.norm() + Msd.norm() + kTiny), state);
       },
       [&] {

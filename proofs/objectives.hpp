@@ -4,8 +4,8 @@
 // maximises the bilinear form uᵀAv over unit vectors u, v (uᵀu = vᵀv = 1, extra variables), which equals
 // ‖A‖₂ at its maximum; the re-evaluation computes ‖A‖₂ exactly by SVD at the optimiser's state.
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 
+#include "common/matrix_norms.hpp"
 #include "proofs/paper_terms.hpp"
 #include "proofs/search.hpp"
 
@@ -46,10 +46,6 @@ inline void add_unit_vectors(Objective& o, int vectors) {
   o.extra_start = [vectors](Rng& rng, std::vector<double>& x) { unit_vector_start(rng, x, vectors); };
 }
 
-inline double spectral_norm(const Mat3<double>& a) {
-  Eigen::JacobiSVD<Mat3<double>> svd(a);
-  return svd.singularValues()(0);
-}
 
 }  // namespace objective_detail
 
@@ -174,7 +170,7 @@ template <class Value> Objective closed_loop_objective(const ProofSystem& sys, s
     const RegionPoint<T> p = unpack_point(x);
     const ClosedLoop<T> c = closed_loop(*sp, p);
     if (!c.ok) return false;
-    for (int i = 0; i < 3; ++i) g[i] = c.u.s[i];
+    for (int i = 0; i < 3; ++i) g[kCellConstraints[i]] = c.u.s[i];
     return value(*sp, c, f, g);
   });
   return o;
@@ -220,7 +216,7 @@ template <class DiagonalOf> SearchOutcome diagonal_norm_search(const ProofSystem
         if (!diagonal_of(*sp, p, a)) return false;
         f = T(sigma * a(i, i));
         const Vec3<T> s = sliding_variable(*sp, p);
-        for (int k = 0; k < 3; ++k) g[k] = s[k];
+        for (int k = 0; k < 3; ++k) g[kCellConstraints[k]] = s[k];
         return true;
       });
       parts.push_back(worst_case_search(sys, o, search));
@@ -270,7 +266,7 @@ inline Objective soundness_objective(const ProofSystem& sys, const Constants& k)
   return closed_loop_objective(sys, "max dV/dt where (10) holds", Sense::Maximize, {1e-6}, {1e19},
                                [k](const ProofSystem& s, const auto& c, auto& f, auto& g) {
                                  f = c.Vdot;
-                                 g[3] = eq10_margin(s, k, c);
+                                 g[own_constraint(true, 0)] = eq10_margin(s, k, c);
                                  return true;
                                });
 }
@@ -293,7 +289,7 @@ inline Objective sufficient_scale_objective(const ProofSystem& sys, const Consta
         using T = std::decay_t<decltype(f)>;
         const T P = T(k.mu * norm3(c.u.s) * norm3(c.u.e, k.e_smoothing)), Q = T(0.5 * k.beta1 * norm3(c.u.s) * norm3(c.u.s));
         const T den = T(switching_power(s, c) - b * P);
-        g[3] = T(den / (switching_power(s, c) + 1e-300));
+        g[own_constraint(true, 0)] = T(den / (switching_power(s, c) + 1e-300));
         f = T((beta2_0 * P + Q) / den);
         return true;
       });
@@ -326,8 +322,8 @@ inline Objective coverage_objective(const ProofSystem& sys, const Constants& k) 
   c.ad = [sp, k, idx, scale_of](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>& g) {
     const ClosedLoop<AutoDiff> cl = closed_loop(*sp, unpack_point(x));
     if (!cl.ok) return false;
-    for (int i = 0; i < 3; ++i) g[i] = cl.u.s[i];
-    g[3] = AutoDiff(-eq10_margin(*sp, k, cl));
+    for (int i = 0; i < 3; ++i) g[kCellConstraints[i]] = cl.u.s[i];
+    g[own_constraint(true, 0)] = AutoDiff(-eq10_margin(*sp, k, cl));
     const AutoDiff t = x[kRegionVariables];
     std::size_t n = 4;
     for (int var : idx) {
@@ -340,8 +336,8 @@ inline Objective coverage_objective(const ProofSystem& sys, const Constants& k) 
   c.exact = [sp, k, idx, scale_of](const std::vector<double>& x, double& f, std::vector<double>& g) {
     const ClosedLoop<double> cl = closed_loop(*sp, unpack_point(x));
     if (!cl.ok) return false;
-    for (int i = 0; i < 3; ++i) g[i] = cl.u.s[i];
-    g[3] = -eq10_margin(*sp, k, cl);
+    for (int i = 0; i < 3; ++i) g[kCellConstraints[i]] = cl.u.s[i];
+    g[own_constraint(true, 0)] = -eq10_margin(*sp, k, cl);
     double t = 0.0;
     for (int var : idx) t = std::max(t, std::abs(x[var]) / scale_of(var));
     std::size_t n = 4;

@@ -1,6 +1,8 @@
 #pragma once
 // The proof obligations O5-O10 of the paper's stability argument (eqs. 5-10), each returning evidence.
-// prove.hpp runs them in order and shares the constants between them.
+// prove.hpp runs them in the order of obligation_registry() and shares the constants between them.
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "common/evidence.hpp"
@@ -36,6 +38,26 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
 // O10: the gain condition (10): soundness, adequacy, decrease, and the gain scale it needs.
 std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& search, const Constants& k,
                                 bool constants_reliable);
+
+// What the obligations pass along, in registry order: O5's μ feeds O9, O9's constants feed O10.
+struct ProofContext {
+  const ProofSystem& sys;
+  const SearchSettings& search;
+  double mu = 0.0;
+  bool mu_reliable = false;
+  Constants constants;
+  bool constants_reliable = false;
+};
+
+// One entry of the registry: a new obligation is a file with its run() and one line in
+// obligation_registry() (prove.cpp).
+struct Obligation {
+  std::string step;      // the progress line, e.g. "O9: bound (9)"
+  std::string equation;  // the equations its evidence checks, e.g. "eq. (9)"
+  std::function<std::vector<Evidence>(ProofContext&)> run;
+};
+// In dependency order; prove_all runs them so.
+const std::vector<Obligation>& obligation_registry();
 
 // Fills verdict, worst, counterexample, solver runs, statuses and the Ipopt-versus-sampling figures of
 // `e` from a search. A violation (worst beyond `tolerance` in the bad direction: above for maximised

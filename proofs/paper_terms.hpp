@@ -18,7 +18,7 @@ struct Constants {
 
 template <class T> T dot3(const Vec3<T>& a, const Vec3<T>& b) { return T(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]); }
 template <class T> T quad3(const Vec3<T>& a, const Mat3<T>& m, const Vec3<T>& b) {
-  return dot3(a, control::mat_vec(m, b));
+  return dot3(a, mat_vec(m, b));
 }
 // ‖v‖, for the optimiser kept differentiable at v = 0 by sqrt(‖v‖² + ε²); the double re-evaluation and
 // the enclosures (which must contain the plain norm) use the plain norm.
@@ -43,30 +43,29 @@ template <class T> T vdot_eq6_correct(const ClosedLoop<T>& c) {
 }
 // eq. (7) as printed, "Ṁs = M(ë + λ̇e + λė)": the residual Ṁs − M(ë + λ̇e + λė).
 template <class T> Vec3<T> eq7_printed_residual(const ClosedLoop<T>& c) {
-  return control::mat_vec(c.Mdot, c.u.s) - control::mat_vec(c.M, c.sdot);
+  return mat_vec(c.Mdot, c.u.s) - mat_vec(c.M, c.sdot);
 }
 // eq. (7) corrected, "Mṡ = M(ë + λ̇e + λė)": the residual M(ṡ_true − (ë + λ̇e + λė)).
 template <class T> Vec3<T> eq7_correct_residual(const ClosedLoop<T>& c) {
-  return control::mat_vec(c.M, Vec3<T>(c.sdot_true - c.sdot));
+  return mat_vec(c.M, Vec3<T>(c.sdot_true - c.sdot));
 }
 // sᵀ λ̇ M e as printed in eq. (8) (λ̇ diagonal).
 template <class T> T lambda_rate_term(const ClosedLoop<T>& c) {
-  return dot3(Vec3<T>(c.u.s.cwiseProduct(c.lambda_rate)), control::mat_vec(c.M, c.u.e));
+  return dot3(Vec3<T>(c.u.s.cwiseProduct(c.lambda_rate)), mat_vec(c.M, c.u.e));
 }
 // eq. (8): V̇ = −Σ K_i s_i sw(s_i) + sᵀλ̇Me + ½ sᵀṀs.
 template <class T> T vdot_eq8(const ProofSystem& sys, const ClosedLoop<T>& c) {
   return T(-switching_power(sys, c) + lambda_rate_term(c) + 0.5 * quad3(c.u.s, c.Mdot, c.u.s));
 }
-// What τ lacks relative to the law that makes eq. (8) exact ON THE PLANT:
-// w = M_p(q̈_d + λė) + h_p + F_p + G_p + K sw(s) − τ. Zero for the derived law with the exact model; with
-// model mismatch it is the mismatch term; for the printed law it contains 2 M λ ė. With it,
-// V̇ = eq. (8) + sᵀw + sᵀf_ext (symmetric M).
+// What τ lacks relative to the law that makes eq. (8) exact ON THE PLANT: the derived law of eq. (3)
+// evaluated on the plant (with the controller's λ), minus τ: w = M_p(q̈_d + λė) + h_p + F_p + G_p + K sw(s) − τ.
+// Zero for the derived law with the exact model; with model mismatch it is the mismatch term; for the
+// printed law it contains 2 M λ ė. With it, V̇ = eq. (8) + sᵀw + sᵀf_ext (symmetric M).
 template <class T> Vec3<T> law_residual(const ProofSystem& sys, const ClosedLoop<T>& c) {
   const model::Model<T> plant = deviated_plant(sys.plant, c.x.dev);
-  Vec3<T> ideal = control::mat_vec(c.M, Vec3<T>(c.x.qdd_des + c.u.lambda.cwiseProduct(c.x.ed))) +
-                  plant.h(c.x.q, c.x.qd) + plant.F(c.x.qd) + plant.G(c.x.q);
-  for (int i = 0; i < 3; ++i) ideal[i] += T(sys.controller.switching.K[i] * c.sw[i]);
-  return ideal - c.u.tau;
+  const control::ControlOutput<T> on_plant = control::sliding_mode_law(
+      control::Law::Derived, sys.controller.switching, plant, c.x.q, c.x.qd, reference_at(c.x), c.u.lambda);
+  return on_plant.tau - c.u.tau;
 }
 // eq. (10): the right-hand side β2 μ ‖s‖‖e‖ + ½ β1 ‖s‖²; the left-hand side is switching_power.
 template <class T> T rhs_eq10(const Constants& k, const ClosedLoop<T>& c) {

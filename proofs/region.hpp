@@ -1,14 +1,16 @@
 #pragma once
 // Data only: the operating region over which the stability argument is checked (eqs. 5-10).
 #include <cstdint>
+#include <string>
 
 #include "common/scalar.hpp"
+#include "model/workspace.hpp"
 
 namespace afsmc::proofs {
 
 struct Region {
-  Vec3<double> q_lo{-3.14159, 0.0, 0.0};  // joint positions [rad, m, m]
-  Vec3<double> q_hi{3.14159, 2.0, 3.5};
+  Vec3<double> q_lo = model::workspace_q_lo();  // joint positions [rad, m, m]
+  Vec3<double> q_hi = model::workspace_q_hi();
   Vec3<double> qd_max{2.0, 2.0, 2.0};     // |q̇_i| ≤
   Vec3<double> e_max{0.5, 0.5, 0.5};      // |e_i| ≤  (tracking errors the argument is asked to cover)
   Vec3<double> ed_max{1.0, 1.0, 1.0};     // |ė_i| ≤
@@ -24,12 +26,16 @@ struct ProofConfig {
   int samples = 4096;          // random points for the sampled checks and the sampling baseline
   int max_iterations = 300;    // Ipopt max_iter
   double tolerance = 1e-8;     // Ipopt tol
-  // Added for issue 5 (not in the TOML schema yet; defaults apply):
   double orthant_margin = 1e-6;     // δ of the sign-orthant constraints σ_i s_i ≥ δ that keep sign(s) constant
   double identity_tolerance = 1e-9;  // relative residual allowed in the identities of eqs. (6)-(8)
   // true: λ̇ = ∂λ/∂e·ė + ∂λ/∂ė·ë with the ë the control produces (honest). false: ë = 0 in λ̇, the shortcut
   // that ignores that λ̇ depends on the control; O7/O8 then FAIL (used by tests to show they can).
   bool lambda_rate_with_control = true;
 };
+
+// Throw InputError naming the key (path + ".e_max[1]", ...) and the reason for a value out of range; the
+// one check of these settings, whether they come from a study file or from code.
+void validate(const Region& r, const std::string& path = "region");
+void validate(const ProofConfig& c, const std::string& path = "proof");
 
 }  // namespace afsmc::proofs

@@ -8,22 +8,22 @@ void region_bounds(const Region& r, std::vector<double>& lo, std::vector<double>
   lo.assign(kRegionVariables, 0.0);
   hi.assign(kRegionVariables, 0.0);
   for (int i = 0; i < 3; ++i) {
-    lo[i] = r.q_lo[i];
-    hi[i] = r.q_hi[i];
-    lo[3 + i] = -r.qd_max[i];
-    hi[3 + i] = r.qd_max[i];
-    lo[6 + i] = -r.e_max[i];
-    hi[6 + i] = r.e_max[i];
-    lo[9 + i] = -r.ed_max[i];
-    hi[9 + i] = r.ed_max[i];
-    lo[12 + i] = -r.qdd_des_max[i];
-    hi[12 + i] = r.qdd_des_max[i];
-    lo[15 + i] = -r.fext_max[i];
-    hi[15 + i] = r.fext_max[i];
+    lo[block::q[i]] = r.q_lo[i];
+    hi[block::q[i]] = r.q_hi[i];
+    lo[block::qd[i]] = -r.qd_max[i];
+    hi[block::qd[i]] = r.qd_max[i];
+    lo[block::e[i]] = -r.e_max[i];
+    hi[block::e[i]] = r.e_max[i];
+    lo[block::ed[i]] = -r.ed_max[i];
+    hi[block::ed[i]] = r.ed_max[i];
+    lo[block::qdd_des[i]] = -r.qdd_des_max[i];
+    hi[block::qdd_des[i]] = r.qdd_des_max[i];
+    lo[block::fext[i]] = -r.fext_max[i];
+    hi[block::fext[i]] = r.fext_max[i];
   }
   for (int k = 0; k < kDeviations; ++k) {
-    lo[18 + k] = -r.parameter_deviation;
-    hi[18 + k] = r.parameter_deviation;
+    lo[block::dev[k]] = -r.parameter_deviation;
+    hi[block::dev[k]] = r.parameter_deviation;
   }
 }
 

@@ -13,8 +13,20 @@
 
 namespace afsmc::proofs {
 
-inline constexpr int kRegionVariables = 22;
-inline constexpr int kDeviations = 4;  // m1, m2, m3, Iz
+inline constexpr int kDeviations = model::kDeviatedParameters;  // m1, m2, m3, Iz
+
+// A named block of the search vector (as ifopt composes a problem from named variable sets): every index
+// into the vector goes through one of these, never a raw offset.
+struct VariableBlock {
+  int offset;
+  int size;
+  constexpr int operator[](int i) const { return offset + i; }  // the index of the block's i-th entry
+  constexpr int end() const { return offset + size; }
+};
+namespace block {
+inline constexpr VariableBlock q{0, 3}, qd{3, 3}, e{6, 3}, ed{9, 3}, qdd_des{12, 3}, fext{15, 3}, dev{18, kDeviations};
+}  // namespace block
+inline constexpr int kRegionVariables = block::dev.end();  // 22
 
 template <class T> struct RegionPoint {
   Vec3<T> q, qd, e, ed, qdd_des, fext;
@@ -24,25 +36,20 @@ template <class T> struct RegionPoint {
 template <class T> RegionPoint<T> unpack_point(const std::vector<T>& x) {
   RegionPoint<T> p;
   for (int i = 0; i < 3; ++i) {
-    p.q[i] = x[i];
-    p.qd[i] = x[3 + i];
-    p.e[i] = x[6 + i];
-    p.ed[i] = x[9 + i];
-    p.qdd_des[i] = x[12 + i];
-    p.fext[i] = x[15 + i];
+    p.q[i] = x[block::q[i]];
+    p.qd[i] = x[block::qd[i]];
+    p.e[i] = x[block::e[i]];
+    p.ed[i] = x[block::ed[i]];
+    p.qdd_des[i] = x[block::qdd_des[i]];
+    p.fext[i] = x[block::fext[i]];
   }
-  for (int k = 0; k < kDeviations; ++k) p.dev[k] = x[18 + k];
+  for (int k = 0; k < kDeviations; ++k) p.dev[k] = x[block::dev[k]];
   return p;
 }
 
 // The plant at this point: its parameters scaled by (1 + δ_k).
 template <class T> model::Model<T> deviated_plant(const model::Model<double>& plant, const std::array<T, kDeviations>& dev) {
-  model::Parameters<T> p = plant.parameters().template cast<T>();
-  p.m1 = T(p.m1 * (1.0 + dev[0]));
-  p.m2 = T(p.m2 * (1.0 + dev[1]));
-  p.m3 = T(p.m3 * (1.0 + dev[2]));
-  p.Iz = T(p.Iz * (1.0 + dev[3]));
-  return model::Model<T>(plant.variant(), p);
+  return model::Model<T>(plant.variant(), model::deviate(plant.parameters().template cast<T>(), dev));
 }
 
 // Box bounds of the 22 region variables.

@@ -18,6 +18,11 @@ const char* band_name(Band b) {
   return "";
 }
 
+// s from the constraint vector of a per-cell objective.
+Vec3<double> cell_s(const std::vector<double>& g) {
+  return {g[kCellConstraints[0]], g[kCellConstraints[1]], g[kCellConstraints[2]]};
+}
+
 // The feasible set of one problem: the cell's bounds on s, then the objective's own.
 void problem_constraint_bounds(const ProofSystem& sys, const Objective& o, const Cell* cell, std::vector<double>& lo,
                                std::vector<double>& hi) {
@@ -154,8 +159,8 @@ std::vector<double> draw_in_cell(const ProofSystem& sys, const Cell& c, Rng& rng
       const double ed = 0.5 * (a + b);
       const double s = s_of(e, ed);
       if (s >= slo[i] && s <= shi[i]) {
-        x[6 + i] = e;
-        x[9 + i] = ed;
+        x[block::e[i]] = e;
+        x[block::ed[i]] = ed;
         break;
       }
     }
@@ -231,7 +236,7 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
   out.maximize = obj.sense == Sense::Maximize;
   const std::vector<Cell> cells = obj.per_cell ? search_cells(sys) : std::vector<Cell>{Cell{}};
   out.cells = cells.size();
-  const std::size_t offset = obj.per_cell ? 3 : 0;
+  const std::size_t offset = static_cast<std::size_t>(own_constraint(obj.per_cell, 0));
 
   SmoothProblem p = make_problem(sys, obj, cells[0]);
 
@@ -254,7 +259,7 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
       std::vector<double> g(offset + obj.own_constraints(), 0.0);
       const bool ok = obj.exact(xr, f, g) && std::isfinite(f);
       bool feasible = ok && own_constraints_hold(obj, g, offset);
-      if (feasible && obj.per_cell) feasible = in_search_domain(sys, Vec3<double>(g[0], g[1], g[2]), 1e-7);
+      if (feasible && obj.per_cell) feasible = in_search_domain(sys, cell_s(g), 1e-7);
       if (!feasible) return false;
       if (!out.ipopt_found() || better(out.maximize, f, out.ipopt_best)) {
         out.ipopt_best = f;
@@ -298,7 +303,7 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
       ++out.sampling_not_evaluable;
       continue;
     }
-    if (obj.per_cell && !in_search_domain(sys, Vec3<double>(g[0], g[1], g[2]))) continue;
+    if (obj.per_cell && !in_search_domain(sys, cell_s(g))) continue;
     if (!own_constraints_hold(obj, g, offset)) continue;
     ++out.sampling_in_domain;
     if (!out.sampling_found() || better(out.maximize, f, out.sampling_best)) {

@@ -34,12 +34,15 @@ std::string describe_domain(const ProofSystem& sys);
 
 // s = ė + λ(e, ė)∘e at a point (the controller's λ).
 template <class T> Vec3<T> sliding_variable(const ProofSystem& sys, const RegionPoint<T>& x) {
-  const Vec3<T> l = control::controller_lambda(sys.controller, x.e, x.ed);
-  return x.ed + l.cwiseProduct(x.e);
+  return control::sliding_surface(x.e, x.ed, control::controller_lambda(sys.controller, x.e, x.ed));
 }
 
-// An objective over the region variables (22, proofs/region_point.hpp), plus optional extra variables.
-// g = [s_0, s_1, s_2 (only when per_cell), own constraints...].
+// The constraint vector g of an objective: s (three entries bounded by the cell, only when per_cell), then
+// the objective's own constraints; own_constraint(per_cell, j) is the index of the j-th of those.
+inline constexpr VariableBlock kCellConstraints{0, 3};
+constexpr int own_constraint(bool per_cell, int j) { return (per_cell ? kCellConstraints.size : 0) + j; }
+
+// An objective over the region variables (proofs/region_point.hpp), plus optional extra variables.
 struct Objective {
   std::string name;
   Sense sense = Sense::Maximize;

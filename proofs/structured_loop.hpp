@@ -11,7 +11,6 @@
 // double and AutoDiff keep the direct forward dynamics, and tests compare the two in double.
 #include "control/controller.hpp"
 #include "control/controller_config.hpp"
-#include "control/scalar_ops.hpp"
 #include "model/model.hpp"
 #include "proofs/region_point.hpp"
 
@@ -57,7 +56,7 @@ template <class T> bool proven_symmetric(const Mat3<T>& M) {
 // the cofactor formula, as in Model::forward_dynamics.
 template <class T> Vec3<T> structured_edd(const control::ControlOutput<T>& u, const Mat3<T>& M, const Vec3<T>& fext) {
   const Mat3<T> Minv = M.inverse();
-  const Vec3<T> r = control::mat_vec(Minv, Vec3<T>(u.tau_switching - fext));
+  const Vec3<T> r = mat_vec(Minv, Vec3<T>(u.tau_switching - fext));
   Vec3<T> edd;
   for (int i = 0; i < 3; ++i) edd[i] = T(-(u.accel_offset[i] + r[i]));
   return edd;
@@ -68,7 +67,7 @@ template <class T> Vec3<T> structured_edd(const control::ControlOutput<T>& u, co
 // loses where s_i changes sign within a box. The one source of eq. (8)'s switching term (paper_terms.hpp).
 template <class T> T switching_power_of(const control::SwitchingConfig& cfg, const Vec3<T>& s, const Vec3<T>& sw) {
   T p(0.0);
-  for (int i = 0; i < 3; ++i) p += T(cfg.K[i] * control::abs_any(s[i]) * control::abs_any(sw[i]));
+  for (int i = 0; i < 3; ++i) p += T(cfg.K[i] * sabs(s[i]) * sabs(sw[i]));
   return p;
 }
 
@@ -82,7 +81,7 @@ T structured_drift(const control::ControlOutput<T>& u, const Mat3<T>& M, const M
     // λ∘ė − a = (1 − σ) λ∘ė: nothing for the derived law (σ = 1), 2 λ∘ė for the printed one.
     if (u.offset_sign != 1.0) w[i] += T((1.0 - u.offset_sign) * (u.lambda[i] * u.ed[i]));
   }
-  const Vec3<T> Mw = control::mat_vec(M, w), Mdots = control::mat_vec(Mdot, u.s);
+  const Vec3<T> Mw = mat_vec(M, w), Mdots = mat_vec(Mdot, u.s);
   T d(0.0);
   for (int i = 0; i < 3; ++i) d += T(u.s[i] * Mw[i] + u.s[i] * fext[i] + 0.5 * (u.s[i] * Mdots[i]));
   return d;

@@ -248,12 +248,7 @@ rc::Gen<control::ControllerConfig> controller_config() {
 }
 
 model::Parameters<double> deviated(const model::Parameters<double>& p, const Deviation& dev) {
-  model::Parameters<double> out = p;
-  out.m1 *= 1.0 + dev.delta[0];
-  out.m2 *= 1.0 + dev.delta[1];
-  out.m3 *= 1.0 + dev.delta[2];
-  out.Iz *= 1.0 + dev.delta[3];
-  return out;
+  return model::deviate(p, dev.delta);
 }
 
 }  // namespace afsmc::properties

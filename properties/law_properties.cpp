@@ -1,16 +1,14 @@
 #include "properties/law_properties.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 
+#include "common/matrix_norms.hpp"
 #include "properties/generators.hpp"
 
 namespace afsmc::properties {
 
 namespace {
-
-double spectral_norm(const Mat3<double>& m) { return Eigen::JacobiSVD<Mat3<double>>(m).singularValues()[0]; }
 
 // The point with the parts a setting excludes set to zero.
 LawCase restricted(LawCase x, bool keep_fext, bool keep_deviation) {

@@ -99,7 +99,7 @@ ReachingBound reaching_bound(const SuiteConfig& c, const LoopCase& x) {
     b.lambda_max = l.maxCoeff();
   }
   const Vec3<double> lambda0 = control::controller_lambda(k, x.e0.e, x.e0.ed);
-  b.s0 = x.e0.ed + lambda0.cwiseProduct(x.e0.e);
+  b.s0 = control::sliding_surface(x.e0.e, x.e0.ed, lambda0);
   const DiagonalRange m = diagonal_range(plant_of(c, x.dev), c.region);
   const Vec3<double> phi = layer_of(k);
   // Outside the layer |sw| is 1 for sign and sat, at least tanh(1) for tanh.

@@ -1,5 +1,5 @@
 #pragma once
-// The property-based suite (issue 6): every property of every layer for one configuration, and running
+// The property-based suite: every property of every layer for one configuration, and running
 // them into Evidence. Layers and ids:
 //   P.model.*     structural identities of the plant model          (model_properties.hpp)
 //   P.fuzzy.*     the λ tuner of eq. (4)                             (fuzzy_properties.hpp)

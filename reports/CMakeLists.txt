@@ -1,4 +1,4 @@
-# Markdown stability report and the gate (issue 7).
+# Markdown stability report and the gate.
 add_library(afsmc_reports STATIC
   committed_report.cpp text_format.cpp svg_plot.cpp evidence_text.cpp results.cpp results_json.cpp evidence_from_json.cpp provenance.cpp
   claims.cpp errata.cpp errata_experiments.cpp scope.cpp traceability.cpp figures.cpp collect.cpp markdown_blocks.cpp report_sections_checks.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// Trajectories meet certificates (issue 12): for each scenario run of the controller under test, the
+// Trajectories meet certificates: for each scenario run of the controller under test, the
 // first time from which every later sample lies in the certified forward-invariant set B of R.invariant
 // and in the box that certificate covers (the region's q, q̇, q̈_d and f_ext bounds). Evidence ids
 // "entry.<scenario>", strength simulated (the run is a simulation; what holds from then on is certified

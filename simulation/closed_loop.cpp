@@ -8,7 +8,9 @@
 #include "common/errors.hpp"
 #include "common/limits.hpp"
 #include "common/text.hpp"
+#include "control/sliding_surface.hpp"
 #include "simulation/cvode_integrator.hpp"
+#include "simulation/plant_ode.hpp"
 #include "simulation/rk4.hpp"
 
 namespace afsmc::sim {
@@ -28,8 +30,6 @@ const char* to_string(RunStatus s) {
 }
 
 namespace {
-
-constexpr int kStateSize = 6;  // y = [q, q̇]
 
 std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
   char buf[256];
@@ -75,100 +75,6 @@ void validate(const ClosedLoop& loop) {
   }
   if (!loop.controller) throw std::invalid_argument("simulate_closed_loop: no controller");
   if (!loop.reference) throw std::invalid_argument("simulate_closed_loop: no reference");
-}
-
-// The plant's equations of motion y' = [q̇, M⁻¹(τ − f_ext − h − F − G)] (eq. 1) with either the held
-// torque or the controller in the loop, plus a root that stops the run where (M + Mᵀ)/2 stops being
-// positive definite (the plant's kinetic energy stops being positive). The right-hand side is
-// evaluated wherever M is invertible, even past that boundary, so CVODE can step across it and locate
-// the crossing; the run ends at the located root, so no state past it reaches the output.
-class PlantOde {
- public:
-  explicit PlantOde(const ClosedLoop& loop) : loop_(loop), plant_ad_(loop.plant.cast<AutoDiffN<kStateSize>>()) {}
-
-  Vec3<double> held_tau = Vec3<double>::Zero();
-
-  struct Refusal {
-    RunStatus status = RunStatus::Ok;
-    double t = 0.0;
-    std::string what;
-  };
-  const Refusal& last_refusal() const { return refusal_; }
-  void clear_refusal() { refusal_ = Refusal{}; }
-
-  int rhs(double t, const double* y, double* ydot) {
-    const Vec3<double> q(y[0], y[1], y[2]), qd(y[3], y[4], y[5]);
-    Vec3<double> tau = held_tau;
-    if (loop_.integrator.mode == Mode::Continuous) tau = loop_.controller(t, q, qd, loop_.reference(t)).tau;
-    const Vec3<double> f = loop_.disturbance ? loop_.disturbance(t, q, qd) : Vec3<double>::Zero();
-    if (!tau.allFinite() || !f.allFinite()) return refuse(RunStatus::NonFinite, t, "torque or disturbance not finite");
-    const Mat3<double> M = loop_.plant.M(q);
-    if (!M.allFinite()) return refuse(RunStatus::MassMatrixNonFinite, t, "plant M(q) not finite");
-    // The test of model::check_mass_matrix, without its eigenvalues.
-    if (model::singularity_ratio(M) <= model::kSingularRatio)
-      return refuse(RunStatus::MassMatrixSingular, t, "plant M(q) singular");
-    const Vec3<double> qdd = M.inverse() * (tau - f - loop_.plant.h(q, qd) - loop_.plant.F(qd) - loop_.plant.G(q));
-    if (!qdd.allFinite()) return refuse(RunStatus::NonFinite, t, "plant acceleration not finite");
-    for (int i = 0; i < 3; ++i) {
-      ydot[i] = qd[i];
-      ydot[3 + i] = qdd[i];
-    }
-    return 0;
-  }
-
-  // ∂f/∂y for the held torque, by forward-mode AutoDiff through the plant model. The disturbance is
-  // treated as independent of the state here (an approximate Jacobian only slows Newton, never the
-  // accuracy, which CVODE's error test controls).
-  int jacobian(double t, const double* y, double* jac) const {
-    using AD = AutoDiffN<kStateSize>;
-    Vec3<AD> q, qd;
-    for (int i = 0; i < 3; ++i) {
-      q[i] = AD(y[i], kStateSize, i);
-      qd[i] = AD(y[3 + i], kStateSize, 3 + i);
-    }
-    const Vec3<double> f = loop_.disturbance ? loop_.disturbance(t, Vec3<double>(y[0], y[1], y[2]),
-                                                                 Vec3<double>(y[3], y[4], y[5]))
-                                             : Vec3<double>::Zero();
-    const Vec3<AD> r = (held_tau - f).cast<AD>() - plant_ad_.h(q, qd) - plant_ad_.F(qd) - plant_ad_.G(q);
-    const Vec3<AD> qdd = plant_ad_.M(q).inverse() * r;
-    for (int j = 0; j < kStateSize; ++j) {
-      for (int i = 0; i < 3; ++i) {
-        jac[i + kStateSize * j] = j == 3 + i ? 1.0 : 0.0;  // d q/dt = q̇
-        jac[3 + i + kStateSize * j] = qdd[i].derivatives()[j];
-      }
-    }
-    return qdd.unaryExpr([](const AD& x) { return x.value(); }).allFinite() ? 0 : 1;
-  }
-
-  // g = definiteness_margin(M): crosses 0 where λ_min((M + Mᵀ)/2) does, at a fraction of an
-  // eigen-solve's cost. The status at the root is then judged by model::check_mass_matrix.
-  int roots(double /*t*/, const double* y, double* g) const {
-    g[0] = definiteness_margin(loop_.plant.M(Vec3<double>(y[0], y[1], y[2])));
-    return 0;
-  }
-
- private:
-  // Recoverable (> 0): the integrator may be probing a trial state; it retries with a smaller step and
-  // fails only if the refusal persists, and then the refusal explains the failure.
-  int refuse(RunStatus s, double t, const char* what) {
-    refusal_ = Refusal{s, t, what};
-    return 1;
-  }
-
-  const ClosedLoop& loop_;
-  model::Model<AutoDiffN<kStateSize>> plant_ad_;
-  Refusal refusal_;
-};
-
-OdeSystem make_system(PlantOde& ode, bool sampled) {
-  OdeSystem sys;
-  sys.size = kStateSize;
-  sys.rhs = [&ode](double t, const double* y, double* ydot) { return ode.rhs(t, y, ydot); };
-  sys.num_roots = 1;
-  sys.roots = [&ode](double t, const double* y, double* g) { return ode.roots(t, y, g); };
-  // The analytic Jacobian assumes the torque is held; with the controller in the loop CVODE differences.
-  if (sampled) sys.jacobian = [&ode](double t, const double* y, double* J) { return ode.jacobian(t, y, J); };
-  return sys;
 }
 
 // Ends the run: status, message, time.
@@ -286,7 +192,7 @@ template <class Integrator> class Runner {
       fail(r, RunStatus::NonFinite, t, "disturbance not finite");
       return false;
     }
-    smp.V = 0.5 * smp.s.dot(M * smp.s);  // eq. (5)
+    smp.V = control::lyapunov_value(smp.s, M);  // eq. (5)
     return true;
   }
 

@@ -79,11 +79,9 @@ MonteCarloDraw draw_run(const model::Parameters<double>& plant, const Scenario& 
   Rng rng(d.seed);
   for (int i = 0; i < 3; ++i) d.q0[i] = scenario.q0[i] + rng.uniform(-config.q0_spread[i], config.q0_spread[i]);
   const double dev = config.parameter_deviation;
-  d.plant = plant;
-  d.plant.m1 *= rng.uniform(1.0 - dev, 1.0 + dev);
-  d.plant.m2 *= rng.uniform(1.0 - dev, 1.0 + dev);
-  d.plant.m3 *= rng.uniform(1.0 - dev, 1.0 + dev);
-  d.plant.Iz *= rng.uniform(1.0 - dev, 1.0 + dev);
+  std::array<double, model::kDeviatedParameters> factor;  // 1 + δ_k, δ_k uniform in [-dev, dev]
+  for (double& f : factor) f = rng.uniform(1.0 - dev, 1.0 + dev);
+  d.plant = model::scale_deviated(plant, factor);
   d.disturbance = scenario.disturbance;
   const std::uint64_t noise_seed = rng.next();  // drawn even when unused: the order above stays fixed
   if (config.random_disturbance) {

@@ -1,7 +1,7 @@
 #pragma once
 // The configuration names of every enumerated setting, in one place: the TOML reader accepts exactly
 // these, the writer prints them, and error messages list them. Where a component already prints a name
-// (control::to_string, model::to_string) the name here is the same (tests/test_study_names.cpp).
+// (control::to_string, model::to_string) the table is that component's own.
 #include <array>
 #include <string>
 #include <string_view>
@@ -14,26 +14,17 @@
 
 namespace afsmc::study {
 
-template <class E, std::size_t N> using EnumNames = std::array<std::pair<E, const char*>, N>;
+using afsmc::EnumNames;
 
-// Overloads selected by a value of the enum (enum_names(E{})).
-constexpr EnumNames<model::Variant, 2> enum_names(model::Variant) {
-  return {{{model::Variant::Printed, "printed"}, {model::Variant::Lagrangian, "lagrangian"}}};
+// Overloads selected by a value of the enum (enum_names(E{})). The components' own enums take the tables
+// their to_string reads.
+constexpr const EnumNames<model::Variant, 2>& enum_names(model::Variant) { return model::kVariantNames; }
+constexpr const EnumNames<control::ControllerKind, 3>& enum_names(control::ControllerKind) {
+  return control::kControllerKindNames;
 }
-constexpr EnumNames<control::ControllerKind, 3> enum_names(control::ControllerKind) {
-  using K = control::ControllerKind;
-  return {{{K::Afsmc, "afsmc"}, {K::Smc, "smc"}, {K::Ctc, "ctc"}}};
-}
-constexpr EnumNames<control::Law, 2> enum_names(control::Law) {
-  return {{{control::Law::Printed, "printed"}, {control::Law::Derived, "derived"}}};
-}
-constexpr EnumNames<control::Switching, 3> enum_names(control::Switching) {
-  using S = control::Switching;
-  return {{{S::Sign, "sign"}, {S::Sat, "sat"}, {S::Tanh, "tanh"}}};
-}
-constexpr EnumNames<control::Membership, 2> enum_names(control::Membership) {
-  return {{{control::Membership::Triangular, "triangular"}, {control::Membership::Gaussian, "gaussian"}}};
-}
+constexpr const EnumNames<control::Law, 2>& enum_names(control::Law) { return control::kLawNames; }
+constexpr const EnumNames<control::Switching, 3>& enum_names(control::Switching) { return control::kSwitchingNames; }
+constexpr const EnumNames<control::Membership, 2>& enum_names(control::Membership) { return control::kMembershipNames; }
 constexpr EnumNames<control::TrajectoryKind, 4> enum_names(control::TrajectoryKind) {
   using T = control::TrajectoryKind;
   return {{{T::Constant, "constant"}, {T::Quintic, "quintic"}, {T::Sinusoidal, "sinusoidal"}, {T::Uncertain, "uncertain"}}};
@@ -53,11 +44,7 @@ constexpr EnumNames<sim::Method, 2> enum_names(sim::Method) {
 // Output sets of the fuzzy rule table (Figure 2), indexed by control::Output5.
 inline constexpr std::array<const char*, 5> kOutputSetNames{"S", "MS", "M", "ML", "L"};
 
-template <class E> const char* name_of(E value) {
-  for (const auto& [v, n] : enum_names(E{}))
-    if (v == value) return n;
-  return "?";  // unreachable for a valid enumerator
-}
+template <class E> const char* name_of(E value) { return name_in(enum_names(E{}), value); }
 
 // "a, b or c": for error messages.
 template <class E> std::string allowed_names() {

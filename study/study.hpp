@@ -27,7 +27,7 @@ struct PlantConfig {
   Vec3<double> torque_limit = Vec3<double>::Constant(std::numeric_limits<double>::infinity());
 };
 
-// The rapidcheck property suite (issue 6): how many cases per property and the base seed.
+// The rapidcheck property suite: how many cases per property and the base seed.
 struct PropertyConfig {
   int cases = 100;
   std::uint64_t seed = 42;

@@ -8,6 +8,7 @@
 #include "certify/certify.hpp"
 #include "certify/reaching.hpp"
 #include "common/errors.hpp"
+#include "common/field_checks.hpp"
 #include "common/limits.hpp"
 #include "control/validate.hpp"
 #include "model/parameters.hpp"
@@ -18,37 +19,13 @@ namespace afsmc::study {
 namespace {
 
 std::string format_double(double x) { return format_number(x); }
-
-std::string at(const std::string& path, int i) { return path + "[" + std::to_string(i) + "]"; }
-
-void require(bool ok, const std::string& field, const std::string& reason) {
-  if (!ok) throw InputError(field, reason);
-}
-void finite(double x, const std::string& field) {
-  require(std::isfinite(x), field, "must be a finite number (got " + format_double(x) + ")");
-}
-void positive(double x, const std::string& field) {
-  finite(x, field);
-  require(x > 0, field, "must be > 0 (got " + format_double(x) + ")");
-}
-void non_negative(double x, const std::string& field) {
-  finite(x, field);
-  require(x >= 0, field, "must be >= 0 (got " + format_double(x) + ")");
-}
-void finite(const Vec3<double>& v, const std::string& field) {
-  for (int i = 0; i < 3; ++i) finite(v[i], at(field, i));
-}
-void non_negative(const Vec3<double>& v, const std::string& field) {
-  for (int i = 0; i < 3; ++i) non_negative(v[i], at(field, i));
-}
-void at_least(long x, long lo, const std::string& field) {
-  require(x >= lo, field, "must be >= " + std::to_string(lo) + " (got " + std::to_string(x) + ")");
-}
-// A relative deviation ×(1 ± d): d = 1 would allow a zero mass.
-void fraction(double x, const std::string& field) {
-  finite(x, field);
-  require(x >= 0 && x < 1, field, "must be in [0, 1) (got " + format_double(x) + ")");
-}
+using checks::at;
+using checks::at_least;
+using checks::finite;
+using checks::fraction;
+using checks::non_negative;
+using checks::positive;
+using checks::require;
 
 // Scenario names are used on the command line (--scenario) and in report file names.
 bool is_simple_name(const std::string& s) {
@@ -98,32 +75,6 @@ void validate(const sim::MonteCarloConfig& c, const std::vector<sim::Scenario>& 
   non_negative(c.q0_spread, path + ".q0_spread");
   fraction(c.parameter_deviation, path + ".parameter_deviation");
   at_least(c.threads, 0, path + ".threads");
-}
-
-void validate(const proofs::Region& c, const std::string& path) {
-  finite(c.q_lo, path + ".q_lo");
-  finite(c.q_hi, path + ".q_hi");
-  for (int i = 0; i < 3; ++i)
-    require(c.q_lo[i] <= c.q_hi[i], at(path + ".q_lo", i),
-            "must be <= " + at(path + ".q_hi", i) + " (got " + format_double(c.q_lo[i]) + " > " +
-                format_double(c.q_hi[i]) + ")");
-  non_negative(c.qd_max, path + ".qd_max");
-  non_negative(c.e_max, path + ".e_max");
-  non_negative(c.ed_max, path + ".ed_max");
-  non_negative(c.qdd_des_max, path + ".qdd_des_max");
-  non_negative(c.fext_max, path + ".fext_max");
-  fraction(c.parameter_deviation, path + ".parameter_deviation");
-}
-
-void validate(const proofs::ProofConfig& c, const std::string& path) {
-  at_least(c.starts, 1, path + ".starts");
-  at_least(c.samples, 1, path + ".samples");
-  require(c.samples <= limits::kMaxBoxSamples, path + ".samples",
-          "must be <= " + std::to_string(limits::kMaxBoxSamples) + " (got " + std::to_string(c.samples) + ")");
-  at_least(c.max_iterations, 1, path + ".max_iterations");
-  positive(c.tolerance, path + ".tolerance");
-  positive(c.orthant_margin, path + ".orthant_margin");
-  positive(c.identity_tolerance, path + ".identity_tolerance");
 }
 
 // The series of a run is kept, one sample per sample_time: the count is bounded before any run reserves
@@ -176,8 +127,8 @@ void validate(const Study& s) {
   for (int i = 0; i < static_cast<int>(s.scenarios.size()); ++i)
     samples_per_run(s.scenarios[i].duration, s.integrator.sample_time, at("scenarios", i) + ".duration");
   validate(s.monte_carlo, s.scenarios, "monte_carlo");
-  validate(s.region, "region");
-  validate(s.proof, "proof");
+  proofs::validate(s.region, "region");
+  proofs::validate(s.proof, "proof");
   certify::validate(s.certify, "certify");
   at_least(s.properties.cases, 1, "properties.cases");
   finite(s.gate.final_error_factor, "gate.final_error_factor");

@@ -77,7 +77,7 @@ TEST_CASE("a missed fault a rejected unmodified study or a late rejection fail t
   const study::Study base = study::default_study();
   const auto faults = fault_campaign(base, 1);
 
-  // The issue-17 controller judged by completion only (the gate before the tracking checks): it is missed.
+  // The fault's controller judged by completion only (the gate before the tracking checks): it is missed.
   Fault k = fault(faults, "K.issue17");
   k.study.gate.final_error_factor = 1e300;
   k.study.gate.require_settling = false;
