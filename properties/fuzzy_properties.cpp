@@ -19,19 +19,19 @@ double output_scale(const control::FuzzyConfig& f) {
 // A value anywhere in ±10 universes (index 0), or exactly at one of the five set centres (1..5),
 // where the triangular sets have their kinks.
 rc::Gen<double> at_or_off_centre(double universe) {
-  return rc::gen::map(rc::gen::tuple(int_in_range(0, 5, 0), symmetric(10.0 * universe)),
-                      [universe](const std::tuple<int, double>& t) {
-                        const int k = std::get<0>(t);
-                        return k == 0 ? std::get<1>(t) : control::kFuzzyCentres[static_cast<std::size_t>(k - 1)] * universe;
-                      });
+  return rc::gen::apply(
+      [universe](int centre, double anywhere) {
+        return centre == 0 ? anywhere : control::kFuzzyCentres[static_cast<std::size_t>(centre - 1)] * universe;
+      },
+      int_in_range(0, 5, 0), symmetric(10.0 * universe));
 }
 
 // Magnitudes on every scale from max·10^lowest_exponent to max (uniform would almost never give the small
 // steps where a slope bound is tight): mantissa in [-1, 1] (shrinking to 0) times 10^k, k in [lowest, 0]
 // (shrinking to 0).
 rc::Gen<double> multiscale(double max, int lowest_exponent) {
-  return rc::gen::map(rc::gen::tuple(symmetric(max), int_in_range(lowest_exponent, 0, 0)),
-                      [](const std::tuple<double, int>& t) { return std::get<0>(t) * std::pow(10.0, std::get<1>(t)); });
+  return rc::gen::apply([](double mantissa, int exponent) { return mantissa * std::pow(10.0, exponent); },
+                        symmetric(max), int_in_range(lowest_exponent, 0, 0));
 }
 
 }  // namespace

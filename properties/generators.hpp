@@ -33,6 +33,18 @@ rc::Gen<double> in_range(double lo, double hi, double simple, std::int64_t steps
 rc::Gen<double> symmetric(double max);
 // An integer in [lo, hi], shrinking toward `simple`.
 rc::Gen<int> int_in_range(int lo, int hi, int simple);
+// A default T whose `field` is drawn from `gen`: the starting value of rc::gen::build(first_field(...),
+// rc::gen::set(...)...). rc::gen::build<T>(set, ...) would draw a default T first, one more split of the
+// random stream than the fields' gen::tuple had, and so change every generated case (and the report).
+template <class T, class Field>
+rc::Gen<T> first_field(Field T::*field, rc::Gen<Field> gen) {
+  return rc::gen::map(std::move(gen), [field](Field value) {
+    T t{};
+    t.*field = std::move(value);
+    return t;
+  });
+}
+
 // Componentwise in [lo, hi], shrinking toward `simple`.
 rc::Gen<Vec3<double>> vec3_in(const Vec3<double>& lo, const Vec3<double>& hi, const Vec3<double>& simple);
 // Componentwise in [-max, max], shrinking toward 0.

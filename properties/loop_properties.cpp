@@ -66,12 +66,11 @@ sim::SimulationResult simulate(const SuiteConfig& c, const control::ControllerCo
 }  // namespace
 
 rc::Gen<LoopCase> loop_case(const SuiteConfig& c, double fext_scale, bool allow_step) {
-  return rc::gen::map(rc::gen::tuple(tracking_error(c.region), desired_trajectory(c.region),
-                                     disturbance_signal(c.fext_max, c.horizon, fext_scale, allow_step),
-                                     parameter_deviation(c.region.parameter_deviation)),
-                      [](const std::tuple<TrackingError, control::TrajectoryConfig, control::DisturbanceConfig, Deviation>& t) {
-                        return LoopCase{std::get<0>(t), std::get<1>(t), std::get<2>(t), std::get<3>(t)};
-                      });
+  return rc::gen::build(
+      first_field(&LoopCase::e0, tracking_error(c.region)),
+      rc::gen::set(&LoopCase::trajectory, desired_trajectory(c.region)),
+      rc::gen::set(&LoopCase::disturbance, disturbance_signal(c.fext_max, c.horizon, fext_scale, allow_step)),
+      rc::gen::set(&LoopCase::dev, parameter_deviation(c.region.parameter_deviation)));
 }
 
 sim::ClosedLoop loop_of(const SuiteConfig& c, const control::ControllerConfig& controller, const LoopCase& x,

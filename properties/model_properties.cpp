@@ -31,11 +31,10 @@ Observation observe(const Evidence& e, bool larger_is_worse) {
 }  // namespace
 
 rc::Gen<ModelCase> model_case(const SuiteConfig& c) {
-  return rc::gen::map(rc::gen::tuple(joint_state(c.region), vec3_symmetric(c.box.qdd_max), vec3_symmetric(c.box.tau_max),
-                                     parameter_deviation(c.region.parameter_deviation)),
-                      [](const std::tuple<JointState, Vec3<double>, Vec3<double>, Deviation>& t) {
-                        return ModelCase{std::get<0>(t), std::get<1>(t), std::get<2>(t), std::get<3>(t)};
-                      });
+  return rc::gen::build(first_field(&ModelCase::x, joint_state(c.region)),
+                        rc::gen::set(&ModelCase::qdd, vec3_symmetric(c.box.qdd_max)),
+                        rc::gen::set(&ModelCase::tau, vec3_symmetric(c.box.tau_max)),
+                        rc::gen::set(&ModelCase::dev, parameter_deviation(c.region.parameter_deviation)));
 }
 
 Observation eval_model_symmetry(const SuiteConfig& c, const ModelCase& x) {

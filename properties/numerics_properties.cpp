@@ -10,8 +10,9 @@ namespace afsmc::properties {
 
 rc::Gen<NumericsCase> numerics_case(const SuiteConfig& c) {
   const double shortest = 10.0 * c.integrator.sample_time;
-  return rc::gen::map(rc::gen::tuple(loop_case(c, 1.0, /*allow_step=*/false), in_range(shortest, std::max(shortest, c.numerics_horizon), shortest)),
-                      [](const std::tuple<LoopCase, double>& t) { return NumericsCase{std::get<0>(t), std::get<1>(t)}; });
+  return rc::gen::build(first_field(&NumericsCase::loop, loop_case(c, 1.0, /*allow_step=*/false)),
+                        rc::gen::set(&NumericsCase::horizon,
+                                     in_range(shortest, std::max(shortest, c.numerics_horizon), shortest)));
 }
 
 Observation eval_numerics_cvode_vs_rk4(const SuiteConfig& c, const NumericsCase& x) {
