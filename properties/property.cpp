@@ -119,18 +119,25 @@ std::string Property::layer() const {
   return a == std::string::npos ? id : id.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
 }
 
+std::optional<std::string> failure_of(const Observation& o, const ObservationSink* sink) {
+  if (o.outcome == Outcome::Violated) return o.detail;
+  if (o.outcome == Outcome::NotEvaluable && !sink) return "not evaluable (fail closed): " + o.detail;
+  return std::nullopt;
+}
+
+void fail_case(const std::string& description) {
+  throw rc::detail::CaseResult(rc::detail::CaseResult::Type::Failure, description);
+}
+
 void report(Observation o, const Counterexample& state, ObservationSink* sink) {
   using rc::detail::CaseResult;
   o.state = state;
   if (sink) sink->offer(o);
-  switch (o.outcome) {
-    case Outcome::Holds: return;
-    case Outcome::Violated: throw CaseResult(CaseResult::Type::Failure, o.detail);
-    case Outcome::NotApplicable: throw CaseResult(CaseResult::Type::Discard, o.detail);
-    case Outcome::NotEvaluable:
-      if (sink) throw CaseResult(CaseResult::Type::Discard, "not evaluable: " + o.detail);
-      throw CaseResult(CaseResult::Type::Failure, "not evaluable (fail closed): " + o.detail);
-  }
+  if (o.outcome == Outcome::Holds) return;
+  if (const auto failure = failure_of(o, sink)) fail_case(*failure);
+  // Discarded: not applicable, or not evaluable and counted by the sink.
+  throw CaseResult(CaseResult::Type::Discard,
+                   o.outcome == Outcome::NotApplicable ? o.detail : "not evaluable: " + o.detail);
 }
 
 std::uint64_t seed_for(std::uint64_t seed, const std::string& id) {

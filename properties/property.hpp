@@ -11,6 +11,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,9 +88,16 @@ struct Property {
 Property meta(std::string id, std::string equation, std::string claim, std::string worst_label,
               bool larger_is_worse = true, int max_discard_ratio = 10, int shrink_budget = 2000);
 
+// The description rapidcheck fails the case with, or nothing when the case does not fail: Violated, and
+// NotEvaluable without a sink (fail closed under Catch2).
+std::optional<std::string> failure_of(const Observation& o, const ObservationSink* sink);
+
 // Turns an observation into rapidcheck's verdict for the case (throws rapidcheck's case result on
 // anything but Holds) after recording it in `sink`.
 void report(Observation o, const Counterexample& state, ObservationSink* sink);
+
+// Fails the current case with exactly `description` (RC_FAIL would prefix the source file and line).
+[[noreturn]] void fail_case(const std::string& description);
 
 // The shrink budget of one testable (shared by its copies).
 struct ShrinkBudget {
@@ -111,22 +119,17 @@ Property make_property(Property meta, rc::Gen<Input> gen, Eval eval) {
       if (state->exhausted()) {
         // Reject every new candidate unevaluated; the last failure stands (rapidcheck re-runs it to
         // describe it, and must see it fail again).
-        if (rc::toString(in) == state->failing_case) {
-          throw rc::detail::CaseResult(rc::detail::CaseResult::Type::Failure, state->failing_detail);
-        }
+        if (rc::toString(in) == state->failing_case) fail_case(state->failing_detail);
         return;
       }
       if (state->shrinking) ++state->used;
-      try {
-        report(eval(in), describe(in), sink);
-      } catch (const rc::detail::CaseResult& r) {
-        if (r.type == rc::detail::CaseResult::Type::Failure) {
-          state->shrinking = true;
-          state->failing_case = rc::toString(in);
-          state->failing_detail = r.description;
-        }
-        throw;
+      Observation o = eval(in);
+      if (const auto failure = failure_of(o, sink)) {
+        state->shrinking = true;
+        state->failing_case = rc::toString(in);
+        state->failing_detail = *failure;
       }
+      report(std::move(o), describe(in), sink);
     };
   };
   return meta;
