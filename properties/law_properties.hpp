@@ -21,6 +21,9 @@ namespace afsmc::properties {
 // model is replaced by the plant (variant and parameters): the setting in which eq. (8) is claimed.
 proofs::ProofSystem proof_system(const SuiteConfig& c, bool exact_nominal);
 
+// Some |s_i| ≥ φ_i (sign switching: s ≠ 0): where K_adequate claims V̇ < 0.
+bool outside_layer(const control::SwitchingConfig& sw, const Vec3<double>& s);
+
 // eq. (9) constants at one point (see the header comment).
 proofs::Constants local_constants(const proofs::ClosedLoop<double>& cl);
 

@@ -7,6 +7,7 @@
 #include "control/compute_control.hpp"
 #include "control/fuzzy_tuner.hpp"
 #include "control/trajectory.hpp"
+#include "properties/case_classes.hpp"
 #include "properties/generators.hpp"
 #include "simulation/metrics.hpp"
 #include "simulation/run_scenario.hpp"
@@ -247,27 +248,28 @@ Observation eval_loop_versus(const SuiteConfig& c, const LoopCase& x, control::C
 
 std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
   const auto gen = loop_case(c, fext_scale);
+  const auto classes = [c](const LoopCase& x) { classify_loop_case(c, x); };
   std::vector<Property> out;
   out.push_back(make_property(meta("P.loop.bounded", "Lyapunov stability (Section 3)",
                                        "the run completes without divergence or a refused M, and |e_i(t)| stays within "
                                        "max(|e_i(0)|, max(|s_i(0)|, phi_i)/lambda_min) where eta_i > 0",
                                        "excess of |e_i(t)| over its bound"),
-                              gen, [c](const LoopCase& x) { return eval_loop_bounded(c, x); }));
+                              gen, [c](const LoopCase& x) { return eval_loop_bounded(c, x); }, classes));
   if (has_surface(c.controller)) {
     out.push_back(make_property(meta("P.loop.lyapunov_decrease", "eq. (5), eq. (10): V decreasing",
                                          "V = 1/2 s^T M s does not increase (by more than 10 rtol, the integrator's "
                                          "local accuracy) over any sample interval that starts outside the boundary layer",
                                          "max relative increase of V", true, 100),
-                                gen, [c](const LoopCase& x) { return eval_loop_lyapunov(c, x); }));
+                                gen, [c](const LoopCase& x) { return eval_loop_lyapunov(c, x); }, classes));
     out.push_back(make_property(meta("P.loop.reaching_time", "t_r <= |s(0)|/eta",
                                          "each joint with eta_i > 0 reaches the boundary layer by (|s_i(0)| - phi_i)/eta_i",
                                          "measured - predicted reaching time [s]", true, 100),
-                                gen, [c](const LoopCase& x) { return eval_loop_reaching(c, x); }));
+                                gen, [c](const LoopCase& x) { return eval_loop_reaching(c, x); }, classes));
     out.push_back(make_property(meta("P.loop.ultimate_error", "|e_i| <= phi_i/lambda_min",
                                          "after the predicted reaching time, |e_i(t)| <= phi_i/lambda_min + "
                                          "E_i exp(-lambda_min (t - t_r))",
                                          "excess of |e_i(t)| over the ultimate bound", true, 100),
-                                gen, [c](const LoopCase& x) { return eval_loop_ultimate(c, x); }));
+                                gen, [c](const LoopCase& x) { return eval_loop_ultimate(c, x); }, classes));
   }
   // The paper's performance claims (Section 5): reported, not gated (Property::gating).
   Property versus_smc = meta("P.loop.afsmc_vs_smc", "Section 5: better than conventional SMC",
@@ -278,9 +280,9 @@ std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
                              "IAE(afsmc) - 1.01 IAE(ctc)");
   versus_smc.gating = versus_ctc.gating = false;
   out.push_back(make_property(versus_smc, gen,
-                              [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Smc); }));
+                              [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Smc); }, classes));
   out.push_back(make_property(versus_ctc, gen,
-                              [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Ctc); }));
+                              [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Ctc); }, classes));
   for (auto& p : out) p.shrink_budget = kSimulationShrinkBudget;
   return out;
 }

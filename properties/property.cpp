@@ -158,6 +158,12 @@ struct SilentListener : rc::detail::TestListener {
   void onTestFinished(const rc::detail::TestMetadata&, const rc::detail::TestResult&) override {}
 };
 
+// RC_CLASSIFY's tags are shown values: a string tag comes quoted.
+std::string class_name(const std::string& tag) {
+  if (tag.size() >= 2 && tag.front() == '"' && tag.back() == '"') return tag.substr(1, tag.size() - 2);
+  return tag;
+}
+
 std::string show_example(const rc::detail::Example& ex) {
   std::string out;
   for (const auto& [type, value] : ex) out += (out.empty() ? "" : "\n") + value;
@@ -186,7 +192,10 @@ PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
   const TestResult result = checkProperty(toProperty(p.make_testable(&sink, p.shrink_budget)), meta, params, listener, {});
 
   if (result.is<SuccessResult>()) {
-    run.passed = result.get<SuccessResult>().numSuccess;
+    const auto& success = result.get<SuccessResult>();
+    run.passed = success.numSuccess;
+    for (const auto& [tags, count] : success.distribution)
+      for (const auto& tag : tags) run.classes[class_name(tag)] += count;
     if (sink.not_evaluable > 0) {
       run.verdict = Verdict::Inconclusive;
       run.message = std::to_string(sink.not_evaluable) + " case(s) could not be evaluated, e.g. " +

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -109,12 +110,14 @@ struct ShrinkBudget {
   bool exhausted() const { return shrinking && used >= budget; }
 };
 
-template <class Input, class Eval>
-Property make_property(Property meta, rc::Gen<Input> gen, Eval eval) {
-  meta.make_testable = [gen, eval](ObservationSink* sink, int budget) -> std::function<void()> {
+// `classify(case)` tags the case with RC_CLASSIFY (what part of the input space it covers); the counts
+// per class end in PropertyRun::classes and, under Catch2, in the test output.
+template <class Input, class Eval, class Classify>
+Property make_property(Property meta, rc::Gen<Input> gen, Eval eval, Classify classify) {
+  meta.make_testable = [gen, eval, classify](ObservationSink* sink, int budget) -> std::function<void()> {
     auto state = std::make_shared<ShrinkBudget>();
     state->budget = budget;
-    return [gen, eval, sink, state] {
+    return [gen, eval, classify, sink, state] {
       const Input in = *gen;
       if (state->exhausted()) {
         // Reject every new candidate unevaluated; the last failure stands (rapidcheck re-runs it to
@@ -123,6 +126,7 @@ Property make_property(Property meta, rc::Gen<Input> gen, Eval eval) {
         return;
       }
       if (state->shrinking) ++state->used;
+      classify(in);
       Observation o = eval(in);
       if (const auto failure = failure_of(o, sink)) {
         state->shrinking = true;
@@ -133,6 +137,11 @@ Property make_property(Property meta, rc::Gen<Input> gen, Eval eval) {
     };
   };
   return meta;
+}
+
+template <class Input, class Eval>
+Property make_property(Property meta, rc::Gen<Input> gen, Eval eval) {
+  return make_property(std::move(meta), std::move(gen), std::move(eval), [](const Input&) {});
 }
 
 struct PropertyRun {
@@ -146,6 +155,7 @@ struct PropertyRun {
   std::string counterexample;  // the shrunk counterexample as rapidcheck shows it
   Observation worst;           // the shrunk violation when failed, else the worst evaluated case
   Observation first_failure;   // when failed: the failing case as first found (before shrinking)
+  std::map<std::string, int> classes;  // passing cases per RC_CLASSIFY class (a case may be in several)
 };
 
 // The seed of property `id` in a campaign with base seed `seed`: independent of which other properties

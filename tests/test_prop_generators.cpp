@@ -73,6 +73,7 @@ TEST_CASE("generated values stay within the configured region", "[prop][generato
 TEST_CASE("generated controller configurations are valid", "[prop][generators]") {
   rc::prop("controller_config() passes control::validate; singletons 0 < S < MS < M < ML < L", [] {
     const control::ControllerConfig k = *controller_config();
+    RC_TAG(control::to_string(k.kind), control::to_string(k.switching.kind), control::to_string(k.fuzzy.membership));
     control::validate(k);  // throws InputError (a failure) on an invalid configuration
     for (int j = 0; j + 1 < 5; ++j) RC_ASSERT(k.fuzzy.output[j] < k.fuzzy.output[j + 1]);
     RC_ASSERT(k.fuzzy.output[0] > 0.0);

@@ -23,6 +23,11 @@ SuiteConfig small_region_smc(double K) {
   return c;
 }
 
+int cases_in(const PropertyRun& run, const std::string& class_name) {
+  const auto it = run.classes.find(class_name);
+  return it == run.classes.end() ? 0 : it->second;
+}
+
 }  // namespace
 
 TEST_CASE("the derived law on the consistent model keeps (8), the decomposition, O10 soundness and the disturbance bound",
@@ -79,4 +84,29 @@ TEST_CASE("identity (8) holds for every valid derived-law sliding controller (th
     RC_LOG() << o.detail << "\n";
     RC_ASSERT(o.outcome == Outcome::Holds);
   });
+}
+
+TEST_CASE("the law cases are classified by the sign cell of s and the boundary layer, and K_adequate passes only outside",
+          "[prop][law][classes]") {
+  const std::vector<Property> ps = law_properties(test::default_suite());
+  const PropertyRun identity = test::run_fixed(test::find(ps, "P.law.identity8"));
+  REQUIRE(identity.verdict == Verdict::Pass);
+  const int inside = cases_in(identity, "s inside the boundary layer");
+  const int outside = cases_in(identity, "s outside the boundary layer");
+  CHECK(inside > 0);
+  CHECK(outside > 0);
+  CHECK(inside + outside == identity.passed);  // every passing case is in exactly one of them
+  int cells = 0, in_cells = 0;
+  for (const auto& [name, n] : identity.classes)
+    if (name.rfind("s in (", 0) == 0) {
+      ++cells;
+      in_cells += n;
+    }
+  CHECK(cells >= 8);  // the eight orthants, at least
+  CHECK(in_cells == identity.passed);
+  // K_adequate discards the cases inside the layer: its passing cases are all outside.
+  const PropertyRun k = test::run_fixed(test::find(ps, "P.law.K_adequate"));
+  REQUIRE(k.verdict == Verdict::Pass);
+  CHECK(cases_in(k, "s outside the boundary layer") == k.passed);
+  CHECK(cases_in(k, "s inside the boundary layer") == 0);
 }

@@ -2,6 +2,7 @@
 #include "test_prop_support.hpp"
 
 #include "common/errors.hpp"
+#include "properties/case_classes.hpp"
 #include "properties/generators.hpp"
 #include "properties/model_properties.hpp"
 
@@ -107,4 +108,20 @@ TEST_CASE("suite_config: the disturbance bound is the larger of the region's and
   s.region.fext_max = Vec3<double>(20.0, 0.0, 0.0);
   CHECK(suite_config(s).fext_max.isApprox(Vec3<double>(20.0, 10.0, 5.0)));
   CHECK(suite_config(s).rk4_tolerance == Approx(1e4 * s.integrator.rtol));
+}
+
+TEST_CASE("a passing run counts its cases per RC_CLASSIFY class, and sign_cell names the orthant", "[prop][runner]") {
+  const Property p = make_property(
+      meta("P.test.classes", "eq. (t)", "a test claim", "value"), model_case(test::workspace_suite()),
+      [](const ModelCase&) { return holds("ok"); },
+      [](const ModelCase& x) {
+        RC_CLASSIFY(x.x.qd[0] > 0.0, "qd1 > 0");
+        RC_CLASSIFY(x.x.qd[0] <= 0.0, "qd1 <= 0");
+      });
+  const PropertyRun run = run_property(p, 100, 1);
+  REQUIRE(run.verdict == Verdict::Pass);
+  CHECK(run.classes.at("qd1 > 0") > 0);
+  CHECK(run.classes.at("qd1 <= 0") > 0);
+  CHECK(run.classes.at("qd1 > 0") + run.classes.at("qd1 <= 0") == run.passed);
+  CHECK(sign_cell(Vec3<double>(1.0, -2.0, 0.0)) == "(+, -, 0)");
 }

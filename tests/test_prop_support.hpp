@@ -54,6 +54,10 @@ inline void prop_holds(const Property& p) {
     printResultMessage(result, ss);
     INFO(p.id << ": " << ss.str());
     CHECK(result.template is<SuccessResult>());
+    // What the cases covered (properties/case_classes.hpp), in the test output as rc::prop shows it.
+    if (result.template is<SuccessResult>() && !result.template get<SuccessResult>().distribution.empty()) {
+      WARN(p.id << ": " << ss.str());
+    }
   }
 }
 
