@@ -178,13 +178,32 @@ TEST_CASE("the enclosure check fails where it should: a tight box excludes a far
   REQUIRE(enclosure.upper() <= 12.0);
 }
 
-TEST_CASE("fuzzy lambda on AutoDiff and Dual equals the double value") {
+// The input x as scalar T: variable number `index` for the derivative types, a point for the interval.
+template <class T> T scalar_input(double x, int index) {
+  if constexpr (is_autodiff_v<T>) {
+    return make_variable(x, index);
+  } else if constexpr (is_interval_v<T>) {
+    return T(x);
+  } else {
+    return T(x, index == 0 ? 1.0 : 0.0);  // Dual: the derivative along e
+  }
+}
+
+TEMPLATE_TEST_CASE("fuzzy lambda on a scalar type equals the double value", "[fuzzy][scalar]", AutoDiff, Dual<double>,
+                   Interval) {
   for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_config()}) {
     const double e = 0.37, ed = -0.81;
     const double l = fuzzy_lambda(c, 2, e, ed);
-    CHECK(fuzzy_lambda(c, 2, make_variable(e, 0), make_variable(ed, 1)).value() == Approx(l).epsilon(1e-15));
-    CHECK(fuzzy_lambda(c, 2, Dual<double>(e, 1.0), Dual<double>(ed, 0.0)).v == Approx(l).epsilon(1e-15));
-    const Vec3<double> ev(0.1, e, -0.2), edv(0.3, ed, 0.5);
+    const TestType out = fuzzy_lambda(c, 2, scalar_input<TestType>(e, 0), scalar_input<TestType>(ed, 1));
+    INFO(to_string(c.membership));
+    CHECK(value_of(out) == Approx(l).epsilon(1e-15));
+    if constexpr (is_interval_v<TestType>) CHECK(boost::numeric::in(l, out));  // a point's enclosure holds its value
+  }
+}
+
+TEST_CASE("the vector form of fuzzy lambda equals the per-joint one") {
+  for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_config()}) {
+    const Vec3<double> ev(0.1, 0.37, -0.2), edv(0.3, -0.81, 0.5);
     const Vec3<double> lv = fuzzy_lambda(c, ev, edv);
     for (int i = 0; i < 3; ++i) CHECK(lv[i] == Approx(fuzzy_lambda(c, i, ev[i], edv[i])));
   }

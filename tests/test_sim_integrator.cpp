@@ -98,27 +98,39 @@ TEST_CASE("RK4 reference: fourth-order convergence and 1e-10 agreement at h = 1.
   CHECK(e1 < 1e-10);
 }
 
-TEST_CASE("CVODE locates a root to the root tolerance, RK4 to its step", "[sim][roots]") {
+// What a test expects of each integrator: how it is made, how closely it locates a root (CVODE to its root
+// tolerance; RK4 detects a sign change and reports the end of that step), its name for a root return.
+template <class Integrator> struct IntegratorTraits;
+template <> struct IntegratorTraits<CvodeIntegrator> {
+  static CvodeIntegrator make(OdeSystem s) { return CvodeIntegrator(std::move(s), tight()); }
+  static constexpr double root_before = 1e-10, root_after = 1e-10;
+  static constexpr const char* root_flag = "CV_ROOT_RETURN";
+};
+template <> struct IntegratorTraits<Rk4Integrator> {
+  static constexpr double step = 0.01;
+  static Rk4Integrator make(OdeSystem s) { return Rk4Integrator(std::move(s), step); }
+  static constexpr double root_before = 1e-12, root_after = step + 1e-12;
+  static constexpr const char* root_flag = "RK4_ROOT";
+};
+
+TEMPLATE_TEST_CASE("an integrator locates a root: CVODE to the root tolerance, RK4 to its step", "[sim][roots]",
+                   CvodeIntegrator, Rk4Integrator) {
+  using Traits = IntegratorTraits<TestType>;
   OdeSystem s;  // y' = 1 from 0: g = y − 0.3 vanishes at t = 0.3
   s.size = 1;
   s.rhs = [](double, const double*, double* yd) { yd[0] = 1.0; return 0; };
   s.num_roots = 1;
   s.roots = [](double, const double* y, double* g) { g[0] = y[0] - 0.3; return 0; };
   const double y0 = 0.0;
-  CvodeIntegrator cv(s, tight());
-  cv.reset(0.0, &y0);
-  const AdvanceResult a = cv.advance(1.0);
+  TestType integ = Traits::make(s);
+  integ.reset(0.0, &y0);
+  const AdvanceResult a = integ.advance(1.0);
   REQUIRE(a.status == AdvanceStatus::Root);
-  CHECK(a.flag_name == "CV_ROOT_RETURN");
-  CHECK(a.t == Approx(0.3).margin(1e-10));
+  CHECK(a.flag_name == Traits::root_flag);
+  CHECK(a.t >= 0.3 - Traits::root_before);
+  CHECK(a.t <= 0.3 + Traits::root_after);
   REQUIRE(a.roots_found.size() == 1);
   CHECK(a.roots_found[0] == 1);  // g increasing through 0
-  Rk4Integrator rk(s, 0.01);
-  rk.reset(0.0, &y0);
-  const AdvanceResult b = rk.advance(1.0);
-  REQUIRE(b.status == AdvanceStatus::Root);
-  CHECK(b.t >= 0.3 - 1e-12);
-  CHECK(b.t < 0.3 + 0.01 + 1e-12);
 }
 
 TEST_CASE("CVODE failures come back with the flag and CVODE's name for it", "[sim][cvode]") {
@@ -168,14 +180,15 @@ TEST_CASE("CVODE failures come back with the flag and CVODE's name for it", "[si
   }
 }
 
-TEST_CASE("reset() restarts the solution and counts the restart", "[sim][cvode]") {
-  CvodeIntegrator cv(logistic(2.0), tight());
+TEMPLATE_TEST_CASE("reset() restarts the solution and counts the restart", "[sim][cvode][rk4]", CvodeIntegrator,
+                   Rk4Integrator) {
+  TestType integ = IntegratorTraits<TestType>::make(logistic(2.0));
   const double a = 0.2, b = 0.9;
-  cv.reset(0.0, &a);
-  REQUIRE(cv.advance(1.0).status == AdvanceStatus::Reached);
-  cv.reset(1.0, &b);  // a new initial value at t = 1: the old history must not leak in
-  REQUIRE(cv.advance(2.0).status == AdvanceStatus::Reached);
-  CHECK(cv.state()[0] == Approx(logistic_exact(2.0, b, 1.0)).margin(1e-8));
-  CHECK(cv.stats().resets == 1);
-  CHECK(cv.last_initial_step() > 0.0);
+  integ.reset(0.0, &a);
+  REQUIRE(integ.advance(1.0).status == AdvanceStatus::Reached);
+  integ.reset(1.0, &b);  // a new initial value at t = 1: the old history must not leak in
+  REQUIRE(integ.advance(2.0).status == AdvanceStatus::Reached);
+  CHECK(integ.state()[0] == Approx(logistic_exact(2.0, b, 1.0)).margin(1e-8));
+  CHECK(integ.stats().resets == 1);
+  CHECK(integ.last_initial_step() > 0.0);
 }
