@@ -110,8 +110,8 @@ struct ShrinkBudget {
   bool exhausted() const { return shrinking && used >= budget; }
 };
 
-// `classify(case)` tags the case with RC_CLASSIFY (what part of the input space it covers); the counts
-// per class end in PropertyRun::classes and, under Catch2, in the test output.
+// `classify(case)` tags a passing case with RC_CLASSIFY (what part of the input space it covers); the
+// counts per class end in PropertyRun::classes and, under Catch2, in the test output.
 template <class Input, class Eval, class Classify>
 Property make_property(Property meta, rc::Gen<Input> gen, Eval eval, Classify classify) {
   meta.make_testable = [gen, eval, classify](ObservationSink* sink, int budget) -> std::function<void()> {
@@ -126,8 +126,10 @@ Property make_property(Property meta, rc::Gen<Input> gen, Eval eval, Classify cl
         return;
       }
       if (state->shrinking) ++state->used;
-      classify(in);
       Observation o = eval(in);
+      // rapidcheck counts the tags of passing cases only; discarded cases and shrink candidates can be many
+      // and cheap to reject, and classifying them would cost as much as rejecting them.
+      if (o.outcome == Outcome::Holds && !state->shrinking) classify(in);
       if (const auto failure = failure_of(o, sink)) {
         state->shrinking = true;
         state->failing_case = rc::toString(in);
