@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "control/fuzzy_tuner.hpp"
+#include "properties/case_classes.hpp"
 #include "properties/generators.hpp"
 
 namespace afsmc::properties {
@@ -19,19 +20,19 @@ double output_scale(const control::FuzzyConfig& f) {
 // A value anywhere in ±10 universes (index 0), or exactly at one of the five set centres (1..5),
 // where the triangular sets have their kinks.
 rc::Gen<double> at_or_off_centre(double universe) {
-  return rc::gen::map(rc::gen::tuple(int_in_range(0, 5, 0), symmetric(10.0 * universe)),
-                      [universe](const std::tuple<int, double>& t) {
-                        const int k = std::get<0>(t);
-                        return k == 0 ? std::get<1>(t) : control::kFuzzyCentres[static_cast<std::size_t>(k - 1)] * universe;
-                      });
+  return rc::gen::apply(
+      [universe](int centre, double anywhere) {
+        return centre == 0 ? anywhere : control::kFuzzyCentres[static_cast<std::size_t>(centre - 1)] * universe;
+      },
+      int_in_range(0, 5, 0), symmetric(10.0 * universe));
 }
 
 // Magnitudes on every scale from max·10^lowest_exponent to max (uniform would almost never give the small
 // steps where a slope bound is tight): mantissa in [-1, 1] (shrinking to 0) times 10^k, k in [lowest, 0]
 // (shrinking to 0).
 rc::Gen<double> multiscale(double max, int lowest_exponent) {
-  return rc::gen::map(rc::gen::tuple(symmetric(max), int_in_range(lowest_exponent, 0, 0)),
-                      [](const std::tuple<double, int>& t) { return std::get<0>(t) * std::pow(10.0, std::get<1>(t)); });
+  return rc::gen::apply([](double mantissa, int exponent) { return mantissa * std::pow(10.0, exponent); },
+                        symmetric(max), int_in_range(lowest_exponent, 0, 0));
 }
 
 }  // namespace
@@ -124,28 +125,30 @@ std::vector<Property> fuzzy_properties(const SuiteConfig& c) {
     return [f, g](const FuzzyCase& x) { return g(f, x); };
   };
   using Eval = Observation (*)(const control::FuzzyConfig&, const FuzzyCase&);
+  const auto classes = [f](const FuzzyCase& x) { classify_fuzzy_case(f, x); };
+  const auto step_classes = [f](const FuzzyCase& x) { classify_fuzzy_step_case(f, x); };
   std::vector<Property> out;
   out.push_back(make_property(meta("P.fuzzy.weight_sum", "eq. (4): denominator",
                                        "the rule weights of eq. (4) sum to a positive number, also far outside the universes",
                                        "sum of rule weights", false),
-                              fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_weight_sum))));
+                              fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_weight_sum)), classes));
   out.push_back(make_property(meta("P.fuzzy.lambda_range", "eq. (4), Figure 2: output range",
                                        "lambda stays within [S, L] of the configured singletons",
                                        "distance of lambda outside [S, L]"),
-                              fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_lambda_range))));
+                              fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_lambda_range)), classes));
   out.push_back(make_property(meta("P.fuzzy.continuity", "eq. (4): continuity",
                                        "lambda changes by at most 1e-3 of its range under steps of 1e-6 universes, "
                                        "also at the set centres",
                                        "|delta lambda| for a tiny step"),
-                              fuzzy_step_case(f), bind(static_cast<Eval>(eval_fuzzy_continuity))));
+                              fuzzy_step_case(f), bind(static_cast<Eval>(eval_fuzzy_continuity)), step_classes));
   out.push_back(make_property(meta("P.fuzzy.lipschitz", "eq. (4), eq. (9): Lipschitz bound of lambda",
                                        "|lambda(x2) - lambda(x1)| <= slope_e |de| + slope_ed |ded| (fuzzy_slope_bound_*)",
                                        "|delta lambda|"),
-                              fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_lipschitz))));
+                              fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_lipschitz)), classes));
   out.push_back(make_property(meta("P.fuzzy.rate_bound", "eq. (9): beta2 >= |lambda_dot|",
                                        "|lambda_dot| <= slope_e |ed| + slope_ed |edd|, the bound O9 uses for beta2",
                                        "|lambda_dot|"),
-                              fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_rate_bound))));
+                              fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_rate_bound)), classes));
   return out;
 }
 

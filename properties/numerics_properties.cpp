@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "properties/case_classes.hpp"
 #include "properties/generators.hpp"
 #include "properties/loop_properties.hpp"
 
@@ -10,8 +11,9 @@ namespace afsmc::properties {
 
 rc::Gen<NumericsCase> numerics_case(const SuiteConfig& c) {
   const double shortest = 10.0 * c.integrator.sample_time;
-  return rc::gen::map(rc::gen::tuple(loop_case(c, 1.0, /*allow_step=*/false), in_range(shortest, std::max(shortest, c.numerics_horizon), shortest)),
-                      [](const std::tuple<LoopCase, double>& t) { return NumericsCase{std::get<0>(t), std::get<1>(t)}; });
+  return rc::gen::build(first_field(&NumericsCase::loop, loop_case(c, 1.0, /*allow_step=*/false)),
+                        rc::gen::set(&NumericsCase::horizon,
+                                     in_range(shortest, std::max(shortest, c.numerics_horizon), shortest)));
 }
 
 Observation eval_numerics_cvode_vs_rk4(const SuiteConfig& c, const NumericsCase& x) {
@@ -47,7 +49,8 @@ std::vector<Property> numerics_properties(const SuiteConfig& c) {
                     "CVODE agrees with the fixed-step RK4 reference on random short closed loops to the accumulated "
                     "tolerance rk4_tolerance",
                     "max relative |x_cvode - x_rk4|", true, 10, 100);
-  return {make_property(p, numerics_case(c), [c](const NumericsCase& x) { return eval_numerics_cvode_vs_rk4(c, x); })};
+  return {make_property(p, numerics_case(c), [c](const NumericsCase& x) { return eval_numerics_cvode_vs_rk4(c, x); },
+                        classify_numerics_case)};
 }
 
 }  // namespace afsmc::properties

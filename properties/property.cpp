@@ -119,18 +119,25 @@ std::string Property::layer() const {
   return a == std::string::npos ? id : id.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
 }
 
+std::optional<std::string> failure_of(const Observation& o, const ObservationSink* sink) {
+  if (o.outcome == Outcome::Violated) return o.detail;
+  if (o.outcome == Outcome::NotEvaluable && !sink) return "not evaluable (fail closed): " + o.detail;
+  return std::nullopt;
+}
+
+void fail_case(const std::string& description) {
+  throw rc::detail::CaseResult(rc::detail::CaseResult::Type::Failure, description);
+}
+
 void report(Observation o, const Counterexample& state, ObservationSink* sink) {
   using rc::detail::CaseResult;
   o.state = state;
   if (sink) sink->offer(o);
-  switch (o.outcome) {
-    case Outcome::Holds: return;
-    case Outcome::Violated: throw CaseResult(CaseResult::Type::Failure, o.detail);
-    case Outcome::NotApplicable: throw CaseResult(CaseResult::Type::Discard, o.detail);
-    case Outcome::NotEvaluable:
-      if (sink) throw CaseResult(CaseResult::Type::Discard, "not evaluable: " + o.detail);
-      throw CaseResult(CaseResult::Type::Failure, "not evaluable (fail closed): " + o.detail);
-  }
+  if (o.outcome == Outcome::Holds) return;
+  if (const auto failure = failure_of(o, sink)) fail_case(*failure);
+  // Discarded: not applicable, or not evaluable and counted by the sink.
+  throw CaseResult(CaseResult::Type::Discard,
+                   o.outcome == Outcome::NotApplicable ? o.detail : "not evaluable: " + o.detail);
 }
 
 std::uint64_t seed_for(std::uint64_t seed, const std::string& id) {
@@ -150,6 +157,12 @@ struct SilentListener : rc::detail::TestListener {
   void onShrinkTried(const rc::detail::CaseDescription&, bool) override {}
   void onTestFinished(const rc::detail::TestMetadata&, const rc::detail::TestResult&) override {}
 };
+
+// RC_CLASSIFY's tags are shown values: a string tag comes quoted.
+std::string class_name(const std::string& tag) {
+  if (tag.size() >= 2 && tag.front() == '"' && tag.back() == '"') return tag.substr(1, tag.size() - 2);
+  return tag;
+}
 
 std::string show_example(const rc::detail::Example& ex) {
   std::string out;
@@ -179,7 +192,10 @@ PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
   const TestResult result = checkProperty(toProperty(p.make_testable(&sink, p.shrink_budget)), meta, params, listener, {});
 
   if (result.is<SuccessResult>()) {
-    run.passed = result.get<SuccessResult>().numSuccess;
+    const auto& success = result.get<SuccessResult>();
+    run.passed = success.numSuccess;
+    for (const auto& [tags, count] : success.distribution)
+      for (const auto& tag : tags) run.classes[class_name(tag)] += count;
     if (sink.not_evaluable > 0) {
       run.verdict = Verdict::Inconclusive;
       run.message = std::to_string(sink.not_evaluable) + " case(s) could not be evaluated, e.g. " +

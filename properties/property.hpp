@@ -10,7 +10,9 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,9 +89,16 @@ struct Property {
 Property meta(std::string id, std::string equation, std::string claim, std::string worst_label,
               bool larger_is_worse = true, int max_discard_ratio = 10, int shrink_budget = 2000);
 
+// The description rapidcheck fails the case with, or nothing when the case does not fail: Violated, and
+// NotEvaluable without a sink (fail closed under Catch2).
+std::optional<std::string> failure_of(const Observation& o, const ObservationSink* sink);
+
 // Turns an observation into rapidcheck's verdict for the case (throws rapidcheck's case result on
 // anything but Holds) after recording it in `sink`.
 void report(Observation o, const Counterexample& state, ObservationSink* sink);
+
+// Fails the current case with exactly `description` (RC_FAIL would prefix the source file and line).
+[[noreturn]] void fail_case(const std::string& description);
 
 // The shrink budget of one testable (shared by its copies).
 struct ShrinkBudget {
@@ -101,35 +110,40 @@ struct ShrinkBudget {
   bool exhausted() const { return shrinking && used >= budget; }
 };
 
-template <class Input, class Eval>
-Property make_property(Property meta, rc::Gen<Input> gen, Eval eval) {
-  meta.make_testable = [gen, eval](ObservationSink* sink, int budget) -> std::function<void()> {
+// `classify(case)` tags a passing case with RC_CLASSIFY (what part of the input space it covers); the
+// counts per class end in PropertyRun::classes and, under Catch2, in the test output.
+template <class Input, class Eval, class Classify>
+Property make_property(Property meta, rc::Gen<Input> gen, Eval eval, Classify classify) {
+  meta.make_testable = [gen, eval, classify](ObservationSink* sink, int budget) -> std::function<void()> {
     auto state = std::make_shared<ShrinkBudget>();
     state->budget = budget;
-    return [gen, eval, sink, state] {
+    return [gen, eval, classify, sink, state] {
       const Input in = *gen;
       if (state->exhausted()) {
         // Reject every new candidate unevaluated; the last failure stands (rapidcheck re-runs it to
         // describe it, and must see it fail again).
-        if (rc::toString(in) == state->failing_case) {
-          throw rc::detail::CaseResult(rc::detail::CaseResult::Type::Failure, state->failing_detail);
-        }
+        if (rc::toString(in) == state->failing_case) fail_case(state->failing_detail);
         return;
       }
       if (state->shrinking) ++state->used;
-      try {
-        report(eval(in), describe(in), sink);
-      } catch (const rc::detail::CaseResult& r) {
-        if (r.type == rc::detail::CaseResult::Type::Failure) {
-          state->shrinking = true;
-          state->failing_case = rc::toString(in);
-          state->failing_detail = r.description;
-        }
-        throw;
+      Observation o = eval(in);
+      // rapidcheck counts the tags of passing cases only; discarded cases and shrink candidates can be many
+      // and cheap to reject, and classifying them would cost as much as rejecting them.
+      if (o.outcome == Outcome::Holds && !state->shrinking) classify(in);
+      if (const auto failure = failure_of(o, sink)) {
+        state->shrinking = true;
+        state->failing_case = rc::toString(in);
+        state->failing_detail = *failure;
       }
+      report(std::move(o), describe(in), sink);
     };
   };
   return meta;
+}
+
+template <class Input, class Eval>
+Property make_property(Property meta, rc::Gen<Input> gen, Eval eval) {
+  return make_property(std::move(meta), std::move(gen), std::move(eval), [](const Input&) {});
 }
 
 struct PropertyRun {
@@ -143,6 +157,7 @@ struct PropertyRun {
   std::string counterexample;  // the shrunk counterexample as rapidcheck shows it
   Observation worst;           // the shrunk violation when failed, else the worst evaluated case
   Observation first_failure;   // when failed: the failing case as first found (before shrinking)
+  std::map<std::string, int> classes;  // passing cases per RC_CLASSIFY class (a case may be in several)
 };
 
 // The seed of property `id` in a campaign with base seed `seed`: independent of which other properties
