@@ -164,6 +164,33 @@ template <class V, Is<GateConfig> S> void visit(V& v, S& c) {
   v.field("require_certified", c.require_certified);
 }
 
+template <class V, Is<tuning::TuningConfig> S> void visit(V& v, S& c) {
+  v.field("seed", c.seed);
+  v.field("evaluations", c.evaluations);
+  v.field("latin_hypercube", c.latin_hypercube);
+  v.field("sweep_points", c.sweep_points);
+  v.field("torque_limit", c.torque_limit);
+  v.field("vary", c.vary);
+  v.field("K_min", c.K_min);
+  v.field("K_max", c.K_max);
+  v.field("phi_min", c.phi_min);
+  v.field("phi_max", c.phi_max);
+  v.field("lambda_scale_min", c.lambda_scale_min);
+  v.field("lambda_scale_max", c.lambda_scale_max);
+  v.field("e_universe_min", c.e_universe_min);
+  v.field("e_universe_max", c.e_universe_max);
+  v.field("ed_universe_min", c.ed_universe_min);
+  v.field("ed_universe_max", c.ed_universe_max);
+  v.field("gaussian_width_min", c.gaussian_width_min);
+  v.field("gaussian_width_max", c.gaussian_width_max);
+  v.field("sample_time_min", c.sample_time_min);
+  v.field("sample_time_max", c.sample_time_max);
+  v.field("omega_min", c.omega_min);
+  v.field("omega_max", c.omega_max);
+  v.field("zeta_min", c.zeta_min);
+  v.field("zeta_max", c.zeta_max);
+}
+
 template <class V, Is<Study> S> void visit(V& v, S& s) {
   v.field("name", s.name);
   v.field("description", s.description);
@@ -177,6 +204,7 @@ template <class V, Is<Study> S> void visit(V& v, S& s) {
   v.table("certify", [&](V& t) { visit(t, s.certify); });
   v.table("properties", [&](V& t) { visit(t, s.properties); });
   v.table("gate", [&](V& t) { visit(t, s.gate); });
+  v.table("tuning", [&](V& t) { visit(t, s.tuning); });
 }
 
 }  // namespace afsmc::study::schema

@@ -14,6 +14,7 @@
 #include "model/parameters.hpp"
 #include "proofs/region.hpp"
 #include "simulation/simulation_config.hpp"
+#include "tuning/tuning_config.hpp"
 
 namespace afsmc::study {
 
@@ -58,6 +59,7 @@ struct Study {
   certify::CertifyConfig certify;  // budget of the certified enclosures (afsmc prove)
   PropertyConfig properties;
   GateConfig gate;
+  tuning::TuningConfig tuning;  // `afsmc tune`: the search over the parameters the paper leaves unstated
 };
 
 // Equal when every configured value is equal, compared through the canonical serialisation to_toml(),

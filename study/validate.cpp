@@ -183,6 +183,7 @@ void validate(const Study& s) {
   finite(s.gate.final_error_factor, "gate.final_error_factor");
   positive(s.gate.final_error_factor, "gate.final_error_factor");
   validate_required_certificates(s.gate.require_certified, "gate.require_certified");
+  validate_tuning(s);
 }
 
 }  // namespace afsmc::study

@@ -9,6 +9,9 @@ namespace afsmc::study {
 
 void validate(const Study& s);
 
+// The [tuning] table (study/validate_tuning.cpp); part of validate(s).
+void validate_tuning(const Study& s);
+
 // Each id a certificate id (certify::certificate_ids(), certify::trajectory_certificate_ids()), none twice;
 // the error names path[i].
 void validate_required_certificates(const std::vector<std::string>& ids, const std::string& path);

@@ -31,7 +31,16 @@ struct Perturb {
   void field(std::string_view, bool& x) { x = !x, ++fields; }
   void field(std::string_view, std::string& x) { x += "x", ++fields; }  // scenario names stay consistent
   // Lists of certificate ids: one id more (a valid one), or one less when all are there.
-  void field(std::string_view, std::vector<std::string>& x) {
+  void field(std::string_view key, std::vector<std::string>& x) {
+    if (key == "vary") {  // tuning.vary: one parameter name more, or one less when all are there
+      for (const auto& name : tuning::parameter_names())
+        if (std::find(x.begin(), x.end(), name) == x.end()) {
+          x.push_back(name), ++fields;
+          return;
+        }
+      x.pop_back(), ++fields;
+      return;
+    }
     for (const auto& id : certify::certificate_ids())
       if (std::find(x.begin(), x.end(), id) == x.end()) {
         x.push_back(id), ++fields;
