@@ -63,10 +63,11 @@ add_subdirectory(certify)
 add_subdirectory(properties)
 add_subdirectory(reports)
 add_subdirectory(sensitivity)
+add_subdirectory(tuning)
 # Everything the CLI and the tests link against.
 add_library(afsmc_lib_all INTERFACE)
 target_link_libraries(afsmc_lib_all INTERFACE afsmc_model afsmc_control afsmc_study afsmc_sim afsmc_proofs
-                      afsmc_certify afsmc_properties afsmc_reports afsmc_sensitivity)
+                      afsmc_certify afsmc_properties afsmc_reports afsmc_sensitivity afsmc_tuning)
 
 add_subdirectory(cli)
 
