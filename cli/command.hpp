@@ -18,5 +18,6 @@ void add_report_command(CLI::App& app, Action& action);    // issue 7
 void add_gate_command(CLI::App& app, Action& action);      // issue 7
 void add_baseline_command(CLI::App& app, Action& action);  // issue 7
 void add_sensitivity_command(CLI::App& app, Action& action);  // issue 17
+void add_tune_command(CLI::App& app, Action& action);         // issue 15
 
 }  // namespace afsmc::cli

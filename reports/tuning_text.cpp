@@ -1,0 +1,265 @@
+#include "reports/tuning_text.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "reports/markdown_blocks.hpp"
+#include "reports/text_format.hpp"
+#include "reports/tuning_evidence.hpp"
+
+namespace afsmc::reports {
+namespace {
+
+using namespace md;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string vec3_text(const Vec3<double>& v) { return fmt_vec({v[0], v[1], v[2]}); }
+
+const Evidence* find(const EvidenceGroup& g, const std::string& id) {
+  for (const auto& e : g.items)
+    if (e.id == id) return &e;
+  return nullptr;
+}
+
+// The scalar summaries the sensitivity shows, per evaluation.
+struct Summary {
+  const char* label;
+  const char* unit;
+  double (*value)(const tuning::Evaluation&);
+};
+const std::vector<Summary>& summaries() {
+  static const std::vector<Summary> s{
+      {"worst-joint settling", "s", [](const tuning::Evaluation& e) { return e.max_settling(); }},
+      {"largest overshoot", "% of step", [](const tuning::Evaluation& e) { return e.overshoot_pct; }},
+      {"IAE summed over joints", "rad s + m s", [](const tuning::Evaluation& e) { return e.iae.sum(); }},
+      {"peak torque / limit", "max over joints", [](const tuning::Evaluation& e) { return e.peak_ratio; }},
+  };
+  return s;
+}
+
+std::string range_text(const std::vector<double>& v) {
+  double lo = kNaN, hi = kNaN;
+  int missing = 0;
+  for (const double x : v) {
+    if (std::isnan(x)) {
+      ++missing;
+      continue;
+    }
+    lo = std::isnan(lo) ? x : std::min(lo, x);
+    hi = std::isnan(hi) ? x : std::max(hi, x);
+  }
+  std::string s = std::isnan(lo) ? std::string("n/a") : fmt_num(lo) + " .. " + fmt_num(hi);
+  if (missing) s += " (" + std::to_string(missing) + " runs failed)";
+  return s;
+}
+
+std::string file_part(std::string name) {
+  std::replace(name.begin(), name.end(), '.', '-');
+  std::replace(name.begin(), name.end(), '_', '-');
+  return name;
+}
+
+}  // namespace
+
+std::vector<NamedFigure> tuning_figures(const tuning::TuneResult& t) {
+  std::vector<NamedFigure> out;
+  NamedFigure pareto{"figures/tuning-pareto.svg",
+                     "Pareto fronts of settling time against peak torque per joint, every controller searched under "
+                     "the same actuator limit",
+                     {}};
+  pareto.figure.title = "Settling time against peak torque (Pareto fronts of the searches)";
+  pareto.figure.xlabel = "peak |tau_j| / actuator limit_j";
+  for (int j = 0; j < 3; ++j) {
+    PlotPanel p;
+    p.title = "joint " + std::to_string(j + 1) + " (limit " + fmt_num(t.limit[j]) + (j == 0 ? " N m)" : " N)");
+    p.ylabel = "settling [s]";
+    for (std::size_t c = 0; c < t.controllers.size(); ++c) {
+      PlotSeries s;
+      s.label = control::to_string(t.controllers[c].kind);
+      s.color = static_cast<int>(c);
+      for (const auto& pt : t.controllers[c].pareto[static_cast<std::size_t>(j)]) {
+        s.x.push_back(pt.torque_ratio);
+        s.y.push_back(pt.settling);
+      }
+      p.series.push_back(std::move(s));
+    }
+    PlotSeries claim{"claim " + fmt_num(t.requirements.settling_limit) + " s", {0.0, 1.0},
+                     {t.requirements.settling_limit, t.requirements.settling_limit}, true, 6};
+    p.series.push_back(std::move(claim));
+    p.log_y = true;
+    pareto.figure.panels.push_back(std::move(p));
+  }
+  out.push_back(std::move(pareto));
+  if (!t.sensitivity) return out;
+  // One figure per parameter: its components as series, each summary a panel, x the position in the range.
+  const tuning::Sensitivity& sens = *t.sensitivity;
+  std::vector<std::string> params;
+  for (const auto& sw : sens.sweeps)
+    if (std::find(params.begin(), params.end(), sw.dim.parameter) == params.end()) params.push_back(sw.dim.parameter);
+  for (const auto& param : params) {
+    NamedFigure f{"figures/tuning-sensitivity-" + file_part(param) + ".svg",
+                  "One-at-a-time sweep of " + param + " around the study's tuning", {}};
+    f.figure.title = "Sensitivity to " + param + " (others at the study's values)";
+    f.figure.xlabel = "position in [min, max] (log scale; 0 = min, 1 = max)";
+    for (const auto& sum : summaries()) {
+      PlotPanel p;
+      p.title = sum.label;
+      p.ylabel = sum.unit;
+      for (const auto& sw : sens.sweeps) {
+        if (sw.dim.parameter != param) continue;
+        PlotSeries s;
+        s.label = sw.dim.name;
+        for (const auto& pt : sw.points) {
+          s.x.push_back(pt.unit.empty() ? kNaN : pt.unit[static_cast<std::size_t>(&sw - sens.sweeps.data())]);
+          s.y.push_back(sum.value(pt));
+        }
+        p.series.push_back(std::move(s));
+      }
+      f.figure.panels.push_back(std::move(p));
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+std::string tuning_evaluations_csv(const tuning::TuneResult& t) {
+  std::string s = "controller,index,stage,outcome,cost,peak_ratio,settling1,settling2,settling3,peak1,peak2,peak3,"
+                  "overshoot_pct,iae1,iae2,iae3,parameters,reason\n";
+  for (const auto& c : t.controllers)
+    for (std::size_t k = 0; k < c.search.evaluations.size(); ++k) {
+      const tuning::Evaluation& e = c.search.evaluations[k];
+      std::string params;
+      for (std::size_t d = 0; d < e.values.size(); ++d)
+        params.append(d ? ";" : "").append(c.search.space.dims[d].name).append("=").append(fmt_num(e.values[d], 6));
+      std::string reason = e.reason;
+      std::replace(reason.begin(), reason.end(), ',', ';');
+      std::replace(reason.begin(), reason.end(), '"', '\'');
+      s.append(control::to_string(c.kind)).append(",").append(std::to_string(k)).append(",").append(e.stage).append(",");
+      s.append(tuning::to_string(e.outcome)).append(",").append(fmt_num(e.cost, 6)).append(",").append(fmt_num(e.peak_ratio, 6));
+      for (int i = 0; i < 3; ++i) s.append(",").append(fmt_num(e.settling[i], 6));
+      for (int i = 0; i < 3; ++i) s.append(",").append(fmt_num(e.peak_torque[i], 6));
+      s.append(",").append(fmt_num(e.overshoot_pct, 6));
+      for (int i = 0; i < 3; ++i) s.append(",").append(fmt_num(e.iae[i], 6));
+      s.append(",").append(params).append(",").append(reason).append("\n");
+    }
+  return s;
+}
+
+std::string tuning_sensitivity_csv(const tuning::TuneResult& t) {
+  std::string s = "parameter,value,outcome,max_settling,overshoot_pct,iae_sum,peak_ratio\n";
+  if (!t.sensitivity) return s;
+  for (const auto& sw : t.sensitivity->sweeps)
+    for (const auto& p : sw.points) {
+      const std::size_t k = static_cast<std::size_t>(&sw - t.sensitivity->sweeps.data());
+      s.append(sw.dim.name).append(",").append(fmt_num(p.values.at(k), 6)).append(",").append(tuning::to_string(p.outcome));
+      for (const auto& sum : summaries()) s.append(",").append(fmt_num(sum.value(p), 6));
+      s.append("\n");
+    }
+  return s;
+}
+
+std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
+  std::string s;
+  s += "Requirements (Section 4, thresholds of the claims table): every joint settles into its 2 % band within " +
+       fmt_num(t.requirements.settling_limit) + " s on every scenario, no overshoot beyond " +
+       fmt_num(t.requirements.overshoot_limit_pct) + " % of the step on the constant target, under the actuator limit " +
+       md_escape(vec3_text(t.limit)) + " [N m, N, N] (the actuators saturate there). Every controller is searched under "
+       "the same limit and budget. Method: the study's own point, a seeded Latin hypercube, then a compass pattern search "
+       "(log-scaled ranges), minimising the peak torque / limit among tunings that meet the requirements (derivative-free: "
+       "settling time is not smooth). Screening runs use RK4 at one step per sample; the best tuning is re-run with the "
+       "study's integrator and counts only when that run meets the requirements too. Simulated evidence over the "
+       "searched space: it is never a proof that no other tuning exists.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& c : t.controllers) {
+    const std::string name = control::to_string(c.kind);
+    const Evidence* e = find(g, "tuning." + name);
+    const tuning::SearchResult& r = c.search;
+    std::string best = "none found", peak = "", settle = "";
+    if (r.best_verified) {
+      best = tuning_text(r.space, r.best_verified->values);
+      peak = vec3_text(r.best_verified->peak_torque) + " (" + fmt_num(100 * r.best_verified->peak_ratio, 3) + " %)";
+      settle = vec3_text(r.best_verified->settling);
+    }
+    rows.push_back({md_code(name), e ? verdict_md(e->verdict) : "", std::to_string(r.evaluations.size()),
+                    std::to_string(r.feasible) + " / " + std::to_string(r.infeasible) + " / " + std::to_string(r.unknown),
+                    md_escape(best), md_escape(peak), md_escape(settle), e ? fmt_num(e->worst) : ""});
+  }
+  s += table({"controller", "claims met by some tuning?", "evaluations", "feasible / infeasible / unknown",
+              "best tuning (least peak torque)", "its peak torque (% of limit)", "its settling [s]",
+              "fastest worst-joint settling found [s]"},
+             rows);
+  for (const auto& e : g.items)
+    for (const auto& n : e.notes) s += "- " + md_code(e.id) + ": " + md_escape(n) + "\n";
+  s += "\nSearched spaces:\n\n";
+  for (const auto& c : t.controllers)
+    s += "- " + md_code(control::to_string(c.kind)) + ": " + md_escape(space_text(c.search.space)) + "\n";
+  s += "\n![Pareto fronts](figures/tuning-pareto.svg)\n\n";
+  s += "Pareto fronts (settling time of the joint against its peak torque, over every evaluation that ran to its end; "
+       "figure above): points on the front, and its fastest settling with the torque it takes.\n\n";
+  rows.clear();
+  for (const auto& c : t.controllers)
+    for (int j = 0; j < 3; ++j) {
+      const auto& f = c.pareto[static_cast<std::size_t>(j)];
+      rows.push_back({md_code(control::to_string(c.kind)), "joint " + std::to_string(j + 1), std::to_string(f.size()),
+                      f.empty() ? "n/a" : fmt_num(f.back().settling),
+                      f.empty() ? "n/a" : fmt_num(f.back().torque_ratio * t.limit[j])});
+    }
+  s += table({"controller", "joint", "points on the front", "fastest settling [s]", "at peak torque"}, rows);
+  if (t.sensitivity) {
+    const tuning::Sensitivity& sens = *t.sensitivity;
+    s += "\nOne-at-a-time sensitivity around the study's tuning (" + md_code(control::to_string(sens.space.kind)) + ", " +
+         std::to_string(sens.evaluations) + " evaluations, same limit and screening): each parameter over its whole "
+         "range, the others at the study's values. At the study's point: worst-joint settling " +
+         fmt_num(sens.at_start.max_settling()) + " s, overshoot " + fmt_num(sens.at_start.overshoot_pct) + " %, IAE " +
+         fmt_num(sens.at_start.iae.sum()) + ", peak torque / limit " + fmt_num(sens.at_start.peak_ratio) + " (" +
+         md_escape(tuning::to_string(sens.at_start.outcome)) + ").\n\n";
+    rows.clear();
+    for (const auto& sw : sens.sweeps) {
+      std::vector<std::string> row{md_code(sw.dim.name), fmt_num(sw.dim.start),
+                                   md_escape("[" + fmt_num(sw.dim.min) + ", " + fmt_num(sw.dim.max) + "]")};
+      for (const auto& sum : summaries()) {
+        std::vector<double> v;
+        for (const auto& p : sw.points) v.push_back(sum.value(p));
+        row.push_back(md_escape(range_text(v)));
+      }
+      int feasible = 0;
+      for (const auto& p : sw.points) feasible += p.outcome == tuning::Outcome::Feasible;
+      row.push_back(std::to_string(feasible) + " of " + std::to_string(sw.points.size()));
+      rows.push_back(std::move(row));
+    }
+    std::vector<std::string> head{"parameter", "study's value", "range"};
+    for (const auto& sum : summaries()) head.push_back(std::string(sum.label) + " [" + sum.unit + "] over the sweep");
+    head.push_back("points meeting the claims");
+    s += table(head, rows);
+    s += "\nFigures: ";
+    bool first = true;
+    for (const auto& f : tuning_figures(t))
+      if (f.file != "figures/tuning-pareto.svg") {
+        s += (first ? "" : ", ") + std::string("[") + md_escape(f.file.substr(8)) + "](" + f.file + ")";
+        first = false;
+      }
+    s += ".\n";
+  }
+  return s;
+}
+
+std::string tuning_markdown(const tuning::TuneResult& t, const EvidenceGroup& g, const std::string& study_name,
+                            const std::string& config_hash, const std::string& command,
+                            const std::vector<std::string>& toml_files) {
+  std::string s = heading(1, "Tuning search: study " + md_escape(study_name));
+  s += "Produced by " + md_code(command) + "; configuration hash " + md_code(config_hash) + " (FNV-1a 64 of the "
+       "canonical TOML). " + std::to_string(t.evaluations()) + " closed-loop evaluations in all. Wall times are printed "
+       "on stderr, never here.\n\n";
+  s += tuning_body(t, g);
+  if (!toml_files.empty()) {
+    s += "\nReady configurations of the best tunings (the study with the tuning applied and the actuator limit as "
+         "`plant.torque_limit`; run `afsmc report --config FILE` on one): ";
+    for (std::size_t i = 0; i < toml_files.size(); ++i) s += (i ? ", " : "") + md_code(toml_files[i]);
+    s += ".\n";
+  }
+  return s;
+}
+
+}  // namespace afsmc::reports
