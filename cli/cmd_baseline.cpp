@@ -24,6 +24,7 @@ int run_baseline(const BaselineOptions& o) {
   const study::Study s = study::load_study_or_default(o.config);
   check_writable(o.out);  // before minutes of computing
   reports::CollectOptions collect;
+  collect.tuning = false;  // not gating: nothing a later gate compares
   collect.quick = o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;
   collect.progress = &std::cerr;

@@ -64,6 +64,7 @@ int run_gate(const GateCliOptions& o) {
     if (!out->empty()) check_writable(*out);
 
   reports::CollectOptions collect;
+  collect.tuning = false;  // not gating
   collect.quick = o.quick;
   collect.certificates = !o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;

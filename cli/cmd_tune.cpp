@@ -34,11 +34,6 @@ struct TuneCliOptions {
   bool no_baselines = false, no_sensitivity = false;
 };
 
-tuning::Requirements requirements_of(const study::Study& s) {
-  const reports::ClaimSettings c = reports::claim_settings(s);
-  return {c.settling_limit, c.overshoot_limit_pct};
-}
-
 int run_tune(const TuneCliOptions& o) {
   study::Study s = study::load_study_or_default(o.config);
   tuning::TuneOptions to;
@@ -61,7 +56,7 @@ int run_tune(const TuneCliOptions& o) {
     check_writable((std::filesystem::path(dir) / "tuning.md").string());
   }
   const auto start = std::chrono::steady_clock::now();
-  const tuning::TuneResult t = tuning::tune(s, requirements_of(s), to);
+  const tuning::TuneResult t = tuning::tune(s, reports::tuning_requirements(s), to);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const reports::EvidenceGroup g = reports::tuning_group(t, budget_text);
 
@@ -96,7 +91,7 @@ int run_tune(const TuneCliOptions& o) {
   }
   std::cerr << "afsmc: tune " << reports::fmt_num(seconds, 3) << " s, " << t.evaluations() << " evaluations\n";
   const Evidence& afsmc = g.items.front();
-  std::cout << "afsmc tune: " << to_string(afsmc.verdict) << (dir.empty() ? "" : "; written to " + dir) << "\n";
+  std::cout << "afsmc tune: " << to_string(afsmc.verdict) << (dir.empty() ? "" : "; written to " + dir) << std::endl;
   return afsmc.verdict == Verdict::Pass ? kExitOk : kExitRejected;
 }
 

@@ -45,6 +45,68 @@ Evidence simulated_evidence(std::string id, std::string equation, std::string cl
 
 std::string joint(int i) { return "joint" + std::to_string(i + 1); }
 
+const Evidence* tuning_evidence(const Results& r, const std::string& id) {
+  if (const EvidenceGroup* g = r.group("tuning"))
+    for (const auto& e : g->items)
+      if (e.id == id) return &e;
+  return nullptr;
+}
+
+// Section 4's claims over the parameters the paper leaves unstated (group "tuning", tuning_evidence.hpp): does
+// any tuning in the searched space meet them, and does the AFSMC settle faster than the baselines searched
+// under the same actuator limit and budget.
+std::vector<Evidence> tuning_claims(const Results& r, const ClaimSettings& c) {
+  std::vector<Evidence> out;
+  Evidence some = simulated_evidence("claim.section4_some_tuning", "Section 4, Figures 3-6",
+                                     "Section 4's claims (settling within " + fmt_num(c.settling_limit) +
+                                         " s on every scenario, no overshoot, bounded torque) hold for some tuning of "
+                                         "the unstated parameters (AFSMC, searched)");
+  const Evidence* afsmc = tuning_evidence(r, "tuning.afsmc");
+  if (!afsmc) {
+    out.push_back(missing(std::move(some), "the tuning search did not run (afsmc tune; group tuning)"));
+  } else {
+    some.verdict = afsmc->verdict;
+    some.strength = afsmc->strength;
+    some.region = afsmc->region;
+    some.samples = afsmc->samples;
+    some.seed = afsmc->seed;
+    some.worst_label = afsmc->worst_label;
+    some.worst = afsmc->worst;
+    some.tolerance = afsmc->tolerance;
+    for (const char* k : {"best_peak_ratio", "best_peak_torque_joint1", "best_peak_torque_joint2", "best_peak_torque_joint3",
+                          "feasible", "evaluations"})
+      if (afsmc->figures.count(k)) some.figures[k] = afsmc->figures.at(k);
+    some.notes.push_back("decided by tuning.afsmc (section Tuning search)");
+    for (const auto& n : afsmc->notes) some.notes.push_back(n);
+    out.push_back(std::move(some));
+  }
+  Evidence better = simulated_evidence(
+      "claim.better_tuned_equal_limits", "Section 5",
+      "\"better ... compared to conventional control methods\" with every controller tuned by the same search and "
+      "budget under the same actuator limit: the AFSMC's fastest worst-joint settling time found is lower than that "
+      "of the constant-lambda SMC and of computed-torque PD");
+  better.worst_label = "fastest settling found: AFSMC / best baseline";
+  better.tolerance = 1.0;
+  const Evidence* smc = tuning_evidence(r, "tuning.smc");
+  const Evidence* ctc = tuning_evidence(r, "tuning.ctc");
+  if (!afsmc || !smc || !ctc) {
+    out.push_back(missing(std::move(better), "the tuning searches of the AFSMC, SMC and CTC did not all run"));
+    return out;
+  }
+  better.region = "the searched spaces of the section Tuning search";
+  better.samples = afsmc->samples + smc->samples + ctc->samples;
+  better.figures["fastest_settling_afsmc"] = afsmc->worst;
+  better.figures["fastest_settling_smc"] = smc->worst;
+  better.figures["fastest_settling_ctc"] = ctc->worst;
+  const double baseline = std::min(smc->worst, ctc->worst);
+  better.worst = afsmc->worst / baseline;
+  better.verdict = !std::isfinite(afsmc->worst) && !std::isfinite(baseline) ? Verdict::Inconclusive
+                   : better.worst < 1.0                                     ? Verdict::Pass
+                                                                            : Verdict::Fail;
+  out.push_back(std::move(better));
+  return out;
+}
+
 }  // namespace
 
 ClaimSettings claim_settings(const study::Study& s) {
@@ -289,6 +351,7 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
   };
   for (const std::string baseline : {"smc", "ctc"}) out.push_back(comparison(baseline, r.runs, false));
   for (const std::string baseline : {"smc", "ctc"}) out.push_back(comparison(baseline, r.equal_torque_runs, true));
+  for (auto& e : tuning_claims(r, c)) out.push_back(std::move(e));
   return out;
 }
 

@@ -24,6 +24,7 @@
 #include "reports/guarded_group.hpp"
 #include "reports/provenance.hpp"
 #include "reports/text_format.hpp"
+#include "reports/tuning_evidence.hpp"
 #include "simulation/monte_carlo.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
@@ -232,6 +233,8 @@ study::Study quick_study(const study::Study& s, std::vector<std::string>* change
   cap(q.proof.samples, 512, "proof.samples");
   cap(q.properties.cases, 20, "properties.cases");
   cap(q.monte_carlo.runs, 64, "monte_carlo.runs");  // 0 failures in 64: rate < 5.6 % (95 %), still informative
+  // The tuning search keeps its full budget (≈ 17 s for the three searches and the sweeps on 2 cores): at 64
+  // evaluations it found no AFSMC tuning that its full budget finds, so a capped citation would say less.
   return q;
 }
 
@@ -352,6 +355,10 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   if (const EvidenceGroup* certs = r.group("certificates"))
     r.groups.push_back({"entry_times", "Trajectories meet the certified set", false, entry_time_evidence(r, *certs)});
   r.groups.push_back(std::move(errata));
+  if (o.tuning) {
+    r.tuning = step("tuning search", [&] { return tuning::tune(s, tuning_requirements(s), tuning::TuneOptions{}); });
+    r.groups.push_back(tuning_group(*r.tuning, "tuning.evaluations = " + std::to_string(s.tuning.evaluations)));
+  }
   step("paper claims", [&] {
     r.groups.push_back({"claims", "The paper's claims", false, judge_claims(r, claim_settings(s))});
   });

@@ -17,6 +17,8 @@
 //   monte_carlo                yes     every Monte Carlo run ran to its end
 //   errata                     no      fixed experiments that decide errata on the paper's own scope
 //                                      (errata_experiments.hpp)
+//   tuning                     no      the search over the unstated parameters (tuning/), not run without
+//                                      options.tuning
 //   claims                     no      the paper's Section 3-4 claims, judged on the numbers above
 //
 // Timings are returned beside the results, never inside them.
@@ -44,6 +46,8 @@ struct CollectOptions {
   bool certificates = true;
   // The same for the certificates (their evidence from a results.json), used instead of running them.
   const EvidenceGroup* certificates_override = nullptr;
+  // Run the tuning search ([tuning]; not gating: the gate and the baseline leave it out).
+  bool tuning = true;
   bool parallel = true;                        // the obligations in a second thread beside the other steps
                                                // (same results either way; tests/test_report_determinism.cpp)
 };
@@ -57,7 +61,7 @@ struct Collected {
 Collected collect(const study::Study& study, const CollectOptions& options);
 
 // The study that --quick runs: proof.starts ≤ 1, proof.samples ≤ 512, properties.cases ≤ 20,
-// monte_carlo.runs ≤ 64 (enough for an informative failure-rate bound). `changes` receives one "key: old -> new" line per value changed.
+// monte_carlo.runs ≤ 64 (enough for an informative failure-rate bound); the tuning search keeps its budget. `changes` receives one "key: old -> new" line per value changed.
 study::Study quick_study(const study::Study& s, std::vector<std::string>* changes);
 
 // The controller configuration of `kind` with every other setting of `base` (the comparison baselines).

@@ -11,6 +11,7 @@
 #include "reports/results_json.hpp"
 #include "reports/svg_plot.hpp"
 #include "reports/text_format.hpp"
+#include "reports/tuning_text.hpp"
 
 namespace afsmc::reports {
 
@@ -31,6 +32,7 @@ std::string section_anchor(const std::string& group_key, const std::string& case
   if (group_key == "claims") return "the-papers-claims";
   if (group_key == "errata") return "errata";
   if (group_key == "certificates") return "certified-enclosures";
+  if (group_key == "tuning") return "tuning-search";
   return "verdict-summary";
 }
 
@@ -39,7 +41,7 @@ std::string render_stability_md(const Results& r, const RenderOptions& o) {
   return header_section(r, o) + verdict_summary_section(r) + traceability_section(r) + claims_section(r) +
          errata_section(r) + model_section(r) + fuzzy_section(r) + obligations_section(r) + certificates_section(r) +
          k_analysis_section(r) +
-         scenarios_section(r, o) + comparison_section(r) + monte_carlo_section(r) + properties_section(r) + sensitivity_section(r) +
+         scenarios_section(r, o) + comparison_section(r) + tuning_section(r) + monte_carlo_section(r) + properties_section(r) + sensitivity_section(r) +
          reproducibility_section(r);
 }
 
@@ -58,6 +60,11 @@ std::vector<ReportFile> render_report(const Results& r, const RenderOptions& o) 
     done.push_back(run.scenario);
     const NamedFigure f = comparison_figure(r, run.scenario);
     files.push_back({f.file, render_svg(f.figure)});
+  }
+  if (r.tuning) {
+    for (const auto& f : tuning_figures(*r.tuning)) files.push_back({f.file, render_svg(f.figure)});
+    files.push_back({"data/tuning-evaluations.csv", tuning_evaluations_csv(*r.tuning)});
+    files.push_back({"data/tuning-sensitivity.csv", tuning_sensitivity_csv(*r.tuning)});
   }
   files.push_back({"results.json", results_json(r).dump(2) + "\n"});
   return files;

@@ -28,6 +28,8 @@ std::string comparison_section(const Results& r);
 std::string monte_carlo_section(const Results& r);
 // How much the gate would catch: the sensitivity campaign (sensitivity_text.cpp), when it ran.
 std::string sensitivity_section(const Results& r);
+// The search over the unstated parameters (tuning_text.cpp), when it ran.
+std::string tuning_section(const Results& r);
 std::string reproducibility_section(const Results& r);
 
 }  // namespace afsmc::reports::sections

@@ -155,7 +155,7 @@ std::string header_section(const Results& r, const RenderOptions& o) {
        link("Model structural checks", "model-structural-checks") + " - " +
        link("Fuzzy tuner checks", "fuzzy-tuner-checks") + " - " + link("Proof obligations", "proof-obligations") +
        " - " + link("K analysis", "k-analysis") + " - " + link("Closed-loop scenarios", "closed-loop-scenarios") +
-       " - " + link("Controller comparison", "controller-comparison") + " - " +
+       " - " + link("Controller comparison", "controller-comparison") + " - " + link("Tuning search", "tuning-search") + " - " +
        link("Monte Carlo robustness", "monte-carlo-robustness") + " - " + link("Property suite", "property-suite") +
        " - " + link("How much this gate would catch", "how-much-this-gate-would-catch") + " - " +
        link("Reproducibility", "reproducibility") + (o.link_timings ? " - [Timings](timings.md)" : "") +

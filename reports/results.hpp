@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "simulation/metrics.hpp"
 #include "simulation/monte_carlo.hpp"
 #include "study/study.hpp"
+#include "tuning/tune.hpp"
 
 namespace afsmc::reports {
 
@@ -83,6 +85,8 @@ struct Results {
   // (joint by joint, and never above plant.torque_limit): the comparison at equal actuator limits.
   std::vector<ScenarioRun> equal_torque_runs;
   MonteCarloReport monte_carlo;
+  // The search over the unstated parameters ([tuning], group "tuning"); empty when it did not run.
+  std::optional<tuning::TuneResult> tuning;
   Reproducibility repro;
 
   // nullptr when absent.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "reports/claims.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
@@ -125,6 +126,11 @@ std::string space_text(const tuning::ParameterSpace& space) {
   for (const auto& d : space.dims)
     s.append(s.empty() ? "" : ", ").append(d.name).append(" in [").append(fmt_num(d.min)).append(", ").append(fmt_num(d.max)).append("]");
   return s.empty() ? "nothing varied" : s + " (log scale)";
+}
+
+tuning::Requirements tuning_requirements(const study::Study& s) {
+  const ClaimSettings c = claim_settings(s);
+  return {c.settling_limit, c.overshoot_limit_pct};
 }
 
 EvidenceGroup tuning_group(const tuning::TuneResult& t, const std::string& budget) {

@@ -14,6 +14,9 @@
 
 namespace afsmc::reports {
 
+// The requirements of the search: the claims table's thresholds (claim_settings).
+tuning::Requirements tuning_requirements(const study::Study& s);
+
 // `budget`: how the budget was set, for the evidence's region ("tuning.evaluations = 160", "--budget 40").
 EvidenceGroup tuning_group(const tuning::TuneResult& t, const std::string& budget);
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "reports/markdown_blocks.hpp"
+#include "reports/report_sections.hpp"
 #include "reports/text_format.hpp"
 #include "reports/tuning_evidence.hpp"
 
@@ -244,6 +245,23 @@ std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
   }
   return s;
 }
+
+namespace sections {
+std::string tuning_section(const Results& r) {
+  std::string s = heading(2, "Tuning search");
+  const EvidenceGroup* g = r.group("tuning");
+  if (!r.tuning || !g)
+    return s + "Not run here (`afsmc gate` and `afsmc baseline` leave it out: it is not gating). `afsmc tune --out DIR` "
+               "runs it on its own.\n\n";
+  s += "The paper states neither K, phi, the switching function, the fuzzy singletons, universes and membership shapes, "
+       "nor the sample time. Is there any tuning under which Section 4's claims hold? The search below (`[tuning]`, " +
+       std::to_string(r.tuning->controllers.empty() ? 0 : r.tuning->controllers.front().search.evaluations.size()) +
+       " evaluations per controller, seed " +
+       std::to_string(r.study.tuning.seed) + ") answers it for this study's searched space; `afsmc tune --out DIR` runs it with its full budget and writes the "
+       "ready TOML of each best tuning (here `data/tuning-evaluations.csv` holds every evaluation).\n\n";
+  return s + tuning_body(*r.tuning, *g) + "\n";
+}
+}  // namespace sections
 
 std::string tuning_markdown(const tuning::TuneResult& t, const EvidenceGroup& g, const std::string& study_name,
                             const std::string& config_hash, const std::string& command,
