@@ -257,8 +257,9 @@ std::string tuning_section(const Results& r) {
        "nor the sample time. Is there any tuning under which Section 4's claims hold? The search below (`[tuning]`, " +
        std::to_string(r.tuning->controllers.empty() ? 0 : r.tuning->controllers.front().search.evaluations.size()) +
        " evaluations per controller, seed " +
-       std::to_string(r.study.tuning.seed) + ") answers it for this study's searched space; `afsmc tune --out DIR` runs it with its full budget and writes the "
-       "ready TOML of each best tuning (here `data/tuning-evaluations.csv` holds every evaluation).\n\n";
+       std::to_string(r.study.tuning.seed) + ") answers it for this study's searched space with the same budget as `afsmc tune`, which also writes the ready "
+       "TOML of each best tuning (`afsmc tune --out DIR`; here `data/tuning-evaluations.csv` holds every evaluation). "
+       "The claims table cites it as `claim.section4_some_tuning` and `claim.better_tuned_equal_limits`.\n\n";
   return s + tuning_body(*r.tuning, *g) + "\n";
 }
 }  // namespace sections
