@@ -4,9 +4,11 @@
 // input naming the key.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "reports/claims.hpp"
 #include "reports/tuning_evidence.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
@@ -251,4 +253,35 @@ TEST_CASE("tuning: bad [tuning] values are refused naming the key", "[tuning][st
   CHECK(field_of("[tuning]\nevaluations = 1.5\n") == "tuning.evaluations");
   CHECK(field_of("[tuning]\nvary = [\"sample_time\"]\nsample_time_min = 1e-6\n") == "tuning.sample_time_min");
   CHECK(field_of("[tuning]\nvary = []\nevaluations = 1\nlatin_hypercube = 1\n") == "accepted");
+}
+
+TEST_CASE("tuning: the claims table cites the search, and the equal-limits comparison can go either way", "[tuning][report]") {
+  auto tuned = [](const std::string& id, Verdict v, double fastest) {
+    Evidence e = make_evidence(id, "Section 4, Figures 3-6", "test");
+    e.verdict = v;
+    e.worst = fastest;
+    e.notes.push_back("not met by any tuning in the searched space under actuator limit [1, 2, 3] (9 evaluations)");
+    return e;
+  };
+  auto claim = [](const reports::Results& r, const std::string& id) {
+    for (const auto& e : reports::judge_claims(r, reports::ClaimSettings{}))
+      if (e.id == id) return e;
+    FAIL("no claim " << id);
+    return Evidence{};
+  };
+  reports::Results r;
+  CHECK(claim(r, "claim.section4_some_tuning").verdict == Verdict::Inconclusive);  // the search did not run
+  CHECK(claim(r, "claim.better_tuned_equal_limits").verdict == Verdict::Inconclusive);
+  r.groups.push_back({"tuning", "t", false,
+                      {tuned("tuning.afsmc", Verdict::Fail, 0.6), tuned("tuning.smc", Verdict::Pass, 0.4),
+                       tuned("tuning.ctc", Verdict::Pass, 0.45)}});
+  const Evidence some = claim(r, "claim.section4_some_tuning");
+  CHECK(some.verdict == Verdict::Fail);
+  CHECK(std::find(some.notes.begin(), some.notes.end(), r.groups[0].items[0].notes[0]) != some.notes.end());
+  const Evidence slower = claim(r, "claim.better_tuned_equal_limits");
+  CHECK(slower.verdict == Verdict::Fail);
+  CHECK(slower.worst == Approx(0.6 / 0.4));
+  r.groups[0].items[0] = tuned("tuning.afsmc", Verdict::Pass, 0.3);
+  CHECK(claim(r, "claim.section4_some_tuning").verdict == Verdict::Pass);
+  CHECK(claim(r, "claim.better_tuned_equal_limits").verdict == Verdict::Pass);
 }
