@@ -18,5 +18,6 @@ void add_report_command(CLI::App& app, Action& action);
 void add_gate_command(CLI::App& app, Action& action);
 void add_baseline_command(CLI::App& app, Action& action);
 void add_sensitivity_command(CLI::App& app, Action& action);
+void add_tune_command(CLI::App& app, Action& action);
 
 }  // namespace afsmc::cli
