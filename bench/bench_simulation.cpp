@@ -19,7 +19,7 @@ namespace {
 
 const model::Model<double> kPlant(model::Variant::Lagrangian, model::Parameters<double>{});
 
-ClosedLoop constant_loop(double rtol, double atol, Mode mode = Mode::SampledData) {
+ClosedLoopSystem constant_loop(double rtol, double atol, Mode mode = Mode::SampledData) {
   IntegratorConfig ic;  // defaults: sampled-data, Ts = 1 ms, rtol 1e-8, atol 1e-10
   ic.rtol = rtol;
   ic.atol = atol;
@@ -30,7 +30,7 @@ ClosedLoop constant_loop(double rtol, double atol, Mode mode = Mode::SampledData
 // Converged references, one per mode (they are different closed loops: held vs continuous torque).
 const SimulationResult& reference(Mode mode) {
   static const auto make = [](Mode m) {
-    ClosedLoop loop = constant_loop(1e-8, 1e-10, m);
+    ClosedLoopSystem loop = constant_loop(1e-8, 1e-10, m);
     loop.integrator.method = Method::Rk4;
     loop.integrator.rk4_substeps = 500;  // h = 2 µs
     return simulate_closed_loop(loop);
@@ -51,7 +51,7 @@ double max_error(const SimulationResult& r) {
   return worst;
 }
 
-void report(benchmark::State& state, const ClosedLoop& loop, const SimulationResult& last) {
+void report(benchmark::State& state, const ClosedLoopSystem& loop, const SimulationResult& last) {
   // A rate counter divides by the CPU time: simulated seconds per second of one core.
   state.counters["sim_s_per_cpu_s"] = benchmark::Counter(loop.duration * static_cast<double>(state.iterations()),
                                                          benchmark::Counter::kIsRate);
@@ -63,7 +63,7 @@ void report(benchmark::State& state, const ClosedLoop& loop, const SimulationRes
 // CVODE at rtol = 10^-arg (atol = rtol/100); arg 8 is the default configuration.
 void BM_ConstantScenarioCvode(benchmark::State& state) {
   const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
-  const ClosedLoop loop = constant_loop(rtol, rtol * 1e-2);
+  const ClosedLoopSystem loop = constant_loop(rtol, rtol * 1e-2);
   SimulationResult last;
   for (auto _ : state) {
     last = simulate_closed_loop(loop);
@@ -76,7 +76,7 @@ BENCHMARK(BM_ConstantScenarioCvode)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kM
 
 // Fixed-step RK4 with `arg` steps per 1 ms sample (h = Ts / arg); the same sampled-data loop.
 void BM_ConstantScenarioRk4(benchmark::State& state) {
-  ClosedLoop loop = constant_loop(1e-8, 1e-10);
+  ClosedLoopSystem loop = constant_loop(1e-8, 1e-10);
   loop.integrator.method = Method::Rk4;
   loop.integrator.rk4_substeps = static_cast<int>(state.range(0));
   SimulationResult last;
@@ -92,7 +92,7 @@ BENCHMARK(BM_ConstantScenarioRk4)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit
 // Continuous mode (controller inside the right-hand side): CVODE integrates 5 s without restarts.
 void BM_ConstantScenarioCvodeContinuous(benchmark::State& state) {
   const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
-  const ClosedLoop loop = constant_loop(rtol, rtol * 1e-2, Mode::Continuous);
+  const ClosedLoopSystem loop = constant_loop(rtol, rtol * 1e-2, Mode::Continuous);
   SimulationResult last;
   for (auto _ : state) {
     last = simulate_closed_loop(loop);
@@ -104,7 +104,7 @@ void BM_ConstantScenarioCvodeContinuous(benchmark::State& state) {
 BENCHMARK(BM_ConstantScenarioCvodeContinuous)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond);
 
 void BM_ConstantScenarioRk4Continuous(benchmark::State& state) {
-  ClosedLoop loop = constant_loop(1e-8, 1e-10, Mode::Continuous);
+  ClosedLoopSystem loop = constant_loop(1e-8, 1e-10, Mode::Continuous);
   loop.integrator.method = Method::Rk4;
   loop.integrator.rk4_substeps = static_cast<int>(state.range(0));
   SimulationResult last;

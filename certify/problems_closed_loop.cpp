@@ -90,7 +90,7 @@ template <class ValueOf> Problem closed_loop_problem(const proofs::ProofSystem& 
   };
   p.point = [sp, dom, absolute, value_of](const std::vector<double>& x) {
     PointValue v;
-    const proofs::ClosedLoop<double> c = proofs::closed_loop(*sp, proofs::unpack_point(x));
+    const proofs::ClosedLoopPoint<double> c = proofs::closed_loop(*sp, proofs::unpack_point(x));
     if (!c.ok) return v;
     const double f = value_of(*sp, c);
     v.value = absolute ? std::abs(f) : f;

@@ -57,7 +57,7 @@ inline bool structured_rate_applies(const proofs::ProofSystem& sys) {
 template <class T> SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& x) {
   SlidingRate<T> r;
   if (!structured_rate_applies(sys)) {
-    const proofs::ClosedLoop<T> c = proofs::closed_loop(sys, x);
+    const proofs::ClosedLoopPoint<T> c = proofs::closed_loop(sys, x);
     r.ok = c.ok;
     r.s = c.u.s;
     r.sdot = c.sdot_true;

@@ -13,7 +13,9 @@
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "common/limits.hpp"
+#include "common/shard.hpp"
 #include "reports/baseline.hpp"
+#include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
 #include "reports/gate.hpp"
 #include "study/load.hpp"
@@ -27,6 +29,8 @@ struct GateCliOptions {
   bool allow_inconclusive = false;
   bool quick = false;
   std::optional<std::string> require_certified;  // "ID,ID,..." or "none": replaces [gate] require_certified
+  std::string shard, out;  // --shard K/N --out part.json: compute this shard's units only, no verdict
+  std::string from;        // a merged campaign (afsmc merge) to judge instead of computing
 };
 
 // "C.O5.mu,C.O9.beta2" -> the ids; "none" -> no id. Each must be a certificate id (study validation).
@@ -47,8 +51,22 @@ std::vector<std::string> parse_id_list(const std::string& text, const std::strin
 
 
 int run_gate(const GateCliOptions& o) {
-  // Bad input first, before minutes of computing: the configuration and the baseline.
-  study::Study s = study::load_study_or_default(o.config);
+  if (!o.shard.empty() && !o.from.empty()) throw InputError("--from", "cannot be combined with --shard");
+  if (!o.shard.empty() && o.out.empty()) throw InputError("--shard", "needs --out, the part file to write");
+  if (o.shard.empty() && !o.out.empty()) throw InputError("--out", "is the part file of --shard; without it use --summary/--junit");
+  if (!o.from.empty() && (!o.config.empty() || o.quick || o.require_certified))
+    throw InputError("--from", "takes the configuration and options from the campaign file: drop --config, --quick and "
+                               "--require-certified");
+  // Bad input first, before minutes of computing: the campaign or the configuration, and the baseline.
+  std::optional<reports::CampaignPart> part;
+  if (!o.from.empty()) {
+    part = reports::read_part(o.from);
+    if (part->header.command != "gate")
+      throw InputError("--from", o.from + " is a campaign of `afsmc " + part->header.command + "`, not of `afsmc gate`");
+    if (part->shard.count != 1)
+      throw InputError("--from", o.from + " is shard " + part->shard.text() + " only: merge every shard first (afsmc merge)");
+  }
+  study::Study s = part ? reports::campaign_study(part->header) : study::load_study_or_default(o.config);
   if (o.require_certified) s.gate.require_certified = parse_id_list(*o.require_certified, "--require-certified");
   std::optional<reports::Baseline> baseline;
   if (!o.baseline.empty()) {
@@ -68,6 +86,17 @@ int run_gate(const GateCliOptions& o) {
   collect.quick = o.quick;
   collect.certificates = !o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;
+  if (!o.shard.empty()) {
+    const ShardSpec shard = parse_shard(o.shard);
+    check_writable(o.out);
+    reports::CampaignPart shard_part{reports::campaign_header("gate", s, collect, {}), shard,
+                                     reports::run_campaign_shard(s, collect, shard)};
+    write_files_atomically({{o.out, reports::part_json(shard_part).dump(1) + "\n"}});
+    std::cout << "afsmc gate: shard " << shard.text() << " computed (" << shard_part.units.data.size()
+              << " units written to " << o.out << "); judge the merged campaign with afsmc gate --from\n";
+    return kExitOk;
+  }
+  if (part) collect = reports::assembly_options(part->header, part->units);
   collect.progress = &std::cerr;
   collect.detailed_progress = isatty(2) != 0;  // every Ipopt search, on a terminal only
   const reports::Collected c = reports::collect(s, collect);
@@ -108,6 +137,11 @@ void add_gate_command(CLI::App& app, Action& action) {
   sub->add_option("--require-certified", opts->require_certified,
                   "certificates that must be PASS with strength certified, as ID,ID,... (e.g. C.O5.mu,C.O9.beta2) or "
                   "none; replaces [gate] require_certified");
+  sub->add_option("--shard", opts->shard,
+                  "K/N: compute shard K of N of the gate's campaign and write it to --out (no verdict); `afsmc merge` "
+                  "joins the N parts, `afsmc gate --from` judges them");
+  sub->add_option("--out", opts->out, "with --shard: the part file to write");
+  sub->add_option("--from", opts->from, "a merged campaign (afsmc merge): judge it instead of computing");
   sub->callback([opts, &action] { action = [opts] { return run_gate(*opts); }; });
 }
 

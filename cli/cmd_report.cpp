@@ -8,6 +8,9 @@
 
 #include "cli/command.hpp"
 #include "common/errors.hpp"
+#include "common/file_io.hpp"
+#include "common/shard.hpp"
+#include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
 #include "reports/committed_report.hpp"
 #include "reports/markdown.hpp"
@@ -21,9 +24,32 @@ struct ReportOptions {
   std::string out;
   bool quick = false;
   bool committed = false;
+  std::string shard;  // "K/N": write this shard's part to --out instead of a report
+  std::string from;   // a merged campaign (afsmc merge) to render instead of computing
 };
 
+// The report of a merged campaign: its units, the cheap steps recomputed, rendered as the campaign's own
+// command would have.
+int report_from(const ReportOptions& o) {
+  if (!o.config.empty() || o.quick || o.committed || !o.shard.empty())
+    throw InputError("--from", "takes the configuration and options from the campaign file: drop --config, --quick, "
+                               "--committed and --shard");
+  const reports::CampaignPart part = reports::read_part(o.from);
+  if (part.header.command != "report")
+    throw InputError("--from", o.from + " is a campaign of `afsmc " + part.header.command + "`, not of `afsmc report`");
+  if (part.shard.count != 1)
+    throw InputError("--from", o.from + " is shard " + part.shard.text() + " only: merge every shard first (afsmc merge)");
+  reports::CollectOptions collect = reports::assembly_options(part.header, part.units);
+  collect.progress = &std::cerr;
+  const reports::Collected c = reports::collect(reports::campaign_study(part.header), collect);
+  reports::write_report(o.out, c.results, c.timings, part.header.render);
+  std::cout << "report written to " << o.out << "/stability.md: overall verdict "
+            << to_string(reports::overall_gating(c.results)) << " (" << c.timings.total() << " s)\n";
+  return kExitOk;
+}
+
 int run_report(const ReportOptions& o) {
+  if (!o.from.empty()) return report_from(o);
   reports::CollectOptions collect;
   reports::RenderOptions render;
   if (o.committed) {
@@ -39,6 +65,15 @@ int run_report(const ReportOptions& o) {
                      (o.quick ? " --quick" : "");
   }
   const study::Study s = study::load_study_or_default(o.config);
+  if (!o.shard.empty()) {
+    const ShardSpec shard = parse_shard(o.shard);
+    check_writable(o.out);
+    reports::CampaignPart part{reports::campaign_header("report", s, collect, render), shard,
+                               reports::run_campaign_shard(s, collect, shard)};
+    write_files_atomically({{o.out, reports::part_json(part).dump(1) + "\n"}});
+    std::cout << "shard " << shard.text() << ": " << part.units.data.size() << " units written to " << o.out << "\n";
+    return kExitOk;
+  }
   collect.progress = &std::cerr;
   collect.detailed_progress = isatty(2) != 0;  // every Ipopt search, on a terminal only
   const reports::Collected c = reports::collect(s, collect);
@@ -54,11 +89,17 @@ void add_report_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<ReportOptions>();
   auto* sub = app.add_subcommand("report", "Run every check on a study and write the Markdown stability report");
   sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
-  sub->add_option("--out", opts->out, "directory to write stability.md, figures/, data/, results.json, timings.md")
+  sub->add_option("--out", opts->out,
+                  "directory to write stability.md, figures/, data/, results.json, timings.md (with --shard: the "
+                  "part file to write)")
       ->required();
   sub->add_flag("--quick", opts->quick, "fewer Ipopt starts, samples, property cases and Monte Carlo runs");
   sub->add_flag("--committed", opts->committed,
                 "the settings of the committed copy reports/default (default configuration, quick, no git commit)");
+  sub->add_option("--shard", opts->shard,
+                  "K/N: compute shard K of N of the campaign and write its part (JSON) to --out; `afsmc merge` joins "
+                  "the N parts, `afsmc report --from` renders them");
+  sub->add_option("--from", opts->from, "a merged campaign (afsmc merge): render it instead of computing");
   sub->callback([opts, &action] { action = [opts] { return run_report(*opts); }; });
 }
 

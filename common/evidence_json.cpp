@@ -6,7 +6,15 @@ namespace afsmc {
 
 nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
-void to_json(nlohmann::json& j, const Evidence& e) {
+nlohmann::json number_lossless(double x) {
+  if (std::isfinite(x)) return x;
+  if (std::isnan(x)) return std::signbit(x) ? "-nan" : "nan";  // the sign shows in printf's output
+  return x > 0 ? "inf" : "-inf";
+}
+
+namespace {
+
+nlohmann::json evidence_json(const Evidence& e, nlohmann::json (*number_or_null)(double)) {
   nlohmann::json cx = nlohmann::json::object();
   for (const auto& [k, v] : e.counterexample) {
     nlohmann::json arr = nlohmann::json::array();
@@ -15,7 +23,7 @@ void to_json(nlohmann::json& j, const Evidence& e) {
   }
   nlohmann::json figs = nlohmann::json::object();
   for (const auto& [k, v] : e.figures) figs[k] = number_or_null(v);
-  j = nlohmann::json{{"id", e.id},
+  return nlohmann::json{{"id", e.id},
                      {"equation", e.equation},
                      {"claim", e.claim},
                      {"verdict", to_string(e.verdict)},
@@ -32,5 +40,10 @@ void to_json(nlohmann::json& j, const Evidence& e) {
                      {"figures", figs},
                      {"notes", e.notes}};
 }
+
+}  // namespace
+
+void to_json(nlohmann::json& j, const Evidence& e) { j = evidence_json(e, number_or_null); }
+nlohmann::json evidence_lossless(const Evidence& e) { return evidence_json(e, number_lossless); }
 
 }  // namespace afsmc

@@ -22,7 +22,7 @@ struct ProofSystem {
   ProofConfig config;
 };
 
-template <class T> struct ClosedLoop {
+template <class T> struct ClosedLoopPoint {
   bool ok = false;  // the plant accepted M(q) for forward dynamics (finite, regular, positive definite)
   RegionPoint<T> x;
   control::ControlOutput<T> u;  // τ, e, ė, s, λ from the controller
@@ -63,9 +63,9 @@ template <class T> control::ControlOutput<T> law_at(const ProofSystem& sys, cons
   return control::compute_control(sys.controller, nominal, x.q, x.qd, reference_at(x));
 }
 
-template <class T> ClosedLoop<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) {
+template <class T> ClosedLoopPoint<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) {
   using D = Dual<T>;
-  ClosedLoop<T> c;
+  ClosedLoopPoint<T> c;
   c.x = x;
   const control::ControllerConfig& cfg = sys.controller;
   const model::Model<T> plant = deviated_plant(sys.plant, x.dev);

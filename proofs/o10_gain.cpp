@@ -143,8 +143,8 @@ bool no_scale_certificate(const O10Context& x, const ProofSystem& zero_gain, con
                           const SearchOutcome& growth, double b, Evidence& e) {
   const ProofSystem& sys = x.sys;
   const RegionPoint<double> xp = unpack_point(growth_rate.best_point());
-  const ClosedLoop<double> c1 = closed_loop(sys, xp), c0 = closed_loop(zero_gain, xp);
-  const ClosedLoop<double> at = closed_loop(sys, unpack_point(growth.best_point()));
+  const ClosedLoopPoint<double> c1 = closed_loop(sys, xp), c0 = closed_loop(zero_gain, xp);
+  const ClosedLoopPoint<double> at = closed_loop(sys, unpack_point(growth.best_point()));
   const Vec3<double> l0 = c0.lambda_rate, dl = c1.lambda_rate - c0.lambda_rate;
   const double P = x.k.mu * at.u.s.norm() * at.u.e.norm(), Q = 0.5 * x.k.beta1 * at.u.s.squaredNorm();
   const double L = switching_power(sys, at);

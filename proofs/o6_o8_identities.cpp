@@ -30,7 +30,7 @@ void for_each_sample(const ProofSystem& sys, std::uint64_t stream, Fn fn, Skip s
     const Vec3<double> s = sliding_variable(sys, p);
     if (s.cwiseAbs().minCoeff() < sys.config.orthant_margin) continue;
     ++done;
-    const ClosedLoop<double> c = closed_loop(sys, p);
+    const ClosedLoopPoint<double> c = closed_loop(sys, p);
     if (!c.ok) {
       skip();
       continue;
@@ -69,7 +69,7 @@ std::vector<Evidence> prove_o6_o7(const ProofSystem& sys) {
   double o6_printed_abs = 0.0;
   for_each_sample(
       sys, 6,
-      [&](const std::vector<double>& x, const ClosedLoop<double>& c) {
+      [&](const std::vector<double>& x, const ClosedLoopPoint<double>& c) {
         auto state = [&] { return describe_point(x); };
         const double sMsd = quad3(c.u.s, c.M, c.sdot), half_sMds = 0.5 * quad3(c.u.s, c.Mdot, c.u.s);
         // eq. (6) corrected vs the true V̇.
@@ -150,7 +150,7 @@ std::vector<Evidence> prove_o8(const ProofSystem& sys) {
     double max_abs = 0.0;
     for_each_sample(
         nominal, 8,
-        [&](const std::vector<double>& x, const ClosedLoop<double>& c) {
+        [&](const std::vector<double>& x, const ClosedLoopPoint<double>& c) {
           const double rhs = vdot_eq8(nominal, c);
           const double scale = std::abs(c.Vdot) + std::abs(switching_power(nominal, c)) + std::abs(lambda_rate_term(c)) +
                                std::abs(0.5 * quad3(c.u.s, c.Mdot, c.u.s));
@@ -178,7 +178,7 @@ std::vector<Evidence> prove_o8(const ProofSystem& sys) {
     double max_sf = 0.0, max_sw = 0.0, max_ratio = 0.0;
     for_each_sample(
         sys, 9,
-        [&](const std::vector<double>& x, const ClosedLoop<double>& c) {
+        [&](const std::vector<double>& x, const ClosedLoopPoint<double>& c) {
           const double rhs8 = vdot_eq8(sys, c);
           const double sw_term = dot3(c.u.s, law_residual(sys, c)), sf = dot3(c.u.s, c.x.fext);
           const double kp = std::abs(switching_power(sys, c));

@@ -48,7 +48,7 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
   // Judged with a rounding allowance relative to the size of the terms at the worst point.
   double tol = 0.0;
   if (o.found()) {
-    const ClosedLoop<double> c = closed_loop(sys, unpack_point(o.best_point()));
+    const ClosedLoopPoint<double> c = closed_loop(sys, unpack_point(o.best_point()));
     const double ns = c.u.s.norm(), den = ns * ns + ns * c.u.e.norm();
     tol = sys.config.identity_tolerance * (std::abs(c.Vdot) + switching_power(sys, c) + rhs_eq10(k, c)) / den;
     e.figures["dVdt_minus_rhs9_at_worst"] = c.Vdot - rhs_eq9(sys, k, c);

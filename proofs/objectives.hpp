@@ -146,7 +146,7 @@ struct PlantMassRate {
 // diag(λ̇) along the closed loop (λ̇ with the ë the control produces).
 struct LambdaRate {
   template <class T> bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
-    const ClosedLoop<T> c = closed_loop(sys, p);
+    const ClosedLoopPoint<T> c = closed_loop(sys, p);
     if (!c.ok) return false;
     a = Mat3<T>::Constant(T(0.0));
     for (int i = 0; i < 3; ++i) a(i, i) = c.lambda_rate[i];
@@ -168,7 +168,7 @@ template <class Value> Objective closed_loop_objective(const ProofSystem& sys, s
   set_functions(o, [sp, value](const auto& x, auto& f, auto& g) {
     using T = std::decay_t<decltype(f)>;
     const RegionPoint<T> p = unpack_point(x);
-    const ClosedLoop<T> c = closed_loop(*sp, p);
+    const ClosedLoopPoint<T> c = closed_loop(*sp, p);
     if (!c.ok) return false;
     for (int i = 0; i < 3; ++i) g[kCellConstraints[i]] = c.u.s[i];
     return value(*sp, c, f, g);
@@ -177,7 +177,7 @@ template <class Value> Objective closed_loop_objective(const ProofSystem& sys, s
 }
 
 // (LHS − RHS)/(LHS + RHS) of (10): dimensionless, > 0 exactly where (10) holds.
-template <class T> T eq10_margin(const ProofSystem& s, const Constants& k, const ClosedLoop<T>& c) {
+template <class T> T eq10_margin(const ProofSystem& s, const Constants& k, const ClosedLoopPoint<T>& c) {
   const T lhs = switching_power(s, c), rhs = rhs_eq10(k, c);
   return T((lhs - rhs) / (lhs + rhs + 1e-300));
 }
@@ -187,7 +187,7 @@ template <class T> T eq10_margin(const ProofSystem& s, const Constants& k, const
 struct LambdaRateFromGain {
   const ProofSystem* zero_gain;
   template <class T> bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
-    const ClosedLoop<T> c1 = closed_loop(sys, p), c0 = closed_loop(*zero_gain, p);
+    const ClosedLoopPoint<T> c1 = closed_loop(sys, p), c0 = closed_loop(*zero_gain, p);
     if (!c1.ok || !c0.ok) return false;
     a = Mat3<T>::Constant(T(0.0));
     for (int i = 0; i < 3; ++i) a(i, i) = T(c1.lambda_rate[i] - c0.lambda_rate[i]);
@@ -238,7 +238,7 @@ inline Objective vdot_objective(const ProofSystem& sys) {
 // terms of (9). V̇ − RHS(9) itself tends to 0 as s, e → 0 when the bound holds, a supremum Ipopt cannot
 // converge to; the ratio has its supremum at an interior direction. Disturbance and mismatch terms
 // (degree 1 in s) make it grow as s → 0, which only makes a violation easier to find.
-template <class T> T eq9_gap_ratio(const ProofSystem& s, const Constants& k, const ClosedLoop<T>& c) {
+template <class T> T eq9_gap_ratio(const ProofSystem& s, const Constants& k, const ClosedLoopPoint<T>& c) {
   const T ns = norm3(c.u.s);
   return T((c.Vdot - rhs_eq9(s, k, c)) / (ns * ns + ns * norm3(c.u.e, k.e_smoothing)));
 }
@@ -320,7 +320,7 @@ inline Objective coverage_objective(const ProofSystem& sys, const Constants& k) 
   auto scale_of = [R](int var) { return var < 9 ? R.e_max[var - 6] : R.ed_max[var - 9]; };
   const ProofSystem* sp = &sys;
   c.ad = [sp, k, idx, scale_of](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>& g) {
-    const ClosedLoop<AutoDiff> cl = closed_loop(*sp, unpack_point(x));
+    const ClosedLoopPoint<AutoDiff> cl = closed_loop(*sp, unpack_point(x));
     if (!cl.ok) return false;
     for (int i = 0; i < 3; ++i) g[kCellConstraints[i]] = cl.u.s[i];
     g[own_constraint(true, 0)] = AutoDiff(-eq10_margin(*sp, k, cl));
@@ -334,7 +334,7 @@ inline Objective coverage_objective(const ProofSystem& sys, const Constants& k) 
     return true;
   };
   c.exact = [sp, k, idx, scale_of](const std::vector<double>& x, double& f, std::vector<double>& g) {
-    const ClosedLoop<double> cl = closed_loop(*sp, unpack_point(x));
+    const ClosedLoopPoint<double> cl = closed_loop(*sp, unpack_point(x));
     if (!cl.ok) return false;
     for (int i = 0; i < 3; ++i) g[kCellConstraints[i]] = cl.u.s[i];
     g[own_constraint(true, 0)] = -eq10_margin(*sp, k, cl);

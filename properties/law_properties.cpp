@@ -19,19 +19,19 @@ LawCase restricted(LawCase x, bool keep_fext, bool keep_deviation) {
 }
 
 // The magnitudes V̇ is made of, to judge its residuals relatively.
-double vdot_scale(const proofs::ProofSystem& sys, const proofs::ClosedLoop<double>& cl) {
+double vdot_scale(const proofs::ProofSystem& sys, const proofs::ClosedLoopPoint<double>& cl) {
   const Vec3<double>& s = cl.u.s;
   return std::max({1.0, std::abs(proofs::switching_power(sys, cl)), std::abs(proofs::lambda_rate_term(cl)),
                    std::abs(0.5 * s.dot(cl.Mdot * s)), std::abs(cl.Vdot), std::abs(s.dot(cl.x.fext))});
 }
 
-Observation plant_refused(const proofs::ClosedLoop<double>& cl) {
+Observation plant_refused(const proofs::ClosedLoopPoint<double>& cl) {
   return not_evaluable("the plant's forward dynamics refused M(q) at q = " + show_vec(cl.x.q) +
                        " (singular or indefinite): V-dot is undefined there");
 }
 
 // V̇ < 0 where `lhs` > rhs(10) with margin; the margin keeps rounding from deciding the precondition.
-Observation decrease_where(double lhs, double rhs, const proofs::ClosedLoop<double>& cl, double scale,
+Observation decrease_where(double lhs, double rhs, const proofs::ClosedLoopPoint<double>& cl, double scale,
                            const std::string& what) {
   if (!(lhs - rhs > 1e-9 * scale)) return not_applicable(what + " does not hold here");
   return below(cl.Vdot, 0.0, "V-dot where " + what + " holds (margin " + std::to_string(lhs - rhs) + ")");
@@ -55,7 +55,7 @@ proofs::ProofSystem proof_system(const SuiteConfig& c, bool exact_nominal) {
   return sys;
 }
 
-proofs::Constants local_constants(const proofs::ClosedLoop<double>& cl) {
+proofs::Constants local_constants(const proofs::ClosedLoopPoint<double>& cl) {
   proofs::Constants k;
   k.beta1 = spectral_norm(cl.Mdot);
   k.beta2 = cl.lambda_rate.cwiseAbs().maxCoeff();

@@ -25,7 +25,7 @@ proofs::ProofSystem proof_system(const SuiteConfig& c, bool exact_nominal);
 bool outside_layer(const control::SwitchingConfig& sw, const Vec3<double>& s);
 
 // eq. (9) constants at one point (see the header comment).
-proofs::Constants local_constants(const proofs::ClosedLoop<double>& cl);
+proofs::Constants local_constants(const proofs::ClosedLoopPoint<double>& cl);
 
 // eq. (8) for the law under test, exact nominal model, no disturbance: V̇_true = eq. (8).
 Observation eval_law_identity8(const SuiteConfig& c, const LawCase& x);

@@ -74,7 +74,7 @@ rc::Gen<LoopCase> loop_case(const SuiteConfig& c, double fext_scale, bool allow_
       rc::gen::set(&LoopCase::dev, parameter_deviation(c.region.parameter_deviation)));
 }
 
-sim::ClosedLoop loop_of(const SuiteConfig& c, const control::ControllerConfig& controller, const LoopCase& x,
+sim::ClosedLoopSystem loop_of(const SuiteConfig& c, const control::ControllerConfig& controller, const LoopCase& x,
                         double horizon) {
   sim::Scenario sc;
   sc.name = "property";

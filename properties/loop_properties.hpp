@@ -26,7 +26,7 @@ namespace afsmc::properties {
 rc::Gen<LoopCase> loop_case(const SuiteConfig& c, double fext_scale = 1.0, bool allow_step = true);
 
 // The closed loop of a case for `controller` (the suite's, or a baseline), ready to simulate.
-sim::ClosedLoop loop_of(const SuiteConfig& c, const control::ControllerConfig& controller, const LoopCase& x,
+sim::ClosedLoopSystem loop_of(const SuiteConfig& c, const control::ControllerConfig& controller, const LoopCase& x,
                         double horizon);
 
 // η_i of the header comment for a case (NaN where undefined), and the λ range of a controller.

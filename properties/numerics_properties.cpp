@@ -17,9 +17,9 @@ rc::Gen<NumericsCase> numerics_case(const SuiteConfig& c) {
 }
 
 Observation eval_numerics_cvode_vs_rk4(const SuiteConfig& c, const NumericsCase& x) {
-  sim::ClosedLoop cv = loop_of(c, c.controller, x.loop, x.horizon);
+  sim::ClosedLoopSystem cv = loop_of(c, c.controller, x.loop, x.horizon);
   cv.integrator.method = sim::Method::Cvode;  // whatever the study's method: this property checks CVODE
-  sim::ClosedLoop rk = cv;
+  sim::ClosedLoopSystem rk = cv;
   rk.integrator.method = sim::Method::Rk4;
   rk.integrator.rk4_substeps = c.rk4_substeps;
   const sim::SimulationResult a = sim::simulate_closed_loop(cv), b = sim::simulate_closed_loop(rk);

@@ -107,6 +107,223 @@ std::vector<Evidence> tuning_claims(const Results& r, const ClaimSettings& c) {
   return out;
 }
 
+// Section 3: "This ensures V̇ < 0 for all s ≠ 0, confirming system stability via Lyapunov theory." Judged
+// on the paper's scope (the fixed experiment errata.eq10.global), then what the study's region supports.
+Evidence claim_stable(const Results& r) {
+  Evidence e = simulated_evidence("claim.stable", "Section 3, eq. (10)",
+                                  "\"This ensures dV/dt < 0 for all s != 0, confirming system stability via "
+                                  "Lyapunov theory\": (10) holds and dV/dt < 0 for every s != 0, on the model "
+                                  "workspace (the paper's scope)");
+  e.strength = Strength::Sampled;
+  const Evidence* global = nullptr;
+  if (const EvidenceGroup* g = r.group("errata"))
+    for (const auto& x : g->items)
+      if (x.id == "errata.eq10.global") global = &x;
+  if (!global) {
+    return missing(std::move(e), "the experiment errata.eq10.global did not run");
+  } else {
+    e.region = global->region;
+    e.samples = global->samples;
+    e.seed = global->seed;
+    e.worst_label = global->worst_label;
+    e.worst = global->worst;
+    e.tolerance = global->tolerance;
+    e.counterexample = global->counterexample;
+    e.figures = global->figures;
+    e.verdict = global->verdict;
+    e.notes.push_back("decided by errata.eq10.global, independent of the study's region");
+    for (const auto& n : global->notes) e.notes.push_back(n);
+    return e;
+  }
+}
+
+Evidence claim_stable_in_region(const Results& r) {
+  Evidence e = simulated_evidence("claim.stable_in_region", "Section 3 on the study's region",
+                                  "what the study's region supports: the obligations O5-O10 hold over the region "
+                                  "and V never increases outside the boundary layer in the AFSMC runs");
+  e.strength = Strength::Searched;
+  e.worst_label = "V increases outside the boundary layer, over the AFSMC runs";
+  e.region = "the study's region";
+  const EvidenceGroup* ob = r.group("obligations");
+  Verdict v = ob ? overall(ob->items) : Verdict::Inconclusive;
+  if (!ob) e.notes.push_back("the proof obligations were not run");
+  else e.notes.push_back("obligations O5-O10: " + std::string(to_string(v)));
+  int increases = 0, intervals = 0;
+  std::size_t runs = 0;
+  for (const auto& run : r.runs) {
+    if (run.controller != "afsmc") continue;
+    ++runs;
+    increases += run.metrics.lyapunov_increases;
+    intervals += run.metrics.lyapunov_intervals_outside;
+    if (!run.ok) v = combine(v, integrator_gave_up(run) ? Verdict::Inconclusive : Verdict::Fail);
+    e.figures["lyapunov_increases_" + run.scenario] = run.metrics.lyapunov_increases;
+  }
+  e.samples = static_cast<std::size_t>(intervals);
+  e.worst = runs ? increases : kNaN;
+  e.tolerance = 0.0;
+  v = combine(v, judge(e.worst, 0.0, std::max<std::size_t>(e.samples, runs)));
+  e.verdict = v;
+  return e;
+}
+
+// Section 4: "errors approaching zero in under 0.5 seconds".
+Evidence claim_settling(const ScenarioRun* constant, const ClaimSettings& c) {
+  Evidence e = simulated_evidence("claim.settling", "Section 4, Figures 3-4",
+                             "\"errors approaching zero in under " + fmt_num(c.settling_limit) +
+                                 " seconds\": every joint settles into its 2 % band within " +
+                                 fmt_num(c.settling_limit) + " s (constant target, AFSMC)");
+  e.worst_label = "largest 2 % settling time over the joints [s] (inf: some joint never settled)";
+  e.tolerance = c.settling_limit;
+  if (!constant) {
+    return missing(std::move(e), "no AFSMC run of a constant-target scenario");
+  } else {
+    e.region = "scenario \"" + constant->scenario + "\"";
+    e.samples = constant->series.size();
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const auto& j = constant->metrics.joint[static_cast<std::size_t>(i)];
+      const double t = j.settled ? j.settling_time : std::numeric_limits<double>::infinity();
+      e.figures["settling_time_" + joint(i)] = t;
+      worst = std::max(worst, t);
+    }
+    e.worst = worst;
+    if (integrator_gave_up(*constant)) e.verdict = Verdict::Inconclusive;
+    else if (!constant->ok) e.verdict = Verdict::Fail;
+    else e.verdict = worst > c.settling_limit ? Verdict::Fail : Verdict::Pass;
+    if (!constant->ok) e.notes.push_back("the run did not end ok: " + constant->message);
+    return e;
+  }
+}
+
+// Section 4: "There is no overshoot".
+Evidence claim_no_overshoot(const ScenarioRun* constant, const ClaimSettings& c) {
+  Evidence e = simulated_evidence("claim.no_overshoot", "Section 4, Figures 3-4",
+                             "\"There is no overshoot\": no joint travels past its target by more than " +
+                                 fmt_num(c.overshoot_limit_pct) + " % of its step (constant target, AFSMC)");
+  e.worst_label = "largest overshoot over the joints [% of the step]";
+  e.tolerance = c.overshoot_limit_pct;
+  if (!constant) {
+    return missing(std::move(e), "no AFSMC run of a constant-target scenario");
+  } else {
+    e.region = "scenario \"" + constant->scenario + "\"";
+    e.samples = constant->series.size();
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double o = constant->metrics.joint[static_cast<std::size_t>(i)].overshoot_pct;
+      e.figures["overshoot_pct_" + joint(i)] = o;
+      worst = std::isnan(o) ? o : std::max(worst, o);
+    }
+    e.worst = worst;
+    e.verdict = integrator_gave_up(*constant) ? Verdict::Inconclusive
+                : !constant->ok                ? Verdict::Fail
+                                               : judge(worst, c.overshoot_limit_pct, e.samples);
+    return e;
+  }
+}
+
+// Robustness over random initial states, parameters and disturbances (Monte Carlo, controller under test).
+Evidence claim_robust_monte_carlo(const Results& r, const ClaimSettings& c, const std::string& bound_text) {
+  Evidence e = simulated_evidence("claim.robust_monte_carlo", "Section 5",
+                             "\"improves adaptability to uncertainties and enhances robustness against external "
+                             "disturbances\": every Monte Carlo run ends ok with its final error within the "
+                             "boundary-layer bound");
+  e.worst_label = "largest ratio (worst final error over the runs) / bound_i; inf when a run failed";
+  e.tolerance = 1.0;
+  const MonteCarloReport& mc = r.monte_carlo;
+  if (!mc.ran || mc.summary.runs == 0) {
+    return missing(std::move(e), "the Monte Carlo campaign did not run");
+  } else {
+    e.region = "Monte Carlo over scenario \"" + mc.scenario + "\" with the controller under test (" + r.controller +
+               "); bound_i = " + bound_text;
+    e.samples = static_cast<std::size_t>(mc.summary.runs);
+    e.seed = mc.config.seed;
+    double worst = mc.summary.failures > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+    for (const auto& st : mc.summary.metrics) {
+      if (st.name != "steady_state_error") continue;
+      for (int i = 0; i < 3; ++i) {
+        e.figures["max_steady_state_error_" + joint(i)] = st.max[static_cast<std::size_t>(i)];
+        worst = std::max(worst, st.max[static_cast<std::size_t>(i)] / c.error_bound[i]);
+      }
+    }
+    e.figures["runs_failed"] = mc.summary.failures;
+    e.worst = worst;
+    // A failed run breaks the promise (it is not a number that could not be computed).
+    e.verdict = mc.summary.failures > 0 ? Verdict::Fail : judge(worst, 1.0, e.samples);
+    return e;
+  }
+}
+
+// Tracking error bounds: constant (errors approach zero) and uncertain ("maintains low error").
+Evidence error_claim(const Results& r, const ClaimSettings& c, const std::string& bound_text, const std::string& id,
+                     const std::string& equation, const std::string& claim, const std::string& scenario) {
+  Evidence e = simulated_evidence(id, equation, claim);
+  e.worst_label = "largest ratio (mean |e_i| over the last 10 % of the run) / bound_i";
+  e.tolerance = 1.0;
+  const ScenarioRun* run = scenario.empty() ? nullptr : first_run(r, "afsmc", scenario);
+  if (!run) return missing(std::move(e), "no AFSMC run of such a scenario");
+  e.region = "scenario \"" + run->scenario + "\"; bound_i = " + bound_text;
+  e.samples = run->series.size();
+  double worst = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double sse = run->metrics.joint[static_cast<std::size_t>(i)].steady_state_error;
+    e.figures["steady_state_error_" + joint(i)] = sse;
+    worst = std::isnan(sse) ? sse : std::max(worst, sse / c.error_bound[i]);
+  }
+  e.worst = worst;
+  e.verdict = integrator_gave_up(*run) ? Verdict::Inconclusive
+              : !run->ok                ? Verdict::Fail
+                                        : judge(worst, 1.0, e.samples);
+  e.notes.push_back("bound: the boundary-layer bound phi_i / lambda_min (at least 1e-3)");
+  return e;
+}
+
+// Section 5 / abstract: "better ... compared to conventional control methods": with the configured actuators,
+// and with every baseline limited to the AFSMC's own peak torque (equal actuator authority).
+Evidence comparison_claim(const Results& r, const std::string& baseline, const std::vector<ScenarioRun>& others,
+                          bool equal_torque) {
+  const std::string name = baseline == "smc" ? "conventional SMC (constant lambda)" : "computed-torque PD";
+  Evidence e = simulated_evidence(
+      "claim.better_than_" + baseline + (equal_torque ? "_equal_torque" : ""), "Section 5",
+      "\"better trajectory accuracy, reduced tracking errors\" than " + name +
+          (equal_torque ? " with its actuators limited to the AFSMC's own peak torque (equal actuator limits)" : "") +
+          ": the AFSMC's IAE is lower on every joint of every scenario");
+  e.worst_label = "largest IAE(afsmc) / IAE(" + baseline + ") over scenarios and joints";
+  e.tolerance = 1.0;
+  double worst = kNaN;
+  std::size_t compared = 0;
+  Verdict v = Verdict::Pass;
+  for (const auto& run : r.runs) {
+    if (run.controller != "afsmc") continue;
+    const ScenarioRun* other = nullptr;
+    for (const auto& o : others)
+      if (o.controller == baseline && o.scenario == run.scenario) other = &o;
+    if (!other) continue;
+    if (!run.ok || !other->ok) {
+      e.notes.push_back("scenario \"" + run.scenario + "\": afsmc " + run.status + ", " + baseline + " " +
+                        other->status);
+      if (!run.ok) v = combine(v, integrator_gave_up(run) ? Verdict::Inconclusive : Verdict::Fail);
+      continue;
+    }
+    for (int i = 0; i < 3; ++i) {
+      const double a = run.metrics.joint[static_cast<std::size_t>(i)].iae;
+      const double b = other->metrics.joint[static_cast<std::size_t>(i)].iae;
+      const double ratio = b > 0 ? a / b : (a > 0 ? std::numeric_limits<double>::infinity() : 1.0);
+      e.figures["iae_ratio_" + run.scenario + "_" + joint(i)] = ratio;
+      if (equal_torque) e.figures["torque_limit_" + run.scenario + "_" + joint(i)] = other->torque_limit[i];
+      worst = std::isnan(worst) ? ratio : std::max(worst, ratio);
+      ++compared;
+    }
+  }
+  e.samples = compared;
+  e.worst = worst;
+  // "Lower on every joint": a ratio of exactly 1 is not better.
+  e.verdict = combine(v, compared == 0 || !std::isfinite(worst) ? (compared ? Verdict::Fail : Verdict::Inconclusive)
+                         : worst < 1.0                         ? Verdict::Pass
+                                                               : Verdict::Fail);
+  if (compared == 0) e.notes.push_back("not judged: no run of " + baseline + " to compare with");
+  return e;
+}
+
 }  // namespace
 
 ClaimSettings claim_settings(const study::Study& s) {
@@ -129,228 +346,24 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
   const std::string constant_name = scenario_for(r, "3-4"), uncertain_name = scenario_for(r, "5-6");
   const std::string bound_text = fmt_vec({c.error_bound[0], c.error_bound[1], c.error_bound[2]});
 
-  // Section 3: "This ensures V̇ < 0 for all s ≠ 0, confirming system stability via Lyapunov theory." Judged
-  // on the paper's scope (the fixed experiment errata.eq10.global), then what the study's region supports.
-  {
-    Evidence e = simulated_evidence("claim.stable", "Section 3, eq. (10)",
-                                    "\"This ensures dV/dt < 0 for all s != 0, confirming system stability via "
-                                    "Lyapunov theory\": (10) holds and dV/dt < 0 for every s != 0, on the model "
-                                    "workspace (the paper's scope)");
-    e.strength = Strength::Sampled;
-    const Evidence* global = nullptr;
-    if (const EvidenceGroup* g = r.group("errata"))
-      for (const auto& x : g->items)
-        if (x.id == "errata.eq10.global") global = &x;
-    if (!global) {
-      out.push_back(missing(std::move(e), "the experiment errata.eq10.global did not run"));
-    } else {
-      e.region = global->region;
-      e.samples = global->samples;
-      e.seed = global->seed;
-      e.worst_label = global->worst_label;
-      e.worst = global->worst;
-      e.tolerance = global->tolerance;
-      e.counterexample = global->counterexample;
-      e.figures = global->figures;
-      e.verdict = global->verdict;
-      e.notes.push_back("decided by errata.eq10.global, independent of the study's region");
-      for (const auto& n : global->notes) e.notes.push_back(n);
-      out.push_back(std::move(e));
-    }
-  }
-  {
-    Evidence e = simulated_evidence("claim.stable_in_region", "Section 3 on the study's region",
-                                    "what the study's region supports: the obligations O5-O10 hold over the region "
-                                    "and V never increases outside the boundary layer in the AFSMC runs");
-    e.strength = Strength::Searched;
-    e.worst_label = "V increases outside the boundary layer, over the AFSMC runs";
-    e.region = "the study's region";
-    const EvidenceGroup* ob = r.group("obligations");
-    Verdict v = ob ? overall(ob->items) : Verdict::Inconclusive;
-    if (!ob) e.notes.push_back("the proof obligations were not run");
-    else e.notes.push_back("obligations O5-O10: " + std::string(to_string(v)));
-    int increases = 0, intervals = 0;
-    std::size_t runs = 0;
-    for (const auto& run : r.runs) {
-      if (run.controller != "afsmc") continue;
-      ++runs;
-      increases += run.metrics.lyapunov_increases;
-      intervals += run.metrics.lyapunov_intervals_outside;
-      if (!run.ok) v = combine(v, integrator_gave_up(run) ? Verdict::Inconclusive : Verdict::Fail);
-      e.figures["lyapunov_increases_" + run.scenario] = run.metrics.lyapunov_increases;
-    }
-    e.samples = static_cast<std::size_t>(intervals);
-    e.worst = runs ? increases : kNaN;
-    e.tolerance = 0.0;
-    v = combine(v, judge(e.worst, 0.0, std::max<std::size_t>(e.samples, runs)));
-    e.verdict = v;
-    out.push_back(std::move(e));
-  }
+  out.push_back(claim_stable(r));
+  out.push_back(claim_stable_in_region(r));
 
   const ScenarioRun* constant = constant_name.empty() ? nullptr : first_run(r, "afsmc", constant_name);
-  // Section 4: "errors approaching zero in under 0.5 seconds".
-  {
-    Evidence e = simulated_evidence("claim.settling", "Section 4, Figures 3-4",
-                               "\"errors approaching zero in under " + fmt_num(c.settling_limit) +
-                                   " seconds\": every joint settles into its 2 % band within " +
-                                   fmt_num(c.settling_limit) + " s (constant target, AFSMC)");
-    e.worst_label = "largest 2 % settling time over the joints [s] (inf: some joint never settled)";
-    e.tolerance = c.settling_limit;
-    if (!constant) {
-      out.push_back(missing(std::move(e), "no AFSMC run of a constant-target scenario"));
-    } else {
-      e.region = "scenario \"" + constant->scenario + "\"";
-      e.samples = constant->series.size();
-      double worst = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        const auto& j = constant->metrics.joint[static_cast<std::size_t>(i)];
-        const double t = j.settled ? j.settling_time : std::numeric_limits<double>::infinity();
-        e.figures["settling_time_" + joint(i)] = t;
-        worst = std::max(worst, t);
-      }
-      e.worst = worst;
-      if (integrator_gave_up(*constant)) e.verdict = Verdict::Inconclusive;
-      else if (!constant->ok) e.verdict = Verdict::Fail;
-      else e.verdict = worst > c.settling_limit ? Verdict::Fail : Verdict::Pass;
-      if (!constant->ok) e.notes.push_back("the run did not end ok: " + constant->message);
-      out.push_back(std::move(e));
-    }
-  }
-  // Section 4: "There is no overshoot".
-  {
-    Evidence e = simulated_evidence("claim.no_overshoot", "Section 4, Figures 3-4",
-                               "\"There is no overshoot\": no joint travels past its target by more than " +
-                                   fmt_num(c.overshoot_limit_pct) + " % of its step (constant target, AFSMC)");
-    e.worst_label = "largest overshoot over the joints [% of the step]";
-    e.tolerance = c.overshoot_limit_pct;
-    if (!constant) {
-      out.push_back(missing(std::move(e), "no AFSMC run of a constant-target scenario"));
-    } else {
-      e.region = "scenario \"" + constant->scenario + "\"";
-      e.samples = constant->series.size();
-      double worst = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        const double o = constant->metrics.joint[static_cast<std::size_t>(i)].overshoot_pct;
-        e.figures["overshoot_pct_" + joint(i)] = o;
-        worst = std::isnan(o) ? o : std::max(worst, o);
-      }
-      e.worst = worst;
-      e.verdict = integrator_gave_up(*constant) ? Verdict::Inconclusive
-                  : !constant->ok                ? Verdict::Fail
-                                                 : judge(worst, c.overshoot_limit_pct, e.samples);
-      out.push_back(std::move(e));
-    }
-  }
-  // Tracking error bounds: constant (errors approach zero) and uncertain ("maintains low error").
-  auto error_claim = [&](const std::string& id, const std::string& equation, const std::string& claim,
-                         const std::string& scenario) {
-    Evidence e = simulated_evidence(id, equation, claim);
-    e.worst_label = "largest ratio (mean |e_i| over the last 10 % of the run) / bound_i";
-    e.tolerance = 1.0;
-    const ScenarioRun* run = scenario.empty() ? nullptr : first_run(r, "afsmc", scenario);
-    if (!run) return missing(std::move(e), "no AFSMC run of such a scenario");
-    e.region = "scenario \"" + run->scenario + "\"; bound_i = " + bound_text;
-    e.samples = run->series.size();
-    double worst = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const double sse = run->metrics.joint[static_cast<std::size_t>(i)].steady_state_error;
-      e.figures["steady_state_error_" + joint(i)] = sse;
-      worst = std::isnan(sse) ? sse : std::max(worst, sse / c.error_bound[i]);
-    }
-    e.worst = worst;
-    e.verdict = integrator_gave_up(*run) ? Verdict::Inconclusive
-                : !run->ok                ? Verdict::Fail
-                                          : judge(worst, 1.0, e.samples);
-    e.notes.push_back("bound: the boundary-layer bound phi_i / lambda_min (at least 1e-3)");
-    return e;
-  };
-  out.push_back(error_claim("claim.errors_to_zero", "Section 4, Figures 3-4",
+  out.push_back(claim_settling(constant, c));
+  out.push_back(claim_no_overshoot(constant, c));
+  out.push_back(error_claim(r, c, bound_text, "claim.errors_to_zero", "Section 4, Figures 3-4",
                             "the tracking errors approach zero: their final level is within the boundary-layer bound "
                             "(constant target, AFSMC)",
                             constant_name));
-  out.push_back(error_claim("claim.robust_uncertain", "Section 4, Figures 5-6",
+  out.push_back(error_claim(r, c, bound_text, "claim.robust_uncertain", "Section 4, Figures 5-6",
                             "\"The system maintains low error and high stability despite uncertainties and "
                             "disturbances\": the final tracking error stays within the boundary-layer bound "
                             "(uncertain trajectory with disturbance, AFSMC)",
                             uncertain_name));
-  // Robustness over random initial states, parameters and disturbances (Monte Carlo, controller under test).
-  {
-    Evidence e = simulated_evidence("claim.robust_monte_carlo", "Section 5",
-                               "\"improves adaptability to uncertainties and enhances robustness against external "
-                               "disturbances\": every Monte Carlo run ends ok with its final error within the "
-                               "boundary-layer bound");
-    e.worst_label = "largest ratio (worst final error over the runs) / bound_i; inf when a run failed";
-    e.tolerance = 1.0;
-    const MonteCarloReport& mc = r.monte_carlo;
-    if (!mc.ran || mc.summary.runs == 0) {
-      out.push_back(missing(std::move(e), "the Monte Carlo campaign did not run"));
-    } else {
-      e.region = "Monte Carlo over scenario \"" + mc.scenario + "\" with the controller under test (" + r.controller +
-                 "); bound_i = " + bound_text;
-      e.samples = static_cast<std::size_t>(mc.summary.runs);
-      e.seed = mc.config.seed;
-      double worst = mc.summary.failures > 0 ? std::numeric_limits<double>::infinity() : 0.0;
-      for (const auto& st : mc.summary.metrics) {
-        if (st.name != "steady_state_error") continue;
-        for (int i = 0; i < 3; ++i) {
-          e.figures["max_steady_state_error_" + joint(i)] = st.max[static_cast<std::size_t>(i)];
-          worst = std::max(worst, st.max[static_cast<std::size_t>(i)] / c.error_bound[i]);
-        }
-      }
-      e.figures["runs_failed"] = mc.summary.failures;
-      e.worst = worst;
-      // A failed run breaks the promise (it is not a number that could not be computed).
-      e.verdict = mc.summary.failures > 0 ? Verdict::Fail : judge(worst, 1.0, e.samples);
-      out.push_back(std::move(e));
-    }
-  }
-  // Section 5 / abstract: "better ... compared to conventional control methods": with the configured actuators,
-  // and with every baseline limited to the AFSMC's own peak torque (equal actuator authority).
-  auto comparison = [&](const std::string& baseline, const std::vector<ScenarioRun>& others, bool equal_torque) {
-    const std::string name = baseline == "smc" ? "conventional SMC (constant lambda)" : "computed-torque PD";
-    Evidence e = simulated_evidence(
-        "claim.better_than_" + baseline + (equal_torque ? "_equal_torque" : ""), "Section 5",
-        "\"better trajectory accuracy, reduced tracking errors\" than " + name +
-            (equal_torque ? " with its actuators limited to the AFSMC's own peak torque (equal actuator limits)" : "") +
-            ": the AFSMC's IAE is lower on every joint of every scenario");
-    e.worst_label = "largest IAE(afsmc) / IAE(" + baseline + ") over scenarios and joints";
-    e.tolerance = 1.0;
-    double worst = kNaN;
-    std::size_t compared = 0;
-    Verdict v = Verdict::Pass;
-    for (const auto& run : r.runs) {
-      if (run.controller != "afsmc") continue;
-      const ScenarioRun* other = nullptr;
-      for (const auto& o : others)
-        if (o.controller == baseline && o.scenario == run.scenario) other = &o;
-      if (!other) continue;
-      if (!run.ok || !other->ok) {
-        e.notes.push_back("scenario \"" + run.scenario + "\": afsmc " + run.status + ", " + baseline + " " +
-                          other->status);
-        if (!run.ok) v = combine(v, integrator_gave_up(run) ? Verdict::Inconclusive : Verdict::Fail);
-        continue;
-      }
-      for (int i = 0; i < 3; ++i) {
-        const double a = run.metrics.joint[static_cast<std::size_t>(i)].iae;
-        const double b = other->metrics.joint[static_cast<std::size_t>(i)].iae;
-        const double ratio = b > 0 ? a / b : (a > 0 ? std::numeric_limits<double>::infinity() : 1.0);
-        e.figures["iae_ratio_" + run.scenario + "_" + joint(i)] = ratio;
-        if (equal_torque) e.figures["torque_limit_" + run.scenario + "_" + joint(i)] = other->torque_limit[i];
-        worst = std::isnan(worst) ? ratio : std::max(worst, ratio);
-        ++compared;
-      }
-    }
-    e.samples = compared;
-    e.worst = worst;
-    // "Lower on every joint": a ratio of exactly 1 is not better.
-    e.verdict = combine(v, compared == 0 || !std::isfinite(worst) ? (compared ? Verdict::Fail : Verdict::Inconclusive)
-                           : worst < 1.0                         ? Verdict::Pass
-                                                                 : Verdict::Fail);
-    if (compared == 0) e.notes.push_back("not judged: no run of " + baseline + " to compare with");
-    return e;
-  };
-  for (const std::string baseline : {"smc", "ctc"}) out.push_back(comparison(baseline, r.runs, false));
-  for (const std::string baseline : {"smc", "ctc"}) out.push_back(comparison(baseline, r.equal_torque_runs, true));
+  out.push_back(claim_robust_monte_carlo(r, c, bound_text));
+  for (const std::string baseline : {"smc", "ctc"}) out.push_back(comparison_claim(r, baseline, r.runs, false));
+  for (const std::string baseline : {"smc", "ctc"}) out.push_back(comparison_claim(r, baseline, r.equal_torque_runs, true));
   for (auto& e : tuning_claims(r, c)) out.push_back(std::move(e));
   return out;
 }

@@ -17,6 +17,7 @@
 #include "properties/properties.hpp"
 #include "proofs/obligations.hpp"
 #include "proofs/prove.hpp"
+#include "reports/campaign.hpp"
 #include "reports/claims.hpp"
 #include "reports/errata_experiments.hpp"
 #include "reports/entry_times.hpp"
@@ -126,13 +127,45 @@ Reproducibility reproducibility(const study::Study& loaded, const study::Study& 
   }
   r.versions = library_versions();
   r.afsmc_version = afsmc_version();
-  r.git_commit = o.record_git_commit ? git_commit() : "not recorded (see the header of this report)";
+  r.git_commit = recorded_git_commit(o);
   return r;
+}
+
+const nlohmann::json& unit_data(const CampaignUnits& units, const std::string& key) {
+  const auto it = units.data.find(key);
+  if (it == units.data.end()) throw InputError("units." + key, "missing from the merged campaign");
+  return it->second;
+}
+
+properties::SuiteEvidence property_suite_from_units(const study::Study& s, const CampaignUnits& units) {
+  properties::SuiteEvidence out;
+  for (const auto& p : properties::make_suite(properties::suite_config(s))) {
+    const std::string key = "property:" + p.id;
+    bool gating = false;
+    Evidence e = property_unit_from_json(unit_data(units, key), key, &gating);
+    (gating ? out.gating : out.claims).push_back(std::move(e));
+  }
+  return out;
+}
+
+std::vector<sim::MonteCarloRun> monte_carlo_runs_from_units(const study::Study& s, const CampaignUnits& units) {
+  std::vector<sim::MonteCarloRun> runs;
+  for (int i = 0; i < s.monte_carlo.runs; ++i) {
+    const std::string key = "monte_carlo:" + std::to_string(i);
+    runs.push_back(monte_carlo_run_from_json(unit_data(units, key), key));
+    if (runs.back().index != i) throw InputError("units." + key + ".index", "is " + std::to_string(runs.back().index));
+  }
+  return runs;
 }
 
 }  // namespace
 
 Evidence monte_carlo_evidence(const MonteCarloReport& mc) { return monte_carlo_evidence_impl(mc); }
+
+std::string recorded_git_commit(const CollectOptions& o) {
+  if (o.git_commit) return *o.git_commit;
+  return o.record_git_commit ? git_commit() : "not recorded (see the header of this report)";
+}
 
 control::ControllerConfig with_kind(const control::ControllerConfig& base, control::ControllerKind kind) {
   control::ControllerConfig c = base;
@@ -257,6 +290,10 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
 
   const model::Model<double> plant(s.plant.variant, s.plant.params);
 
+  // The units of a merged campaign stand in for the proof chain, the properties and Monte Carlo.
+  std::optional<ProofChain> given_chain;
+  if (o.units) given_chain = proof_chain_from_json(unit_data(*o.units, "proof_chain"));
+
   // The obligations (Ipopt: the longest step) run in a thread of their own beside the other steps, which
   // use neither Ipopt nor anything the obligations touch. Every step fills its own variables; the groups
   // are assembled in a fixed order afterwards, so the results do not depend on the scheduling.
@@ -265,6 +302,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   auto obligations = std::async(o.parallel ? std::launch::async : std::launch::deferred, [&] {
     StepTimer step(proof_timing, o.progress, progress_mutex);
     return step("proof obligations", [&] {
+      if (given_chain) return given_chain->obligations;
       if (o.obligations_override) return *o.obligations_override;
       proofs::Progress progress;
       if (o.progress && o.detailed_progress)
@@ -279,26 +317,20 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   auto certificates = std::async(o.parallel ? std::launch::async : std::launch::deferred, [&] {
     EvidenceGroup ob = obligations.get();
     std::optional<EvidenceGroup> certs;
-    if (o.certificates_override) {
+    if (given_chain) {
+      certs = given_chain->certificates;
+    } else if (o.certificates_override) {
       certs = *o.certificates_override;
     } else if (o.certificates && ob.gating) {
       StepTimer step(proof_timing, o.progress, progress_mutex);
       certs = step("certified enclosures", [&] {
-        certify::Progress progress;
+        StepProgress progress;
         if (o.progress && o.detailed_progress)
           progress = [&](const std::string& m) {
             const std::lock_guard<std::mutex> lock(progress_mutex);
             *o.progress << "afsmc:   " << m << std::endl;
           };
-        const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
-        return guarded_group("certificates", "Certified enclosures", false, [&] {
-          EvidenceGroup g{"certificates", "Certified enclosures", false,
-                          certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress)};
-          // R.reaching, R.invariant, R.settling: statements about trajectories (certify/reaching.hpp).
-          for (Evidence& e : certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s)).evidence)
-            g.items.push_back(std::move(e));
-          return g;
-        });
+        return certificates_group(s, o, ob, progress);
       });
     }
     return std::make_pair(std::move(ob), std::move(certs));
@@ -311,8 +343,10 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     return g;
   });
 
-  const properties::SuiteEvidence suite =
-      step("property suite", [&] { return properties::run_property_suite(s, s.properties.cases, s.properties.seed); });
+  const properties::SuiteEvidence suite = step("property suite", [&] {
+    if (o.units) return property_suite_from_units(s, *o.units);
+    return properties::run_property_suite(s, s.properties.cases, s.properties.seed);
+  });
 
   EvidenceGroup scenarios = step("closed-loop scenarios", [&] {
     EvidenceGroup g{"scenarios", "Closed-loop scenarios of the controller under test", true, {}};
@@ -334,7 +368,9 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     return g;
   });
 
-  step("Monte Carlo", [&] { r.monte_carlo = monte_carlo_report(s, plant); });
+  step("Monte Carlo", [&] {
+    r.monte_carlo = o.units ? monte_carlo_report_of(s, monte_carlo_runs_from_units(s, *o.units)) : monte_carlo_report(s, plant);
+  });
   EvidenceGroup errata = step("errata experiments", [&] {
     return EvidenceGroup{"errata", "Experiments behind the errata", false, errata_experiments(s)};
   });

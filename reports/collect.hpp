@@ -23,6 +23,7 @@
 //
 // Timings are returned beside the results, never inside them.
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@
 #include "study/study.hpp"
 
 namespace afsmc::reports {
+
+struct CampaignUnits;
 
 struct CollectOptions {
   bool quick = false;                          // quick_study(): fewer samples, starts, cases and runs
@@ -50,12 +53,21 @@ struct CollectOptions {
   bool tuning = true;
   bool parallel = true;                        // the obligations in a second thread beside the other steps
                                                // (same results either way; tests/test_report_determinism.cpp)
+  // Every work unit of the campaign (campaign.hpp: the proof chain, each property, each Monte Carlo run)
+  // taken from here, e.g. the merge of all shards, instead of being run; the cheap steps run as usual.
+  // InputError ("units.<key>") when a unit is missing or malformed.
+  const CampaignUnits* units = nullptr;
+  // The git commit to record instead of asking git (record_git_commit): the one the units were computed at.
+  std::optional<std::string> git_commit;
 };
 
 struct Collected {
   Results results;
   Timings timings;
 };
+
+// The git commit the results record under these options.
+std::string recorded_git_commit(const CollectOptions& o);
 
 // Throws InputError naming the field for a configuration the components refuse.
 Collected collect(const study::Study& study, const CollectOptions& options);

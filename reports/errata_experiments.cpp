@@ -190,7 +190,7 @@ Evidence eq10_global(const study::Study& s) {
   for (std::size_t k = 0; k < n; ++k) {
     const proofs::RegionPoint<double> p = draw_point(sys, rng, lo, hi, x);
     beta1_low = std::max(beta1_low, spectral_norm(plant.Mdot(p.q, p.qd)));
-    const proofs::ClosedLoop<double> c = proofs::closed_loop(sys, p);
+    const proofs::ClosedLoopPoint<double> c = proofs::closed_loop(sys, p);
     if (!c.ok) {
       ++refused;
       continue;
@@ -265,7 +265,7 @@ Evidence k_scaling(const study::Study& s) {
     double beta2 = 0.0, beta1 = 0.0, mu = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
       const proofs::RegionPoint<double> p = draw_point(sys, rng, lo, hi, x);
-      const proofs::ClosedLoop<double> c = proofs::closed_loop(sys, p);
+      const proofs::ClosedLoopPoint<double> c = proofs::closed_loop(sys, p);
       if (!c.ok) continue;
       ++evaluated;
       beta2 = std::max(beta2, c.lambda_rate.cwiseAbs().maxCoeff());
@@ -348,7 +348,7 @@ Evidence eq9_disturbance(const study::Study& s, const std::vector<Evidence>* obl
     p.qdd_des.setZero();
     p.fext = fmax;  // s = e_dot > 0 on every joint; f_ext enters e_dd = qdd_des - qdd with a plus sign
     p.dev.fill(0.0);
-    const proofs::ClosedLoop<double> cl = proofs::closed_loop(sys, p);
+    const proofs::ClosedLoopPoint<double> cl = proofs::closed_loop(sys, p);
     ++e.samples;
     if (!cl.ok) continue;
     const proofs::Constants k{beta1_used, 0.0, 0.0, 0.0};

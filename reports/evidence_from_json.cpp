@@ -5,13 +5,23 @@
 #include "common/errors.hpp"
 
 namespace afsmc::reports {
-namespace {
 
-double number(const nlohmann::json& v, const std::string& field) {
+double number_from_json(const nlohmann::json& v, const std::string& field) {
   if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
-  if (!v.is_number()) throw InputError(field, "expected a number or null");
+  if (v.is_string()) {  // the lossless form (common/evidence_json.hpp)
+    const std::string s = v.get<std::string>();
+    if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
+    if (s == "-nan") return -std::numeric_limits<double>::quiet_NaN();
+    if (s == "inf") return std::numeric_limits<double>::infinity();
+    if (s == "-inf") return -std::numeric_limits<double>::infinity();
+  }
+  if (!v.is_number()) throw InputError(field, "expected a number, null, \"inf\", \"-inf\" or \"nan\"");
   return v.get<double>();
 }
+
+namespace {
+
+double number(const nlohmann::json& v, const std::string& field) { return number_from_json(v, field); }
 
 const nlohmann::json& at(const nlohmann::json& j, const char* key, const std::string& field) {
   if (!j.is_object() || !j.contains(key)) throw InputError(field + "." + key, "missing");

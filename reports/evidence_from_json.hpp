@@ -11,6 +11,8 @@
 
 namespace afsmc::reports {
 
+// A number of either JSON form: null reads as NaN, "inf", "-inf", "nan", "-nan" as themselves.
+double number_from_json(const nlohmann::json& v, const std::string& field);
 // Throws InputError(field, reason) naming the JSON key that is missing or of the wrong type.
 Evidence evidence_from_json(const nlohmann::json& j, const std::string& field = "evidence");
 // The group `key` of a results.json (results_json.hpp), or nullopt when it has none.

@@ -3,6 +3,7 @@
 #include "control/compute_control.hpp"
 #include "control/controller_config.hpp"
 #include "model/structural_checks.hpp"
+#include "reports/campaign.hpp"
 #include "reports/collect.hpp"
 #include "reports/guarded_group.hpp"
 #include "simulation/monte_carlo.hpp"
@@ -82,19 +83,10 @@ EvidenceGroup scenarios_under_test_group(const study::Study& s) {
 }
 
 MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<double>& plant) {
-  MonteCarloReport mc;
-  mc.config = s.monte_carlo;
-  mc.scenario = s.monte_carlo.scenario;
   const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");
   const sim::MonteCarloResult r =
       sim::run_monte_carlo(plant, s.controller, sc, s.integrator, s.monte_carlo, s.plant.torque_limit);
-  mc.ran = true;
-  mc.summary = r.summary;
-  for (const auto& run : r.runs)
-    if (run.status != sim::RunStatus::Ok)
-      mc.failures.push_back("run " + std::to_string(run.index) + " (seed " + std::to_string(run.draw.seed) +
-                            "): " + sim::to_string(run.status) + ": " + run.message);
-  return mc;
+  return monte_carlo_report_of(s, r.runs);
 }
 
 EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress) {

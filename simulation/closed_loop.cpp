@@ -47,7 +47,7 @@ RunStatus status_of(model::MassStatus m) {
   return RunStatus::MassMatrixNonFinite;
 }
 
-void validate(const ClosedLoop& loop) {
+void validate(const ClosedLoopSystem& loop) {
   const IntegratorConfig& c = loop.integrator;
   auto positive = [](double v, const char* field) {
     if (!(v > 0.0) || !std::isfinite(v)) throw InputError(field, "must be a positive finite number, got " + fmt("%g", v));
@@ -93,7 +93,7 @@ double next_initial_step(double last, double ts) {
 
 template <class Integrator> class Runner {
  public:
-  Runner(const ClosedLoop& loop, PlantOde& ode, Integrator& integrator)
+  Runner(const ClosedLoopSystem& loop, PlantOde& ode, Integrator& integrator)
       : loop_(loop), ode_(ode), integ_(integrator) {}
 
   SimulationResult run() {
@@ -228,7 +228,7 @@ template <class Integrator> class Runner {
     }
   }
 
-  const ClosedLoop& loop_;
+  const ClosedLoopSystem& loop_;
   PlantOde& ode_;
   Integrator& integ_;
 };
@@ -248,7 +248,7 @@ double definiteness_margin(const Mat3<double>& M) {
   return std::min({d1, d2, d3});
 }
 
-SimulationResult simulate_closed_loop(const ClosedLoop& loop) {
+SimulationResult simulate_closed_loop(const ClosedLoopSystem& loop) {
   validate(loop);
   PlantOde ode(loop);
   if (loop.integrator.method == Method::Rk4) {

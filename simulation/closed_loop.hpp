@@ -34,8 +34,8 @@ using ControllerFn = std::function<control::ControlOutput<double>(
 using ReferenceFn = std::function<control::Reference<double>(double t)>;
 using DisturbanceFn = std::function<Vec3<double>(double t, const Vec3<double>& q, const Vec3<double>& qd)>;
 
-struct ClosedLoop {
-  explicit ClosedLoop(model::Model<double> plant_model) : plant(std::move(plant_model)) {}
+struct ClosedLoopSystem {
+  explicit ClosedLoopSystem(model::Model<double> plant_model) : plant(std::move(plant_model)) {}
 
   model::Model<double> plant;
   ControllerFn controller;
@@ -77,7 +77,7 @@ struct SimulationResult {
 // Throws InputError naming the field for a bad configuration (non-positive sample time, duration,
 // tolerances, divergence bound; continuous mode with a discontinuous controller). Everything that
 // happens while running is reported in the result, not thrown.
-SimulationResult simulate_closed_loop(const ClosedLoop& loop);
+SimulationResult simulate_closed_loop(const ClosedLoopSystem& loop);
 
 // The least pivot of the LDLᵀ factorisation of (M + Mᵀ)/2 (−1 for a non-finite M): positive exactly
 // when that matrix is positive definite (Sylvester's criterion). The root the simulator watches.

@@ -9,6 +9,7 @@
 #include <limits>
 #include <mutex>
 #include <system_error>
+#include <stdexcept>
 #include <thread>
 
 #include "common/errors.hpp"
@@ -91,10 +92,11 @@ MonteCarloDraw draw_run(const model::Parameters<double>& plant, const Scenario& 
   return d;
 }
 
-MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const control::ControllerConfig& controller,
-                                 const Scenario& scenario, const IntegratorConfig& integrator,
-                                 const MonteCarloConfig& config, const Vec3<double>& torque_limit,
-                                 const ScenarioRunner& runner) {
+std::vector<MonteCarloRun> run_monte_carlo_indices(const model::Model<double>& plant,
+                                                   const control::ControllerConfig& controller, const Scenario& scenario,
+                                                   const IntegratorConfig& integrator, const MonteCarloConfig& config,
+                                                   const std::vector<int>& indices, const Vec3<double>& torque_limit,
+                                                   const ScenarioRunner& runner) {
   validate(config);
   make_closed_loop(plant, controller, scenario, integrator, torque_limit);  // bad input fails here, before any thread
   const Vec3<double> phi = boundary_layer(controller);
@@ -106,14 +108,18 @@ MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const contro
                  return run_scenario(p, c, sc, in, torque_limit);
                });
 
-  MonteCarloResult result;
-  result.runs.resize(static_cast<std::size_t>(config.runs));
+  for (const int i : indices)
+    if (i < 0 || i >= config.runs)
+      throw std::invalid_argument("run_monte_carlo_indices: index " + std::to_string(i) + " outside the campaign");
+  const int count = static_cast<int>(indices.size());
+  std::vector<MonteCarloRun> runs(indices.size());
   std::atomic<int> next{0};
-  Progress progress(config.runs);
+  Progress progress(count);
 
   auto worker = [&]() {
-    for (int i = next++; i < config.runs; i = next++) {
-      MonteCarloRun& run = result.runs[static_cast<std::size_t>(i)];
+    for (int k = next++; k < count; k = next++) {
+      const int i = indices[static_cast<std::size_t>(k)];
+      MonteCarloRun& run = runs[static_cast<std::size_t>(k)];
       try {
         run.index = i;
         run.draw = draw_run(plant.parameters(), scenario, config, i);
@@ -144,6 +150,18 @@ MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const contro
   }
   worker();
   for (std::thread& t : pool) t.join();
+  return runs;
+}
+
+MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const control::ControllerConfig& controller,
+                                 const Scenario& scenario, const IntegratorConfig& integrator,
+                                 const MonteCarloConfig& config, const Vec3<double>& torque_limit,
+                                 const ScenarioRunner& runner) {
+  validate(config);
+  std::vector<int> all(static_cast<std::size_t>(std::max(0, config.runs)));
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  MonteCarloResult result;
+  result.runs = run_monte_carlo_indices(plant, controller, scenario, integrator, config, all, torque_limit, runner);
   result.summary = summarise(result.runs);
   return result;
 }

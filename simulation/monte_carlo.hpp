@@ -72,6 +72,16 @@ MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const contro
                                  const MonteCarloConfig& config, const Vec3<double>& torque_limit = no_torque_limit(),
                                  const ScenarioRunner& runner = {});
 
+// The runs of the given indices only (each in [0, config.runs)), in the order given: what one shard of a
+// campaign does (common/shard.hpp). run_monte_carlo is this over every index, then summarise().
+std::vector<MonteCarloRun> run_monte_carlo_indices(const model::Model<double>& plant,
+                                                   const control::ControllerConfig& controller, const Scenario& scenario,
+                                                   const IntegratorConfig& integrator, const MonteCarloConfig& config,
+                                                   const std::vector<int>& indices,
+                                                   const Vec3<double>& torque_limit = no_torque_limit(),
+                                                   const ScenarioRunner& runner = {});
+
+// Over the runs of the whole campaign in index order (the same sums for any thread or shard count).
 MonteCarloSummary summarise(const std::vector<MonteCarloRun>& runs);
 
 }  // namespace afsmc::sim

@@ -2,7 +2,7 @@
 
 namespace afsmc::sim {
 
-PlantOde::PlantOde(const ClosedLoop& loop) : loop_(loop), plant_ad_(loop.plant.cast<AutoDiffN<kStateSize>>()) {}
+PlantOde::PlantOde(const ClosedLoopSystem& loop) : loop_(loop), plant_ad_(loop.plant.cast<AutoDiffN<kStateSize>>()) {}
 
 int PlantOde::rhs(double t, const double* y, double* ydot) {
   const Vec3<double> q(y[0], y[1], y[2]), qd(y[3], y[4], y[5]);

@@ -16,7 +16,7 @@ inline constexpr int kStateSize = 6;  // y = [q, q̇]
 
 class PlantOde {
  public:
-  explicit PlantOde(const ClosedLoop& loop);
+  explicit PlantOde(const ClosedLoopSystem& loop);
 
   Vec3<double> held_tau = Vec3<double>::Zero();
 
@@ -41,7 +41,7 @@ class PlantOde {
  private:
   int refuse(RunStatus s, double t, const char* what);
 
-  const ClosedLoop& loop_;
+  const ClosedLoopSystem& loop_;
   model::Model<AutoDiffN<kStateSize>> plant_ad_;
   Refusal refusal_;
 };

@@ -14,7 +14,7 @@
 
 namespace afsmc::sim {
 
-ClosedLoop make_closed_loop(const model::Model<double>& plant, const control::ControllerConfig& controller,
+ClosedLoopSystem make_closed_loop(const model::Model<double>& plant, const control::ControllerConfig& controller,
                             const Scenario& scenario, const IntegratorConfig& integrator,
                             const Vec3<double>& torque_limit) {
   for (int i = 0; i < 3; ++i)
@@ -28,7 +28,7 @@ ClosedLoop make_closed_loop(const model::Model<double>& plant, const control::Co
   // Random components are drawn once, here, and shared by the callbacks (read-only).
   auto trajectory = std::make_shared<const control::Trajectory>(scenario.trajectory);
   auto nominal = std::make_shared<const model::Model<double>>(control::nominal_model(controller));
-  ClosedLoop loop(plant);
+  ClosedLoopSystem loop(plant);
   const bool limited = std::isfinite(torque_limit.maxCoeff()) || std::isfinite(torque_limit.minCoeff());
   loop.controller = [cfg = controller, nominal, limited, torque_limit](double, const Vec3<double>& q,
                                                                        const Vec3<double>& qd,

@@ -16,10 +16,10 @@ namespace afsmc::sim {
 inline Vec3<double> no_torque_limit() { return Vec3<double>::Constant(std::numeric_limits<double>::infinity()); }
 
 // Validates the configurations (InputError naming the field) and wires control::compute_control,
-// control::Trajectory and control::Disturbance into a ClosedLoop; the caller may still change the
+// control::Trajectory and control::Disturbance into a ClosedLoopSystem; the caller may still change the
 // method (RK4) before simulating. `torque_limit`: the actuators saturate the controller's torque at
 // ±torque_limit_i (the plant.torque_limit of a study; applied to whatever controller runs).
-ClosedLoop make_closed_loop(const model::Model<double>& plant, const control::ControllerConfig& controller,
+ClosedLoopSystem make_closed_loop(const model::Model<double>& plant, const control::ControllerConfig& controller,
                             const Scenario& scenario, const IntegratorConfig& integrator,
                             const Vec3<double>& torque_limit = no_torque_limit());
 

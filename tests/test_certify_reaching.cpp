@@ -97,7 +97,7 @@ TEST_CASE("the structured sdot equals the closed loop's (dual numbers) in double
     for (int j = 0; j < kVars; ++j) x[j] = rng.uniform(box.lo[j], box.hi[j]);
     const auto p = proofs::unpack_point(x);
     const SlidingRate<double> r = sliding_rate(sys, p);
-    const proofs::ClosedLoop<double> c = proofs::closed_loop(sys, p);
+    const proofs::ClosedLoopPoint<double> c = proofs::closed_loop(sys, p);
     REQUIRE(r.ok);
     REQUIRE(c.ok);
     for (int i = 0; i < 3; ++i) {

@@ -62,7 +62,7 @@ TEST_CASE("R.sampled: the default study survives the 1 kHz hold, and its bounds 
     std::vector<double> x(box.lo.size());
     for (std::size_t j = 0; j < x.size(); ++j) x[j] = std::uniform_real_distribution<double>(box.lo[j], box.hi[j])(g);
     const proofs::RegionPoint<double> p = proofs::unpack_point(x);
-    const proofs::ClosedLoop<double> c = proofs::closed_loop(sys, p);
+    const proofs::ClosedLoopPoint<double> c = proofs::closed_loop(sys, p);
     REQUIRE(c.ok);
     const double h = 1e-7;
     proofs::RegionPoint<double> p2 = p;

@@ -36,7 +36,7 @@ struct Structured {
   Vec3<double> edd;
   double vdot = 0.0;
 };
-Structured structured_at(const proofs::ProofSystem& sys, const proofs::ClosedLoop<double>& c,
+Structured structured_at(const proofs::ProofSystem& sys, const proofs::ClosedLoopPoint<double>& c,
                          const control::ControlOutput<double>& u) {
   Structured r;
   r.edd = proofs::structured_edd(u, c.M, c.x.fext);
@@ -54,7 +54,7 @@ double disagreement(const proofs::ProofSystem& sys, const std::vector<std::vecto
                     const std::function<void(control::ControlOutput<double>&)>& tamper = {}) {
   double worst = 0.0;
   for (const auto& x : pts) {
-    const proofs::ClosedLoop<double> c = proofs::closed_loop(sys, proofs::unpack_point(x));
+    const proofs::ClosedLoopPoint<double> c = proofs::closed_loop(sys, proofs::unpack_point(x));
     REQUIRE(c.ok);
     control::ControlOutput<double> u = c.u;
     if (tamper) tamper(u);
@@ -115,9 +115,9 @@ TEST_CASE("structured closed loop: the cross-check fails when the structure is w
 namespace {
 
 // The flags of the enclosure path at the root box.
-proofs::ClosedLoop<certify::Grad> enclosed(const proofs::ProofSystem& sys) {
+proofs::ClosedLoopPoint<certify::Grad> enclosed(const proofs::ProofSystem& sys) {
   const certify::Box box = certify::region_box(sys.region);
-  proofs::ClosedLoop<certify::Grad> out;
+  proofs::ClosedLoopPoint<certify::Grad> out;
   certify::enclose_outputs<1>(box, [&](const auto& x, auto& o) {
     out = proofs::closed_loop(sys, proofs::unpack_point(x));
     o[0] = out.Vdot;

@@ -47,7 +47,7 @@ Vec3<double> draw(Rng& rng, double lo, double hi) { return {rng.uniform(lo, hi),
 TEST_CASE("the simulator's right-hand side is Model::forward_dynamics, and its Jacobian that of the same acceleration") {
   const study::Study s = mismatched_study();
   const model::Model<double> plant(s.plant.variant, s.plant.params);
-  sim::ClosedLoop loop(plant);
+  sim::ClosedLoopSystem loop(plant);
   loop.integrator.mode = sim::Mode::SampledData;
   const Vec3<double> f_ext(0.3, -1.0, 0.2);
   loop.disturbance = [f_ext](double, const Vec3<double>&, const Vec3<double>&) { return f_ext; };
@@ -83,7 +83,7 @@ TEST_CASE("the simulator's right-hand side is Model::forward_dynamics, and its J
   // Where the model refuses M, so does the simulator (the same singularity test).
   model::Parameters<double> degenerate = s.plant.params;
   degenerate.Iz = 0.0;  // M11 = Iz + m3 q3² = 0 at q3 = 0
-  sim::ClosedLoop singular_loop(model::Model<double>(model::Variant::Lagrangian, degenerate));
+  sim::ClosedLoopSystem singular_loop(model::Model<double>(model::Variant::Lagrangian, degenerate));
   sim::PlantOde singular_ode(singular_loop);
   const double y0[6] = {0.1, 1.0, 0.0, 0.0, 0.0, 0.0};
   double ydot0[6];
@@ -129,8 +129,8 @@ TEST_CASE("the proofs' closed loop applies the simulator's torque and its V-dot 
   for (std::size_t k = 1; k + 1 < run.series.size(); k += 7) {
     const sim::Sample& smp = run.series[k];
     const double vdot_sim = (run.series[k + 1].V - run.series[k - 1].V) / (2 * h);  // central difference
-    const proofs::ClosedLoop<double> c = proofs::closed_loop(same, point_of(smp));
-    const proofs::ClosedLoop<double> w = proofs::closed_loop(swap, point_of(smp));
+    const proofs::ClosedLoopPoint<double> c = proofs::closed_loop(same, point_of(smp));
+    const proofs::ClosedLoopPoint<double> w = proofs::closed_loop(swap, point_of(smp));
     REQUIRE((c.ok && w.ok));
     const double scale = std::max(1.0, std::abs(vdot_sim));
     worst_tau = std::max(worst_tau, rel_diff(c.u.tau, smp.tau));
@@ -162,7 +162,7 @@ TEST_CASE("proofs: the torque is the law on the nominal model, the acceleration 
     x.qdd_des = draw(rng, -1, 1);
     x.fext = draw(rng, -2, 2);
     for (double& d : x.dev) d = rng.uniform(-0.2, 0.2);
-    const proofs::ClosedLoop<double> c = proofs::closed_loop(sys, x);
+    const proofs::ClosedLoopPoint<double> c = proofs::closed_loop(sys, x);
     REQUIRE(c.ok);
     const control::Reference<double> ref = proofs::reference_at(x);
     const Vec3<double> tau_nominal = control::compute_control(s.controller, nominal, x.q, x.qd, ref).tau;
@@ -230,7 +230,7 @@ TEST_CASE("properties: the suite's laws and loops give the controller its nomina
   // The loop layer: the loop of a case simulates the deviated plant under the controller's own nominal.
   properties::LoopCase x;
   x.dev.delta = {0.1, -0.1, 0.05, 0.2};
-  const sim::ClosedLoop loop = properties::loop_of(c, s.controller, x, 0.05);
+  const sim::ClosedLoopSystem loop = properties::loop_of(c, s.controller, x, 0.05);
   CHECK(loop.plant.parameters() == model::deviate(s.plant.params, x.dev.delta));
   const Vec3<double> q(0.2, 1.0, 1.5), qd(0.1, -0.1, 0.05);
   const control::Reference<double> ref = loop.reference(0.0);

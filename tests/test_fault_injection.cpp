@@ -114,7 +114,7 @@ TEST_CASE("fault: a model that returns NaN gives no PASS anywhere", "[fault][mod
   sim::Scenario sc;
   sc.duration = 0.1;
   // run_scenario() refuses NaN parameters as bad input; the loop is wired on a valid plant, then swapped.
-  sim::ClosedLoop loop = sim::make_closed_loop(model::Model<double>(model::Variant::Lagrangian, {}), cc, sc, {});
+  sim::ClosedLoopSystem loop = sim::make_closed_loop(model::Model<double>(model::Variant::Lagrangian, {}), cc, sc, {});
   loop.plant = plant;
   const sim::SimulationResult sr = sim::simulate_closed_loop(loop);
   INFO(sr.message);

@@ -21,7 +21,7 @@ model::Model<double> lagrangian() { return {model::Variant::Lagrangian, model::P
 }  // namespace
 
 TEST_CASE("the simulator itself refuses a sample count it cannot represent", "[reliability][sim]") {
-  sim::ClosedLoop loop = sim::make_closed_loop(lagrangian(), control::ControllerConfig{}, sim::Scenario{}, sim::IntegratorConfig{});
+  sim::ClosedLoopSystem loop = sim::make_closed_loop(lagrangian(), control::ControllerConfig{}, sim::Scenario{}, sim::IntegratorConfig{});
   loop.integrator.sample_time = 1e-19;  // 5e19 samples: beyond a long
   CHECK_THROWS_AS(sim::simulate_closed_loop(loop), InputError);
   loop.integrator.sample_time = 1e-320;
@@ -51,7 +51,7 @@ TEST_CASE("the mass matrix is singular on its own scale, not against its largest
 
 TEST_CASE("a run that diverges beyond q3 = 1100 m ends as diverged, not as a singular M", "[reliability][sim]") {
   const model::Model<double> plant = lagrangian();
-  sim::ClosedLoop loop(plant);
+  sim::ClosedLoopSystem loop(plant);
   loop.controller = [plant](double, const Vec3<double>& q, const Vec3<double>&, const control::Reference<double>&) {
     control::ControlOutput<double> out;
     out.tau = plant.G(q);  // holds gravity only

@@ -65,7 +65,7 @@ Scenario constant_scenario(double duration) {
 
 TEST_CASE("closed loop: CVODE agrees with RK4 at h = 1e-5, with an error proportional to rtol", "[sim][closed_loop]") {
   const control::ControllerConfig cc;  // default AFSMC, derived law, sat switching
-  ClosedLoop loop = make_closed_loop(lagrangian(), cc, constant_scenario(1.0), IntegratorConfig{});
+  ClosedLoopSystem loop = make_closed_loop(lagrangian(), cc, constant_scenario(1.0), IntegratorConfig{});
   loop.integrator.method = Method::Rk4;
   loop.integrator.rk4_substeps = 100;  // h = 1e-5, converged: RK4 at 1e-4 and 2.5e-6 agree with it to 2e-13
   const SimulationResult rk = simulate_closed_loop(loop);
@@ -86,7 +86,7 @@ TEST_CASE("closed loop: CVODE agrees with RK4 at h = 1e-5, with an error proport
   // The same comparison sees a 0.1 % change of one plant mass: it can fail.
   model::Parameters<double> p;
   p.m3 *= 1.001;
-  ClosedLoop other = make_closed_loop(lagrangian(p), cc, constant_scenario(1.0), IntegratorConfig{});
+  ClosedLoopSystem other = make_closed_loop(lagrangian(p), cc, constant_scenario(1.0), IntegratorConfig{});
   CHECK(max_state_difference(cv_default, simulate_closed_loop(other)) > 1e-4);  // the default bound above
 }
 
@@ -94,7 +94,7 @@ TEST_CASE("sampled-data holds the torque between samples (ZOH), continuous mode 
   // τ = G + [0, c·t, 0]: joint 2 feels q̈2 = c t_k / m under ZOH, c t / m continuously (m = m2 + m3).
   const model::Model<double> plant = lagrangian();
   const double c = 5.0, m = plant.parameters().m2 + plant.parameters().m3, ts = 0.01;
-  ClosedLoop loop(plant);
+  ClosedLoopSystem loop(plant);
   loop.controller = feedforward(plant, [c](double t, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>(0, c * t, 0); });
   loop.reference = [](double) { return hold(Vec3<double>::Zero()); };
   loop.duration = 1.0;
@@ -125,7 +125,7 @@ TEST_CASE("sampled-data holds the torque between samples (ZOH), continuous mode 
 TEST_CASE("uncontrolled frictionless lagrangian plant conserves energy and angular momentum", "[sim][energy]") {
   const model::Model<double> plant = lagrangian();
   auto energy_drift = [&](const model::Model<double>& p, bool float_on_g, Mode mode, double* momentum_drift) {
-    ClosedLoop loop(p);
+    ClosedLoopSystem loop(p);
     // τ = 0: it falls, T + U is conserved. τ = G: it floats, T alone is (U changes as q2 drifts).
     loop.controller = float_on_g ? feedforward(p, [](double, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>::Zero(); })
                                  : feedforward(p, [&p](double, const Vec3<double>& q, const Vec3<double>&) { return Vec3<double>(-p.G(q)); });
@@ -216,7 +216,7 @@ TEST_CASE("an indefinite M at the start is refused at the first sample", "[sim][
   const model::Model<double> printed(model::Variant::Printed, model::Parameters<double>{});
   const Vec3<double> q0(0.1, 0.2, 0.3);  // A11 < 0 here
   REQUIRE(model::check_mass_matrix(printed.M(q0)).status != model::MassStatus::Ok);
-  ClosedLoop loop(printed);
+  ClosedLoopSystem loop(printed);
   loop.controller = feedforward(printed, [](double, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>::Zero(); });
   loop.reference = [](double) { return hold(Vec3<double>::Zero()); };
   loop.q0 = q0;
@@ -228,7 +228,7 @@ TEST_CASE("an indefinite M at the start is refused at the first sample", "[sim][
 
 TEST_CASE("the divergence bound ends a run that blows up", "[sim][diverged]") {
   const model::Model<double> plant = lagrangian();
-  ClosedLoop loop(plant);
+  ClosedLoopSystem loop(plant);
   // Positive position feedback on joint 3: q3 grows like e^{t·sqrt(k/m3)}.
   loop.controller = feedforward(plant, [](double, const Vec3<double>& q, const Vec3<double>&) { return Vec3<double>(0, 0, 200.0 * q[2]); });
   loop.reference = [](double) { return hold(Vec3<double>::Zero()); };
@@ -249,7 +249,7 @@ TEST_CASE("the divergence bound ends a run that blows up", "[sim][diverged]") {
 
 TEST_CASE("a right-hand side that keeps refusing becomes the run's status, with CVODE's flag", "[sim][closed_loop]") {
   const model::Model<double> plant = lagrangian();
-  ClosedLoop loop(plant);
+  ClosedLoopSystem loop(plant);
   loop.controller = feedforward(plant, [](double, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>::Zero(); });
   loop.reference = [](double) { return hold(Vec3<double>::Zero()); };
   // A disturbance that turns NaN inside the interval (0.050, 0.051): only the right-hand side sees it.

@@ -1,0 +1,44 @@
+// afsmc merge: joins the parts of a sharded campaign (report or gate --shard K/N) into the complete
+// campaign, byte for byte what --shard 1/1 writes; refuses parts of different campaigns or a missing or
+// duplicated shard (exit 2, naming what differs).
+#include <iostream>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "common/errors.hpp"
+#include "common/file_io.hpp"
+#include "reports/campaign_part.hpp"
+
+namespace afsmc::cli {
+namespace {
+
+struct MergeOptions {
+  std::vector<std::string> parts;
+  std::string out;
+};
+
+int run_merge(const MergeOptions& o) {
+  check_writable(o.out);
+  std::vector<std::pair<std::string, reports::CampaignPart>> parts;
+  for (const auto& path : o.parts) parts.emplace_back(path, reports::read_part(path));
+  const reports::CampaignPart merged = reports::merge_parts(parts);
+  write_files_atomically({{o.out, reports::part_json(merged).dump(1) + "\n"}});
+  std::cout << "merged " << parts.size() << " part(s) of `afsmc " << merged.header.command << "` ("
+            << merged.units.data.size() << " units) into " << o.out << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_merge_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<MergeOptions>();
+  auto* sub = app.add_subcommand("merge", "Join the parts of a sharded campaign (--shard K/N) into the complete one");
+  sub->add_option("parts", opts->parts, "the part files, one per shard, in any order")->required();
+  sub->add_option("--out", opts->out, "the merged campaign to write (for report --from / gate --from)")->required();
+  sub->callback([opts, &action] { action = [opts] { return run_merge(*opts); }; });
+}
+
+}  // namespace afsmc::cli

@@ -1,0 +1,206 @@
+#include "reports/campaign.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "certify/certify.hpp"
+#include "certify/reaching.hpp"
+#include "common/errors.hpp"
+#include "common/evidence_json.hpp"
+#include "common/rng.hpp"
+#include "properties/properties.hpp"
+#include "reports/collect.hpp"
+#include "reports/evidence_from_json.hpp"
+#include "reports/gating_groups.hpp"
+#include "reports/guarded_group.hpp"
+#include "study/load.hpp"
+#include "study/trajectory_options.hpp"
+
+namespace afsmc::reports {
+namespace {
+
+constexpr const char* kProofChain = "proof_chain";
+constexpr const char* kProperty = "property:";
+constexpr const char* kMonteCarlo = "monte_carlo:";
+
+const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& field) {
+  if (!j.is_object() || !j.contains(key)) throw InputError(field + "." + key, "missing");
+  return j.at(key);
+}
+
+nlohmann::json group_json(const EvidenceGroup& g) {
+  nlohmann::json items = nlohmann::json::array();
+  for (const Evidence& e : g.items) items.push_back(evidence_lossless(e));
+  return {{"key", g.key}, {"title", g.title}, {"gating", g.gating}, {"evidence", items}};
+}
+
+EvidenceGroup group_from(const nlohmann::json& j, const std::string& field) {
+  EvidenceGroup g{member(j, "key", field).get<std::string>(), member(j, "title", field).get<std::string>(),
+                  member(j, "gating", field).get<bool>(), {}};
+  for (const auto& e : member(j, "evidence", field)) g.items.push_back(evidence_from_json(e, field + ".evidence"));
+  return g;
+}
+
+sim::RunStatus run_status_of(const std::string& name, const std::string& field) {
+  for (auto s : {sim::RunStatus::Ok, sim::RunStatus::MassMatrixSingular, sim::RunStatus::MassMatrixIndefinite,
+                 sim::RunStatus::MassMatrixNonFinite, sim::RunStatus::Diverged, sim::RunStatus::IntegratorError,
+                 sim::RunStatus::NonFinite, sim::RunStatus::Exception})
+    if (name == sim::to_string(s)) return s;
+  throw InputError(field, "unknown run status '" + name + "'");
+}
+
+}  // namespace
+
+std::vector<std::string> campaign_unit_keys(const study::Study& run) {
+  std::vector<std::string> keys{kProofChain};
+  for (const auto& p : properties::make_suite(properties::suite_config(run))) keys.push_back(kProperty + p.id);
+  for (int i = 0; i < run.monte_carlo.runs; ++i) keys.push_back(kMonteCarlo + std::to_string(i));
+  return keys;
+}
+
+ProofChain run_proof_chain(const study::Study& s, const CollectOptions& o, const StepProgress& progress) {
+  ProofChain c;
+  c.obligations = obligations_group(s, progress);
+  c.certificates = certificates_group(s, o, c.obligations, progress);
+  return c;
+}
+
+std::optional<EvidenceGroup> certificates_group(const study::Study& s, const CollectOptions& o, const EvidenceGroup& ob,
+                                                const StepProgress& progress) {
+  if (!o.certificates || !ob.gating) return std::nullopt;
+  const model::Model<double> plant(s.plant.variant, s.plant.params);
+  const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
+  return guarded_group("certificates", "Certified enclosures", false, [&] {
+    EvidenceGroup g{"certificates", "Certified enclosures", false,
+                    certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress)};
+    // R.reaching, R.invariant, R.settling, R.sampled: statements about trajectories (certify/reaching.hpp).
+    for (Evidence& e : certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s)).evidence)
+      g.items.push_back(std::move(e));
+    return g;
+  });
+}
+
+Evidence run_property_unit(const study::Study& s, const std::string& id, bool* gating) {
+  const properties::SuiteRun r = properties::run_suite(properties::suite_config(s), s.properties.cases, s.properties.seed, {id});
+  if (gating) *gating = r.properties.at(0).gating;
+  return r.evidence.at(0);
+}
+
+std::vector<sim::MonteCarloRun> run_monte_carlo_units(const study::Study& s, const std::vector<int>& indices) {
+  const model::Model<double> plant(s.plant.variant, s.plant.params);
+  const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");
+  return sim::run_monte_carlo_indices(plant, s.controller, sc, s.integrator, s.monte_carlo, indices, s.plant.torque_limit);
+}
+
+MonteCarloReport monte_carlo_report_of(const study::Study& s, const std::vector<sim::MonteCarloRun>& runs) {
+  MonteCarloReport mc;
+  mc.config = s.monte_carlo;
+  mc.scenario = s.monte_carlo.scenario;
+  mc.ran = true;
+  mc.summary = sim::summarise(runs);
+  for (const auto& run : runs)
+    if (run.status != sim::RunStatus::Ok)
+      mc.failures.push_back("run " + std::to_string(run.index) + " (seed " + std::to_string(run.draw.seed) +
+                            "): " + sim::to_string(run.status) + ": " + run.message);
+  return mc;
+}
+
+nlohmann::json proof_chain_json(const ProofChain& c) {
+  return {{"obligations", group_json(c.obligations)},
+          {"certificates", c.certificates ? group_json(*c.certificates) : nlohmann::json(nullptr)}};
+}
+
+ProofChain proof_chain_from_json(const nlohmann::json& j) {
+  const std::string field = std::string("units.") + kProofChain;
+  ProofChain c;
+  c.obligations = group_from(member(j, "obligations", field), field + ".obligations");
+  const auto& certs = member(j, "certificates", field);
+  if (!certs.is_null()) c.certificates = group_from(certs, field + ".certificates");
+  return c;
+}
+
+nlohmann::json property_unit_json(const Evidence& e, bool gating) {
+  return {{"gating", gating}, {"evidence", evidence_lossless(e)}};
+}
+
+Evidence property_unit_from_json(const nlohmann::json& j, const std::string& key, bool* gating) {
+  const std::string field = "units." + key;
+  if (gating) *gating = member(j, "gating", field).get<bool>();
+  return evidence_from_json(member(j, "evidence", field), field + ".evidence");
+}
+
+nlohmann::json monte_carlo_run_json(const sim::MonteCarloRun& run) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (const auto& jm : run.metrics.joint) {
+    nlohmann::json o = nlohmann::json::object();
+    for (const auto& f : sim::joint_metric_fields()) o[f.name] = number_lossless(jm.*f.value);
+    o["settled"] = jm.settled;
+    o["reached"] = jm.reached;
+    joints.push_back(o);
+  }
+  const sim::Metrics& m = run.metrics;
+  return {{"index", run.index},
+          {"seed", run.draw.seed},
+          {"status", sim::to_string(run.status)},
+          {"message", run.message},
+          {"metrics",
+           {{"complete", m.complete},
+            {"status", m.status},
+            {"nonfinite", m.nonfinite},
+            {"duration", number_lossless(m.duration)},
+            {"joints", joints},
+            {"lyapunov_increases", m.lyapunov_increases},
+            {"lyapunov_intervals_outside", m.lyapunov_intervals_outside}}}};
+}
+
+sim::MonteCarloRun monte_carlo_run_from_json(const nlohmann::json& j, const std::string& key) {
+  const std::string field = "units." + key;
+  sim::MonteCarloRun run;
+  run.index = member(j, "index", field).get<int>();
+  run.draw.seed = member(j, "seed", field).get<std::uint64_t>();
+  run.status = run_status_of(member(j, "status", field).get<std::string>(), field + ".status");
+  run.message = member(j, "message", field).get<std::string>();
+  const auto& m = member(j, "metrics", field);
+  const std::string mf = field + ".metrics";
+  run.metrics.complete = member(m, "complete", mf).get<bool>();
+  run.metrics.status = member(m, "status", mf).get<std::string>();
+  run.metrics.nonfinite = member(m, "nonfinite", mf).get<std::string>();
+  run.metrics.duration = number_from_json(member(m, "duration", mf), mf + ".duration");
+  run.metrics.lyapunov_increases = member(m, "lyapunov_increases", mf).get<int>();
+  run.metrics.lyapunov_intervals_outside = member(m, "lyapunov_intervals_outside", mf).get<int>();
+  const auto& joints = member(m, "joints", mf);
+  if (!joints.is_array() || joints.size() != 3) throw InputError(mf + ".joints", "expected 3 joints");
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string jf = mf + ".joints[" + std::to_string(i) + "]";
+    sim::JointMetrics& jm = run.metrics.joint[i];
+    for (const auto& f : sim::joint_metric_fields()) jm.*f.value = number_from_json(member(joints[i], f.name, jf), jf + "." + f.name);
+    jm.settled = member(joints[i], "settled", jf).get<bool>();
+    jm.reached = member(joints[i], "reached", jf).get<bool>();
+  }
+  return run;
+}
+
+CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOptions& o, const ShardSpec& shard) {
+  const study::Study s = o.quick ? quick_study(loaded, nullptr) : loaded;
+  const std::vector<std::string> keys = campaign_unit_keys(s);
+  CampaignUnits out;
+  std::vector<int> runs;
+  for (std::size_t u = 0; u < keys.size(); ++u) {
+    if (!shard.owns(u)) continue;
+    const std::string& key = keys[u];
+    if (key == kProofChain) {
+      out.data[key] = proof_chain_json(run_proof_chain(s, o));
+    } else if (key.rfind(kProperty, 0) == 0) {
+      bool gating = false;
+      const Evidence e = run_property_unit(s, key.substr(std::string(kProperty).size()), &gating);
+      out.data[key] = property_unit_json(e, gating);
+    } else {
+      runs.push_back(std::stoi(key.substr(std::string(kMonteCarlo).size())));
+    }
+  }
+  for (const sim::MonteCarloRun& r : run_monte_carlo_units(s, runs))
+    out.data[kMonteCarlo + std::to_string(r.index)] = monte_carlo_run_json(r);
+  return out;
+}
+
+}  // namespace afsmc::reports

@@ -1,0 +1,67 @@
+#pragma once
+// A study's campaign (what `afsmc report` and `afsmc gate` compute) as a fixed list of work units, so that
+// engines which run N copies of a command (CI matrices, Slurm arrays) can share it (common/shard.hpp):
+//   proof_chain         the obligations O5-O10 and, with certificates, every certificate (C.*, R.*): one
+//                       unit, since each step needs the constants of the one before (μ → β → (9) → (10)) and
+//                       the certificates bracket the searched constants
+//   property:<id>       one property of the suite (its cases run as one rapidcheck sequence from its seed)
+//   monte_carlo:<i>     Monte Carlo run i (everything drawn from derive_seed(seed, i))
+// The list depends on the study only, never on N. The cheap deterministic steps (structural checks, the
+// scenario runs, the errata experiments, the claims: ≈ 2 s) are not units: the assembly recomputes them.
+// Unit data are JSON in the lossless number form (common/evidence_json.hpp), so that the assembled results
+// render to the same bytes as an unsharded run.
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/shard.hpp"
+#include "reports/results.hpp"
+#include "simulation/monte_carlo.hpp"
+#include "study/study.hpp"
+
+namespace afsmc::reports {
+
+struct CollectOptions;
+
+struct CampaignUnits {
+  std::map<std::string, nlohmann::json> data;  // by unit key
+};
+
+// The unit keys of the campaign of `run` (the study as run: after --quick), in their fixed order.
+std::vector<std::string> campaign_unit_keys(const study::Study& run);
+
+// The proof chain's result: the obligations group and, when certificates ran, their group.
+struct ProofChain {
+  EvidenceGroup obligations;
+  std::optional<EvidenceGroup> certificates;
+};
+
+using StepProgress = std::function<void(const std::string&)>;
+
+// Each unit computed the way collect() computes it (collect.cpp calls these too).
+ProofChain run_proof_chain(const study::Study& run, const CollectOptions& o, const StepProgress& progress = {});
+// The certificates after the obligations `ob` (nullopt when options.certificates is off or the obligations
+// are not gating, i.e. for CTC): C.* bracket the searched constants of `ob`; a step that throws is one
+// INCONCLUSIVE evidence (guarded_group.hpp).
+std::optional<EvidenceGroup> certificates_group(const study::Study& run, const CollectOptions& o,
+                                                const EvidenceGroup& ob, const StepProgress& progress = {});
+Evidence run_property_unit(const study::Study& run, const std::string& id, bool* gating);
+std::vector<sim::MonteCarloRun> run_monte_carlo_units(const study::Study& run, const std::vector<int>& indices);
+// The campaign's report from every run, in index order.
+MonteCarloReport monte_carlo_report_of(const study::Study& run, const std::vector<sim::MonteCarloRun>& runs);
+
+// Encoding of each unit's data, and back (InputError naming the unit and field when malformed).
+nlohmann::json proof_chain_json(const ProofChain& c);
+ProofChain proof_chain_from_json(const nlohmann::json& j);
+nlohmann::json property_unit_json(const Evidence& e, bool gating);
+Evidence property_unit_from_json(const nlohmann::json& j, const std::string& key, bool* gating);
+nlohmann::json monte_carlo_run_json(const sim::MonteCarloRun& run);
+sim::MonteCarloRun monte_carlo_run_from_json(const nlohmann::json& j, const std::string& key);
+
+// The units shard `shard` owns, computed. `loaded` is the study as given (collect applies --quick).
+CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOptions& o, const ShardSpec& shard);
+
+}  // namespace afsmc::reports

@@ -1,0 +1,213 @@
+#include "reports/campaign_part.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "common/errors.hpp"
+#include "common/file_io.hpp"
+#include "reports/collect.hpp"
+#include "reports/provenance.hpp"
+#include "study/load.hpp"
+
+namespace afsmc::reports {
+namespace {
+
+constexpr const char* kFormat = "afsmc-campaign-part";
+constexpr int kFormatVersion = 1;
+// A part holds evidence and per-run metrics, not series: far below this even for large campaigns.
+constexpr std::size_t kMaxPartBytes = std::size_t{1} << 30;
+
+const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& field) {
+  if (!j.is_object() || !j.contains(key)) throw InputError(field + "." + key, "missing");
+  return j.at(key);
+}
+std::string text(const nlohmann::json& j, const char* key, const std::string& field) {
+  const auto& v = member(j, key, field);
+  if (!v.is_string()) throw InputError(field + "." + key, "expected a string");
+  return v.get<std::string>();
+}
+bool flag(const nlohmann::json& j, const char* key, const std::string& field) {
+  const auto& v = member(j, key, field);
+  if (!v.is_boolean()) throw InputError(field + "." + key, "expected true or false");
+  return v.get<bool>();
+}
+int whole(const nlohmann::json& j, const char* key, const std::string& field) {
+  const auto& v = member(j, key, field);
+  if (!v.is_number_integer()) throw InputError(field + "." + key, "expected a whole number");
+  return v.get<int>();
+}
+
+nlohmann::json header_json(const CampaignHeader& h) {
+  return {{"command", h.command},
+          {"afsmc_version", h.afsmc_version},
+          {"git_commit", h.git_commit},
+          {"config_source", h.config_source},
+          {"quick", h.quick},
+          {"certificates", h.certificates},
+          {"render",
+           {{"header_note", h.render.header_note},
+            {"command", h.render.command},
+            {"csv_every", h.render.csv_every},
+            {"link_timings", h.render.link_timings}}},
+          {"study_toml", h.study_toml}};
+}
+
+CampaignHeader header_from(const nlohmann::json& j, const std::string& field) {
+  CampaignHeader h;
+  h.command = text(j, "command", field);
+  h.afsmc_version = text(j, "afsmc_version", field);
+  h.git_commit = text(j, "git_commit", field);
+  h.config_source = text(j, "config_source", field);
+  h.quick = flag(j, "quick", field);
+  h.certificates = flag(j, "certificates", field);
+  const auto& r = member(j, "render", field);
+  h.render.header_note = text(r, "header_note", field + ".render");
+  h.render.command = text(r, "command", field + ".render");
+  h.render.csv_every = static_cast<std::size_t>(whole(r, "csv_every", field + ".render"));
+  h.render.link_timings = flag(r, "link_timings", field + ".render");
+  h.study_toml = text(j, "study_toml", field);
+  return h;
+}
+
+// The first field in which two headers differ, for the refusal.
+std::string first_difference(const CampaignHeader& a, const CampaignHeader& b) {
+  if (a.command != b.command) return "command (" + a.command + " vs " + b.command + ")";
+  if (a.afsmc_version != b.afsmc_version) return "afsmc version (" + a.afsmc_version + " vs " + b.afsmc_version + ")";
+  if (a.git_commit != b.git_commit) return "git commit (" + a.git_commit + " vs " + b.git_commit + ")";
+  if (a.study_toml != b.study_toml) return "study configuration (a setting or a seed differs)";
+  if (a.config_source != b.config_source) return "configuration source (" + a.config_source + " vs " + b.config_source + ")";
+  if (a.quick != b.quick) return "--quick";
+  if (a.certificates != b.certificates) return "certificates on/off";
+  return "render options (the command line the report shows)";
+}
+
+}  // namespace
+
+bool CampaignHeader::operator==(const CampaignHeader& o) const {
+  return command == o.command && afsmc_version == o.afsmc_version && git_commit == o.git_commit &&
+         study_toml == o.study_toml && config_source == o.config_source && quick == o.quick &&
+         certificates == o.certificates && render.header_note == o.render.header_note &&
+         render.command == o.render.command && render.csv_every == o.render.csv_every &&
+         render.link_timings == o.render.link_timings;
+}
+
+nlohmann::json part_json(const CampaignPart& p) {
+  nlohmann::json units = nlohmann::json::object();
+  for (const auto& [key, data] : p.units.data) units[key] = data;
+  return {{"format", kFormat},
+          {"format_version", kFormatVersion},
+          {"header", header_json(p.header)},
+          {"shard", {{"index", p.shard.index}, {"count", p.shard.count}}},
+          {"units", units}};
+}
+
+CampaignPart part_from_json(const nlohmann::json& j, const std::string& source) {
+  if (!j.is_object() || !j.contains("format") || j.at("format") != kFormat)
+    throw InputError(source, "not an afsmc campaign part (no \"format\": \"" + std::string(kFormat) + "\")");
+  if (whole(j, "format_version", source) != kFormatVersion)
+    throw InputError(source + ".format_version", "is " + j.at("format_version").dump() + ", this afsmc reads " +
+                                                     std::to_string(kFormatVersion));
+  CampaignPart p;
+  p.header = header_from(member(j, "header", source), source + ".header");
+  const auto& s = member(j, "shard", source);
+  p.shard.index = whole(s, "index", source + ".shard");
+  p.shard.count = whole(s, "count", source + ".shard");
+  if (p.shard.count < 1 || p.shard.count > kMaxShards || p.shard.index < 1 || p.shard.index > p.shard.count)
+    throw InputError(source + ".shard", "shard " + std::to_string(p.shard.index) + "/" + std::to_string(p.shard.count) +
+                                            " out of range");
+  const auto& units = member(j, "units", source);
+  if (!units.is_object()) throw InputError(source + ".units", "expected an object");
+  for (const auto& [key, data] : units.items()) p.units.data[key] = data;
+  return p;
+}
+
+CampaignPart read_part(const std::string& path) {
+  const std::string bytes = read_text_file(path, "campaign part", kMaxPartBytes);
+  if (bytes.size() > kMaxPartBytes) throw InputError(path, "larger than " + std::to_string(kMaxPartBytes) + " bytes");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(bytes);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path, std::string("not JSON: ") + e.what());
+  }
+  return part_from_json(j, path);
+}
+
+CampaignHeader campaign_header(const std::string& command, const study::Study& loaded, const CollectOptions& o,
+                               const RenderOptions& render) {
+  CampaignHeader h;
+  h.command = command;
+  h.afsmc_version = afsmc_version();
+  h.git_commit = recorded_git_commit(o);
+  h.study_toml = study::to_toml(loaded);
+  h.config_source = o.config_source;
+  h.quick = o.quick;
+  h.certificates = o.certificates;
+  h.render = render;
+  return h;
+}
+
+study::Study campaign_study(const CampaignHeader& h) {
+  return study::parse_study(h.study_toml, "the campaign's configuration");
+}
+
+std::vector<std::string> expected_units(const CampaignHeader& h) {
+  const study::Study loaded = campaign_study(h);
+  return campaign_unit_keys(h.quick ? quick_study(loaded, nullptr) : loaded);
+}
+
+CollectOptions assembly_options(const CampaignHeader& h, const CampaignUnits& units) {
+  CollectOptions o;
+  o.quick = h.quick;
+  o.certificates = h.certificates;
+  o.config_source = h.config_source;
+  o.git_commit = h.git_commit;
+  o.units = &units;
+  return o;
+}
+
+CampaignPart merge_parts(const std::vector<std::pair<std::string, CampaignPart>>& parts) {
+  if (parts.empty()) throw InputError("merge", "no part given");
+  const auto& [first_path, first] = parts.front();
+  const int n = first.shard.count;
+  std::map<int, std::string> by_index;  // shard index -> file
+  for (const auto& [path, p] : parts) {
+    if (!(p.header == first.header))
+      throw InputError("merge", path + " is from another campaign than " + first_path + ": " +
+                                    first_difference(first.header, p.header) + " differs");
+    if (p.shard.count != n)
+      throw InputError("merge", path + " is shard " + p.shard.text() + " but " + first_path + " is shard " +
+                                    first.shard.text() + ": different shard counts");
+    const auto [it, fresh] = by_index.emplace(p.shard.index, path);
+    if (!fresh) throw InputError("merge", "shard " + p.shard.text() + " given twice: " + it->second + " and " + path);
+  }
+  std::string missing;
+  for (int k = 1; k <= n; ++k)
+    if (!by_index.count(k)) missing.append(missing.empty() ? "" : ", ").append(std::to_string(k) + "/" + std::to_string(n));
+  if (!missing.empty()) throw InputError("merge", "shard(s) " + missing + " missing: a merge never means fewer cases");
+
+  const std::vector<std::string> keys = expected_units(first.header);
+  std::map<std::string, std::size_t> position;
+  for (std::size_t u = 0; u < keys.size(); ++u) position[keys[u]] = u;
+  CampaignPart merged;
+  merged.header = first.header;
+  merged.shard = ShardSpec{1, 1};
+  for (const auto& [path, p] : parts) {
+    std::size_t owned = 0;
+    for (std::size_t u = 0; u < keys.size(); ++u) owned += p.shard.owns(u) ? 1 : 0;
+    for (const auto& [key, data] : p.units.data) {
+      const auto at = position.find(key);
+      if (at == position.end()) throw InputError("merge", path + " holds unit \"" + key + "\", which this campaign has not");
+      if (!p.shard.owns(at->second))
+        throw InputError("merge", path + " (shard " + p.shard.text() + ") holds unit \"" + key + "\" of another shard");
+      merged.units.data[key] = data;
+    }
+    if (p.units.data.size() != owned)
+      throw InputError("merge", path + " (shard " + p.shard.text() + ") holds " + std::to_string(p.units.data.size()) +
+                                    " of its " + std::to_string(owned) + " units");
+  }
+  return merged;
+}
+
+}  // namespace afsmc::reports

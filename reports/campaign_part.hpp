@@ -1,0 +1,57 @@
+#pragma once
+// The file a shard writes (`--shard K/N --out part-K.json`) and the merge of all of them (`afsmc merge`):
+// a header that says which campaign it is, the shard, and the units it computed (campaign.hpp). The merge
+// of the N parts is the part of shard 1/1, byte for byte, whatever N and the order the parts arrive in; a
+// merge of parts from different campaigns, or with a shard missing or twice, is refused naming what differs.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/shard.hpp"
+#include "reports/campaign.hpp"
+#include "reports/markdown.hpp"
+
+namespace afsmc::reports {
+
+// What a campaign is: two parts belong to the same campaign when their headers are equal.
+struct CampaignHeader {
+  std::string command;        // "report" or "gate": the command whose campaign it is
+  std::string afsmc_version;  // the project version
+  std::string git_commit;     // the commit the units were computed at (as the report records it)
+  std::string study_toml;     // study::to_toml of the configuration as loaded (every seed included)
+  std::string config_source;  // the --config path as given, or "built-in default"
+  bool quick = false;
+  bool certificates = true;
+  RenderOptions render;       // how `report --from` renders it (the command line the report shows)
+  bool operator==(const CampaignHeader&) const;
+};
+
+struct CampaignPart {
+  CampaignHeader header;
+  ShardSpec shard;
+  CampaignUnits units;
+};
+
+nlohmann::json part_json(const CampaignPart& p);
+// Throws InputError naming `source` and the field for a file that is not a part of this version.
+CampaignPart part_from_json(const nlohmann::json& j, const std::string& source);
+// Reads and parses a part file (InputError for malformed content, IoError when unreadable).
+CampaignPart read_part(const std::string& path);
+
+// The merge of the parts (path, part) of one campaign into the complete campaign (shard 1/1). Refused with
+// InputError("merge", ...) naming the files and what differs: another campaign (header), another shard
+// count, a shard missing or given twice, a unit held by a shard that does not own it, a unit missing.
+CampaignPart merge_parts(const std::vector<std::pair<std::string, CampaignPart>>& parts);
+
+// The header of the campaign `command` ("report", "gate") runs on `loaded` with these options.
+CampaignHeader campaign_header(const std::string& command, const study::Study& loaded, const CollectOptions& o,
+                               const RenderOptions& render);
+// The unit keys of the campaign a header describes.
+std::vector<std::string> expected_units(const CampaignHeader& h);
+// The study of a campaign (its configuration as loaded) and the collect() options that assemble it from
+// `units` (which must outlive the options).
+study::Study campaign_study(const CampaignHeader& h);
+CollectOptions assembly_options(const CampaignHeader& h, const CampaignUnits& units);
+
+}  // namespace afsmc::reports
