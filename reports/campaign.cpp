@@ -13,6 +13,7 @@
 #include "reports/evidence_from_json.hpp"
 #include "reports/gating_groups.hpp"
 #include "reports/guarded_group.hpp"
+#include "reports/json_fields.hpp"
 #include "study/load.hpp"
 #include "study/trajectory_options.hpp"
 
@@ -23,10 +24,7 @@ constexpr const char* kProofChain = "proof_chain";
 constexpr const char* kProperty = "property:";
 constexpr const char* kMonteCarlo = "monte_carlo:";
 
-const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& field) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(field + "." + key, "missing");
-  return j.at(key);
-}
+const auto& member = json_member;
 
 nlohmann::json group_json(const EvidenceGroup& g) {
   nlohmann::json items = nlohmann::json::array();
@@ -56,6 +54,11 @@ std::vector<std::string> campaign_unit_keys(const study::Study& run) {
   for (const auto& p : properties::make_suite(properties::suite_config(run))) keys.push_back(kProperty + p.id);
   for (int i = 0; i < run.monte_carlo.runs; ++i) keys.push_back(kMonteCarlo + std::to_string(i));
   return keys;
+}
+
+int unit_owner(std::size_t position, int n) {
+  if (n <= 1 || position == 0) return 1;
+  return 2 + static_cast<int>((position - 1) % static_cast<std::size_t>(n - 1));
 }
 
 ProofChain run_proof_chain(const study::Study& s, const CollectOptions& o, const StepProgress& progress) {
@@ -186,7 +189,7 @@ CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOption
   CampaignUnits out;
   std::vector<int> runs;
   for (std::size_t u = 0; u < keys.size(); ++u) {
-    if (!shard.owns(u)) continue;
+    if (unit_owner(u, shard.count) != shard.index) continue;
     const std::string& key = keys[u];
     if (key == kProofChain) {
       out.data[key] = proof_chain_json(run_proof_chain(s, o));

@@ -7,7 +7,8 @@
 //   property:<id>       one property of the suite (its cases run as one rapidcheck sequence from its seed)
 //   monte_carlo:<i>     Monte Carlo run i (everything drawn from derive_seed(seed, i))
 // The list depends on the study only, never on N. The cheap deterministic steps (structural checks, the
-// scenario runs, the errata experiments, the claims: ≈ 2 s) are not units: the assembly recomputes them.
+// scenario runs, the errata experiments, the claims: ≈ 2 s) are not units: the assembly recomputes them, and
+// so the report's tuning search (≈ 20 s; its evaluations are not units yet).
 // Unit data are JSON in the lossless number form (common/evidence_json.hpp), so that the assembled results
 // render to the same bytes as an unsharded run.
 #include <functional>
@@ -32,6 +33,9 @@ struct CampaignUnits {
 
 // The unit keys of the campaign of `run` (the study as run: after --quick), in their fixed order.
 std::vector<std::string> campaign_unit_keys(const study::Study& run);
+// The shard (1..n) that does the unit at `position` of that list: with n ≥ 2 the proof chain (position 0),
+// the longest unit, has shard 1 to itself and the others go round-robin over shards 2..n.
+int unit_owner(std::size_t position, int n);
 
 // The proof chain's result: the obligations group and, when certificates ran, their group.
 struct ProofChain {

@@ -7,6 +7,7 @@
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "reports/collect.hpp"
+#include "reports/json_fields.hpp"
 #include "reports/provenance.hpp"
 #include "study/load.hpp"
 
@@ -18,25 +19,10 @@ constexpr int kFormatVersion = 1;
 // A part holds evidence and per-run metrics, not series: far below this even for large campaigns.
 constexpr std::size_t kMaxPartBytes = std::size_t{1} << 30;
 
-const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& field) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(field + "." + key, "missing");
-  return j.at(key);
-}
-std::string text(const nlohmann::json& j, const char* key, const std::string& field) {
-  const auto& v = member(j, key, field);
-  if (!v.is_string()) throw InputError(field + "." + key, "expected a string");
-  return v.get<std::string>();
-}
-bool flag(const nlohmann::json& j, const char* key, const std::string& field) {
-  const auto& v = member(j, key, field);
-  if (!v.is_boolean()) throw InputError(field + "." + key, "expected true or false");
-  return v.get<bool>();
-}
-int whole(const nlohmann::json& j, const char* key, const std::string& field) {
-  const auto& v = member(j, key, field);
-  if (!v.is_number_integer()) throw InputError(field + "." + key, "expected a whole number");
-  return v.get<int>();
-}
+const auto& member = json_member;
+const auto& text = json_text;
+const auto& flag = json_flag;
+const auto& whole = json_whole;
 
 nlohmann::json header_json(const CampaignHeader& h) {
   return {{"command", h.command},
@@ -45,6 +31,7 @@ nlohmann::json header_json(const CampaignHeader& h) {
           {"config_source", h.config_source},
           {"quick", h.quick},
           {"certificates", h.certificates},
+          {"tuning", h.tuning},
           {"render",
            {{"header_note", h.render.header_note},
             {"command", h.render.command},
@@ -61,6 +48,7 @@ CampaignHeader header_from(const nlohmann::json& j, const std::string& field) {
   h.config_source = text(j, "config_source", field);
   h.quick = flag(j, "quick", field);
   h.certificates = flag(j, "certificates", field);
+  h.tuning = flag(j, "tuning", field);
   const auto& r = member(j, "render", field);
   h.render.header_note = text(r, "header_note", field + ".render");
   h.render.command = text(r, "command", field + ".render");
@@ -79,6 +67,7 @@ std::string first_difference(const CampaignHeader& a, const CampaignHeader& b) {
   if (a.config_source != b.config_source) return "configuration source (" + a.config_source + " vs " + b.config_source + ")";
   if (a.quick != b.quick) return "--quick";
   if (a.certificates != b.certificates) return "certificates on/off";
+  if (a.tuning != b.tuning) return "tuning search on/off";
   return "render options (the command line the report shows)";
 }
 
@@ -87,7 +76,7 @@ std::string first_difference(const CampaignHeader& a, const CampaignHeader& b) {
 bool CampaignHeader::operator==(const CampaignHeader& o) const {
   return command == o.command && afsmc_version == o.afsmc_version && git_commit == o.git_commit &&
          study_toml == o.study_toml && config_source == o.config_source && quick == o.quick &&
-         certificates == o.certificates && render.header_note == o.render.header_note &&
+         certificates == o.certificates && tuning == o.tuning && render.header_note == o.render.header_note &&
          render.command == o.render.command && render.csv_every == o.render.csv_every &&
          render.link_timings == o.render.link_timings;
 }
@@ -144,6 +133,7 @@ CampaignHeader campaign_header(const std::string& command, const study::Study& l
   h.config_source = o.config_source;
   h.quick = o.quick;
   h.certificates = o.certificates;
+  h.tuning = o.tuning;
   h.render = render;
   return h;
 }
@@ -161,6 +151,7 @@ CollectOptions assembly_options(const CampaignHeader& h, const CampaignUnits& un
   CollectOptions o;
   o.quick = h.quick;
   o.certificates = h.certificates;
+  o.tuning = h.tuning;
   o.config_source = h.config_source;
   o.git_commit = h.git_commit;
   o.units = &units;
@@ -195,11 +186,11 @@ CampaignPart merge_parts(const std::vector<std::pair<std::string, CampaignPart>>
   merged.shard = ShardSpec{1, 1};
   for (const auto& [path, p] : parts) {
     std::size_t owned = 0;
-    for (std::size_t u = 0; u < keys.size(); ++u) owned += p.shard.owns(u) ? 1 : 0;
+    for (std::size_t u = 0; u < keys.size(); ++u) owned += unit_owner(u, n) == p.shard.index ? 1 : 0;
     for (const auto& [key, data] : p.units.data) {
       const auto at = position.find(key);
       if (at == position.end()) throw InputError("merge", path + " holds unit \"" + key + "\", which this campaign has not");
-      if (!p.shard.owns(at->second))
+      if (unit_owner(at->second, n) != p.shard.index)
         throw InputError("merge", path + " (shard " + p.shard.text() + ") holds unit \"" + key + "\" of another shard");
       merged.units.data[key] = data;
     }

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "common/errors.hpp"
+#include "reports/json_fields.hpp"
 
 namespace afsmc::reports {
 
@@ -23,16 +24,8 @@ namespace {
 
 double number(const nlohmann::json& v, const std::string& field) { return number_from_json(v, field); }
 
-const nlohmann::json& at(const nlohmann::json& j, const char* key, const std::string& field) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(field + "." + key, "missing");
-  return j.at(key);
-}
-
-std::string text(const nlohmann::json& j, const char* key, const std::string& field) {
-  const auto& v = at(j, key, field);
-  if (!v.is_string()) throw InputError(field + "." + key, "expected a string");
-  return v.get<std::string>();
-}
+const auto& at = json_member;
+const auto& text = json_text;
 
 Verdict verdict_of(const std::string& s, const std::string& field) {
   if (s == "PASS") return Verdict::Pass;

@@ -1,0 +1,220 @@
+// Sharded campaigns: the N parts of a campaign merge, in any order, into the part of shard 1/1 byte for
+// byte, and what is assembled from it (results.json, stability.md, the gate's verdict) equals the unsharded
+// run's, for N = 1, 2, 3, 7. A merge of parts that do not make one whole campaign is refused, naming why.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <filesystem>
+
+#include "common/errors.hpp"
+#include "common/evidence_json.hpp"
+#include "reports/campaign_part.hpp"
+#include "reports/collect.hpp"
+#include "reports/evidence_from_json.hpp"
+#include "reports/gate.hpp"
+#include "reports/markdown.hpp"
+#include "reports/results_json.hpp"
+#include "study/load.hpp"
+#include "test_helpers.hpp"
+
+using namespace afsmc;
+using namespace afsmc::reports;
+
+namespace {
+
+// The default study on a small budget: every kind of unit, in seconds.
+study::Study small_study() {
+  study::Study s = study::default_study();
+  s.proof.starts = 1;
+  s.proof.samples = 16;
+  s.proof.max_iterations = 3;  // unconverged searches: INCONCLUSIVE evidence, as deterministic as any
+  s.properties.cases = 1;
+  s.monte_carlo.runs = 5;
+  s.monte_carlo.threads = 2;
+  for (auto& sc : s.scenarios) sc.duration = 1.0;
+  return s;
+}
+
+CollectOptions small_options() {
+  CollectOptions o;
+  o.certificates = false;  // the certificates ride in the proof chain unit: the same path, minutes more
+  o.tuning = false;
+  o.record_git_commit = false;
+  o.config_source = "test_campaign_shards";
+  return o;
+}
+
+RenderOptions render_options() {
+  RenderOptions r;
+  r.command = "afsmc report (test)";
+  return r;
+}
+
+// Everything a run produces that must not depend on sharding.
+struct Produced {
+  std::string results_json, stability_md, gate;
+};
+Produced produced(const Results& r) {
+  const GateOutcome g = judge_gate(r, GateOptions{});
+  std::string gate = g.pass() ? "pass" : "fail";
+  for (const auto& c : g.cases) gate.append("|").append(c.suite).append("/").append(c.name).append("=").append(to_string(c.verdict));
+  return {results_json(r).dump(1), render_stability_md(r, render_options()), gate};
+}
+
+// A part as another process reads it: through the text of its file.
+CampaignPart through_file(const CampaignPart& p) { return part_from_json(nlohmann::json::parse(part_json(p).dump(1)), "part"); }
+
+std::vector<std::pair<std::string, CampaignPart>> shards(const study::Study& s, const CollectOptions& o, int n) {
+  const CampaignHeader h = campaign_header("report", s, o, render_options());
+  std::vector<std::pair<std::string, CampaignPart>> parts;
+  for (int k = 1; k <= n; ++k)
+    parts.emplace_back("part-" + std::to_string(k) + ".json",
+                       through_file(CampaignPart{h, ShardSpec{k, n}, run_campaign_shard(s, o, ShardSpec{k, n})}));
+  return parts;
+}
+
+std::string merge_error(const std::vector<std::pair<std::string, CampaignPart>>& parts) {
+  try {
+    merge_parts(parts);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Shards the campaign of `s` 1, 2, 3 and 7 ways and checks the merges and what they assemble to.
+void check_shard_identity(const study::Study& s, const CollectOptions& o) {
+  const Produced unsharded = produced(collect(s, o).results);
+  std::string complete;  // the merge of N = 1: the part of shard 1/1
+  for (const int n : {1, 2, 3, 7}) {
+    INFO("N = " << n);
+    auto parts = shards(s, o, n);
+    std::reverse(parts.begin(), parts.end());  // the order the parts arrive in does not matter
+    if (n == 7) std::rotate(parts.begin(), parts.begin() + 3, parts.end());
+    const CampaignPart merged = merge_parts(parts);
+    CHECK(merged.shard.count == 1);
+    const std::string text = part_json(merged).dump(1);
+    if (n == 1) complete = text;
+    CHECK(text == complete);
+    const CampaignPart read = through_file(merged);
+    const CollectOptions assemble = assembly_options(read.header, read.units);
+    const Produced from_parts = produced(collect(campaign_study(read.header), assemble).results);
+    CHECK(from_parts.results_json == unsharded.results_json);
+    CHECK(from_parts.stability_md == unsharded.stability_md);
+    CHECK(from_parts.gate == unsharded.gate);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a campaign sharded 1, 2, 3 or 7 ways merges to the unsharded bytes, in any order of the parts", "[campaign]") {
+  // CTC: the proof chain is a not-applicable note, so this runs in seconds; the AFSMC's is the [long] twin.
+  study::Study s = small_study();
+  s.controller.kind = control::ControllerKind::Ctc;
+  check_shard_identity(s, small_options());
+  // Every unit once, in the fixed order: the proof chain, the properties, the Monte Carlo runs.
+  const std::vector<std::string> keys = expected_units(campaign_header("report", s, small_options(), render_options()));
+  CHECK(keys.front() == "proof_chain");
+  CHECK(keys.at(1).rfind("property:", 0) == 0);
+  CHECK(std::count_if(keys.begin(), keys.end(), [](const std::string& k) { return k.rfind("monte_carlo:", 0) == 0; }) == 5);
+}
+
+TEST_CASE("the AFSMC's campaign, obligations and certificates included, shards to the unsharded bytes", "[campaign][long]") {
+  CollectOptions o = small_options();
+  o.certificates = true;
+  check_shard_identity(small_study(), o);
+}
+
+TEST_CASE("the parts' number form reads back every double bit for bit, the non-finite ones included", "[campaign]") {
+  Evidence e = make_evidence("x", "eq. (10)", "c");
+  const double tiny = std::numeric_limits<double>::denorm_min(), nan = std::numeric_limits<double>::quiet_NaN();
+  e.worst = std::numeric_limits<double>::infinity();
+  e.tolerance = -std::numeric_limits<double>::infinity();
+  e.figures = {{"a", nan}, {"b", -nan}, {"c", tiny}, {"d", 0.1 + 0.2}, {"e", -0.0}, {"f", 1.7976931348623157e308}};
+  e.counterexample["q"] = {nan, 1.0 / 3.0, -tiny};
+  const Evidence back = evidence_from_json(nlohmann::json::parse(evidence_lossless(e).dump()), "e");
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b) && std::signbit(a) == std::signbit(b)); };
+  CHECK(same(back.worst, e.worst));
+  CHECK(same(back.tolerance, e.tolerance));
+  for (const auto& [k, v] : e.figures) CHECK(same(back.figures.at(k), v));
+  for (std::size_t i = 0; i < 3; ++i) CHECK(same(back.counterexample.at("q")[i], e.counterexample.at("q")[i]));
+  // The results.json form (null for every non-finite number) would not: that is why the parts do not use it.
+  nlohmann::json lossy;
+  to_json(lossy, e);
+  CHECK(std::isnan(evidence_from_json(lossy, "e").worst));
+}
+
+TEST_CASE("a merge refuses parts that are not one whole campaign, naming why", "[campaign]") {
+  study::Study s = small_study();
+  s.controller.kind = control::ControllerKind::Ctc;  // the proof chain is a not-applicable note: fast
+  s.monte_carlo.runs = 3;
+  const CollectOptions o = small_options();
+  const auto parts = shards(s, o, 3);
+  REQUIRE(merge_error(parts).empty());
+
+  CHECK_THAT(merge_error({parts[0], parts[2]}), Catch::Contains("shard(s) 2/3 missing"));
+  CHECK_THAT(merge_error({parts[0], parts[1], parts[1], parts[2]}), Catch::Contains("shard 2/3 given twice"));
+
+  study::Study other = s;
+  other.monte_carlo.seed += 1;
+  auto foreign = parts;
+  foreign[1].second.header = campaign_header("report", other, o, render_options());
+  CHECK_THAT(merge_error(foreign), Catch::Contains("another campaign") && Catch::Contains("study configuration"));
+
+  auto version = parts;
+  version[2].second.header.afsmc_version = "0.0.0";
+  CHECK_THAT(merge_error(version), Catch::Contains("afsmc version"));
+
+  auto gate = parts;
+  gate[0].second.header.command = "gate";
+  CHECK_THAT(merge_error(gate), Catch::Contains("command"));
+
+  auto recounted = parts;
+  recounted[2].second.shard = ShardSpec{2, 2};
+  CHECK_THAT(merge_error(recounted), Catch::Contains("different shard counts"));
+
+  auto moved = parts;
+  const auto unit = *moved[1].second.units.data.begin();
+  moved[0].second.units.data.insert(unit);
+  CHECK_THAT(merge_error(moved), Catch::Contains("of another shard"));
+
+  auto lost = parts;
+  lost[2].second.units.data.erase(lost[2].second.units.data.begin());
+  CHECK_THAT(merge_error(lost), Catch::Contains("units"));
+
+  // Assembling from a part that is not the whole campaign names the missing unit.
+  const CampaignPart one = parts[0].second;
+  CHECK_THROWS_WITH(collect(campaign_study(one.header), assembly_options(one.header, one.units)),
+                    Catch::Contains("missing from the merged campaign"));
+}
+
+TEST_CASE("afsmc merge and report --from at the command line: exit 2 for a missing shard or a partial campaign",
+          "[campaign][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = test::temp_dir("test_campaign_shards");
+  auto run = [](const std::string& args) {
+    const std::string cmd = test::afsmc_binary().string() + " " + args + " >/dev/null 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  const fs::path config = test::temp_file("test_campaign_shards", "ctc.toml",
+                                          "[controller]\nkind = \"ctc\"\n[monte_carlo]\nruns = 2\n[properties]\ncases = 1\n");
+  const std::string common = "gate --quick --config " + config.string();
+  REQUIRE(run(common + " --shard 1/2 --out " + (dir / "p1.json").string()) == 0);
+  REQUIRE(run(common + " --shard 2/2 --out " + (dir / "p2.json").string()) == 0);
+  CHECK(run("merge " + (dir / "p1.json").string() + " --out " + (dir / "m.json").string()) == 2);  // 2/2 missing
+  CHECK(run("gate --from " + (dir / "p1.json").string()) == 2);  // one shard only
+  CHECK(run(common + " --shard 3/2 --out " + (dir / "p3.json").string()) == 2);
+  REQUIRE(run("merge " + (dir / "p2.json").string() + " " + (dir / "p1.json").string() + " --out " + (dir / "m.json").string()) == 0);
+  REQUIRE(run(common + " --shard 1/1 --out " + (dir / "whole.json").string()) == 0);
+  CHECK(test::read_file(dir / "m.json") == test::read_file(dir / "whole.json"));
+  CHECK(run("report --from " + (dir / "m.json").string() + " --out " + (dir / "r").string()) == 2);  // a gate campaign
+  const int verdict = run("gate --from " + (dir / "m.json").string());
+  CHECK(verdict == run(common));  // the same verdict as the unsharded gate
+}
