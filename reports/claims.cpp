@@ -108,7 +108,7 @@ std::vector<Evidence> tuning_claims(const Results& r, const ClaimSettings& c) {
 }
 
 // Section 3: "This ensures V̇ < 0 for all s ≠ 0, confirming system stability via Lyapunov theory." Judged
-// on the paper's scope (the fixed experiment errata.eq10.global), then what the study's region supports.
+// on the paper's scope (the fixed experiment errata.eq10.global); claim_stable_in_region judges the study's region.
 Evidence claim_stable(const Results& r) {
   Evidence e = simulated_evidence("claim.stable", "Section 3, eq. (10)",
                                   "\"This ensures dV/dt < 0 for all s != 0, confirming system stability via "
@@ -119,22 +119,19 @@ Evidence claim_stable(const Results& r) {
   if (const EvidenceGroup* g = r.group("errata"))
     for (const auto& x : g->items)
       if (x.id == "errata.eq10.global") global = &x;
-  if (!global) {
-    return missing(std::move(e), "the experiment errata.eq10.global did not run");
-  } else {
-    e.region = global->region;
-    e.samples = global->samples;
-    e.seed = global->seed;
-    e.worst_label = global->worst_label;
-    e.worst = global->worst;
-    e.tolerance = global->tolerance;
-    e.counterexample = global->counterexample;
-    e.figures = global->figures;
-    e.verdict = global->verdict;
-    e.notes.push_back("decided by errata.eq10.global, independent of the study's region");
-    for (const auto& n : global->notes) e.notes.push_back(n);
-    return e;
-  }
+  if (!global) return missing(std::move(e), "the experiment errata.eq10.global did not run");
+  e.region = global->region;
+  e.samples = global->samples;
+  e.seed = global->seed;
+  e.worst_label = global->worst_label;
+  e.worst = global->worst;
+  e.tolerance = global->tolerance;
+  e.counterexample = global->counterexample;
+  e.figures = global->figures;
+  e.verdict = global->verdict;
+  e.notes.push_back("decided by errata.eq10.global, independent of the study's region");
+  for (const auto& n : global->notes) e.notes.push_back(n);
+  return e;
 }
 
 Evidence claim_stable_in_region(const Results& r) {
@@ -174,25 +171,22 @@ Evidence claim_settling(const ScenarioRun* constant, const ClaimSettings& c) {
                                  fmt_num(c.settling_limit) + " s (constant target, AFSMC)");
   e.worst_label = "largest 2 % settling time over the joints [s] (inf: some joint never settled)";
   e.tolerance = c.settling_limit;
-  if (!constant) {
-    return missing(std::move(e), "no AFSMC run of a constant-target scenario");
-  } else {
-    e.region = "scenario \"" + constant->scenario + "\"";
-    e.samples = constant->series.size();
-    double worst = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const auto& j = constant->metrics.joint[static_cast<std::size_t>(i)];
-      const double t = j.settled ? j.settling_time : std::numeric_limits<double>::infinity();
-      e.figures["settling_time_" + joint(i)] = t;
-      worst = std::max(worst, t);
-    }
-    e.worst = worst;
-    if (integrator_gave_up(*constant)) e.verdict = Verdict::Inconclusive;
-    else if (!constant->ok) e.verdict = Verdict::Fail;
-    else e.verdict = worst > c.settling_limit ? Verdict::Fail : Verdict::Pass;
-    if (!constant->ok) e.notes.push_back("the run did not end ok: " + constant->message);
-    return e;
+  if (!constant) return missing(std::move(e), "no AFSMC run of a constant-target scenario");
+  e.region = "scenario \"" + constant->scenario + "\"";
+  e.samples = constant->series.size();
+  double worst = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const auto& j = constant->metrics.joint[static_cast<std::size_t>(i)];
+    const double t = j.settled ? j.settling_time : std::numeric_limits<double>::infinity();
+    e.figures["settling_time_" + joint(i)] = t;
+    worst = std::max(worst, t);
   }
+  e.worst = worst;
+  if (integrator_gave_up(*constant)) e.verdict = Verdict::Inconclusive;
+  else if (!constant->ok) e.verdict = Verdict::Fail;
+  else e.verdict = worst > c.settling_limit ? Verdict::Fail : Verdict::Pass;
+  if (!constant->ok) e.notes.push_back("the run did not end ok: " + constant->message);
+  return e;
 }
 
 // Section 4: "There is no overshoot".
@@ -202,23 +196,20 @@ Evidence claim_no_overshoot(const ScenarioRun* constant, const ClaimSettings& c)
                                  fmt_num(c.overshoot_limit_pct) + " % of its step (constant target, AFSMC)");
   e.worst_label = "largest overshoot over the joints [% of the step]";
   e.tolerance = c.overshoot_limit_pct;
-  if (!constant) {
-    return missing(std::move(e), "no AFSMC run of a constant-target scenario");
-  } else {
-    e.region = "scenario \"" + constant->scenario + "\"";
-    e.samples = constant->series.size();
-    double worst = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const double o = constant->metrics.joint[static_cast<std::size_t>(i)].overshoot_pct;
-      e.figures["overshoot_pct_" + joint(i)] = o;
-      worst = std::isnan(o) ? o : std::max(worst, o);
-    }
-    e.worst = worst;
-    e.verdict = integrator_gave_up(*constant) ? Verdict::Inconclusive
-                : !constant->ok                ? Verdict::Fail
-                                               : judge(worst, c.overshoot_limit_pct, e.samples);
-    return e;
+  if (!constant) return missing(std::move(e), "no AFSMC run of a constant-target scenario");
+  e.region = "scenario \"" + constant->scenario + "\"";
+  e.samples = constant->series.size();
+  double worst = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double o = constant->metrics.joint[static_cast<std::size_t>(i)].overshoot_pct;
+    e.figures["overshoot_pct_" + joint(i)] = o;
+    worst = std::isnan(o) ? o : std::max(worst, o);
   }
+  e.worst = worst;
+  e.verdict = integrator_gave_up(*constant) ? Verdict::Inconclusive
+              : !constant->ok                ? Verdict::Fail
+                                             : judge(worst, c.overshoot_limit_pct, e.samples);
+  return e;
 }
 
 // Robustness over random initial states, parameters and disturbances (Monte Carlo, controller under test).
@@ -230,27 +221,24 @@ Evidence claim_robust_monte_carlo(const Results& r, const ClaimSettings& c, cons
   e.worst_label = "largest ratio (worst final error over the runs) / bound_i; inf when a run failed";
   e.tolerance = 1.0;
   const MonteCarloReport& mc = r.monte_carlo;
-  if (!mc.ran || mc.summary.runs == 0) {
-    return missing(std::move(e), "the Monte Carlo campaign did not run");
-  } else {
-    e.region = "Monte Carlo over scenario \"" + mc.scenario + "\" with the controller under test (" + r.controller +
-               "); bound_i = " + bound_text;
-    e.samples = static_cast<std::size_t>(mc.summary.runs);
-    e.seed = mc.config.seed;
-    double worst = mc.summary.failures > 0 ? std::numeric_limits<double>::infinity() : 0.0;
-    for (const auto& st : mc.summary.metrics) {
-      if (st.name != "steady_state_error") continue;
-      for (int i = 0; i < 3; ++i) {
-        e.figures["max_steady_state_error_" + joint(i)] = st.max[static_cast<std::size_t>(i)];
-        worst = std::max(worst, st.max[static_cast<std::size_t>(i)] / c.error_bound[i]);
-      }
+  if (!mc.ran || mc.summary.runs == 0) return missing(std::move(e), "the Monte Carlo campaign did not run");
+  e.region = "Monte Carlo over scenario \"" + mc.scenario + "\" with the controller under test (" + r.controller +
+             "); bound_i = " + bound_text;
+  e.samples = static_cast<std::size_t>(mc.summary.runs);
+  e.seed = mc.config.seed;
+  double worst = mc.summary.failures > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+  for (const auto& st : mc.summary.metrics) {
+    if (st.name != "steady_state_error") continue;
+    for (int i = 0; i < 3; ++i) {
+      e.figures["max_steady_state_error_" + joint(i)] = st.max[static_cast<std::size_t>(i)];
+      worst = std::max(worst, st.max[static_cast<std::size_t>(i)] / c.error_bound[i]);
     }
-    e.figures["runs_failed"] = mc.summary.failures;
-    e.worst = worst;
-    // A failed run breaks the promise (it is not a number that could not be computed).
-    e.verdict = mc.summary.failures > 0 ? Verdict::Fail : judge(worst, 1.0, e.samples);
-    return e;
   }
+  e.figures["runs_failed"] = mc.summary.failures;
+  e.worst = worst;
+  // A failed run breaks the promise (it is not a number that could not be computed).
+  e.verdict = mc.summary.failures > 0 ? Verdict::Fail : judge(worst, 1.0, e.samples);
+  return e;
 }
 
 // Tracking error bounds: constant (errors approach zero) and uncertain ("maintains low error").

@@ -9,8 +9,6 @@
 #include <cmath>
 #include <ostream>
 
-#include "certify/certify.hpp"
-#include "certify/reaching.hpp"
 #include "control/controller_config.hpp"
 #include "control/compute_control.hpp"
 #include "model/structural_checks.hpp"
@@ -22,14 +20,12 @@
 #include "reports/errata_experiments.hpp"
 #include "reports/entry_times.hpp"
 #include "reports/gating_groups.hpp"
-#include "reports/guarded_group.hpp"
 #include "reports/provenance.hpp"
 #include "reports/text_format.hpp"
 #include "reports/tuning_evidence.hpp"
 #include "simulation/monte_carlo.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
-#include "study/trajectory_options.hpp"
 
 namespace afsmc::reports {
 namespace {
