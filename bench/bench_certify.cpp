@@ -45,8 +45,8 @@ const Searched& searched() {
     const study::Study& st = study_of();
     const auto t0 = std::chrono::steady_clock::now();
     Searched r;
-    r.evidence = proofs::prove_all(model::Model<double>(st.plant.variant, st.plant.params), st.controller, st.region,
-                                   st.proof);
+    r.evidence =
+        proofs::prove_all(model::Model<double>(st.plant.variant, st.plant.params), st.controller, st.region, st.proof);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   }();
@@ -128,13 +128,31 @@ void BM_searched_prove(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_searched_prove)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, lambda_min, std::string("C.O5.lambda_min"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, lambda_min, std::string("C.O5.lambda_min"))
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(BM_certificate, mu, std::string("C.O5.mu"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, beta1, std::string("C.O9.beta1"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, beta2, std::string("C.O9.beta2"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, o9_bound, std::string("C.O9.bound"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, o10_adequacy, std::string("C.O10.adequacy"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, o10_decrease, std::string("C.O10.decrease"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, beta1, std::string("C.O9.beta1"))
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, beta2, std::string("C.O9.beta2"))
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, o9_bound, std::string("C.O9.bound"))
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, o10_adequacy, std::string("C.O10.adequacy"))
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_certificate, o10_decrease, std::string("C.O10.decrease"))
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 BENCHMARK(BM_conditions)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 

@@ -53,8 +53,8 @@ double max_error(const SimulationResult& r) {
 
 void report(benchmark::State& state, const ClosedLoopSystem& loop, const SimulationResult& last) {
   // A rate counter divides by the CPU time: simulated seconds per second of one core.
-  state.counters["sim_s_per_cpu_s"] = benchmark::Counter(loop.duration * static_cast<double>(state.iterations()),
-                                                         benchmark::Counter::kIsRate);
+  state.counters["sim_s_per_cpu_s"] =
+      benchmark::Counter(loop.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["max_err"] = max_error(last);
   state.counters["rhs_evals"] = static_cast<double>(last.stats.rhs_evals);
   state.counters["steps"] = static_cast<double>(last.stats.steps);

@@ -19,7 +19,8 @@ const char* to_string(Outcome o) {
 }
 
 double relative_width(double attained, double upper) {
-  if (!std::isfinite(attained) || !std::isfinite(upper) || attained == 0.0) return std::numeric_limits<double>::infinity();
+  if (!std::isfinite(attained) || !std::isfinite(upper) || attained == 0.0)
+    return std::numeric_limits<double>::infinity();
   return (upper - attained) / std::abs(attained);
 }
 
@@ -122,7 +123,12 @@ std::vector<JobOut> run_round(const Problem& p, const Budget& b, const std::vect
 class Engine {
  public:
   Engine(const Problem& p, const Budget& b, std::optional<double> below, double tolerance, double floor)
-      : p_(p), b_(b), below_(below), tol_(tolerance), floor_(floor), start_(std::chrono::steady_clock::now()),
+      : p_(p),
+        b_(b),
+        below_(below),
+        tol_(tolerance),
+        floor_(floor),
+        start_(std::chrono::steady_clock::now()),
         queue_(Later{below.has_value()}) {
     root_width_.resize(p.box.size());
     for (std::size_t j = 0; j < p.box.size(); ++j) root_width_[j] = p.box.width(j);
@@ -164,9 +170,7 @@ class Engine {
 
  private:
   bool sup_mode() const { return !below_.has_value(); }
-  double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
   // Upper bound over what is still open plus what was closed.
   double current_upper() const {
     double u = std::max(closed_upper_, open_upper_);

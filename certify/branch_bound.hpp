@@ -31,9 +31,9 @@ enum class Domain { Outside, Partial, Inside };  // the box against the constrai
 
 // What a problem says about one box.
 struct BoxEnclosure {
-  bool ok = false;       // every enclosure finite (the model could be evaluated on the whole box)
+  bool ok = false;  // every enclosure finite (the model could be evaluated on the whole box)
   Domain domain = Domain::Inside;
-  Interval value{0.0};   // encloses f over the box (over box ∩ D at least)
+  Interval value{0.0};  // encloses f over the box (over box ∩ D at least)
   // Encloses ∂f/∂x_j over the box (empty: none); used for monotonicity. Only when domain == Inside.
   std::vector<Interval> gradient;
   std::vector<double> smear;  // split score per variable (e.g. |∂f/∂x_j| w_j); empty: widest side
@@ -50,7 +50,7 @@ struct PointValue {
 struct Problem {
   std::string name;
   Box box;
-  std::function<BoxEnclosure(const Box&)> enclose;  // thread-safe
+  std::function<BoxEnclosure(const Box&)> enclose;              // thread-safe
   std::function<PointValue(const std::vector<double>&)> point;  // thread-safe
 };
 
@@ -63,18 +63,18 @@ struct Budget {
 };
 
 enum class Outcome {
-  Certified,      // below: every leaf closed; sup: bracket within the tolerance
-  Counterexample, // below: a point of D with f ≥ c (double)
-  ViolationBox,   // below: a box in D whose enclosure is ≥ c everywhere (certified violation)
-  Inconclusive    // budget, time cap, or a box that could not be evaluated or split
+  Certified,       // below: every leaf closed; sup: bracket within the tolerance
+  Counterexample,  // below: a point of D with f ≥ c (double)
+  ViolationBox,    // below: a box in D whose enclosure is ≥ c everywhere (certified violation)
+  Inconclusive     // budget, time cap, or a box that could not be evaluated or split
 };
 const char* to_string(Outcome o);
 
 struct Result {
   Outcome outcome = Outcome::Inconclusive;
-  double upper = std::numeric_limits<double>::infinity();  // proven: sup over box ∩ D ≤ upper
+  double upper = std::numeric_limits<double>::infinity();      // proven: sup over box ∩ D ≤ upper
   double attained = -std::numeric_limits<double>::infinity();  // f at best_point (a point of D), double
-  std::vector<double> best_point;  // where `attained` was reached (empty: no point of D evaluated)
+  std::vector<double> best_point;      // where `attained` was reached (empty: no point of D evaluated)
   std::vector<double> counterexample;  // Counterexample / ViolationBox: the point
   std::optional<Box> violation_box;    // ViolationBox: the box
   double proven_fraction = 0.0;        // volume fraction of the box closed (below mode; 1 when certified)
@@ -83,7 +83,7 @@ struct Result {
   std::size_t unevaluable_boxes = 0;   // leaves whose enclosure was not finite and could not be split
   bool time_capped = false;
   bool budget_exhausted = false;
-  double seconds = 0.0;                // wall clock (not part of the verdict)
+  double seconds = 0.0;  // wall clock (not part of the verdict)
 };
 
 // Proves sup over box ∩ D of f < c.

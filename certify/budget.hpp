@@ -13,7 +13,8 @@ inline Budget budget_of(const CertifyConfig& c) {
   Budget b;
   b.max_boxes = static_cast<std::size_t>(c.max_boxes);
   b.max_seconds = c.max_seconds;
-  b.threads = c.threads > 0 ? c.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));  // 0: all cores
+  b.threads =
+      c.threads > 0 ? c.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));  // 0: all cores
   return b;
 }
 

@@ -55,7 +55,8 @@ void record_run(Evidence& e, const Result& r, const std::string& prefix) {
   if (r.time_capped) e.notes.push_back(prefix + "stopped at the wall-clock cap (certify.max_seconds): INCONCLUSIVE");
   if (r.budget_exhausted) e.notes.push_back(prefix + "stopped at the box budget (certify.max_boxes)");
   if (r.unevaluable_boxes > 0)
-    e.notes.push_back(prefix + std::to_string(r.unevaluable_boxes) + " boxes could not be enclosed (the model refused them)");
+    e.notes.push_back(prefix + std::to_string(r.unevaluable_boxes) +
+                      " boxes could not be enclosed (the model refused them)");
 }
 
 void set_point(Evidence& e, const std::vector<double>& x, const std::string& prefix = "") {
@@ -113,7 +114,8 @@ SupRun sup_of(Evidence& e, const std::vector<Problem>& problems, double toleranc
     // Each part prunes against the best value attained so far (search or earlier parts): the max over the
     // parts needs no part refined below it.
     const double floor = lower_end(searched, s.bracket.attained);
-    const Result r = bracket_sup(problems[k], tolerance, b, std::isfinite(floor) ? floor : -std::numeric_limits<double>::infinity());
+    const Result r =
+        bracket_sup(problems[k], tolerance, b, std::isfinite(floor) ? floor : -std::numeric_limits<double>::infinity());
     const std::string prefix = problems.size() > 1 ? problems[k].name + "." : "";
     record_run(e, r, prefix);
     if (problems.size() > 1) {
@@ -131,9 +133,9 @@ SupRun sup_of(Evidence& e, const std::vector<Problem>& problems, double toleranc
 }
 
 Evidence lambda_min_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, double searched) {
-  Evidence e = make(sys, "C.O5.lambda_min", "eq. (5)",
-                    "M(q) positive definite over the region: proven lower bound of min lambda_min((M + M^T)/2) > 0",
-                    false);
+  Evidence e =
+      make(sys, "C.O5.lambda_min", "eq. (5)",
+           "M(q) positive definite over the region: proven lower bound of min lambda_min((M + M^T)/2) > 0", false);
   const Budget b = budget_of(c);
   const Problem p = mass_lambda_min_problem(sys);
   const Result r = bracket_sup(p, c.constant_tolerance, b);  // sup of −λ_min
@@ -264,10 +266,12 @@ const std::vector<std::string>& certificate_ids() {
 
 namespace {
 
-const char* kBoundClaim = "dV/dt <= -sum K_i s_i sw(s_i) + beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 over the domain, "
-                          "with the proven constants";
-const char* kAdequacyClaim = "sum K_i s_i sw(s_i) > beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 over the domain, with the "
-                             "proven constants";
+const char* kBoundClaim =
+    "dV/dt <= -sum K_i s_i sw(s_i) + beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 over the domain, "
+    "with the proven constants";
+const char* kAdequacyClaim =
+    "sum K_i s_i sw(s_i) > beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 over the domain, with the "
+    "proven constants";
 
 // The constants of (9) as brackets: proven upper ends and attained lower ends.
 struct ProvenConstants {
@@ -278,8 +282,9 @@ struct ProvenConstants {
 };
 
 // Only those `wanted` says (all three when a condition needs them).
-ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyConfig& c, const SearchedConstants& searched,
-                                const Budget& b, const std::function<bool(const std::string&)>& wanted,
+ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyConfig& c,
+                                const SearchedConstants& searched, const Budget& b,
+                                const std::function<bool(const std::string&)>& wanted,
                                 const std::function<void(const std::string&)>& step) {
   ProvenConstants k;
   double a_mu = kNaN, a_b1 = kNaN, a_b2 = kNaN;
@@ -291,10 +296,9 @@ ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyCon
   }
   if (wanted("C.O9.beta1")) {
     step("beta1 = sup ||Mdot||");
-    k.evidence.push_back(constant_certificate(sys, "C.O9.beta1", "eq. (9)",
-                                              "beta1 = sup ||Mdot||_2 over the region, bracketed",
-                                              {mass_rate_norm_problem(sys)}, c.constant_tolerance, b, searched.beta1,
-                                              false, k.upper.beta1, a_b1));
+    k.evidence.push_back(constant_certificate(
+        sys, "C.O9.beta1", "eq. (9)", "beta1 = sup ||Mdot||_2 over the region, bracketed",
+        {mass_rate_norm_problem(sys)}, c.constant_tolerance, b, searched.beta1, false, k.upper.beta1, a_b1));
   }
   if (wanted("C.O9.beta2")) {
     step("beta2 = sup ||lambdadot||");
@@ -352,8 +356,9 @@ Evidence composed_certificate(const proofs::ProofSystem& sys, std::string id, st
   std::ostringstream n;
   n.precision(8);
   const bool contradicted = r.outcome == Outcome::Counterexample || r.outcome == Outcome::ViolationBox;
-  e.solver_status.push_back("cross-check branch-and-bound of the direct problem: " + std::to_string(r.boxes) +
-                            " boxes, " + (contradicted ? "a point at or above the composed bound" : "no point at or above the composed bound"));
+  e.solver_status.push_back(
+      "cross-check branch-and-bound of the direct problem: " + std::to_string(r.boxes) + " boxes, " +
+      (contradicted ? "a point at or above the composed bound" : "no point at or above the composed bound"));
   if (contradicted) {
     e.verdict = Verdict::Inconclusive;
     e.worst_label = direct.name + " at the contradicting point (double)";
@@ -388,11 +393,12 @@ Evidence bound_certificate(const proofs::ProofSystem& sys, const CertifyConfig& 
   if (unmet.empty()) {
     const double upper = composed_bound_upper(sys, k.upper, k.proven);
     return with_constants(
-        composed_certificate(sys, "C.O9.bound", "eq. (9)", kBoundClaim, direct, upper, b,
-                             {"composition: V-dot - RHS(9) = s^T M (lambdadot o e) + 1/2 s^T Mdot s - RHS(10) (the "
-                              "structured closed loop: plant = nominal, M symmetric, the derived law, no f_ext), bounded "
-                              "by Cauchy-Schwarz with the proven ends of C.O5.mu, C.O9.beta1, C.O9.beta2: <= 1/2 "
-                              "(beta1_proven - beta1) t_min^2 on D"}),
+        composed_certificate(
+            sys, "C.O9.bound", "eq. (9)", kBoundClaim, direct, upper, b,
+            {"composition: V-dot - RHS(9) = s^T M (lambdadot o e) + 1/2 s^T Mdot s - RHS(10) (the "
+             "structured closed loop: plant = nominal, M symmetric, the derived law, no f_ext), bounded "
+             "by Cauchy-Schwarz with the proven ends of C.O5.mu, C.O9.beta1, C.O9.beta2: <= 1/2 "
+             "(beta1_proven - beta1) t_min^2 on D"}),
         k.upper, c.constant_slack);
   }
   Evidence e = with_constants(condition_certificate(sys, "C.O9.bound", "eq. (9)", kBoundClaim, direct, b), k.upper,
@@ -431,8 +437,8 @@ Evidence decrease_certificate(const proofs::ProofSystem& sys, const std::optiona
 // (10) by its relaxation in s (certify/problems_reduced.cpp): certified when the 3-variable problem closes.
 // Its values are at points of the hull of s, not necessarily reached by the region, so only a certificate
 // counts; anything else leaves the decision to the 22-variable problem (`relaxation` is then unset).
-std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const CertifyConfig& c, const ProvenConstants& k,
-                                         const Budget& b, std::vector<std::string>& notes) {
+std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const CertifyConfig& c,
+                                         const ProvenConstants& k, const Budget& b, std::vector<std::string>& notes) {
   const SurfaceHull hull = surface_hull(sys, b);
   if (!hull.ok) {
     notes.push_back("relaxation in s: no finite hull of s, not attempted");
@@ -441,8 +447,8 @@ std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const C
   const Result r = prove_below(adequacy_reduced_problem(sys, k.upper, hull), 0.0, b);
   std::ostringstream n;
   n.precision(8);
-  n << "relaxation in s (" << hull.boxes << " boxes for the hull of s, " << r.boxes << " for (10) at max ||e||): "
-    << to_string(r.outcome) << ", proven sup <= " << r.upper;
+  n << "relaxation in s (" << hull.boxes << " boxes for the hull of s, " << r.boxes
+    << " for (10) at max ||e||): " << to_string(r.outcome) << ", proven sup <= " << r.upper;
   notes.push_back(n.str());
   if (r.outcome != Outcome::Certified) return std::nullopt;
   Evidence e = make(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim, true);
@@ -462,9 +468,10 @@ std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const C
   e.verdict = Verdict::Pass;
   e.strength = Strength::Certified;
   e.notes = notes;
-  e.notes.push_back("certified by the relaxation: RHS(10) - LHS(10) depends on the region only through s and ||e||, "
-                    "is non-decreasing in ||e||, and is < 0 for every s in the proven hull of s with some |s_i| >= t_i "
-                    "at the largest ||e|| of the region");
+  e.notes.push_back(
+      "certified by the relaxation: RHS(10) - LHS(10) depends on the region only through s and ||e||, "
+      "is non-decreasing in ||e||, and is < 0 for every s in the proven hull of s with some |s_i| >= t_i "
+      "at the largest ||e|| of the region");
   return with_constants(e, k.upper, c.constant_slack);
 }
 
@@ -474,8 +481,8 @@ Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfi
   std::vector<std::string> relaxation_notes;
   if (std::optional<Evidence> r = reduced_adequacy(sys, c, k, b, relaxation_notes)) return *r;
   Evidence e = with_constants(
-      condition_certificate(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim, adequacy_problem(sys, k.upper), b), k.upper,
-      c.constant_slack);
+      condition_certificate(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim, adequacy_problem(sys, k.upper), b),
+      k.upper, c.constant_slack);
   e.notes.insert(e.notes.begin(), relaxation_notes.begin(), relaxation_notes.end());
   e.figures["relaxation"] = 0.0;
   if (e.verdict != Verdict::Fail) return e;
@@ -486,18 +493,21 @@ Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfi
   e.figures["attained_constants.beta2"] = lo.beta2;
   e.figures["attained_constants.mu"] = lo.mu;
   const bool finite = std::isfinite(lo.beta1) && std::isfinite(lo.beta2) && std::isfinite(lo.mu);
-  const Evidence at_lo = finite ? condition_certificate(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim,
-                                                        adequacy_problem(sys, lo), b)
-                                : Evidence{};
+  const Evidence at_lo =
+      finite ? condition_certificate(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim, adequacy_problem(sys, lo), b)
+             : Evidence{};
   if (finite && at_lo.verdict == Verdict::Fail) {
-    e.notes.push_back("the violation persists with the attained constants (lower ends of the brackets), so (10) fails "
-                      "with the true suprema too: " + at_lo.notes.back());
+    e.notes.push_back(
+        "the violation persists with the attained constants (lower ends of the brackets), so (10) fails "
+        "with the true suprema too: " +
+        at_lo.notes.back());
     e.strength = weakest(e.strength, at_lo.strength);
   } else {
     e.verdict = Verdict::Inconclusive;
     e.strength = Strength::Searched;
-    e.notes.push_back("(10) fails with the proven upper constants but not (as far as shown) with the attained ones: "
-                      "the brackets are too wide to decide");
+    e.notes.push_back(
+        "(10) fails with the proven upper constants but not (as far as shown) with the attained ones: "
+        "the brackets are too wide to decide");
   }
   return e;
 }
@@ -510,8 +520,11 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
   validate(config);
   const auto& ids = certificate_ids();
   for (const std::string& id : only)
-    if (std::find(ids.begin(), ids.end(), id) == ids.end()) throw InputError("certificate id", "unknown \"" + id + "\"");
-  auto wanted = [&](const std::string& id) { return only.empty() || std::find(only.begin(), only.end(), id) != only.end(); };
+    if (std::find(ids.begin(), ids.end(), id) == ids.end())
+      throw InputError("certificate id", "unknown \"" + id + "\"");
+  auto wanted = [&](const std::string& id) {
+    return only.empty() || std::find(only.begin(), only.end(), id) != only.end();
+  };
   auto step = [&](const std::string& what) {
     if (progress) progress("certify: " + what);
   };

@@ -9,12 +9,12 @@
 namespace afsmc::certify {
 
 struct CertifyConfig {
-  long max_boxes = 20000;           // enclosures per branch-and-bound run (deterministic budget)
-  double max_seconds = 0.0;         // wall-clock cap per run [s], 0 = none; reaching it gives INCONCLUSIVE
-  int threads = 0;                  // worker threads, 0 = hardware concurrency (results do not depend on it)
-  double constant_tolerance = 0.01; // relative bracket width (upper − attained)/attained that closes λ_min, μ, β1
-  double beta2_tolerance = 0.05;    // the same for β2
-  double constant_slack = 0.0;      // O9.bound and O10.adequacy use the proven constants × (1 + this)
+  long max_boxes = 20000;            // enclosures per branch-and-bound run (deterministic budget)
+  double max_seconds = 0.0;          // wall-clock cap per run [s], 0 = none; reaching it gives INCONCLUSIVE
+  int threads = 0;                   // worker threads, 0 = hardware concurrency (results do not depend on it)
+  double constant_tolerance = 0.01;  // relative bracket width (upper − attained)/attained that closes λ_min, μ, β1
+  double beta2_tolerance = 0.05;     // the same for β2
+  double constant_slack = 0.0;       // O9.bound and O10.adequacy use the proven constants × (1 + this)
 };
 
 // Throws InputError naming the key (path + ".max_boxes", ...) when a value is out of range.

@@ -58,13 +58,15 @@ std::vector<std::string> bound_premises_unmet(const proofs::ProofSystem& sys, co
     return unmet;
   }
   if (!r.structured)
-    unmet.push_back("V-dot is not of the structured form drift - sum K_i s_i sw(s_i) over the box (plant differs "
-                    "from the nominal model, or M is not proven symmetric)");
+    unmet.push_back(
+        "V-dot is not of the structured form drift - sum K_i s_i sw(s_i) over the box (plant differs "
+        "from the nominal model, or M is not proven symmetric)");
   if (!r.derived_law) unmet.push_back("the law is not the derived one (sigma != 1): the drift has a lambda e_dot term");
   if (!r.no_disturbance) unmet.push_back("f_ext is not exactly 0 over the region: the drift has a s^T f_ext term");
   if (sys.controller.kind == control::ControllerKind::Afsmc && !sys.config.lambda_rate_with_control)
-    unmet.push_back("beta2 bounds lambda-dot without the control's e_dd (proof.lambda_rate_with_control = false), "
-                    "not the rate in dV/dt");
+    unmet.push_back(
+        "beta2 bounds lambda-dot without the control's e_dd (proof.lambda_rate_with_control = false), "
+        "not the rate in dV/dt");
   const bool finite = std::isfinite(proven.mu) && std::isfinite(proven.beta1) && std::isfinite(proven.beta2) &&
                       std::isfinite(used.mu) && std::isfinite(used.beta1) && std::isfinite(used.beta2);
   if (!finite) {

@@ -23,13 +23,15 @@ inline Interval entire() { return Interval::whole(); }
 inline bool bounded(const Interval& x) { return std::isfinite(x.lower()) && std::isfinite(x.upper()); }
 
 // The box as deviations from its centre, X_j − c_j, and which of them are not zero.
-template <int N> struct Deviations {
+template <int N>
+struct Deviations {
   std::array<Interval, N> dx;
   std::array<int, N> active{};
   int count = 0;
 };
 
-template <int N> struct GradInterval {
+template <int N>
+struct GradInterval {
   Interval c{0.0};
   Interval v{0.0};
   std::array<Interval, N> g;
@@ -46,7 +48,8 @@ template <int N> struct GradInterval {
     return r;
   }
 
-  template <class F> void each(F f) const {
+  template <class F>
+  void each(F f) const {
     if (box)
       for (int k = 0; k < box->count; ++k) f(box->active[k]);
   }
@@ -106,28 +109,69 @@ template <int N> struct GradInterval {
   }
 };
 
-template <int N> GradInterval<N> operator+(GradInterval<N> a, const GradInterval<N>& b) { return a += b; }
-template <int N> GradInterval<N> operator-(GradInterval<N> a, const GradInterval<N>& b) { return a -= b; }
-template <int N> GradInterval<N> operator*(GradInterval<N> a, const GradInterval<N>& b) { return a *= b; }
-template <int N> GradInterval<N> operator/(GradInterval<N> a, const GradInterval<N>& b) { return a /= b; }
-template <int N> GradInterval<N> operator-(GradInterval<N> a) {
+template <int N>
+GradInterval<N> operator+(GradInterval<N> a, const GradInterval<N>& b) {
+  return a += b;
+}
+template <int N>
+GradInterval<N> operator-(GradInterval<N> a, const GradInterval<N>& b) {
+  return a -= b;
+}
+template <int N>
+GradInterval<N> operator*(GradInterval<N> a, const GradInterval<N>& b) {
+  return a *= b;
+}
+template <int N>
+GradInterval<N> operator/(GradInterval<N> a, const GradInterval<N>& b) {
+  return a /= b;
+}
+template <int N>
+GradInterval<N> operator-(GradInterval<N> a) {
   a.c = -a.c;
   a.v = -a.v;
   a.each([&](int j) { a.g[j] = -a.g[j]; });
   return a;
 }
-template <int N> GradInterval<N> operator+(const GradInterval<N>& a) { return a; }
-template <int N> GradInterval<N> operator+(GradInterval<N> a, double b) { return a += GradInterval<N>(b); }
-template <int N> GradInterval<N> operator+(double b, GradInterval<N> a) { return a += GradInterval<N>(b); }
-template <int N> GradInterval<N> operator-(GradInterval<N> a, double b) { return a -= GradInterval<N>(b); }
-template <int N> GradInterval<N> operator-(double b, const GradInterval<N>& a) { return GradInterval<N>(b) - a; }
-template <int N> GradInterval<N> operator*(GradInterval<N> a, double b) { return a *= b; }
-template <int N> GradInterval<N> operator*(double b, GradInterval<N> a) { return a *= b; }
-template <int N> GradInterval<N> operator/(const GradInterval<N>& a, double b) { return a / GradInterval<N>(b); }
-template <int N> GradInterval<N> operator/(double b, const GradInterval<N>& a) { return GradInterval<N>(b) / a; }
+template <int N>
+GradInterval<N> operator+(const GradInterval<N>& a) {
+  return a;
+}
+template <int N>
+GradInterval<N> operator+(GradInterval<N> a, double b) {
+  return a += GradInterval<N>(b);
+}
+template <int N>
+GradInterval<N> operator+(double b, GradInterval<N> a) {
+  return a += GradInterval<N>(b);
+}
+template <int N>
+GradInterval<N> operator-(GradInterval<N> a, double b) {
+  return a -= GradInterval<N>(b);
+}
+template <int N>
+GradInterval<N> operator-(double b, const GradInterval<N>& a) {
+  return GradInterval<N>(b) - a;
+}
+template <int N>
+GradInterval<N> operator*(GradInterval<N> a, double b) {
+  return a *= b;
+}
+template <int N>
+GradInterval<N> operator*(double b, GradInterval<N> a) {
+  return a *= b;
+}
+template <int N>
+GradInterval<N> operator/(const GradInterval<N>& a, double b) {
+  return a / GradInterval<N>(b);
+}
+template <int N>
+GradInterval<N> operator/(double b, const GradInterval<N>& a) {
+  return GradInterval<N>(b) / a;
+}
 
 // f(a): fc = f(a.c), fv = f(a.v), dv ⊇ f'(a.v).
-template <int N> GradInterval<N> chain(const GradInterval<N>& a, const Interval& fc, const Interval& fv, const Interval& dv) {
+template <int N>
+GradInterval<N> chain(const GradInterval<N>& a, const Interval& fc, const Interval& fv, const Interval& dv) {
   GradInterval<N> r(0.0);
   r.c = fc;
   r.v = fv;
@@ -136,29 +180,35 @@ template <int N> GradInterval<N> chain(const GradInterval<N>& a, const Interval&
   r.tighten();
   return r;
 }
-template <int N> GradInterval<N> exp(const GradInterval<N>& a) {
+template <int N>
+GradInterval<N> exp(const GradInterval<N>& a) {
   const Interval e = boost::numeric::exp(a.v);
   return chain(a, boost::numeric::exp(a.c), e, e);
 }
-template <int N> GradInterval<N> sin(const GradInterval<N>& a) {
+template <int N>
+GradInterval<N> sin(const GradInterval<N>& a) {
   return chain(a, boost::numeric::sin(a.c), boost::numeric::sin(a.v), boost::numeric::cos(a.v));
 }
-template <int N> GradInterval<N> cos(const GradInterval<N>& a) {
+template <int N>
+GradInterval<N> cos(const GradInterval<N>& a) {
   return chain(a, boost::numeric::cos(a.c), boost::numeric::cos(a.v), Interval(-boost::numeric::sin(a.v)));
 }
-template <int N> GradInterval<N> tanh(const GradInterval<N>& a) {
+template <int N>
+GradInterval<N> tanh(const GradInterval<N>& a) {
   const Interval t = boost::numeric::tanh(a.v);
   return chain(a, boost::numeric::tanh(a.c), t, Interval(1.0) - boost::numeric::square(t));
 }
 // √ has no bounded derivative at 0: a box reaching 0 gets no gradient (natural extension only).
-template <int N> GradInterval<N> sqrt(const GradInterval<N>& a) {
+template <int N>
+GradInterval<N> sqrt(const GradInterval<N>& a) {
   const Interval r = boost::numeric::sqrt(a.v);
   if (!(r.lower() > 0)) return chain(a, boost::numeric::sqrt(a.c), r, entire());
   return chain(a, boost::numeric::sqrt(a.c), r, Interval(1.0) / (Interval(2.0) * r));
 }
 
 // The hull of two branches as a continuous function (a kink): values, centre values, derivatives.
-template <int N> GradInterval<N> hull_of(const GradInterval<N>& a, const GradInterval<N>& b) {
+template <int N>
+GradInterval<N> hull_of(const GradInterval<N>& a, const GradInterval<N>& b) {
   GradInterval<N> r(0.0);
   r.box = a.box ? a.box : b.box;
   r.c = boost::numeric::hull(a.c, b.c);
@@ -168,20 +218,23 @@ template <int N> GradInterval<N> hull_of(const GradInterval<N>& a, const GradInt
 }
 // A value known to lie in h (e.g. a convex combination of known constants): range and centre value
 // narrowed, the derivatives unchanged.
-template <int N> GradInterval<N> enclosure_within(GradInterval<N> a, const Interval& h) {
+template <int N>
+GradInterval<N> enclosure_within(GradInterval<N> a, const Interval& h) {
   a.v = enclosure_within(a.v, h);
   a.c = enclosure_within(a.c, h);
   return a;
 }
 // Across a jump: values only.
-template <int N> GradInterval<N> jump_hull(const GradInterval<N>& a, const GradInterval<N>& b) {
+template <int N>
+GradInterval<N> jump_hull(const GradInterval<N>& a, const GradInterval<N>& b) {
   GradInterval<N> r = hull_of(a, b);
   r.each([&](int j) { r.g[j] = entire(); });
   return r;
 }
 // Kinks: the branch the whole box agrees on (tie rules of the double code, see common/dual.hpp), else the
 // continuous hull of values and of branch derivatives, the value bounds taken by the interval operation.
-template <int N> GradInterval<N> enclosure_max(const GradInterval<N>& a, const GradInterval<N>& b) {
+template <int N>
+GradInterval<N> enclosure_max(const GradInterval<N>& a, const GradInterval<N>& b) {
   if (a.v.lower() >= b.v.upper()) return a;
   if (b.v.lower() > a.v.upper()) return b;
   GradInterval<N> r = hull_of(a, b);
@@ -190,7 +243,8 @@ template <int N> GradInterval<N> enclosure_max(const GradInterval<N>& a, const G
   r.tighten();
   return r;
 }
-template <int N> GradInterval<N> enclosure_min(const GradInterval<N>& a, const GradInterval<N>& b) {
+template <int N>
+GradInterval<N> enclosure_min(const GradInterval<N>& a, const GradInterval<N>& b) {
   if (a.v.upper() <= b.v.lower()) return a;
   if (b.v.upper() < a.v.lower()) return b;
   GradInterval<N> r = hull_of(a, b);
@@ -199,7 +253,8 @@ template <int N> GradInterval<N> enclosure_min(const GradInterval<N>& a, const G
   r.tighten();
   return r;
 }
-template <int N> GradInterval<N> enclosure_abs(const GradInterval<N>& a) {
+template <int N>
+GradInterval<N> enclosure_abs(const GradInterval<N>& a) {
   if (a.v.lower() >= 0) return a;
   if (a.v.upper() < 0) return -a;
   GradInterval<N> r = hull_of(a, -a);
@@ -208,7 +263,8 @@ template <int N> GradInterval<N> enclosure_abs(const GradInterval<N>& a) {
   r.tighten();
   return r;
 }
-template <int N> GradInterval<N> enclosure_sign(const GradInterval<N>& a) {
+template <int N>
+GradInterval<N> enclosure_sign(const GradInterval<N>& a) {
   if (a.v.lower() > 0) return GradInterval<N>(1.0);
   if (a.v.upper() < 0) return GradInterval<N>(-1.0);
   if (a.v.lower() == 0 && a.v.upper() == 0) return GradInterval<N>(0.0);
@@ -224,7 +280,8 @@ template <int N> GradInterval<N> enclosure_sign(const GradInterval<N>& a) {
 // vector where v ≠ 0 and, at v = 0, in the unit ball (Clarke's gradient of the norm), so each u_i lies in
 // [−1, 1], intersected with V_i/‖V‖ when the box keeps v away from 0. √ of the sum alone has no bounded
 // derivative at 0 and would leave every box around e = 0 to the natural extension.
-template <int N> GradInterval<N> enclosure_norm(const Vec3<GradInterval<N>>& v) {
+template <int N>
+GradInterval<N> enclosure_norm(const Vec3<GradInterval<N>>& v) {
   GradInterval<N> r(0.0);
   r.box = v[0].box ? v[0].box : (v[1].box ? v[1].box : v[2].box);
   auto norm_of = [](const Interval& a, const Interval& b, const Interval& c) {
@@ -242,16 +299,24 @@ template <int N> GradInterval<N> enclosure_norm(const Vec3<GradInterval<N>>& v) 
   return r;
 }
 
-template <int N> Interval value_range(const GradInterval<N>& x) { return x.v; }
-template <int N> double value_of(const GradInterval<N>& x) { return boost::numeric::median(x.v); }
+template <int N>
+Interval value_range(const GradInterval<N>& x) {
+  return x.v;
+}
+template <int N>
+double value_of(const GradInterval<N>& x) {
+  return boost::numeric::median(x.v);
+}
 
 }  // namespace afsmc::certify
 
 namespace afsmc {
-template <int N> struct is_enclosure<certify::GradInterval<N>> : std::true_type {};
+template <int N>
+struct is_enclosure<certify::GradInterval<N>> : std::true_type {};
 }  // namespace afsmc
 
 namespace Eigen {
 template <int N>
-struct NumTraits<afsmc::certify::GradInterval<N>> : afsmc::detail::DoubleBasedNumTraits<afsmc::certify::GradInterval<N>, N> {};
+struct NumTraits<afsmc::certify::GradInterval<N>>
+    : afsmc::detail::DoubleBasedNumTraits<afsmc::certify::GradInterval<N>, N> {};
 }  // namespace Eigen

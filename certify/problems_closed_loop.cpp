@@ -32,8 +32,9 @@ double switching_floor_of(const proofs::ProofSystem& sys, const SlidingDomain& d
   return std::max(0.0, floor);
 }
 
-template <class ValueOf> Problem closed_loop_problem(const proofs::ProofSystem& sys, std::string name, bool absolute,
-                                                     bool over_domain, ValueOf value_of, bool switching_floor = false) {
+template <class ValueOf>
+Problem closed_loop_problem(const proofs::ProofSystem& sys, std::string name, bool absolute, bool over_domain,
+                            ValueOf value_of, bool switching_floor = false) {
   auto sp = std::make_shared<const proofs::ProofSystem>(sys);
   const SlidingDomain dom = sliding_domain(sys);
   const double floor = switching_floor ? switching_floor_of(sys, dom) : 0.0;
@@ -75,8 +76,9 @@ template <class ValueOf> Problem closed_loop_problem(const proofs::ProofSystem& 
     }
     if (switching_floor && structured && over_domain) {
       const double upper = e.value[4].upper() - std::max(e.value[5].lower(), floor);  // over box ∩ D (above)
-      const double up = std::isfinite(upper) ? std::min(out.value.upper(), upper + std::abs(upper) * 0x1p-52 + 0x1p-1074)
-                                             : out.value.upper();
+      const double up = std::isfinite(upper)
+                            ? std::min(out.value.upper(), upper + std::abs(upper) * 0x1p-52 + 0x1p-1074)
+                            : out.value.upper();
       if (up >= out.value.lower()) out.value = Interval(out.value.lower(), up);
     }
     if (signed_gradient && out.domain == Domain::Inside) out.gradient.assign(g.begin(), g.end());

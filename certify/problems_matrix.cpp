@@ -14,8 +14,8 @@ namespace {
 
 enum class MatrixMeasure { NegLambdaMin, Norm };
 
-template <class MatrixOf> Problem matrix_problem(const proofs::ProofSystem& sys, std::string name, MatrixMeasure measure,
-                                                  MatrixOf matrix_of) {
+template <class MatrixOf>
+Problem matrix_problem(const proofs::ProofSystem& sys, std::string name, MatrixMeasure measure, MatrixOf matrix_of) {
   auto sp = std::make_shared<const proofs::ProofSystem>(sys);
   Problem p;
   p.name = std::move(name);

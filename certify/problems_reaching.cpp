@@ -102,11 +102,12 @@ Problem sliding_rate_problem(const proofs::ProofSystem& sys, int joint, const Bo
   return p;
 }
 
-Problem error_face_problem(const proofs::ProofSystem& sys, int joint, const Box& box, double side_epsilon, double sigma) {
+Problem error_face_problem(const proofs::ProofSystem& sys, int joint, const Box& box, double side_epsilon,
+                           double sigma) {
   auto sp = std::make_shared<const proofs::ProofSystem>(sys);
   Problem p;
-  p.name = "e_" + std::to_string(joint + 1) + " edot_" + std::to_string(joint + 1) + " at e_" + std::to_string(joint + 1) +
-           " = " + std::to_string(side_epsilon);
+  p.name = "e_" + std::to_string(joint + 1) + " edot_" + std::to_string(joint + 1) + " at e_" +
+           std::to_string(joint + 1) + " = " + std::to_string(side_epsilon);
   const std::vector<double> c = box.centre();
   p.box = Box{c, c};
   const std::size_t ke = 6 + joint, ked = 9 + joint;
@@ -124,7 +125,7 @@ Problem error_face_problem(const proofs::ProofSystem& sys, int joint, const Box&
       const auto pt = proofs::unpack_point(x);
       const auto l = control::controller_lambda(sp->controller, pt.e, pt.ed);
       using T = std::decay_t<decltype(l[0])>;
-      o[0] = T(x[ke] * x[ked]);  // e_i ė_i
+      o[0] = T(x[ke] * x[ked]);             // e_i ė_i
       o[1] = T(x[ked] + l[joint] * x[ke]);  // s_i
       return true;
     });

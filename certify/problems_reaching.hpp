@@ -21,6 +21,7 @@ std::vector<double> face_point(const proofs::ProofSystem& sys, int joint, const 
 // Exact parametrisation: e_i is fixed, ė_i spans the box's range and the domain cuts it to |s_i| ≤ σ_i;
 // every other variable is fixed at the box centre, because neither e_i ė_i nor s_i = ė_i + λ_i(e_i, ė_i) e_i
 // depends on it (one fuzzy tuner per joint).
-Problem error_face_problem(const proofs::ProofSystem& sys, int joint, const Box& box, double side_epsilon, double sigma);
+Problem error_face_problem(const proofs::ProofSystem& sys, int joint, const Box& box, double side_epsilon,
+                           double sigma);
 
 }  // namespace afsmc::certify

@@ -50,7 +50,8 @@ using G3 = GradInterval<3>;
 
 // The paper_terms value at (s, e*) on any scalar: a closed loop that carries only s, sw(s) and e.
 template <class T>
-T reduced_value(const proofs::ProofSystem& sys, const proofs::Constants& k, const Vec3<T>& s, const Vec3<double>& e_star) {
+T reduced_value(const proofs::ProofSystem& sys, const proofs::Constants& k, const Vec3<T>& s,
+                const Vec3<double>& e_star) {
   proofs::ClosedLoopPoint<T> c;
   c.u.s = s;
   for (int i = 0; i < 3; ++i) {

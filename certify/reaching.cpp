@@ -80,8 +80,8 @@ Rates sliding_rates(Evidence& e, const proofs::ProofSystem& sys, const CertifyCo
 void judge_rates(Evidence& e, const Rates& r, const char* where) {
   std::ostringstream n;
   n.precision(6);
-  n << e.figures["boxes"] << " boxes; eta " << where << ": proven lower " << vec_text(r.proven) << ", attained " << vec_text(r.attained)
-    << " (eta_i in [proven, attained])";
+  n << e.figures["boxes"] << " boxes; eta " << where << ": proven lower " << vec_text(r.proven) << ", attained "
+    << vec_text(r.attained) << " (eta_i in [proven, attained])";
   e.notes.push_back(n.str());
   e.worst_label = "least proven lower bound of eta_i";
   e.worst = r.proven.minCoeff();
@@ -91,8 +91,10 @@ void judge_rates(Evidence& e, const Rates& r, const char* where) {
     // η_i is closed on every box even where the bracket stayed wider than certify.constant_tolerance.
     e.verdict = Verdict::Pass;
     e.strength = Strength::Certified;
-    e.notes.push_back("every box's enclosure is below -eta_proven_i: the lower bounds are proven over the whole box; "
-                      "a budget stop only leaves the bracket wider than certify.beta2_tolerance (figures eta*_relative_width.jointN)");
+    e.notes.push_back(
+        "every box's enclosure is below -eta_proven_i: the lower bounds are proven over the whole box; "
+        "a budget stop only leaves the bracket wider than certify.beta2_tolerance (figures "
+        "eta*_relative_width.jointN)");
   } else if (r.failing >= 0) {
     e.verdict = Verdict::Fail;
     e.worst_label = "s_i sdot_i / |s_i| at the counterexample, joint " + std::to_string(r.failing + 1);
@@ -115,8 +117,9 @@ const std::vector<std::string>& trajectory_certificate_ids() {
 Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set) {
   std::ostringstream claim;
   claim.precision(6);
-  claim << "B = {|e_i| <= eps_i, |s_i| <= sigma_i}, eps = " << vec_text(set.epsilon) << ", sigma = " << vec_text(set.sigma)
-        << " (scale " << set.scale << "), is forward invariant: s_i sdot_i < 0 on |s_i| = sigma_i, e_i edot_i < 0 on "
+  claim << "B = {|e_i| <= eps_i, |s_i| <= sigma_i}, eps = " << vec_text(set.epsilon)
+        << ", sigma = " << vec_text(set.sigma) << " (scale " << set.scale
+        << "), is forward invariant: s_i sdot_i < 0 on |s_i| = sigma_i, e_i edot_i < 0 on "
         << "|e_i| = eps_i";
   Evidence e = make(sys, "R.invariant", "eqs. (3), (7); s = edot + lambda e", claim.str());
   const Box box = set_box(sys.controller, sys.region, set);
@@ -131,19 +134,23 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
     e.figures[joint_key("q_des_lo", i)] = sys.region.q_lo[i] + set.epsilon[i];
     e.figures[joint_key("q_des_hi", i)] = sys.region.q_hi[i] - set.epsilon[i];
   }
-  e.notes.push_back("covering box: e_i in +-eps_i, edot_i in +-(sigma_i + lambda_hi eps_i) = +-" + vec_text(ed) +
-                    ", q, qdot, qdd_des of the region; s-faces enclosed over {|s_i| >= sigma_i} (a superset of the "
-                    "face), counterexamples moved onto |s_i| = sigma_i along edot_i; e-faces with e_i fixed at +-eps_i");
-  e.notes.push_back("valid for references with q_des in [q_lo + eps, q_hi - eps], |qd_des_i| <= qd_max_i - edot_max_i "
-                    "(figures qd_des_max.jointN), |qdd_des| <= the region's bound");
+  e.notes.push_back(
+      "covering box: e_i in +-eps_i, edot_i in +-(sigma_i + lambda_hi eps_i) = +-" + vec_text(ed) +
+      ", q, qdot, qdd_des of the region; s-faces enclosed over {|s_i| >= sigma_i} (a superset of the "
+      "face), counterexamples moved onto |s_i| = sigma_i along edot_i; e-faces with e_i fixed at +-eps_i");
+  e.notes.push_back(
+      "valid for references with q_des in [q_lo + eps, q_hi - eps], |qd_des_i| <= qd_max_i - edot_max_i "
+      "(figures qd_des_max.jointN), |qdd_des| <= the region's bound");
   const Budget b = budget_of(c);
   bool all = true;
   std::size_t boxes = 0;
   for (int i = 0; i < 3 && e.verdict != Verdict::Fail; ++i) {
     std::vector<std::pair<std::string, Problem>> faces;
     faces.emplace_back("face_s" + std::to_string(i + 1), sliding_rate_problem(sys, i, box, set.sigma[i], true));
-    faces.emplace_back("face_e" + std::to_string(i + 1) + "+", error_face_problem(sys, i, box, set.epsilon[i], set.sigma[i]));
-    faces.emplace_back("face_e" + std::to_string(i + 1) + "-", error_face_problem(sys, i, box, -set.epsilon[i], set.sigma[i]));
+    faces.emplace_back("face_e" + std::to_string(i + 1) + "+",
+                       error_face_problem(sys, i, box, set.epsilon[i], set.sigma[i]));
+    faces.emplace_back("face_e" + std::to_string(i + 1) + "-",
+                       error_face_problem(sys, i, box, -set.epsilon[i], set.sigma[i]));
     for (const auto& [name, p] : faces) {
       const Result r = prove_below(p, 0.0, b);
       record(e, r, name);
@@ -154,7 +161,8 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
       all = false;
       if (r.outcome == Outcome::Counterexample || r.outcome == Outcome::ViolationBox) {
         const bool s_face = name.rfind("face_s", 0) == 0;
-        const std::vector<double> x = s_face ? face_point(sys, i, box, set.sigma[i], r.counterexample) : r.counterexample;
+        const std::vector<double> x =
+            s_face ? face_point(sys, i, box, set.sigma[i], r.counterexample) : r.counterexample;
         e.verdict = Verdict::Fail;
         // A violation box of an e-face lies on the face (e_i fixed); one of an s-face covers {|s_i| ≥ σ_i},
         // not only the face, so only its double face point is reported.
@@ -201,7 +209,8 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
 
   // The certificates are about a sliding mode controller with a boundary layer (sat, tanh): for CTC there is
   // no sliding condition, for sign switching no layer to reach. Fail closed: INCONCLUSIVE, not run.
-  const bool switching = sys.controller.kind != control::ControllerKind::Ctc && sys.controller.switching.kind != control::Switching::Sign;
+  const bool switching =
+      sys.controller.kind != control::ControllerKind::Ctc && sys.controller.switching.kind != control::Switching::Sign;
   if (!switching) {
     for (const std::string& id : trajectory_certificate_ids()) {
       Evidence e = make(sys, id, "eqs. (3), (7)", "needs a sliding mode controller with a boundary layer");
@@ -237,8 +246,8 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   if (!(k_hi >= 1.0)) {
     inv = make(sys, "R.invariant", "eqs. (3), (7)", "a forward-invariant box B containing the boundary layer");
     inv.worst = kNaN;
-    inv.notes.push_back("the region's |qdot| bound leaves no room for B at scale 1 (largest scale " + std::to_string(k_hi) +
-                        ")");
+    inv.notes.push_back("the region's |qdot| bound leaves no room for B at scale 1 (largest scale " +
+                        std::to_string(k_hi) + ")");
   } else {
     inv = attempt(k_hi);
     if (!(inv.verdict == Verdict::Pass && inv.strength == Strength::Certified)) {

@@ -22,16 +22,16 @@
 namespace afsmc::certify {
 
 struct TrajectorySets {
-  std::vector<Evidence> evidence;  // R.reaching, R.invariant, R.settling, R.sampled
-  bool set_certified = false;      // R.invariant PASS, certified
-  TrajectorySet set;               // the largest certified set (scale 0 when none)
-  SettlingInputs settling;         // η over B, φ, λ_lo (η NaN when not certified)
+  std::vector<Evidence> evidence;            // R.reaching, R.invariant, R.settling, R.sampled
+  bool set_certified = false;                // R.invariant PASS, certified
+  TrajectorySet set;                         // the largest certified set (scale 0 when none)
+  SettlingInputs settling;                   // η over B, φ, λ_lo (η NaN when not certified)
   Vec3<double> band = Vec3<double>::Zero();  // the settling band of R.settling
-  double settling_bound = 0.0;     // sup over B of the settling-time bound [s] (+inf/NaN when none)
+  double settling_bound = 0.0;               // sup over B of the settling-time bound [s] (+inf/NaN when none)
 };
 
 struct TrajectoryOptions {
-  int bisection_steps = 4;  // scale bisections between 1 and largest_scale (each: 9 face runs)
+  int bisection_steps = 4;    // scale bisections between 1 and largest_scale (each: 9 face runs)
   double sample_time = 1e-3;  // the controller's Ts (R.sampled)
   bool continuous = false;    // the controller has no hold (R.sampled then needs no margin)
 };

@@ -37,7 +37,8 @@ Domain classify(const SlidingDomain& d, const std::array<Interval, 3>& s) {
 }
 
 SlidingSplit sliding_split(const SlidingDomain& d, const Box& box, const std::array<Interval, 3>& s,
-                           const std::array<Interval, 3>& s_centre, const std::array<std::array<Interval, kVars>, 3>& ds) {
+                           const std::array<Interval, 3>& s_centre,
+                           const std::array<std::array<Interval, kVars>, 3>& ds) {
   SlidingSplit out;
   int joint = -1;
   double widest = 0.0, edge_of_joint = 0.0;

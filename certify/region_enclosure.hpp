@@ -20,7 +20,8 @@ namespace afsmc::certify {
 inline constexpr int kVars = proofs::kRegionVariables;
 using Grad = GradInterval<kVars>;
 
-template <std::size_t K> struct Enclosures {
+template <std::size_t K>
+struct Enclosures {
   bool ok = false;
   std::array<Interval, K> centre;  // at the box centre
   std::array<Interval, K> value;
@@ -32,7 +33,8 @@ Box region_box(const proofs::Region& r);
 
 // f(x, out) -> bool for x a std::vector<T> of the region variables; out: K values. One pass on Grad: every
 // value is already the natural extension tightened by the centred form at each step (grad_interval.hpp).
-template <std::size_t K, class F> Enclosures<K> enclose_outputs(const Box& box, const F& f) {
+template <std::size_t K, class F>
+Enclosures<K> enclose_outputs(const Box& box, const F& f) {
   Enclosures<K> r;
   const std::vector<double> c = box.centre();
   Deviations<kVars> dev;
@@ -74,7 +76,8 @@ struct SlidingSplit {
   double at = std::numeric_limits<double>::quiet_NaN();
 };
 SlidingSplit sliding_split(const SlidingDomain& d, const Box& box, const std::array<Interval, 3>& s,
-                           const std::array<Interval, 3>& s_centre, const std::array<std::array<Interval, kVars>, 3>& ds);
+                           const std::array<Interval, 3>& s_centre,
+                           const std::array<std::array<Interval, kVars>, 3>& ds);
 
 // Split scores |∂f/∂x_j|·w_j.
 std::vector<double> smear_of(const Box& box, const std::array<Interval, kVars>& g);

@@ -44,7 +44,8 @@ Grad uncertain(const Interval& x) {
 //   ṡ    = the structured sliding rate (certify/sliding_rate.hpp) less the hold's part (1 + e_i ∂λ_i/∂ė_i)
 //          (M⁻¹Δτ)_i (λ̇ is linear in ë), for τ_sw = K∘sw(s), whose rate is |K_i sw'(s_i) ṡ_i| ≤ K_i/φ_i |ṡ_i|
 //          (sat and tanh are 1/φ-Lipschitz).
-template <class T> struct Rate {
+template <class T>
+struct Rate {
   Vec3<T> scaled_eq;  // M⁻¹ τ̇_eq
   Vec3<T> sdot;       // ṡ
   Vec3<T> slope;      // ∂λ_i/∂ė_i
@@ -71,13 +72,15 @@ bool sampled_rate(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& 
   ref.q = make_dual(Vec3<T>(x.q + x.e), Vec3<T>(x.qd + x.ed));
   ref.qd = make_dual(Vec3<T>(x.qd + x.ed), x.qdd_des);
   ref.qdd = make_dual(x.qdd_des, zero);
-  const control::ControlOutput<D> u = control::sliding_mode_law(cfg.law, no_switching, nominal, make_dual(x.q, x.qd),
-                                                                make_dual(x.qd, qdd), ref, make_dual(sr.lambda, lambda_rate));
+  const control::ControlOutput<D> u =
+      control::sliding_mode_law(cfg.law, no_switching, nominal, make_dual(x.q, x.qd), make_dual(x.qd, qdd), ref,
+                                make_dual(sr.lambda, lambda_rate));
   const Vec3<T> tau_eq = dual_part(u.tau);
   r.scaled_eq = solve_mass(M, tau_eq);
   Vec3<D> sD;
   for (int i = 0; i < 3; ++i) {
-    r.slope[i] = fuzzy ? control::fuzzy_lambda(cfg.fuzzy, i, Dual<T>(x.e[i], T(0.0)), Dual<T>(x.ed[i], T(1.0))).d : T(0.0);
+    r.slope[i] =
+        fuzzy ? control::fuzzy_lambda(cfg.fuzzy, i, Dual<T>(x.e[i], T(0.0)), Dual<T>(x.ed[i], T(1.0))).d : T(0.0);
     r.sdot[i] = T(sr.sdot[i] - (T(1.0) + x.e[i] * r.slope[i]) * dq[i]);
     sD[i] = D(sr.s[i], r.sdot[i]);
   }
@@ -93,12 +96,16 @@ Problem rate_problem(const proofs::ProofSystem& sys, Quantity q, int joint, doub
   auto sp = std::make_shared<const proofs::ProofSystem>(sys);
   auto pick = [q, joint, sign](const auto& r) {
     using T = std::decay_t<decltype(r.sdot[0])>;
-    const T& v = q == Quantity::ScaledEq ? r.scaled_eq[joint] : q == Quantity::SlidingRate ? r.sdot[joint] : r.slope[joint];
+    const T& v = q == Quantity::ScaledEq      ? r.scaled_eq[joint]
+                 : q == Quantity::SlidingRate ? r.sdot[joint]
+                                              : r.slope[joint];
     return T(sign * v);
   };
   Problem p;
   p.name = std::string(sign > 0 ? "" : "-") +
-           (q == Quantity::ScaledEq ? "(M^-1 taudot_eq)_" : q == Quantity::SlidingRate ? "sdot_" : "dlambda/d edot_") +
+           (q == Quantity::ScaledEq      ? "(M^-1 taudot_eq)_"
+            : q == Quantity::SlidingRate ? "sdot_"
+                                         : "dlambda/d edot_") +
            std::to_string(joint + 1);
   p.box = box;
   p.enclose = [sp, pick, hold](const Box& b) {
@@ -234,7 +241,8 @@ struct Inputs {
   Vec3<double> guess = Vec3<double>::Zero();  // T_guess
 };
 
-HoldBound hold_bound(const proofs::ProofSystem& sys, const Inputs& in, const TrajectorySets& sets, double ts, const Budget& b) {
+HoldBound hold_bound(const proofs::ProofSystem& sys, const Inputs& in, const TrajectorySets& sets, double ts,
+                     const Budget& b) {
   HoldBound h;
   const auto& sw = sys.controller.switching;
   Vec3<double> hold;
@@ -248,7 +256,8 @@ HoldBound hold_bound(const proofs::ProofSystem& sys, const Inputs& in, const Tra
   if (!h.finite) return h;
   for (int i = 0; i < 3; ++i) {
     Interval r(eq[i]);
-    for (int j = 0; j < 3; ++j) r += Interval(in.mass.minv(i, j)) * Interval(sw.K[j]) / Interval(sw.phi[j]) * Interval(h.sdot[j]);
+    for (int j = 0; j < 3; ++j)
+      r += Interval(in.mass.minv(i, j)) * Interval(sw.K[j]) / Interval(sw.phi[j]) * Interval(h.sdot[j]);
     h.R[i] = r.upper();
   }
   for (int j = 0; j < 3; ++j) {
@@ -260,7 +269,8 @@ HoldBound hold_bound(const proofs::ProofSystem& sys, const Inputs& in, const Tra
   for (int i = 0; i < 3; ++i) {
     Interval drift(0.0);
     for (int j = 0; j < 3; ++j) drift += Interval(in.mass.minv_rate(i, j)) * Interval(h.T[j]);
-    const Interval rho = (Interval(1.0) + Interval(sets.set.epsilon[i]) * Interval(in.slope[i])) * (Interval(h.R[i]) + Interval(ts) * drift);
+    const Interval rho = (Interval(1.0) + Interval(sets.set.epsilon[i]) * Interval(in.slope[i])) *
+                         (Interval(h.R[i]) + Interval(ts) * drift);
     h.rho[i] = rho.upper();
     h.margin[i] = (Interval(sets.settling.eta[i]) - Interval(ts) * Interval(h.rho[i])).lower();
   }
@@ -269,11 +279,12 @@ HoldBound hold_bound(const proofs::ProofSystem& sys, const Inputs& in, const Tra
 
 }  // namespace
 
-Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config, const TrajectorySets& sets,
-                                  double sample_time, bool continuous) {
-  Evidence e = make_evidence("R.sampled", "eqs. (1), (3), (7); zero-order hold",
-                             "the sliding condition over B survives the controller's zero-order hold: eta_i^B > Ts rho_i, "
-                             "rho_i bounding |d/dt (M^-1 tau)_i| over B (with the hold's own effect)");
+Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config,
+                                  const TrajectorySets& sets, double sample_time, bool continuous) {
+  Evidence e =
+      make_evidence("R.sampled", "eqs. (1), (3), (7); zero-order hold",
+                    "the sliding condition over B survives the controller's zero-order hold: eta_i^B > Ts rho_i, "
+                    "rho_i bounding |d/dt (M^-1 tau)_i| over B (with the hold's own effect)");
   e.strength = Strength::Searched;
   e.region = proofs::describe_region(sys.region) + "; plant " + model::to_string(sys.plant.variant()) +
              "; B's covering box, references with zero jerk";
@@ -337,12 +348,14 @@ Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyC
     e.worst_label = "largest proven sup |taudot_j| / the hold size assumed (<= 1 needed)";
     e.worst = (at_ts.T.array() / in.guess.array()).maxCoeff();
     e.notes.push_back("the hold's assumed size is not self-consistent at this Ts: the proven sup |taudot| " +
-                      vec_text(at_ts.T) + " exceeds the assumed " + vec_text(in.guess) + " (3 x the sampled largest, then 2 x the proven)");
+                      vec_text(at_ts.T) + " exceeds the assumed " + vec_text(in.guess) +
+                      " (3 x the sampled largest, then 2 x the proven)");
   } else {
     // The largest Ts: the linear estimate min_i η_i/ρ_i, checked (with its own hold) at 98 % of it and halved
     // until it passes or falls to the study's Ts.
     double estimate = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < 3; ++i) estimate = std::min(estimate, (Interval(sets.settling.eta[i]) / Interval(at_ts.rho[i])).lower());
+    for (int i = 0; i < 3; ++i)
+      estimate = std::min(estimate, (Interval(sets.settling.eta[i]) / Interval(at_ts.rho[i])).lower());
     e.figures["ts_max_estimate"] = estimate;
     double checked = at_ts.survives() ? sample_time : 0.0;
     for (double t = 0.98 * estimate; at_ts.survives() && t > sample_time && std::isfinite(t); t *= 0.5) {
@@ -356,25 +369,27 @@ Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyC
     e.figures["ts_max_checked"] = checked;
     e.worst_label = "least margin eta_i^B - Ts rho_i at the study's Ts";
     e.worst = at_ts.margin.minCoeff();
-    n << "Ts = " << sample_time << " s: margins eta^B - Ts rho = " << vec_text(at_ts.margin) << " (eta^B = "
-      << vec_text(sets.settling.eta) << ", Ts rho = " << vec_text(sample_time * at_ts.rho) << "); largest Ts: estimate "
-      << estimate << " s, checked " << checked << " s";
+    n << "Ts = " << sample_time << " s: margins eta^B - Ts rho = " << vec_text(at_ts.margin)
+      << " (eta^B = " << vec_text(sets.settling.eta) << ", Ts rho = " << vec_text(sample_time * at_ts.rho)
+      << "); largest Ts: estimate " << estimate << " s, checked " << checked << " s";
     e.notes.push_back(n.str());
     if (at_ts.survives()) {
       e.verdict = Verdict::Pass;
       e.strength = Strength::Certified;
     } else {
       e.verdict = Verdict::Inconclusive;
-      e.notes.push_back("the margin is not positive for every joint: the hold is not shown harmless at this Ts "
-                        "(a sufficient condition, so not a FAIL)");
+      e.notes.push_back(
+          "the margin is not positive for every joint: the hold is not shown harmless at this Ts "
+          "(a sufficient condition, so not a FAIL)");
     }
   }
   e.samples = boxes;
   e.figures["boxes"] = static_cast<double>(boxes);
-  e.notes.push_back("scope: B's trajectory class with zero jerk of the reference (at the largest scale: constant targets), "
-                    "f_ext held within the region's bound; argument: at a first exit from B the path had been in B, "
-                    "where |tau(t_k) - tau(t)| <= Ts sup|taudot|, so the s-faces stay inward (the e-faces do not "
-                    "depend on tau)");
+  e.notes.push_back(
+      "scope: B's trajectory class with zero jerk of the reference (at the largest scale: constant targets), "
+      "f_ext held within the region's bound; argument: at a first exit from B the path had been in B, "
+      "where |tau(t_k) - tau(t)| <= Ts sup|taudot|, so the s-faces stay inward (the e-faces do not "
+      "depend on tau)");
   return e;
 }
 

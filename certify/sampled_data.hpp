@@ -19,7 +19,7 @@
 namespace afsmc::certify {
 
 // `sample_time` is the controller's Ts; `continuous` true when the study's controller has no hold.
-Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config, const TrajectorySets& sets,
-                                  double sample_time, bool continuous);
+Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config,
+                                  const TrajectorySets& sets, double sample_time, bool continuous);
 
 }  // namespace afsmc::certify

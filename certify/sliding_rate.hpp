@@ -15,14 +15,16 @@
 
 namespace afsmc::certify {
 
-template <class T> struct SlidingRate {
+template <class T>
+struct SlidingRate {
   bool ok = false;  // M(q) could be inverted (structured) / the plant accepted M (generic)
   Vec3<T> s, sdot, lambda;
-  Vec3<T> edd;      // ë along the motion
+  Vec3<T> edd;  // ë along the motion
 };
 
 // M proven diagonal on the box: every off-diagonal entry exactly 0 (as the Lagrangian model's are).
-template <class T> bool proven_diagonal(const Mat3<T>& M) {
+template <class T>
+bool proven_diagonal(const Mat3<T>& M) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (i != j && !proofs::exactly_zero(M(i, j))) return false;
@@ -31,7 +33,8 @@ template <class T> bool proven_diagonal(const Mat3<T>& M) {
 
 // M⁻¹v. Where M is proven diagonal, dividing by M_ii keeps each joint's own inertia only: the cofactor
 // inverse would carry M11(q3) into joints 2 and 3 through det M (measured: η2, η3 proven 4.3 of 8.2 attained).
-template <class T> Vec3<T> solve_mass(const Mat3<T>& M, const Vec3<T>& v) {
+template <class T>
+Vec3<T> solve_mass(const Mat3<T>& M, const Vec3<T>& v) {
   if (!proven_diagonal(M)) return M.inverse() * v;
   Vec3<T> r;
   for (int i = 0; i < 3; ++i) r[i] = T(v[i] / M(i, i));
@@ -39,7 +42,8 @@ template <class T> Vec3<T> solve_mass(const Mat3<T>& M, const Vec3<T>& v) {
 }
 
 // M⁻¹, diagonal-aware as solve_mass.
-template <class T> Mat3<T> inverse_mass(const Mat3<T>& M) {
+template <class T>
+Mat3<T> inverse_mass(const Mat3<T>& M) {
   if (!proven_diagonal(M)) return M.inverse();
   Mat3<T> r = Mat3<T>::Constant(T(0.0));
   for (int i = 0; i < 3; ++i) r(i, i) = T(T(1.0) / M(i, i));
@@ -54,7 +58,8 @@ inline bool structured_rate_applies(const proofs::ProofSystem& sys) {
          sys.region.parameter_deviation == 0.0 && sys.config.lambda_rate_with_control;
 }
 
-template <class T> SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& x) {
+template <class T>
+SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& x) {
   SlidingRate<T> r;
   if (!structured_rate_applies(sys)) {
     const proofs::ClosedLoopPoint<T> c = proofs::closed_loop(sys, x);
@@ -71,11 +76,12 @@ template <class T> SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, c
   const model::Model<T> plant = sys.plant.template cast<T>();
   const Mat3<T> M = plant.M(x.q);
   const Vec3<T> push = control::switching_term(cfg.switching, r.s) - x.fext;  // K∘sw(s) − f_ext
-  const Vec3<T> accel = solve_mass(M, push);  // M⁻¹(K∘sw(s) − f_ext)
+  const Vec3<T> accel = solve_mass(M, push);                                  // M⁻¹(K∘sw(s) − f_ext)
   Vec3<T>& edd = r.edd;
   for (int i = 0; i < 3; ++i) edd[i] = T(-(r.lambda[i] * x.ed[i]) - accel[i]);
-  const Vec3<T> rate = cfg.kind == control::ControllerKind::Afsmc ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, edd)
-                                                                  : Vec3<T>(Vec3<T>::Constant(T(0.0)));
+  const Vec3<T> rate = cfg.kind == control::ControllerKind::Afsmc
+                           ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, edd)
+                           : Vec3<T>(Vec3<T>::Constant(T(0.0)));
   for (int i = 0; i < 3; ++i) r.sdot[i] = T(rate[i] * x.e[i] - accel[i]);  // eq. (7) after the cancellation
   r.ok = true;
   return r;

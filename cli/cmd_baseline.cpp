@@ -33,8 +33,8 @@ int run_baseline(const BaselineOptions& o) {
   const reports::Baseline b = reports::make_baseline(c.results);
   write_files_atomically({{o.out, reports::baseline_to_json(b)}});  // never a truncated baseline
   const Verdict v = reports::overall_gating(c.results);
-  std::cout << "baseline of " << b.metrics.size() << " metrics written to " << o.out << " (the checks: "
-            << to_string(v) << ")\n";
+  std::cout << "baseline of " << b.metrics.size() << " metrics written to " << o.out << " (the checks: " << to_string(v)
+            << ")\n";
   if (v != Verdict::Pass)
     std::cerr << "afsmc baseline: warning: the checks do not all pass; a gate against this study fails anyway\n";
   return kExitOk;
@@ -47,8 +47,9 @@ void add_baseline_command(CLI::App& app, Action& action) {
   auto* sub = app.add_subcommand("baseline", "Write the metrics and tolerances a later `afsmc gate --baseline` uses");
   sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
   sub->add_option("--out", opts->out, "baseline JSON file to write")->required();
-  sub->add_flag("--quick", opts->quick, "the --quick settings (use the same flag in the gate: Monte Carlo metrics "
-                                        "are compared only under equal settings)");
+  sub->add_flag("--quick", opts->quick,
+                "the --quick settings (use the same flag in the gate: Monte Carlo metrics "
+                "are compared only under equal settings)");
   sub->callback([opts, &action] { action = [opts] { return run_baseline(*opts); }; });
 }
 

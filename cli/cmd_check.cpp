@@ -63,11 +63,12 @@ void print_text(const study::Study& s, const CheckOptions& o, int cases, std::ui
   std::cout << "afsmc check: study \"" << s.name << "\" from "
             << (o.config.empty() ? std::string("the built-in default") : o.config) << "; " << cases
             << " cases per property, seed " << seed << "\n";
-  std::cout << "  plant " << model::to_string(s.plant.variant) << ", controller " << control::to_string(s.controller.kind)
-            << ", law " << control::to_string(s.controller.law) << ", switching "
-            << control::to_string(s.controller.switching.kind) << ", nominal "
+  std::cout << "  plant " << model::to_string(s.plant.variant) << ", controller "
+            << control::to_string(s.controller.kind) << ", law " << control::to_string(s.controller.law)
+            << ", switching " << control::to_string(s.controller.switching.kind) << ", nominal "
             << model::to_string(s.controller.nominal_variant) << "\n\n";
-  std::cout << std::left << std::setw(30) << "property" << std::setw(24) << "cases (passed/asked)" << "verdict\n";
+  std::cout << std::left << std::setw(30) << "property" << std::setw(24) << "cases (passed/asked)"
+            << "verdict\n";
   int n_pass = 0, n_fail = 0, n_inc = 0;
   bool any_claim = false;
   for (std::size_t k = 0; k < run.runs.size(); ++k) {
@@ -78,7 +79,8 @@ void print_text(const study::Study& s, const CheckOptions& o, int cases, std::ui
               << (claim ? " (claim *)" : "") << "\n";
     (r.verdict == Verdict::Pass ? n_pass : r.verdict == Verdict::Fail ? n_fail : n_inc)++;
   }
-  std::cout << "\n" << run.runs.size() << " properties: " << n_pass << " PASS, " << n_fail << " FAIL, " << n_inc
+  std::cout << "\n"
+            << run.runs.size() << " properties: " << n_pass << " PASS, " << n_fail << " FAIL, " << n_inc
             << " INCONCLUSIVE\n";
   if (any_claim)
     std::cout << "(claim *): a performance claim of the paper (Section 5), reported but not part of the verdict\n";
@@ -90,7 +92,8 @@ void print_text(const study::Study& s, const CheckOptions& o, int cases, std::ui
     if (r.verdict == Verdict::Fail && !r.first_failure.detail.empty()) {
       std::cout << "  first found (case " << (r.passed + 1) << "): " << r.first_failure.detail << "\n";
     }
-    if (!r.worst.detail.empty()) std::cout << "  " << (r.verdict == Verdict::Fail ? "shrunk: " : "worst: ") << r.worst.detail << "\n";
+    if (!r.worst.detail.empty())
+      std::cout << "  " << (r.verdict == Verdict::Fail ? "shrunk: " : "worst: ") << r.worst.detail << "\n";
     if (!r.message.empty() && r.message != r.worst.detail) std::cout << "  " << r.message << "\n";
     if (!r.counterexample.empty()) {
       std::cout << "  shrunk counterexample (rapidcheck seed " << r.seed << "):\n";

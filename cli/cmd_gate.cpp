@@ -49,22 +49,25 @@ std::vector<std::string> parse_id_list(const std::string& text, const std::strin
   return ids;
 }
 
-
 int run_gate(const GateCliOptions& o) {
   if (!o.shard.empty() && !o.from.empty()) throw InputError("--from", "cannot be combined with --shard");
   if (!o.shard.empty() && o.out.empty()) throw InputError("--shard", "needs --out, the part file to write");
-  if (o.shard.empty() && !o.out.empty()) throw InputError("--out", "is the part file of --shard; without it use --summary/--junit");
+  if (o.shard.empty() && !o.out.empty())
+    throw InputError("--out", "is the part file of --shard; without it use --summary/--junit");
   if (!o.from.empty() && (!o.config.empty() || o.quick || o.require_certified))
-    throw InputError("--from", "takes the configuration and options from the campaign file: drop --config, --quick and "
-                               "--require-certified");
+    throw InputError("--from",
+                     "takes the configuration and options from the campaign file: drop --config, --quick and "
+                     "--require-certified");
   // Bad input first, before minutes of computing: the campaign or the configuration, and the baseline.
   std::optional<reports::CampaignPart> part;
   if (!o.from.empty()) {
     part = reports::read_part(o.from);
     if (part->header.command != "gate")
-      throw InputError("--from", o.from + " is a campaign of `afsmc " + part->header.command + "`, not of `afsmc gate`");
+      throw InputError("--from",
+                       o.from + " is a campaign of `afsmc " + part->header.command + "`, not of `afsmc gate`");
     if (part->shard.count != 1)
-      throw InputError("--from", o.from + " is shard " + part->shard.text() + " only: merge every shard first (afsmc merge)");
+      throw InputError("--from",
+                       o.from + " is shard " + part->shard.text() + " only: merge every shard first (afsmc merge)");
   }
   study::Study s = part ? reports::campaign_study(part->header) : study::load_study_or_default(o.config);
   if (o.require_certified) s.gate.require_certified = parse_id_list(*o.require_certified, "--require-certified");

@@ -2,15 +2,15 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli/command.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
+#include "common/evidence_json.hpp"
 #include "common/limits.hpp"
 #include "common/text.hpp"
-#include "common/evidence_json.hpp"
 #include "model/structural_checks.hpp"
 
 namespace afsmc::cli {
@@ -46,8 +46,10 @@ void print_vector(std::ostream& os, const std::string& name, const Vec3<double>&
 }
 
 void print_checks(std::ostream& os, const std::vector<Evidence>& checks) {
-  os << "\n" << std::left << std::setw(26) << "check" << std::setw(14) << "verdict" << std::setw(10) << "points"
-     << "worst (" << "tolerance)\n";
+  os << "\n"
+     << std::left << std::setw(26) << "check" << std::setw(14) << "verdict" << std::setw(10) << "points"
+     << "worst ("
+     << "tolerance)\n";
   for (const auto& e : checks) {
     os << std::left << std::setw(26) << e.id << std::setw(14) << to_string(e.verdict) << std::setw(10) << e.samples
        << std::setprecision(6) << e.worst << " (" << e.tolerance << ")  " << e.worst_label << "\n";
@@ -78,9 +80,14 @@ int run_model(const ModelOptions& o) {
   const auto checks = model::pointwise_checks(m, q, qd);
   const auto C = m.C(q, qd);
   if (o.json) {
-    nlohmann::json j{{"variant", o.variant}, {"q", to_json_vec(q)}, {"qd", to_json_vec(qd)},
-                     {"M", to_json_mat(m.M(q))}, {"h", to_json_vec(m.h(q, qd))}, {"G", to_json_vec(m.G(q))},
-                     {"Mdot", to_json_mat(m.Mdot(q, qd))}, {"C", C ? to_json_mat(*C) : nlohmann::json(nullptr)},
+    nlohmann::json j{{"variant", o.variant},
+                     {"q", to_json_vec(q)},
+                     {"qd", to_json_vec(qd)},
+                     {"M", to_json_mat(m.M(q))},
+                     {"h", to_json_vec(m.h(q, qd))},
+                     {"G", to_json_vec(m.G(q))},
+                     {"Mdot", to_json_mat(m.Mdot(q, qd))},
+                     {"C", C ? to_json_mat(*C) : nlohmann::json(nullptr)},
                      {"mass_matrix_status", model::to_string(model::check_mass_matrix(m.M(q)).status)},
                      {"checks", checks}};
     std::cout << j.dump(2) << "\n";

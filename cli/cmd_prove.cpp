@@ -44,7 +44,8 @@ double figure(const Evidence& e, const std::string& name) {
 void print_brackets(const std::vector<Evidence>& certs) {
   std::cout << "brackets (sup: [attained, proven upper]; lambda_min: [proven lower, attained]):\n";
   std::cout << std::left << std::setw(18) << "id" << std::setw(15) << "searched" << std::setw(15) << "bnb attained"
-            << std::setw(15) << "proven" << std::setw(12) << "rel. width" << std::setw(9) << "boxes" << "verdict\n";
+            << std::setw(15) << "proven" << std::setw(12) << "rel. width" << std::setw(9) << "boxes"
+            << "verdict\n";
   for (const auto& e : certs) {
     const bool lower = e.id == "C.O5.lambda_min";
     if (!lower && !e.figures.count("relative_width")) continue;
@@ -79,7 +80,8 @@ void print_text(const study::Study& s, const std::vector<Evidence>& ev, const st
 
 int run_prove(const ProveOptions& o) {
   study::Study s = study::load_study_or_default(o.config);
-  if (o.starts) s.proof.starts = static_cast<int>(parse_integer(*o.starts, "--starts", 1, std::numeric_limits<int>::max()));
+  if (o.starts)
+    s.proof.starts = static_cast<int>(parse_integer(*o.starts, "--starts", 1, std::numeric_limits<int>::max()));
   if (o.seed) s.proof.seed = parse_seed(*o.seed, "--seed");
   const bool tty = isatty(STDERR_FILENO) != 0;
   proofs::Progress progress;
@@ -91,7 +93,9 @@ int run_prove(const ProveOptions& o) {
     const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
     certs = certify::certify_obligations(sys, s.certify, certify::searched_constants(ev), progress);
     // R.reaching, R.invariant, R.settling: statements about trajectories (certify/reaching.hpp).
-    for (Evidence& e : certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s)).evidence) certs.push_back(std::move(e));
+    for (Evidence& e :
+         certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s)).evidence)
+      certs.push_back(std::move(e));
   }
   if (tty) std::cerr << "\r\033[K" << std::flush;
   // A certificate's FAIL (a violation found) fails the run; an INCONCLUSIVE one only says that the
@@ -123,7 +127,8 @@ void add_prove_command(CLI::App& app, Action& action) {
   auto* sub = app.add_subcommand("prove", "Check the proof obligations O5-O10 (eqs. 5-10) over the study's region");
   sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
   sub->add_flag("--json", opts->json, "print the evidence as JSON (verdict, obligations)");
-  sub->add_option("--starts", opts->starts, "Ipopt multi-starts per objective and sign orthant of s (default: proof.starts)");
+  sub->add_option("--starts", opts->starts,
+                  "Ipopt multi-starts per objective and sign orthant of s (default: proof.starts)");
   sub->add_option("--seed", opts->seed, "seed of the start design and the sampling (default: proof.seed)");
   sub->add_flag("--no-certify", opts->no_certify,
                 "skip the certified enclosures (interval branch-and-bound, budget in [certify]); a certificate's FAIL "

@@ -32,13 +32,15 @@ struct ReportOptions {
 // command would have.
 int report_from(const ReportOptions& o) {
   if (!o.config.empty() || o.quick || o.committed || !o.shard.empty())
-    throw InputError("--from", "takes the configuration and options from the campaign file: drop --config, --quick, "
-                               "--committed and --shard");
+    throw InputError("--from",
+                     "takes the configuration and options from the campaign file: drop --config, --quick, "
+                     "--committed and --shard");
   const reports::CampaignPart part = reports::read_part(o.from);
   if (part.header.command != "report")
     throw InputError("--from", o.from + " is a campaign of `afsmc " + part.header.command + "`, not of `afsmc report`");
   if (part.shard.count != 1)
-    throw InputError("--from", o.from + " is shard " + part.shard.text() + " only: merge every shard first (afsmc merge)");
+    throw InputError("--from",
+                     o.from + " is shard " + part.shard.text() + " only: merge every shard first (afsmc merge)");
   reports::CollectOptions collect = reports::assembly_options(part.header, part.units);
   collect.progress = &std::cerr;
   const reports::Collected c = reports::collect(reports::campaign_study(part.header), collect);
@@ -61,8 +63,8 @@ int run_report(const ReportOptions& o) {
     collect.quick = o.quick;
     collect.certificates = !o.quick;
     collect.config_source = o.config.empty() ? "built-in default" : o.config;
-    render.command = "afsmc report" + (o.config.empty() ? std::string() : " --config " + o.config) +
-                     (o.quick ? " --quick" : "");
+    render.command =
+        "afsmc report" + (o.config.empty() ? std::string() : " --config " + o.config) + (o.quick ? " --quick" : "");
   }
   const study::Study s = study::load_study_or_default(o.config);
   if (!o.shard.empty()) {

@@ -70,8 +70,8 @@ int run_sensitivity(const SensitivityCliOptions& o) {
   if (!md_path.empty()) {
     const std::string command = "afsmc sensitivity" + (o.config.empty() ? std::string() : " --config " + o.config) +
                                 " --seed " + std::to_string(co.seed) + (o.only.empty() ? "" : " --only " + o.only);
-    write_files_atomically({{md_path, reports::sensitivity_markdown(c.group, s.name,
-                                                                    reports::fnv1a64_hex(study::to_toml(s)), command)}});
+    write_files_atomically(
+        {{md_path, reports::sensitivity_markdown(c.group, s.name, reports::fnv1a64_hex(study::to_toml(s)), command)}});
   }
   for (const Evidence& e : c.group.items) std::cout << line_of(e) << "\n";
   const Evidence& rate = c.group.items.back();

@@ -7,8 +7,8 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "cli/command.hpp"
@@ -105,8 +105,7 @@ int run_campaign(const SimulateOptions& o, const study::Study& s, const sim::Sce
                  const control::ControllerConfig& cc) {
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   sim::MonteCarloConfig mc = s.monte_carlo;
-  mc.runs = static_cast<int>(
-      parse_integer(*o.monte_carlo, "--monte-carlo", 1, limits::kMaxMonteCarloRuns));
+  mc.runs = static_cast<int>(parse_integer(*o.monte_carlo, "--monte-carlo", 1, limits::kMaxMonteCarloRuns));
   mc.scenario = sc.name;
   const sim::MonteCarloResult r = sim::run_monte_carlo(plant, cc, sc, s.integrator, mc, s.plant.torque_limit);
   if (!o.csv.empty()) write_csv_file(o.csv, [&](std::ostream& os) { sim::write_runs_csv(os, r.runs); });

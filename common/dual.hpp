@@ -6,7 +6,8 @@
 
 namespace afsmc {
 
-template <class T> struct Dual {
+template <class T>
+struct Dual {
   T v{0.0};
   T d{0.0};
   Dual() = default;
@@ -15,86 +16,201 @@ template <class T> struct Dual {
   template <class U, class = std::enable_if_t<!std::is_same_v<U, double> && std::is_convertible_v<U, T>>>
   Dual(const U& x) : v(T(x)), d(0.0) {}  // NOLINT
 
-  Dual& operator+=(const Dual& o) { v += o.v; d += o.d; return *this; }
-  Dual& operator-=(const Dual& o) { v -= o.v; d -= o.d; return *this; }
-  Dual& operator*=(const Dual& o) { d = T(d * o.v + v * o.d); v *= o.v; return *this; }
-  Dual& operator/=(const Dual& o) { d = T((d * o.v - v * o.d) / (o.v * o.v)); v /= o.v; return *this; }
+  Dual& operator+=(const Dual& o) {
+    v += o.v;
+    d += o.d;
+    return *this;
+  }
+  Dual& operator-=(const Dual& o) {
+    v -= o.v;
+    d -= o.d;
+    return *this;
+  }
+  Dual& operator*=(const Dual& o) {
+    d = T(d * o.v + v * o.d);
+    v *= o.v;
+    return *this;
+  }
+  Dual& operator/=(const Dual& o) {
+    d = T((d * o.v - v * o.d) / (o.v * o.v));
+    v /= o.v;
+    return *this;
+  }
 };
 
-template <class T> Dual<T> operator+(Dual<T> a, const Dual<T>& b) { return a += b; }
-template <class T> Dual<T> operator-(Dual<T> a, const Dual<T>& b) { return a -= b; }
-template <class T> Dual<T> operator*(Dual<T> a, const Dual<T>& b) { return a *= b; }
-template <class T> Dual<T> operator/(Dual<T> a, const Dual<T>& b) { return a /= b; }
-template <class T> Dual<T> operator-(const Dual<T>& a) { return {T(-a.v), T(-a.d)}; }
-template <class T> Dual<T> operator+(const Dual<T>& a) { return a; }
-template <class T> Dual<T> operator+(Dual<T> a, double b) { a.v += T(b); return a; }
-template <class T> Dual<T> operator+(double b, Dual<T> a) { a.v += T(b); return a; }
-template <class T> Dual<T> operator-(Dual<T> a, double b) { a.v -= T(b); return a; }
-template <class T> Dual<T> operator-(double b, const Dual<T>& a) { return {T(T(b) - a.v), T(-a.d)}; }
-template <class T> Dual<T> operator*(Dual<T> a, double b) { a.v *= T(b); a.d *= T(b); return a; }
-template <class T> Dual<T> operator*(double b, Dual<T> a) { return a * b; }
-template <class T> Dual<T> operator/(Dual<T> a, double b) { a.v /= T(b); a.d /= T(b); return a; }
+template <class T>
+Dual<T> operator+(Dual<T> a, const Dual<T>& b) {
+  return a += b;
+}
+template <class T>
+Dual<T> operator-(Dual<T> a, const Dual<T>& b) {
+  return a -= b;
+}
+template <class T>
+Dual<T> operator*(Dual<T> a, const Dual<T>& b) {
+  return a *= b;
+}
+template <class T>
+Dual<T> operator/(Dual<T> a, const Dual<T>& b) {
+  return a /= b;
+}
+template <class T>
+Dual<T> operator-(const Dual<T>& a) {
+  return {T(-a.v), T(-a.d)};
+}
+template <class T>
+Dual<T> operator+(const Dual<T>& a) {
+  return a;
+}
+template <class T>
+Dual<T> operator+(Dual<T> a, double b) {
+  a.v += T(b);
+  return a;
+}
+template <class T>
+Dual<T> operator+(double b, Dual<T> a) {
+  a.v += T(b);
+  return a;
+}
+template <class T>
+Dual<T> operator-(Dual<T> a, double b) {
+  a.v -= T(b);
+  return a;
+}
+template <class T>
+Dual<T> operator-(double b, const Dual<T>& a) {
+  return {T(T(b) - a.v), T(-a.d)};
+}
+template <class T>
+Dual<T> operator*(Dual<T> a, double b) {
+  a.v *= T(b);
+  a.d *= T(b);
+  return a;
+}
+template <class T>
+Dual<T> operator*(double b, Dual<T> a) {
+  return a * b;
+}
+template <class T>
+Dual<T> operator/(Dual<T> a, double b) {
+  a.v /= T(b);
+  a.d /= T(b);
+  return a;
+}
 
-template <class T> Dual<T> sin(const Dual<T>& a) { using std::sin; using std::cos; return {T(sin(a.v)), T(cos(a.v) * a.d)}; }
-template <class T> Dual<T> cos(const Dual<T>& a) { using std::sin; using std::cos; return {T(cos(a.v)), T(-sin(a.v) * a.d)}; }
-template <class T> Dual<T> exp(const Dual<T>& a) { using std::exp; T e = exp(a.v); return {e, T(e * a.d)}; }
-template <class T> Dual<T> tanh(const Dual<T>& a) {
+template <class T>
+Dual<T> sin(const Dual<T>& a) {
+  using std::cos;
+  using std::sin;
+  return {T(sin(a.v)), T(cos(a.v) * a.d)};
+}
+template <class T>
+Dual<T> cos(const Dual<T>& a) {
+  using std::cos;
+  using std::sin;
+  return {T(cos(a.v)), T(-sin(a.v) * a.d)};
+}
+template <class T>
+Dual<T> exp(const Dual<T>& a) {
+  using std::exp;
+  T e = exp(a.v);
+  return {e, T(e * a.d)};
+}
+template <class T>
+Dual<T> tanh(const Dual<T>& a) {
   using std::tanh;
   T t = tanh(a.v);
   return {t, T((T(1.0) - t * t) * a.d)};
 }
-template <class T> Dual<T> sqrt(const Dual<T>& a) { using std::sqrt; T r = sqrt(a.v); return {r, T(a.d / (T(2.0) * r))}; }
+template <class T>
+Dual<T> sqrt(const Dual<T>& a) {
+  using std::sqrt;
+  T r = sqrt(a.v);
+  return {r, T(a.d / (T(2.0) * r))};
+}
 
-template <class T> double value_of(const Dual<T>& x) { return value_of(x.v); }
+template <class T>
+double value_of(const Dual<T>& x) {
+  return value_of(x.v);
+}
 
 // Seed a vector of values with a direction: x + ε·dx.
-template <class T> Vec3<Dual<T>> make_dual(const Vec3<T>& x, const Vec3<T>& dx) {
+template <class T>
+Vec3<Dual<T>> make_dual(const Vec3<T>& x, const Vec3<T>& dx) {
   Vec3<Dual<T>> r;
   for (int i = 0; i < 3; ++i) r[i] = Dual<T>(x[i], dx[i]);
   return r;
 }
-template <class T> Mat3<T> dual_part(const Mat3<Dual<T>>& m) { return m.unaryExpr([](const Dual<T>& x) { return x.d; }); }
-template <class T> Mat3<T> real_part(const Mat3<Dual<T>>& m) { return m.unaryExpr([](const Dual<T>& x) { return x.v; }); }
-template <class T> Vec3<T> dual_part(const Vec3<Dual<T>>& m) { return m.unaryExpr([](const Dual<T>& x) { return x.d; }); }
-template <class T> Vec3<T> real_part(const Vec3<Dual<T>>& m) { return m.unaryExpr([](const Dual<T>& x) { return x.v; }); }
+template <class T>
+Mat3<T> dual_part(const Mat3<Dual<T>>& m) {
+  return m.unaryExpr([](const Dual<T>& x) { return x.d; });
+}
+template <class T>
+Mat3<T> real_part(const Mat3<Dual<T>>& m) {
+  return m.unaryExpr([](const Dual<T>& x) { return x.v; });
+}
+template <class T>
+Vec3<T> dual_part(const Vec3<Dual<T>>& m) {
+  return m.unaryExpr([](const Dual<T>& x) { return x.d; });
+}
+template <class T>
+Vec3<T> real_part(const Vec3<Dual<T>>& m) {
+  return m.unaryExpr([](const Dual<T>& x) { return x.v; });
+}
 
-template <class T> struct is_interval<Dual<T>> : std::false_type {};
+template <class T>
+struct is_interval<Dual<T>> : std::false_type {};
 
 // Dual numbers over an enclosure type are enclosures too: the branch helpers take the branch the whole set
 // agrees on, else the hull of both. Where the two branches meet, the value is continuous but the
 // derivative part jumps, hence jump_hull for it. The tie rules follow the double code (smax picks a on
 // a == b, smin picks a on a == b, abs picks +x at 0) so that the enclosure contains what it computes.
-template <class T> struct is_enclosure<Dual<T>> : is_enclosure<T> {};
-template <class T> Interval value_range(const Dual<T>& x) { return value_range(x.v); }
-template <class T> Dual<T> jump_hull(const Dual<T>& a, const Dual<T>& b) { return {jump_hull(a.v, b.v), jump_hull(a.d, b.d)}; }
-template <class T> Dual<T> enclosure_max(const Dual<T>& a, const Dual<T>& b) {
+template <class T>
+struct is_enclosure<Dual<T>> : is_enclosure<T> {};
+template <class T>
+Interval value_range(const Dual<T>& x) {
+  return value_range(x.v);
+}
+template <class T>
+Dual<T> jump_hull(const Dual<T>& a, const Dual<T>& b) {
+  return {jump_hull(a.v, b.v), jump_hull(a.d, b.d)};
+}
+template <class T>
+Dual<T> enclosure_max(const Dual<T>& a, const Dual<T>& b) {
   const Interval ra = value_range(a), rb = value_range(b);
   if (ra.lower() >= rb.upper()) return a;
   if (rb.lower() > ra.upper()) return b;
   return {smax(a.v, b.v), jump_hull(a.d, b.d)};
 }
-template <class T> Dual<T> enclosure_min(const Dual<T>& a, const Dual<T>& b) {
+template <class T>
+Dual<T> enclosure_min(const Dual<T>& a, const Dual<T>& b) {
   const Interval ra = value_range(a), rb = value_range(b);
   if (ra.upper() <= rb.lower()) return a;
   if (rb.upper() < ra.lower()) return b;
   return {smin(a.v, b.v), jump_hull(a.d, b.d)};
 }
-template <class T> Dual<T> enclosure_abs(const Dual<T>& a) {
+template <class T>
+Dual<T> enclosure_abs(const Dual<T>& a) {
   const Interval r = value_range(a);
   if (r.lower() >= 0) return a;
   if (r.upper() < 0) return -a;
   return {sabs(a.v), jump_hull(a.d, T(-a.d))};
 }
 // A value known to lie in h: the value part narrowed, the derivative part unchanged.
-template <class T> Dual<T> enclosure_within(Dual<T> a, const Interval& h) {
+template <class T>
+Dual<T> enclosure_within(Dual<T> a, const Interval& h) {
   a.v = enclosure_within(a.v, h);
   return a;
 }
 // sign has derivative 0 wherever it is differentiable; the double code returns 0 for it everywhere.
-template <class T> Dual<T> enclosure_sign(const Dual<T>& a) { return {sign_of(a.v), T(0.0)}; }
+template <class T>
+Dual<T> enclosure_sign(const Dual<T>& a) {
+  return {sign_of(a.v), T(0.0)};
+}
 
 }  // namespace afsmc
 
 namespace Eigen {
-template <class T> struct NumTraits<afsmc::Dual<T>> : afsmc::detail::DoubleBasedNumTraits<afsmc::Dual<T>> {};
+template <class T>
+struct NumTraits<afsmc::Dual<T>> : afsmc::detail::DoubleBasedNumTraits<afsmc::Dual<T>> {};
 }  // namespace Eigen

@@ -7,10 +7,12 @@
 
 namespace afsmc {
 
-template <class E, std::size_t N> using EnumNames = std::array<std::pair<E, const char*>, N>;
+template <class E, std::size_t N>
+using EnumNames = std::array<std::pair<E, const char*>, N>;
 
 // The name of `value` in `names`, or "?" for a value outside the table.
-template <class E, std::size_t N> constexpr const char* name_in(const EnumNames<E, N>& names, E value) {
+template <class E, std::size_t N>
+constexpr const char* name_in(const EnumNames<E, N>& names, E value) {
   for (const auto& [v, n] : names)
     if (v == value) return n;
   return "?";

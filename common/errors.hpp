@@ -7,12 +7,12 @@ namespace afsmc {
 
 // Exit codes of every `afsmc` subcommand.
 enum ExitCode : int {
-  kExitOk = 0,            // all checks PASS (or the command did its job)
-  kExitRejected = 1,      // a check FAILed or was INCONCLUSIVE (gate, prove, check)
-  kExitBadInput = 2,      // malformed command line, configuration file or value
-  kExitModelError = 3,    // the model cannot be evaluated at the given input (singular/indefinite M)
-  kExitIoError = 4,       // a file could not be read or written
-  kExitInternal = 70,     // a bug: an exception nobody expected
+  kExitOk = 0,          // all checks PASS (or the command did its job)
+  kExitRejected = 1,    // a check FAILed or was INCONCLUSIVE (gate, prove, check)
+  kExitBadInput = 2,    // malformed command line, configuration file or value
+  kExitModelError = 3,  // the model cannot be evaluated at the given input (singular/indefinite M)
+  kExitIoError = 4,     // a file could not be read or written
+  kExitInternal = 70,   // a bug: an exception nobody expected
 };
 
 // Bad input: names the offending field (a key path like "controller.K" or an option like "--q").

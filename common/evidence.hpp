@@ -28,17 +28,17 @@ Strength weakest(Strength a, Strength b);
 Verdict combine(Verdict a, Verdict b);
 
 struct Evidence {
-  std::string id;           // e.g. "model.symmetry", "O10.adequacy"
-  std::string equation;     // the equation or figure it checks, e.g. "eq. (10)"
-  std::string claim;        // one sentence: what must hold
+  std::string id;                           // e.g. "model.symmetry", "O10.adequacy"
+  std::string equation;                     // the equation or figure it checks, e.g. "eq. (10)"
+  std::string claim;                        // one sentence: what must hold
   Verdict verdict = Verdict::Inconclusive;  // fail closed: a check that never set it did not run
   Strength strength = Strength::Sampled;    // how the verdict was obtained (see Strength)
-  std::string region;       // the region or input it covers
-  std::size_t samples = 0;  // points evaluated
+  std::string region;                       // the region or input it covers
+  std::size_t samples = 0;                  // points evaluated
   std::size_t solver_runs = 0;
-  std::string worst_label;  // what `worst` measures, e.g. "max |M - M^T| (relative)"
-  double worst = 0.0;       // the worst value found (NaN when nothing was evaluated)
-  double tolerance = 0.0;   // the threshold `worst` is judged against
+  std::string worst_label;                                    // what `worst` measures, e.g. "max |M - M^T| (relative)"
+  double worst = 0.0;                                         // the worst value found (NaN when nothing was evaluated)
+  double tolerance = 0.0;                                     // the threshold `worst` is judged against
   std::map<std::string, std::vector<double>> counterexample;  // the state at `worst`, named parts
   std::optional<std::uint64_t> seed;
   std::vector<std::string> solver_status;

@@ -24,21 +24,21 @@ nlohmann::json evidence_json(const Evidence& e, nlohmann::json (*number_or_null)
   nlohmann::json figs = nlohmann::json::object();
   for (const auto& [k, v] : e.figures) figs[k] = number_or_null(v);
   return nlohmann::json{{"id", e.id},
-                     {"equation", e.equation},
-                     {"claim", e.claim},
-                     {"verdict", to_string(e.verdict)},
-                     {"strength", to_string(e.strength)},
-                     {"region", e.region},
-                     {"samples", e.samples},
-                     {"solver_runs", e.solver_runs},
-                     {"worst_label", e.worst_label},
-                     {"worst", number_or_null(e.worst)},
-                     {"tolerance", number_or_null(e.tolerance)},
-                     {"counterexample", cx},
-                     {"seed", e.seed ? nlohmann::json(*e.seed) : nlohmann::json(nullptr)},
-                     {"solver_status", e.solver_status},
-                     {"figures", figs},
-                     {"notes", e.notes}};
+                        {"equation", e.equation},
+                        {"claim", e.claim},
+                        {"verdict", to_string(e.verdict)},
+                        {"strength", to_string(e.strength)},
+                        {"region", e.region},
+                        {"samples", e.samples},
+                        {"solver_runs", e.solver_runs},
+                        {"worst_label", e.worst_label},
+                        {"worst", number_or_null(e.worst)},
+                        {"tolerance", number_or_null(e.tolerance)},
+                        {"counterexample", cx},
+                        {"seed", e.seed ? nlohmann::json(*e.seed) : nlohmann::json(nullptr)},
+                        {"solver_status", e.solver_status},
+                        {"figures", figs},
+                        {"notes", e.notes}};
 }
 
 }  // namespace

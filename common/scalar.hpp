@@ -4,8 +4,8 @@
 // (enclosures). Templated code calls sin/cos/... unqualified after `using std::sin;` so that ADL picks
 // the right overload; branches go through value_of(), smax()/smin() and sign_of().
 #include <Eigen/Core>
-#include <unsupported/Eigen/AutoDiff>
 #include <boost/numeric/interval.hpp>
+#include <unsupported/Eigen/AutoDiff>
 
 #include <cmath>
 #include <limits>
@@ -34,8 +34,14 @@ struct OutwardRounding {
     return std::isfinite(x) ? x + step(x) : std::nextafter(x, std::numeric_limits<double>::infinity());
   }
   // Exact operations (conversions from double, 0 and ±inf) are not widened.
-  template <class U> double conv_down(const U& v) { return static_cast<double>(v); }
-  template <class U> double conv_up(const U& v) { return static_cast<double>(v); }
+  template <class U>
+  double conv_down(const U& v) {
+    return static_cast<double>(v);
+  }
+  template <class U>
+  double conv_up(const U& v) {
+    return static_cast<double>(v);
+  }
   double add_down(double x, double y) { return down(x + y); }
   double add_up(double x, double y) { return up(x + y); }
   double sub_down(double x, double y) { return down(x - y); }
@@ -49,8 +55,8 @@ struct OutwardRounding {
   double sqrt_up(double x) { return up(std::sqrt(x)); }
   double int_down(double x) { return std::floor(x); }
   double int_up(double x) { return std::ceil(x); }
-#define AFSMC_OUTWARD_TRANSC(f)                                  \
-  double f##_down(double x) { return down(down(std::f(x))); }    \
+#define AFSMC_OUTWARD_TRANSC(f)                               \
+  double f##_down(double x) { return down(down(std::f(x))); } \
   double f##_up(double x) { return up(up(std::f(x))); }
   AFSMC_OUTWARD_TRANSC(exp)
   AFSMC_OUTWARD_TRANSC(log)
@@ -70,14 +76,16 @@ struct OutwardRounding {
 };
 
 using Interval = boost::numeric::interval<
-    double, boost::numeric::interval_lib::policies<OutwardRounding, boost::numeric::interval_lib::checking_base<double>>>;
+    double,
+    boost::numeric::interval_lib::policies<OutwardRounding, boost::numeric::interval_lib::checking_base<double>>>;
 
 // AutoDiff with a fixed-size derivative vector. Eigen's dynamic-size AutoDiffScalar asserts when a
 // constant (empty derivatives) meets a variable inside a nested expression, which model code does
 // everywhere; a fixed size makes every constant's derivative a proper zero vector. Problems with fewer
 // variables use the leading entries.
 inline constexpr int kMaxDerivatives = 32;
-template <int N> using AutoDiffN = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+template <int N>
+using AutoDiffN = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
 using AutoDiff = AutoDiffN<kMaxDerivatives>;
 
 // An AutoDiff variable: value x, derivative 1 in slot `index`.
@@ -88,34 +96,57 @@ inline AutoDiff make_variable(double x, int index) {
   return v;
 }
 
-template <class T> struct is_interval : std::false_type {};
-template <> struct is_interval<Interval> : std::true_type {};
-template <class T> inline constexpr bool is_interval_v = is_interval<T>::value;
+template <class T>
+struct is_interval : std::false_type {};
+template <>
+struct is_interval<Interval> : std::true_type {};
+template <class T>
+inline constexpr bool is_interval_v = is_interval<T>::value;
 
 // Types whose values are sets: the interval, and derivative enclosures built over it (Dual<Interval>,
 // certify/grad_interval.hpp). A branch helper on them must cover every branch the set allows instead of
 // picking one by the midpoint; such types provide, found by ADL, enclosure_max/min/abs/sign.
-template <class T> struct is_enclosure : is_interval<T> {};
-template <class T> inline constexpr bool is_enclosure_v = is_enclosure<T>::value;
+template <class T>
+struct is_enclosure : is_interval<T> {};
+template <class T>
+inline constexpr bool is_enclosure_v = is_enclosure<T>::value;
 
-template <class T> struct is_autodiff : std::false_type {};
-template <class D> struct is_autodiff<Eigen::AutoDiffScalar<D>> : std::true_type {};
-template <class T> inline constexpr bool is_autodiff_v = is_autodiff<T>::value;
+template <class T>
+struct is_autodiff : std::false_type {};
+template <class D>
+struct is_autodiff<Eigen::AutoDiffScalar<D>> : std::true_type {};
+template <class T>
+inline constexpr bool is_autodiff_v = is_autodiff<T>::value;
 
-template <class T> using Vec3 = Eigen::Matrix<T, 3, 1>;
-template <class T> using Mat3 = Eigen::Matrix<T, 3, 3>;
+template <class T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+template <class T>
+using Mat3 = Eigen::Matrix<T, 3, 3>;
 
 // The double a scalar stands for: itself, the AutoDiff value, the interval midpoint.
 inline double value_of(double x) { return x; }
-template <class D> double value_of(const Eigen::AutoDiffScalar<D>& x) { return value_of(x.value()); }
+template <class D>
+double value_of(const Eigen::AutoDiffScalar<D>& x) {
+  return value_of(x.value());
+}
 inline double value_of(const Interval& x) { return boost::numeric::median(x); }
-template <class T> Vec3<double> value_of(const Vec3<T>& v) { return v.unaryExpr([](const T& x) { return value_of(x); }); }
-template <class T> Mat3<double> value_of(const Mat3<T>& m) { return m.unaryExpr([](const T& x) { return value_of(x); }); }
+template <class T>
+Vec3<double> value_of(const Vec3<T>& v) {
+  return v.unaryExpr([](const T& x) { return value_of(x); });
+}
+template <class T>
+Mat3<double> value_of(const Mat3<T>& m) {
+  return m.unaryExpr([](const T& x) { return value_of(x); });
+}
 
 // Convert a double (or a matrix of them) to the scalar T: constants of the model enter this way.
-template <class T> T from_double(double x) { return T(x); }
+template <class T>
+T from_double(double x) {
+  return T(x);
+}
 
-template <class T> T smax(const T& a, const T& b) {
+template <class T>
+T smax(const T& a, const T& b) {
   if constexpr (is_interval_v<T>) {
     return boost::numeric::max(a, b);
   } else if constexpr (is_enclosure_v<T>) {
@@ -124,7 +155,8 @@ template <class T> T smax(const T& a, const T& b) {
     return value_of(a) >= value_of(b) ? a : b;
   }
 }
-template <class T> T smin(const T& a, const T& b) {
+template <class T>
+T smin(const T& a, const T& b) {
   if constexpr (is_interval_v<T>) {
     return boost::numeric::min(a, b);
   } else if constexpr (is_enclosure_v<T>) {
@@ -133,11 +165,15 @@ template <class T> T smin(const T& a, const T& b) {
     return value_of(a) <= value_of(b) ? a : b;
   }
 }
-template <class T> T sclamp(const T& x, double lo, double hi) { return smin(smax(x, T(lo)), T(hi)); }
+template <class T>
+T sclamp(const T& x, double lo, double hi) {
+  return smin(smax(x, T(lo)), T(hi));
+}
 
 // sign(x) with sign(0) = 0. Its derivative is zero almost everywhere, so AutoDiff gets a constant;
 // an interval that straddles 0 gets [-1, 1].
-template <class T> T sign_of(const T& x) {
+template <class T>
+T sign_of(const T& x) {
   if constexpr (is_interval_v<T>) {
     if (boost::numeric::zero_in(x)) return T(-1.0, 1.0);
     return T(x.lower() > 0 ? 1.0 : -1.0);
@@ -151,7 +187,8 @@ template <class T> T sign_of(const T& x) {
 
 // |x|: interval abs for intervals, the enclosing operation for the other enclosure types, std::abs for
 // double, otherwise (AutoDiff, Dual) the branch on the value (derivative sign(x), 0 picks +).
-template <class T> T sabs(const T& x) {
+template <class T>
+T sabs(const T& x) {
   if constexpr (is_interval_v<T>) {
     return boost::numeric::abs(x);
   } else if constexpr (is_enclosure_v<T>) {
@@ -164,7 +201,8 @@ template <class T> T sabs(const T& x) {
 }
 
 // x²: boost's square keeps an interval that straddles 0 non-negative (x*x would not).
-template <class T> T ssquare(const T& x) {
+template <class T>
+T ssquare(const T& x) {
   if constexpr (is_interval_v<T>) {
     return boost::numeric::square(x);
   } else {
@@ -174,7 +212,8 @@ template <class T> T ssquare(const T& x) {
 
 // M·v by explicit loops: one summation order on every scalar type, so that double, AutoDiff and the
 // enclosures evaluate the same expression.
-template <class T> Vec3<T> mat_vec(const Mat3<T>& m, const Vec3<T>& v) {
+template <class T>
+Vec3<T> mat_vec(const Mat3<T>& m, const Vec3<T>& v) {
   Vec3<T> r;
   for (int i = 0; i < 3; ++i) r[i] = T(m(i, 0) * v[0] + m(i, 1) * v[1] + m(i, 2) * v[2]);
   return r;
@@ -199,13 +238,19 @@ inline Interval enclosure_within(const Interval& x, const Interval& h) {
 namespace afsmc::detail {
 // Eigen's traits for a scalar type built on double (Interval, Dual<T>, certify's GradInterval); Cost
 // scales the operation costs Eigen uses to decide on unrolling.
-template <class T, int Cost = 1> struct DoubleBasedNumTraits : Eigen::GenericNumTraits<T> {
+template <class T, int Cost = 1>
+struct DoubleBasedNumTraits : Eigen::GenericNumTraits<T> {
   using Real = T;
   using NonInteger = T;
   using Nested = T;
   using Literal = double;
   enum {
-    IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2, AddCost = 4 * Cost,
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 2,
+    AddCost = 4 * Cost,
     MulCost = 8 * Cost
   };
   static inline Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
@@ -218,20 +263,23 @@ template <class T, int Cost = 1> struct DoubleBasedNumTraits : Eigen::GenericNum
 
 namespace Eigen {
 // Lets Eigen matrices hold intervals; only arithmetic, no decompositions (those need comparisons).
-template <> struct NumTraits<afsmc::Interval> : afsmc::detail::DoubleBasedNumTraits<afsmc::Interval> {};
+template <>
+struct NumTraits<afsmc::Interval> : afsmc::detail::DoubleBasedNumTraits<afsmc::Interval> {};
 namespace internal {
 // Boost's interval has an unconstrained converting constructor, so Eigen would take any matrix for a
 // scalar and `matrix * vector` becomes ambiguous. No Eigen expression converts to an interval.
 // Eigen's promotion of a "scalar" operand is cut off for interval expressions and Eigen operands.
 template <class T>
-  requires std::is_base_of_v<Eigen::EigenBase<T>, T>
-struct promote_scalar_arg<afsmc::Interval, T, false> {};
+requires std::is_base_of_v<Eigen::EigenBase<T>, T>
+struct promote_scalar_arg<afsmc::Interval, T, false> {
+};
 }  // namespace internal
 }  // namespace Eigen
 
 namespace afsmc {
 // ‖v‖₂ of an interval vector: squares (not x·x, which loses that both factors are the same) then √.
 inline Interval enclosure_norm(const Vec3<Interval>& v) {
-  return boost::numeric::sqrt(boost::numeric::square(v[0]) + boost::numeric::square(v[1]) + boost::numeric::square(v[2]));
+  return boost::numeric::sqrt(boost::numeric::square(v[0]) + boost::numeric::square(v[1]) +
+                              boost::numeric::square(v[2]));
 }
 }  // namespace afsmc

@@ -27,7 +27,8 @@ ShardSpec parse_shard(const std::string& text, const std::string& field) {
   const int k = whole(text.substr(0, slash)), n = whole(text.substr(slash + 1));
   if (k < 0 || n < 0) throw InputError(field, "'" + text + "' is not K/N" + expected);
   if (n < 1 || n > kMaxShards) throw InputError(field, "shard count " + std::to_string(n) + " out of range" + expected);
-  if (k < 1 || k > n) throw InputError(field, "shard " + std::to_string(k) + " of " + std::to_string(n) + " out of range" + expected);
+  if (k < 1 || k > n)
+    throw InputError(field, "shard " + std::to_string(k) + " of " + std::to_string(n) + " out of range" + expected);
   return ShardSpec{k, n};
 }
 

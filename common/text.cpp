@@ -1,7 +1,7 @@
 #include "common/text.hpp"
 
-#include <charconv>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 namespace afsmc {
@@ -52,8 +52,9 @@ std::string name_list(const std::vector<std::string>& names, std::size_t max_nam
   std::string out;
   for (std::size_t k = 0; k < names.size() && k < max_names; ++k) {
     const std::string& n = names[k];
-    const bool plain = !n.empty() && n.size() <= 64 &&
-                       n.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") == std::string::npos;
+    const bool plain =
+        !n.empty() && n.size() <= 64 &&
+        n.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") == std::string::npos;
     out += (k ? ", " : "") + (plain ? n : quote_input(n));
   }
   if (names.size() > max_names) out += ", ... (" + std::to_string(names.size()) + " in all)";
@@ -63,7 +64,8 @@ std::string name_list(const std::vector<std::string>& names, std::size_t max_nam
 std::string printable_message(std::string_view text, std::size_t max_bytes) {
   std::string out;
   std::size_t n = std::min(text.size(), max_bytes);
-  while (n > 0 && n < text.size() && (static_cast<unsigned char>(text[n]) & 0xc0) == 0x80) --n;  // whole UTF-8 characters
+  while (n > 0 && n < text.size() && (static_cast<unsigned char>(text[n]) & 0xc0) == 0x80)
+    --n;  // whole UTF-8 characters
   // Non-ASCII bytes are kept: messages carry UTF-8 of their own (q̇, ≥); only control bytes are escaped.
   for (std::size_t i = 0; i < n; ++i) append_escaped(out, static_cast<unsigned char>(text[i]), false);
   if (n < text.size()) out += "... (message cut at " + std::to_string(max_bytes) + " bytes)";

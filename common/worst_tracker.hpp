@@ -15,7 +15,8 @@ class WorstTracker {
   WorstTracker(double tolerance, bool larger_is_worse = true) : tol_(tolerance), larger_(larger_is_worse) {}
 
   // Offer one evaluated value; `state` is called only when it becomes the new worst.
-  template <class StateFn> void offer(double value, StateFn&& state) {
+  template <class StateFn>
+  void offer(double value, StateFn&& state) {
     if (!std::isfinite(value)) {
       ++skipped_;
       return;

@@ -17,7 +17,8 @@ inline model::Model<double> nominal_model(const ControllerConfig& c) {
 }
 
 // The λ a controller uses at (e, ė): fuzzy for AFSMC, constant for SMC, kp/kd for CTC.
-template <class T> Vec3<T> controller_lambda(const ControllerConfig& c, const Vec3<T>& e, const Vec3<T>& ed) {
+template <class T>
+Vec3<T> controller_lambda(const ControllerConfig& c, const Vec3<T>& e, const Vec3<T>& ed) {
   if (c.kind == ControllerKind::Afsmc) return fuzzy_lambda(c.fuzzy, e, ed);
   Vec3<T> l;
   for (int i = 0; i < 3; ++i) l[i] = T(c.kind == ControllerKind::Smc ? c.lambda[i] : c.kp[i] / c.kd[i]);

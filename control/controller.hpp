@@ -6,13 +6,15 @@
 namespace afsmc::control {
 
 // The desired trajectory at one instant.
-template <class T> struct Reference {
+template <class T>
+struct Reference {
   Vec3<T> q = Vec3<T>::Constant(T(0.0));
   Vec3<T> qd = Vec3<T>::Constant(T(0.0));
   Vec3<T> qdd = Vec3<T>::Constant(T(0.0));
 };
 
-template <class T> struct ControlOutput {
+template <class T>
+struct ControlOutput {
   Vec3<T> tau;     // joint torques/forces
   Vec3<T> e;       // e = q_d − q
   Vec3<T> ed;      // ė = q̇_d − q̇
@@ -22,7 +24,7 @@ template <class T> struct ControlOutput {
   // acceleration offset a = σ λ∘ė: what the proofs' enclosures cancel exactly (proofs/structured_loop.hpp).
   // σ = +1 (derived), −1 (printed); 0: the law is not of this form (CTC), a and τ_sw unset.
   double offset_sign = 0.0;
-  Vec3<T> accel_offset = Vec3<T>::Constant(T(0.0));  // a = v − q̈_d
+  Vec3<T> accel_offset = Vec3<T>::Constant(T(0.0));   // a = v − q̈_d
   Vec3<T> tau_switching = Vec3<T>::Constant(T(0.0));  // τ_sw = K∘sw(s)
 };
 

@@ -41,8 +41,8 @@ inline constexpr RuleTable kFigure2Rules{{
 
 struct FuzzyConfig {
   Membership membership = Membership::Triangular;
-  Vec3<double> e_universe{1.0, 1.0, 1.0};   // |e_i| normalised by this [rad or m]; saturated beyond
-  Vec3<double> ed_universe{2.0, 2.0, 2.0};  // |ė_i| normalised by this [rad/s or m/s]
+  Vec3<double> e_universe{1.0, 1.0, 1.0};                   // |e_i| normalised by this [rad or m]; saturated beyond
+  Vec3<double> ed_universe{2.0, 2.0, 2.0};                  // |ė_i| normalised by this [rad/s or m/s]
   std::array<double, 5> output{4.0, 6.0, 8.0, 10.0, 12.0};  // λ singletons S MS M ML L [1/s], same for each joint
   RuleTable rules = kFigure2Rules;
   double gaussian_width = 0.25;  // σ of the Gaussian sets on the normalised axis (centres −1, −½, 0, ½, 1)
@@ -50,17 +50,17 @@ struct FuzzyConfig {
 
 struct SwitchingConfig {
   Switching kind = Switching::Sat;
-  Vec3<double> K{30.0, 60.0, 40.0};      // switching gains K_i of eq. (3) [N·m or N]
-  Vec3<double> phi{0.05, 0.05, 0.05};    // boundary-layer widths φ_i (sat, tanh) [rad/s or m/s]
+  Vec3<double> K{30.0, 60.0, 40.0};    // switching gains K_i of eq. (3) [N·m or N]
+  Vec3<double> phi{0.05, 0.05, 0.05};  // boundary-layer widths φ_i (sat, tanh) [rad/s or m/s]
 };
 
 struct ControllerConfig {
   ControllerKind kind = ControllerKind::Afsmc;
   Law law = Law::Derived;
   SwitchingConfig switching;
-  FuzzyConfig fuzzy;                        // AFSMC only
-  Vec3<double> lambda{8.0, 8.0, 8.0};       // constant λ of the conventional SMC [1/s]
-  Vec3<double> kp{100.0, 100.0, 100.0};     // computed-torque PD gains
+  FuzzyConfig fuzzy;                     // AFSMC only
+  Vec3<double> lambda{8.0, 8.0, 8.0};    // constant λ of the conventional SMC [1/s]
+  Vec3<double> kp{100.0, 100.0, 100.0};  // computed-torque PD gains
   Vec3<double> kd{20.0, 20.0, 20.0};
   // The model the controller believes in: independent of the plant's.
   model::Variant nominal_variant = model::Variant::Lagrangian;

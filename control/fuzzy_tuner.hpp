@@ -33,7 +33,8 @@ inline constexpr std::array<double, 5> kFuzzyCentres{-1.0, -0.5, 0.0, 0.5, 1.0};
 inline constexpr double kFuzzySpacing = 0.5;
 
 // Memberships of the five sets at a normalised, saturated input x ∈ [-1, 1].
-template <class T> std::array<T, 5> fuzzy_memberships(const FuzzyConfig& c, const T& x) {
+template <class T>
+std::array<T, 5> fuzzy_memberships(const FuzzyConfig& c, const T& x) {
   using std::exp;
   std::array<T, 5> mu;
   for (int a = 0; a < 5; ++a) {
@@ -48,20 +49,26 @@ template <class T> std::array<T, 5> fuzzy_memberships(const FuzzyConfig& c, cons
 }
 
 // The tuner's inputs on the normalised axis: e / universe, saturated to [-1, 1].
-template <class T> T fuzzy_normalise(const T& v, double universe) { return sclamp(T(v / universe), -1.0, 1.0); }
+template <class T>
+T fuzzy_normalise(const T& v, double universe) {
+  return sclamp(T(v / universe), -1.0, 1.0);
+}
 
 namespace fuzzy_detail {
-template <class T> struct Weights {
+template <class T>
+struct Weights {
   std::array<T, 5> e, ed;
 };
-template <class T> Weights<T> weights(const FuzzyConfig& c, int joint, const T& e, const T& ed) {
+template <class T>
+Weights<T> weights(const FuzzyConfig& c, int joint, const T& e, const T& ed) {
   return {fuzzy_memberships(c, fuzzy_normalise(e, c.e_universe[joint])),
           fuzzy_memberships(c, fuzzy_normalise(ed, c.ed_universe[joint]))};
 }
 }  // namespace fuzzy_detail
 
 // Σ_ab μ_a(e) μ_b(ė): the denominator of eq. (4). Positive for every input (see the header comment).
-template <class T> T fuzzy_weight_sum(const FuzzyConfig& c, int joint, const T& e, const T& ed) {
+template <class T>
+T fuzzy_weight_sum(const FuzzyConfig& c, int joint, const T& e, const T& ed) {
   const auto w = fuzzy_detail::weights(c, joint, e, ed);
   T se(0.0), sd(0.0);
   for (int a = 0; a < 5; ++a) {
@@ -72,7 +79,8 @@ template <class T> T fuzzy_weight_sum(const FuzzyConfig& c, int joint, const T& 
 }
 
 // eq. (4): λ_joint(e, ė).
-template <class T> T fuzzy_lambda(const FuzzyConfig& c, int joint, const T& e, const T& ed) {
+template <class T>
+T fuzzy_lambda(const FuzzyConfig& c, int joint, const T& e, const T& ed) {
   const auto w = fuzzy_detail::weights(c, joint, e, ed);
   T num(0.0), den(0.0);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;  // hull of the singletons that fire
@@ -105,7 +113,8 @@ template <class T> T fuzzy_lambda(const FuzzyConfig& c, int joint, const T& e, c
   }
 }
 
-template <class T> Vec3<T> fuzzy_lambda(const FuzzyConfig& c, const Vec3<T>& e, const Vec3<T>& ed) {
+template <class T>
+Vec3<T> fuzzy_lambda(const FuzzyConfig& c, const Vec3<T>& e, const Vec3<T>& ed) {
   Vec3<T> l;
   for (int i = 0; i < 3; ++i) l[i] = fuzzy_lambda(c, i, e[i], ed[i]);
   return l;
@@ -117,7 +126,8 @@ template <class T> Vec3<T> fuzzy_lambda(const FuzzyConfig& c, const Vec3<T>& e, 
 // On enclosure types the two partials are taken with unit seeds and combined afterwards: the same
 // derivative, but a single pass along (ė, ë) would carry the wide ë through every dependency of the
 // fuzzy system's interval arithmetic (measured: 30x wider enclosures of λ̇ on a box of the default region).
-template <class T> Vec3<T> fuzzy_lambda_rate(const FuzzyConfig& c, const Vec3<T>& e, const Vec3<T>& ed, const Vec3<T>& edd) {
+template <class T>
+Vec3<T> fuzzy_lambda_rate(const FuzzyConfig& c, const Vec3<T>& e, const Vec3<T>& ed, const Vec3<T>& edd) {
   Vec3<T> r;
   for (int i = 0; i < 3; ++i) {
     if constexpr (is_enclosure_v<T>) {

@@ -31,10 +31,10 @@ enum class DisturbanceKind { None, Constant, Sinusoidal, Noise, Step };
 struct DisturbanceConfig {
   DisturbanceKind kind = DisturbanceKind::None;
   Vec3<double> amplitude{5.0, 10.0, 5.0};  // [N·m or N]; the stated bound |f_ext,i| ≤ amplitude_i holds for every kind
-  Vec3<double> frequency{1.0, 1.0, 1.0};   // sinusoidal [Hz]
-  double bandwidth = 5.0;                  // noise: band limit [Hz]
-  int components = 16;                     // noise: number of random-phase sinusoids summed
-  double step_time = 1.0;                  // step: switch-on time [s]
+  Vec3<double> frequency{1.0, 1.0, 1.0};  // sinusoidal [Hz]
+  double bandwidth = 5.0;                 // noise: band limit [Hz]
+  int components = 16;                    // noise: number of random-phase sinusoids summed
+  double step_time = 1.0;                 // step: switch-on time [s]
   std::uint64_t seed = 1;
 };
 

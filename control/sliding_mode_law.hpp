@@ -18,9 +18,8 @@ namespace afsmc::control {
 
 // The law for a given λ (fuzzy for the AFSMC, constant for the conventional SMC).
 template <class T>
-ControlOutput<T> sliding_mode_law(Law law, const SwitchingConfig& sw, const model::Model<T>& nominal,
-                                  const Vec3<T>& q, const Vec3<T>& qd, const Reference<T>& ref,
-                                  const Vec3<T>& lambda) {
+ControlOutput<T> sliding_mode_law(Law law, const SwitchingConfig& sw, const model::Model<T>& nominal, const Vec3<T>& q,
+                                  const Vec3<T>& qd, const Reference<T>& ref, const Vec3<T>& lambda) {
   ControlOutput<T> out;
   out.e = ref.q - q;
   out.ed = ref.qd - qd;

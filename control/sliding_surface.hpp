@@ -6,7 +6,8 @@
 namespace afsmc::control {
 
 // s = ė + λ∘e (eq. 3; λ diagonal, stored as its diagonal).
-template <class T> Vec3<T> sliding_surface(const Vec3<T>& e, const Vec3<T>& ed, const Vec3<T>& lambda) {
+template <class T>
+Vec3<T> sliding_surface(const Vec3<T>& e, const Vec3<T>& ed, const Vec3<T>& lambda) {
   return ed + lambda.cwiseProduct(e);
 }
 
@@ -18,7 +19,8 @@ Vec3<T> sliding_surface_rate(const Vec3<T>& e, const Vec3<T>& ed, const Vec3<T>&
 }
 
 // V = ½ sᵀ M s (eq. 5), summed entry by entry so that every scalar type evaluates the same expression.
-template <class T> T lyapunov_value(const Vec3<T>& s, const Mat3<T>& M) {
+template <class T>
+T lyapunov_value(const Vec3<T>& s, const Mat3<T>& M) {
   T V(0.0);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) V += T(0.5 * (s[i] * M(i, j) * s[j]));

@@ -6,7 +6,8 @@
 namespace afsmc::control {
 
 // sw(s) for one joint: sign(s) (sign(0) = 0, φ unused), sat(s/φ) = clamp(s/φ, −1, 1), tanh(s/φ).
-template <class T> T switching_function(Switching kind, const T& s, double phi) {
+template <class T>
+T switching_function(Switching kind, const T& s, double phi) {
   using std::tanh;
   switch (kind) {
     case Switching::Sign: return sign_of(s);
@@ -17,7 +18,8 @@ template <class T> T switching_function(Switching kind, const T& s, double phi) 
 }
 
 // K ∘ sw(s): the switching torque of eq. (3).
-template <class T> Vec3<T> switching_term(const SwitchingConfig& c, const Vec3<T>& s) {
+template <class T>
+Vec3<T> switching_term(const SwitchingConfig& c, const Vec3<T>& s) {
   Vec3<T> k;
   for (int i = 0; i < 3; ++i) k[i] = T(c.K[i] * switching_function(c.kind, s[i], c.phi[i]));
   return k;

@@ -33,9 +33,7 @@ Trajectory::Trajectory(const TrajectoryConfig& c) : c_(c) {
 Reference<double> Trajectory::at(double t) const {
   Reference<double> r;
   switch (c_.kind) {
-    case TrajectoryKind::Constant:
-      r.q = c_.target;
-      break;
+    case TrajectoryKind::Constant: r.q = c_.target; break;
     case TrajectoryKind::Quintic: {
       const double T = c_.duration, tau = std::clamp(t / T, 0.0, 1.0);
       const bool moving = t > 0 && t < T;

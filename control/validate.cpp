@@ -37,8 +37,10 @@ void validate(const FuzzyConfig& c, const std::string& path) {
   // and at 0.009 it underflows to 0, leaving eq. (4) 0/0 (the regression of P.fuzzy.weight_sum).
   finite(c.gaussian_width, path + ".gaussian_width");
   if (!(c.gaussian_width >= 0.02)) {
-    throw InputError(path + ".gaussian_width", "must be >= 0.02 (narrower Gaussian sets make the rule weights of eq. (4) "
-                                               "underflow between centres), got " + show(c.gaussian_width));
+    throw InputError(path + ".gaussian_width",
+                     "must be >= 0.02 (narrower Gaussian sets make the rule weights of eq. (4) "
+                     "underflow between centres), got " +
+                         show(c.gaussian_width));
   }
 }
 
@@ -57,8 +59,9 @@ void validate(const ControllerConfig& c, const std::string& path) {
   // CTC reports λ = kp/kd (computed_torque.hpp): a tiny kd makes it overflow and every run end as "nonfinite".
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(c.kp[i] / c.kd[i]))
-      throw InputError(at(path + ".kd", i), "too small: kp/kd (the λ of the computed-torque baseline) overflows (kp = " +
-                                                show(c.kp[i]) + ", kd = " + show(c.kd[i]) + ")");
+      throw InputError(at(path + ".kd", i),
+                       "too small: kp/kd (the λ of the computed-torque baseline) overflows (kp = " + show(c.kp[i]) +
+                           ", kd = " + show(c.kd[i]) + ")");
   }
   model::validate(c.nominal, path + ".nominal");
 }

@@ -5,7 +5,8 @@
 
 namespace afsmc::model::lagrangian {
 
-template <class T> Mat3<T> mass_matrix(const Parameters<T>& p, const Vec3<T>& q) {
+template <class T>
+Mat3<T> mass_matrix(const Parameters<T>& p, const Vec3<T>& q) {
   const T r = T(q[2] + p.c3);
   Mat3<T> M = Mat3<T>::Constant(T(0.0));
   M(0, 0) = T(p.Iz + p.m3 * r * r);
@@ -15,7 +16,8 @@ template <class T> Mat3<T> mass_matrix(const Parameters<T>& p, const Vec3<T>& q)
 }
 
 // Christoffel-symbol C(q, q̇): C11 = m3 r q̇3, C13 = m3 r θ̇1, C31 = −m3 r θ̇1 (r = q3 + c3).
-template <class T> Mat3<T> coriolis_matrix(const Parameters<T>& p, const Vec3<T>& q, const Vec3<T>& qd) {
+template <class T>
+Mat3<T> coriolis_matrix(const Parameters<T>& p, const Vec3<T>& q, const Vec3<T>& qd) {
   const T r = T(q[2] + p.c3);
   Mat3<T> C = Mat3<T>::Constant(T(0.0));
   C(0, 0) = T(p.m3 * r * qd[2]);
@@ -24,16 +26,21 @@ template <class T> Mat3<T> coriolis_matrix(const Parameters<T>& p, const Vec3<T>
   return C;
 }
 
-template <class T> Vec3<T> velocity_terms(const Parameters<T>& p, const Vec3<T>& q, const Vec3<T>& qd) {
+template <class T>
+Vec3<T> velocity_terms(const Parameters<T>& p, const Vec3<T>& q, const Vec3<T>& qd) {
   return coriolis_matrix(p, q, qd) * qd;
 }
 
-template <class T> Vec3<T> gravity(const Parameters<T>& p, const Vec3<T>& /*q*/) {
+template <class T>
+Vec3<T> gravity(const Parameters<T>& p, const Vec3<T>& /*q*/) {
   Vec3<T> G;
   G << T(0.0), T((p.m2 + p.m3) * p.g), T(0.0);
   return G;
 }
 
-template <class T> T potential_energy(const Parameters<T>& p, const Vec3<T>& q) { return T((p.m2 + p.m3) * p.g * q[1]); }
+template <class T>
+T potential_energy(const Parameters<T>& p, const Vec3<T>& q) {
+  return T((p.m2 + p.m3) * p.g * q[1]);
+}
 
 }  // namespace afsmc::model::lagrangian

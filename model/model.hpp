@@ -15,7 +15,8 @@
 namespace afsmc::model {
 
 enum class Variant { Printed, Lagrangian };
-inline constexpr EnumNames<Variant, 2> kVariantNames{{{Variant::Printed, "printed"}, {Variant::Lagrangian, "lagrangian"}}};
+inline constexpr EnumNames<Variant, 2> kVariantNames{
+    {{Variant::Printed, "printed"}, {Variant::Lagrangian, "lagrangian"}}};
 const char* to_string(Variant v);
 // Throws InputError(field, ...) for an unknown name.
 Variant parse_variant(const std::string& name, const std::string& field);
@@ -41,19 +42,24 @@ inline constexpr double kSingularRatio = 1e-12;
 // refuses at every evaluation.
 inline bool is_singular(const Mat3<double>& M) { return singularity_ratio(M) <= kSingularRatio; }
 
-template <class T> struct Acceleration {
+template <class T>
+struct Acceleration {
   Vec3<T> qdd;
   MassCheck mass;
   bool ok() const { return mass.status == MassStatus::Ok; }
 };
 
-template <class T> class Model {
+template <class T>
+class Model {
  public:
   Model(Variant variant, Parameters<T> params) : variant_(variant), p_(std::move(params)) {}
 
   Variant variant() const { return variant_; }
   const Parameters<T>& parameters() const { return p_; }
-  template <class U> Model<U> cast() const { return Model<U>(variant_, p_.template cast<U>()); }
+  template <class U>
+  Model<U> cast() const {
+    return Model<U>(variant_, p_.template cast<U>());
+  }
 
   // eq. (1) M(q); eq. (2) A for the printed variant.
   Mat3<T> M(const Vec3<T>& q) const {

@@ -8,7 +8,8 @@
 
 namespace afsmc::model {
 
-template <class T> struct Parameters {
+template <class T>
+struct Parameters {
   T m1{36.367405};  // Table 1, joint 1 (θ1). Note m1 = m2 + m3: the mass the column carries.
   T m2{12.632222};  // Table 1, joint 2 (q2)
   T m3{23.735183};  // Table 1, joint 3 (q3)
@@ -19,10 +20,19 @@ template <class T> struct Parameters {
   Vec3<T> coulomb = Vec3<T>::Constant(T(0.0));
   double coulomb_smoothing = 1e-3;  // ε [rad/s or m/s]: tanh keeps F smooth for the searches
 
-  template <class U> Parameters<U> cast() const {
+  template <class U>
+  Parameters<U> cast() const {
     Parameters<U> p;
-    p.m1 = U(m1); p.m2 = U(m2); p.m3 = U(m3); p.g = U(g); p.Iz = U(Iz); p.c3 = U(c3);
-    for (int i = 0; i < 3; ++i) { p.viscous[i] = U(viscous[i]); p.coulomb[i] = U(coulomb[i]); }
+    p.m1 = U(m1);
+    p.m2 = U(m2);
+    p.m3 = U(m3);
+    p.g = U(g);
+    p.Iz = U(Iz);
+    p.c3 = U(c3);
+    for (int i = 0; i < 3; ++i) {
+      p.viscous[i] = U(viscous[i]);
+      p.coulomb[i] = U(coulomb[i]);
+    }
     p.coulomb_smoothing = coulomb_smoothing;
     return p;
   }
@@ -33,7 +43,8 @@ template <class T> struct Parameters {
 // region's δ, the property generators, the Monte Carlo draws) is made here.
 inline constexpr int kDeviatedParameters = 4;
 // p with m1, m2, m3, Iz multiplied by factor[0..3].
-template <class T, class F> Parameters<T> scale_deviated(Parameters<T> p, const std::array<F, kDeviatedParameters>& factor) {
+template <class T, class F>
+Parameters<T> scale_deviated(Parameters<T> p, const std::array<F, kDeviatedParameters>& factor) {
   p.m1 = T(p.m1 * factor[0]);
   p.m2 = T(p.m2 * factor[1]);
   p.m3 = T(p.m3 * factor[2]);
@@ -41,9 +52,11 @@ template <class T, class F> Parameters<T> scale_deviated(Parameters<T> p, const 
   return p;
 }
 // p with m1, m2, m3, Iz multiplied by (1 + δ_k).
-template <class T, class D> Parameters<T> deviate(const Parameters<T>& p, const std::array<D, kDeviatedParameters>& delta) {
+template <class T, class D>
+Parameters<T> deviate(const Parameters<T>& p, const std::array<D, kDeviatedParameters>& delta) {
   std::array<D, kDeviatedParameters> factor;
-  for (int k = 0; k < kDeviatedParameters; ++k) factor[static_cast<std::size_t>(k)] = D(1.0 + delta[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < kDeviatedParameters; ++k)
+    factor[static_cast<std::size_t>(k)] = D(1.0 + delta[static_cast<std::size_t>(k)]);
   return scale_deviated(p, factor);
 }
 

@@ -8,8 +8,8 @@ std::string StateBox::describe() const {
   std::ostringstream os;
   os << std::setprecision(6) << "q in [" << q_lo[0] << "," << q_hi[0] << "]x[" << q_lo[1] << "," << q_hi[1] << "]x["
      << q_lo[2] << "," << q_hi[2] << "], |qd| <= [" << qd_max[0] << "," << qd_max[1] << "," << qd_max[2]
-     << "], |qdd| <= [" << qdd_max[0] << "," << qdd_max[1] << "," << qdd_max[2] << "], |tau| <= [" << tau_max[0]
-     << "," << tau_max[1] << "," << tau_max[2] << "]";
+     << "], |qdd| <= [" << qdd_max[0] << "," << qdd_max[1] << "," << qdd_max[2] << "], |tau| <= [" << tau_max[0] << ","
+     << tau_max[1] << "," << tau_max[2] << "]";
   return os.str();
 }
 
@@ -49,8 +49,8 @@ SampleSet sample_box(const StateBox& box, const SampleSpec& spec) {
 SampleSet single_point(const Vec3<double>& q, const Vec3<double>& qd, const Vec3<double>& G) {
   const Vec3<double> ones = Vec3<double>::Ones();
   std::ostringstream os;
-  os << std::setprecision(17) << "the single state q = [" << q[0] << ", " << q[1] << ", " << q[2] << "], qd = [" << qd[0]
-     << ", " << qd[1] << ", " << qd[2] << "] (qdd = [1,1,1], tau = G + [1,1,1])";
+  os << std::setprecision(17) << "the single state q = [" << q[0] << ", " << q[1] << ", " << q[2] << "], qd = ["
+     << qd[0] << ", " << qd[1] << ", " << qd[2] << "] (qdd = [1,1,1], tau = G + [1,1,1])";
   return SampleSet{{BoxSample{q, qd, ones, G + ones}}, os.str(), std::nullopt};
 }
 

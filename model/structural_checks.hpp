@@ -21,8 +21,8 @@ namespace afsmc::model {
 struct StateBox {
   Vec3<double> q_lo = workspace_q_lo();
   Vec3<double> q_hi = workspace_q_hi();
-  Vec3<double> qd_max{3.0, 3.0, 3.0};     // |q̇_i| ≤
-  Vec3<double> qdd_max{10.0, 10.0, 10.0};  // |q̈_i| ≤ (round trip)
+  Vec3<double> qd_max{3.0, 3.0, 3.0};         // |q̇_i| ≤
+  Vec3<double> qdd_max{10.0, 10.0, 10.0};     // |q̈_i| ≤ (round trip)
   Vec3<double> tau_max{200.0, 600.0, 200.0};  // |τ_i| ≤ (energy balance)
   std::string describe() const;
 };
@@ -59,7 +59,8 @@ inline void fill_common(Evidence& e, const SampleSet& set) {
 }  // namespace detail
 
 // M(q) = M(q)ᵀ. Worst: max |M − Mᵀ| relative to max |M|.
-template <class ModelT> Evidence check_symmetry(const ModelT& model, const SampleSet& set) {
+template <class ModelT>
+Evidence check_symmetry(const ModelT& model, const SampleSet& set) {
   Evidence e = make_evidence("model.symmetry", "eq. (1): M(q) symmetric", "M(q) = M(q)^T over the box");
   e.worst_label = "max |M - M^T| / max(1, max |M|)";
   WorstTracker w(1e-12);
@@ -75,8 +76,10 @@ template <class ModelT> Evidence check_symmetry(const ModelT& model, const Sampl
 }
 
 // (M + Mᵀ)/2 positive definite. Worst: the least eigenvalue found (FAIL when ≤ 0).
-template <class ModelT> Evidence check_positive_definite(const ModelT& model, const SampleSet& set) {
-  Evidence e = make_evidence("model.positive_definite", "eq. (1), eq. (5): M(q) positive definite", "least eigenvalue of (M + M^T)/2 > 0 over the box");
+template <class ModelT>
+Evidence check_positive_definite(const ModelT& model, const SampleSet& set) {
+  Evidence e = make_evidence("model.positive_definite", "eq. (1), eq. (5): M(q) positive definite",
+                             "least eigenvalue of (M + M^T)/2 > 0 over the box");
   e.worst_label = "min eigenvalue of (M + M^T)/2";
   WorstTracker w(1e-12, /*larger_is_worse=*/false);
   double sup_norm = 0.0;
@@ -107,8 +110,10 @@ template <class ModelT> Evidence check_positive_definite(const ModelT& model, co
 }
 
 // xᵀ(Ṁ − 2C)x = 0 for all x, i.e. N + Nᵀ = 0 with N = Ṁ − 2C. INCONCLUSIVE where C is not defined.
-template <class ModelT> Evidence check_skew_symmetry(const ModelT& model, const SampleSet& set) {
-  Evidence e = make_evidence("model.skew_symmetry", "eq. (1): Mdot - 2C skew-symmetric", "(Mdot - 2C) + (Mdot - 2C)^T = 0 over the box");
+template <class ModelT>
+Evidence check_skew_symmetry(const ModelT& model, const SampleSet& set) {
+  Evidence e = make_evidence("model.skew_symmetry", "eq. (1): Mdot - 2C skew-symmetric",
+                             "(Mdot - 2C) + (Mdot - 2C)^T = 0 over the box");
   e.worst_label = "max |N + N^T| / max(1, max |Mdot|), N = Mdot - 2C";
   WorstTracker w(1e-10);
   for (const auto& s : set.points) {
@@ -130,8 +135,10 @@ template <class ModelT> Evidence check_skew_symmetry(const ModelT& model, const 
 }
 
 // h(q, q̇) = Σ_jk c_ijk q̇_j q̇_k with c_ijk = ½(∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i); and C q̇ = h where C exists.
-template <class ModelT> Evidence check_christoffel(const ModelT& model, const SampleSet& set) {
-  Evidence e = make_evidence("model.christoffel", "eq. (1)-(2): velocity terms from M", "velocity terms h(q,qd) equal those built from the Christoffel symbols of M");
+template <class ModelT>
+Evidence check_christoffel(const ModelT& model, const SampleSet& set) {
+  Evidence e = make_evidence("model.christoffel", "eq. (1)-(2): velocity terms from M",
+                             "velocity terms h(q,qd) equal those built from the Christoffel symbols of M");
   e.worst_label = "max |h - h_christoffel| / max(1, max|M| |qd|^2)";
   WorstTracker w(1e-10);
   for (const auto& s : set.points) {
@@ -140,15 +147,16 @@ template <class ModelT> Evidence check_christoffel(const ModelT& model, const Sa
     Vec3<double> hc = Vec3<double>::Zero();
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
-        for (int k = 0; k < 3; ++k)
-          hc[i] += 0.5 * (dM[k](i, j) + dM[j](i, k) - dM[i](j, k)) * s.qd[j] * s.qd[k];
+        for (int k = 0; k < 3; ++k) hc[i] += 0.5 * (dM[k](i, j) + dM[j](i, k) - dM[i](j, k)) * s.qd[j] * s.qd[k];
     const Vec3<double> h = model.h(s.q, s.qd);
     double r = (h - hc).cwiseAbs().maxCoeff();
     if (const auto C = model.C(s.q, s.qd)) r = std::max(r, ((*C) * s.qd - h).cwiseAbs().maxCoeff());
     const double scale = std::max(1.0, detail::scale_of(model.M(s.q)) * s.qd.squaredNorm());
     w.offer(r / scale, [&] {
-      return std::map<std::string, std::vector<double>>{
-          {"q", detail::vec(s.q)}, {"qd", detail::vec(s.qd)}, {"h", detail::vec(h)}, {"h_christoffel", detail::vec(hc)}};
+      return std::map<std::string, std::vector<double>>{{"q", detail::vec(s.q)},
+                                                        {"qd", detail::vec(s.qd)},
+                                                        {"h", detail::vec(h)},
+                                                        {"h_christoffel", detail::vec(hc)}};
     });
   }
   w.fill(e);
@@ -158,8 +166,10 @@ template <class ModelT> Evidence check_christoffel(const ModelT& model, const Sa
 
 // d/dt (T + U) = q̇ᵀ(τ − f_ext − F) along the forward dynamics (f_ext = 0 here). The left side is the
 // derivative of the energy functions along (q̇, q̈), by dual numbers: independent of h, G and the solve.
-template <class ModelT> Evidence check_energy_balance(const ModelT& model, const SampleSet& set) {
-  Evidence e = make_evidence("model.energy_balance", "eq. (1): d/dt(T+U) = qd^T (tau - f_ext - F)", "power balance holds along the forward dynamics over the box");
+template <class ModelT>
+Evidence check_energy_balance(const ModelT& model, const SampleSet& set) {
+  Evidence e = make_evidence("model.energy_balance", "eq. (1): d/dt(T+U) = qd^T (tau - f_ext - F)",
+                             "power balance holds along the forward dynamics over the box");
   e.worst_label = "|dE/dt - qd^T(tau - F)| / max(1, |qd| |tau|)";
   WorstTracker w(1e-9);
   const auto dual_model = model.template cast<Dual<double>>();
@@ -187,8 +197,10 @@ template <class ModelT> Evidence check_energy_balance(const ModelT& model, const
 }
 
 // Forward dynamics inverts inverse dynamics: FD(q, q̇, ID(q, q̇, q̈)) = q̈.
-template <class ModelT> Evidence check_round_trip(const ModelT& model, const SampleSet& set) {
-  Evidence e = make_evidence("model.round_trip", "eq. (1): forward/inverse dynamics", "FD(q, qd, ID(q, qd, qdd)) = qdd over the box");
+template <class ModelT>
+Evidence check_round_trip(const ModelT& model, const SampleSet& set) {
+  Evidence e = make_evidence("model.round_trip", "eq. (1): forward/inverse dynamics",
+                             "FD(q, qd, ID(q, qd, qdd)) = qdd over the box");
   e.worst_label = "max |qdd - FD(ID(qdd))| / max(1, |qdd|)";
   WorstTracker w(1e-9);
   std::size_t refused = 0;
@@ -211,9 +223,10 @@ template <class ModelT> Evidence check_round_trip(const ModelT& model, const Sam
   return e;
 }
 
-template <class ModelT> std::vector<Evidence> run_structural_checks(const ModelT& model, const SampleSet& set) {
-  return {check_symmetry(model, set),       check_positive_definite(model, set), check_skew_symmetry(model, set),
-          check_christoffel(model, set),    check_energy_balance(model, set),    check_round_trip(model, set)};
+template <class ModelT>
+std::vector<Evidence> run_structural_checks(const ModelT& model, const SampleSet& set) {
+  return {check_symmetry(model, set),    check_positive_definite(model, set), check_skew_symmetry(model, set),
+          check_christoffel(model, set), check_energy_balance(model, set),    check_round_trip(model, set)};
 }
 
 // Over a box (the library entry point for model::Model).

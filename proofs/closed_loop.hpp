@@ -22,7 +22,8 @@ struct ProofSystem {
   ProofConfig config;
 };
 
-template <class T> struct ClosedLoopPoint {
+template <class T>
+struct ClosedLoopPoint {
   bool ok = false;  // the plant accepted M(q) for forward dynamics (finite, regular, positive definite)
   RegionPoint<T> x;
   control::ControlOutput<T> u;  // τ, e, ė, s, λ from the controller
@@ -36,11 +37,12 @@ template <class T> struct ClosedLoopPoint {
   // Enclosures only (structured_loop.hpp): q̈ from the law's structure (plant ≡ nominal), and V̇ as
   // drift − Σ K_i s_i sw(s_i) where M is also proven symmetric. Always false in double and AutoDiff.
   bool structured_qdd = false, structured_vdot = false;
-  T Vdot_drift{0.0};            // structured_vdot: V̇ + Σ K_i s_i sw(s_i)
+  T Vdot_drift{0.0};  // structured_vdot: V̇ + Σ K_i s_i sw(s_i)
 };
 
 // Enclosures take q̈ from the law's structure when the data allow it (structured_loop.hpp).
-template <class T> bool use_structured_qdd(const ProofSystem& sys, const RegionPoint<T>& x, const control::ControlOutput<T>& u) {
+template <class T>
+bool use_structured_qdd(const ProofSystem& sys, const RegionPoint<T>& x, const control::ControlOutput<T>& u) {
   if constexpr (is_enclosure_v<T>) {
     return u.offset_sign != 0.0 && plant_is_nominal(sys.plant, control::nominal_model(sys.controller), x.dev);
   } else {
@@ -49,7 +51,8 @@ template <class T> bool use_structured_qdd(const ProofSystem& sys, const RegionP
 }
 
 // The reference a point of the region stands for: q_d = q + e, q̇_d = q̇ + ė, q̈_d.
-template <class T> control::Reference<T> reference_at(const RegionPoint<T>& x) {
+template <class T>
+control::Reference<T> reference_at(const RegionPoint<T>& x) {
   control::Reference<T> ref;
   ref.q = x.q + x.e;
   ref.qd = x.qd + x.ed;
@@ -58,12 +61,14 @@ template <class T> control::Reference<T> reference_at(const RegionPoint<T>& x) {
 }
 
 // The controller's output at x, on its nominal model.
-template <class T> control::ControlOutput<T> law_at(const ProofSystem& sys, const RegionPoint<T>& x) {
+template <class T>
+control::ControlOutput<T> law_at(const ProofSystem& sys, const RegionPoint<T>& x) {
   const model::Model<T> nominal = control::nominal_model(sys.controller).template cast<T>();
   return control::compute_control(sys.controller, nominal, x.q, x.qd, reference_at(x));
 }
 
-template <class T> ClosedLoopPoint<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) {
+template <class T>
+ClosedLoopPoint<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) {
   using D = Dual<T>;
   ClosedLoopPoint<T> c;
   c.x = x;
@@ -95,14 +100,15 @@ template <class T> ClosedLoopPoint<T> closed_loop(const ProofSystem& sys, const 
     // The same dual number λ + ε λ̇ from λ and fuzzy_lambda_rate, which keeps ë out of the fuzzy
     // system's interval arithmetic (see there).
     const bool fuzzy = cfg.kind == control::ControllerKind::Afsmc;
-    const Vec3<T> rate = fuzzy ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, c.edd) : Vec3<T>(Vec3<T>::Constant(T(0.0)));
+    const Vec3<T> rate =
+        fuzzy ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, c.edd) : Vec3<T>(Vec3<T>::Constant(T(0.0)));
     for (int i = 0; i < 3; ++i) lD[i] = D(c.u.lambda[i], rate[i]);
     c.structured_vdot = c.structured_qdd && proven_symmetric(c.M);
     if (c.structured_vdot) {
       // V̇ = drift − Σ K_i s_i sw(s_i) (structured_loop.hpp): no M⁻¹, no λ∘ė − λ∘ė left to cancel.
       c.Vdot_drift = structured_drift(c.u, c.M, c.Mdot, rate, x.fext);
       c.Vdot = T(c.Vdot_drift - switching_power_of(cfg.switching, c.u.s, c.sw));
-      c.V = control::lyapunov_value(c.u.s, c.M);  // eq. (5)
+      c.V = control::lyapunov_value(c.u.s, c.M);                                        // eq. (5)
       c.sdot_true = control::sliding_surface_rate(x.e, x.ed, c.edd, c.u.lambda, rate);  // the dual part of s below
     }
   } else {

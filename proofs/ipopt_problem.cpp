@@ -144,8 +144,14 @@ class Tnlp : public Ipopt::TNLP {
   }
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index m, Ipopt::Number* gl,
                        Ipopt::Number* gu) override {
-    for (int i = 0; i < n; ++i) { xl[i] = p_.x_lower[i]; xu[i] = p_.x_upper[i]; }
-    for (int j = 0; j < m; ++j) { gl[j] = p_.g_lower[j]; gu[j] = p_.g_upper[j]; }
+    for (int i = 0; i < n; ++i) {
+      xl[i] = p_.x_lower[i];
+      xu[i] = p_.x_upper[i];
+    }
+    for (int j = 0; j < m; ++j) {
+      gl[j] = p_.g_lower[j];
+      gu[j] = p_.g_upper[j];
+    }
     return true;
   }
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*,
@@ -168,11 +174,14 @@ class Tnlp : public Ipopt::TNLP {
     std::copy(cache_.g.begin(), cache_.g.begin() + m, g);
     return true;
   }
-  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Index,
-                  Ipopt::Index* row, Ipopt::Index* col, Ipopt::Number* values) override {
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Index, Ipopt::Index* row,
+                  Ipopt::Index* col, Ipopt::Number* values) override {
     if (values == nullptr) {  // structure: dense
       for (int j = 0; j < m; ++j)
-        for (int i = 0; i < n; ++i) { row[j * n + i] = j; col[j * n + i] = i; }
+        for (int i = 0; i < n; ++i) {
+          row[j * n + i] = j;
+          col[j * n + i] = i;
+        }
       return true;
     }
     if (!update(x, new_x)) return false;
@@ -186,8 +195,8 @@ class Tnlp : public Ipopt::TNLP {
     return true;
   }
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
-                         const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
-                         Ipopt::Number, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+                         const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     x_final_.assign(x, x + n);
   }
 

@@ -80,13 +80,13 @@ struct SolverOptions {
 
 struct SolveResult {
   SolveStatus status = SolveStatus::NotRun;
-  std::vector<double> x;                  // the final point (the start when not run)
+  std::vector<double> x;                                        // the final point (the start when not run)
   double objective = std::numeric_limits<double>::quiet_NaN();  // f(x) in the problem's own sense
-  double violation = std::numeric_limits<double>::infinity();  // constraint_violation at x
+  double violation = std::numeric_limits<double>::infinity();   // constraint_violation at x
   int iterations = 0;
-  std::size_t evaluations = 0;            // distinct points at which f, g and derivatives were computed
-  int derivative_errors = -1;             // errors the derivative checker reported (-1: not run)
-  std::string derivative_report;          // the checker's output
+  std::size_t evaluations = 0;    // distinct points at which f, g and derivatives were computed
+  int derivative_errors = -1;     // errors the derivative checker reported (-1: not run)
+  std::string derivative_report;  // the checker's output
   bool feasible(double tol) const { return violation <= tol; }
 };
 

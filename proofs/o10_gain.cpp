@@ -82,9 +82,10 @@ void record_coverage(const O10Context& x, Evidence& adequacy) {
   if (coverage.found()) {
     n << "(10) fails at error-box scale rho = " << rho << ": the configured K suffices (as far as the search "
       << "sees) only where |e_i| < " << rho << " e_max_i and |ed_i| < " << rho << " ed_max_i, i.e. |e| < ["
-      << rho * R.e_max[0] << ", " << rho * R.e_max[1] << ", " << rho * R.e_max[2] << "], |ed| < ["
-      << rho * R.ed_max[0] << ", " << rho * R.ed_max[1] << ", " << rho * R.ed_max[2] << "] (rest of the region unchanged)";
-    if (sys.controller.switching.kind != control::Switching::Sign && sys.region.outside_boundary_layer && layer_reach < 1.0)
+      << rho * R.e_max[0] << ", " << rho * R.e_max[1] << ", " << rho * R.e_max[2] << "], |ed| < [" << rho * R.ed_max[0]
+      << ", " << rho * R.ed_max[1] << ", " << rho * R.ed_max[2] << "] (rest of the region unchanged)";
+    if (sys.controller.switching.kind != control::Switching::Sign && sys.region.outside_boundary_layer &&
+        layer_reach < 1.0)
       n << "; that box lies inside the boundary layer (|s_i| < phi_i), so outside it the statement is vacuous";
   } else {
     n << "no violation of (10) found: the configured K suffices over the whole region (error-box scale 1)";
@@ -94,13 +95,15 @@ void record_coverage(const O10Context& x, Evidence& adequacy) {
 
 // Adequacy: max RHS(10) − LHS(10), and where it fails, the largest error box free of violations.
 Evidence adequacy_step(const O10Context& x) {
-  Evidence adequacy = o10_evidence(x.sys, x.search, "O10.adequacy", "the configured K satisfies (10) everywhere in the region", x.k);
+  Evidence adequacy =
+      o10_evidence(x.sys, x.search, "O10.adequacy", "the configured K satisfies (10) everywhere in the region", x.k);
   const SearchOutcome gap = worst_case_search(x.sys, eq10_gap_objective(x.sys, x.k), x.search);
   fill_from_search(adequacy, gap, 0.0, "max RHS(10) - LHS(10)");
   x.mark_unreliable(adequacy);
   if (adequacy.verdict == Verdict::Pass) {
     adequacy.figures["covered_error_scale"] = 1.0;
-    adequacy.notes.push_back("no violation of (10) found: the configured K suffices over the whole region (error-box scale 1)");
+    adequacy.notes.push_back(
+        "no violation of (10) found: the configured K suffices over the whole region (error-box scale 1)");
   } else {
     record_coverage(x, adequacy);
   }
@@ -117,7 +120,8 @@ Evidence decrease_step(const O10Context& x) {
 
 // Soundness: max V̇ subject to (10) holding (margin ≥ 1e-6). Implied when V̇ < 0 over the whole region.
 Evidence soundness_step(const O10Context& x, const Evidence& decrease) {
-  Evidence soundness = o10_evidence(x.sys, x.search, "O10.soundness", "wherever (10) holds in the region, dV/dt < 0", x.k);
+  Evidence soundness =
+      o10_evidence(x.sys, x.search, "O10.soundness", "wherever (10) holds in the region, dV/dt < 0", x.k);
   if (decrease.verdict == Verdict::Pass) {
     soundness.verdict = Verdict::Pass;
     soundness.worst_label = "max dV/dt over the whole region (O10.decrease), which bounds it where (10) holds";
@@ -129,7 +133,8 @@ Evidence soundness_step(const O10Context& x, const Evidence& decrease) {
   }
   const SearchOutcome constrained = worst_case_search(x.sys, soundness_objective(x.sys, x.k), x.search);
   fill_from_search(soundness, constrained, 0.0, "max dV/dt subject to (10)");
-  if (!constrained.found()) soundness.notes.push_back("(10) holds at no point found in the region: soundness is untested here");
+  if (!constrained.found())
+    soundness.notes.push_back("(10) holds at no point found in the region: soundness is untested here");
   x.mark_unreliable(soundness);
   return soundness;
 }
@@ -163,12 +168,13 @@ bool no_scale_certificate(const O10Context& x, const ProofSystem& zero_gain, con
   e.worst_label = "min over c >= 0 of RHS(10) - c LHS(10) at the certificate (> 0: no scale works)";
   e.worst = phi_min;
   e.counterexample = describe_point(growth.best_point());
-  for (const auto& [name, v] : describe_point(growth_rate.best_point())) e.counterexample["lambdadot_point." + name] = v;
+  for (const auto& [name, v] : describe_point(growth_rate.best_point()))
+    e.counterexample["lambdadot_point." + name] = v;
   std::ostringstream n;
   n << "no uniform scale of K satisfies (10) on this region: beta2 grows like " << b
     << " c (lambdadot = dlambda/ded * edd and edd contains M^-1 c K sw(s)), and at the counterexample "
-    << "b mu ||s|| ||e|| exceeds sum K_i s_i sw(s_i) by " << growth.best()
-    << "; RHS(10) - c LHS(10) >= " << phi_min << " > 0 for every c >= 0 (replay: lambdadot_point.* gives beta2(c))";
+    << "b mu ||s|| ||e|| exceeds sum K_i s_i sw(s_i) by " << growth.best() << "; RHS(10) - c LHS(10) >= " << phi_min
+    << " > 0 for every c >= 0 (replay: lambdadot_point.* gives beta2(c))";
   e.notes.push_back(n.str());
   return true;
 }
@@ -193,16 +199,16 @@ void sufficient_scale(const O10Context& x, const ProofSystem& zero_gain, double 
     const SearchOutcome verification = worst_case_search(scaled, eq10_gap_objective(scaled, k_scaled), x.search);
     record_search(e, verification, "max RHS(10) - LHS(10) at the sufficient scale", "verify.");
     verified = verification.found() && verification.best() <= 0;
-    reliable = reliable && search_reliable(beta2_zero_gain) && search_reliable(ratio) && search_reliable(beta2_at_scale) &&
-               search_reliable(verification);
+    reliable = reliable && search_reliable(beta2_zero_gain) && search_reliable(ratio) &&
+               search_reliable(beta2_at_scale) && search_reliable(verification);
     e.worst_label = "max RHS(10) - LHS(10) with K scaled by the sufficient scale";
     e.worst = verification.best();
     if (verification.found()) e.counterexample = describe_point(verification.best_point());
     e.figures["verified_beta2_at_scale"] = beta2_at_scale.best();
   }
   std::ostringstream n;
-  n << "K scaled by " << c_suff << (verified ? " satisfies (10) over the region (verified by search)"
-                                             : " was NOT verified to satisfy (10)");
+  n << "K scaled by " << c_suff
+    << (verified ? " satisfies (10) over the region (verified by search)" : " was NOT verified to satisfy (10)");
   e.notes.push_back(n.str());
   e.verdict = verified ? (reliable ? Verdict::Pass : Verdict::Inconclusive) : Verdict::Inconclusive;
 }

@@ -46,10 +46,10 @@ Evidence identity_evidence(const ProofSystem& sys, std::string id, std::string e
   e.id = std::move(id);
   e.equation = std::move(equation);
   e.claim = std::move(claim);
-  e.region = describe_region(sys.region) + "; sampled uniformly, every |s_i| >= " +
-             std::to_string(sys.config.orthant_margin) + "; plant " + model::to_string(sys.plant.variant()) +
-             ", nominal " + model::to_string(sys.controller.nominal_variant) + ", law " +
-             control::to_string(sys.controller.law);
+  e.region = describe_region(sys.region) +
+             "; sampled uniformly, every |s_i| >= " + std::to_string(sys.config.orthant_margin) + "; plant " +
+             model::to_string(sys.plant.variant()) + ", nominal " + model::to_string(sys.controller.nominal_variant) +
+             ", law " + control::to_string(sys.controller.law);
   e.seed = derive_seed(sys.config.seed, stream);
   return e;
 }
@@ -73,7 +73,8 @@ std::vector<Evidence> prove_o6_o7(const ProofSystem& sys) {
         auto state = [&] { return describe_point(x); };
         const double sMsd = quad3(c.u.s, c.M, c.sdot), half_sMds = 0.5 * quad3(c.u.s, c.Mdot, c.u.s);
         // eq. (6) corrected vs the true V̇.
-        const double r6c = std::abs(c.Vdot - vdot_eq6_correct(c)) / (std::abs(c.Vdot) + std::abs(sMsd) + std::abs(half_sMds) + kTiny);
+        const double r6c =
+            std::abs(c.Vdot - vdot_eq6_correct(c)) / (std::abs(c.Vdot) + std::abs(sMsd) + std::abs(half_sMds) + kTiny);
         o6_correct.offer(r6c, state);
         const double p6 = vdot_eq6_printed(c);
         o6_printed.offer(std::abs(c.Vdot - p6) / (std::abs(c.Vdot) + std::abs(p6) + kTiny), state);
@@ -152,8 +153,8 @@ std::vector<Evidence> prove_o8(const ProofSystem& sys) {
         nominal, 8,
         [&](const std::vector<double>& x, const ClosedLoopPoint<double>& c) {
           const double rhs = vdot_eq8(nominal, c);
-          const double scale = std::abs(c.Vdot) + std::abs(switching_power(nominal, c)) + std::abs(lambda_rate_term(c)) +
-                               std::abs(0.5 * quad3(c.u.s, c.Mdot, c.u.s));
+          const double scale = std::abs(c.Vdot) + std::abs(switching_power(nominal, c)) +
+                               std::abs(lambda_rate_term(c)) + std::abs(0.5 * quad3(c.u.s, c.Mdot, c.u.s));
           max_abs = std::max(max_abs, std::abs(c.Vdot - rhs));
           t.offer(std::abs(c.Vdot - rhs) / (scale + kTiny), [&] { return describe_point(x); });
         },
@@ -166,7 +167,8 @@ std::vector<Evidence> prove_o8(const ProofSystem& sys) {
     e.worst_label = "max relative |dV/dt - RHS(8)|";
     e.figures["max_absolute_residual"] = max_abs;
     if (sys.controller.law == control::Law::Printed)
-      e.notes.push_back("law printed: tau lacks 2 M lambda ed relative to the law eq. (8) needs (q̈_d - λė instead of + λė)");
+      e.notes.push_back(
+          "law printed: tau lacks 2 M lambda ed relative to the law eq. (8) needs (q̈_d - λė instead of + λė)");
     if (!sys.config.lambda_rate_with_control)
       e.notes.push_back("lambdadot computed with edd = 0 (ignoring that it depends on the control): not honest");
     out.push_back(e);
@@ -212,9 +214,10 @@ std::vector<Evidence> prove_o8(const ProofSystem& sys) {
     const bool vacuous = sys.region.fext_max.isZero() && exact_model;
     e.figures["vacuous"] = vacuous ? 1.0 : 0.0;
     if (vacuous)
-      e.notes.insert(e.notes.begin(), "vacuous on this region: no disturbance (f_ext = 0) and the exact model, so "
-                                      "s^T w = s^T f_ext = 0 and this repeats O8.nominal; it tests the perturbed "
-                                      "identity only where region.fext_max or a model mismatch is configured");
+      e.notes.insert(e.notes.begin(),
+                     "vacuous on this region: no disturbance (f_ext = 0) and the exact model, so "
+                     "s^T w = s^T f_ext = 0 and this repeats O8.nominal; it tests the perturbed "
+                     "identity only where region.fext_max or a model mismatch is configured");
     out.push_back(e);
   }
   return out;

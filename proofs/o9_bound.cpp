@@ -12,8 +12,7 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
   O9Result r;
   const SearchOutcome b1 =
       worst_case_search(sys, spectral_norm_objective(sys, "beta1 = sup ||Mdot||", false, PlantMassRate{}), search);
-  const SearchOutcome b2 =
-      diagonal_norm_search(sys, "beta2 = sup ||lambdadot||", LambdaRate{}, search);
+  const SearchOutcome b2 = diagonal_norm_search(sys, "beta2 = sup ||lambdadot||", LambdaRate{}, search);
   r.constants = Constants{b1.best(), b2.best(), mu, 1e-2 * std::max(1e-9, sys.region.e_max.maxCoeff())};
   r.reliable = search_reliable(b1) && search_reliable(b2) && mu_reliable && std::isfinite(r.constants.beta1) &&
                std::isfinite(r.constants.beta2) && std::isfinite(mu);
@@ -21,25 +20,30 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
   Evidence e;
   e.id = "O9.bound";
   e.equation = "eq. (9)";
-  e.claim = "dV/dt <= -sum K_i s_i sw(s_i) + beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 over the region, with "
-            "beta1 = sup||Mdot||, beta2 = sup||lambdadot||, mu = sup||M|| finite";
+  e.claim =
+      "dV/dt <= -sum K_i s_i sw(s_i) + beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 over the region, with "
+      "beta1 = sup||Mdot||, beta2 = sup||lambdadot||, mu = sup||M|| finite";
   e.region = describe_region(sys.region) + "; " + describe_domain(sys);
   e.seed = search.seed;
   e.figures["beta1"] = r.constants.beta1;
   e.figures["beta2"] = r.constants.beta2;
   e.figures["mu"] = mu;
   record_search(e, b1, "beta1 = sup ||Mdot||_2 (max u^T Mdot v over unit u, v; re-evaluated by SVD)", "beta1.");
-  record_search(e, b2, "beta2 = sup ||lambdadot||_2 = max_i |lambdadot_i| (max of +-lambdadot_i, six smooth searches)", "beta2.");
+  record_search(e, b2, "beta2 = sup ||lambdadot||_2 = max_i |lambdadot_i| (max of +-lambdadot_i, six smooth searches)",
+                "beta2.");
   if (sys.controller.kind == control::ControllerKind::Afsmc) {
     for (int i = 0; i < 3; ++i) {
       e.figures["fuzzy_slope_bound_e_" + std::to_string(i + 1)] = control::fuzzy_slope_bound_e(sys.controller.fuzzy, i);
-      e.figures["fuzzy_slope_bound_ed_" + std::to_string(i + 1)] = control::fuzzy_slope_bound_ed(sys.controller.fuzzy, i);
+      e.figures["fuzzy_slope_bound_ed_" + std::to_string(i + 1)] =
+          control::fuzzy_slope_bound_ed(sys.controller.fuzzy, i);
     }
   }
-  e.notes.push_back("beta1 depends on the velocity bound qd_max and the joint strokes (lagrangian: 2 m3 |q3 + c3| |q3dot|), "
-                    "not on K or phi");
-  e.notes.push_back("beta2 depends on the fuzzy slopes (|lambdadot_i| <= slope_e |ed_i| + slope_ed |edd_i|), on ed_max and "
-                    "on edd, hence on K (through M^-1 K sw(s)), phi, qdd_des, f_ext and the model: it grows with K");
+  e.notes.push_back(
+      "beta1 depends on the velocity bound qd_max and the joint strokes (lagrangian: 2 m3 |q3 + c3| |q3dot|), "
+      "not on K or phi");
+  e.notes.push_back(
+      "beta2 depends on the fuzzy slopes (|lambdadot_i| <= slope_e |ed_i| + slope_ed |edd_i|), on ed_max and "
+      "on edd, hence on K (through M^-1 K sw(s)), phi, qdd_des, f_ext and the model: it grows with K");
   e.notes.push_back("mu = sup||M|| from O5 (depends on the q3 stroke and the masses)");
 
   Constants k = r.constants;

@@ -29,7 +29,8 @@ inline void unit_vector_start(Rng& rng, std::vector<double>& x, int vectors) {
   }
 }
 
-template <class T> Vec3<T> extra_vector(const std::vector<T>& x, int k) {
+template <class T>
+Vec3<T> extra_vector(const std::vector<T>& x, int k) {
   return Vec3<T>(x[kRegionVariables + 3 * k], x[kRegionVariables + 3 * k + 1], x[kRegionVariables + 3 * k + 2]);
 }
 
@@ -46,14 +47,13 @@ inline void add_unit_vectors(Objective& o, int vectors) {
   o.extra_start = [vectors](Rng& rng, std::vector<double>& x) { unit_vector_start(rng, x, vectors); };
 }
 
-
 }  // namespace objective_detail
 
 // sup over the region of ‖A(x)‖₂ for a matrix function A (generic lambda on RegionPoint<T>, returning
 // std::optional-like pair: ok flag and Mat3<T>). per_cell: search per cell of s (needed when A depends on
 // the switching).
-template <class MatrixOf> Objective spectral_norm_objective(const ProofSystem& sys, std::string name, bool per_cell,
-                                                            MatrixOf matrix_of) {
+template <class MatrixOf>
+Objective spectral_norm_objective(const ProofSystem& sys, std::string name, bool per_cell, MatrixOf matrix_of) {
   using namespace objective_detail;
   Objective o;
   o.name = std::move(name);
@@ -124,13 +124,15 @@ inline Objective mass_min_eigenvalue_objective(const ProofSystem& sys) {
 
 // The three matrices whose norms the obligations bound.
 struct PlantMass {
-  template <class T> bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
+  template <class T>
+  bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
     a = deviated_plant(sys.plant, p.dev).M(p.q);
     return true;
   }
 };
 struct PlantMassAsymmetry {
-  template <class T> bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
+  template <class T>
+  bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
     const Mat3<T> m = deviated_plant(sys.plant, p.dev).M(p.q);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) a(i, j) = T(m(i, j) - m(j, i));
@@ -138,14 +140,16 @@ struct PlantMassAsymmetry {
   }
 };
 struct PlantMassRate {
-  template <class T> bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
+  template <class T>
+  bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
     a = deviated_plant(sys.plant, p.dev).Mdot(p.q, p.qd);
     return true;
   }
 };
 // diag(λ̇) along the closed loop (λ̇ with the ë the control produces).
 struct LambdaRate {
-  template <class T> bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
+  template <class T>
+  bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
     const ClosedLoopPoint<T> c = closed_loop(sys, p);
     if (!c.ok) return false;
     a = Mat3<T>::Constant(T(0.0));
@@ -155,9 +159,9 @@ struct LambdaRate {
 };
 
 // An objective of the closed loop per cell of s: `value(sys, c, f, own)` sets f and the own constraints.
-template <class Value> Objective closed_loop_objective(const ProofSystem& sys, std::string name, Sense sense,
-                                                       std::vector<double> g_lo, std::vector<double> g_hi,
-                                                       Value value) {
+template <class Value>
+Objective closed_loop_objective(const ProofSystem& sys, std::string name, Sense sense, std::vector<double> g_lo,
+                                std::vector<double> g_hi, Value value) {
   Objective o;
   o.name = std::move(name);
   o.sense = sense;
@@ -177,7 +181,8 @@ template <class Value> Objective closed_loop_objective(const ProofSystem& sys, s
 }
 
 // (LHS − RHS)/(LHS + RHS) of (10): dimensionless, > 0 exactly where (10) holds.
-template <class T> T eq10_margin(const ProofSystem& s, const Constants& k, const ClosedLoopPoint<T>& c) {
+template <class T>
+T eq10_margin(const ProofSystem& s, const Constants& k, const ClosedLoopPoint<T>& c) {
   const T lhs = switching_power(s, c), rhs = rhs_eq10(k, c);
   return T((lhs - rhs) / (lhs + rhs + 1e-300));
 }
@@ -186,7 +191,8 @@ template <class T> T eq10_margin(const ProofSystem& s, const Constants& k, const
 // in the scale: ë is affine in τ and λ does not depend on K).
 struct LambdaRateFromGain {
   const ProofSystem* zero_gain;
-  template <class T> bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
+  template <class T>
+  bool operator()(const ProofSystem& sys, const RegionPoint<T>& p, Mat3<T>& a) const {
     const ClosedLoopPoint<T> c1 = closed_loop(sys, p), c0 = closed_loop(*zero_gain, p);
     if (!c1.ok || !c0.ok) return false;
     a = Mat3<T>::Constant(T(0.0));
@@ -199,8 +205,9 @@ struct LambdaRateFromGain {
 // matrix_of of spectral_norm_objective, per cell of s): six smooth searches, max σ·D_ii for each i and
 // σ = ±1, merged. Used for λ̇, diagonal by construction: the bilinear form uᵀDv of a diagonal D has
 // saddles where u, v mix entries, and Ipopt did not converge there (23 of 56 starts hit max_iter 300).
-template <class DiagonalOf> SearchOutcome diagonal_norm_search(const ProofSystem& sys, const std::string& name,
-                                                               DiagonalOf diagonal_of, const SearchSettings& search) {
+template <class DiagonalOf>
+SearchOutcome diagonal_norm_search(const ProofSystem& sys, const std::string& name, DiagonalOf diagonal_of,
+                                   const SearchSettings& search) {
   std::vector<SearchOutcome> parts;
   const ProofSystem* sp = &sys;
   for (int i = 0; i < 3; ++i) {
@@ -238,7 +245,8 @@ inline Objective vdot_objective(const ProofSystem& sys) {
 // terms of (9). V̇ − RHS(9) itself tends to 0 as s, e → 0 when the bound holds, a supremum Ipopt cannot
 // converge to; the ratio has its supremum at an interior direction. Disturbance and mismatch terms
 // (degree 1 in s) make it grow as s → 0, which only makes a violation easier to find.
-template <class T> T eq9_gap_ratio(const ProofSystem& s, const Constants& k, const ClosedLoopPoint<T>& c) {
+template <class T>
+T eq9_gap_ratio(const ProofSystem& s, const Constants& k, const ClosedLoopPoint<T>& c) {
   const T ns = norm3(c.u.s);
   return T((c.Vdot - rhs_eq9(s, k, c)) / (ns * ns + ns * norm3(c.u.e, k.e_smoothing)));
 }
@@ -283,16 +291,16 @@ inline Objective growth_objective(const ProofSystem& sys, const Constants& k, do
 
 // max (β2(0) P + Q)/(LHS − b P), P = μ‖s‖‖e‖, Q = ½β1‖s‖², where LHS > b P: a sufficient scale of K.
 inline Objective sufficient_scale_objective(const ProofSystem& sys, const Constants& k, double b, double beta2_0) {
-  return closed_loop_objective(
-      sys, "max (beta2(0) P + Q)/(LHS - b P)", Sense::Maximize, {1e-9}, {1e19},
-      [k, b, beta2_0](const ProofSystem& s, const auto& c, auto& f, auto& g) {
-        using T = std::decay_t<decltype(f)>;
-        const T P = T(k.mu * norm3(c.u.s) * norm3(c.u.e, k.e_smoothing)), Q = T(0.5 * k.beta1 * norm3(c.u.s) * norm3(c.u.s));
-        const T den = T(switching_power(s, c) - b * P);
-        g[own_constraint(true, 0)] = T(den / (switching_power(s, c) + 1e-300));
-        f = T((beta2_0 * P + Q) / den);
-        return true;
-      });
+  return closed_loop_objective(sys, "max (beta2(0) P + Q)/(LHS - b P)", Sense::Maximize, {1e-9}, {1e19},
+                               [k, b, beta2_0](const ProofSystem& s, const auto& c, auto& f, auto& g) {
+                                 using T = std::decay_t<decltype(f)>;
+                                 const T P = T(k.mu * norm3(c.u.s) * norm3(c.u.e, k.e_smoothing)),
+                                         Q = T(0.5 * k.beta1 * norm3(c.u.s) * norm3(c.u.s));
+                                 const T den = T(switching_power(s, c) - b * P);
+                                 g[own_constraint(true, 0)] = T(den / (switching_power(s, c) + 1e-300));
+                                 f = T((beta2_0 * P + Q) / den);
+                                 return true;
+                               });
 }
 
 // min ρ = max_i(|e_i|/e_max_i, |ė_i|/ed_max_i) where (10) fails, with ρ an extra variable t and the

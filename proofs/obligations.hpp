@@ -15,7 +15,7 @@ namespace afsmc::proofs {
 // definite with finite bounds m_min ≤ λ_min, sup ‖M‖ ("O5.positive_definite"). Also returns sup ‖M‖ (μ).
 struct O5Result {
   std::vector<Evidence> evidence;
-  double mu = 0.0;        // sup ‖M‖₂ over the region (the worse of Ipopt and sampling)
+  double mu = 0.0;  // sup ‖M‖₂ over the region (the worse of Ipopt and sampling)
   bool mu_reliable = false;
 };
 O5Result prove_o5(const ProofSystem& sys, const SearchSettings& search);

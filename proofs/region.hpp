@@ -11,22 +11,22 @@ namespace afsmc::proofs {
 struct Region {
   Vec3<double> q_lo = model::workspace_q_lo();  // joint positions [rad, m, m]
   Vec3<double> q_hi = model::workspace_q_hi();
-  Vec3<double> qd_max{2.0, 2.0, 2.0};     // |q̇_i| ≤
-  Vec3<double> e_max{0.5, 0.5, 0.5};      // |e_i| ≤  (tracking errors the argument is asked to cover)
-  Vec3<double> ed_max{1.0, 1.0, 1.0};     // |ė_i| ≤
+  Vec3<double> qd_max{2.0, 2.0, 2.0};       // |q̇_i| ≤
+  Vec3<double> e_max{0.5, 0.5, 0.5};        // |e_i| ≤  (tracking errors the argument is asked to cover)
+  Vec3<double> ed_max{1.0, 1.0, 1.0};       // |ė_i| ≤
   Vec3<double> qdd_des_max{2.0, 2.0, 2.0};  // |q̈_d,i| ≤
-  Vec3<double> fext_max{0.0, 0.0, 0.0};   // |f_ext,i| ≤ (0: the nominal argument of the paper)
-  double parameter_deviation = 0.0;       // plant parameters within ×(1 ± this) of the nominal
-  bool outside_boundary_layer = true;     // for sat/tanh: check V̇ < 0 only where |s_i| ≥ φ_i for some i
+  Vec3<double> fext_max{0.0, 0.0, 0.0};     // |f_ext,i| ≤ (0: the nominal argument of the paper)
+  double parameter_deviation = 0.0;         // plant parameters within ×(1 ± this) of the nominal
+  bool outside_boundary_layer = true;       // for sat/tanh: check V̇ < 0 only where |s_i| ≥ φ_i for some i
 };
 
 struct ProofConfig {
-  int starts = 8;              // Ipopt multi-starts per objective and sign orthant
+  int starts = 8;  // Ipopt multi-starts per objective and sign orthant
   std::uint64_t seed = 11;
-  int samples = 4096;          // random points for the sampled checks and the sampling baseline
-  int max_iterations = 300;    // Ipopt max_iter
-  double tolerance = 1e-8;     // Ipopt tol
-  double orthant_margin = 1e-6;     // δ of the sign-orthant constraints σ_i s_i ≥ δ that keep sign(s) constant
+  int samples = 4096;                // random points for the sampled checks and the sampling baseline
+  int max_iterations = 300;          // Ipopt max_iter
+  double tolerance = 1e-8;           // Ipopt tol
+  double orthant_margin = 1e-6;      // δ of the sign-orthant constraints σ_i s_i ≥ δ that keep sign(s) constant
   double identity_tolerance = 1e-9;  // relative residual allowed in the identities of eqs. (6)-(8)
   // true: λ̇ = ∂λ/∂e·ė + ∂λ/∂ė·ë with the ë the control produces (honest). false: ë = 0 in λ̇, the shortcut
   // that ignores that λ̇ depends on the control; O7/O8 then FAIL (used by tests to show they can).

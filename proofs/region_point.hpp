@@ -28,12 +28,14 @@ inline constexpr VariableBlock q{0, 3}, qd{3, 3}, e{6, 3}, ed{9, 3}, qdd_des{12,
 }  // namespace block
 inline constexpr int kRegionVariables = block::dev.end();  // 22
 
-template <class T> struct RegionPoint {
+template <class T>
+struct RegionPoint {
   Vec3<T> q, qd, e, ed, qdd_des, fext;
   std::array<T, kDeviations> dev;
 };
 
-template <class T> RegionPoint<T> unpack_point(const std::vector<T>& x) {
+template <class T>
+RegionPoint<T> unpack_point(const std::vector<T>& x) {
   RegionPoint<T> p;
   for (int i = 0; i < 3; ++i) {
     p.q[i] = x[block::q[i]];
@@ -48,7 +50,8 @@ template <class T> RegionPoint<T> unpack_point(const std::vector<T>& x) {
 }
 
 // The plant at this point: its parameters scaled by (1 + δ_k).
-template <class T> model::Model<T> deviated_plant(const model::Model<double>& plant, const std::array<T, kDeviations>& dev) {
+template <class T>
+model::Model<T> deviated_plant(const model::Model<double>& plant, const std::array<T, kDeviations>& dev) {
   return model::Model<T>(plant.variant(), model::deviate(plant.parameters().template cast<T>(), dev));
 }
 

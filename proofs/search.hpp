@@ -33,7 +33,8 @@ bool in_search_domain(const ProofSystem& sys, const Vec3<double>& s, double slac
 std::string describe_domain(const ProofSystem& sys);
 
 // s = ė + λ(e, ė)∘e at a point (the controller's λ).
-template <class T> Vec3<T> sliding_variable(const ProofSystem& sys, const RegionPoint<T>& x) {
+template <class T>
+Vec3<T> sliding_variable(const ProofSystem& sys, const RegionPoint<T>& x) {
   return control::sliding_surface(x.e, x.ed, control::controller_lambda(sys.controller, x.e, x.ed));
 }
 
@@ -60,7 +61,8 @@ struct Objective {
 };
 
 // Both functions from one generic lambda f(x, value, g) (objectives without extras).
-template <class F> void set_functions(Objective& o, F f) {
+template <class F>
+void set_functions(Objective& o, F f) {
   o.ad = [f](const std::vector<AutoDiff>& x, AutoDiff& v, std::vector<AutoDiff>& g) { return f(x, v, g); };
   o.exact = [f](const std::vector<double>& x, double& v, std::vector<double>& g) { return f(x, v, g); };
 }

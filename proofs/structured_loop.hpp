@@ -17,7 +17,8 @@
 namespace afsmc::proofs {
 
 // The set a scalar stands for is exactly {0} (double: the value is 0).
-template <class T> bool exactly_zero(const T& x) {
+template <class T>
+bool exactly_zero(const T& x) {
   if constexpr (is_enclosure_v<T>) {
     const Interval r = value_range(x);
     return r.lower() == 0.0 && r.upper() == 0.0;
@@ -39,7 +40,8 @@ bool plant_is_nominal(const model::Model<double>& plant, const model::Model<doub
 
 // M is proven symmetric on the whole box: each pair M_ij, M_ji is one and the same point (e.g. the constant
 // 0 of a diagonal M). A difference M_ij − M_ji would not do: outward rounding widens 0 − 0 to ±2⁻¹⁰⁷⁴.
-template <class T> bool proven_symmetric(const Mat3<T>& M) {
+template <class T>
+bool proven_symmetric(const Mat3<T>& M) {
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) {
       if constexpr (is_enclosure_v<T>) {
@@ -54,7 +56,8 @@ template <class T> bool proven_symmetric(const Mat3<T>& M) {
 
 // ë = −a − M⁻¹(τ_sw − f)  (eq. 1 with eq. 3, plant ≡ nominal; u.offset_sign ≠ 0). Eigen's 3×3 inverse is
 // the cofactor formula, as in Model::forward_dynamics.
-template <class T> Vec3<T> structured_edd(const control::ControlOutput<T>& u, const Mat3<T>& M, const Vec3<T>& fext) {
+template <class T>
+Vec3<T> structured_edd(const control::ControlOutput<T>& u, const Mat3<T>& M, const Vec3<T>& fext) {
   const Mat3<T> Minv = M.inverse();
   const Vec3<T> r = mat_vec(Minv, Vec3<T>(u.tau_switching - fext));
   Vec3<T> edd;
@@ -65,7 +68,8 @@ template <class T> Vec3<T> structured_edd(const control::ControlOutput<T>& u, co
 // Σ K_i s_i sw(s_i), written K_i |s_i| |sw(s_i)|: sw is odd and non-decreasing for every kind, so
 // s sw(s) = |s| |sw(s)| (the same doubles), and an enclosure keeps the sign that the interval product s·sw
 // loses where s_i changes sign within a box. The one source of eq. (8)'s switching term (paper_terms.hpp).
-template <class T> T switching_power_of(const control::SwitchingConfig& cfg, const Vec3<T>& s, const Vec3<T>& sw) {
+template <class T>
+T switching_power_of(const control::SwitchingConfig& cfg, const Vec3<T>& s, const Vec3<T>& sw) {
   T p(0.0);
   for (int i = 0; i < 3; ++i) p += T(cfg.K[i] * sabs(s[i]) * sabs(sw[i]));
   return p;
@@ -73,8 +77,8 @@ template <class T> T switching_power_of(const control::SwitchingConfig& cfg, con
 
 // The drift of V̇ above (symmetric M): sᵀM(λ̇∘e + (1 − σ) λ∘ė) + sᵀf + ½ sᵀṀs; λ̇ the true rate (with ë).
 template <class T>
-T structured_drift(const control::ControlOutput<T>& u, const Mat3<T>& M, const Mat3<T>& Mdot, const Vec3<T>& lambda_rate,
-                   const Vec3<T>& fext) {
+T structured_drift(const control::ControlOutput<T>& u, const Mat3<T>& M, const Mat3<T>& Mdot,
+                   const Vec3<T>& lambda_rate, const Vec3<T>& fext) {
   Vec3<T> w;
   for (int i = 0; i < 3; ++i) {
     w[i] = T(lambda_rate[i] * u.e[i]);

@@ -1,7 +1,7 @@
 #include "properties/case_classes.hpp"
 
-#include <cmath>
 #include <rapidcheck.h>
+#include <cmath>
 
 #include "control/fuzzy_tuner.hpp"
 #include "properties/law_properties.hpp"

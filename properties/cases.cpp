@@ -28,10 +28,8 @@ Counterexample describe(const ModelCase& c) {
   return {{"q", vec(c.x.q)}, {"qd", vec(c.x.qd)}, {"qdd", vec(c.qdd)}, {"tau", vec(c.tau)}, {"deviation", vec(c.dev)}};
 }
 Counterexample describe(const FuzzyCase& c) {
-  return {{"joint", {static_cast<double>(c.joint)}},
-          {"e_ed", {c.e, c.ed}},
-          {"de_ded", {c.de, c.ded}},
-          {"edd", {c.edd}}};
+  return {
+      {"joint", {static_cast<double>(c.joint)}}, {"e_ed", {c.e, c.ed}}, {"de_ded", {c.de, c.ded}}, {"edd", {c.edd}}};
 }
 Counterexample describe(const LawCase& c) {
   // The layout of proofs::unpack_point, so the proofs' own description names the parts.
@@ -85,8 +83,8 @@ void showValue(const FuzzyCase& v, std::ostream& os) {
 }
 void showValue(const LawCase& v, std::ostream& os) {
   const auto& x = v.x;
-  os << "q = " << show_vec(x.q) << ", qd = " << show_vec(x.qd) << ", e = " << show_vec(x.e) << ", ed = " << show_vec(x.ed)
-     << ", qdd_des = " << show_vec(x.qdd_des) << ", fext = " << show_vec(x.fext) << ", ";
+  os << "q = " << show_vec(x.q) << ", qd = " << show_vec(x.qd) << ", e = " << show_vec(x.e)
+     << ", ed = " << show_vec(x.ed) << ", qdd_des = " << show_vec(x.qdd_des) << ", fext = " << show_vec(x.fext) << ", ";
   Deviation d;
   d.delta = x.dev;
   showValue(d, os);

@@ -121,8 +121,8 @@ rc::Gen<control::DisturbanceConfig> disturbance_signal(const Vec3<double>& bound
   using control::DisturbanceKind;
   // Index order = shrink order: none, constant, sinusoidal, noise, step.
   static constexpr std::array<DisturbanceKind, 5> kinds{DisturbanceKind::None, DisturbanceKind::Constant,
-                                                       DisturbanceKind::Sinusoidal, DisturbanceKind::Noise,
-                                                       DisturbanceKind::Step};
+                                                        DisturbanceKind::Sinusoidal, DisturbanceKind::Noise,
+                                                        DisturbanceKind::Step};
   const bool any = (bound.array() > 0.0).any();
   const auto kind = rc::gen::map(int_in_range(0, any ? (allow_step ? 4 : 3) : 0, 0),
                                  [](int k) { return kinds[static_cast<std::size_t>(k)]; });
@@ -132,7 +132,8 @@ rc::Gen<control::DisturbanceConfig> disturbance_signal(const Vec3<double>& bound
       rc::gen::set(&DisturbanceConfig::amplitude, vec3_in(Vec3<double>::Zero(), scale * bound, Vec3<double>::Zero())),
       rc::gen::set(&DisturbanceConfig::frequency,
                    vec3_in(Vec3<double>::Zero(), Vec3<double>::Constant(5.0), Vec3<double>::Zero())),
-      rc::gen::set(&DisturbanceConfig::step_time, in_range(0.0, horizon, 0.0)), rc::gen::set(&DisturbanceConfig::seed, seed));
+      rc::gen::set(&DisturbanceConfig::step_time, in_range(0.0, horizon, 0.0)),
+      rc::gen::set(&DisturbanceConfig::seed, seed));
 }
 
 rc::Gen<control::TrajectoryConfig> desired_trajectory(const proofs::Region& r) {

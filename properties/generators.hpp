@@ -16,8 +16,8 @@
 #include "control/controller_config.hpp"
 #include "control/signal_config.hpp"
 #include "model/parameters.hpp"
-#include "properties/cases.hpp"
 #include "proofs/region.hpp"
+#include "properties/cases.hpp"
 
 namespace afsmc::properties {
 

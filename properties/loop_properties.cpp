@@ -55,8 +55,8 @@ bool has_surface(const control::ControllerConfig& k) { return k.kind != control:
 Vec3<double> layer_of(const control::ControllerConfig& k) { return sim::boundary_layer(k); }
 
 std::string status_text(const sim::SimulationResult& r) {
-  return std::string("run ended ") + sim::to_string(r.status) + " at t = " + std::to_string(r.end_time) + " s: " +
-         r.message;
+  return std::string("run ended ") + sim::to_string(r.status) + " at t = " + std::to_string(r.end_time) +
+         " s: " + r.message;
 }
 
 // The s-based properties need a run that finished; a run that ended early broke the promise.
@@ -75,7 +75,7 @@ rc::Gen<LoopCase> loop_case(const SuiteConfig& c, double fext_scale, bool allow_
 }
 
 sim::ClosedLoopSystem loop_of(const SuiteConfig& c, const control::ControllerConfig& controller, const LoopCase& x,
-                        double horizon) {
+                              double horizon) {
   sim::Scenario sc;
   sc.name = "property";
   sc.duration = horizon;
@@ -109,10 +109,10 @@ ReachingBound reaching_bound(const SuiteConfig& c, const LoopCase& x) {
     b.e_bar[i] = std::max(std::abs(x.e0.e[i]), s0 / b.lambda_min);
     const double ed_bar = s0 + b.lambda_max * b.e_bar[i];
     const double edd_bar = (K + d) / m.min[i] + b.lambda_max * ed_bar;
-    const double rate = k.kind == control::ControllerKind::Afsmc
-                            ? control::fuzzy_slope_bound_e(k.fuzzy, i) * ed_bar +
-                                  control::fuzzy_slope_bound_ed(k.fuzzy, i) * edd_bar
-                            : 0.0;
+    const double rate =
+        k.kind == control::ControllerKind::Afsmc
+            ? control::fuzzy_slope_bound_e(k.fuzzy, i) * ed_bar + control::fuzzy_slope_bound_ed(k.fuzzy, i) * edd_bar
+            : 0.0;
     b.eta[i] = m.min[i] > 0 ? (gain * K - d) / m.max[i] - rate * b.e_bar[i] : std::numeric_limits<double>::quiet_NaN();
     if (s0 <= phi[i]) b.t_reach[i] = 0.0;
     else b.t_reach[i] = b.eta[i] > 0 ? (s0 - phi[i]) / b.eta[i] : kInf;
@@ -132,8 +132,8 @@ Observation eval_loop_bounded(const SuiteConfig& c, const LoopCase& x) {
   for (int i = 0; i < 3; ++i) {
     if (!(b.eta[i] > 0)) continue;
     const double ed_bar = std::abs(b.s0[i]) + b.lambda_max * b.e_bar[i];
-    const double bound = 1.02 * std::max(std::abs(x.e0.e[i]), std::max(std::abs(b.s0[i]), phi[i]) / b.lambda_min) +
-                         ts * ed_bar;
+    const double bound =
+        1.02 * std::max(std::abs(x.e0.e[i]), std::max(std::abs(b.s0[i]), phi[i]) / b.lambda_min) + ts * ed_bar;
     for (const auto& smp : r.series) {
       const double ex = std::abs(smp.e[i]) - bound;
       if (ex > excess) {
@@ -165,8 +165,9 @@ Observation eval_loop_lyapunov(const SuiteConfig& c, const LoopCase& x) {
   if (worst == -kInf) return not_applicable("s never outside the boundary layer");
   // An increase below 10·rtol is within the integrator's local error (seen: 1.2e-8 at rtol 1e-8 where RK4
   // and CVODE at rtol 1e-12 show V decreasing), not evidence against the decrease.
-  return at_most(worst, 10.0 * c.integrator.rtol,
-                 "max relative increase of V over a sample interval outside the layer (at t = " + std::to_string(at) + ")");
+  return at_most(
+      worst, 10.0 * c.integrator.rtol,
+      "max relative increase of V over a sample interval outside the layer (at t = " + std::to_string(at) + ")");
 }
 
 Observation eval_loop_reaching(const SuiteConfig& c, const LoopCase& x) {
@@ -174,7 +175,8 @@ Observation eval_loop_reaching(const SuiteConfig& c, const LoopCase& x) {
   const double horizon = c.horizon, ts = c.integrator.sample_time;
   bool any = false;
   for (int i = 0; i < 3; ++i) any = any || (b.t_reach[i] > 0 && b.t_reach[i] + 2 * ts < horizon);
-  if (!any) return not_applicable("no joint outside the layer with eta > 0 and a predicted reaching time within the horizon");
+  if (!any)
+    return not_applicable("no joint outside the layer with eta > 0 and a predicted reaching time within the horizon");
   const sim::SimulationResult r = simulate(c, c.controller, x);
   if (!r.ok()) return violated("reaching time - bound (" + status_text(r) + ")");
   const sim::Metrics m = sim::compute_metrics(r, layer_of(c.controller));
@@ -185,7 +187,8 @@ Observation eval_loop_reaching(const SuiteConfig& c, const LoopCase& x) {
     const auto& j = m.joint[static_cast<std::size_t>(i)];
     if (!j.reached) {
       return violated("joint " + std::to_string(i + 1) + " never reached the boundary layer within " +
-                      std::to_string(horizon) + " s; the bound |s(0)|/eta predicts " + std::to_string(b.t_reach[i]) + " s");
+                      std::to_string(horizon) + " s; the bound |s(0)|/eta predicts " + std::to_string(b.t_reach[i]) +
+                      " s");
     }
     const double measured = j.reaching_time;
     if (measured - b.t_reach[i] > worst) {
@@ -213,13 +216,13 @@ Observation eval_loop_ultimate(const SuiteConfig& c, const LoopCase& x) {
     const double ed_bar = std::abs(b.s0[i]) + b.lambda_max * b.e_bar[i];
     for (const auto& smp : r.series) {
       if (smp.t < b.t_reach[i]) continue;
-      const double bound =
-          phi[i] / b.lambda_min + b.e_bar[i] * std::exp(-b.lambda_min * (smp.t - b.t_reach[i]));
+      const double bound = phi[i] / b.lambda_min + b.e_bar[i] * std::exp(-b.lambda_min * (smp.t - b.t_reach[i]));
       const double ex = std::abs(smp.e[i]) - (1.02 * bound + ts * ed_bar);
       if (ex > worst) {
         worst = ex;
-        what = "|e_" + std::to_string(i + 1) + "(t)| minus phi/lambda_min + E e^{-lambda_min (t - t_r)} at t = " +
-               std::to_string(smp.t) + " (ultimate bound phi/lambda_min = " + std::to_string(phi[i] / b.lambda_min) + ")";
+        what = "|e_" + std::to_string(i + 1) +
+               "(t)| minus phi/lambda_min + E e^{-lambda_min (t - t_r)} at t = " + std::to_string(smp.t) +
+               " (ultimate bound phi/lambda_min = " + std::to_string(phi[i] / b.lambda_min) + ")";
       }
     }
   }
@@ -233,7 +236,8 @@ Observation eval_loop_versus(const SuiteConfig& c, const LoopCase& x, control::C
   other.kind = baseline;
   const sim::SimulationResult ra = simulate(c, afsmc, x), rb = simulate(c, other, x);
   const std::string name = control::to_string(baseline);
-  if (!ra.ok() && !rb.ok()) return not_evaluable("both runs failed: afsmc " + status_text(ra) + "; " + name + " " + status_text(rb));
+  if (!ra.ok() && !rb.ok())
+    return not_evaluable("both runs failed: afsmc " + status_text(ra) + "; " + name + " " + status_text(rb));
   if (!ra.ok()) return violated("IAE(afsmc) - 1.01 IAE(" + name + ") (afsmc " + status_text(ra) + ")");
   if (!rb.ok()) return holds("the afsmc run completed, the " + name + " run did not (" + status_text(rb) + ")");
   auto iae = [](const sim::SimulationResult& r, const Vec3<double>& phi) {
@@ -242,34 +246,38 @@ Observation eval_loop_versus(const SuiteConfig& c, const LoopCase& x, control::C
   };
   const double a = iae(ra, layer_of(afsmc)), o = iae(rb, layer_of(other));
   return at_most(a - 1.01 * o, 1e-9,
-                 "IAE(afsmc) = " + std::to_string(a) + " vs IAE(" + name + ") = " + std::to_string(o) + ": IAE(afsmc) - 1.01 IAE(" +
-                     name + ")");
+                 "IAE(afsmc) = " + std::to_string(a) + " vs IAE(" + name + ") = " + std::to_string(o) +
+                     ": IAE(afsmc) - 1.01 IAE(" + name + ")");
 }
 
 std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
   const auto gen = loop_case(c, fext_scale);
   const auto classes = [c](const LoopCase& x) { classify_loop_case(c, x); };
   std::vector<Property> out;
-  out.push_back(make_property(meta("P.loop.bounded", "Lyapunov stability (Section 3)",
-                                       "the run completes without divergence or a refused M, and |e_i(t)| stays within "
-                                       "max(|e_i(0)|, max(|s_i(0)|, phi_i)/lambda_min) where eta_i > 0",
-                                       "excess of |e_i(t)| over its bound"),
-                              gen, [c](const LoopCase& x) { return eval_loop_bounded(c, x); }, classes));
+  out.push_back(make_property(
+      meta("P.loop.bounded", "Lyapunov stability (Section 3)",
+           "the run completes without divergence or a refused M, and |e_i(t)| stays within "
+           "max(|e_i(0)|, max(|s_i(0)|, phi_i)/lambda_min) where eta_i > 0",
+           "excess of |e_i(t)| over its bound"),
+      gen, [c](const LoopCase& x) { return eval_loop_bounded(c, x); }, classes));
   if (has_surface(c.controller)) {
-    out.push_back(make_property(meta("P.loop.lyapunov_decrease", "eq. (5), eq. (10): V decreasing",
-                                         "V = 1/2 s^T M s does not increase (by more than 10 rtol, the integrator's "
-                                         "local accuracy) over any sample interval that starts outside the boundary layer",
-                                         "max relative increase of V", true, 100),
-                                gen, [c](const LoopCase& x) { return eval_loop_lyapunov(c, x); }, classes));
-    out.push_back(make_property(meta("P.loop.reaching_time", "t_r <= |s(0)|/eta",
-                                         "each joint with eta_i > 0 reaches the boundary layer by (|s_i(0)| - phi_i)/eta_i",
-                                         "measured - predicted reaching time [s]", true, 100),
-                                gen, [c](const LoopCase& x) { return eval_loop_reaching(c, x); }, classes));
-    out.push_back(make_property(meta("P.loop.ultimate_error", "|e_i| <= phi_i/lambda_min",
-                                         "after the predicted reaching time, |e_i(t)| <= phi_i/lambda_min + "
-                                         "E_i exp(-lambda_min (t - t_r))",
-                                         "excess of |e_i(t)| over the ultimate bound", true, 100),
-                                gen, [c](const LoopCase& x) { return eval_loop_ultimate(c, x); }, classes));
+    out.push_back(make_property(
+        meta("P.loop.lyapunov_decrease", "eq. (5), eq. (10): V decreasing",
+             "V = 1/2 s^T M s does not increase (by more than 10 rtol, the integrator's "
+             "local accuracy) over any sample interval that starts outside the boundary layer",
+             "max relative increase of V", true, 100),
+        gen, [c](const LoopCase& x) { return eval_loop_lyapunov(c, x); }, classes));
+    out.push_back(make_property(
+        meta("P.loop.reaching_time", "t_r <= |s(0)|/eta",
+             "each joint with eta_i > 0 reaches the boundary layer by (|s_i(0)| - phi_i)/eta_i",
+             "measured - predicted reaching time [s]", true, 100),
+        gen, [c](const LoopCase& x) { return eval_loop_reaching(c, x); }, classes));
+    out.push_back(make_property(
+        meta("P.loop.ultimate_error", "|e_i| <= phi_i/lambda_min",
+             "after the predicted reaching time, |e_i(t)| <= phi_i/lambda_min + "
+             "E_i exp(-lambda_min (t - t_r))",
+             "excess of |e_i(t)| over the ultimate bound", true, 100),
+        gen, [c](const LoopCase& x) { return eval_loop_ultimate(c, x); }, classes));
   }
   // The paper's performance claims (Section 5): reported, not gated (Property::gating).
   Property versus_smc = meta("P.loop.afsmc_vs_smc", "Section 5: better than conventional SMC",
@@ -279,10 +287,12 @@ std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
                              "on equal terms, the AFSMC's total IAE is at most the computed-torque PD's (+1 %)",
                              "IAE(afsmc) - 1.01 IAE(ctc)");
   versus_smc.gating = versus_ctc.gating = false;
-  out.push_back(make_property(versus_smc, gen,
-                              [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Smc); }, classes));
-  out.push_back(make_property(versus_ctc, gen,
-                              [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Ctc); }, classes));
+  out.push_back(make_property(
+      versus_smc, gen, [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Smc); },
+      classes));
+  out.push_back(make_property(
+      versus_ctc, gen, [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Ctc); },
+      classes));
   for (auto& p : out) p.shrink_budget = kSimulationShrinkBudget;
   return out;
 }

@@ -27,7 +27,7 @@ rc::Gen<LoopCase> loop_case(const SuiteConfig& c, double fext_scale = 1.0, bool 
 
 // The closed loop of a case for `controller` (the suite's, or a baseline), ready to simulate.
 sim::ClosedLoopSystem loop_of(const SuiteConfig& c, const control::ControllerConfig& controller, const LoopCase& x,
-                        double horizon);
+                              double horizon);
 
 // η_i of the header comment for a case (NaN where undefined), and the λ range of a controller.
 struct ReachingBound {

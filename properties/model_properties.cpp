@@ -22,7 +22,8 @@ Observation observe(const Evidence& e, bool larger_is_worse) {
   if (e.verdict == Verdict::Inconclusive) {
     return not_evaluable(e.id + ": " + (e.notes.empty() ? std::string("not evaluated") : e.notes.front()));
   }
-  Observation o = larger_is_worse ? at_most(e.worst, e.tolerance, e.worst_label) : above(e.worst, e.tolerance, e.worst_label);
+  Observation o =
+      larger_is_worse ? at_most(e.worst, e.tolerance, e.worst_label) : above(e.worst, e.tolerance, e.worst_label);
   if (o.outcome == Outcome::NotEvaluable) return o;
   // The check's own verdict decides (at value == tolerance the two comparisons could differ).
   o.outcome = e.verdict == Verdict::Fail ? Outcome::Violated : Outcome::Holds;
@@ -77,27 +78,28 @@ std::vector<Property> model_properties(const SuiteConfig& c) {
   };
   std::vector<Property> out;
   out.push_back(make_property(meta("P.model.symmetry", "eq. (1): M(q) symmetric", "M(q) = M(q)^T at random states",
-                                       "max |M - M^T| / max(1, max |M|)"),
+                                   "max |M - M^T| / max(1, max |M|)"),
                               gen, bind(eval_model_symmetry), classify_model_case));
-  out.push_back(make_property(meta("P.model.positive_definite", "eq. (1), eq. (5): M(q) positive definite",
-                                       "the least eigenvalue of (M + M^T)/2 is positive at random states",
-                                       "min eigenvalue of (M + M^T)/2", false),
-                              gen, bind(eval_model_positive_definite), classify_model_case));
-  out.push_back(make_property(meta("P.model.skew_symmetry", "eq. (1): Mdot - 2C skew-symmetric",
-                                       "Mdot - 2C is skew-symmetric (printed model: qd^T(Mdot - 2C)qd = 0) at random states",
-                                       "relative residual of the skew-symmetry"),
-                              gen, bind(eval_model_skew_symmetry), classify_model_case));
+  out.push_back(make_property(
+      meta("P.model.positive_definite", "eq. (1), eq. (5): M(q) positive definite",
+           "the least eigenvalue of (M + M^T)/2 is positive at random states", "min eigenvalue of (M + M^T)/2", false),
+      gen, bind(eval_model_positive_definite), classify_model_case));
+  out.push_back(
+      make_property(meta("P.model.skew_symmetry", "eq. (1): Mdot - 2C skew-symmetric",
+                         "Mdot - 2C is skew-symmetric (printed model: qd^T(Mdot - 2C)qd = 0) at random states",
+                         "relative residual of the skew-symmetry"),
+                    gen, bind(eval_model_skew_symmetry), classify_model_case));
   out.push_back(make_property(meta("P.model.christoffel", "eq. (1)-(2): velocity terms from M",
-                                       "the velocity terms equal those of the Christoffel symbols of M at random states",
-                                       "max |h - h_christoffel| / max(1, max|M| |qd|^2)"),
+                                   "the velocity terms equal those of the Christoffel symbols of M at random states",
+                                   "max |h - h_christoffel| / max(1, max|M| |qd|^2)"),
                               gen, bind(eval_model_christoffel), classify_model_case));
   out.push_back(make_property(meta("P.model.energy_balance", "eq. (1): d/dt(T+U) = qd^T (tau - F)",
-                                       "the power balance holds along the forward dynamics at random states and torques",
-                                       "|dE/dt - qd^T(tau - F)| / max(1, |qd| |tau|)"),
+                                   "the power balance holds along the forward dynamics at random states and torques",
+                                   "|dE/dt - qd^T(tau - F)| / max(1, |qd| |tau|)"),
                               gen, bind(eval_model_energy_balance), classify_model_case));
   out.push_back(make_property(meta("P.model.round_trip", "eq. (1): forward/inverse dynamics",
-                                       "FD(q, qd, ID(q, qd, qdd)) = qdd at random states and accelerations",
-                                       "max |qdd - FD(ID(qdd))| / max(1, |qdd|)"),
+                                   "FD(q, qd, ID(q, qd, qdd)) = qdd at random states and accelerations",
+                                   "max |qdd - FD(ID(qdd))| / max(1, |qdd|)"),
                               gen, bind(eval_model_round_trip), classify_model_case));
   return out;
 }

@@ -11,9 +11,9 @@ namespace afsmc::properties {
 
 rc::Gen<NumericsCase> numerics_case(const SuiteConfig& c) {
   const double shortest = 10.0 * c.integrator.sample_time;
-  return rc::gen::build(first_field(&NumericsCase::loop, loop_case(c, 1.0, /*allow_step=*/false)),
-                        rc::gen::set(&NumericsCase::horizon,
-                                     in_range(shortest, std::max(shortest, c.numerics_horizon), shortest)));
+  return rc::gen::build(
+      first_field(&NumericsCase::loop, loop_case(c, 1.0, /*allow_step=*/false)),
+      rc::gen::set(&NumericsCase::horizon, in_range(shortest, std::max(shortest, c.numerics_horizon), shortest)));
 }
 
 Observation eval_numerics_cvode_vs_rk4(const SuiteConfig& c, const NumericsCase& x) {
@@ -24,8 +24,9 @@ Observation eval_numerics_cvode_vs_rk4(const SuiteConfig& c, const NumericsCase&
   rk.integrator.rk4_substeps = c.rk4_substeps;
   const sim::SimulationResult a = sim::simulate_closed_loop(cv), b = sim::simulate_closed_loop(rk);
   if (a.status != b.status || a.series.size() != b.series.size()) {
-    return violated(std::string("CVODE run ended ") + sim::to_string(a.status) + " after " + std::to_string(a.series.size()) +
-                    " samples, RK4 run " + sim::to_string(b.status) + " after " + std::to_string(b.series.size()));
+    return violated(std::string("CVODE run ended ") + sim::to_string(a.status) + " after " +
+                    std::to_string(a.series.size()) + " samples, RK4 run " + sim::to_string(b.status) + " after " +
+                    std::to_string(b.series.size()));
   }
   if (!a.ok()) return not_evaluable(std::string("both runs ended ") + sim::to_string(a.status) + ": " + a.message);
   double worst = 0.0, at = 0.0;
@@ -49,8 +50,9 @@ std::vector<Property> numerics_properties(const SuiteConfig& c) {
                     "CVODE agrees with the fixed-step RK4 reference on random short closed loops to the accumulated "
                     "tolerance rk4_tolerance",
                     "max relative |x_cvode - x_rk4|", true, 10, 100);
-  return {make_property(p, numerics_case(c), [c](const NumericsCase& x) { return eval_numerics_cvode_vs_rk4(c, x); },
-                        classify_numerics_case)};
+  return {make_property(
+      p, numerics_case(c), [c](const NumericsCase& x) { return eval_numerics_cvode_vs_rk4(c, x); },
+      classify_numerics_case)};
 }
 
 }  // namespace afsmc::properties

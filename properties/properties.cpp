@@ -13,8 +13,8 @@ namespace afsmc::properties {
 
 std::vector<Property> make_suite(const SuiteConfig& c) {
   std::vector<Property> all;
-  for (auto&& layer : {model_properties(c), fuzzy_properties(c), law_properties(c), loop_properties(c),
-                       numerics_properties(c)}) {
+  for (auto&& layer :
+       {model_properties(c), fuzzy_properties(c), law_properties(c), loop_properties(c), numerics_properties(c)}) {
     all.insert(all.end(), layer.begin(), layer.end());
   }
   return all;

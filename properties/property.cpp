@@ -189,7 +189,8 @@ PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
   meta.id = p.id;
   meta.description = p.claim;
   SilentListener listener;
-  const TestResult result = checkProperty(toProperty(p.make_testable(&sink, p.shrink_budget)), meta, params, listener, {});
+  const TestResult result =
+      checkProperty(toProperty(p.make_testable(&sink, p.shrink_budget)), meta, params, listener, {});
 
   if (result.is<SuccessResult>()) {
     const auto& success = result.get<SuccessResult>();
@@ -216,9 +217,10 @@ PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
     const auto& g = result.get<GaveUpResult>();
     run.verdict = Verdict::Inconclusive;
     run.passed = g.numSuccess;
-    run.message = "gave up after " + std::to_string(g.numSuccess) + " passing case(s): " +
-                  std::to_string(sink.not_applicable) + " not applicable, " + std::to_string(sink.not_evaluable) +
-                  " not evaluable" + (sink.not_evaluable ? " (e.g. " + sink.first_not_evaluable.detail + ")" : "");
+    run.message = "gave up after " + std::to_string(g.numSuccess) +
+                  " passing case(s): " + std::to_string(sink.not_applicable) + " not applicable, " +
+                  std::to_string(sink.not_evaluable) + " not evaluable" +
+                  (sink.not_evaluable ? " (e.g. " + sink.first_not_evaluable.detail + ")" : "");
     run.worst = sink.worst;
   } else {
     run.verdict = Verdict::Inconclusive;
@@ -243,8 +245,8 @@ Evidence to_evidence(const Property& p, const PropertyRun& run, const std::strin
   e.figures["cases_passed"] = run.passed;
   e.figures["cases_not_applicable"] = static_cast<double>(run.not_applicable);
   e.figures["cases_not_evaluable"] = static_cast<double>(run.not_evaluable);
-  if (!run.worst.detail.empty()) e.notes.push_back((run.verdict == Verdict::Fail ? "counterexample: " : "worst case: ") +
-                                                   run.worst.detail);
+  if (!run.worst.detail.empty())
+    e.notes.push_back((run.verdict == Verdict::Fail ? "counterexample: " : "worst case: ") + run.worst.detail);
   if (run.verdict == Verdict::Fail && !run.first_failure.detail.empty()) {
     e.notes.push_back("as first found, before shrinking: " + run.first_failure.detail);
     e.figures["first_failure_value"] = run.first_failure.value;

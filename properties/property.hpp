@@ -35,8 +35,8 @@ struct Observation {
   Outcome outcome = Outcome::NotEvaluable;
   double value = std::numeric_limits<double>::quiet_NaN();  // the measured quantity (Property::worst_label)
   double limit = std::numeric_limits<double>::quiet_NaN();  // the bound it is held to in this case
-  std::string detail;                                      // one line: what was measured, why it fails
-  Counterexample state;                                    // the case's named parts (filled by the runner)
+  std::string detail;                                       // one line: what was measured, why it fails
+  Counterexample state;                                     // the case's named parts (filled by the runner)
 };
 
 // value ≤ limit holds (residuals, bounds); NaN in either is NotEvaluable.
@@ -105,7 +105,7 @@ struct ShrinkBudget {
   int budget = 0;
   bool shrinking = false;  // a case has failed: every later call is a shrink candidate
   int used = 0;
-  std::string failing_case;    // rc::toString of the last failing case, and its failure
+  std::string failing_case;  // rc::toString of the last failing case, and its failure
   std::string failing_detail;
   bool exhausted() const { return shrinking && used >= budget; }
 };
@@ -149,14 +149,14 @@ Property make_property(Property meta, rc::Gen<Input> gen, Eval eval) {
 struct PropertyRun {
   std::string id;
   Verdict verdict = Verdict::Inconclusive;
-  std::uint64_t seed = 0;      // the rapidcheck seed of this property (seed_for(base, id))
-  int cases = 0;               // cases asked for
-  int passed = 0;              // cases that held
+  std::uint64_t seed = 0;  // the rapidcheck seed of this property (seed_for(base, id))
+  int cases = 0;           // cases asked for
+  int passed = 0;          // cases that held
   std::size_t not_applicable = 0, not_evaluable = 0;
-  std::string message;         // rapidcheck's description of the failure, or why it is inconclusive
-  std::string counterexample;  // the shrunk counterexample as rapidcheck shows it
-  Observation worst;           // the shrunk violation when failed, else the worst evaluated case
-  Observation first_failure;   // when failed: the failing case as first found (before shrinking)
+  std::string message;                 // rapidcheck's description of the failure, or why it is inconclusive
+  std::string counterexample;          // the shrunk counterexample as rapidcheck shows it
+  Observation worst;                   // the shrunk violation when failed, else the worst evaluated case
+  Observation first_failure;           // when failed: the failing case as first found (before shrinking)
   std::map<std::string, int> classes;  // passing cases per RC_CLASSIFY class (a case may be in several)
 };
 

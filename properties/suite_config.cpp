@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "control/disturbance.hpp"
-#include "properties/cases.hpp"
 #include "proofs/region_point.hpp"
+#include "properties/cases.hpp"
 #include "study/study.hpp"
 
 namespace afsmc::properties {

@@ -38,8 +38,8 @@ BaselineMetric metric(const std::string& name, const std::string& kind, double v
 }
 
 // The per-joint metrics a change of the controller must not make worse.
-const char* const kJointMetrics[] = {"iae", "settling_time", "overshoot_pct", "steady_state_error", "peak_torque",
-                                     "chattering"};
+const char* const kJointMetrics[] = {"iae",         "settling_time", "overshoot_pct", "steady_state_error",
+                                     "peak_torque", "chattering"};
 
 double joint_value(const sim::JointMetrics& j, const std::string& name) {
   for (const auto& f : sim::joint_metric_fields())
@@ -133,7 +133,8 @@ Baseline parse_baseline(const std::string& text, const std::string& source) {
     bad(source, "$", std::string("not JSON: ") + e.what());
   }
   if (!j.is_object()) bad(source, "$", "expected a JSON object");
-  if (string_at(j, "format", source, "$") != kFormat) bad(source, "$.format", std::string("expected \"") + kFormat + "\"");
+  if (string_at(j, "format", source, "$") != kFormat)
+    bad(source, "$.format", std::string("expected \"") + kFormat + "\"");
   const double version = number_at(j, "format_version", source, "$", false);
   if (version != kFormatVersion) bad(source, "$.format_version", "unsupported version " + fmt_num(version));
   Baseline b;

@@ -12,11 +12,11 @@
 namespace afsmc::reports {
 
 struct BaselineMetric {
-  std::string name;         // "scenario.constant.joint1.iae", "monte_carlo.joint2.max_steady_state_error", ...
-  double value = 0.0;       // NaN: undefined in the baseline run (e.g. never settled); null in the JSON
-  double rel_tol = 0.1;     // worse when current > value·(1 + rel_tol) + abs_tol
+  std::string name;      // "scenario.constant.joint1.iae", "monte_carlo.joint2.max_steady_state_error", ...
+  double value = 0.0;    // NaN: undefined in the baseline run (e.g. never settled); null in the JSON
+  double rel_tol = 0.1;  // worse when current > value·(1 + rel_tol) + abs_tol
   double abs_tol = 0.0;
-  std::string context;      // the settings it was measured under; must match to compare ("" = any)
+  std::string context;  // the settings it was measured under; must match to compare ("" = any)
 };
 
 struct Baseline {

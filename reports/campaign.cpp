@@ -33,8 +33,10 @@ nlohmann::json group_json(const EvidenceGroup& g) {
 }
 
 EvidenceGroup group_from(const nlohmann::json& j, const std::string& field) {
-  EvidenceGroup g{member(j, "key", field).get<std::string>(), member(j, "title", field).get<std::string>(),
-                  member(j, "gating", field).get<bool>(), {}};
+  EvidenceGroup g{member(j, "key", field).get<std::string>(),
+                  member(j, "title", field).get<std::string>(),
+                  member(j, "gating", field).get<bool>(),
+                  {}};
   for (const auto& e : member(j, "evidence", field)) g.items.push_back(evidence_from_json(e, field + ".evidence"));
   return g;
 }
@@ -77,14 +79,16 @@ std::optional<EvidenceGroup> certificates_group(const study::Study& s, const Col
     EvidenceGroup g{"certificates", "Certified enclosures", false,
                     certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress)};
     // R.reaching, R.invariant, R.settling, R.sampled: statements about trajectories (certify/reaching.hpp).
-    for (Evidence& e : certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s)).evidence)
+    for (Evidence& e :
+         certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s)).evidence)
       g.items.push_back(std::move(e));
     return g;
   });
 }
 
 Evidence run_property_unit(const study::Study& s, const std::string& id, bool* gating) {
-  const properties::SuiteRun r = properties::run_suite(properties::suite_config(s), s.properties.cases, s.properties.seed, {id});
+  const properties::SuiteRun r =
+      properties::run_suite(properties::suite_config(s), s.properties.cases, s.properties.seed, {id});
   if (gating) *gating = r.properties.at(0).gating;
   return r.evidence.at(0);
 }
@@ -92,7 +96,8 @@ Evidence run_property_unit(const study::Study& s, const std::string& id, bool* g
 std::vector<sim::MonteCarloRun> run_monte_carlo_units(const study::Study& s, const std::vector<int>& indices) {
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");
-  return sim::run_monte_carlo_indices(plant, s.controller, sc, s.integrator, s.monte_carlo, indices, s.plant.torque_limit);
+  return sim::run_monte_carlo_indices(plant, s.controller, sc, s.integrator, s.monte_carlo, indices,
+                                      s.plant.torque_limit);
 }
 
 MonteCarloReport monte_carlo_report_of(const study::Study& s, const std::vector<sim::MonteCarloRun>& runs) {
@@ -176,7 +181,8 @@ sim::MonteCarloRun monte_carlo_run_from_json(const nlohmann::json& j, const std:
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string jf = mf + ".joints[" + std::to_string(i) + "]";
     sim::JointMetrics& jm = run.metrics.joint[i];
-    for (const auto& f : sim::joint_metric_fields()) jm.*f.value = number_from_json(member(joints[i], f.name, jf), jf + "." + f.name);
+    for (const auto& f : sim::joint_metric_fields())
+      jm.*f.value = number_from_json(member(joints[i], f.name, jf), jf + "." + f.name);
     jm.settled = member(joints[i], "settled", jf).get<bool>();
     jm.reached = member(joints[i], "reached", jf).get<bool>();
   }

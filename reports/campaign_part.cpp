@@ -64,7 +64,8 @@ std::string first_difference(const CampaignHeader& a, const CampaignHeader& b) {
   if (a.afsmc_version != b.afsmc_version) return "afsmc version (" + a.afsmc_version + " vs " + b.afsmc_version + ")";
   if (a.git_commit != b.git_commit) return "git commit (" + a.git_commit + " vs " + b.git_commit + ")";
   if (a.study_toml != b.study_toml) return "study configuration (a setting or a seed differs)";
-  if (a.config_source != b.config_source) return "configuration source (" + a.config_source + " vs " + b.config_source + ")";
+  if (a.config_source != b.config_source)
+    return "configuration source (" + a.config_source + " vs " + b.config_source + ")";
   if (a.quick != b.quick) return "--quick";
   if (a.certificates != b.certificates) return "certificates on/off";
   if (a.tuning != b.tuning) return "tuning search on/off";
@@ -95,16 +96,16 @@ CampaignPart part_from_json(const nlohmann::json& j, const std::string& source) 
   if (!j.is_object() || !j.contains("format") || j.at("format") != kFormat)
     throw InputError(source, "not an afsmc campaign part (no \"format\": \"" + std::string(kFormat) + "\")");
   if (whole(j, "format_version", source) != kFormatVersion)
-    throw InputError(source + ".format_version", "is " + j.at("format_version").dump() + ", this afsmc reads " +
-                                                     std::to_string(kFormatVersion));
+    throw InputError(source + ".format_version",
+                     "is " + j.at("format_version").dump() + ", this afsmc reads " + std::to_string(kFormatVersion));
   CampaignPart p;
   p.header = header_from(member(j, "header", source), source + ".header");
   const auto& s = member(j, "shard", source);
   p.shard.index = whole(s, "index", source + ".shard");
   p.shard.count = whole(s, "count", source + ".shard");
   if (p.shard.count < 1 || p.shard.count > kMaxShards || p.shard.index < 1 || p.shard.index > p.shard.count)
-    throw InputError(source + ".shard", "shard " + std::to_string(p.shard.index) + "/" + std::to_string(p.shard.count) +
-                                            " out of range");
+    throw InputError(source + ".shard",
+                     "shard " + std::to_string(p.shard.index) + "/" + std::to_string(p.shard.count) + " out of range");
   const auto& units = member(j, "units", source);
   if (!units.is_object()) throw InputError(source + ".units", "expected an object");
   for (const auto& [key, data] : units.items()) p.units.data[key] = data;
@@ -175,7 +176,8 @@ CampaignPart merge_parts(const std::vector<std::pair<std::string, CampaignPart>>
   }
   std::string missing;
   for (int k = 1; k <= n; ++k)
-    if (!by_index.count(k)) missing.append(missing.empty() ? "" : ", ").append(std::to_string(k) + "/" + std::to_string(n));
+    if (!by_index.count(k))
+      missing.append(missing.empty() ? "" : ", ").append(std::to_string(k) + "/" + std::to_string(n));
   if (!missing.empty()) throw InputError("merge", "shard(s) " + missing + " missing: a merge never means fewer cases");
 
   const std::vector<std::string> keys = expected_units(first.header);
@@ -189,7 +191,8 @@ CampaignPart merge_parts(const std::vector<std::pair<std::string, CampaignPart>>
     for (std::size_t u = 0; u < keys.size(); ++u) owned += unit_owner(u, n) == p.shard.index ? 1 : 0;
     for (const auto& [key, data] : p.units.data) {
       const auto at = position.find(key);
-      if (at == position.end()) throw InputError("merge", path + " holds unit \"" + key + "\", which this campaign has not");
+      if (at == position.end())
+        throw InputError("merge", path + " holds unit \"" + key + "\", which this campaign has not");
       if (unit_owner(at->second, n) != p.shard.index)
         throw InputError("merge", path + " (shard " + p.shard.text() + ") holds unit \"" + key + "\" of another shard");
       merged.units.data[key] = data;

@@ -23,8 +23,8 @@ struct CampaignHeader {
   std::string config_source;  // the --config path as given, or "built-in default"
   bool quick = false;
   bool certificates = true;
-  bool tuning = true;         // the report's tuning search (not a unit: the assembly runs it, ≈ 20 s)
-  RenderOptions render;       // how `report --from` renders it (the command line the report shows)
+  bool tuning = true;    // the report's tuning search (not a unit: the assembly runs it, ≈ 20 s)
+  RenderOptions render;  // how `report --from` renders it (the command line the report shows)
   bool operator==(const CampaignHeader&) const;
 };
 

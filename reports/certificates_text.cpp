@@ -78,11 +78,17 @@ std::vector<GateCase> certificate_cases(const Results& r) {
     return std::find(required.begin(), required.end(), id) != required.end();
   };
   for (const std::string& id : required) {
-    const bool present = g && std::any_of(g->items.begin(), g->items.end(), [&](const Evidence& e) { return e.id == id; });
+    const bool present =
+        g && std::any_of(g->items.begin(), g->items.end(), [&](const Evidence& e) { return e.id == id; });
     if (present) continue;
-    GateCase c{"certificates", id, Verdict::Fail, "required by [gate] require_certified but not run",
+    GateCase c{"certificates",
+               id,
+               Verdict::Fail,
+               "required by [gate] require_certified but not run",
                "certificate " + id + " is required (gate.require_certified) and produced no evidence\n",
-               "certified-enclosures", "none", kScope};
+               "certified-enclosures",
+               "none",
+               kScope};
     out.push_back(std::move(c));
   }
   if (!g) return out;

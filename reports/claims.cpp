@@ -73,8 +73,8 @@ std::vector<Evidence> tuning_claims(const Results& r, const ClaimSettings& c) {
     some.worst_label = afsmc->worst_label;
     some.worst = afsmc->worst;
     some.tolerance = afsmc->tolerance;
-    for (const char* k : {"best_peak_ratio", "best_peak_torque_joint1", "best_peak_torque_joint2", "best_peak_torque_joint3",
-                          "feasible", "evaluations"})
+    for (const char* k : {"best_peak_ratio", "best_peak_torque_joint1", "best_peak_torque_joint2",
+                          "best_peak_torque_joint3", "feasible", "evaluations"})
       if (afsmc->figures.count(k)) some.figures[k] = afsmc->figures.at(k);
     some.notes.push_back("decided by tuning.afsmc (section Tuning search)");
     for (const auto& n : afsmc->notes) some.notes.push_back(n);
@@ -166,9 +166,9 @@ Evidence claim_stable_in_region(const Results& r) {
 // Section 4: "errors approaching zero in under 0.5 seconds".
 Evidence claim_settling(const ScenarioRun* constant, const ClaimSettings& c) {
   Evidence e = simulated_evidence("claim.settling", "Section 4, Figures 3-4",
-                             "\"errors approaching zero in under " + fmt_num(c.settling_limit) +
-                                 " seconds\": every joint settles into its 2 % band within " +
-                                 fmt_num(c.settling_limit) + " s (constant target, AFSMC)");
+                                  "\"errors approaching zero in under " + fmt_num(c.settling_limit) +
+                                      " seconds\": every joint settles into its 2 % band within " +
+                                      fmt_num(c.settling_limit) + " s (constant target, AFSMC)");
   e.worst_label = "largest 2 % settling time over the joints [s] (inf: some joint never settled)";
   e.tolerance = c.settling_limit;
   if (!constant) return missing(std::move(e), "no AFSMC run of a constant-target scenario");
@@ -192,8 +192,8 @@ Evidence claim_settling(const ScenarioRun* constant, const ClaimSettings& c) {
 // Section 4: "There is no overshoot".
 Evidence claim_no_overshoot(const ScenarioRun* constant, const ClaimSettings& c) {
   Evidence e = simulated_evidence("claim.no_overshoot", "Section 4, Figures 3-4",
-                             "\"There is no overshoot\": no joint travels past its target by more than " +
-                                 fmt_num(c.overshoot_limit_pct) + " % of its step (constant target, AFSMC)");
+                                  "\"There is no overshoot\": no joint travels past its target by more than " +
+                                      fmt_num(c.overshoot_limit_pct) + " % of its step (constant target, AFSMC)");
   e.worst_label = "largest overshoot over the joints [% of the step]";
   e.tolerance = c.overshoot_limit_pct;
   if (!constant) return missing(std::move(e), "no AFSMC run of a constant-target scenario");
@@ -207,17 +207,17 @@ Evidence claim_no_overshoot(const ScenarioRun* constant, const ClaimSettings& c)
   }
   e.worst = worst;
   e.verdict = integrator_gave_up(*constant) ? Verdict::Inconclusive
-              : !constant->ok                ? Verdict::Fail
-                                             : judge(worst, c.overshoot_limit_pct, e.samples);
+              : !constant->ok               ? Verdict::Fail
+                                            : judge(worst, c.overshoot_limit_pct, e.samples);
   return e;
 }
 
 // Robustness over random initial states, parameters and disturbances (Monte Carlo, controller under test).
 Evidence claim_robust_monte_carlo(const Results& r, const ClaimSettings& c, const std::string& bound_text) {
   Evidence e = simulated_evidence("claim.robust_monte_carlo", "Section 5",
-                             "\"improves adaptability to uncertainties and enhances robustness against external "
-                             "disturbances\": every Monte Carlo run ends ok with its final error within the "
-                             "boundary-layer bound");
+                                  "\"improves adaptability to uncertainties and enhances robustness against external "
+                                  "disturbances\": every Monte Carlo run ends ok with its final error within the "
+                                  "boundary-layer bound");
   e.worst_label = "largest ratio (worst final error over the runs) / bound_i; inf when a run failed";
   e.tolerance = 1.0;
   const MonteCarloReport& mc = r.monte_carlo;
@@ -259,8 +259,8 @@ Evidence error_claim(const Results& r, const ClaimSettings& c, const std::string
   }
   e.worst = worst;
   e.verdict = integrator_gave_up(*run) ? Verdict::Inconclusive
-              : !run->ok                ? Verdict::Fail
-                                        : judge(worst, 1.0, e.samples);
+              : !run->ok               ? Verdict::Fail
+                                       : judge(worst, 1.0, e.samples);
   e.notes.push_back("bound: the boundary-layer bound phi_i / lambda_min (at least 1e-3)");
   return e;
 }
@@ -306,8 +306,8 @@ Evidence comparison_claim(const Results& r, const std::string& baseline, const s
   e.worst = worst;
   // "Lower on every joint": a ratio of exactly 1 is not better.
   e.verdict = combine(v, compared == 0 || !std::isfinite(worst) ? (compared ? Verdict::Fail : Verdict::Inconclusive)
-                         : worst < 1.0                         ? Verdict::Pass
-                                                               : Verdict::Fail);
+                         : worst < 1.0                          ? Verdict::Pass
+                                                                : Verdict::Fail);
   if (compared == 0) e.notes.push_back("not judged: no run of " + baseline + " to compare with");
   return e;
 }
@@ -317,10 +317,9 @@ Evidence comparison_claim(const Results& r, const std::string& baseline, const s
 ClaimSettings claim_settings(const study::Study& s) {
   ClaimSettings c;
   const auto& ctl = s.controller;
-  const double lambda_min =
-      ctl.kind == control::ControllerKind::Afsmc
-          ? *std::min_element(ctl.fuzzy.output.begin(), ctl.fuzzy.output.end())
-          : std::min({ctl.lambda[0], ctl.lambda[1], ctl.lambda[2]});
+  const double lambda_min = ctl.kind == control::ControllerKind::Afsmc
+                                ? *std::min_element(ctl.fuzzy.output.begin(), ctl.fuzzy.output.end())
+                                : std::min({ctl.lambda[0], ctl.lambda[1], ctl.lambda[2]});
   for (int i = 0; i < 3; ++i) {
     const double phi = ctl.switching.kind == control::Switching::Sign ? 0.0 : ctl.switching.phi[i];
     c.error_bound[i] = std::max(1e-3, lambda_min > 0 ? phi / lambda_min : kNaN);
@@ -351,7 +350,8 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
                             uncertain_name));
   out.push_back(claim_robust_monte_carlo(r, c, bound_text));
   for (const std::string baseline : {"smc", "ctc"}) out.push_back(comparison_claim(r, baseline, r.runs, false));
-  for (const std::string baseline : {"smc", "ctc"}) out.push_back(comparison_claim(r, baseline, r.equal_torque_runs, true));
+  for (const std::string baseline : {"smc", "ctc"})
+    out.push_back(comparison_claim(r, baseline, r.equal_torque_runs, true));
   for (auto& e : tuning_claims(r, c)) out.push_back(std::move(e));
   return out;
 }

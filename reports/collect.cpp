@@ -2,23 +2,23 @@
 
 #include <boost/math/special_functions/beta.hpp>
 #include <chrono>
-#include <limits>
+#include <cmath>
 #include <future>
+#include <limits>
 #include <mutex>
 #include <optional>
-#include <cmath>
 #include <ostream>
 
-#include "control/controller_config.hpp"
 #include "control/compute_control.hpp"
+#include "control/controller_config.hpp"
 #include "model/structural_checks.hpp"
-#include "properties/properties.hpp"
 #include "proofs/obligations.hpp"
 #include "proofs/prove.hpp"
+#include "properties/properties.hpp"
 #include "reports/campaign.hpp"
 #include "reports/claims.hpp"
-#include "reports/errata_experiments.hpp"
 #include "reports/entry_times.hpp"
+#include "reports/errata_experiments.hpp"
 #include "reports/gating_groups.hpp"
 #include "reports/provenance.hpp"
 #include "reports/text_format.hpp"
@@ -36,7 +36,8 @@ using Clock = std::chrono::steady_clock;
 class StepTimer {
  public:
   StepTimer(Timings& t, std::ostream* progress, std::mutex& m) : t_(t), progress_(progress), m_(m) {}
-  template <class F> auto operator()(const std::string& name, F&& f) {
+  template <class F>
+  auto operator()(const std::string& name, F&& f) {
     if (progress_) {
       const std::lock_guard<std::mutex> lock(m_);
       *progress_ << "afsmc: " << name << " ..." << std::endl;
@@ -87,7 +88,8 @@ Evidence monte_carlo_evidence_impl(const MonteCarloReport& mc) {
   e.figures["failure_rate_upper_95"] = upper;
   if (mc.summary.runs > 0)
     e.notes.push_back(std::to_string(mc.summary.failures) + " of " + std::to_string(mc.summary.runs) +
-                      " runs failed: the failure rate over this campaign's distribution is below " + fmt_num(100 * upper, 3) +
+                      " runs failed: the failure rate over this campaign's distribution is below " +
+                      fmt_num(100 * upper, 3) +
                       " % (Clopper-Pearson 95 % upper bound); it says nothing about states outside that distribution");
   e.figures["runs_lyapunov_monotone"] = mc.summary.lyapunov_monotone;
   for (const auto& [status, n] : mc.summary.by_status) e.figures["status_" + status] = n;
@@ -172,11 +174,12 @@ control::ControllerConfig with_kind(const control::ControllerConfig& base, contr
 std::vector<EvidenceGroup> reference_model_groups(const study::Study& s) {
   // The errata of eq. (2) are about the equation, so its references are checked over the workspace it is
   // meant for, whatever region the study's proofs ask about.
-  return {{"model.reference.printed", "Reference: eq. (2) as printed, over the model workspace", false,
-           model_checks(model::Model<double>(model::Variant::Printed, s.plant.params), s, "reference", model::StateBox{})},
-          {"model.reference.lagrangian", "Reference: the consistent (lagrangian) model, over the model workspace", false,
-           model_checks(model::Model<double>(model::Variant::Lagrangian, s.plant.params), s, "reference",
-                        model::StateBox{})}};
+  return {
+      {"model.reference.printed", "Reference: eq. (2) as printed, over the model workspace", false,
+       model_checks(model::Model<double>(model::Variant::Printed, s.plant.params), s, "reference", model::StateBox{})},
+      {"model.reference.lagrangian", "Reference: the consistent (lagrangian) model, over the model workspace", false,
+       model_checks(model::Model<double>(model::Variant::Lagrangian, s.plant.params), s, "reference",
+                    model::StateBox{})}};
 }
 
 TrackingRequirement tracking_requirement(const study::Study& s, const sim::Scenario& sc) {
@@ -195,8 +198,9 @@ Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation) 
 
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const TrackingRequirement& req) {
   const bool tracking = std::isfinite(req.final_error_factor);
-  const std::string bound = fmt_vec({req.final_error_factor * req.error_bound[0], req.final_error_factor * req.error_bound[1],
-                                     req.final_error_factor * req.error_bound[2]});
+  const std::string bound =
+      fmt_vec({req.final_error_factor * req.error_bound[0], req.final_error_factor * req.error_bound[1],
+               req.final_error_factor * req.error_bound[2]});
   Evidence e = make_evidence("scenario." + run.scenario + "." + run.controller, equation,
                              "the closed loop of scenario \"" + run.scenario + "\" under " + run.controller +
                                  " runs to its end (no divergence, no refused mass matrix, no NaN)" +
@@ -227,8 +231,8 @@ Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, 
       worst = std::isnan(ratio) ? ratio : std::max(worst, ratio);
       if (req.require_settling && !j.settled) {
         worst = std::numeric_limits<double>::infinity();
-        e.notes.push_back("joint " + std::to_string(i + 1) + " never settled into its 2 % band (final |e| = " +
-                          fmt_num(j.steady_state_error) + ")");
+        e.notes.push_back("joint " + std::to_string(i + 1) +
+                          " never settled into its 2 % band (final |e| = " + fmt_num(j.steady_state_error) + ")");
       }
     }
     e.worst = ended_ok ? worst : std::nan("");
@@ -350,22 +354,27 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
       Vec3<double> afsmc_peak = Vec3<double>::Constant(std::numeric_limits<double>::quiet_NaN());
       for (auto kind : {control::ControllerKind::Afsmc, control::ControllerKind::Smc, control::ControllerKind::Ctc}) {
         const bool under_test = kind == s.controller.kind;
-        r.runs.push_back(run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, under_test, s.plant.torque_limit));
-        if (under_test) g.items.push_back(scenario_evidence(r.runs.back(), scenario_equation(sc), tracking_requirement(s, sc)));
+        r.runs.push_back(run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, under_test,
+                                           s.plant.torque_limit));
+        if (under_test)
+          g.items.push_back(scenario_evidence(r.runs.back(), scenario_equation(sc), tracking_requirement(s, sc)));
         if (kind == control::ControllerKind::Afsmc && r.runs.back().ok)
-          for (int i = 0; i < 3; ++i) afsmc_peak[i] = r.runs.back().metrics.joint[static_cast<std::size_t>(i)].peak_torque;
+          for (int i = 0; i < 3; ++i)
+            afsmc_peak[i] = r.runs.back().metrics.joint[static_cast<std::size_t>(i)].peak_torque;
       }
       // The baselines at the AFSMC's actuator authority (skipped when the AFSMC run failed or never pushed).
       if (!afsmc_peak.allFinite() || !(afsmc_peak.minCoeff() > 0)) continue;
       const Vec3<double> limit = afsmc_peak.cwiseMin(s.plant.torque_limit);
       for (auto kind : {control::ControllerKind::Smc, control::ControllerKind::Ctc})
-        r.equal_torque_runs.push_back(run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, false, limit));
+        r.equal_torque_runs.push_back(
+            run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, false, limit));
     }
     return g;
   });
 
   step("Monte Carlo", [&] {
-    r.monte_carlo = o.units ? monte_carlo_report_of(s, monte_carlo_runs_from_units(s, *o.units)) : monte_carlo_report(s, plant);
+    r.monte_carlo =
+        o.units ? monte_carlo_report_of(s, monte_carlo_runs_from_units(s, *o.units)) : monte_carlo_report(s, plant);
   });
   EvidenceGroup errata = step("errata experiments", [&] {
     return EvidenceGroup{"errata", "Experiments behind the errata", false, errata_experiments(s)};
@@ -377,11 +386,13 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   if (certificate_group) r.groups.push_back(std::move(*certificate_group));
   step("errata experiments on the searched constants", [&] {
     const EvidenceGroup* ob = r.group("obligations");
-    for (auto& e : errata_experiments_with_constants(s, ob ? &ob->items : nullptr)) errata.items.push_back(std::move(e));
+    for (auto& e : errata_experiments_with_constants(s, ob ? &ob->items : nullptr))
+      errata.items.push_back(std::move(e));
   });
   for (const auto& t : proof_timing.steps) out.timings.steps.push_back(t);
   r.groups.push_back({"properties", "Property suite", true, suite.gating});
-  r.groups.push_back({"properties.claims", "Property suite: the paper's comparison claims (Section 5)", false, suite.claims});
+  r.groups.push_back(
+      {"properties.claims", "Property suite: the paper's comparison claims (Section 5)", false, suite.claims});
   r.groups.push_back(std::move(scenarios));
   r.groups.push_back({"monte_carlo", "Monte Carlo robustness", true, {monte_carlo_evidence_impl(r.monte_carlo)}});
   if (const EvidenceGroup* certs = r.group("certificates"))

@@ -9,8 +9,8 @@
 //   model.reference.lagrangian no        box (deciding evidence for the errata of eq. (2))
 //   obligations                yes     proof obligations O5-O10 (proofs/; not gated, and not run, for CTC)
 //   certificates               no      certified enclosures C.* (certify/), after the obligations whose searched
-//                                      constants they bracket; not run without options.certificates or for CTC. The gate
-//                                      judges them itself (gate.hpp: required ids, and every FAIL)
+//                                      constants they bracket; not run without options.certificates or for CTC. The
+//                                      gate judges them itself (gate.hpp: required ids, and every FAIL)
 //   properties                 yes     the property suite (properties/), ids P.<layer>.<name>; the fuzzy
 //                                      tuner checks are its layer P.fuzzy
 //   scenarios                  yes     each scenario under the controller under test ran to its end
@@ -35,11 +35,11 @@ namespace afsmc::reports {
 struct CampaignUnits;
 
 struct CollectOptions {
-  bool quick = false;                          // quick_study(): fewer samples, starts, cases and runs
+  bool quick = false;                              // quick_study(): fewer samples, starts, cases and runs
   std::string config_source = "built-in default";  // shown in the report (the --config path as given)
-  bool record_git_commit = true;               // false: "not recorded" (committed copies of the report)
-  std::ostream* progress = nullptr;            // one line per step as it starts (the CLI passes stderr)
-  bool detailed_progress = false;              // also every search of the obligations (the CLI: stderr is a tty)
+  bool record_git_commit = true;                   // false: "not recorded" (committed copies of the report)
+  std::ostream* progress = nullptr;                // one line per step as it starts (the CLI passes stderr)
+  bool detailed_progress = false;                  // also every search of the obligations (the CLI: stderr is a tty)
   // Evidence of the obligations computed earlier (e.g. read from a results.json), used INSTEAD of running
   // them. Nothing in the report marks it: only the staleness test of the committed report uses it, to
   // compare everything else within the default test budget (the full comparison is its [long] twin).
@@ -51,8 +51,8 @@ struct CollectOptions {
   const EvidenceGroup* certificates_override = nullptr;
   // Run the tuning search ([tuning]; not gating: the gate and the baseline leave it out).
   bool tuning = true;
-  bool parallel = true;                        // the obligations in a second thread beside the other steps
-                                               // (same results either way; tests/test_report_determinism.cpp)
+  bool parallel = true;  // the obligations in a second thread beside the other steps
+                         // (same results either way; tests/test_report_determinism.cpp)
   // Every work unit of the campaign (campaign.hpp: the proof chain, each property, each Monte Carlo run)
   // taken from here, e.g. the merge of all shards, instead of being run; the cheap steps run as usual.
   // InputError ("units.<key>") when a unit is missing or malformed.
@@ -73,7 +73,8 @@ std::string recorded_git_commit(const CollectOptions& o);
 Collected collect(const study::Study& study, const CollectOptions& options);
 
 // The study that --quick runs: proof.starts ≤ 1, proof.samples ≤ 512, properties.cases ≤ 20,
-// monte_carlo.runs ≤ 64 (enough for an informative failure-rate bound); the tuning search keeps its budget. `changes` receives one "key: old -> new" line per value changed.
+// monte_carlo.runs ≤ 64 (enough for an informative failure-rate bound); the tuning search keeps its budget. `changes`
+// receives one "key: old -> new" line per value changed.
 study::Study quick_study(const study::Study& s, std::vector<std::string>* changes);
 
 // The controller configuration of `kind` with every other setting of `base` (the comparison baselines).

@@ -35,8 +35,9 @@ std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup&
   const proofs::Region& reg = r.study.region;
   for (const auto& sc : r.study.scenarios) {
     const ScenarioRun* run = r.run(sc.name, r.controller);
-    Evidence e = make_evidence("entry." + sc.name, "R.invariant, R.reaching",
-                               "the run stays, from some time on, in the certified set B and the box its certificate covers");
+    Evidence e =
+        make_evidence("entry." + sc.name, "R.invariant, R.reaching",
+                      "the run stays, from some time on, in the certified set B and the box its certificate covers");
     e.strength = Strength::Simulated;
     e.region = "scenario " + sc.name + " (" + r.controller + ")";
     e.worst_label = "entry time [s]";
@@ -66,10 +67,12 @@ std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup&
     e.figures["scale"] = set.scale;
     if (std::isnan(t)) {
       e.verdict = Verdict::Inconclusive;
-      e.notes.push_back("the run does not end inside B and the covered box: convergence is simulated only, never certified");
+      e.notes.push_back(
+          "the run does not end inside B and the covered box: convergence is simulated only, never certified");
     } else {
       e.verdict = Verdict::Pass;
-      e.notes.push_back("from t = " + fmt_num(t, 4) + " s on, convergence to the boundary layer is certified for the "
+      e.notes.push_back("from t = " + fmt_num(t, 4) +
+                        " s on, convergence to the boundary layer is certified for the "
                         "continuous-time loop (R.invariant, R.reaching; the 1 ms torque hold is not covered); before "
                         "that, simulated only");
     }

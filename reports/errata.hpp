@@ -32,9 +32,9 @@ struct EvidenceRef {
 };
 
 struct Erratum {
-  std::string place;    // "eq. (2), A13 and A31"
-  std::string printed;  // what the paper prints
-  std::string derived;  // what is right, and why
+  std::string place;                        // "eq. (2), A13 and A31"
+  std::string printed;                      // what the paper prints
+  std::string derived;                      // what is right, and why
   std::vector<EvidenceRef> printed_checks;  // must FAIL: the printed form does not hold
   std::vector<EvidenceRef> derived_checks;  // must PASS: the derived form holds
   // A fact decided by plain arithmetic on the configuration (Table 1), instead of evidence: sets the

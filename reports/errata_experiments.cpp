@@ -67,8 +67,8 @@ Evidence printed_simulation(const study::Study& s) {
   c.nominal = s.plant.params;
   const sim::SimulationResult r = sim::run_scenario(plant, c, *sc, s.integrator);
   const sim::Metrics m = sim::compute_metrics(r, Vec3<double>::Zero());
-  e.region = "scenario \"" + sc->name + "\" (" + fmt_num(sc->duration) + " s) from q(0) = " +
-             fmt_vec(vec(sc->q0)) + " to the target " + fmt_vec(vec(sc->trajectory.target));
+  e.region = "scenario \"" + sc->name + "\" (" + fmt_num(sc->duration) + " s) from q(0) = " + fmt_vec(vec(sc->q0)) +
+             " to the target " + fmt_vec(vec(sc->trajectory.target));
   e.samples = r.series.size();
   e.worst = r.end_time;
   e.tolerance = sc->duration;
@@ -132,7 +132,8 @@ void law_experiments(const study::Study& s, std::vector<Evidence>& out) {
     const sim::SimulationResult r = sim::run_scenario(plant, c, *sc, s.integrator);
     e.samples = r.series.size();
     e.solver_status.push_back(sim::to_string(r.status));
-    e.notes.push_back(std::string("run: ") + sim::to_string(r.status) + " (" + r.message + "), end time " + fmt_num(r.end_time) + " s");
+    e.notes.push_back(std::string("run: ") + sim::to_string(r.status) + " (" + r.message + "), end time " +
+                      fmt_num(r.end_time) + " s");
     double worst = r.ok() ? 0.0 : kInf;
     if (!r.series.empty()) {
       for (int i = 0; i < 3; ++i) {
@@ -209,23 +210,27 @@ Evidence eq10_global(const study::Study& s) {
   e.figures["beta1_lower_bound_workspace"] = beta1_low;
   e.figures["points_refused_by_the_plant"] = static_cast<double>(refused);
   e.figures["points_outside_boundary_layer"] = static_cast<double>(outside);
-  // (10) along s = rho (1, 1, 1)/sqrt(3), e = 0: LHS = sum K_i |s_i| sw <= rho sum K_i / sqrt(3), RHS >= 1/2 beta1 rho^2.
+  // (10) along s = rho (1, 1, 1)/sqrt(3), e = 0: LHS = sum K_i |s_i| sw <= rho sum K_i / sqrt(3), RHS >= 1/2 beta1
+  // rho^2.
   const double sumK = s.controller.switching.K.sum();
   const double rho_star = eq10_crossing_radius(sumK, beta1_low);
   e.figures["rho_star"] = rho_star;
-  e.notes.push_back("(10) along the ray s = rho (1,1,1)/sqrt(3): LHS <= rho sum K_i / sqrt(3) = " + fmt_num(sumK / std::sqrt(3.0)) +
-                    " rho grows linearly, RHS >= 1/2 beta1 rho^2 with beta1 >= " + fmt_num(beta1_low) +
-                    " (sampled over the workspace) quadratically: (10) fails for every |s| > rho* = " + fmt_num(rho_star) +
-                    ", for any fixed K");
+  e.notes.push_back(
+      "(10) along the ray s = rho (1,1,1)/sqrt(3): LHS <= rho sum K_i / sqrt(3) = " + fmt_num(sumK / std::sqrt(3.0)) +
+      " rho grows linearly, RHS >= 1/2 beta1 rho^2 with beta1 >= " + fmt_num(beta1_low) +
+      " (sampled over the workspace) quadratically: (10) fails for every |s| > rho* = " + fmt_num(rho_star) +
+      ", for any fixed K");
   e.worst_label = "max dV/dt found outside the boundary layer over the paper-scope region (sampled)";
   e.tolerance = 0.0;
   e.worst = std::isfinite(vmax) ? vmax : kNaN;
   if (!vmax_at.empty()) e.counterexample = proofs::describe_point(vmax_at);
   if (std::isfinite(vmax) && vmax >= 0.0)
-    e.notes.push_back("the conclusion itself fails: dV/dt = " + fmt_num(vmax) + " >= 0 at a sampled point outside the "
+    e.notes.push_back("the conclusion itself fails: dV/dt = " + fmt_num(vmax) +
+                      " >= 0 at a sampled point outside the "
                       "boundary layer (counterexample below)");
   else
-    e.notes.push_back("no sampled point with dV/dt >= 0 outside the boundary layer; the refutation rests on (10) alone");
+    e.notes.push_back(
+        "no sampled point with dV/dt >= 0 outside the boundary layer; the refutation rests on (10) alone");
   // FAIL: (10) cannot hold for all s with a fixed K (always, once beta1 > 0), or dV/dt >= 0 was found.
   if (std::isfinite(rho_star) || (std::isfinite(vmax) && vmax >= 0.0)) e.verdict = Verdict::Fail;
   else if (evaluated == 0) e.verdict = Verdict::Inconclusive;
@@ -275,7 +280,8 @@ Evidence k_scaling(const study::Study& s) {
     double lhs = 0.0;
     for (int i = 0; i < 3; ++i)
       lhs += sys.controller.switching.K[i] * s_hat[i] *
-             value_of(control::switching_function(sys.controller.switching.kind, s_hat[i], sys.controller.switching.phi[i]));
+             value_of(
+                 control::switching_function(sys.controller.switching.kind, s_hat[i], sys.controller.switching.phi[i]));
     const double rhs = beta2 * mu * s_hat.norm() * R.e_max.norm() + 0.5 * beta1 * s_hat.squaredNorm();
     const std::string tag = "x" + fmt_num(scale);
     e.figures["beta2_K" + tag] = beta2;
@@ -290,9 +296,10 @@ Evidence k_scaling(const study::Study& s) {
   e.worst_label = "beta2(100 K) / beta2(K) (sampled lower bounds of the sups, same points)";
   e.worst = first > 0 ? last / first : kNaN;
   e.tolerance = 1.0;
-  e.notes.push_back("beta2 multiplies mu |s| |e| on the right of (10): it grows in proportion to K, so raising K "
-                    "raises both sides of (10) and their ratio tends to a constant; whether (10) holds for large K "
-                    "then depends on |e| (the region), not on K");
+  e.notes.push_back(
+      "beta2 multiplies mu |s| |e| on the right of (10): it grows in proportion to K, so raising K "
+      "raises both sides of (10) and their ratio tends to a constant; whether (10) holds for large K "
+      "then depends on |e| (the region), not on K");
   e.verdict = std::isfinite(e.worst) ? (e.worst > 1.0 ? Verdict::Fail : Verdict::Pass) : Verdict::Inconclusive;
   return e;
 }
@@ -335,9 +342,10 @@ Evidence eq9_disturbance(const study::Study& s, const std::vector<Evidence>* obl
   const double beta1_used = 1000.0 * std::max(beta1, 1.0);
   e.figures["beta1_searched"] = beta1;
   e.figures["beta1_used"] = beta1_used;
-  e.region = "one constructed point per |s|: q = (q_lo + q_hi)/2 of the study's region, q_dot = 0, e = 0, "
-             "qdd_des = 0, e_dot = s = rho (1, 1, 1)/sqrt(3), f_ext = f_max sign(s), f_max = " + fmt_vec(vec(fmax)) +
-             " (the scenarios' bound); exact model; beta1 = 1000 x max(O9 beta1, 1)";
+  e.region =
+      "one constructed point per |s|: q = (q_lo + q_hi)/2 of the study's region, q_dot = 0, e = 0, "
+      "qdd_des = 0, e_dot = s = rho (1, 1, 1)/sqrt(3), f_ext = f_max sign(s), f_max = " +
+      fmt_vec(vec(fmax)) + " (the scenarios' bound); exact model; beta1 = 1000 x max(O9 beta1, 1)";
   double worst = -kInf;
   for (double rho : {1e-2, 1e-3, 1e-4, 1e-5}) {
     proofs::RegionPoint<double> p;
@@ -369,9 +377,10 @@ Evidence eq9_disturbance(const study::Study& s, const std::vector<Evidence>* obl
   e.worst = std::isfinite(worst) ? worst : kNaN;
   e.tolerance = 0.0;
   e.verdict = judge(e.worst, 0.0, e.samples);
-  e.notes.push_back("at e = 0: dV/dt - RHS(9) = s^T f_ext - 1/2 beta1 |s|^2, positive for f_ext = f_max sign(s) once "
-                    "1/2 beta1 |s|^2 < sum f_max,i |s_i|, whatever the finite beta1; the bound needs + sum f_max,i |s_i| "
-                    "and (10) needs K_i > f_max,i");
+  e.notes.push_back(
+      "at e = 0: dV/dt - RHS(9) = s^T f_ext - 1/2 beta1 |s|^2, positive for f_ext = f_max sign(s) once "
+      "1/2 beta1 |s|^2 < sum f_max,i |s_i|, whatever the finite beta1; the bound needs + sum f_max,i |s_i| "
+      "and (10) needs K_i > f_max,i");
   return e;
 }
 
@@ -398,7 +407,8 @@ std::vector<Evidence> errata_experiments(const study::Study& s) {
   return out;
 }
 
-std::vector<Evidence> errata_experiments_with_constants(const study::Study& s, const std::vector<Evidence>* obligations) {
+std::vector<Evidence> errata_experiments_with_constants(const study::Study& s,
+                                                        const std::vector<Evidence>* obligations) {
   return {eq9_disturbance(s, obligations)};
 }
 

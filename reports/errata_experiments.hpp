@@ -34,6 +34,7 @@ std::vector<Evidence> errata_experiments(const study::Study& s);
 
 // The experiments that use the study's searched constants (beta1 from O9); `obligations` may be null (then
 // they are INCONCLUSIVE, saying why).
-std::vector<Evidence> errata_experiments_with_constants(const study::Study& s, const std::vector<Evidence>* obligations);
+std::vector<Evidence> errata_experiments_with_constants(const study::Study& s,
+                                                        const std::vector<Evidence>* obligations);
 
 }  // namespace afsmc::reports

@@ -72,7 +72,8 @@ Evidence evidence_from_json(const nlohmann::json& j, const std::string& field) {
 std::optional<EvidenceGroup> group_from_results_json(const nlohmann::json& results, const std::string& key) {
   for (const auto& g : at(results, "groups", "results")) {
     if (text(g, "key", "results.groups[]") != key) continue;
-    EvidenceGroup out{key, text(g, "title", "results.groups." + key), at(g, "gating", "results.groups." + key).get<bool>(), {}};
+    EvidenceGroup out{
+        key, text(g, "title", "results.groups." + key), at(g, "gating", "results.groups." + key).get<bool>(), {}};
     for (const auto& e : at(g, "evidence", "results.groups." + key))
       out.items.push_back(evidence_from_json(e, "results.groups." + key + ".evidence"));
     return out;

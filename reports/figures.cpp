@@ -19,8 +19,8 @@ const char* const kTorqueUnit[3] = {"[N m]", "[N]", "[N]"};
 
 using Getter = std::function<double(const sim::Sample&, int)>;
 
-PlotSeries series_of(const ScenarioRun& run, const std::string& label, int joint, const Getter& get, bool dashed = false,
-                     int color = -1) {
+PlotSeries series_of(const ScenarioRun& run, const std::string& label, int joint, const Getter& get,
+                     bool dashed = false, int color = -1) {
   PlotSeries s;
   s.label = label;
   s.dashed = dashed;
@@ -60,12 +60,14 @@ std::vector<NamedFigure> run_figures(const ScenarioRun& run) {
   const std::string who = run.controller + ", scenario " + run.scenario;
   const std::string fig = run.paper_figures.empty() ? "" : " (cf. paper Figure " + run.paper_figures.substr(0, 1) + ")";
   out.push_back({base_name(run) + "positions.svg", "Joint positions against their targets" + fig + ".",
-                 per_joint(run, "Joint positions, " + who, "q", [](const sim::Sample& s, int i) { return s.q[i]; }, kPositionUnit,
-                           [](const sim::Sample& s, int i) { return s.q_des[i]; }, "target q_d")});
+                 per_joint(
+                     run, "Joint positions, " + who, "q", [](const sim::Sample& s, int i) { return s.q[i]; },
+                     kPositionUnit, [](const sim::Sample& s, int i) { return s.q_des[i]; }, "target q_d")});
   const std::string efig = run.paper_figures.empty() ? "" : " (cf. paper Figure " + run.paper_figures.substr(2) + ")";
-  out.push_back({base_name(run) + "errors.svg", "Tracking errors e = q_d - q" + efig + ".",
-                 per_joint(run, "Tracking errors, " + who, "e", [](const sim::Sample& s, int i) { return s.e[i]; },
-                           kPositionUnit)});
+  out.push_back(
+      {base_name(run) + "errors.svg", "Tracking errors e = q_d - q" + efig + ".",
+       per_joint(
+           run, "Tracking errors, " + who, "e", [](const sim::Sample& s, int i) { return s.e[i]; }, kPositionUnit)});
   {
     PlotFigure f;
     f.title = "Torques, " + who;
@@ -76,14 +78,16 @@ std::vector<NamedFigure> run_figures(const ScenarioRun& run) {
       p.ylabel = std::string("tau ") + kTorqueUnit[i];
       p.series.push_back(series_of(run, std::string("tau ") + kJointShort[i], i,
                                    [](const sim::Sample& s, int j) { return s.tau[j]; }));
-      p.series.push_back(series_of(run, "f_ext", i, [](const sim::Sample& s, int j) { return s.f_ext[j]; }, true, 2));
+      p.series.push_back(series_of(
+          run, "f_ext", i, [](const sim::Sample& s, int j) { return s.f_ext[j]; }, true, 2));
       f.panels.push_back(std::move(p));
     }
     out.push_back({base_name(run) + "torques.svg", "Control torques and the external disturbance (dashed).", f});
   }
-  out.push_back({base_name(run) + "sliding.svg", "Sliding variables s = de/dt + lambda e.",
-                 per_joint(run, "Sliding variables, " + who, "s", [](const sim::Sample& s, int i) { return s.s[i]; },
-                           kRateUnit)});
+  out.push_back(
+      {base_name(run) + "sliding.svg", "Sliding variables s = de/dt + lambda e.",
+       per_joint(
+           run, "Sliding variables, " + who, "s", [](const sim::Sample& s, int i) { return s.s[i]; }, kRateUnit)});
   {
     PlotFigure f;
     f.title = "Lyapunov function V = 1/2 s^T M s, " + who;
@@ -126,16 +130,16 @@ NamedFigure comparison_figure(const Results& r, const std::string& scenario) {
     int color = 0;
     for (const auto& run : r.runs) {
       if (run.scenario != scenario) continue;
-      p.series.push_back(series_of(run, run.controller, i, [](const sim::Sample& s, int j) { return s.e[j]; },
-                                   run.controller != "afsmc", color++));
+      p.series.push_back(series_of(
+          run, run.controller, i, [](const sim::Sample& s, int j) { return s.e[j]; }, run.controller != "afsmc",
+          color++));
     }
     f.panels.push_back(std::move(p));
   }
   std::string file = "figures/";  // appended step by step: GCC 12 warns falsely (-Wrestrict) on "lit" + str
   file += scenario;
   file += "-comparison-errors.svg";
-  return {file,
-          "Tracking errors of the AFSMC against conventional SMC and computed torque (dashed).", f};
+  return {file, "Tracking errors of the AFSMC against conventional SMC and computed torque (dashed).", f};
 }
 
 std::vector<NamedFigure> certified_set_figures(const Results& r) {
@@ -164,8 +168,10 @@ std::vector<NamedFigure> certified_set_figures(const Results& r) {
       p.title = kJoint[i];
       p.ylabel = "ratio to the bound (log)";
       p.log_y = true;
-      p.series.push_back(series_of(run, "|e|/eps", i, [eps](const sim::Sample& x, int k) { return std::abs(x.e[k]) / eps; }));
-      p.series.push_back(series_of(run, "|s|/sigma", i, [sigma](const sim::Sample& x, int k) { return std::abs(x.s[k]) / sigma; }));
+      p.series.push_back(
+          series_of(run, "|e|/eps", i, [eps](const sim::Sample& x, int k) { return std::abs(x.e[k]) / eps; }));
+      p.series.push_back(
+          series_of(run, "|s|/sigma", i, [sigma](const sim::Sample& x, int k) { return std::abs(x.s[k]) / sigma; }));
       PlotSeries bound;
       bound.label = "bound of B";
       bound.dashed = true;
@@ -184,10 +190,11 @@ std::vector<NamedFigure> certified_set_figures(const Results& r) {
       }
       f.panels.push_back(std::move(p));
     }
-    out.push_back({base_name(run) + "certified-set.svg",
-                   "|e_i|/eps_i and |s_i|/sigma_i against the certified forward-invariant set B (inside: both below 1); "
-                   "the vertical line marks the time from which the run stays in B and the box its certificate covers.",
-                   f});
+    out.push_back(
+        {base_name(run) + "certified-set.svg",
+         "|e_i|/eps_i and |s_i|/sigma_i against the certified forward-invariant set B (inside: both below 1); "
+         "the vertical line marks the time from which the run stays in B and the box its certificate covers.",
+         f});
   }
   return out;
 }

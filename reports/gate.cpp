@@ -72,8 +72,14 @@ std::vector<GateCase> gate_cases(const Results& r) {
     }
     if (cases.empty()) {
       // A gating group without evidence is a check that did not run.
-      GateCase c{suite_of(g.key), g.key, Verdict::Inconclusive, "no evidence: the check did not run",
-                 "group " + g.key + " returned no evidence\n", section_anchor(g.key, ""), "none", scope_of(g.key)};
+      GateCase c{suite_of(g.key),
+                 g.key,
+                 Verdict::Inconclusive,
+                 "no evidence: the check did not run",
+                 "group " + g.key + " returned no evidence\n",
+                 section_anchor(g.key, ""),
+                 "none",
+                 scope_of(g.key)};
       out.push_back(std::move(c));
       continue;
     }
@@ -157,10 +163,8 @@ std::string junit_xml(const GateOutcome& g, const Results& r) {
       if (c.verdict == Verdict::Fail) {
         x += "      <failure type=\"FAIL\" message=\"" + msg + "\">" + xml_escape(c.details) + "</failure>\n";
       } else if (c.verdict == Verdict::Inconclusive) {
-        if (g.allow_inconclusive)
-          x += "      <skipped message=\"INCONCLUSIVE (allowed): " + msg + "\"/>\n";
-        else
-          x += "      <error type=\"INCONCLUSIVE\" message=\"" + msg + "\">" + xml_escape(c.details) + "</error>\n";
+        if (g.allow_inconclusive) x += "      <skipped message=\"INCONCLUSIVE (allowed): " + msg + "\"/>\n";
+        else x += "      <error type=\"INCONCLUSIVE\" message=\"" + msg + "\">" + xml_escape(c.details) + "</error>\n";
       }
       x += "      <system-out>" + xml_escape("strength: " + c.strength + "\nscope: " + c.scope + "\n" + c.details) +
            "</system-out>\n";
@@ -191,8 +195,9 @@ std::string gate_summary_markdown(const GateOutcome& g, const Results& r) {
        (g.inconclusive ? (g.allow_inconclusive ? " (allowed)" : " (not allowed)") : "") +
        (g.has_baseline ? "; compared with a baseline" : "; no baseline") + ".\n\n";
   auto row = [&](const GateCase& c) {
-    return "| " + md_escape(c.suite) + " | " + md_code(c.name) + " | **" + verdict_word(c.verdict, g.allow_inconclusive) +
-           "** | " + md_escape(c.strength) + " | " + md_escape(c.scope) + " | " + md_escape(c.figure) + " |\n";
+    return "| " + md_escape(c.suite) + " | " + md_code(c.name) + " | **" +
+           verdict_word(c.verdict, g.allow_inconclusive) + "** | " + md_escape(c.strength) + " | " +
+           md_escape(c.scope) + " | " + md_escape(c.figure) + " |\n";
   };
   const std::string head =
       "| suite | case | verdict | strength | scope | key figure |\n| --- | --- | --- | --- | --- | --- |\n";

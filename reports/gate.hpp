@@ -24,9 +24,9 @@ struct GateCase {
   std::string suite;
   std::string name;
   Verdict verdict = Verdict::Inconclusive;
-  std::string figure;   // the key figure of its worst evidence (or the metric comparison)
-  std::string details;  // every evidence in full (JUnit body)
-  std::string anchor;   // the section of stability.md that shows it ("" for baseline cases)
+  std::string figure;    // the key figure of its worst evidence (or the metric comparison)
+  std::string details;   // every evidence in full (JUnit body)
+  std::string anchor;    // the section of stability.md that shows it ("" for baseline cases)
   std::string strength;  // how its evidence was obtained: "searched (3)", "identity (1), sampled (2)", ...
   std::string scope;     // what it covers: the study's region, a scenario, the model box, a baseline
 };

@@ -25,8 +25,8 @@ model::StateBox box_of(const proofs::Region& r) {
 
 std::vector<Evidence> model_checks(const model::Model<double>& m, const study::Study& s, const std::string& role,
                                    const model::StateBox& box) {
-  auto ev = model::run_structural_checks(m, box,
-                                         model::SampleSpec{static_cast<std::size_t>(s.proof.samples), s.proof.seed});
+  auto ev =
+      model::run_structural_checks(m, box, model::SampleSpec{static_cast<std::size_t>(s.proof.samples), s.proof.seed});
   for (auto& e : ev) e.notes.insert(e.notes.begin(), role + ": " + model::to_string(m.variant()) + " variant");
   return ev;
 }

@@ -10,7 +10,8 @@
 
 namespace afsmc::reports {
 
-template <class Fn> EvidenceGroup guarded_group(const std::string& key, const std::string& title, bool gating, Fn&& fn) {
+template <class Fn>
+EvidenceGroup guarded_group(const std::string& key, const std::string& title, bool gating, Fn&& fn) {
   try {
     return fn();
   } catch (const InputError&) {

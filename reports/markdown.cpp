@@ -40,9 +40,8 @@ std::string render_stability_md(const Results& r, const RenderOptions& o) {
   using namespace sections;
   return header_section(r, o) + verdict_summary_section(r) + traceability_section(r) + claims_section(r) +
          errata_section(r) + model_section(r) + fuzzy_section(r) + obligations_section(r) + certificates_section(r) +
-         k_analysis_section(r) +
-         scenarios_section(r, o) + comparison_section(r) + tuning_section(r) + monte_carlo_section(r) + properties_section(r) + sensitivity_section(r) +
-         reproducibility_section(r);
+         k_analysis_section(r) + scenarios_section(r, o) + comparison_section(r) + tuning_section(r) +
+         monte_carlo_section(r) + properties_section(r) + sensitivity_section(r) + reproducibility_section(r);
 }
 
 std::vector<ReportFile> render_report(const Results& r, const RenderOptions& o) {

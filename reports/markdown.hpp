@@ -15,10 +15,10 @@ struct ReportFile {
 };
 
 struct RenderOptions {
-  std::string header_note;      // Markdown paragraph shown under the title (e.g. for the committed copy)
-  std::string command;          // the command that produced the report, shown in the header
-  std::size_t csv_every = 10;   // CSV rows: every n-th sample (10 = 100 Hz at the default 1 kHz)
-  bool link_timings = true;     // link timings.md from the contents (false where it is not kept beside it)
+  std::string header_note;     // Markdown paragraph shown under the title (e.g. for the committed copy)
+  std::string command;         // the command that produced the report, shown in the header
+  std::size_t csv_every = 10;  // CSV rows: every n-th sample (10 = 100 Hz at the default 1 kHz)
+  bool link_timings = true;    // link timings.md from the contents (false where it is not kept beside it)
 };
 
 // stability.md, figures/*.svg, data/*.csv and results.json. Deterministic.

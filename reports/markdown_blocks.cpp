@@ -23,7 +23,9 @@ std::string table(const std::vector<std::string>& head, const std::vector<std::v
   return t + "\n";
 }
 
-std::string heading(int level, const std::string& text) { return std::string(static_cast<std::size_t>(level), '#') + " " + text + "\n\n"; }
+std::string heading(int level, const std::string& text) {
+  return std::string(static_cast<std::size_t>(level), '#') + " " + text + "\n\n";
+}
 
 // Counterexample with 4 significant digits, for table cells.
 std::string point_short(const Evidence& e) {

@@ -69,8 +69,9 @@ std::string git_commit() {
   std::string head;
   if (run_command("git -C '" + dir + "' rev-parse HEAD 2>/dev/null", head) && !trim(head).empty()) {
     std::string status;
-    const bool dirty = run_command("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null", status) &&
-                       !trim(status).empty();
+    const bool dirty =
+        run_command("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null", status) &&
+        !trim(status).empty();
     return trim(head) + (dirty ? " (with uncommitted changes to tracked files)" : "");
   }
 #endif

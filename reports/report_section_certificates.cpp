@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "reports/evidence_text.hpp"
 #include "reports/certificates_text.hpp"
+#include "reports/evidence_text.hpp"
 #include "reports/figures.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
@@ -65,24 +65,26 @@ std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
                     md_escape("η proven ≥ " + joint_figures(*reach, "eta_proven") + ", attained " +
                               joint_figures(*reach, "eta_attained"))});
   if (inv)
-    rows.push_back({md_code(inv->id), md_escape(certificate_outcome(*inv)),
-                    md_escape("scale " + fmt_num(figure_or_nan(inv, "scale"), 5) + ": ε = " + joint_figures(*inv, "epsilon") +
-                              ", σ = " + joint_figures(*inv, "sigma") + ", |ė| ≤ " + joint_figures(*inv, "edot_max") +
-                              ", references with |q̇_d| ≤ " + joint_figures(*inv, "qd_des_max"))});
+    rows.push_back(
+        {md_code(inv->id), md_escape(certificate_outcome(*inv)),
+         md_escape("scale " + fmt_num(figure_or_nan(inv, "scale"), 5) + ": ε = " + joint_figures(*inv, "epsilon") +
+                   ", σ = " + joint_figures(*inv, "sigma") + ", |ė| ≤ " + joint_figures(*inv, "edot_max") +
+                   ", references with |q̇_d| ≤ " + joint_figures(*inv, "qd_des_max"))});
   if (settle)
-    rows.push_back({md_code(settle->id), md_escape(certificate_outcome(*settle)),
-                    md_escape("from a start in B: s reaches the boundary layer within " +
-                              fmt_num(figure_or_nan(settle, "reaching_time_bound"), 4) + " s; |e_i| ≤ " +
-                              joint_figures(*settle, "band") + " within " +
-                              fmt_num(figure_or_nan(settle, "settling_time_bound"), 4) + " s; the paper claims " +
-                              fmt_num(figure_or_nan(settle, "paper_settling_claim"), 3) + " s from its Section 4 start")});
+    rows.push_back(
+        {md_code(settle->id), md_escape(certificate_outcome(*settle)),
+         md_escape("from a start in B: s reaches the boundary layer within " +
+                   fmt_num(figure_or_nan(settle, "reaching_time_bound"), 4) + " s; |e_i| ≤ " +
+                   joint_figures(*settle, "band") + " within " +
+                   fmt_num(figure_or_nan(settle, "settling_time_bound"), 4) + " s; the paper claims " +
+                   fmt_num(figure_or_nan(settle, "paper_settling_claim"), 3) + " s from its Section 4 start")});
   if (sampled) {
     const double ts = figure_or_nan(sampled, "sample_time");
     std::string f = "Ts = " + fmt_num(1e3 * ts, 4) + " ms: margin η^B − Ts ρ = " + joint_figures(*sampled, "margin") +
                     " (η^B = " + joint_figures(*sampled, "eta_set") + ")";
     if (sampled->figures.count("ts_max_checked"))
-      f += "; largest Ts shown: " + fmt_num(1e3 * figure_or_nan(sampled, "ts_max_checked"), 4) + " ms (linear estimate " +
-           fmt_num(1e3 * figure_or_nan(sampled, "ts_max_estimate"), 4) + " ms)";
+      f += "; largest Ts shown: " + fmt_num(1e3 * figure_or_nan(sampled, "ts_max_checked"), 4) +
+           " ms (linear estimate " + fmt_num(1e3 * figure_or_nan(sampled, "ts_max_estimate"), 4) + " ms)";
     rows.push_back({md_code(sampled->id), md_escape(certificate_outcome(*sampled)), md_escape(f)});
   }
   s += table({"certificate", "result", "figures"}, rows);
@@ -119,19 +121,22 @@ std::string certificates_section(const Results& r) {
        (c.max_seconds > 0 ? ", at most " + fmt_num(c.max_seconds) + " s per run" : ", no wall-clock cap") +
        "; results do not depend on the thread count. The full gate requires " +
        (req.empty() ? std::string("no certificate") : req) + " (`[gate] require_certified`).\n\n";
-  if (!st.ran) return s + "Certificates: " + st.not_run_reason + ". Every verdict of this report is then searched, "
-                          "sampled or simulated.\n\n";
+  if (!st.ran)
+    return s + "Certificates: " + st.not_run_reason +
+           ". Every verdict of this report is then searched, "
+           "sampled or simulated.\n\n";
   const EvidenceGroup& g = *r.group("certificates");
   std::vector<std::vector<std::string>> brackets, conditions;
   for (const auto& e : g.items) {
     const std::string gate = required(r, e.id) ? "required" : "—";
     if (e.figures.count("relative_width")) {
       const bool lower = e.figures.count("proven_lower") > 0;
-      brackets.push_back({md_code(e.id), md_escape(lower ? "inf λ_min((M+Mᵀ)/2)" : e.claim), num(figure_or_nan(&e, "searched")),
-                          num(figure_or_nan(&e, "attained")), num(figure_or_nan(&e, lower ? "proven_lower" : "proven_upper")) +
-                              (lower ? " (lower)" : " (upper)"),
-                          fmt_num(100.0 * figure_or_nan(&e, "relative_width"), 3) + " %", std::to_string(e.samples),
-                          md_escape(certificate_outcome(e)), gate});
+      brackets.push_back(
+          {md_code(e.id), md_escape(lower ? "inf λ_min((M+Mᵀ)/2)" : e.claim), num(figure_or_nan(&e, "searched")),
+           num(figure_or_nan(&e, "attained")),
+           num(figure_or_nan(&e, lower ? "proven_lower" : "proven_upper")) + (lower ? " (lower)" : " (upper)"),
+           fmt_num(100.0 * figure_or_nan(&e, "relative_width"), 3) + " %", std::to_string(e.samples),
+           md_escape(certificate_outcome(e)), gate});
     } else {
       const double f = figure_or_nan(&e, "proven_fraction");
       conditions.push_back({md_code(e.id), md_escape(e.claim), method_of(e), md_escape(certificate_outcome(e)),
@@ -146,8 +151,8 @@ std::string certificates_section(const Results& r) {
                brackets);
   if (!conditions.empty())
     s += "Conditions (each a sup that must be < 0 over the domain):\n\n" +
-         table({"certificate", "claim", "method", "result", "volume proven", "proven sup", "largest value attained", "boxes",
-                "gate"},
+         table({"certificate", "claim", "method", "result", "volume proven", "proven sup", "largest value attained",
+                "boxes", "gate"},
                conditions);
   s += trajectory_part(r, g);
   return s + evidence_block(g.items);

@@ -4,12 +4,12 @@
 
 #include "control/trajectory.hpp"
 #include "model/structural_checks.hpp"
+#include "reports/certificates_text.hpp"
 #include "reports/errata.hpp"
 #include "reports/evidence_text.hpp"
 #include "reports/gate.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
-#include "reports/certificates_text.hpp"
 #include "reports/scope.hpp"
 #include "reports/text_format.hpp"
 #include "reports/traceability.hpp"
@@ -44,7 +44,14 @@ std::string checks_by_group(const std::vector<std::pair<const EvidenceGroup*, co
         ids += (ids.empty() ? "" : ", ") + md_code(e->id);
       }
       // appended piecewise: a chain of + here trips GCC 12's -Wrestrict false positive
-      if (n) part.append(" ").append(std::to_string(n)).append(" ").append(to_string(v)).append(" (").append(ids).append(");");
+      if (n)
+        part.append(" ")
+            .append(std::to_string(n))
+            .append(" ")
+            .append(to_string(v))
+            .append(" (")
+            .append(ids)
+            .append(");");
     }
     part.pop_back();
     out += (out.empty() ? "" : "<br>") + part;
@@ -66,9 +73,8 @@ std::string shell_word(const std::string& w) {
 // The command that replays one property of the suite with its seed and case count (as `afsmc check` prints
 // it: the property's own seed is derived from the base seed and its id, so --only replays it exactly).
 std::string replay_command(const Results& r, const Evidence& e) {
-  const std::string config = r.repro.config_source.rfind("built-in default", 0) == 0
-                                 ? ""
-                                 : " --config " + shell_word(r.repro.config_source);
+  const std::string config =
+      r.repro.config_source.rfind("built-in default", 0) == 0 ? "" : " --config " + shell_word(r.repro.config_source);
   return "afsmc check" + config + " --seed " + std::to_string(r.study.properties.seed) + " --cases " +
          std::to_string(r.study.properties.cases) + " --only " + e.id;
 }
@@ -123,18 +129,19 @@ std::string headline(const Results& r) {
     double worst = 0.0;
     for (double x : t.max_e_over_bound) worst = std::max(worst, x);
     rows.push_back({md_code(t.scenario), t.starts_inside ? "yes" : "no",
-                    std::isnan(t.entry_time) ? "never (ends outside)" : fmt_num(t.entry_time, 4),
-                    fmt_num(worst), fmt_num(t.max_abs_e), fmt_num(t.max_abs_ed), fmt_num(t.max_abs_qd), fmt_num(t.max_abs_s)});
+                    std::isnan(t.entry_time) ? "never (ends outside)" : fmt_num(t.entry_time, 4), fmt_num(worst),
+                    fmt_num(t.max_abs_e), fmt_num(t.max_abs_ed), fmt_num(t.max_abs_qd), fmt_num(t.max_abs_s)});
   }
   if (outside)
     s += "**The region is smaller than where the paper's runs go**: the scenarios below start outside it and are "
          "covered by the stability argument only from the time they enter it for good; before that they are "
          "simulated only.\n\n";
   if (!rows.empty())
-    s += table({"scenario (controller under test)", "starts inside?", "inside for good from t [s]",
-                md_escape("max |e_i| / e_max,i"), md_escape("max |e| [rad or m]"), md_escape("max |e_dot| [rad/s or m/s]"),
-                md_escape("max |q_dot| [rad/s or m/s]"), md_escape("max |s| [rad/s or m/s]")},
-               rows);
+    s += table(
+        {"scenario (controller under test)", "starts inside?", "inside for good from t [s]",
+         md_escape("max |e_i| / e_max,i"), md_escape("max |e| [rad or m]"), md_escape("max |e_dot| [rad/s or m/s]"),
+         md_escape("max |q_dot| [rad/s or m/s]"), md_escape("max |s| [rad/s or m/s]")},
+        rows);
   return s;
 }
 
@@ -143,23 +150,23 @@ std::string header_section(const Results& r, const RenderOptions& o) {
   if (!o.header_note.empty()) s += "> " + o.header_note + "\n\n";
   if (!r.study_description.empty()) s += md_escape(r.study_description) + "\n\n";
   s += "Controller under test: " + md_code(r.controller) + " (law " + md_code(r.law) + ", switching " +
-       md_code(r.switching) + ", K = " + vec3(r.study.controller.switching.K) + ", phi = " +
-       vec3(r.study.controller.switching.phi) + "); plant model " + md_code(r.plant_variant) + ", nominal model " +
-       md_code(r.nominal_variant) + ". Configuration hash (FNV-1a 64 of the canonical TOML) " +
-       md_code(r.repro.config_hash) + (r.repro.quick ? "; **quick mode** (see " + link("Reproducibility", "reproducibility") + ")" : "") +
-       ".\n\n";
+       md_code(r.switching) + ", K = " + vec3(r.study.controller.switching.K) +
+       ", phi = " + vec3(r.study.controller.switching.phi) + "); plant model " + md_code(r.plant_variant) +
+       ", nominal model " + md_code(r.nominal_variant) + ". Configuration hash (FNV-1a 64 of the canonical TOML) " +
+       md_code(r.repro.config_hash) +
+       (r.repro.quick ? "; **quick mode** (see " + link("Reproducibility", "reproducibility") + ")" : "") + ".\n\n";
   if (!o.command.empty()) s += "Produced by " + md_code(o.command) + ".\n\n";
   s += headline(r);
-  s += "Contents: " + link("Verdict summary", "verdict-summary") + " - " + link("Traceability", "traceability") + " - " +
-       link("The paper's claims", "the-papers-claims") + " - " + link("Errata", "errata") + " - " +
+  s += "Contents: " + link("Verdict summary", "verdict-summary") + " - " + link("Traceability", "traceability") +
+       " - " + link("The paper's claims", "the-papers-claims") + " - " + link("Errata", "errata") + " - " +
        link("Model structural checks", "model-structural-checks") + " - " +
        link("Fuzzy tuner checks", "fuzzy-tuner-checks") + " - " + link("Proof obligations", "proof-obligations") +
        " - " + link("K analysis", "k-analysis") + " - " + link("Closed-loop scenarios", "closed-loop-scenarios") +
-       " - " + link("Controller comparison", "controller-comparison") + " - " + link("Tuning search", "tuning-search") + " - " +
-       link("Monte Carlo robustness", "monte-carlo-robustness") + " - " + link("Property suite", "property-suite") +
-       " - " + link("How much this gate would catch", "how-much-this-gate-would-catch") + " - " +
-       link("Reproducibility", "reproducibility") + (o.link_timings ? " - [Timings](timings.md)" : "") +
-       "\n\n";
+       " - " + link("Controller comparison", "controller-comparison") + " - " + link("Tuning search", "tuning-search") +
+       " - " + link("Monte Carlo robustness", "monte-carlo-robustness") + " - " +
+       link("Property suite", "property-suite") + " - " +
+       link("How much this gate would catch", "how-much-this-gate-would-catch") + " - " +
+       link("Reproducibility", "reproducibility") + (o.link_timings ? " - [Timings](timings.md)" : "") + "\n\n";
   return s;
 }
 
@@ -199,7 +206,9 @@ std::string traceability_section(const Results& r) {
        "statement**, judged on the scope the paper states (its errata and claims, decided by fixed experiments "
        "over the model workspace, the paper's own scenarios, all s != 0 where it says so): *refuted* when an "
        "erratum about it is confirmed or a check of the printed statement FAILs; and **this study**, the gating "
-       "checks on the study's region (" + md_escape(region_line(r.study)) + "), with the strength of their "
+       "checks on the study's region (" +
+       md_escape(region_line(r.study)) +
+       "), with the strength of their "
        "evidence. A study PASS on its region does not make the paper's statement hold.\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& row : trace(r)) {
@@ -207,7 +216,8 @@ std::string traceability_section(const Results& r) {
     std::string statement = std::string("**") + to_string(j.statement) + "**";
     if (!j.statement_reason.empty()) statement += " (" + md_escape(j.statement_reason) + ")";
     std::string study = "not checked";
-    if (j.study_checked) study = verdict_md(j.study) + " on the study's scope; " + md_escape(strengths_text(j.study_evidence));
+    if (j.study_checked)
+      study = verdict_md(j.study) + " on the study's scope; " + md_escape(strengths_text(j.study_evidence));
     std::string deciding;
     if (j.deciding) deciding = md_escape(j.deciding->id + ": " + key_figure(*j.deciding));
     else if (j.study_worst) deciding = md_escape(j.study_worst->id + ": " + key_figure(*j.study_worst));
@@ -232,9 +242,11 @@ std::string claims_section(const Results& r) {
        vec3(ctl.switching.K) + ", phi = " + vec3(ctl.switching.phi) + ", switching " + md_code(r.switching) +
        ", singletons S..L = " + fmt_vec({ctl.fuzzy.output.begin(), ctl.fuzzy.output.end()}) + ", universes e " +
        vec3(ctl.fuzzy.e_universe) + ", e_dot " + vec3(ctl.fuzzy.ed_universe) + ", " +
-       (ctl.fuzzy.membership == control::Membership::Triangular ? std::string("triangular")
-                                                                 : "Gaussian (width " + fmt_num(ctl.fuzzy.gaussian_width) + ")") +
-       " memberships, Ts = " + fmt_num(r.study.integrator.sample_time) + " s. A claim that fails here may hold at "
+       (ctl.fuzzy.membership == control::Membership::Triangular
+            ? std::string("triangular")
+            : "Gaussian (width " + fmt_num(ctl.fuzzy.gaussian_width) + ")") +
+       " memberships, Ts = " + fmt_num(r.study.integrator.sample_time) +
+       " s. A claim that fails here may hold at "
        "another choice; one that holds here may fail at another.\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& e : group_or_empty(r, "claims").items) {
@@ -271,7 +283,9 @@ std::string model_section(const Results& r) {
   std::string s = heading(2, "Model structural checks");
   s += "Structural identities over a (q, q_dot) box: its 64 corners, then seeded uniform points. The plant and "
        "the nominal model are gated, over the region's box; the two reference models decide the errata of eq. (2), "
-       "over the model workspace box (" + md_escape(model::StateBox{}.describe()) + "), since an erratum about an "
+       "over the model workspace box (" +
+       md_escape(model::StateBox{}.describe()) +
+       "), since an erratum about an "
        "equation is decided where the equation is meant to hold.\n\n";
   for (const char* key : {"model.plant", "model.nominal", "model.reference.printed", "model.reference.lagrangian"}) {
     const EvidenceGroup* g = r.group(key);
@@ -286,10 +300,8 @@ std::string fuzzy_section(const Results& r) {
   std::string s = heading(2, "Fuzzy tuner checks");
   const auto items = property_layer(r, "P.fuzzy");
   if (items.empty()) return s + "The fuzzy tuner checks (property layer P.fuzzy) did not run.\n\n";
-  s += "The lambda tuner of eq. (4) and Figure 2 (" + md_escape(r.study.controller.fuzzy.membership ==
-                                                               control::Membership::Triangular
-                                                           ? "triangular"
-                                                           : "gaussian") +
+  s += "The lambda tuner of eq. (4) and Figure 2 (" +
+       md_escape(r.study.controller.fuzzy.membership == control::Membership::Triangular ? "triangular" : "gaussian") +
        " memberships, singletons S..L = " +
        fmt_vec({r.study.controller.fuzzy.output.begin(), r.study.controller.fuzzy.output.end()}) +
        "): the property layer P.fuzzy of the " + link("Property suite", "property-suite") + ", gated there.\n\n";
@@ -323,9 +335,10 @@ std::string k_analysis_section(const Results& r) {
   const auto& sw = r.study.controller.switching;
   const auto& R = r.study.region;
   s += "Gain condition (10) against the configured switching gains K = " + vec3(sw.K) + " (" + md_escape(r.switching) +
-       " switching, phi = " + vec3(sw.phi) + ") over the region |e| <= " + vec3(R.e_max) + ", |e_dot| <= " +
-       vec3(R.ed_max) + ", |q_dot| <= " + vec3(R.qd_max) + ", |f_ext| <= " + vec3(R.fext_max) +
-       ", parameter deviation " + fmt_num(R.parameter_deviation) + ", q in [" + vec3(R.q_lo) + ", " + vec3(R.q_hi) + "].\n\n";
+       " switching, phi = " + vec3(sw.phi) + ") over the region |e| <= " + vec3(R.e_max) +
+       ", |e_dot| <= " + vec3(R.ed_max) + ", |q_dot| <= " + vec3(R.qd_max) + ", |f_ext| <= " + vec3(R.fext_max) +
+       ", parameter deviation " + fmt_num(R.parameter_deviation) + ", q in [" + vec3(R.q_lo) + ", " + vec3(R.q_hi) +
+       "].\n\n";
   // A proof covers its region only: say which scenarios start outside it.
   for (const auto& sc : r.study.scenarios) {
     const Vec3<double> e0 = control::desired(sc.trajectory, 0.0).q - sc.q0;
@@ -342,7 +355,8 @@ std::string k_analysis_section(const Results& r) {
   const Evidence* any = adequacy ? adequacy : scale;
   const double c = figure_or_nan(scale, "sufficient_gain_scale");
   const double rho = figure_or_nan(adequacy, "covered_error_scale");
-  const bool certificate = scale && scale->verdict == Verdict::Fail && !std::isnan(figure_or_nan(scale, "certificate_min_over_c"));
+  const bool certificate =
+      scale && scale->verdict == Verdict::Fail && !std::isnan(figure_or_nan(scale, "certificate_min_over_c"));
   std::vector<std::vector<std::string>> rows;
   rows.push_back({"configured K", vec3(sw.K), "the study"});
   rows.push_back({"constants of (9): beta1 = sup |M_dot|, beta2 = sup |lambda_dot|, mu = sup |M|",
@@ -356,17 +370,24 @@ std::string k_analysis_section(const Results& r) {
   if (certificate) required = "none: no uniform scale of K satisfies (10) over the region (certificate)";
   else if (std::isfinite(c)) required = fmt_num(c) + " x K = " + vec3(c * sw.K);
   else required = "not determined";
-  if (scale) rows.push_back({"required K (least uniform scale found)", required, "O10.gain_scale " + std::string(to_string(scale->verdict))});
+  if (scale)
+    rows.push_back({"required K (least uniform scale found)", required,
+                    "O10.gain_scale " + std::string(to_string(scale->verdict))});
   if (!std::isnan(rho))
-    rows.push_back({"region the configured K covers: error-box scale rho", fmt_num(rho) + ": |e| < " + vec3(rho * R.e_max) +
-                        ", |e_dot| < " + vec3(rho * R.ed_max),
+    rows.push_back({"region the configured K covers: error-box scale rho",
+                    fmt_num(rho) + ": |e| < " + vec3(rho * R.e_max) + ", |e_dot| < " + vec3(rho * R.ed_max),
                     "O10.adequacy"});
   const double reach = figure_or_nan(adequacy, "covered_box_max_s_over_phi");
   if (!std::isnan(reach))
     rows.push_back({"largest |s_i| / phi_i inside that box", fmt_num(reach),
-                    reach < 1.0 ? "below 1: the covered box lies inside the boundary layer" : "reaches outside the boundary layer"});
-  if (decrease) rows.push_back({"max dV/dt over the region", fmt_num(decrease->worst), "O10.decrease " + std::string(to_string(decrease->verdict))});
-  if (soundness) rows.push_back({"max dV/dt where (10) holds", fmt_num(soundness->worst), "O10.soundness " + std::string(to_string(soundness->verdict))});
+                    reach < 1.0 ? "below 1: the covered box lies inside the boundary layer"
+                                : "reaches outside the boundary layer"});
+  if (decrease)
+    rows.push_back({"max dV/dt over the region", fmt_num(decrease->worst),
+                    "O10.decrease " + std::string(to_string(decrease->verdict))});
+  if (soundness)
+    rows.push_back({"max dV/dt where (10) holds", fmt_num(soundness->worst),
+                    "O10.soundness " + std::string(to_string(soundness->verdict))});
   std::vector<std::vector<std::string>> esc;
   for (auto& row : rows) esc.push_back({md_escape(row[0]), md_escape(row[1]), md_escape(row[2])});
   s += table({"quantity", "value", "from"}, esc);
@@ -377,10 +398,12 @@ std::string k_analysis_section(const Results& r) {
   if (const Evidence* ks = r.find("errata.k_scaling")) {
     s += "beta2 = sup |lambda_dot| grows with K (lambda_dot depends on e_dd, which K sw(s) drives), so a larger K "
          "raises the right-hand side of (10) too: their ratio tends to a constant, and whether (10) holds for large K "
-         "depends on the region's |e|, not on K. Sampled over the study's region (" + std::to_string(ks->samples) +
+         "depends on the region's |e|, not on K. Sampled over the study's region (" +
+         std::to_string(ks->samples) +
          " evaluations, the same points for every scale: lower bounds of the sups), with (10) at the region's corner "
-         "|e_i| = e_max,i, s_i = e_dot_max,i + lambda_max e_max,i (|s| = " + fmt_num(figure_or_nan(ks, "corner_norm_s")) +
-         ", |e| = " + fmt_num(figure_or_nan(ks, "corner_norm_e")) + "):\n\n";
+         "|e_i| = e_max,i, s_i = e_dot_max,i + lambda_max e_max,i (|s| = " +
+         fmt_num(figure_or_nan(ks, "corner_norm_s")) + ", |e| = " + fmt_num(figure_or_nan(ks, "corner_norm_e")) +
+         "):\n\n";
     std::vector<std::vector<std::string>> krows;
     for (const char* tag : {"x1", "x10", "x100"}) {
       const double b2 = figure_or_nan(ks, std::string("beta2_K") + tag);
@@ -401,8 +424,9 @@ std::string properties_section(const Results& r) {
   const EvidenceGroup* g = r.group("properties");
   if (!g) return s + "The property suite did not run.\n\n";
   s += "rapidcheck properties over random states, trajectories, disturbances and parameter deviations within the "
-       "region: " + std::to_string(r.study.properties.cases) + " cases each, base seed " +
-       std::to_string(r.study.properties.seed) + " (each property's own seed is derived from it and its id). A "
+       "region: " +
+       std::to_string(r.study.properties.cases) + " cases each, base seed " + std::to_string(r.study.properties.seed) +
+       " (each property's own seed is derived from it and its id). A "
        "failure shows its shrunk counterexample and the command that replays it.\n\n";
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> layers;

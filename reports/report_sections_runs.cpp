@@ -15,12 +15,19 @@ namespace {
 
 // The unit of a per-joint metric, joint 1 (revolute) / joints 2-3 (prismatic).
 std::string unit_of(const std::string& metric) {
-  static const std::map<std::string, std::string> units{
-      {"iae", "[rad s / m s]"},          {"ise", "[rad^2 s / m^2 s]"},    {"itae", "[rad s^2 / m s^2]"},
-      {"step_size", "[rad / m]"},        {"settling_time", "[s]"},       {"overshoot_pct", "[% of the step]"},
-      {"steady_state_error", "[rad / m]"}, {"max_error_after_settling", "[rad / m]"}, {"reaching_time", "[s]"},
-      {"peak_torque", "[N m / N]"},      {"rms_torque", "[N m / N]"},     {"control_energy", "[N^2 m^2 s / N^2 s]"},
-      {"chattering", "[N m / N]"}};
+  static const std::map<std::string, std::string> units{{"iae", "[rad s / m s]"},
+                                                        {"ise", "[rad^2 s / m^2 s]"},
+                                                        {"itae", "[rad s^2 / m s^2]"},
+                                                        {"step_size", "[rad / m]"},
+                                                        {"settling_time", "[s]"},
+                                                        {"overshoot_pct", "[% of the step]"},
+                                                        {"steady_state_error", "[rad / m]"},
+                                                        {"max_error_after_settling", "[rad / m]"},
+                                                        {"reaching_time", "[s]"},
+                                                        {"peak_torque", "[N m / N]"},
+                                                        {"rms_torque", "[N m / N]"},
+                                                        {"control_energy", "[N^2 m^2 s / N^2 s]"},
+                                                        {"chattering", "[N m / N]"}};
   const auto it = units.find(metric);
   return it == units.end() ? "" : " " + it->second;
 }
@@ -41,7 +48,8 @@ std::string scenarios_section(const Results& r, const RenderOptions& o) {
   std::string s = heading(2, "Closed-loop scenarios");
   s += "Each scenario of the study under the controller under test (" + md_code(r.controller) +
        "), simulated by CVODE; figures reproduce the paper's Figures 3-6 and add what the paper does not show "
-       "(torques, s, V, lambda). The CSV data hold every " + std::to_string(o.csv_every) +
+       "(torques, s, V, lambda). The CSV data hold every " +
+       std::to_string(o.csv_every) +
        "-th sample (and the last) of each run; `afsmc simulate --csv` writes every sample. The SVG figures are drawn "
        "by afsmc itself (reports/svg_plot.hpp, no plotting program), so they are always there.\n\n";
   for (const auto& sc : r.study.scenarios) {
@@ -126,10 +134,10 @@ std::string monte_carlo_section(const Results& r) {
   double upper = std::nan("");
   for (const auto& e : group_or_empty(r, "monte_carlo").items)
     if (auto it = e.figures.find("failure_rate_upper_95"); it != e.figures.end()) upper = it->second;
-  s += std::to_string(mc.summary.complete) + " runs ended ok, " + std::to_string(mc.summary.failures) + " did not: " +
-       "failure rate below " + fmt_num(100 * upper, 3) + " % with 95 % confidence (Clopper-Pearson upper bound over " +
-       std::to_string(mc.summary.runs) + " runs; " + (upper > 0.05 ? "too few runs to bound it below 5 %" : "informative at the 5 % level") +
-       "). " +
+  s += std::to_string(mc.summary.complete) + " runs ended ok, " + std::to_string(mc.summary.failures) +
+       " did not: " + "failure rate below " + fmt_num(100 * upper, 3) +
+       " % with 95 % confidence (Clopper-Pearson upper bound over " + std::to_string(mc.summary.runs) + " runs; " +
+       (upper > 0.05 ? "too few runs to bound it below 5 %" : "informative at the 5 % level") + "). " +
        std::to_string(mc.summary.lyapunov_monotone) +
        " complete runs had V non-increasing outside the boundary layer.\n\n";
   std::vector<std::vector<std::string>> rows;

@@ -33,13 +33,13 @@ struct EvidenceGroup {
 
 // One closed-loop run: one scenario under one controller kind.
 struct ScenarioRun {
-  std::string scenario;    // Scenario::name
-  std::string controller;  // "afsmc", "smc" or "ctc"
-  bool under_test = false; // the study's own controller (the others are the comparison baselines)
+  std::string scenario;       // Scenario::name
+  std::string controller;     // "afsmc", "smc" or "ctc"
+  bool under_test = false;    // the study's own controller (the others are the comparison baselines)
   std::string paper_figures;  // the figures of Section 4 it reproduces: "3-4" (constant target), "5-6"
                               // (uncertain trajectory) or "" (a scenario the paper does not show)
-  std::string status;      // sim::to_string(RunStatus)
-  std::string message;     // the run's message ("ok" or what went wrong and when)
+  std::string status;         // sim::to_string(RunStatus)
+  std::string message;        // the run's message ("ok" or what went wrong and when)
   bool ok = false;
   double end_time = 0.0;
   sim::Metrics metrics;
@@ -59,25 +59,25 @@ struct MonteCarloReport {
 // What makes the run reproducible: all deterministic (no clock, no host name).
 struct Reproducibility {
   std::string study_name;
-  std::string config_source;     // the --config path as given, or "built-in default"
-  std::string config_hash;       // FNV-1a 64 (hex) of study::to_toml() of the configuration as loaded
-  std::string effective_hash;    // the same of the configuration actually run (differs in quick mode)
-  bool quick = false;            // --quick: fewer samples, starts, cases and runs (see `effective_changes`)
-  std::vector<std::string> effective_changes;  // "proof.starts: 8 -> 2", ...
-  std::map<std::string, std::uint64_t> seeds;  // every seed used, by the configuration key it comes from
+  std::string config_source;   // the --config path as given, or "built-in default"
+  std::string config_hash;     // FNV-1a 64 (hex) of study::to_toml() of the configuration as loaded
+  std::string effective_hash;  // the same of the configuration actually run (differs in quick mode)
+  bool quick = false;          // --quick: fewer samples, starts, cases and runs (see `effective_changes`)
+  std::vector<std::string> effective_changes;   // "proof.starts: 8 -> 2", ...
+  std::map<std::string, std::uint64_t> seeds;   // every seed used, by the configuration key it comes from
   std::map<std::string, std::string> versions;  // library / compiler versions from their headers' macros
-  std::string afsmc_version;     // the project version (CMake project())
-  std::string git_commit;        // `git rev-parse HEAD` of the source tree, "unknown", or "not recorded"
+  std::string afsmc_version;                    // the project version (CMake project())
+  std::string git_commit;                       // `git rev-parse HEAD` of the source tree, "unknown", or "not recorded"
 };
 
 struct Results {
-  study::Study study;             // the configuration actually run (after --quick)
+  study::Study study;  // the configuration actually run (after --quick)
   std::string study_name;
   std::string study_description;
-  std::string controller;         // "afsmc", "smc" or "ctc": the controller under test
-  std::string law;                // "printed" or "derived"
-  std::string switching;          // "sign", "sat" or "tanh"
-  std::string plant_variant;      // "printed" or "lagrangian"
+  std::string controller;     // "afsmc", "smc" or "ctc": the controller under test
+  std::string law;            // "printed" or "derived"
+  std::string switching;      // "sign", "sat" or "tanh"
+  std::string plant_variant;  // "printed" or "lagrangian"
   std::string nominal_variant;
   std::vector<EvidenceGroup> groups;  // in report order (see collect.hpp for the keys)
   std::vector<ScenarioRun> runs;      // every scenario x {afsmc, smc, ctc}

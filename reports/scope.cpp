@@ -27,12 +27,13 @@ std::string region_line(const study::Study& s) {
         (sc.trajectory.target - centre).cwiseAbs().maxCoeff() < 1e-9)
       target = " (the Section 4 target)";
   std::string t = "q = " + fmt_vec(vec(centre)) + " +- " + bound(half) + target + ", |q_dot| <= " + bound(R.qd_max) +
-                  ", |e| <= " + bound(R.e_max) + ", |e_dot| <= " + bound(R.ed_max) + ", |q_dd_des| <= " +
-                  bound(R.qdd_des_max) + ", ";
+                  ", |e| <= " + bound(R.e_max) + ", |e_dot| <= " + bound(R.ed_max) +
+                  ", |q_dd_des| <= " + bound(R.qdd_des_max) + ", ";
   t += R.fext_max.isZero() ? "no disturbance" : "|f_ext| <= " + bound(R.fext_max);
   const bool exact = R.parameter_deviation == 0.0 && s.controller.nominal_variant == s.plant.variant &&
                      s.controller.nominal == s.plant.params;
-  t += exact ? ", exact model" : ", plant parameters x(1 +- " + fmt_num(R.parameter_deviation) + ") against the nominal model";
+  t += exact ? ", exact model"
+             : ", plant parameters x(1 +- " + fmt_num(R.parameter_deviation) + ") against the nominal model";
   if (R.outside_boundary_layer && s.controller.switching.kind != control::Switching::Sign)
     t += "; dV/dt < 0 asked outside the boundary layer |s_i| < phi_i";
   return t;
@@ -47,7 +48,8 @@ std::string strengths_text(const std::vector<Evidence>& ev) {
   }
   if (counts.size() == 1) return to_string(counts.begin()->second.first);
   std::string t;
-  for (const auto& [k, c] : counts) t += (t.empty() ? "" : ", ") + std::string(to_string(c.first)) + " (" + std::to_string(c.second) + ")";
+  for (const auto& [k, c] : counts)
+    t += (t.empty() ? "" : ", ") + std::string(to_string(c.first)) + " (" + std::to_string(c.second) + ")";
   return t.empty() ? "none" : t;
 }
 
@@ -100,8 +102,8 @@ std::vector<TrajectoryInRegion> trajectories_in_region(const Results& r) {
         inside &= x.q[i] >= R.q_lo[i] && x.q[i] <= R.q_hi[i] && std::abs(x.e[i]) <= R.e_max[i] &&
                   std::abs(ed[i]) <= R.ed_max[i] && std::abs(x.qd[i]) <= R.qd_max[i];
         t.max_e_over_bound[static_cast<std::size_t>(i)] =
-            std::max(t.max_e_over_bound[static_cast<std::size_t>(i)], R.e_max[i] > 0 ? std::abs(x.e[i]) / R.e_max[i]
-                                                                                      : std::numeric_limits<double>::infinity());
+            std::max(t.max_e_over_bound[static_cast<std::size_t>(i)],
+                     R.e_max[i] > 0 ? std::abs(x.e[i]) / R.e_max[i] : std::numeric_limits<double>::infinity());
       }
       t.max_abs_e = std::max(t.max_abs_e, x.e.cwiseAbs().maxCoeff());
       t.max_abs_ed = std::max(t.max_abs_ed, ed.cwiseAbs().maxCoeff());

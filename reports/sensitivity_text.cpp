@@ -56,19 +56,21 @@ std::string sensitivity_body(const EvidenceGroup& g) {
   std::string s;
   if (rate) {
     const auto n = [&](const char* k) { return fmt_num(figure(*rate, k)); };
-    s += "**" + n("killed") + " of " + n("faults") + " faults rejected** (kill rate " +
-         fmt_num(100 * figure(*rate, "kill_rate"), 3) + " %: " + n("killed_by_fail") + " by a FAIL, " +
-         n("killed_by_inconclusive") + " by an INCONCLUSIVE, where the gate fails closed); " + n("breaking_killed") +
-         " of the " + n("breaking") + " faults that break tracking or the stability argument. Campaign verdict " +
-         md::verdict_md(rate->verdict) + " (" + to_string(rate->strength) + ", seed " +
-         (rate->seed ? std::to_string(*rate->seed) : std::string("none")) +
-         "): PASS when every breaking fault is rejected by its expected stage and the unmodified study is accepted.\n\n";
+    s +=
+        "**" + n("killed") + " of " + n("faults") + " faults rejected** (kill rate " +
+        fmt_num(100 * figure(*rate, "kill_rate"), 3) + " %: " + n("killed_by_fail") + " by a FAIL, " +
+        n("killed_by_inconclusive") + " by an INCONCLUSIVE, where the gate fails closed); " + n("breaking_killed") +
+        " of the " + n("breaking") + " faults that break tracking or the stability argument. Campaign verdict " +
+        md::verdict_md(rate->verdict) + " (" + to_string(rate->strength) + ", seed " +
+        (rate->seed ? std::to_string(*rate->seed) : std::string("none")) +
+        "): PASS when every breaking fault is rejected by its expected stage and the unmodified study is accepted.\n\n";
   }
   s += md::table({"fault", "change", "claim", "gate (quick, no baseline)", "rejected by (first case not passing)",
                   "expected", "check"},
                  rows);
   if (!limits.empty())
-    s += "Documented limits: faults the gate without a baseline is not required to reject, and why.\n\n" + limits + "\n";
+    s +=
+        "Documented limits: faults the gate without a baseline is not required to reject, and why.\n\n" + limits + "\n";
   return s;
 }
 

@@ -169,8 +169,8 @@ std::string render_svg(const PlotFigure& f) {
              xml_escape(tick_label(t, false)) + "</text>\n";
     }
     const double ymid = (top + bottom) / 2.0;
-    o += "<text x=\"14\" y=\"" + px(ymid) + "\" text-anchor=\"middle\" transform=\"rotate(-90 14 " + px(ymid) +
-         ")\">" + xml_escape(p.ylabel) + "</text>\n";
+    o += "<text x=\"14\" y=\"" + px(ymid) + "\" text-anchor=\"middle\" transform=\"rotate(-90 14 " + px(ymid) + ")\">" +
+         xml_escape(p.ylabel) + "</text>\n";
 
     for (std::size_t si = 0; si < p.series.size(); ++si) {
       const PlotSeries& s = p.series[si];
@@ -193,9 +193,9 @@ std::string render_svg(const PlotFigure& f) {
              (s.dashed ? " stroke-dasharray=\"6 3\"" : "") + " d=\"" + d + "\"/>\n";
       const double ly = top + 10 + 16.0 * static_cast<double>(si);
       const double lx = kLeft + plot_w + 12;
-      o += std::string("<line x1=\"") + px(lx) + "\" y1=\"" + px(ly) + "\" x2=\"" + px(lx + 22) + "\" y2=\"" +
-           px(ly) + "\" stroke=\"" + kPalette[ci] + "\" stroke-width=\"1.6\"" +
-           (s.dashed ? " stroke-dasharray=\"6 3\"" : "") + "/>\n";
+      o += std::string("<line x1=\"") + px(lx) + "\" y1=\"" + px(ly) + "\" x2=\"" + px(lx + 22) + "\" y2=\"" + px(ly) +
+           "\" stroke=\"" + kPalette[ci] + "\" stroke-width=\"1.6\"" + (s.dashed ? " stroke-dasharray=\"6 3\"" : "") +
+           "/>\n";
       o += "<text x=\"" + px(lx + 28) + "\" y=\"" + px(ly + 4) + "\">" + xml_escape(s.label) + "</text>\n";
     }
     o += "</g>\n";

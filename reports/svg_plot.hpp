@@ -11,11 +11,11 @@ struct PlotSeries {
   std::string label;
   std::vector<double> x, y;  // same length; non-finite points break the line
   bool dashed = false;
-  int color = -1;            // index into the palette; -1: the series' position in its panel
+  int color = -1;  // index into the palette; -1: the series' position in its panel
 };
 
 struct PlotPanel {
-  std::string title;   // drawn above the panel
+  std::string title;  // drawn above the panel
   std::string ylabel;
   std::vector<PlotSeries> series;
   bool log_y = false;  // log10 axis; points ≤ 0 break the line

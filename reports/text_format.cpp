@@ -31,7 +31,15 @@ std::string md_escape(std::string_view text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     switch (c) {
-      case '\\': case '`': case '*': case '_': case '[': case ']': case '<': case '>': case '|':
+      case '\\':
+      case '`':
+      case '*':
+      case '_':
+      case '[':
+      case ']':
+      case '<':
+      case '>':
+      case '|':
         out += '\\';
         out += c;
         break;
@@ -39,7 +47,8 @@ std::string md_escape(std::string_view text) {
         if (out.empty()) out += '\\';  // only a leading # makes a heading
         out += c;
         break;
-      case '\n': case '\r': out += ' '; break;
+      case '\n':
+      case '\r': out += ' '; break;
       default: out += c;
     }
   }

@@ -19,7 +19,8 @@ const std::vector<TraceItem>& trace_items() {
       {"eq. (6)", "dV/dt = s^T M_dot s + 1/2 s^T M_dot s"},
       {"eq. (7)", "M_dot s = M(e_dd + lambda_dot e + lambda e_dot)"},
       {"eq. (8)", "dV/dt = -sum K_i |s_i| + s^T lambda_dot M e + 1/2 s^T M_dot s"},
-      {"eq. (9)", "dV/dt = -sum K_i |s_i| + beta2 |s| |M| |e| + 1/2 beta1 |s|^2, with |M_dot| <= beta1, |lambda_dot| <= beta2"},
+      {"eq. (9)",
+       "dV/dt = -sum K_i |s_i| + beta2 |s| |M| |e| + 1/2 beta1 |s|^2, with |M_dot| <= beta1, |lambda_dot| <= beta2"},
       {"eq. (10)", "sum K_i |s_i| > beta2 |s| |M| |e| + 1/2 beta1 |s|^2 ensures dV/dt < 0 for all s != 0"},
       {"Section 4, Figures 3-4", "constant target: errors approach zero in under 0.5 s, no overshoot"},
       {"Section 4, Figures 5-6", "uncertain trajectory with disturbances: low error, high stability"},
@@ -78,7 +79,8 @@ std::vector<TraceRow> trace(const Results& r) {
       // and that model speaks of eq. (2) only.
       const bool printed_reference = g.key == "model.reference.printed";
       for (const auto& e : g.items)
-        if (printed_reference ? item.item == "eq. (2)" : covers(e.equation, item.item)) row.evidence.push_back({&g, &e});
+        if (printed_reference ? item.item == "eq. (2)" : covers(e.equation, item.item))
+          row.evidence.push_back({&g, &e});
     }
     rows.push_back(std::move(row));
   }
@@ -126,16 +128,19 @@ RowJudgement judge_row(const TraceRow& row, const Results& r) {
   if (!confirmed.empty() || printed_fail) {
     j.statement = StatementStatus::Refuted;
     if (!confirmed.empty()) j.statement_reason = "erratum confirmed: " + confirmed;
-    if (printed_fail) j.statement_reason += std::string(j.statement_reason.empty() ? "" : "; ") + "FAIL: " + j.deciding->id;
+    if (printed_fail)
+      j.statement_reason += std::string(j.statement_reason.empty() ? "" : "; ") + "FAIL: " + j.deciding->id;
   } else if (!undecided.empty() || printed_undecided) {
     j.statement = StatementStatus::Undecided;
-    j.statement_reason = undecided.empty() ? "evidence about the printed statement is inconclusive" : "erratum undecided: " + undecided;
+    j.statement_reason =
+        undecided.empty() ? "evidence about the printed statement is inconclusive" : "erratum undecided: " + undecided;
   } else if (any_printed) {
     j.statement = StatementStatus::Supported;
     j.statement_reason = "its own check passes";
   } else {
     j.statement = StatementStatus::NotRefuted;
-    j.statement_reason = j.study_checked ? "nothing refutes it; the study's checks hold on their scope only" : "no check";
+    j.statement_reason =
+        j.study_checked ? "nothing refutes it; the study's checks hold on their scope only" : "no check";
   }
   return j;
 }

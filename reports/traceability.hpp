@@ -38,9 +38,9 @@ const char* to_string(StatementStatus s);
 
 struct RowJudgement {
   StatementStatus statement = StatementStatus::NotRefuted;
-  std::string statement_reason;   // the confirmed erratum or the deciding evidence, in words
-  const Evidence* deciding = nullptr;  // the evidence that decides the paper's statement, if any
-  bool study_checked = false;     // some gating evidence covers the item
+  std::string statement_reason;           // the confirmed erratum or the deciding evidence, in words
+  const Evidence* deciding = nullptr;     // the evidence that decides the paper's statement, if any
+  bool study_checked = false;             // some gating evidence covers the item
   Verdict study = Verdict::Inconclusive;  // combined over the gating evidence
   std::vector<Evidence> study_evidence;   // copies, for the strengths
   const Evidence* study_worst = nullptr;

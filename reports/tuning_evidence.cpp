@@ -19,12 +19,13 @@ std::string requirement_text(const tuning::TuneResult& t) {
          " % of the step on the constant target, |tau_i| <= " + vec3_text(t.limit) + " (actuator limit)";
 }
 
-Evidence controller_evidence(const tuning::TuneResult& t, const tuning::ControllerTuning& c, const std::string& budget) {
+Evidence controller_evidence(const tuning::TuneResult& t, const tuning::ControllerTuning& c,
+                             const std::string& budget) {
   const tuning::SearchResult& s = c.search;
   const std::string name = control::to_string(c.kind);
-  Evidence e = make_evidence("tuning." + name, "Section 4, Figures 3-6",
-                             "some tuning of " + name + " in the searched space meets Section 4's claims: " +
-                                 requirement_text(t));
+  Evidence e = make_evidence(
+      "tuning." + name, "Section 4, Figures 3-6",
+      "some tuning of " + name + " in the searched space meets Section 4's claims: " + requirement_text(t));
   e.strength = Strength::Simulated;
   e.seed = s.seed;
   e.samples = s.evaluations.size();
@@ -34,7 +35,8 @@ Evidence controller_evidence(const tuning::TuneResult& t, const tuning::Controll
   e.tolerance = t.requirements.settling_limit;
   double fastest = kInf;
   for (const auto& ev : s.evaluations)
-    if (ev.outcome != tuning::Outcome::Unknown && std::isfinite(ev.max_settling())) fastest = std::min(fastest, ev.max_settling());
+    if (ev.outcome != tuning::Outcome::Unknown && std::isfinite(ev.max_settling()))
+      fastest = std::min(fastest, ev.max_settling());
   e.worst = fastest;
   e.figures["evaluations"] = static_cast<double>(s.evaluations.size());
   e.figures["feasible"] = s.feasible;
@@ -53,20 +55,22 @@ Evidence controller_evidence(const tuning::TuneResult& t, const tuning::Controll
     e.figures["best_peak_ratio"] = b.peak_ratio;
     e.figures["best_overshoot_pct"] = b.overshoot_pct;
     for (std::size_t k = 0; k < s.space.dims.size(); ++k) e.counterexample[s.space.dims[k].name] = {b.values[k]};
-    e.notes.push_back("holds for tuning " + tuning_text(s.space, b.values) + " with peak torque " + vec3_text(b.peak_torque) +
-                      " (" + fmt_num(100 * b.peak_ratio, 3) + " % of the limit), settling " + vec3_text(b.settling) +
-                      " s (simulated, verified with the study's integrator)");
+    e.notes.push_back("holds for tuning " + tuning_text(s.space, b.values) + " with peak torque " +
+                      vec3_text(b.peak_torque) + " (" + fmt_num(100 * b.peak_ratio, 3) + " % of the limit), settling " +
+                      vec3_text(b.settling) + " s (simulated, verified with the study's integrator)");
   } else {
     const bool none_ran = s.feasible + s.infeasible == 0;
     e.verdict = none_ran || s.feasible > 0 ? Verdict::Inconclusive : Verdict::Fail;
     if (s.feasible > 0)
-      e.notes.push_back(std::to_string(s.feasible) + " screening evaluations met the claims, but the study's integrator "
-                        "confirmed none of the " + std::to_string(s.verifications) + " re-run");
-    else if (none_ran)
-      e.notes.push_back("no evaluation ran to its end: nothing is known (integrator errors, NaN)");
+      e.notes.push_back(std::to_string(s.feasible) +
+                        " screening evaluations met the claims, but the study's integrator "
+                        "confirmed none of the " +
+                        std::to_string(s.verifications) + " re-run");
+    else if (none_ran) e.notes.push_back("no evaluation ran to its end: nothing is known (integrator errors, NaN)");
     else
-      e.notes.push_back("not met by any tuning in the searched space under actuator limit " + vec3_text(t.limit) + " (" +
-                        std::to_string(s.evaluations.size()) + " evaluations; a statement about this search, not a proof "
+      e.notes.push_back("not met by any tuning in the searched space under actuator limit " + vec3_text(t.limit) +
+                        " (" + std::to_string(s.evaluations.size()) +
+                        " evaluations; a statement about this search, not a proof "
                         "of impossibility)");
     if (s.closest) {
       const tuning::Evaluation& c0 = s.evaluations[static_cast<std::size_t>(*s.closest)];
@@ -79,23 +83,27 @@ Evidence controller_evidence(const tuning::TuneResult& t, const tuning::Controll
       if (h.torque[i] > t.limit[i]) {
         e.verdict = Verdict::Fail;
         e.strength = Strength::Fact;
-        e.notes.push_back("fact: resting at the target of scenario " + h.scenario + " needs |tau_" + std::to_string(i + 1) +
-                          "| = " + fmt_num(h.torque[i]) + " (gravity load) > the actuator limit " + fmt_num(t.limit[i]) +
+        e.notes.push_back("fact: resting at the target of scenario " + h.scenario + " needs |tau_" +
+                          std::to_string(i + 1) + "| = " + fmt_num(h.torque[i]) +
+                          " (gravity load) > the actuator limit " + fmt_num(t.limit[i]) +
                           ": no tuning can settle joint " + std::to_string(i + 1));
       }
   if (s.unknown > 0)
-    e.notes.push_back(std::to_string(s.unknown) + " evaluations ended in an integrator error, a NaN or an exception: "
+    e.notes.push_back(std::to_string(s.unknown) +
+                      " evaluations ended in an integrator error, a NaN or an exception: "
                       "counted as not feasible (unknown)");
   return e;
 }
 
 Evidence sensitivity_evidence(const tuning::Sensitivity& sens) {
-  Evidence e = make_evidence("tuning.sensitivity", "Section 4",
-                             "one-at-a-time sweeps of settling, overshoot, IAE and peak torque around the study's tuning "
-                             "ran to their end");
+  Evidence e =
+      make_evidence("tuning.sensitivity", "Section 4",
+                    "one-at-a-time sweeps of settling, overshoot, IAE and peak torque around the study's tuning "
+                    "ran to their end");
   e.strength = Strength::Simulated;
   e.samples = static_cast<std::size_t>(sens.evaluations);
-  e.region = "each of " + std::to_string(sens.sweeps.size()) + " parameters over its range, the others at the study's values";
+  e.region =
+      "each of " + std::to_string(sens.sweeps.size()) + " parameters over its range, the others at the study's values";
   e.worst_label = "sweep points whose runs did not end ok";
   int failed = 0, unknown = 0;
   for (const auto& sw : sens.sweeps)
@@ -124,7 +132,13 @@ std::string tuning_text(const tuning::ParameterSpace& space, const std::vector<d
 std::string space_text(const tuning::ParameterSpace& space) {
   std::string s;
   for (const auto& d : space.dims)
-    s.append(s.empty() ? "" : ", ").append(d.name).append(" in [").append(fmt_num(d.min)).append(", ").append(fmt_num(d.max)).append("]");
+    s.append(s.empty() ? "" : ", ")
+        .append(d.name)
+        .append(" in [")
+        .append(fmt_num(d.min))
+        .append(", ")
+        .append(fmt_num(d.max))
+        .append("]");
   return s.empty() ? "nothing varied" : s + " (log scale)";
 }
 

@@ -86,8 +86,11 @@ std::vector<NamedFigure> tuning_figures(const tuning::TuneResult& t) {
       }
       p.series.push_back(std::move(s));
     }
-    PlotSeries claim{"claim " + fmt_num(t.requirements.settling_limit) + " s", {0.0, 1.0},
-                     {t.requirements.settling_limit, t.requirements.settling_limit}, true, 6};
+    PlotSeries claim{"claim " + fmt_num(t.requirements.settling_limit) + " s",
+                     {0.0, 1.0},
+                     {t.requirements.settling_limit, t.requirements.settling_limit},
+                     true,
+                     6};
     p.series.push_back(std::move(claim));
     p.log_y = true;
     pareto.figure.panels.push_back(std::move(p));
@@ -101,7 +104,8 @@ std::vector<NamedFigure> tuning_figures(const tuning::TuneResult& t) {
     if (std::find(params.begin(), params.end(), sw.dim.parameter) == params.end()) params.push_back(sw.dim.parameter);
   for (const auto& param : params) {
     NamedFigure f{"figures/tuning-sensitivity-" + file_part(param) + ".svg",
-                  "One-at-a-time sweep of " + param + " around the study's tuning", {}};
+                  "One-at-a-time sweep of " + param + " around the study's tuning",
+                  {}};
     f.figure.title = "Sensitivity to " + param + " (others at the study's values)";
     f.figure.xlabel = "position in [min, max] (log scale; 0 = min, 1 = max)";
     for (const auto& sum : summaries()) {
@@ -126,8 +130,9 @@ std::vector<NamedFigure> tuning_figures(const tuning::TuneResult& t) {
 }
 
 std::string tuning_evaluations_csv(const tuning::TuneResult& t) {
-  std::string s = "controller,index,stage,outcome,cost,peak_ratio,settling1,settling2,settling3,peak1,peak2,peak3,"
-                  "overshoot_pct,iae1,iae2,iae3,parameters,reason\n";
+  std::string s =
+      "controller,index,stage,outcome,cost,peak_ratio,settling1,settling2,settling3,peak1,peak2,peak3,"
+      "overshoot_pct,iae1,iae2,iae3,parameters,reason\n";
   for (const auto& c : t.controllers)
     for (std::size_t k = 0; k < c.search.evaluations.size(); ++k) {
       const tuning::Evaluation& e = c.search.evaluations[k];
@@ -137,8 +142,17 @@ std::string tuning_evaluations_csv(const tuning::TuneResult& t) {
       std::string reason = e.reason;
       std::replace(reason.begin(), reason.end(), ',', ';');
       std::replace(reason.begin(), reason.end(), '"', '\'');
-      s.append(control::to_string(c.kind)).append(",").append(std::to_string(k)).append(",").append(e.stage).append(",");
-      s.append(tuning::to_string(e.outcome)).append(",").append(fmt_num(e.cost, 6)).append(",").append(fmt_num(e.peak_ratio, 6));
+      s.append(control::to_string(c.kind))
+          .append(",")
+          .append(std::to_string(k))
+          .append(",")
+          .append(e.stage)
+          .append(",");
+      s.append(tuning::to_string(e.outcome))
+          .append(",")
+          .append(fmt_num(e.cost, 6))
+          .append(",")
+          .append(fmt_num(e.peak_ratio, 6));
       for (int i = 0; i < 3; ++i) s.append(",").append(fmt_num(e.settling[i], 6));
       for (int i = 0; i < 3; ++i) s.append(",").append(fmt_num(e.peak_torque[i], 6));
       s.append(",").append(fmt_num(e.overshoot_pct, 6));
@@ -154,7 +168,11 @@ std::string tuning_sensitivity_csv(const tuning::TuneResult& t) {
   for (const auto& sw : t.sensitivity->sweeps)
     for (const auto& p : sw.points) {
       const std::size_t k = static_cast<std::size_t>(&sw - t.sensitivity->sweeps.data());
-      s.append(sw.dim.name).append(",").append(fmt_num(p.values.at(k), 6)).append(",").append(tuning::to_string(p.outcome));
+      s.append(sw.dim.name)
+          .append(",")
+          .append(fmt_num(p.values.at(k), 6))
+          .append(",")
+          .append(tuning::to_string(p.outcome));
       for (const auto& sum : summaries()) s.append(",").append(fmt_num(sum.value(p), 6));
       s.append("\n");
     }
@@ -163,15 +181,19 @@ std::string tuning_sensitivity_csv(const tuning::TuneResult& t) {
 
 std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
   std::string s;
-  s += "Requirements (Section 4, thresholds of the claims table): every joint settles into its 2 % band within " +
-       fmt_num(t.requirements.settling_limit) + " s on every scenario, no overshoot beyond " +
-       fmt_num(t.requirements.overshoot_limit_pct) + " % of the step on the constant target, under the actuator limit " +
-       md_escape(vec3_text(t.limit)) + " [N m, N, N] (the actuators saturate there). Every controller is searched under "
-       "the same limit and budget. Method: the study's own point, a seeded Latin hypercube, then a compass pattern search "
-       "(log-scaled ranges), minimising the peak torque / limit among tunings that meet the requirements (derivative-free: "
-       "settling time is not smooth). Screening runs use RK4 at one step per sample; the best tuning is re-run with the "
-       "study's integrator and counts only when that run meets the requirements too. Simulated evidence over the "
-       "searched space: it is never a proof that no other tuning exists.\n\n";
+  s +=
+      "Requirements (Section 4, thresholds of the claims table): every joint settles into its 2 % band within " +
+      fmt_num(t.requirements.settling_limit) + " s on every scenario, no overshoot beyond " +
+      fmt_num(t.requirements.overshoot_limit_pct) + " % of the step on the constant target, under the actuator limit " +
+      md_escape(vec3_text(t.limit)) +
+      " [N m, N, N] (the actuators saturate there). Every controller is searched under "
+      "the same limit and budget. Method: the study's own point, a seeded Latin hypercube, then a compass pattern "
+      "search "
+      "(log-scaled ranges), minimising the peak torque / limit among tunings that meet the requirements "
+      "(derivative-free: "
+      "settling time is not smooth). Screening runs use RK4 at one step per sample; the best tuning is re-run with the "
+      "study's integrator and counts only when that run meets the requirements too. Simulated evidence over the "
+      "searched space: it is never a proof that no other tuning exists.\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : t.controllers) {
     const std::string name = control::to_string(c.kind);
@@ -183,9 +205,10 @@ std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
       peak = vec3_text(r.best_verified->peak_torque) + " (" + fmt_num(100 * r.best_verified->peak_ratio, 3) + " %)";
       settle = vec3_text(r.best_verified->settling);
     }
-    rows.push_back({md_code(name), e ? verdict_md(e->verdict) : "", std::to_string(r.evaluations.size()),
-                    std::to_string(r.feasible) + " / " + std::to_string(r.infeasible) + " / " + std::to_string(r.unknown),
-                    md_escape(best), md_escape(peak), md_escape(settle), e ? fmt_num(e->worst) : ""});
+    rows.push_back(
+        {md_code(name), e ? verdict_md(e->verdict) : "", std::to_string(r.evaluations.size()),
+         std::to_string(r.feasible) + " / " + std::to_string(r.infeasible) + " / " + std::to_string(r.unknown),
+         md_escape(best), md_escape(peak), md_escape(settle), e ? fmt_num(e->worst) : ""});
   }
   s += table({"controller", "claims met by some tuning?", "evaluations", "feasible / infeasible / unknown",
               "best tuning (least peak torque)", "its peak torque (% of limit)", "its settling [s]",
@@ -210,8 +233,9 @@ std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
   s += table({"controller", "joint", "points on the front", "fastest settling [s]", "at peak torque"}, rows);
   if (t.sensitivity) {
     const tuning::Sensitivity& sens = *t.sensitivity;
-    s += "\nOne-at-a-time sensitivity around the study's tuning (" + md_code(control::to_string(sens.space.kind)) + ", " +
-         std::to_string(sens.evaluations) + " evaluations, same limit and screening): each parameter over its whole "
+    s += "\nOne-at-a-time sensitivity around the study's tuning (" + md_code(control::to_string(sens.space.kind)) +
+         ", " + std::to_string(sens.evaluations) +
+         " evaluations, same limit and screening): each parameter over its whole "
          "range, the others at the study's values. At the study's point: worst-joint settling " +
          fmt_num(sens.at_start.max_settling()) + " s, overshoot " + fmt_num(sens.at_start.overshoot_pct) + " %, IAE " +
          fmt_num(sens.at_start.iae.sum()) + ", peak torque / limit " + fmt_num(sens.at_start.peak_ratio) + " (" +
@@ -251,15 +275,17 @@ std::string tuning_section(const Results& r) {
   std::string s = heading(2, "Tuning search");
   const EvidenceGroup* g = r.group("tuning");
   if (!r.tuning || !g)
-    return s + "Not run here (`afsmc gate` and `afsmc baseline` leave it out: it is not gating). `afsmc tune --out DIR` "
-               "runs it on its own.\n\n";
-  s += "The paper states neither K, phi, the switching function, the fuzzy singletons, universes and membership shapes, "
-       "nor the sample time. Is there any tuning under which Section 4's claims hold? The search below (`[tuning]`, " +
-       std::to_string(r.tuning->controllers.empty() ? 0 : r.tuning->controllers.front().search.evaluations.size()) +
-       " evaluations per controller, seed " +
-       std::to_string(r.study.tuning.seed) + ") answers it for this study's searched space with the same budget as `afsmc tune`, which also writes the ready "
-       "TOML of each best tuning (`afsmc tune --out DIR`; here `data/tuning-evaluations.csv` holds every evaluation). "
-       "The claims table cites it as `claim.section4_some_tuning` and `claim.better_tuned_equal_limits`.\n\n";
+    return s +
+           "Not run here (`afsmc gate` and `afsmc baseline` leave it out: it is not gating). `afsmc tune --out DIR` "
+           "runs it on its own.\n\n";
+  s +=
+      "The paper states neither K, phi, the switching function, the fuzzy singletons, universes and membership shapes, "
+      "nor the sample time. Is there any tuning under which Section 4's claims hold? The search below (`[tuning]`, " +
+      std::to_string(r.tuning->controllers.empty() ? 0 : r.tuning->controllers.front().search.evaluations.size()) +
+      " evaluations per controller, seed " + std::to_string(r.study.tuning.seed) +
+      ") answers it for this study's searched space with the same budget as `afsmc tune`, which also writes the ready "
+      "TOML of each best tuning (`afsmc tune --out DIR`; here `data/tuning-evaluations.csv` holds every evaluation). "
+      "The claims table cites it as `claim.section4_some_tuning` and `claim.better_tuned_equal_limits`.\n\n";
   return s + tuning_body(*r.tuning, *g) + "\n";
 }
 }  // namespace sections
@@ -268,8 +294,11 @@ std::string tuning_markdown(const tuning::TuneResult& t, const EvidenceGroup& g,
                             const std::string& config_hash, const std::string& command,
                             const std::vector<std::string>& toml_files) {
   std::string s = heading(1, "Tuning search: study " + md_escape(study_name));
-  s += "Produced by " + md_code(command) + "; configuration hash " + md_code(config_hash) + " (FNV-1a 64 of the "
-       "canonical TOML). " + std::to_string(t.evaluations()) + " closed-loop evaluations in all. Wall times are printed "
+  s += "Produced by " + md_code(command) + "; configuration hash " + md_code(config_hash) +
+       " (FNV-1a 64 of the "
+       "canonical TOML). " +
+       std::to_string(t.evaluations()) +
+       " closed-loop evaluations in all. Wall times are printed "
        "on stderr, never here.\n\n";
   s += tuning_body(t, g);
   if (!toml_files.empty()) {

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config git
   libeigen3-dev coinor-libipopt-dev librapidcheck-dev catch2 libsundials-dev libboost-dev
-  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libbenchmark-dev gnuplot-nox
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libbenchmark-dev gnuplot-nox clang-format
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -37,11 +37,11 @@ std::string stages_text(Stage last) {
 
 Evidence fault_evidence(const Fault& f, const StagedOutcome& g, Stage last, std::uint64_t seed) {
   const bool breaking = f.expected_stage.has_value();
-  const std::string claim =
-      f.control() ? "the gate without a baseline accepts the unmodified study"
-      : breaking  ? "the gate without a baseline rejects the fault (it breaks " + f.breaks + ") by stage " +
-                       to_string(*f.expected_stage)
-                  : "documented limit: the gate without a baseline is not required to reject the fault";
+  const std::string claim = f.control() ? "the gate without a baseline accepts the unmodified study"
+                            : breaking
+                                ? "the gate without a baseline rejects the fault (it breaks " + f.breaks +
+                                      ") by stage " + to_string(*f.expected_stage)
+                                : "documented limit: the gate without a baseline is not required to reject the fault";
   Evidence e = make_evidence("sensitivity." + f.id, "afsmc gate --quick, no baseline", claim);
   e.region = "the fault's study, quick mode, " + stages_text(last) + " (stopped at the first case not passing)";
   e.seed = seed;
@@ -58,8 +58,7 @@ Evidence fault_evidence(const Fault& f, const StagedOutcome& g, Stage last, std:
   if (g.rejected())
     e.notes.push_back("rejected by: " + g.rejected_by->suite + " / " + g.rejected_by->name + " (" +
                       to_string(g.rejected_by->verdict) + "): " + g.rejected_by->figure);
-  else
-    e.notes.push_back("rejected by: none: every case of " + stages_text(g.last_run) + " passed");
+  else e.notes.push_back("rejected by: none: every case of " + stages_text(g.last_run) + " passed");
   if (!f.limit.empty()) e.notes.push_back("limit: " + f.limit);
 
   if (f.control()) {

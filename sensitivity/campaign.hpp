@@ -20,9 +20,9 @@ namespace afsmc::sensitivity {
 
 struct CampaignOptions {
   std::uint64_t seed = 1;
-  Stage last = Stage::Obligations;  // stop every fault's gate after this stage (tests: the cheap stages)
-  std::vector<std::string> only;    // fault ids to run (empty: all)
-  std::ostream* progress = nullptr; // one line per fault, with its wall time (never in the evidence)
+  Stage last = Stage::Obligations;   // stop every fault's gate after this stage (tests: the cheap stages)
+  std::vector<std::string> only;     // fault ids to run (empty: all)
+  std::ostream* progress = nullptr;  // one line per fault, with its wall time (never in the evidence)
 };
 
 struct Campaign {

@@ -86,14 +86,14 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     out.push_back(std::move(f));
   }
   {
-    Fault f = make(base, "K.joint1_halved", "tracking on joint 1 (it stalls short of the target)",
-                   Stage::Scenarios);
+    Fault f = make(base, "K.joint1_halved", "tracking on joint 1 (it stalls short of the target)", Stage::Scenarios);
     f.study.controller.switching.K[0] = K[0] / 2;
     f.change = "controller.switching.K[1] = " + reports::fmt_num(K[0] / 2) + " (was " + reports::fmt_num(K[0]) + ")";
     out.push_back(std::move(f));
   }
   {
-    Fault f = make(base, "phi.x10", "the tracking promise (boundary layer phi/lambda_min 10 x wider)", Stage::Properties);
+    Fault f =
+        make(base, "phi.x10", "the tracking promise (boundary layer phi/lambda_min 10 x wider)", Stage::Properties);
     f.study.controller.switching.phi = phi * 10.0;
     f.change = "controller.switching.phi = " + vec(f.study.controller.switching.phi) + " (was " + vec(phi) + ")";
     out.push_back(std::move(f));
@@ -112,8 +112,9 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     out.push_back(std::move(f));
   }
   {
-    Fault f = make(base, "law.printed", "the stability argument and tracking (eq. 3 as printed: wrong sign of lambda e_dot)",
-                   Stage::Scenarios);
+    Fault f =
+        make(base, "law.printed", "the stability argument and tracking (eq. 3 as printed: wrong sign of lambda e_dot)",
+             Stage::Scenarios);
     f.study.controller.law = control::Law::Printed;
     f.change = "controller.law = \"printed\" (was \"" + std::string(control::to_string(base.controller.law)) + "\")";
     out.push_back(std::move(f));
@@ -143,8 +144,8 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
   out.push_back(nominal_scaled(base, 0.7, "nominal.mass_minus30", "tracking on the uncertain trajectory (joint 1)",
                                Stage::Scenarios));
   {
-    Fault f = make(base, "nominal.printed", "the model the controller evaluates (eq. 2 as printed: M asymmetric, indefinite)",
-                   Stage::Model);
+    Fault f = make(base, "nominal.printed",
+                   "the model the controller evaluates (eq. 2 as printed: M asymmetric, indefinite)", Stage::Model);
     f.study.controller.nominal_variant = model::Variant::Printed;
     f.change = "controller.nominal.variant = \"printed\" (was \"" +
                std::string(model::to_string(base.controller.nominal_variant)) + "\")";

@@ -13,14 +13,14 @@
 namespace afsmc::sensitivity {
 
 struct Fault {
-  std::string id;        // "K.scaled_down", ...; "none" for the unmodified study
-  std::string change;    // the configuration change, as keys and values
-  std::string breaks;    // what it breaks: tracking, the stability argument, ...; "" for the unmodified study
+  std::string id;      // "K.scaled_down", ...; "none" for the unmodified study
+  std::string change;  // the configuration change, as keys and values
+  std::string breaks;  // what it breaks: tracking, the stability argument, ...; "" for the unmodified study
   // The stage expected to reject it (the test requires rejection at that stage or earlier); nullopt for
   // the unmodified study (expected to pass) and for a documented limit.
   std::optional<Stage> expected_stage;
-  std::string limit;     // a documented limit: why the gate without a baseline is not required to reject it
-  study::Study study;    // the faulted study
+  std::string limit;   // a documented limit: why the gate without a baseline is not required to reject it
+  study::Study study;  // the faulted study
   bool control() const { return id == "none"; }
 };
 

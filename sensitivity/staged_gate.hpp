@@ -21,11 +21,11 @@ inline constexpr std::array<Stage, 5> kStages{Stage::Model, Stage::Scenarios, St
 const char* to_string(Stage s);
 
 struct StagedOutcome {
-  reports::Results results;               // the quick study and the groups computed, in stage order
+  reports::Results results;                      // the quick study and the groups computed, in stage order
   std::optional<reports::GateCase> rejected_by;  // the first case that did not pass, in stage order
   std::optional<Stage> rejected_at;
-  Stage last_run = Stage::Model;          // the last stage that ran
-  int cases = 0;                          // gate cases judged over the stages that ran
+  Stage last_run = Stage::Model;  // the last stage that ran
+  int cases = 0;                  // gate cases judged over the stages that ran
   bool rejected() const { return rejected_by.has_value(); }
 };
 

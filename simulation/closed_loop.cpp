@@ -50,7 +50,8 @@ RunStatus status_of(model::MassStatus m) {
 void validate(const ClosedLoopSystem& loop) {
   const IntegratorConfig& c = loop.integrator;
   auto positive = [](double v, const char* field) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw InputError(field, "must be a positive finite number, got " + fmt("%g", v));
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw InputError(field, "must be a positive finite number, got " + fmt("%g", v));
   };
   positive(c.sample_time, "integrator.sample_time");
   positive(c.rtol, "integrator.rtol");
@@ -59,11 +60,11 @@ void validate(const ClosedLoopSystem& loop) {
   positive(loop.duration, "scenario.duration");
   // Bounded before the count is cast to an integer and reserved (study::validate names the keys earlier).
   if (!(loop.duration / c.sample_time <= static_cast<double>(limits::kMaxSamplesPerRun)))
-    throw InputError("integrator.sample_time", "scenario.duration / integrator.sample_time = " +
-                                                   format_number(loop.duration / c.sample_time) +
-                                                   " samples per run, more than the limit " +
-                                                   std::to_string(limits::kMaxSamplesPerRun));
-  if (!(c.max_step >= 0.0) || !std::isfinite(c.max_step)) throw InputError("integrator.max_step", "must be ≥ 0 (0 = no limit)");
+    throw InputError("integrator.sample_time",
+                     "scenario.duration / integrator.sample_time = " + format_number(loop.duration / c.sample_time) +
+                         " samples per run, more than the limit " + std::to_string(limits::kMaxSamplesPerRun));
+  if (!(c.max_step >= 0.0) || !std::isfinite(c.max_step))
+    throw InputError("integrator.max_step", "must be ≥ 0 (0 = no limit)");
   if (c.max_steps <= 0) throw InputError("integrator.max_steps", "must be positive");
   if (!loop.q0.allFinite()) throw InputError("scenario.q0", "must be finite");
   if (!loop.qd0.allFinite()) throw InputError("scenario.qd0", "must be finite");
@@ -87,11 +88,10 @@ void fail(SimulationResult& r, RunStatus s, double t, const std::string& what) {
 // The first step after a restart: the last one, allowed to grow ×2 per sample so that it can follow
 // the dynamics up as well as down (error-test failures shrink it). Saves CVODE's estimate, which costs
 // several right-hand-side evaluations at every one of the thousands of restarts.
-double next_initial_step(double last, double ts) {
-  return std::min(2.0 * last, ts);
-}
+double next_initial_step(double last, double ts) { return std::min(2.0 * last, ts); }
 
-template <class Integrator> class Runner {
+template <class Integrator>
+class Runner {
  public:
   Runner(const ClosedLoopSystem& loop, PlantOde& ode, Integrator& integrator)
       : loop_(loop), ode_(ode), integ_(integrator) {}
@@ -210,8 +210,8 @@ template <class Integrator> class Runner {
     const RunStatus s = m.status == model::MassStatus::Ok ? RunStatus::MassMatrixIndefinite : status_of(m.status);
     r.flag_name = a.flag_name;
     fail(r, s, a.t,
-         "least eigenvalue of the plant's (M+Mᵀ)/2 crossed 0 (" + a.flag_name + fmt("; it is %.3g there", m.min_eig_sym) +
-             fmt(", q = (%.6g, %.6g, ", y[0], y[1]) + fmt("%.6g))", y[2]));
+         "least eigenvalue of the plant's (M+Mᵀ)/2 crossed 0 (" + a.flag_name +
+             fmt("; it is %.3g there", m.min_eig_sym) + fmt(", q = (%.6g, %.6g, ", y[0], y[1]) + fmt("%.6g))", y[2]));
   }
 
   void on_failure(SimulationResult& r, const AdvanceResult& a) {

@@ -22,10 +22,10 @@ enum class RunStatus {
   MassMatrixSingular,    // plant M(q) singular: q̈ undefined
   MassMatrixIndefinite,  // plant M(q) + Mᵀ has an eigenvalue ≤ 0: kinetic energy not positive
   MassMatrixNonFinite,
-  Diverged,              // |q_i| or |q̇_i| beyond IntegratorConfig::divergence_bound at a sample
-  IntegratorError,       // the integrator gave up (flag name in the message)
-  NonFinite,             // the controller or the disturbance produced NaN/inf, or the metrics overflowed
-  Exception,             // the run threw (a bug or resource exhaustion): nothing is known about the loop
+  Diverged,         // |q_i| or |q̇_i| beyond IntegratorConfig::divergence_bound at a sample
+  IntegratorError,  // the integrator gave up (flag name in the message)
+  NonFinite,        // the controller or the disturbance produced NaN/inf, or the metrics overflowed
+  Exception,        // the run threw (a bug or resource exhaustion): nothing is known about the loop
 };
 const char* to_string(RunStatus s);
 
@@ -54,8 +54,8 @@ struct ClosedLoopSystem {
 struct Sample {
   using V3 = Vec3<double>;
   double t = 0.0;
-  V3 q = V3::Zero(), qd = V3::Zero();          // plant state
-  V3 q_des = V3::Zero(), qd_des = V3::Zero();  // reference
+  V3 q = V3::Zero(), qd = V3::Zero();                      // plant state
+  V3 q_des = V3::Zero(), qd_des = V3::Zero();              // reference
   V3 e = V3::Zero(), s = V3::Zero(), lambda = V3::Zero();  // controller output at the sample
   V3 tau = V3::Zero();    // torque applied from t on (held until the next sample in sampled-data mode)
   V3 f_ext = V3::Zero();  // disturbance at (t, q, q̇)
@@ -67,7 +67,7 @@ struct SimulationResult {
   std::string message;    // "ok", or what went wrong, at which time, with the integrator flag name
   double end_time = 0.0;  // the last sample's time, or the time of the failure
   Vec3<double> end_q = Vec3<double>::Zero(), end_qd = Vec3<double>::Zero();  // the plant state at end_time
-  std::string flag_name;  // the integrator flag behind an IntegratorError or a refused right-hand side
+  std::string flag_name;    // the integrator flag behind an IntegratorError or a refused right-hand side
   bool torque_held = true;  // sampled-data: τ is constant over each interval [t_k, t_k+1)
   std::vector<Sample> series;
   IntegratorStats stats;

@@ -62,8 +62,7 @@ struct CvodeIntegrator::Impl {
       return -1;
     }
   }
-  static int jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector, N_Vector,
-                      N_Vector) {
+  static int jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
     auto* self = static_cast<Impl*>(user);
     try {
       return self->system.jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(J));  // column-major

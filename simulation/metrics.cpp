@@ -58,7 +58,8 @@ JointMetrics joint_metrics(const std::vector<Sample>& x, int i, double phi, bool
     const std::size_t first_in = last_out == n ? 0 : last_out + 1;
     m.settling_time = x[first_in].t;
     m.max_error_after_settling = 0.0;
-    for (std::size_t k = first_in; k < n; ++k) m.max_error_after_settling = std::max(m.max_error_after_settling, std::abs(x[k].e[i]));
+    for (std::size_t k = first_in; k < n; ++k)
+      m.max_error_after_settling = std::max(m.max_error_after_settling, std::abs(x[k].e[i]));
   } else {
     m.settling_time = kNaN;
     m.max_error_after_settling = kNaN;
@@ -101,7 +102,10 @@ std::string first_nonfinite(const std::array<JointMetrics, 3>& joints) {
     for (const JointMetricField& f : joint_metric_fields()) {
       const double v = joints[j].*f.value;
       if (std::isinf(v) || (std::isnan(v) && !may_be_undefined(joints[j], f.value)))
-        return std::string(f.name) + "[" + std::to_string(j) + "] = " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+        return std::string(f.name) + "[" + std::to_string(j) + "] = " +
+               (std::isnan(v) ? "nan"
+                : v > 0       ? "inf"
+                              : "-inf");
     }
   }
   return {};
@@ -113,8 +117,8 @@ Metrics compute_metrics_or_fail(SimulationResult& run, const Vec3<double>& phi) 
   Metrics m = compute_metrics(run, phi);
   if (run.ok() && !m.nonfinite.empty()) {
     run.status = RunStatus::NonFinite;
-    run.message = std::string(to_string(run.status)) + ": the run ended, but its metrics are not finite (" +
-                  m.nonfinite + ")";
+    run.message =
+        std::string(to_string(run.status)) + ": the run ended, but its metrics are not finite (" + m.nonfinite + ")";
     m.status = to_string(run.status);
   }
   return m;

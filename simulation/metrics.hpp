@@ -13,21 +13,21 @@
 namespace afsmc::sim {
 
 struct JointMetrics {
-  double iae = 0.0;   // ∫|e| dt
-  double ise = 0.0;   // ∫e² dt
-  double itae = 0.0;  // ∫t|e| dt
-  double step_size = 0.0;        // |q_d(end) − q(0)|: the reference of the 2 % band and the overshoot
+  double iae = 0.0;        // ∫|e| dt
+  double ise = 0.0;        // ∫e² dt
+  double itae = 0.0;       // ∫t|e| dt
+  double step_size = 0.0;  // |q_d(end) − q(0)|: the reference of the 2 % band and the overshoot
   bool settled = false;
-  double settling_time = 0.0;    // first t after which |e| ≤ 2 % of step_size for good; NaN if never
-  double overshoot_pct = 0.0;    // max over the run of the travel past q_d, in % of step_size (≥ 0)
-  double steady_state_error = 0.0;  // mean |e| over the last 10 % of the run
+  double settling_time = 0.0;             // first t after which |e| ≤ 2 % of step_size for good; NaN if never
+  double overshoot_pct = 0.0;             // max over the run of the travel past q_d, in % of step_size (≥ 0)
+  double steady_state_error = 0.0;        // mean |e| over the last 10 % of the run
   double max_error_after_settling = 0.0;  // max |e| for t ≥ settling_time; NaN if never settled
   bool reached = false;
-  double reaching_time = 0.0;    // first |s| ≤ φ, or first sign change of s; NaN if neither
-  double peak_torque = 0.0;      // max |τ|
-  double rms_torque = 0.0;       // sqrt(∫τ² / T)
-  double control_energy = 0.0;   // ∫τ² dt
-  double chattering = 0.0;       // total variation Σ|τ_k+1 − τ_k|
+  double reaching_time = 0.0;   // first |s| ≤ φ, or first sign change of s; NaN if neither
+  double peak_torque = 0.0;     // max |τ|
+  double rms_torque = 0.0;      // sqrt(∫τ² / T)
+  double control_energy = 0.0;  // ∫τ² dt
+  double chattering = 0.0;      // total variation Σ|τ_k+1 − τ_k|
 };
 
 struct Metrics {

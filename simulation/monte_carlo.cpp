@@ -8,14 +8,14 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
-#include <system_error>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include "common/errors.hpp"
 #include "common/limits.hpp"
-#include "common/text.hpp"
 #include "common/rng.hpp"
+#include "common/text.hpp"
 #include "simulation/run_scenario.hpp"
 
 namespace afsmc::sim {
@@ -73,8 +73,8 @@ void record_exception(MonteCarloRun& run, const std::string& what) {
 
 }  // namespace
 
-MonteCarloDraw draw_run(const model::Parameters<double>& plant, const Scenario& scenario, const MonteCarloConfig& config,
-                        int index) {
+MonteCarloDraw draw_run(const model::Parameters<double>& plant, const Scenario& scenario,
+                        const MonteCarloConfig& config, int index) {
   MonteCarloDraw d;
   d.seed = derive_seed(config.seed, static_cast<std::uint64_t>(index));
   Rng rng(d.seed);
@@ -93,10 +93,10 @@ MonteCarloDraw draw_run(const model::Parameters<double>& plant, const Scenario& 
 }
 
 std::vector<MonteCarloRun> run_monte_carlo_indices(const model::Model<double>& plant,
-                                                   const control::ControllerConfig& controller, const Scenario& scenario,
-                                                   const IntegratorConfig& integrator, const MonteCarloConfig& config,
-                                                   const std::vector<int>& indices, const Vec3<double>& torque_limit,
-                                                   const ScenarioRunner& runner) {
+                                                   const control::ControllerConfig& controller,
+                                                   const Scenario& scenario, const IntegratorConfig& integrator,
+                                                   const MonteCarloConfig& config, const std::vector<int>& indices,
+                                                   const Vec3<double>& torque_limit, const ScenarioRunner& runner) {
   validate(config);
   make_closed_loop(plant, controller, scenario, integrator, torque_limit);  // bad input fails here, before any thread
   const Vec3<double> phi = boundary_layer(controller);
@@ -126,7 +126,8 @@ std::vector<MonteCarloRun> run_monte_carlo_indices(const model::Model<double>& p
         Scenario s = scenario;
         s.q0 = run.draw.q0;
         s.disturbance = run.draw.disturbance;
-        SimulationResult sim = run_one(model::Model<double>(plant.variant(), run.draw.plant), controller, s, integrator);
+        SimulationResult sim =
+            run_one(model::Model<double>(plant.variant(), run.draw.plant), controller, s, integrator);
         run.metrics = compute_metrics_or_fail(sim, phi);
         run.status = sim.status;
         run.message = sim.message;

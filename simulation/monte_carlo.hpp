@@ -27,8 +27,8 @@ struct MonteCarloDraw {
   model::Parameters<double> plant;
   control::DisturbanceConfig disturbance;  // the scenario's, or seeded noise of its amplitude
 };
-MonteCarloDraw draw_run(const model::Parameters<double>& plant, const Scenario& scenario, const MonteCarloConfig& config,
-                        int index);
+MonteCarloDraw draw_run(const model::Parameters<double>& plant, const Scenario& scenario,
+                        const MonteCarloConfig& config, int index);
 
 struct MonteCarloRun {
   int index = 0;
@@ -50,7 +50,7 @@ struct MonteCarloSummary {
   int complete = 0;  // runs that ended ok
   int failures = 0;  // runs that did not: their metrics are excluded from the statistics
   std::map<std::string, int> by_status;
-  int lyapunov_monotone = 0;  // complete runs whose V never increased outside the boundary layer
+  int lyapunov_monotone = 0;              // complete runs whose V never increased outside the boundary layer
   std::vector<MetricStatistics> metrics;  // in joint_metric_fields() order
 };
 
@@ -60,9 +60,9 @@ struct MonteCarloResult {
 };
 
 // One run of the campaign; run_scenario() unless a test substitutes another (fault injection).
-using ScenarioRunner = std::function<SimulationResult(const model::Model<double>& plant,
-                                                      const control::ControllerConfig& controller,
-                                                      const Scenario& scenario, const IntegratorConfig& integrator)>;
+using ScenarioRunner =
+    std::function<SimulationResult(const model::Model<double>& plant, const control::ControllerConfig& controller,
+                                   const Scenario& scenario, const IntegratorConfig& integrator)>;
 
 // Throws InputError naming the field ("monte_carlo.runs", ...) for a bad configuration; progress goes to
 // stderr only when it is a terminal. A run that throws (in whichever thread) is recorded as
@@ -75,9 +75,9 @@ MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const contro
 // The runs of the given indices only (each in [0, config.runs)), in the order given: what one shard of a
 // campaign does (common/shard.hpp). run_monte_carlo is this over every index, then summarise().
 std::vector<MonteCarloRun> run_monte_carlo_indices(const model::Model<double>& plant,
-                                                   const control::ControllerConfig& controller, const Scenario& scenario,
-                                                   const IntegratorConfig& integrator, const MonteCarloConfig& config,
-                                                   const std::vector<int>& indices,
+                                                   const control::ControllerConfig& controller,
+                                                   const Scenario& scenario, const IntegratorConfig& integrator,
+                                                   const MonteCarloConfig& config, const std::vector<int>& indices,
                                                    const Vec3<double>& torque_limit = no_torque_limit(),
                                                    const ScenarioRunner& runner = {});
 

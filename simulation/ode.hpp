@@ -21,7 +21,7 @@ struct OdeSystem {
   int size = 0;
   RhsFunction rhs;
   int num_roots = 0;
-  RootFunction roots;  // required when num_roots > 0
+  RootFunction roots;         // required when num_roots > 0
   JacobianFunction jacobian;  // optional (CVODE only)
 };
 
@@ -30,7 +30,8 @@ using ConstStateMap = Eigen::Map<const Eigen::VectorXd>;
 using StateMap = Eigen::Map<Eigen::VectorXd>;
 
 // Adapts f(t, Map<const VectorXd> y, Map<VectorXd> ydot) -> int to the raw-array form.
-template <class F> RhsFunction eigen_rhs(int size, F f) {
+template <class F>
+RhsFunction eigen_rhs(int size, F f) {
   return [size, f = std::move(f)](double t, const double* y, double* ydot) {
     return f(t, ConstStateMap(y, size), StateMap(ydot, size));
   };
@@ -52,7 +53,7 @@ struct AdvanceResult {
 // Work counters, summed over every reset() (CVODE's own counters restart at each CVodeReInit).
 struct IntegratorStats {
   long steps = 0;
-  long rhs_evals = 0;   // including the difference-quotient Jacobians
+  long rhs_evals = 0;  // including the difference-quotient Jacobians
   long root_evals = 0;
   long resets = 0;
 };

@@ -29,9 +29,9 @@ int PlantOde::jacobian(double t, const double* y, double* jac) const {
     q[i] = AD(y[i], kStateSize, i);
     qd[i] = AD(y[3 + i], kStateSize, 3 + i);
   }
-  const Vec3<double> f = loop_.disturbance ? loop_.disturbance(t, Vec3<double>(y[0], y[1], y[2]),
-                                                               Vec3<double>(y[3], y[4], y[5]))
-                                           : Vec3<double>::Zero();
+  const Vec3<double> f = loop_.disturbance
+                             ? loop_.disturbance(t, Vec3<double>(y[0], y[1], y[2]), Vec3<double>(y[3], y[4], y[5]))
+                             : Vec3<double>::Zero();
   const Vec3<AD> qdd = plant_ad_.acceleration(plant_ad_.M(q), q, qd, held_tau.cast<AD>(), f.cast<AD>());  // eq. (1)
   for (int j = 0; j < kStateSize; ++j) {
     for (int i = 0; i < 3; ++i) {

@@ -61,7 +61,8 @@ nlohmann::json to_json(const MonteCarloResult& r) {
   o["statistics"] = stats;
   nlohmann::json runs = nlohmann::json::array();
   for (const MonteCarloRun& run : r.runs) {
-    runs.push_back({{"run", run.index}, {"seed", run.draw.seed}, {"status", to_string(run.status)}, {"message", run.message}});
+    runs.push_back(
+        {{"run", run.index}, {"seed", run.draw.seed}, {"status", to_string(run.status)}, {"message", run.message}});
   }
   o["run_status"] = runs;
   return o;

@@ -17,8 +17,16 @@ class Rk4Integrator {
  public:
   // `step`: the largest step; each advance() splits its interval into equal steps no larger.
   Rk4Integrator(OdeSystem system, double step)
-      : sys_(std::move(system)), h_(step), y_(n()), k1_(n()), k2_(n()), k3_(n()), k4_(n()), tmp_(n()),
-        g_prev_(static_cast<std::size_t>(sys_.num_roots)), g_(static_cast<std::size_t>(sys_.num_roots)) {
+      : sys_(std::move(system)),
+        h_(step),
+        y_(n()),
+        k1_(n()),
+        k2_(n()),
+        k3_(n()),
+        k4_(n()),
+        tmp_(n()),
+        g_prev_(static_cast<std::size_t>(sys_.num_roots)),
+        g_(static_cast<std::size_t>(sys_.num_roots)) {
     if (sys_.size <= 0 || !sys_.rhs) throw std::invalid_argument("Rk4Integrator: empty ODE");
     if (!(step > 0.0) || !std::isfinite(step)) throw std::invalid_argument("Rk4Integrator: step must be positive");
     if (sys_.num_roots > 0 && !sys_.roots) throw std::invalid_argument("Rk4Integrator: root count without roots");

@@ -15,8 +15,8 @@
 namespace afsmc::sim {
 
 ClosedLoopSystem make_closed_loop(const model::Model<double>& plant, const control::ControllerConfig& controller,
-                            const Scenario& scenario, const IntegratorConfig& integrator,
-                            const Vec3<double>& torque_limit) {
+                                  const Scenario& scenario, const IntegratorConfig& integrator,
+                                  const Vec3<double>& torque_limit) {
   for (int i = 0; i < 3; ++i)
     if (!(torque_limit[i] > 0))  // NaN too
       throw InputError("plant.torque_limit[" + std::to_string(i) + "]", "must be > 0 (inf: no limit)");
@@ -30,9 +30,8 @@ ClosedLoopSystem make_closed_loop(const model::Model<double>& plant, const contr
   auto nominal = std::make_shared<const model::Model<double>>(control::nominal_model(controller));
   ClosedLoopSystem loop(plant);
   const bool limited = std::isfinite(torque_limit.maxCoeff()) || std::isfinite(torque_limit.minCoeff());
-  loop.controller = [cfg = controller, nominal, limited, torque_limit](double, const Vec3<double>& q,
-                                                                       const Vec3<double>& qd,
-                                                                       const control::Reference<double>& ref) {
+  loop.controller = [cfg = controller, nominal, limited, torque_limit](
+                        double, const Vec3<double>& q, const Vec3<double>& qd, const control::Reference<double>& ref) {
     control::ControlOutput<double> out = control::compute_control(cfg, *nominal, q, qd, ref);
     if (limited) out.tau = out.tau.cwiseMax(-torque_limit).cwiseMin(torque_limit);  // actuator saturation
     return out;

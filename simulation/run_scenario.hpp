@@ -20,8 +20,8 @@ inline Vec3<double> no_torque_limit() { return Vec3<double>::Constant(std::numer
 // method (RK4) before simulating. `torque_limit`: the actuators saturate the controller's torque at
 // ±torque_limit_i (the plant.torque_limit of a study; applied to whatever controller runs).
 ClosedLoopSystem make_closed_loop(const model::Model<double>& plant, const control::ControllerConfig& controller,
-                            const Scenario& scenario, const IntegratorConfig& integrator,
-                            const Vec3<double>& torque_limit = no_torque_limit());
+                                  const Scenario& scenario, const IntegratorConfig& integrator,
+                                  const Vec3<double>& torque_limit = no_torque_limit());
 
 SimulationResult run_scenario(const model::Model<double>& plant, const control::ControllerConfig& controller,
                               const Scenario& scenario, const IntegratorConfig& integrator,

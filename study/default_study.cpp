@@ -10,8 +10,9 @@ namespace {
 sim::Scenario constant_scenario() {
   sim::Scenario s;
   s.name = "constant";
-  s.description = "Section 4, Figures 3-4: constant target [pi/3, pi/2, pi] from q0 = [0.01, 0.01, 0.01], "
-                  "no disturbance";
+  s.description =
+      "Section 4, Figures 3-4: constant target [pi/3, pi/2, pi] from q0 = [0.01, 0.01, 0.01], "
+      "no disturbance";
   s.duration = 5.0;
   s.q0 = {0.01, 0.01, 0.01};
   s.qd0 = {0.0, 0.0, 0.0};
@@ -25,8 +26,9 @@ sim::Scenario constant_scenario() {
 sim::Scenario uncertain_scenario() {
   sim::Scenario s = constant_scenario();
   s.name = "uncertain";
-  s.description = "Section 4, Figures 5-6: uncertain desired trajectory (seeded perturbation of a sinusoid about "
-                  "the Section 4 target) with band-limited noise disturbance";
+  s.description =
+      "Section 4, Figures 5-6: uncertain desired trajectory (seeded perturbation of a sinusoid about "
+      "the Section 4 target) with band-limited noise disturbance";
   s.trajectory.kind = control::TrajectoryKind::Uncertain;
   s.disturbance.kind = control::DisturbanceKind::Noise;
   s.disturbance.seed = 2;  // not the trajectory's seed: both draw with derive_seed(seed, joint)
@@ -54,8 +56,9 @@ proofs::Region section4_neighbourhood() {
 Study default_study() {
   Study s;  // every other field: the documented defaults of the component structs
   s.name = "default";
-  s.description = "Default study: Table 1 plant on the consistent (lagrangian) model, AFSMC with the derived law, "
-                  "sat switching and the Figure 2 rule table; the two scenarios of Section 4.";
+  s.description =
+      "Default study: Table 1 plant on the consistent (lagrangian) model, AFSMC with the derived law, "
+      "sat switching and the Figure 2 rule table; the two scenarios of Section 4.";
   s.scenarios = {constant_scenario(), uncertain_scenario()};
   // Smooth memberships: the paper gives no shapes, and the kinks of triangular sets leave the Ipopt searches
   // of O9/O10 INCONCLUSIVE (configs/workspace.toml keeps them).
@@ -65,9 +68,9 @@ Study default_study() {
   s.proof.starts = 2;
   s.proof.tolerance = 1e-6;
   // Every certificate: the default K achieves all eleven on this region (configs/default.toml).
-  s.gate.require_certified = {"C.O5.lambda_min", "C.O5.mu",        "C.O9.beta1", "C.O9.beta2",  "C.O9.bound",
-                              "C.O10.adequacy",  "C.O10.decrease", "R.reaching", "R.invariant", "R.settling",
-                              "R.sampled"};
+  s.gate.require_certified = {"C.O5.lambda_min", "C.O5.mu",        "C.O9.beta1",     "C.O9.beta2",
+                              "C.O9.bound",      "C.O10.adequacy", "C.O10.decrease", "R.reaching",
+                              "R.invariant",     "R.settling",     "R.sampled"};
   s.certify.constant_slack = 0.01;  // (9) has no margin at e = 0 with the exact suprema (configs/default.toml)
   return s;
 }

@@ -27,11 +27,15 @@ constexpr const EnumNames<control::Switching, 3>& enum_names(control::Switching)
 constexpr const EnumNames<control::Membership, 2>& enum_names(control::Membership) { return control::kMembershipNames; }
 constexpr EnumNames<control::TrajectoryKind, 4> enum_names(control::TrajectoryKind) {
   using T = control::TrajectoryKind;
-  return {{{T::Constant, "constant"}, {T::Quintic, "quintic"}, {T::Sinusoidal, "sinusoidal"}, {T::Uncertain, "uncertain"}}};
+  return {
+      {{T::Constant, "constant"}, {T::Quintic, "quintic"}, {T::Sinusoidal, "sinusoidal"}, {T::Uncertain, "uncertain"}}};
 }
 constexpr EnumNames<control::DisturbanceKind, 5> enum_names(control::DisturbanceKind) {
   using D = control::DisturbanceKind;
-  return {{{D::None, "none"}, {D::Constant, "constant"}, {D::Sinusoidal, "sinusoidal"}, {D::Noise, "noise"},
+  return {{{D::None, "none"},
+           {D::Constant, "constant"},
+           {D::Sinusoidal, "sinusoidal"},
+           {D::Noise, "noise"},
            {D::Step, "step"}}};
 }
 constexpr EnumNames<sim::Mode, 2> enum_names(sim::Mode) {
@@ -44,10 +48,14 @@ constexpr EnumNames<sim::Method, 2> enum_names(sim::Method) {
 // Output sets of the fuzzy rule table (Figure 2), indexed by control::Output5.
 inline constexpr std::array<const char*, 5> kOutputSetNames{"S", "MS", "M", "ML", "L"};
 
-template <class E> const char* name_of(E value) { return name_in(enum_names(E{}), value); }
+template <class E>
+const char* name_of(E value) {
+  return name_in(enum_names(E{}), value);
+}
 
 // "a, b or c": for error messages.
-template <class E> std::string allowed_names() {
+template <class E>
+std::string allowed_names() {
   std::string out;
   const auto names = enum_names(E{});
   for (std::size_t i = 0; i < names.size(); ++i) {

@@ -16,10 +16,12 @@
 
 namespace afsmc::study::schema {
 
-template <class S, class X> concept Is = std::same_as<std::remove_const_t<S>, X>;
+template <class S, class X>
+concept Is = std::same_as<std::remove_const_t<S>, X>;
 
 // Parameters<double> (model/parameters.hpp): shared by [plant] and [controller.nominal].
-template <class V, Is<model::Parameters<double>> S> void visit(V& v, S& p) {
+template <class V, Is<model::Parameters<double>> S>
+void visit(V& v, S& p) {
   v.field("m1", p.m1);
   v.field("m2", p.m2);
   v.field("m3", p.m3);
@@ -31,19 +33,22 @@ template <class V, Is<model::Parameters<double>> S> void visit(V& v, S& p) {
   v.field("coulomb_smoothing", p.coulomb_smoothing);
 }
 
-template <class V, Is<PlantConfig> S> void visit(V& v, S& p) {
+template <class V, Is<PlantConfig> S>
+void visit(V& v, S& p) {
   v.field("variant", p.variant);
   visit(v, p.params);
   v.field("torque_limit", p.torque_limit);
 }
 
-template <class V, Is<control::SwitchingConfig> S> void visit(V& v, S& c) {
+template <class V, Is<control::SwitchingConfig> S>
+void visit(V& v, S& c) {
   v.field("kind", c.kind);
   v.field("K", c.K);
   v.field("phi", c.phi);
 }
 
-template <class V, Is<control::FuzzyConfig> S> void visit(V& v, S& c) {
+template <class V, Is<control::FuzzyConfig> S>
+void visit(V& v, S& c) {
   v.field("membership", c.membership);
   v.field("e_universe", c.e_universe);
   v.field("ed_universe", c.ed_universe);
@@ -52,7 +57,8 @@ template <class V, Is<control::FuzzyConfig> S> void visit(V& v, S& c) {
   v.field("rules", c.rules);
 }
 
-template <class V, Is<control::ControllerConfig> S> void visit(V& v, S& c) {
+template <class V, Is<control::ControllerConfig> S>
+void visit(V& v, S& c) {
   v.field("kind", c.kind);
   v.field("law", c.law);
   v.field("lambda", c.lambda);
@@ -66,7 +72,8 @@ template <class V, Is<control::ControllerConfig> S> void visit(V& v, S& c) {
   });
 }
 
-template <class V, Is<sim::IntegratorConfig> S> void visit(V& v, S& c) {
+template <class V, Is<sim::IntegratorConfig> S>
+void visit(V& v, S& c) {
   v.field("mode", c.mode);
   v.field("method", c.method);
   v.field("rk4_substeps", c.rk4_substeps);
@@ -78,7 +85,8 @@ template <class V, Is<sim::IntegratorConfig> S> void visit(V& v, S& c) {
   v.field("divergence_bound", c.divergence_bound);
 }
 
-template <class V, Is<control::TrajectoryConfig> S> void visit(V& v, S& c) {
+template <class V, Is<control::TrajectoryConfig> S>
+void visit(V& v, S& c) {
   v.field("kind", c.kind);
   v.field("target", c.target);
   v.field("start", c.start);
@@ -91,7 +99,8 @@ template <class V, Is<control::TrajectoryConfig> S> void visit(V& v, S& c) {
   v.field("seed", c.seed);
 }
 
-template <class V, Is<control::DisturbanceConfig> S> void visit(V& v, S& c) {
+template <class V, Is<control::DisturbanceConfig> S>
+void visit(V& v, S& c) {
   v.field("kind", c.kind);
   v.field("amplitude", c.amplitude);
   v.field("frequency", c.frequency);
@@ -101,7 +110,8 @@ template <class V, Is<control::DisturbanceConfig> S> void visit(V& v, S& c) {
   v.field("seed", c.seed);
 }
 
-template <class V, Is<sim::Scenario> S> void visit(V& v, S& c) {
+template <class V, Is<sim::Scenario> S>
+void visit(V& v, S& c) {
   v.required("name", c.name);  // scenarios are referred to by name: no default name
   v.field("description", c.description);
   v.field("duration", c.duration);
@@ -111,7 +121,8 @@ template <class V, Is<sim::Scenario> S> void visit(V& v, S& c) {
   v.table("disturbance", [&](V& t) { visit(t, c.disturbance); });
 }
 
-template <class V, Is<sim::MonteCarloConfig> S> void visit(V& v, S& c) {
+template <class V, Is<sim::MonteCarloConfig> S>
+void visit(V& v, S& c) {
   v.field("scenario", c.scenario);
   v.field("runs", c.runs);
   v.field("seed", c.seed);
@@ -121,7 +132,8 @@ template <class V, Is<sim::MonteCarloConfig> S> void visit(V& v, S& c) {
   v.field("threads", c.threads);
 }
 
-template <class V, Is<proofs::Region> S> void visit(V& v, S& c) {
+template <class V, Is<proofs::Region> S>
+void visit(V& v, S& c) {
   v.field("q_lo", c.q_lo);
   v.field("q_hi", c.q_hi);
   v.field("qd_max", c.qd_max);
@@ -133,7 +145,8 @@ template <class V, Is<proofs::Region> S> void visit(V& v, S& c) {
   v.field("outside_boundary_layer", c.outside_boundary_layer);
 }
 
-template <class V, Is<proofs::ProofConfig> S> void visit(V& v, S& c) {
+template <class V, Is<proofs::ProofConfig> S>
+void visit(V& v, S& c) {
   v.field("starts", c.starts);
   v.field("seed", c.seed);
   v.field("samples", c.samples);
@@ -144,7 +157,8 @@ template <class V, Is<proofs::ProofConfig> S> void visit(V& v, S& c) {
   v.field("lambda_rate_with_control", c.lambda_rate_with_control);
 }
 
-template <class V, Is<certify::CertifyConfig> S> void visit(V& v, S& c) {
+template <class V, Is<certify::CertifyConfig> S>
+void visit(V& v, S& c) {
   v.field("max_boxes", c.max_boxes);
   v.field("max_seconds", c.max_seconds);
   v.field("threads", c.threads);
@@ -153,18 +167,21 @@ template <class V, Is<certify::CertifyConfig> S> void visit(V& v, S& c) {
   v.field("constant_slack", c.constant_slack);
 }
 
-template <class V, Is<PropertyConfig> S> void visit(V& v, S& c) {
+template <class V, Is<PropertyConfig> S>
+void visit(V& v, S& c) {
   v.field("cases", c.cases);
   v.field("seed", c.seed);
 }
 
-template <class V, Is<GateConfig> S> void visit(V& v, S& c) {
+template <class V, Is<GateConfig> S>
+void visit(V& v, S& c) {
   v.field("final_error_factor", c.final_error_factor);
   v.field("require_settling", c.require_settling);
   v.field("require_certified", c.require_certified);
 }
 
-template <class V, Is<tuning::TuningConfig> S> void visit(V& v, S& c) {
+template <class V, Is<tuning::TuningConfig> S>
+void visit(V& v, S& c) {
   v.field("seed", c.seed);
   v.field("evaluations", c.evaluations);
   v.field("latin_hypercube", c.latin_hypercube);
@@ -191,7 +208,8 @@ template <class V, Is<tuning::TuningConfig> S> void visit(V& v, S& c) {
   v.field("zeta_max", c.zeta_max);
 }
 
-template <class V, Is<Study> S> void visit(V& v, S& s) {
+template <class V, Is<Study> S>
+void visit(V& v, S& s) {
   v.field("name", s.name);
   v.field("description", s.description);
   v.table("plant", [&](V& t) { visit(t, s.plant); });

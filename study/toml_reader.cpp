@@ -13,8 +13,9 @@ std::string position_of(const toml::node& node) {
 }
 
 std::string display_key(std::string_view key) {
-  const bool bare = !key.empty() && key.size() <= 64 && key.find_first_not_of(
-      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") == std::string_view::npos;
+  const bool bare = !key.empty() && key.size() <= 64 &&
+                    key.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
+                        std::string_view::npos;
   return bare ? std::string(key) : quote_input(key);
 }
 
@@ -52,10 +53,11 @@ void TomlReader::finish() const {
     for (const std::string& k : known_) allowed += (allowed.empty() ? "" : ", ") + k;
     const std::string where = path_.empty() ? "at the top level" : "in [" + path_ + "]";
     // The key's own position: the value may be a sub-table defined elsewhere.
-    throw InputError(path_of(display_key(key.str())), "unknown key " + where + " (allowed: " + allowed + ") (at " +
-                                             (key.source().path ? *key.source().path : std::string("<input>")) + ":" +
-                                             std::to_string(key.source().begin.line) + ":" +
-                                             std::to_string(key.source().begin.column) + ")");
+    throw InputError(path_of(display_key(key.str())),
+                     "unknown key " + where + " (allowed: " + allowed + ") (at " +
+                         (key.source().path ? *key.source().path : std::string("<input>")) + ":" +
+                         std::to_string(key.source().begin.line) + ":" + std::to_string(key.source().begin.column) +
+                         ")");
   }
 }
 
@@ -82,14 +84,16 @@ std::int64_t integer_value(const toml::node& n, const std::string& path, std::in
   if (!i) TomlReader::fail(path, n, std::string("expected an integer, got ") + type_name(n));
   const std::int64_t v = i->get();
   if (v < lo || v > hi)
-    TomlReader::fail(path, n, "out of range for " + std::string(what) + " (got " + std::to_string(v) + ", allowed " +
-                                  std::to_string(lo) + " .. " + std::to_string(hi) + ")");
+    TomlReader::fail(path, n,
+                     "out of range for " + std::string(what) + " (got " + std::to_string(v) + ", allowed " +
+                         std::to_string(lo) + " .. " + std::to_string(hi) + ")");
   return v;
 }
 }  // namespace
 
 void TomlReader::field(std::string_view key, int& x) {
-  if (const toml::node* n = lookup(key)) x = static_cast<int>(integer_value(*n, path_of(key), INT_MIN, INT_MAX, "an int"));
+  if (const toml::node* n = lookup(key))
+    x = static_cast<int>(integer_value(*n, path_of(key), INT_MIN, INT_MAX, "an int"));
 }
 void TomlReader::field(std::string_view key, long& x) {
   if (const toml::node* n = lookup(key)) x = integer_value(*n, path_of(key), LONG_MIN, LONG_MAX, "a long");
@@ -127,15 +131,17 @@ void TomlReader::field(std::string_view key, std::vector<std::string>& x) {
   x = std::move(out);
 }
 
-template <std::size_t N> void TomlReader::number_array(std::string_view key, double* out) {
+template <std::size_t N>
+void TomlReader::number_array(std::string_view key, double* out) {
   const toml::node* n = lookup(key);
   if (!n) return;
   const std::string path = path_of(key);
   const toml::array* a = n->as_array();
   if (!a) fail(path, *n, "expected an array of " + std::to_string(N) + " numbers, got " + type_name(*n));
   if (a->size() != N)
-    fail(path, *n, "expected an array of " + std::to_string(N) + " numbers, got " + std::to_string(a->size()) +
-                       (a->size() == 1 ? " element" : " elements"));
+    fail(path, *n,
+         "expected an array of " + std::to_string(N) + " numbers, got " + std::to_string(a->size()) +
+             (a->size() == 1 ? " element" : " elements"));
   double tmp[N];
   for (std::size_t i = 0; i < N; ++i) {
     const std::string element = path + "[" + std::to_string(i) + "]";
@@ -164,8 +170,8 @@ void TomlReader::field(std::string_view key, control::RuleTable& rules) {
       const std::string cell = row_path + "[" + std::to_string(c) + "]";
       where_[cell] = position_of((*row)[c]);
       const std::string name = string_value((*row)[c], cell);
-      const auto it = std::find_if(kOutputSetNames.begin(), kOutputSetNames.end(),
-                                   [&](const char* s) { return name == s; });
+      const auto it =
+          std::find_if(kOutputSetNames.begin(), kOutputSetNames.end(), [&](const char* s) { return name == s; });
       if (it == kOutputSetNames.end())
         fail(cell, (*row)[c], "unknown output set " + quote_input(name) + " (allowed: S, MS, M, ML or L)");
       out[r][c] = static_cast<int>(it - kOutputSetNames.begin());

@@ -29,7 +29,7 @@ std::string position_of(const toml::node& node);  // "file:line:column"
 // A key from the file as it appears in a key path: as written when it is a short bare key, else quoted
 // and cut (quote_input), so that a message cannot carry control characters or grow with the input.
 std::string display_key(std::string_view key);
-const char* type_name(const toml::node& node);     // "a string", "an integer", ...
+const char* type_name(const toml::node& node);  // "a string", "an integer", ...
 
 class TomlReader {
  public:
@@ -46,7 +46,9 @@ class TomlReader {
   void field(std::string_view key, Vec3<double>& x);
   void field(std::string_view key, std::array<double, 5>& x);
   void field(std::string_view key, control::RuleTable& rules);
-  template <class E> requires std::is_enum_v<E> void field(std::string_view key, E& x) {
+  template <class E>
+  requires std::is_enum_v<E>
+  void field(std::string_view key, E& x) {
     const toml::node* n = lookup(key);
     if (!n) return;
     const std::string name = string_value(*n, path_of(key));
@@ -57,12 +59,14 @@ class TomlReader {
       }
     fail(path_of(key), *n, "unknown value " + quote_input(name) + " (allowed: " + allowed_names<E>() + ")");
   }
-  template <class X> void required(std::string_view key, X& x) {
+  template <class X>
+  void required(std::string_view key, X& x) {
     if (!table_.contains(key)) fail(path_of(key), table_, "missing; this key is required");
     field(key, x);
   }
 
-  template <class Fn> void table(std::string_view key, Fn&& fn) {
+  template <class Fn>
+  void table(std::string_view key, Fn&& fn) {
     const toml::node* n = lookup(key);
     if (!n) return;
     const toml::table* t = n->as_table();
@@ -72,11 +76,14 @@ class TomlReader {
     sub.finish();
   }
   // A present key replaces the whole vector; each entry starts from T{}.
-  template <class T, class Fn> void array_of_tables(std::string_view key, std::vector<T>& items, Fn&& fn) {
+  template <class T, class Fn>
+  void array_of_tables(std::string_view key, std::vector<T>& items, Fn&& fn) {
     const toml::node* n = lookup(key);
     if (!n) return;
     const toml::array* a = n->as_array();
-    if (!a) fail(path_of(key), *n, std::string("expected an array of tables ([[") + std::string(key) + "]]), got " + type_name(*n));
+    if (!a)
+      fail(path_of(key), *n,
+           std::string("expected an array of tables ([[") + std::string(key) + "]]), got " + type_name(*n));
     std::vector<T> out;
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string path = path_of(key) + "[" + std::to_string(i) + "]";
@@ -98,12 +105,15 @@ class TomlReader {
   [[noreturn]] static void fail(const std::string& path, const toml::node& at, const std::string& reason);
 
  private:
-  std::string path_of(std::string_view key) const { return path_.empty() ? std::string(key) : path_ + "." + std::string(key); }
+  std::string path_of(std::string_view key) const {
+    return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+  }
   // Marks `key` as known here; returns its node (recording the position) or nullptr when absent.
   const toml::node* lookup(std::string_view key);
   std::string string_value(const toml::node& n, const std::string& path) const;
   double number_value(const toml::node& n, const std::string& path) const;
-  template <std::size_t N> void number_array(std::string_view key, double* out);
+  template <std::size_t N>
+  void number_array(std::string_view key, double* out);
 
   const toml::table& table_;
   std::string path_;

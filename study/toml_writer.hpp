@@ -49,15 +49,22 @@ class TomlWriter {
   void field(std::string_view key, const Vec3<double>& x);
   void field(std::string_view key, const std::array<double, 5>& x);
   void field(std::string_view key, const control::RuleTable& rules);
-  template <class E> requires std::is_enum_v<E> void field(std::string_view key, E x) { put(key, quote(name_of(x))); }
-  template <class X> void required(std::string_view key, const X& x) { field(key, x); }
+  template <class E>
+  requires std::is_enum_v<E>
+  void field(std::string_view key, E x) { put(key, quote(name_of(x))); }
+  template <class X>
+  void required(std::string_view key, const X& x) {
+    field(key, x);
+  }
 
-  template <class Fn> void table(std::string_view key, Fn&& fn) {
+  template <class Fn>
+  void table(std::string_view key, Fn&& fn) {
     TomlNode& child = add_child(key, false).nodes.emplace_back();
     TomlWriter sub(child);
     fn(sub);
   }
-  template <class T, class Fn> void array_of_tables(std::string_view key, const std::vector<T>& items, Fn&& fn) {
+  template <class T, class Fn>
+  void array_of_tables(std::string_view key, const std::vector<T>& items, Fn&& fn) {
     if (items.empty()) {  // no [[key]] header can say "empty": write the empty array itself
       put(key, "[]");
       return;

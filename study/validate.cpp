@@ -10,9 +10,9 @@
 #include "common/errors.hpp"
 #include "common/field_checks.hpp"
 #include "common/limits.hpp"
+#include "common/text.hpp"
 #include "control/validate.hpp"
 #include "model/parameters.hpp"
-#include "common/text.hpp"
 
 namespace afsmc::study {
 
@@ -86,8 +86,8 @@ void samples_per_run(double duration, double sample_time, const std::string& dur
   const bool duration_is_the_cause = duration > static_cast<double>(limits::kMaxSamplesPerRun) * 1e-3;
   throw InputError(duration_is_the_cause ? duration_field : std::string("integrator.sample_time"),
                    duration_field + " / integrator.sample_time = " + format_double(duration) + " s / " +
-                       format_double(sample_time) + " s = " + format_double(n) + " samples per run, more than the limit " +
-                       std::to_string(limits::kMaxSamplesPerRun));
+                       format_double(sample_time) + " s = " + format_double(n) +
+                       " samples per run, more than the limit " + std::to_string(limits::kMaxSamplesPerRun));
 }
 
 }  // namespace
@@ -121,8 +121,8 @@ void validate(const Study& s) {
     validate(s.scenarios[i], path);
     const auto [it, fresh] = first.emplace(s.scenarios[i].name, i);
     require(fresh, path + ".name",
-            "duplicate scenario name " + quote_input(s.scenarios[i].name) + " (also scenarios[" + std::to_string(it->second) +
-                "])");
+            "duplicate scenario name " + quote_input(s.scenarios[i].name) + " (also scenarios[" +
+                std::to_string(it->second) + "])");
   }
   for (int i = 0; i < static_cast<int>(s.scenarios.size()); ++i)
     samples_per_run(s.scenarios[i].duration, s.integrator.sample_time, at("scenarios", i) + ".duration");

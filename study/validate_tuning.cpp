@@ -57,7 +57,8 @@ void validate_tuning(const Study& s) {
     for (const auto& n : names) allowed.append(allowed.empty() ? "" : ", ").append(n);
     require(std::find(names.begin(), names.end(), t.vary[i]) != names.end(), field,
             "unknown parameter " + quote_input(t.vary[i]) + " (allowed: " + allowed + ")");
-    require(std::find(t.vary.begin(), t.vary.begin() + static_cast<long>(i), t.vary[i]) == t.vary.begin() + static_cast<long>(i),
+    require(std::find(t.vary.begin(), t.vary.begin() + static_cast<long>(i), t.vary[i]) ==
+                t.vary.begin() + static_cast<long>(i),
             field, "duplicate parameter " + quote_input(t.vary[i]));
   }
   range(t.K_min, t.K_max, p + "K_min", p + "K_max");

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <limits>
 #include <filesystem>
+#include <limits>
 
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
@@ -63,12 +63,15 @@ struct Produced {
 Produced produced(const Results& r) {
   const GateOutcome g = judge_gate(r, GateOptions{});
   std::string gate = g.pass() ? "pass" : "fail";
-  for (const auto& c : g.cases) gate.append("|").append(c.suite).append("/").append(c.name).append("=").append(to_string(c.verdict));
+  for (const auto& c : g.cases)
+    gate.append("|").append(c.suite).append("/").append(c.name).append("=").append(to_string(c.verdict));
   return {results_json(r).dump(1), render_stability_md(r, render_options()), gate};
 }
 
 // A part as another process reads it: through the text of its file.
-CampaignPart through_file(const CampaignPart& p) { return part_from_json(nlohmann::json::parse(part_json(p).dump(1)), "part"); }
+CampaignPart through_file(const CampaignPart& p) {
+  return part_from_json(nlohmann::json::parse(part_json(p).dump(1)), "part");
+}
 
 std::vector<std::pair<std::string, CampaignPart>> shards(const study::Study& s, const CollectOptions& o, int n) {
   const CampaignHeader h = campaign_header("report", s, o, render_options());
@@ -113,7 +116,8 @@ void check_shard_identity(const study::Study& s, const CollectOptions& o) {
 
 }  // namespace
 
-TEST_CASE("a campaign sharded 1, 2, 3 or 7 ways merges to the unsharded bytes, in any order of the parts", "[campaign]") {
+TEST_CASE("a campaign sharded 1, 2, 3 or 7 ways merges to the unsharded bytes, in any order of the parts",
+          "[campaign]") {
   // CTC: the proof chain is a not-applicable note, so this runs in seconds; the AFSMC's is the [long] twin.
   study::Study s = small_study();
   s.controller.kind = control::ControllerKind::Ctc;
@@ -122,10 +126,12 @@ TEST_CASE("a campaign sharded 1, 2, 3 or 7 ways merges to the unsharded bytes, i
   const std::vector<std::string> keys = expected_units(campaign_header("report", s, small_options(), render_options()));
   CHECK(keys.front() == "proof_chain");
   CHECK(keys.at(1).rfind("property:", 0) == 0);
-  CHECK(std::count_if(keys.begin(), keys.end(), [](const std::string& k) { return k.rfind("monte_carlo:", 0) == 0; }) == 5);
+  CHECK(std::count_if(keys.begin(), keys.end(), [](const std::string& k) { return k.rfind("monte_carlo:", 0) == 0; }) ==
+        5);
 }
 
-TEST_CASE("the AFSMC's campaign, obligations and certificates included, shards to the unsharded bytes", "[campaign][long]") {
+TEST_CASE("the AFSMC's campaign, obligations and certificates included, shards to the unsharded bytes",
+          "[campaign][long]") {
   CollectOptions o = small_options();
   o.certificates = true;
   check_shard_identity(small_study(), o);
@@ -139,7 +145,9 @@ TEST_CASE("the parts' number form reads back every double bit for bit, the non-f
   e.figures = {{"a", nan}, {"b", -nan}, {"c", tiny}, {"d", 0.1 + 0.2}, {"e", -0.0}, {"f", 1.7976931348623157e308}};
   e.counterexample["q"] = {nan, 1.0 / 3.0, -tiny};
   const Evidence back = evidence_from_json(nlohmann::json::parse(evidence_lossless(e).dump()), "e");
-  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b) && std::signbit(a) == std::signbit(b)); };
+  auto same = [](double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b) && std::signbit(a) == std::signbit(b));
+  };
   CHECK(same(back.worst, e.worst));
   CHECK(same(back.tolerance, e.tolerance));
   for (const auto& [k, v] : e.figures) CHECK(same(back.figures.at(k), v));
@@ -203,15 +211,17 @@ TEST_CASE("afsmc merge and report --from at the command line: exit 2 for a missi
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   };
-  const fs::path config = test::temp_file("test_campaign_shards", "ctc.toml",
-                                          "[controller]\nkind = \"ctc\"\n[monte_carlo]\nruns = 2\n[properties]\ncases = 1\n");
+  const fs::path config =
+      test::temp_file("test_campaign_shards", "ctc.toml",
+                      "[controller]\nkind = \"ctc\"\n[monte_carlo]\nruns = 2\n[properties]\ncases = 1\n");
   const std::string common = "gate --quick --config " + config.string();
   REQUIRE(run(common + " --shard 1/2 --out " + (dir / "p1.json").string()) == 0);
   REQUIRE(run(common + " --shard 2/2 --out " + (dir / "p2.json").string()) == 0);
   CHECK(run("merge " + (dir / "p1.json").string() + " --out " + (dir / "m.json").string()) == 2);  // 2/2 missing
-  CHECK(run("gate --from " + (dir / "p1.json").string()) == 2);  // one shard only
+  CHECK(run("gate --from " + (dir / "p1.json").string()) == 2);                                    // one shard only
   CHECK(run(common + " --shard 3/2 --out " + (dir / "p3.json").string()) == 2);
-  REQUIRE(run("merge " + (dir / "p2.json").string() + " " + (dir / "p1.json").string() + " --out " + (dir / "m.json").string()) == 0);
+  REQUIRE(run("merge " + (dir / "p2.json").string() + " " + (dir / "p1.json").string() + " --out " +
+              (dir / "m.json").string()) == 0);
   REQUIRE(run(common + " --shard 1/1 --out " + (dir / "whole.json").string()) == 0);
   CHECK(test::read_file(dir / "m.json") == test::read_file(dir / "whole.json"));
   CHECK(run("report --from " + (dir / "m.json").string() + " --out " + (dir / "r").string()) == 2);  // a gate campaign

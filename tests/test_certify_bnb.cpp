@@ -65,7 +65,8 @@ Budget budget(std::size_t boxes, int threads = 1) {
 
 }  // namespace
 
-TEST_CASE("toy problem: certified below its supremum's bound, counterexample and violation box above", "[certify][bnb]") {
+TEST_CASE("toy problem: certified below its supremum's bound, counterexample and violation box above",
+          "[certify][bnb]") {
   const Problem p = toy();
   const Result ok = prove_below(p, 1.5001, budget(100000));
   CHECK(ok.outcome == Outcome::Certified);

@@ -26,7 +26,8 @@ const proofs::Constants kProven{86.433868, 0.7127229, 315.75694, 0.0};
 const proofs::Constants kUsed{86.433868 * 1.01, 0.7127229 * 1.01, 315.75694 * 1.01, 0.0};
 
 bool names(const std::vector<std::string>& unmet, const std::string& what) {
-  return std::any_of(unmet.begin(), unmet.end(), [&](const std::string& u) { return u.find(what) != std::string::npos; });
+  return std::any_of(unmet.begin(), unmet.end(),
+                     [&](const std::string& u) { return u.find(what) != std::string::npos; });
 }
 
 const Evidence& find(const std::vector<Evidence>& ev, const std::string& id) {
@@ -42,7 +43,8 @@ double figure(const Evidence& e, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("composition: the default study meets every premise and the bound is above all sampled values", "[certify][composition]") {
+TEST_CASE("composition: the default study meets every premise and the bound is above all sampled values",
+          "[certify][composition]") {
   const proofs::ProofSystem sys = system_of(study::default_study());
   REQUIRE(bound_premises_unmet(sys, kUsed, kProven).empty());
   const double upper = composed_bound_upper(sys, kUsed, kProven);
@@ -111,7 +113,8 @@ TEST_CASE("composition: each premise broken alone is named", "[certify][composit
   }
 }
 
-TEST_CASE("composition: the default study's (9) and decrease are certified by it, the printed law's are not", "[certify][composition]") {
+TEST_CASE("composition: the default study's (9) and decrease are certified by it, the printed law's are not",
+          "[certify][composition]") {
   CertifyConfig c;  // the default study's [certify] (β2 needs ~3700 boxes to its 5 % bracket)
   c.max_boxes = 4000;
   c.constant_slack = 0.01;

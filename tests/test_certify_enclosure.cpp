@@ -3,8 +3,8 @@
 // computation's own rounding), and the domain
 // verdict (inside / outside D) agrees with the point. The checker is shown to catch an enclosure narrowed
 // by 1 %. The derivative type is checked on functions with known derivatives, kinks included.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <functional>
 #include <sstream>
@@ -85,7 +85,8 @@ Finding check(const Problem& p, const Box& b, const std::vector<std::vector<doub
     if (!(v.lower() - slack <= pv.value && (!bounded_above || pv.value <= v.upper() + slack)))
       o << p.name << " = " << pv.value << " outside [" << v.lower() << ", " << v.upper() << "]";
     if (on_domain && e.domain == Domain::Inside && !pv.in_domain) o << p.name << ": box judged inside D, point is not";
-    if (on_domain && e.domain == Domain::Outside && pv.in_domain) o << p.name << ": box judged outside D, point is in it";
+    if (on_domain && e.domain == Domain::Outside && pv.in_domain)
+      o << p.name << ": box judged outside D, point is in it";
     if (!o.str().empty() && f.violation.empty()) f.violation = o.str();
   }
   return f;
@@ -95,7 +96,7 @@ Finding check(const Problem& p, const Box& b, const std::vector<std::vector<doub
 std::vector<Problem> closed_loop_problems(const proofs::ProofSystem& sys) {
   const proofs::Constants k{86.5, 0.9, 316.0, 0.0};
   return {lambda_rate_problem(sys, 0), lambda_rate_problem(sys, 1), lambda_rate_problem(sys, 2),
-          adequacy_problem(sys, k), decrease_problem(sys), bound_problem(sys, k)};
+          adequacy_problem(sys, k),    decrease_problem(sys),       bound_problem(sys, k)};
 }
 
 }  // namespace

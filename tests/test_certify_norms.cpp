@@ -1,8 +1,8 @@
 // The interval-matrix bounds of certify/norms.hpp hold for every member: ‖A‖₂ ≤ spectral_norm_upper,
 // lambda_min_lower ≤ λ_min((A + Aᵀ)/2) ≤ lambda_min_upper for random members of random interval matrices;
 // they are tight where they should be (diagonal: exact), and a midpoint-only bound would fail.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>

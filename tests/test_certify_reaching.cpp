@@ -1,9 +1,9 @@
 // The trajectory certificates (certify/reaching.hpp): the structured ṡ equals the closed loop's, the
 // invariance certificate holds on the default study and fails with a counterexample on a face for a K too
 // small, entry times, and the settling bound never below the simulated settling time from states in B.
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <iostream>
@@ -45,7 +45,8 @@ Vec3<double> error_rate_for(const control::ControllerConfig& c, const Vec3<doubl
   return 0.5 * (lo + hi);
 }
 
-sim::Scenario at_rest_target(const Vec3<double>& target, const Vec3<double>& q0, const Vec3<double>& qd0, double duration) {
+sim::Scenario at_rest_target(const Vec3<double>& target, const Vec3<double>& q0, const Vec3<double>& qd0,
+                             double duration) {
   sim::Scenario sc;
   sc.name = "in_set";
   sc.duration = duration;
@@ -79,7 +80,8 @@ sim::Sample sample_at(double t, const Vec3<double>& e, const Vec3<double>& s) {
 
 TEST_CASE("explore: the trajectory certificates of the default study", "[.explore][long]") {
   const study::Study s = default_study();
-  const TrajectorySets r = certify_trajectory_sets(system_of(s), s.certify, [](const std::string& m) { std::cerr << m << "\n"; });
+  const TrajectorySets r =
+      certify_trajectory_sets(system_of(s), s.certify, [](const std::string& m) { std::cerr << m << "\n"; });
   for (const Evidence& e : r.evidence) {
     std::cerr << e.id << ": " << to_string(e.verdict) << " " << to_string(e.strength) << " worst " << e.worst << "\n";
     for (const auto& n : e.notes) std::cerr << "  " << n << "\n";
@@ -107,7 +109,8 @@ TEST_CASE("the structured sdot equals the closed loop's (dual numbers) in double
   }
 }
 
-TEST_CASE("R.invariant is certified on the default study and fails on a face for a K too small", "[certify][reaching]") {
+TEST_CASE("R.invariant is certified on the default study and fails on a face for a K too small",
+          "[certify][reaching]") {
   const study::Study s = default_study();
   proofs::ProofSystem sys = system_of(s);
   const TrajectorySet set = scaled_set(sys.controller, 1.0);
@@ -129,14 +132,15 @@ TEST_CASE("R.invariant is certified on the default study and fails on a face for
   CHECK(bad.worst >= 0.0);  // s_1 sdot_1 / |s_1| >= 0 there: outward
 }
 
-TEST_CASE("entry_time: 0 from inside, the first time of the final stay, NaN when the run ends outside", "[certify][reaching]") {
+TEST_CASE("entry_time: 0 from inside, the first time of the final stay, NaN when the run ends outside",
+          "[certify][reaching]") {
   TrajectorySet b;
   b.epsilon = Vec3<double>::Constant(0.1);
   b.sigma = Vec3<double>::Constant(0.2);
   const Vec3<double> in = Vec3<double>::Constant(0.05), out(0.05, 0.25, 0.05);  // outside as e and as s
   CHECK(entry_time({sample_at(0.0, in, in), sample_at(0.1, in, in)}, b) == 0.0);
-  CHECK(entry_time({sample_at(0.0, out, in), sample_at(0.1, in, in), sample_at(0.2, in, out), sample_at(0.3, in, in)}, b) ==
-        0.3);
+  CHECK(entry_time({sample_at(0.0, out, in), sample_at(0.1, in, in), sample_at(0.2, in, out), sample_at(0.3, in, in)},
+                   b) == 0.3);
   CHECK(std::isnan(entry_time({sample_at(0.0, in, in), sample_at(0.1, out, in)}, b)));
   CHECK(std::isnan(entry_time({}, b)));
 }
@@ -180,8 +184,8 @@ TEST_CASE("settling bound >= simulated settling time, and runs stay in B, from r
     const Vec3<double> ed0 = error_rate_for(sys.controller, e0, s0, ed_bound);
     const double bound = settling_time_bound(in, e0, s0, band);
     RC_ASSERT(std::isfinite(bound));
-    sim::SimulationResult run = sim::run_scenario(sys.plant, sys.controller, at_rest_target(target, target - e0, -ed0, bound + 0.1),
-                                                  st.integrator);
+    sim::SimulationResult run = sim::run_scenario(
+        sys.plant, sys.controller, at_rest_target(target, target - e0, -ed0, bound + 0.1), st.integrator);
     RC_ASSERT(run.ok());
     RC_ASSERT(entry_time(run.series, set) == 0.0);  // B is invariant along the run
     const double simulated = simulated_settling(run.series, band);

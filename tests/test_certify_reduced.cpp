@@ -30,7 +30,8 @@ Budget budget(std::size_t boxes) {
 
 }  // namespace
 
-TEST_CASE("relaxation in s: the hull contains s and the relaxed value dominates at region points", "[certify][reduced]") {
+TEST_CASE("relaxation in s: the hull contains s and the relaxed value dominates at region points",
+          "[certify][reduced]") {
   const proofs::ProofSystem sys = system_of(study::default_study());
   const SurfaceHull hull = surface_hull(sys, budget(2000));
   REQUIRE(hull.ok);
@@ -63,14 +64,16 @@ TEST_CASE("relaxation in s: certifies (10) on the default study, not with K too 
   study::Study st = study::default_study();
   {
     const proofs::ProofSystem sys = system_of(st);
-    const Result r = prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, budget(2000))), 0.0, budget(5000));
+    const Result r =
+        prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, budget(2000))), 0.0, budget(5000));
     CHECK(r.outcome == Outcome::Certified);
     CHECK(r.upper < 0.0);
   }
   {
     st.controller.switching.K = {15.0, 300.0, 200.0};  // K1 |s1| < ½ β1 s1² at the largest s1
     const proofs::ProofSystem sys = system_of(st);
-    const Result r = prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, budget(2000))), 0.0, budget(5000));
+    const Result r =
+        prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, budget(2000))), 0.0, budget(5000));
     CHECK(r.outcome != Outcome::Certified);
     CHECK(r.attained >= 0.0);  // a point of the hull where (10) fails: not a certificate either way
     // and the certificate does not pass on it: the 22-variable problem decides

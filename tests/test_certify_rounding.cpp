@@ -3,8 +3,8 @@
 // higher precision through error-free transformations (TwoSum; fma for products and quotients), and the
 // transcendental functions are checked against long double. Each check fails if the outward step is
 // removed (round-to-nearest bounds): the cases are chosen so that the exact result is not a double.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <cmath>
 

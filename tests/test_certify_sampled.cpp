@@ -42,7 +42,8 @@ CertifyConfig config() {
   return c;
 }
 
-TEST_CASE("R.sampled: the default study survives the 1 kHz hold, and its bounds hold at points of B", "[certify][sampled]") {
+TEST_CASE("R.sampled: the default study survives the 1 kHz hold, and its bounds hold at points of B",
+          "[certify][sampled]") {
   const study::Study s = study::default_study();
   const proofs::ProofSystem sys = system_of(s);
   const TrajectorySets sets = default_sets(s);
@@ -103,7 +104,8 @@ TEST_CASE("R.sampled: nothing without a certified B, the margin is eta itself wi
   CHECK(c.worst == Approx(0.0789644));
   study::Study printed = s;
   printed.controller.law = control::Law::Printed;
-  CHECK(sampled_data_certificate(system_of(printed), config(), default_sets(s), 1e-3, false).verdict == Verdict::Inconclusive);
+  CHECK(sampled_data_certificate(system_of(printed), config(), default_sets(s), 1e-3, false).verdict ==
+        Verdict::Inconclusive);
 }
 
 TEST_CASE("R.sampled: a hold too large for its own bound is INCONCLUSIVE and says by how much", "[certify][sampled]") {

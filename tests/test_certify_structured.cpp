@@ -41,8 +41,8 @@ Structured structured_at(const proofs::ProofSystem& sys, const proofs::ClosedLoo
   Structured r;
   r.edd = proofs::structured_edd(u, c.M, c.x.fext);
   const bool fuzzy = sys.controller.kind == control::ControllerKind::Afsmc;
-  const Vec3<double> rate =
-      fuzzy ? control::fuzzy_lambda_rate(sys.controller.fuzzy, c.x.e, c.x.ed, r.edd) : Vec3<double>(Vec3<double>::Zero());
+  const Vec3<double> rate = fuzzy ? control::fuzzy_lambda_rate(sys.controller.fuzzy, c.x.e, c.x.ed, r.edd)
+                                  : Vec3<double>(Vec3<double>::Zero());
   r.vdot = proofs::structured_drift(u, c.M, c.Mdot, rate, c.x.fext) -
            proofs::switching_power_of(sys.controller.switching, u.s, c.sw);
   return r;
@@ -95,10 +95,11 @@ TEST_CASE("structured closed loop: the cross-check fails when the structure is w
   study::Study st = default_study();
   SECTION("the printed law forced through the derived law's form (a = +lambda ed)") {
     st.controller.law = control::Law::Printed;
-    const double d = disagreement(system_of(st), random_points(st.region, 50, 5), [](control::ControlOutput<double>& u) {
-      u.offset_sign = 1.0;
-      u.accel_offset = u.lambda.cwiseProduct(u.ed);
-    });
+    const double d =
+        disagreement(system_of(st), random_points(st.region, 50, 5), [](control::ControlOutput<double>& u) {
+          u.offset_sign = 1.0;
+          u.accel_offset = u.lambda.cwiseProduct(u.ed);
+        });
     CHECK(d > 1e-3);
   }
   SECTION("a plant that is not the nominal model") {
@@ -128,7 +129,8 @@ proofs::ClosedLoopPoint<certify::Grad> enclosed(const proofs::ProofSystem& sys) 
 
 }  // namespace
 
-TEST_CASE("structured closed loop: the enclosure path takes it exactly where the data allow", "[certify][closed_loop]") {
+TEST_CASE("structured closed loop: the enclosure path takes it exactly where the data allow",
+          "[certify][closed_loop]") {
   study::Study st = default_study();
   {
     const auto c = enclosed(system_of(st));
@@ -167,4 +169,3 @@ TEST_CASE("structured closed loop: the enclosure path takes it exactly where the
     CHECK_FALSE(c.structured_qdd);
   }
 }
-

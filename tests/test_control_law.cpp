@@ -76,7 +76,8 @@ TEST_CASE("sliding surface s = ė + λe") {
 }
 
 TEST_CASE("printed law eq. (3) verbatim: values for each switching function") {
-  // τ_i = M_i (q̈_d,i − λ ė_i) + h_i + G_i + K_i sw(s_i); M(q̈_d − λė) = (6.93379575·3.4, 36.367405·(−4.4), 23.735183·4.5)
+  // τ_i = M_i (q̈_d,i − λ ė_i) + h_i + G_i + K_i sw(s_i); M(q̈_d − λė) =
+  // (6.93379575·3.4, 36.367405·(−4.4), 23.735183·4.5)
   const State x;
   const auto nominal = nominal_model(ControllerConfig{});
   // sign: + K∘(1, −1, 1) = (30, −60, 40)
@@ -217,7 +218,13 @@ TEST_CASE("the law on AutoDiff: gradient in q and q̇ matches finite differences
       for (int k = 0; k < 6; ++k) {
         const double h = 1e-6;
         Vec3<double> qp = x.q, qm = x.q, qdp = x.qd, qdm = x.qd;
-        if (k < 3) { qp[k] += h; qm[k] -= h; } else { qdp[k - 3] += h; qdm[k - 3] -= h; }
+        if (k < 3) {
+          qp[k] += h;
+          qm[k] -= h;
+        } else {
+          qdp[k - 3] += h;
+          qdm[k - 3] -= h;
+        }
         const Vec3<double> fd =
             (compute_control(c, nd, qp, qdp, x.ref).tau - compute_control(c, nd, qm, qdm, x.ref).tau) / (2 * h);
         for (int i = 0; i < 3; ++i) {
@@ -245,9 +252,9 @@ TEST_CASE("the law on Dual<double>: value equals the double law, derivative equa
   const auto out = compute_control(c, nd.cast<Dual<double>>(), qdual, qddual, rd);
   const auto ref = compute_control(c, nd, x.q, x.qd, x.ref);
   const double h = 1e-6;
-  const Vec3<double> fd =
-      (compute_control(c, nd, Vec3<double>(x.q + h * dir), x.qd, x.ref).tau -
-       compute_control(c, nd, Vec3<double>(x.q - h * dir), x.qd, x.ref).tau) / (2 * h);
+  const Vec3<double> fd = (compute_control(c, nd, Vec3<double>(x.q + h * dir), x.qd, x.ref).tau -
+                           compute_control(c, nd, Vec3<double>(x.q - h * dir), x.qd, x.ref).tau) /
+                          (2 * h);
   for (int i = 0; i < 3; ++i) {
     CHECK(out.tau[i].v == Approx(ref.tau[i]).epsilon(1e-14));
     CHECK(out.tau[i].d == Approx(fd[i]).epsilon(1e-6).margin(1e-6));

@@ -9,10 +9,10 @@
 #include "common/rng.hpp"
 #include "control/compute_control.hpp"
 #include "control/trajectory.hpp"
+#include "proofs/closed_loop.hpp"
 #include "properties/law_properties.hpp"
 #include "properties/loop_properties.hpp"
 #include "properties/suite_config.hpp"
-#include "proofs/closed_loop.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/plant_ode.hpp"
 #include "simulation/run_scenario.hpp"
@@ -40,11 +40,14 @@ study::Study swapped(study::Study s) {
 
 double rel_diff(const Vec3<double>& a, const Vec3<double>& b) { return (a - b).norm() / std::max(1.0, b.norm()); }
 
-Vec3<double> draw(Rng& rng, double lo, double hi) { return {rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)}; }
+Vec3<double> draw(Rng& rng, double lo, double hi) {
+  return {rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)};
+}
 
 }  // namespace
 
-TEST_CASE("the simulator's right-hand side is Model::forward_dynamics, and its Jacobian that of the same acceleration") {
+TEST_CASE(
+    "the simulator's right-hand side is Model::forward_dynamics, and its Jacobian that of the same acceleration") {
   const study::Study s = mismatched_study();
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   sim::ClosedLoopSystem loop(plant);
@@ -89,8 +92,8 @@ TEST_CASE("the simulator's right-hand side is Model::forward_dynamics, and its J
   double ydot0[6];
   CHECK(singular_ode.rhs(0.0, y0, ydot0) != 0);
   CHECK(singular_ode.last_refusal().status == sim::RunStatus::MassMatrixSingular);
-  CHECK(singular_loop.plant.forward_dynamics(Vec3<double>(0.1, 1.0, 0.0), Vec3<double>::Zero(), Vec3<double>::Zero()).mass.status ==
-        model::MassStatus::Singular);
+  CHECK(singular_loop.plant.forward_dynamics(Vec3<double>(0.1, 1.0, 0.0), Vec3<double>::Zero(), Vec3<double>::Zero())
+            .mass.status == model::MassStatus::Singular);
 }
 
 TEST_CASE("the proofs' closed loop applies the simulator's torque and its V-dot along a run, nominal != plant") {
@@ -110,7 +113,8 @@ TEST_CASE("the proofs' closed loop applies the simulator's torque and its V-dot 
 
   // The proofs' view of a sample: the plant, the controller (its nominal), x from the simulated state.
   auto proof_system = [&](const study::Study& st) {
-    return proofs::ProofSystem{model::Model<double>(st.plant.variant, st.plant.params), st.controller, st.region, st.proof};
+    return proofs::ProofSystem{model::Model<double>(st.plant.variant, st.plant.params), st.controller, st.region,
+                               st.proof};
   };
   auto point_of = [&](const sim::Sample& smp) {
     proofs::RegionPoint<double> x;

@@ -89,8 +89,7 @@ TEST_CASE("fault: CVODE giving up (too much work) is an INCONCLUSIVE scenario an
   ic.max_steps = 1;
   ic.rtol = 1e-13;
   ic.atol = 1e-15;
-  const sim::SimulationResult sr =
-      sim::run_scenario(model::Model<double>(model::Variant::Lagrangian, {}), cc, sc, ic);
+  const sim::SimulationResult sr = sim::run_scenario(model::Model<double>(model::Variant::Lagrangian, {}), cc, sc, ic);
   INFO(sr.message);
   REQUIRE(sr.status == sim::RunStatus::IntegratorError);
   const Evidence e = reports::scenario_evidence(scenario_run(sr, cc), "Section 4");
@@ -135,7 +134,8 @@ TEST_CASE("fault: a model that returns NaN gives no PASS anywhere", "[fault][mod
   CHECK(gate_exit_with("obligations", ev) == 1);
 }
 
-TEST_CASE("fault: a Monte Carlo run that throws in a worker thread is INCONCLUSIVE, not a crash", "[fault][monte_carlo]") {
+TEST_CASE("fault: a Monte Carlo run that throws in a worker thread is INCONCLUSIVE, not a crash",
+          "[fault][monte_carlo]") {
   const study::Study s = study::default_study();
   sim::Scenario sc = study::find_scenario(s, "constant");
   sc.duration = 0.05;
@@ -150,7 +150,8 @@ TEST_CASE("fault: a Monte Carlo run that throws in a worker thread is INCONCLUSI
   };
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   sim::MonteCarloResult r;
-  REQUIRE_NOTHROW(r = sim::run_monte_carlo(plant, s.controller, sc, s.integrator, mc, sim::no_torque_limit(), throwing));
+  REQUIRE_NOTHROW(
+      r = sim::run_monte_carlo(plant, s.controller, sc, s.integrator, mc, sim::no_torque_limit(), throwing));
   int exceptions = 0, ok = 0;
   for (const auto& run : r.runs) {
     exceptions += run.status == sim::RunStatus::Exception;

@@ -9,8 +9,8 @@
 // The short simulation is cut to at most 20 samples, rk4_substeps <= 64 and max_steps <= 20000 so that a
 // case costs milliseconds. The fast test runs 300 cases from a fixed seed; the [long] campaign
 // AFSMC_FUZZ_CASES (default 5000) from the RC_PARAMS seed, and prints the exit-code histogram.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <array>
@@ -48,11 +48,22 @@ const std::vector<std::string>& shipped() {
 }
 
 enum Kind {
-  kDeleteLine, kDuplicateLine, kSwapLines, kExtremeNumber, kWrongType, kVectorLength, kUnknownKey,
-  kTruncate, kRandomBytes, kDeepKey, kLongValue, kKinds
+  kDeleteLine,
+  kDuplicateLine,
+  kSwapLines,
+  kExtremeNumber,
+  kWrongType,
+  kVectorLength,
+  kUnknownKey,
+  kTruncate,
+  kRandomBytes,
+  kDeepKey,
+  kLongValue,
+  kKinds
 };
-const char* kKindNames[] = {"delete line",  "duplicate line", "swap lines", "extreme number", "wrong type",   "vector length",
-                            "unknown key",  "truncate",       "random bytes", "deep key",     "long value"};
+const char* kKindNames[] = {"delete line",  "duplicate line", "swap lines",  "extreme number",
+                            "wrong type",   "vector length",  "unknown key", "truncate",
+                            "random bytes", "deep key",       "long value"};
 
 struct Mutation {
   int kind = 0;
@@ -60,12 +71,34 @@ struct Mutation {
   std::uint32_t pick = 0;
 };
 
-const std::vector<std::string> kExtremes{"1e308", "-1e308", "1.7976931348623157e308", "1e-320", "4.9e-324", "0", "-0.0",
-                                         "nan", "inf", "-inf", "+inf", "9223372036854775807", "-9223372036854775808",
-                                         "99999999999999999999", "1e19", "1e-19", "2147483648", "-1", "0.5", "1e6",
-                                         "1e-9", "1e300", "-1e-300", "0x7fffffff", "1_000_000"};
-const std::vector<std::string> kWrongTypes{"\"text\"", "true", "[1, 2]", "{ a = 1 }", "1979-05-27T07:32:00Z", "[]",
-                                           "[[1.0]]", "'literal'", "\"\"", "07:32:00", "[\"S\", 1]", "{}"};
+const std::vector<std::string> kExtremes{"1e308",
+                                         "-1e308",
+                                         "1.7976931348623157e308",
+                                         "1e-320",
+                                         "4.9e-324",
+                                         "0",
+                                         "-0.0",
+                                         "nan",
+                                         "inf",
+                                         "-inf",
+                                         "+inf",
+                                         "9223372036854775807",
+                                         "-9223372036854775808",
+                                         "99999999999999999999",
+                                         "1e19",
+                                         "1e-19",
+                                         "2147483648",
+                                         "-1",
+                                         "0.5",
+                                         "1e6",
+                                         "1e-9",
+                                         "1e300",
+                                         "-1e-300",
+                                         "0x7fffffff",
+                                         "1_000_000"};
+const std::vector<std::string> kWrongTypes{"\"text\"",   "true",    "[1, 2]",    "{ a = 1 }", "1979-05-27T07:32:00Z",
+                                           "[]",         "[[1.0]]", "'literal'", "\"\"",      "07:32:00",
+                                           "[\"S\", 1]", "{}"};
 
 std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> lines;
@@ -127,7 +160,9 @@ std::string mutate(std::string text, const Mutation& m) {
       }
       break;
     }
-    case kUnknownKey: lines.insert(lines.begin() + static_cast<long>(m.where % n), "zz_unknown_" + std::to_string(m.pick % 7) + " = 1"); break;
+    case kUnknownKey:
+      lines.insert(lines.begin() + static_cast<long>(m.where % n), "zz_unknown_" + std::to_string(m.pick % 7) + " = 1");
+      break;
     case kTruncate: return text.substr(0, m.where % (text.size() + 1));
     case kRandomBytes: {
       std::string bytes;
@@ -161,7 +196,8 @@ bool printable(const std::string& s) {
 
 bool finite_series(const sim::SimulationResult& r) {
   for (const sim::Sample& s : r.series)
-    if (!s.q.allFinite() || !s.qd.allFinite() || !s.tau.allFinite() || !s.e.allFinite() || !std::isfinite(s.V)) return false;
+    if (!s.q.allFinite() || !s.qd.allFinite() || !s.tau.allFinite() || !s.e.allFinite() || !std::isfinite(s.V))
+      return false;
   return true;
 }
 

@@ -121,9 +121,9 @@ TEST_CASE("slope bounds scale with the universes and the singletons") {
   FuzzyConfig c;
   c.e_universe[1] = 4.0;
   c.ed_universe[2] = 0.5;
-  CHECK(fuzzy_slope_bound_e(c, 1) == Approx(3.0));   // 2·6 / 4
-  CHECK(fuzzy_slope_bound_ed(c, 2) == Approx(16.0)); // 2·4 / 0.5
-  c.output = {1.0, 1.0, 1.0, 1.0, 1.0};  // constant λ: no slope
+  CHECK(fuzzy_slope_bound_e(c, 1) == Approx(3.0));    // 2·6 / 4
+  CHECK(fuzzy_slope_bound_ed(c, 2) == Approx(16.0));  // 2·4 / 0.5
+  c.output = {1.0, 1.0, 1.0, 1.0, 1.0};               // constant λ: no slope
   CHECK(fuzzy_slope_bound_e(c, 0) == 0.0);
   CHECK(fuzzy_slope_bound_ed(c, 0) == 0.0);
 }

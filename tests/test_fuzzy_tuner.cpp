@@ -179,7 +179,8 @@ TEST_CASE("the enclosure check fails where it should: a tight box excludes a far
 }
 
 // The input x as scalar T: variable number `index` for the derivative types, a point for the interval.
-template <class T> T scalar_input(double x, int index) {
+template <class T>
+T scalar_input(double x, int index) {
   if constexpr (is_autodiff_v<T>) {
     return make_variable(x, index);
   } else if constexpr (is_interval_v<T>) {
@@ -231,15 +232,25 @@ TEST_CASE("Dual lambda rate matches a finite difference in time along a trajecto
   for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_config()}) {
     // e(t) = a∘sin(ω t) + b∘t: ė, ë analytic.
     const Vec3<double> a(0.8, 0.5, 1.3), w(2.0, 3.0, 1.5), b(0.1, -0.2, 0.05);
-    auto e_at = [&](double t) { return Vec3<double>(a[0] * std::sin(w[0] * t) + b[0] * t, a[1] * std::sin(w[1] * t) + b[1] * t, a[2] * std::sin(w[2] * t) + b[2] * t); };
-    auto ed_at = [&](double t) { return Vec3<double>(a[0] * w[0] * std::cos(w[0] * t) + b[0], a[1] * w[1] * std::cos(w[1] * t) + b[1], a[2] * w[2] * std::cos(w[2] * t) + b[2]); };
-    auto edd_at = [&](double t) { return Vec3<double>(-a[0] * w[0] * w[0] * std::sin(w[0] * t), -a[1] * w[1] * w[1] * std::sin(w[1] * t), -a[2] * w[2] * w[2] * std::sin(w[2] * t)); };
+    auto e_at = [&](double t) {
+      return Vec3<double>(a[0] * std::sin(w[0] * t) + b[0] * t, a[1] * std::sin(w[1] * t) + b[1] * t,
+                          a[2] * std::sin(w[2] * t) + b[2] * t);
+    };
+    auto ed_at = [&](double t) {
+      return Vec3<double>(a[0] * w[0] * std::cos(w[0] * t) + b[0], a[1] * w[1] * std::cos(w[1] * t) + b[1],
+                          a[2] * w[2] * std::cos(w[2] * t) + b[2]);
+    };
+    auto edd_at = [&](double t) {
+      return Vec3<double>(-a[0] * w[0] * w[0] * std::sin(w[0] * t), -a[1] * w[1] * w[1] * std::sin(w[1] * t),
+                          -a[2] * w[2] * w[2] * std::sin(w[2] * t));
+    };
     int compared = 0;
     double worst = 0.0;
     for (double t = 0.013; t < 4.0; t += 0.0517) {
       const Vec3<double> rate = fuzzy_lambda_rate(c, e_at(t), ed_at(t), edd_at(t));
       const double h = 1e-6;
-      const Vec3<double> fd = (fuzzy_lambda(c, e_at(t + h), ed_at(t + h)) - fuzzy_lambda(c, e_at(t - h), ed_at(t - h))) / (2 * h);
+      const Vec3<double> fd =
+          (fuzzy_lambda(c, e_at(t + h), ed_at(t + h)) - fuzzy_lambda(c, e_at(t - h), ed_at(t - h))) / (2 * h);
       for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(rate[i] - fd[i]) / (1.0 + std::abs(fd[i])));
       ++compared;
     }
@@ -249,8 +260,8 @@ TEST_CASE("Dual lambda rate matches a finite difference in time along a trajecto
   }
   // The rate is not trivially zero: at a generic state it is the chain rule's value.
   const FuzzyConfig c;
-  const Vec3<double> r = fuzzy_lambda_rate(c, Vec3<double>(0.3, 0.3, 0.3), Vec3<double>(-0.3, -0.3, -0.3),
-                                           Vec3<double>(1.0, 0.0, 0.0));
+  const Vec3<double> r =
+      fuzzy_lambda_rate(c, Vec3<double>(0.3, 0.3, 0.3), Vec3<double>(-0.3, -0.3, -0.3), Vec3<double>(1.0, 0.0, 0.0));
   // At (e, ė) = (0.3, −0.3), x = 0.3, y = −0.15: ∂λ/∂e = (2/U)·[0.3(6 − 8) + 0.7(8 − 8)] = −1.2,
   // ∂λ/∂ė = (2/V)·[0.4(8 − 8) + 0.6(8 − 6)] = 1.2 (U = 1, V = 2). λ̇ = −1.2·ė + 1.2·ë.
   CHECK(r[0] == Approx(-1.2 * -0.3 + 1.2 * 1.0));

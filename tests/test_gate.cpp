@@ -94,7 +94,8 @@ TEST_CASE("gate exit codes: PASS 0, FAIL 1, INCONCLUSIVE 1 unless allowed", "[ga
   GateOptions allow;
   allow.allow_inconclusive = true;
   CHECK(judge_gate(inconclusive, allow).exit_code() == 0);
-  CHECK(judge_gate(test::results(Verdict::Fail), allow).exit_code() == 1);  // allowing INCONCLUSIVE is not allowing FAIL
+  CHECK(judge_gate(test::results(Verdict::Fail), allow).exit_code() ==
+        1);  // allowing INCONCLUSIVE is not allowing FAIL
 }
 
 TEST_CASE("a gating group without evidence is INCONCLUSIVE, never a pass", "[gate]") {
@@ -150,20 +151,22 @@ TEST_CASE("baseline JSON round trip and strict parsing (bad file = bad input)", 
   CHECK_THROWS_AS(parse_baseline("{}", "b.json"), InputError);
   CHECK_THROWS_AS(parse_baseline(R"({"format":"other","format_version":1,"study":"x","metrics":[]})", "b.json"),
                   InputError);
-  CHECK_THROWS_AS(
-      parse_baseline(R"({"format":"afsmc-baseline","format_version":1,"study":"x","metrics":[{"name":"a","value":1,"rel_tol":-1,"abs_tol":0}]})",
-                     "b.json"),
-      InputError);
-  CHECK_THROWS_AS(
-      parse_baseline(R"({"format":"afsmc-baseline","format_version":1,"study":"x","metrics":[{"name":"a","value":"big","rel_tol":0,"abs_tol":0}]})",
-                     "b.json"),
-      InputError);
-  CHECK_THROWS_AS(
-      parse_baseline(R"({"format":"afsmc-baseline","format_version":1,"study":"x","metrics":[{"name":"a","value":1,"rel_tol":0,"abs_tol":0},{"name":"a","value":1,"rel_tol":0,"abs_tol":0}]})",
-                     "b.json"),
-      InputError);
+  CHECK_THROWS_AS(parse_baseline(R"({"format":"afsmc-baseline","format_version":1,"study":"x")"
+                                 R"(,"metrics":[{"name":"a","value":1,"rel_tol":-1,"abs_tol":0}]})",
+                                 "b.json"),
+                  InputError);
+  CHECK_THROWS_AS(parse_baseline(R"({"format":"afsmc-baseline","format_version":1,"study":"x")"
+                                 R"(,"metrics":[{"name":"a","value":"big","rel_tol":0,"abs_tol":0}]})",
+                                 "b.json"),
+                  InputError);
+  CHECK_THROWS_AS(parse_baseline(R"({"format":"afsmc-baseline","format_version":1,"study":"x")"
+                                 R"(,"metrics":[{"name":"a","value":1,"rel_tol":0,"abs_tol":0},)"
+                                 R"({"name":"a","value":1,"rel_tol":0,"abs_tol":0}]})",
+                                 "b.json"),
+                  InputError);
   try {
-    parse_baseline(R"({"format":"afsmc-baseline","format_version":1,"study":"x","metrics":[{"name":"a","rel_tol":0,"abs_tol":0}]})",
+    parse_baseline(R"({"format":"afsmc-baseline","format_version":1,"study":"x")"
+                   R"(,"metrics":[{"name":"a","rel_tol":0,"abs_tol":0}]})",
                    "b.json");
     FAIL("no error");
   } catch (const InputError& e) {

@@ -8,8 +8,8 @@
 
 #include "common/errors.hpp"
 #include "reports/certificates_text.hpp"
-#include "reports/guarded_group.hpp"
 #include "reports/gate.hpp"
+#include "reports/guarded_group.hpp"
 #include "study/validate.hpp"
 #include "test_report_fixtures.hpp"
 
@@ -82,8 +82,9 @@ TEST_CASE("required certificates: certified passes, anything else fails, allowed
 
 TEST_CASE("quick mode runs no certificates: no case, and the summary says so", "[gate]") {
   Results r = test::results();
-  r.groups.erase(std::remove_if(r.groups.begin(), r.groups.end(), [](const EvidenceGroup& g) { return g.key == "certificates"; }),
-                 r.groups.end());
+  r.groups.erase(
+      std::remove_if(r.groups.begin(), r.groups.end(), [](const EvidenceGroup& g) { return g.key == "certificates"; }),
+      r.groups.end());
   r.repro.quick = true;
   const GateOutcome g = judge_gate(r, {});
   CHECK(g.pass());
@@ -97,8 +98,11 @@ TEST_CASE("quick mode runs no certificates: no case, and the summary says so", "
 TEST_CASE("the certificates sentence names what is certified and what is not", "[gate]") {
   const Results r = test::results();
   const std::string s = certificates_sentence(r);
-  CHECK_THAT(s, Catch::Contains("certified C.O5.lambda_min, C.O5.mu, C.O9.beta1, C.O9.beta2, C.O9.bound, C.O10.adequacy, R.reaching"));
-  CHECK_THAT(s, Catch::Contains("not certified: C.O10.decrease INCONCLUSIVE (searched): 50 % of the volume closed by enclosures"));
+  CHECK_THAT(s,
+             Catch::Contains(
+                 "certified C.O5.lambda_min, C.O5.mu, C.O9.beta1, C.O9.beta2, C.O9.bound, C.O10.adequacy, R.reaching"));
+  CHECK_THAT(s, Catch::Contains(
+                    "not certified: C.O10.decrease INCONCLUSIVE (searched): 50 % of the volume closed by enclosures"));
 }
 
 TEST_CASE("require_certified ids are checked: unknown and duplicate ids are bad input naming the entry", "[gate]") {
@@ -117,10 +121,10 @@ TEST_CASE("require_certified ids are checked: unknown and duplicate ids are bad 
   }
 }
 
-TEST_CASE("a step that throws becomes INCONCLUSIVE evidence and fails the gate, bad input still throws", "[gate][fault]") {
-  const EvidenceGroup g = guarded_group("obligations", "Proof obligations", true, []() -> EvidenceGroup {
-    throw std::bad_alloc();
-  });
+TEST_CASE("a step that throws becomes INCONCLUSIVE evidence and fails the gate, bad input still throws",
+          "[gate][fault]") {
+  const EvidenceGroup g =
+      guarded_group("obligations", "Proof obligations", true, []() -> EvidenceGroup { throw std::bad_alloc(); });
   REQUIRE(g.items.size() == 1);
   CHECK(g.items[0].verdict == Verdict::Inconclusive);
   CHECK(g.items[0].id == "obligations.error");
@@ -128,7 +132,8 @@ TEST_CASE("a step that throws becomes INCONCLUSIVE evidence and fails the gate, 
   Results r = test::results();
   *r.group("obligations") = g;
   CHECK(judge_gate(r, {}).exit_code() == 1);
-  CHECK_THROWS_AS(guarded_group("obligations", "t", true, []() -> EvidenceGroup { throw InputError("proof.starts", "bad"); }),
-                  InputError);
+  CHECK_THROWS_AS(
+      guarded_group("obligations", "t", true, []() -> EvidenceGroup { throw InputError("proof.starts", "bad"); }),
+      InputError);
   CHECK(guarded_group("x", "t", true, [] { return EvidenceGroup{"x", "t", true, {}}; }).items.empty());
 }

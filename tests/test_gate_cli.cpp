@@ -5,11 +5,11 @@
 
 #include <unistd.h>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "test_helpers.hpp"
 
@@ -26,7 +26,9 @@ int run(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-fs::path temp_file(const std::string& name, const std::string& content) { return test::temp_file("test_gate_cli", name, content); }
+fs::path temp_file(const std::string& name, const std::string& content) {
+  return test::temp_file("test_gate_cli", name, content);
+}
 
 std::string read(const fs::path& p) { return test::read_file(p); }
 
@@ -37,14 +39,16 @@ TEST_CASE("a negative seed is bad input for every command that takes one (CLI11 
   CHECK(run("prove --seed -3") == 2);
   CHECK(run("model --variant lagrangian --box --seed -1") == 2);
   CHECK(run("check --seed -1 --cases 1") == 2);
-  CHECK(run("config --config " + temp_file("narrow.toml", "[controller.fuzzy]\ngaussian_width = 0.01\n").string()) == 2);
+  CHECK(run("config --config " + temp_file("narrow.toml", "[controller.fuzzy]\ngaussian_width = 0.01\n").string()) ==
+        2);
 }
 
 TEST_CASE("gate and report: bad input exits 2", "[gate][cli]") {
   REQUIRE(fs::exists(afsmc_binary()));
   CHECK(run("gate --baseline /nonexistent/baseline.json") == 4);  // unreadable: an i/o error
   CHECK(run("gate --baseline " + temp_file("bad.json", "{ not json").string()) == 2);
-  CHECK(run("gate --baseline " + temp_file("wrong.json", R"({"format":"afsmc-baseline","format_version":7})").string()) == 2);
+  CHECK(run("gate --baseline " +
+            temp_file("wrong.json", R"({"format":"afsmc-baseline","format_version":7})").string()) == 2);
   CHECK(run("gate --config " + temp_file("bad.toml", "[plant]\nm2 = -1.0\n").string()) == 2);
   CHECK(run("gate --config /nonexistent/study.toml") != 0);
   CHECK(run("gate --no-such-option") == 2);

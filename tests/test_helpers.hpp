@@ -33,7 +33,8 @@ inline bool has_control_bytes(const std::string& s) {
 
 // <tmp>/afsmc_<tag>_<pid>, created.
 inline std::filesystem::path temp_dir(const std::string& tag) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("afsmc_" + tag + "_" + std::to_string(getpid()));
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / ("afsmc_" + tag + "_" + std::to_string(getpid()));
   std::filesystem::create_directories(d);
   return d;
 }

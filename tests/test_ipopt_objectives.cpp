@@ -20,7 +20,8 @@ ProofSystem smooth_system() {
   r.q_hi = {1.0, 1.5, 2.0};
   r.fext_max = {2.0, 3.0, 2.0};
   r.parameter_deviation = 0.1;
-  return ProofSystem{model::Model<double>(model::Variant::Lagrangian, model::Parameters<double>{}), c, r, ProofConfig{}};
+  return ProofSystem{model::Model<double>(model::Variant::Lagrangian, model::Parameters<double>{}), c, r,
+                     ProofConfig{}};
 }
 
 // The checker's verdict at `points` starts of the objective, in different cells.

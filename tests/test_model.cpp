@@ -1,7 +1,7 @@
 // The model: values of both variants, scalar types, and the structural checks (each shown to pass on
 // the consistent model and to fail where it must).
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <iomanip>
 
@@ -39,7 +39,8 @@ TEST_CASE("printed eq. (2) coefficients at a hand-computed state", "[model]") {
   CHECK(A(1, 0) == 0.0);
   CHECK(A(1, 2) == 0.0);
   CHECK(A(2, 1) == 0.0);
-  // Velocity terms with θ̇1 = 1, q̇2 = 2, q̇3 = 3: B[θ̇1², q̇2², q̇3²] = B[1, 4, 9], C[θ̇1q̇2, θ̇1q̇3, q̇2q̇3] = C[2, 3, 6].
+  // Velocity terms with θ̇1 = 1, q̇2 = 2, q̇3 = 3:
+  // B[θ̇1², q̇2², q̇3²] = B[1, 4, 9], C[θ̇1q̇2, θ̇1q̇3, q̇2q̇3] = C[2, 3, 6].
   const Vec3<double> qd(1.0, 2.0, 3.0);
   const Vec3<double> h = kPrinted.h(q, qd);
   CHECK(h[0] == Approx((m1 * s - 4 * m2 * c) * q3 * 1.0 + (-m1 * c + m2 * s) * 9.0 - (m1 + m2) * s * c * q3 * 3.0));
@@ -97,7 +98,8 @@ TEST_CASE("interval enclosure of M over a box contains sampled values", "[model]
       const Mat3<double> M = m->M(q);
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
-          INFO(std::setprecision(17) << i << j << " " << M(i, j) << " in [" << enclosure(i, j).lower() << ", " << enclosure(i, j).upper() << "]");
+          INFO(std::setprecision(17) << i << j << " " << M(i, j) << " in [" << enclosure(i, j).lower() << ", "
+                                     << enclosure(i, j).upper() << "]");
           REQUIRE(M(i, j) >= enclosure(i, j).lower());
           REQUIRE(M(i, j) <= enclosure(i, j).upper());
         }
@@ -202,11 +204,13 @@ TEST_CASE("the printed variant fails symmetry, definiteness, Christoffel and ene
 
 namespace {
 // Broken models for the checks that the printed variant cannot exercise.
-template <class T> struct BrokenModel : Model<T> {
+template <class T>
+struct BrokenModel : Model<T> {
   enum Fault { WrongC, WrongInverse };
   Fault fault;
   BrokenModel(const Model<T>& m, Fault f) : Model<T>(m), fault(f) {}
-  template <class U> BrokenModel<U> cast() const {
+  template <class U>
+  BrokenModel<U> cast() const {
     return BrokenModel<U>(Model<T>::template cast<U>(), static_cast<typename BrokenModel<U>::Fault>(fault));
   }
   std::optional<Mat3<T>> C(const Vec3<T>& q, const Vec3<T>& qd) const {

@@ -15,7 +15,9 @@ using namespace afsmc::proofs;
 
 namespace {
 
-model::Model<double> lagrangian() { return model::Model<double>(model::Variant::Lagrangian, model::Parameters<double>{}); }
+model::Model<double> lagrangian() {
+  return model::Model<double>(model::Variant::Lagrangian, model::Parameters<double>{});
+}
 model::Model<double> printed() { return model::Model<double>(model::Variant::Printed, model::Parameters<double>{}); }
 
 // A small region around a mid-stroke pose, errors that the configured K dominates, smooth memberships and
@@ -66,7 +68,7 @@ TEST_CASE("O5 passes on the consistent model and fails on the printed one") {
   CHECK(find(good.evidence, "O5.symmetric").verdict == Verdict::Pass);
   CHECK(find(good.evidence, "O5.positive_definite").verdict == Verdict::Pass);
   CHECK(find(good.evidence, "O5.positive_definite").worst == Approx(1.0).epsilon(1e-6));  // Iz at q3 = 0
-  CHECK(good.mu == Approx(1.0 + 23.735183 * 3.5 * 3.5).epsilon(1e-6));                  // Iz + m3 q3² at q3 = 3.5
+  CHECK(good.mu == Approx(1.0 + 23.735183 * 3.5 * 3.5).epsilon(1e-6));                    // Iz + m3 q3² at q3 = 3.5
 
   sys.plant = printed();
   const O5Result bad = prove_o5(sys, settings(sys));

@@ -44,7 +44,8 @@ TEST_CASE("the Lipschitz and rate checks fail with half the slope bound O9 uses"
   const control::FuzzyConfig f = test::default_suite().controller.fuzzy;
   auto halved = [&](auto eval) {
     Property p = make_property(meta("P.test.halved", "", "", ""), fuzzy_case(f), [f, eval](const FuzzyCase& x) {
-      return eval(f, x, 0.5 * control::fuzzy_slope_bound_e(f, x.joint), 0.5 * control::fuzzy_slope_bound_ed(f, x.joint));
+      return eval(f, x, 0.5 * control::fuzzy_slope_bound_e(f, x.joint),
+                  0.5 * control::fuzzy_slope_bound_ed(f, x.joint));
     });
     return test::run_fixed(p, 200).verdict;
   };
@@ -61,8 +62,7 @@ TEST_CASE("the continuity check fails on a lambda with a jump at a set centre", 
   CHECK(test::run_fixed(p, 200).verdict == Verdict::Fail);
 }
 
-TEST_CASE("a very narrow Gaussian width makes the weights of eq. (4) vanish: weight_sum fails",
-          "[prop][fuzzy]") {
+TEST_CASE("a very narrow Gaussian width makes the weights of eq. (4) vanish: weight_sum fails", "[prop][fuzzy]") {
   // At sigma = 0.001 exp(-(1/4)^2 / (2 sigma^2)) underflows to 0 between the centres: the denominator of
   // eq. (4) is 0 and lambda is 0/0. control::validate now refuses widths below 0.02 (found by this property).
   SuiteConfig c = test::default_suite();

@@ -82,7 +82,8 @@ TEST_CASE("generated controller configurations are valid", "[prop][generators]")
   });
 }
 
-TEST_CASE("a failing property shrinks to the simple case: zero velocity, nominal plant, one coordinate", "[prop][generators]") {
+TEST_CASE("a failing property shrinks to the simple case: zero velocity, nominal plant, one coordinate",
+          "[prop][generators]") {
   const SuiteConfig c = test::workspace_suite();  // a box that contains q = 0
   // A claim that is false for q3 >= 1: the shrunk counterexample keeps only q3, just above 1.
   Property p = make_property(meta("P.test.q3_below_1", "", "q3 < 1", "q3"), model_case(c),

@@ -30,8 +30,9 @@ int cases_in(const PropertyRun& run, const std::string& class_name) {
 
 }  // namespace
 
-TEST_CASE("the derived law on the consistent model keeps (8), the decomposition, O10 soundness and the disturbance bound",
-          "[prop][law]") {
+TEST_CASE(
+    "the derived law on the consistent model keeps (8), the decomposition, O10 soundness and the disturbance bound",
+    "[prop][law]") {
   const std::vector<Property> ps = law_properties(test::default_suite());
   for (const char* id : {"P.law.identity8", "P.law.decomposition", "P.law.decrease_where_eq10", "P.law.disturbance"}) {
     test::prop_holds(test::find(ps, id));
@@ -59,9 +60,11 @@ TEST_CASE("K adequacy: fails over the workspace, holds for a large K on a small 
           "[prop][law]") {
   // K = [30, 60, 40] does not make V-dot negative everywhere outside the layer of the workspace
   // region (the 1/2 s^T Mdot s and s^T M lambda_dot e terms win; pinned in test_prop_regressions.cpp).
-  CHECK(test::run_fixed(test::find(law_properties(test::workspace_suite()), "P.law.K_adequate")).verdict == Verdict::Fail);
+  CHECK(test::run_fixed(test::find(law_properties(test::workspace_suite()), "P.law.K_adequate")).verdict ==
+        Verdict::Fail);
   test::prop_holds(test::find(law_properties(small_region_smc(200.0)), "P.law.K_adequate"));
-  CHECK(test::run_fixed(test::find(law_properties(small_region_smc(0.5)), "P.law.K_adequate")).verdict == Verdict::Fail);
+  CHECK(test::run_fixed(test::find(law_properties(small_region_smc(0.5)), "P.law.K_adequate")).verdict ==
+        Verdict::Fail);
 }
 
 TEST_CASE("a disturbance beyond its bound breaks the disturbance property", "[prop][law]") {
@@ -86,8 +89,9 @@ TEST_CASE("identity (8) holds for every valid derived-law sliding controller (th
   });
 }
 
-TEST_CASE("the law cases are classified by the sign cell of s and the boundary layer, and K_adequate passes only outside",
-          "[prop][law][classes]") {
+TEST_CASE(
+    "the law cases are classified by the sign cell of s and the boundary layer, and K_adequate passes only outside",
+    "[prop][law][classes]") {
   const std::vector<Property> ps = law_properties(test::default_suite());
   const PropertyRun identity = test::run_fixed(test::find(ps, "P.law.identity8"));
   REQUIRE(identity.verdict == Verdict::Pass);

@@ -20,8 +20,8 @@ TEST_CASE("the lagrangian model keeps them with plant parameters within x(1 +- 0
 
 TEST_CASE("the printed model of eq. (2) fails every structural identity it can be evaluated on", "[prop][model]") {
   const std::vector<Property> ps = model_properties(test::printed_workspace_suite());
-  for (const char* id : {"P.model.symmetry", "P.model.positive_definite", "P.model.skew_symmetry", "P.model.christoffel",
-                         "P.model.energy_balance"}) {
+  for (const char* id : {"P.model.symmetry", "P.model.positive_definite", "P.model.skew_symmetry",
+                         "P.model.christoffel", "P.model.energy_balance"}) {
     const PropertyRun run = test::run_fixed(test::find(ps, id));
     INFO(id << ": " << run.message);
     CHECK(run.verdict == Verdict::Fail);
@@ -39,7 +39,8 @@ TEST_CASE("under Catch2 a case that cannot be evaluated fails the property (fail
   const Property& p = test::find(ps, "P.model.round_trip");
   rc::detail::TestParams params;
   params.seed = 42;
-  const auto result = rc::detail::checkProperty(rc::detail::toProperty(p.testable()), rc::detail::TestMetadata{}, params);
+  const auto result =
+      rc::detail::checkProperty(rc::detail::toProperty(p.testable()), rc::detail::TestMetadata{}, params);
   REQUIRE(result.is<rc::detail::FailureResult>());
   CHECK(result.get<rc::detail::FailureResult>().description.find("not evaluable") != std::string::npos);
 }

@@ -52,8 +52,10 @@ TEST_CASE("regression P.law.K_adequate (workspace, K = [30, 60, 40], seed 42): V
   CHECK(o.value == Approx(2.89182e-05).epsilon(1e-3));
 }
 
-TEST_CASE("regression P.loop.lyapunov_decrease (workspace, K = [30, 60, 40], seed 42): V rises outside the layer under a sinusoidal disturbance",
-          "[prop][regression]") {
+TEST_CASE(
+    "regression P.loop.lyapunov_decrease (workspace, K = [30, 60, 40], seed 42): V rises outside the layer under a "
+    "sinusoidal disturbance",
+    "[prop][regression]") {
   LoopCase x = sinusoid_case({0.18737983703613281, 0.17270946502685547, 0.12376594543457031},
                              {0.69060325622558594, -0.092943191528320312, -0.0080108642578125},
                              {-1.1671786303329468, 0.06450653076171875, 2.2196903228759766},
@@ -74,8 +76,9 @@ TEST_CASE("regression P.loop.lyapunov_decrease (workspace, K = [30, 60, 40], see
   CHECK(t.value == Approx(o.value).epsilon(0.05));
 }
 
-TEST_CASE("regression P.loop.lyapunov_decrease: a 1.2e-8 rise that is CVODE's error at rtol 1e-8 is not a counterexample",
-          "[prop][regression]") {
+TEST_CASE(
+    "regression P.loop.lyapunov_decrease: a 1.2e-8 rise that is CVODE's error at rtol 1e-8 is not a counterexample",
+    "[prop][regression]") {
   // Found with the first tolerance (1e-12): at rtol 1e-12 and with RK4, V decreases over the same interval.
   LoopCase x = sinusoid_case({0.18062305450439453, 0.17270946502685547, 0.12376594543457031},
                              {0.69060325622558594, -0.092943191528320312, -0.0080108642578125},
@@ -91,8 +94,9 @@ TEST_CASE("regression P.loop.lyapunov_decrease: a 1.2e-8 rise that is CVODE's er
   CHECK(o.value < 1e-7);
 }
 
-TEST_CASE("regression P.loop.afsmc_vs_ctc (workspace, K = [30, 60, 40], seed 42): computed torque tracks a small step better",
-          "[prop][regression]") {
+TEST_CASE(
+    "regression P.loop.afsmc_vs_ctc (workspace, K = [30, 60, 40], seed 42): computed torque tracks a small step better",
+    "[prop][regression]") {
   LoopCase x;
   x.e0.e = {0, 0, 0.037045478820800781};
   x.e0.ed = {-0.08058929443359375, -0.020351409912109375, 0.03191375732421875};
@@ -103,8 +107,9 @@ TEST_CASE("regression P.loop.afsmc_vs_ctc (workspace, K = [30, 60, 40], seed 42)
   CHECK(eval_loop_versus(test::workspace_suite(), x, control::ControllerKind::Smc).outcome == Outcome::Holds);
 }
 
-TEST_CASE("regression P.loop.afsmc_vs_smc (found by a random seed at 0.5 s): the AFSMC's IAE exceeds the SMC's by > 1 %",
-          "[prop][regression]") {
+TEST_CASE(
+    "regression P.loop.afsmc_vs_smc (found by a random seed at 0.5 s): the AFSMC's IAE exceeds the SMC's by > 1 %",
+    "[prop][regression]") {
   // Rare: seed 42 with 500 cases at 1 s does not find one; this case fails at every horizon.
   LoopCase x;
   x.e0.e = {-0.13743782043457031, -0.018832206726074219, 0.054827690124511719};

@@ -20,7 +20,8 @@ Property with_eval(std::function<Observation(const ModelCase&)> eval, int shrink
 
 TEST_CASE("verdicts: holds -> PASS, violated -> FAIL, not evaluable -> INCONCLUSIVE, never applicable -> INCONCLUSIVE",
           "[prop][runner]") {
-  CHECK(run_property(with_eval([](const ModelCase&) { return at_most(0.0, 1.0, "v"); }), 50, 1).verdict == Verdict::Pass);
+  CHECK(run_property(with_eval([](const ModelCase&) { return at_most(0.0, 1.0, "v"); }), 50, 1).verdict ==
+        Verdict::Pass);
   CHECK(run_property(with_eval([](const ModelCase& x) { return at_most(x.x.q[2], 1.0, "q3"); }), 50, 1).verdict ==
         Verdict::Fail);
   const PropertyRun ne = run_property(with_eval([](const ModelCase&) { return not_evaluable("NaN"); }), 50, 1);

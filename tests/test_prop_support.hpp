@@ -2,8 +2,8 @@
 // Shared by the tests/test_prop_*.cpp executables: the configurations, and running a suite Property inside
 // Catch2 the way rapidcheck/catch.h's rc::prop does (a SECTION; seed and case count from RC_PARAMS through
 // rapidcheck's configuration), but with the property's own discard ratio, which rc::prop cannot set.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <sstream>
 #include <string>
@@ -14,7 +14,9 @@
 namespace afsmc::properties::test {
 
 inline SuiteConfig default_suite() { return suite_config(study::default_study()); }
-inline SuiteConfig printed_suite() { return suite_config(study::load_study(AFSMC_SOURCE_DIR "/configs/paper-printed.toml")); }
+inline SuiteConfig printed_suite() {
+  return suite_config(study::load_study(AFSMC_SOURCE_DIR "/configs/paper-printed.toml"));
+}
 
 // A study over the whole workspace of configs/workspace.toml (triangular sets), with the first session's
 // K = [30, 60, 40]: the default of the first session, where the pinned counterexamples of

@@ -6,13 +6,13 @@
 
 #include <unistd.h>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <initializer_list>
+#include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
@@ -58,14 +58,19 @@ TEST_CASE("a deeply nested TOML file is exit 2, not a segfault", "[reliability][
   const Outcome o = run("config --config " + temp_file("deep.toml", cat({"[", repeat("a.", 40000), "a]\n"})).string());
   CHECK(o.code == 2);
   CHECK_THAT(o.err, Catch::Contains("deep.toml:1:"));
-  CHECK(run("config --config " + temp_file("deeparr.toml", cat({"x = ", repeat("[", 40000), "\n"})).string()).code == 2);
+  CHECK(run("config --config " + temp_file("deeparr.toml", cat({"x = ", repeat("[", 40000), "\n"})).string()).code ==
+        2);
 }
 
-TEST_CASE("accepted configurations do not end in bad_alloc: derived sizes are bad input at load", "[reliability][cli]") {
+TEST_CASE("accepted configurations do not end in bad_alloc: derived sizes are bad input at load",
+          "[reliability][cli]") {
   CHECK(run("config --config " + temp_file("ts.toml", "[integrator]\nsample_time = 1e-8\n").string()).code == 2);
-  CHECK(run("simulate --scenario constant --config " + temp_file("ts19.toml", "[integrator]\nsample_time = 1e-19\n").string()).code == 2);
+  CHECK(run("simulate --scenario constant --config " +
+            temp_file("ts19.toml", "[integrator]\nsample_time = 1e-19\n").string())
+            .code == 2);
   CHECK(run("simulate --scenario a --config " +
-            temp_file("long.toml", "[[scenarios]]\nname = \"a\"\nduration = 1e6\n[monte_carlo]\nscenario = \"a\"\n").string())
+            temp_file("long.toml", "[[scenarios]]\nname = \"a\"\nduration = 1e6\n[monte_carlo]\nscenario = \"a\"\n")
+                .string())
             .code == 2);
   const Outcome mc = run("simulate --scenario constant --monte-carlo 100000000");
   CHECK(mc.code == 2);
@@ -82,18 +87,20 @@ TEST_CASE("a run that is not ok never exits 0", "[reliability][cli]") {
   CHECK(k.code == 1);
   // CVODE's empty step under a 1e300 disturbance used to be "ok" with q frozen at q(0).
   const Outcome d = run("simulate --scenario c --config " +
-                        temp_file("d.toml", "[[scenarios]]\nname = \"c\"\nduration = 0.5\n[scenarios.disturbance]\n"
-                                            "kind = \"constant\"\namplitude = [1e300, 1e300, 1e300]\n"
-                                            "[monte_carlo]\nscenario = \"c\"\n").string());
+                        temp_file("d.toml",
+                                  "[[scenarios]]\nname = \"c\"\nduration = 0.5\n[scenarios.disturbance]\n"
+                                  "kind = \"constant\"\namplitude = [1e300, 1e300, 1e300]\n"
+                                  "[monte_carlo]\nscenario = \"c\"\n")
+                            .string());
   CHECK(d.code == 1);
 }
 
 TEST_CASE("command-line integers are refused out of range or empty, never clamped or defaulted", "[reliability][cli]") {
-  for (const char* args : {"check --seed 18446744073709551616 --cases 1", "check --seed 9223372036854775808 --cases 1",
-                           "check --seed '' --cases 1", "check --cases ''", "check --cases 0", "prove --starts ''",
-                           "prove --seed ''", "prove --seed 99999999999999999999", "model --box --seed ''",
-                           "model --box --samples ''", "simulate --scenario constant --monte-carlo ''",
-                           "simulate --scenario constant --monte-carlo 0"}) {
+  for (const char* args :
+       {"check --seed 18446744073709551616 --cases 1", "check --seed 9223372036854775808 --cases 1",
+        "check --seed '' --cases 1", "check --cases ''", "check --cases 0", "prove --starts ''", "prove --seed ''",
+        "prove --seed 99999999999999999999", "model --box --seed ''", "model --box --samples ''",
+        "simulate --scenario constant --monte-carlo ''", "simulate --scenario constant --monte-carlo 0"}) {
     INFO(args);
     CHECK(run(args, 20).code == 2);
   }
@@ -130,7 +137,8 @@ TEST_CASE("messages echo input quoted, escaped and cut", "[reliability][cli]") {
   CHECK_FALSE(has_control_bytes(n.err));
 }
 
-TEST_CASE("gate and baseline refuse an unwritable output before computing, writing nothing", "[reliability][cli][gate]") {
+TEST_CASE("gate and baseline refuse an unwritable output before computing, writing nothing",
+          "[reliability][cli][gate]") {
   // --junit used to be written and --summary to fail after the whole computation. The outputs are now
   // checked first (exit 4 at once) and written through temporary files, both or neither
   // (write_files_atomically, tests/test_reliability_input.cpp).
@@ -143,10 +151,12 @@ TEST_CASE("gate and baseline refuse an unwritable output before computing, writi
   CHECK_FALSE(fs::exists(junit));
   CHECK(run("gate --quick --junit " + temp_dir().string(), 60).code == 4);  // a directory
   CHECK(run("baseline --quick --out " + missing.string(), 60).code == 4);
-  for (const auto& entry : fs::directory_iterator(temp_dir())) CHECK(entry.path().filename().string().find(".tmp-") == std::string::npos);
+  for (const auto& entry : fs::directory_iterator(temp_dir()))
+    CHECK(entry.path().filename().string().find(".tmp-") == std::string::npos);
 }
 
-TEST_CASE("command-line numbers: subnormals are finite, integers are not clamped, empty is not a default", "[reliability][cli]") {
+TEST_CASE("command-line numbers: subnormals are finite, integers are not clamped, empty is not a default",
+          "[reliability][cli]") {
   CHECK(cli::parse_vec3("1e-320,0,0", "--q")[0] > 0.0);
   CHECK_THROWS_AS(cli::parse_vec3("1e400,0,0", "--q"), InputError);
   CHECK_THROWS_AS(cli::parse_vec3("1,2", "--q"), InputError);
@@ -160,7 +170,8 @@ TEST_CASE("command-line numbers: subnormals are finite, integers are not clamped
   CHECK_THROWS_AS(cli::parse_integer("101", "--cases", 1, 100), InputError);
 }
 
-TEST_CASE("gate --require-certified refuses unknown or duplicate or empty ids before computing", "[reliability][cli][gate]") {
+TEST_CASE("gate --require-certified refuses unknown or duplicate or empty ids before computing",
+          "[reliability][cli][gate]") {
   for (const char* ids : {"C.O5.nu", "C.O5.mu,C.O5.mu", "C.O5.mu,", "''", ",C.O5.mu"}) {
     INFO(ids);
     const Outcome o = run(std::string("gate --quick --require-certified ") + ids, 20);

@@ -63,14 +63,20 @@ class DoubleKeys {
   void field(std::string_view key, double&) { out_.push_back({table_, std::string(key), 1}); }
   void field(std::string_view key, Vec3<double>&) { out_.push_back({table_, std::string(key), 3}); }
   void field(std::string_view key, std::array<double, 5>&) { out_.push_back({table_, std::string(key), 5}); }
-  template <class X> void field(std::string_view, X&) {}
-  template <class X> void required(std::string_view key, X& x) { field(key, x); }
-  template <class Fn> void table(std::string_view key, Fn&& fn) {
+  template <class X>
+  void field(std::string_view, X&) {}
+  template <class X>
+  void required(std::string_view key, X& x) {
+    field(key, x);
+  }
+  template <class Fn>
+  void table(std::string_view key, Fn&& fn) {
     const std::string inner = table_.empty() ? std::string(key) : strip(table_) + "." + std::string(key);
     DoubleKeys sub(out_, "[" + inner + "]");
     fn(sub);
   }
-  template <class T, class Fn> void array_of_tables(std::string_view key, std::vector<T>&, Fn&& fn) {
+  template <class T, class Fn>
+  void array_of_tables(std::string_view key, std::vector<T>&, Fn&& fn) {
     DoubleKeys sub(out_, "[[" + std::string(key) + "]]");
     T item{};
     fn(sub, item);
@@ -104,19 +110,22 @@ fs::path temp_dir() { return test::temp_dir("test_reliability_input"); }
 
 }  // namespace
 
-TEST_CASE("TOML nested beyond the limits is bad input naming the position, not a stack overflow", "[reliability][study]") {
+TEST_CASE("TOML nested beyond the limits is bad input naming the position, not a stack overflow",
+          "[reliability][study]") {
   // 40 000 parts made the TOML library recurse until the stack ran out (a segfault).
   const InputError header = refusal(cat({"[", repeat("a.", 40000), "a]\n"}));
   CHECK_THAT(header.field(), Catch::StartsWith("t.toml:1:"));
   CHECK_THAT(header.what(), Catch::Contains("more than 16 parts"));
   CHECK_THAT(refusal(cat({repeat("a.", 40000), "a = 1\n"})).what(), Catch::Contains("more than 16 parts"));
-  CHECK_THAT(refusal(cat({"x = ", repeat("[", 40000), repeat("]", 40000), "\n"})).what(), Catch::Contains("nested deeper"));
+  CHECK_THAT(refusal(cat({"x = ", repeat("[", 40000), repeat("]", 40000), "\n"})).what(),
+             Catch::Contains("nested deeper"));
   CHECK_THAT(refusal(cat({"x = ", repeat("{a = ", 40000), "1", repeat("}", 40000), "\n"})).what(),
              Catch::Contains("nested deeper"));
   CHECK_THAT(refusal(cat({"x = {", repeat("a.", 40), "a = 1}\n"})).what(), Catch::Contains("more than 16 parts"));
   // Found by the fuzz campaign: an array left open by a deleted "]" must not hide a deep key after it.
-  CHECK_THAT(refusal(cat({"[controller.fuzzy]\nrules = [\n  [\"S\"],\n[controller.nominal]\ng = 9.8\n", repeat("a.", 40000),
-                          "a = 1\n"})).what(),
+  CHECK_THAT(refusal(cat({"[controller.fuzzy]\nrules = [\n  [\"S\"],\n[controller.nominal]\ng = 9.8\n",
+                          repeat("a.", 40000), "a = 1\n"}))
+                 .what(),
              Catch::Contains("more than 16 parts"));
   CHECK_THAT(refusal(cat({"x = [1,\n", repeat("a . ", 40), "a = 1\n"})).what(), Catch::Contains("more than 16 parts"));
   // Just inside the limits the scanner lets the parser and the schema answer (unknown key, still exit 2).
@@ -126,13 +135,15 @@ TEST_CASE("TOML nested beyond the limits is bad input naming the position, not a
 
 TEST_CASE("the nesting scan ignores dots and brackets in strings, comments and numbers", "[reliability][study]") {
   const std::string dots = repeat("a.", 40);
-  const std::string text = "name = \"" + dots + "\"  # [" + dots + "]\n" +
-                           "description = '''\n[" + dots + "]\n" + repeat("[", 40) + "\n'''\n"
+  const std::string text = "name = \"" + dots + "\"  # [" + dots + "]\n" + "description = '''\n[" + dots + "]\n" +
+                           repeat("[", 40) +
+                           "\n'''\n"
                            "[plant]\nm1 = 36.367405\n\"m.2\".x = 1\n";
   // The quoted key is unknown, so a refusal names it: the scan itself did not object.
   const InputError e = refusal(text);
   CHECK_THAT(e.what(), Catch::Contains("unknown key"));
-  const std::string fine = "name = \"" + dots + "\"  # [" + dots + "]\ndescription = \"\"\"\n[" + dots + "]\n\"\"\"\n"
+  const std::string fine = "name = \"" + dots + "\"  # [" + dots + "]\ndescription = \"\"\"\n[" + dots +
+                           "]\n\"\"\"\n"
                            "[controller.fuzzy]\noutput = [4.0, 6.0, 8.0, 10.0, 12.0]\n";
   CHECK_NOTHROW(study::parse_study(fine, "fine.toml"));
 }
@@ -159,7 +170,8 @@ TEST_CASE("sizes derived from the configuration are bounded at load time, naming
   CHECK(refusal("[proof]\nsamples = 1000000000\n").field() == "proof.samples");
   // The good twins: the limits are far from real studies.
   CHECK_NOTHROW(study::parse_study("[integrator]\nsample_time = 1e-5\n", "ok.toml"));
-  CHECK_NOTHROW(study::parse_study("[[scenarios]]\nname = \"a\"\nduration = 1000\n[monte_carlo]\nscenario = \"a\"\nruns = 100000\n", "ok.toml"));
+  CHECK_NOTHROW(study::parse_study(
+      "[[scenarios]]\nname = \"a\"\nduration = 1000\n[monte_carlo]\nscenario = \"a\"\nruns = 100000\n", "ok.toml"));
 }
 
 TEST_CASE("every floating-point key refuses nan, inf and -inf, naming itself", "[reliability][study]") {
@@ -223,7 +235,8 @@ TEST_CASE("output files are written all or none, an unreadable file is an i/o er
   CHECK_FALSE(fs::exists(a));  // the first file was not written because the second could not be
   CHECK_THROWS_AS(write_files_atomically({{a.string(), "A"}, {d.string(), "B"}}), IoError);  // a directory
   CHECK_FALSE(fs::exists(a));
-  for (const auto& entry : fs::directory_iterator(d)) CHECK(entry.path().filename().string().find(".tmp-") == std::string::npos);
+  for (const auto& entry : fs::directory_iterator(d))
+    CHECK(entry.path().filename().string().find(".tmp-") == std::string::npos);
   write_files_atomically({{a.string(), "A"}, {(d / "b.md").string(), "B"}});
   CHECK(read_text_file(a.string(), "test file", 100) == "A");
   CHECK(read_text_file((d / "b.md").string(), "test file", 100) == "B");
@@ -234,7 +247,8 @@ TEST_CASE("output files are written all or none, an unreadable file is an i/o er
   fs::remove_all(d);
 }
 
-TEST_CASE("scenario names are bounded and lists of names in messages stay short (found by the fuzz campaign)", "[reliability][study]") {
+TEST_CASE("scenario names are bounded and lists of names in messages stay short (found by the fuzz campaign)",
+          "[reliability][study]") {
   // A 100 000-character name was a valid name, and every message listing the defined names echoed it whole.
   const std::string huge(100000, 'x');
   const InputError e = refusal(cat({"[[scenarios]]\nname = \"", huge, "\"\n[monte_carlo]\nscenario = \"constant\"\n"}));
@@ -245,7 +259,9 @@ TEST_CASE("scenario names are bounded and lists of names in messages stay short 
   const InputError list = refusal(many + "[monte_carlo]\nscenario = \"nope\"\n");
   CHECK(list.field() == "monte_carlo.scenario");
   CHECK_THAT(list.what(), Catch::Contains("s0, s1") && Catch::Contains("(30 in all)"));
-  CHECK_THAT(refusal("[[scenarios]]\nname = \"a\"\n[monte_carlo]\nscenario = \"b\"\n").what(), Catch::Contains("(defined: a)"));
-  CHECK_NOTHROW(study::parse_study(cat({"[[scenarios]]\nname = \"", std::string(64, 'n'), "\"\n[monte_carlo]\nscenario = \"",
-                                        std::string(64, 'n'), "\"\n"}), "ok.toml"));
+  CHECK_THAT(refusal("[[scenarios]]\nname = \"a\"\n[monte_carlo]\nscenario = \"b\"\n").what(),
+             Catch::Contains("(defined: a)"));
+  CHECK_NOTHROW(study::parse_study(cat({"[[scenarios]]\nname = \"", std::string(64, 'n'),
+                                        "\"\n[monte_carlo]\nscenario = \"", std::string(64, 'n'), "\"\n"}),
+                                   "ok.toml"));
 }

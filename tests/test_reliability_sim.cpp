@@ -21,7 +21,8 @@ model::Model<double> lagrangian() { return {model::Variant::Lagrangian, model::P
 }  // namespace
 
 TEST_CASE("the simulator itself refuses a sample count it cannot represent", "[reliability][sim]") {
-  sim::ClosedLoopSystem loop = sim::make_closed_loop(lagrangian(), control::ControllerConfig{}, sim::Scenario{}, sim::IntegratorConfig{});
+  sim::ClosedLoopSystem loop =
+      sim::make_closed_loop(lagrangian(), control::ControllerConfig{}, sim::Scenario{}, sim::IntegratorConfig{});
   loop.integrator.sample_time = 1e-19;  // 5e19 samples: beyond a long
   CHECK_THROWS_AS(sim::simulate_closed_loop(loop), InputError);
   loop.integrator.sample_time = 1e-320;
@@ -44,7 +45,8 @@ TEST_CASE("the mass matrix is singular on its own scale, not against its largest
   // Still singular: rank-deficient, whatever the scale.
   Mat3<double> s;
   s << 2, 1, 3, 1, 1, 2, 3, 2, 5;  // column 3 = column 1 + column 2
-  for (double scale : {1e-6, 1.0, 1e6}) CHECK(model::check_mass_matrix(scale * s).status == model::MassStatus::Singular);
+  for (double scale : {1e-6, 1.0, 1e6})
+    CHECK(model::check_mass_matrix(scale * s).status == model::MassStatus::Singular);
   CHECK(model::check_mass_matrix(Mat3<double>(Eigen::Vector3d(1.0, 0.0, 1.0).asDiagonal())).status ==
         model::MassStatus::Singular);
 }
@@ -79,7 +81,8 @@ TEST_CASE("an enormous disturbance is never an ok CVODE run with a frozen state"
     sc.duration = 0.2;
     sc.disturbance.kind = control::DisturbanceKind::Constant;
     sc.disturbance.amplitude = Vec3<double>::Constant(f);
-    const sim::SimulationResult r = sim::run_scenario(lagrangian(), control::ControllerConfig{}, sc, sim::IntegratorConfig{});
+    const sim::SimulationResult r =
+        sim::run_scenario(lagrangian(), control::ControllerConfig{}, sc, sim::IntegratorConfig{});
     INFO(r.message);
     CHECK_FALSE(r.ok());
   }

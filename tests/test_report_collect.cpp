@@ -46,7 +46,8 @@ TEST_CASE("Monte Carlo: the failure rate carries its Clopper-Pearson 95 % upper 
   mc.summary.runs = 64;
   mc.summary.complete = 64;
   // 0 of n: 1 - 0.025^(1/n); 64 runs bound the rate below 5.6 %.
-  CHECK(monte_carlo_evidence(mc).figures.at("failure_rate_upper_95") == Approx(1 - std::pow(0.025, 1.0 / 64)).epsilon(1e-9));
+  CHECK(monte_carlo_evidence(mc).figures.at("failure_rate_upper_95") ==
+        Approx(1 - std::pow(0.025, 1.0 / 64)).epsilon(1e-9));
   mc.summary.complete = 62;
   mc.summary.failures = 2;
   const double two = monte_carlo_evidence(mc).figures.at("failure_rate_upper_95");
@@ -96,7 +97,8 @@ TEST_CASE("eq. (3): the printed law fails identity (8) and diverges, the derived
     if (e.id.find("simulation") != std::string::npos) CHECK(e.verdict == Verdict::Inconclusive);
 }
 
-TEST_CASE("scenario evidence judges tracking: a final error beyond the bound or a joint that never settles fails", "[report]") {
+TEST_CASE("scenario evidence judges tracking: a final error beyond the bound or a joint that never settles fails",
+          "[report]") {
   auto run = test::run("constant", "afsmc", true, "3-4", 0.3, 0.0, 0.1);  // final |e| = 1e-4, settled
   TrackingRequirement req;
   req.error_bound = Vec3<double>::Constant(1e-3);
@@ -115,7 +117,8 @@ TEST_CASE("scenario evidence judges tracking: a final error beyond the bound or 
   CHECK(scenario_evidence(run, "Section 4", req).verdict == Verdict::Pass);
 }
 
-TEST_CASE("the default study's tracking requirement: boundary-layer bound, settling for constant targets only", "[report]") {
+TEST_CASE("the default study's tracking requirement: boundary-layer bound, settling for constant targets only",
+          "[report]") {
   const study::Study s = study::default_study();
   const auto c = tracking_requirement(s, s.scenarios[0]);
   CHECK(c.require_settling);

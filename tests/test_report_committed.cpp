@@ -13,9 +13,9 @@
 #include <set>
 #include <sstream>
 
-#include "reports/committed_report.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "reports/committed_report.hpp"
 #include "reports/evidence_from_json.hpp"
 #include "study/load.hpp"
 
@@ -62,16 +62,19 @@ std::size_t compare_with_committed(const CommittedReportSpec& spec, const Result
 
 }  // namespace
 
-TEST_CASE("the committed report equals a fresh one, obligations and certificates from its results.json (regenerate: afsmc "
-          "report --committed --out reports/default)",
-          "[report][committed]") {
+TEST_CASE(
+    "the committed report equals a fresh one, obligations and certificates from its results.json (regenerate: afsmc "
+    "report --committed --out reports/default)",
+    "[report][committed]") {
   const CommittedReportSpec spec = committed_report_spec();
   const fs::path committed = fs::path(AFSMC_SOURCE_DIR) / spec.directory;
   REQUIRE(fs::exists(committed / "results.json"));
-  const auto obligations = group_from_results_json(nlohmann::json::parse(read(committed / "results.json")), "obligations");
+  const auto obligations =
+      group_from_results_json(nlohmann::json::parse(read(committed / "results.json")), "obligations");
   REQUIRE(obligations);
   REQUIRE_FALSE(obligations->items.empty());
-  const auto certificates = group_from_results_json(nlohmann::json::parse(read(committed / "results.json")), "certificates");
+  const auto certificates =
+      group_from_results_json(nlohmann::json::parse(read(committed / "results.json")), "certificates");
   REQUIRE(certificates);
   REQUIRE_FALSE(certificates->items.empty());
   CollectOptions o = spec.collect;
@@ -80,7 +83,8 @@ TEST_CASE("the committed report equals a fresh one, obligations and certificates
   CHECK(compare_with_committed(spec, collect(study::default_study(), o).results) == 0);
 }
 
-TEST_CASE("the committed report equals a fresh one, obligations and certificates included", "[report][committed][long]") {
+TEST_CASE("the committed report equals a fresh one, obligations and certificates included",
+          "[report][committed][long]") {
   const CommittedReportSpec spec = committed_report_spec();
   CHECK(compare_with_committed(spec, collect(study::default_study(), spec.collect).results) == 0);
 }

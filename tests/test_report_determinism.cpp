@@ -81,5 +81,6 @@ TEST_CASE("two runs of the same study give byte-identical report files", "[repor
   CHECK(render_stability_md(changed, RenderOptions{}) != render_stability_md(a.results, RenderOptions{}));
   Results tiny = a.results;
   tiny.runs.front().metrics.joint[0].iae *= 1.0 + 1e-12;
-  CHECK(render_report(tiny, RenderOptions{}).back().content != render_report(a.results, RenderOptions{}).back().content);
+  CHECK(render_report(tiny, RenderOptions{}).back().content !=
+        render_report(a.results, RenderOptions{}).back().content);
 }

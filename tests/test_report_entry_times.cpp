@@ -41,7 +41,8 @@ const Evidence& entry(const std::vector<Evidence>& ev, const std::string& scenar
 
 }  // namespace
 
-TEST_CASE("entry time: the first sample of the final stay in B (e = s = exp(-5t) enters 0.1 at t = 0.46)", "[report][certify]") {
+TEST_CASE("entry time: the first sample of the final stay in B (e = s = exp(-5t) enters 0.1 at t = 0.46)",
+          "[report][certify]") {
   const Results r = fixture();
   const auto ev = entry_time_evidence(r, certified_set(0.1, 0.1));
   const Evidence& c = entry(ev, "constant");
@@ -54,7 +55,8 @@ TEST_CASE("entry time: the first sample of the final stay in B (e = s = exp(-5t)
   CHECK(entry(entry_time_evidence(r, certified_set(2.0, 2.0)), "constant").worst == 0.0);
 }
 
-TEST_CASE("entry time: no certified set, or a run that leaves the covered box at the end, is never an entry", "[report][certify]") {
+TEST_CASE("entry time: no certified set, or a run that leaves the covered box at the end, is never an entry",
+          "[report][certify]") {
   Results r = fixture();
   EvidenceGroup open = certified_set(0.1, 0.1);
   open.items[0].strength = Strength::Searched;  // a PASS that is not certified is no set
@@ -70,17 +72,19 @@ TEST_CASE("entry time: no certified set, or a run that leaves the covered box at
   CHECK(entry(entry_time_evidence(d, certified_set(0.1, 0.1)), "constant").verdict == Verdict::Inconclusive);
 }
 
-TEST_CASE("the certified-set figure: one per run under test, bound and entry marked, none without a certified set", "[report][certify]") {
+TEST_CASE("the certified-set figure: one per run under test, bound and entry marked, none without a certified set",
+          "[report][certify]") {
   Results r = fixture();
   r.groups.push_back(certified_set(0.1, 0.1));
-  r.groups.erase(std::find_if(r.groups.begin(), r.groups.end(), [](const EvidenceGroup& g) { return g.key == "certificates"; }));
+  r.groups.erase(
+      std::find_if(r.groups.begin(), r.groups.end(), [](const EvidenceGroup& g) { return g.key == "certificates"; }));
   r.groups.push_back({"entry_times", "t", false, entry_time_evidence(r, *r.group("certificates"))});
   const auto figs = certified_set_figures(r);
   REQUIRE(figs.size() == 1);  // the fixture's one run under test
   CHECK(figs[0].file == "figures/constant-afsmc-certified-set.svg");
   REQUIRE(figs[0].figure.panels.size() == 3);
   const auto& p = figs[0].figure.panels[0];
-  REQUIRE(p.series.size() == 4);  // |e|/eps, |s|/sigma, the bound, the entry time
+  REQUIRE(p.series.size() == 4);                 // |e|/eps, |s|/sigma, the bound, the entry time
   CHECK(p.series[0].y.front() == Approx(10.0));  // e(0) = 1 against eps = 0.1
   CHECK(p.series[3].x.front() == Approx(23.0 / 49.0));
   r.group("certificates")->items[0].strength = Strength::Searched;

@@ -23,8 +23,7 @@ inline Evidence ev(const std::string& id, const std::string& equation, Verdict v
 
 // A run of `n` samples over [0, duration]: e decays like exp(-t/tau) from the step.
 inline reports::ScenarioRun run(const std::string& scenario, const std::string& controller, bool under_test,
-                                const std::string& figures, double settling, double overshoot, double iae,
-                                int n = 50) {
+                                const std::string& figures, double settling, double overshoot, double iae, int n = 50) {
   reports::ScenarioRun r;
   r.scenario = scenario;
   r.controller = controller;
@@ -80,19 +79,27 @@ inline reports::Results results(Verdict obligations = Verdict::Pass) {
   r.repro.study_name = "fixture";
   r.repro.config_hash = "0123456789abcdef";
   r.repro.git_commit = "not recorded";
-  r.groups.push_back({"model.plant", "Plant model", true,
+  r.groups.push_back({"model.plant",
+                      "Plant model",
+                      true,
                       {ev("model.symmetry", "eq. (1): M(q) symmetric", Verdict::Pass),
                        ev("model.positive_definite", "eq. (1), eq. (5): M(q) positive definite", Verdict::Pass)}});
-  r.groups.push_back({"model.reference.printed", "Reference: eq. (2) as printed", false,
+  r.groups.push_back({"model.reference.printed",
+                      "Reference: eq. (2) as printed",
+                      false,
                       {ev("model.symmetry", "eq. (1): M(q) symmetric", Verdict::Fail, 0.5, 1e-12)}});
-  r.groups.push_back({"model.reference.lagrangian", "Reference: lagrangian", false,
+  r.groups.push_back({"model.reference.lagrangian",
+                      "Reference: lagrangian",
+                      false,
                       {ev("model.symmetry", "eq. (1): M(q) symmetric", Verdict::Pass, 0.0, 1e-12)}});
-  r.groups.push_back({"obligations", "Proof obligations", true,
-                      {ev("O5.symmetric", "eq. (5)", Verdict::Pass), ev("O5.positive_definite", "eq. (5)", Verdict::Pass),
-                       ev("O6", "eq. (6)", Verdict::Pass), ev("O7", "eq. (7)", Verdict::Pass),
-                       ev("O8.nominal", "eq. (8)", Verdict::Pass), ev("O8.perturbed", "eq. (8)", Verdict::Pass),
-                       ev("O9.bound", "eq. (9)", Verdict::Pass), ev("O10.soundness", "eq. (10)", Verdict::Pass),
-                       ev("O10.adequacy", "eq. (10)", obligations)}});
+  r.groups.push_back({"obligations",
+                      "Proof obligations",
+                      true,
+                      {ev("O5.symmetric", "eq. (5)", Verdict::Pass),
+                       ev("O5.positive_definite", "eq. (5)", Verdict::Pass), ev("O6", "eq. (6)", Verdict::Pass),
+                       ev("O7", "eq. (7)", Verdict::Pass), ev("O8.nominal", "eq. (8)", Verdict::Pass),
+                       ev("O8.perturbed", "eq. (8)", Verdict::Pass), ev("O9.bound", "eq. (9)", Verdict::Pass),
+                       ev("O10.soundness", "eq. (10)", Verdict::Pass), ev("O10.adequacy", "eq. (10)", obligations)}});
   // The certificates as the default study gets them, all certified but one (below).
   reports::EvidenceGroup certs{"certificates", "Certified enclosures", false, {}};
   for (const char* id : {"C.O5.lambda_min", "C.O5.mu", "C.O9.beta1", "C.O9.beta2"}) {
@@ -113,13 +120,17 @@ inline reports::Results results(Verdict obligations = Verdict::Pass) {
   auto& required = r.study.gate.require_certified;
   required.erase(std::remove(required.begin(), required.end(), "C.O10.decrease"), required.end());
   r.groups.push_back(std::move(certs));
-  r.groups.push_back({"properties", "Property suite", true,
-                      {ev("P.model.symmetry", "eq. (1)", Verdict::Pass), ev("P.model.energy", "eq. (1)", Verdict::Pass),
-                       ev("P.fuzzy.weights", "eq. (4)", Verdict::Pass), ev("P.law.identity8", "eq. (8)", Verdict::Pass)}});
+  r.groups.push_back(
+      {"properties",
+       "Property suite",
+       true,
+       {ev("P.model.symmetry", "eq. (1)", Verdict::Pass), ev("P.model.energy", "eq. (1)", Verdict::Pass),
+        ev("P.fuzzy.weights", "eq. (4)", Verdict::Pass), ev("P.law.identity8", "eq. (8)", Verdict::Pass)}});
   r.runs.push_back(run("constant", "afsmc", true, "3-4", 0.3, 0.0, 0.1));
   r.runs.push_back(run("constant", "smc", false, "3-4", 0.4, 0.0, 0.2));
   r.runs.push_back(run("constant", "ctc", false, "3-4", 0.6, 0.0, 0.3));
-  r.groups.push_back({"scenarios", "Scenarios", true, {ev("scenario.constant.afsmc", "Section 4, Figures 3-4", Verdict::Pass)}});
+  r.groups.push_back(
+      {"scenarios", "Scenarios", true, {ev("scenario.constant.afsmc", "Section 4, Figures 3-4", Verdict::Pass)}});
   return r;
 }
 

@@ -46,8 +46,8 @@ TEST_CASE("Markdown escapes keep table cells and emphasis intact", "[report]") {
 TEST_CASE("XML escapes every special character and drops what XML forbids", "[report][gate]") {
   CHECK(xml_escape("a<b & \"c\" 'd'>") == "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
   CHECK(xml_escape(std::string("x\x01y")) == "xy");
-  CHECK(xml_escape("θ̇") == "θ̇");                    // valid UTF-8 is kept
-  CHECK(xml_escape(std::string("\xff")) == "?");     // invalid UTF-8 is replaced
+  CHECK(xml_escape("θ̇") == "θ̇");                  // valid UTF-8 is kept
+  CHECK(xml_escape(std::string("\xff")) == "?");  // invalid UTF-8 is replaced
 }
 
 TEST_CASE("FNV-1a 64 matches the reference values", "[report]") {
@@ -99,8 +99,12 @@ TEST_CASE("traceability reads equation tags, ranges included", "[report]") {
 
 TEST_CASE("an erratum is confirmed only when the printed check fails and the derived one passes", "[report]") {
   auto r = test::results();
-  const Erratum e{"eq. (2)", "asymmetric", "symmetric", {{"model.reference.printed", "model.symmetry"}},
-                  {{"model.reference.lagrangian", "model.symmetry"}}, {}};
+  const Erratum e{"eq. (2)",
+                  "asymmetric",
+                  "symmetric",
+                  {{"model.reference.printed", "model.symmetry"}},
+                  {{"model.reference.lagrangian", "model.symmetry"}},
+                  {}};
   CHECK(judge_erratum(e, r).status == ErratumStatus::Confirmed);
   r.group("model.reference.printed")->items[0].verdict = Verdict::Pass;  // the print would hold
   CHECK(judge_erratum(e, r).status == ErratumStatus::NotConfirmed);
@@ -132,7 +136,7 @@ TEST_CASE("claims: settling, overshoot and comparison judged on the numbers, fai
   };
   auto r = test::results();
   auto ev = judge_claims(r, c);
-  CHECK(find(ev, "claim.settling").verdict == Verdict::Pass);       // 0.3 s < 0.5 s
+  CHECK(find(ev, "claim.settling").verdict == Verdict::Pass);  // 0.3 s < 0.5 s
   CHECK(find(ev, "claim.no_overshoot").verdict == Verdict::Pass);
   CHECK(find(ev, "claim.better_than_smc").verdict == Verdict::Pass);  // IAE 0.1 < 0.2
   CHECK(find(ev, "claim.better_than_ctc").verdict == Verdict::Pass);

@@ -45,7 +45,9 @@ const ErratumFinding& erratum(const std::vector<ErratumFinding>& fs, const std::
 TEST_CASE("a row whose printed statement fails never reads as holding, whatever the study's checks say", "[report]") {
   auto r = test::results();
   // The study's scenario check passes (the run reached its end) while the paper's claim fails.
-  r.groups.push_back({"claims", "The paper's claims", false,
+  r.groups.push_back({"claims",
+                      "The paper's claims",
+                      false,
                       {test::ev("claim.settling", "Section 4, Figures 3-4", Verdict::Fail, 2.17, 0.5)}});
   auto rows = trace(r);
   RowJudgement j = judge_row(row_of(rows, "Section 4, Figures 3-4"), r);
@@ -65,7 +67,8 @@ TEST_CASE("a row whose printed statement fails never reads as holding, whatever 
   CHECK(contains(line, "**refuted**"));
 }
 
-TEST_CASE("eqs. (6), (7): a printed form wrong at every point refutes the row although the identity passes", "[report]") {
+TEST_CASE("eqs. (6), (7): a printed form wrong at every point refutes the row although the identity passes",
+          "[report]") {
   auto r = test::results();
   for (auto& e : r.group("obligations")->items)
     if (e.id == "O6") e.figures["points_printed_form_wrong"] = 10;
@@ -153,7 +156,8 @@ TEST_CASE("the headline states strength and region, certified only when every ob
   CHECK(contains(sections::headline(r), "(searched, not certified)"));
 }
 
-TEST_CASE("the headline says certified when the certificates of the argument's conditions are, not before", "[report]") {
+TEST_CASE("the headline says certified when the certificates of the argument's conditions are, not before",
+          "[report]") {
   auto r = test::results();  // the fixture's C.O10.decrease is INCONCLUSIVE
   for (auto& e : r.group("obligations")->items) e.strength = Strength::Searched;
   CHECK(contains(sections::headline(r), "(searched, not certified)"));
@@ -166,7 +170,8 @@ TEST_CASE("the headline says certified when the certificates of the argument's c
   std::string h = sections::headline(r);
   CHECK(contains(h, "**Overall verdict: PASS** (stability argument certified)"));
   CHECK(contains(h, "its identities O6-O8 checked pointwise"));
-  CHECK(contains(gate_summary_markdown(judge_gate(r, GateOptions{}), r), "## afsmc gate: PASS (stability argument certified)"));
+  CHECK(contains(gate_summary_markdown(judge_gate(r, GateOptions{}), r),
+                 "## afsmc gate: PASS (stability argument certified)"));
   for (const std::string& id : argument_certificates()) {
     auto copy = r;
     for (auto& e : copy.group("certificates")->items)
@@ -189,7 +194,8 @@ TEST_CASE("the gate's summary and JUnit carry strength and scope", "[report][gat
   CHECK(contains(x, "<property name=\"scope\" value=\"the study&apos;s region\"/>"));
 }
 
-TEST_CASE("trajectories against the region: entry time 0 inside from the start, none when it ends outside", "[report]") {
+TEST_CASE("trajectories against the region: entry time 0 inside from the start, none when it ends outside",
+          "[report]") {
   auto r = test::results();
   // The fixture's run goes from e = 1 to e = exp(-5): outside the default region (|e| <= 0.02) throughout.
   auto t = trajectories_in_region(r);
@@ -210,12 +216,14 @@ TEST_CASE("trajectories against the region: entry time 0 inside from the start, 
   CHECK(t[0].entry_time == 0.0);
 }
 
-TEST_CASE("the committed report links no file that is not committed, and no shipped configuration says provably", "[report]") {
+TEST_CASE("the committed report links no file that is not committed, and no shipped configuration says provably",
+          "[report]") {
   const auto spec = committed_report_spec();
   const std::string md = render_stability_md(test::results(), spec.render);
   CHECK_FALSE(contains(md, "](timings.md)"));
   CHECK(contains(render_stability_md(test::results(), RenderOptions{}), "[Timings](timings.md)"));
-  for (const char* f : {"default.toml", "workspace.toml", "disturbed.toml", "paper-printed.toml", "smc.toml", "ctc.toml"}) {
+  for (const char* f :
+       {"default.toml", "workspace.toml", "disturbed.toml", "paper-printed.toml", "smc.toml", "ctc.toml"}) {
     std::ifstream in(std::string(AFSMC_SOURCE_DIR) + "/configs/" + f);
     std::stringstream ss;
     ss << in.rdbuf();

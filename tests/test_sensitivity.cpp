@@ -26,7 +26,9 @@ const Fault& fault(const std::vector<Fault>& fs, const std::string& id) {
   return *it;
 }
 
-bool cheap(const Fault& f) { return f.expected_stage && (*f.expected_stage == Stage::Model || *f.expected_stage == Stage::Scenarios); }
+bool cheap(const Fault& f) {
+  return f.expected_stage && (*f.expected_stage == Stage::Model || *f.expected_stage == Stage::Scenarios);
+}
 
 }  // namespace
 

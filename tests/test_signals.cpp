@@ -101,8 +101,8 @@ TEST_CASE("uncertain trajectory: seeded, bounded perturbation, frequencies withi
   const Trajectory a(c), b(c);
   c.seed = 2;
   const Trajectory other(c);
-  CHECK(a.at(1.234).q == b.at(1.234).q);            // same seed, same numbers
-  CHECK(a.at(1.234).q != other.at(1.234).q);        // another seed, another path
+  CHECK(a.at(1.234).q == b.at(1.234).q);      // same seed, same numbers
+  CHECK(a.at(1.234).q != other.at(1.234).q);  // another seed, another path
   const TrajectoryConfig sin_c = trajectory(TrajectoryKind::Sinusoidal);
   for (int i = 0; i < 3; ++i) {
     double sum = 0.0;
@@ -113,16 +113,15 @@ TEST_CASE("uncertain trajectory: seeded, bounded perturbation, frequencies withi
     }
     CHECK(sum == Approx(c.perturbation_amplitude[i]));
     double worst = 0.0;
-    for (double t = 0.0; t < 30.0; t += 0.01)
-      worst = std::max(worst, std::abs(a.at(t).q[i] - desired(sin_c, t).q[i]));
+    for (double t = 0.0; t < 30.0; t += 0.01) worst = std::max(worst, std::abs(a.at(t).q[i] - desired(sin_c, t).q[i]));
     CHECK(worst <= c.perturbation_amplitude[i]);
     CHECK(worst > 0.3 * c.perturbation_amplitude[i]);  // a real perturbation, not zero
   }
 }
 
 TEST_CASE("disturbances stay within their stated bound, which each kind reaches or approaches") {
-  for (auto k : {DisturbanceKind::None, DisturbanceKind::Constant, DisturbanceKind::Sinusoidal,
-                 DisturbanceKind::Noise, DisturbanceKind::Step}) {
+  for (auto k : {DisturbanceKind::None, DisturbanceKind::Constant, DisturbanceKind::Sinusoidal, DisturbanceKind::Noise,
+                 DisturbanceKind::Step}) {
     DisturbanceConfig c;
     c.kind = k;
     const Disturbance d(c);

@@ -26,7 +26,8 @@ control::Reference<double> hold(const Vec3<double>& q) {
 }
 
 // A controller that applies τ = G(q) + extra(t, q, q̇) of the given plant and reports e, s as zero.
-ControllerFn feedforward(const model::Model<double>& m, std::function<Vec3<double>(double, const Vec3<double>&, const Vec3<double>&)> extra) {
+ControllerFn feedforward(const model::Model<double>& m,
+                         std::function<Vec3<double>(double, const Vec3<double>&, const Vec3<double>&)> extra) {
   return [m, extra](double t, const Vec3<double>& q, const Vec3<double>& qd, const control::Reference<double>& ref) {
     control::ControlOutput<double> out;
     out.tau = m.G(q) + extra(t, q, qd);
@@ -50,7 +51,8 @@ double max_state_difference(const SimulationResult& a, const SimulationResult& b
 
 bool all_finite(const SimulationResult& r) {
   for (const Sample& s : r.series) {
-    if (!s.q.allFinite() || !s.qd.allFinite() || !s.tau.allFinite() || !s.s.allFinite() || !std::isfinite(s.V)) return false;
+    if (!s.q.allFinite() || !s.qd.allFinite() || !s.tau.allFinite() || !s.s.allFinite() || !std::isfinite(s.V))
+      return false;
   }
   return true;
 }
@@ -95,7 +97,8 @@ TEST_CASE("sampled-data holds the torque between samples (ZOH), continuous mode 
   const model::Model<double> plant = lagrangian();
   const double c = 5.0, m = plant.parameters().m2 + plant.parameters().m3, ts = 0.01;
   ClosedLoopSystem loop(plant);
-  loop.controller = feedforward(plant, [c](double t, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>(0, c * t, 0); });
+  loop.controller =
+      feedforward(plant, [c](double t, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>(0, c * t, 0); });
   loop.reference = [](double) { return hold(Vec3<double>::Zero()); };
   loop.duration = 1.0;
   loop.integrator.sample_time = ts;
@@ -127,8 +130,11 @@ TEST_CASE("uncontrolled frictionless lagrangian plant conserves energy and angul
   auto energy_drift = [&](const model::Model<double>& p, bool float_on_g, Mode mode, double* momentum_drift) {
     ClosedLoopSystem loop(p);
     // τ = 0: it falls, T + U is conserved. τ = G: it floats, T alone is (U changes as q2 drifts).
-    loop.controller = float_on_g ? feedforward(p, [](double, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>::Zero(); })
-                                 : feedforward(p, [&p](double, const Vec3<double>& q, const Vec3<double>&) { return Vec3<double>(-p.G(q)); });
+    loop.controller =
+        float_on_g
+            ? feedforward(p, [](double, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>::Zero(); })
+            : feedforward(p,
+                          [&p](double, const Vec3<double>& q, const Vec3<double>&) { return Vec3<double>(-p.G(q)); });
     loop.reference = [](double) { return hold(Vec3<double>::Zero()); };
     loop.q0 = Vec3<double>(0.0, 0.5, 0.4);
     loop.qd0 = Vec3<double>(1.5, 0.2, 0.3);  // spinning while the arm slides out
@@ -155,8 +161,8 @@ TEST_CASE("uncontrolled frictionless lagrangian plant conserves energy and angul
   };
   double dl = 0.0;
   const double falling = energy_drift(plant, false, Mode::SampledData, &dl);
-  WARN("free fall, 3 s, rtol 1e-10, restarts every 10 ms: drift of T + U relative to max(T + |U|) = " << falling
-                                                                                                     << ", relative drift of p_θ = " << dl);
+  WARN("free fall, 3 s, rtol 1e-10, restarts every 10 ms: drift of T + U relative to max(T + |U|) = "
+       << falling << ", relative drift of p_θ = " << dl);
   CHECK(falling < 1e-7);
   CHECK(dl < 1e-6);
   const double floating = energy_drift(plant, true, Mode::Continuous, &dl);
@@ -217,7 +223,8 @@ TEST_CASE("an indefinite M at the start is refused at the first sample", "[sim][
   const Vec3<double> q0(0.1, 0.2, 0.3);  // A11 < 0 here
   REQUIRE(model::check_mass_matrix(printed.M(q0)).status != model::MassStatus::Ok);
   ClosedLoopSystem loop(printed);
-  loop.controller = feedforward(printed, [](double, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>::Zero(); });
+  loop.controller =
+      feedforward(printed, [](double, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>::Zero(); });
   loop.reference = [](double) { return hold(Vec3<double>::Zero()); };
   loop.q0 = q0;
   const SimulationResult r = simulate_closed_loop(loop);
@@ -230,7 +237,8 @@ TEST_CASE("the divergence bound ends a run that blows up", "[sim][diverged]") {
   const model::Model<double> plant = lagrangian();
   ClosedLoopSystem loop(plant);
   // Positive position feedback on joint 3: q3 grows like e^{t·sqrt(k/m3)}.
-  loop.controller = feedforward(plant, [](double, const Vec3<double>& q, const Vec3<double>&) { return Vec3<double>(0, 0, 200.0 * q[2]); });
+  loop.controller = feedforward(
+      plant, [](double, const Vec3<double>& q, const Vec3<double>&) { return Vec3<double>(0, 0, 200.0 * q[2]); });
   loop.reference = [](double) { return hold(Vec3<double>::Zero()); };
   loop.q0 = Vec3<double>(0.0, 0.0, 0.01);
   loop.duration = 3.0;
@@ -250,7 +258,8 @@ TEST_CASE("the divergence bound ends a run that blows up", "[sim][diverged]") {
 TEST_CASE("a right-hand side that keeps refusing becomes the run's status, with CVODE's flag", "[sim][closed_loop]") {
   const model::Model<double> plant = lagrangian();
   ClosedLoopSystem loop(plant);
-  loop.controller = feedforward(plant, [](double, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>::Zero(); });
+  loop.controller =
+      feedforward(plant, [](double, const Vec3<double>&, const Vec3<double>&) { return Vec3<double>::Zero(); });
   loop.reference = [](double) { return hold(Vec3<double>::Zero()); };
   // A disturbance that turns NaN inside the interval (0.050, 0.051): only the right-hand side sees it.
   loop.disturbance = [](double t, const Vec3<double>&, const Vec3<double>&) {
@@ -261,7 +270,8 @@ TEST_CASE("a right-hand side that keeps refusing becomes the run's status, with 
   INFO(r.message);
   CHECK(r.status == RunStatus::NonFinite);
   CHECK(r.message.find("torque or disturbance not finite") != std::string::npos);
-  CHECK((r.flag_name == "CV_REPTD_RHSFUNC_ERR" || r.flag_name == "CV_RHSFUNC_FAIL" || r.flag_name == "CV_CONV_FAILURE"));
+  CHECK(
+      (r.flag_name == "CV_REPTD_RHSFUNC_ERR" || r.flag_name == "CV_RHSFUNC_FAIL" || r.flag_name == "CV_CONV_FAILURE"));
   CHECK(r.series.size() == 51);  // samples 0 .. 0.050 kept
   CHECK(r.end_time >= 0.050);
   CHECK(r.end_time <= 0.0505 + 1e-9);

@@ -45,7 +45,8 @@ IntegratorConfig tight() {
 }
 
 // Largest |y(t_k) − cos ω t_k| on a 0.01 s grid to t_end.
-template <class Integrator> double oscillator_error(Integrator& integ, double omega, double t_end) {
+template <class Integrator>
+double oscillator_error(Integrator& integ, double omega, double t_end) {
   const double y0[2] = {1.0, 0.0};
   integ.reset(0.0, y0);
   double worst = 0.0;
@@ -100,13 +101,16 @@ TEST_CASE("RK4 reference: fourth-order convergence and 1e-10 agreement at h = 1.
 
 // What a test expects of each integrator: how it is made, how closely it locates a root (CVODE to its root
 // tolerance; RK4 detects a sign change and reports the end of that step), its name for a root return.
-template <class Integrator> struct IntegratorTraits;
-template <> struct IntegratorTraits<CvodeIntegrator> {
+template <class Integrator>
+struct IntegratorTraits;
+template <>
+struct IntegratorTraits<CvodeIntegrator> {
   static CvodeIntegrator make(OdeSystem s) { return CvodeIntegrator(std::move(s), tight()); }
   static constexpr double root_before = 1e-10, root_after = 1e-10;
   static constexpr const char* root_flag = "CV_ROOT_RETURN";
 };
-template <> struct IntegratorTraits<Rk4Integrator> {
+template <>
+struct IntegratorTraits<Rk4Integrator> {
   static constexpr double step = 0.01;
   static Rk4Integrator make(OdeSystem s) { return Rk4Integrator(std::move(s), step); }
   static constexpr double root_before = 1e-12, root_after = step + 1e-12;
@@ -118,9 +122,15 @@ TEMPLATE_TEST_CASE("an integrator locates a root: CVODE to the root tolerance, R
   using Traits = IntegratorTraits<TestType>;
   OdeSystem s;  // y' = 1 from 0: g = y − 0.3 vanishes at t = 0.3
   s.size = 1;
-  s.rhs = [](double, const double*, double* yd) { yd[0] = 1.0; return 0; };
+  s.rhs = [](double, const double*, double* yd) {
+    yd[0] = 1.0;
+    return 0;
+  };
   s.num_roots = 1;
-  s.roots = [](double, const double* y, double* g) { g[0] = y[0] - 0.3; return 0; };
+  s.roots = [](double, const double* y, double* g) {
+    g[0] = y[0] - 0.3;
+    return 0;
+  };
   const double y0 = 0.0;
   TestType integ = Traits::make(s);
   integ.reset(0.0, &y0);
@@ -136,7 +146,10 @@ TEMPLATE_TEST_CASE("an integrator locates a root: CVODE to the root tolerance, R
 TEST_CASE("CVODE failures come back with the flag and CVODE's name for it", "[sim][cvode]") {
   SECTION("a right-hand side that refuses for good") {
     OdeSystem s = logistic(1.0);
-    s.rhs = [](double t, const double*, double* yd) { yd[0] = 1.0; return t > 0.5 ? -1 : 0; };
+    s.rhs = [](double t, const double*, double* yd) {
+      yd[0] = 1.0;
+      return t > 0.5 ? -1 : 0;
+    };
     CvodeIntegrator cv(s, tight());
     const double y0 = 0.5;
     cv.reset(0.0, &y0);

@@ -25,7 +25,9 @@ bool identical(const MonteCarloResult& a, const MonteCarloResult& b) {
     for (int j = 0; j < 3; ++j) {
       if (!same_bits(x.draw.q0[j], y.draw.q0[j])) return false;
       for (const JointMetricField& f : joint_metric_fields()) {
-        if (!same_bits(x.metrics.joint[static_cast<std::size_t>(j)].*f.value, y.metrics.joint[static_cast<std::size_t>(j)].*f.value)) return false;
+        if (!same_bits(x.metrics.joint[static_cast<std::size_t>(j)].*f.value,
+                       y.metrics.joint[static_cast<std::size_t>(j)].*f.value))
+          return false;
       }
     }
     if (x.metrics.lyapunov_increases != y.metrics.lyapunov_increases) return false;

@@ -1,13 +1,13 @@
 // The built-in default study equals configs/default.toml, the file writes out every key, and every shipped
 // configuration loads and says what its name promises.
+#include <toml++/toml.h>
 #include <catch2/catch.hpp>
-#include <numbers>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <string>
-#include <toml++/toml.h>
 
 #include "common/errors.hpp"
 #include "study/load.hpp"
@@ -36,7 +36,8 @@ void leaves(const toml::table& t, const std::string& path, std::set<std::string>
     if (const auto* sub = node.as_table()) {
       leaves(*sub, p, out);
     } else if (const auto* arr = node.as_array(); arr && arr->is_array_of_tables()) {
-      for (std::size_t i = 0; i < arr->size(); ++i) leaves(*(*arr)[i].as_table(), p + "[" + std::to_string(i) + "]", out);
+      for (std::size_t i = 0; i < arr->size(); ++i)
+        leaves(*(*arr)[i].as_table(), p + "[" + std::to_string(i) + "]", out);
     } else {
       out.insert(p);
     }
@@ -126,8 +127,8 @@ TEST_CASE("configs/paper-printed.toml is the print verbatim and the default othe
 
 TEST_CASE("configs/smc.toml and configs/ctc.toml change only the controller kind", "[study]") {
   const Study d = study::default_study();
-  for (const auto& [file, kind] : {std::pair{"smc.toml", control::ControllerKind::Smc},
-                                   std::pair{"ctc.toml", control::ControllerKind::Ctc}}) {
+  for (const auto& [file, kind] :
+       {std::pair{"smc.toml", control::ControllerKind::Smc}, std::pair{"ctc.toml", control::ControllerKind::Ctc}}) {
     INFO(file);
     Study s = study::load_study(config_path(file));
     CHECK(s.controller.kind == kind);

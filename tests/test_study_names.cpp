@@ -10,7 +10,8 @@
 using namespace afsmc;
 
 namespace {
-template <class E> void check_same_names() {
+template <class E>
+void check_same_names() {
   for (const auto& [value, name] : study::enum_names(E{})) {
     INFO(name);
     CHECK(std::string(to_string(value)) == name);  // control::to_string / model::to_string by ADL

@@ -1,13 +1,13 @@
 // parse_study(to_toml(s)) == s, for the default and for a study in which every key of the schema has been
 // changed; the serialisation is exact and deterministic; the schema covers every field of the structs.
-#include <catch2/catch.hpp>
+#include <toml++/toml.h>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <map>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "certify/certify.hpp"
 #include "study/load.hpp"
@@ -61,7 +61,9 @@ struct Perturb {
       for (int& x : row) x = (x + 1) % 5;
     ++fields;
   }
-  template <class E> requires std::is_enum_v<E> void field(std::string_view, E& e) {
+  template <class E>
+  requires std::is_enum_v<E>
+  void field(std::string_view, E& e) {
     const auto names = study::enum_names(E{});
     for (std::size_t i = 0; i < names.size(); ++i)
       if (names[i].first == e) {
@@ -70,9 +72,16 @@ struct Perturb {
       }
     ++fields;
   }
-  template <class X> void required(std::string_view key, X& x) { field(key, x); }
-  template <class Fn> void table(std::string_view, Fn&& fn) { fn(*this); }
-  template <class T, class Fn> void array_of_tables(std::string_view, std::vector<T>& v, Fn&& fn) {
+  template <class X>
+  void required(std::string_view key, X& x) {
+    field(key, x);
+  }
+  template <class Fn>
+  void table(std::string_view, Fn&& fn) {
+    fn(*this);
+  }
+  template <class T, class Fn>
+  void array_of_tables(std::string_view, std::vector<T>& v, Fn&& fn) {
     for (auto& x : v) fn(*this, x);
   }
 };
@@ -81,14 +90,27 @@ struct Perturb {
 struct Coverage {
   const char* base;
   std::vector<std::pair<std::size_t, std::size_t>> ranges;
-  template <class X> void mark(const X& x) {
+  template <class X>
+  void mark(const X& x) {
     const auto off = static_cast<std::size_t>(reinterpret_cast<const char*>(&x) - base);
     ranges.emplace_back(off, off + sizeof(X));
   }
-  template <class X> void field(std::string_view, X& x) { mark(x); }
-  template <class X> void required(std::string_view, X& x) { mark(x); }
-  template <class Fn> void table(std::string_view, Fn&& fn) { fn(*this); }
-  template <class T, class Fn> void array_of_tables(std::string_view, std::vector<T>& v, Fn&&) { mark(v); }
+  template <class X>
+  void field(std::string_view, X& x) {
+    mark(x);
+  }
+  template <class X>
+  void required(std::string_view, X& x) {
+    mark(x);
+  }
+  template <class Fn>
+  void table(std::string_view, Fn&& fn) {
+    fn(*this);
+  }
+  template <class T, class Fn>
+  void array_of_tables(std::string_view, std::vector<T>& v, Fn&&) {
+    mark(v);
+  }
   // The bytes no field covers, as [begin, end) runs.
   std::vector<std::pair<std::size_t, std::size_t>> gaps(std::size_t size) {
     std::sort(ranges.begin(), ranges.end());
@@ -106,17 +128,26 @@ struct Coverage {
 // The schema with [region] left out, for showing that the coverage guard fails.
 struct WithoutRegion {
   Coverage c;
-  template <class X> void field(std::string_view k, X& x) { c.field(k, x); }
-  template <class X> void required(std::string_view k, X& x) { c.required(k, x); }
-  template <class Fn> void table(std::string_view k, Fn&& fn) {
+  template <class X>
+  void field(std::string_view k, X& x) {
+    c.field(k, x);
+  }
+  template <class X>
+  void required(std::string_view k, X& x) {
+    c.required(k, x);
+  }
+  template <class Fn>
+  void table(std::string_view k, Fn&& fn) {
     if (k != "region") fn(*this);
   }
-  template <class T, class Fn> void array_of_tables(std::string_view k, std::vector<T>& v, Fn&& fn) {
+  template <class T, class Fn>
+  void array_of_tables(std::string_view k, std::vector<T>& v, Fn&& fn) {
     c.array_of_tables(k, v, fn);
   }
 };
 
-template <class S> std::vector<std::pair<std::size_t, std::size_t>> uncovered(S& s) {
+template <class S>
+std::vector<std::pair<std::size_t, std::size_t>> uncovered(S& s) {
   Coverage c{reinterpret_cast<const char*>(&s), {}};
   study::schema::visit(c, s);
   return c.gaps(sizeof(S));
@@ -129,7 +160,8 @@ void leaves(const toml::table& t, const std::string& path, std::map<std::string,
     if (const auto* sub = node.as_table()) {
       leaves(*sub, p, out);
     } else if (const auto* arr = node.as_array(); arr && arr->is_array_of_tables()) {
-      for (std::size_t i = 0; i < arr->size(); ++i) leaves(*(*arr)[i].as_table(), p + "[" + std::to_string(i) + "]", out);
+      for (std::size_t i = 0; i < arr->size(); ++i)
+        leaves(*(*arr)[i].as_table(), p + "[" + std::to_string(i) + "]", out);
     } else {
       std::ostringstream s;
       node.visit([&](const auto& n) { s << n; });
@@ -176,8 +208,8 @@ TEST_CASE("a study with every key changed round-trips, key by key", "[study]") {
 
 TEST_CASE("doubles are written exactly and as TOML floats", "[study]") {
   using study::detail::format_double;
-  for (const double x : {0.1, 1.0 / 3.0, 1e-300, 5e-324, 1.7976931348623157e308, -0.0, 100.0, 1e22, 123456789.0,
-                         1.0471975511965976}) {
+  for (const double x :
+       {0.1, 1.0 / 3.0, 1e-300, 5e-324, 1.7976931348623157e308, -0.0, 100.0, 1e22, 123456789.0, 1.0471975511965976}) {
     INFO(x);
     const std::string s = format_double(x);
     CHECK(s.find_first_of(".en") != std::string::npos);  // never an integer literal

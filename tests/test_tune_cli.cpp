@@ -51,7 +51,8 @@ TEST_CASE("tune: bad input exits 2 and an unwritable output 4", "[tuning][cli]")
   CHECK(run("--seed -1") == 2);
   CHECK(run("--no-such-option") == 2);
   CHECK(run("--config " + test::temp_file("test_tune_cli", "bad.toml", "[tuning]\nvary = [\"Q\"]\n").string()) == 2);
-  CHECK(run("--config " + test::temp_file("test_tune_cli", "bad2.toml", "[tuning]\ntorque_limit = [1, 0, 1]\n").string()) == 2);
+  CHECK(run("--config " +
+            test::temp_file("test_tune_cli", "bad2.toml", "[tuning]\ntorque_limit = [1, 0, 1]\n").string()) == 2);
   CHECK(run("--config /nonexistent/study.toml") == 4);
   const fs::path file = test::temp_file("test_tune_cli", "a-file", "x");
   CHECK(run("--budget 1 --out " + (file / "sub").string()) == 4);  // a file where a directory must be
@@ -72,8 +73,8 @@ TEST_CASE("tune: a small search writes its outputs with the same bytes twice, ex
   const std::string md = test::read_file(a / "tuning.md");
   CHECK(md.find("holds for tuning K.joint1 = ") != std::string::npos);
   // The ready TOML is a valid study.
-  const std::string check = test::afsmc_binary().string() + " config --config " + (a / "best-afsmc.toml").string() +
-                            " >/dev/null 2>&1";
+  const std::string check =
+      test::afsmc_binary().string() + " config --config " + (a / "best-afsmc.toml").string() + " >/dev/null 2>&1";
   CHECK(std::system(check.c_str()) == 0);
   // With an actuator limit below the gravity load of joint 2 nothing is found: exit 1.
   const fs::path weak = test::temp_file("test_tune_cli", "weak.toml",

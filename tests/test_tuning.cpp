@@ -98,8 +98,7 @@ TEST_CASE("tuning: finds a feasible tuning in a small space where one exists, co
   // The study's own point does not meet the claims: the search has something to find.
   const tuning::ParameterSpace space = tuning::parameter_space(s, ControllerKind::Afsmc);
   REQUIRE(space.dims.size() == 3);
-  const tuning::Evaluation at_start =
-      tuning::evaluate(tuning::apply(s, space, {30.0, 300.0, 200.0}), kClaims, false);
+  const tuning::Evaluation at_start = tuning::evaluate(tuning::apply(s, space, {30.0, 300.0, 200.0}), kClaims, false);
   CHECK(at_start.outcome == tuning::Outcome::Infeasible);
 
   const tuning::SearchResult r = tuning::search(s, ControllerKind::Afsmc, options(s, 0));
@@ -138,8 +137,9 @@ TEST_CASE("tuning: finds a feasible tuning in a small space where one exists, co
   CHECK(study::parse_study(study::to_toml(*ready), "ready.toml") == *ready);  // a valid, ready TOML
 }
 
-TEST_CASE("tuning: an actuator limit below the gravity load of joint 2 is infeasible for every tuning, stated as a fact",
-          "[tuning]") {
+TEST_CASE(
+    "tuning: an actuator limit below the gravity load of joint 2 is infeasible for every tuning, stated as a fact",
+    "[tuning]") {
   study::Study s = known_feasible_space();
   const double gravity = (s.plant.params.m2 + s.plant.params.m3) * s.plant.params.g;  // 356.4 N
   s.tuning.torque_limit = {5000.0, 0.8 * gravity, 5000.0};
@@ -255,7 +255,8 @@ TEST_CASE("tuning: bad [tuning] values are refused naming the key", "[tuning][st
   CHECK(field_of("[tuning]\nvary = []\nevaluations = 1\nlatin_hypercube = 1\n") == "accepted");
 }
 
-TEST_CASE("tuning: the claims table cites the search, and the equal-limits comparison can go either way", "[tuning][report]") {
+TEST_CASE("tuning: the claims table cites the search, and the equal-limits comparison can go either way",
+          "[tuning][report]") {
   auto tuned = [](const std::string& id, Verdict v, double fastest) {
     Evidence e = make_evidence(id, "Section 4, Figures 3-6", "test");
     e.verdict = v;
@@ -272,7 +273,9 @@ TEST_CASE("tuning: the claims table cites the search, and the equal-limits compa
   reports::Results r;
   CHECK(claim(r, "claim.section4_some_tuning").verdict == Verdict::Inconclusive);  // the search did not run
   CHECK(claim(r, "claim.better_tuned_equal_limits").verdict == Verdict::Inconclusive);
-  r.groups.push_back({"tuning", "t", false,
+  r.groups.push_back({"tuning",
+                      "t",
+                      false,
                       {tuned("tuning.afsmc", Verdict::Fail, 0.6), tuned("tuning.smc", Verdict::Pass, 0.4),
                        tuned("tuning.ctc", Verdict::Pass, 0.45)}});
   const Evidence some = claim(r, "claim.section4_some_tuning");

@@ -70,13 +70,12 @@ Evaluation evaluate(const study::Study& tuned, const Requirements& req, bool scr
           violation += std::max(0.0, j.overshoot_pct - req.overshoot_limit_pct) / 10.0;  // 10 % of the step ~ 1
         }
         if (first_failure.empty()) {
-          if (!j.settled)
-            first_failure = "scenario " + sc.name + ": " + joint_text(i) + " never settled";
+          if (!j.settled) first_failure = "scenario " + sc.name + ": " + joint_text(i) + " never settled";
           else if (ts > req.settling_limit)
             first_failure = "scenario " + sc.name + ": " + joint_text(i) + " settles at " + std::to_string(ts) + " s";
           else if (out.constant_target && j.overshoot_pct > req.overshoot_limit_pct)
-            first_failure = "scenario " + sc.name + ": " + joint_text(i) + " overshoots " +
-                            std::to_string(j.overshoot_pct) + " %";
+            first_failure =
+                "scenario " + sc.name + ": " + joint_text(i) + " overshoots " + std::to_string(j.overshoot_pct) + " %";
           else if (!(j.peak_torque <= limit[i]))
             first_failure = "scenario " + sc.name + ": " + joint_text(i) + " torque beyond the actuator limit";
         }

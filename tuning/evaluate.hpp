@@ -35,7 +35,7 @@ struct Evaluation {
   std::vector<double> values;  // the parameter values
   std::string stage;           // "start", "latin-hypercube", "pattern", "sweep", "verify"
   Outcome outcome = Outcome::Unknown;
-  std::string reason;          // the first requirement not met (empty when feasible)
+  std::string reason;  // the first requirement not met (empty when feasible)
   std::vector<ScenarioOutcome> runs;
   // Over the scenarios: per joint the largest settling time (inf when a joint never settled in some run) and
   // the largest |τ|; over joints and constant-target scenarios the largest overshoot; IAE of the first

@@ -20,7 +20,8 @@ std::string joint_name(const std::string& parameter, int i) {
 
 void add(std::vector<Dimension>& dims, const std::string& parameter, int joint, double lo, double hi, double start) {
   if (!(lo < hi)) return;  // a single point: fixed, not searched
-  dims.push_back({joint < 0 ? parameter : joint_name(parameter, joint), parameter, joint, lo, hi, std::clamp(start, lo, hi)});
+  dims.push_back(
+      {joint < 0 ? parameter : joint_name(parameter, joint), parameter, joint, lo, hi, std::clamp(start, lo, hi)});
 }
 void add3(std::vector<Dimension>& dims, const std::string& parameter, const Vec3<double>& lo, const Vec3<double>& hi,
           const Vec3<double>& start) {
@@ -44,10 +45,12 @@ ParameterSpace parameter_space(const study::Study& s, ControllerKind kind) {
   if (sliding && varied(t, "phi")) add3(d, "phi", t.phi_min, t.phi_max, c.switching.phi);
   if (sliding && varied(t, "lambda_scale")) add(d, "lambda_scale", -1, t.lambda_scale_min, t.lambda_scale_max, 1.0);
   if (afsmc && varied(t, "e_universe")) add3(d, "e_universe", t.e_universe_min, t.e_universe_max, c.fuzzy.e_universe);
-  if (afsmc && varied(t, "ed_universe")) add3(d, "ed_universe", t.ed_universe_min, t.ed_universe_max, c.fuzzy.ed_universe);
+  if (afsmc && varied(t, "ed_universe"))
+    add3(d, "ed_universe", t.ed_universe_min, t.ed_universe_max, c.fuzzy.ed_universe);
   if (afsmc && c.fuzzy.membership == control::Membership::Gaussian && varied(t, "gaussian_width"))
     add(d, "gaussian_width", -1, t.gaussian_width_min, t.gaussian_width_max, c.fuzzy.gaussian_width);
-  if (varied(t, "sample_time")) add(d, "sample_time", -1, t.sample_time_min, t.sample_time_max, s.integrator.sample_time);
+  if (varied(t, "sample_time"))
+    add(d, "sample_time", -1, t.sample_time_min, t.sample_time_max, s.integrator.sample_time);
   if (!sliding && varied(t, "omega")) add3(d, "omega", t.omega_min, t.omega_max, omega_of(c));
   if (!sliding && varied(t, "zeta")) add3(d, "zeta", t.zeta_min, t.zeta_max, zeta_of(c));
   return space;
@@ -81,8 +84,7 @@ study::Study apply(const study::Study& base, const ParameterSpace& space, const 
     else if (d.parameter == "lambda_scale") {
       if (space.kind == ControllerKind::Afsmc)
         for (std::size_t i = 0; i < 5; ++i) c.fuzzy.output[i] = base.controller.fuzzy.output[i] * v;
-      else
-        c.lambda = base.controller.lambda * v;
+      else c.lambda = base.controller.lambda * v;
     } else if (d.parameter == "e_universe") c.fuzzy.e_universe[j] = v;
     else if (d.parameter == "ed_universe") c.fuzzy.ed_universe[j] = v;
     else if (d.parameter == "gaussian_width") c.fuzzy.gaussian_width = v;

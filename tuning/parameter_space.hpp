@@ -22,11 +22,11 @@
 namespace afsmc::tuning {
 
 struct Dimension {
-  std::string name;    // "K.joint1", "lambda_scale", ...
+  std::string name;       // "K.joint1", "lambda_scale", ...
   std::string parameter;  // the [tuning] name it belongs to ("K")
-  int joint = -1;      // 0..2 for a per-joint parameter, -1 otherwise
+  int joint = -1;         // 0..2 for a per-joint parameter, -1 otherwise
   double min = 0, max = 0;
-  double start = 0;    // the study's own value, clamped into [min, max]
+  double start = 0;  // the study's own value, clamped into [min, max]
 };
 
 struct ParameterSpace {

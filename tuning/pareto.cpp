@@ -5,7 +5,8 @@
 
 namespace afsmc::tuning {
 
-std::array<std::vector<ParetoPoint>, 3> pareto_fronts(const std::vector<Evaluation>& evaluations, const Vec3<double>& limit) {
+std::array<std::vector<ParetoPoint>, 3> pareto_fronts(const std::vector<Evaluation>& evaluations,
+                                                      const Vec3<double>& limit) {
   std::array<std::vector<ParetoPoint>, 3> fronts;
   for (int j = 0; j < 3; ++j) {
     std::vector<ParetoPoint> pts;
@@ -22,7 +23,8 @@ std::array<std::vector<ParetoPoint>, 3> pareto_fronts(const std::vector<Evaluati
       return a.evaluation < b.evaluation;
     });
     for (const auto& p : pts)
-      if (fronts[static_cast<std::size_t>(j)].empty() || p.settling < fronts[static_cast<std::size_t>(j)].back().settling)
+      if (fronts[static_cast<std::size_t>(j)].empty() ||
+          p.settling < fronts[static_cast<std::size_t>(j)].back().settling)
         fronts[static_cast<std::size_t>(j)].push_back(p);
   }
   return fronts;

@@ -10,12 +10,13 @@
 namespace afsmc::tuning {
 
 struct ParetoPoint {
-  int evaluation = 0;        // index into the search's evaluations
-  double torque_ratio = 0;   // peak |τ_j| / limit_j over the scenarios
-  double settling = 0;       // the joint's largest settling time over the scenarios [s]
+  int evaluation = 0;       // index into the search's evaluations
+  double torque_ratio = 0;  // peak |τ_j| / limit_j over the scenarios
+  double settling = 0;      // the joint's largest settling time over the scenarios [s]
 };
 
 // Per joint, sorted by torque_ratio (settling strictly decreasing along the front).
-std::array<std::vector<ParetoPoint>, 3> pareto_fronts(const std::vector<Evaluation>& evaluations, const Vec3<double>& limit);
+std::array<std::vector<ParetoPoint>, 3> pareto_fronts(const std::vector<Evaluation>& evaluations,
+                                                      const Vec3<double>& limit);
 
 }  // namespace afsmc::tuning

@@ -93,7 +93,8 @@ SearchResult search(const study::Study& s, control::ControllerKind kind, const S
   for (std::size_t j = 0; j < d; ++j) start[j] = to_unit(r.space.dims[j], r.space.dims[j].start);
   run({start}, "start");
   if (d > 0) {
-    run(latin_hypercube(d, std::min(o.latin_hypercube, budget - 1), derive_seed(o.seed, static_cast<std::uint64_t>(kind))),
+    run(latin_hypercube(d, std::min(o.latin_hypercube, budget - 1),
+                        derive_seed(o.seed, static_cast<std::uint64_t>(kind))),
         "latin-hypercube");
     // Restart centres: the start and hypercube points, cheapest first (ties: the earlier one).
     std::vector<int> centres(r.evaluations.size());

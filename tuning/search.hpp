@@ -19,12 +19,12 @@ namespace afsmc::tuning {
 
 struct SearchOptions {
   Requirements requirements;
-  int evaluations = 0;       // total budget (from tuning.evaluations unless overridden)
+  int evaluations = 0;  // total budget (from tuning.evaluations unless overridden)
   int latin_hypercube = 0;
   std::uint64_t seed = 0;
-  int threads = 0;           // 0 = hardware concurrency
-  bool screen_rk4 = true;    // screen with RK4 at one step per sample, verify the best with the study's integrator
-  int verify = 3;            // feasible candidates (cheapest first) re-run with the study's integrator
+  int threads = 0;         // 0 = hardware concurrency
+  bool screen_rk4 = true;  // screen with RK4 at one step per sample, verify the best with the study's integrator
+  int verify = 3;          // feasible candidates (cheapest first) re-run with the study's integrator
 };
 
 SearchOptions search_options(const study::Study& s, const Requirements& req);  // the [tuning] budget and seed
@@ -38,7 +38,7 @@ struct SearchResult {
   std::optional<int> best;
   std::optional<Evaluation> best_verified;
   int verifications = 0, verification_failures = 0;  // candidates re-run, and those the re-run did not confirm
-  std::optional<int> closest;  // without a feasible one: the least cost (the least violation)
+  std::optional<int> closest;                        // without a feasible one: the least cost (the least violation)
   std::uint64_t seed = 0;
 };
 

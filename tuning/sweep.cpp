@@ -23,7 +23,8 @@ Sensitivity one_at_a_time(const study::Study& s, const Requirements& req, int th
   out.at_start = std::move(all.front());
   for (std::size_t j = 0; j < d; ++j) {
     Sweep sw{out.space.dims[j], {}};
-    for (int k = 0; k < n; ++k) sw.points.push_back(std::move(all[1 + j * static_cast<std::size_t>(n) + static_cast<std::size_t>(k)]));
+    for (int k = 0; k < n; ++k)
+      sw.points.push_back(std::move(all[1 + j * static_cast<std::size_t>(n) + static_cast<std::size_t>(k)]));
     out.sweeps.push_back(std::move(sw));
   }
   return out;

@@ -16,9 +16,11 @@ TuneResult tune(const study::Study& s, const Requirements& req, const TuneOption
   r.limit = actuator_limit(s);
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   for (const auto& sc : s.scenarios)
-    if (sc.trajectory.kind == control::TrajectoryKind::Constant && sc.disturbance.kind == control::DisturbanceKind::None)
-      r.holding.push_back({sc.name, plant.inverse_dynamics(sc.trajectory.target, Vec3<double>::Zero(), Vec3<double>::Zero())
-                                        .cwiseAbs()});
+    if (sc.trajectory.kind == control::TrajectoryKind::Constant &&
+        sc.disturbance.kind == control::DisturbanceKind::None)
+      r.holding.push_back(
+          {sc.name,
+           plant.inverse_dynamics(sc.trajectory.target, Vec3<double>::Zero(), Vec3<double>::Zero()).cwiseAbs()});
   SearchOptions so = search_options(s, req);
   if (o.budget) {
     so.evaluations = *o.budget;
@@ -42,8 +44,9 @@ std::optional<study::Study> tuned_study(const study::Study& s, const ControllerT
   if (!c.search.best_verified) return std::nullopt;
   study::Study t = apply(s, c.search.space, c.search.best_verified->values);
   t.name = s.name + "-tuned-" + control::to_string(c.kind);
-  t.description = std::string("The best ") + control::to_string(c.kind) + " tuning `afsmc tune` found for study " + s.name +
-                  " (seed " + std::to_string(c.search.seed) + ", " + std::to_string(c.search.evaluations.size()) +
+  t.description = std::string("The best ") + control::to_string(c.kind) + " tuning `afsmc tune` found for study " +
+                  s.name + " (seed " + std::to_string(c.search.seed) + ", " +
+                  std::to_string(c.search.evaluations.size()) +
                   " evaluations); plant.torque_limit is the actuator limit it was searched under.";
   return t;
 }

@@ -26,17 +26,17 @@ struct ControllerTuning {
 
 struct TuneResult {
   Requirements requirements;
-  Vec3<double> limit = Vec3<double>::Zero();      // the actuator limit every controller ran under
+  Vec3<double> limit = Vec3<double>::Zero();  // the actuator limit every controller ran under
   std::vector<HoldingTorque> holding;
-  std::vector<ControllerTuning> controllers;      // afsmc, smc, ctc
+  std::vector<ControllerTuning> controllers;  // afsmc, smc, ctc
   std::optional<Sensitivity> sensitivity;
-  int evaluations() const;                        // closed-loop evaluations in all (searches, verifications, sweeps)
+  int evaluations() const;  // closed-loop evaluations in all (searches, verifications, sweeps)
 };
 
 struct TuneOptions {
-  std::optional<int> budget;   // replaces tuning.evaluations (and caps latin_hypercube at it)
+  std::optional<int> budget;  // replaces tuning.evaluations (and caps latin_hypercube at it)
   int threads = 0;
-  bool baselines = true;       // also search SMC and CTC
+  bool baselines = true;  // also search SMC and CTC
   bool sensitivity = true;
 };
 
