@@ -35,8 +35,9 @@ std::string domain_text(const proofs::ProofSystem& sys) {
   return o.str();
 }
 
-Evidence make(const proofs::ProofSystem& sys, std::string id, std::string equation, std::string claim, bool on_domain) {
-  Evidence e = make_evidence(std::move(id), std::move(equation), std::move(claim));
+Evidence make(const proofs::ProofSystem& sys, std::string id, std::string equation, PaperItems paper_items,
+              std::string claim, bool on_domain) {
+  Evidence e = make_evidence(std::move(id), std::move(equation), std::move(paper_items), std::move(claim));
   e.strength = Strength::Searched;
   e.region = proofs::describe_region(sys.region) + "; plant " + model::to_string(sys.plant.variant());
   if (on_domain) e.region += "; " + domain_text(sys);
@@ -134,7 +135,7 @@ SupRun sup_of(Evidence& e, const std::vector<Problem>& problems, double toleranc
 
 Evidence lambda_min_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, double searched) {
   Evidence e =
-      make(sys, "C.O5.lambda_min", "eq. (5)",
+      make(sys, "C.O5.lambda_min", "eq. (5)", {PaperItem::Eq5},
            "M(q) positive definite over the region: proven lower bound of min lambda_min((M + M^T)/2) > 0", false);
   const Budget b = budget_of(c);
   const Problem p = mass_lambda_min_problem(sys);
@@ -179,10 +180,11 @@ Evidence lambda_min_certificate(const proofs::ProofSystem& sys, const CertifyCon
   return e;
 }
 
-Evidence constant_certificate(const proofs::ProofSystem& sys, std::string id, std::string equation, std::string claim,
-                              const std::vector<Problem>& problems, double tolerance, const Budget& b, double searched,
-                              bool on_domain, double& proven, double& attained) {
-  Evidence e = make(sys, std::move(id), std::move(equation), std::move(claim), on_domain);
+Evidence constant_certificate(const proofs::ProofSystem& sys, std::string id, std::string equation,
+                              PaperItems paper_items, std::string claim, const std::vector<Problem>& problems,
+                              double tolerance, const Budget& b, double searched, bool on_domain, double& proven,
+                              double& attained) {
+  Evidence e = make(sys, std::move(id), std::move(equation), std::move(paper_items), std::move(claim), on_domain);
   const SupRun s = sup_of(e, problems, tolerance, b, searched);
   fill_bracket(e, s.bracket, tolerance, s.closed, s.point);
   proven = s.bracket.upper;
@@ -190,9 +192,9 @@ Evidence constant_certificate(const proofs::ProofSystem& sys, std::string id, st
   return e;
 }
 
-Evidence condition_certificate(const proofs::ProofSystem& sys, std::string id, std::string equation, std::string claim,
-                               const Problem& p, const Budget& b) {
-  Evidence e = make(sys, std::move(id), std::move(equation), std::move(claim), true);
+Evidence condition_certificate(const proofs::ProofSystem& sys, std::string id, std::string equation,
+                               PaperItems paper_items, std::string claim, const Problem& p, const Budget& b) {
+  Evidence e = make(sys, std::move(id), std::move(equation), std::move(paper_items), std::move(claim), true);
   const Result r = prove_below(p, 0.0, b);
   record_run(e, r, "");
   e.figures["proven_upper"] = r.upper;
@@ -290,21 +292,21 @@ ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyCon
   double a_mu = kNaN, a_b1 = kNaN, a_b2 = kNaN;
   if (wanted("C.O5.mu")) {
     step("mu = sup ||M||");
-    k.evidence.push_back(constant_certificate(sys, "C.O5.mu", "eq. (5), (9)",
+    k.evidence.push_back(constant_certificate(sys, "C.O5.mu", "eq. (5), (9)", {PaperItem::Eq5, PaperItem::Eq9},
                                               "mu = sup ||M||_2 over the region, bracketed", {mass_norm_problem(sys)},
                                               c.constant_tolerance, b, searched.mu, false, k.upper.mu, a_mu));
   }
   if (wanted("C.O9.beta1")) {
     step("beta1 = sup ||Mdot||");
     k.evidence.push_back(constant_certificate(
-        sys, "C.O9.beta1", "eq. (9)", "beta1 = sup ||Mdot||_2 over the region, bracketed",
+        sys, "C.O9.beta1", "eq. (9)", {PaperItem::Eq9}, "beta1 = sup ||Mdot||_2 over the region, bracketed",
         {mass_rate_norm_problem(sys)}, c.constant_tolerance, b, searched.beta1, false, k.upper.beta1, a_b1));
   }
   if (wanted("C.O9.beta2")) {
     step("beta2 = sup ||lambdadot||");
     std::vector<Problem> rates;
     for (int i = 0; i < 3; ++i) rates.push_back(lambda_rate_problem(sys, i));
-    k.evidence.push_back(constant_certificate(sys, "C.O9.beta2", "eq. (9)",
+    k.evidence.push_back(constant_certificate(sys, "C.O9.beta2", "eq. (9)", {PaperItem::Eq9},
                                               "beta2 = sup ||lambdadot||_2 = max_i sup |lambdadot_i| over the domain, "
                                               "bracketed",
                                               rates, c.beta2_tolerance, b, searched.beta2, true, k.upper.beta2, a_b2));
@@ -327,8 +329,9 @@ Evidence with_constants(Evidence e, const proofs::Constants& k, double slack) {
   return e;
 }
 
-Evidence without_constants(const proofs::ProofSystem& sys, std::string id, std::string eq, std::string claim) {
-  Evidence e = make(sys, std::move(id), std::move(eq), std::move(claim), true);
+Evidence without_constants(const proofs::ProofSystem& sys, std::string id, std::string eq, PaperItems paper_items,
+                           std::string claim) {
+  Evidence e = make(sys, std::move(id), std::move(eq), std::move(paper_items), std::move(claim), true);
   e.verdict = Verdict::Inconclusive;
   e.worst = kNaN;
   e.notes.push_back("no proven constants (a bracket has no finite upper bound): not attempted");
@@ -338,9 +341,10 @@ Evidence without_constants(const proofs::ProofSystem& sys, std::string id, std::
 // A certificate by composition (certify/composition.hpp): the proven sup `upper` comes from other
 // certificates; a short branch-and-bound of the direct problem only attains values and cross-checks it (a
 // point of D at or above `upper` contradicts the composition: then nothing is certified).
-Evidence composed_certificate(const proofs::ProofSystem& sys, std::string id, std::string eq, std::string claim,
-                              const Problem& direct, double upper, const Budget& b, std::vector<std::string> notes) {
-  Evidence e = make(sys, std::move(id), std::move(eq), std::move(claim), true);
+Evidence composed_certificate(const proofs::ProofSystem& sys, std::string id, std::string eq, PaperItems paper_items,
+                              std::string claim, const Problem& direct, double upper, const Budget& b,
+                              std::vector<std::string> notes) {
+  Evidence e = make(sys, std::move(id), std::move(eq), std::move(paper_items), std::move(claim), true);
   Budget check = b;
   check.max_boxes = std::min(b.max_boxes, kCrossCheckBoxes);
   const Result r = prove_below(direct, upper, check);
@@ -387,22 +391,23 @@ std::string joined(const std::vector<std::string>& v) {
 // (9): by composition of the constants where its premises hold, else by branch-and-bound of V̇ − RHS(9).
 Evidence bound_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const ProvenConstants& k,
                            const Budget& b) {
-  if (!k.ok()) return without_constants(sys, "C.O9.bound", "eq. (9)", kBoundClaim);
+  if (!k.ok()) return without_constants(sys, "C.O9.bound", "eq. (9)", {PaperItem::Eq9}, kBoundClaim);
   const Problem direct = bound_problem(sys, k.upper);
   const std::vector<std::string> unmet = bound_premises_unmet(sys, k.upper, k.proven);
   if (unmet.empty()) {
     const double upper = composed_bound_upper(sys, k.upper, k.proven);
     return with_constants(
         composed_certificate(
-            sys, "C.O9.bound", "eq. (9)", kBoundClaim, direct, upper, b,
+            sys, "C.O9.bound", "eq. (9)", {PaperItem::Eq9}, kBoundClaim, direct, upper, b,
             {"composition: V-dot - RHS(9) = s^T M (lambdadot o e) + 1/2 s^T Mdot s - RHS(10) (the "
              "structured closed loop: plant = nominal, M symmetric, the derived law, no f_ext), bounded "
              "by Cauchy-Schwarz with the proven ends of C.O5.mu, C.O9.beta1, C.O9.beta2: <= 1/2 "
              "(beta1_proven - beta1) t_min^2 on D"}),
         k.upper, c.constant_slack);
   }
-  Evidence e = with_constants(condition_certificate(sys, "C.O9.bound", "eq. (9)", kBoundClaim, direct, b), k.upper,
-                              c.constant_slack);
+  Evidence e =
+      with_constants(condition_certificate(sys, "C.O9.bound", "eq. (9)", {PaperItem::Eq9}, kBoundClaim, direct, b),
+                     k.upper, c.constant_slack);
   e.figures["composition"] = 0.0;
   e.notes.insert(e.notes.begin(), "composition from the constants not applicable: " + joined(unmet));
   return e;
@@ -423,12 +428,12 @@ Evidence decrease_certificate(const proofs::ProofSystem& sys, const std::optiona
   if (why.empty()) {
     const double upper = composed_decrease_upper(bound->worst, adequacy->worst);
     if (upper < 0)
-      return composed_certificate(sys, "C.O10.decrease", "eq. (10)", claim, direct, upper, b,
+      return composed_certificate(sys, "C.O10.decrease", "eq. (10)", {PaperItem::Eq10}, claim, direct, upper, b,
                                   {"composition: dV/dt = (dV/dt - RHS(9)) + (RHS(10) - LHS(10)) on D, so sup dV/dt <= "
                                    "sup of C.O9.bound + sup of C.O10.adequacy (both certified, same constants)"});
     why = "the sum of the proven sups of C.O9.bound and C.O10.adequacy is not < 0";
   }
-  Evidence e = condition_certificate(sys, "C.O10.decrease", "eq. (10)", claim, direct, b);
+  Evidence e = condition_certificate(sys, "C.O10.decrease", "eq. (10)", {PaperItem::Eq10}, claim, direct, b);
   e.figures["composition"] = 0.0;
   e.notes.insert(e.notes.begin(), "composition from (9) and (10) not applicable: " + why);
   return e;
@@ -451,7 +456,7 @@ std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const C
     << " for (10) at max ||e||): " << to_string(r.outcome) << ", proven sup <= " << r.upper;
   notes.push_back(n.str());
   if (r.outcome != Outcome::Certified) return std::nullopt;
-  Evidence e = make(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim, true);
+  Evidence e = make(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10}, kAdequacyClaim, true);
   record_run(e, r, "");
   e.samples += hull.boxes;
   e.figures["proven_upper"] = r.upper;
@@ -477,12 +482,12 @@ std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const C
 
 Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const ProvenConstants& k,
                               const Budget& b) {
-  if (!k.ok()) return without_constants(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim);
+  if (!k.ok()) return without_constants(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10}, kAdequacyClaim);
   std::vector<std::string> relaxation_notes;
   if (std::optional<Evidence> r = reduced_adequacy(sys, c, k, b, relaxation_notes)) return *r;
-  Evidence e = with_constants(
-      condition_certificate(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim, adequacy_problem(sys, k.upper), b),
-      k.upper, c.constant_slack);
+  Evidence e = with_constants(condition_certificate(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10},
+                                                    kAdequacyClaim, adequacy_problem(sys, k.upper), b),
+                              k.upper, c.constant_slack);
   e.notes.insert(e.notes.begin(), relaxation_notes.begin(), relaxation_notes.end());
   e.figures["relaxation"] = 0.0;
   if (e.verdict != Verdict::Fail) return e;
@@ -493,9 +498,9 @@ Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfi
   e.figures["attained_constants.beta2"] = lo.beta2;
   e.figures["attained_constants.mu"] = lo.mu;
   const bool finite = std::isfinite(lo.beta1) && std::isfinite(lo.beta2) && std::isfinite(lo.mu);
-  const Evidence at_lo =
-      finite ? condition_certificate(sys, "C.O10.adequacy", "eq. (10)", kAdequacyClaim, adequacy_problem(sys, lo), b)
-             : Evidence{};
+  const Evidence at_lo = finite ? condition_certificate(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10},
+                                                        kAdequacyClaim, adequacy_problem(sys, lo), b)
+                                : Evidence{};
   if (finite && at_lo.verdict == Verdict::Fail) {
     e.notes.push_back(
         "the violation persists with the attained constants (lower ends of the brackets), so (10) fails "

@@ -19,8 +19,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Evidence make(const proofs::ProofSystem& sys, std::string id, std::string equation, std::string claim) {
-  Evidence e = make_evidence(std::move(id), std::move(equation), std::move(claim));
+Evidence make(const proofs::ProofSystem& sys, std::string id, std::string equation, PaperItems paper_items,
+              std::string claim) {
+  Evidence e = make_evidence(std::move(id), std::move(equation), std::move(paper_items), std::move(claim));
   e.strength = Strength::Searched;
   e.region = proofs::describe_region(sys.region) + "; plant " + model::to_string(sys.plant.variant());
   e.notes.push_back(structured_rate_applies(sys)
@@ -121,7 +122,8 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
         << ", sigma = " << vec_text(set.sigma) << " (scale " << set.scale
         << "), is forward invariant: s_i sdot_i < 0 on |s_i| = sigma_i, e_i edot_i < 0 on "
         << "|e_i| = eps_i";
-  Evidence e = make(sys, "R.invariant", "eqs. (3), (7); s = edot + lambda e", claim.str());
+  Evidence e =
+      make(sys, "R.invariant", "eqs. (3), (7); s = edot + lambda e", {PaperItem::Eq3, PaperItem::Eq7}, claim.str());
   const Box box = set_box(sys.controller, sys.region, set);
   const Vec3<double> ed = error_rate_bound(sys.controller, set);
   e.figures["scale"] = set.scale;
@@ -213,7 +215,8 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
       sys.controller.kind != control::ControllerKind::Ctc && sys.controller.switching.kind != control::Switching::Sign;
   if (!switching) {
     for (const std::string& id : trajectory_certificate_ids()) {
-      Evidence e = make(sys, id, "eqs. (3), (7)", "needs a sliding mode controller with a boundary layer");
+      Evidence e = make(sys, id, "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
+                        "needs a sliding mode controller with a boundary layer");
       e.worst = kNaN;
       e.notes.push_back("not applicable: needs kind afsmc or smc with sat or tanh switching; not attempted");
       out.evidence.push_back(e);
@@ -223,7 +226,7 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
 
   // R.reaching over the proof region.
   step("R.reaching");
-  Evidence reach = make(sys, "R.reaching", "eqs. (3), (7)",
+  Evidence reach = make(sys, "R.reaching", "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
                         "per joint, s_i sdot_i <= -eta_i |s_i| where |s_i| >= phi_i over the region, eta_i > 0 proven");
   const Rates region_rates = sliding_rates(reach, sys, c, region_box(sys.region), "eta");
   judge_rates(reach, region_rates, "over the region outside the layer");
@@ -244,7 +247,8 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   };
   Evidence inv;
   if (!(k_hi >= 1.0)) {
-    inv = make(sys, "R.invariant", "eqs. (3), (7)", "a forward-invariant box B containing the boundary layer");
+    inv = make(sys, "R.invariant", "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
+               "a forward-invariant box B containing the boundary layer");
     inv.worst = kNaN;
     inv.notes.push_back("the region's |qdot| bound leaves no room for B at scale 1 (largest scale " +
                         std::to_string(k_hi) + ")");
@@ -278,7 +282,7 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
 
   // R.settling from B.
   step("R.settling");
-  Evidence st = make(sys, "R.settling", "eqs. (3), (7); edot = s - lambda e",
+  Evidence st = make(sys, "R.settling", "eqs. (3), (7); edot = s - lambda e", {PaperItem::Eq3, PaperItem::Eq7},
                      "every trajectory starting in B reaches the layer within max_i (sigma_i - phi_i)/eta_i and "
                      "settles to |e_i| <= 2 phi_i/lambda_lo within the stated bound");
   st.worst = kNaN;

@@ -281,10 +281,10 @@ HoldBound hold_bound(const proofs::ProofSystem& sys, const Inputs& in, const Tra
 
 Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                   const TrajectorySets& sets, double sample_time, bool continuous) {
-  Evidence e =
-      make_evidence("R.sampled", "eqs. (1), (3), (7); zero-order hold",
-                    "the sliding condition over B survives the controller's zero-order hold: eta_i^B > Ts rho_i, "
-                    "rho_i bounding |d/dt (M^-1 tau)_i| over B (with the hold's own effect)");
+  Evidence e = make_evidence(
+      "R.sampled", "eqs. (1), (3), (7); zero-order hold", {PaperItem::Eq1, PaperItem::Eq3, PaperItem::Eq7},
+      "the sliding condition over B survives the controller's zero-order hold: eta_i^B > Ts rho_i, "
+      "rho_i bounding |d/dt (M^-1 tau)_i| over B (with the hold's own effect)");
   e.strength = Strength::Searched;
   e.region = proofs::describe_region(sys.region) + "; plant " + model::to_string(sys.plant.variant()) +
              "; B's covering box, references with zero jerk";

@@ -1,7 +1,9 @@
 // afsmc check: the property-based suite (properties/) against a study configuration: a summary table
 // (property, cases, verdict), and for every property that does not hold its shrunk counterexample and
 // the exact command that replays it. Exit 0 if all PASS, 1 if any FAIL or INCONCLUSIVE, 2 on bad input.
-// Output is deterministic for configuration + seed (no timings in it).
+// Output is deterministic for configuration + seed (no timings in it). `--shard K/N --out part.json` runs
+// every N-th property (reports/campaign.hpp), `afsmc merge` joins the parts, `--from merged.json` prints
+// what the unsharded run prints, byte for byte.
 #include <unistd.h>
 
 #include <cstdio>
@@ -20,7 +22,11 @@
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "common/file_io.hpp"
+#include "common/shard.hpp"
 #include "properties/properties.hpp"
+#include "reports/campaign_part.hpp"
+#include "reports/collect.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::cli {
@@ -32,6 +38,9 @@ struct CheckOptions {
   std::optional<std::string> seed;   // for the default
   std::vector<std::string> only;
   bool json = false;
+  std::string shard;  // "K/N": run this shard's properties and write its part to `out`
+  std::string out;
+  std::string from;  // a merged check campaign (afsmc merge) to print instead of running
 };
 
 // A word the shell passes through unchanged, quoted when it has to be.
@@ -56,6 +65,23 @@ std::string cases_column(const properties::PropertyRun& r) {
   std::string c = std::to_string(r.passed) + "/" + std::to_string(r.cases);
   if (r.not_applicable) c += " (" + std::to_string(r.not_applicable) + " n/a)";
   return c;
+}
+
+// What the passing cases covered, per property (its RC_CLASSIFY classes; a case may count in several).
+void print_classes(const properties::SuiteRun& run) {
+  bool header = false;
+  for (const auto& r : run.runs) {
+    if (r.classes.empty()) continue;
+    if (!header) std::cout << "\ncases by class (passing cases):\n";
+    header = true;
+    std::cout << "  " << r.id << ":";
+    const char* sep = " ";
+    for (const auto& [name, count] : r.classes) {
+      std::cout << sep << name << " " << count;
+      sep = ", ";
+    }
+    std::cout << "\n";
+  }
 }
 
 void print_text(const study::Study& s, const CheckOptions& o, int cases, std::uint64_t seed,
@@ -84,6 +110,7 @@ void print_text(const study::Study& s, const CheckOptions& o, int cases, std::ui
             << " INCONCLUSIVE\n";
   if (any_claim)
     std::cout << "(claim *): a performance claim of the paper (Section 5), reported but not part of the verdict\n";
+  print_classes(run);
   for (std::size_t k = 0; k < run.runs.size(); ++k) {
     const auto& r = run.runs[k];
     if (r.verdict == Verdict::Pass) continue;
@@ -116,6 +143,7 @@ void print_json(const study::Study& s, const CheckOptions& o, int cases, std::ui
   for (std::size_t k = 0; k < run.runs.size(); ++k) {
     nlohmann::json p = run.evidence[k];
     p["cases_passed"] = run.runs[k].passed;
+    p["classes"] = run.runs[k].classes;
     p["shrunk_counterexample"] = run.runs[k].counterexample;
     p["replay"] = replay_command(o, cases, seed, run.runs[k].id);
     j["properties"].push_back(p);
@@ -123,11 +151,65 @@ void print_json(const study::Study& s, const CheckOptions& o, int cases, std::ui
   std::cout << j.dump(2) << "\n";
 }
 
+// The suite's run as the merged campaign holds it: every property of the campaign's study, in suite order.
+int check_from(const CheckOptions& o) {
+  if (!o.config.empty() || o.cases || o.seed || !o.only.empty() || !o.shard.empty() || !o.out.empty())
+    throw InputError("--from",
+                     "takes the configuration, cases and seed from the campaign file: drop --config, --cases, --seed, "
+                     "--only, --shard and --out");
+  const reports::CampaignPart part = reports::read_part(o.from);
+  if (part.header.command != "check")
+    throw InputError("--from", o.from + " is a campaign of `afsmc " + part.header.command + "`, not of `afsmc check`");
+  if (part.shard.count != 1)
+    throw InputError("--from",
+                     o.from + " is shard " + part.shard.text() + " only: merge every shard first (afsmc merge)");
+  const study::Study s = reports::campaign_study(part.header);
+  properties::SuiteRun run;
+  for (properties::Property& p : properties::make_suite(properties::suite_config(s))) {
+    const std::string key = "property:" + p.id;
+    const auto it = part.units.data.find(key);
+    if (it == part.units.data.end()) throw InputError(o.from, "has no unit \"" + key + "\"");
+    reports::PropertyUnit u = reports::property_unit_from_json(it->second, key);
+    run.properties.push_back(std::move(p));
+    run.runs.push_back(std::move(u.run));
+    run.evidence.push_back(std::move(u.evidence));
+  }
+  CheckOptions as_run;
+  as_run.config = part.header.config_source == "built-in default" ? "" : part.header.config_source;
+  if (o.json) print_json(s, as_run, s.properties.cases, s.properties.seed, run);
+  else print_text(s, as_run, s.properties.cases, s.properties.seed, run);
+  return properties::suite_verdict(run) == Verdict::Pass ? kExitOk : kExitRejected;
+}
+
+int check_shard(const CheckOptions& o, study::Study s, int cases, std::uint64_t seed) {
+  if (!o.only.empty()) throw InputError("--shard", "shards the whole suite: drop --only");
+  if (o.json) throw InputError("--shard", "writes a part file only: drop --json (print it with --from ... --json)");
+  if (o.out.empty()) throw InputError("--shard", "needs --out, the part file to write");
+  const ShardSpec shard = parse_shard(o.shard);
+  check_writable(o.out);
+  s.properties.cases = cases;  // the campaign's study carries what was asked for
+  s.properties.seed = seed;
+  reports::CollectOptions collect;
+  collect.quick = false;
+  collect.certificates = false;
+  collect.tuning = false;
+  collect.config_source = o.config.empty() ? "built-in default" : o.config;
+  const reports::CampaignPart part{reports::campaign_header("check", s, collect, {}), shard,
+                                   reports::run_campaign_shard(s, collect, shard, "check")};
+  write_files_atomically({{o.out, reports::part_json(part).dump(1) + "\n"}});
+  std::cout << "afsmc check: shard " << shard.text() << ", " << part.units.data.size() << " properties written to "
+            << o.out << "; print the merged campaign with afsmc check --from\n";
+  return kExitOk;
+}
+
 int run_check(const CheckOptions& o) {
+  if (!o.from.empty()) return check_from(o);
+  if (!o.out.empty() && o.shard.empty()) throw InputError("--out", "is the part file of --shard: give --shard K/N");
   const study::Study s = study::load_study_or_default(o.config);  // InputError -> exit 2
   const int cases = static_cast<int>(
       parse_optional_integer(o.cases, "--cases", 1, std::numeric_limits<int>::max()).value_or(s.properties.cases));
   const std::uint64_t seed = o.seed ? parse_seed(*o.seed, "--seed") : s.properties.seed;
+  if (!o.shard.empty()) return check_shard(o, s, cases, seed);
   const properties::SuiteConfig cfg = properties::suite_config(s);
   properties::SuiteProgress progress;
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -153,6 +235,11 @@ void add_check_command(CLI::App& app, Action& action) {
   sub->add_option("--seed", opts->seed, "base seed (default: [properties] seed of the study)");
   sub->add_option("--only", opts->only, "run only this property (repeatable), e.g. P.law.identity8");
   sub->add_flag("--json", opts->json, "print the results as JSON");
+  sub->add_option("--shard", opts->shard,
+                  "K/N: run shard K of N of the suite (every N-th property) and write its part (JSON) to --out; "
+                  "`afsmc merge` joins the N parts, `afsmc check --from` prints them");
+  sub->add_option("--out", opts->out, "with --shard: the part file to write");
+  sub->add_option("--from", opts->from, "a merged check campaign (afsmc merge): print it instead of running");
   sub->callback([opts, &action] { action = [opts] { return run_check(*opts); }; });
 }
 

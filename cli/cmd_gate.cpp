@@ -93,7 +93,7 @@ int run_gate(const GateCliOptions& o) {
     const ShardSpec shard = parse_shard(o.shard);
     check_writable(o.out);
     reports::CampaignPart shard_part{reports::campaign_header("gate", s, collect, {}), shard,
-                                     reports::run_campaign_shard(s, collect, shard)};
+                                     reports::run_campaign_shard(s, collect, shard, "gate")};
     write_files_atomically({{o.out, reports::part_json(shard_part).dump(1) + "\n"}});
     std::cout << "afsmc gate: shard " << shard.text() << " computed (" << shard_part.units.data.size()
               << " units written to " << o.out << "); judge the merged campaign with afsmc gate --from\n";

@@ -1,6 +1,6 @@
-// afsmc merge: joins the parts of a sharded campaign (report or gate --shard K/N) into the complete
-// campaign, byte for byte what --shard 1/1 writes; refuses parts of different campaigns or a missing or
-// duplicated shard (exit 2, naming what differs).
+// afsmc merge: joins the parts of a sharded campaign (report, gate, check or simulate --monte-carlo with
+// --shard K/N) into the complete campaign, byte for byte what --shard 1/1 writes; refuses parts of different
+// campaigns or a missing or duplicated shard (exit 2, naming what differs).
 #include <iostream>
 #include <memory>
 #include <string>
@@ -37,7 +37,8 @@ void add_merge_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<MergeOptions>();
   auto* sub = app.add_subcommand("merge", "Join the parts of a sharded campaign (--shard K/N) into the complete one");
   sub->add_option("parts", opts->parts, "the part files, one per shard, in any order")->required();
-  sub->add_option("--out", opts->out, "the merged campaign to write (for report --from / gate --from)")->required();
+  sub->add_option("--out", opts->out, "the merged campaign to write (for --from of the command that wrote the parts)")
+      ->required();
   sub->callback([opts, &action] { action = [opts] { return run_merge(*opts); }; });
 }
 

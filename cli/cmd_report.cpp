@@ -71,7 +71,7 @@ int run_report(const ReportOptions& o) {
     const ShardSpec shard = parse_shard(o.shard);
     check_writable(o.out);
     reports::CampaignPart part{reports::campaign_header("report", s, collect, render), shard,
-                               reports::run_campaign_shard(s, collect, shard)};
+                               reports::run_campaign_shard(s, collect, shard, "report")};
     write_files_atomically({{o.out, reports::part_json(part).dump(1) + "\n"}});
     std::cout << "shard " << shard.text() << ": " << part.units.data.size() << " units written to " << o.out << "\n";
     return kExitOk;

@@ -2,6 +2,8 @@
 // status and metrics as text or JSON, and the time series (or the per-run table) as CSV.
 // Exit code: 0 when the run (every run) ended ok; 3 when a single run ended on the plant's mass matrix
 // (singular/indefinite/non-finite M: the model cannot be evaluated there); 1 for any other failed run.
+// A Monte Carlo campaign shards: `--shard K/N --out part.json` runs every N-th run (reports/campaign.hpp),
+// `afsmc merge` joins the parts, `--from merged.json` prints what the unsharded campaign prints.
 #include <fstream>
 #include <functional>
 #include <iomanip>
@@ -14,7 +16,11 @@
 #include "cli/command.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
+#include "common/file_io.hpp"
 #include "common/limits.hpp"
+#include "common/shard.hpp"
+#include "reports/campaign_part.hpp"
+#include "reports/collect.hpp"
 #include "simulation/metrics.hpp"
 #include "simulation/monte_carlo.hpp"
 #include "simulation/result_io.hpp"
@@ -32,6 +38,9 @@ struct SimulateOptions {
   std::string csv;
   bool json = false;
   std::optional<std::string> monte_carlo;  // absent: a single run; parsed strictly (parse_vector.hpp)
+  std::string shard;                       // "K/N" with --monte-carlo: run every N-th run, write the part to `out`
+  std::string out;
+  std::string from;  // a merged Monte Carlo campaign (afsmc merge) to print instead of running
 };
 
 control::ControllerKind parse_kind(const std::string& name) {
@@ -101,13 +110,79 @@ int run_single(const SimulateOptions& o, const study::Study& s, const sim::Scena
   return sim::exit_code(r.status);
 }
 
-int run_campaign(const SimulateOptions& o, const study::Study& s, const sim::Scenario& sc,
+int print_campaign(const SimulateOptions& o, const study::Study& s, const sim::Scenario& sc,
+                   const control::ControllerConfig& cc, const sim::MonteCarloConfig& mc,
+                   const sim::MonteCarloResult& r);
+
+// The campaign's study: the one given, with the runs, the scenario and the controller asked for.
+study::Study campaign_of(const SimulateOptions& o, study::Study s, const sim::Scenario& sc,
+                         const control::ControllerConfig& cc) {
+  s.monte_carlo.runs = static_cast<int>(parse_integer(*o.monte_carlo, "--monte-carlo", 1, limits::kMaxMonteCarloRuns));
+  s.monte_carlo.scenario = sc.name;
+  s.controller = cc;
+  return s;
+}
+
+int run_campaign(const SimulateOptions& o, const study::Study& given, const sim::Scenario& sc,
                  const control::ControllerConfig& cc) {
+  const study::Study s = campaign_of(o, given, sc, cc);
+  const sim::MonteCarloConfig& mc = s.monte_carlo;
+  if (!o.shard.empty()) {
+    if (!o.csv.empty() || o.json) throw InputError("--shard", "writes a part file only: drop --csv and --json");
+    if (o.out.empty()) throw InputError("--shard", "needs --out, the part file to write");
+    const ShardSpec shard = parse_shard(o.shard);
+    check_writable(o.out);
+    reports::CollectOptions collect;
+    collect.certificates = false;
+    collect.tuning = false;
+    collect.config_source = o.config.empty() ? "built-in default" : o.config;
+    const reports::CampaignPart part{reports::campaign_header("monte-carlo", s, collect, {}), shard,
+                                     reports::run_campaign_shard(s, collect, shard, "monte-carlo")};
+    write_files_atomically({{o.out, reports::part_json(part).dump(1) + "\n"}});
+    std::cout << "afsmc simulate: shard " << shard.text() << ", " << part.units.data.size() << " runs written to "
+              << o.out << "; print the merged campaign with afsmc simulate --from\n";
+    return kExitOk;
+  }
   const model::Model<double> plant(s.plant.variant, s.plant.params);
-  sim::MonteCarloConfig mc = s.monte_carlo;
-  mc.runs = static_cast<int>(parse_integer(*o.monte_carlo, "--monte-carlo", 1, limits::kMaxMonteCarloRuns));
-  mc.scenario = sc.name;
-  const sim::MonteCarloResult r = sim::run_monte_carlo(plant, cc, sc, s.integrator, mc, s.plant.torque_limit);
+  return print_campaign(o, s, sc, cc, mc, sim::run_monte_carlo(plant, cc, sc, s.integrator, mc, s.plant.torque_limit));
+}
+
+// The campaign's runs as the merged part holds them, each run's draw recomputed from its index (and its
+// seed checked against the one the part records).
+int simulate_from(const SimulateOptions& o) {
+  if (!o.config.empty() || !o.scenario.empty() || !o.controller.empty() || o.monte_carlo || !o.shard.empty() ||
+      !o.out.empty())
+    throw InputError("--from",
+                     "takes the configuration, scenario, controller and runs from the campaign file: drop --config, "
+                     "--scenario, --controller, --monte-carlo, --shard and --out");
+  const reports::CampaignPart part = reports::read_part(o.from);
+  if (part.header.command != "monte-carlo")
+    throw InputError("--from", o.from + " is a campaign of `afsmc " + part.header.command +
+                                   "`, not of `afsmc simulate --monte-carlo`");
+  if (part.shard.count != 1)
+    throw InputError("--from",
+                     o.from + " is shard " + part.shard.text() + " only: merge every shard first (afsmc merge)");
+  const study::Study s = reports::campaign_study(part.header);
+  const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");
+  sim::MonteCarloResult r;
+  for (int i = 0; i < s.monte_carlo.runs; ++i) {
+    const std::string key = reports::monte_carlo_unit_key(i);
+    const auto it = part.units.data.find(key);
+    if (it == part.units.data.end()) throw InputError(o.from, "has no unit \"" + key + "\"");
+    sim::MonteCarloRun run = reports::monte_carlo_run_from_json(it->second, key);
+    const std::uint64_t recorded = run.draw.seed;
+    run.draw = sim::draw_run(s.plant.params, sc, s.monte_carlo, i);
+    if (run.index != i || run.draw.seed != recorded)
+      throw InputError("units." + key, "is not run " + std::to_string(i) + " of this campaign (index or seed differs)");
+    r.runs.push_back(std::move(run));
+  }
+  r.summary = sim::summarise(r.runs);
+  return print_campaign(o, s, sc, s.controller, s.monte_carlo, r);
+}
+
+int print_campaign(const SimulateOptions& o, const study::Study& s, const sim::Scenario& sc,
+                   const control::ControllerConfig& cc, const sim::MonteCarloConfig& mc,
+                   const sim::MonteCarloResult& r) {
   if (!o.csv.empty()) write_csv_file(o.csv, [&](std::ostream& os) { sim::write_runs_csv(os, r.runs); });
   const nlohmann::json header = header_json(s, sc, cc);
   if (o.json) {
@@ -140,6 +215,11 @@ int run_campaign(const SimulateOptions& o, const study::Study& s, const sim::Sce
 }
 
 int run_simulate(const SimulateOptions& o) {
+  if (!o.from.empty()) return simulate_from(o);
+  if (o.scenario.empty()) throw InputError("--scenario", "is required (or --from a merged Monte Carlo campaign)");
+  if ((!o.shard.empty() || !o.out.empty()) && !o.monte_carlo)
+    throw InputError("--shard", "shards a Monte Carlo campaign: give --monte-carlo N");
+  if (!o.out.empty() && o.shard.empty()) throw InputError("--out", "is the part file of --shard: give --shard K/N");
   const study::Study s = study::load_study_or_default(o.config);
   const sim::Scenario& sc = study::find_scenario(s, o.scenario, "--scenario");
   control::ControllerConfig cc = s.controller;
@@ -155,12 +235,17 @@ void add_simulate_command(CLI::App& app, Action& action) {
                                  "Simulate a configured scenario in closed loop (CVODE); exit 0 ok, 3 plant M "
                                  "singular/indefinite, 1 any other failure");
   sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
-  sub->add_option("--scenario", opts->scenario, "scenario name (see `afsmc config`)")->required();
+  sub->add_option("--scenario", opts->scenario, "scenario name (see `afsmc config`); required unless --from");
   sub->add_option("--controller", opts->controller, "override the study's controller: afsmc, smc or ctc")
       ->check(CLI::IsMember({"afsmc", "smc", "ctc"}));
   sub->add_option("--csv", opts->csv, "write the time series (with --monte-carlo: one row per run) to this CSV file");
   sub->add_flag("--json", opts->json, "print status and per-joint metrics as JSON");
   sub->add_option("--monte-carlo", opts->monte_carlo, "run N seeded perturbed runs (the study's [monte_carlo])");
+  sub->add_option("--shard", opts->shard,
+                  "K/N with --monte-carlo: run shard K of N of the runs (every N-th) and write its part (JSON) to "
+                  "--out; `afsmc merge` joins the N parts, `afsmc simulate --from` prints them");
+  sub->add_option("--out", opts->out, "with --shard: the part file to write");
+  sub->add_option("--from", opts->from, "a merged Monte Carlo campaign (afsmc merge): print it instead of running");
   sub->callback([opts, &action] { action = [opts] { return run_simulate(*opts); }; });
 }
 

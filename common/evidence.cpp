@@ -49,10 +49,11 @@ Verdict combine(Verdict a, Verdict b) {
   return Verdict::Pass;
 }
 
-Evidence make_evidence(std::string id, std::string equation, std::string claim) {
+Evidence make_evidence(std::string id, std::string equation, PaperItems paper_items, std::string claim) {
   Evidence e;
   e.id = std::move(id);
   e.equation = std::move(equation);
+  e.paper_items = std::move(paper_items);
   e.claim = std::move(claim);
   return e;
 }

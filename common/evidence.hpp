@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "common/paper_item.hpp"
+
 namespace afsmc {
 
 enum class Verdict { Pass, Fail, Inconclusive };
@@ -29,7 +31,8 @@ Verdict combine(Verdict a, Verdict b);
 
 struct Evidence {
   std::string id;                           // e.g. "model.symmetry", "O10.adequacy"
-  std::string equation;                     // the equation or figure it checks, e.g. "eq. (10)"
+  std::string equation;                     // the equation or figure it checks, for people, e.g. "eq. (10)"
+  PaperItems paper_items;                   // the paper's items it checks, as data (the traceability reads these)
   std::string claim;                        // one sentence: what must hold
   Verdict verdict = Verdict::Inconclusive;  // fail closed: a check that never set it did not run
   Strength strength = Strength::Sampled;    // how the verdict was obtained (see Strength)
@@ -47,7 +50,7 @@ struct Evidence {
 };
 
 // A fresh, fail-closed (INCONCLUSIVE) piece of evidence for one check.
-Evidence make_evidence(std::string id, std::string equation, std::string claim);
+Evidence make_evidence(std::string id, std::string equation, PaperItems paper_items, std::string claim);
 
 // The verdict of a worst value against a tolerance, failing closed on NaN or on nothing evaluated.
 // `larger_is_worse`: FAIL when worst > tolerance (residuals); otherwise FAIL when worst < tolerance.

@@ -21,10 +21,13 @@ nlohmann::json evidence_json(const Evidence& e, nlohmann::json (*number_or_null)
     for (double x : v) arr.push_back(number_or_null(x));
     cx[k] = arr;
   }
+  nlohmann::json items = nlohmann::json::array();
+  for (PaperItem p : e.paper_items) items.push_back(to_string(p));
   nlohmann::json figs = nlohmann::json::object();
   for (const auto& [k, v] : e.figures) figs[k] = number_or_null(v);
   return nlohmann::json{{"id", e.id},
                         {"equation", e.equation},
+                        {"paper_items", items},
                         {"claim", e.claim},
                         {"verdict", to_string(e.verdict)},
                         {"strength", to_string(e.strength)},

@@ -61,7 +61,8 @@ inline void fill_common(Evidence& e, const SampleSet& set) {
 // M(q) = M(q)ᵀ. Worst: max |M − Mᵀ| relative to max |M|.
 template <class ModelT>
 Evidence check_symmetry(const ModelT& model, const SampleSet& set) {
-  Evidence e = make_evidence("model.symmetry", "eq. (1): M(q) symmetric", "M(q) = M(q)^T over the box");
+  Evidence e =
+      make_evidence("model.symmetry", "eq. (1): M(q) symmetric", {PaperItem::Eq1}, "M(q) = M(q)^T over the box");
   e.worst_label = "max |M - M^T| / max(1, max |M|)";
   WorstTracker w(1e-12);
   for (const auto& s : set.points) {
@@ -79,7 +80,7 @@ Evidence check_symmetry(const ModelT& model, const SampleSet& set) {
 template <class ModelT>
 Evidence check_positive_definite(const ModelT& model, const SampleSet& set) {
   Evidence e = make_evidence("model.positive_definite", "eq. (1), eq. (5): M(q) positive definite",
-                             "least eigenvalue of (M + M^T)/2 > 0 over the box");
+                             {PaperItem::Eq1, PaperItem::Eq5}, "least eigenvalue of (M + M^T)/2 > 0 over the box");
   e.worst_label = "min eigenvalue of (M + M^T)/2";
   WorstTracker w(1e-12, /*larger_is_worse=*/false);
   double sup_norm = 0.0;
@@ -112,7 +113,7 @@ Evidence check_positive_definite(const ModelT& model, const SampleSet& set) {
 // xᵀ(Ṁ − 2C)x = 0 for all x, i.e. N + Nᵀ = 0 with N = Ṁ − 2C. INCONCLUSIVE where C is not defined.
 template <class ModelT>
 Evidence check_skew_symmetry(const ModelT& model, const SampleSet& set) {
-  Evidence e = make_evidence("model.skew_symmetry", "eq. (1): Mdot - 2C skew-symmetric",
+  Evidence e = make_evidence("model.skew_symmetry", "eq. (1): Mdot - 2C skew-symmetric", {PaperItem::Eq1},
                              "(Mdot - 2C) + (Mdot - 2C)^T = 0 over the box");
   e.worst_label = "max |N + N^T| / max(1, max |Mdot|), N = Mdot - 2C";
   WorstTracker w(1e-10);
@@ -137,8 +138,9 @@ Evidence check_skew_symmetry(const ModelT& model, const SampleSet& set) {
 // h(q, q̇) = Σ_jk c_ijk q̇_j q̇_k with c_ijk = ½(∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i); and C q̇ = h where C exists.
 template <class ModelT>
 Evidence check_christoffel(const ModelT& model, const SampleSet& set) {
-  Evidence e = make_evidence("model.christoffel", "eq. (1)-(2): velocity terms from M",
-                             "velocity terms h(q,qd) equal those built from the Christoffel symbols of M");
+  Evidence e =
+      make_evidence("model.christoffel", "eq. (1)-(2): velocity terms from M", {PaperItem::Eq1, PaperItem::Eq2},
+                    "velocity terms h(q,qd) equal those built from the Christoffel symbols of M");
   e.worst_label = "max |h - h_christoffel| / max(1, max|M| |qd|^2)";
   WorstTracker w(1e-10);
   for (const auto& s : set.points) {
@@ -168,7 +170,7 @@ Evidence check_christoffel(const ModelT& model, const SampleSet& set) {
 // derivative of the energy functions along (q̇, q̈), by dual numbers: independent of h, G and the solve.
 template <class ModelT>
 Evidence check_energy_balance(const ModelT& model, const SampleSet& set) {
-  Evidence e = make_evidence("model.energy_balance", "eq. (1): d/dt(T+U) = qd^T (tau - f_ext - F)",
+  Evidence e = make_evidence("model.energy_balance", "eq. (1): d/dt(T+U) = qd^T (tau - f_ext - F)", {PaperItem::Eq1},
                              "power balance holds along the forward dynamics over the box");
   e.worst_label = "|dE/dt - qd^T(tau - F)| / max(1, |qd| |tau|)";
   WorstTracker w(1e-9);
@@ -199,7 +201,7 @@ Evidence check_energy_balance(const ModelT& model, const SampleSet& set) {
 // Forward dynamics inverts inverse dynamics: FD(q, q̇, ID(q, q̇, q̈)) = q̈.
 template <class ModelT>
 Evidence check_round_trip(const ModelT& model, const SampleSet& set) {
-  Evidence e = make_evidence("model.round_trip", "eq. (1): forward/inverse dynamics",
+  Evidence e = make_evidence("model.round_trip", "eq. (1): forward/inverse dynamics", {PaperItem::Eq1},
                              "FD(q, qd, ID(q, qd, qdd)) = qdd over the box");
   e.worst_label = "max |qdd - FD(ID(qdd))| / max(1, |qdd|)";
   WorstTracker w(1e-9);

@@ -22,6 +22,7 @@ Evidence o10_evidence(const ProofSystem& sys, const SearchSettings& search, std:
   e.strength = Strength::Searched;
   e.id = std::move(id);
   e.equation = "eq. (10)";
+  e.paper_items = {PaperItem::Eq10};
   e.claim = std::move(claim);
   e.region = describe_region(sys.region) + "; " + describe_domain(sys);
   e.seed = search.seed;

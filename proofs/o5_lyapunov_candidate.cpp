@@ -22,6 +22,7 @@ O5Result prove_o5(const ProofSystem& sys, const SearchSettings& search) {
   Evidence sym;
   sym.id = "O5.symmetric";
   sym.equation = "eq. (5)";
+  sym.paper_items = {PaperItem::Eq5};
   sym.claim = "M(q) = M(q)^T over the region (needed for dV/dt = s^T M sdot + 1/2 s^T Mdot s)";
   sym.region = region;
   sym.seed = search.seed;
@@ -36,6 +37,7 @@ O5Result prove_o5(const ProofSystem& sys, const SearchSettings& search) {
   Evidence pd;
   pd.id = "O5.positive_definite";
   pd.equation = "eq. (5)";
+  pd.paper_items = {PaperItem::Eq5};
   pd.claim = "M(q) positive definite over the region: m_min = min lambda_min((M + M^T)/2) > 0, sup ||M|| finite";
   pd.region = region;
   pd.seed = search.seed;

@@ -39,12 +39,13 @@ void for_each_sample(const ProofSystem& sys, std::uint64_t stream, Fn fn, Skip s
   }
 }
 
-Evidence identity_evidence(const ProofSystem& sys, std::string id, std::string equation, std::string claim,
-                           std::uint64_t stream) {
+Evidence identity_evidence(const ProofSystem& sys, std::string id, std::string equation, PaperItems paper_items,
+                           std::string claim, std::uint64_t stream) {
   Evidence e;
   e.strength = Strength::Identity;
   e.id = std::move(id);
   e.equation = std::move(equation);
+  e.paper_items = std::move(paper_items);
   e.claim = std::move(claim);
   e.region = describe_region(sys.region) +
              "; sampled uniformly, every |s_i| >= " + std::to_string(sys.config.orthant_margin) + "; plant " +
@@ -92,7 +93,7 @@ std::vector<Evidence> prove_o6_o7(const ProofSystem& sys) {
         o7_printed.skip();
       });
 
-  Evidence o6 = identity_evidence(sys, "O6", "eq. (6)",
+  Evidence o6 = identity_evidence(sys, "O6", "eq. (6)", {PaperItem::Eq6},
                                   "dV/dt along the closed loop = s^T M sdot + 1/2 s^T Mdot s (eq. 6 as it must read); "
                                   "the printed s^T Mdot s + 1/2 s^T Mdot s is reported, not judged",
                                   6);
@@ -115,7 +116,7 @@ std::vector<Evidence> prove_o6_o7(const ProofSystem& sys) {
     for (auto& [k, v] : with_prefix("printed_form_worst.", tmp.counterexample)) o6.counterexample[k] = v;
   }
 
-  Evidence o7 = identity_evidence(sys, "O7", "eq. (7)",
+  Evidence o7 = identity_evidence(sys, "O7", "eq. (7)", {PaperItem::Eq7},
                                   "M sdot = M (edd + lambdadot e + lambda ed) with sdot the true derivative of s along "
                                   "the closed loop and lambdadot computed with the edd the control produces; the "
                                   "printed 'Mdot s = M(...)' is reported, not judged",
@@ -159,7 +160,7 @@ std::vector<Evidence> prove_o8(const ProofSystem& sys) {
           t.offer(std::abs(c.Vdot - rhs) / (scale + kTiny), [&] { return describe_point(x); });
         },
         [&] { t.skip(); });
-    Evidence e = identity_evidence(nominal, "O8.nominal", "eq. (8)",
+    Evidence e = identity_evidence(nominal, "O8.nominal", "eq. (8)", {PaperItem::Eq8},
                                    "with the exact nominal model and no disturbance, dV/dt = -sum K_i s_i sw(s_i) + "
                                    "s^T lambdadot M e + 1/2 s^T Mdot s (sw = sign: the printed -sum K_i|s_i|)",
                                    8);
@@ -192,7 +193,7 @@ std::vector<Evidence> prove_o8(const ProofSystem& sys) {
           t.offer(std::abs(c.Vdot - (rhs8 + sw_term + sf)) / (scale + kTiny), [&] { return describe_point(x); });
         },
         [&] { t.skip(); });
-    Evidence e = identity_evidence(sys, "O8.perturbed", "eq. (8)",
+    Evidence e = identity_evidence(sys, "O8.perturbed", "eq. (8)", {PaperItem::Eq8},
                                    "with disturbance and model mismatch, dV/dt = RHS(8) + s^T w + s^T f_ext, where "
                                    "w = M(qdd_d + lambda ed) + h + F + G + K sw(s) - tau on the plant (the mismatch "
                                    "term); RHS(8) alone is no longer dV/dt",

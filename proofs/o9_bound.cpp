@@ -20,6 +20,7 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
   Evidence e;
   e.id = "O9.bound";
   e.equation = "eq. (9)";
+  e.paper_items = {PaperItem::Eq9};
   e.claim =
       "dV/dt <= -sum K_i s_i sw(s_i) + beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 over the region, with "
       "beta1 = sup||Mdot||, beta2 = sup||lambdadot||, mu = sup||M|| finite";

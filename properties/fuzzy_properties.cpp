@@ -131,25 +131,25 @@ std::vector<Property> fuzzy_properties(const SuiteConfig& c) {
   const auto step_classes = [f](const FuzzyCase& x) { classify_fuzzy_step_case(f, x); };
   std::vector<Property> out;
   out.push_back(
-      make_property(meta("P.fuzzy.weight_sum", "eq. (4): denominator",
+      make_property(meta("P.fuzzy.weight_sum", "eq. (4): denominator", {PaperItem::Eq4},
                          "the rule weights of eq. (4) sum to a positive number, also far outside the universes",
                          "sum of rule weights", false),
                     fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_weight_sum)), classes));
   out.push_back(make_property(
-      meta("P.fuzzy.lambda_range", "eq. (4), Figure 2: output range",
+      meta("P.fuzzy.lambda_range", "eq. (4), Figure 2: output range", {PaperItem::Eq4, PaperItem::Figure2},
            "lambda stays within [S, L] of the configured singletons", "distance of lambda outside [S, L]"),
       fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_lambda_range)), classes));
-  out.push_back(make_property(meta("P.fuzzy.continuity", "eq. (4): continuity",
+  out.push_back(make_property(meta("P.fuzzy.continuity", "eq. (4): continuity", {PaperItem::Eq4},
                                    "lambda changes by at most 1e-3 of its range under steps of 1e-6 universes, "
                                    "also at the set centres",
                                    "|delta lambda| for a tiny step"),
                               fuzzy_step_case(f), bind(static_cast<Eval>(eval_fuzzy_continuity)), step_classes));
   out.push_back(make_property(
-      meta("P.fuzzy.lipschitz", "eq. (4), eq. (9): Lipschitz bound of lambda",
+      meta("P.fuzzy.lipschitz", "eq. (4), eq. (9): Lipschitz bound of lambda", {PaperItem::Eq4, PaperItem::Eq9},
            "|lambda(x2) - lambda(x1)| <= slope_e |de| + slope_ed |ded| (fuzzy_slope_bound_*)", "|delta lambda|"),
       fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_lipschitz)), classes));
   out.push_back(
-      make_property(meta("P.fuzzy.rate_bound", "eq. (9): beta2 >= |lambda_dot|",
+      make_property(meta("P.fuzzy.rate_bound", "eq. (9): beta2 >= |lambda_dot|", {PaperItem::Eq9},
                          "|lambda_dot| <= slope_e |ed| + slope_ed |edd|, the bound O9 uses for beta2", "|lambda_dot|"),
                     fuzzy_case(f), bind(static_cast<Eval>(eval_fuzzy_rate_bound)), classes));
   return out;

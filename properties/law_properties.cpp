@@ -118,30 +118,30 @@ std::vector<Property> law_properties(const SuiteConfig& c, double fext_scale) {
   const auto classes = [c](const LawCase& x) { classify_law_case(c, x); };
   std::vector<Property> out;
   out.push_back(make_property(
-      meta("P.law.identity8", "eq. (8)",
+      meta("P.law.identity8", "eq. (8)", {PaperItem::Eq8},
            "with the exact nominal model and no disturbance, the true V-dot equals eq. (8) "
            "for the law under test",
            "|V-dot_true - eq. (8)| / scale"),
       exact, [c](const LawCase& x) { return eval_law_identity8(c, x); }, classes));
   out.push_back(make_property(
-      meta("P.law.decomposition", "eq. (8) + mismatch and disturbance terms",
+      meta("P.law.decomposition", "eq. (8) + mismatch and disturbance terms", {PaperItem::Eq8},
            "the true V-dot equals eq. (8) + s^T w + s^T f_ext with the configured nominal "
            "model, deviations and disturbances",
            "|V-dot_true - decomposition| / scale"),
       perturbed, [c](const LawCase& x) { return eval_law_decomposition(c, x); }, classes));
   Property p10 =
-      meta("P.law.decrease_where_eq10", "eq. (10) => V-dot < 0 (O10 soundness)",
+      meta("P.law.decrease_where_eq10", "eq. (10) => V-dot < 0 (O10 soundness)", {PaperItem::Eq10},
            "wherever condition (10) holds (constants at the point), the true V-dot is negative", "V-dot", true, 100);
   out.push_back(make_property(
       p10, exact, [c](const LawCase& x) { return eval_law_decrease_where_eq10(c, x); }, classes));
   Property pk =
-      meta("P.law.K_adequate", "eqs. (8)-(10): V-dot < 0 for s != 0",
+      meta("P.law.K_adequate", "eqs. (8)-(10): V-dot < 0 for s != 0", {PaperItem::Eq8, PaperItem::Eq9, PaperItem::Eq10},
            "with the configured K, the true V-dot is negative at every point of the region outside the boundary layer",
            "V-dot", true, 100);
   out.push_back(make_property(
       pk, exact, [c](const LawCase& x) { return eval_law_k_adequate(c, x); }, classes));
   Property pd =
-      meta("P.law.disturbance", "eq. (10) with |f_ext| <= d",
+      meta("P.law.disturbance", "eq. (10) with |f_ext| <= d", {PaperItem::Eq10},
            "with a disturbance within its bound, V-dot < 0 wherever the switching power exceeds sum d_i|s_i| + RHS(10)",
            "V-dot", true, 100);
   out.push_back(make_property(

@@ -255,35 +255,35 @@ std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
   const auto classes = [c](const LoopCase& x) { classify_loop_case(c, x); };
   std::vector<Property> out;
   out.push_back(make_property(
-      meta("P.loop.bounded", "Lyapunov stability (Section 3)",
+      meta("P.loop.bounded", "Lyapunov stability (Section 3)", {},
            "the run completes without divergence or a refused M, and |e_i(t)| stays within "
            "max(|e_i(0)|, max(|s_i(0)|, phi_i)/lambda_min) where eta_i > 0",
            "excess of |e_i(t)| over its bound"),
       gen, [c](const LoopCase& x) { return eval_loop_bounded(c, x); }, classes));
   if (has_surface(c.controller)) {
     out.push_back(make_property(
-        meta("P.loop.lyapunov_decrease", "eq. (5), eq. (10): V decreasing",
+        meta("P.loop.lyapunov_decrease", "eq. (5), eq. (10): V decreasing", {PaperItem::Eq5, PaperItem::Eq10},
              "V = 1/2 s^T M s does not increase (by more than 10 rtol, the integrator's "
              "local accuracy) over any sample interval that starts outside the boundary layer",
              "max relative increase of V", true, 100),
         gen, [c](const LoopCase& x) { return eval_loop_lyapunov(c, x); }, classes));
     out.push_back(make_property(
-        meta("P.loop.reaching_time", "t_r <= |s(0)|/eta",
+        meta("P.loop.reaching_time", "t_r <= |s(0)|/eta", {},
              "each joint with eta_i > 0 reaches the boundary layer by (|s_i(0)| - phi_i)/eta_i",
              "measured - predicted reaching time [s]", true, 100),
         gen, [c](const LoopCase& x) { return eval_loop_reaching(c, x); }, classes));
     out.push_back(make_property(
-        meta("P.loop.ultimate_error", "|e_i| <= phi_i/lambda_min",
+        meta("P.loop.ultimate_error", "|e_i| <= phi_i/lambda_min", {},
              "after the predicted reaching time, |e_i(t)| <= phi_i/lambda_min + "
              "E_i exp(-lambda_min (t - t_r))",
              "excess of |e_i(t)| over the ultimate bound", true, 100),
         gen, [c](const LoopCase& x) { return eval_loop_ultimate(c, x); }, classes));
   }
   // The paper's performance claims (Section 5): reported, not gated (Property::gating).
-  Property versus_smc = meta("P.loop.afsmc_vs_smc", "Section 5: better than conventional SMC",
+  Property versus_smc = meta("P.loop.afsmc_vs_smc", "Section 5: better than conventional SMC", {PaperItem::Section5},
                              "on equal terms, the AFSMC's total IAE is at most the constant-lambda SMC's (+1 %)",
                              "IAE(afsmc) - 1.01 IAE(smc)");
-  Property versus_ctc = meta("P.loop.afsmc_vs_ctc", "Section 5: better than computed torque",
+  Property versus_ctc = meta("P.loop.afsmc_vs_ctc", "Section 5: better than computed torque", {PaperItem::Section5},
                              "on equal terms, the AFSMC's total IAE is at most the computed-torque PD's (+1 %)",
                              "IAE(afsmc) - 1.01 IAE(ctc)");
   versus_smc.gating = versus_ctc.gating = false;

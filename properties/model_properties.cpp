@@ -77,27 +77,28 @@ std::vector<Property> model_properties(const SuiteConfig& c) {
     return [c, f](const ModelCase& x) { return f(c, x); };
   };
   std::vector<Property> out;
-  out.push_back(make_property(meta("P.model.symmetry", "eq. (1): M(q) symmetric", "M(q) = M(q)^T at random states",
-                                   "max |M - M^T| / max(1, max |M|)"),
+  out.push_back(make_property(meta("P.model.symmetry", "eq. (1): M(q) symmetric", {PaperItem::Eq1},
+                                   "M(q) = M(q)^T at random states", "max |M - M^T| / max(1, max |M|)"),
                               gen, bind(eval_model_symmetry), classify_model_case));
   out.push_back(make_property(
-      meta("P.model.positive_definite", "eq. (1), eq. (5): M(q) positive definite",
+      meta("P.model.positive_definite", "eq. (1), eq. (5): M(q) positive definite", {PaperItem::Eq1, PaperItem::Eq5},
            "the least eigenvalue of (M + M^T)/2 is positive at random states", "min eigenvalue of (M + M^T)/2", false),
       gen, bind(eval_model_positive_definite), classify_model_case));
   out.push_back(
-      make_property(meta("P.model.skew_symmetry", "eq. (1): Mdot - 2C skew-symmetric",
+      make_property(meta("P.model.skew_symmetry", "eq. (1): Mdot - 2C skew-symmetric", {PaperItem::Eq1},
                          "Mdot - 2C is skew-symmetric (printed model: qd^T(Mdot - 2C)qd = 0) at random states",
                          "relative residual of the skew-symmetry"),
                     gen, bind(eval_model_skew_symmetry), classify_model_case));
-  out.push_back(make_property(meta("P.model.christoffel", "eq. (1)-(2): velocity terms from M",
-                                   "the velocity terms equal those of the Christoffel symbols of M at random states",
-                                   "max |h - h_christoffel| / max(1, max|M| |qd|^2)"),
-                              gen, bind(eval_model_christoffel), classify_model_case));
-  out.push_back(make_property(meta("P.model.energy_balance", "eq. (1): d/dt(T+U) = qd^T (tau - F)",
+  out.push_back(
+      make_property(meta("P.model.christoffel", "eq. (1)-(2): velocity terms from M", {PaperItem::Eq1, PaperItem::Eq2},
+                         "the velocity terms equal those of the Christoffel symbols of M at random states",
+                         "max |h - h_christoffel| / max(1, max|M| |qd|^2)"),
+                    gen, bind(eval_model_christoffel), classify_model_case));
+  out.push_back(make_property(meta("P.model.energy_balance", "eq. (1): d/dt(T+U) = qd^T (tau - F)", {PaperItem::Eq1},
                                    "the power balance holds along the forward dynamics at random states and torques",
                                    "|dE/dt - qd^T(tau - F)| / max(1, |qd| |tau|)"),
                               gen, bind(eval_model_energy_balance), classify_model_case));
-  out.push_back(make_property(meta("P.model.round_trip", "eq. (1): forward/inverse dynamics",
+  out.push_back(make_property(meta("P.model.round_trip", "eq. (1): forward/inverse dynamics", {PaperItem::Eq1},
                                    "FD(q, qd, ID(q, qd, qdd)) = qdd at random states and accelerations",
                                    "max |qdd - FD(ID(qdd))| / max(1, |qdd|)"),
                               gen, bind(eval_model_round_trip), classify_model_case));

@@ -46,7 +46,7 @@ Observation eval_numerics_cvode_vs_rk4(const SuiteConfig& c, const NumericsCase&
 }
 
 std::vector<Property> numerics_properties(const SuiteConfig& c) {
-  Property p = meta("P.numerics.cvode_vs_rk4", "integrator agreement",
+  Property p = meta("P.numerics.cvode_vs_rk4", "integrator agreement", {},
                     "CVODE agrees with the fixed-step RK4 reference on random short closed loops to the accumulated "
                     "tolerance rk4_tolerance",
                     "max relative |x_cvode - x_rk4|", true, 10, 100);

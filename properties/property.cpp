@@ -100,11 +100,12 @@ void ObservationSink::offer(const Observation& o) {
   if (first || rank(o) > rank(worst)) worst = o;
 }
 
-Property meta(std::string id, std::string equation, std::string claim, std::string worst_label, bool larger_is_worse,
-              int max_discard_ratio, int shrink_budget) {
+Property meta(std::string id, std::string equation, PaperItems paper_items, std::string claim, std::string worst_label,
+              bool larger_is_worse, int max_discard_ratio, int shrink_budget) {
   Property p;
   p.id = std::move(id);
   p.equation = std::move(equation);
+  p.paper_items = std::move(paper_items);
   p.claim = std::move(claim);
   p.worst_label = std::move(worst_label);
   p.larger_is_worse = larger_is_worse;
@@ -232,7 +233,7 @@ PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
 }
 
 Evidence to_evidence(const Property& p, const PropertyRun& run, const std::string& region) {
-  Evidence e = make_evidence(p.id, p.equation, p.claim);
+  Evidence e = make_evidence(p.id, p.equation, p.paper_items, p.claim);
   e.verdict = run.verdict;
   e.region = region;
   e.samples = static_cast<std::size_t>(run.passed) + run.not_evaluable + (run.verdict == Verdict::Fail ? 1 : 0);

@@ -66,6 +66,7 @@ struct ObservationSink {
 struct Property {
   std::string id;           // "P.<layer>.<name>", e.g. "P.model.symmetry"
   std::string equation;     // what it checks, e.g. "eq. (8)"
+  PaperItems paper_items;   // the same as data (common/paper_item.hpp)
   std::string claim;        // one sentence
   std::string worst_label;  // what Observation::value measures
   bool larger_is_worse = true;
@@ -86,7 +87,7 @@ struct Property {
 };
 
 // A property's description; make_property() adds the testable.
-Property meta(std::string id, std::string equation, std::string claim, std::string worst_label,
+Property meta(std::string id, std::string equation, PaperItems paper_items, std::string claim, std::string worst_label,
               bool larger_is_worse = true, int max_discard_ratio = 10, int shrink_budget = 2000);
 
 // The description rapidcheck fails the case with, or nothing when the case does not fail: Violated, and

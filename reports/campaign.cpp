@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "certify/certify.hpp"
 #include "certify/reaching.hpp"
@@ -51,16 +52,30 @@ sim::RunStatus run_status_of(const std::string& name, const std::string& field) 
 
 }  // namespace
 
-std::vector<std::string> campaign_unit_keys(const study::Study& run) {
-  std::vector<std::string> keys{kProofChain};
-  for (const auto& p : properties::make_suite(properties::suite_config(run))) keys.push_back(kProperty + p.id);
-  for (int i = 0; i < run.monte_carlo.runs; ++i) keys.push_back(kMonteCarlo + std::to_string(i));
+bool is_campaign_command(const std::string& command) {
+  return command == "report" || command == "gate" || command == "check" || command == "monte-carlo";
+}
+
+std::vector<std::string> campaign_unit_keys(const study::Study& run, const std::string& command) {
+  if (!is_campaign_command(command)) throw std::invalid_argument("no campaign for the command '" + command + "'");
+  const bool all = command == "report" || command == "gate";
+  std::vector<std::string> keys;
+  if (all) keys.push_back(kProofChain);
+  if (all || command == "check")
+    for (const auto& p : properties::make_suite(properties::suite_config(run))) keys.push_back(kProperty + p.id);
+  if (all || command == "monte-carlo")
+    for (int i = 0; i < run.monte_carlo.runs; ++i) keys.push_back(monte_carlo_unit_key(i));
   return keys;
 }
 
-int unit_owner(std::size_t position, int n) {
-  if (n <= 1 || position == 0) return 1;
-  return 2 + static_cast<int>((position - 1) % static_cast<std::size_t>(n - 1));
+std::string monte_carlo_unit_key(int index) { return kMonteCarlo + std::to_string(index); }
+
+int unit_owner(const std::vector<std::string>& keys, std::size_t position, int n) {
+  if (n <= 1) return 1;
+  const auto nn = static_cast<std::size_t>(n);
+  if (keys.empty() || keys.front() != kProofChain) return 1 + static_cast<int>(position % nn);
+  if (position == 0) return 1;
+  return 2 + static_cast<int>((position - 1) % (nn - 1));
 }
 
 ProofChain run_proof_chain(const study::Study& s, const CollectOptions& o, const StepProgress& progress) {
@@ -86,11 +101,10 @@ std::optional<EvidenceGroup> certificates_group(const study::Study& s, const Col
   });
 }
 
-Evidence run_property_unit(const study::Study& s, const std::string& id, bool* gating) {
+PropertyUnit run_property_unit(const study::Study& s, const std::string& id) {
   const properties::SuiteRun r =
       properties::run_suite(properties::suite_config(s), s.properties.cases, s.properties.seed, {id});
-  if (gating) *gating = r.properties.at(0).gating;
-  return r.evidence.at(0);
+  return {r.evidence.at(0), r.properties.at(0).gating, r.runs.at(0)};
 }
 
 std::vector<sim::MonteCarloRun> run_monte_carlo_units(const study::Study& s, const std::vector<int>& indices) {
@@ -127,14 +141,47 @@ ProofChain proof_chain_from_json(const nlohmann::json& j) {
   return c;
 }
 
-nlohmann::json property_unit_json(const Evidence& e, bool gating) {
-  return {{"gating", gating}, {"evidence", evidence_lossless(e)}};
+nlohmann::json property_unit_json(const PropertyUnit& u) {
+  const properties::PropertyRun& r = u.run;
+  return {{"gating", u.gating},
+          {"evidence", evidence_lossless(u.evidence)},
+          {"run",
+           {{"id", r.id},
+            {"verdict", to_string(r.verdict)},
+            {"seed", r.seed},
+            {"cases", r.cases},
+            {"passed", r.passed},
+            {"not_applicable", r.not_applicable},
+            {"not_evaluable", r.not_evaluable},
+            {"message", r.message},
+            {"counterexample", r.counterexample},
+            {"worst_detail", r.worst.detail},
+            {"first_failure_detail", r.first_failure.detail},
+            {"classes", r.classes}}}};
 }
 
-Evidence property_unit_from_json(const nlohmann::json& j, const std::string& key, bool* gating) {
+PropertyUnit property_unit_from_json(const nlohmann::json& j, const std::string& key) {
   const std::string field = "units." + key;
-  if (gating) *gating = member(j, "gating", field).get<bool>();
-  return evidence_from_json(member(j, "evidence", field), field + ".evidence");
+  PropertyUnit u;
+  u.gating = member(j, "gating", field).get<bool>();
+  u.evidence = evidence_from_json(member(j, "evidence", field), field + ".evidence");
+  const auto& r = member(j, "run", field);
+  const std::string rf = field + ".run";
+  u.run.id = member(r, "id", rf).get<std::string>();
+  u.run.verdict = u.evidence.verdict;
+  if (to_string(u.run.verdict) != member(r, "verdict", rf).get<std::string>())
+    throw InputError(rf + ".verdict", "differs from the evidence's verdict");
+  u.run.seed = member(r, "seed", rf).get<std::uint64_t>();
+  u.run.cases = member(r, "cases", rf).get<int>();
+  u.run.passed = member(r, "passed", rf).get<int>();
+  u.run.not_applicable = member(r, "not_applicable", rf).get<std::size_t>();
+  u.run.not_evaluable = member(r, "not_evaluable", rf).get<std::size_t>();
+  u.run.message = member(r, "message", rf).get<std::string>();
+  u.run.counterexample = member(r, "counterexample", rf).get<std::string>();
+  u.run.worst.detail = member(r, "worst_detail", rf).get<std::string>();
+  u.run.first_failure.detail = member(r, "first_failure_detail", rf).get<std::string>();
+  u.run.classes = member(r, "classes", rf).get<std::map<std::string, int>>();
+  return u;
 }
 
 nlohmann::json monte_carlo_run_json(const sim::MonteCarloRun& run) {
@@ -189,26 +236,25 @@ sim::MonteCarloRun monte_carlo_run_from_json(const nlohmann::json& j, const std:
   return run;
 }
 
-CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOptions& o, const ShardSpec& shard) {
+CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOptions& o, const ShardSpec& shard,
+                                 const std::string& command) {
   const study::Study s = o.quick ? quick_study(loaded, nullptr) : loaded;
-  const std::vector<std::string> keys = campaign_unit_keys(s);
+  const std::vector<std::string> keys = campaign_unit_keys(s, command);
   CampaignUnits out;
   std::vector<int> runs;
   for (std::size_t u = 0; u < keys.size(); ++u) {
-    if (unit_owner(u, shard.count) != shard.index) continue;
+    if (unit_owner(keys, u, shard.count) != shard.index) continue;
     const std::string& key = keys[u];
     if (key == kProofChain) {
       out.data[key] = proof_chain_json(run_proof_chain(s, o));
     } else if (key.rfind(kProperty, 0) == 0) {
-      bool gating = false;
-      const Evidence e = run_property_unit(s, key.substr(std::string(kProperty).size()), &gating);
-      out.data[key] = property_unit_json(e, gating);
+      out.data[key] = property_unit_json(run_property_unit(s, key.substr(std::string(kProperty).size())));
     } else {
       runs.push_back(std::stoi(key.substr(std::string(kMonteCarlo).size())));
     }
   }
   for (const sim::MonteCarloRun& r : run_monte_carlo_units(s, runs))
-    out.data[kMonteCarlo + std::to_string(r.index)] = monte_carlo_run_json(r);
+    out.data[monte_carlo_unit_key(r.index)] = monte_carlo_run_json(r);
   return out;
 }
 

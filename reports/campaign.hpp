@@ -6,11 +6,12 @@
 //                       the certificates bracket the searched constants
 //   property:<id>       one property of the suite (its cases run as one rapidcheck sequence from its seed)
 //   monte_carlo:<i>     Monte Carlo run i (everything drawn from derive_seed(seed, i))
-// The list depends on the study only, never on N. The cheap deterministic steps (structural checks, the
-// scenario runs, the errata experiments, the claims: ≈ 2 s) are not units: the assembly recomputes them, and
-// so the report's tuning search (≈ 20 s; its evaluations are not units yet).
-// Unit data are JSON in the lossless number form (common/evidence_json.hpp), so that the assembled results
-// render to the same bytes as an unsharded run.
+// `afsmc check --shard` and `afsmc simulate --monte-carlo --shard` run the same units of their own command
+// (the properties; the Monte Carlo runs). The list depends on the study and the command only, never on N. The cheap
+// deterministic steps (structural checks, the scenario runs, the errata experiments, the claims: ≈ 2 s) are not units:
+// the assembly recomputes them, and so the report's tuning search (≈ 20 s; its evaluations are not units yet). Unit
+// data are JSON in the lossless number form (common/evidence_json.hpp), so that the assembled results render to the
+// same bytes as an unsharded run.
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "common/shard.hpp"
+#include "properties/property.hpp"
 #include "reports/results.hpp"
 #include "simulation/monte_carlo.hpp"
 #include "study/study.hpp"
@@ -31,11 +33,16 @@ struct CampaignUnits {
   std::map<std::string, nlohmann::json> data;  // by unit key
 };
 
-// The unit keys of the campaign of `run` (the study as run: after --quick), in their fixed order.
-std::vector<std::string> campaign_unit_keys(const study::Study& run);
-// The shard (1..n) that does the unit at `position` of that list: with n ≥ 2 the proof chain (position 0),
-// the longest unit, has shard 1 to itself and the others go round-robin over shards 2..n.
-int unit_owner(std::size_t position, int n);
+// The commands whose campaigns shard: "report", "gate" (every unit), "check" (the properties) and
+// "monte-carlo" (the runs of `afsmc simulate --monte-carlo`).
+bool is_campaign_command(const std::string& command);
+// The unit keys of the campaign `command` runs on `run` (the study as run: after --quick), in their fixed
+// order. Throws std::invalid_argument for a command that has no campaign.
+std::vector<std::string> campaign_unit_keys(const study::Study& run, const std::string& command);
+// The shard (1..n) that does the unit at `position` of `keys`: round-robin over shards 1..n, except that the
+// proof chain (the longest unit, first when present) has shard 1 to itself when n >= 2 and the others go
+// round-robin over shards 2..n.
+int unit_owner(const std::vector<std::string>& keys, std::size_t position, int n);
 
 // The proof chain's result: the obligations group and, when certificates ran, their group.
 struct ProofChain {
@@ -52,7 +59,14 @@ ProofChain run_proof_chain(const study::Study& run, const CollectOptions& o, con
 // INCONCLUSIVE evidence (guarded_group.hpp).
 std::optional<EvidenceGroup> certificates_group(const study::Study& run, const CollectOptions& o,
                                                 const EvidenceGroup& ob, const StepProgress& progress = {});
-Evidence run_property_unit(const study::Study& run, const std::string& id, bool* gating);
+// A property of the suite as run: its evidence, whether it gates, and what `afsmc check` prints of its run
+// (from JSON the run's observations keep only their one-line details, all that the output shows).
+struct PropertyUnit {
+  Evidence evidence;
+  bool gating = true;
+  properties::PropertyRun run;
+};
+PropertyUnit run_property_unit(const study::Study& run, const std::string& id);
 std::vector<sim::MonteCarloRun> run_monte_carlo_units(const study::Study& run, const std::vector<int>& indices);
 // The campaign's report from every run, in index order.
 MonteCarloReport monte_carlo_report_of(const study::Study& run, const std::vector<sim::MonteCarloRun>& runs);
@@ -60,12 +74,16 @@ MonteCarloReport monte_carlo_report_of(const study::Study& run, const std::vecto
 // Encoding of each unit's data, and back (InputError naming the unit and field when malformed).
 nlohmann::json proof_chain_json(const ProofChain& c);
 ProofChain proof_chain_from_json(const nlohmann::json& j);
-nlohmann::json property_unit_json(const Evidence& e, bool gating);
-Evidence property_unit_from_json(const nlohmann::json& j, const std::string& key, bool* gating);
+nlohmann::json property_unit_json(const PropertyUnit& u);
+PropertyUnit property_unit_from_json(const nlohmann::json& j, const std::string& key);
 nlohmann::json monte_carlo_run_json(const sim::MonteCarloRun& run);
 sim::MonteCarloRun monte_carlo_run_from_json(const nlohmann::json& j, const std::string& key);
 
-// The units shard `shard` owns, computed. `loaded` is the study as given (collect applies --quick).
-CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOptions& o, const ShardSpec& shard);
+// The units shard `shard` owns of the campaign of `command`, computed. `loaded` is the study as given
+// (collect applies --quick).
+CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOptions& o, const ShardSpec& shard,
+                                 const std::string& command);
+// The unit key of Monte Carlo run i.
+std::string monte_carlo_unit_key(int index);
 
 }  // namespace afsmc::reports

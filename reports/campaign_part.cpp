@@ -43,6 +43,8 @@ nlohmann::json header_json(const CampaignHeader& h) {
 CampaignHeader header_from(const nlohmann::json& j, const std::string& field) {
   CampaignHeader h;
   h.command = text(j, "command", field);
+  if (!is_campaign_command(h.command))
+    throw InputError(field + ".command", "'" + h.command + "' has no campaign (report, gate, check, monte-carlo)");
   h.afsmc_version = text(j, "afsmc_version", field);
   h.git_commit = text(j, "git_commit", field);
   h.config_source = text(j, "config_source", field);
@@ -145,7 +147,7 @@ study::Study campaign_study(const CampaignHeader& h) {
 
 std::vector<std::string> expected_units(const CampaignHeader& h) {
   const study::Study loaded = campaign_study(h);
-  return campaign_unit_keys(h.quick ? quick_study(loaded, nullptr) : loaded);
+  return campaign_unit_keys(h.quick ? quick_study(loaded, nullptr) : loaded, h.command);
 }
 
 CollectOptions assembly_options(const CampaignHeader& h, const CampaignUnits& units) {
@@ -188,12 +190,12 @@ CampaignPart merge_parts(const std::vector<std::pair<std::string, CampaignPart>>
   merged.shard = ShardSpec{1, 1};
   for (const auto& [path, p] : parts) {
     std::size_t owned = 0;
-    for (std::size_t u = 0; u < keys.size(); ++u) owned += unit_owner(u, n) == p.shard.index ? 1 : 0;
+    for (std::size_t u = 0; u < keys.size(); ++u) owned += unit_owner(keys, u, n) == p.shard.index ? 1 : 0;
     for (const auto& [key, data] : p.units.data) {
       const auto at = position.find(key);
       if (at == position.end())
         throw InputError("merge", path + " holds unit \"" + key + "\", which this campaign has not");
-      if (unit_owner(at->second, n) != p.shard.index)
+      if (unit_owner(keys, at->second, n) != p.shard.index)
         throw InputError("merge", path + " (shard " + p.shard.text() + ") holds unit \"" + key + "\" of another shard");
       merged.units.data[key] = data;
     }

@@ -37,8 +37,8 @@ Evidence missing(Evidence e, const std::string& what) {
 }
 
 // The claims are judged on simulated runs (claim.stable also on the obligations).
-Evidence simulated_evidence(std::string id, std::string equation, std::string claim) {
-  Evidence e = make_evidence(std::move(id), std::move(equation), std::move(claim));
+Evidence simulated_evidence(std::string id, std::string equation, PaperItems paper_items, std::string claim) {
+  Evidence e = make_evidence(std::move(id), std::move(equation), std::move(paper_items), std::move(claim));
   e.strength = Strength::Simulated;
   return e;
 }
@@ -57,7 +57,7 @@ const Evidence* tuning_evidence(const Results& r, const std::string& id) {
 // under the same actuator limit and budget.
 std::vector<Evidence> tuning_claims(const Results& r, const ClaimSettings& c) {
   std::vector<Evidence> out;
-  Evidence some = simulated_evidence("claim.section4_some_tuning", "Section 4, Figures 3-6",
+  Evidence some = simulated_evidence("claim.section4_some_tuning", "Section 4, Figures 3-6", {},
                                      "Section 4's claims (settling within " + fmt_num(c.settling_limit) +
                                          " s on every scenario, no overshoot, bounded torque) hold for some tuning of "
                                          "the unstated parameters (AFSMC, searched)");
@@ -81,7 +81,7 @@ std::vector<Evidence> tuning_claims(const Results& r, const ClaimSettings& c) {
     out.push_back(std::move(some));
   }
   Evidence better = simulated_evidence(
-      "claim.better_tuned_equal_limits", "Section 5",
+      "claim.better_tuned_equal_limits", "Section 5", {PaperItem::Section5},
       "\"better ... compared to conventional control methods\" with every controller tuned by the same search and "
       "budget under the same actuator limit: the AFSMC's fastest worst-joint settling time found is lower than that "
       "of the constant-lambda SMC and of computed-torque PD");
@@ -110,7 +110,7 @@ std::vector<Evidence> tuning_claims(const Results& r, const ClaimSettings& c) {
 // Section 3: "This ensures V̇ < 0 for all s ≠ 0, confirming system stability via Lyapunov theory." Judged
 // on the paper's scope (the fixed experiment errata.eq10.global); claim_stable_in_region judges the study's region.
 Evidence claim_stable(const Results& r) {
-  Evidence e = simulated_evidence("claim.stable", "Section 3, eq. (10)",
+  Evidence e = simulated_evidence("claim.stable", "Section 3, eq. (10)", {PaperItem::Eq10},
                                   "\"This ensures dV/dt < 0 for all s != 0, confirming system stability via "
                                   "Lyapunov theory\": (10) holds and dV/dt < 0 for every s != 0, on the model "
                                   "workspace (the paper's scope)");
@@ -135,7 +135,7 @@ Evidence claim_stable(const Results& r) {
 }
 
 Evidence claim_stable_in_region(const Results& r) {
-  Evidence e = simulated_evidence("claim.stable_in_region", "Section 3 on the study's region",
+  Evidence e = simulated_evidence("claim.stable_in_region", "Section 3 on the study's region", {},
                                   "what the study's region supports: the obligations O5-O10 hold over the region "
                                   "and V never increases outside the boundary layer in the AFSMC runs");
   e.strength = Strength::Searched;
@@ -165,7 +165,7 @@ Evidence claim_stable_in_region(const Results& r) {
 
 // Section 4: "errors approaching zero in under 0.5 seconds".
 Evidence claim_settling(const ScenarioRun* constant, const ClaimSettings& c) {
-  Evidence e = simulated_evidence("claim.settling", "Section 4, Figures 3-4",
+  Evidence e = simulated_evidence("claim.settling", "Section 4, Figures 3-4", {PaperItem::Section4Constant},
                                   "\"errors approaching zero in under " + fmt_num(c.settling_limit) +
                                       " seconds\": every joint settles into its 2 % band within " +
                                       fmt_num(c.settling_limit) + " s (constant target, AFSMC)");
@@ -191,7 +191,7 @@ Evidence claim_settling(const ScenarioRun* constant, const ClaimSettings& c) {
 
 // Section 4: "There is no overshoot".
 Evidence claim_no_overshoot(const ScenarioRun* constant, const ClaimSettings& c) {
-  Evidence e = simulated_evidence("claim.no_overshoot", "Section 4, Figures 3-4",
+  Evidence e = simulated_evidence("claim.no_overshoot", "Section 4, Figures 3-4", {PaperItem::Section4Constant},
                                   "\"There is no overshoot\": no joint travels past its target by more than " +
                                       fmt_num(c.overshoot_limit_pct) + " % of its step (constant target, AFSMC)");
   e.worst_label = "largest overshoot over the joints [% of the step]";
@@ -214,7 +214,7 @@ Evidence claim_no_overshoot(const ScenarioRun* constant, const ClaimSettings& c)
 
 // Robustness over random initial states, parameters and disturbances (Monte Carlo, controller under test).
 Evidence claim_robust_monte_carlo(const Results& r, const ClaimSettings& c, const std::string& bound_text) {
-  Evidence e = simulated_evidence("claim.robust_monte_carlo", "Section 5",
+  Evidence e = simulated_evidence("claim.robust_monte_carlo", "Section 5", {PaperItem::Section5},
                                   "\"improves adaptability to uncertainties and enhances robustness against external "
                                   "disturbances\": every Monte Carlo run ends ok with its final error within the "
                                   "boundary-layer bound");
@@ -243,8 +243,9 @@ Evidence claim_robust_monte_carlo(const Results& r, const ClaimSettings& c, cons
 
 // Tracking error bounds: constant (errors approach zero) and uncertain ("maintains low error").
 Evidence error_claim(const Results& r, const ClaimSettings& c, const std::string& bound_text, const std::string& id,
-                     const std::string& equation, const std::string& claim, const std::string& scenario) {
-  Evidence e = simulated_evidence(id, equation, claim);
+                     const std::string& equation, const PaperItems& paper_items, const std::string& claim,
+                     const std::string& scenario) {
+  Evidence e = simulated_evidence(id, equation, paper_items, claim);
   e.worst_label = "largest ratio (mean |e_i| over the last 10 % of the run) / bound_i";
   e.tolerance = 1.0;
   const ScenarioRun* run = scenario.empty() ? nullptr : first_run(r, "afsmc", scenario);
@@ -271,7 +272,7 @@ Evidence comparison_claim(const Results& r, const std::string& baseline, const s
                           bool equal_torque) {
   const std::string name = baseline == "smc" ? "conventional SMC (constant lambda)" : "computed-torque PD";
   Evidence e = simulated_evidence(
-      "claim.better_than_" + baseline + (equal_torque ? "_equal_torque" : ""), "Section 5",
+      "claim.better_than_" + baseline + (equal_torque ? "_equal_torque" : ""), "Section 5", {PaperItem::Section5},
       "\"better trajectory accuracy, reduced tracking errors\" than " + name +
           (equal_torque ? " with its actuators limited to the AFSMC's own peak torque (equal actuator limits)" : "") +
           ": the AFSMC's IAE is lower on every joint of every scenario");
@@ -340,10 +341,12 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
   out.push_back(claim_settling(constant, c));
   out.push_back(claim_no_overshoot(constant, c));
   out.push_back(error_claim(r, c, bound_text, "claim.errors_to_zero", "Section 4, Figures 3-4",
+                            {PaperItem::Section4Constant},
                             "the tracking errors approach zero: their final level is within the boundary-layer bound "
                             "(constant target, AFSMC)",
                             constant_name));
   out.push_back(error_claim(r, c, bound_text, "claim.robust_uncertain", "Section 4, Figures 5-6",
+                            {PaperItem::Section4Uncertain},
                             "\"The system maintains low error and high stability despite uncertainties and "
                             "disturbances\": the final tracking error stays within the boundary-layer bound "
                             "(uncertain trajectory with disturbance, AFSMC)",

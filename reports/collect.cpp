@@ -70,7 +70,7 @@ double clopper_pearson_upper(int k, int n) {
 }
 
 Evidence monte_carlo_evidence_impl(const MonteCarloReport& mc) {
-  Evidence e = make_evidence("monte_carlo.completed", "Section 5: robustness",
+  Evidence e = make_evidence("monte_carlo.completed", "Section 5: robustness", {PaperItem::Section5},
                              "every Monte Carlo run (random initial state, plant parameters, disturbance) reaches "
                              "its end without divergence or a refused model");
   e.region = "scenario \"" + mc.scenario + "\", " + std::to_string(mc.config.runs) + " runs, q0 spread " +
@@ -139,9 +139,8 @@ properties::SuiteEvidence property_suite_from_units(const study::Study& s, const
   properties::SuiteEvidence out;
   for (const auto& p : properties::make_suite(properties::suite_config(s))) {
     const std::string key = "property:" + p.id;
-    bool gating = false;
-    Evidence e = property_unit_from_json(unit_data(units, key), key, &gating);
-    (gating ? out.gating : out.claims).push_back(std::move(e));
+    PropertyUnit u = property_unit_from_json(unit_data(units, key), key);
+    (u.gating ? out.gating : out.claims).push_back(std::move(u.evidence));
   }
   return out;
 }
@@ -149,7 +148,7 @@ properties::SuiteEvidence property_suite_from_units(const study::Study& s, const
 std::vector<sim::MonteCarloRun> monte_carlo_runs_from_units(const study::Study& s, const CampaignUnits& units) {
   std::vector<sim::MonteCarloRun> runs;
   for (int i = 0; i < s.monte_carlo.runs; ++i) {
-    const std::string key = "monte_carlo:" + std::to_string(i);
+    const std::string key = monte_carlo_unit_key(i);
     runs.push_back(monte_carlo_run_from_json(unit_data(units, key), key));
     if (runs.back().index != i) throw InputError("units." + key + ".index", "is " + std::to_string(runs.back().index));
   }
@@ -190,18 +189,19 @@ TrackingRequirement tracking_requirement(const study::Study& s, const sim::Scena
   return t;
 }
 
-Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation) {
+Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const PaperItems& paper_items) {
   TrackingRequirement none;
   none.final_error_factor = std::numeric_limits<double>::infinity();
-  return scenario_evidence(run, equation, none);
+  return scenario_evidence(run, equation, paper_items, none);
 }
 
-Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const TrackingRequirement& req) {
+Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const PaperItems& paper_items,
+                           const TrackingRequirement& req) {
   const bool tracking = std::isfinite(req.final_error_factor);
   const std::string bound =
       fmt_vec({req.final_error_factor * req.error_bound[0], req.final_error_factor * req.error_bound[1],
                req.final_error_factor * req.error_bound[2]});
-  Evidence e = make_evidence("scenario." + run.scenario + "." + run.controller, equation,
+  Evidence e = make_evidence("scenario." + run.scenario + "." + run.controller, equation, paper_items,
                              "the closed loop of scenario \"" + run.scenario + "\" under " + run.controller +
                                  " runs to its end (no divergence, no refused mass matrix, no NaN)" +
                                  (tracking ? " and tracks: final |e_i| <= " + bound +
@@ -357,7 +357,8 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
         r.runs.push_back(run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, under_test,
                                            s.plant.torque_limit));
         if (under_test)
-          g.items.push_back(scenario_evidence(r.runs.back(), scenario_equation(sc), tracking_requirement(s, sc)));
+          g.items.push_back(scenario_evidence(r.runs.back(), scenario_equation(sc), scenario_paper_items(sc),
+                                              tracking_requirement(s, sc)));
         if (kind == control::ControllerKind::Afsmc && r.runs.back().ok)
           for (int i = 0; i < 3; ++i)
             afsmc_peak[i] = r.runs.back().metrics.joint[static_cast<std::size_t>(i)].peak_torque;

@@ -93,8 +93,9 @@ TrackingRequirement tracking_requirement(const study::Study& s, const sim::Scena
 // when it diverged, M was singular or indefinite, the final error exceeds final_error_factor x error_bound
 // on some joint, or (require_settling) some joint never settled.
 // The two-argument form asks only that the run end ok.
-Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const TrackingRequirement& req);
-Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation);
+Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const PaperItems& paper_items,
+                           const TrackingRequirement& req);
+Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const PaperItems& paper_items);
 
 // The reference models behind the errata of eq. (2) (printed and lagrangian, with the plant's parameters),
 // checked over the model workspace box (model::StateBox{}), not over the study's region.

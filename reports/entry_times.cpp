@@ -36,7 +36,7 @@ std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup&
   for (const auto& sc : r.study.scenarios) {
     const ScenarioRun* run = r.run(sc.name, r.controller);
     Evidence e =
-        make_evidence("entry." + sc.name, "R.invariant, R.reaching",
+        make_evidence("entry." + sc.name, "R.invariant, R.reaching", {},
                       "the run stays, from some time on, in the certified set B and the box its certificate covers");
     e.strength = Strength::Simulated;
     e.region = "scenario " + sc.name + " (" + r.controller + ")";

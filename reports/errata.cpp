@@ -16,24 +16,28 @@ const char* const kLagrangianRef = "model.reference.lagrangian";
 std::vector<Erratum> make_errata() {
   std::vector<Erratum> e;
   e.push_back({"eq. (1), friction term",
+               {PaperItem::Eq1},
                "F(q)q, and the text calls F(q) \"the vector of the frictions\"; eq. (3) then uses F(q) without q",
                "friction depends on the joint velocities: F(q_dot) (viscous + Coulomb), as implemented",
                {},
                {},
                {}});
   e.push_back({"eq. (1), text",
+               {PaperItem::Eq1},
                "\"C(q) in R^{n x n} is the vector of coriolis and centripetal forces\"",
                "C(q, q_dot) is a matrix; C(q, q_dot) q_dot is the vector",
                {},
                {},
                {}});
   e.push_back({"eq. (2), A13 and A31",
+               {PaperItem::Eq2},
                "A13 = (m1 + m2) sin(theta1) cos(theta1) q3 but A31 = m1 sin(theta1) cos(theta1)",
                "an inertia matrix is symmetric (eq. (1) says so): M = diag(Iz + m3 (q3 + c3)^2, m2 + m3, m3)",
                {{kPrintedRef, "model.symmetry"}},
                {{kLagrangianRef, "model.symmetry"}},
                {}});
   e.push_back({"eq. (2), A11 and A33",
+               {PaperItem::Eq2},
                "A11 = (4 m1 sin(theta1) - 4 m2 cos(theta1)) q3 + I3, A33 = 2 (m1 sin(theta1) + m2 cos(theta1))",
                "an inertia matrix is positive definite over the whole workspace; the printed one is indefinite over "
                "much of it (A11 < 0 for small theta1) and stops the paper's own Section 4 run on its way to the target",
@@ -41,6 +45,7 @@ std::vector<Erratum> make_errata() {
                {{kLagrangianRef, "model.positive_definite"}},
                {}});
   Erratum a22{"eq. (2), A22 against D2",
+              {PaperItem::Eq2},
               "A22 = m3 (the carriage's inertia) but D2 = g (m2 + m3) (its weight)",
               "the carriage q2 moves the masses m2 + m3, so both its inertia and its weight are those of m2 + m3: "
               "M22 = m2 + m3 (the consistent model)",
@@ -60,6 +65,7 @@ std::vector<Erratum> make_errata() {
   };
   e.push_back(std::move(a22));
   e.push_back({"eq. (2), B and C (velocity terms)",
+               {PaperItem::Eq2},
                "coefficients depending on theta1, although the column's axis is parallel to gravity",
                "the velocity terms follow from M through the Christoffel symbols, and the model conserves energy: "
                "C q_dot = [2 m3 (q3 + c3) q3_dot theta1_dot, 0, -m3 (q3 + c3) theta1_dot^2]",
@@ -67,24 +73,28 @@ std::vector<Erratum> make_errata() {
                {{kLagrangianRef, "model.christoffel"}, {kLagrangianRef, "model.energy_balance"}},
                {}});
   e.push_back({"eq. (2), B13",
+               {PaperItem::Eq2},
                "\"B13 = -m1 cos(theta1) + m2 sin(theta)\": sin(theta) without an index",
                "read as sin(theta1) (model/printed_model.hpp); no computation can decide a missing index",
                {},
                {},
                {}});
   e.push_back({"eq. (2), list of zeros",
+               {PaperItem::Eq2},
                "\"C11 = C13 = B21 = C22 = ...\": B21 is listed among the zeros of C",
                "read as C21 = 0 (B21 = 0 is already listed with B's zeros)",
                {},
                {},
                {}});
   e.push_back({"text under eq. (2)",
+               {PaperItem::Eq2},
                "\"I3 = 1 (kg/m^2) is the moment of inertia of joint 3\"",
                "a moment of inertia is in kg m^2, and it is the inertia about the column (joint 1), lumped as Iz",
                {},
                {},
                {}});
   Erratum table1{"Table 1",
+                 {},
                  "m1 = 36.367405 kg listed as the mass of joint 1",
                  "m1 = m2 + m3 exactly: the mass the column carries, not a separate link; the consistent model does "
                  "not use m1",
@@ -100,6 +110,7 @@ std::vector<Erratum> make_errata() {
   };
   e.push_back(std::move(table1));
   e.push_back({"eq. (3), the term in lambda",
+               {PaperItem::Eq3},
                "tau = M(q)[q_dd_des - lambda e_dot] + C q_dot + F + G + K sign(s)",
                "from s_dot = e_dd + lambda_dot e + lambda e_dot the equivalent control needs +lambda e_dot: the "
                "derived law (control/, law = derived) is tau = M[q_dd_des + lambda e_dot] + C q_dot + F + G + "
@@ -109,6 +120,7 @@ std::vector<Erratum> make_errata() {
                {{"errata", "errata.eq3.derived_law.O8"}, {"errata", "errata.eq3.derived_law.simulation"}},
                {}});
   Erratum fig2{"Figure 2, header",
+               {PaperItem::Figure2},
                "the rule table's header reads \"e_dot(t) \\ e_dot(t)\"",
                "one of the two is e: rows are read as e, columns as e_dot (the rules say \"IF e is [A] AND e_dot is "
                "[B]\")",
@@ -124,18 +136,21 @@ std::vector<Erratum> make_errata() {
   };
   e.push_back(std::move(fig2));
   e.push_back({"eq. (6)",
+               {PaperItem::Eq6},
                "dV/dt = s^T M_dot s + 1/2 s^T M_dot s",
                "dV/dt = s^T M s_dot + 1/2 s^T M_dot s (product rule on V = 1/2 s^T M s with M symmetric)",
                {{"obligations", "O6", RefTest::FigurePositive, "points_printed_form_wrong"}},
                {{"obligations", "O6"}},
                {}});
   e.push_back({"eq. (7)",
+               {PaperItem::Eq7},
                "M_dot s = M(e_dd + lambda_dot e + lambda e_dot)",
                "M s_dot = M(e_dd + lambda_dot e + lambda e_dot): the derivative is on s, not on M",
                {{"obligations", "O7", RefTest::FigurePositive, "points_printed_form_wrong"}},
                {{"obligations", "O7"}},
                {}});
   e.push_back({"eq. (8), the lambda_dot term",
+               {PaperItem::Eq8},
                "s^T lambda_dot M e",
                "s^T M lambda_dot e (M multiplies s_dot). The two orders agree when M and lambda_dot commute, as "
                "in the consistent model (both diagonal), so no check on it can tell them apart; O8 checks the "
@@ -144,6 +159,7 @@ std::vector<Erratum> make_errata() {
                {},
                {}});
   e.push_back({"eq. (9)",
+               {PaperItem::Eq9},
                "\"dV/dt = -sum K_i |s_i| + beta2 |s| |M| |e| + 1/2 beta1 |s|^2\" written with \"=\"",
                "an upper bound: dV/dt <= the right-hand side (norm inequalities); the equality fails wherever "
                "max(dV/dt - RHS(9)) < 0",
@@ -151,6 +167,7 @@ std::vector<Erratum> make_errata() {
                {{"obligations", "O9.bound"}},
                {}});
   e.push_back({"eqs. (9) and (10), the disturbance",
+               {PaperItem::Eq9, PaperItem::Eq10},
                "eq. (9) bounds dV/dt without any f_ext term, and (10) asks nothing of K against f_ext, although eq. "
                "(1) has f_ext and Section 4 runs with disturbances",
                "dV/dt <= -sum K_i s_i sw(s_i) + sum f_max,i |s_i| + beta2 mu |s| |e| + 1/2 beta1 |s|^2: the bound "
@@ -159,6 +176,7 @@ std::vector<Erratum> make_errata() {
                {},
                {}});
   e.push_back({"eq. (10) and the sentence after it",
+               {PaperItem::Eq10},
                "\"This ensures dV/dt < 0 for all s != 0\"",
                "with a fixed K the right-hand side of (10) grows with |s|^2 and with K itself (beta2 through "
                "lambda_dot) while sum K_i |s_i| grows with |s|: (10) can hold only on a bounded set, and with sat/tanh "
@@ -168,12 +186,14 @@ std::vector<Erratum> make_errata() {
                {},
                {}});
   e.push_back({"Section 4, text",
+               {},
                "\"the ASMC controller ensures fast and accurate tracking\"",
                "the controller is the AFSMC of Section 3",
                {},
                {},
                {}});
   e.push_back({"Section 4, text",
+               {},
                "\"Figures 2 and 3 depict the joint responses and tracking errors\"",
                "Figures 3 and 4 (Figure 2 is the rule table)",
                {},

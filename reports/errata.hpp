@@ -33,6 +33,7 @@ struct EvidenceRef {
 
 struct Erratum {
   std::string place;                        // "eq. (2), A13 and A31"
+  PaperItems paper_items;                   // the paper's items it is about, as data
   std::string printed;                      // what the paper prints
   std::string derived;                      // what is right, and why
   std::vector<EvidenceRef> printed_checks;  // must FAIL: the printed form does not hold

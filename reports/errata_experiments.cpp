@@ -49,7 +49,7 @@ void record_run_end(Evidence& e, const sim::SimulationResult& r) {
 
 // The paper as printed, simulated: plant and nominal model eq. (2), law eq. (3), sign switching.
 Evidence printed_simulation(const study::Study& s) {
-  Evidence e = make_evidence("errata.eq2.printed_simulation", "eq. (2), eq. (3)",
+  Evidence e = make_evidence("errata.eq2.printed_simulation", "eq. (2), eq. (3)", {PaperItem::Eq2, PaperItem::Eq3},
                              "the paper as printed (plant and nominal model eq. (2), law eq. (3), sign switching) "
                              "runs the constant target of Section 4 to its end");
   e.strength = Strength::Simulated;
@@ -112,11 +112,12 @@ void law_experiments(const study::Study& s, std::vector<Evidence>& out) {
       if (e.id != "O8.nominal") continue;
       e.id = "errata.eq3." + name + "_law.O8";
       e.equation = "eq. (3), eq. (8)";
+      e.paper_items = {PaperItem::Eq3, PaperItem::Eq8};
       e.notes.insert(e.notes.begin(), "obligation O8.nominal for the " + name + " law on the consistent plant");
       out.push_back(std::move(e));
     }
 
-    Evidence e = make_evidence("errata.eq3." + name + "_law.simulation", "eq. (3)",
+    Evidence e = make_evidence("errata.eq3." + name + "_law.simulation", "eq. (3)", {PaperItem::Eq3},
                                "under the " + name + " law (AFSMC, " + control::to_string(s.controller.switching.kind) +
                                    " switching) the consistent plant stays bounded and every tracking error ends "
                                    "smaller than it started (constant target of Section 4)");
@@ -166,7 +167,7 @@ proofs::RegionPoint<double> draw_point(const proofs::ProofSystem& sys, Rng& rng,
 
 // "(10) ensures dV/dt < 0 for all s != 0", on the paper's scope.
 Evidence eq10_global(const study::Study& s) {
-  Evidence e = make_evidence("errata.eq10.global", "eq. (10)",
+  Evidence e = make_evidence("errata.eq10.global", "eq. (10)", {PaperItem::Eq10},
                              "with the configured K, condition (10) holds and dV/dt < 0 for all s != 0 (the paper's "
                              "statement, read on the model workspace, not on the study's region)");
   e.strength = Strength::Sampled;
@@ -241,7 +242,7 @@ Evidence eq10_global(const study::Study& s) {
 // beta2 = sup |lambdadot| grows with K (through edd = qdd_des - qdd, qdd driven by K sw(s)): sampled over
 // the study's region for K scaled by 1, 10 and 100, with (10) at the region's largest s and e.
 Evidence k_scaling(const study::Study& s) {
-  Evidence e = make_evidence("errata.k_scaling", "eq. (10)",
+  Evidence e = make_evidence("errata.k_scaling", "eq. (10)", {PaperItem::Eq10},
                              "beta2 = sup |lambdadot| is a constant independent of K, as (10) treats it when K is "
                              "chosen to dominate beta2 mu |s| |e|");
   e.strength = Strength::Sampled;
@@ -309,7 +310,7 @@ Evidence k_scaling(const study::Study& s) {
 // 1/2 beta1 |s|^2, so dV/dt - RHS(9) = s^T f_ext - 1/2 beta1 |s|^2 > 0 for f_ext = f_max sign(s) and |s| small,
 // whatever the finite beta1.
 Evidence eq9_disturbance(const study::Study& s, const std::vector<Evidence>* obligations) {
-  Evidence e = make_evidence("errata.eq9.disturbance", "eq. (9), eq. (10)",
+  Evidence e = make_evidence("errata.eq9.disturbance", "eq. (9), eq. (10)", {PaperItem::Eq9, PaperItem::Eq10},
                              "eq. (9) bounds dV/dt with the scenarios' own disturbance bound |f_ext| <= f_max (it has "
                              "no s^T f_ext term)");
   e.strength = Strength::Sampled;

@@ -47,6 +47,15 @@ Evidence evidence_from_json(const nlohmann::json& j, const std::string& field) {
   Evidence e;
   e.id = text(j, "id", field);
   e.equation = text(j, "equation", field);
+  const auto& items = at(j, "paper_items", field);
+  if (!items.is_array()) throw InputError(field + ".paper_items", "must be an array of the paper's item names");
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const std::string where = field + ".paper_items[" + std::to_string(k) + "]";
+    if (!items[k].is_string()) throw InputError(where, "must be a string such as \"eq. (9)\"");
+    const auto item = paper_item_from_string(items[k].get<std::string>());
+    if (!item) throw InputError(where, "unknown paper item '" + items[k].get<std::string>() + "'");
+    e.paper_items.push_back(*item);
+  }
   e.claim = text(j, "claim", field);
   e.verdict = verdict_of(text(j, "verdict", field), field + ".verdict");
   e.strength = strength_of(text(j, "strength", field), field + ".strength");

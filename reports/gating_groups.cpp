@@ -53,6 +53,14 @@ std::string scenario_equation(const sim::Scenario& sc) {
   return f.empty() ? "Section 4" : "Section 4, Figures " + f;
 }
 
+PaperItems scenario_paper_items(const sim::Scenario& sc) {
+  switch (sc.trajectory.kind) {
+    case control::TrajectoryKind::Constant: return {PaperItem::Section4Constant};
+    case control::TrajectoryKind::Uncertain: return {PaperItem::Section4Uncertain};
+    default: return {};
+  }
+}
+
 ScenarioRun run_scenario_once(const model::Model<double>& plant, const control::ControllerConfig& c,
                               const sim::Scenario& sc, const sim::IntegratorConfig& integrator, bool under_test,
                               const Vec3<double>& torque_limit) {
@@ -77,7 +85,8 @@ EvidenceGroup scenarios_under_test_group(const study::Study& s) {
   EvidenceGroup g{"scenarios", "Closed-loop scenarios of the controller under test", true, {}};
   for (const auto& sc : s.scenarios) {
     const ScenarioRun run = run_scenario_once(plant, s.controller, sc, s.integrator, true, s.plant.torque_limit);
-    g.items.push_back(scenario_evidence(run, scenario_equation(sc), tracking_requirement(s, sc)));
+    g.items.push_back(
+        scenario_evidence(run, scenario_equation(sc), scenario_paper_items(sc), tracking_requirement(s, sc)));
   }
   return g;
 }
@@ -92,8 +101,10 @@ MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<do
 EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress) {
   if (s.controller.kind == control::ControllerKind::Ctc) {
     // The stability argument of eqs. (5)-(10) is about a sliding surface: nothing to prove for CTC.
-    Evidence e = make_evidence("obligations.not_applicable", "eqs. (5)-(10)",
-                               "the obligations O5-O10 apply to a sliding mode controller");
+    Evidence e =
+        make_evidence("obligations.not_applicable", "eqs. (5)-(10)",
+                      {PaperItem::Eq5, PaperItem::Eq6, PaperItem::Eq7, PaperItem::Eq8, PaperItem::Eq9, PaperItem::Eq10},
+                      "the obligations O5-O10 apply to a sliding mode controller");
     e.notes.push_back("the controller under test is computed-torque PD: it has no sliding surface");
     return EvidenceGroup{"obligations", "Proof obligations O5-O10", false, {e}};
   }

@@ -22,6 +22,7 @@ std::vector<Evidence> model_checks(const model::Model<double>& m, const study::S
 // The Section 4 figures a scenario reproduces ("3-4", "5-6" or ""), and the equation its evidence names.
 std::string paper_figures_of(const sim::Scenario& sc);
 std::string scenario_equation(const sim::Scenario& sc);
+PaperItems scenario_paper_items(const sim::Scenario& sc);  // the same as data
 
 // One closed-loop run of `sc` under `c` on `plant`, with its metrics.
 ScenarioRun run_scenario_once(const model::Model<double>& plant, const control::ControllerConfig& c,

@@ -17,7 +17,7 @@ EvidenceGroup guarded_group(const std::string& key, const std::string& title, bo
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& ex) {
-    Evidence e = make_evidence(key + ".error", "—", "the step " + key + " ran to its end");
+    Evidence e = make_evidence(key + ".error", "—", {}, "the step " + key + " ran to its end");
     e.verdict = Verdict::Inconclusive;
     e.notes.push_back(std::string("the step threw: ") + ex.what());
     return EvidenceGroup{key, title, gating, {e}};

@@ -1,7 +1,6 @@
 #include "reports/traceability.hpp"
 
 #include <algorithm>
-#include <cctype>
 
 #include "reports/errata.hpp"
 #include "reports/scope.hpp"
@@ -10,65 +9,32 @@ namespace afsmc::reports {
 
 const std::vector<TraceItem>& trace_items() {
   static const std::vector<TraceItem> items{
-      {"eq. (1)", "M(q) q_dd + C(q, q_dot) q_dot + F(q) q + G(q) = tau - f_ext, M symmetric"},
-      {"eq. (2)", "the coefficients A, B, C, D of the cylindrical arm (Table 1 masses, I3, g)"},
-      {"eq. (3)", "tau_SMC = M(q)[q_dd_des - lambda e_dot] + C q_dot + F + G + K sign(s), s = e_dot + lambda e"},
-      {"eq. (4)", "lambda = sum lambda_i mu_i(e) mu_i(e_dot) / sum mu_i(e) mu_i(e_dot) (weighted average)"},
-      {"Figure 2", "the 5 x 5 fuzzy rule table"},
-      {"eq. (5)", "V = 1/2 s^T M s"},
-      {"eq. (6)", "dV/dt = s^T M_dot s + 1/2 s^T M_dot s"},
-      {"eq. (7)", "M_dot s = M(e_dd + lambda_dot e + lambda e_dot)"},
-      {"eq. (8)", "dV/dt = -sum K_i |s_i| + s^T lambda_dot M e + 1/2 s^T M_dot s"},
-      {"eq. (9)",
+      {PaperItem::Eq1, "M(q) q_dd + C(q, q_dot) q_dot + F(q) q + G(q) = tau - f_ext, M symmetric"},
+      {PaperItem::Eq2, "the coefficients A, B, C, D of the cylindrical arm (Table 1 masses, I3, g)"},
+      {PaperItem::Eq3, "tau_SMC = M(q)[q_dd_des - lambda e_dot] + C q_dot + F + G + K sign(s), s = e_dot + lambda e"},
+      {PaperItem::Eq4, "lambda = sum lambda_i mu_i(e) mu_i(e_dot) / sum mu_i(e) mu_i(e_dot) (weighted average)"},
+      {PaperItem::Figure2, "the 5 x 5 fuzzy rule table"},
+      {PaperItem::Eq5, "V = 1/2 s^T M s"},
+      {PaperItem::Eq6, "dV/dt = s^T M_dot s + 1/2 s^T M_dot s"},
+      {PaperItem::Eq7, "M_dot s = M(e_dd + lambda_dot e + lambda e_dot)"},
+      {PaperItem::Eq8, "dV/dt = -sum K_i |s_i| + s^T lambda_dot M e + 1/2 s^T M_dot s"},
+      {PaperItem::Eq9,
        "dV/dt = -sum K_i |s_i| + beta2 |s| |M| |e| + 1/2 beta1 |s|^2, with |M_dot| <= beta1, |lambda_dot| <= beta2"},
-      {"eq. (10)", "sum K_i |s_i| > beta2 |s| |M| |e| + 1/2 beta1 |s|^2 ensures dV/dt < 0 for all s != 0"},
-      {"Section 4, Figures 3-4", "constant target: errors approach zero in under 0.5 s, no overshoot"},
-      {"Section 4, Figures 5-6", "uncertain trajectory with disturbances: low error, high stability"},
-      {"Section 5", "robustness to uncertainties and disturbances; better than conventional methods"},
+      {PaperItem::Eq10, "sum K_i |s_i| > beta2 |s| |M| |e| + 1/2 beta1 |s|^2 ensures dV/dt < 0 for all s != 0"},
+      {PaperItem::Section4Constant, "constant target: errors approach zero in under 0.5 s, no overshoot"},
+      {PaperItem::Section4Uncertain, "uncertain trajectory with disturbances: low error, high stability"},
+      {PaperItem::Section5, "robustness to uncertainties and disturbances; better than conventional methods"},
   };
   return items;
 }
 
-std::vector<int> equations_mentioned(const std::string& tag) {
-  std::vector<int> out;
-  std::vector<std::pair<std::size_t, int>> numbers;  // position of '(' and the number inside
-  for (std::size_t i = 0; i < tag.size(); ++i) {
-    if (tag[i] != '(') continue;
-    std::size_t j = i + 1;
-    int n = 0;
-    bool digits = false;
-    while (j < tag.size() && std::isdigit(static_cast<unsigned char>(tag[j]))) {
-      n = n * 10 + (tag[j] - '0');
-      digits = true;
-      ++j;
-    }
-    if (digits && j < tag.size() && tag[j] == ')') numbers.push_back({i, n});
-  }
-  for (std::size_t k = 0; k < numbers.size(); ++k) {
-    out.push_back(numbers[k].second);
-    // A range "(a)-(b)" (hyphen or en dash between the closing and the opening parenthesis).
-    if (k + 1 < numbers.size()) {
-      const std::size_t close = tag.find(')', numbers[k].first);
-      const std::string between = tag.substr(close + 1, numbers[k + 1].first - close - 1);
-      if (between == "-" || between == "\xE2\x80\x93")
-        for (int x = numbers[k].second + 1; x < numbers[k + 1].second; ++x) out.push_back(x);
-    }
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+namespace {
+
+bool names(const PaperItems& items, PaperItem item) {
+  return std::find(items.begin(), items.end(), item) != items.end();
 }
 
-bool covers(const std::string& tag, const std::string& item) {
-  if (item.rfind("eq. (", 0) == 0) {
-    const int n = std::stoi(item.substr(5));
-    const auto eqs = equations_mentioned(tag);
-    // Only tags that speak of equations ("eq." / "eqs."), not of figures or sections with numbers.
-    return tag.find("eq") != std::string::npos && std::find(eqs.begin(), eqs.end(), n) != eqs.end();
-  }
-  if (item == "Figure 2") return tag.find("Figure 2") != std::string::npos || tag.find("Fig. 2") != std::string::npos;
-  return tag.find(item) != std::string::npos;
-}
+}  // namespace
 
 std::vector<TraceRow> trace(const Results& r) {
   std::vector<TraceRow> rows;
@@ -79,7 +45,7 @@ std::vector<TraceRow> trace(const Results& r) {
       // and that model speaks of eq. (2) only.
       const bool printed_reference = g.key == "model.reference.printed";
       for (const auto& e : g.items)
-        if (printed_reference ? item.item == "eq. (2)" : covers(e.equation, item.item))
+        if (printed_reference ? item.id == PaperItem::Eq2 : names(e.paper_items, item.id))
           row.evidence.push_back({&g, &e});
     }
     rows.push_back(std::move(row));
@@ -121,7 +87,7 @@ RowJudgement judge_row(const TraceRow& row, const Results& r) {
   }
   std::string confirmed, undecided;
   for (const auto& f : judge_errata(r)) {
-    if (!covers(f.erratum.place, row.item.item)) continue;
+    if (!names(f.erratum.paper_items, row.item.id)) continue;
     if (f.status == ErratumStatus::Confirmed) confirmed += (confirmed.empty() ? "" : "; ") + f.erratum.place;
     if (f.status == ErratumStatus::Undecided) undecided += (undecided.empty() ? "" : "; ") + f.erratum.place;
   }

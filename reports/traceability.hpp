@@ -1,7 +1,7 @@
 #pragma once
-// Traceability: each equation (1)-(10), Figure 2 and each claim of Section 4 -> the evidence that covers
-// it. Coverage is read from each evidence's own `equation` tag ("eq. (1)-(2): ...", "eqs. (5)-(10)",
-// "Figure 2", "Section 4, Figures 3-4"), so a new check shows up here without editing the report.
+// Traceability: each equation (1)-(10), Figure 2 and each claim of Sections 4-5 -> the evidence about it.
+// The link is each evidence's own `paper_items` (data set where the check is defined, never read out of
+// its `equation` text), so a new check shows up here without editing the report.
 #include <string>
 #include <vector>
 
@@ -10,18 +10,13 @@
 namespace afsmc::reports {
 
 struct TraceItem {
-  std::string item;   // "eq. (3)", "Figure 2", "Section 4, Figures 3-4"
+  TraceItem(PaperItem i, std::string p) : id(i), item(to_string(i)), paper(std::move(p)) {}
+  PaperItem id;
+  std::string item;   // its name: "eq. (3)", "Figure 2", "Section 4, Figures 3-4"
   std::string paper;  // what the paper states there, briefly
 };
 
 const std::vector<TraceItem>& trace_items();
-
-// The equation numbers an equation tag mentions: "eq. (1)-(2)" -> {1, 2}; "eqs. (5)-(10)" -> {5..10};
-// "eq. (1), eq. (5)" -> {1, 5}. Only numbers in parentheses count.
-std::vector<int> equations_mentioned(const std::string& tag);
-
-// Whether evidence tagged `tag` covers `item` (see trace_items()).
-bool covers(const std::string& tag, const std::string& item);
 
 struct TraceRow {
   TraceItem item;

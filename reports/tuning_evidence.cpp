@@ -24,7 +24,7 @@ Evidence controller_evidence(const tuning::TuneResult& t, const tuning::Controll
   const tuning::SearchResult& s = c.search;
   const std::string name = control::to_string(c.kind);
   Evidence e = make_evidence(
-      "tuning." + name, "Section 4, Figures 3-6",
+      "tuning." + name, "Section 4, Figures 3-6", {},
       "some tuning of " + name + " in the searched space meets Section 4's claims: " + requirement_text(t));
   e.strength = Strength::Simulated;
   e.seed = s.seed;
@@ -97,7 +97,7 @@ Evidence controller_evidence(const tuning::TuneResult& t, const tuning::Controll
 
 Evidence sensitivity_evidence(const tuning::Sensitivity& sens) {
   Evidence e =
-      make_evidence("tuning.sensitivity", "Section 4",
+      make_evidence("tuning.sensitivity", "Section 4", {},
                     "one-at-a-time sweeps of settling, overshoot, IAE and peak torque around the study's tuning "
                     "ran to their end");
   e.strength = Strength::Simulated;

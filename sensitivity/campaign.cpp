@@ -42,7 +42,7 @@ Evidence fault_evidence(const Fault& f, const StagedOutcome& g, Stage last, std:
                                 ? "the gate without a baseline rejects the fault (it breaks " + f.breaks +
                                       ") by stage " + to_string(*f.expected_stage)
                                 : "documented limit: the gate without a baseline is not required to reject the fault";
-  Evidence e = make_evidence("sensitivity." + f.id, "afsmc gate --quick, no baseline", claim);
+  Evidence e = make_evidence("sensitivity." + f.id, "afsmc gate --quick, no baseline", {}, claim);
   e.region = "the fault's study, quick mode, " + stages_text(last) + " (stopped at the first case not passing)";
   e.seed = seed;
   e.samples = static_cast<std::size_t>(g.cases);
@@ -78,7 +78,7 @@ Evidence fault_evidence(const Fault& f, const StagedOutcome& g, Stage last, std:
 }
 
 Evidence kill_rate_evidence(const std::vector<Evidence>& faults, std::uint64_t seed) {
-  Evidence e = make_evidence("sensitivity.kill_rate", "afsmc gate --quick, no baseline",
+  Evidence e = make_evidence("sensitivity.kill_rate", "afsmc gate --quick, no baseline", {},
                              "the gate rejects every fault that breaks tracking or the stability argument and accepts "
                              "the unmodified study");
   e.strength = Strength::Sampled;  // a fixed, seeded sample of faults, not every possible fault

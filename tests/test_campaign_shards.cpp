@@ -77,8 +77,9 @@ std::vector<std::pair<std::string, CampaignPart>> shards(const study::Study& s, 
   const CampaignHeader h = campaign_header("report", s, o, render_options());
   std::vector<std::pair<std::string, CampaignPart>> parts;
   for (int k = 1; k <= n; ++k)
-    parts.emplace_back("part-" + std::to_string(k) + ".json",
-                       through_file(CampaignPart{h, ShardSpec{k, n}, run_campaign_shard(s, o, ShardSpec{k, n})}));
+    parts.emplace_back(
+        "part-" + std::to_string(k) + ".json",
+        through_file(CampaignPart{h, ShardSpec{k, n}, run_campaign_shard(s, o, ShardSpec{k, n}, "report")}));
   return parts;
 }
 
@@ -138,7 +139,7 @@ TEST_CASE("the AFSMC's campaign, obligations and certificates included, shards t
 }
 
 TEST_CASE("the parts' number form reads back every double bit for bit, the non-finite ones included", "[campaign]") {
-  Evidence e = make_evidence("x", "eq. (10)", "c");
+  Evidence e = make_evidence("x", "eq. (10)", {PaperItem::Eq10}, "c");
   const double tiny = std::numeric_limits<double>::denorm_min(), nan = std::numeric_limits<double>::quiet_NaN();
   e.worst = std::numeric_limits<double>::infinity();
   e.tolerance = -std::numeric_limits<double>::infinity();
@@ -227,4 +228,77 @@ TEST_CASE("afsmc merge and report --from at the command line: exit 2 for a missi
   CHECK(run("report --from " + (dir / "m.json").string() + " --out " + (dir / "r").string()) == 2);  // a gate campaign
   const int verdict = run("gate --from " + (dir / "m.json").string());
   CHECK(verdict == run(common));  // the same verdict as the unsharded gate
+}
+
+namespace {
+
+struct Shell {
+  std::filesystem::path dir;
+  // Runs afsmc with `args`, stdout to `out` (in dir) when given; the exit code.
+  int operator()(const std::string& args, const std::string& out = "") const {
+    const std::string to = out.empty() ? "/dev/null" : (dir / out).string();
+    const std::string cmd = test::afsmc_binary().string() + " " + args + " >" + to + " 2>/dev/null";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::string read(const std::string& name) const { return test::read_file(dir / name); }
+  std::string path(const std::string& name) const { return (dir / name).string(); }
+};
+
+// `command` sharded n ways (parts written in reverse order, merged), then printed from the merge with
+// `print`: the printout must equal the unsharded one, `whole`.
+void check_cli_shards(const Shell& sh, const std::string& command, const std::string& print, const std::string& whole,
+                      int expected_exit) {
+  for (int n : {1, 2, 3}) {
+    INFO(command << " in " << n << " shards");
+    std::string parts;
+    for (int k = n; k >= 1; --k) {
+      const std::string part = "part-" + std::to_string(k) + "-of-" + std::to_string(n) + ".json";
+      REQUIRE(sh(command + " --shard " + std::to_string(k) + "/" + std::to_string(n) + " --out " + sh.path(part)) == 0);
+      parts += " " + sh.path(part);
+    }
+    REQUIRE(sh("merge" + parts + " --out " + sh.path("merged.json")) == 0);
+    CHECK(sh(print + " --from " + sh.path("merged.json"), "from.txt") == expected_exit);
+    CHECK(sh.read("from.txt") == whole);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("afsmc check --shard: the merged suite prints what the unsharded check prints, text and JSON",
+          "[campaign][cli]") {
+  const Shell sh{test::temp_dir("test_campaign_shards_check")};
+  const std::string command = "check --cases 1 --seed 7";
+  const int exit_code = sh(command, "whole.txt");
+  REQUIRE((exit_code == 0 || exit_code == 1));
+  REQUIRE(sh(command + " --json", "whole.json") == exit_code);
+  CHECK(sh.read("whole.txt").find("cases by class") != std::string::npos);
+  check_cli_shards(sh, command, "check", sh.read("whole.txt"), exit_code);
+  check_cli_shards(sh, command, "check --json", sh.read("whole.json"), exit_code);
+  // Refusals: --only with --shard, --out without --shard, a check campaign printed by report.
+  CHECK(sh(command + " --only P.model.symmetry --shard 1/2 --out " + sh.path("x.json")) == 2);
+  CHECK(sh(command + " --out " + sh.path("x.json")) == 2);
+  CHECK(sh("report --from " + sh.path("merged.json") + " --out " + sh.path("r")) == 2);
+  CHECK(sh("simulate --from " + sh.path("merged.json")) == 2);
+}
+
+TEST_CASE("afsmc simulate --monte-carlo --shard: the merged runs print what the unsharded campaign prints",
+          "[campaign][cli]") {
+  const Shell sh{test::temp_dir("test_campaign_shards_mc")};
+  const std::string command = "simulate --scenario constant --controller smc --monte-carlo 5";
+  const int exit_code = sh(command, "whole.txt");
+  REQUIRE((exit_code == 0 || exit_code == 1));
+  REQUIRE(sh(command + " --json", "whole.json") == exit_code);
+  check_cli_shards(sh, command, "simulate", sh.read("whole.txt"), exit_code);
+  check_cli_shards(sh, command, "simulate --json", sh.read("whole.json"), exit_code);
+  REQUIRE(sh(command + " --csv " + sh.path("whole.csv")) == exit_code);
+  REQUIRE(sh("simulate --from " + sh.path("merged.json") + " --csv " + sh.path("from.csv")) == exit_code);
+  CHECK(sh.read("from.csv") == sh.read("whole.csv"));
+  // A part of 3 runs is not the 5-run campaign: merging it with the others is refused.
+  REQUIRE(sh("simulate --scenario constant --controller smc --monte-carlo 3 --shard 2/2 --out " +
+             sh.path("other.json")) == 0);
+  REQUIRE(sh(command + " --shard 1/2 --out " + sh.path("one.json")) == 0);
+  CHECK(sh("merge " + sh.path("one.json") + " " + sh.path("other.json") + " --out " + sh.path("bad.json")) == 2);
+  CHECK(sh("simulate --scenario constant --shard 1/2 --out " + sh.path("x.json")) == 2);  // no --monte-carlo
+  CHECK(sh("check --from " + sh.path("merged.json")) == 2);                               // a Monte Carlo campaign
 }

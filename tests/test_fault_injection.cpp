@@ -92,7 +92,7 @@ TEST_CASE("fault: CVODE giving up (too much work) is an INCONCLUSIVE scenario an
   const sim::SimulationResult sr = sim::run_scenario(model::Model<double>(model::Variant::Lagrangian, {}), cc, sc, ic);
   INFO(sr.message);
   REQUIRE(sr.status == sim::RunStatus::IntegratorError);
-  const Evidence e = reports::scenario_evidence(scenario_run(sr, cc), "Section 4");
+  const Evidence e = reports::scenario_evidence(scenario_run(sr, cc), "Section 4", {});
   CHECK(e.verdict == Verdict::Inconclusive);
   CHECK(gate_exit_with("scenarios", {e}) == 1);
 }
@@ -118,7 +118,7 @@ TEST_CASE("fault: a model that returns NaN gives no PASS anywhere", "[fault][mod
   const sim::SimulationResult sr = sim::simulate_closed_loop(loop);
   INFO(sr.message);
   CHECK(sr.status == sim::RunStatus::MassMatrixNonFinite);
-  const Evidence run = reports::scenario_evidence(scenario_run(sr, cc), "Section 4");
+  const Evidence run = reports::scenario_evidence(scenario_run(sr, cc), "Section 4", {});
   CHECK(run.verdict == Verdict::Inconclusive);
   CHECK(gate_exit_with("scenarios", {run}) == 1);
 

@@ -43,7 +43,7 @@ TEST_CASE("lambda_range fails when the singletons are not ordered S < ... < L", 
 TEST_CASE("the Lipschitz and rate checks fail with half the slope bound O9 uses", "[prop][fuzzy]") {
   const control::FuzzyConfig f = test::default_suite().controller.fuzzy;
   auto halved = [&](auto eval) {
-    Property p = make_property(meta("P.test.halved", "", "", ""), fuzzy_case(f), [f, eval](const FuzzyCase& x) {
+    Property p = make_property(meta("P.test.halved", "", {}, "", ""), fuzzy_case(f), [f, eval](const FuzzyCase& x) {
       return eval(f, x, 0.5 * control::fuzzy_slope_bound_e(f, x.joint),
                   0.5 * control::fuzzy_slope_bound_ed(f, x.joint));
     });
@@ -57,7 +57,7 @@ TEST_CASE("the Lipschitz and rate checks fail with half the slope bound O9 uses"
 TEST_CASE("the continuity check fails on a lambda with a jump at a set centre", "[prop][fuzzy]") {
   const control::FuzzyConfig f = test::default_suite().controller.fuzzy;
   auto jump = [](double e, double) { return e < 0.5 ? 4.0 : 12.0; };  // jumps at the centre PS (e = 0.5 universe)
-  Property p = make_property(meta("P.test.jump", "", "", ""), fuzzy_step_case(f),
+  Property p = make_property(meta("P.test.jump", "", {}, "", ""), fuzzy_step_case(f),
                              [jump](const FuzzyCase& x) { return continuity_of(jump, 8.0, 12.0, x); });
   CHECK(test::run_fixed(p, 200).verdict == Verdict::Fail);
 }

@@ -86,7 +86,7 @@ TEST_CASE("a failing property shrinks to the simple case: zero velocity, nominal
           "[prop][generators]") {
   const SuiteConfig c = test::workspace_suite();  // a box that contains q = 0
   // A claim that is false for q3 >= 1: the shrunk counterexample keeps only q3, just above 1.
-  Property p = make_property(meta("P.test.q3_below_1", "", "q3 < 1", "q3"), model_case(c),
+  Property p = make_property(meta("P.test.q3_below_1", "", {}, "q3 < 1", "q3"), model_case(c),
                              [](const ModelCase& x) { return below(x.x.q[2], 1.0, "q3"); });
   const PropertyRun run = test::run_fixed(p, 100, 42, p.shrink_budget);  // run_fixed does not shrink by default
   REQUIRE(run.verdict == Verdict::Fail);

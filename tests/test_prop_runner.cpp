@@ -12,7 +12,7 @@ using namespace afsmc::properties;
 namespace {
 
 Property with_eval(std::function<Observation(const ModelCase&)> eval, int shrink_budget = 2000) {
-  Property p = meta("P.test.custom", "eq. (t)", "a test claim", "value", true, 10, shrink_budget);
+  Property p = meta("P.test.custom", "eq. (t)", {}, "a test claim", "value", true, 10, shrink_budget);
   return make_property(p, model_case(test::workspace_suite()), std::move(eval));
 }
 
@@ -113,7 +113,7 @@ TEST_CASE("suite_config: the disturbance bound is the larger of the region's and
 
 TEST_CASE("a passing run counts its cases per RC_CLASSIFY class, and sign_cell names the orthant", "[prop][runner]") {
   const Property p = make_property(
-      meta("P.test.classes", "eq. (t)", "a test claim", "value"), model_case(test::workspace_suite()),
+      meta("P.test.classes", "eq. (t)", {}, "a test claim", "value"), model_case(test::workspace_suite()),
       [](const ModelCase&) { return holds("ok"); },
       [](const ModelCase& x) {
         RC_CLASSIFY(x.x.qd[0] > 0.0, "qd1 > 0");

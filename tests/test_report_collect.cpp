@@ -14,17 +14,17 @@ using namespace afsmc::reports;
 
 TEST_CASE("scenario evidence: ok PASS, diverged or refused FAIL, integrator error INCONCLUSIVE", "[report]") {
   auto run = test::run("constant", "afsmc", true, "3-4", 0.3, 0.0, 0.1);
-  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Pass);
+  CHECK(scenario_evidence(run, "Section 4", {}).verdict == Verdict::Pass);
   run.ok = false;
   run.status = "diverged";
-  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Fail);
+  CHECK(scenario_evidence(run, "Section 4", {}).verdict == Verdict::Fail);
   run.status = "mass_matrix_indefinite";
-  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Fail);
+  CHECK(scenario_evidence(run, "Section 4", {}).verdict == Verdict::Fail);
   run.status = "integrator_error";
-  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Inconclusive);
+  CHECK(scenario_evidence(run, "Section 4", {}).verdict == Verdict::Inconclusive);
   run = test::run("constant", "afsmc", true, "3-4", 0.3, 0.0, 0.1);
   run.metrics.complete = false;  // ok status but partial metrics: not a pass
-  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Fail);
+  CHECK(scenario_evidence(run, "Section 4", {}).verdict == Verdict::Fail);
 }
 
 TEST_CASE("Monte Carlo evidence fails on one failed run and is inconclusive when none ran", "[report]") {
@@ -104,17 +104,17 @@ TEST_CASE("scenario evidence judges tracking: a final error beyond the bound or 
   req.error_bound = Vec3<double>::Constant(1e-3);
   req.final_error_factor = 1.0;
   req.require_settling = true;
-  CHECK(scenario_evidence(run, "Section 4", req).verdict == Verdict::Pass);
+  CHECK(scenario_evidence(run, "Section 4", {}, req).verdict == Verdict::Pass);
   run.metrics.joint[1].steady_state_error = 0.71;  // K too small: joint 2 stalls 0.71 m short
-  const Evidence far = scenario_evidence(run, "Section 4", req);
+  const Evidence far = scenario_evidence(run, "Section 4", {}, req);
   CHECK(far.verdict == Verdict::Fail);
   CHECK(far.worst == Approx(710.0));
-  CHECK(scenario_evidence(run, "Section 4").verdict == Verdict::Pass);  // "ran to its end" alone passes it
+  CHECK(scenario_evidence(run, "Section 4", {}).verdict == Verdict::Pass);  // "ran to its end" alone passes it
   run.metrics.joint[1].steady_state_error = 1e-4;
   run.metrics.joint[2].settled = false;
-  CHECK(scenario_evidence(run, "Section 4", req).verdict == Verdict::Fail);
+  CHECK(scenario_evidence(run, "Section 4", {}, req).verdict == Verdict::Fail);
   req.require_settling = false;  // a moving target: settling is not asked
-  CHECK(scenario_evidence(run, "Section 4", req).verdict == Verdict::Pass);
+  CHECK(scenario_evidence(run, "Section 4", {}, req).verdict == Verdict::Pass);
 }
 
 TEST_CASE("the default study's tracking requirement: boundary-layer bound, settling for constant targets only",

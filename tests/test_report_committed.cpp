@@ -90,7 +90,7 @@ TEST_CASE("the committed report equals a fresh one, obligations and certificates
 }
 
 TEST_CASE("evidence read back from JSON renders the same", "[report]") {
-  Evidence e = make_evidence("O9.bound", "eq. (9)", "a | claim");
+  Evidence e = make_evidence("O9.bound", "eq. (9)", {PaperItem::Eq9}, "a | claim");
   e.verdict = Verdict::Fail;
   e.samples = 3;
   e.worst = 0.1 + 0.2;

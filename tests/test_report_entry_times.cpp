@@ -15,7 +15,7 @@ using namespace afsmc::reports;
 namespace {
 
 EvidenceGroup certified_set(double eps, double sigma) {
-  Evidence inv = test::ev("R.invariant", "eqs. (3), (7)", Verdict::Pass);
+  Evidence inv = test::ev("R.invariant", "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7}, Verdict::Pass);
   inv.strength = Strength::Certified;
   inv.figures["scale"] = 1.0;
   for (int i = 1; i <= 3; ++i) {

@@ -10,9 +10,9 @@
 
 namespace afsmc::test {
 
-inline Evidence ev(const std::string& id, const std::string& equation, Verdict v, double worst = 0.1,
-                   double tol = 1.0) {
-  Evidence e = make_evidence(id, equation, "claim of " + id);
+inline Evidence ev(const std::string& id, const std::string& equation, const PaperItems& items, Verdict v,
+                   double worst = 0.1, double tol = 1.0) {
+  Evidence e = make_evidence(id, equation, items, "claim of " + id);
   e.verdict = v;
   e.worst = worst;
   e.tolerance = tol;
@@ -82,55 +82,64 @@ inline reports::Results results(Verdict obligations = Verdict::Pass) {
   r.groups.push_back({"model.plant",
                       "Plant model",
                       true,
-                      {ev("model.symmetry", "eq. (1): M(q) symmetric", Verdict::Pass),
-                       ev("model.positive_definite", "eq. (1), eq. (5): M(q) positive definite", Verdict::Pass)}});
+                      {ev("model.symmetry", "eq. (1): M(q) symmetric", {PaperItem::Eq1}, Verdict::Pass),
+                       ev("model.positive_definite", "eq. (1), eq. (5): M(q) positive definite",
+                          {PaperItem::Eq1, PaperItem::Eq5}, Verdict::Pass)}});
   r.groups.push_back({"model.reference.printed",
                       "Reference: eq. (2) as printed",
                       false,
-                      {ev("model.symmetry", "eq. (1): M(q) symmetric", Verdict::Fail, 0.5, 1e-12)}});
+                      {ev("model.symmetry", "eq. (1): M(q) symmetric", {PaperItem::Eq1}, Verdict::Fail, 0.5, 1e-12)}});
   r.groups.push_back({"model.reference.lagrangian",
                       "Reference: lagrangian",
                       false,
-                      {ev("model.symmetry", "eq. (1): M(q) symmetric", Verdict::Pass, 0.0, 1e-12)}});
-  r.groups.push_back({"obligations",
-                      "Proof obligations",
-                      true,
-                      {ev("O5.symmetric", "eq. (5)", Verdict::Pass),
-                       ev("O5.positive_definite", "eq. (5)", Verdict::Pass), ev("O6", "eq. (6)", Verdict::Pass),
-                       ev("O7", "eq. (7)", Verdict::Pass), ev("O8.nominal", "eq. (8)", Verdict::Pass),
-                       ev("O8.perturbed", "eq. (8)", Verdict::Pass), ev("O9.bound", "eq. (9)", Verdict::Pass),
-                       ev("O10.soundness", "eq. (10)", Verdict::Pass), ev("O10.adequacy", "eq. (10)", obligations)}});
+                      {ev("model.symmetry", "eq. (1): M(q) symmetric", {PaperItem::Eq1}, Verdict::Pass, 0.0, 1e-12)}});
+  r.groups.push_back(
+      {"obligations",
+       "Proof obligations",
+       true,
+       {ev("O5.symmetric", "eq. (5)", {PaperItem::Eq5}, Verdict::Pass),
+        ev("O5.positive_definite", "eq. (5)", {PaperItem::Eq5}, Verdict::Pass),
+        ev("O6", "eq. (6)", {PaperItem::Eq6}, Verdict::Pass), ev("O7", "eq. (7)", {PaperItem::Eq7}, Verdict::Pass),
+        ev("O8.nominal", "eq. (8)", {PaperItem::Eq8}, Verdict::Pass),
+        ev("O8.perturbed", "eq. (8)", {PaperItem::Eq8}, Verdict::Pass),
+        ev("O9.bound", "eq. (9)", {PaperItem::Eq9}, Verdict::Pass),
+        ev("O10.soundness", "eq. (10)", {PaperItem::Eq10}, Verdict::Pass),
+        ev("O10.adequacy", "eq. (10)", {PaperItem::Eq10}, obligations)}});
   // The certificates as the default study gets them, all certified but one (below).
   reports::EvidenceGroup certs{"certificates", "Certified enclosures", false, {}};
   for (const char* id : {"C.O5.lambda_min", "C.O5.mu", "C.O9.beta1", "C.O9.beta2"}) {
-    certs.items.push_back(ev(id, "eq. (5)", Verdict::Pass));
+    certs.items.push_back(ev(id, "eq. (5)", {PaperItem::Eq5}, Verdict::Pass));
     certs.items.back().strength = Strength::Certified;
     certs.items.back().figures["relative_width"] = 0.001;
   }
   for (const char* id : {"C.O9.bound", "C.O10.adequacy", "R.reaching", "R.invariant", "R.settling", "R.sampled"}) {
-    certs.items.push_back(ev(id, "eq. (10)", Verdict::Pass));
+    certs.items.push_back(ev(id, "eq. (10)", {PaperItem::Eq10}, Verdict::Pass));
     certs.items.back().strength = Strength::Certified;
     certs.items.back().figures["proven_fraction"] = 1.0;
   }
   // One left open, which this fixture's study does not require (the default study requires it): the tests
   // of undecided certificates need one.
-  certs.items.push_back(ev("C.O10.decrease", "eq. (10)", Verdict::Inconclusive));
+  certs.items.push_back(ev("C.O10.decrease", "eq. (10)", {PaperItem::Eq10}, Verdict::Inconclusive));
   certs.items.back().strength = Strength::Searched;
   certs.items.back().figures["proven_fraction"] = 0.5;
   auto& required = r.study.gate.require_certified;
   required.erase(std::remove(required.begin(), required.end(), "C.O10.decrease"), required.end());
   r.groups.push_back(std::move(certs));
-  r.groups.push_back(
-      {"properties",
-       "Property suite",
-       true,
-       {ev("P.model.symmetry", "eq. (1)", Verdict::Pass), ev("P.model.energy", "eq. (1)", Verdict::Pass),
-        ev("P.fuzzy.weights", "eq. (4)", Verdict::Pass), ev("P.law.identity8", "eq. (8)", Verdict::Pass)}});
+  r.groups.push_back({"properties",
+                      "Property suite",
+                      true,
+                      {ev("P.model.symmetry", "eq. (1)", {PaperItem::Eq1}, Verdict::Pass),
+                       ev("P.model.energy", "eq. (1)", {PaperItem::Eq1}, Verdict::Pass),
+                       ev("P.fuzzy.weights", "eq. (4)", {PaperItem::Eq4}, Verdict::Pass),
+                       ev("P.law.identity8", "eq. (8)", {PaperItem::Eq8}, Verdict::Pass)}});
   r.runs.push_back(run("constant", "afsmc", true, "3-4", 0.3, 0.0, 0.1));
   r.runs.push_back(run("constant", "smc", false, "3-4", 0.4, 0.0, 0.2));
   r.runs.push_back(run("constant", "ctc", false, "3-4", 0.6, 0.0, 0.3));
   r.groups.push_back(
-      {"scenarios", "Scenarios", true, {ev("scenario.constant.afsmc", "Section 4, Figures 3-4", Verdict::Pass)}});
+      {"scenarios",
+       "Scenarios",
+       true,
+       {ev("scenario.constant.afsmc", "Section 4, Figures 3-4", {PaperItem::Section4Constant}, Verdict::Pass)}});
   return r;
 }
 

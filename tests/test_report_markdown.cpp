@@ -78,16 +78,7 @@ TEST_CASE("SVG plots: nice ticks, envelope-keeping thinning, breaks at non-finit
   CHECK(render_svg(f) == svg);
 }
 
-TEST_CASE("traceability reads equation tags, ranges included", "[report]") {
-  CHECK(equations_mentioned("eq. (1)-(2): velocity terms from M") == std::vector<int>{1, 2});
-  CHECK(equations_mentioned("eqs. (5)-(10)") == std::vector<int>{5, 6, 7, 8, 9, 10});
-  CHECK(equations_mentioned("eq. (1), eq. (5): M(q) positive definite") == std::vector<int>{1, 5});
-  CHECK(equations_mentioned("M(q) symmetric") == std::vector<int>{});
-  CHECK(covers("eq. (9)", "eq. (9)"));
-  CHECK_FALSE(covers("eq. (9)", "eq. (1)"));
-  CHECK_FALSE(covers("Section 4, Figures 3-4", "eq. (3)"));
-  CHECK(covers("Section 4, Figures 3-4", "Section 4, Figures 3-4"));
-  CHECK(covers("Figure 2 rules", "Figure 2"));
+TEST_CASE("traceability lists the evidence of each paper item", "[report]") {
   const auto r = test::results();
   const auto rows = trace(r);
   const auto eq1 = std::find_if(rows.begin(), rows.end(), [](const TraceRow& x) { return x.item.item == "eq. (1)"; });
@@ -100,6 +91,7 @@ TEST_CASE("traceability reads equation tags, ranges included", "[report]") {
 TEST_CASE("an erratum is confirmed only when the printed check fails and the derived one passes", "[report]") {
   auto r = test::results();
   const Erratum e{"eq. (2)",
+                  {PaperItem::Eq2},
                   "asymmetric",
                   "symmetric",
                   {{"model.reference.printed", "model.symmetry"}},
@@ -110,9 +102,9 @@ TEST_CASE("an erratum is confirmed only when the printed check fails and the der
   CHECK(judge_erratum(e, r).status == ErratumStatus::NotConfirmed);
   r.group("model.reference.printed")->items[0].verdict = Verdict::Inconclusive;
   CHECK(judge_erratum(e, r).status == ErratumStatus::Undecided);
-  const Erratum missing{"x", "p", "d", {{"obligations", "O99"}}, {}, {}};
+  const Erratum missing{"x", {}, "p", "d", {{"obligations", "O99"}}, {}, {}};
   CHECK(judge_erratum(missing, r).status == ErratumStatus::Undecided);
-  const Erratum editorial{"Section 4", "ASMC", "AFSMC", {}, {}, {}};
+  const Erratum editorial{"Section 4", {}, "ASMC", "AFSMC", {}, {}, {}};
   CHECK(judge_erratum(editorial, r).status == ErratumStatus::Editorial);
 }
 

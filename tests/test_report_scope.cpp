@@ -48,7 +48,8 @@ TEST_CASE("a row whose printed statement fails never reads as holding, whatever 
   r.groups.push_back({"claims",
                       "The paper's claims",
                       false,
-                      {test::ev("claim.settling", "Section 4, Figures 3-4", Verdict::Fail, 2.17, 0.5)}});
+                      {test::ev("claim.settling", "Section 4, Figures 3-4", {PaperItem::Section4Constant},
+                                Verdict::Fail, 2.17, 0.5)}});
   auto rows = trace(r);
   RowJudgement j = judge_row(row_of(rows, "Section 4, Figures 3-4"), r);
   CHECK(j.study == Verdict::Pass);
@@ -130,7 +131,7 @@ TEST_CASE("eq. (10) on the paper's scope: the crossing radius is finite exactly 
 
 TEST_CASE("eq. (9) without f_ext: FAIL with the scenarios' disturbance, not judged without one", "[report]") {
   study::Study s = study::default_study();
-  Evidence o9 = make_evidence("O9.bound", "eq. (9)", "");
+  Evidence o9 = make_evidence("O9.bound", "eq. (9)", {PaperItem::Eq9}, "");
   o9.figures["beta1"] = 86.4;
   const std::vector<Evidence> ob{o9};
   auto ev = errata_experiments_with_constants(s, &ob);

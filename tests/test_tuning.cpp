@@ -258,7 +258,7 @@ TEST_CASE("tuning: bad [tuning] values are refused naming the key", "[tuning][st
 TEST_CASE("tuning: the claims table cites the search, and the equal-limits comparison can go either way",
           "[tuning][report]") {
   auto tuned = [](const std::string& id, Verdict v, double fastest) {
-    Evidence e = make_evidence(id, "Section 4, Figures 3-6", "test");
+    Evidence e = make_evidence(id, "Section 4, Figures 3-6", {}, "test");
     e.verdict = v;
     e.worst = fastest;
     e.notes.push_back("not met by any tuning in the searched space under actuator limit [1, 2, 3] (9 evaluations)");
