@@ -10,7 +10,9 @@
 #include <cmath>
 
 #include "control/controller_config.hpp"
+#include "simulation/cvode_options.hpp"
 #include "simulation/run_scenario.hpp"
+#include "study/load.hpp"
 
 using namespace afsmc;
 using namespace afsmc::sim;
@@ -116,6 +118,90 @@ void BM_ConstantScenarioRk4Continuous(benchmark::State& state) {
   report(state, loop, last);
 }
 BENCHMARK(BM_ConstantScenarioRk4Continuous)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
+
+// ---------------------------------------------------------------------------------------------------------
+// The default study as `afsmc simulate --scenario constant` runs it (K = [30, 300, 200], not the gentler K
+// of the rows above): which integrator should be its default? Errors against RK4 at h = Ts/1000 = 1 µs
+// (which agrees with h = Ts/200 to ~1e-10), max over the 5001 samples, q and q̇ apart.
+
+ClosedLoopSystem default_loop() {
+  const study::Study s = study::default_study();
+  const model::Model<double> plant(s.plant.variant, s.plant.params);
+  return make_closed_loop(plant, s.controller, s.scenarios.front(), s.integrator, s.plant.torque_limit);
+}
+
+const SimulationResult& default_reference() {
+  static const SimulationResult ref = [] {
+    ClosedLoopSystem loop = default_loop();
+    loop.integrator.method = Method::Rk4;
+    loop.integrator.rk4_substeps = 1000;
+    return simulate_closed_loop(loop);
+  }();
+  return ref;
+}
+
+void report_default(benchmark::State& state, const ClosedLoopSystem& loop, const SimulationResult& last) {
+  const SimulationResult& ref = default_reference();
+  double eq = -1.0, eqd = -1.0;
+  if (last.ok() && last.series.size() == ref.series.size()) {
+    eq = eqd = 0.0;
+    for (std::size_t k = 0; k < last.series.size(); ++k) {
+      eq = std::max(eq, (last.series[k].q - ref.series[k].q).cwiseAbs().maxCoeff());
+      eqd = std::max(eqd, (last.series[k].qd - ref.series[k].qd).cwiseAbs().maxCoeff());
+    }
+  }
+  state.counters["sim_s_per_cpu_s"] =
+      benchmark::Counter(loop.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["err_q"] = eq;
+  state.counters["err_qd"] = eqd;
+  state.counters["rhs_evals"] = static_cast<double>(last.stats.rhs_evals);
+  state.counters["steps"] = static_cast<double>(last.stats.steps);
+}
+
+// The CVODE variants tried for the sampled-data mode (rtol 1e-8, atol 1e-10 of the study).
+CvodeOptions cvode_variant(int v) {
+  CvodeOptions o;
+  switch (v) {
+    case 0: break;  // the study's: BDF, Newton on the AutoDiff Jacobian, restart at every sample
+    case 1: o.adams = true; break;
+    case 2: o.adams = o.fixed_point = true; break;
+    case 3: o.max_order = 2; break;
+    case 4: o.restart_each_sample = false; break;  // BDF history kept across the torque jumps
+    case 5: o.adams = o.fixed_point = true, o.restart_each_sample = false; break;
+    default: break;
+  }
+  return o;
+}
+
+// arg: 0 BDF (study default), 1 Adams + Newton, 2 Adams + fixed point, 3 BDF max order 2, 4 BDF without
+// restarts, 5 Adams + fixed point without restarts.
+void BM_DefaultStudyCvode(benchmark::State& state) {
+  const ClosedLoopSystem loop = default_loop();
+  const CvodeOptions options = cvode_variant(static_cast<int>(state.range(0)));
+  SimulationResult last;
+  for (auto _ : state) {
+    last = simulate_closed_loop(loop, options);
+    benchmark::DoNotOptimize(last.series.data());
+  }
+  if (!last.ok()) state.SkipWithError(last.message.c_str());
+  report_default(state, loop, last);
+}
+BENCHMARK(BM_DefaultStudyCvode)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+
+// RK4 at `arg` steps per sample on the default study.
+void BM_DefaultStudyRk4(benchmark::State& state) {
+  ClosedLoopSystem loop = default_loop();
+  loop.integrator.method = Method::Rk4;
+  loop.integrator.rk4_substeps = static_cast<int>(state.range(0));
+  SimulationResult last;
+  for (auto _ : state) {
+    last = simulate_closed_loop(loop);
+    benchmark::DoNotOptimize(last.series.data());
+  }
+  if (!last.ok()) state.SkipWithError(last.message.c_str());
+  report_default(state, loop, last);
+}
+BENCHMARK(BM_DefaultStudyRk4)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

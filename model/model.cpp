@@ -25,10 +25,21 @@ const char* to_string(MassStatus s) {
   return "unknown";
 }
 
+namespace {
+// stableNorm rescales so that it survives overflow and underflow; where the sum of squares is a normal
+// double the plain norm agrees with it to an ulp at a fifth of the cost (measured: the stable one was a
+// quarter of a sampled-data RK4 run, since the simulator asks at every right-hand-side evaluation).
+double column_norm(const Vec3<double>& c) {
+  const double sq = c.squaredNorm();
+  if (sq > 1e-290 && sq < 1e290) return std::sqrt(sq);
+  return c.stableNorm();  // also NaN and inf
+}
+}  // namespace
+
 double singularity_ratio(const Mat3<double>& M) {
   Mat3<double> unit = M;  // columns scaled to unit length first: no overflow of the product of norms
   for (int j = 0; j < 3; ++j) {
-    const double n = M.col(j).stableNorm();
+    const double n = column_norm(M.col(j));
     if (!(n > 0.0) || !std::isfinite(n)) return 0.0;  // a zero or non-finite column
     unit.col(j) /= n;
   }

@@ -10,6 +10,7 @@
 #include "common/text.hpp"
 #include "control/sliding_surface.hpp"
 #include "simulation/cvode_integrator.hpp"
+#include "simulation/cvode_options.hpp"
 #include "simulation/plant_ode.hpp"
 #include "simulation/rk4.hpp"
 
@@ -93,8 +94,8 @@ double next_initial_step(double last, double ts) { return std::min(2.0 * last, t
 template <class Integrator>
 class Runner {
  public:
-  Runner(const ClosedLoopSystem& loop, PlantOde& ode, Integrator& integrator)
-      : loop_(loop), ode_(ode), integ_(integrator) {}
+  Runner(const ClosedLoopSystem& loop, PlantOde& ode, Integrator& integrator, bool restart_each_sample = true)
+      : loop_(loop), ode_(ode), integ_(integrator), restart_(restart_each_sample) {}
 
   SimulationResult run() {
     SimulationResult r;
@@ -109,7 +110,7 @@ class Runner {
       y[i] = loop_.q0[i];
       y[3 + i] = loop_.qd0[i];
     }
-    if (!sampled) integ_.reset(0.0, y);
+    if (!sampled || !restart_) integ_.reset(0.0, y);
     double h0 = 0.0;  // first interval: let the integrator estimate its first step
     for (long k = 0;; ++k) {
       const double t = k == n ? loop_.duration : static_cast<double>(k) * ts;
@@ -120,8 +121,8 @@ class Runner {
       if (k == n) break;
       const double t_next = k + 1 == n ? loop_.duration : static_cast<double>(k + 1) * ts;
       if (sampled) {
-        ode_.held_tau = smp.tau;  // zero-order hold
-        integ_.reset(t, y, h0);   // τ jumps at t: restart without the old step history
+        ode_.held_tau = smp.tau;               // zero-order hold
+        if (restart_) integ_.reset(t, y, h0);  // τ jumps at t: restart without the old step history
       }
       ode_.clear_refusal();
       // Sampled-data: τ changes at t_next, so no step may cross it. Continuous: interpolate.
@@ -231,6 +232,7 @@ class Runner {
   const ClosedLoopSystem& loop_;
   PlantOde& ode_;
   Integrator& integ_;
+  bool restart_;
 };
 
 }  // namespace
@@ -258,6 +260,13 @@ SimulationResult simulate_closed_loop(const ClosedLoopSystem& loop) {
   }
   CvodeIntegrator integ(make_system(ode, loop.integrator.mode == Mode::SampledData), loop.integrator);
   return Runner<CvodeIntegrator>(loop, ode, integ).run();
+}
+
+SimulationResult simulate_closed_loop(const ClosedLoopSystem& loop, const CvodeOptions& cvode) {
+  validate(loop);
+  PlantOde ode(loop);
+  CvodeIntegrator integ(make_system(ode, loop.integrator.mode == Mode::SampledData), loop.integrator, cvode);
+  return Runner<CvodeIntegrator>(loop, ode, integ, cvode.restart_each_sample).run();
 }
 
 }  // namespace afsmc::sim

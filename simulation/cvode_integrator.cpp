@@ -5,6 +5,7 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -32,6 +33,7 @@ struct CvodeIntegrator::Impl {
   N_Vector y = nullptr;
   SUNMatrix A = nullptr;
   SUNLinearSolver LS = nullptr;
+  SUNNonlinearSolver NLS = nullptr;  // only with CvodeOptions::fixed_point
   void* mem = nullptr;
   double t = 0.0;
   bool initialised = false;
@@ -46,6 +48,7 @@ struct CvodeIntegrator::Impl {
 
   ~Impl() {
     if (mem != nullptr) CVodeFree(&mem);
+    if (NLS != nullptr) SUNNonlinSolFree(NLS);
     if (LS != nullptr) SUNLinSolFree(LS);
     if (A != nullptr) SUNMatDestroy(A);
     if (y != nullptr) N_VDestroy(y);
@@ -112,7 +115,8 @@ struct CvodeIntegrator::Impl {
   }
 };
 
-CvodeIntegrator::CvodeIntegrator(OdeSystem system, const IntegratorConfig& config) : impl_(std::make_unique<Impl>()) {
+CvodeIntegrator::CvodeIntegrator(OdeSystem system, const IntegratorConfig& config, const CvodeOptions& options)
+    : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   if (system.size <= 0) throw std::invalid_argument("CvodeIntegrator: ODE size must be positive");
   if (!system.rhs) throw std::invalid_argument("CvodeIntegrator: no right-hand side");
@@ -125,15 +129,24 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem system, const IntegratorConfig& confi
   m.A = SUNDenseMatrix(n, n, m.ctx);
   if (m.y == nullptr || m.A == nullptr) throw IntegratorError("N_VNew_Serial/SUNDenseMatrix", CV_MEM_FAIL);
   m.LS = SUNLinSol_Dense(m.y, m.A, m.ctx);
-  m.mem = CVodeCreate(CV_BDF, m.ctx);
+  m.mem = CVodeCreate(options.adams ? CV_ADAMS : CV_BDF, m.ctx);
   if (m.LS == nullptr || m.mem == nullptr) throw IntegratorError("SUNLinSol_Dense/CVodeCreate", CV_MEM_FAIL);
+  if (options.fixed_point) {
+    m.NLS = SUNNonlinSol_FixedPoint(m.y, 0, m.ctx);
+    if (m.NLS == nullptr) throw IntegratorError("SUNNonlinSol_FixedPoint", CV_MEM_FAIL);
+  }
   m.check(CVodeSetErrHandlerFn(m.mem, &Impl::on_error, impl_.get()), "CVodeSetErrHandlerFn");
   N_VConst(0.0, m.y);
   m.check(CVodeInit(m.mem, &Impl::rhs, 0.0, m.y), "CVodeInit");
   m.check(CVodeSetUserData(m.mem, impl_.get()), "CVodeSetUserData");
   m.check(CVodeSStolerances(m.mem, config.rtol, config.atol), "CVodeSStolerances");
-  m.check(CVodeSetLinearSolver(m.mem, m.LS, m.A), "CVodeSetLinearSolver");
-  if (m.system.jacobian) m.check(CVodeSetJacFn(m.mem, &Impl::jacobian), "CVodeSetJacFn");
+  if (options.fixed_point) {
+    m.check(CVodeSetNonlinearSolver(m.mem, m.NLS), "CVodeSetNonlinearSolver");
+  } else {
+    m.check(CVodeSetLinearSolver(m.mem, m.LS, m.A), "CVodeSetLinearSolver");
+    if (m.system.jacobian) m.check(CVodeSetJacFn(m.mem, &Impl::jacobian), "CVodeSetJacFn");
+  }
+  if (options.max_order > 0) m.check(CVodeSetMaxOrd(m.mem, options.max_order), "CVodeSetMaxOrd");
   m.check(CVodeSetMaxNumSteps(m.mem, config.max_steps), "CVodeSetMaxNumSteps");
   if (config.max_step > 0.0) m.check(CVodeSetMaxStep(m.mem, config.max_step), "CVodeSetMaxStep");
   if (m.system.num_roots > 0) {

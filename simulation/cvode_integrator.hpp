@@ -1,11 +1,13 @@
 #pragma once
-// A small RAII wrapper of SUNDIALS 6.4 CVODE: BDF, dense matrix, dense linear solver, optional roots.
+// A small RAII wrapper of SUNDIALS 6.4 CVODE: BDF (or Adams), dense matrix, dense linear solver (or
+// fixed-point iteration), optional roots.
 // Set-up failures throw IntegratorError (flag + CVODE's name for it). Failures while integrating
 // are returned as an AdvanceResult, because for a simulation they are an outcome, not a bug.
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "simulation/cvode_options.hpp"
 #include "simulation/ode.hpp"
 #include "simulation/simulation_config.hpp"
 
@@ -28,7 +30,7 @@ class IntegratorError : public std::runtime_error {
 class CvodeIntegrator {
  public:
   // Uses config.rtol, atol, max_step (0 = unlimited), max_steps (per advance()).
-  CvodeIntegrator(OdeSystem system, const IntegratorConfig& config);
+  CvodeIntegrator(OdeSystem system, const IntegratorConfig& config, const CvodeOptions& options = {});
   ~CvodeIntegrator();
   CvodeIntegrator(CvodeIntegrator&&) noexcept;
   CvodeIntegrator& operator=(CvodeIntegrator&&) noexcept;

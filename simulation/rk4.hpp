@@ -1,10 +1,12 @@
 #pragma once
 // Classical fixed-step fourth-order Runge–Kutta on the same OdeSystem as CvodeIntegrator, with the
 // same reset/advance interface: the reference the tests and benchmarks compare CVODE against.
-// Roots are only detected (sign change between step ends) and reported at the end of that step,
-// not localised: their time resolution is the step.
+// Roots are detected as a sign change between step ends and then located by bisection on the length
+// of a partial RK4 step from the step's start (the closed loop's definiteness root ends a run at the
+// crossing, not at the next sample, as with CVODE); the state returned is the one just past the root.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -49,6 +51,8 @@ class Rk4Integrator {
     const double t_start = t_;
     const double h = (t_out - t_start) / static_cast<double>(steps);
     for (long k = 0; k < steps; ++k) {
+      if (sys_.num_roots > 0) y_start_ = y_;  // the bracket's left end, should a root be found in this step
+      const double t_step = t_;
       const int flag = step(t_, h);
       if (flag != 0) {
         r.status = AdvanceStatus::Failed;
@@ -61,6 +65,7 @@ class Rk4Integrator {
       }
       t_ = k + 1 == steps ? t_out : t_start + static_cast<double>(k + 1) * h;
       if (sys_.num_roots > 0 && found_root(r)) {
+        locate_root(t_step, r);
         r.t = t_;
         return r;
       }
@@ -117,11 +122,44 @@ class Rk4Integrator {
     return any;
   }
 
+  // The root found in the step that started at (t0, y_start_) and ended at t_: bisects the length of a
+  // partial step until the bracket is a few ulps of t wide, and leaves t_, y_ at its right end (the
+  // first state found past the root). A refusal of the right-hand side inside the bracket keeps the end.
+  void locate_root(double t0, const AdvanceResult& found) {
+    const std::vector<double> y_end = y_;
+    const double t_end = t_;
+    std::vector<double> g_start(g_.size()), y_hi = y_end;
+    double lo = 0.0, hi = t_end - t0;
+    y_ = y_start_;
+    sys_.roots(t0, y_.data(), g_start.data());
+    for (int it = 0; it < 60 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * std::abs(t_end); ++it) {
+      const double mid = 0.5 * (lo + hi);
+      y_ = y_start_;
+      if (step(t0, mid) != 0) break;
+      sys_.roots(t0 + mid, y_.data(), g_.data());
+      ++stats_.root_evals;
+      bool crossed = false;
+      for (std::size_t j = 0; j < g_.size(); ++j) {
+        if (found.roots_found[j] == 0) continue;
+        crossed = crossed || (g_start[j] > 0.0 && g_[j] <= 0.0) || (g_start[j] < 0.0 && g_[j] >= 0.0);
+      }
+      if (crossed) {
+        hi = mid;
+        y_hi = y_;
+      } else {
+        lo = mid;
+      }
+    }
+    y_ = y_hi;
+    t_ = hi == t_end - t0 ? t_end : t0 + hi;
+    sys_.roots(t_, y_.data(), g_prev_.data());
+  }
+
   OdeSystem sys_;
   double h_;
   double t_ = 0.0;
   bool started_ = false;
-  std::vector<double> y_, k1_, k2_, k3_, k4_, tmp_, g_prev_, g_;
+  std::vector<double> y_, y_start_, k1_, k2_, k3_, k4_, tmp_, g_prev_, g_;
   IntegratorStats stats_;
 };
 

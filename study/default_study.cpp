@@ -64,6 +64,10 @@ Study default_study() {
   // of O9/O10 INCONCLUSIVE (configs/workspace.toml keeps them).
   s.controller.fuzzy.membership = control::Membership::Gaussian;
   s.controller.switching.K = {30.0, 300.0, 200.0};  // configs/default.toml says why
+  // RK4 at one step per sample: exact to 2e-11 in q on the constant scenario (the held-torque dynamics are
+  // smooth over a sample) at an eighth of the CPU time of CVODE, whose restart at every sample costs more
+  // than the integration (simulation/README.md). CVODE stays the cross-check (P.numerics).
+  s.integrator.method = sim::Method::Rk4;
   s.region = section4_neighbourhood();
   s.proof.starts = 2;
   s.proof.tolerance = 1e-6;

@@ -43,6 +43,12 @@ void validate(const sim::IntegratorConfig& c, const std::string& path) {
   non_negative(c.max_step, path + ".max_step");
   at_least(c.max_steps, 1, path + ".max_steps");
   positive(c.divergence_bound, path + ".divergence_bound");
+  // RK4 has no error control, and with the controller inside the right-hand side its order collapses on
+  // the kinks of sat() and of triangular sets (measured: 1.7e-4 at 1 ms, simulation/README.md). Refused
+  // rather than run inaccurately now that rk4 is the default method.
+  require(!(c.mode == sim::Mode::Continuous && c.method == sim::Method::Rk4), path + ".method",
+          "rk4 has no error control for mode = continuous (the controller's kinks inside the right-hand side); "
+          "use method = \"cvode\" with mode = continuous");
 }
 
 void validate(const sim::Scenario& c, const std::string& path) {
