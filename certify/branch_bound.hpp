@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "certify/box.hpp"
+#include "common/progress.hpp"
 
 namespace afsmc::certify {
 
@@ -60,6 +61,7 @@ struct Budget {
   int threads = 1;                 // ≥ 1
   std::size_t round = 64;          // boxes per deterministic round
   bool monotonicity = true;        // fix a variable at its worst end where ∂f/∂x_j has one sign
+  ProgressFn progress;             // after each round: boxes enclosed / max_boxes (may be empty; never a result)
 };
 
 enum class Outcome {

@@ -516,7 +516,7 @@ Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfi
 
 std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                           const SearchedConstants& searched, const Progress& progress,
-                                          const std::vector<std::string>& only) {
+                                          const std::vector<std::string>& only, const ProgressFn& boxes) {
   validate(config);
   const auto& ids = certificate_ids();
   for (const std::string& id : only)
@@ -528,7 +528,8 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
   auto step = [&](const std::string& what) {
     if (progress) progress("certify: " + what);
   };
-  const Budget b = budget_of(config);
+  Budget b = budget_of(config);
+  b.progress = boxes;  // the runs that take this budget report their boxes (not yet those that make their own)
   std::vector<Evidence> out;
   if (wanted("C.O5.lambda_min")) {
     step("lambda_min(M)");

@@ -20,6 +20,7 @@
 
 #include "certify/certify_config.hpp"
 #include "common/evidence.hpp"
+#include "common/progress.hpp"
 #include "proofs/closed_loop.hpp"
 
 namespace afsmc::certify {
@@ -42,7 +43,7 @@ using Progress = std::function<void(const std::string&)>;
 // InputError (certify_config.hpp: validate) for a budget out of range or an unknown id in `only`.
 std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                           const SearchedConstants& searched, const Progress& progress = {},
-                                          const std::vector<std::string>& only = {});
+                                          const std::vector<std::string>& only = {}, const ProgressFn& boxes = {});
 
 // The ids certify_obligations returns, in order.
 const std::vector<std::string>& certificate_ids();

@@ -1,5 +1,4 @@
 // afsmc baseline: writes the metrics (with tolerances) that a later `afsmc gate --baseline` compares with.
-#include <unistd.h>
 
 #include <iostream>
 #include <memory>
@@ -8,6 +7,7 @@
 #include "cli/command.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
+#include "common/progress.hpp"
 #include "reports/baseline.hpp"
 #include "reports/collect.hpp"
 #include "study/load.hpp"
@@ -18,6 +18,7 @@ namespace {
 struct BaselineOptions {
   std::string config, out;
   bool quick = false;
+  bool quiet = false;  // no progress on stderr beyond the stage lines
 };
 
 int run_baseline(const BaselineOptions& o) {
@@ -28,7 +29,7 @@ int run_baseline(const BaselineOptions& o) {
   collect.quick = o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;
   collect.progress = &std::cerr;
-  collect.detailed_progress = isatty(2) != 0;  // every Ipopt search, on a terminal only
+  collect.detailed_progress = ProgressReporter::wanted(o.quiet);  // every Ipopt search, on a terminal only
   const reports::Collected c = reports::collect(s, collect);
   const reports::Baseline b = reports::make_baseline(c.results);
   write_files_atomically({{o.out, reports::baseline_to_json(b)}});  // never a truncated baseline
@@ -47,6 +48,7 @@ void add_baseline_command(CLI::App& app, Action& action) {
   auto* sub = app.add_subcommand("baseline", "Write the metrics and tolerances a later `afsmc gate --baseline` uses");
   sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
   sub->add_option("--out", opts->out, "baseline JSON file to write")->required();
+  sub->add_flag("--quiet", opts->quiet, "no per-search progress on stderr (shown only on a terminal anyway)");
   sub->add_flag("--quick", opts->quick,
                 "the --quick settings (use the same flag in the gate: Monte Carlo metrics "
                 "are compared only under equal settings)");

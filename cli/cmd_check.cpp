@@ -2,7 +2,6 @@
 // (property, cases, verdict), and for every property that does not hold its shrunk counterexample and
 // the exact command that replays it. Exit 0 if all PASS, 1 if any FAIL or INCONCLUSIVE, 2 on bad input.
 // Output is deterministic for configuration + seed (no timings in it).
-#include <unistd.h>
 
 #include <cstdio>
 #include <iomanip>
@@ -20,6 +19,7 @@
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "common/progress.hpp"
 #include "properties/properties.hpp"
 #include "study/load.hpp"
 
@@ -32,6 +32,7 @@ struct CheckOptions {
   std::optional<std::string> seed;   // for the default
   std::vector<std::string> only;
   bool json = false;
+  bool quiet = false;  // no progress on stderr
 };
 
 // A word the shell passes through unchanged, quoted when it has to be.
@@ -129,15 +130,15 @@ int run_check(const CheckOptions& o) {
       parse_optional_integer(o.cases, "--cases", 1, std::numeric_limits<int>::max()).value_or(s.properties.cases));
   const std::uint64_t seed = o.seed ? parse_seed(*o.seed, "--seed") : s.properties.seed;
   const properties::SuiteConfig cfg = properties::suite_config(s);
+  ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   properties::SuiteProgress progress;
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  if (tty) {
-    progress = [](std::size_t k, std::size_t n, const std::string& id) {
-      std::cerr << "\r\033[K[" << (k + 1) << "/" << n << "] " << id << std::flush;
+  if (reporter.enabled()) {
+    progress = [&reporter](std::size_t k, std::size_t n, const std::string& id) {
+      reporter.update("properties (" + id + ")", "properties", k, n);
     };
   }
   const properties::SuiteRun run = properties::run_suite(cfg, cases, seed, o.only, progress);
-  if (tty) std::cerr << "\r\033[K" << std::flush;
+  reporter.clear();
   if (o.json) print_json(s, o, cases, seed, run);
   else print_text(s, o, cases, seed, run);
   return properties::suite_verdict(run) == Verdict::Pass ? kExitOk : kExitRejected;
@@ -153,6 +154,7 @@ void add_check_command(CLI::App& app, Action& action) {
   sub->add_option("--seed", opts->seed, "base seed (default: [properties] seed of the study)");
   sub->add_option("--only", opts->only, "run only this property (repeatable), e.g. P.law.identity8");
   sub->add_flag("--json", opts->json, "print the results as JSON");
+  sub->add_flag("--quiet", opts->quiet, "no progress line on stderr (shown only on a terminal anyway)");
   sub->callback([opts, &action] { action = [opts] { return run_check(*opts); }; });
 }
 

@@ -1,6 +1,5 @@
 // afsmc gate: the CI gate. Runs every check on a study, judges the evidence (and the metrics against a
 // baseline), writes JUnit XML and a Markdown summary. Exit 0 pass, 1 fail, 2 bad input.
-#include <unistd.h>
 
 #include <iostream>
 #include <memory>
@@ -13,6 +12,7 @@
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "common/limits.hpp"
+#include "common/progress.hpp"
 #include "common/shard.hpp"
 #include "reports/baseline.hpp"
 #include "reports/campaign_part.hpp"
@@ -31,6 +31,7 @@ struct GateCliOptions {
   std::optional<std::string> require_certified;  // "ID,ID,..." or "none": replaces [gate] require_certified
   std::string shard, out;  // --shard K/N --out part.json: compute this shard's units only, no verdict
   std::string from;        // a merged campaign (afsmc merge) to judge instead of computing
+  bool quiet = false;      // no progress on stderr beyond the stage lines
 };
 
 // "C.O5.mu,C.O9.beta2" -> the ids; "none" -> no id. Each must be a certificate id (study validation).
@@ -101,7 +102,7 @@ int run_gate(const GateCliOptions& o) {
   }
   if (part) collect = reports::assembly_options(part->header, part->units);
   collect.progress = &std::cerr;
-  collect.detailed_progress = isatty(2) != 0;  // every Ipopt search, on a terminal only
+  collect.detailed_progress = ProgressReporter::wanted(o.quiet);  // every Ipopt search, on a terminal only
   const reports::Collected c = reports::collect(s, collect);
 
   reports::GateOptions go;
@@ -134,6 +135,7 @@ void add_gate_command(CLI::App& app, Action& action) {
   sub->add_option("--junit", opts->junit, "write JUnit XML here (one test case per check group)");
   sub->add_option("--summary", opts->summary, "write a Markdown summary here (for a pull-request comment)");
   sub->add_flag("--allow-inconclusive", opts->allow_inconclusive, "INCONCLUSIVE checks do not fail the gate");
+  sub->add_flag("--quiet", opts->quiet, "no per-search progress on stderr (shown only on a terminal anyway)");
   sub->add_flag("--quick", opts->quick,
                 "fewer Ipopt starts, samples, property cases and Monte Carlo runs, and no certificates (their "
                 "requirement is not judged; the summary says so)");

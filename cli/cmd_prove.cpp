@@ -1,7 +1,6 @@
 // afsmc prove: the proof obligations O5-O10 of the paper's stability argument (eqs. 5-10) for a study's
 // plant, controller and region, with verdicts and numbers. Exit 0 if all PASS, 1 if any FAIL or
 // INCONCLUSIVE, 2 on bad input.
-#include <unistd.h>
 
 #include <cstdio>
 #include <iomanip>
@@ -19,6 +18,7 @@
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "common/progress.hpp"
 #include "proofs/prove.hpp"
 #include "study/load.hpp"
 #include "study/trajectory_options.hpp"
@@ -32,6 +32,7 @@ struct ProveOptions {
   std::optional<std::string> starts;  // strings, parsed strictly (parse_vector.hpp): CLI11 clamps and takes ""
   std::optional<std::string> seed;    // for the default
   bool no_certify = false;
+  bool quiet = false;  // no progress on stderr
 };
 
 double figure(const Evidence& e, const std::string& name) {
@@ -83,21 +84,22 @@ int run_prove(const ProveOptions& o) {
   if (o.starts)
     s.proof.starts = static_cast<int>(parse_integer(*o.starts, "--starts", 1, std::numeric_limits<int>::max()));
   if (o.seed) s.proof.seed = parse_seed(*o.seed, "--seed");
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  proofs::Progress progress;
-  if (tty) progress = [](const std::string& what) { std::cerr << "\r\033[K" << what << std::flush; };
+  // On a terminal: Ipopt starts per objective, boxes per branch-and-bound run, the certificate being made.
+  ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
+  const proofs::Progress progress = reporter.stage_callback();
   const model::Model<double> plant(s.plant.variant, s.plant.params);
-  const std::vector<Evidence> ev = proofs::prove_all(plant, s.controller, s.region, s.proof, progress);
+  const std::vector<Evidence> ev = proofs::prove_all(plant, s.controller, s.region, s.proof, {}, reporter.callback());
   std::vector<Evidence> certs;
   if (!o.no_certify) {
     const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
-    certs = certify::certify_obligations(sys, s.certify, certify::searched_constants(ev), progress);
+    certs = certify::certify_obligations(sys, s.certify, certify::searched_constants(ev), progress, {},
+                                         reporter.callback());
     // R.reaching, R.invariant, R.settling: statements about trajectories (certify/reaching.hpp).
     for (Evidence& e :
          certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s)).evidence)
       certs.push_back(std::move(e));
   }
-  if (tty) std::cerr << "\r\033[K" << std::flush;
+  reporter.clear();
   // A certificate's FAIL (a violation found) fails the run; an INCONCLUSIVE one only says that the
   // searched verdict could not be raised to certified (the gate decides whether that is required).
   Verdict v = overall(ev);
@@ -127,6 +129,7 @@ void add_prove_command(CLI::App& app, Action& action) {
   auto* sub = app.add_subcommand("prove", "Check the proof obligations O5-O10 (eqs. 5-10) over the study's region");
   sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
   sub->add_flag("--json", opts->json, "print the evidence as JSON (verdict, obligations)");
+  sub->add_flag("--quiet", opts->quiet, "no progress line on stderr (shown only on a terminal anyway)");
   sub->add_option("--starts", opts->starts,
                   "Ipopt multi-starts per objective and sign orthant of s (default: proof.starts)");
   sub->add_option("--seed", opts->seed, "seed of the start design and the sampling (default: proof.seed)");

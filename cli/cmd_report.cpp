@@ -1,6 +1,5 @@
 // afsmc report: runs every component on a study and writes the stability report (stability.md, figures,
 // CSV data, results.json, timings.md) to a directory.
-#include <unistd.h>
 
 #include <iostream>
 #include <memory>
@@ -9,6 +8,7 @@
 #include "cli/command.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
+#include "common/progress.hpp"
 #include "common/shard.hpp"
 #include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
@@ -24,8 +24,9 @@ struct ReportOptions {
   std::string out;
   bool quick = false;
   bool committed = false;
-  std::string shard;  // "K/N": write this shard's part to --out instead of a report
-  std::string from;   // a merged campaign (afsmc merge) to render instead of computing
+  std::string shard;   // "K/N": write this shard's part to --out instead of a report
+  std::string from;    // a merged campaign (afsmc merge) to render instead of computing
+  bool quiet = false;  // no progress on stderr beyond the stage lines
 };
 
 // The report of a merged campaign: its units, the cheap steps recomputed, rendered as the campaign's own
@@ -77,7 +78,7 @@ int run_report(const ReportOptions& o) {
     return kExitOk;
   }
   collect.progress = &std::cerr;
-  collect.detailed_progress = isatty(2) != 0;  // every Ipopt search, on a terminal only
+  collect.detailed_progress = ProgressReporter::wanted(o.quiet);  // every Ipopt search, on a terminal only
   const reports::Collected c = reports::collect(s, collect);
   reports::write_report(o.out, c.results, c.timings, render);
   std::cout << "report written to " << o.out << "/stability.md: overall verdict "
@@ -95,6 +96,7 @@ void add_report_command(CLI::App& app, Action& action) {
                   "directory to write stability.md, figures/, data/, results.json, timings.md (with --shard: the "
                   "part file to write)")
       ->required();
+  sub->add_flag("--quiet", opts->quiet, "no per-search progress on stderr (shown only on a terminal anyway)");
   sub->add_flag("--quick", opts->quick, "fewer Ipopt starts, samples, property cases and Monte Carlo runs");
   sub->add_flag("--committed", opts->committed,
                 "the settings of the committed copy reports/default (default configuration, quick, no git commit)");

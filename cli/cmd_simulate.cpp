@@ -15,6 +15,7 @@
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/limits.hpp"
+#include "common/progress.hpp"
 #include "simulation/metrics.hpp"
 #include "simulation/monte_carlo.hpp"
 #include "simulation/result_io.hpp"
@@ -32,6 +33,7 @@ struct SimulateOptions {
   std::string csv;
   bool json = false;
   std::optional<std::string> monte_carlo;  // absent: a single run; parsed strictly (parse_vector.hpp)
+  bool quiet = false;                      // no progress on stderr
 };
 
 control::ControllerKind parse_kind(const std::string& name) {
@@ -107,7 +109,10 @@ int run_campaign(const SimulateOptions& o, const study::Study& s, const sim::Sce
   sim::MonteCarloConfig mc = s.monte_carlo;
   mc.runs = static_cast<int>(parse_integer(*o.monte_carlo, "--monte-carlo", 1, limits::kMaxMonteCarloRuns));
   mc.scenario = sc.name;
-  const sim::MonteCarloResult r = sim::run_monte_carlo(plant, cc, sc, s.integrator, mc, s.plant.torque_limit);
+  ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
+  const sim::MonteCarloResult r =
+      sim::run_monte_carlo(plant, cc, sc, s.integrator, mc, s.plant.torque_limit, {}, reporter.callback());
+  reporter.clear();
   if (!o.csv.empty()) write_csv_file(o.csv, [&](std::ostream& os) { sim::write_runs_csv(os, r.runs); });
   const nlohmann::json header = header_json(s, sc, cc);
   if (o.json) {
@@ -152,7 +157,7 @@ int run_simulate(const SimulateOptions& o) {
 void add_simulate_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<SimulateOptions>();
   auto* sub = app.add_subcommand("simulate",
-                                 "Simulate a configured scenario in closed loop (CVODE); exit 0 ok, 3 plant M "
+                                 "Simulate a configured scenario in closed loop (RK4 or CVODE); exit 0 ok, 3 plant M "
                                  "singular/indefinite, 1 any other failure");
   sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
   sub->add_option("--scenario", opts->scenario, "scenario name (see `afsmc config`)")->required();
@@ -161,6 +166,7 @@ void add_simulate_command(CLI::App& app, Action& action) {
   sub->add_option("--csv", opts->csv, "write the time series (with --monte-carlo: one row per run) to this CSV file");
   sub->add_flag("--json", opts->json, "print status and per-joint metrics as JSON");
   sub->add_option("--monte-carlo", opts->monte_carlo, "run N seeded perturbed runs (the study's [monte_carlo])");
+  sub->add_flag("--quiet", opts->quiet, "no progress line on stderr (shown only on a terminal anyway)");
   sub->callback([opts, &action] { action = [opts] { return run_simulate(*opts); }; });
 }
 

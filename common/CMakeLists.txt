@@ -1,2 +1,2 @@
-add_library(afsmc_common STATIC evidence.cpp evidence_json.cpp text.cpp file_io.cpp shard.cpp)
+add_library(afsmc_common STATIC evidence.cpp evidence_json.cpp text.cpp file_io.cpp shard.cpp progress.cpp)
 target_link_libraries(afsmc_common PUBLIC afsmc_headers)

@@ -50,7 +50,8 @@ const std::vector<Obligation>& obligation_registry() {
 }
 
 std::vector<Evidence> prove_all(const model::Model<double>& plant, const control::ControllerConfig& controller,
-                                const Region& region, const ProofConfig& config, const Progress& progress) {
+                                const Region& region, const ProofConfig& config, const Progress& progress,
+                                const ProgressFn& counted) {
   validate_proof_input(controller, region, config);
   const ProofSystem sys{plant, controller, region, config};
   SearchSettings search;
@@ -59,6 +60,7 @@ std::vector<Evidence> prove_all(const model::Model<double>& plant, const control
   search.solver.max_iterations = config.max_iterations;
   search.solver.tolerance = config.tolerance;
   search.progress = progress;
+  search.counted = counted;
 
   ProofContext context{sys, search, 0.0, false, Constants{}, false};
   std::vector<Evidence> all;

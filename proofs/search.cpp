@@ -244,6 +244,16 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
   const std::size_t per_orthant = obj.per_cell ? cells.size() / 8 : 1;
   const int orthant_starts = std::max<int>(st.starts, static_cast<int>(per_orthant));
 
+  // Total starts over the cells, for the progress line only (the loop below draws the same counts).
+  std::size_t total_starts = 0, done_starts = 0;
+  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+    const std::size_t pattern = obj.per_cell ? ci % per_orthant : 0;
+    total_starts +=
+        static_cast<std::size_t>(orthant_starts / static_cast<int>(per_orthant) +
+                                 (static_cast<int>(pattern) < orthant_starts % static_cast<int>(per_orthant)));
+  }
+  const std::string stage = obj.name + " (" + std::to_string(cells.size()) + " cells)";
+
   for (std::size_t ci = 0; ci < cells.size(); ++ci) {
     const Cell& cell = cells[ci];
     problem_constraint_bounds(sys, obj, obj.per_cell ? &cell : nullptr, p.g_lower, p.g_upper);
@@ -287,6 +297,7 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
       }
       if (converged(r.status) && usable) ++out.converged_runs;
       else ++out.rejected_optima;
+      if (st.counted) st.counted(stage, "starts", ++done_starts, total_starts);
     }
   }
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/progress.hpp"
 #include "proofs/closed_loop.hpp"
 #include "proofs/ipopt_problem.hpp"
 
@@ -74,6 +75,7 @@ struct SearchSettings {
   std::size_t min_samples = 0;  // the baseline uses max(Ipopt's evaluations, this) points
   int retries = 2;              // re-solves of a start that did not converge (from its end, then a new draw)
   std::function<void(const std::string&)> progress;  // called per cell; may be empty
+  ProgressFn counted;  // called per start with the objective's starts done / total; may be empty
 };
 
 struct SearchOutcome {

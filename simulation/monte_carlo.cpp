@@ -1,13 +1,10 @@
 #include "simulation/monte_carlo.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -43,27 +40,6 @@ int thread_count(const MonteCarloConfig& c) {
   return std::min(c.threads > 0 ? c.threads : hw, c.runs);
 }
 
-// Progress on stderr, only for a human watching a terminal; never part of any result.
-class Progress {
- public:
-  explicit Progress(int total) : total_(total), show_(isatty(fileno(stderr)) != 0) {}
-  void tick() {
-    const int done = ++done_;
-    if (!show_) return;
-    if (done != total_ && done % std::max(1, total_ / 100) != 0) return;
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::fprintf(stderr, "\rmonte carlo: %d/%d runs", done, total_);
-    if (done == total_) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  }
-
- private:
-  int total_;
-  bool show_;
-  std::atomic<int> done_{0};
-  std::mutex mutex_;
-};
-
 void record_exception(MonteCarloRun& run, const std::string& what) {
   run.status = RunStatus::Exception;
   run.message = std::string("exception: ") + what;
@@ -96,7 +72,8 @@ std::vector<MonteCarloRun> run_monte_carlo_indices(const model::Model<double>& p
                                                    const control::ControllerConfig& controller,
                                                    const Scenario& scenario, const IntegratorConfig& integrator,
                                                    const MonteCarloConfig& config, const std::vector<int>& indices,
-                                                   const Vec3<double>& torque_limit, const ScenarioRunner& runner) {
+                                                   const Vec3<double>& torque_limit, const ScenarioRunner& runner,
+                                                   const ProgressFn& progress) {
   validate(config);
   make_closed_loop(plant, controller, scenario, integrator, torque_limit);  // bad input fails here, before any thread
   const Vec3<double> phi = boundary_layer(controller);
@@ -113,8 +90,7 @@ std::vector<MonteCarloRun> run_monte_carlo_indices(const model::Model<double>& p
       throw std::invalid_argument("run_monte_carlo_indices: index " + std::to_string(i) + " outside the campaign");
   const int count = static_cast<int>(indices.size());
   std::vector<MonteCarloRun> runs(indices.size());
-  std::atomic<int> next{0};
-  Progress progress(count);
+  std::atomic<int> next{0}, done{0};
 
   auto worker = [&]() {
     for (int k = next++; k < count; k = next++) {
@@ -137,7 +113,8 @@ std::vector<MonteCarloRun> run_monte_carlo_indices(const model::Model<double>& p
       } catch (...) {
         record_exception(run, "an exception that is not a std::exception");
       }
-      progress.tick();
+      const int finished = ++done;
+      if (progress) progress("monte carlo", "runs", static_cast<std::size_t>(finished), indices.size());
     }
   };
   const int n_threads = thread_count(config);
@@ -157,12 +134,13 @@ std::vector<MonteCarloRun> run_monte_carlo_indices(const model::Model<double>& p
 MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const control::ControllerConfig& controller,
                                  const Scenario& scenario, const IntegratorConfig& integrator,
                                  const MonteCarloConfig& config, const Vec3<double>& torque_limit,
-                                 const ScenarioRunner& runner) {
+                                 const ScenarioRunner& runner, const ProgressFn& progress) {
   validate(config);
   std::vector<int> all(static_cast<std::size_t>(std::max(0, config.runs)));
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   MonteCarloResult result;
-  result.runs = run_monte_carlo_indices(plant, controller, scenario, integrator, config, all, torque_limit, runner);
+  result.runs =
+      run_monte_carlo_indices(plant, controller, scenario, integrator, config, all, torque_limit, runner, progress);
   result.summary = summarise(result.runs);
   return result;
 }

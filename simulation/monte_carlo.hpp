@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/progress.hpp"
 #include "control/controller_config.hpp"
 #include "control/signal_config.hpp"
 #include "model/model.hpp"
@@ -64,13 +65,13 @@ using ScenarioRunner =
     std::function<SimulationResult(const model::Model<double>& plant, const control::ControllerConfig& controller,
                                    const Scenario& scenario, const IntegratorConfig& integrator)>;
 
-// Throws InputError naming the field ("monte_carlo.runs", ...) for a bad configuration; progress goes to
-// stderr only when it is a terminal. A run that throws (in whichever thread) is recorded as
-// RunStatus::Exception with the exception's message; the other runs complete.
+// Throws InputError naming the field ("monte_carlo.runs", ...) for a bad configuration; `progress` (may be
+// empty; called from the worker threads) hears of every finished run. A run that throws (in whichever thread) is
+// recorded as RunStatus::Exception with the exception's message; the other runs complete.
 MonteCarloResult run_monte_carlo(const model::Model<double>& plant, const control::ControllerConfig& controller,
                                  const Scenario& scenario, const IntegratorConfig& integrator,
                                  const MonteCarloConfig& config, const Vec3<double>& torque_limit = no_torque_limit(),
-                                 const ScenarioRunner& runner = {});
+                                 const ScenarioRunner& runner = {}, const ProgressFn& progress = {});
 
 // The runs of the given indices only (each in [0, config.runs)), in the order given: what one shard of a
 // campaign does (common/shard.hpp). run_monte_carlo is this over every index, then summarise().
@@ -79,7 +80,7 @@ std::vector<MonteCarloRun> run_monte_carlo_indices(const model::Model<double>& p
                                                    const Scenario& scenario, const IntegratorConfig& integrator,
                                                    const MonteCarloConfig& config, const std::vector<int>& indices,
                                                    const Vec3<double>& torque_limit = no_torque_limit(),
-                                                   const ScenarioRunner& runner = {});
+                                                   const ScenarioRunner& runner = {}, const ProgressFn& progress = {});
 
 // Over the runs of the whole campaign in index order (the same sums for any thread or shard count).
 MonteCarloSummary summarise(const std::vector<MonteCarloRun>& runs);

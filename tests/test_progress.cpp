@@ -1,0 +1,97 @@
+// The progress line of long work (common/progress.hpp): shown only when enabled (a terminal, no --quiet),
+// never otherwise, so logs and report bytes stay clean; and --quiet is accepted by the long commands.
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "common/progress.hpp"
+#include "test_helpers.hpp"
+
+using afsmc::ProgressReporter;
+namespace fs = std::filesystem;
+
+TEST_CASE("a disabled reporter writes nothing and hands out empty callbacks", "[progress]") {
+  std::ostringstream out;
+  {
+    ProgressReporter r(out, false, std::chrono::seconds(0));
+    CHECK_FALSE(r.callback());
+    CHECK_FALSE(r.stage_callback());
+    r.update("monte carlo", "runs", 1, 2);
+    r.update("monte carlo", "runs", 2, 2);
+    r.clear();
+  }
+  CHECK(out.str().empty());
+}
+
+TEST_CASE("an enabled reporter shows done/total, elapsed and the rest, then clears its line", "[progress]") {
+  std::ostringstream out;
+  {
+    ProgressReporter r(out, true, std::chrono::seconds(0));
+    r.callback()("monte carlo", "runs", 1, 4);
+  }
+  const std::string s = out.str();
+  CHECK_THAT(s, Catch::Contains("afsmc: monte carlo: 1/4 runs, "));
+  CHECK_THAT(s, Catch::Contains(" elapsed, ~"));
+  CHECK_THAT(s, Catch::EndsWith("\r\033[K"));  // the destructor leaves a clean line
+}
+
+TEST_CASE("a stage shorter than the delay is never shown", "[progress]") {
+  std::ostringstream out;
+  ProgressReporter r(out, true, std::chrono::hours(1));
+  for (std::size_t k = 1; k <= 100; ++k) r.update("quick", "items", k, 100);
+  r.clear();
+  CHECK(out.str().empty());
+}
+
+TEST_CASE("progress is not wanted when stderr is not a terminal, nor with --quiet", "[progress]") {
+  // Whatever ctest gives us, point fd 2 at a file for the check, then put it back.
+  const fs::path file = afsmc::test::temp_dir("test_progress") / "stderr.txt";
+  const int saved = dup(STDERR_FILENO);
+  const int fd = open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  REQUIRE(saved >= 0);
+  REQUIRE(fd >= 0);
+  dup2(fd, STDERR_FILENO);
+  const bool plain = ProgressReporter::wanted(false), quiet = ProgressReporter::wanted(true);
+  dup2(saved, STDERR_FILENO);
+  close(fd);
+  close(saved);
+  CHECK_FALSE(plain);
+  CHECK_FALSE(quiet);
+}
+
+namespace {
+struct Outcome {
+  int code = -1;
+  std::string err;
+};
+Outcome run(const std::string& args) {
+  const fs::path err = afsmc::test::temp_dir("test_progress") / "cli-stderr.txt";
+  const std::string cmd =
+      "timeout 120 " + afsmc::test::afsmc_binary().string() + " " + args + " >/dev/null 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, afsmc::test::read_file(err)};
+}
+}  // namespace
+
+TEST_CASE("the long commands accept --quiet", "[progress][cli]") {
+  // A missing study file is an i/o error (4) after the options were parsed; an unknown option would be 2.
+  for (const char* cmd :
+       {"simulate --scenario constant", "prove", "check", "report --out /tmp/x", "gate", "baseline --out /tmp/x"}) {
+    INFO(cmd);
+    const Outcome o = run(std::string(cmd) + " --quiet --config /nonexistent/study.toml");
+    CHECK(o.code == 4);
+  }
+}
+
+TEST_CASE("a Monte Carlo campaign writes no progress when stderr is not a terminal", "[progress][cli]") {
+  const Outcome o = run("simulate --scenario constant --monte-carlo 2");
+  CHECK(o.code == 0);
+  CHECK(o.err.empty());
+}
