@@ -180,7 +180,7 @@ class Runner {
     smp.s = out.s;
     smp.lambda = out.lambda;
     smp.tau = out.tau;
-    smp.f_ext = loop_.disturbance ? loop_.disturbance(t, smp.q, smp.qd) : Vec3<double>::Zero();
+    smp.f_ext = ode_.disturbance(t, smp.q, smp.qd);
     if (!ref.q.allFinite() || !ref.qd.allFinite() || !ref.qdd.allFinite()) {
       fail(r, RunStatus::NonFinite, t, "reference not finite");
       return false;

@@ -2,13 +2,28 @@
 
 namespace afsmc::sim {
 
-PlantOde::PlantOde(const ClosedLoopSystem& loop) : loop_(loop), plant_ad_(loop.plant.cast<AutoDiffN<kStateSize>>()) {}
+PlantOde::PlantOde(const ClosedLoopSystem& loop)
+    : loop_(loop),
+      plant_ad_(loop.plant.cast<AutoDiffN<kStateSize>>()),
+      time_only_(loop.disturbance.target<TimeOnlyDisturbance>()) {}
+
+Vec3<double> PlantOde::disturbance(double t, const Vec3<double>& q, const Vec3<double>& qd) const {
+  if (!loop_.disturbance) return Vec3<double>::Zero();
+  if (time_only_ == nullptr) return loop_.disturbance(t, q, qd);
+  for (int j = 0; j < 2; ++j)
+    if (cached_t_[j] == t) return cached_f_[j];
+  const Vec3<double> f = (*time_only_)(t, q, qd);
+  cached_t_[next_slot_] = t;
+  cached_f_[next_slot_] = f;
+  next_slot_ = 1 - next_slot_;
+  return f;
+}
 
 int PlantOde::rhs(double t, const double* y, double* ydot) {
   const Vec3<double> q(y[0], y[1], y[2]), qd(y[3], y[4], y[5]);
   Vec3<double> tau = held_tau;
   if (loop_.integrator.mode == Mode::Continuous) tau = loop_.controller(t, q, qd, loop_.reference(t)).tau;
-  const Vec3<double> f = loop_.disturbance ? loop_.disturbance(t, q, qd) : Vec3<double>::Zero();
+  const Vec3<double> f = disturbance(t, q, qd);
   if (!tau.allFinite() || !f.allFinite()) return refuse(RunStatus::NonFinite, t, "torque or disturbance not finite");
   const Mat3<double> M = loop_.plant.M(q);
   if (!M.allFinite()) return refuse(RunStatus::MassMatrixNonFinite, t, "plant M(q) not finite");
@@ -29,9 +44,7 @@ int PlantOde::jacobian(double t, const double* y, double* jac) const {
     q[i] = AD(y[i], kStateSize, i);
     qd[i] = AD(y[3 + i], kStateSize, 3 + i);
   }
-  const Vec3<double> f = loop_.disturbance
-                             ? loop_.disturbance(t, Vec3<double>(y[0], y[1], y[2]), Vec3<double>(y[3], y[4], y[5]))
-                             : Vec3<double>::Zero();
+  const Vec3<double> f = disturbance(t, Vec3<double>(y[0], y[1], y[2]), Vec3<double>(y[3], y[4], y[5]));
   const Vec3<AD> qdd = plant_ad_.acceleration(plant_ad_.M(q), q, qd, held_tau.cast<AD>(), f.cast<AD>());  // eq. (1)
   for (int j = 0; j < kStateSize; ++j) {
     for (int i = 0; i < 3; ++i) {

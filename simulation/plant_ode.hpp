@@ -5,10 +5,12 @@
 // being positive). The right-hand side is evaluated wherever M is invertible, even past that boundary, so
 // CVODE can step across it and locate the crossing; the run ends at the located root, so no state past it
 // reaches the output. Its own file so that tests can compare it with model::Model::forward_dynamics.
+#include <limits>
 #include <string>
 
 #include "simulation/closed_loop.hpp"
 #include "simulation/ode.hpp"
+#include "simulation/time_disturbance.hpp"
 
 namespace afsmc::sim {
 
@@ -34,6 +36,9 @@ class PlantOde {
   // treated as independent of the state here (an approximate Jacobian only slows Newton, never the
   // accuracy, which CVODE's error test controls).
   int jacobian(double t, const double* y, double* jac) const;
+  // f_ext(t, q, q̇) of the loop (zero without one). A TimeOnlyDisturbance is evaluated once per distinct
+  // t (exactly equal doubles; the last two kept): the same values, fewer sines.
+  Vec3<double> disturbance(double t, const Vec3<double>& q, const Vec3<double>& qd) const;
   // g = definiteness_margin(M): crosses 0 where λ_min((M + Mᵀ)/2) does, at a fraction of an
   // eigen-solve's cost. The status at the root is then judged by model::check_mass_matrix.
   int roots(double t, const double* y, double* g) const;
@@ -44,6 +49,10 @@ class PlantOde {
   const ClosedLoopSystem& loop_;
   model::Model<AutoDiffN<kStateSize>> plant_ad_;
   Refusal refusal_;
+  const TimeOnlyDisturbance* time_only_;  // loop_.disturbance when it is one, else null
+  mutable double cached_t_[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  mutable Vec3<double> cached_f_[2];
+  mutable int next_slot_ = 0;
 };
 
 // The integrator's view of `ode`; the analytic Jacobian only when the torque is held (sampled-data).

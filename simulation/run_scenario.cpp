@@ -11,6 +11,7 @@
 #include "control/trajectory.hpp"
 #include "control/validate.hpp"
 #include "model/parameters.hpp"
+#include "simulation/time_disturbance.hpp"
 
 namespace afsmc::sim {
 
@@ -39,7 +40,7 @@ ClosedLoopSystem make_closed_loop(const model::Model<double>& plant, const contr
   loop.reference = [trajectory](double t) { return trajectory->at(t); };
   if (scenario.disturbance.kind != control::DisturbanceKind::None) {
     auto dist = std::make_shared<const control::Disturbance>(scenario.disturbance);
-    loop.disturbance = [dist](double t, const Vec3<double>& q, const Vec3<double>& qd) { return dist->at(t, q, qd); };
+    loop.disturbance = TimeOnlyDisturbance{dist};  // PlantOde evaluates it once per distinct time
   }
   loop.q0 = scenario.q0;
   loop.qd0 = scenario.qd0;
