@@ -10,9 +10,11 @@
 namespace afsmc::sim {
 
 enum class Mode { SampledData, Continuous };
-// CVODE (BDF, error control: the default) or classical RK4 at a fixed step Ts / rk4_substeps (no error
-// control; sampled-data at one step per sample it is 13x faster than CVODE and agrees to 4e-11 on the
-// constant scenario, because the held-torque dynamics are smooth over a sample: simulation/README.md).
+// CVODE (BDF, error control) or classical RK4 at a fixed step Ts / rk4_substeps (no error control;
+// sampled-data at one step per sample it is 8-10x cheaper than CVODE and exact to 2e-11 on the constant
+// scenario, because the held-torque dynamics are smooth over a sample: simulation/README.md). The study's
+// default is RK4 (study/default_study.cpp, configs/default.toml); this struct's stays CVODE, the integrator
+// with error control, for code that builds a loop by hand (tests, benchmarks, P.numerics' cross-check).
 enum class Method { Cvode, Rk4 };
 
 struct IntegratorConfig {
