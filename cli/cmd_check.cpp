@@ -4,7 +4,6 @@
 // Output is deterministic for configuration + seed (no timings in it). `--shard K/N --out part.json` runs
 // every N-th property (reports/campaign.hpp), `afsmc merge` joins the parts, `--from merged.json` prints
 // what the unsharded run prints, byte for byte.
-#include <unistd.h>
 
 #include <cstdio>
 #include <iomanip>
@@ -23,6 +22,7 @@
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
 #include "common/file_io.hpp"
+#include "common/progress.hpp"
 #include "common/shard.hpp"
 #include "properties/properties.hpp"
 #include "reports/campaign_part.hpp"
@@ -40,7 +40,8 @@ struct CheckOptions {
   bool json = false;
   std::string shard;  // "K/N": run this shard's properties and write its part to `out`
   std::string out;
-  std::string from;  // a merged check campaign (afsmc merge) to print instead of running
+  std::string from;    // a merged check campaign (afsmc merge) to print instead of running
+  bool quiet = false;  // no progress on stderr
 };
 
 // A word the shell passes through unchanged, quoted when it has to be.
@@ -211,15 +212,15 @@ int run_check(const CheckOptions& o) {
   const std::uint64_t seed = o.seed ? parse_seed(*o.seed, "--seed") : s.properties.seed;
   if (!o.shard.empty()) return check_shard(o, s, cases, seed);
   const properties::SuiteConfig cfg = properties::suite_config(s);
+  ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   properties::SuiteProgress progress;
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  if (tty) {
-    progress = [](std::size_t k, std::size_t n, const std::string& id) {
-      std::cerr << "\r\033[K[" << (k + 1) << "/" << n << "] " << id << std::flush;
+  if (reporter.enabled()) {
+    progress = [&reporter](std::size_t k, std::size_t n, const std::string& id) {
+      reporter.update("properties (" + id + ")", "properties", k, n);
     };
   }
   const properties::SuiteRun run = properties::run_suite(cfg, cases, seed, o.only, progress);
-  if (tty) std::cerr << "\r\033[K" << std::flush;
+  reporter.clear();
   if (o.json) print_json(s, o, cases, seed, run);
   else print_text(s, o, cases, seed, run);
   return properties::suite_verdict(run) == Verdict::Pass ? kExitOk : kExitRejected;
@@ -240,6 +241,7 @@ void add_check_command(CLI::App& app, Action& action) {
                   "`afsmc merge` joins the N parts, `afsmc check --from` prints them");
   sub->add_option("--out", opts->out, "with --shard: the part file to write");
   sub->add_option("--from", opts->from, "a merged check campaign (afsmc merge): print it instead of running");
+  sub->add_flag("--quiet", opts->quiet, "no progress line on stderr (shown only on a terminal anyway)");
   sub->callback([opts, &action] { action = [opts] { return run_check(*opts); }; });
 }
 

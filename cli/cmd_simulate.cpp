@@ -18,6 +18,7 @@
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "common/limits.hpp"
+#include "common/progress.hpp"
 #include "common/shard.hpp"
 #include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
@@ -40,7 +41,8 @@ struct SimulateOptions {
   std::optional<std::string> monte_carlo;  // absent: a single run; parsed strictly (parse_vector.hpp)
   std::string shard;                       // "K/N" with --monte-carlo: run every N-th run, write the part to `out`
   std::string out;
-  std::string from;  // a merged Monte Carlo campaign (afsmc merge) to print instead of running
+  std::string from;    // a merged Monte Carlo campaign (afsmc merge) to print instead of running
+  bool quiet = false;  // no progress on stderr
 };
 
 control::ControllerKind parse_kind(const std::string& name) {
@@ -144,7 +146,11 @@ int run_campaign(const SimulateOptions& o, const study::Study& given, const sim:
     return kExitOk;
   }
   const model::Model<double> plant(s.plant.variant, s.plant.params);
-  return print_campaign(o, s, sc, cc, mc, sim::run_monte_carlo(plant, cc, sc, s.integrator, mc, s.plant.torque_limit));
+  ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
+  const sim::MonteCarloResult r =
+      sim::run_monte_carlo(plant, cc, sc, s.integrator, mc, s.plant.torque_limit, {}, reporter.callback());
+  reporter.clear();
+  return print_campaign(o, s, sc, cc, mc, r);
 }
 
 // The campaign's runs as the merged part holds them, each run's draw recomputed from its index (and its
@@ -232,7 +238,7 @@ int run_simulate(const SimulateOptions& o) {
 void add_simulate_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<SimulateOptions>();
   auto* sub = app.add_subcommand("simulate",
-                                 "Simulate a configured scenario in closed loop (CVODE); exit 0 ok, 3 plant M "
+                                 "Simulate a configured scenario in closed loop (RK4 or CVODE); exit 0 ok, 3 plant M "
                                  "singular/indefinite, 1 any other failure");
   sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
   sub->add_option("--scenario", opts->scenario, "scenario name (see `afsmc config`); required unless --from");
@@ -246,6 +252,7 @@ void add_simulate_command(CLI::App& app, Action& action) {
                   "--out; `afsmc merge` joins the N parts, `afsmc simulate --from` prints them");
   sub->add_option("--out", opts->out, "with --shard: the part file to write");
   sub->add_option("--from", opts->from, "a merged Monte Carlo campaign (afsmc merge): print it instead of running");
+  sub->add_flag("--quiet", opts->quiet, "no progress line on stderr (shown only on a terminal anyway)");
   sub->callback([opts, &action] { action = [opts] { return run_simulate(*opts); }; });
 }
 
