@@ -31,6 +31,7 @@ struct CheckOptions {
   std::optional<std::string> cases;  // strings, parsed strictly (parse_vector.hpp): CLI11 clamps and takes ""
   std::optional<std::string> seed;   // for the default
   std::vector<std::string> only;
+  std::optional<std::string> threads;
   bool json = false;
 };
 
@@ -136,7 +137,9 @@ int run_check(const CheckOptions& o) {
       std::cerr << "\r\033[K[" << (k + 1) << "/" << n << "] " << id << std::flush;
     };
   }
-  const properties::SuiteRun run = properties::run_suite(cfg, cases, seed, o.only, progress);
+  const int threads =
+      static_cast<int>(parse_optional_integer(o.threads, "--threads", 0, 1024).value_or(0));  // output unchanged by it
+  const properties::SuiteRun run = properties::run_suite(cfg, cases, seed, o.only, progress, threads);
   if (tty) std::cerr << "\r\033[K" << std::flush;
   if (o.json) print_json(s, o, cases, seed, run);
   else print_text(s, o, cases, seed, run);
@@ -152,6 +155,8 @@ void add_check_command(CLI::App& app, Action& action) {
   sub->add_option("--cases", opts->cases, "cases per property (default: [properties] cases of the study)");
   sub->add_option("--seed", opts->seed, "base seed (default: [properties] seed of the study)");
   sub->add_option("--only", opts->only, "run only this property (repeatable), e.g. P.law.identity8");
+  sub->add_option("--threads", opts->threads,
+                  "properties run at once (default 0 = hardware concurrency); the output does not depend on it");
   sub->add_flag("--json", opts->json, "print the results as JSON");
   sub->callback([opts, &action] { action = [opts] { return run_check(*opts); }; });
 }

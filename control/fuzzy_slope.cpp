@@ -21,6 +21,7 @@
 // [-1, 1] (outward rounding; see common/scalar.hpp on the transcendental functions).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "control/fuzzy_tuner.hpp"
 
@@ -51,7 +52,20 @@ double slope_normalised(const FuzzyConfig& c, bool along_rows) {
 
 }  // namespace
 
+double gaussian_spread_bound_uncached(double sigma);
+
 double gaussian_spread_bound(double sigma) {
+  // 4096 interval pieces cost about a millisecond, and the property suite asks for the same σ several times
+  // per case (reaching_bound, loop_properties.cpp). The last result is kept per thread: a pure function of
+  // σ, so the memo changes no result, and per thread it needs no lock.
+  thread_local double last_sigma = std::numeric_limits<double>::quiet_NaN(), last_bound = 0.0;
+  if (sigma == last_sigma) return last_bound;
+  last_bound = gaussian_spread_bound_uncached(sigma);
+  last_sigma = sigma;
+  return last_bound;
+}
+
+double gaussian_spread_bound_uncached(double sigma) {
   constexpr int kPieces = 4096;
   const double inv_s2 = 1.0 / (sigma * sigma);
   double sup = 0.0;

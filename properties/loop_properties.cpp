@@ -17,8 +17,13 @@ namespace afsmc::properties {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Each evaluation simulates (tens of ms): shrinking stops after this many (deterministic, a count).
+// Each evaluation simulates (ms): shrinking stops after this many (deterministic, a count).
 constexpr int kSimulationShrinkBudget = 150;
+// RK4 steps per sample when the case has a step disturbance and the loop runs RK4: a step in the
+// right-hand side inside an RK4 step errs by up to about |Δf| h / (2 M_ii) in q̇ (the jump's impulse
+// weighted by the stages after it): with |Δf| ≤ [5, 10, 5], M_ii ≥ [160, 36, 24] at h = Ts/4 at most
+// 3.5e-5, within the 1e-4 that CVODE at rtol 1e-8 is stated to agree to on 1 s (suite_config.hpp).
+constexpr int kStepSubsteps = 4;
 
 model::Model<double> plant_of(const SuiteConfig& c, const Deviation& dev) {
   return model::Model<double>(c.plant.variant(), deviated(c.plant.parameters(), dev));
@@ -84,7 +89,10 @@ sim::ClosedLoopSystem loop_of(const SuiteConfig& c, const control::ControllerCon
   const control::Reference<double> ref0 = control::desired(x.trajectory, 0.0);
   sc.q0 = ref0.q - x.e0.e;
   sc.qd0 = ref0.qd - x.e0.ed;
-  return sim::make_closed_loop(plant_of(c, x.dev), controller, sc, c.integrator);
+  sim::IntegratorConfig integrator = c.loop_integrator;
+  if (integrator.method == sim::Method::Rk4 && x.disturbance.kind == control::DisturbanceKind::Step)
+    integrator.rk4_substeps = std::max(integrator.rk4_substeps, kStepSubsteps);
+  return sim::make_closed_loop(plant_of(c, x.dev), controller, sc, integrator);
 }
 
 ReachingBound reaching_bound(const SuiteConfig& c, const LoopCase& x) {
@@ -170,13 +178,20 @@ Observation eval_loop_lyapunov(const SuiteConfig& c, const LoopCase& x) {
       "max relative increase of V over a sample interval outside the layer (at t = " + std::to_string(at) + ")");
 }
 
-Observation eval_loop_reaching(const SuiteConfig& c, const LoopCase& x) {
+std::optional<Observation> screen_loop_reaching(const SuiteConfig& c, const LoopCase& x) {
   const ReachingBound b = reaching_bound(c, x);
   const double horizon = c.horizon, ts = c.integrator.sample_time;
   bool any = false;
   for (int i = 0; i < 3; ++i) any = any || (b.t_reach[i] > 0 && b.t_reach[i] + 2 * ts < horizon);
   if (!any)
     return not_applicable("no joint outside the layer with eta > 0 and a predicted reaching time within the horizon");
+  return std::nullopt;
+}
+
+Observation eval_loop_reaching(const SuiteConfig& c, const LoopCase& x) {
+  if (auto screened = screen_loop_reaching(c, x)) return *screened;
+  const ReachingBound b = reaching_bound(c, x);
+  const double horizon = c.horizon, ts = c.integrator.sample_time;
   const sim::SimulationResult r = simulate(c, c.controller, x);
   if (!r.ok()) return violated("reaching time - bound (" + status_text(r) + ")");
   const sim::Metrics m = sim::compute_metrics(r, layer_of(c.controller));
@@ -200,12 +215,18 @@ Observation eval_loop_reaching(const SuiteConfig& c, const LoopCase& x) {
   return at_most(worst, 2 * ts, what);
 }
 
+std::optional<Observation> screen_loop_ultimate(const SuiteConfig& c, const LoopCase& x) {
+  const ReachingBound b = reaching_bound(c, x);
+  bool any = false;
+  for (int i = 0; i < 3; ++i) any = any || b.t_reach[i] < c.horizon;
+  if (!any) return not_applicable("no joint with a predicted reaching time within the horizon");
+  return std::nullopt;
+}
+
 Observation eval_loop_ultimate(const SuiteConfig& c, const LoopCase& x) {
+  if (auto screened = screen_loop_ultimate(c, x)) return *screened;
   const ReachingBound b = reaching_bound(c, x);
   const double horizon = c.horizon, ts = c.integrator.sample_time;
-  bool any = false;
-  for (int i = 0; i < 3; ++i) any = any || b.t_reach[i] < horizon;
-  if (!any) return not_applicable("no joint with a predicted reaching time within the horizon");
   const sim::SimulationResult r = simulate(c, c.controller, x);
   if (!r.ok()) return violated("ultimate error (" + status_text(r) + ")");
   const Vec3<double> phi = layer_of(c.controller);
@@ -267,17 +288,19 @@ std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
              "local accuracy) over any sample interval that starts outside the boundary layer",
              "max relative increase of V", true, 100),
         gen, [c](const LoopCase& x) { return eval_loop_lyapunov(c, x); }, classes));
-    out.push_back(make_property(
+    out.push_back(make_screened_property(
         meta("P.loop.reaching_time", "t_r <= |s(0)|/eta",
              "each joint with eta_i > 0 reaches the boundary layer by (|s_i(0)| - phi_i)/eta_i",
              "measured - predicted reaching time [s]", true, 100),
-        gen, [c](const LoopCase& x) { return eval_loop_reaching(c, x); }, classes));
-    out.push_back(make_property(
+        gen, [c](const LoopCase& x) { return screen_loop_reaching(c, x); },
+        [c](const LoopCase& x) { return eval_loop_reaching(c, x); }, classes));
+    out.push_back(make_screened_property(
         meta("P.loop.ultimate_error", "|e_i| <= phi_i/lambda_min",
              "after the predicted reaching time, |e_i(t)| <= phi_i/lambda_min + "
              "E_i exp(-lambda_min (t - t_r))",
              "excess of |e_i(t)| over the ultimate bound", true, 100),
-        gen, [c](const LoopCase& x) { return eval_loop_ultimate(c, x); }, classes));
+        gen, [c](const LoopCase& x) { return screen_loop_ultimate(c, x); },
+        [c](const LoopCase& x) { return eval_loop_ultimate(c, x); }, classes));
   }
   // The paper's performance claims (Section 5): reported, not gated (Property::gating).
   Property versus_smc = meta("P.loop.afsmc_vs_smc", "Section 5: better than conventional SMC",
@@ -293,7 +316,13 @@ std::vector<Property> loop_properties(const SuiteConfig& c, double fext_scale) {
   out.push_back(make_property(
       versus_ctc, gen, [c](const LoopCase& x) { return eval_loop_versus(c, x, control::ControllerKind::Ctc); },
       classes));
-  for (auto& p : out) p.shrink_budget = kSimulationShrinkBudget;
+  for (auto& p : out) {
+    p.shrink_budget = kSimulationShrinkBudget;
+    p.simulates = true;
+    // P.loop.lyapunov_decrease discards most cases after simulating them (s never leaves the layer: 1580
+    // of 1680 on the default study), each discard a replay: it evaluates inline.
+    p.speculate = p.id != "P.loop.lyapunov_decrease";
+  }
   return out;
 }
 

@@ -15,6 +15,7 @@
 // |e_i(t)| ≤ φ_i/λ_min + Ē_i e^{−λ_min (t − t_r,i)} (the layer is invariant). These formulas are what the
 // paper's argument promises for ANY configuration; the simulation decides whether the configured one
 // keeps the promise (the printed law and the printed model do not satisfy the assumptions, and fail).
+#include <optional>
 #include <vector>
 
 #include "properties/property.hpp"
@@ -38,7 +39,10 @@ ReachingBound reaching_bound(const SuiteConfig& c, const LoopCase& x);
 
 Observation eval_loop_bounded(const SuiteConfig& c, const LoopCase& x);
 Observation eval_loop_lyapunov(const SuiteConfig& c, const LoopCase& x);
+// The cheap precondition of eval_loop_reaching (not applicable), decided without simulating.
+std::optional<Observation> screen_loop_reaching(const SuiteConfig& c, const LoopCase& x);
 Observation eval_loop_reaching(const SuiteConfig& c, const LoopCase& x);
+std::optional<Observation> screen_loop_ultimate(const SuiteConfig& c, const LoopCase& x);
 Observation eval_loop_ultimate(const SuiteConfig& c, const LoopCase& x);
 // The AFSMC (the suite's controller with kind afsmc) against a baseline (smc or ctc) with everything else
 // equal: same plant, nominal model, law, switching, K, φ, initial state, reference, disturbance, sampling.

@@ -50,6 +50,7 @@ std::vector<Property> numerics_properties(const SuiteConfig& c) {
                     "CVODE agrees with the fixed-step RK4 reference on random short closed loops to the accumulated "
                     "tolerance rk4_tolerance",
                     "max relative |x_cvode - x_rk4|", true, 10, 100);
+  p.simulates = p.speculate = true;
   return {make_property(
       p, numerics_case(c), [c](const NumericsCase& x) { return eval_numerics_cvode_vs_rk4(c, x); },
       classify_numerics_case)};

@@ -1,6 +1,10 @@
 #include "properties/properties.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 #include "common/errors.hpp"
 #include "properties/fuzzy_properties.hpp"
@@ -27,8 +31,9 @@ std::vector<std::string> property_ids(const std::vector<Property>& suite) {
 }
 
 SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const std::vector<std::string>& only,
-                   const SuiteProgress& progress) {
+                   const SuiteProgress& progress, int threads) {
   if (cases < 1) throw InputError("--cases", "must be >= 1, got " + std::to_string(cases));
+  if (threads < 0) throw InputError("--threads", "must be >= 0, got " + std::to_string(threads));
   const std::vector<Property> suite = make_suite(c);
   for (const auto& id : only) {
     if (std::none_of(suite.begin(), suite.end(), [&](const Property& p) { return p.id == id; })) {
@@ -42,12 +47,42 @@ SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const st
   for (const auto& p : suite) {
     if (only.empty() || std::find(only.begin(), only.end(), p.id) != only.end()) out.properties.push_back(p);
   }
-  for (std::size_t k = 0; k < out.properties.size(); ++k) {
-    const Property& p = out.properties[k];
-    if (progress) progress(k, out.properties.size(), p.id);
-    out.runs.push_back(run_property(p, cases, seed));
-    out.evidence.push_back(to_evidence(p, out.runs.back(), region));
-  }
+  const std::size_t n = out.properties.size();
+  out.runs.resize(n);
+  out.evidence.resize(n);
+  // Each property is a pure function of (configuration, cases, seed), stored at its index: the thread
+  // count changes when a property runs, never what it finds. Simulating properties go first, so that
+  // the cheap ones fill the threads' ends.
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = k;
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t k) { return out.properties[k].simulates; });
+  std::atomic<std::size_t> next{0}, started{0};
+  std::mutex progress_mutex;
+  std::exception_ptr error;
+  const auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+      const std::size_t k = order[i];
+      const Property& p = out.properties[k];
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(started++, n, p.id);
+      }
+      try {
+        out.runs[k] = run_property(p, cases, seed);
+        out.evidence[k] = to_evidence(p, out.runs[k], region);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers = std::min<std::size_t>(n, threads > 0 ? static_cast<std::size_t>(threads) : hw);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
   return out;
 }
 
@@ -58,8 +93,8 @@ Verdict suite_verdict(const SuiteRun& run) {
   return overall(gating);
 }
 
-SuiteEvidence run_property_suite(const study::Study& s, int cases, std::uint64_t seed) {
-  const SuiteRun run = run_suite(suite_config(s), cases, seed);
+SuiteEvidence run_property_suite(const study::Study& s, int cases, std::uint64_t seed, int threads) {
+  const SuiteRun run = run_suite(suite_config(s), cases, seed, {}, {}, threads);
   SuiteEvidence out;
   for (std::size_t k = 0; k < run.properties.size(); ++k)
     (run.properties[k].gating ? out.gating : out.claims).push_back(run.evidence[k]);

@@ -34,10 +34,12 @@ struct SuiteRun {
   std::vector<PropertyRun> runs;     // one per property
   std::vector<Evidence> evidence;    // one per property
 };
-// `progress` (optional) is told which property starts, e.g. for a terminal status line.
+// `progress` (optional) is told which property starts, e.g. for a terminal status line (one call at a
+// time, `index` counting the starts). `threads` properties run at once (0 = hardware concurrency;
+// InputError on "--threads" below 0); the results do not depend on it.
 using SuiteProgress = std::function<void(std::size_t index, std::size_t count, const std::string& id)>;
 SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const std::vector<std::string>& only = {},
-                   const SuiteProgress& progress = {});
+                   const SuiteProgress& progress = {}, int threads = 0);
 
 // The verdict of the gating properties (Property::gating): the suite's verdict, `afsmc check`'s exit code.
 Verdict suite_verdict(const SuiteRun& run);
@@ -47,6 +49,6 @@ Verdict suite_verdict(const SuiteRun& run);
 struct SuiteEvidence {
   std::vector<Evidence> gating, claims;
 };
-SuiteEvidence run_property_suite(const study::Study& s, int cases, std::uint64_t seed);
+SuiteEvidence run_property_suite(const study::Study& s, int cases, std::uint64_t seed, int threads = 0);
 
 }  // namespace afsmc::properties

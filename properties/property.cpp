@@ -1,6 +1,8 @@
 #include "properties/property.hpp"
 
 #include <cstdio>
+#include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "common/rng.hpp"
@@ -170,6 +172,22 @@ std::string show_example(const rc::detail::Example& ex) {
   return out;
 }
 
+// One rapidcheck run of `p` (under rapidcheck_lock: rapidcheck's state is process-wide).
+rc::detail::TestResult check_once(const Property& p, int cases, std::uint64_t seed, ObservationSink& sink,
+                                  CaseOracle* oracle) {
+  using namespace rc::detail;
+  TestParams params;
+  params.seed = seed;
+  params.maxSuccess = cases;
+  params.maxDiscardRatio = p.max_discard_ratio;
+  TestMetadata meta;
+  meta.id = p.id;
+  meta.description = p.claim;
+  SilentListener listener;
+  const std::lock_guard<std::mutex> lock(rapidcheck_lock());
+  return checkProperty(toProperty(p.make_testable(&sink, p.shrink_budget, oracle)), meta, params, listener, {});
+}
+
 }  // namespace
 
 PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
@@ -178,19 +196,20 @@ PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
   run.id = p.id;
   run.cases = cases;
   run.seed = seed_for(seed, p.id);
+  // Speculating properties evaluate outside the lock, in passes (case_oracle.hpp); the others inline, in
+  // one pass.
+  CaseOracle oracle;
   ObservationSink sink;
-  sink.larger_is_worse = p.larger_is_worse;
-
-  TestParams params;
-  params.seed = run.seed;
-  params.maxSuccess = cases;
-  params.maxDiscardRatio = p.max_discard_ratio;
-  TestMetadata meta;
-  meta.id = p.id;
-  meta.description = p.claim;
-  SilentListener listener;
-  const TestResult result =
-      checkProperty(toProperty(p.make_testable(&sink, p.shrink_budget)), meta, params, listener, {});
+  std::optional<TestResult> last;
+  for (;;) {
+    sink = ObservationSink{};
+    sink.larger_is_worse = p.larger_is_worse;
+    oracle.begin_pass();
+    last.emplace(check_once(p, cases, run.seed, sink, p.speculate ? &oracle : nullptr));
+    if (oracle.complete()) break;
+    oracle.evaluate_queued();
+  }
+  const TestResult& result = *last;
 
   if (result.is<SuccessResult>()) {
     const auto& success = result.get<SuccessResult>();

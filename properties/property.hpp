@@ -19,25 +19,11 @@
 #include <rapidcheck.h>
 
 #include "common/evidence.hpp"
+#include "properties/case_oracle.hpp"
 #include "properties/cases.hpp"
+#include "properties/observation.hpp"
 
 namespace afsmc::properties {
-
-enum class Outcome {
-  Holds,          // evaluated, the claim holds here
-  Violated,       // evaluated, the claim is false here: a counterexample
-  NotApplicable,  // the claim says nothing here (its precondition is false): discarded, not counted
-  NotEvaluable,   // the claim could not be evaluated here (NaN, refused M, failed run): fail closed
-};
-const char* to_string(Outcome o);
-
-struct Observation {
-  Outcome outcome = Outcome::NotEvaluable;
-  double value = std::numeric_limits<double>::quiet_NaN();  // the measured quantity (Property::worst_label)
-  double limit = std::numeric_limits<double>::quiet_NaN();  // the bound it is held to in this case
-  std::string detail;                                       // one line: what was measured, why it fails
-  Counterexample state;                                     // the case's named parts (filled by the runner)
-};
 
 // value ≤ limit holds (residuals, bounds); NaN in either is NotEvaluable.
 Observation at_most(double value, double limit, std::string detail);
@@ -77,11 +63,18 @@ struct Property {
   // and the smallest failure found so far is reported. Bounds the time expensive properties (simulations)
   // spend shrinking; counts, not clocks, so it stays deterministic.
   int shrink_budget = 2000;
+  // true: every case simulates (ms each); run_suite starts these first.
+  bool simulates = false;
+  // true: run_property evaluates the cases outside rapidcheck's lock (case_oracle.hpp), so that properties
+  // run in parallel; each observation that is not Holds costs a replay of the cases before it, so this is
+  // for properties whose cases mostly hold (or are screened). Results are the same either way.
+  bool speculate = false;
   // A nullary rapidcheck testable. With a sink, NotEvaluable cases are discarded and counted there;
-  // without one they fail the case (fail closed for Catch2).
-  std::function<std::function<void()>(ObservationSink*, int shrink_budget)> make_testable;
+  // without one they fail the case (fail closed for Catch2). With an oracle, evaluations are asked of it
+  // (case_oracle.hpp: run_property evaluates them outside rapidcheck); without one they run inline.
+  std::function<std::function<void()>(ObservationSink*, int shrink_budget, CaseOracle*)> make_testable;
 
-  std::function<void()> testable() const { return make_testable(nullptr, shrink_budget); }
+  std::function<void()> testable() const { return make_testable(nullptr, shrink_budget, nullptr); }
   std::string layer() const;  // "model" for "P.model.symmetry"
 };
 
@@ -112,12 +105,16 @@ struct ShrinkBudget {
 
 // `classify(case)` tags a passing case with RC_CLASSIFY (what part of the input space it covers); the
 // counts per class end in PropertyRun::classes and, under Catch2, in the test output.
-template <class Input, class Eval, class Classify>
-Property make_property(Property meta, rc::Gen<Input> gen, Eval eval, Classify classify) {
-  meta.make_testable = [gen, eval, classify](ObservationSink* sink, int budget) -> std::function<void()> {
+// `screen(case)`: the observation when a cheap test decides it without the expensive evaluation (e.g. a
+// precondition that is false: not applicable), else nothing. It runs inline, so a case it decides costs
+// run_property no pass (case_oracle.hpp); `eval` must decide such a case the same way.
+template <class Input, class Screen, class Eval, class Classify>
+Property make_screened_property(Property meta, rc::Gen<Input> gen, Screen screen, Eval eval, Classify classify) {
+  meta.make_testable = [gen, screen, eval, classify](ObservationSink* sink, int budget,
+                                                     CaseOracle* oracle) -> std::function<void()> {
     auto state = std::make_shared<ShrinkBudget>();
     state->budget = budget;
-    return [gen, eval, classify, sink, state] {
+    return [gen, screen, eval, classify, sink, state, oracle] {
       const Input in = *gen;
       if (state->exhausted()) {
         // Reject every new candidate unevaluated; the last failure stands (rapidcheck re-runs it to
@@ -126,10 +123,17 @@ Property make_property(Property meta, rc::Gen<Input> gen, Eval eval, Classify cl
         return;
       }
       if (state->shrinking) ++state->used;
-      Observation o = eval(in);
+      Observation o;
+      if (oracle) {
+        o = oracle->observe(
+            rc::toString(in), [&] { return screen(in); }, [eval, in] { return eval(in); });
+      } else {
+        std::optional<Observation> screened = screen(in);
+        o = screened ? std::move(*screened) : eval(in);
+      }
       // rapidcheck counts the tags of passing cases only; discarded cases and shrink candidates can be many
       // and cheap to reject, and classifying them would cost as much as rejecting them.
-      if (o.outcome == Outcome::Holds && !state->shrinking) classify(in);
+      if (o.outcome == Outcome::Holds && !state->shrinking && !(oracle && oracle->last_assumed())) classify(in);
       if (const auto failure = failure_of(o, sink)) {
         state->shrinking = true;
         state->failing_case = rc::toString(in);
@@ -139,6 +143,13 @@ Property make_property(Property meta, rc::Gen<Input> gen, Eval eval, Classify cl
     };
   };
   return meta;
+}
+
+template <class Input, class Eval, class Classify>
+Property make_property(Property meta, rc::Gen<Input> gen, Eval eval, Classify classify) {
+  return make_screened_property(
+      std::move(meta), std::move(gen), [](const Input&) { return std::optional<Observation>(); }, std::move(eval),
+      std::move(classify));
 }
 
 template <class Input, class Eval>

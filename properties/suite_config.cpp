@@ -20,6 +20,11 @@ SuiteConfig suite_config(const study::Study& s) {
   c.fext_max = s.region.fext_max;
   for (const auto& sc : s.scenarios) c.fext_max = c.fext_max.cwiseMax(control::disturbance_bound(sc.disturbance));
   c.integrator = s.integrator;
+  c.loop_integrator = s.integrator;
+  if (s.integrator.mode == sim::Mode::SampledData && s.integrator.method == sim::Method::Cvode) {
+    c.loop_integrator.method = sim::Method::Rk4;
+    c.loop_integrator.rk4_substeps = 1;
+  }
   c.rk4_tolerance = 1e4 * s.integrator.rtol;
   return c;
 }

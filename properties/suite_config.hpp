@@ -25,6 +25,14 @@ struct SuiteConfig {
   // "the effect of a disturbance within its bound" vacuous).
   Vec3<double> fext_max = Vec3<double>::Zero();
   sim::IntegratorConfig integrator;
+  // How the closed-loop properties (P.loop.*) simulate: suite_config() makes it the study's integrator
+  // with RK4 at one step per sample when the study runs sampled-data on CVODE. The torque is held over a
+  // sample, so the dynamics there are smooth and RK4 at h = Ts is within 4e-11 of a converged reference
+  // (simulation/README.md), against CVODE's 1e-5 at rtol 1e-8, at a tenth of the cost. A step disturbance
+  // inside an RK4 step is a jump in the right-hand side: loop_of then takes kStepSubsteps steps per sample
+  // (loop_properties.cpp). Continuous mode keeps the study's integrator (RK4's order collapses on the kinks
+  // of sat() there). P.numerics checks CVODE against RK4 whatever this is.
+  sim::IntegratorConfig loop_integrator;
   double horizon = 1.0;           // closed-loop horizon [s]: short, so the suite stays fast
   double numerics_horizon = 0.5;  // longest random horizon of the CVODE-vs-RK4 comparison [s]
   int rk4_substeps = 10;          // RK4 reference steps per sample interval (h = 1e-4 s at Ts = 1 ms)

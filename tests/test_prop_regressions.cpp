@@ -88,7 +88,9 @@ TEST_CASE(
   x.disturbance.kind = control::DisturbanceKind::Step;
   x.disturbance.amplitude = {1.7647933959960938, 2.8789043426513672, 3.3497524261474609};
   x.disturbance.step_time = 0.150109;
-  const Observation o = eval_loop_lyapunov(test::workspace_suite(), x);
+  SuiteConfig on_cvode = test::workspace_suite();  // the rise is CVODE's: the suite's loops now run RK4
+  on_cvode.loop_integrator = on_cvode.integrator;
+  const Observation o = eval_loop_lyapunov(on_cvode, x);
   CHECK(o.outcome == Outcome::Holds);
   CHECK(o.value > 1e-12);  // the old tolerance would have failed it
   CHECK(o.value < 1e-7);
