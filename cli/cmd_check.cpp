@@ -37,6 +37,7 @@ struct CheckOptions {
   std::optional<std::string> cases;  // strings, parsed strictly (parse_vector.hpp): CLI11 clamps and takes ""
   std::optional<std::string> seed;   // for the default
   std::vector<std::string> only;
+  std::optional<std::string> threads;
   bool json = false;
   std::string shard;  // "K/N": run this shard's properties and write its part to `out`
   std::string out;
@@ -219,7 +220,9 @@ int run_check(const CheckOptions& o) {
       reporter.update("properties (" + id + ")", "properties", k, n);
     };
   }
-  const properties::SuiteRun run = properties::run_suite(cfg, cases, seed, o.only, progress);
+  const int threads =
+      static_cast<int>(parse_optional_integer(o.threads, "--threads", 0, 1024).value_or(0));  // output unchanged by it
+  const properties::SuiteRun run = properties::run_suite(cfg, cases, seed, o.only, progress, threads);
   reporter.clear();
   if (o.json) print_json(s, o, cases, seed, run);
   else print_text(s, o, cases, seed, run);
@@ -235,6 +238,8 @@ void add_check_command(CLI::App& app, Action& action) {
   sub->add_option("--cases", opts->cases, "cases per property (default: [properties] cases of the study)");
   sub->add_option("--seed", opts->seed, "base seed (default: [properties] seed of the study)");
   sub->add_option("--only", opts->only, "run only this property (repeatable), e.g. P.law.identity8");
+  sub->add_option("--threads", opts->threads,
+                  "properties run at once (default 0 = hardware concurrency); the output does not depend on it");
   sub->add_flag("--json", opts->json, "print the results as JSON");
   sub->add_option("--shard", opts->shard,
                   "K/N: run shard K of N of the suite (every N-th property) and write its part (JSON) to --out; "
