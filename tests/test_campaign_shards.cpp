@@ -253,9 +253,12 @@ void check_cli_shards(const Shell& sh, const std::string& command, const std::st
     INFO(command << " in " << n << " shards");
     std::string parts;
     for (int k = n; k >= 1; --k) {
-      const std::string part = "part-" + std::to_string(k) + "-of-" + std::to_string(n) + ".json";
-      REQUIRE(sh(command + " --shard " + std::to_string(k) + "/" + std::to_string(n) + " --out " + sh.path(part)) == 0);
-      parts += " " + sh.path(part);
+      // .append, not "..." + std::string: GCC 12 warns falsely (-Wrestrict) on the latter.
+      const std::string spec = std::to_string(k).append("/").append(std::to_string(n));
+      const std::string part = std::string("part-").append(std::to_string(k)).append("-of-").append(std::to_string(n));
+      const std::string file = sh.path(part + ".json");
+      REQUIRE(sh(std::string(command).append(" --shard ").append(spec).append(" --out ").append(file)) == 0);
+      parts.append(" ").append(file);
     }
     REQUIRE(sh("merge" + parts + " --out " + sh.path("merged.json")) == 0);
     CHECK(sh(print + " --from " + sh.path("merged.json"), "from.txt") == expected_exit);

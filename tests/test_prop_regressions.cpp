@@ -90,6 +90,7 @@ TEST_CASE(
   x.disturbance.step_time = 0.150109;
   SuiteConfig on_cvode = test::workspace_suite();  // the rise is CVODE's: the suite's loops now run RK4
   on_cvode.loop_integrator = on_cvode.integrator;
+  on_cvode.loop_integrator.method = sim::Method::Cvode;  // whatever the study's default method is
   const Observation o = eval_loop_lyapunov(on_cvode, x);
   CHECK(o.outcome == Outcome::Holds);
   CHECK(o.value > 1e-12);  // the old tolerance would have failed it

@@ -41,7 +41,7 @@ TEST_CASE("the suite's evidence is the same bytes for 1, 2 and 4 threads", "[pro
 }
 
 TEST_CASE("speculative evaluation outside rapidcheck finds what inline evaluation finds", "[prop][threads]") {
-  Property inline_p = make_property(meta("P.test.mixed", "eq. (t)", "a test claim", "q3", true, 10, 40),
+  Property inline_p = make_property(meta("P.test.mixed", "eq. (t)", {}, "a test claim", "q3", true, 10, 40),
                                     model_case(test::default_suite()), mixed);
   Property speculating = inline_p;
   speculating.speculate = true;

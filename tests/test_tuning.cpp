@@ -169,7 +169,8 @@ TEST_CASE(
 TEST_CASE("tuning: runs the integrator gave up on are unknown, never feasible, and leave the verdict INCONCLUSIVE",
           "[tuning]") {
   study::Study s = known_feasible_space();
-  s.integrator.max_steps = 1;  // CVODE gives up in the first sample interval
+  s.integrator.method = sim::Method::Cvode;  // max_steps is CVODE's: RK4 never gives up
+  s.integrator.max_steps = 1;                // CVODE gives up in the first sample interval
   s.tuning.evaluations = 3;
   s.tuning.latin_hypercube = 2;
   tuning::SearchOptions o = options(s, 1);
