@@ -159,12 +159,7 @@ int check_from(const CheckOptions& o) {
     throw InputError("--from",
                      "takes the configuration, cases and seed from the campaign file: drop --config, --cases, --seed, "
                      "--only, --shard and --out");
-  const reports::CampaignPart part = reports::read_part(o.from);
-  if (part.header.command != "check")
-    throw InputError("--from", o.from + " is a campaign of `afsmc " + part.header.command + "`, not of `afsmc check`");
-  if (part.shard.count != 1)
-    throw InputError("--from",
-                     o.from + " is shard " + part.shard.text() + " only: merge every shard first (afsmc merge)");
+  const reports::CampaignPart part = reports::read_merged_part(o.from, "check");
   const study::Study s = reports::campaign_study(part.header);
   properties::SuiteRun run;
   for (properties::Property& p : properties::make_suite(properties::suite_config(s))) {

@@ -61,15 +61,7 @@ int run_gate(const GateCliOptions& o) {
                      "--require-certified");
   // Bad input first, before minutes of computing: the campaign or the configuration, and the baseline.
   std::optional<reports::CampaignPart> part;
-  if (!o.from.empty()) {
-    part = reports::read_part(o.from);
-    if (part->header.command != "gate")
-      throw InputError("--from",
-                       o.from + " is a campaign of `afsmc " + part->header.command + "`, not of `afsmc gate`");
-    if (part->shard.count != 1)
-      throw InputError("--from",
-                       o.from + " is shard " + part->shard.text() + " only: merge every shard first (afsmc merge)");
-  }
+  if (!o.from.empty()) part = reports::read_merged_part(o.from, "gate");
   study::Study s = part ? reports::campaign_study(part->header) : study::load_study_or_default(o.config);
   if (o.require_certified) s.gate.require_certified = parse_id_list(*o.require_certified, "--require-certified");
   std::optional<reports::Baseline> baseline;

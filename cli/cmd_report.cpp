@@ -36,12 +36,7 @@ int report_from(const ReportOptions& o) {
     throw InputError("--from",
                      "takes the configuration and options from the campaign file: drop --config, --quick, "
                      "--committed and --shard");
-  const reports::CampaignPart part = reports::read_part(o.from);
-  if (part.header.command != "report")
-    throw InputError("--from", o.from + " is a campaign of `afsmc " + part.header.command + "`, not of `afsmc report`");
-  if (part.shard.count != 1)
-    throw InputError("--from",
-                     o.from + " is shard " + part.shard.text() + " only: merge every shard first (afsmc merge)");
+  const reports::CampaignPart part = reports::read_merged_part(o.from, "report");
   reports::CollectOptions collect = reports::assembly_options(part.header, part.units);
   collect.progress = &std::cerr;
   const reports::Collected c = reports::collect(reports::campaign_study(part.header), collect);

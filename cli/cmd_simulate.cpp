@@ -161,13 +161,7 @@ int simulate_from(const SimulateOptions& o) {
     throw InputError("--from",
                      "takes the configuration, scenario, controller and runs from the campaign file: drop --config, "
                      "--scenario, --controller, --monte-carlo, --shard and --out");
-  const reports::CampaignPart part = reports::read_part(o.from);
-  if (part.header.command != "monte-carlo")
-    throw InputError("--from", o.from + " is a campaign of `afsmc " + part.header.command +
-                                   "`, not of `afsmc simulate --monte-carlo`");
-  if (part.shard.count != 1)
-    throw InputError("--from",
-                     o.from + " is shard " + part.shard.text() + " only: merge every shard first (afsmc merge)");
+  const reports::CampaignPart part = reports::read_merged_part(o.from, "monte-carlo");
   const study::Study s = reports::campaign_study(part.header);
   const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");
   sim::MonteCarloResult r;

@@ -126,6 +126,25 @@ CampaignPart read_part(const std::string& path) {
   return part_from_json(j, path);
 }
 
+namespace {
+
+std::string command_line_of(const std::string& command) {
+  return command == "monte-carlo" ? "afsmc simulate --monte-carlo" : "afsmc " + command;
+}
+
+}  // namespace
+
+CampaignPart read_merged_part(const std::string& path, const std::string& command) {
+  CampaignPart part = read_part(path);
+  if (part.header.command != command)
+    throw InputError("--from", path + " is a campaign of `" + command_line_of(part.header.command) + "`, not of `" +
+                                   command_line_of(command) + "`");
+  if (part.shard.count != 1)
+    throw InputError("--from",
+                     path + " is shard " + part.shard.text() + " only: merge every shard first (afsmc merge)");
+  return part;
+}
+
 CampaignHeader campaign_header(const std::string& command, const study::Study& loaded, const CollectOptions& o,
                                const RenderOptions& render) {
   CampaignHeader h;

@@ -39,6 +39,9 @@ nlohmann::json part_json(const CampaignPart& p);
 CampaignPart part_from_json(const nlohmann::json& j, const std::string& source);
 // Reads and parses a part file (InputError for malformed content, IoError when unreadable).
 CampaignPart read_part(const std::string& path);
+// The merged campaign of `command` in `path`, for `--from`: InputError("--from", ...) when it is another
+// command's campaign or one shard of several.
+CampaignPart read_merged_part(const std::string& path, const std::string& command);
 
 // The merge of the parts (path, part) of one campaign into the complete campaign (shard 1/1). Refused with
 // InputError("merge", ...) naming the files and what differs: another campaign (header), another shard
