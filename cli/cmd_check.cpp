@@ -183,7 +183,6 @@ int check_shard(const CheckOptions& o, study::Study s, int cases, std::uint64_t 
   if (o.json) throw InputError("--shard", "writes a part file only: drop --json (print it with --from ... --json)");
   if (o.out.empty()) throw InputError("--shard", "needs --out, the part file to write");
   const ShardSpec shard = parse_shard(o.shard);
-  check_writable(o.out);
   s.properties.cases = cases;  // the campaign's study carries what was asked for
   s.properties.seed = seed;
   reports::CollectOptions collect;
@@ -191,11 +190,9 @@ int check_shard(const CheckOptions& o, study::Study s, int cases, std::uint64_t 
   collect.certificates = false;
   collect.tuning = false;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;
-  const reports::CampaignPart part{reports::campaign_header("check", s, collect, {}), shard,
-                                   reports::run_campaign_shard(s, collect, shard, "check")};
-  write_files_atomically({{o.out, reports::part_json(part).dump(1) + "\n"}});
-  std::cout << "afsmc check: shard " << shard.text() << ", " << part.units.data.size() << " properties written to "
-            << o.out << "; print the merged campaign with afsmc check --from\n";
+  const std::size_t units = reports::write_shard_part(o.out, "check", s, collect, {}, shard);
+  std::cout << "afsmc check: shard " << shard.text() << ", " << units << " properties written to " << o.out
+            << "; print the merged campaign with afsmc check --from\n";
   return kExitOk;
 }
 

@@ -84,12 +84,9 @@ int run_gate(const GateCliOptions& o) {
   collect.config_source = o.config.empty() ? "built-in default" : o.config;
   if (!o.shard.empty()) {
     const ShardSpec shard = parse_shard(o.shard);
-    check_writable(o.out);
-    reports::CampaignPart shard_part{reports::campaign_header("gate", s, collect, {}), shard,
-                                     reports::run_campaign_shard(s, collect, shard, "gate")};
-    write_files_atomically({{o.out, reports::part_json(shard_part).dump(1) + "\n"}});
-    std::cout << "afsmc gate: shard " << shard.text() << " computed (" << shard_part.units.data.size()
-              << " units written to " << o.out << "); judge the merged campaign with afsmc gate --from\n";
+    const std::size_t units = reports::write_shard_part(o.out, "gate", s, collect, {}, shard);
+    std::cout << "afsmc gate: shard " << shard.text() << " computed (" << units << " units written to " << o.out
+              << "); judge the merged campaign with afsmc gate --from\n";
     return kExitOk;
   }
   if (part) collect = reports::assembly_options(part->header, part->units);

@@ -65,11 +65,8 @@ int run_report(const ReportOptions& o) {
   const study::Study s = study::load_study_or_default(o.config);
   if (!o.shard.empty()) {
     const ShardSpec shard = parse_shard(o.shard);
-    check_writable(o.out);
-    reports::CampaignPart part{reports::campaign_header("report", s, collect, render), shard,
-                               reports::run_campaign_shard(s, collect, shard, "report")};
-    write_files_atomically({{o.out, reports::part_json(part).dump(1) + "\n"}});
-    std::cout << "shard " << shard.text() << ": " << part.units.data.size() << " units written to " << o.out << "\n";
+    const std::size_t units = reports::write_shard_part(o.out, "report", s, collect, render, shard);
+    std::cout << "shard " << shard.text() << ": " << units << " units written to " << o.out << "\n";
     return kExitOk;
   }
   collect.progress = &std::cerr;

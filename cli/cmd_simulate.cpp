@@ -133,16 +133,13 @@ int run_campaign(const SimulateOptions& o, const study::Study& given, const sim:
     if (!o.csv.empty() || o.json) throw InputError("--shard", "writes a part file only: drop --csv and --json");
     if (o.out.empty()) throw InputError("--shard", "needs --out, the part file to write");
     const ShardSpec shard = parse_shard(o.shard);
-    check_writable(o.out);
     reports::CollectOptions collect;
     collect.certificates = false;
     collect.tuning = false;
     collect.config_source = o.config.empty() ? "built-in default" : o.config;
-    const reports::CampaignPart part{reports::campaign_header("monte-carlo", s, collect, {}), shard,
-                                     reports::run_campaign_shard(s, collect, shard, "monte-carlo")};
-    write_files_atomically({{o.out, reports::part_json(part).dump(1) + "\n"}});
-    std::cout << "afsmc simulate: shard " << shard.text() << ", " << part.units.data.size() << " runs written to "
-              << o.out << "; print the merged campaign with afsmc simulate --from\n";
+    const std::size_t units = reports::write_shard_part(o.out, "monte-carlo", s, collect, {}, shard);
+    std::cout << "afsmc simulate: shard " << shard.text() << ", " << units << " runs written to " << o.out
+              << "; print the merged campaign with afsmc simulate --from\n";
     return kExitOk;
   }
   const model::Model<double> plant(s.plant.variant, s.plant.params);

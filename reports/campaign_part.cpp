@@ -160,6 +160,15 @@ CampaignHeader campaign_header(const std::string& command, const study::Study& l
   return h;
 }
 
+std::size_t write_shard_part(const std::string& path, const std::string& command, const study::Study& loaded,
+                             const CollectOptions& o, const RenderOptions& render, const ShardSpec& shard) {
+  check_writable(path);
+  const CampaignPart part{campaign_header(command, loaded, o, render), shard,
+                          run_campaign_shard(loaded, o, shard, command)};
+  write_files_atomically({{path, part_json(part).dump(1) + "\n"}});
+  return part.units.data.size();
+}
+
 study::Study campaign_study(const CampaignHeader& h) {
   return study::parse_study(h.study_toml, "the campaign's configuration");
 }

@@ -51,6 +51,10 @@ CampaignPart merge_parts(const std::vector<std::pair<std::string, CampaignPart>>
 // The header of the campaign `command` ("report", "gate") runs on `loaded` with these options.
 CampaignHeader campaign_header(const std::string& command, const study::Study& loaded, const CollectOptions& o,
                                const RenderOptions& render);
+// Computes shard `shard` of the campaign `command` runs on `loaded` and writes its part to `path` (checked
+// writable first); the number of units written.
+std::size_t write_shard_part(const std::string& path, const std::string& command, const study::Study& loaded,
+                             const CollectOptions& o, const RenderOptions& render, const ShardSpec& shard);
 // The unit keys of the campaign a header describes.
 std::vector<std::string> expected_units(const CampaignHeader& h);
 // The study of a campaign (its configuration as loaded) and the collect() options that assemble it from
