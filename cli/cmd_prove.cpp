@@ -31,6 +31,7 @@ struct ProveOptions {
   bool json = false;
   std::optional<std::string> starts;  // strings, parsed strictly (parse_vector.hpp): CLI11 clamps and takes ""
   std::optional<std::string> seed;    // for the default
+  std::optional<std::string> jobs;
   bool no_certify = false;
   bool quiet = false;  // no progress on stderr
 };
@@ -84,11 +85,13 @@ int run_prove(const ProveOptions& o) {
   if (o.starts)
     s.proof.starts = static_cast<int>(parse_integer(*o.starts, "--starts", 1, std::numeric_limits<int>::max()));
   if (o.seed) s.proof.seed = parse_seed(*o.seed, "--seed");
+  const int jobs = o.jobs ? static_cast<int>(parse_integer(*o.jobs, "--jobs", 0, 1024)) : 0;
   // On a terminal: Ipopt starts per objective, boxes per branch-and-bound run, the certificate being made.
   ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   const proofs::Progress progress = reporter.stage_callback();
   const model::Model<double> plant(s.plant.variant, s.plant.params);
-  const std::vector<Evidence> ev = proofs::prove_all(plant, s.controller, s.region, s.proof, {}, reporter.callback());
+  const std::vector<Evidence> ev =
+      proofs::prove_all(plant, s.controller, s.region, s.proof, {}, reporter.callback(), jobs);
   std::vector<Evidence> certs;
   if (!o.no_certify) {
     const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
@@ -133,6 +136,9 @@ void add_prove_command(CLI::App& app, Action& action) {
   sub->add_option("--starts", opts->starts,
                   "Ipopt multi-starts per objective and sign orthant of s (default: proof.starts)");
   sub->add_option("--seed", opts->seed, "seed of the start design and the sampling (default: proof.seed)");
+  sub->add_option("--jobs", opts->jobs,
+                  "worker processes for the Ipopt searches (default 0: one per core; 1: none); the results do not "
+                  "depend on it");
   sub->add_flag("--no-certify", opts->no_certify,
                 "skip the certified enclosures (interval branch-and-bound, budget in [certify]); a certificate's FAIL "
                 "fails the run, an INCONCLUSIVE one does not");

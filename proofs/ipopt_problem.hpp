@@ -2,7 +2,9 @@
 // A small layer over Ipopt for the worst-case searches of the proof obligations: a smooth problem is n
 // box-bounded variables, an objective and m constraints g_lo ≤ g(x) ≤ g_hi, written ONCE on AutoDiff, so
 // values, gradients and the dense Jacobian come from the same code. The Hessian is left to Ipopt's
-// limited-memory quasi-Newton approximation. Maximisation is minimisation of −f.
+// limited-memory quasi-Newton approximation (exact Hessians by finite differences of the AutoDiff gradient
+// were measured: 7x fewer evaluations on the smooth searches, but 16x the time and non-convergence on the
+// switching ones; proofs/README.md). Maximisation is minimisation of −f.
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -76,6 +78,10 @@ struct SolverOptions {
   bool normalise_objective = true;
   double acceptable_tolerance = 1e-6;  // Ipopt acceptable_tol: "solved to acceptable level" after
   int acceptable_iterations = 5;       // acceptable_iter consecutive iterations within it
+  // Ipopt limited_memory_aug_solver: true "extended" (the quasi-Newton update as extra rows of the KKT
+  // system: one factorisation and one solve per step), false "sherman-morrison" (Ipopt's default: a solve
+  // per update vector, each paying MUMPS's fixed cost on these small systems).
+  bool extended_quasi_newton_system = true;
 };
 
 struct SolveResult {

@@ -51,7 +51,7 @@ const std::vector<Obligation>& obligation_registry() {
 
 std::vector<Evidence> prove_all(const model::Model<double>& plant, const control::ControllerConfig& controller,
                                 const Region& region, const ProofConfig& config, const Progress& progress,
-                                const ProgressFn& counted) {
+                                const ProgressFn& counted, int workers) {
   validate_proof_input(controller, region, config);
   const ProofSystem sys{plant, controller, region, config};
   SearchSettings search;
@@ -59,8 +59,10 @@ std::vector<Evidence> prove_all(const model::Model<double>& plant, const control
   search.seed = config.seed;
   search.solver.max_iterations = config.max_iterations;
   search.solver.tolerance = config.tolerance;
+  search.solver.extended_quasi_newton_system = config.extended_quasi_newton_system;
   search.progress = progress;
   search.counted = counted;
+  search.workers = workers;
 
   ProofContext context{sys, search, 0.0, false, Constants{}, false};
   std::vector<Evidence> all;

@@ -18,10 +18,11 @@ using Progress = std::function<void(const std::string&)>;
 // Evidence in order: O5.symmetric, O5.positive_definite, O6, O7, O8.nominal, O8.perturbed, O9.bound,
 // O10.soundness, O10.adequacy, O10.decrease, O10.gain_scale. Throws InputError for a controller without
 // a sliding surface (ctc) or settings out of range. Deterministic for a given input and seed. `progress`
-// hears of each obligation and cell by name, `counted` of each Ipopt start (starts done / total).
+// hears of each obligation and cell by name, `counted` of the Ipopt starts done / total.
+// `workers`: processes for the searches' cells (0: one per core); the evidence does not depend on it.
 std::vector<Evidence> prove_all(const model::Model<double>& plant, const control::ControllerConfig& controller,
                                 const Region& region, const ProofConfig& config, const Progress& progress = {},
-                                const ProgressFn& counted = {});
+                                const ProgressFn& counted = {}, int workers = 0);
 
 // Throws InputError naming the field ("region.e_max", "proof.starts", ...) when out of range.
 void validate_proof_input(const control::ControllerConfig& controller, const Region& region, const ProofConfig& config);

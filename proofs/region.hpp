@@ -31,6 +31,7 @@ struct ProofConfig {
   // true: λ̇ = ∂λ/∂e·ė + ∂λ/∂ė·ë with the ë the control produces (honest). false: ë = 0 in λ̇, the shortcut
   // that ignores that λ̇ depends on the control; O7/O8 then FAIL (used by tests to show they can).
   bool lambda_rate_with_control = true;
+  bool extended_quasi_newton_system = true;  // SolverOptions::extended_quasi_newton_system
 };
 
 // Throw InputError naming the key (path + ".e_max[1]", ...) and the reason for a value out of range; the

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+
+#include "common/process_pool.hpp"
 
 namespace afsmc::proofs {
 
@@ -231,75 +234,134 @@ std::vector<double> draw_start(const ProofSystem& sys, const Objective& obj, con
   return x0;
 }
 
-SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, const SearchSettings& st) {
+namespace {
+
+// The Ipopt side of one cell: every start's end point re-evaluated in plain double, on the region
+// variables, with the exact function; a feasible one is a candidate whether or not Ipopt converged there.
+// Calls no progress callback (it may run in a worker process).
+SearchOutcome search_cell(const ProofSystem& sys, const Objective& obj, const SearchSettings& st, SmoothProblem p,
+                          const Cell& cell, std::size_t ci, int starts_here) {
   SearchOutcome out;
   out.maximize = obj.sense == Sense::Maximize;
-  const std::vector<Cell> cells = obj.per_cell ? search_cells(sys) : std::vector<Cell>{Cell{}};
-  out.cells = cells.size();
   const std::size_t offset = static_cast<std::size_t>(own_constraint(obj.per_cell, 0));
+  problem_constraint_bounds(sys, obj, obj.per_cell ? &cell : nullptr, p.g_lower, p.g_upper);
+  auto consider = [&](const SolveResult& r) {
+    std::vector<double> xr(r.x.begin(), r.x.begin() + kRegionVariables);
+    double f = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> g(offset + obj.own_constraints(), 0.0);
+    const bool ok = obj.exact(xr, f, g) && std::isfinite(f);
+    bool feasible = ok && own_constraints_hold(obj, g, offset);
+    if (feasible && obj.per_cell) feasible = in_search_domain(sys, cell_s(g), 1e-7);
+    if (!feasible) return false;
+    if (!out.ipopt_found() || better(out.maximize, f, out.ipopt_best)) {
+      out.ipopt_best = f;
+      out.ipopt_point = xr;
+      out.ipopt_cell = obj.per_cell ? to_string(cell) : "region";
+    }
+    return true;
+  };
+  for (int k = 0; k < starts_here; ++k) {
+    Rng rng(derive_seed(st.seed, ci * 1000 + static_cast<std::size_t>(k)));
+    SolveResult r = solve(p, draw_start(sys, obj, cell, rng), st.solver);
+    ++out.solver_runs;
+    ++out.status_counts[to_string(r.status)];
+    out.ipopt_evaluations += r.evaluations;
+    bool usable = consider(r);
+    // A start that did not converge is retried, first from where it stopped, then from a fresh draw of
+    // the same seeded stream; it counts as converged when its last attempt does.
+    for (int retry = 0; retry < st.retries && !(converged(r.status) && usable); ++retry) {
+      const std::vector<double> x1 = retry == 0 ? r.x : draw_start(sys, obj, cell, rng);
+      r = solve(p, x1, st.solver);
+      ++out.retries;
+      ++out.status_counts[std::string("retry: ") + to_string(r.status)];
+      out.ipopt_evaluations += r.evaluations;
+      usable = consider(r);
+    }
+    if (converged(r.status) && usable) ++out.converged_runs;
+    else ++out.rejected_optima;
+  }
+  return out;
+}
 
-  SmoothProblem p = make_problem(sys, obj, cells[0]);
+// A cell's outcome as bytes (from a worker process) and back; the doubles travel bit for bit.
+std::string cell_bytes(const SearchOutcome& o) {
+  ByteWriter w;
+  w.f64(o.ipopt_best);
+  w.f64s(o.ipopt_point);
+  w.str(o.ipopt_cell);
+  for (std::size_t v : {o.ipopt_evaluations, o.solver_runs, o.converged_runs, o.rejected_optima, o.retries}) w.u64(v);
+  w.u64(o.status_counts.size());
+  for (const auto& [name, count] : o.status_counts) {
+    w.str(name);
+    w.u64(count);
+  }
+  return w.bytes();
+}
+SearchOutcome cell_from_bytes(const std::string& b, bool maximize) {
+  ByteReader r(b);
+  SearchOutcome o;
+  o.maximize = maximize;
+  o.ipopt_best = r.f64();
+  o.ipopt_point = r.f64s();
+  o.ipopt_cell = r.str();
+  for (std::size_t* v : {&o.ipopt_evaluations, &o.solver_runs, &o.converged_runs, &o.rejected_optima, &o.retries})
+    *v = r.u64();
+  const std::uint64_t n = r.u64();
+  for (std::uint64_t k = 0; k < n; ++k) {
+    std::string name = r.str();
+    o.status_counts[name] = r.u64();
+  }
+  if (!r.at_end()) throw std::runtime_error("worst_case_search: a cell's result has trailing bytes");
+  return o;
+}
+
+}  // namespace
+
+SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, const SearchSettings& st) {
+  const bool maximize = obj.sense == Sense::Maximize;
+  const std::vector<Cell> cells = obj.per_cell ? search_cells(sys) : std::vector<Cell>{Cell{}};
+  const std::size_t offset = static_cast<std::size_t>(own_constraint(obj.per_cell, 0));
+  const SmoothProblem p = make_problem(sys, obj, cells[0]);
 
   // Starts per cell: each orthant gets `starts`, spread over its band patterns (at least one each).
   const std::size_t per_orthant = obj.per_cell ? cells.size() / 8 : 1;
   const int orthant_starts = std::max<int>(st.starts, static_cast<int>(per_orthant));
-
-  // Total starts over the cells, for the progress line only (the loop below draws the same counts).
+  std::vector<int> starts_in(cells.size());
   std::size_t total_starts = 0, done_starts = 0;
   for (std::size_t ci = 0; ci < cells.size(); ++ci) {
     const std::size_t pattern = obj.per_cell ? ci % per_orthant : 0;
-    total_starts +=
-        static_cast<std::size_t>(orthant_starts / static_cast<int>(per_orthant) +
-                                 (static_cast<int>(pattern) < orthant_starts % static_cast<int>(per_orthant)));
+    starts_in[ci] = orthant_starts / static_cast<int>(per_orthant) +
+                    (static_cast<int>(pattern) < orthant_starts % static_cast<int>(per_orthant));
+    total_starts += static_cast<std::size_t>(starts_in[ci]);
   }
   const std::string stage = obj.name + " (" + std::to_string(cells.size()) + " cells)";
 
-  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
-    const Cell& cell = cells[ci];
-    problem_constraint_bounds(sys, obj, obj.per_cell ? &cell : nullptr, p.g_lower, p.g_upper);
-    const std::size_t pattern = obj.per_cell ? ci % per_orthant : 0;
-    int starts_here = orthant_starts / static_cast<int>(per_orthant);
-    if (static_cast<int>(pattern) < orthant_starts % static_cast<int>(per_orthant)) ++starts_here;
-    if (st.progress) st.progress(obj.name + ": " + (obj.per_cell ? to_string(cell) : std::string("region")));
-    // Every attempt's end point is re-evaluated in plain double, on the region variables, with the exact
-    // function; a feasible one is a candidate whether or not Ipopt converged there.
-    auto consider = [&](const SolveResult& r) {
-      std::vector<double> xr(r.x.begin(), r.x.begin() + kRegionVariables);
-      double f = std::numeric_limits<double>::quiet_NaN();
-      std::vector<double> g(offset + obj.own_constraints(), 0.0);
-      const bool ok = obj.exact(xr, f, g) && std::isfinite(f);
-      bool feasible = ok && own_constraints_hold(obj, g, offset);
-      if (feasible && obj.per_cell) feasible = in_search_domain(sys, cell_s(g), 1e-7);
-      if (!feasible) return false;
-      if (!out.ipopt_found() || better(out.maximize, f, out.ipopt_best)) {
-        out.ipopt_best = f;
-        out.ipopt_point = xr;
-        out.ipopt_cell = obj.per_cell ? to_string(cell) : "region";
-      }
-      return true;
-    };
-    for (int k = 0; k < starts_here; ++k) {
-      Rng rng(derive_seed(st.seed, ci * 1000 + static_cast<std::size_t>(k)));
-      SolveResult r = solve(p, draw_start(sys, obj, cell, rng), st.solver);
-      ++out.solver_runs;
-      ++out.status_counts[to_string(r.status)];
-      out.ipopt_evaluations += r.evaluations;
-      bool usable = consider(r);
-      // A start that did not converge is retried, first from where it stopped, then from a fresh draw of
-      // the same seeded stream; it counts as converged when its last attempt does.
-      for (int retry = 0; retry < st.retries && !(converged(r.status) && usable); ++retry) {
-        const std::vector<double> x1 = retry == 0 ? r.x : draw_start(sys, obj, cell, rng);
-        r = solve(p, x1, st.solver);
-        ++out.retries;
-        ++out.status_counts[std::string("retry: ") + to_string(r.status)];
-        out.ipopt_evaluations += r.evaluations;
-        usable = consider(r);
-      }
-      if (converged(r.status) && usable) ++out.converged_runs;
-      else ++out.rejected_optima;
-      if (st.counted) st.counted(stage, "starts", ++done_starts, total_starts);
+  // The cells in worker processes (Ipopt is not thread-safe), merged in cell order: the outcome is the
+  // one of the sequential pass whatever the number of workers (tests/test_proof_obligations.cpp).
+  SearchSettings quiet = st;
+  quiet.progress = {};
+  quiet.counted = {};
+  auto cell_done = [&](std::size_t ci) {
+    if (st.progress) st.progress(obj.name + ": " + (obj.per_cell ? to_string(cells[ci]) : std::string("region")));
+    done_starts += static_cast<std::size_t>(starts_in[ci]);
+    if (st.counted) st.counted(stage, "starts", done_starts, total_starts);
+  };
+  auto run_cell = [&](std::size_t ci) { return search_cell(sys, obj, quiet, p, cells[ci], ci, starts_in[ci]); };
+  std::vector<SearchOutcome> per_cell(cells.size());
+  const int workers = worker_count(st.workers);
+  if (workers <= 1 || cells.size() <= 1) {
+    for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+      per_cell[ci] = run_cell(ci);
+      cell_done(ci);
     }
+  } else {
+    const std::vector<std::string> parts = run_in_processes(
+        cells.size(), workers, [&](std::size_t ci) { return cell_bytes(run_cell(ci)); }, cell_done);
+    for (std::size_t ci = 0; ci < cells.size(); ++ci) per_cell[ci] = cell_from_bytes(parts[ci], maximize);
   }
+  SearchOutcome out = merge_outcomes(per_cell);
+  out.maximize = maximize;
+  out.cells = cells.size();
 
   // The baseline: uniform points of the region box, as many as Ipopt evaluated.
   out.sampling_evaluations = std::max(out.ipopt_evaluations, st.min_samples);

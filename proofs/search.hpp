@@ -74,8 +74,9 @@ struct SearchSettings {
   SolverOptions solver;
   std::size_t min_samples = 0;  // the baseline uses max(Ipopt's evaluations, this) points
   int retries = 2;              // re-solves of a start that did not converge (from its end, then a new draw)
-  std::function<void(const std::string&)> progress;  // called per cell; may be empty
-  ProgressFn counted;  // called per start with the objective's starts done / total; may be empty
+  std::function<void(const std::string&)> progress;  // called per finished cell; may be empty
+  ProgressFn counted;  // called per finished cell with the objective's starts done / total; may be empty
+  int workers = 0;     // worker processes for the cells (common/process_pool.hpp): 0 one per core, 1 none
 };
 
 struct SearchOutcome {

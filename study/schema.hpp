@@ -155,6 +155,7 @@ void visit(V& v, S& c) {
   v.field("orthant_margin", c.orthant_margin);
   v.field("identity_tolerance", c.identity_tolerance);
   v.field("lambda_rate_with_control", c.lambda_rate_with_control);
+  v.field("extended_quasi_newton_system", c.extended_quasi_newton_system);
 }
 
 template <class V, Is<certify::CertifyConfig> S>

@@ -214,3 +214,15 @@ TEST_CASE("bad input is an InputError naming the field") {
   sys.region.q_lo[1] = 3.0;
   CHECK_THROWS_AS(prove(sys), InputError);
 }
+
+TEST_CASE("the evidence of prove_all does not depend on the number of worker processes") {
+  const ProofSystem s = small_system();  // sign switching: 8 cells per search, run by 1 or 3 workers
+  const auto json_of = [&](int workers) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const Evidence& e : prove_all(s.plant, s.controller, s.region, s.config, {}, {}, workers)) j.push_back(e);
+    return j.dump();
+  };
+  const std::string one = json_of(1);
+  CHECK(one.find("\"solver_runs\"") != std::string::npos);
+  CHECK(json_of(3) == one);
+}

@@ -1,0 +1,65 @@
+// The searched proof obligations (proofs::prove_all, Ipopt + sampling) on the default study under the
+// search settings issue 18 changed: Ipopt's quasi-Newton KKT system (Sherman-Morrison, Ipopt's default, vs
+// extended) and the worker processes for the cells (1 vs one per core). Counters: wall seconds, Ipopt
+// evaluations summed over every search, solver runs, obligations that PASS, and ratio_to_baseline =
+// seconds / seconds of the first row (Sherman-Morrison, 1 worker) in the same run. One iteration each: a
+// run is deterministic (the evaluations are the reproducible figure; the seconds depend on the load).
+//   build/bin/bench_proofs --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "proofs/prove.hpp"
+#include "study/load.hpp"
+
+using namespace afsmc;
+
+namespace {
+
+double baseline_seconds = 0.0;
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+void BM_prove(benchmark::State& state) {
+  study::Study s = study::default_study();
+  s.proof.extended_quasi_newton_system = state.range(0) != 0;
+  const int workers = static_cast<int>(state.range(1));
+  const model::Model<double> plant(s.plant.variant, s.plant.params);
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<Evidence> ev = proofs::prove_all(plant, s.controller, s.region, s.proof, {}, {}, workers);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    state.SetIterationTime(seconds);
+    if (baseline_seconds == 0.0) baseline_seconds = seconds;
+    double evaluations = 0, runs = 0, pass = 0;
+    for (const Evidence& e : ev) {
+      for (const auto& [name, value] : e.figures)
+        if (ends_with(name, "ipopt_evaluations")) evaluations += value;
+      runs += static_cast<double>(e.solver_runs);
+      pass += e.verdict == Verdict::Pass ? 1 : 0;
+    }
+    state.counters["seconds"] = seconds;
+    state.counters["ipopt_evaluations"] = evaluations;
+    state.counters["solver_runs"] = runs;
+    state.counters["pass"] = pass;
+    state.counters["ratio_to_baseline"] = seconds / baseline_seconds;
+  }
+  state.SetLabel(std::string(state.range(0) ? "extended" : "sherman-morrison") + ", workers " +
+                 (workers == 0 ? std::string("per core") : std::to_string(workers)));
+}
+
+}  // namespace
+
+// The baseline row first: {extended?, workers (0 = one per core)}.
+BENCHMARK(BM_prove)
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+BENCHMARK_MAIN();
