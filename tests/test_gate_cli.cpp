@@ -75,6 +75,8 @@ runs = 2
 starts = 1
 samples = 32
 max_iterations = 20
+[certify]
+max_boxes = 200
 [properties]
 cases = 2
 )");
@@ -84,6 +86,8 @@ cases = 2
   CHECK(x.rfind("<?xml", 0) == 0);
   CHECK(x.find("name=\"plant model.symmetry\"") != std::string::npos);
   CHECK(x.find("<failure type=\"FAIL\"") != std::string::npos);
+  // The full gate judges the certificates (a small [certify] budget: the printed plant exhausts any).
+  CHECK(x.find("classname=\"afsmc.certificates\" name=\"R.sampled\"") != std::string::npos);
   CHECK(m.rfind("## afsmc gate: FAIL", 0) == 0);
   fs::remove_all(cfg.parent_path());
 }
