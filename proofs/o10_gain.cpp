@@ -258,4 +258,16 @@ std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& se
   return {soundness, adequacy, decrease, gain_scale};
 }
 
+std::vector<Evidence> prove_o10_decrease(const ProofSystem& sys, const SearchSettings& search, const Constants& k,
+                                         bool constants_reliable) {
+  const O10Context x{sys, search, k, constants_reliable};
+  const Evidence decrease = decrease_step(x);
+  return {soundness_step(x, decrease), decrease};
+}
+
+Evidence prove_o10_adequacy(const ProofSystem& sys, const SearchSettings& search, const Constants& k,
+                            bool constants_reliable) {
+  return adequacy_step(O10Context{sys, search, k, constants_reliable});
+}
+
 }  // namespace afsmc::proofs

@@ -38,6 +38,11 @@ O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double m
 // O10: the gain condition (10): soundness, adequacy, decrease, and the gain scale it needs.
 std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& search, const Constants& k,
                                 bool constants_reliable);
+// Steps of prove_o10 alone, for callers that need only them: {O10.soundness, O10.decrease}, O10.adequacy.
+std::vector<Evidence> prove_o10_decrease(const ProofSystem& sys, const SearchSettings& search, const Constants& k,
+                                         bool constants_reliable);
+Evidence prove_o10_adequacy(const ProofSystem& sys, const SearchSettings& search, const Constants& k,
+                            bool constants_reliable);
 
 // What the obligations pass along, in registry order: O5's μ feeds O9, O9's constants feed O10.
 struct ProofContext {

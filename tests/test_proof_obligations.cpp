@@ -57,6 +57,17 @@ const Evidence& find(const std::vector<Evidence>& ev, const std::string& id) {
 
 std::vector<Evidence> prove(const ProofSystem& s) { return prove_all(s.plant, s.controller, s.region, s.config); }
 
+// prove_all's chain up to O9's constants, then only the O10 steps a test asserts on: O10.gain_scale, most
+// of O10's cost, is left out. {O10.soundness, O10.decrease} or {O10.adequacy}.
+std::vector<Evidence> prove_o10_steps(const ProofSystem& sys, bool adequacy) {
+  validate_proof_input(sys.controller, sys.region, sys.config);
+  const SearchSettings search = settings(sys);
+  const O5Result o5 = prove_o5(sys, search);
+  const O9Result o9 = prove_o9(sys, search, o5.mu, o5.mu_reliable);
+  if (adequacy) return {prove_o10_adequacy(sys, search, o9.constants, o9.reliable)};
+  return prove_o10_decrease(sys, search, o9.constants, o9.reliable);
+}
+
 }  // namespace
 
 TEST_CASE("O5 passes on the consistent model and fails on the printed one") {
@@ -139,12 +150,15 @@ TEST_CASE("the small region passes every obligation with the configured K", "[pr
   CHECK(find(ev, "O10.adequacy").figures.at("covered_error_scale") == 1.0);
   CHECK(find(ev, "O9.bound").figures.at("beta1") > 0.0);
   CHECK(find(ev, "O10.gain_scale").figures.at("sufficient_gain_scale") <= 1.05);
+  // The O10 steps alone (used below) give prove_all's evidence, byte for byte.
+  for (const bool adequacy : {false, true})
+    for (const Evidence& e : prove_o10_steps(sys, adequacy)) CHECK(nlohmann::json(e) == nlohmann::json(find(ev, e.id)));
 }
 
 TEST_CASE("O10 adequacy fails when K is too small for the region", "[proof]") {
   ProofSystem sys = small_system();
   sys.controller.switching.K *= 0.02;
-  const std::vector<Evidence> ev = prove(sys);
+  const std::vector<Evidence> ev = prove_o10_steps(sys, true);
   const Evidence& a = find(ev, "O10.adequacy");
   CHECK(a.verdict == Verdict::Fail);
   CHECK(a.worst > 0.0);
@@ -155,11 +169,11 @@ TEST_CASE("O10 adequacy fails when K is too small for the region", "[proof]") {
 TEST_CASE("a disturbance beyond what K covers: dV/dt > 0 where (10) holds", "[proof]") {
   ProofSystem sys = small_system();
   sys.region.fext_max = {100.0, 100.0, 100.0};
-  const std::vector<Evidence> ev = prove(sys);
+  const std::vector<Evidence> ev = prove_o10_steps(sys, false);
   CHECK(find(ev, "O10.soundness").verdict == Verdict::Fail);
   CHECK(find(ev, "O10.soundness").worst > 0.0);
   CHECK(find(ev, "O10.decrease").verdict == Verdict::Fail);
-  CHECK(find(ev, "O8.perturbed").figures.at("max_abs_s_dot_f_ext") > 0.0);
+  CHECK(find(prove_o8(sys), "O8.perturbed").figures.at("max_abs_s_dot_f_ext") > 0.0);
 }
 
 TEST_CASE("fail closed: a violation is a FAIL, no violation but non-converged starts is INCONCLUSIVE") {
