@@ -5,15 +5,33 @@ option(AFSMC_LONG_TESTS "Also register the long campaigns (Catch2 tag [long], ct
 add_library(afsmc_catch_main OBJECT catch_main.cpp)
 target_link_libraries(afsmc_catch_main PUBLIC Catch2::Catch2 afsmc_headers afsmc_source_dir)
 
+# Seconds of an executable's longest test case (idle 2-core machine): ctest -j starts these executables'
+# tests first (COST), so no long test is left for the end while the other core idles. Others: ctest's own
+# cost data from earlier runs.
+set(AFSMC_TEST_COST_test_proof_obligations 33)
+set(AFSMC_TEST_COST_test_certify_composition 30)
+set(AFSMC_TEST_COST_test_certify_sampled 20)
+set(AFSMC_TEST_COST_test_fault_injection 19)
+set(AFSMC_TEST_COST_test_report_determinism 15)
+set(AFSMC_TEST_COST_test_gate_cli 12)
+set(AFSMC_TEST_COST_test_report_committed 11)
+set(AFSMC_TEST_COST_test_certify_reduced 10)
+set(AFSMC_TEST_COST_test_certify_reaching 6)
+set(AFSMC_TEST_COST_test_prop_threads 4)
+
 # Each tests/test_*.cpp is one executable; its TEST_CASEs are registered with ctest one by one.
 file(GLOB AFSMC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src IN LISTS AFSMC_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
+  set(cost "")
+  if(DEFINED AFSMC_TEST_COST_${name})
+    set(cost COST ${AFSMC_TEST_COST_${name}})
+  endif()
   add_executable(${name} ${src} $<TARGET_OBJECTS:afsmc_catch_main>)
   target_link_libraries(${name} PRIVATE afsmc_lib_all afsmc_source_dir Catch2::Catch2 rapidcheck rapidcheck_catch)
   # --warn NoTests: a test name that matches nothing (e.g. one cut at a ';') fails instead of passing.
   catch_discover_tests(${name} TEST_SPEC "~[long]" TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
-                       PROPERTIES ENVIRONMENT "AFSMC_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+                       PROPERTIES ENVIRONMENT "AFSMC_SOURCE_DIR=${CMAKE_SOURCE_DIR}" ${cost})
   if(AFSMC_LONG_TESTS)
     catch_discover_tests(${name} TEST_SPEC "[long]" TEST_PREFIX "long ${name}: " EXTRA_ARGS --warn NoTests
                          PROPERTIES LABELS long)
