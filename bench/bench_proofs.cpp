@@ -53,13 +53,7 @@ void BM_prove(benchmark::State& state) {
 }  // namespace
 
 // The baseline row first: {extended?, workers (0 = one per core)}.
-BENCHMARK(BM_prove)
-    ->Args({0, 1})
-    ->Args({1, 1})
-    ->Args({0, 0})
-    ->Args({1, 0})
-    ->UseManualTime()
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
+BENCHMARK(BM_prove)->Args({0, 1})->Args({1, 1})->Args({0, 0})->Args({1, 0})->UseManualTime()->Iterations(1)->Unit(
+    benchmark::kSecond);
 
 BENCHMARK_MAIN();

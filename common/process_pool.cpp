@@ -97,8 +97,7 @@ void stop_worker(Worker& w) {
   ::close(w.fd);  // end of the worker's input: it exits
   w.fd = -1;
   int status = 0;
-  while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {}
   w.pid = -1;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
-// Tasks run in forked worker processes (a few per call, each taking task after task), for work whose library is not thread-safe (Ipopt's MUMPS keeps
-// global state). Each task runs in a child that has a copy of the caller's memory, returns its result as
-// bytes through a pipe and exits; the results come back by task index, so what the caller builds from them
-// does not depend on the number of workers or on which child finished first.
+// Tasks run in forked worker processes, for work whose library is not thread-safe (Ipopt's MUMPS keeps
+// global state). A call forks a few workers, each a copy of the caller's memory, that take task after task
+// over a socket and return each result as bytes; the results come back by task index, so what the caller
+// builds from them does not depend on the number of workers or on which one finished first.
 //
 // Contract for a task: it must not take a lock another thread of the caller may hold (a progress callback,
 // std::cout), since only the forking thread exists in the child; it may allocate. A child that fails (a

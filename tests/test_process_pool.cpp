@@ -30,8 +30,8 @@ TEST_CASE("run_in_processes returns the results in task order for 1, 2, 3 and 8 
   for (int workers : {2, 3, 8}) {
     PoolStats stats;
     std::vector<std::size_t> order;
-    const std::vector<std::string> many =
-        run_in_processes(11, workers, square_bytes, [&](std::size_t i) { order.push_back(i); }, &stats);
+    const std::vector<std::string> many = run_in_processes(
+        11, workers, square_bytes, [&](std::size_t i) { order.push_back(i); }, &stats);
     INFO("workers " << workers);
     CHECK(many == one);
     CHECK(stats.in_children == 11);
@@ -43,7 +43,7 @@ TEST_CASE("run_in_processes returns the results in task order for 1, 2, 3 and 8 
 TEST_CASE("a child that crashes or throws is rerun in the calling process") {
   const pid_t parent = ::getpid();
   auto flaky = [parent](std::size_t i) {
-    if (::getpid() != parent && i == 2) ::_exit(3);                        // dies in the child
+    if (::getpid() != parent && i == 2) ::_exit(3);                         // dies in the child
     if (::getpid() != parent && i == 4) throw std::runtime_error("fails");  // throws in the child
     return square_bytes(i);
   };
