@@ -54,12 +54,7 @@ std::vector<Evidence> prove_all(const model::Model<double>& plant, const control
                                 const ProgressFn& counted, int workers) {
   validate_proof_input(controller, region, config);
   const ProofSystem sys{plant, controller, region, config};
-  SearchSettings search;
-  search.starts = config.starts;
-  search.seed = config.seed;
-  search.solver.max_iterations = config.max_iterations;
-  search.solver.tolerance = config.tolerance;
-  search.solver.extended_quasi_newton_system = config.extended_quasi_newton_system;
+  SearchSettings search = search_settings(config);
   search.progress = progress;
   search.counted = counted;
   search.workers = workers;

@@ -57,6 +57,16 @@ bool better(bool maximize, double a, double b) { return maximize ? a > b : a < b
 
 }  // namespace
 
+SearchSettings search_settings(const ProofConfig& config) {
+  SearchSettings s;
+  s.starts = config.starts;
+  s.seed = config.seed;
+  s.solver.max_iterations = config.max_iterations;
+  s.solver.tolerance = config.tolerance;
+  s.solver.extended_quasi_newton_system = config.extended_quasi_newton_system;
+  return s;
+}
+
 std::vector<Cell> search_cells(const ProofSystem& sys) {
   std::vector<Cell> cells;
   const bool bands = uses_bands(sys);
@@ -238,7 +248,7 @@ namespace {
 
 // The Ipopt side of one cell: every start's end point re-evaluated in plain double, on the region
 // variables, with the exact function; a feasible one is a candidate whether or not Ipopt converged there.
-// Calls no progress callback (it may run in a worker process).
+// Calls no progress callback (it may run in a worker process, where a callback's lock may be held).
 SearchOutcome search_cell(const ProofSystem& sys, const Objective& obj, const SearchSettings& st, SmoothProblem p,
                           const Cell& cell, std::size_t ci, int starts_here) {
   SearchOutcome out;
@@ -338,15 +348,12 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
 
   // The cells in worker processes (Ipopt is not thread-safe), merged in cell order: the outcome is the
   // one of the sequential pass whatever the number of workers (tests/test_proof_obligations.cpp).
-  SearchSettings quiet = st;
-  quiet.progress = {};
-  quiet.counted = {};
   auto cell_done = [&](std::size_t ci) {
     if (st.progress) st.progress(obj.name + ": " + (obj.per_cell ? to_string(cells[ci]) : std::string("region")));
     done_starts += static_cast<std::size_t>(starts_in[ci]);
     if (st.counted) st.counted(stage, "starts", done_starts, total_starts);
   };
-  auto run_cell = [&](std::size_t ci) { return search_cell(sys, obj, quiet, p, cells[ci], ci, starts_in[ci]); };
+  auto run_cell = [&](std::size_t ci) { return search_cell(sys, obj, st, p, cells[ci], ci, starts_in[ci]); };
   std::vector<SearchOutcome> per_cell(cells.size());
   const int workers = worker_count(st.workers);
   if (workers <= 1 || cells.size() <= 1) {

@@ -79,6 +79,10 @@ struct SearchSettings {
   int workers = 0;     // worker processes for the cells (common/process_pool.hpp): 0 one per core, 1 none
 };
 
+// The search settings a study's [proof] section gives (starts, seed, Ipopt's limits and KKT system); no
+// progress callbacks, one worker per core.
+SearchSettings search_settings(const ProofConfig& config);
+
 struct SearchOutcome {
   double ipopt_best = std::numeric_limits<double>::quiet_NaN();  // re-evaluated in double
   double sampling_best = std::numeric_limits<double>::quiet_NaN();

@@ -39,14 +39,7 @@ ProofSystem small_system() {
   return ProofSystem{lagrangian(), c, r, p};
 }
 
-SearchSettings settings(const ProofSystem& sys) {
-  SearchSettings s;
-  s.starts = sys.config.starts;
-  s.seed = sys.config.seed;
-  s.solver.max_iterations = sys.config.max_iterations;
-  s.solver.tolerance = sys.config.tolerance;
-  return s;
-}
+SearchSettings settings(const ProofSystem& sys) { return search_settings(sys.config); }
 
 const Evidence& find(const std::vector<Evidence>& ev, const std::string& id) {
   for (const auto& e : ev)
