@@ -160,12 +160,15 @@ class Engine {
       }
       const std::vector<JobOut> outs = run_round(p_, b_, nodes);
       for (std::size_t i = 0; i < nodes.size() && !stop_; ++i) process(nodes[i], outs[i]);
-      if (b_.progress) b_.progress(p_.name, "boxes", r_.boxes, b_.max_boxes);
+      // A round may overshoot the budget (then it is the last): never more done than the total.
+      if (b_.progress) b_.progress(p_.name, "boxes", r_.boxes, std::max(r_.boxes, b_.max_boxes));
       // Nodes of the round left unprocessed after a stop stay open.
       for (std::size_t i = 0; i < nodes.size(); ++i)
         if (!processed_[nodes[i].id]) open_upper_ = std::max(open_upper_, nodes[i].priority);
     }
     finalise();
+    // The run's end (done = total): a later run of the same name is timed afresh.
+    if (b_.progress && r_.boxes > 0) b_.progress(p_.name, "boxes", r_.boxes, r_.boxes);
     return r_;
   }
 

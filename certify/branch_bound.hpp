@@ -61,7 +61,8 @@ struct Budget {
   int threads = 1;                 // ≥ 1
   std::size_t round = 64;          // boxes per deterministic round
   bool monotonicity = true;        // fix a variable at its worst end where ∂f/∂x_j has one sign
-  ProgressFn progress;             // after each round: boxes enclosed / max_boxes (may be empty; never a result)
+  ProgressFn progress;             // after each round: boxes enclosed / max_boxes, at the end boxes / boxes
+                                   // (may be empty; never a result)
 };
 
 enum class Outcome {

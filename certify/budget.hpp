@@ -1,6 +1,5 @@
 #pragma once
-// The branch-and-bound budget of a [certify] configuration. (certify.cpp keeps a private copy of the same
-// function; it can use this one once the closed-loop work on that file has landed.)
+// The branch-and-bound budget of a [certify] configuration; `boxes` reports each run's boxes (may be empty).
 #include <algorithm>
 #include <thread>
 
@@ -9,8 +8,9 @@
 
 namespace afsmc::certify {
 
-inline Budget budget_of(const CertifyConfig& c) {
+inline Budget budget_of(const CertifyConfig& c, const ProgressFn& boxes = {}) {
   Budget b;
+  b.progress = boxes;
   b.max_boxes = static_cast<std::size_t>(c.max_boxes);
   b.max_seconds = c.max_seconds;
   b.threads =

@@ -133,11 +133,12 @@ SupRun sup_of(Evidence& e, const std::vector<Problem>& problems, double toleranc
   return s;
 }
 
-Evidence lambda_min_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, double searched) {
+Evidence lambda_min_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, double searched,
+                                const ProgressFn& boxes) {
   Evidence e =
       make(sys, "C.O5.lambda_min", "eq. (5)", {PaperItem::Eq5},
            "M(q) positive definite over the region: proven lower bound of min lambda_min((M + M^T)/2) > 0", false);
-  const Budget b = budget_of(c);
+  const Budget b = budget_of(c, boxes);
   const Problem p = mass_lambda_min_problem(sys);
   const Result r = bracket_sup(p, c.constant_tolerance, b);  // sup of −λ_min
   record_run(e, r, "");
@@ -533,12 +534,12 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
   auto step = [&](const std::string& what) {
     if (progress) progress("certify: " + what);
   };
-  Budget b = budget_of(config);
-  b.progress = boxes;  // the runs that take this budget report their boxes (not yet those that make their own)
+  const ProgressFn runs = prefixed(boxes, "certify: ");
+  const Budget b = budget_of(config, runs);  // every run of these certificates reports its boxes
   std::vector<Evidence> out;
   if (wanted("C.O5.lambda_min")) {
     step("lambda_min(M)");
-    out.push_back(lambda_min_certificate(sys, config, searched.m_min));
+    out.push_back(lambda_min_certificate(sys, config, searched.m_min, runs));
   }
   // C.O10.decrease is composed from C.O9.bound and C.O10.adequacy, which need the three constants.
   const bool conditions = wanted("C.O9.bound") || wanted("C.O10.adequacy") || wanted("C.O10.decrease");

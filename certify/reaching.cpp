@@ -55,9 +55,9 @@ struct Rates {
 };
 
 Rates sliding_rates(Evidence& e, const proofs::ProofSystem& sys, const CertifyConfig& c, const Box& box,
-                    const std::string& prefix) {
+                    const std::string& prefix, const ProgressFn& boxes) {
   Rates out;
-  const Budget b = budget_of(c);
+  const Budget b = budget_of(c, boxes);
   for (int i = 0; i < 3; ++i) {
     const Problem p = sliding_rate_problem(sys, i, box, sys.controller.switching.phi[i], false);
     // The bracket's tolerance is β2's (certify.beta2_tolerance): ṡ carries λ̇ through the closed loop too.
@@ -115,7 +115,8 @@ const std::vector<std::string>& trajectory_certificate_ids() {
   return ids;
 }
 
-Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set) {
+Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set,
+                                const ProgressFn& box_progress) {
   std::ostringstream claim;
   claim.precision(6);
   claim << "B = {|e_i| <= eps_i, |s_i| <= sigma_i}, eps = " << vec_text(set.epsilon)
@@ -143,7 +144,7 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
   e.notes.push_back(
       "valid for references with q_des in [q_lo + eps, q_hi - eps], |qd_des_i| <= qd_max_i - edot_max_i "
       "(figures qd_des_max.jointN), |qdd_des| <= the region's bound");
-  const Budget b = budget_of(c);
+  const Budget b = budget_of(c, box_progress);
   bool all = true;
   std::size_t boxes = 0;
   for (int i = 0; i < 3 && e.verdict != Verdict::Fail; ++i) {
@@ -196,8 +197,9 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
 }
 
 TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const CertifyConfig& c, const Progress& progress,
-                                       const TrajectoryOptions& options) {
+                                       const TrajectoryOptions& options, const ProgressFn& boxes) {
   validate(c);
+  const ProgressFn runs = prefixed(boxes, "certify: ");
   auto step = [&](const std::string& what) {
     if (progress) progress("certify: " + what);
   };
@@ -228,7 +230,7 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   step("R.reaching");
   Evidence reach = make(sys, "R.reaching", "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
                         "per joint, s_i sdot_i <= -eta_i |s_i| where |s_i| >= phi_i over the region, eta_i > 0 proven");
-  const Rates region_rates = sliding_rates(reach, sys, c, region_box(sys.region), "eta");
+  const Rates region_rates = sliding_rates(reach, sys, c, region_box(sys.region), "eta", runs);
   judge_rates(reach, region_rates, "over the region outside the layer");
   out.evidence.push_back(reach);
 
@@ -237,7 +239,7 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   const double k_hi = largest_scale(sys.controller, sys.region);
   std::vector<std::string> tried;
   auto attempt = [&](double k) {
-    const Evidence e = invariance_certificate(sys, c, scaled_set(sys.controller, k));
+    const Evidence e = invariance_certificate(sys, c, scaled_set(sys.controller, k), runs);
     std::ostringstream n;
     n.precision(6);
     n << "scale " << k << ": " << to_string(e.verdict) << " (" << e.figures.at("boxes") << " boxes)";
@@ -289,7 +291,7 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   if (!out.set_certified) {
     st.notes.push_back("no certified set B (R.invariant): not attempted");
   } else {
-    const Rates set_rates = sliding_rates(st, sys, c, set_box(sys.controller, sys.region, out.set), "eta_set");
+    const Rates set_rates = sliding_rates(st, sys, c, set_box(sys.controller, sys.region, out.set), "eta_set", runs);
     judge_rates(st, set_rates, "over B outside the layer");
     if (st.verdict == Verdict::Pass) {
       out.settling.eta = set_rates.proven;
@@ -322,7 +324,7 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
 
   // R.sampled: the same sliding condition under the controller's zero-order hold (certify/sampled_data.hpp).
   step("R.sampled");
-  out.evidence.push_back(sampled_data_certificate(sys, c, out, options.sample_time, options.continuous));
+  out.evidence.push_back(sampled_data_certificate(sys, c, out, options.sample_time, options.continuous, runs));
   return out;
 }
 

@@ -36,12 +36,15 @@ struct TrajectoryOptions {
   bool continuous = false;    // the controller has no hold (R.sampled then needs no margin)
 };
 
-// Throws InputError (validate) for a budget out of range.
+// Throws InputError (validate) for a budget out of range. `progress`: the certificate being made; `boxes`: the
+// boxes of each branch-and-bound run (both may be empty; neither changes a result).
 TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const CertifyConfig& config,
-                                       const Progress& progress = {}, const TrajectoryOptions& options = {});
+                                       const Progress& progress = {}, const TrajectoryOptions& options = {},
+                                       const ProgressFn& boxes = {});
 
-// R.invariant for one given set: the 9 face runs (s-face per joint, e-faces ± per joint).
-Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config, const TrajectorySet& set);
+// R.invariant for one given set: the 9 face runs (s-face per joint, e-faces ± per joint); `boxes` as above.
+Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config, const TrajectorySet& set,
+                                const ProgressFn& boxes = {});
 
 const std::vector<std::string>& trajectory_certificate_ids();
 

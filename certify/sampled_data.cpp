@@ -280,7 +280,8 @@ HoldBound hold_bound(const proofs::ProofSystem& sys, const Inputs& in, const Tra
 }  // namespace
 
 Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config,
-                                  const TrajectorySets& sets, double sample_time, bool continuous) {
+                                  const TrajectorySets& sets, double sample_time, bool continuous,
+                                  const ProgressFn& box_progress) {
   Evidence e = make_evidence(
       "R.sampled", "eqs. (1), (3), (7); zero-order hold", {PaperItem::Eq1, PaperItem::Eq3, PaperItem::Eq7},
       "the sliding condition over B survives the controller's zero-order hold: eta_i^B > Ts rho_i, "
@@ -314,7 +315,7 @@ Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyC
   Inputs in;
   in.box = set_box(sys.controller, sys.region, sets.set);
   in.mass = mass_bounds(sys, in.box);
-  const Budget b = budget_of(config);
+  const Budget b = budget_of(config, box_progress);
   std::size_t boxes = 0;
   if (sys.controller.kind == control::ControllerKind::Afsmc)
     for (int i = 0; i < 3; ++i)

@@ -18,8 +18,10 @@
 
 namespace afsmc::certify {
 
-// `sample_time` is the controller's Ts; `continuous` true when the study's controller has no hold.
+// `sample_time` is the controller's Ts; `continuous` true when the study's controller has no hold; `boxes`
+// reports each branch-and-bound run's boxes (may be empty).
 Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config,
-                                  const TrajectorySets& sets, double sample_time, bool continuous);
+                                  const TrajectorySets& sets, double sample_time, bool continuous,
+                                  const ProgressFn& boxes = {});
 
 }  // namespace afsmc::certify

@@ -91,8 +91,11 @@ int run_gate(const GateCliOptions& o) {
   }
   if (part) collect = reports::assembly_options(part->header, part->units);
   collect.progress = &std::cerr;
-  collect.detailed_progress = ProgressReporter::wanted(o.quiet);  // every Ipopt search, on a terminal only
+  collect.detailed_progress = ProgressReporter::wanted(o.quiet);    // every Ipopt search, on a terminal only
+  ProgressReporter reporter(std::cerr, collect.detailed_progress);  // and the counts of the long steps
+  collect.counts = reporter.callback();
   const reports::Collected c = reports::collect(s, collect);
+  reporter.clear();
 
   reports::GateOptions go;
   go.allow_inconclusive = o.allow_inconclusive;

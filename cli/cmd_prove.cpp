@@ -99,7 +99,8 @@ int run_prove(const ProveOptions& o) {
                                          reporter.callback());
     // R.reaching, R.invariant, R.settling: statements about trajectories (certify/reaching.hpp).
     for (Evidence& e :
-         certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s)).evidence)
+         certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s), reporter.callback())
+             .evidence)
       certs.push_back(std::move(e));
   }
   reporter.clear();

@@ -70,8 +70,11 @@ int run_report(const ReportOptions& o) {
     return kExitOk;
   }
   collect.progress = &std::cerr;
-  collect.detailed_progress = ProgressReporter::wanted(o.quiet);  // every Ipopt search, on a terminal only
+  collect.detailed_progress = ProgressReporter::wanted(o.quiet);    // every Ipopt search, on a terminal only
+  ProgressReporter reporter(std::cerr, collect.detailed_progress);  // and the counts of the long steps
+  collect.counts = reporter.callback();
   const reports::Collected c = reports::collect(s, collect);
+  reporter.clear();
   reports::write_report(o.out, c.results, c.timings, render);
   std::cout << "report written to " << o.out << "/stability.md: overall verdict "
             << to_string(reports::overall_gating(c.results)) << " (" << c.timings.total() << " s)\n";

@@ -30,16 +30,19 @@ void ProgressReporter::update(const std::string& stage, const char* unit, std::s
   if (!enabled_) return;
   const Clock::time_point now = Clock::now();
   std::lock_guard<std::mutex> lock(mutex_);
-  if (stage != stage_) {  // a new stage starts its own clock: only steps longer than `delay_` are shown
-    clear_locked();
-    stage_ = stage;
-    stage_start_ = now;
+  if (stage.empty()) return clear_locked();
+  const auto [it, fresh] = starts_.try_emplace(stage, now);
+  const Clock::duration elapsed = now - it->second;
+  const bool last = total > 0 && done >= total;
+  if (last) starts_.erase(it);
+  // Only steps longer than `delay_` are shown; a new stage clears the line, most likely of one that ended.
+  if (elapsed < delay_) {
+    if (fresh) clear_locked();
+    return;
   }
-  const Clock::duration elapsed = now - stage_start_;
   // Redrawn at most ten times a second, so that fast items do not flood a slow terminal; the last item
   // of a shown stage is always drawn.
-  const bool last = total > 0 && done >= total;
-  if (elapsed < delay_ || (!last && shown_ && now - last_draw_ < std::chrono::milliseconds(100))) return;
+  if (!last && shown_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
   const double secs = std::chrono::duration<double>(elapsed).count();
   std::string line = "afsmc: " + stage + ": ";
   if (total > 0) line += std::to_string(done) + "/" + std::to_string(total) + " " + unit + ", ";
@@ -59,6 +62,14 @@ void ProgressReporter::clear() {
 void ProgressReporter::clear_locked() {
   if (shown_) out_ << "\r\033[K" << std::flush;
   shown_ = false;
+}
+
+ProgressFn prefixed(ProgressFn f, std::string prefix) {
+  if (!f) return {};
+  return [f = std::move(f), prefix = std::move(prefix)](const std::string& stage, const char* unit, std::size_t done,
+                                                        std::size_t total) {
+    f(stage.empty() ? stage : prefix + stage, unit, done, total);  // "" still clears
+  };
 }
 
 std::string format_duration(double seconds) {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <ostream>
 #include <string>
@@ -15,8 +16,9 @@
 namespace afsmc {
 
 // Called after each item of a stage: `done` of `total` items (its unit, e.g. "runs", in `unit`); total = 0
-// for a stage without a count (only its elapsed time is shown). Must be callable from several threads at
-// once (the reporter's is).
+// for a stage without a count (only its elapsed time is shown); done = total > 0 ends the stage (a later call
+// of the same name starts afresh); an empty `stage` only clears the line, before other output to the same
+// stream. Must be callable from several threads at once (the reporter's is).
 using ProgressFn = std::function<void(const std::string& stage, const char* unit, std::size_t done, std::size_t total)>;
 
 class ProgressReporter {
@@ -47,10 +49,15 @@ class ProgressReporter {
   const bool enabled_;
   const Clock::duration delay_;
   std::mutex mutex_;  // updates come from worker threads
-  std::string stage_;
-  Clock::time_point stage_start_{}, last_draw_{};
+  // Each running stage has its own clock: two stages counted on two threads share the line (the latest
+  // update is shown) without restarting each other's elapsed time.
+  std::map<std::string, Clock::time_point> starts_;
+  Clock::time_point last_draw_{};
   bool shown_ = false;
 };
+
+// `f` with `prefix` before every stage name but the empty one (empty when `f` is).
+ProgressFn prefixed(ProgressFn f, std::string prefix);
 
 // "1.2 s", "42 s", "3 min 5 s": durations as a person reads them.
 std::string format_duration(double seconds);

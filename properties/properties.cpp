@@ -93,8 +93,9 @@ Verdict suite_verdict(const SuiteRun& run) {
   return overall(gating);
 }
 
-SuiteEvidence run_property_suite(const study::Study& s, int cases, std::uint64_t seed, int threads) {
-  const SuiteRun run = run_suite(suite_config(s), cases, seed, {}, {}, threads);
+SuiteEvidence run_property_suite(const study::Study& s, int cases, std::uint64_t seed, int threads,
+                                 const SuiteProgress& progress) {
+  const SuiteRun run = run_suite(suite_config(s), cases, seed, {}, progress, threads);
   SuiteEvidence out;
   for (std::size_t k = 0; k < run.properties.size(); ++k)
     (run.properties[k].gating ? out.gating : out.claims).push_back(run.evidence[k]);

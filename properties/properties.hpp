@@ -49,6 +49,7 @@ Verdict suite_verdict(const SuiteRun& run);
 struct SuiteEvidence {
   std::vector<Evidence> gating, claims;
 };
-SuiteEvidence run_property_suite(const study::Study& s, int cases, std::uint64_t seed, int threads = 0);
+SuiteEvidence run_property_suite(const study::Study& s, int cases, std::uint64_t seed, int threads = 0,
+                                 const SuiteProgress& progress = {});
 
 }  // namespace afsmc::properties

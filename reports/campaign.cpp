@@ -86,16 +86,17 @@ ProofChain run_proof_chain(const study::Study& s, const CollectOptions& o, const
 }
 
 std::optional<EvidenceGroup> certificates_group(const study::Study& s, const CollectOptions& o, const EvidenceGroup& ob,
-                                                const StepProgress& progress) {
+                                                const StepProgress& progress, const ProgressFn& boxes) {
   if (!o.certificates || !ob.gating) return std::nullopt;
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
   return guarded_group("certificates", "Certified enclosures", false, [&] {
-    EvidenceGroup g{"certificates", "Certified enclosures", false,
-                    certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress)};
+    EvidenceGroup g{
+        "certificates", "Certified enclosures", false,
+        certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress, {}, boxes)};
     // R.reaching, R.invariant, R.settling, R.sampled: statements about trajectories (certify/reaching.hpp).
     for (Evidence& e :
-         certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s)).evidence)
+         certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s), boxes).evidence)
       g.items.push_back(std::move(e));
     return g;
   });

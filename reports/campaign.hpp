@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "common/progress.hpp"
 #include "common/shard.hpp"
 #include "properties/property.hpp"
 #include "reports/results.hpp"
@@ -56,9 +57,10 @@ using StepProgress = std::function<void(const std::string&)>;
 ProofChain run_proof_chain(const study::Study& run, const CollectOptions& o, const StepProgress& progress = {});
 // The certificates after the obligations `ob` (nullopt when options.certificates is off or the obligations
 // are not gating, i.e. for CTC): C.* bracket the searched constants of `ob`; a step that throws is one
-// INCONCLUSIVE evidence (guarded_group.hpp).
+// INCONCLUSIVE evidence (guarded_group.hpp). `boxes`: each branch-and-bound run's boxes (may be empty).
 std::optional<EvidenceGroup> certificates_group(const study::Study& run, const CollectOptions& o,
-                                                const EvidenceGroup& ob, const StepProgress& progress = {});
+                                                const EvidenceGroup& ob, const StepProgress& progress = {},
+                                                const ProgressFn& boxes = {});
 // A property of the suite as run: its evidence, whether it gates, and what `afsmc check` prints of its run
 // (from JSON the run's observations keep only their one-line details, all that the output shows).
 struct PropertyUnit {

@@ -3,6 +3,7 @@
 #include <boost/math/special_functions/beta.hpp>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <future>
 #include <limits>
 #include <mutex>
@@ -32,16 +33,15 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+using Say = std::function<void(const std::string&)>;
+
 // Times one step of collect() and announces it on the progress stream.
 class StepTimer {
  public:
-  StepTimer(Timings& t, std::ostream* progress, std::mutex& m) : t_(t), progress_(progress), m_(m) {}
+  StepTimer(Timings& t, const Say& say) : t_(t), say_(say) {}
   template <class F>
   auto operator()(const std::string& name, F&& f) {
-    if (progress_) {
-      const std::lock_guard<std::mutex> lock(m_);
-      *progress_ << "afsmc: " << name << " ..." << std::endl;
-    }
+    if (say_) say_("afsmc: " + name + " ...");
     const auto start = Clock::now();
     if constexpr (std::is_void_v<decltype(f())>) {
       f();
@@ -58,8 +58,7 @@ class StepTimer {
     t_.steps.emplace_back(name, std::chrono::duration<double>(Clock::now() - start).count());
   }
   Timings& t_;
-  std::ostream* progress_;
-  std::mutex& m_;  // one line at a time on the progress stream, whichever thread writes
+  const Say& say_;
 };
 
 // The upper end of the two-sided 95 % Clopper-Pearson interval for a rate of k in n.
@@ -298,19 +297,30 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   // use neither Ipopt nor anything the obligations touch. Every step fills its own variables; the groups
   // are assembled in a fixed order afterwards, so the results do not depend on the scheduling.
   Timings proof_timing;
+  // One writer at a time on the progress stream, whichever thread: the stage lines, and the counts' line,
+  // cleared before each stage line.
   std::mutex progress_mutex;
+  Say say;
+  if (o.progress)
+    say = [&](const std::string& line) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      if (o.counts) o.counts("", "", 0, 0);
+      *o.progress << line << std::endl;
+    };
+  ProgressFn counts;
+  if (o.counts)
+    counts = [&](const std::string& stage, const char* unit, std::size_t done, std::size_t total) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      o.counts(stage, unit, done, total);
+    };
+  proofs::Progress detail;  // every search of the obligations, and the certificate being made
+  if (say && o.detailed_progress) detail = [&](const std::string& m) { say("afsmc:   " + m); };
   auto obligations = std::async(o.parallel ? std::launch::async : std::launch::deferred, [&] {
-    StepTimer step(proof_timing, o.progress, progress_mutex);
+    StepTimer step(proof_timing, say);
     return step("proof obligations", [&] {
       if (given_chain) return given_chain->obligations;
       if (o.obligations_override) return *o.obligations_override;
-      proofs::Progress progress;
-      if (o.progress && o.detailed_progress)
-        progress = [&](const std::string& m) {
-          const std::lock_guard<std::mutex> lock(progress_mutex);
-          *o.progress << "afsmc:   " << m << std::endl;
-        };
-      return obligations_group(s, progress);
+      return obligations_group(s, detail, counts);
     });
   });
   // The certificates need the searched constants: they follow the obligations in the same thread.
@@ -322,21 +332,13 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     } else if (o.certificates_override) {
       certs = *o.certificates_override;
     } else if (o.certificates && ob.gating) {
-      StepTimer step(proof_timing, o.progress, progress_mutex);
-      certs = step("certified enclosures", [&] {
-        StepProgress progress;
-        if (o.progress && o.detailed_progress)
-          progress = [&](const std::string& m) {
-            const std::lock_guard<std::mutex> lock(progress_mutex);
-            *o.progress << "afsmc:   " << m << std::endl;
-          };
-        return certificates_group(s, o, ob, progress);
-      });
+      StepTimer step(proof_timing, say);
+      certs = step("certified enclosures", [&] { return certificates_group(s, o, ob, detail, counts); });
     }
     return std::make_pair(std::move(ob), std::move(certs));
   });
 
-  StepTimer step(out.timings, o.progress, progress_mutex);
+  StepTimer step(out.timings, say);
   std::vector<EvidenceGroup> models = step("model structural checks", [&] {
     std::vector<EvidenceGroup> g = model_gating_groups(s);
     for (auto& ref : reference_model_groups(s)) g.push_back(std::move(ref));
@@ -345,7 +347,13 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
 
   const properties::SuiteEvidence suite = step("property suite", [&] {
     if (o.units) return property_suite_from_units(s, *o.units);
-    return properties::run_property_suite(s, s.properties.cases, s.properties.seed);
+    properties::SuiteProgress started;
+    if (counts)
+      started = [&](std::size_t k, std::size_t n, const std::string&) { counts("property suite", "properties", k, n); };
+    properties::SuiteEvidence e = properties::run_property_suite(s, s.properties.cases, s.properties.seed, 0, started);
+    const std::size_t n = e.gating.size() + e.claims.size();
+    if (counts && n > 0) counts("property suite", "properties", n, n);  // the suite's end
+    return e;
   });
 
   EvidenceGroup scenarios = step("closed-loop scenarios", [&] {
@@ -374,8 +382,8 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   });
 
   step("Monte Carlo", [&] {
-    r.monte_carlo =
-        o.units ? monte_carlo_report_of(s, monte_carlo_runs_from_units(s, *o.units)) : monte_carlo_report(s, plant);
+    r.monte_carlo = o.units ? monte_carlo_report_of(s, monte_carlo_runs_from_units(s, *o.units))
+                            : monte_carlo_report(s, plant, counts);
   });
   EvidenceGroup errata = step("errata experiments", [&] {
     return EvidenceGroup{"errata", "Experiments behind the errata", false, errata_experiments(s)};

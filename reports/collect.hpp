@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "common/progress.hpp"
 #include "reports/results.hpp"
 #include "study/study.hpp"
 
@@ -40,6 +41,9 @@ struct CollectOptions {
   bool record_git_commit = true;                   // false: "not recorded" (committed copies of the report)
   std::ostream* progress = nullptr;                // one line per step as it starts (the CLI passes stderr)
   bool detailed_progress = false;                  // also every search of the obligations (the CLI: stderr is a tty)
+  // Items done of total in the long steps (Ipopt starts, boxes, properties, Monte Carlo runs), from two
+  // threads; its line is cleared (stage "") before each line on `progress`. The CLI: on a terminal only.
+  ProgressFn counts;
   // Evidence of the obligations computed earlier (e.g. read from a results.json), used INSTEAD of running
   // them. Nothing in the report marks it: only the staleness test of the committed report uses it, to
   // compare everything else within the default test budget (the full comparison is its [long] twin).

@@ -91,14 +91,14 @@ EvidenceGroup scenarios_under_test_group(const study::Study& s) {
   return g;
 }
 
-MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<double>& plant) {
+MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<double>& plant, const ProgressFn& runs) {
   const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");
   const sim::MonteCarloResult r =
-      sim::run_monte_carlo(plant, s.controller, sc, s.integrator, s.monte_carlo, s.plant.torque_limit);
+      sim::run_monte_carlo(plant, s.controller, sc, s.integrator, s.monte_carlo, s.plant.torque_limit, {}, runs);
   return monte_carlo_report_of(s, r.runs);
 }
 
-EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress) {
+EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress, const ProgressFn& starts) {
   if (s.controller.kind == control::ControllerKind::Ctc) {
     // The stability argument of eqs. (5)-(10) is about a sliding surface: nothing to prove for CTC.
     Evidence e =
@@ -111,7 +111,7 @@ EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& p
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   return guarded_group("obligations", "Proof obligations O5-O10", true, [&] {
     return EvidenceGroup{"obligations", "Proof obligations O5-O10", true,
-                         proofs::prove_all(plant, s.controller, s.region, s.proof, progress)};
+                         proofs::prove_all(plant, s.controller, s.region, s.proof, progress, starts)};
   });
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "common/progress.hpp"
 #include "model/model.hpp"
 #include "model/structural_checks.hpp"
 #include "proofs/prove.hpp"
@@ -33,11 +34,14 @@ ScenarioRun run_scenario_once(const model::Model<double>& plant, const control::
 // requirement (the same evidence collect() files; the comparison baselines are not run).
 EvidenceGroup scenarios_under_test_group(const study::Study& s);
 
-// The Monte Carlo campaign of the study's [monte_carlo] on `plant`.
-MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<double>& plant);
+// The Monte Carlo campaign of the study's [monte_carlo] on `plant`; `runs` is told each run done (may be empty).
+MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<double>& plant,
+                                    const ProgressFn& runs = {});
 
 // "obligations": O5-O10 on the study's region (a step that throws is INCONCLUSIVE evidence); for CTC one
-// not-applicable evidence and the group is not gating.
-EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress = {});
+// not-applicable evidence and the group is not gating. `progress`: each search's name; `starts`: its starts done
+// of total (both may be empty).
+EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress = {},
+                                const ProgressFn& starts = {});
 
 }  // namespace afsmc::reports

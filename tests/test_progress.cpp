@@ -1,5 +1,6 @@
 // The progress line of long work (common/progress.hpp): shown only when enabled (a terminal, no --quiet),
-// never otherwise, so logs and report bytes stay clean; and --quiet is accepted by the long commands.
+// never otherwise, so logs and report bytes stay clean; the certificates and the report's Monte Carlo step
+// count into it; and --quiet is accepted by the long commands.
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,11 +12,53 @@
 #include <sstream>
 #include <string>
 
+#include "certify/certify.hpp"
+#include "certify/reaching.hpp"
 #include "common/progress.hpp"
+#include "reports/gating_groups.hpp"
+#include "study/load.hpp"
 #include "test_helpers.hpp"
 
 using afsmc::ProgressReporter;
 namespace fs = std::filesystem;
+namespace certify = afsmc::certify;
+
+namespace {
+afsmc::study::Study default_study() {
+  return afsmc::study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/default.toml");
+}
+afsmc::proofs::ProofSystem system_of(const afsmc::study::Study& s) {
+  return {afsmc::model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
+}
+certify::CertifyConfig small_budget() {
+  certify::CertifyConfig c;
+  c.max_boxes = 300;
+  c.threads = 1;
+  return c;
+}
+// What the certificates write through the callback of a reporter enabled or not (delay 0).
+std::string certificate_progress(bool enabled) {
+  const afsmc::study::Study s = default_study();
+  std::ostringstream out;
+  {
+    ProgressReporter r(out, enabled, std::chrono::seconds(0));
+    certify::certify_obligations(system_of(s), small_budget(), {}, {}, {"C.O5.lambda_min"}, r.callback());
+    certify::certify_trajectory_sets(system_of(s), small_budget(), {}, {}, r.callback());
+  }
+  return out.str();
+}
+std::string monte_carlo_progress(bool enabled) {
+  afsmc::study::Study s = default_study();
+  s.monte_carlo.runs = 3;
+  for (auto& sc : s.scenarios) sc.duration = 0.05;
+  std::ostringstream out;
+  {
+    ProgressReporter r(out, enabled, std::chrono::seconds(0));
+    afsmc::reports::monte_carlo_report(s, afsmc::model::Model<double>(s.plant.variant, s.plant.params), r.callback());
+  }
+  return out.str();
+}
+}  // namespace
 
 TEST_CASE("a disabled reporter writes nothing and hands out empty callbacks", "[progress]") {
   std::ostringstream out;
@@ -48,6 +91,35 @@ TEST_CASE("a stage shorter than the delay is never shown", "[progress]") {
   for (std::size_t k = 1; k <= 100; ++k) r.update("quick", "items", k, 100);
   r.clear();
   CHECK(out.str().empty());
+}
+
+TEST_CASE("an empty stage clears the line; stages from two threads keep their own clocks", "[progress]") {
+  std::ostringstream out;
+  ProgressReporter r(out, true, std::chrono::seconds(0));
+  r.update("a", "runs", 1, 4);
+  r.update("b", "boxes", 1, 9);
+  r.update("a", "runs", 4, 4);  // the last item is drawn however soon after the last draw
+  CHECK_THAT(out.str(), Catch::Contains("afsmc: a: 4/4 runs"));
+  out.str("");
+  r.update("", "", 0, 0);
+  CHECK(out.str() == "\r\033[K");
+  out.str("");
+  r.update("", "", 0, 0);  // nothing shown: nothing to clear
+  CHECK(out.str().empty());
+}
+
+TEST_CASE("every branch-and-bound run of the C.* and R.* certificates counts its boxes", "[progress][certify]") {
+  const std::string s = certificate_progress(true);
+  CHECK_THAT(s, Catch::Contains("afsmc: certify: ") && Catch::Contains("/300 boxes, "));
+  CHECK_THAT(s, Catch::Contains("certify: -lambda_min"));       // C.O5.lambda_min
+  CHECK_THAT(s, Catch::Contains("certify: sign(s_1) sdot_1"));  // R.reaching
+  CHECK_THAT(s, Catch::Contains("certify: e_1 edot_1"));        // R.invariant's faces
+  CHECK(certificate_progress(false).empty());
+}
+
+TEST_CASE("the report's Monte Carlo step counts its runs", "[progress]") {
+  CHECK_THAT(monte_carlo_progress(true), Catch::Contains("afsmc: monte carlo: 3/3 runs, "));
+  CHECK(monte_carlo_progress(false).empty());
 }
 
 TEST_CASE("progress is not wanted when stderr is not a terminal, nor with --quiet", "[progress]") {
