@@ -4,6 +4,10 @@
 
 #include "certify/norms.hpp"
 
+namespace afsmc::proofs {
+template ClosedLoopPoint<certify::Grad> closed_loop(const ProofSystem&, const RegionPoint<certify::Grad>&);
+}  // namespace afsmc::proofs
+
 namespace afsmc::certify {
 
 Box region_box(const proofs::Region& r) {

@@ -83,3 +83,10 @@ SlidingSplit sliding_split(const SlidingDomain& d, const Box& box, const std::ar
 std::vector<double> smear_of(const Box& box, const std::array<Interval, kVars>& g);
 
 }  // namespace afsmc::certify
+
+namespace afsmc::proofs {
+// The closed loop on the enclosure scalar, compiled once (region_enclosure.cpp).
+extern template ClosedLoopPoint<certify::Grad> closed_loop(const ProofSystem&, const RegionPoint<certify::Grad>&);
+}  // namespace afsmc::proofs
+
+namespace afsmc::certify {}  // namespace afsmc::certify

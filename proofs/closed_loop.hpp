@@ -140,4 +140,9 @@ ClosedLoopPoint<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) 
   return c;
 }
 
+// Compiled once (closed_loop.cpp; the enclosure scalar in certify/region_enclosure.cpp) instead of in every
+// file that evaluates the loop: each instantiation costs seconds of compilation.
+extern template ClosedLoopPoint<double> closed_loop(const ProofSystem&, const RegionPoint<double>&);
+extern template ClosedLoopPoint<AutoDiff> closed_loop(const ProofSystem&, const RegionPoint<AutoDiff>&);
+
 }  // namespace afsmc::proofs

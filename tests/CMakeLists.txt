@@ -4,6 +4,9 @@ option(AFSMC_LONG_TESTS "Also register the long campaigns (Catch2 tag [long], ct
 # One Catch2 main for every test executable, compiled once.
 add_library(afsmc_catch_main OBJECT catch_main.cpp)
 target_link_libraries(afsmc_catch_main PUBLIC Catch2::Catch2 afsmc_headers afsmc_source_dir)
+# Catch2's runner is not a hot loop: -O1 compiles it in 17 s of CPU instead of 28 s at -O3 (not -O0:
+# the out-of-line std:: code it shares with the libraries may be the copy the linker keeps).
+target_compile_options(afsmc_catch_main PRIVATE -O1)
 
 # Seconds of an executable's longest test case (idle 2-core machine): ctest -j starts these executables'
 # tests first (COST), so no long test is left for the end while the other core idles. Others: ctest's own
