@@ -29,8 +29,11 @@ int run_baseline(const BaselineOptions& o) {
   collect.quick = o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;
   collect.progress = &std::cerr;
-  collect.detailed_progress = ProgressReporter::wanted(o.quiet);  // every Ipopt search, on a terminal only
+  collect.detailed_progress = ProgressReporter::wanted(o.quiet);    // every Ipopt search, on a terminal only
+  ProgressReporter reporter(std::cerr, collect.detailed_progress);  // and the counts of the long steps
+  collect.counts = reporter.callback();
   const reports::Collected c = reports::collect(s, collect);
+  reporter.clear();
   const reports::Baseline b = reports::make_baseline(c.results);
   write_files_atomically({{o.out, reports::baseline_to_json(b)}});  // never a truncated baseline
   const Verdict v = reports::overall_gating(c.results);
