@@ -32,18 +32,19 @@ afsmc::proofs::ProofSystem system_of(const afsmc::study::Study& s) {
 }
 certify::CertifyConfig small_budget() {
   certify::CertifyConfig c;
-  c.max_boxes = 300;
+  c.max_boxes = 100;  // every run reports from its first round: a small budget shows the same names
   c.threads = 1;
   return c;
 }
-// What the certificates write through the callback of a reporter enabled or not (delay 0).
-std::string certificate_progress(bool enabled) {
+// What the certificates write through the callback of a reporter enabled or not (delay 0); the trajectory
+// sets (≈ 7 s) only where asked.
+std::string certificate_progress(bool enabled, bool trajectory_sets) {
   const afsmc::study::Study s = default_study();
   std::ostringstream out;
   {
     ProgressReporter r(out, enabled, std::chrono::seconds(0));
     certify::certify_obligations(system_of(s), small_budget(), {}, {}, {"C.O5.lambda_min"}, r.callback());
-    certify::certify_trajectory_sets(system_of(s), small_budget(), {}, {}, r.callback());
+    if (trajectory_sets) certify::certify_trajectory_sets(system_of(s), small_budget(), {}, {}, r.callback());
   }
   return out.str();
 }
@@ -93,7 +94,7 @@ TEST_CASE("a stage shorter than the delay is never shown", "[progress]") {
   CHECK(out.str().empty());
 }
 
-TEST_CASE("an empty stage clears the line; stages from two threads keep their own clocks", "[progress]") {
+TEST_CASE("an empty stage clears the line, and stages from two threads keep their own clocks", "[progress]") {
   std::ostringstream out;
   ProgressReporter r(out, true, std::chrono::seconds(0));
   r.update("a", "runs", 1, 4);
@@ -109,12 +110,12 @@ TEST_CASE("an empty stage clears the line; stages from two threads keep their ow
 }
 
 TEST_CASE("every branch-and-bound run of the C.* and R.* certificates counts its boxes", "[progress][certify]") {
-  const std::string s = certificate_progress(true);
-  CHECK_THAT(s, Catch::Contains("afsmc: certify: ") && Catch::Contains("/300 boxes, "));
+  const std::string s = certificate_progress(true, true);
+  CHECK_THAT(s, Catch::Contains("afsmc: certify: ") && Catch::Contains("/100 boxes, "));
   CHECK_THAT(s, Catch::Contains("certify: -lambda_min"));       // C.O5.lambda_min
   CHECK_THAT(s, Catch::Contains("certify: sign(s_1) sdot_1"));  // R.reaching
   CHECK_THAT(s, Catch::Contains("certify: e_1 edot_1"));        // R.invariant's faces
-  CHECK(certificate_progress(false).empty());
+  CHECK(certificate_progress(false, false).empty());
 }
 
 TEST_CASE("the report's Monte Carlo step counts its runs", "[progress]") {
