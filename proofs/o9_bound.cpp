@@ -8,14 +8,42 @@
 
 namespace afsmc::proofs {
 
+namespace {
+
+// The searches of β1 and β2 and the constants (with O5's μ) they give.
+struct ConstantSearches {
+  SearchOutcome b1, b2;
+  Constants constants;
+  bool reliable = false;
+};
+
+ConstantSearches search_constants(const ProofSystem& sys, const SearchSettings& search, double mu, bool mu_reliable) {
+  ConstantSearches c;
+  c.b1 = worst_case_search(sys, spectral_norm_objective(sys, "beta1 = sup ||Mdot||", false, PlantMassRate{}), search);
+  c.b2 = diagonal_norm_search(sys, "beta2 = sup ||lambdadot||", LambdaRate{}, search);
+  c.constants = Constants{c.b1.best(), c.b2.best(), mu, 1e-2 * std::max(1e-9, sys.region.e_max.maxCoeff())};
+  c.reliable = search_reliable(c.b1) && search_reliable(c.b2) && mu_reliable && std::isfinite(c.constants.beta1) &&
+               std::isfinite(c.constants.beta2) && std::isfinite(mu);
+  return c;
+}
+
+}  // namespace
+
+O9Result prove_o9_constants(const ProofSystem& sys, const SearchSettings& search, double mu, bool mu_reliable) {
+  const ConstantSearches c = search_constants(sys, search, mu, mu_reliable);
+  O9Result r;
+  r.constants = c.constants;
+  r.reliable = c.reliable;
+  return r;
+}
+
 O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double mu, bool mu_reliable) {
   O9Result r;
-  const SearchOutcome b1 =
-      worst_case_search(sys, spectral_norm_objective(sys, "beta1 = sup ||Mdot||", false, PlantMassRate{}), search);
-  const SearchOutcome b2 = diagonal_norm_search(sys, "beta2 = sup ||lambdadot||", LambdaRate{}, search);
-  r.constants = Constants{b1.best(), b2.best(), mu, 1e-2 * std::max(1e-9, sys.region.e_max.maxCoeff())};
-  r.reliable = search_reliable(b1) && search_reliable(b2) && mu_reliable && std::isfinite(r.constants.beta1) &&
-               std::isfinite(r.constants.beta2) && std::isfinite(mu);
+  const ConstantSearches c = search_constants(sys, search, mu, mu_reliable);
+  const SearchOutcome& b1 = c.b1;
+  const SearchOutcome& b2 = c.b2;
+  r.constants = c.constants;
+  r.reliable = c.reliable;
 
   Evidence e;
   e.id = "O9.bound";

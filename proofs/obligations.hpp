@@ -34,6 +34,9 @@ struct O9Result {
   bool reliable = false;  // every search converged
 };
 O9Result prove_o9(const ProofSystem& sys, const SearchSettings& search, double mu, bool mu_reliable);
+// Only O9's constants and their reliability, the same as prove_o9's, without the search of (9) itself
+// (evidence empty): for callers that need only the constants, e.g. the O10 steps.
+O9Result prove_o9_constants(const ProofSystem& sys, const SearchSettings& search, double mu, bool mu_reliable);
 
 // O10: the gain condition (10): soundness, adequacy, decrease, and the gain scale it needs.
 std::vector<Evidence> prove_o10(const ProofSystem& sys, const SearchSettings& search, const Constants& k,

@@ -8,11 +8,11 @@ target_link_libraries(afsmc_catch_main PUBLIC Catch2::Catch2 afsmc_headers afsmc
 # Seconds of an executable's longest test case (idle 2-core machine): ctest -j starts these executables'
 # tests first (COST), so no long test is left for the end while the other core idles. Others: ctest's own
 # cost data from earlier runs.
-set(AFSMC_TEST_COST_test_proof_obligations 33)
-set(AFSMC_TEST_COST_test_certify_composition 30)
+set(AFSMC_TEST_COST_test_proof_obligations 22)
+set(AFSMC_TEST_COST_test_certify_composition 19)
 set(AFSMC_TEST_COST_test_certify_sampled 20)
-set(AFSMC_TEST_COST_test_fault_injection 19)
-set(AFSMC_TEST_COST_test_report_determinism 15)
+set(AFSMC_TEST_COST_test_fault_injection 4)
+set(AFSMC_TEST_COST_test_report_determinism 28)
 set(AFSMC_TEST_COST_test_gate_cli 12)
 set(AFSMC_TEST_COST_test_report_committed 11)
 set(AFSMC_TEST_COST_test_certify_reduced 10)

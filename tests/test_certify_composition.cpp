@@ -135,7 +135,13 @@ TEST_CASE("composition: the default study's (9) and decrease are certified by it
   {
     study::Study s = study::default_study();
     s.controller.law = control::Law::Printed;
-    const std::vector<Evidence> ev = certify_obligations(system_of(s), c, {}, {}, {"C.O9.bound", "C.O10.decrease"});
+    // A smaller budget: the composition's premises are decided on the root box (the printed law is not the
+    // derived one), the constants need only finite upper ends for that, and (9)'s violation is found in 6
+    // boxes. (At 4000 boxes β2's bracket alone took 3/4 of this half; C.O10.decrease found a point with
+    // dV/dt > 0 at 2111 boxes, at 400 it may stop at the budget instead: either way it is not certified.)
+    CertifyConfig small = c;
+    small.max_boxes = 400;
+    const std::vector<Evidence> ev = certify_obligations(system_of(s), small, {}, {}, {"C.O9.bound", "C.O10.decrease"});
     for (const Evidence& e : ev) {
       INFO(e.id);
       CHECK(figure(e, "composition") == 0.0);

@@ -42,6 +42,17 @@ CertifyConfig config() {
   return c;
 }
 
+// For the Ts the certificate must refuse: 100 boxes per rate bracket instead of 500. At the full budget it
+// refuses them by far (5 ms: T / T_guess 1.03 after the second guess, margin.joint1 -0.48 against eta1 0.079;
+// 10 ms: T / T_guess 1.86) and takes the same path at 100 boxes, whose bounds are a few % looser (1.06, -0.93;
+// 1.92): these tests guard that path (the self-consistency check, the margins' sign, the verdict and its note);
+// the bounds' tightness is the 1 kHz test's, at the full budget.
+CertifyConfig refusal_config() {
+  CertifyConfig c = config();
+  c.max_boxes = 100;
+  return c;
+}
+
 TEST_CASE("R.sampled: the default study survives the 1 kHz hold, and its bounds hold at points of B",
           "[certify][sampled]") {
   const study::Study s = study::default_study();
@@ -85,7 +96,7 @@ TEST_CASE("R.sampled: the default study survives the 1 kHz hold, and its bounds 
 
 TEST_CASE("R.sampled: a sample time past the largest is not certified", "[certify][sampled]") {
   const study::Study s = study::default_study();
-  const Evidence e = sampled_data_certificate(system_of(s), config(), default_sets(s), 5e-3, false);
+  const Evidence e = sampled_data_certificate(system_of(s), refusal_config(), default_sets(s), 5e-3, false);
   CHECK(e.verdict == Verdict::Inconclusive);
   CHECK_FALSE(e.strength == Strength::Certified);
   CHECK(figure(e, "margin.joint1") < 0.0);  // joint 1: the smallest eta (K1 / M11) meets the largest hold term
@@ -110,7 +121,7 @@ TEST_CASE("R.sampled: nothing without a certified B, the margin is eta itself wi
 
 TEST_CASE("R.sampled: a hold too large for its own bound is INCONCLUSIVE and says by how much", "[certify][sampled]") {
   const study::Study s = study::default_study();
-  const Evidence e = sampled_data_certificate(system_of(s), config(), default_sets(s), 1e-2, false);
+  const Evidence e = sampled_data_certificate(system_of(s), refusal_config(), default_sets(s), 1e-2, false);
   CHECK(e.verdict == Verdict::Inconclusive);
   CHECK_FALSE(e.strength == Strength::Certified);
   CHECK(e.worst > 1.0);  // proven sup |taudot| over the hold size it assumed

@@ -67,6 +67,10 @@ model::Parameters<double> nan_parameters() {
 TEST_CASE("fault: Ipopt stopped after one iteration is never a PASS of an obligation", "[fault][proofs]") {
   study::Study s = small_proof_study();
   s.proof.max_iterations = 1;
+  // Sign switching: 8 sign cells of s per search instead of sat's 56 (a seventh of the Ipopt runs). Every
+  // obligation still runs its searches, each start stopped after one iteration, with the same verdicts as
+  // under sat (the identities PASS without Ipopt, every searched one INCONCLUSIVE).
+  s.controller.switching.kind = control::Switching::Sign;
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const std::vector<Evidence> ev = proofs::prove_all(plant, s.controller, s.region, s.proof);
   int searched = 0;

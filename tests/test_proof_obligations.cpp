@@ -50,13 +50,13 @@ const Evidence& find(const std::vector<Evidence>& ev, const std::string& id) {
 
 std::vector<Evidence> prove(const ProofSystem& s) { return prove_all(s.plant, s.controller, s.region, s.config); }
 
-// prove_all's chain up to O9's constants, then only the O10 steps a test asserts on: O10.gain_scale, most
-// of O10's cost, is left out. {O10.soundness, O10.decrease} or {O10.adequacy}.
+// prove_all's chain up to O9's constants (not the search of (9) itself), then only the O10 steps a test
+// asserts on: O10.gain_scale, most of O10's cost, is left out. {O10.soundness, O10.decrease} or {O10.adequacy}.
 std::vector<Evidence> prove_o10_steps(const ProofSystem& sys, bool adequacy) {
   validate_proof_input(sys.controller, sys.region, sys.config);
   const SearchSettings search = settings(sys);
   const O5Result o5 = prove_o5(sys, search);
-  const O9Result o9 = prove_o9(sys, search, o5.mu, o5.mu_reliable);
+  const O9Result o9 = prove_o9_constants(sys, search, o5.mu, o5.mu_reliable);
   if (adequacy) return {prove_o10_adequacy(sys, search, o9.constants, o9.reliable)};
   return prove_o10_decrease(sys, search, o9.constants, o9.reliable);
 }

@@ -16,7 +16,7 @@ using namespace afsmc::reports;
 namespace {
 
 // Every component, but small: sign switching (8 search cells instead of 56), short scenarios, few starts,
-// samples, cases and runs.
+// Ipopt iterations, samples, cases and runs.
 study::Study small_study() {
   study::Study s = study::default_study();
   s.name = "small";
@@ -24,7 +24,7 @@ study::Study small_study() {
   for (auto& sc : s.scenarios) sc.duration = 0.3;
   s.proof.starts = 1;
   s.proof.samples = 64;
-  s.proof.max_iterations = 50;
+  s.proof.max_iterations = 25;  // every verdict in the report is as at 50, at 2/3 of the Ipopt time
   s.properties.cases = 3;
   s.monte_carlo.runs = 3;
   s.monte_carlo.threads = 2;
