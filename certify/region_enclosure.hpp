@@ -88,5 +88,3 @@ namespace afsmc::proofs {
 // The closed loop on the enclosure scalar, compiled once (region_enclosure.cpp).
 extern template ClosedLoopPoint<certify::Grad> closed_loop(const ProofSystem&, const RegionPoint<certify::Grad>&);
 }  // namespace afsmc::proofs
-
-namespace afsmc::certify {}  // namespace afsmc::certify

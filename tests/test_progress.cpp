@@ -37,7 +37,7 @@ certify::CertifyConfig small_budget() {
   return c;
 }
 // What the certificates write through the callback of a reporter enabled or not (delay 0); the trajectory
-// sets (≈ 7 s) only where asked.
+// sets (the longer part) only where asked.
 std::string certificate_progress(bool enabled, bool trajectory_sets) {
   const afsmc::study::Study s = default_study();
   std::ostringstream out;
