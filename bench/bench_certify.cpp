@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <random>
 
 #include "certify/certify.hpp"
 #include "certify/problems.hpp"
@@ -125,8 +126,35 @@ void BM_searched_prove(benchmark::State& state) {
   }
 }
 
+// The interval product the enclosures spend a third of their time in: Boost's operator* (Arg 0, the
+// baseline) against the branch-free one of common/scalar.hpp (Arg 1, the same bounds bit for bit), on 4096
+// random intervals of [-2, 2] (every sign case), 4096 x 256 products per iteration.
+void BM_interval_product(benchmark::State& state) {
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  std::vector<Interval> xs;
+  for (int i = 0; i < 4096; ++i) {
+    double a = u(rng), b = u(rng);
+    if (a > b) std::swap(a, b);
+    xs.emplace_back(a, b);
+  }
+  const bool ours = state.range(0) != 0;
+  for (auto _ : state) {
+    double sink = 0.0;
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      for (std::size_t j = 0; j < 256; ++j) {
+        const Interval& y = xs[(i * 7 + j) % xs.size()];
+        sink += (ours ? xs[i] * y : boost::numeric::operator*(xs[i], y)).upper();
+      }
+    benchmark::DoNotOptimize(sink);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(xs.size()) * 256);
+  state.SetLabel(ours ? "branch-free (common/scalar.hpp)" : "Boost's operator*");
+}
+
 }  // namespace
 
+BENCHMARK(BM_interval_product)->Arg(0)->Arg(1);
 BENCHMARK(BM_searched_prove)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(BM_certificate, lambda_min, std::string("C.O5.lambda_min"))
     ->UseManualTime()

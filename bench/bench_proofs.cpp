@@ -4,11 +4,16 @@
 // evaluations summed over every search, solver runs, obligations that PASS, and ratio_to_baseline =
 // seconds / seconds of the first row (Sherman-Morrison, 1 worker) in the same run. One iteration each: a
 // run is deterministic (the evaluations are the reproducible figure; the seconds depend on the load).
+// BM_search_clock: one search (max dV/dt over the default region's 56 cells, one start each, one process)
+// with Ipopt's getrusage calls answered by the system call (baseline row) or by the monotonic clock
+// (proofs/ipopt_clock.hpp); counters: seconds, getrusage calls answered by the clock, ratio_to_baseline.
 //   build/bin/bench_proofs --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 
+#include "proofs/ipopt_clock.hpp"
+#include "proofs/objectives.hpp"
 #include "proofs/prove.hpp"
 #include "study/load.hpp"
 
@@ -50,7 +55,35 @@ void BM_prove(benchmark::State& state) {
                  (workers == 0 ? std::string("per core") : std::to_string(workers)));
 }
 
+double clock_baseline_seconds = 0.0;
+
+void BM_search_clock(benchmark::State& state) {
+  const study::Study s = study::default_study();
+  const proofs::ProofSystem sys{model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
+  proofs::SearchSettings settings = proofs::search_settings(s.proof);
+  settings.starts = 1;
+  settings.workers = 1;
+  settings.solver.substitute_clock = state.range(0) != 0;
+  const proofs::Objective objective = proofs::vdot_objective(sys);
+  for (auto _ : state) {
+    const unsigned long long answers = proofs::ipopt_clock_answers();
+    const auto t0 = std::chrono::steady_clock::now();
+    const proofs::SearchOutcome out = proofs::worst_case_search(sys, objective, settings);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    state.SetIterationTime(seconds);
+    if (clock_baseline_seconds == 0.0) clock_baseline_seconds = seconds;
+    state.counters["seconds"] = seconds;
+    state.counters["clock_answers"] = static_cast<double>(proofs::ipopt_clock_answers() - answers);
+    state.counters["ipopt_evaluations"] = static_cast<double>(out.ipopt_evaluations);
+    state.counters["worst"] = out.best();
+    state.counters["ratio_to_baseline"] = seconds / clock_baseline_seconds;
+  }
+  state.SetLabel(state.range(0) ? "getrusage from the clock" : "getrusage system call");
+}
+
 }  // namespace
+
+BENCHMARK(BM_search_clock)->Arg(0)->Arg(1)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 
 // The baseline row first: {extended?, workers (0 = one per core)}.
 BENCHMARK(BM_prove)->Args({0, 1})->Args({1, 1})->Args({0, 0})->Args({1, 0})->UseManualTime()->Iterations(1)->Unit(

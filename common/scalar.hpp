@@ -7,6 +7,7 @@
 #include <boost/numeric/interval.hpp>
 #include <unsupported/Eigen/AutoDiff>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -78,6 +79,33 @@ struct OutwardRounding {
 using Interval = boost::numeric::interval<
     double,
     boost::numeric::interval_lib::policies<OutwardRounding, boost::numeric::interval_lib::checking_base<double>>>;
+
+// x·y with the same bounds as Boost's operator*, without its branches on the signs (the products were a
+// third of the time of the certificates). Boost picks, by the signs, the product that is exactly the
+// extreme; rounding to nearest is monotone, so that product's rounded value is also the extreme of the four
+// rounded products, and OutwardRounding's down/up are monotone, so stepping the extreme outward equals
+// Boost's min/max of stepped products (the straddling case). A point 0 gives Boost's exact [0, 0]; empty or
+// unbounded operands and overflowing products go to Boost. Found by ADL (OutwardRounding is ours), also
+// from Boost's own *=; tests/test_certify_rounding.cpp compares the two bit for bit.
+namespace detail {
+[[gnu::noinline, gnu::cold]] inline Interval boost_product(const Interval& x, const Interval& y) {
+  return boost::numeric::operator*(x, y);
+}
+}  // namespace detail
+inline Interval operator*(const Interval& x, const Interval& y) {
+  const double xl = x.lower(), xu = x.upper(), yl = y.lower(), yu = y.upper();
+  if (xl <= xu && yl <= yu) [[likely]] {  // not empty
+    if ((xl == 0.0 && xu == 0.0) || (yl == 0.0 && yu == 0.0)) return Interval(0.0, 0.0, true);
+    // Finite bounds: no product is NaN (std::min/max would drop it), so only overflow is left to check.
+    if (std::isfinite(xl) && std::isfinite(xu) && std::isfinite(yl) && std::isfinite(yu)) [[likely]] {
+      const double a = xl * yl, b = xl * yu, c = xu * yl, d = xu * yu;
+      const double lo = std::min(std::min(a, b), std::min(c, d)), hi = std::max(std::max(a, b), std::max(c, d));
+      if (std::isfinite(lo) && std::isfinite(hi)) [[likely]]  // unchecked constructor: lo <= hi
+        return Interval(lo - OutwardRounding::step(lo), hi + OutwardRounding::step(hi), true);
+    }
+  }
+  return detail::boost_product(x, y);
+}
 
 // AutoDiff with a fixed-size derivative vector. Eigen's dynamic-size AutoDiffScalar asserts when a
 // constant (empty derivatives) meets a variable inside a nested expression, which model code does

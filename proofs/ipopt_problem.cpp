@@ -11,6 +11,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "proofs/ipopt_clock.hpp"
+
 namespace afsmc::proofs {
 
 const char* to_string(SolveStatus s) {
@@ -264,6 +266,7 @@ double constraint_violation(const SmoothProblem& p, const std::vector<double>& x
 
 SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const SolverOptions& o) {
   check_problem(p);
+  const IpoptClockScope clock(o.substitute_clock);
   SolveResult r;
   r.x = x0;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(o.print_level > 0);

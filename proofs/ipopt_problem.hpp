@@ -82,6 +82,9 @@ struct SolverOptions {
   // system: one factorisation and one solve per step), false "sherman-morrison" (Ipopt's default: a solve
   // per update vector, each paying MUMPS's fixed cost on these small systems).
   bool extended_quasi_newton_system = true;
+  // Answer Ipopt's getrusage calls from the monotonic clock during the solve (proofs/ipopt_clock.hpp);
+  // false: the real system call (the same iterates and results, only slower).
+  bool substitute_clock = true;
 };
 
 struct SolveResult {

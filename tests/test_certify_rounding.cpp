@@ -7,6 +7,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <iterator>
+#include <random>
+#include <vector>
 
 #include "common/scalar.hpp"
 
@@ -104,4 +108,52 @@ TEST_CASE("outward rounding: infinities and zero step as nextafter does", "[cert
   CHECK(OutwardRounding::down(tiny) < tiny);
   CHECK(OutwardRounding::up(-tiny) > -tiny);
   CHECK(std::isnan(OutwardRounding::up(std::numeric_limits<double>::quiet_NaN())));
+}
+
+namespace {
+
+// Bounds that hit every branch of Boost's product: signs, the point 0 and ±0, subnormals, overflow,
+// infinities.
+double special_bound(std::mt19937_64& rng) {
+  static const double special[] = {0.0, -0.0, 1e-310, -4.9e-324, 1e-170, 1e300, -1e300, INFINITY, -INFINITY, 1.0};
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  const std::uint64_t k = rng() % 20;
+  return k < std::size(special) ? special[k] : u(rng);
+}
+
+}  // namespace
+
+TEST_CASE("interval product: the branch-free x*y equals Boost's bit for bit, edge cases included",
+          "[certify][rounding]") {
+  std::mt19937_64 rng(2026);
+  std::vector<Interval> xs{Interval(0.0),           Interval::whole(),         Interval::empty(),
+                           Interval(0.0, INFINITY), Interval(-INFINITY, -1.0), Interval(-1.0, 0.0),
+                           Interval(-0.0, 0.0)};
+  for (int i = 0; i < 600; ++i) {
+    double a = special_bound(rng), b = special_bound(rng);
+    if (a > b) std::swap(a, b);
+    xs.emplace_back(a, b);
+  }
+  auto same = [](const Interval& a, const Interval& b) {
+    const bool empty_a = std::isnan(a.lower()) || std::isnan(a.upper());
+    const bool empty_b = std::isnan(b.lower()) || std::isnan(b.upper());
+    if (empty_a || empty_b) return empty_a && empty_b;
+    return std::memcmp(&a, &b, sizeof a) == 0;
+  };
+  std::size_t differ = 0;
+  for (const Interval& x : xs)
+    for (const Interval& y : xs) {
+      const Interval ours = x * y;  // afsmc::operator*, by ADL
+      const Interval theirs = boost::numeric::operator*(x, y);
+      if (!same(ours, theirs)) {
+        if (differ++ < 3)
+          FAIL_CHECK("[" << x.lower() << ", " << x.upper() << "] x [" << y.lower() << ", " << y.upper() << "]: ["
+                         << ours.lower() << ", " << ours.upper() << "] vs Boost's [" << theirs.lower() << ", "
+                         << theirs.upper() << "]");
+      }
+    }
+  CHECK(differ == 0);
+  Interval z(-1.5, 2.0);
+  z *= Interval(-3.0, 0.5);  // Boost's *= reaches the same product
+  CHECK(same(z, boost::numeric::operator*(Interval(-1.5, 2.0), Interval(-3.0, 0.5))));
 }

@@ -3,6 +3,9 @@
 
 #include <cmath>
 
+#include <sys/resource.h>
+
+#include "proofs/ipopt_clock.hpp"
 #include "proofs/ipopt_problem.hpp"
 
 using namespace afsmc;
@@ -115,4 +118,43 @@ TEST_CASE("Ipopt's derivative checker accepts AutoDiff derivatives and catches w
   const SolveResult caught = solve(bad, {0.3, -0.7}, o);
   INFO(caught.derivative_report);
   CHECK(caught.derivative_errors >= 1);
+}
+
+TEST_CASE("getrusage is answered by the monotonic clock inside a solve only, with the same solve") {
+  rusage real{};
+  REQUIRE(getrusage(RUSAGE_SELF, &real) == 0);
+  CHECK(real.ru_maxrss > 0);  // the system call's answer: the substitute leaves every other field 0
+  CHECK_FALSE(ipopt_clock_substituted());
+  {
+    const IpoptClockScope scope;
+    CHECK(ipopt_clock_substituted());
+    rusage a{}, b{};
+    REQUIRE(getrusage(RUSAGE_SELF, &a) == 0);
+    REQUIRE(getrusage(RUSAGE_SELF, &b) == 0);
+    CHECK(a.ru_maxrss == 0);
+    CHECK(b.ru_utime.tv_sec * 1000000 + b.ru_utime.tv_usec >= a.ru_utime.tv_sec * 1000000 + a.ru_utime.tv_usec);
+    {
+      const IpoptClockScope off(false);  // a nested scope can restore the system call
+      CHECK_FALSE(ipopt_clock_substituted());
+    }
+    CHECK(ipopt_clock_substituted());
+  }
+  CHECK_FALSE(ipopt_clock_substituted());
+
+  // Ipopt's own calls reach the substitute (the executable's getrusage is the one libipopt binds to), and
+  // the iterates do not depend on which clock answered.
+  const SmoothProblem p = constrained_quadratic();
+  SolverOptions with;
+  SolverOptions without;
+  without.substitute_clock = false;
+  const unsigned long long before = ipopt_clock_answers();
+  const SolveResult a = solve(p, {4.0, -3.0}, with);
+  const unsigned long long during = ipopt_clock_answers() - before;
+  CHECK(during > 10);
+  const SolveResult b = solve(p, {4.0, -3.0}, without);
+  CHECK(ipopt_clock_answers() - before == during);
+  CHECK(a.status == b.status);
+  CHECK(a.x == b.x);
+  CHECK(a.iterations == b.iterations);
+  CHECK(a.evaluations == b.evaluations);
 }
