@@ -51,8 +51,7 @@ std::vector<std::string> parse_id_list(const std::string& text, const std::strin
 }
 
 int run_gate(const GateCliOptions& o) {
-  if (!o.shard.empty() && !o.from.empty()) throw InputError("--from", "cannot be combined with --shard");
-  if (!o.shard.empty() && o.out.empty()) throw InputError("--shard", "needs --out, the part file to write");
+  check_shard_options(o.shard, o.out, o.from);
   if (o.shard.empty() && !o.out.empty())
     throw InputError("--out", "is the part file of --shard; without it use --summary/--junit");
   if (!o.from.empty() && (!o.config.empty() || o.quick || o.require_certified))

@@ -12,16 +12,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "certify/certify.hpp"
-#include "certify/reaching.hpp"
 #include "cli/command.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
 #include "common/progress.hpp"
+#include "common/shard.hpp"
 #include "proofs/prove.hpp"
+#include "reports/campaign.hpp"
+#include "reports/campaign_part.hpp"
+#include "reports/collect.hpp"
+#include "reports/gating_groups.hpp"
 #include "study/load.hpp"
-#include "study/trajectory_options.hpp"
 
 namespace afsmc::cli {
 namespace {
@@ -33,8 +35,16 @@ struct ProveOptions {
   std::optional<std::string> seed;    // for the default
   std::optional<std::string> jobs;
   bool no_certify = false;
-  bool quiet = false;  // no progress on stderr
+  bool quiet = false;      // no progress on stderr
+  std::string shard, out;  // --shard K/N --out part.json: compute this shard's units only, no verdict
+  std::string from;        // a merged campaign (afsmc merge) to print and judge instead of computing
 };
+
+const nlohmann::json& unit_of(const reports::CampaignPart& part, const std::string& key) {
+  const auto it = part.units.data.find(key);
+  if (it == part.units.data.end()) throw InputError("units." + key, "missing from the merged campaign");
+  return it->second;
+}
 
 double figure(const Evidence& e, const std::string& name) {
   const auto it = e.figures.find(name);
@@ -81,28 +91,50 @@ void print_text(const study::Study& s, const std::vector<Evidence>& ev, const st
 }
 
 int run_prove(const ProveOptions& o) {
-  study::Study s = study::load_study_or_default(o.config);
+  check_shard_options(o.shard, o.out, o.from);
+  if (o.shard.empty() && !o.out.empty()) throw InputError("--out", "is the part file of --shard");
+  if (!o.from.empty() && (!o.config.empty() || o.starts || o.seed || o.no_certify))
+    throw InputError("--from",
+                     "takes the configuration and options from the campaign file: drop --config, --starts, --seed and "
+                     "--no-certify");
+  std::optional<reports::CampaignPart> part;
+  if (!o.from.empty()) part = reports::read_merged_part(o.from, "prove");
+  study::Study s = part ? reports::campaign_study(part->header) : study::load_study_or_default(o.config);
   if (o.starts)
     s.proof.starts = static_cast<int>(parse_integer(*o.starts, "--starts", 1, std::numeric_limits<int>::max()));
   if (o.seed) s.proof.seed = parse_seed(*o.seed, "--seed");
   const int jobs = o.jobs ? static_cast<int>(parse_integer(*o.jobs, "--jobs", 0, 1024)) : 0;
+  proofs::validate_proof_input(s.controller, s.region, s.proof);  // e.g. CTC: exit 2 before any computing
+  reports::CollectOptions co;  // the campaign of `prove`: the proof chain and the trajectory sets (campaign.hpp)
+  co.certificates = part ? part->header.certificates : !o.no_certify;
+  co.tuning = false;
+  co.config_source = o.config.empty() ? "built-in default" : o.config;
+  co.workers = jobs;
+  if (!o.shard.empty()) {
+    const ShardSpec shard = parse_shard(o.shard);
+    const std::size_t units = reports::write_shard_part(o.out, "prove", s, co, {}, shard);
+    std::cout << "afsmc prove: shard " << shard.text() << " computed (" << units << " units written to " << o.out
+              << "); print and judge the merged campaign with afsmc prove --from\n";
+    return kExitOk;
+  }
   // On a terminal: Ipopt starts per objective, boxes per branch-and-bound run, the certificate being made.
   ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   const proofs::Progress progress = reporter.stage_callback();
-  const model::Model<double> plant(s.plant.variant, s.plant.params);
-  const std::vector<Evidence> ev =
-      proofs::prove_all(plant, s.controller, s.region, s.proof, {}, reporter.callback(), jobs);
-  std::vector<Evidence> certs;
-  if (!o.no_certify) {
-    const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
-    certs = certify::certify_obligations(sys, s.certify, certify::searched_constants(ev), progress, {},
-                                         reporter.callback());
-    // R.reaching, R.invariant, R.settling: statements about trajectories (certify/reaching.hpp).
-    for (Evidence& e :
-         certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s), reporter.callback())
-             .evidence)
-      certs.push_back(std::move(e));
+  reports::ProofChain chain;
+  std::vector<Evidence> sets;  // R.*
+  if (part) {
+    chain = reports::proof_chain_from_json(unit_of(*part, reports::kProofChainUnit));
+    sets = reports::trajectory_sets_from_json(unit_of(*part, reports::kTrajectorySetsUnit));
+  } else {
+    // The same units a shard computes, so that `prove` and `prove --from` print the same bytes.
+    chain.obligations = reports::obligations_group(s, {}, reporter.callback(), jobs);
+    chain.certificates = reports::certificates_group(s, co, chain.obligations, progress, reporter.callback());
+    sets = reports::trajectory_certificates(s, co, progress, reporter.callback());
   }
+  const std::vector<Evidence>& ev = chain.obligations.items;
+  std::vector<Evidence> certs;
+  if (auto all = reports::with_trajectory_sets(std::move(chain.certificates), std::move(sets)))
+    certs = std::move(all->items);
   reporter.clear();
   // A certificate's FAIL (a violation found) fails the run; an INCONCLUSIVE one only says that the
   // searched verdict could not be raised to certified (the gate decides whether that is required).
@@ -143,6 +175,13 @@ void add_prove_command(CLI::App& app, Action& action) {
   sub->add_flag("--no-certify", opts->no_certify,
                 "skip the certified enclosures (interval branch-and-bound, budget in [certify]); a certificate's FAIL "
                 "fails the run, an INCONCLUSIVE one does not");
+  sub->add_option("--shard", opts->shard,
+                  "K/N: compute shard K of N of the proof campaign (the proof chain O5-O10 + C.*, the trajectory "
+                  "sets R.*) and write it to --out (no verdict); `afsmc merge` joins the N parts, `afsmc prove "
+                  "--from` prints and judges them");
+  sub->add_option("--out", opts->out, "with --shard: the part file to write");
+  sub->add_option("--from", opts->from,
+                  "a merged proof campaign (afsmc merge): print and judge it instead of computing");
   sub->callback([opts, &action] { action = [opts] { return run_prove(*opts); }; });
 }
 

@@ -32,4 +32,9 @@ ShardSpec parse_shard(const std::string& text, const std::string& field) {
   return ShardSpec{k, n};
 }
 
+void check_shard_options(const std::string& shard, const std::string& out, const std::string& from) {
+  if (!shard.empty() && !from.empty()) throw InputError("--from", "cannot be combined with --shard");
+  if (!shard.empty() && out.empty()) throw InputError("--shard", "needs --out, the part file to write");
+}
+
 }  // namespace afsmc

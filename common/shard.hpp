@@ -18,4 +18,8 @@ inline constexpr int kMaxShards = 4096;
 // "K/N" with 1 <= K <= N <= kMaxShards; InputError(field, ...) otherwise.
 ShardSpec parse_shard(const std::string& text, const std::string& field = "--shard");
 
+// The options of a command that computes a shard (--shard K/N --out part) or renders a merge (--from file),
+// each possibly empty: InputError when --from meets --shard or --shard lacks --out.
+void check_shard_options(const std::string& shard, const std::string& out, const std::string& from);
+
 }  // namespace afsmc

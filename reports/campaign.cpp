@@ -22,6 +22,7 @@ namespace afsmc::reports {
 namespace {
 
 constexpr const char* kProofChain = "proof_chain";
+constexpr const char* kTrajectorySets = "trajectory_sets";
 constexpr const char* kProperty = "property:";
 constexpr const char* kMonteCarlo = "monte_carlo:";
 
@@ -50,17 +51,26 @@ sim::RunStatus run_status_of(const std::string& name, const std::string& field) 
   throw InputError(field, "unknown run status '" + name + "'");
 }
 
+bool long_unit(const std::string& key) { return key == kProofChain || key == kTrajectorySets; }
+
 }  // namespace
 
+const char* const kProofChainUnit = kProofChain;
+const char* const kTrajectorySetsUnit = kTrajectorySets;
+
 bool is_campaign_command(const std::string& command) {
-  return command == "report" || command == "gate" || command == "check" || command == "monte-carlo";
+  return command == "report" || command == "gate" || command == "prove" || command == "check" ||
+         command == "monte-carlo";
 }
 
 std::vector<std::string> campaign_unit_keys(const study::Study& run, const std::string& command) {
   if (!is_campaign_command(command)) throw std::invalid_argument("no campaign for the command '" + command + "'");
   const bool all = command == "report" || command == "gate";
   std::vector<std::string> keys;
-  if (all) keys.push_back(kProofChain);
+  if (all || command == "prove") {
+    keys.push_back(kProofChain);
+    keys.push_back(kTrajectorySets);
+  }
   if (all || command == "check")
     for (const auto& p : properties::make_suite(properties::suite_config(run))) keys.push_back(kProperty + p.id);
   if (all || command == "monte-carlo")
@@ -73,16 +83,41 @@ std::string monte_carlo_unit_key(int index) { return kMonteCarlo + std::to_strin
 int unit_owner(const std::vector<std::string>& keys, std::size_t position, int n) {
   if (n <= 1) return 1;
   const auto nn = static_cast<std::size_t>(n);
-  if (keys.empty() || keys.front() != kProofChain) return 1 + static_cast<int>(position % nn);
-  if (position == 0) return 1;
-  return 2 + static_cast<int>((position - 1) % (nn - 1));
+  std::size_t long_units = 0;  // they lead the list
+  while (long_units < keys.size() && long_unit(keys[long_units])) ++long_units;
+  if (position < long_units) return 1 + static_cast<int>(position % nn);
+  const std::size_t other = position - long_units;
+  if (nn <= long_units) return 1 + static_cast<int>(other % nn);
+  return 1 + static_cast<int>(long_units + other % (nn - long_units));
 }
 
 ProofChain run_proof_chain(const study::Study& s, const CollectOptions& o, const StepProgress& progress) {
   ProofChain c;
-  c.obligations = obligations_group(s, progress);
+  c.obligations = obligations_group(s, progress, {}, o.workers);
   c.certificates = certificates_group(s, o, c.obligations, progress);
   return c;
+}
+
+std::vector<Evidence> trajectory_certificates(const study::Study& s, const CollectOptions& o,
+                                              const StepProgress& progress, const ProgressFn& boxes) {
+  if (!o.certificates || s.controller.kind == control::ControllerKind::Ctc) return {};
+  const model::Model<double> plant(s.plant.variant, s.plant.params);
+  const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
+  return guarded_group("certificates", "Certified enclosures", false,
+                       [&] {
+                         return EvidenceGroup{"certificates", "Certified enclosures", false,
+                                              certify::certify_trajectory_sets(sys, s.certify, progress,
+                                                                               study::trajectory_options(s), boxes)
+                                                  .evidence};
+                       })
+      .items;
+}
+
+std::optional<EvidenceGroup> with_trajectory_sets(std::optional<EvidenceGroup> certificates,
+                                                  std::vector<Evidence> trajectory_sets) {
+  if (certificates)
+    for (Evidence& e : trajectory_sets) certificates->items.push_back(std::move(e));
+  return certificates;
 }
 
 std::optional<EvidenceGroup> certificates_group(const study::Study& s, const CollectOptions& o, const EvidenceGroup& ob,
@@ -91,14 +126,9 @@ std::optional<EvidenceGroup> certificates_group(const study::Study& s, const Col
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
   return guarded_group("certificates", "Certified enclosures", false, [&] {
-    EvidenceGroup g{
+    return EvidenceGroup{
         "certificates", "Certified enclosures", false,
         certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress, {}, boxes)};
-    // R.reaching, R.invariant, R.settling, R.sampled: statements about trajectories (certify/reaching.hpp).
-    for (Evidence& e :
-         certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s), boxes).evidence)
-      g.items.push_back(std::move(e));
-    return g;
   });
 }
 
@@ -131,6 +161,19 @@ MonteCarloReport monte_carlo_report_of(const study::Study& s, const std::vector<
 nlohmann::json proof_chain_json(const ProofChain& c) {
   return {{"obligations", group_json(c.obligations)},
           {"certificates", c.certificates ? group_json(*c.certificates) : nlohmann::json(nullptr)}};
+}
+
+nlohmann::json trajectory_sets_json(const std::vector<Evidence>& evidence) {
+  nlohmann::json items = nlohmann::json::array();
+  for (const Evidence& e : evidence) items.push_back(evidence_lossless(e));
+  return {{"evidence", items}};
+}
+
+std::vector<Evidence> trajectory_sets_from_json(const nlohmann::json& j) {
+  const std::string field = std::string("units.") + kTrajectorySets;
+  std::vector<Evidence> out;
+  for (const auto& e : member(j, "evidence", field)) out.push_back(evidence_from_json(e, field + ".evidence"));
+  return out;
 }
 
 ProofChain proof_chain_from_json(const nlohmann::json& j) {
@@ -248,6 +291,8 @@ CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOption
     const std::string& key = keys[u];
     if (key == kProofChain) {
       out.data[key] = proof_chain_json(run_proof_chain(s, o));
+    } else if (key == kTrajectorySets) {
+      out.data[key] = trajectory_sets_json(trajectory_certificates(s, o));
     } else if (key.rfind(kProperty, 0) == 0) {
       out.data[key] = property_unit_json(run_property_unit(s, key.substr(std::string(kProperty).size())));
     } else {

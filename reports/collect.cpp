@@ -291,7 +291,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
 
   // The units of a merged campaign stand in for the proof chain, the properties and Monte Carlo.
   std::optional<ProofChain> given_chain;
-  if (o.units) given_chain = proof_chain_from_json(unit_data(*o.units, "proof_chain"));
+  if (o.units) given_chain = proof_chain_from_json(unit_data(*o.units, kProofChainUnit));
 
   // The obligations (Ipopt: the longest step) run in a thread of their own beside the other steps, which
   // use neither Ipopt nor anything the obligations touch. Every step fills its own variables; the groups
@@ -320,10 +320,20 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     return step("proof obligations", [&] {
       if (given_chain) return given_chain->obligations;
       if (o.obligations_override) return *o.obligations_override;
-      return obligations_group(s, detail, counts);
+      return obligations_group(s, detail, counts, o.workers);
     });
   });
-  // The certificates need the searched constants: they follow the obligations in the same thread.
+  // The trajectory sets (R.*) need only the study: a thread of their own from the start (the searches' workers
+  // and the boxes share the cores; the work is the same, and so are the results).
+  Timings trajectory_timing;
+  auto trajectory_sets = std::async(o.parallel ? std::launch::async : std::launch::deferred, [&] {
+    if (o.units) return trajectory_sets_from_json(unit_data(*o.units, kTrajectorySetsUnit));
+    if (given_chain || o.certificates_override) return std::vector<Evidence>{};  // R.* are in those already
+    StepTimer step(trajectory_timing, say);
+    if (!o.certificates || s.controller.kind == control::ControllerKind::Ctc) return std::vector<Evidence>{};
+    return step("certified trajectory sets", [&] { return trajectory_certificates(s, o, detail, counts); });
+  });
+  // The certificates C.* need the searched constants: they follow the obligations in the same thread.
   auto certificates = std::async(o.parallel ? std::launch::async : std::launch::deferred, [&] {
     EvidenceGroup ob = obligations.get();
     std::optional<EvidenceGroup> certs;
@@ -392,13 +402,15 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   for (auto& g : models) r.groups.push_back(std::move(g));
   auto [obligation_group, certificate_group] = certificates.get();
   r.groups.push_back(std::move(obligation_group));
-  if (certificate_group) r.groups.push_back(std::move(*certificate_group));
+  if (auto all = with_trajectory_sets(std::move(certificate_group), trajectory_sets.get()))
+    r.groups.push_back(std::move(*all));
   step("errata experiments on the searched constants", [&] {
     const EvidenceGroup* ob = r.group("obligations");
     for (auto& e : errata_experiments_with_constants(s, ob ? &ob->items : nullptr))
       errata.items.push_back(std::move(e));
   });
   for (const auto& t : proof_timing.steps) out.timings.steps.push_back(t);
+  for (const auto& t : trajectory_timing.steps) out.timings.steps.push_back(t);
   r.groups.push_back({"properties", "Property suite", true, suite.gating});
   r.groups.push_back(
       {"properties.claims", "Property suite: the paper's comparison claims (Section 5)", false, suite.claims});

@@ -9,7 +9,8 @@
 //   model.reference.lagrangian no        box (deciding evidence for the errata of eq. (2))
 //   obligations                yes     proof obligations O5-O10 (proofs/; not gated, and not run, for CTC)
 //   certificates               no      certified enclosures C.* (certify/), after the obligations whose searched
-//                                      constants they bracket; not run without options.certificates or for CTC. The
+//                                      constants they bracket, then R.* (computed beside them: they need only the
+//                                      study); not run without options.certificates or for CTC. The
 //                                      gate judges them itself (gate.hpp: required ids, and every FAIL)
 //   properties                 yes     the property suite (properties/), ids P.<layer>.<name>; the fuzzy
 //                                      tuner checks are its layer P.fuzzy
@@ -63,6 +64,7 @@ struct CollectOptions {
   const CampaignUnits* units = nullptr;
   // The git commit to record instead of asking git (record_git_commit): the one the units were computed at.
   std::optional<std::string> git_commit;
+  int workers = 0;  // worker processes of the Ipopt searches (0: one per core); the results do not depend on it
 };
 
 struct Collected {

@@ -98,7 +98,8 @@ MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<do
   return monte_carlo_report_of(s, r.runs);
 }
 
-EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress, const ProgressFn& starts) {
+EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress, const ProgressFn& starts,
+                                int workers) {
   if (s.controller.kind == control::ControllerKind::Ctc) {
     // The stability argument of eqs. (5)-(10) is about a sliding surface: nothing to prove for CTC.
     Evidence e =
@@ -111,7 +112,7 @@ EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& p
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   return guarded_group("obligations", "Proof obligations O5-O10", true, [&] {
     return EvidenceGroup{"obligations", "Proof obligations O5-O10", true,
-                         proofs::prove_all(plant, s.controller, s.region, s.proof, progress, starts)};
+                         proofs::prove_all(plant, s.controller, s.region, s.proof, progress, starts, workers)};
   });
 }
 

@@ -40,8 +40,8 @@ MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<do
 
 // "obligations": O5-O10 on the study's region (a step that throws is INCONCLUSIVE evidence); for CTC one
 // not-applicable evidence and the group is not gating. `progress`: each search's name; `starts`: its starts done
-// of total (both may be empty).
+// of total (both may be empty); `workers`: the searches' worker processes (0: one per core; no effect on results).
 EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress = {},
-                                const ProgressFn& starts = {});
+                                const ProgressFn& starts = {}, int workers = 0);
 
 }  // namespace afsmc::reports

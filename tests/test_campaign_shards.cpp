@@ -14,6 +14,7 @@
 
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "reports/campaign.hpp"
 #include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
 #include "reports/evidence_from_json.hpp"
@@ -123,12 +124,59 @@ TEST_CASE("a campaign sharded 1, 2, 3 or 7 ways merges to the unsharded bytes, i
   study::Study s = small_study();
   s.controller.kind = control::ControllerKind::Ctc;
   check_shard_identity(s, small_options());
-  // Every unit once, in the fixed order: the proof chain, the properties, the Monte Carlo runs.
+  // Every unit once, in the fixed order: the proof chain, the trajectory sets, the properties, the Monte Carlo runs.
   const std::vector<std::string> keys = expected_units(campaign_header("report", s, small_options(), render_options()));
-  CHECK(keys.front() == "proof_chain");
-  CHECK(keys.at(1).rfind("property:", 0) == 0);
+  CHECK(keys.at(0) == "proof_chain");
+  CHECK(keys.at(1) == "trajectory_sets");
+  CHECK(keys.at(2).rfind("property:", 0) == 0);
   CHECK(std::count_if(keys.begin(), keys.end(), [](const std::string& k) { return k.rfind("monte_carlo:", 0) == 0; }) ==
         5);
+}
+
+TEST_CASE("the two long units go to shards of their own, the others round-robin over the rest", "[campaign]") {
+  const std::vector<std::string> keys{"proof_chain", "trajectory_sets", "property:a", "property:b", "monte_carlo:0"};
+  auto owners = [&](int n) {
+    std::vector<int> o;
+    for (std::size_t u = 0; u < keys.size(); ++u) o.push_back(unit_owner(keys, u, n));
+    return o;
+  };
+  CHECK(owners(1) == std::vector<int>{1, 1, 1, 1, 1});
+  CHECK(owners(2) == std::vector<int>{1, 2, 1, 2, 1});  // no shard of its own left: round-robin over all
+  CHECK(owners(3) == std::vector<int>{1, 2, 3, 3, 3});
+  CHECK(owners(4) == std::vector<int>{1, 2, 3, 4, 3});
+  const std::vector<std::string> check{"property:a", "property:b", "property:c"};  // `afsmc check`: no long units
+  CHECK(unit_owner(check, 0, 2) == 1);
+  CHECK(unit_owner(check, 1, 2) == 2);
+  CHECK(unit_owner(check, 2, 2) == 1);
+}
+
+TEST_CASE("the trajectory sets unit: R.* from the study alone, through JSON unchanged, after C.* in the group",
+          "[campaign]") {
+  study::Study s = small_study();
+  s.certify.max_boxes = 60;  // INCONCLUSIVE certificates, as deterministic as any (the [long] twin: full budget)
+  CollectOptions o = small_options();
+  o.certificates = true;
+  const std::vector<Evidence> r = trajectory_certificates(s, o);
+  REQUIRE(r.size() == 4);
+  CHECK(r.front().id == "R.reaching");
+  CHECK(r.back().id == "R.sampled");
+  const std::vector<Evidence> read = trajectory_sets_from_json(nlohmann::json::parse(trajectory_sets_json(r).dump(1)));
+  REQUIRE(read.size() == r.size());
+  for (std::size_t i = 0; i < r.size(); ++i) CHECK(evidence_lossless(read[i]).dump() == evidence_lossless(r[i]).dump());
+  // The group the report shows: C.* first, then R.*; no group (and so no R.*) without C.*.
+  EvidenceGroup c{"certificates", "Certified enclosures", false, {make_evidence("C.O5.mu", "eq. (5)", {}, "claim")}};
+  const std::optional<EvidenceGroup> joined = with_trajectory_sets(c, r);
+  REQUIRE(joined);
+  REQUIRE(joined->items.size() == 5);
+  CHECK(joined->items.front().id == "C.O5.mu");
+  CHECK(joined->items.at(1).id == "R.reaching");
+  CHECK_FALSE(with_trajectory_sets(std::nullopt, r));
+  // Not run without certificates, nor for CTC (no sliding surface).
+  o.certificates = false;
+  CHECK(trajectory_certificates(s, o).empty());
+  o.certificates = true;
+  s.controller.kind = control::ControllerKind::Ctc;
+  CHECK(trajectory_certificates(s, o).empty());
 }
 
 TEST_CASE("the AFSMC's campaign, obligations and certificates included, shards to the unsharded bytes",
@@ -304,4 +352,33 @@ TEST_CASE("afsmc simulate --monte-carlo --shard: the merged runs print what the 
   CHECK(sh("merge " + sh.path("one.json") + " " + sh.path("other.json") + " --out " + sh.path("bad.json")) == 2);
   CHECK(sh("simulate --scenario constant --shard 1/2 --out " + sh.path("x.json")) == 2);  // no --monte-carlo
   CHECK(sh("check --from " + sh.path("merged.json")) == 2);                               // a Monte Carlo campaign
+}
+
+TEST_CASE("afsmc prove --shard: the merged proof chain and trajectory sets print what the unsharded prove prints",
+          "[campaign][cli]") {
+  const Shell sh{test::temp_dir("test_campaign_shards_prove")};
+  // Sign switching (8 cells instead of 56), one Ipopt iteration, 60 boxes per branch-and-bound run: every
+  // unit in seconds, its evidence INCONCLUSIVE and as deterministic as any.
+  const std::filesystem::path config =
+      test::temp_file("test_campaign_shards_prove", "tiny.toml",
+                      "[controller.switching]\nkind = \"sign\"\n[proof]\nstarts = 1\nsamples = 16\nmax_iterations = 1\n"
+                      "[certify]\nmax_boxes = 60\n");
+  const std::string command = "prove --quiet --config " + config.string();
+  const int exit_code = sh(command, "whole.txt");
+  REQUIRE(exit_code == 1);                                             // INCONCLUSIVE on this budget
+  CHECK(sh.read("whole.txt").find("C.O5.mu") != std::string::npos);    // the proof chain's certificates
+  CHECK(sh.read("whole.txt").find("R.sampled") != std::string::npos);  // and the trajectory sets
+  check_cli_shards(sh, command, "prove --quiet", sh.read("whole.txt"), exit_code);
+  REQUIRE(sh(command + " --json", "whole.json") == exit_code);
+  CHECK(sh("prove --quiet --json --from " + sh.path("merged.json"), "from.json") == exit_code);
+  CHECK(sh.read("from.json") == sh.read("whole.json"));
+  // Refusals: --shard without --out, --out without --shard, --from with --config, a prove campaign judged by
+  // the gate, CTC (nothing to prove).
+  CHECK(sh(command + " --shard 1/2") == 2);
+  CHECK(sh(command + " --out " + sh.path("x.json")) == 2);
+  CHECK(sh("prove --from " + sh.path("merged.json") + " --config " + config.string()) == 2);
+  CHECK(sh("gate --from " + sh.path("merged.json")) == 2);
+  CHECK(sh("prove --config " +
+           test::temp_file("test_campaign_shards_prove", "ctc.toml", "[controller]\nkind = \"ctc\"\n").string() +
+           " --shard 1/2 --out " + sh.path("c.json")) == 2);
 }
