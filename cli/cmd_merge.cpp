@@ -1,4 +1,4 @@
-// afsmc merge: joins the parts of a sharded campaign (report, gate, check or simulate --monte-carlo with
+// afsmc merge: joins the parts of a sharded campaign (report, gate, prove, check or simulate --monte-carlo with
 // --shard K/N) into the complete campaign, byte for byte what --shard 1/1 writes; refuses parts of different
 // campaigns or a missing or duplicated shard (exit 2, naming what differs).
 #include <iostream>
