@@ -8,10 +8,23 @@
 #include <ctime>
 
 namespace afsmc::proofs {
-void count_ipopt_clock_answer();
 namespace {
+
 thread_local bool substituted = false;
 thread_local unsigned long long answers = 0;
+
+// The answer inside a scope, or false outside one (then the caller makes the system call).
+bool answer_from_clock(rusage* usage) {
+  if (!substituted) return false;
+  ++answers;
+  timespec now{};
+  ::clock_gettime(CLOCK_MONOTONIC, &now);
+  std::memset(usage, 0, sizeof *usage);
+  usage->ru_utime.tv_sec = now.tv_sec;
+  usage->ru_utime.tv_usec = now.tv_nsec / 1000;
+  return true;
+}
+
 }  // namespace
 
 IpoptClockScope::IpoptClockScope(bool substitute) : previous_(substituted) { substituted = substitute; }
@@ -19,18 +32,11 @@ IpoptClockScope::~IpoptClockScope() { substituted = previous_; }
 
 bool ipopt_clock_substituted() { return substituted; }
 unsigned long long ipopt_clock_answers() { return answers; }
-void count_ipopt_clock_answer() { ++answers; }
 
 }  // namespace afsmc::proofs
 
 // Replaces libc's getrusage in this executable (see ipopt_clock.hpp).
 extern "C" int getrusage(int who, struct rusage* usage) noexcept {
-  if (!afsmc::proofs::ipopt_clock_substituted()) return static_cast<int>(::syscall(SYS_getrusage, who, usage));
-  afsmc::proofs::count_ipopt_clock_answer();
-  timespec now{};
-  ::clock_gettime(CLOCK_MONOTONIC, &now);
-  std::memset(usage, 0, sizeof *usage);
-  usage->ru_utime.tv_sec = now.tv_sec;
-  usage->ru_utime.tv_usec = now.tv_nsec / 1000;
-  return 0;
+  if (afsmc::proofs::answer_from_clock(usage)) return 0;
+  return static_cast<int>(::syscall(SYS_getrusage, who, usage));
 }

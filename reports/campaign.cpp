@@ -98,9 +98,13 @@ ProofChain run_proof_chain(const study::Study& s, const CollectOptions& o, const
   return c;
 }
 
+bool trajectory_sets_run(const study::Study& s, const CollectOptions& o) {
+  return o.certificates && s.controller.kind != control::ControllerKind::Ctc;
+}
+
 std::vector<Evidence> trajectory_certificates(const study::Study& s, const CollectOptions& o,
                                               const StepProgress& progress, const ProgressFn& boxes) {
-  if (!o.certificates || s.controller.kind == control::ControllerKind::Ctc) return {};
+  if (!trajectory_sets_run(s, o)) return {};
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
   return guarded_group("certificates", "Certified enclosures", false,

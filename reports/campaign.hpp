@@ -65,6 +65,7 @@ std::optional<EvidenceGroup> certificates_group(const study::Study& run, const C
                                                 const ProgressFn& boxes = {});
 // R.* (certify::certify_trajectory_sets) when options.certificates is on and the controller has a sliding
 // surface (not CTC), else empty; a throw is one INCONCLUSIVE evidence, as above.
+bool trajectory_sets_run(const study::Study& run, const CollectOptions& o);  // the condition above
 std::vector<Evidence> trajectory_certificates(const study::Study& run, const CollectOptions& o,
                                               const StepProgress& progress = {}, const ProgressFn& boxes = {});
 // The certificates group the report shows: C.* then R.* (R.* dropped when there is no C.* group).

@@ -330,7 +330,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     if (o.units) return trajectory_sets_from_json(unit_data(*o.units, kTrajectorySetsUnit));
     if (given_chain || o.certificates_override) return std::vector<Evidence>{};  // R.* are in those already
     StepTimer step(trajectory_timing, say);
-    if (!o.certificates || s.controller.kind == control::ControllerKind::Ctc) return std::vector<Evidence>{};
+    if (!trajectory_sets_run(s, o)) return std::vector<Evidence>{};  // no stage line for a step that does not run
     return step("certified trajectory sets", [&] { return trajectory_certificates(s, o, detail, counts); });
   });
   // The certificates C.* need the searched constants: they follow the obligations in the same thread.
