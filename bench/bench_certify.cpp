@@ -14,8 +14,10 @@
 
 #include "certify/certify.hpp"
 #include "certify/problems.hpp"
+#include "certify/reaching.hpp"
 #include "proofs/prove.hpp"
 #include "study/load.hpp"
+#include "study/trajectory_options.hpp"
 
 using namespace afsmc;
 using namespace afsmc::certify;
@@ -152,6 +154,27 @@ void BM_interval_product(benchmark::State& state) {
   state.SetLabel(ours ? "branch-free (common/scalar.hpp)" : "Boost's operator*");
 }
 
+// The trajectory sets R.* (certify/reaching.hpp) on the default study: the longest unit of the full gate,
+// all in GradInterval<22> arithmetic (the sparse derivatives of certify/grad_interval.hpp).
+void BM_trajectory_sets(benchmark::State& state) {
+  const study::Study& st = study_of();
+  const TrajectoryOptions options = study::trajectory_options(st);
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const TrajectorySets sets = certify_trajectory_sets(system_of(), config_of(), {}, options);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    state.SetIterationTime(seconds);
+    state.counters["seconds"] = seconds;
+    double boxes = 0, certified = 0;
+    for (const Evidence& e : sets.evidence) {
+      boxes += static_cast<double>(e.samples);
+      certified += e.strength == Strength::Certified && e.verdict == Verdict::Pass ? 1 : 0;
+    }
+    state.counters["boxes"] = boxes;
+    state.counters["certified"] = certified;
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_interval_product)->Arg(0)->Arg(1);
@@ -183,5 +206,6 @@ BENCHMARK_CAPTURE(BM_certificate, o10_decrease, std::string("C.O10.decrease"))
     ->Unit(benchmark::kSecond);
 
 BENCHMARK(BM_conditions)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_trajectory_sets)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 
 BENCHMARK_MAIN();

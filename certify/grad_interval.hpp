@@ -7,11 +7,17 @@
 // intermediate). The natural interval extension alone loses every cancellation the code does not spell out
 // (e = (q + e) − q inside the law, M M⁻¹ in the loop); the centred form at every node keeps them to first
 // order, and the gradients are then computed from tight values too.
+// Sparsity: `nz` marks the derivatives that may be non-zero; every other g_j is exactly 0 (the intermediate
+// does not depend on x_j) and is skipped, not added. Adding an exact 0 needs no rounding, while the outward
+// rounding of [0, 0] + [0, 0] would give [−2⁻¹⁰⁷⁴, 2⁻¹⁰⁷⁴] and end the sparsity; most intermediates of the
+// closed loop depend on a few of the 22 variables (λ_i on e_i, ė_i; M on q_3 and the deviations).
 // Kinks (max, min, abs, the clamp of sat) take the hull of the branch derivatives: that encloses Clarke's
 // generalised gradient, for which the mean-value inclusion still holds (Lebourg's theorem). Jumps (sign,
 // or the derivative part of a Dual at a kink) lose their derivatives (entire): no mean-value form exists
 // across a jump, and v is then the natural extension.
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <limits>
 
 #include "common/dual.hpp"
@@ -22,12 +28,26 @@ namespace afsmc::certify {
 inline Interval entire() { return Interval::whole(); }
 inline bool bounded(const Interval& x) { return std::isfinite(x.lower()) && std::isfinite(x.upper()); }
 
-// The box as deviations from its centre, X_j − c_j, and which of them are not zero.
+using VariableMask = std::uint32_t;
+
+// f(j) for every variable j in `mask`, in increasing order.
+template <class F>
+void each_variable(VariableMask mask, F f) {
+  for (; mask != 0; mask &= mask - 1) f(std::countr_zero(mask));
+}
+
+// The box as deviations from its centre, X_j − c_j, and which of them are not zero (`active`: only those
+// carry derivatives).
 template <int N>
 struct Deviations {
+  static_assert(N <= 32, "a VariableMask holds 32 variables");
   std::array<Interval, N> dx;
-  std::array<int, N> active{};
-  int count = 0;
+  VariableMask active = 0;
+  // Sets X_j − c_j and marks j active when the side has a width.
+  void set(int j, const Interval& side, double centre) {
+    dx[j] = side - Interval(centre);
+    if (side.upper() > side.lower()) active |= VariableMask{1} << j;
+  }
 };
 
 template <int N>
@@ -36,27 +56,30 @@ struct GradInterval {
   Interval v{0.0};
   std::array<Interval, N> g;
   const Deviations<N>* box = nullptr;  // null for constants (zero gradient)
+  VariableMask nz = 0;                 // j ∉ nz: g_j is exactly 0; nz ⊆ box->active
 
   GradInterval() { g.fill(Interval(0.0)); }
   GradInterval(double x) : c(x), v(x) { g.fill(Interval(0.0)); }  // NOLINT: constants promote, as for any scalar
-  // Variable j of the box: value X_j (centre c_j), derivative e_j.
+  // Variable j of the box: value X_j (centre c_j), derivative e_j (none when X_j is a point).
   static GradInterval variable(const Interval& x, double centre, int j, const Deviations<N>* box) {
     GradInterval r(centre);
     r.v = x;
-    r.g[j] = Interval(1.0);
     r.box = box;
+    r.nz = box->active & (VariableMask{1} << j);
+    if (r.nz) r.g[j] = Interval(1.0);
     return r;
   }
 
-  template <class F>
-  void each(F f) const {
-    if (box)
-      for (int k = 0; k < box->count; ++k) f(box->active[k]);
+  // Every derivative an enclosure of all reals (across a jump).
+  void lose_derivatives() {
+    if (!box) return;
+    nz = box->active;
+    each_variable(nz, [&](int j) { g[j] = entire(); });
   }
   void tighten() {
     if (!box) return;
     Interval m = c;
-    for (int k = 0; k < box->count; ++k) m += g[box->active[k]] * box->dx[box->active[k]];
+    each_variable(nz, [&](int j) { m += g[j] * box->dx[j]; });
     if (!bounded(m)) return;
     if (!bounded(v)) {
       v = m;
@@ -71,7 +94,9 @@ struct GradInterval {
     if (!box) box = o.box;
     c += o.c;
     v += o.v;
-    each([&](int j) { g[j] += o.g[j]; });
+    each_variable(nz & o.nz, [&](int j) { g[j] += o.g[j]; });
+    each_variable(o.nz & ~nz, [&](int j) { g[j] = o.g[j]; });
+    nz |= o.nz;
     tighten();
     return *this;
   }
@@ -79,13 +104,18 @@ struct GradInterval {
     if (!box) box = o.box;
     c -= o.c;
     v -= o.v;
-    each([&](int j) { g[j] -= o.g[j]; });
+    each_variable(nz & o.nz, [&](int j) { g[j] -= o.g[j]; });
+    each_variable(o.nz & ~nz, [&](int j) { g[j] = -o.g[j]; });
+    nz |= o.nz;
     tighten();
     return *this;
   }
   GradInterval& operator*=(const GradInterval& o) {
     if (!box) box = o.box;
-    each([&](int j) { g[j] = g[j] * o.v + v * o.g[j]; });
+    each_variable(nz & o.nz, [&](int j) { g[j] = g[j] * o.v + v * o.g[j]; });
+    each_variable(nz & ~o.nz, [&](int j) { g[j] = g[j] * o.v; });
+    each_variable(o.nz & ~nz, [&](int j) { g[j] = v * o.g[j]; });
+    nz |= o.nz;
     c *= o.c;
     v *= o.v;
     tighten();
@@ -94,7 +124,10 @@ struct GradInterval {
   GradInterval& operator/=(const GradInterval& o) {
     if (!box) box = o.box;
     const Interval q = v / o.v;
-    each([&](int j) { g[j] = (g[j] - q * o.g[j]) / o.v; });
+    each_variable(nz & o.nz, [&](int j) { g[j] = (g[j] - q * o.g[j]) / o.v; });
+    each_variable(nz & ~o.nz, [&](int j) { g[j] = g[j] / o.v; });
+    each_variable(o.nz & ~nz, [&](int j) { g[j] = -(q * o.g[j]) / o.v; });
+    nz |= o.nz;
     c /= o.c;
     v = q;
     tighten();
@@ -104,7 +137,7 @@ struct GradInterval {
     const Interval ki(k);
     c *= ki;
     v *= ki;
-    each([&](int j) { g[j] *= ki; });
+    each_variable(nz, [&](int j) { g[j] *= ki; });
     return *this;
   }
 };
@@ -129,7 +162,7 @@ template <int N>
 GradInterval<N> operator-(GradInterval<N> a) {
   a.c = -a.c;
   a.v = -a.v;
-  a.each([&](int j) { a.g[j] = -a.g[j]; });
+  each_variable(a.nz, [&](int j) { a.g[j] = -a.g[j]; });
   return a;
 }
 template <int N>
@@ -176,7 +209,8 @@ GradInterval<N> chain(const GradInterval<N>& a, const Interval& fc, const Interv
   r.c = fc;
   r.v = fv;
   r.box = a.box;
-  a.each([&](int j) { r.g[j] = dv * a.g[j]; });
+  r.nz = a.nz;
+  each_variable(a.nz, [&](int j) { r.g[j] = dv * a.g[j]; });
   r.tighten();
   return r;
 }
@@ -213,7 +247,8 @@ GradInterval<N> hull_of(const GradInterval<N>& a, const GradInterval<N>& b) {
   r.box = a.box ? a.box : b.box;
   r.c = boost::numeric::hull(a.c, b.c);
   r.v = boost::numeric::hull(a.v, b.v);
-  r.each([&](int j) { r.g[j] = boost::numeric::hull(a.g[j], b.g[j]); });
+  r.nz = a.nz | b.nz;  // an absent g_j is [0, 0], a branch derivative like any other
+  each_variable(r.nz, [&](int j) { r.g[j] = boost::numeric::hull(a.g[j], b.g[j]); });
   return r;
 }
 // A value known to lie in h (e.g. a convex combination of known constants): range and centre value
@@ -228,7 +263,7 @@ GradInterval<N> enclosure_within(GradInterval<N> a, const Interval& h) {
 template <int N>
 GradInterval<N> jump_hull(const GradInterval<N>& a, const GradInterval<N>& b) {
   GradInterval<N> r = hull_of(a, b);
-  r.each([&](int j) { r.g[j] = entire(); });
+  r.lose_derivatives();
   return r;
 }
 // Kinks: the branch the whole box agrees on (tie rules of the double code, see common/dual.hpp), else the
@@ -272,7 +307,7 @@ GradInterval<N> enclosure_sign(const GradInterval<N>& a) {
   r.box = a.box;
   r.c = sign_of(a.c);
   r.v = Interval(-1.0, 1.0);
-  r.each([&](int j) { r.g[j] = entire(); });
+  r.lose_derivatives();
   return r;
 }
 
@@ -294,7 +329,15 @@ GradInterval<N> enclosure_norm(const Vec3<GradInterval<N>>& v) {
     u[i] = Interval(-1.0, 1.0);
     if (r.v.lower() > 0) u[i] = boost::numeric::intersect(u[i], v[i].v / r.v);
   }
-  r.each([&](int j) { r.g[j] = u[0] * v[0].g[j] + u[1] * v[1].g[j] + u[2] * v[2].g[j]; });
+  r.nz = v[0].nz | v[1].nz | v[2].nz;
+  each_variable(r.nz, [&](int j) {
+    bool first = true;
+    for (int i = 0; i < 3; ++i) {
+      if (!(v[i].nz >> j & 1)) continue;
+      r.g[j] = first ? u[i] * v[i].g[j] : r.g[j] + u[i] * v[i].g[j];
+      first = false;
+    }
+  });
   r.tighten();
   return r;
 }

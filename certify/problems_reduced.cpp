@@ -101,10 +101,7 @@ Problem adequacy_reduced_problem(const proofs::ProofSystem& sys, const proofs::C
     BoxEnclosure out;
     const std::vector<double> c = box.centre();
     Deviations<3> dev;
-    for (int j = 0; j < 3; ++j) {
-      dev.dx[j] = box.side(j) - Interval(c[j]);
-      if (box.width(j) > 0) dev.active[dev.count++] = j;
-    }
+    for (int j = 0; j < 3; ++j) dev.set(j, box.side(j), c[j]);
     Vec3<G3> s;
     for (int j = 0; j < 3; ++j) s[j] = G3::variable(box.side(j), c[j], j, &dev);
     const G3 f = reduced_value(*sp, k, s, e_star);

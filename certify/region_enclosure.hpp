@@ -38,10 +38,7 @@ Enclosures<K> enclose_outputs(const Box& box, const F& f) {
   Enclosures<K> r;
   const std::vector<double> c = box.centre();
   Deviations<kVars> dev;
-  for (int j = 0; j < kVars; ++j) {
-    dev.dx[j] = box.side(j) - Interval(c[j]);
-    if (box.width(j) > 0) dev.active[dev.count++] = j;
-  }
+  for (int j = 0; j < kVars; ++j) dev.set(j, box.side(j), c[j]);
   std::vector<Grad> xg(kVars);
   for (int j = 0; j < kVars; ++j) xg[j] = Grad::variable(box.side(j), c[j], j, &dev);
   std::array<Grad, K> og;

@@ -178,10 +178,7 @@ TEST_CASE("GradInterval: values and derivatives of smooth functions and kinks ar
   const Box b{{-0.3, 0.5}, {0.4, 0.9}};
   Deviations<2> dev;
   const std::vector<double> c = b.centre();
-  for (int j = 0; j < 2; ++j) {
-    dev.dx[j] = b.side(j) - Interval(c[j]);
-    dev.active[dev.count++] = j;
-  }
+  for (int j = 0; j < 2; ++j) dev.set(j, b.side(j), c[j]);
   const G x = G::variable(b.side(0), c[0], 0, &dev), y = G::variable(b.side(1), c[1], 1, &dev);
   auto f = [](const auto& u, const auto& v) {
     using T = std::decay_t<decltype(u)>;
@@ -220,4 +217,62 @@ TEST_CASE("GradInterval: values and derivatives of smooth functions and kinks ar
   CHECK(n.v.lower() >= 0.0);
   CHECK(n.g[0].lower() >= -1.0 - 1e-12);  // |u_0| ≤ 1, outward-rounded
   CHECK(n.g[0].upper() <= 1.0 + 1e-12);
+}
+
+TEST_CASE("GradInterval: derivatives a value does not depend on stay exactly 0 and are skipped, soundly and tighter",
+          "[certify][grad]") {
+  using G = GradInterval<3>;
+  // x, y vary; z is a point (no derivative slot); w would be variable 2 if it had a width.
+  const Box b{{-0.3, 0.5, 0.2}, {0.4, 0.9, 0.2}};
+  Deviations<3> dev;
+  const std::vector<double> c = b.centre();
+  for (int j = 0; j < 3; ++j) dev.set(j, b.side(j), c[j]);
+  CHECK(dev.active == 0b011u);
+  const G x = G::variable(b.side(0), c[0], 0, &dev), y = G::variable(b.side(1), c[1], 1, &dev),
+          z = G::variable(b.side(2), c[2], 2, &dev);
+  CHECK(z.nz == 0u);
+  auto f = [](const auto& u, const auto& v, const auto& w) {
+    using T = std::decay_t<decltype(u)>;
+    using std::exp;
+    using std::sin;
+    return T(sin(T(u * w)) + exp(u) / w - smax(u, T(0.1)) * sabs(u) + v * v);
+  };
+  // A partial value of f that depends on x alone.
+  const G only_x = G(sin(G(x * z))) + exp(x) / z;
+  CHECK(only_x.nz == 0b001u);
+  CHECK(only_x.g[1].lower() == 0.0);
+  CHECK(only_x.g[1].upper() == 0.0);
+  const G r = f(x, y, z);
+  CHECK(r.nz == 0b011u);
+  // The same value with a zero-coefficient dependence on y from the start, i.e. the dense propagation of
+  // outward-rounded zeros: the sparse enclosure lies inside it.
+  const G xd = x + y * 0.0;
+  const G dense_x = G(sin(G(xd * z))) + exp(xd) / z;
+  CHECK(dense_x.nz == 0b011u);
+  CHECK(dense_x.g[1].upper() > 0.0);  // [0, 0] + [0, 0] outward-rounded: no longer exactly 0
+  CHECK(dense_x.v.lower() <= only_x.v.lower());
+  CHECK(only_x.v.upper() <= dense_x.v.upper());
+  // Sound: every point value and derivative (central differences) lies inside.
+  for (double u = -0.3; u <= 0.4001; u += 0.01) {
+    for (double v = 0.5; v <= 0.9001; v += 0.05) {
+      const double fv = f(u, v, 0.2);
+      CHECK(r.v.lower() <= fv);
+      CHECK(fv <= r.v.upper());
+      const double h = 1e-7;
+      if (std::abs(u) < 2e-7 || std::abs(u - 0.1) < 2e-7) continue;
+      const double du = (f(u + h, v, 0.2) - f(u - h, v, 0.2)) / (2 * h);
+      const double dv = (f(u, v + h, 0.2) - f(u, v - h, 0.2)) / (2 * h);
+      CHECK(r.g[0].lower() - 1e-5 <= du);
+      CHECK(du <= r.g[0].upper() + 1e-5);
+      CHECK(r.g[1].lower() - 1e-5 <= dv);
+      CHECK(dv <= r.g[1].upper() + 1e-5);
+    }
+  }
+  // A jump loses every active derivative, also those the operand did not depend on; the point stays out.
+  const G s = sign_of(x);
+  CHECK(x.nz == 0b001u);
+  CHECK(s.nz == 0b011u);
+  CHECK_FALSE(bounded(s.g[1]));
+  CHECK(s.g[2].lower() == 0.0);
+  CHECK(s.g[2].upper() == 0.0);
 }
