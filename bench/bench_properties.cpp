@@ -45,8 +45,36 @@ void run(benchmark::State& state, bool closed_loop_only) {
 void BM_PropertySuite(benchmark::State& state) { run(state, false); }
 void BM_PropertySuiteClosedLoop(benchmark::State& state) { run(state, true); }
 
+// What a part of a property's cases (reports/campaign.hpp: property:<id>#<k>) costs beyond its own
+// evaluations: the speculating properties' whole runs (Arg: cases, one thread) against a part that presumes
+// every call (CaseWindow beyond the last call: rapidcheck's generation and passes only). Counter
+// part_overhead: that part's time over the whole run's.
+void BM_PropertyPartOverhead(benchmark::State& state) {
+  const study::Study s = study::default_study();
+  const int cases = static_cast<int>(state.range(0));
+  std::vector<properties::Property> speculating;
+  for (auto& p : properties::make_suite(properties::suite_config(s)))
+    if (p.speculate) speculating.push_back(p);
+  double whole = 0.0, presumed = 0.0;
+  for (auto _ : state) {
+    for (const auto& p : speculating) {
+      const auto t0 = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(properties::run_property(p, cases, s.properties.seed));
+      const auto t1 = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(properties::evaluate_property_part(p, cases, s.properties.seed, {1u << 30, 1u << 30}));
+      const auto t2 = std::chrono::steady_clock::now();
+      whole += std::chrono::duration<double>(t1 - t0).count();
+      presumed += std::chrono::duration<double>(t2 - t1).count();
+    }
+  }
+  state.counters["whole_s"] = whole;
+  state.counters["presumed_part_s"] = presumed;
+  state.counters["part_overhead"] = presumed / whole;
+}
+
 }  // namespace
 
+BENCHMARK(BM_PropertyPartOverhead)->Arg(100)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_PropertySuite)->Arg(100)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_PropertySuiteClosedLoop)->Arg(100)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 BENCHMARK_MAIN();

@@ -163,10 +163,7 @@ int check_from(const CheckOptions& o) {
   const study::Study s = reports::campaign_study(part.header);
   properties::SuiteRun run;
   for (properties::Property& p : properties::make_suite(properties::suite_config(s))) {
-    const std::string key = "property:" + p.id;
-    const auto it = part.units.data.find(key);
-    if (it == part.units.data.end()) throw InputError(o.from, "has no unit \"" + key + "\"");
-    reports::PropertyUnit u = reports::property_unit_from_json(it->second, key);
+    reports::PropertyUnit u = reports::property_unit_of(s, p, part.units);
     run.properties.push_back(std::move(p));
     run.runs.push_back(std::move(u.run));
     run.evidence.push_back(std::move(u.evidence));

@@ -1,9 +1,11 @@
 #include "properties/property.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/rng.hpp"
 
@@ -189,9 +191,58 @@ rc::detail::TestResult check_once(const Property& p, int cases, std::uint64_t se
   return checkProperty(toProperty(p.make_testable(&sink, p.shrink_budget, oracle)), meta, params, listener, {});
 }
 
+// The passes of run_property (case_oracle.hpp) until one assumed nothing; its result and sink.
+rc::detail::TestResult run_passes(const Property& p, int cases, std::uint64_t seed, ObservationSink& sink,
+                                  CaseOracle* oracle) {
+  for (;;) {
+    sink = ObservationSink{};
+    sink.larger_is_worse = p.larger_is_worse;
+    if (oracle) oracle->begin_pass();
+    rc::detail::TestResult result = check_once(p, cases, seed, sink, oracle);
+    if (!oracle || oracle->complete()) return result;
+    oracle->evaluate_queued();
+  }
+}
+
 }  // namespace
 
-PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
+std::vector<CaseWindow> case_parts(const Property& p, int cases) {
+  if (!p.speculate) return {CaseWindow{}};
+  const std::size_t n = static_cast<std::size_t>(std::max(cases, 1));
+  const std::size_t size = std::max<std::size_t>(kCasesPerPart, (n + kMaxCaseParts - 1) / kMaxCaseParts);
+  std::vector<CaseWindow> parts;
+  for (std::size_t lo = 0; lo < n; lo += size) parts.push_back({lo, lo + size < n ? lo + size : CaseWindow{}.hi});
+  return parts;
+}
+
+std::vector<RecordedCase> evaluate_property_part(const Property& p, int cases, std::uint64_t seed,
+                                                 const CaseWindow& window) {
+  if (!p.speculate) throw std::invalid_argument(p.id + " evaluates inline: its cases do not split into parts");
+  CaseOracle oracle(window);
+  ObservationSink sink;
+  run_passes(p, cases, seed_for(seed, p.id), sink, &oracle);
+  return oracle.recorded();
+}
+
+std::vector<RecordedCase> merge_case_parts(const std::vector<CaseWindow>& parts,
+                                           const std::vector<std::vector<RecordedCase>>& records) {
+  if (parts.size() != records.size()) throw std::invalid_argument("merge_case_parts: one record list per part");
+  std::vector<RecordedCase> out;
+  for (const auto& part : records) {
+    bool broken = false;  // an evaluation of the part's own did not hold (it recorded the rest of the run)
+    for (const RecordedCase& r : part) {
+      if (!out.empty() && r.call <= out.back().call)
+        throw std::invalid_argument("merge_case_parts: the records' calls do not increase");
+      broken = broken || r.observation.outcome != Outcome::Holds;
+      out.push_back(r);
+    }
+    if (broken) break;
+  }
+  return out;
+}
+
+PropertyRun run_property(const Property& p, int cases, std::uint64_t seed, const std::vector<RecordedCase>& known,
+                         std::size_t* evaluations) {
   using namespace rc::detail;
   PropertyRun run;
   run.id = p.id;
@@ -199,18 +250,12 @@ PropertyRun run_property(const Property& p, int cases, std::uint64_t seed) {
   run.seed = seed_for(seed, p.id);
   // Speculating properties evaluate outside the lock, in passes (case_oracle.hpp); the others inline, in
   // one pass.
+  if (!known.empty() && !p.speculate) throw std::invalid_argument(p.id + " evaluates inline: nothing to preload");
   CaseOracle oracle;
+  oracle.preload(known);
   ObservationSink sink;
-  std::optional<TestResult> last;
-  for (;;) {
-    sink = ObservationSink{};
-    sink.larger_is_worse = p.larger_is_worse;
-    oracle.begin_pass();
-    last.emplace(check_once(p, cases, run.seed, sink, p.speculate ? &oracle : nullptr));
-    if (oracle.complete()) break;
-    oracle.evaluate_queued();
-  }
-  const TestResult& result = *last;
+  const TestResult result = run_passes(p, cases, run.seed, sink, p.speculate ? &oracle : nullptr);
+  if (evaluations) *evaluations = oracle.evaluations();
 
   if (result.is<SuccessResult>()) {
     const auto& success = result.get<SuccessResult>();

@@ -177,7 +177,26 @@ struct PropertyRun {
 std::uint64_t seed_for(std::uint64_t seed, const std::string& id);
 
 // Runs `cases` cases from the seed seed_for(seed, p.id), shrinking a failure. Silent; deterministic.
-PropertyRun run_property(const Property& p, int cases, std::uint64_t seed);
+// `known`: observations of a speculating property's cases found by evaluate_property_part, merged in part
+// order; they are not evaluated again (`evaluations`, when given, counts those that were), and the run is
+// the one without them.
+PropertyRun run_property(const Property& p, int cases, std::uint64_t seed, const std::vector<RecordedCase>& known = {},
+                         std::size_t* evaluations = nullptr);
+
+// The parts a campaign splits a property's cases into (case_oracle.hpp, CaseWindow): one part (the whole
+// run) for a property that evaluates inline, else parts of max(kCasesPerPart, ⌈cases/kMaxCaseParts⌉) evaluations,
+// the last open-ended. They depend on the property and the case count only.
+inline constexpr std::size_t kCasesPerPart = 25, kMaxCaseParts = 64;
+std::vector<CaseWindow> case_parts(const Property& p, int cases);
+// What one part of a speculating property's run observes (std::invalid_argument for one that evaluates
+// inline). merge_case_parts joins the parts' records (`records[k]` of `parts[k]`) into run_property's `known`.
+std::vector<RecordedCase> evaluate_property_part(const Property& p, int cases, std::uint64_t seed,
+                                                 const CaseWindow& window);
+// The parts' records in part order up to and including the first part one of whose own evaluations did not
+// hold: the later parts' presumption (every earlier evaluation held) is false. std::invalid_argument when
+// the calls do not increase (parts out of order or overlapping).
+std::vector<RecordedCase> merge_case_parts(const std::vector<CaseWindow>& parts,
+                                           const std::vector<std::vector<RecordedCase>>& records);
 
 // The run as Evidence (id, equation, claim, verdict, samples, seed, worst, counterexample, notes).
 Evidence to_evidence(const Property& p, const PropertyRun& run, const std::string& region);

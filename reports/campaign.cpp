@@ -1,8 +1,13 @@
 #include "reports/campaign.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "certify/certify.hpp"
 #include "certify/reaching.hpp"
@@ -24,6 +29,7 @@ namespace {
 constexpr const char* kProofChain = "proof_chain";
 constexpr const char* kTrajectorySets = "trajectory_sets";
 constexpr const char* kProperty = "property:";
+constexpr const char* kPropertyPart = "#";
 constexpr const char* kMonteCarlo = "monte_carlo:";
 
 const auto& member = json_member;
@@ -51,6 +57,13 @@ sim::RunStatus run_status_of(const std::string& name, const std::string& field) 
   throw InputError(field, "unknown run status '" + name + "'");
 }
 
+properties::Outcome outcome_of(const std::string& name, const std::string& field) {
+  using properties::Outcome;
+  for (auto o : {Outcome::Holds, Outcome::Violated, Outcome::NotApplicable, Outcome::NotEvaluable})
+    if (name == properties::to_string(o)) return o;
+  throw InputError(field, "unknown outcome '" + name + "'");
+}
+
 bool long_unit(const std::string& key) { return key == kProofChain || key == kTrajectorySets; }
 
 }  // namespace
@@ -72,13 +85,21 @@ std::vector<std::string> campaign_unit_keys(const study::Study& run, const std::
     keys.push_back(kTrajectorySets);
   }
   if (all || command == "check")
-    for (const auto& p : properties::make_suite(properties::suite_config(run))) keys.push_back(kProperty + p.id);
+    for (const auto& p : properties::make_suite(properties::suite_config(run))) {
+      const std::size_t parts = properties::case_parts(p, run.properties.cases).size();
+      if (parts == 1) keys.push_back(kProperty + p.id);
+      for (std::size_t k = 0; parts > 1 && k < parts; ++k) keys.push_back(property_part_key(p.id, k));
+    }
   if (all || command == "monte-carlo")
     for (int i = 0; i < run.monte_carlo.runs; ++i) keys.push_back(monte_carlo_unit_key(i));
   return keys;
 }
 
 std::string monte_carlo_unit_key(int index) { return kMonteCarlo + std::to_string(index); }
+
+std::string property_part_key(const std::string& id, std::size_t part) {
+  return kProperty + id + kPropertyPart + std::to_string(part);
+}
 
 int unit_owner(const std::vector<std::string>& keys, std::size_t position, int n) {
   if (n <= 1) return 1;
@@ -140,6 +161,74 @@ PropertyUnit run_property_unit(const study::Study& s, const std::string& id) {
   const properties::SuiteRun r =
       properties::run_suite(properties::suite_config(s), s.properties.cases, s.properties.seed, {id});
   return {r.evidence.at(0), r.properties.at(0).gating, r.runs.at(0)};
+}
+
+std::vector<properties::RecordedCase> run_property_part_unit(const study::Study& s, const std::string& id,
+                                                             std::size_t part) {
+  for (const properties::Property& p : properties::make_suite(properties::suite_config(s)))
+    if (p.id == id)
+      return properties::evaluate_property_part(p, s.properties.cases, s.properties.seed,
+                                                properties::case_parts(p, s.properties.cases).at(part));
+  throw std::invalid_argument("no property " + id + " in the suite");
+}
+
+nlohmann::json property_part_json(const std::vector<properties::RecordedCase>& cases) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const properties::RecordedCase& c : cases)
+    out.push_back({{"call", c.call},
+                   {"shown", c.shown},
+                   {"outcome", properties::to_string(c.observation.outcome)},
+                   {"value", number_lossless(c.observation.value)},
+                   {"limit", number_lossless(c.observation.limit)},
+                   {"detail", c.observation.detail}});
+  return {{"cases", out}};
+}
+
+std::vector<properties::RecordedCase> property_part_from_json(const nlohmann::json& j, const std::string& key) {
+  const std::string field = "units." + key + ".cases";
+  std::vector<properties::RecordedCase> out;
+  const auto& cases = member(j, "cases", "units." + key);
+  if (!cases.is_array()) throw InputError(field, "expected an array");
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string f = field + "[" + std::to_string(i) + "]";
+    properties::RecordedCase c;
+    c.call = member(cases[i], "call", f).get<std::size_t>();
+    c.shown = member(cases[i], "shown", f).get<std::string>();
+    c.observation.outcome = outcome_of(member(cases[i], "outcome", f).get<std::string>(), f + ".outcome");
+    c.observation.value = number_from_json(member(cases[i], "value", f), f + ".value");
+    c.observation.limit = number_from_json(member(cases[i], "limit", f), f + ".limit");
+    c.observation.detail = member(cases[i], "detail", f).get<std::string>();
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+PropertyUnit property_unit_of(const study::Study& s, const properties::Property& p, const CampaignUnits& units) {
+  auto data = [&](const std::string& key) -> const nlohmann::json& {
+    const auto it = units.data.find(key);
+    if (it == units.data.end()) throw InputError("units." + key, "missing from the merged campaign");
+    return it->second;
+  };
+  const std::vector<properties::CaseWindow> parts = properties::case_parts(p, s.properties.cases);
+  if (parts.size() == 1) return property_unit_from_json(data(kProperty + p.id), kProperty + p.id);
+  std::vector<std::vector<properties::RecordedCase>> records;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const std::string key = property_part_key(p.id, k);
+    records.push_back(property_part_from_json(data(key), key));
+  }
+  // The run replayed from the parts' observations (rapidcheck's generation only; see case_oracle.hpp).
+  const properties::SuiteConfig c = properties::suite_config(s);
+  PropertyUnit u;
+  std::vector<properties::RecordedCase> known;
+  try {
+    known = properties::merge_case_parts(parts, records);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("units.").append(kProperty).append(p.id), e.what());
+  }
+  u.run = properties::run_property(p, s.properties.cases, s.properties.seed, known);
+  u.evidence = properties::to_evidence(p, u.run, properties::describe(c));
+  u.gating = p.gating;
+  return u;
 }
 
 std::vector<sim::MonteCarloRun> run_monte_carlo_units(const study::Study& s, const std::vector<int>& indices) {
@@ -284,12 +373,52 @@ sim::MonteCarloRun monte_carlo_run_from_json(const nlohmann::json& j, const std:
   return run;
 }
 
+namespace {
+
+nlohmann::json property_unit_data(const study::Study& s, const std::string& key) {
+  const std::string id = key.substr(std::string(kProperty).size());
+  const std::size_t hash = id.rfind(kPropertyPart);
+  if (hash == std::string::npos) return property_unit_json(run_property_unit(s, id));
+  return property_part_json(run_property_part_unit(s, id.substr(0, hash), std::stoul(id.substr(hash + 1))));
+}
+
+// The property units `keys` on every core, as run_suite runs properties: each a pure function of the study
+// and its key, so the thread count changes when a unit runs, never its data.
+std::map<std::string, nlohmann::json> property_units(const study::Study& s, const std::vector<std::string>& keys) {
+  std::vector<nlohmann::json> data(keys.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  const auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < keys.size();) {
+      try {
+        data[i] = property_unit_data(s, keys[i]);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  const std::size_t workers = std::min<std::size_t>(keys.size(), std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  std::map<std::string, nlohmann::json> out;
+  for (std::size_t i = 0; i < keys.size(); ++i) out[keys[i]] = std::move(data[i]);
+  return out;
+}
+
+}  // namespace
+
 CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOptions& o, const ShardSpec& shard,
                                  const std::string& command) {
   const study::Study s = o.quick ? quick_study(loaded, nullptr) : loaded;
   const std::vector<std::string> keys = campaign_unit_keys(s, command);
   CampaignUnits out;
   std::vector<int> runs;
+  std::vector<std::string> property_keys;
   for (std::size_t u = 0; u < keys.size(); ++u) {
     if (unit_owner(keys, u, shard.count) != shard.index) continue;
     const std::string& key = keys[u];
@@ -298,11 +427,12 @@ CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOption
     } else if (key == kTrajectorySets) {
       out.data[key] = trajectory_sets_json(trajectory_certificates(s, o));
     } else if (key.rfind(kProperty, 0) == 0) {
-      out.data[key] = property_unit_json(run_property_unit(s, key.substr(std::string(kProperty).size())));
+      property_keys.push_back(key);
     } else {
       runs.push_back(std::stoi(key.substr(std::string(kMonteCarlo).size())));
     }
   }
+  for (auto& [key, data] : property_units(s, property_keys)) out.data[key] = std::move(data);
   for (const sim::MonteCarloRun& r : run_monte_carlo_units(s, runs))
     out.data[monte_carlo_unit_key(r.index)] = monte_carlo_run_json(r);
   return out;

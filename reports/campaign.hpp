@@ -6,7 +6,11 @@
 //                       the searched constants
 //   trajectory_sets     with certificates, R.reaching, R.invariant, R.settling, R.sampled (certify/reaching.hpp):
 //                       they need nothing of the proof chain, only the study, and are the longer half of it
-//   property:<id>       one property of the suite (its cases run as one rapidcheck sequence from its seed)
+//   property:<id>       one property of the suite that evaluates its cases inline (one rapidcheck sequence
+//                       from its seed), or, split by case index:
+//   property:<id>#<k>   part k of a speculating property's cases (properties::case_parts: 25 cases a part, at
+//                       most 64 parts); the assembly replays the rapidcheck sequence from the parts' recorded
+//                       observations (case_oracle.hpp), evaluating nothing again
 //   monte_carlo:<i>     Monte Carlo run i (everything drawn from derive_seed(seed, i))
 // `afsmc check --shard` and `afsmc simulate --monte-carlo --shard` run the same units of their own command
 // (the properties; the Monte Carlo runs). The list depends on the study and the command only, never on N. The cheap
@@ -99,6 +103,11 @@ CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOption
                                  const std::string& command);
 // The unit key of Monte Carlo run i.
 std::string monte_carlo_unit_key(int index);
+// The unit key of part `part` of property `id`'s cases.
+std::string property_part_key(const std::string& id, std::size_t part);
+// Property p's unit as the campaign `units` hold it: read, or assembled from its parts (InputError naming
+// the unit when one is missing or malformed).
+PropertyUnit property_unit_of(const study::Study& run, const properties::Property& p, const CampaignUnits& units);
 // The unit keys of the proof chain and of the trajectory sets.
 extern const char* const kProofChainUnit;
 extern const char* const kTrajectorySetsUnit;

@@ -137,8 +137,7 @@ const nlohmann::json& unit_data(const CampaignUnits& units, const std::string& k
 properties::SuiteEvidence property_suite_from_units(const study::Study& s, const CampaignUnits& units) {
   properties::SuiteEvidence out;
   for (const auto& p : properties::make_suite(properties::suite_config(s))) {
-    const std::string key = "property:" + p.id;
-    PropertyUnit u = property_unit_from_json(unit_data(units, key), key);
+    PropertyUnit u = property_unit_of(s, p, units);
     (u.gating ? out.gating : out.claims).push_back(std::move(u.evidence));
   }
   return out;

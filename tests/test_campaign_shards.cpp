@@ -14,6 +14,7 @@
 
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "properties/properties.hpp"
 #include "reports/campaign.hpp"
 #include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
@@ -131,6 +132,51 @@ TEST_CASE("a campaign sharded 1, 2, 3 or 7 ways merges to the unsharded bytes, i
   CHECK(keys.at(2).rfind("property:", 0) == 0);
   CHECK(std::count_if(keys.begin(), keys.end(), [](const std::string& k) { return k.rfind("monte_carlo:", 0) == 0; }) ==
         5);
+}
+
+TEST_CASE("a property's cases split into parts across shards assemble to the unsharded runs, for N = 1, 2, 3, 7",
+          "[campaign]") {
+  study::Study s = small_study();
+  s.properties.cases = 30;  // the speculating properties in two parts: calls [0, 25) and [25, ...)
+  const properties::SuiteRun whole =
+      properties::run_suite(properties::suite_config(s), s.properties.cases, s.properties.seed);
+  const std::vector<std::string> keys = campaign_unit_keys(s, "check");
+  std::size_t split = 0;
+  for (const auto& p : whole.properties) {
+    const bool parts = std::count(keys.begin(), keys.end(), property_part_key(p.id, 1)) == 1;
+    CHECK(parts == p.speculate);
+    CHECK(std::count(keys.begin(), keys.end(), "property:" + p.id) == (parts ? 0 : 1));
+    split += parts;
+  }
+  CHECK(split >= 5);
+  const CollectOptions o = small_options();
+  const CampaignHeader h = campaign_header("check", s, o, render_options());
+  for (const int n : {1, 2, 3, 7}) {
+    INFO("N = " << n);
+    std::vector<std::pair<std::string, CampaignPart>> parts;
+    for (int k = n; k >= 1; --k)
+      parts.emplace_back(
+          "part-" + std::to_string(k) + ".json",
+          through_file(CampaignPart{h, ShardSpec{k, n}, run_campaign_shard(s, o, ShardSpec{k, n}, "check")}));
+    const CampaignPart merged = through_file(merge_parts(parts));
+    for (std::size_t i = 0; i < whole.properties.size(); ++i) {
+      const PropertyUnit u = property_unit_of(s, whole.properties[i], merged.units);
+      CAPTURE(whole.properties[i].id);
+      CHECK(nlohmann::json(u.evidence).dump() == nlohmann::json(whole.evidence[i]).dump());
+      CHECK(u.run.counterexample == whole.runs[i].counterexample);
+      CHECK(u.run.classes == whole.runs[i].classes);
+      CHECK(u.run.passed == whole.runs[i].passed);
+    }
+  }
+  // A part's data that does not read back is an input error naming the unit.
+  CampaignUnits broken;
+  const properties::Property& p = *std::find_if(whole.properties.begin(), whole.properties.end(),
+                                                [](const properties::Property& q) { return q.speculate; });
+  for (std::size_t k = 0; k < 2; ++k) broken.data[property_part_key(p.id, k)] = {{"cases", nlohmann::json::array()}};
+  broken.data[property_part_key(p.id, 1)] = {{"cases", {{{"call", 3}, {"shown", "x"}, {"outcome", "sometimes"}}}}};
+  CHECK_THROWS_WITH(property_unit_of(s, p, broken), Catch::Contains("units." + property_part_key(p.id, 1)));
+  broken.data.erase(property_part_key(p.id, 1));
+  CHECK_THROWS_WITH(property_unit_of(s, p, broken), Catch::Contains("missing from the merged campaign"));
 }
 
 TEST_CASE("the two long units go to shards of their own, the others round-robin over the rest", "[campaign]") {
@@ -293,9 +339,12 @@ struct Shell {
   std::string path(const std::string& name) const { return (dir / name).string(); }
 };
 
-// `command` sharded n ways (parts written in reverse order, merged), then printed from the merge with
-// `print`: the printout must equal the unsharded one, `whole`.
-void check_cli_shards(const Shell& sh, const std::string& command, const std::string& print, const std::string& whole,
+// `command` sharded n ways (parts written in reverse order, merged), then printed from the merge with each
+// `print` of `prints`: the printout must equal the unsharded one, its `whole`.
+struct Printout {
+  std::string print, whole;
+};
+void check_cli_shards(const Shell& sh, const std::string& command, const std::vector<Printout>& prints,
                       int expected_exit) {
   for (int n : {1, 2, 3}) {
     INFO(command << " in " << n << " shards");
@@ -309,8 +358,11 @@ void check_cli_shards(const Shell& sh, const std::string& command, const std::st
       parts.append(" ").append(file);
     }
     REQUIRE(sh("merge" + parts + " --out " + sh.path("merged.json")) == 0);
-    CHECK(sh(print + " --from " + sh.path("merged.json"), "from.txt") == expected_exit);
-    CHECK(sh.read("from.txt") == whole);
+    for (const Printout& p : prints) {
+      INFO(p.print);
+      CHECK(sh(p.print + " --from " + sh.path("merged.json"), "from.txt") == expected_exit);
+      CHECK(sh.read("from.txt") == p.whole);
+    }
   }
 }
 
@@ -319,13 +371,13 @@ void check_cli_shards(const Shell& sh, const std::string& command, const std::st
 TEST_CASE("afsmc check --shard: the merged suite prints what the unsharded check prints, text and JSON",
           "[campaign][cli]") {
   const Shell sh{test::temp_dir("test_campaign_shards_check")};
-  const std::string command = "check --cases 1 --seed 7";
+  // 30 cases: the speculating properties in two parts of their cases each (property:<id>#0, #1).
+  const std::string command = "check --cases 30 --seed 7";
   const int exit_code = sh(command, "whole.txt");
   REQUIRE((exit_code == 0 || exit_code == 1));
   REQUIRE(sh(command + " --json", "whole.json") == exit_code);
   CHECK(sh.read("whole.txt").find("cases by class") != std::string::npos);
-  check_cli_shards(sh, command, "check", sh.read("whole.txt"), exit_code);
-  check_cli_shards(sh, command, "check --json", sh.read("whole.json"), exit_code);
+  check_cli_shards(sh, command, {{"check", sh.read("whole.txt")}, {"check --json", sh.read("whole.json")}}, exit_code);
   // Refusals: --only with --shard, --out without --shard, a check campaign printed by report.
   CHECK(sh(command + " --only P.model.symmetry --shard 1/2 --out " + sh.path("x.json")) == 2);
   CHECK(sh(command + " --out " + sh.path("x.json")) == 2);
@@ -340,8 +392,8 @@ TEST_CASE("afsmc simulate --monte-carlo --shard: the merged runs print what the 
   const int exit_code = sh(command, "whole.txt");
   REQUIRE((exit_code == 0 || exit_code == 1));
   REQUIRE(sh(command + " --json", "whole.json") == exit_code);
-  check_cli_shards(sh, command, "simulate", sh.read("whole.txt"), exit_code);
-  check_cli_shards(sh, command, "simulate --json", sh.read("whole.json"), exit_code);
+  check_cli_shards(sh, command, {{"simulate", sh.read("whole.txt")}, {"simulate --json", sh.read("whole.json")}},
+                   exit_code);
   REQUIRE(sh(command + " --csv " + sh.path("whole.csv")) == exit_code);
   REQUIRE(sh("simulate --from " + sh.path("merged.json") + " --csv " + sh.path("from.csv")) == exit_code);
   CHECK(sh.read("from.csv") == sh.read("whole.csv"));
@@ -368,7 +420,7 @@ TEST_CASE("afsmc prove --shard: the merged proof chain and trajectory sets print
   REQUIRE(exit_code == 1);                                             // INCONCLUSIVE on this budget
   CHECK(sh.read("whole.txt").find("C.O5.mu") != std::string::npos);    // the proof chain's certificates
   CHECK(sh.read("whole.txt").find("R.sampled") != std::string::npos);  // and the trajectory sets
-  check_cli_shards(sh, command, "prove --quiet", sh.read("whole.txt"), exit_code);
+  check_cli_shards(sh, command, {{"prove --quiet", sh.read("whole.txt")}}, exit_code);
   REQUIRE(sh(command + " --json", "whole.json") == exit_code);
   CHECK(sh("prove --quiet --json --from " + sh.path("merged.json"), "from.json") == exit_code);
   CHECK(sh.read("from.json") == sh.read("whole.json"));
