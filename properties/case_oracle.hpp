@@ -65,8 +65,6 @@ class CaseOracle {
   void preload(const std::vector<RecordedCase>& known);
   // The evaluations this oracle made itself and the last pass used, in call order.
   std::vector<RecordedCase> recorded() const;
-  // True when one of the window's own evaluations did not hold (the part then evaluated the rest).
-  bool window_broken() const { return window_broken_; }
 
   // Starts a pass: calls are counted from 0 again, nothing queued.
   void begin_pass();
