@@ -91,11 +91,8 @@ void CaseOracle::evaluate_queued() {
     slots_[i].seen = std::move(o);
     if (!held) {
       // rapidcheck goes another way from here: the rest of the queue may never be asked for, and what a
-      // windowed oracle presumed after this call no longer follows.
-      if (windowed_ && in_window(slots_[i].evaluation)) {
-        window_broken_ = true;
-        slots_.resize(i + 1);
-      }
+      // windowed oracle presumed after this call no longer follows (the next pass sees the break).
+      if (windowed_ && in_window(slots_[i].evaluation)) slots_.resize(i + 1);
       break;
     }
   }

@@ -1,12 +1,10 @@
 #include "properties/properties.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <mutex>
-#include <thread>
 
 #include "common/errors.hpp"
+#include "common/parallel_indices.hpp"
 #include "properties/fuzzy_properties.hpp"
 #include "properties/law_properties.hpp"
 #include "properties/loop_properties.hpp"
@@ -56,33 +54,18 @@ SuiteRun run_suite(const SuiteConfig& c, int cases, std::uint64_t seed, const st
   std::vector<std::size_t> order(n);
   for (std::size_t k = 0; k < n; ++k) order[k] = k;
   std::stable_partition(order.begin(), order.end(), [&](std::size_t k) { return out.properties[k].simulates; });
-  std::atomic<std::size_t> next{0}, started{0};
+  std::size_t started = 0;
   std::mutex progress_mutex;
-  std::exception_ptr error;
-  const auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
-      const std::size_t k = order[i];
-      const Property& p = out.properties[k];
-      if (progress) {
-        const std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(started++, n, p.id);
-      }
-      try {
-        out.runs[k] = run_property(p, cases, seed);
-        out.evidence[k] = to_evidence(p, out.runs[k], region);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(progress_mutex);
-        if (!error) error = std::current_exception();
-      }
+  for_each_index_parallel(n, threads, [&](std::size_t i) {
+    const std::size_t k = order[i];
+    const Property& p = out.properties[k];
+    if (progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(started++, n, p.id);
     }
-  };
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t workers = std::min<std::size_t>(n, threads > 0 ? static_cast<std::size_t>(threads) : hw);
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+    out.runs[k] = run_property(p, cases, seed);
+    out.evidence[k] = to_evidence(p, out.runs[k], region);
+  });
   return out;
 }
 

@@ -1,18 +1,14 @@
 #include "reports/campaign.hpp"
 
-#include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "certify/certify.hpp"
 #include "certify/reaching.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "common/parallel_indices.hpp"
 #include "common/rng.hpp"
 #include "properties/properties.hpp"
 #include "reports/collect.hpp"
@@ -203,12 +199,14 @@ std::vector<properties::RecordedCase> property_part_from_json(const nlohmann::js
   return out;
 }
 
+const nlohmann::json& unit_data(const CampaignUnits& units, const std::string& key) {
+  const auto it = units.data.find(key);
+  if (it == units.data.end()) throw InputError("units." + key, "missing from the merged campaign");
+  return it->second;
+}
+
 PropertyUnit property_unit_of(const study::Study& s, const properties::Property& p, const CampaignUnits& units) {
-  auto data = [&](const std::string& key) -> const nlohmann::json& {
-    const auto it = units.data.find(key);
-    if (it == units.data.end()) throw InputError("units." + key, "missing from the merged campaign");
-    return it->second;
-  };
+  const auto data = [&](const std::string& key) -> const nlohmann::json& { return unit_data(units, key); };
   const std::vector<properties::CaseWindow> parts = properties::case_parts(p, s.properties.cases);
   if (parts.size() == 1) return property_unit_from_json(data(kProperty + p.id), kProperty + p.id);
   std::vector<std::vector<properties::RecordedCase>> records;
@@ -386,25 +384,7 @@ nlohmann::json property_unit_data(const study::Study& s, const std::string& key)
 // and its key, so the thread count changes when a unit runs, never its data.
 std::map<std::string, nlohmann::json> property_units(const study::Study& s, const std::vector<std::string>& keys) {
   std::vector<nlohmann::json> data(keys.size());
-  std::atomic<std::size_t> next{0};
-  std::mutex error_mutex;
-  std::exception_ptr error;
-  const auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < keys.size();) {
-      try {
-        data[i] = property_unit_data(s, keys[i]);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  const std::size_t workers = std::min<std::size_t>(keys.size(), std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  for_each_index_parallel(keys.size(), 0, [&](std::size_t i) { data[i] = property_unit_data(s, keys[i]); });
   std::map<std::string, nlohmann::json> out;
   for (std::size_t i = 0; i < keys.size(); ++i) out[keys[i]] = std::move(data[i]);
   return out;

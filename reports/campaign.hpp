@@ -105,6 +105,8 @@ CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOption
 std::string monte_carlo_unit_key(int index);
 // The unit key of part `part` of property `id`'s cases.
 std::string property_part_key(const std::string& id, std::size_t part);
+// The data of unit `key` (InputError "units.<key>" when the campaign lacks it).
+const nlohmann::json& unit_data(const CampaignUnits& units, const std::string& key);
 // Property p's unit as the campaign `units` hold it: read, or assembled from its parts (InputError naming
 // the unit when one is missing or malformed).
 PropertyUnit property_unit_of(const study::Study& run, const properties::Property& p, const CampaignUnits& units);

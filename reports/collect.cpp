@@ -128,12 +128,6 @@ Reproducibility reproducibility(const study::Study& loaded, const study::Study& 
   return r;
 }
 
-const nlohmann::json& unit_data(const CampaignUnits& units, const std::string& key) {
-  const auto it = units.data.find(key);
-  if (it == units.data.end()) throw InputError("units." + key, "missing from the merged campaign");
-  return it->second;
-}
-
 properties::SuiteEvidence property_suite_from_units(const study::Study& s, const CampaignUnits& units) {
   properties::SuiteEvidence out;
   for (const auto& p : properties::make_suite(properties::suite_config(s))) {
