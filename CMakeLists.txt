@@ -43,6 +43,8 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# SLEEF's vector sine for the band-limited noise disturbance (control/sum_of_sines.hpp).
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 
 # The source tree root is the include root: #include "model/model.hpp".
 add_library(afsmc_headers INTERFACE)

@@ -10,7 +10,10 @@
 #include <cmath>
 
 #include "control/controller_config.hpp"
+#include "control/disturbance.hpp"
+#include "control/sum_of_sines.hpp"
 #include "simulation/cvode_options.hpp"
+#include "simulation/monte_carlo.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
 
@@ -202,6 +205,52 @@ void BM_DefaultStudyRk4(benchmark::State& state) {
   report_default(state, loop, last);
 }
 BENCHMARK(BM_DefaultStudyRk4)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+
+// ---------------------------------------------------------------------------------------------------------
+// The band-limited noise disturbance of the default study's `uncertain` scenario and of its Monte Carlo
+// campaign (16 sines per joint): arg 0 the plain libm loop that control::Disturbance ran before, arg 1
+// control::SumOfSines (SLEEF's SSE2 sine, two per call). Rate: evaluations of all three joints.
+void BM_NoiseDisturbance(benchmark::State& state) {
+  control::DisturbanceConfig c;
+  c.kind = control::DisturbanceKind::Noise;
+  const control::Disturbance d(c);
+  const bool sleef = state.range(0) == 1;
+  const control::SumOfSines sums[3] = {control::SumOfSines(d.components(0)), control::SumOfSines(d.components(1)),
+                                       control::SumOfSines(d.components(2))};
+  double t = 0.0, sink = 0.0;
+  for (auto _ : state) {
+    for (int i = 0; i < 3; ++i) {
+      if (sleef) {
+        sink += sums[i].at(t);
+      } else {
+        double f = 0.0;
+        for (const control::Sinusoid& s : d.components(i)) f += s.amplitude * std::sin(s.omega * t + s.phase);
+        sink += f;
+      }
+    }
+    t += 5e-4;
+  }
+  benchmark::DoNotOptimize(sink);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_NoiseDisturbance)->Arg(0)->Arg(1);
+
+// The campaign `afsmc simulate --scenario constant --monte-carlo 64` runs (the default study's draws,
+// noise disturbance included), on every core; process CPU time, so the time per run is CPU / 64.
+void BM_MonteCarloCampaign(benchmark::State& state) {
+  const study::Study s = study::default_study();
+  const model::Model<double> plant(s.plant.variant, s.plant.params);
+  MonteCarloConfig mc = s.monte_carlo;
+  mc.runs = 64;
+  mc.scenario = s.scenarios.front().name;
+  for (auto _ : state) {
+    const MonteCarloResult r =
+        run_monte_carlo(plant, s.controller, s.scenarios.front(), s.integrator, mc, s.plant.torque_limit);
+    benchmark::DoNotOptimize(r.runs.data());
+  }
+  state.counters["runs"] = 64;
+}
+BENCHMARK(BM_MonteCarloCampaign)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -25,6 +25,7 @@ Disturbance::Disturbance(const DisturbanceConfig& c) : c_(c) {
       noise_[i].push_back(s);
     }
     for (Sinusoid& s : noise_[i]) s.amplitude = total > 0 ? std::abs(c.amplitude[i]) * s.amplitude / total : 0.0;
+    noise_sum_[i] = SumOfSines(noise_[i]);
   }
 }
 
@@ -37,9 +38,7 @@ Vec3<double> Disturbance::at(double t, const Vec3<double>& /*q*/, const Vec3<dou
       for (int i = 0; i < 3; ++i) f[i] = c_.amplitude[i] * std::sin(kTwoPi * c_.frequency[i] * t);
       break;
     case DisturbanceKind::Noise:
-      for (int i = 0; i < 3; ++i) {
-        for (const Sinusoid& s : noise_[i]) f[i] += s.amplitude * std::sin(s.omega * t + s.phase);
-      }
+      for (int i = 0; i < 3; ++i) f[i] = noise_sum_[i].at(t);
       break;
     case DisturbanceKind::Step:
       if (t >= c_.step_time) f = c_.amplitude;

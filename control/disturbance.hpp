@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "control/signal_config.hpp"
+#include "control/sum_of_sines.hpp"
 #include "control/trajectory.hpp"
 
 namespace afsmc::control {
@@ -29,6 +30,7 @@ class Disturbance {
  private:
   DisturbanceConfig c_;
   std::vector<Sinusoid> noise_[3];  // empty unless kind == Noise
+  SumOfSines noise_sum_[3];         // the same terms, evaluated
 };
 
 Vec3<double> disturbance(const DisturbanceConfig& c, double t, const Vec3<double>& q, const Vec3<double>& qd);

@@ -61,10 +61,18 @@ bool positive_definite(const Mat3<double>& S) {
 }
 }  // namespace
 
+MassStatus mass_status(const Mat3<double>& M) {
+  if (!M.allFinite()) return MassStatus::NonFinite;
+  if (is_singular(M)) return MassStatus::Singular;
+  // qdᵀ M qd ≤ 0 for some qd: kinetic energy is not positive; forward dynamics is not physical.
+  if (!positive_definite(0.5 * (M + M.transpose()))) return MassStatus::Indefinite;
+  return MassStatus::Ok;
+}
+
 MassCheck check_mass_matrix(const Mat3<double>& M) {
   MassCheck c;
-  if (!M.allFinite()) {
-    c.status = MassStatus::NonFinite;
+  c.status = mass_status(M);
+  if (c.status == MassStatus::NonFinite) {
     c.min_eig_sym = std::numeric_limits<double>::quiet_NaN();
     c.det = std::numeric_limits<double>::quiet_NaN();
     return c;
@@ -74,12 +82,6 @@ MassCheck check_mass_matrix(const Mat3<double>& M) {
   es.computeDirect(sym, Eigen::EigenvaluesOnly);
   c.min_eig_sym = es.eigenvalues()[0];
   c.det = M.determinant();
-  if (is_singular(M)) {
-    c.status = MassStatus::Singular;
-  } else if (!positive_definite(sym)) {
-    // qdᵀ M qd ≤ 0 for some qd: kinetic energy is not positive; forward dynamics is not physical.
-    c.status = MassStatus::Indefinite;
-  }
   return c;
 }
 

@@ -31,6 +31,9 @@ struct MassCheck {
   double det = 0.0;
 };
 MassCheck check_mass_matrix(const Mat3<double>& M);
+// check_mass_matrix's status alone, without the eigenvalue and determinant that only a refusal's message
+// needs: what the simulator asks at every sample.
+MassStatus mass_status(const Mat3<double>& M);
 
 // |det M| / Π_j ‖column j‖, in [0, 1] by Hadamard's inequality: 1 for a diagonal M, 0 for a singular one,
 // and unchanged when a joint's units (a column) are rescaled. M counts as singular at or below

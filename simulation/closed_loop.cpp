@@ -165,8 +165,8 @@ class Runner {
       }
     }
     const Mat3<double> M = loop_.plant.M(smp.q);
-    const model::MassCheck mass = model::check_mass_matrix(M);
-    if (mass.status != model::MassStatus::Ok) {
+    if (model::mass_status(M) != model::MassStatus::Ok) {
+      const model::MassCheck mass = model::check_mass_matrix(M);  // the figures for the message
       fail(r, status_of(mass.status), t,
            std::string("plant ") + model::to_string(mass.status) +
                fmt(" (least eigenvalue of (M+Mᵀ)/2 = %.6g, det M = %.6g)", mass.min_eig_sym, mass.det));

@@ -6,6 +6,7 @@
 #include <iomanip>
 
 #include "common/errors.hpp"
+#include "common/rng.hpp"
 #include "model/structural_checks.hpp"
 
 using namespace afsmc;
@@ -161,6 +162,62 @@ TEST_CASE("forward dynamics refuses an indefinite or singular mass matrix", "[mo
   N(0, 0) = std::numeric_limits<double>::quiet_NaN();
   CHECK(check_mass_matrix(N).status == MassStatus::NonFinite);
   CHECK(kLagrangian.forward_dynamics(q, zero, zero).ok());
+}
+
+TEST_CASE("mass_status (the simulator's per-sample test) agrees with the least eigenvalue it does not compute",
+          "[model]") {
+  // The printed A11 changes sign with θ1 and q3: both verdicts occur on these states.
+  int ok = 0, indefinite = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double th = -3.0 + 6.0 * (k % 97) / 96.0, q3 = 0.05 + 3.0 * (k % 89) / 88.0;
+    const Mat3<double> m = kPrinted.M(Vec3<double>(th, 0.3, q3));
+    const MassStatus status = mass_status(m);
+    const MassCheck c = check_mass_matrix(m);
+    INFO("θ1 = " << th << ", q3 = " << q3 << ", least eigenvalue " << c.min_eig_sym);
+    REQUIRE(status == c.status);
+    if (status == MassStatus::Ok) {
+      ++ok;
+      CHECK(c.min_eig_sym > 0.0);
+    } else if (status == MassStatus::Indefinite) {
+      ++indefinite;
+      CHECK(c.min_eig_sym <= 1e-9 * m.cwiseAbs().maxCoeff());
+    }
+  }
+  CHECK(ok > 100);
+  CHECK(indefinite > 100);
+  Mat3<double> S = Mat3<double>::Identity();
+  S(2, 2) = 0.0;
+  CHECK(mass_status(S) == MassStatus::Singular);
+  S(2, 2) = std::numeric_limits<double>::infinity();
+  CHECK(mass_status(S) == MassStatus::NonFinite);
+}
+
+TEST_CASE("singularity_ratio is |det M| over the column norms: 1 diagonal, 0 singular, blind to column scales",
+          "[model]") {
+  CHECK(singularity_ratio(Vec3<double>(2.0, 5e-3, 7e4).asDiagonal()) == Approx(1.0).epsilon(1e-15));
+  Mat3<double> rank2;
+  rank2 << 1, 2, 3, 4, 5, 6, 7, 8, 9;  // col 3 = 2 col 2 − col 1
+  CHECK(singularity_ratio(rank2) < 1e-15);
+  CHECK(is_singular(rank2));
+  Mat3<double> zero_col = Mat3<double>::Identity();
+  zero_col.col(1).setZero();
+  CHECK(singularity_ratio(zero_col) == 0.0);
+  // Random matrices: within [0, 1] (Hadamard), and the same ratio when a column is scaled, by moderate
+  // factors (one division) or by extreme ones (the columns normalised first, no overflow).
+  Rng rng(11);
+  for (int k = 0; k < 500; ++k) {
+    Mat3<double> m;
+    for (int i = 0; i < 9; ++i) m(i / 3, i % 3) = rng.uniform(-1.0, 1.0);
+    const double r = singularity_ratio(m);
+    REQUIRE(r >= 0.0);
+    REQUIRE(r <= 1.0 + 1e-15);
+    for (double scale : {1e-3, 1e40, 1e-250, 1e250}) {
+      Mat3<double> scaled = m;
+      scaled.col(k % 3) *= scale;
+      INFO("scale " << scale << ", ratio " << r);
+      CHECK(singularity_ratio(scaled) == Approx(r).epsilon(1e-12).margin(1e-15));
+    }
+  }
 }
 
 TEST_CASE("parameters are validated with the field named", "[model][config]") {

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/rng.hpp"
 #include "control/disturbance.hpp"
+#include "control/sum_of_sines.hpp"
 #include "control/trajectory.hpp"
 
 using namespace afsmc;
@@ -155,4 +157,65 @@ TEST_CASE("disturbance kinds: step switches on at step_time, noise is seeded and
   CHECK(Disturbance(c).at(3.21, z, z) != a.at(3.21, z, z));
   for (int i = 0; i < 3; ++i)
     for (const Sinusoid& s : a.components(i)) CHECK(s.omega <= 2 * std::numbers::pi * c.bandwidth);
+}
+
+namespace {
+// Seeded terms with the noise's shapes: amplitudes of either sign, frequencies up to 50 Hz, any phase.
+std::vector<Sinusoid> random_terms(std::size_t n, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<Sinusoid> terms(n);
+  for (Sinusoid& s : terms) {
+    s.amplitude = rng.uniform(-3.0, 3.0);
+    s.omega = 2 * std::numbers::pi * rng.uniform(0.0, 50.0);
+    s.phase = rng.uniform(0.0, 2 * std::numbers::pi);
+  }
+  return terms;
+}
+
+double plain_sum(const std::vector<Sinusoid>& terms, double t) {
+  double f = 0.0;
+  for (const Sinusoid& s : terms) f += s.amplitude * std::sin(s.omega * t + s.phase);
+  return f;
+}
+}  // namespace
+
+TEST_CASE("the noise's sum of sines equals libm's to the sines' stated error (3.5 ulp of each term)") {
+  // Even and odd counts: the pairs and the lone last term; times up to 600 s (arguments to ~2e5 rad).
+  for (std::size_t n : {0u, 1u, 2u, 3u, 16u, 17u}) {
+    const std::vector<Sinusoid> terms = random_terms(n, 40 + n);
+    double weight = 0.0;
+    for (const Sinusoid& s : terms) weight += std::abs(s.amplitude);
+    double worst = 0.0;
+    for (double t = 0.0; t < 600.0; t += 0.0371)
+      worst = std::max(worst, std::abs(SumOfSines(terms).at(t) - plain_sum(terms, t)));
+    INFO(n << " terms: worst |difference| " << worst << ", weight " << weight);
+    // 3.5 ulp (SLEEF) + 1 ulp (libm) of |sin| ≤ 1 per term, and the partial sums' roundings that follow.
+    CHECK(worst <= 8 * std::numeric_limits<double>::epsilon() * weight);
+    if (n == 0) CHECK(SumOfSines(terms).at(1.0) == 0.0);
+  }
+}
+
+TEST_CASE("the SSE2 sum of sines and SLEEF's portable kernel give the same bits") {
+  for (std::size_t n : {1u, 2u, 5u, 16u}) {
+    const std::vector<Sinusoid> terms = random_terms(n, 7 * n);
+    const SumOfSines sum(terms);
+    long differing = 0;
+    for (double t = 0.0; t < 60.0; t += 0.0013) differing += sum.at(t) != sum.at_portable(t);
+    INFO(n << " terms");
+    CHECK(differing == 0);
+  }
+}
+
+TEST_CASE("the noise disturbance is the sum of its drawn components at every time") {
+  DisturbanceConfig c;
+  c.kind = DisturbanceKind::Noise;
+  const Disturbance d(c);
+  const Vec3<double> z = Vec3<double>::Zero();
+  double worst = 0.0;
+  for (double t = 0.0; t < 10.0; t += 0.0007) {
+    const Vec3<double> f = d.at(t, z, z);
+    for (int i = 0; i < 3; ++i)
+      worst = std::max(worst, std::abs(f[i] - plain_sum(d.components(i), t)) / c.amplitude.cwiseAbs().maxCoeff());
+  }
+  CHECK(worst <= 8 * std::numeric_limits<double>::epsilon());
 }
