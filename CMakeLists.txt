@@ -19,7 +19,7 @@ if(AFSMC_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 option(AFSMC_WERROR "Treat warnings as errors (on in CI)" OFF)
-option(AFSMC_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
+option(AFSMC_BUILD_BENCHMARKS "Build Google Benchmark targets (scripts/setup.sh --bench, and in CI)" OFF)
 
 # Sanitizers for every target of this project, e.g. -DAFSMC_SANITIZE=address,undefined (in a build
 # directory of its own: .ci/run uses build-sanitize). Any report aborts the process, so a test fails.

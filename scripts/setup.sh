@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Idempotent set-up for a Debian 12 machine (as root): installs the missing packages, then configures
 # and builds into ./build. Does nothing to the system when every package is already present.
-#   bash scripts/setup.sh [--bench]   (or AFSMC_BENCH=1): also the peer baseline's python3-scipy
-#   (bench/scipy_baseline.py, bench/compare_scipy.py), which nothing else needs.
+#   bash scripts/setup.sh [--bench]   (or AFSMC_BENCH=1): also the benchmark targets (bench/) and the peer
+#   baseline's python3-scipy (bench/scipy_baseline.py, bench/compare_scipy.py), which nothing else needs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bench="${AFSMC_BENCH:-0}"
@@ -36,5 +36,7 @@ fi
 
 werror=OFF
 [ "${CI:-}" = "true" ] && werror=ON
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DAFSMC_WERROR="$werror" >/dev/null
+benchmarks=OFF  # the Google Benchmark targets: for --bench, and in CI so that they keep compiling
+[ "$bench" = "1" ] || [ "${CI:-}" = "true" ] && benchmarks=ON
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DAFSMC_WERROR="$werror" -DAFSMC_BUILD_BENCHMARKS="$benchmarks" >/dev/null
 cmake --build build -j"$(nproc)"

@@ -32,6 +32,11 @@ foreach(src IN LISTS AFSMC_TEST_SOURCES)
   endif()
   add_executable(${name} ${src} $<TARGET_OBJECTS:afsmc_catch_main>)
   target_link_libraries(${name} PRIVATE afsmc_lib_all afsmc_source_dir Catch2::Catch2 rapidcheck rapidcheck_catch)
+  # -O1, as for the runner: a test's own code is set-up and assertions, the numeric work runs in the -O3
+  # libraries. Measured on 12 test files, one after another on an idle machine: 107 s of CPU at -O3, 79 s
+  # at -O1 (0.74x; a precompiled header of Catch2, rapidcheck, Eigen and JSON on top: 74 s, less than it
+  # costs to build, so not kept); ctest takes as long as before (61 s both).
+  target_compile_options(${name} PRIVATE -O1)
   # --warn NoTests: a test name that matches nothing (e.g. one cut at a ';') fails instead of passing.
   catch_discover_tests(${name} TEST_SPEC "~[long]" TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
                        PROPERTIES ENVIRONMENT "AFSMC_SOURCE_DIR=${CMAKE_SOURCE_DIR}" ${cost})

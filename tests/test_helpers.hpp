@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -31,11 +33,24 @@ inline bool has_control_bytes(const std::string& s) {
   return false;
 }
 
-// <tmp>/afsmc_<tag>_<pid>, created.
+// <tmp>/afsmc_<tag>_<pid>, created; removed with its contents when the test process exits (not when a
+// forked child does: the directories belong to the process that made them).
 inline std::filesystem::path temp_dir(const std::string& tag) {
+  static struct Created {
+    std::mutex mutex;
+    std::set<std::filesystem::path> dirs;
+    pid_t owner = getpid();
+    ~Created() {
+      if (getpid() != owner) return;
+      std::error_code ignored;  // a directory already gone, or busy, is left as it is
+      for (const auto& d : dirs) std::filesystem::remove_all(d, ignored);
+    }
+  } created;
   const std::filesystem::path d =
       std::filesystem::temp_directory_path() / ("afsmc_" + tag + "_" + std::to_string(getpid()));
   std::filesystem::create_directories(d);
+  const std::lock_guard<std::mutex> lock(created.mutex);
+  created.dirs.insert(d);
   return d;
 }
 
