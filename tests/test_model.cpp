@@ -202,8 +202,8 @@ TEST_CASE("singularity_ratio is |det M| over the column norms: 1 diagonal, 0 sin
   Mat3<double> zero_col = Mat3<double>::Identity();
   zero_col.col(1).setZero();
   CHECK(singularity_ratio(zero_col) == 0.0);
-  // Random matrices: within [0, 1] (Hadamard), and the same ratio when a column is scaled, by moderate
-  // factors (one division) or by extreme ones (the columns normalised first, no overflow).
+  // Random matrices: within [0, 1] (Hadamard), and the same ratio when a column is scaled, also by factors
+  // whose products would overflow or underflow (the columns are normalised first).
   Rng rng(11);
   for (int k = 0; k < 500; ++k) {
     Mat3<double> m;

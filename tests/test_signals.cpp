@@ -185,13 +185,13 @@ TEST_CASE("the noise's sum of sines equals libm's to the sines' stated error (3.
     const std::vector<Sinusoid> terms = random_terms(n, 40 + n);
     double weight = 0.0;
     for (const Sinusoid& s : terms) weight += std::abs(s.amplitude);
+    const SumOfSines sum(terms);
     double worst = 0.0;
-    for (double t = 0.0; t < 600.0; t += 0.0371)
-      worst = std::max(worst, std::abs(SumOfSines(terms).at(t) - plain_sum(terms, t)));
+    for (double t = 0.0; t < 600.0; t += 0.0371) worst = std::max(worst, std::abs(sum.at(t) - plain_sum(terms, t)));
     INFO(n << " terms: worst |difference| " << worst << ", weight " << weight);
     // 3.5 ulp (SLEEF) + 1 ulp (libm) of |sin| ≤ 1 per term, and the partial sums' roundings that follow.
     CHECK(worst <= 8 * std::numeric_limits<double>::epsilon() * weight);
-    if (n == 0) CHECK(SumOfSines(terms).at(1.0) == 0.0);
+    if (n == 0) CHECK(sum.at(1.0) == 0.0);
   }
 }
 
@@ -214,8 +214,8 @@ TEST_CASE("the noise disturbance is the sum of its drawn components at every tim
   double worst = 0.0;
   for (double t = 0.0; t < 10.0; t += 0.0007) {
     const Vec3<double> f = d.at(t, z, z);
-    for (int i = 0; i < 3; ++i)
-      worst = std::max(worst, std::abs(f[i] - plain_sum(d.components(i), t)) / c.amplitude.cwiseAbs().maxCoeff());
+    for (int i = 0; i < 3; ++i)  // each joint's terms sum to |amplitude_i| in absolute value
+      worst = std::max(worst, std::abs(f[i] - plain_sum(d.components(i), t)) / std::abs(c.amplitude[i]));
   }
   CHECK(worst <= 8 * std::numeric_limits<double>::epsilon());
 }
