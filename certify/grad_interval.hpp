@@ -288,6 +288,15 @@ GradInterval<N> enclosure_min(const GradInterval<N>& a, const GradInterval<N>& b
   r.tighten();
   return r;
 }
+// x²: the product, with its value cut to the non-negative square of the value (x·x alone is not
+// non-negative where x straddles 0).
+template <int N>
+GradInterval<N> enclosure_square(const GradInterval<N>& a) {
+  GradInterval<N> r = a * a;
+  r.c = boost::numeric::square(a.c);
+  r.v = boost::numeric::intersect(r.v, boost::numeric::square(a.v));
+  return r;
+}
 template <int N>
 GradInterval<N> enclosure_abs(const GradInterval<N>& a) {
   if (a.v.lower() >= 0) return a;

@@ -30,6 +30,24 @@ double surface(const proofs::ProofSystem& sys, int joint, const std::vector<doub
   return control::sliding_surface(p.e, p.ed, control::controller_lambda(sys.controller, p.e, p.ed))[joint];
 }
 
+// λ's kinks: fuzzy_normalise clamps e_i at ±e_universe_i and ė_i at ±ed_universe_i, where ∂λ_i/∂ė_i jumps.
+// A box across one encloses ∂λ_i/∂ė_i over both sides, however thin it is cut along another variable (the
+// Section 4 set of certify/gain_search.hpp: 7 000 thin boxes open along |ė_2| = 2). Cut there first.
+SlidingSplit kink_cut(const control::ControllerConfig& c, int joint, const Box& b) {
+  SlidingSplit cut;
+  if (c.kind != control::ControllerKind::Afsmc) return cut;
+  const std::pair<int, double> axes[] = {{proofs::block::e[joint], c.fuzzy.e_universe[joint]},
+                                         {proofs::block::ed[joint], c.fuzzy.ed_universe[joint]}};
+  for (const auto& [k, u] : axes)
+    for (const double edge : {-u, u})
+      if (b.lo[k] < edge && edge < b.hi[k]) {
+        cut.variable = k;
+        cut.at = edge;
+        return cut;
+      }
+  return cut;
+}
+
 }  // namespace
 
 std::vector<double> face_point(const proofs::ProofSystem& sys, int joint, const Box& box, double t,
@@ -65,6 +83,7 @@ Problem sliding_rate_problem(const proofs::ProofSystem& sys, int joint, const Bo
   p.name = "sign(s_" + std::to_string(joint + 1) + ") sdot_" + std::to_string(joint + 1);
   p.box = box;
   p.enclose = [sp, dom, joint](const Box& b) {
+    const SlidingSplit kink = kink_cut(sp->controller, joint, b);
     BoxEnclosure out;
     const Enclosures<4> e = enclose_outputs<4>(b, [&](const auto& x, auto& o) {
       const auto r = sliding_rate(*sp, proofs::unpack_point(x));
@@ -81,8 +100,9 @@ Problem sliding_rate_problem(const proofs::ProofSystem& sys, int joint, const Bo
     out.value = e.value[0];
     if (out.domain == Domain::Inside) out.gradient.assign(e.gradient[0].begin(), e.gradient[0].end());
     out.smear = smear_of(b, e.gradient[0]);
-    const SlidingSplit split = sliding_split(dom, b, s, {e.centre[1], e.centre[2], e.centre[3]},
-                                             {e.gradient[1], e.gradient[2], e.gradient[3]});
+    const SlidingSplit split = kink.variable >= 0 ? kink
+                                                  : sliding_split(dom, b, s, {e.centre[1], e.centre[2], e.centre[3]},
+                                                                  {e.gradient[1], e.gradient[2], e.gradient[3]});
     out.split_first = split.variable;
     out.split_at = split.at;
     return out;

@@ -196,6 +196,54 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
   return e;
 }
 
+namespace {
+Evidence settling_evidence(const proofs::ProofSystem& sys) {
+  Evidence st = make(sys, "R.settling", "eqs. (3), (7); edot = s - lambda e", {PaperItem::Eq3, PaperItem::Eq7},
+                     "every trajectory starting in B reaches the layer within max_i (sigma_i - phi_i)/eta_i and "
+                     "settles to |e_i| <= 2 phi_i/lambda_lo within the stated bound");
+  st.worst = kNaN;
+  return st;
+}
+}  // namespace
+
+Evidence settling_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set,
+                              const std::string& context, SettlingBound& sb, const ProgressFn& runs) {
+  const Vec3<double> phi = sys.controller.switching.phi;
+  const LambdaRange lr = lambda_range(sys.controller);
+  sb.inputs.phi = phi;
+  sb.inputs.lambda_lo = lr.lo;
+  sb.inputs.eta = Vec3<double>::Constant(kNaN);
+  sb.bound = kNaN;
+  Evidence st = settling_evidence(sys);
+  const Rates set_rates = sliding_rates(st, sys, c, set_box(sys.controller, sys.region, set), "eta_set", runs);
+  judge_rates(st, set_rates, "over B outside the layer");
+  if (st.verdict != Verdict::Pass) return st;
+  sb.inputs.eta = set_rates.proven;
+  sb.band = 2.0 * phi.cwiseQuotient(lr.lo);
+  const Vec3<double> tr = reaching_time_bound(sb.inputs, set.sigma);
+  sb.bound = settling_time_bound(sb.inputs, set.epsilon, set.sigma, sb.band);
+  st.figures["reaching_time_bound"] = tr.maxCoeff();
+  st.figures["settling_time_bound"] = sb.bound;
+  st.figures["paper_settling_claim"] = 0.5;
+  for (int i = 0; i < 3; ++i) {
+    st.figures[joint_key("reaching_time_bound", i)] = tr[i];
+    st.figures[joint_key("band", i)] = sb.band[i];
+    st.figures[joint_key("lambda_lo", i)] = lr.lo[i];
+  }
+  st.worst_label = "settling-time bound over B [s]";
+  st.worst = sb.bound;
+  std::ostringstream n;
+  n.precision(4);
+  n << "from anywhere in B: boundary layer within " << tr.maxCoeff() << " s, |e_i| <= " << vec_text(sb.band)
+    << " within " << sb.bound << " s (continuous time; " << context << ")";
+  st.notes.push_back(n.str());
+  if (!std::isfinite(sb.bound)) {
+    st.verdict = Verdict::Inconclusive;
+    st.strength = Strength::Searched;
+  }
+  return st;
+}
+
 TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const CertifyConfig& c, const Progress& progress,
                                        const TrajectoryOptions& options, const ProgressFn& boxes) {
   validate(c);
@@ -284,43 +332,18 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
 
   // R.settling from B.
   step("R.settling");
-  Evidence st = make(sys, "R.settling", "eqs. (3), (7); edot = s - lambda e", {PaperItem::Eq3, PaperItem::Eq7},
-                     "every trajectory starting in B reaches the layer within max_i (sigma_i - phi_i)/eta_i and "
-                     "settles to |e_i| <= 2 phi_i/lambda_lo within the stated bound");
-  st.worst = kNaN;
-  if (!out.set_certified) {
-    st.notes.push_back("no certified set B (R.invariant): not attempted");
+  SettlingBound sb;
+  if (out.set_certified) {
+    out.evidence.push_back(settling_certificate(
+        sys, c, out.set, "the paper: settling under 0.5 s, from the Section 4 initial state far outside B", sb, runs));
+    out.settling = sb.inputs;
+    out.band = sb.band;
+    out.settling_bound = sb.bound;
   } else {
-    const Rates set_rates = sliding_rates(st, sys, c, set_box(sys.controller, sys.region, out.set), "eta_set", runs);
-    judge_rates(st, set_rates, "over B outside the layer");
-    if (st.verdict == Verdict::Pass) {
-      out.settling.eta = set_rates.proven;
-      out.band = 2.0 * phi.cwiseQuotient(lr.lo);
-      const Vec3<double> tr = reaching_time_bound(out.settling, out.set.sigma);
-      out.settling_bound = settling_time_bound(out.settling, out.set.epsilon, out.set.sigma, out.band);
-      st.figures["reaching_time_bound"] = tr.maxCoeff();
-      st.figures["settling_time_bound"] = out.settling_bound;
-      st.figures["paper_settling_claim"] = 0.5;
-      for (int i = 0; i < 3; ++i) {
-        st.figures[joint_key("reaching_time_bound", i)] = tr[i];
-        st.figures[joint_key("band", i)] = out.band[i];
-        st.figures[joint_key("lambda_lo", i)] = lr.lo[i];
-      }
-      st.worst_label = "settling-time bound over B [s]";
-      st.worst = out.settling_bound;
-      std::ostringstream n;
-      n.precision(4);
-      n << "from anywhere in B: boundary layer within " << tr.maxCoeff() << " s, |e_i| <= " << vec_text(out.band)
-        << " within " << out.settling_bound << " s (continuous time; the paper: settling under 0.5 s, from the "
-        << "Section 4 initial state far outside B)";
-      st.notes.push_back(n.str());
-      if (!std::isfinite(out.settling_bound)) {
-        st.verdict = Verdict::Inconclusive;
-        st.strength = Strength::Searched;
-      }
-    }
+    Evidence st = settling_evidence(sys);
+    st.notes.push_back("no certified set B (R.invariant): not attempted");
+    out.evidence.push_back(st);
   }
-  out.evidence.push_back(st);
 
   // R.sampled: the same sliding condition under the controller's zero-order hold (certify/sampled_data.hpp).
   step("R.sampled");

@@ -12,6 +12,7 @@
 //                (certify/sampled_data.hpp); the largest Ts for which it holds
 // Strength::Certified only when every box of every run closed; budget or time cap: INCONCLUSIVE (searched).
 // A FAIL at a double point (a face point of B where the field points outward) is Searched.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,16 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
 // R.invariant for one given set: the 9 face runs (s-face per joint, e-faces ± per joint); `boxes` as above.
 Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config, const TrajectorySet& set,
                                 const ProgressFn& boxes = {});
+
+// R.settling for a certified set B: η_i^B bracketed over B's covering box, then the bounds of settling.hpp.
+// `context`: what the bound is compared with, for the note; `bound` receives η^B, the band and the bound.
+struct SettlingBound {
+  SettlingInputs inputs;
+  Vec3<double> band = Vec3<double>::Zero();
+  double bound = std::numeric_limits<double>::quiet_NaN();  // sup over B [s]; NaN when not certified
+};
+Evidence settling_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config, const TrajectorySet& set,
+                              const std::string& context, SettlingBound& bound, const ProgressFn& boxes = {});
 
 const std::vector<std::string>& trajectory_certificate_ids();
 

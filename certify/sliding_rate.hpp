@@ -79,11 +79,23 @@ SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, const proofs::Region
   const Vec3<T> accel = solve_mass(M, push);                                  // M⁻¹(K∘sw(s) − f_ext)
   Vec3<T>& edd = r.edd;
   for (int i = 0; i < 3; ++i) edd[i] = T(-(r.lambda[i] * x.ed[i]) - accel[i]);
-  const Vec3<T> rate = cfg.kind == control::ControllerKind::Afsmc
-                           ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, edd)
-                           : Vec3<T>(Vec3<T>::Constant(T(0.0)));
-  for (int i = 0; i < 3; ++i) r.sdot[i] = T(rate[i] * x.e[i] - accel[i]);  // eq. (7) after the cancellation
   r.ok = true;
+  if (cfg.kind != control::ControllerKind::Afsmc) {
+    for (int i = 0; i < 3; ++i) r.sdot[i] = T(-accel[i]);
+    return r;
+  }
+  if constexpr (is_enclosure_v<T>) {
+    // The same ṡ with ë = −λ∘ė − a (a = M⁻¹(K∘sw(s) − f_ext)) substituted into λ̇ = ∂λ/∂e ė + ∂λ/∂ė ë:
+    //   ṡ_i = e_i ė_i (∂λ_i/∂e_i − ∂λ_i/∂ė_i λ_i) − a_i (1 + e_i ∂λ_i/∂ė_i),
+    // so a_i enters once; summed as λ̇_i e_i − a_i, interval arithmetic cannot cancel its two appearances
+    // (measured on the Section 4 set of certify/gain_search.hpp: the sup enclosed 23x the K_i/M_ii scale).
+    const control::LambdaPartials<T> p = control::fuzzy_lambda_partials(cfg.fuzzy, x.e, x.ed);
+    for (int i = 0; i < 3; ++i)
+      r.sdot[i] = T(x.e[i] * x.ed[i] * (p.de[i] - p.ded[i] * r.lambda[i]) - accel[i] * (T(1.0) + x.e[i] * p.ded[i]));
+  } else {
+    const Vec3<T> rate = control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, edd);
+    for (int i = 0; i < 3; ++i) r.sdot[i] = T(rate[i] * x.e[i] - accel[i]);  // eq. (7) after the cancellation
+  }
   return r;
 }
 

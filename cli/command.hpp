@@ -20,5 +20,6 @@ void add_baseline_command(CLI::App& app, Action& action);
 void add_sensitivity_command(CLI::App& app, Action& action);
 void add_tune_command(CLI::App& app, Action& action);
 void add_merge_command(CLI::App& app, Action& action);
+void add_reach_command(CLI::App& app, Action& action);
 
 }  // namespace afsmc::cli

@@ -190,6 +190,10 @@ Dual<T> enclosure_min(const Dual<T>& a, const Dual<T>& b) {
   return {smin(a.v, b.v), jump_hull(a.d, b.d)};
 }
 template <class T>
+Dual<T> enclosure_square(const Dual<T>& a) {
+  return {ssquare(a.v), T(T(a.v * a.d) * 2.0)};
+}
+template <class T>
 Dual<T> enclosure_abs(const Dual<T>& a) {
   const Interval r = value_range(a);
   if (r.lower() >= 0) return a;

@@ -228,11 +228,14 @@ T sabs(const T& x) {
   }
 }
 
-// x²: boost's square keeps an interval that straddles 0 non-negative (x*x would not).
+// x²: boost's square keeps an interval that straddles 0 non-negative (x*x would not); so does
+// enclosure_square for the other enclosure types.
 template <class T>
 T ssquare(const T& x) {
   if constexpr (is_interval_v<T>) {
     return boost::numeric::square(x);
+  } else if constexpr (is_enclosure_v<T>) {
+    return enclosure_square(x);
   } else {
     return T(x * x);
   }

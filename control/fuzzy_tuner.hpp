@@ -78,10 +78,10 @@ T fuzzy_weight_sum(const FuzzyConfig& c, int joint, const T& e, const T& ed) {
   return T(se * sd);
 }
 
-// eq. (4): λ_joint(e, ė).
+// eq. (4) on the normalised, saturated inputs x = fuzzy_normalise(e), y = fuzzy_normalise(ė).
 template <class T>
-T fuzzy_lambda(const FuzzyConfig& c, int joint, const T& e, const T& ed) {
-  const auto w = fuzzy_detail::weights(c, joint, e, ed);
+T fuzzy_lambda_normalised(const FuzzyConfig& c, const T& x, const T& y) {
+  const fuzzy_detail::Weights<T> w{fuzzy_memberships(c, x), fuzzy_memberships(c, y)};
   T num(0.0), den(0.0);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;  // hull of the singletons that fire
   for (int a = 0; a < 5; ++a) {
@@ -113,11 +113,39 @@ T fuzzy_lambda(const FuzzyConfig& c, int joint, const T& e, const T& ed) {
   }
 }
 
+// eq. (4): λ_joint(e, ė).
+template <class T>
+T fuzzy_lambda(const FuzzyConfig& c, int joint, const T& e, const T& ed) {
+  return fuzzy_lambda_normalised(c, fuzzy_normalise(e, c.e_universe[joint]), fuzzy_normalise(ed, c.ed_universe[joint]));
+}
+
 template <class T>
 Vec3<T> fuzzy_lambda(const FuzzyConfig& c, const Vec3<T>& e, const Vec3<T>& ed) {
   Vec3<T> l;
   for (int i = 0; i < 3; ++i) l[i] = fuzzy_lambda(c, i, e[i], ed[i]);
   return l;
+}
+
+// ∂λ_i/∂e_i and ∂λ_i/∂ė_i by the chain rule through the saturation: ∂λ/∂x (fuzzy_lambda_normalised, unit
+// seed) times dx/de (fuzzy_normalise on a dual number: 1/universe inside, 0 outside). Equal to seeding
+// fuzzy_lambda itself; on an enclosure whose box reaches a saturation edge, dx/de is the hull [0, 1/universe]
+// and multiplies ∂λ/∂x once, instead of entering every membership's derivative on its own, which loses that
+// the factor is common (the Section 4 set of certify/gain_search.hpp: boxes along |ė_2| = 2 enclosed
+// ±3·10⁴ around a true −800).
+template <class T>
+struct LambdaPartials {
+  Vec3<T> de, ded;
+};
+template <class T>
+LambdaPartials<T> fuzzy_lambda_partials(const FuzzyConfig& c, const Vec3<T>& e, const Vec3<T>& ed) {
+  LambdaPartials<T> p;
+  for (int i = 0; i < 3; ++i) {
+    const Dual<T> x = fuzzy_normalise(Dual<T>(e[i], T(1.0)), c.e_universe[i]);
+    const Dual<T> y = fuzzy_normalise(Dual<T>(ed[i], T(1.0)), c.ed_universe[i]);
+    p.de[i] = T(fuzzy_lambda_normalised(c, Dual<T>(x.v, T(1.0)), Dual<T>(y.v, T(0.0))).d * x.d);
+    p.ded[i] = T(fuzzy_lambda_normalised(c, Dual<T>(x.v, T(0.0)), Dual<T>(y.v, T(1.0))).d * y.d);
+  }
+  return p;
 }
 
 // λ̇_i = ∂λ_i/∂e_i · ė_i + ∂λ_i/∂ė_i · ë_i, from the one fuzzy_lambda via Dual<T> (no second
@@ -129,14 +157,11 @@ Vec3<T> fuzzy_lambda(const FuzzyConfig& c, const Vec3<T>& e, const Vec3<T>& ed) 
 template <class T>
 Vec3<T> fuzzy_lambda_rate(const FuzzyConfig& c, const Vec3<T>& e, const Vec3<T>& ed, const Vec3<T>& edd) {
   Vec3<T> r;
-  for (int i = 0; i < 3; ++i) {
-    if constexpr (is_enclosure_v<T>) {
-      const T de = fuzzy_lambda(c, i, Dual<T>(e[i], T(1.0)), Dual<T>(ed[i], T(0.0))).d;
-      const T ded = fuzzy_lambda(c, i, Dual<T>(e[i], T(0.0)), Dual<T>(ed[i], T(1.0))).d;
-      r[i] = T(de * ed[i] + ded * edd[i]);
-    } else {
-      r[i] = fuzzy_lambda(c, i, Dual<T>(e[i], ed[i]), Dual<T>(ed[i], edd[i])).d;
-    }
+  if constexpr (is_enclosure_v<T>) {
+    const LambdaPartials<T> p = fuzzy_lambda_partials(c, e, ed);
+    for (int i = 0; i < 3; ++i) r[i] = T(p.de[i] * ed[i] + p.ded[i] * edd[i]);
+  } else {
+    for (int i = 0; i < 3; ++i) r[i] = fuzzy_lambda(c, i, Dual<T>(e[i], ed[i]), Dual<T>(ed[i], edd[i])).d;
   }
   return r;
 }

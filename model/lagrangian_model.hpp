@@ -9,7 +9,7 @@ template <class T>
 Mat3<T> mass_matrix(const Parameters<T>& p, const Vec3<T>& q) {
   const T r = T(q[2] + p.c3);
   Mat3<T> M = Mat3<T>::Constant(T(0.0));
-  M(0, 0) = T(p.Iz + p.m3 * r * r);
+  M(0, 0) = T(p.Iz + p.m3 * ssquare(r));  // ssquare: an enclosure of r² stays ≥ 0 where r straddles 0
   M(1, 1) = T(p.m2 + p.m3);
   M(2, 2) = p.m3;
   return M;

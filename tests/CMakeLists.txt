@@ -20,6 +20,7 @@ set(AFSMC_TEST_COST_test_gate_cli 12)
 set(AFSMC_TEST_COST_test_report_committed 11)
 set(AFSMC_TEST_COST_test_certify_reduced 10)
 set(AFSMC_TEST_COST_test_certify_reaching 6)
+set(AFSMC_TEST_COST_test_certify_gain_search 14)
 set(AFSMC_TEST_COST_test_prop_threads 4)
 
 # Each tests/test_*.cpp is one executable; its TEST_CASEs are registered with ctest one by one.

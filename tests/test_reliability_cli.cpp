@@ -100,7 +100,9 @@ TEST_CASE("command-line integers are refused out of range or empty, never clampe
        {"check --seed 18446744073709551616 --cases 1", "check --seed 9223372036854775808 --cases 1",
         "check --seed '' --cases 1", "check --cases ''", "check --cases 0", "prove --starts ''", "prove --seed ''",
         "prove --seed 99999999999999999999", "model --box --seed ''", "model --box --samples ''",
-        "simulate --scenario constant --monte-carlo ''", "simulate --scenario constant --monte-carlo 0"}) {
+        "simulate --scenario constant --monte-carlo ''", "simulate --scenario constant --monte-carlo 0",
+        "reach --cap ''", "reach --cap 0", "reach --steps 31", "reach --max-boxes 0", "reach --scenario nosuch",
+        "reach --scenario uncertain"}) {
     INFO(args);
     CHECK(run(args, 20).code == 2);
   }

@@ -1,0 +1,300 @@
+// R.gain_search (certify/gain_search.hpp).
+#include "certify/gain_search.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "certify/budget.hpp"
+#include "certify/evidence_names.hpp"
+#include "certify/problems_reaching.hpp"
+#include "certify/sliding_rate.hpp"
+#include "common/field_checks.hpp"
+#include "control/compute_control.hpp"
+
+namespace afsmc::certify {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+proofs::Region set_region(const proofs::Region& study, const control::ControllerConfig& c, const TrajectorySet& b,
+                          const Vec3<double>& target, const Vec3<double>& fext_max) {
+  proofs::Region r = study;
+  r.q_lo = target - b.epsilon;
+  r.q_hi = target + b.epsilon;
+  r.qd_max = error_rate_bound(c, b);  // q̇ = −ė for a target at rest
+  r.e_max = b.epsilon;
+  r.ed_max = r.qd_max;
+  r.qdd_des_max.setZero();
+  r.fext_max = fext_max;
+  return r;
+}
+
+proofs::ProofSystem with_gains(const proofs::ProofSystem& sys, const Vec3<double>& K) {
+  proofs::ProofSystem s = sys;
+  s.controller.switching.K = K;
+  return s;
+}
+
+// Joint i's s-face of B at gains K: the only face K enters.
+struct FaceRun {
+  bool certified = false;
+  Result result;
+};
+FaceRun s_face(const proofs::ProofSystem& sys, const Vec3<double>& K, int joint, const TrajectorySet& b,
+               const Budget& budget) {
+  const proofs::ProofSystem s = with_gains(sys, K);
+  const Box box = set_box(s.controller, s.region, b);
+  FaceRun f;
+  f.result = prove_below(sliding_rate_problem(s, joint, box, b.sigma[joint], true), 0.0, budget);
+  f.certified = f.result.outcome == Outcome::Certified;
+  return f;
+}
+
+TrajectorySet scaled(const TrajectorySet& b, double alpha) {
+  TrajectorySet r = b;
+  r.scale = alpha;
+  r.epsilon *= alpha;
+  r.sigma *= alpha;
+  return r;
+}
+
+}  // namespace
+
+TrajectorySet containing_set(const control::ControllerConfig& c, const Vec3<double>& e0, const Vec3<double>& ed0,
+                             double margin) {
+  const Vec3<double> lambda = control::controller_lambda(c, e0, ed0);
+  const Vec3<double> s0 = control::sliding_surface(e0, ed0, lambda);
+  const LambdaRange lr = lambda_range(c);
+  TrajectorySet b;
+  b.scale = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    b.sigma[i] = margin * std::max(std::abs(s0[i]), c.switching.phi[i]);
+    b.epsilon[i] = margin * std::max(std::abs(e0[i]), b.sigma[i] / lr.lo[i]);
+  }
+  return b;
+}
+
+GainSearch search_gains(const proofs::ProofSystem& sys0, const CertifyConfig& c, const Vec3<double>& target,
+                        const Vec3<double>& q0, const Vec3<double>& qd0, const Vec3<double>& fext_max,
+                        const GainSearchOptions& o, const Progress& progress, const ProgressFn& boxes) {
+  validate(c);
+  checks::require(o.max_boxes >= 1, "gain_search.max_boxes", "must be >= 1");
+  checks::require(std::isfinite(o.margin) && o.margin > 1.0, "gain_search.margin", "must be > 1");
+  checks::require(std::isfinite(o.cap) && o.cap >= 1.0, "gain_search.cap", "must be >= 1");
+  checks::require(std::isfinite(o.floor) && o.floor > 0.0 && o.floor <= 1.0, "gain_search.floor", "must be in (0, 1]");
+  checks::require(o.bisection_steps >= 0 && o.bisection_steps <= 30, "gain_search.bisection_steps",
+                  "must be in [0, 30]");
+  auto step = [&](const std::string& what) {
+    if (progress) progress("gain search: " + what);
+  };
+  const ProgressFn runs = prefixed(boxes, "gain search: ");
+  CertifyConfig own = c;
+  own.max_boxes = o.max_boxes;
+  const CertifyConfig& cfg = own;
+  const Budget budget = budget_of(cfg, runs);
+
+  GainSearch out;
+  const Vec3<double> e0 = target - q0, ed0 = -qd0;  // e = q_d − q, q̇_d = 0
+  out.set = containing_set(sys0.controller, e0, ed0, o.margin);
+  out.region = set_region(sys0.region, sys0.controller, out.set, target, fext_max);
+  proofs::ProofSystem sys = sys0;
+  sys.region = out.region;
+  const Vec3<double> k_study = sys.controller.switching.K;
+  const Vec3<double> s0 = control::sliding_surface(e0, ed0, control::controller_lambda(sys.controller, e0, ed0));
+
+  Evidence& e = out.evidence;
+  std::ostringstream claim;
+  claim.precision(6);
+  claim << "the least switching gains K whose certified forward-invariant set B* (eps = " << vec_text(out.set.epsilon)
+        << ", sigma = " << vec_text(out.set.sigma) << ") contains the initial state e(0) = " << vec_text(e0)
+        << ", s(0) = " << vec_text(s0) << " (constant target " << vec_text(target) << ")";
+  e = make_evidence("R.gain_search", "eqs. (3), (7); s = edot + lambda e", {PaperItem::Eq3, PaperItem::Eq7},
+                    claim.str());
+  e.strength = Strength::Searched;
+  e.region = proofs::describe_region(out.region) + "; plant " + model::to_string(sys.plant.variant());
+  e.worst = kNaN;
+  const bool switching =
+      sys.controller.kind != control::ControllerKind::Ctc && sys.controller.switching.kind != control::Switching::Sign;
+  if (!switching) {
+    e.notes.push_back("not applicable: needs kind afsmc or smc with sat or tanh switching; not attempted");
+    return out;
+  }
+  e.notes.push_back(structured_rate_applies(sys)
+                        ? "s-dot by the structured closed loop (certify/sliding_rate.hpp)"
+                        : "s-dot by the generic closed loop (dual numbers through the plant's forward dynamics)");
+  for (int i = 0; i < 3; ++i) {
+    e.figures[joint_key("e0", i)] = e0[i];
+    e.figures[joint_key("s0", i)] = s0[i];
+    e.figures[joint_key("epsilon", i)] = out.set.epsilon[i];
+    e.figures[joint_key("sigma", i)] = out.set.sigma[i];
+    e.figures[joint_key("K_study", i)] = k_study[i];
+  }
+  std::size_t total_boxes = 0;
+  int runs_done = 0;
+
+  // Per joint: bracket [not certified, certified] in K_i, then bisect it geometrically.
+  Vec3<double> k_found = Vec3<double>::Zero(), k_below = Vec3<double>::Zero();
+  std::array<Result, 3> at_cap;
+  std::array<bool, 3> joint_found{false, false, false};
+  for (int i = 0; i < 3; ++i) {
+    const double base = k_study[i] > 0 ? k_study[i] : 1.0;
+    auto certified = [&](double k) {
+      Vec3<double> K = k_study;
+      K[i] = k;
+      const FaceRun f = s_face(sys, K, i, out.set, budget);
+      total_boxes += f.result.boxes;
+      ++runs_done;
+      std::ostringstream n;
+      n.precision(6);
+      n << "joint " << i + 1 << ": K = " << k << " " << (f.certified ? "certified" : "not certified");
+      step(n.str());
+      if (!f.certified && k >= base * o.cap) at_cap[i] = f.result;
+      return f.certified;
+    };
+    double lo = 0.0, hi = 0.0;  // lo: not certified (0: none found down to the floor); hi: certified
+    if (certified(base)) {
+      hi = base;
+      for (double k = base / 2; k >= base * o.floor; k /= 2) {
+        if (!certified(k)) {
+          lo = k;
+          break;
+        }
+        hi = k;
+      }
+    } else {
+      lo = base;
+      for (double k = base * 2; k <= base * o.cap * (1 + 1e-12); k *= 2) {
+        if (certified(std::min(k, base * o.cap))) {
+          hi = std::min(k, base * o.cap);
+          break;
+        }
+        lo = std::min(k, base * o.cap);
+      }
+      if (hi == 0.0 && lo < base * o.cap && certified(base * o.cap)) hi = base * o.cap;
+    }
+    if (hi > 0.0 && lo > 0.0) {
+      for (int b = 0; b < o.bisection_steps; ++b) {
+        const double m = std::sqrt(lo * hi);
+        (certified(m) ? hi : lo) = m;
+      }
+    }
+    joint_found[i] = hi > 0.0;
+    k_found[i] = joint_found[i] ? hi : base * o.cap;
+    k_below[i] = lo;
+    e.figures[joint_key("K_found", i)] = joint_found[i] ? hi : kNaN;
+    e.figures[joint_key("K_not_certified", i)] = lo;  // the largest K_i tried that was not (0: none)
+  }
+  out.gains = k_found;
+
+  // Joints not certified at the cap: the dominating term at the counterexample, and the largest B* fraction.
+  bool all_joints = true;
+  for (int i = 0; i < 3; ++i) {
+    if (joint_found[i]) continue;
+    all_joints = false;
+    std::ostringstream n;
+    n.precision(4);
+    n << "joint " << i + 1 << ": not certified up to K_" << i + 1 << " = " << k_found[i] << " (" << o.cap
+      << " x the study's)";
+    const Result& r = at_cap[i];
+    if (!r.counterexample.empty()) {
+      const Box box = set_box(sys.controller, sys.region, out.set);
+      const std::vector<double> x = face_point(with_gains(sys, k_found), i, box, out.set.sigma[i], r.counterexample);
+      if (!x.empty()) {
+        const proofs::RegionPoint<double> p = proofs::unpack_point(x);
+        const double with_k = sliding_rate(with_gains(sys, k_found), p).sdot[i];
+        const double drift = sliding_rate(with_gains(sys, Vec3<double>::Zero()), p).sdot[i];
+        const double s = sliding_rate(sys, p).s[i];
+        const double sign = s >= 0 ? 1.0 : -1.0;
+        n << "; at the counterexample (e_" << i + 1 << " = " << p.e[i] << ", edot_" << i + 1 << " = " << p.ed[i]
+          << ", q3 = " << p.q[2] << ") sign(s) sdot = " << sign * with_k << ": the lambdadot e term (sdot at K = 0) "
+          << sign * drift << ", the switching term " << sign * (with_k - drift);
+        e.figures[joint_key("blocking_drift", i)] = sign * drift;
+        e.figures[joint_key("blocking_switching", i)] = sign * (with_k - drift);
+        for (const auto& [name, v] : proofs::describe_point(x)) e.counterexample[name] = v;
+      }
+    } else {
+      n << "; the run at the cap stopped " << to_string(r.outcome) << " with " << r.boxes << " boxes";
+    }
+    e.notes.push_back(n.str());
+    // The largest α with joint i's s-face of α·B* certified at the cap (B* scaled keeps σ < λ_lo ε).
+    double a = 0.0, z = 1.0;
+    for (int b = 0; b < 6; ++b) {
+      const double m = 0.5 * (a + z);
+      proofs::ProofSystem sm = sys;
+      const TrajectorySet bm = scaled(out.set, m);
+      sm.region = set_region(sys0.region, sys0.controller, bm, target, fext_max);
+      const FaceRun f = s_face(sm, k_found, i, bm, budget);
+      total_boxes += f.result.boxes;
+      ++runs_done;
+      (f.certified ? a : z) = m;
+    }
+    e.figures[joint_key("largest_fraction_at_cap", i)] = a;
+    std::ostringstream f;
+    f.precision(4);
+    f << "joint " << i + 1 << ": at the cap, its s-face is certified on alpha B* for alpha = " << a << " (not at " << z
+      << ")";
+    e.notes.push_back(f.str());
+  }
+
+  // The certificate that counts: all nine faces at the K found, then at the least uniform scale covering it.
+  step("invariance at the K found");
+  const Evidence inv = invariance_certificate(with_gains(sys, k_found), cfg, out.set, runs);
+  total_boxes += static_cast<std::size_t>(inv.figures.at("boxes"));
+  ++runs_done;
+  out.found = all_joints && inv.verdict == Verdict::Pass && inv.strength == Strength::Certified;
+  for (const std::string& s : inv.solver_status) e.solver_status.push_back("at K found: " + s);
+  double scale = 0.0;
+  for (int i = 0; i < 3; ++i) scale = std::max(scale, k_found[i] / (k_study[i] > 0 ? k_study[i] : 1.0));
+  if (out.found) {
+    step("invariance at the uniform scale");
+    const Evidence uni = invariance_certificate(with_gains(sys, scale * k_study), cfg, out.set, runs);
+    total_boxes += static_cast<std::size_t>(uni.figures.at("boxes"));
+    ++runs_done;
+    out.uniform_found = uni.verdict == Verdict::Pass && uni.strength == Strength::Certified;
+    out.uniform_scale = out.uniform_found ? scale : 0.0;
+    e.figures["uniform_scale"] = out.uniform_found ? scale : kNaN;
+    std::ostringstream n;
+    n.precision(4);
+    n << "uniform scale c = " << scale << " (K = " << vec_text(scale * k_study) << "): invariance "
+      << to_string(uni.verdict) << " (" << to_string(uni.strength) << ")";
+    e.notes.push_back(n.str());
+  }
+
+  if (out.found) {
+    step("R.settling from B*");
+    const Evidence st =
+        settling_certificate(with_gains(sys, k_found), cfg, out.set,
+                             "the paper: settling under 0.5 s; B* contains the initial state", out.settling, runs);
+    total_boxes += st.samples;
+    ++runs_done;
+    e.figures["settling_time_bound"] = out.settling.bound;
+    e.figures["settling_certified"] = st.verdict == Verdict::Pass && st.strength == Strength::Certified ? 1.0 : 0.0;
+    for (const std::string& n : st.notes) e.notes.push_back("R.settling at K found: " + n);
+    e.verdict = Verdict::Pass;
+    e.strength = Strength::Certified;
+    e.worst_label = "largest K_i / K_i(study) found";
+    e.worst = scale;
+    std::ostringstream n;
+    n.precision(4);
+    n << "K found " << vec_text(k_found) << " (" << vec_text(k_found.cwiseQuotient(k_study))
+      << " x the study's): B* is certified forward invariant at it (all nine faces); the least K is searched, "
+      << "not proven: each K_i below the bracket (figures K_not_certified.jointN) was not certified, which "
+      << "does not show that no smaller K works";
+    e.notes.push_back(n.str());
+  } else {
+    e.verdict = Verdict::Inconclusive;
+    e.worst_label = "no K found up to the cap";
+    e.notes.push_back(
+        "no certified B* up to the cap: INCONCLUSIVE (a sufficient condition not met is no "
+        "counterexample)");
+  }
+  e.samples = total_boxes;
+  e.solver_runs = static_cast<std::size_t>(runs_done);
+  e.figures["boxes"] = static_cast<double>(total_boxes);
+  e.figures["branch_and_bound_runs"] = runs_done;
+  for (int i = 0; i < 3; ++i) e.figures[joint_key("K", i)] = k_found[i];
+  return out;
+}
+
+}  // namespace afsmc::certify
