@@ -7,6 +7,7 @@
 #include "certify/budget.hpp"
 #include "certify/evidence_names.hpp"
 #include "certify/problems_reaching.hpp"
+#include "certify/sampled_data.hpp"
 #include "certify/sliding_rate.hpp"
 #include "common/field_checks.hpp"
 #include "control/compute_control.hpp"
@@ -108,7 +109,8 @@ GainSearch search_gains(const proofs::ProofSystem& sys0, const CertifyConfig& c,
   claim.precision(6);
   claim << "the least switching gains K whose certified forward-invariant set B* (eps = " << vec_text(out.set.epsilon)
         << ", sigma = " << vec_text(out.set.sigma) << ") contains the initial state e(0) = " << vec_text(e0)
-        << ", s(0) = " << vec_text(s0) << " (constant target " << vec_text(target) << ")";
+        << ", s(0) = " << vec_text(s0) << " (constant target " << vec_text(target)
+        << "; continuous time, R.sampled at the K found beside it)";
   e = make_evidence("R.gain_search", "eqs. (3), (7); s = edot + lambda e", {PaperItem::Eq3, PaperItem::Eq7},
                     claim.str());
   e.strength = Strength::Searched;
@@ -271,6 +273,26 @@ GainSearch search_gains(const proofs::ProofSystem& sys0, const CertifyConfig& c,
     e.figures["settling_time_bound"] = out.settling.bound;
     e.figures["settling_certified"] = st.verdict == Verdict::Pass && st.strength == Strength::Certified ? 1.0 : 0.0;
     for (const std::string& n : st.notes) e.notes.push_back("R.settling at K found: " + n);
+    step("R.sampled at the K found");
+    TrajectorySets sets;
+    sets.set_certified = true;
+    sets.set = out.set;
+    sets.settling = out.settling.inputs;
+    sets.band = out.settling.band;
+    sets.settling_bound = out.settling.bound;
+    const Evidence sd =
+        sampled_data_certificate(with_gains(sys, k_found), cfg, sets, o.sample_time, o.continuous, runs);
+    total_boxes += sd.samples;
+    ++runs_done;
+    e.figures["sampled_certified"] = sd.verdict == Verdict::Pass && sd.strength == Strength::Certified ? 1.0 : 0.0;
+    for (const char* f : {"ts_max_estimate", "ts_max_checked"})
+      if (sd.figures.count(f)) e.figures[std::string("sampled_") + f] = sd.figures.at(f);
+    for (int i = 0; i < 3; ++i)
+      if (sd.figures.count(joint_key("margin", i)))
+        e.figures[joint_key("sampled_margin", i)] = sd.figures.at(joint_key("margin", i));
+    e.notes.push_back("R.sampled at K found: " + std::string(to_string(sd.verdict)) + " (" + to_string(sd.strength) +
+                      ")");
+    for (const std::string& n : sd.notes) e.notes.push_back("R.sampled at K found: " + n);
     e.verdict = Verdict::Pass;
     e.strength = Strength::Certified;
     e.worst_label = "largest K_i / K_i(study) found";

@@ -10,9 +10,10 @@
 // Search: per joint, K_i by doubling or halving from the study's K_i until its s-face certificate changes,
 // then geometric bisection (the s-face of joint i, the other gains at the study's). The verdict rests on
 // invariance_certificate (all nine faces) at the K found, and again at the least uniform scale c·K_study
-// that covers it; R.settling then bounds the settling time from anywhere in B*. A joint not certified
-// at the cap is named, with the term of ṡ_i that dominates at its counterexample, and the largest
-// fraction of B* certified at the cap.
+// that covers it; R.settling then bounds the settling time from anywhere in B*, and R.sampled says whether
+// the zero-order hold at the study's Ts keeps the certificate (the search itself is continuous-time). A joint not
+// certified at the cap is named, with the term of ṡ_i that dominates at its counterexample, and the largest fraction of
+// B* certified at the cap.
 #include <string>
 
 #include "certify/reaching.hpp"
@@ -28,6 +29,8 @@ struct GainSearchOptions {
   // 1's K_1/M11 varies 3000-fold (measured on the default study: 20 000 boxes certify no K_1 up to 3e6;
   // 400 000 certify K_1 = 3.8e5).
   long max_boxes = 400000;
+  double sample_time = 1e-3;  // the controller's Ts, for R.sampled at the K found
+  bool continuous = false;    // the controller has no hold
 };
 
 struct GainSearch {

@@ -20,6 +20,7 @@
 #include "common/progress.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
+#include "study/proof_system.hpp"
 
 namespace afsmc::cli {
 namespace {
@@ -75,10 +76,12 @@ int run_reach(const ReachOptions& o) {
   certify::GainSearchOptions opt;
   if (o.cap) opt.cap = static_cast<double>(parse_integer(*o.cap, "--cap", 1, 1000000000));
   if (o.max_boxes) opt.max_boxes = static_cast<long>(parse_integer(*o.max_boxes, "--max-boxes", 1, 100000000));
+  opt.sample_time = s.integrator.sample_time;
+  opt.continuous = s.integrator.mode == sim::Mode::Continuous;
   if (o.steps) opt.bisection_steps = static_cast<int>(parse_integer(*o.steps, "--steps", 0, 30));
   const Vec3<double> fext =
       sc.disturbance.kind == control::DisturbanceKind::None ? Vec3<double>::Zero() : sc.disturbance.amplitude;
-  const proofs::ProofSystem sys{model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
+  const proofs::ProofSystem sys = study::proof_system(s);
   ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   certify::GainSearch g = certify::search_gains(sys, s.certify, sc.trajectory.target, sc.q0, sc.qd0, fext, opt,
                                                 reporter.stage_callback(), reporter.callback());

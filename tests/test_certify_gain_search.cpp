@@ -13,16 +13,13 @@
 #include "certify/sliding_rate.hpp"
 #include "control/compute_control.hpp"
 #include "study/load.hpp"
+#include "study/proof_system.hpp"
 
 using namespace afsmc;
 using namespace afsmc::certify;
 
 namespace {
 
-study::Study default_study() { return study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/default.toml"); }
-proofs::ProofSystem system_of(const study::Study& s) {
-  return proofs::ProofSystem{model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
-}
 CertifyConfig budget(long boxes = 20000) {
   CertifyConfig c;
   c.max_boxes = boxes;
@@ -35,7 +32,7 @@ const sim::Scenario& constant_scenario(const study::Study& s) { return study::fi
 
 TEST_CASE("B* contains the Section 4 initial state and its e-faces have the margin sigma < lambda_lo eps",
           "[certify][gain_search]") {
-  const study::Study s = default_study();
+  const study::Study s = study::default_study();
   const sim::Scenario& sc = constant_scenario(s);
   const Vec3<double> e0 = sc.trajectory.target - sc.q0;
   const TrajectorySet b = containing_set(s.controller, e0, -sc.qd0, 1.05);
@@ -84,30 +81,30 @@ void check_search(const proofs::ProofSystem& sys, const Vec3<double>& target, co
 
 TEST_CASE("the gain search certifies B* at the K it finds and not below it (initial error 0.3)",
           "[certify][gain_search]") {
-  const study::Study s = default_study();
+  const study::Study s = study::default_study();
   const Vec3<double> target = constant_scenario(s).trajectory.target;
   GainSearchOptions o;
   o.bisection_steps = 2;
   o.max_boxes = 20000;
-  check_search(system_of(s), target, target - Vec3<double>::Constant(0.3), o);
+  check_search(study::proof_system(s), target, target - Vec3<double>::Constant(0.3), o);
 }
 
 // The Section 4 initial state: about 80 s on 2 cores (certify/REACHING.md has the figures).
 TEST_CASE("the gain search reaches the Section 4 initial state", "[certify][gain_search][long]") {
-  const study::Study s = default_study();
+  const study::Study s = study::default_study();
   const sim::Scenario& sc = constant_scenario(s);
-  check_search(system_of(s), sc.trajectory.target, sc.q0, GainSearchOptions{});
+  check_search(study::proof_system(s), sc.trajectory.target, sc.q0, GainSearchOptions{});
 }
 
 TEST_CASE("a cap below the needed gains leaves R.gain_search INCONCLUSIVE with the blocking term named",
           "[certify][gain_search]") {
-  const study::Study s = default_study();
+  const study::Study s = study::default_study();
   const sim::Scenario& sc = constant_scenario(s);
   GainSearchOptions o;
   o.cap = 2;
   o.bisection_steps = 0;
   const GainSearch g =
-      search_gains(system_of(s), budget(4000), sc.trajectory.target, sc.q0, sc.qd0, Vec3<double>::Zero(), o);
+      search_gains(study::proof_system(s), budget(4000), sc.trajectory.target, sc.q0, sc.qd0, Vec3<double>::Zero(), o);
   CHECK_FALSE(g.found);
   CHECK(g.evidence.verdict == Verdict::Inconclusive);
   bool named = false;
@@ -117,7 +114,7 @@ TEST_CASE("a cap below the needed gains leaves R.gain_search INCONCLUSIVE with t
 }
 
 TEST_CASE("lambda's partials through the saturation equal the seeded derivative in double", "[certify][gain_search]") {
-  const study::Study s = default_study();
+  const study::Study s = study::default_study();
   const control::FuzzyConfig& f = s.controller.fuzzy;
   rc::prop("partials", [&] {
     const auto draw = [] { return *rc::gen::inRange(-4000, 4000) / 1000.0; };
@@ -131,9 +128,9 @@ TEST_CASE("lambda's partials through the saturation equal the seeded derivative 
 
 TEST_CASE("the sliding rate's enclosure contains its double values on boxes of B*, across lambda's kinks",
           "[certify][gain_search]") {
-  const study::Study s = default_study();
+  const study::Study s = study::default_study();
   const sim::Scenario& sc = constant_scenario(s);
-  proofs::ProofSystem sys = system_of(s);
+  proofs::ProofSystem sys = study::proof_system(s);
   const Vec3<double> e0 = sc.trajectory.target - sc.q0;
   const TrajectorySet b = containing_set(s.controller, e0, Vec3<double>::Zero(), 1.05);
   sys.region.q_lo = sc.trajectory.target - b.epsilon;
@@ -172,7 +169,7 @@ TEST_CASE("the sliding rate's enclosure contains its double values on boxes of B
 }
 
 TEST_CASE("the Lagrangian M11 enclosure stays positive where q3 + c3 straddles 0", "[certify][gain_search]") {
-  const study::Study s = default_study();
+  const study::Study s = study::default_study();
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const Mat3<Interval> M = plant.cast<Interval>().M(Vec3<Interval>(Interval(0.0), Interval(0.0), Interval(-5.0, 11.0)));
   CHECK(M(0, 0).lower() >= s.plant.params.Iz * (1 - 1e-12));  // outward rounding may take an ulp

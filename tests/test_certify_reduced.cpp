@@ -9,15 +9,13 @@
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
 #include "study/load.hpp"
+#include "study/proof_system.hpp"
 
 using namespace afsmc;
 using namespace afsmc::certify;
 
 namespace {
 
-proofs::ProofSystem system_of(const study::Study& s) {
-  return proofs::ProofSystem{model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
-}
 // The default study's constants, proven upper ends (proofs/README.md) with 1 % slack.
 const proofs::Constants kConstants{86.433868 * 1.01, 0.712783 * 1.01, 315.75694 * 1.01, 0.0};
 
@@ -32,7 +30,7 @@ Budget budget(std::size_t boxes) {
 
 TEST_CASE("relaxation in s: the hull contains s and the relaxed value dominates at region points",
           "[certify][reduced]") {
-  const proofs::ProofSystem sys = system_of(study::default_study());
+  const proofs::ProofSystem sys = study::proof_system(study::default_study());
   const SurfaceHull hull = surface_hull(sys, budget(2000));
   REQUIRE(hull.ok);
   const Problem full = adequacy_problem(sys, kConstants), reduced = adequacy_reduced_problem(sys, kConstants, hull);
@@ -63,7 +61,7 @@ TEST_CASE("relaxation in s: the hull contains s and the relaxed value dominates 
 TEST_CASE("relaxation in s: certifies (10) on the default study, not with K too small", "[certify][reduced]") {
   study::Study st = study::default_study();
   {
-    const proofs::ProofSystem sys = system_of(st);
+    const proofs::ProofSystem sys = study::proof_system(st);
     const Result r =
         prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, budget(2000))), 0.0, budget(5000));
     CHECK(r.outcome == Outcome::Certified);
@@ -71,7 +69,7 @@ TEST_CASE("relaxation in s: certifies (10) on the default study, not with K too 
   }
   {
     st.controller.switching.K = {15.0, 300.0, 200.0};  // K1 |s1| < ½ β1 s1² at the largest s1
-    const proofs::ProofSystem sys = system_of(st);
+    const proofs::ProofSystem sys = study::proof_system(st);
     const Result r =
         prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, budget(2000))), 0.0, budget(5000));
     CHECK(r.outcome != Outcome::Certified);
@@ -89,7 +87,7 @@ TEST_CASE("relaxation in s: certifies (10) on the default study, not with K too 
 
 TEST_CASE("the paper as printed is never certified dV/dt < 0 (structured path, printed law)", "[certify][reduced]") {
   const proofs::ProofSystem sys =
-      system_of(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/paper-printed.toml"));
+      study::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/paper-printed.toml"));
   const Result r = prove_below(decrease_problem(sys), 0.0, budget(3000));
   CHECK(r.outcome != Outcome::Certified);
 }

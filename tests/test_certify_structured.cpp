@@ -9,14 +9,11 @@
 #include "certify/region_enclosure.hpp"
 #include "proofs/paper_terms.hpp"
 #include "study/load.hpp"
+#include "study/proof_system.hpp"
 
 using namespace afsmc;
 
 namespace {
-
-proofs::ProofSystem system_of(const study::Study& s) {
-  return proofs::ProofSystem{model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
-}
 
 std::vector<std::vector<double>> random_points(const proofs::Region& r, int n, unsigned seed) {
   std::vector<double> lo, hi;
@@ -77,17 +74,19 @@ study::Study default_study() { return study::default_study(); }
 TEST_CASE("structured closed loop: agrees with the direct one in double at random points", "[certify][closed_loop]") {
   study::Study st = default_study();
   st.region.fext_max = Vec3<double>(5.0, 10.0, 5.0);  // f enters both forms
-  SECTION("derived law, sat") { CHECK(disagreement(system_of(st), random_points(st.region, 200, 1)) < 1e-10); }
+  SECTION("derived law, sat") {
+    CHECK(disagreement(study::proof_system(st), random_points(st.region, 200, 1)) < 1e-10);
+  }
   SECTION("printed law (sigma = -1): the same structure with the other sign") {
     st.controller.law = control::Law::Printed;
-    CHECK(disagreement(system_of(st), random_points(st.region, 200, 2)) < 1e-10);
+    CHECK(disagreement(study::proof_system(st), random_points(st.region, 200, 2)) < 1e-10);
   }
   SECTION("sign and tanh switching, constant lambda") {
     st.controller.switching.kind = control::Switching::Tanh;
-    CHECK(disagreement(system_of(st), random_points(st.region, 100, 3)) < 1e-10);
+    CHECK(disagreement(study::proof_system(st), random_points(st.region, 100, 3)) < 1e-10);
     st.controller.kind = control::ControllerKind::Smc;
     st.controller.switching.kind = control::Switching::Sign;
-    CHECK(disagreement(system_of(st), random_points(st.region, 100, 4)) < 1e-10);
+    CHECK(disagreement(study::proof_system(st), random_points(st.region, 100, 4)) < 1e-10);
   }
 }
 
@@ -96,7 +95,7 @@ TEST_CASE("structured closed loop: the cross-check fails when the structure is w
   SECTION("the printed law forced through the derived law's form (a = +lambda ed)") {
     st.controller.law = control::Law::Printed;
     const double d =
-        disagreement(system_of(st), random_points(st.region, 50, 5), [](control::ControlOutput<double>& u) {
+        disagreement(study::proof_system(st), random_points(st.region, 50, 5), [](control::ControlOutput<double>& u) {
           u.offset_sign = 1.0;
           u.accel_offset = u.lambda.cwiseProduct(u.ed);
         });
@@ -104,7 +103,7 @@ TEST_CASE("structured closed loop: the cross-check fails when the structure is w
   }
   SECTION("a plant that is not the nominal model") {
     st.region.parameter_deviation = 0.2;
-    const proofs::ProofSystem sys = system_of(st);
+    const proofs::ProofSystem sys = study::proof_system(st);
     std::vector<std::vector<double>> pts = random_points(st.region, 50, 6);
     CHECK(disagreement(sys, pts) > 1e-3);
     // and the enclosure path's condition refuses it, on the data
@@ -133,38 +132,38 @@ TEST_CASE("structured closed loop: the enclosure path takes it exactly where the
           "[certify][closed_loop]") {
   study::Study st = default_study();
   {
-    const auto c = enclosed(system_of(st));
+    const auto c = enclosed(study::proof_system(st));
     CHECK(c.structured_qdd);
     CHECK(c.structured_vdot);  // the consistent M is diagonal: M − Mᵀ = 0 exactly
   }
   {
     study::Study d = st;
     d.region.parameter_deviation = 0.1;
-    const auto c = enclosed(system_of(d));
+    const auto c = enclosed(study::proof_system(d));
     CHECK_FALSE(c.structured_qdd);
     CHECK_FALSE(c.structured_vdot);
   }
   {
     study::Study d = st;
     d.plant.params.m3 *= 1.0 + 1e-12;  // one parameter double differs
-    CHECK_FALSE(enclosed(system_of(d)).structured_qdd);
+    CHECK_FALSE(enclosed(study::proof_system(d)).structured_qdd);
   }
   {
     study::Study d = st;
     d.controller.kind = control::ControllerKind::Ctc;
-    CHECK_FALSE(enclosed(system_of(d)).structured_qdd);
+    CHECK_FALSE(enclosed(study::proof_system(d)).structured_qdd);
   }
   {
     study::Study d = st;  // the printed eq. (2) as plant and nominal: the form holds, M is not symmetric
     d.plant.variant = model::Variant::Printed;
     d.controller.nominal_variant = model::Variant::Printed;
-    const auto c = enclosed(system_of(d));
+    const auto c = enclosed(study::proof_system(d));
     CHECK(c.structured_qdd);
     CHECK_FALSE(c.structured_vdot);
   }
   {
     // double never takes it
-    const proofs::ProofSystem sys = system_of(st);
+    const proofs::ProofSystem sys = study::proof_system(st);
     const auto c = proofs::closed_loop(sys, proofs::unpack_point(random_points(st.region, 1, 7).front()));
     CHECK_FALSE(c.structured_qdd);
   }

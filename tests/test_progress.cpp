@@ -17,6 +17,7 @@
 #include "common/progress.hpp"
 #include "reports/gating_groups.hpp"
 #include "study/load.hpp"
+#include "study/proof_system.hpp"
 #include "test_helpers.hpp"
 
 using afsmc::ProgressReporter;
@@ -26,9 +27,6 @@ namespace certify = afsmc::certify;
 namespace {
 afsmc::study::Study default_study() {
   return afsmc::study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/default.toml");
-}
-afsmc::proofs::ProofSystem system_of(const afsmc::study::Study& s) {
-  return {afsmc::model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
 }
 certify::CertifyConfig small_budget() {
   certify::CertifyConfig c;
@@ -43,8 +41,10 @@ std::string certificate_progress(bool enabled, bool trajectory_sets) {
   std::ostringstream out;
   {
     ProgressReporter r(out, enabled, std::chrono::seconds(0));
-    certify::certify_obligations(system_of(s), small_budget(), {}, {}, {"C.O5.lambda_min"}, r.callback());
-    if (trajectory_sets) certify::certify_trajectory_sets(system_of(s), small_budget(), {}, {}, r.callback());
+    certify::certify_obligations(afsmc::study::proof_system(s), small_budget(), {}, {}, {"C.O5.lambda_min"},
+                                 r.callback());
+    if (trajectory_sets)
+      certify::certify_trajectory_sets(afsmc::study::proof_system(s), small_budget(), {}, {}, r.callback());
   }
   return out.str();
 }

@@ -187,3 +187,12 @@ TEST_CASE("gate --require-certified refuses unknown or duplicate or empty ids be
   const fs::path wrong_type = temp_file("type_require.toml", "[gate]\nrequire_certified = \"C.O5.mu\"\n");
   CHECK(run("config --config " + wrong_type.string(), 20).code == 2);
 }
+
+TEST_CASE("afsmc reach: 0 when a K is found, 1 when the cap is below it", "[reliability][cli]") {
+  // The constant scenario started 0.3 from its target: a set B* small enough for a short search.
+  const fs::path cfg = temp_file("reach.toml",
+                                 "[[scenarios]]\nname = \"constant\"\nq0 = [0.7471975511965976, 1.2707963267948966, "
+                                 "2.841592653589793]\n");
+  CHECK(run("reach --quiet --steps 0 --max-boxes 20000 --config " + cfg.string(), 120).code == 0);
+  CHECK(run("reach --quiet --steps 0 --max-boxes 4000 --cap 2 --config " + cfg.string(), 120).code == 1);
+}
