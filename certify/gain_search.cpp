@@ -119,6 +119,7 @@ GainSearch search_gains(const proofs::ProofSystem& sys0, const CertifyConfig& c,
   const bool switching =
       sys.controller.kind != control::ControllerKind::Ctc && sys.controller.switching.kind != control::Switching::Sign;
   if (!switching) {
+    e.worst_label = "not applicable";
     e.notes.push_back("not applicable: needs kind afsmc or smc with sat or tanh switching; not attempted");
     return out;
   }

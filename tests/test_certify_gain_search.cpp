@@ -186,3 +186,18 @@ TEST_CASE("the Lagrangian M11 enclosure stays positive where q3 + c3 straddles 0
   CHECK(e.value[0].lower() > 0);
   CHECK(e.value[0].upper() >= s.plant.params.Iz + s.plant.params.m3 * 121.0);
 }
+
+TEST_CASE("R.gain_search is not attempted without a boundary-layer sliding mode controller", "[certify][gain_search]") {
+  for (const bool ctc : {true, false}) {
+    study::Study s = study::default_study();
+    if (ctc) s.controller.kind = control::ControllerKind::Ctc;
+    else s.controller.switching.kind = control::Switching::Sign;
+    const sim::Scenario& sc = constant_scenario(s);
+    const GainSearch g =
+        search_gains(study::proof_system(s), budget(), sc.trajectory.target, sc.q0, sc.qd0, Vec3<double>::Zero());
+    CHECK_FALSE(g.found);
+    CHECK(g.evidence.verdict == Verdict::Inconclusive);
+    CHECK(g.evidence.worst_label == "not applicable");
+    CHECK(g.evidence.figures.count("K.joint1") == 0);
+  }
+}
