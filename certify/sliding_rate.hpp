@@ -88,7 +88,8 @@ SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, const proofs::Region
     // The same ṡ with ë = −λ∘ė − a (a = M⁻¹(K∘sw(s) − f_ext)) substituted into λ̇ = ∂λ/∂e ė + ∂λ/∂ė ë:
     //   ṡ_i = e_i ė_i (∂λ_i/∂e_i − ∂λ_i/∂ė_i λ_i) − a_i (1 + e_i ∂λ_i/∂ė_i),
     // so a_i enters once; summed as λ̇_i e_i − a_i, interval arithmetic cannot cancel its two appearances
-    // (measured on the Section 4 set of certify/gain_search.hpp: the sup enclosed 23x the K_i/M_ii scale).
+    // (measured on the Section 4 search of certify/gain_search.hpp: 837 000 boxes instead of 1 071 000,
+    // the same gains found).
     const control::LambdaPartials<T> p = control::fuzzy_lambda_partials(cfg.fuzzy, x.e, x.ed);
     for (int i = 0; i < 3; ++i)
       r.sdot[i] = T(x.e[i] * x.ed[i] * (p.de[i] - p.ded[i] * r.lambda[i]) - accel[i] * (T(1.0) + x.e[i] * p.ded[i]));
