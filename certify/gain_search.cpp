@@ -137,7 +137,7 @@ GainSearch search_gains(const proofs::ProofSystem& sys0, const CertifyConfig& c,
   int runs_done = 0;
 
   // Per joint: bracket [not certified, certified] in K_i, then bisect it geometrically.
-  Vec3<double> k_found = Vec3<double>::Zero(), k_below = Vec3<double>::Zero();
+  Vec3<double> k_found = Vec3<double>::Zero();
   std::array<Result, 3> at_cap;
   std::array<bool, 3> joint_found{false, false, false};
   for (int i = 0; i < 3; ++i) {
@@ -184,7 +184,6 @@ GainSearch search_gains(const proofs::ProofSystem& sys0, const CertifyConfig& c,
     }
     joint_found[i] = hi > 0.0;
     k_found[i] = joint_found[i] ? hi : base * o.cap;
-    k_below[i] = lo;
     e.figures[joint_key("K_found", i)] = joint_found[i] ? hi : kNaN;
     e.figures[joint_key("K_not_certified", i)] = lo;  // the largest K_i tried that was not (0: none)
   }

@@ -204,15 +204,22 @@ Evidence settling_evidence(const proofs::ProofSystem& sys) {
   st.worst = kNaN;
   return st;
 }
+
+// φ and λ_lo of the controller, η not (yet) proven.
+SettlingInputs unproven_settling(const control::ControllerConfig& c) {
+  SettlingInputs in;
+  in.phi = c.switching.phi;
+  in.lambda_lo = lambda_range(c).lo;
+  in.eta = Vec3<double>::Constant(kNaN);
+  return in;
+}
 }  // namespace
 
 Evidence settling_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set,
                               const std::string& context, SettlingBound& sb, const ProgressFn& runs) {
   const Vec3<double> phi = sys.controller.switching.phi;
   const LambdaRange lr = lambda_range(sys.controller);
-  sb.inputs.phi = phi;
-  sb.inputs.lambda_lo = lr.lo;
-  sb.inputs.eta = Vec3<double>::Constant(kNaN);
+  sb.inputs = unproven_settling(sys.controller);
   sb.bound = kNaN;
   Evidence st = settling_evidence(sys);
   const Rates set_rates = sliding_rates(st, sys, c, set_box(sys.controller, sys.region, set), "eta_set", runs);
@@ -252,11 +259,7 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
     if (progress) progress("certify: " + what);
   };
   TrajectorySets out;
-  const Vec3<double> phi = sys.controller.switching.phi;
-  const LambdaRange lr = lambda_range(sys.controller);
-  out.settling.phi = phi;
-  out.settling.lambda_lo = lr.lo;
-  out.settling.eta = Vec3<double>::Constant(kNaN);
+  out.settling = unproven_settling(sys.controller);
   out.settling_bound = kNaN;
 
   // The certificates are about a sliding mode controller with a boundary layer (sat, tanh): for CTC there is

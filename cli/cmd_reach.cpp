@@ -51,8 +51,8 @@ void add_simulated(Evidence& e, const std::string& prefix, const study::Study& s
   for (int i = 0; i < 3; ++i) {
     const std::string j = ".joint" + std::to_string(i + 1);
     e.figures[prefix + ".peak_torque" + j] = m.joint[i].peak_torque;
-    e.figures[prefix + ".settling_time" + j] = m.joint[i].settled ? m.joint[i].settling_time : -1.0;
-    e.figures[prefix + ".reaching_time" + j] = m.joint[i].reached ? m.joint[i].reaching_time : -1.0;
+    e.figures[prefix + ".settling_time" + j] = m.joint[i].settling_time;  // NaN: never settled (metrics.hpp)
+    e.figures[prefix + ".reaching_time" + j] = m.joint[i].reaching_time;
   }
 }
 
