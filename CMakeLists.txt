@@ -55,6 +55,13 @@ target_link_libraries(afsmc_headers INTERFACE Eigen3::Eigen Boost::headers nlohm
 add_library(afsmc_source_dir INTERFACE)
 target_compile_definitions(afsmc_source_dir INTERFACE AFSMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# The libraries compile as unity batches of eight files: a file's own code is a fraction of the ≈ 2 s it
+# takes to read the headers every file shares (Eigen, Boost's intervals, JSON, the model's templates), so a
+# batch costs little more than its largest member. Names local to a file (anonymous namespaces) must then be
+# unique within its library. -DAFSMC_UNITY_BUILD=OFF compiles file by file (for editing one file often).
+option(AFSMC_UNITY_BUILD "Compile the libraries in unity batches" ON)
+set(CMAKE_UNITY_BUILD ${AFSMC_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 add_subdirectory(common)
 add_subdirectory(model)
 add_subdirectory(control)
@@ -71,6 +78,8 @@ add_library(afsmc_lib_all INTERFACE)
 target_link_libraries(afsmc_lib_all INTERFACE afsmc_model afsmc_control afsmc_study afsmc_sim afsmc_proofs
                       afsmc_certify afsmc_properties afsmc_reports afsmc_sensitivity afsmc_tuning)
 
+# The CLI batches on its own (cli/CMakeLists.txt); a test or benchmark executable is one file.
+set(CMAKE_UNITY_BUILD OFF)
 add_subdirectory(cli)
 
 enable_testing()

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <thread>
 
+#include "common/special_values.hpp"
+
 namespace afsmc::certify {
 
 const char* to_string(Outcome o) {
@@ -26,7 +28,6 @@ double relative_width(double attained, double upper) {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Sides narrower than this fraction of the root's are not split further (the midpoint would not separate).
 constexpr double kMinRelativeWidth = 1e-13;
 

@@ -10,12 +10,12 @@
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
 #include "common/errors.hpp"
+#include "common/special_values.hpp"
 
 namespace afsmc::certify {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Boxes of the direct problem a composed certificate evaluates to attain values and cross-check its bound.
 constexpr std::size_t kCrossCheckBoxes = 512;
 

@@ -10,13 +10,12 @@
 #include "certify/sampled_data.hpp"
 #include "certify/sliding_rate.hpp"
 #include "common/field_checks.hpp"
+#include "common/special_values.hpp"
 #include "control/compute_control.hpp"
 
 namespace afsmc::certify {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 proofs::Region set_region(const proofs::Region& study, const control::ControllerConfig& c, const TrajectorySet& b,
                           const Vec3<double>& target, const Vec3<double>& fext_max) {

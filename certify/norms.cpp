@@ -5,12 +5,10 @@
 #include <cmath>
 #include <limits>
 
-namespace afsmc::certify {
+#include "certify/grad_interval.hpp"
+#include "common/special_values.hpp"
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-bool bounded(const Interval& x) { return std::isfinite(x.lower()) && std::isfinite(x.upper()); }
-}  // namespace
+namespace afsmc::certify {
 
 double magnitude(const Interval& x) {
   if (!bounded(x)) return kInf;

@@ -6,12 +6,11 @@
 #include "certify/problems_reaching.hpp"
 #include "certify/region_enclosure.hpp"
 #include "certify/sliding_rate.hpp"
+#include "common/special_values.hpp"
 
 namespace afsmc::certify {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // D = {|s_joint| ≥ t}: the other joints' thresholds at +inf (never in D on their account) and their weights
 // at 0 (never split on their account).

@@ -11,13 +11,11 @@
 #include "certify/region_enclosure.hpp"
 #include "certify/sampled_data.hpp"
 #include "certify/sliding_rate.hpp"
+#include "common/special_values.hpp"
 
 namespace afsmc::certify {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Evidence make(const proofs::ProofSystem& sys, std::string id, std::string equation, PaperItems paper_items,
               std::string claim) {

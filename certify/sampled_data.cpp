@@ -12,13 +12,13 @@
 #include "certify/region_enclosure.hpp"
 #include "certify/sliding_rate.hpp"
 #include "common/dual.hpp"
+#include "common/special_values.hpp"
 #include "control/compute_control.hpp"
 
 namespace afsmc::certify {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Relative width at which the brackets stop, and their box budget (at most certify.max_boxes): only their
 // proven upper ends are used, so a budget stop only loosens the bound.
 constexpr double kRateTolerance = 0.1;

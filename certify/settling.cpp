@@ -4,11 +4,11 @@
 #include <cmath>
 #include <limits>
 
+#include "common/special_values.hpp"
+
 namespace afsmc::certify {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // u(t) = a + (u0 − a) e^{−λt}: the comparison solution of u' = λ(a − u).
 double decay(double a, double u0, double lambda, double t) { return a + (u0 - a) * std::exp(-lambda * t); }

@@ -1,15 +1,10 @@
 #include "control/disturbance.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "common/rng.hpp"
 
 namespace afsmc::control {
-
-namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-}
 
 Disturbance::Disturbance(const DisturbanceConfig& c) : c_(c) {
   if (c.kind != DisturbanceKind::Noise) return;

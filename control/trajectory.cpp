@@ -2,15 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "common/rng.hpp"
 
 namespace afsmc::control {
-
-namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-}
 
 Trajectory::Trajectory(const TrajectoryConfig& c) : c_(c) {
   if (c.kind != TrajectoryKind::Uncertain) return;

@@ -17,12 +17,15 @@
 //   |q̇_d,i| ≤ qd_bound:   quintic 15/8·|Δ_i|/T; sinusoidal A_i ω_i; uncertain A_i ω_i + Σ_k a_ik 2πν_ik
 //   |q̈_d,i| ≤ qdd_bound:  quintic 10/√3·|Δ_i|/T²; sinusoidal A_i ω_i²; uncertain A_i ω_i² + Σ_k a_ik (2πν_ik)²
 //   (ω_i = 2π f_i; constant: 0).
+#include <numbers>
 #include <vector>
 
 #include "control/controller.hpp"
 #include "control/signal_config.hpp"
 
 namespace afsmc::control {
+
+inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // One sinusoid a·sin(ω t + φ) of the uncertain trajectory's perturbation.
 struct Sinusoid {

@@ -37,6 +37,13 @@ double column_norm(const Vec3<double>& c) {
 }  // namespace
 
 double singularity_ratio(const Mat3<double>& M) {
+  // Squared column norms in [1e-90, 1e90]: their product and det M are normal doubles, so the ratio needs
+  // one root and one division instead of three and nine (the simulator asks at every evaluation). Outside,
+  // and for NaN, the columns are normalised first.
+  const double a = M.col(0).squaredNorm(), b = M.col(1).squaredNorm(), c = M.col(2).squaredNorm();
+  constexpr double lo = 1e-90, hi = 1e90;
+  if (a >= lo && a <= hi && b >= lo && b <= hi && c >= lo && c <= hi)
+    return std::abs(M.determinant()) / std::sqrt(a * b * c);
   Mat3<double> unit = M;  // columns scaled to unit length first: no overflow of the product of norms
   for (int j = 0; j < 3; ++j) {
     const double n = column_norm(M.col(j));
@@ -50,14 +57,18 @@ double singularity_ratio(const Mat3<double>& M) {
 namespace {
 // Decided on D^-1/2 S D^-1/2 (D = diag S), which has the inertia of S (Sylvester) and a unit diagonal:
 // the closed-form eigenvalues of S itself lose the small ones once the largest entry is 1e16 times
-// larger (M11 ∝ q3² of the consistent model), and a diagonal M would read as indefinite.
+// larger (M11 ∝ q3² of the consistent model), and a diagonal M would read as indefinite. Positive definite
+// iff the pivots of its LDLᵀ factorisation are: no root of a cubic (the eigen-solve was a third of this
+// per-sample test); the first pivot is 1.
 bool positive_definite(const Mat3<double>& S) {
   const Vec3<double> d = S.diagonal();
   if (!(d.array() > 0.0).all()) return false;
   const Vec3<double> r = d.cwiseSqrt().cwiseInverse();
-  Eigen::SelfAdjointEigenSolver<Mat3<double>> es;
-  es.computeDirect(r.asDiagonal() * S * r.asDiagonal(), Eigen::EigenvaluesOnly);
-  return es.eigenvalues()[0] > 0.0;
+  const double u10 = S(1, 0) * r[1] * r[0], u20 = S(2, 0) * r[2] * r[0], u21 = S(2, 1) * r[2] * r[1];
+  const double d2 = 1.0 - u10 * u10;
+  if (!(d2 > 0.0)) return false;
+  const double l21 = (u21 - u20 * u10) / d2;
+  return 1.0 - u20 * u20 - l21 * l21 * d2 > 0.0;
 }
 }  // namespace
 

@@ -8,7 +8,7 @@ namespace afsmc::properties {
 
 namespace {
 
-std::string num(double x) {
+std::string digits17(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", x);
   return buf;
@@ -69,8 +69,8 @@ void showValue(const TrackingError& v, std::ostream& os) {
   os << "e = " << show_vec(v.e) << ", ed = " << show_vec(v.ed);
 }
 void showValue(const Deviation& v, std::ostream& os) {
-  os << "deviation (m1, m2, m3, Iz) = [" << num(v.delta[0]) << ", " << num(v.delta[1]) << ", " << num(v.delta[2])
-     << ", " << num(v.delta[3]) << "]";
+  os << "deviation (m1, m2, m3, Iz) = [" << digits17(v.delta[0]) << ", " << digits17(v.delta[1]) << ", "
+     << digits17(v.delta[2]) << ", " << digits17(v.delta[3]) << "]";
 }
 void showValue(const ModelCase& v, std::ostream& os) {
   showValue(v.x, os);
@@ -78,8 +78,8 @@ void showValue(const ModelCase& v, std::ostream& os) {
   showValue(v.dev, os);
 }
 void showValue(const FuzzyCase& v, std::ostream& os) {
-  os << "joint = " << v.joint << ", e = " << num(v.e) << ", ed = " << num(v.ed) << ", de = " << num(v.de)
-     << ", ded = " << num(v.ded) << ", edd = " << num(v.edd);
+  os << "joint = " << v.joint << ", e = " << digits17(v.e) << ", ed = " << digits17(v.ed) << ", de = " << digits17(v.de)
+     << ", ded = " << digits17(v.ded) << ", edd = " << digits17(v.edd);
 }
 void showValue(const LawCase& v, std::ostream& os) {
   const auto& x = v.x;
@@ -99,7 +99,7 @@ void showValue(const LoopCase& v, std::ostream& os) {
   showValue(v.dev, os);
 }
 void showValue(const NumericsCase& v, std::ostream& os) {
-  os << "horizon = " << num(v.horizon) << "; ";
+  os << "horizon = " << digits17(v.horizon) << "; ";
   showValue(v.loop, os);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/special_values.hpp"
 #include "control/compute_control.hpp"
 #include "control/fuzzy_tuner.hpp"
 #include "control/trajectory.hpp"
@@ -16,7 +17,6 @@ namespace afsmc::properties {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Each evaluation simulates (ms): shrinking stops after this many (deterministic, a count).
 constexpr int kSimulationShrinkBudget = 150;
 // RK4 steps per sample when the case has a step disturbance and the loop runs RK4: a step in the

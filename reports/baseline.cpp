@@ -9,12 +9,12 @@
 
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "common/special_values.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kFormat = "afsmc-baseline";
 constexpr int kFormatVersion = 1;
 

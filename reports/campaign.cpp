@@ -28,8 +28,6 @@ constexpr const char* kProperty = "property:";
 constexpr const char* kPropertyPart = "#";
 constexpr const char* kMonteCarlo = "monte_carlo:";
 
-const auto& member = json_member;
-
 nlohmann::json group_json(const EvidenceGroup& g) {
   nlohmann::json items = nlohmann::json::array();
   for (const Evidence& e : g.items) items.push_back(evidence_lossless(e));
@@ -37,11 +35,11 @@ nlohmann::json group_json(const EvidenceGroup& g) {
 }
 
 EvidenceGroup group_from(const nlohmann::json& j, const std::string& field) {
-  EvidenceGroup g{member(j, "key", field).get<std::string>(),
-                  member(j, "title", field).get<std::string>(),
-                  member(j, "gating", field).get<bool>(),
+  EvidenceGroup g{json_member(j, "key", field).get<std::string>(),
+                  json_member(j, "title", field).get<std::string>(),
+                  json_member(j, "gating", field).get<bool>(),
                   {}};
-  for (const auto& e : member(j, "evidence", field)) g.items.push_back(evidence_from_json(e, field + ".evidence"));
+  for (const auto& e : json_member(j, "evidence", field)) g.items.push_back(evidence_from_json(e, field + ".evidence"));
   return g;
 }
 
@@ -183,17 +181,17 @@ nlohmann::json property_part_json(const std::vector<properties::RecordedCase>& c
 std::vector<properties::RecordedCase> property_part_from_json(const nlohmann::json& j, const std::string& key) {
   const std::string field = "units." + key + ".cases";
   std::vector<properties::RecordedCase> out;
-  const auto& cases = member(j, "cases", "units." + key);
+  const auto& cases = json_member(j, "cases", "units." + key);
   if (!cases.is_array()) throw InputError(field, "expected an array");
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string f = field + "[" + std::to_string(i) + "]";
     properties::RecordedCase c;
-    c.call = member(cases[i], "call", f).get<std::size_t>();
-    c.shown = member(cases[i], "shown", f).get<std::string>();
-    c.observation.outcome = outcome_of(member(cases[i], "outcome", f).get<std::string>(), f + ".outcome");
-    c.observation.value = number_from_json(member(cases[i], "value", f), f + ".value");
-    c.observation.limit = number_from_json(member(cases[i], "limit", f), f + ".limit");
-    c.observation.detail = member(cases[i], "detail", f).get<std::string>();
+    c.call = json_member(cases[i], "call", f).get<std::size_t>();
+    c.shown = json_member(cases[i], "shown", f).get<std::string>();
+    c.observation.outcome = outcome_of(json_member(cases[i], "outcome", f).get<std::string>(), f + ".outcome");
+    c.observation.value = number_from_json(json_member(cases[i], "value", f), f + ".value");
+    c.observation.limit = number_from_json(json_member(cases[i], "limit", f), f + ".limit");
+    c.observation.detail = json_member(cases[i], "detail", f).get<std::string>();
     out.push_back(std::move(c));
   }
   return out;
@@ -263,15 +261,15 @@ nlohmann::json trajectory_sets_json(const std::vector<Evidence>& evidence) {
 std::vector<Evidence> trajectory_sets_from_json(const nlohmann::json& j) {
   const std::string field = std::string("units.") + kTrajectorySets;
   std::vector<Evidence> out;
-  for (const auto& e : member(j, "evidence", field)) out.push_back(evidence_from_json(e, field + ".evidence"));
+  for (const auto& e : json_member(j, "evidence", field)) out.push_back(evidence_from_json(e, field + ".evidence"));
   return out;
 }
 
 ProofChain proof_chain_from_json(const nlohmann::json& j) {
   const std::string field = std::string("units.") + kProofChain;
   ProofChain c;
-  c.obligations = group_from(member(j, "obligations", field), field + ".obligations");
-  const auto& certs = member(j, "certificates", field);
+  c.obligations = group_from(json_member(j, "obligations", field), field + ".obligations");
+  const auto& certs = json_member(j, "certificates", field);
   if (!certs.is_null()) c.certificates = group_from(certs, field + ".certificates");
   return c;
 }
@@ -298,24 +296,24 @@ nlohmann::json property_unit_json(const PropertyUnit& u) {
 PropertyUnit property_unit_from_json(const nlohmann::json& j, const std::string& key) {
   const std::string field = "units." + key;
   PropertyUnit u;
-  u.gating = member(j, "gating", field).get<bool>();
-  u.evidence = evidence_from_json(member(j, "evidence", field), field + ".evidence");
-  const auto& r = member(j, "run", field);
+  u.gating = json_member(j, "gating", field).get<bool>();
+  u.evidence = evidence_from_json(json_member(j, "evidence", field), field + ".evidence");
+  const auto& r = json_member(j, "run", field);
   const std::string rf = field + ".run";
-  u.run.id = member(r, "id", rf).get<std::string>();
+  u.run.id = json_member(r, "id", rf).get<std::string>();
   u.run.verdict = u.evidence.verdict;
-  if (to_string(u.run.verdict) != member(r, "verdict", rf).get<std::string>())
+  if (to_string(u.run.verdict) != json_member(r, "verdict", rf).get<std::string>())
     throw InputError(rf + ".verdict", "differs from the evidence's verdict");
-  u.run.seed = member(r, "seed", rf).get<std::uint64_t>();
-  u.run.cases = member(r, "cases", rf).get<int>();
-  u.run.passed = member(r, "passed", rf).get<int>();
-  u.run.not_applicable = member(r, "not_applicable", rf).get<std::size_t>();
-  u.run.not_evaluable = member(r, "not_evaluable", rf).get<std::size_t>();
-  u.run.message = member(r, "message", rf).get<std::string>();
-  u.run.counterexample = member(r, "counterexample", rf).get<std::string>();
-  u.run.worst.detail = member(r, "worst_detail", rf).get<std::string>();
-  u.run.first_failure.detail = member(r, "first_failure_detail", rf).get<std::string>();
-  u.run.classes = member(r, "classes", rf).get<std::map<std::string, int>>();
+  u.run.seed = json_member(r, "seed", rf).get<std::uint64_t>();
+  u.run.cases = json_member(r, "cases", rf).get<int>();
+  u.run.passed = json_member(r, "passed", rf).get<int>();
+  u.run.not_applicable = json_member(r, "not_applicable", rf).get<std::size_t>();
+  u.run.not_evaluable = json_member(r, "not_evaluable", rf).get<std::size_t>();
+  u.run.message = json_member(r, "message", rf).get<std::string>();
+  u.run.counterexample = json_member(r, "counterexample", rf).get<std::string>();
+  u.run.worst.detail = json_member(r, "worst_detail", rf).get<std::string>();
+  u.run.first_failure.detail = json_member(r, "first_failure_detail", rf).get<std::string>();
+  u.run.classes = json_member(r, "classes", rf).get<std::map<std::string, int>>();
   return u;
 }
 
@@ -346,27 +344,27 @@ nlohmann::json monte_carlo_run_json(const sim::MonteCarloRun& run) {
 sim::MonteCarloRun monte_carlo_run_from_json(const nlohmann::json& j, const std::string& key) {
   const std::string field = "units." + key;
   sim::MonteCarloRun run;
-  run.index = member(j, "index", field).get<int>();
-  run.draw.seed = member(j, "seed", field).get<std::uint64_t>();
-  run.status = run_status_of(member(j, "status", field).get<std::string>(), field + ".status");
-  run.message = member(j, "message", field).get<std::string>();
-  const auto& m = member(j, "metrics", field);
+  run.index = json_member(j, "index", field).get<int>();
+  run.draw.seed = json_member(j, "seed", field).get<std::uint64_t>();
+  run.status = run_status_of(json_member(j, "status", field).get<std::string>(), field + ".status");
+  run.message = json_member(j, "message", field).get<std::string>();
+  const auto& m = json_member(j, "metrics", field);
   const std::string mf = field + ".metrics";
-  run.metrics.complete = member(m, "complete", mf).get<bool>();
-  run.metrics.status = member(m, "status", mf).get<std::string>();
-  run.metrics.nonfinite = member(m, "nonfinite", mf).get<std::string>();
-  run.metrics.duration = number_from_json(member(m, "duration", mf), mf + ".duration");
-  run.metrics.lyapunov_increases = member(m, "lyapunov_increases", mf).get<int>();
-  run.metrics.lyapunov_intervals_outside = member(m, "lyapunov_intervals_outside", mf).get<int>();
-  const auto& joints = member(m, "joints", mf);
+  run.metrics.complete = json_member(m, "complete", mf).get<bool>();
+  run.metrics.status = json_member(m, "status", mf).get<std::string>();
+  run.metrics.nonfinite = json_member(m, "nonfinite", mf).get<std::string>();
+  run.metrics.duration = number_from_json(json_member(m, "duration", mf), mf + ".duration");
+  run.metrics.lyapunov_increases = json_member(m, "lyapunov_increases", mf).get<int>();
+  run.metrics.lyapunov_intervals_outside = json_member(m, "lyapunov_intervals_outside", mf).get<int>();
+  const auto& joints = json_member(m, "joints", mf);
   if (!joints.is_array() || joints.size() != 3) throw InputError(mf + ".joints", "expected 3 joints");
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string jf = mf + ".joints[" + std::to_string(i) + "]";
     sim::JointMetrics& jm = run.metrics.joint[i];
     for (const auto& f : sim::joint_metric_fields())
-      jm.*f.value = number_from_json(member(joints[i], f.name, jf), jf + "." + f.name);
-    jm.settled = member(joints[i], "settled", jf).get<bool>();
-    jm.reached = member(joints[i], "reached", jf).get<bool>();
+      jm.*f.value = number_from_json(json_member(joints[i], f.name, jf), jf + "." + f.name);
+    jm.settled = json_member(joints[i], "settled", jf).get<bool>();
+    jm.reached = json_member(joints[i], "reached", jf).get<bool>();
   }
   return run;
 }

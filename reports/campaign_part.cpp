@@ -19,7 +19,6 @@ constexpr int kFormatVersion = 1;
 // A part holds evidence and per-run metrics, not series: far below this even for large campaigns.
 constexpr std::size_t kMaxPartBytes = std::size_t{1} << 30;
 
-const auto& member = json_member;
 const auto& text = json_text;
 const auto& flag = json_flag;
 const auto& whole = json_whole;
@@ -51,7 +50,7 @@ CampaignHeader header_from(const nlohmann::json& j, const std::string& field) {
   h.quick = flag(j, "quick", field);
   h.certificates = flag(j, "certificates", field);
   h.tuning = flag(j, "tuning", field);
-  const auto& r = member(j, "render", field);
+  const auto& r = json_member(j, "render", field);
   h.render.header_note = text(r, "header_note", field + ".render");
   h.render.command = text(r, "command", field + ".render");
   h.render.csv_every = static_cast<std::size_t>(whole(r, "csv_every", field + ".render"));
@@ -101,14 +100,14 @@ CampaignPart part_from_json(const nlohmann::json& j, const std::string& source) 
     throw InputError(source + ".format_version",
                      "is " + j.at("format_version").dump() + ", this afsmc reads " + std::to_string(kFormatVersion));
   CampaignPart p;
-  p.header = header_from(member(j, "header", source), source + ".header");
-  const auto& s = member(j, "shard", source);
+  p.header = header_from(json_member(j, "header", source), source + ".header");
+  const auto& s = json_member(j, "shard", source);
   p.shard.index = whole(s, "index", source + ".shard");
   p.shard.count = whole(s, "count", source + ".shard");
   if (p.shard.count < 1 || p.shard.count > kMaxShards || p.shard.index < 1 || p.shard.index > p.shard.count)
     throw InputError(source + ".shard",
                      "shard " + std::to_string(p.shard.index) + "/" + std::to_string(p.shard.count) + " out of range");
-  const auto& units = member(j, "units", source);
+  const auto& units = json_member(j, "units", source);
   if (!units.is_object()) throw InputError(source + ".units", "expected an object");
   for (const auto& [key, data] : units.items()) p.units.data[key] = data;
   return p;

@@ -20,7 +20,7 @@ std::string id_list(const std::vector<const Evidence*>& ev) {
 
 const char* kScope = "the study's region (conditions: its sliding domain D)";
 // The trajectory certificates (certify/reaching.hpp): R.reaching over the region, the others over the set B.
-std::string scope_of(const std::string& id) {
+std::string certificate_scope(const std::string& id) {
   if (id == "R.reaching") return "the study's region, outside the boundary layer";
   if (id.rfind("R.", 0) == 0) return "the certified set B (its covering box) and its trajectory class";
   return kScope;
@@ -103,7 +103,7 @@ std::vector<GateCase> certificate_cases(const Results& r) {
     c.details = evidence_details(e) + "\n";
     c.anchor = "certified-enclosures";
     c.strength = to_string(e.strength);
-    c.scope = scope_of(e.id);
+    c.scope = certificate_scope(e.id);
     out.push_back(std::move(c));
   }
   return out;

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "common/special_values.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The run of `controller` on the scenario named `scenario`.
 const ScenarioRun* first_run(const Results& r, const std::string& controller, const std::string& scenario) {
   for (const auto& run : r.runs)

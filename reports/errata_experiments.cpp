@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "common/rng.hpp"
+#include "common/special_values.hpp"
 #include "control/compute_control.hpp"
 #include "control/switching.hpp"
 #include "control/trajectory.hpp"
@@ -20,9 +21,6 @@
 
 namespace afsmc::reports {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The first scenario with a constant target (Figures 3-4), or nullptr.
 const sim::Scenario* constant_target_scenario(const study::Study& s) {
@@ -39,12 +37,10 @@ Vec3<double> scenario_disturbance_bound(const study::Study& s) {
   return f;
 }
 
-std::vector<double> vec(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
-
 void record_run_end(Evidence& e, const sim::SimulationResult& r) {
   e.counterexample["t"] = {r.end_time};
-  e.counterexample["q"] = vec(r.end_q);
-  e.counterexample["qd"] = vec(r.end_qd);
+  e.counterexample["q"] = std_vector(r.end_q);
+  e.counterexample["qd"] = std_vector(r.end_qd);
 }
 
 // The paper as printed, simulated: plant and nominal model eq. (2), law eq. (3), sign switching.
@@ -67,8 +63,9 @@ Evidence printed_simulation(const study::Study& s) {
   c.nominal = s.plant.params;
   const sim::SimulationResult r = sim::run_scenario(plant, c, *sc, s.integrator);
   const sim::Metrics m = sim::compute_metrics(r, Vec3<double>::Zero());
-  e.region = "scenario \"" + sc->name + "\" (" + fmt_num(sc->duration) + " s) from q(0) = " + fmt_vec(vec(sc->q0)) +
-             " to the target " + fmt_vec(vec(sc->trajectory.target));
+  e.region = "scenario \"" + sc->name + "\" (" + fmt_num(sc->duration) +
+             " s) from q(0) = " + fmt_vec(std_vector(sc->q0)) + " to the target " +
+             fmt_vec(std_vector(sc->trajectory.target));
   e.samples = r.series.size();
   e.worst = r.end_time;
   e.tolerance = sc->duration;
@@ -145,8 +142,8 @@ void law_experiments(const study::Study& s, std::vector<Evidence>& out) {
       }
       const auto& last = r.series.back();
       e.counterexample["t"] = {last.t};
-      e.counterexample["q"] = vec(last.q);
-      e.counterexample["qd"] = vec(last.qd);
+      e.counterexample["q"] = std_vector(last.q);
+      e.counterexample["qd"] = std_vector(last.qd);
     }
     e.worst = worst;
     if (r.status == sim::RunStatus::IntegratorError) e.verdict = Verdict::Inconclusive;
@@ -176,7 +173,8 @@ Evidence eq10_global(const study::Study& s) {
   const proofs::ProofSystem sys{plant, s.controller, scope, s.proof};
   e.region = proofs::describe_region(scope) + "; plant " + model::to_string(plant.variant()) + ", controller " +
              control::to_string(s.controller.kind) + " (law " + control::to_string(s.controller.law) + ", " +
-             control::to_string(s.controller.switching.kind) + ", K = " + fmt_vec(vec(s.controller.switching.K)) + ")";
+             control::to_string(s.controller.switching.kind) +
+             ", K = " + fmt_vec(std_vector(s.controller.switching.K)) + ")";
   const std::uint64_t seed = derive_seed(s.proof.seed, 1010);
   e.seed = seed;
   std::vector<double> lo, hi, x(proofs::kRegionVariables);
@@ -346,7 +344,7 @@ Evidence eq9_disturbance(const study::Study& s, const std::vector<Evidence>* obl
   e.region =
       "one constructed point per |s|: q = (q_lo + q_hi)/2 of the study's region, q_dot = 0, e = 0, "
       "qdd_des = 0, e_dot = s = rho (1, 1, 1)/sqrt(3), f_ext = f_max sign(s), f_max = " +
-      fmt_vec(vec(fmax)) + " (the scenarios' bound); exact model; beta1 = 1000 x max(O9 beta1, 1)";
+      fmt_vec(std_vector(fmax)) + " (the scenarios' bound); exact model; beta1 = 1000 x max(O9 beta1, 1)";
   double worst = -kInf;
   for (double rho : {1e-2, 1e-3, 1e-4, 1e-5}) {
     proofs::RegionPoint<double> p;

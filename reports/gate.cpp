@@ -32,7 +32,7 @@ void count(GateOutcome& g, Verdict v) {
   else ++g.inconclusive;
 }
 
-std::string scope_of(const std::string& group_key) {
+std::string group_scope(const std::string& group_key) {
   if (group_key.rfind("model.", 0) == 0) return "the region's (q, q_dot) box";
   if (group_key == "obligations" || group_key == "properties") return "the study's region";
   if (group_key == "scenarios") return "the scenario's run";
@@ -79,7 +79,7 @@ std::vector<GateCase> gate_cases(const Results& r) {
                  "group " + g.key + " returned no evidence\n",
                  section_anchor(g.key, ""),
                  "none",
-                 scope_of(g.key)};
+                 group_scope(g.key)};
       out.push_back(std::move(c));
       continue;
     }
@@ -96,7 +96,7 @@ std::vector<GateCase> gate_cases(const Results& r) {
       std::vector<Evidence> copies;
       for (const Evidence* e : ev) copies.push_back(*e);
       c.strength = strengths_text(copies);
-      c.scope = scope_of(g.key);
+      c.scope = group_scope(g.key);
       const Evidence* w = worst_of(ev);
       c.figure = (ev.size() > 1 ? w->id + ": " : "") + key_figure(*w);
       c.anchor = section_anchor(g.key, name);

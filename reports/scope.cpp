@@ -11,10 +11,8 @@
 namespace afsmc::reports {
 namespace {
 
-std::vector<double> vec(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
-
 bool all_equal(const Vec3<double>& v) { return v[0] == v[1] && v[1] == v[2]; }
-std::string bound(const Vec3<double>& v) { return all_equal(v) ? fmt_num(v[0]) : fmt_vec(vec(v)); }
+std::string bound(const Vec3<double>& v) { return all_equal(v) ? fmt_num(v[0]) : fmt_vec(std_vector(v)); }
 
 }  // namespace
 
@@ -26,8 +24,8 @@ std::string region_line(const study::Study& s) {
     if (sc.trajectory.kind == control::TrajectoryKind::Constant &&
         (sc.trajectory.target - centre).cwiseAbs().maxCoeff() < 1e-9)
       target = " (the Section 4 target)";
-  std::string t = "q = " + fmt_vec(vec(centre)) + " +- " + bound(half) + target + ", |q_dot| <= " + bound(R.qd_max) +
-                  ", |e| <= " + bound(R.e_max) + ", |e_dot| <= " + bound(R.ed_max) +
+  std::string t = "q = " + fmt_vec(std_vector(centre)) + " +- " + bound(half) + target +
+                  ", |q_dot| <= " + bound(R.qd_max) + ", |e| <= " + bound(R.e_max) + ", |e_dot| <= " + bound(R.ed_max) +
                   ", |q_dd_des| <= " + bound(R.qdd_des_max) + ", ";
   t += R.fext_max.isZero() ? "no disturbance" : "|f_ext| <= " + bound(R.fext_max);
   const bool exact = R.parameter_deviation == 0.0 && s.controller.nominal_variant == s.plant.variant &&

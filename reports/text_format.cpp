@@ -14,6 +14,10 @@ std::string fmt_num(double x, int digits) {
   return buf;
 }
 
+std::vector<double> std_vector(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
+
+std::string fmt_vec3(const Vec3<double>& v, int digits) { return fmt_vec(std_vector(v), digits); }
+
 std::string fmt_vec(const std::vector<double>& v, int digits) {
   std::string out = "[";
   for (std::size_t i = 0; i < v.size(); ++i) {

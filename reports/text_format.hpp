@@ -7,12 +7,17 @@
 #include <string_view>
 #include <vector>
 
+#include "common/scalar.hpp"
+
 namespace afsmc::reports {
 
 // `digits` significant digits, "%g" style; "n/a" for NaN, "inf"/"-inf"; -0 prints as 0.
 std::string fmt_num(double x, int digits = 4);
 // A list of numbers as "[a, b, c]".
 std::string fmt_vec(const std::vector<double>& v, int digits = 4);
+// A 3-vector as the list fmt_vec takes, and printed as fmt_vec prints it.
+std::vector<double> std_vector(const Vec3<double>& v);
+std::string fmt_vec3(const Vec3<double>& v, int digits = 4);
 // Full precision (17 significant digits) for counterexamples meant to be replayed.
 std::string fmt_exact(double x);
 

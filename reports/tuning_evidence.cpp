@@ -3,20 +3,17 @@
 #include <cmath>
 #include <limits>
 
+#include "common/special_values.hpp"
 #include "reports/claims.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string vec3_text(const Vec3<double>& v) { return fmt_vec({v[0], v[1], v[2]}); }
-
 std::string requirement_text(const tuning::TuneResult& t) {
   return "every joint settles into its 2 % band within " + fmt_num(t.requirements.settling_limit) +
          " s on every scenario, no overshoot beyond " + fmt_num(t.requirements.overshoot_limit_pct) +
-         " % of the step on the constant target, |tau_i| <= " + vec3_text(t.limit) + " (actuator limit)";
+         " % of the step on the constant target, |tau_i| <= " + fmt_vec3(t.limit) + " (actuator limit)";
 }
 
 Evidence controller_evidence(const tuning::TuneResult& t, const tuning::ControllerTuning& c,
@@ -56,8 +53,8 @@ Evidence controller_evidence(const tuning::TuneResult& t, const tuning::Controll
     e.figures["best_overshoot_pct"] = b.overshoot_pct;
     for (std::size_t k = 0; k < s.space.dims.size(); ++k) e.counterexample[s.space.dims[k].name] = {b.values[k]};
     e.notes.push_back("holds for tuning " + tuning_text(s.space, b.values) + " with peak torque " +
-                      vec3_text(b.peak_torque) + " (" + fmt_num(100 * b.peak_ratio, 3) + " % of the limit), settling " +
-                      vec3_text(b.settling) + " s (simulated, verified with the study's integrator)");
+                      fmt_vec3(b.peak_torque) + " (" + fmt_num(100 * b.peak_ratio, 3) + " % of the limit), settling " +
+                      fmt_vec3(b.settling) + " s (simulated, verified with the study's integrator)");
   } else {
     const bool none_ran = s.feasible + s.infeasible == 0;
     e.verdict = none_ran || s.feasible > 0 ? Verdict::Inconclusive : Verdict::Fail;
@@ -68,8 +65,8 @@ Evidence controller_evidence(const tuning::TuneResult& t, const tuning::Controll
                         std::to_string(s.verifications) + " re-run");
     else if (none_ran) e.notes.push_back("no evaluation ran to its end: nothing is known (integrator errors, NaN)");
     else
-      e.notes.push_back("not met by any tuning in the searched space under actuator limit " + vec3_text(t.limit) +
-                        " (" + std::to_string(s.evaluations.size()) +
+      e.notes.push_back("not met by any tuning in the searched space under actuator limit " + fmt_vec3(t.limit) + " (" +
+                        std::to_string(s.evaluations.size()) +
                         " evaluations; a statement about this search, not a proof "
                         "of impossibility)");
     if (s.closest) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/special_values.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
 #include "reports/text_format.hpp"
@@ -13,10 +14,6 @@ namespace afsmc::reports {
 namespace {
 
 using namespace md;
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string vec3_text(const Vec3<double>& v) { return fmt_vec({v[0], v[1], v[2]}); }
 
 const Evidence* find(const EvidenceGroup& g, const std::string& id) {
   for (const auto& e : g.items)
@@ -185,7 +182,7 @@ std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
       "Requirements (Section 4, thresholds of the claims table): every joint settles into its 2 % band within " +
       fmt_num(t.requirements.settling_limit) + " s on every scenario, no overshoot beyond " +
       fmt_num(t.requirements.overshoot_limit_pct) + " % of the step on the constant target, under the actuator limit " +
-      md_escape(vec3_text(t.limit)) +
+      md_escape(fmt_vec3(t.limit)) +
       " [N m, N, N] (the actuators saturate there). Every controller is searched under "
       "the same limit and budget. Method: the study's own point, a seeded Latin hypercube, then a compass pattern "
       "search "
@@ -202,8 +199,8 @@ std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
     std::string best = "none found", peak = "", settle = "";
     if (r.best_verified) {
       best = tuning_text(r.space, r.best_verified->values);
-      peak = vec3_text(r.best_verified->peak_torque) + " (" + fmt_num(100 * r.best_verified->peak_ratio, 3) + " %)";
-      settle = vec3_text(r.best_verified->settling);
+      peak = fmt_vec3(r.best_verified->peak_torque) + " (" + fmt_num(100 * r.best_verified->peak_ratio, 3) + " %)";
+      settle = fmt_vec3(r.best_verified->settling);
     }
     rows.push_back(
         {md_code(name), e ? verdict_md(e->verdict) : "", std::to_string(r.evaluations.size()),

@@ -5,11 +5,12 @@
 #include <limits>
 #include <string>
 
+#include "common/special_values.hpp"
+
 namespace afsmc::sim {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kSettlingBand = 0.02;   // 2 % settling
 constexpr double kSteadyFraction = 0.1;  // steady state: the last 10 % of the run
 // V counts as increased when it grows by more than rounding: relative 1e-12 of its size.

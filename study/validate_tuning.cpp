@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "common/field_checks.hpp"
 #include "common/limits.hpp"
 #include "common/text.hpp"
 #include "study/validate.hpp"
@@ -10,15 +11,8 @@
 namespace afsmc::study {
 namespace {
 
-std::string at(const std::string& path, int i) {
-  std::string s = path;
-  s.append("[").append(std::to_string(i)).append("]");
-  return s;
-}
-
-void require(bool ok, const std::string& field, const std::string& reason) {
-  if (!ok) throw InputError(field, reason);
-}
+using checks::at;
+using checks::require;
 
 // 0 < min <= max, both finite: every tuned parameter is positive and searched on a log scale.
 void range(double lo, double hi, const std::string& lo_key, const std::string& hi_key) {

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/special_values.hpp"
 #include "simulation/run_scenario.hpp"
 
 namespace afsmc::tuning {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A run that tells nothing about the loop: the integrator gave up, a NaN, an exception.
 bool unknown_status(sim::RunStatus s) {
