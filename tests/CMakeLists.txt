@@ -23,26 +23,72 @@ set(AFSMC_TEST_COST_test_certify_reaching 6)
 set(AFSMC_TEST_COST_test_certify_gain_search 14)
 set(AFSMC_TEST_COST_test_prop_threads 4)
 
-# Each tests/test_*.cpp is one executable; its TEST_CASEs are registered with ctest one by one.
+# Each tests/test_*.cpp keeps its own ctest names ("test_model: <case>") and its own build target name
+# (test_model: .ci/run builds some for the sanitizers), but the files of one area link into one executable
+# tests_<area>, compiled in unity batches: a test file's own code is a fraction of the ≈ 2 s its headers
+# take, and one link per area instead of per file. Catch2's -# tags each case with its file ([#test_model]),
+# which selects a file's cases from its area's executable. Names local to a test file (anonymous namespaces)
+# and TEST_CASE names must therefore be unique within the area.
+function(afsmc_test_area name out)
+  if(name MATCHES "^test_certify_")
+    set(area certify)
+  elseif(name MATCHES "^test_prop_")
+    set(area properties)
+  elseif(name MATCHES "^test_(report_|campaign_|paper_|gate)")
+    set(area reports)
+  elseif(name MATCHES "^test_study_")
+    set(area study)
+  elseif(name MATCHES "^test_(sim_|signals)")
+    set(area simulation)
+  elseif(name MATCHES "^test_(reliability_|fault_|fuzz_)")
+    set(area reliability)
+  elseif(name MATCHES "^test_(model|control_|fuzzy_|cross_)")
+    set(area model_control)
+  elseif(name MATCHES "^test_(ipopt_|proof_)")
+    set(area proofs)
+  elseif(name MATCHES "^test_(sensitivity|tune|tuning)")
+    set(area tuning)
+  elseif(name MATCHES "^test_(process_|progress)")
+    set(area common)
+  else()
+    message(FATAL_ERROR "tests/${name}.cpp: no test area matches its name (tests/CMakeLists.txt afsmc_test_area)")
+  endif()
+  set(${out} ${area} PARENT_SCOPE)
+endfunction()
+
 file(GLOB AFSMC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+set(AFSMC_TEST_AREAS "")
 foreach(src IN LISTS AFSMC_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
-  set(cost "")
-  if(DEFINED AFSMC_TEST_COST_${name})
-    set(cost COST ${AFSMC_TEST_COST_${name}})
-  endif()
-  add_executable(${name} ${src} $<TARGET_OBJECTS:afsmc_catch_main>)
-  target_link_libraries(${name} PRIVATE afsmc_lib_all afsmc_source_dir Catch2::Catch2 rapidcheck rapidcheck_catch)
+  afsmc_test_area(${name} area)
+  list(APPEND AFSMC_TEST_AREA_${area} ${src})
+  list(APPEND AFSMC_TEST_AREA_NAMES_${area} ${name})
+  list(APPEND AFSMC_TEST_AREAS ${area})
+endforeach()
+list(REMOVE_DUPLICATES AFSMC_TEST_AREAS)
+
+foreach(area IN LISTS AFSMC_TEST_AREAS)
+  set(exe tests_${area})
+  add_executable(${exe} ${AFSMC_TEST_AREA_${area}} $<TARGET_OBJECTS:afsmc_catch_main>)
+  target_link_libraries(${exe} PRIVATE afsmc_lib_all afsmc_source_dir Catch2::Catch2 rapidcheck rapidcheck_catch)
+  set_target_properties(${exe} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
   # -O1, as for the runner: a test's own code is set-up and assertions, the numeric work runs in the -O3
   # libraries. Measured on 12 test files, one after another on an idle machine: 107 s of CPU at -O3, 79 s
   # at -O1 (0.74x; a precompiled header of Catch2, rapidcheck, Eigen and JSON on top: 74 s, less than it
   # costs to build, so not kept); ctest takes as long as before (61 s both).
-  target_compile_options(${name} PRIVATE -O1)
-  # --warn NoTests: a test name that matches nothing (e.g. one cut at a ';') fails instead of passing.
-  catch_discover_tests(${name} TEST_SPEC "~[long]" TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
-                       PROPERTIES ENVIRONMENT "AFSMC_SOURCE_DIR=${CMAKE_SOURCE_DIR}" ${cost})
-  if(AFSMC_LONG_TESTS)
-    catch_discover_tests(${name} TEST_SPEC "[long]" TEST_PREFIX "long ${name}: " EXTRA_ARGS --warn NoTests
-                         PROPERTIES LABELS long)
-  endif()
+  target_compile_options(${exe} PRIVATE -O1)
+  foreach(name IN LISTS AFSMC_TEST_AREA_NAMES_${area})
+    add_custom_target(${name} DEPENDS ${exe})
+    set(cost "")
+    if(DEFINED AFSMC_TEST_COST_${name})
+      set(cost COST ${AFSMC_TEST_COST_${name}})
+    endif()
+    # --warn NoTests: a test name that matches nothing (e.g. one cut at a ';') fails instead of passing.
+    catch_discover_tests(${exe} TEST_SPEC "-#" "[#${name}]~[long]" TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
+                         PROPERTIES ENVIRONMENT "AFSMC_SOURCE_DIR=${CMAKE_SOURCE_DIR}" ${cost})
+    if(AFSMC_LONG_TESTS)
+      catch_discover_tests(${exe} TEST_SPEC "-#" "[#${name}][long]" TEST_PREFIX "long ${name}: " EXTRA_ARGS
+                           --warn NoTests PROPERTIES LABELS long)
+    endif()
+  endforeach()
 endforeach()

@@ -20,7 +20,7 @@ using namespace afsmc::certify;
 
 namespace {
 
-CertifyConfig budget(long boxes = 20000) {
+CertifyConfig gain_budget(long boxes = 20000) {
   CertifyConfig c;
   c.max_boxes = boxes;
   c.threads = 2;
@@ -49,14 +49,14 @@ namespace {
 // found B* is not certified, at the K found it is.
 void check_search(const proofs::ProofSystem& sys, const Vec3<double>& target, const Vec3<double>& q0,
                   const GainSearchOptions& o) {
-  const GainSearch g = search_gains(sys, budget(), target, q0, Vec3<double>::Zero(), Vec3<double>::Zero(), o);
+  const GainSearch g = search_gains(sys, gain_budget(), target, q0, Vec3<double>::Zero(), Vec3<double>::Zero(), o);
   REQUIRE(g.found);
   CHECK(g.evidence.verdict == Verdict::Pass);
   CHECK(g.evidence.strength == Strength::Certified);
   CHECK(g.uniform_found);
   CHECK(std::isfinite(g.settling.bound));
   CHECK(g.settling.bound > 0);
-  CertifyConfig c = budget();
+  CertifyConfig c = gain_budget();
   c.max_boxes = o.max_boxes;
   proofs::ProofSystem at = sys;
   at.region = g.region;
@@ -103,8 +103,8 @@ TEST_CASE("a cap below the needed gains leaves R.gain_search INCONCLUSIVE with t
   GainSearchOptions o;
   o.cap = 2;
   o.bisection_steps = 0;
-  const GainSearch g =
-      search_gains(study::proof_system(s), budget(4000), sc.trajectory.target, sc.q0, sc.qd0, Vec3<double>::Zero(), o);
+  const GainSearch g = search_gains(study::proof_system(s), gain_budget(4000), sc.trajectory.target, sc.q0, sc.qd0,
+                                    Vec3<double>::Zero(), o);
   CHECK_FALSE(g.found);
   CHECK(g.evidence.verdict == Verdict::Inconclusive);
   bool named = false;
@@ -194,7 +194,7 @@ TEST_CASE("R.gain_search is not attempted without a boundary-layer sliding mode 
     else s.controller.switching.kind = control::Switching::Sign;
     const sim::Scenario& sc = constant_scenario(s);
     const GainSearch g =
-        search_gains(study::proof_system(s), budget(), sc.trajectory.target, sc.q0, sc.qd0, Vec3<double>::Zero());
+        search_gains(study::proof_system(s), gain_budget(), sc.trajectory.target, sc.q0, sc.qd0, Vec3<double>::Zero());
     CHECK_FALSE(g.found);
     CHECK(g.evidence.verdict == Verdict::Inconclusive);
     CHECK(g.evidence.worst_label == "not applicable");

@@ -19,7 +19,7 @@ namespace {
 // The default study's constants, proven upper ends (proofs/README.md) with 1 % slack.
 const proofs::Constants kConstants{86.433868 * 1.01, 0.712783 * 1.01, 315.75694 * 1.01, 0.0};
 
-Budget budget(std::size_t boxes) {
+Budget reduced_budget(std::size_t boxes) {
   Budget b;
   b.max_boxes = boxes;
   b.threads = 2;
@@ -31,7 +31,7 @@ Budget budget(std::size_t boxes) {
 TEST_CASE("relaxation in s: the hull contains s and the relaxed value dominates at region points",
           "[certify][reduced]") {
   const proofs::ProofSystem sys = study::proof_system(study::default_study());
-  const SurfaceHull hull = surface_hull(sys, budget(2000));
+  const SurfaceHull hull = surface_hull(sys, reduced_budget(2000));
   REQUIRE(hull.ok);
   const Problem full = adequacy_problem(sys, kConstants), reduced = adequacy_reduced_problem(sys, kConstants, hull);
   std::vector<double> lo, hi;
@@ -62,16 +62,16 @@ TEST_CASE("relaxation in s: certifies (10) on the default study, not with K too 
   study::Study st = study::default_study();
   {
     const proofs::ProofSystem sys = study::proof_system(st);
-    const Result r =
-        prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, budget(2000))), 0.0, budget(5000));
+    const Result r = prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, reduced_budget(2000))),
+                                 0.0, reduced_budget(5000));
     CHECK(r.outcome == Outcome::Certified);
     CHECK(r.upper < 0.0);
   }
   {
     st.controller.switching.K = {15.0, 300.0, 200.0};  // K1 |s1| < ½ β1 s1² at the largest s1
     const proofs::ProofSystem sys = study::proof_system(st);
-    const Result r =
-        prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, budget(2000))), 0.0, budget(5000));
+    const Result r = prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, reduced_budget(2000))),
+                                 0.0, reduced_budget(5000));
     CHECK(r.outcome != Outcome::Certified);
     CHECK(r.attained >= 0.0);  // a point of the hull where (10) fails: not a certificate either way
     // and the certificate does not pass on it: the 22-variable problem decides
@@ -88,6 +88,6 @@ TEST_CASE("relaxation in s: certifies (10) on the default study, not with K too 
 TEST_CASE("the paper as printed is never certified dV/dt < 0 (structured path, printed law)", "[certify][reduced]") {
   const proofs::ProofSystem sys =
       study::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/paper-printed.toml"));
-  const Result r = prove_below(decrease_problem(sys), 0.0, budget(3000));
+  const Result r = prove_below(decrease_problem(sys), 0.0, reduced_budget(3000));
   CHECK(r.outcome != Outcome::Certified);
 }

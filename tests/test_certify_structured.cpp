@@ -67,12 +67,12 @@ double disagreement(const proofs::ProofSystem& sys, const std::vector<std::vecto
   return worst;
 }
 
-study::Study default_study() { return study::default_study(); }
+study::Study structured_study() { return study::default_study(); }
 
 }  // namespace
 
 TEST_CASE("structured closed loop: agrees with the direct one in double at random points", "[certify][closed_loop]") {
-  study::Study st = default_study();
+  study::Study st = structured_study();
   st.region.fext_max = Vec3<double>(5.0, 10.0, 5.0);  // f enters both forms
   SECTION("derived law, sat") {
     CHECK(disagreement(study::proof_system(st), random_points(st.region, 200, 1)) < 1e-10);
@@ -91,7 +91,7 @@ TEST_CASE("structured closed loop: agrees with the direct one in double at rando
 }
 
 TEST_CASE("structured closed loop: the cross-check fails when the structure is wrong", "[certify][closed_loop]") {
-  study::Study st = default_study();
+  study::Study st = structured_study();
   SECTION("the printed law forced through the derived law's form (a = +lambda ed)") {
     st.controller.law = control::Law::Printed;
     const double d =
@@ -130,7 +130,7 @@ proofs::ClosedLoopPoint<certify::Grad> enclosed(const proofs::ProofSystem& sys) 
 
 TEST_CASE("structured closed loop: the enclosure path takes it exactly where the data allow",
           "[certify][closed_loop]") {
-  study::Study st = default_study();
+  study::Study st = structured_study();
   {
     const auto c = enclosed(study::proof_system(st));
     CHECK(c.structured_qdd);

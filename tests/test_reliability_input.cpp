@@ -106,7 +106,7 @@ std::string with_value(const DoubleKey& k, const std::string& value) {
   return doc + k.key + " = " + v + "\n";
 }
 
-fs::path temp_dir() { return test::temp_dir("test_reliability_input"); }
+fs::path input_temp_dir() { return test::temp_dir("test_reliability_input"); }
 
 }  // namespace
 
@@ -228,7 +228,7 @@ TEST_CASE("messages quote and cut echoed input, numbers print in shortest round-
 }
 
 TEST_CASE("output files are written all or none, an unreadable file is an i/o error", "[reliability][io]") {
-  const fs::path d = temp_dir();
+  const fs::path d = input_temp_dir();
   const fs::path a = d / "a.xml";
   fs::remove(a);
   CHECK_THROWS_AS(write_files_atomically({{a.string(), "A"}, {(d / "missing-dir" / "b.md").string(), "B"}}), IoError);

@@ -32,7 +32,7 @@ study::Study small_study() {
   return s;
 }
 
-std::string read(const std::filesystem::path& p) {
+std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
@@ -65,13 +65,13 @@ TEST_CASE("two runs of the same study give byte-identical report files", "[repor
   fs::remove_all(dir);
   write_report((dir / "a").string(), a.results, a.timings, RenderOptions{});
   write_report((dir / "b").string(), b.results, b.timings, RenderOptions{});
-  CHECK(read(dir / "a" / "stability.md") == read(dir / "b" / "stability.md"));
-  CHECK(read(dir / "a" / "results.json") == read(dir / "b" / "results.json"));
+  CHECK(read_text(dir / "a" / "stability.md") == read_text(dir / "b" / "stability.md"));
+  CHECK(read_text(dir / "a" / "results.json") == read_text(dir / "b" / "results.json"));
   CHECK(fs::exists(dir / "a" / "timings.md"));
-  CHECK(read(dir / "a" / "timings.md").find("proof obligations") != std::string::npos);
+  CHECK(read_text(dir / "a" / "timings.md").find("proof obligations") != std::string::npos);
   REQUIRE(a.results.group("certificates"));
   CHECK(a.results.group("certificates")->items.size() == 11);  // C.* and R.*
-  CHECK(read(dir / "a" / "stability.md").find("(timings.md)") != std::string::npos);
+  CHECK(read_text(dir / "a" / "stability.md").find("(timings.md)") != std::string::npos);
   fs::remove_all(dir);
 
   // The comparison can fail: a changed number changes the bytes (stability.md shows 4 significant digits,

@@ -14,7 +14,7 @@ using namespace afsmc;
 
 namespace {
 
-int run(const std::string& args) {
+int run_sensitivity(const std::string& args) {
   const std::string cmd = test::afsmc_binary().string() + " sensitivity " + args + " >/dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -24,19 +24,20 @@ int run(const std::string& args) {
 
 TEST_CASE("sensitivity: bad input exits 2 and an unwritable output 4", "[sensitivity][cli]") {
   REQUIRE(fs::exists(test::afsmc_binary()));
-  CHECK(run("--only no.such.fault") == 2);
-  CHECK(run("--only K.issue17,,none") == 2);
-  CHECK(run("--seed -1") == 2);
-  CHECK(run("--seed x") == 2);
-  CHECK(run("--config /nonexistent/study.toml") == 4);
+  CHECK(run_sensitivity("--only no.such.fault") == 2);
+  CHECK(run_sensitivity("--only K.issue17,,none") == 2);
+  CHECK(run_sensitivity("--seed -1") == 2);
+  CHECK(run_sensitivity("--seed x") == 2);
+  CHECK(run_sensitivity("--config /nonexistent/study.toml") == 4);
   const fs::path file = test::temp_file("test_sensitivity_cli", "a-file", "x");
-  CHECK(run("--only nominal.printed --out " + (file / "sub").string()) == 4);  // a file where a directory must be
+  CHECK(run_sensitivity("--only nominal.printed --out " + (file / "sub").string()) ==
+        4);  // a file where a directory must be
 }
 
 TEST_CASE("sensitivity: two faults rejected give exit 0 and the same sensitivity.md twice", "[sensitivity][cli]") {
   const fs::path a = test::temp_dir("test_sensitivity_cli") / "a", b = test::temp_dir("test_sensitivity_cli") / "b";
-  REQUIRE(run("--only K.issue17,nominal.printed --out " + a.string()) == 0);
-  REQUIRE(run("--only K.issue17,nominal.printed --out " + b.string()) == 0);
+  REQUIRE(run_sensitivity("--only K.issue17,nominal.printed --out " + a.string()) == 0);
+  REQUIRE(run_sensitivity("--only K.issue17,nominal.printed --out " + b.string()) == 0);
   const std::string md = test::read_file(a / "sensitivity.md");
   CHECK(md.find("**2 of 2 faults rejected**") != std::string::npos);
   CHECK(md == test::read_file(b / "sensitivity.md"));

@@ -14,7 +14,7 @@ using namespace afsmc;
 
 namespace {
 
-int run(const std::string& args) {
+int run_tune(const std::string& args) {
   const std::string cmd = test::afsmc_binary().string() + " tune " + args + " >/dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -46,24 +46,25 @@ sweep_points = 3
 
 TEST_CASE("tune: bad input exits 2 and an unwritable output 4", "[tuning][cli]") {
   REQUIRE(fs::exists(test::afsmc_binary()));
-  CHECK(run("--budget 0") == 2);
-  CHECK(run("--budget x") == 2);
-  CHECK(run("--seed -1") == 2);
-  CHECK(run("--no-such-option") == 2);
-  CHECK(run("--config " + test::temp_file("test_tune_cli", "bad.toml", "[tuning]\nvary = [\"Q\"]\n").string()) == 2);
-  CHECK(run("--config " +
-            test::temp_file("test_tune_cli", "bad2.toml", "[tuning]\ntorque_limit = [1, 0, 1]\n").string()) == 2);
-  CHECK(run("--config /nonexistent/study.toml") == 4);
+  CHECK(run_tune("--budget 0") == 2);
+  CHECK(run_tune("--budget x") == 2);
+  CHECK(run_tune("--seed -1") == 2);
+  CHECK(run_tune("--no-such-option") == 2);
+  CHECK(run_tune("--config " + test::temp_file("test_tune_cli", "bad.toml", "[tuning]\nvary = [\"Q\"]\n").string()) ==
+        2);
+  CHECK(run_tune("--config " +
+                 test::temp_file("test_tune_cli", "bad2.toml", "[tuning]\ntorque_limit = [1, 0, 1]\n").string()) == 2);
+  CHECK(run_tune("--config /nonexistent/study.toml") == 4);
   const fs::path file = test::temp_file("test_tune_cli", "a-file", "x");
-  CHECK(run("--budget 1 --out " + (file / "sub").string()) == 4);  // a file where a directory must be
+  CHECK(run_tune("--budget 1 --out " + (file / "sub").string()) == 4);  // a file where a directory must be
 }
 
 TEST_CASE("tune: a small search writes its outputs with the same bytes twice, exit 0 when a tuning is found",
           "[tuning][cli]") {
   const fs::path config = test::temp_file("test_tune_cli", "small.toml", kSmallStudy);
   const fs::path a = test::temp_dir("test_tune_cli") / "a", b = test::temp_dir("test_tune_cli") / "b";
-  REQUIRE(run("--config " + config.string() + " --out " + a.string()) == 0);
-  REQUIRE(run("--config " + config.string() + " --threads 1 --out " + b.string()) == 0);
+  REQUIRE(run_tune("--config " + config.string() + " --out " + a.string()) == 0);
+  REQUIRE(run_tune("--config " + config.string() + " --threads 1 --out " + b.string()) == 0);
   for (const char* f : {"tuning.md", "best-afsmc.toml", "figures/tuning-pareto.svg", "figures/tuning-sensitivity-K.svg",
                         "data/tuning-evaluations.csv", "data/tuning-sensitivity.csv"}) {
     INFO(f);
@@ -79,5 +80,5 @@ TEST_CASE("tune: a small search writes its outputs with the same bytes twice, ex
   // With an actuator limit below the gravity load of joint 2 nothing is found: exit 1.
   const fs::path weak = test::temp_file("test_tune_cli", "weak.toml",
                                         std::string(kSmallStudy) + "torque_limit = [5000.0, 300.0, 5000.0]\n");
-  CHECK(run("--config " + weak.string() + " --budget 4 --no-baselines --no-sensitivity") == 1);
+  CHECK(run_tune("--config " + weak.string() + " --budget 4 --no-baselines --no-sensitivity") == 1);
 }
