@@ -36,14 +36,19 @@ double column_norm(const Vec3<double>& c) {
 }
 }  // namespace
 
-double singularity_ratio(const Mat3<double>& M) {
-  // Squared column norms in [1e-90, 1e90]: their product and det M are normal doubles, so the ratio needs
-  // one root and one division instead of three and nine (the simulator asks at every evaluation). Outside,
-  // and for NaN, the columns are normalised first.
-  const double a = M.col(0).squaredNorm(), b = M.col(1).squaredNorm(), c = M.col(2).squaredNorm();
+namespace {
+// Squared column norms in [1e-90, 1e90]: their product and det M are then normal doubles (or det M is
+// tiny), so neither needs the columns normalised first. False for NaN.
+bool squared_norms_moderate(double a, double b, double c) {
   constexpr double lo = 1e-90, hi = 1e90;
-  if (a >= lo && a <= hi && b >= lo && b <= hi && c >= lo && c <= hi)
-    return std::abs(M.determinant()) / std::sqrt(a * b * c);
+  return a >= lo && a <= hi && b >= lo && b <= hi && c >= lo && c <= hi;
+}
+}  // namespace
+
+double singularity_ratio(const Mat3<double>& M) {
+  // One root and one division where the norms are moderate, instead of three and nine.
+  const double a = M.col(0).squaredNorm(), b = M.col(1).squaredNorm(), c = M.col(2).squaredNorm();
+  if (squared_norms_moderate(a, b, c)) return std::abs(M.determinant()) / std::sqrt(a * b * c);
   Mat3<double> unit = M;  // columns scaled to unit length first: no overflow of the product of norms
   for (int j = 0; j < 3; ++j) {
     const double n = column_norm(M.col(j));
@@ -52,6 +57,15 @@ double singularity_ratio(const Mat3<double>& M) {
   }
   const double r = std::abs(unit.determinant());
   return std::isfinite(r) ? r : 0.0;
+}
+
+bool is_singular(const Mat3<double>& M) {
+  const double a = M.col(0).squaredNorm(), b = M.col(1).squaredNorm(), c = M.col(2).squaredNorm();
+  if (squared_norms_moderate(a, b, c)) {
+    const double d = M.determinant();
+    return d * d <= kSingularRatio * kSingularRatio * (a * b * c);  // |d| / √(abc) ≤ r, squared
+  }
+  return singularity_ratio(M) <= kSingularRatio;
 }
 
 namespace {

@@ -42,8 +42,9 @@ MassStatus mass_status(const Mat3<double>& M);
 double singularity_ratio(const Mat3<double>& M);
 inline constexpr double kSingularRatio = 1e-12;
 // The singularity test of check_mass_matrix alone (no eigenvalues): what the simulator's right-hand side
-// refuses at every evaluation.
-inline bool is_singular(const Mat3<double>& M) { return singularity_ratio(M) <= kSingularRatio; }
+// refuses at every evaluation. singularity_ratio(M) <= kSingularRatio, decided without its root and division
+// where it can be (the two differ only in the last bits of a ratio at the threshold).
+bool is_singular(const Mat3<double>& M);
 
 template <class T>
 struct Acceleration {

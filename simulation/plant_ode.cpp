@@ -1,6 +1,13 @@
 #include "simulation/plant_ode.hpp"
 
+#include <cmath>
+
 namespace afsmc::sim {
+
+namespace {
+// Eigen's allFinite, inlined: its unrolled comparison was a call of its own, 5 % of a Monte Carlo run.
+bool all_finite(const Vec3<double>& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+}  // namespace
 
 PlantOde::PlantOde(const ClosedLoopSystem& loop)
     : loop_(loop),
@@ -24,12 +31,14 @@ int PlantOde::rhs(double t, const double* y, double* ydot) {
   Vec3<double> tau = held_tau;
   if (loop_.integrator.mode == Mode::Continuous) tau = loop_.controller(t, q, qd, loop_.reference(t)).tau;
   const Vec3<double> f = disturbance(t, q, qd);
-  if (!tau.allFinite() || !f.allFinite()) return refuse(RunStatus::NonFinite, t, "torque or disturbance not finite");
+  if (!all_finite(tau) || !all_finite(f)) return refuse(RunStatus::NonFinite, t, "torque or disturbance not finite");
   const Mat3<double> M = loop_.plant.M(q);
-  if (!M.allFinite()) return refuse(RunStatus::MassMatrixNonFinite, t, "plant M(q) not finite");
-  if (model::is_singular(M)) return refuse(RunStatus::MassMatrixSingular, t, "plant M(q) singular");
+  if (model::is_singular(M)) {  // so is every M with a NaN or an infinity: which one, only then
+    if (!M.allFinite()) return refuse(RunStatus::MassMatrixNonFinite, t, "plant M(q) not finite");
+    return refuse(RunStatus::MassMatrixSingular, t, "plant M(q) singular");
+  }
   const Vec3<double> qdd = loop_.plant.acceleration(M, q, qd, tau, f);  // eq. (1)
-  if (!qdd.allFinite()) return refuse(RunStatus::NonFinite, t, "plant acceleration not finite");
+  if (!all_finite(qdd)) return refuse(RunStatus::NonFinite, t, "plant acceleration not finite");
   for (int i = 0; i < 3; ++i) {
     ydot[i] = qd[i];
     ydot[3 + i] = qdd[i];

@@ -3,6 +3,7 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
+#include <Eigen/Geometry>
 #include <iomanip>
 
 #include "common/errors.hpp"
@@ -218,6 +219,44 @@ TEST_CASE("singularity_ratio is |det M| over the column norms: 1 diagonal, 0 sin
       CHECK(singularity_ratio(scaled) == Approx(r).epsilon(1e-12).margin(1e-15));
     }
   }
+}
+
+TEST_CASE("is_singular decides singularity_ratio <= kSingularRatio, also next to the threshold", "[model]") {
+  // Columns e1, e2 and e1 + eps e3 rotated and scaled: the ratio is eps / |col 3| ≈ eps, swept across
+  // 1e-12 (both sides of the threshold), with column scales in and outside the squared form's range.
+  Rng rng(5);
+  int singular = 0, regular = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const double eps = std::pow(10.0, rng.uniform(-13.0, -11.0));
+    Mat3<double> m;
+    m.col(0) = Vec3<double>(1.0, 0.0, 0.0);
+    m.col(1) = Vec3<double>(0.0, 1.0, 0.0);
+    m.col(2) = Vec3<double>(1.0, 0.0, eps);
+    const Eigen::Matrix3d q =
+        Eigen::Quaterniond(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))
+            .normalized()
+            .toRotationMatrix();
+    m = q * m;
+    const double scale = k % 4 == 0 ? 1e60 : k % 4 == 1 ? 1e-60 : rng.uniform(0.1, 10.0);
+    m.col(k % 3) *= scale;
+    const double r = singularity_ratio(m);
+    INFO("eps " << eps << ", scale " << scale << ", ratio " << r);
+    if (std::abs(r / kSingularRatio - 1.0) < 1e-12) continue;  // the two may round differently there
+    CHECK(is_singular(m) == (r <= kSingularRatio));
+    (r <= kSingularRatio ? singular : regular) += 1;
+  }
+  CHECK(singular > 1000);
+  CHECK(regular > 1000);
+  Mat3<double> nan = Mat3<double>::Identity();
+  nan(1, 2) = std::numeric_limits<double>::quiet_NaN();
+  CHECK(is_singular(nan));
+  // Every non-finite M counts as singular (the simulator's right-hand side relies on it), a finite one
+  // with huge entries does not.
+  Mat3<double> inf = Mat3<double>::Identity();
+  inf(0, 0) = std::numeric_limits<double>::infinity();
+  CHECK(is_singular(inf));
+  CHECK_FALSE(is_singular(1e200 * Mat3<double>::Identity()));
+  CHECK_FALSE(is_singular(1e-200 * Mat3<double>::Identity()));
 }
 
 TEST_CASE("parameters are validated with the field named", "[model][config]") {

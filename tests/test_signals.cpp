@@ -195,15 +195,26 @@ TEST_CASE("the noise's sum of sines equals libm's to the sines' stated error (3.
   }
 }
 
-TEST_CASE("the SSE2 sum of sines and SLEEF's portable kernel give the same bits") {
-  for (std::size_t n : {1u, 2u, 5u, 16u}) {
+TEST_CASE("the sum of sines gives SLEEF's portable kernel's bits on the SSE2 and the AVX kernel") {
+  // 1 to 7 terms: every tail of the two- and four-lane loops; 16: the default noise; 64 and more: at()'s
+  // chunks of 64 terms.
+  for (std::size_t n : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 16u, 64u, 130u}) {
     const std::vector<Sinusoid> terms = random_terms(n, 7 * n);
     const SumOfSines sum(terms);
-    long differing = 0;
-    for (double t = 0.0; t < 60.0; t += 0.0013) differing += sum.at(t) != sum.at_portable(t);
-    INFO(n << " terms");
-    CHECK(differing == 0);
+    long differing_at = 0, differing_sse2 = 0;
+    for (double t = 0.0; t < 60.0; t += 0.0013) {
+      const double portable = sum.at_portable(t);
+      differing_at += sum.at(t) != portable;
+      differing_sse2 += sum.at_sse2(t) != portable;
+    }
+    INFO(n << " terms; at() takes the " << (sum.uses_avx() ? "AVX" : "SSE2") << " kernel");
+    CHECK(differing_at == 0);
+    CHECK(differing_sse2 == 0);
   }
+#if defined(__x86_64__)
+  // On the machines this project runs on, the AVX kernel is the one under test above.
+  CHECK(SumOfSines(std::vector<Sinusoid>{}).uses_avx() == static_cast<bool>(__builtin_cpu_supports("avx")));
+#endif
 }
 
 TEST_CASE("the noise disturbance is the sum of its drawn components at every time") {
