@@ -15,6 +15,7 @@ namespace afsmc::control {
 
 SumOfSines::SumOfSines(const std::vector<Sinusoid>& terms) {
 #if defined(AFSMC_SUM_OF_SINES_AVX)
+  __builtin_cpu_init();                  // a no-op once libgcc's constructor ran; needed should this run before it
   avx_ = __builtin_cpu_supports("avx");  // set only where the OS saves the AVX registers too
 #endif
   for (const Sinusoid& s : terms) {
@@ -43,6 +44,7 @@ void SumOfSines::terms_of(std::size_t first, std::size_t n, double t, double* ou
   const __m128d tt = _mm_set1_pd(t);
   std::size_t k = 0;
   for (; k + 1 < n; k += 2) {
+    // ω t + φ and a·sin lane by lane: each a multiply or an add, rounded as the scalar expression is.
     const __m128d arg = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(w + k), tt), _mm_loadu_pd(p + k));
     _mm_storeu_pd(out + k, _mm_mul_pd(_mm_loadu_pd(a + k), Sleef_sind2_u35sse2(arg)));
   }
