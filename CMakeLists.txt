@@ -58,8 +58,9 @@ target_compile_definitions(afsmc_source_dir INTERFACE AFSMC_SOURCE_DIR="${CMAKE_
 # The libraries compile as unity batches of eight files: a file's own code is a fraction of the ≈ 2 s it
 # takes to read the headers every file shares (Eigen, Boost's intervals, JSON, the model's templates), so a
 # batch costs little more than its largest member. Names local to a file (anonymous namespaces) must then be
-# unique within its library. -DAFSMC_UNITY_BUILD=OFF compiles file by file (for editing one file often).
-option(AFSMC_UNITY_BUILD "Compile the libraries in unity batches" ON)
+# unique within its library. -DAFSMC_UNITY_BUILD=OFF compiles file by file, the tests too (for editing one
+# file often; also the check that no file leans on an include an earlier file of its batch made).
+option(AFSMC_UNITY_BUILD "Compile the libraries and the test areas in unity batches" ON)
 set(CMAKE_UNITY_BUILD ${AFSMC_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 add_subdirectory(common)

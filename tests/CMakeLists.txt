@@ -71,7 +71,7 @@ foreach(area IN LISTS AFSMC_TEST_AREAS)
   set(exe tests_${area})
   add_executable(${exe} ${AFSMC_TEST_AREA_${area}} $<TARGET_OBJECTS:afsmc_catch_main>)
   target_link_libraries(${exe} PRIVATE afsmc_lib_all afsmc_source_dir Catch2::Catch2 rapidcheck rapidcheck_catch)
-  set_target_properties(${exe} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
+  set_target_properties(${exe} PROPERTIES UNITY_BUILD ${AFSMC_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 5)
   # -O1, as for the runner: a test's own code is set-up and assertions, the numeric work runs in the -O3
   # libraries. Measured on 12 test files, one after another on an idle machine: 107 s of CPU at -O3, 79 s
   # at -O1 (0.74x; a precompiled header of Catch2, rapidcheck, Eigen and JSON on top: 74 s, less than it
