@@ -34,11 +34,9 @@ double column_norm(const Vec3<double>& c) {
   if (sq > 1e-290 && sq < 1e290) return std::sqrt(sq);
   return c.stableNorm();  // also NaN and inf
 }
-}  // namespace
 
-namespace {
 // Squared column norms in [1e-90, 1e90]: their product and det M are then normal doubles (or det M is
-// tiny), so neither needs the columns normalised first. False for NaN.
+// tiny), so is_singular needs no normalised columns. False for NaN.
 bool squared_norms_moderate(double a, double b, double c) {
   constexpr double lo = 1e-90, hi = 1e90;
   return a >= lo && a <= hi && b >= lo && b <= hi && c >= lo && c <= hi;
@@ -46,9 +44,6 @@ bool squared_norms_moderate(double a, double b, double c) {
 }  // namespace
 
 double singularity_ratio(const Mat3<double>& M) {
-  // One root and one division where the norms are moderate, instead of three and nine.
-  const double a = M.col(0).squaredNorm(), b = M.col(1).squaredNorm(), c = M.col(2).squaredNorm();
-  if (squared_norms_moderate(a, b, c)) return std::abs(M.determinant()) / std::sqrt(a * b * c);
   Mat3<double> unit = M;  // columns scaled to unit length first: no overflow of the product of norms
   for (int j = 0; j < 3; ++j) {
     const double n = column_norm(M.col(j));

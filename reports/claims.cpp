@@ -332,7 +332,7 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
   std::vector<Evidence> out;
   // The scenarios by their role: the constant target (Figures 3-4) and the uncertain trajectory (5-6).
   const std::string constant_name = scenario_for(r, "3-4"), uncertain_name = scenario_for(r, "5-6");
-  const std::string bound_text = fmt_vec({c.error_bound[0], c.error_bound[1], c.error_bound[2]});
+  const std::string bound_text = fmt_vec3(c.error_bound);
 
   out.push_back(claim_stable(r));
   out.push_back(claim_stable_in_region(r));

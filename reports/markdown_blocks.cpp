@@ -84,6 +84,4 @@ const EvidenceGroup& group_or_empty(const Results& r, const std::string& key) {
   return g ? *g : kEmpty;
 }
 
-std::string vec3(const Vec3<double>& v) { return fmt_vec({v[0], v[1], v[2]}); }
-
 }  // namespace afsmc::reports::md

@@ -26,6 +26,5 @@ std::string evidence_block(const std::vector<Evidence>& items, bool show_figures
 std::string figure_md(const NamedFigure& f);
 // The group, or an empty one.
 const EvidenceGroup& group_or_empty(const Results& r, const std::string& key);
-std::string vec3(const Vec3<double>& v);
 
 }  // namespace afsmc::reports::md

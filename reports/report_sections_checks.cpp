@@ -150,8 +150,8 @@ std::string header_section(const Results& r, const RenderOptions& o) {
   if (!o.header_note.empty()) s += "> " + o.header_note + "\n\n";
   if (!r.study_description.empty()) s += md_escape(r.study_description) + "\n\n";
   s += "Controller under test: " + md_code(r.controller) + " (law " + md_code(r.law) + ", switching " +
-       md_code(r.switching) + ", K = " + vec3(r.study.controller.switching.K) +
-       ", phi = " + vec3(r.study.controller.switching.phi) + "); plant model " + md_code(r.plant_variant) +
+       md_code(r.switching) + ", K = " + fmt_vec3(r.study.controller.switching.K) +
+       ", phi = " + fmt_vec3(r.study.controller.switching.phi) + "); plant model " + md_code(r.plant_variant) +
        ", nominal model " + md_code(r.nominal_variant) + ". Configuration hash (FNV-1a 64 of the canonical TOML) " +
        md_code(r.repro.config_hash) +
        (r.repro.quick ? "; **quick mode** (see " + link("Reproducibility", "reproducibility") + ")" : "") + ".\n\n";
@@ -239,9 +239,9 @@ std::string claims_section(const Results& r) {
        md_escape(region_line(r.study)) + ": `claim.stable_in_region`).\n\n";
   s += "The paper does not state K, phi, the switching function, the fuzzy singletons, universes and membership "
        "shapes, nor the sample time. Every claim below is judged at this study's choice of them: K = " +
-       vec3(ctl.switching.K) + ", phi = " + vec3(ctl.switching.phi) + ", switching " + md_code(r.switching) +
+       fmt_vec3(ctl.switching.K) + ", phi = " + fmt_vec3(ctl.switching.phi) + ", switching " + md_code(r.switching) +
        ", singletons S..L = " + fmt_vec({ctl.fuzzy.output.begin(), ctl.fuzzy.output.end()}) + ", universes e " +
-       vec3(ctl.fuzzy.e_universe) + ", e_dot " + vec3(ctl.fuzzy.ed_universe) + ", " +
+       fmt_vec3(ctl.fuzzy.e_universe) + ", e_dot " + fmt_vec3(ctl.fuzzy.ed_universe) + ", " +
        (ctl.fuzzy.membership == control::Membership::Triangular
             ? std::string("triangular")
             : "Gaussian (width " + fmt_num(ctl.fuzzy.gaussian_width) + ")") +
@@ -334,16 +334,16 @@ std::string k_analysis_section(const Results& r) {
   std::string s = heading(2, "K analysis");
   const auto& sw = r.study.controller.switching;
   const auto& R = r.study.region;
-  s += "Gain condition (10) against the configured switching gains K = " + vec3(sw.K) + " (" + md_escape(r.switching) +
-       " switching, phi = " + vec3(sw.phi) + ") over the region |e| <= " + vec3(R.e_max) +
-       ", |e_dot| <= " + vec3(R.ed_max) + ", |q_dot| <= " + vec3(R.qd_max) + ", |f_ext| <= " + vec3(R.fext_max) +
-       ", parameter deviation " + fmt_num(R.parameter_deviation) + ", q in [" + vec3(R.q_lo) + ", " + vec3(R.q_hi) +
-       "].\n\n";
+  s += "Gain condition (10) against the configured switching gains K = " + fmt_vec3(sw.K) + " (" +
+       md_escape(r.switching) + " switching, phi = " + fmt_vec3(sw.phi) +
+       ") over the region |e| <= " + fmt_vec3(R.e_max) + ", |e_dot| <= " + fmt_vec3(R.ed_max) +
+       ", |q_dot| <= " + fmt_vec3(R.qd_max) + ", |f_ext| <= " + fmt_vec3(R.fext_max) + ", parameter deviation " +
+       fmt_num(R.parameter_deviation) + ", q in [" + fmt_vec3(R.q_lo) + ", " + fmt_vec3(R.q_hi) + "].\n\n";
   // A proof covers its region only: say which scenarios start outside it.
   for (const auto& sc : r.study.scenarios) {
     const Vec3<double> e0 = control::desired(sc.trajectory, 0.0).q - sc.q0;
     if ((e0.cwiseAbs().array() > R.e_max.array()).any()) {
-      s += "Scenario " + md_code(sc.name) + " starts with |e(0)| = " + vec3(e0.cwiseAbs()) +
+      s += "Scenario " + md_code(sc.name) + " starts with |e(0)| = " + fmt_vec3(e0.cwiseAbs()) +
            ", outside the region: its runs show behaviour there, they are not covered by the proof.\n\n";
     }
   }
@@ -358,7 +358,7 @@ std::string k_analysis_section(const Results& r) {
   const bool certificate =
       scale && scale->verdict == Verdict::Fail && !std::isnan(figure_or_nan(scale, "certificate_min_over_c"));
   std::vector<std::vector<std::string>> rows;
-  rows.push_back({"configured K", vec3(sw.K), "the study"});
+  rows.push_back({"configured K", fmt_vec3(sw.K), "the study"});
   rows.push_back({"constants of (9): beta1 = sup |M_dot|, beta2 = sup |lambda_dot|, mu = sup |M|",
                   fmt_num(figure_or_nan(any, "beta1")) + ", " + fmt_num(figure_or_nan(any, "beta2")) + ", " +
                       fmt_num(figure_or_nan(any, "mu")),
@@ -368,14 +368,14 @@ std::string k_analysis_section(const Results& r) {
                     "O10.adequacy " + std::string(to_string(adequacy->verdict))});
   std::string required;
   if (certificate) required = "none: no uniform scale of K satisfies (10) over the region (certificate)";
-  else if (std::isfinite(c)) required = fmt_num(c) + " x K = " + vec3(c * sw.K);
+  else if (std::isfinite(c)) required = fmt_num(c) + " x K = " + fmt_vec3(c * sw.K);
   else required = "not determined";
   if (scale)
     rows.push_back({"required K (least uniform scale found)", required,
                     "O10.gain_scale " + std::string(to_string(scale->verdict))});
   if (!std::isnan(rho))
     rows.push_back({"region the configured K covers: error-box scale rho",
-                    fmt_num(rho) + ": |e| < " + vec3(rho * R.e_max) + ", |e_dot| < " + vec3(rho * R.ed_max),
+                    fmt_num(rho) + ": |e| < " + fmt_vec3(rho * R.e_max) + ", |e_dot| < " + fmt_vec3(rho * R.ed_max),
                     "O10.adequacy"});
   const double reach = figure_or_nan(adequacy, "covered_box_max_s_over_phi");
   if (!std::isnan(reach))

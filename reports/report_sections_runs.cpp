@@ -76,8 +76,9 @@ std::string scenarios_section(const Results& r, const RenderOptions& o) {
 
 std::string comparison_section(const Results& r) {
   std::string s = heading(2, "Controller comparison");
-  s += "AFSMC against conventional SMC (constant lambda = " + vec3(r.study.controller.lambda) +
-       ") and computed-torque PD (kp = " + vec3(r.study.controller.kp) + ", kd = " + vec3(r.study.controller.kd) +
+  s += "AFSMC against conventional SMC (constant lambda = " + fmt_vec3(r.study.controller.lambda) +
+       ") and computed-torque PD (kp = " + fmt_vec3(r.study.controller.kp) +
+       ", kd = " + fmt_vec3(r.study.controller.kd) +
        "), each with this study's nominal model, switching and scenarios. Per joint as j1 / j2 / j3; settling and "
        "overshoot are the largest over the joints.\n\n";
   auto triple = [](const ScenarioRun& run, double sim::JointMetrics::*m) {
@@ -106,7 +107,7 @@ std::string comparison_section(const Results& r) {
          "not better at the same actuators):\n\n";
     std::vector<std::vector<std::string>> lrows;
     for (const auto& run : r.equal_torque_runs)
-      lrows.push_back({md_code(run.scenario), md_code(run.controller), vec3(run.torque_limit), md_code(run.status),
+      lrows.push_back({md_code(run.scenario), md_code(run.controller), fmt_vec3(run.torque_limit), md_code(run.status),
                        triple(run, &sim::JointMetrics::iae), largest(run, &sim::JointMetrics::settling_time),
                        largest(run, &sim::JointMetrics::overshoot_pct), triple(run, &sim::JointMetrics::peak_torque)});
     s += table({"scenario", "controller", "torque limit [N m, N, N]", "status", "IAE [rad s, m s, m s]", "settling [s]",
@@ -128,7 +129,7 @@ std::string monte_carlo_section(const Results& r) {
   if (!mc.ran) return s + "The Monte Carlo campaign did not run.\n\n";
   const auto& c = mc.config;
   s += "Scenario " + md_code(mc.scenario) + ", " + std::to_string(mc.summary.runs) + " runs (seed " +
-       std::to_string(c.seed) + "): initial positions uniform in q0 +/- " + vec3(c.q0_spread) +
+       std::to_string(c.seed) + "): initial positions uniform in q0 +/- " + fmt_vec3(c.q0_spread) +
        ", plant masses and inertia x(1 +/- " + fmt_num(c.parameter_deviation) + ") against the fixed nominal model" +
        (c.random_disturbance ? ", seeded noise disturbance of the scenario's amplitude" : "") + ".\n\n";
   double upper = std::nan("");

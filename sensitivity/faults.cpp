@@ -7,8 +7,6 @@
 namespace afsmc::sensitivity {
 namespace {
 
-std::string vec(const Vec3<double>& v) { return reports::fmt_vec({v[0], v[1], v[2]}); }
-
 Fault make(const study::Study& base, std::string id, std::string breaks, std::optional<Stage> stage) {
   Fault f;
   f.id = std::move(id);
@@ -70,13 +68,14 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     Fault f = make(base, "K.scaled_down", "tracking (the reaching phase of eq. 3 too slow)", Stage::Scenarios);
     Rng rng(derive_seed(seed, 0));
     for (int i = 0; i < 3; ++i) f.study.controller.switching.K[i] = K[i] * rng.uniform(0.1, 0.3);
-    f.change = "controller.switching.K = " + vec(f.study.controller.switching.K) + " (was " + vec(K) + ")";
+    f.change = "controller.switching.K = " + reports::fmt_vec3(f.study.controller.switching.K) + " (was " +
+               reports::fmt_vec3(K) + ")";
     out.push_back(std::move(f));
   }
   {
     Fault f = make(base, "K.issue17", "tracking (joints 2 and 3 never settle)", Stage::Scenarios);
     f.study.controller.switching.K = Vec3<double>(30.0, 60.0, 40.0);
-    f.change = "controller.switching.K = [30, 60, 40] (issue 17; was " + vec(K) + ")";
+    f.change = "controller.switching.K = [30, 60, 40] (issue 17; was " + reports::fmt_vec3(K) + ")";
     out.push_back(std::move(f));
   }
   {
@@ -95,13 +94,15 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     Fault f =
         make(base, "phi.x10", "the tracking promise (boundary layer phi/lambda_min 10 x wider)", Stage::Properties);
     f.study.controller.switching.phi = phi * 10.0;
-    f.change = "controller.switching.phi = " + vec(f.study.controller.switching.phi) + " (was " + vec(phi) + ")";
+    f.change = "controller.switching.phi = " + reports::fmt_vec3(f.study.controller.switching.phi) + " (was " +
+               reports::fmt_vec3(phi) + ")";
     out.push_back(std::move(f));
   }
   {
     Fault f = make(base, "phi.x100", "tracking (joint 1 never settles)", Stage::Scenarios);
     f.study.controller.switching.phi = phi * 100.0;
-    f.change = "controller.switching.phi = " + vec(f.study.controller.switching.phi) + " (was " + vec(phi) + ")";
+    f.change = "controller.switching.phi = " + reports::fmt_vec3(f.study.controller.switching.phi) + " (was " +
+               reports::fmt_vec3(phi) + ")";
     out.push_back(std::move(f));
   }
   {
