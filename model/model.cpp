@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "common/all_finite.hpp"
 #include "common/errors.hpp"
 
 namespace afsmc::model {
@@ -82,7 +83,7 @@ bool positive_definite(const Mat3<double>& S) {
 }  // namespace
 
 MassStatus mass_status(const Mat3<double>& M) {
-  if (!M.allFinite()) return MassStatus::NonFinite;
+  if (!all_finite(M)) return MassStatus::NonFinite;
   if (is_singular(M)) return MassStatus::Singular;
   // qdᵀ M qd ≤ 0 for some qd: kinetic energy is not positive; forward dynamics is not physical.
   if (!positive_definite(0.5 * (M + M.transpose()))) return MassStatus::Indefinite;

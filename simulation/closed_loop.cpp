@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/all_finite.hpp"
 #include "common/errors.hpp"
 #include "common/limits.hpp"
 #include "common/text.hpp"
@@ -151,7 +152,7 @@ class Runner {
     smp.qd = Vec3<double>(y[3], y[4], y[5]);
     r.end_q = smp.q;
     r.end_qd = smp.qd;
-    if (!smp.q.allFinite() || !smp.qd.allFinite()) {
+    if (!all_finite(smp.q) || !all_finite(smp.qd)) {
       fail(r, RunStatus::NonFinite, t, "plant state not finite");
       return false;
     }
@@ -181,15 +182,15 @@ class Runner {
     smp.lambda = out.lambda;
     smp.tau = out.tau;
     smp.f_ext = ode_.disturbance(t, smp.q, smp.qd);
-    if (!ref.q.allFinite() || !ref.qd.allFinite() || !ref.qdd.allFinite()) {
+    if (!all_finite(ref.q) || !all_finite(ref.qd) || !all_finite(ref.qdd)) {
       fail(r, RunStatus::NonFinite, t, "reference not finite");
       return false;
     }
-    if (!out.tau.allFinite() || !out.s.allFinite() || !out.lambda.allFinite()) {
+    if (!all_finite(out.tau) || !all_finite(out.s) || !all_finite(out.lambda)) {
       fail(r, RunStatus::NonFinite, t, "controller output not finite");
       return false;
     }
-    if (!smp.f_ext.allFinite()) {
+    if (!all_finite(smp.f_ext)) {
       fail(r, RunStatus::NonFinite, t, "disturbance not finite");
       return false;
     }
@@ -238,7 +239,7 @@ class Runner {
 }  // namespace
 
 double definiteness_margin(const Mat3<double>& M) {
-  if (!M.allFinite()) return -1.0;  // a non-finite M counts as crossed
+  if (!all_finite(M)) return -1.0;  // a non-finite M counts as crossed
   const Mat3<double> S = 0.5 * (M + M.transpose());
   const double d1 = S(0, 0);
   if (!(d1 > 0.0)) return d1;

@@ -2,12 +2,9 @@
 
 #include <cmath>
 
-namespace afsmc::sim {
+#include "common/all_finite.hpp"
 
-namespace {
-// Eigen's allFinite, inlined: its unrolled comparison was a call of its own, 5 % of a Monte Carlo run.
-bool all_finite(const Vec3<double>& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
-}  // namespace
+namespace afsmc::sim {
 
 PlantOde::PlantOde(const ClosedLoopSystem& loop)
     : loop_(loop),
@@ -34,7 +31,7 @@ int PlantOde::rhs(double t, const double* y, double* ydot) {
   if (!all_finite(tau) || !all_finite(f)) return refuse(RunStatus::NonFinite, t, "torque or disturbance not finite");
   const Mat3<double> M = loop_.plant.M(q);
   if (model::is_singular(M)) {  // so is every M with a NaN or an infinity: which one, only then
-    if (!M.allFinite()) return refuse(RunStatus::MassMatrixNonFinite, t, "plant M(q) not finite");
+    if (!all_finite(M)) return refuse(RunStatus::MassMatrixNonFinite, t, "plant M(q) not finite");
     return refuse(RunStatus::MassMatrixSingular, t, "plant M(q) singular");
   }
   const Vec3<double> qdd = loop_.plant.acceleration(M, q, qd, tau, f);  // eq. (1)
