@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/continue_round.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "common/limits.hpp"
@@ -31,6 +32,7 @@ struct GateCliOptions {
   std::optional<std::string> require_certified;  // "ID,ID,..." or "none": replaces [gate] require_certified
   std::string shard, out;  // --shard K/N --out part.json: compute this shard's units only, no verdict
   std::string from;        // a merged campaign (afsmc merge) to judge instead of computing
+  std::string next;        // --continue: an unfinished merge whose next round this shard computes
   bool quiet = false;      // no progress on stderr beyond the stage lines
 };
 
@@ -51,6 +53,14 @@ std::vector<std::string> parse_id_list(const std::string& text, const std::strin
 }
 
 int run_gate(const GateCliOptions& o) {
+  if (!o.next.empty()) {
+    if (!o.config.empty() || o.quick || o.require_certified || !o.from.empty() || !o.baseline.empty() ||
+        !o.junit.empty() || !o.summary.empty())
+      throw InputError("--continue",
+                       "computes a round of the merge's campaign, no verdict: drop --config, --quick, "
+                       "--require-certified, --from, --baseline, --junit and --summary");
+    return continue_round({"gate", o.next, o.shard, o.out, 0});
+  }
   check_shard_options(o.shard, o.out, o.from);
   if (o.shard.empty() && !o.out.empty())
     throw InputError("--out", "is the part file of --shard; without it use --summary/--junit");
@@ -138,6 +148,8 @@ void add_gate_command(CLI::App& app, Action& action) {
                   "joins the N parts, `afsmc gate --from` judges them");
   sub->add_option("--out", opts->out, "with --shard: the part file to write");
   sub->add_option("--from", opts->from, "a merged campaign (afsmc merge): judge it instead of computing");
+  sub->add_option("--continue", opts->next,
+                  "an unfinished merge (afsmc merge exited 5): compute shard --shard K/N of its next round to --out");
   sub->callback([opts, &action] { action = [opts] { return run_gate(*opts); }; });
 }
 

@@ -1,6 +1,7 @@
 // afsmc merge: joins the parts of a sharded campaign (report, gate, prove, check or simulate --monte-carlo with
 // --shard K/N) into the complete campaign, byte for byte what --shard 1/1 writes; refuses parts of different
-// campaigns or a missing or duplicated shard (exit 2, naming what differs).
+// campaigns or a missing or duplicated shard (exit 2, naming what differs). Exit 5 when the shards share the
+// proof chain and it needs another round (`--continue`).
 #include <iostream>
 #include <memory>
 #include <string>
@@ -26,8 +27,17 @@ int run_merge(const MergeOptions& o) {
   for (const auto& path : o.parts) parts.emplace_back(path, reports::read_part(path));
   const reports::CampaignPart merged = reports::merge_parts(parts);
   write_files_atomically({{o.out, reports::part_json(merged).dump(1) + "\n"}});
-  std::cout << "merged " << parts.size() << " part(s) of `afsmc " << merged.header.command << "` ("
-            << merged.units.data.size() << " units) into " << o.out << "\n";
+  const std::string command = merged.header.command == "monte-carlo" ? "simulate --monte-carlo" : merged.header.command;
+  if (merged.pending > 0) {
+    // The shards share the proof chain in rounds: each round completes what the one before made computable.
+    std::cout << "merged " << parts.size() << " part(s) of round " << merged.round << " of `afsmc " << command
+              << "` into " << o.out << "; the proof chain has " << merged.pending
+              << " step(s) still pending: run round " << merged.round + 1 << " (afsmc " << command
+              << " --shard K/N --continue " << o.out << " --out part-K.json for K = 1..N, any N) and merge it\n";
+    return kExitNextRound;
+  }
+  std::cout << "merged " << parts.size() << " part(s) of `afsmc " << command << "` (" << merged.units.data.size()
+            << " units) into " << o.out << "\n";
   return kExitOk;
 }
 

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/continue_round.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
@@ -38,6 +39,7 @@ struct ProveOptions {
   bool quiet = false;      // no progress on stderr
   std::string shard, out;  // --shard K/N --out part.json: compute this shard's units only, no verdict
   std::string from;        // a merged campaign (afsmc merge) to print and judge instead of computing
+  std::string next;        // --continue: an unfinished merge whose next round this shard computes
 };
 
 const nlohmann::json& unit_of(const reports::CampaignPart& part, const std::string& key) {
@@ -91,6 +93,14 @@ void print_text(const study::Study& s, const std::vector<Evidence>& ev, const st
 }
 
 int run_prove(const ProveOptions& o) {
+  if (!o.next.empty()) {
+    if (!o.config.empty() || o.starts || o.seed || o.no_certify || o.json || !o.from.empty())
+      throw InputError("--continue",
+                       "takes the configuration and options from the merge: drop --config, --starts, --seed, "
+                       "--no-certify, --json and --from");
+    const int workers = o.jobs ? static_cast<int>(parse_integer(*o.jobs, "--jobs", 0, 1024)) : 0;
+    return continue_round({"prove", o.next, o.shard, o.out, workers});
+  }
   check_shard_options(o.shard, o.out, o.from);
   if (o.shard.empty() && !o.out.empty()) throw InputError("--out", "is the part file of --shard");
   if (!o.from.empty() && (!o.config.empty() || o.starts || o.seed || o.no_certify))
@@ -182,6 +192,8 @@ void add_prove_command(CLI::App& app, Action& action) {
   sub->add_option("--out", opts->out, "with --shard: the part file to write");
   sub->add_option("--from", opts->from,
                   "a merged proof campaign (afsmc merge): print and judge it instead of computing");
+  sub->add_option("--continue", opts->next,
+                  "an unfinished merge (afsmc merge exited 5): compute shard --shard K/N of its next round to --out");
   sub->callback([opts, &action] { action = [opts] { return run_prove(*opts); }; });
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/continue_round.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "common/progress.hpp"
@@ -26,6 +27,7 @@ struct ReportOptions {
   bool committed = false;
   std::string shard;   // "K/N": write this shard's part to --out instead of a report
   std::string from;    // a merged campaign (afsmc merge) to render instead of computing
+  std::string next;    // --continue: an unfinished merge whose next round this shard computes
   bool quiet = false;  // no progress on stderr beyond the stage lines
 };
 
@@ -47,6 +49,13 @@ int report_from(const ReportOptions& o) {
 }
 
 int run_report(const ReportOptions& o) {
+  if (!o.next.empty()) {
+    if (!o.config.empty() || o.quick || o.committed || !o.from.empty())
+      throw InputError("--continue",
+                       "takes the configuration and options from the merge: drop --config, --quick, --committed "
+                       "and --from");
+    return continue_round({"report", o.next, o.shard, o.out, 0});
+  }
   if (!o.from.empty()) return report_from(o);
   reports::CollectOptions collect;
   reports::RenderOptions render;
@@ -99,6 +108,8 @@ void add_report_command(CLI::App& app, Action& action) {
                   "K/N: compute shard K of N of the campaign and write its part (JSON) to --out; `afsmc merge` joins "
                   "the N parts, `afsmc report --from` renders them");
   sub->add_option("--from", opts->from, "a merged campaign (afsmc merge): render it instead of computing");
+  sub->add_option("--continue", opts->next,
+                  "an unfinished merge (afsmc merge exited 5): compute shard --shard K/N of its next round to --out");
   sub->callback([opts, &action] { action = [opts] { return run_report(*opts); }; });
 }
 

@@ -12,6 +12,7 @@ enum ExitCode : int {
   kExitBadInput = 2,    // malformed command line, configuration file or value
   kExitModelError = 3,  // the model cannot be evaluated at the given input (singular/indefinite M)
   kExitIoError = 4,     // a file could not be read or written
+  kExitNextRound = 5,   // afsmc merge: merged, but the shared proof chain needs another round (--continue)
   kExitInternal = 70,   // a bug: an exception nobody expected
 };
 

@@ -67,7 +67,8 @@ struct O10Context {
 void record_coverage(const O10Context& x, Evidence& adequacy) {
   const ProofSystem& sys = x.sys;
   const auto& R = sys.region;
-  const SearchOutcome coverage = worst_case_search(sys, coverage_objective(sys, x.k), x.search);
+  const SearchOutcome coverage =
+      worst_case_search(sys, depending_on(coverage_objective(sys, x.k), {adequacy.worst}), x.search);
   record_search(adequacy, coverage, "min error-box scale rho where (10) fails", "coverage.");
   const double rho = coverage.found() ? coverage.best() : 1.0;
   adequacy.figures["covered_error_scale"] = rho;
@@ -132,7 +133,8 @@ Evidence soundness_step(const O10Context& x, const Evidence& decrease) {
     soundness.notes.push_back("implied by O10.decrease: dV/dt < 0 everywhere in the region, so also where (10) holds");
     return soundness;
   }
-  const SearchOutcome constrained = worst_case_search(x.sys, soundness_objective(x.sys, x.k), x.search);
+  const SearchOutcome constrained =
+      worst_case_search(x.sys, depending_on(soundness_objective(x.sys, x.k), {decrease.worst}), x.search);
   fill_from_search(soundness, constrained, 0.0, "max dV/dt subject to (10)");
   if (!constrained.found())
     soundness.notes.push_back("(10) holds at no point found in the region: soundness is untested here");
@@ -182,22 +184,28 @@ bool no_scale_certificate(const O10Context& x, const ProofSystem& zero_gain, con
 
 // A sufficient scale: β2(c) ≤ β2(0) + c b, so c > sup (β2(0) P + Q)/(L − b P) suffices where L > b P; the
 // scale found is verified by a search of (10) with K scaled by it.
-void sufficient_scale(const O10Context& x, const ProofSystem& zero_gain, double b, bool reliable, Evidence& e) {
+// `decided_by`: the growth search's best, which decided that this runs.
+void sufficient_scale(const O10Context& x, const ProofSystem& zero_gain, double b, double decided_by, bool reliable,
+                      Evidence& e) {
   const ProofSystem& sys = x.sys;
-  const SearchOutcome beta2_zero_gain = diagonal_norm_search(zero_gain, "beta2 at K = 0", LambdaRate{}, x.search);
+  const SearchOutcome beta2_zero_gain =
+      diagonal_norm_search(zero_gain, "beta2 at K = 0", LambdaRate{}, x.search, {b, decided_by});
   record_search(e, beta2_zero_gain, "beta2 at K = 0", "beta2_zero_gain.");
   const double beta2_0 = beta2_zero_gain.best();
-  const SearchOutcome ratio = worst_case_search(sys, sufficient_scale_objective(sys, x.k, b, beta2_0), x.search);
+  const SearchOutcome ratio =
+      worst_case_search(sys, depending_on(sufficient_scale_objective(sys, x.k, b, beta2_0), {decided_by}), x.search);
   record_search(e, ratio, "sufficient scale sup (beta2(0) P + Q)/(LHS - b P)", "ratio.");
   const double c_suff = 1.05 * ratio.best();
   e.figures["sufficient_gain_scale"] = c_suff;
   bool verified = false;
   if (std::isfinite(c_suff) && c_suff > 0) {
     const ProofSystem scaled = with_gain_scale(sys, c_suff);
-    const SearchOutcome beta2_at_scale = diagonal_norm_search(scaled, "beta2 at c K", LambdaRate{}, x.search);
+    const SearchOutcome beta2_at_scale =
+        diagonal_norm_search(scaled, "beta2 at c K", LambdaRate{}, x.search, {c_suff, decided_by});
     record_search(e, beta2_at_scale, "beta2 at the sufficient scale", "verify_beta2.");
     const Constants k_scaled{x.k.beta1, beta2_at_scale.best(), x.k.mu, x.k.e_smoothing};
-    const SearchOutcome verification = worst_case_search(scaled, eq10_gap_objective(scaled, k_scaled), x.search);
+    const SearchOutcome verification =
+        worst_case_search(scaled, depending_on(eq10_gap_objective(scaled, k_scaled), {c_suff, decided_by}), x.search);
     record_search(e, verification, "max RHS(10) - LHS(10) at the sufficient scale", "verify.");
     verified = verification.found() && verification.best() <= 0;
     reliable = reliable && search_reliable(beta2_zero_gain) && search_reliable(ratio) &&
@@ -229,8 +237,8 @@ Evidence gain_scale_step(const O10Context& x, const Evidence& adequacy) {
     return e;
   }
   const ProofSystem zero_gain = with_gain_scale(sys, 0.0);
-  const SearchOutcome growth_rate =
-      diagonal_norm_search(sys, "b = sup ||lambdadot(K) - lambdadot(0)||", LambdaRateFromGain{&zero_gain}, x.search);
+  const SearchOutcome growth_rate = diagonal_norm_search(sys, "b = sup ||lambdadot(K) - lambdadot(0)||",
+                                                         LambdaRateFromGain{&zero_gain}, x.search, {adequacy.worst});
   record_search(e, growth_rate, "b = sup ||lambdadot(K) - lambdadot(0)|| (beta2 grows like c b)", "growth.");
   const double b = growth_rate.best();
   e.figures["beta2_growth_per_unit_scale"] = b;
@@ -242,7 +250,7 @@ Evidence gain_scale_step(const O10Context& x, const Evidence& adequacy) {
   reliable = reliable && search_reliable(growth);
   const bool certificate = growth.found() && growth.best() > 0 && growth_rate.found() &&
                            no_scale_certificate(x, zero_gain, growth_rate, growth, b, e);
-  if (!certificate) sufficient_scale(x, zero_gain, b, reliable, e);
+  if (!certificate) sufficient_scale(x, zero_gain, b, growth.best(), reliable, e);
   return e;
 }
 

@@ -4,6 +4,7 @@
 // maximises the bilinear form uᵀAv over unit vectors u, v (uᵀu = vᵀv = 1, extra variables), which equals
 // ‖A‖₂ at its maximum; the re-evaluation computes ‖A‖₂ exactly by SVD at the optimiser's state.
 #include <Eigen/Eigenvalues>
+#include <initializer_list>
 
 #include "common/matrix_norms.hpp"
 #include "proofs/paper_terms.hpp"
@@ -180,6 +181,20 @@ Objective closed_loop_objective(const ProofSystem& sys, std::string name, Sense 
   return o;
 }
 
+// `o` with `more` inputs: results of earlier steps that decide whether the search runs at all (a search
+// the final chain would not run must wait for them too, search_ledger.hpp).
+inline Objective depending_on(Objective o, std::initializer_list<double> more) {
+  o.inputs.insert(o.inputs.end(), more.begin(), more.end());
+  return o;
+}
+
+// An objective built from the constants k and `more` numbers, with those as its inputs (search.hpp).
+inline Objective with_inputs(Objective o, const Constants& k, std::initializer_list<double> more = {}) {
+  o.inputs = {k.beta1, k.beta2, k.mu, k.e_smoothing};
+  o.inputs.insert(o.inputs.end(), more.begin(), more.end());
+  return o;
+}
+
 // (LHS − RHS)/(LHS + RHS) of (10): dimensionless, > 0 exactly where (10) holds.
 template <class T>
 T eq10_margin(const ProofSystem& s, const Constants& k, const ClosedLoopPoint<T>& c) {
@@ -205,9 +220,10 @@ struct LambdaRateFromGain {
 // matrix_of of spectral_norm_objective, per cell of s): six smooth searches, max σ·D_ii for each i and
 // σ = ±1, merged. Used for λ̇, diagonal by construction: the bilinear form uᵀDv of a diagonal D has
 // saddles where u, v mix entries, and Ipopt did not converge there (23 of 56 starts hit max_iter 300).
+// `inputs`: what the search depends on beyond the system (Objective::inputs).
 template <class DiagonalOf>
 SearchOutcome diagonal_norm_search(const ProofSystem& sys, const std::string& name, DiagonalOf diagonal_of,
-                                   const SearchSettings& search) {
+                                   const SearchSettings& search, const std::vector<double>& inputs = {}) {
   std::vector<SearchOutcome> parts;
   const ProofSystem* sp = &sys;
   for (int i = 0; i < 3; ++i) {
@@ -216,6 +232,7 @@ SearchOutcome diagonal_norm_search(const ProofSystem& sys, const std::string& na
       o.name = name + " [" + (sigma > 0 ? "+" : "-") + "entry " + std::to_string(i + 1) + "]";
       o.sense = Sense::Maximize;
       o.per_cell = true;
+      o.inputs = inputs;
       set_functions(o, [sp, diagonal_of, i, sigma](const auto& x, auto& f, auto& g) {
         using T = std::decay_t<decltype(f)>;
         const RegionPoint<T> p = unpack_point(x);
@@ -252,55 +269,61 @@ T eq9_gap_ratio(const ProofSystem& s, const Constants& k, const ClosedLoopPoint<
 }
 // max (V̇ − RHS(9)) / (‖s‖² + ‖s‖‖e‖): the bound (9) is unsound where positive.
 inline Objective vdot_minus_rhs9_objective(const ProofSystem& sys, const Constants& k) {
-  return closed_loop_objective(sys, "max (dV/dt - RHS(9)) / (|s|^2 + |s||e|)", Sense::Maximize, {}, {},
-                               [k](const ProofSystem& s, const auto& c, auto& f, auto&) {
-                                 f = eq9_gap_ratio(s, k, c);
-                                 return true;
-                               });
+  return with_inputs(closed_loop_objective(sys, "max (dV/dt - RHS(9)) / (|s|^2 + |s||e|)", Sense::Maximize, {}, {},
+                                           [k](const ProofSystem& s, const auto& c, auto& f, auto&) {
+                                             f = eq9_gap_ratio(s, k, c);
+                                             return true;
+                                           }),
+                     k);
 }
 
 // max RHS(10) − LHS(10): K is inadequate where positive.
 inline Objective eq10_gap_objective(const ProofSystem& sys, const Constants& k) {
-  return closed_loop_objective(sys, "max RHS(10) - LHS(10)", Sense::Maximize, {}, {},
-                               [k](const ProofSystem& s, const auto& c, auto& f, auto&) {
-                                 using T = std::decay_t<decltype(f)>;
-                                 f = T(rhs_eq10(k, c) - switching_power(s, c));
-                                 return true;
-                               });
+  return with_inputs(closed_loop_objective(sys, "max RHS(10) - LHS(10)", Sense::Maximize, {}, {},
+                                           [k](const ProofSystem& s, const auto& c, auto& f, auto&) {
+                                             using T = std::decay_t<decltype(f)>;
+                                             f = T(rhs_eq10(k, c) - switching_power(s, c));
+                                             return true;
+                                           }),
+                     k);
 }
 
 // max V̇ subject to (10) holding (margin ≥ 1e-6): the argument is unsound where V̇ ≥ 0.
 inline Objective soundness_objective(const ProofSystem& sys, const Constants& k) {
-  return closed_loop_objective(sys, "max dV/dt where (10) holds", Sense::Maximize, {1e-6}, {1e19},
-                               [k](const ProofSystem& s, const auto& c, auto& f, auto& g) {
-                                 f = c.Vdot;
-                                 g[own_constraint(true, 0)] = eq10_margin(s, k, c);
-                                 return true;
-                               });
+  return with_inputs(closed_loop_objective(sys, "max dV/dt where (10) holds", Sense::Maximize, {1e-6}, {1e19},
+                                           [k](const ProofSystem& s, const auto& c, auto& f, auto& g) {
+                                             f = c.Vdot;
+                                             g[own_constraint(true, 0)] = eq10_margin(s, k, c);
+                                             return true;
+                                           }),
+                     k);
 }
 
 // max b μ‖s‖‖e‖ − LHS(10): where positive, β2(cK) ≈ c b makes (10) fail for every large c.
 inline Objective growth_objective(const ProofSystem& sys, const Constants& k, double b) {
-  return closed_loop_objective(sys, "max b mu ||s|| ||e|| - LHS(10)", Sense::Maximize, {}, {},
-                               [k, b](const ProofSystem& s, const auto& c, auto& f, auto&) {
-                                 using T = std::decay_t<decltype(f)>;
-                                 f = T(b * k.mu * norm3(c.u.s) * norm3(c.u.e, k.e_smoothing) - switching_power(s, c));
-                                 return true;
-                               });
+  return with_inputs(
+      closed_loop_objective(sys, "max b mu ||s|| ||e|| - LHS(10)", Sense::Maximize, {}, {},
+                            [k, b](const ProofSystem& s, const auto& c, auto& f, auto&) {
+                              using T = std::decay_t<decltype(f)>;
+                              f = T(b * k.mu * norm3(c.u.s) * norm3(c.u.e, k.e_smoothing) - switching_power(s, c));
+                              return true;
+                            }),
+      k, {b});
 }
 
 // max (β2(0) P + Q)/(LHS − b P), P = μ‖s‖‖e‖, Q = ½β1‖s‖², where LHS > b P: a sufficient scale of K.
 inline Objective sufficient_scale_objective(const ProofSystem& sys, const Constants& k, double b, double beta2_0) {
-  return closed_loop_objective(sys, "max (beta2(0) P + Q)/(LHS - b P)", Sense::Maximize, {1e-9}, {1e19},
-                               [k, b, beta2_0](const ProofSystem& s, const auto& c, auto& f, auto& g) {
-                                 using T = std::decay_t<decltype(f)>;
-                                 const T P = T(k.mu * norm3(c.u.s) * norm3(c.u.e, k.e_smoothing)),
-                                         Q = T(0.5 * k.beta1 * norm3(c.u.s) * norm3(c.u.s));
-                                 const T den = T(switching_power(s, c) - b * P);
-                                 g[own_constraint(true, 0)] = T(den / (switching_power(s, c) + 1e-300));
-                                 f = T((beta2_0 * P + Q) / den);
-                                 return true;
-                               });
+  return with_inputs(closed_loop_objective(sys, "max (beta2(0) P + Q)/(LHS - b P)", Sense::Maximize, {1e-9}, {1e19},
+                                           [k, b, beta2_0](const ProofSystem& s, const auto& c, auto& f, auto& g) {
+                                             using T = std::decay_t<decltype(f)>;
+                                             const T P = T(k.mu * norm3(c.u.s) * norm3(c.u.e, k.e_smoothing)),
+                                                     Q = T(0.5 * k.beta1 * norm3(c.u.s) * norm3(c.u.s));
+                                             const T den = T(switching_power(s, c) - b * P);
+                                             g[own_constraint(true, 0)] = T(den / (switching_power(s, c) + 1e-300));
+                                             f = T((beta2_0 * P + Q) / den);
+                                             return true;
+                                           }),
+                     k, {b, beta2_0});
 }
 
 // min ρ = max_i(|e_i|/e_max_i, |ė_i|/ed_max_i) where (10) fails, with ρ an extra variable t and the
@@ -357,7 +380,7 @@ inline Objective coverage_objective(const ProofSystem& sys, const Constants& k) 
     return true;
   };
   c.extra_start = [](Rng& rng, std::vector<double>& x) { x[kRegionVariables] = rng.uniform(0.5, 1.0); };
-  return c;
+  return with_inputs(std::move(c), k);
 }
 
 }  // namespace afsmc::proofs

@@ -51,13 +51,14 @@ const std::vector<Obligation>& obligation_registry() {
 
 std::vector<Evidence> prove_all(const model::Model<double>& plant, const control::ControllerConfig& controller,
                                 const Region& region, const ProofConfig& config, const Progress& progress,
-                                const ProgressFn& counted, int workers) {
+                                const ProgressFn& counted, int workers, SearchLedger* ledger) {
   validate_proof_input(controller, region, config);
   const ProofSystem sys{plant, controller, region, config};
   SearchSettings search = search_settings(config);
   search.progress = progress;
   search.counted = counted;
   search.workers = workers;
+  search.ledger = ledger;
 
   ProofContext context{sys, search, 0.0, false, Constants{}, false};
   std::vector<Evidence> all;

@@ -10,6 +10,7 @@
 #include "control/controller_config.hpp"
 #include "model/model.hpp"
 #include "proofs/region.hpp"
+#include "proofs/search_ledger.hpp"
 
 namespace afsmc::proofs {
 
@@ -20,9 +21,11 @@ using Progress = std::function<void(const std::string&)>;
 // a sliding surface (ctc) or settings out of range. Deterministic for a given input and seed. `progress`
 // hears of each obligation and cell by name, `counted` of the Ipopt starts done / total.
 // `workers`: processes for the searches' cells (0: one per core); the evidence does not depend on it.
+// `ledger`: a chain shared by shards in rounds (search_ledger.hpp); the evidence is meaningless while
+// ledger->pending() > 0.
 std::vector<Evidence> prove_all(const model::Model<double>& plant, const control::ControllerConfig& controller,
                                 const Region& region, const ProofConfig& config, const Progress& progress = {},
-                                const ProgressFn& counted = {}, int workers = 0);
+                                const ProgressFn& counted = {}, int workers = 0, SearchLedger* ledger = nullptr);
 
 // Throws InputError naming the field ("region.e_max", "proof.starts", ...) when out of range.
 void validate_proof_input(const control::ControllerConfig& controller, const Region& region, const ProofConfig& config);

@@ -1,6 +1,9 @@
 #include "proofs/search.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -202,6 +205,10 @@ std::vector<std::string> SearchOutcome::status_lines() const {
 SearchOutcome merge_outcomes(const std::vector<SearchOutcome>& parts) {
   SearchOutcome out;
   if (!parts.empty()) out.maximize = parts.front().maximize;
+  if (std::any_of(parts.begin(), parts.end(), [](const SearchOutcome& p) { return p.pending; })) {
+    out.pending = true;  // the best of the known parts is not the sup: nothing found yet
+    return out;
+  }
   for (const SearchOutcome& p : parts) {
     if (p.ipopt_found() && (!out.ipopt_found() || better(out.maximize, p.ipopt_best, out.ipopt_best))) {
       out.ipopt_best = p.ipopt_best;
@@ -325,6 +332,51 @@ SearchOutcome cell_from_bytes(const std::string& b, bool maximize) {
   return o;
 }
 
+std::string bits_hex(double v) {
+  std::uint64_t u = 0;
+  std::memcpy(&u, &v, sizeof u);
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(u));
+  return b;
+}
+
+// What identifies a search in a ledger (search_ledger.hpp): the region, the plant and the settings are
+// the campaign's and the same for every search of it.
+std::string search_key(const ProofSystem& sys, const Objective& obj) {
+  std::string k = obj.name + (obj.sense == Sense::Maximize ? " | max | K" : " | min | K");
+  for (int i = 0; i < 3; ++i) k.append(" ").append(bits_hex(sys.controller.switching.K[i]));
+  k.append(" | inputs");
+  for (double v : obj.inputs) k.append(" ").append(bits_hex(v));
+  return k;
+}
+
+// The cells of a search from the ledger: true with every outcome in `per_cell` when all are known; else
+// false (the search is pending) after computing the missing cells this shard owns, unless the inputs
+// come from a pending search.
+template <class Compute>
+bool from_ledger(SearchLedger& ledger, const ProofSystem& sys, const Objective& obj,
+                 const std::vector<std::size_t>& cells, std::vector<SearchOutcome>& per_cell, Compute compute) {
+  const bool maximize = obj.sense == Sense::Maximize;
+  const bool tainted =
+      ledger.pending() > 0 && std::any_of(obj.inputs.begin(), obj.inputs.end(), [](double v) { return std::isnan(v); });
+  const std::string key = search_key(sys, obj);
+  auto cell_key = [&](std::size_t ci) { return key + " # cell " + std::to_string(ci); };
+  std::vector<std::size_t> missing;
+  for (std::size_t ci : cells) {
+    if (const std::string* b = ledger.find(cell_key(ci))) per_cell[ci] = cell_from_bytes(*b, maximize);
+    else missing.push_back(ci);
+  }
+  if (missing.empty()) return true;
+  ledger.mark_pending();
+  if (tainted) return false;
+  std::vector<std::size_t> mine;
+  for (std::size_t ci : missing)
+    if (ledger.owns_next_missing()) mine.push_back(ci);
+  std::vector<std::string> bytes = compute(mine);
+  for (std::size_t j = 0; j < mine.size(); ++j) ledger.record(cell_key(mine[j]), std::move(bytes[j]));
+  return false;
+}
+
 }  // namespace
 
 SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, const SearchSettings& st) {
@@ -354,17 +406,38 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
     if (st.counted) st.counted(stage, "starts", done_starts, total_starts);
   };
   auto run_cell = [&](std::size_t ci) { return search_cell(sys, obj, st, p, cells[ci], ci, starts_in[ci]); };
-  std::vector<SearchOutcome> per_cell(cells.size());
-  const int workers = worker_count(st.workers);
-  if (workers <= 1 || cells.size() <= 1) {
-    for (std::size_t ci = 0; ci < cells.size(); ++ci) {
-      per_cell[ci] = run_cell(ci);
-      cell_done(ci);
+  // The cells `which` (indices into cells), computed; their outcomes in that order.
+  auto compute = [&](const std::vector<std::size_t>& which) {
+    std::vector<SearchOutcome> done(which.size());
+    const int workers = worker_count(st.workers);
+    if (workers <= 1 || which.size() <= 1) {
+      for (std::size_t j = 0; j < which.size(); ++j) {
+        done[j] = run_cell(which[j]);
+        cell_done(which[j]);
+      }
+    } else {
+      const std::vector<std::string> parts = run_in_processes(
+          which.size(), workers, [&](std::size_t j) { return cell_bytes(run_cell(which[j])); },
+          [&](std::size_t j) { cell_done(which[j]); });
+      for (std::size_t j = 0; j < which.size(); ++j) done[j] = cell_from_bytes(parts[j], maximize);
     }
-  } else {
-    const std::vector<std::string> parts = run_in_processes(
-        cells.size(), workers, [&](std::size_t ci) { return cell_bytes(run_cell(ci)); }, cell_done);
-    for (std::size_t ci = 0; ci < cells.size(); ++ci) per_cell[ci] = cell_from_bytes(parts[ci], maximize);
+    return done;
+  };
+  std::vector<std::size_t> all(cells.size());
+  for (std::size_t ci = 0; ci < cells.size(); ++ci) all[ci] = ci;
+  std::vector<SearchOutcome> per_cell(cells.size());
+  if (st.ledger == nullptr) {
+    per_cell = compute(all);
+  } else if (!from_ledger(*st.ledger, sys, obj, all, per_cell, [&](const std::vector<std::size_t>& which) {
+               std::vector<std::string> bytes;
+               for (const SearchOutcome& o : compute(which)) bytes.push_back(cell_bytes(o));
+               return bytes;
+             })) {
+    SearchOutcome pending;
+    pending.maximize = maximize;
+    pending.cells = cells.size();
+    pending.pending = true;
+    return pending;
   }
   SearchOutcome out = merge_outcomes(per_cell);
   out.maximize = maximize;

@@ -16,6 +16,7 @@
 #include "common/progress.hpp"
 #include "proofs/closed_loop.hpp"
 #include "proofs/ipopt_problem.hpp"
+#include "proofs/search_ledger.hpp"
 
 namespace afsmc::proofs {
 
@@ -56,6 +57,9 @@ struct Objective {
   // baseline. For norm objectives this is the exact norm (SVD), not the bilinear form the optimiser used.
   std::function<bool(const std::vector<double>&, double&, std::vector<double>&)> exact;
   std::function<void(Rng&, std::vector<double>&)> extra_start;  // fills the extras of a start
+  // Every number the functions depend on beyond the system (the constants of earlier searches): with the
+  // name, sense and gain K, what identifies the search in a SearchLedger.
+  std::vector<double> inputs;
 
   int extras() const { return static_cast<int>(extra_lo.size()); }
   int own_constraints() const { return static_cast<int>(g_lo.size()); }
@@ -75,8 +79,9 @@ struct SearchSettings {
   std::size_t min_samples = 0;  // the baseline uses max(Ipopt's evaluations, this) points
   int retries = 2;              // re-solves of a start that did not converge (from its end, then a new draw)
   std::function<void(const std::string&)> progress;  // called per finished cell; may be empty
-  ProgressFn counted;  // called per finished cell with the objective's starts done / total; may be empty
-  int workers = 0;     // worker processes for the cells (common/process_pool.hpp): 0 one per core, 1 none
+  ProgressFn counted;              // called per finished cell with the objective's starts done / total; may be empty
+  int workers = 0;                 // worker processes for the cells (common/process_pool.hpp): 0 one per core, 1 none
+  SearchLedger* ledger = nullptr;  // a chain shared by shards in rounds (search_ledger.hpp); null: every cell here
 };
 
 // The search settings a study's [proof] section gives (starts, seed, Ipopt's limits and KKT system); no
@@ -96,6 +101,7 @@ struct SearchOutcome {
   std::map<std::string, std::size_t> status_counts;
   std::size_t cells = 0;
   bool maximize = true;
+  bool pending = false;  // with a SearchLedger: cells missing, nothing else set
 
   bool ipopt_found() const { return !ipopt_point.empty(); }
   bool sampling_found() const { return !sampling_point.empty(); }
@@ -112,6 +118,7 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
 
 // The searches of several objectives of one sense as one: the best of each side (Ipopt, sampling) with its
 // point and cell, the counts summed. For a sup of a max of functions, e.g. max_i |d_i| as max over (i, ±).
+// Pending (and nothing found) when a part is.
 SearchOutcome merge_outcomes(const std::vector<SearchOutcome>& parts);
 
 // The Ipopt problem of one objective in one cell (cell ignored when the objective is not per cell).

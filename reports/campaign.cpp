@@ -1,5 +1,6 @@
 #include "reports/campaign.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -60,6 +61,10 @@ properties::Outcome outcome_of(const std::string& name, const std::string& field
 
 bool long_unit(const std::string& key) { return key == kProofChain || key == kTrajectorySets; }
 
+// The certificates' entry in a shared chain's ledger: they run once nothing of the obligations is pending,
+// so the obligations they bracket are the final ones and need no key of their own.
+constexpr const char* kCertificatesEntry = "certificates C.*";
+
 }  // namespace
 
 const char* const kProofChainUnit = kProofChain;
@@ -97,20 +102,48 @@ std::string property_part_key(const std::string& id, std::size_t part) {
 
 int unit_owner(const std::vector<std::string>& keys, std::size_t position, int n) {
   if (n <= 1) return 1;
+  if (keys.at(position) == kProofChain) return 0;  // shared by every shard, in rounds
   const auto nn = static_cast<std::size_t>(n);
+  const std::size_t first = !keys.empty() && keys[0] == kProofChain ? 1 : 0;
   std::size_t long_units = 0;  // they lead the list
-  while (long_units < keys.size() && long_unit(keys[long_units])) ++long_units;
+  while (first + long_units < keys.size() && long_unit(keys[first + long_units])) ++long_units;
+  position -= first;
   if (position < long_units) return 1 + static_cast<int>(position % nn);
   const std::size_t other = position - long_units;
   if (nn <= long_units) return 1 + static_cast<int>(other % nn);
   return 1 + static_cast<int>(long_units + other % (nn - long_units));
 }
 
-ProofChain run_proof_chain(const study::Study& s, const CollectOptions& o, const StepProgress& progress) {
+ProofChain run_proof_chain(const study::Study& s, const CollectOptions& o, const StepProgress& progress,
+                           proofs::SearchLedger* ledger) {
   ProofChain c;
-  c.obligations = obligations_group(s, progress, {}, o.workers);
-  c.certificates = certificates_group(s, o, c.obligations, progress);
+  c.obligations = obligations_group(s, progress, {}, o.workers, ledger);
+  if (ledger == nullptr) {
+    c.certificates = certificates_group(s, o, c.obligations, progress);
+    return c;
+  }
+  if (ledger->pending() > 0 || !o.certificates || !c.obligations.gating) return c;  // as certificates_group
+  if (const std::string* known = ledger->find(kCertificatesEntry)) {
+    c.certificates = group_from(nlohmann::json::parse(*known), "ledger.certificates");
+    return c;
+  }
+  ledger->mark_pending();
+  if (ledger->owns_next_missing())
+    ledger->record(kCertificatesEntry, group_json(*certificates_group(s, o, c.obligations, progress)).dump());
   return c;
+}
+
+bool chain_shared(const std::vector<std::string>& keys, int n) {
+  return n > 1 && std::find(keys.begin(), keys.end(), kProofChain) != keys.end();
+}
+
+std::size_t assemble_shared_chain(const study::Study& run, const CollectOptions& o, CampaignUnits& units) {
+  proofs::SearchLedger ledger(units.ledger, ShardSpec{1, 1}, false);
+  const ProofChain c = run_proof_chain(run, o, {}, &ledger);
+  if (ledger.pending() > 0) return ledger.pending();
+  units.data[kProofChain] = proof_chain_json(c);
+  units.ledger.clear();
+  return 0;
 }
 
 bool trajectory_sets_run(const study::Study& s, const CollectOptions& o) {
@@ -391,10 +424,29 @@ std::map<std::string, nlohmann::json> property_units(const study::Study& s, cons
 }  // namespace
 
 CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOptions& o, const ShardSpec& shard,
-                                 const std::string& command) {
+                                 const std::string& command, const CampaignUnits* base) {
   const study::Study s = o.quick ? quick_study(loaded, nullptr) : loaded;
   const std::vector<std::string> keys = campaign_unit_keys(s, command);
   CampaignUnits out;
+  if (base) {
+    // A later round: the units are the first round's; only the shared chain goes on.
+    out = *base;
+    if (out.data.count(kProofChain)) return out;
+    if (shard.count == 1) {  // one process does the rest of the chain: all of it, as unsharded
+      out.data[kProofChain] = proof_chain_json(run_proof_chain(s, o));
+      out.ledger.clear();
+      return out;
+    }
+    proofs::SearchLedger ledger(out.ledger, shard, true);
+    run_proof_chain(s, o, {}, &ledger);
+    out.ledger = ledger.entries();
+    return out;
+  }
+  if (chain_shared(keys, shard.count)) {
+    proofs::SearchLedger ledger({}, shard, true);
+    run_proof_chain(s, o, {}, &ledger);
+    out.ledger = ledger.entries();
+  }
   std::vector<int> runs;
   std::vector<std::string> property_keys;
   for (std::size_t u = 0; u < keys.size(); ++u) {

@@ -1,11 +1,15 @@
 #pragma once
 // A study's campaign (what `afsmc report` and `afsmc gate` compute) as a fixed list of work units, so that
 // engines which run N copies of a command (CI matrices, Slurm arrays) can share it (common/shard.hpp):
-//   proof_chain         the obligations O5-O10 and, with certificates, the certificates C.*: one unit, since
-//                       each step needs the constants of the one before (μ → β → (9) → (10)) and C.* bracket
-//                       the searched constants
+//   proof_chain         the obligations O5-O10 and, with certificates, the certificates C.*. One shard
+//                       (N = 1) computes it whole; N > 1 shards share it in rounds (proofs/search_ledger.hpp):
+//                       each step needs the constants of the ones before (μ → β → (9) → (10)), so every
+//                       round computes the Ipopt cells (cell × starts) that have become computable, each
+//                       shard its share, and the merge assembles the chain once every step is known; the
+//                       certificates are one step, after the obligations. `afsmc merge` exits 5 while a
+//                       round is still needed (`--continue`).
 //   trajectory_sets     with certificates, R.reaching, R.invariant, R.settling, R.sampled (certify/reaching.hpp):
-//                       they need nothing of the proof chain, only the study, and are the longer half of it
+//                       they need nothing of the proof chain, only the study
 //   property:<id>       one property of the suite that evaluates its cases inline (one rapidcheck sequence
 //                       from its seed), or, split by case index:
 //   property:<id>#<k>   part k of a speculating property's cases (properties::case_parts: 25 cases a part, at
@@ -27,6 +31,7 @@
 
 #include "common/progress.hpp"
 #include "common/shard.hpp"
+#include "proofs/search_ledger.hpp"
 #include "properties/property.hpp"
 #include "reports/results.hpp"
 #include "simulation/monte_carlo.hpp"
@@ -38,6 +43,9 @@ struct CollectOptions;
 
 struct CampaignUnits {
   std::map<std::string, nlohmann::json> data;  // by unit key
+  // The proof chain while shards share it in rounds (proofs/search_ledger.hpp): its cells and certificates
+  // computed so far. Empty once the chain is a unit of `data`.
+  std::map<std::string, std::string> ledger;
 };
 
 // The commands whose campaigns shard: "report", "gate" (every unit), "prove" (the proof chain and the
@@ -46,10 +54,12 @@ bool is_campaign_command(const std::string& command);
 // The unit keys of the campaign `command` runs on `run` (the study as run: after --quick), in their fixed
 // order. Throws std::invalid_argument for a command that has no campaign.
 std::vector<std::string> campaign_unit_keys(const study::Study& run, const std::string& command);
-// The shard (1..n) that does the unit at `position` of `keys`. The long units (the proof chain and the
-// trajectory sets, first when present) go one to a shard, 1, 2, ...; the others round-robin over the shards
-// after them (over all n when n is not larger than the number of long units).
+// The shard (1..n) that does the unit at `position` of `keys`, or 0 for the proof chain when n > 1: every
+// shard does a share of its searches, in rounds (chain_shared). The other long unit (the trajectory sets)
+// goes to shard 1; the others round-robin over the shards after it (over all n when n is 1).
 int unit_owner(const std::vector<std::string>& keys, std::size_t position, int n);
+// Whether the proof chain of a campaign with units `keys` is shared by n shards in rounds.
+bool chain_shared(const std::vector<std::string>& keys, int n);
 
 // The proof chain's result: the obligations group and, when certificates ran, their group.
 struct ProofChain {
@@ -59,8 +69,16 @@ struct ProofChain {
 
 using StepProgress = std::function<void(const std::string&)>;
 
-// Each unit computed the way collect() computes it (collect.cpp calls these too).
-ProofChain run_proof_chain(const study::Study& run, const CollectOptions& o, const StepProgress& progress = {});
+// Each unit computed the way collect() computes it (collect.cpp calls these too). With a `ledger`, the
+// chain as a share of a round (proofs/search_ledger.hpp): the certificates C.* are one entry, computed by
+// the shard that owns it once nothing of the obligations is pending; the result is meaningless while
+// ledger->pending() > 0.
+ProofChain run_proof_chain(const study::Study& run, const CollectOptions& o, const StepProgress& progress = {},
+                           proofs::SearchLedger* ledger = nullptr);
+// The shared chain from the entries of `units.ledger` alone (nothing is computed but what the searches
+// recompute of their cells: the sampling baselines, the identities): 0 and the chain moved into
+// `units.data` (ledger cleared) when complete, else the number of steps still pending.
+std::size_t assemble_shared_chain(const study::Study& run, const CollectOptions& o, CampaignUnits& units);
 // The certificates C.* after the obligations `ob` (nullopt when options.certificates is off or the
 // obligations are not gating, i.e. for CTC): they bracket the searched constants of `ob`; a step that throws
 // is one INCONCLUSIVE evidence (guarded_group.hpp). `boxes`: each branch-and-bound run's boxes (may be empty).
@@ -97,10 +115,11 @@ PropertyUnit property_unit_from_json(const nlohmann::json& j, const std::string&
 nlohmann::json monte_carlo_run_json(const sim::MonteCarloRun& run);
 sim::MonteCarloRun monte_carlo_run_from_json(const nlohmann::json& j, const std::string& key);
 
-// The units shard `shard` owns of the campaign of `command`, computed. `loaded` is the study as given
-// (collect applies --quick).
+// The units shard `shard` owns of the campaign of `command`, computed, and its share of the shared chain.
+// `loaded` is the study as given (collect applies --quick). `base`: a later round, continuing the merged
+// state `base` (its units, and the chain's ledger one round further).
 CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOptions& o, const ShardSpec& shard,
-                                 const std::string& command);
+                                 const std::string& command, const CampaignUnits* base = nullptr);
 // The unit key of Monte Carlo run i.
 std::string monte_carlo_unit_key(int index);
 // The unit key of part `part` of property `id`'s cases.

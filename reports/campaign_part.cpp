@@ -83,14 +83,46 @@ bool CampaignHeader::operator==(const CampaignHeader& o) const {
          render.link_timings == o.render.link_timings;
 }
 
+namespace {
+
+std::string hex_of(const std::string& bytes) {
+  static const char* digits = "0123456789abcdef";
+  std::string h;
+  h.reserve(2 * bytes.size());
+  for (unsigned char c : bytes) h.append({digits[c >> 4], digits[c & 15]});
+  return h;
+}
+
+std::string bytes_of_hex(const std::string& h, const std::string& field) {
+  auto nibble = [&](char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    throw InputError(field, "not lower-case hexadecimal");
+  };
+  if (h.size() % 2 != 0) throw InputError(field, "odd number of hexadecimal digits");
+  std::string b(h.size() / 2, '\0');
+  for (std::size_t i = 0; i < b.size(); ++i) b[i] = static_cast<char>(nibble(h[2 * i]) * 16 + nibble(h[2 * i + 1]));
+  return b;
+}
+
+}  // namespace
+
 nlohmann::json part_json(const CampaignPart& p) {
   nlohmann::json units = nlohmann::json::object();
   for (const auto& [key, data] : p.units.data) units[key] = data;
-  return {{"format", kFormat},
-          {"format_version", kFormatVersion},
-          {"header", header_json(p.header)},
-          {"shard", {{"index", p.shard.index}, {"count", p.shard.count}}},
-          {"units", units}};
+  nlohmann::json j{{"format", kFormat},
+                   {"format_version", kFormatVersion},
+                   {"header", header_json(p.header)},
+                   {"shard", {{"index", p.shard.index}, {"count", p.shard.count}}},
+                   {"units", units}};
+  // Only while a chain is shared: a complete campaign's file is the same whatever the rounds.
+  if (p.round != 1) j["round"] = p.round;
+  if (!p.units.ledger.empty()) {
+    nlohmann::json ledger = nlohmann::json::object();
+    for (const auto& [key, bytes] : p.units.ledger) ledger[key] = hex_of(bytes);
+    j["ledger"] = ledger;
+  }
+  return j;
 }
 
 CampaignPart part_from_json(const nlohmann::json& j, const std::string& source) {
@@ -110,6 +142,18 @@ CampaignPart part_from_json(const nlohmann::json& j, const std::string& source) 
   const auto& units = json_member(j, "units", source);
   if (!units.is_object()) throw InputError(source + ".units", "expected an object");
   for (const auto& [key, data] : units.items()) p.units.data[key] = data;
+  if (j.contains("round")) {
+    p.round = whole(j, "round", source);
+    if (p.round < 1) throw InputError(source + ".round", "must be at least 1");
+  }
+  if (j.contains("ledger")) {
+    const auto& ledger = j.at("ledger");
+    if (!ledger.is_object()) throw InputError(source + ".ledger", "expected an object");
+    for (const auto& [key, hex] : ledger.items()) {
+      if (!hex.is_string()) throw InputError(source + ".ledger." + key, "expected a hexadecimal string");
+      p.units.ledger[key] = bytes_of_hex(hex.get<std::string>(), source + ".ledger." + key);
+    }
+  }
   return p;
 }
 
@@ -131,17 +175,40 @@ std::string command_line_of(const std::string& command) {
   return command == "monte-carlo" ? "afsmc simulate --monte-carlo" : "afsmc " + command;
 }
 
+// The merge in `path` of a campaign of `command`, for `option` (--from, --continue).
+CampaignPart read_merge_of(const std::string& path, const std::string& command, const std::string& option) {
+  CampaignPart part = read_part(path);
+  if (part.header.command != command)
+    throw InputError(option, path + " is a campaign of `" + command_line_of(part.header.command) + "`, not of `" +
+                                 command_line_of(command) + "`");
+  if (part.shard.count != 1)
+    throw InputError(option, path + " is shard " + part.shard.text() + " only: merge every shard first (afsmc merge)");
+  return part;
+}
+
 }  // namespace
 
 CampaignPart read_merged_part(const std::string& path, const std::string& command) {
-  CampaignPart part = read_part(path);
-  if (part.header.command != command)
-    throw InputError("--from", path + " is a campaign of `" + command_line_of(part.header.command) + "`, not of `" +
-                                   command_line_of(command) + "`");
-  if (part.shard.count != 1)
-    throw InputError("--from",
-                     path + " is shard " + part.shard.text() + " only: merge every shard first (afsmc merge)");
+  CampaignPart part = read_merge_of(path, command, "--from");
+  if (!campaign_complete(part))
+    throw InputError("--from", path + " is the merge of round " + std::to_string(part.round) +
+                                   ", its proof chain not complete: run the next round (" + command_line_of(command) +
+                                   " --shard K/N --continue " + path + " --out part-K.json) and merge it");
   return part;
+}
+
+CampaignPart read_unfinished_merge(const std::string& path, const std::string& command) {
+  CampaignPart part = read_merge_of(path, command, "--continue");
+  if (campaign_complete(part))
+    throw InputError("--continue",
+                     path + " is complete: render or judge it with " + command_line_of(command) + " --from " + path);
+  return part;
+}
+
+bool campaign_complete(const CampaignPart& merged) {
+  for (const std::string& key : expected_units(merged.header))
+    if (!merged.units.data.count(key)) return false;
+  return true;
 }
 
 CampaignHeader campaign_header(const std::string& command, const study::Study& loaded, const CollectOptions& o,
@@ -160,10 +227,12 @@ CampaignHeader campaign_header(const std::string& command, const study::Study& l
 }
 
 std::size_t write_shard_part(const std::string& path, const std::string& command, const study::Study& loaded,
-                             const CollectOptions& o, const RenderOptions& render, const ShardSpec& shard) {
+                             const CollectOptions& o, const RenderOptions& render, const ShardSpec& shard,
+                             const CampaignPart* base) {
   check_writable(path);
-  const CampaignPart part{campaign_header(command, loaded, o, render), shard,
-                          run_campaign_shard(loaded, o, shard, command)};
+  CampaignPart part{base ? base->header : campaign_header(command, loaded, o, render), shard,
+                    run_campaign_shard(loaded, o, shard, command, base ? &base->units : nullptr)};
+  part.round = base ? base->round + 1 : 1;
   write_files_atomically({{path, part_json(part).dump(1) + "\n"}});
   return part.units.data.size();
 }
@@ -178,13 +247,18 @@ std::vector<std::string> expected_units(const CampaignHeader& h) {
 }
 
 CollectOptions assembly_options(const CampaignHeader& h, const CampaignUnits& units) {
+  CollectOptions o = campaign_options(h);
+  o.units = &units;
+  return o;
+}
+
+CollectOptions campaign_options(const CampaignHeader& h) {
   CollectOptions o;
   o.quick = h.quick;
   o.certificates = h.certificates;
   o.tuning = h.tuning;
   o.config_source = h.config_source;
   o.git_commit = h.git_commit;
-  o.units = &units;
   return o;
 }
 
@@ -200,6 +274,9 @@ CampaignPart merge_parts(const std::vector<std::pair<std::string, CampaignPart>>
     if (p.shard.count != n)
       throw InputError("merge", path + " is shard " + p.shard.text() + " but " + first_path + " is shard " +
                                     first.shard.text() + ": different shard counts");
+    if (p.round != first.round)
+      throw InputError("merge", path + " is of round " + std::to_string(p.round) + " but " + first_path + " of round " +
+                                    std::to_string(first.round) + ": merge one round at a time");
     const auto [it, fresh] = by_index.emplace(p.shard.index, path);
     if (!fresh) throw InputError("merge", "shard " + p.shard.text() + " given twice: " + it->second + " and " + path);
   }
@@ -215,21 +292,47 @@ CampaignPart merge_parts(const std::vector<std::pair<std::string, CampaignPart>>
   CampaignPart merged;
   merged.header = first.header;
   merged.shard = ShardSpec{1, 1};
+  merged.round = first.round;
   for (const auto& [path, p] : parts) {
-    std::size_t owned = 0;
-    for (std::size_t u = 0; u < keys.size(); ++u) owned += unit_owner(keys, u, n) == p.shard.index ? 1 : 0;
-    for (const auto& [key, data] : p.units.data) {
-      const auto at = position.find(key);
-      if (at == position.end())
-        throw InputError("merge", path + " holds unit \"" + key + "\", which this campaign has not");
-      if (unit_owner(keys, at->second, n) != p.shard.index)
-        throw InputError("merge", path + " (shard " + p.shard.text() + ") holds unit \"" + key + "\" of another shard");
-      merged.units.data[key] = data;
+    if (first.round > 1) {
+      // A later round: every part carries the units of the state it continued.
+      if (p.units.data != first.units.data)
+        throw InputError("merge", path + " and " + first_path + " continue different merges (their units differ)");
+      merged.units.data = p.units.data;
+    } else {
+      std::size_t owned = 0;
+      for (std::size_t u = 0; u < keys.size(); ++u) owned += unit_owner(keys, u, n) == p.shard.index ? 1 : 0;
+      for (const auto& [key, data] : p.units.data) {
+        const auto at = position.find(key);
+        if (at == position.end())
+          throw InputError("merge", path + " holds unit \"" + key + "\", which this campaign has not");
+        if (unit_owner(keys, at->second, n) != p.shard.index)
+          throw InputError("merge",
+                           path + " (shard " + p.shard.text() + ") holds unit \"" + key + "\" of another shard");
+        merged.units.data[key] = data;
+      }
+      if (p.units.data.size() != owned)
+        throw InputError("merge", path + " (shard " + p.shard.text() + ") holds " +
+                                      std::to_string(p.units.data.size()) + " of its " + std::to_string(owned) +
+                                      " units");
     }
-    if (p.units.data.size() != owned)
-      throw InputError("merge", path + " (shard " + p.shard.text() + ") holds " + std::to_string(p.units.data.size()) +
-                                    " of its " + std::to_string(owned) + " units");
+    for (const auto& [key, bytes] : p.units.ledger) {
+      const auto [it, fresh] = merged.units.ledger.emplace(key, bytes);
+      if (!fresh && it->second != bytes)
+        throw InputError("merge", path + " holds another result for the chain's step \"" + key + "\" than " +
+                                      "another part: not parts of one campaign");
+    }
   }
+  const bool chain_expected = position.count(kProofChainUnit) > 0;
+  if (chain_expected && !merged.units.data.count(kProofChainUnit)) {
+    const study::Study loaded = campaign_study(merged.header);
+    const CollectOptions o = assembly_options(merged.header, merged.units);
+    merged.pending =
+        assemble_shared_chain(merged.header.quick ? quick_study(loaded, nullptr) : loaded, o, merged.units);
+  } else {
+    merged.units.ledger.clear();
+  }
+  if (merged.pending == 0) merged.round = 1;  // complete: the part of shard 1/1
   return merged;
 }
 

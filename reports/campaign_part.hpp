@@ -32,6 +32,11 @@ struct CampaignPart {
   CampaignHeader header;
   ShardSpec shard;
   CampaignUnits units;
+  // The round of a shared proof chain (campaign.hpp: chain_shared) this part is of: 1 for the first
+  // shards, r + 1 for shards continuing a merge of round r. A complete merge is round 1 again: it is the
+  // part of shard 1/1, whatever the rounds it took.
+  int round = 1;
+  std::size_t pending = 0;  // not in the file: after merge_parts, the chain's steps still pending
 };
 
 nlohmann::json part_json(const CampaignPart& p);
@@ -40,26 +45,37 @@ CampaignPart part_from_json(const nlohmann::json& j, const std::string& source);
 // Reads and parses a part file (InputError for malformed content, IoError when unreadable).
 CampaignPart read_part(const std::string& path);
 // The merged campaign of `command` in `path`, for `--from`: InputError("--from", ...) when it is another
-// command's campaign or one shard of several.
+// command's campaign, one shard of several, or a merge whose shared chain needs another round.
 CampaignPart read_merged_part(const std::string& path, const std::string& command);
+// A merge whose shared chain needs another round, for `--continue`: InputError("--continue", ...) when it is
+// another command's campaign, a shard, or complete.
+CampaignPart read_unfinished_merge(const std::string& path, const std::string& command);
+// Whether a merged campaign holds every unit (its shared chain complete).
+bool campaign_complete(const CampaignPart& merged);
 
-// The merge of the parts (path, part) of one campaign into the complete campaign (shard 1/1). Refused with
-// InputError("merge", ...) naming the files and what differs: another campaign (header), another shard
-// count, a shard missing or given twice, a unit held by a shard that does not own it, a unit missing.
+// The merge of the parts (path, part) of one campaign into the complete campaign (shard 1/1), or, when its
+// shared proof chain is not complete yet, into the state the next round continues (round r, the chain's
+// ledger, `pending` > 0). Refused with InputError("merge", ...) naming the files and what differs: another
+// campaign (header), another shard count or round, a shard missing or given twice, a unit held by a shard
+// that does not own it, a unit missing, parts that continue different states.
 CampaignPart merge_parts(const std::vector<std::pair<std::string, CampaignPart>>& parts);
 
 // The header of the campaign `command` ("report", "gate") runs on `loaded` with these options.
 CampaignHeader campaign_header(const std::string& command, const study::Study& loaded, const CollectOptions& o,
                                const RenderOptions& render);
 // Computes shard `shard` of the campaign `command` runs on `loaded` and writes its part to `path` (checked
-// writable first); the number of units written.
+// writable first); the number of units written. `base`: the unfinished merge this round continues (its
+// header is the part's).
 std::size_t write_shard_part(const std::string& path, const std::string& command, const study::Study& loaded,
-                             const CollectOptions& o, const RenderOptions& render, const ShardSpec& shard);
+                             const CollectOptions& o, const RenderOptions& render, const ShardSpec& shard,
+                             const CampaignPart* base = nullptr);
 // The unit keys of the campaign a header describes.
 std::vector<std::string> expected_units(const CampaignHeader& h);
 // The study of a campaign (its configuration as loaded) and the collect() options that assemble it from
 // `units` (which must outlive the options).
 study::Study campaign_study(const CampaignHeader& h);
 CollectOptions assembly_options(const CampaignHeader& h, const CampaignUnits& units);
+// The collect() options of the campaign a header describes, computing (a later round's shards).
+CollectOptions campaign_options(const CampaignHeader& h);
 
 }  // namespace afsmc::reports

@@ -99,7 +99,7 @@ MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<do
 }
 
 EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress, const ProgressFn& starts,
-                                int workers) {
+                                int workers, proofs::SearchLedger* ledger) {
   if (s.controller.kind == control::ControllerKind::Ctc) {
     // The stability argument of eqs. (5)-(10) is about a sliding surface: nothing to prove for CTC.
     Evidence e =
@@ -112,7 +112,7 @@ EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& p
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   return guarded_group("obligations", "Proof obligations O5-O10", true, [&] {
     return EvidenceGroup{"obligations", "Proof obligations O5-O10", true,
-                         proofs::prove_all(plant, s.controller, s.region, s.proof, progress, starts, workers)};
+                         proofs::prove_all(plant, s.controller, s.region, s.proof, progress, starts, workers, ledger)};
   });
 }
 

@@ -40,8 +40,9 @@ MonteCarloReport monte_carlo_report(const study::Study& s, const model::Model<do
 
 // "obligations": O5-O10 on the study's region (a step that throws is INCONCLUSIVE evidence); for CTC one
 // not-applicable evidence and the group is not gating. `progress`: each search's name; `starts`: its starts done
-// of total (both may be empty); `workers`: the searches' worker processes (0: one per core; no effect on results).
+// of total (both may be empty); `workers`: the searches' worker processes (0: one per core; no effect on results);
+// `ledger`: the chain shared by shards (proofs/search_ledger.hpp), or null.
 EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& progress = {},
-                                const ProgressFn& starts = {}, int workers = 0);
+                                const ProgressFn& starts = {}, int workers = 0, proofs::SearchLedger* ledger = nullptr);
 
 }  // namespace afsmc::reports

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
@@ -75,14 +76,37 @@ CampaignPart through_file(const CampaignPart& p) {
   return part_from_json(nlohmann::json::parse(part_json(p).dump(1)), "part");
 }
 
-std::vector<std::pair<std::string, CampaignPart>> shards(const study::Study& s, const CollectOptions& o, int n) {
-  const CampaignHeader h = campaign_header("report", s, o, render_options());
+// The parts of one round of the campaign of `command` in n shards; `base`: the merge the round continues.
+std::vector<std::pair<std::string, CampaignPart>> shards(const study::Study& s, const CollectOptions& o, int n,
+                                                         const std::string& command = "report",
+                                                         const CampaignPart* base = nullptr) {
+  const CampaignHeader h = campaign_header(command, s, o, render_options());
   std::vector<std::pair<std::string, CampaignPart>> parts;
-  for (int k = 1; k <= n; ++k)
-    parts.emplace_back(
-        "part-" + std::to_string(k) + ".json",
-        through_file(CampaignPart{h, ShardSpec{k, n}, run_campaign_shard(s, o, ShardSpec{k, n}, "report")}));
+  for (int k = 1; k <= n; ++k) {
+    CampaignPart p{h, ShardSpec{k, n},
+                   run_campaign_shard(s, o, ShardSpec{k, n}, command, base ? &base->units : nullptr)};
+    p.round = base ? base->round + 1 : 1;
+    parts.emplace_back("part-" + std::to_string(k) + ".json", through_file(p));
+  }
   return parts;
+}
+
+// The campaign of `command` in n shards, round after round until the merge is complete (each round's parts
+// merged in reverse order, or rotated for n = 7, each merge read back from its file); `rounds` it took.
+CampaignPart merged_campaign(const study::Study& s, const CollectOptions& o, int n, const std::string& command,
+                             int& rounds) {
+  std::optional<CampaignPart> base;
+  for (rounds = 1;; ++rounds) {
+    auto parts = shards(s, o, n, command, base ? &*base : nullptr);
+    std::reverse(parts.begin(), parts.end());  // the order the parts arrive in does not matter
+    if (n == 7) std::rotate(parts.begin(), parts.begin() + 3, parts.end());
+    const CampaignPart merged = merge_parts(parts);
+    if (merged.pending == 0) return through_file(merged);
+    REQUIRE(rounds < 30);
+    base = through_file(merged);
+    CHECK(base->round == rounds);
+    CHECK_FALSE(base->units.ledger.empty());
+  }
 }
 
 std::string merge_error(const std::vector<std::pair<std::string, CampaignPart>>& parts) {
@@ -100,11 +124,12 @@ void check_shard_identity(const study::Study& s, const CollectOptions& o) {
   std::string complete;  // the merge of N = 1: the part of shard 1/1
   for (const int n : {1, 2, 3, 7}) {
     INFO("N = " << n);
-    auto parts = shards(s, o, n);
-    std::reverse(parts.begin(), parts.end());  // the order the parts arrive in does not matter
-    if (n == 7) std::rotate(parts.begin(), parts.begin() + 3, parts.end());
-    const CampaignPart merged = merge_parts(parts);
+    int rounds = 0;
+    const CampaignPart merged = merged_campaign(s, o, n, "report", rounds);
     CHECK(merged.shard.count == 1);
+    CHECK(merged.round == 1);
+    CHECK(merged.units.ledger.empty());
+    if (n == 1) CHECK(rounds == 1);
     const std::string text = part_json(merged).dump(1);
     if (n == 1) complete = text;
     CHECK(text == complete);
@@ -179,17 +204,26 @@ TEST_CASE("a property's cases split into parts across shards assemble to the uns
   CHECK_THROWS_WITH(property_unit_of(s, p, broken), Catch::Contains("missing from the merged campaign"));
 }
 
-TEST_CASE("the two long units go to shards of their own, the others round-robin over the rest", "[campaign]") {
+TEST_CASE("the chain is shared, the trajectory sets go to a shard of their own, the others round-robin over the rest",
+          "[campaign]") {
   const std::vector<std::string> keys{"proof_chain", "trajectory_sets", "property:a", "property:b", "monte_carlo:0"};
   auto owners = [&](int n) {
     std::vector<int> o;
     for (std::size_t u = 0; u < keys.size(); ++u) o.push_back(unit_owner(keys, u, n));
     return o;
   };
+  // The proof chain (0) is shared by every shard once there are several; the trajectory sets go to shard 1.
   CHECK(owners(1) == std::vector<int>{1, 1, 1, 1, 1});
-  CHECK(owners(2) == std::vector<int>{1, 2, 1, 2, 1});  // no shard of its own left: round-robin over all
-  CHECK(owners(3) == std::vector<int>{1, 2, 3, 3, 3});
-  CHECK(owners(4) == std::vector<int>{1, 2, 3, 4, 3});
+  CHECK(owners(2) == std::vector<int>{0, 1, 2, 2, 2});
+  CHECK(owners(3) == std::vector<int>{0, 1, 2, 3, 2});
+  CHECK(owners(4) == std::vector<int>{0, 1, 2, 3, 4});
+  CHECK(chain_shared(keys, 2));
+  CHECK_FALSE(chain_shared(keys, 1));
+  const std::vector<std::string> no_chain{"trajectory_sets", "property:a", "property:b"};
+  CHECK_FALSE(chain_shared(no_chain, 3));
+  CHECK(unit_owner(no_chain, 0, 2) == 1);
+  CHECK(unit_owner(no_chain, 1, 2) == 2);
+  CHECK(unit_owner(no_chain, 2, 2) == 2);
   const std::vector<std::string> check{"property:a", "property:b", "property:c"};  // `afsmc check`: no long units
   CHECK(unit_owner(check, 0, 2) == 1);
   CHECK(unit_owner(check, 1, 2) == 2);
@@ -230,6 +264,76 @@ TEST_CASE("the AFSMC's campaign, obligations and certificates included, shards t
   CollectOptions o = small_options();
   o.certificates = true;
   check_shard_identity(small_study(), o);
+}
+
+TEST_CASE("a proof chain shared by 2, 3 or 7 shards completes in rounds and merges to the part of shard 1/1",
+          "[campaign]") {
+  // `afsmc prove`'s campaign (the chain and the trajectory sets) on a small budget, certificates included:
+  // the default AFSMC, and the printed plant, whose (10) fails and sends the chain through the gain-scale
+  // searches (the deepest dependencies: b, then the sufficient scale, then beta2 at it, then its check).
+  // Sign switching: 8 cells per search instead of 56, so that 13 walks of the chain take seconds.
+  study::Study afsmc = small_study();
+  afsmc.controller.switching.kind = control::Switching::Sign;
+  afsmc.proof.max_iterations = 1;
+  afsmc.certify.max_boxes = 60;
+  study::Study printed = afsmc;
+  printed.plant.variant = model::Variant::Printed;
+  for (const study::Study& s : {afsmc, printed}) {
+    CollectOptions o = small_options();
+    o.certificates = true;
+    CAPTURE(model::to_string(s.plant.variant));
+    int one_round = 0;
+    const std::string whole = part_json(merged_campaign(s, o, 1, "prove", one_round)).dump(1);
+    REQUIRE(one_round == 1);
+    const ProofChain unsharded = run_proof_chain(s, o);
+    int deepest = 0;
+    for (const int n : {2, 3, 7}) {
+      INFO("N = " << n);
+      int rounds = 0;
+      const CampaignPart merged = merged_campaign(s, o, n, "prove", rounds);
+      CHECK(part_json(merged).dump(1) == whole);
+      CHECK(proof_chain_json(proof_chain_from_json(merged.units.data.at(kProofChainUnit))) ==
+            proof_chain_json(unsharded));
+      CHECK(rounds >= 3);  // O5, beta1, beta2, dV/dt; then (9), (10); then the certificates
+      deepest = std::max(deepest, rounds);
+    }
+    if (s.plant.variant == model::Variant::Printed) CHECK(deepest >= 4);
+  }
+}
+
+TEST_CASE("a merge of a later round refuses parts of another round, of another merge or with other results",
+          "[campaign]") {
+  study::Study s = small_study();
+  CollectOptions o = small_options();
+  const auto first = shards(s, o, 2, "prove");
+  const CampaignPart r1 = merge_parts(first);
+  REQUIRE(r1.pending > 0);
+  const CampaignPart m1 = through_file(r1);  // as the next round reads it
+  CHECK(m1.round == 1);
+  REQUIRE_FALSE(campaign_complete(m1));
+  const auto second = shards(s, o, 2, "prove", &m1);
+  REQUIRE(merge_error(second).empty());
+  CHECK_THAT(merge_error({first[0], second[1]}), Catch::Contains("of round 1") && Catch::Contains("round 2"));
+  // A part continuing another state: its units differ from the other part's.
+  auto other_state = second;
+  other_state[1].second.units.data.begin()->second = nlohmann::json("changed");
+  CHECK_THAT(merge_error(other_state), Catch::Contains("continue different merges"));
+  // Two results for one step of the chain.
+  auto conflicting = second;
+  REQUIRE_FALSE(conflicting[0].second.units.ledger.empty());
+  const std::string step = conflicting[0].second.units.ledger.begin()->first;
+  conflicting[1].second.units.ledger[step] = "other bytes";
+  CHECK_THAT(merge_error(conflicting), Catch::Contains("another result for the chain's step"));
+  // A round's shard is never credited with another's cells: without shard 2/2 no merge at all.
+  CHECK_THAT(merge_error({second[0]}), Catch::Contains("shard(s) 2/2 missing"));
+  // The ledger travels through the file bit for bit; a malformed entry is bad input naming it.
+  nlohmann::json j = part_json(first[0].second);
+  REQUIRE(j.contains("ledger"));
+  CHECK(part_from_json(j, "p").units.ledger == first[0].second.units.ledger);
+  j["ledger"][step] = "0g";
+  CHECK_THROWS_WITH(part_from_json(j, "p"), Catch::Contains("p.ledger.") && Catch::Contains("hexadecimal"));
+  j["round"] = 0;
+  CHECK_THROWS_WITH(part_from_json(j, "p"), Catch::Contains("p.round"));
 }
 
 TEST_CASE("the parts' number form reads back every double bit for bit, the non-finite ones included", "[campaign]") {
@@ -348,16 +452,33 @@ void check_cli_shards(const Shell& sh, const std::string& command, const std::ve
                       int expected_exit) {
   for (int n : {1, 2, 3}) {
     INFO(command << " in " << n << " shards");
-    std::string parts;
-    for (int k = n; k >= 1; --k) {
-      // .append, not "..." + std::string: GCC 12 warns falsely (-Wrestrict) on the latter.
-      const std::string spec = std::to_string(k).append("/").append(std::to_string(n));
-      const std::string part = std::string("part-").append(std::to_string(k)).append("-of-").append(std::to_string(n));
-      const std::string file = sh.path(part + ".json");
-      REQUIRE(sh(std::string(command).append(" --shard ").append(spec).append(" --out ").append(file)) == 0);
-      parts.append(" ").append(file);
+    // Round 1 from the command, each further round (merge exits 5) from the merge before (--continue).
+    std::string from;
+    for (int round = 1;; ++round) {
+      REQUIRE(round < 30);
+      std::string parts;
+      for (int k = n; k >= 1; --k) {
+        // .append, not "..." + std::string: GCC 12 warns falsely (-Wrestrict) on the latter.
+        const std::string spec = std::to_string(k).append("/").append(std::to_string(n));
+        const std::string part =
+            std::string("part-").append(std::to_string(k)).append("-of-").append(std::to_string(n));
+        const std::string file = sh.path(part + ".json");
+        const std::string round_command =
+            from.empty() ? command : command.substr(0, command.find(' ')).append(" --continue ").append(from);
+        REQUIRE(sh(std::string(round_command).append(" --shard ").append(spec).append(" --out ").append(file)) == 0);
+        parts.append(" ").append(file);
+      }
+      const std::string merged = sh.path("merged-" + std::to_string(round) + ".json");
+      const int merge_exit = sh("merge" + parts + " --out " + merged);
+      if (merge_exit == 0) {
+        std::filesystem::copy_file(merged, sh.path("merged.json"), std::filesystem::copy_options::overwrite_existing);
+        break;
+      }
+      REQUIRE(merge_exit == 5);  // the shared proof chain needs another round
+      CHECK(n > 1);
+      CHECK(sh(command.substr(0, command.find(' ')) + " --from " + merged) == 2);  // not complete yet
+      from = merged;
     }
-    REQUIRE(sh("merge" + parts + " --out " + sh.path("merged.json")) == 0);
     for (const Printout& p : prints) {
       INFO(p.print);
       CHECK(sh(p.print + " --from " + sh.path("merged.json"), "from.txt") == expected_exit);
@@ -430,6 +551,13 @@ TEST_CASE("afsmc prove --shard: the merged proof chain and trajectory sets print
   CHECK(sh(command + " --out " + sh.path("x.json")) == 2);
   CHECK(sh("prove --from " + sh.path("merged.json") + " --config " + config.string()) == 2);
   CHECK(sh("gate --from " + sh.path("merged.json")) == 2);
+  // --continue: only an unfinished merge of the same command, with --shard and --out, no configuration.
+  CHECK(sh("prove --continue " + sh.path("merged.json") + " --shard 1/2 --out " + sh.path("x.json")) == 2);
+  CHECK(sh("prove --continue " + sh.path("merged-1.json") + " --out " + sh.path("x.json")) == 2);
+  CHECK(sh("prove --continue " + sh.path("merged-1.json") + " --config " + config.string() + " --shard 1/2 --out " +
+           sh.path("x.json")) == 2);
+  CHECK(sh("gate --continue " + sh.path("merged-1.json") + " --shard 1/2 --out " + sh.path("x.json")) == 2);
+  CHECK(sh("prove --continue " + sh.path("merged-1.json") + " --shard 2/2 --out " + sh.path("x.json")) == 0);
   CHECK(sh("prove --config " +
            test::temp_file("test_campaign_shards_prove", "ctc.toml", "[controller]\nkind = \"ctc\"\n").string() +
            " --shard 1/2 --out " + sh.path("c.json")) == 2);
