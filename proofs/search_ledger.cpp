@@ -10,7 +10,9 @@ SearchLedger::SearchLedger(std::map<std::string, std::string> known, ShardSpec s
 
 const std::string* SearchLedger::find(const std::string& key) const {
   const auto it = known_.find(key);
-  return it == known_.end() ? nullptr : &it->second;
+  if (it == known_.end()) return nullptr;
+  used_.insert(key);
+  return &it->second;
 }
 
 bool SearchLedger::owns_next_missing() {

@@ -17,6 +17,7 @@
 // K and inputs, so a cell computed with inputs that later change is never taken for the final one.
 #include <cstddef>
 #include <map>
+#include <set>
 #include <string>
 
 #include "common/shard.hpp"
@@ -43,9 +44,13 @@ class SearchLedger {
   // The known entries and this shard's new ones.
   std::map<std::string, std::string> entries() const;
   std::size_t computed() const { return fresh_.size(); }
+  // Known entries that no find() asked for: work an earlier round did that this walk did not need (0 when
+  // the inputs and decisions of every search are declared, search.hpp: Objective::inputs).
+  std::size_t unused() const { return known_.size() - used_.size(); }
 
  private:
   std::map<std::string, std::string> known_, fresh_;
+  mutable std::set<std::string> used_;
   ShardSpec shard_;
   bool compute_ = false;
   std::size_t missing_met_ = 0, pending_ = 0;

@@ -137,13 +137,14 @@ bool chain_shared(const std::vector<std::string>& keys, int n) {
   return n > 1 && std::find(keys.begin(), keys.end(), kProofChain) != keys.end();
 }
 
-std::size_t assemble_shared_chain(const study::Study& run, const CollectOptions& o, CampaignUnits& units) {
+ChainAssembly assemble_shared_chain(const study::Study& run, const CollectOptions& o, CampaignUnits& units) {
   proofs::SearchLedger ledger(units.ledger, ShardSpec{1, 1}, false);
   const ProofChain c = run_proof_chain(run, o, {}, &ledger);
-  if (ledger.pending() > 0) return ledger.pending();
+  const ChainAssembly a{ledger.pending(), ledger.unused()};
+  if (a.pending > 0) return a;
   units.data[kProofChain] = proof_chain_json(c);
   units.ledger.clear();
-  return 0;
+  return a;
 }
 
 bool trajectory_sets_run(const study::Study& s, const CollectOptions& o) {

@@ -76,9 +76,13 @@ using StepProgress = std::function<void(const std::string&)>;
 ProofChain run_proof_chain(const study::Study& run, const CollectOptions& o, const StepProgress& progress = {},
                            proofs::SearchLedger* ledger = nullptr);
 // The shared chain from the entries of `units.ledger` alone (nothing is computed but what the searches
-// recompute of their cells: the sampling baselines, the identities): 0 and the chain moved into
-// `units.data` (ledger cleared) when complete, else the number of steps still pending.
-std::size_t assemble_shared_chain(const study::Study& run, const CollectOptions& o, CampaignUnits& units);
+// recompute of their cells: the sampling baselines, the identities): pending 0 and the chain moved into
+// `units.data` (ledger cleared) when complete, else the number of steps still pending. `unused`: entries
+// the chain did not ask for (cells computed in a round for a search the final chain does not run).
+struct ChainAssembly {
+  std::size_t pending = 0, unused = 0;
+};
+ChainAssembly assemble_shared_chain(const study::Study& run, const CollectOptions& o, CampaignUnits& units);
 // The certificates C.* after the obligations `ob` (nullopt when options.certificates is off or the
 // obligations are not gating, i.e. for CTC): they bracket the searched constants of `ob`; a step that throws
 // is one INCONCLUSIVE evidence (guarded_group.hpp). `boxes`: each branch-and-bound run's boxes (may be empty).

@@ -36,7 +36,8 @@ struct CampaignPart {
   // shards, r + 1 for shards continuing a merge of round r. A complete merge is round 1 again: it is the
   // part of shard 1/1, whatever the rounds it took.
   int round = 1;
-  std::size_t pending = 0;  // not in the file: after merge_parts, the chain's steps still pending
+  // Not in the file: after merge_parts, the chain's steps still pending, and the entries it did not use.
+  std::size_t pending = 0, unused = 0;
 };
 
 nlohmann::json part_json(const CampaignPart& p);

@@ -94,13 +94,14 @@ std::vector<std::pair<std::string, CampaignPart>> shards(const study::Study& s, 
 // The campaign of `command` in n shards, round after round until the merge is complete (each round's parts
 // merged in reverse order, or rotated for n = 7, each merge read back from its file); `rounds` it took.
 CampaignPart merged_campaign(const study::Study& s, const CollectOptions& o, int n, const std::string& command,
-                             int& rounds) {
+                             int& rounds, std::size_t* unused = nullptr) {
   std::optional<CampaignPart> base;
   for (rounds = 1;; ++rounds) {
     auto parts = shards(s, o, n, command, base ? &*base : nullptr);
     std::reverse(parts.begin(), parts.end());  // the order the parts arrive in does not matter
     if (n == 7) std::rotate(parts.begin(), parts.begin() + 3, parts.end());
     const CampaignPart merged = merge_parts(parts);
+    if (unused) *unused = merged.unused;
     if (merged.pending == 0) return through_file(merged);
     REQUIRE(rounds < 30);
     base = through_file(merged);
@@ -290,8 +291,10 @@ TEST_CASE("a proof chain shared by 2, 3 or 7 shards completes in rounds and merg
     for (const int n : {2, 3, 7}) {
       INFO("N = " << n);
       int rounds = 0;
-      const CampaignPart merged = merged_campaign(s, o, n, "prove", rounds);
+      std::size_t unused = 1;
+      const CampaignPart merged = merged_campaign(s, o, n, "prove", rounds, &unused);
       CHECK(part_json(merged).dump(1) == whole);
+      CHECK(unused == 0);  // no round computed a cell the final chain does not ask for
       CHECK(proof_chain_json(proof_chain_from_json(merged.units.data.at(kProofChainUnit))) ==
             proof_chain_json(unsharded));
       CHECK(rounds >= 3);  // O5, beta1, beta2, dV/dt; then (9), (10); then the certificates
@@ -299,6 +302,32 @@ TEST_CASE("a proof chain shared by 2, 3 or 7 shards completes in rounds and merg
     }
     if (s.plant.variant == model::Variant::Printed) CHECK(deepest >= 4);
   }
+}
+
+TEST_CASE("a shared chain computes no cell the final chain does not use, where the searches converge", "[campaign]") {
+  // The default study's converged searches (one start per cell): O10.adequacy and O10.decrease PASS, so
+  // the soundness search, the coverage and the gain-scale searches must not run in any round, although in
+  // the round that computes adequacy its verdict is not known yet (the inputs of every search and the
+  // decisions to run it are declared: Objective::inputs).
+  study::Study s = small_study();
+  s.proof = study::default_study().proof;
+  s.proof.starts = 1;
+  CollectOptions o = small_options();
+  int rounds = 0;
+  std::size_t unused = 1;
+  const CampaignPart merged = merged_campaign(s, o, 2, "prove", rounds, &unused);
+  const ProofChain chain = proof_chain_from_json(merged.units.data.at(kProofChainUnit));
+  auto verdict_of = [&](const std::string& id) {
+    for (const Evidence& e : chain.obligations.items)
+      if (e.id == id) return e.verdict;
+    FAIL("no evidence " << id);
+    return Verdict::Inconclusive;
+  };
+  REQUIRE(verdict_of("O10.adequacy") == Verdict::Pass);
+  REQUIRE(verdict_of("O10.decrease") == Verdict::Pass);
+  CHECK(rounds == 2);  // no certificates: O5, beta1, beta2, dV/dt; then (9), (10)
+  CHECK(unused == 0);
+  CHECK(proof_chain_json(chain) == proof_chain_json(run_proof_chain(s, o)));
 }
 
 TEST_CASE("a merge of a later round refuses parts of another round, of another merge or with other results",
