@@ -202,6 +202,13 @@ CampaignPart read_unfinished_merge(const std::string& path, const std::string& c
   if (campaign_complete(part))
     throw InputError("--continue",
                      path + " is complete: render or judge it with " + command_line_of(command) + " --from " + path);
+  // A later round's parts carry the merge's header: the cells they add must come from the same build.
+  if (part.header.afsmc_version != afsmc_version())
+    throw InputError("--continue", path + " was computed by afsmc " + part.header.afsmc_version + ", this is " +
+                                       afsmc_version() + ": run every round with the same build");
+  if (part.header.git_commit.rfind("not recorded", 0) != 0 && part.header.git_commit != git_commit())
+    throw InputError("--continue", path + " was computed at commit " + part.header.git_commit + ", this build is at " +
+                                       git_commit() + ": run every round with the same build");
   return part;
 }
 

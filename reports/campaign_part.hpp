@@ -49,7 +49,7 @@ CampaignPart read_part(const std::string& path);
 // command's campaign, one shard of several, or a merge whose shared chain needs another round.
 CampaignPart read_merged_part(const std::string& path, const std::string& command);
 // A merge whose shared chain needs another round, for `--continue`: InputError("--continue", ...) when it is
-// another command's campaign, a shard, or complete.
+// another command's campaign, a shard, complete, or computed by another afsmc version or commit.
 CampaignPart read_unfinished_merge(const std::string& path, const std::string& command);
 // Whether a merged campaign holds every unit (its shared chain complete).
 bool campaign_complete(const CampaignPart& merged);

@@ -363,6 +363,16 @@ TEST_CASE("a merge of a later round refuses parts of another round, of another m
   CHECK_THROWS_WITH(part_from_json(j, "p"), Catch::Contains("p.ledger.") && Catch::Contains("hexadecimal"));
   j["round"] = 0;
   CHECK_THROWS_WITH(part_from_json(j, "p"), Catch::Contains("p.round"));
+  // The next round continues an unfinished merge of its own command, computed by the same build.
+  const auto merge_file = [](const CampaignPart& p, const std::string& name) {
+    return test::temp_file("test_campaign_shards_rounds", name, part_json(p).dump(1)).string();
+  };
+  CHECK(read_unfinished_merge(merge_file(m1, "m1.json"), "prove").round == 1);
+  CHECK_THROWS_WITH(read_unfinished_merge(merge_file(m1, "m1.json"), "gate"), Catch::Contains("not of `afsmc gate`"));
+  CampaignPart older = m1;
+  older.header.afsmc_version = "0.0.1";
+  CHECK_THROWS_WITH(read_unfinished_merge(merge_file(older, "older.json"), "prove"), Catch::Contains("same build"));
+  CHECK_THROWS_WITH(read_merged_part(merge_file(m1, "m1.json"), "prove"), Catch::Contains("--continue"));
 }
 
 TEST_CASE("the parts' number form reads back every double bit for bit, the non-finite ones included", "[campaign]") {
