@@ -27,8 +27,9 @@ namespace afsmc::proofs {
 class SearchLedger {
  public:
   // `known`: the entries of the state the round starts from. `compute`: false for the assembly (the merge
-  // and `--from`), which only reads.
-  SearchLedger(std::map<std::string, std::string> known, ShardSpec shard, bool compute);
+  // and `--from`), which only reads. `busy`: a shard (1..N) that takes no share this round because it holds
+  // another long unit, or 0; ignored for N = 1.
+  SearchLedger(std::map<std::string, std::string> known, ShardSpec shard, bool compute, int busy = 0);
 
   // The entry of the round's starting state (never one computed in this round: the walk must read the
   // same state in every shard), or null.
@@ -53,6 +54,7 @@ class SearchLedger {
   mutable std::set<std::string> used_;
   ShardSpec shard_;
   bool compute_ = false;
+  int busy_ = 0;
   std::size_t missing_met_ = 0, pending_ = 0;
 };
 

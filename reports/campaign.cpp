@@ -444,7 +444,11 @@ CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOption
     return out;
   }
   if (chain_shared(keys, shard.count)) {
-    proofs::SearchLedger ledger({}, shard, true);
+    // The first round: the shard with the trajectory sets (often the longest unit) takes no cells.
+    int busy = 0;
+    for (std::size_t u = 0; u < keys.size(); ++u)
+      if (keys[u] == kTrajectorySets && trajectory_sets_run(s, o)) busy = unit_owner(keys, u, shard.count);
+    proofs::SearchLedger ledger({}, shard, true, busy);
     run_proof_chain(s, o, {}, &ledger);
     out.ledger = ledger.entries();
   }

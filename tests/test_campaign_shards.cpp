@@ -15,6 +15,7 @@
 
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "proofs/search_ledger.hpp"
 #include "properties/properties.hpp"
 #include "reports/campaign.hpp"
 #include "reports/campaign_part.hpp"
@@ -229,6 +230,31 @@ TEST_CASE("the chain is shared, the trajectory sets go to a shard of their own, 
   CHECK(unit_owner(check, 0, 2) == 1);
   CHECK(unit_owner(check, 1, 2) == 2);
   CHECK(unit_owner(check, 2, 2) == 1);
+}
+
+TEST_CASE("the chain's missing cells go round-robin over the shards, past a busy one", "[campaign]") {
+  // The owner of each of the first six missing items met on a walk, as every shard sees it.
+  auto owners = [](int n, int busy) {
+    std::vector<int> o(6, 0);
+    for (int k = 1; k <= n; ++k) {
+      proofs::SearchLedger ledger({}, ShardSpec{k, n}, true, busy);
+      for (std::size_t i = 0; i < o.size(); ++i)
+        if (ledger.owns_next_missing()) {
+          CHECK(o[i] == 0);  // one owner each
+          o[i] = k;
+        }
+    }
+    return o;
+  };
+  CHECK(owners(1, 0) == std::vector<int>{1, 1, 1, 1, 1, 1});
+  CHECK(owners(1, 1) == std::vector<int>{1, 1, 1, 1, 1, 1});  // a busy shard is ignored when it is the only one
+  CHECK(owners(3, 0) == std::vector<int>{1, 2, 3, 1, 2, 3});
+  CHECK(owners(3, 1) == std::vector<int>{2, 3, 2, 3, 2, 3});
+  CHECK(owners(3, 2) == std::vector<int>{1, 3, 1, 3, 1, 3});
+  CHECK(owners(2, 1) == std::vector<int>{2, 2, 2, 2, 2, 2});
+  // The assembly computes nothing.
+  proofs::SearchLedger reader({}, ShardSpec{1, 1}, false);
+  CHECK_FALSE(reader.owns_next_missing());
 }
 
 TEST_CASE("the trajectory sets unit: R.* from the study alone, through JSON unchanged, after C.* in the group",
