@@ -433,15 +433,18 @@ CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOption
     // A later round: the units are the first round's; only the shared chain goes on.
     out = *base;
     if (out.data.count(kProofChain)) return out;
-    if (shard.count == 1) {  // one process does the rest of the chain: all of it, as unsharded
-      out.data[kProofChain] = proof_chain_json(run_proof_chain(s, o));
-      out.ledger.clear();
-      return out;
+    // One shard (N = 1) goes on walking until the chain is complete, using every cell computed before.
+    for (;;) {
+      proofs::SearchLedger ledger(out.ledger, shard, true);
+      const ProofChain c = run_proof_chain(s, o, {}, &ledger);
+      if (shard.count == 1 && ledger.pending() == 0) {
+        out.data[kProofChain] = proof_chain_json(c);
+        out.ledger.clear();
+        return out;
+      }
+      out.ledger = ledger.entries();
+      if (shard.count > 1) return out;
     }
-    proofs::SearchLedger ledger(out.ledger, shard, true);
-    run_proof_chain(s, o, {}, &ledger);
-    out.ledger = ledger.entries();
-    return out;
   }
   if (chain_shared(keys, shard.count)) {
     // The first round: the shard with the trajectory sets (often the longest unit) takes no cells.

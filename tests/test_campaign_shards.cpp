@@ -368,6 +368,10 @@ TEST_CASE("a merge of a later round refuses parts of another round, of another m
   REQUIRE_FALSE(campaign_complete(m1));
   const auto second = shards(s, o, 2, "prove", &m1);
   REQUIRE(merge_error(second).empty());
+  // Any shard count goes on from a merge: one shard finishes the chain in its round, from the cells it has.
+  const CampaignPart finished = merge_parts(shards(s, o, 1, "prove", &m1));
+  CHECK(finished.pending == 0);
+  CHECK(part_json(finished).dump(1) == part_json(merge_parts(shards(s, o, 1, "prove"))).dump(1));
   CHECK_THAT(merge_error({first[0], second[1]}), Catch::Contains("of round 1") && Catch::Contains("round 2"));
   // A part continuing another state: its units differ from the other part's.
   auto other_state = second;
