@@ -6,8 +6,8 @@
 //   - takes a search whose every cell is known from those cells (the outcome is the unsharded one, bit for
 //     bit: cells are computed and merged exactly as worst_case_search does),
 //   - computes, of a search with cells missing, the missing cells it owns (the i-th missing cell met on the
-//     walk belongs to shard i mod N + 1: the walk is the same in every shard, since it reads only the
-//     state), and the search is pending; its outcome is NaN, not found,
+//     walk belongs to shard i mod N + 1, or round-robin past a busy shard: the walk is the same in every
+//     shard, since it reads only the state), and the search is pending; its outcome is NaN, not found,
 //   - computes nothing for a pending search whose inputs (Objective::inputs) hold a NaN after an earlier
 //     search was pending: its constants come from a pending search and would be wrong.
 // The merge of a round's parts unions the cells; the next round goes one step further. Every round
@@ -40,11 +40,9 @@ class SearchLedger {
   // A search (or the certificates) could not be completed from the known entries.
   void mark_pending() { ++pending_; }
 
-  bool computing() const { return compute_; }
   std::size_t pending() const { return pending_; }
   // The known entries and this shard's new ones.
   std::map<std::string, std::string> entries() const;
-  std::size_t computed() const { return fresh_.size(); }
   // Known entries that no find() asked for: work an earlier round did that this walk did not need (0 when
   // the inputs and decisions of every search are declared, search.hpp: Objective::inputs).
   std::size_t unused() const { return known_.size() - used_.size(); }
