@@ -27,16 +27,16 @@ int run_merge(const MergeOptions& o) {
   for (const auto& path : o.parts) parts.emplace_back(path, reports::read_part(path));
   const reports::CampaignPart merged = reports::merge_parts(parts);
   write_files_atomically({{o.out, reports::part_json(merged).dump(1) + "\n"}});
-  const std::string command = merged.header.command == "monte-carlo" ? "simulate --monte-carlo" : merged.header.command;
+  const std::string command = reports::command_line_of(merged.header.command);
   if (merged.pending > 0) {
     // The shards share the proof chain in rounds: each round completes what the one before made computable.
-    std::cout << "merged " << parts.size() << " part(s) of round " << merged.round << " of `afsmc " << command
-              << "` into " << o.out << "; the proof chain has " << merged.pending
-              << " step(s) still pending: run round " << merged.round + 1 << " (afsmc " << command
-              << " --shard K/N --continue " << o.out << " --out part-K.json for K = 1..N, any N) and merge it\n";
+    std::cout << "merged " << parts.size() << " part(s) of round " << merged.round << " of `" << command << "` into "
+              << o.out << "; the proof chain has " << merged.pending << " step(s) still pending: run round "
+              << merged.round + 1 << " (" << command << " --shard K/N --continue " << o.out
+              << " --out part-K.json for K = 1..N, any N) and merge it\n";
     return kExitNextRound;
   }
-  std::cout << "merged " << parts.size() << " part(s) of `afsmc " << command << "` (" << merged.units.data.size()
+  std::cout << "merged " << parts.size() << " part(s) of `" << command << "` (" << merged.units.data.size()
             << " units) into " << o.out << "\n";
   return kExitOk;
 }

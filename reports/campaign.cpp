@@ -422,6 +422,22 @@ std::map<std::string, nlohmann::json> property_units(const study::Study& s, cons
   return out;
 }
 
+// One walk of the shared chain on `out.ledger` as shard `shard` (busy: search_ledger.hpp): the cells it
+// computes added to the ledger, or, for one shard that finds nothing pending, the chain as a unit of `out`.
+// True while the chain is not a unit yet.
+bool walk_shared_chain(const study::Study& s, const CollectOptions& o, const ShardSpec& shard, int busy,
+                       CampaignUnits& out) {
+  proofs::SearchLedger ledger(out.ledger, shard, true, busy);
+  const ProofChain c = run_proof_chain(s, o, {}, &ledger);
+  if (shard.count == 1 && ledger.pending() == 0) {
+    out.data[kProofChain] = proof_chain_json(c);
+    out.ledger.clear();
+    return false;
+  }
+  out.ledger = ledger.entries();
+  return true;
+}
+
 }  // namespace
 
 CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOptions& o, const ShardSpec& shard,
@@ -430,30 +446,19 @@ CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOption
   const std::vector<std::string> keys = campaign_unit_keys(s, command);
   CampaignUnits out;
   if (base) {
-    // A later round: the units are the first round's; only the shared chain goes on.
+    // A later round: the units are the first round's; only the shared chain goes on: N > 1 shards walk it
+    // once (this round's share), one shard walks on until it is a unit, using every cell computed before.
     out = *base;
     if (out.data.count(kProofChain)) return out;
-    // One shard (N = 1) goes on walking until the chain is complete, using every cell computed before.
-    for (;;) {
-      proofs::SearchLedger ledger(out.ledger, shard, true);
-      const ProofChain c = run_proof_chain(s, o, {}, &ledger);
-      if (shard.count == 1 && ledger.pending() == 0) {
-        out.data[kProofChain] = proof_chain_json(c);
-        out.ledger.clear();
-        return out;
-      }
-      out.ledger = ledger.entries();
-      if (shard.count > 1) return out;
-    }
+    while (walk_shared_chain(s, o, shard, 0, out) && shard.count == 1) continue;
+    return out;
   }
   if (chain_shared(keys, shard.count)) {
     // The first round: the shard with the trajectory sets (often the longest unit) takes no cells.
     int busy = 0;
     for (std::size_t u = 0; u < keys.size(); ++u)
       if (keys[u] == kTrajectorySets && trajectory_sets_run(s, o)) busy = unit_owner(keys, u, shard.count);
-    proofs::SearchLedger ledger({}, shard, true, busy);
-    run_proof_chain(s, o, {}, &ledger);
-    out.ledger = ledger.entries();
+    walk_shared_chain(s, o, shard, busy, out);
   }
   std::vector<int> runs;
   std::vector<std::string> property_keys;

@@ -169,11 +169,11 @@ CampaignPart read_part(const std::string& path) {
   return part_from_json(j, path);
 }
 
-namespace {
-
 std::string command_line_of(const std::string& command) {
   return command == "monte-carlo" ? "afsmc simulate --monte-carlo" : "afsmc " + command;
 }
+
+namespace {
 
 // The merge in `path` of a campaign of `command`, for `option` (--from, --continue).
 CampaignPart read_merge_of(const std::string& path, const std::string& command, const std::string& option) {

@@ -45,6 +45,8 @@ nlohmann::json part_json(const CampaignPart& p);
 CampaignPart part_from_json(const nlohmann::json& j, const std::string& source);
 // Reads and parses a part file (InputError for malformed content, IoError when unreadable).
 CampaignPart read_part(const std::string& path);
+// How a user runs the campaign's command: "afsmc gate", "afsmc simulate --monte-carlo", ...
+std::string command_line_of(const std::string& command);
 // The merged campaign of `command` in `path`, for `--from`: InputError("--from", ...) when it is another
 // command's campaign, one shard of several, or a merge whose shared chain needs another round.
 CampaignPart read_merged_part(const std::string& path, const std::string& command);
