@@ -4,8 +4,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <thread>
 
+#include "certify/shared_run.hpp"
 #include "common/special_values.hpp"
 
 namespace afsmc::certify {
@@ -376,10 +378,131 @@ class Engine {
   Result r_;
 };
 
+Budget without_ledger(Budget b) {
+  b.ledger = nullptr;
+  return b;
+}
+
+// The fraction of `root`'s volume `piece` takes (zero-width sides excluded).
+double volume_fraction(const Box& piece, const Box& root) {
+  double f = 1.0;
+  for (std::size_t j = 0; j < root.size(); ++j)
+    if (root.width(j) > 0) f *= piece.width(j) / root.width(j);
+  return f;
+}
+
+// The pieces' results as one run's (Budget::pieces). `below`: the threshold, or a sup with `tolerance`
+// and `floor`.
+Result combined(const std::vector<Box>& pieces, const Box& root, const std::vector<Result>& parts,
+                std::optional<double> below, double tolerance, double floor) {
+  Result r;
+  r.upper = -kInf;
+  bool all_certified = true, unevaluable = false;
+  const Result* failing = nullptr;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const Result& p = parts[i];
+    r.upper = std::isnan(p.upper) || std::isnan(r.upper) ? kNaN : std::max(r.upper, p.upper);  // NaN: no bound
+    if (p.attained > r.attained) {
+      r.attained = p.attained;
+      r.best_point = p.best_point;
+    }
+    r.proven_fraction += volume_fraction(pieces[i], root) * p.proven_fraction;
+    r.boxes += p.boxes;
+    r.open_boxes += p.open_boxes;
+    r.unevaluable_boxes += p.unevaluable_boxes;
+    r.time_capped = r.time_capped || p.time_capped;
+    r.budget_exhausted = r.budget_exhausted || p.budget_exhausted;
+    r.seconds += p.seconds;
+    all_certified = all_certified && p.outcome == Outcome::Certified;
+    unevaluable = unevaluable || p.unevaluable_boxes > 0;
+    if (!failing && (p.outcome == Outcome::Counterexample || p.outcome == Outcome::ViolationBox)) failing = &p;
+  }
+  if (below) {
+    if (failing) {
+      r.outcome = failing->outcome;
+      r.counterexample = failing->counterexample;
+      r.violation_box = failing->violation_box;
+    } else if (all_certified) {
+      r.outcome = Outcome::Certified;
+      r.proven_fraction = 1.0;
+    }
+    return r;
+  }
+  // A sup: each piece's bound against the best value attained by any (a piece far below it need not have
+  // closed its own bracket). A time cap or an unevaluable box leaves it open, as in one run.
+  const double reference = std::max(r.attained, floor);
+  const bool closed = !unevaluable && !r.time_capped && std::isfinite(reference) && std::isfinite(r.upper) &&
+                      r.upper - reference <= tolerance * std::abs(reference);
+  if (closed) {
+    r.outcome = Outcome::Certified;
+    r.budget_exhausted = false;
+  }
+  return r;
+}
+
+// `run` on each piece of p, each with the whole budget (through the ledger when set); pending while any
+// piece is.
+template <class Run>
+Result in_pieces(const Problem& p, const Budget& b, std::optional<double> below, double tolerance, double floor,
+                 const Run& run) {
+  const std::vector<Box> pieces = pieces_of(p.box, b.pieces);
+  Budget one = b;
+  one.pieces = 1;
+  std::vector<Result> parts;
+  bool pending = false;
+  for (const Box& box : pieces) {
+    Problem q = p;
+    q.box = box;
+    parts.push_back(run(q, one));
+    pending = pending || parts.back().pending;
+  }
+  if (pending) return pending_result();
+  return combined(pieces, p.box, parts, below, tolerance, floor);
+}
+
 }  // namespace
 
-Result prove_below(const Problem& p, double c, const Budget& b) { return Engine(p, b, c, 0.0, -kInf).run(); }
+std::vector<Box> pieces_of(const Box& box, std::size_t n) {
+  std::deque<Box> open{box};  // breadth-first: halves queue behind the pieces of the depth before
+  std::vector<Box> whole;     // pieces no side of which can be cut
+  while (!open.empty() && open.size() + whole.size() < n) {
+    Box b = std::move(open.front());
+    open.pop_front();
+    int j = -1;
+    double widest = 0.0;
+    const std::vector<double> m = b.centre();
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      const double w = box.width(k) > 0 ? b.width(k) / box.width(k) : 0.0;
+      if (w > widest && m[k] > b.lo[k] && m[k] < b.hi[k]) {
+        widest = w;
+        j = static_cast<int>(k);
+      }
+    }
+    if (j < 0) {
+      whole.push_back(std::move(b));
+      continue;
+    }
+    auto [l, r] = bisect(b, static_cast<std::size_t>(j));
+    open.push_back(std::move(l));
+    open.push_back(std::move(r));
+  }
+  whole.insert(whole.end(), open.begin(), open.end());
+  return whole;
+}
+
+Result prove_below(const Problem& p, double c, const Budget& b) {
+  if (b.pieces > 1)
+    return in_pieces(p, b, c, 0.0, -kInf, [&](const Problem& q, const Budget& one) { return prove_below(q, c, one); });
+  if (b.ledger) return shared_run(p, {"below", c, -kInf}, b, [&] { return prove_below(p, c, without_ledger(b)); });
+  return Engine(p, b, c, 0.0, -kInf).run();
+}
 Result bracket_sup(const Problem& p, double tolerance, const Budget& b, double floor) {
+  if (b.pieces > 1)
+    return in_pieces(p, b, std::nullopt, tolerance, floor,
+                     [&](const Problem& q, const Budget& one) { return bracket_sup(q, tolerance, one, floor); });
+  if (b.ledger)
+    return shared_run(p, {"sup", tolerance, floor}, b,
+                      [&] { return bracket_sup(p, tolerance, without_ledger(b), floor); });
   return Engine(p, b, std::nullopt, tolerance, floor).run();
 }
 

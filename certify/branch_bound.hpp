@@ -26,6 +26,10 @@
 #include "certify/box.hpp"
 #include "common/progress.hpp"
 
+namespace afsmc::proofs {
+class SearchLedger;
+}
+
 namespace afsmc::certify {
 
 enum class Domain { Outside, Partial, Inside };  // the box against the constraint set D
@@ -51,6 +55,10 @@ struct PointValue {
 struct Problem {
   std::string name;
   Box box;
+  // The values the problem is built from besides the study (joint, thresholds, proven constants, ...): with
+  // the name and the box they identify a run in a shared campaign (certify/shared_run.hpp), so a problem
+  // built from other values is never taken for this one.
+  std::vector<double> inputs;
   std::function<BoxEnclosure(const Box&)> enclose;              // thread-safe
   std::function<PointValue(const std::vector<double>&)> point;  // thread-safe
 };
@@ -63,6 +71,15 @@ struct Budget {
   bool monotonicity = true;        // fix a variable at its worst end where ∂f/∂x_j has one sign
   ProgressFn progress;             // after each round: boxes enclosed / max_boxes, at the end boxes / boxes
                                    // (may be empty; never a result)
+  // A campaign shared by N processes in rounds (certify/shared_run.hpp): runs are taken from it or computed
+  // as this shard's share; null: every run computed here.
+  proofs::SearchLedger* ledger = nullptr;
+  // The box cut into this many pieces (pieces_of), each run on its own with this budget (up to `pieces`
+  // times the work of one run, for as many processes to share), the results
+  // combined: below c, CERTIFIED when every piece is, FAIL as the first failing piece (in piece order);
+  // sup, the bracket [max attained, max proven upper], closed when within the tolerance of the best value
+  // attained (or the floor). 1: one run over the box.
+  std::size_t pieces = 1;
 };
 
 enum class Outcome {
@@ -86,6 +103,8 @@ struct Result {
   std::size_t unevaluable_boxes = 0;   // leaves whose enclosure was not finite and could not be split
   bool time_capped = false;
   bool budget_exhausted = false;
+  // With Budget::ledger: the run is not known yet (another shard's or a later round's); every figure NaN.
+  bool pending = false;
   double seconds = 0.0;  // wall clock (not part of the verdict)
 };
 
@@ -100,5 +119,9 @@ Result bracket_sup(const Problem& p, double tolerance, const Budget& b,
 
 // (upper − attained)/|attained| (infinite when nothing was attained or attained is 0).
 double relative_width(double attained, double upper);
+
+// The box cut into n pieces: breadth-first, each piece halved across its widest side relative to the box's
+// (the lowest index on ties; zero-width sides never), in that order; fewer when no side can be cut.
+std::vector<Box> pieces_of(const Box& box, std::size_t n);
 
 }  // namespace afsmc::certify

@@ -1,5 +1,6 @@
 #pragma once
-// The branch-and-bound budget of a [certify] configuration; `boxes` reports each run's boxes (may be empty).
+// The branch-and-bound budget of a [certify] configuration; `boxes` reports each run's boxes (may be empty);
+// `ledger`: a shared campaign's (certify/shared_run.hpp), or null.
 #include <algorithm>
 #include <thread>
 
@@ -8,9 +9,11 @@
 
 namespace afsmc::certify {
 
-inline Budget budget_of(const CertifyConfig& c, const ProgressFn& boxes = {}) {
+inline Budget budget_of(const CertifyConfig& c, const ProgressFn& boxes = {}, proofs::SearchLedger* ledger = nullptr) {
   Budget b;
   b.progress = boxes;
+  b.ledger = ledger;
+  b.pieces = static_cast<std::size_t>(std::max(1, c.pieces));
   b.max_boxes = static_cast<std::size_t>(c.max_boxes);
   b.max_seconds = c.max_seconds;
   b.threads =

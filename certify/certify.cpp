@@ -9,6 +9,7 @@
 #include "certify/composition.hpp"
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
+#include "certify/shared_run.hpp"
 #include "common/errors.hpp"
 #include "common/special_values.hpp"
 
@@ -134,11 +135,10 @@ SupRun sup_of(Evidence& e, const std::vector<Problem>& problems, double toleranc
 }
 
 Evidence lambda_min_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, double searched,
-                                const ProgressFn& boxes) {
+                                const Budget& b) {
   Evidence e =
       make(sys, "C.O5.lambda_min", "eq. (5)", {PaperItem::Eq5},
            "M(q) positive definite over the region: proven lower bound of min lambda_min((M + M^T)/2) > 0", false);
-  const Budget b = budget_of(c, boxes);
   const Problem p = mass_lambda_min_problem(sys);
   const Result r = bracket_sup(p, c.constant_tolerance, b);  // sup of −λ_min
   record_run(e, r, "");
@@ -161,6 +161,7 @@ Evidence lambda_min_certificate(const proofs::ProofSystem& sys, const CertifyCon
     e.strength = Strength::Certified;
     return e;
   }
+  if (r.pending) return e;  // the next run depends on this one
   if (std::isfinite(best) && best <= 0) {
     // Not positive definite somewhere: look for a box where that is proven.
     const Result v = prove_below(p, 0.0, b);
@@ -445,7 +446,9 @@ Evidence decrease_certificate(const proofs::ProofSystem& sys, const std::optiona
 // counts; anything else leaves the decision to the 22-variable problem (`relaxation` is then unset).
 std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const CertifyConfig& c,
                                          const ProvenConstants& k, const Budget& b, std::vector<std::string>& notes) {
+  const std::size_t mark = pending_runs(b);
   const SurfaceHull hull = surface_hull(sys, b);
+  if (pending_runs(b) > mark) return std::nullopt;  // the next run is over the hull
   if (!hull.ok) {
     notes.push_back("relaxation in s: no finite hull of s, not attempted");
     return std::nullopt;
@@ -485,7 +488,10 @@ Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfi
                               const Budget& b) {
   if (!k.ok()) return without_constants(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10}, kAdequacyClaim);
   std::vector<std::string> relaxation_notes;
+  const std::size_t mark = pending_runs(b);
   if (std::optional<Evidence> r = reduced_adequacy(sys, c, k, b, relaxation_notes)) return *r;
+  if (pending_runs(b) > mark)
+    return without_constants(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10}, kAdequacyClaim);
   Evidence e = with_constants(condition_certificate(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10},
                                                     kAdequacyClaim, adequacy_problem(sys, k.upper), b),
                               k.upper, c.constant_slack);
@@ -522,7 +528,8 @@ Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfi
 
 std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                           const SearchedConstants& searched, const Progress& progress,
-                                          const std::vector<std::string>& only, const ProgressFn& boxes) {
+                                          const std::vector<std::string>& only, const ProgressFn& boxes,
+                                          proofs::SearchLedger* ledger) {
   validate(config);
   const auto& ids = certificate_ids();
   for (const std::string& id : only)
@@ -535,20 +542,26 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
     if (progress) progress("certify: " + what);
   };
   const ProgressFn runs = prefixed(boxes, "certify: ");
-  const Budget b = budget_of(config, runs);  // every run of these certificates reports its boxes
+  // Every run of these certificates reports its boxes. In a shared campaign a step stops where a run it
+  // depends on is pending (certify/shared_run.hpp).
+  const Budget b = budget_of(config, runs, ledger);
   std::vector<Evidence> out;
   if (wanted("C.O5.lambda_min")) {
     step("lambda_min(M)");
-    out.push_back(lambda_min_certificate(sys, config, searched.m_min, runs));
+    out.push_back(lambda_min_certificate(sys, config, searched.m_min, b));
   }
   // C.O10.decrease is composed from C.O9.bound and C.O10.adequacy, which need the three constants.
   const bool conditions = wanted("C.O9.bound") || wanted("C.O10.adequacy") || wanted("C.O10.decrease");
   auto constant_wanted = [&](const std::string& id) { return conditions || wanted(id); };
   std::optional<Evidence> bound, adequacy;
+  std::size_t conditions_mark = pending_runs(b);
   if (conditions || wanted("C.O5.mu") || wanted("C.O9.beta1") || wanted("C.O9.beta2")) {
+    const std::size_t constants_mark = pending_runs(b);
     const ProvenConstants k = prove_constants(sys, config, searched, b, constant_wanted, step);
     for (const Evidence& e : k.evidence)
       if (wanted(e.id)) out.push_back(e);
+    if (conditions && pending_runs(b) > constants_mark) return out;  // (9) and (10) need the constants
+    conditions_mark = pending_runs(b);
     if (conditions) {
       step("O9.bound");
       bound = bound_certificate(sys, config, k, b);
@@ -559,6 +572,7 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
     }
   }
   if (wanted("C.O10.decrease")) {
+    if (pending_runs(b) > conditions_mark) return out;  // composed from (9) and (10)
     step("O10.decrease");
     out.push_back(decrease_certificate(sys, bound, adequacy, b));
   }

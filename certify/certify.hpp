@@ -22,6 +22,7 @@
 #include "common/evidence.hpp"
 #include "common/progress.hpp"
 #include "proofs/closed_loop.hpp"
+#include "proofs/search_ledger.hpp"
 
 namespace afsmc::certify {
 
@@ -41,9 +42,12 @@ using Progress = std::function<void(const std::string&)>;
 // All seven in the order above; `only` (ids) restricts the evidence returned, and the runs to those and the
 // constants they need (C.O9.bound and C.O10.adequacy need C.O5.mu, C.O9.beta1, C.O9.beta2). Throws
 // InputError (certify_config.hpp: validate) for a budget out of range or an unknown id in `only`.
+// `ledger`: a campaign shared by N shards (certify/shared_run.hpp); while any of its runs is pending the
+// evidence is incomplete and only the ledger's new entries count.
 std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                           const SearchedConstants& searched, const Progress& progress = {},
-                                          const std::vector<std::string>& only = {}, const ProgressFn& boxes = {});
+                                          const std::vector<std::string>& only = {}, const ProgressFn& boxes = {},
+                                          proofs::SearchLedger* ledger = nullptr);
 
 // The ids certify_obligations returns, in order.
 const std::vector<std::string>& certificate_ids();

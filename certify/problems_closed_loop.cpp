@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "certify/norms.hpp"
+#include "certify/problem_inputs.hpp"
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
 
@@ -33,14 +34,16 @@ double switching_floor_of(const proofs::ProofSystem& sys, const SlidingDomain& d
 }
 
 template <class ValueOf>
-Problem closed_loop_problem(const proofs::ProofSystem& sys, std::string name, bool absolute, bool over_domain,
-                            ValueOf value_of, bool switching_floor = false) {
+Problem closed_loop_problem(const proofs::ProofSystem& sys, std::string name, std::vector<double> inputs, bool absolute,
+                            bool over_domain, ValueOf value_of, bool switching_floor = false) {
   auto sp = std::make_shared<const proofs::ProofSystem>(sys);
   const SlidingDomain dom = sliding_domain(sys);
   const double floor = switching_floor ? switching_floor_of(sys, dom) : 0.0;
   Problem p;
   p.name = std::move(name);
   p.box = region_box(sys.region);
+  p.inputs = std::move(inputs);
+  for (double v : {absolute ? 1.0 : 0.0, over_domain ? 1.0 : 0.0, floor}) p.inputs.push_back(v);
   p.enclose = [sp, dom, absolute, over_domain, value_of, switching_floor, floor](const Box& box) {
     BoxEnclosure out;
     bool structured = false;
@@ -106,26 +109,29 @@ Problem closed_loop_problem(const proofs::ProofSystem& sys, std::string name, bo
 }  // namespace
 
 Problem lambda_rate_problem(const proofs::ProofSystem& sys, int joint) {
-  return closed_loop_problem(sys, "|lambdadot_" + std::to_string(joint + 1) + "|", true, false,
+  return closed_loop_problem(sys, "|lambdadot_" + std::to_string(joint + 1) + "|",
+                             problem_inputs(sys, {static_cast<double>(joint)}), true, false,
                              [joint](const proofs::ProofSystem&, const auto& c) { return c.lambda_rate[joint]; });
 }
 
 Problem adequacy_problem(const proofs::ProofSystem& sys, const proofs::Constants& k) {
-  return closed_loop_problem(sys, "RHS(10) - LHS(10)", false, true, [k](const proofs::ProofSystem& s, const auto& c) {
-    using T = std::decay_t<decltype(c.V)>;
-    return T(proofs::rhs_eq10(k, c) - proofs::switching_power(s, c));
-  });
+  return closed_loop_problem(sys, "RHS(10) - LHS(10)", constants_inputs(sys, k), false, true,
+                             [k](const proofs::ProofSystem& s, const auto& c) {
+                               using T = std::decay_t<decltype(c.V)>;
+                               return T(proofs::rhs_eq10(k, c) - proofs::switching_power(s, c));
+                             });
 }
 
 Problem decrease_problem(const proofs::ProofSystem& sys) {
   return closed_loop_problem(
-      sys, "dV/dt", false, true, [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; }, true);
+      sys, "dV/dt", problem_inputs(sys), false, true, [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; },
+      true);
 }
 
 Problem bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k) {
-  return closed_loop_problem(sys, "dV/dt - RHS(9)", false, true, [k](const proofs::ProofSystem& s, const auto& c) {
-    return proofs::vdot_minus_rhs_eq9(s, k, c);
-  });
+  return closed_loop_problem(
+      sys, "dV/dt - RHS(9)", constants_inputs(sys, k), false, true,
+      [k](const proofs::ProofSystem& s, const auto& c) { return proofs::vdot_minus_rhs_eq9(s, k, c); });
 }
 
 }  // namespace afsmc::certify

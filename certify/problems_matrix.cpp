@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "certify/norms.hpp"
+#include "certify/problem_inputs.hpp"
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
 #include "proofs/objectives.hpp"
@@ -20,6 +21,7 @@ Problem matrix_problem(const proofs::ProofSystem& sys, std::string name, MatrixM
   Problem p;
   p.name = std::move(name);
   p.box = region_box(sys.region);
+  p.inputs = problem_inputs(sys, {static_cast<double>(measure)});
   p.enclose = [sp, measure, matrix_of](const Box& box) {
     BoxEnclosure out;
     const Enclosures<9> e = enclose_outputs<9>(box, [&](const auto& x, auto& o) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 
+#include "certify/problem_inputs.hpp"
 #include "certify/problems_reaching.hpp"
 #include "certify/region_enclosure.hpp"
 #include "certify/sliding_rate.hpp"
@@ -81,6 +82,7 @@ Problem sliding_rate_problem(const proofs::ProofSystem& sys, int joint, const Bo
   Problem p;
   p.name = "sign(s_" + std::to_string(joint + 1) + ") sdot_" + std::to_string(joint + 1);
   p.box = box;
+  p.inputs = problem_inputs(sys, {static_cast<double>(joint), t, on_face ? 1.0 : 0.0});
   p.enclose = [sp, dom, joint](const Box& b) {
     const SlidingSplit kink = kink_cut(sp->controller, joint, b);
     BoxEnclosure out;
@@ -127,6 +129,7 @@ Problem error_face_problem(const proofs::ProofSystem& sys, int joint, const Box&
   Problem p;
   p.name = "e_" + std::to_string(joint + 1) + " edot_" + std::to_string(joint + 1) + " at e_" +
            std::to_string(joint + 1) + " = " + std::to_string(side_epsilon);
+  p.inputs = problem_inputs(sys, {static_cast<double>(joint), side_epsilon, sigma});
   const std::vector<double> c = box.centre();
   p.box = Box{c, c};
   const std::size_t ke = 6 + joint, ked = 9 + joint;

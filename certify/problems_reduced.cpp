@@ -9,6 +9,7 @@
 
 #include "certify/grad_interval.hpp"
 #include "certify/norms.hpp"
+#include "certify/problem_inputs.hpp"
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
 
@@ -22,6 +23,7 @@ Problem surface_problem(const proofs::ProofSystem& sys, int joint, double sign) 
   Problem p;
   p.name = std::string(sign > 0 ? "" : "-") + "s_" + std::to_string(joint + 1);
   p.box = region_box(sys.region);
+  p.inputs = problem_inputs(sys, {static_cast<double>(joint), sign});
   p.enclose = [sp, joint, sign](const Box& box) {
     BoxEnclosure out;
     const Enclosures<1> e = enclose_outputs<1>(box, [&](const auto& x, auto& o) {
@@ -93,6 +95,7 @@ Problem adequacy_reduced_problem(const proofs::ProofSystem& sys, const proofs::C
   const Vec3<double> e_star = largest_error(sys.region);
   Problem p;
   p.name = "RHS(10) - LHS(10) over (s, max ||e||)";
+  p.inputs = constants_inputs(sys, k);  // the hull is the box
   for (int i = 0; i < 3; ++i) {
     p.box.lo.push_back(hull.s[i].lower());
     p.box.hi.push_back(hull.s[i].upper());

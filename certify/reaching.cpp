@@ -10,6 +10,7 @@
 #include "certify/problems_reaching.hpp"
 #include "certify/region_enclosure.hpp"
 #include "certify/sampled_data.hpp"
+#include "certify/shared_run.hpp"
 #include "certify/sliding_rate.hpp"
 #include "common/special_values.hpp"
 
@@ -39,6 +40,9 @@ void record(Evidence& e, const Result& r, const std::string& prefix) {
   if (r.budget_exhausted) e.notes.push_back(prefix + ": stopped at the box budget (certify.max_boxes)");
 }
 
+// An attempt at a scale with a run pending: the scale search cannot go on in this walk.
+struct PendingStep {};
+
 void set_point(Evidence& e, const std::vector<double>& x) {
   if (x.empty()) return;
   for (const auto& [name, v] : proofs::describe_point(x)) e.counterexample[name] = v;
@@ -53,9 +57,8 @@ struct Rates {
 };
 
 Rates sliding_rates(Evidence& e, const proofs::ProofSystem& sys, const CertifyConfig& c, const Box& box,
-                    const std::string& prefix, const ProgressFn& boxes) {
+                    const std::string& prefix, const Budget& b) {
   Rates out;
-  const Budget b = budget_of(c, boxes);
   for (int i = 0; i < 3; ++i) {
     const Problem p = sliding_rate_problem(sys, i, box, sys.controller.switching.phi[i], false);
     // The bracket's tolerance is β2's (certify.beta2_tolerance): ṡ carries λ̇ through the closed loop too.
@@ -114,7 +117,7 @@ const std::vector<std::string>& trajectory_certificate_ids() {
 }
 
 Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set,
-                                const ProgressFn& box_progress) {
+                                const ProgressFn& box_progress, proofs::SearchLedger* ledger) {
   std::ostringstream claim;
   claim.precision(6);
   claim << "B = {|e_i| <= eps_i, |s_i| <= sigma_i}, eps = " << vec_text(set.epsilon)
@@ -142,7 +145,7 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
   e.notes.push_back(
       "valid for references with q_des in [q_lo + eps, q_hi - eps], |qd_des_i| <= qd_max_i - edot_max_i "
       "(figures qd_des_max.jointN), |qdd_des| <= the region's bound");
-  const Budget b = budget_of(c, box_progress);
+  const Budget b = budget_of(c, box_progress, ledger);
   bool all = true;
   std::size_t boxes = 0;
   for (int i = 0; i < 3 && e.verdict != Verdict::Fail; ++i) {
@@ -214,13 +217,15 @@ SettlingInputs unproven_settling(const control::ControllerConfig& c) {
 }  // namespace
 
 Evidence settling_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set,
-                              const std::string& context, SettlingBound& sb, const ProgressFn& runs) {
+                              const std::string& context, SettlingBound& sb, const ProgressFn& runs,
+                              proofs::SearchLedger* ledger) {
   const Vec3<double> phi = sys.controller.switching.phi;
   const LambdaRange lr = lambda_range(sys.controller);
   sb.inputs = unproven_settling(sys.controller);
   sb.bound = kNaN;
   Evidence st = settling_evidence(sys);
-  const Rates set_rates = sliding_rates(st, sys, c, set_box(sys.controller, sys.region, set), "eta_set", runs);
+  const Rates set_rates =
+      sliding_rates(st, sys, c, set_box(sys.controller, sys.region, set), "eta_set", budget_of(c, runs, ledger));
   judge_rates(st, set_rates, "over B outside the layer");
   if (st.verdict != Verdict::Pass) return st;
   sb.inputs.eta = set_rates.proven;
@@ -250,7 +255,8 @@ Evidence settling_certificate(const proofs::ProofSystem& sys, const CertifyConfi
 }
 
 TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const CertifyConfig& c, const Progress& progress,
-                                       const TrajectoryOptions& options, const ProgressFn& boxes) {
+                                       const TrajectoryOptions& options, const ProgressFn& boxes,
+                                       proofs::SearchLedger* ledger) {
   validate(c);
   const ProgressFn runs = prefixed(boxes, "certify: ");
   auto step = [&](const std::string& what) {
@@ -279,7 +285,8 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   step("R.reaching");
   Evidence reach = make(sys, "R.reaching", "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
                         "per joint, s_i sdot_i <= -eta_i |s_i| where |s_i| >= phi_i over the region, eta_i > 0 proven");
-  const Rates region_rates = sliding_rates(reach, sys, c, region_box(sys.region), "eta", runs);
+  const Budget b = budget_of(c, runs, ledger);
+  const Rates region_rates = sliding_rates(reach, sys, c, region_box(sys.region), "eta", b);
   judge_rates(reach, region_rates, "over the region outside the layer");
   out.evidence.push_back(reach);
 
@@ -287,8 +294,12 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   step("R.invariant (scale search)");
   const double k_hi = largest_scale(sys.controller, sys.region);
   std::vector<std::string> tried;
+  // In a shared campaign each attempt decides the next: the walk stops at one with a run pending
+  // (certify/shared_run.hpp); the evidence is then incomplete and only the ledger's new entries count.
   auto attempt = [&](double k) {
-    const Evidence e = invariance_certificate(sys, c, scaled_set(sys.controller, k), runs);
+    const std::size_t mark = pending_runs(b);
+    const Evidence e = invariance_certificate(sys, c, scaled_set(sys.controller, k), runs, ledger);
+    if (pending_runs(b) > mark) throw PendingStep{};
     std::ostringstream n;
     n.precision(6);
     n << "scale " << k << ": " << to_string(e.verdict) << " (" << e.figures.at("boxes") << " boxes)";
@@ -297,35 +308,39 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
     return e;
   };
   Evidence inv;
-  if (!(k_hi >= 1.0)) {
-    inv = make(sys, "R.invariant", "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
-               "a forward-invariant box B containing the boundary layer");
-    inv.worst = kNaN;
-    inv.notes.push_back("the region's |qdot| bound leaves no room for B at scale 1 (largest scale " +
-                        std::to_string(k_hi) + ")");
-  } else {
-    inv = attempt(k_hi);
-    if (!(inv.verdict == Verdict::Pass && inv.strength == Strength::Certified)) {
-      Evidence lo = attempt(1.0);
-      if (lo.verdict == Verdict::Pass && lo.strength == Strength::Certified) {
-        double a = 1.0, z = k_hi;
-        for (int s = 0; s < options.bisection_steps; ++s) {
-          const double m = 0.5 * (a + z);
-          Evidence em = attempt(m);
-          if (em.verdict == Verdict::Pass && em.strength == Strength::Certified) {
-            a = m;
-            lo = std::move(em);
-          } else {
-            z = m;
+  try {
+    if (!(k_hi >= 1.0)) {
+      inv = make(sys, "R.invariant", "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
+                 "a forward-invariant box B containing the boundary layer");
+      inv.worst = kNaN;
+      inv.notes.push_back("the region's |qdot| bound leaves no room for B at scale 1 (largest scale " +
+                          std::to_string(k_hi) + ")");
+    } else {
+      inv = attempt(k_hi);
+      if (!(inv.verdict == Verdict::Pass && inv.strength == Strength::Certified)) {
+        Evidence lo = attempt(1.0);
+        if (lo.verdict == Verdict::Pass && lo.strength == Strength::Certified) {
+          double a = 1.0, z = k_hi;
+          for (int s = 0; s < options.bisection_steps; ++s) {
+            const double m = 0.5 * (a + z);
+            Evidence em = attempt(m);
+            if (em.verdict == Verdict::Pass && em.strength == Strength::Certified) {
+              a = m;
+              lo = std::move(em);
+            } else {
+              z = m;
+            }
           }
+          lo.notes.push_back("scale search: largest certified scale " + std::to_string(a) + "; not certified at " +
+                             std::to_string(z));
         }
-        lo.notes.push_back("scale search: largest certified scale " + std::to_string(a) + "; not certified at " +
-                           std::to_string(z));
+        inv = std::move(lo);
       }
-      inv = std::move(lo);
+      inv.figures["largest_scale"] = k_hi;
+      for (const std::string& t : tried) inv.notes.push_back("scale search: " + t);
     }
-    inv.figures["largest_scale"] = k_hi;
-    for (const std::string& t : tried) inv.notes.push_back("scale search: " + t);
+  } catch (const PendingStep&) {
+    return out;
   }
   out.set_certified = inv.verdict == Verdict::Pass && inv.strength == Strength::Certified;
   if (out.set_certified) out.set = scaled_set(sys.controller, inv.figures.at("scale"));
@@ -335,8 +350,11 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   step("R.settling");
   SettlingBound sb;
   if (out.set_certified) {
+    const std::size_t mark = pending_runs(b);
     out.evidence.push_back(settling_certificate(
-        sys, c, out.set, "the paper: settling under 0.5 s, from the Section 4 initial state far outside B", sb, runs));
+        sys, c, out.set, "the paper: settling under 0.5 s, from the Section 4 initial state far outside B", sb, runs,
+        ledger));
+    if (pending_runs(b) > mark) return out;  // R.sampled needs eta over B
     out.settling = sb.inputs;
     out.band = sb.band;
     out.settling_bound = sb.bound;
@@ -348,7 +366,7 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
 
   // R.sampled: the same sliding condition under the controller's zero-order hold (certify/sampled_data.hpp).
   step("R.sampled");
-  out.evidence.push_back(sampled_data_certificate(sys, c, out, options.sample_time, options.continuous, runs));
+  out.evidence.push_back(sampled_data_certificate(sys, c, out, options.sample_time, options.continuous, runs, ledger));
   return out;
 }
 

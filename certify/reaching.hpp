@@ -39,13 +39,16 @@ struct TrajectoryOptions {
 
 // Throws InputError (validate) for a budget out of range. `progress`: the certificate being made; `boxes`: the
 // boxes of each branch-and-bound run (both may be empty; neither changes a result).
+// `ledger`: a campaign shared by N shards (certify/shared_run.hpp); while any of its runs is pending the
+// evidence is incomplete (each step that depends on a pending run is not walked) and only the ledger's new
+// entries count.
 TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                        const Progress& progress = {}, const TrajectoryOptions& options = {},
-                                       const ProgressFn& boxes = {});
+                                       const ProgressFn& boxes = {}, proofs::SearchLedger* ledger = nullptr);
 
 // R.invariant for one given set: the 9 face runs (s-face per joint, e-faces ± per joint); `boxes` as above.
 Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config, const TrajectorySet& set,
-                                const ProgressFn& boxes = {});
+                                const ProgressFn& boxes = {}, proofs::SearchLedger* ledger = nullptr);
 
 // R.settling for a certified set B: η_i^B bracketed over B's covering box, then the bounds of settling.hpp.
 // `context`: what the bound is compared with, for the note; `bound` receives η^B, the band and the bound.
@@ -55,7 +58,8 @@ struct SettlingBound {
   double bound = std::numeric_limits<double>::quiet_NaN();  // sup over B [s]; NaN when not certified
 };
 Evidence settling_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config, const TrajectorySet& set,
-                              const std::string& context, SettlingBound& bound, const ProgressFn& boxes = {});
+                              const std::string& context, SettlingBound& bound, const ProgressFn& boxes = {},
+                              proofs::SearchLedger* ledger = nullptr);
 
 const std::vector<std::string>& trajectory_certificate_ids();
 

@@ -9,7 +9,9 @@
 
 #include "certify/budget.hpp"
 #include "certify/evidence_names.hpp"
+#include "certify/problem_inputs.hpp"
 #include "certify/region_enclosure.hpp"
+#include "certify/shared_run.hpp"
 #include "certify/sliding_rate.hpp"
 #include "common/dual.hpp"
 #include "common/special_values.hpp"
@@ -108,6 +110,7 @@ Problem rate_problem(const proofs::ProofSystem& sys, Quantity q, int joint, doub
                                          : "dlambda/d edot_") +
            std::to_string(joint + 1);
   p.box = box;
+  p.inputs = problem_inputs(sys, {static_cast<double>(q), static_cast<double>(joint), sign, hold[0], hold[1], hold[2]});
   p.enclose = [sp, pick, hold](const Box& b) {
     BoxEnclosure out;
     const Enclosures<1> e = enclose_outputs<1>(b, [&](const auto& x, auto& o) {
@@ -166,13 +169,16 @@ double magnitude_bound(const proofs::ProofSystem& sys, Quantity q, int joint, co
   Budget run = b;
   run.max_boxes = std::min(b.max_boxes, kRateBoxes);
   double up = -std::numeric_limits<double>::infinity();
+  bool pending = false;
   for (double sign : {1.0, -1.0}) {
     const Frozen f = freeze_inert(rate_problem(sys, q, joint, sign, box, hold), boxes);
     const Result r = bracket_sup(f.problem, kRateTolerance, run);
+    pending = pending || r.pending;
+    if (r.pending) continue;
     boxes += r.boxes;
     up = std::max(up, (Interval(r.upper) + Interval(f.slack)).upper());  // proven whatever the bracket's width
   }
-  return up;
+  return pending ? kNaN : up;
 }
 
 // |M|, |M⁻¹| and |d/dt M⁻¹| entrywise over the box (one enclosure each: they enter ρ as factors).
@@ -281,7 +287,7 @@ HoldBound hold_bound(const proofs::ProofSystem& sys, const Inputs& in, const Tra
 
 Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                   const TrajectorySets& sets, double sample_time, bool continuous,
-                                  const ProgressFn& box_progress) {
+                                  const ProgressFn& box_progress, proofs::SearchLedger* ledger) {
   Evidence e = make_evidence(
       "R.sampled", "eqs. (1), (3), (7); zero-order hold", {PaperItem::Eq1, PaperItem::Eq3, PaperItem::Eq7},
       "the sliding condition over B survives the controller's zero-order hold: eta_i^B > Ts rho_i, "
@@ -315,7 +321,8 @@ Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyC
   Inputs in;
   in.box = set_box(sys.controller, sys.region, sets.set);
   in.mass = mass_bounds(sys, in.box);
-  const Budget b = budget_of(config, box_progress);
+  const Budget b = budget_of(config, box_progress, ledger);
+  const std::size_t mark = pending_runs(b);
   std::size_t boxes = 0;
   if (sys.controller.kind == control::ControllerKind::Afsmc)
     for (int i = 0; i < 3; ++i)
@@ -330,6 +337,7 @@ Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyC
     at_ts = hold_bound(sys, in, sets, sample_time, b);
     boxes += at_ts.boxes;
   }
+  if (pending_runs(b) > mark) return e;  // the largest Ts depends on every bound so far
   for (int i = 0; i < 3; ++i) {
     e.figures[joint_key("hold_guess_taudot", i)] = in.guess[i];
     e.figures[joint_key("taudot_max", i)] = at_ts.T[i];
@@ -361,6 +369,7 @@ Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyC
     double checked = at_ts.survives() ? sample_time : 0.0;
     for (double t = 0.98 * estimate; at_ts.survives() && t > sample_time && std::isfinite(t); t *= 0.5) {
       const HoldBound h = hold_bound(sys, in, sets, t, b);
+      if (pending_runs(b) > mark) break;  // the next Ts depends on this one (certify/shared_run.hpp)
       boxes += h.boxes;
       if (h.survives()) {
         checked = t;

@@ -19,9 +19,9 @@
 namespace afsmc::certify {
 
 // `sample_time` is the controller's Ts; `continuous` true when the study's controller has no hold; `boxes`
-// reports each branch-and-bound run's boxes (may be empty).
+// reports each branch-and-bound run's boxes (may be empty); `ledger`: as certify_trajectory_sets's.
 Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                   const TrajectorySets& sets, double sample_time, bool continuous,
-                                  const ProgressFn& boxes = {});
+                                  const ProgressFn& boxes = {}, proofs::SearchLedger* ledger = nullptr);
 
 }  // namespace afsmc::certify

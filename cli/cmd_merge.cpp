@@ -1,7 +1,7 @@
 // afsmc merge: joins the parts of a sharded campaign (report, gate, prove, check or simulate --monte-carlo with
 // --shard K/N) into the complete campaign, byte for byte what --shard 1/1 writes; refuses parts of different
 // campaigns or a missing or duplicated shard (exit 2, naming what differs). Exit 5 when the shards share the
-// proof chain and it needs another round (`--continue`).
+// proof chain and the trajectory sets and they need another round (`--continue`).
 #include <iostream>
 #include <memory>
 #include <string>
@@ -31,13 +31,16 @@ int run_merge(const MergeOptions& o) {
   if (merged.pending > 0) {
     // The shards share the proof chain in rounds: each round completes what the one before made computable.
     std::cout << "merged " << parts.size() << " part(s) of round " << merged.round << " of `" << command << "` into "
-              << o.out << "; the proof chain has " << merged.pending << " step(s) still pending: run round "
-              << merged.round + 1 << " (" << command << " --shard K/N --continue " << o.out
-              << " --out part-K.json for K = 1..N, any N) and merge it\n";
+              << o.out << "; the shared proof chain and trajectory sets have " << merged.pending
+              << " step(s) still pending: run round " << merged.round + 1 << " (" << command
+              << " --shard K/N --continue " << o.out << " --out part-K.json for K = 1..N, any N) and merge it\n";
     return kExitNextRound;
   }
   std::cout << "merged " << parts.size() << " part(s) of `" << command << "` (" << merged.units.data.size()
-            << " units) into " << o.out << "\n";
+            << " units) into " << o.out;
+  // Work of earlier rounds the final walk did not ask for (0 when every step's inputs are declared).
+  if (merged.unused > 0) std::cout << "; " << merged.unused << " step(s) computed in earlier rounds were not needed";
+  std::cout << "\n";
   return kExitOk;
 }
 

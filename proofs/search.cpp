@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
+#include "common/bits_hex.hpp"
 #include "common/process_pool.hpp"
 
 namespace afsmc::proofs {
@@ -330,14 +329,6 @@ SearchOutcome cell_from_bytes(const std::string& b, bool maximize) {
   }
   if (!r.at_end()) throw std::runtime_error("worst_case_search: a cell's result has trailing bytes");
   return o;
-}
-
-std::string bits_hex(double v) {
-  std::uint64_t u = 0;
-  std::memcpy(&u, &v, sizeof u);
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(u));
-  return b;
 }
 
 // What identifies a search in a ledger (search_ledger.hpp): the region, the plant and the settings are

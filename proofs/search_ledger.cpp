@@ -5,8 +5,8 @@
 
 namespace afsmc::proofs {
 
-SearchLedger::SearchLedger(std::map<std::string, std::string> known, ShardSpec shard, bool compute, int busy)
-    : known_(std::move(known)), shard_(shard), compute_(compute), busy_(shard.count > 1 ? busy : 0) {}
+SearchLedger::SearchLedger(std::map<std::string, std::string> known, ShardSpec shard, bool compute)
+    : known_(std::move(known)), shard_(shard), compute_(compute) {}
 
 const std::string* SearchLedger::find(const std::string& key) const {
   const auto it = known_.find(key);
@@ -17,10 +17,7 @@ const std::string* SearchLedger::find(const std::string& key) const {
 
 bool SearchLedger::owns_next_missing() {
   const std::size_t i = missing_met_++;
-  if (busy_ == 0) return compute_ && static_cast<int>(i % static_cast<std::size_t>(shard_.count)) + 1 == shard_.index;
-  int owner = static_cast<int>(i % static_cast<std::size_t>(shard_.count - 1)) + 1;  // over the others
-  if (owner >= busy_) ++owner;
-  return compute_ && owner == shard_.index;
+  return compute_ && static_cast<int>(i % static_cast<std::size_t>(shard_.count)) + 1 == shard_.index;
 }
 
 void SearchLedger::record(const std::string& key, std::string bytes) {

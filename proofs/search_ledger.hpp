@@ -6,15 +6,18 @@
 //   - takes a search whose every cell is known from those cells (the outcome is the unsharded one, bit for
 //     bit: cells are computed and merged exactly as worst_case_search does),
 //   - computes, of a search with cells missing, the missing cells it owns (the i-th missing cell met on the
-//     walk belongs to shard i mod N + 1, or round-robin past a busy shard: the walk is the same in every
-//     shard, since it reads only the state), and the search is pending; its outcome is NaN, not found,
+//     walk belongs to shard i mod N + 1: the walk is the same in every shard, since it reads only the
+//     state), and the search is pending; its outcome is NaN, not found,
 //   - computes nothing for a pending search whose inputs (Objective::inputs) hold a NaN after an earlier
 //     search was pending: its constants come from a pending search and would be wrong.
 // The merge of a round's parts unions the cells; the next round goes one step further. Every round
 // completes at least the first pending search (nothing before it is pending, so its cells are computed),
-// so the chain completes after at most as many rounds as it has searches; the default study's needs three
-// (O5, β1, β2 and V̇; then (9) and (10); then the certificates). A search is keyed by its name, sense, gain
-// K and inputs, so a cell computed with inputs that later change is never taken for the final one.
+// so the chain completes after at most as many rounds as it has searches and runs; the default study's
+// searches need two (O5, β1, β2 and V̇; then (9) and (10)), its certificates and trajectory sets four more
+// (the campaign of `afsmc prove` and `afsmc gate`: six). A search is keyed by its name, sense, gain
+// K and inputs, so a cell computed with inputs that later change is never taken for the final one. The
+// branch-and-bound runs of the certificates C.* and R.* are entries of the same ledger, under the same
+// rules (certify/shared_run.hpp).
 #include <cstddef>
 #include <map>
 #include <set>
@@ -27,9 +30,8 @@ namespace afsmc::proofs {
 class SearchLedger {
  public:
   // `known`: the entries of the state the round starts from. `compute`: false for the assembly (the merge
-  // and `--from`), which only reads. `busy`: a shard (1..N) that takes no share this round because it holds
-  // another long unit, or 0; ignored for N = 1.
-  SearchLedger(std::map<std::string, std::string> known, ShardSpec shard, bool compute, int busy = 0);
+  // and `--from`), which only reads.
+  SearchLedger(std::map<std::string, std::string> known, ShardSpec shard, bool compute);
 
   // The entry of the round's starting state (never one computed in this round: the walk must read the
   // same state in every shard), or null.
@@ -37,6 +39,8 @@ class SearchLedger {
   // Whether this shard computes the next missing item of the walk (and counts it as met).
   bool owns_next_missing();
   void record(const std::string& key, std::string bytes);
+  // Whether this shard computed `key` in this round.
+  bool recorded(const std::string& key) const { return fresh_.count(key) > 0; }
   // A search (or the certificates) could not be completed from the known entries.
   void mark_pending() { ++pending_; }
 
@@ -52,7 +56,6 @@ class SearchLedger {
   mutable std::set<std::string> used_;
   ShardSpec shard_;
   bool compute_ = false;
-  int busy_ = 0;
   std::size_t missing_met_ = 0, pending_ = 0;
 };
 

@@ -59,11 +59,7 @@ properties::Outcome outcome_of(const std::string& name, const std::string& field
   throw InputError(field, "unknown outcome '" + name + "'");
 }
 
-bool long_unit(const std::string& key) { return key == kProofChain || key == kTrajectorySets; }
-
-// The certificates' entry in a shared chain's ledger: they run once nothing of the obligations is pending,
-// so the obligations they bracket are the final ones and need no key of their own.
-constexpr const char* kCertificatesEntry = "certificates C.*";
+bool shared_unit(const std::string& key) { return key == kProofChain || key == kTrajectorySets; }
 
 }  // namespace
 
@@ -102,16 +98,11 @@ std::string property_part_key(const std::string& id, std::size_t part) {
 
 int unit_owner(const std::vector<std::string>& keys, std::size_t position, int n) {
   if (n <= 1) return 1;
-  if (keys.at(position) == kProofChain) return 0;  // shared by every shard, in rounds
-  const auto nn = static_cast<std::size_t>(n);
-  const std::size_t first = !keys.empty() && keys[0] == kProofChain ? 1 : 0;
-  std::size_t long_units = 0;  // they lead the list
-  while (first + long_units < keys.size() && long_unit(keys[first + long_units])) ++long_units;
-  position -= first;
-  if (position < long_units) return 1 + static_cast<int>(position % nn);
-  const std::size_t other = position - long_units;
-  if (nn <= long_units) return 1 + static_cast<int>(other % nn);
-  return 1 + static_cast<int>(long_units + other % (nn - long_units));
+  const bool shared = chain_shared(keys, n);
+  if (shared && shared_unit(keys.at(position))) return 0;  // shared by every shard, in rounds
+  std::size_t before = 0;                                  // shared units before `position`
+  for (std::size_t u = 0; shared && u < position; ++u) before += shared_unit(keys[u]) ? 1 : 0;
+  return 1 + static_cast<int>((position - before) % static_cast<std::size_t>(n));
 }
 
 ProofChain run_proof_chain(const study::Study& s, const CollectOptions& o, const StepProgress& progress,
@@ -122,28 +113,39 @@ ProofChain run_proof_chain(const study::Study& s, const CollectOptions& o, const
     c.certificates = certificates_group(s, o, c.obligations, progress);
     return c;
   }
-  if (ledger->pending() > 0 || !o.certificates || !c.obligations.gating) return c;  // as certificates_group
-  if (const std::string* known = ledger->find(kCertificatesEntry)) {
-    c.certificates = group_from(nlohmann::json::parse(*known), "ledger.certificates");
-    return c;
-  }
-  ledger->mark_pending();
-  if (ledger->owns_next_missing())
-    ledger->record(kCertificatesEntry, group_json(*certificates_group(s, o, c.obligations, progress)).dump());
+  // The certificates bracket the obligations' searched constants: walked once those are all known.
+  if (ledger->pending() > 0) return c;
+  c.certificates = certificates_group(s, o, c.obligations, progress, {}, ledger);
+  if (ledger->pending() > 0) c.certificates.reset();
   return c;
 }
+
+SharedUnits walk_shared_units(const study::Study& s, const CollectOptions& o, proofs::SearchLedger& ledger,
+                              bool with_sets) {
+  SharedUnits w;
+  w.chain = run_proof_chain(s, o, {}, &ledger);
+  if (with_sets) w.sets = trajectory_certificates(s, o, {}, {}, &ledger);
+  return w;
+}
+
+namespace {
+void set_shared_units(const SharedUnits& w, bool with_sets, CampaignUnits& units) {
+  units.data[kProofChain] = proof_chain_json(w.chain);
+  if (with_sets) units.data[kTrajectorySets] = trajectory_sets_json(w.sets);
+  units.ledger.clear();
+}
+}  // namespace
 
 bool chain_shared(const std::vector<std::string>& keys, int n) {
   return n > 1 && std::find(keys.begin(), keys.end(), kProofChain) != keys.end();
 }
 
-ChainAssembly assemble_shared_chain(const study::Study& run, const CollectOptions& o, CampaignUnits& units) {
+ChainAssembly assemble_shared_chain(const study::Study& run, const CollectOptions& o, CampaignUnits& units,
+                                    bool with_sets) {
   proofs::SearchLedger ledger(units.ledger, ShardSpec{1, 1}, false);
-  const ProofChain c = run_proof_chain(run, o, {}, &ledger);
+  const SharedUnits w = walk_shared_units(run, o, ledger, with_sets);
   const ChainAssembly a{ledger.pending(), ledger.unused()};
-  if (a.pending > 0) return a;
-  units.data[kProofChain] = proof_chain_json(c);
-  units.ledger.clear();
+  if (a.pending == 0) set_shared_units(w, with_sets, units);
   return a;
 }
 
@@ -152,15 +154,16 @@ bool trajectory_sets_run(const study::Study& s, const CollectOptions& o) {
 }
 
 std::vector<Evidence> trajectory_certificates(const study::Study& s, const CollectOptions& o,
-                                              const StepProgress& progress, const ProgressFn& boxes) {
+                                              const StepProgress& progress, const ProgressFn& boxes,
+                                              proofs::SearchLedger* ledger) {
   if (!trajectory_sets_run(s, o)) return {};
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
   return guarded_group("certificates", "Certified enclosures", false,
                        [&] {
                          return EvidenceGroup{"certificates", "Certified enclosures", false,
-                                              certify::certify_trajectory_sets(sys, s.certify, progress,
-                                                                               study::trajectory_options(s), boxes)
+                                              certify::certify_trajectory_sets(
+                                                  sys, s.certify, progress, study::trajectory_options(s), boxes, ledger)
                                                   .evidence};
                        })
       .items;
@@ -174,14 +177,15 @@ std::optional<EvidenceGroup> with_trajectory_sets(std::optional<EvidenceGroup> c
 }
 
 std::optional<EvidenceGroup> certificates_group(const study::Study& s, const CollectOptions& o, const EvidenceGroup& ob,
-                                                const StepProgress& progress, const ProgressFn& boxes) {
+                                                const StepProgress& progress, const ProgressFn& boxes,
+                                                proofs::SearchLedger* ledger) {
   if (!o.certificates || !ob.gating) return std::nullopt;
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
   return guarded_group("certificates", "Certified enclosures", false, [&] {
-    return EvidenceGroup{
-        "certificates", "Certified enclosures", false,
-        certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress, {}, boxes)};
+    return EvidenceGroup{"certificates", "Certified enclosures", false,
+                         certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress,
+                                                      {}, boxes, ledger)};
   });
 }
 
@@ -422,16 +426,14 @@ std::map<std::string, nlohmann::json> property_units(const study::Study& s, cons
   return out;
 }
 
-// One walk of the shared chain on `out.ledger` as shard `shard` (busy: search_ledger.hpp): the cells it
-// computes added to the ledger, or, for one shard that finds nothing pending, the chain as a unit of `out`.
-// True while the chain is not a unit yet.
-bool walk_shared_chain(const study::Study& s, const CollectOptions& o, const ShardSpec& shard, int busy,
-                       CampaignUnits& out) {
-  proofs::SearchLedger ledger(out.ledger, shard, true, busy);
-  const ProofChain c = run_proof_chain(s, o, {}, &ledger);
+// One walk of the shared units on `out.ledger` as shard `shard`: the cells and runs it computes added to
+// the ledger, or, for one shard that finds nothing pending, the units of `out`. True while they are not.
+bool walk_shared(const study::Study& s, const CollectOptions& o, const ShardSpec& shard, bool with_sets,
+                 CampaignUnits& out) {
+  proofs::SearchLedger ledger(out.ledger, shard, true);
+  const SharedUnits w = walk_shared_units(s, o, ledger, with_sets);
   if (shard.count == 1 && ledger.pending() == 0) {
-    out.data[kProofChain] = proof_chain_json(c);
-    out.ledger.clear();
+    set_shared_units(w, with_sets, out);
     return false;
   }
   out.ledger = ledger.entries();
@@ -444,22 +446,17 @@ CampaignUnits run_campaign_shard(const study::Study& loaded, const CollectOption
                                  const std::string& command, const CampaignUnits* base) {
   const study::Study s = o.quick ? quick_study(loaded, nullptr) : loaded;
   const std::vector<std::string> keys = campaign_unit_keys(s, command);
+  const bool with_sets = std::find(keys.begin(), keys.end(), kTrajectorySets) != keys.end();
   CampaignUnits out;
   if (base) {
-    // A later round: the units are the first round's; only the shared chain goes on: N > 1 shards walk it
-    // once (this round's share), one shard walks on until it is a unit, using every cell computed before.
+    // A later round: the units are the first round's; only the shared ones go on: N > 1 shards walk them
+    // once (this round's share), one shard walks on until they are units, using everything computed before.
     out = *base;
     if (out.data.count(kProofChain)) return out;
-    while (walk_shared_chain(s, o, shard, 0, out) && shard.count == 1) continue;
+    while (walk_shared(s, o, shard, with_sets, out) && shard.count == 1) continue;
     return out;
   }
-  if (chain_shared(keys, shard.count)) {
-    // The first round: the shard with the trajectory sets (often the longest unit) takes no cells.
-    int busy = 0;
-    for (std::size_t u = 0; u < keys.size(); ++u)
-      if (keys[u] == kTrajectorySets && trajectory_sets_run(s, o)) busy = unit_owner(keys, u, shard.count);
-    walk_shared_chain(s, o, shard, busy, out);
-  }
+  if (chain_shared(keys, shard.count)) walk_shared(s, o, shard, with_sets, out);
   std::vector<int> runs;
   std::vector<std::string> property_keys;
   for (std::size_t u = 0; u < keys.size(); ++u) {

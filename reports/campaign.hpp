@@ -6,10 +6,13 @@
 //                       each step needs the constants of the ones before (μ → β → (9) → (10)), so every
 //                       round computes the Ipopt cells (cell × starts) that have become computable, each
 //                       shard its share, and the merge assembles the chain once every step is known; the
-//                       certificates are one step, after the obligations. `afsmc merge` exits 5 while a
-//                       round is still needed (`--continue`).
+//                       certificates follow the obligations, their branch-and-bound runs shared the same
+//                       way (certify/shared_run.hpp). `afsmc merge` exits 5 while a round is still needed
+//                       (`--continue`).
 //   trajectory_sets     with certificates, R.reaching, R.invariant, R.settling, R.sampled (certify/reaching.hpp):
-//                       they need nothing of the proof chain, only the study
+//                       they need nothing of the proof chain, only the study; N > 1 shards share their
+//                       branch-and-bound runs in the chain's rounds (each scale of B's search decides the
+//                       next, so one attempt a round)
 //   property:<id>       one property of the suite that evaluates its cases inline (one rapidcheck sequence
 //                       from its seed), or, split by case index:
 //   property:<id>#<k>   part k of a speculating property's cases (properties::case_parts: 25 cases a part, at
@@ -54,11 +57,12 @@ bool is_campaign_command(const std::string& command);
 // The unit keys of the campaign `command` runs on `run` (the study as run: after --quick), in their fixed
 // order. Throws std::invalid_argument for a command that has no campaign.
 std::vector<std::string> campaign_unit_keys(const study::Study& run, const std::string& command);
-// The shard (1..n) that does the unit at `position` of `keys`, or 0 for the proof chain when n > 1: every
-// shard does a share of its searches, in rounds (chain_shared). The other long unit (the trajectory sets)
-// goes to shard 1; the others round-robin over the shards after it (over all n when n is 1).
+// The shard (1..n) that does the unit at `position` of `keys`, or 0 for the proof chain and the trajectory
+// sets when n > 1: every shard does a share of their Ipopt cells and branch-and-bound runs, in rounds
+// (chain_shared). The others go round-robin over the n shards.
 int unit_owner(const std::vector<std::string>& keys, std::size_t position, int n);
-// Whether the proof chain of a campaign with units `keys` is shared by n shards in rounds.
+// Whether the proof chain (and with it the trajectory sets) of a campaign with units `keys` is shared by n
+// shards in rounds.
 bool chain_shared(const std::vector<std::string>& keys, int n);
 
 // The proof chain's result: the obligations group and, when certificates ran, their group.
@@ -70,30 +74,41 @@ struct ProofChain {
 using StepProgress = std::function<void(const std::string&)>;
 
 // Each unit computed the way collect() computes it (collect.cpp calls these too). With a `ledger`, the
-// chain as a share of a round (proofs/search_ledger.hpp): the certificates C.* are one entry, computed by
-// the shard that owns it once nothing of the obligations is pending; the result is meaningless while
-// ledger->pending() > 0.
+// chain as a share of a round (proofs/search_ledger.hpp): the certificates C.* are walked once nothing of
+// the obligations is pending, their branch-and-bound runs shared like the searches' cells
+// (certify/shared_run.hpp); the result is meaningless while ledger->pending() > 0.
 ProofChain run_proof_chain(const study::Study& run, const CollectOptions& o, const StepProgress& progress = {},
                            proofs::SearchLedger* ledger = nullptr);
-// The shared chain from the entries of `units.ledger` alone (nothing is computed but what the searches
-// recompute of their cells: the sampling baselines, the identities): pending 0 and the chain moved into
+// The shared units walked on one ledger, in this order: the chain, then (with_sets) the trajectory sets R.*
+// (they need nothing of the chain; their runs are shared the same way). Meaningless while
+// ledger.pending() > 0.
+struct SharedUnits {
+  ProofChain chain;
+  std::vector<Evidence> sets;
+};
+SharedUnits walk_shared_units(const study::Study& run, const CollectOptions& o, proofs::SearchLedger& ledger,
+                              bool with_sets);
+// The shared units from the entries of `units.ledger` alone (nothing is computed but what the searches
+// recompute of their cells: the sampling baselines, the identities): pending 0 and the units moved into
 // `units.data` (ledger cleared) when complete, else the number of steps still pending. `unused`: entries
-// the chain did not ask for (cells computed in a round for a search the final chain does not run).
+// the walk did not ask for (cells or runs computed in a round for a step the final walk does not take).
 struct ChainAssembly {
   std::size_t pending = 0, unused = 0;
 };
-ChainAssembly assemble_shared_chain(const study::Study& run, const CollectOptions& o, CampaignUnits& units);
+ChainAssembly assemble_shared_chain(const study::Study& run, const CollectOptions& o, CampaignUnits& units,
+                                    bool with_sets);
 // The certificates C.* after the obligations `ob` (nullopt when options.certificates is off or the
 // obligations are not gating, i.e. for CTC): they bracket the searched constants of `ob`; a step that throws
 // is one INCONCLUSIVE evidence (guarded_group.hpp). `boxes`: each branch-and-bound run's boxes (may be empty).
 std::optional<EvidenceGroup> certificates_group(const study::Study& run, const CollectOptions& o,
                                                 const EvidenceGroup& ob, const StepProgress& progress = {},
-                                                const ProgressFn& boxes = {});
+                                                const ProgressFn& boxes = {}, proofs::SearchLedger* ledger = nullptr);
 // R.* (certify::certify_trajectory_sets) when options.certificates is on and the controller has a sliding
 // surface (not CTC), else empty; a throw is one INCONCLUSIVE evidence, as above.
 bool trajectory_sets_run(const study::Study& run, const CollectOptions& o);  // the condition above
 std::vector<Evidence> trajectory_certificates(const study::Study& run, const CollectOptions& o,
-                                              const StepProgress& progress = {}, const ProgressFn& boxes = {});
+                                              const StepProgress& progress = {}, const ProgressFn& boxes = {},
+                                              proofs::SearchLedger* ledger = nullptr);
 // The certificates group the report shows: C.* then R.* (R.* dropped when there is no C.* group).
 std::optional<EvidenceGroup> with_trajectory_sets(std::optional<EvidenceGroup> certificates,
                                                   std::vector<Evidence> trajectory_sets);

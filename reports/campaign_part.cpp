@@ -334,8 +334,8 @@ CampaignPart merge_parts(const std::vector<std::pair<std::string, CampaignPart>>
   if (chain_expected && !merged.units.data.count(kProofChainUnit)) {
     const study::Study loaded = campaign_study(merged.header);
     const CollectOptions o = assembly_options(merged.header, merged.units);
-    const ChainAssembly a =
-        assemble_shared_chain(merged.header.quick ? quick_study(loaded, nullptr) : loaded, o, merged.units);
+    const ChainAssembly a = assemble_shared_chain(merged.header.quick ? quick_study(loaded, nullptr) : loaded, o,
+                                                  merged.units, position.count(kTrajectorySetsUnit) > 0);
     merged.pending = a.pending;
     merged.unused = a.unused;
   } else {

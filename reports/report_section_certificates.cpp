@@ -118,6 +118,8 @@ std::string certificates_section(const Results& r) {
        "a short branch-and-bound of the direct problem then only attains values and cross-checks the bound), else it "
        "stays *searched* with the fraction of the volume proven. Budget `[certify]`: " +
        std::to_string(c.max_boxes) + " boxes per run" +
+       (c.pieces > 1 ? ", each run's box cut into " + std::to_string(c.pieces) + " pieces run with that budget each"
+                     : "") +
        (c.max_seconds > 0 ? ", at most " + fmt_num(c.max_seconds) + " s per run" : ", no wall-clock cap") +
        "; results do not depend on the thread count. The full gate requires " +
        (req.empty() ? std::string("no certificate") : req) + " (`[gate] require_certified`).\n\n";

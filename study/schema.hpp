@@ -166,6 +166,7 @@ void visit(V& v, S& c) {
   v.field("constant_tolerance", c.constant_tolerance);
   v.field("beta2_tolerance", c.beta2_tolerance);
   v.field("constant_slack", c.constant_slack);
+  v.field("pieces", c.pieces);
 }
 
 template <class V, Is<PropertyConfig> S>

@@ -206,7 +206,7 @@ TEST_CASE("a property's cases split into parts across shards assemble to the uns
   CHECK_THROWS_WITH(property_unit_of(s, p, broken), Catch::Contains("missing from the merged campaign"));
 }
 
-TEST_CASE("the chain is shared, the trajectory sets go to a shard of their own, the others round-robin over the rest",
+TEST_CASE("the chain and the trajectory sets are shared, the other units go round-robin over the shards",
           "[campaign]") {
   const std::vector<std::string> keys{"proof_chain", "trajectory_sets", "property:a", "property:b", "monte_carlo:0"};
   auto owners = [&](int n) {
@@ -214,30 +214,31 @@ TEST_CASE("the chain is shared, the trajectory sets go to a shard of their own, 
     for (std::size_t u = 0; u < keys.size(); ++u) o.push_back(unit_owner(keys, u, n));
     return o;
   };
-  // The proof chain (0) is shared by every shard once there are several; the trajectory sets go to shard 1.
+  // The proof chain and the trajectory sets (0) are shared by every shard once there are several.
   CHECK(owners(1) == std::vector<int>{1, 1, 1, 1, 1});
-  CHECK(owners(2) == std::vector<int>{0, 1, 2, 2, 2});
-  CHECK(owners(3) == std::vector<int>{0, 1, 2, 3, 2});
-  CHECK(owners(4) == std::vector<int>{0, 1, 2, 3, 4});
+  CHECK(owners(2) == std::vector<int>{0, 0, 1, 2, 1});
+  CHECK(owners(3) == std::vector<int>{0, 0, 1, 2, 3});
+  CHECK(owners(4) == std::vector<int>{0, 0, 1, 2, 3});
   CHECK(chain_shared(keys, 2));
   CHECK_FALSE(chain_shared(keys, 1));
+  // The trajectory sets ride on the chain's rounds: without a chain they are a unit like the others.
   const std::vector<std::string> no_chain{"trajectory_sets", "property:a", "property:b"};
   CHECK_FALSE(chain_shared(no_chain, 3));
   CHECK(unit_owner(no_chain, 0, 2) == 1);
   CHECK(unit_owner(no_chain, 1, 2) == 2);
-  CHECK(unit_owner(no_chain, 2, 2) == 2);
+  CHECK(unit_owner(no_chain, 2, 2) == 1);
   const std::vector<std::string> check{"property:a", "property:b", "property:c"};  // `afsmc check`: no long units
   CHECK(unit_owner(check, 0, 2) == 1);
   CHECK(unit_owner(check, 1, 2) == 2);
   CHECK(unit_owner(check, 2, 2) == 1);
 }
 
-TEST_CASE("the chain's missing cells go round-robin over the shards, past a busy one", "[campaign]") {
+TEST_CASE("the chain's missing cells and runs go round-robin over the shards", "[campaign]") {
   // The owner of each of the first six missing items met on a walk, as every shard sees it.
-  auto owners = [](int n, int busy) {
+  auto owners = [](int n) {
     std::vector<int> o(6, 0);
     for (int k = 1; k <= n; ++k) {
-      proofs::SearchLedger ledger({}, ShardSpec{k, n}, true, busy);
+      proofs::SearchLedger ledger({}, ShardSpec{k, n}, true);
       for (std::size_t i = 0; i < o.size(); ++i)
         if (ledger.owns_next_missing()) {
           CHECK(o[i] == 0);  // one owner each
@@ -246,12 +247,9 @@ TEST_CASE("the chain's missing cells go round-robin over the shards, past a busy
     }
     return o;
   };
-  CHECK(owners(1, 0) == std::vector<int>{1, 1, 1, 1, 1, 1});
-  CHECK(owners(1, 1) == std::vector<int>{1, 1, 1, 1, 1, 1});  // a busy shard is ignored when it is the only one
-  CHECK(owners(3, 0) == std::vector<int>{1, 2, 3, 1, 2, 3});
-  CHECK(owners(3, 1) == std::vector<int>{2, 3, 2, 3, 2, 3});
-  CHECK(owners(3, 2) == std::vector<int>{1, 3, 1, 3, 1, 3});
-  CHECK(owners(2, 1) == std::vector<int>{2, 2, 2, 2, 2, 2});
+  CHECK(owners(1) == std::vector<int>{1, 1, 1, 1, 1, 1});
+  CHECK(owners(2) == std::vector<int>{1, 2, 1, 2, 1, 2});
+  CHECK(owners(3) == std::vector<int>{1, 2, 3, 1, 2, 3});
   // The assembly computes nothing.
   proofs::SearchLedger reader({}, ShardSpec{1, 1}, false);
   CHECK_FALSE(reader.owns_next_missing());
@@ -360,21 +358,23 @@ TEST_CASE("a merge of a later round refuses parts of another round, of another m
           "[campaign]") {
   study::Study s = small_study();
   CollectOptions o = small_options();
-  const auto first = shards(s, o, 2, "prove");
+  // `afsmc report`'s campaign: units besides the shared ones, which a later round's parts carry.
+  const auto first = shards(s, o, 2, "report");
   const CampaignPart r1 = merge_parts(first);
   REQUIRE(r1.pending > 0);
   const CampaignPart m1 = through_file(r1);  // as the next round reads it
   CHECK(m1.round == 1);
   REQUIRE_FALSE(campaign_complete(m1));
-  const auto second = shards(s, o, 2, "prove", &m1);
+  const auto second = shards(s, o, 2, "report", &m1);
   REQUIRE(merge_error(second).empty());
   // Any shard count goes on from a merge: one shard finishes the chain in its round, from the cells it has.
-  const CampaignPart finished = merge_parts(shards(s, o, 1, "prove", &m1));
+  const CampaignPart finished = merge_parts(shards(s, o, 1, "report", &m1));
   CHECK(finished.pending == 0);
-  CHECK(part_json(finished).dump(1) == part_json(merge_parts(shards(s, o, 1, "prove"))).dump(1));
+  CHECK(part_json(finished).dump(1) == part_json(merge_parts(shards(s, o, 1, "report"))).dump(1));
   CHECK_THAT(merge_error({first[0], second[1]}), Catch::Contains("of round 1") && Catch::Contains("round 2"));
   // A part continuing another state: its units differ from the other part's.
   auto other_state = second;
+  REQUIRE_FALSE(other_state[1].second.units.data.empty());
   other_state[1].second.units.data.begin()->second = nlohmann::json("changed");
   CHECK_THAT(merge_error(other_state), Catch::Contains("continue different merges"));
   // Two results for one step of the chain.
@@ -397,12 +397,12 @@ TEST_CASE("a merge of a later round refuses parts of another round, of another m
   const auto merge_file = [](const CampaignPart& p, const std::string& name) {
     return test::temp_file("test_campaign_shards_rounds", name, part_json(p).dump(1)).string();
   };
-  CHECK(read_unfinished_merge(merge_file(m1, "m1.json"), "prove").round == 1);
+  CHECK(read_unfinished_merge(merge_file(m1, "m1.json"), "report").round == 1);
   CHECK_THROWS_WITH(read_unfinished_merge(merge_file(m1, "m1.json"), "gate"), Catch::Contains("not of `afsmc gate`"));
   CampaignPart older = m1;
   older.header.afsmc_version = "0.0.1";
-  CHECK_THROWS_WITH(read_unfinished_merge(merge_file(older, "older.json"), "prove"), Catch::Contains("same build"));
-  CHECK_THROWS_WITH(read_merged_part(merge_file(m1, "m1.json"), "prove"), Catch::Contains("--continue"));
+  CHECK_THROWS_WITH(read_unfinished_merge(merge_file(older, "older.json"), "report"), Catch::Contains("same build"));
+  CHECK_THROWS_WITH(read_merged_part(merge_file(m1, "m1.json"), "report"), Catch::Contains("--continue"));
 }
 
 TEST_CASE("the parts' number form reads back every double bit for bit, the non-finite ones included", "[campaign]") {
