@@ -252,11 +252,12 @@ std::vector<double> draw_start(const ProofSystem& sys, const Objective& obj, con
 
 namespace {
 
-// The Ipopt side of one cell: every start's end point re-evaluated in plain double, on the region
-// variables, with the exact function; a feasible one is a candidate whether or not Ipopt converged there.
-// Calls no progress callback (it may run in a worker process, where a callback's lock may be held).
-SearchOutcome search_cell(const ProofSystem& sys, const Objective& obj, const SearchSettings& st, SmoothProblem p,
-                          const Cell& cell, std::size_t ci, int starts_here) {
+// The Ipopt side of one start of a cell: its end point (and its retries') re-evaluated in plain double, on
+// the region variables, with the exact function; a feasible one is a candidate whether or not Ipopt
+// converged there. Calls no progress callback (it may run in a worker process, where a callback's lock may
+// be held). Each start has a seeded stream of its own, so the starts of a cell are independent.
+SearchOutcome search_start(const ProofSystem& sys, const Objective& obj, const SearchSettings& st, SmoothProblem p,
+                           const Cell& cell, std::size_t ci, int k) {
   SearchOutcome out;
   out.maximize = obj.sense == Sense::Maximize;
   const std::size_t offset = static_cast<std::size_t>(own_constraint(obj.per_cell, 0));
@@ -276,26 +277,35 @@ SearchOutcome search_cell(const ProofSystem& sys, const Objective& obj, const Se
     }
     return true;
   };
-  for (int k = 0; k < starts_here; ++k) {
-    Rng rng(derive_seed(st.seed, ci * 1000 + static_cast<std::size_t>(k)));
-    SolveResult r = solve(p, draw_start(sys, obj, cell, rng), st.solver);
-    ++out.solver_runs;
-    ++out.status_counts[to_string(r.status)];
+  Rng rng(derive_seed(st.seed, ci * 1000 + static_cast<std::size_t>(k)));
+  SolveResult r = solve(p, draw_start(sys, obj, cell, rng), st.solver);
+  ++out.solver_runs;
+  ++out.status_counts[to_string(r.status)];
+  out.ipopt_evaluations += r.evaluations;
+  bool usable = consider(r);
+  // A start that did not converge is retried, first from where it stopped, then from a fresh draw of the
+  // same seeded stream; it counts as converged when its last attempt does.
+  for (int retry = 0; retry < st.retries && !(converged(r.status) && usable); ++retry) {
+    const std::vector<double> x1 = retry == 0 ? r.x : draw_start(sys, obj, cell, rng);
+    r = solve(p, x1, st.solver);
+    ++out.retries;
+    ++out.status_counts[std::string("retry: ") + to_string(r.status)];
     out.ipopt_evaluations += r.evaluations;
-    bool usable = consider(r);
-    // A start that did not converge is retried, first from where it stopped, then from a fresh draw of
-    // the same seeded stream; it counts as converged when its last attempt does.
-    for (int retry = 0; retry < st.retries && !(converged(r.status) && usable); ++retry) {
-      const std::vector<double> x1 = retry == 0 ? r.x : draw_start(sys, obj, cell, rng);
-      r = solve(p, x1, st.solver);
-      ++out.retries;
-      ++out.status_counts[std::string("retry: ") + to_string(r.status)];
-      out.ipopt_evaluations += r.evaluations;
-      usable = consider(r);
-    }
-    if (converged(r.status) && usable) ++out.converged_runs;
-    else ++out.rejected_optima;
+    usable = consider(r);
   }
+  if (converged(r.status) && usable) ++out.converged_runs;
+  else ++out.rejected_optima;
+  return out;
+}
+
+// Every start of a cell, merged in start order (merge_outcomes keeps the first best: the outcome of one
+// pass over the starts, whether they run together or as separate ledger entries).
+SearchOutcome search_cell(const ProofSystem& sys, const Objective& obj, const SearchSettings& st,
+                          const SmoothProblem& p, const Cell& cell, std::size_t ci, int starts_here) {
+  std::vector<SearchOutcome> starts;
+  for (int k = 0; k < starts_here; ++k) starts.push_back(search_start(sys, obj, st, p, cell, ci, k));
+  SearchOutcome out = merge_outcomes(starts);
+  out.maximize = obj.sense == Sense::Maximize;
   return out;
 }
 
@@ -341,30 +351,39 @@ std::string search_key(const ProofSystem& sys, const Objective& obj) {
   return k;
 }
 
-// The cells of a search from the ledger: true with every outcome in `per_cell` when all are known; else
-// false (the search is pending) after computing the missing cells this shard owns, unless the inputs
-// come from a pending search.
+// A unit of a search's work: one start of a cell, or (start −1) every start of it.
+struct Work {
+  std::size_t cell = 0;
+  int start = -1;
+};
+
+// The starts of a search from the ledger: true with every outcome in `per_start` (in `starts`' order) when
+// all are known; else false (the search is pending) after computing the missing starts this shard owns,
+// unless the inputs come from a pending search.
 template <class Compute>
-bool from_ledger(SearchLedger& ledger, const ProofSystem& sys, const Objective& obj,
-                 const std::vector<std::size_t>& cells, std::vector<SearchOutcome>& per_cell, Compute compute) {
+bool from_ledger(SearchLedger& ledger, const ProofSystem& sys, const Objective& obj, const std::vector<Work>& starts,
+                 std::vector<SearchOutcome>& per_start, Compute compute) {
   const bool maximize = obj.sense == Sense::Maximize;
   const bool tainted =
       ledger.pending() > 0 && std::any_of(obj.inputs.begin(), obj.inputs.end(), [](double v) { return std::isnan(v); });
   const std::string key = search_key(sys, obj);
-  auto cell_key = [&](std::size_t ci) { return key + " # cell " + std::to_string(ci); };
+  auto start_key = [&](const Work& w) {
+    return key + " # cell " + std::to_string(w.cell) + " start " + std::to_string(w.start);
+  };
   std::vector<std::size_t> missing;
-  for (std::size_t ci : cells) {
-    if (const std::string* b = ledger.find(cell_key(ci))) per_cell[ci] = cell_from_bytes(*b, maximize);
-    else missing.push_back(ci);
+  per_start.assign(starts.size(), SearchOutcome{});
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    if (const std::string* b = ledger.find(start_key(starts[i]))) per_start[i] = cell_from_bytes(*b, maximize);
+    else missing.push_back(i);
   }
   if (missing.empty()) return true;
   ledger.mark_pending();
   if (tainted) return false;
-  std::vector<std::size_t> mine;
-  for (std::size_t ci : missing)
-    if (ledger.owns_next_missing()) mine.push_back(ci);
+  std::vector<Work> mine;
+  for (std::size_t i : missing)
+    if (ledger.owns_next_missing()) mine.push_back(starts[i]);
   std::vector<std::string> bytes = compute(mine);
-  for (std::size_t j = 0; j < mine.size(); ++j) ledger.record(cell_key(mine[j]), std::move(bytes[j]));
+  for (std::size_t j = 0; j < mine.size(); ++j) ledger.record(start_key(mine[j]), std::move(bytes[j]));
   return false;
 }
 
@@ -389,46 +408,65 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
   }
   const std::string stage = obj.name + " (" + std::to_string(cells.size()) + " cells)";
 
-  // The cells in worker processes (Ipopt is not thread-safe), merged in cell order: the outcome is the
-  // one of the sequential pass whatever the number of workers (tests/test_proof_obligations.cpp).
-  auto cell_done = [&](std::size_t ci) {
+  // The work in worker processes (Ipopt is not thread-safe), merged in cell and start order: the outcome
+  // is the one of the sequential pass whatever the number of workers (tests/test_proof_obligations.cpp)
+  // and whether a cell's starts run together or as separate ledger entries.
+  auto work_done = [&](const Work& w) {
+    const std::size_t ci = w.cell;
     if (st.progress) st.progress(obj.name + ": " + (obj.per_cell ? to_string(cells[ci]) : std::string("region")));
-    done_starts += static_cast<std::size_t>(starts_in[ci]);
+    done_starts += w.start < 0 ? static_cast<std::size_t>(starts_in[ci]) : 1;
     if (st.counted) st.counted(stage, "starts", done_starts, total_starts);
   };
-  auto run_cell = [&](std::size_t ci) { return search_cell(sys, obj, st, p, cells[ci], ci, starts_in[ci]); };
-  // The cells `which` (indices into cells), computed; their outcomes in that order.
-  auto compute = [&](const std::vector<std::size_t>& which) {
+  auto run_work = [&](const Work& w) {
+    return w.start < 0 ? search_cell(sys, obj, st, p, cells[w.cell], w.cell, starts_in[w.cell])
+                       : search_start(sys, obj, st, p, cells[w.cell], w.cell, w.start);
+  };
+  // The work `which`, computed; its outcomes in that order.
+  auto compute = [&](const std::vector<Work>& which) {
     std::vector<SearchOutcome> done(which.size());
     const int workers = worker_count(st.workers);
     if (workers <= 1 || which.size() <= 1) {
       for (std::size_t j = 0; j < which.size(); ++j) {
-        done[j] = run_cell(which[j]);
-        cell_done(which[j]);
+        done[j] = run_work(which[j]);
+        work_done(which[j]);
       }
     } else {
       const std::vector<std::string> parts = run_in_processes(
-          which.size(), workers, [&](std::size_t j) { return cell_bytes(run_cell(which[j])); },
-          [&](std::size_t j) { cell_done(which[j]); });
+          which.size(), workers, [&](std::size_t j) { return cell_bytes(run_work(which[j])); },
+          [&](std::size_t j) { work_done(which[j]); });
       for (std::size_t j = 0; j < which.size(); ++j) done[j] = cell_from_bytes(parts[j], maximize);
     }
     return done;
   };
-  std::vector<std::size_t> all(cells.size());
-  for (std::size_t ci = 0; ci < cells.size(); ++ci) all[ci] = ci;
   std::vector<SearchOutcome> per_cell(cells.size());
   if (st.ledger == nullptr) {
+    std::vector<Work> all(cells.size());
+    for (std::size_t ci = 0; ci < cells.size(); ++ci) all[ci].cell = ci;
     per_cell = compute(all);
-  } else if (!from_ledger(*st.ledger, sys, obj, all, per_cell, [&](const std::vector<std::size_t>& which) {
-               std::vector<std::string> bytes;
-               for (const SearchOutcome& o : compute(which)) bytes.push_back(cell_bytes(o));
-               return bytes;
-             })) {
-    SearchOutcome pending;
-    pending.maximize = maximize;
-    pending.cells = cells.size();
-    pending.pending = true;
-    return pending;
+  } else {
+    // Shared by N shards: every start of every cell is an entry of its own.
+    std::vector<Work> starts;
+    for (std::size_t ci = 0; ci < cells.size(); ++ci)
+      for (int k = 0; k < starts_in[ci]; ++k) starts.push_back(Work{ci, k});
+    std::vector<SearchOutcome> per_start;
+    if (!from_ledger(*st.ledger, sys, obj, starts, per_start, [&](const std::vector<Work>& which) {
+          std::vector<std::string> bytes;
+          for (const SearchOutcome& o : compute(which)) bytes.push_back(cell_bytes(o));
+          return bytes;
+        })) {
+      SearchOutcome pending;
+      pending.maximize = maximize;
+      pending.cells = cells.size();
+      pending.pending = true;
+      return pending;
+    }
+    for (std::size_t ci = 0, i = 0; ci < cells.size(); ++ci) {
+      const std::vector<SearchOutcome> of_cell(per_start.begin() + static_cast<std::ptrdiff_t>(i),
+                                               per_start.begin() + static_cast<std::ptrdiff_t>(i) + starts_in[ci]);
+      per_cell[ci] = merge_outcomes(of_cell);
+      per_cell[ci].maximize = maximize;
+      i += static_cast<std::size_t>(starts_in[ci]);
+    }
   }
   SearchOutcome out = merge_outcomes(per_cell);
   out.maximize = maximize;

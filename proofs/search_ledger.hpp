@@ -2,7 +2,8 @@
 // The proof chain shared by N processes in rounds (`--shard K/N`, reports/campaign.hpp). Each search of
 // the chain needs the constants of earlier ones (μ, β1, β2 → (9) → (10) → the scale → C.*), so no split of
 // it is final in one pass: in every round each shard walks the whole chain on the cells known so far (the
-// state the round started from) and
+// state the round started from; an entry is one Ipopt start of a cell: a cell's starts are independent,
+// search.cpp merges them in order, so "cell" below means a start of one) and
 //   - takes a search whose every cell is known from those cells (the outcome is the unsharded one, bit for
 //     bit: cells are computed and merged exactly as worst_case_search does),
 //   - computes, of a search with cells missing, the missing cells it owns (the i-th missing cell met on the

@@ -4,7 +4,7 @@
 //   proof_chain         the obligations O5-O10 and, with certificates, the certificates C.*. One shard
 //                       (N = 1) computes it whole; N > 1 shards share it in rounds (proofs/search_ledger.hpp):
 //                       each step needs the constants of the ones before (μ → β → (9) → (10)), so every
-//                       round computes the Ipopt cells (cell × starts) that have become computable, each
+//                       round computes the Ipopt starts (of each cell) that have become computable, each
 //                       shard its share, and the merge assembles the chain once every step is known; the
 //                       certificates follow the obligations, their branch-and-bound runs shared the same
 //                       way (certify/shared_run.hpp). `afsmc merge` exits 5 while a round is still needed

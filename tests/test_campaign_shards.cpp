@@ -358,24 +358,22 @@ TEST_CASE("a merge of a later round refuses parts of another round, of another m
           "[campaign]") {
   study::Study s = small_study();
   CollectOptions o = small_options();
-  // `afsmc report`'s campaign: units besides the shared ones, which a later round's parts carry.
-  const auto first = shards(s, o, 2, "report");
+  const auto first = shards(s, o, 2, "prove");
   const CampaignPart r1 = merge_parts(first);
   REQUIRE(r1.pending > 0);
   const CampaignPart m1 = through_file(r1);  // as the next round reads it
   CHECK(m1.round == 1);
   REQUIRE_FALSE(campaign_complete(m1));
-  const auto second = shards(s, o, 2, "report", &m1);
+  const auto second = shards(s, o, 2, "prove", &m1);
   REQUIRE(merge_error(second).empty());
   // Any shard count goes on from a merge: one shard finishes the chain in its round, from the cells it has.
-  const CampaignPart finished = merge_parts(shards(s, o, 1, "report", &m1));
+  const CampaignPart finished = merge_parts(shards(s, o, 1, "prove", &m1));
   CHECK(finished.pending == 0);
-  CHECK(part_json(finished).dump(1) == part_json(merge_parts(shards(s, o, 1, "report"))).dump(1));
+  CHECK(part_json(finished).dump(1) == part_json(merge_parts(shards(s, o, 1, "prove"))).dump(1));
   CHECK_THAT(merge_error({first[0], second[1]}), Catch::Contains("of round 1") && Catch::Contains("round 2"));
   // A part continuing another state: its units differ from the other part's.
   auto other_state = second;
-  REQUIRE_FALSE(other_state[1].second.units.data.empty());
-  other_state[1].second.units.data.begin()->second = nlohmann::json("changed");
+  other_state[1].second.units.data["property:x"] = nlohmann::json("changed");
   CHECK_THAT(merge_error(other_state), Catch::Contains("continue different merges"));
   // Two results for one step of the chain.
   auto conflicting = second;
@@ -397,12 +395,12 @@ TEST_CASE("a merge of a later round refuses parts of another round, of another m
   const auto merge_file = [](const CampaignPart& p, const std::string& name) {
     return test::temp_file("test_campaign_shards_rounds", name, part_json(p).dump(1)).string();
   };
-  CHECK(read_unfinished_merge(merge_file(m1, "m1.json"), "report").round == 1);
+  CHECK(read_unfinished_merge(merge_file(m1, "m1.json"), "prove").round == 1);
   CHECK_THROWS_WITH(read_unfinished_merge(merge_file(m1, "m1.json"), "gate"), Catch::Contains("not of `afsmc gate`"));
   CampaignPart older = m1;
   older.header.afsmc_version = "0.0.1";
-  CHECK_THROWS_WITH(read_unfinished_merge(merge_file(older, "older.json"), "report"), Catch::Contains("same build"));
-  CHECK_THROWS_WITH(read_merged_part(merge_file(m1, "m1.json"), "report"), Catch::Contains("--continue"));
+  CHECK_THROWS_WITH(read_unfinished_merge(merge_file(older, "older.json"), "prove"), Catch::Contains("same build"));
+  CHECK_THROWS_WITH(read_merged_part(merge_file(m1, "m1.json"), "prove"), Catch::Contains("--continue"));
 }
 
 TEST_CASE("the parts' number form reads back every double bit for bit, the non-finite ones included", "[campaign]") {

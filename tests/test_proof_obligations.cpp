@@ -7,8 +7,11 @@
 
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "proofs/objectives.hpp"
 #include "proofs/obligations.hpp"
 #include "proofs/prove.hpp"
+#include "proofs/search.hpp"
+#include "proofs/search_ledger.hpp"
 
 using namespace afsmc;
 using namespace afsmc::proofs;
@@ -232,4 +235,51 @@ TEST_CASE("the evidence of prove_all does not depend on the number of worker pro
   const std::string one = json_of(1);
   CHECK(one.find("\"solver_runs\"") != std::string::npos);
   CHECK(json_of(3) == one);
+}
+
+TEST_CASE("a search shared by 2 or 3 shards takes each start of each cell as its own entry, bit for bit") {
+  // Sign switching: 8 cells, here with 3 starts each; each start has a seeded stream of its own, so the
+  // starts spread over the shards merge (first best in start order) into the outcome of one pass.
+  ProofSystem sys = small_system();
+  sys.config.starts = 3;
+  SearchSettings st = settings(sys);
+  st.workers = 1;
+  const Objective obj = vdot_objective(sys);
+  const SearchOutcome alone = worst_case_search(sys, obj, st);
+  REQUIRE(alone.solver_runs == 24);
+  auto text = [](const SearchOutcome& o) {
+    nlohmann::json j{{"best", number_lossless(o.ipopt_best)},
+                     {"point", o.ipopt_point},
+                     {"cell", o.ipopt_cell},
+                     {"runs", o.solver_runs},
+                     {"converged", o.converged_runs},
+                     {"rejected", o.rejected_optima},
+                     {"retries", o.retries},
+                     {"evaluations", o.ipopt_evaluations},
+                     {"statuses", o.status_counts},
+                     {"sampling", number_lossless(o.sampling_best)},
+                     {"sampling_point", o.sampling_point},
+                     {"cells", o.cells}};
+    return j.dump();
+  };
+  for (const int n : {2, 3}) {
+    INFO("N = " << n);
+    std::map<std::string, std::string> state;
+    for (int k = 1; k <= n; ++k) {
+      SearchLedger ledger({}, ShardSpec{k, n}, true);
+      SearchSettings mine = st;
+      mine.ledger = &ledger;
+      CHECK(worst_case_search(sys, obj, mine).pending);
+      CHECK(ledger.entries().size() == static_cast<std::size_t>((24 - k) / n + 1));  // its share of the starts
+      for (const auto& [key, bytes] : ledger.entries()) state.emplace(key, bytes);
+    }
+    REQUIRE(state.size() == 24);
+    SearchLedger reader(state, ShardSpec{1, 1}, false);
+    SearchSettings read = st;
+    read.ledger = &reader;
+    const SearchOutcome merged = worst_case_search(sys, obj, read);
+    CHECK_FALSE(merged.pending);
+    CHECK(text(merged) == text(alone));
+    CHECK(reader.unused() == 0);
+  }
 }
