@@ -117,9 +117,9 @@ Result shared_run(const Problem& p, const RunSpec& spec, const Budget& b, const 
       ledger.pending() > 0 && (std::isnan(spec.threshold) || std::isnan(spec.floor) || any_nan(p.inputs) ||
                                any_nan(p.box.lo) || any_nan(p.box.hi) || any_nan(fingerprint(p)));
   ledger.mark_pending();
-  // A run met twice in one walk is computed once (the second meeting is pending too: find() reads only
-  // the round's starting state).
-  if (!tainted && !ledger.recorded(key) && ledger.owns_next_missing()) ledger.record(key, result_bytes(compute()));
+  // A run met twice in one walk is computed once, by the owner of its first meeting (the second is pending
+  // too: find() reads only the round's starting state).
+  if (!tainted && ledger.first_meeting(key) && ledger.owns_next_missing()) ledger.record(key, result_bytes(compute()));
   return pending_result();
 }
 

@@ -40,8 +40,9 @@ class SearchLedger {
   // Whether this shard computes the next missing item of the walk (and counts it as met).
   bool owns_next_missing();
   void record(const std::string& key, std::string bytes);
-  // Whether this shard computed `key` in this round.
-  bool recorded(const std::string& key) const { return fresh_.count(key) > 0; }
+  // Whether the walk meets the missing entry `key` for the first time (a second meeting takes no share:
+  // every shard counts it the same way, since the walk is the same).
+  bool first_meeting(const std::string& key) { return met_.insert(key).second; }
   // A search (or the certificates) could not be completed from the known entries.
   void mark_pending() { ++pending_; }
 
@@ -55,6 +56,7 @@ class SearchLedger {
  private:
   std::map<std::string, std::string> known_, fresh_;
   mutable std::set<std::string> used_;
+  std::set<std::string> met_;
   ShardSpec shard_;
   bool compute_ = false;
   std::size_t missing_met_ = 0, pending_ = 0;

@@ -178,6 +178,20 @@ TEST_CASE("a shared run with inputs from a pending run, or met twice in a walk, 
   const Result tainted = prove_below(scaled_bowl(first.upper), 2.0, b);
   CHECK(tainted.pending);
   CHECK(ledger.entries().size() == 1);  // its input is the pending run's NaN
+  // Met twice by two shards: the first meeting's owner computes it, the second meeting takes no share, so
+  // the next run goes to the other shard in both (their counts of the walk stay the same).
+  std::map<std::string, std::string> both;
+  for (int k = 1; k <= 2; ++k) {
+    proofs::SearchLedger shard({}, ShardSpec{k, 2}, true);
+    Budget sb = shared_budget();
+    sb.ledger = &shard;
+    bracket_sup(scaled_bowl(1.0), 1e-3, sb);
+    bracket_sup(scaled_bowl(1.0), 1e-3, sb);
+    prove_below(scaled_bowl(2.0), 1.0, sb);
+    CHECK(shard.entries().size() == 1);
+    for (const auto& [key, bytes] : shard.entries()) CHECK(both.emplace(key, bytes).second);
+  }
+  CHECK(both.size() == 2);
   // With nothing pending before it, a run with a NaN input is computed (the engine then decides).
   proofs::SearchLedger fresh({}, ShardSpec{1, 1}, true);
   b.ledger = &fresh;
