@@ -75,10 +75,10 @@ struct Budget {
   // as this shard's share; null: every run computed here.
   proofs::SearchLedger* ledger = nullptr;
   // The box cut into this many pieces (pieces_of), each run on its own with this budget (up to `pieces`
-  // times the work of one run, for as many processes to share), the results
-  // combined: below c, CERTIFIED when every piece is, FAIL as the first failing piece (in piece order);
-  // sup, the bracket [max attained, max proven upper], closed when within the tolerance of the best value
-  // attained (or the floor). 1: one run over the box.
+  // times the work of one run, for as many processes to share), the results combined: below c, CERTIFIED
+  // when every piece is, FAIL as the first failing piece (in piece order); sup, the bracket [max attained,
+  // max proven upper], closed when within the tolerance of the best value attained (or the floor). 1: one
+  // run over the box.
   std::size_t pieces = 1;
 };
 

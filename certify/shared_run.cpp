@@ -42,6 +42,18 @@ bool any_nan(const std::vector<double>& v) {
   return false;
 }
 
+// The key of a run whose fingerprint is `root`.
+std::string key_of(const Problem& p, const RunSpec& spec, const Budget& b, const std::vector<double>& root) {
+  std::string k = std::string("bb ") + spec.mode + " | " + p.name + " | threshold " + bits_hex(spec.threshold) +
+                  " floor " + bits_hex(spec.floor) + " | budget " + std::to_string(b.max_boxes) + " " +
+                  std::to_string(b.round) + (b.monotonicity ? " monotone" : "");
+  append_all(k, "inputs", p.inputs);
+  append_all(k, "lo", p.box.lo);
+  append_all(k, "hi", p.box.hi);
+  append_all(k, "root", root);
+  return k;
+}
+
 }  // namespace
 
 Result pending_result() {
@@ -53,14 +65,7 @@ Result pending_result() {
 }
 
 std::string run_key(const Problem& p, const RunSpec& spec, const Budget& b) {
-  std::string k = std::string("bb ") + spec.mode + " | " + p.name + " | threshold " + bits_hex(spec.threshold) +
-                  " floor " + bits_hex(spec.floor) + " | budget " + std::to_string(b.max_boxes) + " " +
-                  std::to_string(b.round) + (b.monotonicity ? " monotone" : "");
-  append_all(k, "inputs", p.inputs);
-  append_all(k, "lo", p.box.lo);
-  append_all(k, "hi", p.box.hi);
-  append_all(k, "root", fingerprint(p));
-  return k;
+  return key_of(p, spec, b, fingerprint(p));
 }
 
 std::string result_bytes(const Result& r) {
@@ -111,11 +116,12 @@ Result result_from_bytes(const std::string& bytes) {
 
 Result shared_run(const Problem& p, const RunSpec& spec, const Budget& b, const std::function<Result()>& compute) {
   proofs::SearchLedger& ledger = *b.ledger;
-  const std::string key = run_key(p, spec, b);
+  const std::vector<double> root = fingerprint(p);  // an enclosure and a point: once per meeting
+  const std::string key = key_of(p, spec, b, root);
   if (const std::string* known = ledger.find(key)) return result_from_bytes(*known);
   const bool tainted =
       ledger.pending() > 0 && (std::isnan(spec.threshold) || std::isnan(spec.floor) || any_nan(p.inputs) ||
-                               any_nan(p.box.lo) || any_nan(p.box.hi) || any_nan(fingerprint(p)));
+                               any_nan(p.box.lo) || any_nan(p.box.hi) || any_nan(root));
   ledger.mark_pending();
   // A run met twice in one walk is computed once, by the owner of its first meeting (the second is pending
   // too: find() reads only the round's starting state).
