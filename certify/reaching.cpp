@@ -312,9 +312,15 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
     if (!(k_hi >= 1.0)) {
       inv = make(sys, "R.invariant", "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
                  "a forward-invariant box B containing the boundary layer");
-      inv.worst = kNaN;
+      // Not a verdict on the controller: the region is too small to hold the set. Say what would hold it.
+      const Vec3<double> needed = error_rate_bound(sys.controller, scaled_set(sys.controller, 1.0));
+      inv.worst_label = "largest scale of B that the region's |qdot| bound admits (B contains the layer from scale 1)";
+      inv.worst = k_hi;
+      inv.tolerance = 1.0;
       inv.notes.push_back("the region's |qdot| bound leaves no room for B at scale 1 (largest scale " +
-                          std::to_string(k_hi) + ")");
+                          std::to_string(k_hi) + "): widen region.qd_max to at least [" + std::to_string(needed[0]) +
+                          ", " + std::to_string(needed[1]) + ", " + std::to_string(needed[2]) +
+                          "] (the |e_dot| bound of B at scale 1) or narrow phi");
     } else {
       inv = attempt(k_hi);
       if (!(inv.verdict == Verdict::Pass && inv.strength == Strength::Certified)) {

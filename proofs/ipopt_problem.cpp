@@ -281,6 +281,7 @@ SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const S
   opt->SetNumericValue("constr_viol_tol", o.constraint_tolerance);
   opt->SetStringValue("hessian_approximation", "limited-memory");
   opt->SetStringValue("limited_memory_aug_solver", o.extended_quasi_newton_system ? "extended" : "sherman-morrison");
+  if (o.sr1_update) opt->SetStringValue("limited_memory_update_type", "sr1");
   opt->SetNumericValue("acceptable_tol", o.acceptable_tolerance);
   opt->SetIntegerValue("acceptable_iter", o.acceptable_iterations);
   if (o.normalise_objective) {

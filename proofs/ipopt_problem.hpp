@@ -82,6 +82,12 @@ struct SolverOptions {
   // system: one factorisation and one solve per step), false "sherman-morrison" (Ipopt's default: a solve
   // per update vector, each paying MUMPS's fixed cost on these small systems).
   bool extended_quasi_newton_system = true;
+  // Ipopt limited_memory_update_type: false BFGS (Ipopt's default), true SR1. BFGS skips every update where
+  // the curvature sᵀy is not positive, so along a direction in which f is linear it keeps its initial
+  // scaled identity and crawls by a constant step to max_iter (measured on the (10) gap search with K x 1.5:
+  // 4 of 56 starts); SR1 takes those updates. Neither is better on every problem: the searches retry a
+  // start that did not converge with the other (search.hpp).
+  bool sr1_update = false;
   // Answer Ipopt's getrusage calls from the monotonic clock during the solve (proofs/ipopt_clock.hpp);
   // false: the real system call (the same iterates and results, only slower).
   bool substitute_clock = true;

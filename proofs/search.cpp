@@ -283,13 +283,18 @@ SearchOutcome search_start(const ProofSystem& sys, const Objective& obj, const S
   ++out.status_counts[to_string(r.status)];
   out.ipopt_evaluations += r.evaluations;
   bool usable = consider(r);
-  // A start that did not converge is retried, first from where it stopped, then from a fresh draw of the
-  // same seeded stream; it counts as converged when its last attempt does.
+  // A start that did not converge is retried from where it stopped, with the quasi-Newton memory reset (BFGS),
+  // then with the other update (SR1: BFGS cannot learn a direction of zero curvature, ipopt_problem.hpp), then
+  // from a fresh draw of the same seeded stream with each; it counts as converged when its last attempt does.
+  std::vector<double> fresh;
   for (int retry = 0; retry < st.retries && !(converged(r.status) && usable); ++retry) {
-    const std::vector<double> x1 = retry == 0 ? r.x : draw_start(sys, obj, cell, rng);
-    r = solve(p, x1, st.solver);
+    if (retry == 2) fresh = draw_start(sys, obj, cell, rng);
+    const std::vector<double> x1 = retry < 2 ? r.x : fresh;
+    SolverOptions options = st.solver;
+    options.sr1_update = retry % 2 == 1;
+    r = solve(p, x1, options);
     ++out.retries;
-    ++out.status_counts[std::string("retry: ") + to_string(r.status)];
+    ++out.status_counts[std::string(options.sr1_update ? "retry sr1: " : "retry: ") + to_string(r.status)];
     out.ipopt_evaluations += r.evaluations;
     usable = consider(r);
   }

@@ -77,7 +77,8 @@ struct SearchSettings {
   std::uint64_t seed = 11;
   SolverOptions solver;
   std::size_t min_samples = 0;  // the baseline uses max(Ipopt's evaluations, this) points
-  int retries = 2;              // re-solves of a start that did not converge (from its end, then a new draw)
+  int retries = 4;  // re-solves of a start that did not converge: from its end with BFGS, then SR1; from a new
+                    // draw with BFGS, then SR1 (search.cpp)
   std::function<void(const std::string&)> progress;  // called per finished cell; may be empty
   ProgressFn counted;              // called per finished cell with the objective's starts done / total; may be empty
   int workers = 0;                 // worker processes for the cells (common/process_pool.hpp): 0 one per core, 1 none

@@ -100,6 +100,8 @@ std::vector<GateCase> certificate_cases(const Results& r) {
     c.name = e.id;
     c.verdict = req ? (is_certified_pass(e) ? Verdict::Pass : Verdict::Fail) : e.verdict;
     c.figure = (req ? "required certified; " : "") + certificate_outcome(e) + "; " + key_figure(e);
+    // Why it decided nothing: the engine's last word (a budget stop, a set that does not fit the region, ...).
+    if (e.verdict == Verdict::Inconclusive && !e.notes.empty()) c.figure += " (" + e.notes.back() + ")";
     c.details = evidence_details(e) + "\n";
     c.anchor = "certified-enclosures";
     c.strength = to_string(e.strength);

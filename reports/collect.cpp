@@ -10,6 +10,7 @@
 #include <optional>
 #include <ostream>
 
+#include "common/special_values.hpp"
 #include "control/compute_control.hpp"
 #include "control/controller_config.hpp"
 #include "model/structural_checks.hpp"
@@ -174,31 +175,58 @@ std::vector<EvidenceGroup> reference_model_groups(const study::Study& s) {
 }
 
 TrackingRequirement tracking_requirement(const study::Study& s, const sim::Scenario& sc) {
-  TrackingRequirement t;
-  t.error_bound = claim_settings(s).error_bound;
-  t.final_error_factor = s.gate.final_error_factor;
-  t.require_settling = s.gate.require_settling && sc.trajectory.kind == control::TrajectoryKind::Constant;
-  return t;
+  return TrackingRequirement{study::requirement_of(s, sc.name),
+                             sc.trajectory.kind == control::TrajectoryKind::Constant};
 }
+
+namespace {
+
+// One metric of a run against its bound per joint: the ratio metric / bound enters the evidence's worst.
+struct RequiredMetric {
+  const char* name;  // the figure's stem, e.g. "final_error"
+  const char* what;  // in words, for the claim and the notes
+  const char* unit;
+  Vec3<double> bound;
+};
+
+std::vector<RequiredMetric> required_metrics(const TrackingRequirement& req) {
+  std::vector<RequiredMetric> m{
+      {"final_error", "final |e_i| (mean over the last 10 % of the run)", "rad, m, m", req.limits.final_error},
+      {"peak_torque", "peak |tau_i|", "N m, N, N", req.limits.peak_torque}};
+  if (req.step_response) {
+    m.push_back({"settling_time", "2 % settling time", "s", req.limits.settling_time});
+    m.push_back({"overshoot_pct", "overshoot", "% of the step", req.limits.overshoot});
+  }
+  std::erase_if(m, [](const RequiredMetric& r) { return !(r.bound.minCoeff() < kInf); });  // nothing required
+  return m;
+}
+
+double metric_of(const sim::JointMetrics& j, const std::string& name) {
+  if (name == "final_error") return j.steady_state_error;
+  if (name == "peak_torque") return j.peak_torque;
+  if (name == "settling_time") return j.settled ? j.settling_time : kInf;  // never settled: beyond every bound
+  return j.overshoot_pct;
+}
+
+}  // namespace
 
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const PaperItems& paper_items) {
   TrackingRequirement none;
-  none.final_error_factor = std::numeric_limits<double>::infinity();
+  const Vec3<double> any = Vec3<double>::Constant(kInf);
+  none.limits = study::Requirement{any, any, any, any};
   return scenario_evidence(run, equation, paper_items, none);
 }
 
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const PaperItems& paper_items,
                            const TrackingRequirement& req) {
-  const bool tracking = std::isfinite(req.final_error_factor);
-  const std::string bound =
-      fmt_vec({req.final_error_factor * req.error_bound[0], req.final_error_factor * req.error_bound[1],
-               req.final_error_factor * req.error_bound[2]});
+  const std::vector<RequiredMetric> metrics = required_metrics(req);
+  std::string required;
+  for (const auto& m : metrics)
+    required += std::string(required.empty() ? "" : ", ") + m.what + " <= " + fmt_vec3(m.bound) + " [" + m.unit + "]";
   Evidence e = make_evidence("scenario." + run.scenario + "." + run.controller, equation, paper_items,
                              "the closed loop of scenario \"" + run.scenario + "\" under " + run.controller +
                                  " runs to its end (no divergence, no refused mass matrix, no NaN)" +
-                                 (tracking ? " and tracks: final |e_i| <= " + bound +
-                                                 (req.require_settling ? ", every joint settled within the run" : "")
-                                           : ""));
+                                 (metrics.empty() ? "" : " and meets the study's requirements: " + required));
   e.region = "scenario \"" + run.scenario + "\"";
   e.strength = Strength::Simulated;
   e.samples = run.series.size();
@@ -206,27 +234,31 @@ Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, 
   e.notes.push_back(run.message);
   e.figures["end_time"] = run.end_time;
   const bool ended_ok = run.ok && run.metrics.complete;
-  if (!tracking) {
+  if (metrics.empty()) {
     e.worst_label = "simulated time reached [s]";
     e.worst = run.end_time;
   } else {
-    // Worst final error relative to its bound; a joint that never settled (when required) counts as inf.
-    e.worst_label = "largest (mean |e_i| over the last 10 % of the run) / (final_error_factor x bound_i)" +
-                    std::string(req.require_settling ? "; inf when a joint never settled" : "");
+    // The largest metric / bound over the required metrics and joints.
+    e.worst_label =
+        "largest metric / its required bound over the joints ([requirements]; a joint that never "
+        "settled counts as inf)";
     e.tolerance = 1.0;
     double worst = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const auto& j = run.metrics.joint[static_cast<std::size_t>(i)];
-      const double ratio = j.steady_state_error / (req.final_error_factor * req.error_bound[i]);
-      e.figures["final_error_joint" + std::to_string(i + 1)] = j.steady_state_error;
-      e.figures["settling_time_joint" + std::to_string(i + 1)] = j.settled ? j.settling_time : std::nan("");
-      worst = std::isnan(ratio) ? ratio : std::max(worst, ratio);
-      if (req.require_settling && !j.settled) {
-        worst = std::numeric_limits<double>::infinity();
-        e.notes.push_back("joint " + std::to_string(i + 1) +
-                          " never settled into its 2 % band (final |e| = " + fmt_num(j.steady_state_error) + ")");
+    for (const auto& m : metrics)
+      for (int i = 0; i < 3; ++i) {
+        const auto& j = run.metrics.joint[static_cast<std::size_t>(i)];
+        const double value = metric_of(j, m.name), bound = m.bound[i];
+        const std::string joint = "_joint" + std::to_string(i + 1);
+        e.figures[std::string(m.name) + joint] = std::isinf(value) ? std::nan("") : value;
+        e.figures[std::string("required_") + m.name + joint] = bound;
+        if (!(bound < kInf)) continue;
+        const double ratio = value / bound;
+        worst = std::isnan(ratio) || std::isnan(worst) ? std::nan("") : std::max(worst, ratio);
+        if (ratio > 1.0)
+          e.notes.push_back("joint " + std::to_string(i + 1) + ": " + m.what + " " +
+                            (std::isinf(value) ? std::string("never reached") : fmt_num(value)) + " > required " +
+                            fmt_num(bound) + " [" + m.unit + "]");
       }
-    }
     e.worst = ended_ok ? worst : std::nan("");
   }
   const bool unknown = run.status == sim::to_string(sim::RunStatus::IntegratorError) ||
@@ -235,7 +267,7 @@ Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, 
                        run.status == sim::to_string(sim::RunStatus::Exception);
   if (unknown) e.verdict = Verdict::Inconclusive;  // nothing is known about the loop
   else if (!ended_ok) e.verdict = Verdict::Fail;
-  else if (!tracking) e.verdict = Verdict::Pass;
+  else if (metrics.empty()) e.verdict = Verdict::Pass;
   else e.verdict = std::isnan(e.worst) ? Verdict::Inconclusive : e.worst <= 1.0 ? Verdict::Pass : Verdict::Fail;
   if (!run.series.empty()) {
     const auto& last = run.series.back();

@@ -86,19 +86,20 @@ study::Study quick_study(const study::Study& s, std::vector<std::string>* change
 // The controller configuration of `kind` with every other setting of `base` (the comparison baselines).
 control::ControllerConfig with_kind(const control::ControllerConfig& base, control::ControllerKind kind);
 
-// What a scenario run must do to pass the gate (study [gate], bounds from the claims' boundary layer).
+// What a scenario run must do to pass the gate: the study's requirement for the scenario ([requirements],
+// independent of the controller); settling time and overshoot only on a step response (a constant target).
 struct TrackingRequirement {
-  Vec3<double> error_bound = Vec3<double>::Constant(1e-3);  // per joint [rad or m]
-  double final_error_factor = 1.0;
-  bool require_settling = false;  // every joint settles within the run (constant targets)
+  study::Requirement limits;
+  bool step_response = false;
 };
 TrackingRequirement tracking_requirement(const study::Study& s, const sim::Scenario& sc);
 
-// Evidence that a scenario run reached its end and tracked: INCONCLUSIVE when the integrator gave up, a NaN
-// appeared (in the controller, the metrics or M) or the run threw: nothing is known about the loop; FAIL
-// when it diverged, M was singular or indefinite, the final error exceeds final_error_factor x error_bound
-// on some joint, or (require_settling) some joint never settled.
-// The two-argument form asks only that the run end ok.
+// Evidence that a scenario run reached its end and met its requirement: INCONCLUSIVE when the integrator
+// gave up, a NaN appeared (in the controller, the metrics or M) or the run threw: nothing is known about the
+// loop; FAIL when it diverged, M was singular or indefinite, or a metric exceeds its bound on some joint
+// (final error, peak torque; on a step response also settling time, where a joint that never settled
+// counts as inf, and overshoot). The worst figure is the largest metric / bound.
+// The three-argument form asks only that the run end ok.
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const PaperItems& paper_items,
                            const TrackingRequirement& req);
 Evidence scenario_evidence(const ScenarioRun& run, const std::string& equation, const PaperItems& paper_items);

@@ -1,5 +1,6 @@
 #include "reports/gate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -38,6 +39,60 @@ std::string group_scope(const std::string& group_key) {
   if (group_key == "scenarios") return "the scenario's run";
   if (group_key == "monte_carlo") return "the Monte Carlo runs";
   return group_key;
+}
+
+// The certificates that prove, over the same region and sliding domain, the condition an obligation's search
+// checks (certify/certify.hpp): where the search ends INCONCLUSIVE, their certified PASS decides it.
+std::vector<std::string> deciding_certificates(const std::string& evidence_id) {
+  if (evidence_id == "O5.positive_definite") return {"C.O5.lambda_min", "C.O5.mu"};
+  if (evidence_id == "O9.bound") return {"C.O9.bound"};  // with the proven constants (x 1 + certify.constant_slack)
+  if (evidence_id == "O10.adequacy") return {"C.O10.adequacy"};
+  if (evidence_id == "O10.decrease") return {"C.O10.decrease"};
+  // dV/dt < 0 everywhere implies it where (10) holds; (10) at scale 1 is a scale that satisfies (10).
+  if (evidence_id == "O10.soundness") return {"C.O10.decrease"};
+  if (evidence_id == "O10.gain_scale") return {"C.O10.adequacy"};
+  return {};
+}
+
+const Evidence* find_evidence(const EvidenceGroup* g, const std::string& id) {
+  if (!g) return nullptr;
+  for (const auto& e : g->items)
+    if (e.id == id) return &e;
+  return nullptr;
+}
+
+// An obligation case whose searches ended INCONCLUSIVE (and none FAILed): decided PASS when every INCONCLUSIVE
+// evidence has certificates that PASSed certified; the case says which. In --quick (no certificates) it says
+// which certificates the full gate would consult.
+void decide_by_certificates(const Results& r, const std::vector<const Evidence*>& ev, GateCase& c) {
+  if (c.verdict != Verdict::Inconclusive) return;
+  const EvidenceGroup* certs = r.group("certificates");
+  std::vector<std::string> used;
+  bool decided = true;
+  for (const Evidence* e : ev) {
+    if (e->verdict == Verdict::Pass) continue;
+    const std::vector<std::string> ids = deciding_certificates(e->id);
+    if (ids.empty()) decided = false;
+    for (const std::string& id : ids) {
+      const Evidence* cert = find_evidence(certs, id);
+      if (!(cert && cert->verdict == Verdict::Pass && cert->strength == Strength::Certified)) decided = false;
+      if (std::find(used.begin(), used.end(), id) == used.end()) used.push_back(id);
+    }
+  }
+  std::string ids;
+  for (const auto& id : used) ids.append(ids.empty() ? "" : ", ").append(id);
+  if (!certs) {
+    if (!used.empty())
+      c.figure += " [searched only: the full gate would decide this case by " + ids + " where certified]";
+    return;
+  }
+  if (!decided || used.empty()) return;
+  c.verdict = Verdict::Pass;
+  c.strength += "; decided by certificate (" + ids + ")";
+  c.figure =
+      "searched INCONCLUSIVE, decided PASS by the certified " + ids + " (same condition, same region); " + c.figure;
+  c.details += "decided by certificate: the search could not decide this case; " + ids +
+               " PASSed with strength certified over the same region\n";
 }
 
 std::string verdict_word(Verdict v, bool allow_inconclusive) {
@@ -100,6 +155,7 @@ std::vector<GateCase> gate_cases(const Results& r) {
       const Evidence* w = worst_of(ev);
       c.figure = (ev.size() > 1 ? w->id + ": " : "") + key_figure(*w);
       c.anchor = section_anchor(g.key, name);
+      if (g.key == "obligations") decide_by_certificates(r, ev, c);
       out.push_back(std::move(c));
     }
   }

@@ -45,6 +45,7 @@ std::string sensitivity_body(const EvidenceGroup& g) {
     }
     std::string expected;
     if (figure(e, "control") > 0) expected = "accepted";
+    else if (figure(e, "harmless") > 0) expected = "accepted (harmless)";
     else if (figure(e, "breaking") > 0) expected = "rejected";
     else {
       expected = "documented limit (" + std::to_string(++limit_no) + ")";
@@ -56,14 +57,17 @@ std::string sensitivity_body(const EvidenceGroup& g) {
   std::string s;
   if (rate) {
     const auto n = [&](const char* k) { return fmt_num(figure(*rate, k)); };
-    s +=
-        "**" + n("killed") + " of " + n("faults") + " faults rejected** (kill rate " +
-        fmt_num(100 * figure(*rate, "kill_rate"), 3) + " %: " + n("killed_by_fail") + " by a FAIL, " +
-        n("killed_by_inconclusive") + " by an INCONCLUSIVE, where the gate fails closed); " + n("breaking_killed") +
-        " of the " + n("breaking") + " faults that break tracking or the stability argument. Campaign verdict " +
-        md::verdict_md(rate->verdict) + " (" + to_string(rate->strength) + ", seed " +
-        (rate->seed ? std::to_string(*rate->seed) : std::string("none")) +
-        "): PASS when every breaking fault is rejected by its expected stage and the unmodified study is accepted.\n\n";
+    s += "**Harmful faults: " + n("breaking_killed") + " of " + n("breaking") + " rejected** (target >= 95 %; all " +
+         n("faults") + " faults: " + n("killed") + " rejected, " + n("killed_by_fail") + " by a FAIL, " +
+         n("killed_by_inconclusive") + " by an INCONCLUSIVE, where the gate fails closed). ";
+    if (figure(*rate, "harmless") > 0)
+      s += "**Harmless changes: " + n("harmless_rejected") + " of " + n("harmless") +
+           " rejected** (false alarms; target 0). ";
+    s += "Campaign verdict " + md::verdict_md(rate->verdict) + " (" + to_string(rate->strength) + ", seed " +
+         (rate->seed ? std::to_string(*rate->seed) : std::string("none")) +
+         "): PASS when every breaking fault is rejected by its expected stage and the unmodified study and every "
+         "harmless change are accepted. The harmless set was fixed by stated ranges before the gate it measures was "
+         "changed (sensitivity/harmless.hpp), not case by case.\n\n";
   }
   s += md::table({"fault", "change", "claim", "gate (quick, no baseline)", "rejected by (first case not passing)",
                   "expected", "check"},
@@ -93,9 +97,12 @@ std::string sensitivity_section(const Results& r) {
   return s +
          "Not part of this report: the campaign runs the gate once per seeded controller fault (K too small, phi too "
          "large, lambda singletons too small, the printed law, a transposed or perturbed rule table, the nominal "
-         "masses 30 % off, sign switching, slower sampling) and takes minutes. " +
+         "masses off, sign switching, slower sampling) and once per harmless change (gains up to 2x, the boundary "
+         "layer x 0.8 to 1.5, singletons narrowed, membership widths and universes, the sample time within "
+         "R.sampled's certified margin), and takes minutes. " +
          md_code("afsmc sensitivity --out DIR") +
-         " writes the table of fault, gate verdict and the check that rejected it, with the kill rate, to " +
+         " writes the table of change, gate verdict and the check that rejected it, with both rates (harmful faults "
+         "rejected, harmless changes rejected), to " +
          md_code("DIR/sensitivity.md") + " (README: \"The sensitivity campaign\").\n\n";
 }
 

@@ -6,6 +6,7 @@
 
 #include "common/errors.hpp"
 #include "reports/text_format.hpp"
+#include "sensitivity/harmless.hpp"
 #include "study/validate.hpp"
 
 namespace afsmc::sensitivity {
@@ -37,11 +38,12 @@ std::string stages_text(Stage last) {
 
 Evidence fault_evidence(const Fault& f, const StagedOutcome& g, Stage last, std::uint64_t seed) {
   const bool breaking = f.expected_stage.has_value();
-  const std::string claim = f.control() ? "the gate without a baseline accepts the unmodified study"
-                            : breaking
-                                ? "the gate without a baseline rejects the fault (it breaks " + f.breaks +
-                                      ") by stage " + to_string(*f.expected_stage)
-                                : "documented limit: the gate without a baseline is not required to reject the fault";
+  const std::string claim =
+      f.control()  ? "the gate without a baseline accepts the unmodified study"
+      : f.harmless ? "the gate without a baseline accepts a harmless change (a false alarm if not)"
+      : breaking   ? "the gate without a baseline rejects the fault (it breaks " + f.breaks + ") by stage " +
+                       to_string(*f.expected_stage)
+                 : "documented limit: the gate without a baseline is not required to reject the fault";
   Evidence e = make_evidence("sensitivity." + f.id, "afsmc gate --quick, no baseline", {}, claim);
   e.region = "the fault's study, quick mode, " + stages_text(last) + " (stopped at the first case not passing)";
   e.seed = seed;
@@ -54,6 +56,7 @@ Evidence fault_evidence(const Fault& f, const StagedOutcome& g, Stage last, std:
   e.figures["stages_run"] = index_of(g.last_run) + 1;
   e.figures["breaking"] = breaking ? 1.0 : 0.0;
   e.figures["control"] = f.control() ? 1.0 : 0.0;
+  e.figures["harmless"] = f.harmless ? 1.0 : 0.0;
   e.notes.push_back("change: " + f.change);
   if (g.rejected())
     e.notes.push_back("rejected by: " + g.rejected_by->suite + " / " + g.rejected_by->name + " (" +
@@ -61,7 +64,7 @@ Evidence fault_evidence(const Fault& f, const StagedOutcome& g, Stage last, std:
   else e.notes.push_back("rejected by: none: every case of " + stages_text(g.last_run) + " passed");
   if (!f.limit.empty()) e.notes.push_back("limit: " + f.limit);
 
-  if (f.control()) {
+  if (f.must_pass()) {
     e.verdict = g.rejected() ? Verdict::Fail : Verdict::Pass;
   } else if (!breaking) {
     e.verdict = Verdict::Pass;  // a documented limit: shown, not required
@@ -79,17 +82,26 @@ Evidence fault_evidence(const Fault& f, const StagedOutcome& g, Stage last, std:
 
 Evidence kill_rate_evidence(const std::vector<Evidence>& faults, std::uint64_t seed) {
   Evidence e = make_evidence("sensitivity.kill_rate", "afsmc gate --quick, no baseline", {},
-                             "the gate rejects every fault that breaks tracking or the stability argument and accepts "
-                             "the unmodified study");
-  e.strength = Strength::Sampled;  // a fixed, seeded sample of faults, not every possible fault
+                             "the gate rejects every fault that breaks tracking or the stability argument (target "
+                             ">= 95 %: here every one) and accepts the unmodified study and every harmless change "
+                             "(target 0 rejected)");
+  e.strength = Strength::Sampled;  // a fixed, seeded sample of changes, not every possible change
   e.seed = seed;
   int n = 0, killed = 0, killed_fail = 0, breaking = 0, breaking_killed = 0, missed = 0;
+  int harmless = 0, harmless_rejected = 0;
   Verdict v = Verdict::Pass;
+  std::string false_alarms;
   for (const Evidence& f : faults) {
     v = combine(v, f.verdict);
     if (f.figures.at("control") > 0) continue;
-    ++n;
     const bool k = f.figures.at("rejected") > 0;
+    if (f.figures.at("harmless") > 0) {
+      ++harmless;
+      harmless_rejected += k;
+      if (k) false_alarms.append(false_alarms.empty() ? "" : ", ").append(f.id);
+      continue;
+    }
+    ++n;
     killed += k;
     killed_fail += f.figures.at("rejected_by_fail") > 0;
     if (f.figures.at("breaking") > 0) {
@@ -98,9 +110,11 @@ Evidence kill_rate_evidence(const std::vector<Evidence>& faults, std::uint64_t s
     }
     if (f.verdict == Verdict::Fail) ++missed;
   }
-  e.samples = static_cast<std::size_t>(n);
-  e.worst_label = "faults the gate got wrong (a breaking fault missed, or the unmodified study rejected)";
-  e.worst = missed;
+  e.samples = static_cast<std::size_t>(n + harmless);
+  e.worst_label =
+      "changes the gate got wrong (a breaking fault missed, a harmless change or the unmodified study "
+      "rejected)";
+  e.worst = missed + harmless_rejected;
   for (const Evidence& f : faults)
     if (f.figures.at("control") > 0 && f.verdict == Verdict::Fail) e.worst += 1;
   e.tolerance = 0.0;
@@ -112,11 +126,18 @@ Evidence kill_rate_evidence(const std::vector<Evidence>& faults, std::uint64_t s
   e.figures["breaking"] = breaking;
   e.figures["breaking_killed"] = breaking_killed;
   e.figures["breaking_kill_rate"] = breaking > 0 ? static_cast<double>(breaking_killed) / breaking : std::nan("");
-  e.verdict = n > 0 ? v : Verdict::Inconclusive;
+  e.figures["harmless"] = harmless;
+  e.figures["harmless_rejected"] = harmless_rejected;
+  e.figures["false_alarm_rate"] = harmless > 0 ? static_cast<double>(harmless_rejected) / harmless : std::nan("");
+  e.verdict = n + harmless > 0 ? v : Verdict::Inconclusive;
   e.notes.push_back(std::to_string(killed) + " of " + std::to_string(n) + " faults rejected (" +
                     std::to_string(killed_fail) + " by a FAIL, " + std::to_string(killed - killed_fail) +
                     " by an INCONCLUSIVE: the gate fails closed); " + std::to_string(breaking_killed) + " of " +
                     std::to_string(breaking) + " that break tracking or the stability argument");
+  if (harmless > 0)
+    e.notes.push_back(std::to_string(harmless_rejected) + " of " + std::to_string(harmless) +
+                      " harmless changes rejected (false alarms" + (false_alarms.empty() ? "" : ": " + false_alarms) +
+                      ")");
   return e;
 }
 
@@ -124,6 +145,7 @@ Campaign run_campaign(const study::Study& base, const CampaignOptions& o) {
   using Clock = std::chrono::steady_clock;
   study::validate(base);
   std::vector<Fault> faults = fault_campaign(base, o.seed);
+  for (Fault& h : harmless_changes(base, o.seed)) faults.push_back(std::move(h));
   for (const std::string& id : o.only)
     if (std::none_of(faults.begin(), faults.end(), [&](const Fault& f) { return f.id == id; }))
       throw InputError("--only", "no fault named \"" + id + "\"");

@@ -140,8 +140,9 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     out.push_back(limit(std::move(f), tuning_limit));
   }
   out.push_back(nominal_scaled(base, 1.3, "nominal.mass_plus30",
-                               "eq. (9) on the region (the model error enters dV/dt; the runs still track)",
-                               Stage::Obligations));
+                               "tracking on joint 2 (the model's gravity error, held by K s/phi inside the layer, "
+                               "leaves a final error beyond the requirement) and eq. (9) on the region",
+                               Stage::Scenarios));
   out.push_back(nominal_scaled(base, 0.7, "nominal.mass_minus30", "tracking on the uncertain trajectory (joint 1)",
                                Stage::Scenarios));
   {
@@ -158,6 +159,58 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     f.study.controller.switching.kind = control::Switching::Sign;
     f.change = "controller.switching.kind = \"sign\" at Ts = " + reports::fmt_num(base.integrator.sample_time) +
                " s (was \"" + std::string(control::to_string(base.controller.switching.kind)) + "\")";
+    out.push_back(std::move(f));
+  }
+  // Faults a reviewer tried on the gate (none tuned for it): each breaks a requirement or the argument.
+  out.push_back(nominal_scaled(base, 0.55, "nominal.mass_minus45", "tracking (the controller's model 45 % light)",
+                               Stage::Scenarios));
+  {
+    Fault f = make(base, "nominal.g_zero", "tracking on joint 2 (gravity (m2 + m3) g = 356 N uncompensated, above K2)",
+                   Stage::Scenarios);
+    f.study.controller.nominal.g = 0.0;
+    f.change = "controller.nominal.g = 0 (was " + reports::fmt_num(base.controller.nominal.g) + "; plant unchanged)";
+    out.push_back(std::move(f));
+  }
+  {
+    Fault f =
+        make(base, "K.joint3_5", "tracking on joint 3 (the 3.1 m step cannot be reached in time)", Stage::Scenarios);
+    f.study.controller.switching.K[2] = 5.0;
+    f.change = "controller.switching.K[3] = 5 (was " + reports::fmt_num(K[2]) + ")";
+    out.push_back(std::move(f));
+  }
+  {
+    Fault f = make(base, "K.joint1_0.5", "tracking on joint 1 (the reaching phase stalls)", Stage::Scenarios);
+    f.study.controller.switching.K[0] = 0.5;
+    f.change = "controller.switching.K[1] = 0.5 (was " + reports::fmt_num(K[0]) + ")";
+    out.push_back(std::move(f));
+  }
+  {
+    Fault f = make(base, "switching.sign_Kx10", "the torque requirement (sign switching with ten times the gain)",
+                   Stage::Scenarios);
+    f.study.controller.switching.kind = control::Switching::Sign;
+    f.study.controller.switching.K = K * 10.0;
+    f.change = "controller.switching.kind = \"sign\", K = " + reports::fmt_vec3(f.study.controller.switching.K) +
+               " (was \"" + std::string(control::to_string(base.controller.switching.kind)) + "\", " +
+               reports::fmt_vec3(K) + ")";
+    out.push_back(std::move(f));
+  }
+  {
+    Fault f = make(base, "phi.x100_joints23", "tracking on joints 2-3 (a boundary layer 100 x wider loosens them)",
+                   Stage::Scenarios);
+    f.study.controller.switching.phi[1] *= 100.0;
+    f.study.controller.switching.phi[2] *= 100.0;
+    f.change = "controller.switching.phi = " + reports::fmt_vec3(f.study.controller.switching.phi) + " (was " +
+               reports::fmt_vec3(phi) + ")";
+    out.push_back(std::move(f));
+  }
+  {
+    Fault f = make(base, "singletons.spread",
+                   "eq. (10) at the study's K (steeper slopes of lambda: beta2 of eq. (9) grows past what K covers)",
+                   Stage::Obligations);
+    f.study.controller.fuzzy.output = {4.3, 5.6, 8.5, 10.4, 11.2};
+    const auto& o = base.controller.fuzzy.output;
+    f.change = "controller.fuzzy.output = [4.3, 5.6, 8.5, 10.4, 11.2] (was " +
+               reports::fmt_vec({o[0], o[1], o[2], o[3], o[4]}) + ")";
     out.push_back(std::move(f));
   }
   {

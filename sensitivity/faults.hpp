@@ -19,9 +19,12 @@ struct Fault {
   // The stage expected to reject it (the test requires rejection at that stage or earlier); nullopt for
   // the unmodified study (expected to pass) and for a documented limit.
   std::optional<Stage> expected_stage;
-  std::string limit;   // a documented limit: why the gate without a baseline is not required to reject it
-  study::Study study;  // the faulted study
+  std::string limit;      // a documented limit: why the gate without a baseline is not required to reject it
+  bool harmless = false;  // a change that keeps tracking and the stability argument: must be accepted
+  study::Study study;     // the faulted study
   bool control() const { return id == "none"; }
+  // Must the gate accept it (the unmodified study and every harmless change)?
+  bool must_pass() const { return control() || harmless; }
 };
 
 // The unmodified study first, then every fault, in a fixed order.

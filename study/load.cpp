@@ -74,4 +74,10 @@ const sim::Scenario& find_scenario(const Study& s, const std::string& name, cons
                               name_list(names) + ")");
 }
 
+const Requirement& requirement_of(const Study& s, const std::string& scenario) {
+  for (const auto& entry : s.requirements.scenarios)
+    if (entry.scenario == scenario) return entry.limits;
+  return s.requirements.all;
+}
+
 }  // namespace afsmc::study

@@ -33,4 +33,8 @@ std::string to_toml(const Study& s);
 // The scenario named `name`; InputError on `field` (e.g. "--scenario") listing the defined names.
 const sim::Scenario& find_scenario(const Study& s, const std::string& name, const std::string& field = "--scenario");
 
+// The requirement a scenario's runs are judged against: its [[requirements.scenario]] entry, else
+// [requirements] itself.
+const Requirement& requirement_of(const Study& s, const std::string& scenario);
+
 }  // namespace afsmc::study

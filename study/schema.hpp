@@ -175,10 +175,28 @@ void visit(V& v, S& c) {
   v.field("seed", c.seed);
 }
 
+template <class V, Is<Requirement> S>
+void visit(V& v, S& c) {
+  v.field("final_error", c.final_error);
+  v.field("settling_time", c.settling_time);
+  v.field("overshoot", c.overshoot);
+  v.field("peak_torque", c.peak_torque);
+}
+
+// [[requirements.scenario]] entries start from the study's own requirement: the keys they omit inherit it
+// (the study's keys are read first, in this order).
+template <class V, Is<RequirementsConfig> S>
+void visit(V& v, S& c) {
+  visit(v, c.all);
+  v.array_of_tables("scenario", c.scenarios, [&c](V& t, auto& entry) {
+    if constexpr (!std::is_const_v<S>) entry.limits = c.all;
+    t.required("name", entry.scenario);
+    visit(t, entry.limits);
+  });
+}
+
 template <class V, Is<GateConfig> S>
 void visit(V& v, S& c) {
-  v.field("final_error_factor", c.final_error_factor);
-  v.field("require_settling", c.require_settling);
   v.field("require_certified", c.require_certified);
 }
 
@@ -223,6 +241,7 @@ void visit(V& v, S& s) {
   v.table("proof", [&](V& t) { visit(t, s.proof); });
   v.table("certify", [&](V& t) { visit(t, s.certify); });
   v.table("properties", [&](V& t) { visit(t, s.properties); });
+  v.table("requirements", [&](V& t) { visit(t, s.requirements); });
   v.table("gate", [&](V& t) { visit(t, s.gate); });
   v.table("tuning", [&](V& t) { visit(t, s.tuning); });
 }

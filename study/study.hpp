@@ -34,13 +34,31 @@ struct PropertyConfig {
   std::uint64_t seed = 42;
 };
 
-// What the gate asks of each scenario run of the controller under test, beyond running to its end.
+// What a scenario run of the controller under test must deliver, per joint [joint 1, joint 2, joint 3]:
+// fixed numbers of the study, never derived from the controller's own K, phi or lambda, so that a change
+// of the controller cannot loosen what it is judged against. inf: not required.
+struct Requirement {
+  Vec3<double> final_error = Vec3<double>::Constant(1e-3);   // mean |e_i| over the last 10 % of the run [rad, m, m]
+  Vec3<double> settling_time = Vec3<double>::Constant(3.0);  // 2 % settling [s]; constant targets only
+  Vec3<double> overshoot = Vec3<double>::Constant(1.0);      // travel past the target [% of the step]; constant
+                                                             // targets only
+  Vec3<double> peak_torque = Vec3<double>(2700.0, 2000.0, 700.0);  // max |tau_i| [N·m, N, N]
+};
+
+// A scenario whose requirement differs from the study's: its keys start from [requirements].
+struct ScenarioRequirement {
+  std::string scenario;  // names one of Study::scenarios
+  Requirement limits;
+};
+
+// [requirements]: one Requirement for every scenario, and the scenarios where it differs.
+struct RequirementsConfig {
+  Requirement all;
+  std::vector<ScenarioRequirement> scenarios;
+};
+
+// What the gate requires beyond the scenario requirements.
 struct GateConfig {
-  // The final tracking error (mean |e_i| over the last 10 % of the run) must be at most this times the
-  // boundary-layer bound phi_i / lambda_min (at least 1e-3), the bound the claims table uses.
-  double final_error_factor = 1.0;
-  // Constant-target scenarios: every joint must settle into its 2 % band before the scenario ends.
-  bool require_settling = true;
   // Certificates (certify/certify.hpp ids) the full gate requires to be PASS with strength certified;
   // `gate --quick` does not run certificates and says so. Empty: none required.
   std::vector<std::string> require_certified;
@@ -58,6 +76,7 @@ struct Study {
   proofs::ProofConfig proof;
   certify::CertifyConfig certify;  // budget of the certified enclosures (afsmc prove)
   PropertyConfig properties;
+  RequirementsConfig requirements;
   GateConfig gate;
   tuning::TuningConfig tuning;  // `afsmc tune`: the search over the parameters the paper leaves unstated
 };

@@ -96,6 +96,37 @@ void samples_per_run(double duration, double sample_time, const std::string& dur
                        " samples per run, more than the limit " + std::to_string(limits::kMaxSamplesPerRun));
 }
 
+// A bound of a requirement: a positive number or +inf (not required); 0 only where `zero_ok` (overshoot).
+void requirement_bound(const Vec3<double>& v, const std::string& field, bool zero_ok) {
+  for (int i = 0; i < 3; ++i) {
+    const double x = v[i];
+    require(
+        !std::isnan(x) && (zero_ok ? x >= 0 : x > 0), at(field, i),
+        std::string(zero_ok ? "must be >= 0" : "must be > 0") + " (inf: not required) (got " + format_double(x) + ")");
+  }
+}
+
+void validate(const Requirement& r, const std::string& path) {
+  requirement_bound(r.final_error, path + ".final_error", false);
+  requirement_bound(r.settling_time, path + ".settling_time", false);
+  requirement_bound(r.overshoot, path + ".overshoot", true);
+  requirement_bound(r.peak_torque, path + ".peak_torque", false);
+}
+
+void validate(const RequirementsConfig& c, const std::vector<sim::Scenario>& scenarios, const std::string& path) {
+  validate(c.all, path);
+  for (int i = 0; i < static_cast<int>(c.scenarios.size()); ++i) {
+    const std::string entry = at(path + ".scenario", i);
+    const std::string& name = c.scenarios[static_cast<std::size_t>(i)].scenario;
+    require(std::any_of(scenarios.begin(), scenarios.end(), [&](const sim::Scenario& sc) { return sc.name == name; }),
+            entry + ".name", "unknown scenario " + quote_input(name) + " (defined: " + scenario_names(scenarios) + ")");
+    for (int j = 0; j < i; ++j)
+      require(c.scenarios[static_cast<std::size_t>(j)].scenario != name, entry + ".name",
+              "duplicate scenario " + quote_input(name) + " (also " + at(path + ".scenario", j) + ")");
+    validate(c.scenarios[static_cast<std::size_t>(i)].limits, entry);
+  }
+}
+
 }  // namespace
 
 void validate_required_certificates(const std::vector<std::string>& ids, const std::string& path) {
@@ -137,8 +168,7 @@ void validate(const Study& s) {
   proofs::validate(s.proof, "proof");
   certify::validate(s.certify, "certify");
   at_least(s.properties.cases, 1, "properties.cases");
-  finite(s.gate.final_error_factor, "gate.final_error_factor");
-  positive(s.gate.final_error_factor, "gate.final_error_factor");
+  validate(s.requirements, s.scenarios, "requirements");
   validate_required_certificates(s.gate.require_certified, "gate.require_certified");
   validate_tuning(s);
 }

@@ -89,7 +89,8 @@ TEST_CASE("gate exit codes: PASS 0, FAIL 1, INCONCLUSIVE 1 unless allowed", "[ga
   const auto failed = judge_gate(test::results(Verdict::Fail), {});
   CHECK(failed.exit_code() == 1);
   CHECK(failed.failed == 1);
-  const auto inconclusive = test::results(Verdict::Inconclusive);
+  // O10.adequacy INCONCLUSIVE with no certificate that could decide it.
+  const auto inconclusive = test::without_certificate(test::results(Verdict::Inconclusive), "C.O10.adequacy");
   CHECK(judge_gate(inconclusive, {}).exit_code() == 1);
   GateOptions allow;
   allow.allow_inconclusive = true;
@@ -191,11 +192,47 @@ TEST_CASE("JUnit XML is well formed, escapes, and has one test case per obligati
 
   GateOptions allow;
   allow.allow_inconclusive = true;
-  const auto gi = judge_gate(test::results(Verdict::Inconclusive), allow);
+  const auto undecided = test::without_certificate(test::results(Verdict::Inconclusive), "C.O10.adequacy");
+  const auto gi = judge_gate(undecided, allow);
   const std::string xi = junit_xml(gi, r);
   CHECK(xml_problem(xi).empty());
   CHECK(count_of(xi, "<skipped ") == 1);
-  CHECK(count_of(junit_xml(judge_gate(test::results(Verdict::Inconclusive), {}), r), "<error ") == 1);
+  CHECK(count_of(junit_xml(judge_gate(undecided, {}), r), "<error ") == 1);
+}
+
+TEST_CASE("a certified PASS of the same condition decides a search that ended INCONCLUSIVE, and says so", "[gate]") {
+  // The fixture's O10.adequacy search is INCONCLUSIVE; C.O10.adequacy PASSed certified.
+  const auto r = test::results(Verdict::Inconclusive);
+  auto o10 = [](const GateOutcome& g) {
+    for (const auto& c : g.cases)
+      if (c.name == "O10") return c;
+    FAIL("no O10 case");
+    return GateCase{};
+  };
+  const GateOutcome decided = judge_gate(r, {});
+  CHECK(decided.exit_code() == 0);
+  CHECK(o10(decided).verdict == Verdict::Pass);
+  CHECK(o10(decided).figure.find("decided PASS by the certified C.O10.adequacy") != std::string::npos);
+  CHECK(o10(decided).strength.find("decided by certificate (C.O10.adequacy)") != std::string::npos);
+
+  // Not decided: the certificate missing, not certified, or not PASS.
+  CHECK(o10(judge_gate(test::without_certificate(r, "C.O10.adequacy"), {})).verdict == Verdict::Inconclusive);
+  auto open = r;
+  for (auto& e : open.group("certificates")->items)
+    if (e.id == "C.O10.adequacy") e.strength = Strength::Searched;
+  CHECK(o10(judge_gate(open, {})).verdict == Verdict::Inconclusive);
+  // A search that found a violation is never overruled.
+  CHECK(o10(judge_gate(test::results(Verdict::Fail), {})).verdict == Verdict::Fail);
+
+  // Quick mode (no certificates): stricter, and the case says which certificate would decide it.
+  auto quick = r;
+  quick.repro.quick = true;
+  quick.groups.erase(std::remove_if(quick.groups.begin(), quick.groups.end(),
+                                    [](const EvidenceGroup& g) { return g.key == "certificates"; }),
+                     quick.groups.end());
+  const GateCase q = o10(judge_gate(quick, {}));
+  CHECK(q.verdict == Verdict::Inconclusive);
+  CHECK(q.figure.find("the full gate would decide this case by C.O10.adequacy") != std::string::npos);
 }
 
 TEST_CASE("the gate summary lists what did not pass", "[gate]") {

@@ -12,6 +12,7 @@
 #include "proofs/prove.hpp"
 #include "proofs/search.hpp"
 #include "proofs/search_ledger.hpp"
+#include "study/load.hpp"
 
 using namespace afsmc;
 using namespace afsmc::proofs;
@@ -282,4 +283,27 @@ TEST_CASE("a search shared by 2 or 3 shards takes each start of each cell as its
     CHECK(text(merged) == text(alone));
     CHECK(reader.unused() == 0);
   }
+}
+
+// The default study with K x 1.5, a change that only strengthens (10): before the SR1 retries, 1 of 56
+// starts of the (10) search ended at max_iter with BFGS crawling along a direction where the objective is
+// linear, and the gate read O10 INCONCLUSIVE. The constants are those the study's searches attain.
+TEST_CASE("the (10) search at K x 1.5 converges on every start once a stuck BFGS start is retried with SR1",
+          "[proof]") {
+  study::Study s = study::default_study();
+  s.controller.switching.K *= 1.5;
+  s.proof.starts = 1;
+  const ProofSystem sys{model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
+  const Constants k{86.43394, 1.015983, 315.7572, 1e-2 * s.region.e_max.maxCoeff()};
+  SearchSettings st = settings(sys);
+  st.workers = 1;
+  const SearchOutcome full = worst_case_search(sys, eq10_gap_objective(sys, k), st);
+  CHECK(full.all_converged());
+  CHECK(full.best() < 0);                                               // (10) holds at every point found
+  CHECK(full.status_counts.count("maximum iterations exceeded") == 1);  // the first attempts that crawled
+  // The same search with the BFGS retries only (from the end, then a fresh draw): a start stays unconverged.
+  st.retries = 1;
+  const SearchOutcome bfgs_only = worst_case_search(sys, eq10_gap_objective(sys, k), st);
+  CHECK_FALSE(bfgs_only.all_converged());
+  CHECK(bfgs_only.best() < 0);
 }

@@ -53,6 +53,7 @@ struct DoubleKey {
     t.erase(std::remove(t.begin(), t.end(), ']'), t.end());
     if (t == "scenarios") t = "scenarios[0]";
     else if (t.rfind("scenarios.", 0) == 0) t = "scenarios[0]" + t.substr(9);
+    else if (t == "requirements.scenario") t = "requirements.scenario[0]";
     return t.empty() ? key : t + "." + key;
   }
 };
@@ -77,7 +78,8 @@ class DoubleKeys {
   }
   template <class T, class Fn>
   void array_of_tables(std::string_view key, std::vector<T>&, Fn&& fn) {
-    DoubleKeys sub(out_, "[[" + std::string(key) + "]]");
+    const std::string inner = table_.empty() ? std::string(key) : strip(table_) + "." + std::string(key);
+    DoubleKeys sub(out_, "[[" + inner + "]]");
     T item{};
     fn(sub, item);
   }
@@ -103,6 +105,7 @@ std::string with_value(const DoubleKey& k, const std::string& value) {
   const bool in_scenario = k.table.rfind("[[scenarios]]", 0) == 0 || k.table.rfind("[scenarios.", 0) == 0;
   std::string doc = in_scenario ? "[[scenarios]]\nname = \"constant\"\n" : "";
   if (k.table != "[[scenarios]]") doc += k.table + "\n";
+  if (k.table == "[[requirements.scenario]]") doc += "name = \"constant\"\n";
   return doc + k.key + " = " + v + "\n";
 }
 
@@ -181,8 +184,9 @@ TEST_CASE("every floating-point key refuses nan, inf and -inf, naming itself", "
   study::schema::visit(visitor, s);
   REQUIRE(keys.size() > 50);
   for (const DoubleKey& k : keys) {
-    // plant.torque_limit: +inf is its documented "no limit"; nan and -inf must still be refused.
-    const bool inf_means_none = k.path().rfind("plant.torque_limit", 0) == 0;
+    // plant.torque_limit and the requirements: +inf is their documented "no limit" / "not required"; nan and
+    // -inf must still be refused.
+    const bool inf_means_none = k.path().rfind("plant.torque_limit", 0) == 0 || k.path().rfind("requirements.", 0) == 0;
     for (const char* bad : {"nan", "inf", "-inf"}) {
       const std::string doc = with_value(k, bad);
       INFO(doc);

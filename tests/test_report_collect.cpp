@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include "reports/collect.hpp"
 #include "reports/errata_experiments.hpp"
@@ -97,31 +98,69 @@ TEST_CASE("eq. (3): the printed law fails identity (8) and diverges, the derived
     if (e.id.find("simulation") != std::string::npos) CHECK(e.verdict == Verdict::Inconclusive);
 }
 
-TEST_CASE("scenario evidence judges tracking: a final error beyond the bound or a joint that never settles fails",
-          "[report]") {
-  auto run = test::run("constant", "afsmc", true, "3-4", 0.3, 0.0, 0.1);  // final |e| = 1e-4, settled
-  TrackingRequirement req;
-  req.error_bound = Vec3<double>::Constant(1e-3);
-  req.final_error_factor = 1.0;
-  req.require_settling = true;
+TEST_CASE(
+    "scenario evidence judges the requirement: every metric beyond its bound, or a joint that never settles, "
+    "fails",
+    "[report]") {
+  auto run = test::run("constant", "afsmc", true, "3-4", 0.3, 0.0, 0.1);  // final |e| = 1e-4, settled at 0.3 s
+  TrackingRequirement req;                                                // the default requirement on a step response
+  req.step_response = true;
   CHECK(scenario_evidence(run, "Section 4", {}, req).verdict == Verdict::Pass);
   run.metrics.joint[1].steady_state_error = 0.71;  // K too small: joint 2 stalls 0.71 m short
   const Evidence far = scenario_evidence(run, "Section 4", {}, req);
   CHECK(far.verdict == Verdict::Fail);
   CHECK(far.worst == Approx(710.0));
+  CHECK(far.figures.at("required_final_error_joint2") == 1e-3);
   CHECK(scenario_evidence(run, "Section 4", {}).verdict == Verdict::Pass);  // "ran to its end" alone passes it
   run.metrics.joint[1].steady_state_error = 1e-4;
   run.metrics.joint[2].settled = false;
   CHECK(scenario_evidence(run, "Section 4", {}, req).verdict == Verdict::Fail);
-  req.require_settling = false;  // a moving target: settling is not asked
+  CHECK(std::isinf(scenario_evidence(run, "Section 4", {}, req).worst));
+  req.step_response = false;  // a moving target: settling and overshoot are not asked
+  CHECK(scenario_evidence(run, "Section 4", {}, req).verdict == Verdict::Pass);
+  req.step_response = true;
+  run.metrics.joint[2].settled = true;
+  run.metrics.joint[2].settling_time = 3.5;  // later than the 3 s required
+  CHECK(scenario_evidence(run, "Section 4", {}, req).worst == Approx(3.5 / 3.0));
+  run.metrics.joint[2].settling_time = 0.3;
+  run.metrics.joint[0].overshoot_pct = 2.0;  // twice the 1 % allowed
+  CHECK(scenario_evidence(run, "Section 4", {}, req).worst == Approx(2.0));
+  run.metrics.joint[0].overshoot_pct = 0.0;
+  run.metrics.joint[2].peak_torque = 1400.0;  // twice joint 3's 700 N
+  CHECK(scenario_evidence(run, "Section 4", {}, req).worst == Approx(2.0));
+  req.limits.peak_torque[2] = std::numeric_limits<double>::infinity();  // not required
   CHECK(scenario_evidence(run, "Section 4", {}, req).verdict == Verdict::Pass);
 }
 
-TEST_CASE("the default study's tracking requirement: boundary-layer bound, settling for constant targets only",
+TEST_CASE("the requirement does not move with the controller: phi x 100 or a smaller lambda leave it as it is",
           "[report]") {
   const study::Study s = study::default_study();
   const auto c = tracking_requirement(s, s.scenarios[0]);
-  CHECK(c.require_settling);
-  CHECK(c.error_bound[0] == Approx(0.05 / 4.0));
-  CHECK_FALSE(tracking_requirement(s, s.scenarios[1]).require_settling);  // the uncertain trajectory moves
+  CHECK(c.step_response);
+  CHECK(c.limits.final_error == Vec3<double>::Constant(1e-3));
+  CHECK_FALSE(tracking_requirement(s, s.scenarios[1]).step_response);  // the uncertain trajectory moves
+  study::Study loose = s;
+  loose.controller.switching.phi *= 100.0;
+  for (auto& o : loose.controller.fuzzy.output) o *= 0.1;
+  loose.controller.switching.K *= 0.5;
+  for (std::size_t k = 0; k < s.scenarios.size(); ++k) {
+    const auto a = tracking_requirement(s, s.scenarios[k]), b = tracking_requirement(loose, loose.scenarios[k]);
+    CHECK(a.limits.final_error == b.limits.final_error);
+    CHECK(a.limits.settling_time == b.limits.settling_time);
+    CHECK(a.limits.overshoot == b.limits.overshoot);
+    CHECK(a.limits.peak_torque == b.limits.peak_torque);
+  }
+}
+
+TEST_CASE("[[requirements.scenario]] overrides one scenario's keys, the omitted ones come from [requirements]",
+          "[report]") {
+  const study::Study s = study::parse_study(
+      "[requirements]\nfinal_error = [0.002, 0.002, 0.002]\npeak_torque = [100.0, 200.0, 300.0]\n"
+      "[[requirements.scenario]]\nname = \"uncertain\"\nfinal_error = [0.01, 0.02, 0.03]\n",
+      "req.toml");
+  const auto constant = tracking_requirement(s, s.scenarios[0]), uncertain = tracking_requirement(s, s.scenarios[1]);
+  CHECK(constant.limits.final_error == Vec3<double>::Constant(0.002));
+  CHECK(uncertain.limits.final_error == Vec3<double>(0.01, 0.02, 0.03));
+  CHECK(uncertain.limits.peak_torque == Vec3<double>(100.0, 200.0, 300.0));  // inherited
+  CHECK(study::parse_study(study::to_toml(s), "printed.toml") == s);
 }

@@ -143,4 +143,14 @@ inline reports::Results results(Verdict obligations = Verdict::Pass) {
   return r;
 }
 
+// `r` without the certificate `id` (neither run nor required): an obligation it would decide stays undecided.
+inline reports::Results without_certificate(reports::Results r, const std::string& id) {
+  if (auto* g = r.group("certificates"))
+    g->items.erase(std::remove_if(g->items.begin(), g->items.end(), [&](const Evidence& e) { return e.id == id; }),
+                   g->items.end());
+  auto& required = r.study.gate.require_certified;
+  required.erase(std::remove(required.begin(), required.end(), id), required.end());
+  return r;
+}
+
 }  // namespace afsmc::test

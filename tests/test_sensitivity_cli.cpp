@@ -39,6 +39,6 @@ TEST_CASE("sensitivity: two faults rejected give exit 0 and the same sensitivity
   REQUIRE(run_sensitivity("--only K.issue17,nominal.printed --out " + a.string()) == 0);
   REQUIRE(run_sensitivity("--only K.issue17,nominal.printed --out " + b.string()) == 0);
   const std::string md = test::read_file(a / "sensitivity.md");
-  CHECK(md.find("**2 of 2 faults rejected**") != std::string::npos);
+  CHECK(md.find("**Harmful faults: 2 of 2 rejected**") != std::string::npos);
   CHECK(md == test::read_file(b / "sensitivity.md"));
 }

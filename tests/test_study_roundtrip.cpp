@@ -186,12 +186,15 @@ TEST_CASE("the default study round-trips through to_toml", "[study]") {
 }
 
 TEST_CASE("a study with every key changed round-trips, key by key", "[study]") {
-  Study p = study::default_study();
+  // One [[requirements.scenario]] entry, so that the perturbation reaches its keys (the default has none).
+  Study base = study::default_study();
+  base.requirements.scenarios.push_back({"constant", base.requirements.all});
+  Study p = base;
   Perturb perturb;
   study::schema::visit(perturb, p);
   CHECK(perturb.fields > 100);
   const std::string text = study::to_toml(p);
-  const auto before = leaf_values(study::to_toml(study::default_study()));
+  const auto before = leaf_values(study::to_toml(base));
   const auto after = leaf_values(text);
   REQUIRE(before.size() == after.size());
   for (const auto& [key, value] : before) {
