@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <memory>
 #include <thread>
 
 #include "certify/shared_run.hpp"
@@ -135,10 +136,24 @@ class Engine {
         queue_(Later{below.has_value()}) {
     root_width_.resize(p.box.size());
     for (std::size_t j = 0; j < p.box.size(); ++j) root_width_[j] = p.box.width(j);
+    if (b.recorder) {
+      log_ = std::make_unique<RunLog>();
+      log_->role = b.role;
+      log_->problem = p.name;
+      log_->definition = p.definition;
+      log_->below = below.has_value();
+      if (below) log_->threshold = *below;
+      else log_->tolerance = tolerance;
+      log_->floor = floor;
+      log_->root = p.box;
+      log_->covers = p.covers.value_or(p.box);
+      log_->slack = p.slack;
+    }
   }
 
   Result run() {
     queue_.push(Node{p_.box, kInf, 1.0, next_id_++});
+    logged(0, kInf);
     while (!stop_) {
       if (queue_.empty()) {
         finish_empty();
@@ -238,6 +253,7 @@ class Engine {
       if (enc.ok) open_upper_ = std::max(open_upper_, upper);
       else ++r_.unevaluable_boxes;
       ++stuck_leaves_;
+      if (TreeNode* t = tree_node(n.id)) t->bound = enc.ok ? upper : kInf;
       return;
     }
     // The problem's cut point when it lies well inside the side (a cut at a sliver's edge gains nothing).
@@ -247,8 +263,50 @@ class Engine {
       if (enc.split_at > lo && enc.split_at < hi) at = enc.split_at;
     }
     auto [l, r] = cut(box, static_cast<std::size_t>(j), at);
+    if (tree_node(n.id)) {
+      const int left = logged(next_id_, upper), right = logged(next_id_ + 1, upper);  // may move the nodes
+      TreeNode* t = tree_node(n.id);
+      t->kind = TreeNode::Kind::Split;
+      t->variable = j;
+      t->at = at;
+      t->face = face_of(n.box, box);  // the halves are of the face the node was shrunk to
+      t->left = left;
+      t->right = right;
+    }
     queue_.push(Node{std::move(l), upper, 0.5 * n.volume, next_id_++});
     queue_.push(Node{std::move(r), upper, 0.5 * n.volume, next_id_++});
+  }
+
+  // The log's node of engine node `id` (null without a log).
+  TreeNode* tree_node(std::uint64_t id) {
+    if (!log_ || id >= log_index_.size() || log_index_[id] < 0) return nullptr;
+    return &log_->nodes[static_cast<std::size_t>(log_index_[id])];
+  }
+  // A new open node of the log for engine node `id` with the bound it inherits; its index (−1 without a log).
+  int logged(std::uint64_t id, double bound) {
+    if (!log_) return -1;
+    if (log_index_.size() <= id) log_index_.resize(2 * id + 16, -1);
+    log_index_[id] = static_cast<int>(log_->nodes.size());
+    TreeNode t;
+    t.bound = bound;
+    log_->nodes.push_back(t);
+    return log_index_[id];
+  }
+  // The variables monotonicity fixed: +j+1 at the upper end, −j−1 at the lower.
+  static std::vector<int> face_of(const Box& node, const Box& enclosed) {
+    std::vector<int> face;
+    for (std::size_t j = 0; j < node.size(); ++j)
+      if (node.width(j) > 0 && enclosed.width(j) <= 0)
+        face.push_back(enclosed.lo[j] == node.hi[j] ? static_cast<int>(j) + 1 : -static_cast<int>(j) - 1);
+    return face;
+  }
+  // Node `n` closed (bound) or outside D; the face it was shrunk to, if any.
+  void log_closed(const Node& n, const Box& enclosed, TreeNode::Kind kind, double bound) {
+    TreeNode* t = tree_node(n.id);
+    if (!t) return;
+    t->kind = kind;
+    t->bound = bound;
+    t->face = face_of(n.box, enclosed);
   }
 
   // A box around a counterexample whose enclosure is ≥ c everywhere: largest first.
@@ -295,6 +353,7 @@ class Engine {
     }
     if (e.domain == Domain::Outside) {
       closed_volume_ += n.volume;
+      log_closed(n, o.box, TreeNode::Kind::Outside, kInf);
       return;
     }
     const double up = e.value.upper();
@@ -302,6 +361,7 @@ class Engine {
       if (up < *below_) {
         closed_volume_ += n.volume;
         closed_upper_ = std::max(closed_upper_, up);
+        log_closed(n, o.box, TreeNode::Kind::Closed, up);
         return;
       }
       if (e.domain == Domain::Inside && e.value.lower() >= *below_) {
@@ -314,6 +374,7 @@ class Engine {
     } else if (std::isfinite(reference()) && up <= reference() + tol_ * std::abs(reference())) {
       closed_volume_ += n.volume;
       closed_upper_ = std::max(closed_upper_, up);
+      log_closed(n, o.box, TreeNode::Kind::Closed, up);
       return;
     }
     split(o.box, e, n, std::min(up, n.priority));
@@ -325,6 +386,19 @@ class Engine {
     r_.proven_fraction = std::min(1.0, closed_volume_);
     if (r_.outcome == Outcome::Certified && !sup_mode()) r_.proven_fraction = 1.0;
     r_.seconds = elapsed();
+    if (log_) {
+      log_->outcome = to_string(r_.outcome);
+      log_->upper = r_.upper;
+      log_->attained = r_.attained;
+      log_->best_point = r_.best_point;
+      log_->counterexample = r_.counterexample;
+      if (r_.violation_box) {
+        log_->violation_lo = r_.violation_box->lo;
+        log_->violation_hi = r_.violation_box->hi;
+      }
+      log_->boxes = r_.boxes;
+      b_.recorder->add(b_.certificate, std::move(*log_));
+    }
   }
 
   const Problem& p_;
@@ -376,6 +450,8 @@ class Engine {
   std::size_t stuck_leaves_ = 0;
   bool stop_ = false;
   Result r_;
+  std::unique_ptr<RunLog> log_;  // with Budget::recorder
+  std::vector<int> log_index_;   // engine node id -> index in log_->nodes (−1: none)
 };
 
 Budget without_ledger(Budget b) {

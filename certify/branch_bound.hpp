@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "certify/box.hpp"
+#include "certify/proof_log.hpp"
 #include "common/progress.hpp"
 
 namespace afsmc::proofs {
@@ -61,6 +62,11 @@ struct Problem {
   std::vector<double> inputs;
   std::function<BoxEnclosure(const Box&)> enclose;              // thread-safe
   std::function<PointValue(const std::vector<double>&)> point;  // thread-safe
+  Definition definition;  // what f is, for a proof log's checker (certify/proof_log.hpp)
+  // A box with some variables fixed at the centre of `covers` (where f hardly depends on them), f varying by at
+  // most `slack` along them: a bound over `box` plus `slack` holds over `covers` (empty: covers = box).
+  std::optional<Box> covers;
+  double slack = 0.0;
 };
 
 struct Budget {
@@ -80,7 +86,22 @@ struct Budget {
   // max proven upper], closed when within the tolerance of the best value attained (or the floor). 1: one
   // run over the box.
   std::size_t pieces = 1;
+  // Proof logs (certify/proof_log.hpp): every run's tree goes to `recorder` under `certificate`, with its
+  // `role`; null: none kept. Only for one-piece runs computed here (not from a ledger).
+  ProofRecorder* recorder = nullptr;
+  std::string certificate, role;
 };
+
+// `b` recording under `certificate` (and `role`) when it has a recorder.
+inline Budget recording(Budget b, std::string certificate, std::string role = "") {
+  b.certificate = std::move(certificate);
+  b.role = std::move(role);
+  return b;
+}
+inline Budget with_role(Budget b, std::string role) {
+  b.role = std::move(role);
+  return b;
+}
 
 enum class Outcome {
   Certified,       // below: every leaf closed; sup: bracket within the tolerance

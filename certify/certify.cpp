@@ -116,8 +116,8 @@ SupRun sup_of(Evidence& e, const std::vector<Problem>& problems, double toleranc
     // Each part prunes against the best value attained so far (search or earlier parts): the max over the
     // parts needs no part refined below it.
     const double floor = lower_end(searched, s.bracket.attained);
-    const Result r =
-        bracket_sup(problems[k], tolerance, b, std::isfinite(floor) ? floor : -std::numeric_limits<double>::infinity());
+    const Result r = bracket_sup(problems[k], tolerance, with_role(b, problems[k].name),
+                                 std::isfinite(floor) ? floor : -std::numeric_limits<double>::infinity());
     const std::string prefix = problems.size() > 1 ? problems[k].name + "." : "";
     record_run(e, r, prefix);
     if (problems.size() > 1) {
@@ -140,7 +140,7 @@ Evidence lambda_min_certificate(const proofs::ProofSystem& sys, const CertifyCon
       make(sys, "C.O5.lambda_min", "eq. (5)", {PaperItem::Eq5},
            "M(q) positive definite over the region: proven lower bound of min lambda_min((M + M^T)/2) > 0", false);
   const Problem p = mass_lambda_min_problem(sys);
-  const Result r = bracket_sup(p, c.constant_tolerance, b);  // sup of −λ_min
+  const Result r = bracket_sup(p, c.constant_tolerance, with_role(b, "bracket"));  // sup of −λ_min
   record_run(e, r, "");
   const double lower = -r.upper, attained = -r.attained;
   e.figures["proven_lower"] = lower;
@@ -164,7 +164,7 @@ Evidence lambda_min_certificate(const proofs::ProofSystem& sys, const CertifyCon
   if (r.pending) return e;  // the next run depends on this one
   if (std::isfinite(best) && best <= 0) {
     // Not positive definite somewhere: look for a box where that is proven.
-    const Result v = prove_below(p, 0.0, b);
+    const Result v = prove_below(p, 0.0, with_role(b, "violation"));
     record_run(e, v, "violation.");
     e.verdict = Verdict::Fail;
     e.worst_label = "lambda_min((M + M^T)/2) at the counterexample";
@@ -197,7 +197,7 @@ Evidence constant_certificate(const proofs::ProofSystem& sys, std::string id, st
 Evidence condition_certificate(const proofs::ProofSystem& sys, std::string id, std::string equation,
                                PaperItems paper_items, std::string claim, const Problem& p, const Budget& b) {
   Evidence e = make(sys, std::move(id), std::move(equation), std::move(paper_items), std::move(claim), true);
-  const Result r = prove_below(p, 0.0, b);
+  const Result r = prove_below(p, 0.0, with_role(b, "condition"));
   record_run(e, r, "");
   e.figures["proven_upper"] = r.upper;
   e.figures["attained"] = r.attained;
@@ -283,7 +283,28 @@ struct ProvenConstants {
   // proven: the brackets' upper ends; upper: × (1 + constant_slack), the constants the conditions use.
   proofs::Constants proven{kNaN, kNaN, kNaN, 0.0}, upper{kNaN, kNaN, kNaN, 0.0}, attained{kNaN, kNaN, kNaN, 0.0};
   bool ok() const { return std::isfinite(upper.beta1) && std::isfinite(upper.beta2) && std::isfinite(upper.mu); }
+  // The constants' certificates that are not PASS certified (an inverted bracket, a budget stop, ...): a
+  // condition built on them is certified no more than they are.
+  std::vector<std::string> uncertified() const {
+    std::vector<std::string> ids;
+    for (const Evidence& e : evidence)
+      if (!(e.verdict == Verdict::Pass && e.strength == Strength::Certified)) ids.push_back(e.id);
+    return ids;
+  }
 };
+
+// A condition certified on constants that are not: no stronger than its premises (INCONCLUSIVE, searched).
+Evidence resting_on(Evidence e, const ProvenConstants& k) {
+  const std::vector<std::string> weak = k.uncertified();
+  if (weak.empty() || !(e.verdict == Verdict::Pass && e.strength == Strength::Certified)) return e;
+  std::string ids;
+  for (const std::string& id : weak) ids.append(ids.empty() ? "" : ", ").append(id);
+  e.verdict = Verdict::Inconclusive;
+  e.strength = Strength::Searched;
+  e.notes.push_back("not certified: it rests on the proven constants of " + ids +
+                    ", which are not certified themselves (an inverted or open bracket)");
+  return e;
+}
 
 // Only those `wanted` says (all three when a condition needs them).
 ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyConfig& c,
@@ -294,15 +315,16 @@ ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyCon
   double a_mu = kNaN, a_b1 = kNaN, a_b2 = kNaN;
   if (wanted("C.O5.mu")) {
     step("mu = sup ||M||");
-    k.evidence.push_back(constant_certificate(sys, "C.O5.mu", "eq. (5), (9)", {PaperItem::Eq5, PaperItem::Eq9},
-                                              "mu = sup ||M||_2 over the region, bracketed", {mass_norm_problem(sys)},
-                                              c.constant_tolerance, b, searched.mu, false, k.upper.mu, a_mu));
+    k.evidence.push_back(constant_certificate(
+        sys, "C.O5.mu", "eq. (5), (9)", {PaperItem::Eq5, PaperItem::Eq9}, "mu = sup ||M||_2 over the region, bracketed",
+        {mass_norm_problem(sys)}, c.constant_tolerance, recording(b, "C.O5.mu"), searched.mu, false, k.upper.mu, a_mu));
   }
   if (wanted("C.O9.beta1")) {
     step("beta1 = sup ||Mdot||");
-    k.evidence.push_back(constant_certificate(
-        sys, "C.O9.beta1", "eq. (9)", {PaperItem::Eq9}, "beta1 = sup ||Mdot||_2 over the region, bracketed",
-        {mass_rate_norm_problem(sys)}, c.constant_tolerance, b, searched.beta1, false, k.upper.beta1, a_b1));
+    k.evidence.push_back(constant_certificate(sys, "C.O9.beta1", "eq. (9)", {PaperItem::Eq9},
+                                              "beta1 = sup ||Mdot||_2 over the region, bracketed",
+                                              {mass_rate_norm_problem(sys)}, c.constant_tolerance,
+                                              recording(b, "C.O9.beta1"), searched.beta1, false, k.upper.beta1, a_b1));
   }
   if (wanted("C.O9.beta2")) {
     step("beta2 = sup ||lambdadot||");
@@ -311,7 +333,8 @@ ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyCon
     k.evidence.push_back(constant_certificate(sys, "C.O9.beta2", "eq. (9)", {PaperItem::Eq9},
                                               "beta2 = sup ||lambdadot||_2 = max_i sup |lambdadot_i| over the domain, "
                                               "bracketed",
-                                              rates, c.beta2_tolerance, b, searched.beta2, true, k.upper.beta2, a_b2));
+                                              rates, c.beta2_tolerance, recording(b, "C.O9.beta2"), searched.beta2,
+                                              true, k.upper.beta2, a_b2));
   }
   const double scale = 1.0 + c.constant_slack;
   k.proven = k.upper;
@@ -347,7 +370,7 @@ Evidence composed_certificate(const proofs::ProofSystem& sys, std::string id, st
                               std::string claim, const Problem& direct, double upper, const Budget& b,
                               std::vector<std::string> notes) {
   Evidence e = make(sys, std::move(id), std::move(eq), std::move(paper_items), std::move(claim), true);
-  Budget check = b;
+  Budget check = with_role(b, "cross_check");  // attains values only: not part of the proof
   check.max_boxes = std::min(b.max_boxes, kCrossCheckBoxes);
   const Result r = prove_below(direct, upper, check);
   e.samples += r.boxes;
@@ -453,7 +476,7 @@ std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const C
     notes.push_back("relaxation in s: no finite hull of s, not attempted");
     return std::nullopt;
   }
-  const Result r = prove_below(adequacy_reduced_problem(sys, k.upper, hull), 0.0, b);
+  const Result r = prove_below(adequacy_reduced_problem(sys, k.upper, hull), 0.0, with_role(b, "relaxation"));
   std::ostringstream n;
   n.precision(8);
   n << "relaxation in s (" << hull.boxes << " boxes for the hull of s, " << r.boxes
@@ -529,7 +552,7 @@ Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfi
 std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                           const SearchedConstants& searched, const Progress& progress,
                                           const std::vector<std::string>& only, const ProgressFn& boxes,
-                                          proofs::SearchLedger* ledger) {
+                                          proofs::SearchLedger* ledger, ProofRecorder* recorder) {
   validate(config);
   const auto& ids = certificate_ids();
   for (const std::string& id : only)
@@ -544,11 +567,12 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
   const ProgressFn runs = prefixed(boxes, "certify: ");
   // Every run of these certificates reports its boxes. In a shared campaign a step stops where a run it
   // depends on is pending (certify/shared_run.hpp).
-  const Budget b = budget_of(config, runs, ledger);
+  Budget b = budget_of(config, runs, ledger);
+  b.recorder = recorder;
   std::vector<Evidence> out;
   if (wanted("C.O5.lambda_min")) {
     step("lambda_min(M)");
-    out.push_back(lambda_min_certificate(sys, config, searched.m_min, b));
+    out.push_back(lambda_min_certificate(sys, config, searched.m_min, recording(b, "C.O5.lambda_min")));
   }
   // C.O10.decrease is composed from C.O9.bound and C.O10.adequacy, which need the three constants.
   const bool conditions = wanted("C.O9.bound") || wanted("C.O10.adequacy") || wanted("C.O10.decrease");
@@ -564,17 +588,17 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
     conditions_mark = pending_runs(b);
     if (conditions) {
       step("O9.bound");
-      bound = bound_certificate(sys, config, k, b);
+      bound = resting_on(bound_certificate(sys, config, k, recording(b, "C.O9.bound")), k);
       if (wanted("C.O9.bound")) out.push_back(*bound);
       step("O10.adequacy");
-      adequacy = adequacy_certificate(sys, config, k, b);
+      adequacy = resting_on(adequacy_certificate(sys, config, k, recording(b, "C.O10.adequacy")), k);
       if (wanted("C.O10.adequacy")) out.push_back(*adequacy);
     }
   }
   if (wanted("C.O10.decrease")) {
     if (pending_runs(b) > conditions_mark) return out;  // composed from (9) and (10)
     step("O10.decrease");
-    out.push_back(decrease_certificate(sys, bound, adequacy, b));
+    out.push_back(decrease_certificate(sys, bound, adequacy, recording(b, "C.O10.decrease")));
   }
   return out;
 }

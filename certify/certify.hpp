@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "certify/certify_config.hpp"
+#include "certify/proof_log.hpp"
 #include "common/evidence.hpp"
 #include "common/progress.hpp"
 #include "proofs/closed_loop.hpp"
@@ -43,11 +44,12 @@ using Progress = std::function<void(const std::string&)>;
 // constants they need (C.O9.bound and C.O10.adequacy need C.O5.mu, C.O9.beta1, C.O9.beta2). Throws
 // InputError (certify_config.hpp: validate) for a budget out of range or an unknown id in `only`.
 // `ledger`: a campaign shared by N shards (certify/shared_run.hpp); while any of its runs is pending the
-// evidence is incomplete and only the ledger's new entries count.
+// evidence is incomplete and only the ledger's new entries count. `recorder`: every run's proof log, under
+// its certificate's id (certify/proof_log.hpp; unsharded runs only).
 std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                           const SearchedConstants& searched, const Progress& progress = {},
                                           const std::vector<std::string>& only = {}, const ProgressFn& boxes = {},
-                                          proofs::SearchLedger* ledger = nullptr);
+                                          proofs::SearchLedger* ledger = nullptr, ProofRecorder* recorder = nullptr);
 
 // The ids certify_obligations returns, in order.
 const std::vector<std::string>& certificate_ids();

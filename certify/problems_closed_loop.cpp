@@ -34,13 +34,15 @@ double switching_floor_of(const proofs::ProofSystem& sys, const SlidingDomain& d
 }
 
 template <class ValueOf>
-Problem closed_loop_problem(const proofs::ProofSystem& sys, std::string name, std::vector<double> inputs, bool absolute,
-                            bool over_domain, ValueOf value_of, bool switching_floor = false) {
+Problem closed_loop_problem(const proofs::ProofSystem& sys, std::string name, Definition definition,
+                            std::vector<double> inputs, bool absolute, bool over_domain, ValueOf value_of,
+                            bool switching_floor = false) {
   auto sp = std::make_shared<const proofs::ProofSystem>(sys);
   const SlidingDomain dom = sliding_domain(sys);
   const double floor = switching_floor ? switching_floor_of(sys, dom) : 0.0;
   Problem p;
   p.name = std::move(name);
+  p.definition = std::move(definition);
   p.box = region_box(sys.region);
   p.inputs = std::move(inputs);
   for (double v : {absolute ? 1.0 : 0.0, over_domain ? 1.0 : 0.0, floor}) p.inputs.push_back(v);
@@ -110,13 +112,14 @@ Problem closed_loop_problem(const proofs::ProofSystem& sys, std::string name, st
 
 Problem lambda_rate_problem(const proofs::ProofSystem& sys, int joint) {
   return closed_loop_problem(sys, "|lambdadot_" + std::to_string(joint + 1) + "|",
+                             {"loop.abs_lambda_rate", {static_cast<double>(joint)}},
                              problem_inputs(sys, {static_cast<double>(joint)}), true, false,
                              [joint](const proofs::ProofSystem&, const auto& c) { return c.lambda_rate[joint]; });
 }
 
 Problem adequacy_problem(const proofs::ProofSystem& sys, const proofs::Constants& k) {
-  return closed_loop_problem(sys, "RHS(10) - LHS(10)", constants_inputs(sys, k), false, true,
-                             [k](const proofs::ProofSystem& s, const auto& c) {
+  return closed_loop_problem(sys, "RHS(10) - LHS(10)", {"loop.eq10_gap", {k.beta1, k.beta2, k.mu, k.e_smoothing}},
+                             constants_inputs(sys, k), false, true, [k](const proofs::ProofSystem& s, const auto& c) {
                                using T = std::decay_t<decltype(c.V)>;
                                return T(proofs::rhs_eq10(k, c) - proofs::switching_power(s, c));
                              });
@@ -124,14 +127,15 @@ Problem adequacy_problem(const proofs::ProofSystem& sys, const proofs::Constants
 
 Problem decrease_problem(const proofs::ProofSystem& sys) {
   return closed_loop_problem(
-      sys, "dV/dt", problem_inputs(sys), false, true, [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; },
-      true);
+      sys, "dV/dt", {"loop.vdot", {}}, problem_inputs(sys), false, true,
+      [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; }, true);
 }
 
 Problem bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k) {
-  return closed_loop_problem(
-      sys, "dV/dt - RHS(9)", constants_inputs(sys, k), false, true,
-      [k](const proofs::ProofSystem& s, const auto& c) { return proofs::vdot_minus_rhs_eq9(s, k, c); });
+  return closed_loop_problem(sys, "dV/dt - RHS(9)", {"loop.vdot_minus_rhs9", {k.beta1, k.beta2, k.mu, k.e_smoothing}},
+                             constants_inputs(sys, k), false, true, [k](const proofs::ProofSystem& s, const auto& c) {
+                               return proofs::vdot_minus_rhs_eq9(s, k, c);
+                             });
 }
 
 }  // namespace afsmc::certify

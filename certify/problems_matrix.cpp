@@ -16,10 +16,12 @@ namespace {
 enum class MatrixMeasure { NegLambdaMin, Norm };
 
 template <class MatrixOf>
-Problem matrix_problem(const proofs::ProofSystem& sys, std::string name, MatrixMeasure measure, MatrixOf matrix_of) {
+Problem matrix_problem(const proofs::ProofSystem& sys, std::string name, std::string kind, MatrixMeasure measure,
+                       MatrixOf matrix_of) {
   auto sp = std::make_shared<const proofs::ProofSystem>(sys);
   Problem p;
   p.name = std::move(name);
+  p.definition = {std::move(kind), {}};
   p.box = region_box(sys.region);
   p.inputs = problem_inputs(sys, {static_cast<double>(measure)});
   p.enclose = [sp, measure, matrix_of](const Box& box) {
@@ -76,13 +78,14 @@ Problem matrix_problem(const proofs::ProofSystem& sys, std::string name, MatrixM
 }  // namespace
 
 Problem mass_lambda_min_problem(const proofs::ProofSystem& sys) {
-  return matrix_problem(sys, "-lambda_min((M + M^T)/2)", MatrixMeasure::NegLambdaMin, proofs::PlantMass{});
+  return matrix_problem(sys, "-lambda_min((M + M^T)/2)", "matrix.neg_lambda_min.M", MatrixMeasure::NegLambdaMin,
+                        proofs::PlantMass{});
 }
 Problem mass_norm_problem(const proofs::ProofSystem& sys) {
-  return matrix_problem(sys, "||M||_2", MatrixMeasure::Norm, proofs::PlantMass{});
+  return matrix_problem(sys, "||M||_2", "matrix.norm.M", MatrixMeasure::Norm, proofs::PlantMass{});
 }
 Problem mass_rate_norm_problem(const proofs::ProofSystem& sys) {
-  return matrix_problem(sys, "||Mdot||_2", MatrixMeasure::Norm, proofs::PlantMassRate{});
+  return matrix_problem(sys, "||Mdot||_2", "matrix.norm.Mdot", MatrixMeasure::Norm, proofs::PlantMassRate{});
 }
 
 }  // namespace afsmc::certify

@@ -81,6 +81,7 @@ Problem sliding_rate_problem(const proofs::ProofSystem& sys, int joint, const Bo
   const SlidingDomain dom = joint_domain(joint, t);
   Problem p;
   p.name = "sign(s_" + std::to_string(joint + 1) + ") sdot_" + std::to_string(joint + 1);
+  p.definition = {"sliding_rate", {static_cast<double>(joint), t, on_face ? 1.0 : 0.0}};
   p.box = box;
   p.inputs = problem_inputs(sys, {static_cast<double>(joint), t, on_face ? 1.0 : 0.0});
   p.enclose = [sp, dom, joint](const Box& b) {
@@ -130,6 +131,7 @@ Problem error_face_problem(const proofs::ProofSystem& sys, int joint, const Box&
   p.name = "e_" + std::to_string(joint + 1) + " edot_" + std::to_string(joint + 1) + " at e_" +
            std::to_string(joint + 1) + " = " + std::to_string(side_epsilon);
   p.inputs = problem_inputs(sys, {static_cast<double>(joint), side_epsilon, sigma});
+  p.definition = {"error_face", {static_cast<double>(joint), side_epsilon, sigma}};
   const std::vector<double> c = box.centre();
   p.box = Box{c, c};
   const std::size_t ke = 6 + joint, ked = 9 + joint;

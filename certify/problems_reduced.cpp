@@ -22,6 +22,7 @@ Problem surface_problem(const proofs::ProofSystem& sys, int joint, double sign) 
   auto sp = std::make_shared<const proofs::ProofSystem>(sys);
   Problem p;
   p.name = std::string(sign > 0 ? "" : "-") + "s_" + std::to_string(joint + 1);
+  p.definition = {"surface", {static_cast<double>(joint), sign}};
   p.box = region_box(sys.region);
   p.inputs = problem_inputs(sys, {static_cast<double>(joint), sign});
   p.enclose = [sp, joint, sign](const Box& box) {
@@ -50,17 +51,11 @@ Problem surface_problem(const proofs::ProofSystem& sys, int joint, double sign) 
 
 using G3 = GradInterval<3>;
 
-// The paper_terms value at (s, e*) on any scalar: a closed loop that carries only s, sw(s) and e.
+// The paper_terms value at (s, e*) on any scalar (proofs/paper_terms.hpp).
 template <class T>
 T reduced_value(const proofs::ProofSystem& sys, const proofs::Constants& k, const Vec3<T>& s,
                 const Vec3<double>& e_star) {
-  proofs::ClosedLoopPoint<T> c;
-  c.u.s = s;
-  for (int i = 0; i < 3; ++i) {
-    c.u.e[i] = T(e_star[i]);
-    c.sw[i] = control::switching_function(sys.controller.switching.kind, s[i], sys.controller.switching.phi[i]);
-  }
-  return T(proofs::rhs_eq10(k, c) - proofs::switching_power(sys, c));  // eq. (10)
+  return proofs::eq10_gap_at(sys, k, s, e_star);
 }
 
 }  // namespace
@@ -71,7 +66,8 @@ SurfaceHull surface_hull(const proofs::ProofSystem& sys, const Budget& b) {
   for (int i = 0; i < 3; ++i) {
     double ends[2];
     for (int k = 0; k < 2; ++k) {
-      const Result r = bracket_sup(surface_problem(sys, i, k == 0 ? 1.0 : -1.0), kSurfaceTolerance, b);
+      const Problem p = surface_problem(sys, i, k == 0 ? 1.0 : -1.0);
+      const Result r = bracket_sup(p, kSurfaceTolerance, with_role(b, "hull " + p.name));
       h.boxes += r.boxes;
       ends[k] = r.upper;  // proven whatever the bracket's width
       h.ok = h.ok && std::isfinite(r.upper);
@@ -95,6 +91,7 @@ Problem adequacy_reduced_problem(const proofs::ProofSystem& sys, const proofs::C
   const Vec3<double> e_star = largest_error(sys.region);
   Problem p;
   p.name = "RHS(10) - LHS(10) over (s, max ||e||)";
+  p.definition = {"reduced.eq10_gap", {k.beta1, k.beta2, k.mu, k.e_smoothing, e_star[0], e_star[1], e_star[2]}};
   p.inputs = constants_inputs(sys, k);  // the hull is the box
   for (int i = 0; i < 3; ++i) {
     p.box.lo.push_back(hull.s[i].lower());

@@ -1,6 +1,8 @@
 // The trajectory certificates R.reaching, R.invariant, R.settling (certify/reaching.hpp).
 #include "certify/reaching.hpp"
 
+#include "common/bits_hex.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -43,7 +45,7 @@ void record(Evidence& e, const Result& r, const std::string& prefix) {
 // An attempt at a scale with a run pending: the scale search cannot go on in this walk.
 struct PendingStep {};
 
-void set_point(Evidence& e, const std::vector<double>& x) {
+void set_failing_point(Evidence& e, const std::vector<double>& x) {
   if (x.empty()) return;
   for (const auto& [name, v] : proofs::describe_point(x)) e.counterexample[name] = v;
 }
@@ -62,7 +64,7 @@ Rates sliding_rates(Evidence& e, const proofs::ProofSystem& sys, const CertifyCo
   for (int i = 0; i < 3; ++i) {
     const Problem p = sliding_rate_problem(sys, i, box, sys.controller.switching.phi[i], false);
     // The bracket's tolerance is β2's (certify.beta2_tolerance): ṡ carries λ̇ through the closed loop too.
-    const Result r = bracket_sup(p, c.beta2_tolerance, b);
+    const Result r = bracket_sup(p, c.beta2_tolerance, with_role(b, joint_key(prefix, i)));
     record(e, r, joint_key(prefix, i));
     e.figures["boxes"] += static_cast<double>(r.boxes);
     out.proven[i] = -r.upper;  // sup sign(s)ṡ ≤ upper over every leaf, open or closed
@@ -101,7 +103,7 @@ void judge_rates(Evidence& e, const Rates& r, const char* where) {
     e.verdict = Verdict::Fail;
     e.worst_label = "s_i sdot_i / |s_i| at the counterexample, joint " + std::to_string(r.failing + 1);
     e.worst = -r.attained[r.failing];
-    set_point(e, r.failing_point);
+    set_failing_point(e, r.failing_point);
     e.notes.push_back("counterexample (double): the sliding condition fails outside the layer for joint " +
                       std::to_string(r.failing + 1));
   } else {
@@ -111,13 +113,16 @@ void judge_rates(Evidence& e, const Rates& r, const char* where) {
 
 }  // namespace
 
+std::string invariance_section(double scale) { return "R.invariant@" + bits_hex(scale); }
+
 const std::vector<std::string>& trajectory_certificate_ids() {
   static const std::vector<std::string> ids{"R.reaching", "R.invariant", "R.settling", "R.sampled"};
   return ids;
 }
 
 Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set,
-                                const ProgressFn& box_progress, proofs::SearchLedger* ledger) {
+                                const ProgressFn& box_progress, proofs::SearchLedger* ledger, ProofRecorder* recorder,
+                                const std::string& section) {
   std::ostringstream claim;
   claim.precision(6);
   claim << "B = {|e_i| <= eps_i, |s_i| <= sigma_i}, eps = " << vec_text(set.epsilon)
@@ -145,7 +150,9 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
   e.notes.push_back(
       "valid for references with q_des in [q_lo + eps, q_hi - eps], |qd_des_i| <= qd_max_i - edot_max_i "
       "(figures qd_des_max.jointN), |qdd_des| <= the region's bound");
-  const Budget b = budget_of(c, box_progress, ledger);
+  Budget b = budget_of(c, box_progress, ledger);
+  b.recorder = recorder;
+  b.certificate = section;
   bool all = true;
   std::size_t boxes = 0;
   for (int i = 0; i < 3 && e.verdict != Verdict::Fail; ++i) {
@@ -156,7 +163,7 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
     faces.emplace_back("face_e" + std::to_string(i + 1) + "-",
                        error_face_problem(sys, i, box, -set.epsilon[i], set.sigma[i]));
     for (const auto& [name, p] : faces) {
-      const Result r = prove_below(p, 0.0, b);
+      const Result r = prove_below(p, 0.0, with_role(b, name));
       record(e, r, name);
       boxes += r.boxes;
       e.figures[name + ".proven_upper"] = r.upper;
@@ -173,7 +180,7 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
         e.strength = !s_face && r.violation_box ? Strength::Certified : Strength::Searched;
         e.worst_label = name + ": " + p.name + " at the counterexample (double, on the face)";
         e.worst = p.point(x).value;
-        set_point(e, x);
+        set_failing_point(e, x);
         e.counterexample["face"] = {static_cast<double>(i + 1), s_face ? 1.0 : 0.0};
         e.notes.push_back("counterexample on " + name + ": the field points outward (" + p.name + " >= 0)");
         break;
@@ -218,14 +225,16 @@ SettlingInputs unproven_settling(const control::ControllerConfig& c) {
 
 Evidence settling_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set,
                               const std::string& context, SettlingBound& sb, const ProgressFn& runs,
-                              proofs::SearchLedger* ledger) {
+                              proofs::SearchLedger* ledger, ProofRecorder* recorder) {
   const Vec3<double> phi = sys.controller.switching.phi;
   const LambdaRange lr = lambda_range(sys.controller);
   sb.inputs = unproven_settling(sys.controller);
   sb.bound = kNaN;
   Evidence st = settling_evidence(sys);
-  const Rates set_rates =
-      sliding_rates(st, sys, c, set_box(sys.controller, sys.region, set), "eta_set", budget_of(c, runs, ledger));
+  Budget b = budget_of(c, runs, ledger);
+  b.recorder = recorder;
+  b.certificate = "R.settling";
+  const Rates set_rates = sliding_rates(st, sys, c, set_box(sys.controller, sys.region, set), "eta_set", b);
   judge_rates(st, set_rates, "over B outside the layer");
   if (st.verdict != Verdict::Pass) return st;
   sb.inputs.eta = set_rates.proven;
@@ -256,7 +265,7 @@ Evidence settling_certificate(const proofs::ProofSystem& sys, const CertifyConfi
 
 TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const CertifyConfig& c, const Progress& progress,
                                        const TrajectoryOptions& options, const ProgressFn& boxes,
-                                       proofs::SearchLedger* ledger) {
+                                       proofs::SearchLedger* ledger, ProofRecorder* recorder) {
   validate(c);
   const ProgressFn runs = prefixed(boxes, "certify: ");
   auto step = [&](const std::string& what) {
@@ -285,7 +294,9 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   step("R.reaching");
   Evidence reach = make(sys, "R.reaching", "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
                         "per joint, s_i sdot_i <= -eta_i |s_i| where |s_i| >= phi_i over the region, eta_i > 0 proven");
-  const Budget b = budget_of(c, runs, ledger);
+  Budget b = budget_of(c, runs, ledger);
+  b.recorder = recorder;
+  b.certificate = "R.reaching";
   const Rates region_rates = sliding_rates(reach, sys, c, region_box(sys.region), "eta", b);
   judge_rates(reach, region_rates, "over the region outside the layer");
   out.evidence.push_back(reach);
@@ -298,7 +309,8 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   // (certify/shared_run.hpp); the evidence is then incomplete and only the ledger's new entries count.
   auto attempt = [&](double k) {
     const std::size_t mark = pending_runs(b);
-    const Evidence e = invariance_certificate(sys, c, scaled_set(sys.controller, k), runs, ledger);
+    const Evidence e =
+        invariance_certificate(sys, c, scaled_set(sys.controller, k), runs, ledger, recorder, invariance_section(k));
     if (pending_runs(b) > mark) throw PendingStep{};
     std::ostringstream n;
     n.precision(6);
@@ -359,7 +371,7 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
     const std::size_t mark = pending_runs(b);
     out.evidence.push_back(settling_certificate(
         sys, c, out.set, "the paper: settling under 0.5 s, from the Section 4 initial state far outside B", sb, runs,
-        ledger));
+        ledger, recorder));
     if (pending_runs(b) > mark) return out;  // R.sampled needs eta over B
     out.settling = sb.inputs;
     out.band = sb.band;
@@ -372,7 +384,8 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
 
   // R.sampled: the same sliding condition under the controller's zero-order hold (certify/sampled_data.hpp).
   step("R.sampled");
-  out.evidence.push_back(sampled_data_certificate(sys, c, out, options.sample_time, options.continuous, runs, ledger));
+  out.evidence.push_back(
+      sampled_data_certificate(sys, c, out, options.sample_time, options.continuous, runs, ledger, recorder));
   return out;
 }
 

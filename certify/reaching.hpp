@@ -42,13 +42,17 @@ struct TrajectoryOptions {
 // `ledger`: a campaign shared by N shards (certify/shared_run.hpp); while any of its runs is pending the
 // evidence is incomplete (each step that depends on a pending run is not walked) and only the ledger's new
 // entries count.
+// `recorder`: every run's proof log under its certificate (certify/proof_log.hpp; R.invariant's scale attempts
+// under "R.invariant@<scale>", the certified one also under "R.invariant").
 TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                        const Progress& progress = {}, const TrajectoryOptions& options = {},
-                                       const ProgressFn& boxes = {}, proofs::SearchLedger* ledger = nullptr);
+                                       const ProgressFn& boxes = {}, proofs::SearchLedger* ledger = nullptr,
+                                       ProofRecorder* recorder = nullptr);
 
 // R.invariant for one given set: the 9 face runs (s-face per joint, e-faces ± per joint); `boxes` as above.
 Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config, const TrajectorySet& set,
-                                const ProgressFn& boxes = {}, proofs::SearchLedger* ledger = nullptr);
+                                const ProgressFn& boxes = {}, proofs::SearchLedger* ledger = nullptr,
+                                ProofRecorder* recorder = nullptr, const std::string& section = "R.invariant");
 
 // R.settling for a certified set B: η_i^B bracketed over B's covering box, then the bounds of settling.hpp.
 // `context`: what the bound is compared with, for the note; `bound` receives η^B, the band and the bound.
@@ -59,8 +63,12 @@ struct SettlingBound {
 };
 Evidence settling_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config, const TrajectorySet& set,
                               const std::string& context, SettlingBound& bound, const ProgressFn& boxes = {},
-                              proofs::SearchLedger* ledger = nullptr);
+                              proofs::SearchLedger* ledger = nullptr, ProofRecorder* recorder = nullptr);
 
 const std::vector<std::string>& trajectory_certificate_ids();
+
+// The proof recorder's section of R.invariant's attempt at `scale` (the certificate is the attempt whose scale
+// its figure "scale" names).
+std::string invariance_section(double scale);
 
 }  // namespace afsmc::certify

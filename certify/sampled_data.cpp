@@ -16,6 +16,7 @@
 #include "common/dual.hpp"
 #include "common/special_values.hpp"
 #include "control/compute_control.hpp"
+#include "proofs/law_rate.hpp"
 
 namespace afsmc::certify {
 
@@ -67,22 +68,11 @@ bool sampled_rate(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& 
   const Vec3<T> qdd = x.qdd_des - edd;
   const bool fuzzy = cfg.kind == control::ControllerKind::Afsmc;
   const Vec3<T> lambda_rate = fuzzy ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, edd) : zero;
-  control::SwitchingConfig no_switching = cfg.switching;
-  no_switching.K = Vec3<double>::Zero();
-  const model::Model<D> nominal = control::nominal_model(cfg).template cast<D>();
-  control::Reference<D> ref;
-  ref.q = make_dual(Vec3<T>(x.q + x.e), Vec3<T>(x.qd + x.ed));
-  ref.qd = make_dual(Vec3<T>(x.qd + x.ed), x.qdd_des);
-  ref.qdd = make_dual(x.qdd_des, zero);
-  const control::ControlOutput<D> u =
-      control::sliding_mode_law(cfg.law, no_switching, nominal, make_dual(x.q, x.qd), make_dual(x.qd, qdd), ref,
-                                make_dual(sr.lambda, lambda_rate));
-  const Vec3<T> tau_eq = dual_part(u.tau);
+  const Vec3<T> tau_eq = proofs::equivalent_torque_rate(sys, x, qdd, sr.lambda, lambda_rate);
   r.scaled_eq = solve_mass(M, tau_eq);
   Vec3<D> sD;
   for (int i = 0; i < 3; ++i) {
-    r.slope[i] =
-        fuzzy ? control::fuzzy_lambda(cfg.fuzzy, i, Dual<T>(x.e[i], T(0.0)), Dual<T>(x.ed[i], T(1.0))).d : T(0.0);
+    r.slope[i] = proofs::lambda_slope(cfg, i, x);
     r.sdot[i] = T(sr.sdot[i] - (T(1.0) + x.e[i] * r.slope[i]) * dq[i]);
     sD[i] = D(sr.s[i], r.sdot[i]);
   }
@@ -111,6 +101,8 @@ Problem rate_problem(const proofs::ProofSystem& sys, Quantity q, int joint, doub
            std::to_string(joint + 1);
   p.box = box;
   p.inputs = problem_inputs(sys, {static_cast<double>(q), static_cast<double>(joint), sign, hold[0], hold[1], hold[2]});
+  p.definition = {"sampled.rate",
+                  {static_cast<double>(q), static_cast<double>(joint), sign, hold[0], hold[1], hold[2]}};
   p.enclose = [sp, pick, hold](const Box& b) {
     BoxEnclosure out;
     const Enclosures<1> e = enclose_outputs<1>(b, [&](const auto& x, auto& o) {
@@ -146,6 +138,7 @@ struct Frozen {
   double slack = 0.0;
 };
 Frozen freeze_inert(Problem p, std::size_t& boxes) {
+  const Box box = p.box;
   Frozen f;
   const BoxEnclosure root = p.enclose(p.box);
   ++boxes;
@@ -159,6 +152,8 @@ Frozen freeze_inert(Problem p, std::size_t& boxes) {
     }
     f.slack = slack.upper();
   }
+  p.covers = box;
+  p.slack = f.slack;
   f.problem = std::move(p);
   return f;
 }
@@ -287,7 +282,8 @@ HoldBound hold_bound(const proofs::ProofSystem& sys, const Inputs& in, const Tra
 
 Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                   const TrajectorySets& sets, double sample_time, bool continuous,
-                                  const ProgressFn& box_progress, proofs::SearchLedger* ledger) {
+                                  const ProgressFn& box_progress, proofs::SearchLedger* ledger,
+                                  ProofRecorder* recorder) {
   Evidence e = make_evidence(
       "R.sampled", "eqs. (1), (3), (7); zero-order hold", {PaperItem::Eq1, PaperItem::Eq3, PaperItem::Eq7},
       "the sliding condition over B survives the controller's zero-order hold: eta_i^B > Ts rho_i, "
@@ -321,7 +317,9 @@ Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyC
   Inputs in;
   in.box = set_box(sys.controller, sys.region, sets.set);
   in.mass = mass_bounds(sys, in.box);
-  const Budget b = budget_of(config, box_progress, ledger);
+  Budget b = budget_of(config, box_progress, ledger);
+  b.recorder = recorder;
+  b.certificate = "R.sampled";
   const std::size_t mark = pending_runs(b);
   std::size_t boxes = 0;
   if (sys.controller.kind == control::ControllerKind::Afsmc)

@@ -22,6 +22,7 @@ namespace afsmc::certify {
 // reports each branch-and-bound run's boxes (may be empty); `ledger`: as certify_trajectory_sets's.
 Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                   const TrajectorySets& sets, double sample_time, bool continuous,
-                                  const ProgressFn& boxes = {}, proofs::SearchLedger* ledger = nullptr);
+                                  const ProgressFn& boxes = {}, proofs::SearchLedger* ledger = nullptr,
+                                  ProofRecorder* recorder = nullptr);
 
 }  // namespace afsmc::certify

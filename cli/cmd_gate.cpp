@@ -1,15 +1,18 @@
 // afsmc gate: the CI gate. Runs every check on a study, judges the evidence (and the metrics against a
 // baseline), writes JUnit XML and a Markdown summary. Exit 0 pass, 1 fail, 2 bad input.
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "cli/command.hpp"
 #include "cli/continue_round.hpp"
+#include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "common/limits.hpp"
@@ -19,6 +22,7 @@
 #include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
 #include "reports/gate.hpp"
+#include "reports/proof_log_citations.hpp"
 #include "study/load.hpp"
 #include "study/validate.hpp"
 
@@ -30,10 +34,12 @@ struct GateCliOptions {
   bool allow_inconclusive = false;
   bool quick = false;
   std::optional<std::string> require_certified;  // "ID,ID,..." or "none": replaces [gate] require_certified
-  std::string shard, out;  // --shard K/N --out part.json: compute this shard's units only, no verdict
-  std::string from;        // a merged campaign (afsmc merge) to judge instead of computing
-  std::string next;        // --continue: an unfinished merge whose next round this shard computes
-  bool quiet = false;      // no progress on stderr beyond the stage lines
+  std::string shard, out;                   // --shard K/N --out part.json: compute this shard's units only, no verdict
+  std::string from;                         // a merged campaign (afsmc merge) to judge instead of computing
+  std::string next;                         // --continue: an unfinished merge whose next round this shard computes
+  bool quiet = false;                       // no progress on stderr beyond the stage lines
+  std::optional<std::string> certificates;  // --certificates DIR: proof logs written and re-checked, a gate case
+  std::optional<std::string> threads;       // the re-check's threads
 };
 
 // "C.O5.mu,C.O9.beta2" -> the ids; "none" -> no id. Each must be a certificate id (study validation).
@@ -86,6 +92,20 @@ int run_gate(const GateCliOptions& o) {
   for (const std::string* out : {&o.junit, &o.summary})
     if (!out->empty()) check_writable(*out);
 
+  if (o.certificates) {
+    if (o.certificates->empty()) throw InputError("--certificates", "empty: name the directory for the proof logs");
+    if (o.quick) throw InputError("--certificates", "needs the certificates, which --quick skips");
+    if (!o.shard.empty() || !o.from.empty())
+      throw InputError("--certificates",
+                       "a sharded campaign writes no proof logs (its runs come from other processes without their "
+                       "trees): drop --shard/--from");
+    if (s.certify.pieces != 1)
+      throw InputError("certify.pieces", "proof logs (--certificates) record runs of one piece: set pieces = 1");
+  } else if (o.threads) {
+    throw InputError("--threads", "is the proof-log re-check's: give --certificates DIR");
+  }
+  const long threads = o.threads ? parse_integer(*o.threads, "--threads", 0, 1024) : 0;
+
   reports::CollectOptions collect;
   collect.tuning = false;  // not gating
   collect.quick = o.quick;
@@ -103,13 +123,25 @@ int run_gate(const GateCliOptions& o) {
   collect.detailed_progress = ProgressReporter::wanted(o.quiet);    // every Ipopt search, on a terminal only
   ProgressReporter reporter(std::cerr, collect.detailed_progress);  // and the counts of the long steps
   collect.counts = reporter.callback();
+  certify::ProofRecorder recorder;
+  if (o.certificates) collect.recorder = &recorder;
   const reports::Collected c = reports::collect(s, collect);
   reporter.clear();
 
   reports::GateOptions go;
   go.allow_inconclusive = o.allow_inconclusive;
   go.baseline = baseline ? &*baseline : nullptr;
-  const reports::GateOutcome g = reports::judge_gate(c.results, go);
+  reports::GateOutcome g = reports::judge_gate(c.results, go);
+  if (o.certificates) {
+    std::cerr << "afsmc gate: re-checking the proof logs on Arb (check/README.md) ...\n";
+    const reports::EvidenceGroup* certs = c.results.group("certificates");
+    const std::string& dir = *o.certificates;
+    const reports::ProofLogCheck checked = reports::write_checked_proof_logs(
+        {dir, (std::filesystem::path(dir) / "proof-logs.md").string(), ""}, s,
+        certs ? certs->items : std::vector<Evidence>{}, recorder, true,
+        threads > 0 ? static_cast<int>(threads) : static_cast<int>(std::thread::hardware_concurrency()));
+    reports::add_case(g, reports::proof_log_gate_case(checked, dir));
+  }
   // Both outputs or neither: a CI job must not read a JUnit file whose summary failed to be written.
   std::vector<std::pair<std::string, std::string>> outputs;
   if (!o.junit.empty()) outputs.emplace_back(o.junit, reports::junit_xml(g, c.results));
@@ -133,6 +165,10 @@ void add_gate_command(CLI::App& app, Action& action) {
       "gate", "CI gate: exit 0 when every check passes (and no metric regressed against --baseline), 1 otherwise");
   sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
   sub->add_option("--baseline", opts->baseline, "baseline JSON from `afsmc baseline`: fail on a metric regression");
+  sub->add_option("--certificates", opts->certificates,
+                  "write the certificates' proof logs to DIR (DIR/<id>.json, DIR/proof-logs.md) and re-check them on "
+                  "Arb (check/README.md): one more gate case, which fails when a log does not hold");
+  sub->add_option("--threads", opts->threads, "threads of the proof-log re-check (default 0: one per core)");
   sub->add_option("--junit", opts->junit, "write JUnit XML here (one test case per check group)");
   sub->add_option("--summary", opts->summary, "write a Markdown summary here (for a pull-request comment)");
   sub->add_flag("--allow-inconclusive", opts->allow_inconclusive, "INCONCLUSIVE checks do not fail the gate");

@@ -24,6 +24,7 @@
 #include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
 #include "reports/gating_groups.hpp"
+#include "reports/proof_logs.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::cli {
@@ -36,10 +37,11 @@ struct ProveOptions {
   std::optional<std::string> seed;    // for the default
   std::optional<std::string> jobs;
   bool no_certify = false;
-  bool quiet = false;      // no progress on stderr
-  std::string shard, out;  // --shard K/N --out part.json: compute this shard's units only, no verdict
-  std::string from;        // a merged campaign (afsmc merge) to print and judge instead of computing
-  std::string next;        // --continue: an unfinished merge whose next round this shard computes
+  bool quiet = false;                       // no progress on stderr
+  std::string shard, out;                   // --shard K/N --out part.json: compute this shard's units only, no verdict
+  std::string from;                         // a merged campaign (afsmc merge) to print and judge instead of computing
+  std::string next;                         // --continue: an unfinished merge whose next round this shard computes
+  std::optional<std::string> certificates;  // --certificates DIR: the proof logs (check/README.md "File format")
 };
 
 const nlohmann::json& unit_of(const reports::CampaignPart& part, const std::string& key) {
@@ -101,6 +103,14 @@ int run_prove(const ProveOptions& o) {
     const int workers = o.jobs ? static_cast<int>(parse_integer(*o.jobs, "--jobs", 0, 1024)) : 0;
     return continue_round({"prove", o.next, o.shard, o.out, workers});
   }
+  if (o.certificates) {
+    if (o.certificates->empty()) throw InputError("--certificates", "empty: name the directory for the proof logs");
+    if (!o.shard.empty() || !o.from.empty() || !o.next.empty())
+      throw InputError("--certificates",
+                       "needs the runs computed in this process: not with --shard, --from or --continue (a shared "
+                       "campaign's runs come from other processes without their search trees)");
+    if (o.no_certify) throw InputError("--certificates", "needs the certificates: drop --no-certify");
+  }
   check_shard_options(o.shard, o.out, o.from);
   if (o.shard.empty() && !o.out.empty()) throw InputError("--out", "is the part file of --shard");
   if (!o.from.empty() && (!o.config.empty() || o.starts || o.seed || o.no_certify))
@@ -115,11 +125,15 @@ int run_prove(const ProveOptions& o) {
   if (o.seed) s.proof.seed = parse_seed(*o.seed, "--seed");
   const int jobs = o.jobs ? static_cast<int>(parse_integer(*o.jobs, "--jobs", 0, 1024)) : 0;
   proofs::validate_proof_input(s.controller, s.region, s.proof);  // e.g. CTC: exit 2 before any computing
+  if (o.certificates && s.certify.pieces != 1)
+    throw InputError("certify.pieces", "proof logs (--certificates) record runs of one piece: set pieces = 1");
   reports::CollectOptions co;  // the campaign of `prove`: the proof chain and the trajectory sets (campaign.hpp)
   co.certificates = part ? part->header.certificates : !o.no_certify;
   co.tuning = false;
   co.config_source = o.config.empty() ? "built-in default" : o.config;
   co.workers = jobs;
+  certify::ProofRecorder recorder;
+  if (o.certificates) co.recorder = &recorder;
   if (!o.shard.empty()) {
     const ShardSpec shard = parse_shard(o.shard);
     const std::size_t units = reports::write_shard_part(o.out, "prove", s, co, {}, shard);
@@ -146,6 +160,11 @@ int run_prove(const ProveOptions& o) {
   if (auto all = reports::with_trajectory_sets(std::move(chain.certificates), std::move(sets)))
     certs = std::move(all->items);
   reporter.clear();
+  if (o.certificates) {
+    const std::vector<std::string> written = reports::write_proof_logs(*o.certificates, s, certs, recorder);
+    std::cerr << "afsmc prove: " << written.size() << " proof logs written to " << *o.certificates
+              << " (re-check: afsmc check-certificate " << *o.certificates << "/*.json)\n";
+  }
   // A certificate's FAIL (a violation found) fails the run; an INCONCLUSIVE one only says that the
   // searched verdict could not be raised to certified (the gate decides whether that is required).
   Verdict v = overall(ev);
@@ -194,6 +213,9 @@ void add_prove_command(CLI::App& app, Action& action) {
                   "a merged proof campaign (afsmc merge): print and judge it instead of computing");
   sub->add_option("--continue", opts->next,
                   "an unfinished merge (afsmc merge exited 5): compute shard --shard K/N of its next round to --out");
+  sub->add_option("--certificates", opts->certificates,
+                  "write one proof log per certificate to this directory (DIR/<id>.json: every leaf of every "
+                  "branch-and-bound run; check/README.md), for afsmc check-certificate to re-verify");
   sub->callback([opts, &action] { action = [opts] { return run_prove(*opts); }; });
 }
 

@@ -1,12 +1,16 @@
 // afsmc report: runs every component on a study and writes the stability report (stability.md, figures,
-// CSV data, results.json, timings.md) to a directory.
+// CSV data, results.json, timings.md) to a directory, with the certificates' proof logs (certificates/) and
+// their re-check by the independent checker (proof-logs.md).
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
+#include <thread>
 
 #include "cli/command.hpp"
 #include "cli/continue_round.hpp"
+#include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "common/progress.hpp"
@@ -15,6 +19,7 @@
 #include "reports/collect.hpp"
 #include "reports/committed_report.hpp"
 #include "reports/markdown.hpp"
+#include "reports/proof_log_citations.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::cli {
@@ -25,10 +30,12 @@ struct ReportOptions {
   std::string out;
   bool quick = false;
   bool committed = false;
-  std::string shard;   // "K/N": write this shard's part to --out instead of a report
-  std::string from;    // a merged campaign (afsmc merge) to render instead of computing
-  std::string next;    // --continue: an unfinished merge whose next round this shard computes
-  bool quiet = false;  // no progress on stderr beyond the stage lines
+  std::string shard;                   // "K/N": write this shard's part to --out instead of a report
+  std::string from;                    // a merged campaign (afsmc merge) to render instead of computing
+  std::string next;                    // --continue: an unfinished merge whose next round this shard computes
+  bool quiet = false;                  // no progress on stderr beyond the stage lines
+  bool no_recheck = false;             // proof logs written but not re-checked by the checker
+  std::optional<std::string> threads;  // the checker's threads
 };
 
 // The report of a merged campaign: its units, the cheap steps recomputed, rendered as the campaign's own
@@ -49,6 +56,10 @@ int report_from(const ReportOptions& o) {
 }
 
 int run_report(const ReportOptions& o) {
+  if ((o.no_recheck || o.threads) && (!o.from.empty() || !o.shard.empty()))
+    throw InputError(
+        o.no_recheck ? "--no-recheck" : "--threads",
+        "a sharded campaign writes no proof logs (its runs come from other processes without their trees)");
   if (!o.next.empty()) {
     if (!o.config.empty() || o.quick || o.committed || !o.from.empty())
       throw InputError("--continue",
@@ -78,16 +89,46 @@ int run_report(const ReportOptions& o) {
     std::cout << "shard " << shard.text() << ": " << units << " units written to " << o.out << "\n";
     return kExitOk;
   }
+  // Proof logs beside the report, re-checked (not for --committed: the repository's copy stays small; not
+  // for pieces != 1, whose runs are pieces of the logged ones).
+  const bool logs = collect.certificates && !o.committed && s.certify.pieces == 1;
+  if (o.no_recheck && !logs)
+    throw InputError("--no-recheck", "no proof logs to re-check here (--quick, --committed or certify.pieces != 1)");
+  const long threads = o.threads ? parse_integer(*o.threads, "--threads", 0, 1024) : 0;
+  certify::ProofRecorder recorder;
+  if (logs) collect.recorder = &recorder;
   collect.progress = &std::cerr;
   collect.detailed_progress = ProgressReporter::wanted(o.quiet);    // every Ipopt search, on a terminal only
   ProgressReporter reporter(std::cerr, collect.detailed_progress);  // and the counts of the long steps
   collect.counts = reporter.callback();
-  const reports::Collected c = reports::collect(s, collect);
+  reports::Collected c = reports::collect(s, collect);
   reporter.clear();
+  std::optional<reports::ProofLogCheck> checked;
+  if (logs) {
+    if (!o.no_recheck) std::cerr << "afsmc: re-checking the proof logs on Arb (check/README.md) ...\n";
+    const reports::EvidenceGroup* g = c.results.group("certificates");
+    checked = reports::write_checked_proof_logs(
+        reports::report_proof_logs(o.out), s, g ? g->items : std::vector<Evidence>{}, recorder, !o.no_recheck,
+        threads > 0 ? static_cast<int>(threads) : static_cast<int>(std::thread::hardware_concurrency()));
+    if (checked->rechecked) {
+      c.timings.steps.emplace_back("proof-log re-check on Arb", checked->seconds);
+      c.timings.wall += checked->seconds;
+    }
+  }
   reports::write_report(o.out, c.results, c.timings, render);
   std::cout << "report written to " << o.out << "/stability.md: overall verdict "
             << to_string(reports::overall_gating(c.results)) << " (" << c.timings.total() << " s)\n";
-  return kExitOk;
+  if (!checked) return kExitOk;
+  if (!checked->rechecked) {
+    std::cout << "proof logs written to " << o.out << "/certificates/, not re-checked (" << o.out
+              << "/proof-logs.md)\n";
+    return kExitOk;
+  }
+  const bool hold = checked->all_hold();
+  std::cout << "proof logs in " << o.out << "/certificates/ re-checked on Arb: "
+            << (hold ? "every certificate holds" : "NOT every certificate holds") << " (" << o.out
+            << "/proof-logs.md)\n";
+  return hold ? kExitOk : kExitRejected;
 }
 
 }  // namespace
@@ -110,6 +151,10 @@ void add_report_command(CLI::App& app, Action& action) {
   sub->add_option("--from", opts->from, "a merged campaign (afsmc merge): render it instead of computing");
   sub->add_option("--continue", opts->next,
                   "an unfinished merge (afsmc merge exited 5): compute shard --shard K/N of its next round to --out");
+  sub->add_flag("--no-recheck", opts->no_recheck,
+                "write the proof logs (DIR/certificates/) without re-checking them on Arb (saves ~2 min on the default "
+                "study; afsmc check-certificate re-checks them later)");
+  sub->add_option("--threads", opts->threads, "threads of the proof-log re-check (default 0: one per core)");
   sub->callback([opts, &action] { action = [opts] { return run_report(*opts); }; });
 }
 

@@ -21,5 +21,6 @@ void add_sensitivity_command(CLI::App& app, Action& action);
 void add_tune_command(CLI::App& app, Action& action);
 void add_merge_command(CLI::App& app, Action& action);
 void add_reach_command(CLI::App& app, Action& action);
+void add_check_certificate_command(CLI::App& app, Action& action);
 
 }  // namespace afsmc::cli

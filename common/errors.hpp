@@ -20,11 +20,13 @@ enum ExitCode : int {
 class InputError : public std::runtime_error {
  public:
   InputError(std::string field, const std::string& reason)
-      : std::runtime_error(field + ": " + reason), field_(std::move(field)) {}
+      : std::runtime_error(field + ": " + reason), field_(std::move(field)), reason_(reason) {}
   const std::string& field() const { return field_; }
+  const std::string& reason() const { return reason_; }
 
  private:
   std::string field_;
+  std::string reason_;
 };
 
 // The model refuses the state: singular or indefinite mass matrix, non-finite values.

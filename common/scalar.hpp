@@ -139,6 +139,14 @@ struct is_enclosure : is_interval<T> {};
 template <class T>
 inline constexpr bool is_enclosure_v = is_enclosure<T>::value;
 
+// Whether the closed loop may take its structured forms on T (proofs/structured_loop.hpp: the law's own
+// cancellations made before enclosing): every enclosure type but the certificate checker's, which evaluates
+// the definitional loop so that a wrong factoring cannot certify itself (check/README.md).
+template <class T>
+struct uses_structured_forms : is_enclosure<T> {};
+template <class T>
+inline constexpr bool uses_structured_forms_v = uses_structured_forms<T>::value;
+
 template <class T>
 struct is_autodiff : std::false_type {};
 template <class D>

@@ -43,7 +43,7 @@ struct ClosedLoopPoint {
 // Enclosures take q̈ from the law's structure when the data allow it (structured_loop.hpp).
 template <class T>
 bool use_structured_qdd(const ProofSystem& sys, const RegionPoint<T>& x, const control::ControlOutput<T>& u) {
-  if constexpr (is_enclosure_v<T>) {
+  if constexpr (uses_structured_forms_v<T>) {
     return u.offset_sign != 0.0 && plant_is_nominal(sys.plant, control::nominal_model(sys.controller), x.dev);
   } else {
     return false;

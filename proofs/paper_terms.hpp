@@ -88,6 +88,18 @@ T rhs_eq10(const Constants& k, const ClosedLoopPoint<T>& c) {
   const T ns = norm3(c.u.s);
   return T(k.beta2 * k.mu * ns * norm3(c.u.e, k.e_smoothing) + 0.5 * k.beta1 * ns * ns);
 }
+// RHS(10) − LHS(10) as a function of s and e alone (it depends on the point only through them): a closed
+// loop that carries s, sw(s) and e.
+template <class T>
+T eq10_gap_at(const ProofSystem& sys, const Constants& k, const Vec3<T>& s, const Vec3<double>& e) {
+  ClosedLoopPoint<T> c;
+  c.u.s = s;
+  for (int i = 0; i < 3; ++i) {
+    c.u.e[i] = T(e[i]);
+    c.sw[i] = control::switching_function(sys.controller.switching.kind, s[i], sys.controller.switching.phi[i]);
+  }
+  return T(rhs_eq10(k, c) - switching_power(sys, c));  // eq. (10)
+}
 // eq. (9): V̇ ≤ −Σ K_i s_i sw(s_i) + β2 μ ‖s‖‖e‖ + ½ β1 ‖s‖².
 template <class T>
 T rhs_eq9(const ProofSystem& sys, const Constants& k, const ClosedLoopPoint<T>& c) {

@@ -161,10 +161,11 @@ std::vector<Evidence> trajectory_certificates(const study::Study& s, const Colle
   const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
   return guarded_group("certificates", "Certified enclosures", false,
                        [&] {
-                         return EvidenceGroup{"certificates", "Certified enclosures", false,
-                                              certify::certify_trajectory_sets(
-                                                  sys, s.certify, progress, study::trajectory_options(s), boxes, ledger)
-                                                  .evidence};
+                         return EvidenceGroup{
+                             "certificates", "Certified enclosures", false,
+                             certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s),
+                                                              boxes, ledger, ledger ? nullptr : o.recorder)
+                                 .evidence};
                        })
       .items;
 }
@@ -185,7 +186,7 @@ std::optional<EvidenceGroup> certificates_group(const study::Study& s, const Col
   return guarded_group("certificates", "Certified enclosures", false, [&] {
     return EvidenceGroup{"certificates", "Certified enclosures", false,
                          certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress,
-                                                      {}, boxes, ledger)};
+                                                      {}, boxes, ledger, ledger ? nullptr : o.recorder)};
   });
 }
 

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "certify/proof_log.hpp"
 #include "common/progress.hpp"
 #include "reports/results.hpp"
 #include "study/study.hpp"
@@ -65,6 +66,9 @@ struct CollectOptions {
   // The git commit to record instead of asking git (record_git_commit): the one the units were computed at.
   std::optional<std::string> git_commit;
   int workers = 0;  // worker processes of the Ipopt searches (0: one per core); the results do not depend on it
+  // Every branch-and-bound run of the certificates computed here recorded as a proof log (certify/proof_log.hpp;
+  // null: none). Runs taken from `units` or the overrides have no log.
+  certify::ProofRecorder* recorder = nullptr;
 };
 
 struct Collected {

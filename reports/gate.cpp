@@ -187,6 +187,11 @@ GateOutcome judge_gate(const Results& r, const GateOptions& o) {
   return g;
 }
 
+void add_case(GateOutcome& g, GateCase c) {
+  count(g, c.verdict);
+  g.cases.push_back(std::move(c));
+}
+
 std::string junit_xml(const GateOutcome& g, const Results& r) {
   std::vector<std::string> suites;
   for (const auto& c : g.cases)
@@ -235,7 +240,19 @@ std::string junit_xml(const GateOutcome& g, const Results& r) {
 std::string gate_summary_markdown(const GateOutcome& g, const Results& r) {
   std::string m;
   const bool certified = argument_strength(r) == Strength::Certified;
+  // A failing gate names what fails first: "FAIL (stability argument certified)" alone reads as if the
+  // certificates had decided it when a required one is INCONCLUSIVE.
+  std::string failing;
+  int shown = 0, more = 0;
+  for (const auto& c : g.cases) {
+    const bool bad = c.verdict == Verdict::Fail || (c.verdict == Verdict::Inconclusive && !g.allow_inconclusive);
+    if (!bad) continue;
+    if (shown < 3) failing += std::string(shown++ ? ", " : "") + c.name + " " + to_string(c.verdict);
+    else ++more;
+  }
+  if (more > 0) failing += " and " + std::to_string(more) + " more";
   m += "## afsmc gate: " + std::string(g.pass() ? "PASS" : "FAIL") + " (" +
+       (failing.empty() ? "" : "not passing: " + failing + "; ") +
        (certified ? "stability argument certified" : "searched, not certified") + ")\n\n";
   m += "Over the region " + md_escape(region_line(r.study)) + ". The stability argument's verdict rests on " +
        (certified ? "sound interval enclosures (its conditions certified, its identities checked pointwise)"

@@ -55,6 +55,8 @@ struct GateOutcome {
 };
 
 GateOutcome judge_gate(const Results& r, const GateOptions& o);
+// One more case judged outside the evidence (the proof logs' re-check), counted like the others.
+void add_case(GateOutcome& g, GateCase c);
 
 // JUnit XML: <testsuites> with one <testsuite> per suite and one <testcase> per case; FAIL is a
 // <failure>, INCONCLUSIVE an <error> (a <skipped> when --allow-inconclusive), the details in the body.

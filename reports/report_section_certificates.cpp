@@ -123,6 +123,11 @@ std::string certificates_section(const Results& r) {
        (c.max_seconds > 0 ? ", at most " + fmt_num(c.max_seconds) + " s per run" : ", no wall-clock cap") +
        "; results do not depend on the thread count. The full gate requires " +
        (req.empty() ? std::string("no certificate") : req) + " (`[gate] require_certified`).\n\n";
+  s += "Proof logs: `afsmc report` computed in one process (not `--quick`, `--committed` or `--from` a sharded "
+       "campaign, whose runs leave no trees) writes each certificate's proof log beside this file "
+       "(`certificates/<id>.json`: every leaf box with the bound proven on it) and re-checks it with the independent "
+       "checker on Arb ball arithmetic (check/README.md); `proof-logs.md` cites each log by the hash of its bytes "
+       "with the checker's finding, and the command exits 1 when a log does not hold.\n\n";
   if (!st.ran)
     return s + "Certificates: " + st.not_run_reason +
            ". Every verdict of this report is then searched, "

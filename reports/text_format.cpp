@@ -1,5 +1,7 @@
 #include "reports/text_format.hpp"
 
+#include "common/fnv1a.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -132,15 +134,6 @@ std::string xml_escape(std::string_view text) {
   return out;
 }
 
-std::string fnv1a64_hex(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
+std::string fnv1a64_hex(std::string_view bytes) { return afsmc::fnv1a64_hex(bytes); }
 
 }  // namespace afsmc::reports

@@ -161,6 +161,8 @@ TEST_CASE("composition: decrease falls back to branch-and-bound when (10) is not
   const Evidence& d = find(ev, "C.O10.decrease");
   CHECK(find(ev, "C.O10.adequacy").verdict != Verdict::Pass);
   CHECK(figure(d, "composition") == 0.0);
-  CHECK(d.notes.front().find("C.O10.adequacy is not certified") != std::string::npos);
+  // At 400 boxes the constants do not close either, so C.O9.bound (resting on them) is not certified first.
+  CHECK(d.notes.front().find("composition from (9) and (10) not applicable") != std::string::npos);
+  CHECK(d.notes.front().find("is not certified") != std::string::npos);
   CHECK_FALSE((d.strength == Strength::Certified && d.verdict == Verdict::Pass));
 }

@@ -239,10 +239,16 @@ TEST_CASE("the gate summary lists what did not pass", "[gate]") {
   const auto r = test::results(Verdict::Fail);
   const std::string m = gate_summary_markdown(judge_gate(r, {}), r);
   CHECK(m.rfind("## afsmc gate: FAIL", 0) == 0);
+  // The headline names the failing case before what the argument rests on.
+  const std::string headline = m.substr(0, m.find('\n'));
+  INFO(headline);
+  CHECK(headline.find("not passing: ") != std::string::npos);
+  CHECK(headline.find(" FAIL;") != std::string::npos);
   CHECK(m.find("### Not passing") != std::string::npos);
   CHECK(m.find("`O10`") != std::string::npos);
   const auto ok = test::results(Verdict::Pass);
   const std::string p = gate_summary_markdown(judge_gate(ok, {}), ok);
   CHECK(p.rfind("## afsmc gate: PASS", 0) == 0);
+  CHECK(p.substr(0, p.find('\n')).find("not passing") == std::string::npos);
   CHECK(p.find("### Not passing") == std::string::npos);
 }

@@ -14,6 +14,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "test_helpers.hpp"
@@ -195,4 +197,45 @@ TEST_CASE("afsmc reach: 0 when a K is found, 1 when the cap is below it", "[reli
                                  "2.841592653589793]\n");
   CHECK(run("reach --quiet --steps 0 --max-boxes 20000 --config " + cfg.string(), 120).code == 0);
   CHECK(run("reach --quiet --steps 0 --max-boxes 4000 --cap 2 --config " + cfg.string(), 120).code == 1);
+}
+
+TEST_CASE(
+    "proof logs at the command line: written by prove, re-checked with exit 0, 1 when a leaf lies, 2 and 4 on bad "
+    "input",
+    "[reliability][cli][check]") {
+  // Refused before computing: options that cannot make or check proof logs.
+  for (const char* args :
+       {"prove --no-certify --certificates logs", "prove --certificates ''",
+        "prove --shard 1/2 --out p.json --certificates logs", "check-certificate", "check-certificate ''",
+        "report --quick --no-recheck --out r", "report --shard 1/2 --out p.json --threads 2",
+        "gate --quick --certificates logs", "gate --threads 2", "gate --certificates ''"}) {
+    INFO(args);
+    const Outcome o = run(args, 20);
+    CHECK(o.code == 2);
+    CHECK_FALSE(o.err.empty());
+  }
+  CHECK(run("check-certificate " + (temp_dir() / "no-such.json").string(), 20).code == 4);
+  CHECK(run("check-certificate " + temp_file("garbage.json", "{\"format\": \"afsmc proof log\"").string(), 20).code ==
+        2);
+
+  const fs::path dir = temp_dir() / "logs";
+  fs::remove_all(dir);
+  REQUIRE(run("prove --quiet --starts 1 --certificates " + dir.string(), 120).code == 0);
+  const fs::path mu = dir / "C.O5.mu.json";
+  REQUIRE(fs::exists(mu));
+  CHECK(run("check-certificate --threads 2 " + mu.string(), 60).code == 0);
+  // The same file with its one leaf's bound (and the claim with it) lowered below sup ||M||: exit 1, leaf named.
+  nlohmann::json j = nlohmann::json::parse(test::read_file(mu));
+  auto& leaf = j["runs"][0]["tree"].back();
+  REQUIRE(leaf[0] == "closed");
+  leaf[1] = 1.0;
+  j["runs"][0]["result"]["upper"] = 1.0;
+  j["evidence"]["figures"]["proven_upper"] = 1.0;
+  const fs::path lied = temp_file("C.O5.mu.lowered.json", j.dump());
+  const fs::path out = temp_dir() / "check-stdout.txt";
+  const int status = std::system(
+      (afsmc_binary().string() + " check-certificate " + lied.string() + " >" + out.string() + " 2>&1").c_str());
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  CHECK_THAT(test::read_file(out), Catch::Contains("FAILS  C.O5.mu") && Catch::Contains("leaf"));
 }

@@ -1,0 +1,406 @@
+#include "check/definitions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "check/centred.hpp"
+#include "check/loop.hpp"
+#include "common/errors.hpp"
+#include "common/special_values.hpp"
+#include "control/compute_control.hpp"
+#include "proofs/paper_terms.hpp"
+#include "proofs/region_point.hpp"
+
+namespace afsmc::check {
+
+namespace {
+
+template <int N>
+std::vector<Ball> slopes_of(const Centred<N>& f) {
+  std::vector<Ball> s(N, Ball(0.0));
+  for (const Partial& p : f.d) s[static_cast<std::size_t>(p.j)] = p.d;
+  return s;
+}
+
+// |f| with the slopes of the branch the whole box is on (none where f changes sign: no monotonicity).
+template <int N>
+void absolute(Enclosed& e, const Centred<N>& f) {
+  e.value = enclosure_abs(f.over);
+  if (f.over.nonnegative()) {
+    e.slope = slopes_of(f);
+  } else if (f.over.nonpositive()) {
+    e.slope = slopes_of(f);
+    for (Ball& b : e.slope) b = -b;
+  } else {
+    e.slope.clear();
+  }
+}
+
+std::vector<Ball> point_balls(const std::vector<double>& x) {
+  std::vector<Ball> b;
+  b.reserve(x.size());
+  for (double v : x) b.emplace_back(v);
+  return b;
+}
+
+// D = some |s_i| ≥ t_i.
+Side sliding_side(const Vec3<double>& t, const std::array<Ball, 3>& s) {
+  bool outside = true;
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(t[i])) continue;
+    if (s[i].lower() >= t[i] || s[i].upper() <= -t[i]) return Side::Inside;
+    if (!(s[i].lower() > -t[i] && s[i].upper() < t[i])) outside = false;
+  }
+  return outside ? Side::Outside : Side::Partial;
+}
+bool in_sliding(const Vec3<double>& t, const Vec3<double>& s) {
+  for (int i = 0; i < 3; ++i)
+    if (std::isfinite(t[i]) && std::abs(s[i]) >= t[i]) return true;
+  return false;
+}
+
+proofs::Constants constants_of(const std::vector<double>& p) { return proofs::Constants{p[0], p[1], p[2], p[3]}; }
+
+void require_params(const certify::Definition& d, std::size_t n, const std::string& path) {
+  if (d.params.size() != n)
+    throw InputError(path + ".params", "kind \"" + d.kind + "\" takes " + std::to_string(n) + " parameters, got " +
+                                           std::to_string(d.params.size()));
+}
+
+int joint_of(double v, const std::string& path) {
+  if (!(v == 0.0 || v == 1.0 || v == 2.0)) throw InputError(path + ".params[0]", "a joint must be 0, 1 or 2");
+  return static_cast<int>(v);
+}
+
+// A matrix of the plant over the box or at a point.
+enum class Matrix { M, Mdot };
+template <class T>
+Mat3<T> plant_matrix(const proofs::ProofSystem& sys, Matrix which, const proofs::RegionPoint<T>& p) {
+  const model::Model<T> plant = proofs::deviated_plant(sys.plant, p.dev);
+  return which == Matrix::M ? plant.M(p.q) : plant.Mdot(p.q, p.qd);
+}
+
+Function matrix_function(std::shared_ptr<const proofs::ProofSystem> sp, Matrix which, bool norm) {
+  Function f;
+  f.variables = proofs::kRegionVariables;
+  auto measure = [norm](const Mat3<Ball>& m, Enclosed& e) {
+    if (norm) {
+      // |a_ii| ≤ ‖A‖₂: a sound lower end; the upper end by Collatz–Wielandt.
+      double lo = 0.0;
+      for (int i = 0; i < 3; ++i) lo = std::max(lo, enclosure_abs(m(i, i)).lower());
+      e.value = Ball::between(lo, norm_upper(m));
+    } else {
+      e.value = Ball::between(-lambda_min_upper(m), -lambda_min_lower(m));
+    }
+    e.ok = e.value.finite();
+  };
+  f.over = [sp, which, measure](const certify::Box& box) {
+    BoxVariables<kVars> v(box);
+    const Mat3<Region22> m = plant_matrix(*sp, which, proofs::unpack_point(v.x));
+    Mat3<Ball> a;
+    Enclosed e;
+    e.smear.assign(kVars, 0.0);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        a(i, j) = m(i, j).over;
+        // The entries' variation along each side: where to cut (a norm has no slope of its own here).
+        for (const Partial& p : m(i, j).d) {
+          const std::size_t k = static_cast<std::size_t>(p.j);
+          e.smear[k] = std::max(e.smear[k], enclosure_abs(p.d).upper() * (box.hi[k] - box.lo[k]));
+        }
+      }
+    measure(a, e);
+    return e;
+  };
+  f.at = [sp, which, measure](const std::vector<double>& x) {
+    const Mat3<Ball> m = plant_matrix(*sp, which, proofs::unpack_point(point_balls(x)));
+    Enclosed e;
+    measure(m, e);
+    return AtPoint{e.ok, true, e.value};
+  };
+  return f;
+}
+
+// A function of the closed loop: value(c) and the domain's s (and thresholds; D the whole box when none).
+template <class ValueOf>
+Function loop_function(std::shared_ptr<const proofs::ProofSystem> sp, ValueOf value_of, bool absolute_value,
+                       bool over_domain, Vec3<double> t) {
+  Function f;
+  f.variables = proofs::kRegionVariables;
+  f.over = [sp, value_of, absolute_value, over_domain, t](const certify::Box& box) {
+    Enclosed e;
+    BoxVariables<kVars> v(box);
+    const proofs::ClosedLoopPoint<Region22> c = checker_loop(*sp, proofs::unpack_point(v.x));
+    if (!c.ok) return e;
+    const Region22 g = value_of(*sp, c);
+    if (absolute_value) {
+      absolute(e, g);
+    } else {
+      e.value = g.over;
+      e.slope = slopes_of(g);
+    }
+    e.side = over_domain ? sliding_side(t, {c.u.s[0].over, c.u.s[1].over, c.u.s[2].over}) : Side::Inside;
+    e.ok = e.value.finite();
+    return e;
+  };
+  f.at = [sp, value_of, absolute_value, t](const std::vector<double>& x) {
+    AtPoint a;
+    const proofs::ClosedLoopPoint<Ball> c = checker_loop(*sp, proofs::unpack_point(point_balls(x)));
+    if (!c.ok) return a;
+    const Ball g = value_of(*sp, c);
+    a.value = absolute_value ? enclosure_abs(g) : g;
+    a.ok = a.value.finite();
+    Vec3<double> s;
+    for (int i = 0; i < 3; ++i) s[i] = c.u.s[i].mid();
+    a.in_domain = in_sliding(t, s);
+    return a;
+  };
+  return f;
+}
+
+}  // namespace
+
+Vec3<double> domain_thresholds(const proofs::ProofSystem& sys) {
+  const auto& sw = sys.controller.switching;
+  const bool layer = sw.kind != control::Switching::Sign && sys.region.outside_boundary_layer;
+  Vec3<double> t;
+  for (int i = 0; i < 3; ++i) t[i] = layer ? sw.phi[i] : sys.config.orthant_margin;
+  return t;
+}
+
+Function function_of(const proofs::ProofSystem& sys, const certify::Definition& d, const std::string& path) {
+  auto sp = std::make_shared<const proofs::ProofSystem>(sys);
+  const Vec3<double> t = domain_thresholds(sys);
+  const Vec3<double> none = Vec3<double>::Constant(kInf);
+  Function f;
+  if (d.kind == "matrix.norm.M" || d.kind == "matrix.norm.Mdot" || d.kind == "matrix.neg_lambda_min.M") {
+    require_params(d, 0, path);
+    f = matrix_function(sp, d.kind == "matrix.norm.Mdot" ? Matrix::Mdot : Matrix::M,
+                        d.kind != "matrix.neg_lambda_min.M");
+  } else if (d.kind == "loop.abs_lambda_rate") {
+    require_params(d, 1, path);
+    const int joint = joint_of(d.params[0], path);
+    f = loop_function(
+        sp, [joint](const proofs::ProofSystem&, const auto& c) { return c.lambda_rate[joint]; }, true, false, t);
+  } else if (d.kind == "loop.eq10_gap") {
+    require_params(d, 4, path);
+    const proofs::Constants k = constants_of(d.params);
+    f = loop_function(
+        sp,
+        [k](const proofs::ProofSystem& s, const auto& c) {
+          using T = std::decay_t<decltype(c.V)>;
+          return T(proofs::rhs_eq10(k, c) - proofs::switching_power(s, c));
+        },
+        false, true, t);
+  } else if (d.kind == "loop.vdot") {
+    require_params(d, 0, path);
+    f = loop_function(
+        sp, [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; }, false, true, t);
+  } else if (d.kind == "loop.vdot_minus_rhs9") {
+    require_params(d, 4, path);
+    const proofs::Constants k = constants_of(d.params);
+    f = loop_function(
+        sp,
+        [k](const proofs::ProofSystem& s, const auto& c) {
+          using T = std::decay_t<decltype(c.V)>;
+          return T(c.Vdot - proofs::rhs_eq9(s, k, c));  // the direct difference: no structured drift here
+        },
+        false, true, t);
+  } else if (d.kind == "surface") {
+    require_params(d, 2, path);
+    const int joint = joint_of(d.params[0], path);
+    const double sign = d.params[1];
+    if (!(sign == 1.0 || sign == -1.0)) throw InputError(path + ".params[1]", "a sign must be 1 or -1");
+    f.variables = proofs::kRegionVariables;
+    f.over = [sp, joint, sign](const certify::Box& box) {
+      Enclosed e;
+      BoxVariables<kVars> v(box);
+      const Region22 s = Region22(sign) * proofs::law_at(*sp, proofs::unpack_point(v.x)).s[joint];
+      e.value = s.over;
+      e.slope = slopes_of(s);
+      e.ok = e.value.finite();
+      return e;
+    };
+    f.at = [sp, joint, sign](const std::vector<double>& x) {
+      AtPoint a;
+      a.value = Ball(sign) * proofs::law_at(*sp, proofs::unpack_point(point_balls(x))).s[joint];
+      a.ok = a.value.finite();
+      a.in_domain = true;
+      return a;
+    };
+  } else if (d.kind == "reduced.eq10_gap") {
+    require_params(d, 7, path);
+    const proofs::Constants k = constants_of(d.params);
+    const Vec3<double> e_star(d.params[4], d.params[5], d.params[6]);
+    f.variables = 3;
+    f.over = [sp, k, e_star, t](const certify::Box& box) {
+      Enclosed e;
+      BoxVariables<3> v(box);
+      const Vec3<Centred<3>> s(v.x[0], v.x[1], v.x[2]);
+      const Centred<3> g = proofs::eq10_gap_at(*sp, k, s, e_star);
+      e.value = g.over;
+      e.slope = slopes_of(g);
+      e.side = sliding_side(t, {s[0].over, s[1].over, s[2].over});
+      e.ok = e.value.finite();
+      return e;
+    };
+    f.at = [sp, k, e_star, t](const std::vector<double>& x) {
+      AtPoint a;
+      const Vec3<Ball> s{Ball(x[0]), Ball(x[1]), Ball(x[2])};
+      a.value = proofs::eq10_gap_at(*sp, k, s, e_star);
+      a.ok = a.value.finite();
+      a.in_domain = in_sliding(t, Vec3<double>(x[0], x[1], x[2]));
+      return a;
+    };
+  } else if (d.kind == "sliding_rate") {
+    require_params(d, 3, path);
+    const int joint = joint_of(d.params[0], path);
+    Vec3<double> tj = none;
+    tj[joint] = d.params[1];
+    f = loop_function(
+        sp,
+        [joint](const proofs::ProofSystem&, const auto& c) {
+          using T = std::decay_t<decltype(c.V)>;
+          return T(sign_of(c.u.s[joint]) * c.sdot_true[joint]);  // ṡ along the motion (dual numbers)
+        },
+        false, true, tj);
+  } else if (d.kind == "error_face") {
+    require_params(d, 3, path);
+    const int joint = joint_of(d.params[0], path);
+    const double sigma = d.params[2];
+    const std::size_t ke = static_cast<std::size_t>(proofs::block::e[joint]);
+    const std::size_t ked = static_cast<std::size_t>(proofs::block::ed[joint]);
+    f.variables = proofs::kRegionVariables;
+    f.over = [sp, joint, sigma, ke, ked](const certify::Box& box) {
+      Enclosed e;
+      BoxVariables<kVars> v(box);
+      const proofs::RegionPoint<Region22> p = proofs::unpack_point(v.x);
+      const Region22 s =
+          control::sliding_surface(p.e, p.ed, control::controller_lambda(sp->controller, p.e, p.ed))[joint];
+      const Region22 g = v.x[ke] * v.x[ked];
+      e.value = g.over;
+      e.slope = slopes_of(g);
+      if (s.over.lower() > sigma || s.over.upper() < -sigma) e.side = Side::Outside;
+      else if (s.over.lower() >= -sigma && s.over.upper() <= sigma) e.side = Side::Inside;
+      else e.side = Side::Partial;
+      e.ok = e.value.finite() && s.over.finite();
+      return e;
+    };
+    f.at = [sp, joint, sigma, ke, ked](const std::vector<double>& x) {
+      AtPoint a;
+      const proofs::RegionPoint<Ball> p = proofs::unpack_point(point_balls(x));
+      const Ball s = control::sliding_surface(p.e, p.ed, control::controller_lambda(sp->controller, p.e, p.ed))[joint];
+      a.value = Ball(x[ke]) * Ball(x[ked]);
+      a.ok = a.value.finite();
+      a.in_domain = std::abs(s.mid()) <= sigma;
+      return a;
+    };
+  } else if (d.kind == "sampled.rate") {
+    require_params(d, 6, path);
+    const double q = d.params[0];
+    const int joint = static_cast<int>(d.params[1]);
+    const double sign = d.params[2];
+    if (!(q == 0.0 || q == 1.0 || q == 2.0)) throw InputError(path + ".params[0]", "a quantity must be 0, 1 or 2");
+    if (!(joint >= 0 && joint <= 2 && d.params[1] == joint)) throw InputError(path + ".params[1]", "a joint");
+    if (!(sign == 1.0 || sign == -1.0)) throw InputError(path + ".params[2]", "a sign must be 1 or -1");
+    const Vec3<double> hold(d.params[3], d.params[4], d.params[5]);
+    if (!(hold.minCoeff() >= 0)) throw InputError(path + ".params[3]", "a hold size must be >= 0");
+    auto pick = [q, joint, sign](const auto& r) {
+      using T = std::decay_t<decltype(r.sdot[0])>;
+      const T& v = q == 0.0 ? r.scaled_eq[joint] : q == 1.0 ? r.sdot[joint] : r.slope[joint];
+      return T(v * sign);
+    };
+    f.variables = proofs::kRegionVariables;
+    f.over = [sp, hold, pick](const certify::Box& box) {
+      Enclosed e;
+      BoxVariables<kVars> v(box);
+      Vec3<Region22> h;
+      for (int j = 0; j < 3; ++j) {  // |Δτ_j| ≤ hold_j: a set of values, no derivatives
+        h[j] = Region22(0.0);
+        h[j].at = h[j].over = Ball::between(-hold[j], hold[j]);
+      }
+      const SampledRates<Region22> r = checker_sampled(*sp, proofs::unpack_point(v.x), h);
+      if (!r.ok) return e;
+      const Region22 g = pick(r);
+      e.value = g.over;
+      e.slope = slopes_of(g);
+      e.ok = e.value.finite();
+      return e;
+    };
+    f.at = [sp, pick](const std::vector<double>& x) {
+      AtPoint a;
+      const SampledRates<Ball> r =
+          checker_sampled(*sp, proofs::unpack_point(point_balls(x)), Vec3<Ball>(Ball(0.0), Ball(0.0), Ball(0.0)));
+      if (!r.ok) return a;
+      a.value = pick(r);
+      a.ok = a.value.finite();
+      a.in_domain = true;
+      return a;
+    };
+  } else {
+    throw InputError(path + ".kind", "unknown kind \"" + d.kind + "\" (this checker reads check/definitions.hpp's)");
+  }
+  f.kind = d.kind;
+  return f;
+}
+
+double norm_upper(const Mat3<Ball>& a) {
+  Mat3<Ball> b;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      if (!a(i, j).finite()) return kInf;
+      b(i, j) = Ball(enclosure_abs(a(i, j)).upper());
+    }
+  // Frobenius.
+  Ball fro(0.0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) fro += b(i, j) * b(i, j);
+  double best = sqrt(fro).upper();
+  // Collatz–Wielandt on C = BᵀB ≥ 0: ρ(C) ≤ max_i (Cx)_i / x_i for any x > 0 (x from a power iteration).
+  Mat3<Ball> c;
+  Mat3<double> cm;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      Ball s(0.0);
+      for (int k = 0; k < 3; ++k) s += b(k, i) * b(k, j);
+      c(i, j) = s;
+      cm(i, j) = s.mid();
+    }
+  Vec3<double> x = Vec3<double>::Ones();
+  for (int it = 0; it < 60; ++it) {
+    const Vec3<double> y = cm * x;
+    const double m = y.maxCoeff();
+    if (!(m > 0)) break;
+    x = (y / m).cwiseMax(1e-30);
+  }
+  double rho = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    Ball cx(0.0);
+    for (int j = 0; j < 3; ++j) cx += c(i, j) * Ball(x[j]);
+    rho = std::max(rho, (cx / Ball(x[i])).upper());
+  }
+  if (std::isfinite(rho)) best = std::min(best, sqrt(Ball(rho)).upper());
+  return best;
+}
+
+double lambda_min_lower(const Mat3<Ball>& a) {
+  double best = kInf;
+  for (int i = 0; i < 3; ++i) {
+    Ball r = a(i, i);
+    for (int j = 0; j < 3; ++j)
+      if (j != i) r -= Ball(enclosure_abs((a(i, j) + a(j, i)) / Ball(2.0)).upper());
+    if (!r.finite()) return -kInf;
+    best = std::min(best, r.lower());
+  }
+  return best;
+}
+
+double lambda_min_upper(const Mat3<Ball>& a) {
+  double best = kInf;
+  for (int i = 0; i < 3; ++i) best = std::min(best, a(i, i).upper());  // e_iᵀ S e_i
+  return best;
+}
+
+}  // namespace afsmc::check

@@ -1,0 +1,145 @@
+#pragma once
+// The closed loop as the checker evaluates it, on its own scalars: the law (control/, on the controller's
+// nominal model), the plant's motion, λ̇ from the fuzzy tuner, and ṡ and V̇ = d/dt ½ sᵀM(q)s by dual numbers
+// along (q̇, ė, ë): proofs/closed_loop.hpp's definitional branch, with none of the structured or factored
+// forms of proofs/structured_loop.hpp or certify/sliding_rate.hpp.
+//
+// One lemma, stated here and applied only when the study's data make it exact: when the plant is the
+// controller's nominal model (the same variant, the same parameters, no parameter deviation), the law's
+// torque is τ = M(q̈_d + a) + h + F + G + τ_sw with a = σ λ∘ė (control/sliding_mode_law.hpp builds it so, from
+// its outputs a and τ_sw), so eq. (1), M q̈ = τ − h − F − G − f_ext, gives ë = −a − M⁻¹(τ_sw − f_ext) and
+// ṡ = ë + λ̇∘e + λ∘ė = (1 − σ) λ∘ė + λ̇∘e − M⁻¹(τ_sw − f_ext), without forming M⁻¹M or λ∘ė − λ∘ė, whose
+// cancellations no interval arithmetic keeps (the checker would have to cut every leaf along q, q̇, q̈_d and
+// ė as well; check/README.md). λ̇ stays the tuner's own rate with this ë. Otherwise ë comes from the plant's
+// forward dynamics and ṡ from dual numbers.
+#include "check/centred.hpp"
+#include "common/dual.hpp"
+#include "common/special_values.hpp"
+#include "control/compute_control.hpp"
+#include "control/sliding_mode_law.hpp"
+#include "control/switching.hpp"
+#include "proofs/closed_loop.hpp"
+#include "proofs/law_rate.hpp"
+#include "proofs/region_point.hpp"
+
+namespace afsmc::check {
+
+inline constexpr int kVars = proofs::kRegionVariables;
+using Region22 = Centred<kVars>;
+
+// The plant and the controller's nominal model are the same functions at every point of the region.
+inline bool plant_is_nominal(const proofs::ProofSystem& sys) {
+  const model::Model<double> nominal = control::nominal_model(sys.controller);
+  return sys.plant.variant() == nominal.variant() && sys.plant.parameters() == nominal.parameters() &&
+         sys.region.parameter_deviation == 0.0;
+}
+
+// The point as proofs::ClosedLoopPoint (so that proofs/paper_terms.hpp's terms apply), its structured fields
+// unset: u, sw, M, Mdot, qdd, edd, lambda_rate, sdot_true (dual numbers), V, Vdot (dual numbers).
+template <class T>
+proofs::ClosedLoopPoint<T> checker_loop(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& x) {
+  using D = Dual<T>;
+  proofs::ClosedLoopPoint<T> c;
+  c.x = x;
+  const control::ControllerConfig& cfg = sys.controller;
+  const model::Model<T> plant = proofs::deviated_plant(sys.plant, x.dev);
+  c.u = proofs::law_at(sys, x);  // eq. (3) on the nominal model
+  for (int i = 0; i < 3; ++i) c.sw[i] = control::switching_function(cfg.switching.kind, c.u.s[i], cfg.switching.phi[i]);
+  c.M = plant.M(x.q);
+  c.Mdot = plant.Mdot(x.q, x.qd);
+  const bool lemma = plant_is_nominal(sys) && c.u.offset_sign != 0.0;
+  Vec3<T> r;  // the lemma's M⁻¹(τ_sw − f_ext)
+  if (lemma) {
+    // ë = q̈_d − q̈ = −a − M⁻¹(τ_sw − f_ext) (neither M⁻¹M nor q̈_d − q̈_d is formed).
+    r = c.M.inverse() * Vec3<T>(c.u.tau_switching - x.fext);
+    for (int i = 0; i < 3; ++i) c.edd[i] = T(-(c.u.accel_offset[i] + r[i]));
+    c.qdd = x.qdd_des - c.edd;
+  } else {
+    c.qdd = c.M.inverse() * plant.unbalanced_force(x.q, x.qd, c.u.tau, x.fext);  // eq. (1)
+    c.edd = x.qdd_des - c.qdd;
+  }
+  // λ̇ from the tuner's partials (fuzzy_tuner.hpp).
+  const bool fuzzy = cfg.kind == control::ControllerKind::Afsmc;
+  c.lambda_rate = fuzzy ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, c.edd) : Vec3<T>(Vec3<T>::Constant(T(0.0)));
+  // ṡ = ë + λ̇∘e + λ∘ė (the dual part of s = ė + λ∘e along the motion). With the lemma, ë's −a = −σ λ∘ė and the
+  // + λ∘ė are added as (1 − σ) λ∘ė: 0 for the derived law, which interval arithmetic would keep as ±|λė|.
+  Vec3<D> sD;
+  if (lemma) {
+    for (int i = 0; i < 3; ++i) {
+      T sdot = T(c.lambda_rate[i] * x.e[i] - r[i]);
+      if (c.u.offset_sign != 1.0) sdot += T((1.0 - c.u.offset_sign) * (c.u.lambda[i] * x.ed[i]));
+      sD[i] = D(c.u.s[i], sdot);
+    }
+  } else {
+    const Vec3<D> eD = make_dual(x.e, x.ed), edD = make_dual(x.ed, c.edd);
+    Vec3<D> lD;
+    for (int i = 0; i < 3; ++i) lD[i] = D(c.u.lambda[i], c.lambda_rate[i]);
+    sD = control::sliding_surface(eD, edD, lD);
+  }
+  const D V = control::lyapunov_value(sD, Mat3<D>(plant.template cast<D>().M(make_dual(x.q, x.qd))));  // eq. (5)
+  c.sdot_true = dual_part(sD);
+  c.V = V.v;
+  c.Vdot = V.d;
+  c.ok = true;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      c.ok = c.ok && value_range(c.M(i, j)).upper() < kInf && value_range(c.qdd[i]).upper() < kInf;
+  return c;
+}
+
+// M⁻¹: entry by entry where M is proven diagonal (every off-diagonal entry exactly 0: the inverse of a diagonal
+// matrix, no cofactors that would carry M11 into the other joints), else Eigen's cofactor inverse.
+template <class T>
+Mat3<T> inverse_of(const Mat3<T>& M) {
+  bool diagonal = true;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (i != j) {
+        const Interval r = value_range(M(i, j));
+        diagonal = diagonal && r.lower() == 0.0 && r.upper() == 0.0;
+      }
+  if (!diagonal) return M.inverse();
+  Mat3<T> r = Mat3<T>::Constant(T(0.0));
+  for (int i = 0; i < 3; ++i) r(i, i) = T(T(1.0) / M(i, i));
+  return r;
+}
+
+// The rates of R.sampled's bound at a point of B under the zero-order hold: the applied torque is τ + Δτ
+// (|Δτ_j| ≤ hold_j, a set without derivatives), so eq. (1) with the lemma above gives
+//   ë = −a − M⁻¹(τ_sw + Δτ − f_ext),   ṡ = (1 − σ) λ∘ė + λ̇∘e − M⁻¹(τ_sw + Δτ − f_ext)   (λ̇ with this ë),
+// and τ̇_eq by proofs/law_rate.hpp with this q̈ and λ̇. Needs the lemma's premises.
+template <class T>
+struct SampledRates {
+  bool ok = false;
+  Vec3<T> scaled_eq;  // M⁻¹ τ̇_eq
+  Vec3<T> sdot;       // ṡ under the hold
+  Vec3<T> slope;      // ∂λ_i/∂ė_i
+};
+
+template <class T>
+SampledRates<T> checker_sampled(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& x, const Vec3<T>& hold) {
+  SampledRates<T> out;
+  const control::ControllerConfig& cfg = sys.controller;
+  if (!plant_is_nominal(sys)) return out;
+  const control::ControlOutput<T> u = proofs::law_at(sys, x);
+  if (u.offset_sign == 0.0) return out;
+  const model::Model<T> plant = proofs::deviated_plant(sys.plant, x.dev);
+  const Mat3<T> M = plant.M(x.q), Minv = inverse_of(M);
+  const Vec3<T> r = Minv * Vec3<T>(u.tau_switching + hold - x.fext);
+  Vec3<T> edd;
+  for (int i = 0; i < 3; ++i) edd[i] = T(-(u.accel_offset[i] + r[i]));
+  const Vec3<T> qdd = x.qdd_des - edd;
+  const bool fuzzy = cfg.kind == control::ControllerKind::Afsmc;
+  const Vec3<T> zero = Vec3<T>::Constant(T(0.0));
+  const Vec3<T> rate = fuzzy ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, edd) : zero;
+  for (int i = 0; i < 3; ++i) {
+    out.sdot[i] = T(rate[i] * x.e[i] - r[i]);
+    if (u.offset_sign != 1.0) out.sdot[i] += T((1.0 - u.offset_sign) * (u.lambda[i] * x.ed[i]));
+    out.slope[i] = proofs::lambda_slope(cfg, i, x);
+  }
+  out.scaled_eq = Minv * proofs::equivalent_torque_rate(sys, x, qdd, u.lambda, rate);
+  out.ok = true;
+  return out;
+}
+
+}  // namespace afsmc::check

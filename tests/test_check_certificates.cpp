@@ -1,0 +1,444 @@
+// The independent checker of proof logs (check/) on the default study's certificates: they re-check on Arb,
+// and every way a certificate can lie is caught — each negative control of issue 37 and each class of the
+// seeded bugs that left certify/ printing unsound certificates with every test green: a leaf's bound below
+// the truth, a gap in the cover, an edited constant, a truncated or wrong-version file, a closing rule with
+// slack, a budget-stopped run passed off as closed, a composite figure from the attained end of a bracket,
+// a factored form with a term dropped, a condition on uncertified constants, an unsound enclosure.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "certify/certify.hpp"
+#include "certify/evidence_names.hpp"
+#include "certify/problems.hpp"
+#include "certify/problems_reaching.hpp"
+#include "certify/reaching.hpp"
+#include "certify/region_enclosure.hpp"
+#include "certify/sliding_rate.hpp"
+#include "check/checker.hpp"
+#include "common/errors.hpp"
+#include "common/file_io.hpp"
+#include "common/fnv1a.hpp"
+#include "common/special_values.hpp"
+#include "reports/proof_log_citations.hpp"
+#include "reports/proof_logs.hpp"
+#include "study/load.hpp"
+#include "study/proof_system.hpp"
+#include "study/trajectory_options.hpp"
+#include "test_helpers.hpp"
+
+using namespace afsmc;
+using certify::CertificateFile;
+using certify::RunLog;
+using certify::TreeNode;
+
+namespace {
+
+// The default study's C.* certificates and R.invariant with their proof logs, made once.
+struct Logs {
+  study::Study study = study::default_study();
+  std::vector<Evidence> evidence;
+  std::shared_ptr<certify::ProofRecorder> recorder = std::make_shared<certify::ProofRecorder>();
+  std::vector<CertificateFile> files;
+};
+
+const Logs& default_logs() {
+  static const Logs logs = [] {
+    Logs l;
+    const proofs::ProofSystem sys = study::proof_system(l.study);
+    certify::ProofRecorder& rec = *l.recorder;
+    std::vector<Evidence>& ev = l.evidence;
+    ev = certify::certify_obligations(sys, l.study.certify, certify::SearchedConstants{}, {}, {}, {}, nullptr, &rec);
+    const certify::TrajectorySet set =
+        certify::scaled_set(sys.controller, certify::largest_scale(sys.controller, sys.region));
+    ev.push_back(certify::invariance_certificate(sys, l.study.certify, set, {}, nullptr, &rec,
+                                                 certify::invariance_section(set.scale)));
+    for (const Evidence& e : ev) l.files.push_back(reports::proof_log_of(l.study, e, rec));
+    return l;
+  }();
+  return logs;
+}
+
+check::CheckOptions options() {
+  check::CheckOptions o;
+  o.threads = 2;
+  o.max_failures = 2;  // a failing run needs no more to fail
+  return o;
+}
+
+std::vector<check::CertificateCheck> check_all(const std::vector<CertificateFile>& files) {
+  std::vector<std::string> names;
+  for (const CertificateFile& f : files) names.push_back(f.certificate);
+  return check::check_logs(files, names, options());
+}
+
+const check::CertificateCheck& finding(const std::vector<check::CertificateCheck>& c, const std::string& id) {
+  for (const auto& x : c)
+    if (x.id == id) return x;
+  FAIL("no check of " << id);
+  return c.front();
+}
+
+CertificateFile& file_of(std::vector<CertificateFile>& files, const std::string& id) {
+  for (auto& f : files)
+    if (f.certificate == id) return f;
+  FAIL("no proof log of " << id);
+  return files.front();
+}
+
+bool mentions(const check::CertificateCheck& c, const std::string& text) {
+  for (const std::string& p : c.problems)
+    if (p.find(text) != std::string::npos) return true;
+  return false;
+}
+
+std::string all_problems(const check::CertificateCheck& c) {
+  std::string s;
+  for (const std::string& p : c.problems) s += p + "\n";
+  return s;
+}
+
+// The index of the first closed leaf of a run's tree.
+std::size_t first_closed(const RunLog& r) {
+  for (std::size_t k = 0; k < r.nodes.size(); ++k)
+    if (r.nodes[k].kind == TreeNode::Kind::Closed) return k;
+  FAIL("no closed leaf");
+  return 0;
+}
+
+// A file through its JSON form (as the checker reads it).
+CertificateFile round_trip(const CertificateFile& f) {
+  return certify::certificate_file_from_json(nlohmann::json::parse(to_json(f).dump()));
+}
+
+}  // namespace
+
+TEST_CASE("the default study's proof logs re-check on Arb, and each negative control and seeded class fails",
+          "[check]") {
+  // One case, one section per control: the logs (default_logs, ~5 s) are made once per process.
+  const Logs& l = default_logs();
+  SECTION("the default study's proof logs of C.* and R.invariant re-check on Arb") {
+    std::vector<CertificateFile> files;
+    for (const CertificateFile& f : default_logs().files) files.push_back(round_trip(f));
+    const auto checks = check_all(files);
+    REQUIRE(checks.size() == 8);
+    for (const auto& c : checks) {
+      INFO(c.id << ": " << all_problems(c));
+      CHECK(c.finding == check::Finding::Holds);
+    }
+    CHECK(check::exit_code(checks) == 0);
+    // The composed certificates rest on the others and say so; their figures are re-derived.
+    CHECK(finding(checks, "C.O10.decrease").established.figures.at("upper") < 0);
+    // Deterministic bytes: the same certificate's file twice.
+    CHECK(to_json(default_logs().files.front()).dump() == to_json(round_trip(default_logs().files.front())).dump());
+  }
+
+  SECTION("negative control: a leaf's bound lowered below the truth fails, naming the leaf") {
+    std::vector<CertificateFile> files = default_logs().files;
+    CertificateFile& mu = file_of(files, "C.O5.mu");
+    RunLog& run = mu.runs.at(0);
+    // Every leaf above 300 lowered to it (sup ||M|| is 315.76), and the run's figures with them.
+    std::size_t lowered = 0;
+    for (TreeNode& n : run.nodes)
+      if (n.kind == TreeNode::Kind::Closed && n.bound > 300.0) {
+        n.bound = 300.0;
+        ++lowered;
+      }
+    REQUIRE(lowered >= 1);
+    run.upper = 300.0;
+    mu.evidence["figures"]["proven_upper"] = 300.0;
+    const auto c = finding(check_all({round_trip(mu)}), "C.O5.mu");
+    INFO(all_problems(c));
+    CHECK(c.finding == check::Finding::Fails);
+    CHECK(mentions(c, "leaf "));
+    CHECK(mentions(c, "above 300"));
+  }
+
+  SECTION("negative control: a leaf deleted leaves a gap in the cover, which fails") {
+    std::vector<CertificateFile> files = default_logs().files;
+    CertificateFile& b2 = file_of(files, "C.O9.beta2");
+    nlohmann::json j = to_json(b2);
+    auto& tree = j["runs"][1]["tree"];
+    REQUIRE(tree.size() > 3);
+    tree.erase(tree.end() - 1);  // the last leaf of the pre-order
+    const CertificateFile damaged = certify::certificate_file_from_json(j);
+    const auto c = finding(check_all({damaged}), "C.O9.beta2");
+    INFO(all_problems(c));
+    CHECK(c.finding == check::Finding::Fails);
+    CHECK(mentions(c, "not covered"));
+  }
+
+  SECTION("negative control: a constant edited below its proven upper end fails the condition built on it") {
+    std::vector<CertificateFile> files = default_logs().files;
+    CertificateFile& bound = file_of(files, "C.O9.bound");
+    const double beta1 = bound.evidence["figures"]["beta1"].get<double>();
+    bound.evidence["figures"]["beta1"] = 0.9 * beta1;  // β1 used below what C.O9.beta1 proves
+    const auto c = finding(check_all(files), "C.O9.bound");
+    INFO(all_problems(c));
+    CHECK(c.finding == check::Finding::Fails);
+    CHECK(mentions(c, "below the proven upper end"));
+  }
+
+  SECTION("negative control: a certificate resting on another study's proof log fails") {
+    std::vector<CertificateFile> files = default_logs().files;
+    // C.O9.beta1's file as if of another study (its study text differs, its config hash consistent with it):
+    // well formed and checked on its own, but C.O9.bound may not take its figures.
+    CertificateFile& b1 = file_of(files, "C.O9.beta1");
+    b1.study += "\n# another study\n";
+    b1.config_hash = fnv1a64_hex(b1.study);
+    const auto c = finding(check_all(files), "C.O9.bound");
+    INFO(all_problems(c));
+    CHECK(c.finding == check::Finding::Fails);
+    CHECK(mentions(c, "of another study"));
+  }
+
+  SECTION("negative control: a truncated file, another format version or an altered study are malformed (exit 2)") {
+    const auto dir = test::temp_dir("test_check_certificates");
+    const std::string text = to_json(default_logs().files.front()).dump();
+    auto write = [&](const std::string& name, const std::string& body) {
+      const std::string p = (dir / name).string();
+      std::ofstream(p) << body;
+      return p;
+    };
+    CHECK_NOTHROW(check::check_files({write("ok.json", text)}, options()));
+    CHECK_THROWS_AS(check::check_files({write("cut.json", text.substr(0, text.size() / 2))}, options()), InputError);
+    nlohmann::json j = nlohmann::json::parse(text);
+    j["version"] = 2;
+    CHECK_THROWS_AS(check::check_files({write("v2.json", j.dump())}, options()), InputError);
+    j = nlohmann::json::parse(text);
+    j["study"] = j["study"].get<std::string>() + "\n# edited\n";
+    CHECK_THROWS_AS(check::check_files({write("edited.json", j.dump())}, options()), InputError);
+    j = nlohmann::json::parse(text);
+    j["runs"][0]["tree"].push_back(nlohmann::json::array({"open", 1.0}));  // a node too many
+    CHECK_THROWS_AS(check::check_files({write("extra.json", j.dump())}, options()), InputError);
+  }
+
+  SECTION("seeded class: a box closed with its bound a few ulp above the threshold is caught") {
+    std::vector<CertificateFile> files = default_logs().files;
+    CertificateFile& inv = file_of(files, "R.invariant");
+    RunLog& face = inv.runs.at(1);  // face_e1+: e_1 edot_1 < 0 on e_1 = +eps_1
+    REQUIRE(face.below);
+    const std::size_t leaf = first_closed(face);
+    face.nodes[leaf].bound = 5e-324;  // "proven" ≤ +5e-324: not below 0, not inward
+    face.upper = 5e-324;
+    const auto c = finding(check_all({round_trip(inv)}), "R.invariant");
+    INFO(all_problems(c));
+    CHECK(c.finding == check::Finding::Fails);
+    CHECK(mentions(c, "is not below the threshold 0"));
+  }
+
+  SECTION("seeded class: a run stopped at the budget with most of its volume closed certifies nothing") {
+    std::vector<CertificateFile> files = default_logs().files;
+    CertificateFile& inv = file_of(files, "R.invariant");
+    RunLog& face = inv.runs.at(0);  // face_s1: every leaf but one closed
+    face.nodes[first_closed(face)].kind = TreeNode::Kind::Open;
+    const auto c = finding(check_all({round_trip(inv)}), "R.invariant");
+    INFO(all_problems(c));
+    CHECK(c.finding == check::Finding::Fails);
+    CHECK(mentions(c, "left open"));
+  }
+
+  SECTION("seeded class: a figure taken from the attained end of a bracket instead of the proven one is caught") {
+    std::vector<CertificateFile> files = default_logs().files;
+    CertificateFile& b2 = file_of(files, "C.O9.beta2");
+    b2.evidence["figures"]["proven_upper"] = b2.evidence["figures"]["attained"];
+    const auto c = finding(check_all({round_trip(b2)}), "C.O9.beta2");
+    INFO(all_problems(c));
+    CHECK(c.finding == check::Finding::Fails);
+    CHECK(mentions(c, "proven_upper"));
+  }
+
+  SECTION("seeded class: a condition certified on a constant whose own certificate is not certified fails") {
+    std::vector<CertificateFile> files = default_logs().files;
+    file_of(files, "C.O9.beta1").evidence["verdict"] = "INCONCLUSIVE";  // e.g. an inverted bracket
+    const auto checks = check_all(files);
+    CHECK(finding(checks, "C.O9.beta1").finding == check::Finding::Unchecked);
+    const auto& bound = finding(checks, "C.O9.bound");
+    INFO(all_problems(bound));
+    CHECK(bound.finding == check::Finding::Fails);
+    CHECK(mentions(bound, "rests on C.O9.beta1"));
+    CHECK(finding(checks, "C.O10.decrease").finding == check::Finding::Fails);  // and what rests on that
+  }
+
+  SECTION("a report's proof logs are written, re-checked from disk and cited by the hash of their bytes") {
+    const auto dir = test::temp_dir("test_check_report_logs");
+    const reports::ProofLogCheck c = reports::write_checked_proof_logs(reports::report_proof_logs(dir.string()),
+                                                                       l.study, l.evidence, *l.recorder, true, 2);
+    REQUIRE(c.citations.size() == l.evidence.size());
+    CHECK(c.all_hold());
+    const std::string md = read_text_file((dir / "proof-logs.md").string(), "citation", 1 << 20);
+    for (const reports::ProofLogCitation& x : c.citations) {
+      INFO(x.id);
+      CHECK(x.finding == "HOLDS");
+      CHECK(x.hash == fnv1a64_hex(read_text_file((dir / x.file).string(), "proof log", 64 << 20)));
+      CHECK(md.find("`" + x.file + "` | `" + x.hash + "`") != std::string::npos);
+    }
+    CHECK(reports::proof_log_gate_case(c, "logs").verdict == Verdict::Pass);
+    // A log that does not hold fails the gate's case, named with its first problem, and gets its own section.
+    reports::ProofLogCheck bad = c;
+    bad.citations.at(1).finding = "FAILS";
+    bad.citations.at(1).problems = {"leaf 7 above 300"};
+    const reports::GateCase k = reports::proof_log_gate_case(bad, "logs");
+    CHECK(k.verdict == Verdict::Fail);
+    CHECK(k.figure.find(bad.citations[1].id + " FAILS: leaf 7 above 300") != std::string::npos);
+    CHECK(reports::proof_logs_markdown(bad, "h").find("## " + bad.citations[1].id + " does not hold") !=
+          std::string::npos);
+    // Not re-checked is never a pass.
+    reports::ProofLogCheck unchecked = c;
+    unchecked.rechecked = false;
+    CHECK(reports::proof_log_gate_case(unchecked, "logs").verdict == Verdict::Fail);
+    CHECK(reports::proof_logs_markdown(unchecked, "h").find("Not re-checked") != std::string::npos);
+  }
+}
+
+TEST_CASE("seeded class, in certify/: a condition on constants that are not certified is not certified either",
+          "[check][certify]") {
+  const study::Study s = study::default_study();
+  certify::CertifyConfig c = s.certify;
+  c.max_boxes = 40;  // too few to close beta2's bracket: C.O9.beta2 stays INCONCLUSIVE
+  const auto ev = certify::certify_obligations(study::proof_system(s), c, certify::SearchedConstants{}, {},
+                                               {"C.O9.beta2", "C.O9.bound", "C.O10.adequacy"});
+  auto get = [&](const std::string& id) {
+    for (const Evidence& e : ev)
+      if (e.id == id) return e;
+    FAIL("no " << id);
+    return ev.front();
+  };
+  REQUIRE_FALSE(get("C.O9.beta2").strength == Strength::Certified);
+  for (const char* id : {"C.O9.bound", "C.O10.adequacy"}) {
+    INFO(id);
+    CHECK_FALSE((get(id).verdict == Verdict::Pass && get(id).strength == Strength::Certified));
+  }
+}
+
+// A run of `p` recorded (below `threshold`, or a sup when it is NaN), then checked against the checker's own
+// function of its definition.
+check::RunCheck recorded_and_checked(const proofs::ProofSystem& sys, const certify::Problem& p, double threshold,
+                                     certify::Outcome* outcome = nullptr) {
+  certify::ProofRecorder rec;
+  certify::Budget b;
+  b.max_boxes = 4000;
+  b.threads = 2;
+  b.recorder = &rec;
+  b.certificate = "test";
+  const certify::Result res =
+      std::isnan(threshold) ? certify::bracket_sup(p, 0.05, b) : certify::prove_below(p, threshold, b);
+  if (outcome) *outcome = res.outcome;
+  const std::vector<RunLog> runs = rec.runs_of("test");
+  REQUIRE(runs.size() == 1);
+  const RunLog r = certify::run_from_json(certify::run_json(runs[0]), "run");
+  return check::verify_run(r, check::function_of(sys, r.definition, "run"), r.root, options());
+}
+
+TEST_CASE("seeded class: a factored form with a term dropped cannot certify itself", "[check]") {
+  const proofs::ProofSystem sys = study::proof_system(study::default_study());
+  // A corner of the region (q, q_dot, q_dd_des a tenth of their range): the same problem, fewer boxes.
+  certify::Box box = certify::region_box(sys.region);
+  for (int j : {0, 1, 2, 3, 4, 5, 12, 13, 14}) box.hi[j] = box.lo[j] + 0.1 * (box.hi[j] - box.lo[j]);
+  // The true sliding rate of joint 2 where |s_2| >= phi_2 (R.reaching's problem), and a "factoring" of it that
+  // doubles the switching term's effect (as a dropped M^-1 K sw term would on the other side): optimistic.
+  const certify::Problem right = certify::sliding_rate_problem(sys, 1, box, sys.controller.switching.phi[1], false);
+  certify::Problem wrong = right;
+  auto sp = std::make_shared<const proofs::ProofSystem>(sys);
+  wrong.enclose = [sp, right](const certify::Box& b) {
+    certify::BoxEnclosure out = right.enclose(b);
+    if (!out.ok) return out;
+    const certify::Enclosures<1> extra = certify::enclose_outputs<1>(b, [&](const auto& x, auto& o) {
+      using T = std::decay_t<decltype(x[0])>;
+      const auto r = certify::sliding_rate(*sp, proofs::unpack_point(x));
+      const Vec3<T> push = control::switching_term(sp->controller.switching, r.s);
+      o[0] = T(sabs(push[1]) /
+               proofs::deviated_plant(sp->plant, proofs::unpack_point(x).dev).M(proofs::unpack_point(x).q)(1, 1));
+      return true;
+    });
+    if (!extra.ok) return out;
+    out.value = out.value - extra.value[0];  // sign(s) sdot lowered by |K sw / M| once more
+    out.gradient.clear();
+    return out;
+  };
+  wrong.point = [sp, right](const std::vector<double>& x) {  // the same factoring at points
+    certify::PointValue v = right.point(x);
+    const auto r = certify::sliding_rate(*sp, proofs::unpack_point(x));
+    const proofs::RegionPoint<double> p = proofs::unpack_point(x);
+    v.value -= std::abs(control::switching_term(sp->controller.switching, r.s)[1]) / sp->plant.M(p.q)(1, 1);
+    return v;
+  };
+  // The true sup of sign(s_2) sdot_2 is about -7.8 (eta_2 of R.reaching): below -5 is true, below -10 false.
+  certify::Outcome outcome{};
+  const check::RunCheck good = recorded_and_checked(sys, right, -5.0, &outcome);
+  REQUIRE(outcome == certify::Outcome::Certified);
+  CHECK(good.certified_below);
+  const check::RunCheck bad = recorded_and_checked(sys, wrong, -10.0, &outcome);
+  REQUIRE(outcome == certify::Outcome::Certified);  // the wrong factoring "certifies" a false claim
+  CHECK_FALSE(bad.certified_below);
+  CHECK_FALSE(bad.failures.empty());
+}
+
+TEST_CASE("seeded class: an unsound enclosure (a product that drops a corner) is caught by the checker", "[check]") {
+  const proofs::ProofSystem sys = study::proof_system(study::default_study());
+  const certify::Problem right = certify::mass_norm_problem(sys);
+  certify::Problem wrong = right;
+  wrong.enclose = [right](const certify::Box& b) {
+    certify::BoxEnclosure out = right.enclose(b);
+    // The upper end as if q3 had been taken at its lower corner only: ||M|| grows with q3.
+    certify::Box corner = b;
+    corner.hi[2] = corner.lo[2];
+    const certify::BoxEnclosure low = right.enclose(corner);
+    if (out.ok && low.ok) out.value = Interval(out.value.lower(), std::max(out.value.lower(), low.value.upper()));
+    return out;
+  };
+  CHECK(recorded_and_checked(sys, right, kNaN).all_proven());
+  const check::RunCheck bad = recorded_and_checked(sys, wrong, kNaN);
+  CHECK_FALSE(bad.all_proven());
+}
+
+// [long] (≈ 40 s: R.sampled's 30 runs, 12 000 leaves, re-proven twice).
+TEST_CASE("seeded class: R.sampled's runs made for half a sample's hold are caught by the hold's consistency",
+          "[check][long]") {
+  const study::Study s = study::default_study();
+  const proofs::ProofSystem sys = study::proof_system(s);
+  certify::ProofRecorder rec;
+  const certify::TrajectorySets sets =
+      certify::certify_trajectory_sets(sys, s.certify, {}, study::trajectory_options(s), {}, nullptr, &rec);
+  const auto evidence_of = [&](const std::string& id) -> const Evidence& {
+    for (const Evidence& e : sets.evidence)
+      if (e.id == id) return e;
+    FAIL("no " << id);
+    return sets.evidence.front();
+  };
+  const CertificateFile invariant = reports::proof_log_of(s, evidence_of("R.invariant"), rec);
+  const CertificateFile sampled = reports::proof_log_of(s, evidence_of("R.sampled"), rec);
+  // R.invariant re-checked; R.settling's eta over B taken as its file claims (its own rule is not this test's).
+  std::map<std::string, check::Established> inputs;
+  inputs["R.invariant"] = check::check_certificate(invariant, {}, options()).established;
+  inputs["R.invariant"].study_hash = invariant.config_hash;
+  REQUIRE(inputs["R.invariant"].holds);
+  check::Established& settling = inputs["R.settling"];
+  settling.holds = true;
+  settling.study_hash = sampled.config_hash;
+  for (int i = 0; i < 3; ++i)
+    settling.figures[certify::joint_key("eta", i)] =
+        evidence_of("R.settling").figures.at(certify::joint_key("eta_set_proven", i));
+
+  const check::CertificateCheck right = check::check_certificate(sampled, inputs, options());
+  INFO(all_problems(right));
+  CHECK(right.finding == check::Finding::Holds);
+
+  // The seeded bug: every run made for the hold of Ts/2 (|dtau_j| <= Ts/2 guess_j) and the guess halved to
+  // match; each leaf still holds (a smaller hold, a smaller set), but Ts sup|taudot| no longer fits the hold.
+  CertificateFile half = sampled;
+  for (RunLog& r : half.runs)
+    if (r.definition.kind == "sampled.rate")
+      for (int j = 3; j < 6; ++j) r.definition.params.at(j) *= 0.5;
+  for (int i = 0; i < 3; ++i) {
+    const std::string k = certify::joint_key("hold_guess_taudot", i);
+    half.evidence["figures"][k] = 0.5 * half.evidence["figures"][k].get<double>();
+  }
+  const check::CertificateCheck wrong = check::check_certificate(round_trip(half), inputs, options());
+  INFO(all_problems(wrong));
+  CHECK(wrong.finding == check::Finding::Fails);
+  CHECK(mentions(wrong, "not self-consistent"));
+}
