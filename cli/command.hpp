@@ -22,5 +22,6 @@ void add_tune_command(CLI::App& app, Action& action);
 void add_merge_command(CLI::App& app, Action& action);
 void add_reach_command(CLI::App& app, Action& action);
 void add_check_certificate_command(CLI::App& app, Action& action);
+void add_eval_command(CLI::App& app, Action& action);
 
 }  // namespace afsmc::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cli::add_merge_command(app, action);
   cli::add_reach_command(app, action);
   cli::add_check_certificate_command(app, action);
+  cli::add_eval_command(app, action);
 
   // Every message may embed input (a value, a key, a path): printed escaped and cut (common/text.hpp).
   try {

@@ -43,6 +43,23 @@ std::map<std::string, std::vector<double>> describe_point(const std::vector<doub
   };
 }
 
+std::optional<std::vector<double>> point_of_description(const std::map<std::string, std::vector<double>>& d) {
+  static const std::pair<const char*, VariableBlock> parts[] = {{"q", block::q},
+                                                                {"qd", block::qd},
+                                                                {"e", block::e},
+                                                                {"ed", block::ed},
+                                                                {"qdd_des", block::qdd_des},
+                                                                {"f_ext", block::fext},
+                                                                {"plant_deviation_m1_m2_m3_Iz", block::dev}};
+  std::vector<double> x(kRegionVariables, 0.0);
+  for (const auto& [name, b] : parts) {
+    const auto it = d.find(name);
+    if (it == d.end() || static_cast<int>(it->second.size()) != b.size) return std::nullopt;
+    for (int i = 0; i < b.size; ++i) x[static_cast<std::size_t>(b[i])] = it->second[static_cast<std::size_t>(i)];
+  }
+  return x;
+}
+
 std::string describe_region(const Region& r) {
   std::ostringstream o;
   o.precision(6);

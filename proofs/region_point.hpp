@@ -5,6 +5,7 @@
 // by (1 + δ_k). Objectives may append variables after these (e.g. unit vectors for spectral norms).
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,10 @@ void region_bounds(const Region& r, std::vector<double>& lo, std::vector<double>
 // The region variables of x (its first 22 entries) by name, with the derived q_d and q̇_d: a counterexample
 // in full, replayable.
 std::map<std::string, std::vector<double>> describe_point(const std::vector<double>& x);
+// The inverse of describe_point: the 22 variables from a description's parts q, qd, e, ed, qdd_des, f_ext and
+// plant_deviation_m1_m2_m3_Iz (q_des, qd_des follow from them and are not read); nullopt when one is missing or
+// of another size (a counterexample that is not a point of the proof region).
+std::optional<std::vector<double>> point_of_description(const std::map<std::string, std::vector<double>>& d);
 
 // One line: the box the region covers.
 std::string describe_region(const Region& r);

@@ -1,5 +1,8 @@
 #include "reports/markdown_blocks.hpp"
 
+#include <cctype>
+
+#include "proofs/region_point.hpp"
 #include "reports/evidence_text.hpp"
 #include "reports/text_format.hpp"
 
@@ -46,8 +49,18 @@ std::string figures_text(const Evidence& e) {
   return s;
 }
 
+// Evidence computed on the study's own plant, controller and law, so that `afsmc eval` on the study re-derives
+// it: the obligations, the certificates, and the sampled experiment on eq. (10)'s scope (the same system on the
+// paper's wider region) with the claim it decides. The other errata change the law, the constants or the model.
+bool replays_on_study(const Evidence& e) {
+  const std::string& id = e.id;
+  const bool obligation = id.size() > 1 && id[0] == 'O' && std::isdigit(static_cast<unsigned char>(id[1]));
+  return obligation || id.rfind("C.", 0) == 0 || id.rfind("R.", 0) == 0 || id == "errata.eq10.global" ||
+         id == "claim.stable";
+}
+
 // A table of evidence with, below it, the full counterexamples of what did not pass and every note.
-std::string evidence_block(const std::vector<Evidence>& items, bool show_figures) {
+std::string evidence_block(const std::vector<Evidence>& items, const std::string& config_source, bool show_figures) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& e : items) {
     rows.push_back({md_code(e.id), md_escape(e.claim), verdict_md(e.verdict), to_string(e.strength),
@@ -63,6 +76,12 @@ std::string evidence_block(const std::vector<Evidence>& items, bool show_figures
     if (!e.solver_status.empty()) lines += "  - solver status: " + md_escape(solver_status_summary(e)) + "\n";
     if (e.verdict != Verdict::Pass && !e.counterexample.empty())
       lines += "  - counterexample (exact): " + md_code(counterexample_text(e)) + "\n";
+    if (e.verdict != Verdict::Pass && replays_on_study(e) && proofs::point_of_description(e.counterexample))
+      lines +=
+          "  - replay: " +
+          md_code("afsmc eval" + (config_source.rfind("built-in default", 0) == 0 ? "" : " --config " + config_source) +
+                  " --from-evidence " + e.id + " --results results.json") +
+          "\n";
     if (show_figures) {
       const std::string f = figures_text(e);
       if (!f.empty()) lines += "  - figures: " + md_escape(f) + "\n";

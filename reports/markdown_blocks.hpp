@@ -22,7 +22,11 @@ std::string point_short(const Evidence& e);
 std::string figures_text(const Evidence& e);
 // A table of evidence with, below it, region, seed, solver statuses, exact counterexamples of what did not
 // pass, figures and notes.
-std::string evidence_block(const std::vector<Evidence>& items, bool show_figures = true);
+// Each non-passing evidence whose counterexample is a point of the proof region gets its replay command,
+// `afsmc eval --from-evidence ID --results results.json` (with `--config config_source` unless it is the
+// built-in default).
+std::string evidence_block(const std::vector<Evidence>& items, const std::string& config_source,
+                           bool show_figures = true);
 std::string figure_md(const NamedFigure& f);
 // The group, or an empty one.
 const EvidenceGroup& group_or_empty(const Results& r, const std::string& key);

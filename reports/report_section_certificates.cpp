@@ -162,7 +162,7 @@ std::string certificates_section(const Results& r) {
                 "boxes", "gate"},
                conditions);
   s += trajectory_part(r, g);
-  return s + evidence_block(g.items);
+  return s + evidence_block(g.items, r.repro.config_source);
 }
 
 }  // namespace afsmc::reports::sections

@@ -275,7 +275,7 @@ std::string errata_section(const Results& r) {
                     std::string("**") + to_string(f.status) + "**", f.finding});
   s += table({"where", "printed", "derived / right", "status", "deciding evidence"}, rows);
   s += "The experiments behind the errata (fixed by the suite, not by the study's region):\n\n";
-  s += evidence_block(group_or_empty(r, "errata").items);
+  s += evidence_block(group_or_empty(r, "errata").items, r.repro.config_source);
   return s;
 }
 
@@ -291,7 +291,7 @@ std::string model_section(const Results& r) {
     const EvidenceGroup* g = r.group(key);
     if (!g) continue;
     s += heading(3, md_escape(g->title) + (g->gating ? "" : " (not gated)"));
-    s += evidence_block(g->items);
+    s += evidence_block(g->items, r.repro.config_source);
   }
   return s;
 }
@@ -305,7 +305,7 @@ std::string fuzzy_section(const Results& r) {
        " memberships, singletons S..L = " +
        fmt_vec({r.study.controller.fuzzy.output.begin(), r.study.controller.fuzzy.output.end()}) +
        "): the property layer P.fuzzy of the " + link("Property suite", "property-suite") + ", gated there.\n\n";
-  return s + evidence_block(items);
+  return s + evidence_block(items, r.repro.config_source);
 }
 
 std::string obligations_section(const Results& r) {
@@ -325,7 +325,7 @@ std::string obligations_section(const Results& r) {
       if (case_name("obligations", e.id) == n) items.push_back(e);
     s += heading(3, "Obligation " + n);
     s += "Covers " + md_escape(items.front().equation) + ". Verdict " + verdict_md(overall(items)) + ".\n\n";
-    s += evidence_block(items);
+    s += evidence_block(items, r.repro.config_source);
   }
   return s;
 }
@@ -448,7 +448,7 @@ std::string properties_section(const Results& r) {
   for (const auto& layer : layers) {
     const auto items = property_layer(r, layer);
     s += heading(3, "Property group " + layer);
-    s += evidence_block(items);
+    s += evidence_block(items, r.repro.config_source);
     for (const auto& e : items) {
       if (e.verdict == Verdict::Pass) continue;
       s += "Replay " + md_code(e.id) + ": " + md_code(replay_command(r, e)) + "\n\n";
@@ -458,7 +458,7 @@ std::string properties_section(const Results& r) {
     s += heading(3, "Comparison properties (not gated)");
     s += "The paper's performance claims of Section 5 as properties on equal terms: reported with their verdict, "
          "not part of the gate (a controller may be stable without beating computed torque).\n\n";
-    s += evidence_block(c->items);
+    s += evidence_block(c->items, r.repro.config_source);
     for (const auto& e : c->items) {
       if (e.verdict == Verdict::Pass) continue;
       s += "Replay " + md_code(e.id) + ": " + md_code(replay_command(r, e)) + "\n\n";

@@ -155,7 +155,7 @@ std::string monte_carlo_section(const Results& r) {
     for (const auto& f : mc.failures) s += "- " + md_escape(f) + "\n";
     s += "\n";
   }
-  s += evidence_block(group_or_empty(r, "monte_carlo").items);
+  s += evidence_block(group_or_empty(r, "monte_carlo").items, r.repro.config_source);
   return s;
 }
 

@@ -395,6 +395,38 @@ TEST_CASE("seeded class: an unsound enclosure (a product that drops a corner) is
   CHECK_FALSE(bad.all_proven());
 }
 
+TEST_CASE("seeded class: our interval type rounding to nearest instead of outward is caught", "[check]") {
+  const proofs::ProofSystem sys = study::proof_system(study::default_study());
+  const certify::Problem right = certify::mass_norm_problem(sys);
+  // ||M||_2 on point boxes along q3, each "enclosed" by the double evaluation at the point, rounded to nearest
+  // (within half an ulp of the exact value, on either side). The outward enclosure is never caught.
+  int caught = 0, caught_outward = 0;
+  const certify::Box region = right.box;
+  for (int k = 0; k < 40; ++k) {
+    certify::Box point = region;
+    for (std::size_t j = 0; j < point.lo.size(); ++j) {
+      const double t = j == 2 ? (k + 0.5) / 40.0 : 0.5;
+      point.lo[j] = point.hi[j] = region.lo[j] + t * (region.hi[j] - region.lo[j]);
+    }
+    certify::Problem outward = right;
+    outward.box = point;
+    certify::Problem nearest = outward;
+    nearest.enclose = [right](const certify::Box& b) {
+      certify::BoxEnclosure out;
+      const certify::PointValue v = right.point(b.lo);
+      out.ok = v.ok;
+      out.value = Interval(v.value, v.value);  // the double result taken as exact
+      return out;
+    };
+    if (!recorded_and_checked(sys, outward, kNaN).all_proven()) ++caught_outward;
+    if (!recorded_and_checked(sys, nearest, kNaN).all_proven()) ++caught;
+  }
+  CHECK(caught_outward == 0);
+  // The checker proves nothing closer than its own enclosure (a few ulp wide here): a bound from nearest rounding
+  // is refused wherever it falls, below the exact value (unsound) or just above it (true, but not proven).
+  CHECK(caught == 40);
+}
+
 // [long] (≈ 40 s: R.sampled's 30 runs, 12 000 leaves, re-proven twice).
 TEST_CASE("seeded class: R.sampled's runs made for half a sample's hold are caught by the hold's consistency",
           "[check][long]") {

@@ -5,11 +5,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "certify/point_conditions.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
 #include "proofs/objectives.hpp"
 #include "proofs/obligations.hpp"
 #include "proofs/prove.hpp"
+#include "proofs/region_point.hpp"
 #include "proofs/search.hpp"
 #include "proofs/search_ledger.hpp"
 #include "study/load.hpp"
@@ -306,4 +308,33 @@ TEST_CASE("the (10) search at K x 1.5 converges on every start once a stuck BFGS
   const SearchOutcome bfgs_only = worst_case_search(sys, eq10_gap_objective(sys, k), st);
   CHECK_FALSE(bfgs_only.all_converged());
   CHECK(bfgs_only.best() < 0);
+}
+
+TEST_CASE("a counterexample replays: the point evaluation of afsmc eval re-derives the searches' worst values",
+          "[proof][eval]") {
+  ProofSystem sys = small_system();
+  sys.controller.switching.K *= 0.02;  // (10) fails: O10.adequacy FAIL with a counterexample
+  const Evidence a = find(prove_o10_steps(sys, true), "O10.adequacy");
+  REQUIRE(a.verdict == Verdict::Fail);
+  const std::optional<std::vector<double>> x = point_of_description(a.counterexample);
+  REQUIRE(x);
+  const Constants k{a.figures.at("beta1"), a.figures.at("beta2"), a.figures.at("mu")};
+  const certify::PointEvaluation ev = certify::evaluate_at(sys, *x, k);
+  REQUIRE(ev.ok);
+  CHECK(ev.outside.empty());
+  bool seen = false;
+  for (const auto& c : ev.conditions)
+    if (c.id == "O10.adequacy") {
+      seen = true;
+      CHECK(c.violated());
+      CHECK(c.value == Approx(a.worst).epsilon(1e-12));
+    }
+  CHECK(seen);
+  // Without the constants the conditions that need them are not evaluated, never judged.
+  for (const auto& c : certify::evaluate_at(sys, *x, std::nullopt).conditions)
+    if (c.id == "O10.adequacy" || c.id == "O9.bound") {
+      CHECK_FALSE(c.evaluated);
+      CHECK_FALSE(c.violated());
+      CHECK_FALSE(c.holds());
+    }
 }

@@ -13,6 +13,7 @@
 #include <initializer_list>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -238,4 +239,52 @@ TEST_CASE(
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 1);
   CHECK_THAT(test::read_file(out), Catch::Contains("FAILS  C.O5.mu") && Catch::Contains("leaf"));
+}
+
+TEST_CASE("afsmc eval replays a counterexample of the report, and refuses what is not a point", "[reliability][cli]") {
+  const std::string src = AFSMC_SOURCE_DIR;
+  const std::string results = src + "/reports/default/results.json";
+  std::string centre;  // the default region's centre: q at the Section 4 target, everything else 0
+  for (const auto& n : {"q1=1.0471975511965976", "q2=1.5707963267948966", "q3=3.141592653589793"})
+    centre += std::string(centre.empty() ? "" : ",") + n;
+  for (const char* b : {"qd", "e", "ed", "qdd_des", "f_ext"})
+    for (int i = 1; i <= 3; ++i) centre += "," + std::string(b) + std::to_string(i) + "=0";
+  centre += ",dev_m1=0,dev_m2=0,dev_m3=0,dev_Iz=0";
+  CHECK(run("eval --point " + centre, 20).code == 0);  // s = 0: nothing asked is violated there
+  for (const std::string& args : std::vector<std::string>{
+           "eval", "eval --point q1=1", "eval --point " + centre + ",q1=2", "eval --point " + centre + ",x9=1",
+           "eval --point " + centre + " --constants beta1=1,beta2=x,mu=1", "eval --from-evidence errata.eq10.global",
+           "eval --results " + results, "eval --point " + centre + " --from-evidence O10.decrease --results " + results,
+           "eval --from-evidence model.symmetry --results " + results,
+           "eval --from-evidence no.such --results " + results,
+           "eval --config " + src + "/configs/paper-printed.toml --from-evidence errata.eq10.global --results " +
+               results}) {
+    INFO(args);
+    const Outcome o = run(args, 20);
+    CHECK(o.code == 2);
+    CHECK_FALSE(o.err.empty());
+  }
+  // The erratum's counterexample (dV/dt > 0 outside the boundary layer) re-derived from the study alone: exit 1,
+  // and the value is the evidence's, to the last bit.
+  const fs::path out = temp_dir() / "eval.json";
+  const int status =
+      std::system((afsmc_binary().string() + " eval --json --from-evidence errata.eq10.global --results " + results +
+                   " >" + out.string())
+                      .c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  const nlohmann::json j = nlohmann::json::parse(test::read_file(out));
+  double worst = std::nan("");
+  const nlohmann::json all = nlohmann::json::parse(test::read_file(results));
+  for (const auto& g : all["groups"])
+    for (const auto& e : g["evidence"])
+      if (e["id"] == "errata.eq10.global") worst = e["worst"].get<double>();
+  bool seen = false;
+  for (const auto& c : j["conditions"])
+    if (c["id"] == "O10.decrease") {
+      seen = true;
+      CHECK(c["verdict"] == "VIOLATED");
+      CHECK(c["value"].get<double>() == worst);
+    }
+  CHECK(seen);
 }
