@@ -28,7 +28,10 @@ RootStructure root_structure(const proofs::ProofSystem& sys) {
     if (!c.ok) return false;
     r.structured = c.structured_vdot;
     r.derived_law = c.u.offset_sign == 1.0;
-    r.no_disturbance = std::all_of(p.fext.begin(), p.fext.end(), [](const T& f) { return proofs::exactly_zero(f); });
+    // f_ext and a deviated plant's mismatch force alike (the structured forms' disturbance): either puts a
+    // s^T f term in the drift that the composition does not bound.
+    const auto& f = c.structured_qdd ? c.disturbance : p.fext;
+    r.no_disturbance = std::all_of(f.begin(), f.end(), [](const T& fi) { return proofs::exactly_zero(fi); });
     o[0] = c.V;
     return true;
   });
@@ -60,9 +63,11 @@ std::vector<std::string> bound_premises_unmet(const proofs::ProofSystem& sys, co
   if (!r.structured)
     unmet.push_back(
         "V-dot is not of the structured form drift - sum K_i s_i sw(s_i) over the box (plant differs "
-        "from the nominal model, or M is not proven symmetric)");
+        "from the nominal model beyond m1, m2, m3, Iz, or M is not proven symmetric)");
   if (!r.derived_law) unmet.push_back("the law is not the derived one (sigma != 1): the drift has a lambda e_dot term");
-  if (!r.no_disturbance) unmet.push_back("f_ext is not exactly 0 over the region: the drift has a s^T f_ext term");
+  if (!r.no_disturbance)
+    unmet.push_back(
+        "f_ext (or a deviated plant's mismatch force) is not exactly 0 over the region: the drift has a s^T f term");
   if (sys.controller.kind == control::ControllerKind::Afsmc && !sys.config.lambda_rate_with_control)
     unmet.push_back(
         "beta2 bounds lambda-dot without the control's e_dd (proof.lambda_rate_with_control = false), "

@@ -25,10 +25,14 @@ Evidence make(const proofs::ProofSystem& sys, std::string id, std::string equati
   Evidence e = make_evidence(std::move(id), std::move(equation), std::move(paper_items), std::move(claim));
   e.strength = Strength::Searched;
   e.region = proofs::describe_region(sys.region) + "; plant " + model::to_string(sys.plant.variant());
-  e.notes.push_back(structured_rate_applies(sys)
+  e.notes.push_back(!structured_rate_applies(sys) ? "s-dot by the generic closed loop (dual numbers through the "
+                                                    "plant's forward dynamics)"
+                    : plant_is_nominal(sys)
                         ? "s-dot by the structured closed loop (plant = nominal, derived law: "
                           "sdot = -M^-1 (K sw(s) - f_ext) + lambdadot e; certify/sliding_rate.hpp)"
-                        : "s-dot by the generic closed loop (dual numbers through the plant's forward dynamics)");
+                        : "s-dot by the structured closed loop of a deviated plant (derived law: sdot = -M_p^-1 "
+                          "(K sw(s) - f_ext - w) + lambdadot e, w = dM (qdd_des + lambda ed) + dh + dG of the "
+                          "parameter differences; certify/sliding_rate.hpp)");
   return e;
 }
 

@@ -311,7 +311,9 @@ Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyC
   }
   if (!structured_rate_applies(sys)) {
     e.verdict = Verdict::Inconclusive;
-    e.notes.push_back("needs the structured closed loop (plant = nominal model, derived law): not attempted");
+    e.notes.push_back(
+        "needs the structured closed loop (plant = nominal model up to the deviated parameters, derived law): not "
+        "attempted");
     return e;
   }
   Inputs in;

@@ -1,9 +1,10 @@
 #pragma once
 // s and ṡ along the closed loop at one point of the region, on any scalar, for the trajectory
 // certificates (certify/reaching.hpp). Two forms, the same function of the point:
-//   structured (plant ≡ the controller's nominal model, derived law, no parameter deviation):
-//     ë = −λ∘ė − M⁻¹(K∘sw(s) − f_ext)   (eq. (1) with the derived law (3); DERIVATION.md steps 3-4)
-//     ṡ = ë + λ̇∘e + λ∘ė = −M⁻¹(K∘sw(s) − f_ext) + λ̇∘e   (eq. 7), λ̇ from fuzzy_lambda_rate with this ë;
+//   structured (plant ≡ the controller's nominal model up to the deviated parameters, derived law):
+//     ë = −λ∘ė − M⁻¹(K∘sw(s) − f)   (eq. (1) with the derived law (3); DERIVATION.md steps 3-4)
+//     ṡ = ë + λ̇∘e + λ∘ė = −M⁻¹(K∘sw(s) − f) + λ̇∘e   (eq. 7), λ̇ from fuzzy_lambda_rate with this ë;
+//     f = f_ext, + the mismatch force w of proofs/structured_loop.hpp for a deviated plant (M the plant's);
 //   generic (any other case): proofs::closed_loop's sdot_true (dual numbers through the forward dynamics).
 // Why the structured form: the generic one forms M⁻¹(M q̈_d + …) and λ∘ė − λ∘ė, whose cancellations an
 // interval enclosure loses (proofs/README, "Certified enclosures"); here they are cancelled algebraically
@@ -50,12 +51,20 @@ Mat3<T> inverse_mass(const Mat3<T>& M) {
   return r;
 }
 
-// Whether the structured form is the closed loop: same model, derived law, a sliding mode controller.
+// The plant is the controller's nominal model: the same variant and parameters, no deviation.
+inline bool plant_is_nominal(const proofs::ProofSystem& sys) {
+  return sys.plant.variant() == sys.controller.nominal_variant && sys.plant.parameters() == sys.controller.nominal &&
+         sys.region.parameter_deviation == 0.0;
+}
+
+// Whether the structured form is the closed loop: a plant that is the nominal model up to the deviated
+// parameters (proofs/structured_loop.hpp: their mismatch force joins f_ext), derived law, a sliding mode
+// controller.
 inline bool structured_rate_applies(const proofs::ProofSystem& sys) {
   const control::ControllerConfig& c = sys.controller;
   return c.kind != control::ControllerKind::Ctc && c.law == control::Law::Derived &&
-         sys.plant.variant() == c.nominal_variant && sys.plant.parameters() == c.nominal &&
-         sys.region.parameter_deviation == 0.0 && sys.config.lambda_rate_with_control;
+         sys.plant.variant() == c.nominal_variant &&
+         model::differs_only_in_deviated(sys.plant.parameters(), c.nominal) && sys.config.lambda_rate_with_control;
 }
 
 template <class T>
@@ -73,10 +82,18 @@ SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, const proofs::Region
   const control::ControllerConfig& cfg = sys.controller;
   r.lambda = control::controller_lambda(cfg, x.e, x.ed);
   r.s = control::sliding_surface(x.e, x.ed, r.lambda);
-  const model::Model<T> plant = sys.plant.template cast<T>();
+  const bool nominal = plant_is_nominal(sys);
+  const model::Model<T> plant = nominal ? sys.plant.template cast<T>() : proofs::deviated_plant(sys.plant, x.dev);
   const Mat3<T> M = plant.M(x.q);
-  const Vec3<T> push = control::switching_term(cfg.switching, r.s) - x.fext;  // K∘sw(s) − f_ext
-  const Vec3<T> accel = solve_mass(M, push);                                  // M⁻¹(K∘sw(s) − f_ext)
+  Vec3<T> force = x.fext;  // f_ext, + the mismatch force w of a deviated plant (a = λ∘ė: the derived law)
+  if (!nominal) {
+    const std::optional<model::Model<T>> delta = proofs::mismatch_model(sys.plant, control::nominal_model(cfg), x.dev);
+    if (!delta) return r;  // structured_rate_applies says it exists
+    const Vec3<T> a = r.lambda.cwiseProduct(x.ed);
+    force = Vec3<T>(x.fext + proofs::mismatch_force(*delta, x, a));
+  }
+  const Vec3<T> push = control::switching_term(cfg.switching, r.s) - force;  // K∘sw(s) − (f_ext + w)
+  const Vec3<T> accel = solve_mass(M, push);                                 // M⁻¹(K∘sw(s) − f_ext)
   Vec3<T>& edd = r.edd;
   for (int i = 0; i < 3; ++i) edd[i] = T(-(r.lambda[i] * x.ed[i]) - accel[i]);
   r.ok = true;

@@ -10,8 +10,11 @@
 // its outputs a and τ_sw), so eq. (1), M q̈ = τ − h − F − G − f_ext, gives ë = −a − M⁻¹(τ_sw − f_ext) and
 // ṡ = ë + λ̇∘e + λ∘ė = (1 − σ) λ∘ė + λ̇∘e − M⁻¹(τ_sw − f_ext), without forming M⁻¹M or λ∘ė − λ∘ė, whose
 // cancellations no interval arithmetic keeps (the checker would have to cut every leaf along q, q̇, q̈_d and
-// ė as well; check/README.md). λ̇ stays the tuner's own rate with this ë. Otherwise ë comes from the plant's
-// forward dynamics and ṡ from dual numbers.
+// ė as well; check/README.md). λ̇ stays the tuner's own rate with this ë. A plant that differs from the nominal
+// model only in the deviated parameters adds its mismatch force to f_ext (lemma_force). Otherwise ë comes from
+// the plant's forward dynamics and ṡ from dual numbers.
+#include <optional>
+
 #include "check/centred.hpp"
 #include "common/dual.hpp"
 #include "common/special_values.hpp"
@@ -34,6 +37,47 @@ inline bool plant_is_nominal(const proofs::ProofSystem& sys) {
          sys.region.parameter_deviation == 0.0;
 }
 
+// M⁻¹: entry by entry where M is proven diagonal (every off-diagonal entry exactly 0: the inverse of a diagonal
+// matrix, no cofactors that would carry M11 into the other joints), else Eigen's cofactor inverse.
+template <class T>
+Mat3<T> inverse_of(const Mat3<T>& M) {
+  bool diagonal = true;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (i != j) {
+        const Interval r = value_range(M(i, j));
+        diagonal = diagonal && r.lower() == 0.0 && r.upper() == 0.0;
+      }
+  if (!diagonal) return M.inverse();
+  Mat3<T> r = Mat3<T>::Constant(T(0.0));
+  for (int i = 0; i < 3; ++i) r(i, i) = T(T(1.0) / M(i, i));
+  return r;
+}
+
+// The mismatch lemma's premise on the data: the plant is the nominal model up to m1, m2, m3, Iz.
+inline bool mismatch_lemma_applies(const proofs::ProofSystem& sys) {
+  const model::Model<double> nominal = control::nominal_model(sys.controller);
+  return sys.plant.variant() == nominal.variant() &&
+         model::differs_only_in_deviated(sys.plant.parameters(), nominal.parameters());
+}
+
+// The lemma for a plant that differs from the nominal model only in m1, m2, m3, Iz (model/parameters.hpp: M, h
+// and G are linear in them, so X_p − X_n is X of the differences Δ): with τ as above, M_p q̈ = M_p(q̈_d + a) +
+// τ_sw − (f_ext + w), w = M_Δ(q̈_d + a) + h_Δ + G_Δ, and the lemma holds with M_p and f_ext + w. The force the
+// lemma takes: f_ext, + w for such a plant; nullopt where it does not apply.
+template <class T>
+std::optional<Vec3<T>> lemma_force(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& x,
+                                   const control::ControlOutput<T>& u) {
+  if (u.offset_sign == 0.0) return std::nullopt;
+  if (plant_is_nominal(sys)) return x.fext;
+  if (!mismatch_lemma_applies(sys)) return std::nullopt;
+  const model::Model<double> nominal = control::nominal_model(sys.controller);
+  const model::Model<T> delta(sys.plant.variant(),
+                              model::deviation_difference(sys.plant.parameters(), nominal.parameters(), x.dev));
+  const Vec3<T> acc = x.qdd_des + u.accel_offset;
+  return Vec3<T>(x.fext + delta.M(x.q) * acc + delta.h(x.q, x.qd) + delta.G(x.q));
+}
+
 // The point as proofs::ClosedLoopPoint (so that proofs/paper_terms.hpp's terms apply), its structured fields
 // unset: u, sw, M, Mdot, qdd, edd, lambda_rate, sdot_true (dual numbers), V, Vdot (dual numbers).
 template <class T>
@@ -47,11 +91,12 @@ proofs::ClosedLoopPoint<T> checker_loop(const proofs::ProofSystem& sys, const pr
   for (int i = 0; i < 3; ++i) c.sw[i] = control::switching_function(cfg.switching.kind, c.u.s[i], cfg.switching.phi[i]);
   c.M = plant.M(x.q);
   c.Mdot = plant.Mdot(x.q, x.qd);
-  const bool lemma = plant_is_nominal(sys) && c.u.offset_sign != 0.0;
-  Vec3<T> r;  // the lemma's M⁻¹(τ_sw − f_ext)
+  const std::optional<Vec3<T>> force = lemma_force(sys, x, c.u);
+  const bool lemma = force.has_value();
+  Vec3<T> r;  // the lemma's M⁻¹(τ_sw − f), f = f_ext (+ w)
   if (lemma) {
-    // ë = q̈_d − q̈ = −a − M⁻¹(τ_sw − f_ext) (neither M⁻¹M nor q̈_d − q̈_d is formed).
-    r = c.M.inverse() * Vec3<T>(c.u.tau_switching - x.fext);
+    // ë = q̈_d − q̈ = −a − M⁻¹(τ_sw − f) (neither M⁻¹M nor q̈_d − q̈_d is formed).
+    r = inverse_of(c.M) * Vec3<T>(c.u.tau_switching - *force);
     for (int i = 0; i < 3; ++i) c.edd[i] = T(-(c.u.accel_offset[i] + r[i]));
     c.qdd = x.qdd_des - c.edd;
   } else {
@@ -87,27 +132,11 @@ proofs::ClosedLoopPoint<T> checker_loop(const proofs::ProofSystem& sys, const pr
   return c;
 }
 
-// M⁻¹: entry by entry where M is proven diagonal (every off-diagonal entry exactly 0: the inverse of a diagonal
-// matrix, no cofactors that would carry M11 into the other joints), else Eigen's cofactor inverse.
-template <class T>
-Mat3<T> inverse_of(const Mat3<T>& M) {
-  bool diagonal = true;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (i != j) {
-        const Interval r = value_range(M(i, j));
-        diagonal = diagonal && r.lower() == 0.0 && r.upper() == 0.0;
-      }
-  if (!diagonal) return M.inverse();
-  Mat3<T> r = Mat3<T>::Constant(T(0.0));
-  for (int i = 0; i < 3; ++i) r(i, i) = T(T(1.0) / M(i, i));
-  return r;
-}
-
 // The rates of R.sampled's bound at a point of B under the zero-order hold: the applied torque is τ + Δτ
-// (|Δτ_j| ≤ hold_j, a set without derivatives), so eq. (1) with the lemma above gives
-//   ë = −a − M⁻¹(τ_sw + Δτ − f_ext),   ṡ = (1 − σ) λ∘ė + λ̇∘e − M⁻¹(τ_sw + Δτ − f_ext)   (λ̇ with this ë),
-// and τ̇_eq by proofs/law_rate.hpp with this q̈ and λ̇. Needs the lemma's premises.
+// (|Δτ_j| ≤ hold_j, a set without derivatives), so eq. (1) with the lemmas above gives
+//   ë = −a − M⁻¹(τ_sw + Δτ − f),   ṡ = (1 − σ) λ∘ė + λ̇∘e − M⁻¹(τ_sw + Δτ − f)   (λ̇ with this ë),
+// f = f_ext (+ the mismatch force), and τ̇_eq by proofs/law_rate.hpp with this q̈ and λ̇ (the law's torque is
+// computed on the nominal model whatever the plant: only q̈ is the plant's). Needs the lemmas' premises.
 template <class T>
 struct SampledRates {
   bool ok = false;
@@ -120,12 +149,12 @@ template <class T>
 SampledRates<T> checker_sampled(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& x, const Vec3<T>& hold) {
   SampledRates<T> out;
   const control::ControllerConfig& cfg = sys.controller;
-  if (!plant_is_nominal(sys)) return out;
   const control::ControlOutput<T> u = proofs::law_at(sys, x);
-  if (u.offset_sign == 0.0) return out;
+  const std::optional<Vec3<T>> force = lemma_force(sys, x, u);
+  if (!force) return out;
   const model::Model<T> plant = proofs::deviated_plant(sys.plant, x.dev);
   const Mat3<T> M = plant.M(x.q), Minv = inverse_of(M);
-  const Vec3<T> r = Minv * Vec3<T>(u.tau_switching + hold - x.fext);
+  const Vec3<T> r = Minv * Vec3<T>(u.tau_switching + hold - *force);
   Vec3<T> edd;
   for (int i = 0; i < 3; ++i) edd[i] = T(-(u.accel_offset[i] + r[i]));
   const Vec3<T> qdd = x.qdd_des - edd;

@@ -531,7 +531,8 @@ void rule_sampled(Context& x) {
     x.note("continuous-time controller: no hold, the margin is eta over B itself");
     return;
   }
-  if (!plant_is_nominal(x.sys)) x.problem("R.sampled's rates need the plant to be the nominal model");
+  if (!mismatch_lemma_applies(x.sys))
+    x.problem("R.sampled's rates need the plant to be the nominal model up to m1, m2, m3, Iz");
   Box box;
   {
     CertificateCheck scratch;  // the covering box's own findings belong to R.invariant

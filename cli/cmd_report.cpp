@@ -152,7 +152,7 @@ void add_report_command(CLI::App& app, Action& action) {
   sub->add_option("--continue", opts->next,
                   "an unfinished merge (afsmc merge exited 5): compute shard --shard K/N of its next round to --out");
   sub->add_flag("--no-recheck", opts->no_recheck,
-                "write the proof logs (DIR/certificates/) without re-checking them on Arb (saves ~2 min on the default "
+                "write the proof logs (DIR/certificates/) without re-checking them on Arb (saves ~25 s on the default "
                 "study; afsmc check-certificate re-checks them later)");
   sub->add_option("--threads", opts->threads, "threads of the proof-log re-check (default 0: one per core)");
   sub->callback([opts, &action] { action = [opts] { return run_report(*opts); }; });

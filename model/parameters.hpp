@@ -60,6 +60,33 @@ Parameters<T> deviate(const Parameters<T>& p, const std::array<D, kDeviatedParam
   return scale_deviated(p, factor);
 }
 
+// Whether p and n differ at most in the deviated parameters (m1, m2, m3, Iz): g, c3 and the friction the same
+// doubles. M, h and G of both variants are linear in m1, m2, m3, Iz at fixed g and c3 (lagrangian_model.hpp,
+// printed_model.hpp; tests/test_model.cpp checks it), so then X(p(1 + δ)) − X(n) = X(Δ) for each of
+// them, Δ = deviation_difference(p, n, δ), and the friction cancels.
+inline bool differs_only_in_deviated(const Parameters<double>& p, const Parameters<double>& n) {
+  return p.g == n.g && p.c3 == n.c3 && p.viscous == n.viscous && p.coulomb == n.coulomb &&
+         p.coulomb_smoothing == n.coulomb_smoothing;
+}
+// The parameters Δ above: each deviated one p_k(1 + δ_k) − n_k (n_k δ_k where p_k = n_k: nothing to cancel in
+// an enclosure), g and c3 of n, no friction.
+template <class T>
+Parameters<T> deviation_difference(const Parameters<double>& p, const Parameters<double>& n,
+                                   const std::array<T, kDeviatedParameters>& delta) {
+  const auto diff = [](double pk, double nk, const T& d) {
+    if (pk == nk) return T(nk * d);
+    return T(T(T(pk) - T(nk)) + pk * d);
+  };
+  Parameters<T> r = n.template cast<T>();
+  r.m1 = diff(p.m1, n.m1, delta[0]);
+  r.m2 = diff(p.m2, n.m2, delta[1]);
+  r.m3 = diff(p.m3, n.m3, delta[2]);
+  r.Iz = diff(p.Iz, n.Iz, delta[3]);
+  r.viscous = Vec3<T>::Constant(T(0.0));
+  r.coulomb = Vec3<T>::Constant(T(0.0));
+  return r;
+}
+
 // Throws InputError naming the parameter (prefixed by `path`, e.g. "plant.m2") when it is not finite,
 // or not positive where it must be.
 void validate(const Parameters<double>& p, const std::string& path = "parameters");

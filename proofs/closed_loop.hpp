@@ -34,19 +34,22 @@ struct ClosedLoopPoint {
   Vec3<T> sdot;                 // ë + λ̇∘e + λ∘ė: the formula of eq. (7)
   Vec3<T> sdot_true;            // d/dt s along the motion (dual numbers)
   T V{0.0}, Vdot{0.0};          // V = ½ sᵀ M s and d/dt V along the motion (dual numbers)
-  // Enclosures only (structured_loop.hpp): q̈ from the law's structure (plant ≡ nominal), and V̇ as
-  // drift − Σ K_i s_i sw(s_i) where M is also proven symmetric. Always false in double and AutoDiff.
+  // Enclosures only (structured_loop.hpp): q̈ from the law's structure (plant ≡ nominal up to the deviated parameters),
+  // and V̇ as drift − Σ K_i s_i sw(s_i) where M is also proven symmetric. Always false in double and AutoDiff.
   bool structured_qdd = false, structured_vdot = false;
-  T Vdot_drift{0.0};  // structured_vdot: V̇ + Σ K_i s_i sw(s_i)
+  T Vdot_drift{0.0};                                // structured_vdot: V̇ + Σ K_i s_i sw(s_i)
+  Vec3<T> disturbance = Vec3<T>::Constant(T(0.0));  // structured_qdd: f_ext (+ the plant's mismatch force)
 };
 
-// Enclosures take q̈ from the law's structure when the data allow it (structured_loop.hpp).
+// Enclosures take q̈ from the law's structure when the data allow it (structured_loop.hpp): the disturbance
+// of its forms, f_ext or f_ext + the plant's mismatch force; nullopt for the direct forward dynamics.
 template <class T>
-bool use_structured_qdd(const ProofSystem& sys, const RegionPoint<T>& x, const control::ControlOutput<T>& u) {
+std::optional<Vec3<T>> structured_force(const ProofSystem& sys, const RegionPoint<T>& x,
+                                        const control::ControlOutput<T>& u) {
   if constexpr (uses_structured_forms_v<T>) {
-    return u.offset_sign != 0.0 && plant_is_nominal(sys.plant, control::nominal_model(sys.controller), x.dev);
+    return structured_disturbance(sys.plant, control::nominal_model(sys.controller), x, u.offset_sign, u.accel_offset);
   } else {
-    return false;
+    return std::nullopt;
   }
 }
 
@@ -77,12 +80,14 @@ ClosedLoopPoint<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) 
   c.u = law_at(sys, x);
   for (int i = 0; i < 3; ++i) c.sw[i] = control::switching_function(cfg.switching.kind, c.u.s[i], cfg.switching.phi[i]);
 
-  c.structured_qdd = use_structured_qdd(sys, x, c.u);
+  const std::optional<Vec3<T>> force = structured_force(sys, x, c.u);
+  c.structured_qdd = force.has_value();
   if (c.structured_qdd) {
+    c.disturbance = *force;
     c.M = plant.M(x.q);
     c.ok = model::check_mass_matrix(value_of(c.M)).status == model::MassStatus::Ok;  // as forward_dynamics
     if (!c.ok) return c;
-    c.edd = structured_edd(c.u, c.M, x.fext);  // eqs. (1), (3)
+    c.edd = structured_edd(c.u, c.M, c.disturbance);  // eqs. (1), (3)
     c.qdd = x.qdd_des - c.edd;
   } else {
     const model::Acceleration<T> a = plant.forward_dynamics(x.q, x.qd, c.u.tau, x.fext);  // eq. (1)
@@ -106,7 +111,7 @@ ClosedLoopPoint<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) 
     c.structured_vdot = c.structured_qdd && proven_symmetric(c.M);
     if (c.structured_vdot) {
       // V̇ = drift − Σ K_i s_i sw(s_i) (structured_loop.hpp): no M⁻¹, no λ∘ė − λ∘ė left to cancel.
-      c.Vdot_drift = structured_drift(c.u, c.M, c.Mdot, rate, x.fext);
+      c.Vdot_drift = structured_drift(c.u, c.M, c.Mdot, rate, c.disturbance);
       c.Vdot = T(c.Vdot_drift - switching_power_of(cfg.switching, c.u.s, c.sw));
       c.V = control::lyapunov_value(c.u.s, c.M);                                        // eq. (5)
       c.sdot_true = control::sliding_surface_rate(x.e, x.ed, c.edd, c.u.lambda, rate);  // the dual part of s below

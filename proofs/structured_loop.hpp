@@ -9,6 +9,8 @@
 // Interval arithmetic cannot cancel M⁻¹M or λ∘ė − λ∘ė (it keeps both widths); these forms have nothing left
 // to cancel. The conditions are decided on the data (plant_is_nominal, proven_symmetric), never assumed;
 // double and AutoDiff keep the direct forward dynamics, and tests compare the two in double.
+#include <optional>
+
 #include "control/controller.hpp"
 #include "control/controller_config.hpp"
 #include "model/model.hpp"
@@ -36,6 +38,43 @@ bool plant_is_nominal(const model::Model<double>& plant, const model::Model<doub
   for (const T& d : dev)
     if (!exactly_zero(d)) return false;
   return true;
+}
+
+// A plant that is not the nominal model, eq. (1) with eq. (3) (ΔX = X_plant − X_nominal): when the two differ
+// only in the deviated parameters (model/parameters.hpp), M_p q̈ = τ − f − h_p − F − G_p with the law's
+// τ = M_n(q̈_d + a) + h_n + F + G_n + τ_sw gives M_p q̈ = M_p(q̈_d + a) + τ_sw − (f + w),
+//   w = ΔM(q̈_d + a) + Δh + ΔG,
+// so the plant moves as the nominal one would under the disturbance f + w, and every structured form below
+// holds with f + w for f (M the plant's). ΔM, Δh, ΔG are M, h, G of the parameter differences alone (linear in
+// them), not differences of enclosures. The model of those differences; nullopt when anything else differs.
+template <class T>
+std::optional<model::Model<T>> mismatch_model(const model::Model<double>& plant, const model::Model<double>& nominal,
+                                              const std::array<T, kDeviations>& dev) {
+  if (plant.variant() != nominal.variant() ||
+      !model::differs_only_in_deviated(plant.parameters(), nominal.parameters()))
+    return std::nullopt;
+  return model::Model<T>(plant.variant(), model::deviation_difference(plant.parameters(), nominal.parameters(), dev));
+}
+
+// w above at x, for the law's acceleration offset a.
+template <class T>
+Vec3<T> mismatch_force(const model::Model<T>& delta, const RegionPoint<T>& x, const Vec3<T>& accel_offset) {
+  const Vec3<T> acc = x.qdd_des + accel_offset;
+  return Vec3<T>(mat_vec(delta.M(x.q), acc) + delta.h(x.q, x.qd) + delta.G(x.q));
+}
+
+// The disturbance the structured forms take at x: f_ext for the nominal plant (the same doubles as before the
+// mismatch was admitted), f_ext + w for a plant that differs only in the deviated parameters; nullopt for a
+// law without the structure (a offset_sign of 0) or another plant.
+template <class T>
+std::optional<Vec3<T>> structured_disturbance(const model::Model<double>& plant, const model::Model<double>& nominal,
+                                              const RegionPoint<T>& x, double offset_sign,
+                                              const Vec3<T>& accel_offset) {
+  if (offset_sign == 0.0) return std::nullopt;
+  if (plant_is_nominal(plant, nominal, x.dev)) return x.fext;
+  const std::optional<model::Model<T>> delta = mismatch_model(plant, nominal, x.dev);
+  if (!delta) return std::nullopt;
+  return Vec3<T>(x.fext + mismatch_force(*delta, x, accel_offset));
 }
 
 // M is proven symmetric on the whole box: each pair M_ij, M_ji is one and the same point (e.g. the constant

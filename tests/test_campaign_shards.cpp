@@ -291,7 +291,7 @@ TEST_CASE("the AFSMC's campaign, obligations and certificates included, shards t
   check_shard_identity(small_study(), o);
 }
 
-TEST_CASE("a proof chain shared by 2, 3 or 7 shards completes in rounds and merges to the part of shard 1/1",
+TEST_CASE("a proof chain shared by 2 or 7 shards completes in rounds and merges to the part of shard 1/1",
           "[campaign]") {
   // `afsmc prove`'s campaign (the chain and the trajectory sets) on a small budget, certificates included:
   // the default AFSMC, and the printed plant, whose (10) fails and sends the chain through the gain-scale
@@ -312,7 +312,7 @@ TEST_CASE("a proof chain shared by 2, 3 or 7 shards completes in rounds and merg
     REQUIRE(one_round == 1);
     const ProofChain unsharded = run_proof_chain(s, o);
     int deepest = 0;
-    for (const int n : {2, 3, 7}) {
+    for (const int n : {2, 7}) {  // 3 shards: the CLI's `afsmc prove --shard` case below
       INFO("N = " << n);
       int rounds = 0;
       std::size_t unused = 1;
@@ -336,6 +336,7 @@ TEST_CASE("a shared chain computes no cell the final chain does not use, where t
   study::Study s = small_study();
   s.proof = study::default_study().proof;
   s.proof.starts = 1;
+  s.controller.switching.kind = control::Switching::Sign;  // 8 cells per search instead of 56
   CollectOptions o = small_options();
   int rounds = 0;
   std::size_t unused = 1;
@@ -357,6 +358,7 @@ TEST_CASE("a shared chain computes no cell the final chain does not use, where t
 TEST_CASE("a merge of a later round refuses parts of another round, of another merge or with other results",
           "[campaign]") {
   study::Study s = small_study();
+  s.controller.switching.kind = control::Switching::Sign;  // 8 cells per search instead of 56: the same rounds
   CollectOptions o = small_options();
   const auto first = shards(s, o, 2, "prove");
   const CampaignPart r1 = merge_parts(first);
@@ -516,8 +518,8 @@ struct Printout {
   std::string print, whole;
 };
 void check_cli_shards(const Shell& sh, const std::string& command, const std::vector<Printout>& prints,
-                      int expected_exit) {
-  for (int n : {1, 2, 3}) {
+                      int expected_exit, const std::vector<int>& counts = {1, 2, 3}) {
+  for (int n : counts) {
     INFO(command << " in " << n << " shards");
     // Round 1 from the command, each further round (merge exits 5) from the merge before (--continue).
     std::string from;
@@ -608,7 +610,7 @@ TEST_CASE("afsmc prove --shard: the merged proof chain and trajectory sets print
   REQUIRE(exit_code == 1);                                             // INCONCLUSIVE on this budget
   CHECK(sh.read("whole.txt").find("C.O5.mu") != std::string::npos);    // the proof chain's certificates
   CHECK(sh.read("whole.txt").find("R.sampled") != std::string::npos);  // and the trajectory sets
-  check_cli_shards(sh, command, {{"prove --quiet", sh.read("whole.txt")}}, exit_code);
+  check_cli_shards(sh, command, {{"prove --quiet", sh.read("whole.txt")}}, exit_code, {1, 3});  // 2: above
   REQUIRE(sh(command + " --json", "whole.json") == exit_code);
   CHECK(sh("prove --quiet --json --from " + sh.path("merged.json"), "from.json") == exit_code);
   CHECK(sh.read("from.json") == sh.read("whole.json"));

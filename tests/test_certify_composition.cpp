@@ -93,7 +93,14 @@ TEST_CASE("composition: each premise broken alone is named", "[certify][composit
   }
   {
     study::Study s = base;
-    s.region.parameter_deviation = 0.05;
+    s.region.parameter_deviation = 0.05;  // structured, but the mismatch force enters the drift as f_ext does
+    const std::vector<std::string> unmet = bound_premises_unmet(study::proof_system(s), kUsed, kProven);
+    CHECK(names(unmet, "mismatch force"));
+    CHECK_FALSE(names(unmet, "structured form"));
+  }
+  {
+    study::Study s = base;
+    s.plant.params.g = 9.81;  // a plant that is not the nominal model up to the deviated parameters
     CHECK(names(bound_premises_unmet(study::proof_system(s), kUsed, kProven), "structured form"));
   }
   {

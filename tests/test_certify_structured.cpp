@@ -1,7 +1,8 @@
 // The structured closed loop of the enclosures (proofs/structured_loop.hpp): in double, at random points of
 // the region, its ë, q̈ and V̇ agree with the direct closed loop (forward dynamics, dual numbers) to 1e-10
 // relative; the cross-check catches a wrong structure (the printed law forced through the derived form, a
-// deviated plant); and the enclosure path takes the structured form exactly where the data allow it.
+// deviated plant without its mismatch force or with its sign flipped); and the enclosure path takes the structured
+// form exactly where the data allow it.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -34,13 +35,18 @@ struct Structured {
   double vdot = 0.0;
 };
 Structured structured_at(const proofs::ProofSystem& sys, const proofs::ClosedLoopPoint<double>& c,
-                         const control::ControlOutput<double>& u) {
+                         const control::ControlOutput<double>& u, double mismatch_sign = 1.0) {
   Structured r;
-  r.edd = proofs::structured_edd(u, c.M, c.x.fext);
+  // f_ext, + the mismatch force of a deviated plant (mismatch_sign -1: the negative control's flipped sign)
+  const std::optional<Vec3<double>> f = proofs::structured_disturbance(
+      sys.plant, control::nominal_model(sys.controller), c.x, u.offset_sign, u.accel_offset);
+  REQUIRE(f);
+  const Vec3<double> force = c.x.fext + mismatch_sign * (*f - c.x.fext);
+  r.edd = proofs::structured_edd(u, c.M, force);
   const bool fuzzy = sys.controller.kind == control::ControllerKind::Afsmc;
   const Vec3<double> rate = fuzzy ? control::fuzzy_lambda_rate(sys.controller.fuzzy, c.x.e, c.x.ed, r.edd)
                                   : Vec3<double>(Vec3<double>::Zero());
-  r.vdot = proofs::structured_drift(u, c.M, c.Mdot, rate, c.x.fext) -
+  r.vdot = proofs::structured_drift(u, c.M, c.Mdot, rate, force) -
            proofs::switching_power_of(sys.controller.switching, u.s, c.sw);
   return r;
 }
@@ -48,14 +54,15 @@ Structured structured_at(const proofs::ProofSystem& sys, const proofs::ClosedLoo
 // The largest relative disagreement over the points: |ë − ë_s| and |V̇ − V̇_s| against the sizes of the
 // terms the direct computation cancels (M q̈_d, M λ∘ė, τ), which bound its own rounding.
 double disagreement(const proofs::ProofSystem& sys, const std::vector<std::vector<double>>& pts,
-                    const std::function<void(control::ControlOutput<double>&)>& tamper = {}) {
+                    const std::function<void(control::ControlOutput<double>&)>& tamper = {},
+                    double mismatch_sign = 1.0) {
   double worst = 0.0;
   for (const auto& x : pts) {
     const proofs::ClosedLoopPoint<double> c = proofs::closed_loop(sys, proofs::unpack_point(x));
     REQUIRE(c.ok);
     control::ControlOutput<double> u = c.u;
     if (tamper) tamper(u);
-    const Structured s = structured_at(sys, c, u);
+    const Structured s = structured_at(sys, c, u, mismatch_sign);
     const double acc = 1.0 + c.qdd.cwiseAbs().maxCoeff() + c.x.qdd_des.cwiseAbs().maxCoeff() +
                        c.u.lambda.cwiseProduct(c.x.ed).cwiseAbs().maxCoeff();
     const double pow = 1.0 + c.u.s.norm() * c.M.cwiseAbs().maxCoeff() * acc + c.u.tau.cwiseAbs().maxCoeff();
@@ -81,6 +88,15 @@ TEST_CASE("structured closed loop: agrees with the direct one in double at rando
     st.controller.law = control::Law::Printed;
     CHECK(disagreement(study::proof_system(st), random_points(st.region, 200, 2)) < 1e-10);
   }
+  SECTION("a plant 20 % off the nominal in m1, m2, m3, Iz: the mismatch force joins f_ext") {
+    st.region.parameter_deviation = 0.2;
+    CHECK(disagreement(study::proof_system(st), random_points(st.region, 200, 8)) < 1e-10);
+    st.plant.params.m3 *= 1.05;  // and a plant whose own m3 differs from the nominal's
+    st.plant.params.Iz *= 0.9;
+    CHECK(disagreement(study::proof_system(st), random_points(st.region, 200, 9)) < 1e-10);
+    st.controller.law = control::Law::Printed;
+    CHECK(disagreement(study::proof_system(st), random_points(st.region, 100, 10)) < 1e-10);
+  }
   SECTION("sign and tanh switching, constant lambda") {
     st.controller.switching.kind = control::Switching::Tanh;
     CHECK(disagreement(study::proof_system(st), random_points(st.region, 100, 3)) < 1e-10);
@@ -101,14 +117,27 @@ TEST_CASE("structured closed loop: the cross-check fails when the structure is w
         });
     CHECK(d > 1e-3);
   }
-  SECTION("a plant that is not the nominal model") {
+  SECTION("a deviated plant taken as the nominal one, or its mismatch force with the sign flipped") {
     st.region.parameter_deviation = 0.2;
     const proofs::ProofSystem sys = study::proof_system(st);
     std::vector<std::vector<double>> pts = random_points(st.region, 50, 6);
-    CHECK(disagreement(sys, pts) > 1e-3);
-    // and the enclosure path's condition refuses it, on the data
+    CHECK(disagreement(sys, pts, {}, 0.0) > 1e-3);   // w left out
+    CHECK(disagreement(sys, pts, {}, -1.0) > 1e-3);  // f_ext − w for f_ext + w
+    CHECK(disagreement(sys, pts) < 1e-10);           // the control: w itself
     const auto x = proofs::unpack_point(pts.front());
     CHECK_FALSE(proofs::plant_is_nominal(sys.plant, control::nominal_model(sys.controller), x.dev));
+  }
+  SECTION("a plant that differs from the nominal beyond the deviated parameters has no structured form") {
+    for (int k = 0; k < 2; ++k) {
+      study::Study d = st;
+      if (k == 0) d.plant.params.g = 9.81;
+      else d.plant.params.viscous[1] = 0.5;
+      const proofs::ProofSystem sys = study::proof_system(d);
+      const auto x = proofs::unpack_point(random_points(d.region, 1, 11).front());
+      const control::ControlOutput<double> u = proofs::law_at(sys, x);
+      CHECK_FALSE(proofs::structured_disturbance(sys.plant, control::nominal_model(sys.controller), x, u.offset_sign,
+                                                 u.accel_offset));
+    }
   }
 }
 
@@ -137,16 +166,25 @@ TEST_CASE("structured closed loop: the enclosure path takes it exactly where the
     CHECK(c.structured_vdot);  // the consistent M is diagonal: M − Mᵀ = 0 exactly
   }
   {
-    study::Study d = st;
+    study::Study d = st;  // a deviated plant: the mismatch force joins f_ext
     d.region.parameter_deviation = 0.1;
     const auto c = enclosed(study::proof_system(d));
-    CHECK_FALSE(c.structured_qdd);
-    CHECK_FALSE(c.structured_vdot);
+    CHECK(c.structured_qdd);
+    CHECK(c.structured_vdot);
+    CHECK_FALSE(proofs::exactly_zero(c.disturbance[0]));  // f_ext = 0, w is not
   }
   {
     study::Study d = st;
-    d.plant.params.m3 *= 1.0 + 1e-12;  // one parameter double differs
+    d.plant.params.m3 *= 1.0 + 1e-12;  // a deviated parameter's double differs: structured, w ≠ 0
+    const auto c = enclosed(study::proof_system(d));
+    CHECK(c.structured_qdd);
+    CHECK_FALSE(proofs::exactly_zero(c.disturbance[2]));
+    d.plant.params.g *= 1.0 + 1e-12;  // g differs: not
     CHECK_FALSE(enclosed(study::proof_system(d)).structured_qdd);
+  }
+  {
+    const auto c = enclosed(study::proof_system(st));  // the nominal plant without f_ext: exactly no disturbance
+    for (int i = 0; i < 3; ++i) CHECK(proofs::exactly_zero(c.disturbance[i]));
   }
   {
     study::Study d = st;

@@ -333,6 +333,24 @@ check::RunCheck recorded_and_checked(const proofs::ProofSystem& sys, const certi
   return check::verify_run(r, check::function_of(sys, r.definition, "run"), r.root, options());
 }
 
+TEST_CASE("the mismatch lemma: a deviated, disturbed plant's sliding-rate run re-checks on Arb", "[check]") {
+  // configs/robust.toml: m1, m2, m3, Iz within x(1 +- 0.1), |f_ext| <= [5, 10, 5]. R.reaching's problem for joint 1
+  // (proven sup about -0.49, attained -0.53 by sampling: tests/test_certify_robust.cpp): the engine's structured
+  // form with the mismatch force, re-proven leaf by leaf by the checker's own lemma (check/loop.hpp lemma_force).
+  const proofs::ProofSystem sys =
+      study::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/robust.toml"));
+  REQUIRE(sys.region.parameter_deviation > 0);
+  const certify::Problem p =
+      certify::sliding_rate_problem(sys, 0, certify::region_box(sys.region), sys.controller.switching.phi[0], false);
+  certify::Outcome outcome{};
+  const check::RunCheck c = recorded_and_checked(sys, p, -0.45, &outcome);
+  REQUIRE(outcome == certify::Outcome::Certified);
+  INFO(c.problem);
+  CHECK(c.well_formed);
+  CHECK(c.certified_below);
+  CHECK(c.failures.empty());
+}
+
 TEST_CASE("seeded class: a factored form with a term dropped cannot certify itself", "[check]") {
   const proofs::ProofSystem sys = study::proof_system(study::default_study());
   // A corner of the region (q, q_dot, q_dd_des a tenth of their range): the same problem, fewer boxes.

@@ -356,3 +356,46 @@ TEST_CASE("structural identities hold at random states (rapidcheck)", "[model][p
     for (const auto& e : ev) RC_ASSERT(e.verdict == Verdict::Pass);
   });
 }
+
+TEST_CASE("M, h and G are linear in m1, m2, m3, Iz: the plant minus the nominal is the model of the differences",
+          "[model]") {
+  // proofs/structured_loop.hpp's mismatch force rests on this for both variants: X(p(1 + δ)) − X(n) = X(Δ),
+  // Δ = deviation_difference(p, n, δ). A term non-linear in a deviated parameter (the negative control: m3
+  // squared) breaks it.
+  Rng rng(41);
+  double worst = 0.0, control = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    Parameters<double> p = kPaper;
+    p.m2 *= rng.uniform(0.8, 1.2);
+    p.Iz *= rng.uniform(0.8, 1.2);
+    p.c3 = 0.05;
+    Parameters<double> n = p;
+    n.m3 *= rng.uniform(0.9, 1.1);  // the nominal differs from the plant's base in m3 as well
+    REQUIRE(differs_only_in_deviated(p, n));
+    std::array<double, kDeviatedParameters> dev;
+    for (double& d : dev) d = rng.uniform(-0.3, 0.3);
+    const Vec3<double> q(rng.uniform(-3, 3), rng.uniform(0, 1), rng.uniform(0.1, 1.5));
+    const Vec3<double> qd(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
+    for (const Variant v : {Variant::Lagrangian, Variant::Printed}) {
+      const Model<double> plant(v, deviate(p, dev)), nominal(v, n), delta(v, deviation_difference(p, n, dev));
+      const double scale = 1.0 + plant.M(q).cwiseAbs().maxCoeff() * (1.0 + qd.squaredNorm()) + plant.G(q).norm();
+      worst = std::max(worst, (plant.M(q) - nominal.M(q) - delta.M(q)).cwiseAbs().maxCoeff() / scale);
+      worst = std::max(worst, (plant.h(q, qd) - nominal.h(q, qd) - delta.h(q, qd)).cwiseAbs().maxCoeff() / scale);
+      worst = std::max(worst, (plant.G(q) - nominal.G(q) - delta.G(q)).cwiseAbs().maxCoeff() / scale);
+      // the control: a "model" with m3² in M11 is not linear in m3
+      const auto nonlinear = [&](const Parameters<double>& x) { return x.m3 * x.m3 * q[2]; };
+      control = std::max(control, std::abs(nonlinear(plant.parameters()) - nonlinear(nominal.parameters()) -
+                                           nonlinear(delta.parameters())) /
+                                      scale);
+    }
+  }
+  CHECK(worst < 1e-13);
+  CHECK(control > 1e-3);
+  // what else differs has no such model
+  Parameters<double> other = kPaper;
+  other.g = 9.81;
+  CHECK_FALSE(differs_only_in_deviated(other, kPaper));
+  other = kPaper;
+  other.coulomb[0] = 0.1;
+  CHECK_FALSE(differs_only_in_deviated(other, kPaper));
+}

@@ -1,0 +1,81 @@
+// Robust certificates (issue 35): the sliding rate proven over configs/robust.toml's region, whose plant ranges
+// over ×(1 ± 0.1) of the nominal m1, m2, m3, Iz and whose f_ext over ±[5, 10, 5], holds at sampled points of that
+// region evaluated by the direct closed loop (forward dynamics of the deviated plant, dual numbers: none of the
+// structured forms or the mismatch force); the same sampling with the deviation tripled (outside the certified
+// scope) finds the bound exceeded, so the sampling can see a bound that does not hold.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "certify/problems_reaching.hpp"
+#include "certify/region_enclosure.hpp"
+#include "certify/sliding_rate.hpp"
+#include "common/rng.hpp"
+#include "common/special_values.hpp"
+#include "study/load.hpp"
+#include "study/proof_system.hpp"
+
+using namespace afsmc;
+using namespace afsmc::certify;
+
+namespace {
+
+study::Study robust_study() { return study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/robust.toml"); }
+
+// The largest sign(s_i) ṡ_i over `points` random points of sys's region where |s_i| >= φ_i, per joint, by the
+// direct closed loop in double.
+Vec3<double> sampled_sup(const proofs::ProofSystem& sys, int points, std::uint64_t seed) {
+  std::vector<double> lo, hi;
+  proofs::region_bounds(sys.region, lo, hi);
+  Rng rng(seed);
+  Vec3<double> sup = Vec3<double>::Constant(-kInf);
+  for (int k = 0; k < points; ++k) {
+    std::vector<double> x(lo.size());
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      // the extra corners: half the draws put f_ext and the deviations at their bounds, where the worst lies
+      const bool corner = j >= static_cast<std::size_t>(proofs::block::fext.offset) && rng.uniform() < 0.5;
+      x[j] = corner ? (rng.uniform() < 0.5 ? lo[j] : hi[j]) : rng.uniform(lo[j], hi[j]);
+    }
+    const proofs::ClosedLoopPoint<double> c = proofs::closed_loop(sys, proofs::unpack_point(x));
+    REQUIRE(c.ok);
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(c.u.s[i]) >= sys.controller.switching.phi[i])
+        sup[i] = std::max(sup[i], (c.u.s[i] > 0 ? 1.0 : -1.0) * c.sdot_true[i]);
+  }
+  return sup;
+}
+
+}  // namespace
+
+TEST_CASE("robust certificates: the proven sliding rate of a deviated, disturbed plant holds where sampled",
+          "[certify][robust]") {
+  const study::Study st = robust_study();
+  const proofs::ProofSystem sys = study::proof_system(st);
+  REQUIRE(structured_rate_applies(sys));
+  REQUIRE_FALSE(plant_is_nominal(sys));
+  REQUIRE(sys.region.parameter_deviation >= 0.1);
+  REQUIRE(sys.region.fext_max.minCoeff() > 0);
+  const Box box = region_box(sys.region);
+  Budget b;
+  b.max_boxes = 20000;
+  b.threads = 2;
+  Vec3<double> proven;
+  for (int i = 0; i < 3; ++i) {
+    const Result r = bracket_sup(sliding_rate_problem(sys, i, box, sys.controller.switching.phi[i], false), 0.05, b);
+    INFO("joint " << i + 1 << ": proven " << r.upper << ", attained " << r.attained);
+    REQUIRE(std::isfinite(r.upper));
+    CHECK(r.upper < 0);  // R.reaching: η_i = −upper > 0 under the deviation and the disturbance
+    proven[i] = r.upper;
+  }
+  const Vec3<double> sampled = sampled_sup(sys, 20000, 35);
+  for (int i = 0; i < 3; ++i) {
+    INFO("joint " << i + 1 << ": sampled " << sampled[i] << " <= proven " << proven[i]);
+    CHECK(sampled[i] <= proven[i]);
+  }
+  // The negative control: a plant 30 % off (three times the certified deviation) breaks joint 1's bound.
+  proofs::ProofSystem beyond = sys;
+  beyond.region.parameter_deviation = 3.0 * sys.region.parameter_deviation;
+  const Vec3<double> outside = sampled_sup(beyond, 20000, 35);
+  INFO("joint 1 at 3 delta: sampled " << outside[0] << " against the proven " << proven[0]);
+  CHECK(outside[0] > proven[0]);
+}
