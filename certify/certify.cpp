@@ -257,6 +257,8 @@ SearchedConstants searched_constants(const std::vector<Evidence>& searched) {
       s.beta1 = figure(e, "beta1");
       s.beta2 = figure(e, "beta2");
       if (!std::isfinite(s.mu)) s.mu = figure(e, "mu");
+    } else if (e.id == "O10.decrease" && e.verdict == Verdict::Fail) {
+      if (std::optional<std::vector<double>> x = proofs::point_of_description(e.counterexample)) s.decrease_point = *x;
     }
   }
   return s;
@@ -443,7 +445,8 @@ bool certified_pass(const Evidence& e) { return e.verdict == Verdict::Pass && e.
 // (10) decrease: from (9) and adequacy when both are certified with the same constants, else by
 // branch-and-bound of V̇.
 Evidence decrease_certificate(const proofs::ProofSystem& sys, const std::optional<Evidence>& bound,
-                              const std::optional<Evidence>& adequacy, const Budget& b) {
+                              const std::optional<Evidence>& adequacy, const Budget& b,
+                              const std::vector<double>& searched_point) {
   const char* claim = "dV/dt < 0 over the domain";
   const Problem direct = decrease_problem(sys);
   std::string why;
@@ -461,6 +464,22 @@ Evidence decrease_certificate(const proofs::ProofSystem& sys, const std::optiona
   Evidence e = condition_certificate(sys, "C.O10.decrease", "eq. (10)", {PaperItem::Eq10}, claim, direct, b);
   e.figures["composition"] = 0.0;
   e.notes.insert(e.notes.begin(), "composition from (9) and (10) not applicable: " + why);
+  if (e.verdict == Verdict::Inconclusive && !searched_point.empty() && direct.point) {
+    // The branch-and-bound did not close, the search found dV/dt >= 0: the same problem at that point decides.
+    const PointValue v = direct.point(searched_point);
+    if (v.ok && v.in_domain && v.value >= 0.0) {
+      e.verdict = Verdict::Fail;
+      e.strength = Strength::Searched;
+      e.worst_label = direct.name + " at the searched counterexample of O10.decrease (double)";
+      e.worst = v.value;
+      set_point(e, searched_point);
+      std::ostringstream n;
+      n.precision(8);
+      n << "counterexample: " << direct.name << " = " << v.value
+        << " >= 0 at O10.decrease's searched point, re-evaluated on this problem (double)";
+      e.notes.push_back(n.str());
+    }
+  }
   return e;
 }
 
@@ -598,7 +617,7 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
   if (wanted("C.O10.decrease")) {
     if (pending_runs(b) > conditions_mark) return out;  // composed from (9) and (10)
     step("O10.decrease");
-    out.push_back(decrease_certificate(sys, bound, adequacy, recording(b, "C.O10.decrease")));
+    out.push_back(decrease_certificate(sys, bound, adequacy, recording(b, "C.O10.decrease"), searched.decrease_point));
   }
   return out;
 }

@@ -33,9 +33,12 @@ struct SearchedConstants {
   double mu = std::numeric_limits<double>::quiet_NaN();
   double beta1 = std::numeric_limits<double>::quiet_NaN();
   double beta2 = std::numeric_limits<double>::quiet_NaN();
+  // The region point (22 variables) of O10.decrease's counterexample when that search FAILed: C.O10.decrease
+  // re-evaluates its own direct problem there when its branch-and-bound does not close (empty: none).
+  std::vector<double> decrease_point;
 };
 // From the searched evidence of proofs::prove_all (O5.positive_definite: m_min, sup_norm_M; O9.bound:
-// beta1, beta2, mu).
+// beta1, beta2, mu; O10.decrease: its counterexample).
 SearchedConstants searched_constants(const std::vector<Evidence>& searched);
 
 using Progress = std::function<void(const std::string&)>;

@@ -126,7 +126,7 @@ int run_report(const ReportOptions& o) {
   }
   const bool hold = checked->all_hold();
   std::cout << "proof logs in " << o.out << "/certificates/ re-checked on Arb: "
-            << (hold ? "every certificate holds" : "NOT every certificate holds") << " (" << o.out
+            << (hold ? "every certified claim holds" : "NOT every certified claim holds") << " (" << o.out
             << "/proof-logs.md)\n";
   return hold ? kExitOk : kExitRejected;
 }

@@ -15,10 +15,16 @@
 
 namespace afsmc::reports {
 
+namespace {
+// A log that claims nothing certified (a FAIL or INCONCLUSIVE certificate) leaves the checker nothing to re-prove:
+// UNCHECKED, and its verdict is the report's and the gate's to judge, not a failed re-check.
+bool nothing_to_recheck(const ProofLogCitation& c) { return c.finding == "UNCHECKED" && c.claimed != "PASS certified"; }
+}  // namespace
+
 bool ProofLogCheck::all_hold() const {
   if (!rechecked || citations.empty()) return false;
   for (const ProofLogCitation& c : citations)
-    if (c.finding != "HOLDS") return false;
+    if (c.finding != "HOLDS" && !nothing_to_recheck(c)) return false;
   return true;
 }
 
@@ -93,7 +99,7 @@ std::string proof_logs_markdown(const ProofLogCheck& c, const std::string& confi
   }
   for (const ProofLogCitation& x : c.citations) {
     if (x.problems.empty()) continue;
-    m += "\n## " + x.id + " does not hold\n\n";
+    m += "\n## " + x.id + (nothing_to_recheck(x) ? ": nothing certified to re-check" : " does not hold") + "\n\n";
     for (const std::string& p : x.problems) m += "- " + md_escape(p) + "\n";
   }
   return m;
@@ -110,7 +116,8 @@ GateCase proof_log_gate_case(const ProofLogCheck& c, const std::string& dir) {
   std::string first;
   for (const ProofLogCitation& x : c.citations) {
     if (x.finding == "HOLDS") ++holding;
-    else if (first.empty()) first = x.id + " " + x.finding + (x.problems.empty() ? "" : ": " + x.problems.front());
+    else if (first.empty() && !nothing_to_recheck(x))
+      first = x.id + " " + x.finding + (x.problems.empty() ? "" : ": " + x.problems.front());
     k.details += x.id + ": " + x.finding + " (" + x.file + ", FNV-1a 64 " + x.hash + ")\n";
     for (const std::string& p : x.problems) k.details += "  " + p + "\n";
   }

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "certify/certify.hpp"
 #include "certify/problems_reaching.hpp"
 #include "certify/region_enclosure.hpp"
 #include "certify/sliding_rate.hpp"
@@ -78,4 +79,45 @@ TEST_CASE("robust certificates: the proven sliding rate of a deviated, disturbed
   const Vec3<double> outside = sampled_sup(beyond, 20000, 35);
   INFO("joint 1 at 3 delta: sampled " << outside[0] << " against the proven " << proven[0]);
   CHECK(outside[0] > proven[0]);
+}
+
+TEST_CASE("C.O10.decrease FAILs at the search's counterexample where its branch-and-bound does not close",
+          "[certify][robust]") {
+  // The default study with a 30 % model error: dV/dt > 0 somewhere in the domain (joint 1's mismatch beats K1).
+  study::Study st = study::default_study();
+  st.region.parameter_deviation = 0.3;
+  const proofs::ProofSystem sys = study::proof_system(st);
+  std::vector<double> lo, hi, bad, good;
+  proofs::region_bounds(sys.region, lo, hi);
+  Rng rng(7);
+  const Vec3<double> phi = sys.controller.switching.phi;
+  for (int k = 0; k < 20000 && (bad.empty() || good.empty()); ++k) {
+    std::vector<double> x(lo.size());
+    for (std::size_t j = 0; j < x.size(); ++j) x[j] = rng.uniform(lo[j], hi[j]);
+    const proofs::ClosedLoopPoint<double> c = proofs::closed_loop(sys, proofs::unpack_point(x));
+    const bool in_d = (c.u.s.cwiseAbs().array() >= phi.array()).any();
+    if (!c.ok || !in_d) continue;
+    (c.Vdot >= 0 ? bad : good) = x;
+  }
+  REQUIRE_FALSE(bad.empty());
+  REQUIRE_FALSE(good.empty());
+  CertifyConfig small;
+  small.max_boxes = 200;  // nothing closes: the decrease is INCONCLUSIVE by branch-and-bound alone
+  small.threads = 2;
+  auto decrease = [&](const std::vector<double>& point) {
+    SearchedConstants searched;
+    searched.decrease_point = point;
+    const std::vector<Evidence> ev = certify_obligations(sys, small, searched, {}, {"C.O10.decrease"});
+    REQUIRE(ev.size() == 1);
+    return ev[0];
+  };
+  const Evidence none = decrease({});
+  CHECK(none.verdict == Verdict::Inconclusive);
+  const Evidence at_good = decrease(good);  // dV/dt < 0 there: decides nothing
+  CHECK(at_good.verdict == Verdict::Inconclusive);
+  const Evidence at_bad = decrease(bad);
+  CHECK(at_bad.verdict == Verdict::Fail);
+  CHECK(at_bad.strength == Strength::Searched);
+  CHECK(at_bad.worst >= 0.0);
+  CHECK(proofs::point_of_description(at_bad.counterexample) == bad);
 }

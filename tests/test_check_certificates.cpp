@@ -286,6 +286,18 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
     CHECK(k.figure.find(bad.citations[1].id + " FAILS: leaf 7 above 300") != std::string::npos);
     CHECK(reports::proof_logs_markdown(bad, "h").find("## " + bad.citations[1].id + " does not hold") !=
           std::string::npos);
+    // A certificate that claims nothing certified (FAIL or INCONCLUSIVE) leaves nothing to re-check: UNCHECKED does
+    // not fail the re-check; UNCHECKED for a certified PASS (no rule for it) does.
+    reports::ProofLogCheck nothing = c;
+    nothing.citations.at(1).claimed = "INCONCLUSIVE searched";
+    nothing.citations.at(1).finding = "UNCHECKED";
+    nothing.citations.at(1).problems = {"it certifies nothing this checker re-proves"};
+    CHECK(nothing.all_hold());
+    CHECK(reports::proof_log_gate_case(nothing, "logs").verdict == Verdict::Pass);
+    CHECK(reports::proof_logs_markdown(nothing, "h").find(": nothing certified to re-check") != std::string::npos);
+    nothing.citations.at(1).claimed = "PASS certified";
+    CHECK_FALSE(nothing.all_hold());
+    CHECK(reports::proof_log_gate_case(nothing, "logs").verdict == Verdict::Fail);
     // Not re-checked is never a pass.
     reports::ProofLogCheck unchecked = c;
     unchecked.rechecked = false;
