@@ -93,7 +93,7 @@ SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, const proofs::Region
     force = Vec3<T>(x.fext + proofs::mismatch_force(*delta, x, a));
   }
   const Vec3<T> push = control::switching_term(cfg.switching, r.s) - force;  // K∘sw(s) − (f_ext + w)
-  const Vec3<T> accel = solve_mass(M, push);                                 // M⁻¹(K∘sw(s) − f_ext)
+  const Vec3<T> accel = solve_mass(M, push);                                 // M⁻¹(K∘sw(s) − (f_ext + w))
   Vec3<T>& edd = r.edd;
   for (int i = 0; i < 3; ++i) edd[i] = T(-(r.lambda[i] * x.ed[i]) - accel[i]);
   r.ok = true;
