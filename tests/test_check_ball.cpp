@@ -110,7 +110,12 @@ TEST_CASE("the centred form keeps a cancellation that the natural extension lose
 }
 
 TEST_CASE("the checker's closed loop encloses the double loop at points of its box", "[check]") {
-  const study::Study s = study::default_study();
+  // The default study (the nominal-plant lemma) and configs/robust.toml (the mismatch lemma: a deviated plant
+  // under f_ext; the box's deviations and f_ext are not 0, so a wrong mismatch force leaves the sampled values out).
+  const bool robust = GENERATE(false, true);
+  CAPTURE(robust);
+  const study::Study s =
+      robust ? study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/robust.toml") : study::default_study();
   const proofs::ProofSystem sys{model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
   std::vector<double> lo, hi;
   proofs::region_bounds(s.region, lo, hi);
