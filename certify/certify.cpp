@@ -7,9 +7,11 @@
 
 #include "certify/budget.hpp"
 #include "certify/composition.hpp"
+#include "certify/evidence_names.hpp"
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
 #include "certify/shared_run.hpp"
+#include "certify/sliding_rate.hpp"
 #include "common/errors.hpp"
 #include "common/special_values.hpp"
 
@@ -265,8 +267,10 @@ SearchedConstants searched_constants(const std::vector<Evidence>& searched) {
 }
 
 const std::vector<std::string>& certificate_ids() {
-  static const std::vector<std::string> ids{"C.O5.lambda_min", "C.O5.mu",        "C.O9.beta1",    "C.O9.beta2",
-                                            "C.O9.bound",      "C.O10.adequacy", "C.O10.decrease"};
+  static const std::vector<std::string> ids{"C.O5.lambda_min", "C.O5.mu",           "C.O9.beta1",
+                                            "C.O9.beta2",      "C.O9.bound",        "C.O10.adequacy",
+                                            "C.O9.force",      "C.O9.bound.robust", "C.O10.adequacy.robust",
+                                            "C.O10.decrease"};
   return ids;
 }
 
@@ -278,6 +282,13 @@ const char* kBoundClaim =
 const char* kAdequacyClaim =
     "sum K_i s_i sw(s_i) > beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 over the domain, with the "
     "proven constants";
+
+const char* kRobustBoundClaim =
+    "dV/dt <= -sum K_i s_i sw(s_i) + beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 + sum F_i |s_i| over the domain (9'), "
+    "with the proven constants and F_i >= sup |f_ext,i + w_i|";
+const char* kRobustAdequacyClaim =
+    "sum K_i s_i sw(s_i) > beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 + sum F_i |s_i| over the domain (10'), with the "
+    "proven constants and F";
 
 // The constants of (9) as brackets: proven upper ends and attained lower ends.
 struct ProvenConstants {
@@ -296,8 +307,7 @@ struct ProvenConstants {
 };
 
 // A condition certified on constants that are not: no stronger than its premises (INCONCLUSIVE, searched).
-Evidence resting_on(Evidence e, const ProvenConstants& k) {
-  const std::vector<std::string> weak = k.uncertified();
+Evidence resting_on(Evidence e, const std::vector<std::string>& weak) {
   if (weak.empty() || !(e.verdict == Verdict::Pass && e.strength == Strength::Certified)) return e;
   std::string ids;
   for (const std::string& id : weak) ids.append(ids.empty() ? "" : ", ").append(id);
@@ -307,6 +317,7 @@ Evidence resting_on(Evidence e, const ProvenConstants& k) {
                     ", which are not certified themselves (an inverted or open bracket)");
   return e;
 }
+Evidence resting_on(Evidence e, const ProvenConstants& k) { return resting_on(std::move(e), k.uncertified()); }
 
 // Only those `wanted` says (all three when a condition needs them).
 ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyConfig& c,
@@ -356,12 +367,72 @@ Evidence with_constants(Evidence e, const proofs::Constants& k, double slack) {
   return e;
 }
 
-Evidence without_constants(const proofs::ProofSystem& sys, std::string id, std::string eq, PaperItems paper_items,
-                           std::string claim) {
+Evidence without_constants(
+    const proofs::ProofSystem& sys, std::string id, std::string eq, PaperItems paper_items, std::string claim,
+    const char* why = "no proven constants (a bracket has no finite upper bound): not attempted") {
   Evidence e = make(sys, std::move(id), std::move(eq), std::move(paper_items), std::move(claim), true);
   e.verdict = Verdict::Inconclusive;
   e.worst = kNaN;
-  e.notes.push_back("no proven constants (a bracket has no finite upper bound): not attempted");
+  e.notes.push_back(why);
+  return e;
+}
+
+// F_i ≥ sup |f_i| over the region, f = f_ext + w the structured loop's force (C.O9.force): per joint the
+// larger of the sups of f_i and −f_i, bracketed; `used` = the proven ends × (1 + constant_slack), as the
+// constants of (9).
+struct ProvenForce {
+  Evidence evidence;
+  Vec3<double> proven = Vec3<double>::Constant(kNaN), used = Vec3<double>::Constant(kNaN),
+               attained = Vec3<double>::Constant(kNaN);
+  bool ok() const { return used.allFinite(); }
+  std::vector<std::string> uncertified() const {
+    if (evidence.verdict == Verdict::Pass && evidence.strength == Strength::Certified) return {};
+    return {evidence.id};
+  }
+};
+
+ProvenForce prove_force(const proofs::ProofSystem& sys, const CertifyConfig& c, const Budget& b) {
+  ProvenForce f;
+  Evidence e = make(sys, "C.O9.force", "eq. (9')", {PaperItem::Eq9},
+                    "F_i = sup |f_ext,i + w_i| over the region (the disturbance and the plant's mismatch force "
+                    "w = dM (qdd_des + a) + dh + dG), bracketed per joint",
+                    false);
+  Bracket all;
+  all.upper = -std::numeric_limits<double>::infinity();
+  bool closed = true, within = true;
+  double widest = 0.0;
+  std::vector<double> point;
+  for (int i = 0; i < 3; ++i) {
+    const SupRun r =
+        sup_of(e, {force_problem(sys, i, 1.0), force_problem(sys, i, -1.0)}, c.constant_tolerance, b, kNaN);
+    f.proven[i] = r.bracket.upper;
+    f.attained[i] = r.bracket.best();
+    const double width = relative_width(f.attained[i], f.proven[i]);
+    e.figures[joint_key("proven_upper", i)] = f.proven[i];
+    e.figures[joint_key("attained", i)] = f.attained[i];
+    e.figures[joint_key("relative_width", i)] = width;
+    closed = closed && r.closed;
+    within = within && width <= c.constant_tolerance;
+    widest = std::isnan(width) ? width : std::max(widest, width);
+    all.upper = std::max(all.upper, r.bracket.upper);
+    if (std::isfinite(r.bracket.attained) && !(r.bracket.attained <= all.attained)) {
+      all.attained = r.bracket.attained;
+      point = r.point;
+    }
+  }
+  fill_bracket(e, all, c.constant_tolerance, closed && within, point);
+  e.figures["relative_width"] = widest;  // the joints' widest (the one the tolerance judged)
+  const double scale = 1.0 + c.constant_slack;
+  for (int i = 0; i < 3; ++i) f.used[i] = std::isfinite(f.proven[i]) ? scale * std::max(0.0, f.proven[i]) : kNaN;
+  e.notes.push_back("F (proven, per joint) = " + vec_text(f.proven) + ", attained " + vec_text(f.attained) +
+                    "; (9') and (10') use F x (1 + " + std::to_string(c.constant_slack) + ") = " + vec_text(f.used));
+  f.evidence = std::move(e);
+  return f;
+}
+
+Evidence with_force(Evidence e, const Vec3<double>& F) {
+  for (int i = 0; i < 3; ++i) e.figures[joint_key("force", i)] = F[i];
+  e.notes.push_back("force bound F = " + vec_text(F) + ": the proven ends of C.O9.force x (1 + constant_slack)");
   return e;
 }
 
@@ -415,26 +486,58 @@ std::string joined(const std::vector<std::string>& v) {
   return s;
 }
 
-// (9): by composition of the constants where its premises hold, else by branch-and-bound of V̇ − RHS(9).
+// The paper's (9) and (10), or (9′) and (10′) with the force bound F (proofs/paper_terms.hpp).
+struct ArgumentForm {
+  bool robust = false;
+  Vec3<double> force = Vec3<double>::Zero(), force_attained = Vec3<double>::Zero();  // robust only
+  std::string bound_id() const { return robust ? "C.O9.bound.robust" : "C.O9.bound"; }
+  std::string adequacy_id() const { return robust ? "C.O10.adequacy.robust" : "C.O10.adequacy"; }
+  const char* bound_claim() const { return robust ? kRobustBoundClaim : kBoundClaim; }
+  const char* adequacy_claim() const { return robust ? kRobustAdequacyClaim : kAdequacyClaim; }
+  std::string eq9() const { return robust ? "eq. (9')" : "eq. (9)"; }
+  std::string eq10() const { return robust ? "eq. (10')" : "eq. (10)"; }
+  std::string eq_name10() const { return robust ? "(10')" : "(10)"; }
+  Problem bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k) const {
+    return robust ? robust_bound_problem(sys, k, force) : certify::bound_problem(sys, k);
+  }
+  Problem adequacy_problem(const proofs::ProofSystem& sys, const proofs::Constants& k, const Vec3<double>& F) const {
+    return robust ? robust_adequacy_problem(sys, k, F) : certify::adequacy_problem(sys, k);
+  }
+  Problem reduced_problem(const proofs::ProofSystem& sys, const proofs::Constants& k, const SurfaceHull& h) const {
+    return robust ? robust_adequacy_reduced_problem(sys, k, force, h) : adequacy_reduced_problem(sys, k, h);
+  }
+  Evidence annotated(Evidence e, const proofs::Constants& k, double slack) const {
+    e = with_constants(std::move(e), k, slack);
+    return robust ? with_force(std::move(e), force) : e;
+  }
+};
+
+// (9) or (9′): by composition of the constants where its premises hold, else by branch-and-bound of
+// V̇ − RHS(9) (or of V̇ − RHS(9′)).
 Evidence bound_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const ProvenConstants& k,
-                           const Budget& b) {
-  if (!k.ok()) return without_constants(sys, "C.O9.bound", "eq. (9)", {PaperItem::Eq9}, kBoundClaim);
-  const Problem direct = bound_problem(sys, k.upper);
-  const std::vector<std::string> unmet = bound_premises_unmet(sys, k.upper, k.proven);
+                           const ArgumentForm& form, const Budget& b) {
+  if (!k.ok()) return without_constants(sys, form.bound_id(), form.eq9(), {PaperItem::Eq9}, form.bound_claim());
+  const Problem direct = form.bound_problem(sys, k.upper);
+  const std::vector<std::string> unmet = bound_premises_unmet(sys, k.upper, k.proven, form.robust);
   if (unmet.empty()) {
     const double upper = composed_bound_upper(sys, k.upper, k.proven);
-    return with_constants(
-        composed_certificate(
-            sys, "C.O9.bound", "eq. (9)", {PaperItem::Eq9}, kBoundClaim, direct, upper, b,
-            {"composition: V-dot - RHS(9) = s^T M (lambdadot o e) + 1/2 s^T Mdot s - RHS(10) (the "
-             "structured closed loop: plant = nominal, M symmetric, the derived law, no f_ext), bounded "
-             "by Cauchy-Schwarz with the proven ends of C.O5.mu, C.O9.beta1, C.O9.beta2: <= 1/2 "
-             "(beta1_proven - beta1) t_min^2 on D"}),
-        k.upper, c.constant_slack);
+    const std::string note =
+        form.robust
+            ? "composition: V-dot - RHS(9') = s^T M (lambdadot o e) + s^T f - sum F_i |s_i| + 1/2 s^T Mdot s - "
+              "RHS(10) (the structured closed loop: plant = nominal up to m1, m2, m3, Iz, M symmetric, the derived "
+              "law; f = f_ext + w, |f_i| <= F_i by C.O9.force), bounded by Cauchy-Schwarz with the proven ends of "
+              "C.O5.mu, C.O9.beta1, C.O9.beta2: <= 1/2 (beta1_proven - beta1) t_min^2 on D"
+            : "composition: V-dot - RHS(9) = s^T M (lambdadot o e) + 1/2 s^T Mdot s - RHS(10) (the "
+              "structured closed loop: plant = nominal, M symmetric, the derived law, no f_ext), bounded "
+              "by Cauchy-Schwarz with the proven ends of C.O5.mu, C.O9.beta1, C.O9.beta2: <= 1/2 "
+              "(beta1_proven - beta1) t_min^2 on D";
+    return form.annotated(composed_certificate(sys, form.bound_id(), form.eq9(), {PaperItem::Eq9}, form.bound_claim(),
+                                               direct, upper, b, {note}),
+                          k.upper, c.constant_slack);
   }
-  Evidence e =
-      with_constants(condition_certificate(sys, "C.O9.bound", "eq. (9)", {PaperItem::Eq9}, kBoundClaim, direct, b),
-                     k.upper, c.constant_slack);
+  Evidence e = form.annotated(
+      condition_certificate(sys, form.bound_id(), form.eq9(), {PaperItem::Eq9}, form.bound_claim(), direct, b), k.upper,
+      c.constant_slack);
   e.figures["composition"] = 0.0;
   e.notes.insert(e.notes.begin(), "composition from the constants not applicable: " + joined(unmet));
   return e;
@@ -442,24 +545,52 @@ Evidence bound_certificate(const proofs::ProofSystem& sys, const CertifyConfig& 
 
 bool certified_pass(const Evidence& e) { return e.verdict == Verdict::Pass && e.strength == Strength::Certified; }
 
-// (10) decrease: from (9) and adequacy when both are certified with the same constants, else by
-// branch-and-bound of V̇.
-Evidence decrease_certificate(const proofs::ProofSystem& sys, const std::optional<Evidence>& bound,
-                              const std::optional<Evidence>& adequacy, const Budget& b,
+// The pair (9), (10) or (9′), (10′) a decrease is composed from.
+struct ConditionPair {
+  std::optional<Evidence> bound, adequacy;
+  bool certified() const { return bound && adequacy && certified_pass(*bound) && certified_pass(*adequacy); }
+  // Why not certified (empty: it is); `ran`: its text when they were not run.
+  std::string why(const std::string& ran) const {
+    if (!bound || !adequacy) return ran;
+    if (!certified_pass(*bound)) return bound->id + " is not certified";
+    if (!certified_pass(*adequacy)) return adequacy->id + " is not certified";
+    return "";
+  }
+};
+
+// (10) decrease: from (9) and adequacy when both are certified with the same constants, or from (9′) and
+// (10′), else by branch-and-bound of V̇.
+Evidence decrease_certificate(const proofs::ProofSystem& sys, const ConditionPair& paper,
+                              const std::optional<ConditionPair>& robust, const Budget& b,
                               const std::vector<double>& searched_point) {
   const char* claim = "dV/dt < 0 over the domain";
   const Problem direct = decrease_problem(sys);
-  std::string why;
-  if (!bound || !adequacy) why = "C.O9.bound and C.O10.adequacy were not run (no proven constants)";
-  else if (!certified_pass(*bound)) why = "C.O9.bound is not certified";
-  else if (!certified_pass(*adequacy)) why = "C.O10.adequacy is not certified";
+  std::string why = paper.why("C.O9.bound and C.O10.adequacy were not run (no proven constants)");
   if (why.empty()) {
-    const double upper = composed_decrease_upper(bound->worst, adequacy->worst);
+    const double upper = composed_decrease_upper(paper.bound->worst, paper.adequacy->worst);
     if (upper < 0)
       return composed_certificate(sys, "C.O10.decrease", "eq. (10)", {PaperItem::Eq10}, claim, direct, upper, b,
                                   {"composition: dV/dt = (dV/dt - RHS(9)) + (RHS(10) - LHS(10)) on D, so sup dV/dt <= "
                                    "sup of C.O9.bound + sup of C.O10.adequacy (both certified, same constants)"});
     why = "the sum of the proven sups of C.O9.bound and C.O10.adequacy is not < 0";
+  }
+  if (robust) {
+    std::string robust_why = robust->why("C.O9.bound.robust and C.O10.adequacy.robust were not run");
+    if (robust_why.empty()) {
+      const double upper = composed_decrease_upper(robust->bound->worst, robust->adequacy->worst);
+      if (upper < 0) {
+        Evidence e = composed_certificate(
+            sys, "C.O10.decrease", "eq. (10)", {PaperItem::Eq10}, claim, direct, upper, b,
+            {"composition from (9) and (10) not applicable: " + why,
+             "composition: dV/dt = (dV/dt - RHS(9')) + (RHS(10') - LHS(10')) on D (RHS(9') = -(LHS(10') - RHS(10')), "
+             "the same F), so sup dV/dt <= sup of C.O9.bound.robust + sup of C.O10.adequacy.robust (both certified, "
+             "same constants and F)"});
+        e.figures["composition.robust"] = 1.0;
+        return e;
+      }
+      robust_why = "the sum of the proven sups of C.O9.bound.robust and C.O10.adequacy.robust is not < 0";
+    }
+    why += "; from (9') and (10'): " + robust_why;
   }
   Evidence e = condition_certificate(sys, "C.O10.decrease", "eq. (10)", {PaperItem::Eq10}, claim, direct, b);
   e.figures["composition"] = 0.0;
@@ -483,11 +614,12 @@ Evidence decrease_certificate(const proofs::ProofSystem& sys, const std::optiona
   return e;
 }
 
-// (10) by its relaxation in s (certify/problems_reduced.cpp): certified when the 3-variable problem closes.
-// Its values are at points of the hull of s, not necessarily reached by the region, so only a certificate
-// counts; anything else leaves the decision to the 22-variable problem (`relaxation` is then unset).
+// (10) or (10′) by its relaxation in s (certify/problems_reduced.cpp): certified when the 3-variable problem
+// closes. Its values are at points of the hull of s, not necessarily reached by the region, so only a
+// certificate counts; anything else leaves the decision to the 22-variable problem.
 std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const CertifyConfig& c,
-                                         const ProvenConstants& k, const Budget& b, std::vector<std::string>& notes) {
+                                         const ProvenConstants& k, const ArgumentForm& form, const Budget& b,
+                                         std::vector<std::string>& notes) {
   const std::size_t mark = pending_runs(b);
   const SurfaceHull hull = surface_hull(sys, b);
   if (pending_runs(b) > mark) return std::nullopt;  // the next run is over the hull
@@ -495,14 +627,14 @@ std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const C
     notes.push_back("relaxation in s: no finite hull of s, not attempted");
     return std::nullopt;
   }
-  const Result r = prove_below(adequacy_reduced_problem(sys, k.upper, hull), 0.0, with_role(b, "relaxation"));
+  const Result r = prove_below(form.reduced_problem(sys, k.upper, hull), 0.0, with_role(b, "relaxation"));
   std::ostringstream n;
   n.precision(8);
-  n << "relaxation in s (" << hull.boxes << " boxes for the hull of s, " << r.boxes
-    << " for (10) at max ||e||): " << to_string(r.outcome) << ", proven sup <= " << r.upper;
+  n << "relaxation in s (" << hull.boxes << " boxes for the hull of s, " << r.boxes << " for " << form.eq_name10()
+    << " at max ||e||): " << to_string(r.outcome) << ", proven sup <= " << r.upper;
   notes.push_back(n.str());
   if (r.outcome != Outcome::Certified) return std::nullopt;
-  Evidence e = make(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10}, kAdequacyClaim, true);
+  Evidence e = make(sys, form.adequacy_id(), form.eq10(), {PaperItem::Eq10}, form.adequacy_claim(), true);
   record_run(e, r, "");
   e.samples += hull.boxes;
   e.figures["proven_upper"] = r.upper;
@@ -514,56 +646,62 @@ std::optional<Evidence> reduced_adequacy(const proofs::ProofSystem& sys, const C
     e.figures["s_hull_hi_" + std::to_string(i + 1)] = hull.s[i].upper();
   }
   e.tolerance = 0.0;
-  e.worst_label = "proven upper bound of sup RHS(10) - LHS(10) (relaxation in s, ||e|| at its maximum)";
+  e.worst_label = "proven upper bound of sup RHS" + std::string(form.robust ? "(10') - LHS(10')" : "(10) - LHS(10)") +
+                  " (relaxation in s, ||e|| at its maximum)";
   e.worst = r.upper;
   e.verdict = Verdict::Pass;
   e.strength = Strength::Certified;
   e.notes = notes;
-  e.notes.push_back(
-      "certified by the relaxation: RHS(10) - LHS(10) depends on the region only through s and ||e||, "
-      "is non-decreasing in ||e||, and is < 0 for every s in the proven hull of s with some |s_i| >= t_i "
-      "at the largest ||e|| of the region");
-  return with_constants(e, k.upper, c.constant_slack);
+  e.notes.push_back(std::string("certified by the relaxation: RHS") +
+                    (form.robust ? "(10') - LHS(10')" : "(10) - LHS(10)") +
+                    " depends on the region only through s and ||e||, is non-decreasing in ||e||, and is < 0 for "
+                    "every s in the proven hull of s with some |s_i| >= t_i at the largest ||e|| of the region");
+  return form.annotated(e, k.upper, c.constant_slack);
 }
 
 Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const ProvenConstants& k,
-                              const Budget& b) {
-  if (!k.ok()) return without_constants(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10}, kAdequacyClaim);
+                              const ArgumentForm& form, const Budget& b) {
+  const std::string id = form.adequacy_id(), eq = form.eq10();
+  if (!k.ok()) return without_constants(sys, id, eq, {PaperItem::Eq10}, form.adequacy_claim());
   std::vector<std::string> relaxation_notes;
   const std::size_t mark = pending_runs(b);
-  if (std::optional<Evidence> r = reduced_adequacy(sys, c, k, b, relaxation_notes)) return *r;
-  if (pending_runs(b) > mark)
-    return without_constants(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10}, kAdequacyClaim);
-  Evidence e = with_constants(condition_certificate(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10},
-                                                    kAdequacyClaim, adequacy_problem(sys, k.upper), b),
+  if (std::optional<Evidence> r = reduced_adequacy(sys, c, k, form, b, relaxation_notes)) return *r;
+  if (pending_runs(b) > mark) return without_constants(sys, id, eq, {PaperItem::Eq10}, form.adequacy_claim());
+  Evidence e = form.annotated(condition_certificate(sys, id, eq, {PaperItem::Eq10}, form.adequacy_claim(),
+                                                    form.adequacy_problem(sys, k.upper, form.force), b),
                               k.upper, c.constant_slack);
   e.notes.insert(e.notes.begin(), relaxation_notes.begin(), relaxation_notes.end());
   e.figures["relaxation"] = 0.0;
   if (e.verdict != Verdict::Fail) return e;
   // A violation with the upper ends of the brackets is one of (10) with the true suprema only if it persists
-  // with the lower ends (attained values), which make RHS(10) smaller.
+  // with the lower ends (attained values), which make RHS(10) smaller (and F's, RHS(10′)).
   const proofs::Constants& lo = k.attained;
   e.figures["attained_constants.beta1"] = lo.beta1;
   e.figures["attained_constants.beta2"] = lo.beta2;
   e.figures["attained_constants.mu"] = lo.mu;
-  const bool finite = std::isfinite(lo.beta1) && std::isfinite(lo.beta2) && std::isfinite(lo.mu);
-  const Evidence at_lo = finite ? condition_certificate(sys, "C.O10.adequacy", "eq. (10)", {PaperItem::Eq10},
-                                                        kAdequacyClaim, adequacy_problem(sys, lo), b)
+  const bool finite =
+      std::isfinite(lo.beta1) && std::isfinite(lo.beta2) && std::isfinite(lo.mu) && form.force_attained.allFinite();
+  const Evidence at_lo = finite ? condition_certificate(sys, id, eq, {PaperItem::Eq10}, form.adequacy_claim(),
+                                                        form.adequacy_problem(sys, lo, form.force_attained), b)
                                 : Evidence{};
   if (finite && at_lo.verdict == Verdict::Fail) {
-    e.notes.push_back(
-        "the violation persists with the attained constants (lower ends of the brackets), so (10) fails "
-        "with the true suprema too: " +
-        at_lo.notes.back());
+    e.notes.push_back("the violation persists with the attained constants (lower ends of the brackets), so " +
+                      form.eq_name10() + " fails with the true suprema too: " + at_lo.notes.back());
     e.strength = weakest(e.strength, at_lo.strength);
   } else {
     e.verdict = Verdict::Inconclusive;
     e.strength = Strength::Searched;
-    e.notes.push_back(
-        "(10) fails with the proven upper constants but not (as far as shown) with the attained ones: "
-        "the brackets are too wide to decide");
+    e.notes.push_back(form.eq_name10() +
+                      " fails with the proven upper constants but not (as far as shown) with the attained ones: "
+                      "the brackets are too wide to decide");
   }
   return e;
+}
+
+// The corrected theorem applies where the region has a force the paper's (9) leaves out: f_ext, or a plant
+// that is not the nominal model.
+bool has_force(const proofs::ProofSystem& sys) {
+  return !(sys.region.fext_max.cwiseAbs().maxCoeff() == 0.0 && plant_is_nominal(sys));
 }
 
 }  // namespace
@@ -593,10 +731,16 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
     step("lambda_min(M)");
     out.push_back(lambda_min_certificate(sys, config, searched.m_min, recording(b, "C.O5.lambda_min")));
   }
-  // C.O10.decrease is composed from C.O9.bound and C.O10.adequacy, which need the three constants.
-  const bool conditions = wanted("C.O9.bound") || wanted("C.O10.adequacy") || wanted("C.O10.decrease");
+  // C.O10.decrease is composed from C.O9.bound and C.O10.adequacy (or their (9′), (10′)), which need the three
+  // constants; (9′) and (10′) need C.O9.force too, and apply only where the region has a force (has_force).
+  const bool robust = has_force(sys);
+  const bool robust_conditions = robust && (wanted("C.O9.force") || wanted("C.O9.bound.robust") ||
+                                            wanted("C.O10.adequacy.robust") || wanted("C.O10.decrease"));
+  const bool conditions =
+      wanted("C.O9.bound") || wanted("C.O10.adequacy") || wanted("C.O10.decrease") || robust_conditions;
   auto constant_wanted = [&](const std::string& id) { return conditions || wanted(id); };
-  std::optional<Evidence> bound, adequacy;
+  ConditionPair paper;
+  std::optional<ConditionPair> corrected;
   std::size_t conditions_mark = pending_runs(b);
   if (conditions || wanted("C.O5.mu") || wanted("C.O9.beta1") || wanted("C.O9.beta2")) {
     const std::size_t constants_mark = pending_runs(b);
@@ -605,19 +749,54 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
       if (wanted(e.id)) out.push_back(e);
     if (conditions && pending_runs(b) > constants_mark) return out;  // (9) and (10) need the constants
     conditions_mark = pending_runs(b);
-    if (conditions) {
+    const bool paper_conditions = wanted("C.O9.bound") || wanted("C.O10.adequacy") || wanted("C.O10.decrease");
+    if (paper_conditions) {
       step("O9.bound");
-      bound = resting_on(bound_certificate(sys, config, k, recording(b, "C.O9.bound")), k);
-      if (wanted("C.O9.bound")) out.push_back(*bound);
+      paper.bound = resting_on(bound_certificate(sys, config, k, ArgumentForm{}, recording(b, "C.O9.bound")), k);
+      if (wanted("C.O9.bound")) out.push_back(*paper.bound);
       step("O10.adequacy");
-      adequacy = resting_on(adequacy_certificate(sys, config, k, recording(b, "C.O10.adequacy")), k);
-      if (wanted("C.O10.adequacy")) out.push_back(*adequacy);
+      paper.adequacy =
+          resting_on(adequacy_certificate(sys, config, k, ArgumentForm{}, recording(b, "C.O10.adequacy")), k);
+      if (wanted("C.O10.adequacy")) out.push_back(*paper.adequacy);
+    }
+    if (robust_conditions) {
+      step("F = sup |f_ext + w|");
+      const std::size_t force_mark = pending_runs(b);
+      const ProvenForce F = prove_force(sys, config, recording(b, "C.O9.force"));
+      if (wanted("C.O9.force")) out.push_back(F.evidence);
+      if (pending_runs(b) > force_mark) return out;  // (9′) and (10′) need F
+      if (F.ok()) {
+        ArgumentForm form;
+        form.robust = true;
+        form.force = F.used;
+        form.force_attained = F.attained;
+        std::vector<std::string> weak = k.uncertified();
+        for (const std::string& id : F.uncertified()) weak.push_back(id);
+        ConditionPair pair;
+        step("O9.bound (9')");
+        pair.bound = resting_on(bound_certificate(sys, config, k, form, recording(b, "C.O9.bound.robust")), weak);
+        if (wanted("C.O9.bound.robust")) out.push_back(*pair.bound);
+        step("O10.adequacy (10')");
+        pair.adequacy =
+            resting_on(adequacy_certificate(sys, config, k, form, recording(b, "C.O10.adequacy.robust")), weak);
+        if (wanted("C.O10.adequacy.robust")) out.push_back(*pair.adequacy);
+        corrected = pair;
+      } else {
+        ArgumentForm form;
+        form.robust = true;
+        const char* why = "no proven force bound F (C.O9.force has no finite upper end): not attempted";
+        if (wanted(form.bound_id()))
+          out.push_back(without_constants(sys, form.bound_id(), form.eq9(), {PaperItem::Eq9}, form.bound_claim(), why));
+        if (wanted(form.adequacy_id()))
+          out.push_back(
+              without_constants(sys, form.adequacy_id(), form.eq10(), {PaperItem::Eq10}, form.adequacy_claim(), why));
+      }
     }
   }
   if (wanted("C.O10.decrease")) {
     if (pending_runs(b) > conditions_mark) return out;  // composed from (9) and (10)
     step("O10.decrease");
-    out.push_back(decrease_certificate(sys, bound, adequacy, recording(b, "C.O10.decrease"), searched.decrease_point));
+    out.push_back(decrease_certificate(sys, paper, corrected, recording(b, "C.O10.decrease"), searched.decrease_point));
   }
   return out;
 }

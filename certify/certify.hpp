@@ -7,7 +7,13 @@
 //   C.O9.beta2       β2 = sup ‖λ̇‖₂ = max_i sup |λ̇_i| over D bracketed
 //   C.O9.bound       V̇ ≤ −Σ K_i s_i sw(s_i) + β2 μ ‖s‖‖e‖ + ½ β1 ‖s‖² over D, with the proven constants
 //   C.O10.adequacy   Σ K_i s_i sw(s_i) > β2 μ ‖s‖‖e‖ + ½ β1 ‖s‖² over D, with the proven constants
-//   C.O10.decrease   V̇ < 0 over D
+//   C.O9.force       F_i = sup |f_ext,i + w_i| over the region, bracketed per joint (w: a deviated plant's
+//                    mismatch force, proofs/structured_loop.hpp)        figures: proven_upper.jointN, ...
+//   C.O9.bound.robust      (9′): V̇ ≤ RHS(9) + Σ F_i |s_i| over D        figures: force.jointN (F used)
+//   C.O10.adequacy.robust  (10′): Σ K_i s_i sw(s_i) > RHS(10) + Σ F_i |s_i| over D
+//   C.O10.decrease   V̇ < 0 over D: composed from (9) and (10), else from (9′) and (10′) (composition.robust)
+// The three of the corrected theorem (proofs/paper_terms.hpp, control/DERIVATION.md step 9) only where the
+// region has a force the paper's (9) leaves out (f_ext ≢ 0 or a plant that is not the nominal model).
 // D is the sliding domain of certify/region_enclosure.hpp (outside the boundary layer for sat/tanh).
 // Strength::Certified only for a PASS with every box closed (constants: the bracket within its tolerance)
 // and for a FAIL on a certified violation box; a FAIL at a point (double) is Searched, and so is an
@@ -43,8 +49,9 @@ SearchedConstants searched_constants(const std::vector<Evidence>& searched);
 
 using Progress = std::function<void(const std::string&)>;
 
-// All seven in the order above; `only` (ids) restricts the evidence returned, and the runs to those and the
-// constants they need (C.O9.bound and C.O10.adequacy need C.O5.mu, C.O9.beta1, C.O9.beta2). Throws
+// All in the order above; `only` (ids) restricts the evidence returned, and the runs to those and the
+// constants they need (C.O9.bound and C.O10.adequacy need C.O5.mu, C.O9.beta1, C.O9.beta2; their (9′), (10′)
+// C.O9.force too; C.O10.decrease all of them). Throws
 // InputError (certify_config.hpp: validate) for a budget out of range or an unknown id in `only`.
 // `ledger`: a campaign shared by N shards (certify/shared_run.hpp); while any of its runs is pending the
 // evidence is incomplete and only the ledger's new entries count. `recorder`: every run's proof log, under

@@ -53,7 +53,7 @@ double t_min(const proofs::ProofSystem& sys) {
 }  // namespace
 
 std::vector<std::string> bound_premises_unmet(const proofs::ProofSystem& sys, const proofs::Constants& used,
-                                              const proofs::Constants& proven) {
+                                              const proofs::Constants& proven, bool robust) {
   std::vector<std::string> unmet;
   const RootStructure r = root_structure(sys);
   if (!r.evaluated) {
@@ -65,7 +65,7 @@ std::vector<std::string> bound_premises_unmet(const proofs::ProofSystem& sys, co
         "V-dot is not of the structured form drift - sum K_i s_i sw(s_i) over the box (plant differs "
         "from the nominal model beyond m1, m2, m3, Iz, or M is not proven symmetric)");
   if (!r.derived_law) unmet.push_back("the law is not the derived one (sigma != 1): the drift has a lambda e_dot term");
-  if (!r.no_disturbance)
+  if (!r.no_disturbance && !robust)
     unmet.push_back(
         "f_ext (or a deviated plant's mismatch force) is not exactly 0 over the region: the drift has a s^T f term");
   if (sys.controller.kind == control::ControllerKind::Afsmc && !sys.config.lambda_rate_with_control)

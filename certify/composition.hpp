@@ -14,9 +14,13 @@
 // the control's ë, constants below the proven ends) the composition says which, and the caller falls back to
 // the 22-variable branch-and-bound.
 //
+// (9′) likewise: drift = sᵀM(λ̇∘e) + sᵀf + ½ sᵀṀs with |f_i| ≤ F_i, so V̇ − RHS(9′) = V̇ − RHS(9) − Σ F_i |s_i|
+// has the same bound ½ (β1_p − β1) t_min² on D.
+//
 // (10) decrease from (9) and adequacy. RHS(9) = −(LHS(10) − RHS(10)) identically, so on D
 //   V̇ = (V̇ − RHS(9)) + (RHS(10) − LHS(10)) ≤ sup(V̇ − RHS(9)) + sup(RHS(10) − LHS(10)),
-// which is < 0 when both are certified with the same constants and the sum of their proven sups is < 0.
+// which is < 0 when both are certified with the same constants and the sum of their proven sups is < 0; the
+// same from (9′) and (10′) (RHS(9′) = −(LHS(10′) − RHS(10′)) with the same F).
 #include <string>
 #include <vector>
 
@@ -25,9 +29,11 @@
 
 namespace afsmc::certify {
 
-// The premises of the composition for (9): each one unmet, named (empty: all hold).
+// The premises of the composition for (9): each one unmet, named (empty: all hold). With `robust`, those of
+// (9′) (proofs/paper_terms.hpp): the same but for f_ext and the mismatch force, whose sᵀf term (9′) bounds by
+// Σ F_i |s_i| with F ≥ the proven sup |f_i| (the caller's to ensure: certify.cpp uses C.O9.force's ends).
 std::vector<std::string> bound_premises_unmet(const proofs::ProofSystem& sys, const proofs::Constants& used,
-                                              const proofs::Constants& proven);
+                                              const proofs::Constants& proven, bool robust = false);
 
 // The proven upper bound of sup (V̇ − RHS(9)) over the region ∩ D, outward-rounded: ½ (β1_p − β1) t_min²
 // (≤ 0). Only meaningful when bound_premises_unmet is empty.

@@ -38,4 +38,16 @@ Vec3<double> largest_error(const proofs::Region& r);
 // (a relaxation: it can fail where the 22-variable problem holds, never the other way round).
 Problem adequacy_reduced_problem(const proofs::ProofSystem& sys, const proofs::Constants& k, const SurfaceHull& hull);
 
+// The corrected theorem under a disturbance (proofs/paper_terms.hpp, eqs. 9′ and 10′). F bounds the structured
+// loop's force f = f_ext + w (proofs/structured_loop.hpp) joint by joint.
+// sign · f_joint over the whole box; undefined (NaN) where the loop has no structured force (premise of 9′).
+Problem force_problem(const proofs::ProofSystem& sys, int joint, double sign);
+// V̇ − RHS(9′) over the box ∩ D (the cross-check of the composed (9′), and its branch-and-bound otherwise).
+Problem robust_bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k, const Vec3<double>& force);
+// RHS(10′) − LHS(10′) over the box ∩ D.
+Problem robust_adequacy_problem(const proofs::ProofSystem& sys, const proofs::Constants& k, const Vec3<double>& force);
+// (10′) at (s, e*) over s ∈ hull ∩ D, as adequacy_reduced_problem.
+Problem robust_adequacy_reduced_problem(const proofs::ProofSystem& sys, const proofs::Constants& k,
+                                        const Vec3<double>& force, const SurfaceHull& hull);
+
 }  // namespace afsmc::certify

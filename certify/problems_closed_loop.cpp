@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "certify/norms.hpp"
 #include "certify/problem_inputs.hpp"
@@ -136,6 +137,46 @@ Problem bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k
                              constants_inputs(sys, k), false, true, [k](const proofs::ProofSystem& s, const auto& c) {
                                return proofs::vdot_minus_rhs_eq9(s, k, c);
                              });
+}
+
+namespace {
+
+std::vector<double> robust_inputs(const proofs::ProofSystem& sys, const proofs::Constants& k, const Vec3<double>& F) {
+  std::vector<double> v = constants_inputs(sys, k);
+  v.insert(v.end(), F.begin(), F.end());
+  return v;
+}
+
+}  // namespace
+
+Problem force_problem(const proofs::ProofSystem& sys, int joint, double sign) {
+  return closed_loop_problem(
+      sys, std::string(sign > 0 ? "" : "-") + "f_" + std::to_string(joint + 1),
+      {"loop.force", {static_cast<double>(joint), sign}}, problem_inputs(sys, {static_cast<double>(joint), sign}),
+      false, false, [joint, sign](const proofs::ProofSystem& s, const auto& c) {
+        using T = std::decay_t<decltype(c.V)>;
+        // The same force on every scalar (c.disturbance is set for the structured enclosures only).
+        const std::optional<Vec3<T>> f = proofs::structured_disturbance(s.plant, control::nominal_model(s.controller),
+                                                                        c.x, c.u.offset_sign, c.u.accel_offset);
+        return f ? T(sign * (*f)[joint]) : T(std::numeric_limits<double>::quiet_NaN());
+      });
+}
+
+Problem robust_bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k, const Vec3<double>& force) {
+  return closed_loop_problem(
+      sys, "dV/dt - RHS(9')",
+      {"loop.vdot_minus_rhs9_robust", {k.beta1, k.beta2, k.mu, k.e_smoothing, force[0], force[1], force[2]}},
+      robust_inputs(sys, k, force), false, true, [k, force](const proofs::ProofSystem& s, const auto& c) {
+        return proofs::vdot_minus_rhs_eq9_robust(s, k, force, c);
+      });
+}
+
+Problem robust_adequacy_problem(const proofs::ProofSystem& sys, const proofs::Constants& k, const Vec3<double>& force) {
+  return closed_loop_problem(
+      sys, "RHS(10') - LHS(10')",
+      {"loop.eq10_robust_gap", {k.beta1, k.beta2, k.mu, k.e_smoothing, force[0], force[1], force[2]}},
+      robust_inputs(sys, k, force), false, true,
+      [k, force](const proofs::ProofSystem& s, const auto& c) { return proofs::eq10_robust_gap(s, k, force, c); });
 }
 
 }  // namespace afsmc::certify

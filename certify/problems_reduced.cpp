@@ -51,13 +51,6 @@ Problem surface_problem(const proofs::ProofSystem& sys, int joint, double sign) 
 
 using G3 = GradInterval<3>;
 
-// The paper_terms value at (s, e*) on any scalar (proofs/paper_terms.hpp).
-template <class T>
-T reduced_value(const proofs::ProofSystem& sys, const proofs::Constants& k, const Vec3<T>& s,
-                const Vec3<double>& e_star) {
-  return proofs::eq10_gap_at(sys, k, s, e_star);
-}
-
 }  // namespace
 
 SurfaceHull surface_hull(const proofs::ProofSystem& sys, const Budget& b) {
@@ -85,26 +78,31 @@ Vec3<double> largest_error(const proofs::Region& r) {
   return e;
 }
 
-Problem adequacy_reduced_problem(const proofs::ProofSystem& sys, const proofs::Constants& k, const SurfaceHull& hull) {
+namespace {
+
+// The relaxation's problem over the hull for a value g(s, e*): RHS(10) − LHS(10), or (10′)'s with F.
+template <class Value>
+Problem reduced_problem(const proofs::ProofSystem& sys, const proofs::Constants& k, const SurfaceHull& hull,
+                        std::string name, Definition definition, Value value) {
   auto sp = std::make_shared<const proofs::ProofSystem>(sys);
   const SlidingDomain dom = sliding_domain(sys);
   const Vec3<double> e_star = largest_error(sys.region);
   Problem p;
-  p.name = "RHS(10) - LHS(10) over (s, max ||e||)";
-  p.definition = {"reduced.eq10_gap", {k.beta1, k.beta2, k.mu, k.e_smoothing, e_star[0], e_star[1], e_star[2]}};
+  p.name = std::move(name);
+  p.definition = std::move(definition);
   p.inputs = constants_inputs(sys, k);  // the hull is the box
   for (int i = 0; i < 3; ++i) {
     p.box.lo.push_back(hull.s[i].lower());
     p.box.hi.push_back(hull.s[i].upper());
   }
-  p.enclose = [sp, dom, k, e_star](const Box& box) {
+  p.enclose = [sp, dom, e_star, value](const Box& box) {
     BoxEnclosure out;
     const std::vector<double> c = box.centre();
     Deviations<3> dev;
     for (int j = 0; j < 3; ++j) dev.set(j, box.side(j), c[j]);
     Vec3<G3> s;
     for (int j = 0; j < 3; ++j) s[j] = G3::variable(box.side(j), c[j], j, &dev);
-    const G3 f = reduced_value(*sp, k, s, e_star);
+    const G3 f = value(*sp, s, e_star);
     if (!bounded(f.v)) return out;
     out.ok = true;
     out.value = f.v;
@@ -128,14 +126,38 @@ Problem adequacy_reduced_problem(const proofs::ProofSystem& sys, const proofs::C
     }
     return out;
   };
-  p.point = [sp, dom, k, e_star](const std::vector<double>& x) {
+  p.point = [sp, dom, e_star, value](const std::vector<double>& x) {
     PointValue v;
     const Vec3<double> s(x[0], x[1], x[2]);
-    v.value = reduced_value(*sp, k, s, e_star);
+    v.value = value(*sp, s, e_star);
     v.ok = std::isfinite(v.value);
     v.in_domain = in_domain(dom, s);
     return v;
   };
+  return p;
+}
+
+}  // namespace
+
+Problem adequacy_reduced_problem(const proofs::ProofSystem& sys, const proofs::Constants& k, const SurfaceHull& hull) {
+  const Vec3<double> e = largest_error(sys.region);
+  return reduced_problem(sys, k, hull, "RHS(10) - LHS(10) over (s, max ||e||)",
+                         {"reduced.eq10_gap", {k.beta1, k.beta2, k.mu, k.e_smoothing, e[0], e[1], e[2]}},
+                         [k](const proofs::ProofSystem& s, const auto& sv, const Vec3<double>& e_star) {
+                           return proofs::eq10_gap_at(s, k, sv, e_star);
+                         });
+}
+
+Problem robust_adequacy_reduced_problem(const proofs::ProofSystem& sys, const proofs::Constants& k,
+                                        const Vec3<double>& force, const SurfaceHull& hull) {
+  const Vec3<double> e = largest_error(sys.region);
+  Problem p = reduced_problem(sys, k, hull, "RHS(10') - LHS(10') over (s, max ||e||)",
+                              {"reduced.eq10_robust_gap",
+                               {k.beta1, k.beta2, k.mu, k.e_smoothing, e[0], e[1], e[2], force[0], force[1], force[2]}},
+                              [k, force](const proofs::ProofSystem& s, const auto& sv, const Vec3<double>& e_star) {
+                                return proofs::eq10_robust_gap_at(s, k, force, sv, e_star);
+                              });
+  p.inputs.insert(p.inputs.end(), force.begin(), force.end());
   return p;
 }
 

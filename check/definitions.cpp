@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "check/centred.hpp"
 #include "check/loop.hpp"
@@ -208,6 +209,35 @@ Function function_of(const proofs::ProofSystem& sys, const certify::Definition& 
           return T(c.Vdot - proofs::rhs_eq9(s, k, c));  // the direct difference: no structured drift here
         },
         false, true, t);
+  } else if (d.kind == "loop.force") {
+    require_params(d, 2, path);
+    const int joint = joint_of(d.params[0], path);
+    const double sign = d.params[1];
+    if (!(sign == 1.0 || sign == -1.0)) throw InputError(path + ".params[1]", "a sign must be 1 or -1");
+    f = loop_function(
+        sp,
+        [joint, sign](const proofs::ProofSystem& s, const auto& c) {
+          using T = std::decay_t<decltype(c.V)>;
+          // The lemma's force f_ext (+ w): NaN, so no leaf is proven, where the lemma does not apply.
+          const std::optional<Vec3<T>> force = lemma_force(s, c.x, c.u);
+          return force ? T(sign * (*force)[joint]) : T(kNaN);
+        },
+        false, false, t);
+  } else if (d.kind == "loop.vdot_minus_rhs9_robust" || d.kind == "loop.eq10_robust_gap") {
+    require_params(d, 7, path);
+    const proofs::Constants k = constants_of(d.params);
+    const Vec3<double> F(d.params[4], d.params[5], d.params[6]);
+    const bool bound = d.kind == "loop.vdot_minus_rhs9_robust";
+    f = loop_function(
+        sp,
+        [k, F, bound](const proofs::ProofSystem& s, const auto& c) {
+          using T = std::decay_t<decltype(c.V)>;
+          // eqs. (9′), (10′): the direct differences, as loop.vdot_minus_rhs9 and loop.eq10_gap.
+          const T power = proofs::force_power(F, c.u.s);
+          return bound ? T(c.Vdot - proofs::rhs_eq9(s, k, c) - power)
+                       : T(proofs::rhs_eq10(k, c) - proofs::switching_power(s, c) + power);
+        },
+        false, true, t);
   } else if (d.kind == "surface") {
     require_params(d, 2, path);
     const int joint = joint_of(d.params[0], path);
@@ -230,26 +260,33 @@ Function function_of(const proofs::ProofSystem& sys, const certify::Definition& 
       a.in_domain = true;
       return a;
     };
-  } else if (d.kind == "reduced.eq10_gap") {
-    require_params(d, 7, path);
+  } else if (d.kind == "reduced.eq10_gap" || d.kind == "reduced.eq10_robust_gap") {
+    const bool robust = d.kind == "reduced.eq10_robust_gap";
+    require_params(d, robust ? 10 : 7, path);
     const proofs::Constants k = constants_of(d.params);
     const Vec3<double> e_star(d.params[4], d.params[5], d.params[6]);
+    const Vec3<double> F = robust ? Vec3<double>(d.params[7], d.params[8], d.params[9]) : Vec3<double>::Zero();
+    // (10) at (s, e*), or (10′) with F (proofs/paper_terms.hpp).
+    auto gap = [sp, k, e_star, F, robust](const auto& s) {
+      using T = std::decay_t<decltype(s[0])>;
+      return robust ? T(proofs::eq10_robust_gap_at(*sp, k, F, s, e_star)) : T(proofs::eq10_gap_at(*sp, k, s, e_star));
+    };
     f.variables = 3;
-    f.over = [sp, k, e_star, t](const certify::Box& box) {
+    f.over = [gap, t](const certify::Box& box) {
       Enclosed e;
       BoxVariables<3> v(box);
       const Vec3<Centred<3>> s(v.x[0], v.x[1], v.x[2]);
-      const Centred<3> g = proofs::eq10_gap_at(*sp, k, s, e_star);
+      const Centred<3> g = gap(s);
       e.value = g.over;
       e.slope = slopes_of(g);
       e.side = sliding_side(t, {s[0].over, s[1].over, s[2].over});
       e.ok = e.value.finite();
       return e;
     };
-    f.at = [sp, k, e_star, t](const std::vector<double>& x) {
+    f.at = [gap, t](const std::vector<double>& x) {
       AtPoint a;
       const Vec3<Ball> s{Ball(x[0]), Ball(x[1]), Ball(x[2])};
-      a.value = proofs::eq10_gap_at(*sp, k, s, e_star);
+      a.value = gap(s);
       a.ok = a.value.finite();
       a.in_domain = in_sliding(t, Vec3<double>(x[0], x[1], x[2]));
       return a;

@@ -207,14 +207,15 @@ void rule_beta2(Context& x) {
   x.note("sup ||lambdadot||_2 = max_i sup |lambdadot_i| <= " + num(u) + " over the region (the closed loop)");
 }
 
-// The premises of the composition for (9) (certify/composition.hpp), decided on the study alone.
-void bound_premises(Context& x) {
+// The premises of the composition for (9) (certify/composition.hpp), decided on the study alone; for (9′)
+// (`robust`) f_ext and a plant that is the nominal model up to m1, m2, m3, Iz are admitted (the force lemma).
+void bound_premises(Context& x, bool robust = false) {
   const proofs::ProofSystem& s = x.sys;
-  if (!(s.plant.variant() == s.controller.nominal_variant && s.plant.parameters() == s.controller.nominal &&
-        s.region.parameter_deviation == 0.0))
-    x.problem("composition premise: the plant is not the controller's nominal model over the region");
+  if (robust ? !(plant_is_nominal(s) || mismatch_lemma_applies(s)) : !plant_is_nominal(s))
+    x.problem(robust ? "composition premise: the plant differs from the nominal model beyond m1, m2, m3, Iz"
+                     : "composition premise: the plant is not the controller's nominal model over the region");
   if (s.controller.law != control::Law::Derived) x.problem("composition premise: the law is not the derived one");
-  if (!(s.region.fext_max.cwiseAbs().maxCoeff() == 0.0))
+  if (!robust && !(s.region.fext_max.cwiseAbs().maxCoeff() == 0.0))
     x.problem("composition premise: f_ext is not 0 over the region");
   if (s.controller.kind == control::ControllerKind::Afsmc && !s.config.lambda_rate_with_control)
     x.problem("composition premise: beta2 bounds lambda-dot without the control's e_dd");
@@ -235,6 +236,78 @@ void bound_premises(Context& x) {
       if (!(m(i, j) - m(j, i)).over.exactly_zero())
         x.problem("composition premise: M is not proven symmetric over the region (entry " + std::to_string(i + 1) +
                   std::to_string(j + 1) + ")");
+}
+
+// F_i ≥ sup |f_i|, f = f_ext + w the force of the lemma (check/loop.hpp: lemma_force), per joint.
+void rule_force(Context& x) {
+  const Box region = region_box(x.sys.region);
+  if (!(plant_is_nominal(x.sys) || mismatch_lemma_applies(x.sys)))
+    x.problem("the force lemma does not apply: the plant differs from the nominal model beyond m1, m2, m3, Iz");
+  Vec3<double> F;
+  for (int i = 0; i < 3; ++i) {
+    const std::string n = "f_" + std::to_string(i + 1);
+    const double hi = x.sup_of(x.run_of("loop.force", {static_cast<double>(i), 1.0}, "sup " + n), region, "sup " + n);
+    const double lo =
+        x.sup_of(x.run_of("loop.force", {static_cast<double>(i), -1.0}, "sup -" + n), region, "sup -" + n);
+    F[i] = std::max(hi, lo);
+    x.claimed_at_least(joint_key("proven_upper", i), F[i]);
+    x.out.established.figures[joint_key("upper", i)] = x.claimed(joint_key("proven_upper", i));
+  }
+  x.note("sup |f_ext,i + w_i| <= [" + num(F[0]) + ", " + num(F[1]) + ", " + num(F[2]) +
+         "] over the region (the force lemma's f on the checker's loop)");
+}
+
+// The force bound F a (9′) or (10′) certificate states (figures force.jointN), established for its users.
+Vec3<double> claimed_force(Context& x) {
+  Vec3<double> F;
+  for (int i = 0; i < 3; ++i) {
+    F[i] = x.claimed(joint_key("force", i));
+    x.out.established.figures[joint_key("force", i)] = F[i];
+  }
+  if (!F.allFinite()) x.problem("the force bound F is not stated (figures force.joint1..3)");
+  return F;
+}
+
+// A run's F (params 4..6 of its definition, or 7..9 for the relaxation) against the certificate's F: a run with
+// a smaller F proves (9′) for the larger one, one with a larger F proves (10′) for the smaller one.
+void run_force(Context& x, const RunLog* r, std::size_t first, const Vec3<double>& F, bool at_most) {
+  if (!r) return;
+  const auto& p = r->definition.params;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t k = first + static_cast<std::size_t>(i);
+    const bool ok = p.size() > k && (at_most ? p[k] <= F[i] : p[k] >= F[i]);
+    if (!ok) x.problem("the run's F_" + std::to_string(i + 1) + " does not match the certificate's " + num(F[i]));
+  }
+}
+
+void rule_bound_robust(Context& x) {
+  const proofs::Constants used = used_constants(x);
+  const Vec3<double> F = claimed_force(x);
+  for (int i = 0; i < 3; ++i) {
+    const double proven = x.input("C.O9.force", joint_key("upper", i));
+    if (!(F[i] >= proven))
+      x.problem("F_" + std::to_string(i + 1) + " = " + num(F[i]) + " is below the proven sup |f_" +
+                std::to_string(i + 1) + "| = " + num(proven) + " of C.O9.force");
+  }
+  double upper = kNaN;
+  if (x.claimed("composition") == 1.0) {
+    bound_premises(x, true);
+    const Vec3<double> t = domain_thresholds(x.sys);
+    const double tmin = std::min({t[0], t[1], t[2]});
+    const Ball gap = Ball(x.input("C.O9.beta1", "upper")) - Ball(used.beta1);
+    upper = (Ball(0.5) * gap * Ball(tmin) * Ball(tmin)).upper();
+    x.note(
+        "composition lemma (trusted): with the force lemma, V-dot - RHS(9') = s^T M (lambdadot o e) + s^T f - "
+        "sum F_i |s_i| + 1/2 s^T Mdot s - RHS(10) <= 1/2 (beta1_p - beta1) t_min^2 = " +
+        num(upper) + " on D (|f_i| <= F_i); its premises re-derived");
+  } else {
+    const RunLog* r = x.run_of("loop.vdot_minus_rhs9_robust", {used.beta1, used.beta2, used.mu}, "V-dot - RHS(9')");
+    run_force(x, r, 4, F, true);
+    x.below(r, 0.0, region_box(x.sys.region), "V-dot - RHS(9') < 0", &upper);
+  }
+  x.claimed_at_least("proven_upper", upper);
+  x.out.established.figures["upper"] = x.claimed("proven_upper");
+  if (x.claims_certified_pass() && !(x.claimed("proven_upper") <= 0)) x.problem("(9') claimed with a positive bound");
 }
 
 void rule_bound(Context& x) {
@@ -262,8 +335,9 @@ void rule_bound(Context& x) {
   if (x.claims_certified_pass() && !(x.claimed("proven_upper") <= 0)) x.problem("(9) claimed with a positive bound");
 }
 
-void rule_adequacy(Context& x) {
+void rule_adequacy(Context& x, bool robust = false) {
   const proofs::Constants used = used_constants(x);
+  const Vec3<double> F = robust ? claimed_force(x) : Vec3<double>::Zero();
   const Box region = region_box(x.sys.region);
   double upper = kNaN;
   if (x.claimed("relaxation") == 1.0) {
@@ -278,21 +352,30 @@ void rule_adequacy(Context& x) {
     Vec3<double> e_star;
     for (int i = 0; i < 3; ++i)
       e_star[i] = std::max(std::abs(region.lo[proofs::block::e[i]]), std::abs(region.hi[proofs::block::e[i]]));
-    const RunLog* r = x.run_of("reduced.eq10_gap", {used.beta1, used.beta2, used.mu}, "RHS(10) - LHS(10) over s");
+    const RunLog* r =
+        robust ? x.run_of("reduced.eq10_robust_gap", {used.beta1, used.beta2, used.mu}, "RHS(10') - LHS(10') over s")
+               : x.run_of("reduced.eq10_gap", {used.beta1, used.beta2, used.mu}, "RHS(10) - LHS(10) over s");
+    if (robust) run_force(x, r, 7, F, false);
     if (r) {
       const auto& p = r->definition.params;
       for (int i = 0; i < 3; ++i) {
-        if (!(p.size() == 7 && p[4 + i] >= e_star[i]))
+        if (!(p.size() == (robust ? 10u : 7u) && p[4 + i] >= e_star[i]))
           x.problem("the relaxation's e* does not bound |e_" + std::to_string(i + 1) + "| on the region");
         if (!(r->root.lo[i] <= lo[i] && r->root.hi[i] >= hi[i]))
           x.problem("the relaxation's box of s_" + std::to_string(i + 1) + " [" + num(r->root.lo[i]) + ", " +
                     num(r->root.hi[i]) + "] does not contain its proven hull [" + num(lo[i]) + ", " + num(hi[i]) + "]");
       }
-      x.below(r, 0.0, r->root, "RHS(10) - LHS(10) < 0 over the hull of s", &upper);
+      x.below(r, 0.0, r->root,
+              robust ? "RHS(10') - LHS(10') < 0 over the hull of s" : "RHS(10) - LHS(10) < 0 over the hull of s",
+              &upper);
     }
     x.note(
         "relaxation lemma (trusted): RHS(10) - LHS(10) depends on the point only through s and ||e||, "
         "non-decreasing in ||e||; the hull of s and e* re-derived");
+  } else if (robust) {
+    const RunLog* r = x.run_of("loop.eq10_robust_gap", {used.beta1, used.beta2, used.mu}, "RHS(10') - LHS(10')");
+    run_force(x, r, 4, F, false);
+    x.below(r, 0.0, region, "RHS(10') - LHS(10') < 0", &upper);
   } else {
     const RunLog* r = x.run_of("loop.eq10_gap", {used.beta1, used.beta2, used.mu}, "RHS(10) - LHS(10)");
     x.below(r, 0.0, region, "RHS(10) - LHS(10) < 0", &upper);
@@ -303,7 +386,17 @@ void rule_adequacy(Context& x) {
 
 void rule_decrease(Context& x) {
   double upper = kNaN;
-  if (x.claimed("composition") == 1.0) {
+  if (x.claimed("composition") == 1.0 && x.claimed("composition.robust") == 1.0) {
+    // (9′) with F_b and (10′) with F_a compose when F_b ≤ F_a: V̇ ≤ u_b + RHS(9) + Σ F_b|s| ≤ u_b + u_a.
+    for (int i = 0; i < 3; ++i) {
+      const double fb = x.input("C.O9.bound.robust", joint_key("force", i));
+      const double fa = x.input("C.O10.adequacy.robust", joint_key("force", i));
+      if (!(fb <= fa)) x.problem("(9')'s F_" + std::to_string(i + 1) + " = " + num(fb) + " exceeds (10')'s " + num(fa));
+    }
+    upper = (Ball(x.input("C.O9.bound.robust", "upper")) + Ball(x.input("C.O10.adequacy.robust", "upper"))).upper();
+    x.note("composition lemma (trusted): V-dot = (V-dot - RHS(9')) + (RHS(10') - LHS(10')), so sup V-dot <= " +
+           num(upper));
+  } else if (x.claimed("composition") == 1.0) {
     upper = (Ball(x.input("C.O9.bound", "upper")) + Ball(x.input("C.O10.adequacy", "upper"))).upper();
     x.note("composition lemma (trusted): V-dot = (V-dot - RHS(9)) + (RHS(10) - LHS(10)), so sup V-dot <= " +
            num(upper));
@@ -644,8 +737,12 @@ const char* to_string(Finding f) {
 std::vector<std::string> rule_inputs(const certify::CertificateFile& f) {
   if (f.certificate == "C.O9.bound" || f.certificate == "C.O10.adequacy")
     return {"C.O5.mu", "C.O9.beta1", "C.O9.beta2"};
+  if (f.certificate == "C.O9.bound.robust") return {"C.O5.mu", "C.O9.beta1", "C.O9.beta2", "C.O9.force"};
+  if (f.certificate == "C.O10.adequacy.robust") return {"C.O5.mu", "C.O9.beta1", "C.O9.beta2"};
   if (f.certificate == "C.O10.decrease" && figure(f.evidence, "composition") == 1.0)
-    return {"C.O9.bound", "C.O10.adequacy"};
+    return figure(f.evidence, "composition.robust") == 1.0
+               ? std::vector<std::string>{"C.O9.bound.robust", "C.O10.adequacy.robust"}
+               : std::vector<std::string>{"C.O9.bound", "C.O10.adequacy"};
   if (f.certificate == "R.settling") return {"R.invariant"};
   if (f.certificate == "R.sampled") return {"R.invariant", "R.settling"};
   return {};
@@ -670,6 +767,7 @@ CertificateCheck check_certificate(const certify::CertificateFile& f, const std:
   const std::string& id = f.certificate;
   const bool supported = id == "C.O5.lambda_min" || id == "C.O5.mu" || id == "C.O9.beta1" || id == "C.O9.beta2" ||
                          id == "C.O9.bound" || id == "C.O10.adequacy" || id == "C.O10.decrease" || id == "R.reaching" ||
+                         id == "C.O9.force" || id == "C.O9.bound.robust" || id == "C.O10.adequacy.robust" ||
                          id == "R.invariant" || id == "R.settling" || id == "R.sampled";
   if (!supported) {
     out.finding = Finding::Unchecked;
@@ -690,6 +788,9 @@ CertificateCheck check_certificate(const certify::CertificateFile& f, const std:
   else if (id == "C.O9.beta2") rule_beta2(x);
   else if (id == "C.O9.bound") rule_bound(x);
   else if (id == "C.O10.adequacy") rule_adequacy(x);
+  else if (id == "C.O9.force") rule_force(x);
+  else if (id == "C.O9.bound.robust") rule_bound_robust(x);
+  else if (id == "C.O10.adequacy.robust") rule_adequacy(x, true);
   else if (id == "C.O10.decrease") rule_decrease(x);
   else if (id == "R.reaching") rule_reaching(x);
   else if (id == "R.invariant") rule_invariant(x);

@@ -114,4 +114,33 @@ T vdot_minus_rhs_eq9(const ProofSystem& sys, const Constants& k, const ClosedLoo
   return T(c.Vdot - rhs_eq9(sys, k, c));
 }
 
+// ---- The corrected theorem under a disturbance (control/DERIVATION.md, step 9) ----
+// With the structured loop's force f = f_ext + w (w the mismatch force of a deviated plant) bounded by
+// |f_i| ≤ F_i over the region, its term sᵀf in V̇ is at most Σ F_i |s_i|, so
+//   (9′)  V̇ ≤ RHS(9) + Σ F_i |s_i|,   (10′)  Σ K_i s_i sw(s_i) > RHS(10) + Σ F_i |s_i|  on D,
+// and (9′) with (10′) give V̇ < 0 on D. F = 0 is the paper's (9) and (10).
+template <class T>
+T force_power(const Vec3<double>& F, const Vec3<T>& s) {
+  T p(0.0);
+  for (int i = 0; i < 3; ++i) p += T(F[i] * sabs(s[i]));
+  return p;
+}
+// RHS(10′) − LHS(10′) at (s, e), as eq10_gap_at.
+template <class T>
+T eq10_robust_gap_at(const ProofSystem& sys, const Constants& k, const Vec3<double>& F, const Vec3<T>& s,
+                     const Vec3<double>& e) {
+  return T(eq10_gap_at(sys, k, s, e) + force_power(F, s));  // eq. (10′)
+}
+// RHS(10′) − LHS(10′) at a closed-loop point.
+template <class T>
+T eq10_robust_gap(const ProofSystem& sys, const Constants& k, const Vec3<double>& F, const ClosedLoopPoint<T>& c) {
+  return T(rhs_eq10(k, c) - switching_power(sys, c) + force_power(F, c.u.s));  // eq. (10′)
+}
+// V̇ − RHS(9′) = V̇ − RHS(9) − Σ F_i |s_i|.
+template <class T>
+T vdot_minus_rhs_eq9_robust(const ProofSystem& sys, const Constants& k, const Vec3<double>& F,
+                            const ClosedLoopPoint<T>& c) {
+  return T(vdot_minus_rhs_eq9(sys, k, c) - force_power(F, c.u.s));  // eq. (9′)
+}
+
 }  // namespace afsmc::proofs

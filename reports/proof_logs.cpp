@@ -24,7 +24,12 @@ double log_figure(const Evidence& e, const std::string& key) {
 
 std::vector<std::string> certificate_uses(const Evidence& c) {
   if (c.id == "C.O9.bound" || c.id == "C.O10.adequacy") return {"C.O5.mu", "C.O9.beta1", "C.O9.beta2"};
-  if (c.id == "C.O10.decrease" && log_figure(c, "composition") == 1.0) return {"C.O9.bound", "C.O10.adequacy"};
+  if (c.id == "C.O9.bound.robust") return {"C.O5.mu", "C.O9.beta1", "C.O9.beta2", "C.O9.force"};
+  if (c.id == "C.O10.adequacy.robust") return {"C.O5.mu", "C.O9.beta1", "C.O9.beta2"};
+  if (c.id == "C.O10.decrease" && log_figure(c, "composition") == 1.0)
+    return log_figure(c, "composition.robust") == 1.0
+               ? std::vector<std::string>{"C.O9.bound.robust", "C.O10.adequacy.robust"}
+               : std::vector<std::string>{"C.O9.bound", "C.O10.adequacy"};
   if (c.id == "R.settling") return {"R.invariant"};
   if (c.id == "R.sampled") return {"R.invariant", "R.settling"};
   return {};

@@ -19,9 +19,14 @@ std::string num(double x) { return std::isnan(x) ? "—" : fmt_num(x, 8); }
 
 // How a condition was decided, from its evidence (certify/certify.cpp sets the flags).
 std::string method_of(const Evidence& e) {
-  if (figure_or_nan(&e, "composition") == 1.0)
-    return e.id == "C.O10.decrease" ? "composition of `C.O9.bound`, `C.O10.adequacy`"
-                                    : "composition of `C.O5.mu`, `C.O9.beta1`, `C.O9.beta2`";
+  if (figure_or_nan(&e, "composition") == 1.0) {
+    if (e.id == "C.O10.decrease")
+      return figure_or_nan(&e, "composition.robust") == 1.0
+                 ? "composition of `C.O9.bound.robust`, `C.O10.adequacy.robust`"
+                 : "composition of `C.O9.bound`, `C.O10.adequacy`";
+    return e.id == "C.O9.bound.robust" ? "composition of `C.O5.mu`, `C.O9.beta1`, `C.O9.beta2`, `C.O9.force`"
+                                       : "composition of `C.O5.mu`, `C.O9.beta1`, `C.O9.beta2`";
+  }
   if (figure_or_nan(&e, "relaxation") == 1.0) return "relaxation in s";
   return "branch-and-bound";
 }

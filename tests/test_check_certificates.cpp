@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 
 #include "certify/certify.hpp"
@@ -361,6 +362,98 @@ TEST_CASE("the mismatch lemma: a deviated, disturbed plant's sliding-rate run re
   CHECK(c.well_formed);
   CHECK(c.certified_below);
   CHECK(c.failures.empty());
+}
+
+namespace {
+
+// configs/robust.toml's C.* chain with its proof logs, checked once: C.O9.force (F = sup |f_ext + w|), (9') by
+// composition, (10') by the relaxation in s, and C.O10.decrease composed from them.
+struct RobustLogs {
+  std::vector<CertificateFile> files;
+  std::vector<check::CertificateCheck> checks;
+  std::map<std::string, check::Established> established;
+};
+
+const RobustLogs& robust_logs() {
+  static const RobustLogs logs = [] {
+    RobustLogs l;
+    const study::Study st = study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/robust.toml");
+    certify::ProofRecorder rec;
+    certify::CertifyConfig cfg = st.certify;
+    cfg.threads = 2;
+    const std::vector<Evidence> ev =
+        certify::certify_obligations(study::proof_system(st), cfg, certify::SearchedConstants{}, {},
+                                     {"C.O5.mu", "C.O9.beta1", "C.O9.beta2", "C.O9.force", "C.O9.bound.robust",
+                                      "C.O10.adequacy.robust", "C.O10.decrease"},
+                                     {}, nullptr, &rec);
+    for (const Evidence& e : ev) l.files.push_back(round_trip(reports::proof_log_of(st, e, rec)));
+    l.checks = check_all(l.files);
+    for (const auto& c : l.checks) l.established[c.id] = c.established;
+    return l;
+  }();
+  return logs;
+}
+
+// One file re-checked against the established figures of the others (as check_logs hands them over).
+check::CertificateCheck recheck(const CertificateFile& f, const std::map<std::string, check::Established>& inputs) {
+  return check::check_certificate(f, inputs, options());
+}
+
+}  // namespace
+
+TEST_CASE("the corrected theorem's proof logs re-check on Arb, and an F below C.O9.force's or a (9') with more F fails",
+          "[check]") {
+  const RobustLogs& l = robust_logs();
+  REQUIRE(l.files.size() == 7);
+  std::vector<CertificateFile> files = l.files;
+  REQUIRE(file_of(files, "C.O10.decrease").evidence["figures"]["composition.robust"].get<double>() == 1.0);
+  for (const auto& c : l.checks) {
+    INFO(c.id << ": " << all_problems(c));
+    CHECK(c.finding == check::Finding::Holds);
+  }
+  CHECK(finding(l.checks, "C.O10.decrease").established.figures.at("upper") < 0);
+
+  // Negative control: (9') with F_1 below C.O9.force's proven sup |f_1| (f_ext's bound alone) fails.
+  CertificateFile bound = file_of(files, "C.O9.bound.robust");
+  REQUIRE(recheck(bound, l.established).finding == check::Finding::Holds);
+  bound.evidence["figures"]["force.joint1"] = 5.0;
+  const auto b = recheck(bound, l.established);
+  INFO(all_problems(b));
+  CHECK(b.finding == check::Finding::Fails);
+  CHECK(mentions(b, "below the proven sup |f_1|"));
+
+  // Negative control: C.O9.force's joint-1 leaves lowered to f_ext's bound fail, naming a leaf.
+  CertificateFile force = file_of(files, "C.O9.force");
+  std::size_t lowered = 0;
+  for (RunLog& r : force.runs)
+    if (r.definition.kind == "loop.force" && r.definition.params.at(0) == 0.0) {
+      for (TreeNode& n : r.nodes)
+        if (n.kind == TreeNode::Kind::Closed && n.bound > 5.0) {
+          n.bound = 5.0;
+          ++lowered;
+        }
+      r.upper = std::min(r.upper, 5.0);
+    }
+  REQUIRE(lowered >= 1);
+  force.evidence["figures"]["proven_upper.joint1"] = 5.0;
+  const auto f = recheck(force, l.established);
+  INFO(all_problems(f));
+  CHECK(f.finding == check::Finding::Fails);
+  CHECK(mentions(f, "leaf "));
+
+  // Negative control: a decrease composed from a (10') stated for less F than (9')'s fails. The (10') itself
+  // holds: its run, with the larger F, proves it for the smaller one.
+  CertificateFile adequacy = file_of(files, "C.O10.adequacy.robust");
+  adequacy.evidence["figures"]["force.joint2"] = 0.5 * adequacy.evidence["figures"]["force.joint2"].get<double>();
+  const auto a = recheck(adequacy, l.established);
+  INFO(all_problems(a));
+  CHECK(a.finding == check::Finding::Holds);
+  std::map<std::string, check::Established> with_less = l.established;
+  with_less["C.O10.adequacy.robust"] = a.established;
+  const auto d = recheck(file_of(files, "C.O10.decrease"), with_less);
+  INFO(all_problems(d));
+  CHECK(d.finding == check::Finding::Fails);
+  CHECK(mentions(d, "exceeds (10')'s"));
 }
 
 TEST_CASE("seeded class: a factored form with a term dropped cannot certify itself", "[check]") {
