@@ -7,25 +7,20 @@
 
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
+#include "common/json_input.hpp"
 
 namespace afsmc::check {
 
 std::vector<CertificateCheck> check_files(const std::vector<std::string>& paths, const CheckOptions& options) {
   std::vector<certify::CertificateFile> files;
   for (const std::string& path : paths) {
-    const std::string text = read_text_file(path, "proof log", kMaxProofLogBytes);
-    if (text.size() > kMaxProofLogBytes)
-      throw InputError(path, "larger than " + std::to_string(kMaxProofLogBytes) + " bytes: not a proof log");
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(path, std::string("not JSON (truncated or damaged?): ") + e.what());
-    }
+    const nlohmann::json j = read_json_file(path, "proof log", kMaxProofLogBytes, path);
     try {
       files.push_back(certify::certificate_file_from_json(j));
     } catch (const InputError& e) {
       throw InputError(path + ": " + e.field(), e.reason());
+    } catch (const nlohmann::json::exception& e) {  // a field of another type: bad input, not exit 70
+      throw InputError(path, std::string("a value of another type than expected (") + e.what() + ")");
     }
   }
   return check_logs(files, paths, options);

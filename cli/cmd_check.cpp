@@ -194,6 +194,9 @@ int check_shard(const CheckOptions& o, study::Study s, int cases, std::uint64_t 
 }
 
 int run_check(const CheckOptions& o) {
+  // Parsed first, whatever runs: a wrong value is exit 2 with --shard and --from too (the output never depends
+  // on it).
+  const int threads = static_cast<int>(parse_optional_integer(o.threads, "--threads", 0, 1024).value_or(0));
   if (!o.from.empty()) return check_from(o);
   if (!o.out.empty() && o.shard.empty()) throw InputError("--out", "is the part file of --shard: give --shard K/N");
   const study::Study s = study::load_study_or_default(o.config);  // InputError -> exit 2
@@ -209,8 +212,6 @@ int run_check(const CheckOptions& o) {
       reporter.update("properties (" + id + ")", "properties", k, n);
     };
   }
-  const int threads =
-      static_cast<int>(parse_optional_integer(o.threads, "--threads", 0, 1024).value_or(0));  // output unchanged by it
   const properties::SuiteRun run = properties::run_suite(cfg, cases, seed, o.only, progress, threads);
   reporter.clear();
   if (o.json) print_json(s, o, cases, seed, run);

@@ -19,6 +19,7 @@
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "common/fnv1a.hpp"
+#include "common/json_input.hpp"
 #include "common/limits.hpp"
 #include "common/text.hpp"
 #include "proofs/region_point.hpp"
@@ -83,13 +84,7 @@ struct FromEvidence {
 };
 
 FromEvidence from_results(const std::string& path, const std::string& id) {
-  const std::string text = read_text_file(path, "results file", limits::kMaxInputFileBytes * 64);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError("--results", path + " is not JSON: " + e.what());
-  }
+  const nlohmann::json j = read_json_file(path, "results file", limits::kMaxInputFileBytes * 64, path);
   FromEvidence out;
   if (!j.contains("reproducibility") || !j["reproducibility"].contains("config_hash_fnv1a64") ||
       !j["reproducibility"]["config_hash_fnv1a64"].is_string())

@@ -2,9 +2,11 @@
 // --shard K/N) into the complete campaign, byte for byte what --shard 1/1 writes; refuses parts of different
 // campaigns or a missing or duplicated shard (exit 2, naming what differs). Exit 5 when the shards share the
 // proof chain and the trajectory sets and they need another round (`--continue`).
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -21,7 +23,19 @@ struct MergeOptions {
   std::string out;
 };
 
+// Whether `a` and `b` name one file: the same inode, or the same path once normalised (a file not there yet).
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec, ea, eb;
+  if (std::filesystem::equivalent(a, b, ec)) return true;
+  const auto ca = std::filesystem::weakly_canonical(a, ea), cb = std::filesystem::weakly_canonical(b, eb);
+  return !ea && !eb && ca == cb;
+}
+
 int run_merge(const MergeOptions& o) {
+  // The merge must not overwrite one of its own inputs: a failed round could not be merged again.
+  for (const auto& path : o.parts)
+    if (same_file(path, o.out))
+      throw InputError("--out", "is the part " + path + " being merged: write the merge elsewhere");
   check_writable(o.out);
   std::vector<std::pair<std::string, reports::CampaignPart>> parts;
   for (const auto& path : o.parts) parts.emplace_back(path, reports::read_part(path));

@@ -62,6 +62,9 @@ int run_model(const ModelOptions& o) {
   const std::uint64_t seed = o.seed ? parse_seed(*o.seed, "--seed") : 1;
   const auto samples = static_cast<std::size_t>(
       parse_optional_integer(o.samples, "--samples", 1, limits::kMaxBoxSamples).value_or(4096));
+  // Validated with --box too, which does not use them: a value given is never silently ignored when wrong.
+  const Vec3<double> q = parse_vec3(o.q, "--q");
+  const Vec3<double> qd = parse_vec3(o.qd, "--qd");
   const model::Model<double> m(variant, model::Parameters<double>{});
   if (o.box) {
     const model::StateBox box;
@@ -75,8 +78,6 @@ int run_model(const ModelOptions& o) {
     }
     return overall(checks) == Verdict::Pass ? kExitOk : kExitRejected;
   }
-  const Vec3<double> q = parse_vec3(o.q, "--q");
-  const Vec3<double> qd = parse_vec3(o.qd, "--qd");
   const auto checks = model::pointwise_checks(m, q, qd);
   const auto C = m.C(q, qd);
   if (o.json) {

@@ -2,10 +2,12 @@
 // CSV data, results.json, timings.md) to a directory, with the certificates' proof logs (certificates/) and
 // their re-check by the independent checker (proof-logs.md).
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include "cli/command.hpp"
@@ -38,6 +40,16 @@ struct ReportOptions {
   std::optional<std::string> threads;  // the checker's threads
 };
 
+// The report folder, written as a whole (common/file_io.hpp): a folder that holds a report (or nothing) is
+// replaced, any other refused before computing, since replacing it would delete its files.
+DirectoryWrite report_folder(const std::string& dir) {
+  return DirectoryWrite(dir, [](const std::string& existing) {
+    std::error_code ec;
+    return std::filesystem::exists(std::filesystem::path(existing) / "stability.md", ec) ||
+           std::filesystem::is_empty(existing, ec);
+  });
+}
+
 // The report of a merged campaign: its units, the cheap steps recomputed, rendered as the campaign's own
 // command would have.
 int report_from(const ReportOptions& o) {
@@ -46,10 +58,12 @@ int report_from(const ReportOptions& o) {
                      "takes the configuration and options from the campaign file: drop --config, --quick, "
                      "--committed and --shard");
   const reports::CampaignPart part = reports::read_merged_part(o.from, "report");
+  DirectoryWrite folder = report_folder(o.out);
   reports::CollectOptions collect = reports::assembly_options(part.header, part.units);
   collect.progress = &std::cerr;
   const reports::Collected c = reports::collect(reports::campaign_study(part.header), collect);
-  reports::write_report(o.out, c.results, c.timings, part.header.render);
+  folder.fill([&](const std::string& dir) { reports::write_report(dir, c.results, c.timings, part.header.render); });
+  folder.commit();
   std::cout << "report written to " << o.out << "/stability.md: overall verdict "
             << to_string(reports::overall_gating(c.results)) << " (" << c.timings.total() << " s)\n";
   return kExitOk;
@@ -95,6 +109,7 @@ int run_report(const ReportOptions& o) {
   if (o.no_recheck && !logs)
     throw InputError("--no-recheck", "no proof logs to re-check here (--quick, --committed or certify.pieces != 1)");
   const long threads = o.threads ? parse_integer(*o.threads, "--threads", 0, 1024) : 0;
+  DirectoryWrite folder = report_folder(o.out);  // every file into a sibling first, renamed when complete
   certify::ProofRecorder recorder;
   if (logs) collect.recorder = &recorder;
   collect.progress = &std::cerr;
@@ -107,15 +122,18 @@ int run_report(const ReportOptions& o) {
   if (logs) {
     if (!o.no_recheck) std::cerr << "afsmc: re-checking the proof logs on Arb (check/README.md) ...\n";
     const reports::EvidenceGroup* g = c.results.group("certificates");
-    checked = reports::write_checked_proof_logs(
-        reports::report_proof_logs(o.out), s, g ? g->items : std::vector<Evidence>{}, recorder, !o.no_recheck,
-        threads > 0 ? static_cast<int>(threads) : static_cast<int>(std::thread::hardware_concurrency()));
+    folder.fill([&](const std::string& dir) {
+      checked = reports::write_checked_proof_logs(
+          reports::report_proof_logs(dir), s, g ? g->items : std::vector<Evidence>{}, recorder, !o.no_recheck,
+          threads > 0 ? static_cast<int>(threads) : static_cast<int>(std::thread::hardware_concurrency()));
+    });
     if (checked->rechecked) {
       c.timings.steps.emplace_back("proof-log re-check on Arb", checked->seconds);
       c.timings.wall += checked->seconds;
     }
   }
-  reports::write_report(o.out, c.results, c.timings, render);
+  folder.fill([&](const std::string& dir) { reports::write_report(dir, c.results, c.timings, render); });
+  folder.commit();
   std::cout << "report written to " << o.out << "/stability.md: overall verdict "
             << to_string(reports::overall_gating(c.results)) << " (" << c.timings.total() << " s)\n";
   if (!checked) return kExitOk;

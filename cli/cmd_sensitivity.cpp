@@ -56,6 +56,7 @@ int run_sensitivity(const SensitivityCliOptions& o) {
   if (o.seed) co.seed = parse_seed(*o.seed, "--seed");
   co.only = split_ids(o.only);
   co.progress = &std::cerr;
+  sensitivity::campaign_faults(s, co);  // an unknown --only id is exit 2 before the directory is created
   std::string md_path;
   if (!o.out.empty()) {
     std::error_code ec;

@@ -4,7 +4,6 @@
 // (singular/indefinite/non-finite M: the model cannot be evaluated there); 1 for any other failed run.
 // A Monte Carlo campaign shards: `--shard K/N --out part.json` runs every N-th run (reports/campaign.hpp),
 // `afsmc merge` joins the parts, `--from merged.json` prints what the unsharded campaign prints.
-#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -52,12 +51,10 @@ control::ControllerKind parse_kind(const std::string& name) {
   throw InputError("--controller", "unknown controller '" + name + "' (expected afsmc, smc or ctc)");
 }
 
+// Through a temporary file renamed when complete: never a truncated CSV (a full disk), as merge, gate and
+// baseline write.
 void write_csv_file(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw IoError("cannot open " + path + " for writing");
-  write(out);
-  out.flush();
-  if (!out) throw IoError("cannot write " + path);
+  write_file_atomically(path, write);
 }
 
 nlohmann::json header_json(const study::Study& s, const sim::Scenario& sc, const control::ControllerConfig& cc) {
@@ -95,6 +92,7 @@ void print_metrics(std::ostream& os, const sim::Metrics& m) {
 
 int run_single(const SimulateOptions& o, const study::Study& s, const sim::Scenario& sc,
                const control::ControllerConfig& cc) {
+  if (!o.csv.empty()) check_writable(o.csv);  // exit 4 now, not after the run
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   sim::SimulationResult r = sim::run_scenario(plant, cc, sc, s.integrator, s.plant.torque_limit);
   const sim::Metrics m = sim::compute_metrics_or_fail(r, sim::boundary_layer(cc));
@@ -142,6 +140,7 @@ int run_campaign(const SimulateOptions& o, const study::Study& given, const sim:
               << "; print the merged campaign with afsmc simulate --from\n";
     return kExitOk;
   }
+  if (!o.csv.empty()) check_writable(o.csv);
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   const sim::MonteCarloResult r =
@@ -158,6 +157,7 @@ int simulate_from(const SimulateOptions& o) {
     throw InputError("--from",
                      "takes the configuration, scenario, controller and runs from the campaign file: drop --config, "
                      "--scenario, --controller, --monte-carlo, --shard and --out");
+  if (!o.csv.empty()) check_writable(o.csv);
   const reports::CampaignPart part = reports::read_merged_part(o.from, "monte-carlo");
   const study::Study s = reports::campaign_study(part.header);
   const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");

@@ -6,6 +6,21 @@
 #include "common/errors.hpp"
 #include "common/text.hpp"
 
+namespace {
+
+// An empty value is bad input, never "absent": `--baseline "$UNSET"` must not switch the regression check off, nor
+// `--shard ''` run a whole campaign. One check for every option of every subcommand (flags hold "true"), before
+// any work.
+void refuse_empty_values(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands())
+    for (const CLI::Option* opt : sub->get_options())
+      for (const std::string& value : opt->results())
+        if (value.empty())
+          throw afsmc::InputError(opt->get_name(), "empty value (give a value, or leave the option out)");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace afsmc;
   CLI::App app{"afsmc-verify: checks of the AFSMC paper's model, controller and stability argument"};
@@ -39,6 +54,7 @@ int main(int argc, char** argv) {
     return kExitInternal;
   }
   try {
+    refuse_empty_values(app);
     return action ? action() : kExitInternal;
   } catch (const InputError& e) {
     std::cerr << "afsmc: bad input: " << printable_message(e.what()) << "\n";

@@ -46,8 +46,9 @@ void validate(const FuzzyConfig& c, const std::string& path) {
 
 void validate(const SwitchingConfig& c, const std::string& path) {
   non_negative(c.K, path + ".K");
-  // φ divides s in sat(s/φ) and tanh(s/φ); sign(s) does not use it.
+  // φ divides s in sat(s/φ) and tanh(s/φ); sign(s) does not use it, but nan and inf are refused everywhere.
   if (c.kind != Switching::Sign) positive(c.phi, path + ".phi");
+  else finite(c.phi, path + ".phi");
 }
 
 void validate(const ControllerConfig& c, const std::string& path) {

@@ -1,14 +1,15 @@
 #include "reports/baseline.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "common/file_io.hpp"
+#include "common/json_input.hpp"
+#include "common/limits.hpp"
 #include "common/special_values.hpp"
 #include "reports/text_format.hpp"
 
@@ -126,12 +127,8 @@ std::string baseline_to_json(const Baseline& b) {
 }
 
 Baseline parse_baseline(const std::string& text, const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    bad(source, "$", std::string("not JSON: ") + e.what());
-  }
+  // Not JSON, a number outside the double range, too deep: bad input naming the field (source:$.metrics[2].value).
+  const nlohmann::json j = parse_json_text(text, source + ":$");
   if (!j.is_object()) bad(source, "$", "expected a JSON object");
   if (string_at(j, "format", source, "$") != kFormat)
     bad(source, "$.format", std::string("expected \"") + kFormat + "\"");
@@ -169,11 +166,15 @@ Baseline parse_baseline(const std::string& text, const std::string& source) {
 }
 
 Baseline load_baseline(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("--baseline", "cannot read '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_baseline(ss.str(), path);
+  std::string text;
+  try {
+    text = read_text_file(path, "baseline file", limits::kMaxInputFileBytes);
+  } catch (const IoError& e) {
+    throw InputError("--baseline", e.what());
+  }
+  if (text.size() > limits::kMaxInputFileBytes)
+    throw InputError("--baseline", "larger than " + std::to_string(limits::kMaxInputFileBytes) + " bytes");
+  return parse_baseline(text, path);
 }
 
 std::vector<MetricComparison> compare_to_baseline(const Baseline& b, const Results& r) {

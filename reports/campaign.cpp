@@ -217,7 +217,9 @@ nlohmann::json property_part_json(const std::vector<properties::RecordedCase>& c
   return {{"cases", out}};
 }
 
-std::vector<properties::RecordedCase> property_part_from_json(const nlohmann::json& j, const std::string& key) {
+namespace {
+
+std::vector<properties::RecordedCase> read_property_part(const nlohmann::json& j, const std::string& key) {
   const std::string field = "units." + key + ".cases";
   std::vector<properties::RecordedCase> out;
   const auto& cases = json_member(j, "cases", "units." + key);
@@ -234,6 +236,12 @@ std::vector<properties::RecordedCase> property_part_from_json(const nlohmann::js
     out.push_back(std::move(c));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<properties::RecordedCase> property_part_from_json(const nlohmann::json& j, const std::string& key) {
+  return reading_json("units." + key, [&] { return read_property_part(j, key); });
 }
 
 const nlohmann::json& unit_data(const CampaignUnits& units, const std::string& key) {
@@ -297,20 +305,36 @@ nlohmann::json trajectory_sets_json(const std::vector<Evidence>& evidence) {
   return {{"evidence", items}};
 }
 
-std::vector<Evidence> trajectory_sets_from_json(const nlohmann::json& j) {
+namespace {
+
+std::vector<Evidence> read_trajectory_sets(const nlohmann::json& j) {
   const std::string field = std::string("units.") + kTrajectorySets;
   std::vector<Evidence> out;
   for (const auto& e : json_member(j, "evidence", field)) out.push_back(evidence_from_json(e, field + ".evidence"));
   return out;
 }
 
-ProofChain proof_chain_from_json(const nlohmann::json& j) {
+}  // namespace
+
+std::vector<Evidence> trajectory_sets_from_json(const nlohmann::json& j) {
+  return reading_json(std::string("units.") + kTrajectorySets, [&] { return read_trajectory_sets(j); });
+}
+
+namespace {
+
+ProofChain read_proof_chain(const nlohmann::json& j) {
   const std::string field = std::string("units.") + kProofChain;
   ProofChain c;
   c.obligations = group_from(json_member(j, "obligations", field), field + ".obligations");
   const auto& certs = json_member(j, "certificates", field);
   if (!certs.is_null()) c.certificates = group_from(certs, field + ".certificates");
   return c;
+}
+
+}  // namespace
+
+ProofChain proof_chain_from_json(const nlohmann::json& j) {
+  return reading_json(std::string("units.") + kProofChain, [&] { return read_proof_chain(j); });
 }
 
 nlohmann::json property_unit_json(const PropertyUnit& u) {
@@ -332,7 +356,9 @@ nlohmann::json property_unit_json(const PropertyUnit& u) {
             {"classes", r.classes}}}};
 }
 
-PropertyUnit property_unit_from_json(const nlohmann::json& j, const std::string& key) {
+namespace {
+
+PropertyUnit read_property_unit(const nlohmann::json& j, const std::string& key) {
   const std::string field = "units." + key;
   PropertyUnit u;
   u.gating = json_member(j, "gating", field).get<bool>();
@@ -354,6 +380,12 @@ PropertyUnit property_unit_from_json(const nlohmann::json& j, const std::string&
   u.run.first_failure.detail = json_member(r, "first_failure_detail", rf).get<std::string>();
   u.run.classes = json_member(r, "classes", rf).get<std::map<std::string, int>>();
   return u;
+}
+
+}  // namespace
+
+PropertyUnit property_unit_from_json(const nlohmann::json& j, const std::string& key) {
+  return reading_json("units." + key, [&] { return read_property_unit(j, key); });
 }
 
 nlohmann::json monte_carlo_run_json(const sim::MonteCarloRun& run) {
@@ -380,7 +412,9 @@ nlohmann::json monte_carlo_run_json(const sim::MonteCarloRun& run) {
             {"lyapunov_intervals_outside", m.lyapunov_intervals_outside}}}};
 }
 
-sim::MonteCarloRun monte_carlo_run_from_json(const nlohmann::json& j, const std::string& key) {
+namespace {
+
+sim::MonteCarloRun read_monte_carlo_run(const nlohmann::json& j, const std::string& key) {
   const std::string field = "units." + key;
   sim::MonteCarloRun run;
   run.index = json_member(j, "index", field).get<int>();
@@ -406,6 +440,12 @@ sim::MonteCarloRun monte_carlo_run_from_json(const nlohmann::json& j, const std:
     jm.reached = json_member(joints[i], "reached", jf).get<bool>();
   }
   return run;
+}
+
+}  // namespace
+
+sim::MonteCarloRun monte_carlo_run_from_json(const nlohmann::json& j, const std::string& key) {
+  return reading_json("units." + key, [&] { return read_monte_carlo_run(j, key); });
 }
 
 namespace {

@@ -6,6 +6,9 @@
 
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
+#include "common/fnv1a.hpp"
+#include "common/json_input.hpp"
+#include "common/text.hpp"
 #include "reports/collect.hpp"
 #include "reports/json_fields.hpp"
 #include "reports/provenance.hpp"
@@ -15,9 +18,12 @@ namespace afsmc::reports {
 namespace {
 
 constexpr const char* kFormat = "afsmc-campaign-part";
-constexpr int kFormatVersion = 1;
-// A part holds evidence and per-run metrics, not series: far below this even for large campaigns.
-constexpr std::size_t kMaxPartBytes = std::size_t{1} << 30;
+// 2: the content digest (content_fnv1a64).
+constexpr int kFormatVersion = 2;
+constexpr const char* kDigestKey = "content_fnv1a64";
+// A part holds evidence and per-run metrics, not series: the largest campaign, 100 000 Monte Carlo runs
+// (limits::kMaxMonteCarloRuns) of ≈ 2.1 kB each, is ≈ 210 MB.
+constexpr std::size_t kMaxPartBytes = std::size_t{256} << 20;
 
 const auto& text = json_text;
 const auto& flag = json_flag;
@@ -122,7 +128,22 @@ nlohmann::json part_json(const CampaignPart& p) {
     for (const auto& [key, bytes] : p.units.ledger) ledger[key] = hex_of(bytes);
     j["ledger"] = ledger;
   }
+  j[kDigestKey] = part_digest(j);
   return j;
+}
+
+std::string part_digest(const nlohmann::json& j) {
+  // The compact dump of the object without the digest, member by member: what j.dump() of a copy without it
+  // gives, without copying a part of hundreds of megabytes.
+  std::string bytes = "{";
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (it.key() == kDigestKey) continue;
+      if (bytes.size() > 1) bytes += ',';
+      bytes += nlohmann::json(it.key()).dump() + ":" + it.value().dump();
+    }
+  }
+  return fnv1a64_hex(bytes + "}");
 }
 
 CampaignPart part_from_json(const nlohmann::json& j, const std::string& source) {
@@ -154,19 +175,18 @@ CampaignPart part_from_json(const nlohmann::json& j, const std::string& source) 
       p.units.ledger[key] = bytes_of_hex(hex.get<std::string>(), source + ".ledger." + key);
     }
   }
+  // Last, so that a malformed field is named as such: a part damaged in transit (or edited) whose fields still
+  // read, which a merge would otherwise take when every copy of a shared unit is damaged alike.
+  const std::string digest = text(j, kDigestKey, source);
+  if (digest != part_digest(j))
+    throw InputError(source + "." + kDigestKey,
+                     "is " + quote_input(digest) + ", the content's is " + part_digest(j) +
+                         ": the part was changed after it was written (damaged in transit?)");
   return p;
 }
 
 CampaignPart read_part(const std::string& path) {
-  const std::string bytes = read_text_file(path, "campaign part", kMaxPartBytes);
-  if (bytes.size() > kMaxPartBytes) throw InputError(path, "larger than " + std::to_string(kMaxPartBytes) + " bytes");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(bytes);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, std::string("not JSON: ") + e.what());
-  }
-  return part_from_json(j, path);
+  return part_from_json(read_json_file(path, "campaign part", kMaxPartBytes, path), path);
 }
 
 std::string command_line_of(const std::string& command) {

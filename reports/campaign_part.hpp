@@ -40,10 +40,16 @@ struct CampaignPart {
   std::size_t pending = 0, unused = 0;
 };
 
+// The part's JSON, its content digest (part_digest) included.
 nlohmann::json part_json(const CampaignPart& p);
-// Throws InputError naming `source` and the field for a file that is not a part of this version.
+// FNV-1a 64 of the canonical bytes of a part's JSON (its compact dump) without the digest member: the
+// "content_fnv1a64" that part_json() stores and part_from_json() checks.
+std::string part_digest(const nlohmann::json& j);
+// Throws InputError naming `source` and the field for a file that is not a part of this version, or whose
+// content does not match its digest.
 CampaignPart part_from_json(const nlohmann::json& j, const std::string& source);
-// Reads and parses a part file (InputError for malformed content, IoError when unreadable).
+// Reads and parses a part file, bounded (256 MiB, nesting 64: common/json_input.hpp); InputError for malformed
+// content, IoError when unreadable.
 CampaignPart read_part(const std::string& path);
 // How a user runs the campaign's command: "afsmc gate", "afsmc simulate --monte-carlo", ...
 std::string command_line_of(const std::string& command);

@@ -43,7 +43,9 @@ Strength strength_of(const std::string& s, const std::string& field) {
 
 }  // namespace
 
-Evidence evidence_from_json(const nlohmann::json& j, const std::string& field) {
+namespace {
+
+Evidence read_evidence(const nlohmann::json& j, const std::string& field) {
   Evidence e;
   e.id = text(j, "id", field);
   e.equation = text(j, "equation", field);
@@ -76,6 +78,12 @@ Evidence evidence_from_json(const nlohmann::json& j, const std::string& field) {
   for (const auto& [k, v] : at(j, "figures", field).items()) e.figures[k] = number(v, field + ".figures." + k);
   for (const auto& n : at(j, "notes", field)) e.notes.push_back(n.get<std::string>());
   return e;
+}
+
+}  // namespace
+
+Evidence evidence_from_json(const nlohmann::json& j, const std::string& field) {
+  return reading_json(field, [&] { return read_evidence(j, field); });
 }
 
 std::optional<EvidenceGroup> group_from_results_json(const nlohmann::json& results, const std::string& key) {

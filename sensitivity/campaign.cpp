@@ -141,18 +141,25 @@ Evidence kill_rate_evidence(const std::vector<Evidence>& faults, std::uint64_t s
   return e;
 }
 
-Campaign run_campaign(const study::Study& base, const CampaignOptions& o) {
-  using Clock = std::chrono::steady_clock;
+std::vector<Fault> campaign_faults(const study::Study& base, const CampaignOptions& o) {
   study::validate(base);
   std::vector<Fault> faults = fault_campaign(base, o.seed);
   for (Fault& h : harmless_changes(base, o.seed)) faults.push_back(std::move(h));
   for (const std::string& id : o.only)
     if (std::none_of(faults.begin(), faults.end(), [&](const Fault& f) { return f.id == id; }))
       throw InputError("--only", "no fault named \"" + id + "\"");
+  if (!o.only.empty())
+    std::erase_if(faults,
+                  [&](const Fault& f) { return std::find(o.only.begin(), o.only.end(), f.id) == o.only.end(); });
+  return faults;
+}
+
+Campaign run_campaign(const study::Study& base, const CampaignOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  const std::vector<Fault> faults = campaign_faults(base, o);
   Campaign c;
   c.group = {"sensitivity", "How much this gate would catch", false, {}};
   for (const Fault& f : faults) {
-    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), f.id) == o.only.end()) continue;
     study::validate(f.study);  // a fault is a valid configuration: the gate, not the parser, must catch it
     const auto start = Clock::now();
     const StagedOutcome g = staged_gate(f.study, o.last);

@@ -35,6 +35,11 @@ Evidence fault_evidence(const Fault& f, const StagedOutcome& g, Stage last, std:
 // The kill rate over the fault evidence of a campaign.
 Evidence kill_rate_evidence(const std::vector<Evidence>& faults, std::uint64_t seed);
 
+// The faults of the campaign on `base` (the seeded ones, then the harmless changes), those of `only` when given:
+// InputError for a base study the components refuse, and for an id in `only` that names no fault. Cheap: the
+// command line calls it before it creates anything.
+std::vector<Fault> campaign_faults(const study::Study& base, const CampaignOptions& o);
+
 // Throws InputError for a base study the components refuse, and for an id in `only` that names no fault.
 Campaign run_campaign(const study::Study& base, const CampaignOptions& o);
 

@@ -1,10 +1,17 @@
-// Fuzzing the configuration path with rapidcheck: each case takes a shipped configuration (configs/*.toml)
-// and applies a few generated mutations (deleted, duplicated or swapped lines; extreme numbers; values of
-// the wrong type or vector length; unknown keys; truncation; random bytes; deep or long keys and values),
-// then runs what `afsmc config` and `afsmc simulate` run: load + validate, the canonical print and its
-// round trip, and a short simulation of the first scenario. The property: the outcome is a documented exit
-// code (0 ok, 1 run not ok, 2 bad input, 3 model cannot be evaluated) and never an exception escaping, a
-// crash, or "ok" with a non-finite number; a bad-input message is printable and bounded.
+// Fuzzing the inputs with rapidcheck. The configuration path: each case takes a shipped configuration
+// (configs/*.toml) and applies a few generated mutations (deleted, duplicated or swapped lines; extreme numbers;
+// values of the wrong type or vector length; unknown keys; truncation; random bytes; deep or long keys and values),
+// then runs what `afsmc config` and `afsmc simulate` run: load + validate, the canonical print and its round trip,
+// and a short simulation of the first scenario. The property: the outcome is a documented exit code (0 ok, 1 run
+// not ok, 2 bad input, 3 model cannot be evaluated) and never an exception escaping, a crash, or "ok" with a
+// non-finite number; a bad-input message is printable and bounded.
+//
+// The JSON inputs (issue 41): a baseline and the parts of a check and a Monte Carlo campaign, mutated as text
+// (numbers outside the double range, truncation, random bytes, deep nesting, padding, lines) and as values (a
+// field of another type, removed, an extreme number; the part's digest recomputed or not, so that changed content
+// reaches the field readers), then read as `afsmc gate --baseline`, `afsmc merge` and `--from` read them: exit 0,
+// 2 (naming the file) or 4, never another exception. And every option of every subcommand given an empty value:
+// exit 2 naming the option, at once.
 //
 // The short simulation is cut to at most 20 samples, rk4_substeps <= 64 and max_steps <= 20000 so that a
 // case costs milliseconds. The fast test runs 300 cases from a fixed seed; the [long] campaign
@@ -12,22 +19,36 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "common/errors.hpp"
+#include "common/json_input.hpp"
+#include "properties/properties.hpp"
+#include "reports/baseline.hpp"
+#include "reports/campaign.hpp"
+#include "reports/campaign_part.hpp"
+#include "reports/collect.hpp"
 #include "simulation/metrics.hpp"
 #include "simulation/run_exit_code.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
+#include "test_helpers.hpp"
 
 using namespace afsmc;
 
@@ -316,4 +337,353 @@ TEST_CASE("fuzz campaign: many more mutated configurations (AFSMC_FUZZ_CASES)", 
   std::cout << "fuzz campaign (seed " << seed << "): " << c.histogram() << std::endl;
   INFO(failure);
   CHECK(failure.empty());
+}
+
+// --- JSON inputs: baselines and campaign parts (issue 41) ---
+namespace {
+
+// The texts mutated: a baseline, and shard 1/2 of a check and of a Monte Carlo campaign with their 2/2 siblings.
+struct JsonFixtures {
+  std::string baseline;
+  std::vector<std::string> parts;               // check 1/2, monte-carlo 1/2
+  std::vector<reports::CampaignPart> siblings;  // check 2/2, monte-carlo 2/2
+};
+
+const JsonFixtures& json_fixtures() {
+  static const JsonFixtures f = [] {
+    JsonFixtures out;
+    reports::Baseline b{"default", "0123456789abcdef", {}};
+    b.metrics.push_back({"scenario.constant.joint1.iae", 0.25, 0.1, 1e-6, "controller=afsmc"});
+    b.metrics.push_back({"scenario.constant.joint2.settling_time", std::nan(""), 0.1, 0.01, ""});
+    b.metrics.push_back({"monte_carlo.runs_failed", 0.0, 0.0, 0.0, "controller=afsmc;monte_carlo.runs=2"});
+    out.baseline = reports::baseline_to_json(b);
+    reports::CollectOptions o;
+    o.certificates = false;
+    o.tuning = false;
+    o.record_git_commit = false;
+    o.config_source = "fuzz";
+    study::Study check = study::default_study();
+    check.properties.cases = 1;
+    study::Study mc = study::default_study();
+    mc.monte_carlo.runs = 3;
+    for (auto& sc : mc.scenarios) sc.duration = 0.2;
+    for (const auto& [command, s] : {std::pair<std::string, study::Study>{"check", check}, {"monte-carlo", mc}}) {
+      const reports::CampaignHeader h = reports::campaign_header(command, s, o, {});
+      for (int k = 1; k <= 2; ++k) {
+        const reports::CampaignPart p{h, ShardSpec{k, 2}, reports::run_campaign_shard(s, o, ShardSpec{k, 2}, command)};
+        if (k == 1) out.parts.push_back(reports::part_json(p).dump(1) + "\n");
+        else out.siblings.push_back(p);
+      }
+    }
+    return out;
+  }();
+  return f;
+}
+
+enum JsonKind {
+  kJsonNumber,
+  kJsonTruncate,
+  kJsonRandomBytes,
+  kJsonDeep,
+  kJsonPadding,
+  kJsonLine,
+  kJsonRetype,
+  kJsonErase,
+  kJsonExtremeValue,
+  kJsonKinds
+};
+const char* kJsonKindNames[] = {"number token", "truncate",   "random bytes", "deep nesting", "padding",
+                                "line",         "other type", "erase field",  "extreme value"};
+const std::vector<std::string> kJsonNumbers{"1e999",
+                                            "-1e400",
+                                            "1e308",
+                                            "-1.7976931348623157e308",
+                                            "4.9e-324",
+                                            "1e-400",
+                                            "-0",
+                                            "0",
+                                            "-1",
+                                            "99999999999999999999",
+                                            "-9223372036854775809",
+                                            "18446744073709551615",
+                                            "2147483648",
+                                            "0.5",
+                                            "1e6"};
+
+// Positions of the number tokens of a JSON text (outside strings).
+std::vector<std::pair<std::size_t, std::size_t>> number_tokens(const std::string& t) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  bool in_string = false;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '-' || (c >= '0' && c <= '9')) {
+      std::size_t e = i;
+      while (e < t.size() && std::string("-+.eE0123456789").find(t[e]) != std::string::npos) ++e;
+      out.emplace_back(i, e - i);
+      i = e - 1;
+    }
+  }
+  return out;
+}
+
+// A value of a JSON document, by one of its leaves (json_pointer of flatten()).
+nlohmann::json::json_pointer json_leaf(const nlohmann::json& j, std::uint32_t pick) {
+  const nlohmann::json flat = j.flatten();
+  if (flat.empty() || !flat.is_object()) return nlohmann::json::json_pointer();
+  auto it = flat.begin();
+  std::advance(it, static_cast<long>(pick % flat.size()));
+  return nlohmann::json::json_pointer(it.key());
+}
+
+std::string mutate_json(const std::string& text, int kind, std::uint32_t where, std::uint32_t pick) {
+  switch (kind) {
+    case kJsonNumber:
+    case kJsonDeep: {
+      const auto tokens = number_tokens(text);
+      if (tokens.empty()) return text;
+      const auto [at, n] = tokens[where % tokens.size()];
+      const int depth = std::array{2, 63, 64, 65, 1000, 100000}[pick % 6];
+      const std::string value = kind == kJsonNumber ? kJsonNumbers[pick % kJsonNumbers.size()]
+                                                    : test::repeat("[", depth) + "0" + test::repeat("]", depth);
+      return text.substr(0, at) + value + text.substr(at + n);
+    }
+    case kJsonTruncate: return text.substr(0, where % (text.size() + 1));
+    case kJsonRandomBytes: {
+      std::string t = text;
+      for (int k = 0; k < 1 + static_cast<int>(pick % 4); ++k)
+        t.insert(t.begin() + static_cast<long>((where + 7u * k) % (t.size() + 1)), static_cast<char>(pick >> (8 * k)));
+      return t;
+    }
+    case kJsonPadding: {
+      std::string t = text;
+      t.insert(where % (t.size() + 1), std::string(pick % 5000, pick % 2 ? ' ' : '\n'));
+      return t;
+    }
+    case kJsonLine: {
+      std::vector<std::string> lines = split_lines(text);
+      if (lines.empty()) return text;
+      const std::size_t a = where % lines.size(), b = pick % lines.size();
+      if (pick % 3 == 0) lines.erase(lines.begin() + static_cast<long>(a));
+      else if (pick % 3 == 1) lines.insert(lines.begin() + static_cast<long>(a), lines[b]);
+      else std::swap(lines[a], lines[b]);
+      return join(lines);
+    }
+    default: break;
+  }
+  // As values: the text must be JSON for these.
+  nlohmann::json j;
+  try {
+    j = parse_json_text(text, "");
+  } catch (const InputError&) {
+    return text;
+  }
+  const nlohmann::json::json_pointer p = json_leaf(j, where);
+  if (p.empty()) return text;
+  if (kind == kJsonErase) {
+    nlohmann::json& parent = j.at(p.parent_pointer());
+    if (parent.is_array()) parent.erase(static_cast<std::size_t>(std::stoul(p.back())));
+    else parent.erase(p.back());
+  } else if (kind == kJsonRetype) {
+    static const std::vector<nlohmann::json> others{nullptr,
+                                                    true,
+                                                    "text",
+                                                    "",
+                                                    1,
+                                                    -1,
+                                                    2.5,
+                                                    nlohmann::json::array(),
+                                                    nlohmann::json::object(),
+                                                    {1, 2, 3},
+                                                    std::string(100000, 'x')};
+    j[p] = others[pick % others.size()];
+  } else {
+    static const std::vector<nlohmann::json> extremes{1e308,
+                                                      -1e308,
+                                                      4.9e-324,
+                                                      0,
+                                                      -1,
+                                                      std::numeric_limits<std::int64_t>::min(),
+                                                      std::numeric_limits<std::uint64_t>::max(),
+                                                      2147483648LL,
+                                                      100000,
+                                                      4097};
+    j[p] = extremes[pick % extremes.size()];
+  }
+  return j.dump(1);
+}
+
+// With the content's own digest: what a part changed and "re-sealed" would carry, so that the change reaches the
+// readers of the fields instead of the digest check.
+std::string resealed(const std::string& text) {
+  try {
+    nlohmann::json j = parse_json_text(text, "");
+    if (!j.is_object()) return text;
+    j["content_fnv1a64"] = reports::part_digest(j);
+    return j.dump(1);
+  } catch (const InputError&) {
+    return text;
+  }
+}
+
+// What `afsmc gate --baseline`, or `afsmc merge` of the part with its sibling and then `--from` of the merge,
+// exits with on `text`; any exception other than InputError and IoError escapes (and fails the property).
+int json_outcome(std::size_t fixture, const std::string& text) {
+  const std::string name = fixture == 0 ? "fuzz-baseline.json" : "fuzz-part.json";
+  try {
+    if (fixture == 0) {
+      reports::parse_baseline(text, name);
+      return kExitOk;
+    }
+    const std::filesystem::path path = test::temp_file("test_fuzz_json", name, text);
+    const reports::CampaignPart part = reports::read_part(path.string());
+    const reports::CampaignPart merged =
+        reports::merge_parts({{path.string(), part}, {"sibling.json", json_fixtures().siblings[fixture - 1]}});
+    if (merged.pending > 0) return kExitNextRound;
+    // As --from reads the merge: through its file, then every unit decoded.
+    const std::filesystem::path merged_path =
+        test::temp_file("test_fuzz_json", "fuzz-merged.json", part_json(merged).dump(1));
+    const reports::CampaignPart m = reports::read_merged_part(merged_path.string(), merged.header.command);
+    const study::Study s = reports::campaign_study(m.header);
+    if (m.header.command == "check") {
+      for (const properties::Property& p : properties::make_suite(properties::suite_config(s)))
+        reports::property_unit_of(s, p, m.units);
+    } else {
+      for (int i = 0; i < s.monte_carlo.runs; ++i) {
+        const std::string key = reports::monte_carlo_unit_key(i);
+        if (!m.units.data.count(key)) throw InputError(key, "missing");
+        reports::monte_carlo_run_from_json(m.units.data.at(key), key);
+      }
+    }
+    return kExitOk;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    RC_ASSERT(what.size() < 300000);
+    // Named: the file, or the merge (which names the files in its reason).
+    RC_ASSERT(what.find(name) != std::string::npos || what.find("merge") == 0 || what.find("units.") == 0 ||
+              what.find("monte_carlo:") == 0 || what.find("property:") == 0 || what.find("--from") == 0);
+    return kExitBadInput;
+  } catch (const IoError&) {
+    return kExitIoError;
+  }
+}
+
+std::string run_json_campaign(int cases, std::uint64_t seed, Campaign& c) {
+  using namespace rc::detail;
+  TestParams params = configuration().testParams;
+  params.maxSuccess = cases;
+  params.seed = seed;
+  TestMetadata meta;
+  meta.id = "fuzz.json";
+  meta.description = "mutated baselines and campaign parts keep the exit-code contract";
+  const auto property = [&c] {
+    const std::size_t fixture = *rc::gen::inRange<std::size_t>(0, 3);
+    std::string text = fixture == 0 ? json_fixtures().baseline : json_fixtures().parts[fixture - 1];
+    const int count = *rc::gen::inRange(1, 4);
+    std::string what;
+    for (int k = 0; k < count; ++k) {
+      const int kind = *rc::gen::resize(100, rc::gen::inRange(0, static_cast<int>(kJsonKinds)));
+      text = mutate_json(text, kind, *rc::gen::arbitrary<std::uint32_t>(), *rc::gen::arbitrary<std::uint32_t>());
+      what += std::string(k ? ", " : "") + kJsonKindNames[kind];
+      ++c.by_kind[kJsonKindNames[kind]];
+    }
+    if (fixture > 0 && *rc::gen::inRange(0, 3) > 0) text = resealed(text);  // mostly past the digest
+    RC_LOG() << "fixture " << fixture << ", mutations: " << what << "\n" << text.substr(0, 2000) << "\n";
+    const int code = json_outcome(fixture, text);
+    ++c.by_code[code];
+    ++c.cases;
+  };
+  const auto result = checkProperty(toProperty(property), meta, params);
+  if (result.template is<SuccessResult>()) return "";
+  std::ostringstream ss;
+  printResultMessage(result, ss);
+  return ss.str();
+}
+
+// `afsmc args`: the exit code and stderr (cut at 10 s: an option taken as absent starts computing).
+std::pair<int, std::string> run_afsmc(const std::string& args) {
+  const std::filesystem::path err = test::temp_dir("test_fuzz_json") / "stderr.txt";
+  const std::string cmd =
+      "timeout 10 " + test::afsmc_binary().string() + " " + args + " </dev/null >/dev/null 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::read_file(err)};
+}
+
+}  // namespace
+
+TEST_CASE("fuzz: mutated baselines and campaign parts keep the exit-code contract", "[fuzz][reliability]") {
+  Campaign c;
+  const std::string failure = run_json_campaign(300, seed_or(20261223), c);
+  INFO(failure);
+  CHECK(failure.empty());
+  INFO(c.histogram());
+  // Past the readers too: some merges complete, some are refused.
+  CHECK(c.by_code[kExitBadInput] > 0);
+  CHECK(c.by_code[kExitOk] > 0);
+}
+
+TEST_CASE("fuzz campaign: many more mutated baselines and parts (AFSMC_FUZZ_CASES)", "[fuzz][long]") {
+  const char* env = std::getenv("AFSMC_FUZZ_CASES");
+  const int cases = env ? std::atoi(env) : 5000;
+  REQUIRE(cases > 0);
+  Campaign c;
+  const std::uint64_t seed = seed_or(1);
+  const std::string failure = run_json_campaign(cases, seed, c);
+  std::cout << "fuzz campaign of the JSON inputs (seed " << seed << "): " << c.histogram() << std::endl;
+  INFO(failure);
+  CHECK(failure.empty());
+}
+
+TEST_CASE("fuzz: every option of every subcommand refuses an empty value, naming it, before any work",
+          "[fuzz][reliability][cli]") {
+  // The options as `--help` lists them, so that an option added later is covered too: "  --name TYPE ..." under
+  // Options, "  name TYPE ..." under Positionals; flags have no TYPE. A REQUIRED one is given a value when another
+  // is tested.
+  const auto help = [](const std::string& sub) {
+    const std::filesystem::path out = test::temp_dir("test_fuzz_json") / "help.txt";
+    std::system((test::afsmc_binary().string() + " " + sub + " --help >" + out.string() + " 2>&1").c_str());
+    return test::read_file(out);
+  };
+  std::vector<std::string> subcommands;
+  {
+    std::istringstream in(help(""));
+    bool listed = false;
+    for (std::string line; std::getline(in, line);) {
+      if (line == "Subcommands:") listed = true;
+      else if (listed && line.size() > 2 && line[2] != ' ')
+        subcommands.push_back(line.substr(2, line.find(' ', 2) - 2));
+    }
+  }
+  REQUIRE(subcommands.size() >= 14);
+  const std::regex option_line(R"(^  (?:-\w,)?(--[\w-]+|[\w-]+) [A-Z]+(?:[:\s].*)?$)");
+  int tested = 0;
+  for (const std::string& sub : subcommands) {
+    struct Option {
+      std::string name;
+      bool required;
+    };
+    std::vector<Option> options;
+    std::istringstream in(help(sub));
+    for (std::string line; std::getline(in, line);) {
+      std::smatch m;
+      if (std::regex_match(line, m, option_line))
+        options.push_back({m[1].str(), line.find(" REQUIRED") != std::string::npos});
+    }
+    for (const Option& o : options) {
+      std::string args = sub + " " + (o.name[0] == '-' ? o.name + " ''" : "''");
+      for (const Option& r : options)
+        if (r.required && r.name != o.name)
+          args += " " + (r.name[0] == '-' ? r.name + " " : std::string()) + "/nonexistent-afsmc/x.json";
+      INFO(args);
+      const auto [code, err] = run_afsmc(args);
+      CHECK(code == 2);
+      CHECK_THAT(err, Catch::Contains(o.name));
+      ++tested;
+    }
+  }
+  CHECK(tested >= 60);
 }

@@ -7,12 +7,14 @@
 #include <unistd.h>
 
 #include <sys/wait.h>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -287,4 +289,245 @@ TEST_CASE("afsmc eval replays a counterexample of the report, and refuses what i
       CHECK(c["value"].get<double>() == worst);
     }
   CHECK(seen);
+}
+
+// Issue 41: no exit 70 on any input, outputs all or none, empty values are errors.
+namespace {
+
+// Runs `afsmc args` under a file-size limit of `blocks` (of the shell's ulimit -f: 512 bytes for dash), as a full
+// disk: with SIGXFSZ ignored a write past it fails (EFBIG); without, the process is killed by the signal in the
+// middle of writing, as by kill -9 (no handler runs). The exit code, -1 when killed.
+int run_limited(const std::string& args, int blocks, bool ignore_signal) {
+  const std::string cmd = "ulimit -f " + std::to_string(blocks) + "; " + (ignore_signal ? "trap '' XFSZ; " : "") +
+                          "exec " + afsmc_binary().string() + " " + args + " >/dev/null 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A study whose whole report takes a fraction of a second: CTC (no proof chain), tiny budgets everywhere.
+const char* const kCheapReportStudy =
+    "[controller]\nkind = \"ctc\"\n[monte_carlo]\nruns = 2\n[properties]\ncases = 1\n[tuning]\nevaluations = 2\n"
+    "latin_hypercube = 1\nsweep_points = 2\n[[scenarios]]\nname = \"constant\"\nduration = 0.5\n";
+
+// Temporary siblings left next to `path` (path.tmp-*).
+int temporaries_of(const fs::path& path) {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(path.parent_path()))
+    n += entry.path().filename().string().rfind(path.filename().string() + ".tmp-", 0) == 0 ? 1 : 0;
+  return n;
+}
+
+// The two parts of a cheap check campaign (one case per property), written by the binary.
+std::pair<fs::path, fs::path> check_parts(const std::string& tag) {
+  const fs::path a = temp_dir() / (tag + "-1.json"), b = temp_dir() / (tag + "-2.json");
+  REQUIRE(run("check --cases 1 --shard 1/2 --out " + a.string()).code == 0);
+  REQUIRE(run("check --cases 1 --shard 2/2 --out " + b.string()).code == 0);
+  return {a, b};
+}
+
+// `text` with its first occurrence of `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("a JSON number outside the double range is bad input naming the file and the field, never exit 70",
+          "[reliability][cli][campaign]") {
+  // nlohmann's out_of_range.406 escaped as exit 70 from every JSON input.
+  for (const char* number : {"1e999", "-1e400"}) {
+    INFO(number);
+    const Outcome top = run("gate --baseline " + temp_file("huge.json", std::string(number) + "\n").string(), 20);
+    CHECK(top.code == 2);
+    CHECK_THAT(top.err, Catch::Contains("huge.json") && Catch::Contains("outside the range of a double"));
+    const Outcome metric =
+        run("gate --baseline " + temp_file("metric.json", cat({R"({"format":"afsmc-baseline","format_version":1,)",
+                                                               R"("study":"x","metrics":[{"name":"a","value":)", number,
+                                                               R"(,"rel_tol":0,"abs_tol":0}]})"}))
+                                     .string(),
+            20);
+    CHECK(metric.code == 2);
+    CHECK_THAT(metric.err, Catch::Contains("metric.json:$.metrics[0].value"));
+  }
+  const auto [p1, p2] = check_parts("range");
+  const std::string worst = "\"worst\": 0.0";
+  REQUIRE(test::read_file(p1).find(worst) != std::string::npos);
+  for (const char* number : {"1e999", "-1e400"}) {
+    INFO(number);
+    const fs::path bad =
+        temp_file("range-bad.json", replaced(test::read_file(p1), worst, "\"worst\": " + std::string(number)));
+    const std::string merged = (temp_dir() / "range-merged.json").string();
+    for (const std::string& args :
+         {"merge " + bad.string() + " " + p2.string() + " --out " + merged, "check --from " + bad.string(),
+          "gate --from " + bad.string(), "prove --continue " + bad.string() + " --shard 1/2 --out " + merged,
+          "report --continue " + bad.string() + " --shard 1/2 --out " + merged}) {
+      INFO(args);
+      const Outcome o = run(args, 20);
+      CHECK(o.code == 2);
+      CHECK_THAT(o.err, Catch::Contains("range-bad.json.units.property:") && Catch::Contains(".evidence.worst") &&
+                            Catch::Contains("outside the range of a double"));
+    }
+  }
+}
+
+TEST_CASE("report --out and simulate --csv are all or none: a full disk or a killed writer leaves no partial output",
+          "[reliability][cli]") {
+  const fs::path config = temp_file("cheap-report.toml", kCheapReportStudy);
+  const fs::path dir = temp_dir() / "report";
+  fs::remove_all(dir);
+  const std::string report = "report --quick --quiet --config " + config.string() + " --out " + dir.string();
+  // stability.md alone is ≈ 100 kB: writes past 64 KiB fail (exit 4) or kill the process. Neither leaves a folder
+  // (it used to hold a stability.md of 65 536 bytes, or 34 files and an empty timings.md).
+  CHECK(run_limited(report, 128, true) == 4);
+  CHECK_FALSE(fs::exists(dir));
+  CHECK(temporaries_of(dir) == 0);
+  CHECK(run_limited(report, 128, false) == -1);
+  CHECK_FALSE(fs::exists(dir));
+  // A complete report is replaced only by another complete one: a full disk leaves it as it was.
+  REQUIRE(run(report).code == 0);
+  const std::string md = test::read_file(dir / "stability.md");
+  CHECK(md.size() > 65536);
+  fs::remove(dir / "results.json");
+  CHECK(run_limited(report, 128, true) == 4);
+  CHECK(test::read_file(dir / "stability.md") == md);
+  CHECK_FALSE(fs::exists(dir / "results.json"));
+  REQUIRE(run(report).code == 0);
+  CHECK(fs::exists(dir / "results.json"));
+  CHECK(fs::exists(dir / "timings.md"));
+  CHECK(temporaries_of(dir) <= 1);  // the killed run's sibling, nothing else
+  // A folder that holds something else is not a report to replace: refused, left as it was.
+  const fs::path other = temp_dir() / "not-a-report";
+  fs::create_directories(other);
+  std::ofstream(other / "notes.txt") << "mine";
+  CHECK(run("report --quick --quiet --config " + config.string() + " --out " + other.string()).code == 4);
+  CHECK(test::read_file(other / "notes.txt") == "mine");
+
+  const fs::path csv = temp_dir() / "series.csv";
+  fs::remove(csv);
+  const std::string simulate = "simulate --scenario constant --csv " + csv.string();  // 5000 rows, ≈ 1 MB
+  CHECK(run_limited(simulate, 128, true) == 4);
+  CHECK_FALSE(fs::exists(csv));  // it used to be a CSV of 65 536 bytes
+  CHECK(run_limited(simulate, 128, false) == -1);
+  CHECK_FALSE(fs::exists(csv));
+  CHECK(temporaries_of(csv) <= 1);  // the killed run's temporary file
+}
+
+TEST_CASE("an empty option value is bad input naming the option, before any work", "[reliability][cli]") {
+  // Each used to be taken as absent: the gate without its regression check, whole campaigns instead of a round or
+  // a shard, or everything computed and then exit 4. Every option of every subcommand: tests/test_fuzz_configs.cpp.
+  const std::string out = (temp_dir() / "empty-out").string();
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"gate --baseline ''", "--baseline"},
+      {"gate --from ''", "--from"},
+      {"gate --continue ''", "--continue"},
+      {"gate --shard '' --out " + out, "--shard"},
+      {"report --from '' --out " + out, "--from"},
+      {"report --continue '' --shard 1/2 --out " + out, "--continue"},
+      {"report --shard '' --out " + out, "--shard"},
+      {"report --out ''", "--out"},
+      {"prove --continue '' --shard 1/2 --out " + out, "--continue"},
+      {"prove --from ''", "--from"},
+      {"check --only ''", "--only"},
+      {"check --from ''", "--from"},
+      {"check --shard '' --out " + out, "--shard"},
+      {"simulate --from ''", "--from"},
+      {"simulate --scenario constant --monte-carlo 2 --shard '' --out " + out, "--shard"},
+      {"sensitivity --only ''", "--only"},
+      {"merge '' --out " + out, "parts"},
+      {"merge a.json --out ''", "--out"},
+      {"baseline --out ''", "--out"},
+  };
+  for (const auto& [args, option] : cases) {
+    INFO(args);
+    const Outcome o = run(args, 10);  // at once: a run that computes is cut at 10 s
+    CHECK(o.code == 2);
+    CHECK_THAT(o.err, Catch::Contains(option + ": empty value"));
+  }
+}
+
+TEST_CASE("model --box validates --q and --qd, and check --shard validates --threads", "[reliability][cli]") {
+  for (const char* args : {"model --box --q nan,0,0", "model --box --qd 1,2", "model --box --q ,,"}) {
+    INFO(args);
+    const Outcome o = run(args, 20);
+    CHECK(o.code == 2);
+    CHECK_THAT(o.err, Catch::Contains("--q"));
+  }
+  CHECK(run("model --box --samples 1 --q 0.5,0,0 --qd 0,0,1").code == 0);
+  const std::string part = (temp_dir() / "threads-part.json").string();
+  for (const char* threads : {"abc", "-5", "1_000", "1025"}) {
+    INFO(threads);
+    const Outcome o = run("check --cases 1 --shard 1/2 --out " + part + " --threads " + threads, 20);
+    CHECK(o.code == 2);
+    CHECK_THAT(o.err, Catch::Contains("--threads"));
+  }
+  CHECK(run("check --cases 1 --shard 1/2 --out " + part + " --threads 2", 20).code == 0);
+}
+
+TEST_CASE("merge refuses to overwrite one of its own inputs", "[reliability][cli][campaign]") {
+  const auto [p1, p2] = check_parts("self");
+  const std::string before = test::read_file(p1);
+  for (const std::string& out :
+       {p1.string(), (p1.parent_path() / "." / p1.filename()).string(), p2.parent_path().string() + "//self-2.json"}) {
+    INFO(out);
+    const Outcome o = run("merge " + p1.string() + " " + p2.string() + " --out " + out, 20);
+    CHECK(o.code == 2);
+    CHECK_THAT(o.err, Catch::Contains("--out"));
+  }
+  CHECK(test::read_file(p1) == before);
+  CHECK(run("merge " + p1.string() + " " + p2.string() + " --out " + (temp_dir() / "self-m.json").string()).code == 0);
+}
+
+TEST_CASE("every JSON input is bounded (size, NUL bytes, nesting), and phi = nan is refused with sign switching too",
+          "[reliability][cli][campaign]") {
+  const auto [p1, p2] = check_parts("bound");
+  const std::string merged = (temp_dir() / "bound-m.json").string();
+  // 300 MB: refused by its size before it is read (it used to be read, then merged when the rest was padding).
+  const fs::path big = temp_dir() / "bound-big.json";
+  fs::copy_file(p1, big, fs::copy_options::overwrite_existing);
+  fs::resize_file(big, 300u << 20);  // sparse: no 300 MB written
+  const Outcome size = run("merge " + big.string() + " " + p2.string() + " --out " + merged, 20);
+  CHECK(size.code == 2);
+  CHECK_THAT(size.err, Catch::Contains("larger than"));
+  // A device: refused at its first NUL byte, not after reading up to the limit (7 s for 1 GiB of /dev/zero).
+  const auto start = std::chrono::steady_clock::now();
+  CHECK(run("merge /dev/zero " + p2.string() + " --out " + merged, 20).code == 2);
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 1.5);
+  // A unit nested 200 000 deep: bad input naming the nesting (it used to crash the merge's dump: exit 139).
+  const std::string text = test::read_file(p1);
+  const std::size_t at = text.find("\"worst\": 0.0");
+  REQUIRE(at != std::string::npos);
+  const fs::path deep = temp_file("bound-deep.json", cat({text.substr(0, at), "\"worst\": ", repeat("[", 200000),
+                                                          repeat("]", 200000), text.substr(at + 12)}));
+  const Outcome nested = run("merge " + deep.string() + " " + p2.string() + " --out " + merged, 20);
+  CHECK(nested.code == 2);
+  CHECK_THAT(nested.err, Catch::Contains("bound-deep.json.units.property:") && Catch::Contains("nested deeper"));
+  const Outcome baseline = run("gate --baseline " + temp_file("deep-baseline.json", repeat("[", 100000)).string(), 20);
+  CHECK(baseline.code == 2);
+  CHECK_THAT(baseline.err, Catch::Contains("nested deeper"));
+
+  const Outcome phi =
+      run("config --config " +
+          temp_file("phi-nan.toml", "[controller.switching]\nkind = \"sign\"\nphi = [nan, nan, nan]\n").string());
+  CHECK(phi.code == 2);
+  CHECK_THAT(phi.err, Catch::Contains("controller.switching.phi[0]") && Catch::Contains("finite"));
+}
+
+TEST_CASE("a part carries a digest of its content: a part changed after it was written is refused at merge",
+          "[reliability][cli][campaign]") {
+  const auto [p1, p2] = check_parts("digest");
+  const std::string text = test::read_file(p1);
+  CHECK(text.find("\"content_fnv1a64\": \"") != std::string::npos);
+  // A value changed, the file still well-formed JSON of the right fields: it used to merge (exit 0).
+  const fs::path damaged = temp_file("digest-damaged.json", replaced(text, "\"worst\": 0.0", "\"worst\": 0.5"));
+  const std::string merged = (temp_dir() / "digest-m.json").string();
+  const Outcome o = run("merge " + damaged.string() + " " + p2.string() + " --out " + merged, 20);
+  CHECK(o.code == 2);
+  CHECK_THAT(o.err, Catch::Contains("digest-damaged.json.content_fnv1a64") && Catch::Contains("damaged"));
+  CHECK_FALSE(fs::exists(merged));
+  // Reformatted (another indentation) but the same content: the same digest, merged as before.
+  const fs::path reformatted = temp_file("digest-reformatted.json", nlohmann::json::parse(text).dump(4));
+  CHECK(run("merge " + reformatted.string() + " " + p2.string() + " --out " + merged, 20).code == 0);
+  CHECK(run("check --from " + merged, 20).code <= 1);
 }

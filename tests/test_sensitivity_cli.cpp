@@ -34,6 +34,14 @@ TEST_CASE("sensitivity: bad input exits 2 and an unwritable output 4", "[sensiti
         4);  // a file where a directory must be
 }
 
+TEST_CASE("sensitivity: an unknown --only id is refused before --out is created", "[sensitivity][cli]") {
+  // Issue 41: the directory used to be created first, then the id refused (exit 2).
+  const fs::path out = test::temp_dir("test_sensitivity_cli") / "sd" / "sub";
+  fs::remove_all(out.parent_path());
+  CHECK(run_sensitivity("--out " + out.string() + " --only nope") == 2);
+  CHECK_FALSE(fs::exists(out.parent_path()));
+}
+
 TEST_CASE("sensitivity: two faults rejected give exit 0 and the same sensitivity.md twice", "[sensitivity][cli]") {
   const fs::path a = test::temp_dir("test_sensitivity_cli") / "a", b = test::temp_dir("test_sensitivity_cli") / "b";
   REQUIRE(run_sensitivity("--only K.issue17,nominal.printed --out " + a.string()) == 0);
