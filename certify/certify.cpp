@@ -266,6 +266,10 @@ SearchedConstants searched_constants(const std::vector<Evidence>& searched) {
   return s;
 }
 
+bool region_has_force(const proofs::ProofSystem& sys) {
+  return !(sys.region.fext_max.cwiseAbs().maxCoeff() == 0.0 && plant_is_nominal(sys));
+}
+
 const std::vector<std::string>& certificate_ids() {
   static const std::vector<std::string> ids{"C.O5.lambda_min", "C.O5.mu",           "C.O9.beta1",
                                             "C.O9.beta2",      "C.O9.bound",        "C.O10.adequacy",
@@ -698,12 +702,6 @@ Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfi
   return e;
 }
 
-// The corrected theorem applies where the region has a force the paper's (9) leaves out: f_ext, or a plant
-// that is not the nominal model.
-bool has_force(const proofs::ProofSystem& sys) {
-  return !(sys.region.fext_max.cwiseAbs().maxCoeff() == 0.0 && plant_is_nominal(sys));
-}
-
 }  // namespace
 
 std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const CertifyConfig& config,
@@ -733,7 +731,7 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
   }
   // C.O10.decrease is composed from C.O9.bound and C.O10.adequacy (or their (9′), (10′)), which need the three
   // constants; (9′) and (10′) need C.O9.force too, and apply only where the region has a force (has_force).
-  const bool robust = has_force(sys);
+  const bool robust = region_has_force(sys);
   const bool robust_conditions = robust && (wanted("C.O9.force") || wanted("C.O9.bound.robust") ||
                                             wanted("C.O10.adequacy.robust") || wanted("C.O10.decrease"));
   const bool conditions =

@@ -61,6 +61,10 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
                                           const std::vector<std::string>& only = {}, const ProgressFn& boxes = {},
                                           proofs::SearchLedger* ledger = nullptr, ProofRecorder* recorder = nullptr);
 
+// The region has a force the print's (9) leaves out (f_ext ≢ 0, or a plant that is not the nominal model):
+// the corrected theorem's certificates are made.
+bool region_has_force(const proofs::ProofSystem& sys);
+
 // The ids certify_obligations returns, in order.
 const std::vector<std::string>& certificate_ids();
 

@@ -23,5 +23,6 @@ void add_merge_command(CLI::App& app, Action& action);
 void add_reach_command(CLI::App& app, Action& action);
 void add_check_certificate_command(CLI::App& app, Action& action);
 void add_eval_command(CLI::App& app, Action& action);
+void add_margins_command(CLI::App& app, Action& action);
 
 }  // namespace afsmc::cli
