@@ -238,6 +238,15 @@ void bound_premises(Context& x, bool robust = false) {
                   std::to_string(j + 1) + ")");
 }
 
+// The composed bound of (9) and (9′): V̇ − RHS ≤ ½ (β1_p − β1) t_min² on D (certify/composition.hpp:
+// Cauchy–Schwarz with the proven ends).
+double composed_bound(Context& x, const proofs::Constants& used) {
+  const Vec3<double> t = domain_thresholds(x.sys);
+  const double tmin = std::min({t[0], t[1], t[2]});
+  const Ball gap = Ball(x.input("C.O9.beta1", "upper")) - Ball(used.beta1);
+  return (Ball(0.5) * gap * Ball(tmin) * Ball(tmin)).upper();
+}
+
 // F_i ≥ sup |f_i|, f = f_ext + w the force of the lemma (check/loop.hpp: lemma_force), per joint.
 void rule_force(Context& x) {
   const Box region = region_box(x.sys.region);
@@ -292,10 +301,7 @@ void rule_bound_robust(Context& x) {
   double upper = kNaN;
   if (x.claimed("composition") == 1.0) {
     bound_premises(x, true);
-    const Vec3<double> t = domain_thresholds(x.sys);
-    const double tmin = std::min({t[0], t[1], t[2]});
-    const Ball gap = Ball(x.input("C.O9.beta1", "upper")) - Ball(used.beta1);
-    upper = (Ball(0.5) * gap * Ball(tmin) * Ball(tmin)).upper();
+    upper = composed_bound(x, used);
     x.note(
         "composition lemma (trusted): with the force lemma, V-dot - RHS(9') = s^T M (lambdadot o e) + s^T f - "
         "sum F_i |s_i| + 1/2 s^T Mdot s - RHS(10) <= 1/2 (beta1_p - beta1) t_min^2 = " +
@@ -316,11 +322,7 @@ void rule_bound(Context& x) {
   double upper = kNaN;
   if (composition) {
     bound_premises(x);
-    // V̇ − RHS(9) ≤ ½ (β1_p − β1) t_min² on D (certify/composition.hpp: Cauchy–Schwarz with the proven ends).
-    const Vec3<double> t = domain_thresholds(x.sys);
-    const double tmin = std::min({t[0], t[1], t[2]});
-    const Ball gap = Ball(x.input("C.O9.beta1", "upper")) - Ball(used.beta1);
-    upper = (Ball(0.5) * gap * Ball(tmin) * Ball(tmin)).upper();
+    upper = composed_bound(x, used);
     x.note(
         "composition lemma (trusted): V-dot - RHS(9) = s^T M (lambdadot o e) + 1/2 s^T Mdot s - RHS(10) on the "
         "structured loop, <= 1/2 (beta1_p - beta1) t_min^2 = " +
