@@ -37,8 +37,14 @@ struct ChainOutcome {
 
 // The decrease by composition only (a 22-variable branch-and-bound to the budget would decide nothing the
 // margin needs, slowly); R.* only once it holds.
-ChainOutcome evaluate_chain(const proofs::ProofSystem& sys, const CertifyConfig& config,
+//
+// The constants' brackets close to twice the study's tolerances: an evaluation has no Ipopt search for their
+// lower ends (prove has), and the conditions need only the proven upper ends, which any width leaves sound.
+ChainOutcome evaluate_chain(const proofs::ProofSystem& sys, const CertifyConfig& study_config,
                             const TrajectoryOptions& trajectory) {
+  CertifyConfig config = study_config;
+  config.constant_tolerance *= 2.0;
+  config.beta2_tolerance *= 2.0;
   ChainOutcome out;
   const bool robust = region_has_force(sys);
   const std::string bound_id = robust ? "C.O9.bound.robust" : "C.O9.bound";

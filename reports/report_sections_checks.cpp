@@ -105,14 +105,23 @@ std::string headline(const Results& r) {
   const Verdict v = overall_gating(r);
   const Strength strength = argument_strength(r);
   const bool certified = strength == Strength::Certified;
+  const bool corrected = argument_certified_corrected(r);
   std::string s = "**Overall verdict: " + std::string(to_string(v)) + "** (" +
-                  (certified ? "stability argument certified" : "searched, not certified") + ") over the region " +
-                  md_escape(region_line(r.study)) + ".\n\n";
+                  (corrected   ? "stability argument certified in its corrected form, eqs. (9') and (10')"
+                   : certified ? "stability argument certified"
+                               : "searched, not certified") +
+                  ") over the region " + md_escape(region_line(r.study)) + ".\n\n";
+  if (corrected)
+    s += "**Robust scope**: the decrease of V is certified for the region's disturbance and model error (above) by "
+         "the corrected theorem (control/DERIVATION.md step 9: the force bound C.O9.force, (9'), (10')), which "
+         "covers the nominal case (no disturbance, exact model) as a part of the same region; the paper's printed "
+         "(9) has neither term and fails there (an erratum).\n\n";
   s += "This is the gate's verdict on the study's own checks: " +
        std::string(v == Verdict::Pass ? "every gating check holds on that region" : "some gating check does not hold") +
        " — the stability argument (O5-O10) " +
-       (certified ? "certified by sound interval enclosures (its conditions: positive definiteness, (9), (10) and the "
-                    "decrease of V; its identities O6-O8 checked pointwise)"
+       (certified ? std::string("certified by sound interval enclosures (its conditions: positive definiteness, ") +
+                        (corrected ? "(9'), (10')" : "(9), (10)") +
+                        " and the decrease of V; its identities O6-O8 checked pointwise)"
                   : "by local search and sampling, which found no counterexample (not a proof)") +
        ", the model checks and the properties by sampling, the scenarios by simulation. " + certificates_sentence(r);
   int traced = 0;

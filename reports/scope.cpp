@@ -65,15 +65,33 @@ bool judged_by_gate(const Results& r, const EvidenceGroup& g, const Evidence& e)
   return std::any_of(cases.begin(), cases.end(), [&](const GateCase& c) { return c.name == e.id; });
 }
 
-Strength argument_strength(const Results& r) {
-  if (const EvidenceGroup* c = r.group("certificates")) {
-    bool all = true;
-    for (const std::string& id : argument_certificates()) {
-      const auto it = std::find_if(c->items.begin(), c->items.end(), [&](const Evidence& e) { return e.id == id; });
-      all = all && it != c->items.end() && it->verdict == Verdict::Pass && it->strength == Strength::Certified;
-    }
-    if (all) return Strength::Certified;
+namespace {
+
+bool all_certified(const Results& r, const std::vector<std::string>& ids) {
+  const EvidenceGroup* c = r.group("certificates");
+  if (!c) return false;
+  for (const std::string& id : ids) {
+    const auto it = std::find_if(c->items.begin(), c->items.end(), [&](const Evidence& e) { return e.id == id; });
+    if (!(it != c->items.end() && it->verdict == Verdict::Pass && it->strength == Strength::Certified)) return false;
   }
+  return true;
+}
+
+}  // namespace
+
+const std::vector<std::string>& corrected_argument_certificates() {
+  static const std::vector<std::string> ids{"C.O5.lambda_min", "C.O9.force", "C.O9.bound.robust",
+                                            "C.O10.adequacy.robust", "C.O10.decrease"};
+  return ids;
+}
+
+bool argument_certified_corrected(const Results& r) {
+  return !all_certified(r, argument_certificates()) && all_certified(r, corrected_argument_certificates());
+}
+
+Strength argument_strength(const Results& r) {
+  if (all_certified(r, argument_certificates()) || all_certified(r, corrected_argument_certificates()))
+    return Strength::Certified;
   const EvidenceGroup* g = r.group("obligations");
   bool certified = g && !g->items.empty();
   if (g)

@@ -16,7 +16,8 @@ std::string region_line(const study::Study& s);
 std::string strengths_text(const std::vector<Evidence>& ev);
 
 // The strength of the stability argument: Certified when the certificates of its conditions
-// (argument_certificates: λ_min(M) > 0, (9), (10), the decrease) are all PASS and certified — its identities
+// (argument_certificates: λ_min(M) > 0, (9), (10), the decrease; or those of its corrected form below) are all
+// PASS and certified — its identities
 // (O6-O8) are exact algebra checked pointwise; otherwise the weakest strength over the obligations (Searched
 // when there are none).
 const std::vector<std::string>& argument_certificates();
@@ -28,6 +29,11 @@ bool about_the_study(const EvidenceGroup& g);
 // certificate_cases).
 bool judged_by_gate(const Results& r, const EvidenceGroup& g, const Evidence& e);
 Strength argument_strength(const Results& r);
+// The corrected argument (control/DERIVATION.md step 9: C.O9.force, (9′), (10′), the decrease composed from
+// them, with λ_min(M) > 0) where the region has a disturbance or model error; argument_strength counts it too.
+const std::vector<std::string>& corrected_argument_certificates();
+// Certified by the corrected argument and not by the printed one.
+bool argument_certified_corrected(const Results& r);
 
 // A scenario run of the controller under test against the region's bounds.
 struct TrajectoryInRegion {

@@ -182,6 +182,38 @@ TEST_CASE("the headline says certified when the certificates of the argument's c
   }
 }
 
+TEST_CASE("the headline says certified in the corrected form where only (9') and (10') certify the decrease",
+          "[report]") {
+  auto r = test::results();
+  for (auto& e : r.group("obligations")->items) e.strength = Strength::Searched;
+  auto& items = r.group("certificates")->items;
+  for (auto& e : items) {
+    if (e.id == "C.O9.bound") e.verdict = Verdict::Fail;  // the print's (9) under a disturbance (an erratum)
+    if (e.id == "C.O10.decrease") e.verdict = Verdict::Pass, e.strength = Strength::Certified;
+  }
+  for (const char* id : {"C.O9.force", "C.O9.bound.robust", "C.O10.adequacy.robust"}) {
+    Evidence e = test::ev(id, "eq. (9')", {PaperItem::Eq9}, Verdict::Pass);
+    e.strength = Strength::Certified;
+    items.push_back(e);
+  }
+  CHECK(argument_strength(r) == Strength::Certified);
+  CHECK(argument_certified_corrected(r));
+  const std::string h = sections::headline(r);
+  CHECK(contains(h, "(stability argument certified in its corrected form, eqs. (9') and (10'))"));
+  CHECK(contains(h, "**Robust scope**"));
+  CHECK(contains(h, "(9'), (10') and the decrease of V"));
+  // Each of the corrected argument's certificates is needed: one only searched certifies nothing.
+  for (const std::string& id : corrected_argument_certificates()) {
+    auto copy = r;
+    for (auto& e : copy.group("certificates")->items)
+      if (e.id == id) e.strength = Strength::Searched;
+    INFO(id);
+    CHECK_FALSE(argument_certified_corrected(copy));
+    CHECK(contains(sections::headline(copy), "(searched, not certified)"));
+    CHECK_FALSE(contains(sections::headline(copy), "Robust scope"));
+  }
+}
+
 TEST_CASE("the gate's summary and JUnit carry strength and scope", "[report][gate]") {
   auto r = test::results();
   for (auto& e : r.group("obligations")->items) e.strength = Strength::Searched;
