@@ -38,8 +38,9 @@ struct ChainOutcome {
 // The decrease by composition only (a 22-variable branch-and-bound to the budget would decide nothing the
 // margin needs, slowly); R.* only once it holds.
 //
-// The constants' brackets close to twice the study's tolerances: an evaluation has no Ipopt search for their
-// lower ends (prove has), and the conditions need only the proven upper ends, which any width leaves sound.
+// The constants of (9), (10) close their brackets to twice the study's tolerances: an evaluation has no Ipopt
+// search for their lower ends (prove has), and the conditions need only the proven upper ends, which any width
+// leaves sound. R.* run on the study's own configuration.
 ChainOutcome evaluate_chain(const proofs::ProofSystem& sys, const CertifyConfig& study_config,
                             const TrajectoryOptions& trajectory) {
   CertifyConfig config = study_config;
@@ -56,7 +57,7 @@ ChainOutcome evaluate_chain(const proofs::ProofSystem& sys, const CertifyConfig&
                         composed_decrease_upper(bound->worst, adequacy->worst) < 0;
   out.certified["C.O10.decrease"] = decrease;
   if (!decrease) return out;
-  for (const Evidence& e : certify_trajectory_sets(sys, config, {}, trajectory).evidence)
+  for (const Evidence& e : certify_trajectory_sets(sys, study_config, {}, trajectory).evidence)
     out.certified[e.id] = margin_certified(e);
   return out;
 }
