@@ -76,9 +76,8 @@ std::string margin_num(double x) {
   return o.str();
 }
 
-Evidence margin_evidence(const proofs::ProofSystem& sys, const CertifyConfig& config,
-                         const TrajectoryOptions& trajectory, const MarginOptions& options, const MarginSpec& m,
-                         const Progress& progress) {
+Evidence margin_evidence(const CertifyConfig& config, const TrajectoryOptions& trajectory, const MarginOptions& options,
+                         const MarginSpec& m, const Progress& progress) {
   std::vector<std::pair<double, ChainOutcome>> runs;
   auto closes = [&](double v) {
     if (progress) progress("margins: " + m.id + " at " + margin_num(v));
@@ -90,7 +89,7 @@ Evidence margin_evidence(const proofs::ProofSystem& sys, const CertifyConfig& co
   const MarginBracket b =
       bracket_margin(m.start, m.lo, m.hi, m.closes_below, options.expansions, options.bisections, m.first_step, closes);
   Evidence e = make_evidence(m.id, "eqs. (9'), (10'); R.*", {}, m.claim);
-  e.region = m.scope + "; " + proofs::describe_region(sys.region);
+  e.region = m.scope + "; " + proofs::describe_region(m.at(m.reference).region);  // at the study's value
   e.samples = runs.size();
   e.tolerance = kNaN;
   e.figures["certified"] = b.certified;
@@ -203,7 +202,7 @@ std::vector<Evidence> certified_margins(const proofs::ProofSystem& sys, const Ce
   std::vector<Evidence> out;
   for (const MarginSpec& m : specs)
     if (options.only.empty() || std::find(options.only.begin(), options.only.end(), m.id) != options.only.end())
-      out.push_back(margin_evidence(sys, config, trajectory, options, m, progress));
+      out.push_back(margin_evidence(config, trajectory, options, m, progress));
   return out;
 }
 
