@@ -36,16 +36,9 @@ struct EvalOptions {
 };
 
 double parse_number(const std::string& text, const std::string& option, const std::string& key) {
-  std::size_t used = 0;
-  double x = 0.0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(x))
-    throw InputError(option, key + " = " + quote_input(text) + " is not a finite number");
-  return x;
+  const std::optional<double> x = finite_number(text);
+  if (!x) throw InputError(option, key + " = " + quote_input(text) + " is not a finite number");
+  return *x;
 }
 
 // "k=v,k=v,...": every key once, each among `names`; all of them when `all`.

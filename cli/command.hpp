@@ -24,5 +24,6 @@ void add_reach_command(CLI::App& app, Action& action);
 void add_check_certificate_command(CLI::App& app, Action& action);
 void add_eval_command(CLI::App& app, Action& action);
 void add_margins_command(CLI::App& app, Action& action);
+void add_enclose_command(CLI::App& app, Action& action);
 
 }  // namespace afsmc::cli

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   cli::add_merge_command(app, action);
   cli::add_reach_command(app, action);
   cli::add_margins_command(app, action);
+  cli::add_enclose_command(app, action);
   cli::add_check_certificate_command(app, action);
   cli::add_eval_command(app, action);
 

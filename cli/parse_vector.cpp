@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -55,6 +56,26 @@ std::optional<std::int64_t> parse_optional_integer(const std::optional<std::stri
                                                    std::int64_t lo, std::int64_t hi) {
   if (!text) return std::nullopt;
   return parse_integer(*text, option, lo, hi);
+}
+
+std::optional<double> finite_number(const std::string& text) {
+  std::size_t used = 0;
+  double x = 0.0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (text.empty() || used != text.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+double parse_real(const std::string& text, const std::string& option, double lo, double hi) {
+  const std::optional<double> v = finite_number(text);
+  if (!v) throw InputError(option, "must be a number, got \"" + text + "\"");
+  if (!(*v >= lo && *v <= hi))
+    throw InputError(option, "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " + text);
+  return *v;
 }
 
 }  // namespace afsmc::cli

@@ -13,7 +13,10 @@ struct Dual {
   Dual() = default;
   Dual(double x) : v(x), d(0.0) {}  // NOLINT: constants promote implicitly, as for any scalar
   Dual(const T& value, const T& deriv) : v(value), d(deriv) {}
-  template <class U, class = std::enable_if_t<!std::is_same_v<U, double> && std::is_convertible_v<U, T>>>
+  // Not from Eigen expressions: Boost's interval converts from anything, and Eigen would then take a matrix
+  // for a scalar operand (`matrix * vector` ambiguous).
+  template <class U, class = std::enable_if_t<!std::is_same_v<U, double> && std::is_convertible_v<U, T> &&
+                                              !std::is_base_of_v<Eigen::EigenBase<U>, U>>>
   Dual(const U& x) : v(T(x)), d(0.0) {}  // NOLINT
 
   Dual& operator+=(const Dual& o) {

@@ -25,41 +25,6 @@ Trajectory::Trajectory(const TrajectoryConfig& c) : c_(c) {
   }
 }
 
-Reference<double> Trajectory::at(double t) const {
-  Reference<double> r;
-  switch (c_.kind) {
-    case TrajectoryKind::Constant: r.q = c_.target; break;
-    case TrajectoryKind::Quintic: {
-      const double T = c_.duration, tau = std::clamp(t / T, 0.0, 1.0);
-      const bool moving = t > 0 && t < T;
-      const double sigma = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
-      const double dsigma = moving ? 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau) / T : 0.0;
-      const double ddsigma = moving ? 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau) / (T * T) : 0.0;
-      const Vec3<double> delta = c_.target - c_.start;
-      r.q = c_.start + sigma * delta;
-      r.qd = dsigma * delta;
-      r.qdd = ddsigma * delta;
-      break;
-    }
-    case TrajectoryKind::Sinusoidal:
-    case TrajectoryKind::Uncertain:
-      for (int i = 0; i < 3; ++i) {
-        const double w = kTwoPi * c_.frequency[i], a = c_.amplitude[i];
-        r.q[i] = c_.target[i] + a * std::sin(w * t);
-        r.qd[i] = a * w * std::cos(w * t);
-        r.qdd[i] = -a * w * w * std::sin(w * t);
-        for (const Sinusoid& s : perturbation_[i]) {
-          const double arg = s.omega * t + s.phase;
-          r.q[i] += s.amplitude * std::sin(arg);
-          r.qd[i] += s.amplitude * s.omega * std::cos(arg);
-          r.qdd[i] -= s.amplitude * s.omega * s.omega * std::sin(arg);
-        }
-      }
-      break;
-  }
-  return r;
-}
-
 double Trajectory::qd_bound(int i) const {
   switch (c_.kind) {
     case TrajectoryKind::Constant: return 0.0;

@@ -38,7 +38,10 @@ struct Sinusoid {
 class Trajectory {
  public:
   explicit Trajectory(const TrajectoryConfig& c);
-  Reference<double> at(double t) const;
+  // The reference at t on any scalar T (double for the simulator, Interval for the enclosures of a run,
+  // enclose/): one expression for every T, so the double bits are those of the plain formulas.
+  template <class T = double>
+  Reference<T> at(double t) const;
   double qd_bound(int joint) const;
   double qdd_bound(int joint) const;
   const std::vector<Sinusoid>& perturbation(int joint) const { return perturbation_[joint]; }
@@ -47,6 +50,47 @@ class Trajectory {
   TrajectoryConfig c_;
   std::vector<Sinusoid> perturbation_[3];  // empty unless kind == Uncertain
 };
+
+template <class T>
+Reference<T> Trajectory::at(double t) const {
+  using std::cos;
+  using std::sin;
+  const auto lift = [](const Vec3<double>& v) { return Vec3<T>(v.unaryExpr([](double x) { return T(x); })); };
+  Reference<T> r;
+  switch (c_.kind) {
+    case TrajectoryKind::Constant: r.q = lift(c_.target); break;
+    case TrajectoryKind::Quintic: {
+      const double T_ = c_.duration;
+      const T tau = sclamp(T(T(t) / T_), 0.0, 1.0);
+      const bool moving = t > 0 && t < T_;
+      const T sigma = T(tau * tau * tau * T(10.0 + tau * T(-15.0 + 6.0 * tau)));
+      const T dsigma = moving ? T(30.0 * tau * tau * T(1.0 - tau) * T(1.0 - tau) / T_) : T(0.0);
+      const T ddsigma = moving ? T(60.0 * tau * T(1.0 - tau) * T(1.0 - 2.0 * tau) / (T_ * T_)) : T(0.0);
+      const Vec3<T> delta = lift(c_.target - c_.start);
+      r.q = lift(c_.start) + sigma * delta;
+      r.qd = dsigma * delta;
+      r.qdd = ddsigma * delta;
+      break;
+    }
+    case TrajectoryKind::Sinusoidal:
+    case TrajectoryKind::Uncertain:
+      for (int i = 0; i < 3; ++i) {
+        const double w = kTwoPi * c_.frequency[i], a = c_.amplitude[i];
+        const T wt = T(w * T(t));
+        r.q[i] = T(c_.target[i] + a * sin(wt));
+        r.qd[i] = T(a * w * cos(wt));
+        r.qdd[i] = T(-a * w * w * sin(wt));
+        for (const Sinusoid& s : perturbation_[i]) {
+          const T arg = T(s.omega * T(t) + s.phase);
+          r.q[i] += T(s.amplitude * sin(arg));
+          r.qd[i] += T(s.amplitude * s.omega * cos(arg));
+          r.qdd[i] -= T(s.amplitude * s.omega * s.omega * sin(arg));
+        }
+      }
+      break;
+  }
+  return r;
+}
 
 Reference<double> desired(const TrajectoryConfig& c, double t);
 double qd_bound(const TrajectoryConfig& c, int joint);

@@ -19,6 +19,7 @@
 #include "properties/properties.hpp"
 #include "reports/campaign.hpp"
 #include "reports/claims.hpp"
+#include "reports/enclosures.hpp"
 #include "reports/entry_times.hpp"
 #include "reports/errata_experiments.hpp"
 #include "reports/gating_groups.hpp"
@@ -416,6 +417,11 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     return g;
   });
 
+  const std::vector<RunEnclosure> enclosed = step("run enclosures", [&] {
+    return o.certificates && o.enclosures ? enclose_scenario_runs(s) : std::vector<RunEnclosure>{};
+  });
+  for (const RunEnclosure& e : enclosed) r.enclosures.push_back(enclosure_series(e));
+
   step("Monte Carlo", [&] {
     r.monte_carlo = o.units ? monte_carlo_report_of(s, monte_carlo_runs_from_units(s, *o.units))
                             : monte_carlo_report(s, plant, counts);
@@ -443,6 +449,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   r.groups.push_back({"monte_carlo", "Monte Carlo robustness", true, {monte_carlo_evidence_impl(r.monte_carlo)}});
   if (const EvidenceGroup* certs = r.group("certificates"))
     r.groups.push_back({"entry_times", "Trajectories meet the certified set", false, entry_time_evidence(r, *certs)});
+  if (!enclosed.empty()) r.groups.push_back(enclosure_group(r, enclosed, r.group("certificates")));
   r.groups.push_back(std::move(errata));
   if (o.tuning) {
     r.tuning = step("tuning search", [&] { return tuning::tune(s, tuning_requirements(s), tuning::TuneOptions{}); });
@@ -451,6 +458,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   step("paper claims", [&] {
     r.groups.push_back({"claims", "The paper's claims", false, judge_claims(r, claim_settings(s))});
   });
+  apply_enclosures(r);
   out.timings.wall = std::chrono::duration<double>(Clock::now() - start).count();
   return out;
 }

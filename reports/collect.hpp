@@ -18,6 +18,8 @@
 //   monte_carlo                yes     every Monte Carlo run ran to its end
 //   errata                     no      fixed experiments that decide errata on the paper's own scope
 //                                      (errata_experiments.hpp)
+//   enclosures                 no      validated enclosures of the scenario runs (enclose/), with certificates
+//                                      only; they upgrade entry_times and the Section 4 claims they decide
 //   tuning                     no      the search over the unstated parameters (tuning/), not run without
 //                                      options.tuning
 //   claims                     no      the paper's Section 3-4 claims, judged on the numbers above
@@ -55,6 +57,9 @@ struct CollectOptions {
   bool certificates = true;
   // The same for the certificates (their evidence from a results.json), used instead of running them.
   const EvidenceGroup* certificates_override = nullptr;
+  // Enclose the scenario runs (enclose/: group "enclosures") when the certificates run: validated enclosures
+  // that certify the entry into B and the Section 4 claims they decide (reports/enclosures.hpp).
+  bool enclosures = true;
   // Run the tuning search ([tuning]; not gating: the gate and the baseline leave it out).
   bool tuning = true;
   bool parallel = true;  // the obligations in a second thread beside the other steps

@@ -32,6 +32,8 @@ std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup&
       set.sigma[i] = figure_or_nan(inv, "sigma" + j);
     }
   }
+  const Evidence* sampled = find(certificates, "R.sampled");
+  const bool held = sampled && sampled->verdict == Verdict::Pass && sampled->strength == Strength::Certified;
   const proofs::Region& reg = r.study.region;
   for (const auto& sc : r.study.scenarios) {
     const ScenarioRun* run = r.run(sc.name, r.controller);
@@ -71,10 +73,11 @@ std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup&
           "the run does not end inside B and the covered box: convergence is simulated only, never certified");
     } else {
       e.verdict = Verdict::Pass;
-      e.notes.push_back("from t = " + fmt_num(t, 4) +
-                        " s on, convergence to the boundary layer is certified for the "
-                        "continuous-time loop (R.invariant, R.reaching; the 1 ms torque hold is not covered); before "
-                        "that, simulated only");
+      e.notes.push_back("from t = " + fmt_num(t, 4) + " s on, convergence to the boundary layer is certified (" +
+                        (held ? "R.invariant, R.settling; the torque hold by R.sampled"
+                              : "R.invariant, R.settling, for the continuous-time loop; the torque hold is not "
+                                "covered: R.sampled is not certified") +
+                        "); before that, simulated only");
     }
     out.push_back(std::move(e));
   }

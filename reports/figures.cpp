@@ -225,4 +225,35 @@ std::string run_csv(const ScenarioRun& run, std::size_t every) {
   return out;
 }
 
+std::vector<NamedFigure> enclosure_figures(const Results& r) {
+  std::vector<NamedFigure> out;
+  for (const EnclosureSeries& e : r.enclosures) {
+    PlotFigure f;
+    f.title = "Width of the validated enclosure of the run, " + r.controller + ", scenario " + e.scenario;
+    f.xlabel = "time [s]";
+    for (int block = 0; block < 2; ++block) {
+      PlotPanel p;
+      p.title = block == 0 ? "positions q" : "velocities q_dot";
+      p.ylabel = block == 0 ? "width [rad, m] (log)" : "width [rad/s, m/s] (log)";
+      p.log_y = true;
+      for (int i = 0; i < 3; ++i) {
+        PlotSeries w;
+        w.label = kJointShort[i];
+        w.x = e.t;
+        w.y = e.width[static_cast<std::size_t>(3 * block + i)];
+        p.series.push_back(std::move(w));
+      }
+      f.panels.push_back(std::move(p));
+    }
+    out.push_back({"figures/" + e.scenario + "-enclosure-width.svg",
+                   "Width (upper − lower bound) of the validated enclosure of each state component at every sample of "
+                   "the " +
+                       e.scenario + " run" +
+                       (e.complete ? "" : " (it stopped early: the last sample shown is the last enclosed)") +
+                       "; the true run lies within it, the simulated one is its floating-point approximation.",
+                   f});
+  }
+  return out;
+}
+
 }  // namespace afsmc::reports

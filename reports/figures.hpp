@@ -24,6 +24,8 @@ NamedFigure comparison_figure(const Results& r, const std::string& scenario);
 // per joint |e_i|/ε_i and |s_i|/σ_i on a log axis with the set's bound 1 (dashed) and the entry time of group
 // entry_times marked. None when B is not certified.
 std::vector<NamedFigure> certified_set_figures(const Results& r);
+// For each enclosed scenario run: the width of its validated enclosure of q and q̇ over time (log scale).
+std::vector<NamedFigure> enclosure_figures(const Results& r);
 
 // CSV of a run: t, q, q̇, q_d, q̇_d, e, s, λ, τ, f_ext, V (one row every `every` samples, and the last).
 std::string run_csv(const ScenarioRun& run, std::size_t every);

@@ -32,6 +32,8 @@ std::string section_anchor(const std::string& group_key, const std::string& case
   if (group_key == "claims") return "the-papers-claims";
   if (group_key == "errata") return "errata";
   if (group_key == "certificates") return "certified-enclosures";
+  if (group_key == "entry_times") return "trajectories-meet-the-certificates";
+  if (group_key == "enclosures") return "validated-enclosures-of-the-runs";
   if (group_key == "tuning") return "tuning-search";
   return "verdict-summary";
 }
@@ -53,6 +55,7 @@ std::vector<ReportFile> render_report(const Results& r, const RenderOptions& o) 
     files.push_back({run_csv_file(run), run_csv(run, o.csv_every)});
   }
   for (const auto& f : certified_set_figures(r)) files.push_back({f.file, render_svg(f.figure)});
+  for (const auto& f : enclosure_figures(r)) files.push_back({f.file, render_svg(f.figure)});
   std::vector<std::string> done;
   for (const auto& run : r.runs) {
     if (std::find(done.begin(), done.end(), run.scenario) != done.end()) continue;

@@ -50,6 +50,38 @@ std::string joint_figures(const Evidence& e, const std::string& name, int digits
   return out + "]";
 }
 
+// The validated enclosures of the scenario runs (reports/enclosures.hpp, enclose/).
+std::string enclosure_part(const Results& r) {
+  const EvidenceGroup* g = r.group("enclosures");
+  if (!g || g->items.empty()) return "";
+  std::string s = heading(3, "Validated enclosures of the runs");
+  s += "Each scenario's run of the controller under test, from its initial state with its own disturbance signal, "
+       "enclosed from t = 0 to its end (enclose/): at every sample a box that holds the true state of the "
+       "sampled-data loop (the plant's flow over the sample by a Taylor series with its remainder over a Picard "
+       "a-priori enclosure, the controller in interval arithmetic, the set carried in Lohner's QR coordinates). "
+       "The Section 4 metrics are bracketed by it, so a claim is certified true or false where the bracket "
+       "decides it.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  std::string scope;
+  for (const auto& e : g->items) {
+    std::string f = fmt_num(e.worst, 4);
+    const std::string figs = figures_text(e);
+    if (!figs.empty()) f += "; " + figs;
+    rows.push_back(
+        {md_code(e.id), verdict_md(e.verdict), to_string(e.strength), md_escape(e.worst_label), md_escape(f)});
+    if (e.region != scope) {
+      scope = e.region;
+      rows.back()[3] += " (scope: " + md_escape(scope) + ")";
+    }
+  }
+  s += table({"check", "verdict", "strength", "worst", "figures"}, rows);
+  for (const auto& e : g->items)
+    for (const auto& n : e.notes) s += "- " + md_code(e.id) + ": " + md_escape(n) + "\n";
+  s += "\n";
+  for (const auto& f : enclosure_figures(r)) s += figure_md(f);
+  return s;
+}
+
 // R.reaching, R.invariant, R.settling, R.sampled (certify/reaching.hpp) and the scenarios' entry times.
 std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
   const Evidence* reach = find(g, "R.reaching");
@@ -96,11 +128,12 @@ std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
   if (const EvidenceGroup* entry = r.group("entry_times")) {
     std::vector<std::vector<std::string>> er;
     for (const auto& e : entry->items)
-      er.push_back({md_code(e.id), verdict_md(e.verdict), std::isnan(e.worst) ? "never" : fmt_num(e.worst, 4),
+      er.push_back({md_code(e.id), verdict_md(e.verdict), to_string(e.strength),
+                    std::isnan(e.worst) ? "never" : fmt_num(e.worst, 4),
                     md_escape(e.notes.empty() ? "" : e.notes.front())});
     s += "When each scenario's run (controller under test) is inside B and the box its certificate covers, for "
-         "good:\n\n" +
-         table({"run", "verdict (simulated)", "from t [s]", "what holds"}, er);
+         "good (simulated, or certified where the run's validated enclosure meets B):\n\n" +
+         table({"run", "verdict", "strength", "from t [s]", "what holds"}, er);
   }
   for (const auto& f : certified_set_figures(r)) s += figure_md(f);
   return s;
@@ -167,7 +200,7 @@ std::string certificates_section(const Results& r) {
                 "boxes", "gate"},
                conditions);
   s += trajectory_part(r, g);
-  return s + evidence_block(g.items, r.repro.config_source);
+  return s + evidence_block(g.items, r.repro.config_source) + enclosure_part(r);
 }
 
 }  // namespace afsmc::reports::sections

@@ -99,6 +99,28 @@ int refuted_statements(const Results& r, int* traced) {
   return n;
 }
 
+// The scenario runs whose gated requirements the enclosures certified, as `a`, `b` (empty: none).
+std::string certified_runs(const Results& r) {
+  const std::string prefix = "enclose.", suffix = ".requirements";
+  std::string out;
+  if (const EvidenceGroup* g = r.group("enclosures"))
+    for (const auto& e : g->items)
+      if (e.verdict == Verdict::Pass && e.id.size() > prefix.size() + suffix.size() &&
+          e.id.compare(e.id.size() - suffix.size(), suffix.size(), suffix) == 0)
+        out += (out.empty() ? "" : ", ") +
+               md_code(e.id.substr(prefix.size(), e.id.size() - prefix.size() - suffix.size()));
+  return out;
+}
+// The scenario runs whose enclosure meets B, certified (entry_times, upgraded by reports/enclosures.cpp).
+std::string runs_meeting_set(const Results& r) {
+  std::string out;
+  if (const EvidenceGroup* g = r.group("entry_times"))
+    for (const auto& e : g->items)
+      if (e.verdict == Verdict::Pass && e.strength == Strength::Certified)
+        out += (out.empty() ? "" : ", ") + md_code(e.id.substr(std::string("entry.").size()));
+  return out;
+}
+
 }  // namespace
 
 std::string headline(const Results& r) {
@@ -123,7 +145,11 @@ std::string headline(const Results& r) {
                         (corrected ? "(9'), (10')" : "(9), (10)") +
                         " and the decrease of V; its identities O6-O8 checked pointwise)"
                   : "by local search and sampling, which found no counterexample (not a proof)") +
-       ", the model checks and the properties by sampling, the scenarios by simulation. " + certificates_sentence(r);
+       ", the model checks and the properties by sampling, the scenarios by simulation" +
+       (certified_runs(r).empty() ? std::string()
+                                  : " and, for " + certified_runs(r) +
+                                        ", by a validated enclosure of the run that certifies its requirements") +
+       ". " + certificates_sentence(r);
   int traced = 0;
   const int refuted = refuted_statements(r, &traced);
   s += " It is not a verdict on the paper: " + std::to_string(refuted) + " of the " + std::to_string(traced) +
@@ -141,10 +167,16 @@ std::string headline(const Results& r) {
                     std::isnan(t.entry_time) ? "never (ends outside)" : fmt_num(t.entry_time, 4), fmt_num(worst),
                     fmt_num(t.max_abs_e), fmt_num(t.max_abs_ed), fmt_num(t.max_abs_qd), fmt_num(t.max_abs_s)});
   }
-  if (outside)
+  if (outside) {
     s += "**The region is smaller than where the paper's runs go**: the scenarios below start outside it and are "
          "covered by the stability argument only from the time they enter it for good; before that they are "
-         "simulated only.\n\n";
+         "simulated only";
+    const std::string met = runs_meeting_set(r);
+    s += met.empty() ? std::string(".\n\n")
+                     : ", except where a validated enclosure of the run meets the certified set B (" + met +
+                           "): that run's convergence to the boundary layer is certified from t = 0 (" +
+                           link("Validated enclosures of the runs", "validated-enclosures-of-the-runs") + ").\n\n";
+  }
   if (!rows.empty())
     s += table(
         {"scenario (controller under test)", "starts inside?", "inside for good from t [s]",
@@ -262,9 +294,14 @@ std::string claims_section(const Results& r) {
     std::string found = key_figure(e);
     const std::string f = figures_text(e);
     if (!f.empty()) found += "; " + f;
-    rows.push_back({md_escape(e.claim), md_escape(e.equation), verdict_md(e.verdict), md_escape(found)});
+    const bool enclosed =
+        e.strength == Strength::Certified && std::any_of(e.notes.begin(), e.notes.end(), [](const std::string& n) {
+          return n.find("certified by the run's enclosure") != std::string::npos;
+        });
+    rows.push_back({md_escape(e.claim), md_escape(e.equation), verdict_md(e.verdict),
+                    enclosed ? "certified (enclosure)" : to_string(e.strength), md_escape(found)});
   }
-  s += table({"claim", "where", "holds?", "what the suite found"}, rows);
+  s += table({"claim", "where", "holds?", "strength", "what the suite found"}, rows);
   for (const auto& e : group_or_empty(r, "claims").items)
     for (const auto& n : e.notes) s += "- " + md_code(e.id) + ": " + md_escape(n) + "\n";
   return s + "\n";

@@ -31,6 +31,14 @@ struct EvidenceGroup {
   std::vector<Evidence> items;
 };
 
+// The widths of a run's validated enclosure over time (reports/enclosures.hpp), for its figure.
+struct EnclosureSeries {
+  std::string scenario;
+  bool complete = false;
+  std::vector<double> t;
+  std::array<std::vector<double>, 6> width;  // q1, q2, q3, q̇1, q̇2, q̇3
+};
+
 // One closed-loop run: one scenario under one controller kind.
 struct ScenarioRun {
   std::string scenario;       // Scenario::name
@@ -84,6 +92,7 @@ struct Results {
   // The baselines (smc, ctc) again, their actuators limited to the AFSMC's own peak torque in that scenario
   // (joint by joint, and never above plant.torque_limit): the comparison at equal actuator limits.
   std::vector<ScenarioRun> equal_torque_runs;
+  std::vector<EnclosureSeries> enclosures;  // the scenario runs' enclosures (empty: not run)
   MonteCarloReport monte_carlo;
   // The search over the unstated parameters ([tuning], group "tuning"); empty when it did not run.
   std::optional<tuning::TuneResult> tuning;

@@ -24,7 +24,7 @@ using namespace afsmc::reports;
 
 namespace {
 
-bool contains(const std::string& s, const std::string& x) { return s.find(x) != std::string::npos; }
+bool has_text(const std::string& s, const std::string& x) { return s.find(x) != std::string::npos; }
 
 const TraceRow& row_of(const std::vector<TraceRow>& rows, const std::string& item) {
   for (const auto& r : rows)
@@ -65,7 +65,7 @@ TEST_CASE("a row whose printed statement fails never reads as holding, whatever 
   const auto line_at = md.find("| Section 4, Figures 3-4 |");
   REQUIRE(line_at != std::string::npos);
   const std::string line = md.substr(line_at, md.find('\n', line_at) - line_at);
-  CHECK(contains(line, "**refuted**"));
+  CHECK(has_text(line, "**refuted**"));
 }
 
 TEST_CASE("eqs. (6), (7): a printed form wrong at every point refutes the row although the identity passes",
@@ -147,21 +147,21 @@ TEST_CASE("the headline states strength and region, certified only when every ob
   auto r = test::results();
   for (auto& e : r.group("obligations")->items) e.strength = Strength::Searched;
   std::string h = sections::headline(r);
-  CHECK(contains(h, "**Overall verdict: PASS** (searched, not certified) over the region q = "));
-  CHECK(contains(h, "no disturbance, exact model"));
-  CHECK_FALSE(contains(h, "proven"));
+  CHECK(has_text(h, "**Overall verdict: PASS** (searched, not certified) over the region q = "));
+  CHECK(has_text(h, "no disturbance, exact model"));
+  CHECK_FALSE(has_text(h, "proven"));
   for (auto& e : r.group("obligations")->items) e.strength = Strength::Certified;
   h = sections::headline(r);
-  CHECK(contains(h, "**Overall verdict: PASS** (stability argument certified)"));
+  CHECK(has_text(h, "**Overall verdict: PASS** (stability argument certified)"));
   r.group("obligations")->items[0].strength = Strength::Sampled;
-  CHECK(contains(sections::headline(r), "(searched, not certified)"));
+  CHECK(has_text(sections::headline(r), "(searched, not certified)"));
 }
 
 TEST_CASE("the headline says certified when the certificates of the argument's conditions are, not before",
           "[report]") {
   auto r = test::results();  // the fixture's C.O10.decrease is INCONCLUSIVE
   for (auto& e : r.group("obligations")->items) e.strength = Strength::Searched;
-  CHECK(contains(sections::headline(r), "(searched, not certified)"));
+  CHECK(has_text(sections::headline(r), "(searched, not certified)"));
   Evidence* decrease = nullptr;
   for (auto& e : r.group("certificates")->items)
     if (e.id == "C.O10.decrease") decrease = &e;
@@ -169,16 +169,16 @@ TEST_CASE("the headline says certified when the certificates of the argument's c
   decrease->verdict = Verdict::Pass;
   decrease->strength = Strength::Certified;
   std::string h = sections::headline(r);
-  CHECK(contains(h, "**Overall verdict: PASS** (stability argument certified)"));
-  CHECK(contains(h, "its identities O6-O8 checked pointwise"));
-  CHECK(contains(gate_summary_markdown(judge_gate(r, GateOptions{}), r),
+  CHECK(has_text(h, "**Overall verdict: PASS** (stability argument certified)"));
+  CHECK(has_text(h, "its identities O6-O8 checked pointwise"));
+  CHECK(has_text(gate_summary_markdown(judge_gate(r, GateOptions{}), r),
                  "## afsmc gate: PASS (stability argument certified)"));
   for (const std::string& id : argument_certificates()) {
     auto copy = r;
     for (auto& e : copy.group("certificates")->items)
       if (e.id == id) e.strength = Strength::Searched;  // a PASS that is only searched certifies nothing
     INFO(id);
-    CHECK(contains(sections::headline(copy), "(searched, not certified)"));
+    CHECK(has_text(sections::headline(copy), "(searched, not certified)"));
   }
 }
 
@@ -199,9 +199,9 @@ TEST_CASE("the headline says certified in the corrected form where only (9') and
   CHECK(argument_strength(r) == Strength::Certified);
   CHECK(argument_certified_corrected(r));
   const std::string h = sections::headline(r);
-  CHECK(contains(h, "(stability argument certified in its corrected form, eqs. (9') and (10'))"));
-  CHECK(contains(h, "**Robust scope**"));
-  CHECK(contains(h, "(9'), (10') and the decrease of V"));
+  CHECK(has_text(h, "(stability argument certified in its corrected form, eqs. (9') and (10'))"));
+  CHECK(has_text(h, "**Robust scope**"));
+  CHECK(has_text(h, "(9'), (10') and the decrease of V"));
   // Each of the corrected argument's certificates is needed: one only searched certifies nothing.
   for (const std::string& id : corrected_argument_certificates()) {
     auto copy = r;
@@ -209,8 +209,8 @@ TEST_CASE("the headline says certified in the corrected form where only (9') and
       if (e.id == id) e.strength = Strength::Searched;
     INFO(id);
     CHECK_FALSE(argument_certified_corrected(copy));
-    CHECK(contains(sections::headline(copy), "(searched, not certified)"));
-    CHECK_FALSE(contains(sections::headline(copy), "Robust scope"));
+    CHECK(has_text(sections::headline(copy), "(searched, not certified)"));
+    CHECK_FALSE(has_text(sections::headline(copy), "Robust scope"));
   }
 }
 
@@ -219,12 +219,12 @@ TEST_CASE("the gate's summary and JUnit carry strength and scope", "[report][gat
   for (auto& e : r.group("obligations")->items) e.strength = Strength::Searched;
   const GateOutcome g = judge_gate(r, GateOptions{});
   const std::string md = gate_summary_markdown(g, r);
-  CHECK(contains(md, "## afsmc gate: PASS (searched, not certified)"));
-  CHECK(contains(md, "| suite | case | verdict | strength | scope | key figure |"));
-  CHECK(contains(md, "Over the region q = "));
+  CHECK(has_text(md, "## afsmc gate: PASS (searched, not certified)"));
+  CHECK(has_text(md, "| suite | case | verdict | strength | scope | key figure |"));
+  CHECK(has_text(md, "Over the region q = "));
   const std::string x = junit_xml(g, r);
-  CHECK(contains(x, "<property name=\"strength\" value=\"searched\"/>"));
-  CHECK(contains(x, "<property name=\"scope\" value=\"the study&apos;s region\"/>"));
+  CHECK(has_text(x, "<property name=\"strength\" value=\"searched\"/>"));
+  CHECK(has_text(x, "<property name=\"scope\" value=\"the study&apos;s region\"/>"));
 }
 
 TEST_CASE("trajectories against the region: entry time 0 inside from the start, none when it ends outside",
@@ -253,14 +253,14 @@ TEST_CASE("the committed report links no file that is not committed, and no ship
           "[report]") {
   const auto spec = committed_report_spec();
   const std::string md = render_stability_md(test::results(), spec.render);
-  CHECK_FALSE(contains(md, "](timings.md)"));
-  CHECK(contains(render_stability_md(test::results(), RenderOptions{}), "[Timings](timings.md)"));
+  CHECK_FALSE(has_text(md, "](timings.md)"));
+  CHECK(has_text(render_stability_md(test::results(), RenderOptions{}), "[Timings](timings.md)"));
   for (const char* f :
        {"default.toml", "workspace.toml", "disturbed.toml", "paper-printed.toml", "smc.toml", "ctc.toml"}) {
     std::ifstream in(std::string(AFSMC_SOURCE_DIR) + "/configs/" + f);
     std::stringstream ss;
     ss << in.rdbuf();
     INFO(f);
-    CHECK_FALSE(contains(ss.str(), "provabl"));
+    CHECK_FALSE(has_text(ss.str(), "provabl"));
   }
 }

@@ -1,0 +1,34 @@
+#pragma once
+// Lohner's coordinate change for a sequence of mean-value steps x_{k+1} ∈ y_k + J_k (x_k − x̂_k): the set is
+// kept as x̂ + A r (A an orthogonal matrix, r an interval vector) instead of a box, and A_{k+1} is the Q of a
+// QR factorisation of mid(J_k A_k) with its columns ordered by length times the set's extent along them, so
+// a set that the map rotates and shears is not re-wrapped into a bigger box at every step (the wrapping
+// effect); the box of the set is still computed each step, for the next evaluation.
+#include <Eigen/Core>
+
+#include "common/scalar.hpp"
+
+namespace afsmc::enclose {
+
+using IVecX = Eigen::Matrix<Interval, Eigen::Dynamic, 1>;
+using IMatX = Eigen::Matrix<Interval, Eigen::Dynamic, Eigen::Dynamic>;
+
+struct LohnerSet {
+  Eigen::VectorXd centre;  // x̂
+  Eigen::MatrixXd basis;   // A
+  IVecX r;
+  IVecX box;  // x̂ + A r, intersected with the step's direct form y + J A r
+};
+
+// The set centre + [−radius, radius] componentwise (A = I).
+LohnerSet lohner_start(const Eigen::VectorXd& centre, const Eigen::VectorXd& radius);
+
+// The next set from x_{k+1} ∈ y + J (x_k − x̂_k) for x_k in `set` (y and J enclosures). `qr_fallbacks` counts
+// the steps whose Q failed its inverse check (then A = I: the plain box form, still sound).
+LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks);
+
+// An enclosure of Q⁻¹ for a point matrix Q that is orthogonal in floating point (B = Qᵀ, E = I − BQ, and
+// ‖Q⁻¹ − B‖∞ ≤ ‖E‖‖B‖/(1 − ‖E‖)); false when ‖E‖∞ ≥ ½.
+bool inverse_enclosure(const Eigen::MatrixXd& q, IMatX& inverse);
+
+}  // namespace afsmc::enclose

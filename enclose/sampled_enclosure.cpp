@@ -1,0 +1,391 @@
+#include "enclose/sampled_enclosure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "common/errors.hpp"
+#include "common/text.hpp"
+#include "control/compute_control.hpp"
+#include "control/disturbance.hpp"
+#include "control/trajectory.hpp"
+#include "enclose/lohner.hpp"
+
+namespace afsmc::enclose {
+namespace {
+
+constexpr const char* kStateNames[6] = {"q1", "q2", "q3", "q̇1", "q̇2", "q̇3"};
+
+// Orders of the Taylor series: the state's step (its remainder is ~ (h L)^9, far below round-off) and the
+// Jacobian's, which only multiplies the set's radius.
+constexpr int kStateOrder = 8;
+constexpr int kJacobianOrder = 3;
+constexpr int kParameters = model::kDeviatedParameters;  // m1, m2, m3, Iz: extra coordinates of the set
+
+using DVec6 = Vec6<DualInterval>;
+using StateSeries = Taylor<Interval, kStateOrder>;
+using DerivativeSeries = Taylor<DualInterval, kJacobianOrder>;
+
+Interval point(double x) { return Interval(x, x); }
+IVec6 points(const Vec6<double>& v) {
+  IVec6 r;
+  for (int i = 0; i < 6; ++i) r[i] = point(v[i]);
+  return r;
+}
+Vec3<Interval> zero3() { return Vec3<Interval>::Constant(Interval(0.0)); }
+
+IVec6 derivative_part(const DVec6& v) {
+  IVec6 r;
+  for (int i = 0; i < 6; ++i) r[i] = v[i].d;
+  return r;
+}
+DVec6 with_direction(const IVec6& value, const IVec6& direction) {
+  DVec6 r;
+  for (int i = 0; i < 6; ++i) r[i] = DualInterval(value[i], direction[i]);
+  return r;
+}
+Vec3<DualInterval> with_direction(const Vec3<Interval>& value, const Vec3<Interval>& direction) {
+  Vec3<DualInterval> r;
+  for (int i = 0; i < 3; ++i) r[i] = DualInterval(value[i], direction[i]);
+  return r;
+}
+
+// The plant's parameters as functions of the deviations δ_k (m_k (1 + δ_k), model::deviate), δ in `delta`.
+template <class S>
+model::Model<S> deviated_plant(const model::Model<double>& plant, const std::array<S, kParameters>& delta) {
+  return model::Model<S>(plant.variant(), model::deviate(plant.parameters().template cast<S>(), delta));
+}
+
+// The plant on every scalar a step evaluates it on: at the set's centre (δ = 0: the study's parameters), over
+// the parameter box (a-priori enclosures), with a derivative along one of the state's directions (δ fixed)
+// or along δ_k (one model per parameter).
+struct PlantModels {
+  model::Model<Interval> centre;
+  model::Model<StateSeries> centre_series;
+  model::Model<Interval> box;
+  model::Model<DualInterval> box_dual;
+  model::Model<DerivativeSeries> box_dual_series;
+  std::vector<model::Model<DualInterval>> along;
+  std::vector<model::Model<DerivativeSeries>> along_series;
+};
+
+PlantModels make_plant_models(const model::Model<double>& plant, double deviation) {
+  const model::Model<Interval> centre = plant.cast<Interval>();
+  std::array<Interval, kParameters> box;
+  box.fill(Interval(-deviation, deviation));
+  const model::Model<Interval> boxed = deviation > 0 ? deviated_plant<Interval>(plant, box) : centre;
+  PlantModels m{
+      centre, centre.cast<StateSeries>(), boxed, boxed.cast<DualInterval>(), boxed.cast<DerivativeSeries>(), {}, {}};
+  if (deviation > 0)
+    for (int k = 0; k < kParameters; ++k) {
+      std::array<DualInterval, kParameters> delta;
+      for (int j = 0; j < kParameters; ++j) delta[j] = DualInterval(box[j], Interval(j == k ? 1.0 : 0.0));
+      m.along.push_back(deviated_plant<DualInterval>(plant, delta));
+      m.along_series.push_back(m.along.back().cast<DerivativeSeries>());
+    }
+  return m;
+}
+
+// The controller of eq. (3) (or the study's other law) over a set, with the actuators' saturation.
+template <class S>
+control::ControlOutput<S> control_on(const LoopSpec& loop, const model::Model<S>& nominal, const Vec6<S>& x,
+                                     const control::Reference<S>& ref) {
+  const Vec3<S> q = x.template head<3>(), v = x.template tail<3>();
+  control::ControlOutput<S> out = control::compute_control(loop.controller, nominal, q, v, ref);
+  for (int i = 0; i < 3; ++i)
+    if (std::isfinite(loop.torque_limit[i]))
+      out.tau[i] = sclamp(out.tau[i], -loop.torque_limit[i], loop.torque_limit[i]);
+  return out;
+}
+
+control::Reference<DualInterval> constant_direction(const control::Reference<Interval>& r) {
+  control::Reference<DualInterval> d;
+  for (int i = 0; i < 3; ++i) {
+    d.q[i] = DualInterval(r.q[i], Interval(0.0));
+    d.qd[i] = DualInterval(r.qd[i], Interval(0.0));
+    d.qdd[i] = DualInterval(r.qdd[i], Interval(0.0));
+  }
+  return d;
+}
+
+// f_ext's series in time from the sample's start and from its whole span (the remainder's).
+template <class S, int N>
+struct ForceSeries {
+  Vec3<Taylor<S, N>> start, span;
+};
+
+// The flow from the set `start` over h: the series at the start, the remainder over the a-priori box.
+template <class S, int N>
+Vec6<S> flow_step(const model::Model<Taylor<S, N>>& series_model, const Vec6<S>& start, const Vec6<S>& apriori,
+                  const Vec3<S>& tau, const ForceSeries<S, N>& force, const Interval& h, int cut_order) {
+  const Vec6<Taylor<S, N>> a = solution_series<S, N>(series_model, start, tau, force.start);
+  Vec6<S> r;
+  if (cut_order > 0) {  // negative control: the series through h^cut_order, no remainder
+    for (int i = 0; i < 6; ++i) {
+      S sum = a[i].c[cut_order];
+      for (int j = cut_order - 1; j >= 0; --j) sum = S(S(sum * S(h)) + a[i].c[j]);
+      r[i] = sum;
+    }
+    return r;
+  }
+  const Vec6<Taylor<S, N>> b = solution_series<S, N>(series_model, apriori, tau, force.span);
+  for (int i = 0; i < 6; ++i) r[i] = taylor_step<S, N>(a[i], b[i].c[N], h);
+  return r;
+}
+
+struct StepFailure {
+  std::string what;
+};
+
+// The sample map on sets. The set lives in (x, δ): the state and, with a parameter box, the deviations of
+// m1, m2, m3, Iz (constant coordinates), so that the parameters' effect is carried by the mean-value form
+// instead of being re-entered as a box at every sample.
+class Stepper {
+ public:
+  Stepper(const LoopSpec& loop, const EnclosureOptions& o)
+      : loop_(loop),
+        o_(o),
+        plant_(make_plant_models(loop.plant, o.parameter_deviation)),
+        nominal_(control::nominal_model(loop.controller).cast<Interval>()),
+        nominal_dual_(control::nominal_model(loop.controller).cast<DualInterval>()),
+        traj_(loop.scenario.trajectory) {
+    continuous_law_ = loop.controller.kind == control::ControllerKind::Ctc ||
+                      loop.controller.switching.kind != control::Switching::Sign;
+    for (int i = 0; i < 3; ++i) w_[i] = Interval(-o.disturbance_bound[i], o.disturbance_bound[i]);
+    disturbed_ = o.force == EnclosureOptions::Force::Bound && o.disturbance_bound.maxCoeff() > 0;
+    if (o.force == EnclosureOptions::Force::Signal) signal_.emplace(loop.scenario.disturbance);
+  }
+
+  int dimension() const { return 6 + static_cast<int>(plant_.along.size()); }
+
+  static IVec6 state_box(const LohnerSet& set) {
+    IVec6 x;
+    for (int i = 0; i < 6; ++i) x[i] = set.box[i];
+    return x;
+  }
+
+  control::ControlOutput<Interval> control_over(double t, const IVec6& x) const {
+    return control_on<Interval>(loop_, nominal_, x, traj_.at<Interval>(t));
+  }
+
+  // x_{k+1} from x_k = set over [t, t + h]; throws StepFailure. Two forms of the same map: through the
+  // controller's derivative (tight while the controller is smooth over the set), or with the torque held at
+  // its enclosure over the set (no controller derivative: better where the set straddles a kink of sat or of
+  // the torque limit, whose derivative enclosure is the hull of both sides). The tighter result is kept.
+  LohnerSet step(const LohnerSet& set, const control::ControlOutput<Interval>& over_set, double t, const Interval& h,
+                 long* qr_fallbacks) const {
+    if (!continuous_law_) return step_form(set, over_set, t, h, false, qr_fallbacks);
+    std::optional<LohnerSet> a;
+    try {
+      a = step_form(set, over_set, t, h, true, qr_fallbacks);
+      if (spread(a->box, set.box) <= 1.05) return *a;
+    } catch (const StepFailure&) {
+      // the other form may still close
+    }
+    try {
+      LohnerSet b = step_form(set, over_set, t, h, false, qr_fallbacks);
+      if (!a || spread(b.box, set.box) < spread(a->box, set.box)) return b;
+    } catch (const StepFailure&) {
+      if (!a) throw;
+    }
+    return *a;
+  }
+
+ private:
+  // The mean over the state's components of width(next_i) / width(prev_i): 1 when every width is kept.
+  static double spread(const IVecX& next, const IVecX& prev) {
+    double s = 0.0;
+    for (int i = 0; i < 6; ++i) s += boost::numeric::width(next[i]) / std::max(boost::numeric::width(prev[i]), 1e-300);
+    return s / 6;
+  }
+
+  LohnerSet step_form(const LohnerSet& set, const control::ControlOutput<Interval>& over_set, double t,
+                      const Interval& h, bool through_controller, long* qr_fallbacks) const {
+    const bool chain = continuous_law_ && through_controller;
+    const control::Reference<Interval> ref = traj_.at<Interval>(t);
+    const Vec3<Interval> tau_set = over_set.tau;
+    const IVec6 x = state_box(set);
+    const Interval t0 = point(t), span = t0 + Interval(0.0, h.upper());
+    const Vec3<Interval> f_span = force_over(span);
+
+    // The centre's image under the undisturbed sample map, at the centre's parameters (δ = 0).
+    Vec6<double> centre;
+    for (int i = 0; i < 6; ++i) centre[i] = set.centre[i];
+    const IVec6 c = points(centre);
+    const Vec3<Interval> tau_c = chain ? control_on<Interval>(loop_, nominal_, c, ref).tau : tau_set;
+    const auto rhs_c = [&](const IVec6& b) { return plant_rhs<Interval>(plant_.centre, b, tau_c, f_span); };
+    const std::optional<IVec6> bc = picard_enclosure(c, h, rhs_c);
+    if (!bc) throw StepFailure{"the a-priori enclosure of the centre's flow did not close"};
+    const ForceSeries<Interval, kStateOrder> force_i{force_series(t0), force_series(span)};
+    IVec6 y = flow_step<Interval, kStateOrder>(plant_.centre_series, c, *bc, tau_c, force_i, h, o_.cut_order);
+
+    // The set's a-priori box (every parameter of the box, the disturbance inside when there is one).
+    const Vec3<Interval> w = disturbed_ ? w_ : f_span;
+    const auto rhs_x = [&](const IVec6& b) { return plant_rhs<Interval>(plant_.box, b, tau_set, w); };
+    const std::optional<IVec6> bx = picard_enclosure(x, h, rhs_x);
+    if (!bx) throw StepFailure{"the a-priori enclosure of the set's flow did not close"};
+    if (disturbed_) {
+      // δ = y_w − y_0 from the same start: δ' = J_y δ + f_w w along the segment between the two (f is affine in
+      // f_ext), the derivative part of f on Dual<Interval> with value (B, W) and direction (Δ, W).
+      const Vec3<DualInterval> tau_d = with_direction(tau_set, zero3());
+      const Vec3<DualInterval> w_d = with_direction(w_, w_);
+      const auto deviation_rate = [&](const IVec6& d) {
+        return derivative_part(plant_rhs<DualInterval>(plant_.box_dual, with_direction(*bx, d), tau_d, w_d));
+      };
+      const IVec6 zero = IVec6::Constant(Interval(0.0));
+      const std::optional<IVec6> delta_box = picard_enclosure(zero, h, deviation_rate);
+      if (!delta_box) throw StepFailure{"the enclosure of the disturbance's effect did not close"};
+      const IVec6 rate = deviation_rate(*delta_box);
+      for (int i = 0; i < 6; ++i) y[i] += h * rate[i];  // δ(h) = ∫ δ′ ∈ h · hull(δ′)
+    }
+
+    // The Jacobian of the undisturbed sample map over the set: a column per direction of (x, δ).
+    const int n = dimension();
+    IMatX jac = IMatX::Constant(n, n, Interval(0.0));
+    const control::Reference<DualInterval> ref_d = constant_direction(ref);
+    const Vec3<DualInterval> f_span_d = with_direction(f_span, zero3());
+    const ForceSeries<DualInterval, kJacobianOrder> force_d{without_direction(force_i.start),
+                                                            without_direction(force_i.span)};
+    const auto column = [&](const model::Model<DualInterval>& plant, const model::Model<DerivativeSeries>& series,
+                            const IVec6& direction, const Vec3<DualInterval>& tau_d, const char* what) {
+      const auto variational = [&](const IVec6& d) {
+        return derivative_part(plant_rhs<DualInterval>(plant, with_direction(*bx, d), tau_d, f_span_d));
+      };
+      const std::optional<IVec6> cb = picard_enclosure(direction, h, variational);
+      if (!cb)
+        throw StepFailure{std::string("the a-priori enclosure of the flow's derivative along ") + what +
+                          " did not close"};
+      return flow_step<DualInterval, kJacobianOrder>(series, with_direction(x, direction), with_direction(*bx, *cb),
+                                                     tau_d, force_d, h, 0);
+    };
+    for (int j = 0; j < 6; ++j) {
+      IVec6 e = IVec6::Constant(Interval(0.0));
+      e[j] = Interval(1.0);
+      const Vec3<DualInterval> tau_d =
+          chain ? control_on<DualInterval>(loop_, nominal_dual_, with_direction(x, e), ref_d).tau
+                : with_direction(tau_set, zero3());
+      const DVec6 col = column(plant_.box_dual, plant_.box_dual_series, e, tau_d, "the state");
+      for (int i = 0; i < 6; ++i) jac(i, j) = col[i].d;
+    }
+    const Vec3<DualInterval> tau_fixed = with_direction(tau_set, zero3());  // the controller does not see δ
+    for (int k = 0; k < n - 6; ++k) {
+      const DVec6 col =
+          column(plant_.along[k], plant_.along_series[k], IVec6::Constant(Interval(0.0)), tau_fixed, "a parameter");
+      for (int i = 0; i < 6; ++i) jac(i, 6 + k) = col[i].d;
+      jac(6 + k, 6 + k) = Interval(1.0);
+    }
+
+    IVecX image = IVecX::Constant(n, Interval(0.0));  // δ maps to itself: the centre's δ = 0 to 0
+    for (int i = 0; i < 6; ++i) image[i] = y[i];
+    LohnerSet next = lohner_step(set, image, jac, qr_fallbacks);
+    for (int k = 6; k < n; ++k)  // δ is constant: its own box bounds it
+      next.box[k] = boost::numeric::intersect(next.box[k], Interval(-o_.parameter_deviation, o_.parameter_deviation));
+    return next;
+  }
+
+  // f_ext's series in time from t0 (zero without a known signal).
+  Vec3<StateSeries> force_series(const Interval& t0) const {
+    if (!signal_) return Vec3<StateSeries>::Constant(StateSeries(0.0));
+    StateSeries t = StateSeries(t0);
+    t.c[1] = Interval(1.0);
+    return signal_->signal(t);
+  }
+  // The same series to the Jacobian's order, as constants of the state (f_ext does not depend on it).
+  static Vec3<DerivativeSeries> without_direction(const Vec3<StateSeries>& f) {
+    Vec3<DerivativeSeries> r;
+    for (int i = 0; i < 3; ++i) {
+      r[i].n = std::min(f[i].n, kJacobianOrder);
+      for (int k = 0; k <= r[i].n; ++k) r[i].c[k] = DualInterval(f[i].c[k], Interval(0.0));
+    }
+    return r;
+  }
+  // f_ext over a time span (zero without a known signal).
+  Vec3<Interval> force_over(const Interval& span) const { return signal_ ? signal_->signal(span) : zero3(); }
+
+  const LoopSpec& loop_;
+  const EnclosureOptions& o_;
+  PlantModels plant_;
+  model::Model<Interval> nominal_;
+  model::Model<DualInterval> nominal_dual_;
+  control::Trajectory traj_;
+  std::optional<control::Disturbance> signal_;
+  bool continuous_law_ = true;
+  bool disturbed_ = false;
+  Vec3<Interval> w_;
+};
+
+void validate(const EnclosureOptions& o) {
+  if (!(o.x0_radius >= 0) || !std::isfinite(o.x0_radius))
+    throw InputError("x0_radius", "must be finite and >= 0, got " + std::to_string(o.x0_radius));
+  if (!(o.parameter_deviation >= 0 && o.parameter_deviation < 1))
+    throw InputError("parameter_deviation", "must be in [0, 1), got " + std::to_string(o.parameter_deviation));
+  if (!(o.blowup_width > 0)) throw InputError("blowup_width", "must be > 0");
+  for (int i = 0; i < 3; ++i)
+    if (!(o.disturbance_bound[i] >= 0) || !std::isfinite(o.disturbance_bound[i]))
+      throw InputError("disturbance_bound[" + std::to_string(i) + "]", "must be finite and >= 0");
+  if (o.cut_order < 0 || o.cut_order > kStateOrder) throw InputError("cut_order", "must be in [0, 8]");
+}
+void validate(const LoopSpec& loop, const EnclosureOptions& o) {
+  validate(o);
+  if (o.force == EnclosureOptions::Force::Signal && !control::Disturbance(loop.scenario.disturbance).smooth_in_time())
+    throw InputError("scenarios.disturbance.kind",
+                     "\"step\" jumps in time, so its own signal has no Taylor series over a sample: enclose it as a "
+                     "bounded input");
+}
+
+}  // namespace
+
+long sample_count(double duration, double sample_time) {
+  return std::max(1L, static_cast<long>(std::ceil(duration / sample_time - 1e-9)));
+}
+
+EnclosureResult enclose_run(const LoopSpec& loop, const EnclosureOptions& options,
+                            const std::function<void(long, long)>& progress) {
+  validate(loop, options);
+  if (!(loop.sample_time > 0)) throw InputError("integrator.sample_time", "must be > 0");
+  EnclosureResult res;
+  const Stepper stepper(loop, options);
+  const int dim = stepper.dimension();
+  Eigen::VectorXd centre = Eigen::VectorXd::Zero(dim), radius = Eigen::VectorXd::Zero(dim);
+  for (int i = 0; i < 3; ++i) {
+    centre[i] = loop.scenario.q0[i];
+    centre[3 + i] = loop.scenario.qd0[i];
+  }
+  radius.head(6).setConstant(options.x0_radius);
+  radius.tail(dim - 6).setConstant(options.parameter_deviation);
+  LohnerSet set = lohner_start(centre, radius);
+  const long n = sample_count(loop.scenario.duration, loop.sample_time);
+  const auto time_of = [&](long k) {
+    return k == n ? loop.scenario.duration : static_cast<double>(k) * loop.sample_time;
+  };
+  for (long k = 0;; ++k) {
+    const double t = time_of(k);
+    const IVec6 x = Stepper::state_box(set);
+    const control::ControlOutput<Interval> out = stepper.control_over(t, x);
+    res.samples.push_back(SampleEnclosure{t, x, out.e, out.ed, out.s, out.lambda, out.tau});
+    if (progress) progress(k, n);
+    if (k == n) break;
+    const Interval h = point(time_of(k + 1)) - point(t);
+    try {
+      set = stepper.step(set, out, t, h, &res.qr_fallbacks);
+    } catch (const StepFailure& f) {
+      res.failed_sample = k;
+      res.failure = "sample " + std::to_string(k) + " (t = " + format_number(t) + " s): " + f.what;
+      return res;
+    }
+    for (int i = 0; i < 6; ++i) {
+      const double w = boost::numeric::width(set.box[i]);
+      if (!finite(set.box[i]) || !(w <= options.blowup_width)) {
+        res.failed_sample = k + 1;
+        res.failure = "sample " + std::to_string(k + 1) + " (t = " + format_number(time_of(k + 1)) +
+                      " s): the enclosure of " + kStateNames[i] + " grew to width " + format_number(w) + " (> " +
+                      format_number(options.blowup_width) + ")";
+        return res;
+      }
+    }
+  }
+  res.complete = true;
+  return res;
+}
+
+}  // namespace afsmc::enclose

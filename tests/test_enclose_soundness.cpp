@@ -1,0 +1,230 @@
+// Soundness of the run enclosures (enclose/sampled_enclosure.hpp): high-accuracy simulations of the same
+// sampled-data loop (RK4 at Ts/substeps) from points of the initial box stay inside the enclosure at every
+// sample; the negative control (the Taylor remainder dropped, the series cut at order 1) is caught by the
+// same comparison; bad options are refused with the field named.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "common/errors.hpp"
+#include "common/rng.hpp"
+#include "enclose/run_claims.hpp"
+#include "enclose/study_loop.hpp"
+#include "simulation/run_scenario.hpp"
+#include "study/load.hpp"
+
+using namespace afsmc;
+using namespace afsmc::enclose;
+
+namespace {
+
+// A run's agreement with the reference simulations is judged to this absolute tolerance: far above their own
+// error (two references at Ts/100 and Ts/200 agree to < 1e-11, checked below), far below the negative
+// control's miss.
+constexpr double kReferenceTolerance = 1e-9;
+
+LoopSpec loop_of(const std::string& scenario, double duration) {
+  const study::Study s = study::default_study();
+  LoopSpec loop = loop_spec(s, study::find_scenario(s, scenario));
+  loop.scenario.duration = duration;
+  return loop;
+}
+
+sim::SimulationResult reference_run(const LoopSpec& loop, const Vec3<double>& q0, const Vec3<double>& qd0,
+                                    int substeps) {
+  sim::Scenario sc = loop.scenario;
+  sc.q0 = q0;
+  sc.qd0 = qd0;
+  sim::IntegratorConfig in;
+  in.method = sim::Method::Rk4;
+  in.rk4_substeps = substeps;
+  in.sample_time = loop.sample_time;
+  return sim::run_scenario(loop.plant, loop.controller, sc, in, loop.torque_limit);
+}
+
+// The largest distance by which a sample of the run lies outside the enclosure (0: all inside).
+double largest_miss(const EnclosureResult& enc, const sim::SimulationResult& run) {
+  REQUIRE(run.ok());
+  const std::size_t n = std::min(enc.samples.size(), run.series.size());
+  double miss = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    REQUIRE(enc.samples[k].t == run.series[k].t);
+    for (int i = 0; i < 6; ++i) {
+      const double v = i < 3 ? run.series[k].q[i] : run.series[k].qd[i - 3];
+      const Interval& x = enc.samples[k].x[i];
+      miss = std::max({miss, x.lower() - v, v - x.upper()});
+    }
+  }
+  return miss;
+}
+
+double largest_width(const EnclosureResult& enc) {
+  double w = 0.0;
+  for (const SampleEnclosure& s : enc.samples)
+    for (int i = 0; i < 6; ++i) w = std::max(w, boost::numeric::width(s.x[i]));
+  return w;
+}
+
+}  // namespace
+
+TEST_CASE("The point enclosure of the constant run holds the high-accuracy simulation, and the cut series does not",
+          "[enclose]") {
+  const LoopSpec loop = loop_of("constant", 0.6);  // reaching, the layer entry of joint 1 (≈ 0.2 s)
+  const EnclosureResult enc = enclose_run(loop, EnclosureOptions{});
+  REQUIRE(enc.complete);
+  CHECK(enc.samples.size() == 601);
+  CHECK(largest_width(enc) < 1e-9);  // not vacuous
+  const sim::SimulationResult ref = reference_run(loop, loop.scenario.q0, loop.scenario.qd0, 100);
+  const sim::SimulationResult finer = reference_run(loop, loop.scenario.q0, loop.scenario.qd0, 200);
+  REQUIRE(ref.series.size() == enc.samples.size());
+  double self = 0.0;
+  for (std::size_t k = 0; k < ref.series.size(); ++k)
+    self = std::max(self, (ref.series[k].q - finer.series[k].q).cwiseAbs().maxCoeff());
+  CHECK(self < 1e-11);
+  CHECK(largest_miss(enc, ref) <= kReferenceTolerance);
+
+  EnclosureOptions cut;
+  cut.cut_order = 1;  // negative control: Euler taken as exact
+  const EnclosureResult wrong = enclose_run(loop, cut);
+  CHECK(largest_miss(wrong, ref) > 1e3 * kReferenceTolerance);
+}
+
+TEST_CASE("The box enclosure holds simulations from random points of the initial box", "[enclose]") {
+  const LoopSpec loop = loop_of("constant", 0.4);
+  EnclosureOptions o;
+  o.x0_radius = 1e-5;
+  const EnclosureResult enc = enclose_run(loop, o);
+  REQUIRE(enc.complete);
+  Rng rng(20261224);
+  double miss = 0.0;
+  for (int run = 0; run < 24; ++run) {
+    Vec3<double> q0, qd0;
+    for (int i = 0; i < 3; ++i) {
+      q0[i] = loop.scenario.q0[i] + rng.uniform(-o.x0_radius, o.x0_radius);
+      qd0[i] = loop.scenario.qd0[i] + rng.uniform(-o.x0_radius, o.x0_radius);
+    }
+    miss = std::max(miss, largest_miss(enc, reference_run(loop, q0, qd0, 50)));
+  }
+  CHECK(miss <= kReferenceTolerance);
+  CHECK(largest_width(enc) < 1e-3);
+
+  EnclosureOptions cut = o;
+  cut.cut_order = 1;
+  const EnclosureResult wrong = enclose_run(loop, cut);
+  CHECK(largest_miss(wrong, reference_run(loop, loop.scenario.q0, loop.scenario.qd0, 50)) > 1e3 * kReferenceTolerance);
+}
+
+TEST_CASE("The uncertain run with its own disturbance signal is enclosed around the simulation", "[enclose]") {
+  const LoopSpec loop = loop_of("uncertain", 0.3);
+  EnclosureOptions o;
+  o.force = EnclosureOptions::Force::Signal;
+  const EnclosureResult enc = enclose_run(loop, o);
+  REQUIRE(enc.complete);
+  CHECK(largest_width(enc) < 1e-9);
+  CHECK(largest_miss(enc, reference_run(loop, loop.scenario.q0, loop.scenario.qd0, 100)) <= kReferenceTolerance);
+  // Without the disturbance the same enclosure misses the disturbed run: the signal is really in it.
+  const EnclosureResult undisturbed = enclose_run(loop, EnclosureOptions{});
+  CHECK(largest_miss(undisturbed, reference_run(loop, loop.scenario.q0, loop.scenario.qd0, 100)) >
+        1e3 * kReferenceTolerance);
+}
+
+TEST_CASE("An enclosure that cannot close stops, says where, and certifies nothing", "[enclose]") {
+  LoopSpec loop = loop_of("uncertain", 0.3);
+  EnclosureOptions o;
+  o.force = EnclosureOptions::Force::Bound;  // any f_ext within [5, 10, 5]: the set outgrows the boundary layer
+  o.disturbance_bound = Vec3<double>(5.0, 10.0, 5.0);
+  const EnclosureResult enc = enclose_run(loop, o);
+  CHECK_FALSE(enc.complete);
+  CHECK(enc.failed_sample > 0);
+  CHECK(enc.failure.find("sample " + std::to_string(enc.failed_sample)) == 0);
+  const std::vector<Evidence> ev = judge_enclosed_run(enc, loop, ClaimThresholds{}, SetToMeet{}, "scope");
+  for (const Evidence& e : ev) CHECK(e.verdict != Verdict::Pass);
+}
+
+TEST_CASE("Certified Section 4 verdicts on the enclosed constant run", "[enclose]") {
+  const LoopSpec loop = loop_of("constant", 1.0);
+  const EnclosureResult enc = enclose_run(loop, EnclosureOptions{});
+  REQUIRE(enc.complete);
+  // Joint 1 settles at 0.651 s (the simulated metric): certified on both sides, so "< 0.5 s" is a certified FAIL.
+  const Bracket b = settling_bracket(enc, loop, 0);
+  CHECK(b.lo == Approx(0.651));
+  CHECK(b.hi == Approx(0.651));
+  const std::vector<Evidence> ev = judge_enclosed_run(enc, loop, ClaimThresholds{}, SetToMeet{}, "scope");
+  const auto find = [&](const std::string& id) {
+    for (const Evidence& e : ev)
+      if (e.id == id) return e;
+    FAIL("no " << id);
+    return Evidence{};
+  };
+  CHECK(find("enclose.settling").verdict == Verdict::Fail);
+  CHECK(find("enclose.settling").strength == Strength::Certified);
+  CHECK(find("enclose.no_overshoot").verdict == Verdict::Pass);
+  CHECK(find("enclose.run").verdict == Verdict::Pass);
+  // With a limit the run meets, the same check passes; with a peak-torque limit below the run's, it fails.
+  ClaimThresholds loose;
+  loose.settling_limit = Vec3<double>::Constant(0.7);
+  loose.peak_torque = Vec3<double>(1.0, 1e4, 1e4);
+  const std::vector<Evidence> ev2 = judge_enclosed_run(enc, loop, loose, SetToMeet{}, "scope");
+  for (const Evidence& e : ev2) {
+    if (e.id == "enclose.peak_torque") CHECK(e.verdict == Verdict::Fail);
+    // Joints 2 and 3 have not settled when this 1 s run ends: certified not settled within 0.7 s.
+    if (e.id == "enclose.settling") CHECK(e.verdict == Verdict::Fail);
+  }
+  // meets_set without a certified set: INCONCLUSIVE, never PASS.
+  CHECK(find("enclose.meets_set").verdict == Verdict::Inconclusive);
+}
+
+TEST_CASE("Enclosure options out of range are refused naming the field", "[enclose]") {
+  const LoopSpec loop = loop_of("constant", 0.01);
+  const auto refused = [&](EnclosureOptions o, const std::string& field) {
+    try {
+      (void)enclose_run(loop, o);
+    } catch (const InputError& e) {
+      CHECK(e.field() == field);
+      return;
+    }
+    FAIL("accepted a bad " << field);
+  };
+  EnclosureOptions o;
+  o.x0_radius = -1.0;
+  refused(o, "x0_radius");
+  o = {};
+  o.parameter_deviation = 1.0;
+  refused(o, "parameter_deviation");
+  o = {};
+  o.disturbance_bound[1] = std::numeric_limits<double>::quiet_NaN();
+  refused(o, "disturbance_bound[1]");
+  LoopSpec stepped = loop;
+  stepped.scenario.disturbance.kind = control::DisturbanceKind::Step;
+  o = {};
+  o.force = EnclosureOptions::Force::Signal;
+  try {
+    (void)enclose_run(stepped, o);
+    FAIL("a step signal was accepted");
+  } catch (const InputError& e) {
+    CHECK(e.field() == "scenarios.disturbance.kind");
+  }
+}
+
+TEST_CASE("1000 simulations from the initial box stay inside the enclosure of the whole constant run",
+          "[enclose][long]") {
+  const LoopSpec loop = loop_of("constant", 5.0);
+  EnclosureOptions o;
+  o.x0_radius = 1e-5;
+  const EnclosureResult enc = enclose_run(loop, o);
+  REQUIRE(enc.complete);
+  Rng rng(1000);
+  double miss = 0.0;
+  for (int run = 0; run < 1000; ++run) {
+    Vec3<double> q0, qd0;
+    for (int i = 0; i < 3; ++i) {
+      // the corners of the box half of the time: where the enclosure is tightest against the runs
+      const auto draw = [&] {
+        return run % 2 ? rng.uniform(-o.x0_radius, o.x0_radius) : (rng.uniform() < 0.5 ? -o.x0_radius : o.x0_radius);
+      };
+      q0[i] = loop.scenario.q0[i] + draw();
+      qd0[i] = loop.scenario.qd0[i] + draw();
+    }
+    miss = std::max(miss, largest_miss(enc, reference_run(loop, q0, qd0, 20)));
+  }
+  CHECK(miss <= kReferenceTolerance);
+}
