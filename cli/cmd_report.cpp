@@ -20,6 +20,7 @@
 #include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
 #include "reports/committed_report.hpp"
+#include "reports/gate.hpp"
 #include "reports/markdown.hpp"
 #include "reports/proof_log_citations.hpp"
 #include "study/load.hpp"
@@ -65,7 +66,7 @@ int report_from(const ReportOptions& o) {
   folder.fill([&](const std::string& dir) { reports::write_report(dir, c.results, c.timings, part.header.render); });
   folder.commit();
   std::cout << "report written to " << o.out << "/stability.md: overall verdict "
-            << to_string(reports::overall_gating(c.results)) << " (" << c.timings.total() << " s)\n";
+            << to_string(reports::gate_verdict(c.results)) << " (" << c.timings.total() << " s)\n";
   return kExitOk;
 }
 
@@ -135,7 +136,7 @@ int run_report(const ReportOptions& o) {
   folder.fill([&](const std::string& dir) { reports::write_report(dir, c.results, c.timings, render); });
   folder.commit();
   std::cout << "report written to " << o.out << "/stability.md: overall verdict "
-            << to_string(reports::overall_gating(c.results)) << " (" << c.timings.total() << " s)\n";
+            << to_string(reports::gate_verdict(c.results)) << " (" << c.timings.total() << " s)\n";
   if (!checked) return kExitOk;
   if (!checked->rechecked) {
     std::cout << "proof logs written to " << o.out << "/certificates/, not re-checked (" << o.out

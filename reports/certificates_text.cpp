@@ -69,6 +69,26 @@ std::string certificates_sentence(const Results& r) {
   return s + ".";
 }
 
+bool corrected_argument_supersedes_eq9(const Results& r) {
+  const EvidenceGroup* g = r.group("certificates");
+  if (!g) return false;
+  bool bound = false, decrease = false;
+  for (const auto& e : g->items) {
+    if (e.id == "C.O9.bound.robust") bound = is_certified_pass(e);
+    if (e.id == "C.O10.decrease") {
+      const auto it = e.figures.find("composition.robust");
+      decrease = is_certified_pass(e) && it != e.figures.end() && it->second == 1.0;
+    }
+  }
+  return bound && decrease;
+}
+
+std::string eq9_superseded_text() {
+  return "superseded: the printed (9) has no disturbance or model-error term and fails on this region (an erratum, "
+         "see Errata); the corrected (9') is certified (C.O9.bound.robust) and the decrease of V from (9'), (10') "
+         "(C.O10.decrease)";
+}
+
 std::vector<GateCase> certificate_cases(const Results& r) {
   std::vector<GateCase> out;
   const EvidenceGroup* g = r.group("certificates");
@@ -100,6 +120,11 @@ std::vector<GateCase> certificate_cases(const Results& r) {
     c.name = e.id;
     c.verdict = req ? (is_certified_pass(e) ? Verdict::Pass : Verdict::Fail) : e.verdict;
     c.figure = (req ? "required certified; " : "") + certificate_outcome(e) + "; " + key_figure(e);
+    if (e.id == "C.O9.bound" && c.verdict != Verdict::Pass && corrected_argument_supersedes_eq9(r)) {
+      c.verdict = Verdict::Pass;
+      c.figure = eq9_superseded_text() + "; the printed form: " + c.figure;
+      c.details += eq9_superseded_text() + "\n";
+    }
     // Why it decided nothing: the engine's last word (a budget stop, a set that does not fit the region, ...).
     if (e.verdict == Verdict::Inconclusive && !e.notes.empty()) c.figure += " (" + e.notes.back() + ")";
     c.details = evidence_details(e) + "\n";

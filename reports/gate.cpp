@@ -95,6 +95,27 @@ void decide_by_certificates(const Results& r, const std::vector<const Evidence*>
                " PASSed with strength certified over the same region\n";
 }
 
+// The obligation case whose only failing evidence is the printed eq. (9) (O9.bound), on a region where the
+// corrected argument is certified (certificates_text.hpp): superseded, PASS, and it says so. With --quick (no
+// certificates) it stays as searched and says what the full gate would consult.
+void supersede_printed_eq9(const Results& r, const std::vector<const Evidence*>& ev, GateCase& c) {
+  if (c.verdict == Verdict::Pass) return;
+  for (const Evidence* e : ev)
+    if (e->verdict != Verdict::Pass && e->id != "O9.bound") return;
+  if (!r.group("certificates")) {
+    if (r.study.region.fext_max.maxCoeff() > 0 || r.study.region.parameter_deviation > 0)
+      c.figure +=
+          " [the printed (9) has no disturbance or model-error term; the full gate consults the corrected "
+          "(9') where certified]";
+    return;
+  }
+  if (!corrected_argument_supersedes_eq9(r)) return;
+  c.verdict = Verdict::Pass;
+  c.strength += "; superseded by the corrected argument (certified)";
+  c.figure = eq9_superseded_text() + "; the printed (9), searched: " + c.figure;
+  c.details += eq9_superseded_text() + "\n";
+}
+
 std::string verdict_word(Verdict v, bool allow_inconclusive) {
   if (v == Verdict::Inconclusive && allow_inconclusive) return "INCONCLUSIVE (allowed)";
   return to_string(v);
@@ -155,7 +176,10 @@ std::vector<GateCase> gate_cases(const Results& r) {
       const Evidence* w = worst_of(ev);
       c.figure = (ev.size() > 1 ? w->id + ": " : "") + key_figure(*w);
       c.anchor = section_anchor(g.key, name);
-      if (g.key == "obligations") decide_by_certificates(r, ev, c);
+      if (g.key == "obligations") {
+        decide_by_certificates(r, ev, c);
+        supersede_printed_eq9(r, ev, c);
+      }
       out.push_back(std::move(c));
     }
   }
@@ -185,6 +209,13 @@ GateOutcome judge_gate(const Results& r, const GateOptions& o) {
   }
   for (const auto& c : g.cases) count(g, c.verdict);
   return g;
+}
+
+Verdict gate_verdict(const Results& r) {
+  const GateOutcome g = judge_gate(r, GateOptions{});
+  if (g.failed > 0) return Verdict::Fail;
+  if (g.inconclusive > 0 || g.cases.empty()) return Verdict::Inconclusive;
+  return Verdict::Pass;
 }
 
 void add_case(GateOutcome& g, GateCase c) {

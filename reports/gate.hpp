@@ -55,6 +55,10 @@ struct GateOutcome {
 };
 
 GateOutcome judge_gate(const Results& r, const GateOptions& o);
+// The gate's verdict on the results alone (no baseline, INCONCLUSIVE not allowed): what the report's headline
+// and results.json state, so that they say what `afsmc gate` decides (cases decided by certificates, the printed
+// (9) superseded by the certified corrected argument).
+Verdict gate_verdict(const Results& r);
 // One more case judged outside the evidence (the proof logs' re-check), counted like the others.
 void add_case(GateOutcome& g, GateCase c);
 

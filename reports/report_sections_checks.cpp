@@ -124,7 +124,7 @@ std::string runs_meeting_set(const Results& r) {
 }  // namespace
 
 std::string headline(const Results& r) {
-  const Verdict v = overall_gating(r);
+  const Verdict v = gate_verdict(r);
   const Strength strength = argument_strength(r);
   const bool certified = strength == Strength::Certified;
   const bool corrected = argument_certified_corrected(r);

@@ -1,4 +1,5 @@
 #include "reports/results_json.hpp"
+#include "reports/gate.hpp"
 
 #include "common/evidence_json.hpp"
 
@@ -93,7 +94,7 @@ nlohmann::json results_json(const Results& r) {
           {"switching", r.switching},
           {"plant_variant", r.plant_variant},
           {"nominal_variant", r.nominal_variant},
-          {"verdict", to_string(overall_gating(r))},
+          {"verdict", to_string(gate_verdict(r))},
           {"groups", groups},
           {"runs", runs},
           {"equal_torque_runs", runs_json(r.equal_torque_runs)},
