@@ -199,88 +199,122 @@ class Stepper {
     return s / 6;
   }
 
+  // What one step evaluates everything at: the law's form, the reference, the torque over the set, the set's
+  // box, the sample's span and the force over it.
+  struct StepAt {
+    bool chain = false;
+    control::Reference<Interval> ref;
+    Vec3<Interval> tau_set;
+    IVec6 x;
+    Interval h, t0, span;
+    Vec3<Interval> f_span;
+    ForceSeries<Interval, kStateOrder> force;
+  };
+
+  StepAt step_at(const LohnerSet& set, const control::ControlOutput<Interval>& over_set, double t, const Interval& h,
+                 bool through_controller) const {
+    StepAt a;
+    a.chain = continuous_law_ && through_controller;
+    a.ref = traj_.at<Interval>(t);
+    a.tau_set = over_set.tau;
+    a.x = state_box(set);
+    a.h = h;
+    a.t0 = point(t);
+    a.span = a.t0 + Interval(0.0, h.upper());
+    a.f_span = force_over(a.span);
+    a.force = {force_series(a.t0), force_series(a.span)};
+    return a;
+  }
+
   LohnerSet step_form(const LohnerSet& set, const control::ControlOutput<Interval>& over_set, double t,
                       const Interval& h, bool through_controller, long* qr_fallbacks) const {
-    const bool chain = continuous_law_ && through_controller;
-    const control::Reference<Interval> ref = traj_.at<Interval>(t);
-    const Vec3<Interval> tau_set = over_set.tau;
-    const IVec6 x = state_box(set);
-    const Interval t0 = point(t), span = t0 + Interval(0.0, h.upper());
-    const Vec3<Interval> f_span = force_over(span);
-
-    // The centre's image under the undisturbed sample map, at the centre's parameters (δ = 0).
-    Vec6<double> centre;
-    for (int i = 0; i < 6; ++i) centre[i] = set.centre[i];
-    const IVec6 c = points(centre);
-    const Vec3<Interval> tau_c = chain ? control_on<Interval>(loop_, nominal_, c, ref).tau : tau_set;
-    const auto rhs_c = [&](const IVec6& b) { return plant_rhs<Interval>(plant_.centre, b, tau_c, f_span); };
-    const std::optional<IVec6> bc = picard_enclosure(c, h, rhs_c);
-    if (!bc) throw StepFailure{"the a-priori enclosure of the centre's flow did not close"};
-    const ForceSeries<Interval, kStateOrder> force_i{force_series(t0), force_series(span)};
-    IVec6 y = flow_step<Interval, kStateOrder>(plant_.centre_series, c, *bc, tau_c, force_i, h, o_.cut_order);
-
-    // The set's a-priori box (every parameter of the box, the disturbance inside when there is one).
-    const Vec3<Interval> w = disturbed_ ? w_ : f_span;
-    const auto rhs_x = [&](const IVec6& b) { return plant_rhs<Interval>(plant_.box, b, tau_set, w); };
-    const std::optional<IVec6> bx = picard_enclosure(x, h, rhs_x);
-    if (!bx) throw StepFailure{"the a-priori enclosure of the set's flow did not close"};
-    if (disturbed_) {
-      // δ = y_w − y_0 from the same start: δ' = J_y δ + f_w w along the segment between the two (f is affine in
-      // f_ext), the derivative part of f on Dual<Interval> with value (B, W) and direction (Δ, W).
-      const Vec3<DualInterval> tau_d = with_direction(tau_set, zero3());
-      const Vec3<DualInterval> w_d = with_direction(w_, w_);
-      const auto deviation_rate = [&](const IVec6& d) {
-        return derivative_part(plant_rhs<DualInterval>(plant_.box_dual, with_direction(*bx, d), tau_d, w_d));
-      };
-      const IVec6 zero = IVec6::Constant(Interval(0.0));
-      const std::optional<IVec6> delta_box = picard_enclosure(zero, h, deviation_rate);
-      if (!delta_box) throw StepFailure{"the enclosure of the disturbance's effect did not close"};
-      const IVec6 rate = deviation_rate(*delta_box);
-      for (int i = 0; i < 6; ++i) y[i] += h * rate[i];  // δ(h) = ∫ δ′ ∈ h · hull(δ′)
-    }
-
-    // The Jacobian of the undisturbed sample map over the set: a column per direction of (x, δ).
+    const StepAt at = step_at(set, over_set, t, h, through_controller);
+    IVec6 y = centre_image(set, at);
+    const IVec6 bx = set_apriori(at);
+    if (disturbed_) y += disturbance_effect(at, bx);
+    const IMatX jac = sample_jacobian(at, bx);
     const int n = dimension();
-    IMatX jac = IMatX::Constant(n, n, Interval(0.0));
-    const control::Reference<DualInterval> ref_d = constant_direction(ref);
-    const Vec3<DualInterval> f_span_d = with_direction(f_span, zero3());
-    const ForceSeries<DualInterval, kJacobianOrder> force_d{without_direction(force_i.start),
-                                                            without_direction(force_i.span)};
-    const auto column = [&](const model::Model<DualInterval>& plant, const model::Model<DerivativeSeries>& series,
-                            const IVec6& direction, const Vec3<DualInterval>& tau_d, const char* what) {
-      const auto variational = [&](const IVec6& d) {
-        return derivative_part(plant_rhs<DualInterval>(plant, with_direction(*bx, d), tau_d, f_span_d));
-      };
-      const std::optional<IVec6> cb = picard_enclosure(direction, h, variational);
-      if (!cb)
-        throw StepFailure{std::string("the a-priori enclosure of the flow's derivative along ") + what +
-                          " did not close"};
-      return flow_step<DualInterval, kJacobianOrder>(series, with_direction(x, direction), with_direction(*bx, *cb),
-                                                     tau_d, force_d, h, 0);
-    };
-    for (int j = 0; j < 6; ++j) {
-      IVec6 e = IVec6::Constant(Interval(0.0));
-      e[j] = Interval(1.0);
-      const Vec3<DualInterval> tau_d =
-          chain ? control_on<DualInterval>(loop_, nominal_dual_, with_direction(x, e), ref_d).tau
-                : with_direction(tau_set, zero3());
-      const DVec6 col = column(plant_.box_dual, plant_.box_dual_series, e, tau_d, "the state");
-      for (int i = 0; i < 6; ++i) jac(i, j) = col[i].d;
-    }
-    const Vec3<DualInterval> tau_fixed = with_direction(tau_set, zero3());  // the controller does not see δ
-    for (int k = 0; k < n - 6; ++k) {
-      const DVec6 col =
-          column(plant_.along[k], plant_.along_series[k], IVec6::Constant(Interval(0.0)), tau_fixed, "a parameter");
-      for (int i = 0; i < 6; ++i) jac(i, 6 + k) = col[i].d;
-      jac(6 + k, 6 + k) = Interval(1.0);
-    }
-
     IVecX image = IVecX::Constant(n, Interval(0.0));  // δ maps to itself: the centre's δ = 0 to 0
     for (int i = 0; i < 6; ++i) image[i] = y[i];
     LohnerSet next = lohner_step(set, image, jac, qr_fallbacks);
     for (int k = 6; k < n; ++k)  // δ is constant: its own box bounds it
       next.box[k] = boost::numeric::intersect(next.box[k], Interval(-o_.parameter_deviation, o_.parameter_deviation));
     return next;
+  }
+
+  // The centre's image under the undisturbed sample map, at the centre's parameters (δ = 0).
+  IVec6 centre_image(const LohnerSet& set, const StepAt& at) const {
+    Vec6<double> centre;
+    for (int i = 0; i < 6; ++i) centre[i] = set.centre[i];
+    const IVec6 c = points(centre);
+    const Vec3<Interval> tau_c = at.chain ? control_on<Interval>(loop_, nominal_, c, at.ref).tau : at.tau_set;
+    const auto rhs = [&](const IVec6& b) { return plant_rhs<Interval>(plant_.centre, b, tau_c, at.f_span); };
+    const std::optional<IVec6> bc = picard_enclosure(c, at.h, rhs);
+    if (!bc) throw StepFailure{"the a-priori enclosure of the centre's flow did not close"};
+    return flow_step<Interval, kStateOrder>(plant_.centre_series, c, *bc, tau_c, at.force, at.h, o_.cut_order);
+  }
+
+  // The set's a-priori box over the sample (every parameter of the box, the disturbance inside when there is one).
+  IVec6 set_apriori(const StepAt& at) const {
+    const Vec3<Interval> w = disturbed_ ? w_ : at.f_span;
+    const auto rhs = [&](const IVec6& b) { return plant_rhs<Interval>(plant_.box, b, at.tau_set, w); };
+    const std::optional<IVec6> bx = picard_enclosure(at.x, at.h, rhs);
+    if (!bx) throw StepFailure{"the a-priori enclosure of the set's flow did not close"};
+    return *bx;
+  }
+
+  // δ(h) for δ = y_w − y_0 from the same start: δ' = J_y δ + f_w w along the segment between the two (f is affine
+  // in f_ext), the derivative part of f on Dual<Interval> with value (B, W) and direction (Δ, W); δ(h) ∈ h·hull(δ').
+  IVec6 disturbance_effect(const StepAt& at, const IVec6& bx) const {
+    const Vec3<DualInterval> tau_d = with_direction(at.tau_set, zero3());
+    const Vec3<DualInterval> w_d = with_direction(w_, w_);
+    const auto rate = [&](const IVec6& d) {
+      return derivative_part(plant_rhs<DualInterval>(plant_.box_dual, with_direction(bx, d), tau_d, w_d));
+    };
+    const std::optional<IVec6> delta_box = picard_enclosure(IVec6::Constant(Interval(0.0)), at.h, rate);
+    if (!delta_box) throw StepFailure{"the enclosure of the disturbance's effect did not close"};
+    IVec6 effect = rate(*delta_box);
+    for (int i = 0; i < 6; ++i) effect[i] = at.h * effect[i];
+    return effect;
+  }
+
+  // The Jacobian of the undisturbed sample map over the set: a column per direction of (x, δ).
+  IMatX sample_jacobian(const StepAt& at, const IVec6& bx) const {
+    const int n = dimension();
+    IMatX jac = IMatX::Constant(n, n, Interval(0.0));
+    const control::Reference<DualInterval> ref_d = constant_direction(at.ref);
+    const Vec3<DualInterval> f_span_d = with_direction(at.f_span, zero3());
+    const ForceSeries<DualInterval, kJacobianOrder> force_d{without_direction(at.force.start),
+                                                            without_direction(at.force.span)};
+    const auto column = [&](const model::Model<DualInterval>& plant, const model::Model<DerivativeSeries>& series,
+                            const IVec6& direction, const Vec3<DualInterval>& tau_d, const char* what) {
+      const auto variational = [&](const IVec6& d) {
+        return derivative_part(plant_rhs<DualInterval>(plant, with_direction(bx, d), tau_d, f_span_d));
+      };
+      const std::optional<IVec6> cb = picard_enclosure(direction, at.h, variational);
+      if (!cb)
+        throw StepFailure{std::string("the a-priori enclosure of the flow's derivative along ") + what +
+                          " did not close"};
+      return flow_step<DualInterval, kJacobianOrder>(series, with_direction(at.x, direction), with_direction(bx, *cb),
+                                                     tau_d, force_d, at.h, 0);
+    };
+    for (int j = 0; j < 6; ++j) {
+      IVec6 e = IVec6::Constant(Interval(0.0));
+      e[j] = Interval(1.0);
+      const Vec3<DualInterval> tau_d =
+          at.chain ? control_on<DualInterval>(loop_, nominal_dual_, with_direction(at.x, e), ref_d).tau
+                   : with_direction(at.tau_set, zero3());
+      const DVec6 col = column(plant_.box_dual, plant_.box_dual_series, e, tau_d, "the state");
+      for (int i = 0; i < 6; ++i) jac(i, j) = col[i].d;
+    }
+    const Vec3<DualInterval> tau_fixed = with_direction(at.tau_set, zero3());  // the controller does not see δ
+    for (int k = 0; k < n - 6; ++k) {
+      const DVec6 col =
+          column(plant_.along[k], plant_.along_series[k], IVec6::Constant(Interval(0.0)), tau_fixed, "a parameter");
+      for (int i = 0; i < 6; ++i) jac(i, 6 + k) = col[i].d;
+      jac(6 + k, 6 + k) = Interval(1.0);
+    }
+    return jac;
   }
 
   // f_ext's series in time from t0 (zero without a known signal).

@@ -46,8 +46,14 @@ std::string metrics_table(const ScenarioRun& run) {
 
 std::string scenarios_section(const Results& r, const RenderOptions& o) {
   std::string s = heading(2, "Closed-loop scenarios");
-  s += "Each scenario of the study under the controller under test (" + md_code(r.controller) +
-       "), simulated by CVODE; figures reproduce the paper's Figures 3-6 and add what the paper does not show "
+  s += "Each scenario of the study under the controller under test (" + md_code(r.controller) + "), simulated by " +
+       (r.study.integrator.method == sim::Method::Rk4
+            ? "fixed-step RK4 (" + std::to_string(r.study.integrator.rk4_substeps) + " step(s) per sample)"
+            : std::string("CVODE")) +
+       (r.group("enclosures") ? " and enclosed (section " +
+                                    link("Validated enclosures of the runs", "validated-enclosures-of-the-runs") + ")"
+                              : std::string()) +
+       "; figures reproduce the paper's Figures 3-6 and add what the paper does not show "
        "(torques, s, V, lambda). The CSV data hold every " +
        std::to_string(o.csv_every) +
        "-th sample (and the last) of each run; `afsmc simulate --csv` writes every sample. The SVG figures are drawn "
