@@ -84,12 +84,6 @@ inline bool subset(const IVec6& a, const IVec6& b) {
     if (!(a[i].lower() >= b[i].lower() && a[i].upper() <= b[i].upper())) return false;
   return true;
 }
-inline IVec6 hull(const IVec6& a, const IVec6& b) {
-  IVec6 r;
-  for (int i = 0; i < 6; ++i) r[i] = boost::numeric::hull(a[i], b[i]);
-  return r;
-}
-
 // Picard: the least of a few inflated candidates B with p(B) ⊆ B, where p(B) = y0 + [0, h]·g(B); nullopt when
 // none closes (h too long for the enclosure's growth, or g not finite). `g` returns the right-hand side's
 // enclosure over B (the state's, or a derivative part's).
