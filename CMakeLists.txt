@@ -63,6 +63,13 @@ target_compile_definitions(afsmc_source_dir INTERFACE AFSMC_SOURCE_DIR="${CMAKE_
 option(AFSMC_UNITY_BUILD "Compile the libraries and the test areas in unity batches" ON)
 set(CMAKE_UNITY_BUILD ${AFSMC_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+# Control laws beyond the paper's families (control/law.hpp): afsmc_register_law(<header> <type>) is a law's one
+# registration line; the list is written after every directory has been read (end of this file).
+function(afsmc_register_law header type)
+  set_property(GLOBAL APPEND PROPERTY AFSMC_LAWS "${header}|${type}")
+endfunction()
+target_include_directories(afsmc_headers INTERFACE ${CMAKE_BINARY_DIR}/generated)
+
 add_subdirectory(common)
 add_subdirectory(model)
 add_subdirectory(control)
@@ -93,3 +100,19 @@ if(AFSMC_BUILD_BENCHMARKS)
     add_subdirectory(bench)
   endif()
 endif()
+
+# The registered laws (control/law_registry.hpp includes this list), rewritten only when it changes.
+get_property(afsmc_laws GLOBAL PROPERTY AFSMC_LAWS)
+set(afsmc_law_includes "")
+set(afsmc_law_types "")
+foreach(entry IN LISTS afsmc_laws)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 header)
+  list(GET parts 1 type)
+  string(APPEND afsmc_law_includes "#include \"${header}\"\n")
+  list(APPEND afsmc_law_types "${type}")
+endforeach()
+list(JOIN afsmc_law_types ", " afsmc_law_list)
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/afsmc_generated/registered_laws.hpp CONTENT
+     "#pragma once\n// Written by CMakeLists.txt from the afsmc_register_law lines; do not edit.\n#include \"control/law.hpp\"\n${afsmc_law_includes}\nnamespace afsmc::control {\nusing RegisteredLaws = LawList<${afsmc_law_list}>;\n}\n"
+     @ONLY)

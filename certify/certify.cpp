@@ -274,7 +274,7 @@ const std::vector<std::string>& certificate_ids() {
   static const std::vector<std::string> ids{"C.O5.lambda_min", "C.O5.mu",           "C.O9.beta1",
                                             "C.O9.beta2",      "C.O9.bound",        "C.O10.adequacy",
                                             "C.O9.force",      "C.O9.bound.robust", "C.O10.adequacy.robust",
-                                            "C.O10.decrease"};
+                                            "C.O10.decrease",  "C.OA.decrease"};
   return ids;
 }
 
@@ -728,6 +728,15 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
   if (wanted("C.O5.lambda_min")) {
     step("lambda_min(M)");
     out.push_back(lambda_min_certificate(sys, config, searched.m_min, recording(b, "C.O5.lambda_min")));
+  }
+  if (control::is_registered(sys.controller.kind)) {
+    // A registered law's own argument (proofs/own_argument.cpp): V̇ < 0 by branch-and-bound of the loop's V̇.
+    if (wanted("C.OA.decrease")) {
+      step("OA.decrease");
+      out.push_back(condition_certificate(sys, "C.OA.decrease", "own argument", {}, "dV/dt < 0 over the domain",
+                                          own_decrease_problem(sys), recording(b, "C.OA.decrease")));
+    }
+    return out;
   }
   // C.O10.decrease is composed from C.O9.bound and C.O10.adequacy (or their (9′), (10′)), which need the three
   // constants; (9′) and (10′) need C.O9.force too, and apply only where the region has a force (has_force).

@@ -12,6 +12,8 @@
 //   C.O9.bound.robust      (9′): V̇ ≤ RHS(9) + Σ F_i |s_i| over D        figures: force.jointN (F used)
 //   C.O10.adequacy.robust  (10′): Σ K_i s_i sw(s_i) > RHS(10) + Σ F_i |s_i| over D
 //   C.O10.decrease   V̇ < 0 over D: composed from (9) and (10), else from (9′) and (10′) (composition.robust)
+//   C.OA.decrease    a registered law's own argument (control/law.hpp): V̇ < 0 over D by branch-and-bound of
+//                    the loop's V̇; for such a law only C.O5.lambda_min and this one are made
 // The three of the corrected theorem (proofs/paper_terms.hpp, control/DERIVATION.md step 9) only where the
 // region has a force the paper's (9) leaves out (f_ext ≢ 0 or a plant that is not the nominal model).
 // D is the sliding domain of certify/region_enclosure.hpp (outside the boundary layer for sat/tanh).

@@ -116,7 +116,7 @@ GainSearch search_gains(const proofs::ProofSystem& sys0, const CertifyConfig& c,
   e.region = proofs::describe_region(out.region) + "; plant " + model::to_string(sys.plant.variant());
   e.worst = kNaN;
   const bool switching =
-      sys.controller.kind != control::ControllerKind::Ctc && sys.controller.switching.kind != control::Switching::Sign;
+      control::is_eq3_law(sys.controller.kind) && sys.controller.switching.kind != control::Switching::Sign;
   if (!switching) {
     e.worst_label = "not applicable";
     e.notes.push_back("not applicable: needs kind afsmc or smc with sat or tanh switching; not attempted");

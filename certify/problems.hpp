@@ -20,6 +20,9 @@ Problem lambda_rate_problem(const proofs::ProofSystem& sys, int joint);
 Problem adequacy_problem(const proofs::ProofSystem& sys, const proofs::Constants& k);
 // V̇ along the closed loop (dual numbers), over the box ∩ D.
 Problem decrease_problem(const proofs::ProofSystem& sys);
+// The same as decrease_problem for a registered law's C.OA.decrease, under the definition the checker re-derives
+// with its floor of the switching power over D ("loop.vdot_floored", check/definitions.cpp).
+Problem own_decrease_problem(const proofs::ProofSystem& sys);
 // V̇ − RHS(9) with the constants k, over the box ∩ D: (9) holds where ≤ 0.
 Problem bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k);
 

@@ -132,6 +132,12 @@ Problem decrease_problem(const proofs::ProofSystem& sys) {
       [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; }, true);
 }
 
+Problem own_decrease_problem(const proofs::ProofSystem& sys) {
+  return closed_loop_problem(
+      sys, "dV/dt", {"loop.vdot_floored", {}}, problem_inputs(sys), false, true,
+      [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; }, true);
+}
+
 Problem bound_problem(const proofs::ProofSystem& sys, const proofs::Constants& k) {
   return closed_loop_problem(sys, "dV/dt - RHS(9)", {"loop.vdot_minus_rhs9", {k.beta1, k.beta2, k.mu, k.e_smoothing}},
                              constants_inputs(sys, k), false, true, [k](const proofs::ProofSystem& s, const auto& c) {

@@ -282,7 +282,7 @@ TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const Cer
   // The certificates are about a sliding mode controller with a boundary layer (sat, tanh): for CTC there is
   // no sliding condition, for sign switching no layer to reach. Fail closed: INCONCLUSIVE, not run.
   const bool switching =
-      sys.controller.kind != control::ControllerKind::Ctc && sys.controller.switching.kind != control::Switching::Sign;
+      control::is_eq3_law(sys.controller.kind) && sys.controller.switching.kind != control::Switching::Sign;
   if (!switching) {
     for (const std::string& id : trajectory_certificate_ids()) {
       Evidence e = make(sys, id, "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},

@@ -62,8 +62,7 @@ inline bool plant_is_nominal(const proofs::ProofSystem& sys) {
 // controller.
 inline bool structured_rate_applies(const proofs::ProofSystem& sys) {
   const control::ControllerConfig& c = sys.controller;
-  return c.kind != control::ControllerKind::Ctc && c.law == control::Law::Derived &&
-         sys.plant.variant() == c.nominal_variant &&
+  return control::is_eq3_law(c.kind) && c.law == control::Law::Derived && sys.plant.variant() == c.nominal_variant &&
          model::differs_only_in_deviated(sys.plant.parameters(), c.nominal) && sys.config.lambda_rate_with_control;
 }
 

@@ -161,6 +161,39 @@ Function loop_function(std::shared_ptr<const proofs::ProofSystem> sp, ValueOf va
   return f;
 }
 
+// V̇ over box ∩ D, where the feedback lemma applies also ≤ sup drift − max(inf Σ K s sw, L_D): on D some
+// |s_i| ≥ t_i, so Σ K_i s_i sw(s_i) ≥ L_D = min_i K_i t_i |sw(t_i)| (sw odd and non-decreasing), re-derived here.
+Function floored_vdot_function(std::shared_ptr<const proofs::ProofSystem> sp, Vec3<double> t) {
+  Function f = loop_function(
+      sp, [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; }, false, true, t);
+  const auto& sw = sp->controller.switching;
+  double floor = kInf;
+  for (int i = 0; i < 3; ++i) {
+    const Ball k =
+        Ball(sw.K[i]) * Ball(t[i]) * enclosure_abs(control::switching_function(sw.kind, Ball(t[i]), sw.phi[i]));
+    floor = std::min(floor, k.lower());
+  }
+  floor = std::max(0.0, floor);
+  const auto plain = f.over;
+  f.over = [sp, plain, floor](const certify::Box& box) {
+    Enclosed e = plain(box);
+    if (!e.ok || e.side == Side::Outside) return e;
+    BoxVariables<kVars> v(box);
+    const proofs::ClosedLoopPoint<Region22> c = checker_loop(*sp, proofs::unpack_point(v.x));
+    if (!c.ok || !c.structured_vdot) return e;
+    Ball power(0.0);
+    for (int i = 0; i < 3; ++i)
+      power += Ball(sp->controller.switching.K[i]) * enclosure_abs(c.u.s[i].over) * enclosure_abs(c.sw[i].over);
+    const double up = (c.Vdot_drift.over - Ball(std::max(power.lower(), floor))).upper();
+    if (up < e.value.upper() && up >= e.value.lower()) {
+      e.value = Ball::between(e.value.lower(), up);
+      e.slope = {};  // the floored bound is not the mean-value form's
+    }
+    return e;
+  };
+  return f;
+}
+
 }  // namespace
 
 Vec3<double> domain_thresholds(const proofs::ProofSystem& sys) {
@@ -199,6 +232,9 @@ Function function_of(const proofs::ProofSystem& sys, const certify::Definition& 
     require_params(d, 0, path);
     f = loop_function(
         sp, [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; }, false, true, t);
+  } else if (d.kind == "loop.vdot_floored") {
+    require_params(d, 0, path);
+    f = floored_vdot_function(sp, t);
   } else if (d.kind == "loop.vdot_minus_rhs9") {
     require_params(d, 4, path);
     const proofs::Constants k = constants_of(d.params);

@@ -78,8 +78,36 @@ std::optional<Vec3<T>> lemma_force(const proofs::ProofSystem& sys, const proofs:
   return Vec3<T>(x.fext + delta.M(x.q) * acc + delta.h(x.q, x.qd) + delta.G(x.q));
 }
 
-// The point as proofs::ClosedLoopPoint (so that proofs/paper_terms.hpp's terms apply), its structured fields
-// unset: u, sw, M, Mdot, qdd, edd, lambda_rate, sdot_true (dual numbers), V, Vdot (dual numbers).
+// The feedback lemma (a registered law with τ_x = τ_sw + C_c s + K_D∘s beyond its acceleration command,
+// control/controller.hpp): with the lemma above, Mṡ = M(λ̇∘e + (1 − σ)λ∘ė) − τ_x + f, so
+//   V̇ = sᵀMṡ + ½sᵀṀs = sᵀM(λ̇∘e + (1 − σ)λ∘ė) − Σ K_i s_i sw(s_i) + sᵀf + Σ_i N_ii s_i²
+//       + Σ_{i<j} (N_ij + N_ji) s_i s_j − Σ K_D,i s_i²,   N = ½Ṁ − C_c,
+// the quadratic part summed by pairs so that a skew Ṁ − 2C_c (Slotine–Li) shows as pairs near 0, which M M⁻¹ and
+// the separate ½sᵀṀs of the dual numbers do not. The checker's own code for it (proofs/structured_loop.hpp is
+// the engine's).
+// Returns the drift, V̇ + Σ K_i s_i sw(s_i); the switching power is the caller's (K_i |s_i| |sw(s_i)|).
+template <class T>
+T feedback_lemma_drift(const proofs::ClosedLoopPoint<T>& c, const Vec3<T>& force) {
+  const control::ControlOutput<T>& u = c.u;
+  Vec3<T> w;
+  for (int i = 0; i < 3; ++i) {
+    w[i] = T(c.lambda_rate[i] * u.e[i]);
+    if (u.offset_sign != 1.0) w[i] += T((1.0 - u.offset_sign) * (u.lambda[i] * u.ed[i]));
+  }
+  const Vec3<T> Mw = c.M * w;
+  T v(0.0);
+  for (int i = 0; i < 3; ++i) {
+    v += T(u.s[i] * (Mw[i] + force[i]));
+    v += T((0.5 * c.Mdot(i, i) - u.coupling(i, i) - u.damping[i]) * enclosure_square(u.s[i]));
+    for (int j = i + 1; j < 3; ++j)
+      v += T((0.5 * (c.Mdot(i, j) + c.Mdot(j, i)) - (u.coupling(i, j) + u.coupling(j, i))) * (u.s[i] * u.s[j]));
+  }
+  return v;
+}
+
+// The point as proofs::ClosedLoopPoint (so that proofs/paper_terms.hpp's terms apply): u, sw, M, Mdot, qdd, edd,
+// lambda_rate, sdot_true (dual numbers), V, Vdot (dual numbers; the feedback lemma's where it applies, with
+// structured_vdot and Vdot_drift set; the other structured fields unset).
 template <class T>
 proofs::ClosedLoopPoint<T> checker_loop(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& x) {
   using D = Dual<T>;
@@ -96,7 +124,7 @@ proofs::ClosedLoopPoint<T> checker_loop(const proofs::ProofSystem& sys, const pr
   Vec3<T> r;  // the lemma's M⁻¹(τ_sw − f), f = f_ext (+ w)
   if (lemma) {
     // ë = q̈_d − q̈ = −a − M⁻¹(τ_sw − f) (neither M⁻¹M nor q̈_d − q̈_d is formed).
-    r = inverse_of(c.M) * Vec3<T>(c.u.tau_switching - *force);
+    r = inverse_of(c.M) * Vec3<T>(control::torque_beyond_command(c.u) - *force);
     for (int i = 0; i < 3; ++i) c.edd[i] = T(-(c.u.accel_offset[i] + r[i]));
     c.qdd = x.qdd_des - c.edd;
   } else {
@@ -125,6 +153,14 @@ proofs::ClosedLoopPoint<T> checker_loop(const proofs::ProofSystem& sys, const pr
   c.sdot_true = dual_part(sD);
   c.V = V.v;
   c.Vdot = V.d;
+  if (lemma && c.u.has_feedback) {
+    // The feedback lemma's V̇ = drift − Σ K_i |s_i| |sw(s_i)| (sw odd and non-decreasing: s sw(s) = |s| |sw(s)|).
+    c.structured_vdot = true;
+    c.Vdot_drift = feedback_lemma_drift(c, *force);
+    T power(0.0);
+    for (int i = 0; i < 3; ++i) power += T(cfg.switching.K[i] * enclosure_abs(c.u.s[i]) * enclosure_abs(c.sw[i]));
+    c.Vdot = T(c.Vdot_drift - power);
+  }
   c.ok = true;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
@@ -154,7 +190,7 @@ SampledRates<T> checker_sampled(const proofs::ProofSystem& sys, const proofs::Re
   if (!force) return out;
   const model::Model<T> plant = proofs::deviated_plant(sys.plant, x.dev);
   const Mat3<T> M = plant.M(x.q), Minv = inverse_of(M);
-  const Vec3<T> r = Minv * Vec3<T>(u.tau_switching + hold - *force);
+  const Vec3<T> r = Minv * Vec3<T>(control::torque_beyond_command(u) + hold - *force);
   Vec3<T> edd;
   for (int i = 0; i < 3; ++i) edd[i] = T(-(u.accel_offset[i] + r[i]));
   const Vec3<T> qdd = x.qdd_des - edd;

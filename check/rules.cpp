@@ -411,6 +411,16 @@ void rule_decrease(Context& x) {
     x.problem("V-dot < 0 claimed, but the re-derived bound is " + num(upper));
 }
 
+// A registered law's V̇ < 0 over D (certify/certify.cpp: C.OA.decrease), by its branch-and-bound runs.
+void rule_own_decrease(Context& x) {
+  double upper = kNaN;
+  x.below(x.run_of("loop.vdot_floored", {}, "V-dot"), 0.0, region_box(x.sys.region), "V-dot < 0", &upper);
+  x.claimed_at_least("proven_upper", upper);
+  x.out.established.figures["upper"] = x.claimed("proven_upper");
+  if (x.claims_certified_pass() && !(upper < 0))
+    x.problem("V-dot < 0 claimed, but the re-derived bound is " + num(upper));
+}
+
 // λ's range over every input: the least and the largest singleton (a convex combination of them).
 std::pair<double, double> lambda_range(const control::ControllerConfig& c) {
   if (c.kind == control::ControllerKind::Afsmc) {
@@ -770,7 +780,7 @@ CertificateCheck check_certificate(const certify::CertificateFile& f, const std:
   const bool supported = id == "C.O5.lambda_min" || id == "C.O5.mu" || id == "C.O9.beta1" || id == "C.O9.beta2" ||
                          id == "C.O9.bound" || id == "C.O10.adequacy" || id == "C.O10.decrease" || id == "R.reaching" ||
                          id == "C.O9.force" || id == "C.O9.bound.robust" || id == "C.O10.adequacy.robust" ||
-                         id == "R.invariant" || id == "R.settling" || id == "R.sampled";
+                         id == "C.OA.decrease" || id == "R.invariant" || id == "R.settling" || id == "R.sampled";
   if (!supported) {
     out.finding = Finding::Unchecked;
     out.problems.push_back("this checker has no rule for " + id + " (its claim is not re-derived)");
@@ -794,6 +804,7 @@ CertificateCheck check_certificate(const certify::CertificateFile& f, const std:
   else if (id == "C.O9.bound.robust") rule_bound_robust(x);
   else if (id == "C.O10.adequacy.robust") rule_adequacy(x, true);
   else if (id == "C.O10.decrease") rule_decrease(x);
+  else if (id == "C.OA.decrease") rule_own_decrease(x);
   else if (id == "R.reaching") rule_reaching(x);
   else if (id == "R.invariant") rule_invariant(x);
   else if (id == "R.settling") rule_settling(x);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/command.hpp"
 #include "cli/parse_vector.hpp"
@@ -19,6 +20,7 @@
 #include "common/limits.hpp"
 #include "common/progress.hpp"
 #include "common/shard.hpp"
+#include "control/law_registry.hpp"
 #include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
 #include "simulation/metrics.hpp"
@@ -44,11 +46,18 @@ struct SimulateOptions {
   bool quiet = false;  // no progress on stderr
 };
 
+std::vector<std::string> controller_names() {
+  std::vector<std::string> names;
+  for (const auto& [kind, name] : control::kControllerKindNames) names.emplace_back(name);
+  return names;
+}
+
 control::ControllerKind parse_kind(const std::string& name) {
-  if (name == "afsmc") return control::ControllerKind::Afsmc;
-  if (name == "smc") return control::ControllerKind::Smc;
-  if (name == "ctc") return control::ControllerKind::Ctc;
-  throw InputError("--controller", "unknown controller '" + name + "' (expected afsmc, smc or ctc)");
+  for (const auto& [kind, n] : control::kControllerKindNames)
+    if (name == n) return kind;
+  std::string expected;
+  for (const std::string& n : controller_names()) expected += (expected.empty() ? "" : ", ") + n;
+  throw InputError("--controller", "unknown controller '" + name + "' (expected one of " + expected + ")");
 }
 
 // Through a temporary file renamed when complete: never a truncated CSV (a full disk), as merge, gate and
@@ -233,8 +242,9 @@ void add_simulate_command(CLI::App& app, Action& action) {
                                  "singular/indefinite, 1 any other failure");
   sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
   sub->add_option("--scenario", opts->scenario, "scenario name (see `afsmc config`); required unless --from");
-  sub->add_option("--controller", opts->controller, "override the study's controller: afsmc, smc or ctc")
-      ->check(CLI::IsMember({"afsmc", "smc", "ctc"}));
+  sub->add_option("--controller", opts->controller,
+                  "override the study's controller: afsmc, smc, ctc or a registered law (docs/controllers.md)")
+      ->check(CLI::IsMember(controller_names()));
   sub->add_option("--csv", opts->csv, "write the time series (with --monte-carlo: one row per run) to this CSV file");
   sub->add_flag("--json", opts->json, "print status and per-joint metrics as JSON");
   sub->add_option("--monte-carlo", opts->monte_carlo, "run N seeded perturbed runs (the study's [monte_carlo])");

@@ -8,3 +8,6 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(sum_of_sines_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx SKIP_UNITY_BUILD_INCLUSION ON)
   target_compile_definitions(afsmc_control PRIVATE AFSMC_SUM_OF_SINES_AVX)
 endif()
+
+# The laws beyond the paper's families (control/law.hpp), one line each.
+afsmc_register_law(control/laws/slotine_li.hpp afsmc::control::SlotineLi)

@@ -26,6 +26,23 @@ struct ControlOutput {
   double offset_sign = 0.0;
   Vec3<T> accel_offset = Vec3<T>::Constant(T(0.0));   // a = v − q̈_d
   Vec3<T> tau_switching = Vec3<T>::Constant(T(0.0));  // τ_sw = K∘sw(s)
+  // A registered law of the same form with more feedback, τ = M(q̈_d + a) + h + F + G + τ_sw + C_c s + K_D∘s
+  // (Slotine–Li: C_c = C): the structured forms take τ_sw + C_c s + K_D∘s where the sliding mode laws have τ_sw
+  // (proofs/structured_loop.hpp).
+  bool has_feedback = false;
+  Mat3<T> coupling = Mat3<T>::Constant(T(0.0));  // C_c
+  Vec3<double> damping = Vec3<double>::Zero();   // K_D
 };
+
+// The law's torque beyond its acceleration command, τ − M(q̈_d + a) − h − F − G: τ_sw (+ τ_fb). No + 0 for the
+// laws without τ_fb: outward rounding would widen their enclosures.
+template <class T>
+Vec3<T> torque_beyond_command(const ControlOutput<T>& u) {
+  if (!u.has_feedback) return u.tau_switching;
+  Vec3<T> t;
+  const Vec3<T> cs = mat_vec(u.coupling, u.s);
+  for (int i = 0; i < 3; ++i) t[i] = T(u.tau_switching[i] + cs[i] + u.damping[i] * u.s[i]);
+  return t;
+}
 
 }  // namespace afsmc::control

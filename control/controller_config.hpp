@@ -11,14 +11,17 @@
 
 namespace afsmc::control {
 
-enum class ControllerKind { Afsmc, Smc, Ctc };  // the paper's AFSMC; constant-λ SMC; computed-torque PD
-enum class Law { Printed, Derived };            // eq. (3) verbatim; the law derived from V = ½ sᵀMs
-enum class Switching { Sign, Sat, Tanh };       // sign(s), sat(s/φ), tanh(s/φ)
+// The paper's AFSMC; constant-λ SMC; computed-torque PD; then the registered laws (control/law_registry.hpp),
+// numbered from 3 in registry order.
+enum class ControllerKind : int { Afsmc, Smc, Ctc };
+// The sliding mode laws of eq. (3), the subject of the paper's argument (eqs. 5-10).
+constexpr bool is_eq3_law(ControllerKind k) { return k == ControllerKind::Afsmc || k == ControllerKind::Smc; }
+enum class Law { Printed, Derived };       // eq. (3) verbatim; the law derived from V = ½ sᵀMs
+enum class Switching { Sign, Sat, Tanh };  // sign(s), sat(s/φ), tanh(s/φ)
 enum class Membership { Triangular, Gaussian };
 
-// The names the study files and every output use (common/enum_names.hpp).
-inline constexpr EnumNames<ControllerKind, 3> kControllerKindNames{
-    {{ControllerKind::Afsmc, "afsmc"}, {ControllerKind::Smc, "smc"}, {ControllerKind::Ctc, "ctc"}}};
+// The names the study files and every output use (common/enum_names.hpp); the controller kinds' are in
+// law_registry.hpp.
 inline constexpr EnumNames<Law, 2> kLawNames{{{Law::Printed, "printed"}, {Law::Derived, "derived"}}};
 inline constexpr EnumNames<Switching, 3> kSwitchingNames{
     {{Switching::Sign, "sign"}, {Switching::Sat, "sat"}, {Switching::Tanh, "tanh"}}};
@@ -62,6 +65,7 @@ struct ControllerConfig {
   Vec3<double> lambda{8.0, 8.0, 8.0};    // constant λ of the conventional SMC [1/s]
   Vec3<double> kp{100.0, 100.0, 100.0};  // computed-torque PD gains
   Vec3<double> kd{20.0, 20.0, 20.0};
+  Vec3<double> damping{500.0, 100.0, 20.0};  // K_D of the Slotine–Li law's K_D∘s [N·m·s/rad, N·s/m]
   // The model the controller believes in: independent of the plant's.
   model::Variant nominal_variant = model::Variant::Lagrangian;
   model::Parameters<double> nominal;

@@ -1,5 +1,7 @@
 #include "control/validate.hpp"
 
+#include "control/law_registry.hpp"
+
 #include <cmath>
 
 #include "common/errors.hpp"
@@ -52,11 +54,14 @@ void validate(const SwitchingConfig& c, const std::string& path) {
 }
 
 void validate(const ControllerConfig& c, const std::string& path) {
+  if (static_cast<int>(c.kind) < 0 || static_cast<int>(c.kind) >= kControllerKinds)
+    throw InputError(path + ".kind", "not a controller kind (" + std::to_string(static_cast<int>(c.kind)) + ")");
   validate(c.switching, path + ".switching");
   validate(c.fuzzy, path + ".fuzzy");
   positive(c.lambda, path + ".lambda");
   positive(c.kp, path + ".kp");
   positive(c.kd, path + ".kd");
+  non_negative(c.damping, path + ".damping");
   // CTC reports λ = kp/kd (computed_torque.hpp): a tiny kd makes it overflow and every run end as "nonfinite".
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(c.kp[i] / c.kd[i]))
@@ -65,6 +70,7 @@ void validate(const ControllerConfig& c, const std::string& path) {
                            ", kd = " + show(c.kd[i]) + ")");
   }
   model::validate(c.nominal, path + ".nominal");
+  if (is_registered(c.kind)) visit_law(c.kind, [&]<class L>() { L::validate(c, path); });
 }
 
 void validate(const TrajectoryConfig& c, const std::string& path) {

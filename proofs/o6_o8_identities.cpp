@@ -6,54 +6,11 @@
 
 #include "common/worst_tracker.hpp"
 #include "proofs/obligations.hpp"
+#include "proofs/sampled_identity.hpp"
 
 namespace afsmc::proofs {
 
 namespace {
-
-constexpr double kTiny = 1e-300;
-
-// Calls fn(closed loop) at `samples` uniform points of the region with every |s_i| ≥ δ; `skip()` for the
-// points where the plant refuses M(q).
-template <class Fn, class Skip>
-void for_each_sample(const ProofSystem& sys, std::uint64_t stream, Fn fn, Skip skip) {
-  std::vector<double> lo, hi;
-  region_bounds(sys.region, lo, hi);
-  Rng rng(derive_seed(sys.config.seed, stream));
-  std::vector<double> x(kRegionVariables);
-  std::size_t done = 0;
-  for (std::size_t tries = 0; done < static_cast<std::size_t>(sys.config.samples) &&
-                              tries < 100 * static_cast<std::size_t>(sys.config.samples);
-       ++tries) {
-    for (int k = 0; k < kRegionVariables; ++k) x[k] = rng.uniform(lo[k], hi[k]);
-    const RegionPoint<double> p = unpack_point(x);
-    const Vec3<double> s = sliding_variable(sys, p);
-    if (s.cwiseAbs().minCoeff() < sys.config.orthant_margin) continue;
-    ++done;
-    const ClosedLoopPoint<double> c = closed_loop(sys, p);
-    if (!c.ok) {
-      skip();
-      continue;
-    }
-    fn(x, c);
-  }
-}
-
-Evidence identity_evidence(const ProofSystem& sys, std::string id, std::string equation, PaperItems paper_items,
-                           std::string claim, std::uint64_t stream) {
-  Evidence e;
-  e.strength = Strength::Identity;
-  e.id = std::move(id);
-  e.equation = std::move(equation);
-  e.paper_items = std::move(paper_items);
-  e.claim = std::move(claim);
-  e.region = describe_region(sys.region) +
-             "; sampled uniformly, every |s_i| >= " + std::to_string(sys.config.orthant_margin) + "; plant " +
-             model::to_string(sys.plant.variant()) + ", nominal " + model::to_string(sys.controller.nominal_variant) +
-             ", law " + control::to_string(sys.controller.law);
-  e.seed = derive_seed(sys.config.seed, stream);
-  return e;
-}
 
 std::map<std::string, std::vector<double>> with_prefix(const std::string& prefix,
                                                        const std::map<std::string, std::vector<double>>& m) {
@@ -74,17 +31,17 @@ std::vector<Evidence> prove_o6_o7(const ProofSystem& sys) {
         auto state = [&] { return describe_point(x); };
         const double sMsd = quad3(c.u.s, c.M, c.sdot), half_sMds = 0.5 * quad3(c.u.s, c.Mdot, c.u.s);
         // eq. (6) corrected vs the true V̇.
-        const double r6c =
-            std::abs(c.Vdot - vdot_eq6_correct(c)) / (std::abs(c.Vdot) + std::abs(sMsd) + std::abs(half_sMds) + kTiny);
+        const double r6c = std::abs(c.Vdot - vdot_eq6_correct(c)) /
+                           (std::abs(c.Vdot) + std::abs(sMsd) + std::abs(half_sMds) + kIdentityTiny);
         o6_correct.offer(r6c, state);
         const double p6 = vdot_eq6_printed(c);
-        o6_printed.offer(std::abs(c.Vdot - p6) / (std::abs(c.Vdot) + std::abs(p6) + kTiny), state);
+        o6_printed.offer(std::abs(c.Vdot - p6) / (std::abs(c.Vdot) + std::abs(p6) + kIdentityTiny), state);
         o6_printed_abs = std::max(o6_printed_abs, std::abs(c.Vdot - p6));
         // eq. (7): Mṡ (true) vs M(ë + λ̇e + λė); as printed Ṁs vs the same.
         const Vec3<double> Msd_true = mat_vec(c.M, c.sdot_true), Msd = mat_vec(c.M, c.sdot);
-        o7_correct.offer(eq7_correct_residual(c).norm() / (Msd_true.norm() + Msd.norm() + kTiny), state);
+        o7_correct.offer(eq7_correct_residual(c).norm() / (Msd_true.norm() + Msd.norm() + kIdentityTiny), state);
         const Vec3<double> Mds = mat_vec(c.Mdot, c.u.s);
-        o7_printed.offer(eq7_printed_residual(c).norm() / (Mds.norm() + Msd.norm() + kTiny), state);
+        o7_printed.offer(eq7_printed_residual(c).norm() / (Mds.norm() + Msd.norm() + kIdentityTiny), state);
       },
       [&] {
         o6_correct.skip();
@@ -157,7 +114,7 @@ std::vector<Evidence> prove_o8(const ProofSystem& sys) {
           const double scale = std::abs(c.Vdot) + std::abs(switching_power(nominal, c)) +
                                std::abs(lambda_rate_term(c)) + std::abs(0.5 * quad3(c.u.s, c.Mdot, c.u.s));
           max_abs = std::max(max_abs, std::abs(c.Vdot - rhs));
-          t.offer(std::abs(c.Vdot - rhs) / (scale + kTiny), [&] { return describe_point(x); });
+          t.offer(std::abs(c.Vdot - rhs) / (scale + kIdentityTiny), [&] { return describe_point(x); });
         },
         [&] { t.skip(); });
     Evidence e = identity_evidence(nominal, "O8.nominal", "eq. (8)", {PaperItem::Eq8},
@@ -189,8 +146,9 @@ std::vector<Evidence> prove_o8(const ProofSystem& sys) {
                                std::abs(0.5 * quad3(c.u.s, c.Mdot, c.u.s)) + std::abs(sw_term) + std::abs(sf);
           max_sf = std::max(max_sf, std::abs(sf));
           max_sw = std::max(max_sw, std::abs(sw_term));
-          max_ratio = std::max(max_ratio, (std::abs(sw_term) + std::abs(sf)) / (kp + kTiny));
-          t.offer(std::abs(c.Vdot - (rhs8 + sw_term + sf)) / (scale + kTiny), [&] { return describe_point(x); });
+          max_ratio = std::max(max_ratio, (std::abs(sw_term) + std::abs(sf)) / (kp + kIdentityTiny));
+          t.offer(std::abs(c.Vdot - (rhs8 + sw_term + sf)) / (scale + kIdentityTiny),
+                  [&] { return describe_point(x); });
         },
         [&] { t.skip(); });
     Evidence e = identity_evidence(sys, "O8.perturbed", "eq. (8)", {PaperItem::Eq8},

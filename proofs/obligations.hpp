@@ -47,6 +47,11 @@ std::vector<Evidence> prove_o10_decrease(const ProofSystem& sys, const SearchSet
 Evidence prove_o10_adequacy(const ProofSystem& sys, const SearchSettings& search, const Constants& k,
                             bool constants_reliable);
 
+// OA: the argument a registered law states for itself (control/law.hpp), in place of O8-O10: "OA.vdot" its V̇
+// (sampled identity, exact model, no disturbance), "OA.decrease" V̇ < 0 over the region (searched).
+Evidence prove_own_vdot(const ProofSystem& sys);
+Evidence prove_own_decrease(const ProofSystem& sys, const SearchSettings& search);
+
 // What the obligations pass along, in registry order: O5's μ feeds O9, O9's constants feed O10.
 struct ProofContext {
   const ProofSystem& sys;
@@ -63,6 +68,7 @@ struct Obligation {
   std::string step;      // the progress line, e.g. "O9: bound (9)"
   std::string equation;  // the equations its evidence checks, e.g. "eq. (9)"
   std::function<std::vector<Evidence>(ProofContext&)> run;
+  bool (*applies)(control::ControllerKind) = nullptr;  // the laws whose argument has this step (nullptr: every law)
 };
 // In dependency order; prove_all runs them so.
 const std::vector<Obligation>& obligation_registry();

@@ -17,7 +17,8 @@ using checks::require;
 
 void validate_proof_input(const control::ControllerConfig& controller, const Region& r, const ProofConfig& c) {
   require(controller.kind != control::ControllerKind::Ctc, "controller.kind",
-          "the proof obligations concern the sliding mode controllers (afsmc, smc), not ctc");
+          "the proof obligations concern the controllers with a sliding surface (afsmc, smc, registered laws), not "
+          "ctc");
   control::validate(controller, "controller");
   // The cells of the searches split each |s_i| at φ_i, whatever the switching kind.
   checks::positive(controller.switching.phi, "controller.switching.phi");
@@ -35,16 +36,23 @@ const std::vector<Obligation>& obligation_registry() {
          return o5.evidence;
        }},
       {"O6, O7: eqs. (6), (7)", "eqs. (6), (7)", [](ProofContext& c) { return prove_o6_o7(c.sys); }},
-      {"O8: eq. (8)", "eq. (8)", [](ProofContext& c) { return prove_o8(c.sys); }},
+      {"O8: eq. (8)", "eq. (8)", [](ProofContext& c) { return prove_o8(c.sys); }, control::is_eq3_law},
       {"O9: bound (9)", "eq. (9)",
        [](ProofContext& c) {
          O9Result o9 = prove_o9(c.sys, c.search, c.mu, c.mu_reliable);
          c.constants = o9.constants;
          c.constants_reliable = o9.reliable;
          return o9.evidence;
-       }},
+       },
+       control::is_eq3_law},
       {"O10: gain condition (10)", "eq. (10)",
-       [](ProofContext& c) { return prove_o10(c.sys, c.search, c.constants, c.constants_reliable); }},
+       [](ProofContext& c) { return prove_o10(c.sys, c.search, c.constants, c.constants_reliable); },
+       control::is_eq3_law},
+      {"OA: the law's own argument", "own argument",
+       [](ProofContext& c) {
+         return std::vector<Evidence>{prove_own_vdot(c.sys), prove_own_decrease(c.sys, c.search)};
+       },
+       control::is_registered},
   };
   return registry;
 }
@@ -63,6 +71,7 @@ std::vector<Evidence> prove_all(const model::Model<double>& plant, const control
   ProofContext context{sys, search, 0.0, false, Constants{}, false};
   std::vector<Evidence> all;
   for (const Obligation& o : obligation_registry()) {
+    if (o.applies && !o.applies(controller.kind)) continue;
     if (progress) progress(o.step);
     for (Evidence& e : o.run(context)) all.push_back(std::move(e));
   }

@@ -98,7 +98,7 @@ bool proven_symmetric(const Mat3<T>& M) {
 template <class T>
 Vec3<T> structured_edd(const control::ControlOutput<T>& u, const Mat3<T>& M, const Vec3<T>& fext) {
   const Mat3<T> Minv = M.inverse();
-  const Vec3<T> r = mat_vec(Minv, Vec3<T>(u.tau_switching - fext));
+  const Vec3<T> r = mat_vec(Minv, Vec3<T>(control::torque_beyond_command(u) - fext));
   Vec3<T> edd;
   for (int i = 0; i < 3; ++i) edd[i] = T(-(u.accel_offset[i] + r[i]));
   return edd;
@@ -114,7 +114,23 @@ T switching_power_of(const control::SwitchingConfig& cfg, const Vec3<T>& s, cons
   return p;
 }
 
-// The drift of V̇ above (symmetric M): sᵀM(λ̇∘e + (1 − σ) λ∘ė) + sᵀf + ½ sᵀṀs; λ̇ the true rate (with ë).
+// ½ sᵀṀs − sᵀC_c s − Σ K_D,i s_i² of a law with feedback, as Σ_i N_ii s_i² + Σ_{i<j} (N_ij + N_ji) s_i s_j with
+// N = ½Ṁ − C_c: the same number, but an enclosure forms each N_ij + N_ji before multiplying by s (Slotine–Li's
+// skew Ṁ − 2C makes them 0 up to the box's width, which s_i s_j of each term alone would not show) and keeps
+// the squares non-negative.
+template <class T>
+T feedback_power(const control::ControlOutput<T>& u, const Mat3<T>& Mdot) {
+  T p(0.0);
+  for (int i = 0; i < 3; ++i) {
+    p += T((0.5 * Mdot(i, i) - u.coupling(i, i) - u.damping[i]) * ssquare(u.s[i]));
+    for (int j = i + 1; j < 3; ++j)
+      p += T((0.5 * (Mdot(i, j) + Mdot(j, i)) - (u.coupling(i, j) + u.coupling(j, i))) * (u.s[i] * u.s[j]));
+  }
+  return p;
+}
+
+// The drift of V̇ above (symmetric M): sᵀM(λ̇∘e + (1 − σ) λ∘ė) + sᵀf + ½ sᵀṀs (− sᵀτ_c − Σ K_D,i s_i² for a
+// law with feedback, control/controller.hpp); λ̇ the true rate (with ë).
 template <class T>
 T structured_drift(const control::ControlOutput<T>& u, const Mat3<T>& M, const Mat3<T>& Mdot,
                    const Vec3<T>& lambda_rate, const Vec3<T>& fext) {
@@ -124,10 +140,15 @@ T structured_drift(const control::ControlOutput<T>& u, const Mat3<T>& M, const M
     // λ∘ė − a = (1 − σ) λ∘ė: nothing for the derived law (σ = 1), 2 λ∘ė for the printed one.
     if (u.offset_sign != 1.0) w[i] += T((1.0 - u.offset_sign) * (u.lambda[i] * u.ed[i]));
   }
-  const Vec3<T> Mw = mat_vec(M, w), Mdots = mat_vec(Mdot, u.s);
+  const Vec3<T> Mw = mat_vec(M, w);
   T d(0.0);
-  for (int i = 0; i < 3; ++i) d += T(u.s[i] * Mw[i] + u.s[i] * fext[i] + 0.5 * (u.s[i] * Mdots[i]));
-  return d;
+  if (!u.has_feedback) {
+    const Vec3<T> Mdots = mat_vec(Mdot, u.s);
+    for (int i = 0; i < 3; ++i) d += T(u.s[i] * Mw[i] + u.s[i] * fext[i] + 0.5 * (u.s[i] * Mdots[i]));
+    return d;
+  }
+  for (int i = 0; i < 3; ++i) d += T(u.s[i] * Mw[i] + u.s[i] * fext[i]);
+  return T(d + feedback_power(u, Mdot));
 }
 
 }  // namespace afsmc::proofs

@@ -72,6 +72,17 @@ Observation eval_law_identity8(const SuiteConfig& c, const LawCase& x0) {
   return at_most(r / vdot_scale(sys, cl), 1e-9, "|V-dot_true - eq. (8)| / scale");
 }
 
+// A registered law's own argument (control/law.hpp): V̇ as it states it, exact model, no disturbance.
+Observation eval_law_own_vdot(const SuiteConfig& c, const LawCase& x0) {
+  const LawCase x = restricted(x0, false, false);
+  const proofs::ProofSystem sys = proof_system(c, true);
+  const auto cl = proofs::closed_loop(sys, x.x);
+  if (!cl.ok) return plant_refused(cl);
+  const double argued = control::argued_vdot(sys.controller, cl.u.s, cl.sw);
+  const double scale = std::max({1.0, std::abs(cl.Vdot), std::abs(argued)});
+  return at_most(std::abs(cl.Vdot - argued) / scale, 1e-9, "|V-dot_true - argued V-dot| / scale");
+}
+
 Observation eval_law_decomposition(const SuiteConfig& c, const LawCase& x) {
   const proofs::ProofSystem sys = proof_system(c, false);
   const auto cl = proofs::closed_loop(sys, x.x);
@@ -117,6 +128,25 @@ std::vector<Property> law_properties(const SuiteConfig& c, double fext_scale) {
   const auto perturbed = law_case(c.region, c.fext_max, fext_scale);
   const auto classes = [c](const LawCase& x) { classify_law_case(c, x); };
   std::vector<Property> out;
+  Property pk =
+      meta("P.law.K_adequate", "eqs. (8)-(10): V-dot < 0 for s != 0", {PaperItem::Eq8, PaperItem::Eq9, PaperItem::Eq10},
+           "with the configured K, the true V-dot is negative at every point of the region outside the boundary layer",
+           "V-dot", true, 100);
+  if (control::is_registered(c.controller.kind)) {
+    // Its own argument in place of eqs. (8)-(10) (proofs/own_argument.cpp): its V̇, and V̇ < 0.
+    out.push_back(make_property(
+        meta("P.law.own_vdot", "own argument", {},
+             std::string("with the exact nominal model and no disturbance, the true V-dot equals what the ") +
+                 control::to_string(c.controller.kind) + " argument states (" +
+                 control::law_traits(c.controller.kind)->argument + ")",
+             "|V-dot_true - argued V-dot| / scale"),
+        exact, [c](const LawCase& x) { return eval_law_own_vdot(c, x); }, classes));
+    pk.equation = "own argument: V-dot < 0 for s != 0";
+    pk.paper_items = {};
+    out.push_back(make_property(
+        pk, exact, [c](const LawCase& x) { return eval_law_k_adequate(c, x); }, classes));
+    return out;
+  }
   out.push_back(make_property(
       meta("P.law.identity8", "eq. (8)", {PaperItem::Eq8},
            "with the exact nominal model and no disturbance, the true V-dot equals eq. (8) "
@@ -134,10 +164,6 @@ std::vector<Property> law_properties(const SuiteConfig& c, double fext_scale) {
            "wherever condition (10) holds (constants at the point), the true V-dot is negative", "V-dot", true, 100);
   out.push_back(make_property(
       p10, exact, [c](const LawCase& x) { return eval_law_decrease_where_eq10(c, x); }, classes));
-  Property pk =
-      meta("P.law.K_adequate", "eqs. (8)-(10): V-dot < 0 for s != 0", {PaperItem::Eq8, PaperItem::Eq9, PaperItem::Eq10},
-           "with the configured K, the true V-dot is negative at every point of the region outside the boundary layer",
-           "V-dot", true, 100);
   out.push_back(make_property(
       pk, exact, [c](const LawCase& x) { return eval_law_k_adequate(c, x); }, classes));
   Property pd =

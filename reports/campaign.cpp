@@ -150,7 +150,7 @@ ChainAssembly assemble_shared_chain(const study::Study& run, const CollectOption
 }
 
 bool trajectory_sets_run(const study::Study& s, const CollectOptions& o) {
-  return o.certificates && s.controller.kind != control::ControllerKind::Ctc;
+  return o.certificates && control::is_eq3_law(s.controller.kind);
 }
 
 std::vector<Evidence> trajectory_certificates(const study::Study& s, const CollectOptions& o,

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/special_values.hpp"
+#include "control/law_registry.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
@@ -268,9 +269,29 @@ Evidence error_claim(const Results& r, const ClaimSettings& c, const std::string
 
 // Section 5 / abstract: "better ... compared to conventional control methods": with the configured actuators,
 // and with every baseline limited to the AFSMC's own peak torque (equal actuator authority).
+// The baselines of Section 5's comparison: smc, ctc, then the registered baselines (control/law.hpp) that ran.
+std::vector<std::string> compared_baselines(const Results& r) {
+  std::vector<std::string> out{"smc", "ctc"};
+  for (control::ControllerKind k : control::registered_baselines()) {
+    const std::string name = control::to_string(k);
+    if (std::any_of(r.runs.begin(), r.runs.end(), [&](const ScenarioRun& run) { return run.controller == name; }))
+      out.push_back(name);
+  }
+  return out;
+}
+
+// The report's line for a registered baseline (control/law.hpp): its traits' description.
+std::string baseline_description(const std::string& name) {
+  for (control::ControllerKind k : control::registered_baselines())
+    if (name == control::to_string(k)) return control::law_traits(k)->description;
+  return name;
+}
+
 Evidence comparison_claim(const Results& r, const std::string& baseline, const std::vector<ScenarioRun>& others,
                           bool equal_torque) {
-  const std::string name = baseline == "smc" ? "conventional SMC (constant lambda)" : "computed-torque PD";
+  const std::string name = baseline == "smc"   ? "conventional SMC (constant lambda)"
+                           : baseline == "ctc" ? "computed-torque PD"
+                                               : baseline_description(baseline);
   Evidence e = simulated_evidence(
       "claim.better_than_" + baseline + (equal_torque ? "_equal_torque" : ""), "Section 5", {PaperItem::Section5},
       "\"better trajectory accuracy, reduced tracking errors\" than " + name +
@@ -352,8 +373,8 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
                             "(uncertain trajectory with disturbance, AFSMC)",
                             uncertain_name));
   out.push_back(claim_robust_monte_carlo(r, c, bound_text));
-  for (const std::string baseline : {"smc", "ctc"}) out.push_back(comparison_claim(r, baseline, r.runs, false));
-  for (const std::string baseline : {"smc", "ctc"})
+  for (const std::string& baseline : compared_baselines(r)) out.push_back(comparison_claim(r, baseline, r.runs, false));
+  for (const std::string& baseline : compared_baselines(r))
     out.push_back(comparison_claim(r, baseline, r.equal_torque_runs, true));
   for (auto& e : tuning_claims(r, c)) out.push_back(std::move(e));
   return out;

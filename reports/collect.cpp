@@ -10,9 +10,11 @@
 #include <optional>
 #include <ostream>
 
+#include "common/errors.hpp"
 #include "common/special_values.hpp"
 #include "control/compute_control.hpp"
 #include "control/controller_config.hpp"
+#include "control/validate.hpp"
 #include "model/structural_checks.hpp"
 #include "proofs/obligations.hpp"
 #include "proofs/prove.hpp"
@@ -156,6 +158,24 @@ Evidence monte_carlo_evidence(const MonteCarloReport& mc) { return monte_carlo_e
 std::string recorded_git_commit(const CollectOptions& o) {
   if (o.git_commit) return *o.git_commit;
   return o.record_git_commit ? git_commit() : "not recorded (see the header of this report)";
+}
+
+std::optional<std::string> baseline_refused(const control::ControllerConfig& c, control::ControllerKind kind) {
+  try {
+    control::validate(with_kind(c, kind));
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::nullopt;
+}
+
+std::vector<control::ControllerKind> compared_kinds(const control::ControllerConfig& c) {
+  std::vector<control::ControllerKind> kinds{control::ControllerKind::Afsmc, control::ControllerKind::Smc,
+                                             control::ControllerKind::Ctc};
+  for (control::ControllerKind k : control::registered_baselines())
+    if (!baseline_refused(c, k)) kinds.push_back(k);
+  if (std::find(kinds.begin(), kinds.end(), c.kind) == kinds.end()) kinds.push_back(c.kind);
+  return kinds;
 }
 
 control::ControllerConfig with_kind(const control::ControllerConfig& base, control::ControllerKind kind) {
@@ -396,7 +416,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     EvidenceGroup g{"scenarios", "Closed-loop scenarios of the controller under test", true, {}};
     for (const auto& sc : s.scenarios) {
       Vec3<double> afsmc_peak = Vec3<double>::Constant(std::numeric_limits<double>::quiet_NaN());
-      for (auto kind : {control::ControllerKind::Afsmc, control::ControllerKind::Smc, control::ControllerKind::Ctc}) {
+      for (auto kind : compared_kinds(s.controller)) {
         const bool under_test = kind == s.controller.kind;
         r.runs.push_back(run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, under_test,
                                            s.plant.torque_limit));
@@ -410,9 +430,10 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
       // The baselines at the AFSMC's actuator authority (skipped when the AFSMC run failed or never pushed).
       if (!afsmc_peak.allFinite() || !(afsmc_peak.minCoeff() > 0)) continue;
       const Vec3<double> limit = afsmc_peak.cwiseMin(s.plant.torque_limit);
-      for (auto kind : {control::ControllerKind::Smc, control::ControllerKind::Ctc})
-        r.equal_torque_runs.push_back(
-            run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, false, limit));
+      for (auto kind : compared_kinds(s.controller))
+        if (kind != control::ControllerKind::Afsmc)
+          r.equal_torque_runs.push_back(
+              run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, false, limit));
     }
     return g;
   });

@@ -92,6 +92,12 @@ Collected collect(const study::Study& study, const CollectOptions& options);
 // receives one "key: old -> new" line per value changed.
 study::Study quick_study(const study::Study& s, std::vector<std::string>* changes);
 
+// The controllers every scenario runs: afsmc, smc, ctc, the registered baselines (control/law.hpp) that accept the
+// study's controller settings, then the controller under test (c.kind) if it is none of these.
+std::vector<control::ControllerKind> compared_kinds(const control::ControllerConfig& c);
+// Why a registered baseline cannot run with the settings of `c` (its validate()'s error), or nullopt.
+std::optional<std::string> baseline_refused(const control::ControllerConfig& c, control::ControllerKind kind);
+
 // The controller configuration of `kind` with every other setting of `base` (the comparison baselines).
 control::ControllerConfig with_kind(const control::ControllerConfig& base, control::ControllerKind kind);
 

@@ -139,7 +139,7 @@ NamedFigure comparison_figure(const Results& r, const std::string& scenario) {
   std::string file = "figures/";  // appended step by step: GCC 12 warns falsely (-Wrestrict) on "lit" + str
   file += scenario;
   file += "-comparison-errors.svg";
-  return {file, "Tracking errors of the AFSMC against conventional SMC and computed torque (dashed).", f};
+  return {file, "Tracking errors of the AFSMC against the baselines (dashed: smc, ctc, the registered laws).", f};
 }
 
 std::vector<NamedFigure> certified_set_figures(const Results& r) {

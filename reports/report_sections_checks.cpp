@@ -140,11 +140,15 @@ std::string headline(const Results& r) {
          "(9) has neither term and fails there (an erratum).\n\n";
   s += "This is the gate's verdict on the study's own checks: " +
        std::string(v == Verdict::Pass ? "every gating check holds on that region" : "some gating check does not hold") +
-       " — the stability argument (O5-O10) " +
-       (certified ? std::string("certified by sound interval enclosures (its conditions: positive definiteness, ") +
-                        (corrected ? "(9'), (10')" : "(9), (10)") +
-                        " and the decrease of V; its identities O6-O8 checked pointwise)"
-                  : "by local search and sampling, which found no counterexample (not a proof)") +
+       (own_argument(r) ? std::string(" — the controller's own stability argument (O5-O7, OA: docs/controllers.md) ")
+                        : std::string(" — the stability argument (O5-O10) ")) +
+       (certified && own_argument(r)
+            ? std::string("certified by sound interval enclosures (positive definiteness and the decrease of V "
+                          "outside the boundary layer; its identities O6, O7, OA.vdot checked pointwise)")
+        : certified ? std::string("certified by sound interval enclosures (its conditions: positive definiteness, ") +
+                          (corrected ? "(9'), (10')" : "(9), (10)") +
+                          " and the decrease of V; its identities O6-O8 checked pointwise)"
+                    : "by local search and sampling, which found no counterexample (not a proof)") +
        ", the model checks and the properties by sampling, the scenarios by simulation" +
        (certified_runs(r).empty() ? std::string()
                                   : " and, for " + certified_runs(r) +

@@ -2,6 +2,8 @@
 #include <cmath>
 #include <map>
 
+#include "control/law_registry.hpp"
+#include "reports/collect.hpp"
 #include "reports/figures.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
@@ -80,12 +82,27 @@ std::string scenarios_section(const Results& r, const RenderOptions& o) {
   return s;
 }
 
+// ", and <description> (`name`: <law>, lambda = ..., K_D = ...)" for each registered baseline (control/law.hpp).
+std::string registered_baselines_text(const control::ControllerConfig& c) {
+  std::string s;
+  for (control::ControllerKind k : control::registered_baselines()) {
+    const control::LawTraits* t = control::law_traits(k);
+    if (const std::optional<std::string> why = baseline_refused(c, k)) {
+      s += std::string(" (") + md_code(t->name) + " not compared: " + *why + ")";
+      continue;
+    }
+    s += std::string(", and ") + t->description + " (" + md_code(t->name) + ": " + t->equation +
+         ", lambda = " + fmt_vec3(c.lambda) + ", K_D = " + fmt_vec3(c.damping) + ")";
+  }
+  return s;
+}
+
 std::string comparison_section(const Results& r) {
   std::string s = heading(2, "Controller comparison");
   s += "AFSMC against conventional SMC (constant lambda = " + fmt_vec3(r.study.controller.lambda) +
        ") and computed-torque PD (kp = " + fmt_vec3(r.study.controller.kp) +
-       ", kd = " + fmt_vec3(r.study.controller.kd) +
-       "), each with this study's nominal model, switching and scenarios. Per joint as j1 / j2 / j3; settling and "
+       ", kd = " + fmt_vec3(r.study.controller.kd) + ")" + registered_baselines_text(r.study.controller) +
+       ", each with this study's nominal model, switching and scenarios. Per joint as j1 / j2 / j3; settling and "
        "overshoot are the largest over the joints.\n\n";
   auto triple = [](const ScenarioRun& run, double sim::JointMetrics::*m) {
     return fmt_num(run.metrics.joint[0].*m) + " / " + fmt_num(run.metrics.joint[1].*m) + " / " +

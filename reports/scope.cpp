@@ -1,5 +1,7 @@
 #include "reports/scope.hpp"
 
+#include "control/law_registry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -89,7 +91,15 @@ bool argument_certified_corrected(const Results& r) {
   return !all_certified(r, argument_certificates()) && all_certified(r, corrected_argument_certificates());
 }
 
+const std::vector<std::string>& own_argument_certificates() {
+  static const std::vector<std::string> ids{"C.O5.lambda_min", "C.OA.decrease"};
+  return ids;
+}
+
+bool own_argument(const Results& r) { return control::is_registered(r.study.controller.kind); }
+
 Strength argument_strength(const Results& r) {
+  if (own_argument(r)) return all_certified(r, own_argument_certificates()) ? Strength::Certified : Strength::Searched;
   if (all_certified(r, argument_certificates()) || all_certified(r, corrected_argument_certificates()))
     return Strength::Certified;
   const EvidenceGroup* g = r.group("obligations");

@@ -22,6 +22,11 @@ std::string strengths_text(const std::vector<Evidence>& ev);
 // when there are none).
 const std::vector<std::string>& argument_certificates();
 
+// A registered law's own argument (control/law.hpp, docs/controllers.md) is the study's: its certificates
+// C.O5.lambda_min and C.OA.decrease in place of the paper's.
+const std::vector<std::string>& own_argument_certificates();
+bool own_argument(const Results& r);
+
 // Groups about the study's own region rather than the paper's scope: the gating groups, the certificates
 // and the trajectories against the certified set. Evidence of the others speaks of the paper's statements.
 bool about_the_study(const EvidenceGroup& g);

@@ -16,7 +16,7 @@ done
 packages=(
   build-essential cmake pkg-config git
   libeigen3-dev coinor-libipopt-dev librapidcheck-dev catch2 libsundials-dev libboost-dev
-  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libsleef-dev libflint-arb-dev libbenchmark-dev gnuplot-nox clang-format
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libsleef-dev libflint-arb-dev libbenchmark-dev clang-format
 )
 [ "$bench" = "1" ] && packages+=(python3-scipy)
 missing=()

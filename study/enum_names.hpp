@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "control/controller_config.hpp"
+#include "control/law_registry.hpp"
 #include "control/signal_config.hpp"
 #include "model/model.hpp"
 #include "simulation/simulation_config.hpp"
@@ -19,7 +20,7 @@ using afsmc::EnumNames;
 // Overloads selected by a value of the enum (enum_names(E{})). The components' own enums take the tables
 // their to_string reads.
 constexpr const EnumNames<model::Variant, 2>& enum_names(model::Variant) { return model::kVariantNames; }
-constexpr const EnumNames<control::ControllerKind, 3>& enum_names(control::ControllerKind) {
+constexpr const EnumNames<control::ControllerKind, control::kControllerKinds>& enum_names(control::ControllerKind) {
   return control::kControllerKindNames;
 }
 constexpr const EnumNames<control::Law, 2>& enum_names(control::Law) { return control::kLawNames; }

@@ -64,6 +64,7 @@ void visit(V& v, S& c) {
   v.field("lambda", c.lambda);
   v.field("kp", c.kp);
   v.field("kd", c.kd);
+  v.field("damping", c.damping);
   v.table("switching", [&](V& t) { visit(t, c.switching); });
   v.table("fuzzy", [&](V& t) { visit(t, c.fuzzy); });
   v.table("nominal", [&](V& t) {

@@ -1,4 +1,7 @@
 include(Catch)
+# A law registered from the test tree through the product's one line (control/law.hpp): the negative control
+# of the Slotine–Li argument, with C dropped.
+afsmc_register_law(tests/laws/slotine_li_without_coriolis.hpp afsmc::tests::SlotineLiWithoutCoriolis)
 option(AFSMC_LONG_TESTS "Also register the long campaigns (Catch2 tag [long], ctest label long)" OFF)
 
 # One Catch2 main for every test executable, compiled once.

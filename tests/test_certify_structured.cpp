@@ -2,12 +2,13 @@
 // the region, its ë, q̈ and V̇ agree with the direct closed loop (forward dynamics, dual numbers) to 1e-10
 // relative; the cross-check catches a wrong structure (the printed law forced through the derived form, a
 // deviated plant without its mismatch force or with its sign flipped); and the enclosure path takes the structured
-// form exactly where the data allow it.
+// form exactly where the data allow it. Slotine-Li (a registered law with feedback beyond eq. 3) likewise.
 #include <catch2/catch.hpp>
 
 #include <random>
 
 #include "certify/region_enclosure.hpp"
+#include "control/laws/slotine_li.hpp"
 #include "proofs/paper_terms.hpp"
 #include "study/load.hpp"
 #include "study/proof_system.hpp"
@@ -97,6 +98,12 @@ TEST_CASE("structured closed loop: agrees with the direct one in double at rando
     st.controller.law = control::Law::Printed;
     CHECK(disagreement(study::proof_system(st), random_points(st.region, 100, 10)) < 1e-10);
   }
+  SECTION("a law with more feedback (Slotine-Li: C s + K_D s beyond K sw(s)), nominal and deviated plants") {
+    st.controller.kind = control::kind_of<control::SlotineLi>();
+    CHECK(disagreement(study::proof_system(st), random_points(st.region, 200, 12)) < 1e-10);
+    st.region.parameter_deviation = 0.2;
+    CHECK(disagreement(study::proof_system(st), random_points(st.region, 200, 13)) < 1e-10);
+  }
   SECTION("sign and tanh switching, constant lambda") {
     st.controller.switching.kind = control::Switching::Tanh;
     CHECK(disagreement(study::proof_system(st), random_points(st.region, 100, 3)) < 1e-10);
@@ -116,6 +123,14 @@ TEST_CASE("structured closed loop: the cross-check fails when the structure is w
           u.accel_offset = u.lambda.cwiseProduct(u.ed);
         });
     CHECK(d > 1e-3);
+  }
+  SECTION("Slotine-Li with its coupling C s or its damping K_D s left out of the structure") {
+    st.controller.kind = control::kind_of<control::SlotineLi>();
+    const proofs::ProofSystem sys = study::proof_system(st);
+    const std::vector<std::vector<double>> pts = random_points(st.region, 50, 14);
+    CHECK(disagreement(sys, pts, [](control::ControlOutput<double>& u) { u.coupling.setZero(); }) > 1e-3);
+    CHECK(disagreement(sys, pts, [](control::ControlOutput<double>& u) { u.damping.setZero(); }) > 1e-3);
+    CHECK(disagreement(sys, pts) < 1e-10);
   }
   SECTION("a deviated plant taken as the nominal one, or its mismatch force with the sign flipped") {
     st.region.parameter_deviation = 0.2;
@@ -190,6 +205,13 @@ TEST_CASE("structured closed loop: the enclosure path takes it exactly where the
     study::Study d = st;
     d.controller.kind = control::ControllerKind::Ctc;
     CHECK_FALSE(enclosed(study::proof_system(d)).structured_qdd);
+  }
+  {
+    study::Study d = st;  // Slotine-Li declares the same structure with more feedback
+    d.controller.kind = control::kind_of<control::SlotineLi>();
+    const auto c = enclosed(study::proof_system(d));
+    CHECK(c.structured_qdd);
+    CHECK(c.structured_vdot);
   }
   {
     study::Study d = st;  // the printed eq. (2) as plant and nominal: the form holds, M is not symmetric

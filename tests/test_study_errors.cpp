@@ -100,7 +100,7 @@ const std::vector<Case> kCases = {
     {"unknown law", "[controller]\nlaw = \"printed\"", "[controller]\nlaw = \"eq3\"", "controller.law",
      "allowed: printed or derived"},
     {"unknown controller kind", "[controller]\nkind = \"ctc\"", "[controller]\nkind = \"pid\"", "controller.kind",
-     "allowed: afsmc, smc or ctc"},
+     "allowed: afsmc, smc, ctc, slotine_li"},
     {"unknown switching", "[controller.switching]\nkind = \"tanh\"", "[controller.switching]\nkind = \"relay\"",
      "controller.switching.kind", "allowed: sign, sat or tanh"},
     {"unknown membership", "[controller.fuzzy]\nmembership = \"gaussian\"", "[controller.fuzzy]\nmembership = \"bell\"",
