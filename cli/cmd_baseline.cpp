@@ -26,6 +26,7 @@ int run_baseline(const BaselineOptions& o) {
   check_writable(o.out);  // before minutes of computing
   reports::CollectOptions collect;
   collect.tuning = false;  // not gating: nothing a later gate compares
+  collect.monte_carlo_comparison = false;
   collect.quick = o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;
   collect.progress = &std::cerr;

@@ -186,6 +186,7 @@ int check_shard(const CheckOptions& o, study::Study s, int cases, std::uint64_t 
   collect.quick = false;
   collect.certificates = false;
   collect.tuning = false;
+  collect.monte_carlo_comparison = false;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;
   const std::size_t units = reports::write_shard_part(o.out, "check", s, collect, {}, shard);
   std::cout << "afsmc check: shard " << shard.text() << ", " << units << " properties written to " << o.out

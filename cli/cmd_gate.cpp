@@ -108,6 +108,7 @@ int run_gate(const GateCliOptions& o) {
 
   reports::CollectOptions collect;
   collect.tuning = false;  // not gating
+  collect.monte_carlo_comparison = false;
   collect.quick = o.quick;
   collect.certificates = !o.quick;
   collect.config_source = o.config.empty() ? "built-in default" : o.config;

@@ -130,6 +130,7 @@ int run_prove(const ProveOptions& o) {
   reports::CollectOptions co;  // the campaign of `prove`: the proof chain and the trajectory sets (campaign.hpp)
   co.certificates = part ? part->header.certificates : !o.no_certify;
   co.tuning = false;
+  co.monte_carlo_comparison = false;
   co.config_source = o.config.empty() ? "built-in default" : o.config;
   co.workers = jobs;
   certify::ProofRecorder recorder;

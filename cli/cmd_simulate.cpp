@@ -143,6 +143,7 @@ int run_campaign(const SimulateOptions& o, const study::Study& given, const sim:
     reports::CollectOptions collect;
     collect.certificates = false;
     collect.tuning = false;
+    collect.monte_carlo_comparison = false;
     collect.config_source = o.config.empty() ? "built-in default" : o.config;
     const std::size_t units = reports::write_shard_part(o.out, "monte-carlo", s, collect, {}, shard);
     std::cout << "afsmc simulate: shard " << shard.text() << ", " << units << " runs written to " << o.out

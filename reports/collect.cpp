@@ -25,6 +25,7 @@
 #include "reports/entry_times.hpp"
 #include "reports/errata_experiments.hpp"
 #include "reports/gating_groups.hpp"
+#include "reports/monte_carlo_comparison.hpp"
 #include "reports/provenance.hpp"
 #include "reports/text_format.hpp"
 #include "reports/tuning_evidence.hpp"
@@ -447,6 +448,8 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     r.monte_carlo = o.units ? monte_carlo_report_of(s, monte_carlo_runs_from_units(s, *o.units))
                             : monte_carlo_report(s, plant, counts);
   });
+  if (o.monte_carlo_comparison)
+    r.monte_carlo_comparison = step("Monte Carlo comparison", [&] { return compare_over_monte_carlo(s, plant); });
   EvidenceGroup errata = step("errata experiments", [&] {
     return EvidenceGroup{"errata", "Experiments behind the errata", false, errata_experiments(s)};
   });

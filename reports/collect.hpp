@@ -62,8 +62,9 @@ struct CollectOptions {
   bool enclosures = true;
   // Run the tuning search ([tuning]; not gating: the gate and the baseline leave it out).
   bool tuning = true;
-  bool parallel = true;  // the obligations in a second thread beside the other steps
-                         // (same results either way; tests/test_report_determinism.cpp)
+  bool monte_carlo_comparison = true;  // Section 5's paired comparison over the Monte Carlo draws (the report's)
+  bool parallel = true;                // the obligations in a second thread beside the other steps
+                                       // (same results either way; tests/test_report_determinism.cpp)
   // Every work unit of the campaign (campaign.hpp: the proof chain, each property, each Monte Carlo run)
   // taken from here, e.g. the merge of all shards, instead of being run; the cheap steps run as usual.
   // InputError ("units.<key>") when a unit is missing or malformed.

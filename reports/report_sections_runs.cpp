@@ -97,6 +97,36 @@ std::string registered_baselines_text(const control::ControllerConfig& c) {
   return s;
 }
 
+// The paired comparison over the Monte Carlo draws (reports/monte_carlo_comparison.hpp).
+std::string monte_carlo_comparison_text(const Results& r) {
+  if (r.monte_carlo_comparison.empty()) return "";
+  const auto& mc = r.study.monte_carlo;
+  std::string s = "Over the Monte Carlo campaign: " + std::to_string(mc.runs) + " runs of " + md_code(mc.scenario) +
+                  " (seed " + std::to_string(mc.seed) +
+                  "), every controller on the same draws of initial state, plant parameters and disturbance "
+                  "(configured actuators), paired run by run. IAE difference = " +
+                  md_code(r.controller) +
+                  " minus the baseline (negative: the controller under test tracks better), its mean with the 95 % "
+                  "confidence interval of the mean (1.96 s / sqrt(n)), and the runs where the controller under "
+                  "test's IAE is the lower:\n\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const MonteCarloComparison& c : r.monte_carlo_comparison) {
+    std::string diff, wins, means;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::string sep = i == 0 ? "" : " / ";
+      diff += sep + fmt_num(c.mean_difference[i]) + " +- " + fmt_num(c.half_width[i]);
+      wins += sep + std::to_string(c.wins[i]);
+      means += sep + fmt_num(c.mean_under_test[i]) + " vs " + fmt_num(c.mean_baseline[i]);
+    }
+    rows.push_back({md_code(c.baseline), std::to_string(c.paired), std::to_string(c.failed), means, diff,
+                    wins + " of " + std::to_string(c.paired)});
+  }
+  s += table({"baseline", "paired runs", "runs not ok", "mean IAE, under test vs baseline [rad s, m s, m s]",
+              "mean IAE difference +- 95 % CI", "runs the controller under test wins"},
+             rows);
+  return s;
+}
+
 std::string comparison_section(const Results& r) {
   std::string s = heading(2, "Controller comparison");
   s += "AFSMC against conventional SMC (constant lambda = " + fmt_vec3(r.study.controller.lambda) +
@@ -137,6 +167,7 @@ std::string comparison_section(const Results& r) {
                 "overshoot [%]", "peak torque [N m, N, N]"},
                lrows);
   }
+  s += monte_carlo_comparison_text(r);
   std::vector<std::string> done;
   for (const auto& run : r.runs) {
     if (std::find(done.begin(), done.end(), run.scenario) != done.end()) continue;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/evidence.hpp"
+#include "reports/monte_carlo_comparison.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/metrics.hpp"
 #include "simulation/monte_carlo.hpp"
@@ -94,6 +95,8 @@ struct Results {
   std::vector<ScenarioRun> equal_torque_runs;
   std::vector<EnclosureSeries> enclosures;  // the scenario runs' enclosures (empty: not run)
   MonteCarloReport monte_carlo;
+  // The controller under test against each baseline over the Monte Carlo draws (empty: not run).
+  std::vector<MonteCarloComparison> monte_carlo_comparison;
   // The search over the unstated parameters ([tuning], group "tuning"); empty when it did not run.
   std::optional<tuning::TuneResult> tuning;
   Reproducibility repro;

@@ -50,6 +50,16 @@ nlohmann::json results_json(const Results& r) {
     return runs;
   };
   const nlohmann::json runs = runs_json(r.runs);
+  nlohmann::json comparison = nlohmann::json::array();
+  for (const MonteCarloComparison& c : r.monte_carlo_comparison)
+    comparison.push_back({{"baseline", c.baseline},
+                          {"paired", c.paired},
+                          {"failed", c.failed},
+                          {"mean_iae_under_test", c.mean_under_test},
+                          {"mean_iae_baseline", c.mean_baseline},
+                          {"mean_iae_difference", c.mean_difference},
+                          {"half_width_95", c.half_width},
+                          {"wins", c.wins}});
   nlohmann::json mc = nlohmann::json::object();
   mc["ran"] = r.monte_carlo.ran;
   if (r.monte_carlo.ran) {
@@ -99,6 +109,7 @@ nlohmann::json results_json(const Results& r) {
           {"runs", runs},
           {"equal_torque_runs", runs_json(r.equal_torque_runs)},
           {"monte_carlo", mc},
+          {"monte_carlo_comparison", comparison},
           {"reproducibility", repro}};
 }
 
