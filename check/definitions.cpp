@@ -124,13 +124,16 @@ Function matrix_function(std::shared_ptr<const proofs::ProofSystem> sp, Matrix w
   return f;
 }
 
+// What a function may narrow of its enclosure over a box with the loop it was computed from (nothing: none).
+using Narrowing = std::function<void(Enclosed&, const proofs::ClosedLoopPoint<Region22>&)>;
+
 // A function of the closed loop: value(c) and the domain's s (and thresholds; D the whole box when none).
 template <class ValueOf>
 Function loop_function(std::shared_ptr<const proofs::ProofSystem> sp, ValueOf value_of, bool absolute_value,
-                       bool over_domain, Vec3<double> t) {
+                       bool over_domain, Vec3<double> t, Narrowing narrow = {}) {
   Function f;
   f.variables = proofs::kRegionVariables;
-  f.over = [sp, value_of, absolute_value, over_domain, t](const certify::Box& box) {
+  f.over = [sp, value_of, absolute_value, over_domain, t, narrow](const certify::Box& box) {
     Enclosed e;
     BoxVariables<kVars> v(box);
     const proofs::ClosedLoopPoint<Region22> c = checker_loop(*sp, proofs::unpack_point(v.x));
@@ -144,6 +147,7 @@ Function loop_function(std::shared_ptr<const proofs::ProofSystem> sp, ValueOf va
     }
     e.side = over_domain ? sliding_side(t, {c.u.s[0].over, c.u.s[1].over, c.u.s[2].over}) : Side::Inside;
     e.ok = e.value.finite();
+    if (narrow && e.ok && e.side != Side::Outside) narrow(e, c);
     return e;
   };
   f.at = [sp, value_of, absolute_value, t](const std::vector<double>& x) {
@@ -164,8 +168,6 @@ Function loop_function(std::shared_ptr<const proofs::ProofSystem> sp, ValueOf va
 // V̇ over box ∩ D, where the feedback lemma applies also ≤ sup drift − max(inf Σ K s sw, L_D): on D some
 // |s_i| ≥ t_i, so Σ K_i s_i sw(s_i) ≥ L_D = min_i K_i t_i |sw(t_i)| (sw odd and non-decreasing), re-derived here.
 Function floored_vdot_function(std::shared_ptr<const proofs::ProofSystem> sp, Vec3<double> t) {
-  Function f = loop_function(
-      sp, [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; }, false, true, t);
   const auto& sw = sp->controller.switching;
   double floor = kInf;
   for (int i = 0; i < 3; ++i) {
@@ -174,13 +176,8 @@ Function floored_vdot_function(std::shared_ptr<const proofs::ProofSystem> sp, Ve
     floor = std::min(floor, k.lower());
   }
   floor = std::max(0.0, floor);
-  const auto plain = f.over;
-  f.over = [sp, plain, floor](const certify::Box& box) {
-    Enclosed e = plain(box);
-    if (!e.ok || e.side == Side::Outside) return e;
-    BoxVariables<kVars> v(box);
-    const proofs::ClosedLoopPoint<Region22> c = checker_loop(*sp, proofs::unpack_point(v.x));
-    if (!c.ok || !c.structured_vdot) return e;
+  const Narrowing narrow = [sp, floor](Enclosed& e, const proofs::ClosedLoopPoint<Region22>& c) {
+    if (!c.structured_vdot) return;
     Ball power(0.0);
     for (int i = 0; i < 3; ++i)
       power += Ball(sp->controller.switching.K[i]) * enclosure_abs(c.u.s[i].over) * enclosure_abs(c.sw[i].over);
@@ -189,9 +186,9 @@ Function floored_vdot_function(std::shared_ptr<const proofs::ProofSystem> sp, Ve
       e.value = Ball::between(e.value.lower(), up);
       e.slope = {};  // the floored bound is not the mean-value form's
     }
-    return e;
   };
-  return f;
+  return loop_function(
+      sp, [](const proofs::ProofSystem&, const auto& c) { return c.Vdot; }, false, true, t, narrow);
 }
 
 }  // namespace

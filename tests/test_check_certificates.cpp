@@ -346,6 +346,41 @@ check::RunCheck recorded_and_checked(const proofs::ProofSystem& sys, const certi
   return check::verify_run(r, check::function_of(sys, r.definition, "run"), r.root, options());
 }
 
+TEST_CASE("the feedback lemma: Slotine-Li's C.OA.decrease re-checks on Arb, a form that overstates it does not",
+          "[check]") {
+  // configs/slotine-li.toml (docs/controllers.md): the engine's structured form with C s + K_D s (proven sup about
+  // -0.41), re-proven leaf by leaf by the checker's own feedback lemma (check/loop.hpp). The true sup over D is
+  // about -2.05 (s = (0, 0, phi_3): -K_D,3 phi^2 - K_3 phi): a form that overstates the decrease tenfold
+  // "certifies" below -3, which is false, and the checker must refuse it.
+  const proofs::ProofSystem sys =
+      study::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/slotine-li.toml"));
+  const certify::Problem right = certify::own_decrease_problem(sys);
+  certify::Outcome outcome{};
+  const check::RunCheck good = recorded_and_checked(sys, right, -0.3, &outcome);
+  REQUIRE(outcome == certify::Outcome::Certified);
+  INFO(good.problem);
+  CHECK(good.well_formed);
+  CHECK(good.certified_below);
+  CHECK(good.failures.empty());
+
+  certify::Problem wrong = right;
+  wrong.enclose = [right](const certify::Box& b) {
+    certify::BoxEnclosure out = right.enclose(b);
+    out.value = Interval(10.0) * out.value;
+    for (Interval& g : out.gradient) g = Interval(10.0) * g;
+    return out;
+  };
+  wrong.point = [right](const std::vector<double>& x) {
+    certify::PointValue v = right.point(x);
+    v.value *= 10.0;
+    return v;
+  };
+  const check::RunCheck bad = recorded_and_checked(sys, wrong, -3.0, &outcome);
+  REQUIRE(outcome == certify::Outcome::Certified);  // the wrong form "certifies" a false claim
+  CHECK_FALSE(bad.certified_below);
+  CHECK_FALSE(bad.failures.empty());
+}
+
 TEST_CASE("the mismatch lemma: a deviated, disturbed plant's sliding-rate run re-checks on Arb", "[check]") {
   // configs/robust.toml: m1, m2, m3, Iz within x(1 +- 0.1), |f_ext| <= [5, 10, 5]. R.reaching's problem for joint 1
   // (proven sup about -0.49, attained -0.53 by sampling: tests/test_certify_robust.cpp): the engine's structured
