@@ -36,14 +36,15 @@ T argued_vdot(const ControllerConfig& c, const Vec3<T>& s, const Vec3<T>& sw) {
   return visit_law(c.kind, [&]<class L>() { return T(L::template argued_vdot<T>(c, s, sw)); });
 }
 
-template <class T>
+// `narrow` reaches eq. (3)'s s only (sliding_mode_law); the other laws compute without it.
+template <class T, class NarrowS = KeepSlidingVariable>
 ControlOutput<T> compute_control(const ControllerConfig& c, const model::Model<T>& nominal, const Vec3<T>& q,
-                                 const Vec3<T>& qd, const Reference<T>& ref) {
+                                 const Vec3<T>& qd, const Reference<T>& ref, const NarrowS& narrow = {}) {
   if (c.kind == ControllerKind::Ctc) return computed_torque_law(c, nominal, q, qd, ref);
   if (is_registered(c.kind))
     return visit_law(c.kind, [&]<class L>() { return L::template compute<T>(c, nominal, q, qd, ref); });
   const Vec3<T> e = ref.q - q, ed = ref.qd - qd;
-  return sliding_mode_law(c.law, c.switching, nominal, q, qd, ref, controller_lambda(c, e, ed));
+  return sliding_mode_law(c.law, c.switching, nominal, q, qd, ref, controller_lambda(c, e, ed), narrow);
 }
 
 }  // namespace afsmc::control

@@ -16,15 +16,18 @@
 
 namespace afsmc::control {
 
-// The law for a given λ (fuzzy for the AFSMC, constant for the conventional SMC).
-template <class T>
+// The law for a given λ (fuzzy for the AFSMC, constant for the conventional SMC). `narrow` may replace s by
+// a tighter enclosure of the same values before sw(s) sees it (an enclosure over a set whose range of s is
+// known better than its box's, enclose/): for a number it must return s unchanged.
+template <class T, class NarrowS = KeepSlidingVariable>
 ControlOutput<T> sliding_mode_law(Law law, const SwitchingConfig& sw, const model::Model<T>& nominal, const Vec3<T>& q,
-                                  const Vec3<T>& qd, const Reference<T>& ref, const Vec3<T>& lambda) {
+                                  const Vec3<T>& qd, const Reference<T>& ref, const Vec3<T>& lambda,
+                                  const NarrowS& narrow = {}) {
   ControlOutput<T> out;
   out.e = ref.q - q;
   out.ed = ref.qd - qd;
   out.lambda = lambda;
-  out.s = sliding_surface(out.e, out.ed, lambda);
+  out.s = narrow(sliding_surface(out.e, out.ed, lambda));
   const Vec3<T> lambda_ed = lambda.cwiseProduct(out.ed);
   // eq. (3) prints "q̈_d − λė"; the Lyapunov derivation needs "+λė" (DERIVATION.md, step 4). The offset is
   // ±λ∘ė exactly (a negation), so q̈_d + a is the same number as q̈_d ∓ λ∘ė.

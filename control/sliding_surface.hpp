@@ -11,6 +11,14 @@ Vec3<T> sliding_surface(const Vec3<T>& e, const Vec3<T>& ed, const Vec3<T>& lamb
   return ed + lambda.cwiseProduct(e);
 }
 
+// The identity on s: what the law does with s when no tighter enclosure of it is known.
+struct KeepSlidingVariable {
+  template <class V>
+  V operator()(V s) const {
+    return s;
+  }
+};
+
 // ṡ = ë + λ̇∘e + λ∘ė (eq. 7, the right-hand side of the corrected "Mṡ = M(ë + λ̇e + λė)").
 template <class T>
 Vec3<T> sliding_surface_rate(const Vec3<T>& e, const Vec3<T>& ed, const Vec3<T>& edd, const Vec3<T>& lambda,

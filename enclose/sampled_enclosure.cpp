@@ -1,8 +1,10 @@
 #include "enclose/sampled_enclosure.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "common/errors.hpp"
 #include "common/text.hpp"
@@ -21,6 +23,10 @@ constexpr const char* kStateNames[6] = {"q1", "q2", "q3", "q̇1", "q̇2", "q̇3"
 constexpr int kStateOrder = 8;
 constexpr int kJacobianOrder = 3;
 constexpr int kParameters = model::kDeviatedParameters;  // m1, m2, m3, Iz: extra coordinates of the set
+// The controller over a set whose box is narrower than this in every state component is taken over the box:
+// its dependency loss is then far below what the runs' claims resolve, and the centred form costs 12 more
+// evaluations of the law per sample.
+constexpr double kCentredFrom = 1e-8;
 
 using DVec6 = Vec6<DualInterval>;
 using StateSeries = Taylor<Interval, kStateOrder>;
@@ -33,6 +39,11 @@ IVec6 points(const Vec6<double>& v) {
   return r;
 }
 Vec3<Interval> zero3() { return Vec3<Interval>::Constant(Interval(0.0)); }
+double largest_width(const IVec6& x) {
+  double w = 0.0;
+  for (int i = 0; i < 6; ++i) w = std::max(w, boost::numeric::width(x[i]));
+  return w;
+}
 
 IVec6 derivative_part(const DVec6& v) {
   IVec6 r;
@@ -86,12 +97,24 @@ PlantModels make_plant_models(const model::Model<double>& plant, double deviatio
   return m;
 }
 
+// What eq. (3)'s sw(s) sees over a set: s narrowed to a range known to hold it over the set (its centred
+// form), which is tighter than s over the set's box where the set is thin across the sliding surface.
+struct SlidingRange {
+  const Vec3<Interval>* range = nullptr;
+  template <class V>
+  V operator()(V s) const {
+    if (range != nullptr)
+      for (int i = 0; i < 3; ++i) s[i] = enclosure_within(s[i], (*range)[i]);
+    return s;
+  }
+};
+
 // The controller of eq. (3) (or the study's other law) over a set, with the actuators' saturation.
 template <class S>
 control::ControlOutput<S> control_on(const LoopSpec& loop, const model::Model<S>& nominal, const Vec6<S>& x,
-                                     const control::Reference<S>& ref) {
+                                     const control::Reference<S>& ref, const SlidingRange& s_range = {}) {
   const Vec3<S> q = x.template head<3>(), v = x.template tail<3>();
-  control::ControlOutput<S> out = control::compute_control(loop.controller, nominal, q, v, ref);
+  control::ControlOutput<S> out = control::compute_control(loop.controller, nominal, q, v, ref, s_range);
   for (int i = 0; i < 3; ++i)
     if (std::isfinite(loop.torque_limit[i]))
       out.tau[i] = sclamp(out.tau[i], -loop.torque_limit[i], loop.torque_limit[i]);
@@ -137,6 +160,42 @@ struct StepFailure {
   std::string what;
 };
 
+// The controller's output over a set and, for eq. (3)'s laws, τ with its derivative along each state
+// direction over the set (the sample Jacobian's controller part, computed once per step).
+struct ControlOverSet {
+  control::ControlOutput<Interval> out;
+  std::array<Vec3<DualInterval>, 6> tau_along;
+  bool has_along = false;
+};
+
+// a ∩ b per component (both enclose the same values; an empty meet, which sound enclosures cannot give,
+// is a failure of the step, not a silent choice).
+Vec3<Interval> within(const Vec3<Interval>& a, const Vec3<Interval>& b) {
+  Vec3<Interval> r;
+  for (int i = 0; i < 3; ++i) {
+    r[i] = boost::numeric::intersect(a[i], b[i]);
+    if (boost::numeric::empty(r[i])) throw StepFailure{"two enclosures of the controller's output do not meet"};
+  }
+  return r;
+}
+
+// v(x̂) + (Σ_k ∂v/∂x_k · A_k·) r: the centred form over the set x̂ + A r of the output `part` picks, from its
+// values at the centre and its derivatives along each state direction over the box.
+template <class Part>
+Vec3<Interval> centred(const Vec3<Interval>& at_centre, const std::array<control::ControlOutput<DualInterval>, 6>& d,
+                       const Part& part, const LohnerSet& set) {
+  const Eigen::Index n = set.r.size();
+  Vec3<Interval> v = at_centre;
+  for (int i = 0; i < 3; ++i)
+    for (Eigen::Index m = 0; m < n; ++m) {
+      Interval g(0.0);
+      for (int k = 0; k < 6; ++k)
+        g += part(d[static_cast<std::size_t>(k)])[i].d * Interval(set.basis(k, m), set.basis(k, m));
+      v[i] += g * set.r[m];
+    }
+  return v;
+}
+
 // The sample map on sets. The set lives in (x, δ): the state and, with a parameter box, the deviations of
 // m1, m2, m3, Iz (constant coordinates), so that the parameters' effect is carried by the mean-value form
 // instead of being re-entered as a box at every sample.
@@ -164,15 +223,46 @@ class Stepper {
     return x;
   }
 
-  control::ControlOutput<Interval> control_over(double t, const IVec6& x) const {
-    return control_on<Interval>(loop_, nominal_, x, traj_.at<Interval>(t));
+  // The controller over the set x̂ + A r, in centred form: v(x) ∈ v(x̂) + (∂v/∂x over the box)·A r for v = s
+  // and τ (the segment from x̂ to any x of the set lies in the box: both forms of lohner_step contain x̂),
+  // intersected with v over the box. s first, so that sw(s) and its derivative see the narrowed s; then τ.
+  ControlOverSet control_over(double t, const LohnerSet& set) const {
+    const IVec6 x = state_box(set);
+    const control::Reference<Interval> ref = traj_.at<Interval>(t);
+    ControlOverSet c{control_on<Interval>(loop_, nominal_, x, ref), {}};
+    if (!control::is_eq3_law(loop_.controller.kind) || largest_width(x) < kCentredFrom) return c;
+    Vec6<double> centre;
+    for (int i = 0; i < 6; ++i) centre[i] = set.centre[i];
+    const control::ControlOutput<Interval> at_centre = control_on<Interval>(loop_, nominal_, points(centre), ref);
+    const control::Reference<DualInterval> ref_d = constant_direction(ref);
+    const auto along = [&](const Vec3<Interval>& s_range) {
+      std::array<control::ControlOutput<DualInterval>, 6> d;
+      for (int j = 0; j < 6; ++j) {
+        IVec6 e = IVec6::Constant(Interval(0.0));
+        e[j] = Interval(1.0);
+        d[static_cast<std::size_t>(j)] =
+            control_on<DualInterval>(loop_, nominal_dual_, with_direction(x, e), ref_d, SlidingRange{&s_range});
+      }
+      return d;
+    };
+    const auto s_of = [](const control::ControlOutput<DualInterval>& o) { return o.s; };
+    const auto tau_of = [](const control::ControlOutput<DualInterval>& o) { return o.tau; };
+    Vec3<Interval> s_set = c.out.s;
+    s_set = within(s_set, centred(at_centre.s, along(s_set), s_of, set));
+    c.out = control_on<Interval>(loop_, nominal_, x, ref, SlidingRange{&s_set});
+    const std::array<control::ControlOutput<DualInterval>, 6> d = along(s_set);
+    c.out.s = s_set;
+    c.out.tau = within(c.out.tau, centred(at_centre.tau, d, tau_of, set));
+    for (std::size_t j = 0; j < 6; ++j) c.tau_along[j] = d[j].tau;
+    c.has_along = true;
+    return c;
   }
 
   // x_{k+1} from x_k = set over [t, t + h]; throws StepFailure. Two forms of the same map: through the
   // controller's derivative (tight while the controller is smooth over the set), or with the torque held at
   // its enclosure over the set (no controller derivative: better where the set straddles a kink of sat or of
   // the torque limit, whose derivative enclosure is the hull of both sides). The tighter result is kept.
-  LohnerSet step(const LohnerSet& set, const control::ControlOutput<Interval>& over_set, double t, const Interval& h,
+  LohnerSet step(const LohnerSet& set, const ControlOverSet& over_set, double t, const Interval& h,
                  long* qr_fallbacks) const {
     if (!continuous_law_) return step_form(set, over_set, t, h, false, qr_fallbacks);
     std::optional<LohnerSet> a;
@@ -209,14 +299,16 @@ class Stepper {
     Interval h, t0, span;
     Vec3<Interval> f_span;
     ForceSeries<Interval, kStateOrder> force;
+    std::optional<std::array<Vec3<DualInterval>, 6>> tau_along;  // τ's derivative over the set (control_over)
   };
 
-  StepAt step_at(const LohnerSet& set, const control::ControlOutput<Interval>& over_set, double t, const Interval& h,
+  StepAt step_at(const LohnerSet& set, const ControlOverSet& over_set, double t, const Interval& h,
                  bool through_controller) const {
     StepAt a;
     a.chain = continuous_law_ && through_controller;
     a.ref = traj_.at<Interval>(t);
-    a.tau_set = over_set.tau;
+    a.tau_set = over_set.out.tau;
+    if (over_set.has_along) a.tau_along = over_set.tau_along;
     a.x = state_box(set);
     a.h = h;
     a.t0 = point(t);
@@ -226,8 +318,8 @@ class Stepper {
     return a;
   }
 
-  LohnerSet step_form(const LohnerSet& set, const control::ControlOutput<Interval>& over_set, double t,
-                      const Interval& h, bool through_controller, long* qr_fallbacks) const {
+  LohnerSet step_form(const LohnerSet& set, const ControlOverSet& over_set, double t, const Interval& h,
+                      bool through_controller, long* qr_fallbacks) const {
     const StepAt at = step_at(set, over_set, t, h, through_controller);
     IVec6 y = centre_image(set, at);
     const IVec6 bx = set_apriori(at);
@@ -302,8 +394,9 @@ class Stepper {
       IVec6 e = IVec6::Constant(Interval(0.0));
       e[j] = Interval(1.0);
       const Vec3<DualInterval> tau_d =
-          at.chain ? control_on<DualInterval>(loop_, nominal_dual_, with_direction(at.x, e), ref_d).tau
-                   : with_direction(at.tau_set, zero3());
+          !at.chain      ? with_direction(at.tau_set, zero3())
+          : at.tau_along ? (*at.tau_along)[static_cast<std::size_t>(j)]
+                         : control_on<DualInterval>(loop_, nominal_dual_, with_direction(at.x, e), ref_d).tau;
       const DVec6 col = column(plant_.box_dual, plant_.box_dual_series, e, tau_d, "the state");
       for (int i = 0; i < 6; ++i) jac(i, j) = col[i].d;
     }
@@ -395,17 +488,26 @@ EnclosureResult enclose_run(const LoopSpec& loop, const EnclosureOptions& option
   for (long k = 0;; ++k) {
     const double t = time_of(k);
     const IVec6 x = Stepper::state_box(set);
-    const control::ControlOutput<Interval> out = stepper.control_over(t, x);
+    const auto stop_at = [&](const StepFailure& f) {
+      res.failed_sample = k;
+      res.failure = "sample " + std::to_string(k) + " (t = " + format_number(t) + " s): " + f.what;
+      return res;
+    };
+    ControlOverSet over;
+    try {
+      over = stepper.control_over(t, set);
+    } catch (const StepFailure& f) {
+      return stop_at(f);
+    }
+    const control::ControlOutput<Interval>& out = over.out;
     res.samples.push_back(SampleEnclosure{t, x, out.e, out.ed, out.s, out.lambda, out.tau});
     if (progress) progress(k, n);
     if (k == n) break;
     const Interval h = point(time_of(k + 1)) - point(t);
     try {
-      set = stepper.step(set, out, t, h, &res.qr_fallbacks);
+      set = stepper.step(set, over, t, h, &res.qr_fallbacks);
     } catch (const StepFailure& f) {
-      res.failed_sample = k;
-      res.failure = "sample " + std::to_string(k) + " (t = " + format_number(t) + " s): " + f.what;
-      return res;
+      return stop_at(f);
     }
     for (int i = 0; i < 6; ++i) {
       const double w = boost::numeric::width(set.box[i]);

@@ -7,6 +7,8 @@
 
 #include "common/errors.hpp"
 #include "common/rng.hpp"
+#include "control/compute_control.hpp"
+#include "control/trajectory.hpp"
 #include "enclose/run_claims.hpp"
 #include "enclose/study_loop.hpp"
 #include "simulation/run_scenario.hpp"
@@ -54,6 +56,21 @@ double largest_miss(const EnclosureResult& enc, const sim::SimulationResult& run
       miss = std::max({miss, x.lower() - v, v - x.upper()});
     }
   }
+  return miss;
+}
+
+// The same for the controller's s and τ at each sample (the simulator's are at the sampled state).
+double largest_output_miss(const EnclosureResult& enc, const sim::SimulationResult& run) {
+  REQUIRE(run.ok());
+  const std::size_t n = std::min(enc.samples.size(), run.series.size());
+  double miss = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+    for (int i = 0; i < 3; ++i) {
+      const Interval& s = enc.samples[k].s[i];
+      const Interval& tau = enc.samples[k].tau[i];
+      miss = std::max({miss, s.lower() - run.series[k].s[i], run.series[k].s[i] - s.upper(),
+                       tau.lower() - run.series[k].tau[i], run.series[k].tau[i] - tau.upper()});
+    }
   return miss;
 }
 
@@ -111,6 +128,50 @@ TEST_CASE("The box enclosure holds simulations from random points of the initial
   cut.cut_order = 1;
   const EnclosureResult wrong = enclose_run(loop, cut);
   CHECK(largest_miss(wrong, reference_run(loop, loop.scenario.q0, loop.scenario.qd0, 50)) > 1e3 * kReferenceTolerance);
+}
+
+TEST_CASE("Over a box the controller is enclosed in centred form: tighter than over the box, and sound", "[enclose]") {
+  // ±1e-4 through joint 1's boundary-layer entry (≈ 0.21 s): s over the box would straddle the layer's edge.
+  const LoopSpec loop = loop_of("constant", 0.24);
+  EnclosureOptions o;
+  o.x0_radius = 1e-4;
+  const EnclosureResult enc = enclose_run(loop, o);
+  REQUIRE(enc.complete);
+  Rng rng(20261224);
+  double miss = 0.0, output_miss = 0.0;
+  for (int run = 0; run < 16; ++run) {
+    Vec3<double> q0, qd0;
+    for (int i = 0; i < 3; ++i) {  // half the runs from corners of the box
+      const double u = run % 2 == 0 ? (rng.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0) : rng.uniform(-1.0, 1.0);
+      const double v = run % 2 == 0 ? (rng.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0) : rng.uniform(-1.0, 1.0);
+      q0[i] = loop.scenario.q0[i] + u * o.x0_radius;
+      qd0[i] = loop.scenario.qd0[i] + v * o.x0_radius;
+    }
+    const sim::SimulationResult ref = reference_run(loop, q0, qd0, 50);
+    miss = std::max(miss, largest_miss(enc, ref));
+    output_miss = std::max(output_miss, largest_output_miss(enc, ref));
+  }
+  CHECK(miss <= kReferenceTolerance);
+  CHECK(output_miss <= kReferenceTolerance);
+  // The same law over the sample's box: s_1 several times wider, straddling the edge where the centred form
+  // is inside the layer.
+  const control::ControlOutput<Interval> over_box = control::compute_control(
+      loop.controller, control::nominal_model(loop.controller).cast<Interval>(),
+      Vec3<Interval>(enc.samples[215].x.head<3>()), Vec3<Interval>(enc.samples[215].x.tail<3>()),
+      control::Trajectory(loop.scenario.trajectory).at<Interval>(enc.samples[215].t));
+  const double phi = loop.controller.switching.phi[0];
+  CHECK(boost::numeric::width(over_box.s[0]) > 3 * boost::numeric::width(enc.samples[215].s[0]));
+  CHECK(enc.samples[215].s[0].upper() < phi);
+  // The output check can fail: s and τ taken at the centre only miss the runs from the box.
+  EnclosureResult centre_only = enc;
+  for (SampleEnclosure& x : centre_only.samples)
+    for (int i = 0; i < 3; ++i) {
+      x.s[i] = Interval(boost::numeric::median(x.s[i]));
+      x.tau[i] = Interval(boost::numeric::median(x.tau[i]));
+    }
+  const sim::SimulationResult corner = reference_run(loop, loop.scenario.q0 + Vec3<double>::Constant(o.x0_radius),
+                                                     loop.scenario.qd0 - Vec3<double>::Constant(o.x0_radius), 50);
+  CHECK(largest_output_miss(centre_only, corner) > 1e3 * kReferenceTolerance);
 }
 
 TEST_CASE("The uncertain run with its own disturbance signal is enclosed around the simulation", "[enclose]") {
