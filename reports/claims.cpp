@@ -242,6 +242,55 @@ Evidence claim_robust_monte_carlo(const Results& r, const ClaimSettings& c, cons
   return e;
 }
 
+// Section 4's "under 0.5 s" against physics, on the radial joint 3 where the model makes it exact: with
+// M33 = m3, no coupling into M's third row, no gravity and no friction on q3 (checked on the study's plant),
+// τ3 = m3 q̈3 − m3 (q3 + c3) θ̇1². An outward rest-to-rest move of d in T must brake at |q̈3| ≥ 2d/T² at some
+// instant (even after an instant start, cruising then braking at A covers at most A T²/2), and the centrifugal
+// term only adds to that braking force, so |τ3| ≥ 2 m3 d/T²; a symmetric bang-bang move needs 4 m3 d/T².
+// PASS: the study's actuators allow it (a FAIL of the claim then rests on the tuning, which the paper never
+// states); FAIL: no controller meets it within them; INCONCLUSIVE: the model is not of that form.
+Evidence claim_settling_feasibility(const Results& r, const ScenarioRun* constant, const ClaimSettings& c) {
+  Evidence e = make_evidence("claim.settling_feasibility", "Section 4, Figures 3-4", {PaperItem::Section4Constant},
+                             "settling in " + fmt_num(c.settling_limit) +
+                                 " s is feasible within the actuators' limits: an outward rest-to-rest move of joint "
+                                 "3's step in that time needs |tau_3| >= 2 m3 d / T^2 (4 m3 d / T^2 bang-bang)");
+  e.strength = Strength::Fact;
+  e.worst_label = "force joint 3's braking needs (2 m3 d / T^2) / its actuator limit";
+  e.tolerance = 1.0;
+  if (!constant || constant->series.empty()) return missing(std::move(e), "no AFSMC run of a constant-target scenario");
+  const model::Model<double> plant(r.study.plant.variant, r.study.plant.params);
+  const auto& p = r.study.plant.params;
+  const Vec3<double> q_start = constant->series.front().q, q_target = constant->series.front().q_des;
+  const double d = q_target[2] - q_start[2], T = c.settling_limit;
+  bool exact = d > 0 && p.viscous[2] == 0 && p.coulomb[2] == 0 && std::min(q_start[2], q_target[2]) + p.c3 >= 0;
+  for (const Vec3<double>& q : {q_start, q_target}) {
+    const Mat3<double> M = plant.M(q);
+    exact = exact && M(2, 2) == p.m3 && M(2, 0) == 0 && M(2, 1) == 0 && plant.G(q)[2] == 0;
+  }
+  e.samples = 1;
+  e.region = "scenario \"" + constant->scenario + "\", joint 3 from " + fmt_num(q_start[2]) + " to " +
+             fmt_num(q_target[2]) + " m";
+  if (!exact)
+    return missing(std::move(e),
+                   "the bound needs an outward move on a frictionless radial axis with M33 = m3 and "
+                   "no gravity or inertial coupling on it; the study's plant is not of that form");
+  const double braking = 2 * p.m3 * d / (T * T), bang_bang = 2 * braking;
+  const double limit = r.study.plant.torque_limit[2];
+  e.figures["braking_force_needed"] = braking;
+  e.figures["bang_bang_force"] = bang_bang;
+  e.figures["torque_limit_joint3"] = limit;
+  e.figures["afsmc_peak_torque_joint3"] = constant->metrics.joint[2].peak_torque;
+  e.worst = braking / limit;
+  e.verdict = braking <= limit ? Verdict::Pass : Verdict::Fail;
+  const double peak = constant->metrics.joint[2].peak_torque;
+  if (peak < braking)
+    e.notes.push_back("the study's AFSMC run peaks at |tau_3| = " + fmt_num(peak) + " N, below the " +
+                      fmt_num(braking) +
+                      " N the move needs: at this tuning's torque the claim is out of reach whatever the law; at "
+                      "gains the paper does not state it may be met (the tuning search)");
+  return e;
+}
+
 // Tracking error bounds: constant (errors approach zero) and uncertain ("maintains low error").
 Evidence error_claim(const Results& r, const ClaimSettings& c, const std::string& bound_text, const std::string& id,
                      const std::string& equation, const PaperItems& paper_items, const std::string& claim,
@@ -287,11 +336,57 @@ std::string baseline_description(const std::string& name) {
   return name;
 }
 
+std::string baseline_name(const std::string& baseline) {
+  return baseline == "smc"   ? "conventional SMC (constant lambda)"
+         : baseline == "ctc" ? "computed-torque PD"
+                             : baseline_description(baseline);
+}
+
+// A difference in mean IAE within this fraction of the baseline's mean is a tie, not "better" nor "worse".
+constexpr double kComparisonMateriality = 0.05;
+
+// Section 5 over the Monte Carlo draws (reports/monte_carlo_comparison.hpp), per joint on the relative mean
+// difference d = (IAE(afsmc) - IAE(baseline)) / mean IAE(baseline) with its 95 % interval [lo, hi]: PASS when
+// hi < 0 on every joint (better beyond the interval), FAIL when lo > the materiality on some joint (worse by
+// more than a tie, beyond the interval), otherwise INCONCLUSIVE (a tie, or an interval that straddles).
+Evidence monte_carlo_comparison_claim(const MonteCarloComparison& c) {
+  Evidence e = simulated_evidence(
+      "claim.better_than_" + c.baseline + "_monte_carlo", "Section 5", {PaperItem::Section5},
+      "\"better trajectory accuracy, reduced tracking errors\" than " + baseline_name(c.baseline) +
+          " over the Monte Carlo draws (every controller on the same draws, paired): the AFSMC's mean IAE lower on "
+          "every joint beyond its 95 % interval; within +-" +
+          fmt_num(100 * kComparisonMateriality) + " % of the baseline's mean IAE a difference is a tie");
+  e.worst_label = "largest lower end of the 95 % interval of the mean IAE difference / the baseline's mean IAE";
+  e.tolerance = kComparisonMateriality;
+  e.samples = static_cast<std::size_t>(c.paired);
+  e.region = "the Monte Carlo campaign's draws";
+  double worst = -std::numeric_limits<double>::infinity();
+  bool decided = c.paired >= 2 && c.failed == 0, better = true;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    const double base = c.mean_baseline[k];
+    const double lo = (c.mean_difference[k] - c.half_width[k]) / base;
+    const double hi = (c.mean_difference[k] + c.half_width[k]) / base;
+    e.figures["relative_difference_lo_" + joint(i)] = lo;
+    e.figures["relative_difference_hi_" + joint(i)] = hi;
+    if (!(base > 0) || !std::isfinite(lo) || !std::isfinite(hi)) decided = false;
+    worst = std::max(worst, lo);
+    better = better && hi < 0;
+  }
+  e.worst = decided ? worst : kNaN;
+  if (c.failed > 0) e.notes.push_back(std::to_string(c.failed) + " draws where a run did not end ok");
+  e.verdict = !decided                         ? Verdict::Inconclusive
+              : worst > kComparisonMateriality ? Verdict::Fail
+              : better                         ? Verdict::Pass
+                                               : Verdict::Inconclusive;
+  if (decided && e.verdict == Verdict::Inconclusive)
+    e.notes.push_back("a tie: no joint worse by more than the materiality, not better on every joint");
+  return e;
+}
+
 Evidence comparison_claim(const Results& r, const std::string& baseline, const std::vector<ScenarioRun>& others,
                           bool equal_torque) {
-  const std::string name = baseline == "smc"   ? "conventional SMC (constant lambda)"
-                           : baseline == "ctc" ? "computed-torque PD"
-                                               : baseline_description(baseline);
+  const std::string name = baseline_name(baseline);
   Evidence e = simulated_evidence(
       "claim.better_than_" + baseline + (equal_torque ? "_equal_torque" : ""), "Section 5", {PaperItem::Section5},
       "\"better trajectory accuracy, reduced tracking errors\" than " + name +
@@ -360,6 +455,7 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
 
   const ScenarioRun* constant = constant_name.empty() ? nullptr : first_run(r, "afsmc", constant_name);
   out.push_back(claim_settling(constant, c));
+  out.push_back(claim_settling_feasibility(r, constant, c));
   out.push_back(claim_no_overshoot(constant, c));
   out.push_back(error_claim(r, c, bound_text, "claim.errors_to_zero", "Section 4, Figures 3-4",
                             {PaperItem::Section4Constant},
@@ -376,6 +472,9 @@ std::vector<Evidence> judge_claims(const Results& r, const ClaimSettings& c) {
   for (const std::string& baseline : compared_baselines(r)) out.push_back(comparison_claim(r, baseline, r.runs, false));
   for (const std::string& baseline : compared_baselines(r))
     out.push_back(comparison_claim(r, baseline, r.equal_torque_runs, true));
+  // The Monte Carlo comparison's controller under test must be the paper's for a claim about it.
+  if (r.controller == "afsmc")
+    for (const MonteCarloComparison& m : r.monte_carlo_comparison) out.push_back(monte_carlo_comparison_claim(m));
   for (auto& e : tuning_claims(r, c)) out.push_back(std::move(e));
   return out;
 }

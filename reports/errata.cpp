@@ -135,6 +135,21 @@ std::vector<Erratum> make_errata() {
     return std::to_string(differ) + " of the 25 entries change when the table is transposed, so the reading matters";
   };
   e.push_back(std::move(fig2));
+  Erratum symmetry{"Figure 2, point symmetry",
+                   {PaperItem::Figure2},
+                   "the 5 x 5 rule table (rows e, columns e_dot, as the rules read)",
+                   "lambda(e, e_dot) = lambda(-e, -e_dot) in every cell, as in the table's other pairs; the study "
+                   "runs the table as printed",
+                   {},
+                   {},
+                   {}};
+  symmetry.fact = [](const Results&, ErratumStatus& status) {
+    const auto breaks = point_symmetry_breaks(control::kFigure2Rules);
+    status = breaks.empty() ? ErratumStatus::NotConfirmed : ErratumStatus::Confirmed;
+    return point_symmetry_text(control::kFigure2Rules, breaks) + " (fact: read off the printed table)";
+  };
+  symmetry.kind = FaultKind::Misprint;  // most likely: the other 9 mirror pairs agree
+  e.push_back(std::move(symmetry));
   e.push_back({"eq. (6)",
                {PaperItem::Eq6},
                "dV/dt = s^T M_dot s + 1/2 s^T M_dot s",
@@ -142,6 +157,7 @@ std::vector<Erratum> make_errata() {
                {{"obligations", "O6", RefTest::FigurePositive, "points_printed_form_wrong"}},
                {{"obligations", "O6"}},
                {}});
+  e.back().kind = FaultKind::Misprint;  // the next step uses the evident reading
   e.push_back({"eq. (7)",
                {PaperItem::Eq7},
                "M_dot s = M(e_dd + lambda_dot e + lambda e_dot)",
@@ -149,6 +165,7 @@ std::vector<Erratum> make_errata() {
                {{"obligations", "O7", RefTest::FigurePositive, "points_printed_form_wrong"}},
                {{"obligations", "O7"}},
                {}});
+  e.back().kind = FaultKind::Misprint;  // the next step uses the evident reading
   e.push_back({"eq. (8), the lambda_dot term",
                {PaperItem::Eq8},
                "s^T lambda_dot M e",
@@ -202,6 +219,11 @@ std::vector<Erratum> make_errata() {
   return e;
 }
 
+std::string cell_name(int e, int ed) {
+  static const char* const in[5] = {"NL", "NS", "ZE", "PS", "PL"};
+  return std::string("(") + in[e] + ", " + in[ed] + ")";
+}
+
 bool matches(const std::string& pattern, const std::string& id) {
   if (!pattern.empty() && pattern.back() == '*') return id.rfind(pattern.substr(0, pattern.size() - 1), 0) == 0;
   return id == pattern;
@@ -223,9 +245,53 @@ const char* to_string(ErratumStatus s) {
   return "undecided";
 }
 
+std::vector<std::pair<RuleCell, RuleCell>> point_symmetry_breaks(const control::RuleTable& t) {
+  std::vector<std::pair<RuleCell, RuleCell>> out;
+  for (int a = 0; a < 5; ++a)
+    for (int b = 0; b < 5; ++b) {
+      const int ma = 4 - a, mb = 4 - b;
+      if (a * 5 + b >= ma * 5 + mb) continue;  // each mirror pair once; the centre is its own mirror
+      const auto at = [&](int i, int j) { return t[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]; };
+      if (at(a, b) != at(ma, mb)) out.push_back({{a, b}, {ma, mb}});
+    }
+  return out;
+}
+
+std::string point_symmetry_text(const control::RuleTable& t, const std::vector<std::pair<RuleCell, RuleCell>>& breaks) {
+  static const char* const outs[5] = {"S", "MS", "M", "ML", "L"};
+  const auto at = [&](const RuleCell& c) {
+    return outs[t[static_cast<std::size_t>(c[0])][static_cast<std::size_t>(c[1])]];
+  };
+  std::string s = std::to_string(breaks.size()) + " of the 12 mirror pairs differ";
+  for (std::size_t i = 0; i < breaks.size(); ++i) {
+    const auto& [c, m] = breaks[i];
+    s += (i ? "; " : ": ") + cell_name(c[0], c[1]) + " = " + at(c) + " vs " + cell_name(m[0], m[1]) + " = " + at(m);
+  }
+  return s;
+}
+
+const char* to_string(FaultKind k) {
+  switch (k) {
+    case FaultKind::Error: return "error";
+    case FaultKind::DependsOnParameters: return "depends on unstated parameters";
+    case FaultKind::Consequence: return "consequence";
+    case FaultKind::Misprint: return "misprint";
+  }
+  return "error";
+}
+
+FaultKind most_serious(FaultKind a, FaultKind b) { return static_cast<int>(a) <= static_cast<int>(b) ? a : b; }
+
 const std::vector<Erratum>& errata_list() {
   static const std::vector<Erratum> list = make_errata();
   return list;
+}
+
+const Erratum* erratum_checked_by(const std::string& group_key, const Evidence& e) {
+  for (const auto& er : errata_list())
+    for (const auto& ref : er.printed_checks)
+      if (ref.group == group_key && matches(ref.id, e.id)) return &er;
+  return nullptr;
 }
 
 std::vector<const Evidence*> find_evidence(const Results& r, const EvidenceRef& ref) {

@@ -3,10 +3,12 @@
 // evidence where a computation can decide it: the printed form's check must FAIL and the derived form's
 // check must PASS for the erratum to be confirmed. Text-only slips (names, units, figure numbers) are
 // "editorial": no computation decides them, and the report says so.
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "control/controller_config.hpp"
 #include "reports/results.hpp"
 
 namespace afsmc::reports {
@@ -31,6 +33,16 @@ struct EvidenceRef {
   std::string figure;  // for FigurePositive
 };
 
+// What kind of fault a confirmed erratum or a refuted statement is, so that a count of them weighs them
+// (in this order): an error of the model or the argument (what is printed is wrong, and it matters); a
+// statement that depends on parameters the paper does not state (false at the study's choice, possibly met
+// at another); a consequence (wrong only because another printed statement is); a misprint (the argument
+// goes through with the evident reading).
+enum class FaultKind { Error, DependsOnParameters, Consequence, Misprint };
+const char* to_string(FaultKind k);
+// The more serious of two kinds (the order above).
+FaultKind most_serious(FaultKind a, FaultKind b);
+
 struct Erratum {
   std::string place;                        // "eq. (2), A13 and A31"
   PaperItems paper_items;                   // the paper's items it is about, as data
@@ -41,6 +53,7 @@ struct Erratum {
   // A fact decided by plain arithmetic on the configuration (Table 1), instead of evidence: sets the
   // status and returns the finding. Empty for evidence-decided and editorial errata.
   std::function<std::string(const Results&, ErratumStatus&)> fact;
+  FaultKind kind = FaultKind::Error;
 };
 
 struct ErratumFinding {
@@ -55,6 +68,15 @@ const std::vector<Erratum>& errata_list();
 // Judges one erratum on the results (also used by the tests with hand-made errata).
 ErratumFinding judge_erratum(const Erratum& e, const Results& r);
 std::vector<ErratumFinding> judge_errata(const Results& r);
+
+// Figure 2's point symmetry: the mirror pairs of cells, (e set, e_dot set) and (-e, -e_dot), whose outputs differ
+// (each pair once, in row order), and the finding in words ("3 of the 12 mirror pairs differ: (NL, PS) = M vs ...").
+using RuleCell = std::array<int, 2>;
+std::vector<std::pair<RuleCell, RuleCell>> point_symmetry_breaks(const control::RuleTable& t);
+std::string point_symmetry_text(const control::RuleTable& t, const std::vector<std::pair<RuleCell, RuleCell>>& breaks);
+
+// The first erratum whose printed-side checks include this evidence of group `group_key` (nullptr: none).
+const Erratum* erratum_checked_by(const std::string& group_key, const Evidence& e);
 
 // Evidence matching a reference (exact id, or every id starting with the prefix before a final '*').
 std::vector<const Evidence*> find_evidence(const Results& r, const EvidenceRef& ref);

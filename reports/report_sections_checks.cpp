@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 
 #include "control/trajectory.hpp"
 #include "model/structural_checks.hpp"
@@ -10,6 +11,8 @@
 #include "reports/gate.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
+
+#include <map>
 #include "reports/scope.hpp"
 #include "reports/text_format.hpp"
 #include "reports/traceability.hpp"
@@ -88,15 +91,44 @@ std::vector<Evidence> property_layer(const Results& r, const std::string& layer)
   return out;
 }
 
-// How many of the traced statements of the paper the suite refutes on their own scope.
-int refuted_statements(const Results& r, int* traced) {
-  int n = 0, t = 0;
+// The traced statements of the paper the suite refutes on their own scope, by kind (most serious first).
+struct RefutedStatements {
+  int traced = 0, refuted = 0;
+  std::vector<std::pair<FaultKind, std::vector<std::string>>> by_kind;  // kinds in FaultKind order, items
+};
+RefutedStatements refuted_statements(const Results& r) {
+  RefutedStatements out;
+  for (FaultKind k : {FaultKind::Error, FaultKind::DependsOnParameters, FaultKind::Consequence, FaultKind::Misprint})
+    out.by_kind.push_back({k, {}});
   for (const auto& row : trace(r)) {
-    ++t;
-    n += judge_row(row, r).statement == StatementStatus::Refuted;
+    ++out.traced;
+    const RowJudgement j = judge_row(row, r);
+    if (j.statement != StatementStatus::Refuted) continue;
+    ++out.refuted;
+    out.by_kind[static_cast<std::size_t>(j.kind)].second.push_back(row.item.item);
   }
-  if (traced) *traced = t;
-  return n;
+  return out;
+}
+
+// "4 errors (eq. (2), eq. (3)), 2 misprints (eq. (6), eq. (7))": each kind with its items.
+std::string refuted_by_kind_text(const RefutedStatements& rs) {
+  static const std::map<FaultKind, std::pair<const char*, const char*>> names{
+      {FaultKind::Error, {"error of the model or the argument", "errors of the model or the argument"}},
+      {FaultKind::DependsOnParameters,
+       {"claim that depends on parameters the paper does not state",
+        "claims that depend on parameters the paper does not state"}},
+      {FaultKind::Consequence, {"consequence of another refuted statement", "consequences of other refuted ones"}},
+      {FaultKind::Misprint, {"misprint", "misprints"}}};
+  std::string s;
+  for (const auto& [kind, items] : rs.by_kind) {
+    if (items.empty()) continue;
+    std::string list;
+    for (const auto& i : items) list += (list.empty() ? "" : ", ") + i;
+    const auto& n = names.at(kind);
+    s += (s.empty() ? "" : "; ") + std::to_string(items.size()) + " " + (items.size() == 1 ? n.first : n.second) +
+         " (" + list + ")";
+  }
+  return md_escape(s);
 }
 
 // The scenario runs whose gated requirements the enclosures certified, as `a`, `b` (empty: none).
@@ -121,6 +153,46 @@ std::string runs_meeting_set(const Results& r) {
   return out;
 }
 
+// What the headline's verdict does not cover, in bold beside it: how far outside the region the paper's runs
+// go, and the reference class of the trajectory certificates (R.*: B's class, figures qd_des_max.jointN).
+std::string scope_warning(const Results& r) {
+  std::string s;
+  double worst = 0.0;
+  for (const auto& t : trajectories_in_region(r))
+    if (t.ran)
+      for (double x : t.max_e_over_bound) worst = std::max(worst, x);
+  if (worst > 1.0)
+    s += " **" +
+         md_escape("The paper's Section 4 runs reach errors " + fmt_num(worst, 3) + "x the region's |e| bound") + "**" +
+         md_escape(
+             ": the region is the study's choice, not the paper's scope, and the runs are covered only "
+             "from the time they enter it (table below).");
+  const EvidenceGroup* g = r.group("certificates");
+  const Evidence* inv = nullptr;
+  if (g)
+    for (const auto& e : g->items)
+      if (e.id == "R.invariant" && e.verdict == Verdict::Pass && e.strength == Strength::Certified) inv = &e;
+  if (inv) {
+    double qd_des = 0.0;
+    bool known = true;
+    for (int i = 0; i < 3; ++i) {
+      const auto it = inv->figures.find("qd_des_max.joint" + std::to_string(i + 1));
+      if (it == inv->figures.end()) known = false;
+      else qd_des = std::max(qd_des, it->second);
+    }
+    if (known)
+      s += qd_des <= 1e-12
+               ? " **The trajectory certificates (R.*) hold for references at rest only**" +
+                     md_escape(" (q_dot_des = 0: constant targets), not for a moving reference such as ") +
+                     md_code("uncertain") + md_escape("'s.")
+               : " **" +
+                     md_escape("The trajectory certificates (R.*) hold for references with |q_dot_des,i| <= " +
+                               fmt_num(qd_des) + " only") +
+                     "**.";
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string headline(const Results& r) {
@@ -132,7 +204,7 @@ std::string headline(const Results& r) {
                   (corrected   ? "stability argument certified in its corrected form, eqs. (9') and (10')"
                    : certified ? "stability argument certified"
                                : "searched, not certified") +
-                  ") over the region " + md_escape(region_line(r.study)) + ".\n\n";
+                  ") over the region " + md_escape(region_line(r.study)) + "." + scope_warning(r) + "\n\n";
   if (corrected)
     s += "**Robust scope**: the decrease of V is certified for the region's disturbance and model error (above) by "
          "the corrected theorem (control/DERIVATION.md step 9: the force bound C.O9.force, (9'), (10')), which "
@@ -154,11 +226,11 @@ std::string headline(const Results& r) {
                                   : " and, for " + certified_runs(r) +
                                         ", by a validated enclosure of the run that certifies its requirements") +
        ". " + certificates_sentence(r);
-  int traced = 0;
-  const int refuted = refuted_statements(r, &traced);
-  s += " It is not a verdict on the paper: " + std::to_string(refuted) + " of the " + std::to_string(traced) +
-       " traced statements of the paper are refuted on their own scope (" + link("Traceability", "traceability") +
-       ", " + link("Errata", "errata") + ").\n\n";
+  const RefutedStatements rs = refuted_statements(r);
+  s += " It is not a verdict on the paper: " + std::to_string(rs.refuted) + " of the " + std::to_string(rs.traced) +
+       " traced statements of the paper are refuted on their own scope" +
+       (rs.refuted > 0 ? ": " + refuted_by_kind_text(rs) : std::string()) + " (" +
+       link("Traceability", "traceability") + ", " + link("Errata", "errata") + ").\n\n";
   // A region smaller than where the paper's runs go must say so here.
   std::vector<std::vector<std::string>> rows;
   bool outside = false;
@@ -250,7 +322,10 @@ std::string traceability_section(const Results& r) {
   s += "Each equation, Figure 2 and each claim of Sections 4-5. Two verdicts per row, never merged: **the paper's "
        "statement**, judged on the scope the paper states (its errata and claims, decided by fixed experiments "
        "over the model workspace, the paper's own scenarios, all s != 0 where it says so): *refuted* when an "
-       "erratum about it is confirmed or a check of the printed statement FAILs; and **this study**, the gating "
+       "erratum about it is confirmed or a check of the printed statement FAILs, weighed by kind (*error* of the "
+       "model or the argument; *depends on unstated parameters*: an outcome at gains the paper never states; "
+       "*consequence* of another refuted statement; *misprint*: the argument goes on with the evident reading); "
+       "and **this study**, the gating "
        "checks on the study's region (" +
        md_escape(region_line(r.study)) +
        "), with the strength of their "
@@ -258,7 +333,9 @@ std::string traceability_section(const Results& r) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& row : trace(r)) {
     const RowJudgement j = judge_row(row, r);
-    std::string statement = std::string("**") + to_string(j.statement) + "**";
+    std::string statement = std::string("**") + to_string(j.statement) +
+                            (j.statement == StatementStatus::Refuted ? std::string(": ") + to_string(j.kind) : "") +
+                            "**";
     if (!j.statement_reason.empty()) statement += " (" + md_escape(j.statement_reason) + ")";
     std::string study = "not checked";
     if (j.study_checked)

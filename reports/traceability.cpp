@@ -21,9 +21,13 @@ const std::vector<TraceItem>& trace_items() {
       {PaperItem::Eq9,
        "dV/dt = -sum K_i |s_i| + beta2 |s| |M| |e| + 1/2 beta1 |s|^2, with |M_dot| <= beta1, |lambda_dot| <= beta2"},
       {PaperItem::Eq10, "sum K_i |s_i| > beta2 |s| |M| |e| + 1/2 beta1 |s|^2 ensures dV/dt < 0 for all s != 0"},
-      {PaperItem::Section4Constant, "constant target: errors approach zero in under 0.5 s, no overshoot"},
-      {PaperItem::Section4Uncertain, "uncertain trajectory with disturbances: low error, high stability"},
-      {PaperItem::Section5, "robustness to uncertainties and disturbances; better than conventional methods"},
+      // Section 4's and 5's outcomes rest on K, λ's sets and the baselines' gains, none of which the paper states.
+      {PaperItem::Section4Constant, "constant target: errors approach zero in under 0.5 s, no overshoot",
+       FaultKind::DependsOnParameters},
+      {PaperItem::Section4Uncertain, "uncertain trajectory with disturbances: low error, high stability",
+       FaultKind::DependsOnParameters},
+      {PaperItem::Section5, "robustness to uncertainties and disturbances; better than conventional methods",
+       FaultKind::DependsOnParameters},
   };
   return items;
 }
@@ -32,6 +36,15 @@ namespace {
 
 bool names(const PaperItems& items, PaperItem item) {
   return std::find(items.begin(), items.end(), item) != items.end();
+}
+
+// Which of two FAILs about the printed statement decides its row: a certified one before any other, then
+// the paper's claims (judged with their stated thresholds and materiality) before a single sampled case.
+bool decides_before(const EvidenceGroup& g, const Evidence& e, const Evidence& current,
+                    const std::string& current_group) {
+  const bool certified = e.strength == Strength::Certified, current_certified = current.strength == Strength::Certified;
+  if (certified != current_certified) return certified;
+  return g.key == "claims" && current_group != "claims" && !current_certified;
 }
 
 }  // namespace
@@ -66,6 +79,7 @@ const char* to_string(StatementStatus s) {
 RowJudgement judge_row(const TraceRow& row, const Results& r) {
   RowJudgement j;
   bool any_printed = false, printed_fail = false, printed_undecided = false;
+  FaultKind kind = FaultKind::Error;
   for (const auto& [g, e] : row.evidence) {
     if (judged_by_gate(r, *g, *e)) {
       j.study = j.study_checked ? combine(j.study, e->verdict) : e->verdict;
@@ -79,20 +93,34 @@ RowJudgement judge_row(const TraceRow& row, const Results& r) {
     if (about_the_study(*g)) continue;  // the study's region (a certificate nobody gates), not the paper's scope
     if (g->key == "model.reference.lagrangian") continue;  // the derived side, not the printed statement
     any_printed = true;
-    if (e->verdict == Verdict::Fail && !printed_fail) {
+    if (e->verdict == Verdict::Fail) {
+      // An erratum's own check refutes this statement as that erratum's kind, or, when the erratum is about
+      // another statement, as its consequence.
+      const Erratum* er = erratum_checked_by(g->key, *e);
+      const FaultKind k = !er                                   ? row.item.refuted_by_own_check
+                          : names(er->paper_items, row.item.id) ? er->kind
+                                                                : FaultKind::Consequence;
+      kind = printed_fail ? most_serious(kind, k) : k;
+      if (!printed_fail || decides_before(*g, *e, *j.deciding, j.deciding_group)) {
+        j.deciding = e;
+        j.deciding_group = g->key;
+      }
       printed_fail = true;
-      j.deciding = e;
     }
     if (e->verdict == Verdict::Inconclusive) printed_undecided = true;
   }
   std::string confirmed, undecided;
   for (const auto& f : judge_errata(r)) {
     if (!names(f.erratum.paper_items, row.item.id)) continue;
-    if (f.status == ErratumStatus::Confirmed) confirmed += (confirmed.empty() ? "" : "; ") + f.erratum.place;
+    if (f.status == ErratumStatus::Confirmed) {
+      kind = confirmed.empty() && !printed_fail ? f.erratum.kind : most_serious(kind, f.erratum.kind);
+      confirmed += (confirmed.empty() ? "" : "; ") + f.erratum.place;
+    }
     if (f.status == ErratumStatus::Undecided) undecided += (undecided.empty() ? "" : "; ") + f.erratum.place;
   }
   if (!confirmed.empty() || printed_fail) {
     j.statement = StatementStatus::Refuted;
+    j.kind = kind;
     if (!confirmed.empty()) j.statement_reason = "erratum confirmed: " + confirmed;
     if (printed_fail)
       j.statement_reason += std::string(j.statement_reason.empty() ? "" : "; ") + "FAIL: " + j.deciding->id;

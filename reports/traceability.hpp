@@ -5,15 +5,20 @@
 #include <string>
 #include <vector>
 
+#include "reports/errata.hpp"
 #include "reports/results.hpp"
 
 namespace afsmc::reports {
 
 struct TraceItem {
-  TraceItem(PaperItem i, std::string p) : id(i), item(to_string(i)), paper(std::move(p)) {}
+  TraceItem(PaperItem i, std::string p, FaultKind k = FaultKind::Error)
+      : id(i), item(to_string(i)), paper(std::move(p)), refuted_by_own_check(k) {}
   PaperItem id;
   std::string item;   // its name: "eq. (3)", "Figure 2", "Section 4, Figures 3-4"
   std::string paper;  // what the paper states there, briefly
+  // What a FAIL of a check of this statement itself (not an erratum's check) makes it: an error, or for a
+  // claim whose outcome rests on gains the paper never states, "depends on unstated parameters".
+  FaultKind refuted_by_own_check;
 };
 
 const std::vector<TraceItem>& trace_items();
@@ -33,8 +38,10 @@ const char* to_string(StatementStatus s);
 
 struct RowJudgement {
   StatementStatus statement = StatementStatus::NotRefuted;
+  FaultKind kind = FaultKind::Error;      // for a refuted statement: the most serious kind among what refutes it
   std::string statement_reason;           // the confirmed erratum or the deciding evidence, in words
   const Evidence* deciding = nullptr;     // the evidence that decides the paper's statement, if any
+  std::string deciding_group;             // its group's key
   bool study_checked = false;             // some gating evidence covers the item
   Verdict study = Verdict::Inconclusive;  // combined over the gating evidence
   std::vector<Evidence> study_evidence;   // copies, for the strengths

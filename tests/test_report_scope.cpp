@@ -65,7 +65,7 @@ TEST_CASE("a row whose printed statement fails never reads as holding, whatever 
   const auto line_at = md.find("| Section 4, Figures 3-4 |");
   REQUIRE(line_at != std::string::npos);
   const std::string line = md.substr(line_at, md.find('\n', line_at) - line_at);
-  CHECK(has_text(line, "**refuted**"));
+  CHECK(has_text(line, "**refuted: depends on unstated parameters**"));
 }
 
 TEST_CASE("eqs. (6), (7): a printed form wrong at every point refutes the row although the identity passes",
