@@ -69,8 +69,26 @@ std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup&
     e.figures["scale"] = set.scale;
     if (std::isnan(t)) {
       e.verdict = Verdict::Inconclusive;
-      e.notes.push_back(
-          "the run does not end inside B and the covered box: convergence is simulated only, never certified");
+      // What keeps its last sample out: B itself, or a condition of the box B's certificates cover.
+      const sim::Sample& last = run->series.back();
+      const control::Reference<double> ref = control::desired(sc.trajectory, last.t);
+      std::string why = "(e, s) outside B";
+      if (set.contains(last.e, last.s)) {
+        why = "";
+        for (int i = 0; i < 3 && why.empty(); ++i) {
+          const std::string j = " on joint " + std::to_string(i + 1);
+          if (std::abs(last.f_ext[i]) > reg.fext_max[i])
+            why = "f_ext = " + fmt_num(last.f_ext[i]) + j + " beyond the region's bound " + fmt_num(reg.fext_max[i]);
+          else if (std::abs(ref.qdd[i]) > reg.qdd_des_max[i])
+            why = "q_dd_des = " + fmt_num(ref.qdd[i]) + j + " beyond the region's bound " + fmt_num(reg.qdd_des_max[i]);
+          else if (std::abs(last.qd[i]) > reg.qd_max[i])
+            why = "q_dot = " + fmt_num(last.qd[i]) + j + " beyond the region's bound " + fmt_num(reg.qd_max[i]);
+          else if (!(last.q[i] >= reg.q_lo[i] && last.q[i] <= reg.q_hi[i])) why = "q" + j + " outside the region";
+        }
+        why = "(e, s) inside B, but " + why + ": B's certificates do not cover it there";
+      }
+      e.notes.push_back("the run does not end inside B and the box its certificates cover (at its last sample: " + why +
+                        "): convergence is simulated only, never certified");
     } else {
       e.verdict = Verdict::Pass;
       e.notes.push_back("from t = " + fmt_num(t, 4) + " s on, convergence to the boundary layer is certified (" +

@@ -1,4 +1,5 @@
 #include "reports/figures.hpp"
+#include "certify/trajectory_set.hpp"
 #include "reports/evidence_text.hpp"
 
 #include <array>
@@ -155,9 +156,13 @@ std::vector<NamedFigure> certified_set_figures(const Results& r) {
   for (const auto& run : r.runs) {
     if (!run.under_test || run.series.empty()) continue;
     double entry = std::nan("");
+    std::string uncovered;  // why B's certificates do not cover this run, when they do not
     if (entries)
       for (const auto& e : entries->items)
-        if (e.id == "entry." + run.scenario) entry = e.worst;
+        if (e.id == "entry." + run.scenario) {
+          entry = e.worst;
+          if (e.verdict != Verdict::Pass && !e.notes.empty()) uncovered = e.notes.back();
+        }
     PlotFigure f;
     f.title = "Against the certified set B, " + run.controller + ", scenario " + run.scenario;
     f.xlabel = "time [s]";
@@ -193,10 +198,91 @@ std::vector<NamedFigure> certified_set_figures(const Results& r) {
     out.push_back(
         {base_name(run) + "certified-set.svg",
          "|e_i|/eps_i and |s_i|/sigma_i against the certified forward-invariant set B (inside: both below 1); "
-         "the vertical line marks the time from which the run stays in B and the box its certificate covers.",
+         "the vertical line marks the time from which the run stays in B and the box its certificate covers." +
+             (uncovered.empty() ? std::string() : " Ratios below 1 here are not a certified entry: " + uncovered + "."),
          f});
   }
   return out;
+}
+
+std::vector<NamedFigure> phase_plane_figures(const Results& r) {
+  // Below this |e| or |s| is not drawn: a log axis has no zero, and the runs converge far below it.
+  constexpr double kFloor = 1e-6;
+  const auto floored = [](double v) { return std::abs(v) >= kFloor ? std::abs(v) : std::nan(""); };
+  std::vector<const ScenarioRun*> runs;
+  for (const auto& run : r.runs)
+    if (run.under_test && !run.series.empty()) runs.push_back(&run);
+  if (runs.empty()) return {};
+  const EvidenceGroup* certs = r.group("certificates");
+  const Evidence* inv = nullptr;
+  if (certs)
+    for (const auto& e : certs->items)
+      if (e.id == "R.invariant" && e.verdict == Verdict::Pass && e.strength == Strength::Certified) inv = &e;
+  const EvidenceGroup* entries = r.group("entry_times");
+  const auto& reg = r.study.region;
+  const double lambda_hi = certify::lambda_range(r.study.controller).hi.maxCoeff();
+  const auto corner = [&](const std::string& label, double e_edge, double s_edge, int color) {
+    PlotSeries c;
+    c.label = label;
+    c.dashed = true;
+    c.color = color;
+    c.x = {kFloor, e_edge, e_edge};
+    c.y = {s_edge, s_edge, kFloor};
+    return c;
+  };
+  PlotFigure f;
+  f.title = "Where the runs go: the proof region and the certified set B";
+  f.xlabel = "|e_i| [rad or m], log axis";
+  f.log_x = true;
+  for (int i = 0; i < 3; ++i) {
+    PlotPanel p;
+    p.title = kJoint[i];
+    p.ylabel = "|s_i| [rad/s or m/s] (log)";
+    p.log_y = true;
+    int color = 0;
+    for (const ScenarioRun* run : runs) {
+      PlotSeries path, start;
+      path.label = run->scenario;
+      path.color = color;
+      for (const auto& x : run->series) {
+        path.x.push_back(floored(x.e[i]));
+        path.y.push_back(floored(x.s[i]));
+      }
+      start.label = run->scenario + " start";
+      start.color = color;
+      start.points_only = true;
+      start.x = {path.x.front()};
+      start.y = {path.y.front()};
+      p.series.push_back(std::move(path));
+      p.series.push_back(std::move(start));
+      if (entries)
+        for (const auto& e : entries->items)
+          if (e.id == "entry." + run->scenario && e.verdict == Verdict::Pass && e.strength == Strength::Certified)
+            for (const auto& x : run->series)
+              if (x.t >= e.worst) {
+                PlotSeries in;
+                in.label = run->scenario + " in B (certified)";
+                in.color = 4;
+                in.points_only = true;
+                in.x = {std::max(std::abs(x.e[i]), kFloor)};  // at the floor when below it
+                in.y = {std::max(std::abs(x.s[i]), kFloor)};
+                p.series.push_back(std::move(in));
+                break;
+              }
+      ++color;
+    }
+    const std::string j = ".joint" + std::to_string(i + 1);
+    p.series.push_back(corner("proof region", reg.e_max[i], reg.ed_max[i] + lambda_hi * reg.e_max[i], 2));
+    if (inv) p.series.push_back(corner("B", figure_or_nan(inv, "epsilon" + j), figure_or_nan(inv, "sigma" + j), 3));
+    f.panels.push_back(std::move(p));
+  }
+  return {{"figures/phase-plane.svg",
+           "Each run of the controller under test in the (|e_i|, |s_i|) plane, log axes (values below 1e-6 not "
+           "drawn), from its start (dot) to its end; dashed, the corner of the proof region (|e_i| <= e_max,i, "
+           "|s_i| <= ed_max,i + lambda_hi e_max,i: where the stability argument is asked) and of the certified set B "
+           "(|e_i| <= eps_i, |s_i| <= sigma_i, R.invariant); a violet dot where a run's certified stay in B begins (at "
+           "1e-6 when below it).",
+           f}};
 }
 
 std::string run_csv_file(const ScenarioRun& run) { return "data/" + run.scenario + "-" + run.controller + ".csv"; }

@@ -24,6 +24,10 @@ NamedFigure comparison_figure(const Results& r, const std::string& scenario);
 // per joint |e_i|/ε_i and |s_i|/σ_i on a log axis with the set's bound 1 (dashed) and the entry time of group
 // entry_times marked. None when B is not certified.
 std::vector<NamedFigure> certified_set_figures(const Results& r);
+// The first screen's picture: every run of the controller under test in the (|e_i|, |s_i|) plane per joint (log
+// axes), with its start, the proof region's corner and, where R.invariant is certified, the set B and the
+// certified entries into it. Empty when no run of the controller under test has a series.
+std::vector<NamedFigure> phase_plane_figures(const Results& r);
 // For each enclosed scenario run: the width of its validated enclosure of q and q̇ over time (log scale).
 std::vector<NamedFigure> enclosure_figures(const Results& r);
 

@@ -54,6 +54,7 @@ std::vector<ReportFile> render_report(const Results& r, const RenderOptions& o) 
       for (const auto& f : run_figures(run)) files.push_back({f.file, render_svg(f.figure)});
     files.push_back({run_csv_file(run), run_csv(run, o.csv_every)});
   }
+  for (const auto& f : phase_plane_figures(r)) files.push_back({f.file, render_svg(f.figure)});
   for (const auto& f : certified_set_figures(r)) files.push_back({f.file, render_svg(f.figure)});
   for (const auto& f : enclosure_figures(r)) files.push_back({f.file, render_svg(f.figure)});
   std::vector<std::string> done;

@@ -1,18 +1,16 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <map>
 
 #include "control/trajectory.hpp"
 #include "model/structural_checks.hpp"
 #include "reports/certificates_text.hpp"
 #include "reports/errata.hpp"
 #include "reports/evidence_text.hpp"
+#include "reports/figures.hpp"
 #include "reports/gate.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
-
-#include <map>
 #include "reports/scope.hpp"
 #include "reports/text_format.hpp"
 #include "reports/traceability.hpp"
@@ -92,43 +90,44 @@ std::vector<Evidence> property_layer(const Results& r, const std::string& layer)
 }
 
 // The traced statements of the paper the suite refutes on their own scope, by kind (most serious first).
+struct RefutedStatement {
+  std::string item, errata;  // "eq. (6)", the places of its confirmed errata
+  const Evidence* deciding = nullptr;
+};
 struct RefutedStatements {
   int traced = 0, refuted = 0;
-  std::vector<std::pair<FaultKind, std::vector<std::string>>> by_kind;  // kinds in FaultKind order, items
+  std::vector<std::pair<FaultKind, RefutedStatement>> rows;  // most serious kind first, then in paper order
 };
 RefutedStatements refuted_statements(const Results& r) {
   RefutedStatements out;
-  for (FaultKind k : {FaultKind::Error, FaultKind::DependsOnParameters, FaultKind::Consequence, FaultKind::Misprint})
-    out.by_kind.push_back({k, {}});
   for (const auto& row : trace(r)) {
     ++out.traced;
     const RowJudgement j = judge_row(row, r);
     if (j.statement != StatementStatus::Refuted) continue;
     ++out.refuted;
-    out.by_kind[static_cast<std::size_t>(j.kind)].second.push_back(row.item.item);
+    out.rows.push_back({j.kind, {row.item.item, j.confirmed_errata, j.deciding}});
   }
+  std::stable_sort(out.rows.begin(), out.rows.end(),
+                   [](const auto& a, const auto& b) { return static_cast<int>(a.first) < static_cast<int>(b.first); });
   return out;
 }
 
-// "4 errors (eq. (2), eq. (3)), 2 misprints (eq. (6), eq. (7))": each kind with its items.
-std::string refuted_by_kind_text(const RefutedStatements& rs) {
-  static const std::map<FaultKind, std::pair<const char*, const char*>> names{
-      {FaultKind::Error, {"error of the model or the argument", "errors of the model or the argument"}},
-      {FaultKind::DependsOnParameters,
-       {"claim that depends on parameters the paper does not state",
-        "claims that depend on parameters the paper does not state"}},
-      {FaultKind::Consequence, {"consequence of another refuted statement", "consequences of other refuted ones"}},
-      {FaultKind::Misprint, {"misprint", "misprints"}}};
-  std::string s;
-  for (const auto& [kind, items] : rs.by_kind) {
-    if (items.empty()) continue;
-    std::string list;
-    for (const auto& i : items) list += (list.empty() ? "" : ", ") + i;
-    const auto& n = names.at(kind);
-    s += (s.empty() ? "" : "; ") + std::to_string(items.size()) + " " + (items.size() == 1 ? n.first : n.second) +
-         " (" + list + ")";
+// The reviewer's answer on the first screen: each refuted statement on one line, most serious kind first,
+// with what refutes it and the strength of the deciding evidence.
+std::string paper_answer(const RefutedStatements& rs) {
+  std::string s = "**The paper**, judged on the scope it states: " + std::to_string(rs.refuted) + " of its " +
+                  std::to_string(rs.traced) + " traced statements are refuted, most serious kind first (" +
+                  link("Traceability", "traceability") + ", " + link("Errata", "errata") + ", " +
+                  link("The paper's claims", "the-papers-claims") + "):\n\n";
+  for (const auto& [kind, row] : rs.rows) {
+    std::string line = "- **" + md_escape(row.item) + "**, " + to_string(kind) + ": ";
+    if (!row.errata.empty()) line += md_escape("erratum " + row.errata) + (row.deciding ? "; " : "");
+    if (row.deciding)
+      line += md_code(row.deciding->id) + " FAIL, " + to_string(row.deciding->strength) + ": " +
+              md_escape(key_figure(*row.deciding));
+    s += line + "\n";
   }
-  return md_escape(s);
+  return s + "\n";
 }
 
 // The scenario runs whose gated requirements the enclosures certified, as `a`, `b` (empty: none).
@@ -210,7 +209,7 @@ std::string headline(const Results& r) {
          "the corrected theorem (control/DERIVATION.md step 9: the force bound C.O9.force, (9'), (10')), which "
          "covers the nominal case (no disturbance, exact model) as a part of the same region; the paper's printed "
          "(9) has neither term and fails there (an erratum).\n\n";
-  s += "This is the gate's verdict on the study's own checks: " +
+  s += "**This controller** (" + md_code(r.controller) + "): the gate's verdict on the study's own checks: " +
        std::string(v == Verdict::Pass ? "every gating check holds on that region" : "some gating check does not hold") +
        (own_argument(r) ? std::string(" — the controller's own stability argument (O5-O7, OA: docs/controllers.md) ")
                         : std::string(" — the stability argument (O5-O10) ")) +
@@ -225,12 +224,9 @@ std::string headline(const Results& r) {
        (certified_runs(r).empty() ? std::string()
                                   : " and, for " + certified_runs(r) +
                                         ", by a validated enclosure of the run that certifies its requirements") +
-       ". " + certificates_sentence(r);
-  const RefutedStatements rs = refuted_statements(r);
-  s += " It is not a verdict on the paper: " + std::to_string(rs.refuted) + " of the " + std::to_string(rs.traced) +
-       " traced statements of the paper are refuted on their own scope" +
-       (rs.refuted > 0 ? ": " + refuted_by_kind_text(rs) : std::string()) + " (" +
-       link("Traceability", "traceability") + ", " + link("Errata", "errata") + ").\n\n";
+       ". " + certificates_sentence(r) + " It is not a verdict on the paper:\n\n";
+  s += paper_answer(refuted_statements(r));
+  for (const auto& f : phase_plane_figures(r)) s += figure_md(f);
   // A region smaller than where the paper's runs go must say so here.
   std::vector<std::vector<std::string>> rows;
   bool outside = false;

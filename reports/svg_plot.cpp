@@ -124,8 +124,9 @@ std::string render_svg(const PlotFigure& f) {
   Range xr;
   for (const auto& p : f.panels)
     for (const auto& s : p.series)
-      for (double x : s.x) xr.add(x);
+      for (double x : s.x) xr.add(transform_y(x, f.log_x));
   xr.settle(0.0);
+  // x is the axis value (log10 of the data on a log axis).
   const auto sx = [&](double x) { return kLeft + (x - xr.lo) / (xr.hi - xr.lo) * plot_w; };
 
   std::string o;
@@ -137,7 +138,7 @@ std::string render_svg(const PlotFigure& f) {
   o += "<text x=\"" + px(w / 2.0) + "\" y=\"18\" text-anchor=\"middle\" font-size=\"13\" font-weight=\"bold\">" +
        xml_escape(f.title) + "</text>\n";
 
-  const auto xticks = nice_ticks(xr.lo, xr.hi, 8);
+  const auto xticks = f.log_x ? y_ticks(xr.lo, xr.hi, true) : nice_ticks(xr.lo, xr.hi, 8);
   for (int pi = 0; pi < n_panels; ++pi) {
     const PlotPanel& p = f.panels[static_cast<std::size_t>(pi)];
     const double top = kTop + pi * (f.panel_height + kPanelGap) + 14;
@@ -166,7 +167,7 @@ std::string render_svg(const PlotFigure& f) {
            "\" stroke=\"#eee\" stroke-width=\"0.6\"/>\n";
       if (pi == n_panels - 1)
         o += "<text x=\"" + px(x) + "\" y=\"" + px(bottom + 14) + "\" text-anchor=\"middle\">" +
-             xml_escape(tick_label(t, false)) + "</text>\n";
+             xml_escape(tick_label(t, f.log_x)) + "</text>\n";
     }
     const double ymid = (top + bottom) / 2.0;
     o += "<text x=\"14\" y=\"" + px(ymid) + "\" text-anchor=\"middle\" transform=\"rotate(-90 14 " + px(ymid) + ")\">" +
@@ -176,16 +177,24 @@ std::string render_svg(const PlotFigure& f) {
       const PlotSeries& s = p.series[si];
       const int ci = (s.color >= 0 ? s.color : static_cast<int>(si)) % kPaletteSize;
       const std::size_t n = std::min(s.x.size(), s.y.size());
-      std::vector<double> ty(n);
-      for (std::size_t i = 0; i < n; ++i) ty[i] = transform_y(s.y[i], p.log_y);
+      std::vector<double> ty(n), tx(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        ty[i] = transform_y(s.y[i], p.log_y);
+        tx[i] = transform_y(s.x[i], f.log_x);
+      }
       std::string d;
       bool pen_down = false;
       for (std::size_t i : thin_indices(ty, f.max_points)) {
-        if (i >= n || !std::isfinite(ty[i]) || !std::isfinite(s.x[i])) {
+        if (i >= n || !std::isfinite(ty[i]) || !std::isfinite(tx[i])) {
           pen_down = false;
           continue;
         }
-        d += (pen_down ? " L" : (d.empty() ? "M" : " M")) + px(sx(s.x[i])) + " " + px(sy(ty[i]));
+        if (s.points_only) {
+          o += std::string("<circle cx=\"") + px(sx(tx[i])) + "\" cy=\"" + px(sy(ty[i])) + "\" r=\"3.5\" fill=\"" +
+               kPalette[ci] + "\"/>\n";
+          continue;
+        }
+        d += (pen_down ? " L" : (d.empty() ? "M" : " M")) + px(sx(tx[i])) + " " + px(sy(ty[i]));
         pen_down = true;
       }
       if (!d.empty())
@@ -193,9 +202,13 @@ std::string render_svg(const PlotFigure& f) {
              (s.dashed ? " stroke-dasharray=\"6 3\"" : "") + " d=\"" + d + "\"/>\n";
       const double ly = top + 10 + 16.0 * static_cast<double>(si);
       const double lx = kLeft + plot_w + 12;
-      o += std::string("<line x1=\"") + px(lx) + "\" y1=\"" + px(ly) + "\" x2=\"" + px(lx + 22) + "\" y2=\"" + px(ly) +
-           "\" stroke=\"" + kPalette[ci] + "\" stroke-width=\"1.6\"" + (s.dashed ? " stroke-dasharray=\"6 3\"" : "") +
-           "/>\n";
+      if (s.points_only)
+        o += std::string("<circle cx=\"") + px(lx + 11) + "\" cy=\"" + px(ly) + "\" r=\"3.5\" fill=\"" + kPalette[ci] +
+             "\"/>\n";
+      else
+        o += std::string("<line x1=\"") + px(lx) + "\" y1=\"" + px(ly) + "\" x2=\"" + px(lx + 22) + "\" y2=\"" +
+             px(ly) + "\" stroke=\"" + kPalette[ci] + "\" stroke-width=\"1.6\"" +
+             (s.dashed ? " stroke-dasharray=\"6 3\"" : "") + "/>\n";
       o += "<text x=\"" + px(lx + 28) + "\" y=\"" + px(ly + 4) + "\">" + xml_escape(s.label) + "</text>\n";
     }
     o += "</g>\n";

@@ -11,7 +11,8 @@ struct PlotSeries {
   std::string label;
   std::vector<double> x, y;  // same length; non-finite points break the line
   bool dashed = false;
-  int color = -1;  // index into the palette; -1: the series' position in its panel
+  int color = -1;            // index into the palette; -1: the series' position in its panel
+  bool points_only = false;  // a dot at each point, no line (markers: a start, an entry)
 };
 
 struct PlotPanel {
@@ -25,6 +26,7 @@ struct PlotFigure {
   std::string title;
   std::string xlabel;
   std::vector<PlotPanel> panels;
+  bool log_x = false;  // log10 x axis (shared by the panels); points ≤ 0 break the line
   int width = 760;
   int panel_height = 170;
   std::size_t max_points = 1500;  // per series; longer series are thinned keeping each bucket's min and max

@@ -121,6 +121,7 @@ RowJudgement judge_row(const TraceRow& row, const Results& r) {
   if (!confirmed.empty() || printed_fail) {
     j.statement = StatementStatus::Refuted;
     j.kind = kind;
+    j.confirmed_errata = confirmed;
     if (!confirmed.empty()) j.statement_reason = "erratum confirmed: " + confirmed;
     if (printed_fail)
       j.statement_reason += std::string(j.statement_reason.empty() ? "" : "; ") + "FAIL: " + j.deciding->id;

@@ -40,6 +40,7 @@ struct RowJudgement {
   StatementStatus statement = StatementStatus::NotRefuted;
   FaultKind kind = FaultKind::Error;      // for a refuted statement: the most serious kind among what refutes it
   std::string statement_reason;           // the confirmed erratum or the deciding evidence, in words
+  std::string confirmed_errata;           // the places of the errata about it that are confirmed ("; "-joined)
   const Evidence* deciding = nullptr;     // the evidence that decides the paper's statement, if any
   std::string deciding_group;             // its group's key
   bool study_checked = false;             // some gating evidence covers the item

@@ -6,7 +6,9 @@
 
 #include "reports/claims.hpp"
 #include "reports/errata.hpp"
+#include "reports/figures.hpp"
 #include "reports/report_sections.hpp"
+#include "reports/svg_plot.hpp"
 #include "reports/traceability.hpp"
 #include "test_report_fixtures.hpp"
 
@@ -71,17 +73,32 @@ TEST_CASE("each refuted statement carries the kind of what refutes it", "[report
   CHECK(most_serious(FaultKind::Consequence, FaultKind::DependsOnParameters) == FaultKind::DependsOnParameters);
 }
 
-TEST_CASE("the headline counts refuted statements by kind: a misprint is not an error", "[report]") {
+TEST_CASE("the first screen lists each refuted statement by kind, most serious first: a misprint is not an error",
+          "[report]") {
   const std::string h = headline(refuted_results());
   INFO(h);
-  CHECK(h.find("are refuted on their own scope: 2 errors of the model or the argument (eq. (2), eq. (3)); 1 claim "
-               "that depends on parameters the paper does not state (Section 4, Figures 3-4); 1 consequence of "
-               "another refuted statement (eq. (8)); 2 misprints (Figure 2, eq. (6))") != std::string::npos);
-  // Without those refutations the kinds they brought are gone from the sentence.
+  CHECK(h.find("**The paper**, judged on the scope it states: 6 of its 14 traced statements are refuted") !=
+        std::string::npos);
+  const auto at = [&](const std::string& line) {
+    const auto p = h.find(line);
+    CHECK(p != std::string::npos);
+    return p;
+  };
+  const auto eq2 = at("- **eq. (2)**, error: erratum eq. (2), A13 and A31; ");
+  const auto eq3 = at("- **eq. (3)**, error: erratum eq. (3), the term in lambda; `errata.eq3.printed_law.O8` FAIL");
+  const auto s4 = at("- **Section 4, Figures 3-4**, depends on unstated parameters: `claim.settling` FAIL, ");
+  const auto eq8 = at("- **eq. (8)**, consequence: `errata.eq3.printed_law.O8` FAIL");
+  const auto fig2 = at("- **Figure 2**, misprint: erratum Figure 2, point symmetry\n");
+  const auto eq6 = at("- **eq. (6)**, misprint: erratum eq. (6)\n");
+  CHECK(eq2 < eq3);
+  CHECK(eq3 < s4);
+  CHECK(s4 < eq8);
+  CHECK(eq8 < fig2);
+  CHECK(fig2 < eq6);
+  // Without those refutations their lines are gone.
   const std::string fewer = headline(test::results());
-  INFO(fewer);
   CHECK(fewer.find("consequence") == std::string::npos);
-  CHECK(fewer.find("1 misprint (Figure 2)") != std::string::npos);
+  CHECK(fewer.find("- **Figure 2**, misprint") != std::string::npos);
 }
 
 TEST_CASE("the headline names the reference class of the trajectory certificates and the runs' distance", "[report]") {
@@ -176,4 +193,61 @@ TEST_CASE("Section 5 over the Monte Carlo draws: better beyond the interval, a t
   // Only about the paper's controller.
   r.controller = "smc";
   for (const Evidence& e : judge_claims(r, ClaimSettings{})) CHECK(e.id != "claim.better_than_ctc_monte_carlo");
+}
+
+TEST_CASE("the first screen's phase plane: log axes, the runs' starts, the proof region's and B's corners",
+          "[report]") {
+  // The renderer: on a log x axis 1e-3 lies halfway between 1e-4 and 1e-2; a points-only series draws dots.
+  PlotFigure f;
+  f.log_x = true;
+  PlotPanel p;
+  p.log_y = true;
+  PlotSeries line, dots;
+  line.x = {1e-4, 1e-3, 1e-2, 0.0};  // 0 has no logarithm: not drawn
+  line.y = {1.0, 1.0, 1.0, 1.0};
+  dots.points_only = true;
+  dots.x = {1e-3};
+  dots.y = {1.0};
+  p.series = {line, dots};
+  f.panels = {p};
+  const std::string svg = render_svg(f);
+  const auto x_of = [&](const std::string& key) {
+    const auto at = svg.find(key);
+    REQUIRE(at != std::string::npos);
+    return std::stod(svg.substr(at + key.size()));
+  };
+  const double x0 = x_of("d=\"M"), x2 = x_of(" L");  // the path's first two points: 1e-4 and 1e-3
+  const double dot = x_of("<circle cx=\"");
+  CHECK(dot == Approx(x2).margin(0.1));
+  CHECK(x2 > x0);
+  const auto third = svg.find(" L", svg.find(" L") + 2);  // the third point, 1e-2, an equal step on a log axis
+  REQUIRE(third != std::string::npos);
+  CHECK(std::stod(svg.substr(third + 2)) - x2 == Approx(x2 - x0).margin(0.2));
+  // The figure from results: one panel per joint, each run's path and start, the region's corner at e_max.
+  const Results r = test::results();
+  const auto figs = phase_plane_figures(r);
+  REQUIRE(figs.size() == 1);
+  REQUIRE(figs[0].figure.panels.size() == 3);
+  const auto& series = figs[0].figure.panels[0].series;
+  const auto named = [&](const std::string& label) {
+    return std::find_if(series.begin(), series.end(), [&](const PlotSeries& s) { return s.label == label; });
+  };
+  REQUIRE(named("constant") != series.end());
+  REQUIRE(named("constant start") != series.end());
+  CHECK(named("constant start")->points_only);
+  REQUIRE(named("proof region") != series.end());
+  CHECK(named("proof region")->x[1] == r.study.region.e_max[0]);
+  // B's corner only where R.invariant is certified and names its set.
+  CHECK(named("B") != series.end());
+  Results uncertified = r;
+  for (auto& e : uncertified.group("certificates")->items)
+    if (e.id == "R.invariant") e.verdict = Verdict::Inconclusive;
+  const auto without_figs = phase_plane_figures(uncertified);
+  REQUIRE(without_figs.size() == 1);
+  const auto& without = without_figs[0].figure.panels[0].series;
+  CHECK(std::none_of(without.begin(), without.end(), [](const PlotSeries& s) { return s.label == "B"; }));
+  // No run of the controller under test: no figure.
+  Results none = r;
+  none.runs.clear();
+  CHECK(phase_plane_figures(none).empty());
 }
