@@ -38,17 +38,74 @@ std::string section_anchor(const std::string& group_key, const std::string& case
   return "verdict-summary";
 }
 
-std::string render_stability_md(const Results& r, const RenderOptions& o) {
+namespace {
+
+std::string main_body(const Results& r, const RenderOptions& o) {
   using namespace sections;
   return header_section(r, o) + verdict_summary_section(r) + traceability_section(r) + claims_section(r) +
-         errata_section(r) + model_section(r) + fuzzy_section(r) + obligations_section(r) + certificates_section(r) +
-         k_analysis_section(r) + scenarios_section(r, o) + comparison_section(r) + tuning_section(r) +
-         monte_carlo_section(r) + properties_section(r) + sensitivity_section(r) + reproducibility_section(r);
+         errata_section(r) + k_analysis_section(r) + comparison_section(r) + monte_carlo_section(r) +
+         sensitivity_section(r) + reproducibility_section(r);
+}
+
+std::string appendix_body(const Results& r, const RenderOptions& o) {
+  using namespace sections;
+  return heading(1, "Stability report, appendix: the checks in detail (study " + md_escape(r.study_name) + ")") +
+         "Every check behind the verdicts of [the report](stability.md), group by group. Scope and verdict of each "
+         "are in the report's [verdict summary](stability.md#verdict-summary).\n\n" +
+         model_section(r) + fuzzy_section(r) + obligations_section(r) + certificates_section(r) +
+         scenarios_section(r, o) + tuning_section(r) + properties_section(r);
+}
+
+// The anchors of a document's headings.
+std::vector<std::string> heading_anchors(const std::string& md) {
+  std::vector<std::string> out;
+  std::size_t pos = 0;
+  while (pos < md.size()) {
+    const auto end = md.find('\n', pos);
+    const std::string line = md.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    if (!line.empty() && line[0] == '#') {
+      const auto text = line.find(' ');
+      if (text != std::string::npos) out.push_back(md_anchor(line.substr(text + 1)));
+    }
+    if (end == std::string::npos) break;
+    pos = end + 1;
+  }
+  return out;
+}
+
+// Links "](#a)" to an anchor that only `other` has point into `other_file`.
+std::string relink(const std::string& md, const std::string& other, const std::string& other_file) {
+  const std::vector<std::string> own = heading_anchors(md), theirs = heading_anchors(other);
+  std::string out;
+  std::size_t pos = 0;
+  for (;;) {
+    const auto at = md.find("](#", pos);
+    if (at == std::string::npos) break;
+    const auto close = md.find(')', at);
+    if (close == std::string::npos) break;
+    const std::string anchor = md.substr(at + 3, close - at - 3);
+    const bool elsewhere = std::find(own.begin(), own.end(), anchor) == own.end() &&
+                           std::find(theirs.begin(), theirs.end(), anchor) != theirs.end();
+    out += md.substr(pos, at - pos) + "](" + (elsewhere ? other_file : std::string()) + "#" + anchor + ")";
+    pos = close + 1;
+  }
+  return out + md.substr(pos);
+}
+
+}  // namespace
+
+std::string render_stability_md(const Results& r, const RenderOptions& o) {
+  return relink(main_body(r, o), appendix_body(r, o), kAppendixFile);
+}
+
+std::string render_appendix_md(const Results& r, const RenderOptions& o) {
+  return relink(appendix_body(r, o), main_body(r, o), "stability.md");
 }
 
 std::vector<ReportFile> render_report(const Results& r, const RenderOptions& o) {
   std::vector<ReportFile> files;
   files.push_back({"stability.md", render_stability_md(r, o)});
+  files.push_back({kAppendixFile, render_appendix_md(r, o)});
   for (const auto& run : r.runs) {
     if (run.under_test)
       for (const auto& f : run_figures(run)) files.push_back({f.file, render_svg(f.figure)});

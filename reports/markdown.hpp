@@ -21,10 +21,15 @@ struct RenderOptions {
   bool link_timings = true;    // link timings.md from the contents (false where it is not kept beside it)
 };
 
-// stability.md, figures/*.svg, data/*.csv and results.json. Deterministic.
+// stability.md, stability-appendix.md, figures/*.svg, data/*.csv and results.json. Deterministic.
 std::vector<ReportFile> render_report(const Results& r, const RenderOptions& o);
-// stability.md alone.
+// The report for its two readers: the first screen's answers, the verdict summary, the paper's statements
+// (traceability, claims, errata), K, the comparison, Monte Carlo and reproducibility (stability.md); the
+// per-check detail (model, fuzzy tuner, obligations, certificates, scenarios, tuning, properties) in
+// stability-appendix.md. Links between the two name the other file.
 std::string render_stability_md(const Results& r, const RenderOptions& o);
+std::string render_appendix_md(const Results& r, const RenderOptions& o);
+inline constexpr const char* kAppendixFile = "stability-appendix.md";
 // timings.md: wall-clock seconds per step (not deterministic, hence its own file).
 std::string render_timings_md(const Timings& t, const Results& r);
 

@@ -272,14 +272,15 @@ std::string header_section(const Results& r, const RenderOptions& o) {
   s += headline(r);
   s += "Contents: " + link("Verdict summary", "verdict-summary") + " - " + link("Traceability", "traceability") +
        " - " + link("The paper's claims", "the-papers-claims") + " - " + link("Errata", "errata") + " - " +
-       link("Model structural checks", "model-structural-checks") + " - " +
-       link("Fuzzy tuner checks", "fuzzy-tuner-checks") + " - " + link("Proof obligations", "proof-obligations") +
-       " - " + link("K analysis", "k-analysis") + " - " + link("Closed-loop scenarios", "closed-loop-scenarios") +
-       " - " + link("Controller comparison", "controller-comparison") + " - " + link("Tuning search", "tuning-search") +
-       " - " + link("Monte Carlo robustness", "monte-carlo-robustness") + " - " +
-       link("Property suite", "property-suite") + " - " +
+       link("K analysis", "k-analysis") + " - " + link("Controller comparison", "controller-comparison") + " - " +
+       link("Monte Carlo robustness", "monte-carlo-robustness") + " - " +
        link("How much this gate would catch", "how-much-this-gate-would-catch") + " - " +
-       link("Reproducibility", "reproducibility") + (o.link_timings ? " - [Timings](timings.md)" : "") + "\n\n";
+       link("Reproducibility", "reproducibility") + (o.link_timings ? " - [Timings](timings.md)" : "") +
+       ". Appendix, every check in detail: " + link("Model structural checks", "model-structural-checks") + " - " +
+       link("Fuzzy tuner checks", "fuzzy-tuner-checks") + " - " + link("Proof obligations", "proof-obligations") +
+       " - " + link("Certified enclosures", "certified-enclosures") + " - " +
+       link("Closed-loop scenarios", "closed-loop-scenarios") + " - " + link("Tuning search", "tuning-search") + " - " +
+       link("Property suite", "property-suite") + "\n\n";
   return s;
 }
 

@@ -378,8 +378,8 @@ TEST_CASE("report --out and simulate --csv are all or none: a full disk or a kil
   const fs::path dir = temp_dir() / "report";
   fs::remove_all(dir);
   const std::string report = "report --quick --quiet --config " + config.string() + " --out " + dir.string();
-  // stability.md alone is ≈ 100 kB: writes past 64 KiB fail (exit 4) or kill the process. Neither leaves a folder
-  // (it used to hold a stability.md of 65 536 bytes, or 34 files and an empty timings.md).
+  // One of the report's files is > 64 KiB: writes past 64 KiB fail (exit 4) or kill the process. Neither leaves a
+  // folder (it used to hold a stability.md of 65 536 bytes, or 34 files and an empty timings.md).
   CHECK(run_limited(report, 128, true) == 4);
   CHECK_FALSE(fs::exists(dir));
   CHECK(temporaries_of(dir) == 0);
@@ -388,10 +388,12 @@ TEST_CASE("report --out and simulate --csv are all or none: a full disk or a kil
   // A complete report is replaced only by another complete one: a full disk leaves it as it was.
   REQUIRE(run(report).code == 0);
   const std::string md = test::read_file(dir / "stability.md");
-  CHECK(md.size() > 65536);
+  const std::string appendix = test::read_file(dir / "stability-appendix.md");
+  CHECK(std::max({md.size(), appendix.size(), fs::file_size(dir / "results.json")}) > 65536);
   fs::remove(dir / "results.json");
   CHECK(run_limited(report, 128, true) == 4);
   CHECK(test::read_file(dir / "stability.md") == md);
+  CHECK(test::read_file(dir / "stability-appendix.md") == appendix);
   CHECK_FALSE(fs::exists(dir / "results.json"));
   REQUIRE(run(report).code == 0);
   CHECK(fs::exists(dir / "results.json"));

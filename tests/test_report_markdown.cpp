@@ -191,38 +191,57 @@ TEST_CASE("stability.md: summary rows per obligation and property group, escapes
   auto r = test::results(Verdict::Fail);
   r.group("obligations")->items[0].claim = "a | pipe and *stars* <b>";
   const std::string md = render_stability_md(r, RenderOptions{});
+  const std::string appendix = render_appendix_md(r, RenderOptions{});
   CHECK(contains(md, "**Overall verdict: FAIL**"));
   for (const char* o : {"`O5`", "`O6`", "`O7`", "`O8`", "`O9`", "`O10`", "`P.model`", "`P.fuzzy`", "`P.law`"})
     CHECK(contains(md, o));
-  CHECK(contains(md, "a \\| pipe and \\*stars\\* \\<b\\>"));
-  CHECK_FALSE(contains(md, "<b>"));
-  CHECK(contains(md, "(#obligation-o10)"));
-  CHECK(contains(md, "### Obligation O10"));
-  CHECK(contains(md, "](figures/constant-afsmc-positions.svg)"));
+  CHECK(contains(appendix, "a \\| pipe and \\*stars\\* \\<b\\>"));
+  CHECK_FALSE(contains(md + appendix, "<b>"));
+  CHECK(contains(md, "(stability-appendix.md#obligation-o10)"));  // the detail moved: the link names its file
+  CHECK(contains(appendix, "### Obligation O10"));
+  CHECK(contains(appendix, "](figures/constant-afsmc-positions.svg)"));
   CHECK(contains(md, "[Timings](timings.md)"));
-  for (const char* section : {"## Verdict summary", "## Traceability", "## The paper's claims", "## Errata",
-                              "## Model structural checks", "## Fuzzy tuner checks", "## Proof obligations",
-                              "## K analysis", "## Closed-loop scenarios", "## Controller comparison",
-                              "## Monte Carlo robustness", "## Property suite", "## Reproducibility", "## Timings"})
+  for (const char* section :
+       {"## Verdict summary", "## Traceability", "## The paper's claims", "## Errata", "## K analysis",
+        "## Controller comparison", "## Monte Carlo robustness", "## Reproducibility", "## Timings"})
     CHECK(contains(md, section));
-  // Every in-page link points to a heading that exists.
-  std::size_t pos = 0;
-  while ((pos = md.find("](#", pos)) != std::string::npos) {
-    const auto end = md.find(')', pos);
-    const std::string anchor = md.substr(pos + 3, end - pos - 3);
-    bool found = false;
+  for (const char* section : {"## Model structural checks", "## Fuzzy tuner checks", "## Proof obligations",
+                              "## Closed-loop scenarios", "## Property suite"})
+    CHECK(contains(appendix, section));
+  // Every link to a heading points to one that exists, in the file it names.
+  const auto headings = [](const std::string& doc) {
+    std::vector<std::string> out;
     std::size_t h = 0;
-    while ((h = md.find("\n#", h)) != std::string::npos) {
-      const auto line_end = md.find('\n', h + 1);
-      std::string line = md.substr(h + 1, line_end - h - 1);
-      line = line.substr(line.find(' ') + 1);
-      if (md_anchor(line) == anchor) found = true;
+    while ((h = doc.find("\n#", h)) != std::string::npos) {
+      const auto line_end = doc.find('\n', h + 1);
+      std::string line = doc.substr(h + 1, line_end - h - 1);
+      out.push_back(md_anchor(line.substr(line.find(' ') + 1)));
       h = line_end;
     }
-    CHECK(found);
-    if (!found) WARN("dangling link #" << anchor);
-    pos = end;
-  }
+    return out;
+  };
+  const auto in_md = headings(md), in_appendix = headings(appendix);
+  const auto check_links = [&](const std::string& doc, const std::vector<std::string>& own) {
+    std::size_t pos = 0;
+    while ((pos = doc.find("](", pos)) != std::string::npos) {
+      const auto end = doc.find(')', pos);
+      const std::string target = doc.substr(pos + 2, end - pos - 2);
+      pos = end;
+      const auto hash = target.find('#');
+      if (hash == std::string::npos) continue;
+      const std::string file = target.substr(0, hash), anchor = target.substr(hash + 1);
+      const std::vector<std::string>* where = file.empty()                      ? &own
+                                              : file == "stability.md"          ? &in_md
+                                              : file == "stability-appendix.md" ? &in_appendix
+                                                                                : nullptr;
+      REQUIRE(where != nullptr);
+      const bool found = std::find(where->begin(), where->end(), anchor) != where->end();
+      CHECK(found);
+      if (!found) WARN("dangling link " << target);
+    }
+  };
+  check_links(md, in_md);
+  check_links(appendix, in_appendix);
   r.group("obligations")->items.back().verdict = Verdict::Pass;
   CHECK(contains(render_stability_md(r, RenderOptions{}), "**Overall verdict: PASS**"));
 }
@@ -267,7 +286,7 @@ TEST_CASE("every table row has as many cells as its header, whatever the evidenc
       e.figures["f|g"] = 1.0;
       e.counterexample["q|x"] = {1.0};
     }
-  const std::string md = render_stability_md(r, RenderOptions{});
+  const std::string md = render_stability_md(r, RenderOptions{}) + render_appendix_md(r, RenderOptions{});
   INFO(broken_table_row(md));
   CHECK(broken_table_row(md).empty());
 }
@@ -279,6 +298,7 @@ TEST_CASE("the report files: figures of the run under test, CSV of every run, re
     return std::any_of(files.begin(), files.end(), [&](const ReportFile& f) { return f.path == p; });
   };
   CHECK(has("stability.md"));
+  CHECK(has("stability-appendix.md"));
   CHECK(has("results.json"));
   CHECK(has("figures/constant-afsmc-errors.svg"));
   CHECK_FALSE(has("figures/constant-smc-errors.svg"));  // baselines only in the comparison figure
