@@ -150,6 +150,15 @@ std::vector<Erratum> make_errata() {
   };
   symmetry.kind = FaultKind::Misprint;  // most likely: the other 9 mirror pairs agree
   e.push_back(std::move(symmetry));
+  e.push_back({"eq. (5) with the printed M",
+               {PaperItem::Eq5},
+               "V = 1/2 s^T M s, \"the Lyapunov function\", with the M of eq. (2)",
+               "a Lyapunov function needs M symmetric positive definite: the printed M is indefinite over much of "
+               "the workspace, so V takes both signs there; with the consistent M (positive definite) it is one",
+               {{kPrintedRef, "model.positive_definite"}},
+               {{kLagrangianRef, "model.positive_definite"}},
+               {}});
+  e.back().kind = FaultKind::Consequence;  // of eq. (2)'s M
   e.push_back({"eq. (6)",
                {PaperItem::Eq6},
                "dV/dt = s^T M_dot s + 1/2 s^T M_dot s",
@@ -166,6 +175,14 @@ std::vector<Erratum> make_errata() {
                {{"obligations", "O7"}},
                {}});
   e.back().kind = FaultKind::Misprint;  // the next step uses the evident reading
+  e.push_back({"eq. (8), the norm",
+               {PaperItem::Eq8},
+               "\"Given that s^T sign(s) = ||s||\"",
+               "s^T sign(s) = sum |s_i| = ||s||_1, the 1-norm, not the Euclidean norm of eq. (9); with K diagonal, "
+               "s^T K sign(s) = sum K_i |s_i|, which is what eq. (8) writes",
+               {},
+               {},
+               {}});
   e.push_back({"eq. (8), the lambda_dot term",
                {PaperItem::Eq8},
                "s^T lambda_dot M e",
@@ -190,6 +207,16 @@ std::vector<Erratum> make_errata() {
                "dV/dt <= -sum K_i s_i sw(s_i) + sum f_max,i |s_i| + beta2 mu |s| |e| + 1/2 beta1 |s|^2: the bound "
                "needs the disturbance term and (10) needs K_i > f_max,i",
                {{"errata", "errata.eq9.disturbance"}},
+               {},
+               {}});
+  e.push_back({"eq. (10), the conclusion",
+               {PaperItem::Eq10},
+               "\"To ensure asymptotic stability\" ... \"confirming system stability via Lyapunov theory\"",
+               "V decreasing shows s -> 0 (with sign switching) or |s_i| -> a neighbourhood of phi_i (with sat or "
+               "tanh: ultimate boundedness, not asymptotic stability); e -> 0 (or |e_i| <= phi_i / lambda_min) "
+               "needs one more step, s = e_dot + lambda e being a stable filter of e for lambda >= lambda_min > 0, "
+               "which the paper does not make (the suite checks it: P.loop.ultimate_error, R.settling)",
+               {},
                {},
                {}});
   e.push_back({"eq. (10) and the sentence after it",

@@ -42,9 +42,9 @@ namespace {
 
 std::string main_body(const Results& r, const RenderOptions& o) {
   using namespace sections;
-  return header_section(r, o) + verdict_summary_section(r) + traceability_section(r) + claims_section(r) +
-         errata_section(r) + k_analysis_section(r) + comparison_section(r) + monte_carlo_section(r) +
-         sensitivity_section(r) + reproducibility_section(r);
+  return header_section(r, o) + verdict_summary_section(r) + assumptions_section(r) + traceability_section(r) +
+         claims_section(r) + errata_section(r) + k_analysis_section(r) + comparison_section(r) +
+         monte_carlo_section(r) + sensitivity_section(r);
 }
 
 std::string appendix_body(const Results& r, const RenderOptions& o) {
@@ -53,7 +53,7 @@ std::string appendix_body(const Results& r, const RenderOptions& o) {
          "Every check behind the verdicts of [the report](stability.md), group by group. Scope and verdict of each "
          "are in the report's [verdict summary](stability.md#verdict-summary).\n\n" +
          model_section(r) + fuzzy_section(r) + obligations_section(r) + certificates_section(r) +
-         scenarios_section(r, o) + tuning_section(r) + properties_section(r);
+         scenarios_section(r, o) + tuning_section(r) + properties_section(r) + reproducibility_section(r);
 }
 
 // The anchors of a document's headings.

@@ -12,6 +12,9 @@ std::string header_section(const Results& r, const RenderOptions& o);
 // The overall verdict with its strength and the study's region, and the scenarios against the region.
 std::string headline(const Results& r);
 std::string verdict_summary_section(const Results& r);
+// What each proof objective assumes: region, plant, f_ext, reference class, time, switching, arithmetic
+// (report_section_assumptions.cpp).
+std::string assumptions_section(const Results& r);
 std::string traceability_section(const Results& r);
 std::string claims_section(const Results& r);
 std::string errata_section(const Results& r);

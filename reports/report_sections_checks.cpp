@@ -226,7 +226,8 @@ std::string headline(const Results& r) {
                                         ", by a validated enclosure of the run that certifies its requirements") +
        ". " + certificates_sentence(r) + " It is not a verdict on the paper:\n\n";
   s += paper_answer(refuted_statements(r));
-  for (const auto& f : phase_plane_figures(r)) s += figure_md(f);
+  for (const auto& f : phase_plane_figures(r))  // one paragraph: the picture and its caption
+    s += "![" + md_escape(f.figure.title) + "](" + f.file + ")\n*" + md_escape(f.caption) + "*\n\n";
   // A region smaller than where the paper's runs go must say so here.
   std::vector<std::vector<std::string>> rows;
   bool outside = false;
@@ -244,10 +245,12 @@ std::string headline(const Results& r) {
          "covered by the stability argument only from the time they enter it for good; before that they are "
          "simulated only";
     const std::string met = runs_meeting_set(r);
-    s += met.empty() ? std::string(".\n\n")
+    s += met.empty() ? std::string(".")
                      : ", except where a validated enclosure of the run meets the certified set B (" + met +
                            "): that run's convergence to the boundary layer is certified from t = 0 (" +
-                           link("Validated enclosures of the runs", "validated-enclosures-of-the-runs") + ").\n\n";
+                           link("Validated enclosures of the runs", "validated-enclosures-of-the-runs") + ").";
+    s += " A B that contains a run's start needs larger gains: `afsmc reach` searches the least such K (not run by "
+         "the report; certify/REACHING.md).\n\n";
   }
   if (!rows.empty())
     s += table(
@@ -267,20 +270,20 @@ std::string header_section(const Results& r, const RenderOptions& o) {
        ", phi = " + fmt_vec3(r.study.controller.switching.phi) + "); plant model " + md_code(r.plant_variant) +
        ", nominal model " + md_code(r.nominal_variant) + ". Configuration hash (FNV-1a 64 of the canonical TOML) " +
        md_code(r.repro.config_hash) +
-       (r.repro.quick ? "; **quick mode** (see " + link("Reproducibility", "reproducibility") + ")" : "") + ".\n\n";
-  if (!o.command.empty()) s += "Produced by " + md_code(o.command) + ".\n\n";
+       (r.repro.quick ? "; **quick mode** (see " + link("Reproducibility", "reproducibility") + ")" : "") + "." +
+       (o.command.empty() ? std::string() : " Produced by " + md_code(o.command) + ".") + "\n\n";
   s += headline(r);
   s += "Contents: " + link("Verdict summary", "verdict-summary") + " - " + link("Traceability", "traceability") +
        " - " + link("The paper's claims", "the-papers-claims") + " - " + link("Errata", "errata") + " - " +
        link("K analysis", "k-analysis") + " - " + link("Controller comparison", "controller-comparison") + " - " +
        link("Monte Carlo robustness", "monte-carlo-robustness") + " - " +
-       link("How much this gate would catch", "how-much-this-gate-would-catch") + " - " +
-       link("Reproducibility", "reproducibility") + (o.link_timings ? " - [Timings](timings.md)" : "") +
+       link("How much this gate would catch", "how-much-this-gate-would-catch") +
+       (o.link_timings ? " - [Timings](timings.md)" : "") +
        ". Appendix, every check in detail: " + link("Model structural checks", "model-structural-checks") + " - " +
        link("Fuzzy tuner checks", "fuzzy-tuner-checks") + " - " + link("Proof obligations", "proof-obligations") +
        " - " + link("Certified enclosures", "certified-enclosures") + " - " +
        link("Closed-loop scenarios", "closed-loop-scenarios") + " - " + link("Tuning search", "tuning-search") + " - " +
-       link("Property suite", "property-suite") + "\n\n";
+       link("Property suite", "property-suite") + " - " + link("Reproducibility", "reproducibility") + "\n\n";
   return s;
 }
 
@@ -323,8 +326,8 @@ std::string traceability_section(const Results& r) {
        "model or the argument; *depends on unstated parameters*: an outcome at gains the paper never states; "
        "*consequence* of another refuted statement; *misprint*: the argument goes on with the evident reading); "
        "and **this study**, the gating "
-       "checks on the study's region (" +
-       md_escape(region_line(r.study)) +
+       "checks on the study's region (the headline's; " +
+       link("Assumptions of each proof objective", "assumptions-of-each-proof-objective") +
        "), with the strength of their "
        "evidence. A study PASS on its region does not make the paper's statement hold.\n\n";
   std::vector<std::vector<std::string>> rows;
@@ -354,8 +357,8 @@ std::string claims_section(const Results& r) {
   const auto& ctl = r.study.controller;
   s += "Each claim of Sections 3-5 against what the suite measured. Claims are judged on the AFSMC runs (the "
        "paper's controller); the thresholds are in the claim text. The stability claim is judged on the paper's "
-       "scope (all s != 0, the model workspace: `claim.stable`) and, separately, on the study's region (" +
-       md_escape(region_line(r.study)) + ": `claim.stable_in_region`).\n\n";
+       "scope (all s != 0, the model workspace: `claim.stable`) and, separately, on the study's region (the "
+       "headline's: `claim.stable_in_region`).\n\n";
   s += "The paper does not state K, phi, the switching function, the fuzzy singletons, universes and membership "
        "shapes, nor the sample time. Every claim below is judged at this study's choice of them: K = " +
        fmt_vec3(ctl.switching.K) + ", phi = " + fmt_vec3(ctl.switching.phi) + ", switching " + md_code(r.switching) +
@@ -411,11 +414,24 @@ std::string model_section(const Results& r) {
        md_escape(model::StateBox{}.describe()) +
        "), since an erratum about an "
        "equation is decided where the equation is meant to hold.\n\n";
+  // The nominal model's checks, when they found exactly what the plant's did (the same model), are not repeated.
+  const auto same_results = [](const EvidenceGroup& a, const EvidenceGroup& b) {
+    if (a.items.size() != b.items.size()) return false;
+    for (std::size_t i = 0; i < a.items.size(); ++i)
+      if (a.items[i].id != b.items[i].id || a.items[i].verdict != b.items[i].verdict ||
+          !(a.items[i].worst == b.items[i].worst))
+        return false;
+    return true;
+  };
+  const EvidenceGroup* plant = r.group("model.plant");
   for (const char* key : {"model.plant", "model.nominal", "model.reference.printed", "model.reference.lagrangian"}) {
     const EvidenceGroup* g = r.group(key);
     if (!g) continue;
     s += heading(3, md_escape(g->title) + (g->gating ? "" : " (not gated)"));
-    s += evidence_block(g->items, r.repro.config_source);
+    if (g != plant && plant && std::string(key) == "model.nominal" && same_results(*plant, *g))
+      s += "The same checks as the plant's, with the same verdicts and worst values (the nominal model is the "
+           "plant's): see above.\n\n";
+    else s += evidence_block(g->items, r.repro.config_source);
   }
   return s;
 }
@@ -428,8 +444,11 @@ std::string fuzzy_section(const Results& r) {
        md_escape(r.study.controller.fuzzy.membership == control::Membership::Triangular ? "triangular" : "gaussian") +
        " memberships, singletons S..L = " +
        fmt_vec({r.study.controller.fuzzy.output.begin(), r.study.controller.fuzzy.output.end()}) +
-       "): the property layer P.fuzzy of the " + link("Property suite", "property-suite") + ", gated there.\n\n";
-  return s + evidence_block(items, r.repro.config_source);
+       "): the property layer P.fuzzy of the " + link("Property suite", "property-suite") +
+       ", gated and shown there (" + link("Property group P.fuzzy", md_anchor("Property group P.fuzzy")) + "): ";
+  for (std::size_t i = 0; i < items.size(); ++i)
+    s += (i ? ", " : "") + md_code(items[i].id) + " " + to_string(items[i].verdict);
+  return s + ".\n\n";
 }
 
 std::string obligations_section(const Results& r) {

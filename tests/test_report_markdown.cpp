@@ -201,12 +201,11 @@ TEST_CASE("stability.md: summary rows per obligation and property group, escapes
   CHECK(contains(appendix, "### Obligation O10"));
   CHECK(contains(appendix, "](figures/constant-afsmc-positions.svg)"));
   CHECK(contains(md, "[Timings](timings.md)"));
-  for (const char* section :
-       {"## Verdict summary", "## Traceability", "## The paper's claims", "## Errata", "## K analysis",
-        "## Controller comparison", "## Monte Carlo robustness", "## Reproducibility", "## Timings"})
+  for (const char* section : {"## Verdict summary", "## Traceability", "## The paper's claims", "## Errata",
+                              "## K analysis", "## Controller comparison", "## Monte Carlo robustness"})
     CHECK(contains(md, section));
   for (const char* section : {"## Model structural checks", "## Fuzzy tuner checks", "## Proof obligations",
-                              "## Closed-loop scenarios", "## Property suite"})
+                              "## Closed-loop scenarios", "## Property suite", "## Reproducibility", "## Timings"})
     CHECK(contains(appendix, section));
   // Every link to a heading points to one that exists, in the file it names.
   const auto headings = [](const std::string& doc) {

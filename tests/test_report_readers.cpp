@@ -1,14 +1,21 @@
-// A refuted statement of the paper is weighed by what refutes it (reports/errata.hpp FaultKind): an error of
-// the model or the argument, a claim that rests on parameters the paper never states, a consequence of another
-// refuted statement, a misprint. The headline counts them apart, so a misprint is not counted as an error.
+// The report for its two readers, a reviewer ("is the paper's argument right?") and an engineer ("may this
+// controller change merge?"): a refuted statement of the paper is weighed by what refutes it (reports/errata.hpp
+// FaultKind: an error of the model or the argument, a claim that rests on parameters the paper never states, a
+// consequence of another refuted statement, a misprint), the first screen answers both, the main report stays
+// short and the detail goes to the appendix.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "reports/claims.hpp"
 #include "reports/errata.hpp"
 #include "reports/figures.hpp"
 #include "reports/report_sections.hpp"
+#include "reports/scope.hpp"
 #include "reports/svg_plot.hpp"
+#include "reports/text_format.hpp"
 #include "reports/traceability.hpp"
 #include "test_report_fixtures.hpp"
 
@@ -250,4 +257,64 @@ TEST_CASE("the first screen's phase plane: log axes, the runs' starts, the proof
   Results none = r;
   none.runs.clear();
   CHECK(phase_plane_figures(none).empty());
+}
+
+TEST_CASE("the committed report: the first screen within 40 lines, the main report within 400", "[report]") {
+  std::ifstream in(std::filesystem::path(AFSMC_SOURCE_DIR) / "reports/default/stability.md");
+  REQUIRE(in.good());
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  CHECK(lines.size() <= 400);
+  const auto summary = std::find(lines.begin(), lines.end(), "## Verdict summary");
+  REQUIRE(summary != lines.end());
+  CHECK(summary - lines.begin() <= 40);  // the headline, both answers, the picture, the runs' table, contents
+  std::string first_screen;
+  for (auto it = lines.begin(); it != summary; ++it) first_screen += *it + "\n";
+  CHECK(first_screen.find("**This controller**") != std::string::npos);
+  CHECK(first_screen.find("**The paper**") != std::string::npos);
+  CHECK(first_screen.find("](figures/phase-plane.svg)") != std::string::npos);
+  std::ifstream appendix(std::filesystem::path(AFSMC_SOURCE_DIR) / "reports/default/stability-appendix.md");
+  CHECK(appendix.good());
+}
+
+TEST_CASE("the assumptions table: one row per proof objective, following the study and the certificates", "[report]") {
+  Results r = test::results();
+  for (auto& e : r.group("certificates")->items)
+    if (e.id == "R.invariant")
+      for (int i = 1; i <= 3; ++i) e.figures["qd_des_max.joint" + std::to_string(i)] = 0.0;
+  const std::string md = sections::assumptions_section(r);
+  INFO(md);
+  CHECK(md.find("| stability argument O5-O10 | the region | = nominal | none |") != std::string::npos);
+  CHECK(md.find("| R.sampled | B's covering box | = nominal | none | references at rest (q\\_dot\\_des = 0) | "
+                "sampled-data, torque held 1 ms |") != std::string::npos);
+  // A disturbance and a model error in the region show in every argument row; a B not certified has no class.
+  r.study.region.fext_max = Vec3<double>(5, 10, 5);
+  r.study.region.parameter_deviation = 0.1;
+  for (auto& e : r.group("certificates")->items)
+    if (e.id == "R.invariant") e.verdict = Verdict::Inconclusive;
+  const std::string robust = sections::assumptions_section(r);
+  CHECK(robust.find("| certificates C.\\* | the region (conditions: its sliding domain D) | nominal x(1 +- 0.1) | "
+                    "\\|f\\_ext\\| \\<= \\[5, 10, 5\\] |") != std::string::npos);
+  CHECK(robust.find("R.invariant not certified") != std::string::npos);
+  // The main report carries it; the region string is printed once there, in the headline.
+  const std::string main = render_stability_md(test::results(), RenderOptions{});
+  CHECK(main.find("## Assumptions of each proof objective") != std::string::npos);
+  const std::string region = md_escape(region_line(test::results().study));
+  CHECK(main.find(region) != std::string::npos);
+  CHECK(main.find(region, main.find(region) + 1) == std::string::npos);
+}
+
+TEST_CASE("the committed report never says both that the torque hold is covered and that it is not", "[report]") {
+  std::string all;
+  for (const char* f : {"reports/default/stability.md", "reports/default/stability-appendix.md"}) {
+    std::ifstream in(std::filesystem::path(AFSMC_SOURCE_DIR) / f);
+    REQUIRE(in.good());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    all += ss.str();
+  }
+  // R.sampled certifies the 1 ms hold on the default study (its row in the verdict summary): no sentence may deny it.
+  REQUIRE(all.find("| certificates | `R.sampled` | **PASS** | certified |") != std::string::npos);
+  for (const char* denial : {"torque hold is not covered", "hold is not covered", "1 ms torque hold is not"})
+    CHECK(all.find(denial) == std::string::npos);
 }
