@@ -181,7 +181,7 @@ std::string scope_warning(const Results& r) {
     }
     if (known)
       s += qd_des <= 1e-12
-               ? " **The trajectory certificates (R.*) hold for references at rest only**" +
+               ? " **The trajectory certificates (R.\\*) hold for references at rest only**" +
                      md_escape(" (q_dot_des = 0: constant targets), not for a moving reference such as ") +
                      md_code("uncertain") + md_escape("'s.")
                : " **" +

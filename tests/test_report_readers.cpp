@@ -120,7 +120,7 @@ TEST_CASE("the headline names the reference class of the trajectory certificates
   CHECK(moving.find("references with \\|q\\_dot\\_des,i\\| \\<= 0.25 only") != std::string::npos);
   // Not certified: no class is claimed.
   inv->verdict = Verdict::Inconclusive;
-  CHECK(headline(r).find("trajectory certificates (R.*) hold") == std::string::npos);
+  CHECK(headline(r).find("The trajectory certificates (R.") == std::string::npos);
 }
 
 TEST_CASE("Figure 2's point symmetry: the printed table breaks it in three pairs, a symmetric one in none",
