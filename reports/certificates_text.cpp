@@ -69,6 +69,25 @@ std::string certificates_sentence(const Results& r) {
   return s + ".";
 }
 
+const Evidence* certified_certificate(const Results& r, const std::string& id) {
+  if (const EvidenceGroup* g = r.group("certificates"))
+    for (const auto& e : g->items)
+      if (e.id == id && is_certified_pass(e)) return &e;
+  return nullptr;
+}
+
+double set_reference_speed(const Results& r) {
+  const Evidence* inv = certified_certificate(r, "R.invariant");
+  if (!inv) return std::nan("");
+  double speed = 0.0;
+  for (int i = 1; i <= 3; ++i) {
+    const auto it = inv->figures.find("qd_des_max.joint" + std::to_string(i));
+    if (it == inv->figures.end()) return std::nan("");
+    speed = std::max(speed, it->second);
+  }
+  return speed;
+}
+
 bool corrected_argument_supersedes_eq9(const Results& r) {
   const EvidenceGroup* g = r.group("certificates");
   if (!g) return false;

@@ -18,6 +18,12 @@ struct CertificateStatus {
 };
 CertificateStatus certificate_status(const Results& r);
 
+// The certificate `id` when it is PASS with strength certified; nullptr otherwise.
+const Evidence* certified_certificate(const Results& r, const std::string& id);
+// How fast the reference may move in the certified set B: the largest of R.invariant's qd_des_max.jointN
+// (0: references at rest only). NaN when R.invariant is not certified or does not state it.
+double set_reference_speed(const Results& r);
+
 // One sentence for the headline and the gate summary: which certificates hold, which do not and why.
 std::string certificates_sentence(const Results& r);
 

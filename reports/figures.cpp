@@ -1,5 +1,6 @@
 #include "reports/figures.hpp"
 #include "certify/trajectory_set.hpp"
+#include "reports/certificates_text.hpp"
 #include "reports/evidence_text.hpp"
 
 #include <array>
@@ -213,11 +214,7 @@ std::vector<NamedFigure> phase_plane_figures(const Results& r) {
   for (const auto& run : r.runs)
     if (run.under_test && !run.series.empty()) runs.push_back(&run);
   if (runs.empty()) return {};
-  const EvidenceGroup* certs = r.group("certificates");
-  const Evidence* inv = nullptr;
-  if (certs)
-    for (const auto& e : certs->items)
-      if (e.id == "R.invariant" && e.verdict == Verdict::Pass && e.strength == Strength::Certified) inv = &e;
+  const Evidence* inv = certified_certificate(r, "R.invariant");
   const EvidenceGroup* entries = r.group("entry_times");
   const auto& reg = r.study.region;
   const double lambda_hi = certify::lambda_range(r.study.controller).hi.maxCoeff();

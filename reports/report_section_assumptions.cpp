@@ -3,6 +3,7 @@
 // string is printed once, in the headline; the rows say how each objective departs from it.
 #include <cmath>
 
+#include "reports/certificates_text.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
 #include "reports/text_format.hpp"
@@ -12,23 +13,11 @@ namespace {
 
 using namespace md;
 
-const Evidence* certified(const Results& r, const std::string& id) {
-  if (const EvidenceGroup* g = r.group("certificates"))
-    for (const auto& e : g->items)
-      if (e.id == id && e.verdict == Verdict::Pass && e.strength == Strength::Certified) return &e;
-  return nullptr;
-}
-
-// B's reference class from R.invariant's figures (qd_des_max.jointN: how fast q_d may move in B).
+// B's reference class (how fast q_d may move in B).
 std::string trajectory_class(const Results& r) {
-  const Evidence* inv = certified(r, "R.invariant");
-  if (!inv) return "R.invariant not certified";
-  double qd_des = 0.0;
-  for (int i = 1; i <= 3; ++i) {
-    const auto it = inv->figures.find("qd_des_max.joint" + std::to_string(i));
-    if (it == inv->figures.end()) return "not stated by R.invariant";
-    qd_des = std::max(qd_des, it->second);
-  }
+  if (!certified_certificate(r, "R.invariant")) return "R.invariant not certified";
+  const double qd_des = set_reference_speed(r);
+  if (!std::isfinite(qd_des)) return "not stated by R.invariant";
   return qd_des <= 1e-12 ? "references at rest (q_dot_des = 0)" : "|q_dot_des,i| <= " + fmt_num(qd_des);
 }
 

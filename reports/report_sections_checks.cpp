@@ -166,29 +166,16 @@ std::string scope_warning(const Results& r) {
          md_escape(
              ": the region is the study's choice, not the paper's scope, and the runs are covered only "
              "from the time they enter it (table below).");
-  const EvidenceGroup* g = r.group("certificates");
-  const Evidence* inv = nullptr;
-  if (g)
-    for (const auto& e : g->items)
-      if (e.id == "R.invariant" && e.verdict == Verdict::Pass && e.strength == Strength::Certified) inv = &e;
-  if (inv) {
-    double qd_des = 0.0;
-    bool known = true;
-    for (int i = 0; i < 3; ++i) {
-      const auto it = inv->figures.find("qd_des_max.joint" + std::to_string(i + 1));
-      if (it == inv->figures.end()) known = false;
-      else qd_des = std::max(qd_des, it->second);
-    }
-    if (known)
-      s += qd_des <= 1e-12
-               ? " **The trajectory certificates (R.\\*) hold for references at rest only**" +
-                     md_escape(" (q_dot_des = 0: constant targets), not for a moving reference such as ") +
-                     md_code("uncertain") + md_escape("'s.")
-               : " **" +
-                     md_escape("The trajectory certificates (R.*) hold for references with |q_dot_des,i| <= " +
-                               fmt_num(qd_des) + " only") +
-                     "**.";
-  }
+  const double qd_des = set_reference_speed(r);
+  if (std::isfinite(qd_des))
+    s += qd_des <= 1e-12
+             ? " **The trajectory certificates (R.\\*) hold for references at rest only**" +
+                   md_escape(" (q_dot_des = 0: constant targets), not for a moving reference such as ") +
+                   md_code("uncertain") + md_escape("'s.")
+             : " **" +
+                   md_escape("The trajectory certificates (R.*) hold for references with |q_dot_des,i| <= " +
+                             fmt_num(qd_des) + " only") +
+                   "**.";
   return s;
 }
 

@@ -74,6 +74,17 @@ double largest_output_miss(const EnclosureResult& enc, const sim::SimulationResu
   return miss;
 }
 
+// A start in the box q0 ± r, q̇0 ± r: uniform, or (corner) a random corner of it.
+std::pair<Vec3<double>, Vec3<double>> start_in_box(const LoopSpec& loop, double r, Rng& rng, bool corner) {
+  const auto draw = [&] { return corner ? (rng.uniform(0.0, 1.0) < 0.5 ? -r : r) : rng.uniform(-r, r); };
+  Vec3<double> q0, qd0;
+  for (int i = 0; i < 3; ++i) {
+    q0[i] = loop.scenario.q0[i] + draw();
+    qd0[i] = loop.scenario.qd0[i] + draw();
+  }
+  return {q0, qd0};
+}
+
 double largest_width(const EnclosureResult& enc) {
   double w = 0.0;
   for (const SampleEnclosure& s : enc.samples)
@@ -114,11 +125,7 @@ TEST_CASE("The box enclosure holds simulations from random points of the initial
   Rng rng(20261224);
   double miss = 0.0;
   for (int run = 0; run < 24; ++run) {
-    Vec3<double> q0, qd0;
-    for (int i = 0; i < 3; ++i) {
-      q0[i] = loop.scenario.q0[i] + rng.uniform(-o.x0_radius, o.x0_radius);
-      qd0[i] = loop.scenario.qd0[i] + rng.uniform(-o.x0_radius, o.x0_radius);
-    }
+    const auto [q0, qd0] = start_in_box(loop, o.x0_radius, rng, false);
     miss = std::max(miss, largest_miss(enc, reference_run(loop, q0, qd0, 50)));
   }
   CHECK(miss <= kReferenceTolerance);
@@ -140,13 +147,7 @@ TEST_CASE("Over a box the controller is enclosed in centred form: tighter than o
   Rng rng(20261224);
   double miss = 0.0, output_miss = 0.0;
   for (int run = 0; run < 16; ++run) {
-    Vec3<double> q0, qd0;
-    for (int i = 0; i < 3; ++i) {  // half the runs from corners of the box
-      const double u = run % 2 == 0 ? (rng.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0) : rng.uniform(-1.0, 1.0);
-      const double v = run % 2 == 0 ? (rng.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0) : rng.uniform(-1.0, 1.0);
-      q0[i] = loop.scenario.q0[i] + u * o.x0_radius;
-      qd0[i] = loop.scenario.qd0[i] + v * o.x0_radius;
-    }
+    const auto [q0, qd0] = start_in_box(loop, o.x0_radius, rng, run % 2 == 0);  // half from corners
     const sim::SimulationResult ref = reference_run(loop, q0, qd0, 50);
     miss = std::max(miss, largest_miss(enc, ref));
     output_miss = std::max(output_miss, largest_output_miss(enc, ref));
@@ -276,15 +277,8 @@ TEST_CASE("1000 simulations from the initial box stay inside the enclosure of th
   Rng rng(1000);
   double miss = 0.0;
   for (int run = 0; run < 1000; ++run) {
-    Vec3<double> q0, qd0;
-    for (int i = 0; i < 3; ++i) {
-      // the corners of the box half of the time: where the enclosure is tightest against the runs
-      const auto draw = [&] {
-        return run % 2 ? rng.uniform(-o.x0_radius, o.x0_radius) : (rng.uniform() < 0.5 ? -o.x0_radius : o.x0_radius);
-      };
-      q0[i] = loop.scenario.q0[i] + draw();
-      qd0[i] = loop.scenario.qd0[i] + draw();
-    }
+    // the corners of the box half of the time: where the enclosure is tightest against the runs
+    const auto [q0, qd0] = start_in_box(loop, o.x0_radius, rng, run % 2 == 0);
     miss = std::max(miss, largest_miss(enc, reference_run(loop, q0, qd0, 20)));
   }
   CHECK(miss <= kReferenceTolerance);
