@@ -16,8 +16,8 @@
 #include "certify/problems.hpp"
 #include "certify/reaching.hpp"
 #include "proofs/prove.hpp"
+#include "reports/study_systems.hpp"
 #include "study/load.hpp"
-#include "study/trajectory_options.hpp"
 
 using namespace afsmc;
 using namespace afsmc::certify;
@@ -158,7 +158,7 @@ void BM_interval_product(benchmark::State& state) {
 // all in GradInterval<22> arithmetic (the sparse derivatives of certify/grad_interval.hpp).
 void BM_trajectory_sets(benchmark::State& state) {
   const study::Study& st = study_of();
-  const TrajectoryOptions options = study::trajectory_options(st);
+  const TrajectoryOptions options = reports::trajectory_options(st);
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const TrajectorySets sets = certify_trajectory_sets(system_of(), config_of(), {}, options);

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "certify/budget.hpp"
+#include "certify/certificate_registry.hpp"
+#include "certify/certificate_runs.hpp"
 #include "certify/composition.hpp"
 #include "certify/evidence_names.hpp"
 #include "certify/problems.hpp"
@@ -136,10 +138,10 @@ SupRun sup_of(Evidence& e, const std::vector<Problem>& problems, double toleranc
   return s;
 }
 
-Evidence lambda_min_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, double searched,
-                                const Budget& b) {
+Evidence lambda_min_certificate(const Certificate& self, const proofs::ProofSystem& sys, const CertifyConfig& c,
+                                double searched, const Budget& b) {
   Evidence e =
-      make(sys, "C.O5.lambda_min", "eq. (5)", {PaperItem::Eq5},
+      make(sys, self.id, self.equation, {PaperItem::Eq5},
            "M(q) positive definite over the region: proven lower bound of min lambda_min((M + M^T)/2) > 0", false);
   const Problem p = mass_lambda_min_problem(sys);
   const Result r = bracket_sup(p, c.constant_tolerance, with_role(b, "bracket"));  // sup of −λ_min
@@ -270,14 +272,6 @@ bool region_has_force(const proofs::ProofSystem& sys) {
   return !(sys.region.fext_max.cwiseAbs().maxCoeff() == 0.0 && plant_is_nominal(sys));
 }
 
-const std::vector<std::string>& certificate_ids() {
-  static const std::vector<std::string> ids{"C.O5.lambda_min", "C.O5.mu",           "C.O9.beta1",
-                                            "C.O9.beta2",      "C.O9.bound",        "C.O10.adequacy",
-                                            "C.O9.force",      "C.O9.bound.robust", "C.O10.adequacy.robust",
-                                            "C.O10.decrease",  "C.OA.decrease"};
-  return ids;
-}
-
 namespace {
 
 const char* kBoundClaim =
@@ -294,22 +288,6 @@ const char* kRobustAdequacyClaim =
     "sum K_i s_i sw(s_i) > beta2 mu ||s|| ||e|| + 1/2 beta1 ||s||^2 + sum F_i |s_i| over the domain (10'), with the "
     "proven constants and F";
 
-// The constants of (9) as brackets: proven upper ends and attained lower ends.
-struct ProvenConstants {
-  std::vector<Evidence> evidence;  // C.O5.mu, C.O9.beta1, C.O9.beta2
-  // proven: the brackets' upper ends; upper: × (1 + constant_slack), the constants the conditions use.
-  proofs::Constants proven{kNaN, kNaN, kNaN, 0.0}, upper{kNaN, kNaN, kNaN, 0.0}, attained{kNaN, kNaN, kNaN, 0.0};
-  bool ok() const { return std::isfinite(upper.beta1) && std::isfinite(upper.beta2) && std::isfinite(upper.mu); }
-  // The constants' certificates that are not PASS certified (an inverted bracket, a budget stop, ...): a
-  // condition built on them is certified no more than they are.
-  std::vector<std::string> uncertified() const {
-    std::vector<std::string> ids;
-    for (const Evidence& e : evidence)
-      if (!(e.verdict == Verdict::Pass && e.strength == Strength::Certified)) ids.push_back(e.id);
-    return ids;
-  }
-};
-
 // A condition certified on constants that are not: no stronger than its premises (INCONCLUSIVE, searched).
 Evidence resting_on(Evidence e, const std::vector<std::string>& weak) {
   if (weak.empty() || !(e.verdict == Verdict::Pass && e.strength == Strength::Certified)) return e;
@@ -322,44 +300,6 @@ Evidence resting_on(Evidence e, const std::vector<std::string>& weak) {
   return e;
 }
 Evidence resting_on(Evidence e, const ProvenConstants& k) { return resting_on(std::move(e), k.uncertified()); }
-
-// Only those `wanted` says (all three when a condition needs them).
-ProvenConstants prove_constants(const proofs::ProofSystem& sys, const CertifyConfig& c,
-                                const SearchedConstants& searched, const Budget& b,
-                                const std::function<bool(const std::string&)>& wanted,
-                                const std::function<void(const std::string&)>& step) {
-  ProvenConstants k;
-  double a_mu = kNaN, a_b1 = kNaN, a_b2 = kNaN;
-  if (wanted("C.O5.mu")) {
-    step("mu = sup ||M||");
-    k.evidence.push_back(constant_certificate(
-        sys, "C.O5.mu", "eq. (5), (9)", {PaperItem::Eq5, PaperItem::Eq9}, "mu = sup ||M||_2 over the region, bracketed",
-        {mass_norm_problem(sys)}, c.constant_tolerance, recording(b, "C.O5.mu"), searched.mu, false, k.upper.mu, a_mu));
-  }
-  if (wanted("C.O9.beta1")) {
-    step("beta1 = sup ||Mdot||");
-    k.evidence.push_back(constant_certificate(sys, "C.O9.beta1", "eq. (9)", {PaperItem::Eq9},
-                                              "beta1 = sup ||Mdot||_2 over the region, bracketed",
-                                              {mass_rate_norm_problem(sys)}, c.constant_tolerance,
-                                              recording(b, "C.O9.beta1"), searched.beta1, false, k.upper.beta1, a_b1));
-  }
-  if (wanted("C.O9.beta2")) {
-    step("beta2 = sup ||lambdadot||");
-    std::vector<Problem> rates;
-    for (int i = 0; i < 3; ++i) rates.push_back(lambda_rate_problem(sys, i));
-    k.evidence.push_back(constant_certificate(sys, "C.O9.beta2", "eq. (9)", {PaperItem::Eq9},
-                                              "beta2 = sup ||lambdadot||_2 = max_i sup |lambdadot_i| over the domain, "
-                                              "bracketed",
-                                              rates, c.beta2_tolerance, recording(b, "C.O9.beta2"), searched.beta2,
-                                              true, k.upper.beta2, a_b2));
-  }
-  const double scale = 1.0 + c.constant_slack;
-  k.proven = k.upper;
-  k.upper = proofs::Constants{scale * k.upper.beta1, scale * k.upper.beta2, scale * k.upper.mu, 0.0};
-  k.attained = proofs::Constants{lower_end(searched.beta1, a_b1), lower_end(searched.beta2, a_b2),
-                                 lower_end(searched.mu, a_mu), 0.0};
-  return k;
-}
 
 Evidence with_constants(Evidence e, const proofs::Constants& k, double slack) {
   e.figures["beta1"] = k.beta1;
@@ -380,20 +320,6 @@ Evidence without_constants(
   e.notes.push_back(why);
   return e;
 }
-
-// F_i ≥ sup |f_i| over the region, f = f_ext + w the structured loop's force (C.O9.force): per joint the
-// larger of the sups of f_i and −f_i, bracketed; `used` = the proven ends × (1 + constant_slack), as the
-// constants of (9).
-struct ProvenForce {
-  Evidence evidence;
-  Vec3<double> proven = Vec3<double>::Constant(kNaN), used = Vec3<double>::Constant(kNaN),
-               attained = Vec3<double>::Constant(kNaN);
-  bool ok() const { return used.allFinite(); }
-  std::vector<std::string> uncertified() const {
-    if (evidence.verdict == Verdict::Pass && evidence.strength == Strength::Certified) return {};
-    return {evidence.id};
-  }
-};
 
 ProvenForce prove_force(const proofs::ProofSystem& sys, const CertifyConfig& c, const Budget& b) {
   ProvenForce f;
@@ -547,21 +473,6 @@ Evidence bound_certificate(const proofs::ProofSystem& sys, const CertifyConfig& 
   return e;
 }
 
-bool certified_pass(const Evidence& e) { return e.verdict == Verdict::Pass && e.strength == Strength::Certified; }
-
-// The pair (9), (10) or (9′), (10′) a decrease is composed from.
-struct ConditionPair {
-  std::optional<Evidence> bound, adequacy;
-  bool certified() const { return bound && adequacy && certified_pass(*bound) && certified_pass(*adequacy); }
-  // Why not certified (empty: it is); `ran`: its text when they were not run.
-  std::string why(const std::string& ran) const {
-    if (!bound || !adequacy) return ran;
-    if (!certified_pass(*bound)) return bound->id + " is not certified";
-    if (!certified_pass(*adequacy)) return adequacy->id + " is not certified";
-    return "";
-  }
-};
-
 // (10) decrease: from (9) and adequacy when both are certified with the same constants, or from (9′) and
 // (10′), else by branch-and-bound of V̇.
 Evidence decrease_certificate(const proofs::ProofSystem& sys, const ConditionPair& paper,
@@ -704,108 +615,143 @@ Evidence adequacy_certificate(const proofs::ProofSystem& sys, const CertifyConfi
 
 }  // namespace
 
+// The runs of certificate_registry()'s stability certificates (certify/certificate_runs.hpp).
+
+std::vector<Evidence> run_lambda_min(const Certificate& self, CertifyContext& c) {
+  c.step("lambda_min(M)");
+  return {lambda_min_certificate(self, c.sys, c.config, c.searched.m_min, recording(c.budget, self.id))};
+}
+
+namespace {
+
+// A constant's bracket into the context: proven, used (× (1 + constant_slack)) and attained.
+Evidence constant_into(CertifyContext& c, double proofs::Constants::*member, Evidence e, double proven, double attained,
+                       double searched) {
+  c.constants.proven.*member = proven;
+  c.constants.upper.*member = (1.0 + c.config.constant_slack) * proven;
+  c.constants.attained.*member = lower_end(searched, attained);
+  c.constants.evidence.push_back(e);
+  return e;
+}
+
+}  // namespace
+
+std::vector<Evidence> run_mu(const Certificate& self, CertifyContext& c) {
+  c.step("mu = sup ||M||");
+  double proven = kNaN, attained = kNaN;
+  Evidence e = constant_certificate(c.sys, self.id, self.equation, {PaperItem::Eq5, PaperItem::Eq9},
+                                    "mu = sup ||M||_2 over the region, bracketed", {mass_norm_problem(c.sys)},
+                                    c.config.constant_tolerance, recording(c.budget, self.id), c.searched.mu, false,
+                                    proven, attained);
+  return {constant_into(c, &proofs::Constants::mu, std::move(e), proven, attained, c.searched.mu)};
+}
+
+std::vector<Evidence> run_beta1(const Certificate& self, CertifyContext& c) {
+  c.step("beta1 = sup ||Mdot||");
+  double proven = kNaN, attained = kNaN;
+  Evidence e = constant_certificate(c.sys, self.id, self.equation, {PaperItem::Eq9},
+                                    "beta1 = sup ||Mdot||_2 over the region, bracketed",
+                                    {mass_rate_norm_problem(c.sys)}, c.config.constant_tolerance,
+                                    recording(c.budget, self.id), c.searched.beta1, false, proven, attained);
+  return {constant_into(c, &proofs::Constants::beta1, std::move(e), proven, attained, c.searched.beta1)};
+}
+
+std::vector<Evidence> run_beta2(const Certificate& self, CertifyContext& c) {
+  c.step("beta2 = sup ||lambdadot||");
+  std::vector<Problem> rates;
+  for (int i = 0; i < 3; ++i) rates.push_back(lambda_rate_problem(c.sys, i));
+  double proven = kNaN, attained = kNaN;
+  Evidence e = constant_certificate(c.sys, self.id, self.equation, {PaperItem::Eq9},
+                                    "beta2 = sup ||lambdadot||_2 = max_i sup |lambdadot_i| over the domain, bracketed",
+                                    rates, c.config.beta2_tolerance, recording(c.budget, self.id), c.searched.beta2,
+                                    true, proven, attained);
+  return {constant_into(c, &proofs::Constants::beta2, std::move(e), proven, attained, c.searched.beta2)};
+}
+
+std::vector<Evidence> run_bound(const Certificate& self, CertifyContext& c) {
+  c.step("O9.bound");
+  c.paper.bound = resting_on(
+      bound_certificate(c.sys, c.config, c.constants, ArgumentForm{}, recording(c.budget, self.id)), c.constants);
+  return {*c.paper.bound};
+}
+
+std::vector<Evidence> run_adequacy(const Certificate& self, CertifyContext& c) {
+  c.step("O10.adequacy");
+  c.paper.adequacy = resting_on(
+      adequacy_certificate(c.sys, c.config, c.constants, ArgumentForm{}, recording(c.budget, self.id)), c.constants);
+  return {*c.paper.adequacy};
+}
+
+std::vector<Evidence> run_force(const Certificate& self, CertifyContext& c) {
+  c.step("F = sup |f_ext + w|");
+  c.force = prove_force(c.sys, c.config, recording(c.budget, self.id));
+  return {c.force->evidence};
+}
+
+namespace {
+
+// (9′) and (10′) with the proven force bound, or why not attempted.
+ArgumentForm robust_form(const CertifyContext& c) {
+  ArgumentForm form;
+  form.robust = true;
+  if (c.force && c.force->ok()) {
+    form.force = c.force->used;
+    form.force_attained = c.force->attained;
+  }
+  return form;
+}
+
+std::vector<std::string> robust_premises_uncertified(const CertifyContext& c) {
+  std::vector<std::string> weak = c.constants.uncertified();
+  for (const std::string& id : c.force->uncertified()) weak.push_back(id);
+  return weak;
+}
+
+const char* kNoForce = "no proven force bound F (C.O9.force has no finite upper end): not attempted";
+
+}  // namespace
+
+std::vector<Evidence> run_bound_robust(const Certificate& self, CertifyContext& c) {
+  const ArgumentForm form = robust_form(c);
+  if (!(c.force && c.force->ok()))
+    return {without_constants(c.sys, self.id, self.equation, {PaperItem::Eq9}, form.bound_claim(), kNoForce)};
+  c.step("O9.bound (9')");
+  c.corrected.bound = resting_on(bound_certificate(c.sys, c.config, c.constants, form, recording(c.budget, self.id)),
+                                 robust_premises_uncertified(c));
+  return {*c.corrected.bound};
+}
+
+std::vector<Evidence> run_adequacy_robust(const Certificate& self, CertifyContext& c) {
+  const ArgumentForm form = robust_form(c);
+  if (!(c.force && c.force->ok()))
+    return {without_constants(c.sys, self.id, self.equation, {PaperItem::Eq10}, form.adequacy_claim(), kNoForce)};
+  c.step("O10.adequacy (10')");
+  c.corrected.adequacy =
+      resting_on(adequacy_certificate(c.sys, c.config, c.constants, form, recording(c.budget, self.id)),
+                 robust_premises_uncertified(c));
+  return {*c.corrected.adequacy};
+}
+
+std::vector<Evidence> run_decrease(const Certificate& self, CertifyContext& c) {
+  c.step("O10.decrease");
+  std::optional<ConditionPair> corrected;
+  if (c.force && c.force->ok()) corrected = c.corrected;
+  return {decrease_certificate(c.sys, c.paper, corrected, recording(c.budget, self.id), c.searched.decrease_point)};
+}
+
+std::vector<Evidence> run_own_decrease(const Certificate& self, CertifyContext& c) {
+  // A registered law's own argument (proofs/own_argument.cpp): V̇ < 0 by branch-and-bound of the loop's V̇.
+  c.step("OA.decrease");
+  return {condition_certificate(c.sys, self.id, self.equation, {}, "dV/dt < 0 over the domain",
+                                own_decrease_problem(c.sys), recording(c.budget, self.id))};
+}
+
 std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                           const SearchedConstants& searched, const Progress& progress,
                                           const std::vector<std::string>& only, const ProgressFn& boxes,
                                           proofs::SearchLedger* ledger, ProofRecorder* recorder) {
-  validate(config);
-  const auto& ids = certificate_ids();
-  for (const std::string& id : only)
-    if (std::find(ids.begin(), ids.end(), id) == ids.end())
-      throw InputError("certificate id", "unknown \"" + id + "\"");
-  auto wanted = [&](const std::string& id) {
-    return only.empty() || std::find(only.begin(), only.end(), id) != only.end();
-  };
-  auto step = [&](const std::string& what) {
-    if (progress) progress("certify: " + what);
-  };
-  const ProgressFn runs = prefixed(boxes, "certify: ");
-  // Every run of these certificates reports its boxes. In a shared campaign a step stops where a run it
-  // depends on is pending (certify/shared_run.hpp).
-  Budget b = budget_of(config, runs, ledger);
-  b.recorder = recorder;
-  std::vector<Evidence> out;
-  if (wanted("C.O5.lambda_min")) {
-    step("lambda_min(M)");
-    out.push_back(lambda_min_certificate(sys, config, searched.m_min, recording(b, "C.O5.lambda_min")));
-  }
-  if (control::is_registered(sys.controller.kind)) {
-    // A registered law's own argument (proofs/own_argument.cpp): V̇ < 0 by branch-and-bound of the loop's V̇.
-    if (wanted("C.OA.decrease")) {
-      step("OA.decrease");
-      out.push_back(condition_certificate(sys, "C.OA.decrease", "own argument", {}, "dV/dt < 0 over the domain",
-                                          own_decrease_problem(sys), recording(b, "C.OA.decrease")));
-    }
-    return out;
-  }
-  // C.O10.decrease is composed from C.O9.bound and C.O10.adequacy (or their (9′), (10′)), which need the three
-  // constants; (9′) and (10′) need C.O9.force too, and apply only where the region has a force (has_force).
-  const bool robust = region_has_force(sys);
-  const bool robust_conditions = robust && (wanted("C.O9.force") || wanted("C.O9.bound.robust") ||
-                                            wanted("C.O10.adequacy.robust") || wanted("C.O10.decrease"));
-  const bool conditions =
-      wanted("C.O9.bound") || wanted("C.O10.adequacy") || wanted("C.O10.decrease") || robust_conditions;
-  auto constant_wanted = [&](const std::string& id) { return conditions || wanted(id); };
-  ConditionPair paper;
-  std::optional<ConditionPair> corrected;
-  std::size_t conditions_mark = pending_runs(b);
-  if (conditions || wanted("C.O5.mu") || wanted("C.O9.beta1") || wanted("C.O9.beta2")) {
-    const std::size_t constants_mark = pending_runs(b);
-    const ProvenConstants k = prove_constants(sys, config, searched, b, constant_wanted, step);
-    for (const Evidence& e : k.evidence)
-      if (wanted(e.id)) out.push_back(e);
-    if (conditions && pending_runs(b) > constants_mark) return out;  // (9) and (10) need the constants
-    conditions_mark = pending_runs(b);
-    const bool paper_conditions = wanted("C.O9.bound") || wanted("C.O10.adequacy") || wanted("C.O10.decrease");
-    if (paper_conditions) {
-      step("O9.bound");
-      paper.bound = resting_on(bound_certificate(sys, config, k, ArgumentForm{}, recording(b, "C.O9.bound")), k);
-      if (wanted("C.O9.bound")) out.push_back(*paper.bound);
-      step("O10.adequacy");
-      paper.adequacy =
-          resting_on(adequacy_certificate(sys, config, k, ArgumentForm{}, recording(b, "C.O10.adequacy")), k);
-      if (wanted("C.O10.adequacy")) out.push_back(*paper.adequacy);
-    }
-    if (robust_conditions) {
-      step("F = sup |f_ext + w|");
-      const std::size_t force_mark = pending_runs(b);
-      const ProvenForce F = prove_force(sys, config, recording(b, "C.O9.force"));
-      if (wanted("C.O9.force")) out.push_back(F.evidence);
-      if (pending_runs(b) > force_mark) return out;  // (9′) and (10′) need F
-      if (F.ok()) {
-        ArgumentForm form;
-        form.robust = true;
-        form.force = F.used;
-        form.force_attained = F.attained;
-        std::vector<std::string> weak = k.uncertified();
-        for (const std::string& id : F.uncertified()) weak.push_back(id);
-        ConditionPair pair;
-        step("O9.bound (9')");
-        pair.bound = resting_on(bound_certificate(sys, config, k, form, recording(b, "C.O9.bound.robust")), weak);
-        if (wanted("C.O9.bound.robust")) out.push_back(*pair.bound);
-        step("O10.adequacy (10')");
-        pair.adequacy =
-            resting_on(adequacy_certificate(sys, config, k, form, recording(b, "C.O10.adequacy.robust")), weak);
-        if (wanted("C.O10.adequacy.robust")) out.push_back(*pair.adequacy);
-        corrected = pair;
-      } else {
-        ArgumentForm form;
-        form.robust = true;
-        const char* why = "no proven force bound F (C.O9.force has no finite upper end): not attempted";
-        if (wanted(form.bound_id()))
-          out.push_back(without_constants(sys, form.bound_id(), form.eq9(), {PaperItem::Eq9}, form.bound_claim(), why));
-        if (wanted(form.adequacy_id()))
-          out.push_back(
-              without_constants(sys, form.adequacy_id(), form.eq10(), {PaperItem::Eq10}, form.adequacy_claim(), why));
-      }
-    }
-  }
-  if (wanted("C.O10.decrease")) {
-    if (pending_runs(b) > conditions_mark) return out;  // composed from (9) and (10)
-    step("O10.decrease");
-    out.push_back(decrease_certificate(sys, paper, corrected, recording(b, "C.O10.decrease"), searched.decrease_point));
-  }
-  return out;
+  const TrajectoryOptions no_trajectory;
+  CertifyContext c(sys, config, searched, no_trajectory, progress, boxes, ledger, recorder);
+  return run_certificates(c, CertificateFamily::Stability, only);
 }
-
 }  // namespace afsmc::certify

@@ -51,13 +51,12 @@ SearchedConstants searched_constants(const std::vector<Evidence>& searched);
 
 using Progress = std::function<void(const std::string&)>;
 
-// All in the order above; `only` (ids) restricts the evidence returned, and the runs to those and the
-// constants they need (C.O9.bound and C.O10.adequacy need C.O5.mu, C.O9.beta1, C.O9.beta2; their (9′), (10′)
-// C.O9.force too; C.O10.decrease all of them). Throws
-// InputError (certify_config.hpp: validate) for a budget out of range or an unknown id in `only`.
-// `ledger`: a campaign shared by N shards (certify/shared_run.hpp); while any of its runs is pending the
-// evidence is incomplete and only the ledger's new entries count. `recorder`: every run's proof log, under
-// its certificate's id (certify/proof_log.hpp; unsharded runs only).
+// All in the order above (certificate_registry.hpp); `only` (ids) restricts the evidence returned, and the runs to
+// those and the constants they need (C.O9.bound and C.O10.adequacy need C.O5.mu, C.O9.beta1, C.O9.beta2; their (9′),
+// (10′) C.O9.force too; C.O10.decrease all of them). Throws InputError (certify_config.hpp: validate) for a budget out
+// of range or an unknown id in `only`. `ledger`: a campaign shared by N shards (certify/shared_run.hpp); while any of
+// its runs is pending the evidence is incomplete and only the ledger's new entries count. `recorder`: every run's proof
+// log, under its certificate's id (certify/proof_log.hpp; unsharded runs only).
 std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const CertifyConfig& config,
                                           const SearchedConstants& searched, const Progress& progress = {},
                                           const std::vector<std::string>& only = {}, const ProgressFn& boxes = {},
@@ -66,8 +65,5 @@ std::vector<Evidence> certify_obligations(const proofs::ProofSystem& sys, const 
 // The region has a force the print's (9) leaves out (f_ext ≢ 0, or a plant that is not the nominal model):
 // the corrected theorem's certificates are made.
 bool region_has_force(const proofs::ProofSystem& sys);
-
-// The ids certify_obligations returns, in order.
-const std::vector<std::string>& certificate_ids();
 
 }  // namespace afsmc::certify

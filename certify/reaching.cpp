@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "certify/budget.hpp"
+#include "certify/certificate_registry.hpp"
+#include "certify/certificate_runs.hpp"
 #include "certify/evidence_names.hpp"
 #include "certify/problems_reaching.hpp"
 #include "certify/region_enclosure.hpp"
@@ -118,11 +121,6 @@ void judge_rates(Evidence& e, const Rates& r, const char* where) {
 }  // namespace
 
 std::string invariance_section(double scale) { return "R.invariant@" + bits_hex(scale); }
-
-const std::vector<std::string>& trajectory_certificate_ids() {
-  static const std::vector<std::string> ids{"R.reaching", "R.invariant", "R.settling", "R.sampled"};
-  return ids;
-}
 
 Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set,
                                 const ProgressFn& box_progress, proofs::SearchLedger* ledger, ProofRecorder* recorder,
@@ -267,130 +265,141 @@ Evidence settling_certificate(const proofs::ProofSystem& sys, const CertifyConfi
   return st;
 }
 
-TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const CertifyConfig& c, const Progress& progress,
-                                       const TrajectoryOptions& options, const ProgressFn& boxes,
-                                       proofs::SearchLedger* ledger, ProofRecorder* recorder) {
-  validate(c);
-  const ProgressFn runs = prefixed(boxes, "certify: ");
-  auto step = [&](const std::string& what) {
-    if (progress) progress("certify: " + what);
-  };
-  TrajectorySets out;
-  out.settling = unproven_settling(sys.controller);
-  out.settling_bound = kNaN;
+// The runs of certificate_registry()'s trajectory certificates (certify/certificate_runs.hpp).
 
-  // The certificates are about a sliding mode controller with a boundary layer (sat, tanh): for CTC there is
-  // no sliding condition, for sign switching no layer to reach. Fail closed: INCONCLUSIVE, not run.
-  const bool switching =
-      control::is_eq3_law(sys.controller.kind) && sys.controller.switching.kind != control::Switching::Sign;
-  if (!switching) {
-    for (const std::string& id : trajectory_certificate_ids()) {
-      Evidence e = make(sys, id, "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
-                        "needs a sliding mode controller with a boundary layer");
-      e.worst = kNaN;
-      e.notes.push_back("not applicable: needs kind afsmc or smc with sat or tanh switching; not attempted");
-      out.evidence.push_back(e);
-    }
-    return out;
-  }
+namespace {
 
-  // R.reaching over the proof region.
-  step("R.reaching");
-  Evidence reach = make(sys, "R.reaching", "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
+// The certificates are about a sliding mode controller with a boundary layer (sat, tanh): for CTC there is
+// no sliding condition, for sign switching no layer to reach. Fail closed: INCONCLUSIVE, not run.
+std::optional<Evidence> not_applicable(const Certificate& self, const proofs::ProofSystem& sys) {
+  if (control::is_eq3_law(sys.controller.kind) && sys.controller.switching.kind != control::Switching::Sign)
+    return std::nullopt;
+  Evidence e = make(sys, self.id, self.equation, {PaperItem::Eq3, PaperItem::Eq7},
+                    "needs a sliding mode controller with a boundary layer");
+  e.worst = kNaN;
+  e.notes.push_back("not applicable: needs kind afsmc or smc with sat or tanh switching; not attempted");
+  return e;
+}
+
+// R.invariant where the region's |q̇| bound leaves no room for B at scale 1. Not a verdict on the controller:
+// the region is too small to hold the set. Say what would hold it.
+Evidence no_room_for_set(const Certificate& self, const proofs::ProofSystem& sys, double k_hi) {
+  Evidence inv = make(sys, self.id, self.equation, {PaperItem::Eq3, PaperItem::Eq7},
+                      "a forward-invariant box B containing the boundary layer");
+  const Vec3<double> needed = error_rate_bound(sys.controller, scaled_set(sys.controller, 1.0));
+  inv.worst_label = "largest scale of B that the region's |qdot| bound admits (B contains the layer from scale 1)";
+  inv.worst = k_hi;
+  inv.tolerance = 1.0;
+  inv.notes.push_back("the region's |qdot| bound leaves no room for B at scale 1 (largest scale " +
+                      std::to_string(k_hi) + "): widen region.qd_max to at least [" + std::to_string(needed[0]) + ", " +
+                      std::to_string(needed[1]) + ", " + std::to_string(needed[2]) +
+                      "] (the |e_dot| bound of B at scale 1) or narrow phi");
+  return inv;
+}
+
+}  // namespace
+
+std::vector<Evidence> run_reaching(const Certificate& self, CertifyContext& c) {
+  if (std::optional<Evidence> e = not_applicable(self, c.sys)) return {*e};
+  c.step("R.reaching");
+  Evidence reach = make(c.sys, self.id, self.equation, {PaperItem::Eq3, PaperItem::Eq7},
                         "per joint, s_i sdot_i <= -eta_i |s_i| where |s_i| >= phi_i over the region, eta_i > 0 proven");
-  Budget b = budget_of(c, runs, ledger);
-  b.recorder = recorder;
-  b.certificate = "R.reaching";
-  const Rates region_rates = sliding_rates(reach, sys, c, region_box(sys.region), "eta", b);
+  Budget b = c.budget;
+  b.certificate = self.id;
+  const Rates region_rates = sliding_rates(reach, c.sys, c.config, region_box(c.sys.region), "eta", b);
   judge_rates(reach, region_rates, "over the region outside the layer");
-  out.evidence.push_back(reach);
+  return {reach};
+}
 
-  // R.invariant: bisection on the scale of B between 1 (B ⊇ the layer) and the q̇ bound's limit.
-  step("R.invariant (scale search)");
-  const double k_hi = largest_scale(sys.controller, sys.region);
+// Bisection on the scale of B between 1 (B ⊇ the layer) and the q̇ bound's limit. In a shared campaign each
+// attempt decides the next: the walk stops at one with a run pending (certify/shared_run.hpp).
+std::vector<Evidence> run_invariant(const Certificate& self, CertifyContext& c) {
+  if (std::optional<Evidence> e = not_applicable(self, c.sys)) return {*e};
+  c.step("R.invariant (scale search)");
+  const double k_hi = largest_scale(c.sys.controller, c.sys.region);
   std::vector<std::string> tried;
-  // In a shared campaign each attempt decides the next: the walk stops at one with a run pending
-  // (certify/shared_run.hpp); the evidence is then incomplete and only the ledger's new entries count.
   auto attempt = [&](double k) {
-    const std::size_t mark = pending_runs(b);
-    const Evidence e =
-        invariance_certificate(sys, c, scaled_set(sys.controller, k), runs, ledger, recorder, invariance_section(k));
-    if (pending_runs(b) > mark) throw PendingStep{};
+    const std::size_t mark = pending_runs(c.budget);
+    const Evidence e = invariance_certificate(c.sys, c.config, scaled_set(c.sys.controller, k), c.runs, c.budget.ledger,
+                                              c.budget.recorder, invariance_section(k));
+    if (pending_runs(c.budget) > mark) throw PendingStep{};
     std::ostringstream n;
     n.precision(6);
     n << "scale " << k << ": " << to_string(e.verdict) << " (" << e.figures.at("boxes") << " boxes)";
     tried.push_back(n.str());
-    step(n.str());
+    c.step(n.str());
     return e;
   };
+  if (!(k_hi >= 1.0)) return {no_room_for_set(self, c.sys, k_hi)};
   Evidence inv;
   try {
-    if (!(k_hi >= 1.0)) {
-      inv = make(sys, "R.invariant", "eqs. (3), (7)", {PaperItem::Eq3, PaperItem::Eq7},
-                 "a forward-invariant box B containing the boundary layer");
-      // Not a verdict on the controller: the region is too small to hold the set. Say what would hold it.
-      const Vec3<double> needed = error_rate_bound(sys.controller, scaled_set(sys.controller, 1.0));
-      inv.worst_label = "largest scale of B that the region's |qdot| bound admits (B contains the layer from scale 1)";
-      inv.worst = k_hi;
-      inv.tolerance = 1.0;
-      inv.notes.push_back("the region's |qdot| bound leaves no room for B at scale 1 (largest scale " +
-                          std::to_string(k_hi) + "): widen region.qd_max to at least [" + std::to_string(needed[0]) +
-                          ", " + std::to_string(needed[1]) + ", " + std::to_string(needed[2]) +
-                          "] (the |e_dot| bound of B at scale 1) or narrow phi");
-    } else {
-      inv = attempt(k_hi);
-      if (!(inv.verdict == Verdict::Pass && inv.strength == Strength::Certified)) {
-        Evidence lo = attempt(1.0);
-        if (lo.verdict == Verdict::Pass && lo.strength == Strength::Certified) {
-          double a = 1.0, z = k_hi;
-          for (int s = 0; s < options.bisection_steps; ++s) {
-            const double m = 0.5 * (a + z);
-            Evidence em = attempt(m);
-            if (em.verdict == Verdict::Pass && em.strength == Strength::Certified) {
-              a = m;
-              lo = std::move(em);
-            } else {
-              z = m;
-            }
+    inv = attempt(k_hi);
+    if (!certified_pass(inv)) {
+      Evidence lo = attempt(1.0);
+      if (certified_pass(lo)) {
+        double a = 1.0, z = k_hi;
+        for (int s = 0; s < c.trajectory.bisection_steps; ++s) {
+          const double m = 0.5 * (a + z);
+          Evidence em = attempt(m);
+          if (certified_pass(em)) {
+            a = m;
+            lo = std::move(em);
+          } else {
+            z = m;
           }
-          lo.notes.push_back("scale search: largest certified scale " + std::to_string(a) + "; not certified at " +
-                             std::to_string(z));
         }
-        inv = std::move(lo);
+        lo.notes.push_back("scale search: largest certified scale " + std::to_string(a) + "; not certified at " +
+                           std::to_string(z));
       }
-      inv.figures["largest_scale"] = k_hi;
-      for (const std::string& t : tried) inv.notes.push_back("scale search: " + t);
+      inv = std::move(lo);
     }
   } catch (const PendingStep&) {
-    return out;
+    return {};
   }
-  out.set_certified = inv.verdict == Verdict::Pass && inv.strength == Strength::Certified;
-  if (out.set_certified) out.set = scaled_set(sys.controller, inv.figures.at("scale"));
-  out.evidence.push_back(inv);
+  inv.figures["largest_scale"] = k_hi;
+  for (const std::string& t : tried) inv.notes.push_back("scale search: " + t);
+  c.sets.set_certified = certified_pass(inv);
+  if (c.sets.set_certified) c.sets.set = scaled_set(c.sys.controller, inv.figures.at("scale"));
+  return {inv};
+}
 
-  // R.settling from B.
-  step("R.settling");
-  SettlingBound sb;
-  if (out.set_certified) {
-    const std::size_t mark = pending_runs(b);
-    out.evidence.push_back(settling_certificate(
-        sys, c, out.set, "the paper: settling under 0.5 s, from the Section 4 initial state far outside B", sb, runs,
-        ledger, recorder));
-    if (pending_runs(b) > mark) return out;  // R.sampled needs eta over B
-    out.settling = sb.inputs;
-    out.band = sb.band;
-    out.settling_bound = sb.bound;
-  } else {
-    Evidence st = settling_evidence(sys);
+std::vector<Evidence> run_settling(const Certificate& self, CertifyContext& c) {
+  if (std::optional<Evidence> e = not_applicable(self, c.sys)) return {*e};
+  c.step("R.settling");
+  if (!c.sets.set_certified) {
+    Evidence st = settling_evidence(c.sys);
     st.notes.push_back("no certified set B (R.invariant): not attempted");
-    out.evidence.push_back(st);
+    return {st};
   }
+  SettlingBound sb;
+  const std::size_t mark = pending_runs(c.budget);
+  Evidence st = settling_certificate(c.sys, c.config, c.sets.set,
+                                     "the paper: settling under 0.5 s, from the Section 4 initial state far outside B",
+                                     sb, c.runs, c.budget.ledger, c.budget.recorder);
+  if (pending_runs(c.budget) > mark) return {st};  // R.sampled needs eta over B
+  c.sets.settling = sb.inputs;
+  c.sets.band = sb.band;
+  c.sets.settling_bound = sb.bound;
+  return {st};
+}
 
-  // R.sampled: the same sliding condition under the controller's zero-order hold (certify/sampled_data.hpp).
-  step("R.sampled");
-  out.evidence.push_back(
-      sampled_data_certificate(sys, c, out, options.sample_time, options.continuous, runs, ledger, recorder));
-  return out;
+// The same sliding condition under the controller's zero-order hold (certify/sampled_data.hpp).
+std::vector<Evidence> run_sampled(const Certificate& self, CertifyContext& c) {
+  if (std::optional<Evidence> e = not_applicable(self, c.sys)) return {*e};
+  c.step("R.sampled");
+  return {sampled_data_certificate(c.sys, c.config, c.sets, c.trajectory.sample_time, c.trajectory.continuous, c.runs,
+                                   c.budget.ledger, c.budget.recorder)};
+}
+
+TrajectorySets certify_trajectory_sets(const proofs::ProofSystem& sys, const CertifyConfig& config,
+                                       const Progress& progress, const TrajectoryOptions& options,
+                                       const ProgressFn& boxes, proofs::SearchLedger* ledger, ProofRecorder* recorder) {
+  const SearchedConstants none;
+  CertifyContext c(sys, config, none, options, progress, boxes, ledger, recorder);
+  c.sets.settling = unproven_settling(sys.controller);
+  c.sets.settling_bound = kNaN;
+  c.sets.evidence = run_certificates(c, CertificateFamily::Trajectory);
+  return c.sets;
 }
 
 }  // namespace afsmc::certify

@@ -65,8 +65,6 @@ Evidence settling_certificate(const proofs::ProofSystem& sys, const CertifyConfi
                               const std::string& context, SettlingBound& bound, const ProgressFn& boxes = {},
                               proofs::SearchLedger* ledger = nullptr, ProofRecorder* recorder = nullptr);
 
-const std::vector<std::string>& trajectory_certificate_ids();
-
 // The proof recorder's section of R.invariant's attempt at `scale` (the certificate is the attempt whose scale
 // its figure "scale" names).
 std::string invariance_section(double scale);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/load_study.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "common/progress.hpp"
@@ -22,7 +23,7 @@ struct BaselineOptions {
 };
 
 int run_baseline(const BaselineOptions& o) {
-  const study::Study s = study::load_study_or_default(o.config);
+  const study::Study s = load_study(o.config);
   check_writable(o.out);  // before minutes of computing
   reports::CollectOptions collect;
   collect.tuning = false;  // not gating: nothing a later gate compares

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
@@ -200,7 +201,7 @@ int run_check(const CheckOptions& o) {
   const int threads = static_cast<int>(parse_optional_integer(o.threads, "--threads", 0, 1024).value_or(0));
   if (!o.from.empty()) return check_from(o);
   if (!o.out.empty() && o.shard.empty()) throw InputError("--out", "is the part file of --shard: give --shard K/N");
-  const study::Study s = study::load_study_or_default(o.config);  // InputError -> exit 2
+  const study::Study s = load_study(o.config);  // InputError -> exit 2
   const int cases = static_cast<int>(
       parse_optional_integer(o.cases, "--cases", 1, std::numeric_limits<int>::max()).value_or(s.properties.cases));
   const std::uint64_t seed = o.seed ? parse_seed(*o.seed, "--seed") : s.properties.seed;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/load_study.hpp"
 #include "common/errors.hpp"
 #include "study/load.hpp"
 
@@ -17,7 +18,7 @@ struct ConfigOptions {
 };
 
 int run_config(const ConfigOptions& o) {
-  const study::Study s = study::load_study_or_default(o.config);  // InputError -> exit 2, IoError -> exit 4
+  const study::Study s = load_study(o.config);  // InputError -> exit 2, IoError -> exit 4
   if (o.print) {
     std::cout << study::to_toml(s);
     return kExitOk;

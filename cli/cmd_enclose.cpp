@@ -15,6 +15,7 @@
 
 #include "certify/reaching.hpp"
 #include "cli/command.hpp"
+#include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
@@ -27,9 +28,8 @@
 #include "reports/claims.hpp"
 #include "reports/collect.hpp"
 #include "reports/gating_groups.hpp"
+#include "reports/study_systems.hpp"
 #include "study/load.hpp"
-#include "study/proof_system.hpp"
-#include "study/trajectory_options.hpp"
 
 namespace afsmc::cli {
 namespace {
@@ -44,7 +44,7 @@ struct EncloseOptions {
 enclose::SetToMeet certified_set(const study::Study& s, const enclose::LoopSpec& loop,
                                  const enclose::EnclosureOptions& o) {
   const certify::TrajectorySets sets =
-      certify::certify_trajectory_sets(study::proof_system(s), s.certify, {}, study::trajectory_options(s));
+      certify::certify_trajectory_sets(reports::proof_system(s), s.certify, {}, reports::trajectory_options(s));
   bool sampled = false;
   for (const Evidence& e : sets.evidence)
     if (e.id == "R.sampled") sampled = e.verdict == Verdict::Pass && e.strength == Strength::Certified;
@@ -79,7 +79,7 @@ double end_width(const enclose::EnclosureResult& r) {
 }
 
 int run_enclose(const EncloseOptions& o) {
-  const study::Study s = study::load_study_or_default(o.config);
+  const study::Study s = load_study(o.config);
   const sim::Scenario& sc = study::find_scenario(s, o.scenario);
   const enclose::LoopSpec loop = enclose::loop_spec(s, sc);
   if (s.integrator.mode != sim::Mode::SampledData)

@@ -16,6 +16,7 @@
 
 #include "certify/point_conditions.hpp"
 #include "cli/command.hpp"
+#include "cli/load_study.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "common/fnv1a.hpp"
@@ -24,8 +25,8 @@
 #include "common/text.hpp"
 #include "proofs/region_point.hpp"
 #include "reports/evidence_from_json.hpp"
+#include "reports/study_systems.hpp"
 #include "study/load.hpp"
-#include "study/proof_system.hpp"
 
 namespace afsmc::cli {
 namespace {
@@ -133,7 +134,7 @@ int run_eval(const EvalOptions& o) {
   if (!o.results.empty() && o.from_evidence.empty()) throw InputError("--results", "is read for --from-evidence ID");
   std::vector<double> x;
   std::optional<proofs::Constants> k;
-  const study::Study s = study::load_study_or_default(o.config);
+  const study::Study s = load_study(o.config);
   std::string source;
   if (!o.from_evidence.empty()) {
     FromEvidence fe = from_results(o.results, o.from_evidence);
@@ -154,7 +155,7 @@ int run_eval(const EvalOptions& o) {
     const auto c = parse_pairs(o.constants, "--constants", {"beta1", "beta2", "mu"}, true);
     k = proofs::Constants{c.at("beta1"), c.at("beta2"), c.at("mu")};
   }
-  const proofs::ProofSystem sys = study::proof_system(s);
+  const proofs::ProofSystem sys = reports::proof_system(s);
   const certify::PointEvaluation ev = certify::evaluate_at(sys, x, k);
   if (!ev.ok) throw ModelError("the plant's M(q) at the point is not regular and positive definite: no closed loop");
   int violated = 0;

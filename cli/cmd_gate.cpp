@@ -12,6 +12,7 @@
 
 #include "cli/command.hpp"
 #include "cli/continue_round.hpp"
+#include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
@@ -24,7 +25,6 @@
 #include "reports/gate.hpp"
 #include "reports/proof_log_citations.hpp"
 #include "study/load.hpp"
-#include "study/validate.hpp"
 
 namespace afsmc::cli {
 namespace {
@@ -54,7 +54,7 @@ std::vector<std::string> parse_id_list(const std::string& text, const std::strin
     if (comma == std::string::npos) break;
     at = comma + 1;
   }
-  study::validate_required_certificates(ids, option);
+  certify::validate_certificate_ids(ids, option);
   return ids;
 }
 
@@ -77,7 +77,7 @@ int run_gate(const GateCliOptions& o) {
   // Bad input first, before minutes of computing: the campaign or the configuration, and the baseline.
   std::optional<reports::CampaignPart> part;
   if (!o.from.empty()) part = reports::read_merged_part(o.from, "gate");
-  study::Study s = part ? reports::campaign_study(part->header) : study::load_study_or_default(o.config);
+  study::Study s = part ? reports::campaign_study(part->header) : load_study(o.config);
   if (o.require_certified) s.gate.require_certified = parse_id_list(*o.require_certified, "--require-certified");
   std::optional<reports::Baseline> baseline;
   if (!o.baseline.empty()) {

@@ -15,13 +15,13 @@
 
 #include "certify/margins.hpp"
 #include "cli/command.hpp"
+#include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
 #include "common/progress.hpp"
+#include "reports/study_systems.hpp"
 #include "study/load.hpp"
-#include "study/proof_system.hpp"
-#include "study/trajectory_options.hpp"
 
 namespace afsmc::cli {
 namespace {
@@ -58,7 +58,7 @@ void print_margins(const study::Study& s, const std::vector<Evidence>& ev) {
 }
 
 int run_margins(const MarginsOptions& o) {
-  const study::Study s = study::load_study_or_default(o.config);
+  const study::Study s = load_study(o.config);
   certify::MarginOptions m;
   if (o.expansions) m.expansions = static_cast<int>(parse_integer(*o.expansions, "--expansions", 0, 10));
   if (o.bisections) m.bisections = static_cast<int>(parse_integer(*o.bisections, "--bisections", 0, 20));
@@ -71,7 +71,7 @@ int run_margins(const MarginsOptions& o) {
     throw InputError("scenarios", "no scenario has a disturbance: there is no bound to scale (M.disturbance_scale)");
   ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   const std::vector<Evidence> ev = certify::certified_margins(
-      study::proof_system(s), s.certify, study::trajectory_options(s), m, reporter.stage_callback());
+      reports::proof_system(s), s.certify, reports::trajectory_options(s), m, reporter.stage_callback());
   reporter.clear();
   if (o.json) {
     nlohmann::json j;

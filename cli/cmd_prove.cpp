@@ -14,6 +14,7 @@
 
 #include "cli/command.hpp"
 #include "cli/continue_round.hpp"
+#include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
@@ -119,7 +120,7 @@ int run_prove(const ProveOptions& o) {
                      "--no-certify");
   std::optional<reports::CampaignPart> part;
   if (!o.from.empty()) part = reports::read_merged_part(o.from, "prove");
-  study::Study s = part ? reports::campaign_study(part->header) : study::load_study_or_default(o.config);
+  study::Study s = part ? reports::campaign_study(part->header) : load_study(o.config);
   if (o.starts)
     s.proof.starts = static_cast<int>(parse_integer(*o.starts, "--starts", 1, std::numeric_limits<int>::max()));
   if (o.seed) s.proof.seed = parse_seed(*o.seed, "--seed");

@@ -14,13 +14,14 @@
 #include "certify/entry_time.hpp"
 #include "certify/gain_search.hpp"
 #include "cli/command.hpp"
+#include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
 #include "common/progress.hpp"
+#include "reports/study_systems.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
-#include "study/proof_system.hpp"
 
 namespace afsmc::cli {
 namespace {
@@ -68,7 +69,7 @@ void print_reach(const study::Study& s, const certify::GainSearch& g) {
 }
 
 int run_reach(const ReachOptions& o) {
-  const study::Study s = study::load_study_or_default(o.config);
+  const study::Study s = load_study(o.config);
   const sim::Scenario& sc = study::find_scenario(s, o.scenario);
   if (sc.trajectory.kind != control::TrajectoryKind::Constant)
     throw InputError("--scenario", "needs a scenario with a constant target (trajectory.kind = \"constant\"); \"" +
@@ -81,7 +82,7 @@ int run_reach(const ReachOptions& o) {
   if (o.steps) opt.bisection_steps = static_cast<int>(parse_integer(*o.steps, "--steps", 0, 30));
   const Vec3<double> fext =
       sc.disturbance.kind == control::DisturbanceKind::None ? Vec3<double>::Zero() : sc.disturbance.amplitude;
-  const proofs::ProofSystem sys = study::proof_system(s);
+  const proofs::ProofSystem sys = reports::proof_system(s);
   ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   certify::GainSearch g = certify::search_gains(sys, s.certify, sc.trajectory.target, sc.q0, sc.qd0, fext, opt,
                                                 reporter.stage_callback(), reporter.callback());

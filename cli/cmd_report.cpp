@@ -12,6 +12,7 @@
 
 #include "cli/command.hpp"
 #include "cli/continue_round.hpp"
+#include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
@@ -97,7 +98,7 @@ int run_report(const ReportOptions& o) {
     render.command =
         "afsmc report" + (o.config.empty() ? std::string() : " --config " + o.config) + (o.quick ? " --quick" : "");
   }
-  const study::Study s = study::load_study_or_default(o.config);
+  const study::Study s = load_study(o.config);
   if (!o.shard.empty()) {
     const ShardSpec shard = parse_shard(o.shard);
     const std::size_t units = reports::write_shard_part(o.out, "report", s, collect, render, shard);

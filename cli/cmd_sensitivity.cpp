@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
@@ -51,7 +52,7 @@ std::string line_of(const Evidence& e) {
 }
 
 int run_sensitivity(const SensitivityCliOptions& o) {
-  const study::Study s = study::load_study_or_default(o.config);
+  const study::Study s = load_study(o.config);
   sensitivity::CampaignOptions co;
   if (o.seed) co.seed = parse_seed(*o.seed, "--seed");
   co.only = split_ids(o.only);

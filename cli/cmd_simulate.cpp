@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
@@ -227,7 +228,7 @@ int run_simulate(const SimulateOptions& o) {
   if ((!o.shard.empty() || !o.out.empty()) && !o.monte_carlo)
     throw InputError("--shard", "shards a Monte Carlo campaign: give --monte-carlo N");
   if (!o.out.empty() && o.shard.empty()) throw InputError("--out", "is the part file of --shard: give --shard K/N");
-  const study::Study s = study::load_study_or_default(o.config);
+  const study::Study s = load_study(o.config);
   const sim::Scenario& sc = study::find_scenario(s, o.scenario, "--scenario");
   control::ControllerConfig cc = s.controller;
   if (!o.controller.empty()) cc.kind = parse_kind(o.controller);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
@@ -35,7 +36,7 @@ struct TuneCliOptions {
 };
 
 int run_tune(const TuneCliOptions& o) {
-  study::Study s = study::load_study_or_default(o.config);
+  study::Study s = load_study(o.config);
   tuning::TuneOptions to;
   std::string budget_text = "tuning.evaluations = " + std::to_string(s.tuning.evaluations);
   if (o.budget) {

@@ -17,8 +17,8 @@
 #include "reports/gating_groups.hpp"
 #include "reports/guarded_group.hpp"
 #include "reports/json_fields.hpp"
+#include "reports/study_systems.hpp"
 #include "study/load.hpp"
-#include "study/trajectory_options.hpp"
 
 namespace afsmc::reports {
 namespace {
@@ -163,7 +163,7 @@ std::vector<Evidence> trajectory_certificates(const study::Study& s, const Colle
                        [&] {
                          return EvidenceGroup{
                              "certificates", "Certified enclosures", false,
-                             certify::certify_trajectory_sets(sys, s.certify, progress, study::trajectory_options(s),
+                             certify::certify_trajectory_sets(sys, s.certify, progress, reports::trajectory_options(s),
                                                               boxes, ledger, ledger ? nullptr : o.recorder)
                                  .evidence};
                        })

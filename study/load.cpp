@@ -28,7 +28,7 @@ toml::table parse_toml(std::string_view text, const std::string& source_name) {
 
 }  // namespace
 
-Study parse_study(std::string_view toml_text, const std::string& source_name) {
+Study parse_study(std::string_view toml_text, const std::string& source_name, const StudyCheck& also) {
   detail::check_toml_limits(toml_text, source_name);
   const toml::table root = parse_toml(toml_text, source_name);
   Study s = default_study();
@@ -38,6 +38,7 @@ Study parse_study(std::string_view toml_text, const std::string& source_name) {
   reader.finish();
   try {
     validate(s);
+    if (also) also(s);
   } catch (const InputError& e) {
     // Point at the offending value when the file set it (a default has no position).
     const auto it = where.find(e.field());
@@ -48,11 +49,16 @@ Study parse_study(std::string_view toml_text, const std::string& source_name) {
   return s;
 }
 
-Study load_study(const std::string& path) {
-  return parse_study(read_text_file(path, "configuration file", limits::kMaxInputFileBytes), path);
+Study load_study(const std::string& path, const StudyCheck& also) {
+  return parse_study(read_text_file(path, "configuration file", limits::kMaxInputFileBytes), path, also);
 }
 
-Study load_study_or_default(const std::string& path) { return path.empty() ? default_study() : load_study(path); }
+Study load_study_or_default(const std::string& path, const StudyCheck& also) {
+  if (!path.empty()) return load_study(path, also);
+  Study s = default_study();
+  if (also) also(s);
+  return s;
+}
 
 std::string to_toml(const Study& s) {
   detail::TomlNode root;

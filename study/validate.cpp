@@ -5,8 +5,6 @@
 #include <cmath>
 #include <map>
 
-#include "certify/certify.hpp"
-#include "certify/reaching.hpp"
 #include "common/errors.hpp"
 #include "common/field_checks.hpp"
 #include "common/limits.hpp"
@@ -129,20 +127,6 @@ void validate(const RequirementsConfig& c, const std::vector<sim::Scenario>& sce
 
 }  // namespace
 
-void validate_required_certificates(const std::vector<std::string>& ids, const std::string& path) {
-  std::vector<std::string> known = certify::certificate_ids();
-  for (const auto& id : certify::trajectory_certificate_ids()) known.push_back(id);
-  std::string allowed;
-  for (const auto& k : known) allowed.append(allowed.empty() ? "" : ", ").append(k);
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    const std::string field = path + "[" + std::to_string(i) + "]";
-    require(std::find(known.begin(), known.end(), ids[i]) != known.end(), field,
-            "unknown certificate id " + quote_input(ids[i]) + " (allowed: " + allowed + ")");
-    require(std::find(ids.begin(), ids.begin() + static_cast<long>(i), ids[i]) == ids.begin() + static_cast<long>(i),
-            field, "duplicate certificate id " + quote_input(ids[i]));
-  }
-}
-
 void validate(const Study& s) {
   require(!s.name.empty(), "name", "must not be empty (it names the study in reports)");
   model::validate(s.plant.params, "plant");
@@ -169,7 +153,6 @@ void validate(const Study& s) {
   certify::validate(s.certify, "certify");
   at_least(s.properties.cases, 1, "properties.cases");
   validate(s.requirements, s.scenarios, "requirements");
-  validate_required_certificates(s.gate.require_certified, "gate.require_certified");
   validate_tuning(s);
 }
 

@@ -26,9 +26,8 @@
 #include "common/special_values.hpp"
 #include "reports/proof_log_citations.hpp"
 #include "reports/proof_logs.hpp"
+#include "reports/study_systems.hpp"
 #include "study/load.hpp"
-#include "study/proof_system.hpp"
-#include "study/trajectory_options.hpp"
 #include "test_helpers.hpp"
 
 using namespace afsmc;
@@ -49,7 +48,7 @@ struct Logs {
 const Logs& default_logs() {
   static const Logs logs = [] {
     Logs l;
-    const proofs::ProofSystem sys = study::proof_system(l.study);
+    const proofs::ProofSystem sys = reports::proof_system(l.study);
     certify::ProofRecorder& rec = *l.recorder;
     std::vector<Evidence>& ev = l.evidence;
     ev = certify::certify_obligations(sys, l.study.certify, certify::SearchedConstants{}, {}, {}, {}, nullptr, &rec);
@@ -312,7 +311,7 @@ TEST_CASE("seeded class, in certify/: a condition on constants that are not cert
   const study::Study s = study::default_study();
   certify::CertifyConfig c = s.certify;
   c.max_boxes = 40;  // too few to close beta2's bracket: C.O9.beta2 stays INCONCLUSIVE
-  const auto ev = certify::certify_obligations(study::proof_system(s), c, certify::SearchedConstants{}, {},
+  const auto ev = certify::certify_obligations(reports::proof_system(s), c, certify::SearchedConstants{}, {},
                                                {"C.O9.beta2", "C.O9.bound", "C.O10.adequacy"});
   auto get = [&](const std::string& id) {
     for (const Evidence& e : ev)
@@ -353,7 +352,7 @@ TEST_CASE("the feedback lemma: Slotine-Li's C.OA.decrease re-checks on Arb, a fo
   // about -2.05 (s = (0, 0, phi_3): -K_D,3 phi^2 - K_3 phi): a form that overstates the decrease tenfold
   // "certifies" below -3, which is false, and the checker must refuse it.
   const proofs::ProofSystem sys =
-      study::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/slotine-li.toml"));
+      reports::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/slotine-li.toml"));
   const certify::Problem right = certify::own_decrease_problem(sys);
   certify::Outcome outcome{};
   const check::RunCheck good = recorded_and_checked(sys, right, -0.3, &outcome);
@@ -386,7 +385,7 @@ TEST_CASE("the mismatch lemma: a deviated, disturbed plant's sliding-rate run re
   // (proven sup about -0.49, attained -0.53 by sampling: tests/test_certify_robust.cpp): the engine's structured
   // form with the mismatch force, re-proven leaf by leaf by the checker's own lemma (check/loop.hpp lemma_force).
   const proofs::ProofSystem sys =
-      study::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/robust.toml"));
+      reports::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/robust.toml"));
   REQUIRE(sys.region.parameter_deviation > 0);
   const certify::Problem p =
       certify::sliding_rate_problem(sys, 0, certify::region_box(sys.region), sys.controller.switching.phi[0], false);
@@ -417,7 +416,7 @@ const RobustLogs& robust_logs() {
     certify::CertifyConfig cfg = st.certify;
     cfg.threads = 2;
     const std::vector<Evidence> ev =
-        certify::certify_obligations(study::proof_system(st), cfg, certify::SearchedConstants{}, {},
+        certify::certify_obligations(reports::proof_system(st), cfg, certify::SearchedConstants{}, {},
                                      {"C.O5.mu", "C.O9.beta1", "C.O9.beta2", "C.O9.force", "C.O9.bound.robust",
                                       "C.O10.adequacy.robust", "C.O10.decrease"},
                                      {}, nullptr, &rec);
@@ -492,7 +491,7 @@ TEST_CASE("the corrected theorem's proof logs re-check on Arb, and an F below C.
 }
 
 TEST_CASE("seeded class: a factored form with a term dropped cannot certify itself", "[check]") {
-  const proofs::ProofSystem sys = study::proof_system(study::default_study());
+  const proofs::ProofSystem sys = reports::proof_system(study::default_study());
   // A corner of the region (q, q_dot, q_dd_des a tenth of their range): the same problem, fewer boxes.
   certify::Box box = certify::region_box(sys.region);
   for (int j : {0, 1, 2, 3, 4, 5, 12, 13, 14}) box.hi[j] = box.lo[j] + 0.1 * (box.hi[j] - box.lo[j]);
@@ -536,7 +535,7 @@ TEST_CASE("seeded class: a factored form with a term dropped cannot certify itse
 }
 
 TEST_CASE("seeded class: an unsound enclosure (a product that drops a corner) is caught by the checker", "[check]") {
-  const proofs::ProofSystem sys = study::proof_system(study::default_study());
+  const proofs::ProofSystem sys = reports::proof_system(study::default_study());
   const certify::Problem right = certify::mass_norm_problem(sys);
   certify::Problem wrong = right;
   wrong.enclose = [right](const certify::Box& b) {
@@ -554,7 +553,7 @@ TEST_CASE("seeded class: an unsound enclosure (a product that drops a corner) is
 }
 
 TEST_CASE("seeded class: our interval type rounding to nearest instead of outward is caught", "[check]") {
-  const proofs::ProofSystem sys = study::proof_system(study::default_study());
+  const proofs::ProofSystem sys = reports::proof_system(study::default_study());
   const certify::Problem right = certify::mass_norm_problem(sys);
   // ||M||_2 on point boxes along q3, each "enclosed" by the double evaluation at the point, rounded to nearest
   // (within half an ulp of the exact value, on either side). The outward enclosure is never caught.
@@ -589,10 +588,10 @@ TEST_CASE("seeded class: our interval type rounding to nearest instead of outwar
 TEST_CASE("seeded class: R.sampled's runs made for half a sample's hold are caught by the hold's consistency",
           "[check][long]") {
   const study::Study s = study::default_study();
-  const proofs::ProofSystem sys = study::proof_system(s);
+  const proofs::ProofSystem sys = reports::proof_system(s);
   certify::ProofRecorder rec;
   const certify::TrajectorySets sets =
-      certify::certify_trajectory_sets(sys, s.certify, {}, study::trajectory_options(s), {}, nullptr, &rec);
+      certify::certify_trajectory_sets(sys, s.certify, {}, reports::trajectory_options(s), {}, nullptr, &rec);
   const auto evidence_of = [&](const std::string& id) -> const Evidence& {
     for (const Evidence& e : sets.evidence)
       if (e.id == id) return e;

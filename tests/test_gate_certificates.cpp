@@ -6,11 +6,11 @@
 
 #include <algorithm>
 
+#include "certify/certificate_registry.hpp"
 #include "common/errors.hpp"
 #include "reports/certificates_text.hpp"
 #include "reports/gate.hpp"
 #include "reports/guarded_group.hpp"
-#include "study/validate.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
@@ -106,15 +106,15 @@ TEST_CASE("the certificates sentence names what is certified and what is not", "
 }
 
 TEST_CASE("require_certified ids are checked: unknown and duplicate ids are bad input naming the entry", "[gate]") {
-  CHECK_NOTHROW(study::validate_required_certificates({"C.O5.mu", "C.O10.decrease"}, "gate.require_certified"));
+  CHECK_NOTHROW(certify::validate_certificate_ids({"C.O5.mu", "C.O10.decrease"}, "gate.require_certified"));
   try {
-    study::validate_required_certificates({"C.O5.mu", "C.O5.nu"}, "gate.require_certified");
+    certify::validate_certificate_ids({"C.O5.mu", "C.O5.nu"}, "gate.require_certified");
     FAIL("accepted an unknown id");
   } catch (const InputError& e) {
     CHECK(e.field() == "gate.require_certified[1]");
   }
   try {
-    study::validate_required_certificates({"C.O5.mu", "C.O5.mu"}, "--require-certified");
+    certify::validate_certificate_ids({"C.O5.mu", "C.O5.mu"}, "--require-certified");
     FAIL("accepted a duplicate id");
   } catch (const InputError& e) {
     CHECK(e.field() == "--require-certified[1]");

@@ -16,8 +16,8 @@
 #include "certify/reaching.hpp"
 #include "common/progress.hpp"
 #include "reports/gating_groups.hpp"
+#include "reports/study_systems.hpp"
 #include "study/load.hpp"
-#include "study/proof_system.hpp"
 #include "test_helpers.hpp"
 
 using afsmc::ProgressReporter;
@@ -41,10 +41,10 @@ std::string certificate_progress(bool enabled, bool trajectory_sets) {
   std::ostringstream out;
   {
     ProgressReporter r(out, enabled, std::chrono::seconds(0));
-    certify::certify_obligations(afsmc::study::proof_system(s), small_budget(), {}, {}, {"C.O5.lambda_min"},
+    certify::certify_obligations(afsmc::reports::proof_system(s), small_budget(), {}, {}, {"C.O5.lambda_min"},
                                  r.callback());
     if (trajectory_sets)
-      certify::certify_trajectory_sets(afsmc::study::proof_system(s), small_budget(), {}, {}, r.callback());
+      certify::certify_trajectory_sets(afsmc::reports::proof_system(s), small_budget(), {}, {}, r.callback());
   }
   return out.str();
 }

@@ -9,7 +9,7 @@
 #include <map>
 #include <sstream>
 
-#include "certify/certify.hpp"
+#include "certify/certificate_registry.hpp"
 #include "study/load.hpp"
 #include "study/schema.hpp"
 #include "study/toml_writer.hpp"
@@ -41,7 +41,7 @@ struct Perturb {
       x.pop_back(), ++fields;
       return;
     }
-    for (const auto& id : certify::certificate_ids())
+    for (const auto& id : certify::all_certificate_ids())
       if (std::find(x.begin(), x.end(), id) == x.end()) {
         x.push_back(id), ++fields;
         return;
