@@ -12,9 +12,11 @@
 #include "certify/evidence_names.hpp"
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
+#include "certify/run_record.hpp"
 #include "certify/shared_run.hpp"
 #include "certify/sliding_rate.hpp"
 #include "common/errors.hpp"
+#include "common/rng.hpp"
 #include "common/special_values.hpp"
 
 namespace afsmc::certify {
@@ -47,22 +49,6 @@ Evidence make(const proofs::ProofSystem& sys, std::string id, std::string equati
   e.region = proofs::describe_region(sys.region) + "; plant " + model::to_string(sys.plant.variant());
   if (on_domain) e.region += "; " + domain_text(sys);
   return e;
-}
-
-void record_run(Evidence& e, const Result& r, const std::string& prefix) {
-  e.samples += r.boxes;
-  e.figures[prefix + "boxes"] = static_cast<double>(r.boxes);
-  e.figures[prefix + "open_boxes"] = static_cast<double>(r.open_boxes);
-  e.figures[prefix + "unevaluable_boxes"] = static_cast<double>(r.unevaluable_boxes);
-  e.figures[prefix + "budget_exhausted"] = r.budget_exhausted ? 1.0 : 0.0;
-  e.figures[prefix + "time_capped"] = r.time_capped ? 1.0 : 0.0;
-  e.solver_status.push_back(prefix + "branch-and-bound: " + to_string(r.outcome) + ", " + std::to_string(r.boxes) +
-                            " boxes, " + std::to_string(r.open_boxes) + " open");
-  if (r.time_capped) e.notes.push_back(prefix + "stopped at the wall-clock cap (certify.max_seconds): INCONCLUSIVE");
-  if (r.budget_exhausted) e.notes.push_back(prefix + "stopped at the box budget (certify.max_boxes)");
-  if (r.unevaluable_boxes > 0)
-    e.notes.push_back(prefix + std::to_string(r.unevaluable_boxes) +
-                      " boxes could not be enclosed (the model refused them)");
 }
 
 void set_point(Evidence& e, const std::vector<double>& x, const std::string& prefix = "") {
@@ -112,14 +98,34 @@ struct SupRun {
   bool closed = true;
   std::vector<double> point;
 };
+// The largest value of any part at a few seeded points of its box in its domain: a lower end of the max over
+// the parts before any run, so that a part whose sup lies below another's is not refined to its own bracket
+// (without a search, the first part would be).
+double sampled_floor(const std::vector<Problem>& problems) {
+  constexpr int kPoints = 32;
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    Rng rng(derive_seed(0x5F100D, k));
+    const Box& box = problems[k].box;
+    std::vector<double> x(box.size());
+    for (int n = 0; n < kPoints; ++n) {
+      for (std::size_t j = 0; j < x.size(); ++j) x[j] = rng.uniform(box.lo[j], box.hi[j]);
+      const PointValue v = problems[k].point(x);
+      if (v.ok && v.in_domain && std::isfinite(v.value)) best = std::max(best, v.value);
+    }
+  }
+  return best;
+}
+
 SupRun sup_of(Evidence& e, const std::vector<Problem>& problems, double tolerance, const Budget& b, double searched) {
   SupRun s;
   s.bracket.searched = searched;
   s.bracket.upper = -std::numeric_limits<double>::infinity();
+  const double sampled = problems.size() > 1 && !std::isfinite(searched) ? sampled_floor(problems) : kNaN;
   for (std::size_t k = 0; k < problems.size(); ++k) {
-    // Each part prunes against the best value attained so far (search or earlier parts): the max over the
-    // parts needs no part refined below it.
-    const double floor = lower_end(searched, s.bracket.attained);
+    // Each part prunes against the best value attained so far (search, sampled points or earlier parts): the
+    // max over the parts needs no part refined below it.
+    const double floor = lower_end(lower_end(searched, sampled), s.bracket.attained);
     const Result r = bracket_sup(problems[k], tolerance, with_role(b, problems[k].name),
                                  std::isfinite(floor) ? floor : -std::numeric_limits<double>::infinity());
     const std::string prefix = problems.size() > 1 ? problems[k].name + "." : "";

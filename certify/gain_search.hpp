@@ -1,5 +1,5 @@
 #pragma once
-// "How far can it reach?" (issue 12): the least switching gains K whose certified forward-invariant set
+// "How far can it reach?": the least switching gains K whose certified forward-invariant set
 // contains a given initial state, for a constant target (evidence R.gain_search).
 //
 // The set B* = {|e_i| ≤ ε_i, |s_i| ≤ σ_i} (certify/trajectory_set.hpp) is fixed by the initial state:

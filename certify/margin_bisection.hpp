@@ -1,5 +1,5 @@
 #pragma once
-// A margin as a bracket of evaluated values (issue 35): the largest value of a scale at which a certified chain
+// A margin as a bracket of evaluated values: the largest value of a scale at which a certified chain
 // still closes (a disturbance scale, a parameter deviation), or the least at which it closes (a gain scale).
 // Each end is a value that was evaluated: `certified` closed there, `open` did not (not closed: refuted, or the
 // budget ran out — `closes` says only whether it closed). Between the ends nothing is claimed; bisection

@@ -1,5 +1,5 @@
 #pragma once
-// Certified margins of the stability chain (issue 35): how far the study's disturbance bound, its plant
+// Certified margins of the stability chain: how far the study's disturbance bound, its plant
 // deviation and its switching gains can move before the chain stops closing, each as a bracket of evaluated
 // values (certify/margin_bisection.hpp). The chain closes at a value when, with the study changed to it, the
 // decrease is certified by composition ((9) and (10), or (9′) and (10′) where the region has a force) and

@@ -14,6 +14,7 @@
 #include "certify/evidence_names.hpp"
 #include "certify/problems_reaching.hpp"
 #include "certify/region_enclosure.hpp"
+#include "certify/run_record.hpp"
 #include "certify/sampled_data.hpp"
 #include "certify/shared_run.hpp"
 #include "certify/sliding_rate.hpp"
@@ -39,16 +40,6 @@ Evidence make(const proofs::ProofSystem& sys, std::string id, std::string equati
   return e;
 }
 
-void record(Evidence& e, const Result& r, const std::string& prefix) {
-  e.samples += r.boxes;
-  e.figures[prefix + ".boxes"] = static_cast<double>(r.boxes);
-  e.figures[prefix + ".open_boxes"] = static_cast<double>(r.open_boxes);
-  e.solver_status.push_back(prefix + ": branch-and-bound " + to_string(r.outcome) + ", " + std::to_string(r.boxes) +
-                            " boxes, " + std::to_string(r.open_boxes) + " open");
-  if (r.time_capped) e.notes.push_back(prefix + ": stopped at the wall-clock cap (certify.max_seconds)");
-  if (r.budget_exhausted) e.notes.push_back(prefix + ": stopped at the box budget (certify.max_boxes)");
-}
-
 // An attempt at a scale with a run pending: the scale search cannot go on in this walk.
 struct PendingStep {};
 
@@ -72,7 +63,7 @@ Rates sliding_rates(Evidence& e, const proofs::ProofSystem& sys, const CertifyCo
     const Problem p = sliding_rate_problem(sys, i, box, sys.controller.switching.phi[i], false);
     // The bracket's tolerance is β2's (certify.beta2_tolerance): ṡ carries λ̇ through the closed loop too.
     const Result r = bracket_sup(p, c.beta2_tolerance, with_role(b, joint_key(prefix, i)));
-    record(e, r, joint_key(prefix, i));
+    record_run(e, r, joint_key(prefix, i) + ".");
     e.figures["boxes"] += static_cast<double>(r.boxes);
     out.proven[i] = -r.upper;  // sup sign(s)ṡ ≤ upper over every leaf, open or closed
     out.attained[i] = -r.attained;
@@ -122,9 +113,10 @@ void judge_rates(Evidence& e, const Rates& r, const char* where) {
 
 std::string invariance_section(double scale) { return "R.invariant@" + bits_hex(scale); }
 
-Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set,
-                                const ProgressFn& box_progress, proofs::SearchLedger* ledger, ProofRecorder* recorder,
-                                const std::string& section) {
+namespace {
+
+// R.invariant's evidence before its runs: the claim, B's figures, the covering box and the reference class.
+Evidence invariance_evidence(const proofs::ProofSystem& sys, const TrajectorySet& set) {
   std::ostringstream claim;
   claim.precision(6);
   claim << "B = {|e_i| <= eps_i, |s_i| <= sigma_i}, eps = " << vec_text(set.epsilon)
@@ -133,7 +125,6 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
         << "|e_i| = eps_i";
   Evidence e =
       make(sys, "R.invariant", "eqs. (3), (7); s = edot + lambda e", {PaperItem::Eq3, PaperItem::Eq7}, claim.str());
-  const Box box = set_box(sys.controller, sys.region, set);
   const Vec3<double> ed = error_rate_bound(sys.controller, set);
   e.figures["scale"] = set.scale;
   for (int i = 0; i < 3; ++i) {
@@ -152,6 +143,16 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
   e.notes.push_back(
       "valid for references with q_des in [q_lo + eps, q_hi - eps], |qd_des_i| <= qd_max_i - edot_max_i "
       "(figures qd_des_max.jointN), |qdd_des| <= the region's bound");
+  return e;
+}
+
+}  // namespace
+
+Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyConfig& c, const TrajectorySet& set,
+                                const ProgressFn& box_progress, proofs::SearchLedger* ledger, ProofRecorder* recorder,
+                                const std::string& section) {
+  Evidence e = invariance_evidence(sys, set);
+  const Box box = set_box(sys.controller, sys.region, set);
   Budget b = budget_of(c, box_progress, ledger);
   b.recorder = recorder;
   b.certificate = section;
@@ -166,7 +167,7 @@ Evidence invariance_certificate(const proofs::ProofSystem& sys, const CertifyCon
                        error_face_problem(sys, i, box, -set.epsilon[i], set.sigma[i]));
     for (const auto& [name, p] : faces) {
       const Result r = prove_below(p, 0.0, with_role(b, name));
-      record(e, r, name);
+      record_run(e, r, name + ".");
       boxes += r.boxes;
       e.figures[name + ".proven_upper"] = r.upper;
       e.figures[name + ".attained"] = r.attained;

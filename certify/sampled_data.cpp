@@ -6,6 +6,7 @@
 #include <memory>
 #include <random>
 #include <sstream>
+#include <utility>
 
 #include "certify/budget.hpp"
 #include "certify/evidence_names.hpp"
@@ -280,10 +281,9 @@ HoldBound hold_bound(const proofs::ProofSystem& sys, const Inputs& in, const Tra
 
 }  // namespace
 
-Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config,
-                                  const TrajectorySets& sets, double sample_time, bool continuous,
-                                  const ProgressFn& box_progress, proofs::SearchLedger* ledger,
-                                  ProofRecorder* recorder) {
+namespace {
+
+Evidence sampled_evidence(const proofs::ProofSystem& sys, double sample_time) {
   Evidence e = make_evidence(
       "R.sampled", "eqs. (1), (3), (7); zero-order hold", {PaperItem::Eq1, PaperItem::Eq3, PaperItem::Eq7},
       "the sliding condition over B survives the controller's zero-order hold: eta_i^B > Ts rho_i, "
@@ -294,8 +294,106 @@ Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyC
   e.worst = kNaN;
   e.tolerance = 0.0;
   e.figures["sample_time"] = sample_time;
-  const bool eta_known = sets.set_certified && sets.settling.eta.allFinite();
-  if (!eta_known) {
+  return e;
+}
+
+// What the hold's bound at the study's Ts rests on: the mass bounds over B's box, the slope of λ in ė and the
+// hold's size (3 x the largest sampled |τ̇|; once more with twice the proven sup when that exceeds it).
+struct HoldAtTs {
+  Inputs in;
+  HoldBound bound;
+  std::size_t boxes = 0;
+};
+HoldAtTs hold_at_sample_time(const proofs::ProofSystem& sys, const TrajectorySets& sets, double sample_time,
+                             const Budget& b) {
+  HoldAtTs h;
+  h.in.box = set_box(sys.controller, sys.region, sets.set);
+  h.in.mass = mass_bounds(sys, h.in.box);
+  if (sys.controller.kind == control::ControllerKind::Afsmc)
+    for (int i = 0; i < 3; ++i)
+      h.in.slope[i] =
+          std::min(control::fuzzy_slope_bound_ed(sys.controller.fuzzy, i),  // global, and over B's box
+                   magnitude_bound(sys, Quantity::LambdaSlope, i, h.in.box, Vec3<double>::Zero(), b, h.boxes));
+  h.in.guess = 3.0 * sampled_torque_rate(sys, h.in.box);
+  h.bound = hold_bound(sys, h.in, sets, sample_time, b);
+  h.boxes += h.bound.boxes;
+  if (h.bound.finite && !h.bound.consistent) {
+    h.in.guess = 2.0 * h.bound.T;
+    h.bound = hold_bound(sys, h.in, sets, sample_time, b);
+    h.boxes += h.bound.boxes;
+  }
+  return h;
+}
+
+// The largest Ts: the linear estimate min_i η_i/ρ_i, checked (with its own hold) at 98 % of it and halved until
+// it passes or falls to the study's Ts. A run left pending stops the walk (certify/shared_run.hpp).
+std::pair<double, double> largest_sample_time(const proofs::ProofSystem& sys, const TrajectorySets& sets,
+                                              double sample_time, HoldAtTs& h, const Budget& b, std::size_t mark) {
+  double estimate = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i)
+    estimate = std::min(estimate, (Interval(sets.settling.eta[i]) / Interval(h.bound.rho[i])).lower());
+  double checked = h.bound.survives() ? sample_time : 0.0;
+  for (double t = 0.98 * estimate; h.bound.survives() && t > sample_time && std::isfinite(t); t *= 0.5) {
+    const HoldBound at = hold_bound(sys, h.in, sets, t, b);
+    if (pending_runs(b) > mark) break;
+    h.boxes += at.boxes;
+    if (at.survives()) {
+      checked = t;
+      break;
+    }
+  }
+  return {estimate, checked};
+}
+
+// eta^B > Ts rho_i for every joint: PASS certified; a bound that is not finite or not self-consistent, or a
+// margin ≤ 0: INCONCLUSIVE (a sufficient condition, never a FAIL).
+void judge_hold(Evidence& e, const proofs::ProofSystem& sys, const TrajectorySets& sets, double sample_time,
+                HoldAtTs& h, const Budget& b, std::size_t mark) {
+  const HoldBound& at_ts = h.bound;
+  if (!h.in.mass.ok || !h.in.slope.allFinite() || !at_ts.finite) {
+    e.verdict = Verdict::Inconclusive;
+    e.notes.push_back("M, M^-1, their rate or the rates along the motion have no finite enclosure over B's box");
+    return;
+  }
+  if (!at_ts.consistent) {
+    e.verdict = Verdict::Inconclusive;
+    e.worst_label = "largest proven sup |taudot_j| / the hold size assumed (<= 1 needed)";
+    e.worst = (at_ts.T.array() / h.in.guess.array()).maxCoeff();
+    e.notes.push_back("the hold's assumed size is not self-consistent at this Ts: the proven sup |taudot| " +
+                      vec_text(at_ts.T) + " exceeds the assumed " + vec_text(h.in.guess) +
+                      " (3 x the sampled largest, then 2 x the proven)");
+    return;
+  }
+  const auto [estimate, checked] = largest_sample_time(sys, sets, sample_time, h, b, mark);
+  e.figures["ts_max_estimate"] = estimate;
+  e.figures["ts_max_checked"] = checked;
+  e.worst_label = "least margin eta_i^B - Ts rho_i at the study's Ts";
+  e.worst = at_ts.margin.minCoeff();
+  std::ostringstream n;
+  n.precision(6);
+  n << "Ts = " << sample_time << " s: margins eta^B - Ts rho = " << vec_text(at_ts.margin)
+    << " (eta^B = " << vec_text(sets.settling.eta) << ", Ts rho = " << vec_text(sample_time * at_ts.rho)
+    << "); largest Ts: estimate " << estimate << " s, checked " << checked << " s";
+  e.notes.push_back(n.str());
+  if (at_ts.survives()) {
+    e.verdict = Verdict::Pass;
+    e.strength = Strength::Certified;
+  } else {
+    e.verdict = Verdict::Inconclusive;
+    e.notes.push_back(
+        "the margin is not positive for every joint: the hold is not shown harmless at this Ts "
+        "(a sufficient condition, so not a FAIL)");
+  }
+}
+
+}  // namespace
+
+Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyConfig& config,
+                                  const TrajectorySets& sets, double sample_time, bool continuous,
+                                  const ProgressFn& box_progress, proofs::SearchLedger* ledger,
+                                  ProofRecorder* recorder) {
+  Evidence e = sampled_evidence(sys, sample_time);
+  if (!(sets.set_certified && sets.settling.eta.allFinite())) {
     e.verdict = Verdict::Inconclusive;
     e.notes.push_back("no certified sliding rate over B (R.invariant, R.settling): not attempted");
     return e;
@@ -316,85 +414,24 @@ Evidence sampled_data_certificate(const proofs::ProofSystem& sys, const CertifyC
         "attempted");
     return e;
   }
-  Inputs in;
-  in.box = set_box(sys.controller, sys.region, sets.set);
-  in.mass = mass_bounds(sys, in.box);
   Budget b = budget_of(config, box_progress, ledger);
   b.recorder = recorder;
   b.certificate = "R.sampled";
   const std::size_t mark = pending_runs(b);
-  std::size_t boxes = 0;
-  if (sys.controller.kind == control::ControllerKind::Afsmc)
-    for (int i = 0; i < 3; ++i)
-      in.slope[i] = std::min(control::fuzzy_slope_bound_ed(sys.controller.fuzzy, i),  // global, and over B's box
-                             magnitude_bound(sys, Quantity::LambdaSlope, i, in.box, Vec3<double>::Zero(), b, boxes));
-  // The hold's size: 3 x the largest sampled |τ̇|; if the proven sup exceeds it, once more with twice that.
-  in.guess = 3.0 * sampled_torque_rate(sys, in.box);
-  HoldBound at_ts = hold_bound(sys, in, sets, sample_time, b);
-  boxes += at_ts.boxes;
-  if (at_ts.finite && !at_ts.consistent) {
-    in.guess = 2.0 * at_ts.T;
-    at_ts = hold_bound(sys, in, sets, sample_time, b);
-    boxes += at_ts.boxes;
-  }
+  HoldAtTs h = hold_at_sample_time(sys, sets, sample_time, b);
   if (pending_runs(b) > mark) return e;  // the largest Ts depends on every bound so far
   for (int i = 0; i < 3; ++i) {
-    e.figures[joint_key("hold_guess_taudot", i)] = in.guess[i];
-    e.figures[joint_key("taudot_max", i)] = at_ts.T[i];
-    e.figures[joint_key("scaled_taudot_max", i)] = at_ts.R[i];
-    e.figures[joint_key("sdot_max", i)] = at_ts.sdot[i];
-    e.figures[joint_key("lambda_slope_ed", i)] = in.slope[i];
-    e.figures[joint_key("rho", i)] = at_ts.rho[i];
-    e.figures[joint_key("margin", i)] = at_ts.margin[i];
+    e.figures[joint_key("hold_guess_taudot", i)] = h.in.guess[i];
+    e.figures[joint_key("taudot_max", i)] = h.bound.T[i];
+    e.figures[joint_key("scaled_taudot_max", i)] = h.bound.R[i];
+    e.figures[joint_key("sdot_max", i)] = h.bound.sdot[i];
+    e.figures[joint_key("lambda_slope_ed", i)] = h.in.slope[i];
+    e.figures[joint_key("rho", i)] = h.bound.rho[i];
+    e.figures[joint_key("margin", i)] = h.bound.margin[i];
   }
-  std::ostringstream n;
-  n.precision(6);
-  if (!in.mass.ok || !in.slope.allFinite() || !at_ts.finite) {
-    e.verdict = Verdict::Inconclusive;
-    e.notes.push_back("M, M^-1, their rate or the rates along the motion have no finite enclosure over B's box");
-  } else if (!at_ts.consistent) {
-    e.verdict = Verdict::Inconclusive;
-    e.worst_label = "largest proven sup |taudot_j| / the hold size assumed (<= 1 needed)";
-    e.worst = (at_ts.T.array() / in.guess.array()).maxCoeff();
-    e.notes.push_back("the hold's assumed size is not self-consistent at this Ts: the proven sup |taudot| " +
-                      vec_text(at_ts.T) + " exceeds the assumed " + vec_text(in.guess) +
-                      " (3 x the sampled largest, then 2 x the proven)");
-  } else {
-    // The largest Ts: the linear estimate min_i η_i/ρ_i, checked (with its own hold) at 98 % of it and halved
-    // until it passes or falls to the study's Ts.
-    double estimate = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < 3; ++i)
-      estimate = std::min(estimate, (Interval(sets.settling.eta[i]) / Interval(at_ts.rho[i])).lower());
-    e.figures["ts_max_estimate"] = estimate;
-    double checked = at_ts.survives() ? sample_time : 0.0;
-    for (double t = 0.98 * estimate; at_ts.survives() && t > sample_time && std::isfinite(t); t *= 0.5) {
-      const HoldBound h = hold_bound(sys, in, sets, t, b);
-      if (pending_runs(b) > mark) break;  // the next Ts depends on this one (certify/shared_run.hpp)
-      boxes += h.boxes;
-      if (h.survives()) {
-        checked = t;
-        break;
-      }
-    }
-    e.figures["ts_max_checked"] = checked;
-    e.worst_label = "least margin eta_i^B - Ts rho_i at the study's Ts";
-    e.worst = at_ts.margin.minCoeff();
-    n << "Ts = " << sample_time << " s: margins eta^B - Ts rho = " << vec_text(at_ts.margin)
-      << " (eta^B = " << vec_text(sets.settling.eta) << ", Ts rho = " << vec_text(sample_time * at_ts.rho)
-      << "); largest Ts: estimate " << estimate << " s, checked " << checked << " s";
-    e.notes.push_back(n.str());
-    if (at_ts.survives()) {
-      e.verdict = Verdict::Pass;
-      e.strength = Strength::Certified;
-    } else {
-      e.verdict = Verdict::Inconclusive;
-      e.notes.push_back(
-          "the margin is not positive for every joint: the hold is not shown harmless at this Ts "
-          "(a sufficient condition, so not a FAIL)");
-    }
-  }
-  e.samples = boxes;
-  e.figures["boxes"] = static_cast<double>(boxes);
+  judge_hold(e, sys, sets, sample_time, h, b, mark);
+  e.samples = h.boxes;
+  e.figures["boxes"] = static_cast<double>(h.boxes);
   e.notes.push_back(
       "scope: B's trajectory class with zero jerk of the reference (at the largest scale: constant targets), "
       "f_ext held within the region's bound; argument: at a first exit from B the path had been in B, "

@@ -23,33 +23,8 @@ struct SlidingRate {
   Vec3<T> edd;  // ë along the motion
 };
 
-// M proven diagonal on the box: every off-diagonal entry exactly 0 (as the Lagrangian model's are).
-template <class T>
-bool proven_diagonal(const Mat3<T>& M) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (i != j && !proofs::exactly_zero(M(i, j))) return false;
-  return true;
-}
-
-// M⁻¹v. Where M is proven diagonal, dividing by M_ii keeps each joint's own inertia only: the cofactor
-// inverse would carry M11(q3) into joints 2 and 3 through det M (measured: η2, η3 proven 4.3 of 8.2 attained).
-template <class T>
-Vec3<T> solve_mass(const Mat3<T>& M, const Vec3<T>& v) {
-  if (!proven_diagonal(M)) return M.inverse() * v;
-  Vec3<T> r;
-  for (int i = 0; i < 3; ++i) r[i] = T(v[i] / M(i, i));
-  return r;
-}
-
-// M⁻¹, diagonal-aware as solve_mass.
-template <class T>
-Mat3<T> inverse_mass(const Mat3<T>& M) {
-  if (!proven_diagonal(M)) return M.inverse();
-  Mat3<T> r = Mat3<T>::Constant(T(0.0));
-  for (int i = 0; i < 3; ++i) r(i, i) = T(T(1.0) / M(i, i));
-  return r;
-}
+using proofs::inverse_mass;
+using proofs::solve_mass;
 
 // The plant is the controller's nominal model: the same variant and parameters, no deviation.
 inline bool plant_is_nominal(const proofs::ProofSystem& sys) {
@@ -62,8 +37,8 @@ inline bool plant_is_nominal(const proofs::ProofSystem& sys) {
 // controller.
 inline bool structured_rate_applies(const proofs::ProofSystem& sys) {
   const control::ControllerConfig& c = sys.controller;
-  return control::is_eq3_law(c.kind) && c.law == control::Law::Derived && sys.plant.variant() == c.nominal_variant &&
-         model::differs_only_in_deviated(sys.plant.parameters(), c.nominal) && sys.config.lambda_rate_with_control;
+  return control::is_eq3_law(c.kind) && c.law == control::Law::Derived && sys.config.lambda_rate_with_control &&
+         proofs::structured_plant(sys.plant, control::nominal_model(c));
 }
 
 template <class T>
@@ -81,18 +56,17 @@ SlidingRate<T> sliding_rate(const proofs::ProofSystem& sys, const proofs::Region
   const control::ControllerConfig& cfg = sys.controller;
   r.lambda = control::controller_lambda(cfg, x.e, x.ed);
   r.s = control::sliding_surface(x.e, x.ed, r.lambda);
-  const bool nominal = plant_is_nominal(sys);
-  const model::Model<T> plant = nominal ? sys.plant.template cast<T>() : proofs::deviated_plant(sys.plant, x.dev);
+  const model::Model<double> nominal = control::nominal_model(cfg);
+  // f_ext, + the mismatch force w of a deviated plant (a = λ∘ė: the derived law)
+  const std::optional<Vec3<T>> force =
+      proofs::structured_disturbance(sys.plant, nominal, x, 1.0, Vec3<T>(r.lambda.cwiseProduct(x.ed)));
+  if (!force) return r;  // structured_rate_applies says it exists
+  const model::Model<T> plant = proofs::plant_is_nominal(sys.plant, nominal, x.dev)
+                                    ? sys.plant.template cast<T>()
+                                    : proofs::deviated_plant(sys.plant, x.dev);
   const Mat3<T> M = plant.M(x.q);
-  Vec3<T> force = x.fext;  // f_ext, + the mismatch force w of a deviated plant (a = λ∘ė: the derived law)
-  if (!nominal) {
-    const std::optional<model::Model<T>> delta = proofs::mismatch_model(sys.plant, control::nominal_model(cfg), x.dev);
-    if (!delta) return r;  // structured_rate_applies says it exists
-    const Vec3<T> a = r.lambda.cwiseProduct(x.ed);
-    force = Vec3<T>(x.fext + proofs::mismatch_force(*delta, x, a));
-  }
-  const Vec3<T> push = control::switching_term(cfg.switching, r.s) - force;  // K∘sw(s) − (f_ext + w)
-  const Vec3<T> accel = solve_mass(M, push);                                 // M⁻¹(K∘sw(s) − (f_ext + w))
+  // M⁻¹(K∘sw(s) − (f_ext + w))
+  const Vec3<T> accel = proofs::structured_accel(M, control::switching_term(cfg.switching, r.s), *force);
   Vec3<T>& edd = r.edd;
   for (int i = 0; i < 3; ++i) edd[i] = T(-(r.lambda[i] * x.ed[i]) - accel[i]);
   r.ok = true;

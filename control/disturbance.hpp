@@ -6,9 +6,8 @@
 //   constant    amplitude
 //   sinusoidal  amplitude∘sin(2π frequency t)
 //   noise       band-limited noise: per joint i, f_i = Σ_k c_ik sin(2π ν_ik t + φ_ik), k = 1..components,
-//               drawn with Rng(derive_seed(seed, i)): weights u_k ~ U[0,1), frequencies ν_ik ~ U[0,
-//               bandwidth), phases φ_ik ~ U[0, 2π); c_ik = amplitude_i u_k / Σ_k u_k, so Σ_k c_ik =
-//               amplitude_i bounds |f_i|. No frequency above `bandwidth`.
+//               the terms of random_sines(seed, i, components, bandwidth, amplitude_i) (trajectory.hpp):
+//               Σ_k c_ik = amplitude_i bounds |f_i|. No frequency above `bandwidth`.
 //   step        amplitude for t ≥ step_time, 0 before.
 // None depends on q or q̇ today; the signature admits state-dependent kinds later.
 #include <vector>

@@ -8,15 +8,15 @@
 //   sinusoidal  q_d = target + A∘sin(2πf t) (about the target).
 //   uncertain   Our definition of the paper's unspecified "uncertain desired trajectory": the sinusoidal
 //               path plus, per joint i, a seeded perturbation p_i(t) = Σ_k a_ik sin(2π ν_ik t + φ_ik)
-//               with k = 1..components, drawn with Rng(derive_seed(seed, i)): weights u_k ~ U[0,1),
-//               frequencies ν_ik ~ U[0, perturbation_bandwidth), phases φ_ik ~ U[0, 2π), amplitudes
-//               a_ik = P_i u_k / Σ_k u_k, so Σ_k a_ik = P_i = perturbation_amplitude_i and |p_i| ≤ P_i.
+//               with k = 1..components, the terms of random_sines(seed, i, components,
+//               perturbation_bandwidth, P_i) below: Σ_k a_ik = P_i = perturbation_amplitude_i, |p_i| ≤ P_i.
 //
 // Bounds a proof can use (exact suprema over t for constant/quintic; sums of the component bounds,
 // hence sound, for the sums of sinusoids):
 //   |q̇_d,i| ≤ qd_bound:   quintic 15/8·|Δ_i|/T; sinusoidal A_i ω_i; uncertain A_i ω_i + Σ_k a_ik 2πν_ik
 //   |q̈_d,i| ≤ qdd_bound:  quintic 10/√3·|Δ_i|/T²; sinusoidal A_i ω_i²; uncertain A_i ω_i² + Σ_k a_ik (2πν_ik)²
 //   (ω_i = 2π f_i; constant: 0).
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -33,6 +33,11 @@ struct Sinusoid {
   double omega = 0.0;  // [rad/s]
   double phase = 0.0;
 };
+
+// Joint `joint`'s random sum of sines, for the uncertain reference and the noise disturbance alike: drawn
+// with Rng(derive_seed(seed, joint)), weights u_k ~ U[0,1), frequencies ν_k ~ U[0, bandwidth) [Hz] (ω = 2πν),
+// phases ~ U[0, 2π); amplitudes amplitude · u_k / Σ u, so that they sum to `amplitude` (≥ 0).
+std::vector<Sinusoid> random_sines(std::uint64_t seed, int joint, int components, double bandwidth, double amplitude);
 
 // The trajectory with its random components drawn once (cheap to evaluate in a simulation loop).
 class Trajectory {

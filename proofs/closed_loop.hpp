@@ -136,8 +136,6 @@ ClosedLoopPoint<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) 
     c.lambda_rate = control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, Vec3<T>(Vec3<T>::Constant(T(0.0))));
   } else if constexpr (std::is_same_v<T, double>) {
     c.lambda_rate = control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, c.edd);
-  } else if constexpr (is_enclosure_v<T>) {
-    c.lambda_rate = dual_part(lD);  // fuzzy_lambda_rate, above
   } else {
     c.lambda_rate = dual_part(lD);
   }

@@ -47,12 +47,17 @@ bool plant_is_nominal(const model::Model<double>& plant, const model::Model<doub
 // so the plant moves as the nominal one would under the disturbance f + w, and every structured form below
 // holds with f + w for f (M the plant's). ΔM, Δh, ΔG are M, h, G of the parameter differences alone (linear in
 // them), not differences of enclosures. The model of those differences; nullopt when anything else differs.
+// Whether the structured forms can hold for this plant at all: the controller's nominal model up to the
+// deviated parameters, the same variant (structured_disturbance decides per point).
+inline bool structured_plant(const model::Model<double>& plant, const model::Model<double>& nominal) {
+  return plant.variant() == nominal.variant() &&
+         model::differs_only_in_deviated(plant.parameters(), nominal.parameters());
+}
+
 template <class T>
 std::optional<model::Model<T>> mismatch_model(const model::Model<double>& plant, const model::Model<double>& nominal,
                                               const std::array<T, kDeviations>& dev) {
-  if (plant.variant() != nominal.variant() ||
-      !model::differs_only_in_deviated(plant.parameters(), nominal.parameters()))
-    return std::nullopt;
+  if (!structured_plant(plant, nominal)) return std::nullopt;
   return model::Model<T>(plant.variant(), model::deviation_difference(plant.parameters(), nominal.parameters(), dev));
 }
 
@@ -93,12 +98,47 @@ bool proven_symmetric(const Mat3<T>& M) {
   return true;
 }
 
-// ë = −a − M⁻¹(τ_sw − f)  (eq. 1 with eq. 3, plant ≡ nominal; u.offset_sign ≠ 0). Eigen's 3×3 inverse is
-// the cofactor formula, as in Model::forward_dynamics.
+// M proven diagonal on the box: every off-diagonal entry exactly 0 (as the Lagrangian model's are).
+template <class T>
+bool proven_diagonal(const Mat3<T>& M) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (i != j && !exactly_zero(M(i, j))) return false;
+  return true;
+}
+
+// M⁻¹v. Where M is proven diagonal, dividing by M_ii keeps each joint's own inertia only: the cofactor
+// inverse would carry M11(q3) into joints 2 and 3 through det M (measured: η2, η3 proven 4.3 of 8.2 attained).
+// Elsewhere Eigen's 3×3 inverse, the cofactor formula as in Model::forward_dynamics.
+template <class T>
+Vec3<T> solve_mass(const Mat3<T>& M, const Vec3<T>& v) {
+  if (!proven_diagonal(M)) return M.inverse() * v;
+  Vec3<T> r;
+  for (int i = 0; i < 3; ++i) r[i] = T(v[i] / M(i, i));
+  return r;
+}
+
+// M⁻¹, diagonal-aware as solve_mass.
+template <class T>
+Mat3<T> inverse_mass(const Mat3<T>& M) {
+  if (!proven_diagonal(M)) return M.inverse();
+  Mat3<T> r = Mat3<T>::Constant(T(0.0));
+  for (int i = 0; i < 3; ++i) r(i, i) = T(T(1.0) / M(i, i));
+  return r;
+}
+
+// The one place eq. (1) meets the law's structure: M q̈ = M(q̈_d + a) + τ_sw − f leaves
+//   q̈ − q̈_d − a = M⁻¹(τ_sw − f),
+// with τ_sw the torque beyond the command (K∘sw(s) for the sliding mode laws) and f the structured disturbance.
+template <class T>
+Vec3<T> structured_accel(const Mat3<T>& M, const Vec3<T>& beyond_command, const Vec3<T>& f) {
+  return solve_mass(M, Vec3<T>(beyond_command - f));
+}
+
+// ë = −a − M⁻¹(τ_sw − f)  (eq. 1 with eq. 3, plant ≡ nominal; u.offset_sign ≠ 0).
 template <class T>
 Vec3<T> structured_edd(const control::ControlOutput<T>& u, const Mat3<T>& M, const Vec3<T>& fext) {
-  const Mat3<T> Minv = M.inverse();
-  const Vec3<T> r = mat_vec(Minv, Vec3<T>(control::torque_beyond_command(u) - fext));
+  const Vec3<T> r = structured_accel(M, control::torque_beyond_command(u), fext);
   Vec3<T> edd;
   for (int i = 0; i < 3; ++i) edd[i] = T(-(u.accel_offset[i] + r[i]));
   return edd;

@@ -46,6 +46,8 @@ struct CollectOptions;
 
 struct CampaignUnits {
   std::map<std::string, nlohmann::json> data;  // by unit key
+  // false: every unit of the campaign (a merge); true: those in `data` only, the others computed.
+  bool partial = false;
   // The proof chain while shards share it in rounds (proofs/search_ledger.hpp): its cells and certificates
   // computed so far. Empty once the chain is a unit of `data`.
   std::map<std::string, std::string> ledger;

@@ -336,9 +336,12 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
 
   const model::Model<double> plant(s.plant.variant, s.plant.params);
 
-  // The units of a merged campaign stand in for the proof chain, the properties and Monte Carlo.
+  // The units of a merged campaign stand in for the proof chain, the trajectory sets, the properties and
+  // Monte Carlo; partial units (CampaignUnits::partial) for those they hold.
+  auto given = [&](const char* key) { return o.units && (!o.units->partial || o.units->data.count(key) > 0); };
+  const bool all_units = o.units && !o.units->partial;
   std::optional<ProofChain> given_chain;
-  if (o.units) given_chain = proof_chain_from_json(unit_data(*o.units, kProofChainUnit));
+  if (given(kProofChainUnit)) given_chain = proof_chain_from_json(unit_data(*o.units, kProofChainUnit));
 
   // The obligations (Ipopt: the longest step) run in a thread of their own beside the other steps, which
   // use neither Ipopt nor anything the obligations touch. Every step fills its own variables; the groups
@@ -366,7 +369,6 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     StepTimer step(proof_timing, say);
     return step("proof obligations", [&] {
       if (given_chain) return given_chain->obligations;
-      if (o.obligations_override) return *o.obligations_override;
       return obligations_group(s, detail, counts, o.workers);
     });
   });
@@ -374,8 +376,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   // and the boxes share the cores; the work is the same, and so are the results).
   Timings trajectory_timing;
   auto trajectory_sets = std::async(o.parallel ? std::launch::async : std::launch::deferred, [&] {
-    if (o.units) return trajectory_sets_from_json(unit_data(*o.units, kTrajectorySetsUnit));
-    if (given_chain || o.certificates_override) return std::vector<Evidence>{};  // R.* are in those already
+    if (given(kTrajectorySetsUnit)) return trajectory_sets_from_json(unit_data(*o.units, kTrajectorySetsUnit));
     StepTimer step(trajectory_timing, say);
     if (!trajectory_sets_run(s, o)) return std::vector<Evidence>{};  // no stage line for a step that does not run
     return step("certified trajectory sets", [&] { return trajectory_certificates(s, o, detail, counts); });
@@ -386,8 +387,6 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     std::optional<EvidenceGroup> certs;
     if (given_chain) {
       certs = given_chain->certificates;
-    } else if (o.certificates_override) {
-      certs = *o.certificates_override;
     } else if (o.certificates && ob.gating) {
       StepTimer step(proof_timing, say);
       certs = step("certified enclosures", [&] { return certificates_group(s, o, ob, detail, counts); });
@@ -403,7 +402,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   });
 
   const properties::SuiteEvidence suite = step("property suite", [&] {
-    if (o.units) return property_suite_from_units(s, *o.units);
+    if (all_units) return property_suite_from_units(s, *o.units);
     properties::SuiteProgress started;
     if (counts)
       started = [&](std::size_t k, std::size_t n, const std::string&) { counts("property suite", "properties", k, n); };
@@ -445,8 +444,8 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   for (const RunEnclosure& e : enclosed) r.enclosures.push_back(enclosure_series(e));
 
   step("Monte Carlo", [&] {
-    r.monte_carlo = o.units ? monte_carlo_report_of(s, monte_carlo_runs_from_units(s, *o.units))
-                            : monte_carlo_report(s, plant, counts);
+    r.monte_carlo = all_units ? monte_carlo_report_of(s, monte_carlo_runs_from_units(s, *o.units))
+                              : monte_carlo_report(s, plant, counts);
   });
   if (o.monte_carlo_comparison)
     r.monte_carlo_comparison = step("Monte Carlo comparison", [&] { return compare_over_monte_carlo(s, plant); });

@@ -48,15 +48,9 @@ struct CollectOptions {
   // Items done of total in the long steps (Ipopt starts, boxes, properties, Monte Carlo runs), from two
   // threads; its line is cleared (stage "") before each line on `progress`. The CLI: on a terminal only.
   ProgressFn counts;
-  // Evidence of the obligations computed earlier (e.g. read from a results.json), used INSTEAD of running
-  // them. Nothing in the report marks it: only the staleness test of the committed report uses it, to
-  // compare everything else within the default test budget (the full comparison is its [long] twin).
-  const EvidenceGroup* obligations_override = nullptr;
   // Run the certificates (certify/, the [certify] budget). The CLI's --quick turns them off; the committed
   // report keeps them beside its quick settings (it must carry them).
   bool certificates = true;
-  // The same for the certificates (their evidence from a results.json), used instead of running them.
-  const EvidenceGroup* certificates_override = nullptr;
   // Enclose the scenario runs (enclose/: group "enclosures") when the certificates run: validated enclosures
   // that certify the entry into B and the Section 4 claims they decide (reports/enclosures.hpp).
   bool enclosures = true;
@@ -65,9 +59,11 @@ struct CollectOptions {
   bool monte_carlo_comparison = true;  // Section 5's paired comparison over the Monte Carlo draws (the report's)
   bool parallel = true;                // the obligations in a second thread beside the other steps
                                        // (same results either way; tests/test_report_determinism.cpp)
-  // Every work unit of the campaign (campaign.hpp: the proof chain, each property, each Monte Carlo run)
-  // taken from here, e.g. the merge of all shards, instead of being run; the cheap steps run as usual.
-  // InputError ("units.<key>") when a unit is missing or malformed.
+  // The one way to pass evidence computed earlier: every work unit of the campaign (campaign.hpp: the proof
+  // chain, the trajectory sets, each property, each Monte Carlo run) taken from here, e.g. the merge of all
+  // shards, instead of being run; the cheap steps run as usual. InputError ("units.<key>") when a unit is
+  // missing or malformed; with units.partial only the units it holds are taken (nothing in the report
+  // marks them: the committed report's staleness test passes its proof chain so).
   const CampaignUnits* units = nullptr;
   // The git commit to record instead of asking git (record_git_commit): the one the units were computed at.
   std::optional<std::string> git_commit;

@@ -14,7 +14,7 @@
 #include "model/parameters.hpp"
 #include "proofs/region.hpp"
 #include "simulation/simulation_config.hpp"
-#include "tuning/tuning_config.hpp"
+#include "study/tuning_config.hpp"
 
 namespace afsmc::study {
 

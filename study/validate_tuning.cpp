@@ -1,4 +1,4 @@
-// The [tuning] table: names, ranges, limits and budget (tuning/tuning_config.hpp).
+// The [tuning] table: names, ranges, limits and budget (study/tuning_config.hpp).
 #include <algorithm>
 #include <cmath>
 

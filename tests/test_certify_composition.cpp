@@ -120,7 +120,7 @@ TEST_CASE("composition: each premise broken alone is named", "[certify][composit
 
 TEST_CASE("composition: the default study's (9) and decrease are certified by it, the printed law's are not",
           "[certify][composition]") {
-  CertifyConfig c;  // the default study's [certify] (β2 needs ~3700 boxes to its 5 % bracket)
+  CertifyConfig c;  // the default study's [certify] (β2 needs ~1500 boxes to its 5 % bracket)
   c.max_boxes = 4000;
   c.constant_slack = 0.01;
   c.threads = 2;
@@ -142,8 +142,8 @@ TEST_CASE("composition: the default study's (9) and decrease are certified by it
     s.controller.law = control::Law::Printed;
     // A smaller budget: the composition's premises are decided on the root box (the printed law is not the
     // derived one), the constants need only finite upper ends for that, and (9)'s violation is found in 6
-    // boxes. (At 4000 boxes β2's bracket alone took 3/4 of this half; C.O10.decrease found a point with
-    // dV/dt > 0 at 2111 boxes, at 400 it may stop at the budget instead: either way it is not certified.)
+    // boxes. (C.O10.decrease may stop at the budget before it finds a point with dV/dt > 0: either way it is
+    // not certified.)
     CertifyConfig small = c;
     small.max_boxes = 400;
     const std::vector<Evidence> ev =

@@ -15,6 +15,7 @@
 
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "reports/campaign.hpp"
 #include "reports/committed_report.hpp"
 #include "reports/evidence_from_json.hpp"
 #include "study/load.hpp"
@@ -77,9 +78,23 @@ TEST_CASE(
       group_from_results_json(nlohmann::json::parse(read(committed / "results.json")), "certificates");
   REQUIRE(certificates);
   REQUIRE_FALSE(certificates->items.empty());
+  // The proof chain (C.*) and the trajectory sets (R.*) from the committed results; everything else computed.
+  ProofChain chain{*obligations, *certificates};
+  std::vector<Evidence> sets;
+  auto& items = chain.certificates->items;
+  for (auto it = items.begin(); it != items.end();)
+    if (it->id.rfind("R.", 0) == 0) {
+      sets.push_back(*it);
+      it = items.erase(it);
+    } else {
+      ++it;
+    }
+  CampaignUnits units;
+  units.partial = true;
+  units.data[kProofChainUnit] = proof_chain_json(chain);
+  units.data[kTrajectorySetsUnit] = trajectory_sets_json(sets);
   CollectOptions o = spec.collect;
-  o.obligations_override = &*obligations;
-  o.certificates_override = &*certificates;
+  o.units = &units;
   CHECK(compare_with_committed(spec, collect(study::default_study(), o).results) == 0);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Data only: the [tuning] table of a study (issue 15). Which of the parameters the paper leaves unstated
-// `afsmc tune` varies, over which ranges, with which actuator limit and budget. Parsing lives in study/,
-// the search in tuning/search.hpp.
+// Data only: the [tuning] table of a study. Which of the parameters the paper leaves unstated `afsmc tune`
+// varies, over which ranges, with which actuator limit and budget. Here, not in tuning/: the search reads
+// whole studies (tuning/ includes study/), so its table lives with the study's data; the search is
+// tuning/search.hpp.
 #include <cstdint>
 #include <string>
 #include <vector>
