@@ -23,6 +23,7 @@
 #include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
 #include "reports/gate.hpp"
+#include "reports/groups.hpp"
 #include "reports/proof_log_citations.hpp"
 #include "study/load.hpp"
 
@@ -135,7 +136,7 @@ int run_gate(const GateCliOptions& o) {
   reports::GateOutcome g = reports::judge_gate(c.results, go);
   if (o.certificates) {
     std::cerr << "afsmc gate: re-checking the proof logs on Arb (check/README.md) ...\n";
-    const reports::EvidenceGroup* certs = c.results.group("certificates");
+    const reports::EvidenceGroup* certs = c.results.group(reports::groups::kCertificates);
     const std::string& dir = *o.certificates;
     const reports::ProofLogCheck checked = reports::write_checked_proof_logs(
         {dir, (std::filesystem::path(dir) / "proof-logs.md").string(), ""}, s,

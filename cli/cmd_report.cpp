@@ -22,6 +22,7 @@
 #include "reports/collect.hpp"
 #include "reports/committed_report.hpp"
 #include "reports/gate.hpp"
+#include "reports/groups.hpp"
 #include "reports/markdown.hpp"
 #include "reports/proof_log_citations.hpp"
 #include "study/load.hpp"
@@ -123,7 +124,7 @@ int run_report(const ReportOptions& o) {
   std::optional<reports::ProofLogCheck> checked;
   if (logs) {
     if (!o.no_recheck) std::cerr << "afsmc: re-checking the proof logs on Arb (check/README.md) ...\n";
-    const reports::EvidenceGroup* g = c.results.group("certificates");
+    const reports::EvidenceGroup* g = c.results.group(reports::groups::kCertificates);
     folder.fill([&](const std::string& dir) {
       checked = reports::write_checked_proof_logs(
           reports::report_proof_logs(dir), s, g ? g->items : std::vector<Evidence>{}, recorder, !o.no_recheck,

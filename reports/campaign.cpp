@@ -15,6 +15,7 @@
 #include "reports/collect.hpp"
 #include "reports/evidence_from_json.hpp"
 #include "reports/gating_groups.hpp"
+#include "reports/groups.hpp"
 #include "reports/guarded_group.hpp"
 #include "reports/json_fields.hpp"
 #include "reports/study_systems.hpp"
@@ -159,10 +160,10 @@ std::vector<Evidence> trajectory_certificates(const study::Study& s, const Colle
   if (!trajectory_sets_run(s, o)) return {};
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
-  return guarded_group("certificates", "Certified enclosures", false,
+  return guarded_group(groups::kCertificates, groups::kCertificatesTitle, false,
                        [&] {
                          return EvidenceGroup{
-                             "certificates", "Certified enclosures", false,
+                             groups::kCertificates, groups::kCertificatesTitle, false,
                              certify::certify_trajectory_sets(sys, s.certify, progress, reports::trajectory_options(s),
                                                               boxes, ledger, ledger ? nullptr : o.recorder)
                                  .evidence};
@@ -183,8 +184,8 @@ std::optional<EvidenceGroup> certificates_group(const study::Study& s, const Col
   if (!o.certificates || !ob.gating) return std::nullopt;
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
-  return guarded_group("certificates", "Certified enclosures", false, [&] {
-    return EvidenceGroup{"certificates", "Certified enclosures", false,
+  return guarded_group(groups::kCertificates, groups::kCertificatesTitle, false, [&] {
+    return EvidenceGroup{groups::kCertificates, groups::kCertificatesTitle, false,
                          certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress,
                                                       {}, boxes, ledger, ledger ? nullptr : o.recorder)};
   });

@@ -5,6 +5,7 @@
 
 #include "reports/evidence_text.hpp"
 #include "reports/gate.hpp"
+#include "reports/groups.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
@@ -30,9 +31,9 @@ std::string certificate_scope(const std::string& id) {
 
 CertificateStatus certificate_status(const Results& r) {
   CertificateStatus st;
-  const EvidenceGroup* g = r.group("certificates");
+  const EvidenceGroup* g = r.group(groups::kCertificates);
   if (!g) {
-    const EvidenceGroup* ob = r.group("obligations");
+    const EvidenceGroup* ob = r.group(groups::kObligations);
     if (r.repro.quick) st.not_run_reason = "not run (--quick: the full gate and the committed report run them)";
     else if (ob && !ob->gating) st.not_run_reason = "not applicable (no sliding surface: the obligations do not apply)";
     else st.not_run_reason = "not run";
@@ -70,7 +71,7 @@ std::string certificates_sentence(const Results& r) {
 }
 
 const Evidence* certified_certificate(const Results& r, const std::string& id) {
-  if (const EvidenceGroup* g = r.group("certificates"))
+  if (const EvidenceGroup* g = r.group(groups::kCertificates))
     for (const auto& e : g->items)
       if (e.id == id && is_certified_pass(e)) return &e;
   return nullptr;
@@ -89,7 +90,7 @@ double set_reference_speed(const Results& r) {
 }
 
 bool corrected_argument_supersedes_eq9(const Results& r) {
-  const EvidenceGroup* g = r.group("certificates");
+  const EvidenceGroup* g = r.group(groups::kCertificates);
   if (!g) return false;
   bool bound = false, decrease = false;
   for (const auto& e : g->items) {
@@ -110,7 +111,7 @@ std::string eq9_superseded_text() {
 
 std::vector<GateCase> certificate_cases(const Results& r) {
   std::vector<GateCase> out;
-  const EvidenceGroup* g = r.group("certificates");
+  const EvidenceGroup* g = r.group(groups::kCertificates);
   if (!g && r.repro.quick) return out;  // --quick skips them: the summary says so
   const std::vector<std::string>& required = r.study.gate.require_certified;
   auto is_required = [&](const std::string& id) {
@@ -120,7 +121,7 @@ std::vector<GateCase> certificate_cases(const Results& r) {
     const bool present =
         g && std::any_of(g->items.begin(), g->items.end(), [&](const Evidence& e) { return e.id == id; });
     if (present) continue;
-    GateCase c{"certificates",
+    GateCase c{groups::kCertificates,
                id,
                Verdict::Fail,
                "required by [gate] require_certified but not run",
@@ -135,7 +136,7 @@ std::vector<GateCase> certificate_cases(const Results& r) {
     const bool req = is_required(e.id);
     if (!req && e.verdict == Verdict::Inconclusive) continue;
     GateCase c;
-    c.suite = "certificates";
+    c.suite = groups::kCertificates;
     c.name = e.id;
     c.verdict = req ? (is_certified_pass(e) ? Verdict::Pass : Verdict::Fail) : e.verdict;
     c.figure = (req ? "required certified; " : "") + certificate_outcome(e) + "; " + key_figure(e);

@@ -6,6 +6,7 @@
 
 #include "common/special_values.hpp"
 #include "control/law_registry.hpp"
+#include "reports/groups.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
@@ -47,7 +48,7 @@ Evidence simulated_evidence(std::string id, std::string equation, PaperItems pap
 std::string joint(int i) { return "joint" + std::to_string(i + 1); }
 
 const Evidence* tuning_evidence(const Results& r, const std::string& id) {
-  if (const EvidenceGroup* g = r.group("tuning"))
+  if (const EvidenceGroup* g = r.group(groups::kTuning))
     for (const auto& e : g->items)
       if (e.id == id) return &e;
   return nullptr;
@@ -117,7 +118,7 @@ Evidence claim_stable(const Results& r) {
                                   "workspace (the paper's scope)");
   e.strength = Strength::Sampled;
   const Evidence* global = nullptr;
-  if (const EvidenceGroup* g = r.group("errata"))
+  if (const EvidenceGroup* g = r.group(groups::kErrata))
     for (const auto& x : g->items)
       if (x.id == "errata.eq10.global") global = &x;
   if (!global) return missing(std::move(e), "the experiment errata.eq10.global did not run");
@@ -142,7 +143,7 @@ Evidence claim_stable_in_region(const Results& r) {
   e.strength = Strength::Searched;
   e.worst_label = "V increases outside the boundary layer, over the AFSMC runs";
   e.region = "the study's region";
-  const EvidenceGroup* ob = r.group("obligations");
+  const EvidenceGroup* ob = r.group(groups::kObligations);
   Verdict v = ob ? overall(ob->items) : Verdict::Inconclusive;
   if (!ob) e.notes.push_back("the proof obligations were not run");
   else e.notes.push_back("obligations O5-O10: " + std::string(to_string(v)));

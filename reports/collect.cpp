@@ -25,6 +25,7 @@
 #include "reports/entry_times.hpp"
 #include "reports/errata_experiments.hpp"
 #include "reports/gating_groups.hpp"
+#include "reports/groups.hpp"
 #include "reports/monte_carlo_comparison.hpp"
 #include "reports/provenance.hpp"
 #include "reports/text_format.hpp"
@@ -189,9 +190,9 @@ std::vector<EvidenceGroup> reference_model_groups(const study::Study& s) {
   // The errata of eq. (2) are about the equation, so its references are checked over the workspace it is
   // meant for, whatever region the study's proofs ask about.
   return {
-      {"model.reference.printed", "Reference: eq. (2) as printed, over the model workspace", false,
+      {groups::kPrintedReference, "Reference: eq. (2) as printed, over the model workspace", false,
        model_checks(model::Model<double>(model::Variant::Printed, s.plant.params), s, "reference", model::StateBox{})},
-      {"model.reference.lagrangian", "Reference: the consistent (lagrangian) model, over the model workspace", false,
+      {groups::kLagrangianReference, "Reference: the consistent (lagrangian) model, over the model workspace", false,
        model_checks(model::Model<double>(model::Variant::Lagrangian, s.plant.params), s, "reference",
                     model::StateBox{})}};
 }
@@ -413,7 +414,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   });
 
   EvidenceGroup scenarios = step("closed-loop scenarios", [&] {
-    EvidenceGroup g{"scenarios", "Closed-loop scenarios of the controller under test", true, {}};
+    EvidenceGroup g{groups::kScenarios, groups::kScenariosTitle, true, {}};
     for (const auto& sc : s.scenarios) {
       Vec3<double> afsmc_peak = Vec3<double>::Constant(std::numeric_limits<double>::quiet_NaN());
       for (auto kind : compared_kinds(s.controller)) {
@@ -450,7 +451,7 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   if (o.monte_carlo_comparison)
     r.monte_carlo_comparison = step("Monte Carlo comparison", [&] { return compare_over_monte_carlo(s, plant); });
   EvidenceGroup errata = step("errata experiments", [&] {
-    return EvidenceGroup{"errata", "Experiments behind the errata", false, errata_experiments(s)};
+    return EvidenceGroup{groups::kErrata, "Experiments behind the errata", false, errata_experiments(s)};
   });
 
   for (auto& g : models) r.groups.push_back(std::move(g));
@@ -459,27 +460,28 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   if (auto all = with_trajectory_sets(std::move(certificate_group), trajectory_sets.get()))
     r.groups.push_back(std::move(*all));
   step("errata experiments on the searched constants", [&] {
-    const EvidenceGroup* ob = r.group("obligations");
+    const EvidenceGroup* ob = r.group(groups::kObligations);
     for (auto& e : errata_experiments_with_constants(s, ob ? &ob->items : nullptr))
       errata.items.push_back(std::move(e));
   });
   for (const auto& t : proof_timing.steps) out.timings.steps.push_back(t);
   for (const auto& t : trajectory_timing.steps) out.timings.steps.push_back(t);
-  r.groups.push_back({"properties", "Property suite", true, suite.gating});
+  r.groups.push_back({groups::kProperties, groups::kPropertiesTitle, true, suite.gating});
   r.groups.push_back(
-      {"properties.claims", "Property suite: the paper's comparison claims (Section 5)", false, suite.claims});
+      {groups::kPropertyClaims, "Property suite: the paper's comparison claims (Section 5)", false, suite.claims});
   r.groups.push_back(std::move(scenarios));
-  r.groups.push_back({"monte_carlo", "Monte Carlo robustness", true, {monte_carlo_evidence_impl(r.monte_carlo)}});
-  if (const EvidenceGroup* certs = r.group("certificates"))
-    r.groups.push_back({"entry_times", "Trajectories meet the certified set", false, entry_time_evidence(r, *certs)});
-  if (!enclosed.empty()) r.groups.push_back(enclosure_group(r, enclosed, r.group("certificates")));
+  r.groups.push_back({groups::kMonteCarlo, groups::kMonteCarloTitle, true, {monte_carlo_evidence_impl(r.monte_carlo)}});
+  if (const EvidenceGroup* certs = r.group(groups::kCertificates))
+    r.groups.push_back(
+        {groups::kEntryTimes, "Trajectories meet the certified set", false, entry_time_evidence(r, *certs)});
+  if (!enclosed.empty()) r.groups.push_back(enclosure_group(r, enclosed, r.group(groups::kCertificates)));
   r.groups.push_back(std::move(errata));
   if (o.tuning) {
     r.tuning = step("tuning search", [&] { return tuning::tune(s, tuning_requirements(s), tuning::TuneOptions{}); });
     r.groups.push_back(tuning_group(*r.tuning, "tuning.evaluations = " + std::to_string(s.tuning.evaluations)));
   }
   step("paper claims", [&] {
-    r.groups.push_back({"claims", "The paper's claims", false, judge_claims(r, claim_settings(s))});
+    r.groups.push_back({groups::kClaims, "The paper's claims", false, judge_claims(r, claim_settings(s))});
   });
   apply_enclosures(r);
   out.timings.wall = std::chrono::duration<double>(Clock::now() - start).count();

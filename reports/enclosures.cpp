@@ -8,6 +8,7 @@
 #include "reports/collect.hpp"
 #include "reports/evidence_text.hpp"
 #include "reports/gating_groups.hpp"
+#include "reports/groups.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/text_format.hpp"
 
@@ -125,7 +126,7 @@ EnclosureSeries enclosure_series(const RunEnclosure& e) {
 
 EvidenceGroup enclosure_group(const Results& r, const std::vector<RunEnclosure>& runs,
                               const EvidenceGroup* certificates) {
-  EvidenceGroup g{"enclosures", "Validated enclosures of the scenario runs", false, {}};
+  EvidenceGroup g{groups::kEnclosures, "Validated enclosures of the scenario runs", false, {}};
   const certify::TrajectorySet set = set_of(find_in(certificates, "R.invariant"));
   const bool sampled = certified_pass(find_in(certificates, "R.sampled"));
   const ClaimSettings cs = claim_settings(r.study);
@@ -153,9 +154,9 @@ EvidenceGroup enclosure_group(const Results& r, const std::vector<RunEnclosure>&
 }
 
 void apply_enclosures(Results& r) {
-  const EvidenceGroup* enc = r.group("enclosures");
+  const EvidenceGroup* enc = r.group(groups::kEnclosures);
   if (!enc) return;
-  if (EvidenceGroup* entries = r.group("entry_times"))
+  if (EvidenceGroup* entries = r.group(groups::kEntryTimes))
     for (Evidence& e : entries->items) {
       const std::string scenario = e.id.substr(std::string("entry.").size());
       const Evidence* met = find_in(enc, "enclose." + scenario + ".meets_set");
@@ -174,13 +175,13 @@ void apply_enclosures(Results& r) {
     }
   // The gated scenario runs of the controller under test: certified where the enclosure decides every
   // requirement (or one violated).
-  if (EvidenceGroup* scenarios = r.group("scenarios"))
+  if (EvidenceGroup* scenarios = r.group(groups::kScenarios))
     for (Evidence& e : scenarios->items)
       for (const auto& sc : r.study.scenarios)
         if (e.id == "scenario." + sc.name + "." + r.controller)
           if (const Evidence* d = find_in(enc, "enclose." + sc.name + ".requirements")) upgrade(e, *d);
   if (r.controller != "afsmc") return;  // the claims are the paper's controller's
-  EvidenceGroup* claims = r.group("claims");
+  EvidenceGroup* claims = r.group(groups::kClaims);
   if (!claims) return;
   const auto scenario_of = [&](const std::string& figures) {
     for (const auto& run : r.runs)

@@ -5,13 +5,14 @@
 #include "control/controller_config.hpp"
 #include "model/model.hpp"
 #include "reports/evidence_text.hpp"
+#include "reports/groups.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
 namespace {
 
-const char* const kPrintedRef = "model.reference.printed";
-const char* const kLagrangianRef = "model.reference.lagrangian";
+const char* const kPrintedRef = groups::kPrintedReference;
+const char* const kLagrangianRef = groups::kLagrangianReference;
 
 std::vector<Erratum> make_errata() {
   std::vector<Erratum> e;
@@ -41,7 +42,7 @@ std::vector<Erratum> make_errata() {
                "A11 = (4 m1 sin(theta1) - 4 m2 cos(theta1)) q3 + I3, A33 = 2 (m1 sin(theta1) + m2 cos(theta1))",
                "an inertia matrix is positive definite over the whole workspace; the printed one is indefinite over "
                "much of it (A11 < 0 for small theta1) and stops the paper's own Section 4 run on its way to the target",
-               {{kPrintedRef, "model.positive_definite"}, {"errata", "errata.eq2.printed_simulation"}},
+               {{kPrintedRef, "model.positive_definite"}, {groups::kErrata, "errata.eq2.printed_simulation"}},
                {{kLagrangianRef, "model.positive_definite"}},
                {}});
   Erratum a22{"eq. (2), A22 against D2",
@@ -116,8 +117,8 @@ std::vector<Erratum> make_errata() {
                "derived law (control/, law = derived) is tau = M[q_dd_des + lambda e_dot] + C q_dot + F + G + "
                "K sw(s), with no lambda_dot term (s^T M lambda_dot e stays in eq. (8) for K to dominate); "
                "tau_derived - tau_printed = 2 M lambda e_dot",
-               {{"errata", "errata.eq3.printed_law.O8"}, {"errata", "errata.eq3.printed_law.simulation"}},
-               {{"errata", "errata.eq3.derived_law.O8"}, {"errata", "errata.eq3.derived_law.simulation"}},
+               {{groups::kErrata, "errata.eq3.printed_law.O8"}, {groups::kErrata, "errata.eq3.printed_law.simulation"}},
+               {{groups::kErrata, "errata.eq3.derived_law.O8"}, {groups::kErrata, "errata.eq3.derived_law.simulation"}},
                {}});
   Erratum fig2{"Figure 2, header",
                {PaperItem::Figure2},
@@ -163,16 +164,16 @@ std::vector<Erratum> make_errata() {
                {PaperItem::Eq6},
                "dV/dt = s^T M_dot s + 1/2 s^T M_dot s",
                "dV/dt = s^T M s_dot + 1/2 s^T M_dot s (product rule on V = 1/2 s^T M s with M symmetric)",
-               {{"obligations", "O6", RefTest::FigurePositive, "points_printed_form_wrong"}},
-               {{"obligations", "O6"}},
+               {{groups::kObligations, "O6", RefTest::FigurePositive, "points_printed_form_wrong"}},
+               {{groups::kObligations, "O6"}},
                {}});
   e.back().kind = FaultKind::Misprint;  // the next step uses the evident reading
   e.push_back({"eq. (7)",
                {PaperItem::Eq7},
                "M_dot s = M(e_dd + lambda_dot e + lambda e_dot)",
                "M s_dot = M(e_dd + lambda_dot e + lambda e_dot): the derivative is on s, not on M",
-               {{"obligations", "O7", RefTest::FigurePositive, "points_printed_form_wrong"}},
-               {{"obligations", "O7"}},
+               {{groups::kObligations, "O7", RefTest::FigurePositive, "points_printed_form_wrong"}},
+               {{groups::kObligations, "O7"}},
                {}});
   e.back().kind = FaultKind::Misprint;  // the next step uses the evident reading
   e.push_back({"eq. (8), the norm",
@@ -197,8 +198,8 @@ std::vector<Erratum> make_errata() {
                "\"dV/dt = -sum K_i |s_i| + beta2 |s| |M| |e| + 1/2 beta1 |s|^2\" written with \"=\"",
                "an upper bound: dV/dt <= the right-hand side (norm inequalities); the equality fails wherever "
                "max(dV/dt - RHS(9)) < 0",
-               {{"obligations", "O9.bound", RefTest::WorstNegative, ""}},
-               {{"obligations", "O9.bound"}},
+               {{groups::kObligations, "O9.bound", RefTest::WorstNegative, ""}},
+               {{groups::kObligations, "O9.bound"}},
                {}});
   e.push_back({"eqs. (9) and (10), the disturbance",
                {PaperItem::Eq9, PaperItem::Eq10},
@@ -206,7 +207,7 @@ std::vector<Erratum> make_errata() {
                "(1) has f_ext and Section 4 runs with disturbances",
                "dV/dt <= -sum K_i s_i sw(s_i) + sum f_max,i |s_i| + beta2 mu |s| |e| + 1/2 beta1 |s|^2: the bound "
                "needs the disturbance term and (10) needs K_i > f_max,i",
-               {{"errata", "errata.eq9.disturbance"}},
+               {{groups::kErrata, "errata.eq9.disturbance"}},
                {},
                {}});
   e.push_back({"eq. (10), the conclusion",
@@ -226,7 +227,7 @@ std::vector<Erratum> make_errata() {
                "lambda_dot) while sum K_i |s_i| grows with |s|: (10) can hold only on a bounded set, and with sat/tanh "
                "only outside the boundary layer. Decided on the paper's scope (the model workspace, all s), not on "
                "the study's region; what the study's region supports is O10 (see the K analysis)",
-               {{"errata", "errata.eq10.global"}},
+               {{groups::kErrata, "errata.eq10.global"}},
                {},
                {}});
   e.push_back({"Section 4, text",

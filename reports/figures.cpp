@@ -2,6 +2,7 @@
 #include "certify/trajectory_set.hpp"
 #include "reports/certificates_text.hpp"
 #include "reports/evidence_text.hpp"
+#include "reports/groups.hpp"
 
 #include <array>
 #include <cmath>
@@ -146,14 +147,14 @@ NamedFigure comparison_figure(const Results& r, const std::string& scenario) {
 
 std::vector<NamedFigure> certified_set_figures(const Results& r) {
   std::vector<NamedFigure> out;
-  const EvidenceGroup* certs = r.group("certificates");
+  const EvidenceGroup* certs = r.group(groups::kCertificates);
   const Evidence* inv = nullptr;
   if (certs)
     for (const auto& e : certs->items)
       if (e.id == "R.invariant") inv = &e;
   if (!inv || inv->verdict != Verdict::Pass || inv->strength != Strength::Certified) return out;
   auto fig = [&](const std::string& name) { return figure_or_nan(inv, name); };
-  const EvidenceGroup* entries = r.group("entry_times");
+  const EvidenceGroup* entries = r.group(groups::kEntryTimes);
   for (const auto& run : r.runs) {
     if (!run.under_test || run.series.empty()) continue;
     double entry = std::nan("");
@@ -215,7 +216,7 @@ std::vector<NamedFigure> phase_plane_figures(const Results& r) {
     if (run.under_test && !run.series.empty()) runs.push_back(&run);
   if (runs.empty()) return {};
   const Evidence* inv = certified_certificate(r, "R.invariant");
-  const EvidenceGroup* entries = r.group("entry_times");
+  const EvidenceGroup* entries = r.group(groups::kEntryTimes);
   const auto& reg = r.study.region;
   const double lambda_hi = certify::lambda_range(r.study.controller).hi.maxCoeff();
   const auto corner = [&](const std::string& label, double e_edge, double s_edge, int color) {

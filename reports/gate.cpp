@@ -6,6 +6,7 @@
 
 #include "reports/certificates_text.hpp"
 #include "reports/evidence_text.hpp"
+#include "reports/groups.hpp"
 #include "reports/markdown.hpp"
 #include "reports/scope.hpp"
 #include "reports/text_format.hpp"
@@ -35,9 +36,9 @@ void count(GateOutcome& g, Verdict v) {
 
 std::string group_scope(const std::string& group_key) {
   if (group_key.rfind("model.", 0) == 0) return "the region's (q, q_dot) box";
-  if (group_key == "obligations" || group_key == "properties") return "the study's region";
-  if (group_key == "scenarios") return "the scenario's run";
-  if (group_key == "monte_carlo") return "the Monte Carlo runs";
+  if (group_key == groups::kObligations || group_key == groups::kProperties) return "the study's region";
+  if (group_key == groups::kScenarios) return "the scenario's run";
+  if (group_key == groups::kMonteCarlo) return "the Monte Carlo runs";
   return group_key;
 }
 
@@ -66,7 +67,7 @@ const Evidence* find_evidence(const EvidenceGroup* g, const std::string& id) {
 // which certificates the full gate would consult.
 void decide_by_certificates(const Results& r, const std::vector<const Evidence*>& ev, GateCase& c) {
   if (c.verdict != Verdict::Inconclusive) return;
-  const EvidenceGroup* certs = r.group("certificates");
+  const EvidenceGroup* certs = r.group(groups::kCertificates);
   std::vector<std::string> used;
   bool decided = true;
   for (const Evidence* e : ev) {
@@ -102,7 +103,7 @@ void supersede_printed_eq9(const Results& r, const std::vector<const Evidence*>&
   if (c.verdict == Verdict::Pass) return;
   for (const Evidence* e : ev)
     if (e->verdict != Verdict::Pass && e->id != "O9.bound") return;
-  if (!r.group("certificates")) {
+  if (!r.group(groups::kCertificates)) {
     if (r.study.region.fext_max.maxCoeff() > 0 || r.study.region.parameter_deviation > 0)
       c.figure +=
           " [the printed (9) has no disturbance or model-error term; the full gate consults the corrected "
@@ -124,13 +125,13 @@ std::string verdict_word(Verdict v, bool allow_inconclusive) {
 }  // namespace
 
 std::string case_name(const std::string& group_key, const std::string& evidence_id) {
-  if (group_key == "obligations") return evidence_id.substr(0, evidence_id.find('.'));
-  if (group_key == "properties") {
+  if (group_key == groups::kObligations) return evidence_id.substr(0, evidence_id.find('.'));
+  if (group_key == groups::kProperties) {
     const auto last = evidence_id.rfind('.');
     return last == std::string::npos ? evidence_id : evidence_id.substr(0, last);
   }
-  if (group_key == "model.plant") return "plant " + evidence_id;
-  if (group_key == "model.nominal") return "nominal " + evidence_id;
+  if (group_key == groups::kModelPlant) return "plant " + evidence_id;
+  if (group_key == groups::kModelNominal) return "nominal " + evidence_id;
   return evidence_id;
 }
 
@@ -176,7 +177,7 @@ std::vector<GateCase> gate_cases(const Results& r) {
       const Evidence* w = worst_of(ev);
       c.figure = (ev.size() > 1 ? w->id + ": " : "") + key_figure(*w);
       c.anchor = section_anchor(g.key, name);
-      if (g.key == "obligations") {
+      if (g.key == groups::kObligations) {
         decide_by_certificates(r, ev, c);
         supersede_printed_eq9(r, ev, c);
       }

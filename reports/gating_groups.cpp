@@ -5,6 +5,7 @@
 #include "model/structural_checks.hpp"
 #include "reports/campaign.hpp"
 #include "reports/collect.hpp"
+#include "reports/groups.hpp"
 #include "reports/guarded_group.hpp"
 #include "simulation/monte_carlo.hpp"
 #include "simulation/run_scenario.hpp"
@@ -34,10 +35,10 @@ std::vector<Evidence> model_checks(const model::Model<double>& m, const study::S
 std::vector<EvidenceGroup> model_gating_groups(const study::Study& s) {
   const model::Model<double> plant(s.plant.variant, s.plant.params);
   const model::Model<double> nominal = control::nominal_model(s.controller);
-  return {{"model.plant", "Plant model (" + std::string(model::to_string(s.plant.variant)) + ")", true,
+  return {{groups::kModelPlant, "Plant model (" + std::string(model::to_string(s.plant.variant)) + ")", true,
            model_checks(plant, s, "plant", box_of(s.region))},
-          {"model.nominal", "Nominal model (" + std::string(model::to_string(s.controller.nominal_variant)) + ")", true,
-           model_checks(nominal, s, "nominal", box_of(s.region))}};
+          {groups::kModelNominal, "Nominal model (" + std::string(model::to_string(s.controller.nominal_variant)) + ")",
+           true, model_checks(nominal, s, "nominal", box_of(s.region))}};
 }
 
 std::string paper_figures_of(const sim::Scenario& sc) {
@@ -82,7 +83,7 @@ ScenarioRun run_scenario_once(const model::Model<double>& plant, const control::
 
 EvidenceGroup scenarios_under_test_group(const study::Study& s) {
   const model::Model<double> plant(s.plant.variant, s.plant.params);
-  EvidenceGroup g{"scenarios", "Closed-loop scenarios of the controller under test", true, {}};
+  EvidenceGroup g{groups::kScenarios, groups::kScenariosTitle, true, {}};
   for (const auto& sc : s.scenarios) {
     const ScenarioRun run = run_scenario_once(plant, s.controller, sc, s.integrator, true, s.plant.torque_limit);
     g.items.push_back(
@@ -107,11 +108,11 @@ EvidenceGroup obligations_group(const study::Study& s, const proofs::Progress& p
                       {PaperItem::Eq5, PaperItem::Eq6, PaperItem::Eq7, PaperItem::Eq8, PaperItem::Eq9, PaperItem::Eq10},
                       "the obligations O5-O10 apply to a sliding mode controller");
     e.notes.push_back("the controller under test is computed-torque PD: it has no sliding surface");
-    return EvidenceGroup{"obligations", "Proof obligations O5-O10", false, {e}};
+    return EvidenceGroup{groups::kObligations, groups::kObligationsTitle, false, {e}};
   }
   const model::Model<double> plant(s.plant.variant, s.plant.params);
-  return guarded_group("obligations", "Proof obligations O5-O10", true, [&] {
-    return EvidenceGroup{"obligations", "Proof obligations O5-O10", true,
+  return guarded_group(groups::kObligations, groups::kObligationsTitle, true, [&] {
+    return EvidenceGroup{groups::kObligations, groups::kObligationsTitle, true,
                          proofs::prove_all(plant, s.controller, s.region, s.proof, progress, starts, workers, ledger)};
   });
 }

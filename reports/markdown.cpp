@@ -6,6 +6,7 @@
 
 #include "common/errors.hpp"
 #include "reports/figures.hpp"
+#include "reports/groups.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
 #include "reports/results_json.hpp"
@@ -19,22 +20,24 @@ using namespace md;
 
 std::string section_anchor(const std::string& group_key, const std::string& case_name) {
   if (group_key.rfind("model.", 0) == 0) return "model-structural-checks";
-  if (group_key == "obligations") return case_name.empty() ? "proof-obligations" : md_anchor("Obligation " + case_name);
-  if (group_key == "properties") return case_name.empty() ? "property-suite" : md_anchor("Property group " + case_name);
-  if (group_key == "scenarios") {
+  if (group_key == groups::kObligations)
+    return case_name.empty() ? "proof-obligations" : md_anchor("Obligation " + case_name);
+  if (group_key == groups::kProperties)
+    return case_name.empty() ? "property-suite" : md_anchor("Property group " + case_name);
+  if (group_key == groups::kScenarios) {
     // case "scenario.<name>.<controller>"
     const auto a = case_name.find('.'), b = case_name.rfind('.');
     if (a == std::string::npos || b == a) return "closed-loop-scenarios";
     return md_anchor("Scenario " + case_name.substr(a + 1, b - a - 1));
   }
-  if (group_key == "properties.claims") return "comparison-properties-not-gated";
-  if (group_key == "monte_carlo") return "monte-carlo-robustness";
-  if (group_key == "claims") return "the-papers-claims";
-  if (group_key == "errata") return "errata";
-  if (group_key == "certificates") return "certified-enclosures";
-  if (group_key == "entry_times") return "trajectories-meet-the-certificates";
-  if (group_key == "enclosures") return "validated-enclosures-of-the-runs";
-  if (group_key == "tuning") return "tuning-search";
+  if (group_key == groups::kPropertyClaims) return "comparison-properties-not-gated";
+  if (group_key == groups::kMonteCarlo) return "monte-carlo-robustness";
+  if (group_key == groups::kClaims) return "the-papers-claims";
+  if (group_key == groups::kErrata) return groups::kErrata;
+  if (group_key == groups::kCertificates) return "certified-enclosures";
+  if (group_key == groups::kEntryTimes) return "trajectories-meet-the-certificates";
+  if (group_key == groups::kEnclosures) return "validated-enclosures-of-the-runs";
+  if (group_key == groups::kTuning) return "tuning-search";
   return "verdict-summary";
 }
 

@@ -6,6 +6,7 @@
 #include "reports/certificates_text.hpp"
 #include "reports/evidence_text.hpp"
 #include "reports/figures.hpp"
+#include "reports/groups.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
 #include "reports/text_format.hpp"
@@ -52,7 +53,7 @@ std::string joint_figures(const Evidence& e, const std::string& name, int digits
 
 // The validated enclosures of the scenario runs (reports/enclosures.hpp, enclose/).
 std::string enclosure_part(const Results& r) {
-  const EvidenceGroup* g = r.group("enclosures");
+  const EvidenceGroup* g = r.group(groups::kEnclosures);
   if (!g || g->items.empty()) return "";
   std::string s = heading(3, "Validated enclosures of the runs");
   s += "Each scenario's run of the controller under test, from its initial state with its own disturbance signal, "
@@ -125,7 +126,7 @@ std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
     rows.push_back({md_code(sampled->id), md_escape(certificate_outcome(*sampled)), md_escape(f)});
   }
   s += table({"certificate", "result", "figures"}, rows);
-  if (const EvidenceGroup* entry = r.group("entry_times")) {
+  if (const EvidenceGroup* entry = r.group(groups::kEntryTimes)) {
     std::vector<std::vector<std::string>> er;
     for (const auto& e : entry->items)
       er.push_back({md_code(e.id), verdict_md(e.verdict), to_string(e.strength),
@@ -170,7 +171,7 @@ std::string certificates_section(const Results& r) {
     return s + "Certificates: " + st.not_run_reason +
            ". Every verdict of this report is then searched, "
            "sampled or simulated.\n\n";
-  const EvidenceGroup& g = *r.group("certificates");
+  const EvidenceGroup& g = *r.group(groups::kCertificates);
   std::vector<std::vector<std::string>> brackets, conditions;
   for (const auto& e : g.items) {
     const std::string gate = required(r, e.id) ? "required" : "—";

@@ -9,6 +9,7 @@
 #include "reports/evidence_text.hpp"
 #include "reports/figures.hpp"
 #include "reports/gate.hpp"
+#include "reports/groups.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
 #include "reports/scope.hpp"
@@ -24,7 +25,7 @@ namespace {
 // How a group is judged, as a label after its title.
 std::string gating_label(const EvidenceGroup& g) {
   if (g.gating) return "";
-  if (g.key == "certificates") return " (full gate: the required and the decided ones)";
+  if (g.key == groups::kCertificates) return " (full gate: the required and the decided ones)";
   return about_the_study(g) ? " (the study's region, not gated)" : " (not gated)";
 }
 
@@ -83,9 +84,9 @@ std::string replay_command(const Results& r, const Evidence& e) {
 // The property evidence of one layer ("P.fuzzy"), in suite order.
 std::vector<Evidence> property_layer(const Results& r, const std::string& layer) {
   std::vector<Evidence> out;
-  if (const EvidenceGroup* g = r.group("properties"))
+  if (const EvidenceGroup* g = r.group(groups::kProperties))
     for (const auto& e : g->items)
-      if (case_name("properties", e.id) == layer) out.push_back(e);
+      if (case_name(groups::kProperties, e.id) == layer) out.push_back(e);
   return out;
 }
 
@@ -134,7 +135,7 @@ std::string paper_answer(const RefutedStatements& rs) {
 std::string certified_runs(const Results& r) {
   const std::string prefix = "enclose.", suffix = ".requirements";
   std::string out;
-  if (const EvidenceGroup* g = r.group("enclosures"))
+  if (const EvidenceGroup* g = r.group(groups::kEnclosures))
     for (const auto& e : g->items)
       if (e.verdict == Verdict::Pass && e.id.size() > prefix.size() + suffix.size() &&
           e.id.compare(e.id.size() - suffix.size(), suffix.size(), suffix) == 0)
@@ -145,7 +146,7 @@ std::string certified_runs(const Results& r) {
 // The scenario runs whose enclosure meets B, certified (entry_times, upgraded by reports/enclosures.cpp).
 std::string runs_meeting_set(const Results& r) {
   std::string out;
-  if (const EvidenceGroup* g = r.group("entry_times"))
+  if (const EvidenceGroup* g = r.group(groups::kEntryTimes))
     for (const auto& e : g->items)
       if (e.verdict == Verdict::Pass && e.strength == Strength::Certified)
         out += (out.empty() ? "" : ", ") + md_code(e.id.substr(std::string("entry.").size()));
@@ -358,7 +359,7 @@ std::string claims_section(const Results& r) {
        " s. A claim that fails here may hold at "
        "another choice; one that holds here may fail at another.\n\n";
   std::vector<std::vector<std::string>> rows;
-  for (const auto& e : group_or_empty(r, "claims").items) {
+  for (const auto& e : group_or_empty(r, groups::kClaims).items) {
     std::string found = key_figure(e);
     const std::string f = figures_text(e);
     if (!f.empty()) found += "; " + f;
@@ -370,7 +371,7 @@ std::string claims_section(const Results& r) {
                     enclosed ? "certified (enclosure)" : to_string(e.strength), md_escape(found)});
   }
   s += table({"claim", "where", "holds?", "strength", "what the suite found"}, rows);
-  for (const auto& e : group_or_empty(r, "claims").items)
+  for (const auto& e : group_or_empty(r, groups::kClaims).items)
     for (const auto& n : e.notes) s += "- " + md_code(e.id) + ": " + md_escape(n) + "\n";
   return s + "\n";
 }
@@ -389,7 +390,7 @@ std::string errata_section(const Results& r) {
                     std::string("**") + to_string(f.status) + "**", f.finding});
   s += table({"where", "printed", "derived / right", "status", "deciding evidence"}, rows);
   s += "The experiments behind the errata (fixed by the suite, not by the study's region):\n\n";
-  s += evidence_block(group_or_empty(r, "errata").items, r.repro.config_source);
+  s += evidence_block(group_or_empty(r, groups::kErrata).items, r.repro.config_source);
   return s;
 }
 
@@ -410,12 +411,13 @@ std::string model_section(const Results& r) {
         return false;
     return true;
   };
-  const EvidenceGroup* plant = r.group("model.plant");
-  for (const char* key : {"model.plant", "model.nominal", "model.reference.printed", "model.reference.lagrangian"}) {
+  const EvidenceGroup* plant = r.group(groups::kModelPlant);
+  for (const char* key :
+       {groups::kModelPlant, groups::kModelNominal, groups::kPrintedReference, groups::kLagrangianReference}) {
     const EvidenceGroup* g = r.group(key);
     if (!g) continue;
     s += heading(3, md_escape(g->title) + (g->gating ? "" : " (not gated)"));
-    if (g != plant && plant && std::string(key) == "model.nominal" && same_results(*plant, *g))
+    if (g != plant && plant && std::string(key) == groups::kModelNominal && same_results(*plant, *g))
       s += "The same checks as the plant's, with the same verdicts and worst values (the nominal model is the "
            "plant's): see above.\n\n";
     else s += evidence_block(g->items, r.repro.config_source);
@@ -440,19 +442,19 @@ std::string fuzzy_section(const Results& r) {
 
 std::string obligations_section(const Results& r) {
   std::string s = heading(2, "Proof obligations");
-  const EvidenceGroup* g = r.group("obligations");
+  const EvidenceGroup* g = r.group(groups::kObligations);
   if (!g) return s + "The proof obligations did not run.\n\n";
   s += "The stability argument of eqs. (5)-(10), step by step; worst cases by Ipopt multi-start searches (every "
        "optimum re-evaluated in double) against random sampling with the same budget.\n\n";
   std::vector<std::string> names;
   for (const auto& e : g->items) {
-    const std::string n = case_name("obligations", e.id);
+    const std::string n = case_name(groups::kObligations, e.id);
     if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
   }
   for (const auto& n : names) {
     std::vector<Evidence> items;
     for (const auto& e : g->items)
-      if (case_name("obligations", e.id) == n) items.push_back(e);
+      if (case_name(groups::kObligations, e.id) == n) items.push_back(e);
     s += heading(3, "Obligation " + n);
     s += "Covers " + md_escape(items.front().equation) + ". Verdict " + verdict_md(overall(items)) + ".\n\n";
     s += evidence_block(items, r.repro.config_source);
@@ -551,7 +553,7 @@ std::string k_analysis_section(const Results& r) {
 
 std::string properties_section(const Results& r) {
   std::string s = heading(2, "Property suite");
-  const EvidenceGroup* g = r.group("properties");
+  const EvidenceGroup* g = r.group(groups::kProperties);
   if (!g) return s + "The property suite did not run.\n\n";
   s += "rapidcheck properties over random states, trajectories, disturbances and parameter deviations within the "
        "region: " +
@@ -561,7 +563,7 @@ std::string properties_section(const Results& r) {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> layers;
   for (const auto& e : g->items) {
-    const std::string layer = case_name("properties", e.id);
+    const std::string layer = case_name(groups::kProperties, e.id);
     if (std::find(layers.begin(), layers.end(), layer) == layers.end()) layers.push_back(layer);
   }
   for (const auto& layer : layers) {
@@ -571,7 +573,7 @@ std::string properties_section(const Results& r) {
       failed += e.verdict != Verdict::Pass;
       cases += e.samples;
     }
-    rows.push_back({link(layer, section_anchor("properties", layer)), std::to_string(items.size()),
+    rows.push_back({link(layer, section_anchor(groups::kProperties, layer)), std::to_string(items.size()),
                     std::to_string(cases), std::to_string(failed), verdict_md(overall(items))});
   }
   s += table({"group", "properties", "cases evaluated", "not passing", "verdict"}, rows);
@@ -584,7 +586,7 @@ std::string properties_section(const Results& r) {
       s += "Replay " + md_code(e.id) + ": " + md_code(replay_command(r, e)) + "\n\n";
     }
   }
-  if (const EvidenceGroup* c = r.group("properties.claims"); c && !c->items.empty()) {
+  if (const EvidenceGroup* c = r.group(groups::kPropertyClaims); c && !c->items.empty()) {
     s += heading(3, "Comparison properties (not gated)");
     s += "The paper's performance claims of Section 5 as properties on equal terms: reported with their verdict, "
          "not part of the gate (a controller may be stable without beating computed torque).\n\n";

@@ -5,6 +5,7 @@
 #include "control/law_registry.hpp"
 #include "reports/collect.hpp"
 #include "reports/figures.hpp"
+#include "reports/groups.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
 #include "reports/text_format.hpp"
@@ -52,9 +53,10 @@ std::string scenarios_section(const Results& r, const RenderOptions& o) {
        (r.study.integrator.method == sim::Method::Rk4
             ? "fixed-step RK4 (" + std::to_string(r.study.integrator.rk4_substeps) + " step(s) per sample)"
             : std::string("CVODE")) +
-       (r.group("enclosures") ? " and enclosed (section " +
-                                    link("Validated enclosures of the runs", "validated-enclosures-of-the-runs") + ")"
-                              : std::string()) +
+       (r.group(groups::kEnclosures)
+            ? " and enclosed (section " + link("Validated enclosures of the runs", "validated-enclosures-of-the-runs") +
+                  ")"
+            : std::string()) +
        "; figures reproduce the paper's Figures 3-6 and add what the paper does not show "
        "(torques, s, V, lambda). The CSV data hold every " +
        std::to_string(o.csv_every) +
@@ -187,7 +189,7 @@ std::string monte_carlo_section(const Results& r) {
        ", plant masses and inertia x(1 +/- " + fmt_num(c.parameter_deviation) + ") against the fixed nominal model" +
        (c.random_disturbance ? ", seeded noise disturbance of the scenario's amplitude" : "") + ".\n\n";
   double upper = std::nan("");
-  for (const auto& e : group_or_empty(r, "monte_carlo").items)
+  for (const auto& e : group_or_empty(r, groups::kMonteCarlo).items)
     if (auto it = e.figures.find("failure_rate_upper_95"); it != e.figures.end()) upper = it->second;
   s += std::to_string(mc.summary.complete) + " runs ended ok, " + std::to_string(mc.summary.failures) +
        " did not: " + "failure rate below " + fmt_num(100 * upper, 3) +
@@ -209,7 +211,7 @@ std::string monte_carlo_section(const Results& r) {
     for (const auto& f : mc.failures) s += "- " + md_escape(f) + "\n";
     s += "\n";
   }
-  s += evidence_block(group_or_empty(r, "monte_carlo").items, r.repro.config_source);
+  s += evidence_block(group_or_empty(r, groups::kMonteCarlo).items, r.repro.config_source);
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "reports/certificates_text.hpp"
+#include "reports/groups.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
@@ -58,11 +59,13 @@ const std::vector<std::string>& argument_certificates() {
   return ids;
 }
 
-bool about_the_study(const EvidenceGroup& g) { return g.gating || g.key == "certificates" || g.key == "entry_times"; }
+bool about_the_study(const EvidenceGroup& g) {
+  return g.gating || g.key == groups::kCertificates || g.key == groups::kEntryTimes;
+}
 
 bool judged_by_gate(const Results& r, const EvidenceGroup& g, const Evidence& e) {
   if (g.gating) return true;
-  if (g.key != "certificates") return false;
+  if (g.key != groups::kCertificates) return false;
   const std::vector<GateCase> cases = certificate_cases(r);
   return std::any_of(cases.begin(), cases.end(), [&](const GateCase& c) { return c.name == e.id; });
 }
@@ -70,7 +73,7 @@ bool judged_by_gate(const Results& r, const EvidenceGroup& g, const Evidence& e)
 namespace {
 
 bool all_certified(const Results& r, const std::vector<std::string>& ids) {
-  const EvidenceGroup* c = r.group("certificates");
+  const EvidenceGroup* c = r.group(groups::kCertificates);
   if (!c) return false;
   for (const std::string& id : ids) {
     const auto it = std::find_if(c->items.begin(), c->items.end(), [&](const Evidence& e) { return e.id == id; });
@@ -102,7 +105,7 @@ Strength argument_strength(const Results& r) {
   if (own_argument(r)) return all_certified(r, own_argument_certificates()) ? Strength::Certified : Strength::Searched;
   if (all_certified(r, argument_certificates()) || all_certified(r, corrected_argument_certificates()))
     return Strength::Certified;
-  const EvidenceGroup* g = r.group("obligations");
+  const EvidenceGroup* g = r.group(groups::kObligations);
   bool certified = g && !g->items.empty();
   if (g)
     for (const auto& e : g->items)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "reports/groups.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
 #include "reports/text_format.hpp"
@@ -93,7 +94,7 @@ namespace sections {
 
 std::string sensitivity_section(const Results& r) {
   std::string s = md::heading(2, "How much this gate would catch");
-  if (const EvidenceGroup* g = r.group("sensitivity")) return s + sensitivity_body(*g);
+  if (const EvidenceGroup* g = r.group(groups::kSensitivity)) return s + sensitivity_body(*g);
   return s +
          "Not part of this report: the campaign runs the gate once per seeded controller fault (K too small, phi too "
          "large, lambda singletons too small, the printed law, a transposed or perturbed rule table, the nominal "

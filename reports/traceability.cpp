@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "reports/errata.hpp"
+#include "reports/groups.hpp"
 #include "reports/scope.hpp"
 
 namespace afsmc::reports {
@@ -44,7 +45,7 @@ bool decides_before(const EvidenceGroup& g, const Evidence& e, const Evidence& c
                     const std::string& current_group) {
   const bool certified = e.strength == Strength::Certified, current_certified = current.strength == Strength::Certified;
   if (certified != current_certified) return certified;
-  return g.key == "claims" && current_group != "claims" && !current_certified;
+  return g.key == groups::kClaims && current_group != groups::kClaims && !current_certified;
 }
 
 }  // namespace
@@ -56,7 +57,7 @@ std::vector<TraceRow> trace(const Results& r) {
     for (const auto& g : r.groups) {
       // eq. (2) as printed is checked by the printed reference model, whatever its evidence's tags say;
       // and that model speaks of eq. (2) only.
-      const bool printed_reference = g.key == "model.reference.printed";
+      const bool printed_reference = g.key == groups::kPrintedReference;
       for (const auto& e : g.items)
         if (printed_reference ? item.id == PaperItem::Eq2 : names(e.paper_items, item.id))
           row.evidence.push_back({&g, &e});
@@ -91,7 +92,7 @@ RowJudgement judge_row(const TraceRow& row, const Results& r) {
       continue;
     }
     if (about_the_study(*g)) continue;  // the study's region (a certificate nobody gates), not the paper's scope
-    if (g->key == "model.reference.lagrangian") continue;  // the derived side, not the printed statement
+    if (g->key == groups::kLagrangianReference) continue;  // the derived side, not the printed statement
     any_printed = true;
     if (e->verdict == Verdict::Fail) {
       // An erratum's own check refutes this statement as that erratum's kind, or, when the erratum is about

@@ -5,6 +5,7 @@
 
 #include "common/special_values.hpp"
 #include "reports/claims.hpp"
+#include "reports/groups.hpp"
 #include "reports/text_format.hpp"
 
 namespace afsmc::reports {
@@ -145,7 +146,7 @@ tuning::Requirements tuning_requirements(const study::Study& s) {
 }
 
 EvidenceGroup tuning_group(const tuning::TuneResult& t, const std::string& budget) {
-  EvidenceGroup g{"tuning", "Tuning search over the unstated parameters", false, {}};
+  EvidenceGroup g{groups::kTuning, "Tuning search over the unstated parameters", false, {}};
   for (const auto& c : t.controllers) g.items.push_back(controller_evidence(t, c, budget));
   if (t.sensitivity) g.items.push_back(sensitivity_evidence(*t.sensitivity));
   return g;

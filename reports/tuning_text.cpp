@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/special_values.hpp"
+#include "reports/groups.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
 #include "reports/text_format.hpp"
@@ -270,7 +271,7 @@ std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
 namespace sections {
 std::string tuning_section(const Results& r) {
   std::string s = heading(2, "Tuning search");
-  const EvidenceGroup* g = r.group("tuning");
+  const EvidenceGroup* g = r.group(groups::kTuning);
   if (!r.tuning || !g)
     return s +
            "Not run here (`afsmc gate` and `afsmc baseline` leave it out: it is not gating). `afsmc tune --out DIR` "

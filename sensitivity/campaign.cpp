@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "common/errors.hpp"
+#include "reports/groups.hpp"
 #include "reports/text_format.hpp"
 #include "sensitivity/harmless.hpp"
 #include "study/validate.hpp"
@@ -158,7 +159,7 @@ Campaign run_campaign(const study::Study& base, const CampaignOptions& o) {
   using Clock = std::chrono::steady_clock;
   const std::vector<Fault> faults = campaign_faults(base, o);
   Campaign c;
-  c.group = {"sensitivity", "How much this gate would catch", false, {}};
+  c.group = {reports::groups::kSensitivity, "How much this gate would catch", false, {}};
   for (const Fault& f : faults) {
     study::validate(f.study);  // a fault is a valid configuration: the gate, not the parser, must catch it
     const auto start = Clock::now();

@@ -3,6 +3,7 @@
 #include "properties/properties.hpp"
 #include "reports/collect.hpp"
 #include "reports/gating_groups.hpp"
+#include "reports/groups.hpp"
 
 namespace afsmc::sensitivity {
 namespace {
@@ -12,12 +13,15 @@ std::vector<reports::EvidenceGroup> run_stage(const study::Study& s, Stage stage
     case Stage::Model: return reports::model_gating_groups(s);
     case Stage::Scenarios: return {reports::scenarios_under_test_group(s)};
     case Stage::Properties:
-      return {{"properties", "Property suite", true,
+      return {{reports::groups::kProperties, reports::groups::kPropertiesTitle, true,
                properties::run_property_suite(s, s.properties.cases, s.properties.seed).gating}};
     case Stage::MonteCarlo: {
       const model::Model<double> plant(s.plant.variant, s.plant.params);
       r.monte_carlo = reports::monte_carlo_report(s, plant);
-      return {{"monte_carlo", "Monte Carlo robustness", true, {reports::monte_carlo_evidence(r.monte_carlo)}}};
+      return {{reports::groups::kMonteCarlo,
+               reports::groups::kMonteCarloTitle,
+               true,
+               {reports::monte_carlo_evidence(r.monte_carlo)}}};
     }
     case Stage::Obligations: return {reports::obligations_group(s)};
   }
@@ -29,10 +33,10 @@ std::vector<reports::EvidenceGroup> run_stage(const study::Study& s, Stage stage
 const char* to_string(Stage s) {
   switch (s) {
     case Stage::Model: return "model";
-    case Stage::Scenarios: return "scenarios";
-    case Stage::Properties: return "properties";
-    case Stage::MonteCarlo: return "monte_carlo";
-    case Stage::Obligations: return "obligations";
+    case Stage::Scenarios: return reports::groups::kScenarios;
+    case Stage::Properties: return reports::groups::kProperties;
+    case Stage::MonteCarlo: return reports::groups::kMonteCarlo;
+    case Stage::Obligations: return reports::groups::kObligations;
   }
   return "?";
 }
