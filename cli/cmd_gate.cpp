@@ -23,6 +23,7 @@
 #include "reports/campaign_part.hpp"
 #include "reports/collect.hpp"
 #include "reports/gate.hpp"
+#include "reports/gate_text.hpp"
 #include "reports/groups.hpp"
 #include "reports/proof_log_citations.hpp"
 #include "study/load.hpp"

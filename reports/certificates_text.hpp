@@ -1,10 +1,9 @@
 #pragma once
-// What the certificates (group "certificates", certify/certify.hpp) establish, in words and tables, and
-// how the gate judges them. Pure functions of Results.
+// What the certificates (group "certificates", certify/certify.hpp) establish, in words and tables (how the
+// gate judges them: gate_certificates.hpp). Pure functions of Results.
 #include <string>
 #include <vector>
 
-#include "reports/gate.hpp"
 #include "reports/results.hpp"
 
 namespace afsmc::reports {
@@ -27,22 +26,10 @@ double set_reference_speed(const Results& r);
 // One sentence for the headline and the gate summary: which certificates hold, which do not and why.
 std::string certificates_sentence(const Results& r);
 
+// What a certificate covers: the study's region (its sliding domain D), or B and its trajectory class (R.*).
+std::string certificate_scope(const std::string& id);
+
 // "INCONCLUSIVE (searched): 71 % of the volume proven" and the like: a certificate's result in a few words.
 std::string certificate_outcome(const Evidence& e);
-
-// The gate's cases of the certificates (suite "certificates"): one per required id (PASS only when PASS and
-// certified; anything else FAIL, INCONCLUSIVE included: a requirement is not waived by
-// --allow-inconclusive) and one per other certificate that FAILed or PASSed. A certificate that is
-// neither required nor decided makes no case. None when --quick skipped them (the summary says so).
-std::vector<GateCase> certificate_cases(const Results& r);
-
-// On a region with a disturbance or model error the printed eq. (9) has neither term and fails there (an
-// erratum, shown as such in the report); the stability argument is then the corrected (9'), (10'). True when
-// that argument is certified: C.O9.bound.robust PASS certified and C.O10.decrease PASS certified from it
-// (composition.robust). The gate's cases of the printed (9) (obligation O9.bound, certificate C.O9.bound) then
-// do not fail the controller: they are superseded, and say so.
-bool corrected_argument_supersedes_eq9(const Results& r);
-// The text a superseded case carries.
-std::string eq9_superseded_text();
 
 }  // namespace afsmc::reports

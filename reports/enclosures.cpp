@@ -57,7 +57,7 @@ void upgrade(Evidence& target, const Evidence& decided) {
   target.strength = Strength::Certified;
   target.notes.push_back("certified by the run's enclosure (" + decided.id +
                          "; the true run of the sampled-data loop in exact arithmetic, " + decided.region +
-                         "): " + figures_text(decided));
+                         "): " + md::figures_text(decided));
 }
 
 // The scenario's requirements ([requirements], what the gate asks of the simulated run) judged on the

@@ -1,7 +1,7 @@
 #pragma once
 // The CI gate: judges the evidence of a collected result (and, optionally, its metrics against a
-// baseline) and renders the verdict as JUnit XML and as a Markdown summary for a pull-request comment.
-// It computes nothing: every verdict comes from the evidence the components returned.
+// baseline); gate_text.hpp renders the verdict as JUnit XML and as a Markdown summary for a pull-request
+// comment. It computes nothing: every verdict comes from the evidence the components returned.
 //
 // Test cases (one per line of the verdict summary), from the gating groups only (collect.hpp):
 //   suite "model"        one case per structural check of the plant and of the nominal model
@@ -61,13 +61,5 @@ GateOutcome judge_gate(const Results& r, const GateOptions& o);
 Verdict gate_verdict(const Results& r);
 // One more case judged outside the evidence (the proof logs' re-check), counted like the others.
 void add_case(GateOutcome& g, GateCase c);
-
-// JUnit XML: <testsuites> with one <testsuite> per suite and one <testcase> per case; FAIL is a
-// <failure>, INCONCLUSIVE an <error> (a <skipped> when --allow-inconclusive), the details in the body.
-std::string junit_xml(const GateOutcome& g, const Results& r);
-
-// A Markdown summary for a pull-request comment: verdict with its strength and the region it covers,
-// study, the cases that did not pass, the baseline regressions, and every case in a collapsed block.
-std::string gate_summary_markdown(const GateOutcome& g, const Results& r);
 
 }  // namespace afsmc::reports

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "reports/certificates_text.hpp"
+#include "reports/gate_certificates.hpp"
 #include "reports/groups.hpp"
 #include "reports/text_format.hpp"
 

@@ -16,7 +16,7 @@ namespace {
 
 using namespace md;
 
-const Evidence* find(const EvidenceGroup& g, const std::string& id) {
+const Evidence* tuning_item(const EvidenceGroup& g, const std::string& id) {
   for (const auto& e : g.items)
     if (e.id == id) return &e;
   return nullptr;
@@ -195,7 +195,7 @@ std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : t.controllers) {
     const std::string name = control::to_string(c.kind);
-    const Evidence* e = find(g, "tuning." + name);
+    const Evidence* e = tuning_item(g, "tuning." + name);
     const tuning::SearchResult& r = c.search;
     std::string best = "none found", peak = "", settle = "";
     if (r.best_verified) {

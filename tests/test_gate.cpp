@@ -8,6 +8,7 @@
 #include "common/errors.hpp"
 #include "reports/baseline.hpp"
 #include "reports/gate.hpp"
+#include "reports/gate_text.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;

@@ -10,6 +10,7 @@
 #include "common/errors.hpp"
 #include "reports/certificates_text.hpp"
 #include "reports/gate.hpp"
+#include "reports/gate_text.hpp"
 #include "reports/guarded_group.hpp"
 #include "test_report_fixtures.hpp"
 

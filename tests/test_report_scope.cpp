@@ -12,6 +12,7 @@
 #include "reports/errata.hpp"
 #include "reports/errata_experiments.hpp"
 #include "reports/gate.hpp"
+#include "reports/gate_text.hpp"
 #include "reports/markdown.hpp"
 #include "reports/report_sections.hpp"
 #include "reports/scope.hpp"
