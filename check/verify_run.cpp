@@ -175,83 +175,73 @@ bool prove(const Function& fn, const Box& box, const std::vector<int>& face, Cla
   return prove(fn, l, sub, claim, bound, parts, t, found) && prove(fn, r, sub, claim, bound, parts, t, found);
 }
 
-}  // namespace
-
-std::string box_text(const Box& b) {
-  std::ostringstream o;
-  o.precision(17);
-  o << "[";
-  for (std::size_t j = 0; j < b.size(); ++j) o << (j ? ", " : "") << "[" << b.lo[j] << ", " << b.hi[j] << "]";
-  o << "]";
-  return o.str();
-}
-
-RunCheck verify_run(const certify::RunLog& run, const Function& fn, const Box& expected_covers,
-                    const CheckOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  RunCheck rc;
-  const std::size_t n = fn.variables;
+// The run's boxes against the function and the certificate: the run must cover exactly the box the
+// certificate's rule needs, else its leaves prove something of another box.
+bool covers_expected(const certify::RunLog& run, std::size_t n, const Box& expected_covers, std::string& problem) {
   if (run.root.size() != n || run.covers.size() != n || expected_covers.size() != n) {
-    rc.well_formed = false;
-    rc.problem =
+    problem =
         "the run's boxes have " + std::to_string(run.root.size()) + " variables, the function " + std::to_string(n);
-    return rc;
+    return false;
   }
   for (std::size_t j = 0; j < n; ++j)
     if (run.covers.lo[j] != expected_covers.lo[j] || run.covers.hi[j] != expected_covers.hi[j]) {
-      rc.well_formed = false;
-      rc.problem = "the run does not cover the box the certificate needs: variable " + std::to_string(j) + " is [" +
-                   std::to_string(run.covers.lo[j]) + ", " + std::to_string(run.covers.hi[j]) + "], expected [" +
-                   std::to_string(expected_covers.lo[j]) + ", " + std::to_string(expected_covers.hi[j]) + "]";
-      return rc;
+      problem = "the run does not cover the box the certificate needs: variable " + std::to_string(j) + " is [" +
+                std::to_string(run.covers.lo[j]) + ", " + std::to_string(run.covers.hi[j]) + "], expected [" +
+                std::to_string(expected_covers.lo[j]) + ", " + std::to_string(expected_covers.hi[j]) + "]";
+      return false;
     }
-  // The root is the covered box, some variables fixed at its centre (the engine's frozen, inert variables):
-  // those are let span their whole range again in every leaf, so that their inertness is re-proven too.
+  return true;
+}
+
+// The root is the covered box, some variables fixed at its centre (the engine's frozen, inert variables);
+// false (and why) for a root variable that is neither.
+bool frozen_variables(const certify::RunLog& run, std::vector<bool>& frozen, std::string& problem) {
+  const std::size_t n = run.covers.size();
   const std::vector<double> centre = run.covers.centre();
-  std::vector<bool> frozen(n, false);
+  frozen.assign(n, false);
   for (std::size_t j = 0; j < n; ++j) {
     if (run.root.lo[j] == run.covers.lo[j] && run.root.hi[j] == run.covers.hi[j]) continue;
     if (run.root.lo[j] == centre[j] && run.root.hi[j] == centre[j]) {
       frozen[j] = true;
       continue;
     }
-    rc.well_formed = false;
-    rc.problem = "the root box's variable " + std::to_string(j) + " is neither the covered range nor its centre";
-    return rc;
+    problem = "the root box's variable " + std::to_string(j) + " is neither the covered range nor its centre";
+    return false;
   }
-  std::vector<Leaf> leaves;
-  if (!rebuild(run, leaves, rc.problem)) {
-    rc.well_formed = false;
-    return rc;
-  }
+  return true;
+}
+
+// The frozen variables span their whole range again in every leaf, so that their inertness is re-proven too.
+void unfreeze(std::vector<Leaf>& leaves, const std::vector<bool>& frozen, const Box& covers) {
   for (Leaf& l : leaves)
-    for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t j = 0; j < frozen.size(); ++j)
       if (frozen[j]) {
-        l.box.lo[j] = run.covers.lo[j];
-        l.box.hi[j] = run.covers.hi[j];
+        l.box.lo[j] = covers.lo[j];
+        l.box.hi[j] = covers.hi[j];
       }
-  rc.leaves = leaves.size();
-  // What the run claims as a whole: its proven upper end, the largest bound any leaf claims. Each leaf is
-  // re-proven against that (a leaf's own, tighter bound is the engine's business: the certificate rests on
-  // the whole run's), so that only the leaves near the supremum need the checker's enclosures to be tight.
+}
+
+// What the run claims as a whole: its proven upper end, the largest bound any leaf claims. Each leaf is
+// re-proven against that (a leaf's own, tighter bound is the engine's business: the certificate rests on
+// the whole run's), so that only the leaves near the supremum need the checker's enclosures to be tight.
+double largest_leaf_bound(const std::vector<Leaf>& leaves) {
   double claimed = -std::numeric_limits<double>::infinity();
   for (const Leaf& l : leaves)
     if (l.kind != TreeNode::Kind::Outside && l.kind != TreeNode::Kind::Missing) claimed = std::max(claimed, l.bound);
-  if (!(run.upper >= claimed)) {
-    std::ostringstream o;
-    o.precision(17);
-    o << "the run reports the proven upper end " << run.upper << ", below the largest bound " << claimed
-      << " of its own leaves";
-    rc.failures.push_back({0, run.root, "the run's proven upper end", o.str()});
-  }
-  // Over the covered box the claim carries the frozen variables' slack.
-  if (run.slack > 0 && std::isfinite(claimed)) claimed = (Ball(claimed) + Ball(run.slack)).upper();
-  struct Outcome {
-    bool proven = false;
-    std::string found;
-    Tally tally;
-  };
-  std::vector<Outcome> out(leaves.size());
+  return claimed;
+}
+
+struct LeafOutcome {
+  bool proven = false;
+  std::string found;
+  Tally tally;
+};
+
+// Every leaf's claim re-proven against `claimed`, in parallel; the outcomes do not depend on the threads
+// (only which leaves go unexamined once max_failures have failed).
+std::vector<LeafOutcome> prove_leaves(const Function& fn, const std::vector<Leaf>& leaves, double claimed,
+                                      const CheckOptions& options) {
+  std::vector<LeafOutcome> out(leaves.size());
   std::atomic<std::size_t> next{0}, failed{0};
   auto work = [&] {
     for (std::size_t k = next++; k < leaves.size(); k = next++) {
@@ -281,7 +271,13 @@ RunCheck verify_run(const certify::RunLog& run, const Function& fn, const Box& e
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+  return out;
+}
 
+// The leaves' outcomes into the check, in tree order: the counts by kind, the leaves not re-proven, and
+// below a threshold every closed leaf's own bound strictly below it; true when the run certifies `below`.
+bool record_leaves(const certify::RunLog& run, const std::vector<Leaf>& leaves, const std::vector<LeafOutcome>& out,
+                   double claimed, RunCheck& rc) {
   bool below_ok = run.below;
   for (std::size_t k = 0; k < leaves.size(); ++k) {
     const Leaf& l = leaves[k];
@@ -310,7 +306,6 @@ RunCheck verify_run(const certify::RunLog& run, const Function& fn, const Box& e
         break;
     }
     if (!out[k].proven) rc.failures.push_back({l.node, l.box, claim.str(), out[k].found});
-    // Below a threshold every closed leaf's own bound must be below it, strictly.
     if (run.below && l.kind == TreeNode::Kind::Closed && !(l.bound < run.threshold)) {
       below_ok = false;
       std::ostringstream f;
@@ -319,6 +314,45 @@ RunCheck verify_run(const certify::RunLog& run, const Function& fn, const Box& e
       rc.failures.push_back({l.node, l.box, claim.str(), f.str()});
     }
   }
+  return below_ok;
+}
+
+}  // namespace
+
+std::string box_text(const Box& b) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "[";
+  for (std::size_t j = 0; j < b.size(); ++j) o << (j ? ", " : "") << "[" << b.lo[j] << ", " << b.hi[j] << "]";
+  o << "]";
+  return o.str();
+}
+
+RunCheck verify_run(const certify::RunLog& run, const Function& fn, const Box& expected_covers,
+                    const CheckOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  RunCheck rc;
+  std::vector<bool> frozen;
+  std::vector<Leaf> leaves;
+  if (!covers_expected(run, fn.variables, expected_covers, rc.problem) || !frozen_variables(run, frozen, rc.problem) ||
+      !rebuild(run, leaves, rc.problem)) {
+    rc.well_formed = false;
+    return rc;
+  }
+  unfreeze(leaves, frozen, run.covers);
+  rc.leaves = leaves.size();
+  double claimed = largest_leaf_bound(leaves);
+  if (!(run.upper >= claimed)) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "the run reports the proven upper end " << run.upper << ", below the largest bound " << claimed
+      << " of its own leaves";
+    rc.failures.push_back({0, run.root, "the run's proven upper end", o.str()});
+  }
+  // Over the covered box the claim carries the frozen variables' slack.
+  if (run.slack > 0 && std::isfinite(claimed)) claimed = (Ball(claimed) + Ball(run.slack)).upper();
+  const std::vector<LeafOutcome> out = prove_leaves(fn, leaves, claimed, options);
+  const bool below_ok = record_leaves(run, leaves, out, claimed, rc);
   rc.upper = claimed;
   rc.certified_below = below_ok && rc.all_proven();
   rc.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
