@@ -615,12 +615,119 @@ MassMagnitudes mass_magnitudes(const proofs::ProofSystem& sys, const Box& box) {
   return out;
 }
 
+// Every sampled.rate run's verified bound of (quantity, joint, hold) over B's box, the larger of its two signs.
+struct HoldRuns {
+  using Key = std::tuple<int, int, double, double, double>;
+  std::map<Key, double> magnitude;
+
+  double of(int q, int joint, const Vec3<double>& h) const {
+    const auto it = magnitude.find(Key{q, joint, h[0], h[1], h[2]});
+    return it == magnitude.end() ? kNaN : it->second;
+  }
+  // The hold the runs at sample time t assumed: |Δτ_j| ≤ h_j with h_j ≈ t · guess_j (which run was made for
+  // it); false when there is none.
+  bool hold_at(double t, const Vec3<double>& guess, Vec3<double>& h) const {
+    bool found = false;
+    for (const auto& [key, value] : magnitude) {
+      const Vec3<double> cand(std::get<2>(key), std::get<3>(key), std::get<4>(key));
+      bool match = std::get<0>(key) == 0;
+      for (int j = 0; j < 3 && match; ++j) match = std::abs(cand[j] - t * guess[j]) <= 1e-12 * std::abs(t * guess[j]);
+      if (match) {
+        h = cand;
+        found = true;
+      }
+    }
+    return found;
+  }
+};
+
+HoldRuns hold_runs(Context& x, const Box& box) {
+  HoldRuns runs;
+  for (std::size_t k = 0; k < x.file.runs.size(); ++k) {
+    const RunLog& r = x.file.runs[k];
+    if (r.definition.kind != "sampled.rate") continue;
+    const auto& p = r.definition.params;
+    if (p.size() != 6) continue;  // function_of names it
+    const std::string what = "run " + std::to_string(k) + " (" + r.problem + ", hold [" + num(p[3]) + ", " + num(p[4]) +
+                             ", " + num(p[5]) + "])";
+    const double u = x.sup_of(&r, box, what);
+    const HoldRuns::Key key{static_cast<int>(p[0]), static_cast<int>(p[1]), p[3], p[4], p[5]};
+    const auto it = runs.magnitude.find(key);
+    runs.magnitude[key] =
+        it == runs.magnitude.end() ? u : (std::isnan(u) || std::isnan(it->second) ? kNaN : std::max(u, it->second));
+  }
+  return runs;
+}
+
 // R.sampled (certify/sampled_data.hpp): the hold's bound at a sample time, re-derived from the verified
 // magnitudes of its runs, the checker's mass bounds and η over B (R.settling).
 struct Hold {
   bool found = false, consistent = false;
   Vec3<double> R, T, rho, margin;
 };
+
+// What the bound at sample time t rests on besides t: B (ε), η over B, the switching term and the slope of λ.
+struct HoldPremises {
+  Vec3<double> eps, eta, slope, guess;
+  const control::SwitchingConfig& sw;
+  const MassMagnitudes& mass;
+  const HoldRuns& runs;
+};
+
+// sign(s_i) ṡ_i ≤ −η_i^B + t ρ_i, ρ_i = (1 + ε_i L_i)(R_i + t Σ_j |d/dt M⁻¹|_ij T_j), T = |M| R ≥ sup |τ̇|
+// (certify/sampled_data.hpp); consistent when t T_j fits in the hold h_j the runs assumed.
+Hold hold_bound_at(double t, const HoldPremises& b) {
+  Hold hb;
+  Vec3<double> h;
+  hb.found = b.runs.hold_at(t, b.guess, h);
+  if (!hb.found) return hb;
+  for (int i = 0; i < 3; ++i) {
+    Ball r(b.runs.of(0, i, h));
+    for (int j = 0; j < 3; ++j)
+      r += Ball(b.mass.minv(i, j)) * Ball(b.sw.K[j]) / Ball(b.sw.phi[j]) * Ball(b.runs.of(1, j, h));
+    hb.R[i] = r.upper();
+  }
+  hb.consistent = true;
+  for (int j = 0; j < 3; ++j) {
+    Ball tj(0.0);
+    for (int k = 0; k < 3; ++k) tj += Ball(b.mass.m(j, k)) * Ball(hb.R[k]);
+    hb.T[j] = tj.upper();
+    // The runs assumed |Δτ_j| ≤ h_j; along a sample |Δτ_j| ≤ t sup|τ̇_j| ≤ t T_j: consistent when that fits.
+    hb.consistent = hb.consistent && (Ball(t) * Ball(hb.T[j])).upper() <= h[j];
+  }
+  for (int i = 0; i < 3; ++i) {
+    Ball drift(0.0);
+    for (int j = 0; j < 3; ++j) drift += Ball(b.mass.minv_rate(i, j)) * Ball(hb.T[j]);
+    const Ball rho = (Ball(1.0) + Ball(b.eps[i]) * Ball(b.slope[i])) * (Ball(hb.R[i]) + Ball(t) * drift);
+    hb.rho[i] = rho.upper();
+    hb.margin[i] = (Ball(b.eta[i]) - Ball(t) * Ball(hb.rho[i])).lower();
+  }
+  return hb;
+}
+
+// At the study's Ts the margins η − Ts ρ must be > 0 and no claimed margin larger than the re-derived one.
+void check_hold_at_ts(Context& x, double ts, const Hold& at_ts) {
+  if (!at_ts.consistent)
+    x.problem("the hold the runs assumed is smaller than Ts sup|taudot| re-derived (" + num(at_ts.T[0]) + ", " +
+              num(at_ts.T[1]) + ", " + num(at_ts.T[2]) + "): the bound is not self-consistent");
+  for (int i = 0; i < 3; ++i) {
+    if (!(at_ts.margin[i] > 0))
+      x.problem("joint " + std::to_string(i + 1) + ": margin eta - Ts rho = " + num(at_ts.margin[i]) + " is not > 0");
+    x.claimed_at_most(joint_key("margin", i), at_ts.margin[i]);
+  }
+  x.note("Ts = " + num(ts) + " s: margins eta^B - Ts rho re-derived [" + num(at_ts.margin[0]) + ", " +
+         num(at_ts.margin[1]) + ", " + num(at_ts.margin[2]) + "] (rho [" + num(at_ts.rho[0]) + ", " +
+         num(at_ts.rho[1]) + ", " + num(at_ts.rho[2]) + "])");
+}
+
+// The largest Ts the certificate claims must be re-derived likewise (consistent, every margin > 0).
+void check_largest_ts(Context& x, double largest, const Hold& at_max) {
+  if (!at_max.found) x.problem("no runs for the hold at the largest Ts claimed, " + num(largest) + " s");
+  else if (!at_max.consistent || !(at_max.margin.minCoeff() > 0))
+    x.problem("the largest Ts claimed, " + num(largest) + " s, is not re-derived (margins [" + num(at_max.margin[0]) +
+              ", " + num(at_max.margin[1]) + ", " + num(at_max.margin[2]) + "])");
+  else x.note("the largest Ts claimed, " + num(largest) + " s, re-derived likewise");
+}
 
 void rule_sampled(Context& x) {
   Vec3<double> eps, sigma, eta;
@@ -646,93 +753,19 @@ void rule_sampled(Context& x) {
   }
   const MassMagnitudes mass = mass_magnitudes(x.sys, box);
   if (!mass.ok) x.problem("M, M^-1 or its rate has no finite enclosure over B's box");
-  // Every run: its verified bound of (quantity, joint, hold) over B's box, the larger of the two signs.
-  using Key = std::tuple<int, int, double, double, double>;
-  std::map<Key, double> magnitude;
-  for (std::size_t k = 0; k < x.file.runs.size(); ++k) {
-    const RunLog& r = x.file.runs[k];
-    if (r.definition.kind != "sampled.rate") continue;
-    const auto& p = r.definition.params;
-    if (p.size() != 6) continue;  // function_of names it
-    const std::string what = "run " + std::to_string(k) + " (" + r.problem + ", hold [" + num(p[3]) + ", " + num(p[4]) +
-                             ", " + num(p[5]) + "])";
-    const double u = x.sup_of(&r, box, what);
-    const Key key{static_cast<int>(p[0]), static_cast<int>(p[1]), p[3], p[4], p[5]};
-    const auto it = magnitude.find(key);
-    magnitude[key] =
-        it == magnitude.end() ? u : (std::isnan(u) || std::isnan(it->second) ? kNaN : std::max(u, it->second));
-  }
-  auto mag = [&](int q, int joint, const Vec3<double>& h) {
-    const auto it = magnitude.find(Key{q, joint, h[0], h[1], h[2]});
-    return it == magnitude.end() ? kNaN : it->second;
-  };
-  const auto& sw = x.sys.controller.switching;
-  Vec3<double> slope = Vec3<double>::Zero();
+  const HoldRuns runs = hold_runs(x, box);
+  HoldPremises premises{eps, eta, Vec3<double>::Zero(), {}, x.sys.controller.switching, mass, runs};
   if (x.sys.controller.kind == control::ControllerKind::Afsmc)
-    for (int i = 0; i < 3; ++i) slope[i] = mag(2, i, Vec3<double>::Zero());
-  Vec3<double> guess;
-  for (int i = 0; i < 3; ++i) guess[i] = x.claimed(joint_key("hold_guess_taudot", i));
-  // The hold the runs at sample time t assumed: |Δτ_j| ≤ h_j with h_j ≈ t · guess_j (which run was made for it).
-  auto bound_at = [&](double t) {
-    Hold hb;
-    Vec3<double> h;
-    for (const auto& [key, value] : magnitude) {
-      const Vec3<double> cand(std::get<2>(key), std::get<3>(key), std::get<4>(key));
-      bool match = std::get<0>(key) == 0;
-      for (int j = 0; j < 3 && match; ++j) match = std::abs(cand[j] - t * guess[j]) <= 1e-12 * std::abs(t * guess[j]);
-      if (match) {
-        h = cand;
-        hb.found = true;
-      }
-    }
-    if (!hb.found) return hb;
-    for (int i = 0; i < 3; ++i) {
-      Ball r(mag(0, i, h));
-      for (int j = 0; j < 3; ++j) r += Ball(mass.minv(i, j)) * Ball(sw.K[j]) / Ball(sw.phi[j]) * Ball(mag(1, j, h));
-      hb.R[i] = r.upper();
-    }
-    hb.consistent = true;
-    for (int j = 0; j < 3; ++j) {
-      Ball tj(0.0);
-      for (int k = 0; k < 3; ++k) tj += Ball(mass.m(j, k)) * Ball(hb.R[k]);
-      hb.T[j] = tj.upper();
-      // The runs assumed |Δτ_j| ≤ h_j; along a sample |Δτ_j| ≤ t sup|τ̇_j| ≤ t T_j: consistent when that fits.
-      hb.consistent = hb.consistent && (Ball(t) * Ball(hb.T[j])).upper() <= h[j];
-    }
-    for (int i = 0; i < 3; ++i) {
-      Ball drift(0.0);
-      for (int j = 0; j < 3; ++j) drift += Ball(mass.minv_rate(i, j)) * Ball(hb.T[j]);
-      const Ball rho = (Ball(1.0) + Ball(eps[i]) * Ball(slope[i])) * (Ball(hb.R[i]) + Ball(t) * drift);
-      hb.rho[i] = rho.upper();
-      hb.margin[i] = (Ball(eta[i]) - Ball(t) * Ball(hb.rho[i])).lower();
-    }
-    return hb;
-  };
-  const Hold at_ts = bound_at(ts);
+    for (int i = 0; i < 3; ++i) premises.slope[i] = runs.of(2, i, Vec3<double>::Zero());
+  for (int i = 0; i < 3; ++i) premises.guess[i] = x.claimed(joint_key("hold_guess_taudot", i));
+  const Hold at_ts = hold_bound_at(ts, premises);
   if (!at_ts.found) {
     x.problem("no runs for the hold at the study's Ts = " + num(ts) + " s");
     return;
   }
-  if (!at_ts.consistent)
-    x.problem("the hold the runs assumed is smaller than Ts sup|taudot| re-derived (" + num(at_ts.T[0]) + ", " +
-              num(at_ts.T[1]) + ", " + num(at_ts.T[2]) + "): the bound is not self-consistent");
-  for (int i = 0; i < 3; ++i) {
-    if (!(at_ts.margin[i] > 0))
-      x.problem("joint " + std::to_string(i + 1) + ": margin eta - Ts rho = " + num(at_ts.margin[i]) + " is not > 0");
-    x.claimed_at_most(joint_key("margin", i), at_ts.margin[i]);
-  }
-  x.note("Ts = " + num(ts) + " s: margins eta^B - Ts rho re-derived [" + num(at_ts.margin[0]) + ", " +
-         num(at_ts.margin[1]) + ", " + num(at_ts.margin[2]) + "] (rho [" + num(at_ts.rho[0]) + ", " +
-         num(at_ts.rho[1]) + ", " + num(at_ts.rho[2]) + "])");
+  check_hold_at_ts(x, ts, at_ts);
   const double largest = x.claimed("ts_max_checked");
-  if (std::isfinite(largest) && largest > ts) {
-    const Hold at_max = bound_at(largest);
-    if (!at_max.found) x.problem("no runs for the hold at the largest Ts claimed, " + num(largest) + " s");
-    else if (!at_max.consistent || !(at_max.margin.minCoeff() > 0))
-      x.problem("the largest Ts claimed, " + num(largest) + " s, is not re-derived (margins [" + num(at_max.margin[0]) +
-                ", " + num(at_max.margin[1]) + ", " + num(at_max.margin[2]) + "])");
-    else x.note("the largest Ts claimed, " + num(largest) + " s, re-derived likewise");
-  }
+  if (std::isfinite(largest) && largest > ts) check_largest_ts(x, largest, hold_bound_at(largest, premises));
 }
 
 }  // namespace
