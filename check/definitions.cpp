@@ -201,10 +201,224 @@ Vec3<double> domain_thresholds(const proofs::ProofSystem& sys) {
   return t;
 }
 
+namespace {
+
+using SystemPtr = std::shared_ptr<const proofs::ProofSystem>;
+
+// ±1 from a definition's parameter, else an input error at it.
+double sign_param(const certify::Definition& d, std::size_t k, const std::string& path) {
+  const double sign = d.params[k];
+  if (!(sign == 1.0 || sign == -1.0))
+    throw InputError(path + ".params[" + std::to_string(k) + "]", "a sign must be 1 or -1");
+  return sign;
+}
+
+// eqs. (9), (10) and (9′), (10′), the direct differences (no structured drift here): V̇ minus the bound's
+// right-hand side, or the condition's right-hand side minus the switching power; the robust forms with the
+// power of the force bound F.
+Function condition_function(const SystemPtr& sp, const certify::Definition& d, const std::string& path,
+                            const Vec3<double>& t) {
+  const bool robust = d.kind == "loop.vdot_minus_rhs9_robust" || d.kind == "loop.eq10_robust_gap";
+  const bool bound = d.kind == "loop.vdot_minus_rhs9" || d.kind == "loop.vdot_minus_rhs9_robust";
+  require_params(d, robust ? 7 : 4, path);
+  const proofs::Constants k = constants_of(d.params);
+  const Vec3<double> F = robust ? Vec3<double>(d.params[4], d.params[5], d.params[6]) : Vec3<double>::Zero();
+  return loop_function(
+      sp,
+      [k, F, bound, robust](const proofs::ProofSystem& s, const auto& c) {
+        using T = std::decay_t<decltype(c.V)>;
+        if (!robust)
+          return bound ? T(c.Vdot - proofs::rhs_eq9(s, k, c))
+                       : T(proofs::rhs_eq10(k, c) - proofs::switching_power(s, c));
+        const T power = proofs::force_power(F, c.u.s);
+        return bound ? T(c.Vdot - proofs::rhs_eq9(s, k, c) - power)
+                     : T(proofs::rhs_eq10(k, c) - proofs::switching_power(s, c) + power);
+      },
+      false, true, t);
+}
+
+// One signed component of the lemma's force f_ext (+ w): NaN, so no leaf is proven, where the lemma does
+// not apply.
+Function force_function(const SystemPtr& sp, const certify::Definition& d, const std::string& path,
+                        const Vec3<double>& t) {
+  require_params(d, 2, path);
+  const int joint = joint_of(d.params[0], path);
+  const double sign = sign_param(d, 1, path);
+  return loop_function(
+      sp,
+      [joint, sign](const proofs::ProofSystem& s, const auto& c) {
+        using T = std::decay_t<decltype(c.V)>;
+        const std::optional<Vec3<T>> force = lemma_force(s, c.x, c.u);
+        return force ? T(sign * (*force)[joint]) : T(kNaN);
+      },
+      false, false, t);
+}
+
+// ±s_i of the law over the region, with no domain: where the surface lies.
+Function surface_function(const SystemPtr& sp, const certify::Definition& d, const std::string& path) {
+  require_params(d, 2, path);
+  const int joint = joint_of(d.params[0], path);
+  const double sign = sign_param(d, 1, path);
+  Function f;
+  f.variables = proofs::kRegionVariables;
+  f.over = [sp, joint, sign](const certify::Box& box) {
+    Enclosed e;
+    BoxVariables<kVars> v(box);
+    const Region22 s = Region22(sign) * proofs::law_at(*sp, proofs::unpack_point(v.x)).s[joint];
+    e.value = s.over;
+    e.slope = slopes_of(s);
+    e.ok = e.value.finite();
+    return e;
+  };
+  f.at = [sp, joint, sign](const std::vector<double>& x) {
+    AtPoint a;
+    a.value = Ball(sign) * proofs::law_at(*sp, proofs::unpack_point(point_balls(x))).s[joint];
+    a.ok = a.value.finite();
+    a.in_domain = true;
+    return a;
+  };
+  return f;
+}
+
+// eq. (10) at (s, e*), or (10′) with F (proofs/paper_terms.hpp): a function of s alone, over s ∩ D.
+Function reduced_gap_function(const SystemPtr& sp, const certify::Definition& d, const std::string& path,
+                              const Vec3<double>& t) {
+  const bool robust = d.kind == "reduced.eq10_robust_gap";
+  require_params(d, robust ? 10 : 7, path);
+  const proofs::Constants k = constants_of(d.params);
+  const Vec3<double> e_star(d.params[4], d.params[5], d.params[6]);
+  const Vec3<double> F = robust ? Vec3<double>(d.params[7], d.params[8], d.params[9]) : Vec3<double>::Zero();
+  auto gap = [sp, k, e_star, F, robust](const auto& s) {
+    using T = std::decay_t<decltype(s[0])>;
+    return robust ? T(proofs::eq10_robust_gap_at(*sp, k, F, s, e_star)) : T(proofs::eq10_gap_at(*sp, k, s, e_star));
+  };
+  Function f;
+  f.variables = 3;
+  f.over = [gap, t](const certify::Box& box) {
+    Enclosed e;
+    BoxVariables<3> v(box);
+    const Vec3<Centred<3>> s(v.x[0], v.x[1], v.x[2]);
+    const Centred<3> g = gap(s);
+    e.value = g.over;
+    e.slope = slopes_of(g);
+    e.side = sliding_side(t, {s[0].over, s[1].over, s[2].over});
+    e.ok = e.value.finite();
+    return e;
+  };
+  f.at = [gap, t](const std::vector<double>& x) {
+    AtPoint a;
+    const Vec3<Ball> s{Ball(x[0]), Ball(x[1]), Ball(x[2])};
+    a.value = gap(s);
+    a.ok = a.value.finite();
+    a.in_domain = in_sliding(t, Vec3<double>(x[0], x[1], x[2]));
+    return a;
+  };
+  return f;
+}
+
+// sign(s_i) ṡ_i along the motion (dual numbers), where |s_i| ≥ the given threshold: the sliding rate.
+Function sliding_rate_function(const SystemPtr& sp, const certify::Definition& d, const std::string& path) {
+  require_params(d, 3, path);
+  const int joint = joint_of(d.params[0], path);
+  Vec3<double> tj = Vec3<double>::Constant(kInf);
+  tj[joint] = d.params[1];
+  return loop_function(
+      sp,
+      [joint](const proofs::ProofSystem&, const auto& c) {
+        using T = std::decay_t<decltype(c.V)>;
+        return T(sign_of(c.u.s[joint]) * c.sdot_true[joint]);
+      },
+      false, true, tj);
+}
+
+// e_i ė_i where |s_i| ≤ σ: on B's e-faces, whether the error moves inward.
+Function error_face_function(const SystemPtr& sp, const certify::Definition& d, const std::string& path) {
+  require_params(d, 3, path);
+  const int joint = joint_of(d.params[0], path);
+  const double sigma = d.params[2];
+  const std::size_t ke = static_cast<std::size_t>(proofs::block::e[joint]);
+  const std::size_t ked = static_cast<std::size_t>(proofs::block::ed[joint]);
+  Function f;
+  f.variables = proofs::kRegionVariables;
+  f.over = [sp, joint, sigma, ke, ked](const certify::Box& box) {
+    Enclosed e;
+    BoxVariables<kVars> v(box);
+    const proofs::RegionPoint<Region22> p = proofs::unpack_point(v.x);
+    const Region22 s =
+        control::sliding_surface(p.e, p.ed, control::controller_lambda(sp->controller, p.e, p.ed))[joint];
+    const Region22 g = v.x[ke] * v.x[ked];
+    e.value = g.over;
+    e.slope = slopes_of(g);
+    if (s.over.lower() > sigma || s.over.upper() < -sigma) e.side = Side::Outside;
+    else if (s.over.lower() >= -sigma && s.over.upper() <= sigma) e.side = Side::Inside;
+    else e.side = Side::Partial;
+    e.ok = e.value.finite() && s.over.finite();
+    return e;
+  };
+  f.at = [sp, joint, sigma, ke, ked](const std::vector<double>& x) {
+    AtPoint a;
+    const proofs::RegionPoint<Ball> p = proofs::unpack_point(point_balls(x));
+    const Ball s = control::sliding_surface(p.e, p.ed, control::controller_lambda(sp->controller, p.e, p.ed))[joint];
+    a.value = Ball(x[ke]) * Ball(x[ked]);
+    a.ok = a.value.finite();
+    a.in_domain = std::abs(s.mid()) <= sigma;
+    return a;
+  };
+  return f;
+}
+
+// R.sampled's rates under a hold |Δτ_j| ≤ hold_j: the scaled equivalent term, ṡ or λ's slope of one joint.
+Function sampled_rate_function(const SystemPtr& sp, const certify::Definition& d, const std::string& path) {
+  require_params(d, 6, path);
+  const double q = d.params[0];
+  const int joint = static_cast<int>(d.params[1]);
+  if (!(q == 0.0 || q == 1.0 || q == 2.0)) throw InputError(path + ".params[0]", "a quantity must be 0, 1 or 2");
+  if (!(joint >= 0 && joint <= 2 && d.params[1] == joint)) throw InputError(path + ".params[1]", "a joint");
+  const double sign = sign_param(d, 2, path);
+  const Vec3<double> hold(d.params[3], d.params[4], d.params[5]);
+  if (!(hold.minCoeff() >= 0)) throw InputError(path + ".params[3]", "a hold size must be >= 0");
+  auto pick = [q, joint, sign](const auto& r) {
+    using T = std::decay_t<decltype(r.sdot[0])>;
+    const T& v = q == 0.0 ? r.scaled_eq[joint] : q == 1.0 ? r.sdot[joint] : r.slope[joint];
+    return T(v * sign);
+  };
+  Function f;
+  f.variables = proofs::kRegionVariables;
+  f.over = [sp, hold, pick](const certify::Box& box) {
+    Enclosed e;
+    BoxVariables<kVars> v(box);
+    Vec3<Region22> h;
+    for (int j = 0; j < 3; ++j) {  // |Δτ_j| ≤ hold_j: a set of values, no derivatives
+      h[j] = Region22(0.0);
+      h[j].at = h[j].over = Ball::between(-hold[j], hold[j]);
+    }
+    const SampledRates<Region22> r = checker_sampled(*sp, proofs::unpack_point(v.x), h);
+    if (!r.ok) return e;
+    const Region22 g = pick(r);
+    e.value = g.over;
+    e.slope = slopes_of(g);
+    e.ok = e.value.finite();
+    return e;
+  };
+  f.at = [sp, pick](const std::vector<double>& x) {
+    AtPoint a;
+    const SampledRates<Ball> r =
+        checker_sampled(*sp, proofs::unpack_point(point_balls(x)), Vec3<Ball>(Ball(0.0), Ball(0.0), Ball(0.0)));
+    if (!r.ok) return a;
+    a.value = pick(r);
+    a.ok = a.value.finite();
+    a.in_domain = true;
+    return a;
+  };
+  return f;
+}
+
+}  // namespace
+
+// The checker's own function of each kind of check/definitions.hpp, its parameters checked.
 Function function_of(const proofs::ProofSystem& sys, const certify::Definition& d, const std::string& path) {
   auto sp = std::make_shared<const proofs::ProofSystem>(sys);
   const Vec3<double> t = domain_thresholds(sys);
-  const Vec3<double> none = Vec3<double>::Constant(kInf);
   Function f;
   if (d.kind == "matrix.norm.M" || d.kind == "matrix.norm.Mdot" || d.kind == "matrix.neg_lambda_min.M") {
     require_params(d, 0, path);
@@ -215,16 +429,9 @@ Function function_of(const proofs::ProofSystem& sys, const certify::Definition& 
     const int joint = joint_of(d.params[0], path);
     f = loop_function(
         sp, [joint](const proofs::ProofSystem&, const auto& c) { return c.lambda_rate[joint]; }, true, false, t);
-  } else if (d.kind == "loop.eq10_gap") {
-    require_params(d, 4, path);
-    const proofs::Constants k = constants_of(d.params);
-    f = loop_function(
-        sp,
-        [k](const proofs::ProofSystem& s, const auto& c) {
-          using T = std::decay_t<decltype(c.V)>;
-          return T(proofs::rhs_eq10(k, c) - proofs::switching_power(s, c));
-        },
-        false, true, t);
+  } else if (d.kind == "loop.eq10_gap" || d.kind == "loop.vdot_minus_rhs9" || d.kind == "loop.eq10_robust_gap" ||
+             d.kind == "loop.vdot_minus_rhs9_robust") {
+    f = condition_function(sp, d, path, t);
   } else if (d.kind == "loop.vdot") {
     require_params(d, 0, path);
     f = loop_function(
@@ -232,183 +439,18 @@ Function function_of(const proofs::ProofSystem& sys, const certify::Definition& 
   } else if (d.kind == "loop.vdot_floored") {
     require_params(d, 0, path);
     f = floored_vdot_function(sp, t);
-  } else if (d.kind == "loop.vdot_minus_rhs9") {
-    require_params(d, 4, path);
-    const proofs::Constants k = constants_of(d.params);
-    f = loop_function(
-        sp,
-        [k](const proofs::ProofSystem& s, const auto& c) {
-          using T = std::decay_t<decltype(c.V)>;
-          return T(c.Vdot - proofs::rhs_eq9(s, k, c));  // the direct difference: no structured drift here
-        },
-        false, true, t);
   } else if (d.kind == "loop.force") {
-    require_params(d, 2, path);
-    const int joint = joint_of(d.params[0], path);
-    const double sign = d.params[1];
-    if (!(sign == 1.0 || sign == -1.0)) throw InputError(path + ".params[1]", "a sign must be 1 or -1");
-    f = loop_function(
-        sp,
-        [joint, sign](const proofs::ProofSystem& s, const auto& c) {
-          using T = std::decay_t<decltype(c.V)>;
-          // The lemma's force f_ext (+ w): NaN, so no leaf is proven, where the lemma does not apply.
-          const std::optional<Vec3<T>> force = lemma_force(s, c.x, c.u);
-          return force ? T(sign * (*force)[joint]) : T(kNaN);
-        },
-        false, false, t);
-  } else if (d.kind == "loop.vdot_minus_rhs9_robust" || d.kind == "loop.eq10_robust_gap") {
-    require_params(d, 7, path);
-    const proofs::Constants k = constants_of(d.params);
-    const Vec3<double> F(d.params[4], d.params[5], d.params[6]);
-    const bool bound = d.kind == "loop.vdot_minus_rhs9_robust";
-    f = loop_function(
-        sp,
-        [k, F, bound](const proofs::ProofSystem& s, const auto& c) {
-          using T = std::decay_t<decltype(c.V)>;
-          // eqs. (9′), (10′): the direct differences, as loop.vdot_minus_rhs9 and loop.eq10_gap.
-          const T power = proofs::force_power(F, c.u.s);
-          return bound ? T(c.Vdot - proofs::rhs_eq9(s, k, c) - power)
-                       : T(proofs::rhs_eq10(k, c) - proofs::switching_power(s, c) + power);
-        },
-        false, true, t);
+    f = force_function(sp, d, path, t);
   } else if (d.kind == "surface") {
-    require_params(d, 2, path);
-    const int joint = joint_of(d.params[0], path);
-    const double sign = d.params[1];
-    if (!(sign == 1.0 || sign == -1.0)) throw InputError(path + ".params[1]", "a sign must be 1 or -1");
-    f.variables = proofs::kRegionVariables;
-    f.over = [sp, joint, sign](const certify::Box& box) {
-      Enclosed e;
-      BoxVariables<kVars> v(box);
-      const Region22 s = Region22(sign) * proofs::law_at(*sp, proofs::unpack_point(v.x)).s[joint];
-      e.value = s.over;
-      e.slope = slopes_of(s);
-      e.ok = e.value.finite();
-      return e;
-    };
-    f.at = [sp, joint, sign](const std::vector<double>& x) {
-      AtPoint a;
-      a.value = Ball(sign) * proofs::law_at(*sp, proofs::unpack_point(point_balls(x))).s[joint];
-      a.ok = a.value.finite();
-      a.in_domain = true;
-      return a;
-    };
+    f = surface_function(sp, d, path);
   } else if (d.kind == "reduced.eq10_gap" || d.kind == "reduced.eq10_robust_gap") {
-    const bool robust = d.kind == "reduced.eq10_robust_gap";
-    require_params(d, robust ? 10 : 7, path);
-    const proofs::Constants k = constants_of(d.params);
-    const Vec3<double> e_star(d.params[4], d.params[5], d.params[6]);
-    const Vec3<double> F = robust ? Vec3<double>(d.params[7], d.params[8], d.params[9]) : Vec3<double>::Zero();
-    // (10) at (s, e*), or (10′) with F (proofs/paper_terms.hpp).
-    auto gap = [sp, k, e_star, F, robust](const auto& s) {
-      using T = std::decay_t<decltype(s[0])>;
-      return robust ? T(proofs::eq10_robust_gap_at(*sp, k, F, s, e_star)) : T(proofs::eq10_gap_at(*sp, k, s, e_star));
-    };
-    f.variables = 3;
-    f.over = [gap, t](const certify::Box& box) {
-      Enclosed e;
-      BoxVariables<3> v(box);
-      const Vec3<Centred<3>> s(v.x[0], v.x[1], v.x[2]);
-      const Centred<3> g = gap(s);
-      e.value = g.over;
-      e.slope = slopes_of(g);
-      e.side = sliding_side(t, {s[0].over, s[1].over, s[2].over});
-      e.ok = e.value.finite();
-      return e;
-    };
-    f.at = [gap, t](const std::vector<double>& x) {
-      AtPoint a;
-      const Vec3<Ball> s{Ball(x[0]), Ball(x[1]), Ball(x[2])};
-      a.value = gap(s);
-      a.ok = a.value.finite();
-      a.in_domain = in_sliding(t, Vec3<double>(x[0], x[1], x[2]));
-      return a;
-    };
+    f = reduced_gap_function(sp, d, path, t);
   } else if (d.kind == "sliding_rate") {
-    require_params(d, 3, path);
-    const int joint = joint_of(d.params[0], path);
-    Vec3<double> tj = none;
-    tj[joint] = d.params[1];
-    f = loop_function(
-        sp,
-        [joint](const proofs::ProofSystem&, const auto& c) {
-          using T = std::decay_t<decltype(c.V)>;
-          return T(sign_of(c.u.s[joint]) * c.sdot_true[joint]);  // ṡ along the motion (dual numbers)
-        },
-        false, true, tj);
+    f = sliding_rate_function(sp, d, path);
   } else if (d.kind == "error_face") {
-    require_params(d, 3, path);
-    const int joint = joint_of(d.params[0], path);
-    const double sigma = d.params[2];
-    const std::size_t ke = static_cast<std::size_t>(proofs::block::e[joint]);
-    const std::size_t ked = static_cast<std::size_t>(proofs::block::ed[joint]);
-    f.variables = proofs::kRegionVariables;
-    f.over = [sp, joint, sigma, ke, ked](const certify::Box& box) {
-      Enclosed e;
-      BoxVariables<kVars> v(box);
-      const proofs::RegionPoint<Region22> p = proofs::unpack_point(v.x);
-      const Region22 s =
-          control::sliding_surface(p.e, p.ed, control::controller_lambda(sp->controller, p.e, p.ed))[joint];
-      const Region22 g = v.x[ke] * v.x[ked];
-      e.value = g.over;
-      e.slope = slopes_of(g);
-      if (s.over.lower() > sigma || s.over.upper() < -sigma) e.side = Side::Outside;
-      else if (s.over.lower() >= -sigma && s.over.upper() <= sigma) e.side = Side::Inside;
-      else e.side = Side::Partial;
-      e.ok = e.value.finite() && s.over.finite();
-      return e;
-    };
-    f.at = [sp, joint, sigma, ke, ked](const std::vector<double>& x) {
-      AtPoint a;
-      const proofs::RegionPoint<Ball> p = proofs::unpack_point(point_balls(x));
-      const Ball s = control::sliding_surface(p.e, p.ed, control::controller_lambda(sp->controller, p.e, p.ed))[joint];
-      a.value = Ball(x[ke]) * Ball(x[ked]);
-      a.ok = a.value.finite();
-      a.in_domain = std::abs(s.mid()) <= sigma;
-      return a;
-    };
+    f = error_face_function(sp, d, path);
   } else if (d.kind == "sampled.rate") {
-    require_params(d, 6, path);
-    const double q = d.params[0];
-    const int joint = static_cast<int>(d.params[1]);
-    const double sign = d.params[2];
-    if (!(q == 0.0 || q == 1.0 || q == 2.0)) throw InputError(path + ".params[0]", "a quantity must be 0, 1 or 2");
-    if (!(joint >= 0 && joint <= 2 && d.params[1] == joint)) throw InputError(path + ".params[1]", "a joint");
-    if (!(sign == 1.0 || sign == -1.0)) throw InputError(path + ".params[2]", "a sign must be 1 or -1");
-    const Vec3<double> hold(d.params[3], d.params[4], d.params[5]);
-    if (!(hold.minCoeff() >= 0)) throw InputError(path + ".params[3]", "a hold size must be >= 0");
-    auto pick = [q, joint, sign](const auto& r) {
-      using T = std::decay_t<decltype(r.sdot[0])>;
-      const T& v = q == 0.0 ? r.scaled_eq[joint] : q == 1.0 ? r.sdot[joint] : r.slope[joint];
-      return T(v * sign);
-    };
-    f.variables = proofs::kRegionVariables;
-    f.over = [sp, hold, pick](const certify::Box& box) {
-      Enclosed e;
-      BoxVariables<kVars> v(box);
-      Vec3<Region22> h;
-      for (int j = 0; j < 3; ++j) {  // |Δτ_j| ≤ hold_j: a set of values, no derivatives
-        h[j] = Region22(0.0);
-        h[j].at = h[j].over = Ball::between(-hold[j], hold[j]);
-      }
-      const SampledRates<Region22> r = checker_sampled(*sp, proofs::unpack_point(v.x), h);
-      if (!r.ok) return e;
-      const Region22 g = pick(r);
-      e.value = g.over;
-      e.slope = slopes_of(g);
-      e.ok = e.value.finite();
-      return e;
-    };
-    f.at = [sp, pick](const std::vector<double>& x) {
-      AtPoint a;
-      const SampledRates<Ball> r =
-          checker_sampled(*sp, proofs::unpack_point(point_balls(x)), Vec3<Ball>(Ball(0.0), Ball(0.0), Ball(0.0)));
-      if (!r.ok) return a;
-      a.value = pick(r);
-      a.ok = a.value.finite();
-      a.in_domain = true;
-      return a;
-    };
+    f = sampled_rate_function(sp, d, path);
   } else {
     throw InputError(path + ".kind", "unknown kind \"" + d.kind + "\" (this checker reads check/definitions.hpp's)");
   }
