@@ -392,92 +392,100 @@ bool from_ledger(SearchLedger& ledger, const ProofSystem& sys, const Objective& 
   return false;
 }
 
-}  // namespace
-
-SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, const SearchSettings& st) {
-  const bool maximize = obj.sense == Sense::Maximize;
-  const std::vector<Cell> cells = obj.per_cell ? search_cells(sys) : std::vector<Cell>{Cell{}};
-  const std::size_t offset = static_cast<std::size_t>(own_constraint(obj.per_cell, 0));
-  const SmoothProblem p = make_problem(sys, obj, cells[0]);
-
-  // Starts per cell: each orthant gets `starts`, spread over its band patterns (at least one each).
-  const std::size_t per_orthant = obj.per_cell ? cells.size() / 8 : 1;
-  const int orthant_starts = std::max<int>(st.starts, static_cast<int>(per_orthant));
-  std::vector<int> starts_in(cells.size());
-  std::size_t total_starts = 0, done_starts = 0;
-  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+// Starts per cell: each orthant gets `starts`, spread over its band patterns (at least one each).
+std::vector<int> starts_per_cell(const Objective& obj, std::size_t cells, int starts) {
+  const std::size_t per_orthant = obj.per_cell ? cells / 8 : 1;
+  const int orthant_starts = std::max<int>(starts, static_cast<int>(per_orthant));
+  std::vector<int> starts_in(cells);
+  for (std::size_t ci = 0; ci < cells; ++ci) {
     const std::size_t pattern = obj.per_cell ? ci % per_orthant : 0;
     starts_in[ci] = orthant_starts / static_cast<int>(per_orthant) +
                     (static_cast<int>(pattern) < orthant_starts % static_cast<int>(per_orthant));
-    total_starts += static_cast<std::size_t>(starts_in[ci]);
   }
-  const std::string stage = obj.name + " (" + std::to_string(cells.size()) + " cells)";
+  return starts_in;
+}
 
-  // The work in worker processes (Ipopt is not thread-safe), merged in cell and start order: the outcome
-  // is the one of the sequential pass whatever the number of workers (tests/test_proof_obligations.cpp)
-  // and whether a cell's starts run together or as separate ledger entries.
-  auto work_done = [&](const Work& w) {
+// One search's cells and the work on them in worker processes (Ipopt is not thread-safe), merged in cell
+// and start order: the outcome is the one of the sequential pass whatever the number of workers
+// (tests/test_proof_obligations.cpp) and whether a cell's starts run together or as separate ledger entries.
+struct CellSearch {
+  const ProofSystem& sys;
+  const Objective& obj;
+  const SearchSettings& st;
+  std::vector<Cell> cells;
+  SmoothProblem p;
+  std::vector<int> starts_in;
+  std::size_t total_starts = 0, done_starts = 0;
+  std::string stage;
+
+  CellSearch(const ProofSystem& s, const Objective& o, const SearchSettings& settings)
+      : sys(s),
+        obj(o),
+        st(settings),
+        cells(o.per_cell ? search_cells(s) : std::vector<Cell>{Cell{}}),
+        p(make_problem(s, o, cells[0])),
+        starts_in(starts_per_cell(o, cells.size(), settings.starts)),
+        stage(o.name + " (" + std::to_string(cells.size()) + " cells)") {
+    for (int n : starts_in) total_starts += static_cast<std::size_t>(n);
+  }
+
+  void done(const Work& w) {
     const std::size_t ci = w.cell;
     if (st.progress) st.progress(obj.name + ": " + (obj.per_cell ? to_string(cells[ci]) : std::string("region")));
     done_starts += w.start < 0 ? static_cast<std::size_t>(starts_in[ci]) : 1;
     if (st.counted) st.counted(stage, "starts", done_starts, total_starts);
-  };
-  auto run_work = [&](const Work& w) {
+  }
+  SearchOutcome run(const Work& w) const {
     return w.start < 0 ? search_cell(sys, obj, st, p, cells[w.cell], w.cell, starts_in[w.cell])
                        : search_start(sys, obj, st, p, cells[w.cell], w.cell, w.start);
-  };
+  }
   // The work `which`, computed; its outcomes in that order.
-  auto compute = [&](const std::vector<Work>& which) {
-    std::vector<SearchOutcome> done(which.size());
+  std::vector<SearchOutcome> compute(const std::vector<Work>& which) {
+    std::vector<SearchOutcome> out(which.size());
     const int workers = worker_count(st.workers);
     if (workers <= 1 || which.size() <= 1) {
       for (std::size_t j = 0; j < which.size(); ++j) {
-        done[j] = run_work(which[j]);
-        work_done(which[j]);
+        out[j] = run(which[j]);
+        done(which[j]);
       }
     } else {
       const std::vector<std::string> parts = run_in_processes(
-          which.size(), workers, [&](std::size_t j) { return cell_bytes(run_work(which[j])); },
-          [&](std::size_t j) { work_done(which[j]); });
-      for (std::size_t j = 0; j < which.size(); ++j) done[j] = cell_from_bytes(parts[j], maximize);
+          which.size(), workers, [&](std::size_t j) { return cell_bytes(run(which[j])); },
+          [&](std::size_t j) { done(which[j]); });
+      for (std::size_t j = 0; j < which.size(); ++j) out[j] = cell_from_bytes(parts[j], obj.sense == Sense::Maximize);
     }
-    return done;
-  };
-  std::vector<SearchOutcome> per_cell(cells.size());
-  if (st.ledger == nullptr) {
-    std::vector<Work> all(cells.size());
-    for (std::size_t ci = 0; ci < cells.size(); ++ci) all[ci].cell = ci;
-    per_cell = compute(all);
-  } else {
-    // Shared by N shards: every start of every cell is an entry of its own.
-    std::vector<Work> starts;
-    for (std::size_t ci = 0; ci < cells.size(); ++ci)
-      for (int k = 0; k < starts_in[ci]; ++k) starts.push_back(Work{ci, k});
-    std::vector<SearchOutcome> per_start;
-    if (!from_ledger(*st.ledger, sys, obj, starts, per_start, [&](const std::vector<Work>& which) {
-          std::vector<std::string> bytes;
-          for (const SearchOutcome& o : compute(which)) bytes.push_back(cell_bytes(o));
-          return bytes;
-        })) {
-      SearchOutcome pending;
-      pending.maximize = maximize;
-      pending.cells = cells.size();
-      pending.pending = true;
-      return pending;
-    }
-    for (std::size_t ci = 0, i = 0; ci < cells.size(); ++ci) {
-      const std::vector<SearchOutcome> of_cell(per_start.begin() + static_cast<std::ptrdiff_t>(i),
-                                               per_start.begin() + static_cast<std::ptrdiff_t>(i) + starts_in[ci]);
-      per_cell[ci] = merge_outcomes(of_cell);
-      per_cell[ci].maximize = maximize;
-      i += static_cast<std::size_t>(starts_in[ci]);
-    }
+    return out;
   }
-  SearchOutcome out = merge_outcomes(per_cell);
-  out.maximize = maximize;
-  out.cells = cells.size();
+};
 
-  // The baseline: uniform points of the region box, as many as Ipopt evaluated.
+// Shared by N shards: every start of every cell is a ledger entry of its own, merged per cell; false (the
+// search is pending) while a start is missing.
+bool per_cell_from_ledger(CellSearch& search, std::vector<SearchOutcome>& per_cell) {
+  const bool maximize = search.obj.sense == Sense::Maximize;
+  std::vector<Work> starts;
+  for (std::size_t ci = 0; ci < search.cells.size(); ++ci)
+    for (int k = 0; k < search.starts_in[ci]; ++k) starts.push_back(Work{ci, k});
+  std::vector<SearchOutcome> per_start;
+  if (!from_ledger(*search.st.ledger, search.sys, search.obj, starts, per_start, [&](const std::vector<Work>& which) {
+        std::vector<std::string> bytes;
+        for (const SearchOutcome& o : search.compute(which)) bytes.push_back(cell_bytes(o));
+        return bytes;
+      }))
+    return false;
+  per_cell.resize(search.cells.size());
+  for (std::size_t ci = 0, i = 0; ci < search.cells.size(); ++ci) {
+    const std::vector<SearchOutcome> of_cell(per_start.begin() + static_cast<std::ptrdiff_t>(i),
+                                             per_start.begin() + static_cast<std::ptrdiff_t>(i) + search.starts_in[ci]);
+    per_cell[ci] = merge_outcomes(of_cell);
+    per_cell[ci].maximize = maximize;
+    i += static_cast<std::size_t>(search.starts_in[ci]);
+  }
+  return true;
+}
+
+// The baseline: uniform points of the region box, as many as Ipopt evaluated, the best feasible one kept.
+void sample_region(const ProofSystem& sys, const Objective& obj, const SearchSettings& st, SearchOutcome& out) {
+  const std::size_t offset = static_cast<std::size_t>(own_constraint(obj.per_cell, 0));
   out.sampling_evaluations = std::max(out.ipopt_evaluations, st.min_samples);
   Rng rng(derive_seed(st.seed, 0xBA5E11E));
   std::vector<double> lo, hi;
@@ -498,6 +506,29 @@ SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, co
       out.sampling_point = x;
     }
   }
+}
+
+}  // namespace
+
+SearchOutcome worst_case_search(const ProofSystem& sys, const Objective& obj, const SearchSettings& st) {
+  const bool maximize = obj.sense == Sense::Maximize;
+  CellSearch search(sys, obj, st);
+  std::vector<SearchOutcome> per_cell;
+  if (st.ledger == nullptr) {
+    std::vector<Work> all(search.cells.size());
+    for (std::size_t ci = 0; ci < all.size(); ++ci) all[ci].cell = ci;
+    per_cell = search.compute(all);
+  } else if (!per_cell_from_ledger(search, per_cell)) {
+    SearchOutcome pending;
+    pending.maximize = maximize;
+    pending.cells = search.cells.size();
+    pending.pending = true;
+    return pending;
+  }
+  SearchOutcome out = merge_outcomes(per_cell);
+  out.maximize = maximize;
+  out.cells = search.cells.size();
+  sample_region(sys, obj, st, out);
   return out;
 }
 
