@@ -95,91 +95,93 @@ std::vector<Evidence> prove_o6_o7(const ProofSystem& sys) {
   return {o6, o7};
 }
 
-std::vector<Evidence> prove_o8(const ProofSystem& sys) {
-  const double tol = sys.config.identity_tolerance;
-  std::vector<Evidence> out;
+namespace {
 
-  // O8.nominal: the plant IS the controller's nominal model, no disturbance.
+// eq. (8) where its derivation holds: the plant is the controller's nominal model, no disturbance.
+Evidence o8_nominal(const ProofSystem& sys) {
   ProofSystem nominal = sys;
   nominal.plant = control::nominal_model(sys.controller);
   nominal.region.fext_max = Vec3<double>::Zero();
   nominal.region.parameter_deviation = 0.0;
-  {
-    WorstTracker t(tol);
-    double max_abs = 0.0;
-    for_each_sample(
-        nominal, 8,
-        [&](const std::vector<double>& x, const ClosedLoopPoint<double>& c) {
-          const double rhs = vdot_eq8(nominal, c);
-          const double scale = std::abs(c.Vdot) + std::abs(switching_power(nominal, c)) +
-                               std::abs(lambda_rate_term(c)) + std::abs(0.5 * quad3(c.u.s, c.Mdot, c.u.s));
-          max_abs = std::max(max_abs, std::abs(c.Vdot - rhs));
-          t.offer(std::abs(c.Vdot - rhs) / (scale + kIdentityTiny), [&] { return describe_point(x); });
-        },
-        [&] { t.skip(); });
-    Evidence e = identity_evidence(nominal, "O8.nominal", "eq. (8)", {PaperItem::Eq8},
-                                   "with the exact nominal model and no disturbance, dV/dt = -sum K_i s_i sw(s_i) + "
-                                   "s^T lambdadot M e + 1/2 s^T Mdot s (sw = sign: the printed -sum K_i|s_i|)",
-                                   8);
-    t.fill(e);
-    e.worst_label = "max relative |dV/dt - RHS(8)|";
-    e.figures["max_absolute_residual"] = max_abs;
-    if (sys.controller.law == control::Law::Printed)
-      e.notes.push_back(
-          "law printed: tau lacks 2 M lambda ed relative to the law eq. (8) needs (q̈_d - λė instead of + λė)");
-    if (!sys.config.lambda_rate_with_control)
-      e.notes.push_back("lambdadot computed with edd = 0 (ignoring that it depends on the control): not honest");
-    out.push_back(e);
-  }
-
-  // O8.perturbed: the configured plant, disturbance and parameter deviations of the region.
-  {
-    WorstTracker t(tol);
-    double max_sf = 0.0, max_sw = 0.0, max_ratio = 0.0;
-    for_each_sample(
-        sys, 9,
-        [&](const std::vector<double>& x, const ClosedLoopPoint<double>& c) {
-          const double rhs8 = vdot_eq8(sys, c);
-          const double sw_term = dot3(c.u.s, law_residual(sys, c)), sf = dot3(c.u.s, c.x.fext);
-          const double kp = std::abs(switching_power(sys, c));
-          const double scale = std::abs(c.Vdot) + kp + std::abs(lambda_rate_term(c)) +
-                               std::abs(0.5 * quad3(c.u.s, c.Mdot, c.u.s)) + std::abs(sw_term) + std::abs(sf);
-          max_sf = std::max(max_sf, std::abs(sf));
-          max_sw = std::max(max_sw, std::abs(sw_term));
-          max_ratio = std::max(max_ratio, (std::abs(sw_term) + std::abs(sf)) / (kp + kIdentityTiny));
-          t.offer(std::abs(c.Vdot - (rhs8 + sw_term + sf)) / (scale + kIdentityTiny),
-                  [&] { return describe_point(x); });
-        },
-        [&] { t.skip(); });
-    Evidence e = identity_evidence(sys, "O8.perturbed", "eq. (8)", {PaperItem::Eq8},
-                                   "with disturbance and model mismatch, dV/dt = RHS(8) + s^T w + s^T f_ext, where "
-                                   "w = M(qdd_d + lambda ed) + h + F + G + K sw(s) - tau on the plant (the mismatch "
-                                   "term); RHS(8) alone is no longer dV/dt",
-                                   9);
-    t.fill(e);
-    e.worst_label = "max relative |dV/dt - (RHS(8) + s^T w + s^T f_ext)|";
-    e.figures["max_abs_s_dot_f_ext"] = max_sf;
-    e.figures["max_abs_s_dot_mismatch_w"] = max_sw;
-    e.figures["max_extra_terms_over_switching_power"] = max_ratio;
-    std::ostringstream n;
-    n << "terms absent from eq. (8): |s^T f_ext| up to " << max_sf << ", |s^T w| up to " << max_sw
-      << "; together up to " << max_ratio << " x the switching power sum K_i s_i sw(s_i)";
-    e.notes.push_back(n.str());
-    // With no disturbance and an exact model the extra terms are zero by construction: say so, since the
-    // check then repeats O8.nominal and tests nothing of what its claim is about.
-    const bool exact_model = sys.region.parameter_deviation == 0.0 &&
-                             sys.controller.nominal_variant == sys.plant.variant() &&
-                             sys.controller.nominal == sys.plant.parameters();
-    const bool vacuous = sys.region.fext_max.isZero() && exact_model;
-    e.figures["vacuous"] = vacuous ? 1.0 : 0.0;
-    if (vacuous)
-      e.notes.insert(e.notes.begin(),
-                     "vacuous on this region: no disturbance (f_ext = 0) and the exact model, so "
-                     "s^T w = s^T f_ext = 0 and this repeats O8.nominal; it tests the perturbed "
-                     "identity only where region.fext_max or a model mismatch is configured");
-    out.push_back(e);
-  }
-  return out;
+  Evidence e = identity_evidence(nominal, "O8.nominal", "eq. (8)", {PaperItem::Eq8},
+                                 "with the exact nominal model and no disturbance, dV/dt = -sum K_i s_i sw(s_i) + "
+                                 "s^T lambdadot M e + 1/2 s^T Mdot s (sw = sign: the printed -sum K_i|s_i|)",
+                                 8);
+  WorstTracker t(sys.config.identity_tolerance);
+  double max_abs = 0.0;
+  for_each_sample(
+      nominal, 8,
+      [&](const std::vector<double>& x, const ClosedLoopPoint<double>& c) {
+        const double rhs = vdot_eq8(nominal, c);
+        const double scale = std::abs(c.Vdot) + std::abs(switching_power(nominal, c)) + std::abs(lambda_rate_term(c)) +
+                             std::abs(0.5 * quad3(c.u.s, c.Mdot, c.u.s));
+        max_abs = std::max(max_abs, std::abs(c.Vdot - rhs));
+        t.offer(std::abs(c.Vdot - rhs) / (scale + kIdentityTiny), [&] { return describe_point(x); });
+      },
+      [&] { t.skip(); });
+  t.fill(e);
+  e.worst_label = "max relative |dV/dt - RHS(8)|";
+  e.figures["max_absolute_residual"] = max_abs;
+  if (sys.controller.law == control::Law::Printed)
+    e.notes.push_back(
+        "law printed: tau lacks 2 M lambda ed relative to the law eq. (8) needs (q̈_d - λė instead of + λė)");
+  if (!sys.config.lambda_rate_with_control)
+    e.notes.push_back("lambdadot computed with edd = 0 (ignoring that it depends on the control): not honest");
+  return e;
 }
+
+// eq. (8) with the terms it omits: on the configured plant, disturbance and parameter deviations of the
+// region, dV/dt = RHS(8) + s^T w + s^T f_ext.
+Evidence o8_perturbed(const ProofSystem& sys) {
+  Evidence e = identity_evidence(sys, "O8.perturbed", "eq. (8)", {PaperItem::Eq8},
+                                 "with disturbance and model mismatch, dV/dt = RHS(8) + s^T w + s^T f_ext, where "
+                                 "w = M(qdd_d + lambda ed) + h + F + G + K sw(s) - tau on the plant (the mismatch "
+                                 "term); RHS(8) alone is no longer dV/dt",
+                                 9);
+  WorstTracker t(sys.config.identity_tolerance);
+  double max_sf = 0.0, max_sw = 0.0, max_ratio = 0.0;
+  for_each_sample(
+      sys, 9,
+      [&](const std::vector<double>& x, const ClosedLoopPoint<double>& c) {
+        const double rhs8 = vdot_eq8(sys, c);
+        const double sw_term = dot3(c.u.s, law_residual(sys, c)), sf = dot3(c.u.s, c.x.fext);
+        const double kp = std::abs(switching_power(sys, c));
+        const double scale = std::abs(c.Vdot) + kp + std::abs(lambda_rate_term(c)) +
+                             std::abs(0.5 * quad3(c.u.s, c.Mdot, c.u.s)) + std::abs(sw_term) + std::abs(sf);
+        max_sf = std::max(max_sf, std::abs(sf));
+        max_sw = std::max(max_sw, std::abs(sw_term));
+        max_ratio = std::max(max_ratio, (std::abs(sw_term) + std::abs(sf)) / (kp + kIdentityTiny));
+        t.offer(std::abs(c.Vdot - (rhs8 + sw_term + sf)) / (scale + kIdentityTiny), [&] { return describe_point(x); });
+      },
+      [&] { t.skip(); });
+  t.fill(e);
+  e.worst_label = "max relative |dV/dt - (RHS(8) + s^T w + s^T f_ext)|";
+  e.figures["max_abs_s_dot_f_ext"] = max_sf;
+  e.figures["max_abs_s_dot_mismatch_w"] = max_sw;
+  e.figures["max_extra_terms_over_switching_power"] = max_ratio;
+  std::ostringstream n;
+  n << "terms absent from eq. (8): |s^T f_ext| up to " << max_sf << ", |s^T w| up to " << max_sw << "; together up to "
+    << max_ratio << " x the switching power sum K_i s_i sw(s_i)";
+  e.notes.push_back(n.str());
+  // With no disturbance and an exact model the extra terms are zero by construction: say so, since the
+  // check then repeats O8.nominal and tests nothing of what its claim is about.
+  const bool exact_model = sys.region.parameter_deviation == 0.0 &&
+                           sys.controller.nominal_variant == sys.plant.variant() &&
+                           sys.controller.nominal == sys.plant.parameters();
+  const bool vacuous = sys.region.fext_max.isZero() && exact_model;
+  e.figures["vacuous"] = vacuous ? 1.0 : 0.0;
+  if (vacuous)
+    e.notes.insert(e.notes.begin(),
+                   "vacuous on this region: no disturbance (f_ext = 0) and the exact model, so "
+                   "s^T w = s^T f_ext = 0 and this repeats O8.nominal; it tests the perturbed "
+                   "identity only where region.fext_max or a model mismatch is configured");
+  return e;
+}
+
+}  // namespace
+
+// eq. (8): dV/dt along the closed loop against the paper's right-hand side, on the nominal model and on
+// the perturbed plant.
+std::vector<Evidence> prove_o8(const ProofSystem& sys) { return {o8_nominal(sys), o8_perturbed(sys)}; }
 
 }  // namespace afsmc::proofs
