@@ -74,75 +74,74 @@ std::vector<Evaluation> evaluate_batch(const study::Study& base, const Parameter
   return out;
 }
 
-SearchResult search(const study::Study& s, control::ControllerKind kind, const SearchOptions& o) {
-  SearchResult r;
-  r.space = parameter_space(s, kind);
-  r.seed = o.seed;
-  const std::size_t d = r.space.dims.size();
-  const int budget = std::max(1, o.evaluations);
-  std::set<std::vector<double>> seen;  // a point evaluated once is not paid for again
-  auto run = [&](const std::vector<std::vector<double>>& pts, const std::string& stage) {
+namespace {
+
+// The screening runs within the budget: a point evaluated once is not paid for again.
+struct Screening {
+  const study::Study& s;
+  const SearchOptions& o;
+  SearchResult& r;
+  int budget = 1;
+  std::set<std::vector<double>> seen;
+
+  bool left() const { return static_cast<int>(r.evaluations.size()) < budget; }
+  void run(const std::vector<std::vector<double>>& pts, const std::string& stage) {
     std::vector<std::vector<double>> take;
     for (const auto& p : pts)
       if (static_cast<int>(r.evaluations.size() + take.size()) < budget && seen.insert(p).second) take.push_back(p);
     for (auto& e : evaluate_batch(s, r.space, take, stage, o.requirements, o.screen_rk4, o.threads))
       r.evaluations.push_back(std::move(e));
-  };
-
-  std::vector<double> start(d);
-  for (std::size_t j = 0; j < d; ++j) start[j] = to_unit(r.space.dims[j], r.space.dims[j].start);
-  run({start}, "start");
-  if (d > 0) {
-    run(latin_hypercube(d, std::min(o.latin_hypercube, budget - 1),
-                        derive_seed(o.seed, static_cast<std::uint64_t>(kind))),
-        "latin-hypercube");
-    // Restart centres: the start and hypercube points, cheapest first (ties: the earlier one).
-    std::vector<int> centres(r.evaluations.size());
-    for (std::size_t k = 0; k < centres.size(); ++k) centres[k] = static_cast<int>(k);
-    std::stable_sort(centres.begin(), centres.end(), [&](int a, int b) {
-      return r.evaluations[static_cast<std::size_t>(a)].cost < r.evaluations[static_cast<std::size_t>(b)].cost;
-    });
-    std::size_t next_centre = 0;
-    while (static_cast<int>(r.evaluations.size()) < budget && next_centre < centres.size()) {
-      std::vector<double> x = r.evaluations[static_cast<std::size_t>(centres[next_centre++])].unit;
-      double fx = r.evaluations[static_cast<std::size_t>(centres[next_centre - 1])].cost;
-      if (!std::isfinite(fx)) break;  // the rest are no better: nothing to descend from
-      for (double step = kStep0; step >= kStepMin && static_cast<int>(r.evaluations.size()) < budget;) {
-        std::vector<std::vector<double>> poll;
-        for (std::size_t j = 0; j < d; ++j)
-          for (const double sign : {1.0, -1.0}) {
-            std::vector<double> y = x;
-            y[j] = std::clamp(y[j] + sign * step, 0.0, 1.0);
-            if (y[j] != x[j]) poll.push_back(std::move(y));
-          }
-        const std::size_t first = r.evaluations.size();
-        run(poll, "pattern");
-        std::optional<std::size_t> better;
-        for (std::size_t k = first; k < r.evaluations.size(); ++k)
-          if (r.evaluations[k].cost < (better ? r.evaluations[*better].cost : fx)) better = k;
-        if (better) {
-          x = r.evaluations[*better].unit;
-          fx = r.evaluations[*better].cost;
-        } else {
-          step /= 2;
-        }
-      }
-    }
   }
+};
 
-  for (const auto& e : r.evaluations) {
-    if (e.outcome == Outcome::Feasible) ++r.feasible;
-    else if (e.outcome == Outcome::Infeasible) ++r.infeasible;
-    else ++r.unknown;
-  }
-  std::vector<int> order(r.evaluations.size());
+// The evaluations' indices, cheapest first (ties: the earlier one).
+std::vector<int> cheapest_first(const std::vector<Evaluation>& ev) {
+  std::vector<int> order(ev.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return r.evaluations[static_cast<std::size_t>(a)].cost < r.evaluations[static_cast<std::size_t>(b)].cost;
+    return ev[static_cast<std::size_t>(a)].cost < ev[static_cast<std::size_t>(b)].cost;
   });
-  if (!order.empty() && std::isfinite(r.evaluations[static_cast<std::size_t>(order.front())].cost))
-    r.closest = order.front();
-  // The screening's feasible candidates, cheapest first, until the study's own integrator confirms one.
+  return order;
+}
+
+// A compass search from x (cost fx): poll ±step along every coordinate, move to the cheapest better point,
+// halve the step when none is better, until the step is below kStepMin or the budget is spent.
+void pattern_search(Screening& sc, std::vector<double> x, double fx) {
+  const std::vector<Evaluation>& ev = sc.r.evaluations;
+  for (double step = kStep0; step >= kStepMin && sc.left();) {
+    std::vector<std::vector<double>> poll;
+    for (std::size_t j = 0; j < x.size(); ++j)
+      for (const double sign : {1.0, -1.0}) {
+        std::vector<double> y = x;
+        y[j] = std::clamp(y[j] + sign * step, 0.0, 1.0);
+        if (y[j] != x[j]) poll.push_back(std::move(y));
+      }
+    const std::size_t first = ev.size();
+    sc.run(poll, "pattern");
+    std::optional<std::size_t> better;
+    for (std::size_t k = first; k < ev.size(); ++k)
+      if (ev[k].cost < (better ? ev[*better].cost : fx)) better = k;
+    if (better) {
+      x = ev[*better].unit;
+      fx = ev[*better].cost;
+    } else {
+      step /= 2;
+    }
+  }
+}
+
+// Restart centres: the start and hypercube points evaluated so far, cheapest first, while the budget lasts.
+void restarts(Screening& sc) {
+  const std::vector<int> centres = cheapest_first(sc.r.evaluations);
+  for (std::size_t next = 0; sc.left() && next < centres.size(); ++next) {
+    const Evaluation& centre = sc.r.evaluations[static_cast<std::size_t>(centres[next])];
+    if (!std::isfinite(centre.cost)) break;  // the rest are no better: nothing to descend from
+    pattern_search(sc, centre.unit, centre.cost);
+  }
+}
+
+// The screening's feasible candidates, cheapest first, until the study's own integrator confirms one.
+void verify_cheapest(const study::Study& s, const SearchOptions& o, const std::vector<int>& order, SearchResult& r) {
   for (const int k : order) {
     const Evaluation& cand = r.evaluations[static_cast<std::size_t>(k)];
     if (cand.outcome != Outcome::Feasible || r.verifications >= o.verify) break;
@@ -158,6 +157,36 @@ SearchResult search(const study::Study& s, control::ControllerKind kind, const S
     }
     ++r.verification_failures;
   }
+}
+
+}  // namespace
+
+// The study's start, a Latin hypercube, compass searches from the cheapest points, then the cheapest
+// feasible screening result confirmed by the study's own integrator.
+SearchResult search(const study::Study& s, control::ControllerKind kind, const SearchOptions& o) {
+  SearchResult r;
+  r.space = parameter_space(s, kind);
+  r.seed = o.seed;
+  const std::size_t d = r.space.dims.size();
+  Screening sc{s, o, r, std::max(1, o.evaluations), {}};
+  std::vector<double> start(d);
+  for (std::size_t j = 0; j < d; ++j) start[j] = to_unit(r.space.dims[j], r.space.dims[j].start);
+  sc.run({start}, "start");
+  if (d > 0) {
+    sc.run(latin_hypercube(d, std::min(o.latin_hypercube, sc.budget - 1),
+                           derive_seed(o.seed, static_cast<std::uint64_t>(kind))),
+           "latin-hypercube");
+    restarts(sc);
+  }
+  for (const auto& e : r.evaluations) {
+    if (e.outcome == Outcome::Feasible) ++r.feasible;
+    else if (e.outcome == Outcome::Infeasible) ++r.infeasible;
+    else ++r.unknown;
+  }
+  const std::vector<int> order = cheapest_first(r.evaluations);
+  if (!order.empty() && std::isfinite(r.evaluations[static_cast<std::size_t>(order.front())].cost))
+    r.closest = order.front();
+  verify_cheapest(s, o, order, r);
   return r;
 }
 
