@@ -4,7 +4,9 @@
 #include <memory>
 #include <string>
 
+#include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
@@ -25,17 +27,8 @@ struct BaselineOptions {
 int run_baseline(const BaselineOptions& o) {
   const study::Study s = load_study(o.config);
   check_writable(o.out);  // before minutes of computing
-  reports::CollectOptions collect;
-  collect.tuning = false;  // not gating: nothing a later gate compares
-  collect.monte_carlo_comparison = false;
-  collect.quick = o.quick;
-  collect.config_source = o.config.empty() ? "built-in default" : o.config;
-  collect.progress = &std::cerr;
-  collect.detailed_progress = ProgressReporter::wanted(o.quiet);    // every Ipopt search, on a terminal only
-  ProgressReporter reporter(std::cerr, collect.detailed_progress);  // and the counts of the long steps
-  collect.counts = reporter.callback();
-  const reports::Collected c = reports::collect(s, collect);
-  reporter.clear();
+  // The certificates run, --quick or not (as reports::CollectOptions's default): the metrics a gate compares.
+  const reports::Collected c = collect_with_progress(s, campaign_options(o.config, o.quick, true), o.quiet);
   const reports::Baseline b = reports::make_baseline(c.results);
   write_files_atomically({{o.out, reports::baseline_to_json(b)}});  // never a truncated baseline
   const Verdict v = reports::overall_gating(c.results);
@@ -49,15 +42,14 @@ int run_baseline(const BaselineOptions& o) {
 }  // namespace
 
 void add_baseline_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<BaselineOptions>();
-  auto* sub = app.add_subcommand("baseline", "Write the metrics and tolerances a later `afsmc gate --baseline` uses");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+  auto [sub, opts] = add_command(app, action, "baseline",
+                                 "Write the metrics and tolerances a later `afsmc gate --baseline` uses", run_baseline);
+  add_config_option(*sub, opts->config);
   sub->add_option("--out", opts->out, "baseline JSON file to write")->required();
-  sub->add_flag("--quiet", opts->quiet, "no per-search progress on stderr (shown only on a terminal anyway)");
+  add_quiet_flag(*sub, opts->quiet);
   sub->add_flag("--quick", opts->quick,
                 "the --quick settings (use the same flag in the gate: Monte Carlo metrics "
                 "are compared only under equal settings)");
-  sub->callback([opts, &action] { action = [opts] { return run_baseline(*opts); }; });
 }
 
 }  // namespace afsmc::cli

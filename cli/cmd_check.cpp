@@ -17,7 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
@@ -180,25 +182,16 @@ int check_shard(const CheckOptions& o, study::Study s, int cases, std::uint64_t 
   if (!o.only.empty()) throw InputError("--shard", "shards the whole suite: drop --only");
   if (o.json) throw InputError("--shard", "writes a part file only: drop --json (print it with --from ... --json)");
   if (o.out.empty()) throw InputError("--shard", "needs --out, the part file to write");
-  const ShardSpec shard = parse_shard(o.shard);
   s.properties.cases = cases;  // the campaign's study carries what was asked for
   s.properties.seed = seed;
-  reports::CollectOptions collect;
-  collect.quick = false;
-  collect.certificates = false;
-  collect.tuning = false;
-  collect.monte_carlo_comparison = false;
-  collect.config_source = o.config.empty() ? "built-in default" : o.config;
-  const std::size_t units = reports::write_shard_part(o.out, "check", s, collect, {}, shard);
-  std::cout << "afsmc check: shard " << shard.text() << ", " << units << " properties written to " << o.out
-            << "; print the merged campaign with afsmc check --from\n";
-  return kExitOk;
+  return write_shard("check", "check", s, campaign_options(o.config, false, false), {}, o.shard, o.out, "properties",
+                     "print");
 }
 
 int run_check(const CheckOptions& o) {
   // Parsed first, whatever runs: a wrong value is exit 2 with --shard and --from too (the output never depends
   // on it).
-  const int threads = static_cast<int>(parse_optional_integer(o.threads, "--threads", 0, 1024).value_or(0));
+  const int threads = parse_threads(o.threads);
   if (!o.from.empty()) return check_from(o);
   if (!o.out.empty() && o.shard.empty()) throw InputError("--out", "is the part file of --shard: give --shard K/N");
   const study::Study s = load_study(o.config);  // InputError -> exit 2
@@ -224,22 +217,17 @@ int run_check(const CheckOptions& o) {
 }  // namespace
 
 void add_check_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<CheckOptions>();
-  auto* sub = app.add_subcommand("check", "Run the property-based suite (rapidcheck) against a configuration");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+  auto [sub, opts] =
+      add_command(app, action, "check", "Run the property-based suite (rapidcheck) against a configuration", run_check);
+  add_config_option(*sub, opts->config);
   sub->add_option("--cases", opts->cases, "cases per property (default: [properties] cases of the study)");
   sub->add_option("--seed", opts->seed, "base seed (default: [properties] seed of the study)");
   sub->add_option("--only", opts->only, "run only this property (repeatable), e.g. P.law.identity8");
-  sub->add_option("--threads", opts->threads,
-                  "properties run at once (default 0 = hardware concurrency); the output does not depend on it");
-  sub->add_flag("--json", opts->json, "print the results as JSON");
-  sub->add_option("--shard", opts->shard,
-                  "K/N: run shard K of N of the suite (every N-th property) and write its part (JSON) to --out; "
-                  "`afsmc merge` joins the N parts, `afsmc check --from` prints them");
-  sub->add_option("--out", opts->out, "with --shard: the part file to write");
-  sub->add_option("--from", opts->from, "a merged check campaign (afsmc merge): print it instead of running");
-  sub->add_flag("--quiet", opts->quiet, "no progress line on stderr (shown only on a terminal anyway)");
-  sub->callback([opts, &action] { action = [opts] { return run_check(*opts); }; });
+  add_threads_option(*sub, opts->threads, "properties run at once (the output does not depend on it)");
+  add_json_flag(*sub, opts->json, "the results");
+  add_campaign_options(*sub, {&opts->shard, &opts->out, &opts->from, nullptr},
+                       {"check", "the suite (every N-th property)", "print"});
+  add_quiet_flag(*sub, opts->quiet);
 }
 
 }  // namespace afsmc::cli

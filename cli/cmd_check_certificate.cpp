@@ -6,11 +6,11 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "check/checker.hpp"
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 
@@ -27,9 +27,7 @@ int run_check_certificate(const CheckCertificateOptions& o) {
   for (const std::string& f : o.files)
     if (f.empty()) throw InputError("FILE", "an empty file name");
   check::CheckOptions options;
-  const long threads = o.threads ? parse_integer(*o.threads, "--threads", 0, 1024) : 0;
-  options.threads =
-      threads > 0 ? static_cast<int>(threads) : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  options.threads = recheck_threads(parse_threads(o.threads));
   const std::vector<check::CertificateCheck> checks = check::check_files(o.files, options);
   std::cout << check::report_text(checks);
   const int rc = check::exit_code(checks);
@@ -41,15 +39,14 @@ int run_check_certificate(const CheckCertificateOptions& o) {
 }  // namespace
 
 void add_check_certificate_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<CheckCertificateOptions>();
-  auto* sub = app.add_subcommand(
-      "check-certificate",
+  auto [sub, opts] = add_command(
+      app, action, "check-certificate",
       "Re-verify proof logs (afsmc prove --certificates DIR) on Arb ball arithmetic, without the branch-and-bound: "
-      "exit 0 all hold, 1 one does not, 2 a malformed file");
+      "exit 0 all hold, 1 one does not, 2 a malformed file",
+      run_check_certificate);
   sub->add_option("FILE", opts->files,
                   "proof logs DIR/<id>.json (the certificates a file rests on must be among them)");
-  sub->add_option("--threads", opts->threads, "leaves re-verified in parallel (default 0: one per core)");
-  sub->callback([opts, &action] { action = [opts] { return run_check_certificate(*opts); }; });
+  add_threads_option(*sub, opts->threads);
 }
 
 }  // namespace afsmc::cli

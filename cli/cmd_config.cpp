@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "common/errors.hpp"
 #include "study/load.hpp"
@@ -33,11 +34,10 @@ int run_config(const ConfigOptions& o) {
 }  // namespace
 
 void add_config_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<ConfigOptions>();
-  auto* sub = app.add_subcommand("config", "Check a study configuration; --print shows the effective configuration");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+  auto [sub, opts] = add_command(app, action, "config",
+                                 "Check a study configuration; --print shows the effective configuration", run_config);
+  add_config_option(*sub, opts->config);
   sub->add_flag("--print", opts->print, "print the effective configuration as TOML (every key, defaults filled in)");
-  sub->callback([opts, &action] { action = [opts] { return run_config(*opts); }; });
 }
 
 }  // namespace afsmc::cli

@@ -15,6 +15,7 @@
 
 #include "certify/reaching.hpp"
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
@@ -155,10 +156,10 @@ int run_enclose(const EncloseOptions& o) {
 }  // namespace
 
 void add_enclose_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<EncloseOptions>();
-  auto* sub = app.add_subcommand("enclose", "Validated enclosure of a scenario's run and certified Section 4 verdicts");
+  auto [sub, opts] = add_command(
+      app, action, "enclose", "Validated enclosure of a scenario's run and certified Section 4 verdicts", run_enclose);
   sub->add_option("--scenario", opts->scenario, "scenario name")->required();
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+  add_config_option(*sub, opts->config);
   sub->add_option("--x0-box", opts->x0_box, "radius of the initial box about q0 and q̇0 (default 0: the point)");
   sub->add_option("--parameter-box", opts->parameter_box, "plant m1, m2, m3, Iz within ×(1 ± this) (default 0)");
   sub->add_option("--disturbance", opts->disturbance,
@@ -166,9 +167,8 @@ void add_enclose_command(CLI::App& app, Action& action) {
                   "unknown input); \"none\": f_ext = 0");
   sub->add_option("--csv", opts->csv, "write the per-sample enclosure (lower, upper, width of q, q̇, e, s, τ)");
   sub->add_flag("--no-set", opts->no_set, "do not compute the certified set B (enclose.meets_set INCONCLUSIVE)");
-  sub->add_flag("--json", opts->json, "print the evidence as JSON");
-  sub->add_flag("--quiet", opts->quiet, "no progress line on stderr (shown only on a terminal anyway)");
-  sub->callback([opts, &action] { action = [opts] { return run_enclose(*opts); }; });
+  add_json_flag(*sub, opts->json);
+  add_quiet_flag(*sub, opts->quiet);
 }
 
 }  // namespace afsmc::cli

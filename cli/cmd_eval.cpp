@@ -16,6 +16,7 @@
 
 #include "certify/point_conditions.hpp"
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
@@ -207,12 +208,11 @@ int run_eval(const EvalOptions& o) {
 }  // namespace
 
 void add_eval_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<EvalOptions>();
-  auto* sub = app.add_subcommand(
-      "eval",
-      "Replay a point of the proof region: every condition of the stability argument evaluated there "
-      "(exit 1 when one asked there is violated)");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+  auto [sub, opts] = add_command(app, action, "eval",
+                                 "Replay a point of the proof region: every condition of the stability argument "
+                                 "evaluated there (exit 1 when one asked there is violated)",
+                                 run_eval);
+  add_config_option(*sub, opts->config);
   sub->add_option("--point", opts->point,
                   "the point: q1=..,q2=..,q3=..,qd1..3,e1..3,ed1..3,qdd_des1..3,f_ext1..3,dev_m1,dev_m2,dev_m3,dev_Iz "
                   "(all 22)");
@@ -221,8 +221,7 @@ void add_eval_command(CLI::App& app, Action& action) {
                   "the id of an evidence in --results whose counterexample (and constants) to replay");
   sub->add_option("--results", opts->results,
                   "a report's results.json (of the study --config names: its configuration hash is compared)");
-  sub->add_flag("--json", opts->json, "machine-readable output");
-  sub->callback([opts, &action] { action = [opts] { return run_eval(*opts); }; });
+  add_json_flag(*sub, opts->json, "the point, its values and every condition");
 }
 
 }  // namespace afsmc::cli

@@ -6,11 +6,12 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
+#include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/continue_round.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
@@ -75,9 +76,7 @@ int run_gate(const GateCliOptions& o) {
                      "takes the configuration and options from the campaign file: drop --config, --quick and "
                      "--require-certified");
   // Bad input first, before minutes of computing: the campaign or the configuration, and the baseline.
-  std::optional<reports::CampaignPart> part;
-  if (!o.from.empty()) part = reports::read_merged_part(o.from, "gate");
-  study::Study s = part ? reports::campaign_study(part->header) : load_study(o.config);
+  auto [part, s] = campaign_or_study(o.config, o.from, "gate");
   if (o.require_certified) s.gate.require_certified = parse_id_list(*o.require_certified, "--require-certified");
   std::optional<reports::Baseline> baseline;
   if (!o.baseline.empty()) {
@@ -93,41 +92,23 @@ int run_gate(const GateCliOptions& o) {
     if (!out->empty()) check_writable(*out);
 
   if (o.certificates) {
-    if (o.certificates->empty()) throw InputError("--certificates", "empty: name the directory for the proof logs");
     if (o.quick) throw InputError("--certificates", "needs the certificates, which --quick skips");
     if (!o.shard.empty() || !o.from.empty())
       throw InputError("--certificates",
                        "a sharded campaign writes no proof logs (its runs come from other processes without their "
                        "trees): drop --shard/--from");
-    if (s.certify.pieces != 1)
-      throw InputError("certify.pieces", "proof logs (--certificates) record runs of one piece: set pieces = 1");
+    check_logged_pieces(s.certify.pieces);
   } else if (o.threads) {
     throw InputError("--threads", "is the proof-log re-check's: give --certificates DIR");
   }
-  const long threads = o.threads ? parse_integer(*o.threads, "--threads", 0, 1024) : 0;
+  const int threads = recheck_threads(parse_threads(o.threads));
 
-  reports::CollectOptions collect;
-  collect.tuning = false;  // not gating
-  collect.monte_carlo_comparison = false;
-  collect.quick = o.quick;
-  collect.certificates = !o.quick;
-  collect.config_source = o.config.empty() ? "built-in default" : o.config;
-  if (!o.shard.empty()) {
-    const ShardSpec shard = parse_shard(o.shard);
-    const std::size_t units = reports::write_shard_part(o.out, "gate", s, collect, {}, shard);
-    std::cout << "afsmc gate: shard " << shard.text() << " computed (" << units << " units written to " << o.out
-              << "); judge the merged campaign with afsmc gate --from\n";
-    return kExitOk;
-  }
+  reports::CollectOptions collect = campaign_options(o.config, o.quick, !o.quick);
+  if (!o.shard.empty()) return write_shard("gate", "gate", s, collect, {}, o.shard, o.out, "units", "judge");
   if (part) collect = reports::assembly_options(part->header, part->units);
-  collect.progress = &std::cerr;
-  collect.detailed_progress = ProgressReporter::wanted(o.quiet);    // every Ipopt search, on a terminal only
-  ProgressReporter reporter(std::cerr, collect.detailed_progress);  // and the counts of the long steps
-  collect.counts = reporter.callback();
   certify::ProofRecorder recorder;
   if (o.certificates) collect.recorder = &recorder;
-  const reports::Collected c = reports::collect(s, collect);
-  reporter.clear();
+  const reports::Collected c = collect_with_progress(s, collect, o.quiet);
 
   reports::GateOptions go;
   go.allow_inconclusive = o.allow_inconclusive;
@@ -137,10 +118,9 @@ int run_gate(const GateCliOptions& o) {
     std::cerr << "afsmc gate: re-checking the proof logs on Arb (check/README.md) ...\n";
     const reports::EvidenceGroup* certs = c.results.group("certificates");
     const std::string& dir = *o.certificates;
-    const reports::ProofLogCheck checked = reports::write_checked_proof_logs(
-        {dir, (std::filesystem::path(dir) / "proof-logs.md").string(), ""}, s,
-        certs ? certs->items : std::vector<Evidence>{}, recorder, true,
-        threads > 0 ? static_cast<int>(threads) : static_cast<int>(std::thread::hardware_concurrency()));
+    const reports::ProofLogCheck checked =
+        reports::write_checked_proof_logs({dir, (std::filesystem::path(dir) / "proof-logs.md").string(), ""}, s,
+                                          certs ? certs->items : std::vector<Evidence>{}, recorder, true, threads);
     reports::add_case(g, reports::proof_log_gate_case(checked, dir));
   }
   // Both outputs or neither: a CI job must not read a JUnit file whose summary failed to be written.
@@ -161,33 +141,27 @@ int run_gate(const GateCliOptions& o) {
 }  // namespace
 
 void add_gate_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<GateCliOptions>();
-  auto* sub = app.add_subcommand(
-      "gate", "CI gate: exit 0 when every check passes (and no metric regressed against --baseline), 1 otherwise");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+  auto [sub, opts] = add_command(
+      app, action, "gate",
+      "CI gate: exit 0 when every check passes (and no metric regressed against --baseline), 1 otherwise", run_gate);
+  add_config_option(*sub, opts->config);
   sub->add_option("--baseline", opts->baseline, "baseline JSON from `afsmc baseline`: fail on a metric regression");
-  sub->add_option("--certificates", opts->certificates,
-                  "write the certificates' proof logs to DIR (DIR/<id>.json, DIR/proof-logs.md) and re-check them on "
-                  "Arb (check/README.md): one more gate case, which fails when a log does not hold");
-  sub->add_option("--threads", opts->threads, "threads of the proof-log re-check (default 0: one per core)");
+  add_certificates_option(*sub, opts->certificates,
+                          " and DIR/proof-logs.md, and re-check them on Arb: one more gate case, which fails when a "
+                          "log does not hold");
+  add_threads_option(*sub, opts->threads);
   sub->add_option("--junit", opts->junit, "write JUnit XML here (one test case per check group)");
   sub->add_option("--summary", opts->summary, "write a Markdown summary here (for a pull-request comment)");
   sub->add_flag("--allow-inconclusive", opts->allow_inconclusive, "INCONCLUSIVE checks do not fail the gate");
-  sub->add_flag("--quiet", opts->quiet, "no per-search progress on stderr (shown only on a terminal anyway)");
+  add_quiet_flag(*sub, opts->quiet);
   sub->add_flag("--quick", opts->quick,
                 "fewer Ipopt starts, samples, property cases and Monte Carlo runs, and no certificates (their "
                 "requirement is not judged; the summary says so)");
   sub->add_option("--require-certified", opts->require_certified,
                   "certificates that must be PASS with strength certified, as ID,ID,... (e.g. C.O5.mu,C.O9.beta2) or "
                   "none; replaces [gate] require_certified");
-  sub->add_option("--shard", opts->shard,
-                  "K/N: compute shard K of N of the gate's campaign and write it to --out (no verdict); `afsmc merge` "
-                  "joins the N parts, `afsmc gate --from` judges them");
-  sub->add_option("--out", opts->out, "with --shard: the part file to write");
-  sub->add_option("--from", opts->from, "a merged campaign (afsmc merge): judge it instead of computing");
-  sub->add_option("--continue", opts->next,
-                  "an unfinished merge (afsmc merge exited 5): compute shard --shard K/N of its next round to --out");
-  sub->callback([opts, &action] { action = [opts] { return run_gate(*opts); }; });
+  add_campaign_options(*sub, {&opts->shard, &opts->out, &opts->from, &opts->next},
+                       {"gate", "the gate's campaign (no verdict)", "judge"});
 }
 
 }  // namespace afsmc::cli

@@ -15,6 +15,7 @@
 
 #include "certify/margins.hpp"
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
@@ -89,16 +90,15 @@ int run_margins(const MarginsOptions& o) {
 }  // namespace
 
 void add_margins_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<MarginsOptions>();
-  auto* sub = app.add_subcommand(
-      "margins", "Certified margins: the largest disturbance scale and plant deviation, the least gain scale");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+  auto [sub, opts] = add_command(
+      app, action, "margins",
+      "Certified margins: the largest disturbance scale and plant deviation, the least gain scale", run_margins);
+  add_config_option(*sub, opts->config);
   sub->add_option("--only", opts->only, "margin ids (M.disturbance_scale, M.deviation, M.gain_scale; default all)");
   sub->add_option("--expansions", opts->expansions, "factor-2 moves from the study's value per margin (default 3)");
   sub->add_option("--bisections", opts->bisections, "bisections once both ends are found (default 3)");
-  sub->add_flag("--json", opts->json, "print the evidence as JSON");
-  sub->add_flag("--quiet", opts->quiet, "no progress line on stderr (shown only on a terminal anyway)");
-  sub->callback([opts, &action] { action = [opts] { return run_margins(*opts); }; });
+  add_json_flag(*sub, opts->json);
+  add_quiet_flag(*sub, opts->quiet);
 }
 
 }  // namespace afsmc::cli

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "reports/campaign_part.hpp"
@@ -61,12 +62,11 @@ int run_merge(const MergeOptions& o) {
 }  // namespace
 
 void add_merge_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<MergeOptions>();
-  auto* sub = app.add_subcommand("merge", "Join the parts of a sharded campaign (--shard K/N) into the complete one");
+  auto [sub, opts] = add_command(app, action, "merge",
+                                 "Join the parts of a sharded campaign (--shard K/N) into the complete one", run_merge);
   sub->add_option("parts", opts->parts, "the part files, one per shard, in any order")->required();
   sub->add_option("--out", opts->out, "the merged campaign to write (for --from of the command that wrote the parts)")
       ->required();
-  sub->callback([opts, &action] { action = [opts] { return run_merge(*opts); }; });
 }
 
 }  // namespace afsmc::cli

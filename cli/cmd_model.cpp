@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
@@ -118,17 +119,16 @@ int run_model(const ModelOptions& o) {
 }  // namespace
 
 void add_model_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<ModelOptions>();
-  auto* sub = app.add_subcommand("model", "Print M, h, G, Mdot and the structural checks at a state (or over a box)");
+  auto [sub, opts] = add_command(app, action, "model",
+                                 "Print M, h, G, Mdot and the structural checks at a state (or over a box)", run_model);
   sub->add_option("--variant", opts->variant, "printed (eq. 2 verbatim) or lagrangian (consistent model)")
       ->check(CLI::IsMember({"printed", "lagrangian"}));
   sub->add_option("--q", opts->q, "joint positions theta1,q2,q3");
   sub->add_option("--qd", opts->qd, "joint velocities");
-  sub->add_flag("--json", opts->json, "one JSON object on stdout");
+  add_json_flag(*sub, opts->json, "the matrices and the checks");
   sub->add_flag("--box", opts->box, "run the structural checks over the default state box instead of one state");
   sub->add_option("--samples", opts->samples, "random points of the box (after its 64 corners; default 4096)");
   sub->add_option("--seed", opts->seed, "seed of the box sampling (default 1)");
-  sub->callback([opts, &action] { action = [opts] { return run_model(*opts); }; });
 }
 
 }  // namespace afsmc::cli

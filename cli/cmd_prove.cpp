@@ -12,7 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/continue_round.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
@@ -105,7 +107,6 @@ int run_prove(const ProveOptions& o) {
     return continue_round({"prove", o.next, o.shard, o.out, workers});
   }
   if (o.certificates) {
-    if (o.certificates->empty()) throw InputError("--certificates", "empty: name the directory for the proof logs");
     if (!o.shard.empty() || !o.from.empty() || !o.next.empty())
       throw InputError("--certificates",
                        "needs the runs computed in this process: not with --shard, --from or --continue (a shared "
@@ -118,31 +119,19 @@ int run_prove(const ProveOptions& o) {
     throw InputError("--from",
                      "takes the configuration and options from the campaign file: drop --config, --starts, --seed and "
                      "--no-certify");
-  std::optional<reports::CampaignPart> part;
-  if (!o.from.empty()) part = reports::read_merged_part(o.from, "prove");
-  study::Study s = part ? reports::campaign_study(part->header) : load_study(o.config);
+  auto [part, s] = campaign_or_study(o.config, o.from, "prove");
   if (o.starts)
     s.proof.starts = static_cast<int>(parse_integer(*o.starts, "--starts", 1, std::numeric_limits<int>::max()));
   if (o.seed) s.proof.seed = parse_seed(*o.seed, "--seed");
   const int jobs = o.jobs ? static_cast<int>(parse_integer(*o.jobs, "--jobs", 0, 1024)) : 0;
   proofs::validate_proof_input(s.controller, s.region, s.proof);  // e.g. CTC: exit 2 before any computing
-  if (o.certificates && s.certify.pieces != 1)
-    throw InputError("certify.pieces", "proof logs (--certificates) record runs of one piece: set pieces = 1");
-  reports::CollectOptions co;  // the campaign of `prove`: the proof chain and the trajectory sets (campaign.hpp)
-  co.certificates = part ? part->header.certificates : !o.no_certify;
-  co.tuning = false;
-  co.monte_carlo_comparison = false;
-  co.config_source = o.config.empty() ? "built-in default" : o.config;
+  if (o.certificates) check_logged_pieces(s.certify.pieces);
+  // The campaign of `prove`: the proof chain and the trajectory sets (campaign.hpp).
+  reports::CollectOptions co = campaign_options(o.config, false, part ? part->header.certificates : !o.no_certify);
   co.workers = jobs;
   certify::ProofRecorder recorder;
   if (o.certificates) co.recorder = &recorder;
-  if (!o.shard.empty()) {
-    const ShardSpec shard = parse_shard(o.shard);
-    const std::size_t units = reports::write_shard_part(o.out, "prove", s, co, {}, shard);
-    std::cout << "afsmc prove: shard " << shard.text() << " computed (" << units << " units written to " << o.out
-              << "); print and judge the merged campaign with afsmc prove --from\n";
-    return kExitOk;
-  }
+  if (!o.shard.empty()) return write_shard("prove", "prove", s, co, {}, o.shard, o.out, "units", "print and judge");
   // On a terminal: Ipopt starts per objective, boxes per branch-and-bound run, the certificate being made.
   ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   const proofs::Progress progress = reporter.stage_callback();
@@ -192,11 +181,11 @@ int run_prove(const ProveOptions& o) {
 }  // namespace
 
 void add_prove_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<ProveOptions>();
-  auto* sub = app.add_subcommand("prove", "Check the proof obligations O5-O10 (eqs. 5-10) over the study's region");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
-  sub->add_flag("--json", opts->json, "print the evidence as JSON (verdict, obligations)");
-  sub->add_flag("--quiet", opts->quiet, "no progress line on stderr (shown only on a terminal anyway)");
+  auto [sub, opts] = add_command(app, action, "prove",
+                                 "Check the proof obligations O5-O10 (eqs. 5-10) over the study's region", run_prove);
+  add_config_option(*sub, opts->config);
+  add_json_flag(*sub, opts->json, "the verdict, the obligations and the certificates");
+  add_quiet_flag(*sub, opts->quiet);
   sub->add_option("--starts", opts->starts,
                   "Ipopt multi-starts per objective and sign orthant of s (default: proof.starts)");
   sub->add_option("--seed", opts->seed, "seed of the start design and the sampling (default: proof.seed)");
@@ -206,19 +195,11 @@ void add_prove_command(CLI::App& app, Action& action) {
   sub->add_flag("--no-certify", opts->no_certify,
                 "skip the certified enclosures (interval branch-and-bound, budget in [certify]); a certificate's FAIL "
                 "fails the run, an INCONCLUSIVE one does not");
-  sub->add_option("--shard", opts->shard,
-                  "K/N: compute shard K of N of the proof campaign (the proof chain O5-O10 + C.*, the trajectory "
-                  "sets R.*) and write it to --out (no verdict); `afsmc merge` joins the N parts, `afsmc prove "
-                  "--from` prints and judges them");
-  sub->add_option("--out", opts->out, "with --shard: the part file to write");
-  sub->add_option("--from", opts->from,
-                  "a merged proof campaign (afsmc merge): print and judge it instead of computing");
-  sub->add_option("--continue", opts->next,
-                  "an unfinished merge (afsmc merge exited 5): compute shard --shard K/N of its next round to --out");
-  sub->add_option("--certificates", opts->certificates,
-                  "write one proof log per certificate to this directory (DIR/<id>.json: every leaf of every "
-                  "branch-and-bound run; check/README.md), for afsmc check-certificate to re-verify");
-  sub->callback([opts, &action] { action = [opts] { return run_prove(*opts); }; });
+  add_campaign_options(
+      *sub, {&opts->shard, &opts->out, &opts->from, &opts->next},
+      {"prove", "the proof campaign (the proof chain O5-O10 + C.*, the trajectory sets R.*; no verdict)",
+       "print and judge"});
+  add_certificates_option(*sub, opts->certificates, ", for afsmc check-certificate to re-verify");
 }
 
 }  // namespace afsmc::cli

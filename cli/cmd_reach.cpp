@@ -14,6 +14,7 @@
 #include "certify/entry_time.hpp"
 #include "certify/gain_search.hpp"
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
@@ -104,18 +105,18 @@ int run_reach(const ReachOptions& o) {
 }  // namespace
 
 void add_reach_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<ReachOptions>();
-  auto* sub = app.add_subcommand(
-      "reach", "Search the least switching gains K whose certified invariant set contains a scenario's initial state");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+  auto [sub, opts] = add_command(
+      app, action, "reach",
+      "Search the least switching gains K whose certified invariant set contains a scenario's initial state",
+      run_reach);
+  add_config_option(*sub, opts->config);
   sub->add_option("--scenario", opts->scenario, "a scenario with a constant target (default: constant)");
   sub->add_option("--cap", opts->cap, "search K_i up to this multiple of the study's K_i, an integer (default 100000)");
   sub->add_option("--steps", opts->steps, "geometric bisections per joint after the bracket (default 6)");
   sub->add_option("--max-boxes", opts->max_boxes,
                   "enclosures per branch-and-bound run (default 400000; the study's certify.max_boxes is not used)");
-  sub->add_flag("--json", opts->json, "print the evidence as JSON");
-  sub->add_flag("--quiet", opts->quiet, "no progress line on stderr (shown only on a terminal anyway)");
-  sub->callback([opts, &action] { action = [opts] { return run_reach(*opts); }; });
+  add_json_flag(*sub, opts->json);
+  add_quiet_flag(*sub, opts->quiet);
 }
 
 }  // namespace afsmc::cli

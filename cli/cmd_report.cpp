@@ -8,9 +8,10 @@
 #include <optional>
 #include <string>
 #include <system_error>
-#include <thread>
 
+#include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/continue_round.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
@@ -94,40 +95,29 @@ int run_report(const ReportOptions& o) {
   } else {
     collect.quick = o.quick;
     collect.certificates = !o.quick;
-    collect.config_source = o.config.empty() ? "built-in default" : o.config;
+    collect.config_source = config_source(o.config);
     render.command =
         "afsmc report" + (o.config.empty() ? std::string() : " --config " + o.config) + (o.quick ? " --quick" : "");
   }
   const study::Study s = load_study(o.config);
-  if (!o.shard.empty()) {
-    const ShardSpec shard = parse_shard(o.shard);
-    const std::size_t units = reports::write_shard_part(o.out, "report", s, collect, render, shard);
-    std::cout << "shard " << shard.text() << ": " << units << " units written to " << o.out << "\n";
-    return kExitOk;
-  }
+  if (!o.shard.empty()) return write_shard("report", "report", s, collect, render, o.shard, o.out, "units", "render");
   // Proof logs beside the report, re-checked (not for --committed: the repository's copy stays small; not
   // for pieces != 1, whose runs are pieces of the logged ones).
   const bool logs = collect.certificates && !o.committed && s.certify.pieces == 1;
   if (o.no_recheck && !logs)
     throw InputError("--no-recheck", "no proof logs to re-check here (--quick, --committed or certify.pieces != 1)");
-  const long threads = o.threads ? parse_integer(*o.threads, "--threads", 0, 1024) : 0;
+  const int threads = recheck_threads(parse_threads(o.threads));
   DirectoryWrite folder = report_folder(o.out);  // every file into a sibling first, renamed when complete
   certify::ProofRecorder recorder;
   if (logs) collect.recorder = &recorder;
-  collect.progress = &std::cerr;
-  collect.detailed_progress = ProgressReporter::wanted(o.quiet);    // every Ipopt search, on a terminal only
-  ProgressReporter reporter(std::cerr, collect.detailed_progress);  // and the counts of the long steps
-  collect.counts = reporter.callback();
-  reports::Collected c = reports::collect(s, collect);
-  reporter.clear();
+  reports::Collected c = collect_with_progress(s, collect, o.quiet);
   std::optional<reports::ProofLogCheck> checked;
   if (logs) {
     if (!o.no_recheck) std::cerr << "afsmc: re-checking the proof logs on Arb (check/README.md) ...\n";
     const reports::EvidenceGroup* g = c.results.group("certificates");
     folder.fill([&](const std::string& dir) {
       checked = reports::write_checked_proof_logs(
-          reports::report_proof_logs(dir), s, g ? g->items : std::vector<Evidence>{}, recorder, !o.no_recheck,
-          threads > 0 ? static_cast<int>(threads) : static_cast<int>(std::thread::hardware_concurrency()));
+          reports::report_proof_logs(dir), s, g ? g->items : std::vector<Evidence>{}, recorder, !o.no_recheck, threads);
     });
     if (checked->rechecked) {
       c.timings.steps.emplace_back("proof-log re-check on Arb", checked->seconds);
@@ -154,28 +144,23 @@ int run_report(const ReportOptions& o) {
 }  // namespace
 
 void add_report_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<ReportOptions>();
-  auto* sub = app.add_subcommand("report", "Run every check on a study and write the Markdown stability report");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+  auto [sub, opts] = add_command(app, action, "report",
+                                 "Run every check on a study and write the Markdown stability report", run_report);
+  add_config_option(*sub, opts->config);
   sub->add_option("--out", opts->out,
                   "directory to write stability.md, figures/, data/, results.json, timings.md (with --shard: the "
                   "part file to write)")
       ->required();
-  sub->add_flag("--quiet", opts->quiet, "no per-search progress on stderr (shown only on a terminal anyway)");
+  add_quiet_flag(*sub, opts->quiet);
   sub->add_flag("--quick", opts->quick, "fewer Ipopt starts, samples, property cases and Monte Carlo runs");
   sub->add_flag("--committed", opts->committed,
                 "the settings of the committed copy reports/default (default configuration, quick, no git commit)");
-  sub->add_option("--shard", opts->shard,
-                  "K/N: compute shard K of N of the campaign and write its part (JSON) to --out; `afsmc merge` joins "
-                  "the N parts, `afsmc report --from` renders them");
-  sub->add_option("--from", opts->from, "a merged campaign (afsmc merge): render it instead of computing");
-  sub->add_option("--continue", opts->next,
-                  "an unfinished merge (afsmc merge exited 5): compute shard --shard K/N of its next round to --out");
+  add_campaign_options(*sub, {&opts->shard, nullptr, &opts->from, &opts->next},
+                       {"report", "the report's campaign", "render"});
   sub->add_flag("--no-recheck", opts->no_recheck,
                 "write the proof logs (DIR/certificates/) without re-checking them on Arb (saves ~25 s on the default "
                 "study; afsmc check-certificate re-checks them later)");
-  sub->add_option("--threads", opts->threads, "threads of the proof-log re-check (default 0: one per core)");
-  sub->callback([opts, &action] { action = [opts] { return run_report(*opts); }; });
+  add_threads_option(*sub, opts->threads);
 }
 
 }  // namespace afsmc::cli

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
@@ -86,16 +87,15 @@ int run_sensitivity(const SensitivityCliOptions& o) {
 }  // namespace
 
 void add_sensitivity_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<SensitivityCliOptions>();
-  auto* sub = app.add_subcommand(
-      "sensitivity",
+  auto [sub, opts] = add_command(
+      app, action, "sensitivity",
       "Seeded controller faults through the gate (quick, no baseline): exit 0 when every fault that breaks tracking "
-      "or the stability argument is rejected and the unmodified study accepted, 1 otherwise");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+      "or the stability argument is rejected and the unmodified study accepted, 1 otherwise",
+      run_sensitivity);
+  add_config_option(*sub, opts->config);
   sub->add_option("--out", opts->out, "directory to write sensitivity.md (created)");
   sub->add_option("--seed", opts->seed, "seed of the seeded faults (default 1)");
   sub->add_option("--only", opts->only, "run only these faults, as ID,ID,... (e.g. none,K.issue17)");
-  sub->callback([opts, &action] { action = [opts] { return run_sensitivity(*opts); }; });
 }
 
 }  // namespace afsmc::cli

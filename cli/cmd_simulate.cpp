@@ -13,7 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
@@ -140,16 +142,8 @@ int run_campaign(const SimulateOptions& o, const study::Study& given, const sim:
   if (!o.shard.empty()) {
     if (!o.csv.empty() || o.json) throw InputError("--shard", "writes a part file only: drop --csv and --json");
     if (o.out.empty()) throw InputError("--shard", "needs --out, the part file to write");
-    const ShardSpec shard = parse_shard(o.shard);
-    reports::CollectOptions collect;
-    collect.certificates = false;
-    collect.tuning = false;
-    collect.monte_carlo_comparison = false;
-    collect.config_source = o.config.empty() ? "built-in default" : o.config;
-    const std::size_t units = reports::write_shard_part(o.out, "monte-carlo", s, collect, {}, shard);
-    std::cout << "afsmc simulate: shard " << shard.text() << ", " << units << " runs written to " << o.out
-              << "; print the merged campaign with afsmc simulate --from\n";
-    return kExitOk;
+    return write_shard("simulate", "monte-carlo", s, campaign_options(o.config, false, false), {}, o.shard, o.out,
+                       "runs", "print");
   }
   if (!o.csv.empty()) check_writable(o.csv);
   const model::Model<double> plant(s.plant.variant, s.plant.params);
@@ -238,25 +232,21 @@ int run_simulate(const SimulateOptions& o) {
 }  // namespace
 
 void add_simulate_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<SimulateOptions>();
-  auto* sub = app.add_subcommand("simulate",
+  auto [sub, opts] = add_command(app, action, "simulate",
                                  "Simulate a configured scenario in closed loop (RK4 or CVODE); exit 0 ok, 3 plant M "
-                                 "singular/indefinite, 1 any other failure");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+                                 "singular/indefinite, 1 any other failure",
+                                 run_simulate);
+  add_config_option(*sub, opts->config);
   sub->add_option("--scenario", opts->scenario, "scenario name (see `afsmc config`); required unless --from");
   sub->add_option("--controller", opts->controller,
                   "override the study's controller: afsmc, smc, ctc or a registered law (docs/controllers.md)")
       ->check(CLI::IsMember(controller_names()));
   sub->add_option("--csv", opts->csv, "write the time series (with --monte-carlo: one row per run) to this CSV file");
-  sub->add_flag("--json", opts->json, "print status and per-joint metrics as JSON");
+  add_json_flag(*sub, opts->json, "status and per-joint metrics");
   sub->add_option("--monte-carlo", opts->monte_carlo, "run N seeded perturbed runs (the study's [monte_carlo])");
-  sub->add_option("--shard", opts->shard,
-                  "K/N with --monte-carlo: run shard K of N of the runs (every N-th) and write its part (JSON) to "
-                  "--out; `afsmc merge` joins the N parts, `afsmc simulate --from` prints them");
-  sub->add_option("--out", opts->out, "with --shard: the part file to write");
-  sub->add_option("--from", opts->from, "a merged Monte Carlo campaign (afsmc merge): print it instead of running");
-  sub->add_flag("--quiet", opts->quiet, "no progress line on stderr (shown only on a terminal anyway)");
-  sub->callback([opts, &action] { action = [opts] { return run_simulate(*opts); }; });
+  add_campaign_options(*sub, {&opts->shard, &opts->out, &opts->from, nullptr},
+                       {"simulate", "the --monte-carlo runs (every N-th)", "print"});
+  add_quiet_flag(*sub, opts->quiet);
 }
 
 }  // namespace afsmc::cli

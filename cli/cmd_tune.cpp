@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
@@ -44,7 +45,7 @@ int run_tune(const TuneCliOptions& o) {
     budget_text = "--budget " + std::to_string(*to.budget);
   }
   if (o.seed) s.tuning.seed = parse_seed(*o.seed, "--seed");
-  if (o.threads) to.threads = static_cast<int>(parse_integer(*o.threads, "--threads", 0, 1024));
+  to.threads = parse_threads(o.threads);
   to.baselines = !o.no_baselines;
   to.sensitivity = !o.no_sensitivity;
   std::string dir;
@@ -99,19 +100,18 @@ int run_tune(const TuneCliOptions& o) {
 }  // namespace
 
 void add_tune_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<TuneCliOptions>();
-  auto* sub = app.add_subcommand(
-      "tune",
+  auto [sub, opts] = add_command(
+      app, action, "tune",
       "Search the parameters the paper leaves unstated ([tuning]) for a tuning meeting Section 4's claims under an "
-      "actuator limit: exit 0 when the AFSMC has one in the searched space, 1 otherwise");
-  sub->add_option("--config", opts->config, "study TOML file (default: the built-in default = configs/default.toml)");
+      "actuator limit: exit 0 when the AFSMC has one in the searched space, 1 otherwise",
+      run_tune);
+  add_config_option(*sub, opts->config);
   sub->add_option("--budget", opts->budget, "evaluations per controller (replaces tuning.evaluations)");
   sub->add_option("--seed", opts->seed, "seed of the search (replaces tuning.seed)");
-  sub->add_option("--threads", opts->threads, "worker threads (0 = all cores; results do not depend on it)");
+  add_threads_option(*sub, opts->threads, "worker threads (results do not depend on it)");
   sub->add_option("--out", opts->out, "directory to write tuning.md, best-*.toml, figures/ and data/ (created)");
   sub->add_flag("--no-baselines", opts->no_baselines, "search the AFSMC only (not the SMC and CTC baselines)");
   sub->add_flag("--no-sensitivity", opts->no_sensitivity, "skip the one-at-a-time sensitivity sweeps");
-  sub->callback([opts, &action] { action = [opts] { return run_tune(*opts); }; });
 }
 
 }  // namespace afsmc::cli

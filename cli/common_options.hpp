@@ -1,0 +1,62 @@
+#pragma once
+// The options several subcommands share, each registered under one name with one help text, and the
+// parsing they share; and the skeleton of a subcommand (its options object and the action that runs it).
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "cli/command.hpp"
+
+namespace afsmc::cli {
+
+// A subcommand whose options live in a shared `Options`; when it is selected, `action` runs `run` on them.
+template <class Options>
+std::pair<CLI::App*, std::shared_ptr<Options>> add_command(CLI::App& app, Action& action, const std::string& name,
+                                                           const std::string& description, int (*run)(const Options&)) {
+  auto opts = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(name, description);
+  sub->callback([opts, run, &action] { action = [opts, run] { return run(*opts); }; });
+  return {sub, opts};
+}
+
+// --config FILE: the study (empty: the built-in default).
+void add_config_option(CLI::App& sub, std::string& config);
+// The study's source as campaigns and reports record it: the file, or "built-in default".
+std::string config_source(const std::string& config);
+
+// --quiet: no progress line on stderr (which is shown only on a terminal).
+void add_quiet_flag(CLI::App& sub, bool& quiet);
+
+// --json: "print <what> as JSON".
+void add_json_flag(CLI::App& sub, bool& json, const std::string& what = "the evidence");
+
+// --threads N: "<what> (default 0: one per core)", parsed by parse_threads.
+void add_threads_option(CLI::App& sub, std::optional<std::string>& threads,
+                        const std::string& what = "threads of the proof-log re-check (results do not depend on it)");
+// --threads in 0..1024 (0: one per core), 0 when not given.
+int parse_threads(const std::optional<std::string>& threads);
+// The threads of a proof-log re-check: `threads`, or one per core for 0.
+int recheck_threads(int threads);
+
+// --certificates DIR: "write one proof log per certificate to DIR (...)<then>".
+void add_certificates_option(CLI::App& sub, std::optional<std::string>& certificates, const std::string& then);
+// InputError unless certify.pieces = 1: proof logs record runs of one piece.
+void check_logged_pieces(int certify_pieces);
+
+// The options of a sharded campaign: --shard K/N, --out PART (unless `out` is null: the command registers its
+// own), --from MERGED and, when `next` is not null, --continue MERGED.
+struct CampaignOptionTargets {
+  std::string* shard;
+  std::string* out;
+  std::string* from;
+  std::string* next;
+};
+struct CampaignOptionHelp {
+  std::string command;  // "prove"
+  std::string of;       // what shard K of N is of: "the proof campaign (...)"
+  std::string does;     // what `<command> --from` does with the merge: "print and judge"
+};
+void add_campaign_options(CLI::App& sub, const CampaignOptionTargets& to, const CampaignOptionHelp& help);
+
+}  // namespace afsmc::cli
