@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "control/controller_config.hpp"
 #include "control/disturbance.hpp"
@@ -32,65 +33,71 @@ ClosedLoopSystem constant_loop(double rtol, double atol, Mode mode = Mode::Sampl
   return make_closed_loop(kPlant, control::ControllerConfig{}, Scenario{}, ic);
 }
 
+// The loop on fixed-step RK4 with `substeps` steps per sample (h = Ts / substeps).
+ClosedLoopSystem on_rk4(ClosedLoopSystem loop, int substeps) {
+  loop.integrator.method = Method::Rk4;
+  loop.integrator.rk4_substeps = substeps;
+  return loop;
+}
+
 // Converged references, one per mode (they are different closed loops: held vs continuous torque).
 const SimulationResult& reference(Mode mode) {
   static const auto make = [](Mode m) {
-    ClosedLoopSystem loop = constant_loop(1e-8, 1e-10, m);
-    loop.integrator.method = Method::Rk4;
-    loop.integrator.rk4_substeps = 500;  // h = 2 µs
-    return simulate_closed_loop(loop);
+    return simulate_closed_loop(on_rk4(constant_loop(1e-8, 1e-10, m), 500));  // h = 2 µs
   };
   static const SimulationResult sampled = make(Mode::SampledData);
   static const SimulationResult continuous = make(Mode::Continuous);
   return mode == Mode::SampledData ? sampled : continuous;
 }
 
-double max_error(const SimulationResult& r) {
-  const SimulationResult& ref = reference(r.torque_held ? Mode::SampledData : Mode::Continuous);
-  if (!r.ok() || r.series.size() != ref.series.size()) return -1.0;
-  double worst = 0.0;
-  for (std::size_t k = 0; k < r.series.size(); ++k) {
-    worst = std::max({worst, (r.series[k].q - ref.series[k].q).cwiseAbs().maxCoeff(),
-                      (r.series[k].qd - ref.series[k].qd).cwiseAbs().maxCoeff()});
+// Runs `loop` once per iteration (on CVODE with `cvode` when given); the last run.
+SimulationResult time_runs(benchmark::State& state, const ClosedLoopSystem& loop, const CvodeOptions* cvode = nullptr) {
+  SimulationResult last;
+  for (auto _ : state) {
+    last = cvode ? simulate_closed_loop(loop, *cvode) : simulate_closed_loop(loop);
+    benchmark::DoNotOptimize(last.series.data());
   }
-  return worst;
+  if (!last.ok()) state.SkipWithError(last.message.c_str());
+  return last;
 }
 
-void report(benchmark::State& state, const ClosedLoopSystem& loop, const SimulationResult& last) {
+// max over the samples of |Δq| and of |Δq̇| against `ref`; -1 when the run failed or its samples differ.
+std::pair<double, double> errors(const SimulationResult& r, const SimulationResult& ref) {
+  if (!r.ok() || r.series.size() != ref.series.size()) return {-1.0, -1.0};
+  double eq = 0.0, eqd = 0.0;
+  for (std::size_t k = 0; k < r.series.size(); ++k) {
+    eq = std::max(eq, (r.series[k].q - ref.series[k].q).cwiseAbs().maxCoeff());
+    eqd = std::max(eqd, (r.series[k].qd - ref.series[k].qd).cwiseAbs().maxCoeff());
+  }
+  return {eq, eqd};
+}
+
+void report_cost(benchmark::State& state, const ClosedLoopSystem& loop, const SimulationResult& last) {
   // A rate counter divides by the CPU time: simulated seconds per second of one core.
   state.counters["sim_s_per_cpu_s"] =
       benchmark::Counter(loop.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["max_err"] = max_error(last);
   state.counters["rhs_evals"] = static_cast<double>(last.stats.rhs_evals);
   state.counters["steps"] = static_cast<double>(last.stats.steps);
+}
+
+void report(benchmark::State& state, const ClosedLoopSystem& loop, const SimulationResult& last) {
+  const auto [eq, eqd] = errors(last, reference(last.torque_held ? Mode::SampledData : Mode::Continuous));
+  report_cost(state, loop, last);
+  state.counters["max_err"] = std::max(eq, eqd);
 }
 
 // CVODE at rtol = 10^-arg (atol = rtol/100); arg 8 is the default configuration.
 void BM_ConstantScenarioCvode(benchmark::State& state) {
   const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
   const ClosedLoopSystem loop = constant_loop(rtol, rtol * 1e-2);
-  SimulationResult last;
-  for (auto _ : state) {
-    last = simulate_closed_loop(loop);
-    benchmark::DoNotOptimize(last.series.data());
-  }
-  if (!last.ok()) state.SkipWithError(last.message.c_str());
-  report(state, loop, last);
+  report(state, loop, time_runs(state, loop));
 }
 BENCHMARK(BM_ConstantScenarioCvode)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond);
 
 // Fixed-step RK4 with `arg` steps per 1 ms sample (h = Ts / arg); the same sampled-data loop.
 void BM_ConstantScenarioRk4(benchmark::State& state) {
-  ClosedLoopSystem loop = constant_loop(1e-8, 1e-10);
-  loop.integrator.method = Method::Rk4;
-  loop.integrator.rk4_substeps = static_cast<int>(state.range(0));
-  SimulationResult last;
-  for (auto _ : state) {
-    last = simulate_closed_loop(loop);
-    benchmark::DoNotOptimize(last.series.data());
-  }
-  if (!last.ok()) state.SkipWithError(last.message.c_str());
-  report(state, loop, last);
+  const ClosedLoopSystem loop = on_rk4(constant_loop(1e-8, 1e-10), static_cast<int>(state.range(0)));
+  report(state, loop, time_runs(state, loop));
 }
 BENCHMARK(BM_ConstantScenarioRk4)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 
@@ -98,27 +105,13 @@ BENCHMARK(BM_ConstantScenarioRk4)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit
 void BM_ConstantScenarioCvodeContinuous(benchmark::State& state) {
   const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
   const ClosedLoopSystem loop = constant_loop(rtol, rtol * 1e-2, Mode::Continuous);
-  SimulationResult last;
-  for (auto _ : state) {
-    last = simulate_closed_loop(loop);
-    benchmark::DoNotOptimize(last.series.data());
-  }
-  if (!last.ok()) state.SkipWithError(last.message.c_str());
-  report(state, loop, last);
+  report(state, loop, time_runs(state, loop));
 }
 BENCHMARK(BM_ConstantScenarioCvodeContinuous)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond);
 
 void BM_ConstantScenarioRk4Continuous(benchmark::State& state) {
-  ClosedLoopSystem loop = constant_loop(1e-8, 1e-10, Mode::Continuous);
-  loop.integrator.method = Method::Rk4;
-  loop.integrator.rk4_substeps = static_cast<int>(state.range(0));
-  SimulationResult last;
-  for (auto _ : state) {
-    last = simulate_closed_loop(loop);
-    benchmark::DoNotOptimize(last.series.data());
-  }
-  if (!last.ok()) state.SkipWithError(last.message.c_str());
-  report(state, loop, last);
+  const ClosedLoopSystem loop = on_rk4(constant_loop(1e-8, 1e-10, Mode::Continuous), static_cast<int>(state.range(0)));
+  report(state, loop, time_runs(state, loop));
 }
 BENCHMARK(BM_ConstantScenarioRk4Continuous)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
 
@@ -134,31 +127,15 @@ ClosedLoopSystem default_loop() {
 }
 
 const SimulationResult& default_reference() {
-  static const SimulationResult ref = [] {
-    ClosedLoopSystem loop = default_loop();
-    loop.integrator.method = Method::Rk4;
-    loop.integrator.rk4_substeps = 1000;
-    return simulate_closed_loop(loop);
-  }();
+  static const SimulationResult ref = [] { return simulate_closed_loop(on_rk4(default_loop(), 1000)); }();
   return ref;
 }
 
 void report_default(benchmark::State& state, const ClosedLoopSystem& loop, const SimulationResult& last) {
-  const SimulationResult& ref = default_reference();
-  double eq = -1.0, eqd = -1.0;
-  if (last.ok() && last.series.size() == ref.series.size()) {
-    eq = eqd = 0.0;
-    for (std::size_t k = 0; k < last.series.size(); ++k) {
-      eq = std::max(eq, (last.series[k].q - ref.series[k].q).cwiseAbs().maxCoeff());
-      eqd = std::max(eqd, (last.series[k].qd - ref.series[k].qd).cwiseAbs().maxCoeff());
-    }
-  }
-  state.counters["sim_s_per_cpu_s"] =
-      benchmark::Counter(loop.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  const auto [eq, eqd] = errors(last, default_reference());
+  report_cost(state, loop, last);
   state.counters["err_q"] = eq;
   state.counters["err_qd"] = eqd;
-  state.counters["rhs_evals"] = static_cast<double>(last.stats.rhs_evals);
-  state.counters["steps"] = static_cast<double>(last.stats.steps);
 }
 
 // The CVODE variants tried for the sampled-data mode (rtol 1e-8, atol 1e-10 of the study).
@@ -181,28 +158,14 @@ CvodeOptions cvode_variant(int v) {
 void BM_DefaultStudyCvode(benchmark::State& state) {
   const ClosedLoopSystem loop = default_loop();
   const CvodeOptions options = cvode_variant(static_cast<int>(state.range(0)));
-  SimulationResult last;
-  for (auto _ : state) {
-    last = simulate_closed_loop(loop, options);
-    benchmark::DoNotOptimize(last.series.data());
-  }
-  if (!last.ok()) state.SkipWithError(last.message.c_str());
-  report_default(state, loop, last);
+  report_default(state, loop, time_runs(state, loop, &options));
 }
 BENCHMARK(BM_DefaultStudyCvode)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
 // RK4 at `arg` steps per sample on the default study.
 void BM_DefaultStudyRk4(benchmark::State& state) {
-  ClosedLoopSystem loop = default_loop();
-  loop.integrator.method = Method::Rk4;
-  loop.integrator.rk4_substeps = static_cast<int>(state.range(0));
-  SimulationResult last;
-  for (auto _ : state) {
-    last = simulate_closed_loop(loop);
-    benchmark::DoNotOptimize(last.series.data());
-  }
-  if (!last.ok()) state.SkipWithError(last.message.c_str());
-  report_default(state, loop, last);
+  const ClosedLoopSystem loop = on_rk4(default_loop(), static_cast<int>(state.range(0)));
+  report_default(state, loop, time_runs(state, loop));
 }
 BENCHMARK(BM_DefaultStudyRk4)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 

@@ -6,7 +6,7 @@
 // not ok, 2 bad input, 3 model cannot be evaluated) and never an exception escaping, a crash, or "ok" with a
 // non-finite number; a bad-input message is printable and bounded.
 //
-// The JSON inputs (issue 41): a baseline and the parts of a check and a Monte Carlo campaign, mutated as text
+// The JSON inputs: a baseline and the parts of a check and a Monte Carlo campaign, mutated as text
 // (numbers outside the double range, truncation, random bytes, deep nesting, padding, lines) and as values (a
 // field of another type, removed, an extreme number; the part's digest recomputed or not, so that changed content
 // reaches the field readers), then read as `afsmc gate --baseline`, `afsmc merge` and `--from` read them: exit 0,
@@ -271,15 +271,26 @@ struct Campaign {
   }
 };
 
-// Runs `cases` cases from `seed` and returns rapidcheck's verdict message ("" when the property held).
-std::string run_campaign(int cases, std::uint64_t seed, Campaign& c) {
+// Runs `cases` cases of `property` from `seed` and returns rapidcheck's verdict message ("" when it held).
+template <class Property>
+std::string check_cases(const Property& property, int cases, std::uint64_t seed, const std::string& id,
+                        const std::string& description) {
   using namespace rc::detail;
   TestParams params = configuration().testParams;
   params.maxSuccess = cases;
   params.seed = seed;
   TestMetadata meta;
-  meta.id = "fuzz.configs";
-  meta.description = "mutated shipped configurations keep the exit-code contract";
+  meta.id = id;
+  meta.description = description;
+  const auto result = checkProperty(toProperty(property), meta, params);
+  if (result.template is<SuccessResult>()) return "";
+  std::ostringstream ss;
+  printResultMessage(result, ss);
+  return ss.str();
+}
+
+// The campaign of the shipped configurations: `cases` cases from `seed`, counted in `c`.
+std::string run_campaign(int cases, std::uint64_t seed, Campaign& c) {
   const auto property = [&c] {
     const std::size_t config = *rc::gen::inRange<std::size_t>(0, shipped().size());
     const int count = *rc::gen::inRange(1, 5);
@@ -302,11 +313,8 @@ std::string run_campaign(int cases, std::uint64_t seed, Campaign& c) {
     ++c.by_code[code];
     ++c.cases;
   };
-  const auto result = checkProperty(toProperty(property), meta, params);
-  if (result.template is<SuccessResult>()) return "";
-  std::ostringstream ss;
-  printResultMessage(result, ss);
-  return ss.str();
+  return check_cases(property, cases, seed, "fuzz.configs",
+                     "mutated shipped configurations keep the exit-code contract");
 }
 
 std::uint64_t seed_or(std::uint64_t fixed) {
@@ -314,32 +322,45 @@ std::uint64_t seed_or(std::uint64_t fixed) {
   return std::getenv("RC_PARAMS") ? rc::detail::configuration().testParams.seed : fixed;
 }
 
-}  // namespace
+using CampaignRun = std::string (*)(int cases, std::uint64_t seed, Campaign& c);
 
-TEST_CASE("fuzz: mutated shipped configurations keep the exit-code contract", "[fuzz][reliability]") {
+// 300 cases from `seed`: the property holds, and the campaign reaches past the readers (some cases are
+// refused, some end ok).
+void check_quick_campaign(CampaignRun run, std::uint64_t seed) {
   Campaign c;
-  const std::string failure = run_campaign(300, seed_or(20261216), c);
+  const std::string failure = run(300, seed_or(seed), c);
   INFO(failure);
   CHECK(failure.empty());
   INFO(c.histogram());
-  // The campaign reaches past the parser: some cases are refused, some simulate to the end.
   CHECK(c.by_code[kExitBadInput] > 0);
   CHECK(c.by_code[kExitOk] > 0);
 }
 
-TEST_CASE("fuzz campaign: many more mutated configurations (AFSMC_FUZZ_CASES)", "[fuzz][long]") {
+// AFSMC_FUZZ_CASES cases (default 5000) from seed 1: the property holds; the histogram is printed.
+void check_long_campaign(CampaignRun run, const std::string& name) {
   const char* env = std::getenv("AFSMC_FUZZ_CASES");
   const int cases = env ? std::atoi(env) : 5000;
   REQUIRE(cases > 0);
   Campaign c;
   const std::uint64_t seed = seed_or(1);
-  const std::string failure = run_campaign(cases, seed, c);
-  std::cout << "fuzz campaign (seed " << seed << "): " << c.histogram() << std::endl;
+  const std::string failure = run(cases, seed, c);
+  std::cout << name << " (seed " << seed << "): " << c.histogram() << std::endl;
   INFO(failure);
   CHECK(failure.empty());
 }
 
-// --- JSON inputs: baselines and campaign parts (issue 41) ---
+}  // namespace
+
+TEST_CASE("fuzz: mutated shipped configurations keep the exit-code contract", "[fuzz][reliability]") {
+  // Past the parser: some cases are refused, some simulate to the end.
+  check_quick_campaign(run_campaign, 20261216);
+}
+
+TEST_CASE("fuzz campaign: many more mutated configurations (AFSMC_FUZZ_CASES)", "[fuzz][long]") {
+  check_long_campaign(run_campaign, "fuzz campaign");
+}
+
+// --- JSON inputs: baselines and campaign parts ---
 namespace {
 
 // The texts mutated: a baseline, and shard 1/2 of a check and of a Monte Carlo campaign with their 2/2 siblings.
@@ -573,13 +594,6 @@ int json_outcome(std::size_t fixture, const std::string& text) {
 }
 
 std::string run_json_campaign(int cases, std::uint64_t seed, Campaign& c) {
-  using namespace rc::detail;
-  TestParams params = configuration().testParams;
-  params.maxSuccess = cases;
-  params.seed = seed;
-  TestMetadata meta;
-  meta.id = "fuzz.json";
-  meta.description = "mutated baselines and campaign parts keep the exit-code contract";
   const auto property = [&c] {
     const std::size_t fixture = *rc::gen::inRange<std::size_t>(0, 3);
     std::string text = fixture == 0 ? json_fixtures().baseline : json_fixtures().parts[fixture - 1];
@@ -597,11 +611,8 @@ std::string run_json_campaign(int cases, std::uint64_t seed, Campaign& c) {
     ++c.by_code[code];
     ++c.cases;
   };
-  const auto result = checkProperty(toProperty(property), meta, params);
-  if (result.template is<SuccessResult>()) return "";
-  std::ostringstream ss;
-  printResultMessage(result, ss);
-  return ss.str();
+  return check_cases(property, cases, seed, "fuzz.json",
+                     "mutated baselines and campaign parts keep the exit-code contract");
 }
 
 // `afsmc args`: the exit code and stderr (cut at 10 s: an option taken as absent starts computing).
@@ -616,26 +627,12 @@ std::pair<int, std::string> run_afsmc(const std::string& args) {
 }  // namespace
 
 TEST_CASE("fuzz: mutated baselines and campaign parts keep the exit-code contract", "[fuzz][reliability]") {
-  Campaign c;
-  const std::string failure = run_json_campaign(300, seed_or(20261223), c);
-  INFO(failure);
-  CHECK(failure.empty());
-  INFO(c.histogram());
   // Past the readers too: some merges complete, some are refused.
-  CHECK(c.by_code[kExitBadInput] > 0);
-  CHECK(c.by_code[kExitOk] > 0);
+  check_quick_campaign(run_json_campaign, 20261223);
 }
 
 TEST_CASE("fuzz campaign: many more mutated baselines and parts (AFSMC_FUZZ_CASES)", "[fuzz][long]") {
-  const char* env = std::getenv("AFSMC_FUZZ_CASES");
-  const int cases = env ? std::atoi(env) : 5000;
-  REQUIRE(cases > 0);
-  Campaign c;
-  const std::uint64_t seed = seed_or(1);
-  const std::string failure = run_json_campaign(cases, seed, c);
-  std::cout << "fuzz campaign of the JSON inputs (seed " << seed << "): " << c.histogram() << std::endl;
-  INFO(failure);
-  CHECK(failure.empty());
+  check_long_campaign(run_json_campaign, "fuzz campaign of the JSON inputs");
 }
 
 TEST_CASE("fuzz: every option of every subcommand refuses an empty value, naming it, before any work",
