@@ -474,11 +474,7 @@ TEST_CASE("afsmc merge and report --from at the command line: exit 2 for a missi
           "[campaign][cli]") {
   namespace fs = std::filesystem;
   const fs::path dir = test::temp_dir("test_campaign_shards");
-  auto run = [](const std::string& args) {
-    const std::string cmd = test::afsmc_binary().string() + " " + args + " >/dev/null 2>&1";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  };
+  const auto run = test::run_afsmc_quietly;
   const fs::path config =
       test::temp_file("test_campaign_shards", "ctc.toml",
                       "[controller]\nkind = \"ctc\"\n[monte_carlo]\nruns = 2\n[properties]\ncases = 1\n");
@@ -504,9 +500,7 @@ struct Shell {
   // Runs afsmc with `args`, stdout to `out` (in dir) when given; the exit code.
   int operator()(const std::string& args, const std::string& out = "") const {
     const std::string to = out.empty() ? "/dev/null" : (dir / out).string();
-    const std::string cmd = test::afsmc_binary().string() + " " + args + " >" + to + " 2>/dev/null";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return test::exit_code_of(test::afsmc_binary().string() + " " + args + " >" + to + " 2>/dev/null");
   }
   std::string read(const std::string& name) const { return test::read_file(dir / name); }
   std::string path(const std::string& name) const { return (dir / name).string(); }
@@ -556,6 +550,16 @@ void check_cli_shards(const Shell& sh, const std::string& command, const std::ve
   }
 }
 
+// `command` unsharded as text (whole.txt) and as JSON (whole.json), with one exit code, 0 or 1, which it
+// returns; then sharded, the merge printed by `print` and `print --json` as the unsharded run printed.
+int check_text_and_json_shards(const Shell& sh, const std::string& command, const std::string& print) {
+  const int exit_code = sh(command, "whole.txt");
+  REQUIRE((exit_code == 0 || exit_code == 1));
+  REQUIRE(sh(command + " --json", "whole.json") == exit_code);
+  check_cli_shards(sh, command, {{print, sh.read("whole.txt")}, {print + " --json", sh.read("whole.json")}}, exit_code);
+  return exit_code;
+}
+
 }  // namespace
 
 TEST_CASE("afsmc check --shard: the merged suite prints what the unsharded check prints, text and JSON",
@@ -563,11 +567,8 @@ TEST_CASE("afsmc check --shard: the merged suite prints what the unsharded check
   const Shell sh{test::temp_dir("test_campaign_shards_check")};
   // 30 cases: the speculating properties in two parts of their cases each (property:<id>#0, #1).
   const std::string command = "check --cases 30 --seed 7";
-  const int exit_code = sh(command, "whole.txt");
-  REQUIRE((exit_code == 0 || exit_code == 1));
-  REQUIRE(sh(command + " --json", "whole.json") == exit_code);
+  check_text_and_json_shards(sh, command, "check");
   CHECK(sh.read("whole.txt").find("cases by class") != std::string::npos);
-  check_cli_shards(sh, command, {{"check", sh.read("whole.txt")}, {"check --json", sh.read("whole.json")}}, exit_code);
   // Refusals: --only with --shard, --out without --shard, a check campaign printed by report.
   CHECK(sh(command + " --only P.model.symmetry --shard 1/2 --out " + sh.path("x.json")) == 2);
   CHECK(sh(command + " --out " + sh.path("x.json")) == 2);
@@ -579,11 +580,7 @@ TEST_CASE("afsmc simulate --monte-carlo --shard: the merged runs print what the 
           "[campaign][cli]") {
   const Shell sh{test::temp_dir("test_campaign_shards_mc")};
   const std::string command = "simulate --scenario constant --controller smc --monte-carlo 5";
-  const int exit_code = sh(command, "whole.txt");
-  REQUIRE((exit_code == 0 || exit_code == 1));
-  REQUIRE(sh(command + " --json", "whole.json") == exit_code);
-  check_cli_shards(sh, command, {{"simulate", sh.read("whole.txt")}, {"simulate --json", sh.read("whole.json")}},
-                   exit_code);
+  const int exit_code = check_text_and_json_shards(sh, command, "simulate");
   REQUIRE(sh(command + " --csv " + sh.path("whole.csv")) == exit_code);
   REQUIRE(sh("simulate --from " + sh.path("merged.json") + " --csv " + sh.path("from.csv")) == exit_code);
   CHECK(sh.read("from.csv") == sh.read("whole.csv"));

@@ -22,10 +22,8 @@ using certify::bracket_margin;
 namespace {
 
 int margins_exit(const std::string& args) {
-  const std::string cmd =
-      "timeout 60 " + test::afsmc_binary().string() + " margins --quiet " + args + " >/dev/null 2>/dev/null";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::exit_code_of("timeout 60 " + test::afsmc_binary().string() + " margins --quiet " + args +
+                            " >/dev/null 2>/dev/null");
 }
 
 }  // namespace

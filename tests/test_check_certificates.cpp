@@ -1,9 +1,9 @@
 // The independent checker of proof logs (check/) on the default study's certificates: they re-check on Arb,
-// and every way a certificate can lie is caught — each negative control of issue 37 and each class of the
-// seeded bugs that left certify/ printing unsound certificates with every test green: a leaf's bound below
-// the truth, a gap in the cover, an edited constant, a truncated or wrong-version file, a closing rule with
-// slack, a budget-stopped run passed off as closed, a composite figure from the attained end of a bracket,
-// a factored form with a term dropped, a condition on uncertified constants, an unsound enclosure.
+// and every way a certificate can lie is caught, as negative controls and seeded classes of bugs that would
+// leave certify/ printing unsound certificates: a leaf's bound below the truth, a gap in the cover, an edited
+// constant, a truncated or wrong-version file, a closing rule with slack, a budget-stopped run passed off as
+// closed, a composite figure from the attained end of a bracket, a factored form with a term dropped, a
+// condition on uncertified constants, an unsound enclosure.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -101,6 +101,21 @@ std::string all_problems(const check::CertificateCheck& c) {
   return s;
 }
 
+// `c` fails, with a problem that mentions each of `texts`.
+void check_fails_mentioning(const check::CertificateCheck& c, std::initializer_list<const char*> texts) {
+  INFO(all_problems(c));
+  CHECK(c.finding == check::Finding::Fails);
+  for (const char* t : texts) CHECK(mentions(c, t));
+}
+
+// The checker re-proves the run as recorded: well formed, certified below its threshold, no failure.
+void check_proves(const check::RunCheck& c) {
+  INFO(c.problem);
+  CHECK(c.well_formed);
+  CHECK(c.certified_below);
+  CHECK(c.failures.empty());
+}
+
 // The index of the first closed leaf of a run's tree.
 std::size_t first_closed(const RunLog& r) {
   for (std::size_t k = 0; k < r.nodes.size(); ++k)
@@ -150,11 +165,7 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
     REQUIRE(lowered >= 1);
     run.upper = 300.0;
     mu.evidence["figures"]["proven_upper"] = 300.0;
-    const auto c = finding(check_all({round_trip(mu)}), "C.O5.mu");
-    INFO(all_problems(c));
-    CHECK(c.finding == check::Finding::Fails);
-    CHECK(mentions(c, "leaf "));
-    CHECK(mentions(c, "above 300"));
+    check_fails_mentioning(finding(check_all({round_trip(mu)}), "C.O5.mu"), {"leaf ", "above 300"});
   }
 
   SECTION("negative control: a leaf deleted leaves a gap in the cover, which fails") {
@@ -165,10 +176,7 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
     REQUIRE(tree.size() > 3);
     tree.erase(tree.end() - 1);  // the last leaf of the pre-order
     const CertificateFile damaged = certify::certificate_file_from_json(j);
-    const auto c = finding(check_all({damaged}), "C.O9.beta2");
-    INFO(all_problems(c));
-    CHECK(c.finding == check::Finding::Fails);
-    CHECK(mentions(c, "not covered"));
+    check_fails_mentioning(finding(check_all({damaged}), "C.O9.beta2"), {"not covered"});
   }
 
   SECTION("negative control: a constant edited below its proven upper end fails the condition built on it") {
@@ -176,10 +184,7 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
     CertificateFile& bound = file_of(files, "C.O9.bound");
     const double beta1 = bound.evidence["figures"]["beta1"].get<double>();
     bound.evidence["figures"]["beta1"] = 0.9 * beta1;  // β1 used below what C.O9.beta1 proves
-    const auto c = finding(check_all(files), "C.O9.bound");
-    INFO(all_problems(c));
-    CHECK(c.finding == check::Finding::Fails);
-    CHECK(mentions(c, "below the proven upper end"));
+    check_fails_mentioning(finding(check_all(files), "C.O9.bound"), {"below the proven upper end"});
   }
 
   SECTION("negative control: a certificate resting on another study's proof log fails") {
@@ -189,10 +194,7 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
     CertificateFile& b1 = file_of(files, "C.O9.beta1");
     b1.study += "\n# another study\n";
     b1.config_hash = fnv1a64_hex(b1.study);
-    const auto c = finding(check_all(files), "C.O9.bound");
-    INFO(all_problems(c));
-    CHECK(c.finding == check::Finding::Fails);
-    CHECK(mentions(c, "of another study"));
+    check_fails_mentioning(finding(check_all(files), "C.O9.bound"), {"of another study"});
   }
 
   SECTION("negative control: a truncated file, another format version or an altered study are malformed (exit 2)") {
@@ -224,10 +226,7 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
     const std::size_t leaf = first_closed(face);
     face.nodes[leaf].bound = 5e-324;  // "proven" ≤ +5e-324: not below 0, not inward
     face.upper = 5e-324;
-    const auto c = finding(check_all({round_trip(inv)}), "R.invariant");
-    INFO(all_problems(c));
-    CHECK(c.finding == check::Finding::Fails);
-    CHECK(mentions(c, "is not below the threshold 0"));
+    check_fails_mentioning(finding(check_all({round_trip(inv)}), "R.invariant"), {"is not below the threshold 0"});
   }
 
   SECTION("seeded class: a run stopped at the budget with most of its volume closed certifies nothing") {
@@ -235,20 +234,14 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
     CertificateFile& inv = file_of(files, "R.invariant");
     RunLog& face = inv.runs.at(0);  // face_s1: every leaf but one closed
     face.nodes[first_closed(face)].kind = TreeNode::Kind::Open;
-    const auto c = finding(check_all({round_trip(inv)}), "R.invariant");
-    INFO(all_problems(c));
-    CHECK(c.finding == check::Finding::Fails);
-    CHECK(mentions(c, "left open"));
+    check_fails_mentioning(finding(check_all({round_trip(inv)}), "R.invariant"), {"left open"});
   }
 
   SECTION("seeded class: a figure taken from the attained end of a bracket instead of the proven one is caught") {
     std::vector<CertificateFile> files = default_logs().files;
     CertificateFile& b2 = file_of(files, "C.O9.beta2");
     b2.evidence["figures"]["proven_upper"] = b2.evidence["figures"]["attained"];
-    const auto c = finding(check_all({round_trip(b2)}), "C.O9.beta2");
-    INFO(all_problems(c));
-    CHECK(c.finding == check::Finding::Fails);
-    CHECK(mentions(c, "proven_upper"));
+    check_fails_mentioning(finding(check_all({round_trip(b2)}), "C.O9.beta2"), {"proven_upper"});
   }
 
   SECTION("seeded class: a condition certified on a constant whose own certificate is not certified fails") {
@@ -256,10 +249,7 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
     file_of(files, "C.O9.beta1").evidence["verdict"] = "INCONCLUSIVE";  // e.g. an inverted bracket
     const auto checks = check_all(files);
     CHECK(finding(checks, "C.O9.beta1").finding == check::Finding::Unchecked);
-    const auto& bound = finding(checks, "C.O9.bound");
-    INFO(all_problems(bound));
-    CHECK(bound.finding == check::Finding::Fails);
-    CHECK(mentions(bound, "rests on C.O9.beta1"));
+    check_fails_mentioning(finding(checks, "C.O9.bound"), {"rests on C.O9.beta1"});
     CHECK(finding(checks, "C.O10.decrease").finding == check::Finding::Fails);  // and what rests on that
   }
 
@@ -357,10 +347,7 @@ TEST_CASE("the feedback lemma: Slotine-Li's C.OA.decrease re-checks on Arb, a fo
   certify::Outcome outcome{};
   const check::RunCheck good = recorded_and_checked(sys, right, -0.3, &outcome);
   REQUIRE(outcome == certify::Outcome::Certified);
-  INFO(good.problem);
-  CHECK(good.well_formed);
-  CHECK(good.certified_below);
-  CHECK(good.failures.empty());
+  check_proves(good);
 
   certify::Problem wrong = right;
   wrong.enclose = [right](const certify::Box& b) {
@@ -392,10 +379,7 @@ TEST_CASE("the mismatch lemma: a deviated, disturbed plant's sliding-rate run re
   certify::Outcome outcome{};
   const check::RunCheck c = recorded_and_checked(sys, p, -0.45, &outcome);
   REQUIRE(outcome == certify::Outcome::Certified);
-  INFO(c.problem);
-  CHECK(c.well_formed);
-  CHECK(c.certified_below);
-  CHECK(c.failures.empty());
+  check_proves(c);
 }
 
 namespace {
@@ -451,10 +435,7 @@ TEST_CASE("the corrected theorem's proof logs re-check on Arb, and an F below C.
   CertificateFile bound = file_of(files, "C.O9.bound.robust");
   REQUIRE(recheck(bound, l.established).finding == check::Finding::Holds);
   bound.evidence["figures"]["force.joint1"] = 5.0;
-  const auto b = recheck(bound, l.established);
-  INFO(all_problems(b));
-  CHECK(b.finding == check::Finding::Fails);
-  CHECK(mentions(b, "below the proven sup |f_1|"));
+  check_fails_mentioning(recheck(bound, l.established), {"below the proven sup |f_1|"});
 
   // Negative control: C.O9.force's joint-1 leaves lowered to f_ext's bound fail, naming a leaf.
   CertificateFile force = file_of(files, "C.O9.force");
@@ -470,10 +451,7 @@ TEST_CASE("the corrected theorem's proof logs re-check on Arb, and an F below C.
     }
   REQUIRE(lowered >= 1);
   force.evidence["figures"]["proven_upper.joint1"] = 5.0;
-  const auto f = recheck(force, l.established);
-  INFO(all_problems(f));
-  CHECK(f.finding == check::Finding::Fails);
-  CHECK(mentions(f, "leaf "));
+  check_fails_mentioning(recheck(force, l.established), {"leaf "});
 
   // Negative control: a decrease composed from a (10') stated for less F than (9')'s fails. The (10') itself
   // holds: its run, with the larger F, proves it for the smaller one.
@@ -484,10 +462,7 @@ TEST_CASE("the corrected theorem's proof logs re-check on Arb, and an F below C.
   CHECK(a.finding == check::Finding::Holds);
   std::map<std::string, check::Established> with_less = l.established;
   with_less["C.O10.adequacy.robust"] = a.established;
-  const auto d = recheck(file_of(files, "C.O10.decrease"), with_less);
-  INFO(all_problems(d));
-  CHECK(d.finding == check::Finding::Fails);
-  CHECK(mentions(d, "exceeds (10')'s"));
+  check_fails_mentioning(recheck(file_of(files, "C.O10.decrease"), with_less), {"exceeds (10')'s"});
 }
 
 TEST_CASE("seeded class: a factored form with a term dropped cannot certify itself", "[check]") {

@@ -85,6 +85,30 @@ std::pair<Vec3<double>, Vec3<double>> start_in_box(const LoopSpec& loop, double 
   return {q0, qd0};
 }
 
+// The enclosure of `loop` from the box q0 ± r, q̇0 ± r, which reaches the end of the run.
+EnclosureResult box_enclosure(const LoopSpec& loop, double r) {
+  EnclosureOptions o;
+  o.x0_radius = r;
+  EnclosureResult enc = enclose_run(loop, o);
+  REQUIRE(enc.complete);
+  return enc;
+}
+
+// The largest misses of `enc` (state; s and τ) over `runs` simulations (RK4 at `substeps` per sample) from
+// starts drawn from `seed` in the box q0 ± r, q̇0 ± r: uniform, or every other one a corner when `corners`.
+std::pair<double, double> misses_from_box(const LoopSpec& loop, const EnclosureResult& enc, double r,
+                                          std::uint64_t seed, int runs, int substeps, bool corners) {
+  Rng rng(seed);
+  double miss = 0.0, output_miss = 0.0;
+  for (int run = 0; run < runs; ++run) {
+    const auto [q0, qd0] = start_in_box(loop, r, rng, corners && run % 2 == 0);
+    const sim::SimulationResult ref = reference_run(loop, q0, qd0, substeps);
+    miss = std::max(miss, largest_miss(enc, ref));
+    output_miss = std::max(output_miss, largest_output_miss(enc, ref));
+  }
+  return {miss, output_miss};
+}
+
 double largest_width(const EnclosureResult& enc) {
   double w = 0.0;
   for (const SampleEnclosure& s : enc.samples)
@@ -118,20 +142,13 @@ TEST_CASE("The point enclosure of the constant run holds the high-accuracy simul
 
 TEST_CASE("The box enclosure holds simulations from random points of the initial box", "[enclose]") {
   const LoopSpec loop = loop_of("constant", 0.4);
-  EnclosureOptions o;
-  o.x0_radius = 1e-5;
-  const EnclosureResult enc = enclose_run(loop, o);
-  REQUIRE(enc.complete);
-  Rng rng(20261224);
-  double miss = 0.0;
-  for (int run = 0; run < 24; ++run) {
-    const auto [q0, qd0] = start_in_box(loop, o.x0_radius, rng, false);
-    miss = std::max(miss, largest_miss(enc, reference_run(loop, q0, qd0, 50)));
-  }
-  CHECK(miss <= kReferenceTolerance);
+  const double r = 1e-5;
+  const EnclosureResult enc = box_enclosure(loop, r);
+  CHECK(misses_from_box(loop, enc, r, 20261224, 24, 50, false).first <= kReferenceTolerance);
   CHECK(largest_width(enc) < 1e-3);
 
-  EnclosureOptions cut = o;
+  EnclosureOptions cut;
+  cut.x0_radius = r;
   cut.cut_order = 1;
   const EnclosureResult wrong = enclose_run(loop, cut);
   CHECK(largest_miss(wrong, reference_run(loop, loop.scenario.q0, loop.scenario.qd0, 50)) > 1e3 * kReferenceTolerance);
@@ -140,18 +157,9 @@ TEST_CASE("The box enclosure holds simulations from random points of the initial
 TEST_CASE("Over a box the controller is enclosed in centred form: tighter than over the box, and sound", "[enclose]") {
   // ±1e-4 through joint 1's boundary-layer entry (≈ 0.21 s): s over the box would straddle the layer's edge.
   const LoopSpec loop = loop_of("constant", 0.24);
-  EnclosureOptions o;
-  o.x0_radius = 1e-4;
-  const EnclosureResult enc = enclose_run(loop, o);
-  REQUIRE(enc.complete);
-  Rng rng(20261224);
-  double miss = 0.0, output_miss = 0.0;
-  for (int run = 0; run < 16; ++run) {
-    const auto [q0, qd0] = start_in_box(loop, o.x0_radius, rng, run % 2 == 0);  // half from corners
-    const sim::SimulationResult ref = reference_run(loop, q0, qd0, 50);
-    miss = std::max(miss, largest_miss(enc, ref));
-    output_miss = std::max(output_miss, largest_output_miss(enc, ref));
-  }
+  const double r = 1e-4;
+  const EnclosureResult enc = box_enclosure(loop, r);
+  const auto [miss, output_miss] = misses_from_box(loop, enc, r, 20261224, 16, 50, true);
   CHECK(miss <= kReferenceTolerance);
   CHECK(output_miss <= kReferenceTolerance);
   // The same law over the sample's box: s_1 several times wider, straddling the edge where the centred form
@@ -170,8 +178,8 @@ TEST_CASE("Over a box the controller is enclosed in centred form: tighter than o
       x.s[i] = Interval(boost::numeric::median(x.s[i]));
       x.tau[i] = Interval(boost::numeric::median(x.tau[i]));
     }
-  const sim::SimulationResult corner = reference_run(loop, loop.scenario.q0 + Vec3<double>::Constant(o.x0_radius),
-                                                     loop.scenario.qd0 - Vec3<double>::Constant(o.x0_radius), 50);
+  const sim::SimulationResult corner = reference_run(loop, loop.scenario.q0 + Vec3<double>::Constant(r),
+                                                     loop.scenario.qd0 - Vec3<double>::Constant(r), 50);
   CHECK(largest_output_miss(centre_only, corner) > 1e3 * kReferenceTolerance);
 }
 
@@ -270,16 +278,8 @@ TEST_CASE("Enclosure options out of range are refused naming the field", "[enclo
 TEST_CASE("1000 simulations from the initial box stay inside the enclosure of the whole constant run",
           "[enclose][long]") {
   const LoopSpec loop = loop_of("constant", 5.0);
-  EnclosureOptions o;
-  o.x0_radius = 1e-5;
-  const EnclosureResult enc = enclose_run(loop, o);
-  REQUIRE(enc.complete);
-  Rng rng(1000);
-  double miss = 0.0;
-  for (int run = 0; run < 1000; ++run) {
-    // the corners of the box half of the time: where the enclosure is tightest against the runs
-    const auto [q0, qd0] = start_in_box(loop, o.x0_radius, rng, run % 2 == 0);
-    miss = std::max(miss, largest_miss(enc, reference_run(loop, q0, qd0, 20)));
-  }
-  CHECK(miss <= kReferenceTolerance);
+  const double r = 1e-5;
+  const EnclosureResult enc = box_enclosure(loop, r);
+  // The corners of the box half of the time: where the enclosure is tightest against the runs.
+  CHECK(misses_from_box(loop, enc, r, 1000, 1000, 20, true).first <= kReferenceTolerance);
 }

@@ -6,17 +6,12 @@
 
 #include "common/rng.hpp"
 #include "control/fuzzy_tuner.hpp"
+#include "test_fuzzy_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::control;
 
 namespace {
-
-FuzzyConfig gaussian_config() {
-  FuzzyConfig c;
-  c.membership = Membership::Gaussian;
-  return c;
-}
 
 struct Sampled {
   double max_e = 0.0, max_ed = 0.0;  // largest |Δλ|/|Δe|, |Δλ|/|Δė| seen
@@ -60,7 +55,7 @@ TEST_CASE("triangular slope bounds: closed form, sound and attained") {
 }
 
 TEST_CASE("Gaussian slope bounds: sound and within a factor 3 of the sampled maximum") {
-  const FuzzyConfig c = gaussian_config();
+  const FuzzyConfig c = test::gaussian_fuzzy();
   for (int j = 0; j < 3; ++j) {
     const Sampled s = sample_slopes(c, j, derive_seed(78, j), 30000);
     const double be = fuzzy_slope_bound_e(c, j), bd = fuzzy_slope_bound_ed(c, j);
@@ -74,7 +69,7 @@ TEST_CASE("Gaussian slope bounds: sound and within a factor 3 of the sampled max
 
 TEST_CASE("the slope-bound check fails where it should: a smaller bound is exceeded") {
   // Triangular: the bound is exact, so 95 % of it is exceeded; Gaussian: within a factor 3 (above).
-  for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_config()}) {
+  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
     const double shrink = c.membership == Membership::Triangular ? 0.95 : 1.0 / 3.0;
     const Sampled s = sample_slopes(c, 0, derive_seed(79, 0), 30000);
     CHECK(s.max_e > shrink * fuzzy_slope_bound_e(c, 0));
@@ -102,7 +97,7 @@ TEST_CASE("Gaussian spread factor: interval bound covers dense sampling") {
 
 TEST_CASE("fuzzy lambda is continuous: nearby inputs give nearby outputs, within the slope bound") {
   Rng rng(derive_seed(80, 0));
-  for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_config()}) {
+  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
     const Vec3<double> slope_e(fuzzy_slope_bound_e(c, 0), fuzzy_slope_bound_e(c, 1), fuzzy_slope_bound_e(c, 2));
     const Vec3<double> slope_ed(fuzzy_slope_bound_ed(c, 0), fuzzy_slope_bound_ed(c, 1), fuzzy_slope_bound_ed(c, 2));
     for (int k = 0; k < 20000; ++k) {

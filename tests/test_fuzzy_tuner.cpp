@@ -7,17 +7,12 @@
 
 #include "common/rng.hpp"
 #include "control/fuzzy_tuner.hpp"
+#include "test_fuzzy_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::control;
 
 namespace {
-
-FuzzyConfig gaussian_tuner_config() {
-  FuzzyConfig c;
-  c.membership = Membership::Gaussian;
-  return c;
-}
 
 // Inputs from the deep inside to far outside the universes (1e6 universes), including the edges.
 std::vector<double> probe_values(double universe) {
@@ -39,7 +34,7 @@ RuleTable transpose(const RuleTable& r) {
 }  // namespace
 
 TEST_CASE("fuzzy weights sum to a positive number everywhere, also far outside the universes") {
-  for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_tuner_config()}) {
+  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
     for (int j = 0; j < 3; ++j) {
       for (double e : probe_values(c.e_universe[j])) {
         for (double ed : probe_values(c.ed_universe[j])) {
@@ -67,7 +62,7 @@ TEST_CASE("the positivity check fails where it should: triangular sets without s
 
 TEST_CASE("fuzzy lambda stays within [S, L] everywhere") {
   Rng rng(derive_seed(20240603, 1));
-  for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_tuner_config()}) {
+  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
     const double lo = c.output[S], hi = c.output[L];
     double min_seen = hi, max_seen = lo;
     for (int n = 0; n < 20000; ++n) {
@@ -115,7 +110,7 @@ TEST_CASE("fuzzy lambda at hand-computed points (triangular)") {
 }
 
 TEST_CASE("fuzzy lambda at e = ė = 0 (Gaussian) against the explicit weighted sum") {
-  const FuzzyConfig c = gaussian_tuner_config();
+  const FuzzyConfig c = test::gaussian_fuzzy();
   // Centre weights exp(−c²/(2σ²)), σ = ¼: 1 at 0, e^{−2} at ±½, e^{−8} at ±1; same on both inputs.
   const double g[5] = {std::exp(-8.0), std::exp(-2.0), 1.0, std::exp(-2.0), std::exp(-8.0)};
   double num = 0.0, den = 0.0;
@@ -147,7 +142,7 @@ TEST_CASE("Figure 2 read as rows = e differs from the transposed reading") {
 
 TEST_CASE("interval fuzzy lambda encloses sampled double values over boxes") {
   Rng rng(derive_seed(20240603, 2));
-  for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_tuner_config()}) {
+  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
     for (int box = 0; box < 200; ++box) {
       const int j = box % 3;
       const double e0 = rng.uniform(-1.5, 1.5) * c.e_universe[j], ed0 = rng.uniform(-1.5, 1.5) * c.ed_universe[j];
@@ -192,7 +187,7 @@ T scalar_input(double x, int index) {
 
 TEMPLATE_TEST_CASE("fuzzy lambda on a scalar type equals the double value", "[fuzzy][scalar]", AutoDiff, Dual<double>,
                    Interval) {
-  for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_tuner_config()}) {
+  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
     const double e = 0.37, ed = -0.81;
     const double l = fuzzy_lambda(c, 2, e, ed);
     const TestType out = fuzzy_lambda(c, 2, scalar_input<TestType>(e, 0), scalar_input<TestType>(ed, 1));
@@ -203,7 +198,7 @@ TEMPLATE_TEST_CASE("fuzzy lambda on a scalar type equals the double value", "[fu
 }
 
 TEST_CASE("the vector form of fuzzy lambda equals the per-joint one") {
-  for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_tuner_config()}) {
+  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
     const Vec3<double> ev(0.1, 0.37, -0.2), edv(0.3, -0.81, 0.5);
     const Vec3<double> lv = fuzzy_lambda(c, ev, edv);
     for (int i = 0; i < 3; ++i) CHECK(lv[i] == Approx(fuzzy_lambda(c, i, ev[i], edv[i])));
@@ -212,7 +207,7 @@ TEST_CASE("the vector form of fuzzy lambda equals the per-joint one") {
 
 TEST_CASE("AutoDiff gradient of lambda matches central finite differences") {
   Rng rng(derive_seed(20240603, 3));
-  for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_tuner_config()}) {
+  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
     for (int n = 0; n < 300; ++n) {
       const int j = n % 3;
       const double e = rng.uniform(-1.2, 1.2) * c.e_universe[j], ed = rng.uniform(-1.2, 1.2) * c.ed_universe[j];
@@ -229,7 +224,7 @@ TEST_CASE("AutoDiff gradient of lambda matches central finite differences") {
 }
 
 TEST_CASE("Dual lambda rate matches a finite difference in time along a trajectory") {
-  for (const FuzzyConfig& c : {FuzzyConfig{}, gaussian_tuner_config()}) {
+  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
     // e(t) = a∘sin(ω t) + b∘t: ė, ë analytic.
     const Vec3<double> a(0.8, 0.5, 1.3), w(2.0, 3.0, 1.5), b(0.1, -0.2, 0.05);
     auto e_at = [&](double t) {

@@ -20,11 +20,7 @@ namespace {
 
 using test::afsmc_binary;
 
-int run(const std::string& args) {
-  const std::string cmd = afsmc_binary().string() + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args) { return test::run_afsmc_quietly(args); }
 
 fs::path temp_file(const std::string& name, const std::string& content) {
   return test::temp_file("test_gate_cli", name, content);

@@ -5,6 +5,7 @@
 
 #include "reports/gate.hpp"
 #include "study/load.hpp"
+#include "test_report_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::reports;
@@ -12,9 +13,7 @@ using namespace afsmc::reports;
 namespace {
 
 Evidence evidence(const std::string& id, Verdict v, Strength s) {
-  Evidence e = make_evidence(id, "eq. (9)", {}, "claim");
-  e.verdict = v;
-  e.strength = s;
+  Evidence e = test::judged(id, "eq. (9)", v, s);
   e.worst = 1.0;
   return e;
 }

@@ -1,8 +1,10 @@
 #pragma once
 // Small helpers shared by test executables: building long texts, a temporary directory per test process,
 // and the afsmc binary built next to the test.
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -69,6 +71,17 @@ inline std::string read_file(const std::filesystem::path& p) {
 
 inline std::filesystem::path afsmc_binary() {
   return std::filesystem::read_symlink("/proc/self/exe").parent_path() / "afsmc";
+}
+
+// The exit code of a shell command, -1 when it did not exit (killed by a signal).
+inline int exit_code_of(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// `afsmc args` with its output discarded: the exit code.
+inline int run_afsmc_quietly(const std::string& args) {
+  return exit_code_of(afsmc_binary().string() + " " + args + " >/dev/null 2>&1");
 }
 
 }  // namespace afsmc::test

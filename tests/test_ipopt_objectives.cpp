@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "proofs/objectives.hpp"
+#include "test_proof_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::proofs;
@@ -12,16 +13,12 @@ using namespace afsmc::proofs;
 namespace {
 
 ProofSystem smooth_system() {
-  control::ControllerConfig c;
-  c.fuzzy.membership = control::Membership::Gaussian;
-  c.switching.kind = control::Switching::Tanh;
   Region r;
   r.q_lo = {-1.0, 0.2, 0.5};
   r.q_hi = {1.0, 1.5, 2.0};
   r.fext_max = {2.0, 3.0, 2.0};
   r.parameter_deviation = 0.1;
-  return ProofSystem{model::Model<double>(model::Variant::Lagrangian, model::Parameters<double>{}), c, r,
-                     ProofConfig{}};
+  return test::gaussian_system(control::Switching::Tanh, r);
 }
 
 // The checker's verdict at `points` starts of the objective, in different cells.

@@ -13,6 +13,19 @@ using namespace afsmc::proofs;
 
 namespace {
 
+// max f(x) over [lo, hi], one variable, no constraint.
+SmoothProblem maximise(double lo, double hi, AutoDiff (*f)(const AutoDiff&)) {
+  SmoothProblem p;
+  p.x_lower = {lo};
+  p.x_upper = {hi};
+  p.sense = Sense::Maximize;
+  p.evaluate = [f](const std::vector<AutoDiff>& x, AutoDiff& out, std::vector<AutoDiff>&) {
+    out = f(x[0]);
+    return true;
+  };
+  return p;
+}
+
 // min (x−1)² + (y−2)²  s.t.  x + y ≤ 2, box [−5, 5]²: optimum (0.5, 1.5), f = 0.5.
 SmoothProblem constrained_quadratic() {
   SmoothProblem p;
@@ -45,15 +58,11 @@ TEST_CASE("a constrained quadratic reaches its known optimum") {
 }
 
 TEST_CASE("maximisation is minimisation of the negated objective") {
-  SmoothProblem p;
-  p.x_lower = {-2.0};
-  p.x_upper = {3.0};
-  p.sense = Sense::Maximize;
-  p.evaluate = [](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>&) {
+  // max on [−2, 3] at π/2
+  const SmoothProblem p = maximise(-2.0, 3.0, [](const AutoDiff& x) {
     using std::sin;
-    f = AutoDiff(sin(x[0]));  // max on [−2, 3] at π/2
-    return true;
-  };
+    return AutoDiff(sin(x));
+  });
   const SolveResult r = solve(p, {0.3}, SolverOptions{});
   CHECK(converged(r.status));
   CHECK(r.x[0] == Approx(M_PI / 2).margin(1e-5));
@@ -62,15 +71,10 @@ TEST_CASE("maximisation is minimisation of the negated objective") {
 
 TEST_CASE("multi-start reports every start and picks the best local optimum") {
   // f = sin(3x) + 0.1x on [−3, 3]: several local maxima; the global one is the rightmost.
-  SmoothProblem p;
-  p.x_lower = {-3.0};
-  p.x_upper = {3.0};
-  p.sense = Sense::Maximize;
-  p.evaluate = [](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>&) {
+  const SmoothProblem p = maximise(-3.0, 3.0, [](const AutoDiff& x) {
     using std::sin;
-    f = AutoDiff(sin(3.0 * x[0]) + 0.1 * x[0]);
-    return true;
-  };
+    return AutoDiff(sin(3.0 * x) + 0.1 * x);
+  });
   const MultiStartResult m = multi_start(p, 12, 5, SolverOptions{});
   REQUIRE(m.runs.size() == 12);
   REQUIRE(m.best >= 0);

@@ -15,23 +15,18 @@
 #include "proofs/search.hpp"
 #include "proofs/search_ledger.hpp"
 #include "study/load.hpp"
+#include "test_proof_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::proofs;
 
 namespace {
 
-model::Model<double> lagrangian() {
-  return model::Model<double>(model::Variant::Lagrangian, model::Parameters<double>{});
-}
 model::Model<double> printed() { return model::Model<double>(model::Variant::Printed, model::Parameters<double>{}); }
 
 // A small region around a mid-stroke pose, errors that the configured K dominates, smooth memberships and
 // sign switching (smooth in each orthant of s).
 ProofSystem small_system() {
-  control::ControllerConfig c;
-  c.fuzzy.membership = control::Membership::Gaussian;
-  c.switching.kind = control::Switching::Sign;
   Region r;
   r.q_lo = {-0.5, 0.5, 1.0};
   r.q_hi = {0.5, 1.0, 1.5};
@@ -42,7 +37,7 @@ ProofSystem small_system() {
   ProofConfig p;
   p.starts = 1;
   p.samples = 256;
-  return ProofSystem{lagrangian(), c, r, p};
+  return test::gaussian_system(control::Switching::Sign, r, p);
 }
 
 SearchSettings settings(const ProofSystem& sys) { return search_settings(sys.config); }

@@ -1,4 +1,4 @@
-// Counterexamples the property suite found while it was developed, pinned as plain tests of the property's
+// Counterexamples the property suite has found, pinned as plain tests of the property's
 // evaluation at the exact shrunk case (as `afsmc check` printed it, 17 digits), so they stay found.
 #include "test_prop_support.hpp"
 
@@ -39,6 +39,18 @@ LoopCase sinusoid_case(Vec3<double> e, Vec3<double> ed, Vec3<double> target, Vec
   return x;
 }
 
+// The shrunk cases of P.loop.lyapunov_decrease below: a sinusoidal reference and a disturbance of these
+// amplitudes, e(0)_1 = e1; each test sets the disturbance's kind.
+LoopCase lyapunov_case(double e1) {
+  LoopCase x = sinusoid_case({e1, 0.17270946502685547, 0.12376594543457031},
+                             {0.69060325622558594, -0.092943191528320312, -0.0080108642578125},
+                             {-1.1671786303329468, 0.06450653076171875, 2.2196903228759766},
+                             {0.095476627349853516, 0.045609474182128906, 0.027853537386457287},
+                             {0.60282516479492188, 0.4913330078125, 1.3486366271972656});
+  x.disturbance.amplitude = {1.7647933959960938, 2.8789043426513672, 3.3497524261474609};
+  return x;
+}
+
 }  // namespace
 
 TEST_CASE("regression P.law.K_adequate (workspace, K = [30, 60, 40], seed 42): V-dot > 0 outside the layer",
@@ -56,13 +68,8 @@ TEST_CASE(
     "regression P.loop.lyapunov_decrease (workspace, K = [30, 60, 40], seed 42): V rises outside the layer under a "
     "sinusoidal disturbance",
     "[prop][regression]") {
-  LoopCase x = sinusoid_case({0.18737983703613281, 0.17270946502685547, 0.12376594543457031},
-                             {0.69060325622558594, -0.092943191528320312, -0.0080108642578125},
-                             {-1.1671786303329468, 0.06450653076171875, 2.2196903228759766},
-                             {0.095476627349853516, 0.045609474182128906, 0.027853537386457287},
-                             {0.60282516479492188, 0.4913330078125, 1.3486366271972656});
+  LoopCase x = lyapunov_case(0.18737983703613281);
   x.disturbance.kind = control::DisturbanceKind::Sinusoidal;
-  x.disturbance.amplitude = {1.7647933959960938, 2.8789043426513672, 3.3497524261474609};
   x.disturbance.frequency = {1.4140224456787109, 1.5869331359863281, 0.063524246215820312};
   const Observation o = eval_loop_lyapunov(test::workspace_suite(), x);
   CHECK(o.outcome == Outcome::Violated);
@@ -79,21 +86,16 @@ TEST_CASE(
 TEST_CASE(
     "regression P.loop.lyapunov_decrease: a 1.2e-8 rise that is CVODE's error at rtol 1e-8 is not a counterexample",
     "[prop][regression]") {
-  // Found with the first tolerance (1e-12): at rtol 1e-12 and with RK4, V decreases over the same interval.
-  LoopCase x = sinusoid_case({0.18062305450439453, 0.17270946502685547, 0.12376594543457031},
-                             {0.69060325622558594, -0.092943191528320312, -0.0080108642578125},
-                             {-1.1671786303329468, 0.06450653076171875, 2.2196903228759766},
-                             {0.095476627349853516, 0.045609474182128906, 0.027853537386457287},
-                             {0.60282516479492188, 0.4913330078125, 1.3486366271972656});
+  // At rtol 1e-12 and with RK4, V decreases over the same interval: the rise is integration error.
+  LoopCase x = lyapunov_case(0.18062305450439453);
   x.disturbance.kind = control::DisturbanceKind::Step;
-  x.disturbance.amplitude = {1.7647933959960938, 2.8789043426513672, 3.3497524261474609};
   x.disturbance.step_time = 0.150109;
-  SuiteConfig on_cvode = test::workspace_suite();  // the rise is CVODE's: the suite's loops now run RK4
+  SuiteConfig on_cvode = test::workspace_suite();  // the rise is CVODE's: the suite's loops run RK4
   on_cvode.loop_integrator = on_cvode.integrator;
   on_cvode.loop_integrator.method = sim::Method::Cvode;  // whatever the study's default method is
   const Observation o = eval_loop_lyapunov(on_cvode, x);
   CHECK(o.outcome == Outcome::Holds);
-  CHECK(o.value > 1e-12);  // the old tolerance would have failed it
+  CHECK(o.value > 1e-12);  // a rise a tolerance of 1e-12 would take for a counterexample
   CHECK(o.value < 1e-7);
 }
 
@@ -137,7 +139,7 @@ TEST_CASE("regression P.numerics.cvode_vs_rk4 (default, seed 42): 1e-5 drift aft
                          {1.2241477966308594, 1.1468906402587891, 0.0078125});
   const Observation o = eval_numerics_cvode_vs_rk4(test::default_suite(), n);
   CHECK(o.outcome == Outcome::Holds);
-  CHECK(o.value > 5e-6);  // found against the first tolerance 1e3 rtol = 1e-5: measured 1.0047e-5
+  CHECK(o.value > 5e-6);  // measured 1.0047e-5: a tolerance of 1e3 rtol = 1e-5 would refuse it
   CHECK(o.value < 1e-4);
 }
 

@@ -86,11 +86,11 @@ TEST_CASE("accepted configurations do not end in bad_alloc: derived sizes are ba
 }
 
 TEST_CASE("a run that is not ok never exits 0", "[reliability][cli]") {
-  // Metrics overflow (K = 1e308: ∫τ² = inf) used to print status ok and exit 0.
+  // Metrics that overflow (K = 1e308: ∫τ² = inf) make a failed run, not status ok.
   const Outcome k = run("simulate --scenario constant --config " +
                         temp_file("k.toml", "[controller.switching]\nK = [1e308, 1e308, 1e308]\n").string());
   CHECK(k.code == 1);
-  // CVODE's empty step under a 1e300 disturbance used to be "ok" with q frozen at q(0).
+  // CVODE's empty step under a 1e300 disturbance (q frozen at q(0)) is a failed run, not "ok".
   const Outcome d = run("simulate --scenario c --config " +
                         temp_file("d.toml",
                                   "[[scenarios]]\nname = \"c\"\nduration = 0.5\n[scenarios.disturbance]\n"
@@ -146,9 +146,8 @@ TEST_CASE("messages echo input quoted, escaped and cut", "[reliability][cli]") {
 
 TEST_CASE("gate and baseline refuse an unwritable output before computing, writing nothing",
           "[reliability][cli][gate]") {
-  // --junit used to be written and --summary to fail after the whole computation. The outputs are now
-  // checked first (exit 4 at once) and written through temporary files, both or neither
-  // (write_files_atomically, tests/test_reliability_input.cpp).
+  // The outputs are checked first (exit 4 at once, not after the whole computation) and written through
+  // temporary files, both or neither (write_files_atomically, tests/test_reliability_input.cpp).
   const fs::path junit = temp_dir() / "gate.xml";
   fs::remove(junit);
   const fs::path missing = temp_dir() / "no-such-dir" / "summary.md";
@@ -291,17 +290,15 @@ TEST_CASE("afsmc eval replays a counterexample of the report, and refuses what i
   CHECK(seen);
 }
 
-// Issue 41: no exit 70 on any input, outputs all or none, empty values are errors.
+// No exit 70 on any input, outputs all or none, empty values are errors.
 namespace {
 
 // Runs `afsmc args` under a file-size limit of `blocks` (of the shell's ulimit -f: 512 bytes for dash), as a full
 // disk: with SIGXFSZ ignored a write past it fails (EFBIG); without, the process is killed by the signal in the
 // middle of writing, as by kill -9 (no handler runs). The exit code, -1 when killed.
 int run_limited(const std::string& args, int blocks, bool ignore_signal) {
-  const std::string cmd = "ulimit -f " + std::to_string(blocks) + "; " + (ignore_signal ? "trap '' XFSZ; " : "") +
-                          "exec " + afsmc_binary().string() + " " + args + " >/dev/null 2>/dev/null";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::exit_code_of("ulimit -f " + std::to_string(blocks) + "; " + (ignore_signal ? "trap '' XFSZ; " : "") +
+                            "exec " + afsmc_binary().string() + " " + args + " >/dev/null 2>/dev/null");
 }
 
 // A study whose whole report takes a fraction of a second: CTC (no proof chain), tiny budgets everywhere.
@@ -410,15 +407,15 @@ TEST_CASE("report --out and simulate --csv are all or none: a full disk or a kil
   fs::remove(csv);
   const std::string simulate = "simulate --scenario constant --csv " + csv.string();  // 5000 rows, ≈ 1 MB
   CHECK(run_limited(simulate, 128, true) == 4);
-  CHECK_FALSE(fs::exists(csv));  // it used to be a CSV of 65 536 bytes
+  CHECK_FALSE(fs::exists(csv));  // not a CSV cut at the limit (65 536 bytes)
   CHECK(run_limited(simulate, 128, false) == -1);
   CHECK_FALSE(fs::exists(csv));
   CHECK(temporaries_of(csv) <= 1);  // the killed run's temporary file
 }
 
 TEST_CASE("an empty option value is bad input naming the option, before any work", "[reliability][cli]") {
-  // Each used to be taken as absent: the gate without its regression check, whole campaigns instead of a round or
-  // a shard, or everything computed and then exit 4. Every option of every subcommand: tests/test_fuzz_configs.cpp.
+  // None is taken as absent (the gate without its regression check, whole campaigns instead of a round or a
+  // shard, or everything computed and then exit 4). Every option of every subcommand: tests/test_fuzz_configs.cpp.
   const std::string out = (temp_dir() / "empty-out").string();
   const std::vector<std::pair<std::string, std::string>> cases{
       {"gate --baseline ''", "--baseline"},
@@ -485,7 +482,7 @@ TEST_CASE("every JSON input is bounded (size, NUL bytes, nesting), and phi = nan
           "[reliability][cli][campaign]") {
   const auto [p1, p2] = check_parts("bound");
   const std::string merged = (temp_dir() / "bound-m.json").string();
-  // 300 MB: refused by its size before it is read (it used to be read, then merged when the rest was padding).
+  // 300 MB: refused by its size before it is read (not read, then merged because the rest is padding).
   const fs::path big = temp_dir() / "bound-big.json";
   fs::copy_file(p1, big, fs::copy_options::overwrite_existing);
   fs::resize_file(big, 300u << 20);  // sparse: no 300 MB written

@@ -3,18 +3,14 @@
 #include <catch2/catch.hpp>
 
 #include "reports/enclosures.hpp"
+#include "test_report_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::reports;
 
 namespace {
 
-Evidence item(const std::string& id, Verdict v, Strength s) {
-  Evidence e = make_evidence(id, "Section 4", {}, "claim");
-  e.verdict = v;
-  e.strength = s;
-  return e;
-}
+Evidence item(const std::string& id, Verdict v, Strength s) { return test::judged(id, "Section 4", v, s); }
 
 Results results_with(const std::vector<Evidence>& enclosures) {
   Results r;

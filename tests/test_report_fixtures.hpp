@@ -21,6 +21,14 @@ inline Evidence ev(const std::string& id, const std::string& equation, const Pap
   return e;
 }
 
+// Evidence `id` of `equation` with a verdict and a strength, nothing else.
+inline Evidence judged(const std::string& id, const std::string& equation, Verdict v, Strength s) {
+  Evidence e = make_evidence(id, equation, {}, "claim");
+  e.verdict = v;
+  e.strength = s;
+  return e;
+}
+
 // A run of `n` samples over [0, duration]: e decays like exp(-t/tau) from the step.
 inline reports::ScenarioRun run(const std::string& scenario, const std::string& controller, bool under_test,
                                 const std::string& figures, double settling, double overshoot, double iae, int n = 50) {

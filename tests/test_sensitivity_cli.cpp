@@ -14,20 +14,16 @@ using namespace afsmc;
 
 namespace {
 
-int run_sensitivity(const std::string& args) {
-  const std::string cmd = test::afsmc_binary().string() + " sensitivity " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run_sensitivity(const std::string& args) { return test::run_afsmc_quietly("sensitivity " + args); }
 
 }  // namespace
 
 TEST_CASE("sensitivity: bad input exits 2 and an unwritable output 4", "[sensitivity][cli]") {
   REQUIRE(fs::exists(test::afsmc_binary()));
-  CHECK(run_sensitivity("--only no.such.fault") == 2);
-  CHECK(run_sensitivity("--only K.issue17,,none") == 2);
-  CHECK(run_sensitivity("--seed -1") == 2);
-  CHECK(run_sensitivity("--seed x") == 2);
+  for (const std::string args : {"--only no.such.fault", "--only K.issue17,,none", "--seed -1", "--seed x"}) {
+    INFO(args);
+    CHECK(run_sensitivity(args) == 2);
+  }
   CHECK(run_sensitivity("--config /nonexistent/study.toml") == 4);
   const fs::path file = test::temp_file("test_sensitivity_cli", "a-file", "x");
   CHECK(run_sensitivity("--only nominal.printed --out " + (file / "sub").string()) ==
@@ -35,7 +31,7 @@ TEST_CASE("sensitivity: bad input exits 2 and an unwritable output 4", "[sensiti
 }
 
 TEST_CASE("sensitivity: an unknown --only id is refused before --out is created", "[sensitivity][cli]") {
-  // Issue 41: the directory used to be created first, then the id refused (exit 2).
+  // The ids are checked before --out is created: a refused run leaves nothing behind.
   const fs::path out = test::temp_dir("test_sensitivity_cli") / "sd" / "sub";
   fs::remove_all(out.parent_path());
   CHECK(run_sensitivity("--out " + out.string() + " --only nope") == 2);

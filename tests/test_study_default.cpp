@@ -12,6 +12,7 @@
 #include "common/errors.hpp"
 #include "study/load.hpp"
 #include "study/validate.hpp"
+#include "test_toml_leaves.hpp"
 
 using namespace afsmc;
 using study::Study;
@@ -29,26 +30,6 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-// Every leaf key path of a TOML document ("controller.fuzzy.output", "scenarios[1].trajectory.kind").
-void leaves(const toml::table& t, const std::string& path, std::set<std::string>& out) {
-  for (const auto& [key, node] : t) {
-    const std::string p = path.empty() ? std::string(key.str()) : path + "." + std::string(key.str());
-    if (const auto* sub = node.as_table()) {
-      leaves(*sub, p, out);
-    } else if (const auto* arr = node.as_array(); arr && arr->is_array_of_tables()) {
-      for (std::size_t i = 0; i < arr->size(); ++i)
-        leaves(*(*arr)[i].as_table(), p + "[" + std::to_string(i) + "]", out);
-    } else {
-      out.insert(p);
-    }
-  }
-}
-std::set<std::string> leaf_keys(const std::string& text) {
-  std::set<std::string> out;
-  leaves(toml::parse(text), "", out);
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("configs/default.toml equals the built-in default study", "[study]") {
@@ -62,8 +43,8 @@ TEST_CASE("configs/default.toml equals the built-in default study", "[study]") {
 }
 
 TEST_CASE("configs/default.toml writes out every key of the schema and no other", "[study]") {
-  const auto in_file = leaf_keys(read_file(config_path("default.toml")));
-  const auto in_schema = leaf_keys(study::to_toml(study::default_study()));
+  const auto in_file = test::leaf_keys(read_file(config_path("default.toml")));
+  const auto in_schema = test::leaf_keys(study::to_toml(study::default_study()));
   std::set<std::string> missing, extra;
   for (const auto& k : in_schema)
     if (!in_file.count(k)) missing.insert(k);

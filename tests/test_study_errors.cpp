@@ -27,6 +27,18 @@ name = "a"
 name = "b"
 )";
 
+// [controller.fuzzy] rules: `rows` rows of five "S", row `short_row` one set short, rules[1][3] = `set13`.
+std::string rule_table(int rows = 5, int short_row = -1, const std::string& set13 = "S") {
+  std::string t = "[controller.fuzzy]\nrules = [";
+  for (int r = 0; r < rows; ++r) {
+    t += r ? ",[" : "[";
+    for (int c = 0; c < (r == short_row ? 4 : 5); ++c)
+      t += std::string(c ? "," : "") + "\"" + (r == 1 && c == 3 ? set13 : "S") + "\"";
+    t += "]";
+  }
+  return t + "]";
+}
+
 const std::vector<Case> kCases = {
     // actuator limits: > 0, inf allowed (no limit), NaN refused
     {"torque limit zero", "[plant]\ntorque_limit = [30.0, inf, 200.0]", "[plant]\ntorque_limit = [0.0, inf, 200.0]",
@@ -76,22 +88,8 @@ const std::vector<Case> kCases = {
      "expected an array of 3 numbers"},
     {"5 singletons with 4", "[controller.fuzzy]\noutput = [1, 2, 3, 4, 5]", "[controller.fuzzy]\noutput = [1, 2, 3, 4]",
      "controller.fuzzy.output", "expected an array of 5 numbers"},
-    {"rule table with 4 rows",
-     "[controller.fuzzy]\nrules = "
-     "[[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\","
-     "\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"]]",
-     "[controller.fuzzy]\nrules = "
-     "[[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\","
-     "\"S\",\"S\",\"S\"]]",
-     "controller.fuzzy.rules", "5 rows"},
-    {"rule row with 4 sets",
-     "[controller.fuzzy]\nrules = "
-     "[[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\","
-     "\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"]]",
-     "[controller.fuzzy]\nrules = "
-     "[[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\","
-     "\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"]]",
-     "controller.fuzzy.rules[2]", "5 output sets"},
+    {"rule table with 4 rows", rule_table(), rule_table(4), "controller.fuzzy.rules", "5 rows"},
+    {"rule row with 4 sets", rule_table(), rule_table(5, 2), "controller.fuzzy.rules[2]", "5 output sets"},
     // unknown names
     {"unknown plant variant", "[plant]\nvariant = \"printed\"", "[plant]\nvariant = \"foo\"", "plant.variant",
      "allowed: printed or lagrangian"},
@@ -115,14 +113,8 @@ const std::vector<Case> kCases = {
     {"unknown disturbance kind", (kTwo + "[scenarios.disturbance]\nkind = \"step\""),
      (kTwo + "[scenarios.disturbance]\nkind = \"gust\""), "scenarios[1].disturbance.kind",
      "allowed: none, constant, sinusoidal, noise or step"},
-    {"unknown rule output set",
-     "[controller.fuzzy]\nrules = "
-     "[[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"L\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\","
-     "\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"]]",
-     "[controller.fuzzy]\nrules = "
-     "[[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"XL\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"],[\"S\",\"S\","
-     "\"S\",\"S\",\"S\"],[\"S\",\"S\",\"S\",\"S\",\"S\"]]",
-     "controller.fuzzy.rules[1][3]", "allowed: S, MS, M, ML or L"},
+    {"unknown rule output set", rule_table(5, -1, "L"), rule_table(5, -1, "XL"), "controller.fuzzy.rules[1][3]",
+     "allowed: S, MS, M, ML or L"},
     // out-of-range values
     {"negative plant mass", "[plant]\nm2 = 1.0", "[plant]\nm2 = -1.0", "plant.m2", "must be > 0"},
     {"zero nominal mass", "[controller.nominal]\nm3 = 20.0", "[controller.nominal]\nm3 = 0.0", "controller.nominal.m3",

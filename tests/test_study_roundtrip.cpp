@@ -13,6 +13,7 @@
 #include "study/load.hpp"
 #include "study/schema.hpp"
 #include "study/toml_writer.hpp"
+#include "test_toml_leaves.hpp"
 
 using namespace afsmc;
 using study::Study;
@@ -153,28 +154,6 @@ std::vector<std::pair<std::size_t, std::size_t>> uncovered(S& s) {
   return c.gaps(sizeof(S));
 }
 
-// Leaf values of a TOML document by key path, as toml++ prints them.
-void leaves(const toml::table& t, const std::string& path, std::map<std::string, std::string>& out) {
-  for (const auto& [key, node] : t) {
-    const std::string p = path.empty() ? std::string(key.str()) : path + "." + std::string(key.str());
-    if (const auto* sub = node.as_table()) {
-      leaves(*sub, p, out);
-    } else if (const auto* arr = node.as_array(); arr && arr->is_array_of_tables()) {
-      for (std::size_t i = 0; i < arr->size(); ++i)
-        leaves(*(*arr)[i].as_table(), p + "[" + std::to_string(i) + "]", out);
-    } else {
-      std::ostringstream s;
-      node.visit([&](const auto& n) { s << n; });
-      out[p] = s.str();
-    }
-  }
-}
-std::map<std::string, std::string> leaf_values(const std::string& text) {
-  std::map<std::string, std::string> out;
-  leaves(toml::parse(text), "", out);
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("the default study round-trips through to_toml", "[study]") {
@@ -194,8 +173,8 @@ TEST_CASE("a study with every key changed round-trips, key by key", "[study]") {
   study::schema::visit(perturb, p);
   CHECK(perturb.fields > 100);
   const std::string text = study::to_toml(p);
-  const auto before = leaf_values(study::to_toml(base));
-  const auto after = leaf_values(text);
+  const auto before = test::leaf_values(study::to_toml(base));
+  const auto after = test::leaf_values(text);
   REQUIRE(before.size() == after.size());
   for (const auto& [key, value] : before) {
     INFO(key);

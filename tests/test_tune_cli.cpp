@@ -14,11 +14,7 @@ using namespace afsmc;
 
 namespace {
 
-int run_tune(const std::string& args) {
-  const std::string cmd = test::afsmc_binary().string() + " tune " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run_tune(const std::string& args) { return test::run_afsmc_quietly("tune " + args); }
 
 // A study the search answers in about a second: the constant target alone, K searched, the rest at a tuning
 // known to meet the claims (tests/test_tuning.cpp).
@@ -46,10 +42,10 @@ sweep_points = 3
 
 TEST_CASE("tune: bad input exits 2 and an unwritable output 4", "[tuning][cli]") {
   REQUIRE(fs::exists(test::afsmc_binary()));
-  CHECK(run_tune("--budget 0") == 2);
-  CHECK(run_tune("--budget x") == 2);
-  CHECK(run_tune("--seed -1") == 2);
-  CHECK(run_tune("--no-such-option") == 2);
+  for (const std::string args : {"--budget 0", "--budget x", "--seed -1", "--no-such-option"}) {
+    INFO(args);
+    CHECK(run_tune(args) == 2);
+  }
   CHECK(run_tune("--config " + test::temp_file("test_tune_cli", "bad.toml", "[tuning]\nvary = [\"Q\"]\n").string()) ==
         2);
   CHECK(run_tune("--config " +
