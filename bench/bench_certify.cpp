@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <random>
+#include <string>
+#include <utility>
 
 #include "certify/certify.hpp"
 #include "certify/problems.hpp"
@@ -179,31 +181,20 @@ void BM_trajectory_sets(benchmark::State& state) {
 
 BENCHMARK(BM_interval_product)->Arg(0)->Arg(1);
 BENCHMARK(BM_searched_prove)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, lambda_min, std::string("C.O5.lambda_min"))
-    ->UseManualTime()
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, mu, std::string("C.O5.mu"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, beta1, std::string("C.O9.beta1"))
-    ->UseManualTime()
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, beta2, std::string("C.O9.beta2"))
-    ->UseManualTime()
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, o9_bound, std::string("C.O9.bound"))
-    ->UseManualTime()
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, o10_adequacy, std::string("C.O10.adequacy"))
-    ->UseManualTime()
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_certificate, o10_decrease, std::string("C.O10.decrease"))
-    ->UseManualTime()
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
+
+// One row per certificate, named as BENCHMARK_CAPTURE(BM_certificate, <name>, <id>) would name it.
+[[maybe_unused]] const bool kCertificateRows = [] {
+  const std::pair<const char*, const char*> rows[] = {
+      {"lambda_min", "C.O5.lambda_min"}, {"mu", "C.O5.mu"},          {"beta1", "C.O9.beta1"},
+      {"beta2", "C.O9.beta2"},           {"o9_bound", "C.O9.bound"}, {"o10_adequacy", "C.O10.adequacy"},
+      {"o10_decrease", "C.O10.decrease"}};
+  for (const auto& [name, id] : rows)
+    benchmark::RegisterBenchmark((std::string("BM_certificate/") + name).c_str(), BM_certificate, std::string(id))
+        ->UseManualTime()
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond);
+  return true;
+}();
 
 BENCHMARK(BM_conditions)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_trajectory_sets)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
