@@ -144,20 +144,13 @@ Vec3<Dual<T>> make_dual(const Vec3<T>& x, const Vec3<T>& dx) {
   for (int i = 0; i < 3; ++i) r[i] = Dual<T>(x[i], dx[i]);
   return r;
 }
-template <class T>
-Mat3<T> dual_part(const Mat3<Dual<T>>& m) {
+// The ε parts and the real parts of a vector or matrix of duals.
+template <class T, int R, int C>
+Eigen::Matrix<T, R, C> dual_part(const Eigen::Matrix<Dual<T>, R, C>& m) {
   return m.unaryExpr([](const Dual<T>& x) { return x.d; });
 }
-template <class T>
-Mat3<T> real_part(const Mat3<Dual<T>>& m) {
-  return m.unaryExpr([](const Dual<T>& x) { return x.v; });
-}
-template <class T>
-Vec3<T> dual_part(const Vec3<Dual<T>>& m) {
-  return m.unaryExpr([](const Dual<T>& x) { return x.d; });
-}
-template <class T>
-Vec3<T> real_part(const Vec3<Dual<T>>& m) {
+template <class T, int R, int C>
+Eigen::Matrix<T, R, C> real_part(const Eigen::Matrix<Dual<T>, R, C>& m) {
   return m.unaryExpr([](const Dual<T>& x) { return x.v; });
 }
 

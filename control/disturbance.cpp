@@ -9,17 +9,7 @@ namespace afsmc::control {
 Disturbance::Disturbance(const DisturbanceConfig& c) : c_(c) {
   if (c.kind != DisturbanceKind::Noise) return;
   for (int i = 0; i < 3; ++i) {
-    Rng rng(derive_seed(c.seed, static_cast<std::uint64_t>(i)));
-    double total = 0.0;
-    for (int k = 0; k < c.components; ++k) {
-      Sinusoid s;
-      s.amplitude = rng.uniform();
-      s.omega = kTwoPi * rng.uniform(0.0, c.bandwidth);
-      s.phase = rng.uniform(0.0, kTwoPi);
-      total += s.amplitude;
-      noise_[i].push_back(s);
-    }
-    for (Sinusoid& s : noise_[i]) s.amplitude = total > 0 ? std::abs(c.amplitude[i]) * s.amplitude / total : 0.0;
+    noise_[i] = random_sinusoids(c.seed, i, c.components, c.bandwidth, std::abs(c.amplitude[i]));
     noise_sum_[i] = SumOfSines(noise_[i]);
   }
 }

@@ -7,22 +7,27 @@
 
 namespace afsmc::control {
 
+std::vector<Sinusoid> random_sinusoids(std::uint64_t seed, int joint, int components, double bandwidth,
+                                       double amplitude) {
+  Rng rng(derive_seed(seed, static_cast<std::uint64_t>(joint)));
+  std::vector<Sinusoid> out;
+  double total = 0.0;
+  for (int k = 0; k < components; ++k) {
+    Sinusoid s;
+    s.amplitude = rng.uniform();
+    s.omega = kTwoPi * rng.uniform(0.0, bandwidth);
+    s.phase = rng.uniform(0.0, kTwoPi);
+    total += s.amplitude;
+    out.push_back(s);
+  }
+  for (Sinusoid& s : out) s.amplitude = total > 0 ? amplitude * s.amplitude / total : 0.0;
+  return out;
+}
+
 Trajectory::Trajectory(const TrajectoryConfig& c) : c_(c) {
   if (c.kind != TrajectoryKind::Uncertain) return;
-  for (int i = 0; i < 3; ++i) {
-    Rng rng(derive_seed(c.seed, static_cast<std::uint64_t>(i)));
-    std::vector<Sinusoid>& p = perturbation_[i];
-    double total = 0.0;
-    for (int k = 0; k < c.components; ++k) {
-      Sinusoid s;
-      s.amplitude = rng.uniform();
-      s.omega = kTwoPi * rng.uniform(0.0, c.perturbation_bandwidth);
-      s.phase = rng.uniform(0.0, kTwoPi);
-      total += s.amplitude;
-      p.push_back(s);
-    }
-    for (Sinusoid& s : p) s.amplitude = total > 0 ? c.perturbation_amplitude[i] * s.amplitude / total : 0.0;
-  }
+  for (int i = 0; i < 3; ++i)
+    perturbation_[i] = random_sinusoids(c.seed, i, c.components, c.perturbation_bandwidth, c.perturbation_amplitude[i]);
 }
 
 double Trajectory::qd_bound(int i) const {

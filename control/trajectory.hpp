@@ -17,6 +17,7 @@
 //   |q̇_d,i| ≤ qd_bound:   quintic 15/8·|Δ_i|/T; sinusoidal A_i ω_i; uncertain A_i ω_i + Σ_k a_ik 2πν_ik
 //   |q̈_d,i| ≤ qdd_bound:  quintic 10/√3·|Δ_i|/T²; sinusoidal A_i ω_i²; uncertain A_i ω_i² + Σ_k a_ik (2πν_ik)²
 //   (ω_i = 2π f_i; constant: 0).
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -33,6 +34,12 @@ struct Sinusoid {
   double omega = 0.0;  // [rad/s]
   double phase = 0.0;
 };
+
+// `components` sinusoids of joint `joint` drawn from `seed` (amplitude U[0, 1), ω = 2π U[0, bandwidth),
+// φ U[0, 2π), in that order), scaled so that their amplitudes sum to `amplitude`: the random sums of the
+// uncertain trajectory and of the noise disturbance.
+std::vector<Sinusoid> random_sinusoids(std::uint64_t seed, int joint, int components, double bandwidth,
+                                       double amplitude);
 
 // The trajectory with its random components drawn once (cheap to evaluate in a simulation loop).
 class Trajectory {

@@ -54,30 +54,21 @@ Observation below(double value, double limit, std::string detail) {
 Observation above(double value, double limit, std::string detail) {
   return compare(value > limit, value, limit, std::move(detail), ">");
 }
-Observation violated(std::string why) {
+namespace {
+
+Observation with_outcome(Outcome outcome, std::string why) {
   Observation o;
-  o.outcome = Outcome::Violated;
+  o.outcome = outcome;
   o.detail = std::move(why);
   return o;
 }
-Observation holds(std::string why) {
-  Observation o;
-  o.outcome = Outcome::Holds;
-  o.detail = std::move(why);
-  return o;
-}
-Observation not_applicable(std::string why) {
-  Observation o;
-  o.outcome = Outcome::NotApplicable;
-  o.detail = std::move(why);
-  return o;
-}
-Observation not_evaluable(std::string why) {
-  Observation o;
-  o.outcome = Outcome::NotEvaluable;
-  o.detail = std::move(why);
-  return o;
-}
+
+}  // namespace
+
+Observation violated(std::string why) { return with_outcome(Outcome::Violated, std::move(why)); }
+Observation holds(std::string why) { return with_outcome(Outcome::Holds, std::move(why)); }
+Observation not_applicable(std::string why) { return with_outcome(Outcome::NotApplicable, std::move(why)); }
+Observation not_evaluable(std::string why) { return with_outcome(Outcome::NotEvaluable, std::move(why)); }
 
 void ObservationSink::offer(const Observation& o) {
   // Discards are counted for the campaign proper, not while shrinking a failure.
