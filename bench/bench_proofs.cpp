@@ -1,5 +1,5 @@
-// The searched proof obligations (proofs::prove_all, Ipopt + sampling) on the default study under the
-// search settings issue 18 changed: Ipopt's quasi-Newton KKT system (Sherman-Morrison, Ipopt's default, vs
+// The searched proof obligations (proofs::prove_all, Ipopt + sampling) on the default study under two
+// search settings: Ipopt's quasi-Newton KKT system (Sherman-Morrison, Ipopt's default, vs
 // extended) and the worker processes for the cells (1 vs one per core). Counters: wall seconds, Ipopt
 // evaluations summed over every search, solver runs, obligations that PASS, and ratio_to_baseline =
 // seconds / seconds of the first row (Sherman-Morrison, 1 worker) in the same run. One iteration each: a

@@ -1,4 +1,4 @@
-// afsmc reach: "how far can it reach?" (issue 12). The least switching gains K whose certified
+// afsmc reach: "how far can it reach?". The least switching gains K whose certified
 // forward-invariant set contains a scenario's initial state (certify/gain_search.hpp), then the scenario
 // simulated at the study's K and at the K found: peak torque, settling time, entry time into the set.
 // Exit 0 when a K was found and certified, 1 when not (INCONCLUSIVE), 2 on bad input.

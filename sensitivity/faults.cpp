@@ -72,10 +72,10 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
                reports::fmt_vec3(K) + ")";
     out.push_back(std::move(f));
   }
-  {
+  {  // a plausible-looking K under which joints 2 and 3 never settle
     Fault f = make(base, "K.issue17", "tracking (joints 2 and 3 never settle)", Stage::Scenarios);
     f.study.controller.switching.K = Vec3<double>(30.0, 60.0, 40.0);
-    f.change = "controller.switching.K = [30, 60, 40] (issue 17; was " + reports::fmt_vec3(K) + ")";
+    f.change = "controller.switching.K = [30, 60, 40] (was " + reports::fmt_vec3(K) + ")";
     out.push_back(std::move(f));
   }
   {

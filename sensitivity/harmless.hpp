@@ -1,7 +1,7 @@
 #pragma once
 // The harmless side of the sensitivity campaign: controller changes that keep tracking and the stability
-// argument, which the gate must accept (a gate that rejects a gain increase is switched off). The set was
-// fixed before the gate it measures was changed, by ranges, not case by case:
+// argument, which the gate must accept (a gate that rejects a gain increase is switched off). The set is
+// fixed by ranges, independently of the gate it measures, not case by case:
 //   gains K up to 2x (uniform x1.5, x2, and a seeded factor in [1, 2) per joint): (10) only gains margin
 //     on its left side, and beta2's growth with K is what the obligations measure;
 //   boundary layer phi x [0.8, 1.5];

@@ -1,4 +1,4 @@
-// Robust certificates (issue 35): the sliding rate proven over configs/robust.toml's region, whose plant ranges
+// Robust certificates: the sliding rate proven over configs/robust.toml's region, whose plant ranges
 // over ×(1 ± 0.1) of the nominal m1, m2, m3, Iz and whose f_ext over ±[5, 10, 5], holds at sampled points of that
 // region evaluated by the direct closed loop (forward dynamics of the deviated plant, dual numbers: none of the
 // structured forms or the mismatch force); the same sampling with the deviation tripled (outside the certified

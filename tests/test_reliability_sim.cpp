@@ -39,7 +39,7 @@ TEST_CASE("the mass matrix is singular on its own scale, not against its largest
     INFO("q3 = " << q3);
     CHECK(model::check_mass_matrix(m.M(Vec3<double>(0, 0, q3))).status == model::MassStatus::Ok);
   }
-  // Tiny but regular: diag(1e-9, ...) was singular against the floor 1 of the old scale.
+  // Tiny but regular: diag(1e-9, ...) is judged against its own scale, not an absolute floor of 1.
   CHECK(model::check_mass_matrix(Mat3<double>(Eigen::Vector3d(1e-9, 2e-9, 3e-9).asDiagonal())).status ==
         model::MassStatus::Ok);
   // Still singular: rank-deficient, whatever the scale.
