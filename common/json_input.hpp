@@ -2,7 +2,7 @@
 // Reading the JSON files afsmc reads back (baselines, campaign parts, results.json, proof logs), bounded as the
 // TOML reader is: a size limit at the read, a nesting limit at the parse, and every failure an InputError (exit 2)
 // naming the file and the field where it happened, never a JSON library exception (a number outside the double
-// range, 1e999, is nlohmann's out_of_range.406, which used to escape as exit 70).
+// range, 1e999, is nlohmann's out_of_range.406, which must not escape as exit 70).
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>

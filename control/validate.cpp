@@ -36,7 +36,7 @@ void validate(const FuzzyConfig& c, const std::string& path) {
     }
   }
   // Midway between two centres (½ apart) the rule weight is exp(-0.0625/σ²): below 0.02 it falls under 1e-68
-  // and at 0.009 it underflows to 0, leaving eq. (4) 0/0 (the regression of P.fuzzy.weight_sum).
+  // and at 0.009 it underflows to 0, leaving eq. (4) 0/0 (P.fuzzy.weight_sum would fail).
   finite(c.gaussian_width, path + ".gaussian_width");
   if (!(c.gaussian_width >= 0.02)) {
     throw InputError(path + ".gaussian_width",

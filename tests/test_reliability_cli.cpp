@@ -376,7 +376,7 @@ TEST_CASE("report --out and simulate --csv are all or none: a full disk or a kil
   fs::remove_all(dir);
   const std::string report = "report --quick --quiet --config " + config.string() + " --out " + dir.string();
   // One of the report's files is > 64 KiB: writes past 64 KiB fail (exit 4) or kill the process. Neither leaves a
-  // folder (it used to hold a stability.md of 65 536 bytes, or 34 files and an empty timings.md).
+  // folder (not one with a stability.md cut at 65 536 bytes, nor some of the files and an empty timings.md).
   CHECK(run_limited(report, 128, true) == 4);
   CHECK_FALSE(fs::exists(dir));
   CHECK(temporaries_of(dir) == 0);
@@ -493,7 +493,7 @@ TEST_CASE("every JSON input is bounded (size, NUL bytes, nesting), and phi = nan
   const auto start = std::chrono::steady_clock::now();
   CHECK(run("merge /dev/zero " + p2.string() + " --out " + merged, 20).code == 2);
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 1.5);
-  // A unit nested 200 000 deep: bad input naming the nesting (it used to crash the merge's dump: exit 139).
+  // A unit nested 200 000 deep: bad input naming the nesting (not a crash in the merge's dump, exit 139).
   const std::string text = test::read_file(p1);
   const std::size_t at = text.find("\"worst\": 0.0");
   REQUIRE(at != std::string::npos);
@@ -518,7 +518,7 @@ TEST_CASE("a part carries a digest of its content: a part changed after it was w
   const auto [p1, p2] = check_parts("digest");
   const std::string text = test::read_file(p1);
   CHECK(text.find("\"content_fnv1a64\": \"") != std::string::npos);
-  // A value changed, the file still well-formed JSON of the right fields: it used to merge (exit 0).
+  // A value changed, the file still well-formed JSON of the right fields: the digest refuses it (no exit 0).
   const fs::path damaged = temp_file("digest-damaged.json", replaced(text, "\"worst\": 0.0", "\"worst\": 0.5"));
   const std::string merged = (temp_dir() / "digest-m.json").string();
   const Outcome o = run("merge " + damaged.string() + " " + p2.string() + " --out " + merged, 20);

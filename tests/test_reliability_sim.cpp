@@ -34,7 +34,7 @@ TEST_CASE("the simulator itself refuses a sample count it cannot represent", "[r
 
 TEST_CASE("the mass matrix is singular on its own scale, not against its largest entry", "[reliability][model]") {
   const model::Model<double> m = lagrangian();
-  // Diagonal, condition number ~1e6 at q3 = 1100 m: invertible; it used to read as singular.
+  // Diagonal, condition number ~1e6 at q3 = 1100 m: invertible, not read as singular.
   for (double q3 : {1100.0, 1e4, 1e100}) {
     INFO("q3 = " << q3);
     CHECK(model::check_mass_matrix(m.M(Vec3<double>(0, 0, q3))).status == model::MassStatus::Ok);
