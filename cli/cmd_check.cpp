@@ -197,7 +197,7 @@ int run_check(const CheckOptions& o) {
   const study::Study s = load_study(o.config);  // InputError -> exit 2
   const int cases = static_cast<int>(
       parse_optional_integer(o.cases, "--cases", 1, std::numeric_limits<int>::max()).value_or(s.properties.cases));
-  const std::uint64_t seed = o.seed ? parse_seed(*o.seed, "--seed") : s.properties.seed;
+  const std::uint64_t seed = seed_or(o.seed, s.properties.seed);
   if (!o.shard.empty()) return check_shard(o, s, cases, seed);
   const properties::SuiteConfig cfg = properties::suite_config(s);
   ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
@@ -221,7 +221,7 @@ void add_check_command(CLI::App& app, Action& action) {
       add_command(app, action, "check", "Run the property-based suite (rapidcheck) against a configuration", run_check);
   add_config_option(*sub, opts->config);
   sub->add_option("--cases", opts->cases, "cases per property (default: [properties] cases of the study)");
-  sub->add_option("--seed", opts->seed, "base seed (default: [properties] seed of the study)");
+  add_seed_option(*sub, opts->seed, "the properties' cases (default: [properties] seed of the study)");
   sub->add_option("--only", opts->only, "run only this property (repeatable), e.g. P.law.identity8");
   add_threads_option(*sub, opts->threads, "properties run at once (the output does not depend on it)");
   add_json_flag(*sub, opts->json, "the results");

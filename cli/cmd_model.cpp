@@ -60,7 +60,7 @@ void print_checks(std::ostream& os, const std::vector<Evidence>& checks) {
 
 int run_model(const ModelOptions& o) {
   const auto variant = model::parse_variant(o.variant, "--variant");
-  const std::uint64_t seed = o.seed ? parse_seed(*o.seed, "--seed") : 1;
+  const std::uint64_t seed = seed_or(o.seed, 1);
   const auto samples = static_cast<std::size_t>(
       parse_optional_integer(o.samples, "--samples", 1, limits::kMaxBoxSamples).value_or(4096));
   // Validated with --box too, which does not use them: a value given is never silently ignored when wrong.
@@ -128,7 +128,7 @@ void add_model_command(CLI::App& app, Action& action) {
   add_json_flag(*sub, opts->json, "the matrices and the checks");
   sub->add_flag("--box", opts->box, "run the structural checks over the default state box instead of one state");
   sub->add_option("--samples", opts->samples, "random points of the box (after its 64 corners; default 4096)");
-  sub->add_option("--seed", opts->seed, "seed of the box sampling (default 1)");
+  add_seed_option(*sub, opts->seed, "the box sampling (default 1)");
 }
 
 }  // namespace afsmc::cli

@@ -122,7 +122,7 @@ int run_prove(const ProveOptions& o) {
   auto [part, s] = campaign_or_study(o.config, o.from, "prove");
   if (o.starts)
     s.proof.starts = static_cast<int>(parse_integer(*o.starts, "--starts", 1, std::numeric_limits<int>::max()));
-  if (o.seed) s.proof.seed = parse_seed(*o.seed, "--seed");
+  s.proof.seed = seed_or(o.seed, s.proof.seed);
   const int jobs = o.jobs ? static_cast<int>(parse_integer(*o.jobs, "--jobs", 0, 1024)) : 0;
   proofs::validate_proof_input(s.controller, s.region, s.proof);  // e.g. CTC: exit 2 before any computing
   if (o.certificates) check_logged_pieces(s.certify.pieces);
@@ -188,7 +188,7 @@ void add_prove_command(CLI::App& app, Action& action) {
   add_quiet_flag(*sub, opts->quiet);
   sub->add_option("--starts", opts->starts,
                   "Ipopt multi-starts per objective and sign orthant of s (default: proof.starts)");
-  sub->add_option("--seed", opts->seed, "seed of the start design and the sampling (default: proof.seed)");
+  add_seed_option(*sub, opts->seed, "the start design and the sampling (default: proof.seed)");
   sub->add_option("--jobs", opts->jobs,
                   "worker processes for the Ipopt searches (default 0: one per core; 1: none); the results do not "
                   "depend on it");

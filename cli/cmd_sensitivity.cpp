@@ -55,15 +55,13 @@ std::string line_of(const Evidence& e) {
 int run_sensitivity(const SensitivityCliOptions& o) {
   const study::Study s = load_study(o.config);
   sensitivity::CampaignOptions co;
-  if (o.seed) co.seed = parse_seed(*o.seed, "--seed");
+  co.seed = seed_or(o.seed, co.seed);
   co.only = split_ids(o.only);
   co.progress = &std::cerr;
   sensitivity::campaign_faults(s, co);  // an unknown --only id is exit 2 before the directory is created
   std::string md_path;
   if (!o.out.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.out, ec);
-    if (ec) throw IoError("cannot create directory '" + o.out + "': " + ec.message());
+    create_output_directory(o.out);
     md_path = (std::filesystem::path(o.out) / "sensitivity.md").string();
     check_writable(md_path);
   }
@@ -94,7 +92,7 @@ void add_sensitivity_command(CLI::App& app, Action& action) {
       run_sensitivity);
   add_config_option(*sub, opts->config);
   sub->add_option("--out", opts->out, "directory to write sensitivity.md (created)");
-  sub->add_option("--seed", opts->seed, "seed of the seeded faults (default 1)");
+  add_seed_option(*sub, opts->seed, "the seeded faults (default 1)");
   sub->add_option("--only", opts->only, "run only these faults, as ID,ID,... (e.g. none,K.issue17)");
 }
 

@@ -44,16 +44,13 @@ int run_tune(const TuneCliOptions& o) {
     to.budget = static_cast<int>(parse_integer(*o.budget, "--budget", 1, 100000));
     budget_text = "--budget " + std::to_string(*to.budget);
   }
-  if (o.seed) s.tuning.seed = parse_seed(*o.seed, "--seed");
+  s.tuning.seed = seed_or(o.seed, s.tuning.seed);
   to.threads = parse_threads(o.threads);
   to.baselines = !o.no_baselines;
   to.sensitivity = !o.no_sensitivity;
   std::string dir;
   if (!o.out.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(std::filesystem::path(o.out) / "figures", ec);
-    if (!ec) std::filesystem::create_directories(std::filesystem::path(o.out) / "data", ec);
-    if (ec) throw IoError("cannot create directory '" + o.out + "': " + ec.message());
+    create_output_directory(o.out, {"figures", "data"});
     dir = o.out;
     check_writable((std::filesystem::path(dir) / "tuning.md").string());
   }
@@ -107,7 +104,7 @@ void add_tune_command(CLI::App& app, Action& action) {
       run_tune);
   add_config_option(*sub, opts->config);
   sub->add_option("--budget", opts->budget, "evaluations per controller (replaces tuning.evaluations)");
-  sub->add_option("--seed", opts->seed, "seed of the search (replaces tuning.seed)");
+  add_seed_option(*sub, opts->seed, "the search (replaces tuning.seed)");
   add_threads_option(*sub, opts->threads, "worker threads (results do not depend on it)");
   sub->add_option("--out", opts->out, "directory to write tuning.md, best-*.toml, figures/ and data/ (created)");
   sub->add_flag("--no-baselines", opts->no_baselines, "search the AFSMC only (not the SMC and CTC baselines)");

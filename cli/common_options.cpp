@@ -1,6 +1,8 @@
 #include "cli/common_options.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <system_error>
 #include <thread>
 
 #include "cli/parse_vector.hpp"
@@ -32,6 +34,22 @@ int parse_threads(const std::optional<std::string>& threads) {
 
 int recheck_threads(int threads) {
   return threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+void add_seed_option(CLI::App& sub, std::optional<std::string>& seed, const std::string& what) {
+  sub.add_option("--seed", seed, "seed of " + what);
+}
+
+std::uint64_t seed_or(const std::optional<std::string>& seed, std::uint64_t fallback) {
+  return seed ? parse_seed(*seed, "--seed") : fallback;
+}
+
+void create_output_directory(const std::string& dir, std::initializer_list<const char*> subdirs) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  for (const char* sub : subdirs)
+    if (!ec) std::filesystem::create_directories(std::filesystem::path(dir) / sub, ec);
+  if (ec) throw IoError("cannot create directory '" + dir + "': " + ec.message());
 }
 
 void add_certificates_option(CLI::App& sub, std::optional<std::string>& certificates, const std::string& then) {

@@ -1,6 +1,8 @@
 #pragma once
 // The options several subcommands share, each registered under one name with one help text, and the
 // parsing they share; and the skeleton of a subcommand (its options object and the action that runs it).
+#include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -9,6 +11,9 @@
 #include "cli/command.hpp"
 
 namespace afsmc::cli {
+
+// --config FILE: the study (empty: the built-in default).
+void add_config_option(CLI::App& sub, std::string& config);
 
 // A subcommand whose options live in a shared `Options`; when it is selected, `action` runs `run` on them.
 template <class Options>
@@ -19,9 +24,6 @@ std::pair<CLI::App*, std::shared_ptr<Options>> add_command(CLI::App& app, Action
   sub->callback([opts, run, &action] { action = [opts, run] { return run(*opts); }; });
   return {sub, opts};
 }
-
-// --config FILE: the study (empty: the built-in default).
-void add_config_option(CLI::App& sub, std::string& config);
 // The study's source as campaigns and reports record it: the file, or "built-in default".
 std::string config_source(const std::string& config);
 
@@ -38,6 +40,14 @@ void add_threads_option(CLI::App& sub, std::optional<std::string>& threads,
 int parse_threads(const std::optional<std::string>& threads);
 // The threads of a proof-log re-check: `threads`, or one per core for 0.
 int recheck_threads(int threads);
+
+// --seed N: "seed of <what>", parsed by seed_or.
+void add_seed_option(CLI::App& sub, std::optional<std::string>& seed, const std::string& what);
+// --seed (0 .. 2^63-1, parse_seed), or `fallback` when not given.
+std::uint64_t seed_or(const std::optional<std::string>& seed, std::uint64_t fallback);
+
+// An output directory and its subdirectories `subdirs`, created (IoError when they cannot be).
+void create_output_directory(const std::string& dir, std::initializer_list<const char*> subdirs = {});
 
 // --certificates DIR: "write one proof log per certificate to DIR (...)<then>".
 void add_certificates_option(CLI::App& sub, std::optional<std::string>& certificates, const std::string& then);
