@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace afsmc::test {
 
@@ -82,6 +83,15 @@ inline int exit_code_of(const std::string& command) {
 // `afsmc args` with its output discarded: the exit code.
 inline int run_afsmc_quietly(const std::string& args) {
   return exit_code_of(afsmc_binary().string() + " " + args + " >/dev/null 2>&1");
+}
+
+// The arguments among `args` with which `afsmc <command> ARGS` does not exit with `code` (empty: all do).
+inline std::vector<std::string> exiting_otherwise(int code, const std::string& command,
+                                                  std::initializer_list<std::string> args) {
+  std::vector<std::string> out;
+  for (const std::string& a : args)
+    if (run_afsmc_quietly(command + " " + a) != code) out.push_back(a);
+  return out;
 }
 
 }  // namespace afsmc::test

@@ -20,10 +20,9 @@ int run_sensitivity(const std::string& args) { return test::run_afsmc_quietly("s
 
 TEST_CASE("sensitivity: bad input exits 2 and an unwritable output 4", "[sensitivity][cli]") {
   REQUIRE(fs::exists(test::afsmc_binary()));
-  for (const std::string args : {"--only no.such.fault", "--only K.issue17,,none", "--seed -1", "--seed x"}) {
-    INFO(args);
-    CHECK(run_sensitivity(args) == 2);
-  }
+  CHECK(test::exiting_otherwise(2, "sensitivity",
+                                {"--only no.such.fault", "--only K.issue17,,none", "--seed -1", "--seed x"}) ==
+        std::vector<std::string>{});
   CHECK(run_sensitivity("--config /nonexistent/study.toml") == 4);
   const fs::path file = test::temp_file("test_sensitivity_cli", "a-file", "x");
   CHECK(run_sensitivity("--only nominal.printed --out " + (file / "sub").string()) ==

@@ -42,10 +42,8 @@ sweep_points = 3
 
 TEST_CASE("tune: bad input exits 2 and an unwritable output 4", "[tuning][cli]") {
   REQUIRE(fs::exists(test::afsmc_binary()));
-  for (const std::string args : {"--budget 0", "--budget x", "--seed -1", "--no-such-option"}) {
-    INFO(args);
-    CHECK(run_tune(args) == 2);
-  }
+  CHECK(test::exiting_otherwise(2, "tune", {"--budget 0", "--budget x", "--seed -1", "--no-such-option"}) ==
+        std::vector<std::string>{});
   CHECK(run_tune("--config " + test::temp_file("test_tune_cli", "bad.toml", "[tuning]\nvary = [\"Q\"]\n").string()) ==
         2);
   CHECK(run_tune("--config " +
