@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "cli/command.hpp"
+#include "cli/common_options.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
@@ -59,7 +60,7 @@ void print_checks(std::ostream& os, const std::vector<Evidence>& checks) {
 
 int run_model(const ModelOptions& o) {
   const auto variant = model::parse_variant(o.variant, "--variant");
-  const std::uint64_t seed = o.seed ? parse_seed(*o.seed, "--seed") : 1;
+  const std::uint64_t seed = seed_or(o.seed, 1);
   const auto samples = static_cast<std::size_t>(
       parse_optional_integer(o.samples, "--samples", 1, limits::kMaxBoxSamples).value_or(4096));
   // Validated with --box too, which does not use them: a value given is never silently ignored when wrong.
@@ -118,17 +119,16 @@ int run_model(const ModelOptions& o) {
 }  // namespace
 
 void add_model_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<ModelOptions>();
-  auto* sub = app.add_subcommand("model", "Print M, h, G, Mdot and the structural checks at a state (or over a box)");
+  auto [sub, opts] = add_command(app, action, "model",
+                                 "Print M, h, G, Mdot and the structural checks at a state (or over a box)", run_model);
   sub->add_option("--variant", opts->variant, "printed (eq. 2 verbatim) or lagrangian (consistent model)")
       ->check(CLI::IsMember({"printed", "lagrangian"}));
   sub->add_option("--q", opts->q, "joint positions theta1,q2,q3");
   sub->add_option("--qd", opts->qd, "joint velocities");
-  sub->add_flag("--json", opts->json, "one JSON object on stdout");
+  add_json_flag(*sub, opts->json, "the matrices and the checks");
   sub->add_flag("--box", opts->box, "run the structural checks over the default state box instead of one state");
   sub->add_option("--samples", opts->samples, "random points of the box (after its 64 corners; default 4096)");
-  sub->add_option("--seed", opts->seed, "seed of the box sampling (default 1)");
-  sub->callback([opts, &action] { action = [opts] { return run_model(*opts); }; });
+  add_seed_option(*sub, opts->seed, "the box sampling (default 1)");
 }
 
 }  // namespace afsmc::cli
