@@ -318,13 +318,91 @@ study::Study quick_study(const study::Study& s, std::vector<std::string>* change
   return q;
 }
 
-Collected collect(const study::Study& loaded, const CollectOptions& o) {
-  Collected out;
-  Results& r = out.results;
-  const auto start = Clock::now();
-  std::vector<std::string> changes;
-  const study::Study s = o.quick ? quick_study(loaded, &changes) : loaded;
+namespace {
 
+// One writer at a time on the progress stream, whichever thread: the stage lines, and the counts' line,
+// cleared before each stage line; `detail`: every search of the obligations and the certificate being made.
+class ProgressSinks {
+ public:
+  explicit ProgressSinks(const CollectOptions& o) {
+    if (o.progress)
+      say = [this, &o](const std::string& line) {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        if (o.counts) o.counts("", "", 0, 0);
+        *o.progress << line << std::endl;
+      };
+    if (o.counts)
+      counts = [this, &o](const std::string& stage, const char* unit, std::size_t done, std::size_t total) {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        o.counts(stage, unit, done, total);
+      };
+    if (say && o.detailed_progress) detail = [this](const std::string& m) { say("afsmc:   " + m); };
+  }
+  ProgressSinks(const ProgressSinks&) = delete;
+  ProgressSinks& operator=(const ProgressSinks&) = delete;
+  Say say;
+  ProgressFn counts;
+  proofs::Progress detail;
+
+ private:
+  std::mutex mutex_;
+};
+
+// What a merged campaign's units stand in for (CollectOptions::units): the proof chain, the trajectory sets,
+// the properties and Monte Carlo; partial units for those they hold.
+struct GivenUnits {
+  explicit GivenUnits(const CollectOptions& o) : units(o.units), all(o.units && !o.units->partial) {
+    if (has(kProofChainUnit)) chain = proof_chain_from_json(unit_data(*units, kProofChainUnit));
+  }
+  bool has(const char* key) const { return units && (!units->partial || units->data.count(key) > 0); }
+  const CampaignUnits* units;
+  bool all;
+  std::optional<ProofChain> chain;
+};
+
+// The proof chain beside the other steps: the obligations (Ipopt: the longest step) in a thread of their own
+// with the certificates C.* after them (they need the searched constants), the trajectory sets R.* in another
+// from the start (they need only the study). The other steps use neither Ipopt nor anything these touch; every
+// step fills its own variables and the groups are assembled in a fixed order afterwards, so the results do not
+// depend on the scheduling.
+struct ProofChainRun {
+  Timings proof_timing, trajectory_timing;
+  std::future<EvidenceGroup> obligations;
+  std::future<std::vector<Evidence>> trajectory_sets;
+  std::future<std::pair<EvidenceGroup, std::optional<EvidenceGroup>>> certificates;
+};
+
+void start_proof_chain(ProofChainRun& run, const study::Study& s, const CollectOptions& o, const GivenUnits& given,
+                       const ProgressSinks& p) {
+  const std::launch policy = o.parallel ? std::launch::async : std::launch::deferred;
+  run.obligations = std::async(policy, [&] {
+    StepTimer step(run.proof_timing, p.say);
+    return step("proof obligations", [&] {
+      if (given.chain) return given.chain->obligations;
+      return obligations_group(s, p.detail, p.counts, o.workers);
+    });
+  });
+  run.trajectory_sets = std::async(policy, [&] {
+    if (given.has(kTrajectorySetsUnit)) return trajectory_sets_from_json(unit_data(*given.units, kTrajectorySetsUnit));
+    StepTimer step(run.trajectory_timing, p.say);
+    if (!trajectory_sets_run(s, o)) return std::vector<Evidence>{};  // no stage line for a step that does not run
+    return step("certified trajectory sets", [&] { return trajectory_certificates(s, o, p.detail, p.counts); });
+  });
+  run.certificates = std::async(policy, [&] {
+    EvidenceGroup ob = run.obligations.get();
+    std::optional<EvidenceGroup> certs;
+    if (given.chain) {
+      certs = given.chain->certificates;
+    } else if (o.certificates && ob.gating) {
+      StepTimer step(run.proof_timing, p.say);
+      certs = step("certified enclosures", [&] { return certificates_group(s, o, ob, p.detail, p.counts); });
+    }
+    return std::make_pair(std::move(ob), std::move(certs));
+  });
+}
+
+void describe_study(Results& r, const study::Study& loaded, const study::Study& s, const CollectOptions& o,
+                    const std::vector<std::string>& changes) {
   r.study = s;
   r.study_name = s.name;
   r.study_description = s.description;
@@ -334,119 +412,78 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
   r.plant_variant = model::to_string(s.plant.variant);
   r.nominal_variant = model::to_string(s.controller.nominal_variant);
   r.repro = reproducibility(loaded, s, o, changes);
+}
 
-  const model::Model<double> plant(s.plant.variant, s.plant.params);
+properties::SuiteEvidence property_suite(const study::Study& s, const GivenUnits& given, const ProgressFn& counts) {
+  if (given.all) return property_suite_from_units(s, *given.units);
+  properties::SuiteProgress started;
+  if (counts)
+    started = [&](std::size_t k, std::size_t n, const std::string&) { counts("property suite", "properties", k, n); };
+  properties::SuiteEvidence e = properties::run_property_suite(s, s.properties.cases, s.properties.seed, 0, started);
+  const std::size_t n = e.gating.size() + e.claims.size();
+  if (counts && n > 0) counts("property suite", "properties", n, n);  // the suite's end
+  return e;
+}
 
-  // The units of a merged campaign stand in for the proof chain, the trajectory sets, the properties and
-  // Monte Carlo; partial units (CampaignUnits::partial) for those they hold.
-  auto given = [&](const char* key) { return o.units && (!o.units->partial || o.units->data.count(key) > 0); };
-  const bool all_units = o.units && !o.units->partial;
-  std::optional<ProofChain> given_chain;
-  if (given(kProofChainUnit)) given_chain = proof_chain_from_json(unit_data(*o.units, kProofChainUnit));
-
-  // The obligations (Ipopt: the longest step) run in a thread of their own beside the other steps, which
-  // use neither Ipopt nor anything the obligations touch. Every step fills its own variables; the groups
-  // are assembled in a fixed order afterwards, so the results do not depend on the scheduling.
-  Timings proof_timing;
-  // One writer at a time on the progress stream, whichever thread: the stage lines, and the counts' line,
-  // cleared before each stage line.
-  std::mutex progress_mutex;
-  Say say;
-  if (o.progress)
-    say = [&](const std::string& line) {
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      if (o.counts) o.counts("", "", 0, 0);
-      *o.progress << line << std::endl;
-    };
-  ProgressFn counts;
-  if (o.counts)
-    counts = [&](const std::string& stage, const char* unit, std::size_t done, std::size_t total) {
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      o.counts(stage, unit, done, total);
-    };
-  proofs::Progress detail;  // every search of the obligations, and the certificate being made
-  if (say && o.detailed_progress) detail = [&](const std::string& m) { say("afsmc:   " + m); };
-  auto obligations = std::async(o.parallel ? std::launch::async : std::launch::deferred, [&] {
-    StepTimer step(proof_timing, say);
-    return step("proof obligations", [&] {
-      if (given_chain) return given_chain->obligations;
-      return obligations_group(s, detail, counts, o.workers);
-    });
-  });
-  // The trajectory sets (R.*) need only the study: a thread of their own from the start (the searches' workers
-  // and the boxes share the cores; the work is the same, and so are the results).
-  Timings trajectory_timing;
-  auto trajectory_sets = std::async(o.parallel ? std::launch::async : std::launch::deferred, [&] {
-    if (given(kTrajectorySetsUnit)) return trajectory_sets_from_json(unit_data(*o.units, kTrajectorySetsUnit));
-    StepTimer step(trajectory_timing, say);
-    if (!trajectory_sets_run(s, o)) return std::vector<Evidence>{};  // no stage line for a step that does not run
-    return step("certified trajectory sets", [&] { return trajectory_certificates(s, o, detail, counts); });
-  });
-  // The certificates C.* need the searched constants: they follow the obligations in the same thread.
-  auto certificates = std::async(o.parallel ? std::launch::async : std::launch::deferred, [&] {
-    EvidenceGroup ob = obligations.get();
-    std::optional<EvidenceGroup> certs;
-    if (given_chain) {
-      certs = given_chain->certificates;
-    } else if (o.certificates && ob.gating) {
-      StepTimer step(proof_timing, say);
-      certs = step("certified enclosures", [&] { return certificates_group(s, o, ob, detail, counts); });
+// Every scenario under every compared controller (r.runs), then the baselines at the AFSMC's actuator authority
+// (r.equal_torque_runs; skipped when the AFSMC run failed or never pushed); the evidence of the controller under
+// test.
+EvidenceGroup run_scenarios(Results& r, const study::Study& s, const model::Model<double>& plant) {
+  EvidenceGroup g{groups::kScenarios, groups::kScenariosTitle, true, {}};
+  for (const auto& sc : s.scenarios) {
+    Vec3<double> afsmc_peak = Vec3<double>::Constant(std::numeric_limits<double>::quiet_NaN());
+    for (auto kind : compared_kinds(s.controller)) {
+      const bool under_test = kind == s.controller.kind;
+      r.runs.push_back(
+          run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, under_test, s.plant.torque_limit));
+      if (under_test)
+        g.items.push_back(scenario_evidence(r.runs.back(), scenario_equation(sc), scenario_paper_items(sc),
+                                            tracking_requirement(s, sc)));
+      if (kind == control::ControllerKind::Afsmc && r.runs.back().ok)
+        for (int i = 0; i < 3; ++i)
+          afsmc_peak[i] = r.runs.back().metrics.joint[static_cast<std::size_t>(i)].peak_torque;
     }
-    return std::make_pair(std::move(ob), std::move(certs));
-  });
+    if (!afsmc_peak.allFinite() || !(afsmc_peak.minCoeff() > 0)) continue;
+    const Vec3<double> limit = afsmc_peak.cwiseMin(s.plant.torque_limit);
+    for (auto kind : compared_kinds(s.controller))
+      if (kind != control::ControllerKind::Afsmc)
+        r.equal_torque_runs.push_back(
+            run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, false, limit));
+  }
+  return g;
+}
 
-  StepTimer step(out.timings, say);
+}  // namespace
+
+Collected collect(const study::Study& loaded, const CollectOptions& o) {
+  Collected out;
+  Results& r = out.results;
+  const auto start = Clock::now();
+  std::vector<std::string> changes;
+  const study::Study s = o.quick ? quick_study(loaded, &changes) : loaded;
+  describe_study(r, loaded, s, o, changes);
+  const model::Model<double> plant(s.plant.variant, s.plant.params);
+  const GivenUnits given(o);
+  ProgressSinks progress(o);
+  ProofChainRun chain;
+  start_proof_chain(chain, s, o, given, progress);
+
+  StepTimer step(out.timings, progress.say);
   std::vector<EvidenceGroup> models = step("model structural checks", [&] {
     std::vector<EvidenceGroup> g = model_gating_groups(s);
     for (auto& ref : reference_model_groups(s)) g.push_back(std::move(ref));
     return g;
   });
-
-  const properties::SuiteEvidence suite = step("property suite", [&] {
-    if (all_units) return property_suite_from_units(s, *o.units);
-    properties::SuiteProgress started;
-    if (counts)
-      started = [&](std::size_t k, std::size_t n, const std::string&) { counts("property suite", "properties", k, n); };
-    properties::SuiteEvidence e = properties::run_property_suite(s, s.properties.cases, s.properties.seed, 0, started);
-    const std::size_t n = e.gating.size() + e.claims.size();
-    if (counts && n > 0) counts("property suite", "properties", n, n);  // the suite's end
-    return e;
-  });
-
-  EvidenceGroup scenarios = step("closed-loop scenarios", [&] {
-    EvidenceGroup g{groups::kScenarios, groups::kScenariosTitle, true, {}};
-    for (const auto& sc : s.scenarios) {
-      Vec3<double> afsmc_peak = Vec3<double>::Constant(std::numeric_limits<double>::quiet_NaN());
-      for (auto kind : compared_kinds(s.controller)) {
-        const bool under_test = kind == s.controller.kind;
-        r.runs.push_back(run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, under_test,
-                                           s.plant.torque_limit));
-        if (under_test)
-          g.items.push_back(scenario_evidence(r.runs.back(), scenario_equation(sc), scenario_paper_items(sc),
-                                              tracking_requirement(s, sc)));
-        if (kind == control::ControllerKind::Afsmc && r.runs.back().ok)
-          for (int i = 0; i < 3; ++i)
-            afsmc_peak[i] = r.runs.back().metrics.joint[static_cast<std::size_t>(i)].peak_torque;
-      }
-      // The baselines at the AFSMC's actuator authority (skipped when the AFSMC run failed or never pushed).
-      if (!afsmc_peak.allFinite() || !(afsmc_peak.minCoeff() > 0)) continue;
-      const Vec3<double> limit = afsmc_peak.cwiseMin(s.plant.torque_limit);
-      for (auto kind : compared_kinds(s.controller))
-        if (kind != control::ControllerKind::Afsmc)
-          r.equal_torque_runs.push_back(
-              run_scenario_once(plant, with_kind(s.controller, kind), sc, s.integrator, false, limit));
-    }
-    return g;
-  });
-
+  const properties::SuiteEvidence suite =
+      step("property suite", [&] { return property_suite(s, given, progress.counts); });
+  EvidenceGroup scenarios = step("closed-loop scenarios", [&] { return run_scenarios(r, s, plant); });
   const std::vector<RunEnclosure> enclosed = step("run enclosures", [&] {
     return o.certificates && o.enclosures ? enclose_scenario_runs(s) : std::vector<RunEnclosure>{};
   });
   for (const RunEnclosure& e : enclosed) r.enclosures.push_back(enclosure_series(e));
-
   step("Monte Carlo", [&] {
-    r.monte_carlo = all_units ? monte_carlo_report_of(s, monte_carlo_runs_from_units(s, *o.units))
-                              : monte_carlo_report(s, plant, counts);
+    r.monte_carlo = given.all ? monte_carlo_report_of(s, monte_carlo_runs_from_units(s, *given.units))
+                              : monte_carlo_report(s, plant, progress.counts);
   });
   if (o.monte_carlo_comparison)
     r.monte_carlo_comparison = step("Monte Carlo comparison", [&] { return compare_over_monte_carlo(s, plant); });
@@ -454,18 +491,19 @@ Collected collect(const study::Study& loaded, const CollectOptions& o) {
     return EvidenceGroup{groups::kErrata, "Experiments behind the errata", false, errata_experiments(s)};
   });
 
+  // The groups in their fixed order.
   for (auto& g : models) r.groups.push_back(std::move(g));
-  auto [obligation_group, certificate_group] = certificates.get();
+  auto [obligation_group, certificate_group] = chain.certificates.get();
   r.groups.push_back(std::move(obligation_group));
-  if (auto all = with_trajectory_sets(std::move(certificate_group), trajectory_sets.get()))
+  if (auto all = with_trajectory_sets(std::move(certificate_group), chain.trajectory_sets.get()))
     r.groups.push_back(std::move(*all));
   step("errata experiments on the searched constants", [&] {
     const EvidenceGroup* ob = r.group(groups::kObligations);
     for (auto& e : errata_experiments_with_constants(s, ob ? &ob->items : nullptr))
       errata.items.push_back(std::move(e));
   });
-  for (const auto& t : proof_timing.steps) out.timings.steps.push_back(t);
-  for (const auto& t : trajectory_timing.steps) out.timings.steps.push_back(t);
+  for (const auto& t : chain.proof_timing.steps) out.timings.steps.push_back(t);
+  for (const auto& t : chain.trajectory_timing.steps) out.timings.steps.push_back(t);
   r.groups.push_back({groups::kProperties, groups::kPropertiesTitle, true, suite.gating});
   r.groups.push_back(
       {groups::kPropertyClaims, "Property suite: the paper's comparison claims (Section 5)", false, suite.claims});
