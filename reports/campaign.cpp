@@ -158,8 +158,7 @@ std::vector<Evidence> trajectory_certificates(const study::Study& s, const Colle
                                               const StepProgress& progress, const ProgressFn& boxes,
                                               proofs::SearchLedger* ledger) {
   if (!trajectory_sets_run(s, o)) return {};
-  const model::Model<double> plant(s.plant.variant, s.plant.params);
-  const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
+  const proofs::ProofSystem sys = proof_system(s);
   return guarded_group(groups::kCertificates, groups::kCertificatesTitle, false,
                        [&] {
                          return EvidenceGroup{
@@ -182,8 +181,7 @@ std::optional<EvidenceGroup> certificates_group(const study::Study& s, const Col
                                                 const StepProgress& progress, const ProgressFn& boxes,
                                                 proofs::SearchLedger* ledger) {
   if (!o.certificates || !ob.gating) return std::nullopt;
-  const model::Model<double> plant(s.plant.variant, s.plant.params);
-  const proofs::ProofSystem sys{plant, s.controller, s.region, s.proof};
+  const proofs::ProofSystem sys = proof_system(s);
   return guarded_group(groups::kCertificates, groups::kCertificatesTitle, false, [&] {
     return EvidenceGroup{groups::kCertificates, groups::kCertificatesTitle, false,
                          certify::certify_obligations(sys, s.certify, certify::searched_constants(ob.items), progress,

@@ -11,8 +11,6 @@
 namespace afsmc::reports {
 namespace {
 
-bool is_certified_pass(const Evidence& e) { return e.verdict == Verdict::Pass && e.strength == Strength::Certified; }
-
 std::string id_list(const std::vector<const Evidence*>& ev) {
   std::string s;
   for (const Evidence* e : ev) s.append(s.empty() ? "" : ", ").append(e->id);
@@ -20,6 +18,8 @@ std::string id_list(const std::vector<const Evidence*>& ev) {
 }
 
 }  // namespace
+
+bool is_certified_pass(const Evidence& e) { return e.verdict == Verdict::Pass && e.strength == Strength::Certified; }
 
 std::string certificate_scope(const std::string& id) {
   if (id == "R.reaching") return "the study's region, outside the boundary layer";

@@ -17,6 +17,9 @@ struct CertificateStatus {
 };
 CertificateStatus certificate_status(const Results& r);
 
+// PASS with strength certified.
+bool is_certified_pass(const Evidence& e);
+
 // The certificate `id` when it is PASS with strength certified; nullptr otherwise.
 const Evidence* certified_certificate(const Results& r, const std::string& id);
 // How fast the reference may move in the certified set B: the largest of R.invariant's qd_des_max.jointN

@@ -10,21 +10,15 @@
 
 namespace afsmc::reports {
 
-namespace {
-
-bool certified_and_passed(const Evidence& e) { return e.verdict == Verdict::Pass && e.strength == Strength::Certified; }
-
-}  // namespace
-
 bool corrected_argument_supersedes_eq9(const Results& r) {
   const EvidenceGroup* g = r.group(groups::kCertificates);
   if (!g) return false;
   bool bound = false, decrease = false;
   for (const auto& e : g->items) {
-    if (e.id == "C.O9.bound.robust") bound = certified_and_passed(e);
+    if (e.id == "C.O9.bound.robust") bound = is_certified_pass(e);
     if (e.id == "C.O10.decrease") {
       const auto it = e.figures.find("composition.robust");
-      decrease = certified_and_passed(e) && it != e.figures.end() && it->second == 1.0;
+      decrease = is_certified_pass(e) && it != e.figures.end() && it->second == 1.0;
     }
   }
   return bound && decrease;
@@ -65,7 +59,7 @@ std::vector<GateCase> certificate_cases(const Results& r) {
     GateCase c;
     c.suite = groups::kCertificates;
     c.name = e.id;
-    c.verdict = req ? (certified_and_passed(e) ? Verdict::Pass : Verdict::Fail) : e.verdict;
+    c.verdict = req ? (is_certified_pass(e) ? Verdict::Pass : Verdict::Fail) : e.verdict;
     c.figure = (req ? "required certified; " : "") + certificate_outcome(e) + "; " + key_figure(e);
     if (e.id == "C.O9.bound" && c.verdict != Verdict::Pass && corrected_argument_supersedes_eq9(r)) {
       c.verdict = Verdict::Pass;
