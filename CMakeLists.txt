@@ -80,13 +80,15 @@ add_subdirectory(certify)
 add_subdirectory(enclose)
 add_subdirectory(check)
 add_subdirectory(properties)
+add_subdirectory(campaign)
+add_subdirectory(gate)
 add_subdirectory(reports)
 add_subdirectory(sensitivity)
 add_subdirectory(tuning)
 # Everything the CLI and the tests link against.
 add_library(afsmc_lib_all INTERFACE)
 target_link_libraries(afsmc_lib_all INTERFACE afsmc_model afsmc_control afsmc_study afsmc_sim afsmc_proofs
-                      afsmc_certify afsmc_enclose afsmc_check afsmc_properties afsmc_reports afsmc_sensitivity afsmc_tuning)
+                      afsmc_certify afsmc_enclose afsmc_check afsmc_properties afsmc_campaign afsmc_gate afsmc_reports afsmc_sensitivity afsmc_tuning)
 
 # The CLI batches on its own (cli/CMakeLists.txt); a test or benchmark executable is one file.
 set(CMAKE_UNITY_BUILD OFF)

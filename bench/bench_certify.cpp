@@ -14,11 +14,11 @@
 #include <string>
 #include <utility>
 
+#include "campaign/study_systems.hpp"
 #include "certify/certify.hpp"
 #include "certify/problems.hpp"
 #include "certify/reaching.hpp"
 #include "proofs/prove.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
@@ -160,7 +160,7 @@ void BM_interval_product(benchmark::State& state) {
 // all in GradInterval<22> arithmetic (the sparse derivatives of certify/grad_interval.hpp).
 void BM_trajectory_sets(benchmark::State& state) {
   const study::Study& st = study_of();
-  const TrajectoryOptions options = reports::trajectory_options(st);
+  const TrajectoryOptions options = campaign::trajectory_options(st);
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const TrajectorySets sets = certify_trajectory_sets(system_of(), config_of(), {}, options);

@@ -45,7 +45,7 @@ void run(benchmark::State& state, bool closed_loop_only) {
 void BM_PropertySuite(benchmark::State& state) { run(state, false); }
 void BM_PropertySuiteClosedLoop(benchmark::State& state) { run(state, true); }
 
-// What a part of a property's cases (reports/campaign.hpp: property:<id>#<k>) costs beyond its own
+// What a part of a property's cases (campaign/campaign.hpp: property:<id>#<k>) costs beyond its own
 // evaluations: the speculating properties' whole runs (Arg: cases, one thread) against a part that presumes
 // every call (CaseWindow beyond the last call: rapidcheck's generation and passes only). Counter
 // part_overhead: that part's time over the whole run's.

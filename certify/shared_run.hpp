@@ -1,5 +1,5 @@
 #pragma once
-// Branch-and-bound runs of a campaign shared by N processes in rounds (`--shard K/N`, reports/campaign.hpp;
+// Branch-and-bound runs of a campaign shared by N processes in rounds (`--shard K/N`, campaign/campaign.hpp;
 // the ledger and its rules: proofs/search_ledger.hpp). With Budget::ledger set, a run is taken from the
 // ledger when an earlier round computed it, else it is pending (Result::pending, every figure NaN) and
 // computed here when it is this shard's share, unless its inputs hold a NaN after an earlier pending run

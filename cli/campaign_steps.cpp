@@ -11,8 +11,8 @@
 
 namespace afsmc::cli {
 
-reports::CollectOptions campaign_options(const std::string& config, bool quick, bool certificates) {
-  reports::CollectOptions co;
+campaign::CollectOptions campaign_options(const std::string& config, bool quick, bool certificates) {
+  campaign::CollectOptions co;
   co.quick = quick;
   co.certificates = certificates;
   co.tuning = false;
@@ -23,26 +23,26 @@ reports::CollectOptions campaign_options(const std::string& config, bool quick, 
 
 CampaignOrStudy campaign_or_study(const std::string& config, const std::string& from, const std::string& command) {
   if (from.empty()) return {std::nullopt, load_study(config)};
-  reports::CampaignPart part = reports::read_merged_part(from, command);
-  study::Study s = reports::campaign_study(part.header);
+  campaign::CampaignPart part = campaign::read_merged_part(from, command);
+  study::Study s = campaign::campaign_study(part.header);
   return {std::move(part), std::move(s)};
 }
 
-reports::Collected collect_with_progress(const study::Study& s, reports::CollectOptions o, bool quiet) {
+campaign::Collected collect_with_progress(const study::Study& s, campaign::CollectOptions o, bool quiet) {
   o.progress = &std::cerr;
   o.detailed_progress = ProgressReporter::wanted(quiet);      // every Ipopt search, on a terminal only
   ProgressReporter reporter(std::cerr, o.detailed_progress);  // and the counts of the long steps
   o.counts = reporter.callback();
-  reports::Collected c = reports::collect(s, o);
+  campaign::Collected c = campaign::collect(s, o);
   reporter.clear();
   return c;
 }
 
 int write_shard(const std::string& command, const std::string& campaign, const study::Study& s,
-                const reports::CollectOptions& co, const reports::RenderOptions& render, const std::string& shard,
+                const campaign::CollectOptions& co, const campaign::RenderOptions& render, const std::string& shard,
                 const std::string& out, const std::string& units, const std::string& then) {
   const ShardSpec spec = parse_shard(shard);
-  const std::size_t n = reports::write_shard_part(out, campaign, s, co, render, spec);
+  const std::size_t n = campaign::write_shard_part(out, campaign, s, co, render, spec);
   std::cout << "afsmc " << command << ": shard " << spec.text() << ", " << n << " " << units << " written to " << out
             << "; " << then << " the merged campaign with afsmc " << command << " --from\n";
   return kExitOk;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "campaign/collect.hpp"
 #include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
@@ -11,8 +12,7 @@
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
 #include "common/progress.hpp"
-#include "reports/baseline.hpp"
-#include "reports/collect.hpp"
+#include "gate/baseline.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::cli {
@@ -27,11 +27,11 @@ struct BaselineOptions {
 int run_baseline(const BaselineOptions& o) {
   const study::Study s = load_study(o.config);
   check_writable(o.out);  // before minutes of computing
-  // The certificates run, --quick or not (as reports::CollectOptions's default): the metrics a gate compares.
-  const reports::Collected c = collect_with_progress(s, campaign_options(o.config, o.quick, true), o.quiet);
-  const reports::Baseline b = reports::make_baseline(c.results);
-  write_files_atomically({{o.out, reports::baseline_to_json(b)}});  // never a truncated baseline
-  const Verdict v = reports::overall_gating(c.results);
+  // The certificates run, --quick or not (as campaign::CollectOptions's default): the metrics a gate compares.
+  const campaign::Collected c = collect_with_progress(s, campaign_options(o.config, o.quick, true), o.quiet);
+  const gate::Baseline b = gate::make_baseline(c.results);
+  write_files_atomically({{o.out, gate::baseline_to_json(b)}});  // never a truncated baseline
+  const Verdict v = campaign::overall_gating(c.results);
   std::cout << "baseline of " << b.metrics.size() << " metrics written to " << o.out << " (the checks: " << to_string(v)
             << ")\n";
   if (v != Verdict::Pass)

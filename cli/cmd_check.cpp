@@ -2,7 +2,7 @@
 // (property, cases, verdict), and for every property that does not hold its shrunk counterexample and
 // the exact command that replays it. Exit 0 if all PASS, 1 if any FAIL or INCONCLUSIVE, 2 on bad input.
 // Output is deterministic for configuration + seed (no timings in it). `--shard K/N --out part.json` runs
-// every N-th property (reports/campaign.hpp), `afsmc merge` joins the parts, `--from merged.json` prints
+// every N-th property (campaign/campaign.hpp), `afsmc merge` joins the parts, `--from merged.json` prints
 // what the unsharded run prints, byte for byte.
 
 #include <cstdio>
@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign/campaign_part.hpp"
+#include "campaign/collect.hpp"
 #include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
@@ -28,8 +30,6 @@
 #include "common/progress.hpp"
 #include "common/shard.hpp"
 #include "properties/properties.hpp"
-#include "reports/campaign_part.hpp"
-#include "reports/collect.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::cli {
@@ -162,11 +162,11 @@ int check_from(const CheckOptions& o) {
     throw InputError("--from",
                      "takes the configuration, cases and seed from the campaign file: drop --config, --cases, --seed, "
                      "--only, --shard and --out");
-  const reports::CampaignPart part = reports::read_merged_part(o.from, "check");
-  const study::Study s = reports::campaign_study(part.header);
+  const campaign::CampaignPart part = campaign::read_merged_part(o.from, "check");
+  const study::Study s = campaign::campaign_study(part.header);
   properties::SuiteRun run;
   for (properties::Property& p : properties::make_suite(properties::suite_config(s))) {
-    reports::PropertyUnit u = reports::property_unit_of(s, p, part.units);
+    campaign::PropertyUnit u = campaign::property_unit_of(s, p, part.units);
     run.properties.push_back(std::move(p));
     run.runs.push_back(std::move(u.run));
     run.evidence.push_back(std::move(u.evidence));

@@ -13,6 +13,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign/claims.hpp"
+#include "campaign/collect.hpp"
+#include "campaign/gating_groups.hpp"
+#include "campaign/study_systems.hpp"
 #include "certify/reaching.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
@@ -26,10 +30,6 @@
 #include "control/disturbance.hpp"
 #include "enclose/run_claims.hpp"
 #include "enclose/study_loop.hpp"
-#include "reports/claims.hpp"
-#include "reports/collect.hpp"
-#include "reports/gating_groups.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::cli {
@@ -45,7 +45,7 @@ struct EncloseOptions {
 enclose::SetToMeet certified_set(const study::Study& s, const enclose::LoopSpec& loop,
                                  const enclose::EnclosureOptions& o) {
   const certify::TrajectorySets sets =
-      certify::certify_trajectory_sets(reports::proof_system(s), s.certify, {}, reports::trajectory_options(s));
+      certify::certify_trajectory_sets(campaign::proof_system(s), s.certify, {}, campaign::trajectory_options(s));
   bool sampled = false;
   for (const Evidence& e : sets.evidence)
     if (e.id == "R.sampled") sampled = e.verdict == Verdict::Pass && e.strength == Strength::Certified;
@@ -115,14 +115,14 @@ int run_enclose(const EncloseOptions& o) {
   });
   reporter.clear();
 
-  const reports::ClaimSettings cs = reports::claim_settings(s);
+  const campaign::ClaimSettings cs = campaign::claim_settings(s);
   enclose::ClaimThresholds th;
   th.settling_limit = Vec3<double>::Constant(cs.settling_limit);
   th.overshoot_limit_pct = Vec3<double>::Constant(cs.overshoot_limit_pct);
   th.error_bound = cs.error_bound;
-  th.peak_torque = reports::tracking_requirement(s, sc).limits.peak_torque;
-  const std::vector<Evidence> ev = enclose::judge_enclosed_run(r, loop, th, b, scope, reports::scenario_paper_items(sc),
-                                                               reports::scenario_equation(sc));
+  th.peak_torque = campaign::tracking_requirement(s, sc).limits.peak_torque;
+  const std::vector<Evidence> ev = enclose::judge_enclosed_run(
+      r, loop, th, b, scope, campaign::scenario_paper_items(sc), campaign::scenario_equation(sc));
   if (!o.csv.empty()) write_csv(o.csv, r);
 
   if (o.json) {

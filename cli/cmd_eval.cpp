@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign/evidence_from_json.hpp"
+#include "campaign/study_systems.hpp"
 #include "certify/point_conditions.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
@@ -25,8 +27,6 @@
 #include "common/limits.hpp"
 #include "common/text.hpp"
 #include "proofs/region_point.hpp"
-#include "reports/evidence_from_json.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::cli {
@@ -93,7 +93,7 @@ FromEvidence from_results(const std::string& path, const std::string& id) {
     if (!g.contains("evidence") || !g["evidence"].is_array()) continue;
     for (const auto& item : g["evidence"]) {
       if (!item.contains("id") || item["id"] != id) continue;
-      const Evidence e = reports::evidence_from_json(item, id);
+      const Evidence e = campaign::evidence_from_json(item, id);
       if (found && found->counterexample != e.counterexample)
         throw InputError("--from-evidence", id + " appears in " + path +
                                                 " more than once with different counterexamples: replay it with "
@@ -156,7 +156,7 @@ int run_eval(const EvalOptions& o) {
     const auto c = parse_pairs(o.constants, "--constants", {"beta1", "beta2", "mu"}, true);
     k = proofs::Constants{c.at("beta1"), c.at("beta2"), c.at("mu")};
   }
-  const proofs::ProofSystem sys = reports::proof_system(s);
+  const proofs::ProofSystem sys = campaign::proof_system(s);
   const certify::PointEvaluation ev = certify::evaluate_at(sys, x, k);
   if (!ev.ok) throw ModelError("the plant's M(q) at the point is not regular and positive definite: no closed loop");
   int violated = 0;

@@ -9,6 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "campaign/campaign_part.hpp"
+#include "campaign/collect.hpp"
+#include "campaign/groups.hpp"
 #include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
@@ -20,13 +23,10 @@
 #include "common/limits.hpp"
 #include "common/progress.hpp"
 #include "common/shard.hpp"
-#include "reports/baseline.hpp"
-#include "reports/campaign_part.hpp"
-#include "reports/collect.hpp"
-#include "reports/gate.hpp"
-#include "reports/gate_text.hpp"
-#include "reports/groups.hpp"
-#include "reports/proof_log_citations.hpp"
+#include "gate/baseline.hpp"
+#include "gate/gate.hpp"
+#include "gate/gate_text.hpp"
+#include "gate/proof_log_citations.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::cli {
@@ -80,13 +80,13 @@ int run_gate(const GateCliOptions& o) {
   // Bad input first, before minutes of computing: the campaign or the configuration, and the baseline.
   auto [part, s] = campaign_or_study(o.config, o.from, "gate");
   if (o.require_certified) s.gate.require_certified = parse_id_list(*o.require_certified, "--require-certified");
-  std::optional<reports::Baseline> baseline;
+  std::optional<gate::Baseline> baseline;
   if (!o.baseline.empty()) {
     // Unreadable is an i/o error (exit 4); readable but malformed is bad input (exit 2, parse_baseline).
     const std::string text = read_text_file(o.baseline, "baseline file", limits::kMaxInputFileBytes);
     if (text.size() > limits::kMaxInputFileBytes)
       throw InputError("--baseline", "larger than " + std::to_string(limits::kMaxInputFileBytes) + " bytes");
-    baseline = reports::parse_baseline(text, o.baseline);
+    baseline = gate::parse_baseline(text, o.baseline);
   }
 
   // And the output paths: an unwritable one is exit 4 now, not after minutes of computing.
@@ -105,30 +105,30 @@ int run_gate(const GateCliOptions& o) {
   }
   const int threads = recheck_threads(parse_threads(o.threads));
 
-  reports::CollectOptions collect = campaign_options(o.config, o.quick, !o.quick);
+  campaign::CollectOptions collect = campaign_options(o.config, o.quick, !o.quick);
   if (!o.shard.empty()) return write_shard("gate", "gate", s, collect, {}, o.shard, o.out, "units", "judge");
-  if (part) collect = reports::assembly_options(part->header, part->units);
+  if (part) collect = campaign::assembly_options(part->header, part->units);
   certify::ProofRecorder recorder;
   if (o.certificates) collect.recorder = &recorder;
-  const reports::Collected c = collect_with_progress(s, collect, o.quiet);
+  const campaign::Collected c = collect_with_progress(s, collect, o.quiet);
 
-  reports::GateOptions go;
+  gate::GateOptions go;
   go.allow_inconclusive = o.allow_inconclusive;
   go.baseline = baseline ? &*baseline : nullptr;
-  reports::GateOutcome g = reports::judge_gate(c.results, go);
+  gate::GateOutcome g = gate::judge_gate(c.results, go);
   if (o.certificates) {
     std::cerr << "afsmc gate: re-checking the proof logs on Arb (check/README.md) ...\n";
-    const reports::EvidenceGroup* certs = c.results.group(reports::groups::kCertificates);
+    const campaign::EvidenceGroup* certs = c.results.group(campaign::groups::kCertificates);
     const std::string& dir = *o.certificates;
-    const reports::ProofLogCheck checked =
-        reports::write_checked_proof_logs({dir, (std::filesystem::path(dir) / "proof-logs.md").string(), ""}, s,
-                                          certs ? certs->items : std::vector<Evidence>{}, recorder, true, threads);
-    reports::add_case(g, reports::proof_log_gate_case(checked, dir));
+    const gate::ProofLogCheck checked =
+        gate::write_checked_proof_logs({dir, (std::filesystem::path(dir) / "proof-logs.md").string(), ""}, s,
+                                       certs ? certs->items : std::vector<Evidence>{}, recorder, true, threads);
+    gate::add_case(g, gate::proof_log_gate_case(checked, dir));
   }
   // Both outputs or neither: a CI job must not read a JUnit file whose summary failed to be written.
   std::vector<std::pair<std::string, std::string>> outputs;
-  if (!o.junit.empty()) outputs.emplace_back(o.junit, reports::junit_xml(g, c.results));
-  if (!o.summary.empty()) outputs.emplace_back(o.summary, reports::gate_summary_markdown(g, c.results));
+  if (!o.junit.empty()) outputs.emplace_back(o.junit, gate::junit_xml(g, c.results));
+  if (!o.summary.empty()) outputs.emplace_back(o.summary, gate::gate_summary_markdown(g, c.results));
   write_files_atomically(outputs);
 
   for (const auto& k : g.cases)

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign/study_systems.hpp"
 #include "certify/margins.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
@@ -21,7 +22,6 @@
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
 #include "common/progress.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::cli {
@@ -72,7 +72,7 @@ int run_margins(const MarginsOptions& o) {
     throw InputError("scenarios", "no scenario has a disturbance: there is no bound to scale (M.disturbance_scale)");
   ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   const std::vector<Evidence> ev = certify::certified_margins(
-      reports::proof_system(s), s.certify, reports::trajectory_options(s), m, reporter.stage_callback());
+      campaign::proof_system(s), s.certify, campaign::trajectory_options(s), m, reporter.stage_callback());
   reporter.clear();
   if (o.json) {
     nlohmann::json j;

@@ -10,11 +10,11 @@
 #include <utility>
 #include <vector>
 
+#include "campaign/campaign_part.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
-#include "reports/campaign_part.hpp"
 
 namespace afsmc::cli {
 namespace {
@@ -38,11 +38,11 @@ int run_merge(const MergeOptions& o) {
     if (same_file(path, o.out))
       throw InputError("--out", "is the part " + path + " being merged: write the merge elsewhere");
   check_writable(o.out);
-  std::vector<std::pair<std::string, reports::CampaignPart>> parts;
-  for (const auto& path : o.parts) parts.emplace_back(path, reports::read_part(path));
-  const reports::CampaignPart merged = reports::merge_parts(parts);
-  write_files_atomically({{o.out, reports::part_json(merged).dump(1) + "\n"}});
-  const std::string command = reports::command_line_of(merged.header.command);
+  std::vector<std::pair<std::string, campaign::CampaignPart>> parts;
+  for (const auto& path : o.parts) parts.emplace_back(path, campaign::read_part(path));
+  const campaign::CampaignPart merged = campaign::merge_parts(parts);
+  write_files_atomically({{o.out, campaign::part_json(merged).dump(1) + "\n"}});
+  const std::string command = campaign::command_line_of(merged.header.command);
   if (merged.pending > 0) {
     // The shards share the proof chain in rounds: each round completes what the one before made computable.
     std::cout << "merged " << parts.size() << " part(s) of round " << merged.round << " of `" << command << "` into "

@@ -12,6 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign/campaign.hpp"
+#include "campaign/campaign_part.hpp"
+#include "campaign/collect.hpp"
+#include "campaign/gating_groups.hpp"
+#include "campaign/proof_logs.hpp"
 #include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
@@ -23,11 +28,6 @@
 #include "common/progress.hpp"
 #include "common/shard.hpp"
 #include "proofs/prove.hpp"
-#include "reports/campaign.hpp"
-#include "reports/campaign_part.hpp"
-#include "reports/collect.hpp"
-#include "reports/gating_groups.hpp"
-#include "reports/proof_logs.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::cli {
@@ -47,7 +47,7 @@ struct ProveOptions {
   std::optional<std::string> certificates;  // --certificates DIR: the proof logs (check/README.md "File format")
 };
 
-const nlohmann::json& unit_of(const reports::CampaignPart& part, const std::string& key) {
+const nlohmann::json& unit_of(const campaign::CampaignPart& part, const std::string& key) {
   const auto it = part.units.data.find(key);
   if (it == part.units.data.end()) throw InputError("units." + key, "missing from the merged campaign");
   return it->second;
@@ -127,7 +127,7 @@ int run_prove(const ProveOptions& o) {
   proofs::validate_proof_input(s.controller, s.region, s.proof);  // e.g. CTC: exit 2 before any computing
   if (o.certificates) check_logged_pieces(s.certify.pieces);
   // The campaign of `prove`: the proof chain and the trajectory sets (campaign.hpp).
-  reports::CollectOptions co = campaign_options(o.config, false, part ? part->header.certificates : !o.no_certify);
+  campaign::CollectOptions co = campaign_options(o.config, false, part ? part->header.certificates : !o.no_certify);
   co.workers = jobs;
   certify::ProofRecorder recorder;
   if (o.certificates) co.recorder = &recorder;
@@ -135,24 +135,24 @@ int run_prove(const ProveOptions& o) {
   // On a terminal: Ipopt starts per objective, boxes per branch-and-bound run, the certificate being made.
   ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   const proofs::Progress progress = reporter.stage_callback();
-  reports::ProofChain chain;
+  campaign::ProofChain chain;
   std::vector<Evidence> sets;  // R.*
   if (part) {
-    chain = reports::proof_chain_from_json(unit_of(*part, reports::kProofChainUnit));
-    sets = reports::trajectory_sets_from_json(unit_of(*part, reports::kTrajectorySetsUnit));
+    chain = campaign::proof_chain_from_json(unit_of(*part, campaign::kProofChainUnit));
+    sets = campaign::trajectory_sets_from_json(unit_of(*part, campaign::kTrajectorySetsUnit));
   } else {
     // The same units a shard computes, so that `prove` and `prove --from` print the same bytes.
-    chain.obligations = reports::obligations_group(s, {}, reporter.callback(), jobs);
-    chain.certificates = reports::certificates_group(s, co, chain.obligations, progress, reporter.callback());
-    sets = reports::trajectory_certificates(s, co, progress, reporter.callback());
+    chain.obligations = campaign::obligations_group(s, {}, reporter.callback(), jobs);
+    chain.certificates = campaign::certificates_group(s, co, chain.obligations, progress, reporter.callback());
+    sets = campaign::trajectory_certificates(s, co, progress, reporter.callback());
   }
   const std::vector<Evidence>& ev = chain.obligations.items;
   std::vector<Evidence> certs;
-  if (auto all = reports::with_trajectory_sets(std::move(chain.certificates), std::move(sets)))
+  if (auto all = campaign::with_trajectory_sets(std::move(chain.certificates), std::move(sets)))
     certs = std::move(all->items);
   reporter.clear();
   if (o.certificates) {
-    const std::vector<std::string> written = reports::write_proof_logs(*o.certificates, s, certs, recorder);
+    const std::vector<std::string> written = campaign::write_proof_logs(*o.certificates, s, certs, recorder);
     std::cerr << "afsmc prove: " << written.size() << " proof logs written to " << *o.certificates
               << " (re-check: afsmc check-certificate " << *o.certificates << "/*.json)\n";
   }

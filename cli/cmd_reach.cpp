@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign/study_systems.hpp"
 #include "certify/entry_time.hpp"
 #include "certify/gain_search.hpp"
 #include "cli/command.hpp"
@@ -20,7 +21,6 @@
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
 #include "common/progress.hpp"
-#include "reports/study_systems.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
 
@@ -83,7 +83,7 @@ int run_reach(const ReachOptions& o) {
   if (o.steps) opt.bisection_steps = static_cast<int>(parse_integer(*o.steps, "--steps", 0, 30));
   const Vec3<double> fext =
       sc.disturbance.kind == control::DisturbanceKind::None ? Vec3<double>::Zero() : sc.disturbance.amplitude;
-  const proofs::ProofSystem sys = reports::proof_system(s);
+  const proofs::ProofSystem sys = campaign::proof_system(s);
   ProgressReporter reporter(std::cerr, ProgressReporter::wanted(o.quiet));
   certify::GainSearch g = certify::search_gains(sys, s.certify, sc.trajectory.target, sc.q0, sc.qd0, fext, opt,
                                                 reporter.stage_callback(), reporter.callback());

@@ -9,6 +9,9 @@
 #include <string>
 #include <system_error>
 
+#include "campaign/campaign_part.hpp"
+#include "campaign/collect.hpp"
+#include "campaign/groups.hpp"
 #include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
@@ -19,13 +22,10 @@
 #include "common/file_io.hpp"
 #include "common/progress.hpp"
 #include "common/shard.hpp"
-#include "reports/campaign_part.hpp"
-#include "reports/collect.hpp"
+#include "gate/gate.hpp"
+#include "gate/proof_log_citations.hpp"
 #include "reports/committed_report.hpp"
-#include "reports/gate.hpp"
-#include "reports/groups.hpp"
 #include "reports/markdown.hpp"
-#include "reports/proof_log_citations.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::cli {
@@ -61,15 +61,15 @@ int report_from(const ReportOptions& o) {
     throw InputError("--from",
                      "takes the configuration and options from the campaign file: drop --config, --quick, "
                      "--committed and --shard");
-  const reports::CampaignPart part = reports::read_merged_part(o.from, "report");
+  const campaign::CampaignPart part = campaign::read_merged_part(o.from, "report");
   DirectoryWrite folder = report_folder(o.out);
-  reports::CollectOptions collect = reports::assembly_options(part.header, part.units);
+  campaign::CollectOptions collect = campaign::assembly_options(part.header, part.units);
   collect.progress = &std::cerr;
-  const reports::Collected c = reports::collect(reports::campaign_study(part.header), collect);
+  const campaign::Collected c = campaign::collect(campaign::campaign_study(part.header), collect);
   folder.fill([&](const std::string& dir) { reports::write_report(dir, c.results, c.timings, part.header.render); });
   folder.commit();
   std::cout << "report written to " << o.out << "/stability.md: overall verdict "
-            << to_string(reports::gate_verdict(c.results)) << " (" << c.timings.total() << " s)\n";
+            << to_string(gate::gate_verdict(c.results)) << " (" << c.timings.total() << " s)\n";
   return kExitOk;
 }
 
@@ -86,8 +86,8 @@ int run_report(const ReportOptions& o) {
     return continue_round({"report", o.next, o.shard, o.out, 0});
   }
   if (!o.from.empty()) return report_from(o);
-  reports::CollectOptions collect;
-  reports::RenderOptions render;
+  campaign::CollectOptions collect;
+  campaign::RenderOptions render;
   if (o.committed) {
     if (!o.config.empty()) throw InputError("--committed", "takes the built-in default configuration: drop --config");
     const auto spec = reports::committed_report_spec();
@@ -111,14 +111,14 @@ int run_report(const ReportOptions& o) {
   DirectoryWrite folder = report_folder(o.out);  // every file into a sibling first, renamed when complete
   certify::ProofRecorder recorder;
   if (logs) collect.recorder = &recorder;
-  reports::Collected c = collect_with_progress(s, collect, o.quiet);
-  std::optional<reports::ProofLogCheck> checked;
+  campaign::Collected c = collect_with_progress(s, collect, o.quiet);
+  std::optional<gate::ProofLogCheck> checked;
   if (logs) {
     if (!o.no_recheck) std::cerr << "afsmc: re-checking the proof logs on Arb (check/README.md) ...\n";
-    const reports::EvidenceGroup* g = c.results.group(reports::groups::kCertificates);
+    const campaign::EvidenceGroup* g = c.results.group(campaign::groups::kCertificates);
     folder.fill([&](const std::string& dir) {
-      checked = reports::write_checked_proof_logs(
-          reports::report_proof_logs(dir), s, g ? g->items : std::vector<Evidence>{}, recorder, !o.no_recheck, threads);
+      checked = gate::write_checked_proof_logs(gate::report_proof_logs(dir), s, g ? g->items : std::vector<Evidence>{},
+                                               recorder, !o.no_recheck, threads);
     });
     if (checked->rechecked) {
       c.timings.steps.emplace_back("proof-log re-check on Arb", checked->seconds);
@@ -128,7 +128,7 @@ int run_report(const ReportOptions& o) {
   folder.fill([&](const std::string& dir) { reports::write_report(dir, c.results, c.timings, render); });
   folder.commit();
   std::cout << "report written to " << o.out << "/stability.md: overall verdict "
-            << to_string(reports::gate_verdict(c.results)) << " (" << c.timings.total() << " s)\n";
+            << to_string(gate::gate_verdict(c.results)) << " (" << c.timings.total() << " s)\n";
   if (!checked) return kExitOk;
   if (!checked->rechecked) {
     std::cout << "proof logs written to " << o.out << "/certificates/, not re-checked (" << o.out

@@ -9,15 +9,15 @@
 #include <system_error>
 #include <vector>
 
+#include "campaign/provenance.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
-#include "reports/provenance.hpp"
+#include "common/text_format.hpp"
 #include "reports/sensitivity_text.hpp"
-#include "reports/text_format.hpp"
 #include "sensitivity/campaign.hpp"
 #include "study/load.hpp"
 
@@ -72,11 +72,11 @@ int run_sensitivity(const SensitivityCliOptions& o) {
     const std::string command = "afsmc sensitivity" + (o.config.empty() ? std::string() : " --config " + o.config) +
                                 " --seed " + std::to_string(co.seed) + (o.only.empty() ? "" : " --only " + o.only);
     write_files_atomically(
-        {{md_path, reports::sensitivity_markdown(c.group, s.name, reports::fnv1a64_hex(study::to_toml(s)), command)}});
+        {{md_path, reports::sensitivity_markdown(c.group, s.name, afsmc::fnv1a64_hex(study::to_toml(s)), command)}});
   }
   for (const Evidence& e : c.group.items) std::cout << line_of(e) << "\n";
   const Evidence& rate = c.group.items.back();
-  std::cerr << "afsmc: sensitivity campaign " << reports::fmt_num(total, 3) << " s\n";  // timings apart from stdout
+  std::cerr << "afsmc: sensitivity campaign " << afsmc::fmt_num(total, 3) << " s\n";  // timings apart from stdout
   std::cout << "afsmc sensitivity: " << to_string(rate.verdict) << (md_path.empty() ? "" : "; written to " + md_path)
             << "\n";
   return rate.verdict == Verdict::Pass ? kExitOk : 1;

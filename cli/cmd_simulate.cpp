@@ -2,7 +2,7 @@
 // status and metrics as text or JSON, and the time series (or the per-run table) as CSV.
 // Exit code: 0 when the run (every run) ended ok; 3 when a single run ended on the plant's mass matrix
 // (singular/indefinite/non-finite M: the model cannot be evaluated there); 1 for any other failed run.
-// A Monte Carlo campaign shards: `--shard K/N --out part.json` runs every N-th run (reports/campaign.hpp),
+// A Monte Carlo campaign shards: `--shard K/N --out part.json` runs every N-th run (campaign/campaign.hpp),
 // `afsmc merge` joins the parts, `--from merged.json` prints what the unsharded campaign prints.
 #include <functional>
 #include <iomanip>
@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "campaign/campaign_part.hpp"
+#include "campaign/collect.hpp"
 #include "cli/campaign_steps.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
@@ -24,8 +26,6 @@
 #include "common/progress.hpp"
 #include "common/shard.hpp"
 #include "control/law_registry.hpp"
-#include "reports/campaign_part.hpp"
-#include "reports/collect.hpp"
 #include "simulation/metrics.hpp"
 #include "simulation/monte_carlo.hpp"
 #include "simulation/result_io.hpp"
@@ -163,15 +163,15 @@ int simulate_from(const SimulateOptions& o) {
                      "takes the configuration, scenario, controller and runs from the campaign file: drop --config, "
                      "--scenario, --controller, --monte-carlo, --shard and --out");
   if (!o.csv.empty()) check_writable(o.csv);
-  const reports::CampaignPart part = reports::read_merged_part(o.from, "monte-carlo");
-  const study::Study s = reports::campaign_study(part.header);
+  const campaign::CampaignPart part = campaign::read_merged_part(o.from, "monte-carlo");
+  const study::Study s = campaign::campaign_study(part.header);
   const sim::Scenario& sc = study::find_scenario(s, s.monte_carlo.scenario, "monte_carlo.scenario");
   sim::MonteCarloResult r;
   for (int i = 0; i < s.monte_carlo.runs; ++i) {
-    const std::string key = reports::monte_carlo_unit_key(i);
+    const std::string key = campaign::monte_carlo_unit_key(i);
     const auto it = part.units.data.find(key);
     if (it == part.units.data.end()) throw InputError(o.from, "has no unit \"" + key + "\"");
-    sim::MonteCarloRun run = reports::monte_carlo_run_from_json(it->second, key);
+    sim::MonteCarloRun run = campaign::monte_carlo_run_from_json(it->second, key);
     const std::uint64_t recorded = run.draw.seed;
     run.draw = sim::draw_run(s.plant.params, sc, s.monte_carlo, i);
     if (run.index != i || run.draw.seed != recorded)

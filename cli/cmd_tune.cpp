@@ -11,18 +11,18 @@
 #include <system_error>
 #include <vector>
 
+#include "campaign/claims.hpp"
+#include "campaign/provenance.hpp"
+#include "campaign/tuning_evidence.hpp"
 #include "cli/command.hpp"
 #include "cli/common_options.hpp"
 #include "cli/load_study.hpp"
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
 #include "common/file_io.hpp"
-#include "reports/claims.hpp"
+#include "common/text_format.hpp"
 #include "reports/markdown_blocks.hpp"
-#include "reports/provenance.hpp"
 #include "reports/svg_plot.hpp"
-#include "reports/text_format.hpp"
-#include "reports/tuning_evidence.hpp"
 #include "reports/tuning_text.hpp"
 #include "study/load.hpp"
 #include "tuning/tune.hpp"
@@ -55,9 +55,9 @@ int run_tune(const TuneCliOptions& o) {
     check_writable((std::filesystem::path(dir) / "tuning.md").string());
   }
   const auto start = std::chrono::steady_clock::now();
-  const tuning::TuneResult t = tuning::tune(s, reports::tuning_requirements(s), to);
+  const tuning::TuneResult t = tuning::tune(s, campaign::tuning_requirements(s), to);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const reports::EvidenceGroup g = reports::tuning_group(t, budget_text);
+  const campaign::EvidenceGroup g = campaign::tuning_group(t, budget_text);
 
   if (!dir.empty()) {
     namespace fs = std::filesystem;
@@ -76,7 +76,7 @@ int run_tune(const TuneCliOptions& o) {
     if (o.no_baselines) command += " --no-baselines";
     if (o.no_sensitivity) command += " --no-sensitivity";
     files.push_back({(fs::path(dir) / "tuning.md").string(),
-                     reports::tuning_markdown(t, g, s.name, reports::fnv1a64_hex(study::to_toml(s)), command, tomls)});
+                     reports::tuning_markdown(t, g, s.name, afsmc::fnv1a64_hex(study::to_toml(s)), command, tomls)});
     for (const auto& f : reports::tuning_figures(t))
       files.push_back({(fs::path(dir) / f.file).string(), reports::render_svg(f.figure)});
     files.push_back({(fs::path(dir) / "data/tuning-evaluations.csv").string(), reports::tuning_evaluations_csv(t)});
@@ -88,7 +88,7 @@ int run_tune(const TuneCliOptions& o) {
     for (const auto& n : e.notes) std::cout << "\n      " << n;
     std::cout << "\n";
   }
-  std::cerr << "afsmc: tune " << reports::fmt_num(seconds, 3) << " s, " << t.evaluations() << " evaluations\n";
+  std::cerr << "afsmc: tune " << afsmc::fmt_num(seconds, 3) << " s, " << t.evaluations() << " evaluations\n";
   const Evidence& afsmc = g.items.front();
   std::cout << "afsmc tune: " << to_string(afsmc.verdict) << (dir.empty() ? "" : "; written to " + dir) << std::endl;
   return afsmc.verdict == Verdict::Pass ? kExitOk : kExitRejected;

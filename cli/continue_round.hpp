@@ -1,6 +1,6 @@
 #pragma once
 // `--continue MERGED --shard K/N --out part-K.json` of prove, report and gate: the next round of a
-// campaign whose proof chain the shards share (reports/campaign.hpp, proofs/search_ledger.hpp).
+// campaign whose proof chain the shards share (campaign/campaign.hpp, proofs/search_ledger.hpp).
 #include <string>
 
 namespace afsmc::cli {

@@ -1,6 +1,6 @@
 #pragma once
 // Which share of a campaign one process does: shard K of N. Which units shard K does is the campaign's
-// rule (reports/campaign.hpp: unit_owner), a function of the unit's position in a list that never depends
+// rule (campaign/campaign.hpp: unit_owner), a function of the unit's position in a list that never depends
 // on N: the union of the N shards is the whole campaign, whatever N, and their merge is the unsharded result.
 #include <cstddef>
 #include <string>

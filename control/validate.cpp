@@ -96,4 +96,19 @@ void validate(const DisturbanceConfig& c, const std::string& path) {
   }
 }
 
+ControllerConfig with_kind(const ControllerConfig& base, ControllerKind kind) {
+  ControllerConfig c = base;
+  c.kind = kind;
+  return c;
+}
+
+std::optional<std::string> baseline_refused(const ControllerConfig& c, ControllerKind kind) {
+  try {
+    validate(with_kind(c, kind));
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::nullopt;
+}
+
 }  // namespace afsmc::control

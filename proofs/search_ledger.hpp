@@ -1,5 +1,5 @@
 #pragma once
-// The proof chain shared by N processes in rounds (`--shard K/N`, reports/campaign.hpp). Each search of
+// The proof chain shared by N processes in rounds (`--shard K/N`, campaign/campaign.hpp). Each search of
 // the chain needs the constants of earlier ones (μ, β1, β2 → (9) → (10) → the scale → C.*), so no split of
 // it is final in one pass: in every round each shard walks the whole chain on the cells known so far (the
 // state the round started from; an entry is one Ipopt start of a cell: a cell's starts are independent,

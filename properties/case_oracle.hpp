@@ -12,7 +12,7 @@
 // rapidcheck saw exactly the observations, in exactly the order, of a sequential run with the evaluations
 // inline, so the results (and the evidence bytes) are those of that run whatever the thread count.
 //
-// Parts (campaign shards, reports/campaign.hpp). Debian's rapidcheck draws the case of each attempt from the
+// Parts (campaign shards, campaign/campaign.hpp). Debian's rapidcheck draws the case of each attempt from the
 // attempt's index and a size that depends on what held before (r.split() per attempt; sizeFor(successes)
 // plus recent discards / 10), so a part cannot start in the middle of the run unless it knows the outcomes
 // before. Screens are cheap and decide the same case the same way everywhere, so every part runs them for

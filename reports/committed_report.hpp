@@ -4,14 +4,14 @@
 // test regenerates exactly the committed bytes.
 #include <string>
 
-#include "reports/collect.hpp"
+#include "campaign/collect.hpp"
 #include "reports/markdown.hpp"
 
 namespace afsmc::reports {
 
 struct CommittedReportSpec {
-  CollectOptions collect;
-  RenderOptions render;
+  campaign::CollectOptions collect;
+  campaign::RenderOptions render;
   std::string directory;  // relative to the source tree
 };
 

@@ -2,17 +2,17 @@
 
 #include <cmath>
 
+#include "campaign/groups.hpp"
+#include "common/evidence_text.hpp"
+#include "common/text_format.hpp"
 #include "control/controller_config.hpp"
 #include "model/model.hpp"
-#include "reports/evidence_text.hpp"
-#include "reports/groups.hpp"
-#include "reports/text_format.hpp"
 
 namespace afsmc::reports {
 namespace {
 
-const char* const kPrintedRef = groups::kPrintedReference;
-const char* const kLagrangianRef = groups::kLagrangianReference;
+const char* const kPrintedRef = campaign::groups::kPrintedReference;
+const char* const kLagrangianRef = campaign::groups::kLagrangianReference;
 
 std::vector<Erratum> make_errata() {
   std::vector<Erratum> e;
@@ -42,7 +42,7 @@ std::vector<Erratum> make_errata() {
                "A11 = (4 m1 sin(theta1) - 4 m2 cos(theta1)) q3 + I3, A33 = 2 (m1 sin(theta1) + m2 cos(theta1))",
                "an inertia matrix is positive definite over the whole workspace; the printed one is indefinite over "
                "much of it (A11 < 0 for small theta1) and stops the paper's own Section 4 run on its way to the target",
-               {{kPrintedRef, "model.positive_definite"}, {groups::kErrata, "errata.eq2.printed_simulation"}},
+               {{kPrintedRef, "model.positive_definite"}, {campaign::groups::kErrata, "errata.eq2.printed_simulation"}},
                {{kLagrangianRef, "model.positive_definite"}},
                {}});
   Erratum a22{"eq. (2), A22 against D2",
@@ -53,7 +53,7 @@ std::vector<Erratum> make_errata() {
               {},
               {},
               {}};
-  a22.fact = [](const Results& r, ErratumStatus& status) {
+  a22.fact = [](const campaign::Results& r, ErratumStatus& status) {
     const model::Model<double> printed(model::Variant::Printed, r.study.plant.params);
     const Vec3<double> q(0.0, 1.0, 1.0);
     const double a = printed.M(q)(1, 1), g = r.study.plant.params.g;
@@ -102,7 +102,7 @@ std::vector<Erratum> make_errata() {
                  {},
                  {},
                  {}};
-  table1.fact = [](const Results& r, ErratumStatus& status) {
+  table1.fact = [](const campaign::Results& r, ErratumStatus& status) {
     const auto& p = r.study.plant.params;
     const double d = p.m1 - (p.m2 + p.m3);
     status = std::abs(d) <= 1e-9 * std::abs(p.m1) ? ErratumStatus::Confirmed : ErratumStatus::NotConfirmed;
@@ -117,8 +117,10 @@ std::vector<Erratum> make_errata() {
                "derived law (control/, law = derived) is tau = M[q_dd_des + lambda e_dot] + C q_dot + F + G + "
                "K sw(s), with no lambda_dot term (s^T M lambda_dot e stays in eq. (8) for K to dominate); "
                "tau_derived - tau_printed = 2 M lambda e_dot",
-               {{groups::kErrata, "errata.eq3.printed_law.O8"}, {groups::kErrata, "errata.eq3.printed_law.simulation"}},
-               {{groups::kErrata, "errata.eq3.derived_law.O8"}, {groups::kErrata, "errata.eq3.derived_law.simulation"}},
+               {{campaign::groups::kErrata, "errata.eq3.printed_law.O8"},
+                {campaign::groups::kErrata, "errata.eq3.printed_law.simulation"}},
+               {{campaign::groups::kErrata, "errata.eq3.derived_law.O8"},
+                {campaign::groups::kErrata, "errata.eq3.derived_law.simulation"}},
                {}});
   Erratum fig2{"Figure 2, header",
                {PaperItem::Figure2},
@@ -128,7 +130,7 @@ std::vector<Erratum> make_errata() {
                {},
                {},
                {}};
-  fig2.fact = [](const Results&, ErratumStatus& status) {
+  fig2.fact = [](const campaign::Results&, ErratumStatus& status) {
     int differ = 0;
     for (int a = 0; a < 5; ++a)
       for (int b = 0; b < 5; ++b) differ += control::kFigure2Rules[a][b] != control::kFigure2Rules[b][a];
@@ -144,7 +146,7 @@ std::vector<Erratum> make_errata() {
                    {},
                    {},
                    {}};
-  symmetry.fact = [](const Results&, ErratumStatus& status) {
+  symmetry.fact = [](const campaign::Results&, ErratumStatus& status) {
     const auto breaks = point_symmetry_breaks(control::kFigure2Rules);
     status = breaks.empty() ? ErratumStatus::NotConfirmed : ErratumStatus::Confirmed;
     return point_symmetry_text(control::kFigure2Rules, breaks) + " (fact: read off the printed table)";
@@ -164,16 +166,16 @@ std::vector<Erratum> make_errata() {
                {PaperItem::Eq6},
                "dV/dt = s^T M_dot s + 1/2 s^T M_dot s",
                "dV/dt = s^T M s_dot + 1/2 s^T M_dot s (product rule on V = 1/2 s^T M s with M symmetric)",
-               {{groups::kObligations, "O6", RefTest::FigurePositive, "points_printed_form_wrong"}},
-               {{groups::kObligations, "O6"}},
+               {{campaign::groups::kObligations, "O6", RefTest::FigurePositive, "points_printed_form_wrong"}},
+               {{campaign::groups::kObligations, "O6"}},
                {}});
   e.back().kind = FaultKind::Misprint;  // the next step uses the evident reading
   e.push_back({"eq. (7)",
                {PaperItem::Eq7},
                "M_dot s = M(e_dd + lambda_dot e + lambda e_dot)",
                "M s_dot = M(e_dd + lambda_dot e + lambda e_dot): the derivative is on s, not on M",
-               {{groups::kObligations, "O7", RefTest::FigurePositive, "points_printed_form_wrong"}},
-               {{groups::kObligations, "O7"}},
+               {{campaign::groups::kObligations, "O7", RefTest::FigurePositive, "points_printed_form_wrong"}},
+               {{campaign::groups::kObligations, "O7"}},
                {}});
   e.back().kind = FaultKind::Misprint;  // the next step uses the evident reading
   e.push_back({"eq. (8), the norm",
@@ -198,8 +200,8 @@ std::vector<Erratum> make_errata() {
                "\"dV/dt = -sum K_i |s_i| + beta2 |s| |M| |e| + 1/2 beta1 |s|^2\" written with \"=\"",
                "an upper bound: dV/dt <= the right-hand side (norm inequalities); the equality fails wherever "
                "max(dV/dt - RHS(9)) < 0",
-               {{groups::kObligations, "O9.bound", RefTest::WorstNegative, ""}},
-               {{groups::kObligations, "O9.bound"}},
+               {{campaign::groups::kObligations, "O9.bound", RefTest::WorstNegative, ""}},
+               {{campaign::groups::kObligations, "O9.bound"}},
                {}});
   e.push_back({"eqs. (9) and (10), the disturbance",
                {PaperItem::Eq9, PaperItem::Eq10},
@@ -207,7 +209,7 @@ std::vector<Erratum> make_errata() {
                "(1) has f_ext and Section 4 runs with disturbances",
                "dV/dt <= -sum K_i s_i sw(s_i) + sum f_max,i |s_i| + beta2 mu |s| |e| + 1/2 beta1 |s|^2: the bound "
                "needs the disturbance term and (10) needs K_i > f_max,i",
-               {{groups::kErrata, "errata.eq9.disturbance"}},
+               {{campaign::groups::kErrata, "errata.eq9.disturbance"}},
                {},
                {}});
   e.push_back({"eq. (10), the conclusion",
@@ -227,7 +229,7 @@ std::vector<Erratum> make_errata() {
                "lambda_dot) while sum K_i |s_i| grows with |s|: (10) can hold only on a bounded set, and with sat/tanh "
                "only outside the boundary layer. Decided on the paper's scope (the model workspace, all s), not on "
                "the study's region; what the study's region supports is O10 (see the K analysis)",
-               {{groups::kErrata, "errata.eq10.global"}},
+               {{campaign::groups::kErrata, "errata.eq10.global"}},
                {},
                {}});
   e.push_back({"Section 4, text",
@@ -322,15 +324,15 @@ const Erratum* erratum_checked_by(const std::string& group_key, const Evidence& 
   return nullptr;
 }
 
-std::vector<const Evidence*> find_evidence(const Results& r, const EvidenceRef& ref) {
+std::vector<const Evidence*> find_evidence(const campaign::Results& r, const EvidenceRef& ref) {
   std::vector<const Evidence*> out;
-  if (const EvidenceGroup* g = r.group(ref.group))
+  if (const campaign::EvidenceGroup* g = r.group(ref.group))
     for (const auto& e : g->items)
       if (matches(ref.id, e.id)) out.push_back(&e);
   return out;
 }
 
-ErratumFinding judge_erratum(const Erratum& er, const Results& r) {
+ErratumFinding judge_erratum(const Erratum& er, const campaign::Results& r) {
   ErratumFinding f;
   f.erratum = er;
   if (er.fact) {
@@ -390,7 +392,7 @@ ErratumFinding judge_erratum(const Erratum& er, const Results& r) {
   return f;
 }
 
-std::vector<ErratumFinding> judge_errata(const Results& r) {
+std::vector<ErratumFinding> judge_errata(const campaign::Results& r) {
   std::vector<ErratumFinding> out;
   for (const auto& e : errata_list()) out.push_back(judge_erratum(e, r));
   return out;

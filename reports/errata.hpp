@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "campaign/results.hpp"
 #include "control/controller_config.hpp"
-#include "reports/results.hpp"
 
 namespace afsmc::reports {
 
@@ -52,7 +52,7 @@ struct Erratum {
   std::vector<EvidenceRef> derived_checks;  // must PASS: the derived form holds
   // A fact decided by plain arithmetic on the configuration (Table 1), instead of evidence: sets the
   // status and returns the finding. Empty for evidence-decided and editorial errata.
-  std::function<std::string(const Results&, ErratumStatus&)> fact;
+  std::function<std::string(const campaign::Results&, ErratumStatus&)> fact;
   FaultKind kind = FaultKind::Error;
 };
 
@@ -66,8 +66,8 @@ struct ErratumFinding {
 const std::vector<Erratum>& errata_list();
 
 // Judges one erratum on the results (also used by the tests with hand-made errata).
-ErratumFinding judge_erratum(const Erratum& e, const Results& r);
-std::vector<ErratumFinding> judge_errata(const Results& r);
+ErratumFinding judge_erratum(const Erratum& e, const campaign::Results& r);
+std::vector<ErratumFinding> judge_errata(const campaign::Results& r);
 
 // Figure 2's point symmetry: the mirror pairs of cells, (e set, e_dot set) and (-e, -e_dot), whose outputs differ
 // (each pair once, in row order), and the finding in words ("3 of the 12 mirror pairs differ: (NL, PS) = M vs ...").
@@ -79,6 +79,6 @@ std::string point_symmetry_text(const control::RuleTable& t, const std::vector<s
 const Erratum* erratum_checked_by(const std::string& group_key, const Evidence& e);
 
 // Evidence matching a reference (exact id, or every id starting with the prefix before a final '*').
-std::vector<const Evidence*> find_evidence(const Results& r, const EvidenceRef& ref);
+std::vector<const Evidence*> find_evidence(const campaign::Results& r, const EvidenceRef& ref);
 
 }  // namespace afsmc::reports

@@ -1,8 +1,8 @@
 #include "reports/figures.hpp"
+#include "campaign/groups.hpp"
 #include "certify/trajectory_set.hpp"
-#include "reports/certificates_text.hpp"
-#include "reports/evidence_text.hpp"
-#include "reports/groups.hpp"
+#include "common/evidence_text.hpp"
+#include "gate/certificates_text.hpp"
 
 #include <array>
 #include <cmath>
@@ -22,7 +22,7 @@ const char* const kTorqueUnit[3] = {"[N m]", "[N]", "[N]"};
 
 using Getter = std::function<double(const sim::Sample&, int)>;
 
-PlotSeries series_of(const ScenarioRun& run, const std::string& label, int joint, const Getter& get,
+PlotSeries series_of(const campaign::ScenarioRun& run, const std::string& label, int joint, const Getter& get,
                      bool dashed = false, int color = -1) {
   PlotSeries s;
   s.label = label;
@@ -38,8 +38,9 @@ PlotSeries series_of(const ScenarioRun& run, const std::string& label, int joint
 }
 
 // Three panels, one per joint, of one quantity (and optionally its reference, dashed).
-PlotFigure per_joint(const ScenarioRun& run, const std::string& title, const std::string& what, const Getter& get,
-                     const Units& units, const Getter& reference = nullptr, const std::string& reference_label = "") {
+PlotFigure per_joint(const campaign::ScenarioRun& run, const std::string& title, const std::string& what,
+                     const Getter& get, const Units& units, const Getter& reference = nullptr,
+                     const std::string& reference_label = "") {
   PlotFigure f;
   f.title = title;
   f.xlabel = "time [s]";
@@ -54,11 +55,13 @@ PlotFigure per_joint(const ScenarioRun& run, const std::string& title, const std
   return f;
 }
 
-std::string base_name(const ScenarioRun& run) { return "figures/" + run.scenario + "-" + run.controller + "-"; }
+std::string base_name(const campaign::ScenarioRun& run) {
+  return "figures/" + run.scenario + "-" + run.controller + "-";
+}
 
 }  // namespace
 
-std::vector<NamedFigure> run_figures(const ScenarioRun& run) {
+std::vector<NamedFigure> run_figures(const campaign::ScenarioRun& run) {
   std::vector<NamedFigure> out;
   const std::string who = run.controller + ", scenario " + run.scenario;
   const std::string fig = run.paper_figures.empty() ? "" : " (cf. paper Figure " + run.paper_figures.substr(0, 1) + ")";
@@ -121,7 +124,7 @@ std::vector<NamedFigure> run_figures(const ScenarioRun& run) {
   return out;
 }
 
-NamedFigure comparison_figure(const Results& r, const std::string& scenario) {
+NamedFigure comparison_figure(const campaign::Results& r, const std::string& scenario) {
   PlotFigure f;
   f.title = "Tracking errors by controller, scenario ";
   f.title += scenario;
@@ -145,16 +148,16 @@ NamedFigure comparison_figure(const Results& r, const std::string& scenario) {
   return {file, "Tracking errors of the AFSMC against the baselines (dashed: smc, ctc, the registered laws).", f};
 }
 
-std::vector<NamedFigure> certified_set_figures(const Results& r) {
+std::vector<NamedFigure> certified_set_figures(const campaign::Results& r) {
   std::vector<NamedFigure> out;
-  const EvidenceGroup* certs = r.group(groups::kCertificates);
+  const campaign::EvidenceGroup* certs = r.group(campaign::groups::kCertificates);
   const Evidence* inv = nullptr;
   if (certs)
     for (const auto& e : certs->items)
       if (e.id == "R.invariant") inv = &e;
   if (!inv || inv->verdict != Verdict::Pass || inv->strength != Strength::Certified) return out;
   auto fig = [&](const std::string& name) { return figure_or_nan(inv, name); };
-  const EvidenceGroup* entries = r.group(groups::kEntryTimes);
+  const campaign::EvidenceGroup* entries = r.group(campaign::groups::kEntryTimes);
   for (const auto& run : r.runs) {
     if (!run.under_test || run.series.empty()) continue;
     double entry = std::nan("");
@@ -207,16 +210,16 @@ std::vector<NamedFigure> certified_set_figures(const Results& r) {
   return out;
 }
 
-std::vector<NamedFigure> phase_plane_figures(const Results& r) {
+std::vector<NamedFigure> phase_plane_figures(const campaign::Results& r) {
   // Below this |e| or |s| is not drawn: a log axis has no zero, and the runs converge far below it.
   constexpr double kFloor = 1e-6;
   const auto floored = [](double v) { return std::abs(v) >= kFloor ? std::abs(v) : std::nan(""); };
-  std::vector<const ScenarioRun*> runs;
+  std::vector<const campaign::ScenarioRun*> runs;
   for (const auto& run : r.runs)
     if (run.under_test && !run.series.empty()) runs.push_back(&run);
   if (runs.empty()) return {};
-  const Evidence* inv = certified_certificate(r, "R.invariant");
-  const EvidenceGroup* entries = r.group(groups::kEntryTimes);
+  const Evidence* inv = campaign::certified_certificate(r, "R.invariant");
+  const campaign::EvidenceGroup* entries = r.group(campaign::groups::kEntryTimes);
   const auto& reg = r.study.region;
   const double lambda_hi = certify::lambda_range(r.study.controller).hi.maxCoeff();
   const auto corner = [&](const std::string& label, double e_edge, double s_edge, int color) {
@@ -238,7 +241,7 @@ std::vector<NamedFigure> phase_plane_figures(const Results& r) {
     p.ylabel = "|s_i| [rad/s or m/s] (log)";
     p.log_y = true;
     int color = 0;
-    for (const ScenarioRun* run : runs) {
+    for (const campaign::ScenarioRun* run : runs) {
       PlotSeries path, start;
       path.label = run->scenario;
       path.color = color;
@@ -283,9 +286,11 @@ std::vector<NamedFigure> phase_plane_figures(const Results& r) {
            f}};
 }
 
-std::string run_csv_file(const ScenarioRun& run) { return "data/" + run.scenario + "-" + run.controller + ".csv"; }
+std::string run_csv_file(const campaign::ScenarioRun& run) {
+  return "data/" + run.scenario + "-" + run.controller + ".csv";
+}
 
-std::string run_csv(const ScenarioRun& run, std::size_t every) {
+std::string run_csv(const campaign::ScenarioRun& run, std::size_t every) {
   std::string out = "t";
   for (const char* name : {"q", "qd", "q_des", "qd_des", "e", "s", "lambda", "tau", "f_ext"})
     for (int i = 1; i <= 3; ++i) out += std::string(",") + name + std::to_string(i);
@@ -309,9 +314,9 @@ std::string run_csv(const ScenarioRun& run, std::size_t every) {
   return out;
 }
 
-std::vector<NamedFigure> enclosure_figures(const Results& r) {
+std::vector<NamedFigure> enclosure_figures(const campaign::Results& r) {
   std::vector<NamedFigure> out;
-  for (const EnclosureSeries& e : r.enclosures) {
+  for (const campaign::EnclosureSeries& e : r.enclosures) {
     PlotFigure f;
     f.title = "Width of the validated enclosure of the run, " + r.controller + ", scenario " + e.scenario;
     f.xlabel = "time [s]";

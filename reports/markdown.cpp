@@ -4,53 +4,30 @@
 #include <filesystem>
 #include <fstream>
 
+#include "campaign/groups.hpp"
 #include "common/errors.hpp"
+#include "common/text_format.hpp"
 #include "reports/figures.hpp"
-#include "reports/groups.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
 #include "reports/results_json.hpp"
 #include "reports/svg_plot.hpp"
-#include "reports/text_format.hpp"
 #include "reports/tuning_text.hpp"
 
 namespace afsmc::reports {
 
 using namespace md;
 
-std::string section_anchor(const std::string& group_key, const std::string& case_name) {
-  if (group_key.rfind("model.", 0) == 0) return "model-structural-checks";
-  if (group_key == groups::kObligations)
-    return case_name.empty() ? "proof-obligations" : md_anchor("Obligation " + case_name);
-  if (group_key == groups::kProperties)
-    return case_name.empty() ? "property-suite" : md_anchor("Property group " + case_name);
-  if (group_key == groups::kScenarios) {
-    // case "scenario.<name>.<controller>"
-    const auto a = case_name.find('.'), b = case_name.rfind('.');
-    if (a == std::string::npos || b == a) return "closed-loop-scenarios";
-    return md_anchor("Scenario " + case_name.substr(a + 1, b - a - 1));
-  }
-  if (group_key == groups::kPropertyClaims) return "comparison-properties-not-gated";
-  if (group_key == groups::kMonteCarlo) return "monte-carlo-robustness";
-  if (group_key == groups::kClaims) return "the-papers-claims";
-  if (group_key == groups::kErrata) return groups::kErrata;
-  if (group_key == groups::kCertificates) return "certified-enclosures";
-  if (group_key == groups::kEntryTimes) return "trajectories-meet-the-certificates";
-  if (group_key == groups::kEnclosures) return "validated-enclosures-of-the-runs";
-  if (group_key == groups::kTuning) return "tuning-search";
-  return "verdict-summary";
-}
-
 namespace {
 
-std::string main_body(const Results& r, const RenderOptions& o) {
+std::string main_body(const campaign::Results& r, const campaign::RenderOptions& o) {
   using namespace sections;
   return header_section(r, o) + verdict_summary_section(r) + assumptions_section(r) + traceability_section(r) +
          claims_section(r) + errata_section(r) + k_analysis_section(r) + comparison_section(r) +
          monte_carlo_section(r) + sensitivity_section(r);
 }
 
-std::string appendix_body(const Results& r, const RenderOptions& o) {
+std::string appendix_body(const campaign::Results& r, const campaign::RenderOptions& o) {
   using namespace sections;
   return heading(1, "Stability report, appendix: the checks in detail (study " + md_escape(r.study_name) + ")") +
          "Every check behind the verdicts of [the report](stability.md), group by group. Scope and verdict of each "
@@ -97,15 +74,15 @@ std::string relink(const std::string& md, const std::string& other, const std::s
 
 }  // namespace
 
-std::string render_stability_md(const Results& r, const RenderOptions& o) {
+std::string render_stability_md(const campaign::Results& r, const campaign::RenderOptions& o) {
   return relink(main_body(r, o), appendix_body(r, o), kAppendixFile);
 }
 
-std::string render_appendix_md(const Results& r, const RenderOptions& o) {
+std::string render_appendix_md(const campaign::Results& r, const campaign::RenderOptions& o) {
   return relink(appendix_body(r, o), main_body(r, o), "stability.md");
 }
 
-std::vector<ReportFile> render_report(const Results& r, const RenderOptions& o) {
+std::vector<ReportFile> render_report(const campaign::Results& r, const campaign::RenderOptions& o) {
   std::vector<ReportFile> files;
   files.push_back({"stability.md", render_stability_md(r, o)});
   files.push_back({kAppendixFile, render_appendix_md(r, o)});
@@ -133,7 +110,7 @@ std::vector<ReportFile> render_report(const Results& r, const RenderOptions& o) 
   return files;
 }
 
-std::string render_timings_md(const Timings& t, const Results& r) {
+std::string render_timings_md(const campaign::Timings& t, const campaign::Results& r) {
   std::string s = heading(1, "Timings: study " + md_escape(r.study_name));
   s += "Wall-clock seconds per step of `afsmc report` (not deterministic; [the report](stability.md) is). The proof "
        "obligations run in a second thread beside the other steps, so the steps add up to more than the total.\n\n";
@@ -143,7 +120,8 @@ std::string render_timings_md(const Timings& t, const Results& r) {
   return s + table({"step", "seconds"}, rows);
 }
 
-void write_report(const std::string& dir, const Results& r, const Timings& t, const RenderOptions& o) {
+void write_report(const std::string& dir, const campaign::Results& r, const campaign::Timings& t,
+                  const campaign::RenderOptions& o) {
   namespace fs = std::filesystem;
   auto files = render_report(r, o);
   files.push_back({"timings.md", render_timings_md(t, r)});

@@ -2,9 +2,9 @@
 
 #include <cctype>
 
+#include "common/evidence_text.hpp"
+#include "common/text_format.hpp"
 #include "proofs/region_point.hpp"
-#include "reports/evidence_text.hpp"
-#include "reports/text_format.hpp"
 
 namespace afsmc::reports::md {
 
@@ -36,15 +36,6 @@ std::string point_short(const Evidence& e) {
   for (const auto& [name, v] : e.counterexample) {
     if (!s.empty()) s += ", ";
     s += name + " = " + fmt_vec(v);
-  }
-  return s;
-}
-
-std::string figures_text(const Evidence& e) {
-  std::string s;
-  for (const auto& [k, v] : e.figures) {
-    if (k == "points_evaluated" || k == "points_not_evaluated" || k == "points_violating") continue;
-    s += (s.empty() ? "" : ", ") + k + " = " + fmt_num(v);
   }
   return s;
 }
@@ -97,9 +88,9 @@ std::string figure_md(const NamedFigure& f) {
   return "![" + md_escape(f.caption) + "](" + f.file + ")\n\n*" + md_escape(f.caption) + "*\n\n";
 }
 
-const EvidenceGroup& group_or_empty(const Results& r, const std::string& key) {
-  static const EvidenceGroup kEmpty{};
-  const EvidenceGroup* g = r.group(key);
+const campaign::EvidenceGroup& group_or_empty(const campaign::Results& r, const std::string& key) {
+  static const campaign::EvidenceGroup kEmpty{};
+  const campaign::EvidenceGroup* g = r.group(key);
   return g ? *g : kEmpty;
 }
 

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "campaign/results.hpp"
 #include "common/evidence.hpp"
 #include "common/scalar.hpp"
 #include "reports/figures.hpp"
-#include "reports/results.hpp"
 
 namespace afsmc::reports::md {
 
@@ -18,8 +18,6 @@ std::string table(const std::vector<std::string>& head, const std::vector<std::v
 std::string heading(int level, const std::string& text);
 // Counterexample with 4 significant digits, for table cells.
 std::string point_short(const Evidence& e);
-// The evidence's named figures except the point counts, "name = value, ...".
-std::string figures_text(const Evidence& e);
 // A table of evidence with, below it, region, seed, solver statuses, exact counterexamples of what did not
 // pass, figures and notes.
 // Each non-passing evidence whose counterexample is a point of the proof region gets its replay command,
@@ -29,6 +27,6 @@ std::string evidence_block(const std::vector<Evidence>& items, const std::string
                            bool show_figures = true);
 std::string figure_md(const NamedFigure& f);
 // The group, or an empty one.
-const EvidenceGroup& group_or_empty(const Results& r, const std::string& key);
+const campaign::EvidenceGroup& group_or_empty(const campaign::Results& r, const std::string& key);
 
 }  // namespace afsmc::reports::md

@@ -3,10 +3,10 @@
 // string is printed once, in the headline; the rows say how each objective departs from it.
 #include <cmath>
 
-#include "reports/certificates_text.hpp"
+#include "common/text_format.hpp"
+#include "gate/certificates_text.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
-#include "reports/text_format.hpp"
 
 namespace afsmc::reports::sections {
 namespace {
@@ -14,16 +14,16 @@ namespace {
 using namespace md;
 
 // B's reference class (how fast q_d may move in B).
-std::string trajectory_class(const Results& r) {
-  if (!certified_certificate(r, "R.invariant")) return "R.invariant not certified";
-  const double qd_des = set_reference_speed(r);
+std::string trajectory_class(const campaign::Results& r) {
+  if (!campaign::certified_certificate(r, "R.invariant")) return "R.invariant not certified";
+  const double qd_des = campaign::set_reference_speed(r);
   if (!std::isfinite(qd_des)) return "not stated by R.invariant";
   return qd_des <= 1e-12 ? "references at rest (q_dot_des = 0)" : "|q_dot_des,i| <= " + fmt_num(qd_des);
 }
 
 }  // namespace
 
-std::string assumptions_section(const Results& r) {
+std::string assumptions_section(const campaign::Results& r) {
   const auto& s = r.study;
   const auto& R = s.region;
   const bool exact = R.parameter_deviation == 0.0 && s.controller.nominal_variant == s.plant.variant &&

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "reports/certificates_text.hpp"
-#include "reports/evidence_text.hpp"
+#include "campaign/groups.hpp"
+#include "common/evidence_text.hpp"
+#include "common/text_format.hpp"
+#include "gate/certificates_text.hpp"
 #include "reports/figures.hpp"
-#include "reports/groups.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
-#include "reports/text_format.hpp"
 
 namespace afsmc::reports::sections {
 using namespace md;
@@ -32,12 +32,12 @@ std::string method_of(const Evidence& e) {
   return "branch-and-bound";
 }
 
-bool required(const Results& r, const std::string& id) {
+bool required(const campaign::Results& r, const std::string& id) {
   const auto& ids = r.study.gate.require_certified;
   return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
-const Evidence* find(const EvidenceGroup& g, const std::string& id) {
+const Evidence* find(const campaign::EvidenceGroup& g, const std::string& id) {
   for (const auto& e : g.items)
     if (e.id == id) return &e;
   return nullptr;
@@ -51,9 +51,9 @@ std::string joint_figures(const Evidence& e, const std::string& name, int digits
   return out + "]";
 }
 
-// The validated enclosures of the scenario runs (reports/enclosures.hpp, enclose/).
-std::string enclosure_part(const Results& r) {
-  const EvidenceGroup* g = r.group(groups::kEnclosures);
+// The validated enclosures of the scenario runs (campaign/enclosures.hpp, enclose/).
+std::string enclosure_part(const campaign::Results& r) {
+  const campaign::EvidenceGroup* g = r.group(campaign::groups::kEnclosures);
   if (!g || g->items.empty()) return "";
   std::string s = heading(3, "Validated enclosures of the runs");
   s += "Each scenario's run of the controller under test, from its initial state with its own disturbance signal, "
@@ -84,7 +84,7 @@ std::string enclosure_part(const Results& r) {
 }
 
 // R.reaching, R.invariant, R.settling, R.sampled (certify/reaching.hpp) and the scenarios' entry times.
-std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
+std::string trajectory_part(const campaign::Results& r, const campaign::EvidenceGroup& g) {
   const Evidence* reach = find(g, "R.reaching");
   const Evidence* inv = find(g, "R.invariant");
   const Evidence* settle = find(g, "R.settling");
@@ -99,18 +99,18 @@ std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
        "simulations run. All for references in the class the certificate states (method: certify/REACHING.md).\n\n";
   std::vector<std::vector<std::string>> rows;
   if (reach)
-    rows.push_back({md_code(reach->id), md_escape(certificate_outcome(*reach)),
+    rows.push_back({md_code(reach->id), md_escape(gate::certificate_outcome(*reach)),
                     md_escape("η proven ≥ " + joint_figures(*reach, "eta_proven") + ", attained " +
                               joint_figures(*reach, "eta_attained"))});
   if (inv)
     rows.push_back(
-        {md_code(inv->id), md_escape(certificate_outcome(*inv)),
+        {md_code(inv->id), md_escape(gate::certificate_outcome(*inv)),
          md_escape("scale " + fmt_num(figure_or_nan(inv, "scale"), 5) + ": ε = " + joint_figures(*inv, "epsilon") +
                    ", σ = " + joint_figures(*inv, "sigma") + ", |ė| ≤ " + joint_figures(*inv, "edot_max") +
                    ", references with |q̇_d| ≤ " + joint_figures(*inv, "qd_des_max"))});
   if (settle)
     rows.push_back(
-        {md_code(settle->id), md_escape(certificate_outcome(*settle)),
+        {md_code(settle->id), md_escape(gate::certificate_outcome(*settle)),
          md_escape("from a start in B: s reaches the boundary layer within " +
                    fmt_num(figure_or_nan(settle, "reaching_time_bound"), 4) + " s; |e_i| ≤ " +
                    joint_figures(*settle, "band") + " within " +
@@ -123,10 +123,10 @@ std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
     if (sampled->figures.count("ts_max_checked"))
       f += "; largest Ts shown: " + fmt_num(1e3 * figure_or_nan(sampled, "ts_max_checked"), 4) +
            " ms (linear estimate " + fmt_num(1e3 * figure_or_nan(sampled, "ts_max_estimate"), 4) + " ms)";
-    rows.push_back({md_code(sampled->id), md_escape(certificate_outcome(*sampled)), md_escape(f)});
+    rows.push_back({md_code(sampled->id), md_escape(gate::certificate_outcome(*sampled)), md_escape(f)});
   }
   s += table({"certificate", "result", "figures"}, rows);
-  if (const EvidenceGroup* entry = r.group(groups::kEntryTimes)) {
+  if (const campaign::EvidenceGroup* entry = r.group(campaign::groups::kEntryTimes)) {
     std::vector<std::vector<std::string>> er;
     for (const auto& e : entry->items)
       er.push_back({md_code(e.id), verdict_md(e.verdict), to_string(e.strength),
@@ -142,9 +142,9 @@ std::string trajectory_part(const Results& r, const EvidenceGroup& g) {
 
 }  // namespace
 
-std::string certificates_section(const Results& r) {
+std::string certificates_section(const campaign::Results& r) {
   std::string s = heading(2, "Certified enclosures");
-  const CertificateStatus st = certificate_status(r);
+  const campaign::CertificateStatus st = campaign::certificate_status(r);
   const auto& c = r.study.certify;
   std::string req;
   for (const auto& id : r.study.gate.require_certified) req.append(req.empty() ? "" : ", ").append(md_code(id));
@@ -171,7 +171,7 @@ std::string certificates_section(const Results& r) {
     return s + "Certificates: " + st.not_run_reason +
            ". Every verdict of this report is then searched, "
            "sampled or simulated.\n\n";
-  const EvidenceGroup& g = *r.group(groups::kCertificates);
+  const campaign::EvidenceGroup& g = *r.group(campaign::groups::kCertificates);
   std::vector<std::vector<std::string>> brackets, conditions;
   for (const auto& e : g.items) {
     const std::string gate = required(r, e.id) ? "required" : "—";
@@ -182,10 +182,10 @@ std::string certificates_section(const Results& r) {
            num(figure_or_nan(&e, "attained")),
            num(figure_or_nan(&e, lower ? "proven_lower" : "proven_upper")) + (lower ? " (lower)" : " (upper)"),
            fmt_num(100.0 * figure_or_nan(&e, "relative_width"), 3) + " %", std::to_string(e.samples),
-           md_escape(certificate_outcome(e)), gate});
+           md_escape(gate::certificate_outcome(e)), gate});
     } else {
       const double f = figure_or_nan(&e, "proven_fraction");
-      conditions.push_back({md_code(e.id), md_escape(e.claim), method_of(e), md_escape(certificate_outcome(e)),
+      conditions.push_back({md_code(e.id), md_escape(e.claim), method_of(e), md_escape(gate::certificate_outcome(e)),
                             std::isnan(f) ? "—" : fmt_num(100.0 * f, 4) + " %", num(figure_or_nan(&e, "proven_upper")),
                             num(figure_or_nan(&e, "attained")), std::to_string(e.samples), gate});
     }

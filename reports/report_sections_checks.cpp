@@ -2,18 +2,18 @@
 #include <cctype>
 #include <cmath>
 
+#include "campaign/groups.hpp"
+#include "common/evidence_text.hpp"
+#include "common/text_format.hpp"
 #include "control/trajectory.hpp"
+#include "gate/certificates_text.hpp"
+#include "gate/gate.hpp"
+#include "gate/scope.hpp"
 #include "model/structural_checks.hpp"
-#include "reports/certificates_text.hpp"
 #include "reports/errata.hpp"
-#include "reports/evidence_text.hpp"
 #include "reports/figures.hpp"
-#include "reports/gate.hpp"
-#include "reports/groups.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
-#include "reports/scope.hpp"
-#include "reports/text_format.hpp"
 #include "reports/traceability.hpp"
 
 namespace afsmc::reports::sections {
@@ -23,19 +23,19 @@ using namespace md;
 namespace {
 
 // How a group is judged, as a label after its title.
-std::string gating_label(const EvidenceGroup& g) {
+std::string gating_label(const campaign::EvidenceGroup& g) {
   if (g.gating) return "";
-  if (g.key == groups::kCertificates) return " (full gate: the required and the decided ones)";
-  return about_the_study(g) ? " (the study's region, not gated)" : " (not gated)";
+  if (g.key == campaign::groups::kCertificates) return " (full gate: the required and the decided ones)";
+  return gate::about_the_study(g) ? " (the study's region, not gated)" : " (not gated)";
 }
 
 // "Plant model: 6 PASS; Reference ...: 4 FAIL (`a`, `b`), 2 INCONCLUSIVE (`c`)" for the evidence of one row.
-std::string checks_by_group(const std::vector<std::pair<const EvidenceGroup*, const Evidence*>>& ev) {
+std::string checks_by_group(const std::vector<std::pair<const campaign::EvidenceGroup*, const Evidence*>>& ev) {
   std::string out;
-  std::vector<const EvidenceGroup*> groups;
+  std::vector<const campaign::EvidenceGroup*> groups;
   for (const auto& [g, e] : ev)
     if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
-  for (const EvidenceGroup* g : groups) {
+  for (const campaign::EvidenceGroup* g : groups) {
     std::string part = md_escape(g->title) + gating_label(*g) + ":";
     for (Verdict v : {Verdict::Fail, Verdict::Inconclusive, Verdict::Pass}) {
       std::string ids;
@@ -74,7 +74,7 @@ std::string shell_word(const std::string& w) {
 
 // The command that replays one property of the suite with its seed and case count (as `afsmc check` prints
 // it: the property's own seed is derived from the base seed and its id, so --only replays it exactly).
-std::string replay_command(const Results& r, const Evidence& e) {
+std::string replay_command(const campaign::Results& r, const Evidence& e) {
   const std::string config =
       r.repro.config_source.rfind("built-in default", 0) == 0 ? "" : " --config " + shell_word(r.repro.config_source);
   return "afsmc check" + config + " --seed " + std::to_string(r.study.properties.seed) + " --cases " +
@@ -82,11 +82,11 @@ std::string replay_command(const Results& r, const Evidence& e) {
 }
 
 // The property evidence of one layer ("P.fuzzy"), in suite order.
-std::vector<Evidence> property_layer(const Results& r, const std::string& layer) {
+std::vector<Evidence> property_layer(const campaign::Results& r, const std::string& layer) {
   std::vector<Evidence> out;
-  if (const EvidenceGroup* g = r.group(groups::kProperties))
+  if (const campaign::EvidenceGroup* g = r.group(campaign::groups::kProperties))
     for (const auto& e : g->items)
-      if (case_name(groups::kProperties, e.id) == layer) out.push_back(e);
+      if (gate::case_name(campaign::groups::kProperties, e.id) == layer) out.push_back(e);
   return out;
 }
 
@@ -99,7 +99,7 @@ struct RefutedStatements {
   int traced = 0, refuted = 0;
   std::vector<std::pair<FaultKind, RefutedStatement>> rows;  // most serious kind first, then in paper order
 };
-RefutedStatements refuted_statements(const Results& r) {
+RefutedStatements refuted_statements(const campaign::Results& r) {
   RefutedStatements out;
   for (const auto& row : trace(r)) {
     ++out.traced;
@@ -132,10 +132,10 @@ std::string paper_answer(const RefutedStatements& rs) {
 }
 
 // The scenario runs whose gated requirements the enclosures certified, as `a`, `b` (empty: none).
-std::string certified_runs(const Results& r) {
+std::string certified_runs(const campaign::Results& r) {
   const std::string prefix = "enclose.", suffix = ".requirements";
   std::string out;
-  if (const EvidenceGroup* g = r.group(groups::kEnclosures))
+  if (const campaign::EvidenceGroup* g = r.group(campaign::groups::kEnclosures))
     for (const auto& e : g->items)
       if (e.verdict == Verdict::Pass && e.id.size() > prefix.size() + suffix.size() &&
           e.id.compare(e.id.size() - suffix.size(), suffix.size(), suffix) == 0)
@@ -144,9 +144,9 @@ std::string certified_runs(const Results& r) {
   return out;
 }
 // The scenario runs whose enclosure meets B, certified (entry_times, upgraded by reports/enclosures.cpp).
-std::string runs_meeting_set(const Results& r) {
+std::string runs_meeting_set(const campaign::Results& r) {
   std::string out;
-  if (const EvidenceGroup* g = r.group(groups::kEntryTimes))
+  if (const campaign::EvidenceGroup* g = r.group(campaign::groups::kEntryTimes))
     for (const auto& e : g->items)
       if (e.verdict == Verdict::Pass && e.strength == Strength::Certified)
         out += (out.empty() ? "" : ", ") + md_code(e.id.substr(std::string("entry.").size()));
@@ -155,10 +155,10 @@ std::string runs_meeting_set(const Results& r) {
 
 // What the headline's verdict does not cover, in bold beside it: how far outside the region the paper's runs
 // go, and the reference class of the trajectory certificates (R.*: B's class, figures qd_des_max.jointN).
-std::string scope_warning(const Results& r) {
+std::string scope_warning(const campaign::Results& r) {
   std::string s;
   double worst = 0.0;
-  for (const auto& t : trajectories_in_region(r))
+  for (const auto& t : gate::trajectories_in_region(r))
     if (t.ran)
       for (double x : t.max_e_over_bound) worst = std::max(worst, x);
   if (worst > 1.0)
@@ -167,7 +167,7 @@ std::string scope_warning(const Results& r) {
          md_escape(
              ": the region is the study's choice, not the paper's scope, and the runs are covered only "
              "from the time they enter it (table below).");
-  const double qd_des = set_reference_speed(r);
+  const double qd_des = campaign::set_reference_speed(r);
   if (std::isfinite(qd_des))
     s += qd_des <= 1e-12
              ? " **The trajectory certificates (R.\\*) hold for references at rest only**" +
@@ -182,16 +182,16 @@ std::string scope_warning(const Results& r) {
 
 }  // namespace
 
-std::string headline(const Results& r) {
-  const Verdict v = gate_verdict(r);
-  const Strength strength = argument_strength(r);
+std::string headline(const campaign::Results& r) {
+  const Verdict v = gate::gate_verdict(r);
+  const Strength strength = gate::argument_strength(r);
   const bool certified = strength == Strength::Certified;
-  const bool corrected = argument_certified_corrected(r);
+  const bool corrected = gate::argument_certified_corrected(r);
   std::string s = "**Overall verdict: " + std::string(to_string(v)) + "** (" +
                   (corrected   ? "stability argument certified in its corrected form, eqs. (9') and (10')"
                    : certified ? "stability argument certified"
                                : "searched, not certified") +
-                  ") over the region " + md_escape(region_line(r.study)) + "." + scope_warning(r) + "\n\n";
+                  ") over the region " + md_escape(gate::region_line(r.study)) + "." + scope_warning(r) + "\n\n";
   if (corrected)
     s += "**Robust scope**: the decrease of V is certified for the region's disturbance and model error (above) by "
          "the corrected theorem (control/DERIVATION.md step 9: the force bound C.O9.force, (9'), (10')), which "
@@ -199,9 +199,10 @@ std::string headline(const Results& r) {
          "(9) has neither term and fails there (an erratum).\n\n";
   s += "**This controller** (" + md_code(r.controller) + "): the gate's verdict on the study's own checks: " +
        std::string(v == Verdict::Pass ? "every gating check holds on that region" : "some gating check does not hold") +
-       (own_argument(r) ? std::string(" — the controller's own stability argument (O5-O7, OA: docs/controllers.md) ")
-                        : std::string(" — the stability argument (O5-O10) ")) +
-       (certified && own_argument(r)
+       (gate::own_argument(r)
+            ? std::string(" — the controller's own stability argument (O5-O7, OA: docs/controllers.md) ")
+            : std::string(" — the stability argument (O5-O10) ")) +
+       (certified && gate::own_argument(r)
             ? std::string("certified by sound interval enclosures (positive definiteness and the decrease of V "
                           "outside the boundary layer; its identities O6, O7, OA.vdot checked pointwise)")
         : certified ? std::string("certified by sound interval enclosures (its conditions: positive definiteness, ") +
@@ -212,14 +213,14 @@ std::string headline(const Results& r) {
        (certified_runs(r).empty() ? std::string()
                                   : " and, for " + certified_runs(r) +
                                         ", by a validated enclosure of the run that certifies its requirements") +
-       ". " + certificates_sentence(r) + " It is not a verdict on the paper:\n\n";
+       ". " + gate::certificates_sentence(r) + " It is not a verdict on the paper:\n\n";
   s += paper_answer(refuted_statements(r));
   for (const auto& f : phase_plane_figures(r))  // one paragraph: the picture and its caption
     s += "![" + md_escape(f.figure.title) + "](" + f.file + ")\n*" + md_escape(f.caption) + "*\n\n";
   // A region smaller than where the paper's runs go must say so here.
   std::vector<std::vector<std::string>> rows;
   bool outside = false;
-  for (const auto& t : trajectories_in_region(r)) {
+  for (const auto& t : gate::trajectories_in_region(r)) {
     if (!t.ran) continue;
     outside |= !t.starts_inside;
     double worst = 0.0;
@@ -249,7 +250,7 @@ std::string headline(const Results& r) {
   return s;
 }
 
-std::string header_section(const Results& r, const RenderOptions& o) {
+std::string header_section(const campaign::Results& r, const campaign::RenderOptions& o) {
   std::string s = heading(1, "Stability report: study " + md_escape(r.study_name));
   if (!o.header_note.empty()) s += "> " + o.header_note + "\n\n";
   if (!r.study_description.empty()) s += md_escape(r.study_description) + "\n\n";
@@ -275,7 +276,7 @@ std::string header_section(const Results& r, const RenderOptions& o) {
   return s;
 }
 
-std::string verdict_summary_section(const Results& r) {
+std::string verdict_summary_section(const campaign::Results& r) {
   std::string s = heading(2, "Verdict summary");
   s += "One row per gating check group (the gate's test cases): model checks, fuzzy tuner checks, each proof "
        "obligation, each property group, each scenario of the controller under test and the Monte Carlo campaign. "
@@ -283,16 +284,16 @@ std::string verdict_summary_section(const Results& r) {
        "no violation), *sampled* (random points), *simulated* (closed-loop runs), *identity* (an identity checked "
        "pointwise to a tolerance), *fact* (arithmetic on the configuration).\n\n";
   std::vector<std::vector<std::string>> rows;
-  for (const auto& c : gate_cases(r))
+  for (const auto& c : gate::gate_cases(r))
     rows.push_back({md_escape(c.suite), md_code(c.name), verdict_md(c.verdict), md_escape(c.strength),
                     md_escape(c.scope), md_escape(c.figure), c.anchor.empty() ? "" : link("section", c.anchor)});
   s += table({"group", "case", "verdict", "strength", "scope", "key figure", "see"}, rows);
   std::vector<std::vector<std::string>> info, study;
   for (const auto& g : r.groups)
     if (!g.gating)
-      (about_the_study(g) ? study : info)
-          .push_back({md_escape(g.title), verdict_md(overall(g.items)), md_escape(strengths_text(g.items)),
-                      std::to_string(g.items.size()), link("section", section_anchor(g.key, ""))});
+      (gate::about_the_study(g) ? study : info)
+          .push_back({md_escape(g.title), verdict_md(overall(g.items)), md_escape(gate::strengths_text(g.items)),
+                      std::to_string(g.items.size()), link("section", campaign::groups::section_anchor(g.key, ""))});
   if (!study.empty()) {
     s += "Reported on the study's region, not gated as groups (the full gate's cases above include every required "
          "certificate and every decided one):\n\n";
@@ -305,7 +306,7 @@ std::string verdict_summary_section(const Results& r) {
   return s;
 }
 
-std::string traceability_section(const Results& r) {
+std::string traceability_section(const campaign::Results& r) {
   std::string s = heading(2, "Traceability");
   s += "Each equation, Figure 2 and each claim of Sections 4-5. Two verdicts per row, never merged: **the paper's "
        "statement**, judged on the scope the paper states (its errata and claims, decided by fixed experiments "
@@ -327,7 +328,7 @@ std::string traceability_section(const Results& r) {
     if (!j.statement_reason.empty()) statement += " (" + md_escape(j.statement_reason) + ")";
     std::string study = "not checked";
     if (j.study_checked)
-      study = verdict_md(j.study) + " on the study's scope; " + md_escape(strengths_text(j.study_evidence));
+      study = verdict_md(j.study) + " on the study's scope; " + md_escape(gate::strengths_text(j.study_evidence));
     std::string deciding;
     if (j.deciding) deciding = md_escape(j.deciding->id + ": " + key_figure(*j.deciding));
     else if (j.study_worst) deciding = md_escape(j.study_worst->id + ": " + key_figure(*j.study_worst));
@@ -340,7 +341,7 @@ std::string traceability_section(const Results& r) {
   return s;
 }
 
-std::string claims_section(const Results& r) {
+std::string claims_section(const campaign::Results& r) {
   std::string s = heading(2, "The paper's claims");
   const auto& ctl = r.study.controller;
   s += "Each claim of Sections 3-5 against what the suite measured. Claims are judged on the AFSMC runs (the "
@@ -359,7 +360,7 @@ std::string claims_section(const Results& r) {
        " s. A claim that fails here may hold at "
        "another choice; one that holds here may fail at another.\n\n";
   std::vector<std::vector<std::string>> rows;
-  for (const auto& e : group_or_empty(r, groups::kClaims).items) {
+  for (const auto& e : group_or_empty(r, campaign::groups::kClaims).items) {
     std::string found = key_figure(e);
     const std::string f = figures_text(e);
     if (!f.empty()) found += "; " + f;
@@ -371,12 +372,12 @@ std::string claims_section(const Results& r) {
                     enclosed ? "certified (enclosure)" : to_string(e.strength), md_escape(found)});
   }
   s += table({"claim", "where", "holds?", "strength", "what the suite found"}, rows);
-  for (const auto& e : group_or_empty(r, groups::kClaims).items)
+  for (const auto& e : group_or_empty(r, campaign::groups::kClaims).items)
     for (const auto& n : e.notes) s += "- " + md_code(e.id) + ": " + md_escape(n) + "\n";
   return s + "\n";
 }
 
-std::string errata_section(const Results& r) {
+std::string errata_section(const campaign::Results& r) {
   std::string s = heading(2, "Errata");
   s += "Where the printed paper and the derived or consistent form differ, each decided by its own fixed "
        "experiment on the scope of the paper's statement (the model workspace for eq. (2), the paper's own "
@@ -390,11 +391,11 @@ std::string errata_section(const Results& r) {
                     std::string("**") + to_string(f.status) + "**", f.finding});
   s += table({"where", "printed", "derived / right", "status", "deciding evidence"}, rows);
   s += "The experiments behind the errata (fixed by the suite, not by the study's region):\n\n";
-  s += evidence_block(group_or_empty(r, groups::kErrata).items, r.repro.config_source);
+  s += evidence_block(group_or_empty(r, campaign::groups::kErrata).items, r.repro.config_source);
   return s;
 }
 
-std::string model_section(const Results& r) {
+std::string model_section(const campaign::Results& r) {
   std::string s = heading(2, "Model structural checks");
   s += "Structural identities over a (q, q_dot) box: its 64 corners, then seeded uniform points. The plant and "
        "the nominal model are gated, over the region's box; the two reference models decide the errata of eq. (2), "
@@ -403,7 +404,7 @@ std::string model_section(const Results& r) {
        "), since an erratum about an "
        "equation is decided where the equation is meant to hold.\n\n";
   // The nominal model's checks, when they found exactly what the plant's did (the same model), are not repeated.
-  const auto same_results = [](const EvidenceGroup& a, const EvidenceGroup& b) {
+  const auto same_results = [](const campaign::EvidenceGroup& a, const campaign::EvidenceGroup& b) {
     if (a.items.size() != b.items.size()) return false;
     for (std::size_t i = 0; i < a.items.size(); ++i)
       if (a.items[i].id != b.items[i].id || a.items[i].verdict != b.items[i].verdict ||
@@ -411,13 +412,13 @@ std::string model_section(const Results& r) {
         return false;
     return true;
   };
-  const EvidenceGroup* plant = r.group(groups::kModelPlant);
-  for (const char* key :
-       {groups::kModelPlant, groups::kModelNominal, groups::kPrintedReference, groups::kLagrangianReference}) {
-    const EvidenceGroup* g = r.group(key);
+  const campaign::EvidenceGroup* plant = r.group(campaign::groups::kModelPlant);
+  for (const char* key : {campaign::groups::kModelPlant, campaign::groups::kModelNominal,
+                          campaign::groups::kPrintedReference, campaign::groups::kLagrangianReference}) {
+    const campaign::EvidenceGroup* g = r.group(key);
     if (!g) continue;
     s += heading(3, md_escape(g->title) + (g->gating ? "" : " (not gated)"));
-    if (g != plant && plant && std::string(key) == groups::kModelNominal && same_results(*plant, *g))
+    if (g != plant && plant && std::string(key) == campaign::groups::kModelNominal && same_results(*plant, *g))
       s += "The same checks as the plant's, with the same verdicts and worst values (the nominal model is the "
            "plant's): see above.\n\n";
     else s += evidence_block(g->items, r.repro.config_source);
@@ -425,7 +426,7 @@ std::string model_section(const Results& r) {
   return s;
 }
 
-std::string fuzzy_section(const Results& r) {
+std::string fuzzy_section(const campaign::Results& r) {
   std::string s = heading(2, "Fuzzy tuner checks");
   const auto items = property_layer(r, "P.fuzzy");
   if (items.empty()) return s + "The fuzzy tuner checks (property layer P.fuzzy) did not run.\n\n";
@@ -440,21 +441,21 @@ std::string fuzzy_section(const Results& r) {
   return s + ".\n\n";
 }
 
-std::string obligations_section(const Results& r) {
+std::string obligations_section(const campaign::Results& r) {
   std::string s = heading(2, "Proof obligations");
-  const EvidenceGroup* g = r.group(groups::kObligations);
+  const campaign::EvidenceGroup* g = r.group(campaign::groups::kObligations);
   if (!g) return s + "The proof obligations did not run.\n\n";
   s += "The stability argument of eqs. (5)-(10), step by step; worst cases by Ipopt multi-start searches (every "
        "optimum re-evaluated in double) against random sampling with the same budget.\n\n";
   std::vector<std::string> names;
   for (const auto& e : g->items) {
-    const std::string n = case_name(groups::kObligations, e.id);
+    const std::string n = gate::case_name(campaign::groups::kObligations, e.id);
     if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
   }
   for (const auto& n : names) {
     std::vector<Evidence> items;
     for (const auto& e : g->items)
-      if (case_name(groups::kObligations, e.id) == n) items.push_back(e);
+      if (gate::case_name(campaign::groups::kObligations, e.id) == n) items.push_back(e);
     s += heading(3, "Obligation " + n);
     s += "Covers " + md_escape(items.front().equation) + ". Verdict " + verdict_md(overall(items)) + ".\n\n";
     s += evidence_block(items, r.repro.config_source);
@@ -462,8 +463,11 @@ std::string obligations_section(const Results& r) {
   return s;
 }
 
-std::string k_analysis_section(const Results& r) {
-  std::string s = heading(2, "K analysis");
+namespace {
+
+// The gains and the region (10) is asked over, and the scenarios that start outside it.
+std::string k_region_text(const campaign::Results& r) {
+  std::string s;
   const auto& sw = r.study.controller.switching;
   const auto& R = r.study.region;
   s += "Gain condition (10) against the configured switching gains K = " + fmt_vec3(sw.K) + " (" +
@@ -479,11 +483,19 @@ std::string k_analysis_section(const Results& r) {
            ", outside the region: its runs show behaviour there, they are not covered by the proof.\n\n";
     }
   }
+  return s;
+}
+
+// What (9)-(10) need of K and what the configured K covers; "" when O10 did not run.
+std::string k_figures_table(const campaign::Results& r) {
+  const auto& sw = r.study.controller.switching;
+  const auto& R = r.study.region;
+  std::string s;
   const Evidence* adequacy = r.find("O10.adequacy");
   const Evidence* scale = r.find("O10.gain_scale");
   const Evidence* soundness = r.find("O10.soundness");
   const Evidence* decrease = r.find("O10.decrease");
-  if (!adequacy && !scale) return s + "Obligation O10 did not run: no K analysis.\n\n";
+  if (!adequacy && !scale) return "";
   const Evidence* any = adequacy ? adequacy : scale;
   const double c = figure_or_nan(scale, "sufficient_gain_scale");
   const double rho = figure_or_nan(adequacy, "covered_error_scale");
@@ -527,33 +539,48 @@ std::string k_analysis_section(const Results& r) {
     if (e)
       for (const auto& n : e->notes) s += "- " + md_code(e->id) + ": " + md_escape(n) + "\n";
   s += "\n";
-  if (const Evidence* ks = r.find("errata.k_scaling")) {
-    s += "beta2 = sup |lambda_dot| grows with K (lambda_dot depends on e_dd, which K sw(s) drives), so a larger K "
-         "raises the right-hand side of (10) too: their ratio tends to a constant, and whether (10) holds for large K "
-         "depends on the region's |e|, not on K. Sampled over the study's region (" +
-         std::to_string(ks->samples) +
-         " evaluations, the same points for every scale: lower bounds of the sups), with (10) at the region's corner "
-         "|e_i| = e_max,i, s_i = e_dot_max,i + lambda_max e_max,i (|s| = " +
-         fmt_num(figure_or_nan(ks, "corner_norm_s")) + ", |e| = " + fmt_num(figure_or_nan(ks, "corner_norm_e")) +
-         "):\n\n";
-    std::vector<std::vector<std::string>> krows;
-    for (const char* tag : {"x1", "x10", "x100"}) {
-      const double b2 = figure_or_nan(ks, std::string("beta2_K") + tag);
-      const double lhs = figure_or_nan(ks, std::string("lhs10_corner_K") + tag);
-      const double rhs = figure_or_nan(ks, std::string("rhs10_corner_K") + tag);
-      krows.push_back({std::string(tag).substr(1) + " K", fmt_num(b2), fmt_num(lhs), fmt_num(rhs),
-                       std::isfinite(lhs) && std::isfinite(rhs) ? (lhs > rhs ? "holds" : "fails") : "n/a"});
-    }
-    s += table({"gain", "beta2 [1/s^2]", md_escape("LHS(10) = sum K_i s_i sw(s_i) [W]"),
-                md_escape("RHS(10) = beta2 mu |s||e| + 1/2 beta1 |s|^2 [W]"), "(10) at the corner"},
-               krows);
-  }
   return s;
 }
 
-std::string properties_section(const Results& r) {
+// Why a larger K does not settle (10): beta2 grows with it (errata.k_scaling); "" without that experiment.
+std::string k_scaling_text(const campaign::Results& r) {
+  const Evidence* ks = r.find("errata.k_scaling");
+  if (!ks) return "";
+  std::string s;
+  s += "beta2 = sup |lambda_dot| grows with K (lambda_dot depends on e_dd, which K sw(s) drives), so a larger K "
+       "raises the right-hand side of (10) too: their ratio tends to a constant, and whether (10) holds for large K "
+       "depends on the region's |e|, not on K. Sampled over the study's region (" +
+       std::to_string(ks->samples) +
+       " evaluations, the same points for every scale: lower bounds of the sups), with (10) at the region's corner "
+       "|e_i| = e_max,i, s_i = e_dot_max,i + lambda_max e_max,i (|s| = " +
+       fmt_num(figure_or_nan(ks, "corner_norm_s")) + ", |e| = " + fmt_num(figure_or_nan(ks, "corner_norm_e")) +
+       "):\n\n";
+  std::vector<std::vector<std::string>> krows;
+  for (const char* tag : {"x1", "x10", "x100"}) {
+    const double b2 = figure_or_nan(ks, std::string("beta2_K") + tag);
+    const double lhs = figure_or_nan(ks, std::string("lhs10_corner_K") + tag);
+    const double rhs = figure_or_nan(ks, std::string("rhs10_corner_K") + tag);
+    krows.push_back({std::string(tag).substr(1) + " K", fmt_num(b2), fmt_num(lhs), fmt_num(rhs),
+                     std::isfinite(lhs) && std::isfinite(rhs) ? (lhs > rhs ? "holds" : "fails") : "n/a"});
+  }
+  s += table({"gain", "beta2 [1/s^2]", md_escape("LHS(10) = sum K_i s_i sw(s_i) [W]"),
+              md_escape("RHS(10) = beta2 mu |s||e| + 1/2 beta1 |s|^2 [W]"), "(10) at the corner"},
+             krows);
+  return s;
+}
+
+}  // namespace
+
+std::string k_analysis_section(const campaign::Results& r) {
+  std::string s = heading(2, "K analysis") + k_region_text(r);
+  const std::string figures = k_figures_table(r);
+  if (figures.empty()) return s + "Obligation O10 did not run: no K analysis.\n\n";
+  return s + figures + k_scaling_text(r);
+}
+
+std::string properties_section(const campaign::Results& r) {
   std::string s = heading(2, "Property suite");
-  const EvidenceGroup* g = r.group(groups::kProperties);
+  const campaign::EvidenceGroup* g = r.group(campaign::groups::kProperties);
   if (!g) return s + "The property suite did not run.\n\n";
   s += "rapidcheck properties over random states, trajectories, disturbances and parameter deviations within the "
        "region: " +
@@ -563,7 +590,7 @@ std::string properties_section(const Results& r) {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> layers;
   for (const auto& e : g->items) {
-    const std::string layer = case_name(groups::kProperties, e.id);
+    const std::string layer = gate::case_name(campaign::groups::kProperties, e.id);
     if (std::find(layers.begin(), layers.end(), layer) == layers.end()) layers.push_back(layer);
   }
   for (const auto& layer : layers) {
@@ -573,8 +600,9 @@ std::string properties_section(const Results& r) {
       failed += e.verdict != Verdict::Pass;
       cases += e.samples;
     }
-    rows.push_back({link(layer, section_anchor(groups::kProperties, layer)), std::to_string(items.size()),
-                    std::to_string(cases), std::to_string(failed), verdict_md(overall(items))});
+    rows.push_back({link(layer, campaign::groups::section_anchor(campaign::groups::kProperties, layer)),
+                    std::to_string(items.size()), std::to_string(cases), std::to_string(failed),
+                    verdict_md(overall(items))});
   }
   s += table({"group", "properties", "cases evaluated", "not passing", "verdict"}, rows);
   for (const auto& layer : layers) {
@@ -586,7 +614,7 @@ std::string properties_section(const Results& r) {
       s += "Replay " + md_code(e.id) + ": " + md_code(replay_command(r, e)) + "\n\n";
     }
   }
-  if (const EvidenceGroup* c = r.group(groups::kPropertyClaims); c && !c->items.empty()) {
+  if (const campaign::EvidenceGroup* c = r.group(campaign::groups::kPropertyClaims); c && !c->items.empty()) {
     s += heading(3, "Comparison properties (not gated)");
     s += "The paper's performance claims of Section 5 as properties on equal terms: reported with their verdict, "
          "not part of the gate (a controller may be stable without beating computed torque).\n\n";

@@ -2,13 +2,13 @@
 #include <cmath>
 #include <map>
 
+#include "campaign/groups.hpp"
+#include "common/text_format.hpp"
 #include "control/law_registry.hpp"
-#include "reports/collect.hpp"
+#include "control/validate.hpp"
 #include "reports/figures.hpp"
-#include "reports/groups.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
-#include "reports/text_format.hpp"
 
 namespace afsmc::reports::sections {
 
@@ -35,7 +35,7 @@ std::string unit_of(const std::string& metric) {
   return it == units.end() ? "" : " " + it->second;
 }
 
-std::string metrics_table(const ScenarioRun& run) {
+std::string metrics_table(const campaign::ScenarioRun& run) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& f : sim::joint_metric_fields()) {
     std::vector<std::string> row{md_escape(f.name + unit_of(f.name))};
@@ -47,13 +47,13 @@ std::string metrics_table(const ScenarioRun& run) {
 
 }  // namespace
 
-std::string scenarios_section(const Results& r, const RenderOptions& o) {
+std::string scenarios_section(const campaign::Results& r, const campaign::RenderOptions& o) {
   std::string s = heading(2, "Closed-loop scenarios");
   s += "Each scenario of the study under the controller under test (" + md_code(r.controller) + "), simulated by " +
        (r.study.integrator.method == sim::Method::Rk4
             ? "fixed-step RK4 (" + std::to_string(r.study.integrator.rk4_substeps) + " step(s) per sample)"
             : std::string("CVODE")) +
-       (r.group(groups::kEnclosures)
+       (r.group(campaign::groups::kEnclosures)
             ? " and enclosed (section " + link("Validated enclosures of the runs", "validated-enclosures-of-the-runs") +
                   ")"
             : std::string()) +
@@ -63,7 +63,7 @@ std::string scenarios_section(const Results& r, const RenderOptions& o) {
        "-th sample (and the last) of each run; `afsmc simulate --csv` writes every sample. The SVG figures are drawn "
        "by afsmc itself (reports/svg_plot.hpp, no plotting program), so they are always there.\n\n";
   for (const auto& sc : r.study.scenarios) {
-    const ScenarioRun* run = nullptr;
+    const campaign::ScenarioRun* run = nullptr;
     for (const auto& x : r.runs)
       if (x.scenario == sc.name && x.under_test) run = &x;
     s += heading(3, "Scenario " + sc.name);
@@ -89,7 +89,7 @@ std::string registered_baselines_text(const control::ControllerConfig& c) {
   std::string s;
   for (control::ControllerKind k : control::registered_baselines()) {
     const control::LawTraits* t = control::law_traits(k);
-    if (const std::optional<std::string> why = baseline_refused(c, k)) {
+    if (const std::optional<std::string> why = control::baseline_refused(c, k)) {
       s += std::string(" (") + md_code(t->name) + " not compared: " + *why + ")";
       continue;
     }
@@ -99,8 +99,8 @@ std::string registered_baselines_text(const control::ControllerConfig& c) {
   return s;
 }
 
-// The paired comparison over the Monte Carlo draws (reports/monte_carlo_comparison.hpp).
-std::string monte_carlo_comparison_text(const Results& r) {
+// The paired comparison over the Monte Carlo draws (campaign/monte_carlo_comparison.hpp).
+std::string monte_carlo_comparison_text(const campaign::Results& r) {
   if (r.monte_carlo_comparison.empty()) return "";
   const auto& mc = r.study.monte_carlo;
   std::string s = "Over the Monte Carlo campaign: " + std::to_string(mc.runs) + " runs of " + md_code(mc.scenario) +
@@ -112,7 +112,7 @@ std::string monte_carlo_comparison_text(const Results& r) {
                   "confidence interval of the mean (1.96 s / sqrt(n)), and the runs where the controller under "
                   "test's IAE is the lower:\n\n";
   std::vector<std::vector<std::string>> rows;
-  for (const MonteCarloComparison& c : r.monte_carlo_comparison) {
+  for (const campaign::MonteCarloComparison& c : r.monte_carlo_comparison) {
     std::string diff, wins, means;
     for (std::size_t i = 0; i < 3; ++i) {
       const std::string sep = i == 0 ? "" : " / ";
@@ -129,18 +129,18 @@ std::string monte_carlo_comparison_text(const Results& r) {
   return s;
 }
 
-std::string comparison_section(const Results& r) {
+std::string comparison_section(const campaign::Results& r) {
   std::string s = heading(2, "Controller comparison");
   s += "AFSMC against conventional SMC (constant lambda = " + fmt_vec3(r.study.controller.lambda) +
        ") and computed-torque PD (kp = " + fmt_vec3(r.study.controller.kp) +
        ", kd = " + fmt_vec3(r.study.controller.kd) + ")" + registered_baselines_text(r.study.controller) +
        ", each with this study's nominal model, switching and scenarios. Per joint as j1 / j2 / j3; settling and "
        "overshoot are the largest over the joints.\n\n";
-  auto triple = [](const ScenarioRun& run, double sim::JointMetrics::*m) {
+  auto triple = [](const campaign::ScenarioRun& run, double sim::JointMetrics::*m) {
     return fmt_num(run.metrics.joint[0].*m) + " / " + fmt_num(run.metrics.joint[1].*m) + " / " +
            fmt_num(run.metrics.joint[2].*m);
   };
-  auto largest = [](const ScenarioRun& run, double sim::JointMetrics::*m) {
+  auto largest = [](const campaign::ScenarioRun& run, double sim::JointMetrics::*m) {
     double x = 0.0;
     for (const auto& j : run.metrics.joint) x = std::isnan(j.*m) || std::isnan(x) ? std::nan("") : std::max(x, j.*m);
     return fmt_num(x);
@@ -179,9 +179,9 @@ std::string comparison_section(const Results& r) {
   return s;
 }
 
-std::string monte_carlo_section(const Results& r) {
+std::string monte_carlo_section(const campaign::Results& r) {
   std::string s = heading(2, "Monte Carlo robustness");
-  const MonteCarloReport& mc = r.monte_carlo;
+  const campaign::MonteCarloReport& mc = r.monte_carlo;
   if (!mc.ran) return s + "The Monte Carlo campaign did not run.\n\n";
   const auto& c = mc.config;
   s += "Scenario " + md_code(mc.scenario) + ", " + std::to_string(mc.summary.runs) + " runs (seed " +
@@ -189,7 +189,7 @@ std::string monte_carlo_section(const Results& r) {
        ", plant masses and inertia x(1 +/- " + fmt_num(c.parameter_deviation) + ") against the fixed nominal model" +
        (c.random_disturbance ? ", seeded noise disturbance of the scenario's amplitude" : "") + ".\n\n";
   double upper = std::nan("");
-  for (const auto& e : group_or_empty(r, groups::kMonteCarlo).items)
+  for (const auto& e : group_or_empty(r, campaign::groups::kMonteCarlo).items)
     if (auto it = e.figures.find("failure_rate_upper_95"); it != e.figures.end()) upper = it->second;
   s += std::to_string(mc.summary.complete) + " runs ended ok, " + std::to_string(mc.summary.failures) +
        " did not: " + "failure rate below " + fmt_num(100 * upper, 3) +
@@ -211,11 +211,11 @@ std::string monte_carlo_section(const Results& r) {
     for (const auto& f : mc.failures) s += "- " + md_escape(f) + "\n";
     s += "\n";
   }
-  s += evidence_block(group_or_empty(r, groups::kMonteCarlo).items, r.repro.config_source);
+  s += evidence_block(group_or_empty(r, campaign::groups::kMonteCarlo).items, r.repro.config_source);
   return s;
 }
 
-std::string reproducibility_section(const Results& r) {
+std::string reproducibility_section(const campaign::Results& r) {
   const auto& p = r.repro;
   std::string s = heading(2, "Reproducibility");
   s += "- study: " + md_code(p.study_name) + " from " + md_escape(p.config_source) + "\n";

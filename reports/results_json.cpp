@@ -1,5 +1,5 @@
 #include "reports/results_json.hpp"
-#include "reports/gate.hpp"
+#include "gate/gate.hpp"
 
 #include "common/evidence_json.hpp"
 
@@ -22,7 +22,9 @@ nlohmann::json metrics_json(const sim::Metrics& m) {
           {"lyapunov_intervals_outside", m.lyapunov_intervals_outside}};
 }
 
-nlohmann::json results_json(const Results& r) {
+namespace {
+
+nlohmann::json groups_json(const campaign::Results& r) {
   nlohmann::json groups = nlohmann::json::array();
   for (const auto& g : r.groups) {
     groups.push_back({{"key", g.key},
@@ -31,27 +33,31 @@ nlohmann::json results_json(const Results& r) {
                       {"verdict", to_string(overall(g.items))},
                       {"evidence", g.items}});
   }
-  auto runs_json = [&](const std::vector<ScenarioRun>& list) {
-    nlohmann::json runs = nlohmann::json::array();
-    for (const auto& run : list) {
-      nlohmann::json limit = nlohmann::json::array();
-      for (int i = 0; i < 3; ++i) limit.push_back(number_or_null(run.torque_limit[i]));  // null: no limit
-      runs.push_back({{"scenario", run.scenario},
-                      {"controller", run.controller},
-                      {"under_test", run.under_test},
-                      {"paper_figures", run.paper_figures},
-                      {"status", run.status},
-                      {"message", run.message},
-                      {"end_time", number_or_null(run.end_time)},
-                      {"samples", run.series.size()},
-                      {"torque_limit", limit},
-                      {"metrics", metrics_json(run.metrics)}});
-    }
-    return runs;
-  };
-  const nlohmann::json runs = runs_json(r.runs);
+  return groups;
+}
+
+nlohmann::json runs_json(const std::vector<campaign::ScenarioRun>& list) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& run : list) {
+    nlohmann::json limit = nlohmann::json::array();
+    for (int i = 0; i < 3; ++i) limit.push_back(number_or_null(run.torque_limit[i]));  // null: no limit
+    runs.push_back({{"scenario", run.scenario},
+                    {"controller", run.controller},
+                    {"under_test", run.under_test},
+                    {"paper_figures", run.paper_figures},
+                    {"status", run.status},
+                    {"message", run.message},
+                    {"end_time", number_or_null(run.end_time)},
+                    {"samples", run.series.size()},
+                    {"torque_limit", limit},
+                    {"metrics", metrics_json(run.metrics)}});
+  }
+  return runs;
+}
+
+nlohmann::json comparison_json(const campaign::Results& r) {
   nlohmann::json comparison = nlohmann::json::array();
-  for (const MonteCarloComparison& c : r.monte_carlo_comparison)
+  for (const campaign::MonteCarloComparison& c : r.monte_carlo_comparison)
     comparison.push_back({{"baseline", c.baseline},
                           {"paired", c.paired},
                           {"failed", c.failed},
@@ -60,6 +66,10 @@ nlohmann::json results_json(const Results& r) {
                           {"mean_iae_difference", c.mean_difference},
                           {"half_width_95", c.half_width},
                           {"wins", c.wins}});
+  return comparison;
+}
+
+nlohmann::json monte_carlo_json(const campaign::Results& r) {
   nlohmann::json mc = nlohmann::json::object();
   mc["ran"] = r.monte_carlo.ran;
   if (r.monte_carlo.ran) {
@@ -84,17 +94,25 @@ nlohmann::json results_json(const Results& r) {
     mc["metrics"] = stats;
     mc["failed_runs"] = r.monte_carlo.failures;
   }
-  const auto& p = r.repro;
-  nlohmann::json repro{{"study", p.study_name},
-                       {"config_source", p.config_source},
-                       {"config_hash_fnv1a64", p.config_hash},
-                       {"effective_hash_fnv1a64", p.effective_hash},
-                       {"quick", p.quick},
-                       {"effective_changes", p.effective_changes},
-                       {"seeds", p.seeds},
-                       {"versions", p.versions},
-                       {"afsmc_version", p.afsmc_version},
-                       {"git_commit", p.git_commit}};
+  return mc;
+}
+
+nlohmann::json reproducibility_json(const campaign::Reproducibility& p) {
+  return {{"study", p.study_name},
+          {"config_source", p.config_source},
+          {"config_hash_fnv1a64", p.config_hash},
+          {"effective_hash_fnv1a64", p.effective_hash},
+          {"quick", p.quick},
+          {"effective_changes", p.effective_changes},
+          {"seeds", p.seeds},
+          {"versions", p.versions},
+          {"afsmc_version", p.afsmc_version},
+          {"git_commit", p.git_commit}};
+}
+
+}  // namespace
+
+nlohmann::json results_json(const campaign::Results& r) {
   return {{"format", "afsmc-results"},
           {"format_version", 1},
           {"study", r.study_name},
@@ -104,13 +122,13 @@ nlohmann::json results_json(const Results& r) {
           {"switching", r.switching},
           {"plant_variant", r.plant_variant},
           {"nominal_variant", r.nominal_variant},
-          {"verdict", to_string(gate_verdict(r))},
-          {"groups", groups},
-          {"runs", runs},
+          {"verdict", to_string(gate::gate_verdict(r))},
+          {"groups", groups_json(r)},
+          {"runs", runs_json(r.runs)},
           {"equal_torque_runs", runs_json(r.equal_torque_runs)},
-          {"monte_carlo", mc},
-          {"monte_carlo_comparison", comparison},
-          {"reproducibility", repro}};
+          {"monte_carlo", monte_carlo_json(r)},
+          {"monte_carlo_comparison", comparison_json(r)},
+          {"reproducibility", reproducibility_json(r.repro)}};
 }
 
 }  // namespace afsmc::reports

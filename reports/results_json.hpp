@@ -4,11 +4,11 @@
 // configuration and seeds give the same bytes.
 #include <nlohmann/json.hpp>
 
-#include "reports/results.hpp"
+#include "campaign/results.hpp"
 
 namespace afsmc::reports {
 
 nlohmann::json metrics_json(const sim::Metrics& m);
-nlohmann::json results_json(const Results& r);
+nlohmann::json results_json(const campaign::Results& r);
 
 }  // namespace afsmc::reports

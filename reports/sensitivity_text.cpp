@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "reports/groups.hpp"
+#include "campaign/groups.hpp"
+#include "common/text_format.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
-#include "reports/text_format.hpp"
 
 namespace afsmc::reports {
 namespace {
@@ -34,7 +34,7 @@ std::string fault_name(const Evidence& e) {
 
 }  // namespace
 
-std::string sensitivity_body(const EvidenceGroup& g) {
+std::string sensitivity_body(const campaign::EvidenceGroup& g) {
   std::vector<std::vector<std::string>> rows;
   std::string limits;
   const Evidence* rate = nullptr;
@@ -79,8 +79,8 @@ std::string sensitivity_body(const EvidenceGroup& g) {
   return s;
 }
 
-std::string sensitivity_markdown(const EvidenceGroup& g, const std::string& study_name, const std::string& config_hash,
-                                 const std::string& command) {
+std::string sensitivity_markdown(const campaign::EvidenceGroup& g, const std::string& study_name,
+                                 const std::string& config_hash, const std::string& command) {
   std::string s = "# Sensitivity of the gate: study " + md_escape(study_name) + "\n\n";
   s += "Made with " + md_code(command) + " on the configuration with hash " + md_code(config_hash) +
        ". Each fault is a configuration change to the study, run through the gate without a baseline in quick mode "
@@ -92,9 +92,9 @@ std::string sensitivity_markdown(const EvidenceGroup& g, const std::string& stud
 
 namespace sections {
 
-std::string sensitivity_section(const Results& r) {
+std::string sensitivity_section(const campaign::Results& r) {
   std::string s = md::heading(2, "How much this gate would catch");
-  if (const EvidenceGroup* g = r.group(groups::kSensitivity)) return s + sensitivity_body(*g);
+  if (const campaign::EvidenceGroup* g = r.group(campaign::groups::kSensitivity)) return s + sensitivity_body(*g);
   return s +
          "Not part of this report: the campaign runs the gate once per seeded controller fault (K too small, phi too "
          "large, lambda singletons too small, the printed law, a transposed or perturbed rule table, the nominal "

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "reports/text_format.hpp"
+#include "common/text_format.hpp"
 
 namespace afsmc::reports {
 namespace {
@@ -115,19 +115,102 @@ std::vector<std::size_t> thin_indices(const std::vector<double>& y, std::size_t 
   return keep;
 }
 
+namespace {
+
+// The pixel mapping of one panel: x shared by all panels, y the panel's own (axis values: log10 on a log axis).
+struct PanelScale {
+  Range xr, yr;
+  double left = 0, width = 0, top = 0, bottom = 0;
+  double x(double v) const { return left + (v - xr.lo) / (xr.hi - xr.lo) * width; }
+  double y(double v) const { return bottom - (v - yr.lo) / (yr.hi - yr.lo) * (bottom - top); }
+};
+
+// The panel's title, box, grid and tick labels (x labels on the last panel only) and its y label.
+std::string panel_frame(const PlotPanel& p, const PanelScale& sc, const std::vector<double>& xticks, bool log_x,
+                        bool x_labels) {
+  std::string o;
+  o += "<text x=\"" + px(sc.left) + "\" y=\"" + px(sc.top - 4) + "\" font-weight=\"bold\">" + xml_escape(p.title) +
+       "</text>\n";
+  o += "<rect x=\"" + px(sc.left) + "\" y=\"" + px(sc.top) + "\" width=\"" + px(sc.width) + "\" height=\"" +
+       px(sc.bottom - sc.top) + "\" fill=\"none\" stroke=\"#444\" stroke-width=\"0.8\"/>\n";
+  for (double t : y_ticks(sc.yr.lo, sc.yr.hi, p.log_y)) {
+    const double y = sc.y(t);
+    o += "<line x1=\"" + px(sc.left) + "\" y1=\"" + px(y) + "\" x2=\"" + px(sc.left + sc.width) + "\" y2=\"" + px(y) +
+         "\" stroke=\"#ddd\" stroke-width=\"0.6\"/>\n";
+    o += "<text x=\"" + px(sc.left - 4) + "\" y=\"" + px(y + 4) + "\" text-anchor=\"end\">" +
+         xml_escape(tick_label(t, p.log_y)) + "</text>\n";
+  }
+  for (double t : xticks) {
+    const double x = sc.x(t);
+    o += "<line x1=\"" + px(x) + "\" y1=\"" + px(sc.top) + "\" x2=\"" + px(x) + "\" y2=\"" + px(sc.bottom) +
+         "\" stroke=\"#eee\" stroke-width=\"0.6\"/>\n";
+    if (x_labels)
+      o += "<text x=\"" + px(x) + "\" y=\"" + px(sc.bottom + 14) + "\" text-anchor=\"middle\">" +
+           xml_escape(tick_label(t, log_x)) + "</text>\n";
+  }
+  const double ymid = (sc.top + sc.bottom) / 2.0;
+  o += "<text x=\"14\" y=\"" + px(ymid) + "\" text-anchor=\"middle\" transform=\"rotate(-90 14 " + px(ymid) + ")\">" +
+       xml_escape(p.ylabel) + "</text>\n";
+  return o;
+}
+
+// One series, thinned to `max_points` (a gap where a value is not finite), and its legend entry `index`.
+std::string series_svg(const PlotSeries& s, std::size_t index, const PanelScale& sc, bool log_x, bool log_y,
+                       std::size_t max_points) {
+  std::string o;
+  const int ci = (s.color >= 0 ? s.color : static_cast<int>(index)) % kPaletteSize;
+  const std::size_t n = std::min(s.x.size(), s.y.size());
+  std::vector<double> ty(n), tx(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    ty[i] = transform_y(s.y[i], log_y);
+    tx[i] = transform_y(s.x[i], log_x);
+  }
+  std::string d;
+  bool pen_down = false;
+  for (std::size_t i : thin_indices(ty, max_points)) {
+    if (i >= n || !std::isfinite(ty[i]) || !std::isfinite(tx[i])) {
+      pen_down = false;
+      continue;
+    }
+    if (s.points_only) {
+      o += std::string("<circle cx=\"") + px(sc.x(tx[i])) + "\" cy=\"" + px(sc.y(ty[i])) + "\" r=\"3.5\" fill=\"" +
+           kPalette[ci] + "\"/>\n";
+      continue;
+    }
+    d += (pen_down ? " L" : (d.empty() ? "M" : " M")) + px(sc.x(tx[i])) + " " + px(sc.y(ty[i]));
+    pen_down = true;
+  }
+  if (!d.empty())
+    o += std::string("<path fill=\"none\" stroke=\"") + kPalette[ci] + "\" stroke-width=\"1.3\"" +
+         (s.dashed ? " stroke-dasharray=\"6 3\"" : "") + " d=\"" + d + "\"/>\n";
+  const double ly = sc.top + 10 + 16.0 * static_cast<double>(index);
+  const double lx = sc.left + sc.width + 12;
+  if (s.points_only)
+    o += std::string("<circle cx=\"") + px(lx + 11) + "\" cy=\"" + px(ly) + "\" r=\"3.5\" fill=\"" + kPalette[ci] +
+         "\"/>\n";
+  else
+    o += std::string("<line x1=\"") + px(lx) + "\" y1=\"" + px(ly) + "\" x2=\"" + px(lx + 22) + "\" y2=\"" + px(ly) +
+         "\" stroke=\"" + kPalette[ci] + "\" stroke-width=\"1.6\"" + (s.dashed ? " stroke-dasharray=\"6 3\"" : "") +
+         "/>\n";
+  o += "<text x=\"" + px(lx + 28) + "\" y=\"" + px(ly + 4) + "\">" + xml_escape(s.label) + "</text>\n";
+  return o;
+}
+
+}  // namespace
+
 std::string render_svg(const PlotFigure& f) {
   const int w = f.width;
   const int plot_w = w - kLeft - kRight;
   const int n_panels = static_cast<int>(f.panels.size());
   const int h = kTop + n_panels * (f.panel_height + kPanelGap) + kBottom - kPanelGap / 2;
 
-  Range xr;
+  PanelScale sc;
+  sc.left = kLeft;
+  sc.width = plot_w;
   for (const auto& p : f.panels)
     for (const auto& s : p.series)
-      for (double x : s.x) xr.add(transform_y(x, f.log_x));
-  xr.settle(0.0);
-  // x is the axis value (log10 of the data on a log axis).
-  const auto sx = [&](double x) { return kLeft + (x - xr.lo) / (xr.hi - xr.lo) * plot_w; };
+      for (double x : s.x) sc.xr.add(transform_y(x, f.log_x));
+  sc.xr.settle(0.0);
 
   std::string o;
   o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(w) + "\" height=\"" + std::to_string(h) +
@@ -138,79 +221,18 @@ std::string render_svg(const PlotFigure& f) {
   o += "<text x=\"" + px(w / 2.0) + "\" y=\"18\" text-anchor=\"middle\" font-size=\"13\" font-weight=\"bold\">" +
        xml_escape(f.title) + "</text>\n";
 
-  const auto xticks = f.log_x ? y_ticks(xr.lo, xr.hi, true) : nice_ticks(xr.lo, xr.hi, 8);
+  const auto xticks = f.log_x ? y_ticks(sc.xr.lo, sc.xr.hi, true) : nice_ticks(sc.xr.lo, sc.xr.hi, 8);
   for (int pi = 0; pi < n_panels; ++pi) {
     const PlotPanel& p = f.panels[static_cast<std::size_t>(pi)];
-    const double top = kTop + pi * (f.panel_height + kPanelGap) + 14;
-    const double bottom = top + f.panel_height - 14;
-    Range yr;
+    sc.top = kTop + pi * (f.panel_height + kPanelGap) + 14;
+    sc.bottom = sc.top + f.panel_height - 14;
+    sc.yr = Range{};
     for (const auto& s : p.series)
-      for (double y : s.y) yr.add(transform_y(y, p.log_y));
-    yr.settle(0.05);
-    const auto sy = [&](double y) { return bottom - (y - yr.lo) / (yr.hi - yr.lo) * (bottom - top); };
-
-    o += "<g>\n";
-    o += "<text x=\"" + px(kLeft) + "\" y=\"" + px(top - 4) + "\" font-weight=\"bold\">" + xml_escape(p.title) +
-         "</text>\n";
-    o += "<rect x=\"" + px(kLeft) + "\" y=\"" + px(top) + "\" width=\"" + px(plot_w) + "\" height=\"" +
-         px(bottom - top) + "\" fill=\"none\" stroke=\"#444\" stroke-width=\"0.8\"/>\n";
-    for (double t : y_ticks(yr.lo, yr.hi, p.log_y)) {
-      const double y = sy(t);
-      o += "<line x1=\"" + px(kLeft) + "\" y1=\"" + px(y) + "\" x2=\"" + px(kLeft + plot_w) + "\" y2=\"" + px(y) +
-           "\" stroke=\"#ddd\" stroke-width=\"0.6\"/>\n";
-      o += "<text x=\"" + px(kLeft - 4) + "\" y=\"" + px(y + 4) + "\" text-anchor=\"end\">" +
-           xml_escape(tick_label(t, p.log_y)) + "</text>\n";
-    }
-    for (double t : xticks) {
-      const double x = sx(t);
-      o += "<line x1=\"" + px(x) + "\" y1=\"" + px(top) + "\" x2=\"" + px(x) + "\" y2=\"" + px(bottom) +
-           "\" stroke=\"#eee\" stroke-width=\"0.6\"/>\n";
-      if (pi == n_panels - 1)
-        o += "<text x=\"" + px(x) + "\" y=\"" + px(bottom + 14) + "\" text-anchor=\"middle\">" +
-             xml_escape(tick_label(t, f.log_x)) + "</text>\n";
-    }
-    const double ymid = (top + bottom) / 2.0;
-    o += "<text x=\"14\" y=\"" + px(ymid) + "\" text-anchor=\"middle\" transform=\"rotate(-90 14 " + px(ymid) + ")\">" +
-         xml_escape(p.ylabel) + "</text>\n";
-
-    for (std::size_t si = 0; si < p.series.size(); ++si) {
-      const PlotSeries& s = p.series[si];
-      const int ci = (s.color >= 0 ? s.color : static_cast<int>(si)) % kPaletteSize;
-      const std::size_t n = std::min(s.x.size(), s.y.size());
-      std::vector<double> ty(n), tx(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        ty[i] = transform_y(s.y[i], p.log_y);
-        tx[i] = transform_y(s.x[i], f.log_x);
-      }
-      std::string d;
-      bool pen_down = false;
-      for (std::size_t i : thin_indices(ty, f.max_points)) {
-        if (i >= n || !std::isfinite(ty[i]) || !std::isfinite(tx[i])) {
-          pen_down = false;
-          continue;
-        }
-        if (s.points_only) {
-          o += std::string("<circle cx=\"") + px(sx(tx[i])) + "\" cy=\"" + px(sy(ty[i])) + "\" r=\"3.5\" fill=\"" +
-               kPalette[ci] + "\"/>\n";
-          continue;
-        }
-        d += (pen_down ? " L" : (d.empty() ? "M" : " M")) + px(sx(tx[i])) + " " + px(sy(ty[i]));
-        pen_down = true;
-      }
-      if (!d.empty())
-        o += std::string("<path fill=\"none\" stroke=\"") + kPalette[ci] + "\" stroke-width=\"1.3\"" +
-             (s.dashed ? " stroke-dasharray=\"6 3\"" : "") + " d=\"" + d + "\"/>\n";
-      const double ly = top + 10 + 16.0 * static_cast<double>(si);
-      const double lx = kLeft + plot_w + 12;
-      if (s.points_only)
-        o += std::string("<circle cx=\"") + px(lx + 11) + "\" cy=\"" + px(ly) + "\" r=\"3.5\" fill=\"" + kPalette[ci] +
-             "\"/>\n";
-      else
-        o += std::string("<line x1=\"") + px(lx) + "\" y1=\"" + px(ly) + "\" x2=\"" + px(lx + 22) + "\" y2=\"" +
-             px(ly) + "\" stroke=\"" + kPalette[ci] + "\" stroke-width=\"1.6\"" +
-             (s.dashed ? " stroke-dasharray=\"6 3\"" : "") + "/>\n";
-      o += "<text x=\"" + px(lx + 28) + "\" y=\"" + px(ly + 4) + "\">" + xml_escape(s.label) + "</text>\n";
-    }
+      for (double y : s.y) sc.yr.add(transform_y(y, p.log_y));
+    sc.yr.settle(0.05);
+    o += "<g>\n" + panel_frame(p, sc, xticks, f.log_x, pi == n_panels - 1);
+    for (std::size_t si = 0; si < p.series.size(); ++si)
+      o += series_svg(p.series[si], si, sc, f.log_x, p.log_y, f.max_points);
     o += "</g>\n";
   }
   o += "<text x=\"" + px(kLeft + plot_w / 2.0) + "\" y=\"" + px(h - 8) + "\" text-anchor=\"middle\">" +

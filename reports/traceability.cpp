@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
+#include "campaign/groups.hpp"
+#include "gate/scope.hpp"
 #include "reports/errata.hpp"
-#include "reports/groups.hpp"
-#include "reports/scope.hpp"
 
 namespace afsmc::reports {
 
@@ -41,23 +41,23 @@ bool names(const PaperItems& items, PaperItem item) {
 
 // Which of two FAILs about the printed statement decides its row: a certified one before any other, then
 // the paper's claims (judged with their stated thresholds and materiality) before a single sampled case.
-bool decides_before(const EvidenceGroup& g, const Evidence& e, const Evidence& current,
+bool decides_before(const campaign::EvidenceGroup& g, const Evidence& e, const Evidence& current,
                     const std::string& current_group) {
   const bool certified = e.strength == Strength::Certified, current_certified = current.strength == Strength::Certified;
   if (certified != current_certified) return certified;
-  return g.key == groups::kClaims && current_group != groups::kClaims && !current_certified;
+  return g.key == campaign::groups::kClaims && current_group != campaign::groups::kClaims && !current_certified;
 }
 
 }  // namespace
 
-std::vector<TraceRow> trace(const Results& r) {
+std::vector<TraceRow> trace(const campaign::Results& r) {
   std::vector<TraceRow> rows;
   for (const auto& item : trace_items()) {
     TraceRow row{item, {}};
     for (const auto& g : r.groups) {
       // eq. (2) as printed is checked by the printed reference model, whatever its evidence's tags say;
       // and that model speaks of eq. (2) only.
-      const bool printed_reference = g.key == groups::kPrintedReference;
+      const bool printed_reference = g.key == campaign::groups::kPrintedReference;
       for (const auto& e : g.items)
         if (printed_reference ? item.id == PaperItem::Eq2 : names(e.paper_items, item.id))
           row.evidence.push_back({&g, &e});
@@ -77,12 +77,12 @@ const char* to_string(StatementStatus s) {
   return "undecided";
 }
 
-RowJudgement judge_row(const TraceRow& row, const Results& r) {
+RowJudgement judge_row(const TraceRow& row, const campaign::Results& r) {
   RowJudgement j;
   bool any_printed = false, printed_fail = false, printed_undecided = false;
   FaultKind kind = FaultKind::Error;
   for (const auto& [g, e] : row.evidence) {
-    if (judged_by_gate(r, *g, *e)) {
+    if (gate::judged_by_gate(r, *g, *e)) {
       j.study = j.study_checked ? combine(j.study, e->verdict) : e->verdict;
       j.study_checked = true;
       j.study_evidence.push_back(*e);
@@ -91,8 +91,8 @@ RowJudgement judge_row(const TraceRow& row, const Results& r) {
         j.study_worst = e;
       continue;
     }
-    if (about_the_study(*g)) continue;  // the study's region (a certificate nobody gates), not the paper's scope
-    if (g->key == groups::kLagrangianReference) continue;  // the derived side, not the printed statement
+    if (gate::about_the_study(*g)) continue;  // the study's region (a certificate nobody gates), not the paper's scope
+    if (g->key == campaign::groups::kLagrangianReference) continue;  // the derived side, not the printed statement
     any_printed = true;
     if (e->verdict == Verdict::Fail) {
       // An erratum's own check refutes this statement as that erratum's kind, or, when the erratum is about

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "campaign/results.hpp"
 #include "reports/errata.hpp"
-#include "reports/results.hpp"
 
 namespace afsmc::reports {
 
@@ -25,9 +25,9 @@ const std::vector<TraceItem>& trace_items();
 
 struct TraceRow {
   TraceItem item;
-  std::vector<std::pair<const EvidenceGroup*, const Evidence*>> evidence;  // in report order
+  std::vector<std::pair<const campaign::EvidenceGroup*, const Evidence*>> evidence;  // in report order
 };
-std::vector<TraceRow> trace(const Results& r);
+std::vector<TraceRow> trace(const campaign::Results& r);
 
 // What decides a row. The paper's statement is judged on its own scope: it is refuted (FAIL) when an
 // erratum about it is confirmed or when evidence about the printed statement (the non-gating groups:
@@ -48,6 +48,6 @@ struct RowJudgement {
   std::vector<Evidence> study_evidence;   // copies, for the strengths
   const Evidence* study_worst = nullptr;
 };
-RowJudgement judge_row(const TraceRow& row, const Results& r);
+RowJudgement judge_row(const TraceRow& row, const campaign::Results& r);
 
 }  // namespace afsmc::reports

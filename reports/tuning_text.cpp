@@ -4,19 +4,19 @@
 #include <cmath>
 #include <limits>
 
+#include "campaign/groups.hpp"
+#include "campaign/tuning_evidence.hpp"
 #include "common/special_values.hpp"
-#include "reports/groups.hpp"
+#include "common/text_format.hpp"
 #include "reports/markdown_blocks.hpp"
 #include "reports/report_sections.hpp"
-#include "reports/text_format.hpp"
-#include "reports/tuning_evidence.hpp"
 
 namespace afsmc::reports {
 namespace {
 
 using namespace md;
 
-const Evidence* tuning_item(const EvidenceGroup& g, const std::string& id) {
+const Evidence* tuning_item(const campaign::EvidenceGroup& g, const std::string& id) {
   for (const auto& e : g.items)
     if (e.id == id) return &e;
   return nullptr;
@@ -177,21 +177,27 @@ std::string tuning_sensitivity_csv(const tuning::TuneResult& t) {
   return s;
 }
 
-std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
-  std::string s;
-  s +=
-      "Requirements (Section 4, thresholds of the claims table): every joint settles into its 2 % band within " +
-      fmt_num(t.requirements.settling_limit) + " s on every scenario, no overshoot beyond " +
-      fmt_num(t.requirements.overshoot_limit_pct) + " % of the step on the constant target, under the actuator limit " +
-      md_escape(fmt_vec3(t.limit)) +
-      " [N m, N, N] (the actuators saturate there). Every controller is searched under "
-      "the same limit and budget. Method: the study's own point, a seeded Latin hypercube, then a compass pattern "
-      "search "
-      "(log-scaled ranges), minimising the peak torque / limit among tunings that meet the requirements "
-      "(derivative-free: "
-      "settling time is not smooth). Screening runs use RK4 at one step per sample; the best tuning is re-run with the "
-      "study's integrator and counts only when that run meets the requirements too. Simulated evidence over the "
-      "searched space: it is never a proof that no other tuning exists.\n\n";
+namespace {
+
+// What the search asked for, how it searched and what that evidence can say.
+std::string tuning_method(const tuning::TuneResult& t) {
+  return "Requirements (Section 4, thresholds of the claims table): every joint settles into its 2 % band within " +
+         fmt_num(t.requirements.settling_limit) + " s on every scenario, no overshoot beyond " +
+         fmt_num(t.requirements.overshoot_limit_pct) +
+         " % of the step on the constant target, under the actuator limit " + md_escape(fmt_vec3(t.limit)) +
+         " [N m, N, N] (the actuators saturate there). Every controller is searched under "
+         "the same limit and budget. Method: the study's own point, a seeded Latin hypercube, then a compass pattern "
+         "search "
+         "(log-scaled ranges), minimising the peak torque / limit among tunings that meet the requirements "
+         "(derivative-free: "
+         "settling time is not smooth). Screening runs use RK4 at one step per sample; the best tuning is re-run with "
+         "the "
+         "study's integrator and counts only when that run meets the requirements too. Simulated evidence over the "
+         "searched space: it is never a proof that no other tuning exists.\n\n";
+}
+
+// Per controller: whether some tuning met the claims, the best one and what it costs.
+std::string tuning_best_table(const tuning::TuneResult& t, const campaign::EvidenceGroup& g) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : t.controllers) {
     const std::string name = control::to_string(c.kind);
@@ -199,7 +205,7 @@ std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
     const tuning::SearchResult& r = c.search;
     std::string best = "none found", peak = "", settle = "";
     if (r.best_verified) {
-      best = tuning_text(r.space, r.best_verified->values);
+      best = campaign::tuning_text(r.space, r.best_verified->values);
       peak = fmt_vec3(r.best_verified->peak_torque) + " (" + fmt_num(100 * r.best_verified->peak_ratio, 3) + " %)";
       settle = fmt_vec3(r.best_verified->settling);
     }
@@ -208,19 +214,17 @@ std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
          std::to_string(r.feasible) + " / " + std::to_string(r.infeasible) + " / " + std::to_string(r.unknown),
          md_escape(best), md_escape(peak), md_escape(settle), e ? fmt_num(e->worst) : ""});
   }
-  s += table({"controller", "claims met by some tuning?", "evaluations", "feasible / infeasible / unknown",
-              "best tuning (least peak torque)", "its peak torque (% of limit)", "its settling [s]",
-              "fastest worst-joint settling found [s]"},
-             rows);
-  for (const auto& e : g.items)
-    for (const auto& n : e.notes) s += "- " + md_code(e.id) + ": " + md_escape(n) + "\n";
-  s += "\nSearched spaces:\n\n";
-  for (const auto& c : t.controllers)
-    s += "- " + md_code(control::to_string(c.kind)) + ": " + md_escape(space_text(c.search.space)) + "\n";
-  s += "\n![Pareto fronts](figures/tuning-pareto.svg)\n\n";
+  return table({"controller", "claims met by some tuning?", "evaluations", "feasible / infeasible / unknown",
+                "best tuning (least peak torque)", "its peak torque (% of limit)", "its settling [s]",
+                "fastest worst-joint settling found [s]"},
+               rows);
+}
+
+std::string tuning_pareto_table(const tuning::TuneResult& t) {
+  std::vector<std::vector<std::string>> rows;
+  std::string s = "\n![Pareto fronts](figures/tuning-pareto.svg)\n\n";
   s += "Pareto fronts (settling time of the joint against its peak torque, over every evaluation that ran to its end; "
        "figure above): points on the front, and its fastest settling with the torque it takes.\n\n";
-  rows.clear();
   for (const auto& c : t.controllers)
     for (int j = 0; j < 3; ++j) {
       const auto& f = c.pareto[static_cast<std::size_t>(j)];
@@ -229,49 +233,66 @@ std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g) {
                       f.empty() ? "n/a" : fmt_num(f.back().torque_ratio * t.limit[j])});
     }
   s += table({"controller", "joint", "points on the front", "fastest settling [s]", "at peak torque"}, rows);
-  if (t.sensitivity) {
-    const tuning::Sensitivity& sens = *t.sensitivity;
-    s += "\nOne-at-a-time sensitivity around the study's tuning (" + md_code(control::to_string(sens.space.kind)) +
-         ", " + std::to_string(sens.evaluations) +
-         " evaluations, same limit and screening): each parameter over its whole "
-         "range, the others at the study's values. At the study's point: worst-joint settling " +
-         fmt_num(sens.at_start.max_settling()) + " s, overshoot " + fmt_num(sens.at_start.overshoot_pct) + " %, IAE " +
-         fmt_num(sens.at_start.iae.sum()) + ", peak torque / limit " + fmt_num(sens.at_start.peak_ratio) + " (" +
-         md_escape(tuning::to_string(sens.at_start.outcome)) + ").\n\n";
-    rows.clear();
-    for (const auto& sw : sens.sweeps) {
-      std::vector<std::string> row{md_code(sw.dim.name), fmt_num(sw.dim.start),
-                                   md_escape("[" + fmt_num(sw.dim.min) + ", " + fmt_num(sw.dim.max) + "]")};
-      for (const auto& sum : summaries()) {
-        std::vector<double> v;
-        for (const auto& p : sw.points) v.push_back(sum.value(p));
-        row.push_back(md_escape(range_text(v)));
-      }
-      int feasible = 0;
-      for (const auto& p : sw.points) feasible += p.outcome == tuning::Outcome::Feasible;
-      row.push_back(std::to_string(feasible) + " of " + std::to_string(sw.points.size()));
-      rows.push_back(std::move(row));
+  return s;
+}
+
+// The one-at-a-time sweep around the study's tuning and its figures.
+std::string tuning_sensitivity_text(const tuning::TuneResult& t, const tuning::Sensitivity& sens) {
+  std::string s;
+  std::vector<std::vector<std::string>> rows;
+  s += "\nOne-at-a-time sensitivity around the study's tuning (" + md_code(control::to_string(sens.space.kind)) + ", " +
+       std::to_string(sens.evaluations) +
+       " evaluations, same limit and screening): each parameter over its whole "
+       "range, the others at the study's values. At the study's point: worst-joint settling " +
+       fmt_num(sens.at_start.max_settling()) + " s, overshoot " + fmt_num(sens.at_start.overshoot_pct) + " %, IAE " +
+       fmt_num(sens.at_start.iae.sum()) + ", peak torque / limit " + fmt_num(sens.at_start.peak_ratio) + " (" +
+       md_escape(tuning::to_string(sens.at_start.outcome)) + ").\n\n";
+  for (const auto& sw : sens.sweeps) {
+    std::vector<std::string> row{md_code(sw.dim.name), fmt_num(sw.dim.start),
+                                 md_escape("[" + fmt_num(sw.dim.min) + ", " + fmt_num(sw.dim.max) + "]")};
+    for (const auto& sum : summaries()) {
+      std::vector<double> v;
+      for (const auto& p : sw.points) v.push_back(sum.value(p));
+      row.push_back(md_escape(range_text(v)));
     }
-    std::vector<std::string> head{"parameter", "study's value", "range"};
-    for (const auto& sum : summaries()) head.push_back(std::string(sum.label) + " [" + sum.unit + "] over the sweep");
-    head.push_back("points meeting the claims");
-    s += table(head, rows);
-    s += "\nFigures: ";
-    bool first = true;
-    for (const auto& f : tuning_figures(t))
-      if (f.file != "figures/tuning-pareto.svg") {
-        s += (first ? "" : ", ") + std::string("[") + md_escape(f.file.substr(8)) + "](" + f.file + ")";
-        first = false;
-      }
-    s += ".\n";
+    int feasible = 0;
+    for (const auto& p : sw.points) feasible += p.outcome == tuning::Outcome::Feasible;
+    row.push_back(std::to_string(feasible) + " of " + std::to_string(sw.points.size()));
+    rows.push_back(std::move(row));
   }
+  std::vector<std::string> head{"parameter", "study's value", "range"};
+  for (const auto& sum : summaries()) head.push_back(std::string(sum.label) + " [" + sum.unit + "] over the sweep");
+  head.push_back("points meeting the claims");
+  s += table(head, rows);
+  s += "\nFigures: ";
+  bool first = true;
+  for (const auto& f : tuning_figures(t))
+    if (f.file != "figures/tuning-pareto.svg") {
+      s += (first ? "" : ", ") + std::string("[") + md_escape(f.file.substr(8)) + "](" + f.file + ")";
+      first = false;
+    }
+  s += ".\n";
+  return s;
+}
+
+}  // namespace
+
+std::string tuning_body(const tuning::TuneResult& t, const campaign::EvidenceGroup& g) {
+  std::string s = tuning_method(t) + tuning_best_table(t, g);
+  for (const auto& e : g.items)
+    for (const auto& n : e.notes) s += "- " + md_code(e.id) + ": " + md_escape(n) + "\n";
+  s += "\nSearched spaces:\n\n";
+  for (const auto& c : t.controllers)
+    s += "- " + md_code(control::to_string(c.kind)) + ": " + md_escape(campaign::space_text(c.search.space)) + "\n";
+  s += tuning_pareto_table(t);
+  if (t.sensitivity) s += tuning_sensitivity_text(t, *t.sensitivity);
   return s;
 }
 
 namespace sections {
-std::string tuning_section(const Results& r) {
+std::string tuning_section(const campaign::Results& r) {
   std::string s = heading(2, "Tuning search");
-  const EvidenceGroup* g = r.group(groups::kTuning);
+  const campaign::EvidenceGroup* g = r.group(campaign::groups::kTuning);
   if (!r.tuning || !g)
     return s +
            "Not run here (`afsmc gate` and `afsmc baseline` leave it out: it is not gating). `afsmc tune --out DIR` "
@@ -288,8 +309,8 @@ std::string tuning_section(const Results& r) {
 }
 }  // namespace sections
 
-std::string tuning_markdown(const tuning::TuneResult& t, const EvidenceGroup& g, const std::string& study_name,
-                            const std::string& config_hash, const std::string& command,
+std::string tuning_markdown(const tuning::TuneResult& t, const campaign::EvidenceGroup& g,
+                            const std::string& study_name, const std::string& config_hash, const std::string& command,
                             const std::vector<std::string>& toml_files) {
   std::string s = heading(1, "Tuning search: study " + md_escape(study_name));
   s += "Produced by " + md_code(command) + "; configuration hash " + md_code(config_hash) +

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "campaign/results.hpp"
 #include "reports/figures.hpp"
-#include "reports/results.hpp"
 #include "tuning/tune.hpp"
 
 namespace afsmc::reports {
@@ -20,10 +20,10 @@ std::string tuning_sensitivity_csv(const tuning::TuneResult& t);
 
 // The body shared by tuning.md and the report's section: result table, notes, Pareto and sensitivity tables
 // with figure links relative to the directory holding the figures/ folder.
-std::string tuning_body(const tuning::TuneResult& t, const EvidenceGroup& g);
+std::string tuning_body(const tuning::TuneResult& t, const campaign::EvidenceGroup& g);
 
-std::string tuning_markdown(const tuning::TuneResult& t, const EvidenceGroup& g, const std::string& study_name,
-                            const std::string& config_hash, const std::string& command,
+std::string tuning_markdown(const tuning::TuneResult& t, const campaign::EvidenceGroup& g,
+                            const std::string& study_name, const std::string& config_hash, const std::string& command,
                             const std::vector<std::string>& toml_files);
 
 }  // namespace afsmc::reports

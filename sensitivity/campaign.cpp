@@ -4,9 +4,9 @@
 #include <chrono>
 #include <ostream>
 
+#include "campaign/groups.hpp"
 #include "common/errors.hpp"
-#include "reports/groups.hpp"
-#include "reports/text_format.hpp"
+#include "common/text_format.hpp"
 #include "sensitivity/harmless.hpp"
 #include "study/validate.hpp"
 
@@ -159,7 +159,7 @@ Campaign run_campaign(const study::Study& base, const CampaignOptions& o) {
   using Clock = std::chrono::steady_clock;
   const std::vector<Fault> faults = campaign_faults(base, o);
   Campaign c;
-  c.group = {reports::groups::kSensitivity, "How much this gate would catch", false, {}};
+  c.group = {campaign::groups::kSensitivity, "How much this gate would catch", false, {}};
   for (const Fault& f : faults) {
     study::validate(f.study);  // a fault is a valid configuration: the gate, not the parser, must catch it
     const auto start = Clock::now();
@@ -169,7 +169,7 @@ Campaign run_campaign(const study::Study& base, const CampaignOptions& o) {
     c.seconds.emplace_back(f.id, s);
     if (o.progress)
       *o.progress << "afsmc: sensitivity " << f.id << ": " << (g.rejected() ? "rejected" : "accepted") << " after "
-                  << to_string(g.last_run) << " (" << reports::fmt_num(s, 3) << " s)" << std::endl;
+                  << to_string(g.last_run) << " (" << afsmc::fmt_num(s, 3) << " s)" << std::endl;
   }
   c.group.items.push_back(kill_rate_evidence(c.group.items, o.seed));
   return c;

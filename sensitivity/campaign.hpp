@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "reports/results.hpp"
+#include "campaign/results.hpp"
 #include "sensitivity/faults.hpp"
 
 namespace afsmc::sensitivity {
@@ -26,7 +26,7 @@ struct CampaignOptions {
 };
 
 struct Campaign {
-  reports::EvidenceGroup group;
+  campaign::EvidenceGroup group;
   std::vector<std::pair<std::string, double>> seconds;  // wall time per fault, apart from the evidence
 };
 

@@ -1,7 +1,7 @@
 #include "sensitivity/faults.hpp"
 
 #include "common/rng.hpp"
-#include "reports/text_format.hpp"
+#include "common/text_format.hpp"
 #include "study/enum_names.hpp"
 
 namespace afsmc::sensitivity {
@@ -46,7 +46,7 @@ Fault nominal_scaled(const study::Study& base, double factor, const std::string&
   p.m2 *= factor;
   p.m3 *= factor;
   p.Iz *= factor;
-  f.change = "controller.nominal m1, m2, m3, Iz x " + reports::fmt_num(factor) + " (plant unchanged)";
+  f.change = "controller.nominal m1, m2, m3, Iz x " + afsmc::fmt_num(factor) + " (plant unchanged)";
   return f;
 }
 
@@ -68,48 +68,48 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     Fault f = make(base, "K.scaled_down", "tracking (the reaching phase of eq. 3 too slow)", Stage::Scenarios);
     Rng rng(derive_seed(seed, 0));
     for (int i = 0; i < 3; ++i) f.study.controller.switching.K[i] = K[i] * rng.uniform(0.1, 0.3);
-    f.change = "controller.switching.K = " + reports::fmt_vec3(f.study.controller.switching.K) + " (was " +
-               reports::fmt_vec3(K) + ")";
+    f.change = "controller.switching.K = " + afsmc::fmt_vec3(f.study.controller.switching.K) + " (was " +
+               afsmc::fmt_vec3(K) + ")";
     out.push_back(std::move(f));
   }
   {  // a plausible-looking K under which joints 2 and 3 never settle
     Fault f = make(base, "K.issue17", "tracking (joints 2 and 3 never settle)", Stage::Scenarios);
     f.study.controller.switching.K = Vec3<double>(30.0, 60.0, 40.0);
-    f.change = "controller.switching.K = [30, 60, 40] (was " + reports::fmt_vec3(K) + ")";
+    f.change = "controller.switching.K = [30, 60, 40] (was " + afsmc::fmt_vec3(K) + ")";
     out.push_back(std::move(f));
   }
   {
     Fault f = make(base, "K.joint1_off", "tracking and eq. (10) on joint 1 (no switching term)", Stage::Scenarios);
     f.study.controller.switching.K[0] = 0.0;
-    f.change = "controller.switching.K[1] = 0 (was " + reports::fmt_num(K[0]) + ")";
+    f.change = "controller.switching.K[1] = 0 (was " + afsmc::fmt_num(K[0]) + ")";
     out.push_back(std::move(f));
   }
   {
     Fault f = make(base, "K.joint1_halved", "tracking on joint 1 (it stalls short of the target)", Stage::Scenarios);
     f.study.controller.switching.K[0] = K[0] / 2;
-    f.change = "controller.switching.K[1] = " + reports::fmt_num(K[0] / 2) + " (was " + reports::fmt_num(K[0]) + ")";
+    f.change = "controller.switching.K[1] = " + afsmc::fmt_num(K[0] / 2) + " (was " + afsmc::fmt_num(K[0]) + ")";
     out.push_back(std::move(f));
   }
   {
     Fault f =
         make(base, "phi.x10", "the tracking promise (boundary layer phi/lambda_min 10 x wider)", Stage::Properties);
     f.study.controller.switching.phi = phi * 10.0;
-    f.change = "controller.switching.phi = " + reports::fmt_vec3(f.study.controller.switching.phi) + " (was " +
-               reports::fmt_vec3(phi) + ")";
+    f.change = "controller.switching.phi = " + afsmc::fmt_vec3(f.study.controller.switching.phi) + " (was " +
+               afsmc::fmt_vec3(phi) + ")";
     out.push_back(std::move(f));
   }
   {
     Fault f = make(base, "phi.x100", "tracking (joint 1 never settles)", Stage::Scenarios);
     f.study.controller.switching.phi = phi * 100.0;
-    f.change = "controller.switching.phi = " + reports::fmt_vec3(f.study.controller.switching.phi) + " (was " +
-               reports::fmt_vec3(phi) + ")";
+    f.change = "controller.switching.phi = " + afsmc::fmt_vec3(f.study.controller.switching.phi) + " (was " +
+               afsmc::fmt_vec3(phi) + ")";
     out.push_back(std::move(f));
   }
   {
     Fault f = make(base, "lambda.x0.1", "tracking (the sliding surface converges 10 x slower)", Stage::Scenarios);
     for (auto& o : f.study.controller.fuzzy.output) o *= 0.1;
     const auto& o = f.study.controller.fuzzy.output;
-    f.change = "controller.fuzzy.output = " + reports::fmt_vec({o[0], o[1], o[2], o[3], o[4]}) + " (x 0.1)";
+    f.change = "controller.fuzzy.output = " + afsmc::fmt_vec({o[0], o[1], o[2], o[3], o[4]}) + " (x 0.1)";
     out.push_back(std::move(f));
   }
   {
@@ -157,7 +157,7 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     Fault f = make(base, "switching.sign", "V decreasing along the sampled loop (sign chatters at the sample rate)",
                    Stage::Properties);
     f.study.controller.switching.kind = control::Switching::Sign;
-    f.change = "controller.switching.kind = \"sign\" at Ts = " + reports::fmt_num(base.integrator.sample_time) +
+    f.change = "controller.switching.kind = \"sign\" at Ts = " + afsmc::fmt_num(base.integrator.sample_time) +
                " s (was \"" + std::string(control::to_string(base.controller.switching.kind)) + "\")";
     out.push_back(std::move(f));
   }
@@ -168,20 +168,20 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     Fault f = make(base, "nominal.g_zero", "tracking on joint 2 (gravity (m2 + m3) g = 356 N uncompensated, above K2)",
                    Stage::Scenarios);
     f.study.controller.nominal.g = 0.0;
-    f.change = "controller.nominal.g = 0 (was " + reports::fmt_num(base.controller.nominal.g) + "; plant unchanged)";
+    f.change = "controller.nominal.g = 0 (was " + afsmc::fmt_num(base.controller.nominal.g) + "; plant unchanged)";
     out.push_back(std::move(f));
   }
   {
     Fault f =
         make(base, "K.joint3_5", "tracking on joint 3 (the 3.1 m step cannot be reached in time)", Stage::Scenarios);
     f.study.controller.switching.K[2] = 5.0;
-    f.change = "controller.switching.K[3] = 5 (was " + reports::fmt_num(K[2]) + ")";
+    f.change = "controller.switching.K[3] = 5 (was " + afsmc::fmt_num(K[2]) + ")";
     out.push_back(std::move(f));
   }
   {
     Fault f = make(base, "K.joint1_0.5", "tracking on joint 1 (the reaching phase stalls)", Stage::Scenarios);
     f.study.controller.switching.K[0] = 0.5;
-    f.change = "controller.switching.K[1] = 0.5 (was " + reports::fmt_num(K[0]) + ")";
+    f.change = "controller.switching.K[1] = 0.5 (was " + afsmc::fmt_num(K[0]) + ")";
     out.push_back(std::move(f));
   }
   {
@@ -189,9 +189,9 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
                    Stage::Scenarios);
     f.study.controller.switching.kind = control::Switching::Sign;
     f.study.controller.switching.K = K * 10.0;
-    f.change = "controller.switching.kind = \"sign\", K = " + reports::fmt_vec3(f.study.controller.switching.K) +
+    f.change = "controller.switching.kind = \"sign\", K = " + afsmc::fmt_vec3(f.study.controller.switching.K) +
                " (was \"" + std::string(control::to_string(base.controller.switching.kind)) + "\", " +
-               reports::fmt_vec3(K) + ")";
+               afsmc::fmt_vec3(K) + ")";
     out.push_back(std::move(f));
   }
   {
@@ -199,8 +199,8 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
                    Stage::Scenarios);
     f.study.controller.switching.phi[1] *= 100.0;
     f.study.controller.switching.phi[2] *= 100.0;
-    f.change = "controller.switching.phi = " + reports::fmt_vec3(f.study.controller.switching.phi) + " (was " +
-               reports::fmt_vec3(phi) + ")";
+    f.change = "controller.switching.phi = " + afsmc::fmt_vec3(f.study.controller.switching.phi) + " (was " +
+               afsmc::fmt_vec3(phi) + ")";
     out.push_back(std::move(f));
   }
   {
@@ -210,14 +210,14 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
     f.study.controller.fuzzy.output = {4.3, 5.6, 8.5, 10.4, 11.2};
     const auto& o = base.controller.fuzzy.output;
     f.change = "controller.fuzzy.output = [4.3, 5.6, 8.5, 10.4, 11.2] (was " +
-               reports::fmt_vec({o[0], o[1], o[2], o[3], o[4]}) + ")";
+               afsmc::fmt_vec({o[0], o[1], o[2], o[3], o[4]}) + ")";
     out.push_back(std::move(f));
   }
   {
     Fault f = make(base, "sample_time.x10", "", std::nullopt);
     f.study.integrator.sample_time = base.integrator.sample_time * 10;
-    f.change = "integrator.sample_time = " + reports::fmt_num(f.study.integrator.sample_time) + " s (was " +
-               reports::fmt_num(base.integrator.sample_time) + ")";
+    f.change = "integrator.sample_time = " + afsmc::fmt_num(f.study.integrator.sample_time) + " s (was " +
+               afsmc::fmt_num(base.integrator.sample_time) + ")";
     out.push_back(limit(std::move(f),
                         "the stability argument is continuous-time (it does not see Ts) and the runs still end within "
                         "the bound; the chattering it causes is a baseline metric"));
@@ -225,8 +225,8 @@ std::vector<Fault> fault_campaign(const study::Study& base, std::uint64_t seed) 
   {
     Fault f = make(base, "sample_time.x50", "tracking (the sampled switching overshoots the layer)", Stage::Scenarios);
     f.study.integrator.sample_time = base.integrator.sample_time * 50;
-    f.change = "integrator.sample_time = " + reports::fmt_num(f.study.integrator.sample_time) + " s (was " +
-               reports::fmt_num(base.integrator.sample_time) + ")";
+    f.change = "integrator.sample_time = " + afsmc::fmt_num(f.study.integrator.sample_time) + " s (was " +
+               afsmc::fmt_num(base.integrator.sample_time) + ")";
     out.push_back(std::move(f));
   }
   return out;

@@ -1,7 +1,7 @@
 #include "sensitivity/harmless.hpp"
 
 #include "common/rng.hpp"
-#include "reports/text_format.hpp"
+#include "common/text_format.hpp"
 
 namespace afsmc::sensitivity {
 namespace {
@@ -14,9 +14,9 @@ Fault harmless(const study::Study& base, std::string id) {
   return f;
 }
 
-std::string was(const Vec3<double>& v) { return " (was " + reports::fmt_vec3(v) + ")"; }
+std::string was(const Vec3<double>& v) { return " (was " + afsmc::fmt_vec3(v) + ")"; }
 
-std::string singletons(const std::array<double, 5>& o) { return reports::fmt_vec({o[0], o[1], o[2], o[3], o[4]}); }
+std::string singletons(const std::array<double, 5>& o) { return afsmc::fmt_vec({o[0], o[1], o[2], o[3], o[4]}); }
 
 // The singletons pulled towards the middle one by `u` ≤ 1: every slope of λ(e, ė) shrinks by u, so β2 of
 // eq. (9) can only fall and the order S < MS < M < ML < L stays.
@@ -35,7 +35,7 @@ std::vector<Fault> harmless_changes(const study::Study& base, std::uint64_t seed
   auto gains = [&](const std::string& id, const Vec3<double>& factor) {
     Fault f = harmless(base, id);
     f.study.controller.switching.K = sw.K.cwiseProduct(factor);
-    f.change = "controller.switching.K = " + reports::fmt_vec3(f.study.controller.switching.K) + was(sw.K);
+    f.change = "controller.switching.K = " + afsmc::fmt_vec3(f.study.controller.switching.K) + was(sw.K);
     out.push_back(std::move(f));
   };
   gains("K.x1.5", Vec3<double>::Constant(1.5));
@@ -47,9 +47,9 @@ std::vector<Fault> harmless_changes(const study::Study& base, std::uint64_t seed
     gains("K.seeded_up", factor);
   }
   for (const double factor : {0.8, 1.5}) {
-    Fault f = harmless(base, "phi.x" + reports::fmt_num(factor));
+    Fault f = harmless(base, "phi.x" + afsmc::fmt_num(factor));
     f.study.controller.switching.phi = sw.phi * factor;
-    f.change = "controller.switching.phi = " + reports::fmt_vec3(f.study.controller.switching.phi) + was(sw.phi);
+    f.change = "controller.switching.phi = " + afsmc::fmt_vec3(f.study.controller.switching.phi) + was(sw.phi);
     out.push_back(std::move(f));
   }
   {
@@ -68,24 +68,24 @@ std::vector<Fault> harmless_changes(const study::Study& base, std::uint64_t seed
     out.push_back(std::move(f));
   }
   for (const double width : {0.22, 0.3}) {
-    Fault f = harmless(base, "gaussian_width." + reports::fmt_num(width));
+    Fault f = harmless(base, "gaussian_width." + afsmc::fmt_num(width));
     f.study.controller.fuzzy.gaussian_width = width;
-    f.change = "controller.fuzzy.gaussian_width = " + reports::fmt_num(width) + " (was " +
-               reports::fmt_num(fz.gaussian_width) + ")";
+    f.change = "controller.fuzzy.gaussian_width = " + afsmc::fmt_num(width) + " (was " +
+               afsmc::fmt_num(fz.gaussian_width) + ")";
     out.push_back(std::move(f));
   }
   {
     Fault f = harmless(base, "e_universe.x1.25");
     f.study.controller.fuzzy.e_universe = fz.e_universe * 1.25;
     f.change =
-        "controller.fuzzy.e_universe = " + reports::fmt_vec3(f.study.controller.fuzzy.e_universe) + was(fz.e_universe);
+        "controller.fuzzy.e_universe = " + afsmc::fmt_vec3(f.study.controller.fuzzy.e_universe) + was(fz.e_universe);
     out.push_back(std::move(f));
   }
   {
     Fault f = harmless(base, "ed_universe.x0.8");
     f.study.controller.fuzzy.ed_universe = fz.ed_universe * 0.8;
-    f.change = "controller.fuzzy.ed_universe = " + reports::fmt_vec3(f.study.controller.fuzzy.ed_universe) +
-               was(fz.ed_universe);
+    f.change =
+        "controller.fuzzy.ed_universe = " + afsmc::fmt_vec3(f.study.controller.fuzzy.ed_universe) + was(fz.ed_universe);
     out.push_back(std::move(f));
   }
   {  // every membership parameter at once, each drawn within its range
@@ -95,16 +95,15 @@ std::vector<Fault> harmless_changes(const study::Study& base, std::uint64_t seed
     z.gaussian_width = rng.uniform(0.22, 0.3);
     for (int i = 0; i < 3; ++i) z.e_universe[i] = fz.e_universe[i] * rng.uniform(1.0, 1.25);
     for (int i = 0; i < 3; ++i) z.ed_universe[i] = fz.ed_universe[i] * rng.uniform(0.8, 1.25);
-    f.change = "controller.fuzzy.gaussian_width = " + reports::fmt_num(z.gaussian_width) +
-               ", e_universe = " + reports::fmt_vec3(z.e_universe) +
-               ", ed_universe = " + reports::fmt_vec3(z.ed_universe);
+    f.change = "controller.fuzzy.gaussian_width = " + afsmc::fmt_num(z.gaussian_width) +
+               ", e_universe = " + afsmc::fmt_vec3(z.e_universe) + ", ed_universe = " + afsmc::fmt_vec3(z.ed_universe);
     out.push_back(std::move(f));
   }
   for (const double ts : {0.8e-3, 1.1e-3}) {
-    Fault f = harmless(base, "sample_time." + reports::fmt_num(ts * 1e3) + "ms");
+    Fault f = harmless(base, "sample_time." + afsmc::fmt_num(ts * 1e3) + "ms");
     f.study.integrator.sample_time = ts;
-    f.change = "integrator.sample_time = " + reports::fmt_num(ts) + " s (was " +
-               reports::fmt_num(base.integrator.sample_time) + ")";
+    f.change = "integrator.sample_time = " + afsmc::fmt_num(ts) + " s (was " +
+               afsmc::fmt_num(base.integrator.sample_time) + ")";
     out.push_back(std::move(f));
   }
   {  // the comparison baselines only: the controller under test is untouched
@@ -113,8 +112,8 @@ std::vector<Fault> harmless_changes(const study::Study& base, std::uint64_t seed
     c.lambda = c.lambda * 1.25;
     c.kp = c.kp * 1.5;
     c.kd = c.kd * std::sqrt(1.5);  // still critically damped
-    f.change = "controller.lambda = " + reports::fmt_vec3(c.lambda) + ", kp = " + reports::fmt_vec3(c.kp) +
-               ", kd = " + reports::fmt_vec3(c.kd) + " (the SMC and CTC baselines; the AFSMC unchanged)";
+    f.change = "controller.lambda = " + afsmc::fmt_vec3(c.lambda) + ", kp = " + afsmc::fmt_vec3(c.kp) +
+               ", kd = " + afsmc::fmt_vec3(c.kd) + " (the SMC and CTC baselines; the AFSMC unchanged)";
     out.push_back(std::move(f));
   }
   return out;

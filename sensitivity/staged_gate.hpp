@@ -3,13 +3,13 @@
 // stopped at the first stage with a case that does not pass. Stopping early does not change the verdict: any
 // FAIL or INCONCLUSIVE case fails the gate (gate.hpp), so the first one found already decides it. What the
 // stages compute and how they are judged is exactly what `afsmc gate --quick` computes and judges
-// (reports/gating_groups.hpp, reports/gate.hpp); only the comparison baselines and the information-only
+// (campaign/gating_groups.hpp, gate/gate.hpp); only the comparison baselines and the information-only
 // groups (errata, claims, reference models) are left out, since the gate does not judge them.
 #include <array>
 #include <optional>
 
-#include "reports/gate.hpp"
-#include "reports/results.hpp"
+#include "campaign/results.hpp"
+#include "gate/gate.hpp"
 #include "study/study.hpp"
 
 namespace afsmc::sensitivity {
@@ -21,8 +21,8 @@ inline constexpr std::array<Stage, 5> kStages{Stage::Model, Stage::Scenarios, St
 const char* to_string(Stage s);
 
 struct StagedOutcome {
-  reports::Results results;                      // the quick study and the groups computed, in stage order
-  std::optional<reports::GateCase> rejected_by;  // the first case that did not pass, in stage order
+  campaign::Results results;                  // the quick study and the groups computed, in stage order
+  std::optional<gate::GateCase> rejected_by;  // the first case that did not pass, in stage order
   std::optional<Stage> rejected_at;
   Stage last_run = Stage::Model;  // the last stage that ran
   int cases = 0;                  // gate cases judged over the stages that ran

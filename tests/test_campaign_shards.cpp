@@ -13,15 +13,15 @@
 #include <limits>
 #include <optional>
 
+#include "campaign/campaign.hpp"
+#include "campaign/campaign_part.hpp"
+#include "campaign/collect.hpp"
+#include "campaign/evidence_from_json.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
+#include "gate/gate.hpp"
 #include "proofs/search_ledger.hpp"
 #include "properties/properties.hpp"
-#include "reports/campaign.hpp"
-#include "reports/campaign_part.hpp"
-#include "reports/collect.hpp"
-#include "reports/evidence_from_json.hpp"
-#include "reports/gate.hpp"
 #include "reports/markdown.hpp"
 #include "reports/results_json.hpp"
 #include "study/load.hpp"
@@ -29,6 +29,8 @@
 
 using namespace afsmc;
 using namespace afsmc::reports;
+using namespace afsmc::campaign;
+using namespace afsmc::gate;
 
 namespace {
 

@@ -7,11 +7,11 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "campaign/study_systems.hpp"
 #include "certify/certify.hpp"
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
 #include "common/errors.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
@@ -136,7 +136,7 @@ TEST_CASE("budget, time cap and unevaluable boxes end INCONCLUSIVE, never certif
 TEST_CASE("mu = Iz + m3 (q3_max + c3)^2 lies in its bracket, which shrinks with the budget", "[certify][bnb]") {
   study::Study s = study::default_study();
   s.plant.params.c3 = 0.25;  // the offset enters the known supremum
-  const proofs::ProofSystem sys = reports::proof_system(s);
+  const proofs::ProofSystem sys = campaign::proof_system(s);
   const auto& pp = s.plant.params;
   const double mu = pp.Iz + pp.m3 * (s.region.q_hi[2] + pp.c3) * (s.region.q_hi[2] + pp.c3);
   const Problem p = mass_norm_problem(sys);
@@ -151,7 +151,7 @@ TEST_CASE("mu = Iz + m3 (q3_max + c3)^2 lies in its bracket, which shrinks with 
 }
 
 TEST_CASE("results do not depend on the thread count", "[certify][bnb]") {
-  const proofs::ProofSystem sys = reports::proof_system(study::default_study());
+  const proofs::ProofSystem sys = campaign::proof_system(study::default_study());
   const Problem p = lambda_rate_problem(sys, 1);
   const Result one = bracket_sup(p, 0.01, budget(200, 1));
   const Result three = bracket_sup(p, 0.01, budget(200, 3));
@@ -166,7 +166,7 @@ TEST_CASE("the printed M over the workspace is never certified positive definite
           "[certify][bnb]") {
   study::Study s = workspace();
   s.plant.variant = model::Variant::Printed;
-  const proofs::ProofSystem sys = reports::proof_system(s);
+  const proofs::ProofSystem sys = campaign::proof_system(s);
   CertifyConfig c;
   c.max_boxes = 2000;
   c.threads = 1;
@@ -188,7 +188,7 @@ TEST_CASE("the printed M over the workspace is never certified positive definite
 }
 
 TEST_CASE("dV/dt < 0 over configs/workspace.toml is never certified", "[certify][bnb]") {
-  const proofs::ProofSystem sys = reports::proof_system(workspace());
+  const proofs::ProofSystem sys = campaign::proof_system(workspace());
   Budget b = budget(3000, 2);
   const Result r = prove_below(decrease_problem(sys), 0.0, b);
   CHECK(r.outcome != Outcome::Certified);
@@ -199,7 +199,7 @@ TEST_CASE("dV/dt < 0 over configs/workspace.toml is never certified", "[certify]
 
 TEST_CASE("the default study's mass-matrix certificates close, PASS iff certified, bad budgets are input errors",
           "[certify]") {
-  const proofs::ProofSystem sys = reports::proof_system(study::default_study());
+  const proofs::ProofSystem sys = campaign::proof_system(study::default_study());
   CertifyConfig c;
   c.max_boxes = 400;
   c.threads = 1;

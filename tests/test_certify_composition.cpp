@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <random>
 
+#include "campaign/study_systems.hpp"
 #include "certify/certify.hpp"
 #include "certify/composition.hpp"
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
@@ -43,7 +43,7 @@ double figure(const Evidence& e, const std::string& name) {
 
 TEST_CASE("composition: the default study meets every premise and the bound is above all sampled values",
           "[certify][composition]") {
-  const proofs::ProofSystem sys = reports::proof_system(study::default_study());
+  const proofs::ProofSystem sys = campaign::proof_system(study::default_study());
   REQUIRE(bound_premises_unmet(sys, kUsed, kProven).empty());
   const double upper = composed_bound_upper(sys, kUsed, kProven);
   CHECK(upper < 0.0);
@@ -84,31 +84,31 @@ TEST_CASE("composition: each premise broken alone is named", "[certify][composit
   {
     study::Study s = base;
     s.controller.law = control::Law::Printed;
-    CHECK(names(bound_premises_unmet(reports::proof_system(s), kUsed, kProven), "not the derived one"));
+    CHECK(names(bound_premises_unmet(campaign::proof_system(s), kUsed, kProven), "not the derived one"));
   }
   {
     study::Study s = base;
     s.region.fext_max = {1.0, 0.0, 0.0};
-    CHECK(names(bound_premises_unmet(reports::proof_system(s), kUsed, kProven), "f_ext"));
+    CHECK(names(bound_premises_unmet(campaign::proof_system(s), kUsed, kProven), "f_ext"));
   }
   {
     study::Study s = base;
     s.region.parameter_deviation = 0.05;  // structured, but the mismatch force enters the drift as f_ext does
-    const std::vector<std::string> unmet = bound_premises_unmet(reports::proof_system(s), kUsed, kProven);
+    const std::vector<std::string> unmet = bound_premises_unmet(campaign::proof_system(s), kUsed, kProven);
     CHECK(names(unmet, "mismatch force"));
     CHECK_FALSE(names(unmet, "structured form"));
   }
   {
     study::Study s = base;
     s.plant.params.g = 9.81;  // a plant that is not the nominal model up to the deviated parameters
-    CHECK(names(bound_premises_unmet(reports::proof_system(s), kUsed, kProven), "structured form"));
+    CHECK(names(bound_premises_unmet(campaign::proof_system(s), kUsed, kProven), "structured form"));
   }
   {
     study::Study s = base;
     s.proof.lambda_rate_with_control = false;
-    CHECK(names(bound_premises_unmet(reports::proof_system(s), kUsed, kProven), "lambda_rate_with_control"));
+    CHECK(names(bound_premises_unmet(campaign::proof_system(s), kUsed, kProven), "lambda_rate_with_control"));
   }
-  const proofs::ProofSystem sys = reports::proof_system(base);
+  const proofs::ProofSystem sys = campaign::proof_system(base);
   for (int k = 0; k < 3; ++k) {
     proofs::Constants low = kUsed;
     (k == 0 ? low.mu : k == 1 ? low.beta1 : low.beta2) *= 0.98;  // below the proven end
@@ -125,7 +125,7 @@ TEST_CASE("composition: the default study's (9) and decrease are certified by it
   c.constant_slack = 0.01;
   c.threads = 2;
   {
-    const proofs::ProofSystem sys = reports::proof_system(study::default_study());
+    const proofs::ProofSystem sys = campaign::proof_system(study::default_study());
     const std::vector<Evidence> ev = certify_obligations(sys, c, {}, {}, {"C.O9.bound", "C.O10.decrease"});
     REQUIRE(ev.size() == 2);
     for (const Evidence& e : ev) {
@@ -147,7 +147,7 @@ TEST_CASE("composition: the default study's (9) and decrease are certified by it
     CertifyConfig small = c;
     small.max_boxes = 400;
     const std::vector<Evidence> ev =
-        certify_obligations(reports::proof_system(s), small, {}, {}, {"C.O9.bound", "C.O10.decrease"});
+        certify_obligations(campaign::proof_system(s), small, {}, {}, {"C.O9.bound", "C.O10.decrease"});
     for (const Evidence& e : ev) {
       INFO(e.id);
       CHECK(figure(e, "composition") == 0.0);
@@ -164,7 +164,7 @@ TEST_CASE("composition: decrease falls back to branch-and-bound when (10) is not
   c.max_boxes = 400;
   c.threads = 2;
   const std::vector<Evidence> ev =
-      certify_obligations(reports::proof_system(s), c, {}, {}, {"C.O10.adequacy", "C.O10.decrease"});
+      certify_obligations(campaign::proof_system(s), c, {}, {}, {"C.O10.adequacy", "C.O10.decrease"});
   const Evidence& d = find(ev, "C.O10.decrease");
   CHECK(find(ev, "C.O10.adequacy").verdict != Verdict::Pass);
   CHECK(figure(d, "composition") == 0.0);

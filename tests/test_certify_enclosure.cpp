@@ -9,11 +9,11 @@
 #include <functional>
 #include <sstream>
 
+#include "campaign/study_systems.hpp"
 #include "certify/grad_interval.hpp"
 #include "certify/norms.hpp"
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
@@ -21,12 +21,12 @@ using namespace afsmc::certify;
 
 namespace {
 
-proofs::ProofSystem default_system() { return reports::proof_system(study::default_study()); }
+proofs::ProofSystem default_system() { return campaign::proof_system(study::default_study()); }
 // The printed eq. (2) over the workspace of configs/workspace.toml: sin/cos of θ1, an indefinite M.
 proofs::ProofSystem printed_workspace() {
   study::Study s = study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/workspace.toml");
   s.plant.variant = model::Variant::Printed;
-  return reports::proof_system(s);
+  return campaign::proof_system(s);
 }
 
 // A random sub-box of `root` (some sides degenerate) and random points in it, corners included.
@@ -139,7 +139,7 @@ TEST_CASE("closed-loop enclosures are sound on the structured path's variants (r
     if (k == 1) s.region.fext_max = Vec3<double>(5.0, 10.0, 5.0);
     if (k == 2) s.controller.switching.kind = control::Switching::Tanh;
     if (k == 3) s.region.parameter_deviation = 0.1;
-    systems.push_back(reports::proof_system(s));
+    systems.push_back(campaign::proof_system(s));
   }
   std::vector<std::vector<Problem>> ps;
   for (const auto& sys : systems) ps.push_back(closed_loop_problems(sys));

@@ -7,12 +7,12 @@
 
 #include <cmath>
 
+#include "campaign/study_systems.hpp"
 #include "certify/gain_search.hpp"
 #include "certify/problems_reaching.hpp"
 #include "certify/region_enclosure.hpp"
 #include "certify/sliding_rate.hpp"
 #include "control/compute_control.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
@@ -86,14 +86,14 @@ TEST_CASE("the gain search certifies B* at the K it finds and not below it (init
   GainSearchOptions o;
   o.bisection_steps = 2;
   o.max_boxes = 20000;
-  check_search(reports::proof_system(s), target, target - Vec3<double>::Constant(0.3), o);
+  check_search(campaign::proof_system(s), target, target - Vec3<double>::Constant(0.3), o);
 }
 
 // The Section 4 initial state: about 80 s on 2 cores (certify/REACHING.md has the figures).
 TEST_CASE("the gain search reaches the Section 4 initial state", "[certify][gain_search][long]") {
   const study::Study s = study::default_study();
   const sim::Scenario& sc = constant_scenario(s);
-  check_search(reports::proof_system(s), sc.trajectory.target, sc.q0, GainSearchOptions{});
+  check_search(campaign::proof_system(s), sc.trajectory.target, sc.q0, GainSearchOptions{});
 }
 
 TEST_CASE("a cap below the needed gains leaves R.gain_search INCONCLUSIVE with the blocking term named",
@@ -103,7 +103,7 @@ TEST_CASE("a cap below the needed gains leaves R.gain_search INCONCLUSIVE with t
   GainSearchOptions o;
   o.cap = 2;
   o.bisection_steps = 0;
-  const GainSearch g = search_gains(reports::proof_system(s), gain_budget(4000), sc.trajectory.target, sc.q0, sc.qd0,
+  const GainSearch g = search_gains(campaign::proof_system(s), gain_budget(4000), sc.trajectory.target, sc.q0, sc.qd0,
                                     Vec3<double>::Zero(), o);
   CHECK_FALSE(g.found);
   CHECK(g.evidence.verdict == Verdict::Inconclusive);
@@ -130,7 +130,7 @@ TEST_CASE("the sliding rate's enclosure contains its double values on boxes of B
           "[certify][gain_search]") {
   const study::Study s = study::default_study();
   const sim::Scenario& sc = constant_scenario(s);
-  proofs::ProofSystem sys = reports::proof_system(s);
+  proofs::ProofSystem sys = campaign::proof_system(s);
   const Vec3<double> e0 = sc.trajectory.target - sc.q0;
   const TrajectorySet b = containing_set(s.controller, e0, Vec3<double>::Zero(), 1.05);
   sys.region.q_lo = sc.trajectory.target - b.epsilon;
@@ -193,7 +193,7 @@ TEST_CASE("R.gain_search is not attempted without a boundary-layer sliding mode 
     if (ctc) s.controller.kind = control::ControllerKind::Ctc;
     else s.controller.switching.kind = control::Switching::Sign;
     const sim::Scenario& sc = constant_scenario(s);
-    const GainSearch g = search_gains(reports::proof_system(s), gain_budget(), sc.trajectory.target, sc.q0, sc.qd0,
+    const GainSearch g = search_gains(campaign::proof_system(s), gain_budget(), sc.trajectory.target, sc.q0, sc.qd0,
                                       Vec3<double>::Zero());
     CHECK_FALSE(g.found);
     CHECK(g.evidence.verdict == Verdict::Inconclusive);

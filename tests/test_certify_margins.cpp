@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <string>
 
+#include "campaign/study_systems.hpp"
 #include "certify/margin_bisection.hpp"
 #include "certify/margins.hpp"
 #include "common/errors.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 #include "test_helpers.hpp"
 
@@ -83,11 +83,11 @@ TEST_CASE("afsmc margins: bad input is exit 2 before computing", "[certify][marg
   certify::MarginOptions o;
   o.disturbance_bound = Vec3<double>(5, 10, 5);
   o.only = {"M.nope"};
-  CHECK_THROWS_AS(certify::certified_margins(reports::proof_system(s), s.certify, reports::trajectory_options(s), o),
+  CHECK_THROWS_AS(certify::certified_margins(campaign::proof_system(s), s.certify, campaign::trajectory_options(s), o),
                   InputError);
   o.only = {};
   o.gain_deviation = 1.0;
-  CHECK_THROWS_AS(certify::certified_margins(reports::proof_system(s), s.certify, reports::trajectory_options(s), o),
+  CHECK_THROWS_AS(certify::certified_margins(campaign::proof_system(s), s.certify, campaign::trajectory_options(s), o),
                   InputError);
 }
 
@@ -99,7 +99,7 @@ TEST_CASE("afsmc margins on configs/robust.toml: the gain scale's bracket holds 
   o.only = {"M.gain_scale"};
   o.expansions = 1;
   o.bisections = 1;
-  const auto ev = certify::certified_margins(reports::proof_system(s), s.certify, reports::trajectory_options(s), o);
+  const auto ev = certify::certified_margins(campaign::proof_system(s), s.certify, campaign::trajectory_options(s), o);
   REQUIRE(ev.size() == 1);
   INFO(ev[0].notes.front());
   CHECK(ev[0].verdict == Verdict::Pass);  // K x 1 closes at the scenarios' bound and 10 %

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "campaign/study_systems.hpp"
 #include "certify/certificate_registry.hpp"
 #include "certify/entry_time.hpp"
 #include "certify/problems_reaching.hpp"
@@ -15,7 +16,6 @@
 #include "certify/region_enclosure.hpp"
 #include "certify/sliding_rate.hpp"
 #include "common/rng.hpp"
-#include "reports/study_systems.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
 
@@ -79,7 +79,7 @@ sim::Sample sample_at(double t, const Vec3<double>& e, const Vec3<double>& s) {
 
 TEST_CASE("explore: the trajectory certificates of the default study", "[.explore][long]") {
   const study::Study s = default_study();
-  const TrajectorySets r = certify_trajectory_sets(reports::proof_system(s), s.certify,
+  const TrajectorySets r = certify_trajectory_sets(campaign::proof_system(s), s.certify,
                                                    [](const std::string& m) { std::cerr << m << "\n"; });
   for (const Evidence& e : r.evidence) {
     std::cerr << e.id << ": " << to_string(e.verdict) << " " << to_string(e.strength) << " worst " << e.worst << "\n";
@@ -89,7 +89,7 @@ TEST_CASE("explore: the trajectory certificates of the default study", "[.explor
 }
 
 TEST_CASE("the structured sdot equals the closed loop's (dual numbers) in double", "[certify][reaching]") {
-  const proofs::ProofSystem sys = reports::proof_system(default_study());
+  const proofs::ProofSystem sys = campaign::proof_system(default_study());
   REQUIRE(structured_rate_applies(sys));
   const Box box = set_box(sys.controller, sys.region, scaled_set(sys.controller, 1.4));
   Rng rng(5);
@@ -111,7 +111,7 @@ TEST_CASE("the structured sdot equals the closed loop's (dual numbers) in double
 TEST_CASE("R.invariant is certified on the default study and fails on a face for a K too small",
           "[certify][reaching]") {
   const study::Study s = default_study();
-  proofs::ProofSystem sys = reports::proof_system(s);
+  proofs::ProofSystem sys = campaign::proof_system(s);
   const TrajectorySet set = scaled_set(sys.controller, 1.0);
   const Evidence ok = invariance_certificate(sys, small_budget(), set);
   CHECK(ok.verdict == Verdict::Pass);
@@ -147,7 +147,7 @@ TEST_CASE("entry_time: 0 from inside, the first time of the final stay, NaN when
 TEST_CASE("settling bound >= simulated settling time, and runs stay in B, from random states in B (rapidcheck)",
           "[certify][reaching]") {
   study::Study st = default_study();
-  const proofs::ProofSystem sys = reports::proof_system(st);
+  const proofs::ProofSystem sys = campaign::proof_system(st);
   const TrajectorySet set = scaled_set(sys.controller, largest_scale(sys.controller, sys.region));
   REQUIRE(invariance_certificate(sys, small_budget(), set).verdict == Verdict::Pass);
   // η over B with a small budget: weaker lower bounds are still bounds.
@@ -195,7 +195,7 @@ TEST_CASE("settling bound >= simulated settling time, and runs stay in B, from r
 
 TEST_CASE("explore: entry times of the study's scenarios into B at the largest scale", "[.explore][long]") {
   const study::Study s = default_study();
-  const proofs::ProofSystem sys = reports::proof_system(s);
+  const proofs::ProofSystem sys = campaign::proof_system(s);
   const TrajectorySet set = scaled_set(sys.controller, largest_scale(sys.controller, sys.region));
   for (const sim::Scenario& sc : s.scenarios) {
     const sim::SimulationResult run = sim::run_scenario(sys.plant, sys.controller, sc, s.integrator);
@@ -206,7 +206,7 @@ TEST_CASE("explore: entry times of the study's scenarios into B at the largest s
 TEST_CASE("the trajectory certificates are INCONCLUSIVE, not run, without a boundary layer", "[certify][reaching]") {
   study::Study s = default_study();
   s.controller.switching.kind = control::Switching::Sign;
-  const TrajectorySets r = certify_trajectory_sets(reports::proof_system(s), small_budget());
+  const TrajectorySets r = certify_trajectory_sets(campaign::proof_system(s), small_budget());
   REQUIRE(r.evidence.size() ==
           certificate_ids(CertificateFamily::Trajectory).size());  // R.reaching, R.invariant, R.settling, R.sampled
   for (const Evidence& e : r.evidence) CHECK(e.verdict == Verdict::Inconclusive);

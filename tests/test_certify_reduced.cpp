@@ -5,10 +5,10 @@
 
 #include <random>
 
+#include "campaign/study_systems.hpp"
 #include "certify/certify.hpp"
 #include "certify/problems.hpp"
 #include "certify/region_enclosure.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
@@ -30,7 +30,7 @@ Budget reduced_budget(std::size_t boxes) {
 
 TEST_CASE("relaxation in s: the hull contains s and the relaxed value dominates at region points",
           "[certify][reduced]") {
-  const proofs::ProofSystem sys = reports::proof_system(study::default_study());
+  const proofs::ProofSystem sys = campaign::proof_system(study::default_study());
   const SurfaceHull hull = surface_hull(sys, reduced_budget(2000));
   REQUIRE(hull.ok);
   const Problem full = adequacy_problem(sys, kConstants), reduced = adequacy_reduced_problem(sys, kConstants, hull);
@@ -61,7 +61,7 @@ TEST_CASE("relaxation in s: the hull contains s and the relaxed value dominates 
 TEST_CASE("relaxation in s: certifies (10) on the default study, not with K too small", "[certify][reduced]") {
   study::Study st = study::default_study();
   {
-    const proofs::ProofSystem sys = reports::proof_system(st);
+    const proofs::ProofSystem sys = campaign::proof_system(st);
     const Result r = prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, reduced_budget(2000))),
                                  0.0, reduced_budget(5000));
     CHECK(r.outcome == Outcome::Certified);
@@ -69,7 +69,7 @@ TEST_CASE("relaxation in s: certifies (10) on the default study, not with K too 
   }
   {
     st.controller.switching.K = {15.0, 300.0, 200.0};  // K1 |s1| < ½ β1 s1² at the largest s1
-    const proofs::ProofSystem sys = reports::proof_system(st);
+    const proofs::ProofSystem sys = campaign::proof_system(st);
     const Result r = prove_below(adequacy_reduced_problem(sys, kConstants, surface_hull(sys, reduced_budget(2000))),
                                  0.0, reduced_budget(5000));
     CHECK(r.outcome != Outcome::Certified);
@@ -87,7 +87,7 @@ TEST_CASE("relaxation in s: certifies (10) on the default study, not with K too 
 
 TEST_CASE("the paper as printed is never certified dV/dt < 0 (structured path, printed law)", "[certify][reduced]") {
   const proofs::ProofSystem sys =
-      reports::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/paper-printed.toml"));
+      campaign::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/paper-printed.toml"));
   const Result r = prove_below(decrease_problem(sys), 0.0, reduced_budget(3000));
   CHECK(r.outcome != Outcome::Certified);
 }

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "campaign/study_systems.hpp"
 #include "certify/certificate_registry.hpp"
 #include "common/errors.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
@@ -59,9 +59,9 @@ TEST_CASE("the certificate registry is consistent, and a table that is not is ca
 TEST_CASE("every certificate's evidence carries its entry's id and equation, in registry order",
           "[certify][registry]") {
   const study::Study s = study::default_study();
-  const proofs::ProofSystem sys = reports::proof_system(s);
+  const proofs::ProofSystem sys = campaign::proof_system(s);
   std::vector<Evidence> all = certify_obligations(sys, s.certify, SearchedConstants{});
-  for (Evidence& e : certify_trajectory_sets(sys, s.certify, {}, reports::trajectory_options(s)).evidence)
+  for (Evidence& e : certify_trajectory_sets(sys, s.certify, {}, campaign::trajectory_options(s)).evidence)
     all.push_back(std::move(e));
   std::vector<std::string> expected;
   for (const Certificate& c : certificate_registry())
@@ -77,7 +77,7 @@ TEST_CASE("every certificate's evidence carries its entry's id and equation, in 
 
 TEST_CASE("a certificate asked for alone runs on its premises and is returned alone", "[certify][registry]") {
   const study::Study s = study::default_study();
-  const proofs::ProofSystem sys = reports::proof_system(s);
+  const proofs::ProofSystem sys = campaign::proof_system(s);
   const std::vector<Evidence> decrease =
       certify_obligations(sys, s.certify, SearchedConstants{}, {}, {"C.O10.decrease"});
   REQUIRE(ids_of(decrease) == std::vector<std::string>{"C.O10.decrease"});
@@ -93,13 +93,13 @@ TEST_CASE("each entry applies to its systems: the paper's argument, the correcte
           "[certify][registry]") {
   const std::vector<std::string> paper{"C.O5.lambda_min", "C.O5.mu",        "C.O9.beta1",    "C.O9.beta2",
                                        "C.O9.bound",      "C.O10.adequacy", "C.O10.decrease"};
-  CHECK(applying(reports::proof_system(study::default_study())) == paper);
+  CHECK(applying(campaign::proof_system(study::default_study())) == paper);
   const std::vector<std::string> robust{"C.O5.lambda_min", "C.O5.mu",           "C.O9.beta1",
                                         "C.O9.beta2",      "C.O9.bound",        "C.O10.adequacy",
                                         "C.O9.force",      "C.O9.bound.robust", "C.O10.adequacy.robust",
                                         "C.O10.decrease"};
-  CHECK(applying(reports::proof_system(shipped_study("robust.toml"))) == robust);
-  CHECK(applying(reports::proof_system(shipped_study("slotine-li.toml"))) ==
+  CHECK(applying(campaign::proof_system(shipped_study("robust.toml"))) == robust);
+  CHECK(applying(campaign::proof_system(shipped_study("slotine-li.toml"))) ==
         std::vector<std::string>{"C.O5.lambda_min", "C.OA.decrease"});
 }
 

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "campaign/study_systems.hpp"
 #include "certify/certify.hpp"
 #include "certify/evidence_names.hpp"
 #include "certify/problems_reaching.hpp"
@@ -16,7 +17,6 @@
 #include "certify/sliding_rate.hpp"
 #include "common/rng.hpp"
 #include "common/special_values.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
@@ -78,7 +78,7 @@ const Evidence& robust_evidence(const std::vector<Evidence>& ev, const std::stri
 TEST_CASE("robust certificates: (9') and (10') on configs/robust.toml certify the decrease and hold where sampled",
           "[certify][robust]") {
   const study::Study st = robust_study();
-  const proofs::ProofSystem sys = reports::proof_system(st);
+  const proofs::ProofSystem sys = campaign::proof_system(st);
   CertifyConfig cfg = st.certify;
   cfg.threads = 2;
   // These ask for their premises too (the constants, (9), (10)); only they are returned.
@@ -159,7 +159,7 @@ TEST_CASE("robust certificates: (9') and (10') on configs/robust.toml certify th
 TEST_CASE("robust certificates: the proven sliding rate of a deviated, disturbed plant holds where sampled",
           "[certify][robust]") {
   const study::Study st = robust_study();
-  const proofs::ProofSystem sys = reports::proof_system(st);
+  const proofs::ProofSystem sys = campaign::proof_system(st);
   REQUIRE(structured_rate_applies(sys));
   REQUIRE_FALSE(plant_is_nominal(sys));
   REQUIRE(sys.region.parameter_deviation >= 0.1);
@@ -194,7 +194,7 @@ TEST_CASE("C.O10.decrease FAILs at the search's counterexample where its branch-
   // The default study with a 30 % model error: dV/dt > 0 somewhere in the domain (joint 1's mismatch beats K1).
   study::Study st = study::default_study();
   st.region.parameter_deviation = 0.3;
-  const proofs::ProofSystem sys = reports::proof_system(st);
+  const proofs::ProofSystem sys = campaign::proof_system(st);
   std::vector<double> lo, hi, bad, good;
   proofs::region_bounds(sys.region, lo, hi);
   Rng rng(7);

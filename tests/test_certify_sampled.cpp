@@ -6,9 +6,9 @@
 
 #include <random>
 
+#include "campaign/study_systems.hpp"
 #include "certify/sampled_data.hpp"
 #include "proofs/closed_loop.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
@@ -53,7 +53,7 @@ CertifyConfig refusal_config() {
 TEST_CASE("R.sampled: the default study survives the 1 kHz hold, and its bounds hold at points of B",
           "[certify][sampled]") {
   const study::Study s = study::default_study();
-  const proofs::ProofSystem sys = reports::proof_system(s);
+  const proofs::ProofSystem sys = campaign::proof_system(s);
   const TrajectorySets sets = default_sets(s);
   const Evidence e = sampled_data_certificate(sys, config(), sets, 1e-3, false);
   CHECK(e.verdict == Verdict::Pass);
@@ -93,7 +93,8 @@ TEST_CASE("R.sampled: the default study survives the 1 kHz hold, and its bounds 
 
 TEST_CASE("R.sampled: a sample time past the largest is not certified", "[certify][sampled]") {
   const study::Study s = study::default_study();
-  const Evidence e = sampled_data_certificate(reports::proof_system(s), refusal_config(), default_sets(s), 5e-3, false);
+  const Evidence e =
+      sampled_data_certificate(campaign::proof_system(s), refusal_config(), default_sets(s), 5e-3, false);
   CHECK(e.verdict == Verdict::Inconclusive);
   CHECK_FALSE(e.strength == Strength::Certified);
   CHECK(figure(e, "margin.joint1") < 0.0);  // joint 1: the smallest eta (K1 / M11) meets the largest hold term
@@ -103,22 +104,23 @@ TEST_CASE("R.sampled: nothing without a certified B, the margin is eta itself wi
   const study::Study s = study::default_study();
   TrajectorySets none = default_sets(s);
   none.set_certified = false;
-  const Evidence e = sampled_data_certificate(reports::proof_system(s), config(), none, 1e-3, false);
+  const Evidence e = sampled_data_certificate(campaign::proof_system(s), config(), none, 1e-3, false);
   CHECK(e.verdict == Verdict::Inconclusive);
   CHECK_THAT(e.notes.front(), Catch::Contains("not attempted"));
-  const Evidence c = sampled_data_certificate(reports::proof_system(s), config(), default_sets(s), 1e-3, true);
+  const Evidence c = sampled_data_certificate(campaign::proof_system(s), config(), default_sets(s), 1e-3, true);
   CHECK(c.verdict == Verdict::Pass);
   CHECK(c.strength == Strength::Certified);
   CHECK(c.worst == Approx(0.0789644));
   study::Study printed = s;
   printed.controller.law = control::Law::Printed;
-  CHECK(sampled_data_certificate(reports::proof_system(printed), config(), default_sets(s), 1e-3, false).verdict ==
+  CHECK(sampled_data_certificate(campaign::proof_system(printed), config(), default_sets(s), 1e-3, false).verdict ==
         Verdict::Inconclusive);
 }
 
 TEST_CASE("R.sampled: a hold too large for its own bound is INCONCLUSIVE and says by how much", "[certify][sampled]") {
   const study::Study s = study::default_study();
-  const Evidence e = sampled_data_certificate(reports::proof_system(s), refusal_config(), default_sets(s), 1e-2, false);
+  const Evidence e =
+      sampled_data_certificate(campaign::proof_system(s), refusal_config(), default_sets(s), 1e-2, false);
   CHECK(e.verdict == Verdict::Inconclusive);
   CHECK_FALSE(e.strength == Strength::Certified);
   CHECK(e.worst > 1.0);  // proven sup |taudot| over the hold size it assumed

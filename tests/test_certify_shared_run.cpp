@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "campaign/study_systems.hpp"
 #include "certify/branch_bound.hpp"
 #include "certify/reaching.hpp"
 #include "certify/shared_run.hpp"
 #include "common/evidence_json.hpp"
 #include "proofs/search_ledger.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
@@ -229,7 +229,7 @@ TEST_CASE("the default study's trajectory sets shared by 2 shards: the evidence 
   // The default budget: R.invariant certifies at the largest scale, so a walk that went on past a pending
   // attempt (to scale 1, as if the largest one failed) would compute 9 face runs nobody asks for.
   const study::Study s = study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/default.toml");
-  const proofs::ProofSystem sys = reports::proof_system(s);
+  const proofs::ProofSystem sys = campaign::proof_system(s);
   auto texts = [](const TrajectorySets& t) {
     std::vector<std::string> out;
     for (const Evidence& e : t.evidence) out.push_back(evidence_lossless(e).dump());
@@ -252,7 +252,7 @@ TEST_CASE("the default study's certificates C.* shared by 3 shards: the evidence
   // μ, β1, β2 first, then (9) and (10) on their proven ends (the relaxation of (10) on the hull of s), then
   // the decrease composed from them: each step waits for the runs it is built from.
   const study::Study s = study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/default.toml");
-  const proofs::ProofSystem sys = reports::proof_system(s);
+  const proofs::ProofSystem sys = campaign::proof_system(s);
   auto texts = [](const std::vector<Evidence>& v) {
     std::vector<std::string> out;
     for (const Evidence& e : v) out.push_back(evidence_lossless(e).dump());

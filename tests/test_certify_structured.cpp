@@ -7,10 +7,10 @@
 
 #include <random>
 
+#include "campaign/study_systems.hpp"
 #include "certify/region_enclosure.hpp"
 #include "control/laws/slotine_li.hpp"
 #include "proofs/paper_terms.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
@@ -83,33 +83,33 @@ TEST_CASE("structured closed loop: agrees with the direct one in double at rando
   study::Study st = structured_study();
   st.region.fext_max = Vec3<double>(5.0, 10.0, 5.0);  // f enters both forms
   SECTION("derived law, sat") {
-    CHECK(disagreement(reports::proof_system(st), random_points(st.region, 200, 1)) < 1e-10);
+    CHECK(disagreement(campaign::proof_system(st), random_points(st.region, 200, 1)) < 1e-10);
   }
   SECTION("printed law (sigma = -1): the same structure with the other sign") {
     st.controller.law = control::Law::Printed;
-    CHECK(disagreement(reports::proof_system(st), random_points(st.region, 200, 2)) < 1e-10);
+    CHECK(disagreement(campaign::proof_system(st), random_points(st.region, 200, 2)) < 1e-10);
   }
   SECTION("a plant 20 % off the nominal in m1, m2, m3, Iz: the mismatch force joins f_ext") {
     st.region.parameter_deviation = 0.2;
-    CHECK(disagreement(reports::proof_system(st), random_points(st.region, 200, 8)) < 1e-10);
+    CHECK(disagreement(campaign::proof_system(st), random_points(st.region, 200, 8)) < 1e-10);
     st.plant.params.m3 *= 1.05;  // and a plant whose own m3 differs from the nominal's
     st.plant.params.Iz *= 0.9;
-    CHECK(disagreement(reports::proof_system(st), random_points(st.region, 200, 9)) < 1e-10);
+    CHECK(disagreement(campaign::proof_system(st), random_points(st.region, 200, 9)) < 1e-10);
     st.controller.law = control::Law::Printed;
-    CHECK(disagreement(reports::proof_system(st), random_points(st.region, 100, 10)) < 1e-10);
+    CHECK(disagreement(campaign::proof_system(st), random_points(st.region, 100, 10)) < 1e-10);
   }
   SECTION("a law with more feedback (Slotine-Li: C s + K_D s beyond K sw(s)), nominal and deviated plants") {
     st.controller.kind = control::kind_of<control::SlotineLi>();
-    CHECK(disagreement(reports::proof_system(st), random_points(st.region, 200, 12)) < 1e-10);
+    CHECK(disagreement(campaign::proof_system(st), random_points(st.region, 200, 12)) < 1e-10);
     st.region.parameter_deviation = 0.2;
-    CHECK(disagreement(reports::proof_system(st), random_points(st.region, 200, 13)) < 1e-10);
+    CHECK(disagreement(campaign::proof_system(st), random_points(st.region, 200, 13)) < 1e-10);
   }
   SECTION("sign and tanh switching, constant lambda") {
     st.controller.switching.kind = control::Switching::Tanh;
-    CHECK(disagreement(reports::proof_system(st), random_points(st.region, 100, 3)) < 1e-10);
+    CHECK(disagreement(campaign::proof_system(st), random_points(st.region, 100, 3)) < 1e-10);
     st.controller.kind = control::ControllerKind::Smc;
     st.controller.switching.kind = control::Switching::Sign;
-    CHECK(disagreement(reports::proof_system(st), random_points(st.region, 100, 4)) < 1e-10);
+    CHECK(disagreement(campaign::proof_system(st), random_points(st.region, 100, 4)) < 1e-10);
   }
 }
 
@@ -117,16 +117,16 @@ TEST_CASE("structured closed loop: the cross-check fails when the structure is w
   study::Study st = structured_study();
   SECTION("the printed law forced through the derived law's form (a = +lambda ed)") {
     st.controller.law = control::Law::Printed;
-    const double d =
-        disagreement(reports::proof_system(st), random_points(st.region, 50, 5), [](control::ControlOutput<double>& u) {
-          u.offset_sign = 1.0;
-          u.accel_offset = u.lambda.cwiseProduct(u.ed);
-        });
+    const double d = disagreement(campaign::proof_system(st), random_points(st.region, 50, 5),
+                                  [](control::ControlOutput<double>& u) {
+                                    u.offset_sign = 1.0;
+                                    u.accel_offset = u.lambda.cwiseProduct(u.ed);
+                                  });
     CHECK(d > 1e-3);
   }
   SECTION("Slotine-Li with its coupling C s or its damping K_D s left out of the structure") {
     st.controller.kind = control::kind_of<control::SlotineLi>();
-    const proofs::ProofSystem sys = reports::proof_system(st);
+    const proofs::ProofSystem sys = campaign::proof_system(st);
     const std::vector<std::vector<double>> pts = random_points(st.region, 50, 14);
     CHECK(disagreement(sys, pts, [](control::ControlOutput<double>& u) { u.coupling.setZero(); }) > 1e-3);
     CHECK(disagreement(sys, pts, [](control::ControlOutput<double>& u) { u.damping.setZero(); }) > 1e-3);
@@ -134,7 +134,7 @@ TEST_CASE("structured closed loop: the cross-check fails when the structure is w
   }
   SECTION("a deviated plant taken as the nominal one, or its mismatch force with the sign flipped") {
     st.region.parameter_deviation = 0.2;
-    const proofs::ProofSystem sys = reports::proof_system(st);
+    const proofs::ProofSystem sys = campaign::proof_system(st);
     std::vector<std::vector<double>> pts = random_points(st.region, 50, 6);
     CHECK(disagreement(sys, pts, {}, 0.0) > 1e-3);   // w left out
     CHECK(disagreement(sys, pts, {}, -1.0) > 1e-3);  // f_ext − w for f_ext + w
@@ -147,7 +147,7 @@ TEST_CASE("structured closed loop: the cross-check fails when the structure is w
       study::Study d = st;
       if (k == 0) d.plant.params.g = 9.81;
       else d.plant.params.viscous[1] = 0.5;
-      const proofs::ProofSystem sys = reports::proof_system(d);
+      const proofs::ProofSystem sys = campaign::proof_system(d);
       const auto x = proofs::unpack_point(random_points(d.region, 1, 11).front());
       const control::ControlOutput<double> u = proofs::law_at(sys, x);
       CHECK_FALSE(proofs::structured_disturbance(sys.plant, control::nominal_model(sys.controller), x, u.offset_sign,
@@ -176,14 +176,14 @@ TEST_CASE("structured closed loop: the enclosure path takes it exactly where the
           "[certify][closed_loop]") {
   study::Study st = structured_study();
   {
-    const auto c = enclosed(reports::proof_system(st));
+    const auto c = enclosed(campaign::proof_system(st));
     CHECK(c.structured_qdd);
     CHECK(c.structured_vdot);  // the consistent M is diagonal: M − Mᵀ = 0 exactly
   }
   {
     study::Study d = st;  // a deviated plant: the mismatch force joins f_ext
     d.region.parameter_deviation = 0.1;
-    const auto c = enclosed(reports::proof_system(d));
+    const auto c = enclosed(campaign::proof_system(d));
     CHECK(c.structured_qdd);
     CHECK(c.structured_vdot);
     CHECK_FALSE(proofs::exactly_zero(c.disturbance[0]));  // f_ext = 0, w is not
@@ -191,25 +191,25 @@ TEST_CASE("structured closed loop: the enclosure path takes it exactly where the
   {
     study::Study d = st;
     d.plant.params.m3 *= 1.0 + 1e-12;  // a deviated parameter's double differs: structured, w ≠ 0
-    const auto c = enclosed(reports::proof_system(d));
+    const auto c = enclosed(campaign::proof_system(d));
     CHECK(c.structured_qdd);
     CHECK_FALSE(proofs::exactly_zero(c.disturbance[2]));
     d.plant.params.g *= 1.0 + 1e-12;  // g differs: not
-    CHECK_FALSE(enclosed(reports::proof_system(d)).structured_qdd);
+    CHECK_FALSE(enclosed(campaign::proof_system(d)).structured_qdd);
   }
   {
-    const auto c = enclosed(reports::proof_system(st));  // the nominal plant without f_ext: exactly no disturbance
+    const auto c = enclosed(campaign::proof_system(st));  // the nominal plant without f_ext: exactly no disturbance
     for (int i = 0; i < 3; ++i) CHECK(proofs::exactly_zero(c.disturbance[i]));
   }
   {
     study::Study d = st;
     d.controller.kind = control::ControllerKind::Ctc;
-    CHECK_FALSE(enclosed(reports::proof_system(d)).structured_qdd);
+    CHECK_FALSE(enclosed(campaign::proof_system(d)).structured_qdd);
   }
   {
     study::Study d = st;  // Slotine-Li declares the same structure with more feedback
     d.controller.kind = control::kind_of<control::SlotineLi>();
-    const auto c = enclosed(reports::proof_system(d));
+    const auto c = enclosed(campaign::proof_system(d));
     CHECK(c.structured_qdd);
     CHECK(c.structured_vdot);
   }
@@ -217,13 +217,13 @@ TEST_CASE("structured closed loop: the enclosure path takes it exactly where the
     study::Study d = st;  // the printed eq. (2) as plant and nominal: the form holds, M is not symmetric
     d.plant.variant = model::Variant::Printed;
     d.controller.nominal_variant = model::Variant::Printed;
-    const auto c = enclosed(reports::proof_system(d));
+    const auto c = enclosed(campaign::proof_system(d));
     CHECK(c.structured_qdd);
     CHECK_FALSE(c.structured_vdot);
   }
   {
     // double never takes it
-    const proofs::ProofSystem sys = reports::proof_system(st);
+    const proofs::ProofSystem sys = campaign::proof_system(st);
     const auto c = proofs::closed_loop(sys, proofs::unpack_point(random_points(st.region, 1, 7).front()));
     CHECK_FALSE(c.structured_qdd);
   }

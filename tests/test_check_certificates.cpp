@@ -12,6 +12,8 @@
 #include <map>
 #include <memory>
 
+#include "campaign/proof_logs.hpp"
+#include "campaign/study_systems.hpp"
 #include "certify/certify.hpp"
 #include "certify/evidence_names.hpp"
 #include "certify/problems.hpp"
@@ -24,9 +26,7 @@
 #include "common/file_io.hpp"
 #include "common/fnv1a.hpp"
 #include "common/special_values.hpp"
-#include "reports/proof_log_citations.hpp"
-#include "reports/proof_logs.hpp"
-#include "reports/study_systems.hpp"
+#include "gate/proof_log_citations.hpp"
 #include "study/load.hpp"
 #include "test_helpers.hpp"
 
@@ -48,7 +48,7 @@ struct Logs {
 const Logs& default_logs() {
   static const Logs logs = [] {
     Logs l;
-    const proofs::ProofSystem sys = reports::proof_system(l.study);
+    const proofs::ProofSystem sys = campaign::proof_system(l.study);
     certify::ProofRecorder& rec = *l.recorder;
     std::vector<Evidence>& ev = l.evidence;
     ev = certify::certify_obligations(sys, l.study.certify, certify::SearchedConstants{}, {}, {}, {}, nullptr, &rec);
@@ -56,7 +56,7 @@ const Logs& default_logs() {
         certify::scaled_set(sys.controller, certify::largest_scale(sys.controller, sys.region));
     ev.push_back(certify::invariance_certificate(sys, l.study.certify, set, {}, nullptr, &rec,
                                                  certify::invariance_section(set.scale)));
-    for (const Evidence& e : ev) l.files.push_back(reports::proof_log_of(l.study, e, rec));
+    for (const Evidence& e : ev) l.files.push_back(campaign::proof_log_of(l.study, e, rec));
     return l;
   }();
   return logs;
@@ -255,44 +255,44 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
 
   SECTION("a report's proof logs are written, re-checked from disk and cited by the hash of their bytes") {
     const auto dir = test::temp_dir("test_check_report_logs");
-    const reports::ProofLogCheck c = reports::write_checked_proof_logs(reports::report_proof_logs(dir.string()),
-                                                                       l.study, l.evidence, *l.recorder, true, 2);
+    const gate::ProofLogCheck c = gate::write_checked_proof_logs(gate::report_proof_logs(dir.string()), l.study,
+                                                                 l.evidence, *l.recorder, true, 2);
     REQUIRE(c.citations.size() == l.evidence.size());
     CHECK(c.all_hold());
     const std::string md = read_text_file((dir / "proof-logs.md").string(), "citation", 1 << 20);
-    for (const reports::ProofLogCitation& x : c.citations) {
+    for (const gate::ProofLogCitation& x : c.citations) {
       INFO(x.id);
       CHECK(x.finding == "HOLDS");
       CHECK(x.hash == fnv1a64_hex(read_text_file((dir / x.file).string(), "proof log", 64 << 20)));
       CHECK(md.find("`" + x.file + "` | `" + x.hash + "`") != std::string::npos);
     }
-    CHECK(reports::proof_log_gate_case(c, "logs").verdict == Verdict::Pass);
+    CHECK(gate::proof_log_gate_case(c, "logs").verdict == Verdict::Pass);
     // A log that does not hold fails the gate's case, named with its first problem, and gets its own section.
-    reports::ProofLogCheck bad = c;
+    gate::ProofLogCheck bad = c;
     bad.citations.at(1).finding = "FAILS";
     bad.citations.at(1).problems = {"leaf 7 above 300"};
-    const reports::GateCase k = reports::proof_log_gate_case(bad, "logs");
+    const gate::GateCase k = gate::proof_log_gate_case(bad, "logs");
     CHECK(k.verdict == Verdict::Fail);
     CHECK(k.figure.find(bad.citations[1].id + " FAILS: leaf 7 above 300") != std::string::npos);
-    CHECK(reports::proof_logs_markdown(bad, "h").find("## " + bad.citations[1].id + " does not hold") !=
+    CHECK(gate::proof_logs_markdown(bad, "h").find("## " + bad.citations[1].id + " does not hold") !=
           std::string::npos);
     // A certificate that claims nothing certified (FAIL or INCONCLUSIVE) leaves nothing to re-check: UNCHECKED does
     // not fail the re-check; UNCHECKED for a certified PASS (no rule for it) does.
-    reports::ProofLogCheck nothing = c;
+    gate::ProofLogCheck nothing = c;
     nothing.citations.at(1).claimed = "INCONCLUSIVE searched";
     nothing.citations.at(1).finding = "UNCHECKED";
     nothing.citations.at(1).problems = {"it certifies nothing this checker re-proves"};
     CHECK(nothing.all_hold());
-    CHECK(reports::proof_log_gate_case(nothing, "logs").verdict == Verdict::Pass);
-    CHECK(reports::proof_logs_markdown(nothing, "h").find(": nothing certified to re-check") != std::string::npos);
+    CHECK(gate::proof_log_gate_case(nothing, "logs").verdict == Verdict::Pass);
+    CHECK(gate::proof_logs_markdown(nothing, "h").find(": nothing certified to re-check") != std::string::npos);
     nothing.citations.at(1).claimed = "PASS certified";
     CHECK_FALSE(nothing.all_hold());
-    CHECK(reports::proof_log_gate_case(nothing, "logs").verdict == Verdict::Fail);
+    CHECK(gate::proof_log_gate_case(nothing, "logs").verdict == Verdict::Fail);
     // Not re-checked is never a pass.
-    reports::ProofLogCheck unchecked = c;
+    gate::ProofLogCheck unchecked = c;
     unchecked.rechecked = false;
-    CHECK(reports::proof_log_gate_case(unchecked, "logs").verdict == Verdict::Fail);
-    CHECK(reports::proof_logs_markdown(unchecked, "h").find("Not re-checked") != std::string::npos);
+    CHECK(gate::proof_log_gate_case(unchecked, "logs").verdict == Verdict::Fail);
+    CHECK(gate::proof_logs_markdown(unchecked, "h").find("Not re-checked") != std::string::npos);
   }
 }
 
@@ -301,7 +301,7 @@ TEST_CASE("seeded class, in certify/: a condition on constants that are not cert
   const study::Study s = study::default_study();
   certify::CertifyConfig c = s.certify;
   c.max_boxes = 40;  // too few to close beta2's bracket: C.O9.beta2 stays INCONCLUSIVE
-  const auto ev = certify::certify_obligations(reports::proof_system(s), c, certify::SearchedConstants{}, {},
+  const auto ev = certify::certify_obligations(campaign::proof_system(s), c, certify::SearchedConstants{}, {},
                                                {"C.O9.beta2", "C.O9.bound", "C.O10.adequacy"});
   auto get = [&](const std::string& id) {
     for (const Evidence& e : ev)
@@ -342,7 +342,7 @@ TEST_CASE("the feedback lemma: Slotine-Li's C.OA.decrease re-checks on Arb, a fo
   // about -2.05 (s = (0, 0, phi_3): -K_D,3 phi^2 - K_3 phi): a form that overstates the decrease tenfold
   // "certifies" below -3, which is false, and the checker must refuse it.
   const proofs::ProofSystem sys =
-      reports::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/slotine-li.toml"));
+      campaign::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/slotine-li.toml"));
   const certify::Problem right = certify::own_decrease_problem(sys);
   certify::Outcome outcome{};
   const check::RunCheck good = recorded_and_checked(sys, right, -0.3, &outcome);
@@ -372,7 +372,7 @@ TEST_CASE("the mismatch lemma: a deviated, disturbed plant's sliding-rate run re
   // (proven sup about -0.49, attained -0.53 by sampling: tests/test_certify_robust.cpp): the engine's structured
   // form with the mismatch force, re-proven leaf by leaf by the checker's own lemma (check/loop.hpp lemma_force).
   const proofs::ProofSystem sys =
-      reports::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/robust.toml"));
+      campaign::proof_system(study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/robust.toml"));
   REQUIRE(sys.region.parameter_deviation > 0);
   const certify::Problem p =
       certify::sliding_rate_problem(sys, 0, certify::region_box(sys.region), sys.controller.switching.phi[0], false);
@@ -400,11 +400,11 @@ const RobustLogs& robust_logs() {
     certify::CertifyConfig cfg = st.certify;
     cfg.threads = 2;
     const std::vector<Evidence> ev =
-        certify::certify_obligations(reports::proof_system(st), cfg, certify::SearchedConstants{}, {},
+        certify::certify_obligations(campaign::proof_system(st), cfg, certify::SearchedConstants{}, {},
                                      {"C.O5.mu", "C.O9.beta1", "C.O9.beta2", "C.O9.force", "C.O9.bound.robust",
                                       "C.O10.adequacy.robust", "C.O10.decrease"},
                                      {}, nullptr, &rec);
-    for (const Evidence& e : ev) l.files.push_back(round_trip(reports::proof_log_of(st, e, rec)));
+    for (const Evidence& e : ev) l.files.push_back(round_trip(campaign::proof_log_of(st, e, rec)));
     l.checks = check_all(l.files);
     for (const auto& c : l.checks) l.established[c.id] = c.established;
     return l;
@@ -466,7 +466,7 @@ TEST_CASE("the corrected theorem's proof logs re-check on Arb, and an F below C.
 }
 
 TEST_CASE("seeded class: a factored form with a term dropped cannot certify itself", "[check]") {
-  const proofs::ProofSystem sys = reports::proof_system(study::default_study());
+  const proofs::ProofSystem sys = campaign::proof_system(study::default_study());
   // A corner of the region (q, q_dot, q_dd_des a tenth of their range): the same problem, fewer boxes.
   certify::Box box = certify::region_box(sys.region);
   for (int j : {0, 1, 2, 3, 4, 5, 12, 13, 14}) box.hi[j] = box.lo[j] + 0.1 * (box.hi[j] - box.lo[j]);
@@ -510,7 +510,7 @@ TEST_CASE("seeded class: a factored form with a term dropped cannot certify itse
 }
 
 TEST_CASE("seeded class: an unsound enclosure (a product that drops a corner) is caught by the checker", "[check]") {
-  const proofs::ProofSystem sys = reports::proof_system(study::default_study());
+  const proofs::ProofSystem sys = campaign::proof_system(study::default_study());
   const certify::Problem right = certify::mass_norm_problem(sys);
   certify::Problem wrong = right;
   wrong.enclose = [right](const certify::Box& b) {
@@ -528,7 +528,7 @@ TEST_CASE("seeded class: an unsound enclosure (a product that drops a corner) is
 }
 
 TEST_CASE("seeded class: our interval type rounding to nearest instead of outward is caught", "[check]") {
-  const proofs::ProofSystem sys = reports::proof_system(study::default_study());
+  const proofs::ProofSystem sys = campaign::proof_system(study::default_study());
   const certify::Problem right = certify::mass_norm_problem(sys);
   // ||M||_2 on point boxes along q3, each "enclosed" by the double evaluation at the point, rounded to nearest
   // (within half an ulp of the exact value, on either side). The outward enclosure is never caught.
@@ -563,18 +563,18 @@ TEST_CASE("seeded class: our interval type rounding to nearest instead of outwar
 TEST_CASE("seeded class: R.sampled's runs made for half a sample's hold are caught by the hold's consistency",
           "[check][long]") {
   const study::Study s = study::default_study();
-  const proofs::ProofSystem sys = reports::proof_system(s);
+  const proofs::ProofSystem sys = campaign::proof_system(s);
   certify::ProofRecorder rec;
   const certify::TrajectorySets sets =
-      certify::certify_trajectory_sets(sys, s.certify, {}, reports::trajectory_options(s), {}, nullptr, &rec);
+      certify::certify_trajectory_sets(sys, s.certify, {}, campaign::trajectory_options(s), {}, nullptr, &rec);
   const auto evidence_of = [&](const std::string& id) -> const Evidence& {
     for (const Evidence& e : sets.evidence)
       if (e.id == id) return e;
     FAIL("no " << id);
     return sets.evidence.front();
   };
-  const CertificateFile invariant = reports::proof_log_of(s, evidence_of("R.invariant"), rec);
-  const CertificateFile sampled = reports::proof_log_of(s, evidence_of("R.sampled"), rec);
+  const CertificateFile invariant = campaign::proof_log_of(s, evidence_of("R.invariant"), rec);
+  const CertificateFile sampled = campaign::proof_log_of(s, evidence_of("R.sampled"), rec);
   // R.invariant re-checked; R.settling's eta over B taken as its file claims (its own rule is not this test's).
   std::map<std::string, check::Established> inputs;
   inputs["R.invariant"] = check::check_certificate(invariant, {}, options()).established;

@@ -8,6 +8,7 @@
 
 #include <random>
 
+#include "campaign/study_systems.hpp"
 #include "certify/certify.hpp"
 #include "control/compute_control.hpp"
 #include "control/laws/slotine_li.hpp"
@@ -15,7 +16,6 @@
 #include "proofs/prove.hpp"
 #include "properties/properties.hpp"
 #include "properties/suite_config.hpp"
-#include "reports/study_systems.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
 #include "tests/laws/slotine_li_without_coriolis.hpp"
@@ -146,7 +146,7 @@ TEST_CASE("law registry: the test tree's law is simulated and gated through the 
 TEST_CASE("law registry: Slotine-Li's own argument holds and is certified, with C dropped it fails") {
   SECTION("Slotine-Li: O5-O7, OA.vdot, OA.decrease PASS; C.OA.decrease certified") {
     const study::Study s = slotine_li_study(control::kind_of<control::SlotineLi>());
-    const proofs::ProofSystem sys = reports::proof_system(s);
+    const proofs::ProofSystem sys = campaign::proof_system(s);
     const std::vector<Evidence> ev = proofs::prove_all(sys.plant, s.controller, s.region, s.proof);
     for (const char* id : {"O5.positive_definite", "O6", "O7", "OA.vdot", "OA.decrease"}) {
       const Evidence* e = evidence_of(ev, id);
@@ -166,7 +166,7 @@ TEST_CASE("law registry: Slotine-Li's own argument holds and is certified, with 
   }
   SECTION("C(q, qd) qd_r dropped: the identity fails; on a faster region the decrease fails too") {
     study::Study s = slotine_li_study(control::kind_of<tests::SlotineLiWithoutCoriolis>());
-    const proofs::ProofSystem sys = reports::proof_system(s);
+    const proofs::ProofSystem sys = campaign::proof_system(s);
     const std::vector<Evidence> ev = proofs::prove_all(sys.plant, s.controller, s.region, s.proof);
     REQUIRE(evidence_of(ev, "OA.vdot"));
     CHECK(evidence_of(ev, "OA.vdot")->verdict == Verdict::Fail);

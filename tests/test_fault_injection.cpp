@@ -9,10 +9,10 @@
 #include <new>
 #include <stdexcept>
 
+#include "campaign/collect.hpp"
+#include "gate/gate.hpp"
 #include "model/structural_checks.hpp"
 #include "proofs/prove.hpp"
-#include "reports/collect.hpp"
-#include "reports/gate.hpp"
 #include "simulation/monte_carlo.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
@@ -27,15 +27,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The hand-made passing results with the gating group `key` replaced by `items`: the gate's exit code
 // then depends on those items only.
 int gate_exit_with(const std::string& key, const std::vector<Evidence>& items) {
-  reports::Results r = test::results(Verdict::Pass);
-  REQUIRE(reports::judge_gate(r, {}).exit_code() == 0);  // the fixture itself passes
-  if (reports::EvidenceGroup* g = r.group(key)) g->items = items;
+  campaign::Results r = test::results(Verdict::Pass);
+  REQUIRE(gate::judge_gate(r, {}).exit_code() == 0);  // the fixture itself passes
+  if (campaign::EvidenceGroup* g = r.group(key)) g->items = items;
   else r.groups.push_back({key, key, true, items});
-  return reports::judge_gate(r, {}).exit_code();
+  return gate::judge_gate(r, {}).exit_code();
 }
 
-reports::ScenarioRun scenario_run(const sim::SimulationResult& sr, const control::ControllerConfig& cc) {
-  reports::ScenarioRun r;
+campaign::ScenarioRun scenario_run(const sim::SimulationResult& sr, const control::ControllerConfig& cc) {
+  campaign::ScenarioRun r;
   r.scenario = "constant";
   r.controller = "afsmc";
   r.under_test = true;
@@ -96,7 +96,7 @@ TEST_CASE("fault: CVODE giving up (too much work) is an INCONCLUSIVE scenario an
   const sim::SimulationResult sr = sim::run_scenario(model::Model<double>(model::Variant::Lagrangian, {}), cc, sc, ic);
   INFO(sr.message);
   REQUIRE(sr.status == sim::RunStatus::IntegratorError);
-  const Evidence e = reports::scenario_evidence(scenario_run(sr, cc), "Section 4", {});
+  const Evidence e = campaign::scenario_evidence(scenario_run(sr, cc), "Section 4", {});
   CHECK(e.verdict == Verdict::Inconclusive);
   CHECK(gate_exit_with("scenarios", {e}) == 1);
 }
@@ -122,7 +122,7 @@ TEST_CASE("fault: a model that returns NaN gives no PASS anywhere", "[fault][mod
   const sim::SimulationResult sr = sim::simulate_closed_loop(loop);
   INFO(sr.message);
   CHECK(sr.status == sim::RunStatus::MassMatrixNonFinite);
-  const Evidence run = reports::scenario_evidence(scenario_run(sr, cc), "Section 4", {});
+  const Evidence run = campaign::scenario_evidence(scenario_run(sr, cc), "Section 4", {});
   CHECK(run.verdict == Verdict::Inconclusive);
   CHECK(gate_exit_with("scenarios", {run}) == 1);
 
@@ -165,17 +165,17 @@ TEST_CASE("fault: a Monte Carlo run that throws in a worker thread is INCONCLUSI
   CHECK(ok == 5);
   CHECK(r.summary.failures == 1);
 
-  reports::MonteCarloReport report;
+  campaign::MonteCarloReport report;
   report.ran = true;
   report.scenario = sc.name;
   report.config = mc;
   report.summary = r.summary;
-  const Evidence e = reports::monte_carlo_evidence(report);
+  const Evidence e = campaign::monte_carlo_evidence(report);
   CHECK(e.verdict == Verdict::Inconclusive);
   CHECK(gate_exit_with("monte_carlo", {e}) == 1);
 
   // A run that genuinely fails beside it keeps the campaign a FAIL (unknown does not hide a failure).
   report.summary.failures = 2;
   report.summary.by_status["diverged"] = 1;
-  CHECK(reports::monte_carlo_evidence(report).verdict == Verdict::Fail);
+  CHECK(campaign::monte_carlo_evidence(report).verdict == Verdict::Fail);
 }

@@ -37,13 +37,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign/campaign.hpp"
+#include "campaign/campaign_part.hpp"
+#include "campaign/collect.hpp"
 #include "common/errors.hpp"
 #include "common/json_input.hpp"
+#include "gate/baseline.hpp"
 #include "properties/properties.hpp"
-#include "reports/baseline.hpp"
-#include "reports/campaign.hpp"
-#include "reports/campaign_part.hpp"
-#include "reports/collect.hpp"
 #include "simulation/metrics.hpp"
 #include "simulation/run_exit_code.hpp"
 #include "simulation/run_scenario.hpp"
@@ -366,19 +366,19 @@ namespace {
 // The texts mutated: a baseline, and shard 1/2 of a check and of a Monte Carlo campaign with their 2/2 siblings.
 struct JsonFixtures {
   std::string baseline;
-  std::vector<std::string> parts;               // check 1/2, monte-carlo 1/2
-  std::vector<reports::CampaignPart> siblings;  // check 2/2, monte-carlo 2/2
+  std::vector<std::string> parts;                // check 1/2, monte-carlo 1/2
+  std::vector<campaign::CampaignPart> siblings;  // check 2/2, monte-carlo 2/2
 };
 
 const JsonFixtures& json_fixtures() {
   static const JsonFixtures f = [] {
     JsonFixtures out;
-    reports::Baseline b{"default", "0123456789abcdef", {}};
+    gate::Baseline b{"default", "0123456789abcdef", {}};
     b.metrics.push_back({"scenario.constant.joint1.iae", 0.25, 0.1, 1e-6, "controller=afsmc"});
     b.metrics.push_back({"scenario.constant.joint2.settling_time", std::nan(""), 0.1, 0.01, ""});
     b.metrics.push_back({"monte_carlo.runs_failed", 0.0, 0.0, 0.0, "controller=afsmc;monte_carlo.runs=2"});
-    out.baseline = reports::baseline_to_json(b);
-    reports::CollectOptions o;
+    out.baseline = gate::baseline_to_json(b);
+    campaign::CollectOptions o;
     o.certificates = false;
     o.tuning = false;
     o.record_git_commit = false;
@@ -389,10 +389,11 @@ const JsonFixtures& json_fixtures() {
     mc.monte_carlo.runs = 3;
     for (auto& sc : mc.scenarios) sc.duration = 0.2;
     for (const auto& [command, s] : {std::pair<std::string, study::Study>{"check", check}, {"monte-carlo", mc}}) {
-      const reports::CampaignHeader h = reports::campaign_header(command, s, o, {});
+      const campaign::CampaignHeader h = campaign::campaign_header(command, s, o, {});
       for (int k = 1; k <= 2; ++k) {
-        const reports::CampaignPart p{h, ShardSpec{k, 2}, reports::run_campaign_shard(s, o, ShardSpec{k, 2}, command)};
-        if (k == 1) out.parts.push_back(reports::part_json(p).dump(1) + "\n");
+        const campaign::CampaignPart p{h, ShardSpec{k, 2},
+                                       campaign::run_campaign_shard(s, o, ShardSpec{k, 2}, command)};
+        if (k == 1) out.parts.push_back(campaign::part_json(p).dump(1) + "\n");
         else out.siblings.push_back(p);
       }
     }
@@ -544,7 +545,7 @@ std::string resealed(const std::string& text) {
   try {
     nlohmann::json j = parse_json_text(text, "");
     if (!j.is_object()) return text;
-    j["content_fnv1a64"] = reports::part_digest(j);
+    j["content_fnv1a64"] = campaign::part_digest(j);
     return j.dump(1);
   } catch (const InputError&) {
     return text;
@@ -557,27 +558,27 @@ int json_outcome(std::size_t fixture, const std::string& text) {
   const std::string name = fixture == 0 ? "fuzz-baseline.json" : "fuzz-part.json";
   try {
     if (fixture == 0) {
-      reports::parse_baseline(text, name);
+      gate::parse_baseline(text, name);
       return kExitOk;
     }
     const std::filesystem::path path = test::temp_file("test_fuzz_json", name, text);
-    const reports::CampaignPart part = reports::read_part(path.string());
-    const reports::CampaignPart merged =
-        reports::merge_parts({{path.string(), part}, {"sibling.json", json_fixtures().siblings[fixture - 1]}});
+    const campaign::CampaignPart part = campaign::read_part(path.string());
+    const campaign::CampaignPart merged =
+        campaign::merge_parts({{path.string(), part}, {"sibling.json", json_fixtures().siblings[fixture - 1]}});
     if (merged.pending > 0) return kExitNextRound;
     // As --from reads the merge: through its file, then every unit decoded.
     const std::filesystem::path merged_path =
         test::temp_file("test_fuzz_json", "fuzz-merged.json", part_json(merged).dump(1));
-    const reports::CampaignPart m = reports::read_merged_part(merged_path.string(), merged.header.command);
-    const study::Study s = reports::campaign_study(m.header);
+    const campaign::CampaignPart m = campaign::read_merged_part(merged_path.string(), merged.header.command);
+    const study::Study s = campaign::campaign_study(m.header);
     if (m.header.command == "check") {
       for (const properties::Property& p : properties::make_suite(properties::suite_config(s)))
-        reports::property_unit_of(s, p, m.units);
+        campaign::property_unit_of(s, p, m.units);
     } else {
       for (int i = 0; i < s.monte_carlo.runs; ++i) {
-        const std::string key = reports::monte_carlo_unit_key(i);
+        const std::string key = campaign::monte_carlo_unit_key(i);
         if (!m.units.data.count(key)) throw InputError(key, "missing");
-        reports::monte_carlo_run_from_json(m.units.data.at(key), key);
+        campaign::monte_carlo_run_from_json(m.units.data.at(key), key);
       }
     }
     return kExitOk;

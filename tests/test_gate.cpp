@@ -6,13 +6,14 @@
 #include <set>
 
 #include "common/errors.hpp"
-#include "reports/baseline.hpp"
-#include "reports/gate.hpp"
-#include "reports/gate_text.hpp"
+#include "gate/baseline.hpp"
+#include "gate/gate.hpp"
+#include "gate/gate_text.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
-using namespace afsmc::reports;
+using namespace afsmc::campaign;
+using namespace afsmc::gate;
 
 namespace {
 

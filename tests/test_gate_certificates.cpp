@@ -6,16 +6,17 @@
 
 #include <algorithm>
 
+#include "campaign/guarded_group.hpp"
 #include "certify/certificate_registry.hpp"
 #include "common/errors.hpp"
-#include "reports/certificates_text.hpp"
-#include "reports/gate.hpp"
-#include "reports/gate_text.hpp"
-#include "reports/guarded_group.hpp"
+#include "gate/certificates_text.hpp"
+#include "gate/gate.hpp"
+#include "gate/gate_text.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
-using namespace afsmc::reports;
+using namespace afsmc::campaign;
+using namespace afsmc::gate;
 
 namespace {
 

@@ -1,14 +1,15 @@
-// The printed eq. (9) on a region with a force (reports/certificates_text.hpp): its gate cases (obligation O9,
+// The printed eq. (9) on a region with a force (gate/certificates_text.hpp): its gate cases (obligation O9,
 // certificate C.O9.bound) are superseded only when the corrected argument is certified: (9') and the decrease
 // composed from (9'), (10'). Anything less leaves them failing.
 #include <catch2/catch.hpp>
 
-#include "reports/gate.hpp"
+#include "gate/gate.hpp"
 #include "study/load.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
-using namespace afsmc::reports;
+using namespace afsmc::campaign;
+using namespace afsmc::gate;
 
 namespace {
 

@@ -10,15 +10,16 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "campaign/evidence_from_json.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
 #include "reports/errata.hpp"
-#include "reports/evidence_from_json.hpp"
 #include "reports/traceability.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::reports;
+using namespace afsmc::campaign;
 
 namespace {
 

@@ -12,11 +12,11 @@
 #include <sstream>
 #include <string>
 
+#include "campaign/gating_groups.hpp"
+#include "campaign/study_systems.hpp"
 #include "certify/certify.hpp"
 #include "certify/reaching.hpp"
 #include "common/progress.hpp"
-#include "reports/gating_groups.hpp"
-#include "reports/study_systems.hpp"
 #include "study/load.hpp"
 #include "test_helpers.hpp"
 
@@ -41,10 +41,10 @@ std::string certificate_progress(bool enabled, bool trajectory_sets) {
   std::ostringstream out;
   {
     ProgressReporter r(out, enabled, std::chrono::seconds(0));
-    certify::certify_obligations(afsmc::reports::proof_system(s), small_budget(), {}, {}, {"C.O5.lambda_min"},
+    certify::certify_obligations(afsmc::campaign::proof_system(s), small_budget(), {}, {}, {"C.O5.lambda_min"},
                                  r.callback());
     if (trajectory_sets)
-      certify::certify_trajectory_sets(afsmc::reports::proof_system(s), small_budget(), {}, {}, r.callback());
+      certify::certify_trajectory_sets(afsmc::campaign::proof_system(s), small_budget(), {}, {}, r.callback());
   }
   return out.str();
 }
@@ -55,7 +55,7 @@ std::string monte_carlo_progress(bool enabled) {
   std::ostringstream out;
   {
     ProgressReporter r(out, enabled, std::chrono::seconds(0));
-    afsmc::reports::monte_carlo_report(s, afsmc::model::Model<double>(s.plant.variant, s.plant.params), r.callback());
+    afsmc::campaign::monte_carlo_report(s, afsmc::model::Model<double>(s.plant.variant, s.plant.params), r.callback());
   }
   return out.str();
 }

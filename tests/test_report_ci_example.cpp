@@ -50,8 +50,18 @@ TEST_CASE("the CI example's workflow names shipped files, filters on every folde
   const std::string workflow = workflow_block_after(md, "## GitHub Actions");
   INFO(workflow);
   CHECK(files_not_shipped(workflow, example_root()).empty());
-  for (const char* folder : {"control", "model", "proofs", "certify", "check", "common", "study", "configs"})
-    CHECK(workflow.find(std::string("\"") + folder + "/**\"") != std::string::npos);
+  // Every folder of sources the gate's binary is built from, and the configurations and scripts it runs.
+  std::set<std::string> folders{"configs", "scripts"};
+  for (const auto& d : std::filesystem::directory_iterator(example_root())) {
+    const std::string name = d.path().filename().string();
+    if (!d.is_directory() || name == "tests" || name == "bench" || name.rfind("build", 0) == 0) continue;
+    if (std::filesystem::exists(d.path() / "CMakeLists.txt")) folders.insert(name);
+  }
+  CHECK(folders.count("campaign") == 1);
+  for (const auto& folder : folders) {
+    INFO(folder);
+    CHECK(workflow.find("\"" + folder + "/**\"") != std::string::npos);
+  }
   CHECK(workflow.find("run: bash scripts/gate-pr.sh \"$CONFIG\"") != std::string::npos);
   CHECK(workflow.find("--quick") == std::string::npos);  // the full gate on pull requests
   // .ci/run reads that step out of the example.

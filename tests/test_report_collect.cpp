@@ -5,13 +5,13 @@
 #include <cmath>
 #include <limits>
 
-#include "reports/collect.hpp"
-#include "reports/errata_experiments.hpp"
+#include "campaign/collect.hpp"
+#include "campaign/errata_experiments.hpp"
 #include "study/load.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
-using namespace afsmc::reports;
+using namespace afsmc::campaign;
 
 TEST_CASE("scenario evidence: ok PASS, diverged or refused FAIL, integrator error INCONCLUSIVE", "[report]") {
   auto run = test::run("constant", "afsmc", true, "3-4", 0.3, 0.0, 0.1);

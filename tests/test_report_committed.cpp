@@ -13,15 +13,17 @@
 #include <set>
 #include <sstream>
 
+#include "campaign/campaign.hpp"
+#include "campaign/evidence_from_json.hpp"
 #include "common/errors.hpp"
 #include "common/evidence_json.hpp"
-#include "reports/campaign.hpp"
 #include "reports/committed_report.hpp"
-#include "reports/evidence_from_json.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
 using namespace afsmc::reports;
+using namespace afsmc::campaign;
+
 namespace fs = std::filesystem;
 
 namespace {

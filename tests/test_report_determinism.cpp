@@ -6,12 +6,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "reports/collect.hpp"
+#include "campaign/collect.hpp"
 #include "reports/markdown.hpp"
 #include "study/load.hpp"
 
 using namespace afsmc;
 using namespace afsmc::reports;
+using namespace afsmc::campaign;
 
 namespace {
 

@@ -1,12 +1,12 @@
-// reports/enclosures.hpp: where a run's enclosure decides a statement, the simulated evidence of it becomes
+// campaign/enclosures.hpp: where a run's enclosure decides a statement, the simulated evidence of it becomes
 // certified (its verdict the enclosure's, said where they differ); an undecided enclosure changes nothing.
 #include <catch2/catch.hpp>
 
-#include "reports/enclosures.hpp"
+#include "campaign/enclosures.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
-using namespace afsmc::reports;
+using namespace afsmc::campaign;
 
 namespace {
 

@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "reports/entry_times.hpp"
+#include "campaign/entry_times.hpp"
 #include "reports/figures.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::reports;
+using namespace afsmc::campaign;
 
 namespace {
 

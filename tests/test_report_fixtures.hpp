@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/results.hpp"
+#include "campaign/results.hpp"
 #include "study/load.hpp"
 
 namespace afsmc::test {
@@ -30,9 +30,10 @@ inline Evidence judged(const std::string& id, const std::string& equation, Verdi
 }
 
 // A run of `n` samples over [0, duration]: e decays like exp(-t/tau) from the step.
-inline reports::ScenarioRun run(const std::string& scenario, const std::string& controller, bool under_test,
-                                const std::string& figures, double settling, double overshoot, double iae, int n = 50) {
-  reports::ScenarioRun r;
+inline campaign::ScenarioRun run(const std::string& scenario, const std::string& controller, bool under_test,
+                                 const std::string& figures, double settling, double overshoot, double iae,
+                                 int n = 50) {
+  campaign::ScenarioRun r;
   r.scenario = scenario;
   r.controller = controller;
   r.under_test = under_test;
@@ -74,8 +75,8 @@ inline reports::ScenarioRun run(const std::string& scenario, const std::string& 
 }
 
 // Every gating group present; verdicts as given for the obligations.
-inline reports::Results results(Verdict obligations = Verdict::Pass) {
-  reports::Results r;
+inline campaign::Results results(Verdict obligations = Verdict::Pass) {
+  campaign::Results r;
   r.study = study::default_study();
   r.study_name = "fixture";
   r.study_description = "a hand-made result";
@@ -114,7 +115,7 @@ inline reports::Results results(Verdict obligations = Verdict::Pass) {
         ev("O10.soundness", "eq. (10)", {PaperItem::Eq10}, Verdict::Pass),
         ev("O10.adequacy", "eq. (10)", {PaperItem::Eq10}, obligations)}});
   // The certificates as the default study gets them, all certified but one (below).
-  reports::EvidenceGroup certs{"certificates", "Certified enclosures", false, {}};
+  campaign::EvidenceGroup certs{"certificates", "Certified enclosures", false, {}};
   for (const char* id : {"C.O5.lambda_min", "C.O5.mu", "C.O9.beta1", "C.O9.beta2"}) {
     certs.items.push_back(ev(id, "eq. (5)", {PaperItem::Eq5}, Verdict::Pass));
     certs.items.back().strength = Strength::Certified;
@@ -152,7 +153,7 @@ inline reports::Results results(Verdict obligations = Verdict::Pass) {
 }
 
 // `r` without the certificate `id` (neither run nor required): an obligation it would decide stays undecided.
-inline reports::Results without_certificate(reports::Results r, const std::string& id) {
+inline campaign::Results without_certificate(campaign::Results r, const std::string& id) {
   if (auto* g = r.group("certificates"))
     g->items.erase(std::remove_if(g->items.begin(), g->items.end(), [&](const Evidence& e) { return e.id == id; }),
                    g->items.end());

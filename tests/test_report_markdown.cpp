@@ -2,17 +2,18 @@
 // errata and claims judgements (each shown to fail where it must), and stability.md's sections.
 #include <catch2/catch.hpp>
 
-#include "reports/claims.hpp"
+#include "campaign/claims.hpp"
+#include "common/text_format.hpp"
 #include "reports/errata.hpp"
 #include "reports/figures.hpp"
 #include "reports/markdown.hpp"
 #include "reports/svg_plot.hpp"
-#include "reports/text_format.hpp"
 #include "reports/traceability.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::reports;
+using namespace afsmc::campaign;
 
 namespace {
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }

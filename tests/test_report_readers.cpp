@@ -9,18 +9,21 @@
 #include <fstream>
 #include <sstream>
 
-#include "reports/claims.hpp"
+#include "campaign/claims.hpp"
+#include "common/text_format.hpp"
+#include "gate/scope.hpp"
 #include "reports/errata.hpp"
 #include "reports/figures.hpp"
 #include "reports/report_sections.hpp"
-#include "reports/scope.hpp"
 #include "reports/svg_plot.hpp"
-#include "reports/text_format.hpp"
 #include "reports/traceability.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::reports;
+using namespace afsmc::campaign;
+using namespace afsmc::gate;
+
 using afsmc::reports::sections::headline;
 using afsmc::test::ev;
 

@@ -7,21 +7,23 @@
 #include <fstream>
 #include <sstream>
 
-#include "reports/collect.hpp"
+#include "campaign/collect.hpp"
+#include "campaign/errata_experiments.hpp"
+#include "gate/gate.hpp"
+#include "gate/gate_text.hpp"
+#include "gate/scope.hpp"
 #include "reports/committed_report.hpp"
 #include "reports/errata.hpp"
-#include "reports/errata_experiments.hpp"
-#include "reports/gate.hpp"
-#include "reports/gate_text.hpp"
 #include "reports/markdown.hpp"
 #include "reports/report_sections.hpp"
-#include "reports/scope.hpp"
 #include "reports/traceability.hpp"
 #include "study/load.hpp"
 #include "test_report_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::reports;
+using namespace afsmc::campaign;
+using namespace afsmc::gate;
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "campaign/claims.hpp"
+#include "campaign/tuning_evidence.hpp"
 #include "common/errors.hpp"
-#include "reports/claims.hpp"
-#include "reports/tuning_evidence.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
 #include "tuning/tune.hpp"
@@ -19,7 +19,7 @@ using control::ControllerKind;
 
 namespace {
 
-const tuning::Requirements kClaims{0.5, 0.1};  // the claims table's thresholds (reports::claim_settings)
+const tuning::Requirements kClaims{0.5, 0.1};  // the claims table's thresholds (campaign::claim_settings)
 
 // The constant-target scenario alone, 2 s long (settling "for good" is judged on 1.5 s after the claim's 0.5 s).
 study::Study small_study() {
@@ -127,7 +127,7 @@ TEST_CASE("tuning: finds a feasible tuning in a small space where one exists, co
   t.requirements = kClaims;
   t.limit = tuning::actuator_limit(s);
   t.controllers.push_back({ControllerKind::Afsmc, r, {}});
-  const reports::EvidenceGroup g = reports::tuning_group(t, "test");
+  const campaign::EvidenceGroup g = campaign::tuning_group(t, "test");
   REQUIRE(g.items.size() == 1);
   CHECK(g.items[0].verdict == Verdict::Pass);
   CHECK(g.items[0].strength == Strength::Simulated);
@@ -154,7 +154,7 @@ TEST_CASE(
   CHECK_FALSE(t.controllers[0].search.best_verified);
   REQUIRE(t.holding.size() == 1);
   CHECK(t.holding[0].torque[1] == Approx(gravity).epsilon(1e-12));
-  const Evidence e = reports::tuning_group(t, "test").items.at(0);
+  const Evidence e = campaign::tuning_group(t, "test").items.at(0);
   CHECK(e.verdict == Verdict::Fail);
   CHECK(e.strength == Strength::Fact);
   bool fact = false;
@@ -162,7 +162,7 @@ TEST_CASE(
   CHECK(fact);
   // The same search with the limit above the load is not declared impossible.
   s.tuning.torque_limit = {5000.0, 5000.0, 5000.0};
-  const Evidence ok = reports::tuning_group(tuning::tune(s, kClaims, o), "test").items.at(0);
+  const Evidence ok = campaign::tuning_group(tuning::tune(s, kClaims, o), "test").items.at(0);
   CHECK(ok.strength == Strength::Simulated);
 }
 
@@ -186,7 +186,7 @@ TEST_CASE("tuning: runs the integrator gave up on are unknown, never feasible, a
   t.requirements = kClaims;
   t.limit = tuning::actuator_limit(s);
   t.controllers.push_back({ControllerKind::Afsmc, r, {}});
-  CHECK(reports::tuning_group(t, "test").items.at(0).verdict == Verdict::Inconclusive);
+  CHECK(campaign::tuning_group(t, "test").items.at(0).verdict == Verdict::Inconclusive);
 }
 
 TEST_CASE("tuning: the Pareto front keeps exactly the non-dominated evaluations", "[tuning]") {
@@ -265,13 +265,13 @@ TEST_CASE("tuning: the claims table cites the search, and the equal-limits compa
     e.notes.push_back("not met by any tuning in the searched space under actuator limit [1, 2, 3] (9 evaluations)");
     return e;
   };
-  auto claim = [](const reports::Results& r, const std::string& id) {
-    for (const auto& e : reports::judge_claims(r, reports::ClaimSettings{}))
+  auto claim = [](const campaign::Results& r, const std::string& id) {
+    for (const auto& e : campaign::judge_claims(r, campaign::ClaimSettings{}))
       if (e.id == id) return e;
     FAIL("no claim " << id);
     return Evidence{};
   };
-  reports::Results r;
+  campaign::Results r;
   CHECK(claim(r, "claim.section4_some_tuning").verdict == Verdict::Inconclusive);  // the search did not run
   CHECK(claim(r, "claim.better_tuned_equal_limits").verdict == Verdict::Inconclusive);
   r.groups.push_back({"tuning",

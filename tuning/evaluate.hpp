@@ -16,7 +16,7 @@
 namespace afsmc::tuning {
 
 struct Requirements {
-  double settling_limit = 0.0;       // [s]; from reports::claim_settings (the paper's 0.5 s)
+  double settling_limit = 0.0;       // [s]; from campaign::claim_settings (the paper's 0.5 s)
   double overshoot_limit_pct = 0.0;  // [% of the step]; the same (no overshoot, numerical floor)
 };
 
