@@ -121,18 +121,29 @@ struct Taylor {
   friend Taylor operator/(double b, const Taylor& a) { return Taylor(b) / a; }
 };
 
-// exp: e' = a'e, so k e_k = Σ_{1 ≤ i ≤ k} i a_i e_{k−i}.
+// Σ_{1 ≤ i ≤ k} i a_i f_{k−i}: k times the k-th coefficient of the r with r' = a'f, from f up to order k − 1.
+template <class T, int N>
+T chain_sum(const Taylor<T, N>& a, const Taylor<T, N>& f, int k) {
+  T s = T(a.c[1] * f.c[k - 1]);
+  for (int i = 2; i <= k; ++i) s += T(T(a.c[i] * f.c[k - i]) * double(i));
+  return s;
+}
+
+// A series of a's order with constant term c0: the start of a function of a, built up order by order.
+template <class T, int N>
+Taylor<T, N> with_constant(const Taylor<T, N>& a, const T& c0) {
+  Taylor<T, N> r;
+  r.n = a.n;
+  r.c[0] = c0;
+  return r;
+}
+
+// exp: e' = a'e.
 template <class T, int N>
 Taylor<T, N> exp(const Taylor<T, N>& a) {
   using std::exp;
-  Taylor<T, N> r;
-  r.n = a.n;
-  r.c[0] = exp(a.c[0]);
-  for (int k = 1; k <= a.n; ++k) {
-    T s = T(a.c[1] * r.c[k - 1]);
-    for (int i = 2; i <= k; ++i) s += T(T(a.c[i] * r.c[k - i]) * double(i));
-    r.c[k] = T(s / double(k));
-  }
+  Taylor<T, N> r = with_constant(a, T(exp(a.c[0])));
+  for (int k = 1; k <= a.n; ++k) r.c[k] = T(chain_sum(a, r, k) / double(k));
   return r;
 }
 
@@ -147,13 +158,8 @@ void sin_cos(const Taylor<T, N>& a, Taylor<T, N>& s, Taylor<T, N>& c) {
   s.c[0] = sin(a.c[0]);
   c.c[0] = cos(a.c[0]);
   for (int k = 1; k <= a.n; ++k) {
-    T ss = T(a.c[1] * c.c[k - 1]), cc = T(a.c[1] * s.c[k - 1]);
-    for (int i = 2; i <= k; ++i) {
-      ss += T(T(a.c[i] * c.c[k - i]) * double(i));
-      cc += T(T(a.c[i] * s.c[k - i]) * double(i));
-    }
-    s.c[k] = T(ss / double(k));
-    c.c[k] = T(T(-cc) / double(k));
+    s.c[k] = T(chain_sum(a, c, k) / double(k));
+    c.c[k] = T(T(-chain_sum(a, s, k)) / double(k));  // reads s only below k
   }
 }
 template <class T, int N>
@@ -169,7 +175,7 @@ Taylor<T, N> cos(const Taylor<T, N>& a) {
   return c;
 }
 
-// tanh: t' = a'(1 − t²), so k t_k = Σ_{1 ≤ i ≤ k} i a_i u_{k−i} with u = 1 − t².
+// tanh: t' = a'u with u = 1 − t².
 template <class T, int N>
 Taylor<T, N> tanh(const Taylor<T, N>& a) {
   using std::tanh;
@@ -178,9 +184,7 @@ Taylor<T, N> tanh(const Taylor<T, N>& a) {
   t.c[0] = tanh(a.c[0]);
   u.c[0] = T(T(1.0) - ssquare(t.c[0]));
   for (int k = 1; k <= a.n; ++k) {
-    T s = T(a.c[1] * u.c[k - 1]);
-    for (int i = 2; i <= k; ++i) s += T(T(a.c[i] * u.c[k - i]) * double(i));
-    t.c[k] = T(s / double(k));
+    t.c[k] = T(chain_sum(a, u, k) / double(k));
     T sq = T(t.c[0] * t.c[k]);
     for (int i = 1; i <= k; ++i) sq += T(t.c[i] * t.c[k - i]);
     u.c[k] = T(-sq);  // u_k = −(t²)_k
@@ -192,9 +196,7 @@ Taylor<T, N> tanh(const Taylor<T, N>& a) {
 template <class T, int N>
 Taylor<T, N> sqrt(const Taylor<T, N>& a) {
   using std::sqrt;
-  Taylor<T, N> r;
-  r.n = a.n;
-  r.c[0] = sqrt(a.c[0]);
+  Taylor<T, N> r = with_constant(a, T(sqrt(a.c[0])));
   for (int k = 1; k <= a.n; ++k) {
     T s = a.c[k];
     for (int i = 1; i < k; ++i) s -= T(r.c[i] * r.c[k - i]);
