@@ -5,12 +5,22 @@
 
 namespace afsmc::model::printed {
 
+// sinθ1, cosθ1 and q3: all that eq. (2)'s coefficients take from q.
+template <class T>
+struct AngleTerms {
+  T s, c, q3;
+};
+template <class T>
+AngleTerms<T> angle_terms(const Vec3<T>& q) {
+  using std::cos;
+  using std::sin;
+  return {T(sin(q[0])), T(cos(q[0])), q[2]};
+}
+
 // eq. (2), A. Asymmetric as printed: A13 = (m1+m2) sinθ1 cosθ1 q3 but A31 = m1 sinθ1 cosθ1.
 template <class T>
 Mat3<T> mass_matrix(const Parameters<T>& p, const Vec3<T>& q) {
-  using std::cos;
-  using std::sin;
-  const T s = sin(q[0]), c = cos(q[0]), q3 = q[2];
+  const auto [s, c, q3] = angle_terms(q);
   Mat3<T> A = Mat3<T>::Constant(T(0.0));                       // "A12 = A21 = A23 = A32 = 0"
   A(0, 0) = T((4.0 * p.m1 * s - 4.0 * p.m2 * c) * q3 + p.Iz);  // "A11 = (4m1 sinθ1 − 4m2 cosθ1)q3 + I3"
   A(0, 2) = T((p.m1 + p.m2) * (s * c) * q3);                   // "A13 = (m1 + m2)(sinθ1 cosθ1)q3"
@@ -25,9 +35,7 @@ Mat3<T> mass_matrix(const Parameters<T>& p, const Vec3<T>& q) {
 // B33 is not listed among the coefficients nor among the zeros: taken as 0.
 template <class T>
 Mat3<T> b_matrix(const Parameters<T>& p, const Vec3<T>& q) {
-  using std::cos;
-  using std::sin;
-  const T s = sin(q[0]), c = cos(q[0]), q3 = q[2];
+  const auto [s, c, q3] = angle_terms(q);
   Mat3<T> B = Mat3<T>::Constant(T(0.0));          // "B12 = B21 = B22 = B23 = B32 = 0"
   B(0, 0) = T((p.m1 * s - 4.0 * p.m2 * c) * q3);  // "B11 = (m1 sinθ1 − 4m2 cosθ1)q3"
   B(0, 2) = T(-p.m1 * c + p.m2 * s);              // "B13 = −m1 cosθ1 + m2 sinθ"
@@ -40,9 +48,7 @@ Mat3<T> b_matrix(const Parameters<T>& p, const Vec3<T>& q) {
 // already zero in B's list). C33 is listed nowhere: taken as 0.
 template <class T>
 Mat3<T> c_matrix(const Parameters<T>& p, const Vec3<T>& q) {
-  using std::cos;
-  using std::sin;
-  const T s = sin(q[0]), c = cos(q[0]), q3 = q[2];
+  const auto [s, c, q3] = angle_terms(q);
   Mat3<T> C = Mat3<T>::Constant(T(0.0));
   C(0, 1) = T(-(p.m1 + p.m2) * (s * c) * q3);  // "C12 = −(m1 + m2)(sinθ1 cosθ1)q3"
   C(2, 1) = T(-(p.m1 + p.m2) * (s * c));       // "C32 = −(m1 + m2)(sinθ1 cosθ1)"

@@ -52,9 +52,12 @@ SampleSet single_point(const Vec3<double>& q, const Vec3<double>& qd, const Vec3
 namespace detail {
 inline std::vector<double> vec(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
 inline double scale_of(const Mat3<double>& m) { return std::max(1.0, m.cwiseAbs().maxCoeff()); }
-inline void fill_common(Evidence& e, const SampleSet& set) {
+// The tracker's findings, what the set covers, and how many points the forward dynamics refused.
+inline void finish(Evidence& e, const WorstTracker& w, const SampleSet& set, std::size_t refused = 0) {
+  w.fill(e);
   e.region = set.region;
   e.seed = set.seed;
+  if (refused) e.notes.push_back(std::to_string(refused) + " points not evaluated: forward dynamics refused M");
 }
 }  // namespace detail
 
@@ -71,8 +74,7 @@ Evidence check_symmetry(const ModelT& model, const SampleSet& set) {
       return std::map<std::string, std::vector<double>>{{"q", detail::vec(s.q)}};
     });
   }
-  w.fill(e);
-  detail::fill_common(e, set);
+  detail::finish(e, w, set);
   return e;
 }
 
@@ -103,8 +105,7 @@ Evidence check_positive_definite(const ModelT& model, const SampleSet& set) {
     if (M.allFinite()) sup_norm = std::max(sup_norm, spectral_norm(M));
     w.offer(lmin, [&] { return std::map<std::string, std::vector<double>>{{"q", detail::vec(s.q)}}; });
   }
-  w.fill(e);
-  detail::fill_common(e, set);
+  detail::finish(e, w, set);
   e.figures["indefinite_fraction"] = n ? static_cast<double>(indefinite) / static_cast<double>(n) : 0.0;
   e.figures["sup_spectral_norm_M"] = sup_norm;
   return e;
@@ -129,8 +130,7 @@ Evidence check_skew_symmetry(const ModelT& model, const SampleSet& set) {
       return std::map<std::string, std::vector<double>>{{"q", detail::vec(s.q)}, {"qd", detail::vec(s.qd)}};
     });
   }
-  w.fill(e);
-  detail::fill_common(e, set);
+  detail::finish(e, w, set);
   if (w.evaluated() == 0) e.notes.push_back("the model defines no Christoffel matrix C(q, qd): nothing to check");
   return e;
 }
@@ -161,8 +161,7 @@ Evidence check_christoffel(const ModelT& model, const SampleSet& set) {
                                                         {"h_christoffel", detail::vec(hc)}};
     });
   }
-  w.fill(e);
-  detail::fill_common(e, set);
+  detail::finish(e, w, set);
   return e;
 }
 
@@ -192,9 +191,7 @@ Evidence check_energy_balance(const ModelT& model, const SampleSet& set) {
           {"q", detail::vec(s.q)}, {"qd", detail::vec(s.qd)}, {"tau", detail::vec(s.tau)}, {"qdd", detail::vec(a.qdd)}};
     });
   }
-  w.fill(e);
-  detail::fill_common(e, set);
-  if (refused) e.notes.push_back(std::to_string(refused) + " points not evaluated: forward dynamics refused M");
+  detail::finish(e, w, set, refused);
   return e;
 }
 
@@ -219,9 +216,7 @@ Evidence check_round_trip(const ModelT& model, const SampleSet& set) {
           {"q", detail::vec(s.q)}, {"qd", detail::vec(s.qd)}, {"qdd", detail::vec(s.qdd)}};
     });
   }
-  w.fill(e);
-  detail::fill_common(e, set);
-  if (refused) e.notes.push_back(std::to_string(refused) + " points not evaluated: forward dynamics refused M");
+  detail::finish(e, w, set, refused);
   return e;
 }
 
