@@ -19,13 +19,15 @@ O5Result prove_o5(const ProofSystem& sys, const SearchSettings& search) {
   r.mu = norm.best();  // the larger of Ipopt's and the sampling's (NaN when neither found a point)
   r.mu_reliable = search_reliable(norm) && std::isfinite(r.mu);
 
-  Evidence sym;
-  sym.id = "O5.symmetric";
-  sym.equation = "eq. (5)";
-  sym.paper_items = {PaperItem::Eq5};
-  sym.claim = "M(q) = M(q)^T over the region (needed for dV/dt = s^T M sdot + 1/2 s^T Mdot s)";
-  sym.region = region;
-  sym.seed = search.seed;
+  auto o5_evidence = [&](std::string id, std::string claim) {
+    Evidence e = make_evidence(std::move(id), "eq. (5)", {PaperItem::Eq5}, std::move(claim));
+    e.region = region;
+    e.seed = search.seed;
+    return e;
+  };
+
+  Evidence sym =
+      o5_evidence("O5.symmetric", "M(q) = M(q)^T over the region (needed for dV/dt = s^T M sdot + 1/2 s^T Mdot s)");
   // Judged relative to sup ||M||: rounding in a symmetric M gives exactly 0 here.
   fill_from_search(sym, asym, 1e-12 * (std::isfinite(r.mu) ? r.mu : 1.0),
                    "sup ||M - M^T||_2 (spectral norm: max u^T (M - M^T) v over unit u, v; re-evaluated by SVD)");
@@ -34,13 +36,9 @@ O5Result prove_o5(const ProofSystem& sys, const SearchSettings& search) {
   sym.figures["relative_asymmetry"] = sym.worst / r.mu;
   r.evidence.push_back(sym);
 
-  Evidence pd;
-  pd.id = "O5.positive_definite";
-  pd.equation = "eq. (5)";
-  pd.paper_items = {PaperItem::Eq5};
-  pd.claim = "M(q) positive definite over the region: m_min = min lambda_min((M + M^T)/2) > 0, sup ||M|| finite";
-  pd.region = region;
-  pd.seed = search.seed;
+  Evidence pd = o5_evidence("O5.positive_definite",
+                            "M(q) positive definite over the region: m_min = min lambda_min((M + M^T)/2) > 0, "
+                            "sup ||M|| finite");
   fill_from_search(pd, eig, 0.0,
                    "min lambda_min((M + M^T)/2) (min u^T M u over unit u; re-evaluated by eigen-decomposition)");
   record_search(pd, norm, "sup ||M||_2", "mu.");

@@ -19,6 +19,15 @@ std::map<std::string, std::vector<double>> with_prefix(const std::string& prefix
   return r;
 }
 
+// The correct form is judged; the printed one is only reported beside it.
+void fill_both_forms(Evidence& e, const WorstTracker& correct, const WorstTracker& printed, std::string worst_label) {
+  correct.fill(e);
+  e.worst_label = std::move(worst_label);
+  e.figures["max_relative_residual_correct_form"] = correct.worst();
+  e.figures["max_relative_residual_printed_form"] = printed.worst();
+  e.figures["points_printed_form_wrong"] = static_cast<double>(printed.violations());
+}
+
 }  // namespace
 
 std::vector<Evidence> prove_o6_o7(const ProofSystem& sys) {
@@ -54,12 +63,9 @@ std::vector<Evidence> prove_o6_o7(const ProofSystem& sys) {
                                   "dV/dt along the closed loop = s^T M sdot + 1/2 s^T Mdot s (eq. 6 as it must read); "
                                   "the printed s^T Mdot s + 1/2 s^T Mdot s is reported, not judged",
                                   6);
-  o6_correct.fill(o6);
-  o6.worst_label = "max relative |dV/dt - (s^T M sdot + 1/2 s^T Mdot s)| (dV/dt by dual numbers of V along the motion)";
-  o6.figures["max_relative_residual_correct_form"] = o6_correct.worst();
-  o6.figures["max_relative_residual_printed_form"] = o6_printed.worst();
+  fill_both_forms(o6, o6_correct, o6_printed,
+                  "max relative |dV/dt - (s^T M sdot + 1/2 s^T Mdot s)| (dV/dt by dual numbers of V along the motion)");
   o6.figures["max_absolute_residual_printed_form"] = o6_printed_abs;
-  o6.figures["points_printed_form_wrong"] = static_cast<double>(o6_printed.violations());
   {
     std::ostringstream n;
     n << "eq. (6) as printed (s^T Mdot s + 1/2 s^T Mdot s) misses dV/dt by up to " << o6_printed.worst()
@@ -78,11 +84,7 @@ std::vector<Evidence> prove_o6_o7(const ProofSystem& sys) {
                                   "the closed loop and lambdadot computed with the edd the control produces; the "
                                   "printed 'Mdot s = M(...)' is reported, not judged",
                                   6);
-  o7_correct.fill(o7);
-  o7.worst_label = "max relative ||M (sdot_true - (edd + lambdadot e + lambda ed))||";
-  o7.figures["max_relative_residual_correct_form"] = o7_correct.worst();
-  o7.figures["max_relative_residual_printed_form"] = o7_printed.worst();
-  o7.figures["points_printed_form_wrong"] = static_cast<double>(o7_printed.violations());
+  fill_both_forms(o7, o7_correct, o7_printed, "max relative ||M (sdot_true - (edd + lambdadot e + lambda ed))||");
   {
     std::ostringstream n;
     n << "eq. (7) as printed (Mdot s = M(edd + lambdadot e + lambda ed)) is off by up to " << o7_printed.worst()
