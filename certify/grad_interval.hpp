@@ -267,26 +267,27 @@ GradInterval<N> jump_hull(const GradInterval<N>& a, const GradInterval<N>& b) {
   return r;
 }
 // Kinks: the branch the whole box agrees on (tie rules of the double code, see common/dual.hpp), else the
-// continuous hull of values and of branch derivatives, the value bounds taken by the interval operation.
+// continuous hull of values and of branch derivatives, the value bounds taken by the interval operation
+// (its centre value c and value v).
+template <int N>
+GradInterval<N> kink_hull(const GradInterval<N>& a, const GradInterval<N>& b, const Interval& c, const Interval& v) {
+  GradInterval<N> r = hull_of(a, b);
+  r.c = c;
+  r.v = v;
+  r.tighten();
+  return r;
+}
 template <int N>
 GradInterval<N> enclosure_max(const GradInterval<N>& a, const GradInterval<N>& b) {
   if (a.v.lower() >= b.v.upper()) return a;
   if (b.v.lower() > a.v.upper()) return b;
-  GradInterval<N> r = hull_of(a, b);
-  r.c = boost::numeric::max(a.c, b.c);
-  r.v = boost::numeric::max(a.v, b.v);
-  r.tighten();
-  return r;
+  return kink_hull(a, b, boost::numeric::max(a.c, b.c), boost::numeric::max(a.v, b.v));
 }
 template <int N>
 GradInterval<N> enclosure_min(const GradInterval<N>& a, const GradInterval<N>& b) {
   if (a.v.upper() <= b.v.lower()) return a;
   if (b.v.upper() < a.v.lower()) return b;
-  GradInterval<N> r = hull_of(a, b);
-  r.c = boost::numeric::min(a.c, b.c);
-  r.v = boost::numeric::min(a.v, b.v);
-  r.tighten();
-  return r;
+  return kink_hull(a, b, boost::numeric::min(a.c, b.c), boost::numeric::min(a.v, b.v));
 }
 // x²: the product, with its value cut to the non-negative square of the value (x·x alone is not
 // non-negative where x straddles 0).
@@ -301,11 +302,7 @@ template <int N>
 GradInterval<N> enclosure_abs(const GradInterval<N>& a) {
   if (a.v.lower() >= 0) return a;
   if (a.v.upper() < 0) return -a;
-  GradInterval<N> r = hull_of(a, -a);
-  r.c = boost::numeric::abs(a.c);
-  r.v = boost::numeric::abs(a.v);
-  r.tighten();
-  return r;
+  return kink_hull(a, -a, boost::numeric::abs(a.c), boost::numeric::abs(a.v));
 }
 template <int N>
 GradInterval<N> enclosure_sign(const GradInterval<N>& a) {

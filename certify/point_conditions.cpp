@@ -58,15 +58,13 @@ PointEvaluation evaluate_at(const proofs::ProofSystem& sys, const std::vector<do
       "D: some |s_i| >= t_i, t = [" + num(d.t[0]) + ", " + num(d.t[1]) + ", " + num(d.t[2]) + "]";
   auto add = [&](std::string id, std::string eq, std::string quantity, std::string relation, double value, bool asked,
                  std::string where) {
-    ConditionAtPoint k;
-    k.id = std::move(id);
-    k.equation = std::move(eq);
-    k.quantity = std::move(quantity);
-    k.relation = std::move(relation);
-    k.value = value;
-    k.asked = asked;
-    k.where = std::move(where);
-    out.conditions.push_back(std::move(k));
+    out.conditions.push_back({.id = std::move(id),
+                              .equation = std::move(eq),
+                              .quantity = std::move(quantity),
+                              .relation = std::move(relation),
+                              .value = value,
+                              .asked = asked,
+                              .where = std::move(where)});
   };
   // eq. (5): V = ½ sᵀMs is a Lyapunov candidate where M is positive definite.
   const Mat3<double> sym = 0.5 * (c.M + c.M.transpose());

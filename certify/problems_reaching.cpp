@@ -86,7 +86,6 @@ Problem sliding_rate_problem(const proofs::ProofSystem& sys, int joint, const Bo
   p.inputs = problem_inputs(sys, {static_cast<double>(joint), t, on_face ? 1.0 : 0.0});
   p.enclose = [sp, dom, joint](const Box& b) {
     const SlidingSplit kink = kink_cut(sp->controller, joint, b);
-    BoxEnclosure out;
     const Enclosures<4> e = enclose_outputs<4>(b, [&](const auto& x, auto& o) {
       const auto r = sliding_rate(*sp, proofs::unpack_point(x));
       if (!r.ok) return false;
@@ -95,13 +94,9 @@ Problem sliding_rate_problem(const proofs::ProofSystem& sys, int joint, const Bo
       for (int i = 0; i < 3; ++i) o[1 + i] = r.s[i];
       return true;
     });
-    if (!e.ok) return out;
+    if (!e.ok) return BoxEnclosure{};
     const std::array<Interval, 3> s{e.value[1], e.value[2], e.value[3]};
-    out.ok = true;
-    out.domain = classify(dom, s);
-    out.value = e.value[0];
-    if (out.domain == Domain::Inside) out.gradient.assign(e.gradient[0].begin(), e.gradient[0].end());
-    out.smear = smear_of(b, e.gradient[0]);
+    BoxEnclosure out = first_output(b, e, classify(dom, s));
     const SlidingSplit split = kink.variable >= 0 ? kink
                                                   : sliding_split(dom, b, s, {e.centre[1], e.centre[2], e.centre[3]},
                                                                   {e.gradient[1], e.gradient[2], e.gradient[3]});
@@ -144,7 +139,6 @@ Problem error_face_problem(const proofs::ProofSystem& sys, int joint, const Box&
     return Domain::Partial;
   };
   p.enclose = [sp, joint, ke, ked, classify_s](const Box& b) {
-    BoxEnclosure out;
     const Enclosures<2> e = enclose_outputs<2>(b, [&](const auto& x, auto& o) {
       const auto pt = proofs::unpack_point(x);
       const auto l = control::controller_lambda(sp->controller, pt.e, pt.ed);
@@ -153,13 +147,8 @@ Problem error_face_problem(const proofs::ProofSystem& sys, int joint, const Box&
       o[1] = T(x[ked] + l[joint] * x[ke]);  // s_i
       return true;
     });
-    if (!e.ok) return out;
-    out.ok = true;
-    out.domain = classify_s(e.value[1]);
-    out.value = e.value[0];
-    if (out.domain == Domain::Inside) out.gradient.assign(e.gradient[0].begin(), e.gradient[0].end());
-    out.smear = smear_of(b, e.gradient[0]);
-    return out;
+    if (!e.ok) return BoxEnclosure{};
+    return first_output(b, e, classify_s(e.value[1]));
   };
   p.point = [sp, joint, ke, ked, sigma](const std::vector<double>& x) {
     PointValue v;

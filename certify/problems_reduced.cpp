@@ -26,18 +26,12 @@ Problem surface_problem(const proofs::ProofSystem& sys, int joint, double sign) 
   p.box = region_box(sys.region);
   p.inputs = problem_inputs(sys, {static_cast<double>(joint), sign});
   p.enclose = [sp, joint, sign](const Box& box) {
-    BoxEnclosure out;
     const Enclosures<1> e = enclose_outputs<1>(box, [&](const auto& x, auto& o) {
       using T = std::decay_t<decltype(x[0])>;
       o[0] = T(sign * proofs::law_at(*sp, proofs::unpack_point(x)).s[joint]);
       return true;
     });
-    if (!e.ok) return out;
-    out.ok = true;
-    out.value = e.value[0];
-    out.gradient.assign(e.gradient[0].begin(), e.gradient[0].end());
-    out.smear = smear_of(box, e.gradient[0]);
-    return out;
+    return first_output(box, e);
   };
   p.point = [sp, joint, sign](const std::vector<double>& x) {
     PointValue v;

@@ -79,6 +79,20 @@ SlidingSplit sliding_split(const SlidingDomain& d, const Box& box, const std::ar
 // Split scores |∂f/∂x_j|·w_j.
 std::vector<double> smear_of(const Box& box, const std::array<Interval, kVars>& g);
 
+// Output 0 of e as a problem's enclosure over the box, whose domain there is `domain` (the gradient kept
+// only Inside, where it may decide monotonicity); not ok when e is not.
+template <std::size_t K>
+BoxEnclosure first_output(const Box& box, const Enclosures<K>& e, Domain domain = Domain::Inside) {
+  BoxEnclosure out;
+  if (!e.ok) return out;
+  out.ok = true;
+  out.domain = domain;
+  out.value = e.value[0];
+  if (domain == Domain::Inside) out.gradient.assign(e.gradient[0].begin(), e.gradient[0].end());
+  out.smear = smear_of(box, e.gradient[0]);
+  return out;
+}
+
 }  // namespace afsmc::certify
 
 namespace afsmc::proofs {

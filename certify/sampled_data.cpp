@@ -105,7 +105,6 @@ Problem rate_problem(const proofs::ProofSystem& sys, Quantity q, int joint, doub
   p.definition = {"sampled.rate",
                   {static_cast<double>(q), static_cast<double>(joint), sign, hold[0], hold[1], hold[2]}};
   p.enclose = [sp, pick, hold](const Box& b) {
-    BoxEnclosure out;
     const Enclosures<1> e = enclose_outputs<1>(b, [&](const auto& x, auto& o) {
       Vec3<Grad> h;
       for (int j = 0; j < 3; ++j) h[j] = uncertain(Interval(-hold[j], hold[j]));
@@ -114,12 +113,7 @@ Problem rate_problem(const proofs::ProofSystem& sys, Quantity q, int joint, doub
       o[0] = pick(r);
       return true;
     });
-    if (!e.ok) return out;
-    out.ok = true;
-    out.value = e.value[0];
-    out.gradient.assign(e.gradient[0].begin(), e.gradient[0].end());
-    out.smear = smear_of(b, e.gradient[0]);
-    return out;
+    return first_output(b, e);
   };
   p.point = [sp, pick](const std::vector<double>& x) {
     PointValue v;
