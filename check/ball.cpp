@@ -47,13 +47,19 @@ void at_point(ArbUnary f, arf_srcptr p, arf_ptr lo, arf_ptr hi) {
   arb_clear(y);
 }
 
+// An f non-decreasing in both arguments and exact on arf (max, min): applied to the lower ends and to the upper.
+Ball end_by_end(void (*f)(arf_ptr, arf_srcptr, arf_srcptr), const Ball& a, const Ball& b) {
+  if (!a.finite() || !b.finite()) return Ball::whole();
+  Ball r;
+  f(r.lo(), a.lo(), b.lo());
+  f(r.hi(), a.hi(), b.hi());
+  return r;
+}
+
 // A non-decreasing f: [f(lo) rounded down, f(hi) rounded up].
 Ball increasing(ArbUnary f, const Ball& x) {
+  if (!x.finite()) return Ball::whole();
   Ball r;
-  if (!x.finite()) {
-    set_whole(r);
-    return r;
-  }
   at_point(f, x.lo(), r.lo(), nullptr);
   at_point(f, x.hi(), nullptr, r.hi());
   settle(r);
@@ -62,11 +68,8 @@ Ball increasing(ArbUnary f, const Ball& x) {
 
 // f on the whole interval by Arb's ball function (sin, cos: |f'| ≤ 1, so its radius propagation is tight).
 Ball by_arb(ArbUnary f, const Ball& x) {
+  if (!x.finite()) return Ball::whole();
   Ball r;
-  if (!x.finite()) {
-    set_whole(r);
-    return r;
-  }
   arb_t b, y;
   arb_init(b);
   arb_init(y);
@@ -83,11 +86,8 @@ Ball by_arb(ArbUnary f, const Ball& x) {
 }  // namespace
 
 Ball Ball::between(double lo, double hi) {
+  if (!(lo <= hi)) return whole();
   Ball r;
-  if (!(lo <= hi)) {
-    set_whole(r);
-    return r;
-  }
   arf_set_d(r.lo_, lo);
   arf_set_d(r.hi_, hi);
   return r;
@@ -213,21 +213,8 @@ Ball sin(const Ball& x) { return by_arb(arb_sin, x); }
 Ball cos(const Ball& x) { return by_arb(arb_cos, x); }
 Ball abs(const Ball& x) { return enclosure_abs(x); }
 
-Ball enclosure_max(const Ball& a, const Ball& b) {
-  if (!a.finite() || !b.finite()) return Ball::whole();
-  Ball r;
-  arf_max(r.lo(), a.lo(), b.lo());
-  arf_max(r.hi(), a.hi(), b.hi());
-  return r;
-}
-
-Ball enclosure_min(const Ball& a, const Ball& b) {
-  if (!a.finite() || !b.finite()) return Ball::whole();
-  Ball r;
-  arf_min(r.lo(), a.lo(), b.lo());
-  arf_min(r.hi(), a.hi(), b.hi());
-  return r;
-}
+Ball enclosure_max(const Ball& a, const Ball& b) { return end_by_end(arf_max, a, b); }
+Ball enclosure_min(const Ball& a, const Ball& b) { return end_by_end(arf_min, a, b); }
 
 Ball enclosure_abs(const Ball& a) {
   if (a.nonnegative()) return a;

@@ -282,35 +282,32 @@ Centred<N> joined(const Centred<N>& a, const Centred<N>& b) {
   });
   return r;
 }
+// Where the box straddles the kink: joined, with the centre value `at` and the range `over` of the operation.
+template <int N>
+Centred<N> joined_at_kink(const Centred<N>& a, const Centred<N>& b, const Ball& at, const Ball& over) {
+  Centred<N> r = joined(a, b);
+  r.at = at;
+  r.over = over;
+  r.narrow();
+  return r;
+}
 template <int N>
 Centred<N> enclosure_max(const Centred<N>& a, const Centred<N>& b) {
   if (a.over.lower() >= b.over.upper()) return a;
   if (b.over.lower() > a.over.upper()) return b;
-  Centred<N> r = joined(a, b);
-  r.at = enclosure_max(a.at, b.at);
-  r.over = enclosure_max(a.over, b.over);
-  r.narrow();
-  return r;
+  return joined_at_kink(a, b, enclosure_max(a.at, b.at), enclosure_max(a.over, b.over));
 }
 template <int N>
 Centred<N> enclosure_min(const Centred<N>& a, const Centred<N>& b) {
   if (a.over.upper() <= b.over.lower()) return a;
   if (b.over.upper() < a.over.lower()) return b;
-  Centred<N> r = joined(a, b);
-  r.at = enclosure_min(a.at, b.at);
-  r.over = enclosure_min(a.over, b.over);
-  r.narrow();
-  return r;
+  return joined_at_kink(a, b, enclosure_min(a.at, b.at), enclosure_min(a.over, b.over));
 }
 template <int N>
 Centred<N> enclosure_abs(const Centred<N>& a) {
   if (a.over.nonnegative()) return a;
   if (a.over.nonpositive()) return -a;
-  Centred<N> r = joined(a, -a);
-  r.at = enclosure_abs(a.at);
-  r.over = enclosure_abs(a.over);
-  r.narrow();
-  return r;
+  return joined_at_kink(a, -a, enclosure_abs(a.at), enclosure_abs(a.over));
 }
 template <int N>
 Centred<N> enclosure_square(const Centred<N>& a) {

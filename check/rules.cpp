@@ -289,6 +289,27 @@ void run_force(Context& x, const RunLog* r, std::size_t first, const Vec3<double
   }
 }
 
+// The composition lemma's bound of (9) or, `robust`, (9') (trusted, its premises re-derived).
+double composed_upper(Context& x, const proofs::Constants& used, bool robust) {
+  bound_premises(x, robust);
+  const double upper = composed_bound(x, used);
+  const std::string lemma =
+      robust ? "with the force lemma, V-dot - RHS(9') = s^T M (lambdadot o e) + s^T f - sum F_i |s_i| + 1/2 s^T Mdot s "
+               "- RHS(10) <= 1/2 (beta1_p - beta1) t_min^2"
+             : "V-dot - RHS(9) = s^T M (lambdadot o e) + 1/2 s^T Mdot s - RHS(10) on the structured loop, <= 1/2 "
+               "(beta1_p - beta1) t_min^2";
+  x.note("composition lemma (trusted): " + lemma + " = " + num(upper) + " on D" + (robust ? " (|f_i| <= F_i)" : "") +
+         "; its premises re-derived");
+  return upper;
+}
+
+// The claimed bound of eq. `law` must be at least the re-derived `upper`, and non-positive for a pass.
+void settle_upper(Context& x, double upper, const std::string& law) {
+  x.claimed_at_least("proven_upper", upper);
+  x.out.established.figures["upper"] = x.claimed("proven_upper");
+  if (x.claims_certified_pass() && !(x.claimed("proven_upper") <= 0)) x.problem(law + " claimed with a positive bound");
+}
+
 void rule_bound_robust(Context& x) {
   const proofs::Constants used = used_constants(x);
   const Vec3<double> F = claimed_force(x);
@@ -300,41 +321,26 @@ void rule_bound_robust(Context& x) {
   }
   double upper = kNaN;
   if (x.claimed("composition") == 1.0) {
-    bound_premises(x, true);
-    upper = composed_bound(x, used);
-    x.note(
-        "composition lemma (trusted): with the force lemma, V-dot - RHS(9') = s^T M (lambdadot o e) + s^T f - "
-        "sum F_i |s_i| + 1/2 s^T Mdot s - RHS(10) <= 1/2 (beta1_p - beta1) t_min^2 = " +
-        num(upper) + " on D (|f_i| <= F_i); its premises re-derived");
+    upper = composed_upper(x, used, true);
   } else {
     const RunLog* r = x.run_of("loop.vdot_minus_rhs9_robust", {used.beta1, used.beta2, used.mu}, "V-dot - RHS(9')");
     run_force(x, r, 4, F, true);
     x.below(r, 0.0, region_box(x.sys.region), "V-dot - RHS(9') < 0", &upper);
   }
-  x.claimed_at_least("proven_upper", upper);
-  x.out.established.figures["upper"] = x.claimed("proven_upper");
-  if (x.claims_certified_pass() && !(x.claimed("proven_upper") <= 0)) x.problem("(9') claimed with a positive bound");
+  settle_upper(x, upper, "(9')");
 }
 
 void rule_bound(Context& x) {
   const proofs::Constants used = used_constants(x);
-  const bool composition = x.claimed("composition") == 1.0;
   double upper = kNaN;
-  if (composition) {
-    bound_premises(x);
-    upper = composed_bound(x, used);
-    x.note(
-        "composition lemma (trusted): V-dot - RHS(9) = s^T M (lambdadot o e) + 1/2 s^T Mdot s - RHS(10) on the "
-        "structured loop, <= 1/2 (beta1_p - beta1) t_min^2 = " +
-        num(upper) + " on D; its premises re-derived");
+  if (x.claimed("composition") == 1.0) {
+    upper = composed_upper(x, used, false);
   } else {
     const RunLog* r = x.run_of("loop.vdot_minus_rhs9", {used.beta1, used.beta2, used.mu}, "V-dot - RHS(9)");
     x.below(r, 0.0, region_box(x.sys.region), "V-dot - RHS(9) < 0", &upper);
     x.note("V-dot - RHS(9) < 0 over the region's D, leaf by leaf (the definitional closed loop)");
   }
-  x.claimed_at_least("proven_upper", upper);
-  x.out.established.figures["upper"] = x.claimed("proven_upper");
-  if (x.claims_certified_pass() && !(x.claimed("proven_upper") <= 0)) x.problem("(9) claimed with a positive bound");
+  settle_upper(x, upper, "(9)");
 }
 
 void rule_adequacy(Context& x, bool robust = false) {
