@@ -10,12 +10,12 @@ namespace afsmc {
 template <class E, std::size_t N>
 using EnumNames = std::array<std::pair<E, const char*>, N>;
 
-// The name of `value` in `names`, or "?" for a value outside the table.
+// The name of `value` in `names`, or `otherwise` for a value outside the table.
 template <class E, std::size_t N>
-constexpr const char* name_in(const EnumNames<E, N>& names, E value) {
+constexpr const char* name_in(const EnumNames<E, N>& names, E value, const char* otherwise = "?") {
   for (const auto& [v, n] : names)
     if (v == value) return n;
-  return "?";
+  return otherwise;
 }
 
 }  // namespace afsmc

@@ -4,27 +4,6 @@
 
 namespace afsmc {
 
-const char* to_string(Verdict v) {
-  switch (v) {
-    case Verdict::Pass: return "PASS";
-    case Verdict::Fail: return "FAIL";
-    case Verdict::Inconclusive: return "INCONCLUSIVE";
-  }
-  return "INCONCLUSIVE";
-}
-
-const char* to_string(Strength s) {
-  switch (s) {
-    case Strength::Certified: return "certified";
-    case Strength::Searched: return "searched";
-    case Strength::Sampled: return "sampled";
-    case Strength::Simulated: return "simulated";
-    case Strength::Identity: return "identity";
-    case Strength::Fact: return "fact";
-  }
-  return "sampled";
-}
-
 Strength weakest(Strength a, Strength b) {
   // Certified > Searched > Sampled; Identity, Simulated and Fact are of another kind: a mix is as weak as
   // sampling unless both agree.

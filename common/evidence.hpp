@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.hpp"
 #include "common/paper_item.hpp"
 
 namespace afsmc {
@@ -22,8 +23,19 @@ enum class Verdict { Pass, Fail, Inconclusive };
 //   Fact       plain arithmetic on the configuration (e.g. a sum of Table 1 masses)
 enum class Strength { Certified, Searched, Sampled, Simulated, Identity, Fact };
 
-const char* to_string(Verdict v);
-const char* to_string(Strength s);
+// The names results.json and the reports write, and read back.
+inline constexpr EnumNames<Verdict, 3> kVerdictNames{
+    {{Verdict::Pass, "PASS"}, {Verdict::Fail, "FAIL"}, {Verdict::Inconclusive, "INCONCLUSIVE"}}};
+inline constexpr EnumNames<Strength, 6> kStrengthNames{{{Strength::Certified, "certified"},
+                                                        {Strength::Searched, "searched"},
+                                                        {Strength::Sampled, "sampled"},
+                                                        {Strength::Simulated, "simulated"},
+                                                        {Strength::Identity, "identity"},
+                                                        {Strength::Fact, "fact"}}};
+
+// An unknown value fails closed (INCONCLUSIVE) or claims no more than sampling.
+inline const char* to_string(Verdict v) { return name_in(kVerdictNames, v, "INCONCLUSIVE"); }
+inline const char* to_string(Strength s) { return name_in(kStrengthNames, s, "sampled"); }
 // The weakest of several strengths (a conclusion is as strong as its weakest support).
 Strength weakest(Strength a, Strength b);
 // Worst of several verdicts: FAIL beats INCONCLUSIVE beats PASS.
