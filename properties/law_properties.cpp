@@ -128,50 +128,47 @@ std::vector<Property> law_properties(const SuiteConfig& c, double fext_scale) {
   const auto perturbed = law_case(c.region, c.fext_max, fext_scale);
   const auto classes = [c](const LawCase& x) { classify_law_case(c, x); };
   std::vector<Property> out;
+  auto add = [&](Property p, const auto& gen, Observation (*eval)(const SuiteConfig&, const LawCase&)) {
+    out.push_back(make_property(
+        std::move(p), gen, [c, eval](const LawCase& x) { return eval(c, x); }, classes));
+  };
   Property pk =
       meta("P.law.K_adequate", "eqs. (8)-(10): V-dot < 0 for s != 0", {PaperItem::Eq8, PaperItem::Eq9, PaperItem::Eq10},
            "with the configured K, the true V-dot is negative at every point of the region outside the boundary layer",
            "V-dot", true, 100);
   if (control::is_registered(c.controller.kind)) {
     // Its own argument in place of eqs. (8)-(10) (proofs/own_argument.cpp): its V̇, and V̇ < 0.
-    out.push_back(make_property(
-        meta("P.law.own_vdot", "own argument", {},
+    add(meta("P.law.own_vdot", "own argument", {},
              std::string("with the exact nominal model and no disturbance, the true V-dot equals what the ") +
                  control::to_string(c.controller.kind) + " argument states (" +
                  control::law_traits(c.controller.kind)->argument + ")",
              "|V-dot_true - argued V-dot| / scale"),
-        exact, [c](const LawCase& x) { return eval_law_own_vdot(c, x); }, classes));
+        exact, eval_law_own_vdot);
     pk.equation = "own argument: V-dot < 0 for s != 0";
     pk.paper_items = {};
-    out.push_back(make_property(
-        pk, exact, [c](const LawCase& x) { return eval_law_k_adequate(c, x); }, classes));
+    add(pk, exact, eval_law_k_adequate);
     return out;
   }
-  out.push_back(make_property(
-      meta("P.law.identity8", "eq. (8)", {PaperItem::Eq8},
+  add(meta("P.law.identity8", "eq. (8)", {PaperItem::Eq8},
            "with the exact nominal model and no disturbance, the true V-dot equals eq. (8) "
            "for the law under test",
            "|V-dot_true - eq. (8)| / scale"),
-      exact, [c](const LawCase& x) { return eval_law_identity8(c, x); }, classes));
-  out.push_back(make_property(
-      meta("P.law.decomposition", "eq. (8) + mismatch and disturbance terms", {PaperItem::Eq8},
+      exact, eval_law_identity8);
+  add(meta("P.law.decomposition", "eq. (8) + mismatch and disturbance terms", {PaperItem::Eq8},
            "the true V-dot equals eq. (8) + s^T w + s^T f_ext with the configured nominal "
            "model, deviations and disturbances",
            "|V-dot_true - decomposition| / scale"),
-      perturbed, [c](const LawCase& x) { return eval_law_decomposition(c, x); }, classes));
+      perturbed, eval_law_decomposition);
   Property p10 =
       meta("P.law.decrease_where_eq10", "eq. (10) => V-dot < 0 (O10 soundness)", {PaperItem::Eq10},
            "wherever condition (10) holds (constants at the point), the true V-dot is negative", "V-dot", true, 100);
-  out.push_back(make_property(
-      p10, exact, [c](const LawCase& x) { return eval_law_decrease_where_eq10(c, x); }, classes));
-  out.push_back(make_property(
-      pk, exact, [c](const LawCase& x) { return eval_law_k_adequate(c, x); }, classes));
+  add(p10, exact, eval_law_decrease_where_eq10);
+  add(pk, exact, eval_law_k_adequate);
   Property pd =
       meta("P.law.disturbance", "eq. (10) with |f_ext| <= d", {PaperItem::Eq10},
            "with a disturbance within its bound, V-dot < 0 wherever the switching power exceeds sum d_i|s_i| + RHS(10)",
            "V-dot", true, 100);
-  out.push_back(make_property(
-      pd, perturbed, [c](const LawCase& x) { return eval_law_disturbance(c, x); }, classes));
+  add(pd, perturbed, eval_law_disturbance);
   return out;
 }
 

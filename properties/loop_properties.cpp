@@ -25,6 +25,20 @@ constexpr int kSimulationShrinkBudget = 150;
 // 3.5e-5, within the 1e-4 that CVODE at rtol 1e-8 is stated to agree to on 1 s (suite_config.hpp).
 constexpr int kStepSubsteps = 4;
 
+// The largest excess over a bound among joints and samples, and what it measures (described only when it
+// becomes the largest).
+struct WorstExcess {
+  double value = -kInf;
+  std::string what;
+  template <class Describe>
+  void offer(double v, const Describe& describe) {
+    if (v > value) {
+      value = v;
+      what = describe();
+    }
+  }
+};
+
 model::Model<double> plant_of(const SuiteConfig& c, const Deviation& dev) {
   return model::Model<double>(c.plant.variant(), deviated(c.plant.parameters(), dev));
 }
@@ -135,24 +149,21 @@ Observation eval_loop_bounded(const SuiteConfig& c, const LoopCase& x) {
   const ReachingBound b = reaching_bound(c, x);
   const Vec3<double> phi = layer_of(c.controller);
   const double ts = c.integrator.sample_time;
-  double excess = -kInf;
-  std::string where = "no joint with eta > 0: only completion within the divergence bound checked";
+  WorstExcess excess{.what = "no joint with eta > 0: only completion within the divergence bound checked"};
   for (int i = 0; i < 3; ++i) {
     if (!(b.eta[i] > 0)) continue;
     const double ed_bar = std::abs(b.s0[i]) + b.lambda_max * b.e_bar[i];
     const double bound =
         1.02 * std::max(std::abs(x.e0.e[i]), std::max(std::abs(b.s0[i]), phi[i]) / b.lambda_min) + ts * ed_bar;
     for (const auto& smp : r.series) {
-      const double ex = std::abs(smp.e[i]) - bound;
-      if (ex > excess) {
-        excess = ex;
-        where = "max over t of |e_" + std::to_string(i + 1) + "(t)| - bound (bound " + std::to_string(bound) +
-                ", at t = " + std::to_string(smp.t) + ")";
-      }
+      excess.offer(std::abs(smp.e[i]) - bound, [&] {
+        return "max over t of |e_" + std::to_string(i + 1) + "(t)| - bound (bound " + std::to_string(bound) +
+               ", at t = " + std::to_string(smp.t) + ")";
+      });
     }
   }
-  if (excess == -kInf) return at_most(0.0, 0.0, where);
-  return at_most(excess, 0.0, where);
+  if (excess.value == -kInf) return at_most(0.0, 0.0, excess.what);
+  return at_most(excess.value, 0.0, excess.what);
 }
 
 Observation eval_loop_lyapunov(const SuiteConfig& c, const LoopCase& x) {
@@ -178,11 +189,16 @@ Observation eval_loop_lyapunov(const SuiteConfig& c, const LoopCase& x) {
       "max relative increase of V over a sample interval outside the layer (at t = " + std::to_string(at) + ")");
 }
 
+// The joints the reaching bound is judged on (the screen and the evaluation must agree): a positive predicted
+// reaching time, two samples short of the horizon at the latest.
+bool reaching_judged(const SuiteConfig& c, const ReachingBound& b, int i) {
+  return b.t_reach[i] > 0 && b.t_reach[i] + 2 * c.integrator.sample_time < c.horizon;
+}
+
 std::optional<Observation> screen_loop_reaching(const SuiteConfig& c, const LoopCase& x) {
   const ReachingBound b = reaching_bound(c, x);
-  const double horizon = c.horizon, ts = c.integrator.sample_time;
   bool any = false;
-  for (int i = 0; i < 3; ++i) any = any || (b.t_reach[i] > 0 && b.t_reach[i] + 2 * ts < horizon);
+  for (int i = 0; i < 3; ++i) any = any || reaching_judged(c, b, i);
   if (!any)
     return not_applicable("no joint outside the layer with eta > 0 and a predicted reaching time within the horizon");
   return std::nullopt;
@@ -191,28 +207,25 @@ std::optional<Observation> screen_loop_reaching(const SuiteConfig& c, const Loop
 Observation eval_loop_reaching(const SuiteConfig& c, const LoopCase& x) {
   if (auto screened = screen_loop_reaching(c, x)) return *screened;
   const ReachingBound b = reaching_bound(c, x);
-  const double horizon = c.horizon, ts = c.integrator.sample_time;
   const sim::SimulationResult r = simulate(c, c.controller, x);
   if (!r.ok()) return violated("reaching time - bound (" + status_text(r) + ")");
   const sim::Metrics m = sim::compute_metrics(r, layer_of(c.controller));
-  double worst = -kInf;
-  std::string what;
+  WorstExcess worst;
   for (int i = 0; i < 3; ++i) {
-    if (!(b.t_reach[i] > 0 && b.t_reach[i] + 2 * ts < horizon)) continue;
+    if (!reaching_judged(c, b, i)) continue;
     const auto& j = m.joint[static_cast<std::size_t>(i)];
     if (!j.reached) {
       return violated("joint " + std::to_string(i + 1) + " never reached the boundary layer within " +
-                      std::to_string(horizon) + " s; the bound |s(0)|/eta predicts " + std::to_string(b.t_reach[i]) +
+                      std::to_string(c.horizon) + " s; the bound |s(0)|/eta predicts " + std::to_string(b.t_reach[i]) +
                       " s");
     }
     const double measured = j.reaching_time;
-    if (measured - b.t_reach[i] > worst) {
-      worst = measured - b.t_reach[i];
-      what = "reaching time of joint " + std::to_string(i + 1) + " (" + std::to_string(measured) +
+    worst.offer(measured - b.t_reach[i], [&] {
+      return "reaching time of joint " + std::to_string(i + 1) + " (" + std::to_string(measured) +
              " s) minus the bound |s(0)|/eta (" + std::to_string(b.t_reach[i]) + " s)";
-    }
+    });
   }
-  return at_most(worst, 2 * ts, what);
+  return at_most(worst.value, 2 * c.integrator.sample_time, worst.what);
 }
 
 std::optional<Observation> screen_loop_ultimate(const SuiteConfig& c, const LoopCase& x) {
@@ -230,25 +243,22 @@ Observation eval_loop_ultimate(const SuiteConfig& c, const LoopCase& x) {
   const sim::SimulationResult r = simulate(c, c.controller, x);
   if (!r.ok()) return violated("ultimate error (" + status_text(r) + ")");
   const Vec3<double> phi = layer_of(c.controller);
-  double worst = -kInf;
-  std::string what;
+  WorstExcess worst;
   for (int i = 0; i < 3; ++i) {
     if (!(b.t_reach[i] < horizon)) continue;
     const double ed_bar = std::abs(b.s0[i]) + b.lambda_max * b.e_bar[i];
     for (const auto& smp : r.series) {
       if (smp.t < b.t_reach[i]) continue;
       const double bound = phi[i] / b.lambda_min + b.e_bar[i] * std::exp(-b.lambda_min * (smp.t - b.t_reach[i]));
-      const double ex = std::abs(smp.e[i]) - (1.02 * bound + ts * ed_bar);
-      if (ex > worst) {
-        worst = ex;
-        what = "|e_" + std::to_string(i + 1) +
+      worst.offer(std::abs(smp.e[i]) - (1.02 * bound + ts * ed_bar), [&] {
+        return "|e_" + std::to_string(i + 1) +
                "(t)| minus phi/lambda_min + E e^{-lambda_min (t - t_r)} at t = " + std::to_string(smp.t) +
                " (ultimate bound phi/lambda_min = " + std::to_string(phi[i] / b.lambda_min) + ")";
-      }
+      });
     }
   }
-  if (worst == -kInf) return not_applicable("no samples after the predicted reaching times");
-  return at_most(worst, 0.0, what);
+  if (worst.value == -kInf) return not_applicable("no samples after the predicted reaching times");
+  return at_most(worst.value, 0.0, worst.what);
 }
 
 Observation eval_loop_versus(const SuiteConfig& c, const LoopCase& x, control::ControllerKind baseline) {
