@@ -10,7 +10,7 @@
 // Figure 2's header reads "ė(t) \ ė(t)": one of the two is a typo. We read ROWS = e and COLUMNS = ė:
 // the paper states its rules as "IF e is [A] AND ė is [B]", naming e first, and a "row \ column"
 // header names the row variable first. The table is not symmetric under transposition (e.g.
-// rules[NL][PS] = M but rules[PS][NL] = MS), so the reading matters; test_fuzzy_tuner shows the two
+// rules[NL][PS] = M but rules[PS][NL] = MS), so the reading matters; test_control_fuzzy_tuner shows the two
 // readings give different λ. A configuration can supply the transpose.
 //
 // Membership shapes on the normalised axis (spacing ½):

@@ -62,7 +62,7 @@ Parameters<T> deviate(const Parameters<T>& p, const std::array<D, kDeviatedParam
 
 // Whether p and n differ at most in the deviated parameters (m1, m2, m3, Iz): g, c3 and the friction the same
 // doubles. M, h and G of both variants are linear in m1, m2, m3, Iz at fixed g and c3 (lagrangian_model.hpp,
-// printed_model.hpp; tests/test_model.cpp checks it), so then X(p(1 + δ)) − X(n) = X(Δ) for each of
+// printed_model.hpp; tests/test_model_dynamics.cpp checks it), so then X(p(1 + δ)) − X(n) = X(Δ) for each of
 // them, Δ = deviation_difference(p, n, δ), and the friction cancels.
 inline bool differs_only_in_deviated(const Parameters<double>& p, const Parameters<double>& n) {
   return p.g == n.g && p.c3 == n.c3 && p.viscous == n.viscous && p.coulomb == n.coulomb &&

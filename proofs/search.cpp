@@ -407,7 +407,7 @@ std::vector<int> starts_per_cell(const Objective& obj, std::size_t cells, int st
 
 // One search's cells and the work on them in worker processes (Ipopt is not thread-safe), merged in cell
 // and start order: the outcome is the one of the sequential pass whatever the number of workers
-// (tests/test_proof_obligations.cpp) and whether a cell's starts run together or as separate ledger entries.
+// (tests/test_proofs_obligations.cpp) and whether a cell's starts run together or as separate ledger entries.
 struct CellSearch {
   const ProofSystem& sys;
   const Objective& obj;

@@ -37,7 +37,7 @@ struct SuiteConfig {
   double numerics_horizon = 0.5;  // longest random horizon of the CVODE-vs-RK4 comparison [s]
   int rk4_substeps = 10;          // RK4 reference steps per sample interval (h = 1e-4 s at Ts = 1 ms)
   // Agreement asked of CVODE against RK4: max |Δq|, |Δq̇| relative to max(1, |x|). suite_config() sets it to
-  // 1e4·rtol, the agreement the simulation states for itself (tests/test_sim_closed_loop.cpp: < 1e-4 at rtol
+  // 1e4·rtol, the agreement the simulation states for itself (tests/test_simulation_closed_loop.cpp: < 1e-4 at rtol
   // 1e-8, < 1e-6 at rtol 1e-10, on 1 s). CVODE controls the local error only and the sampled-data loop
   // restarts it at every sample, so its global error grows with the restarts (measured on a default loop:
   // 4e-7 after 0.1 s, 1.7e-6 after 0.6 s, 2.4e-5 after 1 s at rtol 1e-8, scaling with rtol; RK4 at h = 1e-4

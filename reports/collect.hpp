@@ -58,7 +58,7 @@ struct CollectOptions {
   bool tuning = true;
   bool monte_carlo_comparison = true;  // Section 5's paired comparison over the Monte Carlo draws (the report's)
   bool parallel = true;                // the obligations in a second thread beside the other steps
-                                       // (same results either way; tests/test_report_determinism.cpp)
+                                       // (same results either way; tests/test_campaign_determinism.cpp)
   // The one way to pass evidence computed earlier: every work unit of the campaign (campaign.hpp: the proof
   // chain, the trajectory sets, each property, each Monte Carlo run) taken from here, e.g. the merge of all
   // shards, instead of being run; the cheap steps run as usual. InputError ("units.<key>") when a unit is

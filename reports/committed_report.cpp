@@ -13,7 +13,7 @@ CommittedReportSpec committed_report_spec() {
   s.render.header_note =
       "This is the committed copy of the report for the built-in default configuration, made with `--quick` "
       "(fewer Ipopt starts, sampled points, property cases and Monte Carlo runs than `afsmc report` uses by "
-      "default; the list is under Reproducibility) so that `tests/test_report_committed.cpp` can regenerate it "
+      "default; the list is under Reproducibility) so that `tests/test_reports_committed.cpp` can regenerate it "
       "and fail when it is stale; unlike `--quick`, it runs the certificates with the full `[certify]` budget. The git "
       "commit is not recorded: it is the commit that contains this file. "
       "Regenerate with `build/bin/afsmc report --committed --out reports/default`.";

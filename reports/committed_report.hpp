@@ -1,6 +1,6 @@
 #pragma once
 // How the committed report (reports/default/) is produced, in one place: `afsmc report --committed --out
-// reports/default` and the staleness test (tests/test_report_committed.cpp) both use this, so that the
+// reports/default` and the staleness test (tests/test_reports_committed.cpp) both use this, so that the
 // test regenerates exactly the committed bytes.
 #include <string>
 

@@ -14,53 +14,42 @@ target_compile_options(afsmc_catch_main PRIVATE -O1)
 # Seconds of an executable's longest test case (idle 2-core machine): ctest -j starts these executables'
 # tests first (COST), so no long test is left for the end while the other core idles. Others: ctest's own
 # cost data from earlier runs.
-set(AFSMC_TEST_COST_test_proof_obligations 22)
+set(AFSMC_TEST_COST_test_proofs_obligations 22)
 set(AFSMC_TEST_COST_test_certify_composition 19)
 set(AFSMC_TEST_COST_test_certify_sampled 20)
-set(AFSMC_TEST_COST_test_fault_injection 4)
-set(AFSMC_TEST_COST_test_report_determinism 28)
+set(AFSMC_TEST_COST_test_gate_fault_injection 4)
+set(AFSMC_TEST_COST_test_campaign_determinism 28)
 set(AFSMC_TEST_COST_test_gate_cli 12)
-set(AFSMC_TEST_COST_test_report_committed 11)
+set(AFSMC_TEST_COST_test_reports_committed 11)
 set(AFSMC_TEST_COST_test_certify_reduced 10)
 set(AFSMC_TEST_COST_test_certify_reaching 6)
 set(AFSMC_TEST_COST_test_certify_gain_search 14)
-set(AFSMC_TEST_COST_test_prop_threads 4)
+set(AFSMC_TEST_COST_test_properties_threads 4)
 
-# Each tests/test_*.cpp keeps its own ctest names ("test_model: <case>") and its own build target name
-# (test_model: .ci/run builds some for the sanitizers), but the files of one area link into one executable
-# tests_<area>, compiled in unity batches: a test file's own code is a fraction of the ≈ 2 s its headers
-# take, and one link per area instead of per file. Catch2's -# tags each case with its file ([#test_model]),
-# which selects a file's cases from its area's executable. Names local to a test file (anonymous namespaces)
-# and TEST_CASE names must therefore be unique within the area.
+# Each tests/test_<folder>_<what>.cpp is named after the product folder it tests and keeps its own ctest names
+# ("test_model_dynamics: <case>") and its own build target name (.ci/run builds some for the sanitizers), but
+# the files of one folder link into one executable tests_<folder>, compiled in unity batches: a test file's own
+# code is a fraction of the ≈ 2 s its headers take, and one link per area instead of per file. Catch2's -# tags
+# each case with its file ([#test_model_dynamics]), which selects a file's cases from its area's executable.
+# Names local to a test file (anonymous namespaces) and TEST_CASE names must therefore be unique within the
+# area. The one exception: test_cross_implementation compares the simulator, the proofs and the properties on
+# the same law, so it names no single folder; it runs with the law's folder, control.
+set(AFSMC_TEST_FOLDERS
+    campaign certify check cli common control enclose gate model proofs properties reports sensitivity simulation
+    study tuning)
 function(afsmc_test_area name out)
-  if(name MATCHES "^test_certify_")
-    set(area certify)
-  elseif(name MATCHES "^test_enclose_")
-    set(area enclose)
-  elseif(name MATCHES "^test_prop_")
-    set(area properties)
-  elseif(name MATCHES "^test_(report_|campaign_|paper_|gate)")
-    set(area reports)
-  elseif(name MATCHES "^test_study_")
-    set(area study)
-  elseif(name MATCHES "^test_(sim_|signals)")
-    set(area simulation)
-  elseif(name MATCHES "^test_(reliability_|fault_|fuzz_)")
-    set(area reliability)
-  elseif(name MATCHES "^test_(model|control_|fuzzy_|cross_)")
-    set(area model_control)
-  elseif(name MATCHES "^test_(ipopt_|proof_)")
-    set(area proofs)
-  elseif(name MATCHES "^test_(sensitivity|tune|tuning)")
-    set(area tuning)
-  elseif(name MATCHES "^test_check_")
-    set(area check)
-  elseif(name MATCHES "^test_(process_|progress)")
-    set(area common)
-  else()
-    message(FATAL_ERROR "tests/${name}.cpp: no test area matches its name (tests/CMakeLists.txt afsmc_test_area)")
+  if(name STREQUAL "test_cross_implementation")
+    set(${out} control PARENT_SCOPE)
+    return()
   endif()
-  set(${out} ${area} PARENT_SCOPE)
+  foreach(folder IN LISTS AFSMC_TEST_FOLDERS)
+    if(name MATCHES "^test_${folder}_")
+      set(${out} ${folder} PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  message(FATAL_ERROR "tests/${name}.cpp: name it test_<folder>_<what>.cpp after the product folder it tests "
+                      "(one of: ${AFSMC_TEST_FOLDERS}; tests/CMakeLists.txt afsmc_test_area)")
 endfunction()
 
 file(GLOB AFSMC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)

@@ -132,7 +132,7 @@ TEST_CASE("AFSMC uses the fuzzy lambda at (e, ė) in the law") {
   ControllerConfig c;
   c.switching.kind = Switching::Sign;
   const auto out = compute_control(c, nominal_model(c), x.q, x.qd, x.ref);
-  // Joint 0: e = 0.3, ė = −0.3 gives λ = 7.64 (test_fuzzy_tuner); s_0 = −0.3 + 7.64·0.3 = 1.992 > 0.
+  // Joint 0: e = 0.3, ė = −0.3 gives λ = 7.64 (test_control_fuzzy_tuner); s_0 = −0.3 + 7.64·0.3 = 1.992 > 0.
   CHECK(out.lambda[0] == Approx(7.64));
   CHECK(out.s[0] == Approx(1.992));
   // τ_0 = 6.93379575·(1 + 7.64·(−0.3)) + 1.89881464 + 30.

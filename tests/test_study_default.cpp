@@ -12,7 +12,7 @@
 #include "common/errors.hpp"
 #include "study/load.hpp"
 #include "study/validate.hpp"
-#include "test_toml_leaves.hpp"
+#include "test_study_toml_leaves.hpp"
 
 using namespace afsmc;
 using study::Study;

@@ -13,7 +13,7 @@
 #include "study/load.hpp"
 #include "study/schema.hpp"
 #include "study/toml_writer.hpp"
-#include "test_toml_leaves.hpp"
+#include "test_study_toml_leaves.hpp"
 
 using namespace afsmc;
 using study::Study;

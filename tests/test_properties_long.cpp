@@ -1,7 +1,7 @@
 // The long campaign (tag [long], not in the default ctest; AFSMC_LONG_TESTS=ON registers it): every gating
 // property of the default configuration, with many more cases (AFSMC_PROP_LONG_CASES, default 2000; the
 // closed-loop layer a tenth of that) and the seed of RC_PARAMS if given.
-#include "test_prop_support.hpp"
+#include "test_properties_support.hpp"
 
 #include <cstdlib>
 

@@ -1,6 +1,6 @@
 // Counterexamples the property suite has found, pinned as plain tests of the property's
 // evaluation at the exact shrunk case (as `afsmc check` printed it, 17 digits), so they stay found.
-#include "test_prop_support.hpp"
+#include "test_properties_support.hpp"
 
 #include "control/validate.hpp"
 #include "properties/fuzzy_properties.hpp"

@@ -125,7 +125,7 @@ TEST_CASE("the report's Monte Carlo step counts its runs", "[progress]") {
 
 TEST_CASE("progress is not wanted when stderr is not a terminal, nor with --quiet", "[progress]") {
   // Whatever ctest gives us, point fd 2 at a file for the check, then put it back.
-  const fs::path file = afsmc::test::temp_dir("test_progress") / "stderr.txt";
+  const fs::path file = afsmc::test::temp_dir("test_common_progress") / "stderr.txt";
   const int saved = dup(STDERR_FILENO);
   const int fd = open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   REQUIRE(saved >= 0);
@@ -145,7 +145,7 @@ struct Outcome {
   std::string err;
 };
 Outcome run(const std::string& args) {
-  const fs::path err = afsmc::test::temp_dir("test_progress") / "cli-stderr.txt";
+  const fs::path err = afsmc::test::temp_dir("test_common_progress") / "cli-stderr.txt";
   const std::string cmd =
       "timeout 120 " + afsmc::test::afsmc_binary().string() + " " + args + " >/dev/null 2>" + err.string();
   const int status = std::system(cmd.c_str());

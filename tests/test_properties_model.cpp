@@ -1,6 +1,6 @@
 // Model layer: the structural identities hold at random states of the consistent model (with parameter
 // deviations) and fail on the printed eq. (2).
-#include "test_prop_support.hpp"
+#include "test_properties_support.hpp"
 
 #include "properties/model_properties.hpp"
 

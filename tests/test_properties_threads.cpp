@@ -6,7 +6,7 @@
 #include "common/evidence_json.hpp"
 #include "properties/generators.hpp"
 #include "properties/model_properties.hpp"
-#include "test_prop_support.hpp"
+#include "test_properties_support.hpp"
 
 using namespace afsmc;
 using namespace afsmc::properties;

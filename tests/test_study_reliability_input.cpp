@@ -109,7 +109,7 @@ std::string with_value(const DoubleKey& k, const std::string& value) {
   return doc + k.key + " = " + v + "\n";
 }
 
-fs::path input_temp_dir() { return test::temp_dir("test_reliability_input"); }
+fs::path input_temp_dir() { return test::temp_dir("test_study_reliability_input"); }
 
 }  // namespace
 

@@ -6,7 +6,7 @@
 
 #include "common/rng.hpp"
 #include "control/fuzzy_tuner.hpp"
-#include "test_fuzzy_fixtures.hpp"
+#include "test_control_fuzzy_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::control;

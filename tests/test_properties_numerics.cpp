@@ -1,5 +1,5 @@
 // Numerics layer: CVODE against the fixed-step RK4 reference on random short closed loops.
-#include "test_prop_support.hpp"
+#include "test_properties_support.hpp"
 
 #include "properties/numerics_properties.hpp"
 

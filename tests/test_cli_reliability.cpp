@@ -34,9 +34,9 @@ using test::cat;
 using test::has_control_bytes;
 using test::repeat;
 
-fs::path temp_dir() { return test::temp_dir("test_reliability_cli"); }
+fs::path temp_dir() { return test::temp_dir("test_cli_reliability"); }
 fs::path temp_file(const std::string& name, const std::string& content) {
-  return test::temp_file("test_reliability_cli", name, content);
+  return test::temp_file("test_cli_reliability", name, content);
 }
 
 struct Outcome {
@@ -147,7 +147,7 @@ TEST_CASE("messages echo input quoted, escaped and cut", "[reliability][cli]") {
 TEST_CASE("gate and baseline refuse an unwritable output before computing, writing nothing",
           "[reliability][cli][gate]") {
   // The outputs are checked first (exit 4 at once, not after the whole computation) and written through
-  // temporary files, both or neither (write_files_atomically, tests/test_reliability_input.cpp).
+  // temporary files, both or neither (write_files_atomically, tests/test_study_reliability_input.cpp).
   const fs::path junit = temp_dir() / "gate.xml";
   fs::remove(junit);
   const fs::path missing = temp_dir() / "no-such-dir" / "summary.md";
@@ -415,7 +415,8 @@ TEST_CASE("report --out and simulate --csv are all or none: a full disk or a kil
 
 TEST_CASE("an empty option value is bad input naming the option, before any work", "[reliability][cli]") {
   // None is taken as absent (the gate without its regression check, whole campaigns instead of a round or a
-  // shard, or everything computed and then exit 4). Every option of every subcommand: tests/test_fuzz_configs.cpp.
+  // shard, or everything computed and then exit 4). Every option of every subcommand:
+  // tests/test_study_fuzz_configs.cpp.
   const std::string out = (temp_dir() / "empty-out").string();
   const std::vector<std::pair<std::string, std::string>> cases{
       {"gate --baseline ''", "--baseline"},

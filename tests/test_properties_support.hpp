@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the tests/test_prop_*.cpp executables: the configurations, and running a suite Property inside
+// Shared by the tests/test_properties_*.cpp files: the configurations, and running a suite Property inside
 // Catch2 the way rapidcheck/catch.h's rc::prop does (a SECTION; seed and case count from RC_PARAMS through
 // rapidcheck's configuration), but with the property's own discard ratio, which rc::prop cannot set.
 #include <rapidcheck/catch.h>
@@ -20,7 +20,7 @@ inline SuiteConfig printed_suite() {
 
 // A study over the whole workspace of configs/workspace.toml (triangular sets), with the first session's
 // K = [30, 60, 40]: the default of the first session, where the pinned counterexamples of
-// test_prop_regressions.cpp were found. The default region now is the neighbourhood its K provably covers.
+// test_properties_regressions.cpp were found. The default region now is the neighbourhood its K provably covers.
 inline study::Study on_workspace(study::Study s) {
   const study::Study w = study::load_study(AFSMC_SOURCE_DIR "/configs/workspace.toml");
   s.region = w.region;

@@ -15,7 +15,7 @@
 #include "proofs/search.hpp"
 #include "proofs/search_ledger.hpp"
 #include "study/load.hpp"
-#include "test_proof_fixtures.hpp"
+#include "test_proofs_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::proofs;

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "proofs/objectives.hpp"
-#include "test_proof_fixtures.hpp"
+#include "test_proofs_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::proofs;

@@ -61,7 +61,7 @@ TEST_CASE("two runs of the same study give byte-identical report files", "[repor
 
   // Written to two directories: stability.md identical; the timings in their own file.
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "afsmc_test_report_determinism";
+  const fs::path dir = fs::temp_directory_path() / "afsmc_test_campaign_determinism";
   fs::remove_all(dir);
   write_report((dir / "a").string(), a.results, a.timings, RenderOptions{});
   write_report((dir / "b").string(), b.results, b.timings, RenderOptions{});

@@ -1,6 +1,6 @@
 // Closed-loop layer (simulation, 0.5 s horizons here to stay fast): what holds for the default AFSMC, and
 // each property failing where it must (printed model, printed law, K too small, a disturbance beyond bound).
-#include "test_prop_support.hpp"
+#include "test_properties_support.hpp"
 
 #include "properties/loop_properties.hpp"
 
@@ -25,7 +25,7 @@ TEST_CASE("the default AFSMC: bounded, reaches within |s(0)|/eta, keeps the ulti
 
 TEST_CASE("over the workspace with K = [30, 60, 40]: V increases outside the layer under a bounded disturbance",
           "[prop][loop]") {
-  // The first session's default (counterexamples pinned in test_prop_regressions.cpp).
+  // The first session's default (counterexamples pinned in test_properties_regressions.cpp).
   const std::vector<Property> ps = loop_properties(test::workspace_suite());
   CHECK(test::run_fixed(test::find(ps, "P.loop.lyapunov_decrease")).verdict == Verdict::Fail);
 }

@@ -1,6 +1,6 @@
 // The generators of the property suite: within their bounds, valid configurations, and shrinking toward the
 // simple case (so a failure ends small).
-#include "test_prop_support.hpp"
+#include "test_properties_support.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -16,13 +16,13 @@ using namespace afsmc;
 
 namespace {
 
-model::Model<double> lagrangian() { return {model::Variant::Lagrangian, model::Parameters<double>{}}; }
+model::Model<double> lagrangian_plant() { return {model::Variant::Lagrangian, model::Parameters<double>{}}; }
 
 }  // namespace
 
 TEST_CASE("the simulator itself refuses a sample count it cannot represent", "[reliability][sim]") {
   sim::ClosedLoopSystem loop =
-      sim::make_closed_loop(lagrangian(), control::ControllerConfig{}, sim::Scenario{}, sim::IntegratorConfig{});
+      sim::make_closed_loop(lagrangian_plant(), control::ControllerConfig{}, sim::Scenario{}, sim::IntegratorConfig{});
   loop.integrator.sample_time = 1e-19;  // 5e19 samples: beyond a long
   CHECK_THROWS_AS(sim::simulate_closed_loop(loop), InputError);
   loop.integrator.sample_time = 1e-320;
@@ -33,7 +33,7 @@ TEST_CASE("the simulator itself refuses a sample count it cannot represent", "[r
 }
 
 TEST_CASE("the mass matrix is singular on its own scale, not against its largest entry", "[reliability][model]") {
-  const model::Model<double> m = lagrangian();
+  const model::Model<double> m = lagrangian_plant();
   // Diagonal, condition number ~1e6 at q3 = 1100 m: invertible, not read as singular.
   for (double q3 : {1100.0, 1e4, 1e100}) {
     INFO("q3 = " << q3);
@@ -52,7 +52,7 @@ TEST_CASE("the mass matrix is singular on its own scale, not against its largest
 }
 
 TEST_CASE("a run that diverges beyond q3 = 1100 m ends as diverged, not as a singular M", "[reliability][sim]") {
-  const model::Model<double> plant = lagrangian();
+  const model::Model<double> plant = lagrangian_plant();
   sim::ClosedLoopSystem loop(plant);
   loop.controller = [plant](double, const Vec3<double>& q, const Vec3<double>&, const control::Reference<double>&) {
     control::ControlOutput<double> out;
@@ -82,7 +82,7 @@ TEST_CASE("an enormous disturbance is never an ok CVODE run with a frozen state"
     sc.disturbance.kind = control::DisturbanceKind::Constant;
     sc.disturbance.amplitude = Vec3<double>::Constant(f);
     const sim::SimulationResult r =
-        sim::run_scenario(lagrangian(), control::ControllerConfig{}, sc, sim::IntegratorConfig{});
+        sim::run_scenario(lagrangian_plant(), control::ControllerConfig{}, sc, sim::IntegratorConfig{});
     INFO(r.message);
     CHECK_FALSE(r.ok());
   }
@@ -90,7 +90,7 @@ TEST_CASE("an enormous disturbance is never an ok CVODE run with a frozen state"
   mild.duration = 0.2;
   mild.disturbance.kind = control::DisturbanceKind::Constant;
   mild.disturbance.amplitude = Vec3<double>(1, 1, 1);
-  CHECK(sim::run_scenario(lagrangian(), control::ControllerConfig{}, mild, sim::IntegratorConfig{}).ok());
+  CHECK(sim::run_scenario(lagrangian_plant(), control::ControllerConfig{}, mild, sim::IntegratorConfig{}).ok());
 }
 
 TEST_CASE("a run whose metrics overflow is not ok", "[reliability][sim]") {
@@ -127,7 +127,7 @@ TEST_CASE("a run whose metrics overflow is not ok", "[reliability][sim]") {
   cc.switching.K = Vec3<double>::Constant(1e308);
   sim::Scenario sc;
   sc.duration = 0.05;
-  sim::SimulationResult big = sim::run_scenario(lagrangian(), cc, sc, sim::IntegratorConfig{});
+  sim::SimulationResult big = sim::run_scenario(lagrangian_plant(), cc, sc, sim::IntegratorConfig{});
   sim::compute_metrics_or_fail(big, sim::boundary_layer(cc));
   CHECK_FALSE(big.ok());
 }

@@ -1,7 +1,7 @@
 // Control-law layer: identity (8), its decomposition with mismatch and disturbance, O10 soundness, the
 // adequacy of K and the effect of a bounded disturbance, through the proofs' true V-dot; and each failing
 // where it must (printed law, printed model, K too small, a disturbance beyond its bound).
-#include "test_prop_support.hpp"
+#include "test_properties_support.hpp"
 
 #include "properties/generators.hpp"
 #include "properties/law_properties.hpp"
@@ -59,7 +59,7 @@ TEST_CASE("the printed model breaks identity (8) and its decomposition", "[prop]
 TEST_CASE("K adequacy: fails over the workspace, holds for a large K on a small region, fails for a small K",
           "[prop][law]") {
   // K = [30, 60, 40] does not make V-dot negative everywhere outside the layer of the workspace
-  // region (the 1/2 s^T Mdot s and s^T M lambda_dot e terms win; pinned in test_prop_regressions.cpp).
+  // region (the 1/2 s^T Mdot s and s^T M lambda_dot e terms win; pinned in test_properties_regressions.cpp).
   CHECK(test::run_fixed(test::find(law_properties(test::workspace_suite()), "P.law.K_adequate")).verdict ==
         Verdict::Fail);
   test::prop_holds(test::find(law_properties(small_region_smc(200.0)), "P.law.K_adequate"));

@@ -1,6 +1,6 @@
 // Fuzzy layer: the tuner of eq. (4) keeps its properties on the default and on any valid configuration, and
 // each check fails where it must (unsorted singletons, a wrong slope bound, a jump, vanishing weights).
-#include "test_prop_support.hpp"
+#include "test_properties_support.hpp"
 
 #include "control/fuzzy_tuner.hpp"
 #include "properties/fuzzy_properties.hpp"

@@ -1,5 +1,5 @@
 // Running properties: verdicts (fail closed), determinism, seeds, shrink budget, Evidence, the suite's inputs.
-#include "test_prop_support.hpp"
+#include "test_properties_support.hpp"
 
 #include "common/errors.hpp"
 #include "properties/case_classes.hpp"
