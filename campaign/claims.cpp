@@ -47,6 +47,32 @@ Evidence simulated_evidence(std::string id, std::string equation, PaperItems pap
 
 std::string joint(int i) { return "joint" + std::to_string(i + 1); }
 
+// Records `values` as figures `figure`<joint> and returns the largest values_i / scale_i; NaN once one is NaN.
+double worst_over_joints(Evidence& e, const std::string& figure, const Vec3<double>& values,
+                         const Vec3<double>& scale = Vec3<double>::Ones()) {
+  double worst = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    e.figures[figure + joint(i)] = values[i];
+    worst = std::isnan(values[i]) ? values[i] : std::max(worst, values[i] / scale[i]);
+  }
+  return worst;
+}
+
+// A run's metrics bound nothing when the run did not end: INCONCLUSIVE when the integrator gave up, FAIL when
+// the loop failed; otherwise `judged`.
+Verdict run_verdict(const ScenarioRun& run, Verdict judged) {
+  if (integrator_gave_up(run)) return Verdict::Inconclusive;
+  return run.ok ? judged : Verdict::Fail;
+}
+
+// The per-joint metric `m` of a run.
+template <class Field>
+Vec3<double> joint_metric(const ScenarioRun& run, Field m) {
+  Vec3<double> v;
+  for (int i = 0; i < 3; ++i) v[i] = run.metrics.joint[static_cast<std::size_t>(i)].*m;
+  return v;
+}
+
 const Evidence* tuning_evidence(const Results& r, const std::string& id) {
   if (const EvidenceGroup* g = r.group(groups::kTuning))
     for (const auto& e : g->items)
@@ -176,17 +202,16 @@ Evidence claim_settling(const ScenarioRun* constant, const ClaimSettings& c) {
   if (!constant) return missing(std::move(e), "no AFSMC run of a constant-target scenario");
   e.region = "scenario \"" + constant->scenario + "\"";
   e.samples = constant->series.size();
-  double worst = 0.0;
+  Vec3<double> settling;
   for (int i = 0; i < 3; ++i) {
     const auto& j = constant->metrics.joint[static_cast<std::size_t>(i)];
-    const double t = j.settled ? j.settling_time : std::numeric_limits<double>::infinity();
-    e.figures["settling_time_" + joint(i)] = t;
-    worst = std::max(worst, t);
+    settling[i] = j.settled ? j.settling_time : std::numeric_limits<double>::infinity();  // never settled: inf
   }
-  e.worst = worst;
-  if (integrator_gave_up(*constant)) e.verdict = Verdict::Inconclusive;
-  else if (!constant->ok) e.verdict = Verdict::Fail;
-  else e.verdict = worst > c.settling_limit ? Verdict::Fail : Verdict::Pass;
+  e.worst = worst_over_joints(e, "settling_time_", settling);
+  const Verdict judged = std::isnan(e.worst)          ? Verdict::Inconclusive
+                         : e.worst > c.settling_limit ? Verdict::Fail
+                                                      : Verdict::Pass;
+  e.verdict = run_verdict(*constant, judged);
   if (!constant->ok) e.notes.push_back("the run did not end ok: " + constant->message);
   return e;
 }
@@ -201,16 +226,8 @@ Evidence claim_no_overshoot(const ScenarioRun* constant, const ClaimSettings& c)
   if (!constant) return missing(std::move(e), "no AFSMC run of a constant-target scenario");
   e.region = "scenario \"" + constant->scenario + "\"";
   e.samples = constant->series.size();
-  double worst = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    const double o = constant->metrics.joint[static_cast<std::size_t>(i)].overshoot_pct;
-    e.figures["overshoot_pct_" + joint(i)] = o;
-    worst = std::isnan(o) ? o : std::max(worst, o);
-  }
-  e.worst = worst;
-  e.verdict = integrator_gave_up(*constant) ? Verdict::Inconclusive
-              : !constant->ok               ? Verdict::Fail
-                                            : judge(worst, c.overshoot_limit_pct, e.samples);
+  e.worst = worst_over_joints(e, "overshoot_pct_", joint_metric(*constant, &sim::JointMetrics::overshoot_pct));
+  e.verdict = run_verdict(*constant, judge(e.worst, c.overshoot_limit_pct, e.samples));
   return e;
 }
 
@@ -303,16 +320,9 @@ Evidence error_claim(const Results& r, const ClaimSettings& c, const std::string
   if (!run) return missing(std::move(e), "no AFSMC run of such a scenario");
   e.region = "scenario \"" + run->scenario + "\"; bound_i = " + bound_text;
   e.samples = run->series.size();
-  double worst = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    const double sse = run->metrics.joint[static_cast<std::size_t>(i)].steady_state_error;
-    e.figures["steady_state_error_" + joint(i)] = sse;
-    worst = std::isnan(sse) ? sse : std::max(worst, sse / c.error_bound[i]);
-  }
-  e.worst = worst;
-  e.verdict = integrator_gave_up(*run) ? Verdict::Inconclusive
-              : !run->ok               ? Verdict::Fail
-                                       : judge(worst, 1.0, e.samples);
+  e.worst = worst_over_joints(e, "steady_state_error_", joint_metric(*run, &sim::JointMetrics::steady_state_error),
+                              c.error_bound);
+  e.verdict = run_verdict(*run, judge(e.worst, 1.0, e.samples));
   e.notes.push_back("bound: the boundary-layer bound phi_i / lambda_min (at least 1e-3)");
   return e;
 }

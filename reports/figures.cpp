@@ -37,6 +37,15 @@ PlotSeries series_of(const campaign::ScenarioRun& run, const std::string& label,
   return s;
 }
 
+PlotFigure one_panel_over_time(std::string title, PlotPanel p, int panel_height) {
+  PlotFigure f;
+  f.title = std::move(title);
+  f.xlabel = "time [s]";
+  f.panels.push_back(std::move(p));
+  f.panel_height = panel_height;
+  return f;
+}
+
 // Three panels, one per joint, of one quantity (and optionally its reference, dashed).
 PlotFigure per_joint(const campaign::ScenarioRun& run, const std::string& title, const std::string& what,
                      const Getter& get, const Units& units, const Getter& reference = nullptr,
@@ -94,33 +103,21 @@ std::vector<NamedFigure> run_figures(const campaign::ScenarioRun& run) {
       {base_name(run) + "sliding.svg", "Sliding variables s = de/dt + lambda e.",
        per_joint(
            run, "Sliding variables, " + who, "s", [](const sim::Sample& s, int i) { return s.s[i]; }, kRateUnit)});
-  {
-    PlotFigure f;
-    f.title = "Lyapunov function V = 1/2 s^T M s, " + who;
-    f.xlabel = "time [s]";
-    PlotPanel p;
-    p.title = "V (log scale)";
-    p.ylabel = "V [J]";
-    p.log_y = true;
-    p.series.push_back(series_of(run, "V", 0, [](const sim::Sample& s, int) { return s.V; }));
-    f.panels.push_back(std::move(p));
-    f.panel_height = 220;
-    out.push_back({base_name(run) + "lyapunov.svg", "The Lyapunov function of eq. (5) along the run (plant M).", f});
-  }
-  {
-    PlotFigure f;
-    f.title = "Sliding-surface slopes lambda, " + who;
-    f.xlabel = "time [s]";
-    PlotPanel p;
-    p.title = "lambda per joint";
-    p.ylabel = "lambda [1/s]";
-    for (int i = 0; i < 3; ++i)
-      p.series.push_back(series_of(run, std::string("lambda ") + kJointShort[i], i,
-                                   [](const sim::Sample& s, int j) { return s.lambda[j]; }));
-    f.panels.push_back(std::move(p));
-    f.panel_height = 200;
-    out.push_back({base_name(run) + "lambda.svg", "The lambda in force (fuzzy tuner, eq. (4), for the AFSMC).", f});
-  }
+  PlotPanel v;
+  v.title = "V (log scale)";
+  v.ylabel = "V [J]";
+  v.log_y = true;
+  v.series.push_back(series_of(run, "V", 0, [](const sim::Sample& s, int) { return s.V; }));
+  out.push_back({base_name(run) + "lyapunov.svg", "The Lyapunov function of eq. (5) along the run (plant M).",
+                 one_panel_over_time("Lyapunov function V = 1/2 s^T M s, " + who, std::move(v), 220)});
+  PlotPanel lambda;
+  lambda.title = "lambda per joint";
+  lambda.ylabel = "lambda [1/s]";
+  for (int i = 0; i < 3; ++i)
+    lambda.series.push_back(series_of(run, std::string("lambda ") + kJointShort[i], i,
+                                      [](const sim::Sample& s, int j) { return s.lambda[j]; }));
+  out.push_back({base_name(run) + "lambda.svg", "The lambda in force (fuzzy tuner, eq. (4), for the AFSMC).",
+                 one_panel_over_time("Sliding-surface slopes lambda, " + who, std::move(lambda), 200)});
   return out;
 }
 
