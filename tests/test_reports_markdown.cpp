@@ -150,6 +150,10 @@ TEST_CASE("claims: settling, overshoot and comparison judged on the numbers, fai
   r.runs[0].metrics.joint[1].settled = false;  // never settles: a failure, not a missing number
   r.runs[0].metrics.joint[1].settling_time = std::nan("");
   CHECK(find(judge_claims(r, c), "claim.settling").verdict == Verdict::Fail);
+  r.runs[0].metrics.joint[1].settled = true;  // settled at a time that is not a number: nothing is known
+  for (auto& j : r.runs[0].metrics.joint)
+    if (std::isfinite(j.settling_time)) j.settling_time = 0.3;
+  CHECK(find(judge_claims(r, c), "claim.settling").verdict == Verdict::Inconclusive);
   r.runs[0].ok = false;
   r.runs[0].status = "integrator_error";
   CHECK(find(judge_claims(r, c), "claim.settling").verdict == Verdict::Inconclusive);
