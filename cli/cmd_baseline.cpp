@@ -42,9 +42,8 @@ int run_baseline(const BaselineOptions& o) {
 }  // namespace
 
 void add_baseline_command(CLI::App& app, Action& action) {
-  auto [sub, opts] = add_command(app, action, "baseline",
-                                 "Write the metrics and tolerances a later `afsmc gate --baseline` uses", run_baseline);
-  add_config_option(*sub, opts->config);
+  auto [sub, opts] = add_study_command(
+      app, action, "baseline", "Write the metrics and tolerances a later `afsmc gate --baseline` uses", run_baseline);
   sub->add_option("--out", opts->out, "baseline JSON file to write")->required();
   add_quiet_flag(*sub, opts->quiet);
   sub->add_flag("--quick", opts->quick,

@@ -217,9 +217,8 @@ int run_check(const CheckOptions& o) {
 }  // namespace
 
 void add_check_command(CLI::App& app, Action& action) {
-  auto [sub, opts] =
-      add_command(app, action, "check", "Run the property-based suite (rapidcheck) against a configuration", run_check);
-  add_config_option(*sub, opts->config);
+  auto [sub, opts] = add_study_command(app, action, "check",
+                                       "Run the property-based suite (rapidcheck) against a configuration", run_check);
   sub->add_option("--cases", opts->cases, "cases per property (default: [properties] cases of the study)");
   add_seed_option(*sub, opts->seed, "the properties' cases (default: [properties] seed of the study)");
   sub->add_option("--only", opts->only, "run only this property (repeatable), e.g. P.law.identity8");

@@ -34,9 +34,8 @@ int run_config(const ConfigOptions& o) {
 }  // namespace
 
 void add_config_command(CLI::App& app, Action& action) {
-  auto [sub, opts] = add_command(app, action, "config",
-                                 "Check a study configuration; --print shows the effective configuration", run_config);
-  add_config_option(*sub, opts->config);
+  auto [sub, opts] = add_study_command(
+      app, action, "config", "Check a study configuration; --print shows the effective configuration", run_config);
   sub->add_flag("--print", opts->print, "print the effective configuration as TOML (every key, defaults filled in)");
 }
 

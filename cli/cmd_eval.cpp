@@ -208,11 +208,10 @@ int run_eval(const EvalOptions& o) {
 }  // namespace
 
 void add_eval_command(CLI::App& app, Action& action) {
-  auto [sub, opts] = add_command(app, action, "eval",
-                                 "Replay a point of the proof region: every condition of the stability argument "
-                                 "evaluated there (exit 1 when one asked there is violated)",
-                                 run_eval);
-  add_config_option(*sub, opts->config);
+  auto [sub, opts] = add_study_command(app, action, "eval",
+                                       "Replay a point of the proof region: every condition of the stability argument "
+                                       "evaluated there (exit 1 when one asked there is violated)",
+                                       run_eval);
   sub->add_option("--point", opts->point,
                   "the point: q1=..,q2=..,q3=..,qd1..3,e1..3,ed1..3,qdd_des1..3,f_ext1..3,dev_m1,dev_m2,dev_m3,dev_Iz "
                   "(all 22)");

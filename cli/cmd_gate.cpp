@@ -143,10 +143,9 @@ int run_gate(const GateCliOptions& o) {
 }  // namespace
 
 void add_gate_command(CLI::App& app, Action& action) {
-  auto [sub, opts] = add_command(
+  auto [sub, opts] = add_study_command(
       app, action, "gate",
       "CI gate: exit 0 when every check passes (and no metric regressed against --baseline), 1 otherwise", run_gate);
-  add_config_option(*sub, opts->config);
   sub->add_option("--baseline", opts->baseline, "baseline JSON from `afsmc baseline`: fail on a metric regression");
   add_certificates_option(*sub, opts->certificates,
                           " and DIR/proof-logs.md, and re-check them on Arb: one more gate case, which fails when a "

@@ -90,10 +90,9 @@ int run_margins(const MarginsOptions& o) {
 }  // namespace
 
 void add_margins_command(CLI::App& app, Action& action) {
-  auto [sub, opts] = add_command(
+  auto [sub, opts] = add_study_command(
       app, action, "margins",
       "Certified margins: the largest disturbance scale and plant deviation, the least gain scale", run_margins);
-  add_config_option(*sub, opts->config);
   sub->add_option("--only", opts->only, "margin ids (M.disturbance_scale, M.deviation, M.gain_scale; default all)");
   sub->add_option("--expansions", opts->expansions, "factor-2 moves from the study's value per margin (default 3)");
   sub->add_option("--bisections", opts->bisections, "bisections once both ends are found (default 3)");

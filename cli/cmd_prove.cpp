@@ -181,9 +181,8 @@ int run_prove(const ProveOptions& o) {
 }  // namespace
 
 void add_prove_command(CLI::App& app, Action& action) {
-  auto [sub, opts] = add_command(app, action, "prove",
-                                 "Check the proof obligations O5-O10 (eqs. 5-10) over the study's region", run_prove);
-  add_config_option(*sub, opts->config);
+  auto [sub, opts] = add_study_command(
+      app, action, "prove", "Check the proof obligations O5-O10 (eqs. 5-10) over the study's region", run_prove);
   add_json_flag(*sub, opts->json, "the verdict, the obligations and the certificates");
   add_quiet_flag(*sub, opts->quiet);
   sub->add_option("--starts", opts->starts,

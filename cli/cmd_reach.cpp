@@ -105,11 +105,10 @@ int run_reach(const ReachOptions& o) {
 }  // namespace
 
 void add_reach_command(CLI::App& app, Action& action) {
-  auto [sub, opts] = add_command(
+  auto [sub, opts] = add_study_command(
       app, action, "reach",
       "Search the least switching gains K whose certified invariant set contains a scenario's initial state",
       run_reach);
-  add_config_option(*sub, opts->config);
   sub->add_option("--scenario", opts->scenario, "a scenario with a constant target (default: constant)");
   sub->add_option("--cap", opts->cap, "search K_i up to this multiple of the study's K_i, an integer (default 100000)");
   sub->add_option("--steps", opts->steps, "geometric bisections per joint after the bracket (default 6)");

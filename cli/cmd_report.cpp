@@ -145,9 +145,8 @@ int run_report(const ReportOptions& o) {
 }  // namespace
 
 void add_report_command(CLI::App& app, Action& action) {
-  auto [sub, opts] = add_command(app, action, "report",
-                                 "Run every check on a study and write the Markdown stability report", run_report);
-  add_config_option(*sub, opts->config);
+  auto [sub, opts] = add_study_command(
+      app, action, "report", "Run every check on a study and write the Markdown stability report", run_report);
   sub->add_option("--out", opts->out,
                   "directory to write stability.md, figures/, data/, results.json, timings.md (with --shard: the "
                   "part file to write)")

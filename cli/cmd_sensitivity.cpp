@@ -1,12 +1,10 @@
 // afsmc sensitivity: the seeded fault campaign of the gate (sensitivity/campaign.hpp). Parses, runs the
 // campaign, prints one line per fault and writes DIR/sensitivity.md. Exit 0 when the gate rejected every
 // breaking fault and accepted the unmodified study, 1 otherwise, 2 bad input, 4 an unwritable output.
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "campaign/provenance.hpp"
@@ -59,12 +57,7 @@ int run_sensitivity(const SensitivityCliOptions& o) {
   co.only = split_ids(o.only);
   co.progress = &std::cerr;
   sensitivity::campaign_faults(s, co);  // an unknown --only id is exit 2 before the directory is created
-  std::string md_path;
-  if (!o.out.empty()) {
-    create_output_directory(o.out);
-    md_path = (std::filesystem::path(o.out) / "sensitivity.md").string();
-    check_writable(md_path);
-  }
+  const std::string md_path = prepare_output_file(o.out, "sensitivity.md");
   const sensitivity::Campaign c = sensitivity::run_campaign(s, co);
   double total = 0;
   for (const auto& [id, sec] : c.seconds) total += sec;
@@ -85,13 +78,12 @@ int run_sensitivity(const SensitivityCliOptions& o) {
 }  // namespace
 
 void add_sensitivity_command(CLI::App& app, Action& action) {
-  auto [sub, opts] = add_command(
+  auto [sub, opts] = add_study_command(
       app, action, "sensitivity",
       "Seeded controller faults through the gate (quick, no baseline): exit 0 when every fault that breaks tracking "
       "or the stability argument is rejected and the unmodified study accepted, 1 otherwise",
       run_sensitivity);
-  add_config_option(*sub, opts->config);
-  sub->add_option("--out", opts->out, "directory to write sensitivity.md (created)");
+  add_output_directory_option(*sub, opts->out, "sensitivity.md");
   add_seed_option(*sub, opts->seed, "the seeded faults (default 1)");
   sub->add_option("--only", opts->only, "run only these faults, as ID,ID,... (e.g. none,K.issue17)");
 }

@@ -232,11 +232,11 @@ int run_simulate(const SimulateOptions& o) {
 }  // namespace
 
 void add_simulate_command(CLI::App& app, Action& action) {
-  auto [sub, opts] = add_command(app, action, "simulate",
-                                 "Simulate a configured scenario in closed loop (RK4 or CVODE); exit 0 ok, 3 plant M "
-                                 "singular/indefinite, 1 any other failure",
-                                 run_simulate);
-  add_config_option(*sub, opts->config);
+  auto [sub, opts] =
+      add_study_command(app, action, "simulate",
+                        "Simulate a configured scenario in closed loop (RK4 or CVODE); exit 0 ok, 3 plant M "
+                        "singular/indefinite, 1 any other failure",
+                        run_simulate);
   sub->add_option("--scenario", opts->scenario, "scenario name (see `afsmc config`); required unless --from");
   sub->add_option("--controller", opts->controller,
                   "override the study's controller: afsmc, smc, ctc or a registered law (docs/controllers.md)")

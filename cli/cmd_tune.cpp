@@ -48,12 +48,8 @@ int run_tune(const TuneCliOptions& o) {
   to.threads = parse_threads(o.threads);
   to.baselines = !o.no_baselines;
   to.sensitivity = !o.no_sensitivity;
-  std::string dir;
-  if (!o.out.empty()) {
-    create_output_directory(o.out, {"figures", "data"});
-    dir = o.out;
-    check_writable((std::filesystem::path(dir) / "tuning.md").string());
-  }
+  const std::string& dir = o.out;
+  const std::string md_path = prepare_output_file(dir, "tuning.md", {"figures", "data"});
   const auto start = std::chrono::steady_clock::now();
   const tuning::TuneResult t = tuning::tune(s, campaign::tuning_requirements(s), to);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -75,8 +71,8 @@ int run_tune(const TuneCliOptions& o) {
     command += " --seed " + std::to_string(s.tuning.seed);
     if (o.no_baselines) command += " --no-baselines";
     if (o.no_sensitivity) command += " --no-sensitivity";
-    files.push_back({(fs::path(dir) / "tuning.md").string(),
-                     reports::tuning_markdown(t, g, s.name, afsmc::fnv1a64_hex(study::to_toml(s)), command, tomls)});
+    files.push_back(
+        {md_path, reports::tuning_markdown(t, g, s.name, afsmc::fnv1a64_hex(study::to_toml(s)), command, tomls)});
     for (const auto& f : reports::tuning_figures(t))
       files.push_back({(fs::path(dir) / f.file).string(), reports::render_svg(f.figure)});
     files.push_back({(fs::path(dir) / "data/tuning-evaluations.csv").string(), reports::tuning_evaluations_csv(t)});
@@ -97,16 +93,15 @@ int run_tune(const TuneCliOptions& o) {
 }  // namespace
 
 void add_tune_command(CLI::App& app, Action& action) {
-  auto [sub, opts] = add_command(
+  auto [sub, opts] = add_study_command(
       app, action, "tune",
       "Search the parameters the paper leaves unstated ([tuning]) for a tuning meeting Section 4's claims under an "
       "actuator limit: exit 0 when the AFSMC has one in the searched space, 1 otherwise",
       run_tune);
-  add_config_option(*sub, opts->config);
   sub->add_option("--budget", opts->budget, "evaluations per controller (replaces tuning.evaluations)");
   add_seed_option(*sub, opts->seed, "the search (replaces tuning.seed)");
   add_threads_option(*sub, opts->threads, "worker threads (results do not depend on it)");
-  sub->add_option("--out", opts->out, "directory to write tuning.md, best-*.toml, figures/ and data/ (created)");
+  add_output_directory_option(*sub, opts->out, "tuning.md, best-*.toml, figures/ and data/");
   sub->add_flag("--no-baselines", opts->no_baselines, "search the AFSMC only (not the SMC and CTC baselines)");
   sub->add_flag("--no-sensitivity", opts->no_sensitivity, "skip the one-at-a-time sensitivity sweeps");
 }

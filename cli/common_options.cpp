@@ -7,6 +7,7 @@
 
 #include "cli/parse_vector.hpp"
 #include "common/errors.hpp"
+#include "common/file_io.hpp"
 
 namespace afsmc::cli {
 
@@ -50,6 +51,19 @@ void create_output_directory(const std::string& dir, std::initializer_list<const
   for (const char* sub : subdirs)
     if (!ec) std::filesystem::create_directories(std::filesystem::path(dir) / sub, ec);
   if (ec) throw IoError("cannot create directory '" + dir + "': " + ec.message());
+}
+
+void add_output_directory_option(CLI::App& sub, std::string& out, const std::string& what) {
+  sub.add_option("--out", out, "directory to write " + what + " (created)");
+}
+
+std::string prepare_output_file(const std::string& dir, const std::string& file,
+                                std::initializer_list<const char*> subdirs) {
+  if (dir.empty()) return "";
+  create_output_directory(dir, subdirs);
+  const std::string path = (std::filesystem::path(dir) / file).string();
+  check_writable(path);
+  return path;
 }
 
 void add_certificates_option(CLI::App& sub, std::optional<std::string>& certificates, const std::string& then) {

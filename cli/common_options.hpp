@@ -24,6 +24,15 @@ std::pair<CLI::App*, std::shared_ptr<Options>> add_command(CLI::App& app, Action
   sub->callback([opts, run, &action] { action = [opts, run] { return run(*opts); }; });
   return {sub, opts};
 }
+// A subcommand that reads a study: add_command, with --config FILE (add_config_option) on `Options::config`.
+template <class Options>
+std::pair<CLI::App*, std::shared_ptr<Options>> add_study_command(CLI::App& app, Action& action, const std::string& name,
+                                                                 const std::string& description,
+                                                                 int (*run)(const Options&)) {
+  auto command = add_command(app, action, name, description, run);
+  add_config_option(*command.first, command.second->config);
+  return command;
+}
 // The study's source as campaigns and reports record it: the file, or "built-in default".
 std::string config_source(const std::string& config);
 
@@ -48,6 +57,11 @@ std::uint64_t seed_or(const std::optional<std::string>& seed, std::uint64_t fall
 
 // An output directory and its subdirectories `subdirs`, created (IoError when they cannot be).
 void create_output_directory(const std::string& dir, std::initializer_list<const char*> subdirs = {});
+// --out DIR: "directory to write <what> (created)".
+void add_output_directory_option(CLI::App& sub, std::string& out, const std::string& what);
+// DIR/<file>, with DIR and `subdirs` created and the file checked writable before the long run; "" without DIR.
+std::string prepare_output_file(const std::string& dir, const std::string& file,
+                                std::initializer_list<const char*> subdirs = {});
 
 // --certificates DIR: "write one proof log per certificate to DIR (...)<then>".
 void add_certificates_option(CLI::App& sub, std::optional<std::string>& certificates, const std::string& then);
