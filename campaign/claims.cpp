@@ -38,10 +38,14 @@ Evidence missing(Evidence e, const std::string& what) {
   return e;
 }
 
-// The claims are judged on simulated runs (claim.stable also on the obligations).
-Evidence simulated_evidence(std::string id, std::string equation, PaperItems paper_items, std::string claim) {
+// The claims are judged on simulated runs (claim.stable also on the obligations), each with what it measures and
+// the bound it is held to.
+Evidence simulated_evidence(std::string id, std::string equation, PaperItems paper_items, std::string claim,
+                            std::string worst_label = "", double tolerance = 0.0) {
   Evidence e = make_evidence(std::move(id), std::move(equation), std::move(paper_items), std::move(claim));
   e.strength = Strength::Simulated;
+  e.worst_label = std::move(worst_label);
+  e.tolerance = tolerance;
   return e;
 }
 
@@ -112,9 +116,8 @@ std::vector<Evidence> tuning_claims(const Results& r, const ClaimSettings& c) {
       "claim.better_tuned_equal_limits", "Section 5", {PaperItem::Section5},
       "\"better ... compared to conventional control methods\" with every controller tuned by the same search and "
       "budget under the same actuator limit: the AFSMC's fastest worst-joint settling time found is lower than that "
-      "of the constant-lambda SMC and of computed-torque PD");
-  better.worst_label = "fastest settling found: AFSMC / best baseline";
-  better.tolerance = 1.0;
+      "of the constant-lambda SMC and of computed-torque PD",
+      "fastest settling found: AFSMC / best baseline", 1.0);
   const Evidence* smc = tuning_evidence(r, "tuning.smc");
   const Evidence* ctc = tuning_evidence(r, "tuning.ctc");
   if (!afsmc || !smc || !ctc) {
@@ -196,9 +199,9 @@ Evidence claim_settling(const ScenarioRun* constant, const ClaimSettings& c) {
   Evidence e = simulated_evidence("claim.settling", "Section 4, Figures 3-4", {PaperItem::Section4Constant},
                                   "\"errors approaching zero in under " + fmt_num(c.settling_limit) +
                                       " seconds\": every joint settles into its 2 % band within " +
-                                      fmt_num(c.settling_limit) + " s (constant target, AFSMC)");
-  e.worst_label = "largest 2 % settling time over the joints [s] (inf: some joint never settled)";
-  e.tolerance = c.settling_limit;
+                                      fmt_num(c.settling_limit) + " s (constant target, AFSMC)",
+                                  "largest 2 % settling time over the joints [s] (inf: some joint never settled)",
+                                  c.settling_limit);
   if (!constant) return missing(std::move(e), "no AFSMC run of a constant-target scenario");
   e.region = "scenario \"" + constant->scenario + "\"";
   e.samples = constant->series.size();
@@ -220,9 +223,8 @@ Evidence claim_settling(const ScenarioRun* constant, const ClaimSettings& c) {
 Evidence claim_no_overshoot(const ScenarioRun* constant, const ClaimSettings& c) {
   Evidence e = simulated_evidence("claim.no_overshoot", "Section 4, Figures 3-4", {PaperItem::Section4Constant},
                                   "\"There is no overshoot\": no joint travels past its target by more than " +
-                                      fmt_num(c.overshoot_limit_pct) + " % of its step (constant target, AFSMC)");
-  e.worst_label = "largest overshoot over the joints [% of the step]";
-  e.tolerance = c.overshoot_limit_pct;
+                                      fmt_num(c.overshoot_limit_pct) + " % of its step (constant target, AFSMC)",
+                                  "largest overshoot over the joints [% of the step]", c.overshoot_limit_pct);
   if (!constant) return missing(std::move(e), "no AFSMC run of a constant-target scenario");
   e.region = "scenario \"" + constant->scenario + "\"";
   e.samples = constant->series.size();
@@ -233,12 +235,12 @@ Evidence claim_no_overshoot(const ScenarioRun* constant, const ClaimSettings& c)
 
 // Robustness over random initial states, parameters and disturbances (Monte Carlo, controller under test).
 Evidence claim_robust_monte_carlo(const Results& r, const ClaimSettings& c, const std::string& bound_text) {
-  Evidence e = simulated_evidence("claim.robust_monte_carlo", "Section 5", {PaperItem::Section5},
-                                  "\"improves adaptability to uncertainties and enhances robustness against external "
-                                  "disturbances\": every Monte Carlo run ends ok with its final error within the "
-                                  "boundary-layer bound");
-  e.worst_label = "largest ratio (worst final error over the runs) / bound_i; inf when a run failed";
-  e.tolerance = 1.0;
+  Evidence e =
+      simulated_evidence("claim.robust_monte_carlo", "Section 5", {PaperItem::Section5},
+                         "\"improves adaptability to uncertainties and enhances robustness against external "
+                         "disturbances\": every Monte Carlo run ends ok with its final error within the "
+                         "boundary-layer bound",
+                         "largest ratio (worst final error over the runs) / bound_i; inf when a run failed", 1.0);
   const MonteCarloReport& mc = r.monte_carlo;
   if (!mc.ran || mc.summary.runs == 0) return missing(std::move(e), "the Monte Carlo campaign did not run");
   e.region = "Monte Carlo over scenario \"" + mc.scenario + "\" with the controller under test (" + r.controller +
@@ -313,9 +315,8 @@ Evidence claim_settling_feasibility(const Results& r, const ScenarioRun* constan
 Evidence error_claim(const Results& r, const ClaimSettings& c, const std::string& bound_text, const std::string& id,
                      const std::string& equation, const PaperItems& paper_items, const std::string& claim,
                      const std::string& scenario) {
-  Evidence e = simulated_evidence(id, equation, paper_items, claim);
-  e.worst_label = "largest ratio (mean |e_i| over the last 10 % of the run) / bound_i";
-  e.tolerance = 1.0;
+  Evidence e = simulated_evidence(id, equation, paper_items, claim,
+                                  "largest ratio (mean |e_i| over the last 10 % of the run) / bound_i", 1.0);
   const ScenarioRun* run = scenario.empty() ? nullptr : first_run(r, "afsmc", scenario);
   if (!run) return missing(std::move(e), "no AFSMC run of such a scenario");
   e.region = "scenario \"" + run->scenario + "\"; bound_i = " + bound_text;
@@ -366,9 +367,9 @@ Evidence monte_carlo_comparison_claim(const MonteCarloComparison& c) {
       "\"better trajectory accuracy, reduced tracking errors\" than " + baseline_name(c.baseline) +
           " over the Monte Carlo draws (every controller on the same draws, paired): the AFSMC's mean IAE lower on "
           "every joint beyond its 95 % interval; within +-" +
-          fmt_num(100 * kComparisonMateriality) + " % of the baseline's mean IAE a difference is a tie");
-  e.worst_label = "largest lower end of the 95 % interval of the mean IAE difference / the baseline's mean IAE";
-  e.tolerance = kComparisonMateriality;
+          fmt_num(100 * kComparisonMateriality) + " % of the baseline's mean IAE a difference is a tie",
+      "largest lower end of the 95 % interval of the mean IAE difference / the baseline's mean IAE",
+      kComparisonMateriality);
   e.samples = static_cast<std::size_t>(c.paired);
   e.region = "the Monte Carlo campaign's draws";
   double worst = -std::numeric_limits<double>::infinity();
@@ -402,9 +403,8 @@ Evidence comparison_claim(const Results& r, const std::string& baseline, const s
       "claim.better_than_" + baseline + (equal_torque ? "_equal_torque" : ""), "Section 5", {PaperItem::Section5},
       "\"better trajectory accuracy, reduced tracking errors\" than " + name +
           (equal_torque ? " with its actuators limited to the AFSMC's own peak torque (equal actuator limits)" : "") +
-          ": the AFSMC's IAE is lower on every joint of every scenario");
-  e.worst_label = "largest IAE(afsmc) / IAE(" + baseline + ") over scenarios and joints";
-  e.tolerance = 1.0;
+          ": the AFSMC's IAE is lower on every joint of every scenario",
+      "largest IAE(afsmc) / IAE(" + baseline + ") over scenarios and joints", 1.0);
   double worst = kNaN;
   std::size_t compared = 0;
   Verdict v = Verdict::Pass;
