@@ -1,5 +1,5 @@
 # Google Benchmark targets (performance is measured here, never in timed unit tests).
-add_executable(bench_simulation bench_simulation.cpp)
+add_executable(bench_simulation bench_simulation.cpp straight_line_reference.cpp)
 target_link_libraries(bench_simulation PRIVATE afsmc_sim afsmc_study benchmark::benchmark)
 add_executable(bench_certify bench_certify.cpp)
 target_link_libraries(bench_certify PRIVATE afsmc_certify afsmc_study benchmark::benchmark)

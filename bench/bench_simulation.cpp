@@ -6,9 +6,17 @@
 //   build-X/bin/bench_simulation --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
 #include <utility>
+#include <vector>
+
+#include "bench/straight_line_reference.hpp"
 
 #include "control/controller_config.hpp"
 #include "control/disturbance.hpp"
@@ -215,6 +223,196 @@ void BM_MonteCarloCampaign(benchmark::State& state) {
 }
 BENCHMARK(BM_MonteCarloCampaign)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// ---------------------------------------------------------------------------------------------------------
+// What the tool's structure costs: the default study's run (BM_DefaultStudyRk4/1) against a straight-line
+// reference of the same arithmetic on plain doubles (bench/straight_line_reference.hpp). The reference must
+// reproduce the tool's q, q̇ at every sample (kMatchTolerance), or every benchmark below fails and the binary
+// exits 1. exp per sample: the tool 30 (the Gaussian memberships, 5 per input), the reference 30; the reduced
+// reference, the memberships' common factor cancelled in eq. (4)'s weighted average, 6.
+
+constexpr double kMatchTolerance = 1e-9;    // q, q̇ at every sample against the tool's run (trace_difference)
+constexpr double kReducedTolerance = 1e-6;  // the reduced reference: the same λ up to rounding
+bool straight_line_failed = false;
+
+bench::StraightLineModel straight_line_model(const model::Parameters<double>& m) {
+  bench::StraightLineModel r;
+  r.m2 = m.m2, r.m3 = m.m3, r.g = m.g, r.Iz = m.Iz, r.c3 = m.c3, r.coulomb_smoothing = m.coulomb_smoothing;
+  for (int i = 0; i < 3; ++i) r.viscous[i] = m.viscous[i], r.coulomb[i] = m.coulomb[i];
+  return r;
+}
+
+// Empty when the study's first scenario is the loop the reference implements, else what is not.
+std::string straight_line_unsupported(const study::Study& s) {
+  const control::ControllerConfig& c = s.controller;
+  const Scenario& sc = s.scenarios.front();
+  const std::pair<bool, const char*> needs[] = {
+      {s.plant.variant == model::Variant::Lagrangian, "plant variant lagrangian"},
+      {c.nominal_variant == model::Variant::Lagrangian, "nominal variant lagrangian"},
+      {c.kind == control::ControllerKind::Afsmc, "controller afsmc"},
+      {c.law == control::Law::Derived, "law derived"},
+      {c.switching.kind == control::Switching::Sat, "switching sat"},
+      {c.fuzzy.membership == control::Membership::Gaussian, "gaussian memberships"},
+      {sc.trajectory.kind == control::TrajectoryKind::Constant, "constant trajectory"},
+      {sc.disturbance.kind == control::DisturbanceKind::None, "no disturbance"},
+      {!std::isfinite(s.plant.torque_limit.maxCoeff()) && !std::isfinite(s.plant.torque_limit.minCoeff()),
+       "no torque limit"},
+      {s.integrator.method == Method::Rk4 && s.integrator.rk4_substeps == 1, "rk4 at one step per sample"},
+      {s.integrator.mode == Mode::SampledData, "sampled-data"},
+  };
+  for (const auto& [ok, what] : needs)
+    if (!ok) return std::string("the default study's first scenario is not the reference's loop: needs ") + what;
+  return {};
+}
+
+bench::StraightLineParams straight_line_params(const study::Study& s) {
+  const control::ControllerConfig& c = s.controller;
+  const Scenario& sc = s.scenarios.front();
+  bench::StraightLineParams p;
+  p.plant = straight_line_model(s.plant.params);
+  p.nominal = straight_line_model(c.nominal);
+  p.sigma = c.fuzzy.gaussian_width;
+  for (int a = 0; a < 5; ++a)
+    for (int b = 0; b < 5; ++b) p.rule_output[a][b] = c.fuzzy.output[c.fuzzy.rules[a][b]];
+  for (int i = 0; i < 3; ++i) {
+    p.e_universe[i] = c.fuzzy.e_universe[i], p.ed_universe[i] = c.fuzzy.ed_universe[i];
+    p.K[i] = c.switching.K[i], p.phi[i] = c.switching.phi[i];
+    p.target[i] = sc.trajectory.target[i];
+    p.q0[i] = sc.q0[i], p.qd0[i] = sc.qd0[i];
+  }
+  p.sample_time = s.integrator.sample_time;
+  p.duration = sc.duration;
+  return p;
+}
+
+// Largest |a − b| / max(|b|, 1) over q and q̇ at every sample (trace of run_straight_line against the tool's
+// series): relative for q (≈ 0.01–3), absolute where |q̇| < 1 (it is ≈ 1e-10 at the end, converged). Every
+// sample, not the final state alone: the loop converges to the target, which would hide a wrong step.
+double trace_difference(const std::vector<double>& trace, const SimulationResult& b) {
+  if (trace.size() != 6 * b.series.size()) return std::numeric_limits<double>::infinity();
+  double d = 0.0;
+  for (std::size_t k = 0; k < b.series.size(); ++k) {
+    for (int i = 0; i < 3; ++i) {
+      const double q = b.series[k].q[i], qd = b.series[k].qd[i];
+      d = std::max(d, std::abs(trace[6 * k + i] - q) / std::max(std::abs(q), 1.0));
+      d = std::max(d, std::abs(trace[6 * k + 3 + i] - qd) / std::max(std::abs(qd), 1.0));
+    }
+  }
+  return d;
+}
+
+// The same for a run of the reference (cancel_common_factor as run_straight_line's).
+double reference_difference(const bench::StraightLineParams& p, bool cancel_common_factor,
+                            const SimulationResult& tool) {
+  std::vector<double> trace(6 * static_cast<std::size_t>(bench::straight_line_intervals(p) + 1));
+  const bench::StraightLineState end = bench::run_straight_line(p, cancel_common_factor, trace.data());
+  for (int i = 0; i < 3; ++i)  // the returned state is the trace's last
+    if (end.q[i] != trace[trace.size() - 6 + i] || end.qd[i] != trace[trace.size() - 3 + i])
+      return std::numeric_limits<double>::infinity();
+  return trace_difference(trace, tool);
+}
+
+struct StraightLineCheck {
+  std::string failure;  // empty: both references reproduce the tool's run
+  double reference_difference = -1.0, reduced_difference = -1.0;
+};
+
+const StraightLineCheck& straight_line_check() {
+  static const StraightLineCheck check = [] {
+    StraightLineCheck c;
+    const study::Study s = study::default_study();
+    c.failure = straight_line_unsupported(s);
+    if (!c.failure.empty()) return c;
+    const SimulationResult tool = simulate_closed_loop(default_loop());
+    if (!tool.ok()) {
+      c.failure = "the tool's run failed: " + tool.message;
+      return c;
+    }
+    const bench::StraightLineParams p = straight_line_params(s);
+    c.reference_difference = reference_difference(p, false, tool);
+    c.reduced_difference = reference_difference(p, true, tool);
+    char buf[200];
+    if (!(c.reference_difference <= kMatchTolerance)) {
+      std::snprintf(buf, sizeof buf, "straight-line reference differs from the tool's run: q, q̇ by up to %.3g",
+                    c.reference_difference);
+      c.failure = buf;
+    } else if (!(c.reduced_difference <= kReducedTolerance)) {
+      std::snprintf(buf, sizeof buf, "reduced reference differs from the tool's run: q, q̇ by up to %.3g",
+                    c.reduced_difference);
+      c.failure = buf;
+    }
+    if (!c.failure.empty()) std::fprintf(stderr, "bench_simulation: %s\n", c.failure.c_str());
+    return c;
+  }();
+  return check;
+}
+
+// False (the benchmark skipped with the discrepancy, the binary's exit status 1) when the check failed.
+bool straight_line_usable(benchmark::State& state) {
+  const StraightLineCheck& c = straight_line_check();
+  if (c.failure.empty()) return true;
+  straight_line_failed = true;
+  state.SkipWithError(c.failure.c_str());
+  return false;
+}
+
+// One run of variant v: 0 the tool, 1 the straight-line reference, 2 it with the common factor cancelled.
+void run_variant(int v, const ClosedLoopSystem& loop, const bench::StraightLineParams& p) {
+  if (v == 0) {
+    const SimulationResult r = simulate_closed_loop(loop);
+    benchmark::DoNotOptimize(r.end_q.data());
+  } else {
+    bench::StraightLineState s = bench::run_straight_line(p, v == 2);
+    benchmark::DoNotOptimize(s);
+  }
+}
+
+void BM_StraightLine(benchmark::State& state) {
+  if (!straight_line_usable(state)) return;
+  const int v = static_cast<int>(state.range(0));
+  const ClosedLoopSystem loop = default_loop();
+  const bench::StraightLineParams p = straight_line_params(study::default_study());
+  for (auto _ : state) run_variant(v, loop, p);
+  state.counters["exp_per_sample"] = v == 0 ? 30 : bench::straight_line_exp_per_sample(v == 2);
+}
+BENCHMARK(BM_StraightLine)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// The three in turn within each iteration, so that the host's drift falls on all of them alike; CPU ms per run
+// and the ratios tool / reference, tool / reduced.
+void BM_StraightLineRatio(benchmark::State& state) {
+  if (!straight_line_usable(state)) return;
+  const ClosedLoopSystem loop = default_loop();
+  const bench::StraightLineParams p = straight_line_params(study::default_study());
+  double spent[3] = {0.0, 0.0, 0.0};
+  for (auto _ : state) {
+    for (int v = 0; v < 3; ++v) {
+      const double t0 = thread_cpu_seconds();
+      run_variant(v, loop, p);
+      spent[v] += thread_cpu_seconds() - t0;
+    }
+  }
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["tool_ms"] = 1e3 * spent[0] / runs;
+  state.counters["ref_ms"] = 1e3 * spent[1] / runs;
+  state.counters["reduced_ms"] = 1e3 * spent[2] / runs;
+  state.counters["tool_per_ref"] = spent[0] / spent[1];
+  state.counters["tool_per_reduced"] = spent[0] / spent[2];
+  state.counters["ref_diff"] = straight_line_check().reference_difference;
+  state.counters["reduced_diff"] = straight_line_check().reduced_difference;
+}
+BENCHMARK(BM_StraightLineRatio)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return straight_line_failed ? 1 : 0;
+}
