@@ -50,6 +50,15 @@ CertifyConfig refusal_config() {
   return c;
 }
 
+// R.sampled of the default study at a hold it must refuse: INCONCLUSIVE, never certified.
+Evidence refused_hold(double hold) {
+  const study::Study s = study::default_study();
+  Evidence e = sampled_data_certificate(campaign::proof_system(s), refusal_config(), default_sets(s), hold, false);
+  CHECK(e.verdict == Verdict::Inconclusive);
+  CHECK_FALSE(e.strength == Strength::Certified);
+  return e;
+}
+
 TEST_CASE("R.sampled: the default study survives the 1 kHz hold, and its bounds hold at points of B",
           "[certify][sampled]") {
   const study::Study s = study::default_study();
@@ -92,11 +101,7 @@ TEST_CASE("R.sampled: the default study survives the 1 kHz hold, and its bounds 
 }
 
 TEST_CASE("R.sampled: a sample time past the largest is not certified", "[certify][sampled]") {
-  const study::Study s = study::default_study();
-  const Evidence e =
-      sampled_data_certificate(campaign::proof_system(s), refusal_config(), default_sets(s), 5e-3, false);
-  CHECK(e.verdict == Verdict::Inconclusive);
-  CHECK_FALSE(e.strength == Strength::Certified);
+  const Evidence e = refused_hold(5e-3);
   CHECK(figure(e, "margin.joint1") < 0.0);  // joint 1: the smallest eta (K1 / M11) meets the largest hold term
 }
 
@@ -118,11 +123,7 @@ TEST_CASE("R.sampled: nothing without a certified B, the margin is eta itself wi
 }
 
 TEST_CASE("R.sampled: a hold too large for its own bound is INCONCLUSIVE and says by how much", "[certify][sampled]") {
-  const study::Study s = study::default_study();
-  const Evidence e =
-      sampled_data_certificate(campaign::proof_system(s), refusal_config(), default_sets(s), 1e-2, false);
-  CHECK(e.verdict == Verdict::Inconclusive);
-  CHECK_FALSE(e.strength == Strength::Certified);
+  const Evidence e = refused_hold(1e-2);
   CHECK(e.worst > 1.0);  // proven sup |taudot| over the hold size it assumed
   bool said = false;
   for (const std::string& n : e.notes) said = said || n.find("not self-consistent") != std::string::npos;
