@@ -60,11 +60,14 @@ std::string file_part(std::string name) {
   return name;
 }
 
+// The Pareto figure's file: shown in the body, listed apart from the sensitivity figures.
+constexpr char kParetoFigure[] = "figures/tuning-pareto.svg";
+
 }  // namespace
 
 std::vector<NamedFigure> tuning_figures(const tuning::TuneResult& t) {
   std::vector<NamedFigure> out;
-  NamedFigure pareto{"figures/tuning-pareto.svg",
+  NamedFigure pareto{kParetoFigure,
                      "Pareto fronts of settling time against peak torque per joint, every controller searched under "
                      "the same actuator limit",
                      {}};
@@ -222,7 +225,7 @@ std::string tuning_best_table(const tuning::TuneResult& t, const campaign::Evide
 
 std::string tuning_pareto_table(const tuning::TuneResult& t) {
   std::vector<std::vector<std::string>> rows;
-  std::string s = "\n![Pareto fronts](figures/tuning-pareto.svg)\n\n";
+  std::string s = std::string("\n![Pareto fronts](") + kParetoFigure + ")\n\n";
   s += "Pareto fronts (settling time of the joint against its peak torque, over every evaluation that ran to its end; "
        "figure above): points on the front, and its fastest settling with the torque it takes.\n\n";
   for (const auto& c : t.controllers)
@@ -267,7 +270,7 @@ std::string tuning_sensitivity_text(const tuning::TuneResult& t, const tuning::S
   s += "\nFigures: ";
   bool first = true;
   for (const auto& f : tuning_figures(t))
-    if (f.file != "figures/tuning-pareto.svg") {
+    if (f.file != kParetoFigure) {
       s += (first ? "" : ", ") + std::string("[") + md_escape(f.file.substr(8)) + "](" + f.file + ")";
       first = false;
     }
