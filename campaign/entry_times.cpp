@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "campaign/certificate_results.hpp"
 #include "certify/entry_time.hpp"
 #include "common/text_format.hpp"
 #include "control/trajectory.hpp"
@@ -29,19 +30,28 @@ certify::TrajectorySet certified_set(const Evidence& inv) {
   return set;
 }
 
-// The first condition of the box B's certificates cover that `x` breaks, NaN breaking all ("" when none does).
-std::string outside_box(const sim::Sample& x, const proofs::Region& reg, const control::Reference<double>& ref) {
+// The first bound of the box B's certificates cover that a sample breaks (a NaN breaks every bound).
+struct BrokenBound {
+  const char* what = nullptr;  // nullptr: none broken
+  int joint = 0;
+  double value = 0.0, bound = 0.0;
+};
+
+BrokenBound broken_bound(const sim::Sample& x, const proofs::Region& reg, const control::Reference<double>& ref) {
   for (int i = 0; i < 3; ++i) {
-    const std::string j = " on joint " + std::to_string(i + 1);
-    if (!(std::abs(x.f_ext[i]) <= reg.fext_max[i]))
-      return "f_ext = " + fmt_num(x.f_ext[i]) + j + " beyond the region's bound " + fmt_num(reg.fext_max[i]);
-    if (!(std::abs(ref.qdd[i]) <= reg.qdd_des_max[i]))
-      return "q_dd_des = " + fmt_num(ref.qdd[i]) + j + " beyond the region's bound " + fmt_num(reg.qdd_des_max[i]);
-    if (!(std::abs(x.qd[i]) <= reg.qd_max[i]))
-      return "q_dot = " + fmt_num(x.qd[i]) + j + " beyond the region's bound " + fmt_num(reg.qd_max[i]);
-    if (!(x.q[i] >= reg.q_lo[i] && x.q[i] <= reg.q_hi[i])) return "q" + j + " outside the region";
+    if (!(std::abs(x.f_ext[i]) <= reg.fext_max[i])) return {"f_ext", i, x.f_ext[i], reg.fext_max[i]};
+    if (!(std::abs(ref.qdd[i]) <= reg.qdd_des_max[i])) return {"q_dd_des", i, ref.qdd[i], reg.qdd_des_max[i]};
+    if (!(std::abs(x.qd[i]) <= reg.qd_max[i])) return {"q_dot", i, x.qd[i], reg.qd_max[i]};
+    if (!(x.q[i] >= reg.q_lo[i] && x.q[i] <= reg.q_hi[i])) return {"q", i, x.q[i], 0.0};
   }
-  return "";
+  return {};
+}
+
+std::string broken_bound_text(const BrokenBound& b) {
+  if (!b.what) return "no bound broken";
+  const std::string j = " on joint " + std::to_string(b.joint + 1);
+  if (std::string(b.what) == "q") return "q" + j + " outside the region";
+  return std::string(b.what) + " = " + fmt_num(b.value) + j + " beyond the region's bound " + fmt_num(b.bound);
 }
 
 }  // namespace
@@ -49,10 +59,10 @@ std::string outside_box(const sim::Sample& x, const proofs::Region& reg, const c
 std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup& certificates) {
   std::vector<Evidence> out;
   const Evidence* inv = find(certificates, "R.invariant");
-  const bool certified = inv && inv->verdict == Verdict::Pass && inv->strength == Strength::Certified;
+  const bool certified = inv && is_certified_pass(*inv);
   const certify::TrajectorySet set = certified ? certified_set(*inv) : certify::TrajectorySet{};
   const Evidence* sampled = find(certificates, "R.sampled");
-  const bool held = sampled && sampled->verdict == Verdict::Pass && sampled->strength == Strength::Certified;
+  const bool held = sampled && is_certified_pass(*sampled);
   const proofs::Region& reg = r.study.region;
   for (const auto& sc : r.study.scenarios) {
     const ScenarioRun* run = r.run(sc.name, r.controller);
@@ -73,7 +83,7 @@ std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup&
     }
     // Inside: (e, s) in B, q, q̇, f_ext within the region, q̈_d (from the scenario's trajectory) within it.
     auto inside = [&](const sim::Sample& x) {
-      return set.contains(x.e, x.s) && outside_box(x, reg, control::desired(sc.trajectory, x.t)).empty();
+      return set.contains(x.e, x.s) && !broken_bound(x, reg, control::desired(sc.trajectory, x.t)).what;
     };
     const double t = certify::entry_time(run->series, inside);
     e.samples = run->series.size();
@@ -85,9 +95,10 @@ std::vector<Evidence> entry_time_evidence(const Results& r, const EvidenceGroup&
       // What keeps its last sample out: B itself, or a condition of the box B's certificates cover.
       const sim::Sample& last = run->series.back();
       const control::Reference<double> ref = control::desired(sc.trajectory, last.t);
-      const std::string why = set.contains(last.e, last.s) ? "(e, s) inside B, but " + outside_box(last, reg, ref) +
-                                                                 ": B's certificates do not cover it there"
-                                                           : "(e, s) outside B";
+      const std::string why = set.contains(last.e, last.s)
+                                  ? "(e, s) inside B, but " + broken_bound_text(broken_bound(last, reg, ref)) +
+                                        ": B's certificates do not cover it there"
+                                  : "(e, s) outside B";
       e.notes.push_back("the run does not end inside B and the box its certificates cover (at its last sample: " + why +
                         "): convergence is simulated only, never certified");
     } else {

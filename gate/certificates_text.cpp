@@ -6,7 +6,6 @@
 #include "campaign/groups.hpp"
 #include "common/evidence_text.hpp"
 #include "common/text_format.hpp"
-#include "gate/gate.hpp"
 
 namespace afsmc::gate {
 namespace {
