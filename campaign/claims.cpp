@@ -49,6 +49,19 @@ Evidence simulated_evidence(std::string id, std::string equation, PaperItems pap
   return e;
 }
 
+// A claim decided by another check: its verdict, scope and worst value, with that check's notes after `decided_by`.
+void adopt_decision(Evidence& claim, const Evidence& from, const std::string& decided_by) {
+  claim.verdict = from.verdict;
+  claim.region = from.region;
+  claim.samples = from.samples;
+  claim.seed = from.seed;
+  claim.worst_label = from.worst_label;
+  claim.worst = from.worst;
+  claim.tolerance = from.tolerance;
+  claim.notes.push_back(decided_by);
+  for (const auto& n : from.notes) claim.notes.push_back(n);
+}
+
 std::string joint(int i) { return "joint" + std::to_string(i + 1); }
 
 // Records `values` as figures `figure`<joint> and returns the largest values_i / scale_i; NaN once one is NaN.
@@ -97,19 +110,11 @@ std::vector<Evidence> tuning_claims(const Results& r, const ClaimSettings& c) {
   if (!afsmc) {
     out.push_back(missing(std::move(some), "the tuning search did not run (afsmc tune; group tuning)"));
   } else {
-    some.verdict = afsmc->verdict;
+    adopt_decision(some, *afsmc, "decided by tuning.afsmc (section Tuning search)");
     some.strength = afsmc->strength;
-    some.region = afsmc->region;
-    some.samples = afsmc->samples;
-    some.seed = afsmc->seed;
-    some.worst_label = afsmc->worst_label;
-    some.worst = afsmc->worst;
-    some.tolerance = afsmc->tolerance;
     for (const char* k : {"best_peak_ratio", "best_peak_torque_joint1", "best_peak_torque_joint2",
                           "best_peak_torque_joint3", "feasible", "evaluations"})
       if (afsmc->figures.count(k)) some.figures[k] = afsmc->figures.at(k);
-    some.notes.push_back("decided by tuning.afsmc (section Tuning search)");
-    for (const auto& n : afsmc->notes) some.notes.push_back(n);
     out.push_back(std::move(some));
   }
   Evidence better = simulated_evidence(
@@ -151,17 +156,9 @@ Evidence claim_stable(const Results& r) {
     for (const auto& x : g->items)
       if (x.id == "errata.eq10.global") global = &x;
   if (!global) return missing(std::move(e), "the experiment errata.eq10.global did not run");
-  e.region = global->region;
-  e.samples = global->samples;
-  e.seed = global->seed;
-  e.worst_label = global->worst_label;
-  e.worst = global->worst;
-  e.tolerance = global->tolerance;
+  adopt_decision(e, *global, "decided by errata.eq10.global, independent of the study's region");
   e.counterexample = global->counterexample;
   e.figures = global->figures;
-  e.verdict = global->verdict;
-  e.notes.push_back("decided by errata.eq10.global, independent of the study's region");
-  for (const auto& n : global->notes) e.notes.push_back(n);
   return e;
 }
 

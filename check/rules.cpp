@@ -776,15 +776,6 @@ void rule_sampled(Context& x) {
 
 }  // namespace
 
-const char* to_string(Finding f) {
-  switch (f) {
-    case Finding::Holds: return "HOLDS";
-    case Finding::Fails: return "FAILS";
-    case Finding::Unchecked: return "UNCHECKED";
-  }
-  return "FAILS";
-}
-
 std::vector<std::string> rule_inputs(const certify::CertificateFile& f) {
   if (f.certificate == "C.O9.bound" || f.certificate == "C.O10.adequacy")
     return {"C.O5.mu", "C.O9.beta1", "C.O9.beta2"};

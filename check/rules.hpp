@@ -12,6 +12,7 @@
 
 #include "certify/proof_log_json.hpp"
 #include "check/verify_run.hpp"
+#include "common/enum_names.hpp"
 
 namespace afsmc::check {
 
@@ -20,7 +21,10 @@ enum class Finding {
   Fails,      // a claim is not supported: a leaf, a figure, a premise, a constant
   Unchecked,  // this checker has no rule for the certificate (said, never a pass)
 };
-const char* to_string(Finding f);
+inline constexpr EnumNames<Finding, 3> kFindingNames{
+    {{Finding::Holds, "HOLDS"}, {Finding::Fails, "FAILS"}, {Finding::Unchecked, "UNCHECKED"}}};
+static_assert(names_in_order(kFindingNames));
+inline const char* to_string(Finding f) { return name_in(kFindingNames, f, "FAILS"); }
 
 // What a re-checked certificate established, for the certificates that use it.
 struct Established {

@@ -18,4 +18,13 @@ constexpr const char* name_in(const EnumNames<E, N>& names, E value, const char*
   return otherwise;
 }
 
+// True when names[i] names the enumerator numbered i: beside a table of an enumeration numbered 0, 1, ...,
+// a static_assert on it fails when the table skips or reorders one (a value left out reads as `otherwise`).
+template <class E, std::size_t N>
+constexpr bool names_in_order(const EnumNames<E, N>& names) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (static_cast<std::size_t>(names[i].first) != i) return false;
+  return true;
+}
+
 }  // namespace afsmc

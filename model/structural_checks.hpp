@@ -59,6 +59,17 @@ inline void finish(Evidence& e, const WorstTracker& w, const SampleSet& set, std
   e.seed = set.seed;
   if (refused) e.notes.push_back(std::to_string(refused) + " points not evaluated: forward dynamics refused M");
 }
+// q̈ = FD(q, q̇, τ), or nothing when the forward dynamics refuses M: the point is counted in `refused` and
+// skipped by the tracker, so that the check says how much of the set it covers.
+template <class ModelT>
+std::optional<Vec3<double>> forward_or_skip(const ModelT& model, const Vec3<double>& q, const Vec3<double>& qd,
+                                            const Vec3<double>& tau, WorstTracker& w, std::size_t& refused) {
+  const auto a = model.forward_dynamics(q, qd, tau);
+  if (a.ok()) return a.qdd;
+  ++refused;
+  w.skip();
+  return std::nullopt;
+}
 }  // namespace detail
 
 // M(q) = M(q)ᵀ. Worst: max |M − Mᵀ| relative to max |M|.
@@ -176,19 +187,15 @@ Evidence check_energy_balance(const ModelT& model, const SampleSet& set) {
   const auto dual_model = model.template cast<Dual<double>>();
   std::size_t refused = 0;
   for (const auto& s : set.points) {
-    const auto a = model.forward_dynamics(s.q, s.qd, s.tau);
-    if (!a.ok()) {
-      ++refused;
-      w.skip();
-      continue;
-    }
+    const auto qdd = detail::forward_or_skip(model, s.q, s.qd, s.tau, w, refused);
+    if (!qdd) continue;
     const auto qx = make_dual(s.q, s.qd);
-    const auto vx = make_dual(s.qd, a.qdd);
+    const auto vx = make_dual(s.qd, *qdd);
     const double dE = (dual_model.kinetic_energy(qx, vx) + dual_model.potential_energy(qx)).d;
     const double power = s.qd.dot(s.tau - model.F(s.qd));
     w.offer(std::abs(dE - power) / std::max(1.0, s.qd.norm() * s.tau.norm()), [&] {
       return std::map<std::string, std::vector<double>>{
-          {"q", detail::vec(s.q)}, {"qd", detail::vec(s.qd)}, {"tau", detail::vec(s.tau)}, {"qdd", detail::vec(a.qdd)}};
+          {"q", detail::vec(s.q)}, {"qd", detail::vec(s.qd)}, {"tau", detail::vec(s.tau)}, {"qdd", detail::vec(*qdd)}};
     });
   }
   detail::finish(e, w, set, refused);
@@ -205,13 +212,9 @@ Evidence check_round_trip(const ModelT& model, const SampleSet& set) {
   std::size_t refused = 0;
   for (const auto& s : set.points) {
     const Vec3<double> tau = model.inverse_dynamics(s.q, s.qd, s.qdd);
-    const auto a = model.forward_dynamics(s.q, s.qd, tau);
-    if (!a.ok()) {
-      ++refused;
-      w.skip();
-      continue;
-    }
-    w.offer((a.qdd - s.qdd).cwiseAbs().maxCoeff() / std::max(1.0, s.qdd.norm()), [&] {
+    const auto qdd = detail::forward_or_skip(model, s.q, s.qd, tau, w, refused);
+    if (!qdd) continue;
+    w.offer((*qdd - s.qdd).cwiseAbs().maxCoeff() / std::max(1.0, s.qdd.norm()), [&] {
       return std::map<std::string, std::vector<double>>{
           {"q", detail::vec(s.q)}, {"qd", detail::vec(s.qd)}, {"qdd", detail::vec(s.qdd)}};
     });

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "common/bits_hex.hpp"
+#include "common/enum_names.hpp"
 #include "common/process_pool.hpp"
 
 namespace afsmc::proofs {
@@ -14,14 +15,8 @@ namespace {
 
 bool uses_bands(const ProofSystem& sys) { return sys.controller.switching.kind != control::Switching::Sign; }
 
-const char* band_name(Band b) {
-  switch (b) {
-    case Band::Any: return "";
-    case Band::Inner: return "in";
-    case Band::Outer: return "out";
-  }
-  return "";
-}
+constexpr EnumNames<Band, 3> kBandNames{{{Band::Any, ""}, {Band::Inner, "in"}, {Band::Outer, "out"}}};
+static_assert(names_in_order(kBandNames));
 
 // s from the constraint vector of a per-cell objective.
 Vec3<double> cell_s(const std::vector<double>& g) {
@@ -94,7 +89,7 @@ std::string to_string(const Cell& c) {
   for (int i = 0; i < 3; ++i) s += c.sign[i] > 0 ? '+' : '-';
   if (c.band[0] != Band::Any) {
     s += " bands";
-    for (int i = 0; i < 3; ++i) s += std::string(" ") + band_name(c.band[i]);
+    for (int i = 0; i < 3; ++i) s += std::string(" ") + name_in(kBandNames, c.band[i], "");
   }
   return s;
 }

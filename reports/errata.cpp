@@ -300,16 +300,6 @@ std::string point_symmetry_text(const control::RuleTable& t, const std::vector<s
   return s;
 }
 
-const char* to_string(FaultKind k) {
-  switch (k) {
-    case FaultKind::Error: return "error";
-    case FaultKind::DependsOnParameters: return "depends on unstated parameters";
-    case FaultKind::Consequence: return "consequence";
-    case FaultKind::Misprint: return "misprint";
-  }
-  return "error";
-}
-
 FaultKind most_serious(FaultKind a, FaultKind b) { return static_cast<int>(a) <= static_cast<int>(b) ? a : b; }
 
 const std::vector<Erratum>& errata_list() {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "campaign/results.hpp"
+#include "common/enum_names.hpp"
 #include "control/controller_config.hpp"
 
 namespace afsmc::reports {
@@ -39,7 +40,13 @@ struct EvidenceRef {
 // at another); a consequence (wrong only because another printed statement is); a misprint (the argument
 // goes through with the evident reading).
 enum class FaultKind { Error, DependsOnParameters, Consequence, Misprint };
-const char* to_string(FaultKind k);
+inline constexpr EnumNames<FaultKind, 4> kFaultKindNames{
+    {{FaultKind::Error, "error"},
+     {FaultKind::DependsOnParameters, "depends on unstated parameters"},
+     {FaultKind::Consequence, "consequence"},
+     {FaultKind::Misprint, "misprint"}}};
+static_assert(names_in_order(kFaultKindNames));
+inline const char* to_string(FaultKind k) { return name_in(kFaultKindNames, k, "error"); }
 // The more serious of two kinds (the order above).
 FaultKind most_serious(FaultKind a, FaultKind b);
 

@@ -67,16 +67,6 @@ std::vector<TraceRow> trace(const campaign::Results& r) {
   return rows;
 }
 
-const char* to_string(StatementStatus s) {
-  switch (s) {
-    case StatementStatus::Refuted: return "refuted";
-    case StatementStatus::Undecided: return "undecided";
-    case StatementStatus::Supported: return "supported";
-    case StatementStatus::NotRefuted: return "not refuted";
-  }
-  return "undecided";
-}
-
 RowJudgement judge_row(const TraceRow& row, const campaign::Results& r) {
   RowJudgement j;
   bool any_printed = false, printed_fail = false, printed_undecided = false;

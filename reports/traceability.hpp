@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "campaign/results.hpp"
+#include "common/enum_names.hpp"
 #include "reports/errata.hpp"
 
 namespace afsmc::reports {
@@ -34,7 +35,12 @@ std::vector<TraceRow> trace(const campaign::Results& r);
 // eq. (2) as printed, the errata experiments, the paper's claims and comparison properties) FAILs; the
 // study's checks (the gating groups) only say what holds on the study's region, with their strength.
 enum class StatementStatus { Refuted, Undecided, Supported, NotRefuted };
-const char* to_string(StatementStatus s);
+inline constexpr EnumNames<StatementStatus, 4> kStatementStatusNames{{{StatementStatus::Refuted, "refuted"},
+                                                                      {StatementStatus::Undecided, "undecided"},
+                                                                      {StatementStatus::Supported, "supported"},
+                                                                      {StatementStatus::NotRefuted, "not refuted"}}};
+static_assert(names_in_order(kStatementStatusNames));
+inline const char* to_string(StatementStatus s) { return name_in(kStatementStatusNames, s, "undecided"); }
 
 struct RowJudgement {
   StatementStatus statement = StatementStatus::NotRefuted;

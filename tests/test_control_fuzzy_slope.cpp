@@ -69,7 +69,7 @@ TEST_CASE("Gaussian slope bounds: sound and within a factor 3 of the sampled max
 
 TEST_CASE("the slope-bound check fails where it should: a smaller bound is exceeded") {
   // Triangular: the bound is exact, so 95 % of it is exceeded; Gaussian: within a factor 3 (above).
-  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
+  for (const FuzzyConfig& c : test::both_memberships()) {
     const double shrink = c.membership == Membership::Triangular ? 0.95 : 1.0 / 3.0;
     const Sampled s = sample_slopes(c, 0, derive_seed(79, 0), 30000);
     CHECK(s.max_e > shrink * fuzzy_slope_bound_e(c, 0));
@@ -97,12 +97,12 @@ TEST_CASE("Gaussian spread factor: interval bound covers dense sampling") {
 
 TEST_CASE("fuzzy lambda is continuous: nearby inputs give nearby outputs, within the slope bound") {
   Rng rng(derive_seed(80, 0));
-  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
+  for (const FuzzyConfig& c : test::both_memberships()) {
     const Vec3<double> slope_e(fuzzy_slope_bound_e(c, 0), fuzzy_slope_bound_e(c, 1), fuzzy_slope_bound_e(c, 2));
     const Vec3<double> slope_ed(fuzzy_slope_bound_ed(c, 0), fuzzy_slope_bound_ed(c, 1), fuzzy_slope_bound_ed(c, 2));
     for (int k = 0; k < 20000; ++k) {
       const int j = k % 3;
-      const double e = rng.uniform(-2, 2) * c.e_universe[j], ed = rng.uniform(-2, 2) * c.ed_universe[j];
+      const auto [e, ed] = test::universe_point(rng, c, j, -2, 2);
       const double de = rng.uniform(-1e-3, 1e-3), ded = rng.uniform(-1e-3, 1e-3);
       const double jump = std::abs(fuzzy_lambda(c, j, e + de, ed + ded) - fuzzy_lambda(c, j, e, ed));
       const double allowed = slope_e[j] * std::abs(de) + slope_ed[j] * std::abs(ded);

@@ -34,7 +34,7 @@ RuleTable transpose(const RuleTable& r) {
 }  // namespace
 
 TEST_CASE("fuzzy weights sum to a positive number everywhere, also far outside the universes") {
-  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
+  for (const FuzzyConfig& c : test::both_memberships()) {
     for (int j = 0; j < 3; ++j) {
       for (double e : probe_values(c.e_universe[j])) {
         for (double ed : probe_values(c.ed_universe[j])) {
@@ -62,14 +62,13 @@ TEST_CASE("the positivity check fails where it should: triangular sets without s
 
 TEST_CASE("fuzzy lambda stays within [S, L] everywhere") {
   Rng rng(derive_seed(20240603, 1));
-  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
+  for (const FuzzyConfig& c : test::both_memberships()) {
     const double lo = c.output[S], hi = c.output[L];
     double min_seen = hi, max_seen = lo;
     for (int n = 0; n < 20000; ++n) {
       const int j = n % 3;
       const double scale = n % 4 == 0 ? 50.0 : 1.5;  // a quarter far outside the universes
-      const double e = rng.uniform(-scale, scale) * c.e_universe[j];
-      const double ed = rng.uniform(-scale, scale) * c.ed_universe[j];
+      const auto [e, ed] = test::universe_point(rng, c, j, -scale, scale);
       const double l = fuzzy_lambda(c, j, e, ed);
       min_seen = std::min(min_seen, l);
       max_seen = std::max(max_seen, l);
@@ -142,24 +141,21 @@ TEST_CASE("Figure 2 read as rows = e differs from the transposed reading") {
 
 TEST_CASE("interval fuzzy lambda encloses sampled double values over boxes") {
   Rng rng(derive_seed(20240603, 2));
-  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
-    for (int box = 0; box < 200; ++box) {
-      const int j = box % 3;
-      const double e0 = rng.uniform(-1.5, 1.5) * c.e_universe[j], ed0 = rng.uniform(-1.5, 1.5) * c.ed_universe[j];
-      const double we = rng.uniform(0.0, 0.4) * c.e_universe[j], wd = rng.uniform(0.0, 0.4) * c.ed_universe[j];
-      const Interval E(e0, e0 + we), ED(ed0, ed0 + wd);
-      const Interval enclosure = fuzzy_lambda(c, j, E, ED);
-      REQUIRE(enclosure.lower() <= enclosure.upper());
-      for (int n = 0; n < 50; ++n) {
-        const double e = e0 + (n == 0 ? 0.0 : n == 1 ? we : rng.uniform(0.0, we));
-        const double ed = ed0 + (n == 0 ? 0.0 : n == 1 ? wd : rng.uniform(0.0, wd));
-        const double l = fuzzy_lambda(c, j, e, ed);
-        INFO(to_string(c.membership) << " box " << box << " [" << enclosure.lower() << ", " << enclosure.upper()
-                                     << "] misses " << l);
-        REQUIRE(boost::numeric::in(l, enclosure));
-      }
+  test::for_each_draw(200, [&](const FuzzyConfig& c, int j, int box) {
+    const auto [e0, ed0] = test::universe_point(rng, c, j, -1.5, 1.5);
+    const auto [we, wd] = test::universe_point(rng, c, j, 0.0, 0.4);
+    const Interval E(e0, e0 + we), ED(ed0, ed0 + wd);
+    const Interval enclosure = fuzzy_lambda(c, j, E, ED);
+    REQUIRE(enclosure.lower() <= enclosure.upper());
+    for (int n = 0; n < 50; ++n) {
+      const double e = e0 + (n == 0 ? 0.0 : n == 1 ? we : rng.uniform(0.0, we));
+      const double ed = ed0 + (n == 0 ? 0.0 : n == 1 ? wd : rng.uniform(0.0, wd));
+      const double l = fuzzy_lambda(c, j, e, ed);
+      INFO(to_string(c.membership) << " box " << box << " [" << enclosure.lower() << ", " << enclosure.upper()
+                                   << "] misses " << l);
+      REQUIRE(boost::numeric::in(l, enclosure));
     }
-  }
+  });
 }
 
 TEST_CASE("the enclosure check fails where it should: a tight box excludes a far value") {
@@ -187,7 +183,7 @@ T scalar_input(double x, int index) {
 
 TEMPLATE_TEST_CASE("fuzzy lambda on a scalar type equals the double value", "[fuzzy][scalar]", AutoDiff, Dual<double>,
                    Interval) {
-  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
+  for (const FuzzyConfig& c : test::both_memberships()) {
     const double e = 0.37, ed = -0.81;
     const double l = fuzzy_lambda(c, 2, e, ed);
     const TestType out = fuzzy_lambda(c, 2, scalar_input<TestType>(e, 0), scalar_input<TestType>(ed, 1));
@@ -198,7 +194,7 @@ TEMPLATE_TEST_CASE("fuzzy lambda on a scalar type equals the double value", "[fu
 }
 
 TEST_CASE("the vector form of fuzzy lambda equals the per-joint one") {
-  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
+  for (const FuzzyConfig& c : test::both_memberships()) {
     const Vec3<double> ev(0.1, 0.37, -0.2), edv(0.3, -0.81, 0.5);
     const Vec3<double> lv = fuzzy_lambda(c, ev, edv);
     for (int i = 0; i < 3; ++i) CHECK(lv[i] == Approx(fuzzy_lambda(c, i, ev[i], edv[i])));
@@ -207,24 +203,21 @@ TEST_CASE("the vector form of fuzzy lambda equals the per-joint one") {
 
 TEST_CASE("AutoDiff gradient of lambda matches central finite differences") {
   Rng rng(derive_seed(20240603, 3));
-  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
-    for (int n = 0; n < 300; ++n) {
-      const int j = n % 3;
-      const double e = rng.uniform(-1.2, 1.2) * c.e_universe[j], ed = rng.uniform(-1.2, 1.2) * c.ed_universe[j];
-      const AutoDiff l = fuzzy_lambda(c, j, make_variable(e, 0), make_variable(ed, 1));
-      const double h = 1e-6;
-      const double fd_e = (fuzzy_lambda(c, j, e + h, ed) - fuzzy_lambda(c, j, e - h, ed)) / (2 * h);
-      const double fd_ed = (fuzzy_lambda(c, j, e, ed + h) - fuzzy_lambda(c, j, e, ed - h)) / (2 * h);
-      INFO(to_string(c.membership) << " joint " << j << " e " << e << " ed " << ed);
-      // Random points are almost surely off the triangular kinks (grid lines, saturation edges).
-      CHECK(l.derivatives()[0] == Approx(fd_e).margin(1e-5));
-      CHECK(l.derivatives()[1] == Approx(fd_ed).margin(1e-5));
-    }
-  }
+  test::for_each_draw(300, [&](const FuzzyConfig& c, int j, int) {
+    const auto [e, ed] = test::universe_point(rng, c, j, -1.2, 1.2);
+    const AutoDiff l = fuzzy_lambda(c, j, make_variable(e, 0), make_variable(ed, 1));
+    const double h = 1e-6;
+    const double fd_e = (fuzzy_lambda(c, j, e + h, ed) - fuzzy_lambda(c, j, e - h, ed)) / (2 * h);
+    const double fd_ed = (fuzzy_lambda(c, j, e, ed + h) - fuzzy_lambda(c, j, e, ed - h)) / (2 * h);
+    INFO(to_string(c.membership) << " joint " << j << " e " << e << " ed " << ed);
+    // Random points are almost surely off the triangular kinks (grid lines, saturation edges).
+    CHECK(l.derivatives()[0] == Approx(fd_e).margin(1e-5));
+    CHECK(l.derivatives()[1] == Approx(fd_ed).margin(1e-5));
+  });
 }
 
 TEST_CASE("Dual lambda rate matches a finite difference in time along a trajectory") {
-  for (const FuzzyConfig& c : {FuzzyConfig{}, test::gaussian_fuzzy()}) {
+  for (const FuzzyConfig& c : test::both_memberships()) {
     // e(t) = a∘sin(ω t) + b∘t: ė, ë analytic.
     const Vec3<double> a(0.8, 0.5, 1.3), w(2.0, 3.0, 1.5), b(0.1, -0.2, 0.05);
     auto e_at = [&](double t) {

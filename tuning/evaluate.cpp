@@ -19,15 +19,6 @@ std::string joint_text(int i) { return "joint " + std::to_string(i + 1); }
 
 }  // namespace
 
-const char* to_string(Outcome o) {
-  switch (o) {
-    case Outcome::Feasible: return "feasible";
-    case Outcome::Infeasible: return "infeasible";
-    case Outcome::Unknown: return "unknown";
-  }
-  return "?";
-}
-
 Evaluation evaluate(const study::Study& tuned, const Requirements& req, bool screen_rk4) {
   Evaluation ev;
   const model::Model<double> plant(tuned.plant.variant, tuned.plant.params);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.hpp"
 #include "simulation/metrics.hpp"
 #include "study/study.hpp"
 
@@ -21,7 +22,10 @@ struct Requirements {
 };
 
 enum class Outcome { Feasible, Infeasible, Unknown };
-const char* to_string(Outcome o);
+inline constexpr EnumNames<Outcome, 3> kOutcomeNames{
+    {{Outcome::Feasible, "feasible"}, {Outcome::Infeasible, "infeasible"}, {Outcome::Unknown, "unknown"}}};
+static_assert(names_in_order(kOutcomeNames));
+inline const char* to_string(Outcome o) { return name_in(kOutcomeNames, o); }
 
 struct ScenarioOutcome {
   std::string scenario;
