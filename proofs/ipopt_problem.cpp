@@ -1,5 +1,6 @@
 #include "proofs/ipopt_problem.hpp"
 
+#include <HSLLoader.h>
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 
@@ -9,7 +10,9 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include "proofs/ipopt_clock.hpp"
 
@@ -264,8 +267,22 @@ double constraint_violation(const SmoothProblem& p, const std::vector<double>& x
   return v;
 }
 
+// Ipopt's MA27 entry points are served by proofs/ma27_interface.cpp's library, loaded once per process (the
+// loader's handle is Ipopt's own state); a library that does not load is an installation error.
+void load_dense_solver() {
+  static std::once_flag once;
+  static std::string failure;
+  std::call_once(once, [] {
+    char message[512] = "";
+    if (LSL_loadHSL(AFSMC_KKT_SOLVER_LIBRARY, message, sizeof message) != 0)
+      failure = std::string("the KKT solver library " AFSMC_KKT_SOLVER_LIBRARY " did not load: ") + message;
+  });
+  if (!failure.empty()) throw std::runtime_error(failure);
+}
+
 SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const SolverOptions& o) {
   check_problem(p);
+  if (o.linear_solver == LinearSolver::Dense) load_dense_solver();
   const IpoptClockScope clock(o.substitute_clock);
   SolveResult r;
   r.x = x0;
@@ -274,7 +291,12 @@ SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const S
   app->Jnlst()->AddJournal(Ipopt::GetRawPtr(capture));
   auto opt = app->Options();
   opt->SetStringValue("sb", "yes");
-  opt->SetIntegerValue("mumps_mem_percent", 5);  // MUMPS would reserve 10x its estimate per factorisation
+  if (o.linear_solver == LinearSolver::Dense) {
+    opt->SetStringValue("linear_solver", "ma27");
+    opt->SetStringValue("linear_system_scaling", "none");  // MC19 is HSL's: not in the library
+  } else {
+    opt->SetIntegerValue("mumps_mem_percent", 5);  // MUMPS would reserve 10x its estimate per factorisation
+  }
   opt->SetIntegerValue("print_level", o.print_level);
   opt->SetIntegerValue("max_iter", o.max_iterations);
   opt->SetNumericValue("tol", o.tolerance);
@@ -299,7 +321,7 @@ SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const S
     opt->SetNumericValue("derivative_test_tol", o.derivative_test_tolerance);
     opt->SetNumericValue("derivative_test_perturbation", o.derivative_test_perturbation);
   }
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {  // "": no ipopt.opt from the working directory
     r.status = SolveStatus::InvalidOption;
     return r;
   }

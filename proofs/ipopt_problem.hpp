@@ -65,7 +65,12 @@ double evaluate_value(const SmoothProblem& p, const std::vector<double>& x, std:
 // The largest violation of the bounds on g at x (0 when feasible; +inf when not evaluable).
 double constraint_violation(const SmoothProblem& p, const std::vector<double>& x);
 
+// The linear solver of Ipopt's KKT systems: the dense Bunch–Kaufman factorisation (proofs/dense_ldlt.hpp,
+// through Ipopt's MA27 interface) or MUMPS (Ipopt's own, whose per-call set-up dominates on these sizes).
+enum class LinearSolver { Dense, Mumps };
+
 struct SolverOptions {
+  LinearSolver linear_solver = LinearSolver::Dense;
   int max_iterations = 300;                 // Ipopt max_iter
   double tolerance = 1e-8;                  // Ipopt tol
   double constraint_tolerance = 1e-8;       // Ipopt constr_viol_tol; also the feasibility test of a result

@@ -2,11 +2,16 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include <sys/resource.h>
 
 #include "proofs/ipopt_clock.hpp"
 #include "proofs/ipopt_problem.hpp"
+#include "proofs/objectives.hpp"
+#include "proofs/search.hpp"
+#include "study/load.hpp"
 
 using namespace afsmc;
 using namespace afsmc::proofs;
@@ -161,4 +166,54 @@ TEST_CASE("getrusage is answered by the monotonic clock inside a solve only, wit
   CHECK(a.x == b.x);
   CHECK(a.iterations == b.iterations);
   CHECK(a.evaluations == b.evaluations);
+}
+
+TEST_CASE("the dense KKT solver and MUMPS reach the same optima") {
+  SolverOptions dense, mumps;
+  mumps.linear_solver = LinearSolver::Mumps;
+  const SmoothProblem p = constrained_quadratic();
+  for (const std::vector<double>& x0 : {std::vector<double>{4.0, -3.0}, {-5.0, 5.0}, {0.0, 0.0}}) {
+    const SolveResult a = solve(p, x0, dense), b = solve(p, x0, mumps);
+    CHECK(a.status == SolveStatus::Succeeded);
+    CHECK(b.status == SolveStatus::Succeeded);
+    CHECK(a.objective == Approx(b.objective).margin(1e-9));
+    CHECK(a.x[0] == Approx(b.x[0]).margin(1e-7));
+    CHECK(a.x[1] == Approx(b.x[1]).margin(1e-7));
+  }
+  // Several local optima: each start ends at the same one under both solvers.
+  const SmoothProblem wavy = maximise(-3.0, 3.0, [](const AutoDiff& x) {
+    using std::sin;
+    return AutoDiff(sin(3.0 * x) - 0.1 * x * x);
+  });
+  const MultiStartResult a = multi_start(wavy, 12, 7, dense), b = multi_start(wavy, 12, 7, mumps);
+  REQUIRE(a.runs.size() == b.runs.size());
+  for (std::size_t k = 0; k < a.runs.size(); ++k)
+    CHECK(a.runs[k].objective == Approx(b.runs[k].objective).margin(1e-8));
+}
+
+TEST_CASE("an ipopt.opt in the working directory does not change a solve") {
+  const std::filesystem::path here = std::filesystem::current_path();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "afsmc-ipopt-opt-test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "ipopt.opt") << "max_iter 1\nlinear_solver nonexistent\n";
+  std::filesystem::current_path(dir);
+  const SolveResult r = solve(constrained_quadratic(), {4.0, -3.0}, SolverOptions{});
+  std::filesystem::current_path(here);
+  std::filesystem::remove_all(dir);
+  CHECK(r.status == SolveStatus::Succeeded);
+  CHECK(r.iterations > 1);
+}
+
+TEST_CASE("the default study's dV/dt search finds the same worst value with the dense solver and with MUMPS") {
+  const study::Study s = study::default_study();
+  const ProofSystem sys{model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
+  SearchSettings settings = search_settings(s.proof);
+  settings.starts = 1;
+  settings.workers = 1;
+  const Objective objective = vdot_objective(sys);
+  const SearchOutcome dense = worst_case_search(sys, objective, settings);
+  settings.solver.linear_solver = LinearSolver::Mumps;
+  const SearchOutcome mumps = worst_case_search(sys, objective, settings);
+  CHECK(dense.best() == Approx(mumps.best()).epsilon(1e-6));
+  CHECK(dense.best() < 0);
 }
