@@ -258,6 +258,21 @@ Vec3<T> mat_vec(const Mat3<T>& m, const Vec3<T>& v) {
   return r;
 }
 
+// m * v as Eigen computes it, bit for bit, on every scalar. On double, Eigen reads m two coefficients at a time
+// (rows 0-1 one SSE2 packet, row 2 alone), and such a read of a matrix just stored one coefficient at a time waits
+// for the stores to retire (no store forwarding: measured, a fifth of a closed-loop run for M⁻¹ and C of eq. 1);
+// so the double product is read one coefficient at a time, summed in Eigen's order.
+// tests/test_model_dynamics.cpp checks the bits against Eigen's product.
+template <class T>
+Vec3<T> eigen_mat_vec(const Mat3<T>& m, const Vec3<T>& v) {
+  if constexpr (std::is_same_v<T, double>) {
+    const auto packet_row = [&](int i) { return (m(i, 0) * v[0] + m(i, 1) * v[1]) + m(i, 2) * v[2]; };
+    return Vec3<double>(packet_row(0), packet_row(1), m(2, 0) * v[0] + (m(2, 1) * v[1] + m(2, 2) * v[2]));
+  } else {
+    return m * v;
+  }
+}
+
 inline bool is_finite(double x) { return std::isfinite(x); }
 
 // The set of values an enclosure type stands for (the interval itself for Interval).

@@ -28,7 +28,7 @@ Mat3<T> coriolis_matrix(const Parameters<T>& p, const Vec3<T>& q, const Vec3<T>&
 
 template <class T>
 Vec3<T> velocity_terms(const Parameters<T>& p, const Vec3<T>& q, const Vec3<T>& qd) {
-  return coriolis_matrix(p, q, qd) * qd;
+  return eigen_mat_vec(coriolis_matrix(p, q, qd), qd);  // C q̇, its bits (common/scalar.hpp)
 }
 
 template <class T>

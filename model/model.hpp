@@ -121,7 +121,7 @@ class Model {
   // (forward_dynamics by check_mass_matrix, the simulator by is_singular at every evaluation).
   Vec3<T> acceleration(const Mat3<T>& m, const Vec3<T>& q, const Vec3<T>& qd, const Vec3<T>& tau,
                        const Vec3<T>& f_ext) const {
-    return m.inverse() * unbalanced_force(q, qd, tau, f_ext);
+    return eigen_mat_vec(Mat3<T>(m.inverse()), unbalanced_force(q, qd, tau, f_ext));  // m.inverse() * u, its bits
   }
 
   // q̈ = M⁻¹(τ − f_ext − h − F − G), or a refusal with the reason in `mass`.

@@ -255,9 +255,9 @@ SimulationResult simulate_closed_loop(const ClosedLoopSystem& loop) {
   validate(loop);
   PlantOde ode(loop);
   if (loop.integrator.method == Method::Rk4) {
-    Rk4Integrator integ(make_system(ode, loop.integrator.mode == Mode::SampledData),
-                        loop.integrator.sample_time / loop.integrator.rk4_substeps);
-    return Runner<Rk4Integrator>(loop, ode, integ).run();
+    BasicRk4Integrator<PlantSystem> integ(PlantSystem{&ode},
+                                          loop.integrator.sample_time / loop.integrator.rk4_substeps);
+    return Runner<BasicRk4Integrator<PlantSystem>>(loop, ode, integ).run();
   }
   CvodeIntegrator integ(make_system(ode, loop.integrator.mode == Mode::SampledData), loop.integrator);
   return Runner<CvodeIntegrator>(loop, ode, integ).run();

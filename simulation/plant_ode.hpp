@@ -58,4 +58,14 @@ class PlantOde {
 // The integrator's view of `ode`; the analytic Jacobian only when the torque is held (sampled-data).
 OdeSystem make_system(PlantOde& ode, bool sampled);
 
+// The same for BasicRk4Integrator (rk4.hpp), which needs no Jacobian: `ode` called directly, not through
+// OdeSystem's std::function (four right-hand sides and two roots per step).
+struct PlantSystem {
+  static constexpr int size = kStateSize;
+  static constexpr int num_roots = 1;
+  PlantOde* ode;
+  int rhs(double t, const double* y, double* ydot) const { return ode->rhs(t, y, ydot); }
+  int roots(double t, const double* y, double* g) const { return ode->roots(t, y, g); }
+};
+
 }  // namespace afsmc::sim

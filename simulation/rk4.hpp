@@ -4,6 +4,9 @@
 // Roots are detected as a sign change between step ends and then located by bisection on the length
 // of a partial RK4 step from the step's start (the closed loop's definiteness root ends a run at the
 // crossing, not at the next sample, as with CVODE); the state returned is the one just past the root.
+// On any system with OdeSystem's members (size, rhs, num_roots, roots): the closed loop passes its PlantOde
+// itself (PlantSystem, plant_ode.hpp), so that its four right-hand sides and two roots per step are direct
+// calls, not std::function's.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,10 +18,22 @@
 
 namespace afsmc::sim {
 
-class Rk4Integrator {
+// An OdeSystem's callbacks are checked when it is given; a system type of its own has member functions, and its
+// sizes are compile-time constants.
+inline void check_system(const OdeSystem& s) {
+  if (s.size <= 0 || !s.rhs) throw std::invalid_argument("Rk4Integrator: empty ODE");
+  if (s.num_roots > 0 && !s.roots) throw std::invalid_argument("Rk4Integrator: root count without roots");
+}
+template <class System>
+void check_system(const System&) {
+  static_assert(System::size > 0 && System::num_roots >= 0, "Rk4Integrator: empty ODE");
+}
+
+template <class System>
+class BasicRk4Integrator {
  public:
   // `step`: the largest step; each advance() splits its interval into equal steps no larger.
-  Rk4Integrator(OdeSystem system, double step)
+  BasicRk4Integrator(System system, double step)
       : sys_(std::move(system)),
         h_(step),
         y_(n()),
@@ -29,9 +44,8 @@ class Rk4Integrator {
         tmp_(n()),
         g_prev_(static_cast<std::size_t>(sys_.num_roots)),
         g_(static_cast<std::size_t>(sys_.num_roots)) {
-    if (sys_.size <= 0 || !sys_.rhs) throw std::invalid_argument("Rk4Integrator: empty ODE");
+    check_system(sys_);
     if (!(step > 0.0) || !std::isfinite(step)) throw std::invalid_argument("Rk4Integrator: step must be positive");
-    if (sys_.num_roots > 0 && !sys_.roots) throw std::invalid_argument("Rk4Integrator: root count without roots");
   }
 
   void reset(double t0, const double* y0, double /*initial_step*/ = 0.0) {
@@ -100,14 +114,16 @@ class Rk4Integrator {
     return 0;
   }
 
+  // r.roots_found is allocated at the first crossing only: a step without one (every step but a run's last)
+  // allocates nothing.
   bool found_root(AdvanceResult& r) {
     sys_.roots(t_, y_.data(), g_.data());
     ++stats_.root_evals;
     bool any = false;
-    r.roots_found.assign(g_.size(), 0);
     for (std::size_t j = 0; j < g_.size(); ++j) {
       const bool crossed = (g_prev_[j] > 0.0 && g_[j] <= 0.0) || (g_prev_[j] < 0.0 && g_[j] >= 0.0);
       if (crossed) {
+        if (!any) r.roots_found.assign(g_.size(), 0);
         r.roots_found[j] = g_[j] > g_prev_[j] ? 1 : -1;
         any = true;
       }
@@ -116,8 +132,6 @@ class Rk4Integrator {
     if (any) {
       r.status = AdvanceStatus::Root;
       r.flag_name = "RK4_ROOT";
-    } else {
-      r.roots_found.clear();
     }
     return any;
   }
@@ -155,12 +169,14 @@ class Rk4Integrator {
     sys_.roots(t_, y_.data(), g_prev_.data());
   }
 
-  OdeSystem sys_;
+  System sys_;
   double h_;
   double t_ = 0.0;
   bool started_ = false;
   std::vector<double> y_, y_start_, k1_, k2_, k3_, k4_, tmp_, g_prev_, g_;
   IntegratorStats stats_;
 };
+
+using Rk4Integrator = BasicRk4Integrator<OdeSystem>;
 
 }  // namespace afsmc::sim

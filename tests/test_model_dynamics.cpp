@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
+#include <bit>
+#include <cstdint>
 #include <iomanip>
 
 #include "common/errors.hpp"
@@ -136,6 +138,31 @@ TEST_CASE("interval enclosures of h and Mdot contain sampled values", "[model][i
         for (int j = 0; j < 3; ++j) REQUIRE(boost::numeric::in(Mdx(i, j), Md(i, j)));
       }
     }
+  }
+}
+
+// The same bits, not close ones: the committed report holds the printed plant's run to 17 digits, and the
+// benchmark's straight-line reference must match the tool's run exactly.
+TEST_CASE("eigen_mat_vec is Eigen's m * v bit for bit: eq. (1)'s M⁻¹u and the lagrangian C q̇", "[model]") {
+  const auto same_bits = [](const Vec3<double>& a, const Vec3<double>& b) {
+    for (int i = 0; i < 3; ++i)
+      if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+    return true;
+  };
+  Rng rng(13);
+  for (int k = 0; k < 2000; ++k) {
+    INFO("k " << k);
+    Mat3<double> m;  // a random dense M, and the printed M (A13 != A31) at a random q
+    for (int i = 0; i < 9; ++i) m(i) = rng.uniform(-2.0, 2.0);
+    const Vec3<double> q(rng.uniform(-3.0, 3.0), rng.uniform(-1.0, 1.0), rng.uniform(-3.0, 3.0));
+    const Vec3<double> v(rng.uniform(-1e3, 1e3), rng.uniform(-1e3, 1e3), rng.uniform(-1e3, 1e3));
+    REQUIRE(same_bits(eigen_mat_vec(m, v), m * v));
+    const Mat3<double> inv = m.inverse();
+    REQUIRE(same_bits(eigen_mat_vec(inv, v), inv * v));
+    const Mat3<double> a = kPrinted.M(q);
+    REQUIRE(same_bits(kPrinted.acceleration(a, q, v, v, v),
+                      Mat3<double>(a.inverse()) * kPrinted.unbalanced_force(q, v, v, v)));
+    REQUIRE(same_bits(kLagrangian.h(q, v), lagrangian::coriolis_matrix(kPaper, q, v) * v));
   }
 }
 

@@ -199,6 +199,26 @@ TEST_CASE("the paper-printed configuration ends with an indefinite plant M, not 
   CHECK(run_scenario(lagrangian(), cc, constant_scenario(0.5), IntegratorConfig{}).status == RunStatus::Ok);
 }
 
+// The same run on RK4 (the study's integrator; its closed loop calls PlantOde directly, rk4.hpp's PlantSystem):
+// the root is located inside the last sample interval, not left to the next sample's check.
+TEST_CASE("the paper-printed configuration on RK4 ends at the located definiteness root", "[sim][printed]") {
+  control::ControllerConfig cc;
+  cc.law = control::Law::Printed;
+  cc.nominal_variant = model::Variant::Printed;
+  const model::Model<double> printed(model::Variant::Printed, model::Parameters<double>{});
+  IntegratorConfig rk4;
+  rk4.method = Method::Rk4;
+  const SimulationResult r = run_scenario(printed, cc, constant_scenario(5.0), rk4);
+  INFO(r.message);
+  CHECK(r.status == RunStatus::MassMatrixIndefinite);
+  CHECK(r.flag_name == "RK4_ROOT");
+  REQUIRE_FALSE(r.series.empty());
+  CHECK(r.end_time > r.series.back().t);
+  CHECK(r.end_time < r.series.back().t + rk4.sample_time);
+  CHECK(std::abs(model::check_mass_matrix(printed.M(r.end_q)).min_eig_sym) < 1e-6);  // on the boundary
+  for (const Sample& s : r.series) CHECK(model::check_mass_matrix(printed.M(s.q)).status == model::MassStatus::Ok);
+}
+
 TEST_CASE("the definiteness margin has the sign of λ_min((M + Mᵀ)/2) on the printed M", "[sim][printed]") {
   const model::Model<double> printed(model::Variant::Printed, model::Parameters<double>{});
   Rng rng(3);
