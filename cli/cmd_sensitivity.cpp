@@ -26,6 +26,7 @@ struct SensitivityCliOptions {
   std::string config, out;
   std::optional<std::string> seed;
   std::string only;  // "ID,ID,..."
+  std::optional<std::string> jobs;
 };
 
 std::vector<std::string> split_ids(const std::string& text) {
@@ -56,6 +57,7 @@ int run_sensitivity(const SensitivityCliOptions& o) {
   co.seed = seed_or(o.seed, co.seed);
   co.only = split_ids(o.only);
   co.progress = &std::cerr;
+  co.workers = o.jobs ? static_cast<int>(parse_integer(*o.jobs, "--jobs", 0, 1024)) : 0;
   sensitivity::campaign_faults(s, co);  // an unknown --only id is exit 2 before the directory is created
   const std::string md_path = prepare_output_file(o.out, "sensitivity.md");
   const sensitivity::Campaign c = sensitivity::run_campaign(s, co);
@@ -69,7 +71,9 @@ int run_sensitivity(const SensitivityCliOptions& o) {
   }
   for (const Evidence& e : c.group.items) std::cout << line_of(e) << "\n";
   const Evidence& rate = c.group.items.back();
-  std::cerr << "afsmc: sensitivity campaign " << afsmc::fmt_num(total, 3) << " s\n";  // timings apart from stdout
+  std::cerr << "afsmc: sensitivity campaign " << afsmc::fmt_num(c.wall_seconds, 3)
+            << " s (the faults' own times add up to " << afsmc::fmt_num(total, 3)
+            << " s)\n";  // timings apart from stdout
   std::cout << "afsmc sensitivity: " << to_string(rate.verdict) << (md_path.empty() ? "" : "; written to " + md_path)
             << "\n";
   return rate.verdict == Verdict::Pass ? kExitOk : 1;
@@ -86,6 +90,9 @@ void add_sensitivity_command(CLI::App& app, Action& action) {
   add_output_directory_option(*sub, opts->out, "sensitivity.md");
   add_seed_option(*sub, opts->seed, "the seeded faults (default 1)");
   sub->add_option("--only", opts->only, "run only these faults, as ID,ID,... (e.g. none,K.issue17)");
+  sub->add_option("--jobs", opts->jobs,
+                  "faults run side by side in worker processes (default 0: one per core; 1: one after another); "
+                  "the results do not depend on it");
 }
 
 }  // namespace afsmc::cli

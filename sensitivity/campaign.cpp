@@ -4,8 +4,11 @@
 #include <chrono>
 #include <ostream>
 
+#include "campaign/evidence_from_json.hpp"
 #include "campaign/groups.hpp"
 #include "common/errors.hpp"
+#include "common/evidence_json.hpp"
+#include "common/process_pool.hpp"
 #include "common/text_format.hpp"
 #include "sensitivity/harmless.hpp"
 #include "study/validate.hpp"
@@ -155,23 +158,52 @@ std::vector<Fault> campaign_faults(const study::Study& base, const CampaignOptio
   return faults;
 }
 
+namespace {
+
+// One fault's staged gate, as bytes from a worker process: its evidence (lossless JSON), the stage the gate
+// stopped after, whether it rejected, and the wall seconds.
+std::string run_fault(const Fault& f, const CampaignOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const StagedOutcome g = staged_gate(f.study, o.last);
+  ByteWriter w;
+  w.str(evidence_lossless(fault_evidence(f, g, o.last, o.seed)).dump());
+  w.str(to_string(g.last_run));
+  w.u64(g.rejected() ? 1 : 0);
+  w.f64(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return w.bytes();
+}
+
+}  // namespace
+
 Campaign run_campaign(const study::Study& base, const CampaignOptions& o) {
-  using Clock = std::chrono::steady_clock;
+  const auto start = std::chrono::steady_clock::now();
   const std::vector<Fault> faults = campaign_faults(base, o);
+  for (const Fault& f : faults)
+    study::validate(f.study);  // a fault is a valid configuration: the gate, not the parser, must catch it
+  std::size_t done = 0;
+  const std::vector<std::string> parts = run_in_processes(
+      faults.size(), worker_count(o.workers), [&](std::size_t i) { return run_fault(faults[i], o); },
+      [&](std::size_t i) {
+        if (o.progress)
+          *o.progress << "afsmc: sensitivity " << faults[i].id << " done (" << ++done << " of " << faults.size() << ")"
+                      << std::endl;
+      });
   Campaign c;
   c.group = {campaign::groups::kSensitivity, "How much this gate would catch", false, {}};
-  for (const Fault& f : faults) {
-    study::validate(f.study);  // a fault is a valid configuration: the gate, not the parser, must catch it
-    const auto start = Clock::now();
-    const StagedOutcome g = staged_gate(f.study, o.last);
-    c.group.items.push_back(fault_evidence(f, g, o.last, o.seed));
-    const double s = std::chrono::duration<double>(Clock::now() - start).count();
-    c.seconds.emplace_back(f.id, s);
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    ByteReader r(parts[i]);
+    const std::string field = "sensitivity." + faults[i].id;
+    c.group.items.push_back(campaign::evidence_from_json(nlohmann::json::parse(r.str()), field));
+    const std::string last_run = r.str();
+    const bool rejected = r.u64() != 0;
+    const double s = r.f64();
+    c.seconds.emplace_back(faults[i].id, s);
     if (o.progress)
-      *o.progress << "afsmc: sensitivity " << f.id << ": " << (g.rejected() ? "rejected" : "accepted") << " after "
-                  << to_string(g.last_run) << " (" << afsmc::fmt_num(s, 3) << " s)" << std::endl;
+      *o.progress << "afsmc: sensitivity " << faults[i].id << ": " << (rejected ? "rejected" : "accepted") << " after "
+                  << last_run << " (" << afsmc::fmt_num(s, 3) << " s)" << std::endl;
   }
   c.group.items.push_back(kill_rate_evidence(c.group.items, o.seed));
+  c.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return c;
 }
 

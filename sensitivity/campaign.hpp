@@ -23,11 +23,14 @@ struct CampaignOptions {
   Stage last = Stage::Obligations;   // stop every fault's gate after this stage (tests: the cheap stages)
   std::vector<std::string> only;     // fault ids to run (empty: all)
   std::ostream* progress = nullptr;  // one line per fault, with its wall time (never in the evidence)
+  int workers = 0;                   // faults run side by side in forked processes (0: one per core); the
+                                     // evidence does not depend on it
 };
 
 struct Campaign {
   campaign::EvidenceGroup group;
   std::vector<std::pair<std::string, double>> seconds;  // wall time per fault, apart from the evidence
+  double wall_seconds = 0.0;                            // of the whole campaign (faults run side by side)
 };
 
 // The evidence of one fault's staged gate.

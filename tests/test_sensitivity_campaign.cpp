@@ -11,6 +11,7 @@
 #include <set>
 
 #include "common/errors.hpp"
+#include "common/evidence_json.hpp"
 #include "reports/sensitivity_text.hpp"
 #include "sensitivity/campaign.hpp"
 #include "sensitivity/harmless.hpp"
@@ -229,4 +230,22 @@ TEST_CASE("the whole campaign: every breaking fault rejected the unmodified stud
   }
   std::cerr << "sensitivity campaign: "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+}
+
+TEST_CASE("faults run side by side give the evidence they give one after another", "[sensitivity]") {
+  const study::Study base = study::default_study();
+  CampaignOptions o;
+  o.last = Stage::Scenarios;
+  for (const Fault& f : fault_campaign(base, o.seed))
+    if (f.control() || cheap(f)) o.only.push_back(f.id);
+  o.only.resize(std::min<std::size_t>(o.only.size(), 5));
+  o.workers = 1;
+  const Campaign serial = run_campaign(base, o);
+  o.workers = 3;
+  const Campaign parallel = run_campaign(base, o);
+  REQUIRE(serial.group.items.size() == parallel.group.items.size());
+  for (std::size_t i = 0; i < serial.group.items.size(); ++i)
+    CHECK(evidence_lossless(serial.group.items[i]).dump() == evidence_lossless(parallel.group.items[i]).dump());
+  REQUIRE(parallel.seconds.size() == o.only.size());
+  CHECK(parallel.wall_seconds > 0);
 }
