@@ -248,6 +248,19 @@ void check_problem(const SmoothProblem& p) {
     throw std::invalid_argument("SmoothProblem: inconsistent bounds or no function");
 }
 
+// Ipopt's MA27 entry points are served by proofs/ma27_interface.cpp's library, loaded once per process (the
+// loader's handle is Ipopt's own state); a library that does not load is an installation error.
+void load_dense_solver() {
+  static std::once_flag once;
+  static std::string failure;
+  std::call_once(once, [] {
+    char message[512] = "";
+    if (LSL_loadHSL(AFSMC_KKT_SOLVER_LIBRARY, message, sizeof message) != 0)
+      failure = std::string("the KKT solver library " AFSMC_KKT_SOLVER_LIBRARY " did not load: ") + message;
+  });
+  if (!failure.empty()) throw std::runtime_error(failure);
+}
+
 }  // namespace
 
 double evaluate_value(const SmoothProblem& p, const std::vector<double>& x, std::vector<double>* g) {
@@ -265,19 +278,6 @@ double constraint_violation(const SmoothProblem& p, const std::vector<double>& x
   for (int i = 0; i < p.size(); ++i) v = std::max({v, p.x_lower[i] - x[i], x[i] - p.x_upper[i]});
   for (int j = 0; j < p.constraints(); ++j) v = std::max({v, p.g_lower[j] - e.g[j], e.g[j] - p.g_upper[j]});
   return v;
-}
-
-// Ipopt's MA27 entry points are served by proofs/ma27_interface.cpp's library, loaded once per process (the
-// loader's handle is Ipopt's own state); a library that does not load is an installation error.
-void load_dense_solver() {
-  static std::once_flag once;
-  static std::string failure;
-  std::call_once(once, [] {
-    char message[512] = "";
-    if (LSL_loadHSL(AFSMC_KKT_SOLVER_LIBRARY, message, sizeof message) != 0)
-      failure = std::string("the KKT solver library " AFSMC_KKT_SOLVER_LIBRARY " did not load: ") + message;
-  });
-  if (!failure.empty()) throw std::runtime_error(failure);
 }
 
 SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const SolverOptions& o) {
