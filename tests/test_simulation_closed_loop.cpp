@@ -11,6 +11,7 @@
 #include "simulation/closed_loop.hpp"
 #include "simulation/metrics.hpp"
 #include "simulation/run_scenario.hpp"
+#include "test_simulation_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::sim;
@@ -176,10 +177,8 @@ TEST_CASE("uncontrolled frictionless lagrangian plant conserves energy and angul
 }
 
 TEST_CASE("the paper-printed configuration ends with an indefinite plant M, not garbage", "[sim][printed]") {
-  control::ControllerConfig cc;
-  cc.law = control::Law::Printed;
-  cc.nominal_variant = model::Variant::Printed;
-  const model::Model<double> printed(model::Variant::Printed, model::Parameters<double>{});
+  const control::ControllerConfig cc = test::printed_controller();
+  const model::Model<double> printed = test::printed_plant();
   const SimulationResult r = run_scenario(printed, cc, constant_scenario(5.0), IntegratorConfig{});
   INFO(r.message);
   CHECK(r.status == RunStatus::MassMatrixIndefinite);
@@ -202,10 +201,8 @@ TEST_CASE("the paper-printed configuration ends with an indefinite plant M, not 
 // The same run on RK4 (the study's integrator; its closed loop calls PlantOde directly, rk4.hpp's PlantSystem):
 // the root is located inside the last sample interval, not left to the next sample's check.
 TEST_CASE("the paper-printed configuration on RK4 ends at the located definiteness root", "[sim][printed]") {
-  control::ControllerConfig cc;
-  cc.law = control::Law::Printed;
-  cc.nominal_variant = model::Variant::Printed;
-  const model::Model<double> printed(model::Variant::Printed, model::Parameters<double>{});
+  const control::ControllerConfig cc = test::printed_controller();
+  const model::Model<double> printed = test::printed_plant();
   IntegratorConfig rk4;
   rk4.method = Method::Rk4;
   const SimulationResult r = run_scenario(printed, cc, constant_scenario(5.0), rk4);

@@ -8,6 +8,7 @@
 #include "common/errors.hpp"
 #include "common/rng.hpp"
 #include "simulation/monte_carlo.hpp"
+#include "test_simulation_fixtures.hpp"
 
 using namespace afsmc;
 using namespace afsmc::sim;
@@ -90,10 +91,8 @@ TEST_CASE("Monte Carlo draws are replayable from (seed, index) and stay in their
 }
 
 TEST_CASE("failed runs are counted and kept out of the statistics", "[sim][monte_carlo]") {
-  control::ControllerConfig cc;
-  cc.law = control::Law::Printed;
-  cc.nominal_variant = model::Variant::Printed;
-  const model::Model<double> printed(model::Variant::Printed, model::Parameters<double>{});
+  const control::ControllerConfig cc = test::printed_controller();
+  const model::Model<double> printed = test::printed_plant();
   Scenario sc;
   sc.duration = 1.5;
   MonteCarloConfig c = small(2);
