@@ -115,10 +115,16 @@ inline constexpr int kMaxDerivatives = 32;
 template <int N>
 using AutoDiffN = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
 using AutoDiff = AutoDiffN<kMaxDerivatives>;
+// Half as wide, for the searches with at most 16 free variables (most of them: the 15 of q, q̇, e, ė, q̈_d
+// where f_ext and the deviations are fixed): each derivative slot is computed by the same operations at any
+// width, so the free variables' derivatives are the same bits at half the cost per operation.
+inline constexpr int kNarrowDerivatives = 16;
+using NarrowAutoDiff = AutoDiffN<kNarrowDerivatives>;
 
 // An AutoDiff variable: value x, derivative 1 in slot `index`.
-inline AutoDiff make_variable(double x, int index) {
-  AutoDiff v(x);
+template <class AD = AutoDiff>
+AD make_variable(double x, int index) {
+  AD v(x);
   v.derivatives().setZero();
   v.derivatives()[index] = 1.0;
   return v;

@@ -147,5 +147,6 @@ ClosedLoopPoint<T> closed_loop(const ProofSystem& sys, const RegionPoint<T>& x) 
 // file that evaluates the loop: each instantiation costs seconds of compilation.
 extern template ClosedLoopPoint<double> closed_loop(const ProofSystem&, const RegionPoint<double>&);
 extern template ClosedLoopPoint<AutoDiff> closed_loop(const ProofSystem&, const RegionPoint<AutoDiff>&);
+extern template ClosedLoopPoint<NarrowAutoDiff> closed_loop(const ProofSystem&, const RegionPoint<NarrowAutoDiff>&);
 
 }  // namespace afsmc::proofs

@@ -83,19 +83,43 @@ struct Evaluation {
   std::vector<double> jac;  // dense, row-major m × n
 };
 
-Evaluation evaluate_at(const SmoothProblem& p, const double* x) {
+// The derivative slot of each variable: all n of them, or only the free ones when the narrow function may
+// serve (slot −1: a constant).
+std::vector<int> derivative_slots(const SmoothProblem& p, bool narrow) {
+  std::vector<int> slot(static_cast<std::size_t>(p.size()), -1);
+  int next = 0;
+  for (int i = 0; i < p.size(); ++i)
+    if (!narrow || p.x_lower[i] != p.x_upper[i]) slot[i] = next++;
+  return slot;
+}
+
+bool narrow_serves(const SmoothProblem& p) {
+  if (!p.evaluate_narrow) return false;
+  int free = 0;
+  for (int i = 0; i < p.size(); ++i) free += p.x_lower[i] != p.x_upper[i];
+  return free <= kNarrowDerivatives;
+}
+
+template <class AD>
+Evaluation evaluate_on(const SmoothFunctionOn<AD>& fn, const SmoothProblem& p, const std::vector<int>& slot,
+                       const double* x) {
   const int n = p.size(), m = p.constraints();
-  std::vector<AutoDiff> xa(n);
-  for (int i = 0; i < n; ++i) xa[i] = make_variable(x[i], i);
-  AutoDiff f(0.0);
+  std::vector<AD> xa(n);
+  for (int i = 0; i < n; ++i) {
+    xa[i] = AD(x[i]);
+    xa[i].derivatives().setZero();
+    if (slot[i] >= 0) xa[i].derivatives()[slot[i]] = 1.0;
+  }
+  AD f(0.0);
   f.derivatives().setZero();
-  std::vector<AutoDiff> g(m, AutoDiff(0.0));
+  std::vector<AD> g(m, AD(0.0));
   for (auto& gi : g) gi.derivatives().setZero();
   Evaluation e;
-  if (!p.evaluate(xa, f, g)) return e;
+  if (!fn(xa, f, g)) return e;
+  const auto partial = [&](const AD& y, int i) { return slot[i] >= 0 ? y.derivatives()[slot[i]] : 0.0; };
   e.f = f.value();
   e.grad.resize(n);
-  for (int i = 0; i < n; ++i) e.grad[i] = f.derivatives()[i];
+  for (int i = 0; i < n; ++i) e.grad[i] = partial(f, i);
   e.g.resize(m);
   e.jac.resize(static_cast<std::size_t>(m) * n);
   bool finite = std::isfinite(e.f);
@@ -104,12 +128,22 @@ Evaluation evaluate_at(const SmoothProblem& p, const double* x) {
     e.g[j] = g[j].value();
     finite = finite && std::isfinite(e.g[j]);
     for (int i = 0; i < n; ++i) {
-      e.jac[static_cast<std::size_t>(j) * n + i] = g[j].derivatives()[i];
-      finite = finite && std::isfinite(g[j].derivatives()[i]);
+      e.jac[static_cast<std::size_t>(j) * n + i] = partial(g[j], i);
+      finite = finite && std::isfinite(e.jac[static_cast<std::size_t>(j) * n + i]);
     }
   }
   e.ok = finite;
   return e;
+}
+
+// With every partial, the fixed variables' too: the objective's scale is taken over them all.
+Evaluation evaluate_every_partial(const SmoothProblem& p, const double* x) {
+  return evaluate_on(p.evaluate, p, derivative_slots(p, false), x);
+}
+
+Evaluation evaluate_at(const SmoothProblem& p, const double* x) {
+  if (narrow_serves(p)) return evaluate_on(p.evaluate_narrow, p, derivative_slots(p, true), x);
+  return evaluate_every_partial(p, x);
 }
 
 // Collects what Ipopt's derivative checker prints (category J_NLP), so that a test can read its verdict.
@@ -307,7 +341,7 @@ SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const S
   opt->SetNumericValue("acceptable_tol", o.acceptable_tolerance);
   opt->SetIntegerValue("acceptable_iter", o.acceptable_iterations);
   if (o.normalise_objective) {
-    const Evaluation e0 = evaluate_at(p, x0.data());
+    const Evaluation e0 = evaluate_every_partial(p, x0.data());
     double scale = 1.0;
     if (e0.ok) {
       scale = std::max(scale, std::abs(e0.f));

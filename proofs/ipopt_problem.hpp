@@ -48,13 +48,19 @@ enum class Sense { Minimize, Maximize };
 
 // The one function of a problem: f(x) and g(x) on AutoDiff. `g` arrives sized m. Return false where the
 // problem cannot be evaluated (Ipopt then shortens its step).
-using SmoothFunction = std::function<bool(const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>& g)>;
+template <class AD>
+using SmoothFunctionOn = std::function<bool(const std::vector<AD>& x, AD& f, std::vector<AD>& g)>;
+using SmoothFunction = SmoothFunctionOn<AutoDiff>;
 
 struct SmoothProblem {
   std::vector<double> x_lower, x_upper;  // n = size() ≤ kMaxDerivatives; equal bounds fix a variable
   std::vector<double> g_lower, g_upper;  // m = constraints(); equal bounds make an equality
   Sense sense = Sense::Minimize;
   SmoothFunction evaluate;
+  // Optional: the same function on NarrowAutoDiff. Used where at most kNarrowDerivatives variables are free;
+  // the fixed ones then enter as constants and their (unused) gradient entries are 0. Ipopt treats fixed
+  // variables as parameters (its default fixed_variable_treatment), so its iterates do not change.
+  SmoothFunctionOn<NarrowAutoDiff> evaluate_narrow;
 
   int size() const { return static_cast<int>(x_lower.size()); }
   int constraints() const { return static_cast<int>(g_lower.size()); }

@@ -350,20 +350,23 @@ inline Objective coverage_objective(const ProofSystem& sys, const Constants& k) 
   }
   auto scale_of = [R](int var) { return var < 9 ? R.e_max[var - 6] : R.ed_max[var - 9]; };
   const ProofSystem* sp = &sys;
-  c.ad = [sp, k, idx, scale_of](const std::vector<AutoDiff>& x, AutoDiff& f, std::vector<AutoDiff>& g) {
-    const ClosedLoopPoint<AutoDiff> cl = closed_loop(*sp, unpack_point(x));
+  const auto smooth = [sp, k, idx, scale_of](const auto& x, auto& f, auto& g) {
+    using AD = std::decay_t<decltype(f)>;
+    const ClosedLoopPoint<AD> cl = closed_loop(*sp, unpack_point(x));
     if (!cl.ok) return false;
     for (int i = 0; i < 3; ++i) g[kCellConstraints[i]] = cl.u.s[i];
-    g[own_constraint(true, 0)] = AutoDiff(-eq10_margin(*sp, k, cl));
-    const AutoDiff t = x[kRegionVariables];
+    g[own_constraint(true, 0)] = AD(-eq10_margin(*sp, k, cl));
+    const AD t = x[kRegionVariables];
     std::size_t n = 4;
     for (int var : idx) {
-      g[n++] = AutoDiff(t - x[var] / scale_of(var));
-      g[n++] = AutoDiff(t + x[var] / scale_of(var));
+      g[n++] = AD(t - x[var] / scale_of(var));
+      g[n++] = AD(t + x[var] / scale_of(var));
     }
     f = t;
     return true;
   };
+  c.ad = smooth;
+  c.ad_narrow = smooth;
   c.exact = [sp, k, idx, scale_of](const std::vector<double>& x, double& f, std::vector<double>& g) {
     const ClosedLoopPoint<double> cl = closed_loop(*sp, unpack_point(x));
     if (!cl.ok) return false;

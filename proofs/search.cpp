@@ -234,6 +234,7 @@ SmoothProblem make_problem(const ProofSystem& sys, const Objective& obj, const C
   p.x_upper.insert(p.x_upper.end(), obj.extra_hi.begin(), obj.extra_hi.end());
   p.sense = obj.sense;
   p.evaluate = obj.ad;
+  p.evaluate_narrow = obj.ad_narrow;
   problem_constraint_bounds(sys, obj, obj.per_cell ? &cell : nullptr, p.g_lower, p.g_upper);
   return p;
 }

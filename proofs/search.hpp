@@ -52,7 +52,8 @@ struct Objective {
   bool per_cell = true;
   std::vector<double> extra_lo, extra_hi;  // bounds of the extra variables
   std::vector<double> g_lo, g_hi;          // bounds of the objective's own constraints
-  std::function<bool(const std::vector<AutoDiff>&, AutoDiff&, std::vector<AutoDiff>&)> ad;
+  SmoothFunctionOn<AutoDiff> ad;
+  SmoothFunctionOn<NarrowAutoDiff> ad_narrow;  // optional, the same function (SmoothProblem::evaluate_narrow)
   // Plain double, on the 22 region variables only: the re-evaluation of every optimum and the sampling
   // baseline. For norm objectives this is the exact norm (SVD), not the bilinear form the optimiser used.
   std::function<bool(const std::vector<double>&, double&, std::vector<double>&)> exact;
@@ -69,6 +70,9 @@ struct Objective {
 template <class F>
 void set_functions(Objective& o, F f) {
   o.ad = [f](const std::vector<AutoDiff>& x, AutoDiff& v, std::vector<AutoDiff>& g) { return f(x, v, g); };
+  o.ad_narrow = [f](const std::vector<NarrowAutoDiff>& x, NarrowAutoDiff& v, std::vector<NarrowAutoDiff>& g) {
+    return f(x, v, g);
+  };
   o.exact = [f](const std::vector<double>& x, double& v, std::vector<double>& g) { return f(x, v, g); };
 }
 

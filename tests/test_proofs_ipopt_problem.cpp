@@ -46,6 +46,19 @@ SmoothProblem constrained_quadratic() {
   return p;
 }
 
+// The default study's proof system and its search settings at one start per cell, in this process.
+struct DefaultSearch {
+  study::Study study = study::default_study();
+  ProofSystem sys{model::Model<double>(study.plant.variant, study.plant.params), study.controller, study.region,
+                  study.proof};
+  SearchSettings settings = one_start(search_settings(study.proof));
+  static SearchSettings one_start(SearchSettings s) {
+    s.starts = 1;
+    s.workers = 1;
+    return s;
+  }
+};
+
 }  // namespace
 
 TEST_CASE("a constrained quadratic reaches its known optimum") {
@@ -205,15 +218,74 @@ TEST_CASE("an ipopt.opt in the working directory does not change a solve") {
 }
 
 TEST_CASE("the default study's dV/dt search finds the same worst value with the dense solver and with MUMPS") {
-  const study::Study s = study::default_study();
-  const ProofSystem sys{model::Model<double>(s.plant.variant, s.plant.params), s.controller, s.region, s.proof};
-  SearchSettings settings = search_settings(s.proof);
-  settings.starts = 1;
-  settings.workers = 1;
-  const Objective objective = vdot_objective(sys);
-  const SearchOutcome dense = worst_case_search(sys, objective, settings);
+  const DefaultSearch d;
+  SearchSettings settings = d.settings;
+  const Objective objective = vdot_objective(d.sys);
+  const SearchOutcome dense = worst_case_search(d.sys, objective, settings);
   settings.solver.linear_solver = LinearSolver::Mumps;
-  const SearchOutcome mumps = worst_case_search(sys, objective, settings);
+  const SearchOutcome mumps = worst_case_search(d.sys, objective, settings);
   CHECK(dense.best() == Approx(mumps.best()).epsilon(1e-6));
   CHECK(dense.best() < 0);
+}
+
+namespace {
+
+// min Σ (x_i − i/100)² + x_0 x_{n−1} over [−1, 1]^n with the first `fixed` variables fixed at 0.3 (equal bounds),
+// on both widths; `narrow_fails` makes the narrow function unevaluable, so that a test sees which one ran.
+SmoothProblem coupled_quadratic(int n, int fixed, bool narrow_fails) {
+  SmoothProblem p;
+  p.x_lower.assign(n, -1.0);
+  p.x_upper.assign(n, 1.0);
+  for (int i = 0; i < fixed; ++i) p.x_lower[i] = p.x_upper[i] = 0.3;
+  const auto f = [n](const auto& x, auto& out, auto&) {
+    using AD = std::decay_t<decltype(out)>;
+    AD sum(0.0);
+    sum.derivatives().setZero();
+    for (int i = 0; i < n; ++i) sum = AD(sum + (x[i] - 0.01 * i) * (x[i] - 0.01 * i));
+    out = AD(sum + x[0] * x[n - 1]);
+    return true;
+  };
+  p.evaluate = f;
+  p.evaluate_narrow = [f, narrow_fails](const std::vector<NarrowAutoDiff>& x, NarrowAutoDiff& out,
+                                        std::vector<NarrowAutoDiff>& g) { return f(x, out, g) && !narrow_fails; };
+  return p;
+}
+
+std::vector<double> start_of(int n) {
+  std::vector<double> x0(n, -0.5);
+  for (int i = 0; i < n && i < 8; ++i) x0[i] = 0.3;
+  return x0;
+}
+
+}  // namespace
+
+TEST_CASE("the narrow AutoDiff serves up to 16 free variables, with the wide one's iterates bit for bit") {
+  // 24 variables, 8 fixed: 16 free, the narrow function serves; the same solve without it gives the same bits.
+  SmoothProblem with_narrow = coupled_quadratic(24, 8, false);
+  SmoothProblem wide_only = with_narrow;
+  wide_only.evaluate_narrow = nullptr;
+  const SolveResult a = solve(with_narrow, start_of(24), SolverOptions{});
+  const SolveResult b = solve(wide_only, start_of(24), SolverOptions{});
+  REQUIRE(a.status == SolveStatus::Succeeded);
+  CHECK(a.x == b.x);
+  CHECK(a.iterations == b.iterations);
+  CHECK(a.evaluations == b.evaluations);
+  CHECK(a.x[23] == Approx(0.23 - 0.15).margin(1e-6));  // ∂/∂x_23: 2(x − 0.23) + x_0 = 0 with x_0 = 0.3 fixed
+  // Which function ran: a narrow one that cannot be evaluated fails the solve at 16 free variables, and is
+  // passed over at 17 (the wide one runs).
+  CHECK_FALSE(converged(solve(coupled_quadratic(24, 8, true), start_of(24), SolverOptions{}).status));
+  CHECK(solve(coupled_quadratic(24, 7, true), start_of(24), SolverOptions{}).status == SolveStatus::Succeeded);
+}
+
+TEST_CASE("the default study's searches give the same optima on the narrow AutoDiff as on the wide one") {
+  const DefaultSearch d;
+  SearchSettings settings = d.settings;
+  Objective objective = vdot_objective(d.sys);
+  REQUIRE(objective.ad_narrow);
+  const SearchOutcome narrow = worst_case_search(d.sys, objective, settings);
+  objective.ad_narrow = nullptr;
+  const SearchOutcome wide = worst_case_search(d.sys, objective, settings);
+  CHECK(narrow.ipopt_best == wide.ipopt_best);
+  CHECK(narrow.ipopt_point == wide.ipopt_point);
+  CHECK(narrow.ipopt_evaluations == wide.ipopt_evaluations);
 }
