@@ -2,6 +2,7 @@
 
 #include <Eigen/QR>
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <vector>
 
@@ -95,6 +96,7 @@ LohnerSet lohner_start(const Eigen::VectorXd& centre, const Eigen::VectorXd& rad
   s.basis = Eigen::MatrixXd::Identity(centre.size(), centre.size());
   s.r.resize(centre.size());
   for (Eigen::Index i = 0; i < centre.size(); ++i) s.r[i] = Interval(-radius[i], radius[i]);
+  s.generators = Eigen::MatrixXd::Zero(centre.size(), 0);
   s.box = lift(centre) + s.r;
   return s;
 }
@@ -102,6 +104,7 @@ LohnerSet lohner_start(const Eigen::VectorXd& centre, const Eigen::VectorXd& rad
 LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks) {
   const Eigen::Index n = y.size();
   LohnerSet next;
+  next.generators = Eigen::MatrixXd::Zero(n, 0);
   next.centre.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) next.centre[i] = median(y[i]);
   const IMatX ja = product(jac, lift(set.basis));
@@ -122,6 +125,74 @@ LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, lo
     const Interval both = boost::numeric::intersect(lohner[i], direct[i]);
     next.box[i] = boost::numeric::empty(both) ? lohner[i] : both;  // sound sets cannot miss: fail wide
   }
+  return next;
+}
+
+namespace {
+
+Interval symmetric(double r) { return Interval(-r, r); }
+
+// Girard's reduction: while G has more than `max` columns, the least ones (by ‖g‖₁ − ‖g‖∞, the ones a box
+// wraps least) are replaced by the diagonal of their box Σ|g| (rounded up).
+Eigen::MatrixXd reduce_generators(const Eigen::MatrixXd& g, Eigen::Index max) {
+  const Eigen::Index n = g.rows(), m = g.cols();
+  if (m <= max) return g;
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(m));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::vector<double> key(static_cast<std::size_t>(m));
+  for (Eigen::Index j = 0; j < m; ++j)
+    key[static_cast<std::size_t>(j)] = g.col(j).lpNorm<1>() - g.col(j).lpNorm<Eigen::Infinity>();
+  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
+  });
+  const Eigen::Index joined = m - max + n;  // the box takes n columns
+  IVecX box = IVecX::Constant(n, Interval(0.0));
+  for (Eigen::Index k = 0; k < joined; ++k)
+    for (Eigen::Index i = 0; i < n; ++i) box[i] += Interval(std::abs(g(i, order[static_cast<std::size_t>(k)])));
+  Eigen::MatrixXd r = Eigen::MatrixXd::Zero(n, max);
+  for (Eigen::Index k = joined; k < m; ++k) r.col(k - joined) = g.col(order[static_cast<std::size_t>(k)]);
+  for (Eigen::Index i = 0; i < n; ++i) r(i, m - joined + i) = box[i].upper();
+  return r;
+}
+
+// Σ_j |G_ij| per row, rounded up: the zonotope part's box is ±this.
+IVecX generator_hull(const Eigen::MatrixXd& g) {
+  IVecX h(g.rows());
+  for (Eigen::Index i = 0; i < g.rows(); ++i) {
+    Interval s(0.0);
+    for (Eigen::Index j = 0; j < g.cols(); ++j) s += Interval(std::abs(g(i, j)));
+    h[i] = symmetric(s.upper());
+  }
+  return h;
+}
+
+}  // namespace
+
+LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, const IVecX& added,
+                      Eigen::Index max_generators, long* qr_fallbacks) {
+  const Eigen::Index n = y.size(), m = set.generators.cols();
+  // J G g ⊆ mid(J G) g + rad(J G) [−1, 1]: every point matrix J0 of J has J0 G in the interval product J G.
+  const IMatX jg = product(jac, lift(set.generators));
+  Eigen::MatrixXd g(n, m + n);
+  IVecX y_shifted = y;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Interval spread(0.0);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      g(i, j) = median(jg(i, j));
+      spread += Interval(
+          std::max((Interval(jg(i, j).upper()) - g(i, j)).upper(), (g(i, j) - Interval(jg(i, j).lower())).upper()));
+    }
+    // a ⊆ mid(a) + [−ρ, ρ], ρ rounded up
+    const double mid = median(added[i]);
+    spread +=
+        Interval(std::max((Interval(added[i].upper()) - mid).upper(), (mid - Interval(added[i].lower())).upper()));
+    y_shifted[i] += exact(mid);
+    for (Eigen::Index k = 0; k < n; ++k) g(i, m + k) = i == k ? spread.upper() : 0.0;
+  }
+  LohnerSet next = lohner_step(set, y_shifted, jac, qr_fallbacks);
+  next.generators = reduce_generators(g, max_generators);
+  const IVecX hull = generator_hull(next.generators);
+  for (Eigen::Index i = 0; i < n; ++i) next.box[i] += hull[i];
   return next;
 }
 

@@ -27,6 +27,15 @@ constexpr int kParameters = model::kDeviatedParameters;  // m1, m2, m3, Iz: extr
 // its dependency loss is then far below what the runs' claims resolve, and the centred form costs 12 more
 // evaluations of the law per sample.
 constexpr double kCentredFrom = 1e-8;
+// Under a bounded disturbance the set is as wide as the physical spread (q̇1 ≈ 1 rad/s at 0.2 s), wider than
+// the fuzzy λ's Gaussian sets (σ·ed_universe = 0.5 rad/s): joint i's outputs are then taken over a grid of
+// pieces of its (q_i, q̇_i), where λ_i(e_i, ė_i) lives, each piece in centred form; finer along q̇_i, whose
+// dependency loss dominates (∂τ_i/∂q̇_i = −M_ii (λ_i + ė_i ∂λ_i/∂ė_i) over the box).
+constexpr int kPiecesQ = 1;
+constexpr int kPiecesV = 16;
+constexpr double kPiecesFrom = 1e-3;  // below this width in every state component the pieces gain nothing measurable
+// The zonotope part of a set under a bounded disturbance: this many generators, the least joined into a box.
+constexpr Eigen::Index kMaxGenerators = 60;
 
 using DVec6 = Vec6<DualInterval>;
 using StateSeries = Taylor<Interval, kStateOrder>;
@@ -193,8 +202,56 @@ Vec3<Interval> centred(const Vec3<Interval>& at_centre, const std::array<control
         g += part(d[static_cast<std::size_t>(k)])[i].d * Interval(set.basis(k, m), set.basis(k, m));
       v[i] += g * set.r[m];
     }
+  for (int i = 0; i < 3; ++i)  // the zonotope part x̂ + … + G g, g ∈ [−1, 1]^m
+    for (Eigen::Index m = 0; m < set.generators.cols(); ++m) {
+      Interval g(0.0);
+      for (int k = 0; k < 6; ++k)
+        g += part(d[static_cast<std::size_t>(k)])[i].d * Interval(set.generators(k, m), set.generators(k, m));
+      v[i] += g * Interval(-1.0, 1.0);
+    }
   return v;
 }
+
+// Piece (a, b) of a kPiecesQ × kPiecesV grid over joint i's (q_i, q̇_i) in the box x (the other components
+// kept). Neighbouring pieces share their cut, computed once the same way, so the pieces cover the box.
+IVec6 joint_piece(const IVec6& x, int i, int a, int b) {
+  const auto cut = [](const Interval& v, int k, int pieces) {
+    const double lo = v.lower(), hi = v.upper(), w = hi - lo;
+    const auto at = [&](int m) { return m == 0 ? lo : m == pieces ? hi : std::min(hi, lo + w * m / pieces); };
+    return Interval(at(k), std::max(at(k), at(k + 1)));
+  };
+  IVec6 p = x;
+  p[i] = cut(x[i], a, kPiecesQ);
+  p[3 + i] = cut(x[3 + i], b, kPiecesV);
+  return p;
+}
+
+Vec6<double> midpoint(const IVec6& x) {
+  Vec6<double> c;
+  for (int k = 0; k < 6; ++k) c[k] = boost::numeric::median(x[k]);
+  return c;
+}
+
+// v(c) + Σ_j (∂v/∂x_j over the piece)·(x_j − c_j) over the piece (it contains c and every segment from it).
+Interval centred_on_piece(const Interval& at_centre, const std::array<Interval, 6>& derivative, const IVec6& piece,
+                          const Vec6<double>& c) {
+  Interval v = at_centre;
+  for (int j = 0; j < 6; ++j) v += derivative[static_cast<std::size_t>(j)] * (piece[j] - point(c[j]));
+  return v;
+}
+
+Interval meet(const Interval& a, const Interval& b) {
+  const Interval r = boost::numeric::intersect(a, b);
+  if (boost::numeric::empty(r)) throw StepFailure{"two enclosures of the controller's output do not meet"};
+  return r;
+}
+
+// Joint i's s_i and τ_i over a box and τ_i's derivative along each state direction over it (the hull over
+// the pieces of the box).
+struct JointOutputs {
+  Interval s, tau;
+  std::array<Interval, 6> dtau;
+};
 
 // The sample map on sets. The set lives in (x, δ): the state and, with a parameter box, the deviations of
 // m1, m2, m3, Iz (constant coordinates), so that the parameters' effect is carried by the mean-value form
@@ -212,6 +269,7 @@ class Stepper {
                       loop.controller.switching.kind != control::Switching::Sign;
     for (int i = 0; i < 3; ++i) w_[i] = Interval(-o.disturbance_bound[i], o.disturbance_bound[i]);
     disturbed_ = o.force == EnclosureOptions::Force::Bound && o.disturbance_bound.maxCoeff() > 0;
+    pieces_ = disturbed_;
     if (o.force == EnclosureOptions::Force::Signal) signal_.emplace(loop.scenario.disturbance);
   }
 
@@ -235,16 +293,7 @@ class Stepper {
     for (int i = 0; i < 6; ++i) centre[i] = set.centre[i];
     const control::ControlOutput<Interval> at_centre = control_on<Interval>(loop_, nominal_, points(centre), ref);
     const control::Reference<DualInterval> ref_d = constant_direction(ref);
-    const auto along = [&](const Vec3<Interval>& s_range) {
-      std::array<control::ControlOutput<DualInterval>, 6> d;
-      for (int j = 0; j < 6; ++j) {
-        IVec6 e = IVec6::Constant(Interval(0.0));
-        e[j] = Interval(1.0);
-        d[static_cast<std::size_t>(j)] =
-            control_on<DualInterval>(loop_, nominal_dual_, with_direction(x, e), ref_d, SlidingRange{&s_range});
-      }
-      return d;
-    };
+    const auto along = [&](const Vec3<Interval>& s_range) { return along_directions(x, ref_d, s_range); };
     const auto s_of = [](const control::ControlOutput<DualInterval>& o) { return o.s; };
     const auto tau_of = [](const control::ControlOutput<DualInterval>& o) { return o.tau; };
     Vec3<Interval> s_set = c.out.s;
@@ -255,7 +304,64 @@ class Stepper {
     c.out.tau = within(c.out.tau, centred(at_centre.tau, d, tau_of, set));
     for (std::size_t j = 0; j < 6; ++j) c.tau_along[j] = d[j].tau;
     c.has_along = true;
+    if (pieces_ && largest_width(x) >= kPiecesFrom && std::isfinite(largest_width(x)))  // finite: the cuts cover x
+      for (int i = 0; i < 3; ++i) narrow_by_pieces(c, i, joint_over_pieces(i, x, ref, ref_d, c.out.s));
     return c;
+  }
+
+  // The law over the box x with its derivative along each state direction, sw(s) seeing s within `s_range`.
+  std::array<control::ControlOutput<DualInterval>, 6> along_directions(const IVec6& x,
+                                                                       const control::Reference<DualInterval>& ref_d,
+                                                                       const Vec3<Interval>& s_range) const {
+    std::array<control::ControlOutput<DualInterval>, 6> d;
+    for (int j = 0; j < 6; ++j) {
+      IVec6 e = IVec6::Constant(Interval(0.0));
+      e[j] = Interval(1.0);
+      d[static_cast<std::size_t>(j)] =
+          control_on<DualInterval>(loop_, nominal_dual_, with_direction(x, e), ref_d, SlidingRange{&s_range});
+    }
+    return d;
+  }
+
+  // Joint i's outputs over the box x as the hull over the grid of joint_piece: on each piece s_i in centred
+  // form (the other joints' s as `s_set`), then τ_i in centred form with sw(s_i) seeing that s_i.
+  JointOutputs joint_over_pieces(int i, const IVec6& x, const control::Reference<Interval>& ref,
+                                 const control::Reference<DualInterval>& ref_d, const Vec3<Interval>& s_set) const {
+    JointOutputs h;
+    bool first = true;
+    const auto hull = [&first](Interval& into, const Interval& v) { into = first ? v : boost::numeric::hull(into, v); };
+    for (int a = 0; a < kPiecesQ; ++a)
+      for (int b = 0; b < kPiecesV; ++b) {
+        const IVec6 piece = joint_piece(x, i, a, b);
+        const Vec6<double> c = midpoint(piece);
+        const control::ControlOutput<Interval> at_c = control_on<Interval>(loop_, nominal_, points(c), ref);
+        const auto along = [&](const Vec3<Interval>& range) { return along_directions(piece, ref_d, range); };
+        const auto derivatives = [i](const std::array<control::ControlOutput<DualInterval>, 6>& d, bool of_tau) {
+          std::array<Interval, 6> r;
+          for (std::size_t j = 0; j < 6; ++j) r[j] = of_tau ? d[j].tau[i].d : d[j].s[i].d;
+          return r;
+        };
+        const std::array<control::ControlOutput<DualInterval>, 6> ds = along(s_set);
+        Vec3<Interval> range = s_set;
+        range[i] = meet(ds[0].s[i].v, centred_on_piece(at_c.s[i], derivatives(ds, false), piece, c));
+        const std::array<control::ControlOutput<DualInterval>, 6> dt = along(range);
+        const std::array<Interval, 6> dtau = derivatives(dt, true);
+        hull(h.s, range[i]);
+        hull(h.tau, meet(dt[0].tau[i].v, centred_on_piece(at_c.tau[i], dtau, piece, c)));
+        for (std::size_t j = 0; j < 6; ++j) hull(h.dtau[j], dtau[j]);
+        first = false;
+      }
+    return h;
+  }
+
+  // The set's outputs of joint i narrowed to their enclosures over the pieces (both hold them).
+  static void narrow_by_pieces(ControlOverSet& c, int i, const JointOutputs& p) {
+    c.out.s[i] = meet(c.out.s[i], p.s);
+    c.out.tau[i] = meet(c.out.tau[i], p.tau);
+    for (std::size_t j = 0; j < 6; ++j) {
+      c.tau_along[j][i].v = meet(c.tau_along[j][i].v, p.tau);
+      c.tau_along[j][i].d = meet(c.tau_along[j][i].d, p.dtau[j]);
+    }
   }
 
   // x_{k+1} from x_k = set over [t, t + h]; throws StepFailure. Two forms of the same map: through the
@@ -321,14 +427,21 @@ class Stepper {
   LohnerSet step_form(const LohnerSet& set, const ControlOverSet& over_set, double t, const Interval& h,
                       bool through_controller, long* qr_fallbacks) const {
     const StepAt at = step_at(set, over_set, t, h, through_controller);
-    IVec6 y = centre_image(set, at);
+    const IVec6 y = centre_image(set, at);
     const IVec6 bx = set_apriori(at);
-    if (disturbed_) y += disturbance_effect(at, bx);
     const IMatX jac = sample_jacobian(at, bx);
     const int n = dimension();
     IVecX image = IVecX::Constant(n, Interval(0.0));  // δ maps to itself: the centre's δ = 0 to 0
     for (int i = 0; i < 6; ++i) image[i] = y[i];
-    LohnerSet next = lohner_step(set, image, jac, qr_fallbacks);
+    LohnerSet next;
+    if (disturbed_) {  // the input's effect kept apart from r, as generators (lohner.hpp)
+      const IVec6 effect = disturbance_effect(at, bx);
+      IVecX added = IVecX::Constant(n, Interval(0.0));
+      for (int i = 0; i < 6; ++i) added[i] = effect[i];
+      next = lohner_step(set, image, jac, added, kMaxGenerators, qr_fallbacks);
+    } else {
+      next = lohner_step(set, image, jac, qr_fallbacks);
+    }
     for (int k = 6; k < n; ++k)  // δ is constant: its own box bounds it
       next.box[k] = boost::numeric::intersect(next.box[k], Interval(-o_.parameter_deviation, o_.parameter_deviation));
     return next;
@@ -438,6 +551,7 @@ class Stepper {
   std::optional<control::Disturbance> signal_;
   bool continuous_law_ = true;
   bool disturbed_ = false;
+  bool pieces_ = false;  // joint outputs over pieces (joint_over_pieces): the bounded disturbance's wide sets
   Vec3<Interval> w_;
 };
 
@@ -474,10 +588,7 @@ EnclosureResult enclose_run(const LoopSpec& loop, const EnclosureOptions& option
   const Stepper stepper(loop, options);
   const int dim = stepper.dimension();
   Eigen::VectorXd centre = Eigen::VectorXd::Zero(dim), radius = Eigen::VectorXd::Zero(dim);
-  for (int i = 0; i < 3; ++i) {
-    centre[i] = loop.scenario.q0[i];
-    centre[3 + i] = loop.scenario.qd0[i];
-  }
+  centre.head(6) << loop.scenario.q0, loop.scenario.qd0;
   radius.head(6).setConstant(options.x0_radius);
   radius.tail(dim - 6).setConstant(options.parameter_deviation);
   LohnerSet set = lohner_start(centre, radius);
@@ -513,9 +624,11 @@ EnclosureResult enclose_run(const LoopSpec& loop, const EnclosureOptions& option
       const double w = boost::numeric::width(set.box[i]);
       if (!finite(set.box[i]) || !(w <= options.blowup_width)) {
         res.failed_sample = k + 1;
+        const std::string what = finite(set.box[i]) ? "grew to width " + format_number(w) + " (> " +
+                                                          format_number(options.blowup_width) + ")"
+                                                    : std::string("is not finite");
         res.failure = "sample " + std::to_string(k + 1) + " (t = " + format_number(time_of(k + 1)) +
-                      " s): the enclosure of " + kStateNames[i] + " grew to width " + format_number(w) + " (> " +
-                      format_number(options.blowup_width) + ")";
+                      " s): the enclosure of " + kStateNames[i] + " " + what;
         return res;
       }
     }
