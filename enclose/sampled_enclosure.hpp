@@ -6,7 +6,8 @@
 // One sample is the map x_k → x_{k+1} = Φ(x_k, u(x_k)) + δ_k: Φ the plant's flow over the sample with the
 // torque held (enclose/plant_flow.hpp), u the controller (control::compute_control, evaluated on sets), δ_k
 // the deviation an unknown disturbance |f_ext,i| ≤ W_i can cause within the sample. Wrapping is held off
-// by Lohner's method: the set is x̂_k + A_k r_k (A_k orthogonal, r_k an interval vector), mapped in
+// by Lohner's method: the set is x̂_k + A_k r_k (A_k orthogonal, r_k an interval vector; under a bounded
+// disturbance + G_k g, a zonotope part that takes δ_k without wrapping it into r_k: lohner.hpp), mapped in
 // mean-value form x̂ + J (x − x̂), J the interval Jacobian of the whole sample map over the set (the flow's
 // variational equation and the controller's derivative, both from Dual<Interval>: no derivative typed),
 // and A_{k+1} from a QR factorisation of mid(J A_k), so that the loop's own contraction keeps the widths.
