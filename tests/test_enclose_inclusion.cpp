@@ -232,6 +232,10 @@ void print_widths(const LoopSpec& loop, const Vec3<double>& w, const std::vector
     std::printf(" s:");
     for (int i = 0; i < 3; ++i) std::printf(" %.3g", shi[k][i] - slo[k][i]);
     if (k < enc.samples.size()) {
+      for (int i = 0; i < 6; ++i) {  // the runs' hull lies in the enclosure (RK4 at Ts/10: error ≪ 1e-7)
+        CHECK(lo[k][i] >= enc.samples[k].x[i].lower() - 1e-7);
+        CHECK(hi[k][i] <= enc.samples[k].x[i].upper() + 1e-7);
+      }
       std::printf("  enclosure:");
       for (int i = 0; i < 6; ++i) std::printf(" %.3g", boost::numeric::width(enc.samples[k].x[i]));
       std::printf(" s:");
@@ -243,10 +247,10 @@ void print_widths(const LoopSpec& loop, const Vec3<double>& w, const std::vector
 
 }  // namespace
 
-// The diagnosis of the inclusion's enclosure, printed (hidden: run with "[inclusion_widths]", ≈ 1.5 min): at W scaled
-// by ε the reachable set scales by ε while the nonlinearity over it fades, so what still grows at small ε is the linear
-// part of the method (the wrapping of the disturbance's effect), and what grows only at large ε is the Jacobian's
-// radius over a wide set.
+// The diagnosis of the inclusion's enclosure, printed, with the runs' hull checked inside it (hidden: run with
+// "[inclusion_widths]", ≈ 1.5 min): at W scaled by ε the reachable set scales by ε while the nonlinearity over it
+// fades, so what still grows at small ε is the linear part of the method (the wrapping of the disturbance's effect),
+// and what grows only at large ε is the Jacobian's radius over a wide set.
 TEST_CASE("Widths of the reachable set under the bounded disturbance against its enclosure",
           "[.inclusion_widths][long]") {
   const LoopSpec loop = inclusion_loop(5.0);
