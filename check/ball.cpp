@@ -17,7 +17,7 @@ struct Arf {
     arf_init(v);
     arf_set_d(v, d);
   }
-  ~Arf() { arf_clear(v); }
+  ~Arf() { detail::clear(v); }
   Arf(const Arf&) = delete;
   Arf& operator=(const Arf&) = delete;
 };

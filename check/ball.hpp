@@ -14,6 +14,7 @@
 #include <arb.h>
 
 #include <string>
+#include <utility>
 
 #include "common/scalar.hpp"
 
@@ -21,6 +22,27 @@ namespace afsmc::check {
 
 // The working precision [bits] of every end point (a double is exact at ≥ 53).
 inline constexpr slong kPrecision = 64;
+
+namespace detail {
+// An end point that owns no memory (its mantissa in place, a small exponent) is a plain struct: copied and
+// cleared without a call into Arb. That is every end point of 64 bits; the others take Arb's own path.
+inline bool owns_nothing(const arf_struct* x) { return !ARF_HAS_PTR(x) && !COEFF_IS_MPZ(ARF_EXP(x)); }
+inline void init_copy(arf_ptr x, const arf_struct* o) {
+  if (owns_nothing(o)) {
+    *x = *o;
+    return;
+  }
+  arf_init(x);
+  arf_set(x, o);
+}
+inline void assign(arf_ptr x, const arf_struct* o) {
+  if (owns_nothing(x) && owns_nothing(o)) *x = *o;
+  else arf_set(x, o);
+}
+inline void clear(arf_ptr x) {
+  if (!owns_nothing(x)) arf_clear(x);
+}
+}  // namespace detail
 
 class Ball {
  public:
@@ -38,10 +60,8 @@ class Ball {
   static Ball between(double lo, double hi);
   static Ball whole();
   Ball(const Ball& o) {
-    arf_init(lo_);
-    arf_init(hi_);
-    arf_set(lo_, o.lo_);
-    arf_set(hi_, o.hi_);
+    detail::init_copy(lo_, o.lo_);
+    detail::init_copy(hi_, o.hi_);
   }
   Ball(Ball&& o) noexcept {
     arf_init(lo_);
@@ -51,8 +71,8 @@ class Ball {
   }
   Ball& operator=(const Ball& o) {
     if (this != &o) {
-      arf_set(lo_, o.lo_);
-      arf_set(hi_, o.hi_);
+      detail::assign(lo_, o.lo_);
+      detail::assign(hi_, o.hi_);
     }
     return *this;
   }
@@ -62,8 +82,8 @@ class Ball {
     return *this;
   }
   ~Ball() {
-    arf_clear(lo_);
-    arf_clear(hi_);
+    detail::clear(lo_);
+    detail::clear(hi_);
   }
 
   // A double ≤ every value (−inf when not finite), and one ≥ every value (+inf).
@@ -95,18 +115,31 @@ class Ball {
   arf_t lo_, hi_;
 };
 
-inline Ball operator+(Ball a, const Ball& b) { return a += b; }
-inline Ball operator-(Ball a, const Ball& b) { return a -= b; }
-inline Ball operator*(Ball a, const Ball& b) { return a *= b; }
-inline Ball operator/(Ball a, const Ball& b) { return a /= b; }
-inline Ball operator+(Ball a, double b) { return a += Ball(b); }
-inline Ball operator+(double a, const Ball& b) { return Ball(a) += b; }
-inline Ball operator-(Ball a, double b) { return a -= Ball(b); }
-inline Ball operator-(double a, const Ball& b) { return Ball(a) -= b; }
-inline Ball operator*(Ball a, double b) { return a *= Ball(b); }
-inline Ball operator*(double a, const Ball& b) { return Ball(a) *= b; }
-inline Ball operator/(Ball a, double b) { return a /= Ball(b); }
-inline Ball operator/(double a, const Ball& b) { return Ball(a) /= b; }
+// Each returns its by-value operand, moved (`return a += b` would copy the reference += returns).
+inline Ball operator+(Ball a, const Ball& b) {
+  a += b;
+  return a;
+}
+inline Ball operator-(Ball a, const Ball& b) {
+  a -= b;
+  return a;
+}
+inline Ball operator*(Ball a, const Ball& b) {
+  a *= b;
+  return a;
+}
+inline Ball operator/(Ball a, const Ball& b) {
+  a /= b;
+  return a;
+}
+inline Ball operator+(Ball a, double b) { return std::move(a) + Ball(b); }
+inline Ball operator+(double a, const Ball& b) { return Ball(a) + b; }
+inline Ball operator-(Ball a, double b) { return std::move(a) - Ball(b); }
+inline Ball operator-(double a, const Ball& b) { return Ball(a) - b; }
+inline Ball operator*(Ball a, double b) { return std::move(a) * Ball(b); }
+inline Ball operator*(double a, const Ball& b) { return Ball(a) * b; }
+inline Ball operator/(Ball a, double b) { return std::move(a) / Ball(b); }
+inline Ball operator/(double a, const Ball& b) { return Ball(a) / b; }
 Ball operator-(const Ball& a);
 inline Ball operator+(const Ball& a) { return a; }
 

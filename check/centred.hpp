@@ -46,8 +46,9 @@ struct Partial {
 using Partials = boost::container::small_vector<Partial, 6>;
 
 // The partials of two operands side by side, by variable: f(j, a_j or null, b_j or null) for every j of either.
-template <class F>
-void merge(const Partials& a, const Partials& b, F f) {
+// A non-const `a` hands its balls out mutable, for an operator that updates its own partials in place.
+template <class A, class B, class F>
+void merge(A& a, B& b, F f) {
   std::size_t i = 0, k = 0;
   while (i < a.size() || k < b.size()) {
     if (k == b.size() || (i < a.size() && a[i].j < b[k].j)) {
@@ -111,10 +112,16 @@ struct Centred {
     for_each_bit(frame->wide, [&](int j) { d.push_back({j, Ball::whole()}); });
   }
 
+  // The operators build the merged partials from their own, moved (each ball is written once, as in a + b);
+  // a ball of `o` is read before the one of this at the same j is changed, so x op= x holds too.
   Centred& operator+=(const Centred& o) {
     adopt(o);
     Partials r;
-    merge(d, o.d, [&](int j, const Ball* a, const Ball* b) { r.push_back({j, a && b ? *a + *b : (a ? *a : *b)}); });
+    merge(d, o.d, [&](int j, Ball* a, const Ball* b) {
+      if (!a) return r.push_back({j, *b});
+      if (b) *a += *b;
+      r.push_back({j, std::move(*a)});
+    });
     d = std::move(r);
     at += o.at;
     over += o.over;
@@ -124,7 +131,11 @@ struct Centred {
   Centred& operator-=(const Centred& o) {
     adopt(o);
     Partials r;
-    merge(d, o.d, [&](int j, const Ball* a, const Ball* b) { r.push_back({j, a && b ? *a - *b : (a ? *a : -*b)}); });
+    merge(d, o.d, [&](int j, Ball* a, const Ball* b) {
+      if (!a) return r.push_back({j, -*b});
+      if (b) *a -= *b;
+      r.push_back({j, std::move(*a)});
+    });
     d = std::move(r);
     at -= o.at;
     over -= o.over;
@@ -135,10 +146,12 @@ struct Centred {
     adopt(o);
     // (uv)' = u'v + uv', both over the box.
     Partials r;
-    merge(d, o.d, [&](int j, const Ball* a, const Ball* b) {
-      if (a && b) r.push_back({j, *a * o.over + over * *b});
-      else if (a) r.push_back({j, *a * o.over});
-      else r.push_back({j, over * *b});
+    merge(d, o.d, [&](int j, Ball* a, const Ball* b) {
+      if (!a) return r.push_back({j, over * *b});
+      const Ball uv = b ? over * *b : Ball(0.0);  // before *a changes: when o is this, *b is *a
+      *a *= o.over;
+      if (b) *a += uv;
+      r.push_back({j, std::move(*a)});
     });
     d = std::move(r);
     at *= o.at;
@@ -151,10 +164,11 @@ struct Centred {
     const Ball q = over / o.over;
     // (u/v)' = (u' − (u/v) v')/v.
     Partials r;
-    merge(d, o.d, [&](int j, const Ball* a, const Ball* b) {
-      if (a && b) r.push_back({j, (*a - q * *b) / o.over});
-      else if (a) r.push_back({j, *a / o.over});
-      else r.push_back({j, -(q * *b) / o.over});
+    merge(d, o.d, [&](int j, Ball* a, const Ball* b) {
+      if (!a) return r.push_back({j, -(q * *b) / o.over});
+      if (b) *a -= q * *b;  // the product is formed before *a changes
+      *a /= o.over;
+      r.push_back({j, std::move(*a)});
     });
     d = std::move(r);
     at /= o.at;
@@ -166,19 +180,23 @@ struct Centred {
 
 template <int N>
 Centred<N> operator+(Centred<N> a, const Centred<N>& b) {
-  return a += b;
+  a += b;
+  return a;
 }
 template <int N>
 Centred<N> operator-(Centred<N> a, const Centred<N>& b) {
-  return a -= b;
+  a -= b;
+  return a;
 }
 template <int N>
 Centred<N> operator*(Centred<N> a, const Centred<N>& b) {
-  return a *= b;
+  a *= b;
+  return a;
 }
 template <int N>
 Centred<N> operator/(Centred<N> a, const Centred<N>& b) {
-  return a /= b;
+  a /= b;
+  return a;
 }
 template <int N>
 Centred<N> operator-(Centred<N> a) {
@@ -202,15 +220,18 @@ Centred<N> scaled(Centred<N> a, double k) {
 }
 template <int N>
 Centred<N> operator+(Centred<N> a, double b) {
-  return a += Centred<N>(b);
+  a += Centred<N>(b);
+  return a;
 }
 template <int N>
 Centred<N> operator+(double b, Centred<N> a) {
-  return a += Centred<N>(b);
+  a += Centred<N>(b);
+  return a;
 }
 template <int N>
 Centred<N> operator-(Centred<N> a, double b) {
-  return a -= Centred<N>(b);
+  a -= Centred<N>(b);
+  return a;
 }
 template <int N>
 Centred<N> operator-(double b, const Centred<N>& a) {
@@ -226,7 +247,8 @@ Centred<N> operator*(double b, const Centred<N>& a) {
 }
 template <int N>
 Centred<N> operator/(Centred<N> a, double b) {
-  return a /= Centred<N>(b);
+  a /= Centred<N>(b);
+  return a;
 }
 template <int N>
 Centred<N> operator/(double b, const Centred<N>& a) {

@@ -377,6 +377,9 @@ Function sampled_rate_function(const SystemPtr& sp, const certify::Definition& d
   const double sign = sign_param(d, 2, path);
   const Vec3<double> hold(d.params[3], d.params[4], d.params[5]);
   if (!(hold.minCoeff() >= 0)) throw InputError(path + ".params[3]", "a hold size must be >= 0");
+  const SampledQuantity want = q == 0.0   ? SampledQuantity::ScaledEq
+                               : q == 1.0 ? SampledQuantity::Sdot
+                                          : SampledQuantity::Slope;
   auto pick = [q, joint, sign](const auto& r) {
     using T = std::decay_t<decltype(r.sdot[0])>;
     const T& v = q == 0.0 ? r.scaled_eq[joint] : q == 1.0 ? r.sdot[joint] : r.slope[joint];
@@ -384,7 +387,7 @@ Function sampled_rate_function(const SystemPtr& sp, const certify::Definition& d
   };
   Function f;
   f.variables = proofs::kRegionVariables;
-  f.over = [sp, hold, pick](const certify::Box& box) {
+  f.over = [sp, hold, pick, want](const certify::Box& box) {
     Enclosed e;
     BoxVariables<kVars> v(box);
     Vec3<Region22> h;
@@ -392,7 +395,7 @@ Function sampled_rate_function(const SystemPtr& sp, const certify::Definition& d
       h[j] = Region22(0.0);
       h[j].at = h[j].over = Ball::between(-hold[j], hold[j]);
     }
-    const SampledRates<Region22> r = checker_sampled(*sp, proofs::unpack_point(v.x), h);
+    const SampledRates<Region22> r = checker_sampled(*sp, proofs::unpack_point(v.x), h, want);
     if (!r.ok) return e;
     const Region22 g = pick(r);
     e.value = g.over;
@@ -400,10 +403,10 @@ Function sampled_rate_function(const SystemPtr& sp, const certify::Definition& d
     e.ok = e.value.finite();
     return e;
   };
-  f.at = [sp, pick](const std::vector<double>& x) {
+  f.at = [sp, pick, want](const std::vector<double>& x) {
     AtPoint a;
     const SampledRates<Ball> r =
-        checker_sampled(*sp, proofs::unpack_point(point_balls(x)), Vec3<Ball>(Ball(0.0), Ball(0.0), Ball(0.0)));
+        checker_sampled(*sp, proofs::unpack_point(point_balls(x)), Vec3<Ball>(Ball(0.0), Ball(0.0), Ball(0.0)), want);
     if (!r.ok) return a;
     a.value = pick(r);
     a.ok = a.value.finite();

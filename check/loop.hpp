@@ -181,13 +181,23 @@ struct SampledRates {
   Vec3<T> slope;      // ∂λ_i/∂ė_i
 };
 
+// Which of the rates a run bounds: a run reads one, and the others (τ̇_eq above all) are not computed for it.
+// Each is computed by the same operations whether or not the others are, so its bits do not depend on this.
+enum class SampledQuantity { All, ScaledEq, Sdot, Slope };
+
 template <class T>
-SampledRates<T> checker_sampled(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& x, const Vec3<T>& hold) {
+SampledRates<T> checker_sampled(const proofs::ProofSystem& sys, const proofs::RegionPoint<T>& x, const Vec3<T>& hold,
+                                SampledQuantity want = SampledQuantity::All) {
   SampledRates<T> out;
   const control::ControllerConfig& cfg = sys.controller;
   const control::ControlOutput<T> u = proofs::law_at(sys, x);
   const std::optional<Vec3<T>> force = lemma_force(sys, x, u);
-  if (!force) return out;
+  if (!force) return out;  // the lemmas' premise, for every quantity alike
+  const auto wanted = [want](SampledQuantity q) { return want == SampledQuantity::All || want == q; };
+  if (wanted(SampledQuantity::Slope))
+    for (int i = 0; i < 3; ++i) out.slope[i] = proofs::lambda_slope(cfg, i, x);
+  out.ok = true;
+  if (!wanted(SampledQuantity::ScaledEq) && !wanted(SampledQuantity::Sdot)) return out;
   const model::Model<T> plant = proofs::deviated_plant(sys.plant, x.dev);
   const Mat3<T> M = plant.M(x.q), Minv = inverse_of(M);
   const Vec3<T> r = Minv * Vec3<T>(control::torque_beyond_command(u) + hold - *force);
@@ -197,13 +207,13 @@ SampledRates<T> checker_sampled(const proofs::ProofSystem& sys, const proofs::Re
   const bool fuzzy = cfg.kind == control::ControllerKind::Afsmc;
   const Vec3<T> zero = Vec3<T>::Constant(T(0.0));
   const Vec3<T> rate = fuzzy ? control::fuzzy_lambda_rate(cfg.fuzzy, x.e, x.ed, edd) : zero;
-  for (int i = 0; i < 3; ++i) {
-    out.sdot[i] = T(rate[i] * x.e[i] - r[i]);
-    if (u.offset_sign != 1.0) out.sdot[i] += T((1.0 - u.offset_sign) * (u.lambda[i] * x.ed[i]));
-    out.slope[i] = proofs::lambda_slope(cfg, i, x);
-  }
-  out.scaled_eq = Minv * proofs::equivalent_torque_rate(sys, x, qdd, u.lambda, rate);
-  out.ok = true;
+  if (wanted(SampledQuantity::Sdot))
+    for (int i = 0; i < 3; ++i) {
+      out.sdot[i] = T(rate[i] * x.e[i] - r[i]);
+      if (u.offset_sign != 1.0) out.sdot[i] += T((1.0 - u.offset_sign) * (u.lambda[i] * x.ed[i]));
+    }
+  if (wanted(SampledQuantity::ScaledEq))
+    out.scaled_eq = Minv * proofs::equivalent_torque_rate(sys, x, qdd, u.lambda, rate);
   return out;
 }
 

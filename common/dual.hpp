@@ -43,19 +43,23 @@ struct Dual {
 
 template <class T>
 Dual<T> operator+(Dual<T> a, const Dual<T>& b) {
-  return a += b;
+  a += b;
+  return a;  // moved: `return a += b` would copy the reference
 }
 template <class T>
 Dual<T> operator-(Dual<T> a, const Dual<T>& b) {
-  return a -= b;
+  a -= b;
+  return a;  // moved: `return a -= b` would copy the reference
 }
 template <class T>
 Dual<T> operator*(Dual<T> a, const Dual<T>& b) {
-  return a *= b;
+  a *= b;
+  return a;  // moved: `return a *= b` would copy the reference
 }
 template <class T>
 Dual<T> operator/(Dual<T> a, const Dual<T>& b) {
-  return a /= b;
+  a /= b;
+  return a;  // moved: `return a /= b` would copy the reference
 }
 template <class T>
 Dual<T> operator-(const Dual<T>& a) {
