@@ -122,9 +122,8 @@ inline constexpr int kNarrowDerivatives = 16;
 using NarrowAutoDiff = AutoDiffN<kNarrowDerivatives>;
 
 // An AutoDiff variable: value x, derivative 1 in slot `index`.
-template <class AD = AutoDiff>
-AD make_variable(double x, int index) {
-  AD v(x);
+inline AutoDiff make_variable(double x, int index) {
+  AutoDiff v(x);
   v.derivatives().setZero();
   v.derivatives()[index] = 1.0;
   return v;

@@ -83,21 +83,24 @@ struct Evaluation {
   std::vector<double> jac;  // dense, row-major m × n
 };
 
-// The derivative slot of each variable: all n of them, or only the free ones when the narrow function may
-// serve (slot −1: a constant).
-std::vector<int> derivative_slots(const SmoothProblem& p, bool narrow) {
-  std::vector<int> slot(static_cast<std::size_t>(p.size()), -1);
-  int next = 0;
-  for (int i = 0; i < p.size(); ++i)
-    if (!narrow || p.x_lower[i] != p.x_upper[i]) slot[i] = next++;
-  return slot;
-}
+// Which AutoDiff evaluates a problem, and the derivative slot of each of its variables (−1: a constant).
+// Fixed once per problem: the narrow function where it is given and at most kNarrowDerivatives variables are
+// free (then only those get slots), else the wide one with every variable in its own slot.
+struct DerivativeSlots {
+  bool narrow = false;
+  std::vector<int> slot;
+};
 
-bool narrow_serves(const SmoothProblem& p) {
-  if (!p.evaluate_narrow) return false;
+DerivativeSlots derivative_slots(const SmoothProblem& p, bool every_partial = false) {
+  DerivativeSlots d;
   int free = 0;
   for (int i = 0; i < p.size(); ++i) free += p.x_lower[i] != p.x_upper[i];
-  return free <= kNarrowDerivatives;
+  d.narrow = !every_partial && p.evaluate_narrow && free <= kNarrowDerivatives;
+  d.slot.assign(static_cast<std::size_t>(p.size()), -1);
+  int next = 0;
+  for (int i = 0; i < p.size(); ++i)
+    if (!d.narrow || p.x_lower[i] != p.x_upper[i]) d.slot[i] = next++;
+  return d;
 }
 
 template <class AD>
@@ -136,14 +139,8 @@ Evaluation evaluate_on(const SmoothFunctionOn<AD>& fn, const SmoothProblem& p, c
   return e;
 }
 
-// With every partial, the fixed variables' too: the objective's scale is taken over them all.
-Evaluation evaluate_every_partial(const SmoothProblem& p, const double* x) {
-  return evaluate_on(p.evaluate, p, derivative_slots(p, false), x);
-}
-
-Evaluation evaluate_at(const SmoothProblem& p, const double* x) {
-  if (narrow_serves(p)) return evaluate_on(p.evaluate_narrow, p, derivative_slots(p, true), x);
-  return evaluate_every_partial(p, x);
+Evaluation evaluate_at(const SmoothProblem& p, const DerivativeSlots& d, const double* x) {
+  return d.narrow ? evaluate_on(p.evaluate_narrow, p, d.slot, x) : evaluate_on(p.evaluate, p, d.slot, x);
 }
 
 // Collects what Ipopt's derivative checker prints (category J_NLP), so that a test can read its verdict.
@@ -170,7 +167,7 @@ class CaptureJournal : public Ipopt::Journal {
 
 class Tnlp : public Ipopt::TNLP {
  public:
-  Tnlp(const SmoothProblem& p, const std::vector<double>& x0) : p_(p), x0_(x0) {}
+  Tnlp(const SmoothProblem& p, const std::vector<double>& x0) : p_(p), slots_(derivative_slots(p)), x0_(x0) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
                     IndexStyleEnum& style) override {
@@ -250,13 +247,14 @@ class Tnlp : public Ipopt::TNLP {
     const int n = p_.size();
     if (have_ && std::equal(x, x + n, cache_x_.begin())) return cache_.ok;
     cache_x_.assign(x, x + n);
-    cache_ = evaluate_at(p_, x);
+    cache_ = evaluate_at(p_, slots_, x);
     have_ = true;
     ++evaluations_;
     return cache_.ok;
   }
 
   const SmoothProblem& p_;
+  const DerivativeSlots slots_;
   std::vector<double> x0_;
   std::vector<double> cache_x_;
   Evaluation cache_;
@@ -299,14 +297,14 @@ void load_dense_solver() {
 
 double evaluate_value(const SmoothProblem& p, const std::vector<double>& x, std::vector<double>* g) {
   check_problem(p);
-  const Evaluation e = evaluate_at(p, x.data());
+  const Evaluation e = evaluate_at(p, derivative_slots(p), x.data());
   if (g) *g = e.g;
   return e.ok ? e.f : std::numeric_limits<double>::quiet_NaN();
 }
 
 double constraint_violation(const SmoothProblem& p, const std::vector<double>& x) {
   check_problem(p);
-  const Evaluation e = evaluate_at(p, x.data());
+  const Evaluation e = evaluate_at(p, derivative_slots(p), x.data());
   if (!e.ok) return std::numeric_limits<double>::infinity();
   double v = 0.0;
   for (int i = 0; i < p.size(); ++i) v = std::max({v, p.x_lower[i] - x[i], x[i] - p.x_upper[i]});
@@ -341,7 +339,8 @@ SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const S
   opt->SetNumericValue("acceptable_tol", o.acceptable_tolerance);
   opt->SetIntegerValue("acceptable_iter", o.acceptable_iterations);
   if (o.normalise_objective) {
-    const Evaluation e0 = evaluate_every_partial(p, x0.data());
+    // over every partial, the fixed variables' too (as it was before the narrow AutoDiff: the same scale)
+    const Evaluation e0 = evaluate_at(p, derivative_slots(p, true), x0.data());
     double scale = 1.0;
     if (e0.ok) {
       scale = std::max(scale, std::abs(e0.f));
