@@ -293,6 +293,31 @@ void load_dense_solver() {
   if (!failure.empty()) throw std::runtime_error(failure);
 }
 
+// Ipopt's table of registered options, built once per thread: IpoptApplication's default constructor
+// registers every option anew (≈ 140 µs, the same table each time), as long as a short solve takes. The
+// table is only read after registration. One per thread: SmartPtr's reference count is not atomic.
+Ipopt::SmartPtr<Ipopt::RegisteredOptions> registered_options() {
+  thread_local const Ipopt::SmartPtr<Ipopt::RegisteredOptions> table = [] {
+    Ipopt::SmartPtr<Ipopt::RegisteredOptions> t = new Ipopt::RegisteredOptions();
+    Ipopt::IpoptApplication::RegisterAllIpoptOptions(t);
+    return t;
+  }();
+  return table;
+}
+
+// What IpoptApplication(console) sets up, on the shared table: a journalist of its own (console output only
+// when printing) and an empty options list bound to both.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(bool console) {
+  Ipopt::SmartPtr<Ipopt::Journalist> journalist = new Ipopt::Journalist();
+  if (console)
+    journalist->AddFileJournal("console", "stdout", Ipopt::J_ITERSUMMARY)->SetPrintLevel(Ipopt::J_DBG, Ipopt::J_NONE);
+  Ipopt::SmartPtr<Ipopt::OptionsList> options = new Ipopt::OptionsList();
+  const Ipopt::SmartPtr<Ipopt::RegisteredOptions> table = registered_options();
+  options->SetJournalist(journalist);
+  options->SetRegisteredOptions(table);
+  return new Ipopt::IpoptApplication(table, options, journalist);
+}
+
 }  // namespace
 
 double evaluate_value(const SmoothProblem& p, const std::vector<double>& x, std::vector<double>* g) {
@@ -318,7 +343,7 @@ SolveResult solve(const SmoothProblem& p, const std::vector<double>& x0, const S
   const IpoptClockScope clock(o.substitute_clock);
   SolveResult r;
   r.x = x0;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(o.print_level > 0);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new_application(o.print_level > 0);
   Ipopt::SmartPtr<CaptureJournal> capture = new CaptureJournal();
   app->Jnlst()->AddJournal(Ipopt::GetRawPtr(capture));
   auto opt = app->Options();

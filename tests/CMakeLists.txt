@@ -2,6 +2,7 @@ include(Catch)
 # A law registered from the test tree through the product's one line (control/law.hpp): the negative control
 # of the Slotine–Li argument, with C dropped.
 afsmc_register_law(tests/laws/slotine_li_without_coriolis.hpp afsmc::tests::SlotineLiWithoutCoriolis)
+set(AFSMC_TEST_OPTIMIZATION "-O2" CACHE STRING "Optimisation flag of the test executables' own code (below)")
 option(AFSMC_LONG_TESTS "Also register the long campaigns (Catch2 tag [long], ctest label long)" OFF)
 
 # One Catch2 main for every test executable, compiled once.
@@ -11,20 +12,21 @@ target_link_libraries(afsmc_catch_main PUBLIC Catch2::Catch2 afsmc_headers afsmc
 # the out-of-line std:: code it shares with the libraries may be the copy the linker keeps).
 target_compile_options(afsmc_catch_main PRIVATE -O1)
 
-# Seconds of an executable's longest test case (idle 2-core machine): ctest -j starts these executables'
-# tests first (COST), so no long test is left for the end while the other core idles. Others: ctest's own
-# cost data from earlier runs.
-set(AFSMC_TEST_COST_test_proofs_obligations 22)
-set(AFSMC_TEST_COST_test_certify_composition 19)
-set(AFSMC_TEST_COST_test_certify_sampled 20)
-set(AFSMC_TEST_COST_test_gate_fault_injection 4)
-set(AFSMC_TEST_COST_test_campaign_determinism 28)
-set(AFSMC_TEST_COST_test_gate_cli 12)
-set(AFSMC_TEST_COST_test_reports_committed 11)
-set(AFSMC_TEST_COST_test_certify_reduced 10)
-set(AFSMC_TEST_COST_test_certify_reaching 6)
-set(AFSMC_TEST_COST_test_certify_gain_search 14)
-set(AFSMC_TEST_COST_test_properties_threads 4)
+# Seconds of a test file's longest case under `ctest -j2` (2 cores, the session of docs/performance.md
+# "Test-suite time"): ctest -j starts these files' tests first (COST), so no long test is left for the end
+# while the other core idles. A fresh clone has no cost data of ctest's own; the others run after these.
+set(AFSMC_TEST_COST_test_campaign_shards 21)
+set(AFSMC_TEST_COST_test_certify_shared_run 19)
+set(AFSMC_TEST_COST_test_reports_committed 18)
+set(AFSMC_TEST_COST_test_check_certificates 12)
+set(AFSMC_TEST_COST_test_cli_reliability 10)
+set(AFSMC_TEST_COST_test_certify_gain_search 8)
+set(AFSMC_TEST_COST_test_certify_sampled 6)
+set(AFSMC_TEST_COST_test_campaign_determinism 6)
+set(AFSMC_TEST_COST_test_gate_cli 4)
+set(AFSMC_TEST_COST_test_proofs_obligations 3)
+set(AFSMC_TEST_COST_test_gate_fault_injection 3)
+set(AFSMC_TEST_COST_test_properties_threads 3)
 
 # Each tests/test_<folder>_<what>.cpp is named after the product folder it tests and keeps its own ctest names
 # ("test_model_dynamics: <case>") and its own build target name (.ci/run builds some for the sanitizers), but
@@ -68,11 +70,14 @@ foreach(area IN LISTS AFSMC_TEST_AREAS)
   add_executable(${exe} ${AFSMC_TEST_AREA_${area}} $<TARGET_OBJECTS:afsmc_catch_main>)
   target_link_libraries(${exe} PRIVATE afsmc_lib_all afsmc_source_dir Catch2::Catch2 rapidcheck rapidcheck_catch)
   set_target_properties(${exe} PROPERTIES UNITY_BUILD ${AFSMC_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 5)
-  # -O1, as for the runner: a test's own code is set-up and assertions, the numeric work runs in the -O3
-  # libraries. Measured on 12 test files, one after another on an idle machine: 107 s of CPU at -O3, 79 s
-  # at -O1 (0.74x; a precompiled header of Catch2, rapidcheck, Eigen and JSON on top: 74 s, less than it
-  # costs to build, so not kept); ctest takes as long as before (61 s both).
-  target_compile_options(${exe} PRIVATE -O1)
+  # -O2, not -O1: the header templates a test instantiates (GradInterval's operators, Dual, the model on
+  # intervals) are weak symbols, and the linker keeps the test object's copy, so the -O3 libraries ran the
+  # test's -O1 code of their own hot loops (tests_certify: 0.75x CPU at -O2). Measured without ccache, all
+  # test executables: 301 s of build CPU at -O2 against 247 s at -O1; ctest -j2 133 s against 164 s (the
+  # same session, docs/performance.md "Test-suite time"). A precompiled header of Catch2, rapidcheck, Eigen
+  # and JSON took less off than it costs to build, so not kept. The sanitized build of .ci/run compiles
+  # everything at -O1, the tests too (AFSMC_TEST_OPTIMIZATION).
+  target_compile_options(${exe} PRIVATE ${AFSMC_TEST_OPTIMIZATION})
   foreach(name IN LISTS AFSMC_TEST_AREA_NAMES_${area})
     add_custom_target(${name} DEPENDS ${exe})
     set(cost "")

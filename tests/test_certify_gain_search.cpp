@@ -79,14 +79,14 @@ void check_search(const proofs::ProofSystem& sys, const Vec3<double>& target, co
 }
 }  // namespace
 
-TEST_CASE("the gain search certifies B* at the K it finds and not below it (initial error 0.3)",
+TEST_CASE("the gain search certifies B* at the K it finds and not below it (initial error 0.05)",
           "[certify][gain_search]") {
   const study::Study s = study::default_study();
   const Vec3<double> target = constant_scenario(s).trajectory.target;
   GainSearchOptions o;
   o.bisection_steps = 2;
   o.max_boxes = 20000;
-  check_search(campaign::proof_system(s), target, target - Vec3<double>::Constant(0.3), o);
+  check_search(campaign::proof_system(s), target, target - Vec3<double>::Constant(0.05), o);
 }
 
 // The Section 4 initial state: about 80 s on 2 cores (certify/REACHING.md has the figures).

@@ -58,7 +58,8 @@ TEST_CASE("the certificate registry is consistent, and a table that is not is ca
 
 TEST_CASE("every certificate's evidence carries its entry's id and equation, in registry order",
           "[certify][registry]") {
-  const study::Study s = study::default_study();
+  study::Study s = study::default_study();
+  s.certify.max_boxes = 200;  // ids and equations do not depend on the budget; the verdicts here are not asked
   const proofs::ProofSystem sys = campaign::proof_system(s);
   std::vector<Evidence> all = certify_obligations(sys, s.certify, SearchedConstants{});
   for (Evidence& e : certify_trajectory_sets(sys, s.certify, {}, campaign::trajectory_options(s)).evidence)

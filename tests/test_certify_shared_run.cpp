@@ -226,9 +226,11 @@ TEST_CASE("a shared run's result reads back bit for bit, the violation box and n
 
 TEST_CASE("the default study's trajectory sets shared by 2 shards: the evidence computed alone, no run left unused",
           "[certify][shared]") {
-  // The default budget: R.invariant certifies at the largest scale, so a walk that went on past a pending
-  // attempt (to scale 1, as if the largest one failed) would compute 9 face runs nobody asks for.
-  const study::Study s = study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/default.toml");
+  // R.invariant certifies at the largest scale, so a walk that went on past a pending attempt (to scale 1, as
+  // if the largest one failed) would compute 9 face runs nobody asks for. It does so at 1 000 boxes per run as
+  // at the default 20 000 (R.sampled does not: INCONCLUSIVE here), in 0.4x the time.
+  study::Study s = study::load_study(std::string(AFSMC_SOURCE_DIR) + "/configs/default.toml");
+  s.certify.max_boxes = 1000;
   const proofs::ProofSystem sys = campaign::proof_system(s);
   auto texts = [](const TrajectorySets& t) {
     std::vector<std::string> out;
@@ -237,6 +239,8 @@ TEST_CASE("the default study's trajectory sets shared by 2 shards: the evidence 
   };
   const TrajectorySets alone = certify_trajectory_sets(sys, s.certify);
   REQUIRE(alone.set_certified);
+  for (const Evidence& e : alone.evidence)
+    if (e.id == "R.invariant") REQUIRE(e.figures.at("scale") == e.figures.at("largest_scale"));
   int rounds = 0;
   std::size_t unused = 1;
   const TrajectorySets shared = in_rounds(

@@ -193,10 +193,10 @@ TEST_CASE("gate --require-certified refuses unknown or duplicate or empty ids be
 }
 
 TEST_CASE("afsmc reach: 0 when a K is found, 1 when the cap is below it", "[reliability][cli]") {
-  // The constant scenario started 0.3 from its target: a set B* small enough for a short search.
+  // The constant scenario started 0.05 from its target: a set B* small enough for a short search.
   const fs::path cfg = temp_file("reach.toml",
-                                 "[[scenarios]]\nname = \"constant\"\nq0 = [0.7471975511965976, 1.2707963267948966, "
-                                 "2.841592653589793]\n");
+                                 "[[scenarios]]\nname = \"constant\"\nq0 = [0.9971975511965976, 1.5207963267948965, "
+                                 "3.0915926535897933]\n");
   CHECK(run("reach --quiet --steps 0 --max-boxes 20000 --config " + cfg.string(), 120).code == 0);
   CHECK(run("reach --quiet --steps 0 --max-boxes 4000 --cap 2 --config " + cfg.string(), 120).code == 1);
 }
@@ -222,7 +222,13 @@ TEST_CASE(
 
   const fs::path dir = temp_dir() / "logs";
   fs::remove_all(dir);
-  REQUIRE(run("prove --quiet --starts 1 --certificates " + dir.string(), 120).code == 0);
+  // On a region a fifth of the default's (the logs' format and checks do not depend on it): 0.45x the time.
+  const fs::path small = temp_file("small-region.toml",
+                                   "[region]\nq_lo = [0.9471975511965976, 1.4707963267948966, 3.041592653589793]\n"
+                                   "q_hi = [1.1471975511965976, 1.6707963267948966, 3.241592653589793]\n"
+                                   "qd_max = [0.1, 0.1, 0.1]\n");
+  REQUIRE(run("prove --quiet --starts 1 --config " + small.string() + " --certificates " + dir.string(), 120).code ==
+          0);
   const fs::path mu = dir / "C.O5.mu.json";
   REQUIRE(fs::exists(mu));
   CHECK(run("check-certificate --threads 2 " + mu.string(), 60).code == 0);
