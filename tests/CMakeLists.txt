@@ -73,8 +73,8 @@ foreach(area IN LISTS AFSMC_TEST_AREAS)
   # -O2, not -O1: the header templates a test instantiates (GradInterval's operators, Dual, the model on
   # intervals) are weak symbols, and the linker keeps the test object's copy, so the -O3 libraries ran the
   # test's -O1 code of their own hot loops (tests_certify: 0.75x CPU at -O2). Measured without ccache, all
-  # test executables: 301 s of build CPU at -O2 against 247 s at -O1; ctest -j2 133 s against 164 s (the
-  # same session, docs/performance.md "Test-suite time"). A precompiled header of Catch2, rapidcheck, Eigen
+  # test executables: 301 s of build CPU at -O2 against 247 s at -O1; ctest -j2 with this change alone
+  # 133 s against 164 s (single runs; the paired figures in docs/performance.md "Test-suite time"). A precompiled header of Catch2, rapidcheck, Eigen
   # and JSON took less off than it costs to build, so not kept. The sanitized build of .ci/run compiles
   # everything at -O1, the tests too (AFSMC_TEST_OPTIMIZATION).
   target_compile_options(${exe} PRIVATE ${AFSMC_TEST_OPTIMIZATION})

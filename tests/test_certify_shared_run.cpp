@@ -4,6 +4,7 @@
 // second time in one walk, is not computed.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -239,8 +240,10 @@ TEST_CASE("the default study's trajectory sets shared by 2 shards: the evidence 
   };
   const TrajectorySets alone = certify_trajectory_sets(sys, s.certify);
   REQUIRE(alone.set_certified);
-  for (const Evidence& e : alone.evidence)
-    if (e.id == "R.invariant") REQUIRE(e.figures.at("scale") == e.figures.at("largest_scale"));
+  const auto invariant = std::find_if(alone.evidence.begin(), alone.evidence.end(),
+                                      [](const Evidence& e) { return e.id == "R.invariant"; });
+  REQUIRE(invariant != alone.evidence.end());
+  REQUIRE(invariant->figures.at("scale") == invariant->figures.at("largest_scale"));
   int rounds = 0;
   std::size_t unused = 1;
   const TrajectorySets shared = in_rounds(
