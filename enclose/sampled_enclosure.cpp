@@ -19,9 +19,12 @@ namespace {
 constexpr const char* kStateNames[6] = {"q1", "q2", "q3", "q̇1", "q̇2", "q̇3"};
 
 // Orders of the Taylor series: the state's step (its remainder is ~ (h L)^9, far below round-off) and the
-// Jacobian's, which only multiplies the set's radius.
+// Jacobian's, which only multiplies the set's radius: for a point start (no parameter box, no bounded
+// disturbance, a box narrower than kCentredFrom) order 2, whose wider Jacobian moves the report's figures
+// (widths of order 10⁻¹²) by at most 3 % of themselves, in 0.74× the time (enclose/README.md).
 constexpr int kStateOrder = 8;
 constexpr int kJacobianOrder = 3;
+constexpr int kPointJacobianOrder = 2;
 constexpr int kParameters = model::kDeviatedParameters;  // m1, m2, m3, Iz: extra coordinates of the set
 // The controller over a set whose box is narrower than this in every state component is taken over the box:
 // its dependency loss is then far below what the runs' claims resolve, and the centred form costs 12 more
@@ -39,7 +42,10 @@ constexpr Eigen::Index kMaxGenerators = 60;
 
 using DVec6 = Vec6<DualInterval>;
 using StateSeries = Taylor<Interval, kStateOrder>;
-using DerivativeSeries = Taylor<DualInterval, kJacobianOrder>;
+template <int N>
+using DerivativeSeriesOf = Taylor<DualInterval, N>;
+using DerivativeSeries = DerivativeSeriesOf<kJacobianOrder>;
+using PointDerivativeSeries = DerivativeSeriesOf<kPointJacobianOrder>;
 
 Interval point(double x) { return Interval(x, x); }
 IVec6 points(const Vec6<double>& v) {
@@ -85,6 +91,7 @@ struct PlantModels {
   model::Model<Interval> box;
   model::Model<DualInterval> box_dual;
   model::Model<DerivativeSeries> box_dual_series;
+  model::Model<PointDerivativeSeries> box_dual_point_series;
   std::vector<model::Model<DualInterval>> along;
   std::vector<model::Model<DerivativeSeries>> along_series;
 };
@@ -94,8 +101,14 @@ PlantModels make_plant_models(const model::Model<double>& plant, double deviatio
   std::array<Interval, kParameters> box;
   box.fill(Interval(-deviation, deviation));
   const model::Model<Interval> boxed = deviation > 0 ? deviated_plant<Interval>(plant, box) : centre;
-  PlantModels m{
-      centre, centre.cast<StateSeries>(), boxed, boxed.cast<DualInterval>(), boxed.cast<DerivativeSeries>(), {}, {}};
+  PlantModels m{centre,
+                centre.cast<StateSeries>(),
+                boxed,
+                boxed.cast<DualInterval>(),
+                boxed.cast<DerivativeSeries>(),
+                boxed.cast<PointDerivativeSeries>(),
+                {},
+                {}};
   if (deviation > 0)
     for (int k = 0; k < kParameters; ++k) {
       std::array<DualInterval, kParameters> delta;
@@ -429,7 +442,9 @@ class Stepper {
     const StepAt at = step_at(set, over_set, t, h, through_controller);
     const IVec6 y = centre_image(set, at);
     const IVec6 bx = set_apriori(at);
-    const IMatX jac = sample_jacobian(at, bx);
+    const bool point_set = o_.parameter_deviation == 0 && !disturbed_ && largest_width(at.x) < kCentredFrom;
+    const IMatX jac = point_set ? sample_jacobian<kPointJacobianOrder>(at, bx, plant_.box_dual_point_series)
+                                : sample_jacobian<kJacobianOrder>(at, bx, plant_.box_dual_series);
     const int n = dimension();
     IVecX image = IVecX::Constant(n, Interval(0.0));  // δ maps to itself: the centre's δ = 0 to 0
     for (int i = 0; i < 6; ++i) image[i] = y[i];
@@ -484,14 +499,17 @@ class Stepper {
   }
 
   // The Jacobian of the undisturbed sample map over the set: a column per direction of (x, δ).
-  IMatX sample_jacobian(const StepAt& at, const IVec6& bx) const {
+  // The series' order N; the parameters' columns (a parameter box) at kJacobianOrder only.
+  template <int N>
+  IMatX sample_jacobian(const StepAt& at, const IVec6& bx,
+                        const model::Model<DerivativeSeriesOf<N>>& state_series) const {
     const int n = dimension();
     IMatX jac = IMatX::Constant(n, n, Interval(0.0));
     const control::Reference<DualInterval> ref_d = constant_direction(at.ref);
     const Vec3<DualInterval> f_span_d = with_direction(at.f_span, zero3());
-    const ForceSeries<DualInterval, kJacobianOrder> force_d{without_direction(at.force.start),
-                                                            without_direction(at.force.span)};
-    const auto column = [&](const model::Model<DualInterval>& plant, const model::Model<DerivativeSeries>& series,
+    const ForceSeries<DualInterval, N> force_d{without_direction<N>(at.force.start),
+                                               without_direction<N>(at.force.span)};
+    const auto column = [&](const model::Model<DualInterval>& plant, const model::Model<DerivativeSeriesOf<N>>& series,
                             const IVec6& direction, const Vec3<DualInterval>& tau_d, const char* what) {
       const auto variational = [&](const IVec6& d) {
         return derivative_part(plant_rhs<DualInterval>(plant, with_direction(bx, d), tau_d, f_span_d));
@@ -500,8 +518,8 @@ class Stepper {
       if (!cb)
         throw StepFailure{std::string("the a-priori enclosure of the flow's derivative along ") + what +
                           " did not close"};
-      return flow_step<DualInterval, kJacobianOrder>(series, with_direction(at.x, direction), with_direction(bx, *cb),
-                                                     tau_d, force_d, at.h, 0);
+      return flow_step<DualInterval, N>(series, with_direction(at.x, direction), with_direction(bx, *cb), tau_d,
+                                        force_d, at.h, 0);
     };
     for (int j = 0; j < 6; ++j) {
       IVec6 e = IVec6::Constant(Interval(0.0));
@@ -510,15 +528,19 @@ class Stepper {
           !at.chain      ? with_direction(at.tau_set, zero3())
           : at.tau_along ? (*at.tau_along)[static_cast<std::size_t>(j)]
                          : control_on<DualInterval>(loop_, nominal_dual_, with_direction(at.x, e), ref_d).tau;
-      const DVec6 col = column(plant_.box_dual, plant_.box_dual_series, e, tau_d, "the state");
+      const DVec6 col = column(plant_.box_dual, state_series, e, tau_d, "the state");
       for (int i = 0; i < 6; ++i) jac(i, j) = col[i].d;
     }
-    const Vec3<DualInterval> tau_fixed = with_direction(at.tau_set, zero3());  // the controller does not see δ
-    for (int k = 0; k < n - 6; ++k) {
-      const DVec6 col =
-          column(plant_.along[k], plant_.along_series[k], IVec6::Constant(Interval(0.0)), tau_fixed, "a parameter");
-      for (int i = 0; i < 6; ++i) jac(i, 6 + k) = col[i].d;
-      jac(6 + k, 6 + k) = Interval(1.0);
+    if constexpr (N == kJacobianOrder) {
+      const Vec3<DualInterval> tau_fixed = with_direction(at.tau_set, zero3());  // the controller does not see δ
+      for (int k = 0; k < n - 6; ++k) {
+        const DVec6 col =
+            column(plant_.along[k], plant_.along_series[k], IVec6::Constant(Interval(0.0)), tau_fixed, "a parameter");
+        for (int i = 0; i < 6; ++i) jac(i, 6 + k) = col[i].d;
+        jac(6 + k, 6 + k) = Interval(1.0);
+      }
+    } else if (n != 6) {
+      throw std::logic_error("sample_jacobian: a parameter box needs the parameters' columns");
     }
     return jac;
   }
@@ -531,10 +553,11 @@ class Stepper {
     return signal_->signal(t);
   }
   // The same series to the Jacobian's order, as constants of the state (f_ext does not depend on it).
-  static Vec3<DerivativeSeries> without_direction(const Vec3<StateSeries>& f) {
-    Vec3<DerivativeSeries> r;
+  template <int N>
+  static Vec3<DerivativeSeriesOf<N>> without_direction(const Vec3<StateSeries>& f) {
+    Vec3<DerivativeSeriesOf<N>> r;
     for (int i = 0; i < 3; ++i) {
-      r[i].n = std::min(f[i].n, kJacobianOrder);
+      r[i].n = std::min(f[i].n, N);
       for (int k = 0; k <= r[i].n; ++k) r[i].c[k] = DualInterval(f[i].c[k], Interval(0.0));
     }
     return r;
