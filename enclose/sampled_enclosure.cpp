@@ -1,10 +1,13 @@
 #include "enclose/sampled_enclosure.hpp"
 
+#include "enclose/sample_map.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
 #include <optional>
+#include <stdexcept>
 
 #include "common/errors.hpp"
 #include "common/text.hpp"
@@ -400,6 +403,25 @@ class Stepper {
     return *a;
   }
 
+  // One step's parts for the tests (sample_map.hpp): J over the set and the torque over it; the image of a point.
+  SampleMapJacobian jacobian_over(const LohnerSet& set, double t, const Interval& h, int order, bool through_controller,
+                                  int cut_order) const {
+    const StepAt at = step_at(set, control_over(t, set), t, h, through_controller);
+    const IVec6 bx = set_apriori(at);
+    SampleMapJacobian r;
+    r.torque_over = at.tau_set;
+    r.jacobian = order == kPointJacobianOrder
+                     ? sample_jacobian<kPointJacobianOrder>(at, bx, plant_.box_dual_point_series, cut_order)
+                     : sample_jacobian<kJacobianOrder>(at, bx, plant_.box_dual_series, cut_order);
+    return r;
+  }
+  IVec6 image_of(const LohnerSet& point_set, double t, const Interval& h,
+                 const std::optional<Vec3<Interval>>& held_torque) const {
+    StepAt at = step_at(point_set, control_over(t, point_set), t, h, !held_torque);
+    if (held_torque) at.tau_set = *held_torque;
+    return centre_image(point_set, at);
+  }
+
  private:
   // The mean over the state's components of width(next_i) / width(prev_i): 1 when every width is kept.
   static double spread(const IVecX& next, const IVecX& prev) {
@@ -501,8 +523,8 @@ class Stepper {
   // The Jacobian of the undisturbed sample map over the set: a column per direction of (x, δ).
   // The series' order N; the parameters' columns (a parameter box) at kJacobianOrder only.
   template <int N>
-  IMatX sample_jacobian(const StepAt& at, const IVec6& bx,
-                        const model::Model<DerivativeSeriesOf<N>>& state_series) const {
+  IMatX sample_jacobian(const StepAt& at, const IVec6& bx, const model::Model<DerivativeSeriesOf<N>>& state_series,
+                        int cut_order = 0) const {
     const int n = dimension();
     IMatX jac = IMatX::Constant(n, n, Interval(0.0));
     const control::Reference<DualInterval> ref_d = constant_direction(at.ref);
@@ -519,7 +541,7 @@ class Stepper {
         throw StepFailure{std::string("the a-priori enclosure of the flow's derivative along ") + what +
                           " did not close"};
       return flow_step<DualInterval, N>(series, with_direction(at.x, direction), with_direction(bx, *cb), tau_d,
-                                        force_d, at.h, 0);
+                                        force_d, at.h, cut_order);
     };
     for (int j = 0; j < 6; ++j) {
       IVec6 e = IVec6::Constant(Interval(0.0));
@@ -658,6 +680,58 @@ EnclosureResult enclose_run(const LoopSpec& loop, const EnclosureOptions& option
   }
   res.complete = true;
   return res;
+}
+
+namespace {
+Interval sample_span(const LoopSpec& loop, double t) {
+  if (!(loop.sample_time > 0)) throw InputError("integrator.sample_time", "must be > 0");
+  return point(t + loop.sample_time) - point(t);
+}
+void no_bounded_disturbance(const EnclosureOptions& o) {
+  if (o.force == EnclosureOptions::Force::Bound)
+    throw std::invalid_argument("sample map: a bounded disturbance makes the map set-valued");
+}
+}  // namespace
+
+SampleMapJacobian sample_map_jacobian(const LoopSpec& loop, const EnclosureOptions& options, const SampleMapBox& box,
+                                      int order, bool through_controller, int cut_order) {
+  validate(loop, options);
+  no_bounded_disturbance(options);
+  if (order != kPointJacobianOrder && order != kJacobianOrder)
+    throw std::invalid_argument("sample_map_jacobian: order must be 2 or 3");
+  if (order == kPointJacobianOrder && options.parameter_deviation > 0)
+    throw std::invalid_argument("sample_map_jacobian: a parameter box needs order 3");
+  if (!(box.radius >= 0)) throw std::invalid_argument("sample_map_jacobian: radius must be >= 0");
+  const Stepper stepper(loop, options);
+  const int dim = stepper.dimension();
+  Eigen::VectorXd centre = Eigen::VectorXd::Zero(dim), radius = Eigen::VectorXd::Zero(dim);
+  centre.head(6) = box.centre;
+  radius.head(6).setConstant(box.radius);
+  radius.tail(dim - 6).setConstant(options.parameter_deviation);
+  try {
+    return stepper.jacobian_over(lohner_start(centre, radius), box.t, sample_span(loop, box.t), order,
+                                 through_controller, cut_order);
+  } catch (const StepFailure& f) {
+    throw std::runtime_error("sample_map_jacobian: " + f.what);
+  }
+}
+
+IVec6 sample_map_image(const LoopSpec& loop, const EnclosureOptions& options, double t, const Vec6<double>& x,
+                       const std::array<double, model::kDeviatedParameters>& delta,
+                       const std::optional<Vec3<Interval>>& held_torque) {
+  no_bounded_disturbance(options);
+  LoopSpec deviated = loop;
+  deviated.plant = deviated_plant<double>(loop.plant, delta);
+  EnclosureOptions at_point = options;
+  at_point.x0_radius = 0.0;
+  at_point.parameter_deviation = 0.0;
+  validate(deviated, at_point);
+  const Stepper stepper(deviated, at_point);
+  try {
+    return stepper.image_of(lohner_start(x, Vec6<double>::Zero()), t, sample_span(loop, t), held_torque);
+  } catch (const StepFailure& f) {
+    throw std::runtime_error("sample_map_image: " + f.what);
+  }
 }
 
 }  // namespace afsmc::enclose

@@ -1,0 +1,40 @@
+#pragma once
+// The parts of one step of enclose_run, exposed so that tests can check them against each other: the image of
+// a point under the undisturbed sample map x_k → Φ(x_k, u(x_k)), and the interval Jacobian J of that map over
+// a box, which the mean-value form multiplies the set's radius by. By the mean-value theorem, for any two
+// points y, z of the box Φ(y) − Φ(z) ∈ J·(y − z): a J that misses a term is caught there, which the point runs'
+// containment cannot do (their radius, about 10⁻¹², hides J).
+#include <optional>
+
+#include "enclose/lohner.hpp"
+#include "enclose/sampled_enclosure.hpp"
+
+namespace afsmc::enclose {
+
+// Where the step is taken: the sample's time and the box centre ± radius over (q, q̇, δ), δ the parameters'
+// deviations (m1, m2, m3, Iz as m_k (1 + δ_k)); the radius of δ is options.parameter_deviation's.
+struct SampleMapBox {
+  double t = 0.0;
+  Vec6<double> centre = Vec6<double>::Zero();
+  double radius = 0.0;  // of each state component
+};
+
+struct SampleMapJacobian {
+  IMatX jacobian;              // ∂x_{k+1}/∂(x_k, δ): 6 rows, 6 + (4 with a parameter box) columns
+  Vec3<Interval> torque_over;  // τ over the box: what the held-torque form holds
+};
+
+// J at the series order `order` (2, or 3; 3 with a parameter box), through the controller's derivative or with
+// the torque held at its enclosure over the box. cut_order > 0 is a negative control: J's series through
+// h^cut_order without its remainder (unsound). Throws std::invalid_argument for an order out of range or a
+// bounded disturbance (the map is then set-valued), std::runtime_error where the step itself would stop.
+SampleMapJacobian sample_map_jacobian(const LoopSpec& loop, const EnclosureOptions& options, const SampleMapBox& box,
+                                      int order, bool through_controller, int cut_order = 0);
+
+// The enclosure of Φ(x, u(x)) for the point x at t, the plant's deviated parameters m_k (1 + delta_k); with
+// `held_torque`, Φ(x, τ) for that τ instead of the controller's.
+IVec6 sample_map_image(const LoopSpec& loop, const EnclosureOptions& options, double t, const Vec6<double>& x,
+                       const std::array<double, model::kDeviatedParameters>& delta,
+                       const std::optional<Vec3<Interval>>& held_torque = std::nullopt);
+
+}  // namespace afsmc::enclose

@@ -1,0 +1,233 @@
+// The sample map's interval Jacobian J (enclose/sample_map.hpp), checked against the map itself: for points y, z
+// of a box, Φ(y) − Φ(z) ∈ J(box)·(y − z) (the mean-value theorem), with Φ's images enclosed separately. This is
+// what a point run cannot check (its radius, about 10⁻¹², hides J), so each of J's forms is checked here: order
+// 2 (point starts) and 3 (sets), through the controller's derivative and with the torque held, and with the
+// parameters' columns. The negative controls: J's series cut without its remainder, J without the controller's
+// derivative, J without the parameters' columns; each misses.
+#include <catch2/catch.hpp>
+
+#include "common/rng.hpp"
+#include "enclose/sample_map.hpp"
+#include "enclose/study_loop.hpp"
+#include "simulation/run_scenario.hpp"
+#include "study/load.hpp"
+
+using namespace afsmc;
+using namespace afsmc::enclose;
+
+namespace {
+
+constexpr std::uint64_t kSeed = 20261225;
+constexpr int kPairs = 6;  // random pairs (y, z) per box
+
+LoopSpec jacobian_loop(const std::string& scenario) {
+  const study::Study s = study::default_study();
+  return loop_spec(s, study::find_scenario(s, scenario));
+}
+
+EnclosureOptions options_for(const std::string& scenario, double parameter_deviation = 0.0) {
+  EnclosureOptions o;
+  if (scenario == "uncertain") o.force = EnclosureOptions::Force::Signal;
+  o.parameter_deviation = parameter_deviation;
+  return o;
+}
+
+// The simulated state at the samples `at` of the scenario's run (where the boxes are centred): the reaching
+// phase, joint 1's entry into its layer (≈ 0.2 s) and inside it.
+std::vector<std::pair<double, Vec6<double>>> states_of(const LoopSpec& loop, const std::vector<long>& at) {
+  sim::IntegratorConfig in;
+  in.method = sim::Method::Rk4;
+  in.sample_time = loop.sample_time;
+  sim::Scenario sc = loop.scenario;
+  sc.duration = static_cast<double>(at.back() + 1) * loop.sample_time;
+  const sim::SimulationResult run = sim::run_scenario(loop.plant, loop.controller, sc, in, loop.torque_limit);
+  REQUIRE(run.ok());
+  std::vector<std::pair<double, Vec6<double>>> r;
+  for (const long k : at) {
+    const auto& smp = run.series[static_cast<std::size_t>(k)];
+    Vec6<double> x;
+    x << smp.q, smp.qd;
+    r.emplace_back(smp.t, x);
+  }
+  return r;
+}
+
+using Deviation = std::array<double, model::kDeviatedParameters>;
+
+struct PointOfBox {
+  Vec6<double> x;
+  Deviation delta{};
+};
+
+PointOfBox random_point(Rng& rng, const Vec6<double>& centre, double radius, double deviation) {
+  PointOfBox p;
+  for (int i = 0; i < 6; ++i) p.x[i] = centre[i] + rng.uniform(-radius, radius);
+  for (double& d : p.delta) d = deviation > 0 ? rng.uniform(-deviation, deviation) : 0.0;
+  return p;
+}
+
+// How far Φ(y) − Φ(z) lies outside J·(y − z), component by component, relative to the difference's size
+// (0: the two enclosures meet in every component). `columns` of J used: 6, or 10 with the parameters'.
+double largest_miss(const IVec6& image_y, const IVec6& image_z, const IMatX& jac, const PointOfBox& y,
+                    const PointOfBox& z, int columns) {
+  IVecX step(columns);  // y − z, enclosed
+  for (int j = 0; j < 6; ++j) step[j] = Interval(y.x[j]) - Interval(z.x[j]);
+  for (int j = 6; j < columns; ++j) step[j] = Interval(y.delta[j - 6]) - Interval(z.delta[j - 6]);
+  double miss = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    Interval predicted(0.0);
+    for (int j = 0; j < columns; ++j) predicted += jac(i, j) * step[j];
+    const Interval actual = image_y[i] - image_z[i];
+    const double gap = std::max(actual.lower() - predicted.upper(), predicted.lower() - actual.upper());
+    const double size = std::max(boost::numeric::norm(actual), 1e-300);
+    miss = std::max(miss, gap / size);
+  }
+  return miss;
+}
+
+// What one box's check measured: the largest miss over its pairs, and J's largest relative width (J must be
+// informative: an infinitely wide J would contain anything).
+struct BoxCheck {
+  double miss = 0.0;
+  double widest_entry = 0.0;
+};
+
+struct JacobianForm {
+  int order = 3;
+  bool through_controller = true;
+  int cut_order = 0;
+  bool parameter_columns = true;  // false: J's parameters' columns left out of the prediction (negative control)
+};
+
+BoxCheck check_box(const LoopSpec& loop, const EnclosureOptions& o, double t, const Vec6<double>& centre, double radius,
+                   const JacobianForm& form, std::uint64_t seed) {
+  const SampleMapJacobian jm =
+      sample_map_jacobian(loop, o, {t, centre, radius}, form.order, form.through_controller, form.cut_order);
+  const int columns = form.parameter_columns ? static_cast<int>(jm.jacobian.cols()) : 6;
+  // The held form holds one torque of its enclosure over the box, the same for both points.
+  std::optional<Vec3<Interval>> held;
+  if (!form.through_controller) {
+    Vec3<Interval> tau;
+    for (int i = 0; i < 3; ++i) tau[i] = Interval(boost::numeric::median(jm.torque_over[i]));
+    held = tau;
+  }
+  BoxCheck c;
+  for (Eigen::Index i = 0; i < jm.jacobian.rows(); ++i)
+    for (Eigen::Index j = 0; j < jm.jacobian.cols(); ++j)
+      c.widest_entry = std::max(c.widest_entry, boost::numeric::width(jm.jacobian(i, j)) /
+                                                    std::max(1.0, boost::numeric::norm(jm.jacobian(i, j))));
+  Rng rng(seed);
+  for (int p = 0; p < kPairs; ++p) {
+    const PointOfBox y = random_point(rng, centre, radius, o.parameter_deviation);
+    const PointOfBox z = random_point(rng, centre, radius, o.parameter_deviation);
+    const IVec6 iy = sample_map_image(loop, o, t, y.x, y.delta, held);
+    const IVec6 iz = sample_map_image(loop, o, t, z.x, z.delta, held);
+    c.miss = std::max(c.miss, largest_miss(iy, iz, jm.jacobian, y, z, columns));
+  }
+  return c;
+}
+
+const std::vector<long> kSamples = {0, 60, 200, 230, 400};
+// Box radii: below the centred form's threshold (a point run's path: ∂τ/∂x from the law on Dual<Interval>),
+// above it (∂τ/∂x from the centred form), and a set's.
+constexpr double kPointRadius = 3e-9;
+const std::vector<double> kRadii = {kPointRadius, 1e-7, 1e-5};
+
+}  // namespace
+
+TEST_CASE("Sample map: Phi(y) - Phi(z) lies in J (y - z) for J at order 2 and 3, through the controller or held",
+          "[enclose][jacobian]") {
+  for (const std::string scenario : {"constant", "uncertain"}) {
+    const LoopSpec loop = jacobian_loop(scenario);
+    const EnclosureOptions o = options_for(scenario);
+    std::uint64_t case_index = 0;
+    for (const auto& [t, x] : states_of(loop, kSamples))
+      for (const double radius : kRadii)
+        for (const int order : {2, 3})
+          for (const bool through : {true, false}) {
+            const std::uint64_t seed = derive_seed(kSeed, case_index++);
+            INFO(scenario << " t = " << t << " radius " << radius << " order " << order
+                          << (through ? " through the controller" : " torque held") << " seed " << seed);
+            const BoxCheck c = check_box(loop, o, t, x, radius, {order, through, 0, true}, seed);
+            CHECK(c.miss == 0.0);
+            CHECK(c.widest_entry < 1e-2);
+          }
+  }
+}
+
+TEST_CASE("Sample map: J at order 2 and at order 3 meet in every entry (both hold the true Jacobian over the box)",
+          "[enclose][jacobian]") {
+  const LoopSpec loop = jacobian_loop("constant");
+  const EnclosureOptions o = options_for("constant");
+  for (const auto& [t, x] : states_of(loop, kSamples))
+    for (const bool through : {true, false}) {
+      const IMatX j2 = sample_map_jacobian(loop, o, {t, x, 1e-5}, 2, through).jacobian;
+      const IMatX j3 = sample_map_jacobian(loop, o, {t, x, 1e-5}, 3, through).jacobian;
+      int apart = 0;
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) apart += boost::numeric::overlap(j2(i, j), j3(i, j)) ? 0 : 1;
+      INFO("t = " << t << (through ? " through the controller" : " torque held"));
+      CHECK(apart == 0);
+    }
+}
+
+TEST_CASE("Sample map: with a parameter box, J's columns of m1, m2, m3, Iz hold the map's change with them",
+          "[enclose][jacobian]") {
+  const LoopSpec loop = jacobian_loop("constant");
+  const EnclosureOptions o = options_for("constant", 1e-6);
+  std::uint64_t case_index = 100;
+  double without_columns = 0.0;
+  for (const auto& [t, x] : states_of(loop, kSamples)) {
+    const std::uint64_t seed = derive_seed(kSeed, case_index++);
+    INFO("t = " << t << " seed " << seed);
+    const BoxCheck c = check_box(loop, o, t, x, 1e-7, {3, true, 0, true}, seed);
+    CHECK(c.miss == 0.0);
+    CHECK(c.widest_entry < 1e-2);
+    without_columns = std::max(without_columns, check_box(loop, o, t, x, 1e-7, {3, true, 0, false}, seed).miss);
+  }
+  CHECK(without_columns > 1.0);  // the negative control, measured 3.9: the deviations' effect is outside J_x (y − z)
+  CHECK_THROWS_AS(sample_map_jacobian(loop, o, {0.0, Vec6<double>::Zero(), 1e-7}, 2, true), std::invalid_argument);
+}
+
+TEST_CASE("Sample map: a J without its remainder or without the controller's derivative misses the map's change",
+          "[enclose][jacobian]") {
+  const LoopSpec loop = jacobian_loop("constant");
+  const EnclosureOptions o = options_for("constant");
+  const auto states = states_of(loop, kSamples);
+  // J's series through h without its remainder (order 1 taken as exact): at some sample the map's change is
+  // outside it, although every piece of the map is the honest one.
+  std::uint64_t case_index = 200;
+  for (const int order : {2, 3}) {
+    double cut = 0.0;
+    for (const auto& [t, x] : states)
+      for (const double radius : {kPointRadius, 1e-7})
+        cut = std::max(cut,
+                       check_box(loop, o, t, x, radius, {order, true, 1, true}, derive_seed(kSeed, case_index++)).miss);
+    INFO("order " << order);
+    CHECK(cut > 1e-3);  // measured: 0.10 of the difference at order 2, 0.0098 at order 3
+  }
+  // The held form's J (no ∂τ/∂x) against the map through the controller: the controller's change is missed.
+  double held = 0.0;
+  for (const auto& [t, x] : states) {
+    const SampleMapJacobian jm = sample_map_jacobian(loop, o, {t, x, 1e-7}, 2, false);
+    Rng rng(derive_seed(kSeed, case_index++));
+    for (int p = 0; p < kPairs; ++p) {
+      const PointOfBox y = random_point(rng, x, 1e-7, 0.0), z = random_point(rng, x, 1e-7, 0.0);
+      held = std::max(held, largest_miss(sample_map_image(loop, o, t, y.x, y.delta),
+                                         sample_map_image(loop, o, t, z.x, z.delta), jm.jacobian, y, z, 6));
+    }
+  }
+  CHECK(held > 1.0);  // measured: 4.2 times the difference
+}
+
+TEST_CASE("Sample map: an order out of range or a bounded disturbance is refused", "[enclose][jacobian]") {
+  const LoopSpec loop = jacobian_loop("constant");
+  EnclosureOptions o = options_for("constant");
+  const SampleMapBox box{0.0, Vec6<double>::Zero(), 1e-7};
+  CHECK_THROWS_AS(sample_map_jacobian(loop, o, box, 4, true), std::invalid_argument);
+  CHECK_THROWS_AS(sample_map_jacobian(loop, o, box, 1, true), std::invalid_argument);
+  o.force = EnclosureOptions::Force::Bound;
+  o.disturbance_bound = Vec3<double>::Constant(1.0);
+  CHECK_THROWS_AS(sample_map_jacobian(loop, o, box, 3, true), std::invalid_argument);
+  CHECK_THROWS_AS(sample_map_image(loop, o, 0.0, Vec6<double>::Zero(), Deviation{}), std::invalid_argument);
+}
