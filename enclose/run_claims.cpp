@@ -104,12 +104,13 @@ SetToMeet set_to_meet(const certify::TrajectorySet& set, bool invariant_certifie
 }
 
 std::string enclosure_scope(const LoopSpec& loop, const EnclosureOptions& o) {
-  std::string s =
-      "scenario \"" + loop.scenario.name + "\", sampled-data at Ts = " + format_number(loop.sample_time) +
-      " s; initial state q0, q̇0 ± " + format_number(o.x0_radius) + "; plant " + model::to_string(loop.plant.variant()) +
-      (o.parameter_deviation > 0 ? " with m1, m2, m3, Iz in ×(1 ± " + format_number(o.parameter_deviation) + ")"
-                                 : " with the study's parameters") +
-      "; f_ext ";
+  std::string s = "scenario \"" + loop.scenario.name + "\", sampled-data at Ts = " + format_number(loop.sample_time) +
+                  " s; initial state q0, q̇0 ± " + format_number(o.x0_radius) + "; plant " +
+                  model::to_string(loop.plant.variant()) +
+                  (o.parameter_deviation > 0
+                       ? " with m1, m2, m3, Iz constant in ×(1 ± " + format_number(o.parameter_deviation) + ")"
+                       : " with the study's parameters") +
+                  "; f_ext ";
   if (o.force == EnclosureOptions::Force::Bound && o.disturbance_bound.maxCoeff() > 0)
     s += "any signal with |f_ext,i| ≤ [" + format_number(o.disturbance_bound[0]) + ", " +
          format_number(o.disturbance_bound[1]) + ", " + format_number(o.disturbance_bound[2]) +

@@ -12,9 +12,9 @@
 // variational equation and the controller's derivative, both from Dual<Interval>: no derivative typed),
 // and A_{k+1} from a QR factorisation of mid(J A_k), so that the loop's own contraction keeps the widths.
 //
-// What the enclosure covers (its scope): the plant model of the study with m1, m2, m3, Iz anywhere in
-// ×(1 ± parameter_deviation) — a parameter box re-entered at every sample, so it also covers parameters
-// that vary between samples; the initial state anywhere in q0 ± x0_radius, q̇0 ± x0_radius; f_ext zero, the
+// What the enclosure covers (its scope): the plant model of the study with m1, m2, m3, Iz constant anywhere in
+// ×(1 ± parameter_deviation) — coordinates of the set, carried from sample to sample, so parameters that vary
+// between samples are not covered; the initial state anywhere in q0 ± x0_radius, q̇0 ± x0_radius; f_ext zero, the
 // scenario's own signal, or any measurable signal with |f_ext,i| ≤ W_i (a differential inclusion, which
 // contains the scenario's own); the controller, the reference and the signal evaluated exactly (real
 // arithmetic, exact sin/exp), not the floating-point simulation.

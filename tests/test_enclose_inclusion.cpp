@@ -1,6 +1,7 @@
 // The enclosure of the differential inclusion |f_ext,i| ≤ W_i (enclose/sampled_enclosure.hpp, Force::Bound)
 // against high-accuracy simulations of the same sampled-data loop driven by disturbance signals within the
-// bound: piecewise constant at random switching times and bang-bang ones (seeded, replayable). Each signal
+// bound: piecewise constant at random switching times and bang-bang ones (seeded, replayable); their states
+// and the controller's s and τ at every sample lie inside it. Each signal
 // is constant over every RK4 substep (switching times on the substep grid), so the reference has no error
 // from the signal's jumps.
 #include <catch2/catch.hpp>
@@ -35,8 +36,9 @@ LoopSpec inclusion_loop(double duration) {
 using Signal = std::function<Vec3<double>(long n, const Vec3<double>& s)>;
 
 struct Trace {
-  std::vector<Vec6<double>> x;  // at every sample
-  std::vector<Vec3<double>> s;  // the controller's s at every sample but the last
+  std::vector<Vec6<double>> x;    // at every sample
+  std::vector<Vec3<double>> s;    // the controller's s at every sample but the last
+  std::vector<Vec3<double>> tau;  // and its torque
 };
 
 // The sampled-data loop (torque held over the sample, the controller as the simulator runs it) by classical RK4
@@ -63,6 +65,7 @@ Trace simulate_inclusion(const LoopSpec& loop, const Signal& signal, int substep
         control::compute_control(loop.controller, nominal, Vec3<double>(x.head<3>()), Vec3<double>(x.tail<3>()), ref);
     out.tau = out.tau.cwiseMax(-loop.torque_limit).cwiseMin(loop.torque_limit);
     tr.s.push_back(out.s);
+    tr.tau.push_back(out.tau);
     for (int j = 0; j < substeps; ++j) {
       const Vec3<double> f = signal(k * kTicks + j * kTicks / substeps, out.s);
       const Vec6<double> k1 = rhs(x, out.tau, f), k2 = rhs(x + h / 2 * k1, out.tau, f);
@@ -119,15 +122,21 @@ std::vector<Signal> test_signals(const Vec3<double>& w, std::uint64_t seed, int 
   return signals;
 }
 
-// The largest distance by which a sample of `tr` lies outside `enc` (0: all inside), over the samples both have.
+// The largest distance by which a sample of `tr` lies outside `enc` (0: all inside), over the samples both have:
+// the state, and the controller's s and τ relative to kOutputScale (the reference computes them in double from
+// its state, whose error the law's gain K/φ multiplies).
+constexpr double kOutputScale = 1e3;
 double largest_miss(const EnclosureResult& enc, const Trace& tr) {
   const std::size_t n = std::min(enc.samples.size(), tr.x.size());
+  const auto outside = [](const Interval& x, double v) { return std::max(x.lower() - v, v - x.upper()); };
   double miss = 0.0;
-  for (std::size_t k = 0; k < n; ++k)
-    for (int i = 0; i < 6; ++i) {
-      const Interval& x = enc.samples[k].x[i];
-      miss = std::max({miss, x.lower() - tr.x[k][i], tr.x[k][i] - x.upper()});
-    }
+  for (std::size_t k = 0; k < n; ++k) {
+    for (int i = 0; i < 6; ++i) miss = std::max(miss, outside(enc.samples[k].x[i], tr.x[k][i]));
+    if (k < tr.s.size())
+      for (int i = 0; i < 3; ++i)
+        miss = std::max({miss, outside(enc.samples[k].s[i], tr.s[k][i]) / kOutputScale,
+                         outside(enc.samples[k].tau[i], tr.tau[k][i]) / kOutputScale});
+  }
   return miss;
 }
 

@@ -1,7 +1,8 @@
 // Soundness of the run enclosures (enclose/sampled_enclosure.hpp): high-accuracy simulations of the same
 // sampled-data loop (RK4 at Ts/substeps) from points of the initial box stay inside the enclosure at every
-// sample; the negative control (the Taylor remainder dropped, the series cut at order 1) is caught by the
-// same comparison; bad options are refused with the field named.
+// sample, and so do simulations of plants anywhere in the parameter box and runs with a 20 ms sample (where
+// the remainder weighs); the negative control (the Taylor remainder dropped, the series cut at order 1) is
+// caught by the same comparison; bad options are refused with the field named.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -181,6 +182,65 @@ TEST_CASE("Over a box the controller is enclosed in centred form: tighter than o
   const sim::SimulationResult corner = reference_run(loop, loop.scenario.q0 + Vec3<double>::Constant(r),
                                                      loop.scenario.qd0 - Vec3<double>::Constant(r), 50);
   CHECK(largest_output_miss(centre_only, corner) > 1e3 * kReferenceTolerance);
+}
+
+TEST_CASE("The parameter-box enclosure holds simulations whose m1, m2, m3, Iz lie anywhere in the box", "[enclose]") {
+  const LoopSpec loop = loop_of("constant", 0.3);
+  const double d = 1e-4;
+  EnclosureOptions o;
+  o.parameter_deviation = d;
+  const EnclosureResult enc = enclose_run(loop, o);
+  REQUIRE(enc.complete);
+  const EnclosureResult nominal_only = enclose_run(loop, EnclosureOptions{});
+  // Deviations uniform in the box, every other run a corner (just inside: m_k (1 + δ_k) is rounded).
+  Rng rng(20261225);
+  double miss = 0.0, nominal_miss = 0.0;
+  for (int run = 0; run < 12; ++run) {
+    std::array<double, model::kDeviatedParameters> delta;
+    for (double& x : delta) x = run % 2 == 0 ? (rng.uniform() < 0.5 ? -d : d) * (1 - 1e-9) : rng.uniform(-d, d);
+    LoopSpec deviated = loop;
+    deviated.plant = model::Model<double>(loop.plant.variant(), model::deviate(loop.plant.parameters(), delta));
+    const sim::SimulationResult ref = reference_run(deviated, loop.scenario.q0, loop.scenario.qd0, 100);
+    miss = std::max(miss, largest_miss(enc, ref));
+    nominal_miss = std::max(nominal_miss, largest_miss(nominal_only, ref));
+  }
+  CHECK(miss <= kReferenceTolerance);
+  // The check can fail: the runs leave the enclosure of the nominal plant (the deviations are really in it).
+  CHECK(nominal_miss > 1e3 * kReferenceTolerance);
+}
+
+// A sample of 20 ms: the order-8 remainder, the a-priori box and the signal's series over the whole span then
+// weigh in the enclosure (at 1 ms they sit far below round-off, where no simulation can see them). Two signals:
+// the uncertain scenario's own band-limited noise, and a 10 Hz sinusoid whose derivatives make its variation
+// over the sample count in the remainder.
+TEST_CASE("With a 20 ms sample the Taylor remainder matters, and the enclosure still holds the simulation",
+          "[enclose]") {
+  for (const bool sinusoid : {false, true}) {
+    LoopSpec loop = loop_of("uncertain", 0.1);
+    loop.sample_time = 0.02;
+    if (sinusoid) {
+      loop.scenario.disturbance.kind = control::DisturbanceKind::Sinusoidal;
+      loop.scenario.disturbance.amplitude = Vec3<double>(10.0, 20.0, 10.0);
+      loop.scenario.disturbance.frequency = Vec3<double>::Constant(10.0);
+    }
+    INFO((sinusoid ? "10 Hz sinusoid" : "the scenario's noise"));
+    EnclosureOptions o;
+    o.force = EnclosureOptions::Force::Signal;
+    const EnclosureResult enc = enclose_run(loop, o);
+    REQUIRE(enc.complete);
+    REQUIRE(enc.samples.size() == 6);
+    const sim::SimulationResult ref = reference_run(loop, loop.scenario.q0, loop.scenario.qd0, 2000);
+    const sim::SimulationResult finer = reference_run(loop, loop.scenario.q0, loop.scenario.qd0, 4000);
+    double self = 0.0;
+    for (std::size_t k = 0; k < ref.series.size(); ++k)
+      self = std::max({self, (ref.series[k].q - finer.series[k].q).cwiseAbs().maxCoeff(),
+                       (ref.series[k].qd - finer.series[k].qd).cwiseAbs().maxCoeff()});
+    CHECK(self < 1e-13);               // measured: 9.1e-15 and 8.4e-15
+    CHECK(largest_width(enc) < 1e-3);  // not vacuous; measured 2.1e-6 and 3.9e-4, the remainder's share
+    // Far above the reference's error, far below what a wrong remainder moves: the signal's series taken at
+    // the sample's start instead of over its span misses the sinusoid's run by 2.1e-6 (enclose/README.md).
+    CHECK(largest_miss(enc, ref) <= 1e-12);
+  }
 }
 
 TEST_CASE("The uncertain run with its own disturbance signal is enclosed around the simulation", "[enclose]") {
