@@ -161,7 +161,8 @@ void add_enclose_command(CLI::App& app, Action& action) {
   sub->add_option("--scenario", opts->scenario, "scenario name")->required();
   add_config_option(*sub, opts->config);
   sub->add_option("--x0-box", opts->x0_box, "radius of the initial box about q0 and q̇0 (default 0: the point)");
-  sub->add_option("--parameter-box", opts->parameter_box, "plant m1, m2, m3, Iz within ×(1 ± this) (default 0)");
+  sub->add_option("--parameter-box", opts->parameter_box,
+                  "plant m1, m2, m3, Iz constant within ×(1 ± this) (default 0)");
   sub->add_option("--disturbance", opts->disturbance,
                   "\"signal\": the scenario's own f_ext(t) (default); \"bound\": any f_ext within its bound (an "
                   "unknown input); \"none\": f_ext = 0");
