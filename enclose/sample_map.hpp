@@ -37,4 +37,8 @@ IVec6 sample_map_image(const LoopSpec& loop, const EnclosureOptions& options, do
                        const std::array<double, model::kDeviatedParameters>& delta,
                        const std::optional<Vec3<Interval>>& held_torque = std::nullopt);
 
+// The a-priori box of the flow from the point x over the sample at t (through the controller): the box the
+// Picard iteration proved to hold the solution on [t, t + Ts], over which the Lagrange remainder is taken.
+IVec6 sample_map_apriori(const LoopSpec& loop, const EnclosureOptions& options, double t, const Vec6<double>& x);
+
 }  // namespace afsmc::enclose

@@ -416,10 +416,10 @@ class Stepper {
     return r;
   }
   IVec6 image_of(const LohnerSet& point_set, double t, const Interval& h,
-                 const std::optional<Vec3<Interval>>& held_torque) const {
+                 const std::optional<Vec3<Interval>>& held_torque, bool apriori = false) const {
     StepAt at = step_at(point_set, control_over(t, point_set), t, h, !held_torque);
     if (held_torque) at.tau_set = *held_torque;
-    return centre_image(point_set, at);
+    return apriori ? centre_flow(point_set, at).apriori : centre_image(point_set, at);
   }
 
  private:
@@ -486,6 +486,17 @@ class Stepper {
 
   // The centre's image under the undisturbed sample map, at the centre's parameters (δ = 0).
   IVec6 centre_image(const LohnerSet& set, const StepAt& at) const {
+    const CentreFlow f = centre_flow(set, at);
+    return flow_step<Interval, kStateOrder>(plant_.centre_series, f.start, f.apriori, f.tau, at.force, at.h,
+                                            o_.cut_order);
+  }
+
+  // The centre, its torque over the sample and the a-priori box of its flow (which the remainder is taken over).
+  struct CentreFlow {
+    IVec6 start, apriori;
+    Vec3<Interval> tau;
+  };
+  CentreFlow centre_flow(const LohnerSet& set, const StepAt& at) const {
     Vec6<double> centre;
     for (int i = 0; i < 6; ++i) centre[i] = set.centre[i];
     const IVec6 c = points(centre);
@@ -493,7 +504,7 @@ class Stepper {
     const auto rhs = [&](const IVec6& b) { return plant_rhs<Interval>(plant_.centre, b, tau_c, at.f_span); };
     const std::optional<IVec6> bc = picard_enclosure(c, at.h, rhs);
     if (!bc) throw StepFailure{"the a-priori enclosure of the centre's flow did not close"};
-    return flow_step<Interval, kStateOrder>(plant_.centre_series, c, *bc, tau_c, at.force, at.h, o_.cut_order);
+    return {c, *bc, tau_c};
   }
 
   // The set's a-priori box over the sample (every parameter of the box, the disturbance inside when there is one).
@@ -716,9 +727,11 @@ SampleMapJacobian sample_map_jacobian(const LoopSpec& loop, const EnclosureOptio
   }
 }
 
-IVec6 sample_map_image(const LoopSpec& loop, const EnclosureOptions& options, double t, const Vec6<double>& x,
-                       const std::array<double, model::kDeviatedParameters>& delta,
-                       const std::optional<Vec3<Interval>>& held_torque) {
+namespace {
+// The image (or the a-priori box) of the point x under the study's map with the plant's parameters deviated.
+IVec6 point_step(const LoopSpec& loop, const EnclosureOptions& options, double t, const Vec6<double>& x,
+                 const std::array<double, model::kDeviatedParameters>& delta,
+                 const std::optional<Vec3<Interval>>& held_torque, bool apriori) {
   no_bounded_disturbance(options);
   LoopSpec deviated = loop;
   deviated.plant = deviated_plant<double>(loop.plant, delta);
@@ -728,10 +741,21 @@ IVec6 sample_map_image(const LoopSpec& loop, const EnclosureOptions& options, do
   validate(deviated, at_point);
   const Stepper stepper(deviated, at_point);
   try {
-    return stepper.image_of(lohner_start(x, Vec6<double>::Zero()), t, sample_span(loop, t), held_torque);
+    return stepper.image_of(lohner_start(x, Vec6<double>::Zero()), t, sample_span(loop, t), held_torque, apriori);
   } catch (const StepFailure& f) {
-    throw std::runtime_error("sample_map_image: " + f.what);
+    throw std::runtime_error("sample map at a point: " + f.what);
   }
+}
+}  // namespace
+
+IVec6 sample_map_image(const LoopSpec& loop, const EnclosureOptions& options, double t, const Vec6<double>& x,
+                       const std::array<double, model::kDeviatedParameters>& delta,
+                       const std::optional<Vec3<Interval>>& held_torque) {
+  return point_step(loop, options, t, x, delta, held_torque, false);
+}
+
+IVec6 sample_map_apriori(const LoopSpec& loop, const EnclosureOptions& options, double t, const Vec6<double>& x) {
+  return point_step(loop, options, t, x, {}, std::nullopt, true);
 }
 
 }  // namespace afsmc::enclose

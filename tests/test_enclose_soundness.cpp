@@ -1,8 +1,9 @@
 // Soundness of the run enclosures (enclose/sampled_enclosure.hpp): high-accuracy simulations of the same
 // sampled-data loop (RK4 at Ts/substeps) from points of the initial box stay inside the enclosure at every
 // sample, and so do simulations of plants anywhere in the parameter box and runs with a 20 ms sample (where
-// the remainder weighs); the negative control (the Taylor remainder dropped, the series cut at order 1) is
-// caught by the same comparison; bad options are refused with the field named.
+// the remainder weighs; its a-priori box checked directly); the negative control (the Taylor remainder
+// dropped, the series cut at order 1) is caught by the same comparison; bad options are refused with the
+// field named.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -11,6 +12,7 @@
 #include "control/compute_control.hpp"
 #include "control/trajectory.hpp"
 #include "enclose/run_claims.hpp"
+#include "enclose/sample_map.hpp"
 #include "enclose/study_loop.hpp"
 #include "simulation/run_scenario.hpp"
 #include "study/load.hpp"
@@ -117,6 +119,18 @@ double largest_width(const EnclosureResult& enc) {
   return w;
 }
 
+// The uncertain scenario over 0.1 s with a 20 ms sample, under its own noise or a 10 Hz sinusoid.
+LoopSpec long_sample_loop(bool sinusoid) {
+  LoopSpec loop = loop_of("uncertain", 0.1);
+  loop.sample_time = 0.02;
+  if (sinusoid) {
+    loop.scenario.disturbance.kind = control::DisturbanceKind::Sinusoidal;
+    loop.scenario.disturbance.amplitude = Vec3<double>(10.0, 20.0, 10.0);
+    loop.scenario.disturbance.frequency = Vec3<double>::Constant(10.0);
+  }
+  return loop;
+}
+
 }  // namespace
 
 TEST_CASE("The point enclosure of the constant run holds the high-accuracy simulation, and the cut series does not",
@@ -216,13 +230,7 @@ TEST_CASE("The parameter-box enclosure holds simulations whose m1, m2, m3, Iz li
 TEST_CASE("With a 20 ms sample the Taylor remainder matters, and the enclosure still holds the simulation",
           "[enclose]") {
   for (const bool sinusoid : {false, true}) {
-    LoopSpec loop = loop_of("uncertain", 0.1);
-    loop.sample_time = 0.02;
-    if (sinusoid) {
-      loop.scenario.disturbance.kind = control::DisturbanceKind::Sinusoidal;
-      loop.scenario.disturbance.amplitude = Vec3<double>(10.0, 20.0, 10.0);
-      loop.scenario.disturbance.frequency = Vec3<double>::Constant(10.0);
-    }
+    const LoopSpec loop = long_sample_loop(sinusoid);
     INFO((sinusoid ? "10 Hz sinusoid" : "the scenario's noise"));
     EnclosureOptions o;
     o.force = EnclosureOptions::Force::Signal;
@@ -241,6 +249,39 @@ TEST_CASE("With a 20 ms sample the Taylor remainder matters, and the enclosure s
     // the sample's start instead of over its span misses the sinusoid's run by 2.1e-6 (enclose/README.md).
     CHECK(largest_miss(enc, ref) <= 1e-12);
   }
+}
+
+// The a-priori box only bounds the remainder, so a wrong one hides from every run (enclose/README.md, the
+// seeded bugs): checked here directly. The flow from x at t + j·Ts/10 (the image over a sample that long, the
+// same torque held) meets the box at every j, and a box without the disturbance signal misses it.
+TEST_CASE("The a-priori box of a 20 ms sample holds the flow over the whole sample, the signal's share included",
+          "[enclose]") {
+  const LoopSpec loop = long_sample_loop(true);
+  EnclosureOptions o;
+  o.force = EnclosureOptions::Force::Signal;
+  EnclosureOptions unforced = o;
+  unforced.force = EnclosureOptions::Force::None;
+  const sim::SimulationResult run = reference_run(loop, loop.scenario.q0, loop.scenario.qd0, 2000);
+  REQUIRE(run.ok());
+  int apart = 0, apart_unforced = 0;
+  for (const std::size_t k : {0, 2, 4}) {
+    Vec6<double> x;
+    x << run.series[k].q, run.series[k].qd;
+    const double t = run.series[k].t;
+    const IVec6 box = sample_map_apriori(loop, o, t, x), without = sample_map_apriori(loop, unforced, t, x);
+    for (int j = 1; j <= 10; ++j) {
+      LoopSpec part = loop;
+      part.sample_time = loop.sample_time * j / 10;
+      const IVec6 flow = sample_map_image(part, o, t, x, {});
+      for (int i = 0; i < 6; ++i) {
+        apart += boost::numeric::overlap(flow[i], box[i]) ? 0 : 1;
+        apart_unforced += boost::numeric::overlap(flow[i], without[i]) ? 0 : 1;
+      }
+    }
+    CHECK(boost::numeric::width(box[3]) < 1.0);  // not vacuous
+  }
+  CHECK(apart == 0);
+  CHECK(apart_unforced > 0);
 }
 
 TEST_CASE("The uncertain run with its own disturbance signal is enclosed around the simulation", "[enclose]") {
