@@ -351,7 +351,10 @@ RunCheck verify_run(const certify::RunLog& run, const Function& fn, const Box& e
   }
   // Over the covered box the claim carries the frozen variables' slack.
   if (run.slack > 0 && std::isfinite(claimed)) claimed = (Ball(claimed) + Ball(run.slack)).upper();
-  const std::vector<LeafOutcome> out = prove_leaves(fn, leaves, claimed, options);
+  std::vector<LeafOutcome> out;
+  if (options.trust_leaves_for_rule_tests)
+    for (const Leaf& l : leaves) out.push_back({l.kind != TreeNode::Kind::Missing, "a gap in the cover", {}});
+  else out = prove_leaves(fn, leaves, claimed, options);
   const bool below_ok = record_leaves(run, leaves, out, claimed, rc);
   rc.upper = claimed;
   rc.certified_below = below_ok && rc.all_proven();

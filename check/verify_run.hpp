@@ -21,6 +21,11 @@ struct CheckOptions {
   int threads = 1;                // leaves re-verified in parallel (results do not depend on it)
   int max_parts_per_leaf = 256;   // subdivisions of one leaf before it counts as not re-proven
   std::size_t max_failures = 20;  // leaves found not re-proven before a run's remaining leaves are skipped
+  // For tests of the rules alone: each leaf's claim taken as proven instead of re-proven (the tree, its cover
+  // and every rule's re-derivation still checked), so that a rule's figures can be tested where re-proving
+  // the leaves would take too long. Never set by the command line or the report: a finding made with it rests
+  // on the engine's leaves, not on the checker.
+  bool trust_leaves_for_rule_tests = false;
 };
 
 struct LeafFailure {

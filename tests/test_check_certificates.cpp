@@ -559,22 +559,40 @@ TEST_CASE("seeded class: our interval type rounding to nearest instead of outwar
   CHECK(caught == 40);
 }
 
+namespace {
+// The default study's trajectory certificates R.* made afresh with their proof logs (≈ 7 s on 2 cores), in the
+// order of the evidence.
+struct TrajectoryLogs {
+  certify::TrajectorySets sets;
+  std::vector<CertificateFile> files;
+  std::vector<std::string> ids;
+};
+TrajectoryLogs trajectory_logs() {
+  const study::Study s = study::default_study();
+  certify::ProofRecorder rec;
+  TrajectoryLogs t;
+  t.sets = certify::certify_trajectory_sets(campaign::proof_system(s), s.certify, {}, campaign::trajectory_options(s),
+                                            {}, nullptr, &rec);
+  for (const Evidence& e : t.sets.evidence) {
+    t.files.push_back(campaign::proof_log_of(s, e, rec));
+    t.ids.push_back(e.id);
+  }
+  return t;
+}
+}  // namespace
+
 // [long] (≈ 40 s: R.sampled's 30 runs, 12 000 leaves, re-proven twice).
 TEST_CASE("seeded class: R.sampled's runs made for half a sample's hold are caught by the hold's consistency",
           "[check][long]") {
-  const study::Study s = study::default_study();
-  const proofs::ProofSystem sys = campaign::proof_system(s);
-  certify::ProofRecorder rec;
-  const certify::TrajectorySets sets =
-      certify::certify_trajectory_sets(sys, s.certify, {}, campaign::trajectory_options(s), {}, nullptr, &rec);
+  TrajectoryLogs t = trajectory_logs();
   const auto evidence_of = [&](const std::string& id) -> const Evidence& {
-    for (const Evidence& e : sets.evidence)
+    for (const Evidence& e : t.sets.evidence)
       if (e.id == id) return e;
     FAIL("no " << id);
-    return sets.evidence.front();
+    return t.sets.evidence.front();
   };
-  const CertificateFile invariant = campaign::proof_log_of(s, evidence_of("R.invariant"), rec);
-  const CertificateFile sampled = campaign::proof_log_of(s, evidence_of("R.sampled"), rec);
+  const CertificateFile invariant = file_of(t.files, "R.invariant");
+  const CertificateFile sampled = file_of(t.files, "R.sampled");
   // R.invariant re-checked; R.settling's eta over B taken as its file claims (its own rule is not this test's).
   std::map<std::string, check::Established> inputs;
   inputs["R.invariant"] = check::check_certificate(invariant, {}, options()).established;
@@ -605,4 +623,41 @@ TEST_CASE("seeded class: R.sampled's runs made for half a sample's hold are caug
   INFO(all_problems(wrong));
   CHECK(wrong.finding == check::Finding::Fails);
   CHECK(mentions(wrong, "not self-consistent"));
+}
+
+// The rules of R.reaching, R.invariant, R.settling and R.sampled re-derive each figure their files claim
+// (margins η − Ts ρ, the largest Ts, the reaching and settling times, η over B) from the runs' bounds. Here on
+// fresh logs of the default study with the leaves taken as proven (re-proving them takes ≈ 25 s: the [long]
+// case above and the report's re-check do it), so that a wrong formula in certify/ fails the suite: before this
+// case R.sampled's margin with Ts/2, ρ without its (1 + ε L) factor and the reaching time halved passed every
+// test but the committed report's bytes. Each file HOLDS; a figure claimed past its re-derivation FAILS.
+TEST_CASE("the trajectory certificates' rules re-derive every claimed figure from fresh logs of the default study",
+          "[check]") {
+  TrajectoryLogs t = trajectory_logs();
+  const std::vector<CertificateFile>& files = t.files;
+  const std::vector<std::string>& names = t.ids;
+  check::CheckOptions trusted = options();
+  trusted.trust_leaves_for_rule_tests = true;
+  const auto checks = check::check_logs(files, names, trusted);
+  REQUIRE(checks.size() == 4);
+  for (const auto& c : checks) {
+    INFO(c.id << ": " << all_problems(c));
+    CHECK(c.finding == check::Finding::Holds);
+  }
+  // The check can fail: one figure at a time claimed past what the rule re-derives.
+  const std::vector<std::pair<std::string, std::pair<std::string, double>>> lies = {
+      {"R.sampled", {"margin.joint1", 2.0}},
+      {"R.settling", {"reaching_time_bound", 0.5}},
+      {"R.settling", {"settling_time_bound", 0.5}},
+      {"R.reaching", {"eta_proven.joint2", 2.0}},
+      {"R.settling", {"eta_set_proven.joint1", 2.0}}};
+  for (const auto& [id, lie] : lies) {
+    std::vector<CertificateFile> edited = files;
+    nlohmann::json& figures = file_of(edited, id).evidence["figures"];
+    REQUIRE(figures.contains(lie.first));
+    figures[lie.first] = figures[lie.first].get<double>() * lie.second;
+    const auto again = check::check_logs(edited, names, trusted);
+    INFO(id << " with " << lie.first << " x " << lie.second);
+    CHECK(finding(again, id).finding == check::Finding::Fails);
+  }
 }
