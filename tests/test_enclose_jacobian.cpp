@@ -70,7 +70,9 @@ PointOfBox random_point(Rng& rng, const Vec6<double>& centre, double radius, dou
 // (0: the two enclosures meet in every component). `columns` of J used: 6, or 10 with the parameters'.
 double largest_miss(const IVec6& image_y, const IVec6& image_z, const IMatX& jac, const PointOfBox& y,
                     const PointOfBox& z, int columns) {
-  IVecX step(columns);  // y − z, enclosed
+  // y − z, enclosed. The deviations are those asked for; the plant's m_k (1 + δ_k) is rounded, which moves the
+  // map by ~1e-16 δ_k ∂Φ/∂δ_k, far below its images' widths.
+  IVecX step(columns);
   for (int j = 0; j < 6; ++j) step[j] = Interval(y.x[j]) - Interval(z.x[j]);
   for (int j = 6; j < columns; ++j) step[j] = Interval(y.delta[j - 6]) - Interval(z.delta[j - 6]);
   double miss = 0.0;
@@ -97,6 +99,7 @@ struct JacobianForm {
   bool through_controller = true;
   int cut_order = 0;
   bool parameter_columns = true;  // false: J's parameters' columns left out of the prediction (negative control)
+  bool images_held = true;        // false with the held form: the images through the controller (negative control)
 };
 
 BoxCheck check_box(const LoopSpec& loop, const EnclosureOptions& o, double t, const Vec6<double>& centre, double radius,
@@ -106,7 +109,7 @@ BoxCheck check_box(const LoopSpec& loop, const EnclosureOptions& o, double t, co
   const int columns = form.parameter_columns ? static_cast<int>(jm.jacobian.cols()) : 6;
   // The held form holds one torque of its enclosure over the box, the same for both points.
   std::optional<Vec3<Interval>> held;
-  if (!form.through_controller) {
+  if (!form.through_controller && form.images_held) {
     Vec3<Interval> tau;
     for (int i = 0; i < 3; ++i) tau[i] = Interval(boost::numeric::median(jm.torque_over[i]));
     held = tau;
@@ -208,15 +211,9 @@ TEST_CASE("Sample map: a J without its remainder or without the controller's der
   }
   // The held form's J (no ∂τ/∂x) against the map through the controller: the controller's change is missed.
   double held = 0.0;
-  for (const auto& [t, x] : states) {
-    const SampleMapJacobian jm = sample_map_jacobian(loop, o, {t, x, 1e-7}, 2, false);
-    Rng rng(derive_seed(kSeed, case_index++));
-    for (int p = 0; p < kPairs; ++p) {
-      const PointOfBox y = random_point(rng, x, 1e-7, 0.0), z = random_point(rng, x, 1e-7, 0.0);
-      held = std::max(held, largest_miss(sample_map_image(loop, o, t, y.x, y.delta),
-                                         sample_map_image(loop, o, t, z.x, z.delta), jm.jacobian, y, z, 6));
-    }
-  }
+  for (const auto& [t, x] : states)
+    held = std::max(held,
+                    check_box(loop, o, t, x, 1e-7, {2, false, 0, true, false}, derive_seed(kSeed, case_index++)).miss);
   CHECK(held > 1.0);  // measured: 4.2 times the difference
 }
 
