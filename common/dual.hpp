@@ -212,6 +212,39 @@ Dual<T> enclosure_sign(const Dual<T>& a) {
   return {sign_of(a.v), T(0.0)};
 }
 
+// A dual of duals carries second derivatives: x.v.v the value, x.v.d and x.d.v the derivatives along two
+// directions, x.d.d the mixed second one. Where a set straddles a branch the first derivative jumps, so the
+// second has no bound there (a Dirac): its part is then the whole line, and a centred form of the first
+// derivative built on it says nothing instead of something false.
+inline Dual<Dual<Interval>> with_unbounded_second(Dual<Dual<Interval>> x) {
+  x.d.d = Interval::whole();
+  return x;
+}
+inline Dual<Dual<Interval>> enclosure_max(const Dual<Dual<Interval>>& a, const Dual<Dual<Interval>>& b) {
+  const Interval ra = value_range(a), rb = value_range(b);
+  if (ra.lower() >= rb.upper()) return a;
+  if (rb.lower() > ra.upper()) return b;
+  return with_unbounded_second({smax(a.v, b.v), jump_hull(a.d, b.d)});
+}
+inline Dual<Dual<Interval>> enclosure_min(const Dual<Dual<Interval>>& a, const Dual<Dual<Interval>>& b) {
+  const Interval ra = value_range(a), rb = value_range(b);
+  if (ra.upper() <= rb.lower()) return a;
+  if (rb.upper() < ra.lower()) return b;
+  return with_unbounded_second({smin(a.v, b.v), jump_hull(a.d, b.d)});
+}
+inline Dual<Dual<Interval>> enclosure_abs(const Dual<Dual<Interval>>& a) {
+  const Interval r = value_range(a);
+  if (r.lower() >= 0) return a;
+  if (r.upper() < 0) return -a;
+  return with_unbounded_second({sabs(a.v), jump_hull(a.d, Dual<Interval>(-a.d))});
+}
+// sign jumps at 0, so no derivative of it is bounded over a set that straddles 0.
+inline Dual<Dual<Interval>> enclosure_sign(const Dual<Dual<Interval>>& a) {
+  if (!boost::numeric::zero_in(value_range(a)))
+    return {Dual<Interval>(sign_of(a.v.v), Interval(0.0)), Dual<Interval>(0.0)};
+  const Interval whole = Interval::whole();
+  return {Dual<Interval>(Interval(-1.0, 1.0), whole), Dual<Interval>(whole, whole)};
+}
 }  // namespace afsmc
 
 namespace Eigen {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <vector>
 
 namespace afsmc::enclose {
@@ -101,13 +102,21 @@ LohnerSet lohner_start(const Eigen::VectorXd& centre, const Eigen::VectorXd& rad
   return s;
 }
 
-LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks) {
+LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks,
+                      const IMatX* ja_along) {
   const Eigen::Index n = y.size();
   LohnerSet next;
   next.generators = Eigen::MatrixXd::Zero(n, 0);
   next.centre.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) next.centre[i] = median(y[i]);
-  const IMatX ja = product(jac, lift(set.basis));
+  if (jac.size() == 0 && ja_along == nullptr) throw std::invalid_argument("lohner_step: neither J nor J A");
+  IMatX ja = jac.size() == 0 ? *ja_along : product(jac, lift(set.basis));
+  if (ja_along != nullptr && jac.size() != 0)
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const Interval both = boost::numeric::intersect(ja(i, j), (*ja_along)(i, j));
+        if (!boost::numeric::empty(both)) ja(i, j) = both;  // sound enclosures cannot miss: fail wide
+      }
   next.basis = qr_basis(ja, set.r);
   IMatX q_inv;
   if (!inverse_enclosure(next.basis, q_inv)) {
@@ -169,7 +178,7 @@ IVecX generator_hull(const Eigen::MatrixXd& g) {
 }  // namespace
 
 LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, const IVecX& added,
-                      Eigen::Index max_generators, long* qr_fallbacks) {
+                      Eigen::Index max_generators, long* qr_fallbacks, const IMatX* ja) {
   const Eigen::Index n = y.size(), m = set.generators.cols();
   // J G g ⊆ mid(J G) g + rad(J G) [−1, 1]: every point matrix J0 of J has J0 G in the interval product J G.
   const IMatX jg = product(jac, lift(set.generators));
@@ -189,7 +198,7 @@ LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, co
     y_shifted[i] += exact(mid);
     for (Eigen::Index k = 0; k < n; ++k) g(i, m + k) = i == k ? spread.upper() : 0.0;
   }
-  LohnerSet next = lohner_step(set, y_shifted, jac, qr_fallbacks);
+  LohnerSet next = lohner_step(set, y_shifted, jac, qr_fallbacks, ja);
   next.generators = reduce_generators(g, max_generators);
   const IVecX hull = generator_hull(next.generators);
   for (Eigen::Index i = 0; i < n; ++i) next.box[i] += hull[i];

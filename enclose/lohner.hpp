@@ -28,13 +28,16 @@ LohnerSet lohner_start(const Eigen::VectorXd& centre, const Eigen::VectorXd& rad
 
 // The next set from x_{k+1} ∈ y + J (x_k − x̂_k) for x_k in `set` (y and J enclosures). `qr_fallbacks` counts
 // the steps whose Q failed its inverse check (then A = I: the plain box form, still sound).
-LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks);
+// `ja`, when given, is another enclosure of J A (evaluated along A's columns): the two are intersected; an
+// empty `jac` (0×0) takes `ja` alone.
+LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks,
+                      const IMatX* ja = nullptr);
 
 // The same with x_{k+1} ∈ y + J (x_k − x̂_k) + a, `a` a box (an input's effect within the step): G_{k+1} =
 // [mid(J G_k), diag(ρ + rad a)] with ρ the radius of J G_k [−1, 1] around mid(J G_k) g, mid(a) added to y, and
 // the least generators (Girard's ‖·‖₁ − ‖·‖∞) joined into one box while there are more than `max_generators`.
 LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, const IVecX& added,
-                      Eigen::Index max_generators, long* qr_fallbacks);
+                      Eigen::Index max_generators, long* qr_fallbacks, const IMatX* ja = nullptr);
 
 // An enclosure of Q⁻¹ for a point matrix Q that is orthogonal in floating point (B = Qᵀ, E = I − BQ, and
 // ‖Q⁻¹ − B‖∞ ≤ ‖E‖‖B‖/(1 − ‖E‖)); false when ‖E‖∞ ≥ ½.

@@ -12,16 +12,21 @@
 namespace afsmc::enclose {
 
 // Where the step is taken: the sample's time and the box centre ± radius over (q, q̇, δ), δ the parameters'
-// deviations (m1, m2, m3, Iz as m_k (1 + δ_k)); the radius of δ is options.parameter_deviation's.
+// deviations (m1, m2, m3, Iz as m_k (1 + δ_k)); the radius of δ is options.parameter_deviation's. With `basis`
+// (an orthogonal 6×6 A) the set is centre + A r, r ∈ [−radius, radius]⁶, as Lohner's sets are.
 struct SampleMapBox {
   double t = 0.0;
   Vec6<double> centre = Vec6<double>::Zero();
-  double radius = 0.0;  // of each state component
+  double radius = 0.0;  // of each state component (of each r_m with a basis)
+  std::optional<Eigen::Matrix<double, 6, 6>> basis;
 };
 
 struct SampleMapJacobian {
   IMatX jacobian;              // ∂x_{k+1}/∂(x_k, δ): 6 rows, 6 + (4 with a parameter box) columns
   Vec3<Interval> torque_over;  // τ over the box: what the held-torque form holds
+  // J A evaluated along the set's basis (order 3, a set wider than the point runs'; empty otherwise): the
+  // step intersects it with the product J·A, so Φ(y) − Φ(z) ∈ (J A)·(r_y − r_z) must hold for it alone.
+  IMatX along_basis;
 };
 
 // J at the series order `order` (2, or 3; 3 with a parameter box), through the controller's derivative or with

@@ -44,6 +44,7 @@ constexpr double kPiecesFrom = 1e-3;  // below this width in every state compone
 constexpr Eigen::Index kMaxGenerators = 60;
 
 using DVec6 = Vec6<DualInterval>;
+using Dual2 = Dual<DualInterval>;  // second derivatives of the law (narrow_derivatives_centred)
 using StateSeries = Taylor<Interval, kStateOrder>;
 template <int N>
 using DerivativeSeriesOf = Taylor<DualInterval, N>;
@@ -191,6 +192,10 @@ struct ControlOverSet {
   control::ControlOutput<Interval> out;
   std::array<Vec3<DualInterval>, 6> tau_along;
   bool has_along = false;
+  // τ's derivative along each column of the set's basis A, evaluated along it (sets without a parameter box):
+  // the interval product (∂τ/∂x)·A would lose that sat'(s/φ) multiplies one number per column, ∂s/∂r_m, which
+  // is small along a sliding surface the set is thin across; the product adds |sat'| |∂s/∂x_k| |A_km| instead.
+  std::vector<Vec3<DualInterval>> tau_along_basis;
 };
 
 // a ∩ b per component (both enclose the same values; an empty meet, which sound enclosures cannot give,
@@ -206,16 +211,22 @@ Vec3<Interval> within(const Vec3<Interval>& a, const Vec3<Interval>& b) {
 
 // v(x̂) + (Σ_k ∂v/∂x_k · A_k·) r: the centred form over the set x̂ + A r of the output `part` picks, from its
 // values at the centre and its derivatives along each state direction over the box.
+// With `d_basis` (the derivatives along the columns of A, evaluated along them) those stand for Σ_k ∂v/∂x_k A_km.
 template <class Part>
 Vec3<Interval> centred(const Vec3<Interval>& at_centre, const std::array<control::ControlOutput<DualInterval>, 6>& d,
-                       const Part& part, const LohnerSet& set) {
+                       const Part& part, const LohnerSet& set,
+                       const std::vector<control::ControlOutput<DualInterval>>* d_basis = nullptr) {
   const Eigen::Index n = set.r.size();
   Vec3<Interval> v = at_centre;
   for (int i = 0; i < 3; ++i)
     for (Eigen::Index m = 0; m < n; ++m) {
       Interval g(0.0);
-      for (int k = 0; k < 6; ++k)
-        g += part(d[static_cast<std::size_t>(k)])[i].d * Interval(set.basis(k, m), set.basis(k, m));
+      if (d_basis != nullptr) {
+        g = part((*d_basis)[static_cast<std::size_t>(m)])[i].d;
+      } else {
+        for (int k = 0; k < 6; ++k)
+          g += part(d[static_cast<std::size_t>(k)])[i].d * Interval(set.basis(k, m), set.basis(k, m));
+      }
       v[i] += g * set.r[m];
     }
   for (int i = 0; i < 3; ++i)  // the zonotope part x̂ + … + G g, g ∈ [−1, 1]^m
@@ -280,6 +291,7 @@ class Stepper {
         plant_(make_plant_models(loop.plant, o.parameter_deviation)),
         nominal_(control::nominal_model(loop.controller).cast<Interval>()),
         nominal_dual_(control::nominal_model(loop.controller).cast<DualInterval>()),
+        nominal_dual2_(control::nominal_model(loop.controller).cast<Dual2>()),
         traj_(loop.scenario.trajectory) {
     continuous_law_ = loop.controller.kind == control::ControllerKind::Ctc ||
                       loop.controller.switching.kind != control::Switching::Sign;
@@ -303,7 +315,7 @@ class Stepper {
   ControlOverSet control_over(double t, const LohnerSet& set) const {
     const IVec6 x = state_box(set);
     const control::Reference<Interval> ref = traj_.at<Interval>(t);
-    ControlOverSet c{control_on<Interval>(loop_, nominal_, x, ref), {}};
+    ControlOverSet c{control_on<Interval>(loop_, nominal_, x, ref), {}, false, {}};
     if (!control::is_eq3_law(loop_.controller.kind) || largest_width(x) < kCentredFrom) return c;
     Vec6<double> centre;
     for (int i = 0; i < 6; ++i) centre[i] = set.centre[i];
@@ -314,28 +326,134 @@ class Stepper {
     const auto tau_of = [](const control::ControlOutput<DualInterval>& o) { return o.tau; };
     Vec3<Interval> s_set = c.out.s;
     s_set = within(s_set, centred(at_centre.s, along(s_set), s_of, set));
+    // Second order and along the basis where the law is smooth away from its kinks (not sign).
+    const bool refined = continuous_law_;
+    std::optional<SecondOrder> second;
+    if (refined) {  // s again, its derivatives in centred form and along A's columns
+      second = second_order(x, set, centre, at_centre.s, ref_d, s_set);
+      std::array<control::ControlOutput<DualInterval>, 6> ds = along(s_set);
+      std::vector<control::ControlOutput<DualInterval>> ds_basis = along_basis(x, set, ref_d, s_set);
+      narrow_derivatives(ds, ds_basis, *second, set);
+      s_set = within(s_set, centred(at_centre.s, ds, s_of, set, &ds_basis));
+    }
     c.out = control_on<Interval>(loop_, nominal_, x, ref, SlidingRange{&s_set});
-    const std::array<control::ControlOutput<DualInterval>, 6> d = along(s_set);
+    std::array<control::ControlOutput<DualInterval>, 6> d = along(s_set);
+    std::vector<control::ControlOutput<DualInterval>> d_basis;
+    if (refined) {  // the second derivatives hold for s within the narrower s_set
+      d_basis = along_basis(x, set, ref_d, s_set);
+      narrow_derivatives(d, d_basis, *second, set);
+    }
     c.out.s = s_set;
-    c.out.tau = within(c.out.tau, centred(at_centre.tau, d, tau_of, set));
+    c.out.tau = within(c.out.tau, centred(at_centre.tau, d, tau_of, set, refined ? &d_basis : nullptr));
     for (std::size_t j = 0; j < 6; ++j) c.tau_along[j] = d[j].tau;
+    for (const control::ControlOutput<DualInterval>& o : d_basis) c.tau_along_basis.push_back(o.tau);
     c.has_along = true;
     if (pieces_ && largest_width(x) >= kPiecesFrom && std::isfinite(largest_width(x)))  // finite: the cuts cover x
-      for (int i = 0; i < 3; ++i) narrow_by_pieces(c, i, joint_over_pieces(i, x, ref, ref_d, c.out.s));
+      for (int i = 0; i < 3; ++i) narrow_by_pieces(c, i, joint_over_pieces(i, x, ref, ref_d, c.out.s), set);
     return c;
   }
 
-  // The law over the box x with its derivative along each state direction, sw(s) seeing s within `s_range`.
+  // What the centred form of the law's first derivatives over a set is made of: the first derivatives at the
+  // centre (along the axes and along A's columns) and the second ones over the box (sw(s) seeing s within
+  // `s_range`).
+  struct SecondOrder {
+    std::array<control::ControlOutput<DualInterval>, 6> at_centre;
+    std::vector<control::ControlOutput<DualInterval>> at_centre_basis;
+    std::array<std::array<Vec3<Interval>, 6>, 6> s, tau;  // [j][k][i]: ∂²s_i/∂x_j∂x_k, ∂²τ_i/∂x_j∂x_k
+  };
+  SecondOrder second_order(const IVec6& x, const LohnerSet& set, const Vec6<double>& centre,
+                           const Vec3<Interval>& s_at_centre, const control::Reference<DualInterval>& ref_d,
+                           const Vec3<Interval>& s_range) const {
+    SecondOrder h;
+    h.at_centre = along_directions(points(centre), ref_d, s_at_centre);
+    h.at_centre_basis = along_basis(points(centre), set, ref_d, s_at_centre);
+    control::Reference<Dual2> ref_d2;
+    for (int i = 0; i < 3; ++i) {
+      ref_d2.q[i] = Dual2(ref_d.q[i], DualInterval(0.0));
+      ref_d2.qd[i] = Dual2(ref_d.qd[i], DualInterval(0.0));
+      ref_d2.qdd[i] = Dual2(ref_d.qdd[i], DualInterval(0.0));
+    }
+    for (Eigen::Index j = 0; j < 6; ++j)
+      for (Eigen::Index k = j; k < 6; ++k) {  // symmetric: the law is C² wherever the part is bounded
+        Vec6<Dual2> x2;
+        for (Eigen::Index i = 0; i < 6; ++i)
+          x2[i] = Dual2(DualInterval(x[i], Interval(i == j ? 1.0 : 0.0)), DualInterval(Interval(i == k ? 1.0 : 0.0)));
+        const control::ControlOutput<Dual2> o =
+            control_on<Dual2>(loop_, nominal_dual2_, x2, ref_d2, SlidingRange{&s_range});
+        const auto uj = static_cast<std::size_t>(j), uk = static_cast<std::size_t>(k);
+        for (int i = 0; i < 3; ++i) {
+          h.s[uj][uk][i] = h.s[uk][uj][i] = o.s[i].d.d;
+          h.tau[uj][uk][i] = h.tau[uk][uj][i] = o.tau[i].d.d;
+        }
+      }
+    return h;
+  }
+
+  // The derivatives of s and τ along a direction a over the set x̂ + A r + G g narrowed to their centred form
+  // ∂_a v(x̂) + Σ_k (Σ_j a_j ∂²v/∂x_j∂x_k over the box)·(x − x̂)_k (the segment from x̂ lies in the set), for
+  // the axes (d) and A's columns (d_basis). The box's value loses the dependencies of the fuzzy λ's quotient
+  // (eq. 4) in proportion to the set's width, and the sample Jacobian multiplies that by the layer's gain K/φ.
+  // Where the box straddles a kink (sat's edge, a clamp) the second derivative's part is the whole line
+  // (common/dual.hpp) and the box's value stands.
+  static void narrow_derivatives(std::array<control::ControlOutput<DualInterval>, 6>& d,
+                                 std::vector<control::ControlOutput<DualInterval>>& d_basis, const SecondOrder& h,
+                                 const LohnerSet& set) {
+    using Hessian = std::array<std::array<Vec3<Interval>, 6>, 6>;
+    const auto centred_derivative = [&set](Interval v, const Hessian& hess, const Vec6<double>& a, int i) {
+      std::array<Interval, 6> row;  // Σ_j a_j ∂²v_i/∂x_j∂x_k
+      for (std::size_t k = 0; k < 6; ++k) {
+        row[k] = Interval(0.0);
+        for (std::size_t j = 0; j < 6; ++j)
+          if (a[static_cast<Eigen::Index>(j)] != 0.0) row[k] += hess[j][k][i] * point(a[static_cast<Eigen::Index>(j)]);
+      }
+      const auto add = [&](const Eigen::MatrixXd& directions, Eigen::Index m, const Interval& coordinate) {
+        Interval g(0.0);
+        for (std::size_t k = 0; k < 6; ++k) g += row[k] * point(directions(static_cast<Eigen::Index>(k), m));
+        v += g * coordinate;
+      };
+      for (Eigen::Index m = 0; m < set.r.size(); ++m) add(set.basis, m, set.r[m]);
+      for (Eigen::Index m = 0; m < set.generators.cols(); ++m) add(set.generators, m, Interval(-1.0, 1.0));
+      return v;
+    };
+    const auto narrow = [](Interval& into, const Interval& v) {
+      if (std::isfinite(v.lower()) && std::isfinite(v.upper())) into = meet(into, v);
+    };
+    const auto narrow_along = [&](control::ControlOutput<DualInterval>& o,
+                                  const control::ControlOutput<DualInterval>& at_c, const Vec6<double>& a) {
+      for (int i = 0; i < 3; ++i) {
+        narrow(o.s[i].d, centred_derivative(at_c.s[i].d, h.s, a, i));
+        narrow(o.tau[i].d, centred_derivative(at_c.tau[i].d, h.tau, a, i));
+      }
+    };
+    for (std::size_t j = 0; j < 6; ++j)
+      narrow_along(d[j], h.at_centre[j], Vec6<double>::Unit(static_cast<Eigen::Index>(j)));
+    for (std::size_t m = 0; m < d_basis.size(); ++m)
+      narrow_along(d_basis[m], h.at_centre_basis[m], set.basis.col(static_cast<Eigen::Index>(m)).head<6>());
+  }
+
+  // The law over the box x with its derivative along `direction`, sw(s) seeing s within `s_range`.
+  control::ControlOutput<DualInterval> along_direction(const IVec6& x, const control::Reference<DualInterval>& ref_d,
+                                                       const Vec3<Interval>& s_range,
+                                                       const Vec6<double>& direction) const {
+    return control_on<DualInterval>(loop_, nominal_dual_, with_direction(x, points(direction)), ref_d,
+                                    SlidingRange{&s_range});
+  }
+  // … along each state axis.
   std::array<control::ControlOutput<DualInterval>, 6> along_directions(const IVec6& x,
                                                                        const control::Reference<DualInterval>& ref_d,
                                                                        const Vec3<Interval>& s_range) const {
     std::array<control::ControlOutput<DualInterval>, 6> d;
-    for (int j = 0; j < 6; ++j) {
-      IVec6 e = IVec6::Constant(Interval(0.0));
-      e[j] = Interval(1.0);
-      d[static_cast<std::size_t>(j)] =
-          control_on<DualInterval>(loop_, nominal_dual_, with_direction(x, e), ref_d, SlidingRange{&s_range});
-    }
+    for (Eigen::Index j = 0; j < 6; ++j)
+      d[static_cast<std::size_t>(j)] = along_direction(x, ref_d, s_range, Vec6<double>::Unit(j));
+    return d;
+  }
+  // … along each column of the set's basis A (a set without parameter coordinates).
+  std::vector<control::ControlOutput<DualInterval>> along_basis(const IVec6& x, const LohnerSet& set,
+                                                                const control::Reference<DualInterval>& ref_d,
+                                                                const Vec3<Interval>& s_range) const {
+    std::vector<control::ControlOutput<DualInterval>> d;
+    for (Eigen::Index m = 0; m < set.basis.cols(); ++m)
+      d.push_back(along_direction(x, ref_d, s_range, set.basis.col(m).head<6>()));
     return d;
   }
 
@@ -371,12 +489,19 @@ class Stepper {
   }
 
   // The set's outputs of joint i narrowed to their enclosures over the pieces (both hold them).
-  static void narrow_by_pieces(ControlOverSet& c, int i, const JointOutputs& p) {
+  static void narrow_by_pieces(ControlOverSet& c, int i, const JointOutputs& p, const LohnerSet& set) {
     c.out.s[i] = meet(c.out.s[i], p.s);
     c.out.tau[i] = meet(c.out.tau[i], p.tau);
     for (std::size_t j = 0; j < 6; ++j) {
       c.tau_along[j][i].v = meet(c.tau_along[j][i].v, p.tau);
       c.tau_along[j][i].d = meet(c.tau_along[j][i].d, p.dtau[j]);
+    }
+    for (std::size_t m = 0; m < c.tau_along_basis.size(); ++m) {
+      Interval g(0.0);
+      for (std::size_t k = 0; k < 6; ++k)
+        g += p.dtau[k] * point(set.basis(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(m)));
+      c.tau_along_basis[m][i].v = meet(c.tau_along_basis[m][i].v, p.tau);
+      c.tau_along_basis[m][i].d = meet(c.tau_along_basis[m][i].d, g);
     }
   }
 
@@ -413,6 +538,8 @@ class Stepper {
     r.jacobian = order == kPointJacobianOrder
                      ? sample_jacobian<kPointJacobianOrder>(at, bx, plant_.box_dual_point_series, cut_order)
                      : sample_jacobian<kJacobianOrder>(at, bx, plant_.box_dual_series, cut_order);
+    if (order == kJacobianOrder && !at.tau_along_basis.empty())
+      r.along_basis = sample_jacobian_along_basis(at, bx, set, r.jacobian, cut_order);
     return r;
   }
   IVec6 image_of(const LohnerSet& point_set, double t, const Interval& h,
@@ -441,6 +568,7 @@ class Stepper {
     Vec3<Interval> f_span;
     ForceSeries<Interval, kStateOrder> force;
     std::optional<std::array<Vec3<DualInterval>, 6>> tau_along;  // τ's derivative over the set (control_over)
+    std::vector<Vec3<DualInterval>> tau_along_basis;             // … along A's columns (ControlOverSet)
   };
 
   StepAt step_at(const LohnerSet& set, const ControlOverSet& over_set, double t, const Interval& h,
@@ -450,6 +578,7 @@ class Stepper {
     a.ref = traj_.at<Interval>(t);
     a.tau_set = over_set.out.tau;
     if (over_set.has_along) a.tau_along = over_set.tau_along;
+    a.tau_along_basis = over_set.tau_along_basis;
     a.x = state_box(set);
     a.h = h;
     a.t0 = point(t);
@@ -465,8 +594,17 @@ class Stepper {
     const IVec6 y = centre_image(set, at);
     const IVec6 bx = set_apriori(at);
     const bool point_set = o_.parameter_deviation == 0 && !disturbed_ && largest_width(at.x) < kCentredFrom;
+    // J A along A's columns where the controller's derivative along them is known (ControlOverSet); J itself
+    // only where the step needs it besides (the parameters' columns, the zonotope part's J G).
+    const bool along_basis = !point_set && !at.tau_along_basis.empty();
+    const bool whole_j = !along_basis || disturbed_;  // without a zonotope part, J A alone; J's δ columns for it
     const IMatX jac = point_set ? sample_jacobian<kPointJacobianOrder>(at, bx, plant_.box_dual_point_series)
-                                : sample_jacobian<kJacobianOrder>(at, bx, plant_.box_dual_series);
+                      : whole_j || dimension() > 6
+                          ? sample_jacobian<kJacobianOrder>(at, bx, plant_.box_dual_series, 0, whole_j)
+                          : IMatX();
+    std::optional<IMatX> ja;
+    if (along_basis) ja = sample_jacobian_along_basis(at, bx, set, jac);
+    const IMatX& jac_step = whole_j ? jac : IMatX();
     const int n = dimension();
     IVecX image = IVecX::Constant(n, Interval(0.0));  // δ maps to itself: the centre's δ = 0 to 0
     for (int i = 0; i < 6; ++i) image[i] = y[i];
@@ -475,9 +613,9 @@ class Stepper {
       const IVec6 effect = disturbance_effect(at, bx);
       IVecX added = IVecX::Constant(n, Interval(0.0));
       for (int i = 0; i < 6; ++i) added[i] = effect[i];
-      next = lohner_step(set, image, jac, added, kMaxGenerators, qr_fallbacks);
+      next = lohner_step(set, image, jac_step, added, kMaxGenerators, qr_fallbacks, ja ? &*ja : nullptr);
     } else {
-      next = lohner_step(set, image, jac, qr_fallbacks);
+      next = lohner_step(set, image, jac_step, qr_fallbacks, ja ? &*ja : nullptr);
     }
     for (int k = 6; k < n; ++k)  // δ is constant: its own box bounds it
       next.box[k] = boost::numeric::intersect(next.box[k], Interval(-o_.parameter_deviation, o_.parameter_deviation));
@@ -532,10 +670,11 @@ class Stepper {
   }
 
   // The Jacobian of the undisturbed sample map over the set: a column per direction of (x, δ).
-  // The series' order N; the parameters' columns (a parameter box) at kJacobianOrder only.
+  // The series' order N; the parameters' columns (a parameter box) at kJacobianOrder only; without
+  // `state_columns` only those (the state's left zero: for J A's parameter share, never for a step's J).
   template <int N>
   IMatX sample_jacobian(const StepAt& at, const IVec6& bx, const model::Model<DerivativeSeriesOf<N>>& state_series,
-                        int cut_order = 0) const {
+                        int cut_order = 0, bool state_columns = true) const {
     const int n = dimension();
     IMatX jac = IMatX::Constant(n, n, Interval(0.0));
     const control::Reference<DualInterval> ref_d = constant_direction(at.ref);
@@ -554,7 +693,7 @@ class Stepper {
       return flow_step<DualInterval, N>(series, with_direction(at.x, direction), with_direction(bx, *cb), tau_d,
                                         force_d, at.h, cut_order);
     };
-    for (int j = 0; j < 6; ++j) {
+    for (int j = 0; j < (state_columns ? 6 : 0); ++j) {
       IVec6 e = IVec6::Constant(Interval(0.0));
       e[j] = Interval(1.0);
       const Vec3<DualInterval> tau_d =
@@ -576,6 +715,40 @@ class Stepper {
       throw std::logic_error("sample_jacobian: a parameter box needs the parameters' columns");
     }
     return jac;
+  }
+
+  // J A of the undisturbed sample map over the set, a column per column a of A, along its state part a_x: the
+  // flow's variational equation along a_x with the controller's derivative along it (ControlOverSet::
+  // tau_along_basis; the controller does not see the parameters), which the product J·A of intervals would
+  // wrap; plus Σ_k a_δk (J's column of parameter k), the parameters' share (D_a = D_{a_x} + D_{a_δ}).
+  IMatX sample_jacobian_along_basis(const StepAt& at, const IVec6& bx, const LohnerSet& set, const IMatX& jac,
+                                    int cut_order = 0) const {
+    const Eigen::Index n = dimension();
+    IMatX ja = IMatX::Constant(n, n, Interval(0.0));
+    const Vec3<DualInterval> f_span_d = with_direction(at.f_span, zero3());
+    const ForceSeries<DualInterval, kJacobianOrder> force_d{without_direction<kJacobianOrder>(at.force.start),
+                                                            without_direction<kJacobianOrder>(at.force.span)};
+    for (Eigen::Index m = 0; m < n; ++m) {
+      const Vec6<double> a = set.basis.col(m).head<6>();
+      const IVec6 direction = points(a);
+      const Vec3<DualInterval> tau_d =
+          at.chain ? at.tau_along_basis[static_cast<std::size_t>(m)] : with_direction(at.tau_set, zero3());
+      const auto variational = [&](const IVec6& d) {
+        return derivative_part(plant_rhs<DualInterval>(plant_.box_dual, with_direction(bx, d), tau_d, f_span_d));
+      };
+      const std::optional<IVec6> cb = picard_enclosure(direction, at.h, variational);
+      if (!cb) throw StepFailure{"the a-priori enclosure of the flow's derivative along the set's basis did not close"};
+      const DVec6 col =
+          flow_step<DualInterval, kJacobianOrder>(plant_.box_dual_series, with_direction(at.x, direction),
+                                                  with_direction(bx, *cb), tau_d, force_d, at.h, cut_order);
+      for (int i = 0; i < 6; ++i) ja(i, m) = col[i].d;
+      for (Eigen::Index k = 6; k < n; ++k) {  // δ_k is a constant coordinate: its row is its own
+        const Interval a_k = point(set.basis(k, m));
+        for (int i = 0; i < 6; ++i) ja(i, m) += jac(i, k) * a_k;
+        ja(k, m) = a_k;
+      }
+    }
+    return ja;
   }
 
   // f_ext's series in time from t0 (zero without a known signal).
@@ -603,6 +776,7 @@ class Stepper {
   PlantModels plant_;
   model::Model<Interval> nominal_;
   model::Model<DualInterval> nominal_dual_;
+  model::Model<Dual2> nominal_dual2_;
   control::Trajectory traj_;
   std::optional<control::Disturbance> signal_;
   bool continuous_law_ = true;
@@ -719,9 +893,19 @@ SampleMapJacobian sample_map_jacobian(const LoopSpec& loop, const EnclosureOptio
   centre.head(6) = box.centre;
   radius.head(6).setConstant(box.radius);
   radius.tail(dim - 6).setConstant(options.parameter_deviation);
+  LohnerSet set = lohner_start(centre, radius);
+  if (box.basis) {  // centre + A r: the box of the set, rounded outward
+    if (!(box.basis->transpose() * *box.basis).isApprox(Eigen::Matrix<double, 6, 6>::Identity(), 1e-12))
+      throw std::invalid_argument("sample_map_jacobian: the basis must be orthogonal");
+    set.basis.topLeftCorner(6, 6) = *box.basis;
+    for (int i = 0; i < 6; ++i) {
+      Interval b = point(box.centre[i]);
+      for (int m = 0; m < 6; ++m) b += point((*box.basis)(i, m)) * set.r[m];
+      set.box[i] = b;
+    }
+  }
   try {
-    return stepper.jacobian_over(lohner_start(centre, radius), box.t, sample_span(loop, box.t), order,
-                                 through_controller, cut_order);
+    return stepper.jacobian_over(set, box.t, sample_span(loop, box.t), order, through_controller, cut_order);
   } catch (const StepFailure& f) {
     throw std::runtime_error("sample_map_jacobian: " + f.what);
   }

@@ -16,6 +16,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SE = "enclose/sampled_enclosure.cpp"
 PF = "enclose/plant_flow.hpp"
+DU = "common/dual.hpp"
 
 # name, what it breaks, file, text, replacement
 ENCLOSE_BUGS = [
@@ -31,7 +32,8 @@ ENCLOSE_BUGS = [
     ("picard_half_span", "the Picard image over [0, h/2] instead of [0, h]", PF,
      "const Interval span(0.0, h.upper());", "const Interval span(0.0, h.upper() / 2);"),
     ("jacobian_apriori_is_start", "J's remainder over the start direction, not its a-priori enclosure", SE,
-     "with_direction(bx, *cb), tau_d,", "with_direction(bx, direction), tau_d,"),
+     "with_direction(at.x, direction), with_direction(bx, *cb), tau_d,",
+     "with_direction(at.x, direction), with_direction(bx, direction), tau_d,"),
     ("held_form_centre_torque", "the held-torque form's centre image at the centre's torque, J held", SE,
      "const Vec3<Interval> tau_c = at.chain ? control_on<Interval>(loop_, nominal_, c, at.ref).tau : at.tau_set;",
      "const Vec3<Interval> tau_c = control_on<Interval>(loop_, nominal_, c, at.ref).tau;"),
@@ -51,6 +53,15 @@ ENCLOSE_BUGS = [
     ("centre_apriori_without_signal", "the centre's a-priori box computed without the disturbance signal", SE,
      "return plant_rhs<Interval>(plant_.centre, b, tau_c, at.f_span); };",
      "return plant_rhs<Interval>(plant_.centre, b, tau_c, zero3()); };"),
+    ("second_derivative_bounded_at_kinks", "a second derivative bounded where the set straddles a kink", DU,
+     "  x.d.d = Interval::whole();", "  (void)0;"),
+    ("centred_derivative_without_hessian", "the law's derivative over a set taken as its value at the centre", SE,
+     "        v += g * coordinate;", "        (void)g, (void)coordinate;"),
+    ("basis_column_axis_torque", "J A's column m with the controller's derivative along axis m, not A's column", SE,
+     "at.chain ? at.tau_along_basis[static_cast<std::size_t>(m)] : with_direction(at.tau_set, zero3());",
+     "at.chain ? (*at.tau_along)[static_cast<std::size_t>(m % 6)] : with_direction(at.tau_set, zero3());"),
+    ("basis_parameter_share_dropped", "J A's columns without the parameters' share", SE,
+     "for (int i = 0; i < 6; ++i) ja(i, m) += jac(i, k) * a_k;", "(void)jac;"),
 ]
 
 

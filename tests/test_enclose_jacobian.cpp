@@ -6,6 +6,8 @@
 // derivative, J without the parameters' columns; each misses.
 #include <catch2/catch.hpp>
 
+#include <Eigen/QR>
+
 #include "common/rng.hpp"
 #include "enclose/sample_map.hpp"
 #include "enclose/study_loop.hpp"
@@ -104,8 +106,8 @@ struct JacobianForm {
 
 BoxCheck check_box(const LoopSpec& loop, const EnclosureOptions& o, double t, const Vec6<double>& centre, double radius,
                    const JacobianForm& form, std::uint64_t seed) {
-  const SampleMapJacobian jm =
-      sample_map_jacobian(loop, o, {t, centre, radius}, form.order, form.through_controller, form.cut_order);
+  const SampleMapJacobian jm = sample_map_jacobian(loop, o, {t, centre, radius, std::nullopt}, form.order,
+                                                   form.through_controller, form.cut_order);
   const int columns = form.parameter_columns ? static_cast<int>(jm.jacobian.cols()) : 6;
   // The held form holds one torque of its enclosure over the box, the same for both points.
   std::optional<Vec3<Interval>> held;
@@ -164,8 +166,8 @@ TEST_CASE("Sample map: J at order 2 and at order 3 meet in every entry (both hol
   const EnclosureOptions o = options_for("constant");
   for (const auto& [t, x] : states_of(loop, kSamples))
     for (const bool through : {true, false}) {
-      const IMatX j2 = sample_map_jacobian(loop, o, {t, x, 1e-5}, 2, through).jacobian;
-      const IMatX j3 = sample_map_jacobian(loop, o, {t, x, 1e-5}, 3, through).jacobian;
+      const IMatX j2 = sample_map_jacobian(loop, o, {t, x, 1e-5, std::nullopt}, 2, through).jacobian;
+      const IMatX j3 = sample_map_jacobian(loop, o, {t, x, 1e-5, std::nullopt}, 3, through).jacobian;
       int apart = 0;
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j) apart += boost::numeric::overlap(j2(i, j), j3(i, j)) ? 0 : 1;
@@ -189,7 +191,8 @@ TEST_CASE("Sample map: with a parameter box, J's columns of m1, m2, m3, Iz hold 
     without_columns = std::max(without_columns, check_box(loop, o, t, x, 1e-7, {3, true, 0, false}, seed).miss);
   }
   CHECK(without_columns > 1.0);  // the negative control, measured 3.9: the deviations' effect is outside J_x (y − z)
-  CHECK_THROWS_AS(sample_map_jacobian(loop, o, {0.0, Vec6<double>::Zero(), 1e-7}, 2, true), std::invalid_argument);
+  CHECK_THROWS_AS(sample_map_jacobian(loop, o, {0.0, Vec6<double>::Zero(), 1e-7, std::nullopt}, 2, true),
+                  std::invalid_argument);
 }
 
 TEST_CASE("Sample map: a J without its remainder or without the controller's derivative misses the map's change",
@@ -217,10 +220,118 @@ TEST_CASE("Sample map: a J without its remainder or without the controller's der
   CHECK(held > 1.0);  // measured: 4.2 times the difference
 }
 
+namespace {
+
+using Basis = Eigen::Matrix<double, 6, 6>;
+
+// A seeded random orthogonal basis (the Q of a random matrix), as Lohner's sets carry.
+Basis random_basis(Rng& rng) {
+  Basis m;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) m(i, j) = rng.uniform(-1.0, 1.0);
+  const Eigen::HouseholderQR<Basis> qr(m);
+  return qr.householderQ() * Basis::Identity();
+}
+
+// The state where the simulated output v_i(x) = s_1 or e_1 crosses `level` between two samples (linear
+// between them): a set centred there straddles that kink of the law (sat's edge, the fuzzy input's clamp).
+std::pair<double, Vec6<double>> crossing(const LoopSpec& loop, bool of_s, double level) {
+  sim::IntegratorConfig in;
+  in.method = sim::Method::Rk4;
+  in.sample_time = loop.sample_time;
+  sim::Scenario sc = loop.scenario;
+  sc.duration = 0.5;
+  const sim::SimulationResult run = sim::run_scenario(loop.plant, loop.controller, sc, in, loop.torque_limit);
+  REQUIRE(run.ok());
+  const auto v = [&](std::size_t k) { return std::abs(of_s ? run.series[k].s[0] : run.series[k].e[0]) - level; };
+  for (std::size_t k = 1; k < run.series.size(); ++k)
+    if (v(k - 1) > 0 && v(k) <= 0) {
+      const double theta = v(k - 1) / (v(k - 1) - v(k));
+      Vec6<double> a, b;
+      a << run.series[k - 1].q, run.series[k - 1].qd;
+      b << run.series[k].q, run.series[k].qd;
+      return {run.series[k - 1].t, a + theta * (b - a)};  // the sample's time: the reference is the earlier one's
+    }
+  FAIL("no crossing of " << level << " in the first 0.5 s");
+  return {};
+}
+
+// Φ(y) − Φ(z) against (J A)·(r_y − r_z) for random pairs of the set centre + A r, r ∈ [−radius, radius]⁶ (the
+// largest miss relative to the difference; 0: every component meets), and against J·(y − z) too.
+struct BasisCheck {
+  double miss_along = 0.0, miss_product = 0.0;
+  bool has_along = false;
+};
+BasisCheck check_basis(const LoopSpec& loop, const EnclosureOptions& o, double t, const Vec6<double>& centre,
+                       double radius, const Basis& basis, int cut_order, std::uint64_t seed) {
+  const SampleMapJacobian jm = sample_map_jacobian(loop, o, {t, centre, radius, basis}, 3, true, cut_order);
+  BasisCheck c;
+  c.has_along = jm.along_basis.rows() == jm.jacobian.cols() && jm.along_basis.cols() == jm.jacobian.cols();
+  Rng rng(seed);
+  const int columns = static_cast<int>(jm.jacobian.cols());
+  for (int p = 0; p < kPairs; ++p) {
+    PointOfBox ry = random_point(rng, Vec6<double>::Zero(), radius, o.parameter_deviation);
+    PointOfBox rz = random_point(rng, Vec6<double>::Zero(), radius, o.parameter_deviation);
+    if (p % 2 == 1)  // corners, where the set reaches furthest across a kink
+      for (int m = 0; m < 6; ++m) {
+        ry.x[m] = ry.x[m] >= 0 ? radius : -radius;
+        rz.x[m] = -ry.x[m];
+      }
+    const PointOfBox y{centre + basis * ry.x, ry.delta}, z{centre + basis * rz.x, rz.delta};
+    const IVec6 iy = sample_map_image(loop, o, t, y.x, y.delta);
+    const IVec6 iz = sample_map_image(loop, o, t, z.x, z.delta);
+    if (c.has_along) c.miss_along = std::max(c.miss_along, largest_miss(iy, iz, jm.along_basis, ry, rz, columns));
+    c.miss_product = std::max(c.miss_product, largest_miss(iy, iz, jm.jacobian, y, z, columns));
+  }
+  return c;
+}
+
+}  // namespace
+
+// The sets of a wide run carry a rotated basis A, and the step takes J A along A's columns (the controller's
+// derivative along each, its second derivatives in centred form) besides the product J·A: both must hold the
+// map's change, also on sets that straddle sat(s_1/φ_1)'s edge or the clamp of the fuzzy input e_1/e_universe,
+// where the law's first derivative jumps and no second derivative bounds it.
+TEST_CASE("Sample map: J A along a rotated basis holds the map's change, across the layer's edge and the fuzzy clamp",
+          "[enclose][jacobian]") {
+  const LoopSpec loop = jacobian_loop("constant");
+  const EnclosureOptions o = options_for("constant");
+  std::vector<std::pair<double, Vec6<double>>> at = states_of(loop, kSamples);
+  at.push_back(crossing(loop, true, loop.controller.switching.phi[0]));      // s_1 at the layer's edge
+  at.push_back(crossing(loop, false, loop.controller.fuzzy.e_universe[0]));  // e_1 at the clamp
+  std::uint64_t case_index = 300;
+  double cut = 0.0;
+  for (const auto& [t, x] : at)
+    for (const double radius : {1e-6, 1e-5, 1e-4}) {
+      const std::uint64_t seed = derive_seed(kSeed, case_index++);
+      Rng rng(seed);
+      const Basis basis = random_basis(rng);
+      INFO("t = " << t << " radius " << radius << " seed " << seed);
+      const BasisCheck c = check_basis(loop, o, t, x, radius, basis, 0, seed);
+      CHECK(c.has_along);
+      CHECK(c.miss_along == 0.0);
+      CHECK(c.miss_product == 0.0);
+      if (radius == 1e-5) cut = std::max(cut, check_basis(loop, o, t, x, radius, basis, 1, seed).miss_along);
+    }
+  CHECK(cut > 1e-3);  // negative control: J A's series cut at order 1 without its remainder misses
+  // With a parameter box A's columns of m1, m2, m3, Iz are the parameters' own (δ is a coordinate of the set):
+  // J A's columns there are J's parameter columns, its state columns see no parameter.
+  const EnclosureOptions with_parameters = options_for("constant", 1e-6);
+  for (const auto& [t, x] : states_of(loop, kSamples)) {
+    const std::uint64_t seed = derive_seed(kSeed, case_index++);
+    Rng rng(seed);
+    INFO("parameter box, t = " << t << " seed " << seed);
+    const BasisCheck c = check_basis(loop, with_parameters, t, x, 1e-6, random_basis(rng), 0, seed);
+    CHECK(c.has_along);
+    CHECK(c.miss_along == 0.0);
+    CHECK(c.miss_product == 0.0);
+  }
+}
+
 TEST_CASE("Sample map: an order out of range or a bounded disturbance is refused", "[enclose][jacobian]") {
   const LoopSpec loop = jacobian_loop("constant");
   EnclosureOptions o = options_for("constant");
-  const SampleMapBox box{0.0, Vec6<double>::Zero(), 1e-7};
+  const SampleMapBox box{0.0, Vec6<double>::Zero(), 1e-7, std::nullopt};
   CHECK_THROWS_AS(sample_map_jacobian(loop, o, box, 4, true), std::invalid_argument);
   CHECK_THROWS_AS(sample_map_jacobian(loop, o, box, 1, true), std::invalid_argument);
   o.force = EnclosureOptions::Force::Bound;

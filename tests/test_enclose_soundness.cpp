@@ -384,3 +384,16 @@ TEST_CASE("1000 simulations from the initial box stay inside the enclosure of th
   // The corners of the box half of the time: where the enclosure is tightest against the runs.
   CHECK(misses_from_box(loop, enc, r, 1000, 1000, 20, true).first <= kReferenceTolerance);
 }
+
+// The widest initial box whose enclosure reaches the end (the law's derivatives in centred form and along the
+// set's basis: enclose/README.md): through joint 1's and joint 3's layer entries (0.2 s, 2.05 s).
+TEST_CASE("Simulations from the ±1e-4 initial box stay inside the enclosure of the whole constant run",
+          "[enclose][long]") {
+  const LoopSpec loop = loop_of("constant", 5.0);
+  const double r = 1e-4;
+  const EnclosureResult enc = box_enclosure(loop, r);
+  REQUIRE(enc.complete);
+  const auto [miss, output_miss] = misses_from_box(loop, enc, r, 1001, 200, 20, true);
+  CHECK(miss <= kReferenceTolerance);
+  CHECK(output_miss <= kReferenceTolerance);
+}
