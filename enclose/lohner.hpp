@@ -28,8 +28,9 @@ LohnerSet lohner_start(const Eigen::VectorXd& centre, const Eigen::VectorXd& rad
 
 // The next set from x_{k+1} ∈ y + J (x_k − x̂_k) for x_k in `set` (y and J enclosures). `qr_fallbacks` counts
 // the steps whose Q failed its inverse check (then A = I: the plain box form, still sound).
-// `ja`, when given, is another enclosure of J A (evaluated along A's columns): the two are intersected; an
-// empty `jac` (0×0) takes `ja` alone.
+// `ja`, when given, is another enclosure of J A (evaluated along A's columns): the two are intersected (both
+// hold M̄ A, M̄ the mean of the map's Jacobian over the segment from x̂, since each holds J(z) A for every z of
+// the set); an empty `jac` (0×0) takes `ja` alone.
 LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks,
                       const IMatX* ja = nullptr);
 

@@ -44,7 +44,7 @@ constexpr double kPiecesFrom = 1e-3;  // below this width in every state compone
 constexpr Eigen::Index kMaxGenerators = 60;
 
 using DVec6 = Vec6<DualInterval>;
-using Dual2 = Dual<DualInterval>;  // second derivatives of the law (narrow_derivatives_centred)
+using Dual2 = Dual<DualInterval>;  // second derivatives of the law (Stepper::second_order)
 using StateSeries = Taylor<Interval, kStateOrder>;
 template <int N>
 using DerivativeSeriesOf = Taylor<DualInterval, N>;
@@ -192,9 +192,10 @@ struct ControlOverSet {
   control::ControlOutput<Interval> out;
   std::array<Vec3<DualInterval>, 6> tau_along;
   bool has_along = false;
-  // τ's derivative along each column of the set's basis A, evaluated along it (sets without a parameter box):
-  // the interval product (∂τ/∂x)·A would lose that sat'(s/φ) multiplies one number per column, ∂s/∂r_m, which
-  // is small along a sliding surface the set is thin across; the product adds |sat'| |∂s/∂x_k| |A_km| instead.
+  // τ's derivative along each column of the set's basis A (its state part), evaluated along it, for sets wider
+  // than kCentredFrom: the interval product (∂τ/∂x)·A would lose that sat'(s/φ) multiplies one number per
+  // column, ∂s/∂r_m, small along a sliding surface the set is thin across; the product adds |sat'| |∂s/∂x_k|
+  // |A_km| instead.
   std::vector<Vec3<DualInterval>> tau_along_basis;
 };
 
@@ -447,7 +448,7 @@ class Stepper {
       d[static_cast<std::size_t>(j)] = along_direction(x, ref_d, s_range, Vec6<double>::Unit(j));
     return d;
   }
-  // … along each column of the set's basis A (a set without parameter coordinates).
+  // … along each column of the set's basis A (its state part: the law does not see the parameters).
   std::vector<control::ControlOutput<DualInterval>> along_basis(const IVec6& x, const LohnerSet& set,
                                                                 const control::Reference<DualInterval>& ref_d,
                                                                 const Vec3<Interval>& s_range) const {
