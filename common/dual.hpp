@@ -163,7 +163,7 @@ struct is_interval<Dual<T>> : std::false_type {};
 
 // Dual numbers over an enclosure type are enclosures too: the branch helpers take the branch the whole set
 // agrees on, else the hull of both. Where the two branches meet, the value is continuous but the
-// derivative part jumps, hence jump_hull for it. The tie rules follow the double code (smax picks a on
+// derivative part jumps, hence kink_hull for it. The tie rules follow the double code (smax picks a on
 // a == b, smin picks a on a == b, abs picks +x at 0) so that the enclosure contains what it computes.
 template <class T>
 struct is_enclosure<Dual<T>> : is_enclosure<T> {};
@@ -175,19 +175,31 @@ template <class T>
 Dual<T> jump_hull(const Dual<T>& a, const Dual<T>& b) {
   return {jump_hull(a.v, b.v), jump_hull(a.d, b.d)};
 }
+// The derivative part over a set that straddles a kink (the value continuous, the derivative jumping): the
+// hull of both sides' derivatives. A derivative part that is itself a dual carries a second derivative
+// (Dual<Dual<Interval>>: x.d.d the mixed one), which the jumping first derivative leaves unbounded (a Dirac):
+// the whole line, so that a centred form of the first derivative built on it says nothing instead of
+// something false.
+template <class T>
+T kink_hull(const T& a, const T& b) {
+  return jump_hull(a, b);
+}
+inline Dual<Interval> kink_hull(const Dual<Interval>& a, const Dual<Interval>& b) {
+  return {jump_hull(a.v, b.v), Interval::whole()};
+}
 template <class T>
 Dual<T> enclosure_max(const Dual<T>& a, const Dual<T>& b) {
   const Interval ra = value_range(a), rb = value_range(b);
   if (ra.lower() >= rb.upper()) return a;
   if (rb.lower() > ra.upper()) return b;
-  return {smax(a.v, b.v), jump_hull(a.d, b.d)};
+  return {smax(a.v, b.v), kink_hull(a.d, b.d)};
 }
 template <class T>
 Dual<T> enclosure_min(const Dual<T>& a, const Dual<T>& b) {
   const Interval ra = value_range(a), rb = value_range(b);
   if (ra.upper() <= rb.lower()) return a;
   if (rb.upper() < ra.lower()) return b;
-  return {smin(a.v, b.v), jump_hull(a.d, b.d)};
+  return {smin(a.v, b.v), kink_hull(a.d, b.d)};
 }
 template <class T>
 Dual<T> enclosure_square(const Dual<T>& a) {
@@ -198,7 +210,7 @@ Dual<T> enclosure_abs(const Dual<T>& a) {
   const Interval r = value_range(a);
   if (r.lower() >= 0) return a;
   if (r.upper() < 0) return -a;
-  return {sabs(a.v), jump_hull(a.d, T(-a.d))};
+  return {sabs(a.v), kink_hull(a.d, T(-a.d))};
 }
 // A value known to lie in h: the value part narrowed, the derivative part unchanged.
 template <class T>
@@ -212,39 +224,6 @@ Dual<T> enclosure_sign(const Dual<T>& a) {
   return {sign_of(a.v), T(0.0)};
 }
 
-// A dual of duals carries second derivatives: x.v.v the value, x.v.d and x.d.v the derivatives along two
-// directions, x.d.d the mixed second one. Where a set straddles a branch the first derivative jumps, so the
-// second has no bound there (a Dirac): its part is then the whole line, and a centred form of the first
-// derivative built on it says nothing instead of something false.
-inline Dual<Dual<Interval>> with_unbounded_second(Dual<Dual<Interval>> x) {
-  x.d.d = Interval::whole();
-  return x;
-}
-inline Dual<Dual<Interval>> enclosure_max(const Dual<Dual<Interval>>& a, const Dual<Dual<Interval>>& b) {
-  const Interval ra = value_range(a), rb = value_range(b);
-  if (ra.lower() >= rb.upper()) return a;
-  if (rb.lower() > ra.upper()) return b;
-  return with_unbounded_second({smax(a.v, b.v), jump_hull(a.d, b.d)});
-}
-inline Dual<Dual<Interval>> enclosure_min(const Dual<Dual<Interval>>& a, const Dual<Dual<Interval>>& b) {
-  const Interval ra = value_range(a), rb = value_range(b);
-  if (ra.upper() <= rb.lower()) return a;
-  if (rb.upper() < ra.lower()) return b;
-  return with_unbounded_second({smin(a.v, b.v), jump_hull(a.d, b.d)});
-}
-inline Dual<Dual<Interval>> enclosure_abs(const Dual<Dual<Interval>>& a) {
-  const Interval r = value_range(a);
-  if (r.lower() >= 0) return a;
-  if (r.upper() < 0) return -a;
-  return with_unbounded_second({sabs(a.v), jump_hull(a.d, Dual<Interval>(-a.d))});
-}
-// sign jumps at 0, so no derivative of it is bounded over a set that straddles 0.
-inline Dual<Dual<Interval>> enclosure_sign(const Dual<Dual<Interval>>& a) {
-  if (!boost::numeric::zero_in(value_range(a)))
-    return {Dual<Interval>(sign_of(a.v.v), Interval(0.0)), Dual<Interval>(0.0)};
-  const Interval whole = Interval::whole();
-  return {Dual<Interval>(Interval(-1.0, 1.0), whole), Dual<Interval>(whole, whole)};
-}
 }  // namespace afsmc
 
 namespace Eigen {

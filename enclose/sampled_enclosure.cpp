@@ -326,13 +326,12 @@ class Stepper {
     const auto s_of = [](const control::ControlOutput<DualInterval>& o) { return o.s; };
     const auto tau_of = [](const control::ControlOutput<DualInterval>& o) { return o.tau; };
     Vec3<Interval> s_set = c.out.s;
-    s_set = within(s_set, centred(at_centre.s, along(s_set), s_of, set));
+    std::array<control::ControlOutput<DualInterval>, 6> ds = along(s_set);
+    s_set = within(s_set, centred(at_centre.s, ds, s_of, set));
     // Second order and along the basis where the law is smooth away from its kinks (not sign).
-    const bool refined = continuous_law_;
     std::optional<SecondOrder> second;
-    if (refined) {  // s again, its derivatives in centred form and along A's columns
+    if (continuous_law_) {  // s again, its derivatives (which do not see s_set) in centred form, along A's columns
       second = second_order(x, set, centre, at_centre.s, ref_d, s_set);
-      std::array<control::ControlOutput<DualInterval>, 6> ds = along(s_set);
       std::vector<control::ControlOutput<DualInterval>> ds_basis = along_basis(x, set, ref_d, s_set);
       narrow_derivatives(ds, ds_basis, *second, set);
       s_set = within(s_set, centred(at_centre.s, ds, s_of, set, &ds_basis));
@@ -340,12 +339,12 @@ class Stepper {
     c.out = control_on<Interval>(loop_, nominal_, x, ref, SlidingRange{&s_set});
     std::array<control::ControlOutput<DualInterval>, 6> d = along(s_set);
     std::vector<control::ControlOutput<DualInterval>> d_basis;
-    if (refined) {  // the second derivatives hold for s within the narrower s_set
+    if (second) {  // the second derivatives hold for s within the narrower s_set
       d_basis = along_basis(x, set, ref_d, s_set);
       narrow_derivatives(d, d_basis, *second, set);
     }
     c.out.s = s_set;
-    c.out.tau = within(c.out.tau, centred(at_centre.tau, d, tau_of, set, refined ? &d_basis : nullptr));
+    c.out.tau = within(c.out.tau, centred(at_centre.tau, d, tau_of, set, second ? &d_basis : nullptr));
     for (std::size_t j = 0; j < 6; ++j) c.tau_along[j] = d[j].tau;
     for (const control::ControlOutput<DualInterval>& o : d_basis) c.tau_along_basis.push_back(o.tau);
     c.has_along = true;
