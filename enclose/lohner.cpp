@@ -110,13 +110,7 @@ LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, lo
   next.centre.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) next.centre[i] = median(y[i]);
   if (jac.size() == 0 && ja_along == nullptr) throw std::invalid_argument("lohner_step: neither J nor J A");
-  IMatX ja = jac.size() == 0 ? *ja_along : product(jac, lift(set.basis));
-  if (ja_along != nullptr && jac.size() != 0)
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (Eigen::Index j = 0; j < n; ++j) {
-        const Interval both = boost::numeric::intersect(ja(i, j), (*ja_along)(i, j));
-        if (!boost::numeric::empty(both)) ja(i, j) = both;  // sound enclosures cannot miss: fail wide
-      }
+  const IMatX ja = ja_along != nullptr ? *ja_along : product(jac, lift(set.basis));
   next.basis = qr_basis(ja, set.r);
   IMatX q_inv;
   if (!inverse_enclosure(next.basis, q_inv)) {
@@ -178,11 +172,17 @@ IVecX generator_hull(const Eigen::MatrixXd& g) {
 }  // namespace
 
 LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, const IVecX& added,
-                      Eigen::Index max_generators, long* qr_fallbacks, const IMatX* ja) {
-  const Eigen::Index n = y.size(), m = set.generators.cols();
+                      Eigen::Index max_generators, long* qr_fallbacks) {
   // J G g ⊆ mid(J G) g + rad(J G) [−1, 1]: every point matrix J0 of J has J0 G in the interval product J G.
-  const IMatX jg = product(jac, lift(set.generators));
-  Eigen::MatrixXd g(n, m + n);
+  return zonotope_step(set, y, product(jac, lift(set.basis)), product(jac, lift(set.generators)),
+                       Eigen::MatrixXd(y.size(), 0), added, max_generators, qr_fallbacks);
+}
+
+LohnerSet zonotope_step(const LohnerSet& set, const IVecX& y, const IMatX& ja, const IMatX& jg,
+                        const Eigen::MatrixXd& inputs, const IVecX& added, Eigen::Index max_generators,
+                        long* qr_fallbacks) {
+  const Eigen::Index n = y.size(), m = set.generators.cols(), p = inputs.cols();
+  Eigen::MatrixXd g(n, m + p + n);
   IVecX y_shifted = y;
   for (Eigen::Index i = 0; i < n; ++i) {
     Interval spread(0.0);
@@ -196,9 +196,10 @@ LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, co
     spread +=
         Interval(std::max((Interval(added[i].upper()) - mid).upper(), (mid - Interval(added[i].lower())).upper()));
     y_shifted[i] += exact(mid);
-    for (Eigen::Index k = 0; k < n; ++k) g(i, m + k) = i == k ? spread.upper() : 0.0;
+    for (Eigen::Index k = 0; k < p; ++k) g(i, m + k) = inputs(i, k);
+    for (Eigen::Index k = 0; k < n; ++k) g(i, m + p + k) = i == k ? spread.upper() : 0.0;
   }
-  LohnerSet next = lohner_step(set, y_shifted, jac, qr_fallbacks, ja);
+  LohnerSet next = lohner_step(set, y_shifted, IMatX(), qr_fallbacks, &ja);
   next.generators = reduce_generators(g, max_generators);
   const IVecX hull = generator_hull(next.generators);
   for (Eigen::Index i = 0; i < n; ++i) next.box[i] += hull[i];

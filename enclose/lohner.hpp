@@ -28,9 +28,8 @@ LohnerSet lohner_start(const Eigen::VectorXd& centre, const Eigen::VectorXd& rad
 
 // The next set from x_{k+1} ∈ y + J (x_k − x̂_k) for x_k in `set` (y and J enclosures). `qr_fallbacks` counts
 // the steps whose Q failed its inverse check (then A = I: the plain box form, still sound).
-// `ja`, when given, is another enclosure of J A (evaluated along A's columns): the two are intersected (both
-// hold M̄ A, M̄ the mean of the map's Jacobian over the segment from x̂, since each holds J(z) A for every z of
-// the set); an empty `jac` (0×0) takes `ja` alone.
+// `ja`, when given, is J A itself (an enclosure of M̄ A, M̄ the mean of the map's Jacobian over the segment from
+// x̂: the factored form of enclose/sampled_enclosure.cpp), and `jac` is not used (it may be empty).
 LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks,
                       const IMatX* ja = nullptr);
 
@@ -38,7 +37,13 @@ LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, lo
 // [mid(J G_k), diag(ρ + rad a)] with ρ the radius of J G_k [−1, 1] around mid(J G_k) g, mid(a) added to y, and
 // the least generators (Girard's ‖·‖₁ − ‖·‖∞) joined into one box while there are more than `max_generators`.
 LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, const IVecX& added,
-                      Eigen::Index max_generators, long* qr_fallbacks, const IMatX* ja = nullptr);
+                      Eigen::Index max_generators, long* qr_fallbacks);
+
+// The same with J A and J G given (enclosures of M̄ A and M̄ G, n × n and n × m), and `inputs`, point generators
+// of what else the step adds besides `added`: G_{k+1} = [mid(J G), inputs, diag(ρ + rad a)].
+LohnerSet zonotope_step(const LohnerSet& set, const IVecX& y, const IMatX& ja, const IMatX& jg,
+                        const Eigen::MatrixXd& inputs, const IVecX& added, Eigen::Index max_generators,
+                        long* qr_fallbacks);
 
 // An enclosure of Q⁻¹ for a point matrix Q that is orthogonal in floating point (B = Qᵀ, E = I − BQ, and
 // ‖Q⁻¹ − B‖∞ ≤ ‖E‖‖B‖/(1 − ‖E‖)); false when ‖E‖∞ ≥ ½.

@@ -24,9 +24,15 @@ struct SampleMapBox {
 struct SampleMapJacobian {
   IMatX jacobian;              // ∂x_{k+1}/∂(x_k, δ): 6 rows, 6 + (4 with a parameter box) columns
   Vec3<Interval> torque_over;  // τ over the box: what the held-torque form holds
-  // J A evaluated along the set's basis (order 3, a set wider than the point runs'; empty otherwise): the
-  // step intersects it with the product J·A, so Φ(y) − Φ(z) ∈ (J A)·(r_y − r_z) must hold for it alone.
-  IMatX along_basis;
+  // The step's factored form on a set wider than the point runs' (order 3, through the controller): with
+  // x = x̂ + A r, Φ(x) − Φ(x̂) ∈ ja r + inputs [−1, 1]³ + input_box, so for y, z of the set
+  // Φ(y) − Φ(z) ∈ ja (r_y − r_z) + 2 (inputs [−1, 1]³ + input_box).
+  struct Factored {
+    IMatX ja;                // J_x A + J_τ mid(∂τ/∂x A) (rows and columns of (x, δ))
+    Eigen::MatrixXd inputs;  // the law's spread over the set along J_τ's columns (n × 3)
+    IVecX input_box;
+  };
+  std::optional<Factored> factored;
 };
 
 // J at the series order `order` (2, or 3; 3 with a parameter box), through the controller's derivative or with

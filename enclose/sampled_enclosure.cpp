@@ -506,21 +506,23 @@ class Stepper {
   }
 
   // x_{k+1} from x_k = set over [t, t + h]; throws StepFailure. Two forms of the same map: through the
-  // controller's derivative (tight while the controller is smooth over the set), or with the torque held at
-  // its enclosure over the set (no controller derivative: better where the set straddles a kink of sat or of
-  // the torque limit, whose derivative enclosure is the hull of both sides). The tighter result is kept.
+  // controller's derivative (tight while the controller is smooth over the set; on sets wider than kCentredFrom
+  // in factored form, factored_step), or with the torque held at its enclosure over the set (no controller
+  // derivative: better where the set straddles a kink of sat or of the torque limit, whose derivative
+  // enclosure is the hull of both sides). The tighter result is kept.
   LohnerSet step(const LohnerSet& set, const ControlOverSet& over_set, double t, const Interval& h,
                  long* qr_fallbacks) const {
-    if (!continuous_law_) return step_form(set, over_set, t, h, false, qr_fallbacks);
+    if (!continuous_law_) return step_form(set, over_set, t, h, Form::Held, qr_fallbacks);
+    const Form through = over_set.tau_along_basis.empty() ? Form::Chain : Form::Factored;
     std::optional<LohnerSet> a;
     try {
-      a = step_form(set, over_set, t, h, true, qr_fallbacks);
+      a = step_form(set, over_set, t, h, through, qr_fallbacks);
       if (spread(a->box, set.box) <= 1.05) return *a;
     } catch (const StepFailure&) {
       // the other form may still close
     }
     try {
-      LohnerSet b = step_form(set, over_set, t, h, false, qr_fallbacks);
+      LohnerSet b = step_form(set, over_set, t, h, Form::Held, qr_fallbacks);
       if (!a || spread(b.box, set.box) < spread(a->box, set.box)) return b;
     } catch (const StepFailure&) {
       if (!a) throw;
@@ -538,8 +540,10 @@ class Stepper {
     r.jacobian = order == kPointJacobianOrder
                      ? sample_jacobian<kPointJacobianOrder>(at, bx, plant_.box_dual_point_series, cut_order)
                      : sample_jacobian<kJacobianOrder>(at, bx, plant_.box_dual_series, cut_order);
-    if (order == kJacobianOrder && !at.tau_along_basis.empty())
-      r.along_basis = sample_jacobian_along_basis(at, bx, set, r.jacobian, cut_order);
+    if (order == kJacobianOrder && at.chain && !at.tau_along_basis.empty()) {
+      FactoredMap f = factored_map(set, at, bx, cut_order);
+      r.factored = SampleMapJacobian::Factored{std::move(f.ja), std::move(f.inputs), std::move(f.input_box)};
+    }
     return r;
   }
   IVec6 image_of(const LohnerSet& point_set, double t, const Interval& h,
@@ -550,6 +554,10 @@ class Stepper {
   }
 
  private:
+  // The step's forms of the map (step): through the controller's derivative, the same with the law's spread
+  // over the set kept as generators along the torque's columns (factored_step), with the torque held.
+  enum class Form { Chain, Factored, Held };
+
   // The mean over the state's components of width(next_i) / width(prev_i): 1 when every width is kept.
   static double spread(const IVecX& next, const IVecX& prev) {
     double s = 0.0;
@@ -588,38 +596,126 @@ class Stepper {
     return a;
   }
 
-  LohnerSet step_form(const LohnerSet& set, const ControlOverSet& over_set, double t, const Interval& h,
-                      bool through_controller, long* qr_fallbacks) const {
-    const StepAt at = step_at(set, over_set, t, h, through_controller);
+  LohnerSet step_form(const LohnerSet& set, const ControlOverSet& over_set, double t, const Interval& h, Form form,
+                      long* qr_fallbacks) const {
+    const StepAt at = step_at(set, over_set, t, h, form != Form::Held);
     const IVec6 y = centre_image(set, at);
     const IVec6 bx = set_apriori(at);
     const bool point_set = o_.parameter_deviation == 0 && !disturbed_ && largest_width(at.x) < kCentredFrom;
-    // J A along A's columns where the controller's derivative along them is known (ControlOverSet); J itself
-    // only where the step needs it besides (the parameters' columns, the zonotope part's J G).
-    const bool along_basis = !point_set && !at.tau_along_basis.empty();
-    const bool whole_j = !along_basis || disturbed_;  // without a zonotope part, J A alone; J's δ columns for it
-    const IMatX jac = point_set ? sample_jacobian<kPointJacobianOrder>(at, bx, plant_.box_dual_point_series)
-                      : whole_j || dimension() > 6
-                          ? sample_jacobian<kJacobianOrder>(at, bx, plant_.box_dual_series, 0, whole_j)
-                          : IMatX();
-    std::optional<IMatX> ja;
-    if (along_basis) ja = sample_jacobian_along_basis(at, bx, set, jac);
-    const IMatX& jac_step = whole_j ? jac : IMatX();
+    const bool zonotope = disturbed_ || set.generators.cols() > 0;
     const int n = dimension();
     IVecX image = IVecX::Constant(n, Interval(0.0));  // δ maps to itself: the centre's δ = 0 to 0
     for (int i = 0; i < 6; ++i) image[i] = y[i];
-    LohnerSet next;
+    IVecX added = IVecX::Constant(n, Interval(0.0));
     if (disturbed_) {  // the input's effect kept apart from r, as generators (lohner.hpp)
       const IVec6 effect = disturbance_effect(at, bx);
-      IVecX added = IVecX::Constant(n, Interval(0.0));
       for (int i = 0; i < 6; ++i) added[i] = effect[i];
-      next = lohner_step(set, image, jac_step, added, kMaxGenerators, qr_fallbacks, ja ? &*ja : nullptr);
+    }
+    LohnerSet next;
+    if (form == Form::Factored) {
+      next = factored_step(set, image, at, bx, added, qr_fallbacks);
     } else {
-      next = lohner_step(set, image, jac_step, qr_fallbacks, ja ? &*ja : nullptr);
+      const IMatX jac = point_set ? sample_jacobian<kPointJacobianOrder>(at, bx, plant_.box_dual_point_series)
+                                  : sample_jacobian<kJacobianOrder>(at, bx, plant_.box_dual_series);
+      next = zonotope ? lohner_step(set, image, jac, added, kMaxGenerators, qr_fallbacks)
+                      : lohner_step(set, image, jac, qr_fallbacks);
     }
     for (int k = 6; k < n; ++k)  // δ is constant: its own box bounds it
       next.box[k] = boost::numeric::intersect(next.box[k], Interval(-o_.parameter_deviation, o_.parameter_deviation));
     return next;
+  }
+
+  // The sample map's derivative over the set in factored form: J = J_x + J_τ ∂τ/∂x (J_x, J_τ the flow's
+  // derivatives with the torque held at its enclosure over the set and along it), so J A = J_x A + J_τ T and
+  // J G = J_x G + J_τ T_G with T = ∂τ/∂x A (along A's columns) and T_G = ∂τ/∂x G over the set. The law's spread
+  // over the set, T − mid(T) (the hull of sat' across the layer's edge, the fuzzy λ's curvature), reaches the
+  // state only through J_τ: it is kept as 3 generators along J_τ's columns instead of being wrapped into r by
+  // the interval product, which keeps the 1 and the K Ts/(M φ) of a set crossing the layer's edge apart.
+  // Sound: for z in the set J(z) A = J_x(z) A + J_τ(z) (mid(T) + Δ(z)) with |Δ(z)| ≤ rad(T), so the mean M̄ A r
+  // over the segment from x̂ lies in ja r + J_τ [−D, D], D = rad(T) |r| + rad(T_G) 1 (the zonotope being convex).
+  struct FactoredMap {
+    IMatX ja, jg;            // J_x A + J_τ mid(T) (n × n), J_x G + J_τ mid(T_G) (n × m)
+    Eigen::MatrixXd inputs;  // mid(J_τ) diag(D) (n × 3)
+    IVecX input_box;         // ±(rad(J_τ) D + the rounding of inputs)
+  };
+  FactoredMap factored_map(const LohnerSet& set, const StepAt& at, const IVec6& bx, int cut_order = 0) const {
+    const Eigen::Index n = dimension(), mg = set.generators.cols();
+    StepAt held = at;
+    held.chain = false;
+    const IMatX jx = sample_jacobian<kJacobianOrder>(held, bx, plant_.box_dual_series, cut_order);
+    const IMatX jt = torque_jacobian(at, bx, cut_order);  // n × 3
+    const auto radius = [](const Interval& v, double mid) {
+      return std::max((Interval(v.upper()) - mid).upper(), (mid - Interval(v.lower())).upper());
+    };
+    Eigen::Matrix<double, 3, Eigen::Dynamic> t_mid(3, n), tg_mid(3, mg);
+    Vec3<Interval> spread = zero3();  // D
+    for (int i = 0; i < 3; ++i) {
+      for (Eigen::Index m = 0; m < n; ++m) {
+        const Interval v = at.tau_along_basis[static_cast<std::size_t>(m)][i].d;
+        t_mid(i, m) = median(v);
+        spread[i] += Interval(radius(v, t_mid(i, m))) * Interval(boost::numeric::norm(set.r[m]));
+      }
+      for (Eigen::Index c = 0; c < mg; ++c) {
+        Interval v(0.0);
+        for (std::size_t j = 0; j < 6; ++j)
+          v += (*at.tau_along)[j][i].d * point(set.generators(static_cast<Eigen::Index>(j), c));
+        tg_mid(i, c) = median(v);
+        spread[i] += Interval(radius(v, tg_mid(i, c)));
+      }
+    }
+    FactoredMap f{IMatX(n, n), IMatX(n, mg), Eigen::MatrixXd(n, 3), IVecX(n)};
+    for (Eigen::Index r = 0; r < n; ++r) {
+      for (Eigen::Index m = 0; m < n; ++m) {  // J_x A: J_x's δ columns carry the parameters' share
+        Interval v(0.0);
+        for (Eigen::Index k = 0; k < n; ++k) v += jx(r, k) * point(set.basis(k, m));
+        for (int i = 0; i < 3; ++i) v += jt(r, i) * point(t_mid(i, m));
+        f.ja(r, m) = v;
+      }
+      for (Eigen::Index c = 0; c < mg; ++c) {
+        Interval v(0.0);
+        for (Eigen::Index k = 0; k < n; ++k) v += jx(r, k) * point(set.generators(k, c));
+        for (int i = 0; i < 3; ++i) v += jt(r, i) * point(tg_mid(i, c));
+        f.jg(r, c) = v;
+      }
+      Interval box(0.0);
+      for (int i = 0; i < 3; ++i) {
+        const Interval v = jt(r, i) * Interval(spread[i].upper());
+        f.inputs(r, i) = median(v);
+        box += Interval(radius(v, f.inputs(r, i)));
+      }
+      f.input_box[r] = Interval(-box.upper(), box.upper());
+    }
+    return f;
+  }
+  LohnerSet factored_step(const LohnerSet& set, const IVecX& image, const StepAt& at, const IVec6& bx, IVecX added,
+                          long* qr_fallbacks) const {
+    const FactoredMap f = factored_map(set, at, bx);
+    for (Eigen::Index r = 0; r < added.size(); ++r) added[r] += f.input_box[r];
+    return zonotope_step(set, image, f.ja, f.jg, f.inputs, added, kMaxGenerators, qr_fallbacks);
+  }
+
+  // ∂Φ/∂τ over the set: the flow's derivative along each torque component (n × 3, the δ rows zero).
+  IMatX torque_jacobian(const StepAt& at, const IVec6& bx, int cut_order) const {
+    const Eigen::Index n = dimension();
+    IMatX jt = IMatX::Constant(n, 3, Interval(0.0));
+    const Vec3<DualInterval> f_span_d = with_direction(at.f_span, zero3());
+    const ForceSeries<DualInterval, kJacobianOrder> force_d{without_direction<kJacobianOrder>(at.force.start),
+                                                            without_direction<kJacobianOrder>(at.force.span)};
+    const IVec6 none = IVec6::Constant(Interval(0.0));
+    for (int i = 0; i < 3; ++i) {
+      Vec3<Interval> e = zero3();
+      e[i] = Interval(1.0);
+      const Vec3<DualInterval> tau_d = with_direction(at.tau_set, e);
+      const auto variational = [&](const IVec6& d) {
+        return derivative_part(plant_rhs<DualInterval>(plant_.box_dual, with_direction(bx, d), tau_d, f_span_d));
+      };
+      const std::optional<IVec6> cb = picard_enclosure(none, at.h, variational);
+      if (!cb) throw StepFailure{"the a-priori enclosure of the flow's derivative along the torque did not close"};
+      const DVec6 col = flow_step<DualInterval, kJacobianOrder>(
+          plant_.box_dual_series, with_direction(at.x, none), with_direction(bx, *cb), tau_d, force_d, at.h, cut_order);
+      for (int r = 0; r < 6; ++r) jt(r, i) = col[r].d;
+    }
+    return jt;
   }
 
   // The centre's image under the undisturbed sample map, at the centre's parameters (δ = 0).
@@ -670,11 +766,10 @@ class Stepper {
   }
 
   // The Jacobian of the undisturbed sample map over the set: a column per direction of (x, δ).
-  // The series' order N; the parameters' columns (a parameter box) at kJacobianOrder only; without
-  // `state_columns` only those (the state's left zero: for J A's parameter share, never for a step's J).
+  // The series' order N; the parameters' columns (a parameter box) at kJacobianOrder only.
   template <int N>
   IMatX sample_jacobian(const StepAt& at, const IVec6& bx, const model::Model<DerivativeSeriesOf<N>>& state_series,
-                        int cut_order = 0, bool state_columns = true) const {
+                        int cut_order = 0) const {
     const int n = dimension();
     IMatX jac = IMatX::Constant(n, n, Interval(0.0));
     const control::Reference<DualInterval> ref_d = constant_direction(at.ref);
@@ -693,7 +788,7 @@ class Stepper {
       return flow_step<DualInterval, N>(series, with_direction(at.x, direction), with_direction(bx, *cb), tau_d,
                                         force_d, at.h, cut_order);
     };
-    for (int j = 0; j < (state_columns ? 6 : 0); ++j) {
+    for (int j = 0; j < 6; ++j) {
       IVec6 e = IVec6::Constant(Interval(0.0));
       e[j] = Interval(1.0);
       const Vec3<DualInterval> tau_d =
@@ -715,40 +810,6 @@ class Stepper {
       throw std::logic_error("sample_jacobian: a parameter box needs the parameters' columns");
     }
     return jac;
-  }
-
-  // J A of the undisturbed sample map over the set, a column per column a of A, along its state part a_x: the
-  // flow's variational equation along a_x with the controller's derivative along it (ControlOverSet::
-  // tau_along_basis; the controller does not see the parameters), which the product J·A of intervals would
-  // wrap; plus Σ_k a_δk (J's column of parameter k), the parameters' share (D_a = D_{a_x} + D_{a_δ}).
-  IMatX sample_jacobian_along_basis(const StepAt& at, const IVec6& bx, const LohnerSet& set, const IMatX& jac,
-                                    int cut_order = 0) const {
-    const Eigen::Index n = dimension();
-    IMatX ja = IMatX::Constant(n, n, Interval(0.0));
-    const Vec3<DualInterval> f_span_d = with_direction(at.f_span, zero3());
-    const ForceSeries<DualInterval, kJacobianOrder> force_d{without_direction<kJacobianOrder>(at.force.start),
-                                                            without_direction<kJacobianOrder>(at.force.span)};
-    for (Eigen::Index m = 0; m < n; ++m) {
-      const Vec6<double> a = set.basis.col(m).head<6>();
-      const IVec6 direction = points(a);
-      const Vec3<DualInterval> tau_d =
-          at.chain ? at.tau_along_basis[static_cast<std::size_t>(m)] : with_direction(at.tau_set, zero3());
-      const auto variational = [&](const IVec6& d) {
-        return derivative_part(plant_rhs<DualInterval>(plant_.box_dual, with_direction(bx, d), tau_d, f_span_d));
-      };
-      const std::optional<IVec6> cb = picard_enclosure(direction, at.h, variational);
-      if (!cb) throw StepFailure{"the a-priori enclosure of the flow's derivative along the set's basis did not close"};
-      const DVec6 col =
-          flow_step<DualInterval, kJacobianOrder>(plant_.box_dual_series, with_direction(at.x, direction),
-                                                  with_direction(bx, *cb), tau_d, force_d, at.h, cut_order);
-      for (int i = 0; i < 6; ++i) ja(i, m) = col[i].d;
-      for (Eigen::Index k = 6; k < n; ++k) {  // δ_k is a constant coordinate: its row is its own
-        const Interval a_k = point(set.basis(k, m));
-        for (int i = 0; i < 6; ++i) ja(i, m) += jac(i, k) * a_k;
-        ja(k, m) = a_k;
-      }
-    }
-    return ja;
   }
 
   // f_ext's series in time from t0 (zero without a known signal).

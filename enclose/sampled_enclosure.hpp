@@ -10,7 +10,9 @@
 // disturbance + G_k g, a zonotope part that takes δ_k without wrapping it into r_k: lohner.hpp), mapped in
 // mean-value form x̂ + J (x − x̂), J the interval Jacobian of the whole sample map over the set (the flow's
 // variational equation and the controller's derivative, both from Dual<Interval>: no derivative typed),
-// and A_{k+1} from a QR factorisation of mid(J A_k), so that the loop's own contraction keeps the widths.
+// and A_{k+1} from a QR factorisation of mid(J A_k), so that the loop's own contraction keeps the widths. On
+// sets wider than a point run's, J = J_x + J_τ ∂τ/∂x is taken factored: the controller's spread over the set
+// enters the zonotope part along the torque's columns J_τ instead of being wrapped into r.
 //
 // What the enclosure covers (its scope): the plant model of the study with m1, m2, m3, Iz constant anywhere in
 // ×(1 ± parameter_deviation) — coordinates of the set, carried from sample to sample, so parameters that vary

@@ -57,11 +57,17 @@ ENCLOSE_BUGS = [
      "return {jump_hull(a.v, b.v), Interval::whole()};", "return {jump_hull(a.v, b.v), jump_hull(a.d, b.d)};"),
     ("centred_derivative_without_hessian", "the law's derivative over a set taken as its value at the centre", SE,
      "        v += g * coordinate;", "        (void)g, (void)coordinate;"),
-    ("basis_column_axis_torque", "J A's column m with the controller's derivative along axis m, not A's column", SE,
-     "at.chain ? at.tau_along_basis[static_cast<std::size_t>(m)] : with_direction(at.tau_set, zero3());",
-     "at.chain ? (*at.tau_along)[static_cast<std::size_t>(m % 6)] : with_direction(at.tau_set, zero3());"),
-    ("basis_parameter_share_dropped", "J A's columns without the parameters' share", SE,
-     "for (int i = 0; i < 6; ++i) ja(i, m) += jac(i, k) * a_k;", "(void)jac;"),
+    ("basis_column_axis_torque", "the factored J A's law column m from the derivative along axis m, not A's column", SE,
+     "const Interval v = at.tau_along_basis[static_cast<std::size_t>(m)][i].d;",
+     "const Interval v = (*at.tau_along)[static_cast<std::size_t>(m % 6)][i].d;"),
+    ("basis_parameter_share_dropped", "the factored J A's J_x A without the parameters' share", SE,
+     "for (Eigen::Index k = 0; k < n; ++k) v += jx(r, k) * point(set.basis(k, m));",
+     "for (Eigen::Index k = 0; k < 6; ++k) v += jx(r, k) * point(set.basis(k, m));"),
+    ("factored_spread_dropped", "the factored J A without the law's spread over the set (T taken as its midpoint)", SE,
+     "spread[i] += Interval(radius(v, t_mid(i, m))) * Interval(boost::numeric::norm(set.r[m]));",
+     "spread[i] += Interval(0.0) * Interval(boost::numeric::norm(set.r[m]));"),
+    ("factored_generator_spread_dropped", "the factored J G without the law's spread along the zonotope part", SE,
+     "spread[i] += Interval(radius(v, tg_mid(i, c)));", "spread[i] += Interval(0.0);"),
 ]
 
 

@@ -211,6 +211,19 @@ TEST_CASE("1000 runs driven by random signals within the bound stay inside the e
   CHECK(largest_miss(loop, enc, test_signals(kBound, 1000, 990), 2 * kTicks) <= kInclusionTolerance);
 }
 
+// At a hundredth of the bound the enclosure reaches the end of the run: across joint 3's layer edge at ≈ 2.1 s
+// it takes the law's spread over the set as generators along the torque's columns (the factored form of
+// enclose/sampled_enclosure.cpp), where the interval product stopped it at 2.227 s (docs/robustness.md).
+TEST_CASE("Runs driven by signals within a hundredth of the bound stay inside its enclosure of the whole run",
+          "[enclose][long]") {
+  const LoopSpec loop = inclusion_loop(5.0);
+  const Vec3<double> w = kBound / 100;
+  const EnclosureResult enc = inclusion_enclosure(loop, w);
+  INFO(enc.failure);
+  REQUIRE(enc.complete);
+  CHECK(largest_miss(loop, enc, test_signals(w, 20261225, 10), kTicks) <= kInclusionTolerance);
+}
+
 namespace {
 
 // The hull of the runs of `signals` at every sample (an inner estimate of the reachable set) against the

@@ -70,8 +70,9 @@ PointOfBox random_point(Rng& rng, const Vec6<double>& centre, double radius, dou
 
 // How far Φ(y) − Φ(z) lies outside J·(y − z), component by component, relative to the difference's size
 // (0: the two enclosures meet in every component). `columns` of J used: 6, or 10 with the parameters'.
+// `slack` (per component, ≥ 0) widens J·(y − z) by ±slack: the factored form's generators.
 double largest_miss(const IVec6& image_y, const IVec6& image_z, const IMatX& jac, const PointOfBox& y,
-                    const PointOfBox& z, int columns) {
+                    const PointOfBox& z, int columns, const Vec6<double>& slack = Vec6<double>::Zero()) {
   // y − z, enclosed. The deviations are those asked for; the plant's m_k (1 + δ_k) is rounded, which moves the
   // map by ~1e-16 δ_k ∂Φ/∂δ_k, far below its images' widths.
   IVecX step(columns);
@@ -79,7 +80,7 @@ double largest_miss(const IVec6& image_y, const IVec6& image_z, const IMatX& jac
   for (int j = 6; j < columns; ++j) step[j] = Interval(y.delta[j - 6]) - Interval(z.delta[j - 6]);
   double miss = 0.0;
   for (int i = 0; i < 6; ++i) {
-    Interval predicted(0.0);
+    Interval predicted(-slack[i], slack[i]);
     for (int j = 0; j < columns; ++j) predicted += jac(i, j) * step[j];
     const Interval actual = image_y[i] - image_z[i];
     const double gap = std::max(actual.lower() - predicted.upper(), predicted.lower() - actual.upper());
@@ -256,17 +257,25 @@ std::pair<double, Vec6<double>> crossing(const LoopSpec& loop, bool of_s, double
   return {};
 }
 
-// Φ(y) − Φ(z) against (J A)·(r_y − r_z) for random pairs of the set centre + A r, r ∈ [−radius, radius]⁶ (the
-// largest miss relative to the difference; 0: every component meets), and against J·(y − z) too.
+// Φ(y) − Φ(z) against the step's factored form, ja (r_y − r_z) + 2 (inputs [−1, 1]³ + input_box), for random
+// pairs of the set centre + A r, r ∈ [−radius, radius]⁶ (the largest miss relative to the difference; 0:
+// every component meets), and against J·(y − z) too.
 struct BasisCheck {
-  double miss_along = 0.0, miss_product = 0.0;
-  bool has_along = false;
+  double miss_factored = 0.0, miss_product = 0.0;
+  bool has_factored = false;
 };
 BasisCheck check_basis(const LoopSpec& loop, const EnclosureOptions& o, double t, const Vec6<double>& centre,
                        double radius, const Basis& basis, int cut_order, std::uint64_t seed) {
   const SampleMapJacobian jm = sample_map_jacobian(loop, o, {t, centre, radius, basis}, 3, true, cut_order);
   BasisCheck c;
-  c.has_along = jm.along_basis.rows() == jm.jacobian.cols() && jm.along_basis.cols() == jm.jacobian.cols();
+  c.has_factored = jm.factored.has_value();
+  Vec6<double> slack = Vec6<double>::Zero();
+  if (c.has_factored)
+    for (int i = 0; i < 6; ++i) {
+      Interval g(boost::numeric::norm(jm.factored->input_box[i]));
+      for (int k = 0; k < 3; ++k) g += Interval(std::abs(jm.factored->inputs(i, k)));
+      slack[i] = (Interval(2.0) * g).upper();
+    }
   Rng rng(seed);
   const int columns = static_cast<int>(jm.jacobian.cols());
   for (int p = 0; p < kPairs; ++p) {
@@ -280,7 +289,8 @@ BasisCheck check_basis(const LoopSpec& loop, const EnclosureOptions& o, double t
     const PointOfBox y{centre + basis * ry.x, ry.delta}, z{centre + basis * rz.x, rz.delta};
     const IVec6 iy = sample_map_image(loop, o, t, y.x, y.delta);
     const IVec6 iz = sample_map_image(loop, o, t, z.x, z.delta);
-    if (c.has_along) c.miss_along = std::max(c.miss_along, largest_miss(iy, iz, jm.along_basis, ry, rz, columns));
+    if (c.has_factored)
+      c.miss_factored = std::max(c.miss_factored, largest_miss(iy, iz, jm.factored->ja, ry, rz, columns, slack));
     c.miss_product = std::max(c.miss_product, largest_miss(iy, iz, jm.jacobian, y, z, columns));
   }
   return c;
@@ -288,12 +298,14 @@ BasisCheck check_basis(const LoopSpec& loop, const EnclosureOptions& o, double t
 
 }  // namespace
 
-// The sets of a wide run carry a rotated basis A, and the step takes J A along A's columns (the controller's
-// derivative along each, its second derivatives in centred form) besides the product J·A: both must hold the
-// map's change, also on sets that straddle sat(s_1/φ_1)'s edge or the clamp of the fuzzy input e_1/e_universe,
-// where the law's first derivative jumps and no second derivative bounds it.
-TEST_CASE("Sample map: J A along a rotated basis holds the map's change, across the layer's edge and the fuzzy clamp",
-          "[enclose][jacobian]") {
+// The sets of a wide run carry a rotated basis A, and the step takes J A in factored form, J_x A + J_τ T with
+// T = ∂τ/∂x A along A's columns (its second derivatives in centred form) and T's spread as generators along
+// J_τ: that, and J, must hold the map's change, also on sets that straddle sat(s_1/φ_1)'s edge or the clamp of
+// the fuzzy input e_1/e_universe, where the law's first derivative jumps and no second derivative bounds it.
+TEST_CASE(
+    "Sample map: the factored J A on a rotated basis holds the map's change, across the layer's edge and the "
+    "fuzzy clamp",
+    "[enclose][jacobian]") {
   const LoopSpec loop = jacobian_loop("constant");
   const EnclosureOptions o = options_for("constant");
   std::vector<std::pair<double, Vec6<double>>> at = states_of(loop, kSamples);
@@ -308,10 +320,10 @@ TEST_CASE("Sample map: J A along a rotated basis holds the map's change, across 
       const Basis basis = random_basis(rng);
       INFO("t = " << t << " radius " << radius << " seed " << seed);
       const BasisCheck c = check_basis(loop, o, t, x, radius, basis, 0, seed);
-      CHECK(c.has_along);
-      CHECK(c.miss_along == 0.0);
+      CHECK(c.has_factored);
+      CHECK(c.miss_factored == 0.0);
       CHECK(c.miss_product == 0.0);
-      if (radius == 1e-5) cut = std::max(cut, check_basis(loop, o, t, x, radius, basis, 1, seed).miss_along);
+      if (radius == 1e-5) cut = std::max(cut, check_basis(loop, o, t, x, radius, basis, 1, seed).miss_factored);
     }
   CHECK(cut > 1e-3);  // negative control: J A's series cut at order 1 without its remainder misses
   // With a parameter box A's columns of m1, m2, m3, Iz are the parameters' own (δ is a coordinate of the set):
@@ -322,8 +334,8 @@ TEST_CASE("Sample map: J A along a rotated basis holds the map's change, across 
     Rng rng(seed);
     INFO("parameter box, t = " << t << " seed " << seed);
     const BasisCheck c = check_basis(loop, with_parameters, t, x, 1e-6, random_basis(rng), 0, seed);
-    CHECK(c.has_along);
-    CHECK(c.miss_along == 0.0);
+    CHECK(c.has_factored);
+    CHECK(c.miss_factored == 0.0);
     CHECK(c.miss_product == 0.0);
   }
 }
