@@ -6,6 +6,7 @@
 // containment cannot do (their radius, about 10⁻¹², hides J).
 #include <optional>
 
+#include "control/controller.hpp"
 #include "enclose/lohner.hpp"
 #include "enclose/sampled_enclosure.hpp"
 
@@ -41,6 +42,22 @@ struct SampleMapJacobian {
 // bounded disturbance (the map is then set-valued), std::runtime_error where the step itself would stop.
 SampleMapJacobian sample_map_jacobian(const LoopSpec& loop, const EnclosureOptions& options, const SampleMapBox& box,
                                       int order, bool through_controller, int cut_order = 0);
+
+// A set centre + A r + G g of the state (no parameter box) at t: r ∈ [−r_radius, r_radius], g ∈ [−1, 1]^m.
+struct SampleMapSet {
+  double t = 0.0;
+  Vec6<double> centre = Vec6<double>::Zero();
+  Eigen::Matrix<double, 6, 6> basis = Eigen::Matrix<double, 6, 6>::Identity();
+  Vec6<double> r_radius = Vec6<double>::Zero();
+  Eigen::MatrixXd generators = Eigen::MatrixXd::Zero(6, 0);
+};
+
+// The controller's enclosure over that set as the step takes it (control_over: the centred forms and, under a
+// bounded disturbance, the joints' outputs over pieces of the set's box): its s and τ must hold the law at every
+// point of the set. Allowed under a bounded disturbance (the controller does not see it); throws
+// std::invalid_argument with a parameter box, std::runtime_error where the step itself would stop.
+control::ControlOutput<Interval> controller_over_set(const LoopSpec& loop, const EnclosureOptions& options,
+                                                     const SampleMapSet& set);
 
 // The enclosure of Φ(x, u(x)) for the point x at t, the plant's deviated parameters m_k (1 + delta_k); with
 // `held_torque`, Φ(x, τ) for that τ instead of the controller's.

@@ -475,7 +475,12 @@ class Stepper {
           for (std::size_t j = 0; j < 6; ++j) r[j] = of_tau ? d[j].tau[i].d : d[j].s[i].d;
           return r;
         };
-        const std::array<control::ControlOutput<DualInterval>, 6> ds = along(s_set);
+        // s_i over the whole piece, not narrowed to the set's s_set[i]: the centred forms below run along
+        // segments from the piece's centre, which need not lie in the set, and sw(s_i)'s derivative must hold
+        // along them (τ_i sees no other joint's s).
+        Vec3<Interval> own = s_set;
+        own[i] = Interval::whole();
+        const std::array<control::ControlOutput<DualInterval>, 6> ds = along(own);
         Vec3<Interval> range = s_set;
         range[i] = meet(ds[0].s[i].v, centred_on_piece(at_c.s[i], derivatives(ds, false), piece, c));
         const std::array<control::ControlOutput<DualInterval>, 6> dt = along(range);
@@ -1001,6 +1006,36 @@ IVec6 sample_map_image(const LoopSpec& loop, const EnclosureOptions& options, do
 
 IVec6 sample_map_apriori(const LoopSpec& loop, const EnclosureOptions& options, double t, const Vec6<double>& x) {
   return point_step(loop, options, t, x, {}, std::nullopt, true);
+}
+
+control::ControlOutput<Interval> controller_over_set(const LoopSpec& loop, const EnclosureOptions& options,
+                                                     const SampleMapSet& set) {
+  validate(loop, options);
+  if (options.parameter_deviation > 0)
+    throw std::invalid_argument("controller_over_set: the set has no parameter coordinates");
+  if (!(set.basis.transpose() * set.basis).isApprox(Eigen::Matrix<double, 6, 6>::Identity(), 1e-12))
+    throw std::invalid_argument("controller_over_set: the basis must be orthogonal");
+  if (set.generators.rows() != 6 || !(set.r_radius.minCoeff() >= 0))
+    throw std::invalid_argument("controller_over_set: 6 rows of generators and radii >= 0");
+  LohnerSet s;
+  s.centre = set.centre;
+  s.basis = set.basis;
+  s.r.resize(6);
+  for (int i = 0; i < 6; ++i) s.r[i] = Interval(-set.r_radius[i], set.r_radius[i]);
+  s.generators = set.generators;
+  s.box.resize(6);
+  for (int i = 0; i < 6; ++i) {  // x̂ + A r + Σ |G| [−1, 1], rounded outward
+    Interval b = point(set.centre[i]);
+    for (int m = 0; m < 6; ++m) b += point(set.basis(i, m)) * s.r[m];
+    for (Eigen::Index c = 0; c < set.generators.cols(); ++c) b += point(set.generators(i, c)) * Interval(-1.0, 1.0);
+    s.box[i] = b;
+  }
+  const Stepper stepper(loop, options);
+  try {
+    return stepper.control_over(set.t, s).out;
+  } catch (const StepFailure& f) {
+    throw std::runtime_error("controller_over_set: " + f.what);
+  }
 }
 
 }  // namespace afsmc::enclose

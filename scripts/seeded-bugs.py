@@ -66,6 +66,9 @@ ENCLOSE_BUGS = [
     ("factored_spread_dropped", "the factored J A without the law's spread over the set (T taken as its midpoint)", SE,
      "spread[i] += Interval(radius(v, t_mid(i, m))) * Interval(boost::numeric::norm(set.r[m]));",
      "spread[i] += Interval(0.0) * Interval(boost::numeric::norm(set.r[m]));"),
+    ("pieces_s_narrowed_to_set", "a joint piece's s_i narrowed to the set's before sat's derivative over the piece", SE,
+     "const std::array<control::ControlOutput<DualInterval>, 6> ds = along(own);",
+     "const std::array<control::ControlOutput<DualInterval>, 6> ds = along(s_set); (void)own;"),
     ("factored_generator_spread_dropped", "the factored J G without the law's spread along the zonotope part", SE,
      "spread[i] += Interval(radius(v, tg_mid(i, c)));", "spread[i] += Interval(0.0);"),
 ]

@@ -351,3 +351,72 @@ TEST_CASE("Sample map: an order out of range or a bounded disturbance is refused
   CHECK_THROWS_AS(sample_map_jacobian(loop, o, box, 3, true), std::invalid_argument);
   CHECK_THROWS_AS(sample_map_image(loop, o, 0.0, Vec6<double>::Zero(), Deviation{}), std::invalid_argument);
 }
+
+namespace {
+
+// How far the law at points of `set` lies outside the enclosure over the set (0: all inside): s and τ of every
+// joint at its corners and at `random` seeded points centre + G g, each point's own enclosure (a point set).
+double largest_output_miss(const LoopSpec& loop, const EnclosureOptions& o, const SampleMapSet& set,
+                           const SampleMapSet& points_of, int random, std::uint64_t seed) {
+  const control::ControlOutput<Interval> over = controller_over_set(loop, o, set);
+  Rng rng(seed);
+  const auto outside = [](const Interval& x, const Interval& v) {
+    return std::max({0.0, x.lower() - v.upper(), v.lower() - x.upper()});
+  };
+  double miss = 0.0;
+  const Eigen::Index m = points_of.generators.cols();
+  for (int k = 0; k < (1 << m) + random; ++k) {
+    Eigen::VectorXd g(m);
+    for (Eigen::Index c = 0; c < m; ++c) g[c] = k < (1 << m) ? ((k >> c) & 1 ? 1.0 : -1.0) : rng.uniform(-1.0, 1.0);
+    SampleMapSet p;
+    p.t = points_of.t;
+    p.centre = points_of.centre + points_of.generators * g;
+    const control::ControlOutput<Interval> at = controller_over_set(loop, o, p);
+    for (int i = 0; i < 3; ++i) miss = std::max({miss, outside(over.s[i], at.s[i]), outside(over.tau[i], at.tau[i])});
+  }
+  return miss;
+}
+
+}  // namespace
+
+// Under a bounded disturbance the controller over a set is also taken over pieces of its box (joint_over_pieces),
+// in centred form from each piece's centre, which need not lie in the set. A set thin across s_1 just outside
+// joint 1's layer and long along the surface has a box whose pieces reach into the layer: their centred forms must
+// take sat's derivative over the pieces' own s_1, not over the set's, which sees no kink.
+TEST_CASE("Over a thin set just outside the layer's edge the controller's enclosure holds the law at the set's points",
+          "[enclose][jacobian]") {
+  const LoopSpec loop = jacobian_loop("constant");
+  EnclosureOptions o;
+  o.force = EnclosureOptions::Force::Bound;
+  o.disturbance_bound = Vec3<double>(5.0, 10.0, 5.0);
+  const double phi = loop.controller.switching.phi[0];
+  const auto [t, x0] = crossing(loop, true, phi);
+  const auto s1 = [&, t = t](const Vec6<double>& x) {
+    SampleMapSet p;
+    p.t = t;
+    p.centre = x;
+    return boost::numeric::median(controller_over_set(loop, o, p).s[0]);
+  };
+  // ∇s_1 in the (q1, q̇1) plane by central differences (it only shapes the set)
+  const double h = 1e-6;
+  const Vec6<double> eq = Vec6<double>::Unit(0), ev = Vec6<double>::Unit(3);
+  const double dq = (s1(x0 + h * eq) - s1(x0 - h * eq)) / (2 * h), dv = (s1(x0 + h * ev) - s1(x0 - h * ev)) / (2 * h);
+  const double sign = s1(x0) > 0 ? 1.0 : -1.0;
+  const Vec6<double> across = (dq * eq + dv * ev) / (dq * dq + dv * dv);  // s_1 changes by 1 along it
+  const Vec6<double> along = (-dv * eq + dq * ev) / std::hypot(dq, dv);   // s_1 constant to first order
+  const auto thin_set = [&, t = t](double offset) {
+    SampleMapSet set;
+    set.t = t;
+    set.centre = x0 + sign * offset * across;
+    set.generators.resize(6, 2);
+    set.generators.col(0) = 0.004 * across;
+    set.generators.col(1) = 0.02 * along;
+    return set;
+  };
+  const SampleMapSet outside_layer = thin_set(0.006);  // s_1 within ±(φ + [0.002, 0.010])
+  INFO("t = " << t << ", dq " << dq << ", dv " << dv);
+  CHECK(largest_output_miss(loop, o, outside_layer, outside_layer, 40, derive_seed(kSeed, 400)) == 0.0);
+  // The check can fail: the enclosure over the same set moved into the layer misses its points.
+  CHECK(largest_output_miss(loop, o, thin_set(-0.006), outside_layer, 40, derive_seed(kSeed, 401)) >
+        1e-3);  // measured: 0.020
+}
