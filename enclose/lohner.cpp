@@ -102,15 +102,15 @@ LohnerSet lohner_start(const Eigen::VectorXd& centre, const Eigen::VectorXd& rad
   return s;
 }
 
-LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks,
-                      const IMatX* ja_along) {
+namespace {
+
+// The step for J A given (an enclosure of M̄ A).
+LohnerSet step_with(const LohnerSet& set, const IVecX& y, const IMatX& ja, long* qr_fallbacks) {
   const Eigen::Index n = y.size();
   LohnerSet next;
   next.generators = Eigen::MatrixXd::Zero(n, 0);
   next.centre.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) next.centre[i] = median(y[i]);
-  if (jac.size() == 0 && ja_along == nullptr) throw std::invalid_argument("lohner_step: neither J nor J A");
-  const IMatX ja = ja_along != nullptr ? *ja_along : product(jac, lift(set.basis));
   next.basis = qr_basis(ja, set.r);
   IMatX q_inv;
   if (!inverse_enclosure(next.basis, q_inv)) {
@@ -129,6 +129,12 @@ LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, lo
     next.box[i] = boost::numeric::empty(both) ? lohner[i] : both;  // sound sets cannot miss: fail wide
   }
   return next;
+}
+
+}  // namespace
+
+LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks) {
+  return step_with(set, y, product(jac, lift(set.basis)), qr_fallbacks);
 }
 
 namespace {
@@ -199,7 +205,7 @@ LohnerSet zonotope_step(const LohnerSet& set, const IVecX& y, const IMatX& ja, c
     for (Eigen::Index k = 0; k < p; ++k) g(i, m + k) = inputs(i, k);
     for (Eigen::Index k = 0; k < n; ++k) g(i, m + p + k) = i == k ? spread.upper() : 0.0;
   }
-  LohnerSet next = lohner_step(set, y_shifted, IMatX(), qr_fallbacks, &ja);
+  LohnerSet next = step_with(set, y_shifted, ja, qr_fallbacks);
   next.generators = reduce_generators(g, max_generators);
   const IVecX hull = generator_hull(next.generators);
   for (Eigen::Index i = 0; i < n; ++i) next.box[i] += hull[i];

@@ -28,10 +28,7 @@ LohnerSet lohner_start(const Eigen::VectorXd& centre, const Eigen::VectorXd& rad
 
 // The next set from x_{k+1} ∈ y + J (x_k − x̂_k) for x_k in `set` (y and J enclosures). `qr_fallbacks` counts
 // the steps whose Q failed its inverse check (then A = I: the plain box form, still sound).
-// `ja`, when given, is J A itself (an enclosure of M̄ A, M̄ the mean of the map's Jacobian over the segment from
-// x̂: the factored form of enclose/sampled_enclosure.cpp), and `jac` is not used (it may be empty).
-LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks,
-                      const IMatX* ja = nullptr);
+LohnerSet lohner_step(const LohnerSet& set, const IVecX& y, const IMatX& jac, long* qr_fallbacks);
 
 // The same with x_{k+1} ∈ y + J (x_k − x̂_k) + a, `a` a box (an input's effect within the step): G_{k+1} =
 // [mid(J G_k), diag(ρ + rad a)] with ρ the radius of J G_k [−1, 1] around mid(J G_k) g, mid(a) added to y, and

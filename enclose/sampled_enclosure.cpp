@@ -934,6 +934,15 @@ EnclosureResult enclose_run(const LoopSpec& loop, const EnclosureOptions& option
 }
 
 namespace {
+// The state part of a test set's box from its representation x̂ + A r + G g (the state rows of A; rounded outward).
+void state_box_of(LohnerSet& set) {
+  for (int i = 0; i < 6; ++i) {
+    Interval b = point(set.centre[i]);
+    for (Eigen::Index m = 0; m < set.r.size(); ++m) b += point(set.basis(i, m)) * set.r[m];
+    for (Eigen::Index c = 0; c < set.generators.cols(); ++c) b += point(set.generators(i, c)) * Interval(-1.0, 1.0);
+    set.box[i] = b;
+  }
+}
 Interval sample_span(const LoopSpec& loop, double t) {
   if (!(loop.sample_time > 0)) throw InputError("integrator.sample_time", "must be > 0");
   return point(t + loop.sample_time) - point(t);
@@ -960,15 +969,11 @@ SampleMapJacobian sample_map_jacobian(const LoopSpec& loop, const EnclosureOptio
   radius.head(6).setConstant(box.radius);
   radius.tail(dim - 6).setConstant(options.parameter_deviation);
   LohnerSet set = lohner_start(centre, radius);
-  if (box.basis) {  // centre + A r: the box of the set, rounded outward
+  if (box.basis) {  // centre + A r
     if (!(box.basis->transpose() * *box.basis).isApprox(Eigen::Matrix<double, 6, 6>::Identity(), 1e-12))
       throw std::invalid_argument("sample_map_jacobian: the basis must be orthogonal");
     set.basis.topLeftCorner(6, 6) = *box.basis;
-    for (int i = 0; i < 6; ++i) {
-      Interval b = point(box.centre[i]);
-      for (int m = 0; m < 6; ++m) b += point((*box.basis)(i, m)) * set.r[m];
-      set.box[i] = b;
-    }
+    state_box_of(set);
   }
   try {
     return stepper.jacobian_over(set, box.t, sample_span(loop, box.t), order, through_controller, cut_order);
@@ -1024,12 +1029,7 @@ control::ControlOutput<Interval> controller_over_set(const LoopSpec& loop, const
   for (int i = 0; i < 6; ++i) s.r[i] = Interval(-set.r_radius[i], set.r_radius[i]);
   s.generators = set.generators;
   s.box.resize(6);
-  for (int i = 0; i < 6; ++i) {  // x̂ + A r + Σ |G| [−1, 1], rounded outward
-    Interval b = point(set.centre[i]);
-    for (int m = 0; m < 6; ++m) b += point(set.basis(i, m)) * s.r[m];
-    for (Eigen::Index c = 0; c < set.generators.cols(); ++c) b += point(set.generators(i, c)) * Interval(-1.0, 1.0);
-    s.box[i] = b;
-  }
+  state_box_of(s);
   const Stepper stepper(loop, options);
   try {
     return stepper.control_over(set.t, s).out;
