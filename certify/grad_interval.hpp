@@ -15,8 +15,10 @@
 // generalised gradient, for which the mean-value inclusion still holds (Lebourg's theorem). Jumps (sign,
 // or the derivative part of a Dual at a kink) lose their derivatives (entire): no mean-value form exists
 // across a jump, and v is then the natural extension.
+#include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -50,6 +52,37 @@ struct Deviations {
   }
 };
 
+// c + Σ_{j ∈ nz} g_j·dx_j, the same bits as Interval's * and += term by term (tests/test_certify_rounding.cpp
+// compares them): where every dx_j straddles 0 and the bounds are finite, a product's extremes are g_lo·dx_hi
+// or g_hi·dx_lo (lower) and g_lo·dx_lo or g_hi·dx_hi (upper), rounding to nearest is monotone, so two of the
+// four products and no branch on the signs are needed; anything else takes the term-by-term path. The centred
+// form was a third of the time of the trajectory certificates.
+template <int N>
+Interval centred_form(const Interval& c, const std::array<Interval, N>& g, VariableMask nz,
+                      const std::array<Interval, N>& dx) {
+  double lo = c.lower(), hi = c.upper();
+  bool plain = lo <= hi;
+  for (VariableMask m = nz; m != 0 && plain; m &= m - 1) {
+    const int j = std::countr_zero(m);
+    const double gl = g[j].lower(), gu = g[j].upper(), dl = dx[j].lower(), du = dx[j].upper();
+    double pl = 0.0, pu = 0.0;  // a point 0 factor: Interval's exact [0, 0]
+    if (!((gl == 0.0 && gu == 0.0) || (dl == 0.0 && du == 0.0))) {
+      pl = std::min(gl * du, gu * dl);
+      pu = std::max(gl * dl, gu * du);
+      plain = gl <= gu && dl <= 0.0 && du >= 0.0 && std::isfinite(gl) && std::isfinite(gu) && std::isfinite(dl) &&
+              std::isfinite(du) && std::isfinite(pl) && std::isfinite(pu);
+      pl -= OutwardRounding::step(pl);
+      pu += OutwardRounding::step(pu);
+    }
+    lo = OutwardRounding::down(lo + pl);
+    hi = OutwardRounding::up(hi + pu);
+  }
+  if (plain) return Interval(lo, hi, true);
+  Interval r = c;
+  each_variable(nz, [&](int j) { r += g[j] * dx[j]; });
+  return r;
+}
+
 template <int N>
 struct GradInterval {
   Interval c{0.0};
@@ -78,8 +111,7 @@ struct GradInterval {
   }
   void tighten() {
     if (!box) return;
-    Interval m = c;
-    each_variable(nz, [&](int j) { m += g[j] * box->dx[j]; });
+    const Interval m = centred_form<N>(c, g, nz, box->dx);
     if (!bounded(m)) return;
     if (!bounded(v)) {
       v = m;

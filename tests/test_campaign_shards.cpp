@@ -293,8 +293,9 @@ TEST_CASE("the AFSMC's campaign, obligations and certificates included, shards t
   check_shard_identity(small_study(), o);
 }
 
-TEST_CASE("a proof chain shared by 2 or 7 shards completes in rounds and merges to the part of shard 1/1",
-          "[campaign]") {
+TEST_CASE(
+    "a proof chain shared by 2 (AFSMC) or 7 (printed) shards completes in rounds and merges to the part of shard 1/1",
+    "[campaign]") {
   // `afsmc prove`'s campaign (the chain and the trajectory sets) on a small budget, certificates included:
   // the default AFSMC, and the printed plant, whose (10) fails and sends the chain through the gain-scale
   // searches (the deepest dependencies: b, then the sufficient scale, then beta2 at it, then its check).
@@ -313,20 +314,19 @@ TEST_CASE("a proof chain shared by 2 or 7 shards completes in rounds and merges 
     const std::string whole = part_json(merged_campaign(s, o, 1, "prove", one_round)).dump(1);
     REQUIRE(one_round == 1);
     const ProofChain unsharded = run_proof_chain(s, o);
-    int deepest = 0;
-    for (const int n : {2, 7}) {  // 3 shards: the CLI's `afsmc prove --shard` case below
-      INFO("N = " << n);
-      int rounds = 0;
-      std::size_t unused = 1;
-      const CampaignPart merged = merged_campaign(s, o, n, "prove", rounds, &unused);
-      CHECK(part_json(merged).dump(1) == whole);
-      CHECK(unused == 0);  // no round computed a cell the final chain does not ask for
-      CHECK(proof_chain_json(proof_chain_from_json(merged.units.data.at(kProofChainUnit))) ==
-            proof_chain_json(unsharded));
-      CHECK(rounds >= 3);  // O5, beta1, beta2, dV/dt; then (9), (10); then the certificates
-      deepest = std::max(deepest, rounds);
-    }
-    if (s.plant.variant == model::Variant::Printed) CHECK(deepest >= 4);
+    // The printed plant's chain, the deepest, in 7 shards (more shards than some rounds have cells); the
+    // AFSMC's in 2; 3 shards: the CLI's `afsmc prove --shard` case below.
+    const int n = s.plant.variant == model::Variant::Printed ? 7 : 2;
+    INFO("N = " << n);
+    int rounds = 0;
+    std::size_t unused = 1;
+    const CampaignPart merged = merged_campaign(s, o, n, "prove", rounds, &unused);
+    CHECK(part_json(merged).dump(1) == whole);
+    CHECK(unused == 0);  // no round computed a cell the final chain does not ask for
+    CHECK(proof_chain_json(proof_chain_from_json(merged.units.data.at(kProofChainUnit))) ==
+          proof_chain_json(unsharded));
+    CHECK(rounds >= 3);  // O5, beta1, beta2, dV/dt; then (9), (10); then the certificates
+    if (s.plant.variant == model::Variant::Printed) CHECK(rounds >= 4);
   }
 }
 
@@ -554,11 +554,13 @@ void check_cli_shards(const Shell& sh, const std::string& command, const std::ve
 
 // `command` unsharded as text (whole.txt) and as JSON (whole.json), with one exit code, 0 or 1, which it
 // returns; then sharded, the merge printed by `print` and `print --json` as the unsharded run printed.
-int check_text_and_json_shards(const Shell& sh, const std::string& command, const std::string& print) {
+int check_text_and_json_shards(const Shell& sh, const std::string& command, const std::string& print,
+                               const std::vector<int>& counts = {1, 2, 3}) {
   const int exit_code = sh(command, "whole.txt");
   REQUIRE((exit_code == 0 || exit_code == 1));
   REQUIRE(sh(command + " --json", "whole.json") == exit_code);
-  check_cli_shards(sh, command, {{print, sh.read("whole.txt")}, {print + " --json", sh.read("whole.json")}}, exit_code);
+  check_cli_shards(sh, command, {{print, sh.read("whole.txt")}, {print + " --json", sh.read("whole.json")}}, exit_code,
+                   counts);
   return exit_code;
 }
 
@@ -567,9 +569,10 @@ int check_text_and_json_shards(const Shell& sh, const std::string& command, cons
 TEST_CASE("afsmc check --shard: the merged suite prints what the unsharded check prints, text and JSON",
           "[campaign][cli]") {
   const Shell sh{test::temp_dir("test_campaign_shards_check")};
-  // 30 cases: the speculating properties in two parts of their cases each (property:<id>#0, #1).
+  // 30 cases: the speculating properties in two parts of their cases each (property:<id>#0, #1). 3 shards:
+  // the suite's parts for N = 1, 2, 3, 7 are the in-process case above, a part 1/1 at the command line prove's.
   const std::string command = "check --cases 30 --seed 7";
-  check_text_and_json_shards(sh, command, "check");
+  check_text_and_json_shards(sh, command, "check", {3});
   CHECK(sh.read("whole.txt").find("cases by class") != std::string::npos);
   // Refusals: --only with --shard, --out without --shard, a check campaign printed by report.
   CHECK(sh(command + " --only P.model.symmetry --shard 1/2 --out " + sh.path("x.json")) == 2);

@@ -62,9 +62,11 @@ void check_search(const proofs::ProofSystem& sys, const Vec3<double>& target, co
   at.region = g.region;
   const Evidence study_k = invariance_certificate(at, c, g.set);
   CHECK(study_k.verdict == Verdict::Fail);
+  int joints_below = 0;  // joints with a K below the one found whose B* is not certified
   for (int i = 0; i < 3; ++i) {
     const double below = g.evidence.figures.at("K_not_certified.joint" + std::to_string(i + 1));
     if (below <= 0) continue;
+    ++joints_below;
     INFO("joint " << i + 1 << " K below " << below);
     Vec3<double> K = g.gains;
     K[i] = below;
@@ -72,6 +74,7 @@ void check_search(const proofs::ProofSystem& sys, const Vec3<double>& target, co
     const Evidence e = invariance_certificate(at, c, g.set);
     CHECK_FALSE((e.verdict == Verdict::Pass && e.strength == Strength::Certified));
   }
+  CHECK(joints_below > 0);
   at.controller.switching.K = g.gains;
   const Evidence found = invariance_certificate(at, c, g.set);
   CHECK(found.verdict == Verdict::Pass);
@@ -79,14 +82,14 @@ void check_search(const proofs::ProofSystem& sys, const Vec3<double>& target, co
 }
 }  // namespace
 
-TEST_CASE("the gain search certifies B* at the K it finds and not below it (initial error 0.05)",
+TEST_CASE("the gain search certifies B* at the K it finds and not below it (initial error 0.035)",
           "[certify][gain_search]") {
   const study::Study s = study::default_study();
   const Vec3<double> target = constant_scenario(s).trajectory.target;
   GainSearchOptions o;
   o.bisection_steps = 2;
   o.max_boxes = 20000;
-  check_search(campaign::proof_system(s), target, target - Vec3<double>::Constant(0.05), o);
+  check_search(campaign::proof_system(s), target, target - Vec3<double>::Constant(0.035), o);
 }
 
 // The Section 4 initial state: about 80 s on 2 cores (certify/REACHING.md has the figures).

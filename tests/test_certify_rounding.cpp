@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "certify/grad_interval.hpp"
 #include "common/scalar.hpp"
 
 using namespace afsmc;
@@ -121,6 +122,14 @@ double special_bound(std::mt19937_64& rng) {
   return k < std::size(special) ? special[k] : u(rng);
 }
 
+// The same bits, or both empty.
+bool same(const Interval& a, const Interval& b) {
+  const bool empty_a = std::isnan(a.lower()) || std::isnan(a.upper());
+  const bool empty_b = std::isnan(b.lower()) || std::isnan(b.upper());
+  if (empty_a || empty_b) return empty_a && empty_b;
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
 }  // namespace
 
 TEST_CASE("interval product: the branch-free x*y equals Boost's bit for bit, edge cases included",
@@ -134,12 +143,6 @@ TEST_CASE("interval product: the branch-free x*y equals Boost's bit for bit, edg
     if (a > b) std::swap(a, b);
     xs.emplace_back(a, b);
   }
-  auto same = [](const Interval& a, const Interval& b) {
-    const bool empty_a = std::isnan(a.lower()) || std::isnan(a.upper());
-    const bool empty_b = std::isnan(b.lower()) || std::isnan(b.upper());
-    if (empty_a || empty_b) return empty_a && empty_b;
-    return std::memcmp(&a, &b, sizeof a) == 0;
-  };
   std::size_t differ = 0;
   for (const Interval& x : xs)
     for (const Interval& y : xs) {
@@ -156,4 +159,41 @@ TEST_CASE("interval product: the branch-free x*y equals Boost's bit for bit, edg
   Interval z(-1.5, 2.0);
   z *= Interval(-3.0, 0.5);  // Boost's *= reaches the same product
   CHECK(same(z, boost::numeric::operator*(Interval(-1.5, 2.0), Interval(-3.0, 0.5))));
+}
+
+TEST_CASE("centred form: c + sum g_j dx_j on the bounds equals Interval's * and += term by term, bit for bit",
+          "[certify][rounding]") {
+  // GradInterval's tighten takes the sum on the bounds where every dx_j straddles 0; here the deviations of a
+  // box from its centre (the case it serves), and bounds of every kind, signs, 0, infinities and empty.
+  constexpr int N = 6;
+  std::mt19937_64 rng(2027);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  auto any_interval = [&] {
+    if (rng() % 25 == 0) return Interval::empty();
+    double a = special_bound(rng), b = special_bound(rng);
+    if (a > b) std::swap(a, b);
+    return Interval(a, b);
+  };
+  std::size_t differ = 0, straddling = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::array<Interval, N> g, dx;
+    for (int j = 0; j < N; ++j) {
+      g[j] = rng() % 4 == 0 ? any_interval() : Interval(std::min(u(rng), 0.0), std::max(u(rng), 0.0)) * u(rng);
+      const double lo = u(rng), hi = u(rng), mid = 0.5 * (std::min(lo, hi) + std::max(lo, hi));
+      dx[j] = rng() % 8 == 0 ? any_interval() : Interval(std::min(lo, hi), std::max(lo, hi)) - Interval(mid);
+    }
+    const Interval c = rng() % 10 == 0 ? any_interval() : Interval(u(rng)) + Interval(0.0, 1e-3);
+    const auto nz = static_cast<certify::VariableMask>(rng() % (1u << N));
+    Interval reference = c;
+    certify::each_variable(nz, [&](int j) { reference += g[j] * dx[j]; });
+    const Interval ours = certify::centred_form<N>(c, g, nz, dx);
+    bool all_straddle = true;
+    certify::each_variable(nz, [&](int j) { all_straddle &= dx[j].lower() <= 0.0 && dx[j].upper() >= 0.0; });
+    straddling += all_straddle;
+    if (!same(ours, reference) && differ++ < 3)
+      FAIL_CHECK("case " << i << ": [" << ours.lower() << ", " << ours.upper() << "] vs [" << reference.lower() << ", "
+                         << reference.upper() << "]");
+  }
+  CHECK(differ == 0);
+  CHECK(straddling > 10000);  // most cases take the sum on the bounds
 }

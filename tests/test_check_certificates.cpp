@@ -75,6 +75,17 @@ std::vector<check::CertificateCheck> check_all(const std::vector<CertificateFile
   return check::check_logs(files, names, options());
 }
 
+// check_all with the leaves taken as proven (check/verify_run.hpp), for the rules that compose certificates
+// (a constant's use, its study, what it rests on): the first section of the default logs' case re-proves
+// every leaf of the same files, and this skips 1 s a section of re-proving them again.
+std::vector<check::CertificateCheck> check_rules(const std::vector<CertificateFile>& files) {
+  std::vector<std::string> names;
+  for (const CertificateFile& f : files) names.push_back(f.certificate);
+  check::CheckOptions o = options();
+  o.trust_leaves_for_rule_tests = true;
+  return check::check_logs(files, names, o);
+}
+
 const check::CertificateCheck& finding(const std::vector<check::CertificateCheck>& c, const std::string& id) {
   for (const auto& x : c)
     if (x.id == id) return x;
@@ -181,10 +192,14 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
 
   SECTION("negative control: a constant edited below its proven upper end fails the condition built on it") {
     std::vector<CertificateFile> files = default_logs().files;
+    for (const auto& c : check_rules(files)) {  // the unedited files hold under the rules alone
+      INFO(c.id << ": " << all_problems(c));
+      CHECK(c.finding == check::Finding::Holds);
+    }
     CertificateFile& bound = file_of(files, "C.O9.bound");
     const double beta1 = bound.evidence["figures"]["beta1"].get<double>();
     bound.evidence["figures"]["beta1"] = 0.9 * beta1;  // β1 used below what C.O9.beta1 proves
-    check_fails_mentioning(finding(check_all(files), "C.O9.bound"), {"below the proven upper end"});
+    check_fails_mentioning(finding(check_rules(files), "C.O9.bound"), {"below the proven upper end"});
   }
 
   SECTION("negative control: a certificate resting on another study's proof log fails") {
@@ -194,7 +209,7 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
     CertificateFile& b1 = file_of(files, "C.O9.beta1");
     b1.study += "\n# another study\n";
     b1.config_hash = fnv1a64_hex(b1.study);
-    check_fails_mentioning(finding(check_all(files), "C.O9.bound"), {"of another study"});
+    check_fails_mentioning(finding(check_rules(files), "C.O9.bound"), {"of another study"});
   }
 
   SECTION("negative control: a truncated file, another format version or an altered study are malformed (exit 2)") {
@@ -247,7 +262,7 @@ TEST_CASE("the default study's proof logs re-check on Arb, and each negative con
   SECTION("seeded class: a condition certified on a constant whose own certificate is not certified fails") {
     std::vector<CertificateFile> files = default_logs().files;
     file_of(files, "C.O9.beta1").evidence["verdict"] = "INCONCLUSIVE";  // e.g. an inverted bracket
-    const auto checks = check_all(files);
+    const auto checks = check_rules(files);
     CHECK(finding(checks, "C.O9.beta1").finding == check::Finding::Unchecked);
     check_fails_mentioning(finding(checks, "C.O9.bound"), {"rests on C.O9.beta1"});
     CHECK(finding(checks, "C.O10.decrease").finding == check::Finding::Fails);  // and what rests on that

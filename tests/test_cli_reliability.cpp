@@ -193,10 +193,11 @@ TEST_CASE("gate --require-certified refuses unknown or duplicate or empty ids be
 }
 
 TEST_CASE("afsmc reach: 0 when a K is found, 1 when the cap is below it", "[reliability][cli]") {
-  // The constant scenario started 0.05 from its target: a set B* small enough for a short search.
+  // The constant scenario started 0.035 from its target: a set B* small enough for a short search, which the
+  // study's K does not certify (the gain search's own case, tests/test_certify_gain_search.cpp).
   const fs::path cfg = temp_file("reach.toml",
-                                 "[[scenarios]]\nname = \"constant\"\nq0 = [0.9971975511965976, 1.5207963267948965, "
-                                 "3.0915926535897933]\n");
+                                 "[[scenarios]]\nname = \"constant\"\nq0 = [1.0121975511965976, 1.5357963267948966, "
+                                 "3.1065926535897931]\n");
   CHECK(run("reach --quiet --steps 0 --max-boxes 20000 --config " + cfg.string(), 120).code == 0);
   CHECK(run("reach --quiet --steps 0 --max-boxes 4000 --cap 2 --config " + cfg.string(), 120).code == 1);
 }
