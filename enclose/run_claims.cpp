@@ -5,6 +5,7 @@
 
 #include "common/text.hpp"
 #include "control/disturbance.hpp"
+#include "enclose/edge_straddle.hpp"
 
 namespace afsmc::enclose {
 namespace {
@@ -152,7 +153,13 @@ Evidence run_evidence(const RunClaims& x) {
   e.worst = w;
   e.figures["end_time"] = x.run.samples.back().t;
   e.figures["qr_fallbacks"] = static_cast<double>(x.run.qr_fallbacks);
-  if (!x.run.complete) e.figures["failed_sample"] = static_cast<double>(x.run.failed_sample);
+  if (!x.run.complete) {
+    e.figures["failed_sample"] = static_cast<double>(x.run.failed_sample);
+    for (const EdgeStraddle& st : edge_straddles(x.run, x.loop.controller)) {
+      e.notes.push_back(straddle_note(st, x.run, x.loop.controller));
+      e.figures["edge_straddled_since." + joint_name(st.joint)] = static_cast<double>(st.since);
+    }
+  }
   return e;
 }
 
