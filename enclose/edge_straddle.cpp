@@ -1,7 +1,8 @@
 #include "enclose/edge_straddle.hpp"
 
 #include <algorithm>
-#include <cstdio>
+
+#include "common/text_format.hpp"
 
 namespace afsmc::enclose {
 namespace {
@@ -18,11 +19,7 @@ std::vector<double> edges_of(const control::SwitchingConfig& c, int i) {
 bool straddles(const Interval& s, double edge) { return s.lower() < edge && edge < s.upper(); }
 
 // Three significant digits: a note's figures are for reading (the evidence's figures keep every digit).
-std::string short_number(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", x);
-  return b;
-}
+std::string short_number(double x) { return fmt_num(x, 3); }
 
 }  // namespace
 

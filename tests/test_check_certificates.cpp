@@ -69,21 +69,20 @@ check::CheckOptions options() {
   return o;
 }
 
-std::vector<check::CertificateCheck> check_all(const std::vector<CertificateFile>& files) {
+std::vector<check::CertificateCheck> check_all(const std::vector<CertificateFile>& files,
+                                               const check::CheckOptions& o = options()) {
   std::vector<std::string> names;
   for (const CertificateFile& f : files) names.push_back(f.certificate);
-  return check::check_logs(files, names, options());
+  return check::check_logs(files, names, o);
 }
 
 // check_all with the leaves taken as proven (check/verify_run.hpp), for the rules that compose certificates
 // (a constant's use, its study, what it rests on): the first section of the default logs' case re-proves
 // every leaf of the same files, and this skips 1 s a section of re-proving them again.
 std::vector<check::CertificateCheck> check_rules(const std::vector<CertificateFile>& files) {
-  std::vector<std::string> names;
-  for (const CertificateFile& f : files) names.push_back(f.certificate);
   check::CheckOptions o = options();
   o.trust_leaves_for_rule_tests = true;
-  return check::check_logs(files, names, o);
+  return check_all(files, o);
 }
 
 const check::CertificateCheck& finding(const std::vector<check::CertificateCheck>& c, const std::string& id) {
